@@ -1,0 +1,126 @@
+# igi -- top-level wrapper around the CMake presets (CMakePresets.json).
+#
+#   make                 configure + build host-double
+#   make test            host-double, host-float, host-asan, then the target
+#                        tests (arm-m4f, arm-m7) when the toolchain and qemu
+#                        are present; says plainly when they are SKIPPED
+#   make test-<preset>   one preset only, e.g. make test-host-float
+#   make test TEST_PRESETS="host-float" CTEST_ARGS="-L selftest"
+#   make target-test     the target tests alone
+#   make bench           build and run every igi_add_bench benchmark (double
+#                        and float); JSON in build/out/
+#   make coverage        gcovr line + branch coverage of firmware/ (host-coverage)
+#   make setup           Python venv .venv from tools/requirements.txt (once)
+#   make run             the F-4 mission (igi-sim) and its report
+#   make clean           remove the preset build trees and build/out
+#   make distclean       clean, and remove .venv
+
+SHELL := /bin/bash
+JOBS ?= 2
+TEST_PRESETS ?= host-double host-float host-asan
+TARGET_PRESETS ?= arm-m4f arm-m7
+CTEST_ARGS ?=
+PYTHON ?= python3
+OUT := build/out
+VENV := .venv
+VENV_STAMP := $(VENV)/.igi-setup-stamp
+
+ALL_PRESETS := host-double host-float host-asan host-coverage arm-m4f arm-m7
+
+# Target toolchain detection (a reason string; empty means available).
+ARM_GCC := $(shell command -v arm-none-eabi-gcc 2>/dev/null)
+QEMU := $(shell command -v qemu-system-arm 2>/dev/null)
+ifeq ($(ARM_GCC),)
+TARGET_SKIP := arm-none-eabi-gcc not found (apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi)
+else ifeq ($(QEMU),)
+TARGET_SKIP := qemu-system-arm not found (apt-get install qemu-system-arm)
+else
+TARGET_SKIP :=
+endif
+
+.PHONY: all build test target-test bench coverage setup run clean distclean
+
+all: build
+
+build: build-host-double
+
+# Per preset: build/<p>/CMakeCache.txt (configure once; later builds re-run
+# CMake themselves when a CMakeLists.txt changes), build-<p>, test-<p>.
+define PRESET_RULES
+build/$(1)/CMakeCache.txt: CMakePresets.json
+	cmake --preset $(1)
+.PHONY: build-$(1) test-$(1)
+build-$(1): build/$(1)/CMakeCache.txt
+	cmake --build build/$(1) -j$(JOBS)
+test-$(1): build-$(1) setup
+	ctest --preset $(1) $(CTEST_ARGS)
+endef
+$(foreach p,$(ALL_PRESETS),$(eval $(call PRESET_RULES,$(p))))
+
+test: setup
+	@set -e; for p in $(TEST_PRESETS); do \
+	  echo "==== make test: preset $$p ===="; \
+	  $(MAKE) --no-print-directory test-$$p; \
+	done
+	@$(MAKE) --no-print-directory target-test
+	@echo "==== make test: all requested test runs passed ===="
+
+# arm-m7 needs the double-precision multilib and qemu's mps2-an500 machine.
+M7_SKIP = $(shell \
+  arm-none-eabi-gcc -mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard -print-multi-directory 2>/dev/null \
+    | grep -q 'dp/hard' || echo "toolchain has no fpv5-d16 hard-float multilib;"; \
+  qemu-system-arm -machine help 2>/dev/null | grep -q mps2-an500 || echo "qemu lacks mps2-an500")
+
+target-test:
+ifeq ($(TARGET_SKIP),)
+	@set -e; for p in $(TARGET_PRESETS); do \
+	  if [ "$$p" = arm-m7 ] && [ -n "$(M7_SKIP)" ]; then \
+	    echo "==== target tests arm-m7 SKIPPED: $(M7_SKIP) ===="; continue; fi; \
+	  echo "==== target tests: preset $$p (qemu-system-arm) ===="; \
+	  $(MAKE) --no-print-directory build-$$p; \
+	  ctest --preset $$p $(CTEST_ARGS); \
+	done
+else
+	@echo "==== target tests SKIPPED: $(TARGET_SKIP) ===="
+endif
+
+bench: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
+	@mkdir -p $(OUT)
+	cmake --build build/host-double -j$(JOBS) --target bench
+	cmake --build build/host-float -j$(JOBS) --target bench
+	cmake -DOUT_DIR=$(CURDIR)/$(OUT) -P cmake/IgiBenchMerge.cmake
+
+coverage: build-host-coverage
+	@command -v gcovr >/dev/null || { echo "gcovr not found (apt-get install gcovr)"; exit 1; }
+	find build/host-coverage -name '*.gcda' -delete
+	ctest --preset host-coverage $(CTEST_ARGS)
+	@mkdir -p $(OUT)/coverage
+	gcovr --root . --filter 'firmware/' \
+	  --branches --print-summary \
+	  --txt $(OUT)/coverage/coverage.txt \
+	  --html-details $(OUT)/coverage/index.html \
+	  --json-summary-pretty --json-summary $(OUT)/coverage/summary.json \
+	  build/host-coverage/firmware
+	@echo "coverage report: $(OUT)/coverage/index.html"
+
+setup: $(VENV_STAMP)
+
+$(VENV_STAMP): tools/requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/python -m pip install --quiet -r tools/requirements.txt
+	touch $@
+
+run: setup build
+	@if [ -f host_sim/main.c ]; then \
+	  mkdir -p $(OUT); \
+	  set -x; build/host-double/igi-sim --scenario tools/scenarios/f4_mission.yaml --design all --out $(OUT); \
+	  if [ -f tools/report.py ]; then $(VENV)/bin/python tools/report.py --out $(OUT); fi; \
+	else \
+	  echo "igi: no mission runner exists yet (host_sim/main.c); nothing to run."; \
+	fi
+
+clean:
+	rm -rf $(addprefix build/,$(ALL_PRESETS)) $(OUT)
+
+distclean: clean
+	rm -rf $(VENV)

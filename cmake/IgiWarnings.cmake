@@ -1,0 +1,12 @@
+# IgiWarnings.cmake -- the project's binding warning set (helper brief,
+# "Standards"), as an INTERFACE target that igi's own targets link PRIVATE.
+# It is not applied globally so that an external Unity (UNITY_ROOT) compiles
+# with its own flags.  -std=c99 comes from CMAKE_C_STANDARD 99 with
+# extensions off.
+add_library(igi_strict INTERFACE)
+target_compile_options(igi_strict INTERFACE
+  -pedantic
+  -Wall -Wextra -Werror
+  -Wconversion -Wdouble-promotion -Wshadow
+  -Wstrict-prototypes -Wmissing-prototypes
+  -Wcast-qual -Wundef)

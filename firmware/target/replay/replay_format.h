@@ -1,0 +1,100 @@
+/*
+ * replay_format.h -- the binary files of the replay harness (host and target
+ * alike; both little-endian, IEEE-754).
+ *
+ * 1. Packed input stream (written by igi-stream-pack on the host from the
+ *    text stream of docs/filter_inputs.md, read by igi-replay):
+ *      header  RP_PACK_HEADER_BYTES:
+ *        0  char[8]  "IGIRPK1\0"
+ *        8  u32      RP_FORMAT_VERSION
+ *       12  u32      RP_PACK_RECORD_BYTES
+ *       16  f64      1.5 (byte order / format probe)
+ *       24  u32      record count
+ *       28  u8       design hint ('A', 'B', 'C' or 0)
+ *       29  u8       linearization hint (1 legacy, 2 best_estimate, 0 none)
+ *       30  u8[2]    zero
+ *      records RP_PACK_RECORD_BYTES each:
+ *        0  u32      kind (RP_REC_*)
+ *        4  i32      sat_id (pr, prr; else 0)
+ *        8  f64[12]  fields in the text record's order (unused: 0):
+ *             init: t lat lon alt ve vn vu wander
+ *             ins:  t dt lat lon alt ve vn vu dve dvn dvu wander
+ *             tu:   t
+ *             pr:   t sx sy sz z
+ *             prr:  t sx sy sz svx svy svz z
+ *    The decimal-to-binary conversion happens once, on the host, in the same
+ *    reader the host tests use (tests/common/stream_reader), so the host and
+ *    the target replays start from the very same bits.
+ *
+ * 2. Replay output, one file per design (out_<D>.bin):
+ *      header  RP_OUT_HEADER_BYTES:
+ *        0  char[8]  "IGIRPO1\0"
+ *        8  u32      RP_FORMAT_VERSION
+ *       12  u32      sizeof(igi_real) (4 or 8)
+ *       16  u32      design (1 A, 2 B, 3 C)
+ *       20  u32      n_states
+ *       24  u32      linearization (1 legacy, 2 best_estimate)
+ *       28  u32      record bytes
+ *       32  u32      sizeof(igi_filter)
+ *       36  u32      sizeof(igi_ud_work)
+ *       40  u32      sizeof(igi_filter_config)
+ *       44  u32      sizeof(igi_filter_estimate)
+ *       48  char[16] platform ("x86_64", "cortex-m4f", ...)
+ *       64  char[17][16] state names (igi_filter_state_name), NUL padded
+ *      records, one per filter cycle (a `tu` and the measurements after it),
+ *      RP_OUT_RECORD_BYTES(sizeof(igi_real)):
+ *        0  u32      cycle number (1 = first tu)
+ *        4  i32      status of igi_filter_time_update
+ *        8  i32      first non-OK status of the cycle's other calls (0 none)
+ *       12  u32      INS steps accumulated in the cycle
+ *       16  u32      measurements in the cycle (<= RP_MAX_MEAS)
+ *       20  u32      bit i set: measurement i accepted
+ *       24  u32      bit i set: measurement i is a range rate
+ *       28  u32      zero
+ *       32  igi_real[RP_OUT_REALS] values, in this order:
+ *             t_s,
+ *             x_pre[17], sigma_pre[17]     (after the time update),
+ *             x_post[17], sigma_post[17]   (after the cycle's measurements),
+ *             corrected lat lon alt ve vn vu (after the measurements),
+ *             per measurement i < 8: predicted, residual, innov_var, norm_innov
+ *           (entries beyond n_states or beyond the measurement count: 0).
+ */
+#ifndef IGI_REPLAY_FORMAT_H
+#define IGI_REPLAY_FORMAT_H
+
+#define RP_FORMAT_VERSION 1u
+
+#define RP_PACK_MAGIC "IGIRPK1"
+#define RP_PACK_HEADER_BYTES 32u
+#define RP_PACK_FIELDS 12u
+#define RP_PACK_RECORD_BYTES (8u + 8u * RP_PACK_FIELDS)
+
+enum rp_rec_kind {
+    RP_REC_INIT = 1,
+    RP_REC_INS = 2,
+    RP_REC_TU = 3,
+    RP_REC_PR = 4,
+    RP_REC_PRR = 5
+};
+
+#define RP_OUT_MAGIC "IGIRPO1"
+#define RP_OUT_STATES 17u
+#define RP_NAME_BYTES 16u
+#define RP_OUT_HEADER_BYTES (64u + RP_OUT_STATES * RP_NAME_BYTES)
+#define RP_MAX_MEAS 8u
+#define RP_OUT_REALS (1u + 4u * RP_OUT_STATES + 6u + 4u * RP_MAX_MEAS)
+#define RP_OUT_RECORD_BYTES(real_bytes) (32u + (real_bytes) * RP_OUT_REALS)
+
+/* Offsets of the igi_real blocks within a record's values. */
+#define RP_V_T 0u
+#define RP_V_X_PRE 1u
+#define RP_V_SIG_PRE (RP_V_X_PRE + RP_OUT_STATES)
+#define RP_V_X_POST (RP_V_SIG_PRE + RP_OUT_STATES)
+#define RP_V_SIG_POST (RP_V_X_POST + RP_OUT_STATES)
+#define RP_V_NAV (RP_V_SIG_POST + RP_OUT_STATES)
+#define RP_V_MEAS (RP_V_NAV + 6u)
+
+/* Instruction counts (target only), counts_<D>.csv: text, one line per
+ * cycle, see replay_main.c. */
+
+#endif /* IGI_REPLAY_FORMAT_H */

@@ -1,0 +1,24 @@
+# host_sim/ -- the host truth simulator: igi_sim_core (every *.c but main.c,
+# always double for its own code) and the igi-sim executable (main.c).
+file(GLOB IGI_SIM_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.c")
+list(REMOVE_ITEM IGI_SIM_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/main.c")
+
+if(IGI_SIM_SOURCES)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+  add_library(igi_sim_core STATIC ${IGI_SIM_SOURCES})
+  target_include_directories(igi_sim_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(igi_sim_core PRIVATE igi_strict PUBLIC igi_firmware PkgConfig::YAML m)
+endif()
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/main.c")
+  add_executable(igi-sim main.c)
+  target_link_libraries(igi-sim PRIVATE igi_strict)
+  if(TARGET igi_sim_core)
+    target_link_libraries(igi-sim PRIVATE igi_sim_core)
+  else()
+    target_link_libraries(igi-sim PRIVATE igi_firmware m)
+  endif()
+  # The mission runner lands at build/<preset>/igi-sim.
+  set_target_properties(igi-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+endif()

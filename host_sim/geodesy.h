@@ -1,0 +1,24 @@
+/*
+ * geodesy.h -- WGS-84 ellipsoid helpers for the truth simulator (double).
+ * Lengths in feet, angles in radians, geodetic latitude.
+ */
+#ifndef IGI_GEODESY_H
+#define IGI_GEODESY_H
+
+/* Meridian (north-south) and prime-vertical (east-west) radii of curvature, ft. */
+void geo_radii(double lat_rad, double *r_meridian_ft, double *r_prime_ft);
+
+/* Geodetic (lat, lon, h) -> ECEF position, ft. */
+void geo_to_ecef(double lat_rad, double lon_rad, double h_ft, double ecef_ft[3]);
+
+/* ECEF position -> geodetic (iterative, converged to < 1e-6 ft). */
+void geo_from_ecef(const double ecef_ft[3], double *lat_rad, double *lon_rad, double *h_ft);
+
+/* Rotate a vector from local east-north-up at (lat, lon) to ECEF axes, and back. */
+void geo_enu_to_ecef(double lat_rad, double lon_rad, const double enu[3], double ecef[3]);
+void geo_ecef_to_enu(double lat_rad, double lon_rad, const double ecef[3], double enu[3]);
+
+/* Normal gravity magnitude at (lat, h), ft/s^2 (Somigliana + free-air). */
+double geo_gravity_fps2(double lat_rad, double h_ft);
+
+#endif /* IGI_GEODESY_H */
