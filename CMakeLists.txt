@@ -47,6 +47,18 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 add_subdirectory(tests)
 
+# Benchmarks (host only): every bench/*/ with a CMakeLists.txt.  After tests,
+# because benches link test helper libraries (e.g. igi_ud_testlib).
+if(NOT CMAKE_CROSSCOMPILING)
+  file(GLOB _igi_bench_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/bench/*")
+  list(SORT _igi_bench_dirs)
+  foreach(_d IN LISTS _igi_bench_dirs)
+    if(IS_DIRECTORY "${_d}" AND EXISTS "${_d}/CMakeLists.txt")
+      add_subdirectory("${_d}")
+    endif()
+  endforeach()
+endif()
+
 igi_finalize_bench()
 
 message(STATUS "igi: precision=${IGI_PRECISION} build=${CMAKE_BUILD_TYPE} python=${IGI_PYTHON}")

@@ -1,0 +1,293 @@
+/*
+ * bench_ud.c -- U-D kernels against the conventional covariance forms, n = 17,
+ * in the build's precision (igi_real).
+ *
+ *   bench_ud [--out] PATH [--samples N]
+ *
+ * Times one Bierman scalar update, one Thornton time update (dense Phi,
+ * p = 17 and p = 6), and in conventional form (tests/ud/conv_cov.c) the
+ * time update Phi P Phi^T + G Q G^T (same p) and the simple and Joseph
+ * measurement updates.  Each sample runs a batch of calls, each on a fresh
+ * copy of the same input (the kernels work in place); the same batch of
+ * copies alone is timed alongside and subtracted.  The median over the
+ * samples is reported in ns per call, with the flop count of the code as
+ * written (a multiply, add, divide or square root is one flop).  PATH gets
+ * the figures as a JSON object whose keys carry the precision suffix
+ * (bierman_ns_double, ...); `make bench` runs the double and float builds
+ * and merges both into build/out/bench_ud.json.  Timings are reported,
+ * never judged: the exit status is 0 unless an argument or a kernel fails.
+ */
+#define _POSIX_C_SOURCE 199309L
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "conv_cov.h"
+#include "igi/ud.h"
+
+#define BN 17U              /* states */
+#define BP_FULL 17U         /* noise inputs, first Thornton case */
+#define BP_SMALL 6U         /* second case */
+#define LD IGI_MAX_STATES
+#define TARGET_SAMPLE_NS 40000.0
+#define DEFAULT_SAMPLES 301
+#define MAX_SAMPLES 5001
+
+#if IGI_REAL_IS_FLOAT
+#define PREC "float"
+#else
+#define PREC "double"
+#endif
+
+/* ---- inputs -------------------------------------------------------------- */
+static igi_real g_p0[IGI_MAX_STATES][LD];
+static igi_real g_ud0[IGI_UD_MAX_LEN];
+static igi_real g_phi[IGI_MAX_STATES][LD];
+static igi_real g_g[IGI_MAX_STATES][IGI_MAX_NOISE];
+static igi_real g_q[IGI_MAX_NOISE];
+static igi_real g_h[IGI_MAX_STATES];
+static const igi_real g_r = IGI_R(0.25);
+static const igi_real g_res = IGI_R(1.5);
+
+/* ---- working copies ------------------------------------------------------ */
+static igi_real g_ud[IGI_UD_MAX_LEN];
+static igi_real g_p[IGI_MAX_STATES][LD];
+static igi_real g_dx[IGI_MAX_STATES];
+static igi_ud_work g_work;
+static conv_work g_cwork;
+static size_t g_np;         /* p of the current time-update case */
+
+/* Deterministic uniform numbers in [-1, 1). */
+static unsigned long g_lcg = 77208UL;
+static igi_real uniform(void)
+{
+    g_lcg = (g_lcg * 1103515245UL + 12345UL) & 0x7fffffffUL;
+    return (igi_real)((double)g_lcg / 1073741824.0 - 1.0);
+}
+
+/* P0 = B B^T / n + I, Phi = I + 0.1 dense, G dense, q > 0, h dense. */
+static void make_inputs(void)
+{
+    igi_real b[IGI_MAX_STATES][IGI_MAX_STATES];
+    size_t i, j, k;
+    for (i = 0U; i < BN; ++i) {
+        for (j = 0U; j < BN; ++j) {
+            b[i][j] = uniform();
+            g_phi[i][j] = ((i == j) ? IGI_R(1.0) : IGI_R(0.0)) + IGI_R(0.1) * uniform();
+        }
+        for (k = 0U; k < IGI_MAX_NOISE; ++k) {
+            g_g[i][k] = uniform();
+        }
+        g_h[i] = uniform();
+    }
+    for (k = 0U; k < IGI_MAX_NOISE; ++k) {
+        g_q[k] = IGI_R(0.5) + IGI_R(0.25) * uniform();
+    }
+    for (i = 0U; i < BN; ++i) {
+        for (j = 0U; j < BN; ++j) {
+            igi_real s = (i == j) ? IGI_R(1.0) : IGI_R(0.0);
+            for (k = 0U; k < BN; ++k) {
+                s += b[i][k] * b[j][k] / (igi_real)BN;
+            }
+            g_p0[i][j] = s;
+        }
+    }
+}
+
+/* ---- the timed operations (restore + call) -------------------------------- */
+static int g_fail;
+
+static void restore_ud(void) { memcpy(g_ud, g_ud0, sizeof g_ud); }
+static void restore_p(void) { memcpy(g_p, g_p0, sizeof g_p); }
+
+static void op_bierman(void)
+{
+    restore_ud();
+    g_fail |= igi_ud_bierman(BN, g_ud, g_h, g_res, g_r, &g_work, g_dx, NULL, NULL) != IGI_OK;
+}
+static void op_thornton(void)
+{
+    restore_ud();
+    g_fail |= igi_ud_thornton(BN, g_ud, &g_phi[0][0], LD, g_np, &g_g[0][0],
+                              IGI_MAX_NOISE, g_q, &g_work) != IGI_OK;
+}
+static void op_conv_time(void)
+{
+    restore_p();
+    conv_time_update(BN, &g_p[0][0], LD, &g_phi[0][0], LD, g_np, &g_g[0][0],
+                     IGI_MAX_NOISE, g_q, &g_cwork);
+}
+static void op_kalman(void)
+{
+    restore_p();
+    (void)conv_kalman_update(BN, &g_p[0][0], LD, g_h, g_res, g_r, &g_cwork, g_dx);
+}
+static void op_joseph(void)
+{
+    restore_p();
+    (void)conv_joseph_update(BN, &g_p[0][0], LD, g_h, g_res, g_r, &g_cwork, g_dx);
+}
+
+/* ---- timing --------------------------------------------------------------- */
+static double now_ns(void)
+{
+    struct timespec ts;
+    (void)clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+}
+
+static double batch_ns(void (*fn)(void), long reps)
+{
+    const double t0 = now_ns();
+    long k;
+    for (k = 0; k < reps; ++k) {
+        fn();
+    }
+    return now_ns() - t0;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a;
+    const double y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double g_samples[MAX_SAMPLES];
+static int g_nsamples = DEFAULT_SAMPLES;
+
+/* Median over samples of (batch of op - batch of its restore alone) / reps. */
+static double median_ns(void (*op)(void), void (*restore)(void))
+{
+    long reps = 1;
+    double t;
+    int s;
+    /* batch size: about TARGET_SAMPLE_NS per sample */
+    (void)batch_ns(op, 100);
+    t = batch_ns(op, 100) / 100.0;
+    if (t > 0.0) {
+        reps = (long)(TARGET_SAMPLE_NS / t) + 1;
+    }
+    for (s = 0; s < g_nsamples; ++s) {
+        const double full = batch_ns(op, reps);
+        const double copy = batch_ns(restore, reps);
+        g_samples[s] = (full - copy) / (double)reps;
+    }
+    qsort(g_samples, (size_t)g_nsamples, sizeof g_samples[0], cmp_double);
+    return g_samples[g_nsamples / 2];
+}
+
+/* ---- flop counts of the code as written ----------------------------------- */
+static long flops_bierman(long n) { return 3 * n * (n - 1) + 9 * n + 3; }
+static long flops_thornton(long n, long p)
+{
+    const long m = n + p;
+    return n * n * (n - 1) + 6 * m * n + n * (n - 1) * (4 * m + 1) / 2;
+}
+static long flops_conv_time(long n, long p) { return 2 * n * n * n + n * (n + 1) * (n + p) + n * p; }
+static long flops_kalman(long n) { return 4 * n * n + 4 * n; }
+static long flops_joseph(long n) { return 10 * n * n + 5 * n; }
+
+static void row(const char *name, long flops, double ns)
+{
+    printf("  %-38s %7ld %10.1f %8.2f\n", name, flops, ns, (double)flops / ns);
+}
+
+static void usage(void)
+{
+    fprintf(stderr, "usage: bench_ud [--out] PATH.json [--samples N]\n");
+}
+
+int main(int argc, char **argv)
+{
+    const char *out = NULL;
+    double t_bierman, t_th17, t_th6, t_ct17, t_ct6, t_kal, t_jos;
+    int i;
+    FILE *f;
+
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+            out = argv[++i];
+        } else if (strcmp(argv[i], "--samples") == 0 && i + 1 < argc) {
+            g_nsamples = atoi(argv[++i]);
+            if (g_nsamples < 1 || g_nsamples > MAX_SAMPLES) {
+                usage();
+                return 2;
+            }
+        } else if (argv[i][0] != '-' && out == NULL) {
+            out = argv[i];
+        } else {
+            usage();
+            return 2;
+        }
+    }
+
+    make_inputs();
+    if (igi_ud_factor(BN, &g_p0[0][0], LD, g_ud0) != IGI_OK) {
+        fprintf(stderr, "bench_ud: P0 does not factor\n");
+        return 1;
+    }
+
+    t_bierman = median_ns(op_bierman, restore_ud);
+    t_kal = median_ns(op_kalman, restore_p);
+    t_jos = median_ns(op_joseph, restore_p);
+    g_np = BP_FULL;
+    t_th17 = median_ns(op_thornton, restore_ud);
+    t_ct17 = median_ns(op_conv_time, restore_p);
+    g_np = BP_SMALL;
+    t_th6 = median_ns(op_thornton, restore_ud);
+    t_ct6 = median_ns(op_conv_time, restore_p);
+    if (g_fail) {
+        fprintf(stderr, "bench_ud: a kernel returned an error\n");
+        return 1;
+    }
+
+    printf("igi bench_ud: %s, n = %u, median of %d samples (ns per call, "
+           "input-copy time subtracted)\n", PREC, BN, g_nsamples);
+    printf("  %-38s %7s %10s %8s\n", "operation", "flops", "ns", "flop/ns");
+    row("Bierman scalar update (U-D)", flops_bierman(BN), t_bierman);
+    row("conventional simple Kalman update", flops_kalman(BN), t_kal);
+    row("conventional Joseph update", flops_joseph(BN), t_jos);
+    row("Thornton time update p=17 (U-D)", flops_thornton(BN, BP_FULL), t_th17);
+    row("conventional Phi P Phi^T + G Q G^T p=17", flops_conv_time(BN, BP_FULL), t_ct17);
+    row("Thornton time update p=6 (U-D)", flops_thornton(BN, BP_SMALL), t_th6);
+    row("conventional Phi P Phi^T + G Q G^T p=6", flops_conv_time(BN, BP_SMALL), t_ct6);
+    printf("  U-D / conventional time: Bierman/Kalman %.2f, Bierman/Joseph %.2f, "
+           "Thornton/conventional p=17 %.2f, p=6 %.2f\n",
+           t_bierman / t_kal, t_bierman / t_jos, t_th17 / t_ct17, t_th6 / t_ct6);
+
+    if (out == NULL) {
+        return 0;
+    }
+    f = fopen(out, "w");
+    if (f == NULL) {
+        fprintf(stderr, "bench_ud: cannot write %s\n", out);
+        return 1;
+    }
+    fprintf(f, "{\n  \"n\": %u,\n  \"samples_%s\": %d,\n", BN, PREC, g_nsamples);
+    fprintf(f, "  \"bierman_ns_%s\": %.1f,\n", PREC, t_bierman);
+    fprintf(f, "  \"kalman_ns_%s\": %.1f,\n", PREC, t_kal);
+    fprintf(f, "  \"joseph_ns_%s\": %.1f,\n", PREC, t_jos);
+    fprintf(f, "  \"thornton_p17_ns_%s\": %.1f,\n", PREC, t_th17);
+    fprintf(f, "  \"conv_time_ns_%s\": %.1f,\n", PREC, t_ct17);
+    fprintf(f, "  \"thornton_p6_ns_%s\": %.1f,\n", PREC, t_th6);
+    fprintf(f, "  \"conv_time_p6_ns_%s\": %.1f,\n", PREC, t_ct6);
+    fprintf(f, "  \"ratio_bierman_kalman_%s\": %.3f,\n", PREC, t_bierman / t_kal);
+    fprintf(f, "  \"ratio_bierman_joseph_%s\": %.3f,\n", PREC, t_bierman / t_jos);
+    fprintf(f, "  \"ratio_thornton_conv_p17_%s\": %.3f,\n", PREC, t_th17 / t_ct17);
+    fprintf(f, "  \"ratio_thornton_conv_p6_%s\": %.3f,\n", PREC, t_th6 / t_ct6);
+    fprintf(f, "  \"flops_bierman\": %ld,\n  \"flops_kalman\": %ld,\n  \"flops_joseph\": %ld,\n",
+            flops_bierman(BN), flops_kalman(BN), flops_joseph(BN));
+    fprintf(f, "  \"flops_thornton_p17\": %ld,\n  \"flops_conv_time_p17\": %ld,\n",
+            flops_thornton(BN, BP_FULL), flops_conv_time(BN, BP_FULL));
+    fprintf(f, "  \"flops_thornton_p6\": %ld,\n  \"flops_conv_time_p6\": %ld\n}\n",
+            flops_thornton(BN, BP_SMALL), flops_conv_time(BN, BP_SMALL));
+    if (fclose(f) != 0) {
+        fprintf(stderr, "bench_ud: error writing %s\n", out);
+        return 1;
+    }
+    printf("  wrote %s\n", out);
+    return 0;
+}

@@ -1,0 +1,149 @@
+/*
+ * ud_bierman.c -- scalar measurement update of U-D factors.
+ *
+ * Bierman (1977), Factorization Methods for Discrete Sequential Estimation,
+ * ch. V: the U-D measurement update ("Bierman's algorithm").  With
+ * f = U^T h and v = D f, the columns of U and the D elements are updated one
+ * at a time while the partial innovation variance
+ * alpha_j = r + sum_{k <= j} f_k v_k grows; each new D element is the old one
+ * times alpha_{j-1} / alpha_j, a ratio of positive sums, so positivity is
+ * kept without any subtraction of variances.  The unscaled gain accumulates
+ * alongside; the Kalman gain is that vector over the final alpha (= s).
+ */
+#include "ud_internal.h"
+
+/* f = U^T h and v = D f into the workspace, *s_out = h^T P h + r (inputs
+ * already validated).  Returns IGI_OK, or IGI_ERR_NUMERIC if s overflowed. */
+static igi_status ud_project(size_t n, const igi_real *ud, const igi_real *h,
+                             igi_real r, igi_ud_work *work, igi_real *s_out)
+{
+    igi_real s = r;
+    size_t i, j;
+    for (j = 0U; j < n; ++j) {
+        igi_real fj = h[j];
+        for (i = 0U; i < j; ++i) {
+            fj += ud[IGI_UD_IDX(i, j)] * h[i];
+        }
+        work->f[j] = fj;
+        work->v[j] = ud[IGI_UD_IDX(j, j)] * fj;
+        s += fj * work->v[j];
+    }
+    *s_out = s;
+    return IGI_ISFINITE(s) ? IGI_OK : IGI_ERR_NUMERIC;
+}
+
+/* Validation shared by igi_ud_innovation and igi_ud_bierman. */
+static igi_status ud_check_meas(size_t n, const igi_real *ud, const igi_real *h,
+                                igi_real r, const igi_ud_work *work)
+{
+    igi_status st;
+    if (ud == NULL || h == NULL || work == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi_ud_check_dim(n);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (igi_ud_check_finite_vec(h, n) != IGI_OK || !IGI_ISFINITE(r)) {
+        return IGI_ERR_NONFINITE;
+    }
+    if (!(r > IGI_R(0.0))) {
+        return IGI_ERR_NOT_POSITIVE;
+    }
+    return igi_ud_check_factors(n, ud);
+}
+
+igi_status igi_ud_innovation(size_t n, const igi_real *ud, const igi_real *h,
+                             igi_real r, igi_ud_work *work, igi_real *innov_var)
+{
+    igi_status st;
+    igi_real s;
+
+    if (innov_var == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = ud_check_meas(n, ud, h, r, work);
+    if (st != IGI_OK) {
+        return st;
+    }
+    st = ud_project(n, ud, h, r, work, &s);
+    if (st != IGI_OK) {
+        return st;
+    }
+    *innov_var = s;
+    return IGI_OK;
+}
+
+igi_status igi_ud_bierman(size_t n, igi_real *ud, const igi_real *h,
+                          igi_real residual, igi_real r, igi_ud_work *work,
+                          igi_real *dx, igi_real *innov_var, igi_real *norm_innov)
+{
+    igi_real *stage;
+    igi_real *gain;
+    igi_real alpha;
+    igi_real scale;
+    igi_status st;
+    size_t i, j;
+
+    if (dx == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = ud_check_meas(n, ud, h, r, work);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (!IGI_ISFINITE(residual)) {
+        return IGI_ERR_NONFINITE;
+    }
+    /* The partial sums alpha_j below repeat, in the same order, the sum
+     * that gives s here: s finite means every alpha_j is. */
+    st = ud_project(n, ud, h, r, work, &alpha);
+    if (st != IGI_OK) {
+        return st;                            /* s overflows */
+    }
+    stage = work->ud;
+    gain = work->k;
+    (void)igi_ud_copy(stage, ud, IGI_UD_LEN(n));
+
+    alpha = r;
+    for (j = 0U; j < n; ++j) {
+        const igi_real fj = work->f[j];
+        const igi_real vj = work->v[j];
+        const igi_real beta = alpha;          /* alpha_{j-1} */
+        igi_real lambda;
+        igi_real dnew;
+        alpha = beta + fj * vj;               /* alpha_j */
+        dnew = stage[IGI_UD_IDX(j, j)] * (beta / alpha);
+        /* Positive in exact arithmetic; only underflow can break it. */
+        if (!(dnew >= IGI_REAL_MIN)) {
+            return IGI_ERR_NUMERIC;
+        }
+        stage[IGI_UD_IDX(j, j)] = dnew;
+        lambda = -fj / beta;
+        for (i = 0U; i < j; ++i) {
+            const igi_real uij = stage[IGI_UD_IDX(i, j)];
+            stage[IGI_UD_IDX(i, j)] = uij + lambda * gain[i];
+            gain[i] += vj * uij;
+        }
+        gain[j] = vj;
+    }
+    /* alpha is now s = h^T P h + r; dx = gain * residual / s. */
+    scale = residual / alpha;
+    for (i = 0U; i < n; ++i) {
+        gain[i] *= scale;
+    }
+    st = igi_ud_check_finite_vec(gain, n);
+    if (st != IGI_OK) {
+        return IGI_ERR_NUMERIC;
+    }
+    /* Commit: every output written only now. */
+    (void)igi_ud_copy(ud, stage, IGI_UD_LEN(n));
+    (void)igi_ud_copy(dx, gain, n);
+    if (innov_var != NULL) {
+        *innov_var = alpha;
+    }
+    if (norm_innov != NULL) {
+        *norm_innov = residual / IGI_SQRT(alpha);
+    }
+    return IGI_OK;
+}

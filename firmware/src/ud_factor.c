@@ -1,0 +1,127 @@
+/*
+ * ud_factor.c -- conversion between a covariance P and its U-D factors:
+ * modified Cholesky factorization P = U D U^T and the rebuild U D U^T.
+ *
+ * Bierman (1977), Factorization Methods for Discrete Sequential Estimation,
+ * ch. III: the U-D (upper triangular "modified Cholesky") factorization,
+ * processed from the last column backwards so that U comes out upper
+ * triangular.
+ */
+#include "ud_internal.h"
+
+igi_status igi_ud_factor(size_t n, const igi_real *p, size_t ld, igi_real *ud)
+{
+    /* Staged result: ud is written only once the whole factor succeeded. */
+    igi_real stage[IGI_UD_MAX_LEN];
+    igi_status st;
+    size_t i, j, k;
+
+    if (p == NULL || ud == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi_ud_check_dim(n);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (ld < n) {
+        return IGI_ERR_DIMENSION;
+    }
+    /* Only the upper triangle is read; copy it into packed form. */
+    for (j = 0U; j < n; ++j) {
+        for (i = 0U; i <= j; ++i) {
+            const igi_real pij = p[i * ld + j];
+            if (!IGI_ISFINITE(pij)) {
+                return IGI_ERR_NONFINITE;
+            }
+            stage[IGI_UD_IDX(i, j)] = pij;
+        }
+    }
+    for (j = n; j-- > 0U;) {
+        const igi_real pjj = p[j * ld + j];
+        const igi_real dj = stage[IGI_UD_IDX(j, j)];
+        /* Pivot: the variance of state j not explained by states > j.  At
+         * or below one rounding unit of P_jj it is numerically zero. */
+        if (!(pjj > IGI_R(0.0)) || !(dj > IGI_UD_PIVOT_REL * pjj)) {
+            return IGI_ERR_NOT_POSDEF;
+        }
+        /* Column j of U, then remove its rank-one part from columns < j. */
+        for (k = 0U; k < j; ++k) {
+            const igi_real pkj = stage[IGI_UD_IDX(k, j)]; /* still P_kj */
+            const igi_real ukj = pkj / dj;
+            for (i = 0U; i <= k; ++i) {
+                /* P_ik -= P_ij P_kj / d_j; for i < k, column j's entry i
+                 * has already become U_ij = P_ij / d_j. */
+                const igi_real uij = (i < k) ? stage[IGI_UD_IDX(i, j)] : ukj;
+                stage[IGI_UD_IDX(i, k)] -= uij * pkj;
+            }
+            stage[IGI_UD_IDX(k, j)] = ukj;
+        }
+    }
+    /* An overflowed U_kj (k < j) would have reached pivot k through
+     * P_kk -= U_kj P_kj and failed there: the staged factors are finite. */
+    return igi_ud_copy(ud, stage, IGI_UD_LEN(n));
+}
+
+igi_status igi_ud_to_cov(size_t n, const igi_real *ud, igi_real *p, size_t ld)
+{
+    igi_status st;
+    size_t i, j, k;
+
+    if (ud == NULL || p == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi_ud_check_dim(n);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (ld < n) {
+        return IGI_ERR_DIMENSION;
+    }
+    st = igi_ud_check_factors(n, ud);
+    if (st != IGI_OK) {
+        return st;
+    }
+    /* P_ij = sum_{k >= j} U_ik D_k U_jk for i <= j (U_kk = 1 implicit). */
+    for (j = 0U; j < n; ++j) {
+        for (i = 0U; i <= j; ++i) {
+            igi_real sum = IGI_R(0.0);
+            for (k = j; k < n; ++k) {
+                const igi_real dk = ud[IGI_UD_IDX(k, k)];
+                const igi_real uik = (i == k) ? IGI_R(1.0) : ud[IGI_UD_IDX(i, k)];
+                const igi_real ujk = (j == k) ? IGI_R(1.0) : ud[IGI_UD_IDX(j, k)];
+                sum += uik * dk * ujk;
+            }
+            p[i * ld + j] = sum;
+            p[j * ld + i] = sum;
+        }
+    }
+    return IGI_OK;
+}
+
+igi_status igi_ud_variances(size_t n, const igi_real *ud, igi_real *var)
+{
+    igi_status st;
+    size_t i, k;
+
+    if (ud == NULL || var == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi_ud_check_dim(n);
+    if (st != IGI_OK) {
+        return st;
+    }
+    st = igi_ud_check_factors(n, ud);
+    if (st != IGI_OK) {
+        return st;
+    }
+    /* P_ii = D_i + sum_{k > i} U_ik^2 D_k. */
+    for (i = 0U; i < n; ++i) {
+        igi_real sum = ud[IGI_UD_IDX(i, i)];
+        for (k = i + 1U; k < n; ++k) {
+            const igi_real uik = ud[IGI_UD_IDX(i, k)];
+            sum += uik * uik * ud[IGI_UD_IDX(k, k)];
+        }
+        var[i] = sum;
+    }
+    return IGI_OK;
+}

@@ -1,0 +1,36 @@
+# tests/ud -- the U-D covariance kernels (firmware/src/ud_*.c).
+#   test_ud_golden   against the numpy golden vectors (tests/golden/ud_golden.*)
+#   test_ud_robust   the ill-conditioned sequence: U-D vs conventional forms
+#   test_ud_errors   every error path, outputs unchanged
+#   ud_golden_regen  (host) regenerating the golden files reproduces them
+# The three suites also run on the target (qemu), in the float build there.
+
+# Golden data (numpy-made, compiled in as const data so it runs on target).
+add_library(igi_ud_golden STATIC "${PROJECT_SOURCE_DIR}/tests/golden/ud_golden.c")
+target_include_directories(igi_ud_golden PUBLIC "${PROJECT_SOURCE_DIR}/tests/golden")
+target_link_libraries(igi_ud_golden PRIVATE igi_strict)
+
+# Test support: conventional covariance forms (also used by bench/ud) and
+# the comparison / guard-word helpers.
+add_library(igi_ud_testlib STATIC conv_cov.c ud_test_util.c)
+target_include_directories(igi_ud_testlib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(igi_ud_testlib PRIVATE igi_strict PUBLIC igi_firmware m)
+
+igi_add_unity_test(NAME test_ud_golden SOURCES test_ud_golden.c
+  LIBS igi_ud_testlib igi_ud_golden TARGET LABELS ud)
+igi_add_unity_test(NAME test_ud_robust SOURCES test_ud_robust.c
+  LIBS igi_ud_testlib igi_ud_golden TARGET LABELS ud)
+igi_add_unity_test(NAME test_ud_errors SOURCES test_ud_errors.c
+  LIBS igi_ud_testlib TARGET LABELS ud)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME ud_golden_regen
+    COMMAND ${CMAKE_COMMAND} "-DPYTHON=${IGI_PYTHON}" "-DSRC=${PROJECT_SOURCE_DIR}"
+            "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/golden_regen"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_golden_regen.cmake")
+  set(_labels host ${IGI_PRECISION} ud golden)
+  if(IGI_PRESET)
+    list(APPEND _labels ${IGI_PRESET})
+  endif()
+  set_tests_properties(ud_golden_regen PROPERTIES LABELS "${_labels}" TIMEOUT 300)
+endif()
