@@ -96,7 +96,7 @@ else()
 
   add_executable(igi_stream_pack stream_pack.c)
   target_include_directories(igi_stream_pack PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(igi_stream_pack PRIVATE igi_stream_reader igi_strict)
+  target_link_libraries(igi_stream_pack PRIVATE igi_stream_reader_file igi_strict)
   set_target_properties(igi_stream_pack PROPERTIES OUTPUT_NAME igi-stream-pack)
 
   separate_arguments(_extra UNIX_COMMAND "${IGI_REPLAY_ARGS}")

@@ -98,7 +98,7 @@ int rp_measure_init(char *buf, size_t len)
     return 0;
 }
 
-int rp_measure(rp_thunk thunk, void *ctx, rp_measurement *m)
+igi_status rp_measure(rp_thunk thunk, void *ctx, rp_measurement *m)
 {
     m->instructions = 0u;
     m->stack_bytes = 0u;

@@ -78,10 +78,10 @@ int rp_close(int handle)
 
 static uint32_t empty_insns; /* cost of measuring an empty thunk */
 
-static int empty_thunk(void *ctx)
+static igi_status empty_thunk(void *ctx)
 {
     (void)ctx;
-    return 0;
+    return IGI_OK;
 }
 
 static void put_kv(char *buf, size_t len, const char *key, uint32_t v)
@@ -132,13 +132,13 @@ int rp_measure_init(char *buf, size_t len)
     return 1;
 }
 
-int rp_measure(rp_thunk thunk, void *ctx, rp_measurement *m)
+igi_status rp_measure(rp_thunk thunk, void *ctx, rp_measurement *m)
 {
     uint32_t sp, i, n_words = RP_PAINT_BYTES / 4u;
     volatile uint32_t *low;
     ic_mark mark;
     uint32_t insns = 0u;
-    int rc;
+    igi_status rc;
 
     __asm__ volatile("mov %0, sp" : "=r"(sp));
     low = (volatile uint32_t *)(sp - RP_PAINT_BYTES);

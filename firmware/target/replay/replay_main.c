@@ -8,11 +8,15 @@
  * No stdio, no heap: all storage is static.
  *
  *   igi-replay --in PACK --out DIR [--designs ABC]
- *              [--linearization hint|legacy|best_estimate] [--no-counts]
+ *              [--linearization both|legacy|best_estimate|hint] [--no-counts]
  *
- * Writes DIR/out_<D>.bin (replay_format.h) for each design; on the target
- * also DIR/counts_<D>.csv (instructions of every call of each cycle) and
- * DIR/target_<D>.txt (key=value: sizes, method validation, stack depths).
+ * Every design of --designs runs with each linearization asked for (default
+ * both: 6 filters side by side; hint: the stream's design record, else the
+ * filter's default).  For each, tagged <D>-<linearization> (e.g. A-legacy),
+ * it writes DIR/out_<tag>.bin (replay_format.h) and DIR/target_<tag>.txt
+ * (key=value: sizes; on the target also the counter's validation and the
+ * measured stack depth of each call), and on the target DIR/counts_<tag>.csv
+ * (instructions of every call, per cycle).
  * Exit status 0, 1 on a usage or I/O error, 2 when a filter call returned
  * an error status (the outputs are complete nevertheless).
  */
@@ -23,7 +27,8 @@
 #include "replay_format.h"
 #include "replay_platform.h"
 
-#define RP_MAX_DESIGNS 3
+#define RP_MAX_DESIGNS 6 /* A, B, C x two linearizations */
+#define RP_TAG_BYTES 24
 #define RP_PATH_BYTES 512
 #define RP_IN_BATCH 64u
 #define RP_OUT_BUF_BYTES 8192u
@@ -55,6 +60,7 @@ typedef struct rp_out {
 typedef struct rp_design {
     igi_design design;
     char letter;
+    char tag[RP_TAG_BYTES];     /* "<design>-<linearization>", in file names */
     size_t n;
     igi_filter filter;
     igi_filter_config cfg;
@@ -180,17 +186,14 @@ static void out_text(rp_out *o, const char *s)
     out_put(o, s, strlen(s));
 }
 
-static int out_open(rp_out *o, const char *dir, const char *stem, char letter,
+static int out_open(rp_out *o, const char *dir, const char *stem, const char *tag,
                     const char *ext)
 {
-    char one[2];
-    one[0] = letter;
-    one[1] = '\0';
     path[0] = '\0';
     cat(path, sizeof path, dir);
     cat(path, sizeof path, "/");
     cat(path, sizeof path, stem);
-    cat(path, sizeof path, one);
+    cat(path, sizeof path, tag);
     cat(path, sizeof path, ext);
     o->used = 0u;
     o->failed = 0;
@@ -233,35 +236,35 @@ typedef struct rp_call {
     igi_filter_estimate *est;
 } rp_call;
 
-static int th_init(void *c)
+static igi_status th_init(void *c)
 {
     const rp_call *k = (const rp_call *)c;
-    return (int)igi_filter_init(k->f, k->cfg, k->nav);
+    return igi_filter_init(k->f, k->cfg, k->nav);
 }
-static int th_ins(void *c)
+static igi_status th_ins(void *c)
 {
     const rp_call *k = (const rp_call *)c;
-    return (int)igi_filter_ins_sample(k->f, k->ins);
+    return igi_filter_ins_sample(k->f, k->ins);
 }
-static int th_tu(void *c)
+static igi_status th_tu(void *c)
 {
     const rp_call *k = (const rp_call *)c;
-    return (int)igi_filter_time_update(k->f);
+    return igi_filter_time_update(k->f);
 }
-static int th_pr(void *c)
+static igi_status th_pr(void *c)
 {
     const rp_call *k = (const rp_call *)c;
-    return (int)igi_filter_pseudorange(k->f, k->sat, k->z, k->res);
+    return igi_filter_pseudorange(k->f, k->sat, k->z, k->res);
 }
-static int th_prr(void *c)
+static igi_status th_prr(void *c)
 {
     const rp_call *k = (const rp_call *)c;
-    return (int)igi_filter_range_rate(k->f, k->sat, k->sat_vel, k->z, k->res);
+    return igi_filter_range_rate(k->f, k->sat, k->sat_vel, k->z, k->res);
 }
-static int th_est(void *c)
+static igi_status th_est(void *c)
 {
     const rp_call *k = (const rp_call *)c;
-    return (int)igi_filter_get_estimate(k->f, k->est);
+    return igi_filter_get_estimate(k->f, k->est);
 }
 
 static const rp_thunk rp_thunks[RP_API_COUNT] = {th_init, th_ins, th_tu,
@@ -544,7 +547,7 @@ static void write_summary(rp_design *d, const char *dir, const char *method,
 {
     rp_out *o = &d->counts; /* reuse the buffer: counts are closed by now */
     size_t a;
-    if (out_open(o, dir, "target_", d->letter, ".txt") != 0) {
+    if (out_open(o, dir, "target_", d->tag, ".txt") != 0) {
         return;
     }
     text[0] = '\0';
@@ -553,6 +556,7 @@ static void write_summary(rp_design *d, const char *dir, const char *method,
     cat(text, sizeof text, "\n");
     kv(text, sizeof text, "real_bytes", (uint32_t)sizeof(igi_real));
     kv(text, sizeof text, "design", (uint32_t)d->design);
+    kv(text, sizeof text, "linearization", (uint32_t)d->cfg.linearization);
     kv(text, sizeof text, "n_states", (uint32_t)d->n);
     kv(text, sizeof text, "sizeof_igi_filter", (uint32_t)sizeof(igi_filter));
     kv(text, sizeof text, "sizeof_igi_ud_work", (uint32_t)sizeof(igi_ud_work));
@@ -585,14 +589,14 @@ static void write_summary(rp_design *d, const char *dir, const char *method,
 static void usage(void)
 {
     rp_print("usage: igi-replay --in PACK --out DIR [--designs ABC]\n"
-             "       [--linearization hint|legacy|best_estimate] [--no-counts]\n");
+             "       [--linearization both|legacy|best_estimate|hint] [--no-counts]\n");
 }
 
 int replay_main(int argc, char **argv)
 {
     static char method[RP_TEXT_BYTES];
     const char *in_path = NULL, *out_dir = NULL, *design_list = "ABC";
-    const char *lin = "hint";
+    const char *lin = "both";
     char one[2];
     unsigned char head[RP_PACK_HEADER_BYTES];
     uint32_t n_records, got_records = 0u, k;
@@ -617,7 +621,7 @@ int replay_main(int argc, char **argv)
             return 1;
         }
     }
-    if (in_path == NULL || out_dir == NULL || strlen(design_list) > RP_MAX_DESIGNS) {
+    if (in_path == NULL || out_dir == NULL || strlen(design_list) > 3u) {
         usage();
         return 1;
     }
@@ -641,47 +645,69 @@ int replay_main(int argc, char **argv)
 
     n_designs = 0u;
     for (di = 0u; design_list[di] != '\0'; di++) {
-        rp_design *d = &designs[n_designs];
-        char letter = design_list[di];
-        memset(d, 0, sizeof *d);
-        d->out.handle = -1;
-        d->counts.handle = -1;
-        d->letter = letter;
-        d->design = letter == 'A' ? IGI_DESIGN_A
-                  : letter == 'B' ? IGI_DESIGN_B
-                  : letter == 'C' ? IGI_DESIGN_C : (igi_design)0;
-        if (igi_filter_default_config(d->design, &d->cfg) != IGI_OK ||
-            igi_filter_design_states(d->design, &d->n) != IGI_OK) {
-            usage();
-            return 1;
-        }
-        if (strcmp(lin, "legacy") == 0) {
-            d->cfg.linearization = IGI_LIN_LEGACY;
-        } else if (strcmp(lin, "best_estimate") == 0) {
-            d->cfg.linearization = IGI_LIN_BEST_ESTIMATE;
-        } else if (strcmp(lin, "hint") == 0) {
-            if (head[29] == 1u) {
-                d->cfg.linearization = IGI_LIN_LEGACY;
-            } else if (head[29] == 2u) {
-                d->cfg.linearization = IGI_LIN_BEST_ESTIMATE;
-            }
-        } else {
-            usage();
-            return 1;
-        }
-        if (out_open(&d->out, out_dir, "out_", letter, ".bin") != 0) {
-            return 1;
-        }
-        if (counts_available) {
-            if (out_open(&d->counts, out_dir, "counts_", letter, ".csv") != 0) {
+        static const igi_linearization lins[2] = {IGI_LIN_LEGACY, IGI_LIN_BEST_ESTIMATE};
+        static const char *const lin_names[3] = {"", "legacy", "best_estimate"};
+        size_t li;
+        for (li = 0u; li < 2u; li++) {
+            rp_design *d = &designs[n_designs];
+            char letter = design_list[di];
+            igi_linearization want;
+            if (strcmp(lin, "both") == 0) {
+                want = lins[li];
+            } else if (li > 0u) {
+                break;
+            } else if (strcmp(lin, "legacy") == 0) {
+                want = IGI_LIN_LEGACY;
+            } else if (strcmp(lin, "best_estimate") == 0) {
+                want = IGI_LIN_BEST_ESTIMATE;
+            } else if (strcmp(lin, "hint") == 0 && (head[29] == 1u || head[29] == 2u)) {
+                want = head[29] == 1u ? IGI_LIN_LEGACY : IGI_LIN_BEST_ESTIMATE;
+            } else if (strcmp(lin, "hint") == 0) {
+                want = (igi_linearization)0; /* the filter's default */
+            } else {
+                usage();
                 return 1;
             }
-            out_text(&d->counts, "cycle,n_ins,ins_insns,ins_insns_max,tu_insns,n_meas,"
-                                 "m1,m2,m3,m4,m5,m6,m7,m8,prr_bits,estimate_insns,"
-                                 "status_tu,status_other\n");
+            if (n_designs >= RP_MAX_DESIGNS) {
+                usage();
+                return 1;
+            }
+            memset(d, 0, sizeof *d);
+            d->out.handle = -1;
+            d->counts.handle = -1;
+            d->letter = letter;
+            d->design = letter == 'A' ? IGI_DESIGN_A
+                      : letter == 'B' ? IGI_DESIGN_B
+                      : letter == 'C' ? IGI_DESIGN_C : (igi_design)0;
+            if (igi_filter_default_config(d->design, &d->cfg) != IGI_OK ||
+                igi_filter_design_states(d->design, &d->n) != IGI_OK) {
+                usage();
+                return 1;
+            }
+            if (want != (igi_linearization)0) {
+                d->cfg.linearization = want;
+            }
+            one[0] = letter;
+            one[1] = '\0';
+            d->tag[0] = '\0';
+            cat(d->tag, sizeof d->tag, one);
+            cat(d->tag, sizeof d->tag, "-");
+            cat(d->tag, sizeof d->tag,
+                lin_names[d->cfg.linearization == IGI_LIN_LEGACY ? 1 : 2]);
+            if (out_open(&d->out, out_dir, "out_", d->tag, ".bin") != 0) {
+                return 1;
+            }
+            if (counts_available) {
+                if (out_open(&d->counts, out_dir, "counts_", d->tag, ".csv") != 0) {
+                    return 1;
+                }
+                out_text(&d->counts, "cycle,n_ins,ins_insns,ins_insns_max,tu_insns,n_meas,"
+                                     "m1,m2,m3,m4,m5,m6,m7,m8,prr_bits,estimate_insns,"
+                                     "status_tu,status_other\n");
+            }
+            write_out_header(d);
+            n_designs++;
         }
-        write_out_header(d);
-        n_designs++;
     }
 
     text[0] = '\0';
@@ -746,11 +772,9 @@ int replay_main(int argc, char **argv)
             rc = 1;
         }
         write_summary(d, out_dir, method, got_records);
-        one[0] = d->letter;
-        one[1] = '\0';
         text[0] = '\0';
         cat(text, sizeof text, "design ");
-        cat(text, sizeof text, one);
+        cat(text, sizeof text, d->tag);
         cat(text, sizeof text, ": cycles=");
         cat_u32(text, sizeof text, d->cycle_no);
         cat(text, sizeof text, " call_errors=");

@@ -13,6 +13,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "igi/status.h"
+
 /* Entry point of the replay proper (replay_main.c); the platform's main()
  * calls it with the command line. */
 int replay_main(int argc, char **argv);
@@ -32,8 +34,11 @@ long rp_read(int handle, void *buf, size_t len);
 int rp_write(int handle, const void *buf, size_t len);
 int rp_close(int handle);
 
-/* Instruction counting and stack measurement of one call. */
-typedef int (*rp_thunk)(void *ctx);
+/* Instruction counting and stack measurement of one call.  A thunk returns
+ * igi_status (not int) so that it compiles to a plain tail call of the API
+ * function and adds no stack frame of its own (igi_status is a 1-byte enum
+ * on arm-none-eabi, -fshort-enums, so an int return would need a frame). */
+typedef igi_status (*rp_thunk)(void *ctx);
 
 typedef struct rp_measurement {
     uint32_t instructions;   /* of the thunk's call (0 when unavailable)    */
@@ -49,6 +54,6 @@ int rp_measure_init(char *buf, size_t len);
 
 /* Run thunk(ctx) and measure it; returns the thunk's return value.  The
  * counts exclude the cost of calling an empty thunk. */
-int rp_measure(rp_thunk thunk, void *ctx, rp_measurement *m);
+igi_status rp_measure(rp_thunk thunk, void *ctx, rp_measurement *m);
 
 #endif /* IGI_REPLAY_PLATFORM_H */

@@ -1,0 +1,20 @@
+# bench/filter -- the navigation filter's cost and dynamic range (issue 4,
+# "Performance" and the fixed-point dynamic-range report).  Host only.
+#   bench_filter   median time of one filter cycle (time update + 8 scalar
+#                  updates) for designs A, B, C, its flop count, and the
+#                  accumulation cost per 5 s; run by the `bench` target /
+#                  `make bench` (cmake/IgiTest.cmake igi_add_bench), output
+#                  build/out/bench_filter.json
+#   dump_raw       replays a filter input stream and writes the scaled state,
+#                  U, D and Q after every step to CSV, for tools/dynamic_range.py
+# Both read streams through igi_stream_reader_file (tests/common), so this
+# directory is added after tests/.
+add_library(igi_bench_filter_input STATIC filter_input.c)
+target_include_directories(igi_bench_filter_input PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(igi_bench_filter_input PRIVATE igi_strict
+  PUBLIC igi_firmware igi_stream_reader_file m)
+
+igi_add_bench(NAME bench_filter SOURCES bench_filter.c LIBS igi_bench_filter_input)
+
+add_executable(dump_raw dump_raw.c)
+target_link_libraries(dump_raw PRIVATE igi_bench_filter_input igi_strict)

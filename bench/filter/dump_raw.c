@@ -1,0 +1,298 @@
+/*
+ * dump_raw.c -- replay a filter input stream through the filter (filter.h)
+ * and write the internal (scaled) quantities, for the fixed-point
+ * dynamic-range report (tools/dynamic_range.py).  Host tool.
+ *
+ *   dump_raw (--stream FILE | --synthetic N) --out OUT.csv
+ *            [--design A|B|C|all] [--linearization legacy|best_estimate]
+ *            [--gate SIGMA]
+ *
+ * One CSV per design (with --design all, the default, OUT.csv becomes
+ * OUT_A.csv, OUT_B.csv, OUT_C.csv).  A row after init, after each time
+ * update, and after each scalar measurement update, from igi_filter_get_raw:
+ *   design,phase,cycle,meas,kind,sat,t_s       phase init|tu|meas; meas is
+ *                                              1..8 within the cycle, kind
+ *                                              pr|prr (empty otherwise)
+ *   x_<state>      the state, internal units (x_internal = scale * x_report)
+ *   d_<state>      D of the U-D factors
+ *   u_<row>_<col>  U above the unit diagonal (row < col), packed order
+ *   q_<state>      diagonal Q of the last time update, internal units
+ * Comment lines (#) first: the design, precision, source, and the scale of
+ * every state.  Numbers are %.17g of the value (exact in either precision).
+ * Configuration: the design's defaults (igi_filter_default_config; gate off
+ * as in the report) with the options above.  Exit status 0, or 1 on a bad
+ * input or filter error (message on stderr), 2 on bad arguments.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "filter_input.h"
+#include "igi/filter.h"
+
+#if IGI_REAL_IS_FLOAT
+#define PREC "float"
+#else
+#define PREC "double"
+#endif
+
+static igi_filter g_f;
+static igi_filter_raw g_raw;
+
+typedef struct dump_opts {
+    igi_linearization lin;
+    igi_real gate_sigma;
+    int gate_set;
+} dump_opts;
+
+static int fail(const char *what, size_t cyc, igi_status st)
+{
+    fprintf(stderr, "dump_raw: %s failed in cycle %lu: %s (%d)\n", what, (unsigned long)cyc,
+            igi_status_name(st), (int)st);
+    return -1;
+}
+
+static void header(FILE *f, const fi_mission *m, igi_design d, const dump_opts *o,
+                   const igi_filter_config *cfg)
+{
+    const char *nm[IGI_FILTER_MAX_STATES];
+    size_t n = 0u, i, j;
+    (void)igi_filter_design_states(d, &n);
+    for (i = 0u; i < n; ++i) {
+        (void)igi_filter_state_name(d, i, &nm[i]);
+    }
+    fprintf(f, "# dump_raw (bench/filter): internal (scaled) state, U-D factors and Q of "
+               "the igi filter\n");
+    fprintf(f, "# design %c n %lu linearization %s gate_sigma %g precision %s\n",
+            fi_design_letter(d), (unsigned long)n, fi_lin_name(o->lin),
+            (double)cfg->gate_sigma, PREC);
+    fprintf(f, "# source %s cycles %lu\n", m->source, (unsigned long)m->n_cyc);
+    fprintf(f, "# scale");
+    for (i = 0u; i < n; ++i) {
+        fprintf(f, " %s=%.17g", nm[i], (double)g_raw.scale[i]);
+    }
+    fprintf(f, "\n");
+    fprintf(f, "design,phase,cycle,meas,kind,sat,t_s");
+    for (i = 0u; i < n; ++i) {
+        fprintf(f, ",x_%s", nm[i]);
+    }
+    for (i = 0u; i < n; ++i) {
+        fprintf(f, ",d_%s", nm[i]);
+    }
+    for (j = 1u; j < n; ++j) {           /* packed order: column by column */
+        for (i = 0u; i < j; ++i) {
+            fprintf(f, ",u_%s_%s", nm[i], nm[j]);
+        }
+    }
+    for (i = 0u; i < n; ++i) {
+        fprintf(f, ",q_%s", nm[i]);
+    }
+    fprintf(f, "\n");
+}
+
+static int row(FILE *f, igi_design d, const char *phase, size_t cyc, size_t meas,
+               const fi_meas *z, double t_s)
+{
+    size_t n, i, j;
+    igi_status st = igi_filter_get_raw(&g_f, &g_raw);
+    if (st != IGI_OK) {
+        return fail("igi_filter_get_raw", cyc, st);
+    }
+    n = g_raw.n_states;
+    fprintf(f, "%c,%s,%lu,", fi_design_letter(d), phase, (unsigned long)cyc);
+    if (z != NULL) {
+        fprintf(f, "%lu,%s,%d,", (unsigned long)meas, z->is_prr ? "prr" : "pr", z->sat_id);
+    } else {
+        fprintf(f, ",,,");
+    }
+    fprintf(f, "%.17g", t_s);
+    for (i = 0u; i < n; ++i) {
+        fprintf(f, ",%.17g", (double)g_raw.x[i]);
+    }
+    for (i = 0u; i < n; ++i) {
+        fprintf(f, ",%.17g", (double)g_raw.ud[IGI_UD_IDX(i, i)]);
+    }
+    for (j = 1u; j < n; ++j) {
+        for (i = 0u; i < j; ++i) {
+            fprintf(f, ",%.17g", (double)g_raw.ud[IGI_UD_IDX(i, j)]);
+        }
+    }
+    for (i = 0u; i < n; ++i) {
+        fprintf(f, ",%.17g", (double)g_raw.q_last[i]);
+    }
+    fprintf(f, "\n");
+    return 0;
+}
+
+static int dump_design(const fi_mission *m, igi_design d, const dump_opts *o, const char *path)
+{
+    igi_filter_config cfg;
+    size_t c, i;
+    FILE *f;
+    int rc = 0;
+    igi_status st = igi_filter_default_config(d, &cfg);
+
+    if (st != IGI_OK) {
+        return fail("igi_filter_default_config", 0u, st);
+    }
+    cfg.linearization = o->lin;
+    if (o->gate_set) {
+        cfg.gate_sigma = o->gate_sigma;
+    }
+    st = igi_filter_init(&g_f, &cfg, &m->nav0);
+    if (st != IGI_OK) {
+        return fail("igi_filter_init", 0u, st);
+    }
+    st = igi_filter_get_raw(&g_f, &g_raw);          /* the scales, for the header */
+    if (st != IGI_OK) {
+        return fail("igi_filter_get_raw", 0u, st);
+    }
+    f = fopen(path, "w");
+    if (f == NULL) {
+        fprintf(stderr, "dump_raw: cannot write %s\n", path);
+        return -1;
+    }
+    header(f, m, d, o, &cfg);
+    rc = row(f, d, "init", 0u, 0u, NULL, (double)m->nav0.t_s);
+    for (c = 0u; c < m->n_cyc && rc == 0; ++c) {
+        const fi_cycle *cy = &m->cyc[c];
+        for (i = 0u; i < cy->n_ins && rc == 0; ++i) {
+            st = igi_filter_ins_sample(&g_f, &m->ins[cy->ins_first + i]);
+            if (st != IGI_OK) {
+                rc = fail("igi_filter_ins_sample", c + 1u, st);
+            }
+        }
+        if (rc == 0) {
+            st = igi_filter_time_update(&g_f);
+            rc = (st != IGI_OK) ? fail("igi_filter_time_update", c + 1u, st)
+                                : row(f, d, "tu", c + 1u, 0u, NULL, cy->t_s);
+        }
+        for (i = 0u; i < cy->n_meas && rc == 0; ++i) {
+            const fi_meas *z = &m->meas[cy->meas_first + i];
+            igi_meas_result mr;
+            st = z->is_prr
+                ? igi_filter_range_rate(&g_f, z->sat_ecef_ft, z->sat_vel_ecef_fps, z->z, &mr)
+                : igi_filter_pseudorange(&g_f, z->sat_ecef_ft, z->z, &mr);
+            rc = (st != IGI_OK) ? fail("igi_filter_pseudorange/range_rate", c + 1u, st)
+                                : row(f, d, "meas", c + 1u, i + 1u, z, cy->t_s);
+        }
+    }
+    if (fclose(f) != 0 && rc == 0) {
+        fprintf(stderr, "dump_raw: error writing %s\n", path);
+        rc = -1;
+    }
+    if (rc == 0) {
+        printf("dump_raw: design %c, %lu cycles -> %s\n", fi_design_letter(d),
+               (unsigned long)m->n_cyc, path);
+    }
+    return rc;
+}
+
+/* OUT.csv -> OUT_<d>.csv (or OUT_<d> when there is no extension). */
+static int design_path(const char *out, char d, char *buf, size_t len)
+{
+    const char *dot = strrchr(out, '.');
+    const char *slash = strrchr(out, '/');
+    int k;
+    if (dot == NULL || (slash != NULL && dot < slash)) {
+        k = snprintf(buf, len, "%s_%c", out, d);
+    } else {
+        k = snprintf(buf, len, "%.*s_%c%s", (int)(dot - out), out, d, dot);
+    }
+    return (k < 0 || (size_t)k >= len) ? -1 : 0;
+}
+
+static void usage(void)
+{
+    fprintf(stderr,
+            "usage: dump_raw (--stream FILE | --synthetic N) --out OUT.csv\n"
+            "                [--design A|B|C|all] [--linearization legacy|best_estimate]\n"
+            "                [--gate SIGMA]\n");
+}
+
+int main(int argc, char **argv)
+{
+    const char *stream = NULL, *out = NULL, *design = "all";
+    long syn = 0;
+    dump_opts o;
+    fi_mission m;
+    char msg[320], path[1024];
+    int i, rc = 0;
+
+    o.lin = IGI_LIN_BEST_ESTIMATE;
+    o.gate_sigma = IGI_R(0.0);
+    o.gate_set = 0;
+    for (i = 1; i < argc; ++i) {
+        const int more = (i + 1 < argc);
+        char *end = NULL;
+        if (strcmp(argv[i], "--stream") == 0 && more) {
+            stream = argv[++i];
+        } else if (strcmp(argv[i], "--synthetic") == 0 && more) {
+            syn = strtol(argv[++i], &end, 10);
+            if (end == argv[i] || *end != '\0' || syn < 1 || syn > 100000) {
+                usage();
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--out") == 0 && more) {
+            out = argv[++i];
+        } else if (strcmp(argv[i], "--design") == 0 && more) {
+            design = argv[++i];
+        } else if (strcmp(argv[i], "--linearization") == 0 && more) {
+            if (fi_parse_lin(argv[++i], &o.lin) != 0) {
+                usage();
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--gate") == 0 && more) {
+            double g = strtod(argv[++i], &end);
+            if (end == argv[i] || *end != '\0' || !(g >= 0.0)) {
+                usage();
+                return 2;
+            }
+            o.gate_sigma = (igi_real)g;
+            o.gate_set = 1;
+        } else {
+            usage();
+            return 2;
+        }
+    }
+    if (out == NULL || (stream == NULL) == (syn == 0)) {
+        usage();
+        return 2;
+    }
+    if (strcmp(design, "all") != 0) {
+        igi_design d;
+        if (fi_parse_design(design, &d) != 0) {
+            usage();
+            return 2;
+        }
+    }
+
+    if (stream != NULL) {
+        if (fi_load_stream(stream, &m, msg, sizeof msg) != 0) {
+            fprintf(stderr, "dump_raw: %s\n", msg);
+            return 1;
+        }
+    } else if (fi_synthetic(&m, (size_t)syn) != 0) {
+        fprintf(stderr, "dump_raw: cannot build the synthetic mission\n");
+        return 1;
+    }
+
+    if (strcmp(design, "all") == 0) {
+        static const igi_design all[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
+        int k;
+        for (k = 0; k < 3 && rc == 0; ++k) {
+            if (design_path(out, fi_design_letter(all[k]), path, sizeof path) != 0) {
+                fprintf(stderr, "dump_raw: output path too long\n");
+                rc = -1;
+            } else {
+                rc = dump_design(&m, all[k], &o, path);
+            }
+        }
+    } else {
+        igi_design d = IGI_DESIGN_A;
+        (void)fi_parse_design(design, &d);
+        rc = dump_design(&m, d, &o, out);
+    }
+    fi_free(&m);
+    return rc == 0 ? 0 : 1;
+}

@@ -1,0 +1,481 @@
+/*
+ * filter_input.c -- filter input stream in memory, from a file or synthetic
+ * (filter_input.h).
+ */
+#include "filter_input.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "stream_reader.h"
+
+#define FI_PI      3.14159265358979323846
+#define FI_DEG     (FI_PI / 180.0)
+#define FI_A_FT    (6378137.0 / 0.3048)           /* WGS-84 semi-major axis */
+#define FI_F       (1.0 / 298.257223563)
+#define FI_E2      (FI_F * (2.0 - FI_F))
+#define FI_G_FPS2  32.174
+
+/* ---- growable arrays ------------------------------------------------------ */
+
+static int grow(void **p, size_t *cap, size_t need, size_t elem)
+{
+    size_t c = *cap;
+    void *q;
+    if (need <= c) {
+        return 0;
+    }
+    c = (c == 0u) ? 256u : c;
+    while (c < need) {
+        c *= 2u;
+    }
+    q = realloc(*p, c * elem);
+    if (q == NULL) {
+        return -1;
+    }
+    *p = q;
+    *cap = c;
+    return 0;
+}
+
+typedef struct fi_builder {
+    fi_mission *m;
+    size_t cap_ins, cap_meas, cap_cyc;
+    size_t cyc_ins_first, cyc_dt_count;
+    double cyc_dt_s;
+    int in_cycle;                  /* a tu has been seen (measurements attach) */
+} fi_builder;
+
+static int add_ins(fi_builder *b, const igi_ins_sample *s)
+{
+    fi_mission *m = b->m;
+    if (grow((void **)&m->ins, &b->cap_ins, m->n_ins + 1u, sizeof *m->ins) != 0) {
+        return -1;
+    }
+    m->ins[m->n_ins++] = *s;
+    b->cyc_dt_s += (double)s->dt_s;
+    return 0;
+}
+
+static int add_tu(fi_builder *b, double t_s)
+{
+    fi_mission *m = b->m;
+    fi_cycle *c;
+    if (grow((void **)&m->cyc, &b->cap_cyc, m->n_cyc + 1u, sizeof *m->cyc) != 0) {
+        return -1;
+    }
+    c = &m->cyc[m->n_cyc++];
+    c->ins_first = b->cyc_ins_first;
+    c->n_ins = m->n_ins - b->cyc_ins_first;
+    c->meas_first = m->n_meas;
+    c->n_meas = 0u;
+    c->t_s = t_s;
+    c->dt_s = b->cyc_dt_s;
+    b->cyc_ins_first = m->n_ins;
+    b->cyc_dt_s = 0.0;
+    b->in_cycle = 1;
+    return 0;
+}
+
+static int add_meas(fi_builder *b, const fi_meas *z)
+{
+    fi_mission *m = b->m;
+    if (!b->in_cycle || m->n_ins != b->cyc_ins_first) {
+        m->dropped++;              /* before the first tu, or INS steps pending */
+        return 0;
+    }
+    if (grow((void **)&m->meas, &b->cap_meas, m->n_meas + 1u, sizeof *m->meas) != 0) {
+        return -1;
+    }
+    m->meas[m->n_meas++] = *z;
+    m->cyc[m->n_cyc - 1u].n_meas++;
+    return 0;
+}
+
+static void finish(fi_builder *b)
+{
+    fi_mission *m = b->m;
+    m->dropped += m->n_ins - b->cyc_ins_first;   /* INS steps after the last tu */
+    m->n_ins = b->cyc_ins_first;
+}
+
+static void to_real3(const double *in, igi_real *out)
+{
+    out[0] = (igi_real)in[0];
+    out[1] = (igi_real)in[1];
+    out[2] = (igi_real)in[2];
+}
+
+/* ---- stream file ----------------------------------------------------------- */
+
+int fi_load_stream(const char *path, fi_mission *m, char *msg, size_t msg_len)
+{
+    stream_reader rd;
+    stream_record rec;
+    fi_builder b;
+    int res = STREAM_END, seen_init = 0, oom = 0;
+
+    memset(m, 0, sizeof *m);
+    memset(&b, 0, sizeof b);
+    b.m = m;
+    (void)snprintf(m->source, sizeof m->source, "%s", path);
+    if (stream_reader_open_file(&rd, path) != 0) {
+        (void)snprintf(msg, msg_len, "%s", rd.msg);
+        return -1;
+    }
+    while (!oom && (res = stream_reader_next(&rd, &rec)) == STREAM_RECORD) {
+        if (rec.kind == STREAM_REC_DESIGN) {
+            m->have_hint = 1;
+            m->hint_design = rec.design;
+            m->hint_lin = (rec.linearization == STREAM_LIN_LEGACY) ? IGI_LIN_LEGACY
+                                                                 : IGI_LIN_BEST_ESTIMATE;
+        } else if (rec.kind == STREAM_REC_INIT) {
+            m->nav0.t_s = (igi_real)rec.t_s;
+            m->nav0.lat_rad = (igi_real)rec.lat_rad;
+            m->nav0.lon_rad = (igi_real)rec.lon_rad;
+            m->nav0.alt_ft = (igi_real)rec.alt_ft;
+            to_real3(rec.v_enu_fps, m->nav0.v_enu_fps);
+            m->nav0.wander_rad = (igi_real)rec.wander_rad;
+            seen_init = 1;
+        } else if (rec.kind == STREAM_REC_INS) {
+            igi_ins_sample s;
+            s.t_s = (igi_real)rec.t_s;
+            s.dt_s = (igi_real)rec.dt_s;
+            s.lat_rad = (igi_real)rec.lat_rad;
+            s.lon_rad = (igi_real)rec.lon_rad;
+            s.alt_ft = (igi_real)rec.alt_ft;
+            to_real3(rec.v_enu_fps, s.v_enu_fps);
+            to_real3(rec.dv_enu_fps, s.dv_enu_fps);
+            s.wander_rad = (igi_real)rec.wander_rad;
+            oom = add_ins(&b, &s) != 0;
+        } else if (rec.kind == STREAM_REC_TU) {
+            oom = add_tu(&b, rec.t_s) != 0;
+        } else if (rec.kind == STREAM_REC_PR || rec.kind == STREAM_REC_PRR) {
+            fi_meas z;
+            memset(&z, 0, sizeof z);
+            z.is_prr = (rec.kind == STREAM_REC_PRR);
+            z.sat_id = rec.sat_id;
+            to_real3(rec.sat_ecef_ft, z.sat_ecef_ft);
+            to_real3(rec.sat_vel_ecef_fps, z.sat_vel_ecef_fps);
+            z.z = (igi_real)rec.z;
+            oom = add_meas(&b, &z) != 0;
+        }
+    }
+    stream_reader_close(&rd);
+    if (oom) {
+        (void)snprintf(msg, msg_len, "%s: out of memory", path);
+        fi_free(m);
+        return -1;
+    }
+    if (res == STREAM_ERROR) {
+        (void)snprintf(msg, msg_len, "%s", rd.msg);
+        fi_free(m);
+        return -1;
+    }
+    if (!seen_init || m->n_cyc == 0u) {
+        (void)snprintf(msg, msg_len, "%s: no init record or no complete cycle", path);
+        fi_free(m);
+        return -1;
+    }
+    finish(&b);
+    return 0;
+}
+
+/* ---- synthetic mission ------------------------------------------------------- */
+
+static void radii(double lat, double *rm, double *rn)
+{
+    const double s = sin(lat);
+    const double w = sqrt(1.0 - FI_E2 * s * s);
+    *rn = FI_A_FT / w;
+    *rm = FI_A_FT * (1.0 - FI_E2) / (w * w * w);
+}
+
+static void ecef(double lat, double lon, double h, double r[3])
+{
+    double rm, rn;
+    radii(lat, &rm, &rn);
+    r[0] = (rn + h) * cos(lat) * cos(lon);
+    r[1] = (rn + h) * cos(lat) * sin(lon);
+    r[2] = (rn * (1.0 - FI_E2) + h) * sin(lat);
+}
+
+/* ENU velocity resolved in ECEF at (lat, lon). */
+static void enu_to_ecef(double lat, double lon, const double v[3], double out[3])
+{
+    const double sl = sin(lat), cl = cos(lat), so = sin(lon), co = cos(lon);
+    out[0] = -so * v[0] - sl * co * v[1] + cl * co * v[2];
+    out[1] = co * v[0] - sl * so * v[1] + cl * so * v[2];
+    out[2] = cl * v[1] + sl * v[2];
+}
+
+/* Range and range rate from (r, v) to the satellite (s, vs), all ECEF. */
+static void range_rate(const double s[3], const double vs[3], const double r[3],
+                       const double v[3], double *rho, double *rho_dot)
+{
+    double d[3], q = 0.0, rr = 0.0;
+    int k;
+    for (k = 0; k < 3; ++k) {
+        d[k] = s[k] - r[k];
+        q += d[k] * d[k];
+    }
+    q = sqrt(q);
+    for (k = 0; k < 3; ++k) {
+        rr += d[k] / q * (vs[k] - v[k]);
+    }
+    *rho = q;
+    *rho_dot = rr;
+}
+
+/* Deterministic N(0,1): sum of 12 uniforms of a 32-bit xorshift. */
+static double gauss(unsigned long *state)
+{
+    double sum = 0.0;
+    int k;
+    for (k = 0; k < 12; ++k) {
+        unsigned long x = *state;
+        x ^= (x << 13) & 0xFFFFFFFFul;
+        x ^= x >> 17;
+        x ^= (x << 5) & 0xFFFFFFFFul;
+        *state = x & 0xFFFFFFFFul;
+        sum += (double)*state / 4294967296.0;
+    }
+    return sum - 6.0;
+}
+
+/* The truth of the synthetic flight at time t. */
+typedef struct fi_truth {
+    double lat, lon, h, v[3], psi;
+} fi_truth;
+
+#define SYN_STEP_S     0.1
+#define SYN_STEPS      50          /* per 5-s cycle */
+#define SYN_SATS       4
+#define SYN_SPEED_FPS  819.0
+#define SYN_BANK_RAD   (30.0 * FI_DEG)
+#define SYN_SAT_RANGE_FT 6.6e7     /* ~20,100 km */
+#define SYN_SAT_SPEED_FPS 1.0e4    /* ~3 km/s, ECEF */
+
+int fi_synthetic(fi_mission *m, size_t n_cycles)
+{
+    /* satellites: azimuth (from north, cw) and elevation from the start [choice] */
+    static const double sat_az[SYN_SATS] = { 30.0, 150.0, 250.0, 320.0 };
+    static const double sat_el[SYN_SATS] = { 60.0, 35.0, 20.0, 45.0 };
+    static const int sat_id[SYN_SATS] = { 3, 11, 19, 27 };
+    /* INS errors, INS minus true [choice, magnitudes of Table 3-1's sigmas] */
+    const double dr0_enu[3] = { 800.0, -600.0, 150.0 };   /* ft   */
+    const double dv_enu[3] = { 0.4, -0.3, 0.0 };          /* ft/s */
+    const double dtu0_ft = 1200.0, dtru_fps = 3.0;
+    const double omega = FI_G_FPS2 * tan(SYN_BANK_RAD) / SYN_SPEED_FPS; /* heading rate */
+    double s0[SYN_SATS][3], vs[SYN_SATS][3];
+    double r0[3], e[3], n[3], u[3];
+    fi_builder b;
+    fi_truth tr;
+    unsigned long rng = 20240611ul;
+    double t = 0.0, wander = 0.05;
+    size_t c, k, j;
+
+    memset(m, 0, sizeof *m);
+    memset(&b, 0, sizeof b);
+    b.m = m;
+    (void)snprintf(m->source, sizeof m->source, "synthetic");
+    if (n_cycles < 1u) {
+        return -1;
+    }
+    tr.lat = 42.5 * FI_DEG;
+    tr.lon = -71.0 * FI_DEG;
+    tr.h = 23335.0;
+    tr.psi = 90.0 * FI_DEG;                    /* heading east */
+    tr.v[0] = SYN_SPEED_FPS * sin(tr.psi);
+    tr.v[1] = SYN_SPEED_FPS * cos(tr.psi);
+    tr.v[2] = 0.0;
+
+    /* satellites at fixed az/el from the start, moving on straight lines */
+    ecef(tr.lat, tr.lon, tr.h, r0);
+    {
+        const double sl = sin(tr.lat), cl = cos(tr.lat), so = sin(tr.lon), co = cos(tr.lon);
+        e[0] = -so; e[1] = co; e[2] = 0.0;
+        n[0] = -sl * co; n[1] = -sl * so; n[2] = cl;
+        u[0] = cl * co; u[1] = cl * so; u[2] = sl;
+    }
+    for (j = 0u; j < SYN_SATS; ++j) {
+        const double az = sat_az[j] * FI_DEG, el = sat_el[j] * FI_DEG;
+        double rs = 0.0, dir[3], vn = 0.0;
+        for (k = 0u; k < 3u; ++k) {
+            const double los = cos(el) * sin(az) * e[k] + cos(el) * cos(az) * n[k]
+                               + sin(el) * u[k];
+            s0[j][k] = r0[k] + SYN_SAT_RANGE_FT * los;
+            rs += s0[j][k] * s0[j][k];
+        }
+        rs = sqrt(rs);
+        /* velocity perpendicular to the radius: (z x s) rotated by j*40 deg */
+        dir[0] = -s0[j][1];
+        dir[1] = s0[j][0];
+        dir[2] = 0.0;
+        {
+            const double a = (double)j * 40.0 * FI_DEG;
+            double cr[3];
+            cr[0] = (s0[j][1] * dir[2] - s0[j][2] * dir[1]) / rs;
+            cr[1] = (s0[j][2] * dir[0] - s0[j][0] * dir[2]) / rs;
+            cr[2] = (s0[j][0] * dir[1] - s0[j][1] * dir[0]) / rs;
+            for (k = 0u; k < 3u; ++k) {
+                dir[k] = cos(a) * dir[k] + sin(a) * cr[k];
+                vn += dir[k] * dir[k];
+            }
+        }
+        vn = sqrt(vn);
+        for (k = 0u; k < 3u; ++k) {
+            vs[j][k] = SYN_SAT_SPEED_FPS * dir[k] / vn;
+        }
+    }
+
+    m->nav0.t_s = IGI_R(0.0);
+    for (c = 0u; c <= n_cycles; ++c) {
+        /* the INS-indicated state at the start (c == 0) and after each step */
+        size_t steps = (c == 0u) ? 1u : (size_t)SYN_STEPS;
+        size_t st;
+        for (st = 0u; st < steps; ++st) {
+            double rm, rn, dl[3], ins_lat, ins_lon, ins_h, ins_v[3];
+            igi_ins_sample s;
+            if (c > 0u) {
+                /* one 0.1-s step of the coordinated turn (exact heading change,
+                 * mid-point position), specific force = turn acceleration + g up */
+                const double psi1 = tr.psi + omega * SYN_STEP_S;
+                const double v1e = SYN_SPEED_FPS * sin(psi1), v1n = SYN_SPEED_FPS * cos(psi1);
+                radii(tr.lat, &rm, &rn);
+                dl[0] = v1e - tr.v[0];
+                dl[1] = v1n - tr.v[1];
+                dl[2] = FI_G_FPS2 * SYN_STEP_S;
+                tr.lat += 0.5 * (tr.v[1] + v1n) * SYN_STEP_S / (rm + tr.h);
+                tr.lon += 0.5 * (tr.v[0] + v1e) * SYN_STEP_S / ((rn + tr.h) * cos(tr.lat));
+                tr.v[0] = v1e;
+                tr.v[1] = v1n;
+                tr.psi = psi1;
+                wander -= tr.v[0] * tan(tr.lat) / (rn + tr.h) * SYN_STEP_S;
+                t += SYN_STEP_S;
+            } else {
+                dl[0] = dl[1] = dl[2] = 0.0;
+            }
+            radii(tr.lat, &rm, &rn);
+            ins_lat = tr.lat + (dr0_enu[1] + dv_enu[1] * t) / (rm + tr.h);
+            ins_lon = tr.lon + (dr0_enu[0] + dv_enu[0] * t) / ((rn + tr.h) * cos(tr.lat));
+            ins_h = tr.h + dr0_enu[2] + dv_enu[2] * t;
+            for (k = 0u; k < 3u; ++k) {
+                ins_v[k] = tr.v[k] + dv_enu[k];
+            }
+            if (c == 0u) {
+                m->nav0.lat_rad = (igi_real)ins_lat;
+                m->nav0.lon_rad = (igi_real)ins_lon;
+                m->nav0.alt_ft = (igi_real)ins_h;
+                for (k = 0u; k < 3u; ++k) {
+                    m->nav0.v_enu_fps[k] = (igi_real)ins_v[k];
+                }
+                m->nav0.wander_rad = (igi_real)wander;
+                continue;
+            }
+            s.t_s = (igi_real)t;
+            s.dt_s = (igi_real)SYN_STEP_S;
+            s.lat_rad = (igi_real)ins_lat;
+            s.lon_rad = (igi_real)ins_lon;
+            s.alt_ft = (igi_real)ins_h;
+            for (k = 0u; k < 3u; ++k) {
+                s.v_enu_fps[k] = (igi_real)ins_v[k];
+                s.dv_enu_fps[k] = (igi_real)dl[k];
+            }
+            s.wander_rad = (igi_real)wander;
+            if (add_ins(&b, &s) != 0) {
+                fi_free(m);
+                return -1;
+            }
+            if (st + 1u == steps) {
+                /* end of the cycle: tu, then pr/prr per satellite */
+                double r_t[3], r_i[3], v_t[3], v_i[3];
+                if (add_tu(&b, t) != 0) {
+                    fi_free(m);
+                    return -1;
+                }
+                ecef(tr.lat, tr.lon, tr.h, r_t);
+                ecef(ins_lat, ins_lon, ins_h, r_i);
+                enu_to_ecef(tr.lat, tr.lon, tr.v, v_t);
+                enu_to_ecef(ins_lat, ins_lon, ins_v, v_i);
+                for (j = 0u; j < SYN_SATS; ++j) {
+                    double sp[3], rho_t, rd_t, rho_i, rd_i;
+                    fi_meas z;
+                    for (k = 0u; k < 3u; ++k) {
+                        sp[k] = s0[j][k] + vs[j][k] * t;
+                    }
+                    range_rate(sp, vs[j], r_t, v_t, &rho_t, &rd_t);
+                    range_rate(sp, vs[j], r_i, v_i, &rho_i, &rd_i);
+                    memset(&z, 0, sizeof z);
+                    z.sat_id = sat_id[j];
+                    to_real3(sp, z.sat_ecef_ft);
+                    to_real3(vs[j], z.sat_vel_ecef_fps);
+                    z.is_prr = 0;
+                    z.z = (igi_real)((rho_t + dtu0_ft + dtru_fps * t + 20.0 * gauss(&rng))
+                                     - rho_i);
+                    if (add_meas(&b, &z) != 0) {
+                        fi_free(m);
+                        return -1;
+                    }
+                    z.is_prr = 1;
+                    z.z = (igi_real)((rd_t + dtru_fps + 0.45 * gauss(&rng)) - rd_i);
+                    if (add_meas(&b, &z) != 0) {
+                        fi_free(m);
+                        return -1;
+                    }
+                }
+            }
+        }
+    }
+    finish(&b);
+    return 0;
+}
+
+void fi_free(fi_mission *m)
+{
+    free(m->ins);
+    free(m->meas);
+    free(m->cyc);
+    m->ins = NULL;
+    m->meas = NULL;
+    m->cyc = NULL;
+    m->n_ins = m->n_meas = m->n_cyc = 0u;
+}
+
+int fi_parse_design(const char *s, igi_design *d)
+{
+    if (strcmp(s, "A") == 0) {
+        *d = IGI_DESIGN_A;
+    } else if (strcmp(s, "B") == 0) {
+        *d = IGI_DESIGN_B;
+    } else if (strcmp(s, "C") == 0) {
+        *d = IGI_DESIGN_C;
+    } else {
+        return -1;
+    }
+    return 0;
+}
+
+int fi_parse_lin(const char *s, igi_linearization *lin)
+{
+    if (strcmp(s, "legacy") == 0) {
+        *lin = IGI_LIN_LEGACY;
+    } else if (strcmp(s, "best_estimate") == 0) {
+        *lin = IGI_LIN_BEST_ESTIMATE;
+    } else {
+        return -1;
+    }
+    return 0;
+}
+
+char fi_design_letter(igi_design d)
+{
+    return (d == IGI_DESIGN_A) ? 'A' : (d == IGI_DESIGN_B) ? 'B' : 'C';
+}
+
+const char *fi_lin_name(igi_linearization lin)
+{
+    return (lin == IGI_LIN_LEGACY) ? "legacy" : "best_estimate";
+}

@@ -1,0 +1,381 @@
+/*
+ * igi/filter.h -- the integrated GPS / baro-inertial navigation Kalman filter
+ * of AFAL-TR-77-208 Section III (designs A, B, C), in U-D factored form.
+ *
+ * Use (one 5-s filter cycle; the order the input stream gives):
+ *   igi_filter_default_config(IGI_DESIGN_A, &cfg);   (override fields)
+ *   igi_filter_init(&f, &cfg, &nav0);
+ *   loop:  igi_filter_ins_sample(&f, &s)   for each INS step (10 Hz on the host)
+ *          igi_filter_time_update(&f)      once per cycle (Thornton, CIRIS Q)
+ *          igi_filter_pseudorange(&f, ...) / igi_filter_range_rate(&f, ...)
+ *                                          one scalar at a time (Bierman)
+ *          igi_filter_get_estimate(&f, &est)
+ *
+ * Conventions.  Every error state is INS-indicated minus true (Section 3.1):
+ * the best estimate of a navigation quantity is the INS value minus the
+ * estimate.  The API takes and returns the report's units (rad, ft, ft/s,
+ * ft/s^2, rad/s, dimensionless); internally each state is held in a scaled
+ * unit (x_internal = scale * x_report, IGI_SCALE_* below, table in
+ * docs/state_scaling.md) so that every initial sigma lies in 1e-2..1e4.
+ * Local level frame: east, north, up; the platform is wander azimuth with
+ * wander angle alpha (platform x from east, counter-clockwise).
+ *
+ * The filter is caller-owned storage, no allocation, no I/O.  Treat the
+ * struct as opaque: read it through the functions below.  On any error the
+ * filter (state, U-D factors, accumulators, counters) and every output are
+ * left exactly as they were.
+ */
+#ifndef IGI_FILTER_H
+#define IGI_FILTER_H
+
+#include <stdint.h>
+
+#include "igi/config.h"
+#include "igi/status.h"
+#include "igi/ud.h"
+
+/* ---- Designs, states --------------------------------------------------- */
+
+/* The three vertical-channel designs of Sections 3.2-3.4. */
+typedef enum igi_design {
+    IGI_DESIGN_A = 1, /* 17 states: e_po and e_hsf, first-order Markov (Eqs. 3-8..3-13) */
+    IGI_DESIGN_B = 2, /* 16 states: e_bh random walk (Eqs. 3-14..3-16)              */
+    IGI_DESIGN_C = 3  /* 16 states: e_seff random walk (Eqs. 3-17..3-27)            */
+} igi_design;
+
+#define IGI_FILTER_MAX_STATES 17
+#define IGI_FILTER_COMMON_STATES 15
+
+/* State indices, 0-based, in Table 3-1 order.  Report units in brackets. */
+enum igi_filter_state {
+    IGI_ST_DLON  = 0,  /* longitude error           [rad]      */
+    IGI_ST_DLAT  = 1,  /* latitude error            [rad]      */
+    IGI_ST_DH    = 2,  /* altitude error            [ft]       */
+    IGI_ST_DVE   = 3,  /* east velocity error       [ft/s]     */
+    IGI_ST_DVN   = 4,  /* north velocity error      [ft/s]     */
+    IGI_ST_DVZ   = 5,  /* vertical velocity error   [ft/s]     */
+    IGI_ST_EPS_E = 6,  /* east attitude error       [rad]      */
+    IGI_ST_EPS_N = 7,  /* north attitude error      [rad]      */
+    IGI_ST_EPS_Z = 8,  /* azimuth error             [rad]      */
+    IGI_ST_TU    = 9,  /* clock phase error         [ft]       */
+    IGI_ST_TRU   = 10, /* clock frequency error     [ft/s]     */
+    IGI_ST_DXF   = 11, /* x gyro drift              [rad/s]    */
+    IGI_ST_DYF   = 12, /* y gyro drift              [rad/s]    */
+    IGI_ST_DZF   = 13, /* z gyro drift              [rad/s]    */
+    IGI_ST_DAZ   = 14, /* vertical accel. error variable delta a_z [ft/s^2] */
+    IGI_ST_ALT0  = 15, /* first altimeter state (per design, below)  */
+    IGI_ST_ALT1  = 16  /* second altimeter state (design A only)     */
+};
+/* Altimeter states by design. */
+#define IGI_ST_A_EPO   IGI_ST_ALT0 /* A: altimeter bias e_po          [ft] */
+#define IGI_ST_A_EHSF  IGI_ST_ALT1 /* A: altimeter scale factor e_hsf [-]  */
+#define IGI_ST_B_EBH   IGI_ST_ALT0 /* B: altimeter bias e_bh          [ft] */
+#define IGI_ST_C_ESEFF IGI_ST_ALT0 /* C: effective scale factor e_seff [-] */
+
+/* ---- Internal scaling (x_internal = IGI_SCALE_x * x_report) ------------ */
+#define IGI_WGS84_A_FT        IGI_R(20925646.325459316)  /* 6378137 m / 0.3048 */
+#define IGI_WGS84_F           IGI_R(3.3528106647474805e-3) /* 1/298.257223563 */
+#define IGI_G_UNIT_FPS2       IGI_R(32.174)  /* the g of "micro-g" (fixed) */
+#define IGI_SCALE_POS_FT_PER_RAD  IGI_WGS84_A_FT /* dlon, dlat: ft of equatorial arc */
+#define IGI_SCALE_ATT_ARCSEC_PER_RAD IGI_R(206264.80624709636)
+#define IGI_SCALE_DRIFT_MDPH_PER_RPS IGI_R(206264806.24709636) /* milli-deg/hr */
+#define IGI_SCALE_ACC_UG_PER_FPS2 IGI_R(31080.997078386274)    /* 1e6 / 32.174 */
+#define IGI_SCALE_MILLI       IGI_R(1000.0) /* e_hsf, e_seff in milli-units */
+#define IGI_SCALE_ONE         IGI_R(1.0)    /* ft, ft/s states */
+
+/* The report's initial altitude (Section 2.5); used only to derive the
+ * default initial sigmas of the B and C altimeter states [choice]. */
+#define IGI_FILTER_REF_ALT_FT IGI_R(23335.0)
+
+/* Ranges accepted for navigation inputs (IGI_ERR_RANGE outside). */
+#define IGI_FILTER_MAX_ABS_LAT_RAD   IGI_R(1.5620696805349248)   /* 89.5 deg */
+#define IGI_FILTER_MAX_ABS_ANGLE_RAD IGI_R(6.2831853071795865)   /* lon, wander */
+#define IGI_FILTER_MIN_ALT_FT        IGI_R(-5000.0)
+#define IGI_FILTER_MAX_ALT_FT        IGI_R(300000.0)
+
+/* ---- Configuration ---------------------------------------------------- */
+
+/* Measurement linearization (docs/filter.md). */
+typedef enum igi_linearization {
+    /* The report's: spherical-earth gradient with the one radius
+     * earth_radius_ft (no altitude term) about the INS-indicated position;
+     * predicted measurement h.x (Eq. 4-1).  Leaves the ~20 ft north bias of
+     * Section 4.1. */
+    IGI_LIN_LEGACY = 1,
+    /* The report's proposed fix: gradient about the best-estimate position
+     * (INS minus estimate) with the WGS-84 radii (RM+h, (RN+h) cos L); the
+     * predicted measurement is the nonlinear rho(best) - rho(INS), computed
+     * from the small position correction without differencing large numbers. */
+    IGI_LIN_BEST_ESTIMATE = 2
+} igi_linearization;
+
+/*
+ * Filter configuration, report units.  igi_filter_default_config() fills it
+ * from Table 3-1 and Section 3; every field may be overridden before init.
+ */
+typedef struct igi_filter_config {
+    igi_design design;
+    igi_linearization linearization;   /* default IGI_LIN_BEST_ESTIMATE */
+    int prr_position_terms;            /* 1 (default): range-rate gradient has the
+                                          position terms (line-of-sight and frame
+                                          rotation); 0: the report's gradient,
+                                          velocity and clock frequency only */
+    igi_real sigma0[IGI_FILTER_MAX_STATES]; /* initial 1-sigma by state index,
+                                          report units; entries >= n unused */
+
+    /* Vertical channel and earth (Tables 2-2, 2-3) */
+    igi_real k1_ps;                    /* 3.0e-2 /s    */
+    igi_real k2_ps2;                   /* 3.0e-4 /s^2  */
+    igi_real k3_ps3;                   /* 1.0e-6 /s^3  */
+    igi_real earth_radius_ft;          /* R of Table 2-3 and of the legacy gradient
+                                          (default WGS-84 a) */
+    igi_real earth_rate_rps;           /* 7.2921151467e-5 */
+    igi_real g_fps2;                   /* 32.174 (F63 = 2g/R - ...) */
+
+    /* Measurements (Section 3.5) and gate */
+    igi_real sigma_pr_ft;              /* 20    */
+    igi_real sigma_prr_fps;            /* 0.45  */
+    igi_real gate_sigma;               /* reject |residual|/sqrt(s) > gate; 0 = off
+                                          (the report had no gate); default 0 */
+
+    /* CIRIS process noise (Eqs. 3-1, 3-2, 3-7) */
+    igi_real sigma_max_rad;            /* 8.73e-4 (Eq. 3-1)                       */
+    igi_real vel_floor_fps;            /* 5e-5: (vel_floor)^2 per ...             */
+    igi_real vel_floor_period_s;       /* ... 0.2 s (Eq. 3-1, second term)        */
+    igi_real sigma_asd_rps_per_fps2;   /* 0.3 deg/hr/g in (rad/s)/(ft/s^2) (Eq. 3-2) */
+    igi_real n_abz_fps2sq_ps;          /* N_ABz (10 ug)^2/hr in (ft/s^2)^2/s (Eq. 3-7) */
+
+    /* Clock (Fig. 3-1, Eq. 3-3) and gyro random walks (Section 3.1) */
+    igi_real n_tu_ft2ps;               /* 1.0 ft^2/s                              */
+    igi_real sigma_tru_fps;            /* 10 ft/s                                 */
+    igi_real beta_tru_ps;              /* 1/7200 /s                               */
+    igi_real n_gyro_r2ps3[3];          /* x, y: (0.003 deg/hr)^2/hr, z: (0.005)^2/hr,
+                                          in (rad/s)^2/s                          */
+
+    /* Altimeter (Sections 3.2-3.4) */
+    igi_real d_alt_ft;                 /* 250 n.mi.                               */
+    igi_real sigma_alt_ft;             /* 500 ft                                  */
+    igi_real sigma_hsf;                /* 0.03                                    */
+    igi_real beta_hsf_ps;              /* 1/7200 /s                               */
+    igi_real min_alt_c_ft;             /* design C: floor on |h| in the 1/h^2 and
+                                          1/h^3 terms of Eq. 3-27 [choice] (1000 ft) */
+
+    igi_real max_dt_s;                 /* longest INS step accepted (1.0 s)       */
+} igi_filter_config;
+
+/* ---- Navigation inputs and outputs ----------------------------------- */
+
+/* A navigation state (INS-indicated, or corrected). */
+typedef struct igi_nav_state {
+    igi_real t_s;
+    igi_real lat_rad;          /* geodetic latitude (WGS-84)       */
+    igi_real lon_rad;          /* east longitude                   */
+    igi_real alt_ft;
+    igi_real v_enu_fps[3];     /* east, north, up, w.r.t. earth    */
+    igi_real wander_rad;       /* alpha: platform x from east, ccw */
+} igi_nav_state;
+
+/* One INS step: the `ins` record of the filter input stream. */
+typedef struct igi_ins_sample {
+    igi_real t_s;              /* time at the END of the step           */
+    igi_real dt_s;             /* step length, 0 < dt_s <= max_dt_s     */
+    igi_real lat_rad, lon_rad, alt_ft;  /* INS-indicated, end of step   */
+    igi_real v_enu_fps[3];              /* INS-indicated, end of step   */
+    igi_real dv_enu_fps[3];    /* specific force integrated over the step, E-N-U */
+    igi_real wander_rad;                /* end of step                  */
+} igi_ins_sample;
+
+/* Outcome of one scalar measurement. */
+typedef struct igi_meas_result {
+    igi_real predicted;        /* z_hat, the filter's prediction of z (ft or ft/s) */
+    igi_real residual;         /* z - z_hat                                        */
+    igi_real innov_var;        /* s = h P h^T + r                                  */
+    igi_real norm_innov;       /* residual / sqrt(s)                               */
+    int accepted;              /* 1: processed; 0: rejected by the gate            */
+} igi_meas_result;
+
+/* Estimate readout, report units. */
+typedef struct igi_filter_estimate {
+    igi_design design;
+    size_t n_states;
+    igi_real t_s;                              /* time of the state           */
+    igi_real x[IGI_FILTER_MAX_STATES];         /* error estimates (INS - true) */
+    igi_real sigma[IGI_FILTER_MAX_STATES];     /* 1-sigma, from U-D           */
+    igi_nav_state ins;                         /* INS-indicated               */
+    igi_nav_state corrected;                   /* INS minus estimate (position,
+                                                  velocity; wander copied)    */
+    igi_real baro_error_ft;                    /* estimated delta h_b         */
+    uint32_t n_cycles;                         /* time updates done           */
+    uint32_t n_accepted;                       /* measurements processed      */
+    uint32_t n_rejected;                       /* measurements gated out      */
+} igi_filter_estimate;
+
+/* Raw internal (scaled) quantities, for diagnostics and dynamic-range tools. */
+typedef struct igi_filter_raw {
+    size_t n_states;
+    igi_real scale[IGI_FILTER_MAX_STATES];     /* internal = scale * report   */
+    igi_real x[IGI_FILTER_MAX_STATES];         /* state, internal units       */
+    igi_real ud[IGI_UD_LEN(IGI_FILTER_MAX_STATES)]; /* packed U-D (igi/ud.h), internal */
+    igi_real q_last[IGI_FILTER_MAX_STATES];    /* diagonal Q of the last time
+                                                  update, internal units      */
+} igi_filter_raw;
+
+/* ---- The filter (caller-owned; opaque) --------------------------------- */
+typedef struct igi_filter {
+    uint32_t magic;                            /* set by init                 */
+    igi_filter_config cfg;
+    size_t n;                                  /* state count of the design   */
+    igi_real scale[IGI_FILTER_MAX_STATES];
+    igi_real x[IGI_FILTER_MAX_STATES];         /* internal units              */
+    igi_real ud[IGI_UD_LEN(IGI_FILTER_MAX_STATES)];
+    igi_real phi[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES]; /* accumulated */
+    igi_real q_last[IGI_FILTER_MAX_STATES];
+    igi_nav_state nav;                         /* latest INS-indicated state  */
+    igi_nav_state nav_x;                       /* INS state at the time of x
+                                                  (last time update or init) */
+    igi_real cyc_dt_s;                         /* accumulated since last tu   */
+    igi_real cyc_dv_e_fps, cyc_dv_n_fps;       /* integrated horizontal sp. force */
+    igi_real cyc_h0_ft;                        /* INS altitude at cycle start */
+    uint32_t n_pending;                        /* INS steps since last tu     */
+    uint32_t n_cycles, n_accepted, n_rejected;
+    /* scratch: contents meaningless between calls */
+    igi_real s_f[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES];
+    igi_real s_a[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES];
+    igi_real s_m[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES];
+    igi_ud_work work;
+} igi_filter;
+
+/* ---- Functions --------------------------------------------------------- */
+
+/*
+ * igi_filter_default_config -- fill cfg for a design with the report's
+ * values (Table 3-1, Section 3; docs/filter.md lists them).  Altimeter
+ * initial sigmas [choice, MODEL_NOTES 4]: A 500 ft and 0.03; B
+ * sqrt(500^2 + (0.03 h0)^2) ft; C sqrt(0.03^2 + (500/h0)^2), h0 =
+ * IGI_FILTER_REF_ALT_FT.
+ * Returns IGI_OK; IGI_ERR_NULL (cfg); IGI_ERR_DESIGN (unknown design, cfg
+ * unchanged).
+ */
+igi_status igi_filter_default_config(igi_design design, igi_filter_config *cfg);
+
+/*
+ * igi_filter_design_states -- number of states of a design (17, 16, 16).
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DESIGN.
+ */
+igi_status igi_filter_design_states(igi_design design, size_t *n_states);
+
+/*
+ * igi_filter_state_name -- short name of state idx of a design ("dlon",
+ * "e_po", ...), for logs and CSV headers.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DESIGN; IGI_ERR_RANGE (idx >= n).
+ */
+igi_status igi_filter_state_name(igi_design design, size_t idx, const char **name);
+
+/*
+ * igi_filter_init -- initialize f from cfg and the INS-indicated navigation
+ * state at t0: x = 0, P = diag(sigma0^2), nothing accumulated.
+ * Pre: cfg valid (finite; sigma0[0..n-1], R, g, sigma_pr, sigma_prr,
+ * d_alt, max_dt, min_alt_c > 0; gains, noises, gate >= 0); nav0 in range.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DESIGN; IGI_ERR_NONFINITE;
+ * IGI_ERR_NOT_POSITIVE (a sigma, R, g, d_alt, max_dt, min_alt_c <= 0);
+ * IGI_ERR_RANGE (negative gain/noise/gate, unknown linearization,
+ * prr_position_terms not 0/1, nav0 out of range).
+ */
+igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
+                           const igi_nav_state *nav0);
+
+/*
+ * igi_filter_ins_sample -- one INS step: build F (Table 2-2a with the
+ * MODEL_NOTES fix, Table 2-2b with the design's altimeter states, gyro
+ * columns of Table 2-2c, clock of Fig. 3-1, Eq. 3-6) from the INS state at
+ * the end of the step and the step's mean specific force dv/dt, and
+ * accumulate Phi <- (I + F dt + (F dt)^2/2) Phi, the horizontal specific-force
+ * increment, and the nav state.  The host feeds 10 Hz steps; any dt up to
+ * cfg.max_dt_s is accepted.
+ * Pre: initialized; s->t_s > time of the previous state.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized, t_s not
+ * increasing); IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (dt_s <= 0);
+ * IGI_ERR_RANGE (dt_s > max_dt_s, latitude, longitude, wander or altitude
+ * out of range).
+ */
+igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s);
+
+/*
+ * igi_filter_time_update -- propagate over everything accumulated since the
+ * last time update: x <- Phi x, U-D by Thornton with the diagonal CIRIS
+ * process noise of the cycle (docs/filter.md), then reset the accumulators.
+ * Pre: initialized, at least one INS step accumulated.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized or nothing
+ * accumulated); IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (from
+ * the kernel: breakdown, nothing changed).
+ */
+igi_status igi_filter_time_update(igi_filter *f);
+
+/*
+ * igi_filter_pseudorange -- process one pseudo-range difference z_ft
+ * (measured minus computed from the INS-indicated position; z ~ u.dr + dtu)
+ * for the satellite at sat_ecef_ft.  Gate first (igi_ud_innovation); a
+ * rejection is IGI_OK with out->accepted = 0, counted, state and U-D
+ * untouched.  Noise variance sigma_pr_ft^2.
+ * Pre: initialized; no INS step pending (call igi_filter_time_update first).
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_NONFINITE (input, or
+ * a non-finite prediction from a diverged state); IGI_ERR_GEOMETRY
+ * (zero-length line of sight); IGI_ERR_RANGE (best-estimate position beyond
+ * +-8 rad: a diverged estimate); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (kernel
+ * breakdown, nothing changed).
+ */
+igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
+                                  igi_real z_ft, igi_meas_result *out);
+
+/*
+ * igi_filter_range_rate -- process one pseudo-range-rate difference z_fps
+ * (measured minus computed from the INS-indicated position and velocity;
+ * z ~ u.dv + dtru [+ position terms]) for the satellite at sat_ecef_ft moving
+ * at sat_vel_ecef_fps (ECEF-frame velocity).  As igi_filter_pseudorange,
+ * noise variance sigma_prr_fps^2.
+ * Returns as igi_filter_pseudorange.
+ */
+igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
+                                 const igi_real sat_vel_ecef_fps[3],
+                                 igi_real z_fps, igi_meas_result *out);
+
+/*
+ * igi_filter_predict_pr / igi_filter_predict_prr -- the gradient h (report
+ * units: z change per unit of each state, n entries, h_report[i] = 0 beyond
+ * the design) and predicted measurement z_hat the next pseudo-range /
+ * range-rate update would use, without changing anything.  For tests and
+ * reference comparisons.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_NONFINITE;
+ * IGI_ERR_GEOMETRY; IGI_ERR_RANGE (as igi_filter_pseudorange).
+ */
+igi_status igi_filter_predict_pr(const igi_filter *f, const igi_real sat_ecef_ft[3],
+                                 igi_real h_report[IGI_FILTER_MAX_STATES],
+                                 igi_real *z_hat_ft);
+igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
+                                  const igi_real sat_vel_ecef_fps[3],
+                                  igi_real h_report[IGI_FILTER_MAX_STATES],
+                                  igi_real *z_hat_fps);
+
+/*
+ * igi_filter_get_estimate -- error estimates, 1-sigma of every state (from
+ * the U-D factors: P_ii = sum_j>=i U_ij^2 D_j), INS and corrected navigation
+ * state, counters; report units.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized).
+ */
+igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est);
+
+/*
+ * igi_filter_get_covariance -- form P = U D U^T in report units (n x n,
+ * row-major, leading dimension ld >= n).  The only place P is formed.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_DIMENSION (ld < n).
+ */
+igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld);
+
+/*
+ * igi_filter_get_raw -- copy the scaled state, U-D factors, scales and the
+ * last cycle's Q (internal units).
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER.
+ */
+igi_status igi_filter_get_raw(const igi_filter *f, igi_filter_raw *raw);
+
+#endif /* IGI_FILTER_H */

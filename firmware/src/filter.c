@@ -1,0 +1,734 @@
+/*
+ * filter.c -- the navigation filter's public API (igi/filter.h): default
+ * configuration, initialization, accumulation of the transition matrix
+ * between updates, Thornton time update, Bierman scalar measurement updates
+ * with the innovation gate, and the estimate readout.  The model itself is
+ * in filter_model.c, alt_*.c and gps_meas.c.
+ *
+ * Every entry point checks all of its inputs before it writes anything; the
+ * U-D kernels stage their results, so a kernel failure also leaves the
+ * filter as it was.
+ */
+#include "igi_internal.h"
+
+#define DEG_RAD       IGI_R(1.7453292519943295e-2)
+#define DEG_PER_HR    IGI_R(4.8481368110953599e-6)    /* 1 deg/hr in rad/s */
+#define FT_PER_NMI    IGI_R(6076.115)
+
+static const char *const common_names[IGI_FILTER_COMMON_STATES] = {
+    "dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
+    "dtu", "dtru", "dxf", "dyf", "dzf", "daz"
+};
+
+static int design_known(igi_design d)
+{
+    return d == IGI_DESIGN_A || d == IGI_DESIGN_B || d == IGI_DESIGN_C;
+}
+
+igi_status igi_filter_design_states(igi_design design, size_t *n_states)
+{
+    igi_real scale[IGI_FILTER_MAX_STATES];
+    size_t n = 0u;
+    igi_status st;
+
+    if (n_states == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi_model_scales(design, &n, scale);
+    if (st == IGI_OK) {
+        *n_states = n;
+    }
+    return st;
+}
+
+igi_status igi_filter_state_name(igi_design design, size_t idx, const char **name)
+{
+    igi_real scale[IGI_MAX_ALT_STATES];
+    const char *alt_names[IGI_MAX_ALT_STATES];
+    size_t n_alt = 0u;
+    igi_status st;
+
+    if (name == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi_model_alt_info(design, &n_alt, scale, alt_names);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (idx >= IGI_FILTER_COMMON_STATES + n_alt) {
+        return IGI_ERR_RANGE;
+    }
+    *name = (idx < IGI_FILTER_COMMON_STATES) ? common_names[idx]
+                                             : alt_names[idx - IGI_FILTER_COMMON_STATES];
+    return IGI_OK;
+}
+
+igi_status igi_filter_default_config(igi_design design, igi_filter_config *cfg)
+{
+    igi_filter_config c;
+    size_t i;
+
+    if (cfg == NULL) {
+        return IGI_ERR_NULL;
+    }
+    if (!design_known(design)) {
+        return IGI_ERR_DESIGN;
+    }
+    c.design = design;
+    c.linearization = IGI_LIN_BEST_ESTIMATE;
+    c.prr_position_terms = 1;
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        c.sigma0[i] = IGI_R(1.0);
+    }
+    /* Table 3-1 */
+    c.sigma0[IGI_ST_DLON] = IGI_R(3.94e-4);
+    c.sigma0[IGI_ST_DLAT] = IGI_R(2.905e-4);
+    c.sigma0[IGI_ST_DH] = IGI_R(1500.0);
+    c.sigma0[IGI_ST_DVE] = IGI_R(5.0);
+    c.sigma0[IGI_ST_DVN] = IGI_R(5.0);
+    c.sigma0[IGI_ST_DVZ] = IGI_R(1.0);
+    c.sigma0[IGI_ST_EPS_E] = IGI_R(2.91e-4);
+    c.sigma0[IGI_ST_EPS_N] = IGI_R(2.91e-4);
+    c.sigma0[IGI_ST_EPS_Z] = IGI_R(5.0e-4);
+    c.sigma0[IGI_ST_TU] = IGI_R(1000.0);
+    c.sigma0[IGI_ST_TRU] = IGI_R(10.0);
+    c.sigma0[IGI_ST_DXF] = IGI_R(1.4554e-8);
+    c.sigma0[IGI_ST_DYF] = IGI_R(1.4554e-8);
+    c.sigma0[IGI_ST_DZF] = IGI_R(2.42e-8);
+    c.sigma0[IGI_ST_DAZ] = IGI_R(9.1793e-3);
+    /* Section 2.2, Table 2-3 */
+    c.k1_ps = IGI_R(3.0e-2);
+    c.k2_ps2 = IGI_R(3.0e-4);
+    c.k3_ps3 = IGI_R(1.0e-6);
+    c.earth_radius_ft = IGI_WGS84_A_FT;
+    c.earth_rate_rps = IGI_R(7.2921151467e-5);
+    c.g_fps2 = IGI_R(32.174);
+    /* Section 3.5 */
+    c.sigma_pr_ft = IGI_R(20.0);
+    c.sigma_prr_fps = IGI_R(0.45);
+    c.gate_sigma = IGI_R(0.0);
+    /* Section 3.1 */
+    c.sigma_max_rad = IGI_R(8.73e-4);
+    c.vel_floor_fps = IGI_R(5.0e-5);
+    c.vel_floor_period_s = IGI_R(0.2);
+    c.sigma_asd_rps_per_fps2 = IGI_R(0.3) * DEG_PER_HR / IGI_G_UNIT_FPS2;
+    c.n_abz_fps2sq_ps = (IGI_R(10.0e-6) * IGI_G_UNIT_FPS2) * (IGI_R(10.0e-6) * IGI_G_UNIT_FPS2)
+                        / IGI_R(3600.0);
+    c.n_tu_ft2ps = IGI_R(1.0);
+    c.sigma_tru_fps = IGI_R(10.0);
+    c.beta_tru_ps = IGI_R(1.0) / IGI_R(7200.0);
+    c.n_gyro_r2ps3[0] = (IGI_R(0.003) * DEG_PER_HR) * (IGI_R(0.003) * DEG_PER_HR) / IGI_R(3600.0);
+    c.n_gyro_r2ps3[1] = c.n_gyro_r2ps3[0];
+    c.n_gyro_r2ps3[2] = (IGI_R(0.005) * DEG_PER_HR) * (IGI_R(0.005) * DEG_PER_HR) / IGI_R(3600.0);
+    /* Sections 3.2-3.4 */
+    c.d_alt_ft = IGI_R(250.0) * FT_PER_NMI;
+    c.sigma_alt_ft = IGI_R(500.0);
+    c.sigma_hsf = IGI_R(0.03);
+    c.beta_hsf_ps = IGI_R(1.0) / IGI_R(7200.0);
+    c.min_alt_c_ft = IGI_R(1000.0);
+    c.max_dt_s = IGI_R(1.0);
+
+    switch (design) {
+    case IGI_DESIGN_A: (void)igi_alt_a_defaults(&c); break;
+    case IGI_DESIGN_B: (void)igi_alt_b_defaults(&c); break;
+    case IGI_DESIGN_C: (void)igi_alt_c_defaults(&c); break;
+    }
+    *cfg = c;
+    return IGI_OK;
+}
+
+/* ---- validation --------------------------------------------------------- */
+
+static int all_finite(const igi_real *v, size_t n)
+{
+    size_t i;
+    for (i = 0u; i < n; ++i) {
+        if (!IGI_ISFINITE(v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static igi_status check_position(igi_real lat, igi_real lon, igi_real alt, igi_real wander)
+{
+    if (IGI_FABS(lat) > IGI_FILTER_MAX_ABS_LAT_RAD
+        || IGI_FABS(lon) > IGI_FILTER_MAX_ABS_ANGLE_RAD
+        || IGI_FABS(wander) > IGI_FILTER_MAX_ABS_ANGLE_RAD
+        || alt < IGI_FILTER_MIN_ALT_FT || alt > IGI_FILTER_MAX_ALT_FT) {
+        return IGI_ERR_RANGE;
+    }
+    return IGI_OK;
+}
+
+static igi_status check_nav(const igi_nav_state *nav)
+{
+    igi_real v[8];
+    v[0] = nav->t_s;
+    v[1] = nav->lat_rad;
+    v[2] = nav->lon_rad;
+    v[3] = nav->alt_ft;
+    v[4] = nav->v_enu_fps[0];
+    v[5] = nav->v_enu_fps[1];
+    v[6] = nav->v_enu_fps[2];
+    v[7] = nav->wander_rad;
+    if (!all_finite(v, 8u)) {
+        return IGI_ERR_NONFINITE;
+    }
+    return check_position(nav->lat_rad, nav->lon_rad, nav->alt_ft, nav->wander_rad);
+}
+
+static igi_status check_config(const igi_filter_config *c, size_t *n_out)
+{
+    igi_real scale[IGI_FILTER_MAX_STATES];
+    size_t n = 0u, i;
+    igi_status st;
+    /* must be > 0 */
+    const igi_real pos[] = {
+        c->earth_radius_ft, c->g_fps2, c->sigma_pr_ft, c->sigma_prr_fps,
+        c->vel_floor_period_s, c->d_alt_ft, c->min_alt_c_ft, c->max_dt_s
+    };
+    /* must be >= 0 */
+    const igi_real nonneg[] = {
+        c->k1_ps, c->k2_ps2, c->k3_ps3, c->earth_rate_rps, c->gate_sigma,
+        c->sigma_max_rad, c->vel_floor_fps, c->sigma_asd_rps_per_fps2,
+        c->n_abz_fps2sq_ps, c->n_tu_ft2ps, c->sigma_tru_fps, c->beta_tru_ps,
+        c->n_gyro_r2ps3[0], c->n_gyro_r2ps3[1], c->n_gyro_r2ps3[2],
+        c->sigma_alt_ft, c->sigma_hsf, c->beta_hsf_ps
+    };
+    const size_t n_pos = sizeof pos / sizeof pos[0];
+    const size_t n_nonneg = sizeof nonneg / sizeof nonneg[0];
+
+    st = igi_model_scales(c->design, &n, scale);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (!all_finite(c->sigma0, n) || !all_finite(pos, n_pos)
+        || !all_finite(nonneg, n_nonneg)) {
+        return IGI_ERR_NONFINITE;
+    }
+    for (i = 0u; i < n; ++i) {
+        if (!(c->sigma0[i] > IGI_R(0.0))) {
+            return IGI_ERR_NOT_POSITIVE;
+        }
+    }
+    for (i = 0u; i < n_pos; ++i) {
+        if (!(pos[i] > IGI_R(0.0))) {
+            return IGI_ERR_NOT_POSITIVE;
+        }
+    }
+    for (i = 0u; i < n_nonneg; ++i) {
+        if (nonneg[i] < IGI_R(0.0)) {
+            return IGI_ERR_RANGE;
+        }
+    }
+    if ((c->linearization != IGI_LIN_LEGACY && c->linearization != IGI_LIN_BEST_ESTIMATE)
+        || (c->prr_position_terms != 0 && c->prr_position_terms != 1)) {
+        return IGI_ERR_RANGE;
+    }
+    *n_out = n;
+    return IGI_OK;
+}
+
+static void phi_identity(igi_filter *f)
+{
+    size_t i, j;
+    for (i = 0u; i < IGI_NS; ++i) {
+        for (j = 0u; j < IGI_NS; ++j) {
+            f->phi[i][j] = (i == j) ? IGI_R(1.0) : IGI_R(0.0);
+        }
+    }
+}
+
+static void cycle_reset(igi_filter *f)
+{
+    phi_identity(f);
+    f->cyc_dt_s = IGI_R(0.0);
+    f->cyc_dv_e_fps = IGI_R(0.0);
+    f->cyc_dv_n_fps = IGI_R(0.0);
+    f->cyc_h0_ft = f->nav.alt_ft;
+    f->n_pending = 0u;
+}
+
+/* ---- init ----------------------------------------------------------------- */
+
+igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
+                           const igi_nav_state *nav0)
+{
+    size_t n = 0u, i;
+    igi_status st;
+
+    if (f == NULL || cfg == NULL || nav0 == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = check_config(cfg, &n);
+    if (st == IGI_OK) {
+        st = check_nav(nav0);
+    }
+    if (st != IGI_OK) {
+        return st;
+    }
+    f->cfg = *cfg;
+    (void)igi_model_scales(cfg->design, &f->n, f->scale);
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        f->x[i] = IGI_R(0.0);
+        f->q_last[i] = IGI_R(0.0);
+    }
+    for (i = 0u; i < IGI_UD_LEN(IGI_FILTER_MAX_STATES); ++i) {
+        f->ud[i] = IGI_R(0.0);
+    }
+    for (i = 0u; i < n; ++i) {
+        igi_real s = cfg->sigma0[i] * f->scale[i];
+        f->ud[IGI_UD_IDX(i, i)] = s * s;   /* U = I, D = diag(sigma0^2) */
+    }
+    f->nav = *nav0;
+    f->nav_x = *nav0;
+    cycle_reset(f);
+    f->n_cycles = 0u;
+    f->n_accepted = 0u;
+    f->n_rejected = 0u;
+    f->magic = IGI_FILTER_MAGIC;
+    return IGI_OK;
+}
+
+/* ---- accumulation ------------------------------------------------------- */
+
+igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
+{
+    igi_real vals[12], fsp[3], dt;
+    size_t n, i, j, k;
+    igi_status st;
+
+    if (f == NULL || s == NULL) {
+        return IGI_ERR_NULL;
+    }
+    if (f->magic != IGI_FILTER_MAGIC) {
+        return IGI_ERR_ORDER;
+    }
+    vals[0] = s->t_s;
+    vals[1] = s->dt_s;
+    vals[2] = s->lat_rad;
+    vals[3] = s->lon_rad;
+    vals[4] = s->alt_ft;
+    vals[5] = s->v_enu_fps[0];
+    vals[6] = s->v_enu_fps[1];
+    vals[7] = s->v_enu_fps[2];
+    vals[8] = s->dv_enu_fps[0];
+    vals[9] = s->dv_enu_fps[1];
+    vals[10] = s->dv_enu_fps[2];
+    vals[11] = s->wander_rad;
+    if (!all_finite(vals, 12u)) {
+        return IGI_ERR_NONFINITE;
+    }
+    if (!(s->dt_s > IGI_R(0.0))) {
+        return IGI_ERR_NOT_POSITIVE;
+    }
+    if (s->dt_s > f->cfg.max_dt_s) {
+        return IGI_ERR_RANGE;
+    }
+    st = check_position(s->lat_rad, s->lon_rad, s->alt_ft, s->wander_rad);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (!(s->t_s > f->nav.t_s)) {
+        return IGI_ERR_ORDER;
+    }
+
+    dt = s->dt_s;
+    n = f->n;
+    for (k = 0u; k < 3u; ++k) {
+        fsp[k] = s->dv_enu_fps[k] / dt;    /* mean specific force of the step */
+    }
+    st = igi_model_build_f(&f->cfg, n, f->scale, s->lat_rad, s->alt_ft,
+                           s->v_enu_fps, fsp, s->wander_rad, f->s_f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    /* A = F dt + (F dt)^2 / 2, skipping the zeros of the sparse F */
+    for (i = 0u; i < n; ++i) {
+        for (j = 0u; j < n; ++j) {
+            f->s_f[i][j] *= dt;
+        }
+    }
+    for (i = 0u; i < n; ++i) {
+        for (j = 0u; j < n; ++j) {
+            f->s_a[i][j] = f->s_f[i][j];
+        }
+        for (k = 0u; k < n; ++k) {
+            igi_real fik = IGI_R(0.5) * f->s_f[i][k];
+            if (fik != IGI_R(0.0)) {
+                for (j = 0u; j < n; ++j) {
+                    f->s_a[i][j] += fik * f->s_f[k][j];
+                }
+            }
+        }
+    }
+    /* Phi <- Phi + A Phi */
+    for (i = 0u; i < n; ++i) {
+        for (j = 0u; j < n; ++j) {
+            f->s_m[i][j] = f->phi[i][j];
+        }
+        for (k = 0u; k < n; ++k) {
+            igi_real aik = f->s_a[i][k];
+            if (aik != IGI_R(0.0)) {
+                for (j = 0u; j < n; ++j) {
+                    f->s_m[i][j] += aik * f->phi[k][j];
+                }
+            }
+        }
+    }
+    for (i = 0u; i < n; ++i) {
+        for (j = 0u; j < n; ++j) {
+            f->phi[i][j] = f->s_m[i][j];
+        }
+    }
+
+    f->cyc_dt_s += dt;
+    f->cyc_dv_e_fps += s->dv_enu_fps[0];
+    f->cyc_dv_n_fps += s->dv_enu_fps[1];
+    f->n_pending += 1u;
+    f->nav.t_s = s->t_s;
+    f->nav.lat_rad = s->lat_rad;
+    f->nav.lon_rad = s->lon_rad;
+    f->nav.alt_ft = s->alt_ft;
+    for (k = 0u; k < 3u; ++k) {
+        f->nav.v_enu_fps[k] = s->v_enu_fps[k];
+    }
+    f->nav.wander_rad = s->wander_rad;
+    return IGI_OK;
+}
+
+/* ---- time update ---------------------------------------------------------- */
+
+igi_status igi_filter_time_update(igi_filter *f)
+{
+    igi_real q_s[IGI_FILTER_MAX_STATES], qsel[IGI_FILTER_MAX_STATES];
+    igi_real x_new[IGI_FILTER_MAX_STATES];
+    igi_cycle c;
+    const igi_real *v;
+    size_t n, i, j, p;
+    igi_status st;
+
+    if (f == NULL) {
+        return IGI_ERR_NULL;
+    }
+    if (f->magic != IGI_FILTER_MAGIC || f->n_pending == 0u) {
+        return IGI_ERR_ORDER;
+    }
+    n = f->n;
+    v = f->nav.v_enu_fps;
+    c.dt_s = f->cyc_dt_s;
+    c.speed_fps = IGI_SQRT(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    c.dvh_fps = IGI_SQRT(f->cyc_dv_e_fps * f->cyc_dv_e_fps
+                         + f->cyc_dv_n_fps * f->cyc_dv_n_fps);
+    c.alt_ft = f->nav.alt_ft;
+    c.dalt_ft = f->nav.alt_ft - f->cyc_h0_ft;
+    st = igi_model_q(&f->cfg, n, f->scale, &c, q_s);
+    if (st != IGI_OK) {
+        return st;
+    }
+
+    for (i = 0u; i < n; ++i) {
+        igi_real acc = IGI_R(0.0);
+        for (j = 0u; j < n; ++j) {
+            acc += f->phi[i][j] * f->x[j];
+        }
+        x_new[i] = acc;
+    }
+    /* G selects the states with non-zero noise (positions have none) */
+    p = 0u;
+    for (i = 0u; i < n; ++i) {
+        for (j = 0u; j < n; ++j) {
+            f->s_a[i][j] = IGI_R(0.0);
+        }
+    }
+    for (i = 0u; i < n; ++i) {
+        if (q_s[i] > IGI_R(0.0)) {
+            f->s_a[i][p] = IGI_R(1.0);
+            qsel[p] = q_s[i];
+            ++p;
+        }
+    }
+    st = igi_ud_thornton(n, f->ud, &f->phi[0][0], IGI_NS,
+                         p, (p > 0u) ? &f->s_a[0][0] : NULL, IGI_NS, qsel, &f->work);
+    if (st != IGI_OK) {
+        return st;
+    }
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        f->x[i] = (i < n) ? x_new[i] : IGI_R(0.0);
+        f->q_last[i] = q_s[i];
+    }
+    f->nav_x = f->nav;
+    cycle_reset(f);
+    f->n_cycles += 1u;
+    return IGI_OK;
+}
+
+/* ---- measurement updates -------------------------------------------------- */
+
+static igi_status meas_ready(const igi_filter *f)
+{
+    if (f->magic != IGI_FILTER_MAGIC || f->n_pending != 0u) {
+        return IGI_ERR_ORDER;
+    }
+    return IGI_OK;
+}
+
+/* Gate, then Bierman; out written only on success. */
+static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
+                               igi_real z_hat, igi_real z, igi_real sigma,
+                               igi_meas_result *out)
+{
+    igi_real dx[IGI_FILTER_MAX_STATES];
+    igi_real r = sigma * sigma, s = IGI_R(0.0), nu, residual = z - z_hat;
+    size_t i;
+    igi_status st;
+
+    if (!IGI_ISFINITE(residual) || !IGI_ISFINITE(z_hat)) {
+        return IGI_ERR_NONFINITE;
+    }
+    st = igi_ud_innovation(f->n, f->ud, h_s, r, &f->work, &s);
+    if (st != IGI_OK) {
+        return st;
+    }
+    nu = residual / IGI_SQRT(s);
+    if (f->cfg.gate_sigma > IGI_R(0.0) && !(IGI_FABS(nu) <= f->cfg.gate_sigma)) {
+        f->n_rejected += 1u;   /* a normal outcome: state and U-D untouched */
+        out->predicted = z_hat;
+        out->residual = residual;
+        out->innov_var = s;
+        out->norm_innov = nu;
+        out->accepted = 0;
+        return IGI_OK;
+    }
+    st = igi_ud_bierman(f->n, f->ud, h_s, residual, r, &f->work, dx, NULL, NULL);
+    if (st != IGI_OK) {
+        return st;
+    }
+    for (i = 0u; i < f->n; ++i) {
+        f->x[i] += dx[i];
+    }
+    f->n_accepted += 1u;
+    out->predicted = z_hat;
+    out->residual = residual;
+    out->innov_var = s;
+    out->norm_innov = nu;
+    out->accepted = 1;
+    return IGI_OK;
+}
+
+igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
+                                  igi_real z_ft, igi_meas_result *out)
+{
+    igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
+    igi_status st;
+
+    if (f == NULL || sat_ecef_ft == NULL || out == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = meas_ready(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (!all_finite(sat_ecef_ft, 3u) || !IGI_ISFINITE(z_ft)) {
+        return IGI_ERR_NONFINITE;
+    }
+    st = igi_meas_pr(f, sat_ecef_ft, h_s, &z_hat);
+    if (st != IGI_OK) {
+        return st;
+    }
+    return meas_process(f, h_s, z_hat, z_ft, f->cfg.sigma_pr_ft, out);
+}
+
+igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
+                                 const igi_real sat_vel_ecef_fps[3],
+                                 igi_real z_fps, igi_meas_result *out)
+{
+    igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
+    igi_status st;
+
+    if (f == NULL || sat_ecef_ft == NULL || sat_vel_ecef_fps == NULL || out == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = meas_ready(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (!all_finite(sat_ecef_ft, 3u) || !all_finite(sat_vel_ecef_fps, 3u)
+        || !IGI_ISFINITE(z_fps)) {
+        return IGI_ERR_NONFINITE;
+    }
+    st = igi_meas_prr(f, sat_ecef_ft, sat_vel_ecef_fps, h_s, &z_hat);
+    if (st != IGI_OK) {
+        return st;
+    }
+    return meas_process(f, h_s, z_hat, z_fps, f->cfg.sigma_prr_fps, out);
+}
+
+static void h_to_report(const igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
+                        igi_real h_report[IGI_FILTER_MAX_STATES])
+{
+    size_t i;
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        h_report[i] = (i < f->n) ? h_s[i] * f->scale[i] : IGI_R(0.0);
+    }
+}
+
+igi_status igi_filter_predict_pr(const igi_filter *f, const igi_real sat_ecef_ft[3],
+                                 igi_real h_report[IGI_FILTER_MAX_STATES],
+                                 igi_real *z_hat_ft)
+{
+    igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
+    igi_status st;
+
+    if (f == NULL || sat_ecef_ft == NULL || h_report == NULL || z_hat_ft == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = meas_ready(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (!all_finite(sat_ecef_ft, 3u)) {
+        return IGI_ERR_NONFINITE;
+    }
+    st = igi_meas_pr(f, sat_ecef_ft, h_s, &z_hat);
+    if (st != IGI_OK) {
+        return st;
+    }
+    h_to_report(f, h_s, h_report);
+    *z_hat_ft = z_hat;
+    return IGI_OK;
+}
+
+igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
+                                  const igi_real sat_vel_ecef_fps[3],
+                                  igi_real h_report[IGI_FILTER_MAX_STATES],
+                                  igi_real *z_hat_fps)
+{
+    igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
+    igi_status st;
+
+    if (f == NULL || sat_ecef_ft == NULL || sat_vel_ecef_fps == NULL
+        || h_report == NULL || z_hat_fps == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = meas_ready(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (!all_finite(sat_ecef_ft, 3u) || !all_finite(sat_vel_ecef_fps, 3u)) {
+        return IGI_ERR_NONFINITE;
+    }
+    st = igi_meas_prr(f, sat_ecef_ft, sat_vel_ecef_fps, h_s, &z_hat);
+    if (st != IGI_OK) {
+        return st;
+    }
+    h_to_report(f, h_s, h_report);
+    *z_hat_fps = z_hat;
+    return IGI_OK;
+}
+
+/* ---- readout -------------------------------------------------------------- */
+
+igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est)
+{
+    igi_filter_estimate e;
+    igi_alt_terms alt;
+    const igi_real *v;
+    size_t i, j, k;
+    igi_status st;
+
+    if (f == NULL || est == NULL) {
+        return IGI_ERR_NULL;
+    }
+    if (f->magic != IGI_FILTER_MAGIC) {
+        return IGI_ERR_ORDER;
+    }
+    e.design = f->cfg.design;
+    e.n_states = f->n;
+    e.t_s = f->nav_x.t_s;
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        e.x[i] = IGI_R(0.0);
+        e.sigma[i] = IGI_R(0.0);
+    }
+    for (i = 0u; i < f->n; ++i) {
+        igi_real p_ii = f->ud[IGI_UD_IDX(i, i)];
+        for (j = i + 1u; j < f->n; ++j) {
+            igi_real u = f->ud[IGI_UD_IDX(i, j)];
+            p_ii += u * u * f->ud[IGI_UD_IDX(j, j)];
+        }
+        e.x[i] = f->x[i] / f->scale[i];
+        e.sigma[i] = IGI_SQRT(p_ii) / f->scale[i];
+    }
+    e.ins = f->nav_x;
+    e.corrected = f->nav_x;
+    e.corrected.lat_rad = f->nav_x.lat_rad - e.x[IGI_ST_DLAT];
+    e.corrected.lon_rad = f->nav_x.lon_rad - e.x[IGI_ST_DLON];
+    e.corrected.alt_ft = f->nav_x.alt_ft - e.x[IGI_ST_DH];
+    for (k = 0u; k < 3u; ++k) {
+        e.corrected.v_enu_fps[k] = f->nav_x.v_enu_fps[k] - e.x[IGI_ST_DVE + k];
+    }
+    v = f->nav_x.v_enu_fps;
+    st = igi_model_alt_terms(&f->cfg, f->nav_x.alt_ft,
+                             IGI_SQRT(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), &alt);
+    if (st != IGI_OK) {
+        return st;
+    }
+    e.baro_error_ft = IGI_R(0.0);
+    for (k = 0u; k < alt.n_alt; ++k) {
+        e.baro_error_ft += alt.dhb[k] * e.x[IGI_FILTER_COMMON_STATES + k];
+    }
+    e.n_cycles = f->n_cycles;
+    e.n_accepted = f->n_accepted;
+    e.n_rejected = f->n_rejected;
+    *est = e;
+    return IGI_OK;
+}
+
+igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld)
+{
+    size_t i, j;
+    igi_status st;
+
+    if (f == NULL || p == NULL) {
+        return IGI_ERR_NULL;
+    }
+    if (f->magic != IGI_FILTER_MAGIC) {
+        return IGI_ERR_ORDER;
+    }
+    if (ld < f->n) {
+        return IGI_ERR_DIMENSION;
+    }
+    st = igi_ud_to_cov(f->n, f->ud, p, ld);
+    if (st != IGI_OK) {
+        return st;
+    }
+    for (i = 0u; i < f->n; ++i) {
+        for (j = 0u; j < f->n; ++j) {
+            p[i * ld + j] /= f->scale[i] * f->scale[j];
+        }
+    }
+    return IGI_OK;
+}
+
+igi_status igi_filter_get_raw(const igi_filter *f, igi_filter_raw *raw)
+{
+    size_t i;
+
+    if (f == NULL || raw == NULL) {
+        return IGI_ERR_NULL;
+    }
+    if (f->magic != IGI_FILTER_MAGIC) {
+        return IGI_ERR_ORDER;
+    }
+    raw->n_states = f->n;
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        raw->scale[i] = f->scale[i];
+        raw->x[i] = f->x[i];
+        raw->q_last[i] = f->q_last[i];
+    }
+    for (i = 0u; i < IGI_UD_LEN(IGI_FILTER_MAX_STATES); ++i) {
+        raw->ud[i] = f->ud[i];
+    }
+    return IGI_OK;
+}

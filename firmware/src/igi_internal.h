@@ -1,0 +1,123 @@
+/*
+ * igi_internal.h -- declarations shared by the filter's source files
+ * (filter.c, filter_model.c, alt_*.c, gps_meas.c, nav_trig.c).  Not public.
+ */
+#ifndef IGI_INTERNAL_H
+#define IGI_INTERNAL_H
+
+#include "igi/filter.h"
+
+#define IGI_FILTER_MAGIC 0x49474946u /* "IGIF" */
+#define IGI_NS IGI_FILTER_MAX_STATES  /* leading dimension of the matrices */
+#define IGI_MAX_ALT_STATES 2
+/* Position of an altimeter state within the igi_alt_* arrays. */
+#define IGI_ALT_IDX(state) ((size_t)(state) - (size_t)IGI_ST_ALT0)
+
+/* ---- nav_trig.c: polynomial trig, identical on host and target -------- */
+
+/* Largest |x| igi_trig_sincos accepts (covers latitude, longitude, wander). */
+#define IGI_TRIG_MAX_ARG IGI_R(8.0)
+
+/*
+ * igi_trig_sincos -- sin and cos of x (rad) from IEEE +,-,*,/ only (Cody-Waite
+ * reduction by pi/2, Taylor polynomials on [-pi/4, pi/4]).
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_NONFINITE; IGI_ERR_RANGE (|x| > 8).
+ */
+igi_status igi_trig_sincos(igi_real x_rad, igi_real *sin_x, igi_real *cos_x);
+
+/* ---- altimeter designs (alt_a.c, alt_b.c, alt_c.c) --------------------- */
+
+/* One filter cycle's CIRIS inputs (accumulated by filter.c). */
+typedef struct igi_cycle {
+    igi_real dt_s;        /* cycle length                                   */
+    igi_real speed_fps;   /* |v| of the INS at the end of the cycle         */
+    igi_real dvh_fps;     /* |(sum dv_e, sum dv_n)| over the cycle          */
+    igi_real alt_ft;      /* INS altitude at the end of the cycle           */
+    igi_real dalt_ft;     /* INS altitude change over the cycle             */
+} igi_cycle;
+
+/* The altimeter states' entries of F, at one nav state (report units). */
+typedef struct igi_alt_terms {
+    size_t n_alt;                       /* 2 (A) or 1 (B, C)                 */
+    igi_real dhb[IGI_MAX_ALT_STATES];   /* d(delta h_b)/d(state), ft per unit */
+    igi_real self[IGI_MAX_ALT_STATES];  /* d(state')/d(state), 1/s           */
+} igi_alt_terms;
+
+/* Per design: altimeter state count, scales and names, default initial
+ * sigmas, F terms at altitude alt_ft and speed speed_fps, cycle Q (report
+ * units).  All return IGI_OK (inputs validated by the caller). */
+igi_status igi_alt_a_info(size_t *n_alt, igi_real scale[IGI_MAX_ALT_STATES],
+                          const char *name[IGI_MAX_ALT_STATES]);
+igi_status igi_alt_a_defaults(igi_filter_config *cfg);
+igi_status igi_alt_a_terms(const igi_filter_config *cfg, igi_real alt_ft,
+                           igi_real speed_fps, igi_alt_terms *t);
+igi_status igi_alt_a_q(const igi_filter_config *cfg, const igi_cycle *c,
+                       igi_real q[IGI_MAX_ALT_STATES]);
+
+igi_status igi_alt_b_info(size_t *n_alt, igi_real scale[IGI_MAX_ALT_STATES],
+                          const char *name[IGI_MAX_ALT_STATES]);
+igi_status igi_alt_b_defaults(igi_filter_config *cfg);
+igi_status igi_alt_b_terms(const igi_filter_config *cfg, igi_real alt_ft,
+                           igi_real speed_fps, igi_alt_terms *t);
+igi_status igi_alt_b_q(const igi_filter_config *cfg, const igi_cycle *c,
+                       igi_real q[IGI_MAX_ALT_STATES]);
+
+igi_status igi_alt_c_info(size_t *n_alt, igi_real scale[IGI_MAX_ALT_STATES],
+                          const char *name[IGI_MAX_ALT_STATES]);
+igi_status igi_alt_c_defaults(igi_filter_config *cfg);
+igi_status igi_alt_c_terms(const igi_filter_config *cfg, igi_real alt_ft,
+                           igi_real speed_fps, igi_alt_terms *t);
+igi_status igi_alt_c_q(const igi_filter_config *cfg, const igi_cycle *c,
+                       igi_real q[IGI_MAX_ALT_STATES]);
+
+/* ---- filter_model.c: common model, dispatch to the design -------------- */
+
+/* Altimeter info/terms/Q of cfg->design (IGI_ERR_DESIGN if unknown). */
+igi_status igi_model_alt_info(igi_design design, size_t *n_alt,
+                              igi_real scale[IGI_MAX_ALT_STATES],
+                              const char *name[IGI_MAX_ALT_STATES]);
+igi_status igi_model_alt_terms(const igi_filter_config *cfg, igi_real alt_ft,
+                               igi_real speed_fps, igi_alt_terms *t);
+
+/* Internal scale of every state of a design (x_internal = scale x_report). */
+igi_status igi_model_scales(igi_design design, size_t *n,
+                            igi_real scale[IGI_FILTER_MAX_STATES]);
+
+/*
+ * igi_model_build_f -- F in internal units (S F S^-1), n x n in f_s (leading
+ * dimension IGI_NS, entries beyond n untouched), from the INS state (lat, alt,
+ * v_enu, wander) and the mean specific force fsp_enu (ft/s^2) of the step.
+ */
+igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
+                             const igi_real scale[IGI_FILTER_MAX_STATES],
+                             igi_real lat_rad, igi_real alt_ft,
+                             const igi_real v_enu_fps[3],
+                             const igi_real fsp_enu_fps2[3],
+                             igi_real wander_rad,
+                             igi_real f_s[IGI_NS][IGI_NS]);
+
+/*
+ * igi_model_q -- diagonal process noise of one cycle (Eqs. 3-1, 3-2, 3-3,
+ * 3-7, gyro random walks, the design's altimeter Q), internal units.
+ */
+igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
+                       const igi_real scale[IGI_FILTER_MAX_STATES],
+                       const igi_cycle *c, igi_real q_s[IGI_FILTER_MAX_STATES]);
+
+/* ---- gps_meas.c: measurement gradients and predictions ----------------- */
+
+/*
+ * igi_meas_pr / igi_meas_prr -- gradient in internal units (h_s[i] per
+ * internal unit of state i, zero beyond n) and predicted measurement for the
+ * filter's state, linearization mode and INS state nav_x.
+ * Returns IGI_OK; IGI_ERR_GEOMETRY (zero line of sight); IGI_ERR_RANGE
+ * (best-estimate position outside the trig range).  Pointers and finiteness
+ * are checked by the caller.
+ */
+igi_status igi_meas_pr(const igi_filter *f, const igi_real sat_ecef_ft[3],
+                       igi_real h_s[IGI_FILTER_MAX_STATES], igi_real *z_hat);
+igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
+                        const igi_real sat_vel_ecef_fps[3],
+                        igi_real h_s[IGI_FILTER_MAX_STATES], igi_real *z_hat);
+
+#endif /* IGI_INTERNAL_H */

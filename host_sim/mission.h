@@ -1,0 +1,64 @@
+/*
+ * mission.h -- one run of the simulator: the true flight path drives the
+ * 54-state truth model; the INS-indicated navigation state (truth + INS
+ * errors) and the GPS measurement differences feed zero or more filter
+ * designs (A, B, C) on the same truth realization; the outputs of
+ * docs/results.md are written all-or-nothing under the output directory.
+ *
+ * Return codes: MIS_OK 0; MIS_ERR_SCENARIO -1 (the scenario cannot be flown:
+ * e.g. fewer than four satellites visible at the start; message formatted
+ * by scenario_format_error, exit status 2); MIS_ERR_RUN -2 (a module failed
+ * during the run, or an output could not be written; exit status 1).
+ * On any error nothing is written under out_dir (nor to the dump files).
+ */
+#ifndef IGI_SIM_MISSION_H
+#define IGI_SIM_MISSION_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "scenario.h"
+
+#define MIS_OK 0
+#define MIS_ERR_SCENARIO (-1)
+#define MIS_ERR_RUN (-2)
+
+/* Designs a run may drive; MIS_DESIGN_NONE is the INS alone (always run). */
+enum mission_design { MIS_DESIGN_A = 0, MIS_DESIGN_B, MIS_DESIGN_C, MIS_N_DESIGNS };
+
+typedef struct mission_opts {
+    int run_design[MIS_N_DESIGNS];  /* 1: run this filter design */
+    int has_seed;                   /* 1: seed overrides the scenario's */
+    uint64_t seed;
+    int has_linearization;          /* 1: overrides the scenario's */
+    sim_linearization linearization;
+    int has_gate;                   /* 1: overrides the scenario's gate */
+    double gate_sigma;              /* 0 = off */
+    const char *out_dir;            /* NULL: compute only, write nothing (bench) */
+    const char *dump_inputs_path;   /* NULL: no filter input stream */
+    const char *dump_truth_path;    /* NULL: no 54-state history */
+    int quiet;                      /* 0: progress on stderr */
+} mission_opts;
+
+/* Figures of one run (also written to summary.json), for the bench and
+ * tests that call mission_run directly. */
+typedef struct mission_result {
+    double dh0_ft, da0_fps2;                 /* truth at t = 0 (Eqs. 2-17, 2-18) */
+    double none_jam_peak_abs_dh_ft, none_jam_peak_abs_dvz_fps;
+    double jam_peak_abs_dh_ft[MIS_N_DESIGNS];
+    double jam_peak_abs_dvz_fps[MIS_N_DESIGNS];
+    double prejam_mean_north_ft[MIS_N_DESIGNS];
+    long rejected[MIS_N_DESIGNS];
+    size_t n_cycles;                         /* 5-s filter cycles flown */
+    size_t n_samples;                        /* trajectory samples */
+} mission_result;
+
+/* Options with every design off, nothing overridden, no outputs. */
+void mission_default_opts(mission_opts *o);
+
+/* Fly the scenario.  result may be NULL.  err receives a one-line message
+ * on failure.  Returns MIS_OK, MIS_ERR_SCENARIO or MIS_ERR_RUN. */
+int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *result,
+                char *err, size_t errlen);
+
+#endif /* IGI_SIM_MISSION_H */

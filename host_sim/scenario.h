@@ -1,0 +1,212 @@
+/*
+ * scenario.h -- one mission of the truth simulator, read from a YAML file.
+ *
+ * scenario_load() parses the file with libyaml (document API), checks every
+ * field and converts the file's human units (deg, arc sec, deg/hr, micro-g,
+ * ppm, n.mi.) into the report's units (rad, rad/s, ft/s^2, ft, ...).  The
+ * format is documented in docs/scenario.md; tools/scenario.py reads the same
+ * file in Python with the same checks.
+ *
+ * Errors are reported as "FILE:LINE: field 'a.b': what is wrong" and leave
+ * the output struct untouched.  The check "an epoch with fewer than four
+ * satellites visible" needs the constellation and the trajectory, so it is
+ * the driver's: it calls scenario_format_error() with sc->line_gps_epoch to
+ * word it the same way.
+ *
+ * All arrays are fixed size; the struct is large (~100 kB): callers should
+ * keep it static or on the heap, not on a small stack.
+ */
+#ifndef IGI_SIM_SCENARIO_H
+#define IGI_SIM_SCENARIO_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "sim_types.h"
+
+#define SIM_MAX_MANEUVERS 128
+#define SIM_MAX_JAM 8
+#define SIM_PATH_MAX 512
+#define SIM_NAME_MAX 128
+
+/* Return codes of scenario_load(). */
+#define SCN_OK 0
+#define SCN_ERR_ARG (-1)      /* NULL argument or errlen 0 */
+#define SCN_ERR_IO (-2)       /* file cannot be opened or read */
+#define SCN_ERR_SYNTAX (-3)   /* not well-formed YAML */
+#define SCN_ERR_INVALID (-4)  /* well-formed, but a field is wrong */
+
+/* --- Trajectory: maneuvers (docs/trajectory.md) ------------------------- */
+typedef enum sim_maneuver_kind {
+    MAN_STRAIGHT = 0,    /* wings level, holding heading, altitude, speed */
+    MAN_SPEED_CHANGE,    /* to speed_fps at up to accel_fps2 */
+    MAN_TURN,            /* coordinated turn at bank (or load factor) by a heading change;
+                            climbing/descending when it carries an altitude target */
+    MAN_PULL,            /* pull-up (n > 1) or push-over (n < 1), wings level, to fpa */
+    MAN_CLIMB,           /* climb at flight-path angle fpa to altitude_ft */
+    MAN_DIVE,            /* dive at flight-path angle fpa (< 0) to altitude_ft */
+    MAN_ZIGZAG,          /* heading reversals +-amplitude about the reference heading */
+    MAN_FIGURE_EIGHT     /* a full right (or left) circle, then the opposite one */
+} sim_maneuver_kind;
+
+/* One maneuver.  Targets (altitude, speed) are sticky: they stay in force
+ * for the following maneuvers until one changes them.  Flags say which
+ * optional fields the file gave. */
+typedef struct sim_maneuver {
+    sim_maneuver_kind kind;
+    int line;                   /* line of the maneuver in the file */
+    double duration_s;          /* > 0: lasts exactly this long */
+    double until_t_s;           /* > 0: lasts until this mission time */
+    /* turn / zigzag / figure eight */
+    double bank_rad;            /* bank magnitude (from bank_deg or acos(1/load_factor)) */
+    int has_heading_change;
+    double heading_change_rad;  /* signed, + = right (clockwise seen from above) */
+    int has_heading;
+    double heading_rad;         /* absolute target heading, from north clockwise */
+    int direction;              /* +1 right, -1 left, 0 the shorter way (heading_deg) */
+    double amplitude_rad;       /* zigzag: heading offset on each side */
+    int swings;                 /* zigzag: number of heading extremes flown */
+    /* vertical */
+    int has_alt;
+    double alt_ft;              /* altitude target (sticky) */
+    int has_max_fpa;
+    double max_fpa_rad;         /* flight-path limit while capturing altitude_ft */
+    double fpa_rad;             /* pull: end flight-path angle; climb/dive: the angle */
+    double load_factor;         /* pull: commanded load factor, g */
+    int has_n_limits;
+    double n_min, n_max;        /* load-factor limits of the vertical autopilot, g */
+    /* speed */
+    int has_speed;
+    double speed_fps;           /* speed target (sticky) */
+    int has_accel;
+    double accel_fps2;          /* speed change rate limit */
+} sim_maneuver;
+
+/* Gains and limits of the point-mass autopilot that flies the maneuvers
+ * (all choices; docs/trajectory.md gives the reasoning). */
+typedef struct sim_autopilot {
+    double roll_tau_s;          /* bank follows its command with this time constant */
+    double roll_rate_max_rps;   /* bank rate limit */
+    double load_tau_s;          /* load factor follows its command with this time constant */
+    double g_onset_max_gps;     /* load factor rate limit, g/s */
+    double fpa_tau_s;           /* flight-path angle time constant */
+    double speed_tau_s;         /* speed time constant */
+    double accel_tau_s;         /* along-track acceleration follows its command with this lag */
+    double accel_max_fps2;      /* default speed rate limit */
+    double max_fpa_rad;         /* default flight-path limit of altitude capture */
+    double n_min, n_max;        /* default load-factor limits, g */
+    double hold_bank_max_rad;   /* bank limit of heading hold outside turns */
+    double heading_tol_rad;     /* a turn is complete within this heading error */
+    double alt_tol_ft;          /* a climb/dive is complete within this altitude error */
+    double speed_tol_fps;       /* a speed change is complete within this error */
+    double goal_timeout_s;      /* a maneuver without a time must finish within this */
+    int substeps;               /* integration steps per output sample */
+} sim_autopilot;
+
+/* --- Error sources ------------------------------------------------------ */
+/* How a state's initial value is obtained when not given or drawn. */
+typedef enum sim_x0_rule {
+    SIM_X0_GIVEN = 0,   /* x0 (or draw_x0, or a table) as in sim_source */
+    SIM_X0_EQ_2_15,     /* dlat(0)   = -eps_e(0) */
+    SIM_X0_EQ_2_16,     /* dlon(0)   =  eps_n(0) / cos L */
+    SIM_X0_EQ_2_17,     /* dh(0)     =  e_po + e_hsf h + c_sp v^2 - tau_b v_z */
+    SIM_X0_EQ_2_18      /* da_hat(0) =  AB_z + ASF_z g + dg_z + (2g/R) dh(0) */
+} sim_x0_rule;
+
+typedef struct sim_jam_window {
+    double start_s, end_s;      /* no measurements for start_s <= t < end_s */
+    int line;
+} sim_jam_window;
+
+typedef enum sim_linearization {
+    SIM_LIN_LEGACY = 0,         /* spherical-earth gradient about the INS position */
+    SIM_LIN_BEST_ESTIMATE       /* about the filter's best estimate, ellipsoid radii */
+} sim_linearization;
+
+/* GPS constellation (maps onto constellation_cfg of constellation.h). */
+typedef struct sim_constellation_cfg {
+    int planes, sats_per_plane;
+    double inclination_rad;
+    double period_s;
+    double plane_spacing_rad;   /* right-ascension spacing of the planes */
+    double phase_step_rad;      /* inter-plane phasing in argument of latitude */
+    double raan0_rad;           /* right ascension of plane 0 at constellation time 0 */
+    double u0_rad;              /* argument of latitude of satellite 0 at time 0 */
+} sim_constellation_cfg;
+
+typedef struct sim_scenario {
+    char path[SIM_PATH_MAX];    /* the file it came from (for messages) */
+    char name[SIM_NAME_MAX];
+
+    /* start */
+    double lat0_rad, lon0_rad, alt0_ft, speed0_fps, heading0_rad;
+    double gps_epoch_s;         /* constellation time at mission t = 0 */
+    double duration_s;
+
+    /* trajectory */
+    double traj_rate_hz;
+    sim_autopilot autopilot;
+    size_t n_maneuvers;
+    sim_maneuver maneuvers[SIM_MAX_MANEUVERS];
+
+    /* the 54 truth states (Table 2-1 order, enum sim_truth_state) */
+    sim_source sources[TS_COUNT];
+    sim_x0_rule x0_rule[TS_COUNT];
+    int source_line[TS_COUNT];
+
+    /* baro-inertial vertical channel (Eqs. 2-2 to 2-4) */
+    double k1_ps, k2_ps2, k3_ps3;
+
+    /* GPS measurements (Section 2.3) */
+    double sigma_pr_ft, sigma_prr_fps;
+    double meas_interval_s;
+    double reselect_interval_s;
+    double elev_mask_rad;
+    sim_constellation_cfg constellation;
+    size_t n_jam;
+    sim_jam_window jam[SIM_MAX_JAM];
+
+    /* filter options */
+    int gate_enabled;
+    double gate_sigma;          /* reject when |innovation| > gate_sigma * sqrt(variance) */
+    sim_linearization linearization;
+
+    uint64_t seed;
+
+    /* lines of fields that later checks (driver, trajectory) report on */
+    int line_start, line_gps_epoch, line_constellation, line_elev_mask, line_maneuvers;
+} sim_scenario;
+
+/* Parse and check the scenario file at path into *out.
+ * On error *out is not modified and err holds "FILE:LINE: field 'x.y': ..."
+ * (NUL-terminated, truncated to errlen).
+ * Returns SCN_OK, SCN_ERR_ARG (NULL path/out/err or errlen 0),
+ * SCN_ERR_IO, SCN_ERR_SYNTAX or SCN_ERR_INVALID. */
+int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen);
+
+/* Table 2-1 name of a state as the file spells it ("dlon", "XAy", "e_po"),
+ * or NULL when state is out of range. */
+const char *scenario_state_name(int state);
+
+/* Initial values of the 54 states under the scenario's rules: x0[i] is set
+ * to drawn[i] for sources with draw_x0 (the caller draws them, with its
+ * seeded generator, as sigma0 * N(0,1)), to the first table value for
+ * prescribed sources, to sources[i].x0 otherwise; then Eqs. 2-15 to 2-18
+ * are applied where x0_rule says so (in that order, with g = SIM_G_FPS2,
+ * R = SIM_R_SPHERE_FT, h and v of the start).  drawn may be NULL when no
+ * source is drawn.  Returns SCN_OK or SCN_ERR_ARG (NULL sc/x0, or drawn
+ * NULL while a source needs it). */
+int scenario_initial_state(const sim_scenario *sc, const double *drawn, double x0[TS_COUNT]);
+
+/* Value of a prescribed realization at t_s: piecewise linear between the
+ * table points, held constant outside them.  Returns SCN_OK, or
+ * SCN_ERR_ARG (NULL, or a source without a table). */
+int scenario_table_value(const sim_source *src, double t_s, double *value);
+
+/* Format "FILE:LINE: field 'field': what" into err, for checks made after
+ * loading (the driver's satellite visibility, the trajectory's goals).
+ * Returns the number of characters written (as snprintf, truncated). */
+int scenario_format_error(const sim_scenario *sc, int line, const char *field,
+                          const char *what, char *err, size_t errlen);
+
+#endif /* IGI_SIM_SCENARIO_H */

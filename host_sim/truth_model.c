@@ -1,0 +1,758 @@
+/*
+ * truth_model.c -- 54-state truth error model (see truth_model.h and
+ * docs/truth_model.md).  Table and equation numbers refer to
+ * AFAL-TR-77-208; "MN" to ../shared/spec/MODEL_NOTES.md.
+ */
+#include "truth_model.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---- helpers ----------------------------------------------------------- */
+
+static int finite_d(double x)
+{
+    return x == x && x - x == 0.0;
+}
+
+/* Navigation block: states 1-9 and 11 (the vertical-channel variable). */
+static int is_nav_state(int i)
+{
+    return i <= TS_EPS_Z || i == TS_DAHAT;
+}
+
+static const int nav_idx[10] = {TS_DLON, TS_DLAT, TS_DH, TS_DVE, TS_DVN, TS_DVZ,
+                                TS_EPS_E, TS_EPS_N, TS_EPS_Z, TS_DAHAT};
+
+static int sample_finite(const sim_traj_sample *s)
+{
+    return finite_d(s->t_s) && finite_d(s->lat_rad) && finite_d(s->lon_rad) &&
+           finite_d(s->alt_ft) && finite_d(s->v_enu_fps[0]) && finite_d(s->v_enu_fps[1]) &&
+           finite_d(s->v_enu_fps[2]) && finite_d(s->speed_fps) &&
+           finite_d(s->fsp_enu_fps2[0]) && finite_d(s->fsp_enu_fps2[1]) &&
+           finite_d(s->fsp_enu_fps2[2]) && finite_d(s->wander_rad) &&
+           fabs(s->lat_rad) < 0.5 * SIM_PI - 1.0e-6 && s->speed_fps >= 0.0;
+}
+
+/* ---- the navigation rows of F ----------------------------------------- *
+ * coef_fill() evaluates, for one sample, every nonzero of the navigation
+ * rows in a fixed order; the (row, col) pattern is emitted alongside.
+ * Entries with a navigation column come first.  Table 2-3 notation. */
+
+typedef struct coef_sink {
+    double *v;
+    unsigned char *r, *c;
+    int n;
+} coef_sink;
+
+static void put(coef_sink *k, int row, int col, double val)
+{
+    if (k->n >= TRUTH_NNZ_NAV) {
+        k->n++;                      /* counted; truth_init rejects the mismatch */
+        return;
+    }
+    if (k->r != NULL) {
+        k->r[k->n] = (unsigned char)row;
+        k->c[k->n] = (unsigned char)col;
+    }
+    k->v[k->n] = val;
+    k->n++;
+}
+
+/* Returns the number of navigation-column entries; *n_total the total. */
+static int coef_fill(const truth_params *p, const sim_traj_sample *s, double *v,
+                     unsigned char *pr, unsigned char *pc, int *n_total)
+{
+    coef_sink k;
+    int n_nn;
+    const double R = p->r_ft;
+    const double W = p->omega_rps;
+    const double sl = sin(s->lat_rad), cl = cos(s->lat_rad);
+    const double tl = sl / cl;
+    const double ve = s->v_enu_fps[0], vn = s->v_enu_fps[1], vz = s->v_enu_fps[2];
+    const double fe = s->fsp_enu_fps2[0], fn = s->fsp_enu_fps2[1], fz = s->fsp_enu_fps2[2];
+    const double h = s->alt_ft, spd = s->speed_fps;
+    const double ca = s->wander_rad == 0.0 ? 1.0 : cos(s->wander_rad);
+    const double sa = s->wander_rad == 0.0 ? 0.0 : sin(s->wander_rad);
+    const double k1 = p->loop_gains_on ? p->k1_ps : 0.0;
+    const double k2 = p->loop_gains_on ? p->k2_ps2 : 0.0;
+    const double k3 = p->loop_gains_on ? p->k3_ps3 : 0.0;
+    /* Table 2-3 */
+    const double rho_e = -vn / R, rho_n = ve / R, rho_z = ve * tl / R;
+    const double Om_n = W * cl, Om_z = W * sl;
+    const double w_e = rho_e, w_n = rho_n + Om_n, w_z = rho_z + Om_z;
+    const double kz = vz / R;
+    const double F42 = 2.0 * (Om_n * vn + Om_z * vz) + rho_n * vn / (cl * cl);
+    const double F43 = rho_z * rho_e + rho_n * kz;
+    const double F44 = -rho_e * tl - kz;
+    const double F52 = -2.0 * Om_n * ve - rho_n * ve / (cl * cl);
+    const double F53 = rho_n * rho_z - rho_e * kz;
+    const double F63 = 2.0 * p->g_fps2 / R - (rho_n * rho_n + rho_e * rho_e);
+    const double F92 = w_n + rho_z * tl;
+    /* platform axes (wander angle alpha, x from east ccw) */
+    const double fx = ca * fe + sa * fn, fy = -sa * fe + ca * fn;
+    const double wx = ca * w_e + sa * w_n, wy = -sa * w_e + ca * w_n;
+    const double v2 = spd * spd;
+    /* gyro drift coefficients, platform axes (Table 2-2c, MN 1.3) */
+    static const int gx_col[7] = {TS_DXF, TS_DXX, TS_DXY, TS_DXXY, TS_GSFX, TS_XGY, TS_XGZ};
+    static const int gy_col[7] = {TS_DYF, TS_DYX, TS_DYY, TS_DYXY, TS_GSFY, TS_YGX, TS_YGZ};
+    const double gx_val[7] = {1.0, fx, fy, fx * fy, wx, Om_z, -wy};
+    const double gy_val[7] = {1.0, fx, fy, fx * fy, wy, -Om_z, wx};
+    /* accelerometer error coefficients, platform axes (Eq. 2-5, Table 2-2d) */
+    static const int ax_col[4] = {TS_ABX, TS_ASFX, TS_XAY, TS_XAZ};
+    static const int ay_col[4] = {TS_ABY, TS_ASFY, TS_YAX, TS_YAZ};
+    const double ax_val[4] = {1.0, fx, -fz, fy};
+    const double ay_val[4] = {1.0, fy, fz, -fx};
+    int j;
+
+    k.v = v;
+    k.r = pr;
+    k.c = pc;
+    k.n = 0;
+
+    /* -- navigation columns: Table 2-2a (row 1 col 2 read rho_z/cosL, MN 1.1) + 2-2b */
+    put(&k, TS_DLON, TS_DLAT, rho_z / cl);
+    put(&k, TS_DLON, TS_DH, -rho_n / (R * cl));
+    put(&k, TS_DLON, TS_DVE, 1.0 / (R * cl));
+
+    put(&k, TS_DLAT, TS_DH, rho_e / R);
+    put(&k, TS_DLAT, TS_DVN, 1.0 / R);
+
+    put(&k, TS_DH, TS_DH, -k1);                 /* Table 2-2b */
+    put(&k, TS_DH, TS_DVZ, 1.0);
+
+    put(&k, TS_DVE, TS_DLAT, F42);
+    put(&k, TS_DVE, TS_DH, F43);
+    put(&k, TS_DVE, TS_DVE, F44);
+    put(&k, TS_DVE, TS_DVN, w_z + Om_z);
+    put(&k, TS_DVE, TS_DVZ, -(w_n + Om_n));
+    put(&k, TS_DVE, TS_EPS_N, -fz);
+    put(&k, TS_DVE, TS_EPS_Z, fn);
+
+    put(&k, TS_DVN, TS_DLAT, F52);
+    put(&k, TS_DVN, TS_DH, F53);
+    put(&k, TS_DVN, TS_DVE, -2.0 * w_z);
+    put(&k, TS_DVN, TS_DVN, -kz);
+    put(&k, TS_DVN, TS_DVZ, rho_e);
+    put(&k, TS_DVN, TS_EPS_E, fz);
+    put(&k, TS_DVN, TS_EPS_Z, -fe);
+
+    put(&k, TS_DVZ, TS_DLAT, -2.0 * Om_z * ve);
+    put(&k, TS_DVZ, TS_DH, F63 - k2);           /* F63 + Table 2-2b's -k2 */
+    put(&k, TS_DVZ, TS_DVE, 2.0 * w_n);
+    put(&k, TS_DVZ, TS_DVN, -2.0 * rho_e);
+    put(&k, TS_DVZ, TS_EPS_E, -fn);
+    put(&k, TS_DVZ, TS_EPS_N, fe);
+    put(&k, TS_DVZ, TS_DAHAT, -1.0);            /* Table 2-2b, Eq. 2-3 */
+
+    put(&k, TS_EPS_E, TS_DH, -rho_e / R);
+    put(&k, TS_EPS_E, TS_DVN, -1.0 / R);
+    put(&k, TS_EPS_E, TS_EPS_N, w_z);
+    put(&k, TS_EPS_E, TS_EPS_Z, -w_n);
+
+    put(&k, TS_EPS_N, TS_DLAT, -Om_z);
+    put(&k, TS_EPS_N, TS_DH, -rho_n / R);
+    put(&k, TS_EPS_N, TS_DVE, 1.0 / R);
+    put(&k, TS_EPS_N, TS_EPS_E, -w_z);
+    put(&k, TS_EPS_N, TS_EPS_Z, w_e);
+
+    put(&k, TS_EPS_Z, TS_DLAT, F92);
+    put(&k, TS_EPS_Z, TS_DH, -rho_z / R);
+    put(&k, TS_EPS_Z, TS_DVE, tl / R);
+    put(&k, TS_EPS_Z, TS_EPS_E, w_n);
+    put(&k, TS_EPS_Z, TS_EPS_N, -w_e);
+
+    put(&k, TS_DAHAT, TS_DH, k3);               /* Eq. 2-4 */
+    n_nn = k.n;
+
+    /* -- source columns (each row's entries contiguous).  Baro loop, dhb = e_po + h e_hsf + c_sp v^2 - tau_b vz
+     * (Eq. 2-6) fed through +k1, +k2, -k3 (Eqs. 2-2..2-4, MN 1.2) */
+    put(&k, TS_DH, TS_EHSF, k1 * h);
+    put(&k, TS_DH, TS_EPO, k1);
+    put(&k, TS_DH, TS_CSP, k1 * v2);
+    put(&k, TS_DH, TS_TAUB, -k1 * vz);
+    put(&k, TS_DVZ, TS_EHSF, k2 * h);
+    put(&k, TS_DVZ, TS_EPO, k2);
+    put(&k, TS_DVZ, TS_CSP, k2 * v2);
+    put(&k, TS_DVZ, TS_TAUB, -k2 * vz);
+    /* vertical accelerometer and gravity anomaly (row 6, Eq. 2-5) */
+    put(&k, TS_DVZ, TS_ABZ, 1.0);
+    put(&k, TS_DVZ, TS_ASFZ, fz);
+    put(&k, TS_DVZ, TS_ZAX, -fy);
+    put(&k, TS_DVZ, TS_ZAY, fx);
+    put(&k, TS_DVZ, TS_DGZ, 1.0);
+    put(&k, TS_DAHAT, TS_EHSF, -k3 * h);
+    put(&k, TS_DAHAT, TS_EPO, -k3);
+    put(&k, TS_DAHAT, TS_CSP, -k3 * v2);
+    put(&k, TS_DAHAT, TS_TAUB, k3 * vz);
+
+    /* horizontal accelerometers: df_e = c dfx - s dfy, df_n = s dfx + c dfy */
+    for (j = 0; j < 4; ++j) {
+        put(&k, TS_DVE, ax_col[j], ca * ax_val[j]);
+        put(&k, TS_DVE, ay_col[j], -sa * ay_val[j]);
+    }
+    put(&k, TS_DVE, TS_DGE, 1.0);
+    for (j = 0; j < 4; ++j) {
+        put(&k, TS_DVN, ax_col[j], sa * ax_val[j]);
+        put(&k, TS_DVN, ay_col[j], ca * ay_val[j]);
+    }
+    put(&k, TS_DVN, TS_DGN, 1.0);
+
+    /* level gyros: eps_e' += c dx - s dy, eps_n' += s dx + c dy */
+    for (j = 0; j < 7; ++j) {
+        put(&k, TS_EPS_E, gx_col[j], ca * gx_val[j]);
+        put(&k, TS_EPS_E, gy_col[j], -sa * gy_val[j]);
+    }
+    for (j = 0; j < 7; ++j) {
+        put(&k, TS_EPS_N, gx_col[j], sa * gx_val[j]);
+        put(&k, TS_EPS_N, gy_col[j], ca * gy_val[j]);
+    }
+    /* azimuth gyro */
+    put(&k, TS_EPS_Z, TS_DZF, 1.0);
+    put(&k, TS_EPS_Z, TS_DZY, fy);
+    put(&k, TS_EPS_Z, TS_DZZ, fz);
+    put(&k, TS_EPS_Z, TS_DZYZ, fy * fz);
+    put(&k, TS_EPS_Z, TS_GSFZ, Om_z);
+    put(&k, TS_EPS_Z, TS_ZGX, wy);
+    put(&k, TS_EPS_Z, TS_ZGY, -wx);
+
+    *n_total = k.n;
+    return n_nn;
+}
+
+/* ---- error sources ------------------------------------------------------ */
+
+/* Inverse correlation time of a Markov source at speed v (1/s); 0 otherwise. */
+static double source_beta(const sim_source *s, double speed_fps)
+{
+    if (s->model == SRC_MARKOV_TIME) {
+        return s->beta_ps;
+    }
+    if (s->model == SRC_MARKOV_DIST) {
+        return speed_fps / s->corr_dist_ft;
+    }
+    return 0.0;
+}
+
+double truth_table_value(const sim_source *src, double t_s)
+{
+    size_t n = src->table_len, lo = 0, hi;
+    if (t_s <= src->table_t_s[0]) {
+        return src->table_val[0];
+    }
+    if (t_s >= src->table_t_s[n - 1]) {
+        return src->table_val[n - 1];
+    }
+    hi = n - 1;
+    while (hi - lo > 1) {            /* bisection: table times increase */
+        size_t mid = (lo + hi) / 2;
+        if (src->table_t_s[mid] <= t_s) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    {
+        double t0 = src->table_t_s[lo], t1 = src->table_t_s[hi];
+        double w = (t_s - t0) / (t1 - t0);
+        return src->table_val[lo] + w * (src->table_val[hi] - src->table_val[lo]);
+    }
+}
+
+static int source_valid(const sim_source *s, int i)
+{
+    size_t j;
+    if (!finite_d(s->x0) || !finite_d(s->sigma) || !finite_d(s->beta_ps) ||
+        !finite_d(s->corr_dist_ft) || !finite_d(s->q_density) || !finite_d(s->sigma0)) {
+        return 0;
+    }
+    if (s->sigma < 0.0 || s->beta_ps < 0.0 || s->q_density < 0.0 || s->sigma0 < 0.0) {
+        return 0;
+    }
+    switch (s->model) {
+    case SRC_CONSTANT:
+    case SRC_RANDOM_WALK:
+    case SRC_MARKOV_TIME:
+    case SRC_DYNAMIC:
+        break;
+    case SRC_MARKOV_DIST:
+        if (!(s->corr_dist_ft > 0.0)) {
+            return 0;
+        }
+        break;
+    default:
+        return 0;
+    }
+    if (s->table_len > 0) {
+        if (is_nav_state(i) || s->table_len > SIM_MAX_TABLE) {
+            return 0;
+        }
+        for (j = 0; j < s->table_len; ++j) {
+            if (!finite_d(s->table_t_s[j]) || !finite_d(s->table_val[j])) {
+                return 0;
+            }
+            if (j > 0 && !(s->table_t_s[j] > s->table_t_s[j - 1])) {
+                return 0;
+            }
+        }
+    }
+    return 1;
+}
+
+static int params_valid(const truth_params *p)
+{
+    return finite_d(p->k1_ps) && finite_d(p->k2_ps2) && finite_d(p->k3_ps3) &&
+           finite_d(p->g_fps2) && finite_d(p->r_ft) && p->r_ft > 0.0 &&
+           finite_d(p->omega_rps);
+}
+
+/* ---- public ------------------------------------------------------------- */
+
+void truth_default_params(truth_params *p)
+{
+    p->k1_ps = 3.0e-2;          /* Section 2.2 */
+    p->k2_ps2 = 3.0e-4;
+    p->k3_ps3 = 1.0e-6;
+    p->g_fps2 = SIM_G_FPS2;
+    p->r_ft = SIM_R_SPHERE_FT;
+    p->omega_rps = SIM_OMEGA_E;
+    p->loop_gains_on = 1;
+    p->derive_nav_x0 = 1;
+    p->noise_on = 1;
+}
+
+static void set_const(sim_source *s, double x0)
+{
+    s->model = SRC_CONSTANT;
+    s->x0 = x0;
+    s->sigma0 = fabs(x0);
+}
+
+static void set_rw(sim_source *s, double x0, double q)
+{
+    s->model = SRC_RANDOM_WALK;
+    s->x0 = x0;
+    s->q_density = q;
+    s->sigma0 = fabs(x0);
+}
+
+static void set_markov_dist(sim_source *s, double sigma, double d_ft)
+{
+    s->model = SRC_MARKOV_DIST;
+    s->x0 = sigma;              /* started at +1 sigma (Section 2.1) */
+    s->sigma = sigma;
+    s->sigma0 = sigma;
+    s->corr_dist_ft = d_ft;
+}
+
+void truth_default_sources(sim_source src[TS_COUNT])
+{
+    const double dph = SIM_DEG_PER_HR;
+    const double g = SIM_G_FPS2;
+    const double per_hr = 1.0 / 3600.0;
+    int i;
+    memset(src, 0, sizeof(sim_source) * (size_t)TS_COUNT);
+    for (i = 0; i < TS_COUNT; ++i) {
+        src[i].model = SRC_DYNAMIC;
+    }
+    /* Section 2.5 navigation errors (dlat, dlon, dh, dahat derived at init) */
+    src[TS_DVE].x0 = 5.0;
+    src[TS_DVN].x0 = 5.0;
+    src[TS_DVZ].x0 = 0.1;
+    src[TS_EPS_E].x0 = -1.0 * SIM_ARCMIN;
+    src[TS_EPS_N].x0 = 1.0 * SIM_ARCMIN;
+    src[TS_EPS_Z].x0 = 5.0e-4;                  /* choice, MN 1.6 */
+    /* Table 2-5, random walks */
+    set_rw(&src[TS_DXF], 0.003 * dph, (0.003 * dph) * (0.003 * dph) * per_hr);
+    set_rw(&src[TS_DYF], 0.003 * dph, (0.003 * dph) * (0.003 * dph) * per_hr);
+    set_rw(&src[TS_DZF], -0.295 * dph, (0.005 * dph) * (0.005 * dph) * per_hr);
+    set_rw(&src[TS_TU], 1000.0, 1.0);           /* clock phase; F adds 13 + 52 */
+    set_rw(&src[TS_ABX], 50.0 * SIM_UG_FPS2, (10.0 * SIM_UG_FPS2) * (10.0 * SIM_UG_FPS2) * per_hr);
+    set_rw(&src[TS_ABY], 50.0 * SIM_UG_FPS2, (10.0 * SIM_UG_FPS2) * (10.0 * SIM_UG_FPS2) * per_hr);
+    set_rw(&src[TS_ABZ], 100.0 * SIM_UG_FPS2, (10.0 * SIM_UG_FPS2) * (10.0 * SIM_UG_FPS2) * per_hr);
+    /* first-order Markov */
+    set_markov_dist(&src[TS_EPO], 500.0, 250.0 * SIM_FT_PER_NMI);
+    set_markov_dist(&src[TS_DGE], 26.0 * SIM_UG_FPS2, 10.0 * SIM_FT_PER_NMI);
+    set_markov_dist(&src[TS_DGN], 17.0 * SIM_UG_FPS2, 10.0 * SIM_FT_PER_NMI);
+    set_markov_dist(&src[TS_DGZ], 35.0 * SIM_UG_FPS2, 60.0 * SIM_FT_PER_NMI);
+    src[TS_TRU].model = SRC_MARKOV_TIME;
+    src[TS_TRU].x0 = 10.0;
+    src[TS_TRU].sigma = 10.0;
+    src[TS_TRU].sigma0 = 10.0;
+    src[TS_TRU].beta_ps = 1.0 / 7200.0;
+    /* random constants */
+    for (i = TS_DXX; i <= TS_DZZ; ++i) {
+        set_const(&src[i], 0.3 * dph / g);
+    }
+    for (i = TS_DXXY; i <= TS_DZYZ; ++i) {
+        set_const(&src[i], 0.04 * dph / (g * g));
+    }
+    set_const(&src[TS_GSFX], 300.0e-6);
+    set_const(&src[TS_GSFY], 300.0e-6);
+    set_const(&src[TS_GSFZ], 1000.0e-6);
+    set_const(&src[TS_XGY], 40.0 * SIM_ARCSEC);     /* signs: choice (docs) */
+    set_const(&src[TS_XGZ], -40.0 * SIM_ARCSEC);
+    set_const(&src[TS_YGX], -40.0 * SIM_ARCSEC);
+    set_const(&src[TS_YGZ], 40.0 * SIM_ARCSEC);
+    set_const(&src[TS_ZGX], 40.0 * SIM_ARCSEC);
+    set_const(&src[TS_ZGY], -40.0 * SIM_ARCSEC);
+    set_const(&src[TS_ASFX], 150.0e-6);
+    set_const(&src[TS_ASFY], 150.0e-6);
+    set_const(&src[TS_ASFZ], 150.0e-6);
+    set_const(&src[TS_XAY], -30.0 * SIM_ARCSEC);    /* MN 1.4, Eqs. 4-5, 4-6 */
+    set_const(&src[TS_XAZ], 180.0 * SIM_ARCSEC);    /* choice (Fig. 2-9 remark) */
+    set_const(&src[TS_YAX], 30.0 * SIM_ARCSEC);     /* MN 1.4 */
+    set_const(&src[TS_YAZ], -180.0 * SIM_ARCSEC);   /* choice (Fig. 2-9 remark) */
+    set_const(&src[TS_ZAX], 30.0 * SIM_ARCSEC);     /* choice */
+    set_const(&src[TS_ZAY], -30.0 * SIM_ARCSEC);    /* choice */
+    set_const(&src[TS_EHSF], 0.03);
+    set_const(&src[TS_AGING], 2.0e-7);
+    set_const(&src[TS_BU], 1.0);
+    set_const(&src[TS_CSP], 1.54e-4);
+    set_const(&src[TS_TAUB], 0.25);
+}
+
+double truth_baro_error(const truth_model *tm, const sim_traj_sample *s,
+                        truth_baro_parts *parts)
+{
+    const double *x = tm->x;
+    truth_baro_parts b;
+    b.e_po_ft = x[TS_EPO];
+    b.temp_ft = s->alt_ft * x[TS_EHSF];
+    b.sp_ft = x[TS_CSP] * s->speed_fps * s->speed_fps;
+    b.lag_ft = -x[TS_TAUB] * s->v_enu_fps[2];
+    b.total_ft = b.e_po_ft + b.temp_ft + b.sp_ft + b.lag_ft;     /* Eq. 2-6 */
+    if (parts != NULL) {
+        *parts = b;
+    }
+    return b.total_ft;
+}
+
+int truth_fill_F(const truth_params *p, const sim_source src[TS_COUNT],
+                 const sim_traj_sample *s, double F[TS_COUNT * TS_COUNT])
+{
+    double v[TRUTH_NNZ_NAV];
+    unsigned char r[TRUTH_NNZ_NAV], c[TRUTH_NNZ_NAV];
+    int n_total, e, i;
+    if (p == NULL || src == NULL || s == NULL || F == NULL || !params_valid(p) ||
+        !sample_finite(s)) {
+        return TRUTH_ERR_ARG;
+    }
+    for (i = 0; i < TS_COUNT; ++i) {
+        if (!source_valid(&src[i], i)) {
+            return TRUTH_ERR_ARG;
+        }
+    }
+    memset(F, 0, sizeof(double) * (size_t)(TS_COUNT * TS_COUNT));
+    (void)coef_fill(p, s, v, r, c, &n_total);
+    for (e = 0; e < n_total; ++e) {
+        F[r[e] * TS_COUNT + c[e]] += v[e];
+    }
+    /* Table 2-2e: clock couplings */
+    F[TS_TU * TS_COUNT + TS_BU] = 1.0;
+    F[TS_TU * TS_COUNT + TS_TRU] = 1.0;
+    F[TS_BU * TS_COUNT + TS_AGING] = 1.0;
+    /* the sources' own dynamics (Markov rows 47-50, 52) */
+    for (i = 0; i < TS_COUNT; ++i) {
+        if (!is_nav_state(i)) {
+            F[i * TS_COUNT + i] += -source_beta(&src[i], s->speed_fps);
+        }
+    }
+    return TRUTH_OK;
+}
+
+/* Shared tail of the two initializers: x holds x(t0), rng is seeded. */
+static int init_common(truth_model *tm, const sim_source src[TS_COUNT], const truth_params *p,
+                       const sim_traj_sample *s0, const sim_rng *rng, const double x[TS_COUNT])
+{
+    unsigned char pr[TRUTH_NNZ_NAV], pc[TRUTH_NNZ_NAV];
+    double v[TRUTH_NNZ_NAV];
+    int i, n_total, n_nn;
+    for (i = 0; i < TS_COUNT; ++i) {
+        if (!finite_d(x[i])) {
+            return TRUTH_ERR_ARG;
+        }
+    }
+    n_nn = coef_fill(p, s0, v, pr, pc, &n_total);
+    if (n_total != TRUTH_NNZ_NAV) {
+        return TRUTH_ERR_ARG;        /* internal: pattern size (cannot happen) */
+    }
+    memset(tm, 0, sizeof(*tm));
+    tm->p = *p;
+    memcpy(tm->src, src, sizeof(sim_source) * (size_t)TS_COUNT);
+    memcpy(tm->x, x, sizeof(double) * (size_t)TS_COUNT);
+    for (i = 0; i < TS_COUNT; ++i) {
+        if (src[i].table_len > 0) {
+            tm->x[i] = truth_table_value(&src[i], s0->t_s);
+        }
+    }
+    tm->t_s = s0->t_s;
+    tm->rng = *rng;
+    memcpy(tm->pat_row, pr, sizeof(pr));
+    memcpy(tm->pat_col, pc, sizeof(pc));
+    tm->n_nn = n_nn;
+    /* row segments of the pattern (navigation columns, then sources) */
+    for (i = 0; i < TRUTH_NNZ_NAV; ++i) {
+        if (i == 0 || i == n_nn || pr[i] != pr[i - 1]) {
+            if (i == n_nn) {
+                tm->n_seg_nn = tm->n_seg;
+            }
+            tm->seg_row[tm->n_seg] = pr[i];
+            tm->seg_start[tm->n_seg] = i;
+            tm->n_seg++;
+        }
+    }
+    tm->seg_start[tm->n_seg] = TRUTH_NNZ_NAV;
+    /* the sources that move on their own, by kind, for the step loop */
+    for (i = 0; i < TS_COUNT; ++i) {
+        const sim_source *s = &src[i];
+        if (is_nav_state(i)) {
+            continue;
+        }
+        if (s->table_len > 0) {
+            tm->tab_idx[tm->n_tab++] = (unsigned char)i;
+        } else if (s->model == SRC_MARKOV_TIME || s->model == SRC_MARKOV_DIST) {
+            tm->mk_idx[tm->n_mk++] = (unsigned char)i;
+        } else if ((s->model == SRC_RANDOM_WALK || s->model == SRC_DYNAMIC) &&
+                   s->q_density > 0.0) {
+            tm->rw_idx[tm->n_rw++] = (unsigned char)i;
+        }
+    }
+    tm->cache_valid = 0;
+    return TRUTH_OK;
+}
+
+static int init_args_valid(const sim_source src[TS_COUNT], const truth_params *p,
+                           const sim_traj_sample *s0)
+{
+    int i;
+    if (src == NULL || p == NULL || s0 == NULL || !params_valid(p) || !sample_finite(s0)) {
+        return 0;
+    }
+    for (i = 0; i < TS_COUNT; ++i) {
+        if (!source_valid(&src[i], i)) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int truth_init(truth_model *tm, const sim_source src[TS_COUNT], const truth_params *p,
+               const sim_traj_sample *s0, uint64_t seed)
+{
+    int i;
+    double x[TS_COUNT];
+    sim_rng rng;
+    if (tm == NULL || !init_args_valid(src, p, s0)) {
+        return TRUTH_ERR_ARG;
+    }
+    rng_seed(&rng, seed);
+    for (i = 0; i < TS_COUNT; ++i) {
+        const sim_source *s = &src[i];
+        if (s->table_len > 0) {
+            x[i] = truth_table_value(s, s0->t_s);
+        } else if (s->draw_x0) {
+            x[i] = s->sigma0 * rng_gauss(&rng);
+        } else {
+            x[i] = s->x0;
+        }
+    }
+    if (p->derive_nav_x0) {
+        /* Section 2.5 */
+        double dhb = x[TS_EPO] + s0->alt_ft * x[TS_EHSF] +
+                     x[TS_CSP] * s0->speed_fps * s0->speed_fps - x[TS_TAUB] * s0->v_enu_fps[2];
+        x[TS_DLAT] = -x[TS_EPS_E];                                  /* Eq. 2-15 */
+        x[TS_DLON] = x[TS_EPS_N] / cos(s0->lat_rad);                /* Eq. 2-16 */
+        x[TS_DH] = dhb;                                             /* Eq. 2-17 */
+        x[TS_DAHAT] = x[TS_ABZ] + x[TS_ASFZ] * p->g_fps2 + x[TS_DGZ] +
+                      2.0 * p->g_fps2 / p->r_ft * x[TS_DH];         /* Eq. 2-18 */
+    }
+    return init_common(tm, src, p, s0, &rng, x);
+}
+
+int truth_init_state(truth_model *tm, const sim_source src[TS_COUNT], const truth_params *p,
+                     const sim_traj_sample *s0, uint64_t seed, const double x0[TS_COUNT])
+{
+    sim_rng rng;
+    if (tm == NULL || x0 == NULL || !init_args_valid(src, p, s0)) {
+        return TRUTH_ERR_ARG;
+    }
+    rng_seed(&rng, seed);
+    return init_common(tm, src, p, s0, &rng, x0);
+}
+
+const double *truth_state(const truth_model *tm)
+{
+    return tm->x;
+}
+
+double truth_time(const truth_model *tm)
+{
+    return tm->t_s;
+}
+
+/* u = B s: the source columns' contribution to the navigation rows
+ * (entries of one row are contiguous: row segments built by truth_init). */
+static void source_forcing(const truth_model *tm, const double *coef, const double *x,
+                           double u[TS_COUNT])
+{
+    const unsigned char *col = tm->pat_col;
+    const int *start = tm->seg_start;
+    const int n_seg = tm->n_seg;
+    int g, e;
+    for (e = 0; e < 10; ++e) {
+        u[nav_idx[e]] = 0.0;
+    }
+    for (g = tm->n_seg_nn; g < n_seg; ++g) {
+        const int e1 = start[g + 1];
+        double acc = 0.0;
+        for (e = start[g]; e < e1; ++e) {
+            acc += coef[e] * x[col[e]];
+        }
+        u[tm->seg_row[g]] += acc;
+    }
+}
+
+/* y = A xn + u on the navigation states (A: the navigation columns; every
+ * navigation row has exactly one segment there, so y is fully written). */
+static void nav_deriv(const truth_model *tm, const double *coef, const double *xn,
+                      const double *u, double y[TS_COUNT])
+{
+    const unsigned char *col = tm->pat_col;
+    const int *start = tm->seg_start;
+    const int n_seg = tm->n_seg_nn;
+    int g, e;
+    for (g = 0; g < n_seg; ++g) {
+        const int e1 = start[g + 1];
+        const int r = tm->seg_row[g];
+        double acc = u[r];
+        for (e = start[g]; e < e1; ++e) {
+            acc += coef[e] * xn[col[e]];
+        }
+        y[r] = acc;
+    }
+}
+
+int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to)
+{
+    double dt, c1[TRUTH_NNZ_NAV], cm[TRUTH_NNZ_NAV];
+    double u0[TS_COUNT], um[TS_COUNT], u1[TS_COUNT];
+    double xs_new[TS_COUNT], xmid[TS_COUNT];
+    double k1[TS_COUNT], k2[TS_COUNT], k3[TS_COUNT], k4[TS_COUNT], xt[TS_COUNT];
+    int i, e, n_total, from_cached;
+    const double *x;
+
+    if (tm == NULL || from == NULL || to == NULL || !sample_finite(to)) {
+        return TRUTH_ERR_ARG;
+    }
+    from_cached = tm->cache_valid && memcmp(&tm->cache_sample, from, sizeof(*from)) == 0;
+    if (!from_cached && !sample_finite(from)) {
+        return TRUTH_ERR_ARG;
+    }
+    dt = to->t_s - from->t_s;
+    if (!(dt > 0.0) || fabs(from->t_s - tm->t_s) > 1.0e-9 * (1.0 + fabs(tm->t_s))) {
+        return TRUTH_ERR_TIME;
+    }
+    x = tm->x;
+
+    /* F coefficients at both ends (the start from the cache when it is the
+     * previous end sample); F is linear in time in between */
+    if (!from_cached) {
+        (void)coef_fill(&tm->p, from, tm->cache_coef, NULL, NULL, &n_total);
+        source_forcing(tm, tm->cache_coef, x, tm->cache_u);
+    }
+    memcpy(u0, tm->cache_u, sizeof(u0));
+    (void)coef_fill(&tm->p, to, c1, NULL, NULL, &n_total);
+    for (e = 0; e < TRUTH_NNZ_NAV; ++e) {
+        cm[e] = 0.5 * (tm->cache_coef[e] + c1[e]);
+    }
+
+    /* 1. error sources: exact scalar discretization with noise, and the
+     * value at mid-step that the navigation block's RK4 needs: the
+     * conditional mean given both ends (exact without noise) */
+    memcpy(xs_new, x, sizeof(xs_new));
+    memcpy(xmid, x, sizeof(xmid));
+    for (e = 0; e < tm->n_tab; ++e) {
+        i = tm->tab_idx[e];
+        xs_new[i] = truth_table_value(&tm->src[i], to->t_s);
+        xmid[i] = truth_table_value(&tm->src[i], from->t_s + 0.5 * dt);
+    }
+    for (e = 0; e < tm->n_rw; ++e) {
+        i = tm->rw_idx[e];
+        if (tm->p.noise_on) {
+            xs_new[i] += sqrt(tm->src[i].q_density * dt) * rng_gauss(&tm->rng);
+        }
+        xmid[i] = 0.5 * (x[i] + xs_new[i]);             /* Brownian bridge mean */
+    }
+    for (e = 0; e < tm->n_mk; ++e) {
+        /* beta is linear in time over the step (speed linear): a1, a2 =
+         * integral of beta over each half step; with m = expm1(-a):
+         * phi = 1 + m and 1 - phi^2 = -m (2 + m), without cancellation */
+        const sim_source *s;
+        double b0, b1, m1, m2, m12, phi1, phi2, var1, var2, var12;
+        i = tm->mk_idx[e];
+        s = &tm->src[i];
+        b0 = source_beta(s, from->speed_fps);
+        b1 = source_beta(s, to->speed_fps);
+        m1 = expm1(-0.125 * dt * (3.0 * b0 + b1));
+        m2 = expm1(-0.125 * dt * (b0 + 3.0 * b1));
+        m12 = m1 + m2 + m1 * m2;                        /* expm1(-(a1 + a2)) */
+        phi1 = 1.0 + m1;
+        phi2 = 1.0 + m2;
+        var1 = -m1 * (2.0 + m1);
+        var2 = -m2 * (2.0 + m2);
+        var12 = -m12 * (2.0 + m12);
+        xs_new[i] = (1.0 + m12) * x[i];
+        if (tm->p.noise_on && s->sigma > 0.0) {
+            xs_new[i] += s->sigma * sqrt(var12) * rng_gauss(&tm->rng);
+        }
+        if (var12 > 0.0) {
+            xmid[i] = (phi1 * var2 * x[i] + phi2 * var1 * xs_new[i]) / var12;
+        } else {
+            xmid[i] = 0.5 * (x[i] + xs_new[i]);         /* beta = 0: constant */
+        }
+    }
+    /* clock couplings (Table 2-2e): Simpson's rule, exact for the constant
+     * aging (linear frequency bias) */
+    if (tm->src[TS_BU].table_len == 0) {
+        xs_new[TS_BU] += 0.5 * dt * (x[TS_AGING] + xs_new[TS_AGING]);
+        xmid[TS_BU] = 0.5 * (x[TS_BU] + xs_new[TS_BU]);
+    }
+    if (tm->src[TS_TU].table_len == 0) {
+        xs_new[TS_TU] += dt / 6.0 * (x[TS_BU] + x[TS_TRU] + 4.0 * (xmid[TS_BU] + xmid[TS_TRU]) +
+                                     xs_new[TS_BU] + xs_new[TS_TRU]);
+    }
+
+    /* 2. navigation block: RK4 with F linear in time over the step */
+    source_forcing(tm, cm, xmid, um);
+    source_forcing(tm, c1, xs_new, u1);
+    nav_deriv(tm, tm->cache_coef, x, u0, k1);
+    for (e = 0; e < 10; ++e) {
+        i = nav_idx[e];
+        xt[i] = x[i] + 0.5 * dt * k1[i];
+    }
+    nav_deriv(tm, cm, xt, um, k2);
+    for (e = 0; e < 10; ++e) {
+        i = nav_idx[e];
+        xt[i] = x[i] + 0.5 * dt * k2[i];
+    }
+    nav_deriv(tm, cm, xt, um, k3);
+    for (e = 0; e < 10; ++e) {
+        i = nav_idx[e];
+        xt[i] = x[i] + dt * k3[i];
+    }
+    nav_deriv(tm, c1, xt, u1, k4);
+    for (e = 0; e < 10; ++e) {
+        i = nav_idx[e];
+        xs_new[i] = x[i] + dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    }
+
+    /* commit */
+    memcpy(tm->x, xs_new, sizeof(xs_new));
+    tm->t_s = to->t_s;
+    tm->cache_sample = *to;
+    memcpy(tm->cache_coef, c1, sizeof(c1));
+    memcpy(tm->cache_u, u1, sizeof(u1));
+    tm->cache_valid = 1;
+    return TRUTH_OK;
+}

@@ -1,0 +1,45 @@
+# tests/cli -- the igi-sim command line (issue 3 "Bad input", issue 4 "Mission run").
+# Host only: they run the igi-sim executable.  Each case of test_cli.py is one
+# CTest test (cli_<case>); the scenario is the 60-s tests/cli/data/short_mission.yaml.
+if(CMAKE_CROSSCOMPILING OR NOT TARGET igi-sim)
+  return()
+endif()
+
+set(_cli_work "${CMAKE_CURRENT_BINARY_DIR}/work")
+
+if(IGI_PYTHON)
+  set(_cli_cases
+    unknown_option bad_option_values help
+    design_none design_all designs_share_truth
+    same_seed_identical different_seeds_differ overwrites_on_success plots_and_report
+    malformed_unknown_key malformed_missing_field malformed_non_numeric
+    malformed_negative_duration malformed_bank_90_deg malformed_altitude_below_1000ft
+    malformed_epoch_few_satellites malformed_jamming_outside_mission malformed_yaml_syntax)
+  foreach(_c IN LISTS _cli_cases)
+    add_test(NAME cli_${_c}
+      COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
+              --exe $<TARGET_FILE:igi-sim> --work ${_cli_work} ${_c}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set(_labels host ${IGI_PRECISION} cli python)
+    if(IGI_PRESET)
+      list(APPEND _labels ${IGI_PRESET})
+    endif()
+    set_tests_properties(cli_${_c} PROPERTIES LABELS "${_labels}" TIMEOUT 300
+                         SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
+
+# Replay: the stream igi-sim dumps reproduces the estimates it wrote.
+set(_replay_dir "${CMAKE_CURRENT_BINARY_DIR}/replay")
+add_test(NAME cli_replay_run
+  COMMAND $<TARGET_FILE:igi-sim> --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/short_mission.yaml
+          --design all --linearization best_estimate --gate off --quiet
+          --dump-inputs ${_replay_dir}/stream.txt --out ${_replay_dir}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_replay_run PROPERTIES FIXTURES_SETUP cli_replay
+  LABELS "host;${IGI_PRECISION};cli" TIMEOUT 120)
+
+igi_add_unity_test(NAME test_cli_replay SOURCES test_cli_replay.c
+  LIBS igi_firmware igi_stream_reader_file LABELS cli)
+target_compile_definitions(test_cli_replay PRIVATE CLI_REPLAY_DIR="${_replay_dir}")
+set_tests_properties(test_cli_replay PROPERTIES FIXTURES_REQUIRED cli_replay)

@@ -1,0 +1,396 @@
+#!/usr/bin/env python3
+"""Command-line tests of igi-sim (issue 3 "Bad input", issue 4 "Mission run").
+
+Each CTest test runs one case:
+    test_cli.py --exe PATH/igi-sim --work DIR CASE
+The base scenario is tests/cli/data/short_mission.yaml (60 s of flight, so a run
+takes a few tens of milliseconds); each malformed variant is that file with ONE
+line edited, written into the work directory, so the expected line number of the
+error message is the line that was edited.  Only the Python standard library is
+used.  Exit status 0 = pass; a failure prints what differed.
+"""
+
+import argparse
+import filecmp
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BASE = os.path.join(HERE, "data", "short_mission.yaml")
+
+OPTIONS = ["--scenario", "--out", "--design", "--seed", "--linearization", "--gate",
+           "--dump-inputs", "--dump-truth", "--quiet", "--help"]
+
+# The keys summary.json must have (issue 3, issue 4 "Mission run").
+NONE_KEYS = ["dh0_ft", "da0_fps2", "jam_peak_abs_dh_ft", "jam_peak_abs_dvz_fps"]
+DESIGN_KEYS = ["jam_peak_abs_dh_ft", "jam_min_dh_ft", "jam_max_dh_ft", "jam_peak_abs_dvz_fps",
+               "prejam_rms_east_ft", "prejam_rms_north_ft", "prejam_mean_north_ft",
+               "prejam_sigma_east_ft", "prejam_sigma_north_ft", "frac_within_1sigma",
+               "rejected_measurements"]
+GROUPS = ["position", "velocity", "attitude", "clock", "altimeter"]
+HELD_KEY = {"A": None, "B": "held_e_bh_ft", "C": "held_e_seff"}
+
+# Malformed scenarios: (case, regex matching the ONE line to edit, replacement,
+# field the message must name).  issue 3 "Bad input" lists each kind.
+MALFORMED = {
+    "unknown_key": (r"^duration_s: 60\b.*$", "duration_s: 60\ncolour: blue", "colour"),
+    "missing_field": (r"^duration_s: 60\b.*$", "", "duration_s"),
+    "non_numeric": (r"^  speed_fps: 819\b.*$", "  speed_fps: fast", "start.speed_fps"),
+    "negative_duration": (r"^duration_s: 60\b.*$", "duration_s: -60", "duration_s"),
+    "bank_90_deg": (r"^  - \{type: turn, heading_change_deg: 30, bank_deg: 45\}$",
+                    "  - {type: turn, heading_change_deg: 30, bank_deg: 90}",
+                    "maneuvers[1].bank_deg"),
+    "altitude_below_1000ft": (r"^  alt_ft: 23335\b.*$", "  alt_ft: -1500", "start.alt_ft"),
+    # Fewer than four satellites at the epoch: with every epoch of the 24-satellite
+    # constellation at least four are above 5 deg here, so the edit raises the mask;
+    # the message names the epoch (the check is the driver's, mission.c).
+    "epoch_few_satellites": (r"^  elevation_mask_deg: 5\b.*$", "  elevation_mask_deg: 70",
+                             "start.gps_epoch_s"),
+    "jamming_outside_mission": (r"^  - \{start_s: 40, end_s: 50\}$",
+                                "  - {start_s: 40, end_s: 90}", "jamming[0].end_s"),
+    "yaml_syntax": (r"^  k2_per_s2: 3.0e-4$", "  k2_per_s2: [3.0e-4", None),
+}
+
+
+class Failure(Exception):
+    pass
+
+
+def check(cond, what):
+    if not cond:
+        raise Failure(what)
+
+
+def run(exe, args, expect_rc=None):
+    p = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, timeout=120)
+    if expect_rc is not None and p.returncode != expect_rc:
+        raise Failure("igi-sim %s: exit status %d, expected %d\nstdout:\n%s\nstderr:\n%s"
+                      % (" ".join(args), p.returncode, expect_rc, p.stdout, p.stderr))
+    return p
+
+
+def fresh(work, name):
+    d = os.path.join(work, name)
+    if os.path.exists(d):
+        shutil.rmtree(d)
+    os.makedirs(d)
+    return d
+
+
+def snapshot(d):
+    """Every file under d with its bytes (to prove nothing changed)."""
+    out = {}
+    for root, dirs, files in os.walk(d):
+        for f in files:
+            p = os.path.join(root, f)
+            with open(p, "rb") as fh:
+                out[os.path.relpath(p, d)] = fh.read()
+        for x in dirs:
+            out[os.path.relpath(os.path.join(root, x), d) + "/"] = None
+    return out
+
+
+def make_variant(work, case):
+    pattern, repl, field = MALFORMED[case]
+    with open(BASE) as fh:
+        lines = fh.read().split("\n")
+    hits = [i for i, l in enumerate(lines) if re.match(pattern, l)]
+    check(len(hits) == 1, "pattern %r matches %d lines of %s" % (pattern, len(hits), BASE))
+    i = hits[0]
+    new = lines[:i] + repl.split("\n") + lines[i + 1:]
+    if repl == "":
+        new = lines[:i] + lines[i + 1:]
+    path = os.path.join(work, "bad_%s.yaml" % case)
+    with open(path, "w") as fh:
+        fh.write("\n".join(new))
+    # The line the message must name: the edited one (1-based).  For a missing
+    # field the parser names the enclosing mapping (the document, line 1).
+    line = i + 1
+    if case == "unknown_key":
+        line = i + 2
+    if case == "missing_field":
+        line = None
+    if case == "epoch_few_satellites":
+        line = 1 + [k for k, l in enumerate(new) if l.startswith("  gps_epoch_s:")][0]
+    return path, line, field
+
+
+# ------------------------------------------------------------------ cases
+
+def case_unknown_option(exe, work):
+    out = fresh(work, "out")
+    p = run(exe, ["--scenario", BASE, "--out", out, "--frobnicate"], expect_rc=2)
+    check("unknown option '--frobnicate'" in p.stderr, "no 'unknown option' message:\n" + p.stderr)
+    check("usage: igi-sim" in p.stderr, "usage not printed on stderr:\n" + p.stderr)
+    check(p.stdout == "", "stdout not empty: " + p.stdout)
+    check(snapshot(out) == {}, "files written to --out: %s" % list(snapshot(out)))
+
+
+def case_bad_option_values(exe, work):
+    out = fresh(work, "out")
+    bad = [["--design", "D"], ["--seed", "abc"], ["--seed", "-3"], ["--linearization", "exact"],
+           ["--gate", "-1"], ["--gate", "nan"], ["--seed"]]
+    for extra in bad:
+        p = run(exe, ["--scenario", BASE, "--out", out] + extra, expect_rc=2)
+        check("usage: igi-sim" in p.stderr, "%s: usage not printed" % extra)
+    run(exe, ["--out", out], expect_rc=2)          # --scenario missing
+    run(exe, ["--scenario", BASE], expect_rc=2)    # --out missing
+    check(snapshot(out) == {}, "files written to --out: %s" % list(snapshot(out)))
+
+
+def case_help(exe, work):
+    p = run(exe, ["--help"], expect_rc=0)
+    for opt in OPTIONS:
+        check(opt in p.stdout, "--help does not document %s" % opt)
+    for word in ["none", "all", "legacy", "best_estimate", "exit status"]:
+        check(word in p.stdout, "--help does not mention %s" % word)
+
+
+def malformed_case(case):
+    def f(exe, work):
+        path, line, field = make_variant(work, case)
+        out = os.path.join(work, "out")
+        if os.path.exists(out):
+            shutil.rmtree(out)
+        os.makedirs(out)
+        # Pre-existing files must survive untouched.
+        with open(os.path.join(out, "nav_none.csv"), "w") as fh:
+            fh.write("old contents\n")
+        with open(os.path.join(out, "keep.txt"), "w") as fh:
+            fh.write("keep\n")
+        before = snapshot(out)
+        dump = os.path.join(out, "stream.txt")
+        p = run(exe, ["--scenario", path, "--out", out, "--design", "all", "--quiet",
+                      "--dump-inputs", dump], expect_rc=2)
+        msg = p.stderr.strip()
+        check(os.path.basename(path) in msg, "message does not name the file: " + msg)
+        m = re.search(re.escape(path) + r":(\d+): field '([^']*)'", msg)
+        check(m is not None, "message is not 'FILE:LINE: field ...': " + msg)
+        if line is not None:
+            # libyaml reports a syntax error where it detects it: the edited line
+            # (an unclosed bracket) or the next one.
+            ok = {line, line + 1} if case == "yaml_syntax" else {line}
+            check(int(m.group(1)) in ok, "message names line %s, the edit is on line %d: %s"
+                  % (m.group(1), line, msg))
+        if field is not None:
+            check(m.group(2) == field, "message names field '%s', expected '%s': %s"
+                  % (m.group(2), field, msg))
+        check(snapshot(out) == before, "--out changed: %s" % sorted(snapshot(out)))
+        # A missing --out directory is not created either.
+        out2 = os.path.join(work, "never_created")
+        if os.path.exists(out2):
+            shutil.rmtree(out2)
+        run(exe, ["--scenario", path, "--out", out2, "--quiet"], expect_rc=2)
+        check(not os.path.exists(out2), "--out directory created by a failed run")
+    return f
+
+
+def load_summary(out):
+    with open(os.path.join(out, "summary.json")) as fh:
+        return json.load(fh)
+
+
+def case_design_none(exe, work):
+    out = fresh(work, "out")
+    p = run(exe, ["--scenario", BASE, "--out", out, "--design", "none", "--seed", "5"],
+            expect_rc=0)
+    check("igi-sim: t =" in p.stderr, "no progress on stderr without --quiet")
+    files = sorted(os.listdir(out))
+    check(files == ["nav_none.csv", "summary.json"], "files: %s" % files)
+    s = load_summary(out)
+    check(s["seed"] == 5, "seed in summary %r, expected 5 (the option overrides the file)"
+          % s["seed"])
+    for k in NONE_KEYS:
+        check(k in s["none"], "summary.json none lacks %s" % k)
+        check(isinstance(s["none"][k], (int, float)), "none.%s is not a number" % k)
+    # dh(0) = e_po + e_hsf h + c_sp v^2 = 500 + 0.03*23335 + 1.54e-4*819^2 (Eq. 2-17; e_po
+    # starts at +1 sigma = 500 ft in this file) = 1303.35 ft; tolerance 0.01 ft (printing).
+    check(abs(s["none"]["dh0_ft"] - 1303.347194) < 0.01, "dh0_ft %r" % s["none"]["dh0_ft"])
+    with open(os.path.join(out, "nav_none.csv")) as fh:
+        rows = [l for l in fh if not l.startswith("#")]
+    header = rows[0].strip().split(",")
+    for col in ["t_s", "lat_deg", "lon_deg", "alt_ft", "dlon_ft", "dlat_ft", "dlon_rad",
+                "dlat_rad", "dh_ft", "dve_fps", "dvn_fps", "dvz_fps", "eps_e_arcsec",
+                "eps_n_arcsec", "eps_z_arcsec", "baro_err_ft", "baro_epo_ft", "baro_temp_ft",
+                "baro_sp_ft", "baro_lag_ft"]:
+        check(col in header, "nav_none.csv lacks column %s" % col)
+    # 60 s at 10 Hz: samples 0, 0.1, ..., 60 -> 601 rows after the header.
+    check(len(rows) == 602, "nav_none.csv has %d data rows, expected 601" % (len(rows) - 1))
+    p = run(exe, ["--scenario", BASE, "--out", fresh(work, "q"), "--design", "none",
+                  "--quiet"], expect_rc=0)
+    check(p.stderr == "", "--quiet still printed: " + p.stderr)
+
+
+def case_design_all(exe, work):
+    out = fresh(work, "out")
+    dump = os.path.join(out, "sub", "stream.txt")
+    truth = os.path.join(out, "truth.csv")
+    run(exe, ["--scenario", BASE, "--out", out, "--design", "all", "--quiet",
+              "--linearization", "best_estimate", "--dump-inputs", dump, "--dump-truth", truth],
+        expect_rc=0)
+    files = sorted(os.listdir(out))
+    check(files == ["nav_none.csv", "run_A.csv", "run_B.csv", "run_C.csv", "sub",
+                    "summary.json", "truth.csv"], "files: %s" % files)
+    s = load_summary(out)
+    check(s["linearization"] == "best_estimate", "linearization %r" % s["linearization"])
+    for d in "ABC":
+        check(d in s, "summary.json lacks design %s" % d)
+        for k in DESIGN_KEYS:
+            check(k in s[d], "summary.json %s lacks %s" % (d, k))
+        for g in GROUPS:
+            check(g in s[d]["frac_within_1sigma"], "%s frac_within_1sigma lacks %s" % (d, g))
+        if HELD_KEY[d]:
+            check(isinstance(s[d][HELD_KEY[d]], float), "%s.%s missing" % (d, HELD_KEY[d]))
+        with open(os.path.join(out, "run_%s.csv" % d)) as fh:
+            rows = [l for l in fh if not l.startswith("#")]
+        # 12 cycles (5, 10, ..., 60 s), each before and after the update.
+        check(len(rows) == 1 + 24, "run_%s.csv has %d rows" % (d, len(rows) - 1))
+    with open(dump) as fh:
+        recs = [l.split()[0] for l in fh if l.strip() and not l.startswith("#")]
+    check(recs[0] == "stream" and recs[1] == "init", "stream starts %s" % recs[:2])
+    check(recs.count("ins") == 600 and recs.count("tu") == 12,
+          "stream has %d ins, %d tu" % (recs.count("ins"), recs.count("tu")))
+    # 12 cycles, 2 of them jammed (40, 45 s: window [40, 50)): 10 x 4 of each.
+    check(recs.count("pr") == 40 and recs.count("prr") == 40,
+          "stream has %d pr, %d prr" % (recs.count("pr"), recs.count("prr")))
+    with open(truth) as fh:
+        rows = [l for l in fh if not l.startswith("#")]
+    check(len(rows[0].split(",")) == 55, "truth header has %d columns" % len(rows[0].split(",")))
+    check(len(rows) == 602, "truth history has %d rows" % (len(rows) - 1))
+
+
+def run_to(exe, work, name, seed):
+    out = fresh(work, name)
+    run(exe, ["--scenario", BASE, "--out", out, "--design", "all", "--quiet", "--seed",
+              str(seed), "--dump-inputs", os.path.join(out, "stream.txt"),
+              "--dump-truth", os.path.join(out, "truth.csv")], expect_rc=0)
+    return out
+
+
+def case_same_seed_identical(exe, work):
+    a = run_to(exe, work, "a", 42)
+    b = run_to(exe, work, "b", 42)
+    names = sorted(os.listdir(a))
+    check(names == sorted(os.listdir(b)), "different file sets")
+    for n in names:
+        check(filecmp.cmp(os.path.join(a, n), os.path.join(b, n), shallow=False),
+              "%s differs between two runs with seed 42" % n)
+
+
+def case_different_seeds_differ(exe, work):
+    a = run_to(exe, work, "a", 42)
+    b = run_to(exe, work, "b", 43)
+    for n in ["nav_none.csv", "run_A.csv", "run_B.csv", "run_C.csv", "stream.txt",
+              "truth.csv"]:
+        check(not filecmp.cmp(os.path.join(a, n), os.path.join(b, n), shallow=False),
+              "%s is identical for seeds 42 and 43" % n)
+
+
+def case_overwrites_on_success(exe, work):
+    """A successful run replaces old outputs and leaves no temporary behind."""
+    out = fresh(work, "out")
+    with open(os.path.join(out, "nav_none.csv"), "w") as fh:
+        fh.write("old contents\n")
+    with open(os.path.join(out, "keep.txt"), "w") as fh:
+        fh.write("keep\n")
+    run(exe, ["--scenario", BASE, "--out", out, "--design", "B", "--quiet"], expect_rc=0)
+    check(sorted(os.listdir(out)) == ["keep.txt", "nav_none.csv", "run_B.csv", "summary.json"],
+          "files: %s" % sorted(os.listdir(out)))
+    with open(os.path.join(out, "nav_none.csv")) as fh:
+        check(fh.readline().startswith("# igi-sim"), "nav_none.csv not replaced")
+
+
+def case_designs_share_truth(exe, work):
+    """--design all flies A, B, C on the truth realization each would get alone."""
+    outs = {}
+    for d in ["A", "C", "all", "none"]:
+        outs[d] = fresh(work, d)
+        run(exe, ["--scenario", BASE, "--out", outs[d], "--design", d, "--quiet", "--seed", "7"],
+            expect_rc=0)
+    for d in ["A", "C", "none"]:
+        check(filecmp.cmp(os.path.join(outs[d], "nav_none.csv"),
+                          os.path.join(outs["all"], "nav_none.csv"), shallow=False),
+              "nav_none.csv of --design %s differs from --design all" % d)
+    for d in ["A", "C"]:
+        check(filecmp.cmp(os.path.join(outs[d], "run_%s.csv" % d),
+                          os.path.join(outs["all"], "run_%s.csv" % d), shallow=False),
+              "run_%s.csv alone differs from --design all" % d)
+
+
+SKIP = 77  # CTest SKIP_RETURN_CODE: a tool's dependency is missing
+
+
+def case_plots_and_report(exe, work):
+    """tools/report.py prints the table, re-flies the other linearization and draws every
+    figure of Sections II and IV (tools/plot_ins.py, tools/plot_filter.py)."""
+    try:
+        import matplotlib  # noqa: F401
+        import numpy  # noqa: F401
+    except ImportError:
+        print("SKIP plots_and_report: numpy/matplotlib not installed (make setup)")
+        sys.exit(SKIP)
+    out = fresh(work, "out")
+    run(exe, ["--scenario", BASE, "--out", out, "--design", "all", "--quiet"], expect_rc=0)
+    root = os.path.dirname(os.path.dirname(HERE))
+    p = subprocess.run([sys.executable, os.path.join(root, "tools", "report.py"), "--out", out,
+                        "--igi-sim", exe], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, timeout=300)
+    check(p.returncode == 0, "report.py failed:\n%s\n%s" % (p.stdout, p.stderr))
+    check("beside AFAL-TR-77-208" in p.stdout and "B: e_bh held in jamming" in p.stdout,
+          "report table not printed:\n" + p.stdout)
+    files = set(os.listdir(out))
+    want = ["fig_2_%d_" % k for k in range(3, 10)] + ["fig_4_%02d_" % k for k in range(1, 17)]
+    for stem in want:
+        check(any(f.startswith(stem) and f.endswith(".png") for f in files),
+              "no %s*.png among %s" % (stem, sorted(files)))
+    for f in ["table_4_1.png", "table_4_1.csv", "report_table.md", "report_table.csv"]:
+        check(f in files, "%s not written" % f)
+    other = load_summary(os.path.join(out, "best_estimate"))
+    check(other["linearization"] == "best_estimate", "the other linearization was not flown")
+
+
+CASES = {
+    "plots_and_report": case_plots_and_report,
+    "designs_share_truth": case_designs_share_truth,
+    "unknown_option": case_unknown_option,
+    "bad_option_values": case_bad_option_values,
+    "help": case_help,
+    "design_none": case_design_none,
+    "design_all": case_design_all,
+    "same_seed_identical": case_same_seed_identical,
+    "different_seeds_differ": case_different_seeds_differ,
+    "overwrites_on_success": case_overwrites_on_success,
+}
+for _c in MALFORMED:
+    CASES["malformed_" + _c] = malformed_case(_c)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--exe", required=True)
+    ap.add_argument("--work", required=True)
+    ap.add_argument("case", choices=sorted(CASES) + ["list"])
+    a = ap.parse_args()
+    if a.case == "list":
+        print(";".join(sorted(CASES)))
+        return 0
+    work = os.path.join(a.work, a.case)
+    if os.path.exists(work):
+        shutil.rmtree(work)
+    os.makedirs(work)
+    try:
+        CASES[a.case](a.exe, work)
+    except Failure as e:
+        print("FAIL %s: %s" % (a.case, e))
+        return 1
+    print("PASS %s" % a.case)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

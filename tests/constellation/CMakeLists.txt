@@ -1,0 +1,1 @@
+igi_add_unity_test(NAME test_constellation SOURCES test_constellation.c LIBS igi_sim_core)

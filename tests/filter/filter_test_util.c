@@ -1,0 +1,152 @@
+/* filter_test_util.c -- see filter_test_util.h */
+#include "filter_test_util.h"
+
+#include <math.h>
+
+void ft_nav_default(igi_nav_state *nav)
+{
+    nav->t_s = IGI_R(0.0);
+    nav->lat_rad = (igi_real)(42.5 * FT_DEG);
+    nav->lon_rad = (igi_real)(-71.0 * FT_DEG);
+    nav->alt_ft = IGI_R(23335.0);
+    nav->v_enu_fps[0] = IGI_R(819.0);
+    nav->v_enu_fps[1] = IGI_R(0.0);
+    nav->v_enu_fps[2] = IGI_R(0.0);
+    nav->wander_rad = IGI_R(0.0);
+}
+
+igi_status ft_init(igi_filter *f, igi_design design, igi_linearization lin,
+                   const igi_nav_state *nav)
+{
+    igi_filter_config cfg;
+    igi_status st = igi_filter_default_config(design, &cfg);
+    if (st != IGI_OK) {
+        return st;
+    }
+    cfg.linearization = lin;
+    return igi_filter_init(f, &cfg, nav);
+}
+
+void ft_step_straight(igi_nav_state *nav, double dt_s, igi_ins_sample *s)
+{
+    double lat = (double)nav->lat_rad, h = (double)nav->alt_ft, rm, rn;
+    ft_radii(lat, &rm, &rn);
+    nav->t_s = (igi_real)((double)nav->t_s + dt_s);
+    nav->lon_rad = (igi_real)((double)nav->lon_rad
+                              + (double)nav->v_enu_fps[0] * dt_s / ((rn + h) * cos(lat)));
+    nav->lat_rad = (igi_real)(lat + (double)nav->v_enu_fps[1] * dt_s / (rm + h));
+    s->t_s = nav->t_s;
+    s->dt_s = (igi_real)dt_s;
+    s->lat_rad = nav->lat_rad;
+    s->lon_rad = nav->lon_rad;
+    s->alt_ft = nav->alt_ft;
+    s->v_enu_fps[0] = nav->v_enu_fps[0];
+    s->v_enu_fps[1] = nav->v_enu_fps[1];
+    s->v_enu_fps[2] = nav->v_enu_fps[2];
+    s->dv_enu_fps[0] = IGI_R(0.0);
+    s->dv_enu_fps[1] = IGI_R(0.0);
+    s->dv_enu_fps[2] = (igi_real)(FT_G * dt_s);
+    s->wander_rad = nav->wander_rad;
+}
+
+igi_status ft_cycle_straight(igi_filter *f, igi_nav_state *nav, int n, double dt_s)
+{
+    igi_ins_sample s;
+    int k;
+    for (k = 0; k < n; ++k) {
+        igi_status st;
+        ft_step_straight(nav, dt_s, &s);
+        st = igi_filter_ins_sample(f, &s);
+        if (st != IGI_OK) {
+            return st;
+        }
+    }
+    return igi_filter_time_update(f);
+}
+
+void ft_radii(double lat, double *rm, double *rn)
+{
+    double w = 1.0 - FT_E2 * sin(lat) * sin(lat);
+    *rn = FT_A_FT / sqrt(w);
+    *rm = FT_A_FT * (1.0 - FT_E2) / (w * sqrt(w));
+}
+
+void ft_ecef(double lat, double lon, double h, double r[3])
+{
+    double rm, rn;
+    ft_radii(lat, &rm, &rn);
+    r[0] = (rn + h) * cos(lat) * cos(lon);
+    r[1] = (rn + h) * cos(lat) * sin(lon);
+    r[2] = (rn * (1.0 - FT_E2) + h) * sin(lat);
+}
+
+void ft_enu_axes(double lat, double lon, double e[3], double n[3], double u[3])
+{
+    e[0] = -sin(lon);
+    e[1] = cos(lon);
+    e[2] = 0.0;
+    n[0] = -sin(lat) * cos(lon);
+    n[1] = -sin(lat) * sin(lon);
+    n[2] = cos(lat);
+    u[0] = cos(lat) * cos(lon);
+    u[1] = cos(lat) * sin(lon);
+    u[2] = sin(lat);
+}
+
+void ft_sat_at(double lat, double lon, double h, double az, double el,
+               double rho_ft, igi_real sat[3])
+{
+    double r[3], e[3], n[3], u[3];
+    int k;
+    ft_ecef(lat, lon, h, r);
+    ft_enu_axes(lat, lon, e, n, u);
+    for (k = 0; k < 3; ++k) {
+        double los = cos(el) * sin(az) * e[k] + cos(el) * cos(az) * n[k] + sin(el) * u[k];
+        sat[k] = (igi_real)(r[k] + rho_ft * los);
+    }
+}
+
+double ft_range(const double s[3], double lat, double lon, double h)
+{
+    double r[3], d0, d1, d2;
+    ft_ecef(lat, lon, h, r);
+    d0 = s[0] - r[0];
+    d1 = s[1] - r[1];
+    d2 = s[2] - r[2];
+    return sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+}
+
+double ft_range_rate(const double s[3], const double vs[3], double lat, double lon,
+                     double h, const double v_enu[3])
+{
+    double r[3], e[3], n[3], u[3], d[3], rho = 0.0, rr = 0.0;
+    int k;
+    ft_ecef(lat, lon, h, r);
+    ft_enu_axes(lat, lon, e, n, u);
+    for (k = 0; k < 3; ++k) {
+        d[k] = s[k] - r[k];
+        rho += d[k] * d[k];
+    }
+    rho = sqrt(rho);
+    for (k = 0; k < 3; ++k) {
+        double vu = v_enu[0] * e[k] + v_enu[1] * n[k] + v_enu[2] * u[k];
+        rr += d[k] / rho * (vs[k] - vu);
+    }
+    return rr;
+}
+
+double ft_gauss(unsigned long *state)
+{
+    double sum = 0.0;
+    int k;
+    for (k = 0; k < 12; ++k) {
+        unsigned long x = *state;
+        x ^= (x << 13) & 0xFFFFFFFFul;
+        x ^= x >> 17;
+        x ^= (x << 5) & 0xFFFFFFFFul;
+        x &= 0xFFFFFFFFul;
+        *state = x;
+        sum += (double)x / 4294967296.0;
+    }
+    return sum - 6.0;
+}

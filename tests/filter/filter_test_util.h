@@ -1,0 +1,60 @@
+/*
+ * filter_test_util.h -- helpers shared by the filter suites: a default
+ * navigation state, filter set-up, straight-flight INS samples, and an
+ * independent WGS-84 geometry in double (libm; test code, not firmware).
+ */
+#ifndef IGI_TEST_FILTER_UTIL_H
+#define IGI_TEST_FILTER_UTIL_H
+
+#include "igi/filter.h"
+
+#define FT_PI      3.14159265358979323846
+#define FT_DEG     (FT_PI / 180.0)
+#define FT_A_FT    (6378137.0 / 0.3048)
+#define FT_F       (1.0 / 298.257223563)
+#define FT_E2      (FT_F * (2.0 - FT_F))
+#define FT_G       32.174
+#define FT_OMEGA   7.2921151467e-5
+#define FT_NMI     6076.115
+#define FT_DEG_HR  (FT_DEG / 3600.0)          /* 1 deg/hr in rad/s */
+#define FT_UG      (1.0e-6 * FT_G)            /* 1 micro-g in ft/s^2 */
+
+/* Tolerance factor: 1 in double, larger in float (relative rounding). */
+#if IGI_REAL_IS_FLOAT
+#define FT_REL 1.0e-5
+#else
+#define FT_REL 1.0e-12
+#endif
+
+/* The report's cruise: 42.5 N, 71 W, 23335 ft, 819 ft/s east, alpha 0. */
+void ft_nav_default(igi_nav_state *nav);
+
+/* Default config of design with linearization lin; init at nav. */
+igi_status ft_init(igi_filter *f, igi_design design, igi_linearization lin,
+                   const igi_nav_state *nav);
+
+/* Straight and level INS step of dt_s from nav (updated in place). */
+void ft_step_straight(igi_nav_state *nav, double dt_s, igi_ins_sample *s);
+
+/* Feed n straight steps of dt_s and time-update once. */
+igi_status ft_cycle_straight(igi_filter *f, igi_nav_state *nav, int n, double dt_s);
+
+/* WGS-84 geodetic -> ECEF (ft), ENU axes in ECEF, radii, in double. */
+void ft_ecef(double lat, double lon, double h, double r[3]);
+void ft_enu_axes(double lat, double lon, double e[3], double n[3], double u[3]);
+void ft_radii(double lat, double *rm, double *rn);
+
+/* Satellite at azimuth az (from north, cw), elevation el and range rho_ft
+ * from the point (lat, lon, h). */
+void ft_sat_at(double lat, double lon, double h, double az, double el,
+               double rho_ft, igi_real sat[3]);
+
+/* Range |s - r(lat,lon,h)| and range rate u.(vs - C v_enu), double. */
+double ft_range(const double s[3], double lat, double lon, double h);
+double ft_range_rate(const double s[3], const double vs[3], double lat, double lon,
+                     double h, const double v_enu[3]);
+
+/* Deterministic N(0,1) samples (xorshift + sum of 12 uniforms). */
+double ft_gauss(unsigned long *state);
+
+#endif

@@ -1,0 +1,585 @@
+/*
+ * test_filter_model.c -- the filter's F and Q against the report's
+ * equations, computed independently here in double:
+ *  - the 9x9 navigation block (Table 2-2a, MODEL_NOTES 1.1 fix) against a
+ *    numerical Jacobian of the spherical-earth navigation equations
+ *    (lon' = ve/(r cos L), L' = vn/r, h' = vz, v' = f - (2 Omega + rho) x v
+ *    + g(h), eps' = -omega x eps + d omega) -- the table is not retyped;
+ *  - printed entries F42, F52, F63, F92 and row 1 col 2 = rho_z / cos L;
+ *  - vertical channel and altimeter columns per design (Table 2-2b,
+ *    Eqs. 3-6, 3-8, 3-14, 3-17), gyro columns with the wander angle
+ *    (Table 2-2c), clock (Fig. 3-1);
+ *  - Q: Eqs. 3-1, 3-2, 3-3, 3-7, gyro random walks, 3-11/3-13, 3-16, 3-27,
+ *    with the report's numbers written here (not taken from the config);
+ *  - the accumulated Phi against exp(F T), and the scaling ranges.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "unity.h"
+#include "igi_internal.h"
+#include "filter_test_util.h"
+
+void setUp(void) {}
+void tearDown(void) {}
+
+/* Nav state of the F tests: h = 0 so that the report's constant R equals
+ * the r = R + h of the nonlinear equations differentiated here. */
+static const double T_LAT = 42.5 * FT_DEG;
+static const double T_VE = 700.0, T_VN = -300.0, T_VZ = 50.0;
+static const double T_FE = 3.0, T_FN = -5.0, T_FZ = 35.0;
+static const double T_WANDER = 0.3;
+
+/* x = (lon, lat, h, ve, vn, vz): rates of the navigation equations. */
+static void nav_rates(const double x[6], const double fsp[3], double xd[6],
+                      double omega[3])
+{
+    const double R = FT_A_FT, r = R + x[2];
+    const double lat = x[1], ve = x[3], vn = x[4], vz = x[5];
+    const double rho[3] = { -vn / r, ve / r, ve * tan(lat) / r };
+    const double W[3] = { 0.0, FT_OMEGA * cos(lat), FT_OMEGA * sin(lat) };
+    double a[3];
+    int k;
+    for (k = 0; k < 3; ++k) {
+        a[k] = 2.0 * W[k] + rho[k];
+        omega[k] = rho[k] + W[k];
+    }
+    xd[0] = ve / (r * cos(lat));
+    xd[1] = vn / r;
+    xd[2] = vz;
+    xd[3] = fsp[0] - (a[1] * vz - a[2] * vn);
+    xd[4] = fsp[1] - (a[2] * ve - a[0] * vz);
+    xd[5] = fsp[2] - (a[0] * vn - a[1] * ve) - FT_G * (R / r) * (R / r);
+}
+
+/* Expected F (report units) at h = 0: numerical Jacobian for the navigation
+ * and attitude-rate terms, plus the structural entries. */
+static void expected_f(igi_design design, double E[IGI_NS][IGI_NS])
+{
+    const double x0[6] = { -71.0 * FT_DEG, T_LAT, 0.0, T_VE, T_VN, T_VZ };
+    const double fsp[3] = { T_FE, T_FN, T_FZ };
+    const double step[6] = { 1e-4, 1e-4, 1000.0, 1.0, 1.0, 1.0 };
+    const double ca = cos(T_WANDER), sa = sin(T_WANDER);
+    double xd0[6], om0[3];
+    int i, j;
+
+    memset(E, 0, sizeof(double) * IGI_NS * IGI_NS);
+    nav_rates(x0, fsp, xd0, om0);
+    for (j = 0; j < 6; ++j) {
+        double xp[6], xm[6], dp[6], dm[6], op[3], om[3];
+        memcpy(xp, x0, sizeof xp);
+        memcpy(xm, x0, sizeof xm);
+        xp[j] += step[j];
+        xm[j] -= step[j];
+        nav_rates(xp, fsp, dp, op);
+        nav_rates(xm, fsp, dm, om);
+        for (i = 0; i < 6; ++i) {
+            E[i][j] = (dp[i] - dm[i]) / (2.0 * step[j]);
+        }
+        for (i = 0; i < 3; ++i) {       /* d omega / dx drives eps' */
+            E[IGI_ST_EPS_E + i][j] = (op[i] - om[i]) / (2.0 * step[j]);
+        }
+    }
+    /* eps' = -omega x eps */
+    E[IGI_ST_EPS_E][IGI_ST_EPS_N] = om0[2];
+    E[IGI_ST_EPS_E][IGI_ST_EPS_Z] = -om0[1];
+    E[IGI_ST_EPS_N][IGI_ST_EPS_E] = -om0[2];
+    E[IGI_ST_EPS_N][IGI_ST_EPS_Z] = om0[0];
+    E[IGI_ST_EPS_Z][IGI_ST_EPS_E] = om0[1];
+    E[IGI_ST_EPS_Z][IGI_ST_EPS_N] = -om0[0];
+    /* dv' = f x eps */
+    E[IGI_ST_DVE][IGI_ST_EPS_N] = -fsp[2];
+    E[IGI_ST_DVE][IGI_ST_EPS_Z] = fsp[1];
+    E[IGI_ST_DVN][IGI_ST_EPS_E] = fsp[2];
+    E[IGI_ST_DVN][IGI_ST_EPS_Z] = -fsp[0];
+    E[IGI_ST_DVZ][IGI_ST_EPS_E] = -fsp[1];
+    E[IGI_ST_DVZ][IGI_ST_EPS_N] = fsp[0];
+    /* Table 2-2c lower-left: platform drifts rotated by alpha */
+    E[IGI_ST_EPS_E][IGI_ST_DXF] = ca;
+    E[IGI_ST_EPS_E][IGI_ST_DYF] = -sa;
+    E[IGI_ST_EPS_N][IGI_ST_DXF] = sa;
+    E[IGI_ST_EPS_N][IGI_ST_DYF] = ca;
+    E[IGI_ST_EPS_Z][IGI_ST_DZF] = 1.0;
+    /* Fig. 3-1 */
+    E[IGI_ST_TU][IGI_ST_TRU] = 1.0;
+    E[IGI_ST_TRU][IGI_ST_TRU] = -1.0 / 7200.0;
+    /* Table 2-2b, Eq. 3-6 (h = 0 here: h e_hsf, h e_seff columns vanish) */
+    E[IGI_ST_DH][IGI_ST_DH] += -3.0e-2;
+    E[IGI_ST_DVZ][IGI_ST_DH] += -3.0e-4;
+    E[IGI_ST_DVZ][IGI_ST_DAZ] = -1.0;
+    E[IGI_ST_DAZ][IGI_ST_DH] = 1.0e-6;
+    if (design == IGI_DESIGN_A) {
+        double v = sqrt(T_VE * T_VE + T_VN * T_VN + T_VZ * T_VZ);
+        E[IGI_ST_DH][IGI_ST_A_EPO] = 3.0e-2;
+        E[IGI_ST_DVZ][IGI_ST_A_EPO] = 3.0e-4;
+        E[IGI_ST_DAZ][IGI_ST_A_EPO] = -1.0e-6;
+        E[IGI_ST_A_EPO][IGI_ST_A_EPO] = -v / (250.0 * FT_NMI);
+        E[IGI_ST_A_EHSF][IGI_ST_A_EHSF] = -1.0 / 7200.0;
+    } else if (design == IGI_DESIGN_B) {
+        E[IGI_ST_DH][IGI_ST_B_EBH] = 3.0e-2;
+        E[IGI_ST_DVZ][IGI_ST_B_EBH] = 3.0e-4;
+        E[IGI_ST_DAZ][IGI_ST_B_EBH] = -1.0e-6;
+    }
+    (void)xd0;
+}
+
+/* Firmware F in report units at (lat, alt, v, f, wander). */
+static size_t firmware_f(igi_design design, double lat, double alt,
+                         const double v[3], const double fsp[3], double wander,
+                         double F[IGI_NS][IGI_NS])
+{
+    static igi_real fs[IGI_NS][IGI_NS];
+    igi_real scale[IGI_FILTER_MAX_STATES], vr[3], fr[3];
+    igi_filter_config cfg;
+    size_t n = 0u, i, j;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(design, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(design, &n, scale));
+    for (i = 0u; i < 3u; ++i) {
+        vr[i] = (igi_real)v[i];
+        fr[i] = (igi_real)fsp[i];
+    }
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_build_f(&cfg, n, scale, (igi_real)lat,
+                                                    (igi_real)alt, vr, fr,
+                                                    (igi_real)wander, fs));
+    for (i = 0u; i < IGI_NS; ++i) {
+        for (j = 0u; j < IGI_NS; ++j) {
+            F[i][j] = (i < n && j < n)
+                ? (double)fs[i][j] * (double)scale[j] / (double)scale[i] : 0.0;
+        }
+    }
+    return n;
+}
+
+/*
+ * Every entry of F against the independent expectation.  Tolerance per entry:
+ * relative 2e-6 (central differences with the steps above are exact for the
+ * quadratic velocity terms; the truncation in lat/h is ~1e-8 relative, the
+ * rounding noise ~1e-10 relative) plus, in float, the float rounding of F
+ * (relative 1e-6) -- and an absolute floor of 1e-15 in report units for the
+ * entries the Jacobian gives as rounding noise around an exact zero.
+ */
+static void check_design_f(igi_design design)
+{
+    static double E[IGI_NS][IGI_NS], F[IGI_NS][IGI_NS];
+    const double v[3] = { T_VE, T_VN, T_VZ }, fsp[3] = { T_FE, T_FN, T_FZ };
+    char msg[96];
+    size_t n, i, j;
+    double rel = IGI_REAL_IS_FLOAT ? 2.0e-5 : 2.0e-6;
+
+    expected_f(design, E);
+    n = firmware_f(design, T_LAT, 0.0, v, fsp, T_WANDER, F);
+    for (i = 0u; i < n; ++i) {
+        for (j = 0u; j < n; ++j) {
+            double tol = rel * fabs(E[i][j]) + 1.0e-15;
+            if (!(fabs(F[i][j] - E[i][j]) <= tol)) {
+                (void)snprintf(msg, sizeof msg, "F[%u][%u] = %.9g, expected %.9g",
+                               (unsigned)i, (unsigned)j, F[i][j], E[i][j]);
+                TEST_FAIL_MESSAGE(msg);
+            }
+        }
+    }
+}
+
+static void test_f_design_a_every_entry_matches_independent_model(void)
+{
+    check_design_f(IGI_DESIGN_A);
+}
+
+static void test_f_design_b_every_entry_matches_independent_model(void)
+{
+    check_design_f(IGI_DESIGN_B);
+}
+
+static void test_f_design_c_every_entry_matches_independent_model(void)
+{
+    check_design_f(IGI_DESIGN_C);
+}
+
+/* Printed Table 2-3 formulas at cruise altitude (R constant, as printed). */
+static void test_f_table_2_2a_printed_entries_at_cruise(void)
+{
+    static double F[IGI_NS][IGI_NS];
+    const double v[3] = { T_VE, T_VN, T_VZ }, fsp[3] = { T_FE, T_FN, T_FZ };
+    const double R = FT_A_FT, L = T_LAT, ve = T_VE, vn = T_VN, vz = T_VZ;
+    const double rho_e = -vn / R, rho_n = ve / R, rho_z = ve * tan(L) / R;
+    const double Om_n = FT_OMEGA * cos(L), Om_z = FT_OMEGA * sin(L), kz = vz / R;
+    const double rel = IGI_REAL_IS_FLOAT ? 2.0e-6 : 1.0e-12;
+    const double F42 = 2.0 * (Om_n * vn + Om_z * vz) + rho_n * vn / (cos(L) * cos(L));
+    const double F52 = -2.0 * Om_n * ve - rho_n * ve / (cos(L) * cos(L));
+    const double F63 = 2.0 * FT_G / R - (rho_n * rho_n + rho_e * rho_e);
+    const double F92 = rho_n + Om_n + rho_z * tan(L);
+    const double F43 = rho_z * rho_e + rho_n * kz;
+
+    (void)firmware_f(IGI_DESIGN_B, L, 23335.0, v, fsp, 0.0, F);
+    /* MODEL_NOTES 1.1: row 1 col 2 is rho_z / cos L (the OCR's rho_e is wrong) */
+    TEST_ASSERT_DOUBLE_WITHIN(rel * fabs(rho_z / cos(L)), rho_z / cos(L),
+                              F[IGI_ST_DLON][IGI_ST_DLAT]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * fabs(F42), F42, F[IGI_ST_DVE][IGI_ST_DLAT]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * fabs(F43), F43, F[IGI_ST_DVE][IGI_ST_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * fabs(F52), F52, F[IGI_ST_DVN][IGI_ST_DLAT]);
+    /* vertical channel adds -k2 to F63 */
+    TEST_ASSERT_DOUBLE_WITHIN(rel * fabs(F63 - 3.0e-4), F63 - 3.0e-4,
+                              F[IGI_ST_DVZ][IGI_ST_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * fabs(F92), F92, F[IGI_ST_EPS_Z][IGI_ST_DLAT]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * fabs(tan(L) / R), tan(L) / R,
+                              F[IGI_ST_EPS_Z][IGI_ST_DVE]);
+}
+
+/* Table 2-2b with each design's delta h_b at h = 23335 ft. */
+static void test_f_vertical_channel_altimeter_columns_per_design(void)
+{
+    static double F[IGI_NS][IGI_NS];
+    const double v[3] = { 819.0, 0.0, 0.0 }, fsp[3] = { 0.0, 0.0, FT_G };
+    const double h = 23335.0, k1 = 3.0e-2, k2 = 3.0e-4, k3 = 1.0e-6;
+    const double rel = IGI_REAL_IS_FLOAT ? 2.0e-6 : 1.0e-12;
+    const double dhb_a[2] = { 1.0, h };      /* Eq. 3-8 */
+
+    size_t k;
+    (void)firmware_f(IGI_DESIGN_A, T_LAT, h, v, fsp, 0.0, F);
+    for (k = 0u; k < 2u; ++k) {
+        size_t c = IGI_ST_ALT0 + k;
+        TEST_ASSERT_DOUBLE_WITHIN(rel * k1 * dhb_a[k], k1 * dhb_a[k], F[IGI_ST_DH][c]);
+        TEST_ASSERT_DOUBLE_WITHIN(rel * k2 * dhb_a[k], k2 * dhb_a[k], F[IGI_ST_DVZ][c]);
+        TEST_ASSERT_DOUBLE_WITHIN(rel * k3 * dhb_a[k], -k3 * dhb_a[k], F[IGI_ST_DAZ][c]);
+    }
+    TEST_ASSERT_DOUBLE_WITHIN(rel * 819.0 / (250.0 * FT_NMI), -819.0 / (250.0 * FT_NMI),
+                              F[IGI_ST_A_EPO][IGI_ST_A_EPO]);       /* Eq. 3-10 */
+
+    (void)firmware_f(IGI_DESIGN_B, T_LAT, h, v, fsp, 0.0, F);      /* Eq. 3-14 */
+    TEST_ASSERT_DOUBLE_WITHIN(rel * k1, k1, F[IGI_ST_DH][IGI_ST_B_EBH]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * k2, k2, F[IGI_ST_DVZ][IGI_ST_B_EBH]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * k3, -k3, F[IGI_ST_DAZ][IGI_ST_B_EBH]);
+    TEST_ASSERT_TRUE(F[IGI_ST_B_EBH][IGI_ST_B_EBH] == 0.0);        /* random walk */
+
+    (void)firmware_f(IGI_DESIGN_C, T_LAT, h, v, fsp, 0.0, F);      /* Eq. 3-17 */
+    TEST_ASSERT_DOUBLE_WITHIN(rel * k1 * h, k1 * h, F[IGI_ST_DH][IGI_ST_C_ESEFF]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * k2 * h, k2 * h, F[IGI_ST_DVZ][IGI_ST_C_ESEFF]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * k3 * h, -k3 * h, F[IGI_ST_DAZ][IGI_ST_C_ESEFF]);
+    TEST_ASSERT_TRUE(F[IGI_ST_C_ESEFF][IGI_ST_C_ESEFF] == 0.0);
+    /* common vertical-channel entries */
+    TEST_ASSERT_DOUBLE_WITHIN(rel * k1, -k1, F[IGI_ST_DH][IGI_ST_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * k3, k3, F[IGI_ST_DAZ][IGI_ST_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel, -1.0, F[IGI_ST_DVZ][IGI_ST_DAZ]);
+}
+
+/* ---- Q ------------------------------------------------------------------ */
+
+static void firmware_q(igi_design design, const igi_cycle *c, double q[IGI_NS])
+{
+    igi_real scale[IGI_FILTER_MAX_STATES], qs[IGI_FILTER_MAX_STATES];
+    igi_filter_config cfg;
+    size_t n = 0u, i;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(design, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(design, &n, scale));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, c, qs));
+    for (i = 0u; i < IGI_NS; ++i) {
+        q[i] = (i < n) ? (double)qs[i] / ((double)scale[i] * (double)scale[i]) : 0.0;
+    }
+}
+
+static void make_cycle(igi_cycle *c, double dt, double v, double dvh, double h, double dh)
+{
+    c->dt_s = (igi_real)dt;
+    c->speed_fps = (igi_real)v;
+    c->dvh_fps = (igi_real)dvh;
+    c->alt_ft = (igi_real)h;
+    c->dalt_ft = (igi_real)dh;
+}
+
+/* Common states: Eqs. 3-1, 3-2, 3-3, 3-7 and the gyro random walks, for a
+ * 5-s cycle of a 3-g turn (|dv_h| = 3 g * 5 s). */
+static void test_q_common_states_follow_eqs_3_1_3_2_3_3_3_7(void)
+{
+    igi_cycle c;
+    double q[IGI_NS];
+    const double dt = 5.0, v = 819.0, dvh = 3.0 * FT_G * 5.0;
+    const double smax = 8.73e-4, sasd = 0.3 * FT_DEG_HR / FT_G;
+    const double qv = smax * smax * 2.0 * v * dvh + 5e-5 * 5e-5 * (dt / 0.2);
+    const double qa = sasd * sasd * 2.0 * v * dvh;
+    const double qaz = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt;
+    const double qtru = 2.0 * (1.0 / 7200.0) * 10.0 * 10.0 * dt;
+    const double qgxy = (0.003 * FT_DEG_HR) * (0.003 * FT_DEG_HR) / 3600.0 * dt;
+    const double qgz = (0.005 * FT_DEG_HR) * (0.005 * FT_DEG_HR) / 3600.0 * dt;
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    size_t i;
+
+    make_cycle(&c, dt, v, dvh, 20000.0, -300.0);
+    firmware_q(IGI_DESIGN_A, &c, q);
+    for (i = IGI_ST_DLON; i <= IGI_ST_DH; ++i) {
+        TEST_ASSERT_TRUE_MESSAGE(q[i] == 0.0, "no position process noise (Section 3.1)");
+    }
+    for (i = IGI_ST_DVE; i <= IGI_ST_DVZ; ++i) {
+        TEST_ASSERT_DOUBLE_WITHIN(rel * qv, qv, q[i]);
+    }
+    for (i = IGI_ST_EPS_E; i <= IGI_ST_EPS_Z; ++i) {
+        TEST_ASSERT_DOUBLE_WITHIN(rel * qa, qa, q[i]);
+    }
+    TEST_ASSERT_DOUBLE_WITHIN(rel * dt, 1.0 * dt, q[IGI_ST_TU]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qtru, qtru, q[IGI_ST_TRU]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qgxy, qgxy, q[IGI_ST_DXF]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qgxy, qgxy, q[IGI_ST_DYF]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qgz, qgz, q[IGI_ST_DZF]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qaz, qaz, q[IGI_ST_DAZ]);
+    /* Section 3.1 quotes N_DXF = (2.42e-10 rad/s)^2/s, 3 digits of 2.424e-10:
+     * the same to 0.5 % */
+    TEST_ASSERT_DOUBLE_WITHIN(0.005 * qgxy, 2.42e-10 * 2.42e-10 * dt, q[IGI_ST_DXF]);
+}
+
+/* Straight and level: the maneuver terms vanish, the velocity floor stays. */
+static void test_q_straight_flight_keeps_only_velocity_floor(void)
+{
+    igi_cycle c;
+    double q[IGI_NS];
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    const double floor_q = 5e-5 * 5e-5 * (5.0 / 0.2);
+    make_cycle(&c, 5.0, 819.0, 0.0, 23335.0, 0.0);
+    firmware_q(IGI_DESIGN_B, &c, q);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * floor_q, floor_q, q[IGI_ST_DVE]);
+    TEST_ASSERT_TRUE(q[IGI_ST_EPS_E] == 0.0);
+}
+
+static void test_q_design_a_markov_states_eqs_3_11_3_13(void)
+{
+    igi_cycle c;
+    double q[IGI_NS];
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    const double qpo = 2.0 * (819.0 / (250.0 * FT_NMI)) * 500.0 * 500.0 * 5.0;
+    const double qsf = 2.0 * (1.0 / 7200.0) * 0.03 * 0.03 * 5.0;
+    make_cycle(&c, 5.0, 819.0, 10.0, 23335.0, 500.0);
+    firmware_q(IGI_DESIGN_A, &c, q);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qpo, qpo, q[IGI_ST_A_EPO]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qsf, qsf, q[IGI_ST_A_EHSF]);
+}
+
+static void test_q_design_b_eq_3_16_in_a_dive(void)
+{
+    igi_cycle c;
+    double q[IGI_NS];
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    const double h = 15000.0, dh = -1200.0;
+    const double qbh = 2.0 * (900.0 / (250.0 * FT_NMI)) * 500.0 * 500.0 * 5.0
+                     + 0.03 * 0.03 * 2.0 * h * fabs(dh);
+    make_cycle(&c, 5.0, 900.0, 40.0, h, dh);
+    firmware_q(IGI_DESIGN_B, &c, q);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qbh, qbh, q[IGI_ST_B_EBH]);
+}
+
+static void test_q_design_c_eq_3_27_in_a_climb(void)
+{
+    igi_cycle c;
+    double q[IGI_NS];
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    const double h = 12000.0, dh = 800.0, v = 700.0, dt = 5.0;
+    const double qsf = 2.0 * (1.0 / 7200.0) * 0.03 * 0.03 * dt
+                     + 2.0 * (v / (250.0 * FT_NMI)) * 500.0 * 500.0 * dt / (h * h)
+                     + 500.0 * 500.0 * 2.0 * (1.0 / (h * h * h)) * fabs(dh);
+    make_cycle(&c, dt, v, 40.0, h, dh);
+    firmware_q(IGI_DESIGN_C, &c, q);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qsf, qsf, q[IGI_ST_C_ESEFF]);
+}
+
+/* The documented floor: below min_alt_c_ft (1000 ft) h is held at 1000 ft. */
+static void test_q_design_c_floors_altitude_at_min_alt(void)
+{
+    igi_cycle c;
+    double q[IGI_NS];
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    const double hf = 1000.0, dh = -50.0, v = 300.0, dt = 5.0;
+    const double qsf = 2.0 * (1.0 / 7200.0) * 0.03 * 0.03 * dt
+                     + 2.0 * (v / (250.0 * FT_NMI)) * 500.0 * 500.0 * dt / (hf * hf)
+                     + 500.0 * 500.0 * 2.0 * fabs(dh) / (hf * hf * hf);
+    make_cycle(&c, dt, v, 1.0, 20.0, dh);
+    firmware_q(IGI_DESIGN_C, &c, q);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qsf, qsf, q[IGI_ST_C_ESEFF]);
+}
+
+/* Through the API: |dv_h| is the magnitude of the SUMMED increments, v and h
+ * are the end-of-cycle INS values, dh the altitude change of the cycle. */
+static void test_q_from_accumulated_samples_of_a_turn(void)
+{
+    static igi_filter f;
+    igi_nav_state nav;
+    igi_ins_sample s;
+    igi_filter_raw raw;
+    const double fe = 40.0, fn = -60.0, dt = 0.1;
+    const double rel = IGI_REAL_IS_FLOAT ? 2.0e-5 : 1.0e-10;
+    double dvh, qv, qbh, v_end;
+    int k;
+
+    ft_nav_default(&nav);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&f, IGI_DESIGN_B, IGI_LIN_LEGACY, &nav));
+    for (k = 0; k < 50; ++k) {
+        ft_step_straight(&nav, dt, &s);
+        s.dv_enu_fps[0] = (igi_real)(fe * dt);
+        s.dv_enu_fps[1] = (igi_real)(fn * dt);
+        s.alt_ft = (igi_real)(23335.0 - 4.0 * (k + 1));   /* 200 ft descent */
+        s.v_enu_fps[0] = (igi_real)(819.0 + (k + 1));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_ins_sample(&f, &s));
+    }
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_time_update(&f));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_raw(&f, &raw));
+    dvh = sqrt(fe * fe + fn * fn) * 5.0;
+    v_end = 869.0;
+    qv = 8.73e-4 * 8.73e-4 * 2.0 * v_end * dvh + 5e-5 * 5e-5 * (5.0 / 0.2);
+    qbh = 2.0 * (v_end / (250.0 * FT_NMI)) * 500.0 * 500.0 * 5.0
+        + 0.03 * 0.03 * 2.0 * 23135.0 * 200.0;
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qv, qv, (double)raw.q_last[IGI_ST_DVN]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qbh, qbh, (double)raw.q_last[IGI_ST_B_EBH]);
+}
+
+/* ---- Phi accumulation ---------------------------------------------------- */
+
+/* exp(A) by scaling and squaring with a 12-term Taylor series, double. */
+static void expm(size_t n, double A[IGI_NS][IGI_NS], double X[IGI_NS][IGI_NS])
+{
+    static double T[IGI_NS][IGI_NS], Y[IGI_NS][IGI_NS], B[IGI_NS][IGI_NS];
+    size_t i, j, k;
+    int s, m;
+    for (i = 0u; i < n; ++i) {
+        for (j = 0u; j < n; ++j) {
+            B[i][j] = A[i][j] / 1024.0;            /* 2^-10 */
+            X[i][j] = (i == j) ? 1.0 : 0.0;
+            T[i][j] = X[i][j];
+        }
+    }
+    for (m = 1; m <= 12; ++m) {
+        for (i = 0u; i < n; ++i) {
+            for (j = 0u; j < n; ++j) {
+                double acc = 0.0;
+                for (k = 0u; k < n; ++k) {
+                    acc += T[i][k] * B[k][j];
+                }
+                Y[i][j] = acc / (double)m;
+            }
+        }
+        for (i = 0u; i < n; ++i) {
+            for (j = 0u; j < n; ++j) {
+                T[i][j] = Y[i][j];
+                X[i][j] += T[i][j];
+            }
+        }
+    }
+    for (s = 0; s < 10; ++s) {
+        for (i = 0u; i < n; ++i) {
+            for (j = 0u; j < n; ++j) {
+                double acc = 0.0;
+                for (k = 0u; k < n; ++k) {
+                    acc += X[i][k] * X[k][j];
+                }
+                Y[i][j] = acc;
+            }
+        }
+        for (i = 0u; i < n; ++i) {
+            for (j = 0u; j < n; ++j) {
+                X[i][j] = Y[i][j];
+            }
+        }
+    }
+}
+
+/*
+ * 50 identical 0.1-s steps (a steady turn: constant F) accumulate Phi =
+ * (I + F dt + F^2 dt^2/2)^50, which equals exp(5 F) up to the third-order
+ * term: |F dt| <= ~0.05 (the f x eps entries in arcsec per ft/s), so the
+ * per-step error is ~|F dt|^3/6 = 2e-5 of the largest entries and 50 steps
+ * give < 1e-3 relative to max |Phi_ij|; a wrong accumulation (missing
+ * F^2, wrong order) is off by > 1e-2.
+ */
+static void test_phi_accumulates_to_matrix_exponential(void)
+{
+    static igi_filter f;
+    static double A[IGI_NS][IGI_NS], X[IGI_NS][IGI_NS];
+    static igi_real fs[IGI_NS][IGI_NS];
+    igi_nav_state nav;
+    igi_ins_sample s;
+    double maxabs = 0.0, maxerr = 0.0;
+    size_t i, j;
+    int k;
+
+    ft_nav_default(&nav);
+    nav.alt_ft = IGI_R(20000.0);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&f, IGI_DESIGN_A, IGI_LIN_LEGACY, &nav));
+    for (k = 0; k < 50; ++k) {
+        s.t_s = (igi_real)(0.1 * (k + 1));
+        s.dt_s = IGI_R(0.1);
+        s.lat_rad = nav.lat_rad;
+        s.lon_rad = nav.lon_rad;
+        s.alt_ft = nav.alt_ft;
+        s.v_enu_fps[0] = IGI_R(600.0);
+        s.v_enu_fps[1] = IGI_R(500.0);
+        s.v_enu_fps[2] = IGI_R(-30.0);
+        s.dv_enu_fps[0] = IGI_R(-6.0);
+        s.dv_enu_fps[1] = IGI_R(7.0);
+        s.dv_enu_fps[2] = IGI_R(9.0);
+        s.wander_rad = IGI_R(0.2);
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_ins_sample(&f, &s));
+    }
+    {
+        const igi_real fsp[3] = { IGI_R(-60.0), IGI_R(70.0), IGI_R(90.0) };
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_build_f(&f.cfg, f.n, f.scale, nav.lat_rad,
+                                                        nav.alt_ft, s.v_enu_fps, fsp,
+                                                        s.wander_rad, fs));
+    }
+    for (i = 0u; i < f.n; ++i) {
+        for (j = 0u; j < f.n; ++j) {
+            A[i][j] = 5.0 * (double)fs[i][j];
+        }
+    }
+    expm(f.n, A, X);
+    for (i = 0u; i < f.n; ++i) {
+        for (j = 0u; j < f.n; ++j) {
+            double e = fabs((double)f.phi[i][j] - X[i][j]);
+            if (fabs(X[i][j]) > maxabs) {
+                maxabs = fabs(X[i][j]);
+            }
+            if (e > maxerr) {
+                maxerr = e;
+            }
+        }
+    }
+    TEST_ASSERT_TRUE(maxabs > 1.0);
+    TEST_ASSERT_DOUBLE_WITHIN(1.0e-3 * maxabs, 0.0, maxerr);
+}
+
+/* ---- scaling -------------------------------------------------------------- */
+
+/* Every default initial sigma, in internal units, lies in [1e-2, 1e4]. */
+static void test_scaled_initial_sigmas_lie_in_fixed_point_range(void)
+{
+    const igi_design d[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
+    igi_real scale[IGI_FILTER_MAX_STATES];
+    igi_filter_config cfg;
+    char msg[64];
+    size_t n = 0u, i;
+    int k;
+    for (k = 0; k < 3; ++k) {
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(d[k], &cfg));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(d[k], &n, scale));
+        for (i = 0u; i < n; ++i) {
+            double s = (double)cfg.sigma0[i] * (double)scale[i];
+            (void)snprintf(msg, sizeof msg, "design %d state %u: %g", k + 1, (unsigned)i, s);
+            TEST_ASSERT_TRUE_MESSAGE(s >= 1.0e-2 && s <= 1.0e4, msg);
+        }
+    }
+}
+
+int main(void)
+{
+    UNITY_BEGIN();
+    RUN_TEST(test_f_design_a_every_entry_matches_independent_model);
+    RUN_TEST(test_f_design_b_every_entry_matches_independent_model);
+    RUN_TEST(test_f_design_c_every_entry_matches_independent_model);
+    RUN_TEST(test_f_table_2_2a_printed_entries_at_cruise);
+    RUN_TEST(test_f_vertical_channel_altimeter_columns_per_design);
+    RUN_TEST(test_q_common_states_follow_eqs_3_1_3_2_3_3_3_7);
+    RUN_TEST(test_q_straight_flight_keeps_only_velocity_floor);
+    RUN_TEST(test_q_design_a_markov_states_eqs_3_11_3_13);
+    RUN_TEST(test_q_design_b_eq_3_16_in_a_dive);
+    RUN_TEST(test_q_design_c_eq_3_27_in_a_climb);
+    RUN_TEST(test_q_design_c_floors_altitude_at_min_alt);
+    RUN_TEST(test_q_from_accumulated_samples_of_a_turn);
+    RUN_TEST(test_phi_accumulates_to_matrix_exponential);
+    RUN_TEST(test_scaled_initial_sigmas_lie_in_fixed_point_range);
+    return UNITY_END();
+}

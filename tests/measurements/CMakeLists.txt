@@ -1,0 +1,1 @@
+igi_add_unity_test(NAME test_measurements SOURCES test_measurements.c LIBS igi_sim_core)

@@ -1,0 +1,594 @@
+/*
+ * test_scenario.c -- host_sim/scenario.c: the two default scenario files load
+ * with the report's values in the report's units; every kind of malformed
+ * file is refused with "FILE:LINE: field 'x.y': ..." and leaves the output
+ * struct untouched; the Section 2.5 derivations and the table interpolation.
+ */
+#include "unity.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "scenario.h"
+#include "sim_types.h"
+
+#define DATA IGI_SOURCE_DIR "/tests/scenario/data/"
+#define MISSION IGI_SOURCE_DIR "/tools/scenarios/f4_mission.yaml"
+#define MISSION_RANDOM IGI_SOURCE_DIR "/tools/scenarios/f4_mission_random.yaml"
+
+static sim_scenario sc_a, sc_b, sc_pattern;
+static char err[1024];
+
+void setUp(void)
+{
+    err[0] = '\0';
+}
+
+void tearDown(void)
+{
+}
+
+/* Load file (under tests/scenario/data) expecting failure rc at line, naming
+ * field, with fragment in the message; the output must be untouched. */
+static void expect_error(const char *file, int rc_expected, int line, const char *field,
+                         const char *fragment)
+{
+    char path[512], prefix[700], head[700];
+    size_t lp;
+    int rc;
+    (void)snprintf(path, sizeof path, "%s%s", DATA, file);
+    memset(&sc_a, 0xA5, sizeof sc_a);
+    memcpy(&sc_pattern, &sc_a, sizeof sc_a);
+    rc = scenario_load(path, &sc_a, err, sizeof err);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(rc_expected, rc, err);
+    (void)snprintf(prefix, sizeof prefix, "%s:%d: field '%s': ", path, line, field);
+    lp = strlen(prefix);
+    (void)snprintf(head, sizeof head, "%.*s", (int)lp, err);
+    TEST_ASSERT_EQUAL_STRING_MESSAGE(prefix, head, err);
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err + lp, fragment), err);
+    TEST_ASSERT_EQUAL_MEMORY_MESSAGE(&sc_pattern, &sc_a, sizeof sc_a,
+                                     "output struct modified on error");
+}
+
+/* ---- Bad input: one test per kind of fault ------------------------------ */
+
+static void test_unknown_key_is_refused_with_file_line_field(void)
+{
+    expect_error("unknown_key.yaml", SCN_ERR_INVALID, 5, "start.altitude_ft",
+                 "unknown key (expected one of: lat_deg, lon_deg, alt_ft");
+}
+
+static void test_unknown_maneuver_key_is_refused(void)
+{
+    expect_error("unknown_maneuver_key.yaml", SCN_ERR_INVALID, 14, "maneuvers[0].fpa_deg",
+                 "unknown key");
+}
+
+static void test_unknown_error_source_is_refused(void)
+{
+    expect_error("source_unknown.yaml", SCN_ERR_INVALID, 11, "error_sources.XAq",
+                 "not a state of Table 2-1");
+}
+
+static void test_missing_required_field_is_reported_at_its_mapping(void)
+{
+    expect_error("missing_field.yaml", SCN_ERR_INVALID, 2, "start.speed_fps",
+                 "required field missing");
+}
+
+static void test_missing_error_source_is_refused(void)
+{
+    expect_error("source_missing.yaml", SCN_ERR_INVALID, 10, "error_sources.dlat",
+                 "required field missing");
+}
+
+static void test_non_numeric_value_is_refused(void)
+{
+    expect_error("non_numeric.yaml", SCN_ERR_INVALID, 5, "start.alt_ft",
+                 "expected a number, got 'high'");
+}
+
+static void test_quoted_number_is_refused_as_a_string(void)
+{
+    expect_error("quoted_number.yaml", SCN_ERR_INVALID, 6, "start.speed_fps",
+                 "quoted string '819'");
+}
+
+static void test_non_numeric_source_value_is_refused(void)
+{
+    expect_error("source_non_numeric.yaml", SCN_ERR_INVALID, 11, "error_sources.e_po.x0_ft",
+                 "expected a number, got '5oo'");
+}
+
+static void test_negative_duration_is_refused(void)
+{
+    expect_error("negative_duration.yaml", SCN_ERR_INVALID, 10, "duration_s",
+                 "must be > 0 (got -5)");
+}
+
+static void test_bank_of_90_deg_is_refused(void)
+{
+    expect_error("bank_90.yaml", SCN_ERR_INVALID, 13, "maneuvers[1].bank_deg",
+                 "must be less than 90 deg");
+}
+
+static void test_start_altitude_below_minus_1000_ft_is_refused(void)
+{
+    expect_error("altitude_low_start.yaml", SCN_ERR_INVALID, 5, "start.alt_ft",
+                 "below -1000 ft");
+}
+
+static void test_maneuver_altitude_below_minus_1000_ft_is_refused(void)
+{
+    expect_error("altitude_low_maneuver.yaml", SCN_ERR_INVALID, 13, "maneuvers[1].altitude_ft",
+                 "below -1000 ft");
+}
+
+static void test_jamming_window_outside_mission_is_refused(void)
+{
+    expect_error("jam_outside.yaml", SCN_ERR_INVALID, 14, "jamming[0].end_s",
+                 "lies outside the mission [0, 1500] s");
+}
+
+static void test_yaml_syntax_error_is_refused_with_its_line(void)
+{
+    expect_error("syntax_error.yaml", SCN_ERR_SYNTAX, 6, "(document)", "YAML syntax error");
+}
+
+static void test_duplicate_key_is_refused(void)
+{
+    expect_error("duplicate_key.yaml", SCN_ERR_INVALID, 4, "start.lat_deg",
+                 "duplicate key (first given at line 3)");
+}
+
+static void test_unit_not_fitting_the_state_is_refused(void)
+{
+    expect_error("source_unit.yaml", SCN_ERR_INVALID, 12, "error_sources.dlat.x0_ft",
+                 "dlat is an angle; use one of: x0_rad, x0_deg, x0_arcmin, x0_arcsec");
+}
+
+static void test_model_not_allowed_for_the_state_is_refused(void)
+{
+    expect_error("source_model.yaml", SCN_ERR_INVALID, 11, "error_sources.dh.model",
+                 "dh cannot be 'constant' (allowed: dynamic)");
+}
+
+static void test_equation_for_another_state_is_refused(void)
+{
+    expect_error("source_eq.yaml", SCN_ERR_INVALID, 11, "error_sources.dh.x0",
+                 "eq_2_18 does not apply to dh");
+}
+
+static void test_draw_without_spread_is_refused(void)
+{
+    expect_error("source_draw.yaml", SCN_ERR_INVALID, 11, "error_sources.XAy.sigma0",
+                 "required field missing");
+}
+
+static void test_table_with_decreasing_time_is_refused(void)
+{
+    expect_error("source_table.yaml", SCN_ERR_INVALID, 13, "error_sources.e_po.table_ft[2]",
+                 "times must increase (40 after 50)");
+}
+
+static void test_missing_file_is_an_io_error_naming_the_file(void)
+{
+    const char *path = DATA "no_such_file.yaml";
+    memset(&sc_a, 0x5A, sizeof sc_a);
+    memcpy(&sc_pattern, &sc_a, sizeof sc_a);
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_IO, scenario_load(path, &sc_a, err, sizeof err));
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, path), err);
+    TEST_ASSERT_EQUAL_MEMORY(&sc_pattern, &sc_a, sizeof sc_a);
+}
+
+static void test_null_arguments_are_refused(void)
+{
+    memset(&sc_a, 0x5A, sizeof sc_a);
+    memcpy(&sc_pattern, &sc_a, sizeof sc_a);
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_load(NULL, &sc_a, err, sizeof err));
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_load(MISSION, NULL, err, sizeof err));
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_load(MISSION, &sc_a, NULL, sizeof err));
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_load(MISSION, &sc_a, err, 0));
+    TEST_ASSERT_EQUAL_MEMORY(&sc_pattern, &sc_a, sizeof sc_a);
+}
+
+static void test_truncated_message_stays_terminated(void)
+{
+    char small[16];
+    memset(small, 'x', sizeof small);
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_INVALID,
+                          scenario_load(DATA "bank_90.yaml", &sc_a, small, sizeof small));
+    TEST_ASSERT_EQUAL_INT(15, (int)strlen(small));
+}
+
+/* ---- The report's scenario --------------------------------------------- */
+
+static void load_ok(const char *path, sim_scenario *sc)
+{
+    int rc = scenario_load(path, sc, err, sizeof err);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(SCN_OK, rc, err);
+}
+
+/* Relative closeness for values converted by the parser (a few ulps). */
+#define REL 1.0e-12
+#define CLOSE(expected, actual) \
+    TEST_ASSERT_DOUBLE_WITHIN(fabs(expected) * REL + 1e-300, (expected), (actual))
+
+static void test_report_scenario_has_the_report_start_and_mission(void)
+{
+    load_ok(MISSION, &sc_a);
+    CLOSE(42.5 * SIM_DEG, sc_a.lat0_rad);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 23335.0, sc_a.alt0_ft);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 819.0, sc_a.speed0_fps);
+    CLOSE(90.0 * SIM_DEG, sc_a.heading0_rad);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1500.0, sc_a.duration_s);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 10.0, sc_a.traj_rate_hz);
+    /* jamming 685-1110 s (Section 2.4) */
+    TEST_ASSERT_EQUAL_UINT(1u, (unsigned)sc_a.n_jam);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 685.0, sc_a.jam[0].start_s);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 1110.0, sc_a.jam[0].end_s);
+    /* vertical channel gains, Eq. 2-4 */
+    CLOSE(3.0e-2, sc_a.k1_ps);
+    CLOSE(3.0e-4, sc_a.k2_ps2);
+    CLOSE(1.0e-6, sc_a.k3_ps3);
+    /* GPS, Section 2.3 */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 20.0, sc_a.sigma_pr_ft);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 0.45, sc_a.sigma_prr_fps);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 5.0, sc_a.meas_interval_s);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 300.0, sc_a.reselect_interval_s);
+    CLOSE(5.0 * SIM_DEG, sc_a.elev_mask_rad);
+    TEST_ASSERT_EQUAL_INT(3, sc_a.constellation.planes);
+    TEST_ASSERT_EQUAL_INT(8, sc_a.constellation.sats_per_plane);
+    CLOSE(63.0 * SIM_DEG, sc_a.constellation.inclination_rad);
+    /* the report had no innovation gate; legacy linearization */
+    TEST_ASSERT_EQUAL_INT(0, sc_a.gate_enabled);
+    TEST_ASSERT_EQUAL_INT(SIM_LIN_LEGACY, (int)sc_a.linearization);
+    TEST_ASSERT_TRUE(sc_a.n_maneuvers >= 10u);
+    TEST_ASSERT_EQUAL_INT(MAN_STRAIGHT, (int)sc_a.maneuvers[0].kind);
+    TEST_ASSERT_EQUAL_INT(MAN_FIGURE_EIGHT, (int)sc_a.maneuvers[1].kind);
+}
+
+/* Models of Table 2-5 (dynamic: navigation states driven by F only). */
+static const sim_source_model EXPECTED_MODEL[TS_COUNT] = {
+    SRC_DYNAMIC, SRC_DYNAMIC, SRC_DYNAMIC, SRC_DYNAMIC, SRC_DYNAMIC, SRC_DYNAMIC,
+    SRC_DYNAMIC, SRC_DYNAMIC, SRC_DYNAMIC,                      /* 1-9 */
+    SRC_CONSTANT, SRC_DYNAMIC, SRC_RANDOM_WALK, SRC_DYNAMIC,    /* 10-13 */
+    SRC_RANDOM_WALK, SRC_RANDOM_WALK, SRC_RANDOM_WALK,          /* 14-16 */
+    SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT,
+    SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT,                   /* 23-25 */
+    SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT,                   /* 26-28 */
+    SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT,
+    SRC_RANDOM_WALK, SRC_RANDOM_WALK, SRC_RANDOM_WALK,          /* 35-37 */
+    SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT,                   /* 38-40 */
+    SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT, SRC_CONSTANT,
+    SRC_MARKOV_DIST, SRC_MARKOV_DIST, SRC_MARKOV_DIST, SRC_MARKOV_DIST,   /* 47-50 */
+    SRC_CONSTANT, SRC_MARKOV_TIME, SRC_CONSTANT, SRC_CONSTANT   /* 51-54 */
+};
+
+static void test_report_scenario_lists_all_54_states_with_table_2_5_models(void)
+{
+    int i;
+    load_ok(MISSION, &sc_a);
+    for (i = 0; i < (int)TS_COUNT; ++i) {
+        TEST_ASSERT_EQUAL_INT_MESSAGE((int)EXPECTED_MODEL[i], (int)sc_a.sources[i].model,
+                                      scenario_state_name(i));
+        TEST_ASSERT_TRUE_MESSAGE(sc_a.source_line[i] > 0, scenario_state_name(i));
+    }
+    TEST_ASSERT_EQUAL_STRING("dlon", scenario_state_name(TS_DLON));
+    TEST_ASSERT_EQUAL_STRING("e_po", scenario_state_name(TS_EPO));
+    TEST_ASSERT_EQUAL_STRING("tau_b", scenario_state_name(TS_TAUB));
+    TEST_ASSERT_NULL(scenario_state_name(-1));
+    TEST_ASSERT_NULL(scenario_state_name((int)TS_COUNT));
+}
+
+static void test_report_scenario_converts_table_2_5_units(void)
+{
+    double dps_hr = SIM_DEG / 3600.0;                 /* 1 deg/hr in rad/s */
+    double ug = 1.0e-6 * SIM_G_FPS2;                  /* 1 micro-g in ft/s^2 */
+    load_ok(MISSION, &sc_a);
+    /* MODEL_NOTES 1.4: XAy = -30", YAx = +30" (fixed by Eqs. 4-5, 4-6) */
+    CLOSE(-30.0 * SIM_DEG / 3600.0, sc_a.sources[TS_XAY].x0);
+    CLOSE(30.0 * SIM_DEG / 3600.0, sc_a.sources[TS_YAX].x0);
+    CLOSE(180.0 * SIM_DEG / 3600.0, fabs(sc_a.sources[TS_XAZ].x0));
+    CLOSE(0.003 * dps_hr, sc_a.sources[TS_DXF].x0);
+    CLOSE(-0.295 * dps_hr, sc_a.sources[TS_DZF].x0);
+    /* g-sensitive: per ft/s^2 of specific force; net 1-g z drift +0.005 deg/hr */
+    CLOSE(0.3 * dps_hr / SIM_G_FPS2, sc_a.sources[TS_DXX].x0);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-6 * 0.005 * dps_hr, 0.005 * dps_hr,
+                              sc_a.sources[TS_DZF].x0 + sc_a.sources[TS_DZZ].x0 * SIM_G_FPS2);
+    CLOSE(0.04 * dps_hr / (SIM_G_FPS2 * SIM_G_FPS2), sc_a.sources[TS_DXXY].x0);
+    CLOSE(1000.0e-6, sc_a.sources[TS_GSFZ].x0);
+    CLOSE(50.0 * ug, sc_a.sources[TS_ABX].x0);
+    CLOSE(100.0 * ug, sc_a.sources[TS_ABZ].x0);
+    CLOSE(150.0e-6, sc_a.sources[TS_ASFZ].x0);
+    CLOSE(0.03, sc_a.sources[TS_EHSF].x0);
+    CLOSE(1.54e-4, sc_a.sources[TS_CSP].x0);
+    CLOSE(0.25, sc_a.sources[TS_TAUB].x0);
+    CLOSE(2.0e-7, sc_a.sources[TS_AGING].x0);
+    CLOSE(-1.0 * SIM_DEG / 60.0, sc_a.sources[TS_EPS_E].x0);
+    CLOSE(5.0e-4, sc_a.sources[TS_EPS_Z].x0);
+    /* Random-walk densities: N = (.003 deg/hr)^2/hr; the report writes it
+     * (2.42e-10 rad/s)^2/s (Section 3.3): its 3 digits hold to 0.2 %. */
+    CLOSE(pow(0.003 * dps_hr, 2.0) / 3600.0, sc_a.sources[TS_DXF].q_density);
+    TEST_ASSERT_DOUBLE_WITHIN(0.002 * 2.42e-10, 2.42e-10, sqrt(sc_a.sources[TS_DXF].q_density));
+    CLOSE(1.0, sc_a.sources[TS_TU].q_density);
+    CLOSE(pow(10.0 * ug, 2.0) / 3600.0, sc_a.sources[TS_ABZ].q_density);
+    /* Markov: e_po correlation 250 n.mi., N = 2 sigma^2 v/d -> q_density per unit speed */
+    CLOSE(250.0 * SIM_FT_PER_NMI, sc_a.sources[TS_EPO].corr_dist_ft);
+    CLOSE(500.0, sc_a.sources[TS_EPO].sigma);
+    CLOSE(2.0 * 500.0 * 500.0 / (250.0 * SIM_FT_PER_NMI), sc_a.sources[TS_EPO].q_density);
+    CLOSE(26.0 * ug, sc_a.sources[TS_DGE].x0);
+    CLOSE(10.0 * SIM_FT_PER_NMI, sc_a.sources[TS_DGE].corr_dist_ft);
+    CLOSE(1.0 / 7200.0, sc_a.sources[TS_TRU].beta_ps);
+    CLOSE(2.0 * 100.0 / 7200.0, sc_a.sources[TS_TRU].q_density);
+}
+
+static void test_report_scenario_prescribes_the_report_e_po_realization(void)
+{
+    const sim_source *e;
+    double v = 0.0, peak = 0.0, t_peak = 0.0, t;
+    load_ok(MISSION, &sc_a);
+    e = &sc_a.sources[TS_EPO];
+    TEST_ASSERT_TRUE(e->table_len > 10u && e->table_len <= SIM_MAX_TABLE);
+    TEST_ASSERT_EQUAL_INT(0, e->draw_x0);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 500.0, e->x0);
+    /* MODEL_NOTES 5.1: ~770 at 685 s, Table 4-1 at 700..1100 s (exact), peak ~1150 near 950 s */
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 685.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(10.0, 770.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 700.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 785.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 800.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 914.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 900.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1084.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 1000.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1067.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 1100.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 989.0, v);
+    for (t = 0.0; t <= 1500.0; t += 1.0) {
+        TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, t, &v));
+        if (v > peak) {
+            peak = v;
+            t_peak = t;
+        }
+    }
+    TEST_ASSERT_DOUBLE_WITHIN(20.0, 1150.0, peak);
+    TEST_ASSERT_DOUBLE_WITHIN(25.0, 950.0, t_peak);
+    /* C worse than B needs e_po > e_hsf h at jamming onset (MODEL_NOTES 5.1): 770 > 0.03 * 19000 */
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 685.0, &v));
+    TEST_ASSERT_TRUE(v > 0.03 * 19000.0);
+}
+
+static void test_initial_state_follows_section_2_5(void)
+{
+    double x0[TS_COUNT];
+    double expected_dh = 500.0 + 0.03 * 23335.0 + 1.54e-4 * 819.0 * 819.0;   /* Eq. 2-17 */
+    load_ok(MISSION, &sc_a);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_initial_state(&sc_a, NULL, x0));
+    /* Eq. 2-17: 1303.35 ft ("~1300 ft") */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, expected_dh, x0[TS_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(0.01, 1303.35, x0[TS_DH]);
+    /* Eq. 2-18 by hand: 285 ug + (2 g / R) 1303.35 ft = 1.3178e-2 ft/s^2
+     * (the report prints 1.38e-2; MODEL_NOTES 1.6) */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-6, 1.3178e-2, x0[TS_DAHAT]);
+    /* Eqs. 2-15, 2-16: one n.mi. of position error */
+    CLOSE(1.0 * SIM_DEG / 60.0, x0[TS_DLAT]);
+    CLOSE(1.0 * SIM_DEG / 60.0 / cos(42.5 * SIM_DEG), x0[TS_DLON]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 5.0, x0[TS_DVE]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 500.0, x0[TS_EPO]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 1000.0, x0[TS_TU]);
+}
+
+static void test_initial_state_derives_from_drawn_values(void)
+{
+    double drawn[TS_COUNT], x0[TS_COUNT];
+    int i;
+    load_ok(MISSION_RANDOM, &sc_b);
+    for (i = 0; i < (int)TS_COUNT; ++i) {
+        drawn[i] = sc_b.sources[i].sigma0 * 0.5;   /* a stand-in draw: +0.5 sigma */
+    }
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_initial_state(&sc_b, NULL, x0));
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_initial_state(&sc_b, drawn, x0));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 250.0, x0[TS_EPO]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 250.0 + 0.015 * 23335.0 + 0.77e-4 * 819.0 * 819.0, x0[TS_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, -x0[TS_EPS_E], x0[TS_DLAT]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, x0[TS_EPS_N] / cos(sc_b.lat0_rad), x0[TS_DLON]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15,
+                              x0[TS_ABZ] + x0[TS_ASFZ] * SIM_G_FPS2 + x0[TS_DGZ] +
+                                  2.0 * SIM_G_FPS2 / SIM_R_SPHERE_FT * x0[TS_DH],
+                              x0[TS_DAHAT]);
+    /* DZf and DZz are the report's pair even in the random scenario (not drawn) */
+    CLOSE(-0.295 * SIM_DEG / 3600.0, x0[TS_DZF]);
+}
+
+static void test_random_scenario_is_the_same_mission_with_every_source_drawn(void)
+{
+    int i;
+    load_ok(MISSION, &sc_a);
+    load_ok(MISSION_RANDOM, &sc_b);
+    TEST_ASSERT_EQUAL_MEMORY(&sc_a.lat0_rad, &sc_b.lat0_rad, sizeof sc_a.lat0_rad);
+    TEST_ASSERT_EQUAL_MEMORY(&sc_a.gps_epoch_s, &sc_b.gps_epoch_s, sizeof(double));
+    TEST_ASSERT_EQUAL_MEMORY(&sc_a.duration_s, &sc_b.duration_s, sizeof(double));
+    TEST_ASSERT_EQUAL_MEMORY(&sc_a.autopilot, &sc_b.autopilot, sizeof sc_a.autopilot);
+    TEST_ASSERT_EQUAL_UINT((unsigned)sc_a.n_maneuvers, (unsigned)sc_b.n_maneuvers);
+    for (i = 0; i < (int)sc_a.n_maneuvers; ++i) {
+        sim_maneuver ma = sc_a.maneuvers[i], mb = sc_b.maneuvers[i];
+        ma.line = mb.line = 0;   /* the headers differ in length */
+        TEST_ASSERT_EQUAL_MEMORY(&ma, &mb, sizeof ma);
+    }
+    TEST_ASSERT_EQUAL_UINT((unsigned)sc_a.n_jam, (unsigned)sc_b.n_jam);
+    for (i = 0; i < (int)sc_a.n_jam; ++i) {
+        TEST_ASSERT_EQUAL_MEMORY(&sc_a.jam[i].start_s, &sc_b.jam[i].start_s, sizeof(double));
+        TEST_ASSERT_EQUAL_MEMORY(&sc_a.jam[i].end_s, &sc_b.jam[i].end_s, sizeof(double));
+    }
+    TEST_ASSERT_EQUAL_INT(sc_a.gate_enabled, sc_b.gate_enabled);
+    TEST_ASSERT_EQUAL_INT((int)sc_a.linearization, (int)sc_b.linearization);
+    TEST_ASSERT_EQUAL_MEMORY(&sc_a.sigma_pr_ft, &sc_b.sigma_pr_ft, 5 * sizeof(double));
+    TEST_ASSERT_EQUAL_MEMORY(&sc_a.constellation, &sc_b.constellation,
+                             sizeof sc_a.constellation);
+    TEST_ASSERT_EQUAL_MEMORY(&sc_a.k1_ps, &sc_b.k1_ps, 3 * sizeof(double));
+    for (i = 0; i < (int)TS_COUNT; ++i) {
+        const sim_source *s = &sc_b.sources[i];
+        int derived = sc_b.x0_rule[i] != SIM_X0_GIVEN;
+        int pair = (i == TS_DZF || i == TS_DZZ);
+        TEST_ASSERT_EQUAL_INT_MESSAGE((int)sc_a.sources[i].model, (int)s->model,
+                                      scenario_state_name(i));
+        TEST_ASSERT_EQUAL_INT_MESSAGE((derived || pair) ? 0 : 1, s->draw_x0,
+                                      scenario_state_name(i));
+        TEST_ASSERT_EQUAL_UINT_MESSAGE(0u, (unsigned)s->table_len, scenario_state_name(i));
+        if (s->draw_x0) {
+            TEST_ASSERT_TRUE_MESSAGE(s->sigma0 > 0.0, scenario_state_name(i));
+        }
+    }
+    /* Markov states are drawn from their own sigma */
+    CLOSE(500.0, sc_b.sources[TS_EPO].sigma0);
+    CLOSE(10.0, sc_b.sources[TS_TRU].sigma0);
+    /* random constants from their Table 2-5 value */
+    CLOSE(180.0 * SIM_DEG / 3600.0, sc_b.sources[TS_YAZ].sigma0);
+}
+
+static void test_table_value_interpolates_linearly_and_holds_outside(void)
+{
+    sim_source s;
+    double v = -1.0;
+    memset(&s, 0, sizeof s);
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(&s, 1.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, -1.0, v);
+    s.table_len = 3;
+    s.table_t_s[0] = 0.0;
+    s.table_val[0] = 10.0;
+    s.table_t_s[1] = 10.0;
+    s.table_val[1] = 30.0;
+    s.table_t_s[2] = 20.0;
+    s.table_val[2] = 0.0;
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 2.5, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 15.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 10.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 30.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 99.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, -5.0, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 10.0, v);
+    v = 7.0;
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(&s, NAN, &v));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 7.0, v);
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(NULL, 1.0, &v));
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(&s, 1.0, NULL));
+}
+
+static void test_format_error_words_late_checks_like_the_parser(void)
+{
+    char buf[256];
+    load_ok(MISSION, &sc_a);
+    (void)scenario_format_error(&sc_a, sc_a.line_gps_epoch, "start.gps_epoch_s",
+                                "only 3 satellites above the mask at t = 120 s", buf,
+                                sizeof buf);
+    {
+        char expected[256];
+        (void)snprintf(expected, sizeof expected,
+                       "%s:%d: field 'start.gps_epoch_s': only 3 satellites above the mask at "
+                       "t = 120 s",
+                       MISSION, sc_a.line_gps_epoch);
+        TEST_ASSERT_EQUAL_STRING(expected, buf);
+    }
+    TEST_ASSERT_TRUE(sc_a.line_gps_epoch > sc_a.line_start);
+}
+
+static void test_full_file_reads_overrides_and_other_unit_spellings(void)
+{
+    const sim_autopilot *ap;
+    load_ok(DATA "valid_full.yaml", &sc_a);
+    ap = &sc_a.autopilot;
+    TEST_ASSERT_EQUAL_STRING("parser coverage", sc_a.name);
+    CLOSE(-33.25 * SIM_DEG, sc_a.lat0_rad);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 1234.5, sc_a.gps_epoch_s);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 20.0, sc_a.traj_rate_hz);
+    CLOSE(120.0 * SIM_DEG, ap->roll_rate_max_rps);
+    CLOSE(0.5, ap->accel_tau_s);
+    CLOSE(15.0 * SIM_DEG, ap->max_fpa_rad);
+    CLOSE(-1.0, ap->n_min);
+    CLOSE(0.5 * SIM_DEG, ap->heading_tol_rad);
+    TEST_ASSERT_EQUAL_INT(8, ap->substeps);
+    TEST_ASSERT_EQUAL_UINT(12u, (unsigned)sc_a.n_maneuvers);
+    /* turn by heading change (signed) at a load factor: bank acos(1/n) */
+    TEST_ASSERT_EQUAL_INT(MAN_TURN, (int)sc_a.maneuvers[2].kind);
+    TEST_ASSERT_EQUAL_INT(1, sc_a.maneuvers[2].has_heading_change);
+    CLOSE(-120.0 * SIM_DEG, sc_a.maneuvers[2].heading_change_rad);
+    CLOSE(acos(1.0 / 2.5), sc_a.maneuvers[2].bank_rad);
+    TEST_ASSERT_EQUAL_INT(1, sc_a.maneuvers[2].has_alt);
+    CLOSE(8.0 * SIM_DEG, sc_a.maneuvers[2].max_fpa_rad);
+    /* absolute heading, turning left */
+    TEST_ASSERT_EQUAL_INT(-1, sc_a.maneuvers[3].direction);
+    CLOSE(45.0 * SIM_DEG, sc_a.maneuvers[3].heading_rad);
+    TEST_ASSERT_EQUAL_INT(0, sc_a.maneuvers[4].direction);     /* the shorter way */
+    TEST_ASSERT_EQUAL_INT(3, sc_a.maneuvers[4].has_n_limits);
+    TEST_ASSERT_EQUAL_INT(MAN_PULL, (int)sc_a.maneuvers[7].kind);
+    CLOSE(0.2, sc_a.maneuvers[7].load_factor);                  /* a push-over */
+    TEST_ASSERT_EQUAL_INT(MAN_ZIGZAG, (int)sc_a.maneuvers[9].kind);
+    TEST_ASSERT_EQUAL_INT(3, sc_a.maneuvers[9].swings);
+    TEST_ASSERT_EQUAL_INT(-1, sc_a.maneuvers[10].direction);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 400.0, sc_a.maneuvers[6].until_t_s);
+    /* two jamming windows, gate on, best-estimate linearization, the largest seed */
+    TEST_ASSERT_EQUAL_UINT(2u, (unsigned)sc_a.n_jam);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 500.5, sc_a.jam[1].start_s);
+    TEST_ASSERT_EQUAL_INT(1, sc_a.gate_enabled);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 4.5, sc_a.gate_sigma);
+    TEST_ASSERT_EQUAL_INT(SIM_LIN_BEST_ESTIMATE, (int)sc_a.linearization);
+    TEST_ASSERT_TRUE(sc_a.seed == UINT64_MAX);
+    /* other unit spellings of the same quantities */
+    CLOSE(0.1 * SIM_FT_PER_NMI, sc_a.sources[TS_TU].x0);
+    CLOSE(1.0, sc_a.sources[TS_TU].q_density);                  /* (60 ft/sqrt(hr))^2 = 1 ft^2/s */
+    CLOSE(1.388888888888889e-4, sc_a.sources[TS_TRU].beta_ps);
+    CLOSE(60761.15, sc_a.sources[TS_DGE].corr_dist_ft);
+    CLOSE(pow(2.42e-10, 2.0), sc_a.sources[TS_DXF].q_density);
+    CLOSE(0.0111 * SIM_DEG, sc_a.sources[TS_XGY].x0);
+    CLOSE(3.0e-4, sc_a.sources[TS_GSFX].x0);
+    /* a drawn Markov scale factor takes its sigma as the spread */
+    TEST_ASSERT_EQUAL_INT(SRC_MARKOV_TIME, (int)sc_a.sources[TS_EHSF].model);
+    TEST_ASSERT_EQUAL_INT(1, sc_a.sources[TS_EHSF].draw_x0);
+    CLOSE(0.03, sc_a.sources[TS_EHSF].sigma0);
+    CLOSE(0.03 * SIM_DEG, sc_a.sources[TS_EPS_Z].sigma0);
+    TEST_ASSERT_EQUAL_UINT(3u, (unsigned)sc_a.sources[TS_EPO].table_len);
+}
+
+int main(void)
+{
+    UNITY_BEGIN();
+    RUN_TEST(test_unknown_key_is_refused_with_file_line_field);
+    RUN_TEST(test_unknown_maneuver_key_is_refused);
+    RUN_TEST(test_unknown_error_source_is_refused);
+    RUN_TEST(test_missing_required_field_is_reported_at_its_mapping);
+    RUN_TEST(test_missing_error_source_is_refused);
+    RUN_TEST(test_non_numeric_value_is_refused);
+    RUN_TEST(test_quoted_number_is_refused_as_a_string);
+    RUN_TEST(test_non_numeric_source_value_is_refused);
+    RUN_TEST(test_negative_duration_is_refused);
+    RUN_TEST(test_bank_of_90_deg_is_refused);
+    RUN_TEST(test_start_altitude_below_minus_1000_ft_is_refused);
+    RUN_TEST(test_maneuver_altitude_below_minus_1000_ft_is_refused);
+    RUN_TEST(test_jamming_window_outside_mission_is_refused);
+    RUN_TEST(test_yaml_syntax_error_is_refused_with_its_line);
+    RUN_TEST(test_duplicate_key_is_refused);
+    RUN_TEST(test_unit_not_fitting_the_state_is_refused);
+    RUN_TEST(test_model_not_allowed_for_the_state_is_refused);
+    RUN_TEST(test_equation_for_another_state_is_refused);
+    RUN_TEST(test_draw_without_spread_is_refused);
+    RUN_TEST(test_table_with_decreasing_time_is_refused);
+    RUN_TEST(test_missing_file_is_an_io_error_naming_the_file);
+    RUN_TEST(test_null_arguments_are_refused);
+    RUN_TEST(test_truncated_message_stays_terminated);
+    RUN_TEST(test_report_scenario_has_the_report_start_and_mission);
+    RUN_TEST(test_report_scenario_lists_all_54_states_with_table_2_5_models);
+    RUN_TEST(test_report_scenario_converts_table_2_5_units);
+    RUN_TEST(test_report_scenario_prescribes_the_report_e_po_realization);
+    RUN_TEST(test_initial_state_follows_section_2_5);
+    RUN_TEST(test_initial_state_derives_from_drawn_values);
+    RUN_TEST(test_random_scenario_is_the_same_mission_with_every_source_drawn);
+    RUN_TEST(test_table_value_interpolates_linearly_and_holds_outside);
+    RUN_TEST(test_format_error_words_late_checks_like_the_parser);
+    RUN_TEST(test_full_file_reads_overrides_and_other_unit_spellings);
+    return UNITY_END();
+}

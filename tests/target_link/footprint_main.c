@@ -1,0 +1,122 @@
+/*
+ * footprint_main.c -- a minimal bare-metal application that links the
+ * firmware filter library the way a navigation computer would, so that the
+ * linked image can be measured (tools/target_report.py) and checked for
+ * allocation and stdio symbols (check_symbols.cmake).
+ *
+ * FP_SET selects what is referenced:
+ *   0  nothing (baseline: startup and semihosting exit only)
+ *   1  the flight calls for design FP_DESIGN: default_config, init,
+ *      ins_sample, time_update, pseudorange, range_rate, get_estimate
+ *   2  every public function of igi/filter.h, igi/ud.h and igi/status.h
+ * FP_BAD (negative control for the symbol check): also calls malloc and
+ * printf.
+ *
+ * Inputs come from volatile storage so that nothing is folded away; the
+ * program is linked, not run (its results are meaningless).
+ */
+#include <stddef.h>
+
+#include "igi/filter.h"
+#include "igi/status.h"
+#include "igi/ud.h"
+
+#if defined(FP_BAD)
+#include <stdio.h>
+#include <stdlib.h>
+#endif
+
+#ifndef FP_SET
+#define FP_SET 1
+#endif
+#ifndef FP_DESIGN
+#define FP_DESIGN IGI_DESIGN_A
+#endif
+
+int main(void);
+
+static volatile igi_real in_real[8];
+static volatile int sink;
+
+#if FP_SET >= 1
+static igi_filter filter;
+static igi_filter_config cfg;
+static igi_filter_estimate est;
+#endif
+#if FP_SET >= 2
+static igi_filter_raw raw;
+static igi_real cov[IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES];
+static igi_real ud[IGI_UD_MAX_LEN];
+static igi_real vec[IGI_MAX_STATES];
+static igi_real h[IGI_FILTER_MAX_STATES];
+static igi_ud_work work;
+#endif
+
+int main(void)
+{
+    int acc = 0;
+#if FP_SET >= 1
+    igi_nav_state nav;
+    igi_ins_sample s;
+    igi_meas_result res;
+    igi_real sat[3], vel[3];
+    size_t i;
+
+    nav.t_s = in_real[0];
+    nav.lat_rad = in_real[1];
+    nav.lon_rad = in_real[2];
+    nav.alt_ft = in_real[3];
+    for (i = 0; i < 3u; i++) {
+        nav.v_enu_fps[i] = in_real[4];
+        s.v_enu_fps[i] = in_real[5];
+        s.dv_enu_fps[i] = in_real[6];
+        sat[i] = in_real[7];
+        vel[i] = in_real[6];
+    }
+    nav.wander_rad = in_real[5];
+    s.t_s = in_real[1];
+    s.dt_s = in_real[2];
+    s.lat_rad = in_real[3];
+    s.lon_rad = in_real[4];
+    s.alt_ft = in_real[5];
+    s.wander_rad = in_real[6];
+
+    acc += (int)igi_filter_default_config((igi_design)FP_DESIGN, &cfg);
+    acc += (int)igi_filter_init(&filter, &cfg, &nav);
+    acc += (int)igi_filter_ins_sample(&filter, &s);
+    acc += (int)igi_filter_time_update(&filter);
+    acc += (int)igi_filter_pseudorange(&filter, sat, in_real[0], &res);
+    acc += (int)igi_filter_range_rate(&filter, sat, vel, in_real[1], &res);
+    acc += (int)igi_filter_get_estimate(&filter, &est);
+#endif
+#if FP_SET >= 2
+    {
+        size_t n = 0;
+        const char *name = NULL;
+        igi_real z = 0, sv = 0, ni = 0;
+        acc += (int)igi_filter_design_states((igi_design)FP_DESIGN, &n);
+        acc += (int)igi_filter_state_name((igi_design)FP_DESIGN, 0, &name);
+        acc += (int)igi_filter_predict_pr(&filter, sat, h, &z);
+        acc += (int)igi_filter_predict_prr(&filter, sat, vel, h, &z);
+        acc += (int)igi_filter_get_covariance(&filter, cov, IGI_FILTER_MAX_STATES);
+        acc += (int)igi_filter_get_raw(&filter, &raw);
+        acc += (int)igi_ud_factor(n, cov, IGI_FILTER_MAX_STATES, ud);
+        acc += (int)igi_ud_to_cov(n, ud, cov, IGI_FILTER_MAX_STATES);
+        acc += (int)igi_ud_variances(n, ud, vec);
+        acc += (int)igi_ud_innovation(n, ud, h, in_real[0], &work, &sv);
+        acc += (int)igi_ud_bierman(n, ud, h, in_real[1], in_real[2], &work, vec, &sv, &ni);
+        acc += (int)igi_ud_thornton(n, ud, cov, IGI_FILTER_MAX_STATES, n, cov,
+                                    IGI_FILTER_MAX_STATES, vec, &work);
+        acc += (int)(name != NULL) + (int)igi_status_name((igi_status)acc)[0];
+    }
+#endif
+#if defined(FP_BAD)
+    {
+        char *p = (char *)malloc(16u);
+        printf("%p\n", (void *)p);
+        free(p);
+    }
+#endif
+    sink = acc;
+    return 0;
+}
