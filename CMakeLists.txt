@@ -46,6 +46,8 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(host_sim)
 endif()
 add_subdirectory(tests)
+# Target replay harness (issue 5): host replay and the qemu replay ELFs.
+include(TargetReplay)
 
 # Benchmarks (host only): every bench/*/ with a CMakeLists.txt.  After tests,
 # because benches link test helper libraries (e.g. igi_ud_testlib).

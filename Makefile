@@ -124,3 +124,44 @@ clean:
 
 distclean: clean
 	rm -rf $(VENV)
+
+# --- Flight target (issue 5): replay the F-4 mission's filter input stream on
+# the emulated target and on the host, compare, and report the footprint.
+TARGET_OUT := $(OUT)/target
+TARGET_SCENARIO ?= tools/scenarios/f4_mission.yaml
+TARGET_PAIRS ?= host-float:arm-m4f host-double:arm-m7
+.PHONY: target-run target-report
+target-run: setup
+ifeq ($(TARGET_SKIP),)
+	@mkdir -p $(TARGET_OUT)
+	@$(MAKE) --no-print-directory build/host-double/CMakeCache.txt
+	cmake --build build/host-double -j$(JOBS) --target igi-sim igi_stream_pack
+	build/host-double/igi-sim --scenario $(TARGET_SCENARIO) --design none --quiet \
+	  --out $(TARGET_OUT)/sim --dump-inputs $(TARGET_OUT)/f4_stream.txt
+	build/host-double/firmware/target/replay/igi-stream-pack \
+	  $(TARGET_OUT)/f4_stream.txt $(TARGET_OUT)/f4_stream.bin
+	@set -e; for pair in $(TARGET_PAIRS); do h=$${pair%%:*}; t=$${pair##*:}; \
+	  if [ "$$t" = arm-m7 ] && [ -n "$(M7_SKIP)" ]; then \
+	    echo "==== target-run $$t SKIPPED: $(M7_SKIP) ===="; continue; fi; \
+	  echo "==== target-run: $$h (host) vs $$t (qemu) ===="; \
+	  $(MAKE) --no-print-directory build/$$h/CMakeCache.txt build/$$t/CMakeCache.txt; \
+	  cmake --build build/$$h -j$(JOBS) --target replay-run; \
+	  cmake --build build/$$t -j$(JOBS) --target replay-run; \
+	  $(VENV)/bin/python tools/target_run.py --host $(TARGET_OUT)/$$h \
+	    --target $(TARGET_OUT)/$$t --label $$t --json $(TARGET_OUT)/compare_$$t.json; \
+	done
+else
+	@echo "==== target-run SKIPPED: $(TARGET_SKIP) ===="
+endif
+
+target-report: target-run
+ifeq ($(TARGET_SKIP),)
+	@set -e; args=; for pair in $(TARGET_PAIRS); do t=$${pair##*:}; \
+	  if [ "$$t" = arm-m7 ] && [ -n "$(M7_SKIP)" ]; then continue; fi; \
+	  cmake --build build/$$t -j$(JOBS); args="$$args --preset $$t=build/$$t"; \
+	done; \
+	$(VENV)/bin/python tools/target_report.py $$args --replay-root $(TARGET_OUT) \
+	  --json $(OUT)/target_report.json
+else
+	@echo "==== target-report SKIPPED: $(TARGET_SKIP) ===="
+endif

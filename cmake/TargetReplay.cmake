@@ -1,9 +1,9 @@
 # TargetReplay.cmake -- the target replay harness (issue 5) in every preset.
 #
-#   include(TargetReplay)      in the top-level CMakeLists.txt (anywhere after
-#                              project(); the work is deferred to the end of
-#                              the top-level directory when igi_firmware does
-#                              not exist yet)
+#   include(TargetReplay)      in the top-level CMakeLists.txt, after
+#                              add_subdirectory(firmware) (it needs the
+#                              igi_firmware target; CMake does not allow the
+#                              subdirectory to be added by a deferred call)
 #
 # Cross presets (arm-m4f, arm-m7): firmware/target/CMakeLists.txt already
 # adds firmware/target/replay/ (the replay ELF igi-replay.elf, the
@@ -25,8 +25,7 @@ function(_igi_target_replay_setup)
   endif()
 endfunction()
 
-if(TARGET igi_firmware)
-  _igi_target_replay_setup()
-else()
-  cmake_language(DEFER DIRECTORY "${CMAKE_SOURCE_DIR}" CALL _igi_target_replay_setup)
+if(NOT TARGET igi_firmware)
+  message(FATAL_ERROR "include(TargetReplay) must come after add_subdirectory(firmware)")
 endif()
+_igi_target_replay_setup()

@@ -21,7 +21,12 @@ static int is_nav_state(int i)
     return i <= TS_EPS_Z || i == TS_DAHAT;
 }
 
-static const int nav_idx[10] = {TS_DLON, TS_DLAT, TS_DH, TS_DVE, TS_DVN, TS_DVZ,
+/* Position of navigation state i in the compact navigation vector
+ * (states 1-9, then 11): NV(TS_DAHAT) = 9, NV(i) = i otherwise. */
+#define NAV_N 10
+#define NV(i) ((i) == TS_DAHAT ? 9 : (i))
+
+static const int nav_idx[NAV_N] = {TS_DLON, TS_DLAT, TS_DH, TS_DVE, TS_DVN, TS_DVZ,
                                 TS_EPS_E, TS_EPS_N, TS_EPS_Z, TS_DAHAT};
 
 static int sample_finite(const sim_traj_sample *s)
@@ -38,6 +43,131 @@ static int sample_finite(const sim_traj_sample *s)
  * coef_fill() evaluates, for one sample, every nonzero of the navigation
  * rows in a fixed order; the (row, col) pattern is emitted alongside.
  * Entries with a navigation column come first.  Table 2-3 notation. */
+
+/* The navigation-column entries of F (row, column, value), in the order
+ * coef_fill stores them: Table 2-2a as MODEL_NOTES 1.1 reads it (row 1,
+ * column 2 is rho_z / cos L, the OCR's rho_e corrected), plus Table 2-2b's
+ * -k1, -k2 (in the DVZ-DH entry with F63), -1 and +k3.  The value
+ * expressions use coef_fill's locals (Table 2-3 notation). */
+#define NN_LIST(X) \
+    X(TS_DLON, TS_DLAT, rho_z / cl)             /* OCR: rho_e / cos L */ \
+    X(TS_DLON, TS_DH, -rho_n / (R * cl)) \
+    X(TS_DLON, TS_DVE, 1.0 / (R * cl)) \
+    X(TS_DLAT, TS_DH, rho_e / R) \
+    X(TS_DLAT, TS_DVN, 1.0 / R) \
+    X(TS_DH, TS_DH, -k1)                        /* Table 2-2b, Eq. 2-2 */ \
+    X(TS_DH, TS_DVZ, 1.0) \
+    X(TS_DVE, TS_DLAT, F42) \
+    X(TS_DVE, TS_DH, F43) \
+    X(TS_DVE, TS_DVE, F44) \
+    X(TS_DVE, TS_DVN, w_z + Om_z) \
+    X(TS_DVE, TS_DVZ, -(w_n + Om_n)) \
+    X(TS_DVE, TS_EPS_N, -fz) \
+    X(TS_DVE, TS_EPS_Z, fn) \
+    X(TS_DVN, TS_DLAT, F52) \
+    X(TS_DVN, TS_DH, F53) \
+    X(TS_DVN, TS_DVE, -2.0 * w_z) \
+    X(TS_DVN, TS_DVN, -kz) \
+    X(TS_DVN, TS_DVZ, rho_e) \
+    X(TS_DVN, TS_EPS_E, fz) \
+    X(TS_DVN, TS_EPS_Z, -fe) \
+    X(TS_DVZ, TS_DLAT, -2.0 * Om_z * ve) \
+    X(TS_DVZ, TS_DH, F63 - k2)                  /* Tables 2-2a + 2-2b */ \
+    X(TS_DVZ, TS_DVE, 2.0 * w_n) \
+    X(TS_DVZ, TS_DVN, -2.0 * rho_e) \
+    X(TS_DVZ, TS_EPS_E, -fn) \
+    X(TS_DVZ, TS_EPS_N, fe) \
+    X(TS_DVZ, TS_DAHAT, -1.0)                   /* Eq. 2-3 */ \
+    X(TS_EPS_E, TS_DH, -rho_e / R) \
+    X(TS_EPS_E, TS_DVN, -1.0 / R) \
+    X(TS_EPS_E, TS_EPS_N, w_z) \
+    X(TS_EPS_E, TS_EPS_Z, -w_n) \
+    X(TS_EPS_N, TS_DLAT, -Om_z) \
+    X(TS_EPS_N, TS_DH, -rho_n / R) \
+    X(TS_EPS_N, TS_DVE, 1.0 / R) \
+    X(TS_EPS_N, TS_EPS_E, -w_z) \
+    X(TS_EPS_N, TS_EPS_Z, w_e) \
+    X(TS_EPS_Z, TS_DLAT, F92) \
+    X(TS_EPS_Z, TS_DH, -rho_z / R) \
+    X(TS_EPS_Z, TS_DVE, tl / R) \
+    X(TS_EPS_Z, TS_EPS_E, w_n) \
+    X(TS_EPS_Z, TS_EPS_N, -w_e) \
+    X(TS_DAHAT, TS_DH, k3)                      /* Eq. 2-4 */
+
+/* The (row, column) pattern of the source-column entries, in the order
+ * coef_fill stores them (checked against it by truth_init), for the
+ * unrolled product in source_forcing. */
+#define SRC_PATTERN(X) \
+    X(TS_DH, TS_EHSF) \
+    X(TS_DH, TS_EPO) \
+    X(TS_DH, TS_CSP) \
+    X(TS_DH, TS_TAUB) \
+    X(TS_DVZ, TS_EHSF) \
+    X(TS_DVZ, TS_EPO) \
+    X(TS_DVZ, TS_CSP) \
+    X(TS_DVZ, TS_TAUB) \
+    X(TS_DVZ, TS_ABZ) \
+    X(TS_DVZ, TS_ASFZ) \
+    X(TS_DVZ, TS_ZAX) \
+    X(TS_DVZ, TS_ZAY) \
+    X(TS_DVZ, TS_DGZ) \
+    X(TS_DAHAT, TS_EHSF) \
+    X(TS_DAHAT, TS_EPO) \
+    X(TS_DAHAT, TS_CSP) \
+    X(TS_DAHAT, TS_TAUB) \
+    X(TS_DVE, TS_ABX) \
+    X(TS_DVE, TS_ABY) \
+    X(TS_DVE, TS_ASFX) \
+    X(TS_DVE, TS_ASFY) \
+    X(TS_DVE, TS_XAY) \
+    X(TS_DVE, TS_YAX) \
+    X(TS_DVE, TS_XAZ) \
+    X(TS_DVE, TS_YAZ) \
+    X(TS_DVE, TS_DGE) \
+    X(TS_DVN, TS_ABX) \
+    X(TS_DVN, TS_ABY) \
+    X(TS_DVN, TS_ASFX) \
+    X(TS_DVN, TS_ASFY) \
+    X(TS_DVN, TS_XAY) \
+    X(TS_DVN, TS_YAX) \
+    X(TS_DVN, TS_XAZ) \
+    X(TS_DVN, TS_YAZ) \
+    X(TS_DVN, TS_DGN) \
+    X(TS_EPS_E, TS_DXF) \
+    X(TS_EPS_E, TS_DYF) \
+    X(TS_EPS_E, TS_DXX) \
+    X(TS_EPS_E, TS_DYX) \
+    X(TS_EPS_E, TS_DXY) \
+    X(TS_EPS_E, TS_DYY) \
+    X(TS_EPS_E, TS_DXXY) \
+    X(TS_EPS_E, TS_DYXY) \
+    X(TS_EPS_E, TS_GSFX) \
+    X(TS_EPS_E, TS_GSFY) \
+    X(TS_EPS_E, TS_XGY) \
+    X(TS_EPS_E, TS_YGX) \
+    X(TS_EPS_E, TS_XGZ) \
+    X(TS_EPS_E, TS_YGZ) \
+    X(TS_EPS_N, TS_DXF) \
+    X(TS_EPS_N, TS_DYF) \
+    X(TS_EPS_N, TS_DXX) \
+    X(TS_EPS_N, TS_DYX) \
+    X(TS_EPS_N, TS_DXY) \
+    X(TS_EPS_N, TS_DYY) \
+    X(TS_EPS_N, TS_DXXY) \
+    X(TS_EPS_N, TS_DYXY) \
+    X(TS_EPS_N, TS_GSFX) \
+    X(TS_EPS_N, TS_GSFY) \
+    X(TS_EPS_N, TS_XGY) \
+    X(TS_EPS_N, TS_YGX) \
+    X(TS_EPS_N, TS_XGZ) \
+    X(TS_EPS_N, TS_YGZ) \
+    X(TS_EPS_Z, TS_DZF) \
+    X(TS_EPS_Z, TS_DZY) \
+    X(TS_EPS_Z, TS_DZZ) \
+    X(TS_EPS_Z, TS_DZYZ) \
+    X(TS_EPS_Z, TS_GSFZ) \
+    X(TS_EPS_Z, TS_ZGX) \
+    X(TS_EPS_Z, TS_ZGY)
 
 typedef struct coef_sink {
     double *v;
@@ -110,59 +240,10 @@ static int coef_fill(const truth_params *p, const sim_traj_sample *s, double *v,
     k.c = pc;
     k.n = 0;
 
-    /* -- navigation columns: Table 2-2a (row 1 col 2 read rho_z/cosL, MN 1.1) + 2-2b */
-    put(&k, TS_DLON, TS_DLAT, rho_z / cl);
-    put(&k, TS_DLON, TS_DH, -rho_n / (R * cl));
-    put(&k, TS_DLON, TS_DVE, 1.0 / (R * cl));
-
-    put(&k, TS_DLAT, TS_DH, rho_e / R);
-    put(&k, TS_DLAT, TS_DVN, 1.0 / R);
-
-    put(&k, TS_DH, TS_DH, -k1);                 /* Table 2-2b */
-    put(&k, TS_DH, TS_DVZ, 1.0);
-
-    put(&k, TS_DVE, TS_DLAT, F42);
-    put(&k, TS_DVE, TS_DH, F43);
-    put(&k, TS_DVE, TS_DVE, F44);
-    put(&k, TS_DVE, TS_DVN, w_z + Om_z);
-    put(&k, TS_DVE, TS_DVZ, -(w_n + Om_n));
-    put(&k, TS_DVE, TS_EPS_N, -fz);
-    put(&k, TS_DVE, TS_EPS_Z, fn);
-
-    put(&k, TS_DVN, TS_DLAT, F52);
-    put(&k, TS_DVN, TS_DH, F53);
-    put(&k, TS_DVN, TS_DVE, -2.0 * w_z);
-    put(&k, TS_DVN, TS_DVN, -kz);
-    put(&k, TS_DVN, TS_DVZ, rho_e);
-    put(&k, TS_DVN, TS_EPS_E, fz);
-    put(&k, TS_DVN, TS_EPS_Z, -fe);
-
-    put(&k, TS_DVZ, TS_DLAT, -2.0 * Om_z * ve);
-    put(&k, TS_DVZ, TS_DH, F63 - k2);           /* F63 + Table 2-2b's -k2 */
-    put(&k, TS_DVZ, TS_DVE, 2.0 * w_n);
-    put(&k, TS_DVZ, TS_DVN, -2.0 * rho_e);
-    put(&k, TS_DVZ, TS_EPS_E, -fn);
-    put(&k, TS_DVZ, TS_EPS_N, fe);
-    put(&k, TS_DVZ, TS_DAHAT, -1.0);            /* Table 2-2b, Eq. 2-3 */
-
-    put(&k, TS_EPS_E, TS_DH, -rho_e / R);
-    put(&k, TS_EPS_E, TS_DVN, -1.0 / R);
-    put(&k, TS_EPS_E, TS_EPS_N, w_z);
-    put(&k, TS_EPS_E, TS_EPS_Z, -w_n);
-
-    put(&k, TS_EPS_N, TS_DLAT, -Om_z);
-    put(&k, TS_EPS_N, TS_DH, -rho_n / R);
-    put(&k, TS_EPS_N, TS_DVE, 1.0 / R);
-    put(&k, TS_EPS_N, TS_EPS_E, -w_z);
-    put(&k, TS_EPS_N, TS_EPS_Z, w_e);
-
-    put(&k, TS_EPS_Z, TS_DLAT, F92);
-    put(&k, TS_EPS_Z, TS_DH, -rho_z / R);
-    put(&k, TS_EPS_Z, TS_DVE, tl / R);
-    put(&k, TS_EPS_Z, TS_EPS_E, w_n);
-    put(&k, TS_EPS_Z, TS_EPS_N, -w_e);
-
-    put(&k, TS_DAHAT, TS_DH, k3);               /* Eq. 2-4 */
+    /* -- navigation columns (NN_LIST) */
+#define NN_PUT(r, c, val) put(&k, r, c, val);
+    NN_LIST(NN_PUT)
+#undef NN_PUT
     n_nn = k.n;
 
     /* -- source columns (each row's entries contiguous).  Baro loop, dhb = e_po + h e_hsf + c_sp v^2 - tau_b vz
@@ -474,8 +555,21 @@ static int init_common(truth_model *tm, const sim_source src[TS_COUNT], const tr
         }
     }
     n_nn = coef_fill(p, s0, v, pr, pc, &n_total);
-    if (n_total != TRUTH_NNZ_NAV) {
+    if (n_total != TRUTH_NNZ_NAV || n_nn != TRUTH_NNZ_NN) {
         return TRUTH_ERR_ARG;        /* internal: pattern size (cannot happen) */
+    }
+    {
+        /* internal: the unrolled products follow coef_fill's pattern */
+        int q = 0, ok = 1;
+#define NN_CHECK(r, c, val) ok &= (pr[q] == (r) && pc[q] == (c)); ++q;
+        NN_LIST(NN_CHECK)
+#undef NN_CHECK
+#define SRC_CHECK(r, c) ok &= (pr[q] == (r) && pc[q] == (c)); ++q;
+        SRC_PATTERN(SRC_CHECK)
+#undef SRC_CHECK
+        if (!ok || q != TRUTH_NNZ_NAV) {
+            return TRUTH_ERR_ARG;
+        }
     }
     memset(tm, 0, sizeof(*tm));
     tm->p = *p;
@@ -491,18 +585,6 @@ static int init_common(truth_model *tm, const sim_source src[TS_COUNT], const tr
     memcpy(tm->pat_row, pr, sizeof(pr));
     memcpy(tm->pat_col, pc, sizeof(pc));
     tm->n_nn = n_nn;
-    /* row segments of the pattern (navigation columns, then sources) */
-    for (i = 0; i < TRUTH_NNZ_NAV; ++i) {
-        if (i == 0 || i == n_nn || pr[i] != pr[i - 1]) {
-            if (i == n_nn) {
-                tm->n_seg_nn = tm->n_seg;
-            }
-            tm->seg_row[tm->n_seg] = pr[i];
-            tm->seg_start[tm->n_seg] = i;
-            tm->n_seg++;
-        }
-    }
-    tm->seg_start[tm->n_seg] = TRUTH_NNZ_NAV;
     /* the sources that move on their own, by kind, for the step loop */
     for (i = 0; i < TS_COUNT; ++i) {
         const sim_source *s = &src[i];
@@ -516,6 +598,16 @@ static int init_common(truth_model *tm, const sim_source src[TS_COUNT], const tr
         } else if ((s->model == SRC_RANDOM_WALK || s->model == SRC_DYNAMIC) &&
                    s->q_density > 0.0) {
             tm->rw_idx[tm->n_rw++] = (unsigned char)i;
+        }
+    }
+    /* entries of the source columns whose source moves within a step */
+    for (i = n_nn; i < TRUTH_NNZ_NAV; ++i) {
+        const sim_source *s = &src[pc[i]];
+        if (s->table_len > 0 || s->model == SRC_MARKOV_TIME || s->model == SRC_MARKOV_DIST ||
+            ((s->model == SRC_RANDOM_WALK || s->model == SRC_DYNAMIC) && s->q_density > 0.0)) {
+            tm->mv_entry[tm->n_mv] = (unsigned char)i;
+            tm->mv_nrow[tm->n_mv] = (unsigned char)NV(pr[i]);
+            tm->n_mv++;
         }
     }
     tm->cache_valid = 0;
@@ -591,54 +683,48 @@ double truth_time(const truth_model *tm)
     return tm->t_s;
 }
 
-/* u = B s: the source columns' contribution to the navigation rows
- * (entries of one row are contiguous: row segments built by truth_init). */
-static void source_forcing(const truth_model *tm, const double *coef, const double *x,
-                           double u[TS_COUNT])
+/* u = B s: the source columns' contribution to the navigation rows, in
+ * NV order (SRC_PATTERN unrolled; coef holds the whole pattern). */
+static void source_forcing(const double *coef, const double *x, double u[NAV_N])
 {
-    const unsigned char *col = tm->pat_col;
-    const int *start = tm->seg_start;
-    const int n_seg = tm->n_seg;
-    int g, e;
-    for (e = 0; e < 10; ++e) {
-        u[nav_idx[e]] = 0.0;
+    double acc[NAV_N];
+    const double *c = coef + TRUTH_NNZ_NN;
+    int n = 0, e;
+    for (e = 0; e < NAV_N; ++e) {
+        acc[e] = 0.0;
     }
-    for (g = tm->n_seg_nn; g < n_seg; ++g) {
-        const int e1 = start[g + 1];
-        double acc = 0.0;
-        for (e = start[g]; e < e1; ++e) {
-            acc += coef[e] * x[col[e]];
-        }
-        u[tm->seg_row[g]] += acc;
+#define SRC_ACC(r, col) acc[NV(r)] += c[n++] * x[col];
+    SRC_PATTERN(SRC_ACC)
+#undef SRC_ACC
+    for (e = 0; e < NAV_N; ++e) {
+        u[e] = acc[e];
     }
 }
 
-/* y = A xn + u on the navigation states (A: the navigation columns; every
- * navigation row has exactly one segment there, so y is fully written). */
-static void nav_deriv(const truth_model *tm, const double *coef, const double *xn,
-                      const double *u, double y[TS_COUNT])
+/* y = A xn + u on the compact navigation vectors (NV order), A the
+ * navigation columns: the entries of NN_LIST unrolled. */
+static void nav_deriv(const double *coef, const double xn[NAV_N], const double u[NAV_N],
+                      double y[NAV_N])
 {
-    const unsigned char *col = tm->pat_col;
-    const int *start = tm->seg_start;
-    const int n_seg = tm->n_seg_nn;
-    int g, e;
-    for (g = 0; g < n_seg; ++g) {
-        const int e1 = start[g + 1];
-        const int r = tm->seg_row[g];
-        double acc = u[r];
-        for (e = start[g]; e < e1; ++e) {
-            acc += coef[e] * xn[col[e]];
-        }
-        y[r] = acc;
+    double acc[NAV_N];
+    int n = 0, e;
+    for (e = 0; e < NAV_N; ++e) {
+        acc[e] = u[e];
+    }
+#define NN_ACC(r, c, val) acc[NV(r)] += coef[n++] * xn[NV(c)];
+    NN_LIST(NN_ACC)
+#undef NN_ACC
+    for (e = 0; e < NAV_N; ++e) {
+        y[e] = acc[e];
     }
 }
 
 int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to)
 {
-    double dt, c1[TRUTH_NNZ_NAV], cm[TRUTH_NNZ_NAV];
-    double u0[TS_COUNT], um[TS_COUNT], u1[TS_COUNT];
+    double dt, cm[TRUTH_NNZ_NAV], *c0, *c1;
+    double u0[NAV_N], um[NAV_N], u1[NAV_N], xn[NAV_N];
     double xs_new[TS_COUNT], xmid[TS_COUNT];
-    double k1[TS_COUNT], k2[TS_COUNT], k3[TS_COUNT], k4[TS_COUNT], xt[TS_COUNT];
+    double k1[NAV_N], k2[NAV_N], k3[NAV_N], k4[NAV_N], xt[NAV_N];
     int i, e, n_total, from_cached;
     const double *x;
 
@@ -657,14 +743,16 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
 
     /* F coefficients at both ends (the start from the cache when it is the
      * previous end sample); F is linear in time in between */
+    c0 = tm->coef[tm->cur];
+    c1 = tm->coef[1 - tm->cur];
     if (!from_cached) {
-        (void)coef_fill(&tm->p, from, tm->cache_coef, NULL, NULL, &n_total);
-        source_forcing(tm, tm->cache_coef, x, tm->cache_u);
+        (void)coef_fill(&tm->p, from, c0, NULL, NULL, &n_total);
+        source_forcing(c0, x, tm->ucache[tm->cur]);
     }
-    memcpy(u0, tm->cache_u, sizeof(u0));
+    memcpy(u0, tm->ucache[tm->cur], sizeof(u0));
     (void)coef_fill(&tm->p, to, c1, NULL, NULL, &n_total);
-    for (e = 0; e < TRUTH_NNZ_NAV; ++e) {
-        cm[e] = 0.5 * (tm->cache_coef[e] + c1[e]);
+    for (e = 0; e < tm->n_nn; ++e) {
+        cm[e] = 0.5 * (c0[e] + c1[e]);              /* navigation columns at mid-step */
     }
 
     /* 1. error sources: exact scalar discretization with noise, and the
@@ -723,36 +811,45 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
                                      xs_new[TS_BU] + xs_new[TS_TRU]);
     }
 
-    /* 2. navigation block: RK4 with F linear in time over the step */
-    source_forcing(tm, cm, xmid, um);
-    source_forcing(tm, c1, xs_new, u1);
-    nav_deriv(tm, tm->cache_coef, x, u0, k1);
-    for (e = 0; e < 10; ++e) {
-        i = nav_idx[e];
-        xt[i] = x[i] + 0.5 * dt * k1[i];
+    /* 2. navigation block: RK4 with F linear in time over the step.
+     * Forcing at mid-step, B_mid s_mid with B_mid = (B0 + B1)/2, from the
+     * ends: B_mid s_mid = (u0 + u1)/2 - (B1 - B0)(s1 - s0)/4
+     *                     + B_mid (s_mid - (s0 + s1)/2),
+     * where only the moving sources' columns contribute to the last two. */
+    source_forcing(c1, xs_new, u1);
+    for (e = 0; e < NAV_N; ++e) {
+        um[e] = 0.5 * (u0[e] + u1[e]);
+        xn[e] = x[nav_idx[e]];
     }
-    nav_deriv(tm, cm, xt, um, k2);
-    for (e = 0; e < 10; ++e) {
-        i = nav_idx[e];
-        xt[i] = x[i] + 0.5 * dt * k2[i];
+    for (e = 0; e < tm->n_mv; ++e) {
+        int q = tm->mv_entry[e], col = tm->pat_col[q];
+        double ds = xs_new[col] - x[col];
+        um[tm->mv_nrow[e]] += 0.5 * (c0[q] + c1[q]) * (xmid[col] - (x[col] + 0.5 * ds)) -
+                              0.25 * (c1[q] - c0[q]) * ds;
     }
-    nav_deriv(tm, cm, xt, um, k3);
-    for (e = 0; e < 10; ++e) {
-        i = nav_idx[e];
-        xt[i] = x[i] + dt * k3[i];
+    nav_deriv(c0, xn, u0, k1);
+    for (e = 0; e < NAV_N; ++e) {
+        xt[e] = xn[e] + 0.5 * dt * k1[e];
     }
-    nav_deriv(tm, c1, xt, u1, k4);
-    for (e = 0; e < 10; ++e) {
-        i = nav_idx[e];
-        xs_new[i] = x[i] + dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    nav_deriv(cm, xt, um, k2);
+    for (e = 0; e < NAV_N; ++e) {
+        xt[e] = xn[e] + 0.5 * dt * k2[e];
+    }
+    nav_deriv(cm, xt, um, k3);
+    for (e = 0; e < NAV_N; ++e) {
+        xt[e] = xn[e] + dt * k3[e];
+    }
+    nav_deriv(c1, xt, u1, k4);
+    for (e = 0; e < NAV_N; ++e) {
+        xs_new[nav_idx[e]] = xn[e] + dt / 6.0 * (k1[e] + 2.0 * (k2[e] + k3[e]) + k4[e]);
     }
 
     /* commit */
     memcpy(tm->x, xs_new, sizeof(xs_new));
     tm->t_s = to->t_s;
     tm->cache_sample = *to;
-    memcpy(tm->cache_coef, c1, sizeof(c1));
-    memcpy(tm->cache_u, u1, sizeof(u1));
+    memcpy(tm->ucache[1 - tm->cur], u1, sizeof(u1));
+    tm->cur = 1 - tm->cur;
     tm->cache_valid = 1;
     return TRUTH_OK;
 }

@@ -26,8 +26,14 @@
  * Discretization: one step per trajectory interval; the navigation block
  * (states 1-9, 11) by classical RK4 with F linear in time between the two
  * samples; the error sources by their exact scalar discretization (with
- * noise), the clock couplings by the trapezoid rule (exact for the
- * constant aging).  Error bound: docs/truth_model.md.
+ * noise; the mid-step value RK4 needs is the conditional mean given both
+ * ends, exact without noise); the clock couplings by Simpson's rule (exact
+ * for the constant aging).  Error bound: docs/truth_model.md (6.6e-12 of
+ * each state's range at 10 Hz on a maneuvering segment, noise-free).
+ * Random draws: truth_init draws the drawn x0 in state order; each step
+ * draws the random-walk sources (and the clock phase) in state order,
+ * then the Markov sources in state order.  Same seed, same samples: the
+ * same history bit for bit.
  *
  * Status codes: TRUTH_OK 0; TRUTH_ERR_ARG -1 (NULL, non-finite, invalid
  * source description); TRUTH_ERR_TIME -2 (step not starting at the
@@ -45,8 +51,10 @@
 #define TRUTH_ERR_ARG (-1)
 #define TRUTH_ERR_TIME (-2)
 
-/* Number of variable nonzero entries of F in the navigation rows. */
+/* Number of variable nonzero entries of F in the navigation rows, and of
+ * those with a navigation-state column. */
 #define TRUTH_NNZ_NAV 113
+#define TRUTH_NNZ_NN 43
 
 typedef struct truth_params {
     double k1_ps;        /* baro loop gains (Section 2.2): 3.0e-2 /s */
@@ -79,21 +87,20 @@ typedef struct truth_model {
     /* cache: F coefficients and source forcing at the last sample */
     int cache_valid;
     sim_traj_sample cache_sample;
-    double cache_coef[TRUTH_NNZ_NAV];
-    double cache_u[TS_COUNT];
+    double coef[2][TRUTH_NNZ_NAV];      /* double buffer: [cur] is the last sample's */
+    double ucache[2][10];               /* source forcing, navigation rows (compact) */
+    int cur;
     /* sparsity pattern of the navigation rows: entries [0, n_nn) have a
      * navigation-state column, [n_nn, TRUTH_NNZ_NAV) a source column */
     unsigned char pat_row[TRUTH_NNZ_NAV];
     unsigned char pat_col[TRUTH_NNZ_NAV];
     int n_nn;
-    /* row segments: entries [seg_start[g], seg_start[g+1]) share row seg_row[g];
-     * segments [0, n_seg_nn) hold navigation columns */
-    unsigned char seg_row[2 * 10];
-    int seg_start[2 * 10 + 1];
-    int n_seg, n_seg_nn;
     /* sources with their own motion: prescribed, Markov, random walk */
     unsigned char tab_idx[TS_COUNT], mk_idx[TS_COUNT], rw_idx[TS_COUNT];
     int n_tab, n_mk, n_rw;
+    unsigned char mv_entry[TRUTH_NNZ_NAV];  /* source-column entries of moving sources */
+    unsigned char mv_nrow[TRUTH_NNZ_NAV];   /* their rows in the compact navigation vector */
+    int n_mv;
 } truth_model;
 
 /* LN-15 gains, g = SIM_G_FPS2, R = SIM_R_SPHERE_FT, Omega = SIM_OMEGA_E,
@@ -116,6 +123,12 @@ void truth_default_sources(sim_source src[TS_COUNT]);
  * p->derive_nav_x0, dlat = -eps_e, dlon = eps_n / cos L (Eqs. 2-15, 2-16),
  * dh = dhb(t0) (Eq. 2-6/2-17), dahat = ABz + ASFz g + dgz + (2g/R) dh
  * (Eq. 2-18).  s0 is the trajectory sample at t0.
+ * Source rules: x' = 0 (SRC_CONSTANT), white noise of density q_density
+ * (SRC_RANDOM_WALK; also SRC_DYNAMIC when q_density > 0, e.g. the clock
+ * phase on top of its Table 2-2e couplings), -beta x + noise with N =
+ * 2 beta sigma^2 (SRC_MARKOV_TIME; SRC_MARKOV_DIST with beta = speed / d);
+ * a table (table_len > 0) replaces the rule.  Navigation states take only
+ * x0 / draw_x0 from their entries.
  * Returns TRUTH_OK or TRUTH_ERR_ARG (NULL, non-finite, a table on a
  * navigation state or with non-increasing times or > SIM_MAX_TABLE points,
  * negative sigma/q/beta, non-positive correlation distance, unknown model). */

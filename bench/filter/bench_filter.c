@@ -9,7 +9,9 @@
  * mission from `igi-sim --dump-inputs FILE`), or without --stream a synthetic
  * mission of N 5-s cycles (default 40; filter_input.c: a 30-deg-bank turn at
  * 42.5 N with four satellites).  The mission is replayed through the filter
- * (filter.h) again and again, re-initialized each pass, until at least
+ * (filter.h; default configuration of each design, linearization the
+ * stream's hint or best_estimate unless --linearization is given) again and
+ * again, re-initialized each pass, until at least
  * --min-cycles (default 4000) complete cycles per design have been timed.
  *
  * Timed with clock_gettime(CLOCK_MONOTONIC) around each cycle's pieces:
@@ -381,6 +383,7 @@ int main(int argc, char **argv)
     const char *out = NULL, *stream = NULL;
     size_t syn_cycles = DEFAULT_SYN_CYCLES, min_cycles = DEFAULT_MIN_CYCLES;
     igi_linearization lin = IGI_LIN_BEST_ESTIMATE;
+    int lin_set = 0;
     design_result r[N_DESIGNS];
     fi_mission m;
     char msg[320];
@@ -408,6 +411,7 @@ int main(int argc, char **argv)
                 usage();
                 return 2;
             }
+            lin_set = 1;
         } else if (argv[i][0] != '-' && out == NULL) {
             out = argv[i];
         } else {
@@ -426,6 +430,9 @@ int main(int argc, char **argv)
         return 1;
     }
 
+    if (!lin_set && m.have_hint) {
+        lin = m.hint_lin;              /* the stream's hint, unless overridden */
+    }
     clk = clock_overhead_ns();
     for (i = 0; i < N_DESIGNS && rc == 0; ++i) {
         rc = bench_design(&m, g_designs[i], lin, min_cycles, &r[i]);

@@ -20,7 +20,9 @@
  * Comment lines (#) first: the design, precision, source, and the scale of
  * every state.  Numbers are %.17g of the value (exact in either precision).
  * Configuration: the design's defaults (igi_filter_default_config; gate off
- * as in the report) with the options above.  Exit status 0, or 1 on a bad
+ * as in the report) with the options above; the linearization is the
+ * stream's design-record hint when it has one, else the default
+ * (best_estimate), unless --linearization is given.  Exit status 0, or 1 on a bad
  * input or filter error (message on stderr), 2 on bad arguments.
  */
 #include <stdio.h>
@@ -41,6 +43,7 @@ static igi_filter_raw g_raw;
 
 typedef struct dump_opts {
     igi_linearization lin;
+    int lin_set;
     igi_real gate_sigma;
     int gate_set;
 } dump_opts;
@@ -67,6 +70,7 @@ static void header(FILE *f, const fi_mission *m, igi_design d, const dump_opts *
             fi_design_letter(d), (unsigned long)n, fi_lin_name(o->lin),
             (double)cfg->gate_sigma, PREC);
     fprintf(f, "# source %s cycles %lu\n", m->source, (unsigned long)m->n_cyc);
+    fprintf(f, "# note %s\n", m->note);
     fprintf(f, "# scale");
     for (i = 0u; i < n; ++i) {
         fprintf(f, " %s=%.17g", nm[i], (double)g_raw.scale[i]);
@@ -220,6 +224,7 @@ int main(int argc, char **argv)
     int i, rc = 0;
 
     o.lin = IGI_LIN_BEST_ESTIMATE;
+    o.lin_set = 0;
     o.gate_sigma = IGI_R(0.0);
     o.gate_set = 0;
     for (i = 1; i < argc; ++i) {
@@ -242,6 +247,7 @@ int main(int argc, char **argv)
                 usage();
                 return 2;
             }
+            o.lin_set = 1;
         } else if (strcmp(argv[i], "--gate") == 0 && more) {
             double g = strtod(argv[++i], &end);
             if (end == argv[i] || *end != '\0' || !(g >= 0.0)) {
@@ -277,6 +283,9 @@ int main(int argc, char **argv)
         return 1;
     }
 
+    if (!o.lin_set && m.have_hint) {
+        o.lin = m.hint_lin;            /* the stream's hint, unless overridden */
+    }
     if (strcmp(design, "all") == 0) {
         static const igi_design all[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
         int k;

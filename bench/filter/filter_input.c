@@ -110,6 +110,33 @@ static void to_real3(const double *in, igi_real *out)
 
 /* ---- stream file ----------------------------------------------------------- */
 
+/* The comment lines at the head of the file (the producer's provenance). */
+static void read_note(const char *path, char *note, size_t len)
+{
+    char line[STREAM_MAX_LINE + 2];
+    size_t used = 0u;
+    FILE *fp = fopen(path, "r");
+    note[0] = '\0';
+    if (fp == NULL) {
+        return;
+    }
+    while (fgets(line, (int)sizeof line, fp) != NULL && line[0] == '#') {
+        const char *t = line + 1;
+        size_t k;
+        int w;
+        while (*t == ' ') {
+            ++t;
+        }
+        k = strcspn(t, "\r\n");
+        w = snprintf(note + used, len - used, "%s%.*s", used > 0u ? "; " : "", (int)k, t);
+        if (w < 0 || (size_t)w >= len - used) {
+            break;
+        }
+        used += (size_t)w;
+    }
+    (void)fclose(fp);
+}
+
 int fi_load_stream(const char *path, fi_mission *m, char *msg, size_t msg_len)
 {
     stream_reader rd;
@@ -121,6 +148,7 @@ int fi_load_stream(const char *path, fi_mission *m, char *msg, size_t msg_len)
     memset(&b, 0, sizeof b);
     b.m = m;
     (void)snprintf(m->source, sizeof m->source, "%s", path);
+    read_note(path, m->note, sizeof m->note);
     if (stream_reader_open_file(&rd, path) != 0) {
         (void)snprintf(msg, msg_len, "%s", rd.msg);
         return -1;
@@ -281,6 +309,9 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
     memset(&b, 0, sizeof b);
     b.m = m;
     (void)snprintf(m->source, sizeof m->source, "synthetic");
+    (void)snprintf(m->note, sizeof m->note, "bench/filter synthetic mission: 30-deg-bank "
+                   "turn at 42.5 N, 23335 ft, 819 ft/s, 4 satellites, %lu cycles",
+                   (unsigned long)n_cycles);
     if (n_cycles < 1u) {
         return -1;
     }

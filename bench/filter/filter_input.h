@@ -35,6 +35,7 @@ typedef struct fi_cycle {
 
 typedef struct fi_mission {
     char source[256];              /* stream path, or "synthetic" */
+    char note[512];                /* the stream's leading comment lines, "; "-joined */
     int have_hint;                 /* a design record was present */
     char hint_design;              /* 'A', 'B' or 'C' */
     igi_linearization hint_lin;

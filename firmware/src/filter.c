@@ -76,6 +76,7 @@ igi_status igi_filter_default_config(igi_design design, igi_filter_config *cfg)
     }
     c.design = design;
     c.linearization = IGI_LIN_BEST_ESTIMATE;
+    c.legacy_radius = IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H; /* Section 4.1 [inferred] */
     c.prr_position_terms = 1;
     for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
         c.sigma0[i] = IGI_R(1.0);

@@ -116,6 +116,14 @@ static igi_status lin_setup(const igi_filter *f, const igi_real s[3], lin_point 
     size_t k;
 
     if (f->cfg.linearization == IGI_LIN_LEGACY) {
+        igi_real r_sph_ft;
+        if (f->cfg.legacy_radius == IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H) {
+            r_sph_ft = IGI_R(0.0);           /* set below, from the INS point */
+        } else if (f->cfg.legacy_radius == IGI_LEGACY_R_FIXED) {
+            r_sph_ft = f->cfg.earth_radius_ft;
+        } else {
+            return IGI_ERR_RANGE;
+        }
         st = geo_at(nav->lat_rad, nav->lon_rad, &lp->g);
         if (st != IGI_OK) {
             return st;
@@ -128,9 +136,15 @@ static igi_status lin_setup(const igi_filter *f, const igi_real s[3], lin_point 
         if (los_is_zero(lp->rho_i, s, lp->r_i)) {
             return IGI_ERR_GEOMETRY;
         }
-        /* the report's spherical gradient: one radius, no altitude term */
-        lp->jlon_ft = f->cfg.earth_radius_ft * lp->g.cl;
-        lp->jlat_ft = f->cfg.earth_radius_ft;
+        /* the report's spherical gradient: one radius R for both directions.
+         * R = RN + h at the INS point [inferred, Section 4.1]: longitude
+         * element exact, latitude element (RN + h)/(RM + h) - 1 = +0.31 %
+         * too large at 42.5 deg; or the fixed radius (a: no altitude term). */
+        if (f->cfg.legacy_radius == IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H) {
+            r_sph_ft = lp->g.rn_ft + nav->alt_ft;
+        }
+        lp->jlon_ft = r_sph_ft * lp->g.cl;
+        lp->jlat_ft = r_sph_ft;
         return IGI_OK;
     } else {
         igi_real lat_b, lon_b, alt_b, lat_m, alt_m, jlon_m, jlat_m, sab;

@@ -580,33 +580,33 @@ static void test_default_mission_hits_the_key_points(void)
         }
     }
     printf("\nDefault F-4 mission, key points as built (tools/scenarios/f4_mission.yaml)\n");
-    printf("  %-44s %10s %12s\n", "point", "built", "report");
-    printf("  %-44s %10.0f %12s\n", "altitude at 0 s (ft)", alt_at(0.0), "23,335");
-    printf("  %-44s %10.0f %12s\n", "altitude at 300 s, end of cruise (ft)", alt_at(300.0),
+    printf("  %-48s %10s %12s\n", "point", "built", "report");
+    printf("  %-48s %10.0f %12s\n", "altitude at 0 s (ft)", alt_at(0.0), "23,335");
+    printf("  %-48s %10.0f %12s\n", "altitude at 300 s, end of cruise (ft)", alt_at(300.0),
            "23,335");
-    printf("  %-44s %10.0f %12s\n", "altitude at 400 s, after the figure eight (ft)",
+    printf("  %-48s %10.0f %12s\n", "altitude at 400 s, after the figure eight (ft)",
            alt_at(400.0), "10,000");
-    printf("  %-44s %10.0f %12s\n", "altitude at 685 s, jamming starts (ft)", alt_at(685.0),
+    printf("  %-48s %10.0f %12s\n", "altitude at 685 s, jamming starts (ft)", alt_at(685.0),
            "~19,000");
-    printf("  %-44s %10.0f %12s\n", "dive bottom (ft)", bottom, "~4,000");
-    printf("  %-44s %10.1f %12s\n", "  reached (within 50 ft) at t (s)", samples[k_bottom].t_s,
+    printf("  %-48s %10.0f %12s\n", "dive bottom (ft)", bottom, "~4,000");
+    printf("  %-48s %10.1f %12s\n", "  reached (within 50 ft) at t (s)", samples[k_bottom].t_s,
            "~750");
-    printf("  %-44s %10.0f %12s\n", "dive depth from 685 s (ft)", alt_at(685.0) - bottom,
+    printf("  %-48s %10.0f %12s\n", "dive depth from 685 s (ft)", alt_at(685.0) - bottom,
            "15,000");
-    printf("  %-44s %10.0f %12s\n", "altitude at 1110 s, jamming ends (ft)", alt_at(1110.0),
+    printf("  %-48s %10.0f %12s\n", "altitude at 1110 s, jamming ends (ft)", alt_at(1110.0),
            "highest");
-    printf("  %-44s %10.0f %12s\n", "highest altitude of the mission (ft)", top, "");
-    printf("  %-44s %10.1f %12s\n", "max |bank| in the zig-zags 420-575 s (deg)",
+    printf("  %-48s %10.0f %12s\n", "highest altitude of the mission (ft)", top, "");
+    printf("  %-48s %10.1f %12s\n", "max |bank| in the zig-zags 420-575 s (deg)",
            bank_max_zz / SIM_DEG, "70");
-    printf("  %-44s %10.1f %12s\n", "max |bank| overall (figure eight) (deg)",
+    printf("  %-48s %10.1f %12s\n", "max |bank| overall (figure eight) (deg)",
            bank_max / SIM_DEG, "~72");
-    printf("  %-44s %10.2f %12s\n", "peak load factor (g)", peak_n, "5");
-    printf("  %-44s %10.1f %12s\n", "  at t (s)", samples[k_peak_n].t_s, "");
-    printf("  %-44s %10.2f %12s\n", "next highest load factor, > 10 s away (g)", second_n,
+    printf("  %-48s %10.2f %12s\n", "peak load factor (g)", peak_n, "5");
+    printf("  %-48s %10.1f %12s\n", "  at t (s)", samples[k_peak_n].t_s, "");
+    printf("  %-48s %10.2f %12s\n", "next highest load factor, > 10 s away (g)", second_n,
            "3.3");
-    printf("  %-44s %10.1f %12s\n", "max |heading - 180| in 900-1100 s (deg)",
+    printf("  %-48s %10.1f %12s\n", "max |heading - 180| in 900-1100 s (deg)",
            south_dev / SIM_DEG, "southward");
-    printf("  %-44s %10.2f %12s\n", "wander angle at 1500 s (deg)",
+    printf("  %-48s %10.2f %12s\n", "wander angle at 1500 s (deg)",
            samples[n_samples - 1].wander_rad / SIM_DEG, "small");
     (void)k_top;
 

@@ -97,9 +97,9 @@ enum igi_filter_state {
 
 /* Measurement linearization (docs/filter.md). */
 typedef enum igi_linearization {
-    /* The report's: spherical-earth gradient with the one radius
-     * earth_radius_ft (no altitude term) about the INS-indicated position;
-     * predicted measurement h.x (Eq. 4-1).  Leaves the ~20 ft north bias of
+    /* The report's: spherical-earth gradient with one radius (the sphere of
+     * legacy_radius below) about the INS-indicated position; predicted
+     * measurement h.x (Eq. 4-1).  Leaves the ~20 ft north bias of
      * Section 4.1. */
     IGI_LIN_LEGACY = 1,
     /* The report's proposed fix: gradient about the best-estimate position
@@ -109,6 +109,22 @@ typedef enum igi_linearization {
     IGI_LIN_BEST_ESTIMATE = 2
 } igi_linearization;
 
+/* Radius of the legacy linearization's sphere (docs/filter.md, Section 4.1).
+ * The sphere's radius R serves both position elements of the gradient:
+ * h_dlon = u_e R cos L, h_dlat = u_n R. */
+typedef enum igi_legacy_radius {
+    /* R = RN(L) + h at the INS-indicated position (WGS-84 prime-vertical
+     * radius plus altitude) [inferred from Section 4.1]: the longitude
+     * element is the ellipsoid's exactly, the latitude element is off by
+     * (RN - RM)/(RM + h) = +0.31 % at 42.5 deg -- the report's "about 0.3 %"
+     * in latitude with longitude "more nearly correct".  The default. */
+    IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H = 1,
+    /* R = earth_radius_ft, no altitude term (default WGS-84 a): latitude
+     * element +0.10..0.17 %, longitude -0.20..-0.26 % at the mission's
+     * altitudes. */
+    IGI_LEGACY_R_FIXED = 2
+} igi_legacy_radius;
+
 /*
  * Filter configuration, report units.  igi_filter_default_config() fills it
  * from Table 3-1 and Section 3; every field may be overridden before init.
@@ -116,6 +132,10 @@ typedef enum igi_linearization {
 typedef struct igi_filter_config {
     igi_design design;
     igi_linearization linearization;   /* default IGI_LIN_BEST_ESTIMATE */
+    igi_legacy_radius legacy_radius;   /* IGI_LIN_LEGACY only: the sphere's radius;
+                                          default IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H.
+                                          Any other value: every legacy measurement
+                                          returns IGI_ERR_RANGE, nothing changed */
     int prr_position_terms;            /* 1 (default): range-rate gradient has the
                                           position terms (line-of-sight and frame
                                           rotation); 0: the report's gradient,
@@ -127,8 +147,8 @@ typedef struct igi_filter_config {
     igi_real k1_ps;                    /* 3.0e-2 /s    */
     igi_real k2_ps2;                   /* 3.0e-4 /s^2  */
     igi_real k3_ps3;                   /* 1.0e-6 /s^3  */
-    igi_real earth_radius_ft;          /* R of Table 2-3 and of the legacy gradient
-                                          (default WGS-84 a) */
+    igi_real earth_radius_ft;          /* R of Table 2-3, and of the legacy gradient
+                                          with IGI_LEGACY_R_FIXED (default WGS-84 a) */
     igi_real earth_rate_rps;           /* 7.2921151467e-5 */
     igi_real g_fps2;                   /* 32.174 (F63 = 2g/R - ...) */
 
