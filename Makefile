@@ -165,3 +165,15 @@ ifeq ($(TARGET_SKIP),)
 else
 	@echo "==== target-report SKIPPED: $(TARGET_SKIP) ===="
 endif
+
+# --- Fixed-point dynamic range of the filter's U, D and states over the F-4
+# mission (issue 4); regenerates docs/dynamic_range.md and build/out/dynamic_range.json.
+.PHONY: dynamic-range
+dynamic-range: setup
+	@$(MAKE) --no-print-directory build/host-double/CMakeCache.txt
+	cmake --build build/host-double -j$(JOBS) --target igi-sim dump_raw
+	@mkdir -p $(OUT)
+	build/host-double/igi-sim --scenario tools/scenarios/f4_mission.yaml --design none --quiet \
+	  --out $(OUT)/dynamic_range_sim --dump-inputs $(OUT)/dynamic_range_inputs.txt
+	$(VENV)/bin/python tools/dynamic_range.py --stream $(OUT)/dynamic_range_inputs.txt \
+	  --dump-raw build/host-double/bench/filter/dump_raw --linearization legacy

@@ -138,7 +138,7 @@ static igi_status lin_setup(const igi_filter *f, const igi_real s[3], lin_point 
         }
         /* the report's spherical gradient: one radius R for both directions.
          * R = RN + h at the INS point [inferred, Section 4.1]: longitude
-         * element exact, latitude element (RN + h)/(RM + h) - 1 = +0.31 %
+         * element exact, latitude element (RN + h)/(RM + h) - 1 = +0.37 %
          * too large at 42.5 deg; or the fixed radius (a: no altitude term). */
         if (f->cfg.legacy_radius == IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H) {
             r_sph_ft = lp->g.rn_ft + nav->alt_ft;

@@ -74,16 +74,64 @@ igi_status igi_ud_innovation(size_t n, const igi_real *ud, const igi_real *h,
     return IGI_OK;
 }
 
+/* The update itself, from the projection (work->f, work->v) of ud: the new
+ * factors are staged in work->ud, written from ud column by column (no copy
+ * of ud first), and everything is committed only after the last check; *s
+ * gets h^T P h + r.  IGI_OK or IGI_ERR_NUMERIC (ud and dx untouched). */
+static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
+                               igi_real r, igi_ud_work *work, igi_real *dx,
+                               igi_real *s)
+{
+    igi_real *stage = work->ud;
+    igi_real *gain = work->k;
+    igi_real alpha = r;
+    igi_real scale;
+    size_t i, j;
+
+    for (j = 0U; j < n; ++j) {
+        const igi_real fj = work->f[j];
+        const igi_real vj = work->v[j];
+        const igi_real beta = alpha;          /* alpha_{j-1} */
+        const igi_real *ucol = ud + IGI_UD_IDX(0U, j);   /* column j of U */
+        igi_real *scol = stage + IGI_UD_IDX(0U, j);
+        igi_real lambda;
+        igi_real dnew;
+        alpha = beta + fj * vj;               /* alpha_j */
+        dnew = ucol[j] * (beta / alpha);
+        /* Positive in exact arithmetic; only underflow can break it. */
+        if (!(dnew >= IGI_REAL_MIN)) {
+            return IGI_ERR_NUMERIC;
+        }
+        scol[j] = dnew;
+        lambda = -fj / beta;
+        for (i = 0U; i < j; ++i) {
+            const igi_real uij = ucol[i];
+            scol[i] = uij + lambda * gain[i];
+            gain[i] += vj * uij;
+        }
+        gain[j] = vj;
+    }
+    /* alpha is now s = h^T P h + r; dx = gain * residual / s. */
+    scale = residual / alpha;
+    for (i = 0U; i < n; ++i) {
+        gain[i] *= scale;
+    }
+    if (igi_ud_check_finite_vec(gain, n) != IGI_OK) {
+        return IGI_ERR_NUMERIC;
+    }
+    /* Commit: every output written only now. */
+    (void)igi_ud_copy(ud, stage, IGI_UD_LEN(n));
+    (void)igi_ud_copy(dx, gain, n);
+    *s = alpha;
+    return IGI_OK;
+}
+
 igi_status igi_ud_bierman(size_t n, igi_real *ud, const igi_real *h,
                           igi_real residual, igi_real r, igi_ud_work *work,
                           igi_real *dx, igi_real *innov_var, igi_real *norm_innov)
 {
-    igi_real *stage;
-    igi_real *gain;
     igi_real alpha;
-    igi_real scale;
     igi_status st;
-    size_t i, j;
 
     if (dx == NULL) {
         return IGI_ERR_NULL;
@@ -95,50 +143,16 @@ igi_status igi_ud_bierman(size_t n, igi_real *ud, const igi_real *h,
     if (!IGI_ISFINITE(residual)) {
         return IGI_ERR_NONFINITE;
     }
-    /* The partial sums alpha_j below repeat, in the same order, the sum
-     * that gives s here: s finite means every alpha_j is. */
+    /* The partial sums alpha_j of the update repeat, in the same order, the
+     * sum that gives s here: s finite means every alpha_j is. */
     st = ud_project(n, ud, h, r, work, &alpha);
     if (st != IGI_OK) {
         return st;                            /* s overflows */
     }
-    stage = work->ud;
-    gain = work->k;
-    (void)igi_ud_copy(stage, ud, IGI_UD_LEN(n));
-
-    alpha = r;
-    for (j = 0U; j < n; ++j) {
-        const igi_real fj = work->f[j];
-        const igi_real vj = work->v[j];
-        const igi_real beta = alpha;          /* alpha_{j-1} */
-        igi_real lambda;
-        igi_real dnew;
-        alpha = beta + fj * vj;               /* alpha_j */
-        dnew = stage[IGI_UD_IDX(j, j)] * (beta / alpha);
-        /* Positive in exact arithmetic; only underflow can break it. */
-        if (!(dnew >= IGI_REAL_MIN)) {
-            return IGI_ERR_NUMERIC;
-        }
-        stage[IGI_UD_IDX(j, j)] = dnew;
-        lambda = -fj / beta;
-        for (i = 0U; i < j; ++i) {
-            const igi_real uij = stage[IGI_UD_IDX(i, j)];
-            stage[IGI_UD_IDX(i, j)] = uij + lambda * gain[i];
-            gain[i] += vj * uij;
-        }
-        gain[j] = vj;
-    }
-    /* alpha is now s = h^T P h + r; dx = gain * residual / s. */
-    scale = residual / alpha;
-    for (i = 0U; i < n; ++i) {
-        gain[i] *= scale;
-    }
-    st = igi_ud_check_finite_vec(gain, n);
+    st = bierman_core(n, ud, residual, r, work, dx, &alpha);
     if (st != IGI_OK) {
-        return IGI_ERR_NUMERIC;
+        return st;
     }
-    /* Commit: every output written only now. */
-    (void)igi_ud_copy(ud, stage, IGI_UD_LEN(n));
-    (void)igi_ud_copy(dx, gain, n);
     if (innov_var != NULL) {
         *innov_var = alpha;
     }
@@ -146,4 +160,58 @@ igi_status igi_ud_bierman(size_t n, igi_real *ud, const igi_real *h,
         *norm_innov = residual / IGI_SQRT(alpha);
     }
     return IGI_OK;
+}
+
+/* ---- internal entry points for callers that own the factors (ud_internal.h) */
+
+igi_status igi_ud_meas_prepare(size_t n, const igi_real *ud, const igi_real *h,
+                               igi_real r, igi_ud_work *work, igi_real *innov_var)
+{
+    igi_status st;
+    igi_real s;
+    size_t j;
+
+    if (ud == NULL || h == NULL || work == NULL || innov_var == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi_ud_check_dim(n);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (igi_ud_check_finite_vec(h, n) != IGI_OK || !IGI_ISFINITE(r)) {
+        return IGI_ERR_NONFINITE;
+    }
+    if (!(r > IGI_R(0.0))) {
+        return IGI_ERR_NOT_POSITIVE;
+    }
+    /* D directly (non-finite first, as igi_ud_check_factors); U through s. */
+    for (j = 0U; j < n; ++j) {
+        if (!IGI_ISFINITE(ud[IGI_UD_IDX(j, j)])) {
+            return IGI_ERR_NONFINITE;
+        }
+    }
+    for (j = 0U; j < n; ++j) {
+        if (!(ud[IGI_UD_IDX(j, j)] > IGI_R(0.0))) {
+            return IGI_ERR_NOT_POSDEF;
+        }
+    }
+    st = ud_project(n, ud, h, r, work, &s);
+    if (st != IGI_OK) {
+        return st;
+    }
+    *innov_var = s;
+    return IGI_OK;
+}
+
+igi_status igi_ud_meas_commit(size_t n, igi_real *ud, igi_real residual,
+                              igi_real r, igi_ud_work *work, igi_real *dx)
+{
+    igi_real s;
+    if (ud == NULL || work == NULL || dx == NULL) {
+        return IGI_ERR_NULL;
+    }
+    if (igi_ud_check_dim(n) != IGI_OK) {
+        return IGI_ERR_DIMENSION;
+    }
+    return bierman_core(n, ud, residual, r, work, dx, &s);
 }

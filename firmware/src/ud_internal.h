@@ -1,6 +1,7 @@
 /*
- * ud_internal.h -- private helpers shared by the U-D kernels (ud_*.c).
- * Not a public header: only firmware/src/ud_*.c include it.
+ * ud_internal.h -- private helpers shared by the U-D kernels (ud_*.c), and
+ * the kernels' internal entry points for a caller inside the library that
+ * owns its factors (filter.c).  Not a public header.
  */
 #ifndef IGI_UD_INTERNAL_H
 #define IGI_UD_INTERNAL_H
@@ -44,5 +45,35 @@ igi_status igi_ud_check_factors(size_t n, const igi_real *ud);
 
 /* Copy len values src -> dst (len <= IGI_UD_MAX_LEN or a vector length). */
 igi_status igi_ud_copy(igi_real *dst, const igi_real *src, size_t len);
+
+/*
+ * The Bierman update in two steps, for a caller that keeps the factors
+ * itself, never writes them except through these kernels, and gates the
+ * measurement in between (filter.c).  Together they compute exactly what
+ * igi_ud_innovation followed by igi_ud_bierman computes, with one
+ * validation and one projection instead of two.
+ *
+ * igi_ud_meas_prepare -- s = h^T P h + r into *innov_var, and f = U^T h,
+ * v = D f into work for igi_ud_meas_commit.  Checks what igi_ud_innovation
+ * checks except the finiteness of each U element: a non-finite U_ij enters
+ * f_j (times h_i; 0 * inf is NaN) and so makes s non-finite, which is
+ * reported.  Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DIMENSION;
+ * IGI_ERR_NONFINITE (h, r or a D element); IGI_ERR_NOT_POSITIVE (r <= 0);
+ * IGI_ERR_NOT_POSDEF (a D element <= 0); IGI_ERR_NUMERIC (s not finite: an
+ * overflow, or a non-finite U element).  Nothing but work is written.
+ */
+igi_status igi_ud_meas_prepare(size_t n, const igi_real *ud, const igi_real *h,
+                               igi_real r, igi_ud_work *work, igi_real *innov_var);
+
+/*
+ * igi_ud_meas_commit -- the Bierman update of ud by that measurement and dx
+ * = K * residual, as igi_ud_bierman.  Pre: the last kernel call on work was
+ * a successful igi_ud_meas_prepare with this n, ud and r, and ud is
+ * unchanged since; residual is finite; dx does not overlap ud or work.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DIMENSION; IGI_ERR_NUMERIC (as
+ * igi_ud_bierman).  On error ud and dx are left as they were.
+ */
+igi_status igi_ud_meas_commit(size_t n, igi_real *ud, igi_real residual,
+                              igi_real r, igi_ud_work *work, igi_real *dx);
 
 #endif /* IGI_UD_INTERNAL_H */

@@ -1,13 +1,17 @@
 /*
  * test_filter_meas.c -- measurement linearization (docs/filter.md):
  *  - legacy against best-estimate gradients: identical velocity and clock
- *    entries, position entries in the ratio of the radii (a vs RM+h, RN+h);
+ *    entries, position entries in the ratio of the radii (legacy sphere
+ *    RN+h by default, or a fixed a, against the ellipsoid's RM+h, RN+h);
+ *    an unknown legacy_radius is a range error;
  *  - best-estimate gradients against finite differences of the nonlinear
  *    WGS-84 range and range rate computed here in double;
  *  - the range-rate position terms (on: match the finite differences, about
  *    1 ft/s per 7000 ft; off: the report's gradient);
- *  - the best-estimate prediction against the nonlinear difference, and the
- *    legacy prediction error that produces the Section 4.1 north bias.
+ *  - the best-estimate prediction against the nonlinear difference (range
+ *    rate to 1e-10 ft/s in double), and the legacy prediction error that
+ *    produces the Section 4.1 north bias (default sphere) or an east bias
+ *    (fixed radius a).
  * The state estimate is set directly (white-box) to INS-error-sized values.
  */
 #include <math.h>
@@ -86,14 +90,45 @@ static void sat_state(double az_deg, double el_deg, igi_real s[3], igi_real vs[3
     }
 }
 
-/* x = 0: both modes linearize at the INS point.  Velocity and clock entries
- * are identical; position entries differ exactly by the radius ratios
- * (RM+h)/a (latitude, -0.10 % here) and (RN+h)/a (longitude, +0.27 %). */
-static void test_legacy_and_best_gradients_differ_only_by_radii(void)
+/* Legacy filter with the sphere radius mode `mode` (default config otherwise). */
+static igi_status init_legacy(igi_filter *flt, igi_design design, igi_legacy_radius mode)
 {
-    static igi_filter fl, fb;
-    igi_real s[3], vs[3], hl[IGI_FILTER_MAX_STATES], hb[IGI_FILTER_MAX_STATES];
-    igi_real zl, zb;
+    igi_filter_config cfg;
+    igi_status st = igi_filter_default_config(design, &cfg);
+    if (st != IGI_OK) {
+        return st;
+    }
+    cfg.linearization = IGI_LIN_LEGACY;
+    cfg.legacy_radius = mode;
+    return igi_filter_init(flt, &cfg, &nav);
+}
+
+/* The default legacy sphere is RN + h at the INS point (Section 4.1
+ * [inferred], docs/filter.md). */
+static void test_default_legacy_radius_is_prime_vertical_plus_h(void)
+{
+    igi_filter_config cfg;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_B, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H, cfg.legacy_radius);
+}
+
+/*
+ * x = 0: both modes linearize at the INS point, so the legacy gradient and
+ * the ellipsoid's (best estimate) differ only by the sphere's radius.
+ * Velocity and clock entries are identical.  Position entries, legacy over
+ * ellipsoid:
+ *   default (R = RN + h): latitude (RN+h)/(RM+h) = 1.0037 here (the report's
+ *     "about 0.3 %"), longitude 1 (exact);
+ *   fixed R = a:          latitude a/(RM+h) = 1.0010, longitude
+ *     a/(RN+h) = 0.9973.
+ * Tolerance: rounding only, 1e-12 relative in double (a few operations on
+ * 2e7-ft radii and unit vectors), 2e-6 in float (~16 float eps).
+ */
+static void test_legacy_gradients_differ_from_ellipsoid_by_sphere_radius(void)
+{
+    static igi_filter fl, fa, fb;
+    igi_real s[3], vs[3], hl[IGI_FILTER_MAX_STATES], ha[IGI_FILTER_MAX_STATES];
+    igi_real hb[IGI_FILTER_MAX_STATES], zl, za, zb;
     double rm, rn, h = (double)nav.alt_ft, lat = (double)nav.lat_rad;
     const double rel = IGI_REAL_IS_FLOAT ? 2.0e-6 : 1.0e-12;
     const double az[3] = { 0.0, 120.0, 250.0 }, el[3] = { 30.0, 60.0, 15.0 };
@@ -102,36 +137,79 @@ static void test_legacy_and_best_gradients_differ_only_by_radii(void)
 
     ft_radii(lat, &rm, &rn);
     TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&fl, IGI_DESIGN_A, IGI_LIN_LEGACY, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, init_legacy(&fa, IGI_DESIGN_A, IGI_LEGACY_R_FIXED));
     TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&fb, IGI_DESIGN_A, IGI_LIN_BEST_ESTIMATE, &nav));
     for (k = 0; k < 3; ++k) {
         sat_state(az[k], el[k], s, vs);
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&fl, s, hl, &zl));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&fa, s, ha, &za));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&fb, s, hb, &zb));
-        TEST_ASSERT_DOUBLE_WITHIN(rel * fabs((double)hl[IGI_ST_DLAT]),
-                                  (double)hl[IGI_ST_DLAT] * (rm + h) / FT_A_FT,
-                                  (double)hb[IGI_ST_DLAT]);
-        TEST_ASSERT_DOUBLE_WITHIN(rel * fabs((double)hl[IGI_ST_DLON]),
-                                  (double)hl[IGI_ST_DLON] * (rn + h) / FT_A_FT,
-                                  (double)hb[IGI_ST_DLON]);
-        TEST_ASSERT_DOUBLE_WITHIN(rel, (double)hl[IGI_ST_DH], (double)hb[IGI_ST_DH]);
-        TEST_ASSERT_TRUE(hl[IGI_ST_TU] == IGI_R(1.0) && hb[IGI_ST_TU] == IGI_R(1.0));
-        /* within 0.3 % of each other where they should agree */
-        TEST_ASSERT_DOUBLE_WITHIN(0.003 * fabs((double)hl[IGI_ST_DLAT]),
-                                  (double)hl[IGI_ST_DLAT], (double)hb[IGI_ST_DLAT]);
-        TEST_ASSERT_DOUBLE_WITHIN(0.003 * fabs((double)hl[IGI_ST_DLON]),
-                                  (double)hl[IGI_ST_DLON], (double)hb[IGI_ST_DLON]);
-        /* zero estimate: both predict 0 */
-        TEST_ASSERT_TRUE(zl == IGI_R(0.0) && zb == IGI_R(0.0));
+        /* default: latitude ratio (RN+h)/(RM+h), longitude ratio 1 */
+        TEST_ASSERT_DOUBLE_WITHIN(rel * fabs((double)hb[IGI_ST_DLAT]),
+                                  (double)hb[IGI_ST_DLAT] * (rn + h) / (rm + h),
+                                  (double)hl[IGI_ST_DLAT]);
+        TEST_ASSERT_DOUBLE_WITHIN(rel * fabs((double)hb[IGI_ST_DLON]),
+                                  (double)hb[IGI_ST_DLON], (double)hl[IGI_ST_DLON]);
+        /* fixed a: a/(RM+h), a/(RN+h) */
+        TEST_ASSERT_DOUBLE_WITHIN(rel * fabs((double)hb[IGI_ST_DLAT]),
+                                  (double)hb[IGI_ST_DLAT] * FT_A_FT / (rm + h),
+                                  (double)ha[IGI_ST_DLAT]);
+        TEST_ASSERT_DOUBLE_WITHIN(rel * fabs((double)hb[IGI_ST_DLON]),
+                                  (double)hb[IGI_ST_DLON] * FT_A_FT / (rn + h),
+                                  (double)ha[IGI_ST_DLON]);
+        TEST_ASSERT_DOUBLE_WITHIN(rel, (double)hb[IGI_ST_DH], (double)hl[IGI_ST_DH]);
+        TEST_ASSERT_DOUBLE_WITHIN(rel, (double)hb[IGI_ST_DH], (double)ha[IGI_ST_DH]);
+        TEST_ASSERT_TRUE(hl[IGI_ST_TU] == IGI_R(1.0) && ha[IGI_ST_TU] == IGI_R(1.0)
+                         && hb[IGI_ST_TU] == IGI_R(1.0));
+        /* zero estimate: all predict 0 */
+        TEST_ASSERT_TRUE(zl == IGI_R(0.0) && za == IGI_R(0.0) && zb == IGI_R(0.0));
 
+        /* range rate: velocity and clock entries identical.  A position entry
+         * is (w_perp/rho) * radius + frame rotation, the same line of sight
+         * and rotation on every side, so the default sphere's longitude entry
+         * is the ellipsoid's and the latitude entries are linear in the
+         * radius: hl - hb = (ha - hb) (RN - RM) / (a - (RM+h)). */
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&fl, s, vs, hl, &zl));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&fa, s, vs, ha, &za));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&fb, s, vs, hb, &zb));
         for (i = IGI_ST_DVE; i <= IGI_ST_DVZ; ++i) {
-            TEST_ASSERT_DOUBLE_WITHIN(rel, (double)hl[i], (double)hb[i]);
+            TEST_ASSERT_DOUBLE_WITHIN(rel, (double)hb[i], (double)hl[i]);
         }
         TEST_ASSERT_TRUE(hl[IGI_ST_TRU] == IGI_R(1.0) && hb[IGI_ST_TRU] == IGI_R(1.0));
-        TEST_ASSERT_DOUBLE_WITHIN(0.003 * fabs((double)hl[IGI_ST_DLAT]) + 1e-9,
-                                  (double)hl[IGI_ST_DLAT], (double)hb[IGI_ST_DLAT]);
+        TEST_ASSERT_DOUBLE_WITHIN(rel * fabs((double)hb[IGI_ST_DLON]),
+                                  (double)hb[IGI_ST_DLON], (double)hl[IGI_ST_DLON]);
+        TEST_ASSERT_DOUBLE_WITHIN(4.0 * rel * fabs((double)hb[IGI_ST_DLAT]),
+                                  ((double)ha[IGI_ST_DLAT] - (double)hb[IGI_ST_DLAT])
+                                      * (rn - rm) / (FT_A_FT - (rm + h)),
+                                  (double)hl[IGI_ST_DLAT] - (double)hb[IGI_ST_DLAT]);
+        TEST_ASSERT_TRUE(fabs((double)hl[IGI_ST_DLAT] - (double)hb[IGI_ST_DLAT])
+                         > 1.0e-3 * fabs((double)hb[IGI_ST_DLAT]));
     }
+}
+
+/* An unknown legacy_radius: every legacy measurement and prediction returns
+ * IGI_ERR_RANGE and changes nothing (igi_filter_init does not look at the
+ * field); best-estimate mode does not use it. */
+static void test_unknown_legacy_radius_is_range_error_and_changes_nothing(void)
+{
+    static igi_filter fl, before;
+    igi_real s[3], vs[3], h[IGI_FILTER_MAX_STATES], zh = IGI_R(-7.0);
+    igi_meas_result mr;
+
+    TEST_ASSERT_EQUAL_INT(IGI_OK, init_legacy(&fl, IGI_DESIGN_B, (igi_legacy_radius)3));
+    sat_state(40.0, 35.0, s, vs);
+    set_big_estimate(&fl);
+    memcpy(&before, &fl, sizeof fl);
+    memset(&mr, 0x5a, sizeof mr);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_pseudorange(&fl, s, IGI_R(10.0), &mr));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_range_rate(&fl, s, vs, IGI_R(0.1), &mr));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_predict_pr(&fl, s, h, &zh));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_predict_prr(&fl, s, vs, h, &zh));
+    TEST_ASSERT_EQUAL_MEMORY(&before, &fl, sizeof fl);
+    TEST_ASSERT_TRUE(mr.accepted == 0x5a5a5a5a && zh == IGI_R(-7.0));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, init_legacy(&fl, IGI_DESIGN_B, (igi_legacy_radius)0));
+    fl.cfg.linearization = IGI_LIN_BEST_ESTIMATE;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&fl, s, h, &zh));
 }
 
 /*
@@ -284,14 +362,18 @@ static void test_best_pr_prediction_is_nonlinear_difference(void)
     }
 }
 
-/* Same for the range rate.  Double 1e-7 ft/s; float 1e-3 ft/s (terms of
- * ~1-5 ft/s formed with relative rounding ~1e-7, 1000x margin kept for the
- * float sat velocity 1e4 ft/s). */
+/* Same for the range rate.  Double 1e-10 ft/s: the reference is a direct
+ * difference of two ~1e4 ft/s range rates, rounding ~1e4 * eps = 2e-12 ft/s;
+ * the prediction (Simpson on the rotation of the local axes) is within
+ * ~2e-15 ft/s of an 80-bit evaluation, and a midpoint rule there would be
+ * off by ~6e-9 ft/s at these 7000-ft estimates (error O(|d|^3)), which this
+ * catches.  Float 1e-3 ft/s (terms of ~1-5 ft/s formed with relative
+ * rounding ~1e-7, 1000x margin kept for the float sat velocity 1e4 ft/s). */
 static void test_best_prr_prediction_is_nonlinear_difference(void)
 {
     igi_real s[3], vs[3], h[IGI_FILTER_MAX_STATES], zh;
     double sd[3], vsd[3], lat, lon, hb, vb[3], vi[3], ref;
-    const double tol = IGI_REAL_IS_FLOAT ? 1.0e-3 : 1.0e-7;
+    const double tol = IGI_REAL_IS_FLOAT ? 1.0e-3 : 1.0e-10;
     const double az[3] = { 30.0, 150.0, 260.0 }, el[3] = { 25.0, 55.0, 12.0 };
     int k;
 
@@ -313,59 +395,102 @@ static void test_best_prr_prediction_is_nonlinear_difference(void)
 }
 
 /*
- * Section 4.1: with a 7000-ft latitude-error estimate and a northern
- * satellite, the legacy prediction h.x (radius a, no altitude) differs from
- * the true change of range by u_n * 7000 ft * (a - (RM+h)) / (RM+h) -- the
- * gradient's radius error -- plus second-order terms the linear form lacks
- * (the 7000-ft chord drops 7000^2 / 2R = 1.2 ft, times u_up = 0.5, and the
- * line-of-sight curvature adds 0.1 ft: tolerance 1 ft); the best-estimate
- * prediction has neither.  This residual bias is what the
- * legacy filter cancels by biasing its latitude estimate.
+ * Section 4.1: with a 7000-ft position-error estimate, the legacy prediction
+ * h.x differs from the true change of range by u * 7000 ft * (R_sphere -
+ * R_ellipsoid) / R_ellipsoid -- the gradient's radius error -- plus
+ * second-order terms the linear form lacks (the 7000-ft chord drops
+ * 7000^2 / 2R = 1.2 ft, times u_up = 0.5, and the line-of-sight curvature
+ * adds 0.1 ft: tolerance 1 ft); the best-estimate prediction has neither.
+ * This residual bias is what the legacy filter cancels by biasing its
+ * position estimate.  Default sphere RN + h: a latitude error against a
+ * northern satellite gives 0.37 % of 7000 ft times u_n = 0.87, ~22 ft (the
+ * report's "about twenty feet"); a longitude error against an eastern
+ * satellite gives nothing beyond the second-order terms.  The fixed sphere
+ * a gives 6 ft north and -16 ft east: the opposite proportion.
  */
-static void test_legacy_prediction_error_is_radius_error_times_latitude_error(void)
+static double legacy_pr_error(igi_legacy_radius mode, size_t state, double d_ft,
+                              double az_deg, double *z_best_err, double *u_comp)
 {
     static igi_filter fl, fb;
     igi_real s[3], vs[3], h[IGI_FILTER_MAX_STATES], zl, zb;
     double sd[3], e[3], n[3], u[3], r[3], rm, rn, lat0 = (double)nav.lat_rad;
-    double lon0 = (double)nav.lon_rad, h0 = (double)nav.alt_ft, dlat, ref, un = 0.0;
-    double expected;
-    const double tol_b = IGI_REAL_IS_FLOAT ? 0.05 : 1.0e-5;
+    double lon0 = (double)nav.lon_rad, h0 = (double)nav.alt_ft, ref, uc = 0.0, d_rad;
     int k;
 
     ft_radii(lat0, &rm, &rn);
-    dlat = 7000.0 / (rm + h0);
-    TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&fl, IGI_DESIGN_A, IGI_LIN_LEGACY, &nav));
+    d_rad = (state == IGI_ST_DLAT) ? d_ft / (rm + h0) : d_ft / ((rn + h0) * cos(lat0));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, init_legacy(&fl, IGI_DESIGN_A, mode));
     TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&fb, IGI_DESIGN_A, IGI_LIN_BEST_ESTIMATE, &nav));
-    set_x(&fl, IGI_ST_DLAT, dlat);
-    set_x(&fb, IGI_ST_DLAT, dlat);
-    sat_state(0.0, 30.0, s, vs);
+    set_x(&fl, state, d_rad);
+    set_x(&fb, state, d_rad);
+    sat_state(az_deg, 30.0, s, vs);
     to_double3(s, sd);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&fl, s, h, &zl));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&fb, s, h, &zb));
-    ref = ft_range(sd, (double)fl.nav_x.lat_rad - (double)fl.x[IGI_ST_DLAT] / (double)fl.scale[IGI_ST_DLAT],
-                   lon0, h0) - ft_range(sd, lat0, lon0, h0);
+    ref = ft_range(sd,
+                   lat0 - (double)fl.x[IGI_ST_DLAT] / (double)fl.scale[IGI_ST_DLAT],
+                   lon0 - (double)fl.x[IGI_ST_DLON] / (double)fl.scale[IGI_ST_DLON], h0)
+        - ft_range(sd, lat0, lon0, h0);
     ft_enu_axes(lat0, lon0, e, n, u);
     ft_ecef(lat0, lon0, h0, r);
     for (k = 0; k < 3; ++k) {
-        un += (sd[k] - r[k]) * n[k];
+        uc += (sd[k] - r[k]) * ((state == IGI_ST_DLAT) ? n[k] : e[k]);
     }
-    un /= ft_range(sd, lat0, lon0, h0);
+    *u_comp = uc / ft_range(sd, lat0, lon0, h0);
+    *z_best_err = (double)zb - ref;
+    return (double)zl - ref;
+}
+
+static void test_legacy_prediction_error_is_radius_error_times_position_error(void)
+{
+    double rm, rn, h0 = (double)nav.alt_ft, un, ue, eb, err, expected;
+    const double tol_b = IGI_REAL_IS_FLOAT ? 0.05 : 1.0e-5;
+    char msg[96];
+
+    ft_radii((double)nav.lat_rad, &rm, &rn);
+    /* default sphere RN + h, latitude error, northern satellite */
+    err = legacy_pr_error(IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H, IGI_ST_DLAT, 7000.0, 0.0,
+                          &eb, &un);
+    expected = un * 7000.0 * (rn - rm) / (rm + h0);
+    (void)snprintf(msg, sizeof msg, "RN+h north: %.4g ft, expected %.4g", err, expected);
+    printf("%s\n", msg);
+    TEST_ASSERT_DOUBLE_WITHIN_MESSAGE(1.0, expected, err, msg);
+    TEST_ASSERT_TRUE_MESSAGE(expected > 15.0, msg);      /* ~22 ft: Section 4.1 */
+    TEST_ASSERT_DOUBLE_WITHIN(tol_b, 0.0, eb);
+    /* default sphere, longitude error, eastern satellite: exact element */
+    err = legacy_pr_error(IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H, IGI_ST_DLON, 7000.0, 90.0,
+                          &eb, &ue);
+    (void)snprintf(msg, sizeof msg, "RN+h east: %.4g ft (u_e %.3f)", err, ue);
+    printf("%s\n", msg);
+    TEST_ASSERT_DOUBLE_WITHIN_MESSAGE(1.0, 0.0, err, msg);
+    TEST_ASSERT_TRUE(ue > 0.8);
+    TEST_ASSERT_DOUBLE_WITHIN(tol_b, 0.0, eb);
+    /* fixed a: smaller north error, a larger east one */
+    err = legacy_pr_error(IGI_LEGACY_R_FIXED, IGI_ST_DLAT, 7000.0, 0.0, &eb, &un);
     expected = un * 7000.0 * (FT_A_FT - (rm + h0)) / (rm + h0);
-    TEST_ASSERT_DOUBLE_WITHIN(1.0, expected,
-                              (double)zl - ref);
-    TEST_ASSERT_TRUE(fabs(expected) > 3.0);         /* several ft: a visible bias */
-    TEST_ASSERT_DOUBLE_WITHIN(tol_b, ref, (double)zb);
+    (void)snprintf(msg, sizeof msg, "a north: %.4g ft, expected %.4g", err, expected);
+    printf("%s\n", msg);
+    TEST_ASSERT_DOUBLE_WITHIN_MESSAGE(1.0, expected, err, msg);
+    TEST_ASSERT_TRUE_MESSAGE(expected > 3.0, msg);
+    err = legacy_pr_error(IGI_LEGACY_R_FIXED, IGI_ST_DLON, 7000.0, 90.0, &eb, &ue);
+    expected = ue * 7000.0 * (FT_A_FT - (rn + h0)) / (rn + h0);
+    (void)snprintf(msg, sizeof msg, "a east: %.4g ft, expected %.4g", err, expected);
+    printf("%s\n", msg);
+    TEST_ASSERT_DOUBLE_WITHIN_MESSAGE(1.0, expected, err, msg);
+    TEST_ASSERT_TRUE_MESSAGE(expected < -10.0, msg);
 }
 
 int main(void)
 {
     UNITY_BEGIN();
-    RUN_TEST(test_legacy_and_best_gradients_differ_only_by_radii);
+    RUN_TEST(test_default_legacy_radius_is_prime_vertical_plus_h);
+    RUN_TEST(test_legacy_gradients_differ_from_ellipsoid_by_sphere_radius);
+    RUN_TEST(test_unknown_legacy_radius_is_range_error_and_changes_nothing);
     RUN_TEST(test_best_pr_gradient_matches_finite_differences);
     RUN_TEST(test_best_prr_gradient_matches_finite_differences);
     RUN_TEST(test_prr_position_terms_off_is_report_gradient);
     RUN_TEST(test_best_pr_prediction_is_nonlinear_difference);
     RUN_TEST(test_best_prr_prediction_is_nonlinear_difference);
-    RUN_TEST(test_legacy_prediction_error_is_radius_error_times_latitude_error);
+    RUN_TEST(test_legacy_prediction_error_is_radius_error_times_position_error);
     return UNITY_END();
 }

@@ -51,9 +51,12 @@
 #include "unity.h"
 
 #define STREAM_PATH IGI_SOURCE_DIR "/tests/golden/filter_stream_synth.txt"
+#define MISSION_STREAM_PATH IGI_SOURCE_DIR "/tests/golden/filter_stream_mission.txt"
 #define GOLDEN_DIR IGI_SOURCE_DIR "/tests/golden/"
 #define GOLDEN_CYCLES 40
-#define MAX_CYCLES 64
+#define MISSION_CYCLES 138        /* 5 .. 690 s: through the start of jamming (685 s) */
+#define MAX_CYCLES 160
+#define MISSION_MEAS (136 * 8)    /* 4 pr + 4 prr per cycle, 5 .. 680 s */
 #define MAX_MEAS 16
 #define NMAX IGI_FILTER_MAX_STATES
 #define LINE_LEN 4096
@@ -67,6 +70,8 @@
 #define TOL_GRAD 5e-6
 #define TOL_BEST_STATE_SIGMA TOL_STATE_SIGMA
 #define TOL_BEST_MEAS_SIGMA TOL_MEAS_SIGMA
+#define TOL_MISSION_STATE_SIGMA 5e-3  /* measured 1.8e-3 */
+#define TOL_MISSION_SIGMA_REL 2e-4    /* measured 4.6e-5 */
 #define PRECISION "float"
 #else
 #define TOL_STATE_SIGMA 1e-9
@@ -75,14 +80,17 @@
 #define TOL_MEAS_SIGMA 1e-9
 #define TOL_S_REL 1e-9
 #define TOL_GRAD 1e-12
-/* best_estimate only: the C range-rate prediction rho_dot(best) - rho_dot(INS)
- * is off by up to 6e-9 ft/s (1.3e-8 of sigma_prr) against an 80-bit evaluation
- * on the same state, where the numpy reference is within 3e-12 ft/s (and both
- * pseudo-range predictions within 1.1e-11 ft); docs/filter.md states 1e-12
- * ft/s.  That leaves |dx|/sigma ~4e-8 and z_hat ~1e-8 innovation sigmas.
- * Back to the 1e-9 above when the C prediction reaches its stated accuracy. */
-#define TOL_BEST_STATE_SIGMA 1e-7
-#define TOL_BEST_MEAS_SIGMA 5e-8
+/* best_estimate: the same as legacy.  Its range-rate prediction
+ * rho_dot(best) - rho_dot(INS) is formed without differencing large numbers
+ * (docs/filter.md) and is within 4e-15 ft/s of an 80-bit evaluation on the
+ * same state (mission and synthetic streams; pseudo-range 1.6e-11 ft), the
+ * numpy reference within 3e-12 ft/s: measured |dx|/sigma 3.8e-12, z_hat
+ * 5.6e-12 innovation sigmas.  (A midpoint rule for the rotation of the local
+ * axes was off by 5.9e-9 ft/s and needed 1e-7 here.) */
+#define TOL_BEST_STATE_SIGMA TOL_STATE_SIGMA
+#define TOL_BEST_MEAS_SIGMA TOL_MEAS_SIGMA
+#define TOL_MISSION_STATE_SIGMA TOL_STATE_SIGMA  /* measured 4.0e-12 */
+#define TOL_MISSION_SIGMA_REL TOL_SIGMA_REL      /* measured 2.1e-12 */
 #define PRECISION "double"
 #endif
 
@@ -188,13 +196,13 @@ static int token_doubles(char **p, double *out, size_t count)
 }
 
 /* Load tests/golden/filter_<design>_<lin>.txt into gf; message on failure. */
-static void load_golden(char design, const char *lin)
+static void load_golden(const char *prefix, char design, const char *lin, int want_cycles)
 {
     char path[512], line[LINE_LEN], msg[640];
     FILE *fp;
     long lineno = 0;
     memset(&gf, 0, sizeof gf);
-    (void)snprintf(path, sizeof path, GOLDEN_DIR "filter_%c_%s.txt", design, lin);
+    (void)snprintf(path, sizeof path, GOLDEN_DIR "filter_%s%c_%s.txt", prefix, design, lin);
     fp = fopen(path, "r");
     if (fp == NULL) {
         (void)snprintf(msg, sizeof msg, "cannot open %s", path);
@@ -289,9 +297,9 @@ static void load_golden(char design, const char *lin)
     (void)fclose(fp);
     gf.design = design;
     (void)snprintf(gf.lin, sizeof gf.lin, "%s", lin);
-    if (gf.n == 0 || gf.n_cycles < GOLDEN_CYCLES) {
+    if (gf.n == 0 || gf.n_cycles < want_cycles) {
         (void)snprintf(msg, sizeof msg, "%s: no header or fewer than %d cycles", path,
-                       GOLDEN_CYCLES);
+                       want_cycles);
         TEST_FAIL_MESSAGE(msg);
     }
 }
@@ -373,8 +381,11 @@ static void to_real3(const double in[3], igi_real out[3])
     out[2] = (igi_real)in[2];
 }
 
-/* Replay the stream through the C filter for one design/linearization. */
-static void replay(igi_design design, igi_linearization lin)
+/* Replay a stream through the C filter for one design/linearization over
+ * n_cycles cycles; states_only: the golden file has states and sigmas only
+ * (mission), so Q and the measurements are processed but not compared. */
+static void replay(igi_design design, igi_linearization lin, const char *stream_path,
+                   int n_cycles, int states_only)
 {
     stream_reader rd;
     stream_record rec;
@@ -387,7 +398,7 @@ static void replay(igi_design design, igi_linearization lin)
     cfg.linearization = lin;
     cfg.gate_sigma = IGI_R(0.0);          /* the reference has no gate */
 
-    TEST_ASSERT_EQUAL_INT_MESSAGE(0, stream_reader_open_file(&rd, STREAM_PATH), rd.msg);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(0, stream_reader_open_file(&rd, stream_path), rd.msg);
     while ((res = stream_reader_next(&rd, &rec)) == STREAM_RECORD && ag.where[0] == '\0') {
         if (rec.kind == STREAM_REC_INIT) {
             igi_nav_state nav0;
@@ -417,13 +428,13 @@ static void replay(igi_design design, igi_linearization lin)
             }
         } else if (rec.kind == STREAM_REC_TU) {
             if (cycle >= 1) {
-                if (meas_idx != gf.cyc[cycle].n_meas) {
+                if (!states_only && meas_idx != gf.cyc[cycle].n_meas) {
                     note_fail("measurement count of a cycle", cycle, -101);
                 }
                 compare_state(cycle, gf.cyc[cycle].post_x, gf.cyc[cycle].post_s);
                 ag.cycles_compared++;
             }
-            if (cycle >= GOLDEN_CYCLES) {
+            if (cycle >= n_cycles) {
                 break;
             }
             st = igi_filter_time_update(&filt);
@@ -434,7 +445,9 @@ static void replay(igi_design design, igi_linearization lin)
             cycle++;
             meas_idx = 0;
             compare_state(cycle, gf.cyc[cycle].prior_x, gf.cyc[cycle].prior_s);
-            compare_q(cycle);
+            if (!states_only) {
+                compare_q(cycle);
+            }
         } else if ((rec.kind == STREAM_REC_PR || rec.kind == STREAM_REC_PRR) && cycle >= 1) {
             const golden_meas *gm = &gf.cyc[cycle].meas[meas_idx < MAX_MEAS ? meas_idx : 0];
             int is_prr = (rec.kind == STREAM_REC_PRR);
@@ -443,6 +456,17 @@ static void replay(igi_design design, igi_linearization lin)
             double sq;
             to_real3(rec.sat_ecef_ft, sat);
             to_real3(rec.sat_vel_ecef_fps, vel);
+            if (states_only) {
+                st = is_prr ? igi_filter_range_rate(&filt, sat, vel, (igi_real)rec.z, &mr)
+                            : igi_filter_pseudorange(&filt, sat, (igi_real)rec.z, &mr);
+                if (st != IGI_OK || !mr.accepted) {
+                    note_fail(is_prr ? "igi_filter_range_rate" : "igi_filter_pseudorange",
+                              cycle, st != IGI_OK ? (int)st : -103);
+                    break;
+                }
+                ag.meas_compared++;
+                continue;
+            }
             if (meas_idx >= gf.cyc[cycle].n_meas || gm->is_prr != is_prr ||
                 gm->sat != rec.sat_id) {
                 note_fail("measurement order against the golden file", cycle, -102);
@@ -482,7 +506,7 @@ static void replay(igi_design design, igi_linearization lin)
         (void)snprintf(ag.where, sizeof ag.where, "stream: %s", rd.msg);
     }
     /* The stream may end right after the last compared cycle. */
-    if (res == STREAM_END && cycle == GOLDEN_CYCLES && ag.cycles_compared == GOLDEN_CYCLES - 1) {
+    if (res == STREAM_END && cycle == n_cycles && ag.cycles_compared == n_cycles - 1) {
         compare_state(cycle, gf.cyc[cycle].post_x, gf.cyc[cycle].post_s);
         ag.cycles_compared++;
     }
@@ -493,14 +517,14 @@ static void check_design(igi_design design, char dch, igi_linearization lin, con
 {
     char msg[512];
     int expect_meas = 0, expect_grads = 0, k;
-    load_golden(dch, lname);
+    load_golden("", dch, lname, GOLDEN_CYCLES);
     for (k = 1; k <= GOLDEN_CYCLES; k++) {
         expect_meas += gf.cyc[k].n_meas;
         expect_grads += gf.cyc[k].n_grad;
         TEST_ASSERT_TRUE_MESSAGE(gf.cyc[k].have_prior && gf.cyc[k].have_post &&
                                  gf.cyc[k].have_q, "golden cycle incomplete");
     }
-    replay(design, lin);
+    replay(design, lin, STREAM_PATH, GOLDEN_CYCLES, 0);
     (void)snprintf(msg, sizeof msg,
                    "%c %s %s: max |dx|/sigma %.3g (cycle %d %s), max |dsigma|/sigma %.3g "
                    "(cycle %d %s), Q rel %.3g (cycle %d %s), z_hat %.3g, residual %.3g, innov var rel "
@@ -526,6 +550,58 @@ static void check_design(igi_design design, char dch, igi_linearization lin, con
                                                                          : TOL_MEAS_SIGMA), msg);
     TEST_ASSERT_TRUE_MESSAGE(ag.innov_var <= TOL_S_REL, msg);
     TEST_ASSERT_TRUE_MESSAGE(ag.grad <= TOL_GRAD, msg);
+}
+
+/* The F-4 mission stream: every cycle's states and sigmas, before and after
+ * the measurement update (tolerances TOL_MISSION_*, header comment). */
+static void check_mission(igi_design design, char dch, igi_linearization lin,
+                          const char *lname)
+{
+    char msg[512];
+    int k;
+    load_golden("mission_", dch, lname, MISSION_CYCLES);
+    for (k = 1; k <= MISSION_CYCLES; k++) {
+        TEST_ASSERT_TRUE_MESSAGE(gf.cyc[k].have_prior && gf.cyc[k].have_post,
+                                 "mission golden cycle incomplete");
+    }
+    replay(design, lin, MISSION_STREAM_PATH, MISSION_CYCLES, 1);
+    (void)snprintf(msg, sizeof msg,
+                   "mission %c %s %s: max |dx|/sigma %.3g (cycle %d %s), max |dsigma|/sigma "
+                   "%.3g (cycle %d %s) [%d cycles, %d meas]",
+                   dch, lname, PRECISION, ag.state, ag.state_cycle, gf.names[ag.state_idx],
+                   ag.sigma, ag.sigma_cycle, gf.names[ag.sigma_idx], ag.cycles_compared,
+                   ag.meas_compared);
+    printf("%s\n", msg);
+    TEST_ASSERT_EQUAL_STRING_MESSAGE("", ag.where, msg);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(MISSION_CYCLES, ag.cycles_compared, msg);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(MISSION_MEAS, ag.meas_compared, msg);
+    TEST_ASSERT_TRUE_MESSAGE(ag.state <= TOL_MISSION_STATE_SIGMA, msg);
+    TEST_ASSERT_TRUE_MESSAGE(ag.sigma <= TOL_MISSION_SIGMA_REL, msg);
+}
+
+static void test_mission_a_legacy_matches_numpy_reference(void)
+{
+    check_mission(IGI_DESIGN_A, 'A', IGI_LIN_LEGACY, "legacy");
+}
+static void test_mission_a_best_estimate_matches_numpy_reference(void)
+{
+    check_mission(IGI_DESIGN_A, 'A', IGI_LIN_BEST_ESTIMATE, "best_estimate");
+}
+static void test_mission_b_legacy_matches_numpy_reference(void)
+{
+    check_mission(IGI_DESIGN_B, 'B', IGI_LIN_LEGACY, "legacy");
+}
+static void test_mission_b_best_estimate_matches_numpy_reference(void)
+{
+    check_mission(IGI_DESIGN_B, 'B', IGI_LIN_BEST_ESTIMATE, "best_estimate");
+}
+static void test_mission_c_legacy_matches_numpy_reference(void)
+{
+    check_mission(IGI_DESIGN_C, 'C', IGI_LIN_LEGACY, "legacy");
+}
+static void test_mission_c_best_estimate_matches_numpy_reference(void)
+{
+    check_mission(IGI_DESIGN_C, 'C', IGI_LIN_BEST_ESTIMATE, "best_estimate");
 }
 
 static void test_design_a_legacy_matches_numpy_reference(void)
@@ -562,5 +638,11 @@ int main(void)
     RUN_TEST(test_design_b_best_estimate_matches_numpy_reference);
     RUN_TEST(test_design_c_legacy_matches_numpy_reference);
     RUN_TEST(test_design_c_best_estimate_matches_numpy_reference);
+    RUN_TEST(test_mission_a_legacy_matches_numpy_reference);
+    RUN_TEST(test_mission_a_best_estimate_matches_numpy_reference);
+    RUN_TEST(test_mission_b_legacy_matches_numpy_reference);
+    RUN_TEST(test_mission_b_best_estimate_matches_numpy_reference);
+    RUN_TEST(test_mission_c_legacy_matches_numpy_reference);
+    RUN_TEST(test_mission_c_best_estimate_matches_numpy_reference);
     return UNITY_END();
 }

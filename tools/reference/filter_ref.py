@@ -144,7 +144,12 @@ def default_config():
         "speed": "total",
         # Add the altitude h to R in Table 2-2a.
         "r_plus_h": False,
-        # Legacy gradient: one spherical radius (ft), with or without + h.
+        # Legacy gradient: one spherical radius for both position elements.
+        # "prime_vertical_plus_h" (default): R = RN(L) + h at the INS-indicated position,
+        # the reading inferred from Section 4.1 (latitude element off by
+        # (RN - RM)/(RM + h) ~ +0.37 % at 42.5 deg, longitude element exact);
+        # "fixed": R = legacy_r_ft, with or without + h.
+        "legacy_radius": "prime_vertical_plus_h",
         "legacy_r_ft": WGS84_A_FT,
         "legacy_r_plus_h": False,
         # best_estimate: predicted measurement "linear" (h . x) or "nonlinear"
@@ -642,13 +647,21 @@ class FilterRef:
     def _lin_point(self):
         """State about which the gradients are taken, and the radii to use.
 
-        legacy: the INS-indicated state, one spherical radius R for both directions.
+        legacy: the INS-indicated state, one spherical radius R for both directions
+        (cfg legacy_radius: RN + h at the INS point, or the fixed legacy_r_ft).
         best_estimate: INS minus the estimated errors, the ellipsoid's RM + h, RN + h.
         Returns (lat, lon, h, v_enu, r_north, r_east).
         """
         lat, lon, h, ve, vn, vz = self.nav
         if self.lin == "legacy":
-            r = self.cfg["legacy_r_ft"] + (h if self.cfg["legacy_r_plus_h"] else 0.0)
+            mode = self.cfg["legacy_radius"]
+            if mode == "prime_vertical_plus_h":
+                _m, n = radii(lat)
+                r = n + h
+            elif mode == "fixed":
+                r = self.cfg["legacy_r_ft"] + (h if self.cfg["legacy_r_plus_h"] else 0.0)
+            else:
+                raise ValueError("legacy_radius %r" % mode)
             return lat, lon, h, (ve, vn, vz), r, r
         x = self.x
         lat_b, lon_b, h_b = lat - x[DLAT], lon - x[DLON], h - x[DH]

@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """Golden vectors of the navigation filter from the numpy reference (filter_ref.py).
 
-Runs designs A, B, C with the legacy and best_estimate linearizations on a filter input
-stream and writes, per design and linearization, tests/golden/filter_<D>_<lin>.txt:
+Runs designs A, B, C with the legacy and best_estimate linearizations on two filter input
+streams and writes, per design and linearization:
+
+* tests/golden/filter_<D>_<lin>.txt, from the synthetic stream
+  tests/golden/filter_stream_synth.txt (make_stream.py), first 40 cycles, full detail:
 
     golden 1 <design> <linearization> <n_states> <n_cycles>
     states <name_0> ... <name_n-1>
@@ -13,19 +16,36 @@ stream and writes, per design and linearization, tests/golden/filter_<D>_<lin>.t
     meas <cycle> <pr|prr> <sat_id> <z_hat> <residual> <innov_var>   one per scalar
     post <cycle> <t_s> <x> <sigma>                         after the cycle's measurements
 
-in the report's units (rad, ft, ft/s, rad/s, ft/s^2, 1), numbers as %.17g.  `cycle`
-counts time updates from 1.  Cycles without measurements (jamming) have post = prior.
+* tests/golden/filter_mission_<D>_<lin>.txt, from the F-4 mission stream
+  tests/golden/filter_stream_mission.txt (`igi-sim --dump-inputs` on the default scenario,
+  truncated after the time update at 690 s, i.e. 5 s after the start of jamming): every
+  cycle, states and sigmas only (the same header, then `prior` and `post` lines; no q,
+  grad or meas lines), to keep the committed files small.
 
-    python3 tools/reference/gen_filter_golden.py            # write the golden files
-    python3 tools/reference/gen_filter_golden.py --check    # regenerate stream and golden
-                                                            # files in a temporary
-                                                            # directory, compare bytes
+Report units (rad, ft, ft/s, rad/s, ft/s^2, 1), numbers as %.17g.  `cycle` counts time
+updates from 1.  Cycles without measurements (jamming) have post = prior.
+
+    python3 tools/reference/gen_filter_golden.py            # write all golden files
+    python3 tools/reference/gen_filter_golden.py --check    # regenerate the synthetic
+                      # stream and every golden file (the mission ones from the committed
+                      # mission stream) in a temporary directory, compare bytes
+    python3 tools/reference/gen_filter_golden.py --stream DUMP   # import an igi-sim dump:
+                      # truncate it to t <= 690 s into tests/golden/filter_stream_mission.txt,
+                      # then write all golden files
+The mission stream is regenerated with (host-double build):
+
+    build/host-double/igi-sim --scenario tools/scenarios/f4_mission.yaml --design none \
+        --quiet --out /tmp/igi_mission --dump-inputs /tmp/igi_mission/stream.txt
+    python3 tools/reference/gen_filter_golden.py --stream /tmp/igi_mission/stream.txt
+
+(`--check --igi-sim build/host-double/igi-sim` also reruns that and compares the stream.)
 """
 
 import argparse
 import filecmp
 import os
 import shutil
+import subprocess
 import sys
 import tempfile
 
@@ -38,29 +58,39 @@ import make_stream  # noqa: E402
 
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 STREAM_REL = "tests/golden/filter_stream_synth.txt"
+MISSION_REL = "tests/golden/filter_stream_mission.txt"
 OUT_REL = "tests/golden"
 N_CYCLES = 40
 GRAD_CYCLES = (1, 2, 12, 22)      # first cycles, mid-turn, mid-descent
+MISSION_UNTIL_S = 690.0           # jamming starts at 685 s: one more cycle without GPS
+MISSION_SCENARIO = "tools/scenarios/f4_mission.yaml"
 REGEN = "python3 tools/reference/gen_filter_golden.py"
+MISSION_SIM_CMD = ("build/host-double/igi-sim --scenario %s --design none --quiet "
+                   "--out /tmp/igi_mission --dump-inputs /tmp/igi_mission/stream.txt"
+                   % MISSION_SCENARIO)
+MISSION_REGEN = "%s && %s --stream /tmp/igi_mission/stream.txt" % (MISSION_SIM_CMD, REGEN)
 
 
 def g17(v):
     return "%.17g" % v
 
 
-def golden_name(design, lin):
-    return "filter_%s_%s.txt" % (design, lin)
+def golden_name(design, lin, mission=False):
+    return "filter_%s%s_%s.txt" % ("mission_" if mission else "", design, lin)
 
 
 def config_summary(cfg):
-    keys = ("f_eval", "phi_order", "speed", "r_earth_ft", "legacy_r_ft", "legacy_r_plus_h",
+    keys = ("f_eval", "phi_order", "speed", "r_earth_ft", "legacy_radius", "legacy_r_ft", "legacy_r_plus_h",
             "best_prediction", "prr_position_terms", "min_alt_c_ft", "gate")
     return " ".join("%s=%s" % (k, cfg[k]) for k in keys)
 
 
-def generate(stream_path, stream_label, design, lin, n_cycles):
-    """Return the text of one golden file."""
+def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False):
+    """Return the text of one golden file (n_cycles None: every cycle of the stream;
+    states_only: prior/post lines only)."""
     _hint, recs = fr.parse_stream(stream_path)
+    if n_cycles is None:
+        n_cycles = sum(1 for key, _v in recs if key == "tu")
     cfg = fr.default_config()
     n = fr.n_states(design)
     names = fr.STATE_NAMES[design]
@@ -68,8 +98,9 @@ def generate(stream_path, stream_label, design, lin, n_cycles):
         "# igi filter golden vectors: numpy reference (tools/reference/filter_ref.py),",
         "# conventional covariance form (Joseph updates), float64.",
         "# regenerate: %s" % REGEN,
-        "# stream: %s  design %s  linearization %s  first %d cycles" % (
-            stream_label, design, lin, n_cycles),
+        "# stream: %s  design %s  linearization %s  first %d cycles%s" % (
+            stream_label, design, lin, n_cycles,
+            "  (states and sigmas only)" if states_only else ""),
         "# config: %s" % config_summary(cfg),
         "# format: see the docstring of tools/reference/gen_filter_golden.py",
         "golden 1 %s %s %d %d" % (design, lin, n, n_cycles),
@@ -105,7 +136,8 @@ def generate(stream_path, stream_label, design, lin, n_cycles):
             cycle += 1
             in_cycle = True
             out.append(state_line("prior"))
-            out.append(" ".join(["q", str(cycle)] + [g17(q) for q in filt.last_q]))
+            if not states_only:
+                out.append(" ".join(["q", str(cycle)] + [g17(q) for q in filt.last_q]))
         elif key in ("pr", "prr"):
             sat = np.array(v[2:5])
             sid = str(int(v[1]))
@@ -116,11 +148,12 @@ def generate(stream_path, stream_label, design, lin, n_cycles):
                 sat_vel = np.array(v[5:8])
                 hv, pred = filt.predict_prr(sat, sat_vel)
                 z, r_var = v[8], cfg["sigma_prr_fps"] ** 2
-            if cycle in GRAD_CYCLES:
+            if cycle in GRAD_CYCLES and not states_only:
                 out.append(" ".join(["grad", str(cycle), key, sid] + [g17(a) for a in hv]))
             s_var, _nu = filt.scalar_update(hv, z - pred, r_var)
-            out.append(" ".join(["meas", str(cycle), key, sid, g17(pred), g17(z - pred),
-                                 g17(s_var)]))
+            if not states_only:
+                out.append(" ".join(["meas", str(cycle), key, sid, g17(pred), g17(z - pred),
+                                     g17(s_var)]))
     if in_cycle:
         out.append(state_line("post"))
     if cycle < n_cycles:
@@ -129,32 +162,84 @@ def generate(stream_path, stream_label, design, lin, n_cycles):
     return "\n".join(out) + "\n"
 
 
-def write_all(stream_path, out_dir, n_cycles):
+def write_all(stream_path, out_dir, n_cycles, mission_stream_path=None):
+    """Write the synthetic golden files (from stream_path) and, when mission_stream_path
+    is given, the mission golden files (every cycle, states only).  Returns the paths."""
     paths = []
-    for design in fr.DESIGNS:
-        for lin in fr.LINEARIZATIONS:
-            text = generate(stream_path, STREAM_REL, design, lin, n_cycles)
-            path = os.path.join(out_dir, golden_name(design, lin))
-            with open(path, "w", encoding="ascii") as fh:
-                fh.write(text)
-            paths.append(path)
+    jobs = [(stream_path, STREAM_REL, n_cycles, False)]
+    if mission_stream_path is not None:
+        jobs.append((mission_stream_path, MISSION_REL, None, True))
+    for path_in, label, cycles, mission in jobs:
+        for design in fr.DESIGNS:
+            for lin in fr.LINEARIZATIONS:
+                text = generate(path_in, label, design, lin, cycles, states_only=mission)
+                path = os.path.join(out_dir, golden_name(design, lin, mission))
+                with open(path, "w", encoding="ascii") as fh:
+                    fh.write(text)
+                paths.append(path)
     return paths
 
 
-def check(n_cycles):
-    """Regenerate the stream and every golden file in a temporary directory and compare
-    them byte for byte with the committed ones.  Returns a process exit status."""
+def _record_time(line):
+    """Time field of a stream record line (None for comments and header records)."""
+    fields = line.split("#", 1)[0].split()
+    if not fields or fields[0] not in ("init", "ins", "tu", "pr", "prr"):
+        return None
+    return float(fields[1])
+
+
+def truncate_stream(dump_path, until_s):
+    """Text of an igi-sim dump cut after its last record with t <= until_s (which must
+    be a time update), with a header naming the regeneration command.  The records are
+    copied verbatim."""
+    out = [
+        "# F-4 mission filter input stream for the golden tests: the first %g s of" % until_s,
+        "# `igi-sim --dump-inputs` on %s (jamming from 685 s)," % MISSION_SCENARIO,
+        "# records copied verbatim up to the time update at %g s.  Regenerate:" % until_s,
+        "#   %s" % MISSION_SIM_CMD,
+        "#   %s --stream /tmp/igi_mission/stream.txt" % REGEN,
+    ]
+    last_key = None
+    with open(dump_path, "r", encoding="ascii") as fh:
+        for line in fh:
+            t = _record_time(line)
+            if t is not None and t > until_s:
+                break
+            out.append(line.rstrip("\n"))
+            if t is not None:
+                last_key = line.split()[0]
+    if last_key != "tu":
+        raise SystemExit("%s: the last record with t <= %g is not a time update"
+                         % (dump_path, until_s))
+    return "\n".join(out) + "\n"
+
+
+def check(n_cycles, igi_sim=None):
+    """Regenerate the synthetic stream and every golden file in a temporary directory and
+    compare them byte for byte with the committed ones (with igi_sim, also rerun the
+    simulator and compare the mission stream).  Returns a process exit status."""
     tmp = tempfile.mkdtemp(prefix="igi_golden_")
     try:
         committed_stream = os.path.join(REPO, STREAM_REL)
+        committed_mission = os.path.join(REPO, MISSION_REL)
         new_stream = os.path.join(tmp, os.path.basename(STREAM_REL))
         make_stream.main(["--out", new_stream])
         bad = []
         if not filecmp.cmp(committed_stream, new_stream, shallow=False):
             bad.append(STREAM_REL)
-        # The golden files are regenerated from the committed stream, so that a stream
+        if igi_sim is not None:
+            dump = os.path.join(tmp, "mission_dump.txt")
+            subprocess.run([igi_sim, "--scenario", os.path.join(REPO, MISSION_SCENARIO),
+                            "--design", "none", "--quiet", "--out",
+                            os.path.join(tmp, "sim"), "--dump-inputs", dump],
+                           check=True, cwd=REPO)
+            with open(committed_mission, "r", encoding="ascii") as fh:
+                if fh.read() != truncate_stream(dump, MISSION_UNTIL_S):
+                    bad.append(MISSION_REL)
+        # The golden files are regenerated from the committed streams, so that a stream
         # difference is reported once and not as six golden differences.
-        for path in write_all(committed_stream, tmp, n_cycles):
+        paths = write_all(committed_stream, tmp, n_cycles, committed_mission)
+        for path in paths:
             ref = os.path.join(REPO, OUT_REL, os.path.basename(path))
             if not os.path.exists(ref) or not filecmp.cmp(ref, path, shallow=False):
                 bad.append(os.path.join(OUT_REL, os.path.basename(path)))
@@ -163,9 +248,10 @@ def check(n_cycles):
                 print("regenerated file differs from the committed one: %s" % b)
             print("regenerate with: python3 tools/reference/make_stream.py --out %s && %s"
                   % (STREAM_REL, REGEN))
+            print("  (mission stream: %s)" % MISSION_REGEN)
             return 1
-        print("golden files regenerate byte for byte: %s and %d filter files"
-              % (STREAM_REL, 2 * len(fr.DESIGNS)))
+        print("golden files regenerate byte for byte: %s%s and %d filter files"
+              % (STREAM_REL, " and " + MISSION_REL if igi_sim else "", len(paths)))
         return 0
     finally:
         shutil.rmtree(tmp)
@@ -175,12 +261,29 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--check", action="store_true",
                     help="regenerate into a temporary directory and compare")
-    ap.add_argument("--cycles", type=int, default=N_CYCLES)
+    ap.add_argument("--cycles", type=int, default=N_CYCLES,
+                    help="cycles of the synthetic golden files")
+    ap.add_argument("--stream", metavar="DUMP",
+                    help="an `igi-sim --dump-inputs` file of the default scenario: "
+                         "truncate it into %s, then write the golden files" % MISSION_REL)
+    ap.add_argument("--until", type=float, default=MISSION_UNTIL_S,
+                    help="with --stream: last time kept, s (default %(default)g)")
+    ap.add_argument("--igi-sim", metavar="EXE",
+                    help="with --check: rerun this igi-sim and compare the mission stream")
     args = ap.parse_args(argv)
     if args.check:
-        return check(args.cycles)
+        return check(args.cycles, args.igi_sim)
+    mission = os.path.join(REPO, MISSION_REL)
+    if args.stream is not None:
+        text = truncate_stream(args.stream, args.until)
+        with open(mission, "w", encoding="ascii") as fh:
+            fh.write(text)
+        print("wrote %s" % MISSION_REL)
+    if not os.path.exists(mission):
+        mission = None
+        print("no %s: mission golden files not written (use --stream)" % MISSION_REL)
     for p in write_all(os.path.join(REPO, STREAM_REL), os.path.join(REPO, OUT_REL),
-                       args.cycles):
+                       args.cycles, mission):
         print("wrote %s" % os.path.relpath(p, REPO))
     return 0
 

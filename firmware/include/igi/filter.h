@@ -116,7 +116,7 @@ typedef enum igi_legacy_radius {
     /* R = RN(L) + h at the INS-indicated position (WGS-84 prime-vertical
      * radius plus altitude) [inferred from Section 4.1]: the longitude
      * element is the ellipsoid's exactly, the latitude element is off by
-     * (RN - RM)/(RM + h) = +0.31 % at 42.5 deg -- the report's "about 0.3 %"
+     * (RN - RM)/(RM + h) = +0.37 % at 42.5 deg -- the report's "about 0.3 %"
      * in latitude with longitude "more nearly correct".  The default. */
     IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H = 1,
     /* R = earth_radius_ft, no altitude term (default WGS-84 a): latitude

@@ -35,6 +35,13 @@ typedef struct igi_ud_work {
     igi_real k[IGI_MAX_STATES];                                  /* unscaled gain */
     igi_real dwv[IGI_MAX_STATES + IGI_MAX_NOISE];                /* Dw * row j   */
     igi_real sig[IGI_MAX_STATES];                                /* row norms^2  */
+    /* Thornton: the nonzero columns of row i of Phi, increasing, are
+     * phi_col[i][0..phi_len[i]); g_lo[j] is the first G column (0-based
+     * among the p) that can be nonzero in row j of W when it is
+     * orthogonalized.  (IGI_MAX_STATES <= 64 fits an unsigned char.) */
+    unsigned char phi_len[IGI_MAX_STATES];
+    unsigned char phi_col[IGI_MAX_STATES][IGI_MAX_STATES];
+    unsigned char g_lo[IGI_MAX_STATES];
 } igi_ud_work;
 
 /*
@@ -108,5 +115,26 @@ igi_status igi_ud_thornton(size_t n, igi_real *ud,
                            const igi_real *phi, size_t ld_phi,
                            size_t p, const igi_real *g, size_t ld_g,
                            const igi_real *q, igi_ud_work *work);
+
+/*
+ * igi_ud_thornton_sel -- the same time update for a G that selects states:
+ * noise input k (variance q[k] >= 0) drives state sel[k] alone, i.e. G =
+ * [e_sel[0] ... e_sel[p-1]] (a navigation filter's diagonal process noise
+ * restricted to its nonzero entries).  sel (p indices) strictly increasing,
+ * each < n; sel and q may be NULL when p == 0.  The result equals, bit for
+ * bit, igi_ud_thornton with that G written out as an n x p matrix, at lower
+ * cost: the G columns of states below j are exact zeros of row j of W when
+ * it is orthogonalized and are skipped.  Staged in work: ud is left as it
+ * was on any error.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DIMENSION (n, p or ld_phi out of
+ * range); IGI_ERR_RANGE (sel not strictly increasing, or an index >= n);
+ * IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (a q element < 0);
+ * IGI_ERR_NOT_POSDEF (a D element <= 0 on entry); IGI_ERR_NUMERIC (as
+ * igi_ud_thornton).
+ */
+igi_status igi_ud_thornton_sel(size_t n, igi_real *ud,
+                               const igi_real *phi, size_t ld_phi,
+                               size_t p, const size_t *sel, const igi_real *q,
+                               igi_ud_work *work);
 
 #endif /* IGI_UD_H */
