@@ -1,11 +1,25 @@
 /*
  * test_filter_golden.c -- the firmware filter (U-D, Thornton/Bierman, scaled
- * states; firmware/include/igi/filter.h) replayed on the synthetic filter
- * input stream tests/golden/filter_stream_synth.txt, against the independent
- * numpy reference (conventional covariance form, Joseph updates, float64;
- * tools/reference/filter_ref.py) for designs A, B, C and both measurement
- * linearizations.  Golden files: tests/golden/filter_<D>_<lin>.txt, written by
- * tools/reference/gen_filter_golden.py (format in its docstring).
+ * states; firmware/include/igi/filter.h) replayed on two filter input
+ * streams, against the independent numpy reference (conventional covariance
+ * form, Joseph updates, float64; tools/reference/filter_ref.py) for designs
+ * A, B, C and both measurement linearizations.  Golden files, written by
+ * tools/reference/gen_filter_golden.py (format in its docstring):
+ *   tests/golden/filter_<D>_<lin>.txt from the synthetic stream
+ *     tests/golden/filter_stream_synth.txt (40 cycles, full detail, below);
+ *   tests/golden/filter_mission_<D>_<lin>.txt from the F-4 mission stream
+ *     tests/golden/filter_stream_mission.txt (`igi-sim --dump-inputs`, the
+ *     default scenario, 0-690 s: cruise, the figure eight and descent to
+ *     10,000 ft, the 60/70-deg-bank zig-zags, the 5-g pull-up and climb, the
+ *     start of jamming at 685 s): every one of the 138 cycles, states and
+ *     sigmas before and after the update (the 1088 measurements are
+ *     processed, not compared one by one: the synthetic files do that).
+ *     Both linearizations fit in the size budget (1.8 MB stream + 6 x
+ *     0.2 MB).  Tolerances (TOL_MISSION_*): double, the general 1e-9
+ *     (measured |dx|/sigma <= 4.0e-12, |dsigma|/sigma <= 2.1e-12 over the 6
+ *     runs, as on the synthetic stream: the maneuvers do not worsen the
+ *     conditioning); float 5e-3 and 2e-4 (measured <= 1.8e-3 and 4.6e-5: the
+ *     float input rounding below, over 3.5x more cycles; ~3x margin).
  *
  * Compared, for the first GOLDEN_CYCLES 5-s cycles (the stream's 40: level
  * flight, a 45-deg-bank turn, a descent, then 8 cycles of jamming):
@@ -29,7 +43,7 @@
  *     few decades: measured |dx|/sigma ~2e-12.  Tolerance 1e-9 sigma for
  *     estimates, sigmas, z_hat and residual (in innovation sigmas) and the
  *     innovation variance (relative); closed-form quantities (Q, gradients)
- *     1e-12, which is ~1e4 eps.  (best_estimate: see TOL_BEST_* below.)
+ *     1e-12, which is ~1e4 eps.  best_estimate the same (TOL_BEST_* below).
  *   float: eps = 1.2e-7, and the inputs themselves are rounded to float
  *     before the filter sees them: latitude and longitude to ~6e-8 rad
  *     (~1 ft on the ground), satellite ECEF coordinates (~8e7 ft) to ~4 ft,

@@ -229,7 +229,7 @@ def check(n_cycles, igi_sim=None):
             bad.append(STREAM_REL)
         if igi_sim is not None:
             dump = os.path.join(tmp, "mission_dump.txt")
-            subprocess.run([igi_sim, "--scenario", os.path.join(REPO, MISSION_SCENARIO),
+            subprocess.run([os.path.abspath(igi_sim), "--scenario", MISSION_SCENARIO,
                             "--design", "none", "--quiet", "--out",
                             os.path.join(tmp, "sim"), "--dump-inputs", dump],
                            check=True, cwd=REPO)

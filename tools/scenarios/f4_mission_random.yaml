@@ -71,11 +71,18 @@ maneuvers:
   - {type: turn, heading_deg: 180, direction: right, bank_deg: 60}
   - {type: straight, until_t_s: 820}
   # Climb away to the mission's highest altitude, reached at ~1110 s, with yaw
-  # maneuvering about south.  choice: 25,000 ft, 5.3 deg climb, +-20 deg at 45 deg bank
-  - {type: straight, until_t_s: 900, altitude_ft: 25000, max_fpa_deg: 5.3}
-  - {type: zigzag, amplitude_deg: 20, swings: 9, bank_deg: 45, first: left, max_fpa_deg: 5.3}
+  # maneuvering about south.  inferred: the top of the climb is not printed
+  # (Figure 2-4 is missing), but Section 4.2 fixes it within a few thousand feet:
+  # with the held states e_bh = 1466 ft and e_seff = 0.079, e_hsf = 0.03, c_sp v^2 ~ 100 ft
+  # and e_po(1100 s) = 989 ft (Table 4-1), B's altitude error at the top is
+  # ~ e_po + 100 + 0.03 h - 1466 (report max +680 -> h ~ 35,000 ft) and C's is
+  # ~ e_po + 100 - 0.049 h (report min -885 -> h ~ 40,000 ft); the same expressions
+  # give the report's dive-bottom values (B -340, C +770) at 4,000 ft.
+  # choice: 37,000 ft between the two, 8.5 deg climb, +-20 deg at 45 deg bank
+  - {type: straight, until_t_s: 900, altitude_ft: 37000, max_fpa_deg: 8.5}
+  - {type: zigzag, amplitude_deg: 20, swings: 9, bank_deg: 45, first: left, max_fpa_deg: 8.5}
   # Lead-out.  choice: straight south, then a slow-down to 750 ft/s, to 1500 s
-  - {type: straight, until_t_s: 1200, max_fpa_deg: 5.3}
+  - {type: straight, until_t_s: 1200, max_fpa_deg: 8.5}
   - {type: speed_change, speed_fps: 750, accel_fps2: 3}
   - {type: straight, until_t_s: 1500}
 
