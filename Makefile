@@ -177,3 +177,13 @@ dynamic-range: setup
 	  --out $(OUT)/dynamic_range_sim --dump-inputs $(OUT)/dynamic_range_inputs.txt
 	$(VENV)/bin/python tools/dynamic_range.py --stream $(OUT)/dynamic_range_inputs.txt \
 	  --dump-raw build/host-double/bench/filter/dump_raw --linearization legacy
+
+# --- The comparison with the report (docs/results.md): the report's case with
+# both linearizations, a 10-seed study of the all-random scenario, and the
+# satellite-geometry scan; pastes the generated tables into docs/results.md.
+.PHONY: results
+results: setup
+	@$(MAKE) --no-print-directory build/host-double/CMakeCache.txt
+	cmake --build build/host-double -j$(JOBS) --target igi-sim
+	$(VENV)/bin/python tools/seed_study.py --seeds 10 --out $(OUT) \
+	  --igi-sim build/host-double/igi-sim --paste docs/results.md

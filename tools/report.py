@@ -3,18 +3,23 @@
 the figures of Sections II and IV.
 
     python3 tools/report.py --out DIR [--igi-sim EXE] [--no-plots] [--no-compare-lin]
-                            [--random-seeds N] [--random-scenario FILE]
+                            [--md-fragment FILE] [--random-seeds N] [--random-scenario FILE]
 
 DIR holds an `igi-sim --design all` run (summary.json, nav_none.csv, run_A/B/C.csv; `make
 run` writes build/out).  report.py
   * prints the table of summary.json figures beside the report's numbers and writes it to
-    DIR/report_table.md and DIR/report_table.csv;
+    DIR/report_table.md and DIR/report_table.csv, with the report's findings on this run;
   * runs the same scenario with the other measurement linearization into DIR/<lin>/ (needs
     igi-sim: --igi-sim, default build/host-double/igi-sim) so that the legacy north bias and
     its removal by best_estimate stand side by side (--no-compare-lin skips it);
-  * with --random-seeds N, flies tools/scenarios/f4_mission_random.yaml (every source drawn)
-    for seeds 1..N into DIR/random/seed_<k>/ and counts how often each of the report's
-    findings holds (issue 4: "run a few seeds and report how often each holds");
+  * with --md-fragment FILE, writes the markdown table of every MODEL_NOTES 5 figure (igi
+    legacy and best_estimate beside the report) and the diagnostics behind docs/deviations.md
+    (satellite geometry, the legacy north-bias prediction, the decomposition of the
+    altitude errors in jamming, the terms of Eq. 2-18); tools/seed_study.py writes the same
+    fragment together with the seed study (the one command for docs/results.md);
+  * with --random-seeds N, runs tools/seed_study.py's study (N seeds of the all-random
+    scenario, both linearizations; no report's case, no geometry scan) into DIR/random/
+    (seed_study.md, seed_study.json);
   * draws Figures 2-3..2-9 (tools/plot_ins.py) and 4-1..4-16, Table 4-1
     (tools/plot_filter.py) into DIR, unless --no-plots.
 Nothing here is tuned to the report: the report's numbers are printed, never used.
@@ -23,15 +28,27 @@ Exit status 0 unless a run or a file fails (a finding that differs is reported, 
 
 import argparse
 import csv
+import datetime
 import json
 import math
 import os
 import subprocess
 import sys
 
+import numpy as np
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
+
+# WGS-84 (host_sim/geodesy.c, firmware IGI_WGS84_*), feet
+WGS84_A_FT = 6378137.0 / 0.3048
+WGS84_F = 1.0 / 298.257223563
+WGS84_E2 = WGS84_F * (2.0 - WGS84_F)
+G_FPS2 = 32.174
+ARCSEC = math.pi / 180.0 / 3600.0
+UG = 1.0e-6 * G_FPS2
+PREJAM_T0_S = 100.0       # MODEL_NOTES 5 / host_sim/mission.c: prejam rows 100 s .. jam start
 
 # The report's numbers (MODEL_NOTES 5; Section IV and V of the report).
 REPORT = {
@@ -55,6 +72,10 @@ REPORT = {
     "table_4_1_err_1000_ft": "393",
 }
 
+# Table 4-1 of the report: time, true e_po, filter A estimate, error (ft).
+REPORT_TABLE_4_1 = [(700, 785, 795, -10), (800, 914, 752, 162), (900, 1084, 711, 370),
+                    (1000, 1067, 673, 393), (1100, 989, 636, 353)]
+
 ROWS = [
     # (label, key, where: "design" per A/B/C(/none), "single" a design-independent figure)
     ("altitude error in jamming, peak |dh| (ft)", "jam_peak_abs_dh_ft", "design+none"),
@@ -76,12 +97,17 @@ ROWS = [
 ]
 
 
-def fmt(v):
+def fmt(v, nd=None):
     if v is None:
         return "-"
-    if isinstance(v, float):
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, (float, np.floating)):
+        v = float(v)
         if math.isnan(v):
             return "-"
+        if nd is not None:
+            return "%.*f" % (nd, v)
         a = abs(v)
         if a != 0.0 and (a < 0.01 or a >= 1e5):
             return "%.3g" % v
@@ -94,6 +120,24 @@ def fmt(v):
 def load(path):
     with open(path) as fh:
         return json.load(fh)
+
+
+def read_csv(path):
+    """A CSV with '#' comment lines as a dict of numpy columns."""
+    with open(path, newline="") as fh:
+        rows = list(csv.reader(line for line in fh if not line.startswith("#")))
+    header, data = rows[0], [r for r in rows[1:] if r]
+    arr = np.array(data, dtype=float) if data else np.zeros((0, len(header)))
+    return {name: arr[:, i] for i, name in enumerate(header)}
+
+
+def read_runs(out_dir):
+    runs = {}
+    for d in "ABC":
+        p = os.path.join(out_dir, "run_%s.csv" % d)
+        if os.path.exists(p):
+            runs[d] = read_csv(p)
+    return runs
 
 
 def report_value(key, d, lin):
@@ -161,35 +205,629 @@ def build_table(s, other=None):
     return table
 
 
-def findings(s):
-    """The report's qualitative findings, each True/False/None (not computable)."""
-    def g(d, k):
-        v = s.get(d, {}).get(k)
-        return v if isinstance(v, (int, float)) else None
-    out = []
-    dh = {d: g(d, "jam_peak_abs_dh_ft") for d in "ABC"}
-    dv = {d: g(d, "jam_peak_abs_dvz_fps") for d in "ABC"}
-    nv = s.get("none", {}).get("jam_peak_abs_dvz_fps")
-    ok = all(v is not None for v in dh.values())
-    out.append(("jamming altitude error: A < B < C (peak |dh|)",
-                ok and dh["A"] < dh["B"] < dh["C"] if ok else None))
-    ok = all(v is not None for v in dv.values())
-    out.append(("jamming vertical velocity error: A < B < C (peak |dvz|)",
-                ok and dv["A"] < dv["B"] < dv["C"] if ok else None))
-    out.append(("C's vertical velocity error exceeds the unaided INS's",
-                dv["C"] > nv if dv["C"] is not None and nv is not None else None))
-    out.append(("A's vertical velocity error is below the unaided INS's",
-                dv["A"] < nv if dv["A"] is not None and nv is not None else None))
-    sig = [g(d, k) for d in "ABC" for k in ("prejam_sigma_east_ft", "prejam_sigma_north_ft")]
-    sig = [v for v in sig if v is not None]
-    out.append(("before jamming the designs nearly coincide (north rms within 10 %)",
-                (max(g(d, "prejam_rms_north_ft") for d in "ABC") <=
-                 1.1 * min(g(d, "prejam_rms_north_ft") for d in "ABC"))
-                if all(g(d, "prejam_rms_north_ft") for d in "ABC") else None))
-    out.append(("horizontal 1-sigma before jamming within 10-12 ft",
-                all(10.0 <= v <= 12.0 for v in sig) if sig else None))
+# --------------------------------------------------------------------------------------
+# The report's findings, with numeric criteria (shared with tools/seed_study.py)
+
+COINCIDE_TOL = 0.10        # (a): pre-jam rms of A, B, C within 10 % of each other
+SIGMA_BAND_FT = (10.0, 12.0)   # (b): the report's "ten to twelve feet"
+BIAS_BAND_FT = (10.0, 40.0)    # (c): "about twenty feet": within a factor of two
+BIAS_REMOVED_FRAC = 0.25       # (c): best_estimate leaves at most a quarter of it
+
+FINDINGS = [
+    ("a", "before jamming A, B, C nearly coincide (pre-jam rms dh, east, north within 10 %)"),
+    ("b", "horizontal 1-sigma before jamming within 10-12 ft (east and north, design A)"),
+    ("c", "legacy north bias 10-40 ft, best_estimate leaves <= 1/4 of it (design A)"),
+    ("d", "jamming: peak |dh| A < B < C"),
+    ("e", "jamming: peak |dvz| A < B < C"),
+    ("f", "jamming: C's peak |dvz| exceeds the unaided INS's"),
+]
+
+
+def _num(s, d, k):
+    v = s.get(d, {}).get(k)
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else None
+
+
+def spread(vals):
+    """(max - min) / min of positive values, None if any is missing."""
+    if any(v is None for v in vals) or min(vals) <= 0.0:
+        return None
+    return (max(vals) - min(vals)) / min(vals)
+
+
+def findings(s, s_legacy=None, s_best=None):
+    """The report's findings on one run: dict key -> (holds True/False/None, detail str).
+
+    s is the run judged for (a), (b), (d)-(f); (c) needs the legacy and best_estimate
+    runs of the same seed (s_legacy, s_best; None: taken from s when it is that one)."""
+    out = {}
+    spreads = {k: spread([_num(s, d, k) for d in "ABC"])
+               for k in ("prejam_rms_dh_ft", "prejam_rms_east_ft", "prejam_rms_north_ft")}
+    ok = None if any(v is None for v in spreads.values()) else \
+        all(v <= COINCIDE_TOL for v in spreads.values())
+    out["a"] = (ok, "spread dh/E/N %s %%" % "/".join(
+        "-" if v is None else "%.1f" % (100 * v) for v in spreads.values()))
+    se, sn = _num(s, "A", "prejam_sigma_east_ft"), _num(s, "A", "prejam_sigma_north_ft")
+    ok = None if se is None or sn is None else \
+        all(SIGMA_BAND_FT[0] <= v <= SIGMA_BAND_FT[1] for v in (se, sn))
+    out["b"] = (ok, "1-sigma E %s N %s ft" % (fmt(se, 1), fmt(sn, 1)))
+    lin = s.get("linearization")
+    sl = s_legacy if s_legacy is not None else (s if lin == "legacy" else None)
+    sb = s_best if s_best is not None else (s if lin == "best_estimate" else None)
+    ml = _num(sl, "A", "prejam_mean_north_ft") if sl else None
+    mb = _num(sb, "A", "prejam_mean_north_ft") if sb else None
+    if ml is None or mb is None:
+        ok = None
+    else:
+        ok = (BIAS_BAND_FT[0] <= abs(ml) <= BIAS_BAND_FT[1]
+              and abs(mb) <= BIAS_REMOVED_FRAC * abs(ml))
+    out["c"] = (ok, "mean N legacy %s, best_estimate %s ft" % (fmt(ml, 1), fmt(mb, 1)))
+    dh = [_num(s, d, "jam_peak_abs_dh_ft") for d in "ABC"]
+    dv = [_num(s, d, "jam_peak_abs_dvz_fps") for d in "ABC"]
+    nv = _num(s, "none", "jam_peak_abs_dvz_fps")
+    out["d"] = (None if None in dh else dh[0] < dh[1] < dh[2],
+                "A %s B %s C %s ft" % tuple(fmt(v, 0) for v in dh))
+    out["e"] = (None if None in dv else dv[0] < dv[1] < dv[2],
+                "A %s B %s C %s ft/s" % tuple(fmt(v, 2) for v in dv))
+    out["f"] = (None if dv[2] is None or nv is None else dv[2] > nv,
+                "C %s INS %s ft/s" % (fmt(dv[2], 2), fmt(nv, 2)))
     return out
 
+
+def holds_word(ok):
+    return {True: "holds", False: "does NOT hold", None: "n/a"}[ok]
+
+
+# --------------------------------------------------------------------------------------
+# Figures of the report's case computed from the CSV files (beyond summary.json)
+
+def radii(lat_rad):
+    w = 1.0 - WGS84_E2 * np.sin(lat_rad) ** 2
+    rn = WGS84_A_FT / np.sqrt(w)
+    return rn * (1.0 - WGS84_E2) / w, rn          # meridian, prime vertical
+
+
+def _rows(r, t0, t1, after=None, jam=False, j1=None):
+    t = r["t_s"]
+    m = (t >= t0 - 1e-6) & (t < t1 - 1e-6)
+    if jam and j1 is not None:
+        m = m | ((np.abs(t - j1) < 1e-6) & (r["after_update"] == 0))
+    if after is not None:
+        m = m & (r["after_update"] == after)
+    return m
+
+
+def _at(r, t, after=1):
+    k = np.where((np.abs(r["t_s"] - t) < 1e-6) & (r["after_update"] == after))[0]
+    return int(k[0]) if len(k) else None
+
+
+def case_figures(out_dir, s, runs=None):
+    """Every MODEL_NOTES 5 figure of one --design all run (summary.json + run_*.csv)."""
+    runs = runs if runs is not None else read_runs(out_dir)
+    m = s.get("mission", {})
+    j0, j1 = m.get("jam_start_s"), m.get("jam_end_s")
+    fig = {"linearization": s.get("linearization"), "seed": s.get("seed"),
+           "none": dict(s.get("none", {})), "mission": m}
+    for d, r in runs.items():
+        f = dict(s.get(d, {}))
+        pre = _rows(r, PREJAM_T0_S, j0, after=1)
+        man = _rows(r, 300.0, j0, after=1)
+        jam = _rows(r, j0, j1, jam=True, j1=j1)
+        f["peak_abs_dve_300_jam_fps"] = float(np.max(np.abs(r["err_dve_fps"][man])))
+        f["peak_abs_dvn_300_jam_fps"] = float(np.max(np.abs(r["err_dvn_fps"][man])))
+        f["jam_peak_abs_dve_fps"] = float(np.max(np.abs(r["err_dve_fps"][jam])))
+        f["jam_peak_abs_dvn_fps"] = float(np.max(np.abs(r["err_dvn_fps"][jam])))
+        f["ins_jam_swing_dve_fps"] = float(np.ptp(r["ins_dve_fps"][jam]))
+        f["prejam_corr_dtu_dh"] = float(np.corrcoef(r["err_dtu_ft"][pre],
+                                                    r["err_dh_ft"][pre])[0, 1])
+        f["prejam_ratio_sigma_dh_horiz"] = float(
+            np.mean(r["sig_dh_ft"][pre]) /
+            np.mean(0.5 * (r["sig_dlon_ft"][pre] + r["sig_dlat_ft"][pre])))
+        i300 = _at(r, 300.0, after=1)
+        f["sigma_eps_e_300_arcsec"] = float(r["sig_eps_e_arcsec"][i300])
+        f["max_sigma_eps_e_300_jam_arcsec"] = float(np.max(r["sig_eps_e_arcsec"][man]))
+        f["gyro_sigma_end_over_start"] = {
+            g: float(r["sig_%s_deg_hr" % g][-1] / r["sig_%s_deg_hr" % g][0])
+            for g in ("dxf", "dyf", "dzf")}
+        f["jam_peak_abs_dh_t_s"] = float(r["t_s"][jam][np.argmax(np.abs(r["err_dh_ft"][jam]))])
+        f["jam_min_dh_t_s"] = float(r["t_s"][jam][np.argmin(r["err_dh_ft"][jam])])
+        f["jam_max_dh_t_s"] = float(r["t_s"][jam][np.argmax(r["err_dh_ft"][jam])])
+        i0 = _at(r, j0, after=0)
+        if d == "A":
+            f["held_err_e_hsf"] = float(r["err_e_hsf_1"][i0])
+            f["jam_max_abs_err_e_hsf"] = float(np.max(np.abs(r["err_e_hsf_1"][jam])))
+            f["jam_sigma_e_hsf_range"] = [float(np.min(r["sig_e_hsf_1"][jam])),
+                                          float(np.max(r["sig_e_hsf_1"][jam]))]
+            lo = _rows(r, 300.0, j0, after=1)
+            f["min_sigma_e_po_300_jam_ft"] = float(np.min(r["sig_e_po_ft"][lo]))
+            f["held_err_e_po_ft"] = float(r["err_e_po_ft"][i0])
+            f["jam_sigma_dh_at_peak_ft"] = float(
+                r["sig_dh_ft"][jam][np.argmax(np.abs(r["err_dh_ft"][jam]))])
+        if d == "B":
+            f["true_e_bh_at_onset_ft"] = float(r["true_e_bh_ft"][i0])
+            f["true_e_bh_full_at_onset_ft"] = float(r["true_e_bh_full_ft"][i0])
+        if d == "C":
+            f["true_e_seff_at_onset"] = float(r["true_e_seff_1"][i0])
+            f["true_e_seff_full_at_onset"] = float(r["true_e_seff_full_1"][i0])
+        fig[d] = f
+    return fig
+
+
+def _cell_range(f, d):
+    return "%s .. %s (peak %s)" % (fmt(f[d]["jam_min_dh_ft"], 0), fmt(f[d]["jam_max_dh_ft"], 0),
+                                   fmt(f[d]["jam_peak_abs_dh_ft"], 0))
+
+
+def case_table_rows(fl, fb):
+    """(quantity, design, report, igi legacy, igi best_estimate) for the report's case."""
+    rows = []
+
+    def both(label, d, rep, fun):
+        def one(f):
+            try:
+                return fun(f)
+            except (KeyError, TypeError, IndexError):
+                return "-"
+        rows.append((label, d, rep, one(fl), one(fb) if fb else "-"))
+
+    rep_dh = {"A": "peak ~400", "B": "-340 .. +680", "C": "+770 .. -885",
+              "none": "follows the baro error (> 1000)"}
+    for d in "ABC":
+        both("altitude error in jamming, min .. max (ft)", d, rep_dh[d],
+             lambda f, d=d: _cell_range(f, d))
+    both("altitude error in jamming, min .. max (ft)", "INS", rep_dh["none"],
+         lambda f: "%s .. %s" % (fmt(f["none"]["jam_min_dh_ft"], 0),
+                                 fmt(f["none"]["jam_max_dh_ft"], 0)))
+    rep_dv = {"A": "<= ~2", "B": "~3", "C": "> 4", "none": "peaks 3 and 4"}
+    for d in "ABC":
+        both("peak vertical velocity error in jamming (ft/s)", d, rep_dv[d],
+             lambda f, d=d: fmt(f[d]["jam_peak_abs_dvz_fps"], 2))
+    both("peak vertical velocity error in jamming (ft/s)", "INS", rep_dv["none"],
+         lambda f: fmt(f["none"]["jam_peak_abs_dvz_fps"], 2))
+    both("altimeter state held in jamming", "B", "e_bh = 1466 ft",
+         lambda f: "e_bh = %s ft (true e_po+e_hsf h %s, +c_sp v^2 %s)" % (
+             fmt(f["B"]["held_e_bh_ft"], 0), fmt(f["B"]["true_e_bh_at_onset_ft"], 0),
+             fmt(f["B"]["true_e_bh_full_at_onset_ft"], 0)))
+    both("altimeter state held in jamming", "C", "e_seff = 0.079",
+         lambda f: "e_seff = %s (true e_po/h+e_hsf %s, full %s)" % (
+             fmt(f["C"]["held_e_seff"], 4), fmt(f["C"]["true_e_seff_at_onset"], 4),
+             fmt(f["C"]["true_e_seff_full_at_onset"], 4)))
+    both("scale-factor error in jamming, max abs (true - est)", "A", "< 0.01",
+         lambda f: fmt(f["A"]["jam_max_abs_err_e_hsf"], 4))
+    both("scale-factor 1-sigma in jamming (min .. max)", "A", "~0.02",
+         lambda f: "%s .. %s" % tuple(fmt(v, 4) for v in f["A"]["jam_sigma_e_hsf_range"]))
+    both("altimeter-bias 1-sigma, lowest 300 s .. jam (ft)", "A", "~200",
+         lambda f: fmt(f["A"]["min_sigma_e_po_300_jam_ft"], 0))
+    for d in "ABC":
+        both("east / north position 1-sigma, 100 s .. jam (ft)", d, "10-12",
+             lambda f, d=d: "%s / %s" % (fmt(f[d]["prejam_sigma_east_ft"], 1),
+                                         fmt(f[d]["prejam_sigma_north_ft"], 1)))
+    for d in "ABC":
+        both("north position error mean, 100 s .. jam (ft)", d,
+             "~20 legacy; ~0 best_estimate",
+             lambda f, d=d: fmt(f[d]["prejam_mean_north_ft"], 1))
+    both("east position error mean, 100 s .. jam (ft)", "A", "(no east bias)",
+         lambda f: fmt(f["A"]["prejam_mean_east_ft"], 1))
+    both("altitude / horizontal 1-sigma, 100 s .. jam", "A", "~2",
+         lambda f: fmt(f["A"]["prejam_ratio_sigma_dh_horiz"], 2))
+    both("east / north velocity error rms, 100-300 s (ft/s)", "A", "~0.2",
+         lambda f: "%s / %s" % (fmt(f["A"]["early_rms_dve_fps"], 3),
+                                fmt(f["A"]["early_rms_dvn_fps"], 3)))
+    both("peak east / north velocity error, 300 s .. jam (ft/s)", "A", "east peaks > 1",
+         lambda f: "%s / %s" % (fmt(f["A"]["peak_abs_dve_300_jam_fps"], 2),
+                                fmt(f["A"]["peak_abs_dvn_300_jam_fps"], 2)))
+    both("peak east / north velocity error in jamming (ft/s)", "A", "< 1",
+         lambda f: "%s / %s" % (fmt(f["A"]["jam_peak_abs_dve_fps"], 2),
+                                fmt(f["A"]["jam_peak_abs_dvn_fps"], 2)))
+    both("INS east velocity error swing in jamming (ft/s)", "INS", "> 2",
+         lambda f: fmt(f["A"]["ins_jam_swing_dve_fps"], 2))
+    for d in "ABC":
+        both("attitude error mean eps_e / eps_n, 100 s .. jam (arc sec)", d,
+             "-44 / +46 (Eqs. 4-5, 4-6)",
+             lambda f, d=d: "%s / %s" % (fmt(f[d]["prejam_mean_err_eps_e_arcsec"], 1),
+                                         fmt(f[d]["prejam_mean_err_eps_n_arcsec"], 1)))
+    both("east attitude 1-sigma at 300 s / largest 300 s .. jam (arc sec)", "A",
+         "< 10 before the maneuvers, then higher",
+         lambda f: "%s / %s" % (fmt(f["A"]["sigma_eps_e_300_arcsec"], 1),
+                                fmt(f["A"]["max_sigma_eps_e_300_jam_arcsec"], 1)))
+    both("gyro drift 1-sigma, end / start (x, y, z)", "A", "not reduced (~1)",
+         lambda f: "%s, %s, %s" % tuple(fmt(f["A"]["gyro_sigma_end_over_start"][g], 3)
+                                        for g in ("dxf", "dyf", "dzf")))
+    both("correlation of clock-phase and altitude errors, 100 s .. jam", "C",
+         "mirrored (sign reversed)", lambda f: fmt(f["C"]["prejam_corr_dtu_dh"], 2))
+    t41 = {t: (tr, e, er) for t, tr, e, er in REPORT_TABLE_4_1}
+    for t in (700, 800, 900, 1000, 1100):
+        tr, e, er = t41[t]
+        both("Table 4-1 at %d s: true e_po / estimate / error (ft)" % t, "A",
+             "%d / %d / %d" % (tr, e, er),
+             lambda f, t=t: "%s / %s / %s" % tuple(
+                 fmt(x[k], 0) for x in f["A"]["table_4_1"] if int(round(x["t_s"])) == t
+                 for k in ("true_e_po_ft", "est_e_po_ft", "err_ft")))
+    both("INS altitude error at t = 0, Eq. 2-17 (ft)", "INS", "~1300 (1303)",
+         lambda f: fmt(f["none"]["dh0_ft"], 1))
+    both("INS vertical-acceleration variable at t = 0, Eq. 2-18 (ft/s^2)", "INS",
+         "1.38e-2 printed", lambda f: "%.4g" % f["none"]["da0_fps2"])
+    for d in "ABC":
+        both("fraction |error| <= 1-sigma: pos / vel / att / clock / alt", d,
+             "~0.68 if consistent",
+             lambda f, d=d: " / ".join(fmt(f[d]["frac_within_1sigma"][g], 2) for g in (
+                 "position", "velocity", "attitude", "clock", "altimeter")))
+    both("trajectory as built: altitude at 685 s / lowest in jamming / at 1110 s (ft)",
+         "-", "~19,000 / ~4,000 (15,000-ft dive) / highest",
+         lambda f: "%s / %s / %s" % (fmt(f["mission"]["alt_at_jam_start_ft"], 0),
+                                     fmt(f["mission"]["alt_min_in_jam_ft"], 0),
+                                     fmt(f["mission"]["alt_at_jam_end_ft"], 0)))
+    return rows
+
+
+def md_cell(c):
+    """A markdown table cell: '|' escaped."""
+    return str(c).replace("|", "\\|")
+
+
+def case_table_md(fl, fb):
+    lines = ["| figure | design | report | igi legacy | igi best_estimate |",
+             "|---|---|---|---|---|"]
+    for r in case_table_rows(fl, fb):
+        lines.append("| " + " | ".join(md_cell(c) for c in r) + " |")
+    return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------------------
+# Diagnostics behind docs/deviations.md
+
+def dops_from_inputs(path, t0, t1):
+    """Mean EDOP, NDOP, VDOP, TDOP, GDOP of the selected sets, t0 <= t < t1, from an
+    igi-sim --dump-inputs stream (satellite ECEF + the INS-indicated position)."""
+    pos, sats, out = None, {}, []
+    with open(path) as fh:
+        for line in fh:
+            p = line.split()
+            if not p:
+                continue
+            if p[0] == "ins":
+                pos = (float(p[3]), float(p[4]), float(p[5]))
+            elif p[0] == "tu":
+                sats = {}
+            elif p[0] == "pr" and pos is not None:
+                sats[p[2]] = np.array([float(x) for x in p[3:6]])
+                t = float(p[1])
+                if len(sats) == 4 and t0 <= t < t1:
+                    lat, lon, h = pos
+                    _, rn = radii(lat)
+                    r = np.array([(rn + h) * math.cos(lat) * math.cos(lon),
+                                  (rn + h) * math.cos(lat) * math.sin(lon),
+                                  (rn * (1 - WGS84_E2) + h) * math.sin(lat)])
+                    e = np.array([-math.sin(lon), math.cos(lon), 0.0])
+                    n = np.array([-math.sin(lat) * math.cos(lon),
+                                  -math.sin(lat) * math.sin(lon), math.cos(lat)])
+                    u = np.array([math.cos(lat) * math.cos(lon),
+                                  math.cos(lat) * math.sin(lon), math.sin(lat)])
+                    H = []
+                    for sv in sats.values():
+                        los = (sv - r) / np.linalg.norm(sv - r)
+                        H.append([-los @ e, -los @ n, -los @ u, 1.0])
+                    Q = np.linalg.inv(np.array(H).T @ np.array(H))
+                    d = np.sqrt(np.diag(Q))
+                    out.append([d[0], d[1], d[2], d[3], math.sqrt(np.trace(Q))])
+    if not out:
+        return None
+    mm = np.mean(np.array(out), axis=0)
+    return dict(zip(("edop", "ndop", "vdop", "tdop", "gdop"), (float(v) for v in mm)))
+
+
+def prr_terms_check(inputs, out_dir, j0, design="A", linearization="legacy"):
+    """The numpy reference (tools/reference/filter_ref.py) on the dumped input stream, with
+    and without the range-rate position terms (the report's Eq. 3-29 has none): horizontal
+    1-sigma and mean / rms errors, 100 s .. jam, against the truth of run_<design>.csv."""
+    sys.path.insert(0, os.path.join(HERE, "reference"))
+    import filter_ref as ref
+    run = read_csv(os.path.join(out_dir, "run_%s.csv" % design))
+    nav = read_csv(os.path.join(out_dir, "nav_none.csv"))
+    _, recs = ref.parse_stream(inputs)
+    res = {}
+    for terms in (1, 0):
+        cfg = ref.default_config()
+        cfg["prr_position_terms"] = terms
+        rows = []
+
+        def cb(k, t, f, phase):
+            if phase == "post" and PREJAM_T0_S <= t < j0:
+                s = f.sigmas()
+                rows.append((t, f.x[ref.DLON], f.x[ref.DLAT], s[ref.DLON], s[ref.DLAT]))
+        n_cyc = int(round(j0 / 5.0))
+        ref.run(recs, design, linearization, cfg=cfg, max_cycles=n_cyc, on_cycle=cb)
+        o = np.array(rows)
+        idx = [_at(run, t, 1) for t in o[:, 0]]
+        k = _nav_at(nav, o[:, 0])
+        lat, h = np.radians(nav["lat_deg"][k]), nav["alt_ft"][k]
+        rm, rn = radii(lat)
+        jn, je = rm + h, (rn + h) * np.cos(lat)
+        en = run["true_dlat_ft"][idx] - o[:, 2] * jn
+        ee = run["true_dlon_ft"][idx] - o[:, 1] * je
+        res["terms_%s" % ("on" if terms else "off")] = {
+            "sigma_east_ft": float(np.mean(o[:, 3] * je)),
+            "sigma_north_ft": float(np.mean(o[:, 4] * jn)),
+            "mean_east_ft": float(np.mean(ee)), "mean_north_ft": float(np.mean(en)),
+            "rms_east_ft": float(np.sqrt(np.mean(ee ** 2))),
+            "rms_north_ft": float(np.sqrt(np.mean(en ** 2)))}
+    res["design"], res["linearization"] = design, linearization
+    return res
+
+
+def _nav_at(nav, times):
+    idx = np.searchsorted(nav["t_s"], np.asarray(times) - 1e-6)
+    return np.clip(idx, 0, len(nav["t_s"]) - 1)
+
+
+def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=None):
+    """The figures behind docs/deviations.md, from one --design all run."""
+    runs = runs if runs is not None else read_runs(out_dir)
+    m = s.get("mission", {})
+    j0, j1 = m.get("jam_start_s"), m.get("jam_end_s")
+    dg = {"linearization": s.get("linearization")}
+    nav_path = os.path.join(out_dir, "nav_none.csv")
+    nav = read_csv(nav_path) if os.path.exists(nav_path) else None
+    if inputs and os.path.exists(inputs):
+        dg["dop_100_jam"] = dops_from_inputs(inputs, PREJAM_T0_S, j0)
+    dg["sat_sets"] = m.get("satellite_sets")
+    # legacy north bias: a spherical gradient of radius R_N + h for latitude, where the
+    # ellipsoid's is R_M + h: the filter settles at dL_est (R_N+h) = dL (R_M+h), so the
+    # error (true - est) is dL_ft (1 - (R_M+h)/(R_N+h)).
+    A = runs.get("A")
+    if A is not None and nav is not None:
+        pre = _rows(A, PREJAM_T0_S, j0, after=1)
+        k = _nav_at(nav, A["t_s"][pre])
+        lat = np.radians(nav["lat_deg"][k])
+        h = nav["alt_ft"][k]
+        rm, rn = radii(lat)
+        frac = 1.0 - (rm + h) / (rn + h)
+        dg["north_bias"] = {
+            "radius_excess_pct": float(100.0 * np.mean((rn + h) / (rm + h) - 1.0)),
+            "mean_ins_north_error_ft": float(np.mean(A["ins_dlat_ft"][pre])),
+            "predicted_legacy_bias_ft": float(np.mean(A["ins_dlat_ft"][pre] * frac)),
+            "measured_mean_north_ft": float(np.mean(A["err_dlat_ft"][pre])),
+            "measured_mean_east_ft": float(np.mean(A["err_dlon_ft"][pre])),
+            "mean_ins_east_error_ft": float(np.mean(A["ins_dlon_ft"][pre])),
+        }
+    # altitude error of each design in jamming against its baro-model error
+    if nav is not None:
+        for d, r in runs.items():
+            jam = _rows(r, j0, j1, jam=True, j1=j1)
+            i0 = _at(r, j0, after=0)
+            k = _nav_at(nav, r["t_s"])
+            epo, temp = nav["baro_epo_ft"][k], nav["baro_temp_ft"][k]
+            sp, lag = nav["baro_sp_ft"][k], nav["baro_lag_ft"][k]
+            hh, ehsf = r["alt_ft"], nav["e_hsf"][k]
+            pts = {}
+            tj = r["t_s"][jam]
+            ij = np.where(jam)[0]
+            sel = {"peak": ij[np.argmax(np.abs(r["err_dh_ft"][jam]))],
+                   "min": ij[np.argmin(r["err_dh_ft"][jam])],
+                   "max": ij[np.argmax(r["err_dh_ft"][jam])]}
+            i1000 = _at(r, 1000.0, after=0)
+            if i1000 is not None and j0 <= 1000.0 < j1:
+                sel["t1000"] = i1000
+            for name, i in sel.items():
+                e = {"t_s": float(r["t_s"][i]), "alt_ft": float(hh[i]),
+                     "err_dh_ft": float(r["err_dh_ft"][i]),
+                     "delta_h_from_onset_ft": float(hh[i] - hh[i0])}
+                if d == "A":
+                    e["err_e_po_ft"] = float(r["err_e_po_ft"][i])
+                    e["err_e_hsf_times_h_ft"] = float(r["err_e_hsf_1"][i] * hh[i])
+                    e["unmodeled_sp_lag_ft"] = float(sp[i] + lag[i])
+                    e["baro_model_error_ft"] = float(r["baro_err_ft"][i] - r["est_e_po_ft"][i]
+                                                     - r["est_e_hsf_1"][i] * hh[i])
+                elif d == "B":
+                    e["baro_model_error_ft"] = float(r["baro_err_ft"][i] - r["est_e_bh_ft"][i])
+                    e["held_error_at_onset_ft"] = float(r["baro_err_ft"][i0]
+                                                        - r["est_e_bh_ft"][i0])
+                    e["delta_e_po_ft"] = float(epo[i] - epo[i0])
+                    e["e_hsf_delta_h_ft"] = float(temp[i] - temp[i0])
+                    e["delta_sp_lag_ft"] = float(sp[i] + lag[i] - sp[i0] - lag[i0])
+                else:
+                    es = r["est_e_seff_1"][i]
+                    e["baro_model_error_ft"] = float(r["baro_err_ft"][i] - es * hh[i])
+                    e["held_error_at_onset_ft"] = float(r["baro_err_ft"][i0] - es * hh[i0])
+                    e["delta_e_po_ft"] = float(epo[i] - epo[i0])
+                    e["scale_mismatch_delta_h_ft"] = float((ehsf[i] - es) * (hh[i] - hh[i0]))
+                    e["delta_sp_lag_ft"] = float(sp[i] + lag[i] - sp[i0] - lag[i0])
+                pts[name] = e
+            dg["jam_%s" % d] = pts
+        # e_po and altitude at the onset (MODEL_NOTES 5.1)
+        k0 = _nav_at(nav, [j0])[0]
+        dg["onset"] = {"e_po_ft": float(nav["baro_epo_ft"][k0]),
+                       "e_hsf": float(nav["e_hsf"][k0]), "alt_ft": float(nav["alt_ft"][k0]),
+                       "sp_ft": float(nav["baro_sp_ft"][k0])}
+        # e_po peak as prescribed / drawn in jamming, and its time
+        jm = (nav["t_s"] >= j0) & (nav["t_s"] <= j1)
+        kk = np.argmax(nav["baro_epo_ft"][jm])
+        dg["onset"]["jam_max_e_po_ft"] = float(nav["baro_epo_ft"][jm][kk])
+        dg["onset"]["jam_max_e_po_t_s"] = float(nav["t_s"][jm][kk])
+        dg["onset"]["alt_at_e_po_max_ft"] = float(nav["alt_ft"][jm][kk])
+    if A is not None:
+        t41 = {int(round(e["t_s"])): e for e in s["A"].get("table_4_1", [])}
+        if 700 in t41 and 1100 in t41:
+            dg["A_e_po_estimate_decay_700_1100"] = float(t41[1100]["est_e_po_ft"] /
+                                                         t41[700]["est_e_po_ft"])
+            dg["report_e_po_estimate_decay_700_1100"] = 636.0 / 795.0
+    # Eq. 2-18 term by term (from the scenario's initial values)
+    if scenario_path:
+        try:
+            import scenario as scn
+            sc = scn.load(scenario_path)
+            x0 = scn.initial_state(sc)
+            if not any(sc["sources"][n]["draw_x0"] for n in ("ABz", "ASFz", "dgz", "e_po")):
+                terms = {"ABz": x0["ABz"], "ASFz_g": x0["ASFz"] * scn.G_FPS2, "dgz": x0["dgz"],
+                         "2g_over_R_dh0": 2.0 * scn.G_FPS2 / scn.R_SPHERE_FT * x0["dh"]}
+                tot = sum(terms.values())
+                gap = 1.38e-2 - tot
+                dg["eq_2_18"] = {
+                    "terms_fps2": terms, "total_fps2": tot, "printed_fps2": 1.38e-2,
+                    "gap_fps2": gap, "gap_ug": gap / scn.UG_FPS2,
+                    # the single changes that would close the gap
+                    "dh0_needed_ft": x0["dh"] + gap / (2.0 * scn.G_FPS2 / scn.R_SPHERE_FT),
+                    "ASFz_needed_ppm": 1e6 * (x0["ASFz"] + gap / scn.G_FPS2),
+                    "ABz_needed_ug": (x0["ABz"] + gap) / scn.UG_FPS2,
+                    "dgz_needed_ug": (x0["dgz"] + gap) / scn.UG_FPS2,
+                    "total_with_g_32_2": (x0["ABz"] + x0["dgz"]) / scn.G_FPS2 * 32.2
+                    + x0["ASFz"] * 32.2 + 2.0 * 32.2 / scn.R_SPHERE_FT * x0["dh"],
+                }
+        except Exception as e:  # a diagnostic, never a failure
+            dg["eq_2_18"] = {"error": str(e)}
+    # Eqs. 4-5, 4-6 with the truth's error sources, mean over 100 s .. jam
+    if truth and os.path.exists(truth):
+        tr = read_csv(truth)
+        w = (tr["t_s"] >= PREJAM_T0_S) & (tr["t_s"] < j0)
+        g = G_FPS2
+        ee = (-tr["ABy"][w] / g - tr["YAx"][w] - tr["dgn"][w] / g) / ARCSEC
+        en = (tr["ABx"][w] / g - tr["XAy"][w] + tr["dge"][w] / g) / ARCSEC
+        ee0 = (-tr["ABy"][0] / g - tr["YAx"][0] - tr["dgn"][0] / g) / ARCSEC
+        en0 = (tr["ABx"][0] / g - tr["XAy"][0] + tr["dge"][0] / g) / ARCSEC
+        dg["attitude_bias_pred"] = {
+            "eps_e_t0_arcsec": float(ee0), "eps_n_t0_arcsec": float(en0),
+            "eps_e_mean_arcsec": float(np.mean(ee)), "eps_n_mean_arcsec": float(np.mean(en)),
+            "dge_mean_ug": float(np.mean(tr["dge"][w]) / UG),
+            "dgn_mean_ug": float(np.mean(tr["dgn"][w]) / UG)}
+        if nav is not None and len(nav["t_s"]) == len(tr["t_s"]):
+            # the maneuver-dependent accelerometer errors of Eq. 2-5 that no filter state
+            # models (the CIRIS noise stands for them), integrated over the jamming window:
+            # velocity error they deliver (ft/s), platform x ~ east, y ~ north (alpha ~ 0)
+            jw = (tr["t_s"] >= j0) & (tr["t_s"] < j1)
+            dt = float(np.median(np.diff(tr["t_s"])))
+            fe, fn, fu = nav["fe_fps2"], nav["fn_fps2"], nav["fu_fps2"]
+            terms = {"XAz_fy_east": tr["XAz"] * fn, "ASFx_fx_east": tr["ASFx"] * fe,
+                     "minus_YAz_fx_north": -tr["YAz"] * fe, "ASFy_fy_north": tr["ASFy"] * fn}
+            dg["jam_unmodeled_accel_dv_fps"] = {k: float(np.sum(v[jw]) * dt)
+                                                for k, v in terms.items()}
+            hf = np.hypot(fe, fn)
+            k = int(np.argmax(np.where(jw, hf, 0.0)))
+            dg["jam_max_horizontal_f"] = {"fps2": float(hf[k]), "t_s": float(tr["t_s"][k])}
+    return dg
+
+
+def diagnostics_md(dl, db=None):
+    """A markdown list of the diagnostics (legacy run dl, best_estimate run db)."""
+    L = []
+    dop = dl.get("dop_100_jam")
+    if dop:
+        L.append("- Geometry of the selected sets, mean 100 s .. jam: EDOP %.2f, NDOP %.2f, "
+                 "VDOP %.2f, TDOP %.2f, GDOP %.2f (one 4-satellite pseudo-range fix: "
+                 "east %.1f ft, north %.1f ft 1-sigma at 20 ft)." % (
+                     dop["edop"], dop["ndop"], dop["vdop"], dop["tdop"], dop["gdop"],
+                     20 * dop["edop"], 20 * dop["ndop"]))
+    sets = dl.get("sat_sets") or []
+    if sets:
+        L.append("- Satellite sets (t: ids, GDOP): " + "; ".join(
+            "%d s: %s, %.2f" % (x["t_s"], "-".join(str(i) for i in x["ids"]), x["gdop"])
+            for x in sets) + ".")
+    nb = dl.get("north_bias")
+    if nb:
+        nbb = (db or {}).get("north_bias", {})
+        L.append("- Legacy north bias: (R_N+h)/(R_M+h) - 1 = %.3f %% along the path; mean "
+                 "INS north error %.0f ft (100 s .. jam); predicted bias %.1f ft; measured "
+                 "mean north error %.1f ft legacy, %s ft best_estimate (mean east %.1f / "
+                 "%s ft)." % (nb["radius_excess_pct"], nb["mean_ins_north_error_ft"],
+                              nb["predicted_legacy_bias_ft"], nb["measured_mean_north_ft"],
+                              fmt(nbb.get("measured_mean_north_ft"), 1),
+                              nb["measured_mean_east_ft"],
+                              fmt(nbb.get("measured_mean_east_ft"), 1)))
+    on = dl.get("onset")
+    if on:
+        L.append("- At the onset of jamming: e_po %.0f ft, e_hsf %.4f, h %.0f ft, e_hsf h %.0f "
+                 "ft, c_sp v^2 %.0f ft; e_po's largest value in jamming %.0f ft at %.0f s, "
+                 "with the aircraft at %.0f ft." % (
+                     on["e_po_ft"], on["e_hsf"], on["alt_ft"], on["e_hsf"] * on["alt_ft"],
+                     on["sp_ft"], on["jam_max_e_po_ft"], on["jam_max_e_po_t_s"],
+                     on["alt_at_e_po_max_ft"]))
+    ja = dl.get("jam_A")
+    if ja:
+        for nm in ("peak", "t1000"):
+            if nm in ja:
+                e = ja[nm]
+                L.append("- A at %.0f s (%s): dh error %.0f ft = e_po error %.0f + e_hsf error "
+                         "x h %.0f + unmodeled c_sp v^2 - tau_b v_z %.0f (sum %.0f; the rest, "
+                         "%.0f, is the lag of the vertical loop); h %.0f ft." % (
+                             e["t_s"], "A's peak" if nm == "peak" else "Table 4-1 row",
+                             e["err_dh_ft"], e["err_e_po_ft"], e["err_e_hsf_times_h_ft"],
+                             e["unmodeled_sp_lag_ft"], e["err_e_po_ft"]
+                             + e["err_e_hsf_times_h_ft"] + e["unmodeled_sp_lag_ft"],
+                             e["err_dh_ft"] - e["baro_model_error_ft"], e["alt_ft"]))
+    if "A_e_po_estimate_decay_700_1100" in dl:
+        L.append("- A's held e_po estimate, 1100 s / 700 s: %.3f (report %.3f): the Markov "
+                 "decay of Eqs. 3-9, 3-10 over the same path length." % (
+                     dl["A_e_po_estimate_decay_700_1100"],
+                     dl["report_e_po_estimate_decay_700_1100"]))
+    for d, key in (("B", "e_hsf_delta_h_ft"), ("C", "scale_mismatch_delta_h_ft")):
+        jd = dl.get("jam_%s" % d)
+        if not jd:
+            continue
+        for nm in ("min", "max"):
+            e = jd[nm]
+            L.append("- %s %s at %.0f s: dh error %.0f ft; its baro-model error %.0f = held "
+                     "error at onset %.0f + change of e_po %.0f + %s %.0f + change of c_sp v^2 "
+                     "- tau_b v_z %.0f; h %.0f ft (%+.0f from onset)." % (
+                         d, nm, e["t_s"], e["err_dh_ft"], e["baro_model_error_ft"],
+                         e["held_error_at_onset_ft"], e["delta_e_po_ft"],
+                         "e_hsf x dh" if d == "B" else "(e_hsf - e_seff) x dh", e[key],
+                         e["delta_sp_lag_ft"], e["alt_ft"], e["delta_h_from_onset_ft"]))
+    q = dl.get("eq_2_18")
+    if q and "terms_fps2" in q:
+        t = q["terms_fps2"]
+        L.append("- Eq. 2-18: ABz %.4e + ASFz g %.4e + dgz %.4e + (2g/R) dh(0) %.4e = %.4e "
+                 "ft/s^2; printed 1.38e-2 is %.2e (%.1f ug) more.  Any one of: dh(0) = %.0f ft, "
+                 "ASFz = %.0f ppm, ABz = %.0f ug, dgz = %.0f ug would give it; g = 32.2 gives "
+                 "%.4e." % (t["ABz"], t["ASFz_g"], t["dgz"], t["2g_over_R_dh0"], q["total_fps2"],
+                            q["gap_fps2"], q["gap_ug"], q["dh0_needed_ft"],
+                            q["ASFz_needed_ppm"], q["ABz_needed_ug"], q["dgz_needed_ug"],
+                            q["total_with_g_32_2"]))
+    ab = dl.get("attitude_bias_pred")
+    if ab:
+        L.append("- Eqs. 4-5, 4-6 with the truth's sources: at t = 0 eps_e %.1f, eps_n %.1f "
+                 "arc sec; averaged over 100 s .. jam %.1f, %.1f (mean dge %.1f ug, dgn %.1f "
+                 "ug: the deflections are Markov in distance, 10 n.mi.)." % (
+                     ab["eps_e_t0_arcsec"], ab["eps_n_t0_arcsec"], ab["eps_e_mean_arcsec"],
+                     ab["eps_n_mean_arcsec"], ab["dge_mean_ug"], ab["dgn_mean_ug"]))
+    pc = dl.get("prr_terms_check")
+    if pc:
+        on, off = pc["terms_on"], pc["terms_off"]
+        L.append("- Range-rate position terms (numpy reference, design %s, %s, 100 s .. jam): "
+                 "with them 1-sigma E/N %.2f/%.2f ft, mean error E/N %.1f/%.1f ft, rms "
+                 "%.1f/%.1f; without them (the report's Eq. 3-29) %.2f/%.2f, %.1f/%.1f, "
+                 "%.1f/%.1f." % (pc["design"], pc["linearization"], on["sigma_east_ft"],
+                                 on["sigma_north_ft"], on["mean_east_ft"], on["mean_north_ft"],
+                                 on["rms_east_ft"], on["rms_north_ft"], off["sigma_east_ft"],
+                                 off["sigma_north_ft"], off["mean_east_ft"],
+                                 off["mean_north_ft"], off["rms_east_ft"],
+                                 off["rms_north_ft"]))
+    ua = dl.get("jam_unmodeled_accel_dv_fps")
+    if ua:
+        mf = dl["jam_max_horizontal_f"]
+        L.append("- Unmodeled accelerometer terms integrated over the jamming window: east "
+                 "XAz f_y %.2f + ASFx f_x %.2f ft/s, north -YAz f_x %.2f + ASFy f_y %.2f ft/s "
+                 "(largest horizontal specific force %.1f ft/s^2 at %.0f s)." % (
+                     ua["XAz_fy_east"], ua["ASFx_fx_east"], ua["minus_YAz_fx_north"],
+                     ua["ASFy_fy_north"], mf["fps2"], mf["t_s"]))
+    return "\n".join(L)
+
+
+def fragment_header(command):
+    return ("<!-- generated by `%s` on %s; do not edit by hand -->" % (
+        command, datetime.date.today().isoformat()))
+
+
+def case_fragment(fl, fb, dl, db, command):
+    """The report's-case part of the docs/results.md fragment."""
+    return "\n\n".join([
+        fragment_header(command),
+        "### The report's case (`f4_mission.yaml`, seed %s, gate off)" % fl.get("seed"),
+        case_table_md(fl, fb),
+        "#### Diagnostics (docs/deviations.md)",
+        diagnostics_md(dl, db)]) + "\n"
+
+
+# --------------------------------------------------------------------------------------
 
 def print_table(table, title, fh=None):
     widths = [max(len(str(r[i])) for r in table + [["quantity", "A", "B", "C", "none",
@@ -213,11 +851,11 @@ def write_table_files(out, table, fnd, title):
         fh.write("# %s\n\n" % title)
         fh.write("| quantity | A | B | C | none | report |\n|---|---|---|---|---|---|\n")
         for r in table:
-            fh.write("| " + " | ".join(str(c) for c in r) + " |\n")
+            fh.write("| " + " | ".join(md_cell(c) for c in r) + " |\n")
         fh.write("\n## The report's findings on this run\n\n")
-        for name, ok in fnd:
-            fh.write("- %s: %s\n" % (name, {True: "holds", False: "does NOT hold",
-                                            None: "n/a"}[ok]))
+        for key, label in FINDINGS:
+            ok, det = fnd[key]
+            fh.write("- (%s) %s: %s (%s)\n" % (key, label, holds_word(ok), det))
 
 
 def default_exe():
@@ -228,57 +866,12 @@ def default_exe():
     return None
 
 
-def run_sim(exe, scenario, out, extra):
+def run_sim(exe, scenario, out, extra, quiet_cmd=False):
     cmd = [exe, "--scenario", scenario, "--out", out, "--design", "all", "--quiet"] + extra
-    print("+", " ".join(cmd))
+    if not quiet_cmd:
+        print("+", " ".join(cmd))
     subprocess.run(cmd, check=True)
     return load(os.path.join(out, "summary.json"))
-
-
-def epo_condition(out_dir, s):
-    """MODEL_NOTES 5.1: C is worse than B when e_po > e_hsf h at jamming onset."""
-    j0 = s.get("mission", {}).get("jam_start_s")
-    if j0 is None:
-        return None
-    best = None
-    with open(os.path.join(out_dir, "nav_none.csv")) as fh:
-        rows = csv.DictReader(line for line in fh if not line.startswith("#"))
-        for r in rows:
-            if float(r["t_s"]) >= j0 - 1e-6:
-                best = r
-                break
-    if best is None:
-        return None
-    return float(best["baro_epo_ft"]) > float(best["e_hsf"]) * float(best["alt_ft"])
-
-
-def random_study(exe, scenario, out, n, lin_args):
-    counts, total, cond_agree = {}, 0, 0
-    per_seed = []
-    for k in range(1, n + 1):
-        d = os.path.join(out, "random", "seed_%d" % k)
-        s = run_sim(exe, scenario, d, ["--seed", str(k)] + lin_args)
-        fnd = findings(s)
-        cond = epo_condition(d, s)
-        b_lt_c = (s["B"]["jam_peak_abs_dh_ft"] < s["C"]["jam_peak_abs_dh_ft"])
-        per_seed.append((k, fnd, cond, b_lt_c))
-        total += 1
-        for name, ok in fnd:
-            counts[name] = counts.get(name, 0) + (1 if ok else 0)
-        if cond is not None and cond == b_lt_c:
-            cond_agree += 1
-    print("\nAll-random scenario (%s), %d seeds: how often each finding holds" % (scenario, n))
-    lines = []
-    for name, c in counts.items():
-        lines.append("  %-70s %d / %d" % (name, c, total))
-    lines.append("  %-70s %d / %d" % ("B < C in peak |dh| exactly when e_po > e_hsf h at "
-                                     "jamming onset (MODEL_NOTES 5.1)", cond_agree, total))
-    print("\n".join(lines))
-    with open(os.path.join(out, "random", "findings.txt"), "w") as fh:
-        fh.write("\n".join(lines) + "\n")
-        for k, fnd, cond, b_lt_c in per_seed:
-            fh.write("seed %d: e_po > e_hsf h at onset: %s; B < C: %s; %s\n" % (
-                k, cond, b_lt_c, "; ".join("%s=%s" % (nm, ok) for nm, ok in fnd)))
 
 
 def main(argv=None):
@@ -288,6 +881,9 @@ def main(argv=None):
     ap.add_argument("--no-plots", action="store_true")
     ap.add_argument("--no-compare-lin", action="store_true",
                     help="do not run the other linearization")
+    ap.add_argument("--md-fragment", metavar="FILE",
+                    help="write the markdown table of the MODEL_NOTES 5 figures and the "
+                         "diagnostics (both linearizations; needs the other-linearization run)")
     ap.add_argument("--random-seeds", type=int, default=0)
     ap.add_argument("--random-scenario",
                     default=os.path.join(ROOT, "tools", "scenarios", "f4_mission_random.yaml"))
@@ -295,12 +891,13 @@ def main(argv=None):
 
     s = load(os.path.join(a.out, "summary.json"))
     exe = a.igi_sim or default_exe()
-    other = None
+    other, odir = None, None
+    lin = s.get("linearization", "legacy")
+    olin = "best_estimate" if lin == "legacy" else "legacy"
     if not a.no_compare_lin and exe:
-        lin = s.get("linearization", "legacy")
-        olin = "best_estimate" if lin == "legacy" else "legacy"
+        odir = os.path.join(a.out, olin)
         try:
-            other = run_sim(exe, s.get("scenario_abs", s["scenario"]), os.path.join(a.out, olin),
+            other = run_sim(exe, s.get("scenario_abs", s["scenario"]), odir,
                             ["--linearization", olin, "--seed", str(s["seed"])])
         except (subprocess.CalledProcessError, OSError) as e:
             print("report: the %s run failed: %s" % (olin, e))
@@ -308,19 +905,39 @@ def main(argv=None):
         os.path.basename(s.get("scenario", "?")), s.get("seed"), s.get("linearization"))
     table = build_table(s, other)
     print_table(table, title)
-    fnd = findings(s)
+    fnd = findings(s, other if olin == "legacy" else None,
+                   other if olin == "best_estimate" else None)
     print("\nThe report's findings on this run:")
-    for name, ok in fnd:
-        print("  %-70s %s" % (name, {True: "holds", False: "does NOT hold", None: "n/a"}[ok]))
+    for key, label in FINDINGS:
+        ok, det = fnd[key]
+        print("  (%s) %-76s %s (%s)" % (key, label, holds_word(ok), det))
     write_table_files(a.out, table, fnd, title)
     print("wrote", os.path.join(a.out, "report_table.md"), "and report_table.csv")
+
+    if a.md_fragment:
+        if other is None:
+            print("report: --md-fragment needs the %s run (igi-sim)" % olin)
+            return 1
+        f_this, f_other = case_figures(a.out, s), case_figures(odir, other)
+        scen = s.get("scenario_abs", s["scenario"])
+        d_this = diagnostics(a.out, s, scenario_path=scen)
+        d_other = diagnostics(odir, other, scenario_path=scen)
+        fl, fb = (f_this, f_other) if lin == "legacy" else (f_other, f_this)
+        dl, db = (d_this, d_other) if lin == "legacy" else (d_other, d_this)
+        cmd = "python3 tools/report.py " + " ".join(argv if argv is not None else sys.argv[1:])
+        with open(a.md_fragment, "w") as fh:
+            fh.write(case_fragment(fl, fb, dl, db, cmd))
+        print("wrote", a.md_fragment)
 
     if a.random_seeds > 0:
         if not exe:
             print("report: --random-seeds needs igi-sim (--igi-sim EXE)")
             return 1
-        random_study(exe, a.random_scenario, a.out, a.random_seeds,
-                     ["--linearization", s.get("linearization", "legacy")])
+        import seed_study
+        seed_study.main(["--seeds", str(a.random_seeds), "--out",
+                         os.path.join(a.out, "random"), "--igi-sim", exe,
+                         "--scenario", a.random_scenario, "--no-report-case",
+                         "--no-geometry-scan"])
 
     if not a.no_plots:
         import plot_filter
