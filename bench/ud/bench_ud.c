@@ -7,7 +7,14 @@
  * Times one Bierman scalar update, one Thornton time update (dense Phi,
  * p = 17 and p = 6), and in conventional form (tests/ud/conv_cov.c) the
  * time update Phi P Phi^T + G Q G^T (same p) and the simple and Joseph
- * measurement updates.  Each sample runs a batch of calls, each on a fresh
+ * measurement updates.  Then the navigation filter's case: a Phi shaped
+ * like its transition matrix (about half zeros, a never-fed first state,
+ * a closed 2-state block, identity rows) with 14 of the 17 states driven,
+ * through igi_ud_thornton with that selection G written out (the filter's
+ * former call) and through igi_ud_thornton_sel (its call now); and one
+ * scalar update as the filter makes it, gate's innovation variance then
+ * update: igi_ud_innovation + igi_ud_bierman (former) against the internal
+ * igi_ud_meas_prepare + igi_ud_meas_commit (now).  Each sample runs a batch of calls, each on a fresh
  * copy of the same input (the kernels work in place); the same batch of
  * copies alone is timed alongside and subtracted.  The median over the
  * samples is reported in ns per call, with the flop count of the code as
@@ -26,10 +33,12 @@
 
 #include "conv_cov.h"
 #include "igi/ud.h"
+#include "ud_internal.h"
 
 #define BN 17U              /* states */
 #define BP_FULL 17U         /* noise inputs, first Thornton case */
 #define BP_SMALL 6U         /* second case */
+#define BP_NAV 14U          /* the filter: every state but the 3 positions */
 #define LD IGI_MAX_STATES
 #define TARGET_SAMPLE_NS 40000.0
 #define DEFAULT_SAMPLES 301
@@ -48,6 +57,9 @@ static igi_real g_phi[IGI_MAX_STATES][LD];
 static igi_real g_g[IGI_MAX_STATES][IGI_MAX_NOISE];
 static igi_real g_q[IGI_MAX_NOISE];
 static igi_real g_h[IGI_MAX_STATES];
+static igi_real g_phi_nav[IGI_MAX_STATES][LD];
+static igi_real g_g_nav[IGI_MAX_STATES][IGI_MAX_NOISE];
+static size_t g_sel_nav[IGI_MAX_NOISE];
 static const igi_real g_r = IGI_R(0.25);
 static const igi_real g_res = IGI_R(1.5);
 
@@ -85,6 +97,23 @@ static void make_inputs(void)
     for (k = 0U; k < IGI_MAX_NOISE; ++k) {
         g_q[k] = IGI_R(0.5) + IGI_R(0.25) * uniform();
     }
+    /* The filter's shape: state 0 feeds nothing, 9-10 a closed block, rows
+     * 11-13 identity, about half of the rest zero; states 3.. driven. */
+    for (i = 0U; i < BN; ++i) {
+        for (j = 0U; j < BN; ++j) {
+            const int block = (i == 9U || i == 10U) != (j == 9U || j == 10U);
+            const int feeds = (j != 0U) && !block && ((i * 7U + j * 3U) % 5U != 0U)
+                              && !(i >= 11U && i <= 13U);
+            g_phi_nav[i][j] = (i == j) ? IGI_R(1.0) + IGI_R(0.01) * uniform()
+                                       : (feeds ? IGI_R(0.1) * uniform() : IGI_R(0.0));
+        }
+        for (k = 0U; k < IGI_MAX_NOISE; ++k) {
+            g_g_nav[i][k] = (k < BP_NAV && i == k + 3U) ? IGI_R(1.0) : IGI_R(0.0);
+        }
+    }
+    for (k = 0U; k < BP_NAV; ++k) {
+        g_sel_nav[k] = k + 3U;
+    }
     for (i = 0U; i < BN; ++i) {
         for (j = 0U; j < BN; ++j) {
             igi_real s = (i == j) ? IGI_R(1.0) : IGI_R(0.0);
@@ -112,6 +141,32 @@ static void op_thornton(void)
     restore_ud();
     g_fail |= igi_ud_thornton(BN, g_ud, &g_phi[0][0], LD, g_np, &g_g[0][0],
                               IGI_MAX_NOISE, g_q, &g_work) != IGI_OK;
+}
+static void op_thornton_nav_g(void)
+{
+    restore_ud();
+    g_fail |= igi_ud_thornton(BN, g_ud, &g_phi_nav[0][0], LD, BP_NAV, &g_g_nav[0][0],
+                              IGI_MAX_NOISE, g_q, &g_work) != IGI_OK;
+}
+static void op_thornton_nav_sel(void)
+{
+    restore_ud();
+    g_fail |= igi_ud_thornton_sel(BN, g_ud, &g_phi_nav[0][0], LD, BP_NAV, g_sel_nav, g_q,
+                                  &g_work) != IGI_OK;
+}
+static void op_innov_bierman(void)
+{
+    igi_real s = IGI_R(0.0);
+    restore_ud();
+    g_fail |= igi_ud_innovation(BN, g_ud, g_h, g_r, &g_work, &s) != IGI_OK;
+    g_fail |= igi_ud_bierman(BN, g_ud, g_h, g_res, g_r, &g_work, g_dx, NULL, NULL) != IGI_OK;
+}
+static void op_meas_split(void)
+{
+    igi_real s = IGI_R(0.0);
+    restore_ud();
+    g_fail |= igi_ud_meas_prepare(BN, g_ud, g_h, g_r, &g_work, &s) != IGI_OK;
+    g_fail |= igi_ud_meas_commit(BN, g_ud, g_res, g_r, &g_work, g_dx) != IGI_OK;
 }
 static void op_conv_time(void)
 {
@@ -186,6 +241,7 @@ static long flops_thornton(long n, long p)
     const long m = n + p;
     return n * n * (n - 1) + 6 * m * n + n * (n - 1) * (4 * m + 1) / 2;
 }
+static long flops_project(long n) { return n * (n - 1) + 3 * n; }
 static long flops_conv_time(long n, long p) { return 2 * n * n * n + n * (n + 1) * (n + p) + n * p; }
 static long flops_kalman(long n) { return 4 * n * n + 4 * n; }
 static long flops_joseph(long n) { return 10 * n * n + 5 * n; }
@@ -204,6 +260,7 @@ int main(int argc, char **argv)
 {
     const char *out = NULL;
     double t_bierman, t_th17, t_th6, t_ct17, t_ct6, t_kal, t_jos;
+    double t_nav_g, t_nav_sel, t_ib, t_split;
     int i;
     FILE *f;
 
@@ -239,6 +296,10 @@ int main(int argc, char **argv)
     g_np = BP_SMALL;
     t_th6 = median_ns(op_thornton, restore_ud);
     t_ct6 = median_ns(op_conv_time, restore_p);
+    t_nav_g = median_ns(op_thornton_nav_g, restore_ud);
+    t_nav_sel = median_ns(op_thornton_nav_sel, restore_ud);
+    t_ib = median_ns(op_innov_bierman, restore_ud);
+    t_split = median_ns(op_meas_split, restore_ud);
     if (g_fail) {
         fprintf(stderr, "bench_ud: a kernel returned an error\n");
         return 1;
@@ -254,6 +315,10 @@ int main(int argc, char **argv)
     row("conventional Phi P Phi^T + G Q G^T p=17", flops_conv_time(BN, BP_FULL), t_ct17);
     row("Thornton time update p=6 (U-D)", flops_thornton(BN, BP_SMALL), t_th6);
     row("conventional Phi P Phi^T + G Q G^T p=6", flops_conv_time(BN, BP_SMALL), t_ct6);
+    row("filter Thornton: nav Phi, selection G", flops_thornton(BN, BP_NAV), t_nav_g);
+    row("filter Thornton: nav Phi, thornton_sel", flops_thornton(BN, BP_NAV), t_nav_sel);
+    row("filter scalar: innovation + bierman", flops_bierman(BN) + flops_project(BN), t_ib);
+    row("filter scalar: meas_prepare + commit", flops_bierman(BN), t_split);
     printf("  U-D / conventional time: Bierman/Kalman %.2f, Bierman/Joseph %.2f, "
            "Thornton/conventional p=17 %.2f, p=6 %.2f\n",
            t_bierman / t_kal, t_bierman / t_jos, t_th17 / t_ct17, t_th6 / t_ct6);
@@ -274,6 +339,10 @@ int main(int argc, char **argv)
     fprintf(f, "  \"conv_time_ns_%s\": %.1f,\n", PREC, t_ct17);
     fprintf(f, "  \"thornton_p6_ns_%s\": %.1f,\n", PREC, t_th6);
     fprintf(f, "  \"conv_time_p6_ns_%s\": %.1f,\n", PREC, t_ct6);
+    fprintf(f, "  \"thornton_nav_dense_g_ns_%s\": %.1f,\n", PREC, t_nav_g);
+    fprintf(f, "  \"thornton_nav_sel_ns_%s\": %.1f,\n", PREC, t_nav_sel);
+    fprintf(f, "  \"innovation_bierman_ns_%s\": %.1f,\n", PREC, t_ib);
+    fprintf(f, "  \"meas_prepare_commit_ns_%s\": %.1f,\n", PREC, t_split);
     fprintf(f, "  \"ratio_bierman_kalman_%s\": %.3f,\n", PREC, t_bierman / t_kal);
     fprintf(f, "  \"ratio_bierman_joseph_%s\": %.3f,\n", PREC, t_bierman / t_jos);
     fprintf(f, "  \"ratio_thornton_conv_p17_%s\": %.3f,\n", PREC, t_th17 / t_ct17);

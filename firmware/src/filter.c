@@ -9,7 +9,10 @@
  * U-D kernels stage their results, so a kernel failure also leaves the
  * filter as it was.
  */
+#include <string.h>
+
 #include "igi_internal.h"
+#include "ud_internal.h"
 
 #define DEG_RAD       IGI_R(1.7453292519943295e-2)
 #define DEG_PER_HR    IGI_R(4.8481368110953599e-6)    /* 1 deg/hr in rad/s */
@@ -236,8 +239,11 @@ static void phi_identity(igi_filter *f)
     size_t i, j;
     for (i = 0u; i < IGI_NS; ++i) {
         for (j = 0u; j < IGI_NS; ++j) {
-            f->phi[i][j] = (i == j) ? IGI_R(1.0) : IGI_R(0.0);
+            f->phi[i][j] = IGI_R(0.0);
         }
+    }
+    for (i = 0u; i < IGI_NS; ++i) {
+        f->phi[i][i] = IGI_R(1.0);
     }
 }
 
@@ -294,10 +300,103 @@ igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
 
 /* ---- accumulation ------------------------------------------------------- */
 
+/* Per row of the n x n matrix m, the span [lo, hi) of its nonzero columns
+ * (lo = hi = 0 for a zero row): scanned from both ends, so a dense row costs
+ * a few comparisons. */
+static void row_span(size_t n, igi_real m[IGI_NS][IGI_NS],
+                     unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
+{
+    size_t i, l, h;
+    for (i = 0u; i < n; ++i) {
+        l = 0u;
+        while (l < n && m[i][l] == IGI_R(0.0)) {
+            ++l;
+        }
+        h = n;
+        while (h > l && m[i][h - 1u] == IGI_R(0.0)) {
+            --h;
+        }
+        lo[i] = (unsigned char)((l < h) ? l : 0u);
+        hi[i] = (unsigned char)((l < h) ? h : 0u);
+    }
+}
+
+/* s[j] += a p[j], lo <= j < hi, two elements at a time (independent). */
+static void axpy_span(igi_real *restrict s, const igi_real *restrict p, igi_real a,
+                      size_t lo, size_t hi)
+{
+    size_t j;
+    for (j = lo; j + 2u <= hi; j += 2u) {
+        s[j] += a * p[j];
+        s[j + 1u] += a * p[j + 1u];
+    }
+    if (j < hi) {
+        s[j] += a * p[j];
+    }
+}
+
+/*
+ * Phi <- (I + A) Phi with A = F dt + (F dt)^2 / 2 for the step's F (in s_f,
+ * replaced by F dt).  F has about 60 nonzeros of 289, A about 120 and Phi
+ * about 150: (F dt)^2 runs over the nonzero entries of F (a list per row),
+ * A Phi over the nonzero entries of A and the nonzero span of each row of
+ * Phi.  Each term left
+ * out is a zero entry times a finite value, and every sum keeps the order
+ * of the dense loops (k increasing), so the results are those of the dense
+ * products.  (A non-finite F, from absurd velocities, makes Phi non-finite
+ * either way; the time update reports it.)  Scratch: s_a (A), s_m (the new
+ * rows of Phi).
+ */
+static void phi_accumulate(igi_filter *f, igi_real dt)
+{
+    unsigned char len[IGI_NS], col[IGI_NS][IGI_NS];  /* nonzeros of F dt    */
+    unsigned char lo[IGI_NS], hi[IGI_NS];            /* row spans of Phi    */
+    const size_t n = f->n;
+    size_t i, j, k, s, t;
+
+    for (i = 0u; i < n; ++i) {
+        unsigned char c = 0u;
+        for (j = 0u; j < n; ++j) {
+            if (f->s_f[i][j] != IGI_R(0.0)) {
+                f->s_f[i][j] *= dt;
+                col[i][c] = (unsigned char)j;
+                ++c;
+            }
+        }
+        len[i] = c;
+    }
+    memcpy(f->s_a, f->s_f, sizeof f->s_a);           /* A = F dt + ...      */
+    for (i = 0u; i < n; ++i) {
+        igi_real *a_i = f->s_a[i];
+        for (s = 0u; s < len[i]; ++s) {
+            const igi_real fik = IGI_R(0.5) * f->s_f[i][col[i][s]];
+            const igi_real *f_k = f->s_f[col[i][s]];
+            const unsigned char *col_k = col[col[i][s]];
+            const size_t len_k = len[col[i][s]];
+            if (fik != IGI_R(0.0)) {
+                for (t = 0u; t < len_k; ++t) {
+                    a_i[col_k[t]] += fik * f_k[col_k[t]];
+                }
+            }
+        }
+    }
+    row_span(n, f->phi, lo, hi);
+    memcpy(f->s_m, f->phi, sizeof f->s_m);            /* Phi + A Phi          */
+    for (i = 0u; i < n; ++i) {
+        for (k = 0u; k < n; ++k) {
+            const igi_real aik = f->s_a[i][k];
+            if (aik != IGI_R(0.0)) {
+                axpy_span(f->s_m[i], f->phi[k], aik, lo[k], hi[k]);
+            }
+        }
+    }
+    memcpy(f->phi, f->s_m, sizeof f->phi);
+}
+
 igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
 {
     igi_real vals[12], fsp[3], dt;
-    size_t n, i, j, k;
+    size_t n, k;
     igi_status st;
 
     if (f == NULL || s == NULL) {
@@ -345,44 +444,8 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     if (st != IGI_OK) {
         return st;
     }
-    /* A = F dt + (F dt)^2 / 2, skipping the zeros of the sparse F */
-    for (i = 0u; i < n; ++i) {
-        for (j = 0u; j < n; ++j) {
-            f->s_f[i][j] *= dt;
-        }
-    }
-    for (i = 0u; i < n; ++i) {
-        for (j = 0u; j < n; ++j) {
-            f->s_a[i][j] = f->s_f[i][j];
-        }
-        for (k = 0u; k < n; ++k) {
-            igi_real fik = IGI_R(0.5) * f->s_f[i][k];
-            if (fik != IGI_R(0.0)) {
-                for (j = 0u; j < n; ++j) {
-                    f->s_a[i][j] += fik * f->s_f[k][j];
-                }
-            }
-        }
-    }
-    /* Phi <- Phi + A Phi */
-    for (i = 0u; i < n; ++i) {
-        for (j = 0u; j < n; ++j) {
-            f->s_m[i][j] = f->phi[i][j];
-        }
-        for (k = 0u; k < n; ++k) {
-            igi_real aik = f->s_a[i][k];
-            if (aik != IGI_R(0.0)) {
-                for (j = 0u; j < n; ++j) {
-                    f->s_m[i][j] += aik * f->phi[k][j];
-                }
-            }
-        }
-    }
-    for (i = 0u; i < n; ++i) {
-        for (j = 0u; j < n; ++j) {
-            f->phi[i][j] = f->s_m[i][j];
-        }
-    }
+    /* A = F dt + (F dt)^2 / 2; Phi <- Phi + A Phi */
+    phi_accumulate(f, dt);
 
     f->cyc_dt_s += dt;
     f->cyc_dv_e_fps += s->dv_enu_fps[0];
@@ -405,6 +468,8 @@ igi_status igi_filter_time_update(igi_filter *f)
 {
     igi_real q_s[IGI_FILTER_MAX_STATES], qsel[IGI_FILTER_MAX_STATES];
     igi_real x_new[IGI_FILTER_MAX_STATES];
+    size_t sel[IGI_FILTER_MAX_STATES];
+    unsigned char lo[IGI_NS], hi[IGI_NS];
     igi_cycle c;
     const igi_real *v;
     size_t n, i, j, p;
@@ -429,9 +494,12 @@ igi_status igi_filter_time_update(igi_filter *f)
         return st;
     }
 
+    /* x <- Phi x, over the nonzero span of each row of Phi (the terms left
+     * out are zeros: the same sums as the dense loop) */
+    row_span(n, f->phi, lo, hi);
     for (i = 0u; i < n; ++i) {
         igi_real acc = IGI_R(0.0);
-        for (j = 0u; j < n; ++j) {
+        for (j = lo[i]; j < hi[i]; ++j) {
             acc += f->phi[i][j] * f->x[j];
         }
         x_new[i] = acc;
@@ -439,19 +507,13 @@ igi_status igi_filter_time_update(igi_filter *f)
     /* G selects the states with non-zero noise (positions have none) */
     p = 0u;
     for (i = 0u; i < n; ++i) {
-        for (j = 0u; j < n; ++j) {
-            f->s_a[i][j] = IGI_R(0.0);
-        }
-    }
-    for (i = 0u; i < n; ++i) {
         if (q_s[i] > IGI_R(0.0)) {
-            f->s_a[i][p] = IGI_R(1.0);
+            sel[p] = i;
             qsel[p] = q_s[i];
             ++p;
         }
     }
-    st = igi_ud_thornton(n, f->ud, &f->phi[0][0], IGI_NS,
-                         p, (p > 0u) ? &f->s_a[0][0] : NULL, IGI_NS, qsel, &f->work);
+    st = igi_ud_thornton_sel(n, f->ud, &f->phi[0][0], IGI_NS, p, sel, qsel, &f->work);
     if (st != IGI_OK) {
         return st;
     }
@@ -488,7 +550,9 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
     if (!IGI_ISFINITE(residual) || !IGI_ISFINITE(z_hat)) {
         return IGI_ERR_NONFINITE;
     }
-    st = igi_ud_innovation(f->n, f->ud, h_s, r, &f->work, &s);
+    /* The filter writes its factors only through the kernels: one
+     * validation and one projection serve the gate and the update. */
+    st = igi_ud_meas_prepare(f->n, f->ud, h_s, r, &f->work, &s);
     if (st != IGI_OK) {
         return st;
     }
@@ -502,7 +566,7 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
         out->accepted = 0;
         return IGI_OK;
     }
-    st = igi_ud_bierman(f->n, f->ud, h_s, residual, r, &f->work, dx, NULL, NULL);
+    st = igi_ud_meas_commit(f->n, f->ud, residual, r, &f->work, dx);
     if (st != IGI_OK) {
         return st;
     }

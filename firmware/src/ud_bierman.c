@@ -10,23 +10,43 @@
  * kept without any subtraction of variances.  The unscaled gain accumulates
  * alongside; the Kalman gain is that vector over the final alpha (= s).
  */
+#include <string.h>
+
 #include "ud_internal.h"
 
 /* f = U^T h and v = D f into the workspace, *s_out = h^T P h + r (inputs
- * already validated).  Returns IGI_OK, or IGI_ERR_NUMERIC if s overflowed. */
+ * already validated).  f_j = h_j + sum_{i < j} U_ij h_i is a dot product
+ * down column j of U; two columns are summed side by side (two independent
+ * sums, each in increasing i).  Returns IGI_OK, or IGI_ERR_NUMERIC if s
+ * overflowed (or is NaN). */
 static igi_status ud_project(size_t n, const igi_real *ud, const igi_real *h,
                              igi_real r, igi_ud_work *work, igi_real *s_out)
 {
     igi_real s = r;
     size_t i, j;
-    for (j = 0U; j < n; ++j) {
-        igi_real fj = h[j];
+    for (j = 0U; j + 2U <= n; j += 2U) {
+        const igi_real *c0 = ud + IGI_UD_IDX(0U, j);        /* column j     */
+        const igi_real *c1 = ud + IGI_UD_IDX(0U, j + 1U);   /* column j + 1 */
+        igi_real f0 = h[j], f1 = h[j + 1U];
         for (i = 0U; i < j; ++i) {
-            fj += ud[IGI_UD_IDX(i, j)] * h[i];
+            f0 += c0[i] * h[i];
+            f1 += c1[i] * h[i];
         }
-        work->f[j] = fj;
-        work->v[j] = ud[IGI_UD_IDX(j, j)] * fj;
-        s += fj * work->v[j];
+        f1 += c1[j] * h[j];
+        work->f[j] = f0;
+        work->f[j + 1U] = f1;
+    }
+    if (j < n) {
+        const igi_real *c0 = ud + IGI_UD_IDX(0U, j);
+        igi_real f0 = h[j];
+        for (i = 0U; i < j; ++i) {
+            f0 += c0[i] * h[i];
+        }
+        work->f[j] = f0;
+    }
+    for (j = 0U; j < n; ++j) {
+        work->v[j] = ud[IGI_UD_IDX(j, j)] * work->f[j];
+        s += work->f[j] * work->v[j];
     }
     *s_out = s;
     return IGI_ISFINITE(s) ? IGI_OK : IGI_ERR_NUMERIC;
@@ -74,10 +94,34 @@ igi_status igi_ud_innovation(size_t n, const igi_real *ud, const igi_real *h,
     return IGI_OK;
 }
 
+/* Column j of the update, i < j: the new U_ij = U_ij + lambda g_i into
+ * scol, then g_i += v_j U_ij (the unscaled gain, columns 0..j).  Elements
+ * are independent; two at a time. */
+static void bierman_column(size_t j, const igi_real *restrict ucol,
+                           igi_real *restrict scol, igi_real *restrict gain,
+                           igi_real lambda, igi_real vj)
+{
+    size_t i;
+    for (i = 0U; i + 2U <= j; i += 2U) {
+        const igi_real u0 = ucol[i], u1 = ucol[i + 1U];
+        scol[i] = u0 + lambda * gain[i];
+        scol[i + 1U] = u1 + lambda * gain[i + 1U];
+        gain[i] += vj * u0;
+        gain[i + 1U] += vj * u1;
+    }
+    if (i < j) {
+        const igi_real u0 = ucol[i];
+        scol[i] = u0 + lambda * gain[i];
+        gain[i] += vj * u0;
+    }
+}
+
 /* The update itself, from the projection (work->f, work->v) of ud: the new
  * factors are staged in work->ud, written from ud column by column (no copy
  * of ud first), and everything is committed only after the last check; *s
- * gets h^T P h + r.  IGI_OK or IGI_ERR_NUMERIC (ud and dx untouched). */
+ * gets h^T P h + r.  IGI_OK or IGI_ERR_NUMERIC (ud and dx untouched).  The
+ * staging stays: the gain's overflow check needs the whole gain, which the
+ * column sweep completes only at its last column. */
 static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
                                igi_real r, igi_ud_work *work, igi_real *dx,
                                igi_real *s)
@@ -94,7 +138,6 @@ static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
         const igi_real beta = alpha;          /* alpha_{j-1} */
         const igi_real *ucol = ud + IGI_UD_IDX(0U, j);   /* column j of U */
         igi_real *scol = stage + IGI_UD_IDX(0U, j);
-        igi_real lambda;
         igi_real dnew;
         alpha = beta + fj * vj;               /* alpha_j */
         dnew = ucol[j] * (beta / alpha);
@@ -103,12 +146,7 @@ static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
             return IGI_ERR_NUMERIC;
         }
         scol[j] = dnew;
-        lambda = -fj / beta;
-        for (i = 0U; i < j; ++i) {
-            const igi_real uij = ucol[i];
-            scol[i] = uij + lambda * gain[i];
-            gain[i] += vj * uij;
-        }
+        bierman_column(j, ucol, scol, gain, -fj / beta, vj);
         gain[j] = vj;
     }
     /* alpha is now s = h^T P h + r; dx = gain * residual / s. */
@@ -120,8 +158,8 @@ static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
         return IGI_ERR_NUMERIC;
     }
     /* Commit: every output written only now. */
-    (void)igi_ud_copy(ud, stage, IGI_UD_LEN(n));
-    (void)igi_ud_copy(dx, gain, n);
+    memcpy(ud, stage, IGI_UD_LEN(n) * sizeof stage[0]);
+    memcpy(dx, gain, n * sizeof gain[0]);
     *s = alpha;
     return IGI_OK;
 }
@@ -170,6 +208,7 @@ igi_status igi_ud_meas_prepare(size_t n, const igi_real *ud, const igi_real *h,
     igi_status st;
     igi_real s;
     size_t j;
+    int ok = 1;
 
     if (ud == NULL || h == NULL || work == NULL || innov_var == NULL) {
         return IGI_ERR_NULL;
@@ -184,16 +223,20 @@ igi_status igi_ud_meas_prepare(size_t n, const igi_real *ud, const igi_real *h,
     if (!(r > IGI_R(0.0))) {
         return IGI_ERR_NOT_POSITIVE;
     }
-    /* D directly (non-finite first, as igi_ud_check_factors); U through s. */
+    /* D directly, U through s.  One comparison pair per D element; only if
+     * one fails, the status igi_ud_check_factors would give (non-finite
+     * before non-positive). */
     for (j = 0U; j < n; ++j) {
-        if (!IGI_ISFINITE(ud[IGI_UD_IDX(j, j)])) {
-            return IGI_ERR_NONFINITE;
-        }
+        const igi_real d = ud[IGI_UD_IDX(j, j)];
+        ok &= (d > IGI_R(0.0) && d <= IGI_REAL_MAX);
     }
-    for (j = 0U; j < n; ++j) {
-        if (!(ud[IGI_UD_IDX(j, j)] > IGI_R(0.0))) {
-            return IGI_ERR_NOT_POSDEF;
+    if (!ok) {
+        for (j = 0U; j < n; ++j) {
+            if (!IGI_ISFINITE(ud[IGI_UD_IDX(j, j)])) {
+                return IGI_ERR_NONFINITE;
+            }
         }
+        return IGI_ERR_NOT_POSDEF;
     }
     st = ud_project(n, ud, h, r, work, &s);
     if (st != IGI_OK) {

@@ -22,7 +22,13 @@ typedef enum igi_status {
     IGI_ERR_NUMERIC      = -10  /* numerical breakdown detected during computation */
 } igi_status;
 
-/* Short constant name of a status code ("IGI_OK", ...); never NULL. */
+/*
+ * igi_status_name -- short constant name of a status code ("IGI_OK", ...),
+ * for logs and test messages.  The one function that does not return an
+ * igi_status: it cannot fail (an unknown value gives "IGI_ERR_UNKNOWN"),
+ * and a string result keeps log call sites one expression long.
+ * Never returns NULL; the string is static.
+ */
 const char *igi_status_name(igi_status s);
 
 #endif /* IGI_STATUS_H */

@@ -27,7 +27,8 @@
  * on return is unspecified; one workspace may serve every call in turn but
  * must not be shared by concurrent calls. */
 typedef struct igi_ud_work {
-    igi_real w[IGI_MAX_STATES][IGI_MAX_STATES + IGI_MAX_NOISE]; /* Thornton rows */
+    /* Thornton's W = [Phi U | G] by columns: W_ik at w[k * IGI_MAX_STATES + i] */
+    igi_real w[(IGI_MAX_STATES + IGI_MAX_NOISE) * IGI_MAX_STATES];
     igi_real dw[IGI_MAX_STATES + IGI_MAX_NOISE];                 /* weights      */
     igi_real ud[IGI_UD_MAX_LEN];                                 /* staged result */
     igi_real f[IGI_MAX_STATES];                                  /* U^T h        */
@@ -35,13 +36,12 @@ typedef struct igi_ud_work {
     igi_real k[IGI_MAX_STATES];                                  /* unscaled gain */
     igi_real dwv[IGI_MAX_STATES + IGI_MAX_NOISE];                /* Dw * row j   */
     igi_real sig[IGI_MAX_STATES];                                /* row norms^2  */
-    /* Thornton: the nonzero columns of row i of Phi, increasing, are
-     * phi_col[i][0..phi_len[i]); g_lo[j] is the first G column (0-based
-     * among the p) that can be nonzero in row j of W when it is
-     * orthogonalized.  (IGI_MAX_STATES <= 64 fits an unsigned char.) */
-    unsigned char phi_len[IGI_MAX_STATES];
-    unsigned char phi_col[IGI_MAX_STATES][IGI_MAX_STATES];
-    unsigned char g_lo[IGI_MAX_STATES];
+    /* Thornton: row i of Phi is zero outside columns [phi_lo[i], phi_hi[i]);
+     * column k of W is zero below row w_top[k] - 1.  (IGI_MAX_STATES and
+     * IGI_MAX_NOISE <= 64: the values fit an unsigned char.) */
+    unsigned char phi_lo[IGI_MAX_STATES];
+    unsigned char phi_hi[IGI_MAX_STATES];
+    unsigned char w_top[IGI_MAX_STATES + IGI_MAX_NOISE];
 } igi_ud_work;
 
 /*
@@ -104,7 +104,9 @@ igi_status igi_ud_bierman(size_t n, igi_real *ud, const igi_real *h,
  * Phi: n x n row-major, leading dimension ld_phi >= n.  G: n x p row-major,
  * leading dimension ld_g >= p (G and q may be NULL when p == 0; p <=
  * IGI_MAX_NOISE).  q: p values >= 0.  The result is staged in work, so on any
- * error ud is left as it was.
+ * error ud is left as it was.  Zero entries of Phi, and columns of W that are
+ * zero from some row down (they stay so), are skipped; the result is that of
+ * the plain dense algorithm (same sums in the same order).
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DIMENSION (n, p or a leading dimension
  * out of range); IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (a q element < 0);
  * IGI_ERR_NOT_POSDEF (a D element <= 0 on entry); IGI_ERR_NUMERIC (a new D
@@ -122,10 +124,10 @@ igi_status igi_ud_thornton(size_t n, igi_real *ud,
  * [e_sel[0] ... e_sel[p-1]] (a navigation filter's diagonal process noise
  * restricted to its nonzero entries).  sel (p indices) strictly increasing,
  * each < n; sel and q may be NULL when p == 0.  The result equals, bit for
- * bit, igi_ud_thornton with that G written out as an n x p matrix, at lower
- * cost: the G columns of states below j are exact zeros of row j of W when
- * it is orthogonalized and are skipped.  Staged in work: ud is left as it
- * was on any error.
+ * bit, igi_ud_thornton with that G written out as an n x p matrix, without
+ * G's copy and scan: the inputs of the states below j are exact zeros of
+ * row j of W when it is orthogonalized and are skipped, half of G.  Staged
+ * in work: ud is left as it was on any error.
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DIMENSION (n, p or ld_phi out of
  * range); IGI_ERR_RANGE (sel not strictly increasing, or an index >= n);
  * IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (a q element < 0);

@@ -1,0 +1,240 @@
+/*
+ * test_ud_meas_split.c -- the filter's two-step Bierman update
+ * (firmware/src/ud_internal.h): igi_ud_meas_prepare (the innovation
+ * variance, for the gate) then igi_ud_meas_commit (the update), with one
+ * validation and one projection between them.
+ *
+ * The pair must compute exactly what igi_ud_innovation followed by
+ * igi_ud_bierman computes (same operations, so the comparison is bytewise),
+ * and every error must leave every output as it was.  prepare checks h, r
+ * and the D elements directly; a non-finite U element must come out as
+ * IGI_ERR_NUMERIC through s (it enters f_j = h_j + sum U_ij h_i, and
+ * 0 * inf is NaN).
+ */
+#include "unity.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "igi/ud.h"
+#include "ud_internal.h"
+
+#define NS 17U
+#define NAN_ ((igi_real)NAN)
+#define INF_ ((igi_real)INFINITY)
+
+static igi_ud_work g_work;
+static igi_real g_ud[IGI_UD_MAX_LEN];
+static igi_real g_h[IGI_MAX_STATES];
+static const igi_real g_r = IGI_R(0.25);
+static const igi_real g_res = IGI_R(1.5);
+
+/* Outputs and their snapshots. */
+static igi_real g_ud_snap[IGI_UD_MAX_LEN];
+static igi_real g_dx[IGI_MAX_STATES], g_dx_snap[IGI_MAX_STATES];
+static igi_real g_s, g_s_snap;
+
+static unsigned long g_lcg;
+static igi_real uniform(void)
+{
+    g_lcg = (g_lcg * 1103515245UL + 12345UL) & 0x7fffffffUL;
+    return (igi_real)((double)g_lcg / 1073741824.0 - 1.0);
+}
+
+/* Factors with a dense U and D in [0.5, 1.5); a dense h with two zeros
+ * (as a measurement gradient has). */
+void setUp(void)
+{
+    size_t i, j;
+    g_lcg = 4711UL;
+    for (j = 0U; j < NS; ++j) {
+        for (i = 0U; i < j; ++i) {
+            g_ud[IGI_UD_IDX(i, j)] = IGI_R(0.5) * uniform();
+        }
+        g_ud[IGI_UD_IDX(j, j)] = IGI_R(1.0) + IGI_R(0.5) * uniform();
+        g_h[j] = uniform();
+    }
+    g_h[3] = IGI_R(0.0);
+    g_h[11] = IGI_R(0.0);
+    for (i = 0U; i < NS; ++i) {
+        g_dx[i] = IGI_R(-3.0);
+    }
+    g_s = IGI_R(-5.0);
+}
+
+void tearDown(void) {}
+
+static void snapshot(void)
+{
+    memcpy(g_ud_snap, g_ud, sizeof g_ud);
+    memcpy(g_dx_snap, g_dx, sizeof g_dx);
+    g_s_snap = g_s;
+}
+
+#define EXPECT_ERR(code, call)                                          \
+    do {                                                                \
+        snapshot();                                                     \
+        TEST_ASSERT_EQUAL_INT((code), (call));                          \
+        TEST_ASSERT_EQUAL_MEMORY(g_ud_snap, g_ud, sizeof g_ud);         \
+        TEST_ASSERT_EQUAL_MEMORY(g_dx_snap, g_dx, sizeof g_dx);         \
+        TEST_ASSERT_EQUAL_MEMORY(&g_s_snap, &g_s, sizeof g_s);          \
+    } while (0)
+
+/* ---- results ----------------------------------------------------------- */
+
+static void test_prepare_and_commit_equal_innovation_and_bierman_bytewise(void)
+{
+    igi_real ud_ref[IGI_UD_MAX_LEN], dx_ref[IGI_MAX_STATES], s_ref = IGI_R(0.0);
+    igi_real s_b = IGI_R(0.0);
+    memcpy(ud_ref, g_ud, sizeof g_ud);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_innovation(NS, ud_ref, g_h, g_r, &g_work, &s_ref));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_bierman(NS, ud_ref, g_h, g_res, g_r, &g_work, dx_ref,
+                                                 &s_b, NULL));
+    TEST_ASSERT_EQUAL_MEMORY(&s_ref, &s_b, sizeof s_b);
+
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, &g_s));
+    TEST_ASSERT_EQUAL_MEMORY(&s_ref, &g_s, sizeof g_s);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_commit(NS, g_ud, g_res, g_r, &g_work, g_dx));
+    TEST_ASSERT_EQUAL_MEMORY(ud_ref, g_ud, IGI_UD_LEN(NS) * sizeof g_ud[0]);
+    TEST_ASSERT_EQUAL_MEMORY(dx_ref, g_dx, NS * sizeof g_dx[0]);
+}
+
+/* Odd and even n take different tails of the paired loops. */
+static void test_prepare_and_commit_equal_bierman_for_every_n(void)
+{
+    size_t n;
+    for (n = 1U; n <= NS; ++n) {
+        igi_real ud_ref[IGI_UD_MAX_LEN], dx_ref[IGI_MAX_STATES], s = IGI_R(0.0);
+        setUp();
+        memcpy(ud_ref, g_ud, sizeof g_ud);
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_bierman(n, ud_ref, g_h, g_res, g_r, &g_work,
+                                                     dx_ref, NULL, NULL));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(n, g_ud, g_h, g_r, &g_work, &s));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_commit(n, g_ud, g_res, g_r, &g_work, g_dx));
+        TEST_ASSERT_EQUAL_MEMORY(ud_ref, g_ud, IGI_UD_LEN(n) * sizeof g_ud[0]);
+        TEST_ASSERT_EQUAL_MEMORY(dx_ref, g_dx, n * sizeof g_dx[0]);
+    }
+}
+
+/* ---- igi_ud_meas_prepare errors ------------------------------------------ */
+
+static void test_prepare_rejects_null_ud(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_prepare(NS, NULL, g_h, g_r, &g_work, &g_s)); }
+static void test_prepare_rejects_null_h(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_prepare(NS, g_ud, NULL, g_r, &g_work, &g_s)); }
+static void test_prepare_rejects_null_work(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, NULL, &g_s)); }
+static void test_prepare_rejects_null_innov_var(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, NULL)); }
+static void test_prepare_rejects_n_zero(void)
+{ EXPECT_ERR(IGI_ERR_DIMENSION, igi_ud_meas_prepare(0U, g_ud, g_h, g_r, &g_work, &g_s)); }
+static void test_prepare_rejects_n_above_max(void)
+{
+    EXPECT_ERR(IGI_ERR_DIMENSION,
+               igi_ud_meas_prepare(IGI_MAX_STATES + 1U, g_ud, g_h, g_r, &g_work, &g_s));
+}
+static void test_prepare_rejects_nan_h(void)
+{
+    g_h[7] = NAN_;
+    EXPECT_ERR(IGI_ERR_NONFINITE, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, &g_s));
+}
+static void test_prepare_rejects_infinite_r(void)
+{ EXPECT_ERR(IGI_ERR_NONFINITE, igi_ud_meas_prepare(NS, g_ud, g_h, INF_, &g_work, &g_s)); }
+static void test_prepare_rejects_zero_r(void)
+{
+    EXPECT_ERR(IGI_ERR_NOT_POSITIVE,
+               igi_ud_meas_prepare(NS, g_ud, g_h, IGI_R(0.0), &g_work, &g_s));
+}
+/* A NaN D reports as non-finite even when an earlier D is negative. */
+static void test_prepare_rejects_nan_d_before_negative_d(void)
+{
+    g_ud[IGI_UD_IDX(2, 2)] = IGI_R(-1.0);
+    g_ud[IGI_UD_IDX(9, 9)] = NAN_;
+    EXPECT_ERR(IGI_ERR_NONFINITE, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, &g_s));
+}
+static void test_prepare_rejects_infinite_d(void)
+{
+    g_ud[IGI_UD_IDX(16, 16)] = INF_;
+    EXPECT_ERR(IGI_ERR_NONFINITE, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, &g_s));
+}
+static void test_prepare_rejects_zero_d(void)
+{
+    g_ud[IGI_UD_IDX(5, 5)] = IGI_R(0.0);
+    EXPECT_ERR(IGI_ERR_NOT_POSDEF, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, &g_s));
+}
+/* U elements are not checked one by one: a NaN or an infinity in U, even
+ * opposite a zero of h, makes s non-finite. */
+static void test_prepare_reports_nan_in_u_as_numeric(void)
+{
+    g_ud[IGI_UD_IDX(0, 12)] = NAN_;
+    EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, &g_s));
+}
+static void test_prepare_reports_infinite_u_opposite_a_zero_of_h_as_numeric(void)
+{
+    g_ud[IGI_UD_IDX(3, 8)] = INF_;          /* h[3] == 0 */
+    EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, &g_s));
+}
+static void test_prepare_reports_overflow_of_s(void)
+{
+    g_ud[IGI_UD_IDX(0, 0)] = IGI_REAL_MAX;
+    g_h[0] = IGI_R(2.0);
+    EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, &g_s));
+}
+
+/* ---- igi_ud_meas_commit errors ------------------------------------------- */
+
+static void test_commit_rejects_null_ud(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_commit(NS, NULL, g_res, g_r, &g_work, g_dx)); }
+static void test_commit_rejects_null_work(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_commit(NS, g_ud, g_res, g_r, NULL, g_dx)); }
+static void test_commit_rejects_null_dx(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_commit(NS, g_ud, g_res, g_r, &g_work, NULL)); }
+static void test_commit_rejects_n_zero(void)
+{ EXPECT_ERR(IGI_ERR_DIMENSION, igi_ud_meas_commit(0U, g_ud, g_res, g_r, &g_work, g_dx)); }
+/* n = 1: d' = d r / (r + d h^2) = MIN / 4 with r = MIN, d = 1, h = 2. */
+static void test_commit_reports_underflow_of_new_d(void)
+{
+    igi_real h1 = IGI_R(2.0), s = IGI_R(0.0);
+    g_ud[0] = IGI_R(1.0);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(1U, g_ud, &h1, IGI_REAL_MIN, &g_work, &s));
+    EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_meas_commit(1U, g_ud, g_res, IGI_REAL_MIN, &g_work, g_dx));
+}
+/* n = 1: dx = d h res / (r + d h^2) = 10^3 MAX / 2 with d = 10^6,
+ * h = 10^-3, r = 1, res = MAX. */
+static void test_commit_reports_overflow_of_correction(void)
+{
+    igi_real h1 = IGI_R(1e-3), s = IGI_R(0.0);
+    g_ud[0] = IGI_R(1e6);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(1U, g_ud, &h1, IGI_R(1.0), &g_work, &s));
+    EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_meas_commit(1U, g_ud, IGI_REAL_MAX, IGI_R(1.0), &g_work,
+                                                   g_dx));
+}
+
+int main(void)
+{
+    UNITY_BEGIN();
+    RUN_TEST(test_prepare_and_commit_equal_innovation_and_bierman_bytewise);
+    RUN_TEST(test_prepare_and_commit_equal_bierman_for_every_n);
+    RUN_TEST(test_prepare_rejects_null_ud);
+    RUN_TEST(test_prepare_rejects_null_h);
+    RUN_TEST(test_prepare_rejects_null_work);
+    RUN_TEST(test_prepare_rejects_null_innov_var);
+    RUN_TEST(test_prepare_rejects_n_zero);
+    RUN_TEST(test_prepare_rejects_n_above_max);
+    RUN_TEST(test_prepare_rejects_nan_h);
+    RUN_TEST(test_prepare_rejects_infinite_r);
+    RUN_TEST(test_prepare_rejects_zero_r);
+    RUN_TEST(test_prepare_rejects_nan_d_before_negative_d);
+    RUN_TEST(test_prepare_rejects_infinite_d);
+    RUN_TEST(test_prepare_rejects_zero_d);
+    RUN_TEST(test_prepare_reports_nan_in_u_as_numeric);
+    RUN_TEST(test_prepare_reports_infinite_u_opposite_a_zero_of_h_as_numeric);
+    RUN_TEST(test_prepare_reports_overflow_of_s);
+    RUN_TEST(test_commit_rejects_null_ud);
+    RUN_TEST(test_commit_rejects_null_work);
+    RUN_TEST(test_commit_rejects_null_dx);
+    RUN_TEST(test_commit_rejects_n_zero);
+    RUN_TEST(test_commit_reports_underflow_of_new_d);
+    RUN_TEST(test_commit_reports_overflow_of_correction);
+    return UNITY_END();
+}
