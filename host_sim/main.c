@@ -3,12 +3,14 @@
  * runner (issues 3 and 4; docs/results.md).
  *
  * Exit status: 0 success; 1 the run failed (I/O, a module error);
- * 2 usage error (unknown option, missing or bad value) or a scenario that
- * cannot be flown (message "FILE:LINE: field 'x': ...").  On any failure
+ * 2 usage error (unknown option, missing or bad value, two outputs at one
+ * path) or a scenario that cannot be flown (message "FILE:LINE: field 'x':
+ * ...", also for a flight the navigation filter would refuse).  On any failure
  * nothing is written under --out (mission.c writes to temporaries).
  */
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,7 +36,8 @@ static const char usage_text[] =
     "                        alone (nav_none.csv) is always written; A, B, C\n"
     "                        add run_<D>.csv; all runs A, B and C on the same\n"
     "                        truth realization\n"
-    "  --seed N              random seed (unsigned 64-bit), overrides the file's\n"
+    "  --seed N              random seed, a decimal unsigned 64-bit integer\n"
+    "                        (overrides the file's)\n"
     "  --linearization L     legacy | best_estimate: measurement linearization of\n"
     "                        the filters (default: the file's)\n"
     "  --gate X              innovation gate in sigmas (X > 0), or 0 / off to\n"
@@ -64,19 +67,26 @@ static int usage_error(const char *fmt, const char *arg)
     return EXIT_USAGE;
 }
 
+/* Decimal digits only (no sign, no space, no 0x / leading-zero octal: "010"
+ * is ten), at most UINT64_MAX. */
 static int parse_u64(const char *s, uint64_t *out)
 {
-    char *end = NULL;
-    unsigned long long v;
-    if (s == NULL || *s == '\0' || *s == '-' || *s == '+') {
+    uint64_t v = 0;
+    if (s == NULL || *s == '\0') {
         return -1;
     }
-    errno = 0;
-    v = strtoull(s, &end, 0);
-    if (errno != 0 || end == s || *end != '\0') {
-        return -1;
+    for (; *s != '\0'; ++s) {
+        uint64_t digit;
+        if (*s < '0' || *s > '9') {
+            return -1;
+        }
+        digit = (uint64_t)(*s - '0');
+        if (v > (UINT64_MAX - digit) / 10u) {
+            return -1; /* overflow */
+        }
+        v = v * 10u + digit;
     }
-    *out = (uint64_t)v;
+    *out = v;
     return 0;
 }
 
@@ -156,7 +166,7 @@ int main(int argc, char **argv)
             design = v;
         } else if (match_opt(argc, argv, &i, "--seed", &v)) {
             if (parse_u64(v, &o.seed) != 0) {
-                return usage_error("--seed needs an unsigned integer, got '%s'",
+                return usage_error("--seed needs a decimal unsigned 64-bit integer, got '%s'",
                                    v != NULL ? v : "");
             }
             o.has_seed = 1;
@@ -221,6 +231,9 @@ int main(int argc, char **argv)
     if (rc == MIS_ERR_SCENARIO) {
         (void)fprintf(stderr, "igi-sim: %s\n", err);
         return EXIT_USAGE;
+    }
+    if (rc == MIS_ERR_USAGE) {
+        return usage_error("%s", err); /* e.g. two outputs at one path */
     }
     if (rc != MIS_OK) {
         (void)fprintf(stderr, "igi-sim: %s\n", err);

@@ -107,6 +107,7 @@ typedef struct mission {
     double gate_sigma;
     double j0, j1;            /* the jamming window of the statistics (NaN: none) */
     sim_traj_sample *traj;
+    size_t *traj_man;         /* maneuver index in force at each sample's step */
     size_t n_samples;
     constellation cons;
     meas_cfg mcfg;
@@ -120,7 +121,7 @@ typedef struct mission {
     size_t n_sel;
     /* outputs */
     out_set out;
-    FILE *nav_csv, *inputs_fp, *truth_fp;
+    FILE *nav_csv, *inputs_fp, *truth_fp, *summary_fp;
     /* INS-alone statistics (every trajectory sample) */
     size_t none_jam_n;
     double none_jam_peak_abs_dh, none_jam_min_dh, none_jam_max_dh, none_jam_peak_abs_dvz;
@@ -136,6 +137,10 @@ void mission_default_opts(mission_opts *o)
 {
     memset(o, 0, sizeof *o);
 }
+
+static int any_design(const mission *m);
+static int check_flight_in_filter_limits(mission *m, double max_dt_s);
+static int check_ins_in_filter_limits(mission *m, size_t k, double lat, double lon, double alt);
 
 static int fail_run(mission *m, const char *what, int code)
 {
@@ -633,6 +638,8 @@ static int filters_init(mission *m)
     igi_nav_state nav0;
     int d;
     igi_status st;
+    double max_dt_s = MIS_INF;
+    int rc;
     ins_nav(s0, m->x0, &lat, &lon, &alt, v);
     fill_nav(&nav0, s0->t_s, lat, lon, alt, v, s0->wander_rad);
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
@@ -655,6 +662,24 @@ static int filters_init(mission *m)
         st = igi_filter_design_states(design_id[d], &r->n);
         if (st != IGI_OK) {
             return fail_run(m, "igi_filter_design_states failed", (int)st);
+        }
+        max_dt_s = fmin(max_dt_s, (double)r->cfg.max_dt_s);
+    }
+    /* The scenario's flight against the ranges the filters accept, before
+     * any of them sees it (scenario errors, exit 2). */
+    if (any_design(m)) {
+        rc = check_flight_in_filter_limits(m, max_dt_s);
+        if (rc == MIS_OK) {
+            rc = check_ins_in_filter_limits(m, 0, lat, lon, alt);
+        }
+        if (rc != MIS_OK) {
+            return rc;
+        }
+    }
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        design_run *r = &m->d[d];
+        if (!r->on) {
+            continue;
         }
         st = igi_filter_init(&r->f, &r->cfg, &nav0);
         if (st != IGI_OK) {
@@ -683,8 +708,12 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
 {
     igi_ins_sample in;
     double lat, lon, alt, v[3], ca, sa, dv[3];
-    int d;
+    int d, rc;
     ins_nav(s, x, &lat, &lon, &alt, v);
+    rc = check_ins_in_filter_limits(m, (size_t)(s - m->traj), lat, lon, alt);
+    if (rc != MIS_OK) {
+        return rc;
+    }
     /* platform x-y-z -> E-N-U: fe = c fx - s fy, fn = s fx + c fy (alpha ccw) */
     ca = cos(s->wander_rad);
     sa = sin(s->wander_rad);
@@ -890,6 +919,160 @@ static int setup_truth(mission *m)
     return MIS_OK;
 }
 
+/* Fly the whole trajectory into m->traj, recording for each sample the
+ * maneuver in force when its step began (for messages on later checks).
+ * Same samples as traj_generate. */
+static int generate_trajectory(mission *m, size_t n_max)
+{
+    traj_state ts;
+    size_t n = 0;
+    int rc;
+    m->traj = malloc(n_max * sizeof *m->traj);
+    m->traj_man = malloc(n_max * sizeof *m->traj_man);
+    if (m->traj == NULL || m->traj_man == NULL) {
+        return fail_run(m, "out of memory for the trajectory", 0);
+    }
+    rc = traj_init(&ts, m->sc, m->err, m->errlen);
+    if (rc != TRAJ_OK) {
+        return MIS_ERR_SCENARIO;
+    }
+    for (;;) {
+        sim_traj_sample smp;
+        size_t man = ts.man;
+        rc = traj_next(&ts, &smp, m->err, m->errlen);
+        if (rc != TRAJ_OK) {
+            break;
+        }
+        if (n >= n_max) {
+            return fail_run(m, "trajectory: more samples than traj_sample_count", (int)n);
+        }
+        m->traj[n] = smp;
+        m->traj_man[n] = man;
+        ++n;
+    }
+    if (rc != TRAJ_END) {
+        return MIS_ERR_SCENARIO;
+    }
+    m->n_samples = n;
+    return MIS_OK;
+}
+
+/* Report "FILE:LINE: field 'maneuvers[i]': what" for the maneuver flown at
+ * trajectory sample k (as trajectory.c words its own envelope errors). */
+static int maneuver_error(mission *m, size_t k, const char *what)
+{
+    const sim_scenario *sc = m->sc;
+    size_t man = m->traj_man[k];
+    char field[48], msg[400];
+    if (man < sc->n_maneuvers) {
+        (void)snprintf(field, sizeof field, "maneuvers[%lu]", (unsigned long)man);
+        (void)snprintf(msg, sizeof msg, "%s", what);
+        (void)scenario_format_error(sc, sc->maneuvers[man].line, field, msg, m->err, m->errlen);
+    } else {
+        (void)snprintf(msg, sizeof msg, "after the last maneuver: %s", what);
+        (void)scenario_format_error(sc, sc->line_maneuvers, "maneuvers", msg, m->err,
+                                    m->errlen);
+    }
+    return MIS_ERR_SCENARIO;
+}
+
+static int any_design(const mission *m)
+{
+    int d;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        if (m->d[d].on) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* Is the navigation state (as the filter would receive it, in igi_real)
+ * inside the ranges igi_filter accepts (igi/filter.h)?  On no, what says
+ * which limit and how. */
+static int in_filter_limits(double t_s, const char *whose, double lat, double lon, double alt,
+                            double wander, char *what, size_t whatlen)
+{
+    double lat_r = (double)R(lat), lon_r = (double)R(lon), alt_r = (double)R(alt);
+    double wan_r = (double)R(wander);
+    if (fabs(lat_r) > (double)IGI_FILTER_MAX_ABS_LAT_RAD) {
+        (void)snprintf(what, whatlen,
+                       "the %s latitude reaches %.4f deg at t = %.1f s, beyond the navigation "
+                       "filter's limit of +-%.1f deg (IGI_FILTER_MAX_ABS_LAT_RAD, "
+                       "igi/filter.h): keep the flight further from the pole",
+                       whose, lat_r / SIM_DEG, t_s, (double)IGI_FILTER_MAX_ABS_LAT_RAD / SIM_DEG);
+        return 0;
+    }
+    if (fabs(lon_r) > (double)IGI_FILTER_MAX_ABS_ANGLE_RAD) {
+        (void)snprintf(what, whatlen,
+                       "the %s longitude reaches %.4f deg at t = %.1f s, beyond the navigation "
+                       "filter's limit of +-%.0f deg (IGI_FILTER_MAX_ABS_ANGLE_RAD, "
+                       "igi/filter.h): start at a longitude that keeps the flight inside it",
+                       whose, lon_r / SIM_DEG, t_s, (double)IGI_FILTER_MAX_ABS_ANGLE_RAD / SIM_DEG);
+        return 0;
+    }
+    if (fabs(wan_r) > (double)IGI_FILTER_MAX_ABS_ANGLE_RAD) {
+        (void)snprintf(what, whatlen,
+                       "the wander angle reaches %.4f deg at t = %.1f s, beyond the navigation "
+                       "filter's limit of +-%.0f deg (IGI_FILTER_MAX_ABS_ANGLE_RAD, "
+                       "igi/filter.h)",
+                       wan_r / SIM_DEG, t_s, (double)IGI_FILTER_MAX_ABS_ANGLE_RAD / SIM_DEG);
+        return 0;
+    }
+    if (alt_r < (double)IGI_FILTER_MIN_ALT_FT || alt_r > (double)IGI_FILTER_MAX_ALT_FT) {
+        (void)snprintf(what, whatlen,
+                       "the %s altitude reaches %.0f ft at t = %.1f s, outside the navigation "
+                       "filter's accepted [%.0f, %.0f] ft (IGI_FILTER_MIN_ALT_FT, "
+                       "IGI_FILTER_MAX_ALT_FT, igi/filter.h)",
+                       whose, alt_r, t_s, (double)IGI_FILTER_MIN_ALT_FT,
+                       (double)IGI_FILTER_MAX_ALT_FT);
+        return 0;
+    }
+    return 1;
+}
+
+/* Before the run: the whole true flight path and its step against the
+ * ranges the filter designs accept, so that a scenario the filter would
+ * refuse mid-run is reported as the scenario's fault, at its line.
+ * max_dt_s: the designs' INS step limit (igi_filter_config.max_dt_s). */
+static int check_flight_in_filter_limits(mission *m, double max_dt_s)
+{
+    char what[400];
+    size_t k;
+    for (k = 0; k < m->n_samples; ++k) {
+        const sim_traj_sample *s = &m->traj[k];
+        if (k > 0 && (double)R(s->t_s - m->traj[k - 1].t_s) > max_dt_s) {
+            (void)snprintf(what, sizeof what,
+                           "a trajectory step of %g s is longer than the navigation filter's "
+                           "INS step limit of %g s (igi_filter_config.max_dt_s): rate_hz must "
+                           "be at least %g",
+                           s->t_s - m->traj[k - 1].t_s, max_dt_s, 1.0 / max_dt_s);
+            (void)scenario_format_error(m->sc, m->sc->line_rate_hz, "trajectory.rate_hz", what,
+                                        m->err, m->errlen);
+            return MIS_ERR_SCENARIO;
+        }
+        if (!in_filter_limits(s->t_s, "true", s->lat_rad, s->lon_rad, s->alt_ft, s->wander_rad,
+                              what, sizeof what)) {
+            return maneuver_error(m, k, what);
+        }
+    }
+    return MIS_OK;
+}
+
+/* While flying: the INS-indicated state (truth + INS errors) that is about
+ * to be fed at sample k; the pre-run check saw only the truth. */
+static int check_ins_in_filter_limits(mission *m, size_t k, double lat, double lon, double alt)
+{
+    char what[400];
+    const sim_traj_sample *s = &m->traj[k];
+    if (!any_design(m) ||
+        in_filter_limits(s->t_s, "INS-indicated", lat, lon, alt, s->wander_rad, what,
+                         sizeof what)) {
+        return MIS_OK;
+    }
+    return maneuver_error(m, k, what);
+}
+
 static int setup(mission *m)
 {
     const sim_scenario *sc = m->sc;
@@ -912,21 +1095,18 @@ static int setup(mission *m)
     /* The flight path (its errors are the scenario's: FILE:LINE messages). */
     n_max = traj_sample_count(sc);
     if (n_max < 2) {
-        (void)scenario_format_error(sc, sc->line_start, "duration_s",
-                                    "the mission needs at least two trajectory samples",
-                                    m->err, m->errlen);
+        char what[200];
+        (void)snprintf(what, sizeof what,
+                       "the mission needs at least two trajectory samples: %g s is shorter "
+                       "than one trajectory step (1 / trajectory.rate_hz = %g s)",
+                       sc->duration_s, 1.0 / sc->traj_rate_hz);
+        (void)scenario_format_error(sc, sc->line_duration, "duration_s", what, m->err,
+                                    m->errlen);
         return MIS_ERR_SCENARIO;
     }
-    m->traj = malloc(n_max * sizeof *m->traj);
-    if (m->traj == NULL) {
-        return fail_run(m, "out of memory for the trajectory", 0);
-    }
-    rc = traj_generate(sc, m->traj, n_max, &m->n_samples, m->err, m->errlen);
-    if (rc == TRAJ_ERR_SPACE) {
-        return fail_run(m, "traj_generate: sample count", rc);
-    }
-    if (rc != TRAJ_OK) {
-        return MIS_ERR_SCENARIO;
+    rc = generate_trajectory(m, n_max);
+    if (rc != MIS_OK) {
+        return rc;
     }
 
     /* The constellation. */
@@ -941,9 +1121,9 @@ static int setup(mission *m)
     cc.mask_rad = sc->elev_mask_rad;
     rc = constellation_init(&m->cons, &cc);
     if (rc != 0) {
-        (void)scenario_format_error(sc, sc->line_constellation, "constellation",
-                                    "invalid constellation", m->err, m->errlen);
-        return MIS_ERR_SCENARIO;
+        /* scenario.c checks every gps.constellation field with its own line;
+         * this is constellation_init refusing what passed those checks. */
+        return fail_run(m, "constellation_init refused the checked gps.constellation", rc);
     }
     meas_default_cfg(&m->mcfg);
     m->mcfg.sigma_pr_ft = sc->sigma_pr_ft;
@@ -982,13 +1162,14 @@ static int open_outputs(mission *m)
 {
     const mission_opts *o = m->o;
     char path[OUT_PATH_MAX];
-    int d;
+    const char *opt = "--out";   /* the option whose output is being opened */
+    int d, rc = OUT_OK;
     if (o->out_dir != NULL) {
-        if (out_set_mkdir(&m->out, o->out_dir) != OUT_OK) {
+        if ((rc = out_set_mkdir(&m->out, o->out_dir)) != OUT_OK) {
             goto io_fail;
         }
-        if (out_path_join(path, sizeof path, o->out_dir, "nav_none.csv") != OUT_OK ||
-            out_set_open(&m->out, path, &m->nav_csv) != OUT_OK) {
+        if ((rc = out_path_join(path, sizeof path, o->out_dir, "nav_none.csv")) != OUT_OK ||
+            (rc = out_set_open(&m->out, path, &m->nav_csv)) != OUT_OK) {
             goto io_fail;
         }
         write_nav_header(m->nav_csv);
@@ -998,17 +1179,24 @@ static int open_outputs(mission *m)
                 continue;
             }
             (void)snprintf(name, sizeof name, "run_%s.csv", design_letter[d]);
-            if (out_path_join(path, sizeof path, o->out_dir, name) != OUT_OK ||
-                out_set_open(&m->out, path, &m->d[d].csv) != OUT_OK) {
+            if ((rc = out_path_join(path, sizeof path, o->out_dir, name)) != OUT_OK ||
+                (rc = out_set_open(&m->out, path, &m->d[d].csv)) != OUT_OK) {
                 goto io_fail;
             }
             write_run_header(m->d[d].csv, d, m->d[d].n);
         }
+        /* summary.json is written last but opened now, so that an output path
+         * colliding with it is refused before the run. */
+        if ((rc = out_path_join(path, sizeof path, o->out_dir, "summary.json")) != OUT_OK ||
+            (rc = out_set_open(&m->out, path, &m->summary_fp)) != OUT_OK) {
+            goto io_fail;
+        }
     }
     if (o->dump_inputs_path != NULL) {
         int n_on = 0, dd = 0;
-        if (make_parent(m, o->dump_inputs_path) != OUT_OK ||
-            out_set_open(&m->out, o->dump_inputs_path, &m->inputs_fp) != OUT_OK) {
+        opt = "--dump-inputs";
+        if ((rc = make_parent(m, o->dump_inputs_path)) != OUT_OK ||
+            (rc = out_set_open(&m->out, o->dump_inputs_path, &m->inputs_fp)) != OUT_OK) {
             goto io_fail;
         }
         (void)fprintf(m->inputs_fp, "# filter input stream written by igi-sim "
@@ -1030,8 +1218,9 @@ static int open_outputs(mission *m)
     }
     if (o->dump_truth_path != NULL) {
         int i;
-        if (make_parent(m, o->dump_truth_path) != OUT_OK ||
-            out_set_open(&m->out, o->dump_truth_path, &m->truth_fp) != OUT_OK) {
+        opt = "--dump-truth";
+        if ((rc = make_parent(m, o->dump_truth_path)) != OUT_OK ||
+            (rc = out_set_open(&m->out, o->dump_truth_path, &m->truth_fp)) != OUT_OK) {
             goto io_fail;
         }
         (void)fprintf(m->truth_fp,
@@ -1046,6 +1235,10 @@ static int open_outputs(mission *m)
     }
     return MIS_OK;
 io_fail:
+    if (rc == OUT_ERR_DUP) {
+        (void)snprintf(m->err, m->errlen, "%s: %s", opt, m->out.msg);
+        return MIS_ERR_USAGE; /* two outputs at one path: the command line's fault */
+    }
     (void)snprintf(m->err, m->errlen, "%s", m->out.msg[0] ? m->out.msg : "cannot open outputs");
     return MIS_ERR_RUN;
 }
@@ -1114,20 +1307,13 @@ static void write_design_summary(json_writer *w, const mission *m, int d)
 
 static int write_summary(mission *m)
 {
-    char path[OUT_PATH_MAX];
-    FILE *fp = NULL;
     json_writer w;
     size_t i;
     int d, k;
-    if (m->o->out_dir == NULL) {
+    if (m->o->out_dir == NULL || m->summary_fp == NULL) {
         return MIS_OK;
     }
-    if (out_path_join(path, sizeof path, m->o->out_dir, "summary.json") != OUT_OK ||
-        out_set_open(&m->out, path, &fp) != OUT_OK) {
-        (void)snprintf(m->err, m->errlen, "%s", m->out.msg);
-        return MIS_ERR_RUN;
-    }
-    json_init(&w, fp);
+    json_init(&w, m->summary_fp);
     json_begin_object(&w, NULL);
     json_string(&w, "generator", "igi-sim");
     json_string(&w, "scenario", m->sc->path);
@@ -1350,6 +1536,7 @@ int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *r
                       o->out_dir ? o->out_dir : "");
     }
     free(m->traj);
+    free(m->traj_man);
     free(m);
     return rc;
 }

@@ -8,7 +8,15 @@
  * Return codes: MIS_OK 0; MIS_ERR_SCENARIO -1 (the scenario cannot be flown:
  * e.g. fewer than four satellites visible at the start; message formatted
  * by scenario_format_error, exit status 2); MIS_ERR_RUN -2 (a module failed
- * during the run, or an output could not be written; exit status 1).
+ * during the run, or an output could not be written; exit status 1);
+ * MIS_ERR_USAGE -3 (the options are unusable: two outputs name the same
+ * file, e.g. --dump-inputs DIR/summary.json with --out DIR; exit status 2).
+ * Scenario errors include a flight that leaves the navigation filter's
+ * accepted ranges (IGI_FILTER_MAX_ABS_LAT_RAD, IGI_FILTER_MAX_ABS_ANGLE_RAD,
+ * IGI_FILTER_MIN/MAX_ALT_FT, the INS step max_dt_s of igi/filter.h) while a
+ * filter design runs: checked on the whole trajectory before the run and on
+ * the INS-indicated state as it is fed, reported "FILE:LINE: field
+ * 'maneuvers[i]'" (the maneuver being flown) or 'trajectory.rate_hz'.
  * On any error nothing is written under out_dir (nor to the dump files).
  */
 #ifndef IGI_SIM_MISSION_H
@@ -22,6 +30,7 @@
 #define MIS_OK 0
 #define MIS_ERR_SCENARIO (-1)
 #define MIS_ERR_RUN (-2)
+#define MIS_ERR_USAGE (-3)
 
 /* Designs a run may drive; MIS_DESIGN_NONE is the INS alone (always run). */
 enum mission_design { MIS_DESIGN_A = 0, MIS_DESIGN_B, MIS_DESIGN_C, MIS_N_DESIGNS };
@@ -57,7 +66,8 @@ typedef struct mission_result {
 void mission_default_opts(mission_opts *o);
 
 /* Fly the scenario.  result may be NULL.  err receives a one-line message
- * on failure.  Returns MIS_OK, MIS_ERR_SCENARIO or MIS_ERR_RUN. */
+ * on failure.  Returns MIS_OK, MIS_ERR_SCENARIO, MIS_ERR_RUN or
+ * MIS_ERR_USAGE. */
 int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *result,
                 char *err, size_t errlen);
 

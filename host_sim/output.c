@@ -25,6 +25,17 @@ static void set_msg(out_set *s, const char *what, const char *path, int err)
     }
 }
 
+/* Add a later error (a failed rollback step) after the first one. */
+static void add_msg(out_set *s, const char *what, const char *path, int err)
+{
+    size_t used = strlen(s->msg);
+    if (used + 2 >= sizeof s->msg) {
+        return;
+    }
+    (void)snprintf(s->msg + used, sizeof s->msg - used, "%s%s '%s': %s", used > 0 ? "; " : "",
+                   what, path, strerror(err));
+}
+
 void out_set_init(out_set *s)
 {
     if (s == NULL) {
@@ -96,12 +107,54 @@ int out_set_mkdir(out_set *s, const char *dir)
     return OUT_OK;
 }
 
+/* Identity of the directory part of path (".": no slash) for duplicate
+ * detection.  Returns 1 when known (the directory can be stat()ed). */
+static int dir_identity(const char *path, size_t dlen, unsigned long long *dev,
+                        unsigned long long *ino)
+{
+    char dir[OUT_PATH_MAX];
+    struct stat st;
+    if (dlen == 0) {
+        dir[0] = '.';
+        dir[1] = '\0';
+    } else {
+        memcpy(dir, path, dlen);
+        dir[dlen] = '\0';
+    }
+    if (stat(dir, &st) != 0) {
+        return 0;
+    }
+    *dev = (unsigned long long)st.st_dev;
+    *ino = (unsigned long long)st.st_ino;
+    return 1;
+}
+
+/* Does f name the same file as an earlier output of the set? */
+static const out_file *find_same(const out_set *s, const out_file *f)
+{
+    size_t i;
+    for (i = 0; i < s->n_files; ++i) {
+        const out_file *g = &s->files[i];
+        if (f->have_dir_id && g->have_dir_id) {
+            if (f->dir_dev == g->dir_dev && f->dir_ino == g->dir_ino &&
+                strcmp(f->final_path + f->base_off, g->final_path + g->base_off) == 0) {
+                return g;
+            }
+        } else if (strcmp(f->final_path, g->final_path) == 0) {
+            return g;
+        }
+    }
+    return NULL;
+}
+
 int out_set_open(out_set *s, const char *final_path, FILE **fp)
 {
     out_file *f;
+    const out_file *same;
     const char *slash;
     size_t dlen;
     int k;
+    long pid;
     if (s == NULL || final_path == NULL || fp == NULL || final_path[0] == '\0') {
         return OUT_ERR_ARG;
     }
@@ -116,12 +169,42 @@ int out_set_open(out_set *s, const char *final_path, FILE **fp)
     f = &s->files[s->n_files];
     memset(f, 0, sizeof *f);
     memcpy(f->final_path, final_path, strlen(final_path) + 1);
-    /* Temporary in the same directory, so that rename() is atomic. */
+    /* Temporary and backup in the same directory, so that rename() is atomic. */
     slash = strrchr(final_path, '/');
     dlen = (slash != NULL) ? (size_t)(slash - final_path) + 1 : 0;
+    f->base_off = dlen;
+    if (final_path[dlen] == '\0') {
+        set_msg(s, "not a file name", final_path, 0);
+        return OUT_ERR_ARG;
+    }
+    f->have_dir_id = dir_identity(final_path, dlen, &f->dir_dev, &f->dir_ino);
+    same = find_same(s, f);
+    if (same != NULL) {
+        if (s->msg[0] != '\0') {
+            /* keep the first error */
+        } else if (strcmp(final_path, same->final_path) == 0) {
+            (void)snprintf(s->msg, sizeof s->msg,
+                           "output '%s' is the same file as an earlier output (given twice): "
+                           "give each output its own path",
+                           final_path);
+        } else {
+            (void)snprintf(s->msg, sizeof s->msg,
+                           "output '%s' is the same file as output '%s': give each output "
+                           "its own path",
+                           final_path, same->final_path);
+        }
+        return OUT_ERR_DUP;
+    }
+    pid = (long)getpid();
     k = snprintf(f->tmp_path, sizeof f->tmp_path, "%.*s.%s.tmp-%ld", (int)dlen, final_path,
-                 final_path + dlen, (long)getpid());
+                 final_path + dlen, pid);
     if (k < 0 || (size_t)k >= sizeof f->tmp_path) {
+        set_msg(s, "path too long", final_path, 0);
+        return OUT_ERR_ARG;
+    }
+    k = snprintf(f->bak_path, sizeof f->bak_path, "%.*s.%s.bak-%ld", (int)dlen, final_path,
+                 final_path + dlen, pid);
+    if (k < 0 || (size_t)k >= sizeof f->bak_path) {
         set_msg(s, "path too long", final_path, 0);
         return OUT_ERR_ARG;
     }
@@ -165,10 +248,10 @@ static void close_all(out_set *s)
     }
 }
 
-static void remove_temps(out_set *s, size_t from)
+static void remove_temps(out_set *s)
 {
     size_t i;
-    for (i = from; i < s->n_files; ++i) {
+    for (i = 0; i < s->n_files; ++i) {
         (void)remove(s->files[i].tmp_path);
     }
 }
@@ -183,30 +266,82 @@ static void remove_dirs(out_set *s)
     s->n_dirs = 0;
 }
 
+/* Undo a partial commit: remove the final files that were renamed into
+ * place, put the backups back, remove the temporaries not yet renamed. */
+static void rollback(out_set *s)
+{
+    size_t i;
+    for (i = 0; i < s->n_files; ++i) {
+        out_file *f = &s->files[i];
+        if (f->renamed) {
+            if (remove(f->final_path) != 0) {
+                add_msg(s, "rollback: cannot remove", f->final_path, errno);
+            }
+            f->renamed = 0;
+        } else {
+            (void)remove(f->tmp_path);
+        }
+        if (f->has_bak) {
+            if (rename(f->bak_path, f->final_path) != 0) {
+                add_msg(s, "rollback: cannot restore", f->final_path, errno);
+            } else {
+                f->has_bak = 0;
+            }
+        }
+    }
+}
+
 int out_set_commit(out_set *s)
 {
     size_t i;
+    struct stat st;
     if (s == NULL) {
         return OUT_ERR_ARG;
     }
     close_all(s);
     if (s->failed) {
-        remove_temps(s, 0);
+        remove_temps(s);
         remove_dirs(s);
         s->n_files = 0;
         return OUT_ERR_IO;
     }
+    /* 1. Move pre-existing final files aside (a directory stays: its rename
+     * below fails and everything is rolled back). */
     for (i = 0; i < s->n_files; ++i) {
-        if (rename(s->files[i].tmp_path, s->files[i].final_path) != 0) {
-            set_msg(s, "cannot rename to", s->files[i].final_path, errno);
-            remove_temps(s, i);
-            s->n_files = 0;
-            return OUT_ERR_IO;
+        out_file *f = &s->files[i];
+        f->has_bak = 0;
+        f->renamed = 0;
+        if (lstat(f->final_path, &st) == 0 && !S_ISDIR(st.st_mode)) {
+            if (rename(f->final_path, f->bak_path) != 0) {
+                set_msg(s, "cannot move aside", f->final_path, errno);
+                goto fail;
+            }
+            f->has_bak = 1;
+        }
+    }
+    /* 2. Every temporary to its final name. */
+    for (i = 0; i < s->n_files; ++i) {
+        out_file *f = &s->files[i];
+        if (rename(f->tmp_path, f->final_path) != 0) {
+            set_msg(s, "cannot rename to", f->final_path, errno);
+            goto fail;
+        }
+        f->renamed = 1;
+    }
+    /* 3. Success: the backups go. */
+    for (i = 0; i < s->n_files; ++i) {
+        if (s->files[i].has_bak) {
+            (void)remove(s->files[i].bak_path);
         }
     }
     s->n_files = 0;
     s->n_dirs = 0;
     return OUT_OK;
+fail:
+    rollback(s);
+    remove_dirs(s);
+    s->n_files = 0;
+    return OUT_ERR_IO;
 }
 
 void out_set_abort(out_set *s)
@@ -215,7 +350,7 @@ void out_set_abort(out_set *s)
         return;
     }
     close_all(s);
-    remove_temps(s, 0);
+    remove_temps(s);
     s->n_files = 0;
     remove_dirs(s);
 }

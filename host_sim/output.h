@@ -7,7 +7,14 @@
  * and renamed over the final name only by out_set_commit(), once the whole
  * run has succeeded.  out_set_abort() removes the temporary files and any
  * directory this run created, so a failed run leaves --out exactly as it
- * was (pre-existing files untouched).
+ * was (pre-existing files untouched).  The commit itself is all-or-nothing
+ * too: pre-existing final files are first moved aside to backups in their
+ * own directory (".<name>.bak-<pid>"), then every temporary is renamed; if
+ * any step fails, what was renamed is removed and the backups are put back,
+ * so either every output is replaced or none is.  Backups are deleted only
+ * after the last rename succeeded.  Two outputs naming the same file (by
+ * directory identity and name, so "d/x" and "d//x" or "./d/x" collide) are
+ * refused by out_set_open().
  *
  * Writers: CSV (a header line, then rows of numbers printed with %.10g;
  * non-finite values as "nan") and a small pretty-printing JSON emitter
@@ -16,7 +23,8 @@
  *
  * Return codes: OUT_OK 0; OUT_ERR_ARG -1 (NULL, too many files, path too
  * long); OUT_ERR_IO -2 (cannot create a directory or file, a write or
- * rename failed; errno-based text in the set's message).
+ * rename failed; errno-based text in the set's message); OUT_ERR_DUP -3
+ * (out_set_open: the path is already an output of the set).
  */
 #ifndef IGI_SIM_OUTPUT_H
 #define IGI_SIM_OUTPUT_H
@@ -27,6 +35,7 @@
 #define OUT_OK 0
 #define OUT_ERR_ARG (-1)
 #define OUT_ERR_IO (-2)
+#define OUT_ERR_DUP (-3)
 
 #define OUT_MAX_FILES 16
 #define OUT_MAX_DIRS 16
@@ -37,6 +46,12 @@ typedef struct out_file {
     FILE *fp;
     char final_path[OUT_PATH_MAX];
     char tmp_path[OUT_PATH_MAX];
+    char bak_path[OUT_PATH_MAX];  /* where a pre-existing final file waits during commit */
+    int has_bak;                  /* commit: the pre-existing file is at bak_path */
+    int renamed;                  /* commit: tmp_path is now at final_path */
+    int have_dir_id;              /* the directory's identity below is known */
+    unsigned long long dir_dev, dir_ino;  /* identity of the final file's directory */
+    size_t base_off;              /* offset of the file name in final_path */
 } out_file;
 
 typedef struct out_set {
@@ -58,14 +73,19 @@ int out_set_mkdir(out_set *s, const char *dir);
 
 /* Open a temporary file that becomes final_path at commit.  The directory
  * of final_path must exist (out_set_mkdir).  *fp receives the stream.
- * Returns OUT_OK, OUT_ERR_ARG or OUT_ERR_IO. */
+ * A final_path naming the same file as an earlier output of the set (same
+ * directory, same name) is refused with nothing created.
+ * Returns OUT_OK, OUT_ERR_ARG, OUT_ERR_IO or OUT_ERR_DUP. */
 int out_set_open(out_set *s, const char *final_path, FILE **fp);
 
 /* Record a write failure on one of the set's streams (checked at commit). */
 void out_set_fail(out_set *s, const char *what);
 
-/* Close every stream, check for write errors, rename each temporary file
- * to its final name.  On failure the remaining temporaries are removed.
+/* Close every stream, check for write errors, then replace the final files
+ * all-or-nothing: move pre-existing final files aside to backups, rename
+ * every temporary to its final name, delete the backups.  On any failure
+ * the renamed files are removed, the backups restored, the temporaries and
+ * the directories this run created removed: the final paths are as before.
  * Returns OUT_OK or OUT_ERR_IO (message in s->msg). */
 int out_set_commit(out_set *s);
 

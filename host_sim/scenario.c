@@ -12,6 +12,8 @@
 
 #include <yaml.h>
 
+#include "constellation.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -673,6 +675,7 @@ static int parse_trajectory(pctx *p, const mapview *top, sim_scenario *sc)
     int have;
     sim_autopilot *a = &sc->autopilot;
     sc->traj_rate_hz = 10.0;
+    sc->line_rate_hz = top->line;   /* the default rate (10 Hz) has no line of its own */
     autopilot_defaults(a);
     TRY(get_sub(p, top, "trajectory", 0, &n));
     if (n == NULL) {
@@ -681,6 +684,8 @@ static int parse_trajectory(pctx *p, const mapview *top, sim_scenario *sc)
     TRY(map_open(p, n, "trajectory", keys, &mv));
     mv.line = map_key_line(top, "trajectory");
     TRY(get_range(p, &mv, "rate_hz", 0, 0.0, 1, 1000.0, 0, &sc->traj_rate_hz, NULL));
+    sc->line_rate_hz = map_find(&mv, "rate_hz") != NULL ? map_value_line(&mv, "rate_hz")
+                                                        : mv.line;
     TRY(get_sub(p, &mv, "autopilot", 0, &apn));
     if (apn == NULL) {
         return SCN_OK;
@@ -1081,15 +1086,43 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
         return fail(p, cv.line, "gps.constellation.planes", "required field missing");
     }
     TRY(node_int(p, map_find(&cv, "planes"), "gps.constellation.planes", 1, 64, &c->planes));
+    if (c->planes != CONST_NPLANE) {
+        /* host_sim/constellation.h builds exactly this shape; accepting
+         * another number would fly a constellation the file does not describe */
+        return fail(p, map_value_line(&cv, "planes"), "gps.constellation.planes",
+                    "the simulator's constellation has %d planes (host_sim/constellation.h), "
+                    "got %d",
+                    CONST_NPLANE, c->planes);
+    }
     if (map_find(&cv, "sats_per_plane") == NULL) {
         return fail(p, cv.line, "gps.constellation.sats_per_plane",
                     "required field missing");
     }
     TRY(node_int(p, map_find(&cv, "sats_per_plane"), "gps.constellation.sats_per_plane", 1, 64,
                  &c->sats_per_plane));
+    if (c->sats_per_plane != CONST_PER_PLANE) {
+        return fail(p, map_value_line(&cv, "sats_per_plane"),
+                    "gps.constellation.sats_per_plane",
+                    "the simulator's constellation has %d satellites per plane "
+                    "(host_sim/constellation.h), got %d",
+                    CONST_PER_PLANE, c->sats_per_plane);
+    }
     TRY(get_range(p, &cv, "inclination_deg", 1, 0.0, 0, 180.0, 0, &v, NULL));
     c->inclination_rad = v * SIM_DEG;
     TRY(get_range(p, &cv, "period_s", 1, 0.0, 1, HUGE_VAL, 0, &c->period_s, NULL));
+    {
+        /* A circular orbit of this period has radius cbrt(GM (T / 2 pi)^2)
+         * (Kepler's third law, as constellation_init): it must clear the
+         * earth, or no satellite is ever in view. */
+        double min_period_s = 2.0 * SIM_PI * sqrt(SIM_WGS84_A_FT * SIM_WGS84_A_FT *
+                                                  SIM_WGS84_A_FT / SIM_WGS84_GM_FT3S2);
+        if (!(c->period_s > min_period_s)) {
+            return fail(p, map_value_line(&cv, "period_s"), "gps.constellation.period_s",
+                        "an orbit of period %g s lies inside the earth (circular orbits need "
+                        "a period > %.0f s)",
+                        c->period_s, min_period_s);
+        }
+    }
     TRY(get_num(p, &cv, "plane_spacing_deg", 1, &v, NULL));
     c->plane_spacing_rad = v * SIM_DEG;
     TRY(get_num(p, &cv, "phase_step_deg", 1, &v, NULL));
@@ -1616,6 +1649,7 @@ static int parse_document(pctx *p, sim_scenario *sc)
     }
     TRY(parse_start(p, root, sc, &top));
     TRY(get_num(p, &top, "duration_s", 1, &sc->duration_s, NULL));
+    sc->line_duration = map_value_line(&top, "duration_s");
     if (!(sc->duration_s > 0.0)) {
         return fail(p, map_value_line(&top, "duration_s"), "duration_s",
                     "must be > 0 (got %g)", sc->duration_s);
@@ -1652,6 +1686,14 @@ int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
         (void)snprintf(err, errlen, "scenario_load: NULL argument");
         return SCN_ERR_ARG;
     }
+    if (strlen(path) >= SIM_PATH_MAX) {
+        /* sc->path names the file in every later message and in the outputs:
+         * refuse rather than keep a truncated name */
+        (void)snprintf(err, errlen,
+                       "scenario file path too long (%lu characters, at most %d): %s",
+                       (unsigned long)strlen(path), SIM_PATH_MAX - 1, path);
+        return SCN_ERR_ARG;
+    }
     fp = fopen(path, "rb");
     if (fp == NULL) {
         (void)snprintf(err, errlen, "%s:0: field '(file)': cannot open: %s", path,
@@ -1683,7 +1725,7 @@ int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
         fclose(fp);
         return rc;
     }
-    (void)snprintf(tmp->path, sizeof tmp->path, "%s", path);
+    memcpy(tmp->path, path, strlen(path) + 1);   /* fits: checked above */
     p.doc = &doc;
     p.path = path;
     p.err = err;

@@ -31,7 +31,7 @@
 
 /* Return codes of scenario_load(). */
 #define SCN_OK 0
-#define SCN_ERR_ARG (-1)      /* NULL argument or errlen 0 */
+#define SCN_ERR_ARG (-1)      /* NULL argument, errlen 0, path too long */
 #define SCN_ERR_IO (-2)       /* file cannot be opened or read */
 #define SCN_ERR_SYNTAX (-3)   /* not well-formed YAML */
 #define SCN_ERR_INVALID (-4)  /* well-formed, but a field is wrong */
@@ -175,13 +175,16 @@ typedef struct sim_scenario {
 
     /* lines of fields that later checks (driver, trajectory) report on */
     int line_start, line_gps_epoch, line_constellation, line_elev_mask, line_maneuvers;
+    int line_duration;          /* the duration_s value */
+    int line_rate_hz;           /* trajectory.rate_hz value (line 1 when defaulted) */
 } sim_scenario;
 
 /* Parse and check the scenario file at path into *out.
  * On error *out is not modified and err holds "FILE:LINE: field 'x.y': ..."
  * (NUL-terminated, truncated to errlen).
- * Returns SCN_OK, SCN_ERR_ARG (NULL path/out/err or errlen 0),
- * SCN_ERR_IO, SCN_ERR_SYNTAX or SCN_ERR_INVALID. */
+ * Returns SCN_OK, SCN_ERR_ARG (NULL path/out/err, errlen 0, or a path of
+ * SIM_PATH_MAX characters or more: refused, not truncated), SCN_ERR_IO,
+ * SCN_ERR_SYNTAX or SCN_ERR_INVALID. */
 int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen);
 
 /* Table 2-1 name of a state as the file spells it ("dlon", "XAy", "e_po"),

@@ -14,7 +14,12 @@ if(IGI_PYTHON)
     same_seed_identical different_seeds_differ overwrites_on_success plots_and_report
     malformed_unknown_key malformed_missing_field malformed_non_numeric
     malformed_negative_duration malformed_bank_90_deg malformed_altitude_below_1000ft
-    malformed_epoch_few_satellites malformed_jamming_outside_mission malformed_yaml_syntax)
+    malformed_epoch_few_satellites malformed_jamming_outside_mission malformed_yaml_syntax
+    malformed_constellation_planes malformed_constellation_sats_per_plane
+    malformed_constellation_period malformed_duration_shorter_than_step
+    malformed_rate_beyond_filter_step malformed_flight_beyond_filter_longitude
+    seed_is_decimal_only commit_failure_restores_outputs duplicate_output_paths
+    scenario_path_too_long)
   foreach(_c IN LISTS _cli_cases)
     add_test(NAME cli_${_c}
       COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
@@ -43,3 +48,8 @@ igi_add_unity_test(NAME test_cli_replay SOURCES test_cli_replay.c
   LIBS igi_firmware igi_stream_reader_file LABELS cli)
 target_compile_definitions(test_cli_replay PRIVATE CLI_REPLAY_DIR="${_replay_dir}")
 set_tests_properties(test_cli_replay PROPERTIES FIXTURES_REQUIRED cli_replay)
+
+# The all-or-nothing output set itself (host_sim/output.c): rollback of a failed
+# commit, duplicate outputs.  Scratch files under the build tree.
+igi_add_unity_test(NAME test_output SOURCES test_output.c LIBS igi_sim_core LABELS cli
+  COMPILE_DEFINITIONS OUTPUT_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/output_work")

@@ -53,6 +53,29 @@ MALFORMED = {
     "jamming_outside_mission": (r"^  - \{start_s: 40, end_s: 50\}$",
                                 "  - {start_s: 40, end_s: 90}", "jamming[0].end_s"),
     "yaml_syntax": (r"^  k2_per_s2: 3.0e-4$", "  k2_per_s2: [3.0e-4", None),
+    # The constellation fields, each refused at its own line (host_sim/constellation.h
+    # builds 3 planes x 8 satellites; a period below ~5,060 s is an orbit inside the earth).
+    "constellation_planes": (r"^    planes: 3$", "    planes: 4", "gps.constellation.planes"),
+    "constellation_sats_per_plane": (r"^    sats_per_plane: 8$", "    sats_per_plane: 6",
+                                     "gps.constellation.sats_per_plane"),
+    "constellation_period": (r"^    period_s: 43200\b.*$", "    period_s: 3000",
+                             "gps.constellation.period_s"),
+    # A mission shorter than one trajectory step: the message names duration_s at its own
+    # line (the jamming window, which would lie outside the mission, goes too).
+    "duration_shorter_than_step": (r"^duration_s: 60\b.*$", "duration_s: 0.05", "duration_s"),
+    # Flights the navigation filter would refuse at run time (igi/filter.h ranges), found
+    # before the run: an INS step longer than max_dt_s (1 s) ...
+    "rate_beyond_filter_step": (r"^  rate_hz: 10$", "  rate_hz: 0.5", "trajectory.rate_hz"),
+    # ... and a flight east from 359.95 deg that crosses the filter's |longitude| <= 360 deg
+    # (IGI_FILTER_MAX_ABS_ANGLE_RAD) ~16 s later, in the first maneuver (named at its line).
+    "flight_beyond_filter_longitude": (r"^  lon_deg: -71.0\b.*$", "  lon_deg: 359.95",
+                                       "maneuvers[0]"),
+}
+
+# Further edits of a variant (after the one whose line is checked, so that its line
+# number stands): delete the lines matching these patterns.
+EXTRA_DELETIONS = {
+    "duration_shorter_than_step": [r"^jamming:$", r"^  - \{start_s: 40, end_s: 50\}$"],
 }
 
 
@@ -105,6 +128,10 @@ def make_variant(work, case):
     new = lines[:i] + repl.split("\n") + lines[i + 1:]
     if repl == "":
         new = lines[:i] + lines[i + 1:]
+    for pat in EXTRA_DELETIONS.get(case, []):
+        gone = [k for k, l in enumerate(new) if re.match(pat, l)]
+        check(len(gone) == 1 and gone[0] > i, "extra deletion %r: lines %s" % (pat, gone))
+        del new[gone[0]]
     path = os.path.join(work, "bad_%s.yaml" % case)
     with open(path, "w") as fh:
         fh.write("\n".join(new))
@@ -117,6 +144,9 @@ def make_variant(work, case):
         line = None
     if case == "epoch_few_satellites":
         line = 1 + [k for k, l in enumerate(new) if l.startswith("  gps_epoch_s:")][0]
+    if case == "flight_beyond_filter_longitude":
+        # the maneuver being flown when the limit is crossed: the first one
+        line = 1 + [k for k, l in enumerate(new) if l.startswith("  - {type: straight")][0]
     return path, line, field
 
 
@@ -322,6 +352,122 @@ def case_designs_share_truth(exe, work):
               "run_%s.csv alone differs from --design all" % d)
 
 
+def no_leftovers(d):
+    """Temporaries (.NAME.tmp-PID) or commit backups (.NAME.bak-PID) left under d."""
+    left = []
+    for root, dirs, files in os.walk(d):
+        left += [os.path.join(root, f) for f in files + dirs if re.search(r"\.(tmp|bak)-\d+$", f)]
+    return left
+
+
+def case_seed_is_decimal_only(exe, work):
+    """--seed is a decimal unsigned 64-bit integer: 010 is ten (not octal 8); hex, signs,
+    blanks, trailing junk and values beyond 2^64 - 1 are usage errors, nothing written."""
+    out = fresh(work, "out")
+    run(exe, ["--scenario", BASE, "--out", out, "--design", "none", "--quiet", "--seed", "010"],
+        expect_rc=0)
+    check(load_summary(out)["seed"] == 10, "--seed 010 read as %r, expected 10 (decimal)"
+          % load_summary(out)["seed"])
+    out = fresh(work, "max")
+    run(exe, ["--scenario", BASE, "--out", out, "--design", "none", "--quiet",
+              "--seed=18446744073709551615"], expect_rc=0)
+    check(load_summary(out)["seed"] == 2 ** 64 - 1, "seed 2^64-1 read as %r"
+          % load_summary(out)["seed"])
+    out = fresh(work, "bad")
+    for bad in ["0x10", "12abc", "1e3", "-1", "-0", "+7", " 7", "7 ", "", "18446744073709551616",
+                "99999999999999999999"]:
+        p = run(exe, ["--scenario", BASE, "--out", out, "--quiet", "--seed=" + bad], expect_rc=2)
+        check("--seed needs a decimal" in p.stderr and "usage: igi-sim" in p.stderr,
+              "--seed=%r: no usage error:\n%s" % (bad, p.stderr))
+    check(snapshot(out) == {}, "files written to --out: %s" % list(snapshot(out)))
+
+
+def case_commit_failure_restores_outputs(exe, work):
+    """A commit that fails half way (summary.json is a non-empty directory, so its rename
+    fails after nav_none.csv and run_A.csv were renamed) puts every pre-existing output back,
+    removes the new ones and the directories the run created, and leaves no temporary or
+    backup: --out is exactly as it was."""
+    out = fresh(work, "out")
+    with open(os.path.join(out, "nav_none.csv"), "w") as fh:
+        fh.write("old nav\n")
+    with open(os.path.join(out, "keep.txt"), "w") as fh:
+        fh.write("keep\n")
+    os.makedirs(os.path.join(out, "summary.json"))
+    with open(os.path.join(out, "summary.json", "inside.txt"), "w") as fh:
+        fh.write("a directory in the way\n")
+    before = snapshot(out)
+    dump = os.path.join(out, "new_sub", "stream.txt")
+    p = run(exe, ["--scenario", BASE, "--out", out, "--design", "A", "--quiet",
+                  "--dump-inputs", dump], expect_rc=1)
+    check("summary.json" in p.stderr, "message does not name summary.json: " + p.stderr)
+    check(snapshot(out) == before, "--out changed by a failed commit: %s"
+          % sorted(set(snapshot(out)) ^ set(before)))
+    check(no_leftovers(out) == [], "left behind: %s" % no_leftovers(out))
+    # The same set of outputs commits when nothing is in the way.
+    shutil.rmtree(os.path.join(out, "summary.json"))
+    run(exe, ["--scenario", BASE, "--out", out, "--design", "A", "--quiet",
+              "--dump-inputs", dump], expect_rc=0)
+    check(sorted(os.listdir(out)) == ["keep.txt", "nav_none.csv", "new_sub", "run_A.csv",
+                                      "summary.json"], "files: %s" % sorted(os.listdir(out)))
+    with open(os.path.join(out, "nav_none.csv")) as fh:
+        check(fh.readline().startswith("# igi-sim"), "nav_none.csv not replaced")
+    check(no_leftovers(out) == [], "left behind: %s" % no_leftovers(out))
+
+
+def case_duplicate_output_paths(exe, work):
+    """Two outputs naming one file are a usage error (exit 2) found before the run: nothing
+    written, a missing --out not created.  Spellings of the same file collide too."""
+    out = fresh(work, "out")
+    with open(os.path.join(out, "nav_none.csv"), "w") as fh:
+        fh.write("old contents\n")
+    before = snapshot(out)
+    other = os.path.join(work, "elsewhere.txt")
+    cases = [["--dump-inputs", os.path.join(out, "summary.json")],
+             ["--dump-truth", out + "//nav_none.csv"],
+             ["--dump-inputs", os.path.join(out, ".", "run_B.csv")],
+             ["--dump-inputs", other, "--dump-truth", other]]
+    for extra in cases:
+        p = run(exe, ["--scenario", BASE, "--out", out, "--design", "all", "--quiet"] + extra,
+                expect_rc=2)
+        check("is the same file as" in p.stderr and "usage: igi-sim" in p.stderr,
+              "%s: no usage error naming the collision:\n%s" % (extra, p.stderr))
+        check(snapshot(out) == before, "%s: --out changed: %s" % (extra, sorted(snapshot(out))))
+        check(not os.path.exists(other), "%s: %s written" % (extra, other))
+        check(no_leftovers(out) == [] and no_leftovers(work) == [],
+              "left behind: %s" % (no_leftovers(out) + no_leftovers(work)))
+    missing = os.path.join(work, "never_created")
+    run(exe, ["--scenario", BASE, "--out", missing, "--quiet", "--dump-inputs",
+              os.path.join(missing, "summary.json")], expect_rc=2)
+    check(not os.path.exists(missing), "--out directory created by a refused run")
+
+
+def padded_path(path, length):
+    """The same file as path, spelled with exactly length characters: "./" components
+    before its name, and one doubled "/" ("a//b" is "a/b") for an odd difference."""
+    d, name = os.path.split(path)
+    extra = length - len(d) - 1 - len(name)
+    check(extra >= 0, "path %s longer than %d already" % (path, length))
+    pad = ("/" if extra % 2 == 1 else "") + "./" * (extra // 2)
+    p = d + "/" + pad + name
+    check(len(p) == length and os.path.samefile(p, path), "padding failed: %d" % len(p))
+    return p
+
+
+def case_scenario_path_too_long(exe, work):
+    """A scenario path of SIM_PATH_MAX (512) characters or more is refused (exit 2, a clear
+    message, nothing written) instead of silently truncated; 511 characters still work."""
+    out = fresh(work, "out")
+    long_path = padded_path(BASE, 512)
+    p = run(exe, ["--scenario", long_path, "--out", out, "--quiet"], expect_rc=2)
+    check("scenario file path too long (512 characters, at most 511)" in p.stderr,
+          "no 'too long' message:\n" + p.stderr)
+    check(snapshot(out) == {}, "files written to --out: %s" % list(snapshot(out)))
+    ok_path = padded_path(BASE, 511)
+    run(exe, ["--scenario", ok_path, "--out", out, "--design", "none", "--quiet"], expect_rc=0)
+    check(load_summary(out)["scenario"] == ok_path, "summary.json names the scenario %r"
+          % load_summary(out)["scenario"][:80])
+
+
 SKIP = 77  # CTest SKIP_RETURN_CODE: a tool's dependency is missing
 
 
@@ -365,6 +511,10 @@ CASES = {
     "same_seed_identical": case_same_seed_identical,
     "different_seeds_differ": case_different_seeds_differ,
     "overwrites_on_success": case_overwrites_on_success,
+    "seed_is_decimal_only": case_seed_is_decimal_only,
+    "commit_failure_restores_outputs": case_commit_failure_restores_outputs,
+    "duplicate_output_paths": case_duplicate_output_paths,
+    "scenario_path_too_long": case_scenario_path_too_long,
 }
 for _c in MALFORMED:
     CASES["malformed_" + _c] = malformed_case(_c)

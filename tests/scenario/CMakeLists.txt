@@ -1,6 +1,13 @@
 # tests/scenario -- the scenario file (host_sim/scenario.c) and its Python twin.
 igi_add_unity_test(NAME test_scenario SOURCES test_scenario.c LIBS igi_sim_core
-                   LABELS scenario)
+                   LABELS scenario
+                   COMPILE_DEFINITIONS SCN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/variants")
+
+# The driver's checks that need the flight path (host_sim/mission.c): flights the
+# navigation filter would refuse, a mission shorter than one step, duplicate outputs.
+igi_add_unity_test(NAME test_mission_checks SOURCES test_mission_checks.c LIBS igi_sim_core
+                   LABELS scenario
+                   COMPILE_DEFINITIONS MISSION_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/mission_work")
 
 # tools/scenario.py must read the same values and refuse the same files with
 # the same messages: scenario_dump prints what the C parser read, the Python

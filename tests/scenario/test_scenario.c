@@ -3,12 +3,20 @@
  * with the report's values in the report's units; every kind of malformed
  * file is refused with "FILE:LINE: field 'x.y': ..." and leaves the output
  * struct untouched; the Section 2.5 derivations and the table interpolation.
+ * Variants of the report's file with one line edited are written under
+ * SCN_WORK_DIR (the build tree) for the checks tools/scenario.py does not
+ * share yet (so they stay out of tests/scenario/data, which the Python twin
+ * must refuse alike).
  */
+#define _POSIX_C_SOURCE 200809L
+
 #include "unity.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
 
 #include "scenario.h"
 #include "sim_types.h"
@@ -29,15 +37,14 @@ void tearDown(void)
 {
 }
 
-/* Load file (under tests/scenario/data) expecting failure rc at line, naming
- * field, with fragment in the message; the output must be untouched. */
-static void expect_error(const char *file, int rc_expected, int line, const char *field,
-                         const char *fragment)
+/* Load path expecting failure rc at line, naming field, with fragment in
+ * the message; the output must be untouched. */
+static void expect_error_at(const char *path, int rc_expected, int line, const char *field,
+                            const char *fragment)
 {
-    char path[512], prefix[700], head[700];
+    char prefix[700], head[700];
     size_t lp;
     int rc;
-    (void)snprintf(path, sizeof path, "%s%s", DATA, file);
     memset(&sc_a, 0xA5, sizeof sc_a);
     memcpy(&sc_pattern, &sc_a, sizeof sc_a);
     rc = scenario_load(path, &sc_a, err, sizeof err);
@@ -49,6 +56,60 @@ static void expect_error(const char *file, int rc_expected, int line, const char
     TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err + lp, fragment), err);
     TEST_ASSERT_EQUAL_MEMORY_MESSAGE(&sc_pattern, &sc_a, sizeof sc_a,
                                      "output struct modified on error");
+}
+
+/* The same for a file under tests/scenario/data. */
+static void expect_error(const char *file, int rc_expected, int line, const char *field,
+                         const char *fragment)
+{
+    char path[512];
+    (void)snprintf(path, sizeof path, "%s%s", DATA, file);
+    expect_error_at(path, rc_expected, line, field, fragment);
+}
+
+#define VARIANT_MAX_BYTES 65536
+
+/* Write SCN_WORK_DIR/name: the report's scenario with its one line that
+ * starts with old_start replaced by new_line.  Returns that line (1-based). */
+static int write_variant(const char *name, const char *old_start, const char *new_line,
+                         char *path, size_t pathlen)
+{
+    static char text[VARIANT_MAX_BYTES];
+    FILE *fp;
+    size_t n;
+    char *p, *hit = NULL, *eol;
+    int line = 1, hit_line = 0;
+    fp = fopen(MISSION, "r");
+    TEST_ASSERT_NOT_NULL(fp);
+    n = fread(text, 1, sizeof text - 1, fp);
+    (void)fclose(fp);
+    TEST_ASSERT_TRUE_MESSAGE(n < sizeof text - 1, "f4_mission.yaml larger than the buffer");
+    text[n] = '\0';
+    for (p = text; *p != '\0'; ++line) {
+        eol = strchr(p, '\n');
+        if (strncmp(p, old_start, strlen(old_start)) == 0) {
+            TEST_ASSERT_NULL_MESSAGE(hit, "the edited line is not unique");
+            hit = p;
+            hit_line = line;
+        }
+        if (eol == NULL) {
+            break;
+        }
+        p = eol + 1;
+    }
+    TEST_ASSERT_NOT_NULL_MESSAGE(hit, old_start);
+    (void)mkdir(SCN_WORK_DIR, 0777);
+    TEST_ASSERT_TRUE(snprintf(path, pathlen, "%s/%s", SCN_WORK_DIR, name) < (int)pathlen);
+    fp = fopen(path, "w");
+    TEST_ASSERT_NOT_NULL_MESSAGE(fp, path);
+    eol = strchr(hit, '\n');
+    (void)fwrite(text, 1, (size_t)(hit - text), fp);
+    (void)fprintf(fp, "%s\n", new_line);
+    if (eol != NULL) {
+        (void)fputs(eol + 1, fp);
+    }
+    TEST_ASSERT_EQUAL_INT(0, fclose(fp));
+    return hit_line;
 }
 
 /* ---- Bad input: one test per kind of fault ------------------------------ */
@@ -554,6 +615,108 @@ static void test_full_file_reads_overrides_and_other_unit_spellings(void)
     TEST_ASSERT_EQUAL_UINT(3u, (unsigned)sc_a.sources[TS_EPO].table_len);
 }
 
+/* ---- The constellation, each field at its own line ---------------------- */
+
+static void test_constellation_other_than_3_planes_is_refused_at_its_line(void)
+{
+    char path[512];
+    int line = write_variant("planes_4.yaml", "    planes: 3", "    planes: 4", path,
+                             sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, line, "gps.constellation.planes",
+                    "constellation has 3 planes");
+}
+
+static void test_constellation_other_than_8_satellites_per_plane_is_refused(void)
+{
+    char path[512];
+    int line = write_variant("sats_6.yaml", "    sats_per_plane: 8", "    sats_per_plane: 6",
+                             path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, line, "gps.constellation.sats_per_plane",
+                    "8 satellites per plane");
+}
+
+static void test_constellation_period_of_an_orbit_inside_the_earth_is_refused(void)
+{
+    /* a = cbrt(GM (T/2pi)^2) equals the equatorial radius at T = 5069 s (WGS-84
+     * GM, a): 5000 s is inside the earth, 5100 s just outside */
+    char path[512];
+    int line = write_variant("period_5000.yaml", "    period_s:", "    period_s: 5000", path,
+                             sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, line, "gps.constellation.period_s",
+                    "lies inside the earth");
+    (void)write_variant("period_5100.yaml", "    period_s:", "    period_s: 5100", path,
+                        sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 5100.0, sc_a.constellation.period_s);
+}
+
+/* ---- Lines kept for the driver's checks --------------------------------- */
+
+/* Line (1-based) of the one line of the report's file starting with start. */
+static int line_of(const char *start)
+{
+    char buf[1024];
+    int line = 0, found = 0;
+    FILE *fp = fopen(MISSION, "r");
+    TEST_ASSERT_NOT_NULL(fp);
+    while (fgets(buf, sizeof buf, fp) != NULL) {
+        ++line;
+        if (strncmp(buf, start, strlen(start)) == 0) {
+            TEST_ASSERT_EQUAL_INT_MESSAGE(0, found, start);
+            found = line;
+        }
+    }
+    (void)fclose(fp);
+    TEST_ASSERT_TRUE_MESSAGE(found > 0, start);
+    return found;
+}
+
+static void test_duration_and_rate_lines_are_their_values_lines(void)
+{
+    load_ok(MISSION, &sc_a);
+    TEST_ASSERT_EQUAL_INT(line_of("duration_s:"), sc_a.line_duration);
+    TEST_ASSERT_EQUAL_INT(line_of("  rate_hz:"), sc_a.line_rate_hz);
+    TEST_ASSERT_TRUE(sc_a.line_duration != sc_a.line_start);
+}
+
+/* ---- A path longer than the struct keeps is refused, not truncated ------ */
+
+/* MISSION spelled with exactly len characters ("./" before the directory
+ * "tools", one doubled '/' for an odd difference): the same file. */
+static void padded_mission_path(char *buf, size_t buflen, size_t len)
+{
+    const char *rel = "tools/scenarios/f4_mission.yaml";
+    size_t base = strlen(IGI_SOURCE_DIR) + 1 + strlen(rel), extra, used, i;
+    TEST_ASSERT_TRUE(len >= base && len < buflen);
+    extra = len - base;
+    used = (size_t)snprintf(buf, buflen, "%s/", IGI_SOURCE_DIR);
+    if (extra % 2 == 1) {
+        buf[used++] = '/';
+    }
+    for (i = 0; i < extra / 2; ++i) {
+        buf[used++] = '.';
+        buf[used++] = '/';
+    }
+    (void)snprintf(buf + used, buflen - used, "%s", rel);
+    TEST_ASSERT_EQUAL_INT((int)len, (int)strlen(buf));
+}
+
+static void test_scenario_path_too_long_is_refused_not_truncated(void)
+{
+    static char path[2 * SIM_PATH_MAX];
+    padded_mission_path(path, sizeof path, SIM_PATH_MAX);
+    memset(&sc_a, 0x3C, sizeof sc_a);
+    memcpy(&sc_pattern, &sc_a, sizeof sc_a);
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_load(path, &sc_a, err, sizeof err));
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "path too long (512 characters, at most 511)"),
+                                 err);
+    TEST_ASSERT_EQUAL_MEMORY(&sc_pattern, &sc_a, sizeof sc_a);
+    /* one character less fits, and is kept whole */
+    padded_mission_path(path, sizeof path, SIM_PATH_MAX - 1);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_EQUAL_STRING(path, sc_a.path);
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -590,5 +753,10 @@ int main(void)
     RUN_TEST(test_table_value_interpolates_linearly_and_holds_outside);
     RUN_TEST(test_format_error_words_late_checks_like_the_parser);
     RUN_TEST(test_full_file_reads_overrides_and_other_unit_spellings);
+    RUN_TEST(test_constellation_other_than_3_planes_is_refused_at_its_line);
+    RUN_TEST(test_constellation_other_than_8_satellites_per_plane_is_refused);
+    RUN_TEST(test_constellation_period_of_an_orbit_inside_the_earth_is_refused);
+    RUN_TEST(test_duration_and_rate_lines_are_their_values_lines);
+    RUN_TEST(test_scenario_path_too_long_is_refused_not_truncated);
     return UNITY_END();
 }

@@ -612,11 +612,20 @@ static void test_default_mission_hits_the_key_points(void)
 
     TEST_ASSERT_DOUBLE_WITHIN(0.01, 23335.0, alt_at(0.0));
     TEST_ASSERT_DOUBLE_WITHIN(1.0, 23335.0, alt_at(300.0));      /* level cruise */
-    TEST_ASSERT_DOUBLE_WITHIN(300.0, 10000.0, alt_at(400.0));
-    TEST_ASSERT_DOUBLE_WITHIN(500.0, 19000.0, alt_at(685.0));    /* MODEL_NOTES: 18,500-19,500 */
+    /* Section 4.2: "The vehicle descends to 10,000 feet at 400 sec" (MODEL_NOTES 2
+     * [report]); a figure given to the thousand feet: +-500 ft, half its rounding step. */
+    TEST_ASSERT_DOUBLE_WITHIN(500.0, 10000.0, alt_at(400.0));
+    /* MODEL_NOTES 2 [inferred]: altitude at 685 s 18,500 to 19,500 ft. */
+    TEST_ASSERT_DOUBLE_WITHIN(500.0, 19000.0, alt_at(685.0));
+    /* Section V: the aircraft "dives 15,000 feet" (MODEL_NOTES 2 [report]), a figure
+     * given to the thousand feet: +-500 ft, half its rounding step (was +-1000, which
+     * with the two checks around it could not fail on its own). */
+    TEST_ASSERT_DOUBLE_WITHIN(500.0, 15000.0, alt_at(685.0) - bottom);
+    /* The bottom those two figures put at 19,000 - 15,000 = 4,000 ft, within the
+     * rounding of the 15,000 (+-500 ft); independent of the two checks above, which
+     * only imply +-1000 ft. */
     TEST_ASSERT_DOUBLE_WITHIN(500.0, 4000.0, bottom);
     TEST_ASSERT_DOUBLE_WITHIN(20.0, 755.0, samples[k_bottom].t_s);
-    TEST_ASSERT_DOUBLE_WITHIN(1000.0, 15000.0, alt_at(685.0) - bottom);
     /* at 1110 s the aircraft is (within 50 ft) at the mission's highest altitude */
     TEST_ASSERT_DOUBLE_WITHIN(50.0, top, alt_at(1110.0));
     TEST_ASSERT_TRUE(top > 23335.0);

@@ -35,6 +35,7 @@ import filter_ref as fr  # noqa: E402
 
 MU_FT3S2 = 3.986004418e14 * fr.FT_PER_M ** 3
 SIDEREAL_DAY_S = 86164.0905
+GOLDEN_REL = "tests/golden/filter_stream_synth.txt"   # the committed stream this script writes
 INS_DT = 0.1               # 10 Hz INS (issue 3 default)
 SUB = 2                    # integration sub-steps per INS step (Simpson on the halves)
 CYCLE_S = 5.0
@@ -332,8 +333,9 @@ def main(argv=None):
     lines = []
     truth_lines = []
     lines.append("# filter input stream (docs/filter_inputs.md), synthetic, written by")
-    lines.append("#   python3 tools/reference/make_stream.py --out <this file> --seed %d"
-                 % args.seed)
+    # The exact command that regenerates the committed file (run from the repository root).
+    lines.append("#   python3 tools/reference/make_stream.py --out %s --seed %d"
+                 % (GOLDEN_REL, args.seed))
     lines.append("# flight: 42.5 N 23335 ft 819 ft/s east; 45-deg-bank turn to south 40-80 s;")
     lines.append("# 5-deg descent 90-150 s; jamming (no pr/prr) after %.0f s; INS 10 Hz."
                  % JAM_START_S)
