@@ -33,6 +33,10 @@ FT_PER_NMI = 6076.115
 G_FPS2 = 32.174
 PI = 3.14159265358979323846
 DEG = PI / 180.0
+FT_PER_M = 1.0 / 0.3048
+WGS84_A_FT = 6378137.0 * FT_PER_M             # as host_sim/sim_types.h
+WGS84_GM_FT3S2 = 3.986004418e14 * FT_PER_M ** 3
+CONST_NPLANE, CONST_PER_PLANE = 3, 8          # host_sim/constellation.h builds this shape
 ARCSEC = DEG / 3600.0
 ARCMIN = DEG / 60.0
 UG_FPS2 = 1.0e-6 * G_FPS2
@@ -553,12 +557,25 @@ class _Parser:
         cv = _Map(self, cn, "gps.constellation", ckeys)
         cv.line = mv.key_line("constellation")
         c = {}
+        shape = {"planes": (CONST_NPLANE, "the simulator's constellation has %d planes "
+                                          "(host_sim/constellation.h), got %d"),
+                 "sats_per_plane": (CONST_PER_PLANE, "the simulator's constellation has %d "
+                                    "satellites per plane (host_sim/constellation.h), got %d")}
         for key in ("planes", "sats_per_plane"):
             if cv.find(key) is None:
                 self.fail(cv.line, "gps.constellation." + key, "required field missing")
             c[key] = self.integer(cv.find(key), "gps.constellation." + key, 1, 64)
+            want, msg = shape[key]
+            if c[key] != want:
+                self.fail(cv.value_line(key), "gps.constellation." + key, msg % (want, c[key]))
         c["inclination_rad"] = self.get_range(cv, "inclination_deg", True, 0.0, 0, 180.0, 0) * DEG
         c["period_s"] = self.get_range(cv, "period_s", True, 0.0, 1, INF, 0)
+        # Kepler's third law: a circular orbit of this period must clear the earth.
+        min_period_s = 2.0 * PI * math.sqrt(WGS84_A_FT ** 3 / WGS84_GM_FT3S2)
+        if not c["period_s"] > min_period_s:
+            self.fail(cv.value_line("period_s"), "gps.constellation.period_s",
+                      "an orbit of period %g s lies inside the earth (circular orbits need "
+                      "a period > %.0f s)" % (c["period_s"], min_period_s))
         c["plane_spacing_rad"] = self.get_num(cv, "plane_spacing_deg", True) * DEG
         c["phase_step_rad"] = self.get_num(cv, "phase_step_deg", True) * DEG
         c["raan0_rad"] = self.get_num(cv, "raan0_deg", True) * DEG
