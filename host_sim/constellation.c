@@ -29,6 +29,7 @@ void constellation_default_cfg(constellation_cfg *cfg)
 int constellation_init(constellation *c, const constellation_cfg *cfg)
 {
     double n;
+    int j;
     if (c == NULL || cfg == NULL || !finite_d(cfg->period_s) || cfg->period_s <= 0.0 ||
         !finite_d(cfg->epoch_s) || !finite_d(cfg->incl_rad) || !finite_d(cfg->raan0_rad) ||
         !finite_d(cfg->u0_rad) || !finite_d(cfg->plane_spacing_rad) ||
@@ -41,32 +42,29 @@ int constellation_init(constellation *c, const constellation_cfg *cfg)
     /* Kepler's third law for a circular orbit: a^3 n^2 = GM */
     c->radius_ft = cbrt(SIM_WGS84_GM_FT3S2 / (n * n));
     c->speed_fps = c->radius_ft * n;
+    c->cos_incl = cos(cfg->incl_rad);
+    c->sin_incl = sin(cfg->incl_rad);
+    for (j = 0; j < CONST_NPLANE; ++j) {
+        double raan = cfg->raan0_rad + cfg->plane_spacing_rad * (double)j;
+        c->cos_raan[j] = cos(raan);
+        c->sin_raan[j] = sin(raan);
+    }
     return 0;
 }
 
-int constellation_sat_ecef(const constellation *c, int id, double t_s,
-                           double pos_ft[3], double vel_fps[3])
+/* Satellite id at constellation time tc; ct, st = cos, sin of the earth
+ * rotation angle SIM_OMEGA_E tc.  vel_fps may be NULL. */
+static void sat_ecef(const constellation *c, int id, double tc, double ct, double st,
+                     double pos_ft[3], double vel_fps[3])
 {
-    int plane, slot;
-    double tc, u, raan, ci, si, cu, su, co, so, th, ct, st;
-    double r[3], v[3], a, an;
-    if (c == NULL || id < 0 || id >= CONST_NSAT || !finite_d(t_s)) {
-        return CONST_ERR_ARG;
-    }
-    plane = id / CONST_PER_PLANE;
-    slot = id % CONST_PER_PLANE;
-    tc = c->cfg.epoch_s + t_s;
-    u = c->cfg.u0_rad + (2.0 * SIM_PI / CONST_PER_PLANE) * (double)slot +
-        c->cfg.phase_step_rad * (double)plane + c->mean_motion_rps * tc;
-    raan = c->cfg.raan0_rad + c->cfg.plane_spacing_rad * (double)plane;
-    ci = cos(c->cfg.incl_rad);
-    si = sin(c->cfg.incl_rad);
-    cu = cos(u);
-    su = sin(u);
-    co = cos(raan);
-    so = sin(raan);
-    a = c->radius_ft;
-    an = a * c->mean_motion_rps;
+    int plane = id / CONST_PER_PLANE, slot = id % CONST_PER_PLANE;
+    double u = c->cfg.u0_rad + (2.0 * SIM_PI / CONST_PER_PLANE) * (double)slot +
+               c->cfg.phase_step_rad * (double)plane + c->mean_motion_rps * tc;
+    double ci = c->cos_incl, si = c->sin_incl;
+    double co = c->cos_raan[plane], so = c->sin_raan[plane];
+    double cu = cos(u), su = sin(u);
+    double a = c->radius_ft, an = a * c->mean_motion_rps;
+    double r[3], v[3], xe, ye;
     /* inertial position and velocity of a circular orbit */
     r[0] = a * (cu * co - su * ci * so);
     r[1] = a * (cu * so + su * ci * co);
@@ -75,39 +73,71 @@ int constellation_sat_ecef(const constellation *c, int id, double t_s,
     v[1] = an * (-su * so + cu * ci * co);
     v[2] = an * cu * si;
     /* ECEF = Rz(theta)^T ECI, theta = earth rotation angle since time 0 */
-    th = SIM_OMEGA_E * tc;
-    ct = cos(th);
-    st = sin(th);
-    {
-        double xe = ct * r[0] + st * r[1];
-        double ye = -st * r[0] + ct * r[1];
-        if (pos_ft != NULL) {
-            pos_ft[0] = xe;
-            pos_ft[1] = ye;
-            pos_ft[2] = r[2];
-        }
-        if (vel_fps != NULL) {
-            /* v_ecef = R^T v_eci - omega x r_ecef */
-            vel_fps[0] = ct * v[0] + st * v[1] + SIM_OMEGA_E * ye;
-            vel_fps[1] = -st * v[0] + ct * v[1] - SIM_OMEGA_E * xe;
-            vel_fps[2] = v[2];
-        }
+    xe = ct * r[0] + st * r[1];
+    ye = -st * r[0] + ct * r[1];
+    if (pos_ft != NULL) {
+        pos_ft[0] = xe;
+        pos_ft[1] = ye;
+        pos_ft[2] = r[2];
     }
+    if (vel_fps != NULL) {
+        /* v_ecef = R^T v_eci - omega x r_ecef */
+        vel_fps[0] = ct * v[0] + st * v[1] + SIM_OMEGA_E * ye;
+        vel_fps[1] = -st * v[0] + ct * v[1] - SIM_OMEGA_E * xe;
+        vel_fps[2] = v[2];
+    }
+}
+
+int constellation_sat_ecef(const constellation *c, int id, double t_s,
+                           double pos_ft[3], double vel_fps[3])
+{
+    double tc, th;
+    if (c == NULL || id < 0 || id >= CONST_NSAT || !finite_d(t_s)) {
+        return CONST_ERR_ARG;
+    }
+    tc = c->cfg.epoch_s + t_s;
+    th = SIM_OMEGA_E * tc;
+    sat_ecef(c, id, tc, cos(th), sin(th), pos_ft, vel_fps);
     return 0;
+}
+
+/* Positions (ft) of all the satellites at mission time t_s, the earth
+ * rotation evaluated once (the same values as constellation_sat_ecef). */
+static void all_sats_ecef(const constellation *c, double t_s, double pos_ft[CONST_NSAT][3])
+{
+    double tc = c->cfg.epoch_s + t_s;
+    double th = SIM_OMEGA_E * tc;
+    double ct = cos(th), st = sin(th);
+    int id;
+    for (id = 0; id < CONST_NSAT; ++id) {
+        sat_ecef(c, id, tc, ct, st, pos_ft[id], NULL);
+    }
+}
+
+/* Elevation of a satellite above the geodetic horizon of a user at ECEF
+ * user_ft, whose latitude and longitude have the sines and cosines t. */
+static double elevation(const geo_trig *t, const double user_ft[3], const double sat_ft[3],
+                        double enu[3])
+{
+    double d[3], hor;
+    d[0] = sat_ft[0] - user_ft[0];
+    d[1] = sat_ft[1] - user_ft[1];
+    d[2] = sat_ft[2] - user_ft[2];
+    geo_ecef_to_enu_trig(t, d, enu);
+    hor = sqrt(enu[0] * enu[0] + enu[1] * enu[1]);
+    return atan2(enu[2], hor);
 }
 
 void constellation_el_az(double lat_rad, double lon_rad, double h_ft,
                          const double sat_ft[3], double *el_rad, double *az_rad)
 {
-    double user[3], d[3], enu[3], hor;
-    geo_to_ecef(lat_rad, lon_rad, h_ft, user);
-    d[0] = sat_ft[0] - user[0];
-    d[1] = sat_ft[1] - user[1];
-    d[2] = sat_ft[2] - user[2];
-    geo_ecef_to_enu(lat_rad, lon_rad, d, enu);
-    hor = sqrt(enu[0] * enu[0] + enu[1] * enu[1]);
+    double user[3], enu[3], el;
+    geo_trig t;
+    geo_trig_of(lat_rad, lon_rad, &t);
+    geo_to_ecef_trig(&t, h_ft, user);
+    el = elevation(&t, user, sat_ft, enu);
     if (el_rad != NULL) {
-        *el_rad = atan2(enu[2], hor);
+        *el_rad = el;
     }
     if (az_rad != NULL) {
         double az = atan2(enu[0], enu[1]);
@@ -115,23 +145,40 @@ void constellation_el_az(double lat_rad, double lon_rad, double h_ft,
     }
 }
 
+/* The satellites above the mask at t_s seen from the user (whose ECEF
+ * position and trig values are given): ids in increasing order and their
+ * positions; returns their number. */
+static int visible_at(const constellation *c, double t_s, const geo_trig *t,
+                      const double user_ft[3], int ids[CONST_NSAT], double pos_ft[][3])
+{
+    double p[CONST_NSAT][3];
+    int id, q, n = 0;
+    all_sats_ecef(c, t_s, p);
+    for (id = 0; id < CONST_NSAT; ++id) {
+        double enu[3];
+        if (elevation(t, user_ft, p[id], enu) > c->cfg.mask_rad) {
+            ids[n] = id;
+            for (q = 0; q < 3; ++q) {
+                pos_ft[n][q] = p[id][q];
+            }
+            n++;
+        }
+    }
+    return n;
+}
+
 int constellation_visible(const constellation *c, double t_s, double lat_rad,
                           double lon_rad, double h_ft, int ids[CONST_NSAT])
 {
-    int id, n = 0;
+    double user[3], pos[CONST_NSAT][3];
+    geo_trig t;
     if (c == NULL || ids == NULL || !finite_d(t_s) || !finite_d(lat_rad) ||
         !finite_d(lon_rad) || !finite_d(h_ft)) {
         return CONST_ERR_ARG;
     }
-    for (id = 0; id < CONST_NSAT; ++id) {
-        double p[3], el;
-        (void)constellation_sat_ecef(c, id, t_s, p, NULL);
-        constellation_el_az(lat_rad, lon_rad, h_ft, p, &el, NULL);
-        if (el > c->cfg.mask_rad) {
-            ids[n++] = id;
-        }
-    }
-    return n;
+    geo_trig_of(lat_rad, lon_rad, &t);
+    geo_to_ecef_trig(&t, h_ft, user);
+    return visible_at(c, t_s, &t, user, ids, pos);
 }
 
 /* trace of the inverse of a symmetric 4x4 matrix by Gauss-Jordan with
@@ -185,32 +232,44 @@ static int trace_inv4(const double m_in[4][4], double *tr)
     return 0;
 }
 
-int constellation_gdop(const double user_ft[3], const double sat_ft[][3], int n,
-                       double *gdop)
+/* H row [-u^T 1] of a satellite seen from the user (u the unit line of
+ * sight); returns 0, or -1 when the satellite is at the user. */
+static int gdop_row(const double user_ft[3], const double sat_ft[3], double h[4])
 {
-    double hth[4][4] = {{0.0}};
-    double tr;
-    int k, i, j;
-    if (user_ft == NULL || sat_ft == NULL || gdop == NULL || n < 4) {
-        return CONST_ERR_ARG;
+    double d[3], rng;
+    d[0] = sat_ft[0] - user_ft[0];
+    d[1] = sat_ft[1] - user_ft[1];
+    d[2] = sat_ft[2] - user_ft[2];
+    rng = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(rng > 0.0)) {
+        return -1;
     }
-    for (k = 0; k < n; ++k) {
-        double d[3], rng, h[4];
-        d[0] = sat_ft[k][0] - user_ft[0];
-        d[1] = sat_ft[k][1] - user_ft[1];
-        d[2] = sat_ft[k][2] - user_ft[2];
-        rng = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        if (!(rng > 0.0)) {
-            return CONST_ERR_ARG;
+    h[0] = -d[0] / rng;
+    h[1] = -d[1] / rng;
+    h[2] = -d[2] / rng;
+    h[3] = 1.0;
+    return 0;
+}
+
+/* H^T H += h h^T, upper triangle (the lower one is its mirror). */
+static void hth_add(double hth[4][4], const double h[4])
+{
+    int i, j;
+    for (i = 0; i < 4; ++i) {
+        for (j = i; j < 4; ++j) {
+            hth[i][j] += h[i] * h[j];
         }
-        h[0] = -d[0] / rng;
-        h[1] = -d[1] / rng;
-        h[2] = -d[2] / rng;
-        h[3] = 1.0;
-        for (i = 0; i < 4; ++i) {
-            for (j = 0; j < 4; ++j) {
-                hth[i][j] += h[i] * h[j];
-            }
+    }
+}
+
+/* sqrt(trace((H^T H)^-1)) from the upper triangle; 0 or CONST_ERR_ARG. */
+static int gdop_finish(double hth[4][4], double *gdop)
+{
+    double tr;
+    int i, j;
+    for (i = 1; i < 4; ++i) {
+        for (j = 0; j < i; ++j) {
+            hth[i][j] = hth[j][i];
         }
     }
     if (trace_inv4((const double(*)[4])hth, &tr) != 0 || !(tr > 0.0)) {
@@ -220,42 +279,61 @@ int constellation_gdop(const double user_ft[3], const double sat_ft[][3], int n,
     return 0;
 }
 
+int constellation_gdop(const double user_ft[3], const double sat_ft[][3], int n,
+                       double *gdop)
+{
+    double hth[4][4] = {{0.0}};
+    int k;
+    if (user_ft == NULL || sat_ft == NULL || gdop == NULL || n < 4) {
+        return CONST_ERR_ARG;
+    }
+    for (k = 0; k < n; ++k) {
+        double h[4];
+        if (gdop_row(user_ft, sat_ft[k], h) != 0) {
+            return CONST_ERR_ARG;
+        }
+        hth_add(hth, h);
+    }
+    return gdop_finish(hth, gdop);
+}
+
 int constellation_select(const constellation *c, double t_s, double lat_rad,
                          double lon_rad, double h_ft, int ids_out[4], double *gdop)
 {
-    int vis[CONST_NSAT];
-    double pos[CONST_NSAT][3];
+    int vis[CONST_NSAT], ok[CONST_NSAT];
+    double pos[CONST_NSAT][3], h[CONST_NSAT][4];
     double user[3];
     double best = HUGE_VAL;
     int best_ids[4] = {-1, -1, -1, -1};
     int n, a, b, cc, d, k;
-    if (ids_out == NULL) {
+    geo_trig t;
+    if (c == NULL || ids_out == NULL || !finite_d(t_s) || !finite_d(lat_rad) ||
+        !finite_d(lon_rad) || !finite_d(h_ft)) {
         return CONST_ERR_ARG;
     }
-    n = constellation_visible(c, t_s, lat_rad, lon_rad, h_ft, vis);
-    if (n < 0) {
-        return n;
-    }
+    geo_trig_of(lat_rad, lon_rad, &t);
+    geo_to_ecef_trig(&t, h_ft, user);
+    n = visible_at(c, t_s, &t, user, vis, pos);
     if (n < 4) {
         return CONST_ERR_FEW;
     }
+    /* each satellite's row of H once, then every combination */
     for (k = 0; k < n; ++k) {
-        (void)constellation_sat_ecef(c, vis[k], t_s, pos[k], NULL);
+        ok[k] = gdop_row(user, pos[k], h[k]) == 0;
     }
-    geo_to_ecef(lat_rad, lon_rad, h_ft, user);
     for (a = 0; a < n - 3; ++a) {
         for (b = a + 1; b < n - 2; ++b) {
             for (cc = b + 1; cc < n - 1; ++cc) {
                 for (d = cc + 1; d < n; ++d) {
-                    double s4[4][3], g;
-                    int q;
-                    for (q = 0; q < 3; ++q) {
-                        s4[0][q] = pos[a][q];
-                        s4[1][q] = pos[b][q];
-                        s4[2][q] = pos[cc][q];
-                        s4[3][q] = pos[d][q];
+                    double hth[4][4] = {{0.0}}, g;
+                    if (!(ok[a] && ok[b] && ok[cc] && ok[d])) {
+                        continue;
                     }
-                    if (constellation_gdop(user, (const double(*)[3])s4, 4, &g) == 0 && g < best) {
+                    hth_add(hth, h[a]);
+                    hth_add(hth, h[b]);
+                    hth_add(hth, h[cc]);
+                    hth_add(hth, h[d]);
+                    if (gdop_finish(hth, &g) == 0 && g < best) {
                         best = g;
                         best_ids[0] = vis[a];
                         best_ids[1] = vis[b];

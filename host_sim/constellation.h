@@ -43,6 +43,9 @@ typedef struct constellation {
     double radius_ft;      /* orbit radius from GM and period */
     double mean_motion_rps;
     double speed_fps;      /* inertial orbital speed */
+    /* cos, sin of the inclination and of each plane's right ascension */
+    double cos_incl, sin_incl;
+    double cos_raan[CONST_NPLANE], sin_raan[CONST_NPLANE];
 } constellation;
 
 /* The report's constellation with epoch 0 (defaults listed in the struct). */

@@ -31,14 +31,28 @@ void geo_radii(double lat_rad, double *r_meridian_ft, double *r_prime_ft)
     }
 }
 
+void geo_trig_of(double lat_rad, double lon_rad, geo_trig *t)
+{
+    t->sl = sin(lat_rad);
+    t->cl = cos(lat_rad);
+    t->so = sin(lon_rad);
+    t->co = cos(lon_rad);
+}
+
+void geo_to_ecef_trig(const geo_trig *t, double h_ft, double ecef_ft[3])
+{
+    /* prime-vertical radius N (geo_radii) */
+    double n_ft = SIM_WGS84_A_FT / sqrt(1.0 - GEO_E2 * t->sl * t->sl);
+    ecef_ft[0] = (n_ft + h_ft) * t->cl * t->co;
+    ecef_ft[1] = (n_ft + h_ft) * t->cl * t->so;
+    ecef_ft[2] = (n_ft * (1.0 - GEO_E2) + h_ft) * t->sl;
+}
+
 void geo_to_ecef(double lat_rad, double lon_rad, double h_ft, double ecef_ft[3])
 {
-    double n_ft;
-    double cl = cos(lat_rad), sl = sin(lat_rad);
-    geo_radii(lat_rad, NULL, &n_ft);
-    ecef_ft[0] = (n_ft + h_ft) * cl * cos(lon_rad);
-    ecef_ft[1] = (n_ft + h_ft) * cl * sin(lon_rad);
-    ecef_ft[2] = (n_ft * (1.0 - GEO_E2) + h_ft) * sl;
+    geo_trig t;
+    geo_trig_of(lat_rad, lon_rad, &t);
+    geo_to_ecef_trig(&t, h_ft, ecef_ft);
 }
 
 void geo_from_ecef(const double ecef_ft[3], double *lat_rad, double *lon_rad, double *h_ft)
@@ -82,24 +96,36 @@ void geo_from_ecef(const double ecef_ft[3], double *lat_rad, double *lon_rad, do
     }
 }
 
-void geo_enu_to_ecef(double lat_rad, double lon_rad, const double enu[3], double ecef[3])
+void geo_enu_to_ecef_trig(const geo_trig *t, const double enu[3], double ecef[3])
 {
-    double sl = sin(lat_rad), cl = cos(lat_rad);
-    double so = sin(lon_rad), co = cos(lon_rad);
+    double sl = t->sl, cl = t->cl, so = t->so, co = t->co;
     double e = enu[0], n = enu[1], u = enu[2];
     ecef[0] = -so * e - sl * co * n + cl * co * u;
     ecef[1] = co * e - sl * so * n + cl * so * u;
     ecef[2] = cl * n + sl * u;
 }
 
-void geo_ecef_to_enu(double lat_rad, double lon_rad, const double ecef[3], double enu[3])
+void geo_enu_to_ecef(double lat_rad, double lon_rad, const double enu[3], double ecef[3])
 {
-    double sl = sin(lat_rad), cl = cos(lat_rad);
-    double so = sin(lon_rad), co = cos(lon_rad);
+    geo_trig t;
+    geo_trig_of(lat_rad, lon_rad, &t);
+    geo_enu_to_ecef_trig(&t, enu, ecef);
+}
+
+void geo_ecef_to_enu_trig(const geo_trig *t, const double ecef[3], double enu[3])
+{
+    double sl = t->sl, cl = t->cl, so = t->so, co = t->co;
     double x = ecef[0], y = ecef[1], z = ecef[2];
     enu[0] = -so * x + co * y;
     enu[1] = -sl * co * x - sl * so * y + cl * z;
     enu[2] = cl * co * x + cl * so * y + sl * z;
+}
+
+void geo_ecef_to_enu(double lat_rad, double lon_rad, const double ecef[3], double enu[3])
+{
+    geo_trig t;
+    geo_trig_of(lat_rad, lon_rad, &t);
+    geo_ecef_to_enu_trig(&t, ecef, enu);
 }
 
 double geo_gravity_fps2(double lat_rad, double h_ft)

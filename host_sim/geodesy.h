@@ -21,4 +21,17 @@ void geo_ecef_to_enu(double lat_rad, double lon_rad, const double ecef[3], doubl
 /* Normal gravity magnitude at (lat, h), ft/s^2 (Somigliana + free-air). */
 double geo_gravity_fps2(double lat_rad, double h_ft);
 
+/* The sines and cosines of a geodetic latitude and longitude, computed
+ * once for several of the conversions below (the _trig variants give the
+ * same results, bit for bit, as the functions taking the angles). */
+typedef struct geo_trig {
+    double sl, cl;      /* sin, cos of the latitude */
+    double so, co;      /* sin, cos of the longitude */
+} geo_trig;
+
+void geo_trig_of(double lat_rad, double lon_rad, geo_trig *t);
+void geo_to_ecef_trig(const geo_trig *t, double h_ft, double ecef_ft[3]);
+void geo_enu_to_ecef_trig(const geo_trig *t, const double enu[3], double ecef[3]);
+void geo_ecef_to_enu_trig(const geo_trig *t, const double ecef[3], double enu[3]);
+
 #endif /* IGI_GEODESY_H */

@@ -50,6 +50,7 @@ int meas_generate(const constellation *c, const meas_cfg *cfg, const sim_traj_sa
 {
     double r_true[3], r_ins[3], v_true[3], v_ins[3], venu_ins[3];
     double lat_i, lon_i, h_i, clk_phase, clk_freq;
+    geo_trig trig;
     int k, i;
     size_t n = 0;
     if (c == NULL || cfg == NULL || s == NULL || x == NULL || n_out == NULL ||
@@ -81,17 +82,20 @@ int meas_generate(const constellation *c, const meas_cfg *cfg, const sim_traj_sa
             return MEAS_ERR_ARG;
         }
     }
-    /* true and INS-indicated user position and ECEF velocity */
-    geo_to_ecef(s->lat_rad, s->lon_rad, s->alt_ft, r_true);
-    geo_enu_to_ecef(s->lat_rad, s->lon_rad, s->v_enu_fps, v_true);
+    /* true and INS-indicated user position and ECEF velocity (the trig of
+     * each latitude and longitude once) */
+    geo_trig_of(s->lat_rad, s->lon_rad, &trig);
+    geo_to_ecef_trig(&trig, s->alt_ft, r_true);
+    geo_enu_to_ecef_trig(&trig, s->v_enu_fps, v_true);
     lat_i = s->lat_rad + x[TS_DLAT];
     lon_i = s->lon_rad + x[TS_DLON];
     h_i = s->alt_ft + x[TS_DH];
-    geo_to_ecef(lat_i, lon_i, h_i, r_ins);
+    geo_trig_of(lat_i, lon_i, &trig);
+    geo_to_ecef_trig(&trig, h_i, r_ins);
     venu_ins[0] = s->v_enu_fps[0] + x[TS_DVE];
     venu_ins[1] = s->v_enu_fps[1] + x[TS_DVN];
     venu_ins[2] = s->v_enu_fps[2] + x[TS_DVZ];
-    geo_enu_to_ecef(lat_i, lon_i, venu_ins, v_ins);
+    geo_enu_to_ecef_trig(&trig, venu_ins, v_ins);
     clk_phase = x[TS_TU];
     clk_freq = x[TS_BU] + x[TS_TRU];
 

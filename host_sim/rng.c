@@ -77,36 +77,72 @@ static void zig_build(void)
     zig_ready = 1;
 }
 
+/* The ziggurat's draw from the 64 bits b: layer i from the low 7 bits, u
+ * uniform in (-1, 1) from the upper 53.  The common case (inside the
+ * layer's rectangle: 97.2 %, the mean of zig_ratio) returns 1 with *x set. */
+static int zig_rect(uint64_t b, unsigned int *i, double *u, double *x)
+{
+    *i = (unsigned int)(b & (ZIG_N - 1));
+    *u = 2.0 * ((double)(b >> 11) * (1.0 / 9007199254740992.0)) - 1.0;
+    if (fabs(*u) < zig_ratio[*i]) {
+        *x = *u * zig_x[*i];
+        return 1;
+    }
+    return 0;
+}
+
+/* The rare cases, layer i and u of a draw outside its rectangle: the tail
+ * (layer 0) or the wedge test, drawing further uniforms from r.  Returns 1
+ * with *x set when the draw is accepted, 0 when it is rejected. */
+static int zig_edge(sim_rng *r, unsigned int i, double u, double *x)
+{
+    if (i == 0) {
+        /* tail beyond R (Marsaglia 1964) */
+        double xt, yt;
+        do {
+            xt = log(1.0 - rng_uniform(r)) / ZIG_R;   /* log of (0,1] */
+            yt = log(1.0 - rng_uniform(r));
+        } while (-2.0 * yt < xt * xt);
+        *x = (u < 0.0) ? xt - ZIG_R : ZIG_R - xt;
+        return 1;
+    }
+    *x = u * zig_x[i];
+    {
+        double f0 = exp(-0.5 * (zig_x[i] * zig_x[i] - *x * *x));
+        double f1 = exp(-0.5 * (zig_x[i + 1] * zig_x[i + 1] - *x * *x));
+        return f1 + rng_uniform(r) * (f0 - f1) < 1.0;
+    }
+}
+
 double rng_gauss(sim_rng *r)
 {
+    double x;
+    rng_gauss_fill(r, &x, 1);
+    return x;
+}
+
+/* The fast path works on a local copy of the state (kept in registers);
+ * the rare edge cases get the state back for their extra uniforms. */
+void rng_gauss_fill(sim_rng *r, double *out, size_t n)
+{
+    sim_rng st = *r;
+    size_t k;
     if (!zig_ready) {
         zig_build();
     }
-    for (;;) {
-        uint64_t b = rng_next_u64(r);
-        unsigned int i = (unsigned int)(b & (ZIG_N - 1));
-        /* uniform in (-1, 1) from the upper 53 bits */
-        double u = 2.0 * ((double)(b >> 11) * (1.0 / 9007199254740992.0)) - 1.0;
-        double x;
-        if (fabs(u) < zig_ratio[i]) {
-            return u * zig_x[i];            /* inside the rectangle: ~99 % */
-        }
-        if (i == 0) {
-            /* tail beyond R (Marsaglia 1964) */
-            double xt, yt;
-            do {
-                xt = log(1.0 - rng_uniform(r)) / ZIG_R;   /* log of (0,1] */
-                yt = log(1.0 - rng_uniform(r));
-            } while (-2.0 * yt < xt * xt);
-            return (u < 0.0) ? xt - ZIG_R : ZIG_R - xt;
-        }
-        x = u * zig_x[i];
-        {
-            double f0 = exp(-0.5 * (zig_x[i] * zig_x[i] - x * x));
-            double f1 = exp(-0.5 * (zig_x[i + 1] * zig_x[i + 1] - x * x));
-            if (f1 + rng_uniform(r) * (f0 - f1) < 1.0) {
-                return x;
+    for (k = 0; k < n; ++k) {
+        for (;;) {
+            unsigned int i;
+            double u, x;
+            if (zig_rect(rng_next_u64(&st), &i, &u, &x)) {
+                out[k] = x;
+                break;
+            }
+            if (zig_edge(&st, i, u, &x)) {
+                out[k] = x;
+                break;
             }
         }
     }
+    *r = st;
 }

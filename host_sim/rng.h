@@ -10,6 +10,7 @@
 #ifndef IGI_SIM_RNG_H
 #define IGI_SIM_RNG_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 typedef struct sim_rng {
@@ -27,5 +28,10 @@ double rng_uniform(sim_rng *r);
 
 /* Standard normal deviate N(0, 1). */
 double rng_gauss(sim_rng *r);
+
+/* n standard normal deviates into out[0..n-1]: the same values, in the
+ * same order, as n successive rng_gauss calls (one call per step of the
+ * truth model instead of one per source). */
+void rng_gauss_fill(sim_rng *r, double *out, size_t n);
 
 #endif /* IGI_SIM_RNG_H */

@@ -29,20 +29,27 @@ static int is_nav_state(int i)
 static const int nav_idx[NAV_N] = {TS_DLON, TS_DLAT, TS_DH, TS_DVE, TS_DVN, TS_DVZ,
                                 TS_EPS_E, TS_EPS_N, TS_EPS_Z, TS_DAHAT};
 
+/* x - x is 0 for a finite x and NaN otherwise, so one sum tests all the
+ * fields a step reads at once. */
 static int sample_finite(const sim_traj_sample *s)
 {
-    return finite_d(s->t_s) && finite_d(s->lat_rad) && finite_d(s->lon_rad) &&
-           finite_d(s->alt_ft) && finite_d(s->v_enu_fps[0]) && finite_d(s->v_enu_fps[1]) &&
-           finite_d(s->v_enu_fps[2]) && finite_d(s->speed_fps) &&
-           finite_d(s->fsp_enu_fps2[0]) && finite_d(s->fsp_enu_fps2[1]) &&
-           finite_d(s->fsp_enu_fps2[2]) && finite_d(s->wander_rad) &&
-           fabs(s->lat_rad) < 0.5 * SIM_PI - 1.0e-6 && s->speed_fps >= 0.0;
+    const double z = (s->t_s - s->t_s) + (s->lat_rad - s->lat_rad) +
+                     (s->lon_rad - s->lon_rad) + (s->alt_ft - s->alt_ft) +
+                     (s->v_enu_fps[0] - s->v_enu_fps[0]) + (s->v_enu_fps[1] - s->v_enu_fps[1]) +
+                     (s->v_enu_fps[2] - s->v_enu_fps[2]) + (s->speed_fps - s->speed_fps) +
+                     (s->fsp_enu_fps2[0] - s->fsp_enu_fps2[0]) +
+                     (s->fsp_enu_fps2[1] - s->fsp_enu_fps2[1]) +
+                     (s->fsp_enu_fps2[2] - s->fsp_enu_fps2[2]) +
+                     (s->wander_rad - s->wander_rad);
+    return z == 0.0 && fabs(s->lat_rad) < 0.5 * SIM_PI - 1.0e-6 && s->speed_fps >= 0.0;
 }
 
 /* ---- the navigation rows of F ----------------------------------------- *
- * coef_fill() evaluates, for one sample, every nonzero of the navigation
- * rows in a fixed order; the (row, col) pattern is emitted alongside.
- * Entries with a navigation column come first.  Table 2-3 notation. */
+ * Two lists, (row, column, value), give every nonzero of the navigation
+ * rows in a fixed order: NN_LIST the navigation columns, SRC_LIST the
+ * source columns.  coef_fill() evaluates the values for one sample, the
+ * pattern arrays and the unrolled products follow from the same lists.
+ * Table 2-3 notation. */
 
 /* The navigation-column entries of F (row, column, value), in the order
  * coef_fill stores them: Table 2-2a as MODEL_NOTES 1.1 reads it (row 1,
@@ -94,107 +101,112 @@ static int sample_finite(const sim_traj_sample *s)
     X(TS_EPS_Z, TS_EPS_N, -w_e) \
     X(TS_DAHAT, TS_DH, k3)                      /* Eq. 2-4 */
 
-/* The (row, column) pattern of the source-column entries, in the order
- * coef_fill stores them (checked against it by truth_init), for the
- * unrolled product in source_forcing. */
-#define SRC_PATTERN(X) \
-    X(TS_DH, TS_EHSF) \
-    X(TS_DH, TS_EPO) \
-    X(TS_DH, TS_CSP) \
-    X(TS_DH, TS_TAUB) \
-    X(TS_DVZ, TS_EHSF) \
-    X(TS_DVZ, TS_EPO) \
-    X(TS_DVZ, TS_CSP) \
-    X(TS_DVZ, TS_TAUB) \
-    X(TS_DVZ, TS_ABZ) \
-    X(TS_DVZ, TS_ASFZ) \
-    X(TS_DVZ, TS_ZAX) \
-    X(TS_DVZ, TS_ZAY) \
-    X(TS_DVZ, TS_DGZ) \
-    X(TS_DAHAT, TS_EHSF) \
-    X(TS_DAHAT, TS_EPO) \
-    X(TS_DAHAT, TS_CSP) \
-    X(TS_DAHAT, TS_TAUB) \
-    X(TS_DVE, TS_ABX) \
-    X(TS_DVE, TS_ABY) \
-    X(TS_DVE, TS_ASFX) \
-    X(TS_DVE, TS_ASFY) \
-    X(TS_DVE, TS_XAY) \
-    X(TS_DVE, TS_YAX) \
-    X(TS_DVE, TS_XAZ) \
-    X(TS_DVE, TS_YAZ) \
-    X(TS_DVE, TS_DGE) \
-    X(TS_DVN, TS_ABX) \
-    X(TS_DVN, TS_ABY) \
-    X(TS_DVN, TS_ASFX) \
-    X(TS_DVN, TS_ASFY) \
-    X(TS_DVN, TS_XAY) \
-    X(TS_DVN, TS_YAX) \
-    X(TS_DVN, TS_XAZ) \
-    X(TS_DVN, TS_YAZ) \
-    X(TS_DVN, TS_DGN) \
-    X(TS_EPS_E, TS_DXF) \
-    X(TS_EPS_E, TS_DYF) \
-    X(TS_EPS_E, TS_DXX) \
-    X(TS_EPS_E, TS_DYX) \
-    X(TS_EPS_E, TS_DXY) \
-    X(TS_EPS_E, TS_DYY) \
-    X(TS_EPS_E, TS_DXXY) \
-    X(TS_EPS_E, TS_DYXY) \
-    X(TS_EPS_E, TS_GSFX) \
-    X(TS_EPS_E, TS_GSFY) \
-    X(TS_EPS_E, TS_XGY) \
-    X(TS_EPS_E, TS_YGX) \
-    X(TS_EPS_E, TS_XGZ) \
-    X(TS_EPS_E, TS_YGZ) \
-    X(TS_EPS_N, TS_DXF) \
-    X(TS_EPS_N, TS_DYF) \
-    X(TS_EPS_N, TS_DXX) \
-    X(TS_EPS_N, TS_DYX) \
-    X(TS_EPS_N, TS_DXY) \
-    X(TS_EPS_N, TS_DYY) \
-    X(TS_EPS_N, TS_DXXY) \
-    X(TS_EPS_N, TS_DYXY) \
-    X(TS_EPS_N, TS_GSFX) \
-    X(TS_EPS_N, TS_GSFY) \
-    X(TS_EPS_N, TS_XGY) \
-    X(TS_EPS_N, TS_YGX) \
-    X(TS_EPS_N, TS_XGZ) \
-    X(TS_EPS_N, TS_YGZ) \
-    X(TS_EPS_Z, TS_DZF) \
-    X(TS_EPS_Z, TS_DZY) \
-    X(TS_EPS_Z, TS_DZZ) \
-    X(TS_EPS_Z, TS_DZYZ) \
-    X(TS_EPS_Z, TS_GSFZ) \
-    X(TS_EPS_Z, TS_ZGX) \
-    X(TS_EPS_Z, TS_ZGY)
+/* The source-column entries of F (row, column, value), in the order
+ * coef_fill stores them, each row's entries contiguous.  Values use
+ * coef_fill's locals: ca, sa = cos, sin of the wander angle; fx, fy, fz
+ * and wx, wy the platform-axis specific force and rate.
+ *  - baro loop: dhb = e_po + h e_hsf + c_sp v^2 - tau_b vz (Eq. 2-6) fed
+ *    through +k1, +k2, -k3 (Eqs. 2-2..2-4, MN 1.2);
+ *  - vertical accelerometer and gravity anomaly (row 6, Eq. 2-5);
+ *  - horizontal accelerometers, platform-axis errors (Eq. 2-5, Table
+ *    2-2d) dfx = ABx + ASFx fx - XAy fz + XAz fy, dfy = ABy + ASFy fy +
+ *    YAx fz - YAz fx, rotated: df_e = c dfx - s dfy, df_n = s dfx + c dfy;
+ *  - level gyros (Table 2-2c, MN 1.3): dx = DXf + DXx fx + DXy fy + DXxy
+ *    fx fy + GSFx wx + XGy Omega_z - XGz wy, dy = DYf + DYx fx + DYy fy +
+ *    DYxy fx fy + GSFy wy - YGx Omega_z + YGz wx, rotated: eps_e' += c dx -
+ *    s dy, eps_n' += s dx + c dy;
+ *  - azimuth gyro. */
+#define SRC_LIST(X) \
+    X(TS_DH, TS_EHSF, k1 * h) \
+    X(TS_DH, TS_EPO, k1) \
+    X(TS_DH, TS_CSP, k1 * v2) \
+    X(TS_DH, TS_TAUB, -k1 * vz) \
+    X(TS_DVZ, TS_EHSF, k2 * h) \
+    X(TS_DVZ, TS_EPO, k2) \
+    X(TS_DVZ, TS_CSP, k2 * v2) \
+    X(TS_DVZ, TS_TAUB, -k2 * vz) \
+    X(TS_DVZ, TS_ABZ, 1.0) \
+    X(TS_DVZ, TS_ASFZ, fz) \
+    X(TS_DVZ, TS_ZAX, -fy) \
+    X(TS_DVZ, TS_ZAY, fx) \
+    X(TS_DVZ, TS_DGZ, 1.0) \
+    X(TS_DAHAT, TS_EHSF, -k3 * h) \
+    X(TS_DAHAT, TS_EPO, -k3) \
+    X(TS_DAHAT, TS_CSP, -k3 * v2) \
+    X(TS_DAHAT, TS_TAUB, k3 * vz) \
+    X(TS_DVE, TS_ABX, ca) \
+    X(TS_DVE, TS_ABY, -sa) \
+    X(TS_DVE, TS_ASFX, ca * fx) \
+    X(TS_DVE, TS_ASFY, -sa * fy) \
+    X(TS_DVE, TS_XAY, ca * -fz) \
+    X(TS_DVE, TS_YAX, -sa * fz) \
+    X(TS_DVE, TS_XAZ, ca * fy) \
+    X(TS_DVE, TS_YAZ, -sa * -fx) \
+    X(TS_DVE, TS_DGE, 1.0) \
+    X(TS_DVN, TS_ABX, sa) \
+    X(TS_DVN, TS_ABY, ca) \
+    X(TS_DVN, TS_ASFX, sa * fx) \
+    X(TS_DVN, TS_ASFY, ca * fy) \
+    X(TS_DVN, TS_XAY, sa * -fz) \
+    X(TS_DVN, TS_YAX, ca * fz) \
+    X(TS_DVN, TS_XAZ, sa * fy) \
+    X(TS_DVN, TS_YAZ, ca * -fx) \
+    X(TS_DVN, TS_DGN, 1.0) \
+    X(TS_EPS_E, TS_DXF, ca) \
+    X(TS_EPS_E, TS_DYF, -sa) \
+    X(TS_EPS_E, TS_DXX, ca * fx) \
+    X(TS_EPS_E, TS_DYX, -sa * fx) \
+    X(TS_EPS_E, TS_DXY, ca * fy) \
+    X(TS_EPS_E, TS_DYY, -sa * fy) \
+    X(TS_EPS_E, TS_DXXY, ca * fxy) \
+    X(TS_EPS_E, TS_DYXY, -sa * fxy) \
+    X(TS_EPS_E, TS_GSFX, ca * wx) \
+    X(TS_EPS_E, TS_GSFY, -sa * wy) \
+    X(TS_EPS_E, TS_XGY, ca * Om_z) \
+    X(TS_EPS_E, TS_YGX, -sa * -Om_z) \
+    X(TS_EPS_E, TS_XGZ, ca * -wy) \
+    X(TS_EPS_E, TS_YGZ, -sa * wx) \
+    X(TS_EPS_N, TS_DXF, sa) \
+    X(TS_EPS_N, TS_DYF, ca) \
+    X(TS_EPS_N, TS_DXX, sa * fx) \
+    X(TS_EPS_N, TS_DYX, ca * fx) \
+    X(TS_EPS_N, TS_DXY, sa * fy) \
+    X(TS_EPS_N, TS_DYY, ca * fy) \
+    X(TS_EPS_N, TS_DXXY, sa * fxy) \
+    X(TS_EPS_N, TS_DYXY, ca * fxy) \
+    X(TS_EPS_N, TS_GSFX, sa * wx) \
+    X(TS_EPS_N, TS_GSFY, ca * wy) \
+    X(TS_EPS_N, TS_XGY, sa * Om_z) \
+    X(TS_EPS_N, TS_YGX, ca * -Om_z) \
+    X(TS_EPS_N, TS_XGZ, sa * -wy) \
+    X(TS_EPS_N, TS_YGZ, ca * wx) \
+    X(TS_EPS_Z, TS_DZF, 1.0) \
+    X(TS_EPS_Z, TS_DZY, fy) \
+    X(TS_EPS_Z, TS_DZZ, fz) \
+    X(TS_EPS_Z, TS_DZYZ, fy * fz) \
+    X(TS_EPS_Z, TS_GSFZ, Om_z) \
+    X(TS_EPS_Z, TS_ZGX, wy) \
+    X(TS_EPS_Z, TS_ZGY, -wx)
 
-typedef struct coef_sink {
-    double *v;
-    unsigned char *r, *c;
-    int n;
-} coef_sink;
+/* The pattern (row, column) of all entries, navigation columns first, and
+ * the entry counts the header promises (checked at compile time). */
+#define PAT_ROW(r, c, val) (unsigned char)(r),
+#define PAT_COL(r, c, val) (unsigned char)(c),
+#define PAT_ONE(r, c, val) +1
+static const unsigned char pat_row[] = {NN_LIST(PAT_ROW) SRC_LIST(PAT_ROW)};
+static const unsigned char pat_col[] = {NN_LIST(PAT_COL) SRC_LIST(PAT_COL)};
+enum { N_NN_ENTRIES = 0 NN_LIST(PAT_ONE), N_SRC_ENTRIES = 0 SRC_LIST(PAT_ONE) };
+typedef char pattern_size_check[(N_NN_ENTRIES == TRUTH_NNZ_NN &&
+                                 N_NN_ENTRIES + N_SRC_ENTRIES == TRUTH_NNZ_NAV &&
+                                 sizeof(pat_row) == TRUTH_NNZ_NAV) ? 1 : -1];
+#undef PAT_ROW
+#undef PAT_COL
+#undef PAT_ONE
 
-static void put(coef_sink *k, int row, int col, double val)
+/* Every navigation-row nonzero of F at sample s, in pattern order (once
+ * per sample: truth_step keeps the last sample's values). */
+static void coef_fill(const truth_params *p, const sim_traj_sample *s, double v[TRUTH_NNZ_NAV])
 {
-    if (k->n >= TRUTH_NNZ_NAV) {
-        k->n++;                      /* counted; truth_init rejects the mismatch */
-        return;
-    }
-    if (k->r != NULL) {
-        k->r[k->n] = (unsigned char)row;
-        k->c[k->n] = (unsigned char)col;
-    }
-    k->v[k->n] = val;
-    k->n++;
-}
-
-/* Returns the number of navigation-column entries; *n_total the total. */
-static int coef_fill(const truth_params *p, const sim_traj_sample *s, double *v,
-                     unsigned char *pr, unsigned char *pc, int *n_total)
-{
-    coef_sink k;
-    int n_nn;
     const double R = p->r_ft;
     const double W = p->omega_rps;
     const double sl = sin(s->lat_rad), cl = cos(s->lat_rad);
@@ -222,83 +234,13 @@ static int coef_fill(const truth_params *p, const sim_traj_sample *s, double *v,
     /* platform axes (wander angle alpha, x from east ccw) */
     const double fx = ca * fe + sa * fn, fy = -sa * fe + ca * fn;
     const double wx = ca * w_e + sa * w_n, wy = -sa * w_e + ca * w_n;
+    const double fxy = fx * fy;
     const double v2 = spd * spd;
-    /* gyro drift coefficients, platform axes (Table 2-2c, MN 1.3) */
-    static const int gx_col[7] = {TS_DXF, TS_DXX, TS_DXY, TS_DXXY, TS_GSFX, TS_XGY, TS_XGZ};
-    static const int gy_col[7] = {TS_DYF, TS_DYX, TS_DYY, TS_DYXY, TS_GSFY, TS_YGX, TS_YGZ};
-    const double gx_val[7] = {1.0, fx, fy, fx * fy, wx, Om_z, -wy};
-    const double gy_val[7] = {1.0, fx, fy, fx * fy, wy, -Om_z, wx};
-    /* accelerometer error coefficients, platform axes (Eq. 2-5, Table 2-2d) */
-    static const int ax_col[4] = {TS_ABX, TS_ASFX, TS_XAY, TS_XAZ};
-    static const int ay_col[4] = {TS_ABY, TS_ASFY, TS_YAX, TS_YAZ};
-    const double ax_val[4] = {1.0, fx, -fz, fy};
-    const double ay_val[4] = {1.0, fy, fz, -fx};
-    int j;
-
-    k.v = v;
-    k.r = pr;
-    k.c = pc;
-    k.n = 0;
-
-    /* -- navigation columns (NN_LIST) */
-#define NN_PUT(r, c, val) put(&k, r, c, val);
-    NN_LIST(NN_PUT)
-#undef NN_PUT
-    n_nn = k.n;
-
-    /* -- source columns (each row's entries contiguous).  Baro loop, dhb = e_po + h e_hsf + c_sp v^2 - tau_b vz
-     * (Eq. 2-6) fed through +k1, +k2, -k3 (Eqs. 2-2..2-4, MN 1.2) */
-    put(&k, TS_DH, TS_EHSF, k1 * h);
-    put(&k, TS_DH, TS_EPO, k1);
-    put(&k, TS_DH, TS_CSP, k1 * v2);
-    put(&k, TS_DH, TS_TAUB, -k1 * vz);
-    put(&k, TS_DVZ, TS_EHSF, k2 * h);
-    put(&k, TS_DVZ, TS_EPO, k2);
-    put(&k, TS_DVZ, TS_CSP, k2 * v2);
-    put(&k, TS_DVZ, TS_TAUB, -k2 * vz);
-    /* vertical accelerometer and gravity anomaly (row 6, Eq. 2-5) */
-    put(&k, TS_DVZ, TS_ABZ, 1.0);
-    put(&k, TS_DVZ, TS_ASFZ, fz);
-    put(&k, TS_DVZ, TS_ZAX, -fy);
-    put(&k, TS_DVZ, TS_ZAY, fx);
-    put(&k, TS_DVZ, TS_DGZ, 1.0);
-    put(&k, TS_DAHAT, TS_EHSF, -k3 * h);
-    put(&k, TS_DAHAT, TS_EPO, -k3);
-    put(&k, TS_DAHAT, TS_CSP, -k3 * v2);
-    put(&k, TS_DAHAT, TS_TAUB, k3 * vz);
-
-    /* horizontal accelerometers: df_e = c dfx - s dfy, df_n = s dfx + c dfy */
-    for (j = 0; j < 4; ++j) {
-        put(&k, TS_DVE, ax_col[j], ca * ax_val[j]);
-        put(&k, TS_DVE, ay_col[j], -sa * ay_val[j]);
-    }
-    put(&k, TS_DVE, TS_DGE, 1.0);
-    for (j = 0; j < 4; ++j) {
-        put(&k, TS_DVN, ax_col[j], sa * ax_val[j]);
-        put(&k, TS_DVN, ay_col[j], ca * ay_val[j]);
-    }
-    put(&k, TS_DVN, TS_DGN, 1.0);
-
-    /* level gyros: eps_e' += c dx - s dy, eps_n' += s dx + c dy */
-    for (j = 0; j < 7; ++j) {
-        put(&k, TS_EPS_E, gx_col[j], ca * gx_val[j]);
-        put(&k, TS_EPS_E, gy_col[j], -sa * gy_val[j]);
-    }
-    for (j = 0; j < 7; ++j) {
-        put(&k, TS_EPS_N, gx_col[j], sa * gx_val[j]);
-        put(&k, TS_EPS_N, gy_col[j], ca * gy_val[j]);
-    }
-    /* azimuth gyro */
-    put(&k, TS_EPS_Z, TS_DZF, 1.0);
-    put(&k, TS_EPS_Z, TS_DZY, fy);
-    put(&k, TS_EPS_Z, TS_DZZ, fz);
-    put(&k, TS_EPS_Z, TS_DZYZ, fy * fz);
-    put(&k, TS_EPS_Z, TS_GSFZ, Om_z);
-    put(&k, TS_EPS_Z, TS_ZGX, wy);
-    put(&k, TS_EPS_Z, TS_ZGY, -wx);
-
-    *n_total = k.n;
-    return n_nn;
+    int n = 0;
+#define PUT(r, c, val) v[n++] = (val);
+    NN_LIST(PUT)
+    SRC_LIST(PUT)
+#undef PUT
 }
 
 /* ---- error sources ------------------------------------------------------ */
@@ -315,29 +257,50 @@ static double source_beta(const sim_source *s, double speed_fps)
     return 0.0;
 }
 
-double truth_table_value(const sim_source *src, double t_s)
+/* Table lookup with a cursor: *lo is the interval [t_lo, t_lo+1) of the
+ * previous lookup, tried (with the next one) before bisecting, since the
+ * step's times only move forward.  The interval is unique (the times
+ * increase strictly), so the value does not depend on the cursor. */
+static double table_lookup(const sim_source *src, double t_s, size_t *lo_hint)
 {
     size_t n = src->table_len, lo = 0, hi;
-    if (t_s <= src->table_t_s[0]) {
+    const double *tt = src->table_t_s;
+    if (t_s <= tt[0]) {
         return src->table_val[0];
     }
-    if (t_s >= src->table_t_s[n - 1]) {
+    if (t_s >= tt[n - 1]) {
         return src->table_val[n - 1];
     }
-    hi = n - 1;
-    while (hi - lo > 1) {            /* bisection: table times increase */
-        size_t mid = (lo + hi) / 2;
-        if (src->table_t_s[mid] <= t_s) {
-            lo = mid;
-        } else {
-            hi = mid;
+    lo = *lo_hint;
+    if (lo + 1 < n && tt[lo] <= t_s && t_s < tt[lo + 1]) {
+        hi = lo + 1;
+    } else if (lo + 2 < n && tt[lo + 1] <= t_s && t_s < tt[lo + 2]) {
+        lo = lo + 1;
+        hi = lo + 1;
+    } else {
+        lo = 0;
+        hi = n - 1;
+        while (hi - lo > 1) {            /* bisection: table times increase */
+            size_t mid = (lo + hi) / 2;
+            if (tt[mid] <= t_s) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
         }
     }
+    *lo_hint = lo;
     {
-        double t0 = src->table_t_s[lo], t1 = src->table_t_s[hi];
+        double t0 = tt[lo], t1 = tt[hi];
         double w = (t_s - t0) / (t1 - t0);
         return src->table_val[lo] + w * (src->table_val[hi] - src->table_val[lo]);
     }
+}
+
+double truth_table_value(const sim_source *src, double t_s)
+{
+    size_t lo = 0;
+    return table_lookup(src, t_s, &lo);
 }
 
 static int source_valid(const sim_source *s, int i)
@@ -513,8 +476,7 @@ int truth_fill_F(const truth_params *p, const sim_source src[TS_COUNT],
                  const sim_traj_sample *s, double F[TS_COUNT * TS_COUNT])
 {
     double v[TRUTH_NNZ_NAV];
-    unsigned char r[TRUTH_NNZ_NAV], c[TRUTH_NNZ_NAV];
-    int n_total, e, i;
+    int e, i;
     if (p == NULL || src == NULL || s == NULL || F == NULL || !params_valid(p) ||
         !sample_finite(s)) {
         return TRUTH_ERR_ARG;
@@ -525,9 +487,9 @@ int truth_fill_F(const truth_params *p, const sim_source src[TS_COUNT],
         }
     }
     memset(F, 0, sizeof(double) * (size_t)(TS_COUNT * TS_COUNT));
-    (void)coef_fill(p, s, v, r, c, &n_total);
-    for (e = 0; e < n_total; ++e) {
-        F[r[e] * TS_COUNT + c[e]] += v[e];
+    coef_fill(p, s, v);
+    for (e = 0; e < TRUTH_NNZ_NAV; ++e) {
+        F[pat_row[e] * TS_COUNT + pat_col[e]] += v[e];
     }
     /* Table 2-2e: clock couplings */
     F[TS_TU * TS_COUNT + TS_BU] = 1.0;
@@ -542,32 +504,21 @@ int truth_fill_F(const truth_params *p, const sim_source src[TS_COUNT],
     return TRUTH_OK;
 }
 
+/* 1 when source i changes within a step on its own (table, Markov, random
+ * walk); its columns then need the mid-step correction of truth_step. */
+static int source_moves(const sim_source *s)
+{
+    return s->table_len > 0 || s->model == SRC_MARKOV_TIME || s->model == SRC_MARKOV_DIST ||
+           ((s->model == SRC_RANDOM_WALK || s->model == SRC_DYNAMIC) && s->q_density > 0.0);
+}
+
 /* Shared tail of the two initializers: x holds x(t0), rng is seeded. */
 static int init_common(truth_model *tm, const sim_source src[TS_COUNT], const truth_params *p,
                        const sim_traj_sample *s0, const sim_rng *rng, const double x[TS_COUNT])
 {
-    unsigned char pr[TRUTH_NNZ_NAV], pc[TRUTH_NNZ_NAV];
-    double v[TRUTH_NNZ_NAV];
-    int i, n_total, n_nn;
+    int i, e, used;
     for (i = 0; i < TS_COUNT; ++i) {
         if (!finite_d(x[i])) {
-            return TRUTH_ERR_ARG;
-        }
-    }
-    n_nn = coef_fill(p, s0, v, pr, pc, &n_total);
-    if (n_total != TRUTH_NNZ_NAV || n_nn != TRUTH_NNZ_NN) {
-        return TRUTH_ERR_ARG;        /* internal: pattern size (cannot happen) */
-    }
-    {
-        /* internal: the unrolled products follow coef_fill's pattern */
-        int q = 0, ok = 1;
-#define NN_CHECK(r, c, val) ok &= (pr[q] == (r) && pc[q] == (c)); ++q;
-        NN_LIST(NN_CHECK)
-#undef NN_CHECK
-#define SRC_CHECK(r, c) ok &= (pr[q] == (r) && pc[q] == (c)); ++q;
-        SRC_PATTERN(SRC_CHECK)
-#undef SRC_CHECK
-        if (!ok || q != TRUTH_NNZ_NAV) {
             return TRUTH_ERR_ARG;
         }
     }
@@ -582,10 +533,12 @@ static int init_common(truth_model *tm, const sim_source src[TS_COUNT], const tr
     }
     tm->t_s = s0->t_s;
     tm->rng = *rng;
-    memcpy(tm->pat_row, pr, sizeof(pr));
-    memcpy(tm->pat_col, pc, sizeof(pc));
-    tm->n_nn = n_nn;
-    /* the sources that move on their own, by kind, for the step loop */
+    memcpy(tm->pat_row, pat_row, sizeof(pat_row));
+    memcpy(tm->pat_col, pat_col, sizeof(pat_col));
+    tm->n_nn = TRUTH_NNZ_NN;
+    /* the sources that move on their own, by kind, for the step loop, and
+     * the number of N(0,1) draws a step takes (random walks, then Markov
+     * sources with sigma > 0) */
     for (i = 0; i < TS_COUNT; ++i) {
         const sim_source *s = &src[i];
         if (is_nav_state(i)) {
@@ -595,19 +548,29 @@ static int init_common(truth_model *tm, const sim_source src[TS_COUNT], const tr
             tm->tab_idx[tm->n_tab++] = (unsigned char)i;
         } else if (s->model == SRC_MARKOV_TIME || s->model == SRC_MARKOV_DIST) {
             tm->mk_idx[tm->n_mk++] = (unsigned char)i;
+            tm->n_noise += (p->noise_on && s->sigma > 0.0) ? 1 : 0;
         } else if ((s->model == SRC_RANDOM_WALK || s->model == SRC_DYNAMIC) &&
                    s->q_density > 0.0) {
             tm->rw_idx[tm->n_rw++] = (unsigned char)i;
+            tm->n_noise += p->noise_on ? 1 : 0;
         }
     }
-    /* entries of the source columns whose source moves within a step */
-    for (i = n_nn; i < TRUTH_NNZ_NAV; ++i) {
-        const sim_source *s = &src[pc[i]];
-        if (s->table_len > 0 || s->model == SRC_MARKOV_TIME || s->model == SRC_MARKOV_DIST ||
-            ((s->model == SRC_RANDOM_WALK || s->model == SRC_DYNAMIC) && s->q_density > 0.0)) {
-            tm->mv_entry[tm->n_mv] = (unsigned char)i;
-            tm->mv_nrow[tm->n_mv] = (unsigned char)NV(pr[i]);
+    /* entries of the source columns whose source moves within a step, and
+     * the distinct sources among them */
+    for (e = TRUTH_NNZ_NN; e < TRUTH_NNZ_NAV; ++e) {
+        if (source_moves(&src[pat_col[e]])) {
+            tm->mv_entry[tm->n_mv] = (unsigned char)e;
+            tm->mv_nrow[tm->n_mv] = (unsigned char)NV(pat_row[e]);
             tm->n_mv++;
+        }
+    }
+    for (i = 0; i < TS_COUNT; ++i) {
+        used = 0;
+        for (e = 0; e < tm->n_mv; ++e) {
+            used |= pat_col[tm->mv_entry[e]] == i;
+        }
+        if (used) {
+            tm->mv_src[tm->n_mv_src++] = (unsigned char)i;
         }
     }
     tm->cache_valid = 0;
@@ -684,7 +647,7 @@ double truth_time(const truth_model *tm)
 }
 
 /* u = B s: the source columns' contribution to the navigation rows, in
- * NV order (SRC_PATTERN unrolled; coef holds the whole pattern). */
+ * NV order (SRC_LIST unrolled; coef holds the whole pattern). */
 static void source_forcing(const double *coef, const double *x, double u[NAV_N])
 {
     double acc[NAV_N];
@@ -693,8 +656,8 @@ static void source_forcing(const double *coef, const double *x, double u[NAV_N])
     for (e = 0; e < NAV_N; ++e) {
         acc[e] = 0.0;
     }
-#define SRC_ACC(r, col) acc[NV(r)] += c[n++] * x[col];
-    SRC_PATTERN(SRC_ACC)
+#define SRC_ACC(r, col, val) acc[NV(r)] += c[n++] * x[col];
+    SRC_LIST(SRC_ACC)
 #undef SRC_ACC
     for (e = 0; e < NAV_N; ++e) {
         u[e] = acc[e];
@@ -719,13 +682,20 @@ static void nav_deriv(const double *coef, const double xn[NAV_N], const double u
     }
 }
 
+/* Length of the mid-step navigation-column coefficients: TRUTH_NNZ_NN
+ * rounded up to even, so that the compiler can pair the averages in SIMD
+ * registers without a remainder loop (the extra one is a source entry). */
+#define CM_N (TRUTH_NNZ_NN + TRUTH_NNZ_NN % 2)
+
 int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to)
 {
-    double dt, cm[TRUTH_NNZ_NAV], *c0, *c1;
+    double dt, cm[CM_N], *c0, *c1;
     double u0[NAV_N], um[NAV_N], u1[NAV_N], xn[NAV_N];
-    double xs_new[TS_COUNT], xmid[TS_COUNT];
+    double xs_new[TS_COUNT], xmid[TS_COUNT], ds[TS_COUNT], dmid[TS_COUNT];
     double k1[NAV_N], k2[NAV_N], k3[NAV_N], k4[NAV_N], xt[NAV_N];
-    int i, e, n_total, from_cached;
+    double w[TS_COUNT];             /* the step's N(0,1) draws */
+    double arg1, arg2, arg1_prev = 0.0, arg2_prev = 0.0, m1 = 0.0, m2 = 0.0;
+    int i, e, iw = 0, from_cached;
     const double *x;
 
     if (tm == NULL || from == NULL || to == NULL || !sample_finite(to)) {
@@ -746,44 +716,56 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
     c0 = tm->coef[tm->cur];
     c1 = tm->coef[1 - tm->cur];
     if (!from_cached) {
-        (void)coef_fill(&tm->p, from, c0, NULL, NULL, &n_total);
+        coef_fill(&tm->p, from, c0);
         source_forcing(c0, x, tm->ucache[tm->cur]);
     }
     memcpy(u0, tm->ucache[tm->cur], sizeof(u0));
-    (void)coef_fill(&tm->p, to, c1, NULL, NULL, &n_total);
-    for (e = 0; e < tm->n_nn; ++e) {
+    coef_fill(&tm->p, to, c1);
+    for (e = 0; e < CM_N; ++e) {
         cm[e] = 0.5 * (c0[e] + c1[e]);              /* navigation columns at mid-step */
     }
+    rng_gauss_fill(&tm->rng, w, (size_t)tm->n_noise);
 
     /* 1. error sources: exact scalar discretization with noise, and the
      * value at mid-step that the navigation block's RK4 needs: the
-     * conditional mean given both ends (exact without noise) */
+     * conditional mean given both ends (exact without noise).  xmid is
+     * read only for the moving sources (set below) and the clock's BU and
+     * TRU (which may not move). */
     memcpy(xs_new, x, sizeof(xs_new));
-    memcpy(xmid, x, sizeof(xmid));
+    xmid[TS_BU] = x[TS_BU];
+    xmid[TS_TRU] = x[TS_TRU];
     for (e = 0; e < tm->n_tab; ++e) {
         i = tm->tab_idx[e];
-        xs_new[i] = truth_table_value(&tm->src[i], to->t_s);
-        xmid[i] = truth_table_value(&tm->src[i], from->t_s + 0.5 * dt);
+        xmid[i] = table_lookup(&tm->src[i], from->t_s + 0.5 * dt, &tm->tab_lo[i]);
+        xs_new[i] = table_lookup(&tm->src[i], to->t_s, &tm->tab_lo[i]);
     }
     for (e = 0; e < tm->n_rw; ++e) {
         i = tm->rw_idx[e];
         if (tm->p.noise_on) {
-            xs_new[i] += sqrt(tm->src[i].q_density * dt) * rng_gauss(&tm->rng);
+            xs_new[i] += sqrt(tm->src[i].q_density * dt) * w[iw++];
         }
         xmid[i] = 0.5 * (x[i] + xs_new[i]);             /* Brownian bridge mean */
     }
     for (e = 0; e < tm->n_mk; ++e) {
         /* beta is linear in time over the step (speed linear): a1, a2 =
          * integral of beta over each half step; with m = expm1(-a):
-         * phi = 1 + m and 1 - phi^2 = -m (2 + m), without cancellation */
+         * phi = 1 + m and 1 - phi^2 = -m (2 + m), without cancellation.
+         * expm1 only for new arguments: a2 = a1 at constant speed, and
+         * sources of the same correlation distance share them. */
         const sim_source *s;
-        double b0, b1, m1, m2, m12, phi1, phi2, var1, var2, var12;
+        double b0, b1, m12, phi1, phi2, var1, var2, var12;
         i = tm->mk_idx[e];
         s = &tm->src[i];
         b0 = source_beta(s, from->speed_fps);
         b1 = source_beta(s, to->speed_fps);
-        m1 = expm1(-0.125 * dt * (3.0 * b0 + b1));
-        m2 = expm1(-0.125 * dt * (b0 + 3.0 * b1));
+        arg1 = -0.125 * dt * (3.0 * b0 + b1);            /* -a1 */
+        arg2 = -0.125 * dt * (b0 + 3.0 * b1);            /* -a2 */
+        if (e == 0 || arg1 != arg1_prev || arg2 != arg2_prev) {
+            m1 = expm1(arg1);
+            m2 = (arg2 == arg1) ? m1 : expm1(arg2);
+            arg1_prev = arg1;
+            arg2_prev = arg2;
+        }
         m12 = m1 + m2 + m1 * m2;                        /* expm1(-(a1 + a2)) */
         phi1 = 1.0 + m1;
         phi2 = 1.0 + m2;
@@ -792,7 +774,7 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
         var12 = -m12 * (2.0 + m12);
         xs_new[i] = (1.0 + m12) * x[i];
         if (tm->p.noise_on && s->sigma > 0.0) {
-            xs_new[i] += s->sigma * sqrt(var12) * rng_gauss(&tm->rng);
+            xs_new[i] += s->sigma * sqrt(var12) * w[iw++];
         }
         if (var12 > 0.0) {
             xmid[i] = (phi1 * var2 * x[i] + phi2 * var1 * xs_new[i]) / var12;
@@ -821,11 +803,14 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
         um[e] = 0.5 * (u0[e] + u1[e]);
         xn[e] = x[nav_idx[e]];
     }
+    for (e = 0; e < tm->n_mv_src; ++e) {
+        i = tm->mv_src[e];
+        ds[i] = xs_new[i] - x[i];
+        dmid[i] = xmid[i] - (x[i] + 0.5 * ds[i]);
+    }
     for (e = 0; e < tm->n_mv; ++e) {
-        int q = tm->mv_entry[e], col = tm->pat_col[q];
-        double ds = xs_new[col] - x[col];
-        um[tm->mv_nrow[e]] += 0.5 * (c0[q] + c1[q]) * (xmid[col] - (x[col] + 0.5 * ds)) -
-                              0.25 * (c1[q] - c0[q]) * ds;
+        int q = tm->mv_entry[e], col = pat_col[q];
+        um[tm->mv_nrow[e]] += 0.5 * (c0[q] + c1[q]) * dmid[col] - 0.25 * (c1[q] - c0[q]) * ds[col];
     }
     nav_deriv(c0, xn, u0, k1);
     for (e = 0; e < NAV_N; ++e) {

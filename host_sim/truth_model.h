@@ -101,6 +101,10 @@ typedef struct truth_model {
     unsigned char mv_entry[TRUTH_NNZ_NAV];  /* source-column entries of moving sources */
     unsigned char mv_nrow[TRUTH_NNZ_NAV];   /* their rows in the compact navigation vector */
     int n_mv;
+    unsigned char mv_src[TS_COUNT];         /* the distinct columns of those entries */
+    int n_mv_src;
+    int n_noise;                            /* N(0,1) draws per step (0 when noise is off) */
+    size_t tab_lo[TS_COUNT];                /* per table source: interval of the last lookup */
 } truth_model;
 
 /* LN-15 gains, g = SIM_G_FPS2, R = SIM_R_SPHERE_FT, Omega = SIM_OMEGA_E,

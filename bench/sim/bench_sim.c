@@ -8,10 +8,15 @@
  * timed).  Each timed run: truth_init_state, then for every sample
  * truth_step (54 states, noise on), every reselection interval
  * constellation_select, every measurement interval meas_generate (8
- * measurements, none while jammed).  Median and minimum of N runs (default
- * 21) on one core; the truth propagation alone is timed too.  If the
- * scenario cannot be loaded or flown, a synthetic straight-and-turns path
- * of the same length is used instead and the JSON says so.
+ * measurements, none while jammed).  Median and minimum wall time of N
+ * runs (default 21) on one core, and the median CPU time of the thread;
+ * the truth propagation alone is timed too.
+ * Instruction counts (machine-independent, for before/after comparisons):
+ *   valgrind --tool=callgrind --toggle-collect=one_run bench_sim OUT --runs 1 --no-numpy
+ * counts three passes (the warm-up and one timed pass with measurements,
+ * one timed pass of the truth alone).
+ * If the scenario cannot be loaded or flown, a synthetic straight-and-turns
+ * path of the same length is used instead and the JSON says so.
  * The numpy reference (tools/reference/bench_truth_np.py: the same scheme,
  * noise included, measurements not) is run for its time per step; the
  * ratio is per step.  Keys carry the precision suffix of the build (the
@@ -45,10 +50,10 @@
 static sim_scenario sc;
 static truth_model tm;
 
-static double now_ms(void)
+static double clock_ms(clockid_t id)
 {
     struct timespec ts;
-    (void)clock_gettime(CLOCK_MONOTONIC, &ts);
+    (void)clock_gettime(id, &ts);
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
@@ -148,21 +153,32 @@ static long one_run(const run_cfg *c, int with_meas, uint64_t seed, double *chec
     return nm;
 }
 
-static int time_it(const run_cfg *c, int with_meas, int runs, double *med, double *mn, long *nm)
+static double median(double *t, int runs)
 {
-    double t[MAX_RUNS], chk = 0.0;
+    qsort(t, (size_t)runs, sizeof t[0], cmp_double);
+    return (runs % 2) ? t[runs / 2] : 0.5 * (t[runs / 2 - 1] + t[runs / 2]);
+}
+
+/* Wall time (median, minimum) and CPU time of this thread (median) of
+ * `runs` passes.  On a shared machine the wall time includes the time the
+ * scheduler gives to other processes; the CPU time does not. */
+static int time_it(const run_cfg *c, int with_meas, int runs, double *med, double *mn,
+                   double *cpu_med, long *nm)
+{
+    double t[MAX_RUNS], tc[MAX_RUNS], chk = 0.0;
     int i;
     for (i = 0; i < runs; ++i) {
-        double t0 = now_ms();
+        double t0 = clock_ms(CLOCK_MONOTONIC), c0 = clock_ms(CLOCK_THREAD_CPUTIME_ID);
         *nm = one_run(c, with_meas, 77208U, &chk);
-        t[i] = now_ms() - t0;
+        tc[i] = clock_ms(CLOCK_THREAD_CPUTIME_ID) - c0;
+        t[i] = clock_ms(CLOCK_MONOTONIC) - t0;
         if (*nm < 0) {
             return -1;
         }
     }
-    qsort(t, (size_t)runs, sizeof t[0], cmp_double);
-    *med = (runs % 2) ? t[runs / 2] : 0.5 * (t[runs / 2 - 1] + t[runs / 2]);
+    *med = median(t, runs);
     *mn = t[0];
+    *cpu_med = median(tc, runs);
     return chk == chk ? 0 : -1;   /* keeps the result live */
 }
 
@@ -205,7 +221,7 @@ int main(int argc, char **argv)
     char err[512];
     int runs = DEFAULT_RUNS, use_numpy = 1, i;
     size_t n = 0;
-    double all_med, all_min, tr_med, tr_min, sim_s, np_ms = -1.0;
+    double all_med, all_min, all_cpu, tr_med, tr_min, tr_cpu, sim_s, np_ms = -1.0;
     long nm = 0, nm0 = 0;
     FILE *fp;
 
@@ -311,8 +327,8 @@ int main(int argc, char **argv)
         return 1;
     }
     (void)one_run(&c, 1, 1U, &sim_s);                /* warm-up */
-    if (time_it(&c, 0, runs, &tr_med, &tr_min, &nm0) != 0 ||
-        time_it(&c, 1, runs, &all_med, &all_min, &nm) != 0) {
+    if (time_it(&c, 0, runs, &tr_med, &tr_min, &tr_cpu, &nm0) != 0 ||
+        time_it(&c, 1, runs, &all_med, &all_min, &all_cpu, &nm) != 0) {
         (void)fprintf(stderr, "bench_sim: a run failed\n");
         return 1;
     }
@@ -323,11 +339,12 @@ int main(int argc, char **argv)
 
     (void)printf("bench_sim (%s build, %d runs, trajectory: %s, %zu samples, %.0f s)\n", PREC,
                  runs, traj_kind, n, sim_s);
-    (void)printf("  %-40s %10s %10s %14s\n", "", "median ms", "min ms", "sim s / wall s");
-    (void)printf("  %-40s %10.3f %10.3f %14.0f\n", "truth propagation (54 states, noise)",
-                 tr_med, tr_min, sim_s / (tr_med * 1e-3));
-    (void)printf("  %-40s %10.3f %10.3f %14.0f\n", "truth + selection + measurements", all_med,
-                 all_min, sim_s / (all_med * 1e-3));
+    (void)printf("  %-40s %10s %10s %10s %14s\n", "", "median ms", "min ms", "cpu ms",
+                 "sim s / wall s");
+    (void)printf("  %-40s %10.3f %10.3f %10.3f %14.0f\n", "truth propagation (54 states, noise)",
+                 tr_med, tr_min, tr_cpu, sim_s / (tr_med * 1e-3));
+    (void)printf("  %-40s %10.3f %10.3f %10.3f %14.0f\n", "truth + selection + measurements",
+                 all_med, all_min, all_cpu, sim_s / (all_med * 1e-3));
     (void)printf("  measurements generated: %ld; per step %.1f ns (truth)\n", nm,
                  tr_med * 1e6 / (double)(n - 1));
     if (np_ms > 0.0) {
@@ -351,8 +368,12 @@ int main(int argc, char **argv)
     (void)fprintf(fp, "  \"sim_measurements_%s\": %ld,\n", PREC, nm);
     (void)fprintf(fp, "  \"sim_truth_ms_%s\": %.6g,\n", PREC, tr_med);
     (void)fprintf(fp, "  \"sim_truth_min_ms_%s\": %.6g,\n", PREC, tr_min);
+    (void)fprintf(fp, "  \"sim_truth_cpu_ms_%s\": %.6g,\n", PREC, tr_cpu);
+    (void)fprintf(fp, "  \"sim_truth_sim_s_per_wall_s_%s\": %.6g,\n", PREC,
+                  sim_s / (tr_med * 1e-3));
     (void)fprintf(fp, "  \"sim_truth_meas_ms_%s\": %.6g,\n", PREC, all_med);
     (void)fprintf(fp, "  \"sim_truth_meas_min_ms_%s\": %.6g,\n", PREC, all_min);
+    (void)fprintf(fp, "  \"sim_truth_meas_cpu_ms_%s\": %.6g,\n", PREC, all_cpu);
     (void)fprintf(fp, "  \"sim_truth_meas_sim_s_per_wall_s_%s\": %.6g,\n", PREC,
                   sim_s / (all_med * 1e-3));
     (void)fprintf(fp, "  \"sim_numpy_ms_per_step_%s\": %.6g,\n", PREC, np_ms);

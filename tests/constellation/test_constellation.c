@@ -190,6 +190,51 @@ static void test_best_four_selection_matches_numpy_exhaustive_search(void)
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 2.568346041740, g);
 }
 
+static void test_selection_gdop_is_constellation_gdop_of_the_chosen_four(void)
+{
+    /* the selection builds each satellite's line of sight once and reuses
+     * it across combinations: its GDOP must be, to the last bit, that of
+     * constellation_gdop on the chosen satellites, and no visible set of
+     * four may have a smaller one (exhaustive check at three epochs) */
+    static const double times[3] = {0.0, 7777.0, 30000.0};
+    double lat = 42.5 * SIM_DEG, lon = -100.0 * SIM_DEG, h = 23335.0, user[3];
+    int e, k;
+    geo_to_ecef(lat, lon, h, user);
+    for (e = 0; e < 3; ++e) {
+        double pos[4][3], vpos[CONST_NSAT][3], g_sel, g_ref, g;
+        int ids[4], vis[CONST_NSAT], n, a, b, c, d;
+        TEST_ASSERT_EQUAL_INT(0, constellation_select(&cst, times[e], lat, lon, h, ids, &g_sel));
+        for (k = 0; k < 4; ++k) {
+            TEST_ASSERT_EQUAL_INT(0, constellation_sat_ecef(&cst, ids[k], times[e], pos[k], NULL));
+        }
+        TEST_ASSERT_EQUAL_INT(0, constellation_gdop(user, (const double(*)[3])pos, 4, &g_ref));
+        TEST_ASSERT_TRUE(g_sel == g_ref);
+        n = constellation_visible(&cst, times[e], lat, lon, h, vis);
+        TEST_ASSERT_TRUE(n >= 4);
+        for (k = 0; k < n; ++k) {
+            TEST_ASSERT_EQUAL_INT(0, constellation_sat_ecef(&cst, vis[k], times[e], vpos[k], NULL));
+        }
+        for (a = 0; a < n; ++a) {
+            for (b = a + 1; b < n; ++b) {
+                for (c = b + 1; c < n; ++c) {
+                    for (d = c + 1; d < n; ++d) {
+                        int q;
+                        for (q = 0; q < 3; ++q) {
+                            pos[0][q] = vpos[a][q];
+                            pos[1][q] = vpos[b][q];
+                            pos[2][q] = vpos[c][q];
+                            pos[3][q] = vpos[d][q];
+                        }
+                        if (constellation_gdop(user, (const double(*)[3])pos, 4, &g) == 0) {
+                            TEST_ASSERT_TRUE(g >= g_sel);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
 static void test_epoch_shifts_constellation_time(void)
 {
     double p0[3], p1[3];
@@ -237,6 +282,7 @@ int main(void)
     RUN_TEST(test_elevation_and_azimuth_of_known_directions);
     RUN_TEST(test_gdop_of_a_known_geometry_matches_numpy);
     RUN_TEST(test_best_four_selection_matches_numpy_exhaustive_search);
+    RUN_TEST(test_selection_gdop_is_constellation_gdop_of_the_chosen_four);
     RUN_TEST(test_epoch_shifts_constellation_time);
     RUN_TEST(test_bad_arguments_and_too_few_satellites_are_reported);
     return UNITY_END();

@@ -142,6 +142,33 @@ static void test_normal_gravity_matches_wgs84_equator_pole_and_free_air(void)
     TEST_ASSERT_TRUE(geo_gravity_fps2(42.5 * SIM_DEG, 0.0) > geo_gravity_fps2(30.0 * SIM_DEG, 0.0));
 }
 
+static void test_trig_variants_equal_the_angle_forms_bit_for_bit(void)
+{
+    /* the _trig forms share one sin/cos evaluation between conversions;
+     * they must give exactly the values of the functions taking angles */
+    static const double lat_deg[4] = {-89.9, -12.5, 42.5, 89.0};
+    static const double lon_deg[4] = {-179.0, -71.0, 0.0, 135.0};
+    static const double vec[3] = {819.0, -33.5, 12.25};
+    int i, j;
+    for (i = 0; i < 4; ++i) {
+        for (j = 0; j < 4; ++j) {
+            double lat = lat_deg[i] * SIM_DEG, lon = lon_deg[j] * SIM_DEG, h = 23335.0;
+            double a[3], b[3];
+            geo_trig t;
+            geo_trig_of(lat, lon, &t);
+            geo_to_ecef(lat, lon, h, a);
+            geo_to_ecef_trig(&t, h, b);
+            TEST_ASSERT_EQUAL_MEMORY(a, b, sizeof a);
+            geo_enu_to_ecef(lat, lon, vec, a);
+            geo_enu_to_ecef_trig(&t, vec, b);
+            TEST_ASSERT_EQUAL_MEMORY(a, b, sizeof a);
+            geo_ecef_to_enu(lat, lon, vec, a);
+            geo_ecef_to_enu_trig(&t, vec, b);
+            TEST_ASSERT_EQUAL_MEMORY(a, b, sizeof a);
+        }
+    }
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -151,5 +178,6 @@ int main(void)
     RUN_TEST(test_enu_rotation_is_orthonormal_and_up_is_the_normal);
     RUN_TEST(test_small_moves_match_radii_and_enu_axes);
     RUN_TEST(test_normal_gravity_matches_wgs84_equator_pole_and_free_air);
+    RUN_TEST(test_trig_variants_equal_the_angle_forms_bit_for_bit);
     return UNITY_END();
 }

@@ -109,6 +109,29 @@ static void test_gauss_histogram_passes_chi_square_and_tails(void)
     TEST_ASSERT_DOUBLE_WITHIN(3.5e-2, 3.0, s4 / (double)n);
 }
 
+static void test_gauss_fill_gives_the_values_and_state_of_successive_calls(void)
+{
+    /* the per-step batch of the truth model: 5000 draws (tail and wedge
+     * cases included, ~3 % of them) equal to the last bit, and the state
+     * after it the same, so that later draws agree too; n = 0 draws none */
+    sim_rng a, b;
+    static double va[5000], vb[5000];
+    double z = 0.0;
+    int i;
+    rng_seed(&a, 2024U);
+    rng_seed(&b, 2024U);
+    for (i = 0; i < 5000; ++i) {
+        va[i] = rng_gauss(&a);
+    }
+    rng_gauss_fill(&b, vb, 3000);
+    rng_gauss_fill(&b, vb + 3000, 2000);
+    TEST_ASSERT_EQUAL_MEMORY(va, vb, sizeof va);
+    TEST_ASSERT_EQUAL_MEMORY(a.s, b.s, sizeof a.s);
+    rng_gauss_fill(&b, &z, 0);
+    TEST_ASSERT_EQUAL_MEMORY(a.s, b.s, sizeof a.s);
+    TEST_ASSERT_TRUE(z == 0.0);
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -116,5 +139,6 @@ int main(void)
     RUN_TEST(test_same_seed_same_sequence_other_seed_other_sequence);
     RUN_TEST(test_uniform_is_in_unit_interval_with_right_moments);
     RUN_TEST(test_gauss_histogram_passes_chi_square_and_tails);
+    RUN_TEST(test_gauss_fill_gives_the_values_and_state_of_successive_calls);
     return UNITY_END();
 }

@@ -556,6 +556,116 @@ static void test_step_rejects_null_nonfinite_and_bad_times_changing_nothing(void
     TEST_ASSERT_EQUAL_MEMORY(&tm2, &tm, sizeof tm);
 }
 
+static void test_table_source_is_the_table_at_every_step_across_breakpoints(void)
+{
+    /* the step looks its tables up from the last interval found: the value
+     * must be exactly truth_table_value's (same interval, same
+     * interpolation) at every step, with steps shorter than the intervals,
+     * steps jumping over several breakpoints, and after a re-init */
+    static const double tt[8] = {0.0, 0.25, 0.3, 7.0, 7.05, 20.0, 21.0, 40.0};
+    static const double tv[8] = {500.0, 510.0, 490.0, 800.0, 805.0, 700.0, 650.0, 900.0};
+    sim_traj_sample a, b;
+    int k, pass;
+    src[TS_EPO].table_len = 8;
+    memcpy(src[TS_EPO].table_t_s, tt, sizeof tt);
+    memcpy(src[TS_EPO].table_val, tv, sizeof tv);
+    for (pass = 0; pass < 2; ++pass) {
+        double t = 0.0;
+        a = stationary(0.0);
+        a.speed_fps = 819.0;
+        TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_init(&tm, src, &prm, &a, 5U));
+        for (k = 1; k <= 600; ++k) {
+            t += (k % 97 == 0) ? 13.3 : 0.07;   /* now and then over several breakpoints */
+            b = a;
+            b.t_s = t;
+            TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_step(&tm, &a, &b));
+            TEST_ASSERT_TRUE(truth_state(&tm)[TS_EPO] == truth_table_value(&src[TS_EPO], t));
+            a = b;
+        }
+    }
+}
+
+static void test_markov_sources_decay_by_the_integral_of_beta_as_speed_changes(void)
+{
+    /* noise off: a Markov source decays by exp(-integral of beta).  dge and
+     * dgn (same correlation distance: the step shares their coefficients)
+     * and dgz by distance, tru by time; speed ramps 819 -> 419 ft/s over
+     * 100 s (beta linear within a step, the scheme's integral exact) then
+     * holds.  Tolerance 1e-12 relative: 2000 steps of rounding. */
+    static const int mk[4] = {TS_DGE, TS_DGN, TS_DGZ, TS_TRU};
+    double integral[4] = {0.0, 0.0, 0.0, 0.0}, x0[4];
+    sim_traj_sample a, b;
+    int k, j;
+    prm.noise_on = 0;
+    a = stationary(0.0);
+    a.speed_fps = 819.0;
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_init(&tm, src, &prm, &a, 5U));
+    for (j = 0; j < 4; ++j) {
+        x0[j] = truth_state(&tm)[mk[j]];
+        TEST_ASSERT_TRUE(x0[j] != 0.0);
+    }
+    for (k = 1; k <= 2000; ++k) {
+        b = stationary(0.1 * (double)k);
+        b.speed_fps = k <= 1000 ? 819.0 - 0.4 * (double)k : 419.0;
+        TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_step(&tm, &a, &b));
+        for (j = 0; j < 4; ++j) {
+            const sim_source *s = &src[mk[j]];
+            double b0 = s->model == SRC_MARKOV_TIME ? s->beta_ps : a.speed_fps / s->corr_dist_ft;
+            double b1 = s->model == SRC_MARKOV_TIME ? s->beta_ps : b.speed_fps / s->corr_dist_ft;
+            integral[j] += 0.5 * (b1 + b0) * (b.t_s - a.t_s);
+            TEST_ASSERT_DOUBLE_WITHIN(1e-12 * fabs(x0[j]), x0[j] * exp(-integral[j]),
+                                      truth_state(&tm)[mk[j]]);
+        }
+        a = b;
+    }
+}
+
+static void test_nonfinite_in_any_field_of_either_sample_is_rejected_changing_nothing(void)
+{
+    /* every field the step reads, NaN, +inf and -inf, in the end sample and
+     * in a start sample that is not the cached one */
+    sim_traj_sample a = stationary(0.0), b = stationary(0.1), c;
+    double *fields[2][12];
+    const double bad[3] = {NAN, HUGE_VAL, -HUGE_VAL};
+    int f, v, w;
+    a.speed_fps = b.speed_fps = 819.0;
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_init(&tm, src, &prm, &a, 1U));
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_step(&tm, &a, &b));
+    memcpy(&tm2, &tm, sizeof tm);
+    a = b;
+    b = stationary(0.2);
+    b.speed_fps = 819.0;
+    for (w = 0; w < 2; ++w) {
+        sim_traj_sample *s = w == 0 ? &b : &a;
+        fields[w][0] = &s->t_s;
+        fields[w][1] = &s->lat_rad;
+        fields[w][2] = &s->lon_rad;
+        fields[w][3] = &s->alt_ft;
+        fields[w][4] = &s->v_enu_fps[0];
+        fields[w][5] = &s->v_enu_fps[1];
+        fields[w][6] = &s->v_enu_fps[2];
+        fields[w][7] = &s->speed_fps;
+        fields[w][8] = &s->fsp_enu_fps2[0];
+        fields[w][9] = &s->fsp_enu_fps2[1];
+        fields[w][10] = &s->fsp_enu_fps2[2];
+        fields[w][11] = &s->wander_rad;
+    }
+    for (w = 0; w < 2; ++w) {
+        for (f = 0; f < 12; ++f) {
+            for (v = 0; v < 3; ++v) {
+                double keep = *fields[w][f];
+                *fields[w][f] = bad[v];
+                c = w == 0 ? b : a;
+                TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG,
+                                      w == 0 ? truth_step(&tm, &a, &c) : truth_step(&tm, &c, &b));
+                *fields[w][f] = keep;
+            }
+        }
+    }
+    TEST_ASSERT_EQUAL_MEMORY(&tm2, &tm, sizeof tm);
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_step(&tm, &a, &b));
+}
+
 static void test_init_rejects_invalid_sources_and_inputs(void)
 {
     sim_traj_sample s = stationary(0.0), bad = s;
@@ -615,11 +725,14 @@ int main(void)
     RUN_TEST(test_accelerometer_terms_follow_the_right_hand_rule);
     RUN_TEST(test_wander_angle_rotates_platform_errors_into_east_north);
     RUN_TEST(test_prescribed_table_replaces_the_markov_model);
+    RUN_TEST(test_table_source_is_the_table_at_every_step_across_breakpoints);
+    RUN_TEST(test_markov_sources_decay_by_the_integral_of_beta_as_speed_changes);
     RUN_TEST(test_noise_statistics_of_random_walk_and_markov_sources);
     RUN_TEST(test_same_seed_gives_bit_identical_history);
     RUN_TEST(test_baro_error_is_the_sum_of_eq_2_6_terms);
     RUN_TEST(test_init_state_takes_the_given_vector);
     RUN_TEST(test_step_rejects_null_nonfinite_and_bad_times_changing_nothing);
+    RUN_TEST(test_nonfinite_in_any_field_of_either_sample_is_rejected_changing_nothing);
     RUN_TEST(test_init_rejects_invalid_sources_and_inputs);
     return UNITY_END();
 }
