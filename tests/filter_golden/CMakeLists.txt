@@ -6,7 +6,8 @@
 #                               golden files (tolerances in the source, per precision)
 #   filter_golden_regenerates   the numpy generators reproduce the committed synthetic
 #                               stream and all golden files (synthetic and mission, the
-#                               latter from the committed mission stream) byte for byte
+#                               latter from the committed mission stream) byte for byte,
+#                               and igi-sim still writes the committed mission stream
 #                               (host, double config)
 if(NOT CMAKE_CROSSCOMPILING)
   igi_add_unity_test(NAME test_filter_golden SOURCES test_filter_golden.c
@@ -15,6 +16,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   if(NOT IGI_FLOAT)
     add_test(NAME filter_golden_regenerates
       COMMAND ${IGI_PYTHON} tools/reference/gen_filter_golden.py --check
+              --igi-sim $<TARGET_FILE:igi-sim>
       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
     set_tests_properties(filter_golden_regenerates PROPERTIES
       LABELS "host;${IGI_PRECISION};filter;golden;python" TIMEOUT 300)
