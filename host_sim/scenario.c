@@ -236,6 +236,20 @@ static void join(char *dst, size_t n, const char *prefix, const char *key)
     append(dst, n, key);
 }
 
+/* list = words[0], words[1], ... (the first nwords), truncated to n. */
+static void word_list(char *list, size_t n, const char *const *words, size_t nwords)
+{
+    size_t i, used = 0;
+    list[0] = '\0';
+    for (i = 0; i < nwords && used + 2 < n; ++i) {
+        int w = snprintf(list + used, n - used, "%s%s", i > 0 ? ", " : "", words[i]);
+        if (w < 0) {
+            break;
+        }
+        used += (size_t)w;
+    }
+}
+
 static int is_null_scalar(const yaml_node_t *n)
 {
     const char *s = scalar_text(n);
@@ -289,16 +303,7 @@ static int map_open(pctx *p, yaml_node_t *node, const char *field,
             }
             if (!found) {
                 char list[MSG_MAX];
-                size_t used = 0;
-                list[0] = '\0';
-                for (a = 0; allowed[a] != NULL && used + 2 < sizeof list; ++a) {
-                    int w = snprintf(list + used, sizeof list - used, "%s%s",
-                                     a > 0 ? ", " : "", allowed[a]);
-                    if (w < 0) {
-                        break;
-                    }
-                    used += (size_t)w;
-                }
+                word_list(list, sizeof list, allowed, a);   /* a: the count, the loop ran out */
                 return fail(p, node_line(k), kf, "unknown key (expected one of: %s)", list);
             }
         }
@@ -346,36 +351,34 @@ static int map_value_line(const mapview *mv, const char *key)
 /* ------------------------------------------------------------------------ */
 /* Scalars.                                                                 */
 
+static const char *skip_sign(const char *s)
+{
+    return (*s == '+' || *s == '-') ? s + 1 : s;
+}
+
+/* Past the decimal digits at s, adding their count to *digits. */
+static const char *skip_digits(const char *s, int *digits)
+{
+    while (*s >= '0' && *s <= '9') {
+        ++s;
+        ++*digits;
+    }
+    return s;
+}
+
 static int is_decimal(const char *s)
 {
     int digits = 0;
-    if (*s == '+' || *s == '-') {
-        ++s;
-    }
-    while (*s >= '0' && *s <= '9') {
-        ++s;
-        ++digits;
-    }
+    s = skip_digits(skip_sign(s), &digits);
     if (*s == '.') {
-        ++s;
-        while (*s >= '0' && *s <= '9') {
-            ++s;
-            ++digits;
-        }
+        s = skip_digits(s + 1, &digits);
     }
     if (digits == 0) {
         return 0;
     }
     if (*s == 'e' || *s == 'E') {
         int ed = 0;
-        ++s;
-        if (*s == '+' || *s == '-') {
-            ++s;
-        }
-        while (*s >= '0' && *s <= '9') {
-            ++s;
-            ++ed;
-        }
+        s = skip_digits(skip_sign(s + 1), &ed);
         if (ed == 0) {
             return 0;
         }
@@ -386,13 +389,7 @@ static int is_decimal(const char *s)
 static int is_integer_text(const char *s)
 {
     int digits = 0;
-    if (*s == '+' || *s == '-') {
-        ++s;
-    }
-    while (*s >= '0' && *s <= '9') {
-        ++s;
-        ++digits;
-    }
+    s = skip_digits(skip_sign(s), &digits);
     return digits > 0 && *s == '\0';
 }
 
@@ -504,7 +501,6 @@ static int node_word(pctx *p, yaml_node_t *n, const char *field, const char *con
     int rc = scalar_check(p, n, field, "a name");
     size_t i;
     char list[MSG_MAX];
-    size_t used = 0;
     if (rc != SCN_OK) {
         return rc;
     }
@@ -514,14 +510,7 @@ static int node_word(pctx *p, yaml_node_t *n, const char *field, const char *con
             return SCN_OK;
         }
     }
-    list[0] = '\0';
-    for (i = 0; i < nwords && used + 2 < sizeof list; ++i) {
-        int w = snprintf(list + used, sizeof list - used, "%s%s", i > 0 ? ", " : "", words[i]);
-        if (w < 0) {
-            break;
-        }
-        used += (size_t)w;
-    }
+    word_list(list, sizeof list, words, nwords);
     return fail(p, node_line(n), field, "'%s' is not one of: %s", scalar_text(n), list);
 }
 
@@ -577,6 +566,19 @@ static int get_range(pctx *p, const mapview *mv, const char *key, int required, 
     }
     *out = v;
     return SCN_OK;
+}
+
+/* Integer in [lo, hi] under key; left untouched when absent and not required. */
+static int get_int(pctx *p, const mapview *mv, const char *key, int required, int lo, int hi,
+                   int *out)
+{
+    char f[FIELD_MAX];
+    yaml_node_t *v = map_find(mv, key);
+    join(f, sizeof f, mv->field, key);
+    if (v == NULL) {
+        return required ? fail(p, mv->line, f, "required field missing") : SCN_OK;
+    }
+    return node_int(p, v, f, lo, hi, out);
 }
 
 static int get_sub(pctx *p, const mapview *mv, const char *key, int required, yaml_node_t **out)
@@ -720,11 +722,7 @@ static int parse_trajectory(pctx *p, const mapview *top, sim_scenario *sc)
     TRY(get_range(p, &ap, "alt_tol_ft", 0, 0.0, 1, 10000.0, 0, &a->alt_tol_ft, NULL));
     TRY(get_range(p, &ap, "speed_tol_fps", 0, 0.0, 1, 100.0, 0, &a->speed_tol_fps, NULL));
     TRY(get_range(p, &ap, "goal_timeout_s", 0, 0.0, 1, 86400.0, 0, &a->goal_timeout_s, NULL));
-    n = map_find(&ap, "substeps");
-    if (n != NULL) {
-        TRY(node_int(p, n, "trajectory.autopilot.substeps", 1, 1000, &a->substeps));
-    }
-    return SCN_OK;
+    return get_int(p, &ap, "substeps", 0, 1, 1000, &a->substeps);
 }
 
 /* bank_deg or load_factor (level-turn equivalent bank = acos(1/n)). */
@@ -938,21 +936,14 @@ static int parse_maneuver(pctx *p, yaml_node_t *node, size_t idx, sim_maneuver *
                         "not with climb/dive (fpa_deg is the limit)");
         }
         break;
-    case MAN_ZIGZAG: {
-        yaml_node_t *sn;
+    case MAN_ZIGZAG:
         TRY(get_range(p, &mv, "amplitude_deg", 1, 0.0, 1, 180.0, 1, &v, NULL));
         m->amplitude_rad = v * SIM_DEG;
-        join(f, sizeof f, field, "swings");
-        sn = map_find(&mv, "swings");
-        if (sn == NULL) {
-            return fail(p, node_line(node), f, "required field missing");
-        }
-        TRY(node_int(p, sn, f, 1, 1000, &m->swings));
+        TRY(get_int(p, &mv, "swings", 1, 1, 1000, &m->swings));
         m->direction = 1;
         TRY(get_direction(p, &mv, "first", 0, &m->direction));
         TRY(get_bank(p, &mv, m));
         break;
-    }
     case MAN_FIGURE_EIGHT:
         m->direction = 1;
         TRY(get_direction(p, &mv, "first", 0, &m->direction));
@@ -1082,10 +1073,7 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
     sc->line_constellation = node_line(cn);
     TRY(map_open(p, cn, "gps.constellation", ckeys, &cv));
     cv.line = map_key_line(&mv, "constellation");
-    if (map_find(&cv, "planes") == NULL) {
-        return fail(p, cv.line, "gps.constellation.planes", "required field missing");
-    }
-    TRY(node_int(p, map_find(&cv, "planes"), "gps.constellation.planes", 1, 64, &c->planes));
+    TRY(get_int(p, &cv, "planes", 1, 1, 64, &c->planes));
     if (c->planes != CONST_NPLANE) {
         /* host_sim/constellation.h builds exactly this shape; accepting
          * another number would fly a constellation the file does not describe */
@@ -1094,12 +1082,7 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
                     "got %d",
                     CONST_NPLANE, c->planes);
     }
-    if (map_find(&cv, "sats_per_plane") == NULL) {
-        return fail(p, cv.line, "gps.constellation.sats_per_plane",
-                    "required field missing");
-    }
-    TRY(node_int(p, map_find(&cv, "sats_per_plane"), "gps.constellation.sats_per_plane", 1, 64,
-                 &c->sats_per_plane));
+    TRY(get_int(p, &cv, "sats_per_plane", 1, 1, 64, &c->sats_per_plane));
     if (c->sats_per_plane != CONST_PER_PLANE) {
         return fail(p, map_value_line(&cv, "sats_per_plane"),
                     "gps.constellation.sats_per_plane",
@@ -1273,6 +1256,30 @@ static void unit_list(dim d, const char *prefix, char *buf, size_t n)
     }
 }
 
+/* The error for a key prefix_<unit> whose unit does not fit the state. */
+static int fail_unit(pctx *p, int key_line, const char *field, const state_meta *sm,
+                     const char *prefix)
+{
+    char units[MSG_MAX];
+    unit_list(sm->d, prefix, units, sizeof units);
+    return fail(p, key_line, field, "unknown key: %s is %s; use one of: %s", sm->name,
+                DIM_NAMES[sm->d], units);
+}
+
+/* A prefix_<unit> key that may be given once: its unit must fit, *have is set. */
+static int unit_once(pctx *p, int key_line, const char *field, const state_meta *sm,
+                     const char *prefix, const unit_def *u, int *have)
+{
+    if (u == NULL) {
+        return fail_unit(p, key_line, field, sm, prefix);
+    }
+    if (*have) {
+        return fail(p, key_line, field, "%s given twice", prefix);
+    }
+    *have = 1;
+    return SCN_OK;
+}
+
 static int parse_table(pctx *p, yaml_node_t *n, const char *field, double scale,
                        double duration_s, sim_source *src)
 {
@@ -1359,9 +1366,7 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
                         v->data.scalar.style == YAML_PLAIN_SCALAR_STYLE &&
                         strncmp(scalar_text(v), "eq_2_", 5) == 0;
             if (u == NULL && !is_eq) {
-                unit_list(sm->d, "x0", units, sizeof units);
-                return fail(p, mv.key_line[i], f, "unknown key: %s is %s; use one of: %s",
-                            sm->name, DIM_NAMES[sm->d], units);
+                return fail_unit(p, mv.key_line[i], f, sm, "x0");
             }
             if (have_x0) {
                 return fail(p, mv.key_line[i], f, "initial value given twice (line %d)",
@@ -1384,30 +1389,14 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
                 src->x0 = x * u->scale;
             }
         } else if (unit_key(k, "sigma0", sm->d, &u)) {
-            if (u == NULL) {
-                unit_list(sm->d, "sigma0", units, sizeof units);
-                return fail(p, mv.key_line[i], f, "unknown key: %s is %s; use one of: %s",
-                            sm->name, DIM_NAMES[sm->d], units);
-            }
-            if (have_sigma0) {
-                return fail(p, mv.key_line[i], f, "sigma0 given twice");
-            }
-            have_sigma0 = 1;
+            TRY(unit_once(p, mv.key_line[i], f, sm, "sigma0", u, &have_sigma0));
             TRY(node_number(p, v, f, &src->sigma0));
             if (src->sigma0 < 0.0) {
                 return fail(p, node_line(v), f, "must be >= 0 (got %g)", src->sigma0);
             }
             src->sigma0 *= u->scale;
         } else if (unit_key(k, "sigma", sm->d, &u)) {
-            if (u == NULL) {
-                unit_list(sm->d, "sigma", units, sizeof units);
-                return fail(p, mv.key_line[i], f, "unknown key: %s is %s; use one of: %s",
-                            sm->name, DIM_NAMES[sm->d], units);
-            }
-            if (have_sigma) {
-                return fail(p, mv.key_line[i], f, "sigma given twice");
-            }
-            have_sigma = 1;
+            TRY(unit_once(p, mv.key_line[i], f, sm, "sigma", u, &have_sigma));
             line_sigma = node_line(v);
             TRY(node_number(p, v, f, &src->sigma));
             if (!(src->sigma > 0.0)) {
@@ -1415,15 +1404,7 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
             }
             src->sigma *= u->scale;
         } else if (unit_key(k, "table", sm->d, &u)) {
-            if (u == NULL) {
-                unit_list(sm->d, "table", units, sizeof units);
-                return fail(p, mv.key_line[i], f, "unknown key: %s is %s; use one of: %s",
-                            sm->name, DIM_NAMES[sm->d], units);
-            }
-            if (have_table) {
-                return fail(p, mv.key_line[i], f, "table given twice");
-            }
-            have_table = 1;
+            TRY(unit_once(p, mv.key_line[i], f, sm, "table", u, &have_table));
             line_table = mv.key_line[i];
             TRY(parse_table(p, v, f, u->scale, duration_s, src));
         } else if (rw_key(k, sm->d, &u, &per_s)) {
@@ -1476,18 +1457,15 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
     }
     if (((1u << (unsigned)model) & sm->models) == 0u) {
         char list[MSG_MAX];
-        size_t used = 0;
+        const char *names[5];
+        size_t nn = 0;
         int m;
-        list[0] = '\0';
         for (m = 0; m < 5; ++m) {
             if ((1u << (unsigned)m) & sm->models) {
-                int w = snprintf(list + used, sizeof list - used, "%s%s", used ? ", " : "",
-                                 MODEL_NAMES[m]);
-                if (w > 0) {
-                    used += (size_t)w;
-                }
+                names[nn++] = MODEL_NAMES[m];
             }
         }
+        word_list(list, sizeof list, names, nn);
         return fail(p, line_model, f, "%s cannot be '%s' (allowed: %s)", sm->name,
                     MODEL_NAMES[model], list);
     }

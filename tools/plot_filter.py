@@ -30,6 +30,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# igi-sim's CSV reader, summary.json's jamming window and the PNG writer of Section II
+from plot_ins import finish, jam_window, read_csv  # noqa: E402
+
 COLORS = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green"}
 
 # Table 4-1 of the report: time, true e_po, filter A estimate, error (ft).
@@ -66,16 +69,6 @@ FIGURES = [
     ("4-16", "clock_phase_C_expanded", "Clock phase errors for case C (expanded scale)",
      "dtu_ft", "clock phase error (ft)", "expanded", "C"),
 ]
-
-
-def read_csv(path):
-    with open(path, newline="") as fh:
-        rows = [r for r in csv.reader(line for line in fh if not line.startswith("#"))]
-    header, data = rows[0], rows[1:]
-    arr = np.array([[float(v) for v in r] for r in data if r], dtype=float)
-    if arr.size == 0:
-        arr = np.zeros((0, len(header)))
-    return {name: arr[:, i] for i, name in enumerate(header)}
 
 
 def shade(ax, jam):
@@ -129,11 +122,18 @@ def settled_ylim(runs, stems, designs):
     return (lo - pad, hi + pad)
 
 
-def save(fig, path, written):
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    written.append(path)
+def finish_axes(ax, lim, ylabel, title=None, xlabel=True, ncol=1):
+    """y limits (None: automatic), zero line, labels, grid and legend of one error panel."""
+    if lim:
+        ax.set_ylim(*lim)
+    ax.axhline(0.0, color="0.5", lw=0.4)
+    if xlabel:
+        ax.set_xlabel("time (s)")
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    ax.grid(True, lw=0.3)
+    ax.legend(loc="best", fontsize=7, ncol=ncol)
 
 
 def fig_name(num, stem):
@@ -160,15 +160,8 @@ def plot_state_figures(runs, fig_dir, jam, written):
         lim = settled_ylim(runs, [col], present if mode == "all" else [main])
         if mode == "expanded":
             lim = expanded_ylim(runs[main], col, jam)
-        if lim:
-            ax.set_ylim(*lim)
-        ax.axhline(0.0, color="0.5", lw=0.4)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel(ylabel)
-        ax.set_title("Figure %s  %s" % (num, title))
-        ax.grid(True, lw=0.3)
-        ax.legend(loc="best", fontsize=7, ncol=2)
-        save(fig, os.path.join(fig_dir, fig_name(num, stem)), written)
+        finish_axes(ax, lim, ylabel, "Figure %s  %s" % (num, title), ncol=2)
+        finish(fig, os.path.join(fig_dir, fig_name(num, stem)), written)
 
 
 def plot_altimeter_figures(runs, fig_dir, jam, written):
@@ -179,16 +172,10 @@ def plot_altimeter_figures(runs, fig_dir, jam, written):
                              (axs[1], "e_hsf_1", "altimeter scale factor error")):
             shade(ax, jam)
             band(ax, r, col, "A")
-            lim = settled_ylim(runs, [col], ["A"])
-            if lim:
-                ax.set_ylim(*lim)
-            ax.axhline(0.0, color="0.5", lw=0.4)
-            ax.set_ylabel(lab)
-            ax.grid(True, lw=0.3)
-            ax.legend(loc="best", fontsize=7)
+            finish_axes(ax, settled_ylim(runs, [col], ["A"]), lab, xlabel=False)
         axs[1].set_xlabel("time (s)")
         axs[0].set_title("Figure 4-8  Filter A altimeter bias and scale factor errors")
-        save(fig, os.path.join(fig_dir, fig_name("4-8", "filter_A_altimeter")), written)
+        finish(fig, os.path.join(fig_dir, fig_name("4-8", "filter_A_altimeter")), written)
     if "B" in runs:
         r = runs["B"]
         fig, ax = plt.subplots(figsize=(8, 4.2))
@@ -196,16 +183,9 @@ def plot_altimeter_figures(runs, fig_dir, jam, written):
         band(ax, r, "e_bh_ft", "B")
         ax.plot(r["t_s"], r["err_e_bh_full_ft"], color="k", lw=0.7, ls=":",
                 label="with c_sp v^2 - tau_b v_z")
-        lim = settled_ylim(runs, ["e_bh_ft"], ["B"])
-        if lim:
-            ax.set_ylim(*lim)
-        ax.axhline(0.0, color="0.5", lw=0.4)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("e_po + e_hsf h - e_bh (ft)")
-        ax.set_title("Figure 4-9  Filter B altimeter bias error (Eq. 4-3)")
-        ax.grid(True, lw=0.3)
-        ax.legend(loc="best", fontsize=7)
-        save(fig, os.path.join(fig_dir, fig_name("4-9", "filter_B_altimeter")), written)
+        finish_axes(ax, settled_ylim(runs, ["e_bh_ft"], ["B"]), "e_po + e_hsf h - e_bh (ft)",
+                    "Figure 4-9  Filter B altimeter bias error (Eq. 4-3)")
+        finish(fig, os.path.join(fig_dir, fig_name("4-9", "filter_B_altimeter")), written)
     if "C" in runs:
         r = runs["C"]
         fig, ax = plt.subplots(figsize=(8, 4.2))
@@ -213,16 +193,10 @@ def plot_altimeter_figures(runs, fig_dir, jam, written):
         band(ax, r, "e_seff_1", "C")
         ax.plot(r["t_s"], r["err_e_seff_full_1"], color="k", lw=0.7, ls=":",
                 label="with the total baro error / h")
-        ax.axhline(0.0, color="0.5", lw=0.4)
-        lim = expanded_ylim(r, "e_seff_1", jam)
-        if lim:
-            ax.set_ylim(*lim)  # "the dive drives the first term off scale", as the report's
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("e_po/h + e_hsf - e_seff")
-        ax.set_title("Figure 4-10  Filter C altimeter effective scale factor error (Eq. 4-4)")
-        ax.grid(True, lw=0.3)
-        ax.legend(loc="best", fontsize=7)
-        save(fig, os.path.join(fig_dir, fig_name("4-10", "filter_C_altimeter")), written)
+        # expanded: "the dive drives the first term off scale", as the report's
+        finish_axes(ax, expanded_ylim(r, "e_seff_1", jam), "e_po/h + e_hsf - e_seff",
+                    "Figure 4-10  Filter C altimeter effective scale factor error (Eq. 4-4)")
+        finish(fig, os.path.join(fig_dir, fig_name("4-10", "filter_C_altimeter")), written)
 
 
 def table_4_1_rows(out_dir, runs):
@@ -273,18 +247,7 @@ def write_table_4_1(out_dir, fig_dir, runs, written):
     tab.set_fontsize(8)
     tab.scale(1.0, 1.4)
     ax.set_title("Table 4-1  Altimeter bias true values and filter estimates, case A")
-    save(fig, os.path.join(fig_dir, "table_4_1.png"), written)
-
-
-def jam_window(out_dir):
-    try:
-        with open(os.path.join(out_dir, "summary.json")) as fh:
-            m = json.load(fh).get("mission", {})
-        if m.get("jam_start_s") is not None and m.get("jam_end_s") is not None:
-            return float(m["jam_start_s"]), float(m["jam_end_s"])
-    except (OSError, ValueError):
-        pass
-    return None
+    finish(fig, os.path.join(fig_dir, "table_4_1.png"), written)
 
 
 def plot_all(out_dir, fig_dir):

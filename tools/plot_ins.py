@@ -71,6 +71,23 @@ def finish(fig, path, written):
     written.append(path)
 
 
+def time_axes(ax, ylabel, title):
+    """Time axis, y label, title and grid of one panel."""
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, lw=0.3)
+
+
+# Figures 2-6 and 2-7: (east column, north column, line width, y label, title, file)
+HORIZONTAL_ERRORS = [
+    ("dlon_ft", "dlat_ft", 1.2, "position error (ft)",
+     "Figure 2-6  INS horizontal position errors (no GPS)", "fig_2_6_ins_position_errors.png"),
+    ("dve_fps", "dvn_fps", 1.0, "velocity error (ft/s)",
+     "Figure 2-7  INS horizontal velocity errors (no GPS)", "fig_2_7_ins_velocity_errors.png"),
+]
+
+
 def plot_all(nav, fig_dir, jam):
     t = nav["t_s"]
     written = []
@@ -94,41 +111,26 @@ def plot_all(nav, fig_dir, jam):
     fig, ax = plt.subplots(figsize=(8, 4))
     shade(ax, jam)
     ax.plot(t, nav["alt_ft"], lw=1.2)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("altitude (ft)")
-    ax.set_title("Figure 2-4  F-4 mission altitude profile")
-    ax.grid(True, lw=0.3)
+    time_axes(ax, "altitude (ft)", "Figure 2-4  F-4 mission altitude profile")
     finish(fig, os.path.join(fig_dir, "fig_2_4_altitude.png"), written)
 
     fig, ax = plt.subplots(figsize=(8, 4))
     shade(ax, jam)
     yaw = np.degrees(np.unwrap(np.radians(nav["heading_deg"])))
     ax.plot(t, yaw, lw=1.0)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("yaw (heading from north, deg)")
-    ax.set_title("Figure 2-5  F-4 mission yaw profile")
-    ax.grid(True, lw=0.3)
+    time_axes(ax, "yaw (heading from north, deg)", "Figure 2-5  F-4 mission yaw profile")
     finish(fig, os.path.join(fig_dir, "fig_2_5_yaw.png"), written)
 
-    fig, axs = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    for ax, col, name in ((axs[0], "dlon_ft", "east"), (axs[1], "dlat_ft", "north")):
-        shade(ax, jam)
-        ax.plot(t, nav[col], lw=1.2)
-        ax.set_ylabel("%s position error (ft)" % name)
-        ax.grid(True, lw=0.3)
-    axs[1].set_xlabel("time (s)")
-    axs[0].set_title("Figure 2-6  INS horizontal position errors (no GPS)")
-    finish(fig, os.path.join(fig_dir, "fig_2_6_ins_position_errors.png"), written)
-
-    fig, axs = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    for ax, col, name in ((axs[0], "dve_fps", "east"), (axs[1], "dvn_fps", "north")):
-        shade(ax, jam)
-        ax.plot(t, nav[col], lw=1.0)
-        ax.set_ylabel("%s velocity error (ft/s)" % name)
-        ax.grid(True, lw=0.3)
-    axs[1].set_xlabel("time (s)")
-    axs[0].set_title("Figure 2-7  INS horizontal velocity errors (no GPS)")
-    finish(fig, os.path.join(fig_dir, "fig_2_7_ins_velocity_errors.png"), written)
+    for east, north, lw, what, title, fname in HORIZONTAL_ERRORS:
+        fig, axs = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+        for ax, col, name in ((axs[0], east, "east"), (axs[1], north, "north")):
+            shade(ax, jam)
+            ax.plot(t, nav[col], lw=lw)
+            ax.set_ylabel("%s %s" % (name, what))
+            ax.grid(True, lw=0.3)
+        axs[1].set_xlabel("time (s)")
+        axs[0].set_title(title)
+        finish(fig, os.path.join(fig_dir, fname), written)
 
     fig, axs = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
     shade(axs[0], jam)
@@ -151,11 +153,9 @@ def plot_all(nav, fig_dir, jam):
     shade(ax, jam)
     ax.plot(t, nav["mis_x_from_east_arcsec"], lw=1.2, label="X accelerometer from east")
     ax.plot(t, nav["mis_y_from_north_arcsec"], lw=1.2, label="Y accelerometer from north")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("misalignment about vertical (arc sec)")
-    ax.set_title("Figure 2-9  X and Y accelerometer misalignment from east and north")
+    time_axes(ax, "misalignment about vertical (arc sec)",
+              "Figure 2-9  X and Y accelerometer misalignment from east and north")
     ax.legend(loc="best", fontsize=8)
-    ax.grid(True, lw=0.3)
     finish(fig, os.path.join(fig_dir, "fig_2_9_accel_misalignment.png"), written)
     return written
 

@@ -547,16 +547,12 @@ def preset_report(name, build, replay_root, tools):
         r = dict(rep["runs"][tags[0]])
         r["linearization"] = tags[0].split("-", 1)[1]
         r["linearizations_replayed"] = [t.split("-", 1)[1] for t in tags]
-        ids = [rep["runs"][t].get("bit_identical") for t in tags]
-        r["bit_identical"] = None if None in ids else all(ids)
-        diffs = [rep["runs"][t].get("max_abs_diff_vs_host") for t in tags]
-        r["max_abs_diff_vs_host"] = None if None in diffs else max(diffs)
-        rels = [rep["runs"][t].get("max_rel_diff_vs_host") for t in tags]
-        r["max_rel_diff_vs_host"] = None if None in rels else max(rels)
-        nd = [rep["runs"][t].get("differing_values_vs_host") for t in tags]
-        r["differing_values_vs_host"] = None if None in nd else sum(nd)
-        nv = [rep["runs"][t].get("values_compared") for t in tags]
-        r["values_compared"] = None if None in nv else sum(nv)
+        # each figure over the linearizations: None when one of them lacks it
+        for key, combine in (("bit_identical", all), ("max_abs_diff_vs_host", max),
+                             ("max_rel_diff_vs_host", max), ("differing_values_vs_host", sum),
+                             ("values_compared", sum)):
+            vals = [rep["runs"][t].get(key) for t in tags]
+            r[key] = None if None in vals else combine(vals)
         rep["designs"][d] = r
     return rep
 

@@ -48,6 +48,38 @@ static double dot3(const double a[3], const double b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+/* The INS position errors of the linearization tests: dlat = 2e-5 rad (420 ft),
+ * dlon = -3e-5 rad (470 ft), dh = 300 ft; rt the true ECEF position,
+ * dr = r_ins - r_true (ECEF). */
+static void set_position_error(double rt[3], double dr[3])
+{
+    double ri[3];
+    int i;
+    x[TS_DLAT] = 2.0e-5;
+    x[TS_DLON] = -3.0e-5;
+    x[TS_DH] = 300.0;
+    geo_to_ecef(smp.lat_rad, smp.lon_rad, smp.alt_ft, rt);
+    geo_to_ecef(smp.lat_rad + x[TS_DLAT], smp.lon_rad + x[TS_DLON], smp.alt_ft + x[TS_DH], ri);
+    for (i = 0; i < 3; ++i) {
+        dr[i] = ri[i] - rt[i];
+    }
+}
+
+/* u = unit line of sight from the user at r to the satellite at sat; returns the range. */
+static double unit_los(const double sat[3], const double r[3], double u[3])
+{
+    double rho;
+    int i;
+    for (i = 0; i < 3; ++i) {
+        u[i] = sat[i] - r[i];
+    }
+    rho = sqrt(dot3(u, u));
+    for (i = 0; i < 3; ++i) {
+        u[i] /= rho;
+    }
+    return rho;
+}
+
 static void test_clock_alone_gives_phase_and_frequency(void)
 {
     size_t n = 0, k;
@@ -67,37 +99,22 @@ static void test_clock_alone_gives_phase_and_frequency(void)
 
 static void test_pseudo_range_difference_linearizes_to_u_dot_dr_plus_clock(void)
 {
-    /* INS errors dlat = 2e-5 rad (420 ft), dlon = -3e-5 rad (470 ft),
-     * dh = 300 ft: dr = r_ins - r_true (ECEF), u = unit line of sight from
-     * the user to the satellite.  Second-order residual |dr|^2 / (2 range)
+    /* INS errors of set_position_error, u = unit line of sight from the
+     * user to the satellite.  Second-order residual |dr|^2 / (2 range)
      * = (730 ft)^2 / 1.3e8 ft = 4e-3 ft: tolerance 1e-2 ft.  A sign error
      * (u from satellite to user, or dr true - INS) is off by 2 u.dr, ~1000 ft. */
-    double rt[3], ri[3], dr[3];
+    double rt[3], dr[3];
     size_t n = 0, k;
-    int i;
     mcfg.noise_on = 0;
-    x[TS_DLAT] = 2.0e-5;
-    x[TS_DLON] = -3.0e-5;
-    x[TS_DH] = 300.0;
+    set_position_error(rt, dr);
     x[TS_TU] = 50.0;
-    geo_to_ecef(smp.lat_rad, smp.lon_rad, smp.alt_ft, rt);
-    geo_to_ecef(smp.lat_rad + x[TS_DLAT], smp.lon_rad + x[TS_DLON], smp.alt_ft + x[TS_DH], ri);
-    for (i = 0; i < 3; ++i) {
-        dr[i] = ri[i] - rt[i];
-    }
     TEST_ASSERT_EQUAL_INT(MEAS_OK, meas_generate(&cst, &mcfg, &smp, x, ids4, 4, 0, NULL, out,
                                                  MEAS_PER_EPOCH, &n));
     for (k = 0; k < 4; ++k) {
-        double u[3], rho;
+        double u[3];
         const sim_meas *m = &out[2 * k];
         TEST_ASSERT_EQUAL_INT(MEAS_PR, m->type);
-        for (i = 0; i < 3; ++i) {
-            u[i] = m->sat_pos_ft[i] - rt[i];
-        }
-        rho = sqrt(dot3(u, u));
-        for (i = 0; i < 3; ++i) {
-            u[i] /= rho;
-        }
+        (void)unit_los(m->sat_pos_ft, rt, u);
         TEST_ASSERT_DOUBLE_WITHIN(1e-2, dot3(u, dr) + 50.0, m->value);
         TEST_ASSERT_TRUE(fabs(dot3(u, dr)) > 10.0);     /* the test has teeth */
     }
@@ -113,27 +130,22 @@ static void test_range_rate_difference_linearizes_to_u_dot_dv_plus_clock(void)
      * expectation; what remains is second order in du, |dr|^2 |v_rel| /
      * range^2 ~ 1e-6 ft/s: tolerance 1e-5 ft/s.  The line-of-sight term itself is
      * ~0.05 ft/s here, so leaving it out would fail. */
-    double rt[3], ri[3], dr[3], vt[3], vi[3], dv[3], venu_i[3];
+    double rt[3], dr[3], vt[3], vi[3], dv[3], venu_i[3];
     size_t n = 0, k;
     int i;
     mcfg.noise_on = 0;
-    x[TS_DLAT] = 2.0e-5;
-    x[TS_DLON] = -3.0e-5;
-    x[TS_DH] = 300.0;
+    set_position_error(rt, dr);
     x[TS_DVE] = 2.0;
     x[TS_DVN] = -1.0;
     x[TS_DVZ] = 0.5;
     x[TS_BU] = 0.3;
     x[TS_TRU] = 0.2;
-    geo_to_ecef(smp.lat_rad, smp.lon_rad, smp.alt_ft, rt);
-    geo_to_ecef(smp.lat_rad + x[TS_DLAT], smp.lon_rad + x[TS_DLON], smp.alt_ft + x[TS_DH], ri);
     geo_enu_to_ecef(smp.lat_rad, smp.lon_rad, smp.v_enu_fps, vt);
     for (i = 0; i < 3; ++i) {
         venu_i[i] = smp.v_enu_fps[i] + x[TS_DVE + i];
     }
     geo_enu_to_ecef(smp.lat_rad + x[TS_DLAT], smp.lon_rad + x[TS_DLON], venu_i, vi);
     for (i = 0; i < 3; ++i) {
-        dr[i] = ri[i] - rt[i];
         dv[i] = vi[i] - vt[i];
     }
     TEST_ASSERT_EQUAL_INT(MEAS_OK, meas_generate(&cst, &mcfg, &smp, x, ids4, 4, 0, NULL, out,
@@ -142,13 +154,9 @@ static void test_range_rate_difference_linearizes_to_u_dot_dv_plus_clock(void)
         const sim_meas *m = &out[2 * k + 1];
         double u[3], rho, vrel[3], du[3], udr, los_term;
         TEST_ASSERT_EQUAL_INT(MEAS_RR, m->type);
+        rho = unit_los(m->sat_pos_ft, rt, u);
         for (i = 0; i < 3; ++i) {
-            u[i] = m->sat_pos_ft[i] - rt[i];
             vrel[i] = m->sat_vel_fps[i] - vt[i];
-        }
-        rho = sqrt(dot3(u, u));
-        for (i = 0; i < 3; ++i) {
-            u[i] /= rho;
         }
         udr = dot3(u, dr);
         for (i = 0; i < 3; ++i) {

@@ -49,6 +49,29 @@ static sim_maneuver man(sim_maneuver_kind kind)
     return m;
 }
 
+/* Fly these maneuvers (copied into sc) for duration_s. */
+static void plan(const sim_maneuver *legs, size_t n, double duration_s)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        sc.maneuvers[i] = legs[i];
+    }
+    sc.n_maneuvers = n;
+    sc.duration_s = duration_s;
+}
+
+/* One maneuver flown for 60 s must stop with an envelope error naming where. */
+static void expect_envelope_error(const sim_maneuver *m0, const char *where)
+{
+    size_t count = 0;
+    plan(m0, 1u, 60.0);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(TRAJ_ERR_ENVELOPE,
+                                  traj_generate(&sc, samples, MAX_SAMPLES, &count, err,
+                                                sizeof err),
+                                  err);
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, where), err);
+}
+
 static void generate(void)
 {
     int rc = traj_generate(&sc, samples, MAX_SAMPLES, &n_samples, err, sizeof err);
@@ -287,11 +310,10 @@ static void setup_turn(double bank_deg, double heading_change_deg)
     m1.has_heading_change = 1;
     m1.heading_change_rad = heading_change_deg * SIM_DEG;
     m2.until_t_s = 1000.0;
-    sc.n_maneuvers = 3;
-    sc.maneuvers[0] = m0;
-    sc.maneuvers[1] = m1;
-    sc.maneuvers[2] = m2;
-    sc.duration_s = 150.0;
+    {
+        const sim_maneuver legs[3] = {m0, m1, m2};
+        plan(legs, 3u, 150.0);
+    }
 }
 
 static void test_level_coordinated_turn_has_load_factor_one_over_cos_bank(void)
@@ -369,11 +391,10 @@ static void test_figure_eight_ends_near_its_entry_point_and_heading(void)
     m1.bank_rad = 60.0 * SIM_DEG;
     m1.direction = 1;
     m2.until_t_s = 1000.0;
-    sc.n_maneuvers = 3;
-    sc.maneuvers[0] = m0;
-    sc.maneuvers[1] = m1;
-    sc.maneuvers[2] = m2;
-    sc.duration_s = 230.0;
+    {
+        const sim_maneuver legs[3] = {m0, m1, m2};
+        plan(legs, 3u, 230.0);
+    }
     memset(&entry, 0, sizeof entry);
     memset(&exit_s, 0, sizeof exit_s);
     TEST_ASSERT_EQUAL_INT(TRAJ_OK, traj_init(&ts, &sc, err, sizeof err));
@@ -427,11 +448,10 @@ static void test_dive_holds_its_flight_path_angle_and_levels_at_the_target(void)
     m1.has_alt = 1;
     m1.alt_ft = 10000.0;
     m2.until_t_s = 1000.0;
-    sc.n_maneuvers = 3;
-    sc.maneuvers[0] = m0;
-    sc.maneuvers[1] = m1;
-    sc.maneuvers[2] = m2;
-    sc.duration_s = 150.0;
+    {
+        const sim_maneuver legs[3] = {m0, m1, m2};
+        plan(legs, 3u, 150.0);
+    }
     generate();
     for (k = 0; k < n_samples; ++k) {
         min_gamma = fmin(min_gamma, samples[k].pitch_rad);
@@ -456,11 +476,10 @@ static void test_pull_up_reaches_its_load_factor_and_flight_path(void)
     m2.fpa_rad = 25.0 * SIM_DEG;
     m2.has_alt = 1;
     m2.alt_ft = 40000.0;
-    sc.n_maneuvers = 3;
-    sc.maneuvers[0] = m0;
-    sc.maneuvers[1] = m1;
-    sc.maneuvers[2] = m2;
-    sc.duration_s = 30.0;
+    {
+        const sim_maneuver legs[3] = {m0, m1, m2};
+        plan(legs, 3u, 30.0);
+    }
     generate();
     for (k = 0; k < n_samples; ++k) {
         peak_n = fmax(peak_n, traj_load_factor_g(&samples[k]));
@@ -483,10 +502,10 @@ static void test_speed_change_keeps_to_its_rate_limit(void)
     m0.has_accel = 1;
     m0.accel_fps2 = 5.0;
     m1.until_t_s = 1000.0;
-    sc.n_maneuvers = 2;
-    sc.maneuvers[0] = m0;
-    sc.maneuvers[1] = m1;
-    sc.duration_s = 120.0;
+    {
+        const sim_maneuver legs[2] = {m0, m1};
+        plan(legs, 2u, 120.0);
+    }
     generate();
     for (k = 1; k < n_samples; ++k) {
         worst_rate = fmax(worst_rate, fabs(samples[k].speed_fps - samples[k - 1].speed_fps) / 0.1);
@@ -508,10 +527,10 @@ static void test_zigzag_reverses_heading_about_its_base(void)
     m0.direction = 1;
     m0.bank_rad = 60.0 * SIM_DEG;
     m1.until_t_s = 1000.0;
-    sc.n_maneuvers = 2;
-    sc.maneuvers[0] = m0;
-    sc.maneuvers[1] = m1;
-    sc.duration_s = 120.0;
+    {
+        const sim_maneuver legs[2] = {m0, m1};
+        plan(legs, 2u, 120.0);
+    }
     generate();
     for (k = 0; k < n_samples; ++k) {
         double h = samples[k].heading_rad / SIM_DEG;
@@ -698,9 +717,7 @@ static void test_unreachable_goal_is_reported_with_the_maneuver_line(void)
     m0.speed_fps = 2000.0;
     m0.has_accel = 1;
     m0.accel_fps2 = 0.01;     /* 1181 ft/s at 0.01 ft/s^2: far beyond the 600-s timeout */
-    sc.n_maneuvers = 1;
-    sc.maneuvers[0] = m0;
-    sc.duration_s = 900.0;
+    plan(&m0, 1u, 900.0);
     TEST_ASSERT_EQUAL_INT(TRAJ_OK, traj_init(&ts, &sc, err, sizeof err));
     while ((rc = traj_next(&ts, &s, err, sizeof err)) == TRAJ_OK) {
     }
@@ -715,57 +732,33 @@ static void test_unreachable_goal_is_reported_with_the_maneuver_line(void)
 static void test_flight_below_minus_1000_ft_is_an_envelope_error(void)
 {
     sim_maneuver m0 = man(MAN_PULL);
-    size_t count = 0;
     m0.line = 7;
     m0.load_factor = -2.0;    /* push over to a 60-deg dive from 2,000 ft: no room to pull out */
     m0.fpa_rad = -60.0 * SIM_DEG;
     sc.alt0_ft = 2000.0;
-    sc.n_maneuvers = 1;
-    sc.maneuvers[0] = m0;
-    sc.duration_s = 60.0;
-    TEST_ASSERT_EQUAL_INT_MESSAGE(TRAJ_ERR_ENVELOPE,
-                                  traj_generate(&sc, samples, MAX_SAMPLES, &count, err,
-                                                sizeof err),
-                                  err);
-    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, ":7: field 'maneuvers[0]': altitude"), err);
+    expect_envelope_error(&m0, ":7: field 'maneuvers[0]': altitude");
     TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "below -1000 ft"), err);
 }
 
 static void test_speed_below_100_fps_is_an_envelope_error(void)
 {
     sim_maneuver m0 = man(MAN_SPEED_CHANGE);
-    size_t count = 0;
     m0.line = 9;
     m0.has_speed = 1;
     m0.speed_fps = 50.0;      /* the parser refuses it; built here directly */
     m0.has_accel = 1;
     m0.accel_fps2 = 30.0;
-    sc.n_maneuvers = 1;
-    sc.maneuvers[0] = m0;
-    sc.duration_s = 60.0;
-    TEST_ASSERT_EQUAL_INT_MESSAGE(TRAJ_ERR_ENVELOPE,
-                                  traj_generate(&sc, samples, MAX_SAMPLES, &count, err,
-                                                sizeof err),
-                                  err);
-    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, ":9: field 'maneuvers[0]': speed"), err);
+    expect_envelope_error(&m0, ":9: field 'maneuvers[0]': speed");
 }
 
 static void test_flight_path_beyond_80_deg_is_an_envelope_error(void)
 {
     sim_maneuver m0 = man(MAN_PULL);
-    size_t count = 0;
     m0.line = 11;
     m0.load_factor = 6.0;
     m0.fpa_rad = 60.0 * SIM_DEG;
     m0.duration_s = 30.0;          /* a 30-s pull at 6 g loops the aircraft */
-    sc.n_maneuvers = 1;
-    sc.maneuvers[0] = m0;
-    sc.duration_s = 60.0;
-    TEST_ASSERT_EQUAL_INT_MESSAGE(TRAJ_ERR_ENVELOPE,
-                                  traj_generate(&sc, samples, MAX_SAMPLES, &count, err,
-                                                sizeof err),
-                                  err);
-    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, ":11: field 'maneuvers[0]': flight-path angle"), err);
+    expect_envelope_error(&m0, ":11: field 'maneuvers[0]': flight-path angle");
 }
 
 int main(void)
