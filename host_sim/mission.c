@@ -116,6 +116,7 @@ typedef struct mission {
     double x0[TS_COUNT];
     igi_nav_state nav0;       /* INS-indicated state at t0 (the init record) */
     design_run d[MIS_N_DESIGNS];
+    igi_filter_scratch scratch; /* shared by the designs: run one call at a time */
     int sat_ids[4];
     sat_selection sel[MAX_SELECTIONS];
     size_t n_sel;
@@ -681,7 +682,7 @@ static int filters_init(mission *m)
         if (!r->on) {
             continue;
         }
-        st = igi_filter_init(&r->f, &r->cfg, &nav0);
+        st = igi_filter_init(&r->f, &r->cfg, &nav0, &m->scratch);
         if (st != IGI_OK) {
             (void)snprintf(m->err, m->errlen, "filter %s: igi_filter_init: %s",
                            design_letter[d], igi_status_name(st));

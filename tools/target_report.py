@@ -476,8 +476,11 @@ def run_report(tag, d, rdir, fp, stack, cmp):
         r["platform"] = kv.get("platform")
         r["real_bytes"] = int(kv["real_bytes"])
         r["filter_struct_bytes"] = int(kv["sizeof_igi_filter"])
-        r["workspace_bytes"] = int(kv["sizeof_igi_ud_work"])
-        r["workspace_inside_filter_struct"] = True
+        # The caller-owned scratch (igi_filter_scratch, given to igi_filter_init);
+        # filters that never run concurrently may share one.
+        r["workspace_bytes"] = int(kv.get("sizeof_igi_filter_scratch",
+                                          kv["sizeof_igi_ud_work"]))
+        r["workspace_inside_filter_struct"] = "sizeof_igi_filter_scratch" not in kv
         r["config_bytes"] = int(kv["sizeof_igi_filter_config"])
         r["estimate_bytes"] = int(kv["sizeof_igi_filter_estimate"])
         r["stack_measured_bytes"] = {a: kv.get(f"stack_measured.{a}") for a in MEASURED_API}

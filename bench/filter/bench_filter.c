@@ -81,6 +81,7 @@
 static const igi_design g_designs[N_DESIGNS] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
 
 static igi_filter g_f;
+static igi_filter_scratch g_scratch;
 
 /* ---- timing -------------------------------------------------------------- */
 static double now_ns(void)
@@ -156,7 +157,7 @@ static int run_pass(const fi_mission *m, const igi_filter_config *cfg, samples *
 {
     static igi_filter_raw raw;
     size_t c, i;
-    igi_status st = igi_filter_init(&g_f, cfg, &m->nav0);
+    igi_status st = igi_filter_init(&g_f, cfg, &m->nav0, &g_scratch);
     if (st != IGI_OK) {
         return fail("igi_filter_init", 0u, st);
     }

@@ -39,6 +39,7 @@
 #endif
 
 static igi_filter g_f;
+static igi_filter_scratch g_scratch;
 static igi_filter_raw g_raw;
 
 typedef struct dump_opts {
@@ -143,7 +144,7 @@ static int dump_design(const fi_mission *m, igi_design d, const dump_opts *o, co
     if (o->gate_set) {
         cfg.gate_sigma = o->gate_sigma;
     }
-    st = igi_filter_init(&g_f, &cfg, &m->nav0);
+    st = igi_filter_init(&g_f, &cfg, &m->nav0, &g_scratch);
     if (st != IGI_OK) {
         return fail("igi_filter_init", 0u, st);
     }

@@ -32,8 +32,8 @@ igi_status igi_alt_a_terms(const igi_filter_config *cfg, igi_real alt_ft,
     t->n_alt = 2u;
     t->dhb[IGI_ALT_IDX(IGI_ST_A_EPO)] = IGI_R(1.0);                     /* Eq. 3-8 */
     t->dhb[IGI_ALT_IDX(IGI_ST_A_EHSF)] = alt_ft;
-    t->self[IGI_ALT_IDX(IGI_ST_A_EPO)] = -speed_fps / cfg->d_alt_ft;    /* Eqs. 3-9, 3-10 */
-    t->self[IGI_ALT_IDX(IGI_ST_A_EHSF)] = -cfg->beta_hsf_ps;             /* Eq. 3-12 */
+    t->self_ps[IGI_ALT_IDX(IGI_ST_A_EPO)] = -speed_fps / cfg->d_alt_ft;    /* Eqs. 3-9, 3-10 */
+    t->self_ps[IGI_ALT_IDX(IGI_ST_A_EHSF)] = -cfg->beta_hsf_ps;             /* Eq. 3-12 */
     return IGI_OK;
 }
 

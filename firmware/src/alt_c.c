@@ -37,8 +37,8 @@ igi_status igi_alt_c_terms(const igi_filter_config *cfg, igi_real alt_ft,
     t->n_alt = 1u;
     t->dhb[IGI_ALT_IDX(IGI_ST_C_ESEFF)] = alt_ft;       /* Eq. 3-17 */
     t->dhb[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
-    t->self[IGI_ALT_IDX(IGI_ST_C_ESEFF)] = IGI_R(0.0);  /* Eq. 3-19: random walk */
-    t->self[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
+    t->self_ps[IGI_ALT_IDX(IGI_ST_C_ESEFF)] = IGI_R(0.0);  /* Eq. 3-19: random walk */
+    t->self_ps[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
     return IGI_OK;
 }
 

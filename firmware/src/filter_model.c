@@ -75,6 +75,47 @@ igi_status igi_model_scales(igi_design design, size_t *n,
     return IGI_OK;
 }
 
+/*
+ * Per row of F, the columns [lo, hi) that the put() calls below can touch
+ * (Tables 2-2a..c, Fig. 3-1, Eq. 3-6); IGI_NS as hi means "through the last
+ * altimeter state of the design".  Only these spans are zeroed and read:
+ * F has about 60 nonzeros of 289, and the scratch holding it is shared.
+ */
+#define ALT_END ((unsigned char)IGI_NS)
+static const unsigned char f_span_lo[IGI_FILTER_COMMON_STATES] = {
+    IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DH,                 /* dlon, dlat, dh     */
+    IGI_ST_DLAT, IGI_ST_DLAT, IGI_ST_DLAT,             /* dve, dvn, dvz      */
+    IGI_ST_DH, IGI_ST_DLAT, IGI_ST_DLAT,               /* eps_e, eps_n, eps_z */
+    IGI_ST_TRU, IGI_ST_TRU,                            /* tu, tru            */
+    0u, 0u, 0u,                                        /* gyro drifts: zero rows */
+    IGI_ST_DH                                          /* daz                */
+};
+static const unsigned char f_span_hi[IGI_FILTER_COMMON_STATES] = {
+    IGI_ST_DVE + 1, IGI_ST_DVN + 1, ALT_END,
+    IGI_ST_EPS_Z + 1, IGI_ST_EPS_Z + 1, ALT_END,
+    IGI_ST_DYF + 1, IGI_ST_DYF + 1, IGI_ST_DZF + 1,
+    IGI_ST_TRU + 1, IGI_ST_TRU + 1,
+    0u, 0u, 0u,
+    ALT_END
+};
+
+igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
+{
+    size_t i;
+    if (n < IGI_FILTER_COMMON_STATES || n > IGI_FILTER_MAX_STATES) {
+        return IGI_ERR_DIMENSION;
+    }
+    for (i = 0u; i < IGI_FILTER_COMMON_STATES; ++i) {
+        lo[i] = f_span_lo[i];
+        hi[i] = (f_span_hi[i] == ALT_END) ? (unsigned char)n : f_span_hi[i];
+    }
+    for (i = IGI_FILTER_COMMON_STATES; i < n; ++i) {   /* altimeter: diagonal */
+        lo[i] = (unsigned char)i;
+        hi[i] = (unsigned char)(i + 1u);
+    }
+    return IGI_OK;
+}
+
 /* F_s(i, j) += v * s_i / s_j: an entry given in report units. */
 static void put(igi_real f_s[IGI_NS][IGI_NS], const igi_real *scale,
                 size_t i, size_t j, igi_real v)
@@ -88,9 +129,10 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
                              const igi_real v_enu_fps[3],
                              const igi_real fsp_enu_fps2[3],
                              igi_real wander_rad,
-                             igi_real f_s[IGI_NS][IGI_NS])
+                             igi_real f_s[IGI_NS][IGI_NS],
+                             unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
 {
-    const igi_real R = cfg->earth_radius_ft;
+    const igi_real r_earth_ft = cfg->earth_radius_ft;
     const igi_real ve = v_enu_fps[0], vn = v_enu_fps[1], vz = v_enu_fps[2];
     const igi_real fe = fsp_enu_fps2[0], fn = fsp_enu_fps2[1], fz = fsp_enu_fps2[2];
     igi_real sl, cl, sa, ca, tl, cl2, speed;
@@ -112,8 +154,12 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
         return st;
     }
 
+    st = igi_model_f_spans(n, lo, hi);
+    if (st != IGI_OK) {
+        return st;
+    }
     for (i = 0u; i < n; ++i) {
-        for (j = 0u; j < n; ++j) {
+        for (j = lo[i]; j < hi[i]; ++j) {
             f_s[i][j] = IGI_R(0.0);
         }
     }
@@ -121,23 +167,23 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
     /* Table 2-3 notation */
     tl = sl / cl;
     cl2 = cl * cl;
-    rho_e = -vn / R;
-    rho_n = ve / R;
-    rho_z = ve * tl / R;
+    rho_e = -vn / r_earth_ft;
+    rho_n = ve / r_earth_ft;
+    rho_z = ve * tl / r_earth_ft;
     om_n = cfg->earth_rate_rps * cl;
     om_z = cfg->earth_rate_rps * sl;
     w_e = rho_e;
     w_n = rho_n + om_n;
     w_z = rho_z + om_z;
-    kz = vz / R;
+    kz = vz / r_earth_ft;
 
     /* Table 2-2a, row 1 (col 2 is rho_z / cos L: MODEL_NOTES 1.1) */
     put(f_s, scale, IGI_ST_DLON, IGI_ST_DLAT, rho_z / cl);
-    put(f_s, scale, IGI_ST_DLON, IGI_ST_DH, -rho_n / (R * cl));
-    put(f_s, scale, IGI_ST_DLON, IGI_ST_DVE, IGI_R(1.0) / (R * cl));
+    put(f_s, scale, IGI_ST_DLON, IGI_ST_DH, -rho_n / (r_earth_ft * cl));
+    put(f_s, scale, IGI_ST_DLON, IGI_ST_DVE, IGI_R(1.0) / (r_earth_ft * cl));
     /* row 2 */
-    put(f_s, scale, IGI_ST_DLAT, IGI_ST_DH, rho_e / R);
-    put(f_s, scale, IGI_ST_DLAT, IGI_ST_DVN, IGI_R(1.0) / R);
+    put(f_s, scale, IGI_ST_DLAT, IGI_ST_DH, rho_e / r_earth_ft);
+    put(f_s, scale, IGI_ST_DLAT, IGI_ST_DVN, IGI_R(1.0) / r_earth_ft);
     /* row 3 */
     put(f_s, scale, IGI_ST_DH, IGI_ST_DVZ, IGI_R(1.0));
     /* row 4 */
@@ -161,26 +207,26 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
     /* row 6 */
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_DLAT, -IGI_R(2.0) * om_z * ve);
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_DH,
-        IGI_R(2.0) * cfg->g_fps2 / R - (rho_n * rho_n + rho_e * rho_e)); /* F63 */
+        IGI_R(2.0) * cfg->g_fps2 / r_earth_ft - (rho_n * rho_n + rho_e * rho_e)); /* F63 */
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_DVE, IGI_R(2.0) * w_n);
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_DVN, -IGI_R(2.0) * rho_e);
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_EPS_E, -fn);
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_EPS_N, fe);
     /* row 7 */
-    put(f_s, scale, IGI_ST_EPS_E, IGI_ST_DH, -rho_e / R);
-    put(f_s, scale, IGI_ST_EPS_E, IGI_ST_DVN, -IGI_R(1.0) / R);
+    put(f_s, scale, IGI_ST_EPS_E, IGI_ST_DH, -rho_e / r_earth_ft);
+    put(f_s, scale, IGI_ST_EPS_E, IGI_ST_DVN, -IGI_R(1.0) / r_earth_ft);
     put(f_s, scale, IGI_ST_EPS_E, IGI_ST_EPS_N, w_z);
     put(f_s, scale, IGI_ST_EPS_E, IGI_ST_EPS_Z, -w_n);
     /* row 8 */
     put(f_s, scale, IGI_ST_EPS_N, IGI_ST_DLAT, -om_z);
-    put(f_s, scale, IGI_ST_EPS_N, IGI_ST_DH, -rho_n / R);
-    put(f_s, scale, IGI_ST_EPS_N, IGI_ST_DVE, IGI_R(1.0) / R);
+    put(f_s, scale, IGI_ST_EPS_N, IGI_ST_DH, -rho_n / r_earth_ft);
+    put(f_s, scale, IGI_ST_EPS_N, IGI_ST_DVE, IGI_R(1.0) / r_earth_ft);
     put(f_s, scale, IGI_ST_EPS_N, IGI_ST_EPS_E, -w_z);
     put(f_s, scale, IGI_ST_EPS_N, IGI_ST_EPS_Z, w_e);
     /* row 9 */
     put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_DLAT, w_n + rho_z * tl);     /* F92 */
-    put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_DH, -rho_z / R);
-    put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_DVE, tl / R);
+    put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_DH, -rho_z / r_earth_ft);
+    put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_DVE, tl / r_earth_ft);
     put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_EPS_E, w_n);
     put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_EPS_N, -w_e);
 
@@ -205,7 +251,7 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
         put(f_s, scale, IGI_ST_DH, k, cfg->k1_ps * alt.dhb[i]);
         put(f_s, scale, IGI_ST_DVZ, k, cfg->k2_ps2 * alt.dhb[i]);
         put(f_s, scale, IGI_ST_DAZ, k, -cfg->k3_ps3 * alt.dhb[i]);
-        put(f_s, scale, k, k, alt.self[i]);
+        put(f_s, scale, k, k, alt.self_ps[i]);
     }
     return IGI_OK;
 }

@@ -84,7 +84,10 @@ static void ecef_to_enu(const geo *g, const igi_real v[3], igi_real out[3])
     out[2] = dot3(v, g->u);
 }
 
-/* Zero-length test: |los| below a few ulps of the magnitudes involved. */
+/* Zero-length test: |los| below 64 rounding units of |s| + |r|.  s - r is
+ * computed from coordinates of that size, so a shorter vector is rounding
+ * noise with no direction; 64 covers the few roundings in forming r
+ * (geo_ecef) and s - r, with margin [choice]. */
 static int los_is_zero(igi_real len, const igi_real s[3], const igi_real r[3])
 {
     igi_real scale = IGI_SQRT(dot3(s, s)) + IGI_SQRT(dot3(r, r));
@@ -98,14 +101,14 @@ typedef struct lin_point {
     igi_real jlat_ft;     /* d(north displacement)/d(lat), ft/rad      */
     igi_real r_i[3];      /* ECEF of the INS-indicated position        */
     igi_real b[3];        /* s - r_INS                                 */
-    igi_real rho_i;       /* |b|                                       */
+    igi_real rho_i_ft;       /* |b|                                       */
     /* best-estimate mode only */
     geo gi;               /* axes at the INS position                  */
     geo gm;               /* axes at the midpoint                      */
     igi_real dr[3];       /* r_INS - r_best (ECEF)                     */
     igi_real a[3];        /* s - r_best                                */
-    igi_real rho_b;       /* |a|                                       */
-    igi_real drho;        /* rho_best - rho_INS, without cancellation  */
+    igi_real rho_b_ft;       /* |a|                                       */
+    igi_real drho_ft;        /* rho_best - rho_INS, without cancellation  */
     igi_real dlon, dlat, dh; /* position estimate, rad, rad, ft       */
 } lin_point;
 
@@ -132,8 +135,8 @@ static igi_status lin_setup(const igi_filter *f, const igi_real s[3], lin_point 
         for (k = 0u; k < 3u; ++k) {
             lp->b[k] = s[k] - lp->r_i[k];
         }
-        lp->rho_i = IGI_SQRT(dot3(lp->b, lp->b));
-        if (los_is_zero(lp->rho_i, s, lp->r_i)) {
+        lp->rho_i_ft = IGI_SQRT(dot3(lp->b, lp->b));
+        if (los_is_zero(lp->rho_i_ft, s, lp->r_i)) {
             return IGI_ERR_GEOMETRY;
         }
         /* the report's spherical gradient: one radius R for both directions.
@@ -192,13 +195,13 @@ static igi_status lin_setup(const igi_filter *f, const igi_real s[3], lin_point 
             lp->a[k] = lp->b[k] + lp->dr[k];   /* s - (r_INS - dr) */
             apb[k] = lp->a[k] + lp->b[k];
         }
-        lp->rho_i = IGI_SQRT(dot3(lp->b, lp->b));
-        lp->rho_b = IGI_SQRT(dot3(lp->a, lp->a));
-        if (los_is_zero(lp->rho_i, s, lp->r_i) || los_is_zero(lp->rho_b, s, lp->r_i)) {
+        lp->rho_i_ft = IGI_SQRT(dot3(lp->b, lp->b));
+        lp->rho_b_ft = IGI_SQRT(dot3(lp->a, lp->a));
+        if (los_is_zero(lp->rho_i_ft, s, lp->r_i) || los_is_zero(lp->rho_b_ft, s, lp->r_i)) {
             return IGI_ERR_GEOMETRY;
         }
-        sab = lp->rho_b + lp->rho_i;
-        lp->drho = dot3(lp->dr, apb) / sab;    /* |a| - |b|, a - b = dr */
+        sab = lp->rho_b_ft + lp->rho_i_ft;
+        lp->drho_ft = dot3(lp->dr, apb) / sab;    /* |a| - |b|, a - b = dr */
         /* the ellipsoid's radii at the best estimate */
         lp->jlon_ft = (lp->g.rn_ft + alt_b) * lp->g.cl;
         lp->jlat_ft = lp->g.rm_ft + alt_b;
@@ -221,10 +224,10 @@ igi_status igi_meas_pr(const igi_filter *f, const igi_real sat_ecef_ft[3],
     }
     if (f->cfg.linearization == IGI_LIN_LEGACY) {
         d = lp.b;
-        rho = lp.rho_i;
+        rho = lp.rho_i_ft;
     } else {
         d = lp.a;
-        rho = lp.rho_b;
+        rho = lp.rho_b_ft;
     }
     for (k = 0u; k < 3u; ++k) {
         los[k] = d[k] / rho;
@@ -246,7 +249,7 @@ igi_status igi_meas_pr(const igi_filter *f, const igi_real sat_ecef_ft[3],
             zh += h_s[i] * f->x[i];          /* Eq. 4-1 */
         }
     } else {
-        zh = lp.drho + f->x[IGI_ST_TU] / f->scale[IGI_ST_TU];
+        zh = lp.drho_ft + f->x[IGI_ST_TU] / f->scale[IGI_ST_TU];
     }
     *z_hat = zh;
     return IGI_OK;
@@ -310,13 +313,13 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
         return st;
     }
     if (f->cfg.linearization == IGI_LIN_LEGACY) {
-        rho = lp.rho_i;
+        rho = lp.rho_i_ft;
         for (k = 0u; k < 3u; ++k) {
             u_ecef[k] = lp.b[k] / rho;
             v_enu[k] = vi[k];
         }
     } else {
-        rho = lp.rho_b;
+        rho = lp.rho_b_ft;
         for (k = 0u; k < 3u; ++k) {
             u_ecef[k] = lp.a[k] / rho;
             v_enu[k] = vi[k] - f->x[IGI_ST_DVE + k] / f->scale[IGI_ST_DVE + k];
@@ -349,10 +352,10 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
         }
     } else {
         /* rhodot_b - rhodot_i = (u_b - u_i).w_b + u_i.(w_b - w_i), with
-         * u_b - u_i = dr/|a| - b (rho_b - rho_i)/(|a||b|) and
+         * u_b - u_i = dr/|a| - b (rho_b_ft - rho_i_ft)/(|a||b|) and
          * w_b - w_i = C_b dv + (C_i - C_b) v_i: no large differences. */
         igi_real du[3], dw[3], dv_enu[3], dvb[3], rot[3] = { IGI_R(0.0), IGI_R(0.0), IGI_R(0.0) }, ui[3];
-        igi_real ddrho = IGI_R(0.0);
+        igi_real ddrho_fps = IGI_R(0.0);
         for (k = 0u; k < 3u; ++k) {
             dv_enu[k] = f->x[IGI_ST_DVE + k] / f->scale[IGI_ST_DVE + k];
         }
@@ -366,13 +369,13 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
             rot[k] /= IGI_R(6.0);
         }
         for (k = 0u; k < 3u; ++k) {
-            ui[k] = lp.b[k] / lp.rho_i;
-            du[k] = lp.dr[k] / lp.rho_b
-                  - lp.b[k] * (lp.drho / (lp.rho_b * lp.rho_i));
+            ui[k] = lp.b[k] / lp.rho_i_ft;
+            du[k] = lp.dr[k] / lp.rho_b_ft
+                  - lp.b[k] * (lp.drho_ft / (lp.rho_b_ft * lp.rho_i_ft));
             dw[k] = dvb[k] + rot[k];
         }
-        ddrho = dot3(du, w) + dot3(ui, dw);
-        zh = ddrho + f->x[IGI_ST_TRU] / f->scale[IGI_ST_TRU];
+        ddrho_fps = dot3(du, w) + dot3(ui, dw);
+        zh = ddrho_fps + f->x[IGI_ST_TRU] / f->scale[IGI_ST_TRU];
     }
     *z_hat = zh;
     return IGI_OK;

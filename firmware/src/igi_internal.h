@@ -10,6 +10,28 @@
 #define IGI_FILTER_MAGIC 0x49474946u /* "IGIF" */
 #define IGI_NS IGI_FILTER_MAX_STATES  /* leading dimension of the matrices */
 #define IGI_MAX_ALT_STATES 2
+
+/* Size relations the storage relies on. */
+#if IGI_FILTER_MAX_STATES > IGI_MAX_STATES
+#error "IGI_FILTER_MAX_STATES exceeds the U-D kernels' IGI_MAX_STATES"
+#endif
+#if IGI_MAX_NOISE < IGI_FILTER_MAX_STATES
+#error "IGI_MAX_NOISE < IGI_FILTER_MAX_STATES: Thornton cannot take one noise per state"
+#endif
+#if IGI_FILTER_COMMON_STATES + IGI_MAX_ALT_STATES != IGI_FILTER_MAX_STATES
+#error "IGI_FILTER_COMMON_STATES + IGI_MAX_ALT_STATES != IGI_FILTER_MAX_STATES"
+#endif
+#if IGI_FILTER_MAX_STATES > 255
+#error "row spans are held in unsigned char"
+#endif
+/* Compile-time checks on enum values (#if cannot see enumerators): the
+ * array size is -1, an error, when the condition fails. */
+#define IGI_STATIC_ASSERT(name, cond) typedef char igi_static_assert_##name[(cond) ? 1 : -1]
+/* IGI_ST_DVE + k, k = 0..2, is the velocity state of axis k (E, N, U). */
+IGI_STATIC_ASSERT(vel_states_contiguous,
+                  IGI_ST_DVN == IGI_ST_DVE + 1 && IGI_ST_DVZ == IGI_ST_DVE + 2);
+IGI_STATIC_ASSERT(alt_states_follow_common,
+                  IGI_ST_ALT0 == IGI_FILTER_COMMON_STATES && IGI_ST_ALT1 == IGI_ST_ALT0 + 1);
 /* Position of an altimeter state within the igi_alt_* arrays. */
 #define IGI_ALT_IDX(state) ((size_t)(state) - (size_t)IGI_ST_ALT0)
 
@@ -40,7 +62,7 @@ typedef struct igi_cycle {
 typedef struct igi_alt_terms {
     size_t n_alt;                       /* 2 (A) or 1 (B, C)                 */
     igi_real dhb[IGI_MAX_ALT_STATES];   /* d(delta h_b)/d(state), ft per unit */
-    igi_real self[IGI_MAX_ALT_STATES];  /* d(state')/d(state), 1/s           */
+    igi_real self_ps[IGI_MAX_ALT_STATES]; /* d(state')/d(state), 1/s        */
 } igi_alt_terms;
 
 /* Per design: altimeter state count, scales and names, default initial
@@ -84,9 +106,19 @@ igi_status igi_model_scales(igi_design design, size_t *n,
                             igi_real scale[IGI_FILTER_MAX_STATES]);
 
 /*
- * igi_model_build_f -- F in internal units (S F S^-1), n x n in f_s (leading
- * dimension IGI_NS, entries beyond n untouched), from the INS state (lat, alt,
- * v_enu, wander) and the mean specific force fsp_enu (ft/s^2) of the step.
+ * igi_model_f_spans -- per row i < n of F, the columns [lo[i], hi[i]) that
+ * can be nonzero (lo = hi = 0 for an always-zero row).
+ * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..17).
+ */
+igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS]);
+
+/*
+ * igi_model_build_f -- F in internal units (S F S^-1) in f_s (leading
+ * dimension IGI_NS), from the INS state (lat, alt, v_enu, wander) and the
+ * mean specific force fsp_enu (ft/s^2) of the step.  Only row i's span
+ * [lo[i], hi[i]) (igi_model_f_spans, returned in lo, hi) is written: every
+ * other entry of F is zero and f_s there is left as it was (garbage in a
+ * shared scratch).
  */
 igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
                              const igi_real scale[IGI_FILTER_MAX_STATES],
@@ -94,7 +126,8 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
                              const igi_real v_enu_fps[3],
                              const igi_real fsp_enu_fps2[3],
                              igi_real wander_rad,
-                             igi_real f_s[IGI_NS][IGI_NS]);
+                             igi_real f_s[IGI_NS][IGI_NS],
+                             unsigned char lo[IGI_NS], unsigned char hi[IGI_NS]);
 
 /*
  * igi_model_q -- diagonal process noise of one cycle (Eqs. 3-1, 3-2, 3-3,

@@ -130,6 +130,7 @@ static void replay(igi_design design, const char *csv_name, const char *alt_col)
 {
     static csv_table t;
     static igi_filter f;
+    static igi_filter_scratch scratch;
     igi_filter_config cfg;
     stream_reader r;
     stream_record rec;
@@ -169,7 +170,7 @@ static void replay(igi_design design, const char *csv_name, const char *alt_col)
                 n0.v_enu_fps[a] = (igi_real)rec.v_enu_fps[a];
             }
             n0.wander_rad = (igi_real)rec.wander_rad;
-            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &n0));
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &n0, &scratch));
             break;
         }
         case STREAM_REC_INS: {

@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+igi_filter_scratch ft_scratch;
+
 void ft_nav_default(igi_nav_state *nav)
 {
     nav->t_s = IGI_R(0.0);
@@ -24,7 +26,7 @@ igi_status ft_init(igi_filter *f, igi_design design, igi_linearization lin,
         return st;
     }
     cfg.linearization = lin;
-    return igi_filter_init(f, &cfg, nav);
+    return igi_filter_init(f, &cfg, nav, &ft_scratch);
 }
 
 void ft_step_straight(igi_nav_state *nav, double dt_s, igi_ins_sample *s)

@@ -26,6 +26,9 @@
 #define FT_REL 1.0e-12
 #endif
 
+/* Working storage shared by every filter of a suite (one call at a time). */
+extern igi_filter_scratch ft_scratch;
+
 /* The report's cruise: 42.5 N, 71 W, 23335 ft, 819 ft/s east, alpha 0. */
 void ft_nav_default(igi_nav_state *nav);
 

@@ -35,7 +35,7 @@ void setUp(void)
 {
     ft_nav_default(&nav);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_A, &cfg));
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft,
               0.5, 0.6, 7.0e7, sat);
     satv[0] = IGI_R(1000.0);
@@ -108,21 +108,38 @@ static void test_default_config_unknown_design_is_err_design_cfg_unchanged(void)
     TEST_ASSERT_EQUAL_MEMORY(&c0, &c, sizeof c);
 }
 
-static void test_design_states_errors(void)
+static void test_design_states_null_is_err_null(void)
+{
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_design_states(IGI_DESIGN_B, NULL));
+}
+
+static void test_design_states_unknown_design_is_err_design_n_unchanged(void)
 {
     size_t n = 99u;
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_design_states(IGI_DESIGN_B, NULL));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_design_states((igi_design)7, &n));
     TEST_ASSERT_EQUAL_UINT(99u, (unsigned)n);
 }
 
-static void test_state_name_errors(void)
+static void test_state_name_null_is_err_null(void)
+{
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_state_name(IGI_DESIGN_A, IGI_ST_DLON, NULL));
+}
+
+static void test_state_name_unknown_design_is_err_design_name_unchanged(void)
 {
     const char *name = "untouched";
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_state_name(IGI_DESIGN_A, 0u, NULL));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_state_name((igi_design)0, 0u, &name));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_state_name(IGI_DESIGN_B, 16u, &name));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_state_name(IGI_DESIGN_A, 17u, &name));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_state_name((igi_design)0, IGI_ST_DLON, &name));
+    TEST_ASSERT_EQUAL_STRING("untouched", name);
+}
+
+/* The first index past each design's last state (B: 16 states, A: 17). */
+static void test_state_name_index_past_design_is_err_range_name_unchanged(void)
+{
+    const char *name = "untouched";
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE,
+                          igi_filter_state_name(IGI_DESIGN_B, IGI_ST_B_EBH + 1u, &name));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE,
+                          igi_filter_state_name(IGI_DESIGN_A, IGI_FILTER_MAX_STATES, &name));
     TEST_ASSERT_EQUAL_STRING("untouched", name);
 }
 
@@ -130,16 +147,17 @@ static void test_state_name_errors(void)
 
 static void test_init_null_arguments_are_err_null(void)
 {
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_init(NULL, &cfg, &nav));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_init(&f, NULL, &nav));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_init(&f, &cfg, NULL));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_init(NULL, &cfg, &nav, &ft_scratch));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_init(&f, NULL, &nav, &ft_scratch));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_init(&f, &cfg, NULL, &ft_scratch));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_init(&f, &cfg, &nav, NULL));
     assert_unchanged();
 }
 
 static void test_init_unknown_design_is_err_design(void)
 {
     cfg.design = (igi_design)5;
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_init(&f, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     assert_unchanged();
 }
 
@@ -147,22 +165,22 @@ static void test_init_nonfinite_config_is_err_nonfinite(void)
 {
     igi_filter_config c = cfg;
     c.sigma0[IGI_ST_DVZ] = nan_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
     c.n_gyro_r2ps3[2] = inf_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
     c.earth_radius_ft = nan_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     assert_unchanged();
 }
 
 static void test_init_nonpositive_sigma_is_err_not_positive(void)
 {
     cfg.sigma0[IGI_ST_A_EHSF] = IGI_R(0.0);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     cfg.sigma0[IGI_ST_A_EHSF] = IGI_R(-1.0);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     assert_unchanged();
 }
 
@@ -170,13 +188,13 @@ static void test_init_nonpositive_parameter_is_err_not_positive(void)
 {
     igi_filter_config c = cfg;
     c.earth_radius_ft = IGI_R(0.0);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
     c.max_dt_s = IGI_R(0.0);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
     c.sigma_pr_ft = IGI_R(-20.0);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     assert_unchanged();
 }
 
@@ -184,13 +202,13 @@ static void test_init_negative_noise_or_gate_is_err_range(void)
 {
     igi_filter_config c = cfg;
     c.n_abz_fps2sq_ps = IGI_R(-1.0e-12);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
     c.gate_sigma = IGI_R(-3.0);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
     c.k2_ps2 = IGI_R(-3.0e-4);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     assert_unchanged();
 }
 
@@ -198,10 +216,10 @@ static void test_init_unknown_linearization_or_flag_is_err_range(void)
 {
     igi_filter_config c = cfg;
     c.linearization = (igi_linearization)0;
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
     c.prr_position_terms = 2;
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     assert_unchanged();
 }
 
@@ -209,10 +227,10 @@ static void test_init_nonfinite_nav_is_err_nonfinite(void)
 {
     igi_nav_state n2 = nav;
     n2.v_enu_fps[2] = nan_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &cfg, &n2));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &cfg, &n2, &ft_scratch));
     n2 = nav;
     n2.t_s = inf_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &cfg, &n2));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &cfg, &n2, &ft_scratch));
     assert_unchanged();
 }
 
@@ -220,13 +238,74 @@ static void test_init_nav_out_of_range_is_err_range(void)
 {
     igi_nav_state n2 = nav;
     n2.lat_rad = IGI_R(1.5707);            /* beyond 89.5 deg */
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &n2));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &n2, &ft_scratch));
     n2 = nav;
     n2.alt_ft = IGI_R(400000.0);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &n2));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &n2, &ft_scratch));
     n2 = nav;
     n2.lon_rad = IGI_R(7.0);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &n2));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &n2, &ft_scratch));
+    assert_unchanged();
+}
+
+/* (sigma0 scale)^2 below the smallest normal: D0 would be denormal. */
+static void test_init_underflowing_initial_variance_is_err_range(void)
+{
+    cfg.sigma0[IGI_ST_DVZ] = IGI_R(0.5) * IGI_SQRT(IGI_REAL_MIN);   /* scale 1 */
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
+    assert_unchanged();
+}
+
+/* (sigma0 scale)^2 overflows: the position scale is 2.1e7 ft/rad. */
+static void test_init_overflowing_initial_variance_is_err_range(void)
+{
+    cfg.sigma0[IGI_ST_DLAT] = IGI_SQRT(IGI_REAL_MAX) / IGI_R(1.0e6);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
+    assert_unchanged();
+}
+
+/* r = sigma^2 must be usable: overflow (pseudo-range), underflow (range rate). */
+static void test_init_unusable_measurement_variance_is_err_range(void)
+{
+    igi_filter_config c = cfg;
+    c.sigma_pr_ft = IGI_R(2.0) * IGI_SQRT(IGI_REAL_MAX);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    c = cfg;
+    c.sigma_prr_fps = IGI_R(0.5) * IGI_SQRT(IGI_REAL_MIN);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    assert_unchanged();
+}
+
+static void test_init_max_dt_above_ceiling_or_cycle_is_err_range(void)
+{
+    igi_filter_config c = cfg;
+    c.max_dt_s = IGI_FILTER_MAX_DT_CEIL_S * IGI_R(1.5);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    c = cfg;
+    c.max_cycle_s = IGI_R(0.5);                  /* below max_dt_s = 1 s */
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    assert_unchanged();
+}
+
+static void test_init_max_cycle_above_ceiling_is_err_range(void)
+{
+    cfg.max_cycle_s = IGI_FILTER_MAX_CYCLE_CEIL_S * IGI_R(2.0);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
+    assert_unchanged();
+}
+
+static void test_init_nonpositive_max_cycle_is_err_not_positive(void)
+{
+    cfg.max_cycle_s = IGI_R(0.0);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
+    assert_unchanged();
+}
+
+static void test_init_nav_velocity_out_of_range_is_err_range(void)
+{
+    igi_nav_state n2 = nav;
+    n2.v_enu_fps[1] = -IGI_FILTER_MAX_ABS_VEL_FPS * IGI_R(1.01);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &n2, &ft_scratch));
     assert_unchanged();
 }
 
@@ -253,13 +332,14 @@ static void test_ins_sample_before_init_is_err_order(void)
 }
 
 /* Each of the 12 fields in turn NaN, then infinite. */
+#define N_SAMPLE_FIELDS 12
 static void test_ins_sample_nonfinite_field_is_err_nonfinite(void)
 {
     igi_ins_sample s;
-    igi_real *fields[12];
+    igi_real *fields[N_SAMPLE_FIELDS];
     int k, pass;
     for (pass = 0; pass < 2; ++pass) {
-        for (k = 0; k < 12; ++k) {
+        for (k = 0; k < N_SAMPLE_FIELDS; ++k) {
             good_sample(&s);
             fields[0] = &s.t_s;
             fields[1] = &s.dt_s;
@@ -319,6 +399,44 @@ static void test_ins_sample_position_out_of_range_is_err_range(void)
     assert_unchanged();
 }
 
+static void test_ins_sample_velocity_out_of_range_is_err_range(void)
+{
+    igi_ins_sample s;
+    good_sample(&s);
+    s.v_enu_fps[2] = IGI_FILTER_MAX_ABS_VEL_FPS * IGI_R(1.01);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_ins_sample(&f, &s));
+    assert_unchanged();
+}
+
+/* dv/dt beyond 50 g: 200 ft/s in 0.1 s is 2000 ft/s^2. */
+static void test_ins_sample_specific_force_out_of_range_is_err_range(void)
+{
+    igi_ins_sample s;
+    good_sample(&s);
+    s.dv_enu_fps[0] = IGI_R(200.0);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_ins_sample(&f, &s));
+    assert_unchanged();
+}
+
+/* A cycle may not outgrow max_cycle_s: with 1-s cycles, the eleventh
+ * 0.1-s step (1.1 s) is refused. */
+static void test_ins_sample_cycle_too_long_is_err_range(void)
+{
+    igi_ins_sample s;
+    igi_nav_state n2 = nav;
+    int k;
+    cfg.max_cycle_s = IGI_R(1.05);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
+    for (k = 0; k < 10; ++k) {
+        ft_step_straight(&n2, 0.1, &s);
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_ins_sample(&f, &s));
+    }
+    memcpy(&snap, &f, sizeof f);
+    ft_step_straight(&n2, 0.1, &s);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_ins_sample(&f, &s));
+    assert_unchanged();
+}
+
 static void test_ins_sample_time_not_increasing_is_err_order(void)
 {
     igi_ins_sample s;
@@ -361,6 +479,56 @@ static void test_time_update_kernel_failure_changes_nothing(void)
     memcpy(&snap, &f, sizeof f);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_time_update(&f));
     assert_state_unchanged();
+}
+
+/* A process noise that comes out NaN (here from a noise parameter
+ * overwritten after init, white box) is reported, not silently dropped. */
+static void test_time_update_nonfinite_process_noise_is_err_nonfinite(void)
+{
+    add_one_sample();
+    f.cfg.n_tu_ft2ps = nan_value();
+    memcpy(&snap, &f, sizeof f);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_time_update(&f));
+    assert_unchanged();
+}
+
+/* A finite U element so large that Thornton's weighted row norm overflows
+ * (4 sqrt(max) times the clock's D of 100 ft^2/s^2): breakdown. */
+static void test_time_update_kernel_overflow_is_err_numeric(void)
+{
+    add_one_sample();
+    f.ud[IGI_UD_IDX(IGI_ST_TU, IGI_ST_TRU)] = IGI_R(4.0) * IGI_SQRT(IGI_REAL_MAX);
+    memcpy(&snap, &f, sizeof f);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_time_update(&f));
+    assert_unchanged();
+}
+
+/* A struct whose state count is beyond the storage (overwritten after
+ * init) is refused by every entry point as not initialized. */
+static void test_entry_points_with_corrupted_state_count_are_err_order(void)
+{
+    igi_ins_sample s;
+    igi_meas_result r;
+    static igi_filter_estimate e;
+    static igi_filter_raw raw;
+    static igi_real p[IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES];
+    igi_real h[IGI_FILTER_MAX_STATES], zh = SENT;
+    good_sample(&s);
+    f.n = IGI_FILTER_MAX_STATES + 1u;
+    memcpy(&snap, &f, sizeof f);
+    fill_result(&r);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_ins_sample(&f, &s));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_time_update(&f));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_pr(&f, sat, h, &zh));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_prr(&f, sat, satv, h, &zh));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_estimate(&f, &e));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_covariance(&f, p, IGI_FILTER_MAX_STATES));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_raw(&f, &raw));
+    TEST_ASSERT_TRUE(zh == SENT);
+    assert_result_untouched(&r);
+    assert_unchanged();
 }
 
 /* ---- measurements --------------------------------------------------------- */
@@ -419,7 +587,7 @@ static void test_pseudorange_zero_line_of_sight_is_err_geometry(void)
     TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, here, IGI_R(1.0), &r));
     assert_unchanged();
     cfg.linearization = IGI_LIN_LEGACY;
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     memcpy(&snap, &f, sizeof f);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, here, IGI_R(1.0), &r));
     assert_result_untouched(&r);
@@ -455,7 +623,7 @@ static void test_measurement_with_nonfinite_state_is_err_nonfinite(void)
 {
     igi_meas_result r;
     cfg.linearization = IGI_LIN_LEGACY;
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     f.x[IGI_ST_TU] = nan_value();
     memcpy(&snap, &f, sizeof f);
     fill_result(&r);
@@ -510,72 +678,292 @@ static void test_range_rate_zero_line_of_sight_is_err_geometry(void)
     assert_unchanged();
 }
 
-static void test_predict_errors(void)
+/* s = h P h^T + r overflows through a finite U element (h_dh ~ 0.56 times
+ * 4 sqrt(max), squared, times D_tu): breakdown, nothing changed. */
+static void test_pseudorange_innovation_overflow_is_err_numeric(void)
 {
-    static igi_filter z;
-    igi_real h[IGI_FILTER_MAX_STATES], zh = SENT, here[3], bad[3];
+    igi_meas_result r;
+    f.ud[IGI_UD_IDX(IGI_ST_DH, IGI_ST_TU)] = IGI_R(4.0) * IGI_SQRT(IGI_REAL_MAX);
+    memcpy(&snap, &f, sizeof f);
+    fill_result(&r);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
+    assert_result_untouched(&r);
+    assert_unchanged();
+}
+
+static void test_range_rate_innovation_overflow_is_err_numeric(void)
+{
+    igi_meas_result r;
+    f.ud[IGI_UD_IDX(IGI_ST_DVZ, IGI_ST_TRU)] = IGI_R(4.0) * IGI_SQRT(IGI_REAL_MAX);
+    memcpy(&snap, &f, sizeof f);
+    fill_result(&r);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
+    assert_result_untouched(&r);
+    assert_unchanged();
+}
+
+static void test_range_rate_zero_d_is_err_not_posdef(void)
+{
+    igi_meas_result r;
+    f.ud[IGI_UD_IDX(IGI_ST_TRU, IGI_ST_TRU)] = IGI_R(0.0);
+    memcpy(&snap, &f, sizeof f);
+    fill_result(&r);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
+    assert_result_untouched(&r);
+    assert_unchanged();
+}
+
+static void test_range_rate_before_init_is_err_order(void)
+{
+    static igi_filter z, z0;
+    igi_meas_result r;
     memset(&z, 0, sizeof z);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_pr(NULL, sat, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_pr(&f, sat, NULL, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_pr(&f, sat, h, NULL));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_prr(&f, sat, NULL, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_pr(&z, sat, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_prr(&z, sat, satv, h, &zh));
+    memcpy(&z0, &z, sizeof z);
+    fill_result(&r);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&z, sat, satv, IGI_R(1.0), &r));
+    assert_result_untouched(&r);
+    TEST_ASSERT_EQUAL_MEMORY(&z0, &z, sizeof z);
+}
+
+static void test_range_rate_nonfinite_satellite_position_is_err_nonfinite(void)
+{
+    igi_meas_result r;
+    igi_real bad[3];
     memcpy(bad, sat, sizeof bad);
     bad[2] = nan_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_pr(&f, bad, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_prr(&f, sat, bad, h, &zh));
+    fill_result(&r);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, bad, satv, IGI_R(1.0), &r));
+    assert_result_untouched(&r);
+    assert_unchanged();
+}
+
+/* ---- predictions: h and z_hat untouched on every error -------------------- */
+
+static igi_real h_out[IGI_FILTER_MAX_STATES], h_sent[IGI_FILTER_MAX_STATES];
+static igi_real zh_out;
+
+static void fill_prediction(void)
+{
+    size_t i;
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        h_sent[i] = SENT;
+    }
+    memcpy(h_out, h_sent, sizeof h_out);
+    zh_out = SENT;
+}
+
+static void assert_prediction_untouched(void)
+{
+    TEST_ASSERT_EQUAL_MEMORY(h_sent, h_out, sizeof h_out);
+    TEST_ASSERT_TRUE(zh_out == SENT);
+}
+
+static void test_predict_pr_null_is_err_null(void)
+{
+    fill_prediction();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_pr(NULL, sat, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_pr(&f, NULL, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_pr(&f, sat, NULL, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_pr(&f, sat, h_out, NULL));
+    assert_prediction_untouched();
+    assert_unchanged();
+}
+
+static void test_predict_prr_null_is_err_null(void)
+{
+    fill_prediction();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_prr(NULL, sat, satv, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_prr(&f, NULL, satv, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_prr(&f, sat, NULL, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_prr(&f, sat, satv, NULL, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_predict_prr(&f, sat, satv, h_out, NULL));
+    assert_prediction_untouched();
+    assert_unchanged();
+}
+
+static void test_predict_before_init_is_err_order(void)
+{
+    static igi_filter z;
+    memset(&z, 0, sizeof z);
+    fill_prediction();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_pr(&z, sat, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_prr(&z, sat, satv, h_out, &zh_out));
+    assert_prediction_untouched();
+}
+
+static void test_predict_with_samples_pending_is_err_order(void)
+{
+    add_one_sample();
+    fill_prediction();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_pr(&f, sat, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_prr(&f, sat, satv, h_out, &zh_out));
+    assert_prediction_untouched();
+    assert_unchanged();
+}
+
+static void test_predict_nonfinite_input_is_err_nonfinite(void)
+{
+    igi_real bad[3];
+    memcpy(bad, sat, sizeof bad);
+    bad[2] = nan_value();
+    fill_prediction();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_pr(&f, bad, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_prr(&f, sat, bad, h_out, &zh_out));
+    assert_prediction_untouched();
+    assert_unchanged();
+}
+
+static void test_predict_zero_line_of_sight_is_err_geometry(void)
+{
+    igi_real here[3];
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft, 0.0, 0.0, 0.0, here);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_predict_pr(&f, here, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_predict_prr(&f, here, satv, h, &zh));
-    TEST_ASSERT_TRUE(zh == SENT);
+    fill_prediction();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_predict_pr(&f, here, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_predict_prr(&f, here, satv, h_out, &zh_out));
+    assert_prediction_untouched();
+    assert_unchanged();
+}
+
+/* A diverged (NaN) clock state makes z_hat NaN: reported, outputs untouched
+ * (formerly IGI_OK with a NaN prediction). */
+static void test_predict_nonfinite_prediction_is_err_nonfinite(void)
+{
+    f.x[IGI_ST_TU] = nan_value();
+    f.x[IGI_ST_TRU] = nan_value();
+    memcpy(&snap, &f, sizeof f);
+    fill_prediction();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_pr(&f, sat, h_out, &zh_out));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_prr(&f, sat, satv, h_out, &zh_out));
+    assert_prediction_untouched();
     assert_unchanged();
 }
 
 /* ---- readout -------------------------------------------------------------- */
 
-static void test_get_estimate_errors(void)
+static igi_filter_estimate est_out, est_sent;
+
+static void fill_estimate(void)
 {
-    static igi_filter z;
-    static igi_filter_estimate e, e0;
-    memset(&z, 0, sizeof z);
-    memset(&e, 0x5a, sizeof e);
-    memcpy(&e0, &e, sizeof e);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_estimate(NULL, &e));
+    memset(&est_out, 0x5a, sizeof est_out);
+    memcpy(&est_sent, &est_out, sizeof est_out);
+}
+
+static void test_get_estimate_null_is_err_null(void)
+{
+    fill_estimate();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_estimate(NULL, &est_out));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_estimate(&f, NULL));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_estimate(&z, &e));
-    TEST_ASSERT_EQUAL_MEMORY(&e0, &e, sizeof e);
+    TEST_ASSERT_EQUAL_MEMORY(&est_sent, &est_out, sizeof est_out);
 }
 
-static void test_get_covariance_errors(void)
+static void test_get_estimate_before_init_is_err_order(void)
 {
     static igi_filter z;
-    static igi_real p[IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES];
+    memset(&z, 0, sizeof z);
+    fill_estimate();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_estimate(&z, &est_out));
+    TEST_ASSERT_EQUAL_MEMORY(&est_sent, &est_out, sizeof est_out);
+}
+
+/* Corrupted factors reach the readout only through igi_ud_variances. */
+static void test_get_estimate_nonpositive_d_is_err_not_posdef(void)
+{
+    f.ud[IGI_UD_IDX(IGI_ST_DH, IGI_ST_DH)] = IGI_R(-1.0);
+    fill_estimate();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_get_estimate(&f, &est_out));
+    TEST_ASSERT_EQUAL_MEMORY(&est_sent, &est_out, sizeof est_out);
+}
+
+static void test_get_estimate_nonfinite_factor_is_err_nonfinite(void)
+{
+    f.ud[IGI_UD_IDX(IGI_ST_DLON, IGI_ST_DH)] = nan_value();
+    fill_estimate();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_get_estimate(&f, &est_out));
+    TEST_ASSERT_EQUAL_MEMORY(&est_sent, &est_out, sizeof est_out);
+}
+
+#define P_LEN (IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES)
+static igi_real p_out[P_LEN];
+
+static void fill_p(void)
+{
     size_t i;
-    memset(&z, 0, sizeof z);
-    for (i = 0u; i < sizeof p / sizeof p[0]; ++i) {
-        p[i] = SENT;
-    }
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_covariance(NULL, p, 17u));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_covariance(&f, NULL, 17u));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_covariance(&z, p, 17u));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_DIMENSION, igi_filter_get_covariance(&f, p, 16u));
-    for (i = 0u; i < sizeof p / sizeof p[0]; ++i) {
-        TEST_ASSERT_TRUE(p[i] == SENT);
+    for (i = 0u; i < P_LEN; ++i) {
+        p_out[i] = SENT;
     }
 }
 
-static void test_get_raw_errors(void)
+static void assert_p_untouched(void)
+{
+    size_t i;
+    for (i = 0u; i < P_LEN; ++i) {
+        TEST_ASSERT_TRUE(p_out[i] == SENT);
+    }
+}
+
+static void test_get_covariance_null_is_err_null(void)
+{
+    fill_p();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_covariance(NULL, p_out, IGI_FILTER_MAX_STATES));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_covariance(&f, NULL, IGI_FILTER_MAX_STATES));
+    assert_p_untouched();
+}
+
+static void test_get_covariance_before_init_is_err_order(void)
 {
     static igi_filter z;
-    static igi_filter_raw r, r0;
     memset(&z, 0, sizeof z);
-    memset(&r, 0x5a, sizeof r);
-    memcpy(&r0, &r, sizeof r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_raw(NULL, &r));
+    fill_p();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_covariance(&z, p_out, IGI_FILTER_MAX_STATES));
+    assert_p_untouched();
+}
+
+/* Design A has 17 states: a leading dimension of 16 is too small. */
+static void test_get_covariance_short_leading_dimension_is_err_dimension(void)
+{
+    fill_p();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_DIMENSION,
+                          igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES - 1u));
+    assert_p_untouched();
+}
+
+static void test_get_covariance_nonpositive_d_is_err_not_posdef(void)
+{
+    f.ud[IGI_UD_IDX(IGI_ST_TU, IGI_ST_TU)] = IGI_R(0.0);
+    fill_p();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF,
+                          igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
+    assert_p_untouched();
+}
+
+static void test_get_covariance_nonfinite_factor_is_err_nonfinite(void)
+{
+    f.ud[IGI_UD_IDX(IGI_ST_DLAT, IGI_ST_DVN)] = inf_value();
+    fill_p();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
+                          igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
+    assert_p_untouched();
+}
+
+static igi_filter_raw raw_out, raw_sent;
+
+static void test_get_raw_null_is_err_null(void)
+{
+    memset(&raw_out, 0x5a, sizeof raw_out);
+    memcpy(&raw_sent, &raw_out, sizeof raw_out);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_raw(NULL, &raw_out));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_raw(&f, NULL));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_raw(&z, &r));
-    TEST_ASSERT_EQUAL_MEMORY(&r0, &r, sizeof r);
+    TEST_ASSERT_EQUAL_MEMORY(&raw_sent, &raw_out, sizeof raw_out);
+}
+
+static void test_get_raw_before_init_is_err_order(void)
+{
+    static igi_filter z;
+    memset(&z, 0, sizeof z);
+    memset(&raw_out, 0x5a, sizeof raw_out);
+    memcpy(&raw_sent, &raw_out, sizeof raw_out);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_raw(&z, &raw_out));
+    TEST_ASSERT_EQUAL_MEMORY(&raw_sent, &raw_out, sizeof raw_out);
 }
 
 int main(void)
@@ -583,8 +971,11 @@ int main(void)
     UNITY_BEGIN();
     RUN_TEST(test_default_config_null_is_err_null);
     RUN_TEST(test_default_config_unknown_design_is_err_design_cfg_unchanged);
-    RUN_TEST(test_design_states_errors);
-    RUN_TEST(test_state_name_errors);
+    RUN_TEST(test_design_states_null_is_err_null);
+    RUN_TEST(test_design_states_unknown_design_is_err_design_n_unchanged);
+    RUN_TEST(test_state_name_null_is_err_null);
+    RUN_TEST(test_state_name_unknown_design_is_err_design_name_unchanged);
+    RUN_TEST(test_state_name_index_past_design_is_err_range_name_unchanged);
     RUN_TEST(test_init_null_arguments_are_err_null);
     RUN_TEST(test_init_unknown_design_is_err_design);
     RUN_TEST(test_init_nonfinite_config_is_err_nonfinite);
@@ -594,17 +985,30 @@ int main(void)
     RUN_TEST(test_init_unknown_linearization_or_flag_is_err_range);
     RUN_TEST(test_init_nonfinite_nav_is_err_nonfinite);
     RUN_TEST(test_init_nav_out_of_range_is_err_range);
+    RUN_TEST(test_init_underflowing_initial_variance_is_err_range);
+    RUN_TEST(test_init_overflowing_initial_variance_is_err_range);
+    RUN_TEST(test_init_unusable_measurement_variance_is_err_range);
+    RUN_TEST(test_init_max_dt_above_ceiling_or_cycle_is_err_range);
+    RUN_TEST(test_init_max_cycle_above_ceiling_is_err_range);
+    RUN_TEST(test_init_nonpositive_max_cycle_is_err_not_positive);
+    RUN_TEST(test_init_nav_velocity_out_of_range_is_err_range);
     RUN_TEST(test_ins_sample_null_is_err_null);
     RUN_TEST(test_ins_sample_before_init_is_err_order);
     RUN_TEST(test_ins_sample_nonfinite_field_is_err_nonfinite);
     RUN_TEST(test_ins_sample_nonpositive_dt_is_err_not_positive);
     RUN_TEST(test_ins_sample_too_long_dt_is_err_range);
     RUN_TEST(test_ins_sample_position_out_of_range_is_err_range);
+    RUN_TEST(test_ins_sample_velocity_out_of_range_is_err_range);
+    RUN_TEST(test_ins_sample_specific_force_out_of_range_is_err_range);
+    RUN_TEST(test_ins_sample_cycle_too_long_is_err_range);
     RUN_TEST(test_ins_sample_time_not_increasing_is_err_order);
     RUN_TEST(test_time_update_null_is_err_null);
     RUN_TEST(test_time_update_before_init_is_err_order);
     RUN_TEST(test_time_update_with_nothing_accumulated_is_err_order);
     RUN_TEST(test_time_update_kernel_failure_changes_nothing);
+    RUN_TEST(test_time_update_nonfinite_process_noise_is_err_nonfinite);
+    RUN_TEST(test_time_update_kernel_overflow_is_err_numeric);
+    RUN_TEST(test_entry_points_with_corrupted_state_count_are_err_order);
     RUN_TEST(test_pseudorange_null_is_err_null);
     RUN_TEST(test_pseudorange_before_init_is_err_order);
     RUN_TEST(test_pseudorange_with_samples_pending_is_err_order);
@@ -617,9 +1021,28 @@ int main(void)
     RUN_TEST(test_range_rate_with_samples_pending_is_err_order);
     RUN_TEST(test_range_rate_nonfinite_is_err_nonfinite);
     RUN_TEST(test_range_rate_zero_line_of_sight_is_err_geometry);
-    RUN_TEST(test_predict_errors);
-    RUN_TEST(test_get_estimate_errors);
-    RUN_TEST(test_get_covariance_errors);
-    RUN_TEST(test_get_raw_errors);
+    RUN_TEST(test_pseudorange_innovation_overflow_is_err_numeric);
+    RUN_TEST(test_range_rate_innovation_overflow_is_err_numeric);
+    RUN_TEST(test_range_rate_zero_d_is_err_not_posdef);
+    RUN_TEST(test_range_rate_before_init_is_err_order);
+    RUN_TEST(test_range_rate_nonfinite_satellite_position_is_err_nonfinite);
+    RUN_TEST(test_predict_pr_null_is_err_null);
+    RUN_TEST(test_predict_prr_null_is_err_null);
+    RUN_TEST(test_predict_before_init_is_err_order);
+    RUN_TEST(test_predict_with_samples_pending_is_err_order);
+    RUN_TEST(test_predict_nonfinite_input_is_err_nonfinite);
+    RUN_TEST(test_predict_zero_line_of_sight_is_err_geometry);
+    RUN_TEST(test_predict_nonfinite_prediction_is_err_nonfinite);
+    RUN_TEST(test_get_estimate_null_is_err_null);
+    RUN_TEST(test_get_estimate_before_init_is_err_order);
+    RUN_TEST(test_get_estimate_nonpositive_d_is_err_not_posdef);
+    RUN_TEST(test_get_estimate_nonfinite_factor_is_err_nonfinite);
+    RUN_TEST(test_get_covariance_null_is_err_null);
+    RUN_TEST(test_get_covariance_before_init_is_err_order);
+    RUN_TEST(test_get_covariance_short_leading_dimension_is_err_dimension);
+    RUN_TEST(test_get_covariance_nonpositive_d_is_err_not_posdef);
+    RUN_TEST(test_get_covariance_nonfinite_factor_is_err_nonfinite);
+    RUN_TEST(test_get_raw_null_is_err_null);
+    RUN_TEST(test_get_raw_before_init_is_err_order);
     return UNITY_END();
 }

@@ -100,7 +100,7 @@ static igi_status init_legacy(igi_filter *flt, igi_design design, igi_legacy_rad
     }
     cfg.linearization = IGI_LIN_LEGACY;
     cfg.legacy_radius = mode;
-    return igi_filter_init(flt, &cfg, &nav);
+    return igi_filter_init(flt, &cfg, &nav, &ft_scratch);
 }
 
 /* The default legacy sphere is RN + h at the INS point (Section 4.1
@@ -187,16 +187,29 @@ static void test_legacy_gradients_differ_from_ellipsoid_by_sphere_radius(void)
     }
 }
 
-/* An unknown legacy_radius: every legacy measurement and prediction returns
- * IGI_ERR_RANGE and changes nothing (igi_filter_init does not look at the
- * field); best-estimate mode does not use it. */
-static void test_unknown_legacy_radius_is_range_error_and_changes_nothing(void)
+/* An unknown legacy_radius is refused by init (IGI_ERR_RANGE, the filter
+ * left as it was), whichever linearization is configured. */
+static void test_init_with_unknown_legacy_radius_is_range_error(void)
+{
+    static igi_filter fl, before;
+    memset(&fl, 0x3c, sizeof fl);
+    memcpy(&before, &fl, sizeof fl);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, init_legacy(&fl, IGI_DESIGN_B, (igi_legacy_radius)3));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, init_legacy(&fl, IGI_DESIGN_B, (igi_legacy_radius)0));
+    TEST_ASSERT_EQUAL_MEMORY(&before, &fl, sizeof fl);
+}
+
+/* Defence in depth: a legacy_radius overwritten after init (white box)
+ * makes every legacy measurement and prediction return IGI_ERR_RANGE and
+ * change nothing; best-estimate mode does not use the field. */
+static void test_corrupted_legacy_radius_is_range_error_and_changes_nothing(void)
 {
     static igi_filter fl, before;
     igi_real s[3], vs[3], h[IGI_FILTER_MAX_STATES], zh = IGI_R(-7.0);
     igi_meas_result mr;
 
-    TEST_ASSERT_EQUAL_INT(IGI_OK, init_legacy(&fl, IGI_DESIGN_B, (igi_legacy_radius)3));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, init_legacy(&fl, IGI_DESIGN_B, IGI_LEGACY_R_FIXED));
+    fl.cfg.legacy_radius = (igi_legacy_radius)3;
     sat_state(40.0, 35.0, s, vs);
     set_big_estimate(&fl);
     memcpy(&before, &fl, sizeof fl);
@@ -207,7 +220,6 @@ static void test_unknown_legacy_radius_is_range_error_and_changes_nothing(void)
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_predict_prr(&fl, s, vs, h, &zh));
     TEST_ASSERT_EQUAL_MEMORY(&before, &fl, sizeof fl);
     TEST_ASSERT_TRUE(mr.accepted == 0x5a5a5a5a && zh == IGI_R(-7.0));
-    TEST_ASSERT_EQUAL_INT(IGI_OK, init_legacy(&fl, IGI_DESIGN_B, (igi_legacy_radius)0));
     fl.cfg.linearization = IGI_LIN_BEST_ESTIMATE;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&fl, s, h, &zh));
 }
@@ -299,9 +311,9 @@ static void test_prr_position_terms_off_is_report_gradient(void)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_A, &cfg));
     cfg.linearization = IGI_LIN_LEGACY;
     cfg.prr_position_terms = 0;
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     cfg.prr_position_terms = 1;
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&fon, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&fon, &cfg, &nav, &ft_scratch));
     sat_state(10.0, 50.0, s, vs);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, s, vs, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&fon, s, vs, h_on, &zh));
@@ -485,7 +497,8 @@ int main(void)
     UNITY_BEGIN();
     RUN_TEST(test_default_legacy_radius_is_prime_vertical_plus_h);
     RUN_TEST(test_legacy_gradients_differ_from_ellipsoid_by_sphere_radius);
-    RUN_TEST(test_unknown_legacy_radius_is_range_error_and_changes_nothing);
+    RUN_TEST(test_init_with_unknown_legacy_radius_is_range_error);
+    RUN_TEST(test_corrupted_legacy_radius_is_range_error_and_changes_nothing);
     RUN_TEST(test_best_pr_gradient_matches_finite_differences);
     RUN_TEST(test_best_prr_gradient_matches_finite_differences);
     RUN_TEST(test_prr_position_terms_off_is_report_gradient);

@@ -129,7 +129,8 @@ static size_t firmware_f(igi_design design, double lat, double alt,
                          const double v[3], const double fsp[3], double wander,
                          double F[IGI_NS][IGI_NS])
 {
-    static igi_real fs[IGI_NS][IGI_NS];
+    static igi_real fs[IGI_NS][IGI_NS];  /* zero outside the spans build_f writes */
+    unsigned char f_lo[IGI_NS], f_hi[IGI_NS];
     igi_real scale[IGI_FILTER_MAX_STATES], vr[3], fr[3];
     igi_filter_config cfg;
     size_t n = 0u, i, j;
@@ -141,7 +142,7 @@ static size_t firmware_f(igi_design design, double lat, double alt,
     }
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_build_f(&cfg, n, scale, (igi_real)lat,
                                                     (igi_real)alt, vr, fr,
-                                                    (igi_real)wander, fs));
+                                                    (igi_real)wander, fs, f_lo, f_hi));
     for (i = 0u; i < IGI_NS; ++i) {
         for (j = 0u; j < IGI_NS; ++j) {
             F[i][j] = (i < n && j < n)
@@ -490,7 +491,8 @@ static void test_phi_accumulates_to_matrix_exponential(void)
 {
     static igi_filter f;
     static double A[IGI_NS][IGI_NS], X[IGI_NS][IGI_NS];
-    static igi_real fs[IGI_NS][IGI_NS];
+    static igi_real fs[IGI_NS][IGI_NS];  /* zero outside the spans build_f writes */
+    unsigned char f_lo[IGI_NS], f_hi[IGI_NS];
     igi_nav_state nav;
     igi_ins_sample s;
     double maxabs = 0.0, maxerr = 0.0;
@@ -519,7 +521,7 @@ static void test_phi_accumulates_to_matrix_exponential(void)
         const igi_real fsp[3] = { IGI_R(-60.0), IGI_R(70.0), IGI_R(90.0) };
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_build_f(&f.cfg, f.n, f.scale, nav.lat_rad,
                                                         nav.alt_ft, s.v_enu_fps, fsp,
-                                                        s.wander_rad, fs));
+                                                        s.wander_rad, fs, f_lo, f_hi));
     }
     for (i = 0u; i < f.n; ++i) {
         for (j = 0u; j < f.n; ++j) {
@@ -564,9 +566,47 @@ static void test_scaled_initial_sigmas_lie_in_fixed_point_range(void)
     }
 }
 
+/* F is written only on the per-row spans of igi_model_f_spans (the scratch
+ * elsewhere may hold anything: here a sentinel, which must survive exactly;
+ * a model term placed outside its span would add to it), and every entry in
+ * a span is written (zeroed, then the model's terms).  At a maneuvering,
+ * climbing state with wander, for all three designs. */
+static void test_f_written_only_inside_its_row_spans(void)
+{
+    static igi_real fs[IGI_NS][IGI_NS];
+    unsigned char lo[IGI_NS], hi[IGI_NS];
+    const igi_design designs[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
+    const igi_real v[3] = { IGI_R(700.0), IGI_R(-300.0), IGI_R(40.0) };
+    const igi_real fsp[3] = { IGI_R(20.0), IGI_R(-15.0), IGI_R(40.0) };
+    igi_real scale[IGI_FILTER_MAX_STATES];
+    igi_filter_config cfg;
+    const igi_real sent = IGI_R(12345.0);
+    size_t n = 0u, d, i, j;
+    for (d = 0u; d < 3u; ++d) {
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(designs[d], &cfg));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(designs[d], &n, scale));
+        for (i = 0u; i < IGI_NS; ++i) {
+            for (j = 0u; j < IGI_NS; ++j) {
+                fs[i][j] = sent;
+            }
+        }
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_build_f(&cfg, n, scale, IGI_R(0.7),
+                                                        IGI_R(20000.0), v, fsp, IGI_R(0.3),
+                                                        fs, lo, hi));
+        for (i = 0u; i < IGI_NS; ++i) {
+            for (j = 0u; j < IGI_NS; ++j) {
+                int inside = i < n && j >= lo[i] && j < hi[i];
+                TEST_ASSERT_TRUE_MESSAGE(inside ? fs[i][j] != sent : fs[i][j] == sent,
+                                         "entry written outside its span, or unwritten inside");
+            }
+        }
+    }
+}
+
 int main(void)
 {
     UNITY_BEGIN();
+    RUN_TEST(test_f_written_only_inside_its_row_spans);
     RUN_TEST(test_f_design_a_every_entry_matches_independent_model);
     RUN_TEST(test_f_design_b_every_entry_matches_independent_model);
     RUN_TEST(test_f_design_c_every_entry_matches_independent_model);

@@ -38,7 +38,8 @@ typedef struct truth {
  * F (report units) from the model at the step's INS state. */
 static void truth_step(truth *t, const igi_filter *flt, const igi_ins_sample *s)
 {
-    static igi_real fs[IGI_NS][IGI_NS];
+    static igi_real fs[IGI_NS][IGI_NS];  /* zero outside the spans build_f writes */
+    unsigned char f_lo[IGI_NS], f_hi[IGI_NS];
     igi_real fsp[3];
     double term[IGI_NS], nxt[IGI_NS];
     const double dt = (double)s->dt_s;
@@ -49,7 +50,7 @@ static void truth_step(truth *t, const igi_filter *flt, const igi_ins_sample *s)
     }
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_build_f(&flt->cfg, flt->n, flt->scale,
                                                     s->lat_rad, s->alt_ft, s->v_enu_fps,
-                                                    fsp, s->wander_rad, fs));
+                                                    fsp, s->wander_rad, fs, f_lo, f_hi));
     memcpy(term, t->x, sizeof term);
     for (m = 1; m <= 4; ++m) {
         for (i = 0u; i < t->n; ++i) {
@@ -202,7 +203,7 @@ static void test_gated_out_measurement_leaves_state_bit_identical(void)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_B, &cfg));
     cfg.linearization = IGI_LIN_LEGACY;
     cfg.gate_sigma = IGI_R(5.0);
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     truth_init(&t, &f, &rng);
     for (c = 0; c < 10; ++c) {
         run_cycle(&f, &t, 0, c, 1, &rng);
@@ -298,24 +299,30 @@ static void test_estimate_readout_round_trips_units(void)
     size_t i;
 
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_C, &cfg));
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &est));
-    TEST_ASSERT_EQUAL_UINT(16u, (unsigned)est.n_states);
+    TEST_ASSERT_EQUAL_UINT(IGI_FILTER_COMMON_STATES + 1u, (unsigned)est.n_states); /* C: 16 */
     TEST_ASSERT_EQUAL_INT(IGI_DESIGN_C, est.design);
     for (i = 0u; i < est.n_states; ++i) {
         TEST_ASSERT_DOUBLE_WITHIN(rel * (double)cfg.sigma0[i], (double)cfg.sigma0[i],
                                   (double)est.sigma[i]);
         TEST_ASSERT_TRUE(est.x[i] == IGI_R(0.0));
     }
-    /* internal scales: the documented constants */
+    /* internal scales: the literal values of docs/state_scaling.md (printed
+     * there to 7-10 digits: relative tolerance 1e-7, and float rounding) */
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_raw(&f, &raw));
-    TEST_ASSERT_TRUE(raw.scale[IGI_ST_DLAT] == IGI_SCALE_POS_FT_PER_RAD);
-    TEST_ASSERT_TRUE(raw.scale[IGI_ST_EPS_Z] == IGI_SCALE_ATT_ARCSEC_PER_RAD);
-    TEST_ASSERT_TRUE(raw.scale[IGI_ST_DXF] == IGI_SCALE_DRIFT_MDPH_PER_RPS);
-    TEST_ASSERT_TRUE(raw.scale[IGI_ST_DAZ] == IGI_SCALE_ACC_UG_PER_FPS2);
-    TEST_ASSERT_TRUE(raw.scale[IGI_ST_C_ESEFF] == IGI_SCALE_MILLI);
-    /* sigma of e_seff in milli-units, internally: 36.9 (docs/state_scaling.md) */
-    TEST_ASSERT_DOUBLE_WITHIN(0.05, 36.87, sqrt((double)raw.ud[IGI_UD_IDX(15, 15)]));
+    TEST_ASSERT_DOUBLE_WITHIN(20925646.33 * 1e-7, 20925646.33, (double)raw.scale[IGI_ST_DLON]);
+    TEST_ASSERT_DOUBLE_WITHIN(20925646.33 * 1e-7, 20925646.33, (double)raw.scale[IGI_ST_DLAT]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 1.0, (double)raw.scale[IGI_ST_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 1.0, (double)raw.scale[IGI_ST_DVN]);
+    TEST_ASSERT_DOUBLE_WITHIN(206264.806 * 1e-7, 206264.806, (double)raw.scale[IGI_ST_EPS_Z]);
+    TEST_ASSERT_DOUBLE_WITHIN(2.06264806e8 * 1e-7, 2.06264806e8, (double)raw.scale[IGI_ST_DXF]);
+    TEST_ASSERT_DOUBLE_WITHIN(31080.997 * 1e-7, 31080.997, (double)raw.scale[IGI_ST_DAZ]);
+    TEST_ASSERT_DOUBLE_WITHIN(1000.0 * 1e-7, 1000.0, (double)raw.scale[IGI_ST_C_ESEFF]);
+    /* sigma of e_seff in milli-units, internally: 36.87 (docs/state_scaling.md,
+     * printed to 4 digits) */
+    TEST_ASSERT_DOUBLE_WITHIN(0.005, 36.87,
+                              sqrt((double)raw.ud[IGI_UD_IDX(IGI_ST_C_ESEFF, IGI_ST_C_ESEFF)]));
 
     for (i = 0u; i < 5u; ++i) {
         f.x[xi[i]] = (igi_real)(xs[i] * (double)f.scale[xi[i]]);
@@ -377,16 +384,21 @@ static void test_time_updates_without_measurements_grow_sigmas(void)
     TEST_ASSERT_DOUBLE_WITHIN(IGI_REAL_IS_FLOAT ? 0.02 : 1e-9, 200.0, (double)e1.t_s);
 }
 
+/* The report's state counts (Sections 3.2-3.4), as literals on purpose. */
+#define STATES_A 17u
+#define STATES_B 16u
+#define STATES_C 16u
+
 static void test_design_state_counts_and_names(void)
 {
     size_t n = 0u;
     const char *name = NULL;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_design_states(IGI_DESIGN_A, &n));
-    TEST_ASSERT_EQUAL_UINT(17u, (unsigned)n);
+    TEST_ASSERT_EQUAL_UINT(STATES_A, (unsigned)n);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_design_states(IGI_DESIGN_B, &n));
-    TEST_ASSERT_EQUAL_UINT(16u, (unsigned)n);
+    TEST_ASSERT_EQUAL_UINT(STATES_B, (unsigned)n);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_design_states(IGI_DESIGN_C, &n));
-    TEST_ASSERT_EQUAL_UINT(16u, (unsigned)n);
+    TEST_ASSERT_EQUAL_UINT(STATES_C, (unsigned)n);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_state_name(IGI_DESIGN_A, IGI_ST_A_EHSF, &name));
     TEST_ASSERT_EQUAL_STRING("e_hsf", name);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_state_name(IGI_DESIGN_B, IGI_ST_B_EBH, &name));

@@ -145,6 +145,7 @@ typedef struct agreement {
 
 static golden_file gf;
 static igi_filter filt;
+static igi_filter_scratch filt_scratch;
 static agreement ag;
 
 void setUp(void)
@@ -422,7 +423,7 @@ static void replay(igi_design design, igi_linearization lin, const char *stream_
             nav0.alt_ft = (igi_real)rec.alt_ft;
             to_real3(rec.v_enu_fps, nav0.v_enu_fps);
             nav0.wander_rad = (igi_real)rec.wander_rad;
-            st = igi_filter_init(&filt, &cfg, &nav0);
+            st = igi_filter_init(&filt, &cfg, &nav0, &filt_scratch);
             if (st != IGI_OK) {
                 note_fail("igi_filter_init", 0, (int)st);
             }

@@ -40,6 +40,7 @@ static volatile int sink;
 
 #if FP_SET >= 1
 static igi_filter filter;
+static igi_filter_scratch scratch;
 static igi_filter_config cfg;
 static igi_filter_estimate est;
 #endif
@@ -82,7 +83,7 @@ int main(void)
     s.wander_rad = in_real[6];
 
     acc += (int)igi_filter_default_config((igi_design)FP_DESIGN, &cfg);
-    acc += (int)igi_filter_init(&filter, &cfg, &nav);
+    acc += (int)igi_filter_init(&filter, &cfg, &nav, &scratch);
     acc += (int)igi_filter_ins_sample(&filter, &s);
     acc += (int)igi_filter_time_update(&filter);
     acc += (int)igi_filter_pseudorange(&filter, sat, in_real[0], &res);

@@ -4,7 +4,7 @@
  *
  * Use (one 5-s filter cycle; the order the input stream gives):
  *   igi_filter_default_config(IGI_DESIGN_A, &cfg);   (override fields)
- *   igi_filter_init(&f, &cfg, &nav0);
+ *   igi_filter_init(&f, &cfg, &nav0, &scratch);   (scratch: see below)
  *   loop:  igi_filter_ins_sample(&f, &s)   for each INS step (10 Hz on the host)
  *          igi_filter_time_update(&f)      once per cycle (Thornton, CIRIS Q)
  *          igi_filter_pseudorange(&f, ...) / igi_filter_range_rate(&f, ...)
@@ -21,9 +21,18 @@
  * wander angle alpha (platform x from east, counter-clockwise).
  *
  * The filter is caller-owned storage, no allocation, no I/O.  Treat the
- * struct as opaque: read it through the functions below.  On any error the
- * filter (state, U-D factors, accumulators, counters) and every output are
- * left exactly as they were.
+ * structs as opaque: read them through the functions below.  igi_filter
+ * holds the persistent state only; the working storage of a call lives in a
+ * separate caller-owned igi_filter_scratch, given to igi_filter_init and
+ * kept by pointer in the filter (as a CMSIS instance keeps pState).  Its
+ * contents mean nothing between calls, so one scratch can serve several
+ * filters that are never inside a call at the same time (e.g. designs A, B
+ * and C run side by side in one thread); filters that run in different
+ * threads or interrupt levels need one scratch each (docs/filter.md).
+ * On any error the filter (state, U-D factors, accumulators, counters) and
+ * every output are left exactly as they were.  "Not initialized"
+ * (IGI_ERR_ORDER) covers any struct init did not set up: wrong magic, a
+ * state count outside 15..17, or no scratch.
  */
 #ifndef IGI_FILTER_H
 #define IGI_FILTER_H
@@ -88,10 +97,29 @@ enum igi_filter_state {
 #define IGI_FILTER_REF_ALT_FT IGI_R(23335.0)
 
 /* Ranges accepted for navigation inputs (IGI_ERR_RANGE outside). */
-#define IGI_FILTER_MAX_ABS_LAT_RAD   IGI_R(1.5620696805349248)   /* 89.5 deg */
-#define IGI_FILTER_MAX_ABS_ANGLE_RAD IGI_R(6.2831853071795865)   /* lon, wander */
+/* 89.5 deg: F has tan L and 1/cos L (Table 2-3), 1/cos L <= 115 here; the
+ * wander-azimuth mechanization is meant to fly near, not over, the pole
+ * [choice]. */
+#define IGI_FILTER_MAX_ABS_LAT_RAD   IGI_R(1.5620696805349248)
+/* lon, wander: one turn either way, inside the trig kernel's +-8 rad. */
+#define IGI_FILTER_MAX_ABS_ANGLE_RAD IGI_R(6.2831853071795865)
+/* -5000 ft: below the lowest land (Dead Sea, -1400 ft) with margin;
+ * 300000 ft: far above any air-breathing flight, where a baro altimeter
+ * means nothing [choice]. */
 #define IGI_FILTER_MIN_ALT_FT        IGI_R(-5000.0)
 #define IGI_FILTER_MAX_ALT_FT        IGI_R(300000.0)
+/* Each E, N, U velocity component: |v| <= 10000 ft/s (about Mach 10) [choice].
+ * With the specific-force and step limits below every entry of F and Phi
+ * stays finite (no overflow in float or double). */
+#define IGI_FILTER_MAX_ABS_VEL_FPS   IGI_R(10000.0)
+/* Each component of the step's mean specific force dv/dt: 50 g [choice]. */
+#define IGI_FILTER_MAX_ABS_FSP_FPS2  IGI_R(1608.7)
+/* Ceilings on the configured step and cycle lengths (cfg.max_dt_s,
+ * cfg.max_cycle_s): Phi is the second-order series I + F dt + (F dt)^2/2
+ * per step, accurate only for short steps, and the CIRIS Q and the
+ * linearization assume a cycle of seconds, not hours [choice]. */
+#define IGI_FILTER_MAX_DT_CEIL_S     IGI_R(10.0)
+#define IGI_FILTER_MAX_CYCLE_CEIL_S  IGI_R(600.0)
 
 /* ---- Configuration ---------------------------------------------------- */
 
@@ -180,7 +208,12 @@ typedef struct igi_filter_config {
     igi_real min_alt_c_ft;             /* design C: floor on |h| in the 1/h^2 and
                                           1/h^3 terms of Eq. 3-27 [choice] (1000 ft) */
 
-    igi_real max_dt_s;                 /* longest INS step accepted (1.0 s)       */
+    igi_real max_dt_s;                 /* longest INS step accepted (1.0 s);
+                                          0 < max_dt_s <= IGI_FILTER_MAX_DT_CEIL_S
+                                          and <= max_cycle_s                      */
+    igi_real max_cycle_s;              /* longest accumulation between time updates
+                                          (60 s; the stream's cycle is 5 s);
+                                          0 < max_cycle_s <= IGI_FILTER_MAX_CYCLE_CEIL_S */
 } igi_filter_config;
 
 /* ---- Navigation inputs and outputs ----------------------------------- */
@@ -241,8 +274,26 @@ typedef struct igi_filter_raw {
 } igi_filter_raw;
 
 /* ---- The filter (caller-owned; opaque) --------------------------------- */
+
+/*
+ * Working storage of the filter's calls; contents meaningless between calls.
+ * igi_filter_ins_sample uses acc (F dt, then the new rows of Phi; A), the
+ * time and measurement updates use ud (the U-D kernels' work): never both
+ * in one call, hence the union.
+ */
+typedef struct igi_filter_scratch {
+    union {
+        struct {
+            igi_real f_dt[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES];
+            igi_real a[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES];
+        } acc;
+        igi_ud_work ud;
+    } u;
+} igi_filter_scratch;
+
 typedef struct igi_filter {
     uint32_t magic;                            /* set by init                 */
+    igi_filter_scratch *scratch;               /* caller's, set by init       */
     igi_filter_config cfg;
     size_t n;                                  /* state count of the design   */
     igi_real scale[IGI_FILTER_MAX_STATES];
@@ -258,11 +309,6 @@ typedef struct igi_filter {
     igi_real cyc_h0_ft;                        /* INS altitude at cycle start */
     uint32_t n_pending;                        /* INS steps since last tu     */
     uint32_t n_cycles, n_accepted, n_rejected;
-    /* scratch: contents meaningless between calls */
-    igi_real s_f[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES];
-    igi_real s_a[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES];
-    igi_real s_m[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES];
-    igi_ud_work work;
 } igi_filter;
 
 /* ---- Functions --------------------------------------------------------- */
@@ -293,16 +339,24 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
 
 /*
  * igi_filter_init -- initialize f from cfg and the INS-indicated navigation
- * state at t0: x = 0, P = diag(sigma0^2), nothing accumulated.
+ * state at t0: x = 0, P = diag(sigma0^2), nothing accumulated.  f keeps the
+ * pointer scratch and uses it in every later call that needs working
+ * storage: scratch must outlive f and must not be in use by another call at
+ * the same time (it may be shared by filters run one call at a time).
  * Pre: cfg valid (finite; sigma0[0..n-1], R, g, sigma_pr, sigma_prr,
- * d_alt, max_dt, min_alt_c > 0; gains, noises, gate >= 0); nav0 in range.
- * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DESIGN; IGI_ERR_NONFINITE;
- * IGI_ERR_NOT_POSITIVE (a sigma, R, g, d_alt, max_dt, min_alt_c <= 0);
- * IGI_ERR_RANGE (negative gain/noise/gate, unknown linearization,
- * prr_position_terms not 0/1, nav0 out of range).
+ * d_alt, max_dt, max_cycle, min_alt_c > 0; gains, noises, gate >= 0); nav0
+ * in range.
+ * Returns IGI_OK; IGI_ERR_NULL (f, cfg, nav0 or scratch); IGI_ERR_DESIGN;
+ * IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (a sigma, R, g, d_alt, max_dt,
+ * max_cycle, min_alt_c <= 0); IGI_ERR_RANGE (negative gain/noise/gate,
+ * unknown linearization or legacy_radius, prr_position_terms not 0/1, a
+ * scaled initial variance (sigma0 scale)^2 or a measurement variance
+ * sigma_pr^2, sigma_prr^2 that overflows or is below IGI_REAL_MIN, max_dt
+ * above IGI_FILTER_MAX_DT_CEIL_S or max_cycle, max_cycle above
+ * IGI_FILTER_MAX_CYCLE_CEIL_S, nav0 out of range incl. velocity).
  */
 igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
-                           const igi_nav_state *nav0);
+                           const igi_nav_state *nav0, igi_filter_scratch *scratch);
 
 /*
  * igi_filter_ins_sample -- one INS step: build F (Table 2-2a with the
@@ -315,8 +369,10 @@ igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
  * Pre: initialized; s->t_s > time of the previous state.
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized, t_s not
  * increasing); IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (dt_s <= 0);
- * IGI_ERR_RANGE (dt_s > max_dt_s, latitude, longitude, wander or altitude
- * out of range).
+ * IGI_ERR_RANGE (dt_s > max_dt_s, the cycle would exceed max_cycle_s,
+ * latitude, longitude, wander, altitude, a velocity component beyond
+ * IGI_FILTER_MAX_ABS_VEL_FPS or a component of dv/dt beyond
+ * IGI_FILTER_MAX_ABS_FSP_FPS2).
  */
 igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s);
 
@@ -326,8 +382,10 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s);
  * process noise of the cycle (docs/filter.md), then reset the accumulators.
  * Pre: initialized, at least one INS step accumulated.
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized or nothing
- * accumulated); IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (from
- * the kernel: breakdown, nothing changed).
+ * accumulated); IGI_ERR_NONFINITE (a non-finite process noise, from a
+ * configuration changed after init, or from the kernel: a non-finite
+ * factor or Phi); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (from the kernel:
+ * breakdown).  Nothing changed on any error.
  */
 igi_status igi_filter_time_update(igi_filter *f);
 
@@ -365,8 +423,10 @@ igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
  * the design) and predicted measurement z_hat the next pseudo-range /
  * range-rate update would use, without changing anything.  For tests and
  * reference comparisons.
- * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_NONFINITE;
- * IGI_ERR_GEOMETRY; IGI_ERR_RANGE (as igi_filter_pseudorange).
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized, or INS
+ * steps pending); IGI_ERR_NONFINITE (input, or a non-finite h or z_hat from
+ * a diverged state: h_report and z_hat untouched); IGI_ERR_GEOMETRY;
+ * IGI_ERR_RANGE (as igi_filter_pseudorange).
  */
 igi_status igi_filter_predict_pr(const igi_filter *f, const igi_real sat_ecef_ft[3],
                                  igi_real h_report[IGI_FILTER_MAX_STATES],
@@ -378,16 +438,22 @@ igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_f
 
 /*
  * igi_filter_get_estimate -- error estimates, 1-sigma of every state (from
- * the U-D factors: P_ii = sum_j>=i U_ij^2 D_j), INS and corrected navigation
- * state, counters; report units.
- * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized).
+ * the U-D factors by igi_ud_variances: P_ii = sum_j>=i U_ij^2 D_j), INS and
+ * corrected navigation state, counters; report units.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized);
+ * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (from igi_ud_variances: a
+ * non-finite factor or a D element <= 0, which the filter's own updates
+ * never leave).  est untouched on error.  (The altimeter terms of
+ * baro_error_ft cannot fail: the design was validated by init.)
  */
 igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est);
 
 /*
  * igi_filter_get_covariance -- form P = U D U^T in report units (n x n,
  * row-major, leading dimension ld >= n).  The only place P is formed.
- * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_DIMENSION (ld < n).
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_DIMENSION (ld < n);
+ * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (from igi_ud_to_cov: a non-finite
+ * factor or a D element <= 0).  p untouched on error.
  */
 igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld);
 

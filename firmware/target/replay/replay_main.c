@@ -236,10 +236,14 @@ typedef struct rp_call {
     igi_filter_estimate *est;
 } rp_call;
 
+/* One working storage for every design's filter: the replay runs one
+ * filter call at a time (igi_filter_init, filter.h). */
+static igi_filter_scratch rp_scratch;
+
 static igi_status th_init(void *c)
 {
     const rp_call *k = (const rp_call *)c;
-    return igi_filter_init(k->f, k->cfg, k->nav);
+    return igi_filter_init(k->f, k->cfg, k->nav, &rp_scratch);
 }
 static igi_status th_ins(void *c)
 {
@@ -560,6 +564,7 @@ static void write_summary(rp_design *d, const char *dir, const char *method,
     kv(text, sizeof text, "n_states", (uint32_t)d->n);
     kv(text, sizeof text, "sizeof_igi_filter", (uint32_t)sizeof(igi_filter));
     kv(text, sizeof text, "sizeof_igi_ud_work", (uint32_t)sizeof(igi_ud_work));
+    kv(text, sizeof text, "sizeof_igi_filter_scratch", (uint32_t)sizeof(igi_filter_scratch));
     kv(text, sizeof text, "sizeof_igi_filter_config", (uint32_t)sizeof(igi_filter_config));
     kv(text, sizeof text, "sizeof_igi_filter_estimate", (uint32_t)sizeof(igi_filter_estimate));
     kv(text, sizeof text, "records", n_records);
@@ -715,6 +720,8 @@ int replay_main(int argc, char **argv)
     cat(text, sizeof text, rp_platform_name());
     cat(text, sizeof text, ": sizeof(igi_filter)=");
     cat_u32(text, sizeof text, (uint32_t)sizeof(igi_filter));
+    cat(text, sizeof text, " sizeof(igi_filter_scratch)=");
+    cat_u32(text, sizeof text, (uint32_t)sizeof(igi_filter_scratch));
     cat(text, sizeof text, " sizeof(igi_ud_work)=");
     cat_u32(text, sizeof text, (uint32_t)sizeof(igi_ud_work));
     cat(text, sizeof text, " sizeof(igi_real)=");
