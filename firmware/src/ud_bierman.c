@@ -96,32 +96,44 @@ igi_status igi_ud_innovation(size_t n, const igi_real *ud, const igi_real *h,
 
 /* Column j of the update, i < j: the new U_ij = U_ij + lambda g_i into
  * scol, then g_i += v_j U_ij (the unscaled gain, columns 0..j).  Elements
- * are independent; two at a time. */
-static void bierman_column(size_t j, const igi_real *restrict ucol,
-                           igi_real *restrict scol, igi_real *restrict gain,
-                           igi_real lambda, igi_real vj)
+ * are independent; two at a time.  Returns the sum of x - x over the new
+ * U_ij: 0 if all are finite, NaN if one is not (inf - inf and NaN - NaN are
+ * NaN; the build never assumes finite math).  A branch-free check, about
+ * half the cost of testing each element afterwards. */
+static igi_real bierman_column(size_t j, const igi_real *restrict ucol,
+                               igi_real *restrict scol, igi_real *restrict gain,
+                               igi_real lambda, igi_real vj)
 {
+    igi_real z0 = IGI_R(0.0), z1 = IGI_R(0.0);
     size_t i;
     for (i = 0U; i + 2U <= j; i += 2U) {
         const igi_real u0 = ucol[i], u1 = ucol[i + 1U];
-        scol[i] = u0 + lambda * gain[i];
-        scol[i + 1U] = u1 + lambda * gain[i + 1U];
+        const igi_real s0 = u0 + lambda * gain[i];
+        const igi_real s1 = u1 + lambda * gain[i + 1U];
+        scol[i] = s0;
+        scol[i + 1U] = s1;
+        z0 += s0 - s0;
+        z1 += s1 - s1;
         gain[i] += vj * u0;
         gain[i + 1U] += vj * u1;
     }
     if (i < j) {
         const igi_real u0 = ucol[i];
-        scol[i] = u0 + lambda * gain[i];
+        const igi_real s0 = u0 + lambda * gain[i];
+        scol[i] = s0;
+        z0 += s0 - s0;
         gain[i] += vj * u0;
     }
+    return z0 + z1;
 }
 
 /* The update itself, from the projection (work->f, work->v) of ud: the new
  * factors are staged in work->ud, written from ud column by column (no copy
  * of ud first), and everything is committed only after the last check; *s
- * gets h^T P h + r.  IGI_OK or IGI_ERR_NUMERIC (ud and dx untouched).  The
- * staging stays: the gain's overflow check needs the whole gain, which the
- * column sweep completes only at its last column. */
+ * gets h^T P h + r.  IGI_OK or IGI_ERR_NUMERIC (ud and dx untouched): a new
+ * D element underflows, or a new U element or the correction is not finite.
+ * The staging stays: the gain's overflow check needs the whole gain, which
+ * the column sweep completes only at its last column. */
 static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
                                igi_real r, igi_ud_work *work, igi_real *dx,
                                igi_real *s)
@@ -130,6 +142,7 @@ static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
     igi_real *gain = work->k;
     igi_real alpha = r;
     igi_real scale;
+    igi_real u_bad = IGI_R(0.0);          /* 0 while every new U is finite */
     size_t i, j;
 
     for (j = 0U; j < n; ++j) {
@@ -146,7 +159,7 @@ static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
             return IGI_ERR_NUMERIC;
         }
         scol[j] = dnew;
-        bierman_column(j, ucol, scol, gain, -fj / beta, vj);
+        u_bad += bierman_column(j, ucol, scol, gain, -fj / beta, vj);
         gain[j] = vj;
     }
     /* alpha is now s = h^T P h + r; dx = gain * residual / s. */
@@ -154,7 +167,11 @@ static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
     for (i = 0U; i < n; ++i) {
         gain[i] *= scale;
     }
-    if (igi_ud_check_finite_vec(gain, n) != IGI_OK) {
+    /* The new D elements lie in [IGI_REAL_MIN, old D], but a new U element
+     * U_ij + lambda g_i can overflow when P = U D U^T is itself beyond the
+     * largest finite value (finite factors, huge U_ij): every staged U is
+     * checked (u_bad) before anything is written. */
+    if (!(u_bad == IGI_R(0.0)) || igi_ud_check_finite_vec(gain, n) != IGI_OK) {
         return IGI_ERR_NUMERIC;
     }
     /* Commit: every output written only now. */

@@ -64,6 +64,9 @@ igi_status igi_ud_factor(size_t n, const igi_real *p, size_t ld, igi_real *ud)
 
 igi_status igi_ud_to_cov(size_t n, const igi_real *ud, igi_real *p, size_t ld)
 {
+    /* Staged upper triangle (packed): p is written only once every element
+     * is known to be finite. */
+    igi_real stage[IGI_UD_MAX_LEN];
     igi_status st;
     size_t i, j, k;
 
@@ -91,8 +94,18 @@ igi_status igi_ud_to_cov(size_t n, const igi_real *ud, igi_real *p, size_t ld)
                 const igi_real ujk = (j == k) ? IGI_R(1.0) : ud[IGI_UD_IDX(j, k)];
                 sum += uik * dk * ujk;
             }
-            p[i * ld + j] = sum;
-            p[j * ld + i] = sum;
+            /* Finite factors can describe a P beyond the largest finite
+             * value (a product or the sum overflows). */
+            if (!IGI_ISFINITE(sum)) {
+                return IGI_ERR_NUMERIC;
+            }
+            stage[IGI_UD_IDX(i, j)] = sum;
+        }
+    }
+    for (j = 0U; j < n; ++j) {
+        for (i = 0U; i <= j; ++i) {
+            p[i * ld + j] = stage[IGI_UD_IDX(i, j)];
+            p[j * ld + i] = stage[IGI_UD_IDX(i, j)];
         }
     }
     return IGI_OK;
@@ -100,6 +113,7 @@ igi_status igi_ud_to_cov(size_t n, const igi_real *ud, igi_real *p, size_t ld)
 
 igi_status igi_ud_variances(size_t n, const igi_real *ud, igi_real *var)
 {
+    igi_real stage[IGI_MAX_STATES];    /* var written only if all finite */
     igi_status st;
     size_t i, k;
 
@@ -121,7 +135,10 @@ igi_status igi_ud_variances(size_t n, const igi_real *ud, igi_real *var)
             const igi_real uik = ud[IGI_UD_IDX(i, k)];
             sum += uik * uik * ud[IGI_UD_IDX(k, k)];
         }
-        var[i] = sum;
+        if (!IGI_ISFINITE(sum)) {
+            return IGI_ERR_NUMERIC;      /* as igi_ud_to_cov: P overflows */
+        }
+        stage[i] = sum;
     }
-    return IGI_OK;
+    return igi_ud_copy(var, stage, n);
 }

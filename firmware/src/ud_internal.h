@@ -43,7 +43,9 @@ igi_status igi_ud_check_finite_mat(const igi_real *a, size_t rows, size_t cols,
  */
 igi_status igi_ud_check_factors(size_t n, const igi_real *ud);
 
-/* Copy len values src -> dst (len <= IGI_UD_MAX_LEN or a vector length). */
+/* Copy len values src -> dst (len <= IGI_UD_MAX_LEN or a vector length;
+ * the two must not overlap).  Returns IGI_OK (it cannot fail: a tail call
+ * for the kernels' commit step). */
 igi_status igi_ud_copy(igi_real *dst, const igi_real *src, size_t len);
 
 /*
@@ -57,10 +59,12 @@ igi_status igi_ud_copy(igi_real *dst, const igi_real *src, size_t len);
  * v = D f into work for igi_ud_meas_commit.  Checks what igi_ud_innovation
  * checks except the finiteness of each U element: a non-finite U_ij enters
  * f_j (times h_i; 0 * inf is NaN) and so makes s non-finite, which is
- * reported.  Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DIMENSION;
- * IGI_ERR_NONFINITE (h, r or a D element); IGI_ERR_NOT_POSITIVE (r <= 0);
- * IGI_ERR_NOT_POSDEF (a D element <= 0); IGI_ERR_NUMERIC (s not finite: an
- * overflow, or a non-finite U element).  Nothing but work is written.
+ * reported.  ud and h must not overlap work.  Returns IGI_OK; IGI_ERR_NULL;
+ * IGI_ERR_DIMENSION (n == 0, n > IGI_MAX_STATES); IGI_ERR_NONFINITE (h, r
+ * or a D element); IGI_ERR_NOT_POSITIVE (r <= 0); IGI_ERR_NOT_POSDEF (a D
+ * element <= 0); IGI_ERR_NUMERIC (s not finite: an overflow, or a
+ * non-finite U element).  Nothing but work and *innov_var is written, and
+ * *innov_var only on success.
  */
 igi_status igi_ud_meas_prepare(size_t n, const igi_real *ud, const igi_real *h,
                                igi_real r, igi_ud_work *work, igi_real *innov_var);
@@ -70,8 +74,10 @@ igi_status igi_ud_meas_prepare(size_t n, const igi_real *ud, const igi_real *h,
  * = K * residual, as igi_ud_bierman.  Pre: the last kernel call on work was
  * a successful igi_ud_meas_prepare with this n, ud and r, and ud is
  * unchanged since; residual is finite; dx does not overlap ud or work.
- * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DIMENSION; IGI_ERR_NUMERIC (as
- * igi_ud_bierman).  On error ud and dx are left as they were.
+ * Returns IGI_OK; IGI_ERR_NULL (ud, work or dx); IGI_ERR_DIMENSION (n == 0,
+ * n > IGI_MAX_STATES); IGI_ERR_NUMERIC (as igi_ud_bierman: an updated D
+ * element would underflow, or an updated U element or dx would not be
+ * finite).  On error ud and dx are left as they were.
  */
 igi_status igi_ud_meas_commit(size_t n, igi_real *ud, igi_real residual,
                               igi_real r, igi_ud_work *work, igi_real *dx);

@@ -214,6 +214,38 @@ static void test_to_cov_rejects_nonpositive_d(void)
     g_ud[IGI_UD_IDX(1, 1)] = IGI_R(-1.0);
     EXPECT_ERR(IGI_ERR_NOT_POSDEF, igi_ud_to_cov(N3, g_ud, g_out_p.v, UT_LD));
 }
+/*
+ * Finite factors whose P is not representable: D = (1, 1, 1/2), U_12 =
+ * 2^(M-1) (M = UT_EMAX), else U = I.  P_12 = U_12 D_2 = 2^(M-2) is finite,
+ * P_11 = 1 + U_12^2 D_2 = 1 + 2^(2M-3) overflows.  P_00 and P_01 come
+ * before P_11 and P_02, P_12, P_22 after it: none may be written.
+ */
+static void overflowing_p_factors(void)
+{
+    memset(g_ud, 0, sizeof g_ud);
+    g_ud[IGI_UD_IDX(0, 0)] = IGI_R(1.0);
+    g_ud[IGI_UD_IDX(1, 1)] = IGI_R(1.0);
+    g_ud[IGI_UD_IDX(2, 2)] = IGI_R(0.5);
+    g_ud[IGI_UD_IDX(1, 2)] = ut_pow2(UT_EMAX - 1);
+}
+static void test_to_cov_reports_overflow_of_an_element(void)
+{
+    overflowing_p_factors();
+    EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_to_cov(N3, g_ud, g_out_p.v, UT_LD));
+}
+/* The same factors with U_12 = 2^((M-1)/2): P_11 = 1 + 2^(M-2), large
+ * but finite, is accepted.  Every product is a power of two, so the values
+ * are exact but for the 1 lost in rounding P_11: P_11 == 2^(M-2). */
+static void test_to_cov_accepts_large_finite_elements(void)
+{
+    overflowing_p_factors();
+    g_ud[IGI_UD_IDX(1, 2)] = ut_pow2((UT_EMAX - 1) / 2);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_to_cov(N3, g_ud, g_out_p.v, UT_LD));
+    TEST_ASSERT_TRUE(g_out_p.v[1 * UT_LD + 1] == ut_pow2(UT_EMAX - 2));
+    TEST_ASSERT_TRUE(g_out_p.v[1 * UT_LD + 2] == ut_pow2((UT_EMAX - 3) / 2));
+    TEST_ASSERT_TRUE(g_out_p.v[2 * UT_LD + 1] == ut_pow2((UT_EMAX - 3) / 2));
+    TEST_ASSERT_TRUE(g_out_p.v[0] == IGI_R(1.0));
+}
 
 /* ---- igi_ud_variances --------------------------------------------------- */
 static void test_variances_rejects_null_ud(void)
@@ -233,6 +265,13 @@ static void test_variances_rejects_zero_d(void)
 {
     g_ud[IGI_UD_IDX(0, 0)] = IGI_R(0.0);
     EXPECT_ERR(IGI_ERR_NOT_POSDEF, igi_ud_variances(N3, g_ud, g_out_var.v));
+}
+/* As for igi_ud_to_cov: var_1 = 1 + U_12^2 D_2 overflows, var_0 (before
+ * it) and var_2 (after it) are finite and must not be written either. */
+static void test_variances_reports_overflow(void)
+{
+    overflowing_p_factors();
+    EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_variances(N3, g_ud, g_out_var.v));
 }
 
 /* ---- igi_ud_innovation -------------------------------------------------- */
@@ -343,6 +382,33 @@ static void test_bierman_reports_overflow_of_correction(void)
     EXPECT_ERR(IGI_ERR_NUMERIC, bierman_call(1U, UD_, &h1, IGI_REAL_MAX, IGI_R(1.0), &g_work,
                                              g_out_dx.v));
 }
+/* Only the new U_01 overflows (ut_u_overflow_case): s = 2 and both new D
+ * elements are normal, so the kernel must see the U column itself. */
+static void test_bierman_reports_overflow_of_new_u(void)
+{
+    igi_real h2[2], r2 = IGI_R(0.0), s = IGI_R(0.0);
+    ut_u_overflow_case(1, UD_, h2, &r2);
+    snapshot();
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_innovation(2U, UD_, h2, r2, &g_work, &s));
+    TEST_ASSERT_TRUE(s == IGI_R(2.0));
+    EXPECT_ERR(IGI_ERR_NUMERIC, bierman_call(2U, UD_, h2, g_res, r2, &g_work, g_out_dx.v));
+}
+/* The other side: U'_01 = 1.75 * 2^M, finite, accepted; every value exact. */
+static void test_bierman_accepts_new_u_just_below_overflow(void)
+{
+    igi_real h2[2], r2 = IGI_R(0.0);
+    ut_u_overflow_case(0, UD_, h2, &r2);
+    snapshot();
+    TEST_ASSERT_EQUAL_INT(IGI_OK, bierman_call(2U, UD_, h2, g_res, r2, &g_work, g_out_dx.v));
+    TEST_ASSERT_TRUE(UD_[IGI_UD_IDX(0, 1)] == IGI_R(1.75) * ut_pow2(UT_EMAX));
+    TEST_ASSERT_TRUE(UD_[IGI_UD_IDX(0, 0)] == ut_pow2(UT_EMAX - 1));
+    TEST_ASSERT_TRUE(UD_[IGI_UD_IDX(1, 1)] == ut_pow2(2 - UT_EMAX));
+    TEST_ASSERT_TRUE(g_out_s == IGI_R(2.0));
+    /* nothing written past the n = 2 factors and dx */
+    TEST_ASSERT_EQUAL_MEMORY(&g_snap_ud.v[IGI_UD_LEN(2U)], &UD_[IGI_UD_LEN(2U)],
+                             (IGI_UD_MAX_LEN + UT_GUARD - IGI_UD_LEN(2U)) * sizeof(igi_real));
+    TEST_ASSERT_TRUE(ut_guard_ok(g_out_dx.v, 2U));
+}
 static void test_bierman_accepts_null_optional_outputs(void)
 {
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_bierman(N3, UD_, g_h, g_res, g_r, &g_work,
@@ -447,6 +513,24 @@ static void test_thornton_accepts_rank_just_above_rounding(void)
     TEST_ASSERT_FLOAT_WITHIN(0.01f, 16.0f,
                              (float)(UD_[IGI_UD_IDX(0, 0)] / (IGI_REAL_EPS * IGI_REAL_EPS)));
 }
+/* n = 1, D = 4 MIN or MIN (MIN the smallest normal), Phi = 1/2, no noise:
+ * D' = D / 4 = MIN is accepted, MIN / 4 (subnormal) is an underflow (the
+ * relative test alone, D' > eps^2 D', would pass it). */
+static void test_thornton_reports_underflow_of_new_d(void)
+{
+    igi_real phi1 = IGI_R(0.5);
+    UD_[0] = IGI_REAL_MIN;
+    snapshot();
+    EXPECT_ERR(IGI_ERR_NUMERIC, thornton_call(1U, UD_, &phi1, 1U, 0U, NULL, 0U, NULL, &g_work));
+}
+static void test_thornton_accepts_new_d_at_smallest_normal(void)
+{
+    igi_real phi1 = IGI_R(0.5);
+    UD_[0] = IGI_R(4.0) * IGI_REAL_MIN;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, thornton_call(1U, UD_, &phi1, 1U, 0U, NULL, 0U, NULL,
+                                                &g_work));
+    TEST_ASSERT_TRUE(UD_[0] == IGI_REAL_MIN);
+}
 static void test_thornton_reports_overflow(void)
 {
     g_phi[0][0] = IGI_REAL_MAX;     /* (Phi U D U^T Phi^T)_00 overflows */
@@ -486,12 +570,15 @@ int main(void)
     RUN_TEST(test_to_cov_rejects_ld_below_n);
     RUN_TEST(test_to_cov_rejects_nan_in_u);
     RUN_TEST(test_to_cov_rejects_nonpositive_d);
+    RUN_TEST(test_to_cov_reports_overflow_of_an_element);
+    RUN_TEST(test_to_cov_accepts_large_finite_elements);
     RUN_TEST(test_variances_rejects_null_ud);
     RUN_TEST(test_variances_rejects_null_var);
     RUN_TEST(test_variances_rejects_n_zero);
     RUN_TEST(test_variances_rejects_n_above_max);
     RUN_TEST(test_variances_rejects_infinite_d);
     RUN_TEST(test_variances_rejects_zero_d);
+    RUN_TEST(test_variances_reports_overflow);
     RUN_TEST(test_innovation_rejects_null_ud);
     RUN_TEST(test_innovation_rejects_null_h);
     RUN_TEST(test_innovation_rejects_null_work);
@@ -519,6 +606,8 @@ int main(void)
     RUN_TEST(test_bierman_reports_overflow_of_innovation_variance);
     RUN_TEST(test_bierman_reports_underflow_of_new_d);
     RUN_TEST(test_bierman_reports_overflow_of_correction);
+    RUN_TEST(test_bierman_reports_overflow_of_new_u);
+    RUN_TEST(test_bierman_accepts_new_u_just_below_overflow);
     RUN_TEST(test_bierman_accepts_null_optional_outputs);
     RUN_TEST(test_thornton_rejects_null_ud);
     RUN_TEST(test_thornton_rejects_null_phi);
@@ -539,6 +628,8 @@ int main(void)
     RUN_TEST(test_thornton_reports_singular_prediction);
     RUN_TEST(test_thornton_reports_rank_loss_within_rounding);
     RUN_TEST(test_thornton_accepts_rank_just_above_rounding);
+    RUN_TEST(test_thornton_reports_underflow_of_new_d);
+    RUN_TEST(test_thornton_accepts_new_d_at_smallest_normal);
     RUN_TEST(test_thornton_reports_overflow);
     RUN_TEST(test_thornton_accepts_no_noise_with_null_g_and_q);
     RUN_TEST(test_thornton_accepts_zero_q);

@@ -53,20 +53,27 @@ int ut_guard_ok(const igi_real *buf, size_t len)
     return 1;
 }
 
+/* Element (i, j) of a symmetric matrix stored packed upper (either order of i, j). */
+static double packed_at(const double *packed, size_t i, size_t j)
+{
+    return (i < j) ? packed[IGI_UD_IDX(i, j)] : packed[IGI_UD_IDX(j, i)];
+}
+
+/* The larger of worst and e; a NaN e becomes the worst. */
+static double keep_worst(double worst, double e)
+{
+    return (e <= worst) ? worst : e;
+}
+
 double ut_scaled_err(size_t n, const igi_real *p, size_t ld, const double *ref)
 {
     double worst = 0.0;
     size_t i, j;
     for (j = 0U; j < n; ++j) {
         for (i = 0U; i < n; ++i) {
-            const size_t a = (i < j) ? i : j;
-            const size_t b = (i < j) ? j : i;
-            const double r = ref[IGI_UD_IDX(a, b)];
+            const double r = packed_at(ref, i, j);
             const double scale = sqrt(ref[IGI_UD_IDX(i, i)] * ref[IGI_UD_IDX(j, j)]);
-            const double e = fabs((double)p[i * ld + j] - r) / scale;
-            if (!(e <= worst)) {
-                worst = e;         /* NaN propagates as "worst" */
-            }
+            worst = keep_worst(worst, fabs((double)p[i * ld + j] - r) / scale);
         }
     }
     return worst;
@@ -80,10 +87,8 @@ double ut_scaled_err_full(size_t n, const igi_real *p, const igi_real *ref,
     for (i = 0U; i < n; ++i) {
         for (j = 0U; j < n; ++j) {
             const double scale = sqrt((double)ref[i * ld + i] * (double)ref[j * ld + j]);
-            const double e = fabs((double)p[i * ld + j] - (double)ref[i * ld + j]) / scale;
-            if (!(e <= worst)) {
-                worst = e;
-            }
+            worst = keep_worst(worst,
+                               fabs((double)p[i * ld + j] - (double)ref[i * ld + j]) / scale);
         }
     }
     return worst;
@@ -96,16 +101,11 @@ double ut_norm_err(size_t n, const igi_real *p, size_t ld, const double *ref)
     size_t i, j;
     for (j = 0U; j < n; ++j) {
         for (i = 0U; i < n; ++i) {
-            const size_t a = (i < j) ? i : j;
-            const size_t b = (i < j) ? j : i;
-            const double r = ref[IGI_UD_IDX(a, b)];
-            const double e = fabs((double)p[i * ld + j] - r);
+            const double r = packed_at(ref, i, j);
             if (fabs(r) > big) {
                 big = fabs(r);
             }
-            if (!(e <= worst)) {
-                worst = e;
-            }
+            worst = keep_worst(worst, fabs((double)p[i * ld + j] - r));
         }
     }
     return worst / big;
@@ -118,10 +118,8 @@ double ut_asym(size_t n, const igi_real *p, size_t ld)
     for (i = 0U; i < n; ++i) {
         for (j = i + 1U; j < n; ++j) {
             const double scale = sqrt(fabs((double)p[i * ld + i] * (double)p[j * ld + j]));
-            const double e = fabs((double)p[i * ld + j] - (double)p[j * ld + i]) / scale;
-            if (!(e <= worst)) {
-                worst = e;
-            }
+            worst = keep_worst(worst,
+                               fabs((double)p[i * ld + j] - (double)p[j * ld + i]) / scale);
         }
     }
     return worst;
@@ -138,4 +136,29 @@ double ut_min_d(size_t n, const igi_real *ud)
         }
     }
     return m;
+}
+
+igi_real ut_pow2(int e)
+{
+    igi_real x = IGI_R(1.0);
+    for (; e > 0; --e) {
+        x *= IGI_R(2.0);
+    }
+    for (; e < 0; ++e) {
+        x *= IGI_R(0.5);
+    }
+    return x;
+}
+
+void ut_u_overflow_case(int overflow, igi_real ud[3], igi_real h[2], igi_real *r)
+{
+    const int m = UT_EMAX;
+    const igi_real u01 = (overflow ? IGI_R(1.75) : IGI_R(1.5)) * ut_pow2(m);
+    ud[IGI_UD_IDX(0, 0)] = ut_pow2(m);
+    ud[IGI_UD_IDX(0, 1)] = u01;
+    ud[IGI_UD_IDX(1, 1)] = ut_pow2(3 - m);
+    h[0] = ut_pow2(-(m + 1) / 2);
+    /* f_1 = h_1 + U_01 h_0 = -2^((M-3)/2) */
+    h[1] = -ut_pow2((m - 3) / 2) - u01 * h[0];
+    *r = IGI_R(0.5);
 }

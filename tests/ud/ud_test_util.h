@@ -61,4 +61,25 @@ double ut_asym(size_t n, const igi_real *p, size_t ld);
 /* Smallest D of packed factors. */
 double ut_min_d(size_t n, const igi_real *ud);
 
+/* Exponent of the largest power of two of igi_real (1023 double, 127 float). */
+#if IGI_REAL_IS_FLOAT
+#define UT_EMAX (FLT_MAX_EXP - 1)
+#else
+#define UT_EMAX (DBL_MAX_EXP - 1)
+#endif
+
+/* 2^e in igi_real, exact for every e giving a normal number. */
+igi_real ut_pow2(int e);
+
+/*
+ * A 2-state Bierman update whose only fault is that the new U_01 overflows
+ * (overflow != 0) or lands exactly on 1.75 * 2^UT_EMAX (overflow == 0):
+ * packed ud (3 values), h (2) and r.  With M = UT_EMAX (odd), b = -(M+1)/2:
+ * D = (2^M, 2^(3-M)), h_0 = 2^b, r = 1/2, U_01 = 1.75 or 1.5 * 2^M and h_1
+ * such that f = U^T h = (2^b, -2^((M-3)/2)).  Every step is exact: alpha_0
+ * = 1, s = 2, D' = (2^(M-1), 2^(2-M)) (both normal), and U'_01 = U_01 +
+ * 2^(M-2): 2^(M+1), beyond the largest finite value, or 1.75 * 2^M.
+ */
+void ut_u_overflow_case(int overflow, igi_real ud[3], igi_real h[2], igi_real *r);
+
 #endif /* IGI_TEST_UD_UTIL_H */

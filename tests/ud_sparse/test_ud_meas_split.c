@@ -18,6 +18,7 @@
 
 #include "igi/ud.h"
 #include "ud_internal.h"
+#include "ud_test_util.h"
 
 #define NS 17U
 #define NAN_ ((igi_real)NAN)
@@ -191,6 +192,11 @@ static void test_commit_rejects_null_dx(void)
 { EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_commit(NS, g_ud, g_res, g_r, &g_work, NULL)); }
 static void test_commit_rejects_n_zero(void)
 { EXPECT_ERR(IGI_ERR_DIMENSION, igi_ud_meas_commit(0U, g_ud, g_res, g_r, &g_work, g_dx)); }
+static void test_commit_rejects_n_above_max(void)
+{
+    EXPECT_ERR(IGI_ERR_DIMENSION,
+               igi_ud_meas_commit(IGI_MAX_STATES + 1U, g_ud, g_res, g_r, &g_work, g_dx));
+}
 /* n = 1: d' = d r / (r + d h^2) = MIN / 4 with r = MIN, d = 1, h = 2. */
 static void test_commit_reports_underflow_of_new_d(void)
 {
@@ -208,6 +214,25 @@ static void test_commit_reports_overflow_of_correction(void)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(1U, g_ud, &h1, IGI_R(1.0), &g_work, &s));
     EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_meas_commit(1U, g_ud, IGI_REAL_MAX, IGI_R(1.0), &g_work,
                                                    g_dx));
+}
+
+/* Only the new U_01 overflows (tests/ud/ud_test_util.h): prepare accepts
+ * (s = 2), commit must refuse; the finite case next to it commits. */
+static void test_commit_reports_overflow_of_new_u(void)
+{
+    igi_real h2[2], r2 = IGI_R(0.0), s = IGI_R(0.0);
+    ut_u_overflow_case(1, g_ud, h2, &r2);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(2U, g_ud, h2, r2, &g_work, &s));
+    TEST_ASSERT_TRUE(s == IGI_R(2.0));
+    EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_meas_commit(2U, g_ud, g_res, r2, &g_work, g_dx));
+}
+static void test_commit_accepts_new_u_just_below_overflow(void)
+{
+    igi_real h2[2], r2 = IGI_R(0.0), s = IGI_R(0.0);
+    ut_u_overflow_case(0, g_ud, h2, &r2);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(2U, g_ud, h2, r2, &g_work, &s));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_commit(2U, g_ud, g_res, r2, &g_work, g_dx));
+    TEST_ASSERT_TRUE(g_ud[IGI_UD_IDX(0, 1)] == IGI_R(1.75) * ut_pow2(UT_EMAX));
 }
 
 int main(void)
@@ -234,7 +259,10 @@ int main(void)
     RUN_TEST(test_commit_rejects_null_work);
     RUN_TEST(test_commit_rejects_null_dx);
     RUN_TEST(test_commit_rejects_n_zero);
+    RUN_TEST(test_commit_rejects_n_above_max);
     RUN_TEST(test_commit_reports_underflow_of_new_d);
     RUN_TEST(test_commit_reports_overflow_of_correction);
+    RUN_TEST(test_commit_reports_overflow_of_new_u);
+    RUN_TEST(test_commit_accepts_new_u_just_below_overflow);
     return UNITY_END();
 }

@@ -398,6 +398,24 @@ static void test_thornton_sel_reports_overflow(void)
     EXPECT_ERR(IGI_ERR_NUMERIC, call_sel(NS, g_ud, PHI_, UT_LD, g_p, g_sel, g_q, &g_work));
 }
 
+/* n = 1, D = MIN (the smallest normal), Phi = 1/2, the state driven with
+ * q = 0: D' = MIN / 4 underflows (the relative test alone would pass it);
+ * with D = 4 MIN, D' = MIN is accepted. */
+static void test_thornton_sel_reports_underflow_of_new_d(void)
+{
+    ut_mat phi;
+    const size_t sel1 = 0U;
+    const igi_real q0 = IGI_R(0.0);
+    memset(phi, 0, sizeof phi);
+    phi[0][0] = IGI_R(0.5);
+    g_ud[0] = IGI_REAL_MIN;
+    EXPECT_ERR(IGI_ERR_NUMERIC, call_sel(1U, g_ud, &phi[0][0], UT_LD, 1U, &sel1, &q0, &g_work));
+    g_ud[0] = IGI_R(4.0) * IGI_REAL_MIN;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, call_sel(1U, g_ud, &phi[0][0], UT_LD, 1U, &sel1, &q0,
+                                           &g_work));
+    TEST_ASSERT_TRUE(g_ud[0] == IGI_REAL_MIN);
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -426,5 +444,6 @@ int main(void)
     RUN_TEST(test_thornton_sel_rejects_negative_q);
     RUN_TEST(test_thornton_sel_reports_singular_prediction);
     RUN_TEST(test_thornton_sel_reports_overflow);
+    RUN_TEST(test_thornton_sel_reports_underflow_of_new_d);
     return UNITY_END();
 }

@@ -443,7 +443,8 @@ igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_f
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized);
  * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (from igi_ud_variances: a
  * non-finite factor or a D element <= 0, which the filter's own updates
- * never leave).  est untouched on error.  (The altimeter terms of
+ * never leave); IGI_ERR_NUMERIC (from igi_ud_variances: a variance
+ * overflows).  est untouched on error.  (The altimeter terms of
  * baro_error_ft cannot fail: the design was validated by init.)
  */
 igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est);
@@ -453,7 +454,8 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
  * row-major, leading dimension ld >= n).  The only place P is formed.
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_DIMENSION (ld < n);
  * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (from igi_ud_to_cov: a non-finite
- * factor or a D element <= 0).  p untouched on error.
+ * factor or a D element <= 0); IGI_ERR_NUMERIC (from igi_ud_to_cov: an
+ * element of P overflows).  p untouched on error.
  */
 igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld);
 

@@ -13,7 +13,7 @@ typedef enum igi_status {
     IGI_ERR_NULL         =  -1, /* a required pointer argument is NULL */
     IGI_ERR_DIMENSION    =  -2, /* n or p is 0 or above its compile-time maximum */
     IGI_ERR_NONFINITE    =  -3, /* an input value is NaN or infinite */
-    IGI_ERR_NOT_POSITIVE =  -4, /* a variance or scale that must be > 0 is not */
+    IGI_ERR_NOT_POSITIVE =  -4, /* a variance, scale or noise that must be > 0 (or >= 0) is not */
     IGI_ERR_NOT_POSDEF   =  -5, /* matrix not positive definite / a D element <= 0 */
     IGI_ERR_RANGE        =  -6, /* an argument lies outside its documented range */
     IGI_ERR_ORDER        =  -7, /* call out of order (e.g. not initialized) */
