@@ -1,6 +1,6 @@
 /*
  * igi_internal.h -- declarations shared by the filter's source files
- * (filter.c, filter_model.c, alt_*.c, gps_meas.c, nav_trig.c).  Not public.
+ * (filter_*.c, alt_*.c, gps_meas.c, nav_trig.c).  Not public.
  */
 #ifndef IGI_INTERNAL_H
 #define IGI_INTERNAL_H
@@ -49,7 +49,7 @@ igi_status igi_trig_sincos(igi_real x_rad, igi_real *sin_x, igi_real *cos_x);
 
 /* ---- altimeter designs (alt_a.c, alt_b.c, alt_c.c) --------------------- */
 
-/* One filter cycle's CIRIS inputs (accumulated by filter.c). */
+/* One filter cycle's CIRIS inputs (accumulated by filter_accum.c). */
 typedef struct igi_cycle {
     igi_real dt_s;        /* cycle length                                   */
     igi_real speed_fps;   /* |v| of the INS at the end of the cycle         */
@@ -152,5 +152,30 @@ igi_status igi_meas_pr(const igi_filter *f, const igi_real sat_ecef_ft[3],
 igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
                         const igi_real sat_vel_ecef_fps[3],
                         igi_real h_s[IGI_FILTER_MAX_STATES], igi_real *z_hat);
+
+/* ---- filter_*.c: helpers shared by the public entry points ------------- */
+
+/* filter_check.c: 1 if v[0..n) are all finite, else 0. */
+int igi__all_finite(const igi_real *v, size_t n);
+/* filter_check.c: 1 if |v[k]| <= lim for k < 3 (v finite), else 0. */
+int igi__within3(const igi_real v[3], igi_real lim);
+/* filter_check.c: position, wander and velocity within igi/filter.h's
+ * limits (values finite).  Returns IGI_OK; IGI_ERR_RANGE. */
+igi_status igi__check_position(igi_real lat, igi_real lon, igi_real alt, igi_real wander,
+                               const igi_real v_enu_fps[3]);
+/* filter_check.c: f was set up by init.  Returns IGI_OK; IGI_ERR_ORDER. */
+igi_status igi__filter_valid(const igi_filter *f);
+
+/* filter_config.c: validates c, state count of its design in *n_out.
+ * Returns IGI_OK; IGI_ERR_DESIGN; IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE;
+ * IGI_ERR_RANGE. */
+igi_status igi__check_config(const igi_filter_config *c, size_t *n_out);
+
+/* filter_accum.c: starts a new cycle (Phi = I, sums zero, h0 = INS alt). */
+void igi__cycle_reset(igi_filter *f);
+/* filter_accum.c: per row i < n of m, the span [lo, hi) of its nonzero
+ * columns (lo = hi = 0 for a zero row). */
+void igi__row_span(size_t n, igi_real m[IGI_NS][IGI_NS],
+                   unsigned char lo[IGI_NS], unsigned char hi[IGI_NS]);
 
 #endif /* IGI_INTERNAL_H */

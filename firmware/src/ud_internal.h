@@ -1,7 +1,7 @@
 /*
  * ud_internal.h -- private helpers shared by the U-D kernels (ud_*.c), and
  * the kernels' internal entry points for a caller inside the library that
- * owns its factors (filter.c).  Not a public header.
+ * owns its factors (filter_init.c, filter_meas.c).  Not a public header.
  */
 #ifndef IGI_UD_INTERNAL_H
 #define IGI_UD_INTERNAL_H
@@ -51,7 +51,7 @@ igi_status igi_ud_copy(igi_real *dst, const igi_real *src, size_t len);
 /*
  * The Bierman update in two steps, for a caller that keeps the factors
  * itself, never writes them except through these kernels, and gates the
- * measurement in between (filter.c).  Together they compute exactly what
+ * measurement in between (filter_meas.c).  Together they compute exactly what
  * igi_ud_innovation followed by igi_ud_bierman computes, with one
  * validation and one projection instead of two.
  *

@@ -1,0 +1,224 @@
+/*
+ * filter_accum.c -- accumulation at the INS rate between time updates
+ * (igi_filter_ins_sample): the transition matrix Phi, the cycle's dt and
+ * velocity change, and the INS state at the end of the cycle.
+ */
+#include <string.h>
+
+#include "igi_internal.h"
+
+static void phi_identity(igi_filter *f)
+{
+    size_t i, j;
+    for (i = 0u; i < IGI_NS; ++i) {
+        for (j = 0u; j < IGI_NS; ++j) {
+            f->phi[i][j] = IGI_R(0.0);
+        }
+    }
+    for (i = 0u; i < IGI_NS; ++i) {
+        f->phi[i][i] = IGI_R(1.0);
+    }
+}
+
+void igi__cycle_reset(igi_filter *f)
+{
+    phi_identity(f);
+    f->cyc_dt_s = IGI_R(0.0);
+    f->cyc_dv_e_fps = IGI_R(0.0);
+    f->cyc_dv_n_fps = IGI_R(0.0);
+    f->cyc_h0_ft = f->nav.alt_ft;
+    f->n_pending = 0u;
+}
+
+/* Per row of the n x n matrix m, the span [lo, hi) of its nonzero columns
+ * (lo = hi = 0 for a zero row): scanned from both ends, so a dense row costs
+ * a few comparisons. */
+void igi__row_span(size_t n, igi_real m[IGI_NS][IGI_NS],
+                   unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
+{
+    size_t i, l, h;
+    for (i = 0u; i < n; ++i) {
+        l = 0u;
+        while (l < n && m[i][l] == IGI_R(0.0)) {
+            ++l;
+        }
+        h = n;
+        while (h > l && m[i][h - 1u] == IGI_R(0.0)) {
+            --h;
+        }
+        lo[i] = (unsigned char)((l < h) ? l : 0u);
+        hi[i] = (unsigned char)((l < h) ? h : 0u);
+    }
+}
+
+/* s[j] += a p[j], lo <= j < hi, two elements at a time (independent). */
+static void axpy_span(igi_real *restrict s, const igi_real *restrict p, igi_real a,
+                      size_t lo, size_t hi)
+{
+    size_t j;
+    for (j = lo; j + 2u <= hi; j += 2u) {
+        s[j] += a * p[j];
+        s[j + 1u] += a * p[j + 1u];
+    }
+    if (j < hi) {
+        s[j] += a * p[j];
+    }
+}
+
+/*
+ * Phi <- (I + A) Phi with A = F dt + (F dt)^2 / 2 for the step's F (in
+ * sc->u.acc.f_dt, row i written on [f_lo[i], f_hi[i]) only, replaced by
+ * F dt).  F has about 60 nonzeros of 289, A about 120 and Phi about 150:
+ * (F dt)^2 runs over the nonzero entries of F (a list per row), A Phi over
+ * the nonzero span of each row of A and of Phi.  Each term left out is a
+ * zero entry times a finite value, and every sum keeps the order of the
+ * dense loops (k increasing), so the results are those of the dense
+ * products.  Nothing outside the spans is read: the scratch is shared and
+ * holds garbage there.  Once A is formed, f_dt is free and receives the
+ * new rows of Phi.  The input limits (IGI_FILTER_MAX_ABS_VEL_FPS, ..._FSP,
+ * max_dt_s, max_cycle_s) bound every entry of F and Phi, so none overflows.
+ */
+static void phi_accumulate(igi_filter *f, igi_real dt,
+                           const unsigned char f_lo[IGI_NS], const unsigned char f_hi[IGI_NS])
+{
+    igi_real (*const fd)[IGI_NS] = f->scratch->u.acc.f_dt;
+    igi_real (*const a)[IGI_NS] = f->scratch->u.acc.a;
+    igi_real (*const m)[IGI_NS] = f->scratch->u.acc.f_dt;  /* after A is formed */
+    unsigned char len[IGI_NS], col[IGI_NS][IGI_NS];  /* nonzeros of F dt    */
+    unsigned char a_lo[IGI_NS], a_hi[IGI_NS];        /* row spans of A      */
+    unsigned char lo[IGI_NS], hi[IGI_NS];            /* row spans of Phi    */
+    const size_t n = f->n;
+    size_t i, j, k, s, t;
+
+    for (i = 0u; i < n; ++i) {
+        unsigned char c = 0u;
+        for (j = f_lo[i]; j < f_hi[i]; ++j) {
+            if (fd[i][j] != IGI_R(0.0)) {
+                fd[i][j] *= dt;
+                col[i][c] = (unsigned char)j;
+                ++c;
+            }
+        }
+        len[i] = c;
+    }
+    /* row i of A is zero outside the union of row i's span of F and the
+     * spans of the rows k of F that F_ik couples in */
+    for (i = 0u; i < n; ++i) {
+        unsigned char l = f_lo[i], h = f_hi[i];
+        if (len[i] == 0u) {
+            l = 0u;
+            h = 0u;
+        }
+        for (s = 0u; s < len[i]; ++s) {
+            const size_t kk = col[i][s];
+            if (len[kk] != 0u) {
+                l = (f_lo[kk] < l) ? f_lo[kk] : l;
+                h = (f_hi[kk] > h) ? f_hi[kk] : h;
+            }
+        }
+        a_lo[i] = l;
+        a_hi[i] = h;
+        for (j = l; j < h; ++j) {
+            a[i][j] = IGI_R(0.0);
+        }
+        for (s = 0u; s < len[i]; ++s) {                /* A = F dt + ...      */
+            a[i][col[i][s]] = fd[i][col[i][s]];
+        }
+    }
+    for (i = 0u; i < n; ++i) {
+        igi_real *a_i = a[i];
+        for (s = 0u; s < len[i]; ++s) {
+            const igi_real fik = IGI_R(0.5) * fd[i][col[i][s]];
+            const igi_real *f_k = fd[col[i][s]];
+            const unsigned char *col_k = col[col[i][s]];
+            const size_t len_k = len[col[i][s]];
+            if (fik != IGI_R(0.0)) {
+                for (t = 0u; t < len_k; ++t) {
+                    a_i[col_k[t]] += fik * f_k[col_k[t]];
+                }
+            }
+        }
+    }
+    igi__row_span(n, f->phi, lo, hi);
+    memcpy(m, f->phi, sizeof f->phi);                  /* Phi + A Phi          */
+    for (i = 0u; i < n; ++i) {
+        for (k = a_lo[i]; k < a_hi[i]; ++k) {
+            const igi_real aik = a[i][k];
+            if (aik != IGI_R(0.0)) {
+                axpy_span(m[i], f->phi[k], aik, lo[k], hi[k]);
+            }
+        }
+    }
+    memcpy(f->phi, m, sizeof f->phi);
+}
+
+igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
+{
+    unsigned char f_lo[IGI_NS], f_hi[IGI_NS];
+    igi_real fsp[3], dt;
+    size_t n, k;
+    igi_status st;
+
+    if (f == NULL || s == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi__filter_valid(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    {
+        const igi_real vals[] = {
+            s->t_s, s->dt_s, s->lat_rad, s->lon_rad, s->alt_ft,
+            s->v_enu_fps[0], s->v_enu_fps[1], s->v_enu_fps[2],
+            s->dv_enu_fps[0], s->dv_enu_fps[1], s->dv_enu_fps[2], s->wander_rad
+        };
+        if (!igi__all_finite(vals, sizeof vals / sizeof vals[0])) {
+            return IGI_ERR_NONFINITE;
+        }
+    }
+    if (!(s->dt_s > IGI_R(0.0))) {
+        return IGI_ERR_NOT_POSITIVE;
+    }
+    if (s->dt_s > f->cfg.max_dt_s || f->cyc_dt_s + s->dt_s > f->cfg.max_cycle_s) {
+        return IGI_ERR_RANGE;
+    }
+    st = igi__check_position(s->lat_rad, s->lon_rad, s->alt_ft, s->wander_rad,
+                             s->v_enu_fps);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (!(s->t_s > f->nav.t_s)) {
+        return IGI_ERR_ORDER;
+    }
+
+    dt = s->dt_s;
+    n = f->n;
+    for (k = 0u; k < 3u; ++k) {
+        fsp[k] = s->dv_enu_fps[k] / dt;    /* mean specific force of the step */
+    }
+    if (!igi__all_finite(fsp, 3u) || !igi__within3(fsp, IGI_FILTER_MAX_ABS_FSP_FPS2)) {
+        return IGI_ERR_RANGE;
+    }
+    st = igi_model_build_f(&f->cfg, n, f->scale, s->lat_rad, s->alt_ft,
+                           s->v_enu_fps, fsp, s->wander_rad,
+                           f->scratch->u.acc.f_dt, f_lo, f_hi);
+    if (st != IGI_OK) {
+        return st;
+    }
+    /* A = F dt + (F dt)^2 / 2; Phi <- Phi + A Phi */
+    phi_accumulate(f, dt, f_lo, f_hi);
+
+    f->cyc_dt_s += dt;
+    f->cyc_dv_e_fps += s->dv_enu_fps[0];
+    f->cyc_dv_n_fps += s->dv_enu_fps[1];
+    f->n_pending += 1u;
+    f->nav.t_s = s->t_s;
+    f->nav.lat_rad = s->lat_rad;
+    f->nav.lon_rad = s->lon_rad;
+    f->nav.alt_ft = s->alt_ft;
+    for (k = 0u; k < 3u; ++k) {
+        f->nav.v_enu_fps[k] = s->v_enu_fps[k];
+    }
+    f->nav.wander_rad = s->wander_rad;
+    return IGI_OK;
+}

@@ -1,0 +1,60 @@
+/*
+ * filter_init.c -- igi_filter_init: validates the configuration and the
+ * initial navigation state, then sets x = 0, U = I, D = diag(sigma0^2)
+ * (Table 3-1) and starts the first cycle.
+ */
+#include "igi_internal.h"
+#include "ud_internal.h"
+
+static igi_status check_nav(const igi_nav_state *nav)
+{
+    const igi_real v[] = {
+        nav->t_s, nav->lat_rad, nav->lon_rad, nav->alt_ft,
+        nav->v_enu_fps[0], nav->v_enu_fps[1], nav->v_enu_fps[2], nav->wander_rad
+    };
+    if (!igi__all_finite(v, sizeof v / sizeof v[0])) {
+        return IGI_ERR_NONFINITE;
+    }
+    return igi__check_position(nav->lat_rad, nav->lon_rad, nav->alt_ft, nav->wander_rad,
+                               nav->v_enu_fps);
+}
+
+igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
+                           const igi_nav_state *nav0, igi_filter_scratch *scratch)
+{
+    size_t n = 0u, i;
+    igi_status st;
+
+    if (f == NULL || cfg == NULL || nav0 == NULL || scratch == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi__check_config(cfg, &n);
+    if (st == IGI_OK) {
+        st = check_nav(nav0);
+    }
+    if (st != IGI_OK) {
+        return st;
+    }
+    f->cfg = *cfg;
+    f->scratch = scratch;
+    (void)igi_model_scales(cfg->design, &f->n, f->scale);
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        f->x[i] = IGI_R(0.0);
+        f->q_last[i] = IGI_R(0.0);
+    }
+    for (i = 0u; i < IGI_UD_LEN(IGI_FILTER_MAX_STATES); ++i) {
+        f->ud[i] = IGI_R(0.0);
+    }
+    for (i = 0u; i < n; ++i) {
+        igi_real s = cfg->sigma0[i] * f->scale[i];
+        f->ud[IGI_UD_IDX(i, i)] = s * s;   /* U = I, D = diag(sigma0^2) */
+    }
+    f->nav = *nav0;
+    f->nav_x = *nav0;
+    igi__cycle_reset(f);
+    f->n_cycles = 0u;
+    f->n_accepted = 0u;
+    f->n_rejected = 0u;
+    f->magic = IGI_FILTER_MAGIC;
+    return IGI_OK;
+}

@@ -1,0 +1,157 @@
+/*
+ * filter_readout.c -- what the filter reports: the estimate and corrected
+ * navigation solution, the covariance in report units, the raw internal
+ * state, and the per-design state count and names.
+ */
+#include "igi_internal.h"
+#include "ud_internal.h"
+
+static const char *const common_names[IGI_FILTER_COMMON_STATES] = {
+    "dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
+    "dtu", "dtru", "dxf", "dyf", "dzf", "daz"
+};
+
+igi_status igi_filter_design_states(igi_design design, size_t *n_states)
+{
+    igi_real scale[IGI_FILTER_MAX_STATES];
+    size_t n = 0u;
+    igi_status st;
+
+    if (n_states == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi_model_scales(design, &n, scale);
+    if (st == IGI_OK) {
+        *n_states = n;
+    }
+    return st;
+}
+
+igi_status igi_filter_state_name(igi_design design, size_t idx, const char **name)
+{
+    igi_real scale[IGI_MAX_ALT_STATES];
+    const char *alt_names[IGI_MAX_ALT_STATES];
+    size_t n_alt = 0u;
+    igi_status st;
+
+    if (name == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi_model_alt_info(design, &n_alt, scale, alt_names);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (idx >= IGI_FILTER_COMMON_STATES + n_alt) {
+        return IGI_ERR_RANGE;
+    }
+    *name = (idx < IGI_FILTER_COMMON_STATES) ? common_names[idx]
+                                             : alt_names[idx - IGI_FILTER_COMMON_STATES];
+    return IGI_OK;
+}
+igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est)
+{
+    igi_filter_estimate e;
+    igi_real var[IGI_FILTER_MAX_STATES];
+    igi_alt_terms alt;
+    const igi_real *v;
+    size_t i, k;
+    igi_status st;
+
+    if (f == NULL || est == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi__filter_valid(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    st = igi_ud_variances(f->n, f->ud, var);   /* P_ii, internal units */
+    if (st != IGI_OK) {
+        return st;
+    }
+    e.design = f->cfg.design;
+    e.n_states = f->n;
+    e.t_s = f->nav_x.t_s;
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        e.x[i] = IGI_R(0.0);
+        e.sigma[i] = IGI_R(0.0);
+    }
+    for (i = 0u; i < f->n; ++i) {
+        e.x[i] = f->x[i] / f->scale[i];
+        e.sigma[i] = IGI_SQRT(var[i]) / f->scale[i];
+    }
+    e.ins = f->nav_x;
+    e.corrected = f->nav_x;
+    e.corrected.lat_rad = f->nav_x.lat_rad - e.x[IGI_ST_DLAT];
+    e.corrected.lon_rad = f->nav_x.lon_rad - e.x[IGI_ST_DLON];
+    e.corrected.alt_ft = f->nav_x.alt_ft - e.x[IGI_ST_DH];
+    for (k = 0u; k < 3u; ++k) {   /* IGI_ST_DVE + k: contiguous (igi_internal.h) */
+        e.corrected.v_enu_fps[k] = f->nav_x.v_enu_fps[k] - e.x[IGI_ST_DVE + k];
+    }
+    v = f->nav_x.v_enu_fps;
+    /* cannot fail: the design was validated by init */
+    st = igi_model_alt_terms(&f->cfg, f->nav_x.alt_ft,
+                             IGI_SQRT(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), &alt);
+    if (st != IGI_OK) {
+        return IGI_ERR_ORDER;   /* unreachable unless the struct was overwritten */
+    }
+    e.baro_error_ft = IGI_R(0.0);
+    for (k = 0u; k < alt.n_alt; ++k) {
+        e.baro_error_ft += alt.dhb[k] * e.x[IGI_FILTER_COMMON_STATES + k];
+    }
+    e.n_cycles = f->n_cycles;
+    e.n_accepted = f->n_accepted;
+    e.n_rejected = f->n_rejected;
+    *est = e;
+    return IGI_OK;
+}
+
+igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld)
+{
+    size_t i, j;
+    igi_status st;
+
+    if (f == NULL || p == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi__filter_valid(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (ld < f->n) {
+        return IGI_ERR_DIMENSION;
+    }
+    st = igi_ud_to_cov(f->n, f->ud, p, ld);
+    if (st != IGI_OK) {
+        return st;
+    }
+    for (i = 0u; i < f->n; ++i) {
+        for (j = 0u; j < f->n; ++j) {
+            p[i * ld + j] /= f->scale[i] * f->scale[j];
+        }
+    }
+    return IGI_OK;
+}
+
+igi_status igi_filter_get_raw(const igi_filter *f, igi_filter_raw *raw)
+{
+    size_t i;
+    igi_status st;
+
+    if (f == NULL || raw == NULL) {
+        return IGI_ERR_NULL;
+    }
+    st = igi__filter_valid(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    raw->n_states = f->n;
+    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+        raw->scale[i] = f->scale[i];
+        raw->x[i] = f->x[i];
+        raw->q_last[i] = f->q_last[i];
+    }
+    for (i = 0u; i < IGI_UD_LEN(IGI_FILTER_MAX_STATES); ++i) {
+        raw->ud[i] = f->ud[i];
+    }
+    return IGI_OK;
+}
