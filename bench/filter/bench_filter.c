@@ -62,6 +62,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "../bench_time.h"
 #include "filter_input.h"
 #include "igi/filter.h"
 
@@ -84,19 +85,6 @@ static igi_filter g_f;
 static igi_filter_scratch g_scratch;
 
 /* ---- timing -------------------------------------------------------------- */
-static double now_ns(void)
-{
-    struct timespec ts;
-    (void)clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a;
-    const double y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 /* Quantile q in [0, 1] of v[0..n-1] (sorted in place); 0 for n = 0. */
 static double quantile(double *v, size_t n, double q)
@@ -105,7 +93,7 @@ static double quantile(double *v, size_t n, double q)
     if (n == 0u) {
         return 0.0;
     }
-    qsort(v, n, sizeof v[0], cmp_double);
+    qsort(v, n, sizeof v[0], bench_cmp_double);
     k = (size_t)(q * (double)(n - 1u) + 0.5);
     return v[k];
 }
@@ -115,8 +103,8 @@ static double clock_overhead_ns(void)
     static double d[CLOCK_PAIRS];
     size_t i;
     for (i = 0u; i < (size_t)CLOCK_PAIRS; ++i) {
-        const double a = now_ns();
-        d[i] = now_ns() - a;
+        const double a = bench_now_ns();
+        d[i] = bench_now_ns() - a;
     }
     return quantile(d, (size_t)CLOCK_PAIRS, 0.5);
 }
@@ -171,23 +159,23 @@ static int run_pass(const fi_mission *m, const igi_filter_config *cfg, samples *
         double t0, t1, t2, t3;
 
         memset(&mr, 0, sizeof mr);
-        t0 = now_ns();
+        t0 = bench_now_ns();
         for (i = 0u; i < cy->n_ins; ++i) {
             st_ins = igi_filter_ins_sample(&g_f, &ins[i]);
             if (st_ins != IGI_OK) {
                 break;
             }
         }
-        t1 = now_ns();
+        t1 = bench_now_ns();
         st = igi_filter_time_update(&g_f);
-        t2 = now_ns();
+        t2 = bench_now_ns();
         for (i = 0u; i < cy->n_meas && st_meas == IGI_OK; ++i) {
             st_meas = z[i].is_prr
                 ? igi_filter_range_rate(&g_f, z[i].sat_ecef_ft, z[i].sat_vel_ecef_fps, z[i].z, &mr)
                 : igi_filter_pseudorange(&g_f, z[i].sat_ecef_ft, z[i].z, &mr);
             accepted += (size_t)(mr.accepted != 0);
         }
-        t3 = now_ns();
+        t3 = bench_now_ns();
         if (st_ins != IGI_OK) {
             return fail("igi_filter_ins_sample", c + 1u, st_ins);
         }
@@ -216,13 +204,13 @@ static int run_pass(const fi_mission *m, const igi_filter_config *cfg, samples *
             igi_status st_g = IGI_OK;
             double g0, g1;
             s->meas[s->n_meas] = (t3 - t2) / (double)cy->n_meas;
-            g0 = now_ns();
+            g0 = bench_now_ns();
             for (i = 0u; i < cy->n_meas && st_g == IGI_OK; ++i) {
                 st_g = z[i].is_prr
                     ? igi_filter_predict_prr(&g_f, z[i].sat_ecef_ft, z[i].sat_vel_ecef_fps, h, &zh)
                     : igi_filter_predict_pr(&g_f, z[i].sat_ecef_ft, h, &zh);
             }
-            g1 = now_ns();
+            g1 = bench_now_ns();
             if (st_g != IGI_OK) {
                 return fail("igi_filter_predict_pr/prr", c + 1u, st_g);
             }

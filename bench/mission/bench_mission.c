@@ -23,6 +23,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "../bench_time.h"
 #include "igi/config.h"
 #include "mission.h"
 #include "scenario.h"
@@ -36,19 +37,6 @@
 #define DEFAULT_RUNS 7
 #define MAX_RUNS 101
 
-static double now_ms(void)
-{
-    struct timespec ts;
-    (void)clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 /* Median and minimum wall time of n runs of the scenario with o. */
 static int time_runs(const sim_scenario *sc, const mission_opts *o, int n, double *median_ms,
                      double *min_ms, mission_result *res)
@@ -57,16 +45,15 @@ static int time_runs(const sim_scenario *sc, const mission_opts *o, int n, doubl
     char err[512];
     int i;
     for (i = 0; i < n; ++i) {
-        double t0 = now_ms();
+        double t0 = bench_now_ms();
         int rc = mission_run(sc, o, res, err, sizeof err);
-        t[i] = now_ms() - t0;
+        t[i] = bench_now_ms() - t0;
         if (rc != MIS_OK) {
             (void)fprintf(stderr, "bench_filter_mission: %s\n", err);
             return -1;
         }
     }
-    qsort(t, (size_t)n, sizeof t[0], cmp_double);
-    *median_ms = (n % 2) ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+    *median_ms = bench_median(t, (size_t)n); /* sorts t */
     *min_ms = t[0];
     return 0;
 }

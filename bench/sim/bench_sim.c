@@ -30,6 +30,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "../bench_time.h"
 #include "constellation.h"
 #include "igi/config.h"
 #include "measurements.h"
@@ -49,19 +50,6 @@
 
 static sim_scenario sc;
 static truth_model tm;
-
-static double clock_ms(clockid_t id)
-{
-    struct timespec ts;
-    (void)clock_gettime(id, &ts);
-    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 /* A synthetic path when the scenario cannot be flown: 819 ft/s east at
  * 23,335 ft, 3-g level turns of 90 s every 300 s (coordinated, specific
@@ -153,12 +141,6 @@ static long one_run(const run_cfg *c, int with_meas, uint64_t seed, double *chec
     return nm;
 }
 
-static double median(double *t, int runs)
-{
-    qsort(t, (size_t)runs, sizeof t[0], cmp_double);
-    return (runs % 2) ? t[runs / 2] : 0.5 * (t[runs / 2 - 1] + t[runs / 2]);
-}
-
 /* Wall time (median, minimum) and CPU time of this thread (median) of
  * `runs` passes.  On a shared machine the wall time includes the time the
  * scheduler gives to other processes; the CPU time does not. */
@@ -168,17 +150,17 @@ static int time_it(const run_cfg *c, int with_meas, int runs, double *med, doubl
     double t[MAX_RUNS], tc[MAX_RUNS], chk = 0.0;
     int i;
     for (i = 0; i < runs; ++i) {
-        double t0 = clock_ms(CLOCK_MONOTONIC), c0 = clock_ms(CLOCK_THREAD_CPUTIME_ID);
+        double t0 = (bench_clock_ns(CLOCK_MONOTONIC) * 1e-6), c0 = (bench_clock_ns(CLOCK_THREAD_CPUTIME_ID) * 1e-6);
         *nm = one_run(c, with_meas, 77208U, &chk);
-        tc[i] = clock_ms(CLOCK_THREAD_CPUTIME_ID) - c0;
-        t[i] = clock_ms(CLOCK_MONOTONIC) - t0;
+        tc[i] = (bench_clock_ns(CLOCK_THREAD_CPUTIME_ID) * 1e-6) - c0;
+        t[i] = (bench_clock_ns(CLOCK_MONOTONIC) * 1e-6) - t0;
         if (*nm < 0) {
             return -1;
         }
     }
-    *med = median(t, runs);
+    *med = bench_median(t, (size_t)runs);
     *mn = t[0];
-    *cpu_med = median(tc, runs);
+    *cpu_med = bench_median(tc, (size_t)runs);
     return chk == chk ? 0 : -1;   /* keeps the result live */
 }
 

@@ -31,6 +31,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "../bench_time.h"
 #include "conv_cov.h"
 #include "igi/ud.h"
 #include "ud_internal.h"
@@ -186,29 +187,17 @@ static void op_joseph(void)
 }
 
 /* ---- timing --------------------------------------------------------------- */
-static double now_ns(void)
-{
-    struct timespec ts;
-    (void)clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
 
 static double batch_ns(void (*fn)(void), long reps)
 {
-    const double t0 = now_ns();
+    const double t0 = bench_now_ns();
     long k;
     for (k = 0; k < reps; ++k) {
         fn();
     }
-    return now_ns() - t0;
+    return bench_now_ns() - t0;
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a;
-    const double y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 static double g_samples[MAX_SAMPLES];
 static int g_nsamples = DEFAULT_SAMPLES;
@@ -230,7 +219,7 @@ static double median_ns(void (*op)(void), void (*restore)(void))
         const double copy = batch_ns(restore, reps);
         g_samples[s] = (full - copy) / (double)reps;
     }
-    qsort(g_samples, (size_t)g_nsamples, sizeof g_samples[0], cmp_double);
+    qsort(g_samples, (size_t)g_nsamples, sizeof g_samples[0], bench_cmp_double);
     return g_samples[g_nsamples / 2];
 }
 
