@@ -15,6 +15,7 @@
 #include "constellation.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -139,6 +140,12 @@ static const char *const DIM_NAMES[DIM_COUNT] = {
     "a static-pressure coefficient", "a time"
 };
 
+/* The report's unit each dimension is stored in (for messages). */
+static const char *const STORED_UNITS[DIM_COUNT] = {
+    "rad", "rad/s", "(rad/s)/(ft/s^2)", "(rad/s)/(ft/s^2)^2", "ft/s^2", "ft", "ft/s",
+    "a ratio", "ft/(ft/s)^2", "s"
+};
+
 static const char *const MODEL_NAMES[] = {
     "constant", "random_walk", "markov_time", "markov_dist", "dynamic"
 };
@@ -159,6 +166,7 @@ typedef struct pctx {
     const char *path;
     char *err;
     size_t errlen;
+    int x0_line[TS_COUNT];   /* line of each source's initial value (Section 2.5 checks) */
 } pctx;
 
 typedef struct mapview {
@@ -410,28 +418,125 @@ static int scalar_check(pctx *p, yaml_node_t *n, const char *field, const char *
     return SCN_OK;
 }
 
+/* The text of a literal in a message: whole up to LITERAL_SHOWN characters,
+ * else its start and "..." (both readers alike, whatever the buffer sizes). */
+#define LITERAL_SHOWN 64
+#define LITERAL_BUF (LITERAL_SHOWN + 1)
+
+static const char *literal(const char *s, char buf[LITERAL_BUF])
+{
+    if (strlen(s) <= LITERAL_SHOWN) {
+        return s;
+    }
+    memcpy(buf, s, LITERAL_SHOWN - 3);
+    memcpy(buf + LITERAL_SHOWN - 3, "...", 4);
+    return buf;
+}
+
+/* 1 when a digit of the mantissa (before any exponent) is not 0. */
+static int mantissa_nonzero(const char *s)
+{
+    for (; *s != '\0' && *s != 'e' && *s != 'E'; ++s) {
+        if (*s >= '1' && *s <= '9') {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* The rule of both readers (docs/scenario.md): decimal notation only, and
+ * the correctly rounded value must be finite and, unless every digit of the
+ * mantissa is 0, at least the smallest normal double in magnitude.  A
+ * physical quantity written below 2.2e-308 or beyond 1.8e308 is a typo; a
+ * subnormal would also carry fewer significant digits than written. */
+int scenario_parse_number(const char *text, double *value, char *why, size_t whylen)
+{
+    char shown[LITERAL_BUF];
+    double v;
+    if (text == NULL || value == NULL || why == NULL || whylen == 0) {
+        return SCN_ERR_ARG;
+    }
+    why[0] = '\0';
+    if (!is_decimal(text)) {
+        (void)snprintf(why, whylen, "expected a number, got '%s'", literal(text, shown));
+        return SCN_ERR_INVALID;
+    }
+    v = strtod(text, NULL);   /* errno is not consulted: the value decides */
+    if (!isfinite(v)) {
+        (void)snprintf(why, whylen, "number '%s' is beyond the largest double (%g)",
+                       literal(text, shown), DBL_MAX);
+        return SCN_ERR_INVALID;
+    }
+    if (fabs(v) < DBL_MIN && mantissa_nonzero(text)) {
+        (void)snprintf(why, whylen,
+                       "number '%s' is below the smallest normal double (%g) but not 0: "
+                       "write 0 for zero",
+                       literal(text, shown), DBL_MIN);
+        return SCN_ERR_INVALID;
+    }
+    *value = v;
+    return SCN_OK;
+}
+
 static int node_number(pctx *p, yaml_node_t *n, const char *field, double *out)
 {
+    char why[MSG_MAX];
     int rc = scalar_check(p, n, field, "a number");
-    double v;
     if (rc != SCN_OK) {
         return rc;
     }
-    if (!is_decimal(scalar_text(n))) {
-        return fail(p, node_line(n), field, "expected a number, got '%s'", scalar_text(n));
+    if (scenario_parse_number(scalar_text(n), out, why, sizeof why) != SCN_OK) {
+        return fail(p, node_line(n), field, "%s", why);
     }
-    errno = 0;
-    v = strtod(scalar_text(n), NULL);
-    if (errno == ERANGE || !isfinite(v)) {
-        return fail(p, node_line(n), field, "number '%s' is out of range", scalar_text(n));
-    }
-    *out = v;
     return SCN_OK;
+}
+
+/* Every value the reader computes from the file's numbers (unit
+ * conversions, densities, correlation parameters, the worst case of the
+ * Section 2.5 equations) passes here before it is stored: a result beyond
+ * the largest double, or one below the smallest normal double when the
+ * exact result is not 0 (nonzero), is refused at the line and field it
+ * comes from; fmt names the value ("1e+305 nmi converted to ft"). */
+static int derived(pctx *p, int line, const char *field, double v, int nonzero, double *out,
+                   const char *fmt, ...)
+{
+    char what[MSG_MAX];
+    va_list ap;
+    int over = !isfinite(v);
+    if (!over && !(nonzero && fabs(v) < DBL_MIN)) {
+        *out = v;
+        return SCN_OK;
+    }
+    va_start(ap, fmt);
+    (void)vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    if (over) {
+        return fail(p, line, field, "%s is beyond the largest double (%g)", what, DBL_MAX);
+    }
+    return fail(p, line, field, "%s is below the smallest normal double (%g)", what, DBL_MIN);
+}
+
+/* *out = x * scale (file unit from -> report unit to), checked. */
+static int convert(pctx *p, int line, const char *field, double x, double scale,
+                   const char *from, const char *to, double *out)
+{
+    return derived(p, line, field, x * scale, x != 0.0, out, "%g %s converted to %s", x, from,
+                   to);
+}
+
+/* The same for the number under key of mv (its value's line and field). */
+static int convert_key(pctx *p, const mapview *mv, const char *key, double x, double scale,
+                       const char *from, const char *to, double *out)
+{
+    char f[FIELD_MAX];
+    join(f, sizeof f, mv->field, key);
+    return convert(p, map_value_line(mv, key), f, x, scale, from, to, out);
 }
 
 static int node_uint64(pctx *p, yaml_node_t *n, const char *field, uint64_t *out)
 {
     int rc = scalar_check(p, n, field, "an integer");
+    char shown[LITERAL_BUF];
     const char *s;
     uint64_t v = 0;
     if (rc != SCN_OK) {
@@ -439,10 +544,10 @@ static int node_uint64(pctx *p, yaml_node_t *n, const char *field, uint64_t *out
     }
     s = scalar_text(n);
     if (!is_integer_text(s)) {
-        return fail(p, node_line(n), field, "expected an integer, got '%s'", s);
+        return fail(p, node_line(n), field, "expected an integer, got '%s'", literal(s, shown));
     }
     if (*s == '-') {
-        return fail(p, node_line(n), field, "must not be negative (got %s)", s);
+        return fail(p, node_line(n), field, "must not be negative (got %s)", literal(s, shown));
     }
     if (*s == '+') {
         ++s;
@@ -450,7 +555,8 @@ static int node_uint64(pctx *p, yaml_node_t *n, const char *field, uint64_t *out
     for (; *s != '\0'; ++s) {
         uint64_t d = (uint64_t)(*s - '0');
         if (v > (UINT64_MAX - d) / 10u) {
-            return fail(p, node_line(n), field, "integer '%s' is out of range", scalar_text(n));
+            return fail(p, node_line(n), field, "integer '%s' is out of range",
+                        literal(scalar_text(n), shown));
         }
         v = v * 10u + d;
     }
@@ -461,18 +567,20 @@ static int node_uint64(pctx *p, yaml_node_t *n, const char *field, uint64_t *out
 static int node_int(pctx *p, yaml_node_t *n, const char *field, int lo, int hi, int *out)
 {
     int rc = scalar_check(p, n, field, "an integer");
+    char shown[LITERAL_BUF];
     long v;
     if (rc != SCN_OK) {
         return rc;
     }
     if (!is_integer_text(scalar_text(n))) {
-        return fail(p, node_line(n), field, "expected an integer, got '%s'", scalar_text(n));
+        return fail(p, node_line(n), field, "expected an integer, got '%s'",
+                    literal(scalar_text(n), shown));
     }
     errno = 0;
     v = strtol(scalar_text(n), NULL, 10);
     if (errno == ERANGE || v < (long)lo || v > (long)hi) {
         return fail(p, node_line(n), field, "must be an integer in [%d, %d] (got %s)", lo, hi,
-                    scalar_text(n));
+                    literal(scalar_text(n), shown));
     }
     *out = (int)v;
     return SCN_OK;
@@ -624,9 +732,9 @@ static int parse_start(pctx *p, yaml_node_t *root_map_node, sim_scenario *sc, co
     TRY(map_open(p, n, "start", keys, &mv));
     mv.line = map_key_line(top, "start");
     TRY(get_range(p, &mv, "lat_deg", 1, -85.0, 0, 85.0, 0, &v, NULL));
-    sc->lat0_rad = v * SIM_DEG;
+    TRY(convert_key(p, &mv, "lat_deg", v, SIM_DEG, "deg", "rad", &sc->lat0_rad));
     TRY(get_range(p, &mv, "lon_deg", 1, -180.0, 0, 360.0, 1, &v, NULL));
-    sc->lon0_rad = v * SIM_DEG;
+    TRY(convert_key(p, &mv, "lon_deg", v, SIM_DEG, "deg", "rad", &sc->lon0_rad));
     TRY(get_num(p, &mv, "alt_ft", 1, &v, NULL));
     if (v < ALT_MIN_FT) {
         return fail(p, map_value_line(&mv, "alt_ft"), "start.alt_ft",
@@ -636,7 +744,7 @@ static int parse_start(pctx *p, yaml_node_t *root_map_node, sim_scenario *sc, co
     TRY(get_range(p, &mv, "speed_fps", 1, SPEED_MIN_FPS, 0, SPEED_MAX_FPS, 0, &sc->speed0_fps,
                   NULL));
     TRY(get_range(p, &mv, "heading_deg", 1, 0.0, 0, 360.0, 1, &v, NULL));
-    sc->heading0_rad = v * SIM_DEG;
+    TRY(convert_key(p, &mv, "heading_deg", v, SIM_DEG, "deg", "rad", &sc->heading0_rad));
     TRY(get_num(p, &mv, "gps_epoch_s", 1, &sc->gps_epoch_s, NULL));
     sc->line_gps_epoch = map_value_line(&mv, "gps_epoch_s");
     return SCN_OK;
@@ -697,7 +805,8 @@ static int parse_trajectory(pctx *p, const mapview *top, sim_scenario *sc)
     TRY(get_range(p, &ap, "roll_tau_s", 0, 0.0, 1, 10.0, 0, &a->roll_tau_s, NULL));
     TRY(get_range(p, &ap, "roll_rate_max_deg_s", 0, 0.0, 1, 720.0, 0, &v, &have));
     if (have) {
-        a->roll_rate_max_rps = v * SIM_DEG;
+        TRY(convert_key(p, &ap, "roll_rate_max_deg_s", v, SIM_DEG, "deg/s", "rad/s",
+                        &a->roll_rate_max_rps));
     }
     TRY(get_range(p, &ap, "load_tau_s", 0, 0.0, 1, 10.0, 0, &a->load_tau_s, NULL));
     TRY(get_range(p, &ap, "g_onset_max_g_s", 0, 0.0, 1, 50.0, 0, &a->g_onset_max_gps, NULL));
@@ -707,17 +816,19 @@ static int parse_trajectory(pctx *p, const mapview *top, sim_scenario *sc)
     TRY(get_range(p, &ap, "accel_max_fps2", 0, 0.0, 1, 200.0, 0, &a->accel_max_fps2, NULL));
     TRY(get_range(p, &ap, "max_fpa_deg", 0, 0.0, 1, FPA_MAX_DEG, 0, &v, &have));
     if (have) {
-        a->max_fpa_rad = v * SIM_DEG;
+        TRY(convert_key(p, &ap, "max_fpa_deg", v, SIM_DEG, "deg", "rad", &a->max_fpa_rad));
     }
     TRY(get_range(p, &ap, "n_min", 0, LOAD_MIN_G, 0, 1.0, 1, &a->n_min, NULL));
     TRY(get_range(p, &ap, "n_max", 0, 1.0, 1, LOAD_MAX_G, 0, &a->n_max, NULL));
     TRY(get_range(p, &ap, "hold_bank_max_deg", 0, 0.0, 1, 90.0, 1, &v, &have));
     if (have) {
-        a->hold_bank_max_rad = v * SIM_DEG;
+        TRY(convert_key(p, &ap, "hold_bank_max_deg", v, SIM_DEG, "deg", "rad",
+                        &a->hold_bank_max_rad));
     }
     TRY(get_range(p, &ap, "heading_tol_deg", 0, 0.0, 1, 45.0, 0, &v, &have));
     if (have) {
-        a->heading_tol_rad = v * SIM_DEG;
+        TRY(convert_key(p, &ap, "heading_tol_deg", v, SIM_DEG, "deg", "rad",
+                        &a->heading_tol_rad));
     }
     TRY(get_range(p, &ap, "alt_tol_ft", 0, 0.0, 1, 10000.0, 0, &a->alt_tol_ft, NULL));
     TRY(get_range(p, &ap, "speed_tol_fps", 0, 0.0, 1, 100.0, 0, &a->speed_tol_fps, NULL));
@@ -752,14 +863,15 @@ static int get_bank(pctx *p, const mapview *mv, sim_maneuver *m)
             return fail(p, map_value_line(mv, "bank_deg"), f,
                         "must be > 0 (the direction comes from the heading change)");
         }
-        m->bank_rad = b * SIM_DEG;
+        TRY(convert_key(p, mv, "bank_deg", b, SIM_DEG, "deg", "rad", &m->bank_rad));
     } else {
         join(f, sizeof f, mv->field, "load_factor");
         if (!(n > 1.0) || n > LOAD_MAX_G) {
             return fail(p, map_value_line(mv, "load_factor"), f,
                         "a level turn needs a load factor in (1, %g] g (got %g)", LOAD_MAX_G, n);
         }
-        m->bank_rad = acos(1.0 / n);
+        TRY(derived(p, map_value_line(mv, "load_factor"), f, acos(1.0 / n), 1, &m->bank_rad,
+                    "the bank acos(1 / load_factor)"));
     }
     return SCN_OK;
 }
@@ -842,7 +954,7 @@ static int parse_maneuver(pctx *p, yaml_node_t *node, size_t idx, sim_maneuver *
     }
     TRY(get_range(p, &mv, "max_fpa_deg", 0, 0.0, 1, FPA_MAX_DEG, 0, &v, &m->has_max_fpa));
     if (m->has_max_fpa) {
-        m->max_fpa_rad = v * SIM_DEG;
+        TRY(convert_key(p, &mv, "max_fpa_deg", v, SIM_DEG, "deg", "rad", &m->max_fpa_rad));
     }
     TRY(get_range(p, &mv, "speed_fps", 0, SPEED_MIN_FPS, 0, SPEED_MAX_FPS, 0, &m->speed_fps,
                   &m->has_speed));
@@ -878,11 +990,12 @@ static int parse_maneuver(pctx *p, yaml_node_t *node, size_t idx, sim_maneuver *
                 join(f, sizeof f, field, "heading_change_deg");
                 return fail(p, map_value_line(&mv, "heading_change_deg"), f, "must not be 0");
             }
-            m->heading_change_rad = v * SIM_DEG;
+            TRY(convert_key(p, &mv, "heading_change_deg", v, SIM_DEG, "deg", "rad",
+                            &m->heading_change_rad));
         }
         TRY(get_range(p, &mv, "heading_deg", 0, 0.0, 0, 360.0, 1, &v, &m->has_heading));
         if (m->has_heading) {
-            m->heading_rad = v * SIM_DEG;
+            TRY(convert_key(p, &mv, "heading_deg", v, SIM_DEG, "deg", "rad", &m->heading_rad));
         }
         if (m->has_heading && m->has_heading_change) {
             join(f, sizeof f, field, "heading_deg");
@@ -911,7 +1024,7 @@ static int parse_maneuver(pctx *p, yaml_node_t *node, size_t idx, sim_maneuver *
                         "must differ from 1 g (> 1 pull-up, < 1 push-over)");
         }
         TRY(get_range(p, &mv, "fpa_deg", 1, -FPA_MAX_DEG, 0, FPA_MAX_DEG, 0, &v, NULL));
-        m->fpa_rad = v * SIM_DEG;
+        TRY(convert_key(p, &mv, "fpa_deg", v, SIM_DEG, "deg", "rad", &m->fpa_rad));
         break;
     case MAN_CLIMB:
     case MAN_DIVE:
@@ -925,7 +1038,7 @@ static int parse_maneuver(pctx *p, yaml_node_t *node, size_t idx, sim_maneuver *
             return fail(p, map_value_line(&mv, "fpa_deg"), f, "a dive needs fpa_deg < 0 (got %g)",
                         v);
         }
-        m->fpa_rad = v * SIM_DEG;
+        TRY(convert_key(p, &mv, "fpa_deg", v, SIM_DEG, "deg", "rad", &m->fpa_rad));
         if (!m->has_alt) {
             join(f, sizeof f, field, "altitude_ft");
             return fail(p, node_line(node), f, "required field missing");
@@ -938,7 +1051,7 @@ static int parse_maneuver(pctx *p, yaml_node_t *node, size_t idx, sim_maneuver *
         break;
     case MAN_ZIGZAG:
         TRY(get_range(p, &mv, "amplitude_deg", 1, 0.0, 1, 180.0, 1, &v, NULL));
-        m->amplitude_rad = v * SIM_DEG;
+        TRY(convert_key(p, &mv, "amplitude_deg", v, SIM_DEG, "deg", "rad", &m->amplitude_rad));
         TRY(get_int(p, &mv, "swings", 1, 1, 1000, &m->swings));
         m->direction = 1;
         TRY(get_direction(p, &mv, "first", 0, &m->direction));
@@ -1067,7 +1180,7 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
     TRY(get_range(p, &mv, "reselection_interval_s", 1, 0.0, 1, HUGE_VAL, 0,
                   &sc->reselect_interval_s, NULL));
     TRY(get_range(p, &mv, "elevation_mask_deg", 1, 0.0, 0, 90.0, 1, &v, NULL));
-    sc->elev_mask_rad = v * SIM_DEG;
+    TRY(convert_key(p, &mv, "elevation_mask_deg", v, SIM_DEG, "deg", "rad", &sc->elev_mask_rad));
     sc->line_elev_mask = map_value_line(&mv, "elevation_mask_deg");
     TRY(get_sub(p, &mv, "constellation", 1, &cn));
     sc->line_constellation = node_line(cn);
@@ -1091,7 +1204,7 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
                     CONST_PER_PLANE, c->sats_per_plane);
     }
     TRY(get_range(p, &cv, "inclination_deg", 1, 0.0, 0, 180.0, 0, &v, NULL));
-    c->inclination_rad = v * SIM_DEG;
+    TRY(convert_key(p, &cv, "inclination_deg", v, SIM_DEG, "deg", "rad", &c->inclination_rad));
     TRY(get_range(p, &cv, "period_s", 1, 0.0, 1, HUGE_VAL, 0, &c->period_s, NULL));
     {
         /* A circular orbit of this period has radius cbrt(GM (T / 2 pi)^2)
@@ -1107,13 +1220,14 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
         }
     }
     TRY(get_num(p, &cv, "plane_spacing_deg", 1, &v, NULL));
-    c->plane_spacing_rad = v * SIM_DEG;
+    TRY(convert_key(p, &cv, "plane_spacing_deg", v, SIM_DEG, "deg", "rad",
+                    &c->plane_spacing_rad));
     TRY(get_num(p, &cv, "phase_step_deg", 1, &v, NULL));
-    c->phase_step_rad = v * SIM_DEG;
+    TRY(convert_key(p, &cv, "phase_step_deg", v, SIM_DEG, "deg", "rad", &c->phase_step_rad));
     TRY(get_num(p, &cv, "raan0_deg", 1, &v, NULL));
-    c->raan0_rad = v * SIM_DEG;
+    TRY(convert_key(p, &cv, "raan0_deg", v, SIM_DEG, "deg", "rad", &c->raan0_rad));
     TRY(get_num(p, &cv, "u0_deg", 1, &v, NULL));
-    c->u0_rad = v * SIM_DEG;
+    TRY(convert_key(p, &cv, "u0_deg", v, SIM_DEG, "deg", "rad", &c->u0_rad));
     return SCN_OK;
 }
 
@@ -1183,6 +1297,12 @@ static const unit_def *find_unit(dim d, const char *suffix)
         }
     }
     return NULL;
+}
+
+/* The file's spelling of a unit, for messages. */
+static const char *unit_name(const unit_def *u)
+{
+    return u->suffix[0] != '\0' ? u->suffix : "(no unit)";
 }
 
 /* "x0_arcsec" with prefix "x0" -> unit of "arcsec"; "x0" -> unit "". */
@@ -1280,7 +1400,7 @@ static int unit_once(pctx *p, int key_line, const char *field, const state_meta 
     return SCN_OK;
 }
 
-static int parse_table(pctx *p, yaml_node_t *n, const char *field, double scale,
+static int parse_table(pctx *p, yaml_node_t *n, const char *field, const unit_def *u,
                        double duration_s, sim_source *src)
 {
     yaml_node_item_t *it;
@@ -1291,6 +1411,7 @@ static int parse_table(pctx *p, yaml_node_t *n, const char *field, double scale,
     for (it = n->data.sequence.items.start; it < n->data.sequence.items.top; ++it, ++i) {
         yaml_node_t *pn = yaml_document_get_node(p->doc, *it);
         char f[FIELD_MAX];
+        yaml_node_t *vn;
         double t, v;
         char idx[24];
         (void)snprintf(idx, sizeof idx, "[%lu]", (unsigned long)i);
@@ -1306,8 +1427,8 @@ static int parse_table(pctx *p, yaml_node_t *n, const char *field, double scale,
         }
         TRY(node_number(p, yaml_document_get_node(p->doc, pn->data.sequence.items.start[0]), f,
                         &t));
-        TRY(node_number(p, yaml_document_get_node(p->doc, pn->data.sequence.items.start[1]), f,
-                        &v));
+        vn = yaml_document_get_node(p->doc, pn->data.sequence.items.start[1]);
+        TRY(node_number(p, vn, f, &v));
         if (i == 0 && t != 0.0) {
             return fail(p, node_line(pn), f, "the table must start at t = 0 s (got %g)", t);
         }
@@ -1316,7 +1437,8 @@ static int parse_table(pctx *p, yaml_node_t *n, const char *field, double scale,
                         src->table_t_s[i - 1]);
         }
         src->table_t_s[i] = t;
-        src->table_val[i] = v * scale;
+        TRY(convert(p, node_line(vn), f, v, u->scale, unit_name(u), STORED_UNITS[u->d],
+                    &src->table_val[i]));
     }
     if (i == 0) {
         return fail(p, node_line(n), field, "empty table");
@@ -1343,6 +1465,11 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
     double corr_val = 0.0;
     int corr_kind = 0; /* 1 dist nmi, 2 dist ft, 3 time s, 4 beta */
     int line_corr = 0, line_rw = 0, line_sigma = 0;
+    /* where sigma0, sigma and the correlation were given: the values derived
+     * from them (draw bound, densities, beta, d) are reported there */
+    char f_sigma0[FIELD_MAX] = "", f_sigma[FIELD_MAX] = "", f_corr[FIELD_MAX] = "";
+    int line_sigma0 = 0, line_corr_val = 0;
+    double x;
     (void)snprintf(field, sizeof field, "error_sources.%s", sm->name);
     memset(src, 0, sizeof *src);
     *rule = SIM_X0_GIVEN;
@@ -1374,6 +1501,7 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
             }
             have_x0 = 1;
             line_x0 = node_line(v);
+            p->x0_line[st] = line_x0;
             if (is_eq) {
                 static const char *const eqs[] = {"eq_2_15", "eq_2_16", "eq_2_17", "eq_2_18"};
                 int e = 0;
@@ -1384,31 +1512,35 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
                 }
                 *rule = sm->rule;
             } else {
-                double x;
                 TRY(node_number(p, v, f, &x));
-                src->x0 = x * u->scale;
+                TRY(convert(p, node_line(v), f, x, u->scale, unit_name(u), STORED_UNITS[sm->d],
+                            &src->x0));
             }
         } else if (unit_key(k, "sigma0", sm->d, &u)) {
             TRY(unit_once(p, mv.key_line[i], f, sm, "sigma0", u, &have_sigma0));
-            TRY(node_number(p, v, f, &src->sigma0));
-            if (src->sigma0 < 0.0) {
-                return fail(p, node_line(v), f, "must be >= 0 (got %g)", src->sigma0);
+            TRY(node_number(p, v, f, &x));
+            if (x < 0.0) {
+                return fail(p, node_line(v), f, "must be >= 0 (got %g)", x);
             }
-            src->sigma0 *= u->scale;
+            TRY(convert(p, node_line(v), f, x, u->scale, unit_name(u), STORED_UNITS[sm->d],
+                        &src->sigma0));
+            memcpy(f_sigma0, f, sizeof f_sigma0);
+            line_sigma0 = node_line(v);
         } else if (unit_key(k, "sigma", sm->d, &u)) {
             TRY(unit_once(p, mv.key_line[i], f, sm, "sigma", u, &have_sigma));
             line_sigma = node_line(v);
-            TRY(node_number(p, v, f, &src->sigma));
-            if (!(src->sigma > 0.0)) {
-                return fail(p, node_line(v), f, "must be > 0 (got %g)", src->sigma);
+            TRY(node_number(p, v, f, &x));
+            if (!(x > 0.0)) {
+                return fail(p, node_line(v), f, "must be > 0 (got %g)", x);
             }
-            src->sigma *= u->scale;
+            TRY(convert(p, node_line(v), f, x, u->scale, unit_name(u), STORED_UNITS[sm->d],
+                        &src->sigma));
+            memcpy(f_sigma, f, sizeof f_sigma);
         } else if (unit_key(k, "table", sm->d, &u)) {
             TRY(unit_once(p, mv.key_line[i], f, sm, "table", u, &have_table));
             line_table = mv.key_line[i];
-            TRY(parse_table(p, v, f, u->scale, duration_s, src));
+            TRY(parse_table(p, v, f, u, duration_s, src));
         } else if (rw_key(k, sm->d, &u, &per_s)) {
-            double x;
             if (u == NULL) {
                 unit_list(sm->d, "rw", units, sizeof units);
                 return fail(p, mv.key_line[i], f,
@@ -1425,8 +1557,10 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
             if (x < 0.0) {
                 return fail(p, node_line(v), f, "must be >= 0 (got %g)", x);
             }
-            x *= u->scale;
-            src->q_density = per_s ? x * x : x * x / 3600.0;
+            TRY(convert(p, node_line(v), f, x, u->scale, unit_name(u), STORED_UNITS[sm->d], &x));
+            TRY(derived(p, node_line(v), f, per_s ? x * x : x * x / 3600.0, x != 0.0,
+                        &src->q_density, "the random-walk density in (%s)^2/s",
+                        STORED_UNITS[sm->d]));
         } else if (strcmp(k, "corr_dist_nmi") == 0 || strcmp(k, "corr_dist_ft") == 0 ||
                    strcmp(k, "corr_time_s") == 0 || strcmp(k, "beta_per_s") == 0) {
             if (have_corr) {
@@ -1441,6 +1575,8 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
             if (!(corr_val > 0.0)) {
                 return fail(p, node_line(v), f, "must be > 0 (got %g)", corr_val);
             }
+            memcpy(f_corr, f, sizeof f_corr);
+            line_corr_val = node_line(v);
         } else {
             unit_list(sm->d, "x0", units, sizeof units);
             return fail(p, mv.key_line[i], f,
@@ -1491,12 +1627,17 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
             return fail(p, line_corr, f, "markov_dist takes corr_dist_nmi or corr_dist_ft");
         }
         if (src->model == SRC_MARKOV_TIME) {
-            src->beta_ps = (corr_kind == 3) ? 1.0 / corr_val : corr_val;
-            src->q_density = 2.0 * src->beta_ps * src->sigma * src->sigma;
+            TRY(derived(p, line_corr_val, f_corr, (corr_kind == 3) ? 1.0 / corr_val : corr_val, 1,
+                        &src->beta_ps, "beta = 1 / corr_time_s"));
+            TRY(derived(p, line_sigma, f_sigma, 2.0 * src->beta_ps * src->sigma * src->sigma, 1,
+                        &src->q_density, "the Markov density 2 beta sigma^2"));
         } else {
-            src->corr_dist_ft = (corr_kind == 1) ? corr_val * SIM_FT_PER_NMI : corr_val;
+            TRY(convert(p, line_corr_val, f_corr, corr_val,
+                        (corr_kind == 1) ? SIM_FT_PER_NMI : 1.0, (corr_kind == 1) ? "nmi" : "ft",
+                        "ft", &src->corr_dist_ft));
             /* density per unit speed: N = q_density * v (Table 2-4) */
-            src->q_density = 2.0 * src->sigma * src->sigma / src->corr_dist_ft;
+            TRY(derived(p, line_sigma, f_sigma, 2.0 * src->sigma * src->sigma / src->corr_dist_ft,
+                        1, &src->q_density, "the Markov density 2 sigma^2 / d"));
         }
         if (have_rw) {
             join(f, sizeof f, field, "rw");
@@ -1557,12 +1698,51 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
             }
         }
         src->draw_x0 = 1;
+        /* the driver draws sigma0 * N(0,1): bounded by SIM_DRAW_Z_MAX sigma0 */
+        TRY(derived(p, have_sigma0 ? line_sigma0 : line_sigma, have_sigma0 ? f_sigma0 : f_sigma,
+                    SIM_DRAW_Z_MAX * src->sigma0, 0, &x, "a draw (at most %g sigma0)",
+                    SIM_DRAW_Z_MAX));
     } else if (have_sigma0) {
         join(f, sizeof f, field, "sigma0");
         return fail(p, mv.line, f, "sigma0 is only used with draw: true");
     }
     if (have_table) {
         src->x0 = src->table_val[0];
+    }
+    return SCN_OK;
+}
+
+/* Largest magnitude the initial value of s can take: a drawn one
+ * SIM_DRAW_Z_MAX sigma0, a given or prescribed one its value. */
+static double x0_bound(const sim_source *s)
+{
+    return s->draw_x0 ? SIM_DRAW_Z_MAX * s->sigma0 : fabs(s->x0);
+}
+
+/* The Section 2.5 derivations scenario_initial_state() makes, at their
+ * worst case (each term at its largest magnitude, summed), must stay finite:
+ * refused at the line of the derived state's "x0: eq_2_1x".  Eq. 2-15 is a
+ * negation and cannot overflow. */
+static int check_section_2_5(pctx *p, const sim_scenario *sc)
+{
+    const sim_source *s = sc->sources;
+    double b_dh = x0_bound(&s[TS_DH]), b;
+    if (sc->x0_rule[TS_DLON] == SIM_X0_EQ_2_16) {
+        TRY(derived(p, p->x0_line[TS_DLON], "error_sources.dlon.x0",
+                    x0_bound(&s[TS_EPS_N]) / cos(sc->lat0_rad), 0, &b,
+                    "the worst case of Eq. 2-16, eps_n / cos L,"));
+    }
+    if (sc->x0_rule[TS_DH] == SIM_X0_EQ_2_17) {
+        TRY(derived(p, p->x0_line[TS_DH], "error_sources.dh.x0",
+                    x0_bound(&s[TS_EPO]) + x0_bound(&s[TS_EHSF]) * fabs(sc->alt0_ft) +
+                        x0_bound(&s[TS_CSP]) * (sc->speed0_fps * sc->speed0_fps),
+                    0, &b_dh, "the worst case of Eq. 2-17, e_po + e_hsf h + c_sp v^2,"));
+    }
+    if (sc->x0_rule[TS_DAHAT] == SIM_X0_EQ_2_18) {
+        TRY(derived(p, p->x0_line[TS_DAHAT], "error_sources.da_hat.x0",
+                    x0_bound(&s[TS_ABZ]) + x0_bound(&s[TS_ASFZ]) * SIM_G_FPS2 +
+                        x0_bound(&s[TS_DGZ]) + (2.0 * SIM_G_FPS2 / SIM_R_SPHERE_FT) * b_dh,
+                    0, &b, "the worst case of Eq. 2-18, ABz + ASFz g + dgz + (2g/R) dh,"));
     }
     return SCN_OK;
 }
@@ -1601,7 +1781,7 @@ static int parse_sources(pctx *p, const mapview *top, sim_scenario *sc)
                                             "Table 2-1 are listed)");
         }
     }
-    return SCN_OK;
+    return check_section_2_5(p, sc);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -1704,6 +1884,7 @@ int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
         return rc;
     }
     memcpy(tmp->path, path, strlen(path) + 1);   /* fits: checked above */
+    memset(&p, 0, sizeof p);
     p.doc = &doc;
     p.path = path;
     p.err = err;

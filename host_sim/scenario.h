@@ -29,6 +29,13 @@
 #define SIM_PATH_MAX 512
 #define SIM_NAME_MAX 128
 
+/* Bound of the standard normal deviates the driver draws initial values
+ * with (x0 = sigma0 * N(0,1)): host_sim/rng.c's ziggurat never exceeds
+ * R + 53 ln 2 / R = 14.1 (its tail from 53-bit uniforms); 64 leaves room for
+ * any generator fed by 64-bit uniforms.  scenario_load() refuses a sigma0
+ * whose draws could overflow at this bound. */
+#define SIM_DRAW_Z_MAX 64.0
+
 /* Return codes of scenario_load(). */
 #define SCN_OK 0
 #define SCN_ERR_ARG (-1)      /* NULL argument, errlen 0, path too long */
@@ -186,6 +193,17 @@ typedef struct sim_scenario {
  * SIM_PATH_MAX characters or more: refused, not truncated), SCN_ERR_IO,
  * SCN_ERR_SYNTAX or SCN_ERR_INVALID. */
 int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen);
+
+/* The scenario file's number rule (docs/scenario.md), for other readers of
+ * numbers (the command line): text must be decimal notation (no hex, inf,
+ * nan, underscores), its correctly rounded value finite and, unless every
+ * mantissa digit is 0, of magnitude >= DBL_MIN.  On success *value is set;
+ * otherwise why holds the reason as the file's messages word it ("number
+ * '1e-310' is below the smallest normal double ...", NUL-terminated,
+ * truncated to whylen) and *value is untouched.
+ * Returns SCN_OK, SCN_ERR_INVALID (text refused) or SCN_ERR_ARG (NULL
+ * argument or whylen 0). */
+int scenario_parse_number(const char *text, double *value, char *why, size_t whylen);
 
 /* Table 2-1 name of a state as the file spells it ("dlon", "XAy", "e_po"),
  * or NULL when state is out of range. */

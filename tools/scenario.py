@@ -55,6 +55,10 @@ FPA_MAX_DEG = 60.0
 LOAD_MAX_G = 9.0
 LOAD_MIN_G = -3.0
 INF = float("inf")
+DBL_MAX = sys.float_info.max
+DBL_MIN = sys.float_info.min                  # the smallest normal double
+DRAW_Z_MAX = 64.0                             # SIM_DRAW_Z_MAX (host_sim/scenario.h)
+LITERAL_SHOWN = 64                            # longest literal quoted whole in a message
 
 MODEL_NAMES = ["constant", "random_walk", "markov_time", "markov_dist", "dynamic"]
 M_CONST, M_RW, M_MT, M_MD, M_DYN = (1 << i for i in range(5))
@@ -62,6 +66,8 @@ M_SRC = M_CONST | M_RW | M_MT | M_MD
 RULES = ["given", "eq_2_15", "eq_2_16", "eq_2_17", "eq_2_18"]
 
 ANGLE, RATE, GSENS, G2SENS, ACCEL, LENGTH, VEL, NONE, CSP, TIME = range(10)
+STORED_UNITS = ["rad", "rad/s", "(rad/s)/(ft/s^2)", "(rad/s)/(ft/s^2)^2", "ft/s^2", "ft", "ft/s",
+                "a ratio", "ft/(ft/s)^2", "s"]
 DIM_NAMES = ["an angle", "an angular rate", "a g-sensitive drift", "a g^2-sensitive drift",
              "an acceleration", "a length", "a velocity", "a dimensionless value",
              "a static-pressure coefficient", "a time"]
@@ -129,6 +135,31 @@ def _g(v):
     return "%g" % v
 
 
+def _literal(s):
+    """A literal as messages quote it: whole up to LITERAL_SHOWN characters, else cut."""
+    return s if len(s) <= LITERAL_SHOWN else s[:LITERAL_SHOWN - 3] + "..."
+
+
+def _mantissa_nonzero(s):
+    """A digit before any exponent is not 0."""
+    return any(c in "123456789" for c in re.split("[eE]", s, maxsplit=1)[0])
+
+
+def parse_number(text):
+    """The file's number rule (scenario_parse_number in C): (value, None) or (None, why).
+    Decimal notation only; the correctly rounded value must be finite and, unless every
+    mantissa digit is 0, at least the smallest normal double in magnitude."""
+    if not _DECIMAL.match(text):
+        return None, "expected a number, got '%s'" % _literal(text)
+    v = float(text)
+    if not math.isfinite(v):
+        return None, "number '%s' is beyond the largest double (%s)" % (_literal(text), _g(DBL_MAX))
+    if abs(v) < DBL_MIN and _mantissa_nonzero(text):
+        return None, ("number '%s' is below the smallest normal double (%s) but not 0: "
+                      "write 0 for zero" % (_literal(text), _g(DBL_MIN)))
+    return v, None
+
+
 class _Map:
     """A mapping node: keys in order, their value nodes and key lines."""
 
@@ -187,6 +218,7 @@ def _is_null(n):
 class _Parser:
     def __init__(self, path):
         self.path = path
+        self.x0_line = {}       # line of each source's initial value (Section 2.5 checks)
 
     def fail(self, line, field, msg):
         raise ScenarioError("%s:%d: field '%s': %s" % (self.path, line, field, msg))
@@ -203,32 +235,46 @@ class _Parser:
 
     def number(self, n, field):
         self.scalar_check(n, field, "a number")
-        if not _DECIMAL.match(n.value):
-            self.fail(_line(n), field, "expected a number, got '%s'" % n.value)
-        v = float(n.value)
-        if not math.isfinite(v):
-            self.fail(_line(n), field, "number '%s' is out of range" % n.value)
+        v, why = parse_number(n.value)
+        if why is not None:
+            self.fail(_line(n), field, why)
         return v
+
+    def derived(self, line, field, v, nonzero, what):
+        """Every value computed from the file's numbers passes here (as derived() in C)."""
+        if not math.isfinite(v):
+            self.fail(line, field, "%s is beyond the largest double (%s)" % (what, _g(DBL_MAX)))
+        if nonzero and abs(v) < DBL_MIN:
+            self.fail(line, field, "%s is below the smallest normal double (%s)" % (what, _g(DBL_MIN)))
+        return v
+
+    def convert(self, line, field, x, scale, unit_from, unit_to):
+        return self.derived(line, field, x * scale, x != 0.0,
+                            "%s %s converted to %s" % (_g(x), unit_from, unit_to))
+
+    def convert_key(self, mv, key, x, scale, unit_from, unit_to):
+        return self.convert(mv.value_line(key), _join(mv.field, key), x, scale, unit_from, unit_to)
 
     def uint64(self, n, field):
         self.scalar_check(n, field, "an integer")
         s = n.value
         if not _INTEGER.match(s):
-            self.fail(_line(n), field, "expected an integer, got '%s'" % s)
+            self.fail(_line(n), field, "expected an integer, got '%s'" % _literal(s))
         if s.startswith("-"):
-            self.fail(_line(n), field, "must not be negative (got %s)" % s)
+            self.fail(_line(n), field, "must not be negative (got %s)" % _literal(s))
         v = int(s)
         if v > 2 ** 64 - 1:
-            self.fail(_line(n), field, "integer '%s' is out of range" % s)
+            self.fail(_line(n), field, "integer '%s' is out of range" % _literal(s))
         return v
 
     def integer(self, n, field, lo, hi):
         self.scalar_check(n, field, "an integer")
         if not _INTEGER.match(n.value):
-            self.fail(_line(n), field, "expected an integer, got '%s'" % n.value)
+            self.fail(_line(n), field, "expected an integer, got '%s'" % _literal(n.value))
         v = int(n.value)
         if v < lo or v > hi:
-            self.fail(_line(n), field, "must be an integer in [%d, %d] (got %s)" % (lo, hi, n.value))
+            self.fail(_line(n), field, "must be an integer in [%d, %d] (got %s)"
+                      % (lo, hi, _literal(n.value)))
         return v
 
     def boolean(self, n, field):
@@ -285,14 +331,17 @@ class _Parser:
         sc["line_start"] = _line(n)
         mv = _Map(self, n, "start", keys)
         mv.line = top.key_line("start")
-        sc["lat0_rad"] = self.get_range(mv, "lat_deg", True, -85.0, 0, 85.0, 0) * DEG
-        sc["lon0_rad"] = self.get_range(mv, "lon_deg", True, -180.0, 0, 360.0, 1) * DEG
+        v = self.get_range(mv, "lat_deg", True, -85.0, 0, 85.0, 0)
+        sc["lat0_rad"] = self.convert_key(mv, "lat_deg", v, DEG, "deg", "rad")
+        v = self.get_range(mv, "lon_deg", True, -180.0, 0, 360.0, 1)
+        sc["lon0_rad"] = self.convert_key(mv, "lon_deg", v, DEG, "deg", "rad")
         v = self.get_num(mv, "alt_ft", True)
         if v < ALT_MIN_FT:
             self.fail(mv.value_line("alt_ft"), "start.alt_ft", "altitude %s ft is below -1000 ft" % _g(v))
         sc["alt0_ft"] = self.get_range(mv, "alt_ft", True, ALT_MIN_FT, 0, ALT_MAX_FT, 0)
         sc["speed0_fps"] = self.get_range(mv, "speed_fps", True, SPEED_MIN_FPS, 0, SPEED_MAX_FPS, 0)
-        sc["heading0_rad"] = self.get_range(mv, "heading_deg", True, 0.0, 0, 360.0, 1) * DEG
+        v = self.get_range(mv, "heading_deg", True, 0.0, 0, 360.0, 1)
+        sc["heading0_rad"] = self.convert_key(mv, "heading_deg", v, DEG, "deg", "rad")
         sc["gps_epoch_s"] = self.get_num(mv, "gps_epoch_s", True)
         sc["line_gps_epoch"] = mv.value_line("gps_epoch_s")
 
@@ -321,34 +370,35 @@ class _Parser:
                 "goal_timeout_s", "substeps"]
         a = _Map(self, apn, "trajectory.autopilot", keys)
         a.line = mv.key_line("autopilot")
-        table = [("roll_tau_s", "roll_tau_s", 0.0, 10.0, 0, 1.0),
-                 ("roll_rate_max_deg_s", "roll_rate_max_rps", 0.0, 720.0, 0, DEG),
-                 ("load_tau_s", "load_tau_s", 0.0, 10.0, 0, 1.0),
-                 ("g_onset_max_g_s", "g_onset_max_gps", 0.0, 50.0, 0, 1.0),
-                 ("fpa_tau_s", "fpa_tau_s", 0.0, 60.0, 0, 1.0),
-                 ("speed_tau_s", "speed_tau_s", 0.0, 600.0, 0, 1.0),
-                 ("accel_tau_s", "accel_tau_s", 0.0, 60.0, 0, 1.0),
-                 ("accel_max_fps2", "accel_max_fps2", 0.0, 200.0, 0, 1.0),
-                 ("max_fpa_deg", "max_fpa_rad", 0.0, FPA_MAX_DEG, 0, DEG)]
-        for key, dst, lo, hi, hi_open, scale in table:
+        deg = (DEG, "deg", "rad")
+        table = [("roll_tau_s", "roll_tau_s", 0.0, 10.0, 0, None),
+                 ("roll_rate_max_deg_s", "roll_rate_max_rps", 0.0, 720.0, 0, (DEG, "deg/s", "rad/s")),
+                 ("load_tau_s", "load_tau_s", 0.0, 10.0, 0, None),
+                 ("g_onset_max_g_s", "g_onset_max_gps", 0.0, 50.0, 0, None),
+                 ("fpa_tau_s", "fpa_tau_s", 0.0, 60.0, 0, None),
+                 ("speed_tau_s", "speed_tau_s", 0.0, 600.0, 0, None),
+                 ("accel_tau_s", "accel_tau_s", 0.0, 60.0, 0, None),
+                 ("accel_max_fps2", "accel_max_fps2", 0.0, 200.0, 0, None),
+                 ("max_fpa_deg", "max_fpa_rad", 0.0, FPA_MAX_DEG, 0, deg)]
+        for key, dst, lo, hi, hi_open, conv in table:
             v = self.get_range(a, key, False, lo, 1, hi, hi_open)
             if v is not None:
-                ap[dst] = v * scale
+                ap[dst] = v if conv is None else self.convert_key(a, key, v, *conv)
         v = self.get_range(a, "n_min", False, LOAD_MIN_G, 0, 1.0, 1)
         if v is not None:
             ap["n_min"] = v
         v = self.get_range(a, "n_max", False, 1.0, 1, LOAD_MAX_G, 0)
         if v is not None:
             ap["n_max"] = v
-        for key, dst, lo, hi, hi_open, scale in [
-                ("hold_bank_max_deg", "hold_bank_max_rad", 0.0, 90.0, 1, DEG),
-                ("heading_tol_deg", "heading_tol_rad", 0.0, 45.0, 0, DEG),
-                ("alt_tol_ft", "alt_tol_ft", 0.0, 10000.0, 0, 1.0),
-                ("speed_tol_fps", "speed_tol_fps", 0.0, 100.0, 0, 1.0),
-                ("goal_timeout_s", "goal_timeout_s", 0.0, 86400.0, 0, 1.0)]:
+        for key, dst, lo, hi, hi_open, conv in [
+                ("hold_bank_max_deg", "hold_bank_max_rad", 0.0, 90.0, 1, deg),
+                ("heading_tol_deg", "heading_tol_rad", 0.0, 45.0, 0, deg),
+                ("alt_tol_ft", "alt_tol_ft", 0.0, 10000.0, 0, None),
+                ("speed_tol_fps", "speed_tol_fps", 0.0, 100.0, 0, None),
+                ("goal_timeout_s", "goal_timeout_s", 0.0, 86400.0, 0, None)]:
             v = self.get_range(a, key, False, lo, 1, hi, hi_open)
             if v is not None:
-                ap[dst] = v * scale
+                ap[dst] = v if conv is None else self.convert_key(a, key, v, *conv)
         n = a.find("substeps")
         if n is not None:
             ap["substeps"] = self.integer(n, "trajectory.autopilot.substeps", 1, 1000)
@@ -368,13 +418,14 @@ class _Parser:
             if not b > 0.0:
                 self.fail(mv.value_line("bank_deg"), f,
                           "must be > 0 (the direction comes from the heading change)")
-            m["bank_rad"] = b * DEG
+            m["bank_rad"] = self.convert_key(mv, "bank_deg", b, DEG, "deg", "rad")
         else:
             f = _join(mv.field, "load_factor")
             if not n > 1.0 or n > LOAD_MAX_G:
                 self.fail(mv.value_line("load_factor"), f,
                           "a level turn needs a load factor in (1, %s] g (got %s)" % (_g(LOAD_MAX_G), _g(n)))
-            m["bank_rad"] = math.acos(1.0 / n)
+            m["bank_rad"] = self.derived(mv.value_line("load_factor"), f, math.acos(1.0 / n), True,
+                                         "the bank acos(1 / load_factor)")
 
     def direction(self, mv, key, allow_shortest, default):
         n = mv.find(key)
@@ -418,7 +469,8 @@ class _Parser:
             m["has_alt"], m["alt_ft"] = 1, v
         v = self.get_range(mv, "max_fpa_deg", False, 0.0, 1, FPA_MAX_DEG, 0)
         if v is not None:
-            m["has_max_fpa"], m["max_fpa_rad"] = 1, v * DEG
+            m["has_max_fpa"] = 1
+            m["max_fpa_rad"] = self.convert_key(mv, "max_fpa_deg", v, DEG, "deg", "rad")
         v = self.get_range(mv, "speed_fps", False, SPEED_MIN_FPS, 0, SPEED_MAX_FPS, 0)
         if v is not None:
             m["has_speed"], m["speed_fps"] = 1, v
@@ -444,10 +496,12 @@ class _Parser:
                 if v == 0.0:
                     self.fail(mv.value_line("heading_change_deg"), _join(field, "heading_change_deg"),
                               "must not be 0")
-                m["has_heading_change"], m["heading_change_rad"] = 1, v * DEG
+                m["has_heading_change"] = 1
+                m["heading_change_rad"] = self.convert_key(mv, "heading_change_deg", v, DEG, "deg", "rad")
             v = self.get_range(mv, "heading_deg", False, 0.0, 0, 360.0, 1)
             if v is not None:
-                m["has_heading"], m["heading_rad"] = 1, v * DEG
+                m["has_heading"] = 1
+                m["heading_rad"] = self.convert_key(mv, "heading_deg", v, DEG, "deg", "rad")
             if m["has_heading"] and m["has_heading_change"]:
                 self.fail(mv.value_line("heading_deg"), _join(field, "heading_deg"),
                           "give heading_change_deg or heading_deg, not both")
@@ -464,7 +518,8 @@ class _Parser:
             if m["load_factor"] == 1.0:
                 self.fail(mv.value_line("load_factor"), _join(field, "load_factor"),
                           "must differ from 1 g (> 1 pull-up, < 1 push-over)")
-            m["fpa_rad"] = self.get_range(mv, "fpa_deg", True, -FPA_MAX_DEG, 0, FPA_MAX_DEG, 0) * DEG
+            v = self.get_range(mv, "fpa_deg", True, -FPA_MAX_DEG, 0, FPA_MAX_DEG, 0)
+            m["fpa_rad"] = self.convert_key(mv, "fpa_deg", v, DEG, "deg", "rad")
         elif k in ("climb", "dive"):
             v = self.get_range(mv, "fpa_deg", True, -FPA_MAX_DEG, 0, FPA_MAX_DEG, 0)
             f = _join(field, "fpa_deg")
@@ -472,14 +527,15 @@ class _Parser:
                 self.fail(mv.value_line("fpa_deg"), f, "a climb needs fpa_deg > 0 (got %s)" % _g(v))
             if k == "dive" and not v < 0.0:
                 self.fail(mv.value_line("fpa_deg"), f, "a dive needs fpa_deg < 0 (got %s)" % _g(v))
-            m["fpa_rad"] = v * DEG
+            m["fpa_rad"] = self.convert_key(mv, "fpa_deg", v, DEG, "deg", "rad")
             if not m["has_alt"]:
                 self.fail(_line(node), _join(field, "altitude_ft"), "required field missing")
             if m["has_max_fpa"]:
                 self.fail(mv.value_line("max_fpa_deg"), _join(field, "max_fpa_deg"),
                           "not with climb/dive (fpa_deg is the limit)")
         elif k == "zigzag":
-            m["amplitude_rad"] = self.get_range(mv, "amplitude_deg", True, 0.0, 1, 180.0, 1) * DEG
+            v = self.get_range(mv, "amplitude_deg", True, 0.0, 1, 180.0, 1)
+            m["amplitude_rad"] = self.convert_key(mv, "amplitude_deg", v, DEG, "deg", "rad")
             f = _join(field, "swings")
             sn = mv.find("swings")
             if sn is None:
@@ -550,7 +606,8 @@ class _Parser:
         sc["sigma_prr_fps"] = self.get_range(mv, "sigma_prr_fps", True, 0.0, 1, INF, 0)
         sc["meas_interval_s"] = self.get_range(mv, "measurement_interval_s", True, 0.0, 1, INF, 0)
         sc["reselect_interval_s"] = self.get_range(mv, "reselection_interval_s", True, 0.0, 1, INF, 0)
-        sc["elev_mask_rad"] = self.get_range(mv, "elevation_mask_deg", True, 0.0, 0, 90.0, 1) * DEG
+        v = self.get_range(mv, "elevation_mask_deg", True, 0.0, 0, 90.0, 1)
+        sc["elev_mask_rad"] = self.convert_key(mv, "elevation_mask_deg", v, DEG, "deg", "rad")
         sc["line_elev_mask"] = mv.value_line("elevation_mask_deg")
         cn = self.get_sub(mv, "constellation", True)
         sc["line_constellation"] = _line(cn)
@@ -568,7 +625,8 @@ class _Parser:
             want, msg = shape[key]
             if c[key] != want:
                 self.fail(cv.value_line(key), "gps.constellation." + key, msg % (want, c[key]))
-        c["inclination_rad"] = self.get_range(cv, "inclination_deg", True, 0.0, 0, 180.0, 0) * DEG
+        v = self.get_range(cv, "inclination_deg", True, 0.0, 0, 180.0, 0)
+        c["inclination_rad"] = self.convert_key(cv, "inclination_deg", v, DEG, "deg", "rad")
         c["period_s"] = self.get_range(cv, "period_s", True, 0.0, 1, INF, 0)
         # Kepler's third law: a circular orbit of this period must clear the earth.
         min_period_s = 2.0 * PI * math.sqrt(WGS84_A_FT ** 3 / WGS84_GM_FT3S2)
@@ -576,10 +634,9 @@ class _Parser:
             self.fail(cv.value_line("period_s"), "gps.constellation.period_s",
                       "an orbit of period %g s lies inside the earth (circular orbits need "
                       "a period > %.0f s)" % (c["period_s"], min_period_s))
-        c["plane_spacing_rad"] = self.get_num(cv, "plane_spacing_deg", True) * DEG
-        c["phase_step_rad"] = self.get_num(cv, "phase_step_deg", True) * DEG
-        c["raan0_rad"] = self.get_num(cv, "raan0_deg", True) * DEG
-        c["u0_rad"] = self.get_num(cv, "u0_deg", True) * DEG
+        for key in ("plane_spacing_deg", "phase_step_deg", "raan0_deg", "u0_deg"):
+            v = self.get_num(cv, key, True)
+            c[key[:-len("deg")] + "rad"] = self.convert_key(cv, key, v, DEG, "deg", "rad")
         sc["constellation"] = c
 
     def filter(self, top, sc):
@@ -617,13 +674,14 @@ class _Parser:
     # --- error sources ---
     @staticmethod
     def _unit(d, suffix):
+        """(scale, unit as messages name it) or None."""
         for ud, us, scale in UNITS:
             if ud == d and us == suffix:
-                return scale
+                return scale, (us if us else "(no unit)")
         return None
 
     def _unit_key(self, key, prefix, d):
-        """(matched, scale or None)."""
+        """(matched, (scale, unit name) or None)."""
         if not key.startswith(prefix):
             return False, None
         rest = key[len(prefix):]
@@ -634,7 +692,7 @@ class _Parser:
         return True, self._unit(d, rest[1:])
 
     def _rw_key(self, key, d):
-        """(matched, scale, per_s)."""
+        """(matched, (scale, unit name) or None, per_s)."""
         if not key.startswith("rw"):
             return False, None, False
         if key.endswith("_per_sqrt_hr"):
@@ -656,7 +714,7 @@ class _Parser:
     def _unit_list(d, prefix):
         return ", ".join(prefix + ("_" + us if us else "") for ud, us, _ in UNITS if ud == d)
 
-    def table(self, n, field, scale, duration_s, src):
+    def table(self, n, field, unit, d, duration_s, src):
         if not isinstance(n, yaml.SequenceNode):
             self.fail(_line(n), field, "expected a list of [t_s, value] pairs")
         ts, vs = [], []
@@ -668,12 +726,13 @@ class _Parser:
                 self.fail(_line(pn), f, "expected a pair [t_s, value]")
             t = self.number(pn.value[0], f)
             v = self.number(pn.value[1], f)
+            vline = _line(pn.value[1])
             if i == 0 and t != 0.0:
                 self.fail(_line(pn), f, "the table must start at t = 0 s (got %s)" % _g(t))
             if i > 0 and not t > ts[-1]:
                 self.fail(_line(pn), f, "times must increase (%s after %s)" % (_g(t), _g(ts[-1])))
             ts.append(t)
-            vs.append(v * scale)
+            vs.append(self.convert(vline, f, v, unit[0], unit[1], STORED_UNITS[d]))
         if not ts:
             self.fail(_line(n), field, "empty table")
         if ts[-1] < duration_s:
@@ -693,6 +752,8 @@ class _Parser:
         have = dict(x0=0, sigma0=0, sigma=0, table=0, rw=0, corr=0)
         lines = dict(x0=0, draw=0, table=0, model=0, corr=0, rw=0, sigma=0)
         corr_kind, corr_val = 0, 0.0
+        # where sigma0, sigma and the correlation were given (field, value line)
+        at = dict(sigma0=("", 0), sigma=("", 0), corr=("", 0))
         for i, k in enumerate(mv.keys):
             v = mv.vals[i]
             f = _join(field, k)
@@ -705,17 +766,18 @@ class _Parser:
                 draw = self.boolean(v, f)
                 lines["draw"] = _line(v)
                 continue
-            matched, scale = self._unit_key(k, "x0", d)
+            matched, unit = self._unit_key(k, "x0", d)
             if matched:
                 is_eq = (k == "x0" and isinstance(v, yaml.ScalarNode) and _plain(v)
                          and v.value.startswith("eq_2_"))
-                if scale is None and not is_eq:
+                if unit is None and not is_eq:
                     self.fail(kl, f, "unknown key: %s is %s; use one of: %s"
                               % (name, DIM_NAMES[d], self._unit_list(d, "x0")))
                 if have["x0"]:
                     self.fail(kl, f, "initial value given twice (line %d)" % lines["x0"])
                 have["x0"] = 1
                 lines["x0"] = _line(v)
+                self.x0_line[name] = _line(v)
                 if is_eq:
                     eqs = ["eq_2_15", "eq_2_16", "eq_2_17", "eq_2_18"]
                     e = self.word(v, f, eqs)
@@ -723,11 +785,12 @@ class _Parser:
                         self.fail(_line(v), f, "%s does not apply to %s" % (eqs[e], name))
                     src["x0_rule"] = rule_ok
                 else:
-                    src["x0"] = self.number(v, f) * scale
+                    src["x0"] = self.convert(_line(v), f, self.number(v, f), unit[0], unit[1],
+                                             STORED_UNITS[d])
                 continue
-            matched, scale = self._unit_key(k, "sigma0", d)
+            matched, unit = self._unit_key(k, "sigma0", d)
             if matched:
-                if scale is None:
+                if unit is None:
                     self.fail(kl, f, "unknown key: %s is %s; use one of: %s"
                               % (name, DIM_NAMES[d], self._unit_list(d, "sigma0")))
                 if have["sigma0"]:
@@ -736,11 +799,12 @@ class _Parser:
                 x = self.number(v, f)
                 if x < 0.0:
                     self.fail(_line(v), f, "must be >= 0 (got %s)" % _g(x))
-                src["sigma0"] = x * scale
+                src["sigma0"] = self.convert(_line(v), f, x, unit[0], unit[1], STORED_UNITS[d])
+                at["sigma0"] = (f, _line(v))
                 continue
-            matched, scale = self._unit_key(k, "sigma", d)
+            matched, unit = self._unit_key(k, "sigma", d)
             if matched:
-                if scale is None:
+                if unit is None:
                     self.fail(kl, f, "unknown key: %s is %s; use one of: %s"
                               % (name, DIM_NAMES[d], self._unit_list(d, "sigma")))
                 if have["sigma"]:
@@ -750,22 +814,23 @@ class _Parser:
                 x = self.number(v, f)
                 if not x > 0.0:
                     self.fail(_line(v), f, "must be > 0 (got %s)" % _g(x))
-                src["sigma"] = x * scale
+                src["sigma"] = self.convert(_line(v), f, x, unit[0], unit[1], STORED_UNITS[d])
+                at["sigma"] = (f, _line(v))
                 continue
-            matched, scale = self._unit_key(k, "table", d)
+            matched, unit = self._unit_key(k, "table", d)
             if matched:
-                if scale is None:
+                if unit is None:
                     self.fail(kl, f, "unknown key: %s is %s; use one of: %s"
                               % (name, DIM_NAMES[d], self._unit_list(d, "table")))
                 if have["table"]:
                     self.fail(kl, f, "table given twice")
                 have["table"] = 1
                 lines["table"] = kl
-                self.table(v, f, scale, duration_s, src)
+                self.table(v, f, unit, d, duration_s, src)
                 continue
-            matched, scale, per_s = self._rw_key(k, d)
+            matched, unit, per_s = self._rw_key(k, d)
             if matched:
-                if scale is None:
+                if unit is None:
                     self.fail(kl, f, "unknown key: %s is %s; use rw_<unit>_per_sqrt_hr or "
                               "rw_<unit>_per_sqrt_s with <unit> from: %s"
                               % (name, DIM_NAMES[d], self._unit_list(d, "rw")))
@@ -776,8 +841,10 @@ class _Parser:
                 x = self.number(v, f)
                 if x < 0.0:
                     self.fail(_line(v), f, "must be >= 0 (got %s)" % _g(x))
-                x *= scale
-                src["q_density"] = x * x if per_s else x * x / 3600.0
+                x = self.convert(_line(v), f, x, unit[0], unit[1], STORED_UNITS[d])
+                src["q_density"] = self.derived(_line(v), f, x * x if per_s else x * x / 3600.0,
+                                                x != 0.0, "the random-walk density in (%s)^2/s"
+                                                % STORED_UNITS[d])
                 continue
             if k in ("corr_dist_nmi", "corr_dist_ft", "corr_time_s", "beta_per_s"):
                 if have["corr"]:
@@ -789,6 +856,7 @@ class _Parser:
                 corr_val = self.number(v, f)
                 if not corr_val > 0.0:
                     self.fail(_line(v), f, "must be > 0 (got %s)" % _g(corr_val))
+                at["corr"] = (f, _line(v))
                 continue
             self.fail(kl, f, "unknown key (expected model, %s, draw, sigma0_<unit>, sigma_<unit>, "
                       "corr_dist_nmi|corr_dist_ft|corr_time_s|beta_per_s, "
@@ -812,12 +880,18 @@ class _Parser:
                 self.fail(lines["corr"], _join(field, "corr_dist"), "markov_time takes corr_time_s or beta_per_s")
             if mname == "markov_dist" and corr_kind >= 3:
                 self.fail(lines["corr"], _join(field, "corr_time"), "markov_dist takes corr_dist_nmi or corr_dist_ft")
+            (fc, lc), (fs, ls) = at["corr"], at["sigma"]
             if mname == "markov_time":
-                src["beta_ps"] = 1.0 / corr_val if corr_kind == 3 else corr_val
-                src["q_density"] = 2.0 * src["beta_ps"] * src["sigma"] * src["sigma"]
+                src["beta_ps"] = self.derived(lc, fc, 1.0 / corr_val if corr_kind == 3 else corr_val,
+                                              True, "beta = 1 / corr_time_s")
+                src["q_density"] = self.derived(ls, fs, 2.0 * src["beta_ps"] * src["sigma"] * src["sigma"],
+                                                True, "the Markov density 2 beta sigma^2")
             else:
-                src["corr_dist_ft"] = corr_val * FT_PER_NMI if corr_kind == 1 else corr_val
-                src["q_density"] = 2.0 * src["sigma"] * src["sigma"] / src["corr_dist_ft"]
+                src["corr_dist_ft"] = self.convert(lc, fc, corr_val,
+                                                   FT_PER_NMI if corr_kind == 1 else 1.0,
+                                                   "nmi" if corr_kind == 1 else "ft", "ft")
+                src["q_density"] = self.derived(ls, fs, 2.0 * src["sigma"] * src["sigma"] / src["corr_dist_ft"],
+                                                True, "the Markov density 2 sigma^2 / d")
             if have["rw"]:
                 self.fail(lines["rw"], _join(field, "rw"), "a Markov process takes sigma and its "
                           "correlation, not a random-walk density")
@@ -849,6 +923,10 @@ class _Parser:
                     self.fail(mv.line, _join(field, "sigma0"), "required field missing (draw: true "
                               "needs the spread sigma0_<unit>)")
             src["draw_x0"] = 1
+            # the driver draws sigma0 * N(0,1): bounded by DRAW_Z_MAX sigma0
+            fl = at["sigma0"] if have["sigma0"] else at["sigma"]
+            self.derived(fl[1], fl[0], DRAW_Z_MAX * src["sigma0"], False,
+                         "a draw (at most %s sigma0)" % _g(DRAW_Z_MAX))
         elif have["sigma0"]:
             self.fail(mv.line, _join(field, "sigma0"), "sigma0 is only used with draw: true")
         if have["table"]:
@@ -870,6 +948,31 @@ class _Parser:
                 self.fail(top.key_line("error_sources"), _join("error_sources", name),
                           "required field missing (all 54 states of Table 2-1 are listed)")
         sc["sources"] = {name: out[name] for name in STATE_NAMES}
+        self.section_2_5(sc)
+
+    @staticmethod
+    def _x0_bound(s):
+        """Largest magnitude of the initial value: a drawn one DRAW_Z_MAX sigma0."""
+        return DRAW_Z_MAX * s["sigma0"] if s["draw_x0"] else abs(s["x0"])
+
+    def section_2_5(self, sc):
+        """The worst case of Eqs. 2-16 to 2-18 must stay finite (check_section_2_5 in C)."""
+        s, b = sc["sources"], self._x0_bound
+        b_dh = b(s["dh"])
+        if s["dlon"]["x0_rule"] == "eq_2_16":
+            self.derived(self.x0_line["dlon"], "error_sources.dlon.x0",
+                         b(s["eps_n"]) / math.cos(sc["lat0_rad"]), False,
+                         "the worst case of Eq. 2-16, eps_n / cos L,")
+        if s["dh"]["x0_rule"] == "eq_2_17":
+            b_dh = self.derived(self.x0_line["dh"], "error_sources.dh.x0",
+                                b(s["e_po"]) + b(s["e_hsf"]) * abs(sc["alt0_ft"])
+                                + b(s["c_sp"]) * (sc["speed0_fps"] * sc["speed0_fps"]), False,
+                                "the worst case of Eq. 2-17, e_po + e_hsf h + c_sp v^2,")
+        if s["da_hat"]["x0_rule"] == "eq_2_18":
+            self.derived(self.x0_line["da_hat"], "error_sources.da_hat.x0",
+                         b(s["ABz"]) + b(s["ASFz"]) * G_FPS2 + b(s["dgz"])
+                         + (2.0 * G_FPS2 / R_SPHERE_FT) * b_dh, False,
+                         "the worst case of Eq. 2-18, ABz + ASFz g + dgz + (2g/R) dh,")
 
     def document(self, root):
         sc = {"path": self.path, "name": ""}
@@ -1058,8 +1161,45 @@ def _same_line(a, b):
         return False
 
 
+# Literals of every number class (decimal, signed zero, the limits of the
+# double range and the rounding at them, subnormal, underflow to 0, overflow,
+# hex, inf/nan, malformed, very long): both readers must take the same
+# decision with the same value or message (scenario_dump --numbers).
+NUMBER_CASES = [
+    "0", "-0", "0.0", "0e-400", "-0.0e999", "0e99999999999999999999", "1", "+1.5", "-2.5e3",
+    ".5", "5.", "1E3", "1e308", "1.7976931348623157e308", "1.7976931348623158e308",
+    "1.7976931348623159e308", "-1e309", "1e400", "1e99999999999999999999",
+    "2.2250738585072014e-308", "-2.2250738585072014e-308", "2.2250738585072012e-308",
+    "2.2250738585072011e-308", "2.2250738585072009e-308", "1e-310", "-4.9e-324", "2e-324",
+    "1e-400", "1e-99999999999999999999", "0x10", "0X1p3", "0o17", ".inf", "-.inf", ".nan",
+    "inf", "nan", "NaN", "Infinity", "1_000", "1,5", "1e", "e5", ".", "+", "-", "", " 1",
+    "1e+", "1.5e-3x", "\u0661",
+    "0." + "0" * 300 + "1", "0." + "0" * 400 + "1", "1" + "0" * 400, "9" * 64, "9" * 65 + "x",
+]
+
+
+def _number_line(text):
+    v, why = parse_number(text)
+    return "ERROR %s" % why if why is not None else "OK %.17g" % v
+
+
+def compare_numbers(exe):
+    """Run scenario_dump --numbers on NUMBER_CASES; 0 if both readers agree on each."""
+    c = subprocess.run([exe, "--numbers"] + NUMBER_CASES, capture_output=True, text=True,
+                       check=True).stdout.splitlines()
+    py = [_number_line(t) for t in NUMBER_CASES]
+    diffs = [(t, a, b) for t, a, b in zip(NUMBER_CASES, c, py) if a != b]
+    if len(c) != len(py):
+        diffs.append(("(count)", "%d lines" % len(c), "%d lines" % len(py)))
+    print("%-5s number literals (%d cases)" % ("same" if not diffs else "DIFF", len(NUMBER_CASES)))
+    for t, a, b in diffs:
+        print("      %r\n      C:  %s\n      py: %s" % (t, a, b))
+    return 1 if diffs else 0
+
+
 def compare_c(exe, paths):
-    """Run the C reader on each path; 0 if every file reads the same in both."""
+    """Run the C reader on each path and on NUMBER_CASES; 0 if both read everything alike."""
+    bad_numbers = compare_numbers(exe)
     bad = 0
     for path in paths:
         c = subprocess.run([exe, path], capture_output=True, text=True, check=True).stdout.splitlines()
@@ -1084,8 +1224,9 @@ def compare_c(exe, paths):
         for a, b in diffs[:10]:
             print("      C:  %s\n      py: %s" % (a, b))
         bad += 1 if diffs else 0
-    print("%d of %d files differ" % (bad, len(paths)))
-    return 1 if bad else 0
+    print("%d of %d files differ%s" % (bad, len(paths),
+                                       ", and the number literals" if bad_numbers else ""))
+    return 1 if bad or bad_numbers else 0
 
 
 # --- the report's e_po realization (MODEL_NOTES 5.1) ------------------------

@@ -27,3 +27,30 @@ if(NOT CMAKE_CROSSCOMPILING)
       LABELS "host;${IGI_PRECISION};scenario;python" TIMEOUT 120)
   endif()
 endif()
+
+# igi-sim on scenarios the reader refuses for a derived value or a number:
+# exit 2 with "FILE:LINE: field '...'" and the output directory as it was
+# (cli_scenario_error.cmake).  Each case is FILE|LINE|FIELD.
+if(NOT CMAKE_CROSSCOMPILING AND TARGET igi-sim)
+  set(_scn_cli_cases
+    "derived_eq_2_17.yaml|13|error_sources.dh.x0"
+    "derived_rw_density_overflow.yaml|11|error_sources.tu.rw_ft_per_sqrt_s"
+    "number_subnormal.yaml|2|start.gps_epoch_s")
+  foreach(_case IN LISTS _scn_cli_cases)
+    string(REPLACE "|" ";" _parts "${_case}")
+    list(GET _parts 0 _file)
+    list(GET _parts 1 _line)
+    list(GET _parts 2 _field)
+    string(REGEX REPLACE "\\.yaml$" "" _name "${_file}")
+    add_test(NAME scenario_cli_${_name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:igi-sim>
+              -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/${_file} -DLINE=${_line}
+              -DFIELD=${_field} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_${_name}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_scenario_error.cmake)
+    set(_labels host ${IGI_PRECISION} scenario cli)
+    if(IGI_PRESET)
+      list(APPEND _labels ${IGI_PRESET})
+    endif()
+    set_tests_properties(scenario_cli_${_name} PROPERTIES LABELS "${_labels}" TIMEOUT 60)
+  endforeach()
+endif()

@@ -1,10 +1,13 @@
 /*
  * scenario_dump.c -- print what host_sim/scenario.c read from a scenario file,
  * one "key value" line per field (%.17g), or "ERROR <rc> <message>".
+ * With --numbers LITERAL...: one line per literal, "OK <value %.17g>" or
+ * "ERROR <reason>", as scenario_parse_number() reads it.
  * tools/scenario.py --compare-c runs it and compares with its own reading.
  */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "scenario.h"
 
@@ -30,8 +33,20 @@ int main(int argc, char **argv)
     char err[1024];
     size_t i, k;
     int rc;
+    if (argc >= 2 && strcmp(argv[1], "--numbers") == 0) {
+        int a;
+        for (a = 2; a < argc; ++a) {
+            double v = 0.0;
+            if (scenario_parse_number(argv[a], &v, err, sizeof err) == SCN_OK) {
+                printf("OK %.17g\n", v);
+            } else {
+                printf("ERROR %s\n", err);
+            }
+        }
+        return 0;
+    }
     if (argc != 2) {
-        fprintf(stderr, "usage: scenario_dump FILE\n");
+        fprintf(stderr, "usage: scenario_dump FILE | --numbers LITERAL...\n");
         return 2;
     }
     rc = scenario_load(argv[1], &sc, err, sizeof err);

@@ -12,6 +12,7 @@
 
 #include "unity.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -261,6 +262,214 @@ static void test_truncated_message_stays_terminated(void)
     TEST_ASSERT_EQUAL_INT(SCN_ERR_INVALID,
                           scenario_load(DATA "bank_90.yaml", &sc_a, small, sizeof small));
     TEST_ASSERT_EQUAL_INT(15, (int)strlen(small));
+}
+
+/* ---- Numbers: the rule both readers apply (docs/scenario.md) ------------ */
+
+/* A literal refused by scenario_parse_number with exactly this reason; the
+ * value is left untouched. */
+static void expect_number_refused(const char *text, const char *why_expected)
+{
+    char why[256];
+    double v = 7.0;
+    TEST_ASSERT_EQUAL_INT_MESSAGE(SCN_ERR_INVALID,
+                                  scenario_parse_number(text, &v, why, sizeof why), text);
+    TEST_ASSERT_EQUAL_STRING_MESSAGE(why_expected, why, text);
+    TEST_ASSERT_EQUAL_DOUBLE_MESSAGE(7.0, v, text);
+}
+
+/* A literal accepted with exactly this value (compared bit for bit). */
+static void expect_number(const char *text, double expected)
+{
+    char why[256];
+    double v = 7.0;
+    TEST_ASSERT_EQUAL_INT_MESSAGE(SCN_OK, scenario_parse_number(text, &v, why, sizeof why), why);
+    TEST_ASSERT_EQUAL_MEMORY_MESSAGE(&expected, &v, sizeof v, text);
+}
+
+#define BELOW(lit) \
+    "number '" lit "' is below the smallest normal double (2.22507e-308) but not 0: " \
+    "write 0 for zero"
+#define BEYOND(lit) "number '" lit "' is beyond the largest double (1.79769e+308)"
+
+static void test_number_nonzero_below_the_smallest_normal_double_is_refused(void)
+{
+    /* subnormal results, and literals that round to 0: a typo, not a quantity */
+    expect_number_refused("1e-310", BELOW("1e-310"));
+    expect_number_refused("-4.9e-324", BELOW("-4.9e-324"));
+    expect_number_refused("2e-324", BELOW("2e-324"));
+    expect_number_refused("1e-400", BELOW("1e-400"));
+    expect_number_refused("1e-99999999999999999999", BELOW("1e-99999999999999999999"));
+    /* just under DBL_MIN: rounds to the largest subnormal */
+    expect_number_refused("2.2250738585072011e-308", BELOW("2.2250738585072011e-308"));
+}
+
+static void test_number_at_the_normal_limits_and_zero_is_accepted(void)
+{
+    double neg_zero = -0.0;
+    expect_number("2.2250738585072014e-308", DBL_MIN);
+    expect_number("-2.2250738585072014e-308", -DBL_MIN);
+    expect_number("2.2250738585072012e-308", DBL_MIN);   /* rounds up to DBL_MIN */
+    expect_number("1.7976931348623157e308", DBL_MAX);
+    expect_number("1.7976931348623158e308", DBL_MAX);    /* below half an ulp above */
+    expect_number("0e-400", 0.0);
+    expect_number("0e99999999999999999999", 0.0);
+    expect_number("-0.0e999", neg_zero);
+    expect_number("0.000", 0.0);
+    expect_number("-2.5e3", -2500.0);
+    expect_number(".5", 0.5);
+}
+
+static void test_number_beyond_the_largest_double_is_refused(void)
+{
+    expect_number_refused("1.7976931348623159e308", BEYOND("1.7976931348623159e308"));
+    expect_number_refused("-1e309", BEYOND("-1e309"));
+    expect_number_refused("1e400", BEYOND("1e400"));
+}
+
+static void test_number_not_in_decimal_notation_is_refused(void)
+{
+    static const char *const bad[] = {"0x10", "0X1p3", "0o17", ".inf", "-.inf", ".nan", "inf",
+                                      "nan", "Infinity", "1_000", "1e", ".", "+", "", " 1",
+                                      "1.5e-3x"};
+    char expected[128];
+    size_t i;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+        (void)snprintf(expected, sizeof expected, "expected a number, got '%s'", bad[i]);
+        expect_number_refused(bad[i], expected);
+    }
+}
+
+static void test_number_message_quotes_a_long_literal_cut_to_64_characters(void)
+{
+    char text[451], expected[160];
+    memset(text, '1', sizeof text - 1);
+    text[30] = 'x';
+    text[sizeof text - 1] = '\0';
+    (void)snprintf(expected, sizeof expected, "expected a number, got '%.61s...'", text);
+    expect_number_refused(text, expected);
+    /* 64 characters are quoted whole */
+    text[64] = '\0';
+    (void)snprintf(expected, sizeof expected, "expected a number, got '%.64s'", text);
+    expect_number_refused(text, expected);
+}
+
+static void test_number_parser_null_arguments_are_refused(void)
+{
+    char why[32] = "unchanged";
+    double v = 7.0;
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_parse_number(NULL, &v, why, sizeof why));
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_parse_number("1", NULL, why, sizeof why));
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_parse_number("1", &v, NULL, sizeof why));
+    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_parse_number("1", &v, why, 0));
+    TEST_ASSERT_EQUAL_DOUBLE(7.0, v);
+    TEST_ASSERT_EQUAL_STRING("unchanged", why);
+}
+
+static void test_number_classes_in_a_file_are_refused_at_their_field(void)
+{
+    expect_error("number_subnormal.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
+                 BELOW("1e-310"));
+    expect_error("number_subnormal_negative.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
+                 BELOW("-4.9e-324"));
+    expect_error("number_underflow_to_zero.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
+                 BELOW("1e-400"));
+    expect_error("number_overflow.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
+                 BEYOND("1e400"));
+    expect_error("number_overflow_rounding.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
+                 BEYOND("1.7976931348623159e308"));
+    expect_error("number_hex.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
+                 "expected a number, got '0x10'");
+    expect_error("number_inf.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
+                 "expected a number, got '.inf'");
+    expect_error("number_nan.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
+                 "expected a number, got '.nan'");
+    expect_error("number_long.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
+                 "expected a number, got '111111111111111111111111111111x"
+                 "222222222222222222222222222222...'");
+    /* 0e-400, -0.0, DBL_MAX and DBL_MIN pass: the file fails only at its end */
+    expect_error("number_limits_accepted.yaml", SCN_ERR_INVALID, 10, "error_sources.dlon",
+                 "required field missing");
+}
+
+/* ---- Derived values: every value computed from the file is checked ------ */
+
+#define OVER "is beyond the largest double (1.79769e+308)"
+#define UNDER "is below the smallest normal double (2.22507e-308)"
+
+static void test_unit_conversion_beyond_the_double_range_is_refused(void)
+{
+    expect_error("derived_x0_unit_overflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.e_po.x0_nmi", "1e+305 nmi converted to ft " OVER);
+    expect_error("derived_sigma0_unit_overflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.e_po.sigma0_nmi", "1e+305 nmi converted to ft " OVER);
+    expect_error("derived_sigma_unit_overflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.e_po.sigma_nmi", "1e+305 nmi converted to ft " OVER);
+    expect_error("derived_table_unit_overflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.e_po.table_nmi[1]", "1e+305 nmi converted to ft " OVER);
+    expect_error("derived_corr_dist_unit_overflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.e_po.corr_dist_nmi", "1e+305 nmi converted to ft " OVER);
+}
+
+static void test_unit_conversion_below_the_normal_range_is_refused(void)
+{
+    expect_error("derived_x0_unit_underflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.XAy.x0_arcsec", "1e-303 arcsec converted to rad " UNDER);
+    expect_error("derived_rw_unit_underflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.DXf.rw_deg_hr_per_sqrt_hr",
+                 "1e-303 deg_hr converted to rad/s " UNDER);
+    expect_error("derived_angle_underflow.yaml", SCN_ERR_INVALID, 2, "start.lat_deg",
+                 "1e-307 deg converted to rad " UNDER);
+}
+
+static void test_densities_and_correlations_out_of_the_double_range_are_refused(void)
+{
+    expect_error("derived_rw_density_overflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.tu.rw_ft_per_sqrt_s", "the random-walk density in (ft)^2/s " OVER);
+    expect_error("derived_rw_density_underflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.tu.rw_ft_per_sqrt_hr",
+                 "the random-walk density in (ft)^2/s " UNDER);
+    expect_error("derived_markov_time_density.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.tru.sigma_fps", "the Markov density 2 beta sigma^2 " OVER);
+    expect_error("derived_markov_beta_underflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.tru.corr_time_s", "beta = 1 / corr_time_s " UNDER);
+    expect_error("derived_markov_dist_density.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.e_po.sigma_ft", "the Markov density 2 sigma^2 / d " OVER);
+}
+
+static void test_draw_that_could_overflow_is_refused(void)
+{
+    expect_error("derived_draw_bound.yaml", SCN_ERR_INVALID, 11, "error_sources.e_po.sigma0_ft",
+                 "a draw (at most 64 sigma0) " OVER);
+}
+
+static void test_section_2_5_equation_that_could_overflow_is_refused(void)
+{
+    /* complete scenarios: before these checks they loaded, and the run
+     * failed on a non-finite initial state */
+    expect_error("derived_eq_2_16.yaml", SCN_ERR_INVALID, 11, "error_sources.dlon.x0",
+                 "the worst case of Eq. 2-16, eps_n / cos L, " OVER);
+    expect_error("derived_eq_2_17.yaml", SCN_ERR_INVALID, 13, "error_sources.dh.x0",
+                 "the worst case of Eq. 2-17, e_po + e_hsf h + c_sp v^2, " OVER);
+    expect_error("derived_eq_2_17_drawn.yaml", SCN_ERR_INVALID, 13, "error_sources.dh.x0",
+                 "the worst case of Eq. 2-17, e_po + e_hsf h + c_sp v^2, " OVER);
+    expect_error("derived_eq_2_18.yaml", SCN_ERR_INVALID, 20, "error_sources.da_hat.x0",
+                 "the worst case of Eq. 2-18, ABz + ASFz g + dgz + (2g/R) dh, " OVER);
+}
+
+static void test_report_scenario_with_an_overflowing_density_is_refused(void)
+{
+    /* the report's file with one edited line: it loaded with q_density = +inf */
+    char path[512];
+    int line = write_variant("tu_rw_1e160.yaml", "  tu:",
+                             "  tu:     {model: random_walk, x0_ft: 1000, rw_ft_per_sqrt_s: 1e160}",
+                             path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, line, "error_sources.tu.rw_ft_per_sqrt_s",
+                    "the random-walk density in (ft)^2/s " OVER);
+    line = write_variant("xay_subnormal.yaml", "  XAy:",
+                         "  XAy:    {model: constant, x0_arcsec: 1e-310}", path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, line, "error_sources.XAy.x0_arcsec",
+                    BELOW("1e-310"));
 }
 
 /* ---- The report's scenario --------------------------------------------- */
@@ -743,6 +952,19 @@ int main(void)
     RUN_TEST(test_missing_file_is_an_io_error_naming_the_file);
     RUN_TEST(test_null_arguments_are_refused);
     RUN_TEST(test_truncated_message_stays_terminated);
+    RUN_TEST(test_number_nonzero_below_the_smallest_normal_double_is_refused);
+    RUN_TEST(test_number_at_the_normal_limits_and_zero_is_accepted);
+    RUN_TEST(test_number_beyond_the_largest_double_is_refused);
+    RUN_TEST(test_number_not_in_decimal_notation_is_refused);
+    RUN_TEST(test_number_message_quotes_a_long_literal_cut_to_64_characters);
+    RUN_TEST(test_number_parser_null_arguments_are_refused);
+    RUN_TEST(test_number_classes_in_a_file_are_refused_at_their_field);
+    RUN_TEST(test_unit_conversion_beyond_the_double_range_is_refused);
+    RUN_TEST(test_unit_conversion_below_the_normal_range_is_refused);
+    RUN_TEST(test_densities_and_correlations_out_of_the_double_range_are_refused);
+    RUN_TEST(test_draw_that_could_overflow_is_refused);
+    RUN_TEST(test_section_2_5_equation_that_could_overflow_is_refused);
+    RUN_TEST(test_report_scenario_with_an_overflowing_density_is_refused);
     RUN_TEST(test_report_scenario_has_the_report_start_and_mission);
     RUN_TEST(test_report_scenario_lists_all_54_states_with_table_2_5_models);
     RUN_TEST(test_report_scenario_converts_table_2_5_units);

@@ -1,0 +1,32 @@
+# cli_scenario_error.cmake -- igi-sim on a scenario the reader refuses: exit 2,
+# stderr starting "igi-sim: FILE:LINE: field 'F': ", the output directory as it
+# was (a previous run's summary.json untouched, nothing added).
+#   cmake -DEXE=igi-sim -DSCENARIO=file.yaml -DLINE=n -DFIELD=f -DWORK=dir -P this
+foreach(_v EXE SCENARIO LINE FIELD WORK)
+  if(NOT DEFINED ${_v})
+    message(FATAL_ERROR "cli_scenario_error.cmake: -D${_v}= missing")
+  endif()
+endforeach()
+set(_out "${WORK}/out")
+set(_old "previous run\n")
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${_out}")
+file(WRITE "${_out}/summary.json" "${_old}")
+execute_process(
+  COMMAND "${EXE}" --scenario "${SCENARIO}" --out "${_out}" --design none --quiet
+  RESULT_VARIABLE _rc OUTPUT_VARIABLE _stdout ERROR_VARIABLE _stderr)
+set(_prefix "igi-sim: ${SCENARIO}:${LINE}: field '${FIELD}': ")
+string(LENGTH "${_prefix}" _lp)
+string(SUBSTRING "${_stderr}" 0 ${_lp} _head)
+if(NOT _rc STREQUAL "2")
+  message(FATAL_ERROR "exit status ${_rc}, expected 2 (a scenario error); stderr: ${_stderr}")
+endif()
+if(NOT _head STREQUAL _prefix)
+  message(FATAL_ERROR "stderr does not start with\n  ${_prefix}\nit reads\n  ${_stderr}")
+endif()
+file(GLOB _left LIST_DIRECTORIES true "${_out}/*" "${_out}/.*")
+file(READ "${_out}/summary.json" _now)
+if(NOT _left STREQUAL "${_out}/summary.json" OR NOT _now STREQUAL _old)
+  message(FATAL_ERROR "the output directory changed: ${_left}")
+endif()
+message(STATUS "exit 2: ${_stderr}")
