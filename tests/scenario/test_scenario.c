@@ -387,6 +387,9 @@ static void test_number_classes_in_a_file_are_refused_at_their_field(void)
     expect_error("number_long.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s",
                  "expected a number, got '111111111111111111111111111111x"
                  "222222222222222222222222222222...'");
+    expect_error("number_long_integer.yaml", SCN_ERR_INVALID, 9, "random.seed",
+                 "integer '9999999999999999999999999999999999999999999999999999999999999...' "
+                 "is out of range");
     /* 0e-400, -0.0, DBL_MAX and DBL_MIN pass: the file fails only at its end */
     expect_error("number_limits_accepted.yaml", SCN_ERR_INVALID, 10, "error_sources.dlon",
                  "required field missing");
