@@ -3,9 +3,11 @@
  *
  * scenario_load() parses the file with libyaml (document API), checks every
  * field and converts the file's human units (deg, arc sec, deg/hr, micro-g,
- * ppm, n.mi.) into the report's units (rad, rad/s, ft/s^2, ft, ...).  The
- * format is documented in docs/scenario.md; tools/scenario.py reads the same
- * file in Python with the same checks.
+ * ppm, n.mi.) into the report's units (rad, rad/s, ft/s^2, ft, ...); every
+ * value computed from the file (conversions, densities, the worst case of the
+ * Section 2.5 equations) is checked to stay within the normal double range.
+ * The format is documented in docs/scenario.md; tools/scenario.py reads the
+ * same file in Python with the same checks.
  *
  * Errors are reported as "FILE:LINE: field 'a.b': what is wrong" and leave
  * the output struct untouched.  The check "an epoch with fewer than four
