@@ -1,21 +1,26 @@
 /*
  * main.c -- igi-sim, the command line of the truth simulator and mission
- * runner (issues 3 and 4; docs/results.md).
+ * runner (docs/results.md).
  *
- * Exit status: 0 success; 1 the run failed (I/O, a module error);
- * 2 usage error (unknown option, missing or bad value, two outputs at one
- * path) or a scenario that cannot be flown (message "FILE:LINE: field 'x':
- * ...", also for a flight the navigation filter would refuse).  On any failure
- * nothing is written under --out (mission.c writes to temporaries).
+ * Exit status: 0 success; 1 the run failed (I/O, a module error, an
+ * interrupted earlier commit that cannot be finished); 2 usage error
+ * (unknown or repeated option, missing or bad value, an output path that
+ * cannot be written, is an input or another output) or a scenario that
+ * cannot be flown (message "FILE:LINE: field 'x': ...", also for a flight
+ * the navigation filter would refuse).  Every output path is checked
+ * before the mission is flown.  On any failure nothing is written under
+ * --out (mission.c writes to temporaries, output.c commits them); before
+ * anything else each output directory is recovered (output.h: an
+ * interrupted commit of an earlier run finished, its debris removed).
  */
-#include <errno.h>
-#include <math.h>
+#include <float.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "mission.h"
+#include "output.h"
 #include "scenario.h"
 
 #define EXIT_RUN_FAILED 1
@@ -40,7 +45,8 @@ static const char usage_text[] =
     "                        (overrides the file's)\n"
     "  --linearization L     legacy | best_estimate: measurement linearization of\n"
     "                        the filters (default: the file's)\n"
-    "  --gate X              innovation gate in sigmas (X > 0), or 0 / off to\n"
+    "  --gate X              innovation gate in sigmas, a decimal number from\n"
+    "                        1.2e-38 to 3.4e38 (a normal float), or 0 / off to\n"
     "                        disable it (default: the file's)\n"
     "  --dump-inputs FILE    write the filter input stream as fed to the filters\n"
     "                        (docs/filter_inputs.md)\n"
@@ -51,6 +57,7 @@ static const char usage_text[] =
     "\n"
     "outputs in DIR: nav_none.csv, run_<design>.csv, summary.json\n"
     "(columns and keys: docs/results.md).\n"
+    "each option at most once.\n"
     "exit status: 0 ok, 1 run failed, 2 usage or scenario error.\n";
 
 static void usage(FILE *fp)
@@ -90,19 +97,77 @@ static int parse_u64(const char *s, uint64_t *out)
     return 0;
 }
 
-static int parse_double(const char *s, double *out)
+/* --gate: the scenario file's number syntax (scenario_parse_number), then
+ * 0 (off) or a normal float: the filter may be a float build (and the
+ * dumped stream is replayed on the float target), where a smaller value
+ * would underflow to 0 = off and a larger one overflow. */
+static int parse_gate(const char *s, double *out)
 {
-    char *end = NULL;
-    double v;
-    if (s == NULL || *s == '\0') {
+    double v = 0.0;
+    if (s == NULL) {
         return -1;
     }
-    errno = 0;
-    v = strtod(s, &end);
-    if (errno != 0 || end == s || *end != '\0' || !isfinite(v)) {
+    if (strcmp(s, "off") == 0) {
+        *out = 0.0;
+        return 0;
+    }
+    if (scenario_parse_number(s, &v) != 0 || v < 0.0 ||
+        (v != 0.0 && (v < (double)FLT_MIN || v > (double)FLT_MAX))) {
         return -1;
     }
     *out = v;
+    return 0;
+}
+
+/* A dump FILE naming a directory ("x/") is refused before anything runs. */
+static int check_file_arg(const char *opt, const char *v)
+{
+    size_t n = strlen(v);
+    if (n > 0 && v[n - 1] == '/') {
+        (void)fprintf(stderr, "igi-sim: %s '%s' ends in '/': a FILE, not a directory, "
+                              "is needed\n\n",
+                      opt, v);
+        usage(stderr);
+        return EXIT_USAGE;
+    }
+    return 0;
+}
+
+/* Finish an interrupted commit and remove debris in the directory of an
+ * output (--out DIR itself, or the directory part of a dump FILE). */
+static int recover(const char *path, int is_dir_path)
+{
+    char dir[OUT_PATH_MAX];
+    char msg[OUT_MSG_MAX];
+    const char *slash = strrchr(path, '/');
+    size_t len;
+    if (is_dir_path) {
+        len = strlen(path);
+    } else if (slash == NULL) {
+        len = 1;
+        path = ".";
+    } else {
+        len = (slash == path) ? 1 : (size_t)(slash - path);
+    }
+    if (len >= sizeof dir) {
+        return 0; /* refused later, with the output's own message */
+    }
+    memcpy(dir, path, len);
+    dir[len] = '\0';
+    if (out_recover(dir, msg, sizeof msg) != OUT_OK) {
+        (void)fprintf(stderr, "igi-sim: %s\n", msg);
+        return EXIT_RUN_FAILED;
+    }
+    return 0;
+}
+
+/* Each option at most once: the later one would silently win. */
+static int once(int *seen, const char *name)
+{
+    if (*seen) {
+        return usage_error("option %s given twice", name);
+    }
+    *seen = 1;
     return 0;
 }
 
@@ -138,6 +203,8 @@ int main(int argc, char **argv)
     const char *scenario_path = NULL;
     const char *design = "all";
     char err[1024];
+    int seen_quiet = 0, seen_scenario = 0, seen_out = 0, seen_design = 0, seen_seed = 0;
+    int seen_lin = 0, seen_gate = 0, seen_inputs = 0, seen_truth = 0;
     int i, rc;
 
     mission_default_opts(&o);
@@ -148,29 +215,47 @@ int main(int argc, char **argv)
             usage(stdout);
             return 0;
         } else if (strcmp(a, "--quiet") == 0) {
+            if ((rc = once(&seen_quiet, "--quiet")) != 0) {
+                return rc;
+            }
             o.quiet = 1;
         } else if (match_opt(argc, argv, &i, "--scenario", &v)) {
+            if ((rc = once(&seen_scenario, "--scenario")) != 0) {
+                return rc;
+            }
             if (v == NULL || *v == '\0') {
                 return usage_error("option %s needs a FILE", a);
             }
             scenario_path = v;
         } else if (match_opt(argc, argv, &i, "--out", &v)) {
+            if ((rc = once(&seen_out, "--out")) != 0) {
+                return rc;
+            }
             if (v == NULL || *v == '\0') {
                 return usage_error("option %s needs a DIR", a);
             }
             o.out_dir = v;
         } else if (match_opt(argc, argv, &i, "--design", &v)) {
+            if ((rc = once(&seen_design, "--design")) != 0) {
+                return rc;
+            }
             if (v == NULL) {
                 return usage_error("option %s needs none|A|B|C|all", a);
             }
             design = v;
         } else if (match_opt(argc, argv, &i, "--seed", &v)) {
+            if ((rc = once(&seen_seed, "--seed")) != 0) {
+                return rc;
+            }
             if (parse_u64(v, &o.seed) != 0) {
                 return usage_error("--seed needs a decimal unsigned 64-bit integer, got '%s'",
                                    v != NULL ? v : "");
             }
             o.has_seed = 1;
         } else if (match_opt(argc, argv, &i, "--linearization", &v)) {
+            if ((rc = once(&seen_lin, "--linearization")) != 0) {
+                return rc;
+            }
             if (v != NULL && strcmp(v, "legacy") == 0) {
                 o.linearization = SIM_LIN_LEGACY;
             } else if (v != NULL && strcmp(v, "best_estimate") == 0) {
@@ -182,22 +267,36 @@ int main(int argc, char **argv)
             o.has_linearization = 1;
         } else if (match_opt(argc, argv, &i, "--gate", &v)) {
             double g = 0.0;
-            if (v != NULL && strcmp(v, "off") == 0) {
-                g = 0.0;
-            } else if (parse_double(v, &g) != 0 || g < 0.0) {
-                return usage_error("--gate needs a number >= 0 or 'off', got '%s'",
+            if ((rc = once(&seen_gate, "--gate")) != 0) {
+                return rc;
+            }
+            if (parse_gate(v, &g) != 0) {
+                return usage_error("--gate needs 0, 'off' or a decimal number from 1.2e-38 to "
+                                   "3.4e38, got '%s'",
                                    v != NULL ? v : "");
             }
             o.has_gate = 1;
             o.gate_sigma = g;
         } else if (match_opt(argc, argv, &i, "--dump-inputs", &v)) {
+            if ((rc = once(&seen_inputs, "--dump-inputs")) != 0) {
+                return rc;
+            }
             if (v == NULL || *v == '\0') {
                 return usage_error("option %s needs a FILE", a);
             }
+            if ((rc = check_file_arg("--dump-inputs", v)) != 0) {
+                return rc;
+            }
             o.dump_inputs_path = v;
         } else if (match_opt(argc, argv, &i, "--dump-truth", &v)) {
+            if ((rc = once(&seen_truth, "--dump-truth")) != 0) {
+                return rc;
+            }
             if (v == NULL || *v == '\0') {
                 return usage_error("option %s needs a FILE", a);
+            }
+            if ((rc = check_file_arg("--dump-truth", v)) != 0) {
+                return rc;
             }
             o.dump_truth_path = v;
         } else {
@@ -222,6 +321,12 @@ int main(int argc, char **argv)
         return usage_error("--design needs none|A|B|C|all, got '%s'", design);
     }
 
+    /* Before anything else: an earlier run's interrupted commit, its debris. */
+    if ((rc = recover(o.out_dir, 1)) != 0 ||
+        (o.dump_inputs_path != NULL && (rc = recover(o.dump_inputs_path, 0)) != 0) ||
+        (o.dump_truth_path != NULL && (rc = recover(o.dump_truth_path, 0)) != 0)) {
+        return rc;
+    }
     rc = scenario_load(scenario_path, &sc, err, sizeof err);
     if (rc != SCN_OK) {
         (void)fprintf(stderr, "igi-sim: %s\n", err);
@@ -233,7 +338,7 @@ int main(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (rc == MIS_ERR_USAGE) {
-        return usage_error("%s", err); /* e.g. two outputs at one path */
+        return usage_error("%s", err); /* an output path refused before flying */
     }
     if (rc != MIS_OK) {
         (void)fprintf(stderr, "igi-sim: %s\n", err);

@@ -1152,6 +1152,7 @@ static int make_parent(mission *m, const char *path)
     }
     len = (size_t)(slash - path);
     if (len >= sizeof dir) {
+        (void)snprintf(m->out.msg, sizeof m->out.msg, "path too long: '%s'", path);
         return OUT_ERR_ARG;
     }
     memcpy(dir, path, len);
@@ -1165,6 +1166,12 @@ static int open_outputs(mission *m)
     char path[OUT_PATH_MAX];
     const char *opt = "--out";   /* the option whose output is being opened */
     int d, rc = OUT_OK;
+    /* No output may be the scenario file (by device and inode: links too). */
+    if ((o->out_dir != NULL || o->dump_inputs_path != NULL || o->dump_truth_path != NULL) &&
+        (rc = out_set_add_input(&m->out, m->sc->path)) != OUT_OK) {
+        opt = "--scenario";
+        goto io_fail;
+    }
     if (o->out_dir != NULL) {
         if ((rc = out_set_mkdir(&m->out, o->out_dir)) != OUT_OK) {
             goto io_fail;
@@ -1236,9 +1243,12 @@ static int open_outputs(mission *m)
     }
     return MIS_OK;
 io_fail:
-    if (rc == OUT_ERR_DUP) {
-        (void)snprintf(m->err, m->errlen, "%s: %s", opt, m->out.msg);
-        return MIS_ERR_USAGE; /* two outputs at one path: the command line's fault */
+    if (rc != OUT_ERR_IO) {
+        /* a path that cannot be an output (another output, an input, a
+         * directory, not writable): the command line's fault */
+        (void)snprintf(m->err, m->errlen, "%s: %s", opt,
+                       m->out.msg[0] ? m->out.msg : "output path refused");
+        return MIS_ERR_USAGE;
     }
     (void)snprintf(m->err, m->errlen, "%s", m->out.msg[0] ? m->out.msg : "cannot open outputs");
     return MIS_ERR_RUN;

@@ -1,30 +1,60 @@
 /*
- * output.h -- the simulator's output files, written all-or-nothing.
+ * output.h -- the simulator's output files, written all-or-nothing and
+ * committed crash-safe.
  *
  * A run writes several files (DIR/nav_none.csv, DIR/run_<design>.csv,
  * DIR/summary.json, the --dump-inputs and --dump-truth files).  Each is
  * written to a temporary file next to its final name (".<name>.tmp-<pid>")
  * and renamed over the final name only by out_set_commit(), once the whole
- * run has succeeded.  out_set_abort() removes the temporary files and any
- * directory this run created, so a failed run leaves --out exactly as it
- * was (pre-existing files untouched).  The commit itself is all-or-nothing
- * too: pre-existing final files are first moved aside to backups in their
- * own directory (".<name>.bak-<pid>"), then every temporary is renamed; if
- * any step fails, what was renamed is removed and the backups are put back,
- * so either every output is replaced or none is.  Backups are deleted only
- * after the last rename succeeded.  Two outputs naming the same file (by
- * directory identity and name, so "d/x" and "d//x" or "./d/x" collide) are
- * refused by out_set_open().
+ * run has succeeded.  out_set_abort() removes the temporary files and every
+ * directory this set created, so a failed run leaves its directories as
+ * they were.
+ *
+ * Commit (a journal; "the directories" are those holding the outputs, the
+ * primary one that of the first output opened, --out for igi-sim):
+ *   1. every temporary is flushed, fsync()ed and closed;
+ *   2. a journal naming every rename (absolute paths) and every copy of
+ *      itself is written as ".igi-sim-commit.tmp-<pid>", fsync()ed and
+ *      renamed to ".igi-sim-commit-<pid>" in each directory, the primary
+ *      one last: that rename decides the commit;
+ *   3. each temporary is renamed over its final name (rename() replaces a
+ *      file atomically), the directories are fsync()ed;
+ *   4. the journal copies are removed, the primary one last.
+ * out_recover() -- run on each output directory before anything else --
+ * finishes a journal whose writer is dead: forward (rename the temporaries
+ * still there) when the primary copy exists, else backward (remove them);
+ * then it removes the stale temporaries and backups of dead writers
+ * (".<name>.tmp-<pid>", ".<name>.bak-<pid>").  So at every instant the set
+ * of final names is all-old or all-new, or is made so by the next
+ * out_recover() on any of its directories.  A PID that a live process has
+ * taken again postpones the recovery until that process ends.
+ *
+ * Checks before anything is written (out_set_open): a final path without a
+ * file name, naming a directory, or whose directory cannot take a file is
+ * refused (OUT_ERR_PATH); so is an output that is the same file as an
+ * earlier output (same directory and name, or the same existing file, e.g.
+ * through a link: OUT_ERR_DUP) or as an input recorded by
+ * out_set_add_input (device and inode of the existing file, links
+ * resolved: OUT_ERR_INPUT).
+ *
+ * Test hook (tests only, compiled in always): with the environment
+ * variable IGI_SIM_TEST_CRASH_AT=k (k >= 1) the process kills itself with
+ * SIGKILL at the k-th step of out_set_commit (after each temporary is
+ * synced, each journal copy written, each journal copy renamed into place,
+ * each output renamed, each journal copy removed).
  *
  * Writers: CSV (a header line, then rows of numbers printed with %.10g;
  * non-finite values as "nan") and a small pretty-printing JSON emitter
  * (non-finite numbers become null).  Write errors are sticky in the set
  * and make out_set_commit() fail.
  *
- * Return codes: OUT_OK 0; OUT_ERR_ARG -1 (NULL, too many files, path too
- * long); OUT_ERR_IO -2 (cannot create a directory or file, a write or
- * rename failed; errno-based text in the set's message); OUT_ERR_DUP -3
- * (out_set_open: the path is already an output of the set).
+ * Return codes: OUT_OK 0; OUT_ERR_ARG -1 (NULL, too many files, inputs or
+ * directories, path too long); OUT_ERR_IO -2 (a write, sync or rename
+ * failed; errno-based text in the message); OUT_ERR_DUP -3 (out_set_open:
+ * the path is already an output of the set); OUT_ERR_INPUT -4
+ * (out_set_open: the path is an input); OUT_ERR_PATH -5 (the path cannot
+ * be an output: no file name, a directory, a directory that cannot be
+ * made or written).
  */
 #ifndef IGI_SIM_OUTPUT_H
 #define IGI_SIM_OUTPUT_H
@@ -36,62 +66,97 @@
 #define OUT_ERR_ARG (-1)
 #define OUT_ERR_IO (-2)
 #define OUT_ERR_DUP (-3)
+#define OUT_ERR_INPUT (-4)
+#define OUT_ERR_PATH (-5)
 
 #define OUT_MAX_FILES 16
-#define OUT_MAX_DIRS 16
+#define OUT_MAX_INPUTS 4
+#define OUT_MAX_MKDIR (OUT_MAX_FILES + 1) /* out_set_mkdir calls: --out and each output's parent */
 #define OUT_PATH_MAX 1024
+#define OUT_ABS_MAX 4096                  /* an absolute (resolved) path, for the journal */
 #define OUT_MSG_MAX 1200
 
 typedef struct out_file {
     FILE *fp;
     char final_path[OUT_PATH_MAX];
     char tmp_path[OUT_PATH_MAX];
-    char bak_path[OUT_PATH_MAX];  /* where a pre-existing final file waits during commit */
-    int has_bak;                  /* commit: the pre-existing file is at bak_path */
+    char abs_dir[OUT_ABS_MAX];    /* the final file's directory, resolved */
     int renamed;                  /* commit: tmp_path is now at final_path */
     int have_dir_id;              /* the directory's identity below is known */
     unsigned long long dir_dev, dir_ino;  /* identity of the final file's directory */
+    int have_file_id;             /* the final file existed at open: its identity */
+    unsigned long long file_dev, file_ino;
     size_t base_off;              /* offset of the file name in final_path */
 } out_file;
+
+/* The directories one out_set_mkdir call created: made[i] != 0 when the
+ * prefix of path of length i was made by this set (any depth). */
+typedef struct out_dir_chain {
+    char path[OUT_PATH_MAX];
+    unsigned char made[OUT_PATH_MAX];
+    size_t len;
+} out_dir_chain;
 
 typedef struct out_set {
     out_file files[OUT_MAX_FILES];
     size_t n_files;
-    char created_dirs[OUT_MAX_DIRS][OUT_PATH_MAX]; /* made by this run, in order */
-    size_t n_dirs;
+    out_dir_chain chains[OUT_MAX_MKDIR];
+    size_t n_chains;
+    unsigned long long in_dev[OUT_MAX_INPUTS], in_ino[OUT_MAX_INPUTS];
+    char in_path[OUT_MAX_INPUTS][OUT_PATH_MAX];
+    size_t n_inputs;
     int failed;                 /* a write error happened */
+    long crash_at;              /* test hook: kill at this commit step (0: never) */
+    long step;                  /* commit steps done */
     char msg[OUT_MSG_MAX];      /* the first error, for the user */
 } out_set;
 
-/* Empty set (nothing created). */
+/* Empty set (nothing created); reads the test hook IGI_SIM_TEST_CRASH_AT. */
 void out_set_init(out_set *s);
 
+/* Record an input file (e.g. the scenario), which no output may be.
+ * Returns OUT_OK, OUT_ERR_ARG (NULL, more than OUT_MAX_INPUTS, path too
+ * long) or OUT_ERR_IO (the file cannot be stat()ed). */
+int out_set_add_input(out_set *s, const char *path);
+
 /* Make directory dir and its missing parents (mkdir -p), remembering the
- * ones this run created so that out_set_abort() can remove them.
- * Returns OUT_OK, OUT_ERR_ARG or OUT_ERR_IO. */
+ * ones this set created so that out_set_abort() can remove them.  A call
+ * beyond OUT_MAX_MKDIR is refused before anything is created.
+ * Returns OUT_OK, OUT_ERR_ARG (NULL, empty, too long, too many calls),
+ * OUT_ERR_PATH (a component is not a directory or cannot be made) or
+ * OUT_ERR_IO (another mkdir failure). */
 int out_set_mkdir(out_set *s, const char *dir);
 
 /* Open a temporary file that becomes final_path at commit.  The directory
  * of final_path must exist (out_set_mkdir).  *fp receives the stream.
- * A final_path naming the same file as an earlier output of the set (same
- * directory, same name) is refused with nothing created.
- * Returns OUT_OK, OUT_ERR_ARG, OUT_ERR_IO or OUT_ERR_DUP. */
+ * Nothing is created when the path is refused.
+ * Returns OUT_OK, OUT_ERR_ARG (NULL, too many files, too long),
+ * OUT_ERR_PATH (no file name, a directory, the temporary cannot be
+ * created there), OUT_ERR_DUP, OUT_ERR_INPUT or OUT_ERR_IO (another
+ * failure creating the temporary). */
 int out_set_open(out_set *s, const char *final_path, FILE **fp);
 
 /* Record a write failure on one of the set's streams (checked at commit). */
 void out_set_fail(out_set *s, const char *what);
 
-/* Close every stream, check for write errors, then replace the final files
- * all-or-nothing: move pre-existing final files aside to backups, rename
- * every temporary to its final name, delete the backups.  On any failure
- * the renamed files are removed, the backups restored, the temporaries and
- * the directories this run created removed: the final paths are as before.
- * Returns OUT_OK or OUT_ERR_IO (message in s->msg). */
+/* Close and sync every stream, check for write errors and that no final
+ * name has become a directory, then commit through the journal (above).
+ * A failure before the journal decides the commit is an abort: the final
+ * names are as before.  A rename failing after it leaves the journal in
+ * place, for out_recover() to finish.  Returns OUT_OK, OUT_ERR_ARG (NULL)
+ * or OUT_ERR_IO (message in s->msg). */
 int out_set_commit(out_set *s);
 
 /* Close and remove every temporary file, then remove the directories this
- * run created (deepest first, only if empty). */
+ * set created (deepest first, only if empty). */
 void out_set_abort(out_set *s);
+
+/* Finish the commit journals of dead writers found in directory dir and
+ * remove the stale temporaries and backups of dead writers there (above).
+ * A missing dir is nothing to do.  msg (msglen > 0) gets the reason of a
+ * failure.  Returns OUT_OK, OUT_ERR_ARG (NULL, msglen 0, path too long)
+ * or OUT_ERR_IO (a journal is malformed, or a rename or removal failed). */
+int out_recover(const char *dir, char *msg, size_t msglen);
 
 /* Join dir and name into buf ("dir/name").  Returns OUT_OK or OUT_ERR_ARG
  * (NULL or result longer than buflen - 1). */

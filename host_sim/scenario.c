@@ -410,22 +410,34 @@ static int scalar_check(pctx *p, yaml_node_t *n, const char *field, const char *
     return SCN_OK;
 }
 
+int scenario_parse_number(const char *text, double *out)
+{
+    double v;
+    if (text == NULL || out == NULL || !is_decimal(text)) {
+        return -1;
+    }
+    errno = 0;
+    v = strtod(text, NULL);
+    if (errno == ERANGE || !isfinite(v)) {
+        return -2;
+    }
+    *out = v;
+    return 0;
+}
+
 static int node_number(pctx *p, yaml_node_t *n, const char *field, double *out)
 {
     int rc = scalar_check(p, n, field, "a number");
-    double v;
     if (rc != SCN_OK) {
         return rc;
     }
-    if (!is_decimal(scalar_text(n))) {
+    rc = scenario_parse_number(scalar_text(n), out);
+    if (rc == -1) {
         return fail(p, node_line(n), field, "expected a number, got '%s'", scalar_text(n));
     }
-    errno = 0;
-    v = strtod(scalar_text(n), NULL);
-    if (errno == ERANGE || !isfinite(v)) {
+    if (rc != 0) {
         return fail(p, node_line(n), field, "number '%s' is out of range", scalar_text(n));
     }
-    *out = v;
     return SCN_OK;
 }
 

@@ -212,4 +212,11 @@ int scenario_table_value(const sim_source *src, double t_s, double *value);
 int scenario_format_error(const sim_scenario *sc, int line, const char *field,
                           const char *what, char *err, size_t errlen);
 
+/* The file's number syntax (docs/scenario.md), for the command line too:
+ * decimal only (optional sign, digits, optional fraction and exponent; no
+ * hex, inf, nan, blanks); a value that overflows or underflows (subnormal,
+ * strtod ERANGE) is out of range.  Returns 0 (*out set), -1 not a decimal
+ * number, -2 out of range (*out untouched on error). */
+int scenario_parse_number(const char *text, double *out);
+
 #endif /* IGI_SIM_SCENARIO_H */

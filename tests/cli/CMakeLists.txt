@@ -18,8 +18,9 @@ if(IGI_PYTHON)
     malformed_constellation_planes malformed_constellation_sats_per_plane
     malformed_constellation_period malformed_duration_shorter_than_step
     malformed_rate_beyond_filter_step malformed_flight_beyond_filter_longitude
-    seed_is_decimal_only commit_failure_restores_outputs duplicate_output_paths
-    scenario_path_too_long)
+    seed_is_decimal_only output_in_the_way_refused_before_flying duplicate_output_paths
+    scenario_path_too_long crash_at_every_commit_step stale_debris_removed output_is_an_input
+    deep_new_out_directories command_line_as_strict_as_the_file)
   foreach(_c IN LISTS _cli_cases)
     add_test(NAME cli_${_c}
       COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py

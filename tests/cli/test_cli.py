@@ -382,11 +382,10 @@ def case_seed_is_decimal_only(exe, work):
     check(snapshot(out) == {}, "files written to --out: %s" % list(snapshot(out)))
 
 
-def case_commit_failure_restores_outputs(exe, work):
-    """A commit that fails half way (summary.json is a non-empty directory, so its rename
-    fails after nav_none.csv and run_A.csv were renamed) puts every pre-existing output back,
-    removes the new ones and the directories the run created, and leaves no temporary or
-    backup: --out is exactly as it was."""
+def case_output_in_the_way_refused_before_flying(exe, work):
+    """An output whose final name is an existing directory (summary.json here, or a
+    --dump-inputs naming a directory) is refused before the mission is flown (exit 2, no
+    progress line), and --out is exactly as it was: no temporary, no created directory."""
     out = fresh(work, "out")
     with open(os.path.join(out, "nav_none.csv"), "w") as fh:
         fh.write("old nav\n")
@@ -397,14 +396,25 @@ def case_commit_failure_restores_outputs(exe, work):
         fh.write("a directory in the way\n")
     before = snapshot(out)
     dump = os.path.join(out, "new_sub", "stream.txt")
-    p = run(exe, ["--scenario", BASE, "--out", out, "--design", "A", "--quiet",
-                  "--dump-inputs", dump], expect_rc=1)
-    check("summary.json" in p.stderr, "message does not name summary.json: " + p.stderr)
-    check(snapshot(out) == before, "--out changed by a failed commit: %s"
+    p = run(exe, ["--scenario", BASE, "--out", out, "--design", "A",
+                  "--dump-inputs", dump], expect_rc=2)
+    check("summary.json" in p.stderr and "is a directory" in p.stderr,
+          "message does not name summary.json as a directory: " + p.stderr)
+    check("igi-sim: t =" not in p.stderr, "the mission was flown before the refusal")
+    check(snapshot(out) == before, "--out changed by a refused run: %s"
           % sorted(set(snapshot(out)) ^ set(before)))
     check(no_leftovers(out) == [], "left behind: %s" % no_leftovers(out))
-    # The same set of outputs commits when nothing is in the way.
+    # --dump-inputs naming an existing directory: the same, before flying.
     shutil.rmtree(os.path.join(out, "summary.json"))
+    before = snapshot(out)
+    p = run(exe, ["--scenario", BASE, "--out", out, "--design", "A",
+                  "--dump-inputs", work], expect_rc=2)
+    check("--dump-inputs" in p.stderr and "is a directory" in p.stderr,
+          "no message naming --dump-inputs as a directory: " + p.stderr)
+    check("igi-sim: t =" not in p.stderr, "the mission was flown before the refusal")
+    check(snapshot(out) == before, "--out changed: %s" % sorted(set(snapshot(out)) ^ set(before)))
+    check(no_leftovers(work) == [], "left behind: %s" % no_leftovers(work))
+    # The same set of outputs commits when nothing is in the way.
     run(exe, ["--scenario", BASE, "--out", out, "--design", "A", "--quiet",
               "--dump-inputs", dump], expect_rc=0)
     check(sorted(os.listdir(out)) == ["keep.txt", "nav_none.csv", "new_sub", "run_A.csv",
@@ -412,6 +422,231 @@ def case_commit_failure_restores_outputs(exe, work):
     with open(os.path.join(out, "nav_none.csv")) as fh:
         check(fh.readline().startswith("# igi-sim"), "nav_none.csv not replaced")
     check(no_leftovers(out) == [], "left behind: %s" % no_leftovers(out))
+
+
+# The visible outputs of the crash test: --out DIR's files and the dump in DIR/sub.
+CRASH_FINALS = ["nav_none.csv", "run_A.csv", "run_B.csv", "run_C.csv", "summary.json",
+                os.path.join("sub", "stream.txt")]
+
+
+def finals_of(out):
+    """The bytes of each final output name under out (None when absent)."""
+    got = {}
+    for n in CRASH_FINALS:
+        p = os.path.join(out, n)
+        got[n] = open(p, "rb").read() if os.path.isfile(p) else None
+    return got
+
+
+def copy_tree(src, dst):
+    if os.path.exists(dst):
+        shutil.rmtree(dst)
+    shutil.copytree(src, dst, symlinks=True)
+
+
+def dead_pid():
+    """The PID of a process that has ended (a child waited for)."""
+    p = subprocess.Popen([sys.executable, "-c", "pass"])
+    p.wait()
+    return p.pid
+
+
+def case_crash_at_every_commit_step(exe, work):
+    """igi-sim killed (SIGKILL, test hook IGI_SIM_TEST_CRASH_AT=k) at every step k of its
+    commit, over a --out that holds the outputs of an earlier run (seed 1) and a foreign file:
+    the final names are all-old or all-new right after the kill, or are made all-new by the
+    next igi-sim run on the directory (here one that then fails on its scenario, so that
+    what it leaves is the recovery alone); that run leaves no temporary, backup or journal;
+    a full run after it gives the new outputs byte for byte.  The kill points are counted
+    until a run passes the last one and exits 0 (at most 100)."""
+    bad = os.path.join(work, "bad.yaml")
+    with open(BASE) as fh:
+        text = fh.read()
+    check("  elevation_mask_deg: 5" in text, "base scenario changed")
+    with open(bad, "w") as fh:
+        fh.write(text.replace("  elevation_mask_deg: 5", "  elevation_mask_deg: 70"))
+
+    def fly(out, seed, env=None, expect_rc=None):
+        e = dict(os.environ)
+        e.pop("IGI_SIM_TEST_CRASH_AT", None)
+        e.update(env or {})
+        p = subprocess.run([exe, "--scenario", BASE, "--out", out, "--design", "all", "--quiet",
+                            "--seed", str(seed), "--dump-inputs",
+                            os.path.join(out, "sub", "stream.txt")],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           universal_newlines=True, timeout=120, env=e)
+        if expect_rc is not None:
+            check(p.returncode == expect_rc, "exit %d, expected %d (%s):\n%s"
+                  % (p.returncode, expect_rc, env, p.stderr))
+        return p
+
+    old_dir = fresh(work, "old")
+    fly(old_dir, 1, expect_rc=0)
+    with open(os.path.join(old_dir, "keep.txt"), "w") as fh:
+        fh.write("not igi-sim's\n")
+    new_dir = fresh(work, "new")
+    fly(new_dir, 2, expect_rc=0)
+    old, new = finals_of(old_dir), finals_of(new_dir)
+    check(all(old[n] is not None and old[n] != new[n] for n in CRASH_FINALS),
+          "seeds 1 and 2 must give different outputs")
+    out = os.path.join(work, "out")
+    kills = 0
+    for k in range(1, 101):
+        copy_tree(old_dir, out)
+        p = fly(out, 2, env={"IGI_SIM_TEST_CRASH_AT": str(k)})
+        if p.returncode == 0:
+            break
+        check(p.returncode == -9, "crash step %d: exit %d, not SIGKILL:\n%s"
+              % (k, p.returncode, p.stderr))
+        kills += 1
+        seen = finals_of(out)
+        journal = [f for f in os.listdir(out) if f.startswith(".igi-sim-commit-")]
+        check(seen in (old, new) or journal != [],
+              "crash step %d: old and new outputs mixed and no journal to finish the commit"
+              % k)
+        # The next run on the directory: recovery, then the scenario refusal (exit 2).
+        p = subprocess.run([exe, "--scenario", bad, "--out", out, "--quiet", "--dump-inputs",
+                            os.path.join(out, "sub", "stream.txt")],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           universal_newlines=True, timeout=120)
+        check(p.returncode == 2, "crash step %d: the next run exited %d:\n%s"
+              % (k, p.returncode, p.stderr))
+        after = finals_of(out)
+        check(after in (old, new), "crash step %d: after the next run, outputs are mixed: %s"
+              % (k, [n for n in CRASH_FINALS if after[n] not in (old[n], new[n])]))
+        if journal:
+            check(after == new, "crash step %d: a journal was left but the commit was "
+                  "not finished" % k)
+        left = no_leftovers(out) + [f for f in os.listdir(out) if f.startswith(".igi-sim")]
+        check(left == [], "crash step %d: the next run left %s" % (k, left))
+        check(open(os.path.join(out, "keep.txt")).read() == "not igi-sim's\n",
+              "crash step %d: a foreign file changed" % k)
+        fly(out, 2, expect_rc=0)
+        check(finals_of(out) == new, "crash step %d: the run after recovery is not the new "
+              "result" % k)
+        check(no_leftovers(out) == [], "crash step %d: left %s" % (k, no_leftovers(out)))
+    else:
+        raise Failure("IGI_SIM_TEST_CRASH_AT up to 100 never let the run finish")
+    check(kills >= 2 * len(CRASH_FINALS), "only %d kill points in the commit of %d files "
+          "(the hook IGI_SIM_TEST_CRASH_AT must stop the run)" % (kills, len(CRASH_FINALS)))
+    check(finals_of(out) == new, "the run past the last kill point did not commit")
+    print("%d kill points" % kills)
+
+
+def case_stale_debris_removed(exe, work):
+    """Temporaries and backups left by an igi-sim that died (.NAME.tmp-PID, .NAME.bak-PID,
+    the PID of an ended process) in --out and in a dump's directory are removed by the next
+    run; those of a live process (this test's own PID) and foreign files stay."""
+    out = fresh(work, "out")
+    sub = os.path.join(out, "sub")
+    os.makedirs(sub)
+    dead, live = dead_pid(), os.getpid()
+    stale = [os.path.join(out, ".nav_none.csv.tmp-%d" % dead),
+             os.path.join(out, ".summary.json.bak-%d" % dead),
+             os.path.join(sub, ".stream.txt.tmp-%d" % dead)]
+    kept = [os.path.join(out, ".nav_none.csv.tmp-%d" % live),
+            os.path.join(out, "notes.tmp-%d" % dead), os.path.join(out, "keep.txt")]
+    for f in stale + kept:
+        with open(f, "w") as fh:
+            fh.write("x\n")
+    run(exe, ["--scenario", BASE, "--out", out, "--design", "none", "--quiet",
+              "--dump-inputs", os.path.join(sub, "stream.txt")], expect_rc=0)
+    check([f for f in stale if os.path.exists(f)] == [],
+          "stale debris not removed: %s" % [f for f in stale if os.path.exists(f)])
+    check([f for f in kept if not os.path.exists(f)] == [],
+          "removed what was not stale debris: %s" % [f for f in kept if not os.path.exists(f)])
+
+
+def case_output_is_an_input(exe, work):
+    """An output that is the scenario file itself -- --dump-inputs or --dump-truth naming it,
+    the scenario stored as DIR/summary.json, an output that is a symbolic or hard link to
+    it -- is a usage error (exit 2) found before flying; the scenario is unchanged."""
+    scn = os.path.join(work, "scn.yaml")
+    shutil.copyfile(BASE, scn)
+    original = open(BASE, "rb").read()
+    out = fresh(work, "out")
+    os.symlink(scn, os.path.join(work, "link.yaml"))
+    os.link(scn, os.path.join(work, "hard.yaml"))
+    cases = [(scn, ["--out", out, "--dump-inputs", scn]),
+             (scn, ["--out", out, "--dump-truth", os.path.join(work, ".", "scn.yaml")]),
+             (scn, ["--out", out, "--dump-truth", os.path.join(work, "link.yaml")]),
+             (scn, ["--out", out, "--dump-inputs", os.path.join(work, "hard.yaml")]),
+             (os.path.join(work, "link.yaml"), ["--out", out, "--dump-inputs", scn])]
+    in_out = fresh(work, "in_out")
+    shutil.copyfile(BASE, os.path.join(in_out, "summary.json"))
+    cases.append((os.path.join(in_out, "summary.json"), ["--out", in_out]))
+    os.symlink(scn, os.path.join(out, "nav_none.csv"))
+    cases.append((scn, ["--out", out]))
+    for scenario, extra in cases:
+        p = run(exe, ["--scenario", scenario, "--design", "all"] + extra, expect_rc=2)
+        check("is the scenario file" in p.stderr and "usage: igi-sim" in p.stderr,
+              "%s %s: no usage error naming the input:\n%s" % (scenario, extra, p.stderr))
+        check("igi-sim: t =" not in p.stderr, "%s: flown before the refusal" % extra)
+        for f in [scn, os.path.join(in_out, "summary.json")]:
+            check(open(f, "rb").read() == original, "%s: input %s changed" % (extra, f))
+        check(no_leftovers(work) == [], "left behind: %s" % no_leftovers(work))
+    check(sorted(os.listdir(in_out)) == ["summary.json"], "in_out: %s" % os.listdir(in_out))
+
+
+def case_deep_new_out_directories(exe, work):
+    """A refused run whose --out has 40 new directory levels removes every one of them;
+    a successful run creates them all."""
+    top = os.path.join(work, "d0")
+    deep = os.path.join(top, *["d%d" % i for i in range(1, 40)])
+    run(exe, ["--scenario", BASE, "--out", deep, "--quiet", "--dump-inputs",
+              os.path.join(deep, "summary.json")], expect_rc=2)
+    check(not os.path.exists(top), "a refused run left new directories: %s"
+          % [r for r, _, _ in os.walk(top)][-1:])
+    run(exe, ["--scenario", BASE, "--out", deep, "--quiet", "--design", "none"], expect_rc=0)
+    check(sorted(os.listdir(deep)) == ["nav_none.csv", "summary.json"],
+          "files: %s" % os.listdir(deep))
+
+
+def case_command_line_as_strict_as_the_file(exe, work):
+    """--gate takes the scenario file's number syntax (decimal only: no hex, inf, nan,
+    blanks, trailing junk; no out-of-range or subnormal value) within its documented range
+    (0 / off, or a normal float up to FLT_MAX); every option given twice is refused naming
+    it; a dump path ending in '/' is refused (exit 2) before anything is written."""
+    out = fresh(work, "out")
+    for bad in ["0x10", "1e-300", "5e-324", "1e-310", "1e400", "inf", "-inf", "nan", "infinity",
+                " 3", "3 ", "3x", ".", "", "+", "1e", "-1", "-0.5", "3e38x", "1e39", "0x1p3"]:
+        p = run(exe, ["--scenario", BASE, "--out", out, "--quiet", "--gate=" + bad], expect_rc=2)
+        check("--gate" in p.stderr and "usage: igi-sim" in p.stderr,
+              "--gate=%r: no usage error naming --gate:\n%s" % (bad, p.stderr))
+    for good, want in [("3", 3.0), ("3.5e0", 3.5), ("0", 0.0), ("off", 0.0), ("1e-30", 1e-30)]:
+        o = fresh(work, "g")
+        run(exe, ["--scenario", BASE, "--out", o, "--quiet", "--design", "none",
+                  "--gate", good], expect_rc=0)
+        check(load_summary(o)["gate_sigma"] == want, "--gate %s read as %r"
+              % (good, load_summary(o)["gate_sigma"]))
+    repeats = [["--seed", "1", "--seed", "2"], ["--out", out], ["--scenario", BASE],
+               ["--design", "A", "--design", "B"], ["--gate", "3", "--gate=4"],
+               ["--linearization", "legacy", "--linearization", "legacy"],
+               ["--dump-inputs", os.path.join(work, "a"), "--dump-inputs",
+                os.path.join(work, "b")],
+               ["--dump-truth", os.path.join(work, "a"), "--dump-truth", os.path.join(work, "b")],
+               ["--quiet"]]
+    for extra in repeats:
+        p = run(exe, ["--scenario", BASE, "--out", out, "--quiet"] + extra, expect_rc=2)
+        check("%s given twice" % extra[0] in p.stderr and "usage: igi-sim" in p.stderr,
+              "%s: no usage error naming the repeated option:\n%s" % (extra, p.stderr))
+    for opt in ["--dump-inputs", "--dump-truth"]:
+        target = os.path.join(work, "newdir") + "/"
+        p = run(exe, ["--scenario", BASE, "--out", out, opt, target], expect_rc=2)
+        check(opt in p.stderr and "ends in '/'" in p.stderr and "usage: igi-sim" in p.stderr,
+              "%s %s: no usage error:\n%s" % (opt, target, p.stderr))
+        check("igi-sim: t =" not in p.stderr, "%s: flown before the refusal" % opt)
+        check(not os.path.exists(target), "%s: %s created" % (opt, target))
+    # --out naming a file, or under one: refused before flying.
+    afile = os.path.join(work, "afile")
+    with open(afile, "w") as fh:
+        fh.write("x\n")
+    for o in [afile, os.path.join(afile, "sub")]:
+        p = run(exe, ["--scenario", BASE, "--out", o], expect_rc=2)
+        check("--out" in p.stderr and "igi-sim: t =" not in p.stderr,
+              "--out %s: no usage error before flying:\n%s" % (o, p.stderr))
+    check(snapshot(out) == {}, "files written to --out: %s" % list(snapshot(out)))
+    check(no_leftovers(work) == [], "left behind: %s" % no_leftovers(work))
 
 
 def case_duplicate_output_paths(exe, work):
@@ -512,7 +747,12 @@ CASES = {
     "different_seeds_differ": case_different_seeds_differ,
     "overwrites_on_success": case_overwrites_on_success,
     "seed_is_decimal_only": case_seed_is_decimal_only,
-    "commit_failure_restores_outputs": case_commit_failure_restores_outputs,
+    "output_in_the_way_refused_before_flying": case_output_in_the_way_refused_before_flying,
+    "crash_at_every_commit_step": case_crash_at_every_commit_step,
+    "stale_debris_removed": case_stale_debris_removed,
+    "output_is_an_input": case_output_is_an_input,
+    "deep_new_out_directories": case_deep_new_out_directories,
+    "command_line_as_strict_as_the_file": case_command_line_as_strict_as_the_file,
     "duplicate_output_paths": case_duplicate_output_paths,
     "scenario_path_too_long": case_scenario_path_too_long,
 }
