@@ -725,6 +725,9 @@ static int finish_journal(const char *jpath, char *msg, size_t msglen)
                 rc = OUT_ERR_IO;
             }
         }
+        if (rc == OUT_OK && p != end - 4) {
+            rc = OUT_ERR_IO;
+        }
         if (pass == 0 && rc == OUT_OK) {
             decided = nj > 0 && lstat(jcopy[0], &st) == 0;
         }
@@ -746,6 +749,11 @@ static int finish_journal(const char *jpath, char *msg, size_t msglen)
             *slash = '\0';
             (void)sync_dir(jcopy[j - 1]);
         }
+    }
+    /* The copy found, also when it does not list itself. */
+    if (remove(jpath) != 0 && errno != ENOENT) {
+        rec_msg(msg, msglen, "recovery: cannot remove", jpath, errno);
+        return OUT_ERR_IO;
     }
     return OUT_OK;
 }
