@@ -9,8 +9,10 @@
  * e.g. fewer than four satellites visible at the start; message formatted
  * by scenario_format_error, exit status 2); MIS_ERR_RUN -2 (a module failed
  * during the run, or an output could not be written; exit status 1);
- * MIS_ERR_USAGE -3 (the options are unusable: two outputs name the same
- * file, e.g. --dump-inputs DIR/summary.json with --out DIR; exit status 2).
+ * MIS_ERR_USAGE -3 (an output path is unusable, found before the run: two
+ * outputs name the same file, e.g. --dump-inputs DIR/summary.json with
+ * --out DIR; an output is the scenario file; a directory, or a directory
+ * that cannot be made or written; exit status 2).
  * Scenario errors include a flight that leaves the navigation filter's
  * accepted ranges (IGI_FILTER_MAX_ABS_LAT_RAD, IGI_FILTER_MAX_ABS_ANGLE_RAD,
  * IGI_FILTER_MIN/MAX_ALT_FT, the INS step max_dt_s of igi/filter.h) while a
