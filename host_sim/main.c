@@ -45,9 +45,9 @@ static const char usage_text[] =
     "                        (overrides the file's)\n"
     "  --linearization L     legacy | best_estimate: measurement linearization of\n"
     "                        the filters (default: the file's)\n"
-    "  --gate X              innovation gate in sigmas, a decimal number from\n"
-    "                        1.2e-38 to 3.4e38 (a normal float), or 0 / off to\n"
-    "                        disable it (default: the file's)\n"
+    "  --gate X              innovation gate in sigmas: a decimal number from\n"
+    "                        FLT_MIN (1.18e-38) to FLT_MAX (3.40e38), or 0 / off\n"
+    "                        to disable it (default: the file's)\n"
     "  --dump-inputs FILE    write the filter input stream as fed to the filters\n"
     "                        (docs/filter_inputs.md)\n"
     "  --dump-truth FILE     write the 54-state truth history (one row per\n"
@@ -271,8 +271,8 @@ int main(int argc, char **argv)
                 return rc;
             }
             if (parse_gate(v, &g) != 0) {
-                return usage_error("--gate needs 0, 'off' or a decimal number from 1.2e-38 to "
-                                   "3.4e38, got '%s'",
+                return usage_error("--gate needs 0, 'off' or a decimal number from FLT_MIN "
+                                   "(1.18e-38) to FLT_MAX (3.40e38), got '%s'",
                                    v != NULL ? v : "");
             }
             o.has_gate = 1;

@@ -605,15 +605,18 @@ def case_deep_new_out_directories(exe, work):
 def case_command_line_as_strict_as_the_file(exe, work):
     """--gate takes the scenario file's number syntax (decimal only: no hex, inf, nan,
     blanks, trailing junk; no out-of-range or subnormal value) within its documented range
-    (0 / off, or a normal float up to FLT_MAX); every option given twice is refused naming
+    (0 / off, or a normal float: FLT_MIN to FLT_MAX); every option given twice is refused naming
     it; a dump path ending in '/' is refused (exit 2) before anything is written."""
     out = fresh(work, "out")
     for bad in ["0x10", "1e-300", "5e-324", "1e-310", "1e400", "inf", "-inf", "nan", "infinity",
-                " 3", "3 ", "3x", ".", "", "+", "1e", "-1", "-0.5", "3e38x", "1e39", "0x1p3"]:
+                " 3", "3 ", "3x", ".", "", "+", "1e", "-1", "-0.5", "3e38x", "1e39", "0x1p3",
+                "1.17e-38", "3.41e38"]:
         p = run(exe, ["--scenario", BASE, "--out", out, "--quiet", "--gate=" + bad], expect_rc=2)
         check("--gate" in p.stderr and "usage: igi-sim" in p.stderr,
               "--gate=%r: no usage error naming --gate:\n%s" % (bad, p.stderr))
-    for good, want in [("3", 3.0), ("3.5e0", 3.5), ("0", 0.0), ("off", 0.0), ("1e-30", 1e-30)]:
+    # FLT_MIN = 1.17549435e-38, FLT_MAX = 3.40282347e38: the bounds just inside are taken.
+    for good, want in [("3", 3.0), ("3.5e0", 3.5), ("0", 0.0), ("off", 0.0),
+                       ("1.1755e-38", 1.1755e-38), ("3.4028e38", 3.4028e38)]:
         o = fresh(work, "g")
         run(exe, ["--scenario", BASE, "--out", o, "--quiet", "--design", "none",
                   "--gate", good], expect_rc=0)
