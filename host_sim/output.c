@@ -683,7 +683,6 @@ static int finish_journal(const char *jpath, char *msg, size_t msglen)
     n = fread(buf, 1, cap, fp);
     (void)fclose(fp);
     end = buf + n;
-    p = buf + strlen(JOURNAL_HEAD);
     if (n == cap || n < strlen(JOURNAL_HEAD) + 4 ||
         memcmp(buf, JOURNAL_HEAD, strlen(JOURNAL_HEAD)) != 0 ||
         memcmp(end - 4, "end\n", 4) != 0) {

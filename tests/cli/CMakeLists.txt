@@ -20,7 +20,8 @@ if(IGI_PYTHON)
     malformed_rate_beyond_filter_step malformed_flight_beyond_filter_longitude
     seed_is_decimal_only output_in_the_way_refused_before_flying duplicate_output_paths
     scenario_path_too_long crash_at_every_commit_step stale_debris_removed output_is_an_input
-    deep_new_out_directories command_line_as_strict_as_the_file)
+    deep_new_out_directories command_line_as_strict_as_the_file
+    unfinishable_journal_stops_the_run)
   foreach(_c IN LISTS _cli_cases)
     add_test(NAME cli_${_c}
       COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
@@ -50,7 +51,8 @@ igi_add_unity_test(NAME test_cli_replay SOURCES test_cli_replay.c
 target_compile_definitions(test_cli_replay PRIVATE CLI_REPLAY_DIR="${_replay_dir}")
 set_tests_properties(test_cli_replay PROPERTIES FIXTURES_REQUIRED cli_replay)
 
-# The all-or-nothing output set itself (host_sim/output.c): rollback of a failed
-# commit, duplicate outputs.  Scratch files under the build tree.
+# The all-or-nothing output set itself (host_sim/output.c): refused commits, a kill
+# at every commit step and the recovery, debris, outputs that are inputs or other
+# outputs, directories of any depth.  Scratch files under the build tree.
 igi_add_unity_test(NAME test_output SOURCES test_output.c LIBS igi_sim_core LABELS cli
   COMPILE_DEFINITIONS OUTPUT_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/output_work")

@@ -557,6 +557,30 @@ def case_stale_debris_removed(exe, work):
           "removed what was not stale debris: %s" % [f for f in kept if not os.path.exists(f)])
 
 
+def case_unfinishable_journal_stops_the_run(exe, work):
+    """A commit journal of a dead igi-sim that is not a complete journal (no "end" line) is
+    not guessed at: the next run exits 1 naming it before reading the scenario, and leaves
+    it, the temporary it names and the outputs as they were."""
+    out = fresh(work, "out")
+    dead = dead_pid()
+    tmp = os.path.join(out, ".nav_none.csv.tmp-%d" % dead)
+    with open(tmp, "w") as fh:
+        fh.write("new\n")
+    with open(os.path.join(out, "nav_none.csv"), "w") as fh:
+        fh.write("old\n")
+    journal = os.path.join(out, ".igi-sim-commit-%d" % dead)
+    final = os.path.join(os.path.realpath(out), "nav_none.csv")
+    with open(journal, "w") as fh:
+        fh.write("igi-sim commit journal 1\nR %d %s %d %s\n"
+                 % (len(os.path.realpath(tmp)), os.path.realpath(tmp), len(final), final))
+    before = snapshot(out)
+    p = run(exe, ["--scenario", os.path.join(work, "no_such.yaml"), "--out", out, "--quiet"],
+            expect_rc=1)
+    check(journal in p.stderr and "not a complete igi-sim commit journal" in p.stderr,
+          "no message naming the journal:\n" + p.stderr)
+    check(snapshot(out) == before, "--out changed: %s" % sorted(set(snapshot(out)) ^ set(before)))
+
+
 def case_output_is_an_input(exe, work):
     """An output that is the scenario file itself -- --dump-inputs or --dump-truth naming it,
     the scenario stored as DIR/summary.json, an output that is a symbolic or hard link to
@@ -754,6 +778,7 @@ CASES = {
     "crash_at_every_commit_step": case_crash_at_every_commit_step,
     "stale_debris_removed": case_stale_debris_removed,
     "output_is_an_input": case_output_is_an_input,
+    "unfinishable_journal_stops_the_run": case_unfinishable_journal_stops_the_run,
     "deep_new_out_directories": case_deep_new_out_directories,
     "command_line_as_strict_as_the_file": case_command_line_as_strict_as_the_file,
     "duplicate_output_paths": case_duplicate_output_paths,
