@@ -75,11 +75,14 @@ static void axpy_span(igi_real *restrict s, const igi_real *restrict p, igi_real
  * dense loops (k increasing), so the results are those of the dense
  * products.  Nothing outside the spans is read: the scratch is shared and
  * holds garbage there.  Once A is formed, f_dt is free and receives the
- * new rows of Phi.  The input limits (IGI_FILTER_MAX_ABS_VEL_FPS, ..._FSP,
- * max_dt_s, max_cycle_s) bound every entry of F and Phi, so none overflows.
+ * new rows of Phi.  The input and configuration bounds (igi/filter.h) keep
+ * every entry of F and Phi finite; the new entries are checked all the
+ * same before Phi is committed: IGI_ERR_NUMERIC (Phi unchanged) if one is
+ * not finite, else IGI_OK.
  */
-static void phi_accumulate(igi_filter *f, igi_real dt,
-                           const unsigned char f_lo[IGI_NS], const unsigned char f_hi[IGI_NS])
+static igi_status phi_accumulate(igi_filter *f, igi_real dt,
+                                 const unsigned char f_lo[IGI_NS],
+                                 const unsigned char f_hi[IGI_NS])
 {
     igi_real (*const fd)[IGI_NS] = f->scratch->u.acc.f_dt;
     igi_real (*const a)[IGI_NS] = f->scratch->u.acc.a;
@@ -88,6 +91,7 @@ static void phi_accumulate(igi_filter *f, igi_real dt,
     unsigned char a_lo[IGI_NS], a_hi[IGI_NS];        /* row spans of A      */
     unsigned char lo[IGI_NS], hi[IGI_NS];            /* row spans of Phi    */
     const size_t n = f->n;
+    igi_real bad = IGI_R(0.0);                       /* 0 while all finite  */
     size_t i, j, k, s, t;
 
     for (i = 0u; i < n; ++i) {
@@ -142,14 +146,26 @@ static void phi_accumulate(igi_filter *f, igi_real dt,
     igi__row_span(n, f->phi, lo, hi);
     memcpy(m, f->phi, sizeof f->phi);                  /* Phi + A Phi          */
     for (i = 0u; i < n; ++i) {
+        size_t r_lo = IGI_NS, r_hi = 0u;   /* columns of row i written */
         for (k = a_lo[i]; k < a_hi[i]; ++k) {
             const igi_real aik = a[i][k];
             if (aik != IGI_R(0.0)) {
                 axpy_span(m[i], f->phi[k], aik, lo[k], hi[k]);
+                r_lo = (lo[k] < r_lo) ? lo[k] : r_lo;
+                r_hi = (hi[k] > r_hi) ? hi[k] : r_hi;
             }
         }
+        /* the rest of the row is the old Phi, finite: x - x is 0 for a
+         * finite x and NaN otherwise */
+        for (j = r_lo; j < r_hi; ++j) {
+            bad += m[i][j] - m[i][j];
+        }
+    }
+    if (!(bad == IGI_R(0.0))) {
+        return IGI_ERR_NUMERIC;
     }
     memcpy(f->phi, m, sizeof f->phi);
+    return IGI_OK;
 }
 
 igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
@@ -205,8 +221,11 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     if (st != IGI_OK) {
         return st;
     }
-    /* A = F dt + (F dt)^2 / 2; Phi <- Phi + A Phi */
-    phi_accumulate(f, dt, f_lo, f_hi);
+    /* A = F dt + (F dt)^2 / 2; Phi <- Phi + A Phi (checked finite first) */
+    st = phi_accumulate(f, dt, f_lo, f_hi);
+    if (st != IGI_OK) {
+        return st;
+    }
 
     f->cyc_dt_s += dt;
     f->cyc_dv_e_fps += s->dv_enu_fps[0];

@@ -100,9 +100,31 @@ static int variance_usable(igi_real v)
     return IGI_ISFINITE(v) && v >= IGI_REAL_MIN;
 }
 
+/* A field and its closed range (igi/filter.h, "Configuration bounds"). */
+typedef struct bounded {
+    igi_real v, lo, hi;
+} bounded;
+
+/* Each rate of F times max_dt_s at most 1 (filter.h): the baro loop's
+ * k1, sqrt(k2), cbrt(k3) (as k2 dt^2, k3 dt^3), the Markov rates and A's
+ * v / d_alt at the largest speed. */
+static int rates_fit_step(const igi_filter_config *c)
+{
+    /* 1 plus the rounding of up to three products (a rate set to exactly
+     * 1 / max_dt_s in the type passes) */
+    const igi_real one = IGI_R(1.0) + IGI_R(4.0) * IGI_REAL_EPS;
+    const igi_real dt = c->max_dt_s;
+    return c->k1_ps * dt <= one
+        && c->k2_ps2 * dt * dt <= one
+        && c->k3_ps3 * dt * dt * dt <= one
+        && c->beta_tru_ps * dt <= one
+        && c->beta_hsf_ps * dt <= one
+        && IGI_FILTER_MAX_SPEED_FPS * dt <= one * c->d_alt_ft;
+}
+
 igi_status igi__check_config(const igi_filter_config *c, size_t *n_out)
 {
-    igi_real scale[IGI_FILTER_MAX_STATES];
+    igi_real scale[IGI_FILTER_MAX_STATES], env[IGI_FILTER_MAX_STATES];
     size_t n = 0u, i;
     igi_status st;
     /* must be > 0 */
@@ -119,8 +141,37 @@ igi_status igi__check_config(const igi_filter_config *c, size_t *n_out)
         c->n_gyro_r2ps3[0], c->n_gyro_r2ps3[1], c->n_gyro_r2ps3[2],
         c->sigma_alt_ft, c->sigma_hsf, c->beta_hsf_ps
     };
+    /* what the model can carry (the sign checks above come first) */
+    const bounded range[] = {
+        { c->k1_ps, IGI_R(0.0), IGI_FILTER_MAX_K1_PS },
+        { c->k2_ps2, IGI_R(0.0), IGI_FILTER_MAX_K2_PS2 },
+        { c->k3_ps3, IGI_R(0.0), IGI_FILTER_MAX_K3_PS3 },
+        { c->earth_radius_ft, IGI_FILTER_MIN_EARTH_RADIUS_FT, IGI_FILTER_MAX_EARTH_RADIUS_FT },
+        { c->earth_rate_rps, IGI_R(0.0), IGI_FILTER_MAX_EARTH_RATE_RPS },
+        { c->g_fps2, IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2 },
+        { c->sigma_pr_ft, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_PR_FT },
+        { c->sigma_prr_fps, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_PRR_FPS },
+        { c->sigma_max_rad, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_MAX_RAD },
+        { c->vel_floor_fps, IGI_R(0.0), IGI_FILTER_MAX_VEL_FLOOR_FPS },
+        { c->vel_floor_period_s, IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
+          IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S },
+        { c->sigma_asd_rps_per_fps2, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_ASD },
+        { c->n_abz_fps2sq_ps, IGI_R(0.0), IGI_FILTER_MAX_N_ABZ },
+        { c->n_tu_ft2ps, IGI_R(0.0), IGI_FILTER_MAX_N_TU_FT2PS },
+        { c->sigma_tru_fps, IGI_R(0.0), IGI_FILTER_ENV_CLOCK_FPS },
+        { c->beta_tru_ps, IGI_R(0.0), IGI_FILTER_MAX_BETA_PS },
+        { c->n_gyro_r2ps3[0], IGI_R(0.0), IGI_FILTER_MAX_N_GYRO },
+        { c->n_gyro_r2ps3[1], IGI_R(0.0), IGI_FILTER_MAX_N_GYRO },
+        { c->n_gyro_r2ps3[2], IGI_R(0.0), IGI_FILTER_MAX_N_GYRO },
+        { c->d_alt_ft, IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT },
+        { c->sigma_alt_ft, IGI_R(0.0), IGI_FILTER_ENV_ALT_FT },
+        { c->sigma_hsf, IGI_R(0.0), IGI_FILTER_ENV_HSF },
+        { c->beta_hsf_ps, IGI_R(0.0), IGI_FILTER_MAX_BETA_PS },
+        { c->min_alt_c_ft, IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT }
+    };
     const size_t n_pos = sizeof pos / sizeof pos[0];
     const size_t n_nonneg = sizeof nonneg / sizeof nonneg[0];
+    const size_t n_range = sizeof range / sizeof range[0];
 
     st = igi_model_scales(c->design, &n, scale);
     if (st != IGI_OK) {
@@ -155,10 +206,22 @@ igi_status igi__check_config(const igi_filter_config *c, size_t *n_out)
         || c->max_cycle_s > IGI_FILTER_MAX_CYCLE_CEIL_S) {
         return IGI_ERR_RANGE;
     }
-    /* the variances init and the measurement updates derive (D0, r) */
+    for (i = 0u; i < n_range; ++i) {
+        if (range[i].v < range[i].lo || range[i].v > range[i].hi) {
+            return IGI_ERR_RANGE;
+        }
+    }
+    if (!rates_fit_step(c)) {
+        return IGI_ERR_RANGE;
+    }
+    /* the variances init and the measurement updates derive (D0, r), in
+     * the internal units and in the report's (what get_covariance returns),
+     * and sigma0 inside the state envelope */
+    (void)igi_model_envelope(c->design, env);
     for (i = 0u; i < n; ++i) {
         const igi_real s_int = c->sigma0[i] * scale[i];
-        if (!variance_usable(s_int * s_int)) {
+        if (!variance_usable(s_int * s_int) || !variance_usable(c->sigma0[i] * c->sigma0[i])
+            || s_int > env[i]) {
             return IGI_ERR_RANGE;
         }
     }

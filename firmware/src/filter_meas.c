@@ -17,18 +17,25 @@ static igi_status meas_ready(const igi_filter *f)
     return st;
 }
 
-/* Gate, then Bierman; out written only on success. */
+/* Envelope (residual), gate, then Bierman staged, the resulting state
+ * checked against the envelope, and only then committed; out written only
+ * on success.  |residual| <= max_resid keeps nu = residual / sqrt(s)
+ * finite as well (s >= r >= IGI_REAL_MIN). */
 static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
                                igi_real z_hat, igi_real z, igi_real sigma_meas,
-                               igi_meas_result *out)
+                               igi_real max_resid, igi_meas_result *out)
 {
-    igi_real dx[IGI_FILTER_MAX_STATES];
+    igi_real x_new[IGI_FILTER_MAX_STATES];
+    const igi_real *dx = NULL;
     igi_real r = sigma_meas * sigma_meas, s = IGI_R(0.0), nu, residual = z - z_hat;
     size_t i;
     igi_status st;
 
     if (!IGI_ISFINITE(residual) || !IGI_ISFINITE(z_hat)) {
         return IGI_ERR_NONFINITE;
+    }
+    if (!(IGI_FABS(residual) <= max_resid)) {
+        return IGI_ERR_ENVELOPE;   /* before the gate: refused, not counted */
     }
     /* The filter writes its factors only through the kernels: one
      * validation and one projection serve the gate and the update. */
@@ -46,12 +53,19 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
         out->accepted = 0;
         return IGI_OK;
     }
-    st = igi_ud_meas_commit(f->n, f->ud, residual, r, &f->scratch->u.ud, dx);
+    st = igi_ud_meas_stage(f->n, f->ud, residual, r, &f->scratch->u.ud, &dx);
     if (st != IGI_OK) {
         return st;
     }
     for (i = 0u; i < f->n; ++i) {
-        f->x[i] += dx[i];
+        x_new[i] = f->x[i] + dx[i];
+    }
+    if (!igi__in_envelope(f, x_new)) {
+        return IGI_ERR_ENVELOPE;
+    }
+    (void)igi_ud_meas_apply(f->n, f->ud, &f->scratch->u.ud);  /* cannot fail: n, pointers checked */
+    for (i = 0u; i < f->n; ++i) {
+        f->x[i] = x_new[i];
     }
     f->n_accepted += 1u;
     out->predicted = z_hat;
@@ -82,7 +96,8 @@ igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
     if (st != IGI_OK) {
         return st;
     }
-    return meas_process(f, h_s, z_hat, z_ft, f->cfg.sigma_pr_ft, out);
+    return meas_process(f, h_s, z_hat, z_ft, f->cfg.sigma_pr_ft,
+                        IGI_FILTER_MAX_ABS_PR_RESID_FT, out);
 }
 
 igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
@@ -107,7 +122,8 @@ igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
     if (st != IGI_OK) {
         return st;
     }
-    return meas_process(f, h_s, z_hat, z_fps, f->cfg.sigma_prr_fps, out);
+    return meas_process(f, h_s, z_hat, z_fps, f->cfg.sigma_prr_fps,
+                        IGI_FILTER_MAX_ABS_PRR_RESID_FPS, out);
 }
 
 /* h in report units and z_hat, written only if all are finite (a diverged

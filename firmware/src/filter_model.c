@@ -53,6 +53,61 @@ static igi_status model_alt_q(const igi_filter_config *cfg, const igi_cycle *c,
     return IGI_ERR_DESIGN;
 }
 
+/* State envelope of the common states, internal units (bound x scale). */
+static const igi_real common_env[IGI_FILTER_COMMON_STATES] = {
+    IGI_FILTER_ENV_POS_RAD * IGI_SCALE_POS_FT_PER_RAD,
+    IGI_FILTER_ENV_POS_RAD * IGI_SCALE_POS_FT_PER_RAD,
+    IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE,
+    IGI_FILTER_ENV_VEL_FPS * IGI_SCALE_ONE, IGI_FILTER_ENV_VEL_FPS * IGI_SCALE_ONE,
+    IGI_FILTER_ENV_VEL_FPS * IGI_SCALE_ONE,
+    IGI_FILTER_ENV_ATT_RAD * IGI_SCALE_ATT_ARCSEC_PER_RAD,
+    IGI_FILTER_ENV_ATT_RAD * IGI_SCALE_ATT_ARCSEC_PER_RAD,
+    IGI_FILTER_ENV_ATT_RAD * IGI_SCALE_ATT_ARCSEC_PER_RAD,
+    IGI_FILTER_ENV_CLOCK_FT * IGI_SCALE_ONE, IGI_FILTER_ENV_CLOCK_FPS * IGI_SCALE_ONE,
+    IGI_FILTER_ENV_DRIFT_RPS * IGI_SCALE_DRIFT_MDPH_PER_RPS,
+    IGI_FILTER_ENV_DRIFT_RPS * IGI_SCALE_DRIFT_MDPH_PER_RPS,
+    IGI_FILTER_ENV_DRIFT_RPS * IGI_SCALE_DRIFT_MDPH_PER_RPS,
+    IGI_FILTER_ENV_ACC_FPS2 * IGI_SCALE_ACC_UG_PER_FPS2
+};
+
+igi_status igi_model_envelope(igi_design design, igi_real env[IGI_FILTER_MAX_STATES])
+{
+    size_t i;
+    for (i = 0u; i < IGI_FILTER_COMMON_STATES; ++i) {
+        env[i] = common_env[i];
+    }
+    switch (design) {
+    case IGI_DESIGN_A:
+        env[IGI_ST_A_EPO] = IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE;
+        env[IGI_ST_A_EHSF] = IGI_FILTER_ENV_HSF * IGI_SCALE_MILLI;
+        return IGI_OK;
+    case IGI_DESIGN_B:
+        env[IGI_ST_B_EBH] = IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE;
+        env[IGI_ST_ALT1] = IGI_R(0.0);
+        return IGI_OK;
+    case IGI_DESIGN_C:
+        env[IGI_ST_C_ESEFF] = IGI_FILTER_ENV_SEFF * IGI_SCALE_MILLI;
+        env[IGI_ST_ALT1] = IGI_R(0.0);
+        return IGI_OK;
+    }
+    return IGI_ERR_DESIGN;
+}
+
+int igi__in_envelope(const igi_filter *f, const igi_real x[IGI_FILTER_MAX_STATES])
+{
+    igi_real env[IGI_FILTER_MAX_STATES];
+    size_t i;
+    int ok = 1;
+    if (igi_model_envelope(f->cfg.design, env) != IGI_OK) {
+        return 0;
+    }
+    /* !(|x| <= b) also catches NaN; one test per state, no early exit */
+    for (i = 0u; i < f->n; ++i) {
+        ok &= (IGI_FABS(x[i]) <= env[i]);
+    }
+    return ok;
+}
+
 igi_status igi_model_scales(igi_design design, size_t *n,
                             igi_real scale[IGI_FILTER_MAX_STATES])
 {

@@ -101,13 +101,32 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
     e.n_cycles = f->n_cycles;
     e.n_accepted = f->n_accepted;
     e.n_rejected = f->n_rejected;
+    /* Every output finite, every variance sigma^2 a normal number in the
+     * report's units (the state envelope makes this hold for any state the
+     * filter commits; a struct overwritten since is refused). */
+    {
+        igi_real bad = e.baro_error_ft - e.baro_error_ft;
+        int ok = 1;
+        bad += e.corrected.lat_rad - e.corrected.lat_rad;
+        bad += e.corrected.lon_rad - e.corrected.lon_rad;
+        bad += e.corrected.alt_ft - e.corrected.alt_ft;
+        for (k = 0u; k < 3u; ++k) {
+            bad += e.corrected.v_enu_fps[k] - e.corrected.v_enu_fps[k];
+        }
+        for (i = 0u; i < f->n; ++i) {
+            bad += e.x[i] - e.x[i];
+            ok &= (e.sigma[i] * e.sigma[i] >= IGI_REAL_MIN);
+        }
+        if (!(bad == IGI_R(0.0)) || !ok) {
+            return IGI_ERR_NUMERIC;
+        }
+    }
     *est = e;
     return IGI_OK;
 }
 
 igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld)
 {
-    size_t i, j;
     igi_status st;
 
     if (f == NULL || p == NULL) {
@@ -120,16 +139,8 @@ igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld
     if (ld < f->n) {
         return IGI_ERR_DIMENSION;
     }
-    st = igi_ud_to_cov(f->n, f->ud, p, ld);
-    if (st != IGI_OK) {
-        return st;
-    }
-    for (i = 0u; i < f->n; ++i) {
-        for (j = 0u; j < f->n; ++j) {
-            p[i * ld + j] /= f->scale[i] * f->scale[j];
-        }
-    }
-    return IGI_OK;
+    /* report units, diagonal checked usable, before p is written */
+    return igi_ud_to_cov_scaled(f->n, f->ud, f->scale, p, ld);
 }
 
 igi_status igi_filter_get_raw(const igi_filter *f, igi_filter_raw *raw)

@@ -54,6 +54,10 @@ igi_status igi_filter_time_update(igi_filter *f)
         }
         x_new[i] = acc;
     }
+    /* x = Phi x finite and inside the envelope before anything is written */
+    if (!igi__in_envelope(f, x_new)) {
+        return IGI_ERR_ENVELOPE;
+    }
     /* G selects the states with non-zero noise (positions have none) */
     p = 0u;
     for (i = 0u; i < n; ++i) {

@@ -101,6 +101,14 @@ igi_status igi_model_alt_info(igi_design design, size_t *n_alt,
 igi_status igi_model_alt_terms(const igi_filter_config *cfg, igi_real alt_ft,
                                igi_real speed_fps, igi_alt_terms *t);
 
+/* State envelope of a design in internal units (igi/filter.h's bounds
+ * times the scales; 0 beyond the design).  Returns IGI_OK; IGI_ERR_DESIGN. */
+igi_status igi_model_envelope(igi_design design, igi_real env[IGI_FILTER_MAX_STATES]);
+
+/* 1 if |x[i]| <= the envelope for every state i < f->n (x internal units;
+ * NaN and inf fail), else 0. */
+int igi__in_envelope(const igi_filter *f, const igi_real x[IGI_FILTER_MAX_STATES]);
+
 /* Internal scale of every state of a design (x_internal = scale x_report). */
 igi_status igi_model_scales(igi_design design, size_t *n,
                             igi_real scale[IGI_FILTER_MAX_STATES]);

@@ -15,6 +15,7 @@ const char *igi_status_name(igi_status s)
     case IGI_ERR_DESIGN:       return "IGI_ERR_DESIGN";
     case IGI_ERR_GEOMETRY:     return "IGI_ERR_GEOMETRY";
     case IGI_ERR_NUMERIC:      return "IGI_ERR_NUMERIC";
+    case IGI_ERR_ENVELOPE:     return "IGI_ERR_ENVELOPE";
     }
     return "IGI_ERR_UNKNOWN";
 }

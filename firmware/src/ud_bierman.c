@@ -129,14 +129,14 @@ static igi_real bierman_column(size_t j, const igi_real *restrict ucol,
 
 /* The update itself, from the projection (work->f, work->v) of ud: the new
  * factors are staged in work->ud, written from ud column by column (no copy
- * of ud first), and everything is committed only after the last check; *s
- * gets h^T P h + r.  IGI_OK or IGI_ERR_NUMERIC (ud and dx untouched): a new
- * D element underflows, or a new U element or the correction is not finite.
- * The staging stays: the gain's overflow check needs the whole gain, which
- * the column sweep completes only at its last column. */
-static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
-                               igi_real r, igi_ud_work *work, igi_real *dx,
-                               igi_real *s)
+ * of ud first), and the correction K * residual in work->k; *s gets
+ * h^T P h + r.  Nothing outside work is written: the caller commits.
+ * IGI_OK or IGI_ERR_NUMERIC: a new D element underflows, or a new U
+ * element or the correction is not finite.  The staging stays: the gain's
+ * overflow check needs the whole gain, which the column sweep completes
+ * only at its last column. */
+static igi_status bierman_stage(size_t n, const igi_real *ud, igi_real residual,
+                                igi_real r, igi_ud_work *work, igi_real *s)
 {
     igi_real *stage = work->ud;
     igi_real *gain = work->k;
@@ -174,11 +174,26 @@ static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
     if (!(u_bad == IGI_R(0.0)) || igi_ud_check_finite_vec(gain, n) != IGI_OK) {
         return IGI_ERR_NUMERIC;
     }
-    /* Commit: every output written only now. */
-    memcpy(ud, stage, IGI_UD_LEN(n) * sizeof stage[0]);
-    memcpy(dx, gain, n * sizeof gain[0]);
     *s = alpha;
     return IGI_OK;
+}
+
+/* Commit a staged update: the new factors into ud, the correction into dx. */
+static void bierman_commit(size_t n, igi_real *ud, const igi_ud_work *work, igi_real *dx)
+{
+    memcpy(ud, work->ud, IGI_UD_LEN(n) * sizeof work->ud[0]);
+    memcpy(dx, work->k, n * sizeof work->k[0]);
+}
+
+static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
+                               igi_real r, igi_ud_work *work, igi_real *dx,
+                               igi_real *s)
+{
+    igi_status st = bierman_stage(n, ud, residual, r, work, s);
+    if (st == IGI_OK) {
+        bierman_commit(n, ud, work, dx);
+    }
+    return st;
 }
 
 igi_status igi_ud_bierman(size_t n, igi_real *ud, const igi_real *h,
@@ -274,4 +289,34 @@ igi_status igi_ud_meas_commit(size_t n, igi_real *ud, igi_real residual,
         return IGI_ERR_DIMENSION;
     }
     return bierman_core(n, ud, residual, r, work, dx, &s);
+}
+
+igi_status igi_ud_meas_stage(size_t n, const igi_real *ud, igi_real residual,
+                             igi_real r, igi_ud_work *work, const igi_real **dx)
+{
+    igi_real s;
+    igi_status st;
+    if (ud == NULL || work == NULL || dx == NULL) {
+        return IGI_ERR_NULL;
+    }
+    if (igi_ud_check_dim(n) != IGI_OK) {
+        return IGI_ERR_DIMENSION;
+    }
+    st = bierman_stage(n, ud, residual, r, work, &s);
+    if (st == IGI_OK) {
+        *dx = work->k;
+    }
+    return st;
+}
+
+igi_status igi_ud_meas_apply(size_t n, igi_real *ud, const igi_ud_work *work)
+{
+    if (ud == NULL || work == NULL) {
+        return IGI_ERR_NULL;
+    }
+    if (igi_ud_check_dim(n) != IGI_OK) {
+        return IGI_ERR_DIMENSION;
+    }
+    memcpy(ud, work->ud, IGI_UD_LEN(n) * sizeof work->ud[0]);
+    return IGI_OK;
 }

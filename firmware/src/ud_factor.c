@@ -62,7 +62,11 @@ igi_status igi_ud_factor(size_t n, const igi_real *p, size_t ld, igi_real *ud)
     return igi_ud_copy(ud, stage, IGI_UD_LEN(n));
 }
 
-igi_status igi_ud_to_cov(size_t n, const igi_real *ud, igi_real *p, size_t ld)
+/* P = U D U^T, staged; with scale != NULL each element is divided by
+ * scale_i scale_j and every diagonal element must then be at least
+ * IGI_REAL_MIN (a usable variance in the caller's units). */
+static igi_status ud_to_cov_core(size_t n, const igi_real *ud, const igi_real *scale,
+                                 igi_real *p, size_t ld)
 {
     /* Staged upper triangle (packed): p is written only once every element
      * is known to be finite. */
@@ -99,6 +103,12 @@ igi_status igi_ud_to_cov(size_t n, const igi_real *ud, igi_real *p, size_t ld)
             if (!IGI_ISFINITE(sum)) {
                 return IGI_ERR_NUMERIC;
             }
+            if (scale != NULL) {
+                sum /= scale[i] * scale[j];
+                if (i == j && !(sum >= IGI_REAL_MIN && sum <= IGI_REAL_MAX)) {
+                    return IGI_ERR_NUMERIC;   /* under- or overflows in those units */
+                }
+            }
             stage[IGI_UD_IDX(i, j)] = sum;
         }
     }
@@ -109,6 +119,20 @@ igi_status igi_ud_to_cov(size_t n, const igi_real *ud, igi_real *p, size_t ld)
         }
     }
     return IGI_OK;
+}
+
+igi_status igi_ud_to_cov(size_t n, const igi_real *ud, igi_real *p, size_t ld)
+{
+    return ud_to_cov_core(n, ud, NULL, p, ld);
+}
+
+igi_status igi_ud_to_cov_scaled(size_t n, const igi_real *ud, const igi_real *scale,
+                                igi_real *p, size_t ld)
+{
+    if (scale == NULL) {
+        return IGI_ERR_NULL;
+    }
+    return ud_to_cov_core(n, ud, scale, p, ld);
 }
 
 igi_status igi_ud_variances(size_t n, const igi_real *ud, igi_real *var)

@@ -82,4 +82,33 @@ igi_status igi_ud_meas_prepare(size_t n, const igi_real *ud, const igi_real *h,
 igi_status igi_ud_meas_commit(size_t n, igi_real *ud, igi_real residual,
                               igi_real r, igi_ud_work *work, igi_real *dx);
 
+/*
+ * igi_ud_meas_stage / igi_ud_meas_apply -- igi_ud_meas_commit in two steps,
+ * for a caller that checks the correction before anything is written (the
+ * filter's state envelope, filter_meas.c).  stage computes the update from
+ * the last successful igi_ud_meas_prepare (same pre-conditions as
+ * igi_ud_meas_commit) into work only and points *dx at the correction
+ * K * residual (n values inside work, valid until work is used again);
+ * apply then copies the staged factors into ud.  stage followed by apply
+ * writes exactly what igi_ud_meas_commit writes.
+ * stage returns IGI_OK; IGI_ERR_NULL (ud, work or dx); IGI_ERR_DIMENSION
+ * (n == 0, n > IGI_MAX_STATES); IGI_ERR_NUMERIC (as igi_ud_meas_commit);
+ * nothing but work and *dx (on success) is written.
+ * apply returns IGI_OK; IGI_ERR_NULL (ud or work); IGI_ERR_DIMENSION.
+ */
+igi_status igi_ud_meas_stage(size_t n, const igi_real *ud, igi_real residual,
+                             igi_real r, igi_ud_work *work, const igi_real **dx);
+igi_status igi_ud_meas_apply(size_t n, igi_real *ud, const igi_ud_work *work);
+
+/*
+ * igi_ud_to_cov_scaled -- igi_ud_to_cov with every element divided by
+ * scale_i scale_j (P in a caller's units: the filter's report units, each
+ * scale_i > 0, finite), staged as igi_ud_to_cov: p untouched on error.
+ * Returns what igi_ud_to_cov returns, plus IGI_ERR_NULL (scale) and
+ * IGI_ERR_NUMERIC also for a scaled diagonal element below IGI_REAL_MIN
+ * (zero or subnormal: no usable variance) or above IGI_REAL_MAX.
+ */
+igi_status igi_ud_to_cov_scaled(size_t n, const igi_real *ud, const igi_real *scale,
+                                igi_real *p, size_t ld);
+
 #endif /* IGI_UD_INTERNAL_H */

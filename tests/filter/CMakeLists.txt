@@ -6,7 +6,8 @@ add_library(igi_filter_test_util STATIC filter_test_util.c)
 target_link_libraries(igi_filter_test_util PRIVATE igi_strict PUBLIC igi_firmware m)
 target_include_directories(igi_filter_test_util PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
-foreach(_t test_filter_model test_filter_meas test_filter_run test_filter_errors test_nav_trig)
+foreach(_t test_filter_model test_filter_meas test_filter_run test_filter_errors test_filter_envelope
+           test_nav_trig)
   igi_add_unity_test(NAME ${_t} SOURCES ${_t}.c
     LIBS igi_filter_test_util igi_firmware m TARGET LABELS filter)
   if(TARGET ${_t})

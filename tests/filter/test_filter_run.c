@@ -238,15 +238,18 @@ static void test_gated_out_measurement_leaves_state_bit_identical(void)
     TEST_ASSERT_EQUAL_UINT(2u, est.n_rejected);
 }
 
-/* Gate 0 (the report's filter): nothing is ever rejected. */
-static void test_gate_off_accepts_any_finite_measurement(void)
+/* Gate 0 (the report's filter): nothing is rejected by a gate, however far
+ * off -- here 500 sigma of noise, 1e4 ft (dh moves ~3,000 ft, inside the
+ * state envelope; what would leave it is refused, test_filter_envelope). */
+static void test_gate_off_accepts_any_measurement_inside_the_envelope(void)
 {
     igi_real sat[3], vs[3];
     igi_meas_result res;
     TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&f, IGI_DESIGN_A, IGI_LIN_LEGACY, &nav));
     satellites(&nav, 0, sat, vs);
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, IGI_R(1.0e6), &res));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, IGI_R(1.0e4), &res));
     TEST_ASSERT_EQUAL_INT(1, res.accepted);
+    TEST_ASSERT_TRUE(IGI_FABS(res.norm_innov) > IGI_R(3.5));   /* 3.69: a 3-sigma gate would reject it */
 }
 
 /*
@@ -416,7 +419,7 @@ int main(void)
     RUN_TEST(test_converges_on_linear_truth_design_b);
     RUN_TEST(test_converges_on_linear_truth_design_c);
     RUN_TEST(test_gated_out_measurement_leaves_state_bit_identical);
-    RUN_TEST(test_gate_off_accepts_any_finite_measurement);
+    RUN_TEST(test_gate_off_accepts_any_measurement_inside_the_envelope);
     RUN_TEST(test_covariance_positive_and_sigmas_match_formed_p);
     RUN_TEST(test_estimate_readout_round_trips_units);
     RUN_TEST(test_baro_error_follows_design_expression);

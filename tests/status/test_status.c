@@ -28,6 +28,7 @@ static void test_status_name_matches_each_code(void)
     TEST_ASSERT_EQUAL_STRING("IGI_ERR_DESIGN", igi_status_name(IGI_ERR_DESIGN));
     TEST_ASSERT_EQUAL_STRING("IGI_ERR_GEOMETRY", igi_status_name(IGI_ERR_GEOMETRY));
     TEST_ASSERT_EQUAL_STRING("IGI_ERR_NUMERIC", igi_status_name(IGI_ERR_NUMERIC));
+    TEST_ASSERT_EQUAL_STRING("IGI_ERR_ENVELOPE", igi_status_name(IGI_ERR_ENVELOPE));
 }
 
 static void test_status_codes_keep_their_values(void)
@@ -44,11 +45,12 @@ static void test_status_codes_keep_their_values(void)
     TEST_ASSERT_EQUAL_INT(-8, IGI_ERR_DESIGN);
     TEST_ASSERT_EQUAL_INT(-9, IGI_ERR_GEOMETRY);
     TEST_ASSERT_EQUAL_INT(-10, IGI_ERR_NUMERIC);
+    TEST_ASSERT_EQUAL_INT(-11, IGI_ERR_ENVELOPE);
 }
 
 static void test_status_name_of_unknown_value_is_fallback(void)
 {
-    TEST_ASSERT_EQUAL_STRING("IGI_ERR_UNKNOWN", igi_status_name((igi_status)-11));
+    TEST_ASSERT_EQUAL_STRING("IGI_ERR_UNKNOWN", igi_status_name((igi_status)-12));
     TEST_ASSERT_EQUAL_STRING("IGI_ERR_UNKNOWN", igi_status_name((igi_status)1));
 }
 

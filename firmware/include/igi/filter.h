@@ -121,6 +121,102 @@ enum igi_filter_state {
 #define IGI_FILTER_MAX_DT_CEIL_S     IGI_R(10.0)
 #define IGI_FILTER_MAX_CYCLE_CEIL_S  IGI_R(600.0)
 
+/* ---- State envelope (report units; docs/filter.md) ---------------------
+ * Every state the filter commits satisfies |x_i| <= its bound below; a
+ * measurement whose residual or resulting state, or a time update whose
+ * x = Phi x, would leave it is refused with IGI_ERR_ENVELOPE, nothing
+ * changed.  The bounds are far beyond any flight the model describes and
+ * keep the best-estimate position inside the trig kernel's +-8 rad
+ * (2 pi + 0.1), every corrected output and h.x finite, and every internal
+ * state below 1e9, so Phi x and every later product is finite in float. */
+/* dlon, dlat: 0.1 rad = 344 n.mi., 17x an unaided INS's 20 n.mi. after
+ * 10 h [choice]. */
+#define IGI_FILTER_ENV_POS_RAD        IGI_R(0.1)
+/* dh, and the altimeter biases e_po (A), e_bh (B): 1e5 ft, a third of the
+ * altitude range; baro-inertial errors are thousands of ft [choice]. */
+#define IGI_FILTER_ENV_ALT_FT         IGI_R(1.0e5)
+/* dve, dvn, dvz: the velocity input limit itself (a velocity error as
+ * large as any velocity the filter accepts). */
+#define IGI_FILTER_ENV_VEL_FPS        IGI_FILTER_MAX_ABS_VEL_FPS
+/* eps_e, eps_n, eps_z: 0.1 rad; beyond it the small-angle error model
+ * (Table 2-2) is off by more than 0.2 % (x^2/6). */
+#define IGI_FILTER_ENV_ATT_RAD        IGI_R(0.1)
+/* dtu: 1e8 ft = 0.1 s of clock offset; receivers steer within 1 ms. */
+#define IGI_FILTER_ENV_CLOCK_FT       IGI_R(1.0e8)
+/* dtru: 1e5 ft/s, a fractional frequency error of 1e-4 (a cheap crystal
+ * is 1e-5). */
+#define IGI_FILTER_ENV_CLOCK_FPS      IGI_R(1.0e5)
+/* dxf, dyf, dzf: 1e-3 rad/s = 206 deg/hr, above any gyro's bias. */
+#define IGI_FILTER_ENV_DRIFT_RPS      IGI_R(1.0e-3)
+/* daz: 1 g; an accelerometer error of 1 g means no accelerometer. */
+#define IGI_FILTER_ENV_ACC_FPS2       IGI_G_UNIT_FPS2
+/* e_hsf (A): 1, a 100 % scale-factor error. */
+#define IGI_FILTER_ENV_HSF            IGI_R(1.0)
+/* e_seff (C): 10; it also carries e_po / h (Eq. 3-18), large at low h. */
+#define IGI_FILTER_ENV_SEFF           IGI_R(10.0)
+/* Residual z - z_hat: about 3x the largest prediction a state inside the
+ * envelope can make (pr: |dtu| + |dr| = 1.04e8 ft; prr: |dtru| + |dv| +
+ * position terms = 1.2e5 ft/s).  Larger is no GPS measurement of this
+ * state, whatever the gate. */
+#define IGI_FILTER_MAX_ABS_PR_RESID_FT   IGI_R(3.0e8)
+#define IGI_FILTER_MAX_ABS_PRR_RESID_FPS IGI_R(3.0e5)
+
+/* ---- Configuration bounds (report units; docs/filter.md) ----------------
+ * init refuses (IGI_ERR_RANGE) any field outside its bound.  Physically:
+ * each range holds the report's value with a margin of 10 or more.
+ * Numerically: with every field and input inside its bound, each rate of
+ * F times max_dt_s is at most 1 (the step I + F dt + (F dt)^2/2 then does
+ * not amplify a decaying mode), the growing modes of F are slower than
+ * 0.06 /s (Phi over max_cycle_s below e^36), Q over max_cycle_s stays
+ * below the state envelope's square, and every product is finite in float.
+ * The bounds of sigma0, sigma_tru, sigma_alt, sigma_hsf are the envelope. */
+/* Baro loop gains (Table 2-3, Eqs. 2-2, 2-3, 3-6): loop time constant
+ * tau >= 10 s (the report's 100 s): k1 = 3/tau, k2 = 3/tau^2, k3 = 1/tau^3. */
+#define IGI_FILTER_MAX_K1_PS          IGI_R(0.3)
+#define IGI_FILTER_MAX_K2_PS2         IGI_R(0.03)
+#define IGI_FILTER_MAX_K3_PS3         IGI_R(1.0e-3)
+/* R: the earth's, within 10 % of WGS-84 a (the measurement geometry is
+ * WGS-84 whatever R). */
+#define IGI_FILTER_MIN_EARTH_RADIUS_FT (IGI_R(0.9) * IGI_WGS84_A_FT)
+#define IGI_FILTER_MAX_EARTH_RADIUS_FT (IGI_R(1.1) * IGI_WGS84_A_FT)
+/* Omega: 0 (no rotation) to 1e-3 rad/s, 14x the earth's. */
+#define IGI_FILTER_MAX_EARTH_RATE_RPS IGI_R(1.0e-3)
+/* g: half to twice the standard 32.174 ft/s^2. */
+#define IGI_FILTER_MIN_G_FPS2         IGI_R(16.087)
+#define IGI_FILTER_MAX_G_FPS2         IGI_R(64.348)
+/* Measurement noise: above these a pseudo-range / range rate measures
+ * nothing (the report's 20 ft, 0.45 ft/s). */
+#define IGI_FILTER_MAX_SIGMA_PR_FT    IGI_R(1.0e5)
+#define IGI_FILTER_MAX_SIGMA_PRR_FPS  IGI_R(1.0e3)
+/* CIRIS (Eqs. 3-1, 3-2): sigma_max up to the attitude envelope; velocity
+ * floor up to 10 ft/s per period of 1 ms .. 1000 s; sigma_ASD up to
+ * 1e-4 (rad/s)/(ft/s^2) = 660 deg/hr/g. */
+#define IGI_FILTER_MAX_SIGMA_MAX_RAD  IGI_FILTER_ENV_ATT_RAD
+#define IGI_FILTER_MAX_VEL_FLOOR_FPS  IGI_R(10.0)
+#define IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S IGI_R(1.0e-3)
+#define IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S IGI_R(1.0e3)
+#define IGI_FILTER_MAX_SIGMA_ASD      IGI_R(1.0e-4)
+/* Noise densities: over max_cycle_s (600 s) each adds at most a variance
+ * below its state's envelope squared: N_ABz 1e-3 (ft/s^2)^2/s (0.77 ft/s^2
+ * after 600 s), N_tu 1e6 ft^2/s, N_gyro 1e-9 (rad/s)^2/s (7.7e-4 rad/s). */
+#define IGI_FILTER_MAX_N_ABZ          IGI_R(1.0e-3)
+#define IGI_FILTER_MAX_N_TU_FT2PS     IGI_R(1.0e6)
+#define IGI_FILTER_MAX_N_GYRO         IGI_R(1.0e-9)
+/* Correlation rates beta_tru, beta_hsf: correlation time >= 10 s (the
+ * report's 2 hr). */
+#define IGI_FILTER_MAX_BETA_PS        IGI_R(0.1)
+/* d_alt: 1e5 ft (16 n.mi.; v/d_alt <= 0.17 /s) to 1e9 ft (e_po constant
+ * in effect); the report's 250 n.mi. */
+#define IGI_FILTER_MIN_D_ALT_FT       IGI_R(1.0e5)
+#define IGI_FILTER_MAX_D_ALT_FT       IGI_R(1.0e9)
+/* Design C floor on |h| (Eq. 3-27): 10 ft .. 1e5 ft; below 10 ft the
+ * 1/h^3 term is no model. */
+#define IGI_FILTER_MIN_MIN_ALT_C_FT   IGI_R(10.0)
+#define IGI_FILTER_MAX_MIN_ALT_C_FT   IGI_R(1.0e5)
+/* Largest 3-D speed the velocity limit allows (sqrt(3) 1e4 ft/s): with
+ * d_alt it gives A's fastest Markov rate v / d_alt. */
+#define IGI_FILTER_MAX_SPEED_FPS      IGI_R(17320.508)
+
 /* ---- Configuration ---------------------------------------------------- */
 
 /* Measurement linearization (docs/filter.md). */

@@ -19,7 +19,12 @@ typedef enum igi_status {
     IGI_ERR_ORDER        =  -7, /* call out of order (e.g. not initialized) */
     IGI_ERR_DESIGN       =  -8, /* unknown filter design */
     IGI_ERR_GEOMETRY     =  -9, /* degenerate geometry (zero-length line of sight) */
-    IGI_ERR_NUMERIC      = -10  /* numerical breakdown detected during computation */
+    IGI_ERR_NUMERIC      = -10, /* numerical breakdown detected during computation */
+    /* a measurement or propagation refused because its residual or the
+     * state it would produce lies outside the filter's documented state
+     * envelope (igi/filter.h); the inputs may each be in range, the
+     * combination with the filter's state is not */
+    IGI_ERR_ENVELOPE     = -11
 } igi_status;
 
 /*
