@@ -235,6 +235,112 @@ static void test_commit_accepts_new_u_just_below_overflow(void)
     TEST_ASSERT_TRUE(g_ud[IGI_UD_IDX(0, 1)] == IGI_R(1.75) * ut_pow2(UT_EMAX));
 }
 
+/* ---- igi_ud_meas_stage / igi_ud_meas_apply ------------------------------- */
+
+/* stage then apply writes exactly what commit writes (bytes), and stage
+ * alone writes nothing outside work. */
+static void test_stage_then_apply_equals_commit_bytewise(void)
+{
+    igi_real ud_ref[IGI_UD_MAX_LEN], ud0[IGI_UD_MAX_LEN], dx_ref[IGI_MAX_STATES];
+    igi_real s = IGI_R(0.0);
+    const igi_real *dx = NULL;
+    memcpy(ud_ref, g_ud, sizeof g_ud);
+    memcpy(ud0, g_ud, sizeof g_ud);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(NS, ud_ref, g_h, g_r, &g_work, &s));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_commit(NS, ud_ref, g_res, g_r, &g_work, dx_ref));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(NS, g_ud, g_h, g_r, &g_work, &s));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_stage(NS, g_ud, g_res, g_r, &g_work, &dx));
+    TEST_ASSERT_EQUAL_MEMORY(ud0, g_ud, sizeof g_ud);
+    TEST_ASSERT_NOT_NULL(dx);
+    TEST_ASSERT_EQUAL_MEMORY(dx_ref, dx, NS * sizeof dx_ref[0]);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_apply(NS, g_ud, &g_work));
+    TEST_ASSERT_EQUAL_MEMORY(ud_ref, g_ud, IGI_UD_LEN(NS) * sizeof g_ud[0]);
+}
+
+static const igi_real *g_dxp;
+static void test_stage_rejects_null_ud(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_stage(NS, NULL, g_res, g_r, &g_work, &g_dxp)); }
+static void test_stage_rejects_null_work(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_stage(NS, g_ud, g_res, g_r, NULL, &g_dxp)); }
+static void test_stage_rejects_null_dx(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_stage(NS, g_ud, g_res, g_r, &g_work, NULL)); }
+static void test_stage_rejects_n_zero(void)
+{ EXPECT_ERR(IGI_ERR_DIMENSION, igi_ud_meas_stage(0U, g_ud, g_res, g_r, &g_work, &g_dxp)); }
+static void test_stage_rejects_n_above_max(void)
+{
+    EXPECT_ERR(IGI_ERR_DIMENSION,
+               igi_ud_meas_stage(IGI_MAX_STATES + 1U, g_ud, g_res, g_r, &g_work, &g_dxp));
+}
+/* as commit: n = 1, r = MIN, d = 1, h = 2 gives d' = MIN / 4 */
+static void test_stage_reports_underflow_of_new_d(void)
+{
+    igi_real h1 = IGI_R(2.0), s = IGI_R(0.0);
+    g_ud[0] = IGI_R(1.0);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_meas_prepare(1U, g_ud, &h1, IGI_REAL_MIN, &g_work, &s));
+    EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_meas_stage(1U, g_ud, g_res, IGI_REAL_MIN, &g_work, &g_dxp));
+}
+static void test_apply_rejects_null_ud(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_apply(NS, NULL, &g_work)); }
+static void test_apply_rejects_null_work(void)
+{ EXPECT_ERR(IGI_ERR_NULL, igi_ud_meas_apply(NS, g_ud, NULL)); }
+static void test_apply_rejects_n_zero(void)
+{ EXPECT_ERR(IGI_ERR_DIMENSION, igi_ud_meas_apply(0U, g_ud, &g_work)); }
+static void test_apply_rejects_n_above_max(void)
+{ EXPECT_ERR(IGI_ERR_DIMENSION, igi_ud_meas_apply(IGI_MAX_STATES + 1U, g_ud, &g_work)); }
+
+/* ---- igi_ud_to_cov_scaled -------------------------------------------------- */
+
+static igi_real g_p[NS * NS], g_p_snap[NS * NS];
+static igi_real g_scale[NS];
+
+static void fill_scale_and_p(void)
+{
+    size_t i;
+    for (i = 0U; i < NS; ++i) {
+        g_scale[i] = IGI_R(1.0) + (igi_real)i;
+    }
+    for (i = 0U; i < NS * NS; ++i) {
+        g_p[i] = IGI_R(-3.0);
+    }
+    memcpy(g_p_snap, g_p, sizeof g_p);
+}
+
+/* Each element is igi_ud_to_cov's divided by scale_i scale_j (one rounding). */
+static void test_to_cov_scaled_equals_to_cov_over_scales(void)
+{
+    static igi_real p_ref[NS * NS];
+    size_t i, j;
+    fill_scale_and_p();
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_to_cov(NS, g_ud, p_ref, NS));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_to_cov_scaled(NS, g_ud, g_scale, g_p, NS));
+    for (i = 0U; i < NS; ++i) {
+        for (j = 0U; j < NS; ++j) {
+            TEST_ASSERT_TRUE(g_p[i * NS + j] == p_ref[i * NS + j] / (g_scale[i] * g_scale[j])
+                             || g_p[i * NS + j] == p_ref[i * NS + j] / (g_scale[j] * g_scale[i]));
+        }
+    }
+}
+static void test_to_cov_scaled_rejects_null_scale(void)
+{
+    fill_scale_and_p();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_ud_to_cov_scaled(NS, g_ud, NULL, g_p, NS));
+    TEST_ASSERT_EQUAL_MEMORY(g_p_snap, g_p, sizeof g_p);
+}
+/* D_last = 1 over a scale of 2^70 (float: 1 / 2^140 is subnormal; double
+ * 2^600: 1 / 2^1200 underflows): no usable variance, p untouched. */
+static void test_to_cov_scaled_reports_underflowing_diagonal(void)
+{
+    fill_scale_and_p();
+#if IGI_REAL_IS_FLOAT
+    g_scale[NS - 1U] = IGI_R(1180591620717411303424.0);          /* 2^70 */
+#else
+    g_scale[NS - 1U] = IGI_R(4.149515568880993e180);              /* 2^600 */
+#endif
+    g_ud[IGI_UD_IDX(NS - 1U, NS - 1U)] = IGI_R(1.0);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_ud_to_cov_scaled(NS, g_ud, g_scale, g_p, NS));
+    TEST_ASSERT_EQUAL_MEMORY(g_p_snap, g_p, sizeof g_p);
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -264,5 +370,19 @@ int main(void)
     RUN_TEST(test_commit_reports_overflow_of_correction);
     RUN_TEST(test_commit_reports_overflow_of_new_u);
     RUN_TEST(test_commit_accepts_new_u_just_below_overflow);
+    RUN_TEST(test_stage_then_apply_equals_commit_bytewise);
+    RUN_TEST(test_stage_rejects_null_ud);
+    RUN_TEST(test_stage_rejects_null_work);
+    RUN_TEST(test_stage_rejects_null_dx);
+    RUN_TEST(test_stage_rejects_n_zero);
+    RUN_TEST(test_stage_rejects_n_above_max);
+    RUN_TEST(test_stage_reports_underflow_of_new_d);
+    RUN_TEST(test_apply_rejects_null_ud);
+    RUN_TEST(test_apply_rejects_null_work);
+    RUN_TEST(test_apply_rejects_n_zero);
+    RUN_TEST(test_apply_rejects_n_above_max);
+    RUN_TEST(test_to_cov_scaled_equals_to_cov_over_scales);
+    RUN_TEST(test_to_cov_scaled_rejects_null_scale);
+    RUN_TEST(test_to_cov_scaled_reports_underflowing_diagonal);
     return UNITY_END();
 }
