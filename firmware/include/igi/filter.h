@@ -30,7 +30,11 @@
  * and C run side by side in one thread); filters that run in different
  * threads or interrupt levels need one scratch each (docs/filter.md).
  * On any error the filter (state, U-D factors, accumulators, counters) and
- * every output are left exactly as they were.  "Not initialized"
+ * every output are left exactly as they were.  Recovery (docs/filter.md):
+ * an input error is the input's, fly on; a measurement refused
+ * (IGI_ERR_ENVELOPE) is dropped, fly on; a time update refused
+ * (IGI_ERR_ENVELOPE, IGI_ERR_NUMERIC) or an INS step whose Phi overflows
+ * means the filter has diverged: re-initialize from the current INS state.  "Not initialized"
  * (IGI_ERR_ORDER) covers any struct init did not set up: wrong magic, a
  * state count outside 15..17, or no scratch.
  */
@@ -440,13 +444,15 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
  * storage: scratch must outlive f and must not be in use by another call at
  * the same time (it may be shared by filters run one call at a time).
  * Pre: cfg valid (finite; sigma0[0..n-1], R, g, sigma_pr, sigma_prr,
- * d_alt, max_dt, max_cycle, min_alt_c > 0; gains, noises, gate >= 0); nav0
- * in range.
+ * d_alt, max_dt, max_cycle, min_alt_c > 0; gains, noises, gate >= 0; every
+ * field inside its "Configuration bounds" above); nav0 in range.
  * Returns IGI_OK; IGI_ERR_NULL (f, cfg, nav0 or scratch); IGI_ERR_DESIGN;
  * IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (a sigma, R, g, d_alt, max_dt,
  * max_cycle, min_alt_c <= 0); IGI_ERR_RANGE (negative gain/noise/gate,
  * unknown linearization or legacy_radius, prr_position_terms not 0/1, a
- * scaled initial variance (sigma0 scale)^2 or a measurement variance
+ * field outside its configuration bound, a rate of F times max_dt_s above
+ * 1, a sigma0 above its state's envelope, an initial variance sigma0^2
+ * (report units) or (sigma0 scale)^2 (internal) or a measurement variance
  * sigma_pr^2, sigma_prr^2 that overflows or is below IGI_REAL_MIN, max_dt
  * above IGI_FILTER_MAX_DT_CEIL_S or max_cycle, max_cycle above
  * IGI_FILTER_MAX_CYCLE_CEIL_S, nav0 out of range incl. velocity).
@@ -468,7 +474,10 @@ igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
  * IGI_ERR_RANGE (dt_s > max_dt_s, the cycle would exceed max_cycle_s,
  * latitude, longitude, wander, altitude, a velocity component beyond
  * IGI_FILTER_MAX_ABS_VEL_FPS or a component of dv/dt beyond
- * IGI_FILTER_MAX_ABS_FSP_FPS2).
+ * IGI_FILTER_MAX_ABS_FSP_FPS2); IGI_ERR_NUMERIC (an entry of the new Phi
+ * not finite: the step is not taken, Phi as it was; with init's bounds
+ * this does not happen, a struct overwritten since can).  Nothing changed
+ * on any error.
  */
 igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s);
 
@@ -480,8 +489,10 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s);
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized or nothing
  * accumulated); IGI_ERR_NONFINITE (a non-finite process noise, from a
  * configuration changed after init, or from the kernel: a non-finite
- * factor or Phi); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (from the kernel:
- * breakdown).  Nothing changed on any error.
+ * factor or Phi); IGI_ERR_ENVELOPE (x = Phi x not finite or outside the
+ * state envelope: the filter has diverged); IGI_ERR_NOT_POSDEF,
+ * IGI_ERR_NUMERIC (from the kernel: breakdown).  Nothing changed on any
+ * error.
  */
 igi_status igi_filter_time_update(igi_filter *f);
 
@@ -490,13 +501,19 @@ igi_status igi_filter_time_update(igi_filter *f);
  * (measured minus computed from the INS-indicated position; z ~ u.dr + dtu)
  * for the satellite at sat_ecef_ft.  Gate first (igi_ud_innovation); a
  * rejection is IGI_OK with out->accepted = 0, counted, state and U-D
- * untouched.  Noise variance sigma_pr_ft^2.
+ * untouched.  Noise variance sigma_pr_ft^2.  Gate on or off, a residual
+ * beyond IGI_FILTER_MAX_ABS_PR_RESID_FT, or an update that would take any
+ * state outside the envelope, is refused (IGI_ERR_ENVELOPE, before the
+ * gate: not counted).  IGI_ERR_ENVELOPE rather than IGI_ERR_RANGE: z may
+ * be any finite number; what is out is its combination with the state,
+ * and the caller may drop the measurement and fly on.
  * Pre: initialized; no INS step pending (call igi_filter_time_update first).
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_NONFINITE (input, or
  * a non-finite prediction from a diverged state); IGI_ERR_GEOMETRY
  * (zero-length line of sight); IGI_ERR_RANGE (best-estimate position beyond
- * +-8 rad: a diverged estimate); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (kernel
- * breakdown, nothing changed).
+ * +-8 rad: a diverged estimate); IGI_ERR_ENVELOPE (residual or resulting
+ * state outside the envelope); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (kernel
+ * breakdown).  Nothing changed on any error (counters included).
  */
 igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
                                   igi_real z_ft, igi_meas_result *out);
@@ -506,7 +523,8 @@ igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
  * (measured minus computed from the INS-indicated position and velocity;
  * z ~ u.dv + dtru [+ position terms]) for the satellite at sat_ecef_ft moving
  * at sat_vel_ecef_fps (ECEF-frame velocity).  As igi_filter_pseudorange,
- * noise variance sigma_prr_fps^2.
+ * noise variance sigma_prr_fps^2, residual bound
+ * IGI_FILTER_MAX_ABS_PRR_RESID_FPS.
  * Returns as igi_filter_pseudorange.
  */
 igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
@@ -540,8 +558,9 @@ igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_f
  * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (from igi_ud_variances: a
  * non-finite factor or a D element <= 0, which the filter's own updates
  * never leave); IGI_ERR_NUMERIC (from igi_ud_variances: a variance
- * overflows).  est untouched on error.  (The altimeter terms of
- * baro_error_ft cannot fail: the design was validated by init.)
+ * overflows; or an output not finite -- x, corrected, baro_error_ft -- or
+ * a sigma whose square in report units is below IGI_REAL_MIN; a state
+ * inside the envelope never gives these).  est untouched on error.
  */
 igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est);
 
@@ -549,9 +568,10 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
  * igi_filter_get_covariance -- form P = U D U^T in report units (n x n,
  * row-major, leading dimension ld >= n).  The only place P is formed.
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_DIMENSION (ld < n);
- * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (from igi_ud_to_cov: a non-finite
- * factor or a D element <= 0); IGI_ERR_NUMERIC (from igi_ud_to_cov: an
- * element of P overflows).  p untouched on error.
+ * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (a non-finite factor or a D
+ * element <= 0); IGI_ERR_NUMERIC (an element of P overflows, or a
+ * variance P_ii in report units is not a normal number: zero, subnormal
+ * or above IGI_REAL_MAX).  p untouched on error.
  */
 igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld);
 
