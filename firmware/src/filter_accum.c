@@ -65,6 +65,28 @@ static void axpy_span(igi_real *restrict s, const igi_real *restrict p, igi_real
     }
 }
 
+/* 1 if the sum of v[0..len) is finite: then every element is (an inf or
+ * NaN makes the sum inf or NaN).  A sum of finite elements that overflows
+ * also gives 0: only elements within a factor len of overflow, which the
+ * bounds rule out, are refused that way.  Four independent sums: a few
+ * instructions per element, cheaper than a test of each. */
+static int sum_finite(const igi_real *v, size_t len)
+{
+    igi_real s0 = IGI_R(0.0), s1 = IGI_R(0.0), s2 = IGI_R(0.0), s3 = IGI_R(0.0);
+    size_t i;
+    for (i = 0u; i + 4u <= len; i += 4u) {
+        s0 += v[i];
+        s1 += v[i + 1u];
+        s2 += v[i + 2u];
+        s3 += v[i + 3u];
+    }
+    for (; i < len; ++i) {
+        s0 += v[i];
+    }
+    s0 = (s0 + s1) + (s2 + s3);
+    return (s0 - s0) == IGI_R(0.0);
+}
+
 /*
  * Phi <- (I + A) Phi with A = F dt + (F dt)^2 / 2 for the step's F (in
  * sc->u.acc.f_dt, row i written on [f_lo[i], f_hi[i]) only, replaced by
@@ -76,9 +98,9 @@ static void axpy_span(igi_real *restrict s, const igi_real *restrict p, igi_real
  * products.  Nothing outside the spans is read: the scratch is shared and
  * holds garbage there.  Once A is formed, f_dt is free and receives the
  * new rows of Phi.  The input and configuration bounds (igi/filter.h) keep
- * every entry of F and Phi finite; the new entries are checked all the
- * same before Phi is committed: IGI_ERR_NUMERIC (Phi unchanged) if one is
- * not finite, else IGI_OK.
+ * every entry of F and Phi finite; the new Phi is checked all the same
+ * before it is committed: IGI_ERR_NUMERIC (Phi unchanged) if an entry is
+ * not finite (or the sum of all overflows), else IGI_OK.
  */
 static igi_status phi_accumulate(igi_filter *f, igi_real dt,
                                  const unsigned char f_lo[IGI_NS],
@@ -91,7 +113,6 @@ static igi_status phi_accumulate(igi_filter *f, igi_real dt,
     unsigned char a_lo[IGI_NS], a_hi[IGI_NS];        /* row spans of A      */
     unsigned char lo[IGI_NS], hi[IGI_NS];            /* row spans of Phi    */
     const size_t n = f->n;
-    igi_real bad = IGI_R(0.0);                       /* 0 while all finite  */
     size_t i, j, k, s, t;
 
     for (i = 0u; i < n; ++i) {
@@ -146,22 +167,14 @@ static igi_status phi_accumulate(igi_filter *f, igi_real dt,
     igi__row_span(n, f->phi, lo, hi);
     memcpy(m, f->phi, sizeof f->phi);                  /* Phi + A Phi          */
     for (i = 0u; i < n; ++i) {
-        size_t r_lo = IGI_NS, r_hi = 0u;   /* columns of row i written */
         for (k = a_lo[i]; k < a_hi[i]; ++k) {
             const igi_real aik = a[i][k];
             if (aik != IGI_R(0.0)) {
                 axpy_span(m[i], f->phi[k], aik, lo[k], hi[k]);
-                r_lo = (lo[k] < r_lo) ? lo[k] : r_lo;
-                r_hi = (hi[k] > r_hi) ? hi[k] : r_hi;
             }
         }
-        /* the rest of the row is the old Phi, finite: x - x is 0 for a
-         * finite x and NaN otherwise */
-        for (j = r_lo; j < r_hi; ++j) {
-            bad += m[i][j] - m[i][j];
-        }
     }
-    if (!(bad == IGI_R(0.0))) {
+    if (!sum_finite(&m[0][0], (size_t)IGI_NS * IGI_NS)) {
         return IGI_ERR_NUMERIC;
     }
     memcpy(f->phi, m, sizeof f->phi);

@@ -101,34 +101,36 @@ static void assert_filter_flies_on(void)
     TEST_ASSERT_TRUE(IGI_FABS(e.x[IGI_ST_DH]) < IGI_R(1.0e-6));   /* x = 0 propagated */
 }
 
-/* An absurd but finite range rate: -5.07e306 ft/s in double (the value
- * found), -1e37 ft/s in float. */
-#if IGI_REAL_IS_FLOAT
-#define ABSURD_PRR_FPS IGI_R(-1.0e37)
-#else
-#define ABSURD_PRR_FPS IGI_R(-5.07e306)
-#endif
+/* An absurd but finite measurement: a hundredth of the largest finite
+ * value (-1.8e306 ft/s in double, -3.4e36 in float; the -5.07e306 ft/s
+ * found came after some cycles, from the initial covariance it overflows
+ * the correction and was refused already).  At init the old code took it:
+ * dh = -7.0e305 ft (double), -1.3e36 ft (float), with IGI_OK. */
+#define ABSURD_Z (-IGI_REAL_MAX / IGI_R(100.0))
 
 /* ---- measurements -------------------------------------------------------- */
 
-/* reproducer (item 3): gate off, the state went to ~1e308 with IGI_OK and
- * get_estimate returned baro_error_ft = inf with IGI_OK. */
+/* reproducer (item 3): gate off, the state went to ~1e306 with IGI_OK (and,
+ * later, x = -inf from the time update, baro_error_ft = inf). */
 static void test_absurd_range_rate_is_refused_and_changes_nothing(void)
 {
     igi_meas_result r;
     fill_result(&r);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, sat, satv, ABSURD_Z, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
-                          igi_filter_range_rate(&f, sat, satv, ABSURD_PRR_FPS, &r));
+                          igi_filter_range_rate(&f, sat, satv, -IGI_REAL_MAX, &r));
     assert_result_untouched(&r);
     assert_unchanged();
     assert_filter_flies_on();
 }
 
-/* reproducer (item 3, float): a pseudo-range of the largest finite value. */
+/* reproducer (item 3): the same for a pseudo-range (and the largest
+ * finite value, FLT_MAX ft in float). */
 static void test_absurd_pseudorange_is_refused_and_changes_nothing(void)
 {
     igi_meas_result r;
     fill_result(&r);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, -ABSURD_Z, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, IGI_REAL_MAX, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, -IGI_REAL_MAX, &r));
     assert_result_untouched(&r);
@@ -145,9 +147,8 @@ static void test_absurd_measurement_with_gate_on_is_refused_not_counted(void)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     memcpy(&snap, &f, sizeof f);
     fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
-                          igi_filter_range_rate(&f, sat, satv, ABSURD_PRR_FPS, &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, IGI_REAL_MAX, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, sat, satv, ABSURD_Z, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, -ABSURD_Z, &r));
     assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -220,8 +221,8 @@ static void add_samples(int n)
     }
 }
 
-/* reproducer (item 3): the ~1e308 state the absurd measurement left gave
- * x = -inf with IGI_OK (double; float overflows likewise). */
+/* reproducer (item 3): a state of the size the absurd measurement left
+ * (written directly) gave x = -inf with IGI_OK. */
 static void test_time_update_with_overflowing_state_is_refused(void)
 {
     f.x[IGI_ST_DH] = -IGI_REAL_MAX / IGI_R(2.0);
