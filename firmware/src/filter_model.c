@@ -70,40 +70,57 @@ static const igi_real common_env[IGI_FILTER_COMMON_STATES] = {
     IGI_FILTER_ENV_ACC_FPS2 * IGI_SCALE_ACC_UG_PER_FPS2
 };
 
-igi_status igi_model_envelope(igi_design design, igi_real env[IGI_FILTER_MAX_STATES])
+/* Envelope of a design's altimeter states, internal units (0 past n_alt). */
+static igi_status alt_envelope(igi_design design, igi_real env[IGI_MAX_ALT_STATES])
 {
-    size_t i;
-    for (i = 0u; i < IGI_FILTER_COMMON_STATES; ++i) {
-        env[i] = common_env[i];
-    }
     switch (design) {
     case IGI_DESIGN_A:
-        env[IGI_ST_A_EPO] = IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE;
-        env[IGI_ST_A_EHSF] = IGI_FILTER_ENV_HSF * IGI_SCALE_MILLI;
+        env[IGI_ALT_IDX(IGI_ST_A_EPO)] = IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE;
+        env[IGI_ALT_IDX(IGI_ST_A_EHSF)] = IGI_FILTER_ENV_HSF * IGI_SCALE_MILLI;
         return IGI_OK;
     case IGI_DESIGN_B:
-        env[IGI_ST_B_EBH] = IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE;
-        env[IGI_ST_ALT1] = IGI_R(0.0);
+        env[IGI_ALT_IDX(IGI_ST_B_EBH)] = IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE;
+        env[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
         return IGI_OK;
     case IGI_DESIGN_C:
-        env[IGI_ST_C_ESEFF] = IGI_FILTER_ENV_SEFF * IGI_SCALE_MILLI;
-        env[IGI_ST_ALT1] = IGI_R(0.0);
+        env[IGI_ALT_IDX(IGI_ST_C_ESEFF)] = IGI_FILTER_ENV_SEFF * IGI_SCALE_MILLI;
+        env[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
         return IGI_OK;
     }
     return IGI_ERR_DESIGN;
 }
 
+igi_status igi_model_envelope(igi_design design, igi_real env[IGI_FILTER_MAX_STATES])
+{
+    igi_real alt[IGI_MAX_ALT_STATES];
+    size_t i;
+    igi_status st = alt_envelope(design, alt);
+    if (st != IGI_OK) {
+        return st;
+    }
+    for (i = 0u; i < IGI_FILTER_COMMON_STATES; ++i) {
+        env[i] = common_env[i];
+    }
+    for (i = 0u; i < IGI_MAX_ALT_STATES; ++i) {
+        env[IGI_FILTER_COMMON_STATES + i] = alt[i];
+    }
+    return IGI_OK;
+}
+
 int igi__in_envelope(const igi_filter *f, const igi_real x[IGI_FILTER_MAX_STATES])
 {
-    igi_real env[IGI_FILTER_MAX_STATES];
+    igi_real alt[IGI_MAX_ALT_STATES];
     size_t i;
     int ok = 1;
-    if (igi_model_envelope(f->cfg.design, env) != IGI_OK) {
+    if (alt_envelope(f->cfg.design, alt) != IGI_OK) {
         return 0;
     }
     /* !(|x| <= b) also catches NaN; one test per state, no early exit */
-    for (i = 0u; i < f->n; ++i) {
-        ok &= (IGI_FABS(x[i]) <= env[i]);
+    for (i = 0u; i < IGI_FILTER_COMMON_STATES; ++i) {
+        ok &= (IGI_FABS(x[i]) <= common_env[i]);
+    }
+    for (i = IGI_FILTER_COMMON_STATES; i < f->n; ++i) {
+        ok &= (IGI_FABS(x[i]) <= alt[i - IGI_FILTER_COMMON_STATES]);
     }
     return ok;
 }

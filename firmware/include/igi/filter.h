@@ -132,7 +132,7 @@ enum igi_filter_state {
  * changed.  The bounds are far beyond any flight the model describes and
  * keep the best-estimate position inside the trig kernel's +-8 rad
  * (2 pi + 0.1), every corrected output and h.x finite, and every internal
- * state below 1e9, so Phi x and every later product is finite in float. */
+ * state below 1e8, so Phi x and every later product is finite in float. */
 /* dlon, dlat: 0.1 rad = 344 n.mi., 17x an unaided INS's 20 n.mi. after
  * 10 h [choice]. */
 #define IGI_FILTER_ENV_POS_RAD        IGI_R(0.1)
@@ -171,9 +171,9 @@ enum igi_filter_state {
  * Numerically: with every field and input inside its bound, each rate of
  * F times max_dt_s is at most 1 (the step I + F dt + (F dt)^2/2 then does
  * not amplify a decaying mode), the growing modes of F are slower than
- * 0.06 /s (Phi over max_cycle_s below e^36), Q over max_cycle_s stays
- * below the state envelope's square, and every product is finite in float.
- * The bounds of sigma0, sigma_tru, sigma_alt, sigma_hsf are the envelope. */
+ * 0.06 /s (Phi over max_cycle_s below e^36), Q over max_cycle_s is at
+ * most ~6e15 internal, and every product is finite in float.  The bounds
+ * of sigma0, sigma_tru, sigma_alt, sigma_hsf are the envelope. */
 /* Baro loop gains (Table 2-3, Eqs. 2-2, 2-3, 3-6): loop time constant
  * tau >= 10 s (the report's 100 s): k1 = 3/tau, k2 = 3/tau^2, k3 = 1/tau^3. */
 #define IGI_FILTER_MAX_K1_PS          IGI_R(0.3)
@@ -213,9 +213,9 @@ enum igi_filter_state {
  * in effect); the report's 250 n.mi. */
 #define IGI_FILTER_MIN_D_ALT_FT       IGI_R(1.0e5)
 #define IGI_FILTER_MAX_D_ALT_FT       IGI_R(1.0e9)
-/* Design C floor on |h| (Eq. 3-27): 10 ft .. 1e5 ft; below 10 ft the
- * 1/h^3 term is no model. */
-#define IGI_FILTER_MIN_MIN_ALT_C_FT   IGI_R(10.0)
+/* Design C floor on |h| (Eq. 3-27): 100 ft .. 1e5 ft; the 1/h^3 term grows
+ * 1000x per decade below it (Q up to ~6e15 internal at 100 ft). */
+#define IGI_FILTER_MIN_MIN_ALT_C_FT   IGI_R(100.0)
 #define IGI_FILTER_MAX_MIN_ALT_C_FT   IGI_R(1.0e5)
 /* Largest 3-D speed the velocity limit allows (sqrt(3) 1e4 ft/s): with
  * d_alt it gives A's fastest Markov rate v / d_alt. */
