@@ -100,10 +100,45 @@ static int variance_usable(igi_real v)
     return IGI_ISFINITE(v) && v >= IGI_REAL_MIN;
 }
 
-/* A field and its closed range (igi/filter.h, "Configuration bounds"). */
-typedef struct bounded {
-    igi_real v, lo, hi;
-} bounded;
+/* lo <= v <= hi */
+static int within(igi_real v, igi_real lo, igi_real hi)
+{
+    return v >= lo && v <= hi;
+}
+
+/* Every field inside what the model can carry (igi/filter.h,
+ * "Configuration bounds"; the sign checks come first).  One expression,
+ * no table on the stack. */
+static int fields_within_bounds(const igi_filter_config *c)
+{
+    const igi_real z = IGI_R(0.0);
+    return within(c->k1_ps, z, IGI_FILTER_MAX_K1_PS)
+        && within(c->k2_ps2, z, IGI_FILTER_MAX_K2_PS2)
+        && within(c->k3_ps3, z, IGI_FILTER_MAX_K3_PS3)
+        && within(c->earth_radius_ft, IGI_FILTER_MIN_EARTH_RADIUS_FT,
+                  IGI_FILTER_MAX_EARTH_RADIUS_FT)
+        && within(c->earth_rate_rps, z, IGI_FILTER_MAX_EARTH_RATE_RPS)
+        && within(c->g_fps2, IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2)
+        && within(c->sigma_pr_ft, z, IGI_FILTER_MAX_SIGMA_PR_FT)
+        && within(c->sigma_prr_fps, z, IGI_FILTER_MAX_SIGMA_PRR_FPS)
+        && within(c->sigma_max_rad, z, IGI_FILTER_MAX_SIGMA_MAX_RAD)
+        && within(c->vel_floor_fps, z, IGI_FILTER_MAX_VEL_FLOOR_FPS)
+        && within(c->vel_floor_period_s, IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
+                  IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S)
+        && within(c->sigma_asd_rps_per_fps2, z, IGI_FILTER_MAX_SIGMA_ASD)
+        && within(c->n_abz_fps2sq_ps, z, IGI_FILTER_MAX_N_ABZ)
+        && within(c->n_tu_ft2ps, z, IGI_FILTER_MAX_N_TU_FT2PS)
+        && within(c->sigma_tru_fps, z, IGI_FILTER_ENV_CLOCK_FPS)
+        && within(c->beta_tru_ps, z, IGI_FILTER_MAX_BETA_PS)
+        && within(c->n_gyro_r2ps3[0], z, IGI_FILTER_MAX_N_GYRO)
+        && within(c->n_gyro_r2ps3[1], z, IGI_FILTER_MAX_N_GYRO)
+        && within(c->n_gyro_r2ps3[2], z, IGI_FILTER_MAX_N_GYRO)
+        && within(c->d_alt_ft, IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT)
+        && within(c->sigma_alt_ft, z, IGI_FILTER_ENV_ALT_FT)
+        && within(c->sigma_hsf, z, IGI_FILTER_ENV_HSF)
+        && within(c->beta_hsf_ps, z, IGI_FILTER_MAX_BETA_PS)
+        && within(c->min_alt_c_ft, IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT);
+}
 
 /* Each rate of F times max_dt_s at most 1 (filter.h): the baro loop's
  * k1, sqrt(k2), cbrt(k3) (as k2 dt^2, k3 dt^3), the Markov rates and A's
@@ -141,37 +176,8 @@ igi_status igi__check_config(const igi_filter_config *c, size_t *n_out)
         c->n_gyro_r2ps3[0], c->n_gyro_r2ps3[1], c->n_gyro_r2ps3[2],
         c->sigma_alt_ft, c->sigma_hsf, c->beta_hsf_ps
     };
-    /* what the model can carry (the sign checks above come first) */
-    const bounded range[] = {
-        { c->k1_ps, IGI_R(0.0), IGI_FILTER_MAX_K1_PS },
-        { c->k2_ps2, IGI_R(0.0), IGI_FILTER_MAX_K2_PS2 },
-        { c->k3_ps3, IGI_R(0.0), IGI_FILTER_MAX_K3_PS3 },
-        { c->earth_radius_ft, IGI_FILTER_MIN_EARTH_RADIUS_FT, IGI_FILTER_MAX_EARTH_RADIUS_FT },
-        { c->earth_rate_rps, IGI_R(0.0), IGI_FILTER_MAX_EARTH_RATE_RPS },
-        { c->g_fps2, IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2 },
-        { c->sigma_pr_ft, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_PR_FT },
-        { c->sigma_prr_fps, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_PRR_FPS },
-        { c->sigma_max_rad, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_MAX_RAD },
-        { c->vel_floor_fps, IGI_R(0.0), IGI_FILTER_MAX_VEL_FLOOR_FPS },
-        { c->vel_floor_period_s, IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
-          IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S },
-        { c->sigma_asd_rps_per_fps2, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_ASD },
-        { c->n_abz_fps2sq_ps, IGI_R(0.0), IGI_FILTER_MAX_N_ABZ },
-        { c->n_tu_ft2ps, IGI_R(0.0), IGI_FILTER_MAX_N_TU_FT2PS },
-        { c->sigma_tru_fps, IGI_R(0.0), IGI_FILTER_ENV_CLOCK_FPS },
-        { c->beta_tru_ps, IGI_R(0.0), IGI_FILTER_MAX_BETA_PS },
-        { c->n_gyro_r2ps3[0], IGI_R(0.0), IGI_FILTER_MAX_N_GYRO },
-        { c->n_gyro_r2ps3[1], IGI_R(0.0), IGI_FILTER_MAX_N_GYRO },
-        { c->n_gyro_r2ps3[2], IGI_R(0.0), IGI_FILTER_MAX_N_GYRO },
-        { c->d_alt_ft, IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT },
-        { c->sigma_alt_ft, IGI_R(0.0), IGI_FILTER_ENV_ALT_FT },
-        { c->sigma_hsf, IGI_R(0.0), IGI_FILTER_ENV_HSF },
-        { c->beta_hsf_ps, IGI_R(0.0), IGI_FILTER_MAX_BETA_PS },
-        { c->min_alt_c_ft, IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT }
-    };
     const size_t n_pos = sizeof pos / sizeof pos[0];
     const size_t n_nonneg = sizeof nonneg / sizeof nonneg[0];
-    const size_t n_range = sizeof range / sizeof range[0];
 
     st = igi_model_scales(c->design, &n, scale);
     if (st != IGI_OK) {
@@ -206,12 +212,7 @@ igi_status igi__check_config(const igi_filter_config *c, size_t *n_out)
         || c->max_cycle_s > IGI_FILTER_MAX_CYCLE_CEIL_S) {
         return IGI_ERR_RANGE;
     }
-    for (i = 0u; i < n_range; ++i) {
-        if (range[i].v < range[i].lo || range[i].v > range[i].hi) {
-            return IGI_ERR_RANGE;
-        }
-    }
-    if (!rates_fit_step(c)) {
+    if (!fields_within_bounds(c) || !rates_fit_step(c)) {
         return IGI_ERR_RANGE;
     }
     /* the variances init and the measurement updates derive (D0, r), in
