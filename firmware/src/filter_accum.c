@@ -65,6 +65,28 @@ static void axpy_span(igi_real *restrict s, const igi_real *restrict p, igi_real
     }
 }
 
+/* 1 if the sum of v[0..len) is finite: then every element is (an inf or
+ * NaN makes the sum inf or NaN).  A sum of finite elements that overflows
+ * also gives 0: only elements within a factor len of overflow, which the
+ * bounds rule out, are refused that way.  Four independent sums: a few
+ * instructions per element, cheaper than a test of each. */
+static int sum_finite(const igi_real *v, size_t len)
+{
+    igi_real s0 = IGI_R(0.0), s1 = IGI_R(0.0), s2 = IGI_R(0.0), s3 = IGI_R(0.0);
+    size_t i;
+    for (i = 0u; i + 4u <= len; i += 4u) {
+        s0 += v[i];
+        s1 += v[i + 1u];
+        s2 += v[i + 2u];
+        s3 += v[i + 3u];
+    }
+    for (; i < len; ++i) {
+        s0 += v[i];
+    }
+    s0 = (s0 + s1) + (s2 + s3);
+    return (s0 - s0) == IGI_R(0.0);
+}
+
 /*
  * Phi <- (I + A) Phi with A = F dt + (F dt)^2 / 2 for the step's F (in
  * sc->u.acc.f_dt, row i written on [f_lo[i], f_hi[i]) only, replaced by
@@ -75,11 +97,14 @@ static void axpy_span(igi_real *restrict s, const igi_real *restrict p, igi_real
  * dense loops (k increasing), so the results are those of the dense
  * products.  Nothing outside the spans is read: the scratch is shared and
  * holds garbage there.  Once A is formed, f_dt is free and receives the
- * new rows of Phi.  The input limits (IGI_FILTER_MAX_ABS_VEL_FPS, ..._FSP,
- * max_dt_s, max_cycle_s) bound every entry of F and Phi, so none overflows.
+ * new rows of Phi.  The input and configuration bounds (igi/filter.h) keep
+ * every entry of F and Phi finite; the new Phi is checked all the same
+ * before it is committed: IGI_ERR_NUMERIC (Phi unchanged) if an entry is
+ * not finite (or the sum of all overflows), else IGI_OK.
  */
-static void phi_accumulate(igi_filter *f, igi_real dt,
-                           const unsigned char f_lo[IGI_NS], const unsigned char f_hi[IGI_NS])
+static igi_status phi_accumulate(igi_filter *f, igi_real dt,
+                                 const unsigned char f_lo[IGI_NS],
+                                 const unsigned char f_hi[IGI_NS])
 {
     igi_real (*const fd)[IGI_NS] = f->scratch->u.acc.f_dt;
     igi_real (*const a)[IGI_NS] = f->scratch->u.acc.a;
@@ -149,7 +174,11 @@ static void phi_accumulate(igi_filter *f, igi_real dt,
             }
         }
     }
+    if (!sum_finite(&m[0][0], (size_t)IGI_NS * IGI_NS)) {
+        return IGI_ERR_NUMERIC;
+    }
     memcpy(f->phi, m, sizeof f->phi);
+    return IGI_OK;
 }
 
 igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
@@ -205,8 +234,11 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     if (st != IGI_OK) {
         return st;
     }
-    /* A = F dt + (F dt)^2 / 2; Phi <- Phi + A Phi */
-    phi_accumulate(f, dt, f_lo, f_hi);
+    /* A = F dt + (F dt)^2 / 2; Phi <- Phi + A Phi (checked finite first) */
+    st = phi_accumulate(f, dt, f_lo, f_hi);
+    if (st != IGI_OK) {
+        return st;
+    }
 
     f->cyc_dt_s += dt;
     f->cyc_dv_e_fps += s->dv_enu_fps[0];

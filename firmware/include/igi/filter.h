@@ -30,7 +30,11 @@
  * and C run side by side in one thread); filters that run in different
  * threads or interrupt levels need one scratch each (docs/filter.md).
  * On any error the filter (state, U-D factors, accumulators, counters) and
- * every output are left exactly as they were.  "Not initialized"
+ * every output are left exactly as they were.  Recovery (docs/filter.md):
+ * an input error is the input's, fly on; a measurement refused
+ * (IGI_ERR_ENVELOPE) is dropped, fly on; a time update refused
+ * (IGI_ERR_ENVELOPE, IGI_ERR_NUMERIC) or an INS step whose Phi overflows
+ * means the filter has diverged: re-initialize from the current INS state.  "Not initialized"
  * (IGI_ERR_ORDER) covers any struct init did not set up: wrong magic, a
  * state count outside 15..17, or no scratch.
  */
@@ -120,6 +124,102 @@ enum igi_filter_state {
  * linearization assume a cycle of seconds, not hours [choice]. */
 #define IGI_FILTER_MAX_DT_CEIL_S     IGI_R(10.0)
 #define IGI_FILTER_MAX_CYCLE_CEIL_S  IGI_R(600.0)
+
+/* ---- State envelope (report units; docs/filter.md) ---------------------
+ * Every state the filter commits satisfies |x_i| <= its bound below; a
+ * measurement whose residual or resulting state, or a time update whose
+ * x = Phi x, would leave it is refused with IGI_ERR_ENVELOPE, nothing
+ * changed.  The bounds are far beyond any flight the model describes and
+ * keep the best-estimate position inside the trig kernel's +-8 rad
+ * (2 pi + 0.1), every corrected output and h.x finite, and every internal
+ * state below 1e8, so Phi x and every later product is finite in float. */
+/* dlon, dlat: 0.1 rad = 344 n.mi., 17x an unaided INS's 20 n.mi. after
+ * 10 h [choice]. */
+#define IGI_FILTER_ENV_POS_RAD        IGI_R(0.1)
+/* dh, and the altimeter biases e_po (A), e_bh (B): 1e5 ft, a third of the
+ * altitude range; baro-inertial errors are thousands of ft [choice]. */
+#define IGI_FILTER_ENV_ALT_FT         IGI_R(1.0e5)
+/* dve, dvn, dvz: the velocity input limit itself (a velocity error as
+ * large as any velocity the filter accepts). */
+#define IGI_FILTER_ENV_VEL_FPS        IGI_FILTER_MAX_ABS_VEL_FPS
+/* eps_e, eps_n, eps_z: 0.1 rad; beyond it the small-angle error model
+ * (Table 2-2) is off by more than 0.2 % (x^2/6). */
+#define IGI_FILTER_ENV_ATT_RAD        IGI_R(0.1)
+/* dtu: 1e8 ft = 0.1 s of clock offset; receivers steer within 1 ms. */
+#define IGI_FILTER_ENV_CLOCK_FT       IGI_R(1.0e8)
+/* dtru: 1e5 ft/s, a fractional frequency error of 1e-4 (a cheap crystal
+ * is 1e-5). */
+#define IGI_FILTER_ENV_CLOCK_FPS      IGI_R(1.0e5)
+/* dxf, dyf, dzf: 1e-3 rad/s = 206 deg/hr, above any gyro's bias. */
+#define IGI_FILTER_ENV_DRIFT_RPS      IGI_R(1.0e-3)
+/* daz: 1 g; an accelerometer error of 1 g means no accelerometer. */
+#define IGI_FILTER_ENV_ACC_FPS2       IGI_G_UNIT_FPS2
+/* e_hsf (A): 1, a 100 % scale-factor error. */
+#define IGI_FILTER_ENV_HSF            IGI_R(1.0)
+/* e_seff (C): 10; it also carries e_po / h (Eq. 3-18), large at low h. */
+#define IGI_FILTER_ENV_SEFF           IGI_R(10.0)
+/* Residual z - z_hat: about 3x the largest prediction a state inside the
+ * envelope can make (pr: |dtu| + |dr| = 1.04e8 ft; prr: |dtru| + |dv| +
+ * position terms = 1.2e5 ft/s).  Larger is no GPS measurement of this
+ * state, whatever the gate. */
+#define IGI_FILTER_MAX_ABS_PR_RESID_FT   IGI_R(3.0e8)
+#define IGI_FILTER_MAX_ABS_PRR_RESID_FPS IGI_R(3.0e5)
+
+/* ---- Configuration bounds (report units; docs/filter.md) ----------------
+ * init refuses (IGI_ERR_RANGE) any field outside its bound.  Physically:
+ * each range holds the report's value with a margin of 10 or more.
+ * Numerically: with every field and input inside its bound, each rate of
+ * F times max_dt_s is at most 1 (the step I + F dt + (F dt)^2/2 then does
+ * not amplify a decaying mode), the growing modes of F are slower than
+ * 0.06 /s (Phi over max_cycle_s below e^36), Q over max_cycle_s is at
+ * most ~6e15 internal, and every product is finite in float.  The bounds
+ * of sigma0, sigma_tru, sigma_alt, sigma_hsf are the envelope. */
+/* Baro loop gains (Table 2-3, Eqs. 2-2, 2-3, 3-6): loop time constant
+ * tau >= 10 s (the report's 100 s): k1 = 3/tau, k2 = 3/tau^2, k3 = 1/tau^3. */
+#define IGI_FILTER_MAX_K1_PS          IGI_R(0.3)
+#define IGI_FILTER_MAX_K2_PS2         IGI_R(0.03)
+#define IGI_FILTER_MAX_K3_PS3         IGI_R(1.0e-3)
+/* R: the earth's, within 10 % of WGS-84 a (the measurement geometry is
+ * WGS-84 whatever R). */
+#define IGI_FILTER_MIN_EARTH_RADIUS_FT (IGI_R(0.9) * IGI_WGS84_A_FT)
+#define IGI_FILTER_MAX_EARTH_RADIUS_FT (IGI_R(1.1) * IGI_WGS84_A_FT)
+/* Omega: 0 (no rotation) to 1e-3 rad/s, 14x the earth's. */
+#define IGI_FILTER_MAX_EARTH_RATE_RPS IGI_R(1.0e-3)
+/* g: half to twice the standard 32.174 ft/s^2. */
+#define IGI_FILTER_MIN_G_FPS2         IGI_R(16.087)
+#define IGI_FILTER_MAX_G_FPS2         IGI_R(64.348)
+/* Measurement noise: above these a pseudo-range / range rate measures
+ * nothing (the report's 20 ft, 0.45 ft/s). */
+#define IGI_FILTER_MAX_SIGMA_PR_FT    IGI_R(1.0e5)
+#define IGI_FILTER_MAX_SIGMA_PRR_FPS  IGI_R(1.0e3)
+/* CIRIS (Eqs. 3-1, 3-2): sigma_max up to the attitude envelope; velocity
+ * floor up to 10 ft/s per period of 1 ms .. 1000 s; sigma_ASD up to
+ * 1e-4 (rad/s)/(ft/s^2) = 660 deg/hr/g. */
+#define IGI_FILTER_MAX_SIGMA_MAX_RAD  IGI_FILTER_ENV_ATT_RAD
+#define IGI_FILTER_MAX_VEL_FLOOR_FPS  IGI_R(10.0)
+#define IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S IGI_R(1.0e-3)
+#define IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S IGI_R(1.0e3)
+#define IGI_FILTER_MAX_SIGMA_ASD      IGI_R(1.0e-4)
+/* Noise densities: over max_cycle_s (600 s) each adds at most a variance
+ * below its state's envelope squared: N_ABz 1e-3 (ft/s^2)^2/s (0.77 ft/s^2
+ * after 600 s), N_tu 1e6 ft^2/s, N_gyro 1e-9 (rad/s)^2/s (7.7e-4 rad/s). */
+#define IGI_FILTER_MAX_N_ABZ          IGI_R(1.0e-3)
+#define IGI_FILTER_MAX_N_TU_FT2PS     IGI_R(1.0e6)
+#define IGI_FILTER_MAX_N_GYRO         IGI_R(1.0e-9)
+/* Correlation rates beta_tru, beta_hsf: correlation time >= 10 s (the
+ * report's 2 hr). */
+#define IGI_FILTER_MAX_BETA_PS        IGI_R(0.1)
+/* d_alt: 1e5 ft (16 n.mi.; v/d_alt <= 0.17 /s) to 1e9 ft (e_po constant
+ * in effect); the report's 250 n.mi. */
+#define IGI_FILTER_MIN_D_ALT_FT       IGI_R(1.0e5)
+#define IGI_FILTER_MAX_D_ALT_FT       IGI_R(1.0e9)
+/* Design C floor on |h| (Eq. 3-27): 100 ft .. 1e5 ft; the 1/h^3 term grows
+ * 1000x per decade below it (Q up to ~6e15 internal at 100 ft). */
+#define IGI_FILTER_MIN_MIN_ALT_C_FT   IGI_R(100.0)
+#define IGI_FILTER_MAX_MIN_ALT_C_FT   IGI_R(1.0e5)
+/* Largest 3-D speed the velocity limit allows (sqrt(3) 1e4 ft/s): with
+ * d_alt it gives A's fastest Markov rate v / d_alt. */
+#define IGI_FILTER_MAX_SPEED_FPS      IGI_R(17320.508)
 
 /* ---- Configuration ---------------------------------------------------- */
 
@@ -344,13 +444,15 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
  * storage: scratch must outlive f and must not be in use by another call at
  * the same time (it may be shared by filters run one call at a time).
  * Pre: cfg valid (finite; sigma0[0..n-1], R, g, sigma_pr, sigma_prr,
- * d_alt, max_dt, max_cycle, min_alt_c > 0; gains, noises, gate >= 0); nav0
- * in range.
+ * d_alt, max_dt, max_cycle, min_alt_c > 0; gains, noises, gate >= 0; every
+ * field inside its "Configuration bounds" above); nav0 in range.
  * Returns IGI_OK; IGI_ERR_NULL (f, cfg, nav0 or scratch); IGI_ERR_DESIGN;
  * IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (a sigma, R, g, d_alt, max_dt,
  * max_cycle, min_alt_c <= 0); IGI_ERR_RANGE (negative gain/noise/gate,
  * unknown linearization or legacy_radius, prr_position_terms not 0/1, a
- * scaled initial variance (sigma0 scale)^2 or a measurement variance
+ * field outside its configuration bound, a rate of F times max_dt_s above
+ * 1, a sigma0 above its state's envelope, an initial variance sigma0^2
+ * (report units) or (sigma0 scale)^2 (internal) or a measurement variance
  * sigma_pr^2, sigma_prr^2 that overflows or is below IGI_REAL_MIN, max_dt
  * above IGI_FILTER_MAX_DT_CEIL_S or max_cycle, max_cycle above
  * IGI_FILTER_MAX_CYCLE_CEIL_S, nav0 out of range incl. velocity).
@@ -372,7 +474,10 @@ igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
  * IGI_ERR_RANGE (dt_s > max_dt_s, the cycle would exceed max_cycle_s,
  * latitude, longitude, wander, altitude, a velocity component beyond
  * IGI_FILTER_MAX_ABS_VEL_FPS or a component of dv/dt beyond
- * IGI_FILTER_MAX_ABS_FSP_FPS2).
+ * IGI_FILTER_MAX_ABS_FSP_FPS2); IGI_ERR_NUMERIC (an entry of the new Phi
+ * not finite: the step is not taken, Phi as it was; with init's bounds
+ * this does not happen, a struct overwritten since can).  Nothing changed
+ * on any error.
  */
 igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s);
 
@@ -384,8 +489,10 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s);
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized or nothing
  * accumulated); IGI_ERR_NONFINITE (a non-finite process noise, from a
  * configuration changed after init, or from the kernel: a non-finite
- * factor or Phi); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (from the kernel:
- * breakdown).  Nothing changed on any error.
+ * factor or Phi); IGI_ERR_ENVELOPE (x = Phi x not finite or outside the
+ * state envelope: the filter has diverged); IGI_ERR_NOT_POSDEF,
+ * IGI_ERR_NUMERIC (from the kernel: breakdown).  Nothing changed on any
+ * error.
  */
 igi_status igi_filter_time_update(igi_filter *f);
 
@@ -394,13 +501,19 @@ igi_status igi_filter_time_update(igi_filter *f);
  * (measured minus computed from the INS-indicated position; z ~ u.dr + dtu)
  * for the satellite at sat_ecef_ft.  Gate first (igi_ud_innovation); a
  * rejection is IGI_OK with out->accepted = 0, counted, state and U-D
- * untouched.  Noise variance sigma_pr_ft^2.
+ * untouched.  Noise variance sigma_pr_ft^2.  Gate on or off, a residual
+ * beyond IGI_FILTER_MAX_ABS_PR_RESID_FT, or an update that would take any
+ * state outside the envelope, is refused (IGI_ERR_ENVELOPE, before the
+ * gate: not counted).  IGI_ERR_ENVELOPE rather than IGI_ERR_RANGE: z may
+ * be any finite number; what is out is its combination with the state,
+ * and the caller may drop the measurement and fly on.
  * Pre: initialized; no INS step pending (call igi_filter_time_update first).
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_NONFINITE (input, or
  * a non-finite prediction from a diverged state); IGI_ERR_GEOMETRY
  * (zero-length line of sight); IGI_ERR_RANGE (best-estimate position beyond
- * +-8 rad: a diverged estimate); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (kernel
- * breakdown, nothing changed).
+ * +-8 rad: a diverged estimate); IGI_ERR_ENVELOPE (residual or resulting
+ * state outside the envelope); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (kernel
+ * breakdown).  Nothing changed on any error (counters included).
  */
 igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
                                   igi_real z_ft, igi_meas_result *out);
@@ -410,7 +523,8 @@ igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
  * (measured minus computed from the INS-indicated position and velocity;
  * z ~ u.dv + dtru [+ position terms]) for the satellite at sat_ecef_ft moving
  * at sat_vel_ecef_fps (ECEF-frame velocity).  As igi_filter_pseudorange,
- * noise variance sigma_prr_fps^2.
+ * noise variance sigma_prr_fps^2, residual bound
+ * IGI_FILTER_MAX_ABS_PRR_RESID_FPS.
  * Returns as igi_filter_pseudorange.
  */
 igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
@@ -444,8 +558,9 @@ igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_f
  * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (from igi_ud_variances: a
  * non-finite factor or a D element <= 0, which the filter's own updates
  * never leave); IGI_ERR_NUMERIC (from igi_ud_variances: a variance
- * overflows).  est untouched on error.  (The altimeter terms of
- * baro_error_ft cannot fail: the design was validated by init.)
+ * overflows; or an output not finite -- x, corrected, baro_error_ft -- or
+ * a sigma whose square in report units is below IGI_REAL_MIN; a state
+ * inside the envelope never gives these).  est untouched on error.
  */
 igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est);
 
@@ -453,9 +568,10 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
  * igi_filter_get_covariance -- form P = U D U^T in report units (n x n,
  * row-major, leading dimension ld >= n).  The only place P is formed.
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_DIMENSION (ld < n);
- * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (from igi_ud_to_cov: a non-finite
- * factor or a D element <= 0); IGI_ERR_NUMERIC (from igi_ud_to_cov: an
- * element of P overflows).  p untouched on error.
+ * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (a non-finite factor or a D
+ * element <= 0); IGI_ERR_NUMERIC (an element of P overflows, or a
+ * variance P_ii in report units is not a normal number: zero, subnormal
+ * or above IGI_REAL_MAX).  p untouched on error.
  */
 igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld);
 
