@@ -21,9 +21,10 @@ report's equations (not from the C code):
     about the filter's best estimate) linearizations.
 
 Determinism: golden files must regenerate byte for byte on any machine with the pinned
-numpy, so the code avoids the two things whose last bits depend on the CPU: BLAS (matrix
-products are written as elementwise products plus an explicit reduction, see `mm`) and
-numpy's SIMD transcendental functions (scalars go through Python's `math`).
+numpy, so the code avoids everything whose last bits depend on the CPU (detmath.py): BLAS
+(matrix products are elementwise products plus an ordered reduction, detmath.mm/mv/dot),
+numpy's SIMD and the C library's sin and cos (detmath's are correctly rounded), and
+Python's x ** 2 (the C library's pow; detmath.sq).
 
 Run as a script to print a per-cycle summary of one design:
     python3 tools/reference/filter_ref.py STREAM --design B --linearization legacy
@@ -31,9 +32,14 @@ Run as a script to print a per-cycle summary of one design:
 
 import argparse
 import math
+import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import detmath as dm  # noqa: E402
+from detmath import cos, dot, mm, mv, sin  # noqa: E402
 
 # ---------------------------------------------------------------------------------------
 # Constants (units: ft, s, rad).  One g throughout (helper brief): 32.174 ft/s^2.
@@ -98,8 +104,8 @@ def default_config():
         # Altimeter initial sigmas [choice, MODEL_NOTES 4]: from the truth statistics.
         "sigma0_epo_ft": 500.0,
         "sigma0_ehsf": 0.03,
-        "sigma0_ebh_ft": math.sqrt(500.0 ** 2 + (0.03 * h0_ft) ** 2),
-        "sigma0_eseff": math.sqrt(0.03 ** 2 + (500.0 / h0_ft) ** 2),
+        "sigma0_ebh_ft": math.sqrt(dm.sq(500.0) + dm.sq(0.03 * h0_ft)),
+        "sigma0_eseff": math.sqrt(dm.sq(0.03) + dm.sq(500.0 / h0_ft)),
         # Baro-inertial loop gains, Eqs. 2-2 to 2-6.
         "k1": 3.0e-2, "k2": 3.0e-4, "k3": 1.0e-6,
         # Earth model of Tables 2-2/2-3 (R: a sphere).
@@ -118,11 +124,11 @@ def default_config():
         # Gyro random walks, Section 3.1 / Table 2-5: (0.003 deg/hr)^2/hr level and
         # (0.005 deg/hr)^2/hr azimuth, in (rad/s)^2/s (the report rounds the square
         # roots to 2.42e-10 and 4.03e-10 rad/s/sqrt(s)).
-        "n_dxf": (0.003 * DEG_PER_HR) ** 2 / 3600.0,
-        "n_dyf": (0.003 * DEG_PER_HR) ** 2 / 3600.0,
-        "n_dzf": (0.005 * DEG_PER_HR) ** 2 / 3600.0,
+        "n_dxf": dm.sq(0.003 * DEG_PER_HR) / 3600.0,
+        "n_dyf": dm.sq(0.003 * DEG_PER_HR) / 3600.0,
+        "n_dzf": dm.sq(0.005 * DEG_PER_HR) / 3600.0,
         # Vertical acceleration, Eq. 3-7: (10 micro-g)^2/hr in (ft/s^2)^2/s.
-        "n_abz": (10.0 * UG_FPS2) ** 2 / 3600.0,
+        "n_abz": dm.sq(10.0 * UG_FPS2) / 3600.0,
         # Altimeter, Eqs. 3-9 to 3-13.
         "d_alt_ft": 250.0 * FT_PER_NMI,
         "sigma_alt_ft": 500.0,
@@ -165,29 +171,11 @@ def default_config():
 
 
 # ---------------------------------------------------------------------------------------
-# Deterministic linear algebra (see the module docstring).
-# ---------------------------------------------------------------------------------------
-def mm(a, b):
-    """Matrix product a @ b as elementwise products and an ordered reduction (no BLAS)."""
-    return np.add.reduce(a[:, :, None] * b[None, :, :], axis=1)
-
-
-def mv(a, x):
-    """Matrix-vector product a @ x without BLAS."""
-    return np.add.reduce(a * x[None, :], axis=1)
-
-
-def dot(a, b):
-    """Inner product of two vectors without BLAS."""
-    return float(np.add.reduce(a * b))
-
-
-# ---------------------------------------------------------------------------------------
 # WGS-84 geodesy (double, ft) -- the truth geometry of the GPS measurements.
 # ---------------------------------------------------------------------------------------
 def radii(lat):
     """Meridian (M) and prime-vertical (N) radii of curvature, ft."""
-    s = math.sin(lat)
+    s = sin(lat)
     w2 = 1.0 - WGS84_E2 * s * s
     w = math.sqrt(w2)
     n = WGS84_A_FT / w
@@ -198,15 +186,15 @@ def radii(lat):
 def geodetic_to_ecef(lat, lon, h):
     """Geodetic latitude, longitude (rad) and height (ft) to ECEF (ft), ellipsoid."""
     _, n = radii(lat)
-    cl, sl = math.cos(lat), math.sin(lat)
-    co, so = math.cos(lon), math.sin(lon)
+    cl, sl = cos(lat), sin(lat)
+    co, so = cos(lon), sin(lon)
     return np.array([(n + h) * cl * co, (n + h) * cl * so, (n * (1.0 - WGS84_E2) + h) * sl])
 
 
 def enu_to_ecef_matrix(lat, lon):
     """Columns: the local east, north, up unit vectors in ECEF axes."""
-    cl, sl = math.cos(lat), math.sin(lat)
-    co, so = math.cos(lon), math.sin(lon)
+    cl, sl = cos(lat), sin(lat)
+    co, so = cos(lon), sin(lon)
     return np.array([[-so, -sl * co, cl * co],
                      [co, -sl * so, cl * so],
                      [0.0, cl, sl]])
@@ -298,8 +286,8 @@ def f_matrix(design, nav, f_enu, wander, cfg):
     k1, k2, k3 = cfg["k1"], cfg["k2"], cfg["k3"]
     g = G_FPS2
 
-    cos_l = math.cos(lat)
-    sin_l = math.sin(lat)
+    cos_l = cos(lat)
+    sin_l = sin(lat)
     tan_l = sin_l / cos_l
     # Table 2-3 notation.
     om_n = om * cos_l
@@ -385,7 +373,7 @@ def f_matrix(design, nav, f_enu, wander, cfg):
         F[DAZ, idx] = -k3 * dhb
 
     # --- Table 2-2c, lower-left 3x3: gyro drifts into attitude, rotated by alpha ---
-    c, s = math.cos(wander), math.sin(wander)
+    c, s = cos(wander), sin(wander)
     F[EPS_E, DXF] = c
     F[EPS_E, DYF] = -s
     F[EPS_N, DXF] = s
@@ -457,27 +445,27 @@ def q_diagonal(design, cyc, cfg):
     dt = cyc["dt_s"]
     v = cyc["v_fps"]
     h = cyc["h_ft"]
-    dvh = math.sqrt(cyc["dv_e"] ** 2 + cyc["dv_n"] ** 2)
+    dvh = math.sqrt(dm.sq(cyc["dv_e"]) + dm.sq(cyc["dv_n"]))
     maneuver = 2.0 * v * dvh
     # Eq. 3-1: velocity, equal east/north/up variances (the floor term is not scaled by
     # sigma_max^2: the text says (5e-5 ft/s)^2 were added each 0.2-s update).
-    q_vel = cfg["sigma_max"] ** 2 * maneuver + \
-        cfg["vel_floor_fps"] ** 2 * (dt / cfg["vel_floor_dt_s"])
+    q_vel = dm.sq(cfg["sigma_max"]) * maneuver + \
+        dm.sq(cfg["vel_floor_fps"]) * (dt / cfg["vel_floor_dt_s"])
     q[DVE] = q[DVN] = q[DVZ] = q_vel
     # Eq. 3-2: attitude.
-    q_att = cfg["sigma_asd"] ** 2 * maneuver
+    q_att = dm.sq(cfg["sigma_asd"]) * maneuver
     q[EPS_E] = q[EPS_N] = q[EPS_Z] = q_att
     # Clock: phase density 1 ft^2/s, frequency N = 2 beta sigma^2 (Eq. 3-3).
     q[TU] = cfg["n_tu"] * dt
-    q[TRU] = 2.0 * cfg["beta_tru"] * cfg["sigma_tru_fps"] ** 2 * dt
+    q[TRU] = 2.0 * cfg["beta_tru"] * dm.sq(cfg["sigma_tru_fps"]) * dt
     # Gyro drift random walks (Section 3.1).
     q[DXF] = cfg["n_dxf"] * dt
     q[DYF] = cfg["n_dyf"] * dt
     q[DZF] = cfg["n_dzf"] * dt
     # Eq. 3-7.
     q[DAZ] = cfg["n_abz"] * dt
-    sig_alt2 = cfg["sigma_alt_ft"] ** 2
-    sig_hsf2 = cfg["sigma_hsf"] ** 2
+    sig_alt2 = dm.sq(cfg["sigma_alt_ft"])
+    sig_hsf2 = dm.sq(cfg["sigma_hsf"])
     q_epo = 2.0 * (v / cfg["d_alt_ft"]) * sig_alt2 * dt       # Eqs. 3-10, 3-11, 3-23
     q_ehsf = 2.0 * cfg["beta_hsf"] * sig_hsf2 * dt            # Eqs. 3-13, 3-22
     if design == "A":
@@ -504,24 +492,24 @@ def ecef_difference(lat, lon, h, dlat, dlon, dh):
     does not lose digits by differencing two ECEF vectors of ~2e7 ft.
     """
     lat_b, lon_b, h_b = lat - dlat, lon - dlon, h - dh
-    s_i, s_b = math.sin(lat), math.sin(lat_b)
+    s_i, s_b = sin(lat), sin(lat_b)
     w_i = math.sqrt(1.0 - WGS84_E2 * s_i * s_i)
     w_b = math.sqrt(1.0 - WGS84_E2 * s_b * s_b)
     n_i, n_b = WGS84_A_FT / w_i, WGS84_A_FT / w_b
     # sin^2 a - sin^2 b = sin(a + b) sin(a - b); w_b - w_i = e2 (s_i^2 - s_b^2)/(w_i + w_b)
-    dsin2 = math.sin(lat + lat_b) * math.sin(dlat)
+    dsin2 = sin(lat + lat_b) * sin(dlat)
     dn = WGS84_A_FT * (WGS84_E2 * dsin2 / (w_i + w_b)) / (w_i * w_b)       # n_i - n_b
     d_a = dn + dh                                  # A = N + h
     d_b = dn * (1.0 - WGS84_E2) + dh               # B = N (1 - e2) + h
     a_b = n_b + h_b
     # cos a - cos b = -2 sin((a+b)/2) sin((a-b)/2);  sin a - sin b = 2 cos((a+b)/2) sin((a-b)/2)
-    d_cl = -2.0 * math.sin(0.5 * (lat + lat_b)) * math.sin(0.5 * dlat)
-    d_sl = 2.0 * math.cos(0.5 * (lat + lat_b)) * math.sin(0.5 * dlat)
-    d_co = -2.0 * math.sin(0.5 * (lon + lon_b)) * math.sin(0.5 * dlon)
-    d_so = 2.0 * math.cos(0.5 * (lon + lon_b)) * math.sin(0.5 * dlon)
-    cl_i, cl_b = math.cos(lat), math.cos(lat_b)
-    co_i, co_b = math.cos(lon), math.cos(lon_b)
-    so_i, so_b = math.sin(lon), math.sin(lon_b)
+    d_cl = -2.0 * sin(0.5 * (lat + lat_b)) * sin(0.5 * dlat)
+    d_sl = 2.0 * cos(0.5 * (lat + lat_b)) * sin(0.5 * dlat)
+    d_co = -2.0 * sin(0.5 * (lon + lon_b)) * sin(0.5 * dlon)
+    d_so = 2.0 * cos(0.5 * (lon + lon_b)) * sin(0.5 * dlon)
+    cl_i, cl_b = cos(lat), cos(lat_b)
+    co_i, co_b = cos(lon), cos(lon_b)
+    so_i, so_b = sin(lon), sin(lon_b)
     # x = A cosL cos(lon): A_i c_i - A_b c_b = dA c_i + A_b (c_i - c_b), c = cosL cos(lon)
     d_clco = d_cl * co_i + cl_b * d_co
     d_clso = d_cl * so_i + cl_b * d_so
@@ -674,7 +662,7 @@ class FilterRef:
         lat, lon, h, _v, r_north, r_east = self._lin_point()
         u, _, _ = los_geometry(sat, lat, lon, h)
         hv = np.zeros(self.n)
-        hv[DLON] = u[0] * r_east * math.cos(lat)
+        hv[DLON] = u[0] * r_east * cos(lat)
         hv[DLAT] = u[1] * r_north
         hv[DH] = u[2]
         hv[TU] = 1.0
@@ -698,7 +686,7 @@ class FilterRef:
         hv[TRU] = 1.0
         if self.cfg["prr_position_terms"]:
             ve, vn, vu = v
-            sl, cl = math.sin(lat), math.cos(lat)
+            sl, cl = sin(lat), cos(lat)
             rot_lat = u[1] * vu - u[2] * vn
             rot_lon = u[0] * (vu * cl - vn * sl) + u[1] * ve * sl - u[2] * ve * cl
             hv[DLON] = w[0] * r_east * cl + rot_lon
@@ -762,11 +750,11 @@ class FilterRef:
 
     def pr(self, sat, z_ft):
         hv, pred = self.predict_pr(sat)
-        return self.scalar_update(hv, z_ft - pred, self.cfg["sigma_pr_ft"] ** 2)
+        return self.scalar_update(hv, z_ft - pred, dm.sq(self.cfg["sigma_pr_ft"]))
 
     def prr(self, sat, sat_vel, z_fps):
         hv, pred = self.predict_prr(sat, sat_vel)
-        return self.scalar_update(hv, z_fps - pred, self.cfg["sigma_prr_fps"] ** 2)
+        return self.scalar_update(hv, z_fps - pred, dm.sq(self.cfg["sigma_prr_fps"]))
 
     # -- outputs -------------------------------------------------------------------------
     def sigmas(self):

@@ -53,6 +53,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import detmath as dm  # noqa: E402
 import filter_ref as fr  # noqa: E402
 import make_stream  # noqa: E402
 
@@ -143,11 +144,11 @@ def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False
             sid = str(int(v[1]))
             if key == "pr":
                 hv, pred = filt.predict_pr(sat)
-                z, r_var = v[5], cfg["sigma_pr_ft"] ** 2
+                z, r_var = v[5], dm.sq(cfg["sigma_pr_ft"])
             else:
                 sat_vel = np.array(v[5:8])
                 hv, pred = filt.predict_prr(sat, sat_vel)
-                z, r_var = v[8], cfg["sigma_prr_fps"] ** 2
+                z, r_var = v[8], dm.sq(cfg["sigma_prr_fps"])
             if cycle in GRAD_CYCLES and not states_only:
                 out.append(" ".join(["grad", str(cycle), key, sid] + [g17(a) for a in hv]))
             s_var, _nu = filt.scalar_update(hv, z - pred, r_var)

@@ -18,17 +18,14 @@ data compiled into tests/truth/test_truth_golden.c):
 
     python3 tools/reference/gen_truth_golden.py --check
 
-regenerates in memory and compares with the committed files: identical
-text, or every number equal to 1e-12 relative (BLAS summation order may
-change the last digits on another machine); exit status 1 otherwise.
+regenerates in memory and compares with the committed files byte for byte
+(truth_ref computes only with machine-independent arithmetic, detmath.py, so
+any machine writes the same text); exit status 1 otherwise.
 """
 import argparse
 import math
 import os
-import re
 import sys
-
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import truth_ref as tr  # noqa: E402
@@ -122,22 +119,6 @@ def build():
     return {"truth_golden.h": h_text, "truth_golden.c": c_text}
 
 
-NUM = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
-
-
-def same(a, b):
-    if a == b:
-        return True
-    na, nb = NUM.findall(a), NUM.findall(b)
-    if len(na) != len(nb) or NUM.sub("#", a) != NUM.sub("#", b):
-        return False
-    for x, y in zip(na, nb):
-        fx, fy = float(x), float(y)
-        if abs(fx - fy) > 1e-12 * max(abs(fx), abs(fy)):
-            return False
-    return True
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", help="directory to write the golden files into")
@@ -152,7 +133,7 @@ def main():
             path = os.path.join(root, "tests", "golden", name)
             with open(path) as f:
                 committed = f.read()
-            if not same(committed, text):
+            if committed != text:
                 print("gen_truth_golden: %s differs from its regeneration" % path)
                 ok = False
         print("gen_truth_golden: regeneration %s" % ("matches" if ok else "DIFFERS"))

@@ -16,8 +16,10 @@ and the filters do not (horizontal accelerometer biases of 50 micro-g, a constan
 static-pressure altimeter error c_sp v^2 and a constant altimeter scale factor).  The truth
 is written to a second file when --truth is given.
 
-Fixed seed; no BLAS (filter_ref.mm/mv/dot) and scalar math only; the legacy numpy RandomState is used because its stream is frozen across numpy
-versions, so that the same command writes the same bytes.
+Fixed seed and only machine-independent arithmetic (detmath.py: no BLAS, correctly
+rounded sin/cos/tan/pow, numpy's legacy normal deviates from the frozen RandomState
+stream with a correctly rounded log), so that the same command writes the same bytes on
+any machine.
 
     python3 tools/reference/make_stream.py --out tests/golden/filter_stream_synth.txt
 """
@@ -31,9 +33,11 @@ import os
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import detmath as dm  # noqa: E402
 import filter_ref as fr  # noqa: E402
+from detmath import cos, sin, tan  # noqa: E402
 
-MU_FT3S2 = 3.986004418e14 * fr.FT_PER_M ** 3
+MU_FT3S2 = 3.986004418e14 * dm.cube(fr.FT_PER_M)
 SIDEREAL_DAY_S = 86164.0905
 GOLDEN_REL = "tests/golden/filter_stream_synth.txt"   # the committed stream this script writes
 INS_DT = 0.1               # 10 Hz INS (issue 3 default)
@@ -79,7 +83,7 @@ GAMMA = [(90.0, 0.0), (95.0, -5.0 * fr.DEG), (145.0, -5.0 * fr.DEG), (150.0, 0.0
 
 def gravity(lat, h):
     """Normal gravity (Somigliana, WGS-84) with the free-air correction, ft/s^2."""
-    s2 = math.sin(lat) ** 2
+    s2 = dm.sq(sin(lat))
     g0 = 9.7803253359 * (1.0 + 0.00193185265241 * s2) / math.sqrt(1.0 - fr.WGS84_E2 * s2)
     return g0 * fr.FT_PER_M * (1.0 - 2.0 * h / fr.WGS84_A_FT)
 
@@ -89,12 +93,12 @@ def traj_rates(t, y):
     lat, _lon, h, psi, _alpha = y
     gam = ramp(t, GAMMA)
     phi = ramp(t, BANK)
-    v_enu = (V_FPS * math.cos(gam) * math.sin(psi), V_FPS * math.cos(gam) * math.cos(psi),
-             V_FPS * math.sin(gam))
+    v_enu = (V_FPS * cos(gam) * sin(psi), V_FPS * cos(gam) * cos(psi),
+             V_FPS * sin(gam))
     m, n = fr.radii(lat)
-    psi_dot = fr.G_FPS2 * math.tan(phi) / V_FPS          # coordinated turn
-    rho_z = v_enu[0] * math.tan(lat) / (n + h)
-    return [v_enu[1] / (m + h), v_enu[0] / ((n + h) * math.cos(lat)), v_enu[2], psi_dot,
+    psi_dot = fr.G_FPS2 * tan(phi) / V_FPS          # coordinated turn
+    rho_z = v_enu[0] * tan(lat) / (n + h)
+    return [v_enu[1] / (m + h), v_enu[0] / ((n + h) * cos(lat)), v_enu[2], psi_dot,
             -rho_z], v_enu                                # wander azimuth: alpha' = -rho_z
 
 
@@ -103,17 +107,17 @@ def specific_force(t, y):
     lat, _lon, h, psi, _alpha = y
     gam = ramp(t, GAMMA)
     gdot = dramp(t, GAMMA)
-    psi_dot = fr.G_FPS2 * math.tan(ramp(t, BANK)) / V_FPS
-    ve = V_FPS * math.cos(gam) * math.sin(psi)
-    vn = V_FPS * math.cos(gam) * math.cos(psi)
-    vu = V_FPS * math.sin(gam)
-    vdot = (V_FPS * (-math.sin(gam) * gdot * math.sin(psi) + math.cos(gam) * math.cos(psi) * psi_dot),
-            V_FPS * (-math.sin(gam) * gdot * math.cos(psi) - math.cos(gam) * math.sin(psi) * psi_dot),
-            V_FPS * math.cos(gam) * gdot)
+    psi_dot = fr.G_FPS2 * tan(ramp(t, BANK)) / V_FPS
+    ve = V_FPS * cos(gam) * sin(psi)
+    vn = V_FPS * cos(gam) * cos(psi)
+    vu = V_FPS * sin(gam)
+    vdot = (V_FPS * (-sin(gam) * gdot * sin(psi) + cos(gam) * cos(psi) * psi_dot),
+            V_FPS * (-sin(gam) * gdot * cos(psi) - cos(gam) * sin(psi) * psi_dot),
+            V_FPS * cos(gam) * gdot)
     m, n = fr.radii(lat)
     w = (-vn / (m + h),
-         ve / (n + h) + 2.0 * fr.OMEGA_E * math.cos(lat),
-         ve * math.tan(lat) / (n + h) + 2.0 * fr.OMEGA_E * math.sin(lat))
+         ve / (n + h) + 2.0 * fr.OMEGA_E * cos(lat),
+         ve * tan(lat) / (n + h) + 2.0 * fr.OMEGA_E * sin(lat))
     cross = (w[1] * vu - w[2] * vn, w[2] * ve - w[0] * vu, w[0] * vn - w[1] * ve)
     return (vdot[0] + cross[0], vdot[1] + cross[1], vdot[2] + cross[2] + gravity(lat, h))
 
@@ -156,7 +160,7 @@ def true_trajectory():
 # Constellation: Walker 24/3/1, 63 deg, circular 12-hour (half sidereal day) orbits.
 # ---------------------------------------------------------------------------------------
 T_ORBIT = SIDEREAL_DAY_S / 2.0
-A_ORBIT = (MU_FT3S2 * T_ORBIT ** 2 / (4.0 * math.pi ** 2)) ** (1.0 / 3.0)
+A_ORBIT = dm.pow(MU_FT3S2 * dm.sq(T_ORBIT) / (4.0 * dm.sq(math.pi)), 1.0 / 3.0)
 N_MOTION = 2.0 * math.pi / T_ORBIT
 INCL = 63.0 * fr.DEG
 
@@ -164,15 +168,15 @@ INCL = 63.0 * fr.DEG
 def satellites(t_gps):
     """ECEF positions and ECEF-frame velocities of the 24 satellites at GPS time t (s)."""
     theta = fr.OMEGA_E * t_gps
-    ct, st = math.cos(theta), math.sin(theta)
+    ct, st = cos(theta), sin(theta)
     sats = []
     for p in range(3):
         raan = 120.0 * fr.DEG * p
-        cr, sr = math.cos(raan), math.sin(raan)
-        ci, si = math.cos(INCL), math.sin(INCL)
+        cr, sr = cos(raan), sin(raan)
+        ci, si = cos(INCL), sin(INCL)
         for j in range(8):
             u = 45.0 * fr.DEG * j + 15.0 * fr.DEG * p + N_MOTION * t_gps
-            cu, su = math.cos(u), math.sin(u)
+            cu, su = cos(u), sin(u)
             r = (A_ORBIT * (cr * cu - sr * su * ci), A_ORBIT * (sr * cu + cr * su * ci),
                  A_ORBIT * su * si)
             v = (A_ORBIT * N_MOTION * (-cr * su - sr * cu * ci),
@@ -193,15 +197,16 @@ def best_four(t_gps, lat, lon, h):
     for sid, rs, _vs in satellites(t_gps):
         d = rs - r_user
         u = d / math.sqrt(fr.dot(d, d))
-        if fr.dot(u, c[:, 2]) > math.sin(5.0 * fr.DEG):
+        if fr.dot(u, c[:, 2]) > sin(5.0 * fr.DEG):
             vis.append((sid, u))
     best = (None, float("inf"))
     for combo in itertools.combinations(vis, 4):
         g = np.array([[-u[0], -u[1], -u[2], 1.0] for _, u in combo])
         try:
-            gd = math.sqrt(float(np.trace(np.linalg.inv(g.T @ g))))
-        except np.linalg.LinAlgError:
+            gi = dm.inv(dm.mm(g.T.copy(), g))
+        except ZeroDivisionError:
             continue
+        gd = math.sqrt(((gi[0, 0] + gi[1, 1]) + gi[2, 2]) + gi[3, 3])
         if gd < best[1]:
             best = ([sid for sid, _ in combo], gd)
     return best
@@ -215,7 +220,7 @@ def truth_initial():
     x = np.zeros(17)
     eps_e, eps_n = -1.0 / 60.0 * fr.DEG, 1.0 / 60.0 * fr.DEG
     x[fr.DLAT] = -eps_e
-    x[fr.DLON] = eps_n / math.cos(LAT0)
+    x[fr.DLON] = eps_n / cos(LAT0)
     x[fr.DVE] = 5.0
     x[fr.DVN] = 5.0
     x[fr.DVZ] = 0.1
@@ -229,7 +234,7 @@ def truth_initial():
     x[fr.DZF] = 0.005 * fr.DEG_PER_HR
     x[fr.EPO] = 500.0
     x[fr.EHSF] = 0.03
-    x[fr.DH] = x[fr.EPO] + x[fr.EHSF] * H0_FT + CSP * V_FPS ** 2   # settled on the baro
+    x[fr.DH] = x[fr.EPO] + x[fr.EHSF] * H0_FT + CSP * dm.sq(V_FPS)   # settled on the baro
     x[fr.DAZ] = 4.0e-3
     return x
 
@@ -243,10 +248,10 @@ def truth_config():
                 "sigma_tru_fps": 10.0, "n_tu": 1.0, "d_alt_ft": 250.0 * fr.FT_PER_NMI,
                 "sigma_alt_ft": 500.0, "beta_hsf": 1.0 / 7200.0, "vel_floor_fps": 5.0e-5,
                 "vel_floor_dt_s": 0.2, "sigma_pr_ft": 20.0, "sigma_prr_fps": 0.45,
-                "n_dxf": (0.003 * fr.DEG_PER_HR) ** 2 / 3600.0,
-                "n_dyf": (0.003 * fr.DEG_PER_HR) ** 2 / 3600.0,
-                "n_dzf": (0.005 * fr.DEG_PER_HR) ** 2 / 3600.0,
-                "n_abz": (10.0 * fr.UG_FPS2) ** 2 / 3600.0})
+                "n_dxf": dm.sq(0.003 * fr.DEG_PER_HR) / 3600.0,
+                "n_dyf": dm.sq(0.003 * fr.DEG_PER_HR) / 3600.0,
+                "n_dzf": dm.sq(0.005 * fr.DEG_PER_HR) / 3600.0,
+                "n_abz": dm.sq(10.0 * fr.UG_FPS2) / 3600.0})
     return cfg
 
 
@@ -265,20 +270,20 @@ def truth_step(x, t, y, v_enu, dv, dt, cfg, rng):
     b = np.zeros(17)
     b[fr.DVE] = AB_H
     b[fr.DVN] = AB_H
-    csp_err = CSP * (v_enu[0] ** 2 + v_enu[1] ** 2 + v_enu[2] ** 2)
+    csp_err = CSP * (dm.sq(v_enu[0]) + dm.sq(v_enu[1]) + dm.sq(v_enu[2]))
     b[fr.DH] = cfg["k1"] * csp_err
     b[fr.DVZ] = cfg["k2"] * csp_err
     b[fr.DAZ] = -cfg["k3"] * csp_err
     # White noise with the Section III densities (velocity floor of Eq. 3-1 included).
-    v = math.sqrt(v_enu[0] ** 2 + v_enu[1] ** 2)
+    v = math.sqrt(dm.sq(v_enu[0]) + dm.sq(v_enu[1]))
     dens = np.zeros(17)
-    dens[fr.DVE] = dens[fr.DVN] = dens[fr.DVZ] = cfg["vel_floor_fps"] ** 2 / cfg["vel_floor_dt_s"]
+    dens[fr.DVE] = dens[fr.DVN] = dens[fr.DVZ] = dm.sq(cfg["vel_floor_fps"]) / cfg["vel_floor_dt_s"]
     dens[fr.TU] = cfg["n_tu"]
-    dens[fr.TRU] = 2.0 * cfg["beta_tru"] * cfg["sigma_tru_fps"] ** 2
+    dens[fr.TRU] = 2.0 * cfg["beta_tru"] * dm.sq(cfg["sigma_tru_fps"])
     dens[fr.DXF], dens[fr.DYF], dens[fr.DZF] = cfg["n_dxf"], cfg["n_dyf"], cfg["n_dzf"]
     dens[fr.DAZ] = cfg["n_abz"]
-    dens[fr.EPO] = 2.0 * v / cfg["d_alt_ft"] * cfg["sigma_alt_ft"] ** 2
-    w = rng.normal(size=17) * np.sqrt(dens * dt)
+    dens[fr.EPO] = 2.0 * v / cfg["d_alt_ft"] * dm.sq(cfg["sigma_alt_ft"])
+    w = rng.normal(17) * np.sqrt(dens * dt)
     return fr.mv(phi, x) + b * dt + w
 
 
@@ -316,7 +321,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
 
     cfg = truth_config()
-    rng = np.random.RandomState(args.seed)
+    rng = dm.Normal(args.seed)
     traj = true_trajectory()
 
     # GPS epoch: the first of a fixed list of candidate start times with GDOP < 3.

@@ -11,6 +11,11 @@ Propagation: fourth-order Magnus integrator (two Gauss points) of
 x' = F(t) x with F linear in time between trajectory samples, each step by a
 scaled matrix exponential (scaling and squaring, Taylor series).
 
+Determinism: the golden files made from this model regenerate byte for byte
+on any machine, so every product goes through detmath.mm/mv/dot (no BLAS) and
+every sin, cos, tan, exp through detmath's correctly rounded ones (neither
+numpy's SIMD functions nor the C library's); see detmath.py.
+
 A sample is a dict with keys t, lat, lon, alt, ve, vn, vu, speed, fe, fn,
 fu, wander (report units: ft, s, rad).
 
@@ -19,8 +24,14 @@ Usage as a library (gen_truth_golden.py, disc_error.py); run directly
 to print the Section 2.5 initial values and a self-check.
 """
 import math
+import os
+import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import detmath as dm  # noqa: E402
+from detmath import cos, sin, tan  # noqa: E402
 
 # ---- constants (report units; same values as host_sim/sim_types.h) -------
 FT_PER_M = 1.0 / 0.3048
@@ -78,12 +89,12 @@ def default_sources():
     s[I["eps_e"]]["x0"] = -1.0 * ARCMIN
     s[I["eps_n"]]["x0"] = 1.0 * ARCMIN
     s[I["eps_z"]]["x0"] = 5.0e-4
-    level_q = (0.003 * DPH) ** 2 / 3600.0
+    level_q = dm.sq(0.003 * DPH) / 3600.0
     rw("DXf", 0.003 * DPH, level_q)
     rw("DYf", 0.003 * DPH, level_q)
-    rw("DZf", -0.295 * DPH, (0.005 * DPH) ** 2 / 3600.0)
+    rw("DZf", -0.295 * DPH, dm.sq(0.005 * DPH) / 3600.0)
     rw("tu", 1000.0, 1.0)
-    acc_q = (10.0 * UG) ** 2 / 3600.0
+    acc_q = dm.sq(10.0 * UG) / 3600.0
     rw("ABx", 50.0 * UG, acc_q)
     rw("ABy", 50.0 * UG, acc_q)
     rw("ABz", 100.0 * UG, acc_q)
@@ -95,7 +106,7 @@ def default_sources():
     for name in ("DXx", "DXy", "DYx", "DYy", "DZy", "DZz"):
         const(name, 0.3 * DPH / G_STD)
     for name in ("DXxy", "DYxy", "DZyz"):
-        const(name, 0.04 * DPH / G_STD ** 2)
+        const(name, 0.04 * DPH / dm.sq(G_STD))
     const("GSFx", 300e-6)
     const("GSFy", 300e-6)
     const("GSFz", 1000e-6)
@@ -123,7 +134,7 @@ def baro_gradient(smp):
     b = np.zeros(N)
     b[I["e_po"]] = 1.0
     b[I["e_hsf"]] = smp["alt"]
-    b[I["c_sp"]] = smp["speed"] ** 2
+    b[I["c_sp"]] = dm.sq(smp["speed"])
     b[I["tau_b"]] = -smp["vu"]
     return b
 
@@ -134,8 +145,8 @@ def initial_state(smp, params, sources):
     x = np.array([src["x0"] for src in sources], dtype=float)
     g, R = params["g"], params["R"]
     x[I["dlat"]] = -x[I["eps_e"]]
-    x[I["dlon"]] = x[I["eps_n"]] / math.cos(smp["lat"])
-    x[I["dh"]] = baro_gradient(smp) @ x
+    x[I["dlon"]] = x[I["eps_n"]] / cos(smp["lat"])
+    x[I["dh"]] = dm.dot(baro_gradient(smp), x)
     x[I["dahat"]] = (x[I["ABz"]] + x[I["ASFz"]] * g + x[I["dgz"]]
                      + 2.0 * g / R * x[I["dh"]])
     return x
@@ -149,18 +160,18 @@ def build_F(smp, params, sources):
     L, h, v = smp["lat"], smp["alt"], smp["speed"]
     ve, vn, vz = smp["ve"], smp["vn"], smp["vu"]
     fe, fn, fz = smp["fe"], smp["fn"], smp["fu"]
-    cosL, tanL = math.cos(L), math.tan(L)
+    cosL, tanL = cos(L), tan(L)
     # Table 2-3
     rho_e, rho_n, rho_z = -vn / R, ve / R, ve * tanL / R
-    Om_n, Om_z = W * math.cos(L), W * math.sin(L)
+    Om_n, Om_z = W * cos(L), W * sin(L)
     w_e, w_n, w_z = rho_e, rho_n + Om_n, rho_z + Om_z
     kz = vz / R
-    F42 = 2 * (Om_n * vn + Om_z * vz) + rho_n * vn / cosL ** 2
+    F42 = 2 * (Om_n * vn + Om_z * vz) + rho_n * vn / dm.sq(cosL)
     F43 = rho_z * rho_e + rho_n * kz
     F44 = -rho_e * tanL - kz
-    F52 = -2 * Om_n * ve - rho_n * ve / cosL ** 2
+    F52 = -2 * Om_n * ve - rho_n * ve / dm.sq(cosL)
     F53 = rho_n * rho_z - rho_e * kz
-    F63 = 2 * g / R - (rho_n ** 2 + rho_e ** 2)
+    F63 = 2 * g / R - (dm.sq(rho_n) + dm.sq(rho_e))
     F92 = w_n + rho_z * tanL
     # Table 2-2a, row by row, columns 1..9 (row 1 col 2: rho_z / cos L, the
     # OCR's rho_e corrected, MODEL_NOTES 1.1)
@@ -185,10 +196,10 @@ def build_F(smp, params, sources):
     F[I["dahat"]] -= k3 * e
     F[I["dvz"], I["dahat"]] -= 1.0
     # platform axes: x = c E + s N, y = -s E + c N (wander angle alpha)
-    c, s = math.cos(smp["wander"]), math.sin(smp["wander"])
+    c, s = cos(smp["wander"]), sin(smp["wander"])
     rot = np.array([[c, -s], [s, c]])     # platform (x, y) -> (E, N)
-    fx, fy = rot.T @ np.array([fe, fn])
-    wx, wy = rot.T @ np.array([w_e, w_n])
+    fx, fy = dm.mv(rot.T.copy(), np.array([fe, fn]))
+    wx, wy = dm.mv(rot.T.copy(), np.array([w_e, w_n]))
     # gyro drift rates in platform axes (Table 2-2c, MODEL_NOTES 1.3)
     Gp = np.zeros((3, N))
     for col, val in (("DXf", 1), ("DXx", fx), ("DXy", fy), ("DXxy", fx * fy),
@@ -200,7 +211,7 @@ def build_F(smp, params, sources):
     for col, val in (("DZf", 1), ("DZy", fy), ("DZz", fz), ("DZyz", fy * fz),
                      ("GSFz", Om_z), ("ZGx", wy), ("ZGy", -wx)):
         Gp[2, I[col]] = val
-    F[I["eps_e"]:I["eps_n"] + 1] += rot @ Gp[:2]
+    F[I["eps_e"]:I["eps_n"] + 1] += dm.mm(rot, Gp[:2])
     F[I["eps_z"]] += Gp[2]
     # accelerometer errors in platform axes (Eq. 2-5, Table 2-2d)
     Ap = np.zeros((3, N))
@@ -210,7 +221,7 @@ def build_F(smp, params, sources):
         Ap[1, I[col]] = val
     for col, val in (("ABz", 1), ("ASFz", fz), ("ZAx", -fy), ("ZAy", fx)):
         Ap[2, I[col]] = val
-    F[I["dve"]:I["dvn"] + 1] += rot @ Ap[:2]
+    F[I["dve"]:I["dvn"] + 1] += dm.mm(rot, Ap[:2])
     F[I["dvz"]] += Ap[2]
     # gravity disturbances
     F[I["dve"], I["dge"]] += 1.0
@@ -236,25 +247,28 @@ def noise_density(smp, sources):
         if src["model"] == "rw":
             q[k] = src["q"]
         elif src["model"] == "markov_t":
-            q[k] = 2.0 * src["beta"] * src["sigma"] ** 2
+            q[k] = 2.0 * src["beta"] * dm.sq(src["sigma"])
         elif src["model"] == "markov_d":
-            q[k] = 2.0 * smp["speed"] / src["d"] * src["sigma"] ** 2
+            q[k] = 2.0 * smp["speed"] / src["d"] * dm.sq(src["sigma"])
     return q
 
 
 # ---- matrix exponential (scaling and squaring, Taylor) --------------------
 def expm(A):
     """exp(A) by scaling and squaring with a degree-18 Taylor sum."""
-    nrm = np.max(np.sum(np.abs(A), axis=1))
-    sq = max(0, int(math.ceil(math.log2(nrm / 0.25))) if nrm > 0.25 else 0)
+    nrm = float(np.max(np.add.reduce(np.abs(A), axis=1)))
+    sq = 0                    # smallest sq with nrm / 2^sq <= 0.25 (halving is exact)
+    while nrm > 0.25:
+        nrm *= 0.5
+        sq += 1
     As = A / (2.0 ** sq)
     E = np.eye(A.shape[0])
     term = np.eye(A.shape[0])
     for k in range(1, 19):
-        term = term @ As / k
+        term = dm.mm(term, As) / k
         E = E + term
     for _ in range(sq):
-        E = E @ E
+        E = dm.mm(E, E)
     return E
 
 
@@ -288,17 +302,38 @@ def state_scale():
     return d
 
 
-def magnus_step(F0, F1, dt, D):
-    """Transition matrix over one step of x' = F(t) x, F linear from F0 to
-    F1: fourth-order Magnus with two Gauss points, balanced by D."""
+def magnus_omega(F0, F1, dt, D):
+    """Balanced Magnus exponent D^-1 Omega D over one step of x' = F(t) x, F
+    linear from F0 to F1: fourth order, two Gauss points."""
     Dinv = 1.0 / D
     a = 0.5 - math.sqrt(3.0) / 6.0
     A1 = (1 - a) * F0 + a * F1
     A2 = a * F0 + (1 - a) * F1
-    Om = 0.5 * dt * (A1 + A2) + (math.sqrt(3.0) / 12.0) * dt * dt * (A2 @ A1 - A1 @ A2)
-    Omb = Dinv[:, None] * Om * D[None, :]
-    Eb = expm(Omb)
-    return D[:, None] * Eb * Dinv[None, :]
+    Om = 0.5 * dt * (A1 + A2) + (math.sqrt(3.0) / 12.0) * dt * dt * (dm.mm(A2, A1) - dm.mm(A1, A2))
+    return Dinv[:, None] * Om * D[None, :]
+
+
+def magnus_step(F0, F1, dt, D):
+    """Transition matrix over one step (magnus_omega), balanced by D."""
+    Eb = expm(magnus_omega(F0, F1, dt, D))
+    return D[:, None] * Eb * (1.0 / D)[None, :]
+
+
+def expm_mv(A, v):
+    """exp(A) v with expm's scaling and Taylor sum, applied to the vector (2^sq
+    times the degree-18 sum of A / 2^sq) instead of forming the matrix."""
+    nrm = float(np.max(np.add.reduce(np.abs(A), axis=1)))
+    sq = 0
+    while nrm > 0.25:
+        nrm *= 0.5
+        sq += 1
+    As = A / (2.0 ** sq)
+    for _ in range(2 ** sq):
+        term = v
+        for k in range(1, 19):
+            term = dm.mv(As, term) / k
+            v = v + term
+    return v
 
 
 def propagate(samples, x0, params, sources, substeps=1):
@@ -316,7 +351,7 @@ def propagate(samples, x0, params, sources, substeps=1):
         for j in range(substeps):
             Fa = Fk + (Fn - Fk) * (j / substeps)
             Fb = Fk + (Fn - Fk) * ((j + 1) / substeps)
-            x = magnus_step(Fa, Fb, dt / substeps, D) @ x
+            x = D * expm_mv(magnus_omega(Fa, Fb, dt / substeps, D), x / D)
         xs[k] = x
         Fk = Fn
     return xs
@@ -328,14 +363,14 @@ def van_loan(F, q_diag, dt, D):
     n = F.shape[0]
     Dinv = 1.0 / D
     Fb = Dinv[:, None] * F * D[None, :]
-    Qb = np.diag(q_diag * Dinv ** 2)
+    Qb = np.diag(q_diag * dm.sq(Dinv))
     M = np.zeros((2 * n, 2 * n))
     M[:n, :n] = -Fb * dt
     M[:n, n:] = Qb * dt
     M[n:, n:] = Fb.T * dt
     E = expm(M)
     Phib = E[n:, n:].T
-    Qdb = Phib @ E[:n, n:]
+    Qdb = dm.mm(Phib, E[:n, n:])
     Phi = D[:, None] * Phib * Dinv[None, :]
     Qd = D[:, None] * Qdb * D[None, :]
     return Phi, 0.5 * (Qd + Qd.T)
@@ -355,12 +390,14 @@ def synthetic_segment(duration_s=60.0, rate_hz=10.0, lat0_deg=42.5, lon0_deg=-71
     T = duration_s
 
     def kin(tt):
-        spd = speed_fps + 40.0 * np.sin(2 * np.pi * tt / T)
-        psi = np.deg2rad(90.0) + np.deg2rad(120.0) * np.sin(np.pi * tt / T) ** 2
-        gam = np.deg2rad(12.0) * np.sin(2 * np.pi * tt / T) * np.exp(-tt / T)
-        ve = spd * np.cos(gam) * np.sin(psi)
-        vn = spd * np.cos(gam) * np.cos(psi)
-        vu = spd * np.sin(gam)
+        s2 = dm.vsin(2 * np.pi * tt / T)
+        spd = speed_fps + 40.0 * s2
+        psi = np.deg2rad(90.0) + np.deg2rad(120.0) * dm.sq(dm.vsin(np.pi * tt / T))
+        gam = np.deg2rad(12.0) * s2 * dm.vexp(-tt / T)
+        cg = dm.vcos(gam)
+        ve = spd * cg * dm.vsin(psi)
+        vn = spd * cg * dm.vcos(psi)
+        vu = spd * dm.vsin(gam)
         return spd, ve, vn, vu
 
     eps = 1e-4
@@ -382,7 +419,7 @@ def synthetic_segment(duration_s=60.0, rate_hz=10.0, lat0_deg=42.5, lon0_deg=-71
         dt = tf[k] - tf[k - 1]
         alt[k] = alt[k - 1] + 0.5 * dt * (vuf[k] + vuf[k - 1])
         lat[k] = lat[k - 1] + 0.5 * dt * (vnf[k] + vnf[k - 1]) / (R + alt[k - 1])
-        lon[k] = lon[k - 1] + 0.5 * dt * (vef[k] + vef[k - 1]) / ((R + alt[k - 1]) * math.cos(lat[k - 1]))
+        lon[k] = lon[k - 1] + 0.5 * dt * (vef[k] + vef[k - 1]) / ((R + alt[k - 1]) * cos(float(lat[k - 1])))
     out = []
     for k in range(n):
         j = k * fine
