@@ -17,6 +17,18 @@
 #   INCLUDE_DIRECTORIES / COMPILE_DEFINITIONS (or guard with
 #   if(TARGET <name>)) rather than target_*() calls after this function.
 #
+# igi_add_python_test(NAME <name> MODULES <modules...> COMMAND <command...>
+#                     [LABELS <labels...>] [WORKING_DIRECTORY <dir>]
+#                     [TIMEOUT <seconds>] [ENVIRONMENT <VAR=value...>])
+#   Host only.  Registers a test that needs Python modules beyond the standard
+#   library (e.g. numpy): cmake/igi_need_modules.py, run by IGI_PYTHON, imports
+#   MODULES and runs COMMAND (which names ${IGI_PYTHON} itself where it runs
+#   Python); when a module is missing the test prints the reason and is
+#   reported Skipped (SKIP_RETURN_CODE 77), never failed.  Labels added: host,
+#   double|float, python, pymodules, IGI_PRESET.  No IGI_PYTHON: not
+#   registered (said at configure time).  Default WORKING_DIRECTORY: the
+#   repository root; TIMEOUT 300 s.
+#
 # igi_test_command(<out-var> <exe-target>)
 #   The command list that runs an executable target as a test (host: the
 #   file itself; cross: qemu ... -kernel file) -- for driver tests.
@@ -97,6 +109,56 @@ function(igi_add_unity_test)
     list(APPEND _labels ${IGI_PRESET})
   endif()
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${_labels}" TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+set(IGI_SKIP_RETURN_CODE 77)
+
+# Test environment that makes this machine compute like another x86-64 CPU, for
+# the golden regeneration checks (*_other_cpu): the C library's non-FMA,
+# non-AVX code, OpenBLAS's Sandybridge kernel, numpy's SIMD dispatch off.  On
+# another architecture the variables are ignored.
+set(IGI_OTHER_CPU_ENV
+  "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-AVX512F"
+  "OPENBLAS_CORETYPE=Sandybridge")
+if(CMAKE_HOST_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  list(APPEND IGI_OTHER_CPU_ENV "NPY_DISABLE_CPU_FEATURES=AVX2,FMA3,AVX512F")
+endif()
+
+function(igi_add_python_test)
+  cmake_parse_arguments(P "" "NAME;WORKING_DIRECTORY;TIMEOUT"
+    "MODULES;COMMAND;LABELS;ENVIRONMENT" ${ARGN})
+  if(NOT P_NAME OR NOT P_MODULES OR NOT P_COMMAND)
+    message(FATAL_ERROR "igi_add_python_test: NAME, MODULES and COMMAND are required")
+  endif()
+  if(P_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "igi_add_python_test(${P_NAME}): unknown arguments ${P_UNPARSED_ARGUMENTS}")
+  endif()
+  if(CMAKE_CROSSCOMPILING)
+    return()
+  endif()
+  if(NOT IGI_PYTHON)
+    message(STATUS "igi: no Python 3 found: test ${P_NAME} not registered")
+    return()
+  endif()
+  if(NOT P_WORKING_DIRECTORY)
+    set(P_WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  endif()
+  if(NOT P_TIMEOUT)
+    set(P_TIMEOUT 300)
+  endif()
+  string(REPLACE ";" "," _mods "${P_MODULES}")
+  add_test(NAME ${P_NAME}
+    COMMAND ${IGI_PYTHON} "${PROJECT_SOURCE_DIR}/cmake/igi_need_modules.py" ${_mods} -- ${P_COMMAND}
+    WORKING_DIRECTORY "${P_WORKING_DIRECTORY}")
+  set(_labels host ${IGI_PRECISION} python pymodules ${P_LABELS})
+  if(IGI_PRESET)
+    list(APPEND _labels ${IGI_PRESET})
+  endif()
+  set_tests_properties(${P_NAME} PROPERTIES LABELS "${_labels}" TIMEOUT ${P_TIMEOUT}
+                       SKIP_RETURN_CODE ${IGI_SKIP_RETURN_CODE})
+  if(P_ENVIRONMENT)
+    set_tests_properties(${P_NAME} PROPERTIES ENVIRONMENT "${P_ENVIRONMENT}")
+  endif()
 endfunction()
 
 function(igi_add_target_executable)

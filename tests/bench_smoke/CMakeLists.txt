@@ -3,15 +3,9 @@
 # mission, the 40-cycle synthetic stream of tests/golden): outputs complete,
 # well-formed and consistent with the filter's initialization and the flop
 # formulas.  Never any timing assertion.  Host only (the benches are).
-if(NOT CMAKE_CROSSCOMPILING AND IGI_PYTHON)
-  add_test(NAME bench_filter_smoke
+if(NOT CMAKE_CROSSCOMPILING)
+  igi_add_python_test(NAME bench_filter_smoke MODULES numpy LABELS bench
     COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_smoke.py
             --bench $<TARGET_FILE:bench_filter> --dump-raw $<TARGET_FILE:dump_raw>
-            --precision ${IGI_PRECISION} --work ${CMAKE_CURRENT_BINARY_DIR}/work
-    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-  set(_labels host ${IGI_PRECISION} bench python)
-  if(IGI_PRESET)
-    list(APPEND _labels ${IGI_PRESET})
-  endif()
-  set_tests_properties(bench_filter_smoke PROPERTIES LABELS "${_labels}" TIMEOUT 300)
+            --precision ${IGI_PRECISION} --work ${CMAKE_CURRENT_BINARY_DIR}/work)
 endif()

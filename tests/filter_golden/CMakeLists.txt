@@ -9,16 +9,20 @@
 #                               latter from the committed mission stream) byte for byte,
 #                               and igi-sim still writes the committed mission stream
 #                               (host, double config)
+#   filter_golden_regen_other_cpu  the same regeneration (without igi-sim) under
+#                               another CPU's libm, BLAS and SIMD dispatch
 if(NOT CMAKE_CROSSCOMPILING)
   igi_add_unity_test(NAME test_filter_golden SOURCES test_filter_golden.c
     LIBS igi_firmware igi_stream_reader_file LABELS filter golden)
 
   if(NOT IGI_FLOAT)
-    add_test(NAME filter_golden_regenerates
+    igi_add_python_test(NAME filter_golden_regenerates MODULES numpy LABELS filter golden
       COMMAND ${IGI_PYTHON} tools/reference/gen_filter_golden.py --check
-              --igi-sim $<TARGET_FILE:igi-sim>
-      WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
-    set_tests_properties(filter_golden_regenerates PROPERTIES
-      LABELS "host;${IGI_PRECISION};filter;golden;python" TIMEOUT 300)
+              --igi-sim $<TARGET_FILE:igi-sim>)
+    # The same regeneration with another CPU's libm, BLAS and SIMD choices (the
+    # environment of tests/truth's truth_golden_regen_other_cpu).
+    igi_add_python_test(NAME filter_golden_regen_other_cpu MODULES numpy LABELS filter golden
+      ENVIRONMENT ${IGI_OTHER_CPU_ENV}
+      COMMAND ${IGI_PYTHON} tools/reference/gen_filter_golden.py --check)
   endif()
 endif()

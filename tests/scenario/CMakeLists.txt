@@ -15,15 +15,10 @@ igi_add_unity_test(NAME test_mission_checks SOURCES test_mission_checks.c LIBS i
 if(NOT CMAKE_CROSSCOMPILING)
   add_executable(scenario_dump scenario_dump.c)
   target_link_libraries(scenario_dump PRIVATE igi_sim_core igi_strict)
-  if(IGI_PYTHON)
-    file(GLOB _scn_bad CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/*.yaml")
-    list(SORT _scn_bad)
-    add_test(NAME scenario_python_matches_c
-      COMMAND ${IGI_PYTHON} tools/scenario.py --compare-c $<TARGET_FILE:scenario_dump>
-              tools/scenarios/f4_mission.yaml tools/scenarios/f4_mission_random.yaml
-              ${_scn_bad}
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(scenario_python_matches_c PROPERTIES
-      LABELS "host;${IGI_PRECISION};scenario;python" TIMEOUT 120)
-  endif()
+  file(GLOB _scn_bad CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/*.yaml")
+  list(SORT _scn_bad)
+  igi_add_python_test(NAME scenario_python_matches_c MODULES yaml LABELS scenario TIMEOUT 120
+    COMMAND ${IGI_PYTHON} tools/scenario.py --compare-c $<TARGET_FILE:scenario_dump>
+            tools/scenarios/f4_mission.yaml tools/scenarios/f4_mission_random.yaml
+            ${_scn_bad})
 endif()

@@ -23,14 +23,7 @@ igi_add_unity_test(NAME test_ud_robust SOURCES test_ud_robust.c
 igi_add_unity_test(NAME test_ud_errors SOURCES test_ud_errors.c
   LIBS igi_ud_testlib TARGET LABELS ud)
 
-if(NOT CMAKE_CROSSCOMPILING)
-  add_test(NAME ud_golden_regen
-    COMMAND ${CMAKE_COMMAND} "-DPYTHON=${IGI_PYTHON}" "-DSRC=${PROJECT_SOURCE_DIR}"
-            "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/golden_regen"
-            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_golden_regen.cmake")
-  set(_labels host ${IGI_PRECISION} ud golden)
-  if(IGI_PRESET)
-    list(APPEND _labels ${IGI_PRESET})
-  endif()
-  set_tests_properties(ud_golden_regen PROPERTIES LABELS "${_labels}" TIMEOUT 300)
-endif()
+igi_add_python_test(NAME ud_golden_regen MODULES numpy LABELS ud golden
+  COMMAND ${CMAKE_COMMAND} "-DPYTHON=${IGI_PYTHON}" "-DSRC=${PROJECT_SOURCE_DIR}"
+          "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/golden_regen"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_golden_regen.cmake")
