@@ -19,3 +19,19 @@ if(TARGET unity_selftest_fail)
   get_test_property(unity_selftest_fail LABELS _labels)
   set_tests_properties(unity_selftest_driver PROPERTIES LABELS "${_labels}" TIMEOUT 300)
 endif()
+
+# The plain CMake flow with a Python lacking numpy/PyYAML: the tests that need
+# them are reported Skipped with the reason (cmake/IgiTest.cmake,
+# igi_add_python_test), never failed (check_python_skip.cmake).
+if(NOT CMAKE_CROSSCOMPILING AND IGI_PYTHON)
+  add_test(NAME python_tests_skip_without_modules
+    COMMAND ${CMAKE_COMMAND} "-DSRC=${PROJECT_SOURCE_DIR}"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/python_skip" "-DPYTHON=${IGI_PYTHON}"
+            "-DGENERATOR=${CMAKE_GENERATOR}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/check_python_skip.cmake")
+  set(_labels host ${IGI_PRECISION} selftest python)
+  if(IGI_PRESET)
+    list(APPEND _labels ${IGI_PRESET})
+  endif()
+  set_tests_properties(python_tests_skip_without_modules PROPERTIES LABELS "${_labels}" TIMEOUT 300)
+endif()
