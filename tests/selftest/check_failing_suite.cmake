@@ -1,6 +1,11 @@
 # check_failing_suite.cmake -- driver for the Unity self-test (cmake -P).
 #   -DCMD=<command, '|'-separated>  runs the failing suite (host exe or qemu)
 #   -DSOURCES=<files, '|'-separated> the suite's sources, read for expectations
+# Works with the genuine Unity and the in-tree subset alike: their result
+# lines are "FILE:LINE:TEST:FAIL[:| ]MESSAGE", "...:PASS", "...:IGNORE[...]",
+# and they word messages slightly differently, so a FAIL line and its
+# "EXPECT:" text are compared normalized (lower case, ':' and '. ' as blanks,
+# blanks collapsed), and "A | B" accepts either wording.
 # Checks: every test_fail_* prints exactly one FAIL line containing its
 # "EXPECT:" text and no PASS line; every test_pass_* prints PASS and no FAIL;
 # every test_ignore_* prints IGNORE; no MUST_NOT_PRINT text appears; the
@@ -10,9 +15,19 @@ string(REPLACE "|" ";" CMD "${CMD}")
 string(REPLACE "|" ";" SOURCES "${SOURCES}")
 
 set(errors "")
-macro(fail_check msg)
-  string(APPEND errors "  ${msg}\n")
-endmacro()
+function(fail_check msg)
+  set(errors "${errors}  ${msg}\n" PARENT_SCOPE)
+endfunction()
+
+# Lower case, ':' and '. ' as blanks, runs of blanks as one.
+function(normalized out text)
+  string(TOLOWER "${text}" t)
+  string(REPLACE ":" " " t "${t}")
+  string(REPLACE ". " " " t "${t}")
+  string(REGEX REPLACE "[ \t]+" " " t "${t}")
+  string(STRIP "${t}" t)
+  set(${out} "${t}" PARENT_SCOPE)
+endfunction()
 
 set(fail_tests "")
 set(pass_tests "")
@@ -68,8 +83,17 @@ foreach(name IN LISTS fail_tests)
   foreach(l IN LISTS out_lines)
     if(l MATCHES ":${name}:FAIL")
       math(EXPR n_lines "${n_lines} + 1")
-      string(FIND "${l}" "${expect_${name}}" pos)
-      if(pos LESS 0)
+      normalized(nl "${l}")
+      string(REPLACE " | " ";" alternatives "${expect_${name}}")
+      set(found FALSE)
+      foreach(alt IN LISTS alternatives)
+        normalized(na "${alt}")
+        string(FIND "${nl}" "${na}" pos)
+        if(pos GREATER_EQUAL 0)
+          set(found TRUE)
+        endif()
+      endforeach()
+      if(NOT found)
         fail_check("${name}: FAIL line lacks '${expect_${name}}': ${l}")
       endif()
     elseif(l MATCHES ":${name}:PASS")

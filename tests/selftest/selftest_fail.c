@@ -1,8 +1,10 @@
 /*
- * selftest_fail.c -- a suite that MUST fail: it proves that the Unity subset
- * really tests.  Each test_fail_* function holds one assertion on the
- * rejecting side of its rule; the comment "EXPECT: <text>" above it gives
- * text its FAIL line must contain.  test_pass_* tests must pass and
+ * selftest_fail.c -- a suite that MUST fail: it proves that the Unity build
+ * (the genuine Unity or the in-tree subset) really tests.  Each test_fail_*
+ * function holds one assertion on the rejecting side of its rule; the comment
+ * "EXPECT: <text>" above it gives text its FAIL line must contain (either
+ * framework's wording: compared without case, ':' and '. ' read as blanks,
+ * alternatives separated by " | ").  test_pass_* tests must pass and
  * test_ignore_* tests must be reported as ignored.  check_failing_suite.cmake
  * reads this file (and selftest_fail_nodouble.c), runs the executable and
  * checks every test's result line, the summary "N Tests M Failures K Ignored",
@@ -128,7 +130,7 @@ static void test_fail_float_within_message(void)
     TEST_ASSERT_FLOAT_WITHIN_MESSAGE(0.1f, 1.0f, 2.0f, "float message");
 }
 
-/* EXPECT: Expected 0 Was 1e-30 */
+/* EXPECT: Expected 0 Was */
 static void test_fail_equal_float_zero_is_exact(void)
 {
     TEST_ASSERT_EQUAL_FLOAT(0.0f, 1e-30f);
@@ -144,7 +146,7 @@ static void test_fail_equal_float_relative(void)
 /* EXPECT: Expected 0 Was nan */
 static void test_fail_float_nan_vs_number(void) { TEST_ASSERT_FLOAT_WITHIN(1e30f, 0.0f, NAN); }
 
-/* EXPECT: Expected inf Was -inf */
+/* EXPECT: Expected inf Was -inf | Expected Infinity Was Negative Infinity */
 static void test_fail_float_opposite_infinities(void)
 {
     TEST_ASSERT_FLOAT_WITHIN(1e30f, INFINITY, -INFINITY);
@@ -168,7 +170,7 @@ static void test_fail_double_within_message(void)
     TEST_ASSERT_DOUBLE_WITHIN_MESSAGE(1e-9, 1.0, 1.1, "double message");
 }
 
-/* EXPECT: Expected 0 Was 1e-300 */
+/* EXPECT: Expected 0 Was */
 static void test_fail_equal_double_zero_is_exact(void)
 {
     TEST_ASSERT_EQUAL_DOUBLE(0.0, 1e-300);
