@@ -6,6 +6,10 @@
 #                        are present; says plainly when they are SKIPPED
 #   make test-<preset>   one preset only, e.g. make test-host-float
 #   make test TEST_PRESETS="host-float" CTEST_ARGS="-L selftest"
+#   make test UNITY_ROOT=/path/to/Unity   every preset built against that Unity
+#                        (default: the genuine Unity 2.7.0 next to the clone,
+#                        ../shared/vendor/Unity-2.7.0, when it is there; empty:
+#                        the in-tree subset tests/unity); a change reconfigures
 #   make target-test     the target tests alone
 #   make bench           build and run every igi_add_bench benchmark (double
 #                        and float); JSON in build/out/
@@ -27,6 +31,9 @@ VENV_STAMP := $(VENV)/.igi-setup-stamp
 
 ALL_PRESETS := host-double host-float host-asan host-coverage arm-m4f arm-m7
 
+# The Unity every preset builds its tests with (cmake/IgiUnity.cmake).
+UNITY_ROOT ?= $(wildcard $(abspath $(CURDIR)/../shared/vendor/Unity-2.7.0))
+
 # Target toolchain detection (a reason string; empty means available).
 ARM_GCC := $(shell command -v arm-none-eabi-gcc 2>/dev/null)
 QEMU := $(shell command -v qemu-system-arm 2>/dev/null)
@@ -45,14 +52,21 @@ all: build
 build: build-host-double
 
 # Per preset: build/<p>/CMakeCache.txt (configure once; later builds re-run
-# CMake themselves when a CMakeLists.txt changes), build-<p>, test-<p>.
+# CMake themselves when a CMakeLists.txt changes; build/<p>/unity-root.txt
+# holds the UNITY_ROOT configured and changes, forcing a reconfigure, only
+# when UNITY_ROOT does), build-<p>, test-<p> (which says its Unity first).
+.PHONY: FORCE
 define PRESET_RULES
-build/$(1)/CMakeCache.txt: CMakePresets.json
-	cmake --preset $(1)
+build/$(1)/unity-root.txt: FORCE
+	@mkdir -p build/$(1)
+	@echo '$(UNITY_ROOT)' | cmp -s - $$@ || echo '$(UNITY_ROOT)' > $$@
+build/$(1)/CMakeCache.txt: CMakePresets.json build/$(1)/unity-root.txt
+	cmake --preset $(1) -DUNITY_ROOT:PATH=$(UNITY_ROOT)
 .PHONY: build-$(1) test-$(1)
 build-$(1): build/$(1)/CMakeCache.txt
 	cmake --build build/$(1) -j$(JOBS)
 test-$(1): build-$(1) setup
+	@echo "==== preset $(1): tests built with Unity = $$$$(sed -n 's/^IGI_UNITY_SOURCE:INTERNAL=//p' build/$(1)/CMakeCache.txt) ===="
 	ctest --preset $(1) $(CTEST_ARGS)
 endef
 $(foreach p,$(ALL_PRESETS),$(eval $(call PRESET_RULES,$(p))))
@@ -77,8 +91,7 @@ ifeq ($(TARGET_SKIP),)
 	  if [ "$$p" = arm-m7 ] && [ -n "$(M7_SKIP)" ]; then \
 	    echo "==== target tests arm-m7 SKIPPED: $(M7_SKIP) ===="; continue; fi; \
 	  echo "==== target tests: preset $$p (qemu-system-arm) ===="; \
-	  $(MAKE) --no-print-directory build-$$p; \
-	  ctest --preset $$p $(CTEST_ARGS); \
+	  $(MAKE) --no-print-directory test-$$p; \
 	done
 else
 	@echo "==== target tests SKIPPED: $(TARGET_SKIP) ===="
