@@ -47,17 +47,34 @@ with localcontext() as _ctx:
     _HALF_PI = _PI / 2
 
 
+def _inv_factorials():
+    with localcontext() as ctx:
+        ctx.prec = WORK_DIGITS + 5
+        out, f = [], Decimal(1)
+        for n in range(64):
+            if n:
+                f *= n
+            out.append(1 / f)
+        return out
+
+
+_INV_FACT = _inv_factorials()   # 1/n!, n = 0..63
+
+
 def _series(r, odd):
-    """Taylor series of sin r (odd) or cos r for |r| <= pi/4, in the current context."""
-    eps = Decimal(10) ** (-(WORK_DIGITS + 3))
-    r2 = r * r
+    """Taylor series of sin r (odd) or cos r for |r| <= pi/4, in the current context:
+    Horner in r^2 over the terms down to 10^-(WORK_DIGITS + 3) of the leading one."""
+    rf = abs(float(r))
     n = 1 if odd else 0
-    total = term = r if odd else Decimal(1)
-    while abs(term) > eps:
-        term = -term * r2 / ((n + 1) * (n + 2))
-        total += term
+    bound = 1.0
+    while bound > 10.0 ** (-(WORK_DIGITS + 3)) and n + 2 < 64:
+        bound *= rf * rf / ((n + 1) * (n + 2))
         n += 2
-    return total
+    r2 = r * r
+    total = _INV_FACT[n]
+    for m in range(n - 2, -1 if odd else -2, -2):
+        total = _INV_FACT[m] - r2 * total
+    return total * r if odd else total
 
 
 def _reduce(x):
