@@ -313,12 +313,6 @@ def magnus_omega(F0, F1, dt, D):
     return Dinv[:, None] * Om * D[None, :]
 
 
-def magnus_step(F0, F1, dt, D):
-    """Transition matrix over one step (magnus_omega), balanced by D."""
-    Eb = expm(magnus_omega(F0, F1, dt, D))
-    return D[:, None] * Eb * (1.0 / D)[None, :]
-
-
 def expm_mv(A, v):
     """exp(A) v with expm's scaling and Taylor sum, applied to the vector (2^sq
     times the degree-18 sum of A / 2^sq) instead of forming the matrix."""
@@ -437,7 +431,8 @@ def severe_segment(duration_s=60.0, rate_hz=10.0, lat0_deg=42.5, h0_ft=15000.0,
     entered and left in 1.5 s (bank 70.5 deg), then a 5-g pull-up and a
     push-over, speed 819 ft/s; the load factor n(t) and the turn rate follow
     smooth steps (specific force ramps of about 2 g/s).  Specific force =
-    acceleration + g up (frame terms left out, as in synthetic_segment)."""
+    acceleration + g up (frame terms left out, as in synthetic_segment).
+    Only for disc_error's bound (no golden file): plain numpy sin/cos."""
     def smooth(t, t0, t1):
         u = np.clip((t - t0) / (t1 - t0), 0.0, 1.0)
         return u * u * (3 - 2 * u)
