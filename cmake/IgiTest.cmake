@@ -114,14 +114,15 @@ endfunction()
 set(IGI_SKIP_RETURN_CODE 77)
 
 # Test environment that makes this machine compute like another x86-64 CPU, for
-# the golden regeneration checks (*_other_cpu): the C library's non-FMA,
-# non-AVX code, OpenBLAS's Sandybridge kernel, numpy's SIMD dispatch off.  On
-# another architecture the variables are ignored.
-set(IGI_OTHER_CPU_ENV
-  "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-AVX512F"
-  "OPENBLAS_CORETYPE=Sandybridge")
+# the golden regeneration checks (*_other_cpu): glibc's non-FMA, non-AVX code,
+# OpenBLAS's Sandybridge kernel, numpy's SIMD dispatch off.  Elsewhere empty
+# (the checks then repeat the plain regeneration).
+set(IGI_OTHER_CPU_ENV "")
 if(CMAKE_HOST_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  list(APPEND IGI_OTHER_CPU_ENV "NPY_DISABLE_CPU_FEATURES=AVX2,FMA3,AVX512F")
+  set(IGI_OTHER_CPU_ENV
+    "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-AVX,-AVX512F"
+    "OPENBLAS_CORETYPE=Sandybridge"
+    "NPY_DISABLE_CPU_FEATURES=AVX2,FMA3,AVX512F")
 endif()
 
 function(igi_add_python_test)

@@ -10,7 +10,7 @@ endif()
 # in IGI_OTHER_CPU_ENV (cmake/IgiTest.cmake).
 igi_add_python_test(NAME truth_golden_regen MODULES numpy TIMEOUT 300 LABELS golden
   COMMAND ${IGI_PYTHON} tools/reference/gen_truth_golden.py --check)
-if(NOT IGI_FLOAT)
+if(NOT IGI_FLOAT AND IGI_OTHER_CPU_ENV)
   # (the Python side does not depend on the build's precision: once per double tree)
   igi_add_python_test(NAME truth_golden_regen_other_cpu MODULES numpy TIMEOUT 300
     LABELS golden ENVIRONMENT ${IGI_OTHER_CPU_ENV}
