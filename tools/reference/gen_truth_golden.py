@@ -23,7 +23,6 @@ regenerates in memory and compares with the committed files byte for byte
 any machine writes the same text); exit status 1 otherwise.
 """
 import argparse
-import math
 import os
 import sys
 
