@@ -419,17 +419,29 @@ static int scalar_check(pctx *p, yaml_node_t *n, const char *field, const char *
 }
 
 /* The text of a literal in a message: whole up to LITERAL_SHOWN characters,
- * else its start and "..." (both readers alike, whatever the buffer sizes). */
+ * else its first LITERAL_SHOWN - 3 characters and "..." (both readers alike,
+ * whatever the buffer sizes).  Characters, not bytes: libyaml hands over
+ * valid UTF-8, cut only before a lead byte (not 10xxxxxx), as Python's str. */
 #define LITERAL_SHOWN 64
-#define LITERAL_BUF (LITERAL_SHOWN + 1)
+#define UTF8_MAX_BYTES 4
+#define LITERAL_BUF ((LITERAL_SHOWN - 3) * UTF8_MAX_BYTES + 4)
 
 static const char *literal(const char *s, char buf[LITERAL_BUF])
 {
-    if (strlen(s) <= LITERAL_SHOWN) {
+    size_t chars = 0, cut = 0, i;
+    for (i = 0; s[i] != '\0'; ++i) {
+        if (((unsigned char)s[i] & 0xC0u) != 0x80u) {
+            if (chars == LITERAL_SHOWN - 3) {
+                cut = i; /* where character LITERAL_SHOWN - 2 starts */
+            }
+            ++chars;
+        }
+    }
+    if (chars <= LITERAL_SHOWN) {
         return s;
     }
-    memcpy(buf, s, LITERAL_SHOWN - 3);
-    memcpy(buf + LITERAL_SHOWN - 3, "...", 4);
+    memcpy(buf, s, cut);
+    memcpy(buf + cut, "...", 4);
     return buf;
 }
 
@@ -514,6 +526,21 @@ static int derived(pctx *p, int line, const char *field, double v, int nonzero, 
         return fail(p, line, field, "%s is beyond the largest double (%g)", what, DBL_MAX);
     }
     return fail(p, line, field, "%s is below the smallest normal double (%g)", what, DBL_MIN);
+}
+
+/* 2 a b c (div 0) or 2 a b / c (div 1), evaluated in that order on the
+ * mantissas (frexp) with the exponents summed apart and applied once
+ * (ldexp): no intermediate overflow or underflow refuses a result that is a
+ * normal double, and since scaling by 2^k is exact such a result is the
+ * plain left-to-right expression's, bit for bit (both readers alike). */
+static double twice_product(double a, double b, double c, int div)
+{
+    int ea = 0, eb = 0, ec = 0;
+    double ma = frexp(a, &ea), mb = frexp(b, &eb), mc = frexp(c, &ec);
+    if (div) {
+        return ldexp(2.0 * ma * mb / mc, ea + eb - ec);
+    }
+    return ldexp(2.0 * ma * mb * mc, ea + eb + ec);
 }
 
 /* *out = x * scale (file unit from -> report unit to), checked. */
@@ -1439,6 +1466,13 @@ static int parse_table(pctx *p, yaml_node_t *n, const char *field, const unit_de
         src->table_t_s[i] = t;
         TRY(convert(p, node_line(vn), f, v, u->scale, unit_name(u), STORED_UNITS[u->d],
                     &src->table_val[i]));
+        if (i > 0) {
+            /* the interpolation (scenario_table_value) takes this step */
+            double step;
+            TRY(derived(p, node_line(vn), f, src->table_val[i] - src->table_val[i - 1], 0, &step,
+                        "the step %g - %g from the previous table value", src->table_val[i],
+                        src->table_val[i - 1]));
+        }
     }
     if (i == 0) {
         return fail(p, node_line(n), field, "empty table");
@@ -1629,14 +1663,16 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
         if (src->model == SRC_MARKOV_TIME) {
             TRY(derived(p, line_corr_val, f_corr, (corr_kind == 3) ? 1.0 / corr_val : corr_val, 1,
                         &src->beta_ps, "beta = 1 / corr_time_s"));
-            TRY(derived(p, line_sigma, f_sigma, 2.0 * src->beta_ps * src->sigma * src->sigma, 1,
-                        &src->q_density, "the Markov density 2 beta sigma^2"));
+            TRY(derived(p, line_sigma, f_sigma, twice_product(src->beta_ps, src->sigma,
+                                                              src->sigma, 0),
+                        1, &src->q_density, "the Markov density 2 beta sigma^2"));
         } else {
             TRY(convert(p, line_corr_val, f_corr, corr_val,
                         (corr_kind == 1) ? SIM_FT_PER_NMI : 1.0, (corr_kind == 1) ? "nmi" : "ft",
                         "ft", &src->corr_dist_ft));
             /* density per unit speed: N = q_density * v (Table 2-4) */
-            TRY(derived(p, line_sigma, f_sigma, 2.0 * src->sigma * src->sigma / src->corr_dist_ft,
+            TRY(derived(p, line_sigma, f_sigma, twice_product(src->sigma, src->sigma,
+                                                              src->corr_dist_ft, 1),
                         1, &src->q_density, "the Markov density 2 sigma^2 / d"));
         }
         if (have_rw) {

@@ -136,8 +136,34 @@ def _g(v):
 
 
 def _literal(s):
-    """A literal as messages quote it: whole up to LITERAL_SHOWN characters, else cut."""
+    """A literal as messages quote it: whole up to LITERAL_SHOWN characters, else cut
+    (characters, not bytes, as literal() in C)."""
     return s if len(s) <= LITERAL_SHOWN else s[:LITERAL_SHOWN - 3] + "..."
+
+
+# The most decimal digits an integer in range can have (2^64 - 1 has 20): a longer
+# literal is out of range without int(), which refuses strings beyond
+# sys.get_int_max_str_digits() (4300 digits by default since Python 3.11).
+_UINT64_DIGITS = 20
+
+
+def _digits(s):
+    """The digits of an integer literal without its sign and leading zeros ('0' for 0)."""
+    return s.lstrip("+-").lstrip("0") or "0"
+
+
+def _twice_product(a, b, c, div):
+    """2 a b c (div False) or 2 a b / c, as twice_product() in C: mantissas and exponents
+    apart, so that no intermediate overflow refuses a representable result."""
+    ma, ea = math.frexp(a)
+    mb, eb = math.frexp(b)
+    mc, ec = math.frexp(c)
+    try:
+        if div:
+            return math.ldexp(2.0 * ma * mb / mc, ea + eb - ec)
+        return math.ldexp(2.0 * ma * mb * mc, ea + eb + ec)
+    except OverflowError:
+        return math.inf
 
 
 def _mantissa_nonzero(s):
@@ -262,17 +288,19 @@ class _Parser:
             self.fail(_line(n), field, "expected an integer, got '%s'" % _literal(s))
         if s.startswith("-"):
             self.fail(_line(n), field, "must not be negative (got %s)" % _literal(s))
-        v = int(s)
-        if v > 2 ** 64 - 1:
+        d = _digits(s)
+        if len(d) > _UINT64_DIGITS or int(d) > 2 ** 64 - 1:
             self.fail(_line(n), field, "integer '%s' is out of range" % _literal(s))
-        return v
+        return int(d)
 
     def integer(self, n, field, lo, hi):
         self.scalar_check(n, field, "an integer")
         if not _INTEGER.match(n.value):
             self.fail(_line(n), field, "expected an integer, got '%s'" % _literal(n.value))
-        v = int(n.value)
-        if v < lo or v > hi:
+        d = _digits(n.value)
+        # beyond _UINT64_DIGITS digits no bound of an int field is reached
+        v = None if len(d) > _UINT64_DIGITS else int(d) * (-1 if n.value.startswith("-") else 1)
+        if v is None or v < lo or v > hi:
             self.fail(_line(n), field, "must be an integer in [%d, %d] (got %s)"
                       % (lo, hi, _literal(n.value)))
         return v
@@ -733,6 +761,11 @@ class _Parser:
                 self.fail(_line(pn), f, "times must increase (%s after %s)" % (_g(t), _g(ts[-1])))
             ts.append(t)
             vs.append(self.convert(vline, f, v, unit[0], unit[1], STORED_UNITS[d]))
+            if i > 0:
+                # the interpolation (table_value) takes this step
+                self.derived(vline, f, vs[-1] - vs[-2], False,
+                             "the step %s - %s from the previous table value"
+                             % (_g(vs[-1]), _g(vs[-2])))
         if not ts:
             self.fail(_line(n), field, "empty table")
         if ts[-1] < duration_s:
@@ -884,13 +917,13 @@ class _Parser:
             if mname == "markov_time":
                 src["beta_ps"] = self.derived(lc, fc, 1.0 / corr_val if corr_kind == 3 else corr_val,
                                               True, "beta = 1 / corr_time_s")
-                src["q_density"] = self.derived(ls, fs, 2.0 * src["beta_ps"] * src["sigma"] * src["sigma"],
+                src["q_density"] = self.derived(ls, fs, _twice_product(src["beta_ps"], src["sigma"], src["sigma"], False),
                                                 True, "the Markov density 2 beta sigma^2")
             else:
                 src["corr_dist_ft"] = self.convert(lc, fc, corr_val,
                                                    FT_PER_NMI if corr_kind == 1 else 1.0,
                                                    "nmi" if corr_kind == 1 else "ft", "ft")
-                src["q_density"] = self.derived(ls, fs, 2.0 * src["sigma"] * src["sigma"] / src["corr_dist_ft"],
+                src["q_density"] = self.derived(ls, fs, _twice_product(src["sigma"], src["sigma"], src["corr_dist_ft"], True),
                                                 True, "the Markov density 2 sigma^2 / d")
             if have["rw"]:
                 self.fail(lines["rw"], _join(field, "rw"), "a Markov process takes sigma and its "

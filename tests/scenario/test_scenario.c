@@ -440,6 +440,50 @@ static void test_densities_and_correlations_out_of_the_double_range_are_refused(
                  "error_sources.e_po.sigma_ft", "the Markov density 2 sigma^2 / d " OVER);
 }
 
+/* A product that leaves the double range only midway is no reason to refuse:
+ * 2 (1e160)^2 / 1e100 = 2e220 and 2 (1e308) (1e-10)^2 = 2e288 are doubles (the
+ * file then fails at its first missing state, after both densities). */
+static void test_markov_density_overflowing_only_midway_is_accepted(void)
+{
+    expect_error("derived_markov_product_in_range.yaml", SCN_ERR_INVALID, 10,
+                 "error_sources.dlon", "required field missing");
+}
+
+/* The interpolation between two table values takes their difference:
+ * -1.5e308 - 1.5e308 overflows, refused at the second value. */
+static void test_table_step_beyond_the_double_range_is_refused(void)
+{
+    expect_error("derived_table_step_overflow.yaml", SCN_ERR_INVALID, 11,
+                 "error_sources.e_po.table_ft[1]",
+                 "the step -1.5e+308 - 1.5e+308 from the previous table value " OVER);
+}
+
+/* Integers of any length: 5000 digits are out of range; 5000 leading zeros
+ * are the value (Python's reader must not fail on either, parity test). */
+static void test_integer_of_any_length_is_read_or_refused_by_its_value(void)
+{
+    expect_error("number_huge_integer.yaml", SCN_ERR_INVALID, 9, "random.seed",
+                 "integer '7777777777777777777777777777777777777777777777777777777777777...' "
+                 "is out of range");
+    expect_error("number_leading_zeros_integer.yaml", SCN_ERR_INVALID, 10,
+                 "error_sources.dlon", "required field missing");
+}
+
+/* A quoted literal is cut after 61 characters, not bytes: 61 two-byte
+ * characters (122 bytes) and "...", never half a character. */
+static void test_long_literal_is_cut_on_a_character_boundary(void)
+{
+    char want[200];
+    size_t i;
+    want[0] = '\0';
+    (void)strcat(want, "expected a number, got '");
+    for (i = 0; i < 61; ++i) {
+        (void)strcat(want, "\xc3\xa9"); /* U+00E9 */
+    }
+    (void)strcat(want, "...'");
+    expect_error("number_utf8_literal.yaml", SCN_ERR_INVALID, 2, "start.gps_epoch_s", want);
+}
+
 static void test_draw_that_could_overflow_is_refused(void)
 {
     expect_error("derived_draw_bound.yaml", SCN_ERR_INVALID, 11, "error_sources.e_po.sigma0_ft",
@@ -965,6 +1009,10 @@ int main(void)
     RUN_TEST(test_unit_conversion_beyond_the_double_range_is_refused);
     RUN_TEST(test_unit_conversion_below_the_normal_range_is_refused);
     RUN_TEST(test_densities_and_correlations_out_of_the_double_range_are_refused);
+    RUN_TEST(test_markov_density_overflowing_only_midway_is_accepted);
+    RUN_TEST(test_table_step_beyond_the_double_range_is_refused);
+    RUN_TEST(test_integer_of_any_length_is_read_or_refused_by_its_value);
+    RUN_TEST(test_long_literal_is_cut_on_a_character_boundary);
     RUN_TEST(test_draw_that_could_overflow_is_refused);
     RUN_TEST(test_section_2_5_equation_that_could_overflow_is_refused);
     RUN_TEST(test_report_scenario_with_an_overflowing_density_is_refused);
