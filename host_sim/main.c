@@ -11,7 +11,9 @@
  * before the mission is flown.  On any failure nothing is written under
  * --out (mission.c writes to temporaries, output.c commits them); before
  * anything else each output directory is recovered (output.h: an
- * interrupted commit of an earlier run finished, its debris removed).
+ * interrupted commit of an earlier run finished, igi-sim's own stale
+ * temporaries removed), and a directory another igi-sim run is writing in
+ * (locked) is refused (exit 2).
  */
 #include <float.h>
 #include <stdint.h>
@@ -142,6 +144,7 @@ static int recover(const char *path, int is_dir_path)
     char msg[OUT_MSG_MAX];
     const char *slash = strrchr(path, '/');
     size_t len;
+    int rc;
     if (is_dir_path) {
         len = strlen(path);
     } else if (slash == NULL) {
@@ -155,9 +158,10 @@ static int recover(const char *path, int is_dir_path)
     }
     memcpy(dir, path, len);
     dir[len] = '\0';
-    if (out_recover(dir, msg, sizeof msg) != OUT_OK) {
+    rc = out_recover(dir, msg, sizeof msg);
+    if (rc != OUT_OK) {
         (void)fprintf(stderr, "igi-sim: %s\n", msg);
-        return EXIT_RUN_FAILED;
+        return rc == OUT_ERR_BUSY ? EXIT_USAGE : EXIT_RUN_FAILED;
     }
     return 0;
 }
@@ -173,7 +177,9 @@ static int once(int *seen, const char *name)
 }
 
 /* Is argv[*i] the option name (as "--name VALUE" or "--name=VALUE")?  On a
- * match *value gets the value (NULL when missing) and *i advances. */
+ * match *value gets the value (NULL when missing) and *i advances.  A
+ * separate VALUE starting with "--" is the next option, not a value (as
+ * in "--out --quiet"): refused here, --name=--x takes it. */
 static int match_opt(int argc, char **argv, int *i, const char *name, const char **value)
 {
     const char *a = argv[*i];
@@ -187,6 +193,13 @@ static int match_opt(int argc, char **argv, int *i, const char *name, const char
     }
     if (a[n] != '\0') {
         return 0;
+    }
+    if (*i + 1 < argc && strncmp(argv[*i + 1], "--", 2) == 0) {
+        (void)fprintf(stderr, "igi-sim: option %s needs a value, and '%s' is an option (a "
+                              "value starting with '--' is given as %s=VALUE)\n\n",
+                      name, argv[*i + 1], name);
+        usage(stderr);
+        exit(EXIT_USAGE);
     }
     if (*i + 1 < argc) {
         *i += 1;

@@ -1,8 +1,8 @@
 /*
  * output.c -- all-or-nothing output files (temporary + journal + rename),
- * crash recovery, CSV and JSON writers.  See output.h.
+ * directory locks, crash recovery, CSV and JSON writers.  See output.h.
  */
-#define _XOPEN_SOURCE 700 /* realpath, fsync */
+#define _XOPEN_SOURCE 700 /* openat, renameat, fdopendir, fsync */
 
 #include "output.h"
 
@@ -14,26 +14,34 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h> /* flock: not POSIX, on Linux and the BSDs (output.h) */
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
 
-#define JOURNAL_NAME ".igi-sim-commit-"      /* + writer's PID: a complete journal */
-#define JOURNAL_TMP ".igi-sim-commit.tmp-"   /* + PID: one being written (debris) */
-#define JOURNAL_HEAD "igi-sim commit journal 1\n"
-#define PID_DIGITS_MAX 10                    /* a decimal pid_t */
-#define RECOVER_MAX_JOURNALS 1000            /* per directory and call: bounds the scan */
+#define JOURNAL ".igi-sim-commit"          /* a complete journal: decides the commit */
+#define JOURNAL_TMP ".igi-sim-commit.tmp"  /* one being written (debris once its writer died) */
+#define JOURNAL_HEAD "igi-sim commit journal 2\n"
+#define TMP_TAG ".igi-sim-tmp"             /* ".<name>" TMP_TAG: the temporary of <name> */
+#define NAME_LEN_MAX 255                   /* a file name (NAME_MAX of Linux, ext4, ...) */
+#define JOURNAL_CAP (sizeof JOURNAL_HEAD + OUT_MAX_FILES * (NAME_LEN_MAX + 12) + 8)
 
-static void set_msg(out_set *s, const char *what, const char *path, int err)
+/* msg gets "what 'path'[: strerror(err)]" unless it holds an error already. */
+static void put_msg(char *msg, size_t len, const char *what, const char *path, int err)
 {
-    if (s->msg[0] != '\0') {
+    if (msg[0] != '\0') {
         return; /* keep the first error */
     }
     if (err != 0) {
-        (void)snprintf(s->msg, sizeof s->msg, "%s '%s': %s", what, path, strerror(err));
+        (void)snprintf(msg, len, "%s '%s': %s", what, path, strerror(err));
     } else {
-        (void)snprintf(s->msg, sizeof s->msg, "%s '%s'", what, path);
+        (void)snprintf(msg, len, "%s '%s'", what, path);
     }
+}
+
+static void set_msg(out_set *s, const char *what, const char *path, int err)
+{
+    put_msg(s->msg, sizeof s->msg, what, path, err);
 }
 
 /* A path refused as an output (the user's choice, not an I/O fault)? */
@@ -166,30 +174,352 @@ int out_set_mkdir(out_set *s, const char *dir)
     return OUT_OK;
 }
 
-/* Identity of the directory part of path (".": no slash) and its resolved
- * absolute path.  Returns 1 when known (the directory can be stat()ed). */
-static int dir_identity(const char *path, size_t dlen, out_file *f)
+/* ------------------------------------------------------------- names */
+
+/* ".<name>.igi-sim-tmp" into buf (NAME_LEN_MAX + 1 bytes); -1 when too long. */
+static int tmp_name(const char *name, char *buf)
+{
+    int k = snprintf(buf, NAME_LEN_MAX + 1, ".%s%s", name, TMP_TAG);
+    return (k < 0 || k > NAME_LEN_MAX) ? -1 : 0;
+}
+
+/* A temporary of igi-sim: "." + a non-empty name + TMP_TAG. */
+static int is_tmp_name(const char *name)
+{
+    size_t n = strlen(name), t = strlen(TMP_TAG);
+    return name[0] == '.' && n > t + 1 && strcmp(name + n - t, TMP_TAG) == 0;
+}
+
+/* A name igi-sim keeps for itself (a journal or a temporary): no output. */
+static int is_reserved(const char *name)
+{
+    return strncmp(name, JOURNAL, strlen(JOURNAL)) == 0 || is_tmp_name(name);
+}
+
+/* A final name a journal may list: one file of the journal's own directory
+ * (no '/', not "." or "..", not reserved) whose temporary name fits. */
+static int is_journal_name(const char *name)
+{
+    char t[NAME_LEN_MAX + 1];
+    return name[0] != '\0' && strchr(name, '/') == NULL && strcmp(name, ".") != 0 &&
+           strcmp(name, "..") != 0 && !is_reserved(name) && tmp_name(name, t) == 0;
+}
+
+/* ------------------------------------------------------- directories */
+
+/* fsync a directory by descriptor or path (its entries: renames, removals). */
+static int sync_fd(int fd)
+{
+    return fsync(fd);
+}
+
+static int sync_path(const char *dir)
+{
+    int fd = open(dir, O_RDONLY);
+    int rc;
+    if (fd < 0) {
+        return -1;
+    }
+    rc = fsync(fd);
+    (void)close(fd);
+    return rc;
+}
+
+/* Open directory dir and take its lock (flock, exclusive, not waiting).
+ * Returns the descriptor (>= 0), or -1 with msg set and *rc the code. */
+static int lock_dir(const char *dir, char *msg, size_t msglen, int *rc)
+{
+    int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) {
+        int err = errno;
+        put_msg(msg, msglen, "cannot open the output directory", dir, err);
+        *rc = path_errno(err) ? OUT_ERR_PATH : OUT_ERR_IO;
+        return -1;
+    }
+    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        int err = errno;
+        if (err == EWOULDBLOCK || err == EAGAIN) {
+            put_msg(msg, msglen,
+                    "another igi-sim run is writing in (the directory is locked; wait for it "
+                    "to end or choose another path)",
+                    dir, 0);
+            *rc = OUT_ERR_BUSY;
+        } else {
+            put_msg(msg, msglen, "cannot lock the output directory", dir, err);
+            *rc = OUT_ERR_IO;
+        }
+        (void)close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+/* "dir/name" for messages (cut when too long: only shown). */
+static const char *shown(const char *dir, const char *name, char *buf, size_t len)
+{
+    if (out_path_join(buf, len, dir, name) != OUT_OK) {
+        (void)snprintf(buf, len, "%s", name);
+    }
+    return buf;
+}
+
+/* The journal of a dead writer (we hold the directory's lock), parsed. */
+typedef struct journal {
+    char names[OUT_MAX_FILES][NAME_LEN_MAX + 1];
+    size_t n;
+} journal;
+
+/* Read "<len> <bytes>\n" at *p (bounded by end) into out (NUL-terminated). */
+static int take_name(const char **p, const char *end, char *out)
+{
+    size_t len = 0;
+    const char *q = *p;
+    int digits = 0;
+    while (q < end && *q >= '0' && *q <= '9' && digits < 4) {
+        len = len * 10 + (size_t)(*q - '0');
+        ++q;
+        ++digits;
+    }
+    if (digits == 0 || q >= end || *q != ' ' || len == 0 || len > NAME_LEN_MAX ||
+        (size_t)(end - q - 1) < len + 1 || q[1 + len] != '\n') {
+        return -1;
+    }
+    memcpy(out, q + 1, len);
+    out[len] = '\0';
+    *p = q + 2 + len;
+    return strlen(out) == len ? 0 : -1; /* no NUL inside */
+}
+
+/* Parse text[0..n) into j: the head, "R <len> <name>\n" per output of
+ * this directory (is_journal_name), "end\n". */
+static int parse_journal(const char *text, size_t n, journal *j)
+{
+    const char *p = text, *end = text + n;
+    size_t h = strlen(JOURNAL_HEAD);
+    j->n = 0;
+    if (n < h + 4 || memcmp(p, JOURNAL_HEAD, h) != 0 || memcmp(end - 4, "end\n", 4) != 0) {
+        return -1;
+    }
+    p += h;
+    end -= 4;
+    while (p < end) {
+        if (j->n >= OUT_MAX_FILES || end - p < 2 || p[0] != 'R' || p[1] != ' ') {
+            return -1;
+        }
+        p += 2;
+        if (take_name(&p, end, j->names[j->n]) != 0 || !is_journal_name(j->names[j->n])) {
+            return -1;
+        }
+        j->n++;
+    }
+    return p == end && j->n > 0 ? 0 : -1;
+}
+
+/* Finish the journal found in the locked directory dfd (shown as dir): it
+ * is complete, so the commit was decided: every temporary still there goes
+ * to its final name; then the directory is synced and the journal removed.
+ * Anything unexpected is refused and the journal kept. */
+static int finish_journal(int dfd, const char *dir, char *msg, size_t msglen)
+{
+    static journal j;
+    static char text[JOURNAL_CAP + 1];
+    char where[OUT_PATH_MAX + NAME_LEN_MAX + 2];
+    struct stat st;
+    size_t n = 0, i;
+    ssize_t k;
+    int fd;
+    const char *jp = shown(dir, JOURNAL, where, sizeof where);
+    if (fstatat(dfd, JOURNAL, &st, AT_SYMLINK_NOFOLLOW) != 0) {
+        put_msg(msg, msglen, "cannot read the commit journal", jp, errno);
+        return OUT_ERR_IO;
+    }
+    if (!S_ISREG(st.st_mode) || st.st_uid != geteuid()) {
+        put_msg(msg, msglen, "a commit journal that is not a file of this user (not recovered, "
+                             "nothing written; remove it by hand)", jp, 0);
+        return OUT_ERR_IO;
+    }
+    fd = openat(dfd, JOURNAL, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) {
+        put_msg(msg, msglen, "cannot read the commit journal", jp, errno);
+        return OUT_ERR_IO;
+    }
+    while (n < sizeof text && (k = read(fd, text + n, sizeof text - n)) > 0) {
+        n += (size_t)k;
+    }
+    (void)close(fd);
+    if (n >= sizeof text || parse_journal(text, n, &j) != 0) {
+        put_msg(msg, msglen, "not a complete igi-sim commit journal (not recovered, nothing "
+                             "written; remove it by hand)", jp, 0);
+        return OUT_ERR_IO;
+    }
+    for (i = 0; i < j.n; ++i) {
+        char t[NAME_LEN_MAX + 1];
+        (void)tmp_name(j.names[i], t); /* fits: is_journal_name */
+        if (fstatat(dfd, t, &st, AT_SYMLINK_NOFOLLOW) != 0) {
+            if (errno == ENOENT) {
+                continue; /* renamed already */
+            }
+            put_msg(msg, msglen, "recovery: cannot check", shown(dir, t, where, sizeof where),
+                    errno);
+            return OUT_ERR_IO;
+        }
+        if (!S_ISREG(st.st_mode) || st.st_uid != geteuid()) {
+            put_msg(msg, msglen, "recovery: not a temporary of this user (kept, with the "
+                                 "journal)", shown(dir, t, where, sizeof where), 0);
+            return OUT_ERR_IO;
+        }
+        if (renameat(dfd, t, dfd, j.names[i]) != 0) {
+            put_msg(msg, msglen, "recovery: cannot rename", shown(dir, t, where, sizeof where),
+                    errno);
+            return OUT_ERR_IO;
+        }
+    }
+    /* the renames on disk before the journal goes */
+    if (sync_fd(dfd) != 0 || unlinkat(dfd, JOURNAL, 0) != 0 || sync_fd(dfd) != 0) {
+        put_msg(msg, msglen, "recovery: cannot sync or remove the journal", jp, errno);
+        return OUT_ERR_IO;
+    }
+    return OUT_OK;
+}
+
+/* Recover the locked directory dfd (shown as dir): finish its journal,
+ * then remove igi-sim's own temporaries (files of this user named
+ * ".<name>.igi-sim-tmp" or JOURNAL_TMP), which no live writer can hold
+ * while we hold the lock.  Any other ".igi-sim-commit..." name is not ours
+ * to guess at: refused. */
+static int recover_locked(int dfd, const char *dir, char *msg, size_t msglen)
+{
+    char where[OUT_PATH_MAX + NAME_LEN_MAX + 2];
+    int pass, journal_seen = 0, removed = 0, rc = OUT_OK;
+    /* pass 0: the journal (and foreign journal names); pass 1: debris */
+    for (pass = 0; pass < 2 && rc == OUT_OK; ++pass) {
+        struct dirent *e;
+        DIR *d;
+        int sfd = openat(dfd, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+        d = (sfd >= 0) ? fdopendir(sfd) : NULL;
+        if (d == NULL) {
+            put_msg(msg, msglen, "cannot read directory", dir, errno);
+            if (sfd >= 0) {
+                (void)close(sfd);
+            }
+            return OUT_ERR_IO;
+        }
+        while (rc == OUT_OK && (e = readdir(d)) != NULL) {
+            const char *nm = e->d_name;
+            struct stat st;
+            if (pass == 0) {
+                if (strcmp(nm, JOURNAL) == 0) {
+                    journal_seen = 1;
+                } else if (strncmp(nm, JOURNAL, strlen(JOURNAL)) == 0 &&
+                           strcmp(nm, JOURNAL_TMP) != 0) {
+                    put_msg(msg, msglen, "an unknown igi-sim commit journal (not recovered, "
+                                         "nothing written; remove it by hand)",
+                            shown(dir, nm, where, sizeof where), 0);
+                    rc = OUT_ERR_IO;
+                }
+            } else if ((is_tmp_name(nm) || strcmp(nm, JOURNAL_TMP) == 0) &&
+                       fstatat(dfd, nm, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode) &&
+                       st.st_uid == geteuid()) {
+                if (unlinkat(dfd, nm, 0) != 0 && errno != ENOENT) {
+                    put_msg(msg, msglen, "cannot remove stale temporary",
+                            shown(dir, nm, where, sizeof where), errno);
+                    rc = OUT_ERR_IO;
+                }
+                removed = 1;
+            }
+        }
+        (void)closedir(d);
+        if (pass == 0 && rc == OUT_OK && journal_seen) {
+            rc = finish_journal(dfd, dir, msg, msglen);
+        }
+    }
+    if (rc == OUT_OK && removed && sync_fd(dfd) != 0) {
+        put_msg(msg, msglen, "cannot sync directory", dir, errno);
+        rc = OUT_ERR_IO;
+    }
+    return rc;
+}
+
+int out_recover(const char *dir, char *msg, size_t msglen)
+{
+    int fd, rc = OUT_OK;
+    if (dir == NULL || msg == NULL || msglen == 0) {
+        return OUT_ERR_ARG;
+    }
+    msg[0] = '\0';
+    if (strlen(dir) >= OUT_PATH_MAX) {
+        put_msg(msg, msglen, "path too long", dir, 0);
+        return OUT_ERR_ARG;
+    }
+    if (!is_dir(dir)) {
+        return OUT_OK; /* nothing there yet */
+    }
+    fd = lock_dir(dir, msg, msglen, &rc);
+    if (fd < 0) {
+        return rc;
+    }
+    rc = recover_locked(fd, dir, msg, msglen);
+    (void)close(fd); /* releases the lock */
+    return rc;
+}
+
+/* ------------------------------------------------------------ the set */
+
+/* The set's slot of the directory part of final_path (dlen bytes, "." when
+ * 0): found by identity, else opened, locked and recovered.  -1 on error. */
+static int dir_slot(out_set *s, const char *final_path, size_t dlen, int *rc)
 {
     char dir[OUT_PATH_MAX];
-    char abs_path[PATH_MAX];
     struct stat st;
+    size_t i;
+    int fd;
     if (dlen == 0) {
         dir[0] = '.';
         dir[1] = '\0';
     } else {
-        memcpy(dir, path, dlen);
+        memcpy(dir, final_path, dlen);
         dir[dlen] = '\0';
     }
-    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        return 0;
+    /* A directory the set holds already (also spelled otherwise): a second
+     * lock of it would be refused, by our own. */
+    for (i = 0; i < s->n_dirs && stat(dir, &st) == 0; ++i) {
+        if ((unsigned long long)st.st_dev == s->dirs[i].dev &&
+            (unsigned long long)st.st_ino == s->dirs[i].ino) {
+            return (int)i;
+        }
     }
-    if (realpath(dir, abs_path) == NULL || strlen(abs_path) >= sizeof f->abs_dir) {
-        return 0;
+    fd = lock_dir(dir, s->msg, sizeof s->msg, rc);
+    if (fd < 0) {
+        return -1;
     }
-    memcpy(f->abs_dir, abs_path, strlen(abs_path) + 1);
-    f->dir_dev = (unsigned long long)st.st_dev;
-    f->dir_ino = (unsigned long long)st.st_ino;
-    return 1;
+    if (fstat(fd, &st) != 0) {
+        set_msg(s, "cannot stat directory", dir, errno);
+        (void)close(fd);
+        *rc = OUT_ERR_IO;
+        return -1;
+    }
+    for (i = 0; i < s->n_dirs; ++i) {
+        if ((unsigned long long)st.st_dev == s->dirs[i].dev &&
+            (unsigned long long)st.st_ino == s->dirs[i].ino) {
+            (void)close(fd);
+            return (int)i;
+        }
+    }
+    if (s->n_dirs >= OUT_MAX_FILES) {
+        (void)close(fd);
+        *rc = OUT_ERR_ARG;
+        return -1;
+    }
+    *rc = recover_locked(fd, dir, s->msg, sizeof s->msg);
+    if (*rc != OUT_OK) {
+        (void)close(fd);
+        return -1;
+    }
+    s->dirs[s->n_dirs].fd = fd;
+    s->dirs[s->n_dirs].dev = (unsigned long long)st.st_dev;
+    s->dirs[s->n_dirs].ino = (unsigned long long)st.st_ino;
+    memcpy(s->dirs[s->n_dirs].path, dir, strlen(dir) + 1);
+    return (int)s->n_dirs++;
 }
 
 /* Does f name the same file as an earlier output of the set? */
@@ -202,12 +532,8 @@ static const out_file *find_same(const out_set *s, const out_file *f)
             f->file_ino == g->file_ino) {
             return g;
         }
-        if (f->have_dir_id && g->have_dir_id) {
-            if (f->dir_dev == g->dir_dev && f->dir_ino == g->dir_ino &&
-                strcmp(f->final_path + f->base_off, g->final_path + g->base_off) == 0) {
-                return g;
-            }
-        } else if (strcmp(f->final_path, g->final_path) == 0) {
+        if (f->dir == g->dir && strcmp(f->final_path + f->base_off,
+                                       g->final_path + g->base_off) == 0) {
             return g;
         }
     }
@@ -230,11 +556,10 @@ int out_set_open(out_set *s, const char *final_path, FILE **fp)
 {
     out_file *f;
     const out_file *same;
-    const char *input;
-    const char *slash;
+    const char *input, *slash, *name;
     struct stat st;
     size_t dlen;
-    int k;
+    int k, fd, rc = OUT_OK;
     if (s == NULL || final_path == NULL || fp == NULL || final_path[0] == '\0') {
         return OUT_ERR_ARG;
     }
@@ -253,16 +578,35 @@ int out_set_open(out_set *s, const char *final_path, FILE **fp)
     slash = strrchr(final_path, '/');
     dlen = (slash != NULL) ? (size_t)(slash - final_path) + 1 : 0;
     f->base_off = dlen;
-    if (final_path[dlen] == '\0') {
+    name = final_path + dlen;
+    if (name[0] == '\0') {
         set_msg(s, "not a file name (ends in '/')", final_path, 0);
         return OUT_ERR_PATH;
     }
-    f->have_dir_id = dir_identity(final_path, dlen, f);
-    if (!f->have_dir_id) {
-        set_msg(s, "no such directory for", final_path, 0);
+    if (strcmp(name, ".") == 0 || strcmp(name, "..") == 0) {
+        set_msg(s, "output is a directory:", final_path, 0);
         return OUT_ERR_PATH;
     }
-    if (stat(final_path, &st) == 0) {
+    if (is_reserved(name)) {
+        set_msg(s, "a name igi-sim keeps for its journal and temporaries (choose another):",
+                final_path, 0);
+        return OUT_ERR_PATH;
+    }
+    if (tmp_name(name, f->tmp_name) != 0 ||
+        dlen + strlen(f->tmp_name) >= sizeof f->tmp_path) {
+        set_msg(s, "file name too long for its temporary", final_path, 0);
+        return OUT_ERR_PATH;
+    }
+    memcpy(f->tmp_path, final_path, dlen);
+    memcpy(f->tmp_path + dlen, f->tmp_name, strlen(f->tmp_name) + 1);
+    /* "d/" names the directory d; "/x" the root */
+    k = slash == final_path ? 1 : (int)(dlen > 0 ? dlen - 1 : 0);
+    f->dir = dir_slot(s, final_path, (size_t)k, &rc);
+    if (f->dir < 0) {
+        return rc;
+    }
+    fd = s->dirs[f->dir].fd;
+    if (fstatat(fd, name, &st, 0) == 0) {
         if (S_ISDIR(st.st_mode)) {
             set_msg(s, "output is a directory:", final_path, 0);
             return OUT_ERR_PATH;
@@ -298,16 +642,15 @@ int out_set_open(out_set *s, const char *final_path, FILE **fp)
         }
         return OUT_ERR_DUP;
     }
-    k = snprintf(f->tmp_path, sizeof f->tmp_path, "%.*s.%s.tmp-%ld", (int)dlen, final_path,
-                 final_path + dlen, (long)getpid());
-    if (k < 0 || (size_t)k >= sizeof f->tmp_path ||
-        strlen(f->abs_dir) + 1 + strlen(f->tmp_path + dlen) >= OUT_ABS_MAX) {
-        set_msg(s, "path too long", final_path, 0);
-        return OUT_ERR_ARG;
-    }
-    f->fp = fopen(f->tmp_path, "w");
+    /* Never an existing file: the recovery removed igi-sim's own. */
+    fd = openat(fd, f->tmp_name, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    f->fp = (fd >= 0) ? fdopen(fd, "w") : NULL;
     if (f->fp == NULL) {
         int err = errno;
+        if (fd >= 0) {
+            (void)close(fd);
+            (void)unlinkat(s->dirs[f->dir].fd, f->tmp_name, 0);
+        }
         set_msg(s, "cannot create", f->tmp_path, err);
         return path_errno(err) ? OUT_ERR_PATH : OUT_ERR_IO;
     }
@@ -354,11 +697,14 @@ static void close_all(out_set *s, int sync)
     }
 }
 
-static void remove_temps(out_set *s)
+/* Remove the temporaries of files [from, n_files) that are not renamed. */
+static void remove_temps(out_set *s, size_t from)
 {
     size_t i;
-    for (i = 0; i < s->n_files; ++i) {
-        (void)remove(s->files[i].tmp_path);
+    for (i = from; i < s->n_files; ++i) {
+        if (!s->files[i].renamed) {
+            (void)unlinkat(s->dirs[s->files[i].dir].fd, s->files[i].tmp_name, 0);
+        }
     }
 }
 
@@ -381,153 +727,124 @@ static void remove_dirs(out_set *s)
     s->n_chains = 0;
 }
 
-/* fsync a directory (its entries: renames, removals). */
-static int sync_dir(const char *dir)
+/* The entries of the directories this set created, on disk (fsync of each
+ * one's parent), before a journal can make files in them visible. */
+static int sync_new_dirs(out_set *s)
 {
-    int fd = open(dir, O_RDONLY);
-    int rc;
-    if (fd < 0) {
-        return -1;
-    }
-    rc = fsync(fd);
-    (void)close(fd);
-    return rc;
-}
-
-/* The journal copies: one per distinct output directory, the primary (the
- * first output's) last.  jdir[j] indexes the file whose directory it is. */
-static size_t journal_dirs(const out_set *s, size_t *jdir)
-{
-    size_t i, j, n = 0;
-    for (i = 0; i < s->n_files; ++i) {
-        const out_file *f = &s->files[i];
-        int seen = 0;
-        for (j = 0; j < n; ++j) {
-            const out_file *g = &s->files[jdir[j]];
-            seen |= (f->dir_dev == g->dir_dev && f->dir_ino == g->dir_ino);
+    size_t c, i;
+    for (c = 0; c < s->n_chains; ++c) {
+        out_dir_chain *ch = &s->chains[c];
+        for (i = 1; i <= ch->len; ++i) {
+            if (ch->made[i]) {
+                size_t j = i;
+                char saved;
+                int bad;
+                while (j > 0 && ch->path[j - 1] != '/') {
+                    --j;
+                }
+                /* parent: path[0..j-1) ("/" for j == 1, "." for j == 0) */
+                if (j == 0) {
+                    bad = sync_path(".") != 0;
+                } else {
+                    size_t cut = (j == 1) ? 1 : j - 1;
+                    saved = ch->path[cut];
+                    ch->path[cut] = '\0';
+                    bad = sync_path(ch->path) != 0;
+                    ch->path[cut] = saved;
+                }
+                if (bad) {
+                    set_msg(s, "cannot sync the parent of new directory", ch->path, errno);
+                    return -1;
+                }
+            }
         }
-        if (!seen) {
-            jdir[n++] = i;
-        }
     }
-    /* primary (index 0, the first file's) goes last */
-    if (n > 1) {
-        size_t first = jdir[0];
-        for (j = 0; j + 1 < n; ++j) {
-            jdir[j] = jdir[j + 1];
-        }
-        jdir[n - 1] = first;
-    }
-    return n;
+    return 0;
 }
 
-/* "<given dir of file i><name><pid>" (in-process path of a journal file). */
-static int journal_path(const out_set *s, size_t i, const char *name, char *buf, size_t len)
+/* Close the directory descriptors: the locks go. */
+static void unlock_all(out_set *s)
 {
-    const out_file *f = &s->files[i];
-    int k = snprintf(buf, len, "%.*s%s%ld", (int)f->base_off, f->final_path, name,
-                     (long)getpid());
-    return (k < 0 || (size_t)k >= len) ? -1 : 0;
-}
-
-static void put_rec(FILE *fp, const char *a, const char *b, const char *c)
-{
-    size_t la = strlen(a), lb = strlen(b), lc = c != NULL ? strlen(c) : 0;
-    (void)fprintf(fp, "%zu %s/%s", la + 1 + lb, a, b);
-    if (c != NULL) {
-        (void)fprintf(fp, " %zu %s/%s", la + 1 + lc, a, c);
+    size_t i;
+    for (i = 0; i < s->n_dirs; ++i) {
+        (void)close(s->dirs[i].fd);
     }
+    s->n_dirs = 0;
 }
 
-/* The journal: "J <len> <abs path>" for each copy (primary first), then
- * "R <len> <abs tmp> <len> <abs final>" for each output, then "end". */
-static void write_journal(const out_set *s, FILE *fp, const size_t *jdir, size_t nj)
+/* The end of a set: nothing left to undo. */
+static void finished(out_set *s)
 {
-    size_t j, i;
-    char name[64];
+    unlock_all(s);
+    s->n_files = 0;
+    s->n_chains = 0;
+}
+
+/* "igi-sim commit journal 2", "R <len> <name>" for each output of the
+ * primary directory (slot 0), "end". */
+static void write_journal(const out_set *s, FILE *fp)
+{
+    size_t i;
     (void)fputs(JOURNAL_HEAD, fp);
-    (void)snprintf(name, sizeof name, "%s%ld", JOURNAL_NAME, (long)getpid());
-    for (j = nj; j > 0; --j) {
-        (void)fputs("J ", fp);
-        put_rec(fp, s->files[jdir[j - 1]].abs_dir, name, NULL);
-        (void)fputc('\n', fp);
-    }
     for (i = 0; i < s->n_files; ++i) {
-        const out_file *f = &s->files[i];
-        (void)fputs("R ", fp);
-        put_rec(fp, f->abs_dir, f->tmp_path + f->base_off, f->final_path + f->base_off);
-        (void)fputc('\n', fp);
+        const char *name = s->files[i].final_path + s->files[i].base_off;
+        if (s->files[i].dir == 0) {
+            (void)fprintf(fp, "R %zu %s\n", strlen(name), name);
+        }
     }
     (void)fputs("end\n", fp);
 }
 
-/* Remove the journal copies jdir[0..n) (in-process paths), primary last. */
-static void remove_journals(out_set *s, const size_t *jdir, size_t n, int count_steps)
+/* Write JOURNAL_TMP in the primary directory and rename it to JOURNAL:
+ * that rename, synced, decides the commit.  0 when decided. */
+static int place_journal(out_set *s)
 {
-    size_t j;
-    char path[OUT_PATH_MAX + 64];
-    for (j = 0; j < n; ++j) {
-        if (journal_path(s, jdir[j], JOURNAL_NAME, path, sizeof path) == 0) {
-            (void)remove(path);
-            (void)sync_dir(s->files[jdir[j]].abs_dir);
+    int dfd = s->dirs[0].fd, fd, bad;
+    char where[OUT_PATH_MAX + NAME_LEN_MAX + 2];
+    FILE *fp;
+    fd = openat(dfd, JOURNAL_TMP, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    fp = (fd >= 0) ? fdopen(fd, "w") : NULL;
+    if (fp == NULL) {
+        set_msg(s, "cannot create", shown(s->dirs[0].path, JOURNAL_TMP, where, sizeof where),
+                errno);
+        if (fd >= 0) {
+            (void)close(fd);
+            (void)unlinkat(dfd, JOURNAL_TMP, 0);
         }
-        if (count_steps) {
-            step(s);
-        }
+        return -1;
     }
-}
-
-/* Write and place every journal copy; 0 when all are in place. */
-static int place_journals(out_set *s, const size_t *jdir, size_t nj)
-{
-    size_t j;
-    char tmp[OUT_PATH_MAX + 64], fin[OUT_PATH_MAX + 64];
-    for (j = 0; j < nj; ++j) {
-        FILE *fp;
-        int bad;
-        if (journal_path(s, jdir[j], JOURNAL_TMP, tmp, sizeof tmp) != 0 ||
-            journal_path(s, jdir[j], JOURNAL_NAME, fin, sizeof fin) != 0) {
-            set_msg(s, "path too long", s->files[jdir[j]].final_path, 0);
-            remove_journals(s, jdir, j, 0);
-            return -1;
-        }
-        fp = fopen(tmp, "w");
-        if (fp == NULL) {
-            set_msg(s, "cannot create", tmp, errno);
-            remove_journals(s, jdir, j, 0);
-            return -1;
-        }
-        write_journal(s, fp, jdir, nj);
-        bad = fflush(fp) != 0 || ferror(fp) || fsync(fileno(fp)) != 0;
-        if (bad) {
-            set_msg(s, "cannot write", tmp, errno);
-        }
-        if (fclose(fp) != 0 && !bad) {
-            bad = 1;
-            set_msg(s, "cannot close", tmp, errno);
-        }
-        if (bad) {
-            (void)remove(tmp);
-            remove_journals(s, jdir, j, 0);
-            return -1;
-        }
-        step(s);
-        if (rename(tmp, fin) != 0 || sync_dir(s->files[jdir[j]].abs_dir) != 0) {
-            set_msg(s, "cannot place the commit journal", fin, errno);
-            (void)remove(tmp);
-            remove_journals(s, jdir, j + 1, 0);
-            return -1;
-        }
-        step(s); /* the last one (the primary) decides the commit */
+    write_journal(s, fp);
+    bad = fflush(fp) != 0 || ferror(fp) || fsync(fileno(fp)) != 0;
+    if (bad) {
+        set_msg(s, "cannot write", shown(s->dirs[0].path, JOURNAL_TMP, where, sizeof where),
+                errno);
     }
+    if (fclose(fp) != 0 && !bad) {
+        bad = 1;
+        set_msg(s, "cannot close", shown(s->dirs[0].path, JOURNAL_TMP, where, sizeof where),
+                errno);
+    }
+    if (bad) {
+        (void)unlinkat(dfd, JOURNAL_TMP, 0);
+        return -1;
+    }
+    step(s);
+    if (renameat(dfd, JOURNAL_TMP, dfd, JOURNAL) != 0 || sync_fd(dfd) != 0) {
+        set_msg(s, "cannot place the commit journal",
+                shown(s->dirs[0].path, JOURNAL, where, sizeof where), errno);
+        (void)unlinkat(dfd, JOURNAL_TMP, 0);
+        (void)unlinkat(dfd, JOURNAL, 0);
+        return -1;
+    }
+    step(s); /* decided */
     return 0;
 }
 
 int out_set_commit(out_set *s)
 {
-    size_t i, nj;
-    size_t jdir[OUT_MAX_FILES];
+    size_t i, n_primary = 0;
     struct stat st;
+    char where[OUT_PATH_MAX + NAME_LEN_MAX + 2];
     if (s == NULL) {
         return OUT_ERR_ARG;
     }
@@ -536,41 +853,81 @@ int out_set_commit(out_set *s)
     for (i = 0; i < s->n_files && !s->failed; ++i) {
         /* A directory that appeared at a final name would make its rename
          * fail after the commit is decided: refuse now, while undecided. */
-        if (stat(s->files[i].final_path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        const out_file *f = &s->files[i];
+        if (fstatat(s->dirs[f->dir].fd, f->final_path + f->base_off, &st, 0) == 0 &&
+            S_ISDIR(st.st_mode)) {
             s->failed = 1;
-            set_msg(s, "output is a directory:", s->files[i].final_path, 0);
+            set_msg(s, "output is a directory:", f->final_path, 0);
         }
     }
-    nj = journal_dirs(s, jdir);
-    if (s->failed || (s->n_files > 0 && place_journals(s, jdir, nj) != 0)) {
-        remove_temps(s);
+    if (!s->failed && sync_new_dirs(s) != 0) {
+        s->failed = 1;
+    }
+    for (i = 0; i < s->n_files; ++i) {
+        n_primary += (s->files[i].dir == 0);
+    }
+    if (s->failed || (n_primary > 0 && place_journal(s) != 0)) {
+        remove_temps(s, 0);
         remove_dirs(s);
-        s->n_files = 0;
+        finished(s);
         return OUT_ERR_IO;
     }
-    /* Decided: every temporary to its final name. */
+    /* Decided: the primary directory's temporaries to their final names. */
     for (i = 0; i < s->n_files; ++i) {
         out_file *f = &s->files[i];
-        if (rename(f->tmp_path, f->final_path) != 0) {
+        if (f->dir != 0) {
+            continue;
+        }
+        if (renameat(s->dirs[0].fd, f->tmp_name, s->dirs[0].fd, f->final_path + f->base_off) !=
+            0) {
             int err = errno;
             (void)snprintf(s->msg, sizeof s->msg,
                            "cannot rename to '%s': %s; the commit is incomplete: the next "
-                           "igi-sim run on '%.*s' finishes it",
-                           f->final_path, strerror(err), (int)s->files[0].base_off,
-                           s->files[0].final_path);
-            s->n_files = 0;
-            s->n_chains = 0;
+                           "igi-sim run on '%s' finishes it",
+                           f->final_path, strerror(err), s->dirs[0].path);
+            for (i = 0; i < s->n_files; ++i) {
+                s->files[i].renamed |= (s->files[i].dir == 0); /* the journal's to finish */
+            }
+            remove_temps(s, 0);
+            finished(s);
             return OUT_ERR_IO;
         }
         f->renamed = 1;
         step(s);
     }
-    for (i = 0; i < nj; ++i) {
-        (void)sync_dir(s->files[jdir[i]].abs_dir);
+    if (n_primary > 0 && (sync_fd(s->dirs[0].fd) != 0 ||
+                          unlinkat(s->dirs[0].fd, JOURNAL, 0) != 0 ||
+                          sync_fd(s->dirs[0].fd) != 0)) {
+        set_msg(s, "cannot sync or remove the commit journal (the next igi-sim run finishes "
+                   "the commit)", shown(s->dirs[0].path, JOURNAL, where, sizeof where), errno);
+        remove_temps(s, 0);
+        finished(s);
+        return OUT_ERR_IO;
     }
-    remove_journals(s, jdir, nj, 1);
-    s->n_files = 0;
-    s->n_chains = 0;
+    if (n_primary > 0) {
+        step(s);
+    }
+    /* Files in other directories: each replaced by one rename of its own. */
+    for (i = 0; i < s->n_files; ++i) {
+        out_file *f = &s->files[i];
+        int dfd = s->dirs[f->dir].fd;
+        if (f->dir == 0) {
+            continue;
+        }
+        if (renameat(dfd, f->tmp_name, dfd, f->final_path + f->base_off) != 0 ||
+            sync_fd(dfd) != 0) {
+            int err = errno;
+            (void)snprintf(s->msg, sizeof s->msg,
+                           "the outputs in '%s' are committed, but '%s' is not: %s",
+                           s->dirs[0].path, f->final_path, strerror(err));
+            remove_temps(s, 0);
+            finished(s);
+            return OUT_ERR_IO;
+        }
+        f->renamed = 1;
+        step(s);
+    }
+    finished(s);
     return OUT_OK;
 }
 
@@ -580,257 +937,9 @@ void out_set_abort(out_set *s)
         return;
     }
     close_all(s, 0);
-    remove_temps(s);
-    s->n_files = 0;
+    remove_temps(s, 0);
     remove_dirs(s);
-}
-
-/* ----------------------------------------------------------- recovery */
-
-/* The PID at the end of name after prefix-free tail tag (e.g. ".tmp-"),
- * or -1 when name does not end in "<tag><decimal PID>". */
-static long tail_pid(const char *name, const char *tag, size_t min_head)
-{
-    size_t n = strlen(name), t = strlen(tag), d = 0;
-    long pid = 0;
-    while (d < n && name[n - 1 - d] >= '0' && name[n - 1 - d] <= '9') {
-        ++d;
-    }
-    if (d == 0 || d > PID_DIGITS_MAX || n < d + t + min_head ||
-        strncmp(name + n - d - t, tag, t) != 0) {
-        return -1;
-    }
-    for (; d > 0; --d) {
-        pid = pid * 10 + (name[n - d] - '0');
-    }
-    return pid;
-}
-
-/* A writer that is still running (or whose state cannot be known)? */
-static int pid_alive(long pid)
-{
-    if (pid <= 0 || pid == (long)getpid()) {
-        return 1;
-    }
-    return kill((pid_t)pid, 0) == 0 || errno != ESRCH;
-}
-
-/* Debris: ".<name>.tmp-<pid>" / ".<name>.bak-<pid>" (name non-empty). */
-static long debris_pid(const char *name)
-{
-    long pid;
-    if (name[0] != '.') {
-        return -1;
-    }
-    pid = tail_pid(name, ".tmp-", 2);
-    return pid >= 0 ? pid : tail_pid(name, ".bak-", 2);
-}
-
-static void rec_msg(char *msg, size_t len, const char *what, const char *path, int err)
-{
-    if (err != 0) {
-        (void)snprintf(msg, len, "%s '%s': %s", what, path, strerror(err));
-    } else {
-        (void)snprintf(msg, len, "%s '%s'", what, path);
-    }
-}
-
-/* Read "<len> <bytes>" at *p (bounded by end) into out (NUL-terminated). */
-static int take_path(const char **p, const char *end, char *out, size_t outlen)
-{
-    size_t len = 0;
-    const char *q = *p;
-    int digits = 0;
-    while (q < end && *q >= '0' && *q <= '9' && digits < 6) {
-        len = len * 10 + (size_t)(*q - '0');
-        ++q;
-        ++digits;
-    }
-    if (digits == 0 || q >= end || *q != ' ' || len == 0 || len >= outlen ||
-        (size_t)(end - q - 1) < len) {
-        return -1;
-    }
-    memcpy(out, q + 1, len);
-    out[len] = '\0';
-    *p = q + 1 + len;
-    return 0;
-}
-
-/* Finish one journal (path jpath): forward when its primary copy exists,
- * else backward; then remove its copies, primary last. */
-static int finish_journal(const char *jpath, char *msg, size_t msglen)
-{
-    enum { MAX_J = OUT_MAX_FILES };
-    static char jcopy[MAX_J][OUT_ABS_MAX];
-    static char tmp[OUT_ABS_MAX], fin[OUT_ABS_MAX];
-    size_t cap = sizeof JOURNAL_HEAD + (MAX_J + OUT_MAX_FILES) * (2 * OUT_ABS_MAX + 32) + 8;
-    char *buf;
-    const char *p, *end;
-    size_t n, nj = 0, j;
-    int decided = 0, rc = OUT_OK, pass;
-    struct stat st;
-    FILE *fp = fopen(jpath, "rb");
-    if (fp == NULL) {
-        rec_msg(msg, msglen, "cannot read the commit journal", jpath, errno);
-        return OUT_ERR_IO;
-    }
-    buf = malloc(cap);
-    if (buf == NULL) {
-        (void)fclose(fp);
-        rec_msg(msg, msglen, "out of memory reading", jpath, 0);
-        return OUT_ERR_IO;
-    }
-    n = fread(buf, 1, cap, fp);
-    (void)fclose(fp);
-    end = buf + n;
-    if (n == cap || n < strlen(JOURNAL_HEAD) + 4 ||
-        memcmp(buf, JOURNAL_HEAD, strlen(JOURNAL_HEAD)) != 0 ||
-        memcmp(end - 4, "end\n", 4) != 0) {
-        free(buf);
-        rec_msg(msg, msglen, "not a complete igi-sim commit journal (remove it by hand)",
-                jpath, 0);
-        return OUT_ERR_IO;
-    }
-    /* Pass 0 checks the syntax and reads the copies; pass 1 acts. */
-    for (pass = 0; pass < 2 && rc == OUT_OK; ++pass) {
-        p = buf + strlen(JOURNAL_HEAD);
-        while (rc == OUT_OK && p < end - 4) {
-            if (p + 2 <= end && p[0] == 'J' && p[1] == ' ') {
-                p += 2;
-                if (take_path(&p, end, pass == 0 && nj < MAX_J ? jcopy[nj] : tmp,
-                              OUT_ABS_MAX) != 0 || (pass == 0 && nj >= MAX_J)) {
-                    rc = OUT_ERR_IO;
-                } else if (pass == 0) {
-                    nj++;
-                }
-            } else if (p + 2 <= end && p[0] == 'R' && p[1] == ' ') {
-                p += 2;
-                if (take_path(&p, end, tmp, sizeof tmp) != 0 || p >= end || *p++ != ' ' ||
-                    take_path(&p, end, fin, sizeof fin) != 0) {
-                    rc = OUT_ERR_IO;
-                } else if (pass == 1 && lstat(tmp, &st) == 0) {
-                    if (decided ? rename(tmp, fin) != 0 : remove(tmp) != 0) {
-                        rec_msg(msg, msglen, decided ? "recovery: cannot rename"
-                                                     : "recovery: cannot remove",
-                                tmp, errno);
-                        free(buf);
-                        return OUT_ERR_IO;
-                    }
-                }
-            } else {
-                rc = OUT_ERR_IO;
-            }
-            if (rc == OUT_OK && (p >= end || *p++ != '\n')) {
-                rc = OUT_ERR_IO;
-            }
-        }
-        if (rc == OUT_OK && p != end - 4) {
-            rc = OUT_ERR_IO;
-        }
-        if (pass == 0 && rc == OUT_OK) {
-            decided = nj > 0 && lstat(jcopy[0], &st) == 0;
-        }
-    }
-    free(buf);
-    if (rc != OUT_OK || nj == 0) {
-        rec_msg(msg, msglen, "not a complete igi-sim commit journal (remove it by hand)",
-                jpath, 0);
-        return OUT_ERR_IO;
-    }
-    /* Copies: the secondary ones, then the primary (jcopy[0]). */
-    for (j = nj; j > 0; --j) {
-        char *slash = strrchr(jcopy[j - 1], '/');
-        if (remove(jcopy[j - 1]) != 0 && errno != ENOENT) {
-            rec_msg(msg, msglen, "recovery: cannot remove", jcopy[j - 1], errno);
-            return OUT_ERR_IO;
-        }
-        if (slash != NULL && slash != jcopy[j - 1]) {
-            *slash = '\0';
-            (void)sync_dir(jcopy[j - 1]);
-        }
-    }
-    /* The copy found, also when it does not list itself. */
-    if (remove(jpath) != 0 && errno != ENOENT) {
-        rec_msg(msg, msglen, "recovery: cannot remove", jpath, errno);
-        return OUT_ERR_IO;
-    }
-    return OUT_OK;
-}
-
-int out_recover(const char *dir, char *msg, size_t msglen)
-{
-    char path[OUT_PATH_MAX + 300];
-    DIR *d;
-    struct dirent *e;
-    int round, found = 1;
-    if (dir == NULL || msg == NULL || msglen == 0) {
-        return OUT_ERR_ARG;
-    }
-    msg[0] = '\0';
-    if (strlen(dir) >= OUT_PATH_MAX) {
-        rec_msg(msg, msglen, "path too long", dir, 0);
-        return OUT_ERR_ARG;
-    }
-    if (!is_dir(dir)) {
-        return OUT_OK; /* nothing there yet */
-    }
-    /* 1. Journals of dead writers, one per scan (a scan restarts after the
-     * directory changed). */
-    for (round = 0; found && round < RECOVER_MAX_JOURNALS; ++round) {
-        found = 0;
-        d = opendir(dir);
-        if (d == NULL) {
-            rec_msg(msg, msglen, "cannot read directory", dir, errno);
-            return OUT_ERR_IO;
-        }
-        while ((e = readdir(d)) != NULL) {
-            long pid;
-            if (strncmp(e->d_name, JOURNAL_NAME, strlen(JOURNAL_NAME)) != 0) {
-                continue;
-            }
-            pid = tail_pid(e->d_name, "-", strlen(JOURNAL_NAME) - 1);
-            if (pid < 0 || strlen(e->d_name) != strlen(JOURNAL_NAME) +
-                                                    (size_t)snprintf(NULL, 0, "%ld", pid) ||
-                pid_alive(pid)) {
-                continue;
-            }
-            if (out_path_join(path, sizeof path, dir, e->d_name) != OUT_OK) {
-                continue;
-            }
-            found = 1;
-            break;
-        }
-        (void)closedir(d);
-        if (found) {
-            int rc = finish_journal(path, msg, msglen);
-            if (rc != OUT_OK) {
-                return rc;
-            }
-        }
-    }
-    /* 2. Stale temporaries and backups (journal temporaries included). */
-    d = opendir(dir);
-    if (d == NULL) {
-        rec_msg(msg, msglen, "cannot read directory", dir, errno);
-        return OUT_ERR_IO;
-    }
-    while ((e = readdir(d)) != NULL) {
-        long pid = debris_pid(e->d_name);
-        struct stat st;
-        if (pid < 0 || pid_alive(pid) ||
-            out_path_join(path, sizeof path, dir, e->d_name) != OUT_OK ||
-            lstat(path, &st) != 0 || S_ISDIR(st.st_mode)) {
-            continue;
-        }
-        if (remove(path) != 0) {
-            rec_msg(msg, msglen, "cannot remove stale temporary", path, errno);
-            (void)closedir(d);
-            return OUT_ERR_IO;
-        }
-    }
-    (void)closedir(d);
-    (void)sync_dir(dir);
-    return OUT_OK;
+    finished(s);
 }
 
 /* ---------------------------------------------------------------- CSV */

@@ -68,26 +68,33 @@
 #define OUT_ERR_DUP (-3)
 #define OUT_ERR_INPUT (-4)
 #define OUT_ERR_PATH (-5)
+#define OUT_ERR_BUSY (-6)
 
 #define OUT_MAX_FILES 16
 #define OUT_MAX_INPUTS 4
 #define OUT_MAX_MKDIR (OUT_MAX_FILES + 1) /* out_set_mkdir calls: --out and each output's parent */
 #define OUT_PATH_MAX 1024
-#define OUT_ABS_MAX 4096                  /* an absolute (resolved) path, for the journal */
 #define OUT_MSG_MAX 1200
 
 typedef struct out_file {
     FILE *fp;
     char final_path[OUT_PATH_MAX];
-    char tmp_path[OUT_PATH_MAX];
-    char abs_dir[OUT_ABS_MAX];    /* the final file's directory, resolved */
-    int renamed;                  /* commit: tmp_path is now at final_path */
-    int have_dir_id;              /* the directory's identity below is known */
-    unsigned long long dir_dev, dir_ino;  /* identity of the final file's directory */
+    char tmp_path[OUT_PATH_MAX];  /* the temporary as given (messages) */
+    char tmp_name[256];           /* ".<name>.igi-sim-tmp" in its directory */
+    int dir;                      /* the set's directory slot */
+    int renamed;                  /* commit: the temporary is now at its final name */
     int have_file_id;             /* the final file existed at open: its identity */
     unsigned long long file_dev, file_ino;
     size_t base_off;              /* offset of the file name in final_path */
 } out_file;
+
+/* A directory the set writes into, open and locked (flock) until the end
+ * of the commit or abort; slot 0 is the primary one. */
+typedef struct out_dir {
+    int fd;
+    unsigned long long dev, ino;
+    char path[OUT_PATH_MAX];      /* as given (messages) */
+} out_dir;
 
 /* The directories one out_set_mkdir call created: made[i] != 0 when the
  * prefix of path of length i was made by this set (any depth). */
@@ -102,6 +109,8 @@ typedef struct out_set {
     size_t n_files;
     out_dir_chain chains[OUT_MAX_MKDIR];
     size_t n_chains;
+    out_dir dirs[OUT_MAX_FILES];
+    size_t n_dirs;
     unsigned long long in_dev[OUT_MAX_INPUTS], in_ino[OUT_MAX_INPUTS];
     char in_path[OUT_MAX_INPUTS][OUT_PATH_MAX];
     size_t n_inputs;
