@@ -353,10 +353,11 @@ def case_designs_share_truth(exe, work):
 
 
 def no_leftovers(d):
-    """Temporaries (.NAME.tmp-PID) or commit backups (.NAME.bak-PID) left under d."""
+    """igi-sim's temporaries (.NAME.igi-sim-tmp) or journals (.igi-sim-commit...) under d."""
     left = []
     for root, dirs, files in os.walk(d):
-        left += [os.path.join(root, f) for f in files + dirs if re.search(r"\.(tmp|bak)-\d+$", f)]
+        left += [os.path.join(root, f) for f in files + dirs
+                 if f.endswith(".igi-sim-tmp") or f.startswith(".igi-sim-commit")]
     return left
 
 
@@ -424,15 +425,18 @@ def case_output_in_the_way_refused_before_flying(exe, work):
     check(no_leftovers(out) == [], "left behind: %s" % no_leftovers(out))
 
 
-# The visible outputs of the crash test: --out DIR's files and the dump in DIR/sub.
+# The visible outputs of the crash test: --out DIR's files (one commit, all or nothing),
+# with the input dump in DIR too; the truth dump in DIR/sub is another directory, replaced
+# by a rename of its own after them (CRASH_OWN).
 CRASH_FINALS = ["nav_none.csv", "run_A.csv", "run_B.csv", "run_C.csv", "summary.json",
-                os.path.join("sub", "stream.txt")]
+                "stream.txt"]
+CRASH_OWN = os.path.join("sub", "truth.csv")
 
 
-def finals_of(out):
+def finals_of(out, names=None):
     """The bytes of each final output name under out (None when absent)."""
     got = {}
-    for n in CRASH_FINALS:
+    for n in names or CRASH_FINALS:
         p = os.path.join(out, n)
         got[n] = open(p, "rb").read() if os.path.isfile(p) else None
     return got
@@ -472,7 +476,8 @@ def case_crash_at_every_commit_step(exe, work):
         e.update(env or {})
         p = subprocess.run([exe, "--scenario", BASE, "--out", out, "--design", "all", "--quiet",
                             "--seed", str(seed), "--dump-inputs",
-                            os.path.join(out, "sub", "stream.txt")],
+                            os.path.join(out, "stream.txt"), "--dump-truth",
+                            os.path.join(out, CRASH_OWN)],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            universal_newlines=True, timeout=120, env=e)
         if expect_rc is not None:
@@ -487,6 +492,7 @@ def case_crash_at_every_commit_step(exe, work):
     new_dir = fresh(work, "new")
     fly(new_dir, 2, expect_rc=0)
     old, new = finals_of(old_dir), finals_of(new_dir)
+    old_own, new_own = finals_of(old_dir, [CRASH_OWN]), finals_of(new_dir, [CRASH_OWN])
     check(all(old[n] is not None and old[n] != new[n] for n in CRASH_FINALS),
           "seeds 1 and 2 must give different outputs")
     out = os.path.join(work, "out")
@@ -500,13 +506,16 @@ def case_crash_at_every_commit_step(exe, work):
               % (k, p.returncode, p.stderr))
         kills += 1
         seen = finals_of(out)
-        journal = [f for f in os.listdir(out) if f.startswith(".igi-sim-commit-")]
+        own = finals_of(out, [CRASH_OWN])
+        journal = [f for f in os.listdir(out) if f == ".igi-sim-commit"]
         check(seen in (old, new) or journal != [],
               "crash step %d: old and new outputs mixed and no journal to finish the commit"
               % k)
-        # The next run on the directory: recovery, then the scenario refusal (exit 2).
-        p = subprocess.run([exe, "--scenario", bad, "--out", out, "--quiet", "--dump-inputs",
-                            os.path.join(out, "sub", "stream.txt")],
+        check(own == old_own or (own == new_own and seen == new),
+              "crash step %d: %s is new before the other outputs" % (k, CRASH_OWN))
+        # The next run on the directories: recovery, then the scenario refusal (exit 2).
+        p = subprocess.run([exe, "--scenario", bad, "--out", out, "--quiet", "--dump-truth",
+                            os.path.join(out, CRASH_OWN)],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            universal_newlines=True, timeout=120)
         check(p.returncode == 2, "crash step %d: the next run exited %d:\n%s"
@@ -517,13 +526,15 @@ def case_crash_at_every_commit_step(exe, work):
         if journal:
             check(after == new, "crash step %d: a journal was left but the commit was "
                   "not finished" % k)
+        check(finals_of(out, [CRASH_OWN]) == own, "crash step %d: %s changed by the recovery"
+              % (k, CRASH_OWN))
         left = no_leftovers(out) + [f for f in os.listdir(out) if f.startswith(".igi-sim")]
         check(left == [], "crash step %d: the next run left %s" % (k, left))
         check(open(os.path.join(out, "keep.txt")).read() == "not igi-sim's\n",
               "crash step %d: a foreign file changed" % k)
         fly(out, 2, expect_rc=0)
-        check(finals_of(out) == new, "crash step %d: the run after recovery is not the new "
-              "result" % k)
+        check(finals_of(out) == new and finals_of(out, [CRASH_OWN]) == new_own,
+              "crash step %d: the run after recovery is not the new result" % k)
         check(no_leftovers(out) == [], "crash step %d: left %s" % (k, no_leftovers(out)))
     else:
         raise Failure("IGI_SIM_TEST_CRASH_AT up to 100 never let the run finish")
@@ -534,45 +545,46 @@ def case_crash_at_every_commit_step(exe, work):
 
 
 def case_stale_debris_removed(exe, work):
-    """Temporaries and backups left by an igi-sim that died (.NAME.tmp-PID, .NAME.bak-PID,
-    the PID of an ended process) in --out and in a dump's directory are removed by the next
-    run; those of a live process (this test's own PID) and foreign files stay."""
+    """igi-sim's own temporaries left by a run that died (.NAME.igi-sim-tmp,
+    .igi-sim-commit.tmp) in --out and in a dump's directory are removed by the next run;
+    files that only look like debris -- a user's .bashrc.bak-2024 and .notes.tmp-20240101
+    next to a dump, .NAME.tmp-PID of any PID -- and foreign files stay."""
     out = fresh(work, "out")
-    sub = os.path.join(out, "sub")
-    os.makedirs(sub)
-    dead, live = dead_pid(), os.getpid()
-    stale = [os.path.join(out, ".nav_none.csv.tmp-%d" % dead),
-             os.path.join(out, ".summary.json.bak-%d" % dead),
-             os.path.join(sub, ".stream.txt.tmp-%d" % dead)]
-    kept = [os.path.join(out, ".nav_none.csv.tmp-%d" % live),
+    home = fresh(work, "home")
+    dead = dead_pid()
+    stale = [os.path.join(out, ".nav_none.csv.igi-sim-tmp"),
+             os.path.join(out, ".igi-sim-commit.tmp"),
+             os.path.join(home, ".truth.csv.igi-sim-tmp"),
+             os.path.join(home, ".other.csv.igi-sim-tmp")]
+    kept = [os.path.join(home, ".bashrc.bak-2024"), os.path.join(home, ".notes.tmp-20240101"),
+            os.path.join(out, ".nav_none.csv.tmp-%d" % dead),
+            os.path.join(out, ".summary.json.bak-%d" % dead),
             os.path.join(out, "notes.tmp-%d" % dead), os.path.join(out, "keep.txt")]
     for f in stale + kept:
         with open(f, "w") as fh:
             fh.write("x\n")
     run(exe, ["--scenario", BASE, "--out", out, "--design", "none", "--quiet",
-              "--dump-inputs", os.path.join(sub, "stream.txt")], expect_rc=0)
+              "--dump-truth", os.path.join(home, "truth.csv")], expect_rc=0)
+    check([f for f in kept if not os.path.exists(f)] == [],
+          "removed what was not igi-sim's debris: %s"
+          % [f for f in kept if not os.path.exists(f)])
     check([f for f in stale if os.path.exists(f)] == [],
           "stale debris not removed: %s" % [f for f in stale if os.path.exists(f)])
-    check([f for f in kept if not os.path.exists(f)] == [],
-          "removed what was not stale debris: %s" % [f for f in kept if not os.path.exists(f)])
 
 
 def case_unfinishable_journal_stops_the_run(exe, work):
-    """A commit journal of a dead igi-sim that is not a complete journal (no "end" line) is
+    """A commit journal left in --out that is not a complete journal (no "end" line) is
     not guessed at: the next run exits 1 naming it before reading the scenario, and leaves
     it, the temporary it names and the outputs as they were."""
     out = fresh(work, "out")
-    dead = dead_pid()
-    tmp = os.path.join(out, ".nav_none.csv.tmp-%d" % dead)
+    tmp = os.path.join(out, ".nav_none.csv.igi-sim-tmp")
     with open(tmp, "w") as fh:
         fh.write("new\n")
     with open(os.path.join(out, "nav_none.csv"), "w") as fh:
         fh.write("old\n")
-    journal = os.path.join(out, ".igi-sim-commit-%d" % dead)
-    final = os.path.join(os.path.realpath(out), "nav_none.csv")
+    journal = os.path.join(out, ".igi-sim-commit")
     with open(journal, "w") as fh:
-        fh.write("igi-sim commit journal 1\nR %d %s %d %s\n"
-                 % (len(os.path.realpath(tmp)), os.path.realpath(tmp), len(final), final))
+        fh.write("igi-sim commit journal 2\nR 12 nav_none.csv\n")
     before = snapshot(out)
     p = run(exe, ["--scenario", os.path.join(work, "no_such.yaml"), "--out", out, "--quiet"],
             expect_rc=1)
@@ -730,6 +742,82 @@ def case_scenario_path_too_long(exe, work):
           % load_summary(out)["scenario"][:80])
 
 
+def case_hostile_journal_refused(exe, work):
+    """A journal igi-sim did not write is not followed: one of the former design's name
+    (.igi-sim-commit-999999) naming a missing primary copy and a victim file elsewhere, and
+    one naming ../victim.txt, each stop the run (exit 1, the journal named) with the victim,
+    the journal and the directory as they were."""
+    shared = fresh(work, "shared")
+    victim = os.path.join(work, "victim.txt")
+    with open(victim, "w") as fh:
+        fh.write("precious\n")
+    cases = [(".igi-sim-commit-999999",
+              "igi-sim commit journal 1\nJ 28 /nonexistent/.igi-sim-commit\nR %d %s %d %s\nend\n"
+              % (len(victim), victim, len(victim), victim), "unknown igi-sim commit journal"),
+             (".igi-sim-commit", "igi-sim commit journal 2\nR 13 ../victim.txt\nend\n",
+              "not a complete igi-sim commit journal")]
+    for name, text, why in cases:
+        for f in os.listdir(shared):
+            os.remove(os.path.join(shared, f))
+        with open(os.path.join(shared, name), "w") as fh:
+            fh.write(text)
+        before = snapshot(shared)
+        p = run(exe, ["--scenario", BASE, "--out", os.path.join(work, "out"), "--quiet",
+                      "--design", "none", "--dump-truth", os.path.join(shared, "truth.csv")],
+                expect_rc=1)
+        check(name in p.stderr and why in p.stderr, "%s: no message naming it:\n%s"
+              % (name, p.stderr))
+        check(open(victim).read() == "precious\n", "%s: the victim file changed" % name)
+        check(snapshot(shared) == before, "%s: the directory changed" % name)
+
+
+def case_locked_directory_refused(exe, work):
+    """While another igi-sim holds an output directory (its lock: flock on the directory),
+    a run writing there -- as --out or a dump's directory -- is refused before flying
+    (exit 2, a clear message) and changes nothing; once released, it runs."""
+    import fcntl
+    out = fresh(work, "out")
+    other = fresh(work, "other")
+    with open(os.path.join(out, "nav_none.csv"), "w") as fh:
+        fh.write("old\n")
+    for held, args in [(out, []), (other, ["--dump-inputs", os.path.join(other, "s.txt")])]:
+        fd = os.open(held, os.O_RDONLY)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            before = snapshot(out), snapshot(other)
+            p = run(exe, ["--scenario", BASE, "--out", out, "--design", "none"] + args,
+                    expect_rc=2)
+            check("another igi-sim run is writing in" in p.stderr and held in p.stderr,
+                  "%s: no message naming the locked directory:\n%s" % (held, p.stderr))
+            check("igi-sim: t =" not in p.stderr, "%s: flown before the refusal" % held)
+            check((snapshot(out), snapshot(other)) == before, "%s: outputs changed" % held)
+        finally:
+            os.close(fd)
+        run(exe, ["--scenario", BASE, "--out", out, "--design", "none", "--quiet"] + args,
+            expect_rc=0)
+
+
+def case_option_value_starting_with_dashes(exe, work):
+    """A separate value starting with '--' is the next option, not a value: '--out --quiet'
+    is a usage error naming both (no directory '--quiet' made); --out=DIR takes any value."""
+    out = fresh(work, "out")
+    for opt in ["--out", "--scenario", "--dump-inputs", "--dump-truth", "--seed", "--gate",
+                "--design", "--linearization"]:
+        args = ["--scenario", BASE, "--out", out]
+        args = [a for a in args if a not in (opt,)] if opt in ("--out", "--scenario") else args
+        if opt == "--out":
+            args = ["--scenario", BASE, "--out", "--quiet"]
+        elif opt == "--scenario":
+            args = ["--out", out, "--scenario", "--quiet"]
+        else:
+            args = args + [opt, "--quiet"]
+        p = run(exe, args, expect_rc=2)
+        check("option %s needs a value, and '--quiet' is an option" % opt in p.stderr and
+              "usage: igi-sim" in p.stderr, "%s --quiet: no usage error:\n%s" % (opt, p.stderr))
+        check(not os.path.exists("--quiet"), "%s: a file or directory '--quiet' made" % opt)
+    check(snapshot(out) == {}, "files written to --out: %s" % list(snapshot(out)))
+
+
 SKIP = 77  # CTest SKIP_RETURN_CODE: a tool's dependency is missing
 
 
@@ -783,6 +871,9 @@ CASES = {
     "command_line_as_strict_as_the_file": case_command_line_as_strict_as_the_file,
     "duplicate_output_paths": case_duplicate_output_paths,
     "scenario_path_too_long": case_scenario_path_too_long,
+    "hostile_journal_refused": case_hostile_journal_refused,
+    "locked_directory_refused": case_locked_directory_refused,
+    "option_value_starting_with_dashes": case_option_value_starting_with_dashes,
 }
 for _c in MALFORMED:
     CASES["malformed_" + _c] = malformed_case(_c)

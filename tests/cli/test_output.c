@@ -688,7 +688,7 @@ static void test_recover_refuses_a_hostile_or_foreign_journal_and_touches_nothin
     {
         char text[OUT_PATH_MAX * 2 + 128];
         int n = snprintf(text, sizeof text,
-                         "igi-sim commit journal 1\nJ 26 /nonexistent/.igi-sim-commit\n"
+                         "igi-sim commit journal 1\nJ 28 /nonexistent/.igi-sim-commit\n"
                          "R %zu %s %zu %s\nend\n", strlen(q), q, strlen(q), q);
         write_raw("shared/.igi-sim-commit-999999", text, (size_t)n);
     }
