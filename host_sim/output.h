@@ -4,30 +4,42 @@
  *
  * A run writes several files (DIR/nav_none.csv, DIR/run_<design>.csv,
  * DIR/summary.json, the --dump-inputs and --dump-truth files).  Each is
- * written to a temporary file next to its final name (".<name>.tmp-<pid>")
+ * written to a temporary file next to its final name (".<name>.igi-sim-tmp")
  * and renamed over the final name only by out_set_commit(), once the whole
  * run has succeeded.  out_set_abort() removes the temporary files and every
  * directory this set created, so a failed run leaves its directories as
  * they were.
  *
- * Commit (a journal; "the directories" are those holding the outputs, the
- * primary one that of the first output opened, --out for igi-sim):
- *   1. every temporary is flushed, fsync()ed and closed;
- *   2. a journal naming every rename (absolute paths) and every copy of
- *      itself is written as ".igi-sim-commit.tmp-<pid>", fsync()ed and
- *      renamed to ".igi-sim-commit-<pid>" in each directory, the primary
- *      one last: that rename decides the commit;
- *   3. each temporary is renamed over its final name (rename() replaces a
- *      file atomically), the directories are fsync()ed;
- *   4. the journal copies are removed, the primary one last.
- * out_recover() -- run on each output directory before anything else --
- * finishes a journal whose writer is dead: forward (rename the temporaries
- * still there) when the primary copy exists, else backward (remove them);
- * then it removes the stale temporaries and backups of dead writers
- * (".<name>.tmp-<pid>", ".<name>.bak-<pid>").  So at every instant the set
- * of final names is all-old or all-new, or is made so by the next
- * out_recover() on any of its directories.  A PID that a live process has
- * taken again postpones the recovery until that process ends.
+ * Locks: every directory the set writes into is opened and locked (flock,
+ * exclusive, not waiting) at its first out_set_open, then recovered (below),
+ * and stays locked to the end of the commit or abort.  A directory another
+ * process holds is refused (OUT_ERR_BUSY).  The lock ends with its process,
+ * so under it every journal and temporary of igi-sim there is a dead
+ * writer's: no PID is ever consulted.
+ *
+ * Commit (the primary directory is that of the first output opened, --out
+ * for igi-sim):
+ *   1. every temporary is flushed, fsync()ed and closed; the parents of the
+ *      directories this set created are fsync()ed;
+ *   2. a journal naming the outputs of the primary directory (file names in
+ *      it, no paths) is written as ".igi-sim-commit.tmp", fsync()ed and
+ *      renamed to ".igi-sim-commit", the directory fsync()ed: that decides;
+ *   3. each of its temporaries is renamed over its final name, the
+ *      directory fsync()ed, the journal removed (kept on any failure);
+ *   4. each output in another directory is renamed on its own (atomic per
+ *      file only: a journal spanning directories would need their paths,
+ *      which a moved or copied directory makes wrong).
+ * Recovery (out_recover, and out_set_open at a directory's first output),
+ * under the lock: a journal is rolled forward (the temporaries it names
+ * still there renamed; a missing one is renamed already), the directory
+ * fsync()ed, the journal removed; then igi-sim's own temporaries (files of
+ * this user named ".<name>.igi-sim-tmp" or ".igi-sim-commit.tmp") are
+ * removed.  Nothing else is touched.  A journal that igi-sim would not
+ * write -- incomplete, naming anything but a plain name of its own
+ * directory, a link, another user's, or any other ".igi-sim-commit..."
+ * name -- is refused (OUT_ERR_IO, named) and kept, and so is the directory
+ * for writing.  So at every instant the primary directory's final names
+ * are all-old or all-new, or are made so by the next recovery there.
  *
  * Checks before anything is written (out_set_open): a final path without a
  * file name, naming a directory, or whose directory cannot take a file is
@@ -35,13 +47,15 @@
  * earlier output (same directory and name, or the same existing file, e.g.
  * through a link: OUT_ERR_DUP) or as an input recorded by
  * out_set_add_input (device and inode of the existing file, links
- * resolved: OUT_ERR_INPUT).
+ * resolved: OUT_ERR_INPUT); a name igi-sim keeps for itself
+ * (".igi-sim-commit...", ".<name>.igi-sim-tmp") is refused (OUT_ERR_PATH).
  *
  * Test hook (tests only, compiled in always): with the environment
  * variable IGI_SIM_TEST_CRASH_AT=k (k >= 1) the process kills itself with
  * SIGKILL at the k-th step of out_set_commit (after each temporary is
- * synced, each journal copy written, each journal copy renamed into place,
- * each output renamed, each journal copy removed).
+ * synced, the journal written, the journal placed, each output of the
+ * primary directory renamed, the journal removed, each other output
+ * renamed).
  *
  * Writers: CSV (a header line, then rows of numbers printed with %.10g;
  * non-finite values as "nan") and a small pretty-printing JSON emitter
@@ -54,7 +68,8 @@
  * the path is already an output of the set); OUT_ERR_INPUT -4
  * (out_set_open: the path is an input); OUT_ERR_PATH -5 (the path cannot
  * be an output: no file name, a directory, a directory that cannot be
- * made or written).
+ * made or written, a reserved name); OUT_ERR_BUSY -6 (another process holds
+ * the directory's lock).
  */
 #ifndef IGI_SIM_OUTPUT_H
 #define IGI_SIM_OUTPUT_H
@@ -137,34 +152,38 @@ int out_set_add_input(out_set *s, const char *path);
 int out_set_mkdir(out_set *s, const char *dir);
 
 /* Open a temporary file that becomes final_path at commit.  The directory
- * of final_path must exist (out_set_mkdir).  *fp receives the stream.
- * Nothing is created when the path is refused.
+ * of final_path must exist (out_set_mkdir); at the first output in it, it
+ * is locked and recovered (above).  *fp receives the stream.  Nothing is
+ * created when the path is refused.
  * Returns OUT_OK, OUT_ERR_ARG (NULL, too many files, too long),
- * OUT_ERR_PATH (no file name, a directory, the temporary cannot be
- * created there), OUT_ERR_DUP, OUT_ERR_INPUT or OUT_ERR_IO (another
- * failure creating the temporary). */
+ * OUT_ERR_PATH (no file name, a directory, a reserved name, the directory
+ * cannot be opened or the temporary created there), OUT_ERR_BUSY,
+ * OUT_ERR_DUP, OUT_ERR_INPUT or OUT_ERR_IO (the recovery refused a
+ * journal or failed, another failure creating the temporary). */
 int out_set_open(out_set *s, const char *final_path, FILE **fp);
 
 /* Record a write failure on one of the set's streams (checked at commit). */
 void out_set_fail(out_set *s, const char *what);
 
 /* Close and sync every stream, check for write errors and that no final
- * name has become a directory, then commit through the journal (above).
- * A failure before the journal decides the commit is an abort: the final
- * names are as before.  A rename failing after it leaves the journal in
- * place, for out_recover() to finish.  Returns OUT_OK, OUT_ERR_ARG (NULL)
- * or OUT_ERR_IO (message in s->msg). */
+ * name has become a directory, then commit through the journal (above)
+ * and release the locks.  A failure before the journal decides the commit
+ * is an abort: the final names are as before.  A rename or sync failing
+ * after it leaves the journal in place, for out_recover() to finish.
+ * Returns OUT_OK, OUT_ERR_ARG (NULL) or OUT_ERR_IO (message in s->msg). */
 int out_set_commit(out_set *s);
 
-/* Close and remove every temporary file, then remove the directories this
- * set created (deepest first, only if empty). */
+/* Close and remove every temporary file, remove the directories this set
+ * created (deepest first, only if empty), release the locks. */
 void out_set_abort(out_set *s);
 
-/* Finish the commit journals of dead writers found in directory dir and
- * remove the stale temporaries and backups of dead writers there (above).
- * A missing dir is nothing to do.  msg (msglen > 0) gets the reason of a
- * failure.  Returns OUT_OK, OUT_ERR_ARG (NULL, msglen 0, path too long)
- * or OUT_ERR_IO (a journal is malformed, or a rename or removal failed). */
+/* Lock directory dir, finish the commit journal found there and remove
+ * igi-sim's own stale temporaries (above), unlock.  A missing dir is
+ * nothing to do.  msg (msglen > 0) gets the reason of a failure.
+ * Returns OUT_OK, OUT_ERR_ARG (NULL, msglen 0, path too long),
+ * OUT_ERR_PATH (dir cannot be opened), OUT_ERR_BUSY (another process holds
+ * its lock) or OUT_ERR_IO (a journal refused, a lock, rename, sync or
+ * removal failed). */
 int out_recover(const char *dir, char *msg, size_t msglen);
 
 /* Join dir and name into buf ("dir/name").  Returns OUT_OK or OUT_ERR_ARG
