@@ -5,7 +5,8 @@
  * Exit status: 0 success; 1 the run failed (I/O, a module error, an
  * interrupted earlier commit that cannot be finished); 2 usage error
  * (unknown or repeated option, missing or bad value, an output path that
- * cannot be written, is an input or another output) or a scenario that
+ * cannot be written, is an input or another output, an output directory
+ * another igi-sim run is writing in) or a scenario that
  * cannot be flown (message "FILE:LINE: field 'x': ...", also for a flight
  * the navigation filter would refuse).  Every output path is checked
  * before the mission is flown.  On any failure nothing is written under
@@ -166,182 +167,162 @@ static int recover(const char *path, int is_dir_path)
     return 0;
 }
 
-/* Each option at most once: the later one would silently win. */
-static int once(int *seen, const char *name)
+/* The options with a value, in a table: each at most once (the later one
+ * would silently win), the value as "--name VALUE" or "--name=VALUE". */
+enum { OPT_SCENARIO, OPT_OUT, OPT_DESIGN, OPT_SEED, OPT_LIN, OPT_GATE, OPT_INPUTS, OPT_TRUTH,
+       OPT_COUNT };
+
+static const char *const opt_name[OPT_COUNT] = {
+    "--scenario", "--out", "--design", "--seed", "--linearization", "--gate", "--dump-inputs",
+    "--dump-truth"};
+
+/* The option of argument a ("--name" or "--name=..."), or -1. */
+static int find_opt(const char *a, const char **joined)
 {
-    if (*seen) {
-        return usage_error("option %s given twice", name);
+    int k;
+    for (k = 0; k < OPT_COUNT; ++k) {
+        size_t n = strlen(opt_name[k]);
+        if (strncmp(a, opt_name[k], n) == 0 && (a[n] == '\0' || a[n] == '=')) {
+            *joined = (a[n] == '=') ? a + n + 1 : NULL;
+            return k;
+        }
     }
-    *seen = 1;
-    return 0;
+    return -1;
 }
 
-/* Is argv[*i] the option name (as "--name VALUE" or "--name=VALUE")?  On a
- * match *value gets the value (NULL when missing) and *i advances.  A
- * separate VALUE starting with "--" is the next option, not a value (as
- * in "--out --quiet"): refused here, --name=--x takes it. */
-static int match_opt(int argc, char **argv, int *i, const char *name, const char **value)
+/* Read argv into val[] (NULL: not given) and *quiet.  Returns -1 to go on,
+ * else the exit status (0 after --help). */
+static int read_args(int argc, char **argv, const char *val[OPT_COUNT], int *quiet)
 {
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) != 0) {
-        return 0;
+    int i, seen[OPT_COUNT] = {0};
+    for (i = 1; i < argc; ++i) {
+        const char *a = argv[i], *v = NULL;
+        int k;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            usage(stdout);
+            return 0;
+        }
+        if (strcmp(a, "--quiet") == 0) {
+            if (*quiet) {
+                return usage_error("option %s given twice", a);
+            }
+            *quiet = 1;
+            continue;
+        }
+        k = find_opt(a, &v);
+        if (k < 0) {
+            return usage_error("unknown option '%s'", a);
+        }
+        if (seen[k]) {
+            return usage_error("option %s given twice", opt_name[k]);
+        }
+        seen[k] = 1;
+        if (v == NULL && i + 1 < argc && strncmp(argv[i + 1], "--", 2) == 0) {
+            /* "--out --quiet": the next option, not a value */
+            (void)fprintf(stderr, "igi-sim: option %s needs a value, and '%s' is an option (a "
+                                  "value starting with '--' is given as %s=VALUE)\n\n",
+                          opt_name[k], argv[i + 1], opt_name[k]);
+            usage(stderr);
+            return EXIT_USAGE;
+        }
+        if (v == NULL && i + 1 < argc) {
+            v = argv[++i];
+        }
+        val[k] = (v != NULL) ? v : "";
     }
-    if (a[n] == '=') {
-        *value = a + n + 1;
-        return 1;
+    return -1;
+}
+
+/* Check the values and fill o (design flags, seed, ...).  0 or EXIT_USAGE. */
+static int apply_args(const char *val[OPT_COUNT], mission_opts *o)
+{
+    static const char *const needs_path[OPT_COUNT] = {"a FILE", "a DIR", NULL, NULL, NULL, NULL,
+                                                      "a FILE", "a FILE"};
+    const char *design = val[OPT_DESIGN] != NULL ? val[OPT_DESIGN] : "all";
+    int k, rc;
+    double g = 0.0;
+    for (k = 0; k < OPT_COUNT; ++k) {
+        if (needs_path[k] != NULL && val[k] != NULL && val[k][0] == '\0') {
+            char what[64];
+            (void)snprintf(what, sizeof what, "option %%s needs %s", needs_path[k]);
+            return usage_error(what, opt_name[k]);
+        }
     }
-    if (a[n] != '\0') {
-        return 0;
+    if (val[OPT_SCENARIO] == NULL) {
+        return usage_error("%s", "--scenario FILE is required");
     }
-    if (*i + 1 < argc && strncmp(argv[*i + 1], "--", 2) == 0) {
-        (void)fprintf(stderr, "igi-sim: option %s needs a value, and '%s' is an option (a "
-                              "value starting with '--' is given as %s=VALUE)\n\n",
-                      name, argv[*i + 1], name);
-        usage(stderr);
-        exit(EXIT_USAGE);
+    if (val[OPT_OUT] == NULL) {
+        return usage_error("%s", "--out DIR is required");
     }
-    if (*i + 1 < argc) {
-        *i += 1;
-        *value = argv[*i];
-    } else {
-        *value = NULL;
+    o->out_dir = val[OPT_OUT];
+    if (strcmp(design, "all") == 0) {
+        o->run_design[MIS_DESIGN_A] = o->run_design[MIS_DESIGN_B] = 1;
+        o->run_design[MIS_DESIGN_C] = 1;
+    } else if (strcmp(design, "A") == 0) {
+        o->run_design[MIS_DESIGN_A] = 1;
+    } else if (strcmp(design, "B") == 0) {
+        o->run_design[MIS_DESIGN_B] = 1;
+    } else if (strcmp(design, "C") == 0) {
+        o->run_design[MIS_DESIGN_C] = 1;
+    } else if (strcmp(design, "none") != 0) {
+        return usage_error("--design needs none|A|B|C|all, got '%s'", design);
     }
-    return 1;
+    if (val[OPT_SEED] != NULL) {
+        if (parse_u64(val[OPT_SEED], &o->seed) != 0) {
+            return usage_error("--seed needs a decimal unsigned 64-bit integer, got '%s'",
+                               val[OPT_SEED]);
+        }
+        o->has_seed = 1;
+    }
+    if (val[OPT_LIN] != NULL) {
+        if (strcmp(val[OPT_LIN], "legacy") == 0) {
+            o->linearization = SIM_LIN_LEGACY;
+        } else if (strcmp(val[OPT_LIN], "best_estimate") == 0) {
+            o->linearization = SIM_LIN_BEST_ESTIMATE;
+        } else {
+            return usage_error("--linearization needs legacy|best_estimate, got '%s'",
+                               val[OPT_LIN]);
+        }
+        o->has_linearization = 1;
+    }
+    if (val[OPT_GATE] != NULL) {
+        if (parse_gate(val[OPT_GATE], &g) != 0) {
+            return usage_error("--gate needs 0, 'off' or a decimal number from FLT_MIN "
+                               "(1.18e-38) to FLT_MAX (3.40e38), got '%s'",
+                               val[OPT_GATE]);
+        }
+        o->has_gate = 1;
+        o->gate_sigma = g;
+    }
+    if ((val[OPT_INPUTS] != NULL && (rc = check_file_arg("--dump-inputs", val[OPT_INPUTS])) != 0) ||
+        (val[OPT_TRUTH] != NULL && (rc = check_file_arg("--dump-truth", val[OPT_TRUTH])) != 0)) {
+        return rc;
+    }
+    o->dump_inputs_path = val[OPT_INPUTS];
+    o->dump_truth_path = val[OPT_TRUTH];
+    return 0;
 }
 
 int main(int argc, char **argv)
 {
     static sim_scenario sc; /* ~100 kB: not on the stack */
     mission_opts o;
-    const char *scenario_path = NULL;
-    const char *design = "all";
+    const char *val[OPT_COUNT] = {NULL};
     char err[1024];
-    int seen_quiet = 0, seen_scenario = 0, seen_out = 0, seen_design = 0, seen_seed = 0;
-    int seen_lin = 0, seen_gate = 0, seen_inputs = 0, seen_truth = 0;
-    int i, rc;
+    int rc;
 
     mission_default_opts(&o);
-    for (i = 1; i < argc; ++i) {
-        const char *v = NULL;
-        const char *a = argv[i];
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--quiet") == 0) {
-            if ((rc = once(&seen_quiet, "--quiet")) != 0) {
-                return rc;
-            }
-            o.quiet = 1;
-        } else if (match_opt(argc, argv, &i, "--scenario", &v)) {
-            if ((rc = once(&seen_scenario, "--scenario")) != 0) {
-                return rc;
-            }
-            if (v == NULL || *v == '\0') {
-                return usage_error("option %s needs a FILE", a);
-            }
-            scenario_path = v;
-        } else if (match_opt(argc, argv, &i, "--out", &v)) {
-            if ((rc = once(&seen_out, "--out")) != 0) {
-                return rc;
-            }
-            if (v == NULL || *v == '\0') {
-                return usage_error("option %s needs a DIR", a);
-            }
-            o.out_dir = v;
-        } else if (match_opt(argc, argv, &i, "--design", &v)) {
-            if ((rc = once(&seen_design, "--design")) != 0) {
-                return rc;
-            }
-            if (v == NULL) {
-                return usage_error("option %s needs none|A|B|C|all", a);
-            }
-            design = v;
-        } else if (match_opt(argc, argv, &i, "--seed", &v)) {
-            if ((rc = once(&seen_seed, "--seed")) != 0) {
-                return rc;
-            }
-            if (parse_u64(v, &o.seed) != 0) {
-                return usage_error("--seed needs a decimal unsigned 64-bit integer, got '%s'",
-                                   v != NULL ? v : "");
-            }
-            o.has_seed = 1;
-        } else if (match_opt(argc, argv, &i, "--linearization", &v)) {
-            if ((rc = once(&seen_lin, "--linearization")) != 0) {
-                return rc;
-            }
-            if (v != NULL && strcmp(v, "legacy") == 0) {
-                o.linearization = SIM_LIN_LEGACY;
-            } else if (v != NULL && strcmp(v, "best_estimate") == 0) {
-                o.linearization = SIM_LIN_BEST_ESTIMATE;
-            } else {
-                return usage_error("--linearization needs legacy|best_estimate, got '%s'",
-                                   v != NULL ? v : "");
-            }
-            o.has_linearization = 1;
-        } else if (match_opt(argc, argv, &i, "--gate", &v)) {
-            double g = 0.0;
-            if ((rc = once(&seen_gate, "--gate")) != 0) {
-                return rc;
-            }
-            if (parse_gate(v, &g) != 0) {
-                return usage_error("--gate needs 0, 'off' or a decimal number from FLT_MIN "
-                                   "(1.18e-38) to FLT_MAX (3.40e38), got '%s'",
-                                   v != NULL ? v : "");
-            }
-            o.has_gate = 1;
-            o.gate_sigma = g;
-        } else if (match_opt(argc, argv, &i, "--dump-inputs", &v)) {
-            if ((rc = once(&seen_inputs, "--dump-inputs")) != 0) {
-                return rc;
-            }
-            if (v == NULL || *v == '\0') {
-                return usage_error("option %s needs a FILE", a);
-            }
-            if ((rc = check_file_arg("--dump-inputs", v)) != 0) {
-                return rc;
-            }
-            o.dump_inputs_path = v;
-        } else if (match_opt(argc, argv, &i, "--dump-truth", &v)) {
-            if ((rc = once(&seen_truth, "--dump-truth")) != 0) {
-                return rc;
-            }
-            if (v == NULL || *v == '\0') {
-                return usage_error("option %s needs a FILE", a);
-            }
-            if ((rc = check_file_arg("--dump-truth", v)) != 0) {
-                return rc;
-            }
-            o.dump_truth_path = v;
-        } else {
-            return usage_error("unknown option '%s'", a);
-        }
+    if ((rc = read_args(argc, argv, val, &o.quiet)) >= 0 || (rc = apply_args(val, &o)) != 0) {
+        return rc;
     }
-    if (scenario_path == NULL) {
-        return usage_error("%s", "--scenario FILE is required");
-    }
-    if (o.out_dir == NULL) {
-        return usage_error("%s", "--out DIR is required");
-    }
-    if (strcmp(design, "all") == 0) {
-        o.run_design[MIS_DESIGN_A] = o.run_design[MIS_DESIGN_B] = o.run_design[MIS_DESIGN_C] = 1;
-    } else if (strcmp(design, "A") == 0) {
-        o.run_design[MIS_DESIGN_A] = 1;
-    } else if (strcmp(design, "B") == 0) {
-        o.run_design[MIS_DESIGN_B] = 1;
-    } else if (strcmp(design, "C") == 0) {
-        o.run_design[MIS_DESIGN_C] = 1;
-    } else if (strcmp(design, "none") != 0) {
-        return usage_error("--design needs none|A|B|C|all, got '%s'", design);
-    }
-
-    /* Before anything else: an earlier run's interrupted commit, its debris. */
+    /* Before anything else: an earlier run's interrupted commit, its debris;
+     * a directory another run is writing in is refused here. */
     if ((rc = recover(o.out_dir, 1)) != 0 ||
         (o.dump_inputs_path != NULL && (rc = recover(o.dump_inputs_path, 0)) != 0) ||
         (o.dump_truth_path != NULL && (rc = recover(o.dump_truth_path, 0)) != 0)) {
         return rc;
     }
-    rc = scenario_load(scenario_path, &sc, err, sizeof err);
+    rc = scenario_load(val[OPT_SCENARIO], &sc, err, sizeof err);
     if (rc != SCN_OK) {
         (void)fprintf(stderr, "igi-sim: %s\n", err);
         return EXIT_USAGE; /* unreadable or malformed scenario: bad input */
