@@ -239,10 +239,12 @@ static int lock_dir(const char *dir, char *msg, size_t msglen, int *rc)
     if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
         int err = errno;
         if (err == EWOULDBLOCK || err == EAGAIN) {
-            put_msg(msg, msglen,
-                    "another igi-sim run is writing in (the directory is locked; wait for it "
-                    "to end or choose another path)",
-                    dir, 0);
+            if (msg[0] == '\0') {
+                (void)snprintf(msg, msglen, "another igi-sim run is writing in '%s' (the "
+                                            "directory is locked): wait for it to end or "
+                                            "choose another path",
+                               dir);
+            }
             *rc = OUT_ERR_BUSY;
         } else {
             put_msg(msg, msglen, "cannot lock the output directory", dir, err);
