@@ -12,6 +12,7 @@
 #include <limits.h>
 #include <math.h>
 #include <signal.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/file.h> /* flock: not POSIX, on Linux and the BSDs (output.h) */
@@ -42,6 +43,15 @@ static void put_msg(char *msg, size_t len, const char *what, const char *path, i
 static void set_msg(out_set *s, const char *what, const char *path, int err)
 {
     put_msg(s->msg, sizeof s->msg, what, path, err);
+}
+
+/* s->msg = the formatted text (replacing any earlier one; cut to fit). */
+static void set_fmt(out_set *s, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    (void)vsnprintf(s->msg, sizeof s->msg, fmt, ap);
+    va_end(ap);
 }
 
 /* A path refused as an output (the user's choice, not an I/O fault)? */
@@ -883,10 +893,9 @@ int out_set_commit(out_set *s)
         if (renameat(s->dirs[0].fd, f->tmp_name, s->dirs[0].fd, f->final_path + f->base_off) !=
             0) {
             int err = errno;
-            (void)snprintf(s->msg, sizeof s->msg,
-                           "cannot rename to '%s': %s; the commit is incomplete: the next "
-                           "igi-sim run on '%s' finishes it",
-                           f->final_path, strerror(err), s->dirs[0].path);
+            set_fmt(s, "cannot rename to '%s': %s; the commit is incomplete: the next "
+                       "igi-sim run on '%s' finishes it",
+                    f->final_path, strerror(err), s->dirs[0].path);
             for (i = 0; i < s->n_files; ++i) {
                 s->files[i].renamed |= (s->files[i].dir == 0); /* the journal's to finish */
             }
@@ -919,9 +928,8 @@ int out_set_commit(out_set *s)
         if (renameat(dfd, f->tmp_name, dfd, f->final_path + f->base_off) != 0 ||
             sync_fd(dfd) != 0) {
             int err = errno;
-            (void)snprintf(s->msg, sizeof s->msg,
-                           "the outputs in '%s' are committed, but '%s' is not: %s",
-                           s->dirs[0].path, f->final_path, strerror(err));
+            set_fmt(s, "the outputs in '%s' are committed, but '%s' is not: %s",
+                    s->dirs[0].path, f->final_path, strerror(err));
             remove_temps(s, 0);
             finished(s);
             return OUT_ERR_IO;
