@@ -7,9 +7,9 @@
 #   make test-<preset>   one preset only, e.g. make test-host-float
 #   make test TEST_PRESETS="host-float" CTEST_ARGS="-L selftest"
 #   make test UNITY_ROOT=/path/to/Unity   every preset built against that Unity
-#                        (default: the genuine Unity 2.7.0 next to the clone,
-#                        ../shared/vendor/Unity-2.7.0, when it is there; empty:
-#                        the in-tree subset tests/unity); a change reconfigures
+#                        (default: the genuine Unity 2.7.0 of the vendor tree
+#                        next to the clone, UNITY_ROOT below, when it is there;
+#                        empty: the in-tree subset tests/unity); a change reconfigures
 #   make target-test     the target tests alone
 #   make bench           build and run every igi_add_bench benchmark (double
 #                        and float); JSON in build/out/
@@ -138,7 +138,7 @@ clean:
 distclean: clean
 	rm -rf $(VENV)
 
-# --- Flight target (issue 5): replay the F-4 mission's filter input stream on
+# --- Flight target: replay the F-4 mission's filter input stream on
 # the emulated target and on the host, compare, and report the footprint.
 TARGET_OUT := $(OUT)/target
 TARGET_SCENARIO ?= tools/scenarios/f4_mission.yaml
@@ -180,7 +180,7 @@ else
 endif
 
 # --- Fixed-point dynamic range of the filter's U, D and states over the F-4
-# mission (issue 4); regenerates docs/dynamic_range.md and build/out/dynamic_range.json.
+# mission; regenerates docs/dynamic_range.md and build/out/dynamic_range.json.
 .PHONY: dynamic-range
 dynamic-range: setup
 	@$(MAKE) --no-print-directory build/host-double/CMakeCache.txt
