@@ -42,6 +42,8 @@ include(IgiTest)
 enable_testing()
 
 add_subdirectory(firmware)
+# The filter input stream library (host and cross builds).
+add_subdirectory(stream)
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(host_sim)
 endif()

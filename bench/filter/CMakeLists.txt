@@ -7,12 +7,11 @@
 #                  build/out/bench_filter.json
 #   dump_raw       replays a filter input stream and writes the scaled state,
 #                  U, D and Q after every step to CSV, for tools/dynamic_range.py
-# Both read streams through igi_stream_reader_file (tests/common), so this
-# directory is added after tests/.
+# Both read streams through the stream library (stream/).
 add_library(igi_bench_filter_input STATIC filter_input.c)
 target_include_directories(igi_bench_filter_input PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(igi_bench_filter_input PRIVATE igi_strict
-  PUBLIC igi_firmware igi_stream_reader_file m)
+  PUBLIC igi_firmware igi_stream m)
 
 igi_add_bench(NAME bench_filter SOURCES bench_filter.c LIBS igi_bench_filter_input)
 

@@ -175,9 +175,7 @@ static int dump_design(const fi_mission *m, igi_design d, const dump_opts *o, co
         for (i = 0u; i < cy->n_meas && rc == 0; ++i) {
             const fi_meas *z = &m->meas[cy->meas_first + i];
             igi_meas_result mr;
-            st = z->is_prr
-                ? igi_filter_range_rate(&g_f, z->sat_ecef_ft, z->sat_vel_ecef_fps, z->z, &mr)
-                : igi_filter_pseudorange(&g_f, z->sat_ecef_ft, z->z, &mr);
+            st = stream_meas_apply(&g_f, z, &mr);
             rc = (st != IGI_OK) ? fail("igi_filter_pseudorange/range_rate", c + 1u, st)
                                 : row(f, d, "meas", c + 1u, i + 1u, z, cy->t_s);
         }

@@ -9,7 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "stream_reader.h"
+#include "igi_stream/convert.h"
+#include "igi_stream/reader.h"
 
 #define FI_PI      3.14159265358979323846
 #define FI_DEG     (FI_PI / 180.0)
@@ -157,37 +158,19 @@ int fi_load_stream(const char *path, fi_mission *m, char *msg, size_t msg_len)
         if (rec.kind == STREAM_REC_DESIGN) {
             m->have_hint = 1;
             m->hint_design = rec.design;
-            m->hint_lin = (rec.linearization == STREAM_LIN_LEGACY) ? IGI_LIN_LEGACY
-                                                                 : IGI_LIN_BEST_ESTIMATE;
+            m->hint_lin = rec.linearization;
         } else if (rec.kind == STREAM_REC_INIT) {
-            m->nav0.t_s = (igi_real)rec.t_s;
-            m->nav0.lat_rad = (igi_real)rec.lat_rad;
-            m->nav0.lon_rad = (igi_real)rec.lon_rad;
-            m->nav0.alt_ft = (igi_real)rec.alt_ft;
-            to_real3(rec.v_enu_fps, m->nav0.v_enu_fps);
-            m->nav0.wander_rad = (igi_real)rec.wander_rad;
+            (void)stream_record_to_nav_state(&rec, &m->nav0);
             seen_init = 1;
         } else if (rec.kind == STREAM_REC_INS) {
             igi_ins_sample s;
-            s.t_s = (igi_real)rec.t_s;
-            s.dt_s = (igi_real)rec.dt_s;
-            s.lat_rad = (igi_real)rec.lat_rad;
-            s.lon_rad = (igi_real)rec.lon_rad;
-            s.alt_ft = (igi_real)rec.alt_ft;
-            to_real3(rec.v_enu_fps, s.v_enu_fps);
-            to_real3(rec.dv_enu_fps, s.dv_enu_fps);
-            s.wander_rad = (igi_real)rec.wander_rad;
+            (void)stream_record_to_ins_sample(&rec, &s);
             oom = add_ins(&b, &s) != 0;
         } else if (rec.kind == STREAM_REC_TU) {
             oom = add_tu(&b, rec.t_s) != 0;
         } else if (rec.kind == STREAM_REC_PR || rec.kind == STREAM_REC_PRR) {
             fi_meas z;
-            memset(&z, 0, sizeof z);
-            z.is_prr = (rec.kind == STREAM_REC_PRR);
-            z.sat_id = rec.sat_id;
-            to_real3(rec.sat_ecef_ft, z.sat_ecef_ft);
-            to_real3(rec.sat_vel_ecef_fps, z.sat_vel_ecef_fps);
-            z.z = (igi_real)rec.z;
+            (void)stream_record_to_meas(&rec, &z);
             oom = add_meas(&b, &z) != 0;
         }
     }
@@ -491,14 +474,7 @@ int fi_parse_design(const char *s, igi_design *d)
 
 int fi_parse_lin(const char *s, igi_linearization *lin)
 {
-    if (strcmp(s, "legacy") == 0) {
-        *lin = IGI_LIN_LEGACY;
-    } else if (strcmp(s, "best_estimate") == 0) {
-        *lin = IGI_LIN_BEST_ESTIMATE;
-    } else {
-        return -1;
-    }
-    return 0;
+    return stream_linearization_parse(s, lin);
 }
 
 char fi_design_letter(igi_design d)
@@ -508,5 +484,6 @@ char fi_design_letter(igi_design d)
 
 const char *fi_lin_name(igi_linearization lin)
 {
-    return (lin == IGI_LIN_LEGACY) ? "legacy" : "best_estimate";
+    const char *word = stream_linearization_name(lin);
+    return (word != NULL) ? word : "best_estimate";
 }

@@ -3,8 +3,8 @@
  * the host tools of bench/filter (bench_filter, dump_raw).  Host code: uses
  * malloc and stdio, not firmware.
  *
- * A mission comes either from a stream file (docs/filter_inputs.md, read with
- * tests/common/stream_reader) or from fi_synthetic(): a turning aircraft at
+ * A mission comes either from a stream file (docs/filter_inputs.md, read and
+ * converted by the stream library, stream/) or from fi_synthetic(): a turning aircraft at
  * 42.5 N with four satellites, so that the tools run standalone.  Everything
  * is converted to the filter's types (igi_real) at load time, so that the
  * conversion is never inside a timed region.
@@ -15,15 +15,10 @@
 #include <stddef.h>
 
 #include "igi/filter.h"
+#include "igi_stream/convert.h"
 
 /* One scalar GPS measurement of a cycle (pr or prr record). */
-typedef struct fi_meas {
-    int is_prr;                    /* 0: pseudo-range (ft), 1: range rate (ft/s) */
-    int sat_id;
-    igi_real sat_ecef_ft[3];
-    igi_real sat_vel_ecef_fps[3];  /* prr only */
-    igi_real z;                    /* measured minus computed */
-} fi_meas;
+typedef stream_meas fi_meas;
 
 /* One filter cycle: its INS steps, the time update, then its measurements. */
 typedef struct fi_cycle {
@@ -64,7 +59,8 @@ int fi_synthetic(fi_mission *m, size_t n_cycles);
 /* Release the arrays of m (safe on a zeroed or freed mission). */
 void fi_free(fi_mission *m);
 
-/* Parse "A", "B", "C" (design) or "legacy", "best_estimate"; 0 or -1. */
+/* Parse "A", "B", "C" (design) or "legacy", "best_estimate" (the stream
+ * library's table); 0 or -1. */
 int fi_parse_design(const char *s, igi_design *d);
 int fi_parse_lin(const char *s, igi_linearization *lin);
 char fi_design_letter(igi_design d);

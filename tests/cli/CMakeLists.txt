@@ -48,7 +48,7 @@ set_tests_properties(cli_replay_run PROPERTIES FIXTURES_SETUP cli_replay
   LABELS "host;${IGI_PRECISION};cli" TIMEOUT 120)
 
 igi_add_unity_test(NAME test_cli_replay SOURCES test_cli_replay.c
-  LIBS igi_firmware igi_stream_reader_file LABELS cli)
+  LIBS igi_firmware igi_stream LABELS cli)
 target_compile_definitions(test_cli_replay PRIVATE CLI_REPLAY_DIR="${_replay_dir}")
 set_tests_properties(test_cli_replay PROPERTIES FIXTURES_REQUIRED cli_replay)
 

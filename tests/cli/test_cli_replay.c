@@ -22,7 +22,9 @@
 #include <string.h>
 
 #include "igi/filter.h"
-#include "stream_reader.h"
+#include "igi_stream/convert.h"
+#include "igi_stream/reader.h"
+#include "igi_stream/writer.h"
 #include "unity.h"
 
 #ifndef CLI_REPLAY_DIR
@@ -148,58 +150,32 @@ static void replay(igi_design design, const char *csv_name, const char *alt_col)
     (void)snprintf(path, sizeof path, "%s/stream.txt", CLI_REPLAY_DIR);
     TEST_ASSERT_EQUAL_INT_MESSAGE(0, stream_reader_open_file(&r, path), r.msg);
     while ((rc = stream_reader_next(&r, &rec)) == STREAM_RECORD) {
-        igi_real pos[3], vel[3];
+        igi_nav_state n0;
+        igi_ins_sample s;
+        stream_meas zm;
         igi_meas_result res;
-        int a;
-        for (a = 0; a < 3; ++a) {
-            pos[a] = (igi_real)rec.sat_ecef_ft[a];
-            vel[a] = (igi_real)rec.sat_vel_ecef_fps[a];
-        }
         if (pending_after && rec.kind != STREAM_REC_PR && rec.kind != STREAM_REC_PRR) {
             compare_row(&t, row++, &f, 1.0); /* the cycle's measurements are done */
             pending_after = 0;
         }
         switch (rec.kind) {
-        case STREAM_REC_INIT: {
-            igi_nav_state n0;
-            n0.t_s = (igi_real)rec.t_s;
-            n0.lat_rad = (igi_real)rec.lat_rad;
-            n0.lon_rad = (igi_real)rec.lon_rad;
-            n0.alt_ft = (igi_real)rec.alt_ft;
-            for (a = 0; a < 3; ++a) {
-                n0.v_enu_fps[a] = (igi_real)rec.v_enu_fps[a];
-            }
-            n0.wander_rad = (igi_real)rec.wander_rad;
+        case STREAM_REC_INIT:
+            TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_to_nav_state(&rec, &n0));
             TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &n0, &scratch));
             break;
-        }
-        case STREAM_REC_INS: {
-            igi_ins_sample s;
-            s.t_s = (igi_real)rec.t_s;
-            s.dt_s = (igi_real)rec.dt_s;
-            s.lat_rad = (igi_real)rec.lat_rad;
-            s.lon_rad = (igi_real)rec.lon_rad;
-            s.alt_ft = (igi_real)rec.alt_ft;
-            for (a = 0; a < 3; ++a) {
-                s.v_enu_fps[a] = (igi_real)rec.v_enu_fps[a];
-                s.dv_enu_fps[a] = (igi_real)rec.dv_enu_fps[a];
-            }
-            s.wander_rad = (igi_real)rec.wander_rad;
+        case STREAM_REC_INS:
+            TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_to_ins_sample(&rec, &s));
             TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_ins_sample(&f, &s));
             break;
-        }
         case STREAM_REC_TU:
             TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_time_update(&f));
             compare_row(&t, row++, &f, 0.0);
             pending_after = 1;
             break;
         case STREAM_REC_PR:
-            TEST_ASSERT_EQUAL_INT(IGI_OK,
-                                  igi_filter_pseudorange(&f, pos, (igi_real)rec.z, &res));
-            break;
         case STREAM_REC_PRR:
-            TEST_ASSERT_EQUAL_INT(IGI_OK,
-                                  igi_filter_range_rate(&f, pos, vel, (igi_real)rec.z, &res));
+            TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_to_meas(&rec, &zm));
+            TEST_ASSERT_EQUAL_INT(IGI_OK, stream_meas_apply(&f, &zm, &res));
             break;
         default:
             break;
@@ -228,9 +204,42 @@ static void test_replay_of_dumped_stream_reproduces_design_C(void)
     replay(IGI_DESIGN_C, "run_C.csv", "est_e_seff_1");
 }
 
+/* The stream library's writer formats every record of igi-sim's dump back
+ * into the very line igi-sim wrote (comment lines aside). */
+static void test_dumped_stream_written_back_is_byte_identical(void)
+{
+    static char line[STREAM_MAX_LINE + 2], out[STREAM_LINE_BYTES];
+    char path[512];
+    stream_reader r;
+    stream_record rec;
+    FILE *fp;
+    long n = 0;
+    int rc = STREAM_RECORD;
+    (void)snprintf(path, sizeof path, "%s/stream.txt", CLI_REPLAY_DIR);
+    fp = fopen(path, "r");
+    TEST_ASSERT_NOT_NULL_MESSAGE(fp, path);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(0, stream_reader_open_file(&r, path), r.msg);
+    while (fgets(line, (int)sizeof line, fp) != NULL) {
+        if (line[0] == '#') {
+            continue;
+        }
+        rc = stream_reader_next(&r, &rec);
+        TEST_ASSERT_EQUAL_INT_MESSAGE(STREAM_RECORD, rc, r.msg);
+        TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_format_record(&rec, out, sizeof out, NULL));
+        TEST_ASSERT_EQUAL_STRING(line, out);
+        n++;
+    }
+    (void)fclose(fp);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(STREAM_END, stream_reader_next(&r, &rec), r.msg);
+    stream_reader_close(&r);
+    /* 60 s: 600 ins, 12 tu, 96 measurements, stream, design-less init */
+    TEST_ASSERT_TRUE(n >= 600L + 12L + 2L);
+}
+
 int main(void)
 {
     UNITY_BEGIN();
+    RUN_TEST(test_dumped_stream_written_back_is_byte_identical);
     RUN_TEST(test_replay_of_dumped_stream_reproduces_design_A);
     RUN_TEST(test_replay_of_dumped_stream_reproduces_design_B);
     RUN_TEST(test_replay_of_dumped_stream_reproduces_design_C);

@@ -13,7 +13,7 @@
 #                               another CPU's libm, BLAS and SIMD dispatch
 if(NOT CMAKE_CROSSCOMPILING)
   igi_add_unity_test(NAME test_filter_golden SOURCES test_filter_golden.c
-    LIBS igi_firmware igi_stream_reader_file LABELS filter golden)
+    LIBS igi_firmware igi_stream LABELS filter golden)
 
   if(NOT IGI_FLOAT)
     igi_add_python_test(NAME filter_golden_regenerates MODULES numpy LABELS filter golden

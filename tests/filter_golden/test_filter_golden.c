@@ -61,7 +61,8 @@
 #include <string.h>
 
 #include "igi/filter.h"
-#include "stream_reader.h"
+#include "igi_stream/convert.h"
+#include "igi_stream/reader.h"
 #include "unity.h"
 
 #define STREAM_PATH IGI_SOURCE_DIR "/tests/golden/filter_stream_synth.txt"
@@ -389,13 +390,6 @@ static void worst(double *slot, double v)
     }
 }
 
-static void to_real3(const double in[3], igi_real out[3])
-{
-    out[0] = (igi_real)in[0];
-    out[1] = (igi_real)in[1];
-    out[2] = (igi_real)in[2];
-}
-
 /* Replay a stream through the C filter for one design/linearization over
  * n_cycles cycles; states_only: the golden file has states and sigmas only
  * (mission), so Q and the measurements are processed but not compared. */
@@ -417,26 +411,14 @@ static void replay(igi_design design, igi_linearization lin, const char *stream_
     while ((res = stream_reader_next(&rd, &rec)) == STREAM_RECORD && ag.where[0] == '\0') {
         if (rec.kind == STREAM_REC_INIT) {
             igi_nav_state nav0;
-            nav0.t_s = (igi_real)rec.t_s;
-            nav0.lat_rad = (igi_real)rec.lat_rad;
-            nav0.lon_rad = (igi_real)rec.lon_rad;
-            nav0.alt_ft = (igi_real)rec.alt_ft;
-            to_real3(rec.v_enu_fps, nav0.v_enu_fps);
-            nav0.wander_rad = (igi_real)rec.wander_rad;
+            (void)stream_record_to_nav_state(&rec, &nav0);
             st = igi_filter_init(&filt, &cfg, &nav0, &filt_scratch);
             if (st != IGI_OK) {
                 note_fail("igi_filter_init", 0, (int)st);
             }
         } else if (rec.kind == STREAM_REC_INS) {
             igi_ins_sample s;
-            s.t_s = (igi_real)rec.t_s;
-            s.dt_s = (igi_real)rec.dt_s;
-            s.lat_rad = (igi_real)rec.lat_rad;
-            s.lon_rad = (igi_real)rec.lon_rad;
-            s.alt_ft = (igi_real)rec.alt_ft;
-            to_real3(rec.v_enu_fps, s.v_enu_fps);
-            to_real3(rec.dv_enu_fps, s.dv_enu_fps);
-            s.wander_rad = (igi_real)rec.wander_rad;
+            (void)stream_record_to_ins_sample(&rec, &s);
             st = igi_filter_ins_sample(&filt, &s);
             if (st != IGI_OK) {
                 note_fail("igi_filter_ins_sample", cycle, (int)st);
@@ -466,14 +448,13 @@ static void replay(igi_design design, igi_linearization lin, const char *stream_
         } else if ((rec.kind == STREAM_REC_PR || rec.kind == STREAM_REC_PRR) && cycle >= 1) {
             const golden_meas *gm = &gf.cyc[cycle].meas[meas_idx < MAX_MEAS ? meas_idx : 0];
             int is_prr = (rec.kind == STREAM_REC_PRR);
-            igi_real sat[3], vel[3], h[NMAX], z_hat;
+            stream_meas zm;
+            igi_real h[NMAX], z_hat;
             igi_meas_result mr;
             double sq;
-            to_real3(rec.sat_ecef_ft, sat);
-            to_real3(rec.sat_vel_ecef_fps, vel);
+            (void)stream_record_to_meas(&rec, &zm);
             if (states_only) {
-                st = is_prr ? igi_filter_range_rate(&filt, sat, vel, (igi_real)rec.z, &mr)
-                            : igi_filter_pseudorange(&filt, sat, (igi_real)rec.z, &mr);
+                st = stream_meas_apply(&filt, &zm, &mr);
                 if (st != IGI_OK || !mr.accepted) {
                     note_fail(is_prr ? "igi_filter_range_rate" : "igi_filter_pseudorange",
                               cycle, st != IGI_OK ? (int)st : -103);
@@ -490,8 +471,9 @@ static void replay(igi_design design, igi_linearization lin, const char *stream_
             sq = sqrt(gm->innov_var);
             if (gm->has_grad) {
                 size_t i;
-                st = is_prr ? igi_filter_predict_prr(&filt, sat, vel, h, &z_hat)
-                            : igi_filter_predict_pr(&filt, sat, h, &z_hat);
+                st = is_prr ? igi_filter_predict_prr(&filt, zm.sat_ecef_ft, zm.sat_vel_ecef_fps,
+                                                     h, &z_hat)
+                            : igi_filter_predict_pr(&filt, zm.sat_ecef_ft, h, &z_hat);
                 if (st != IGI_OK) {
                     note_fail("igi_filter_predict_pr/prr", cycle, (int)st);
                     break;
@@ -503,8 +485,7 @@ static void replay(igi_design design, igi_linearization lin, const char *stream_
                 }
                 ag.grads_compared++;
             }
-            st = is_prr ? igi_filter_range_rate(&filt, sat, vel, (igi_real)rec.z, &mr)
-                        : igi_filter_pseudorange(&filt, sat, (igi_real)rec.z, &mr);
+            st = stream_meas_apply(&filt, &zm, &mr);
             if (st != IGI_OK || !mr.accepted) {
                 note_fail(is_prr ? "igi_filter_range_rate" : "igi_filter_pseudorange", cycle,
                           st != IGI_OK ? (int)st : -103);

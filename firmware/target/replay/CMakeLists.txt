@@ -7,7 +7,8 @@
 #                     (platform_semihost.c + insn_counter.c on the target,
 #                     platform_host.c on the host), linked with the unchanged
 #                     igi_firmware of this build's precision.
-#   igi_stream_pack   igi-stream-pack (host only): text stream -> packed binary.
+#   igi_stream_pack   igi-stream-pack (host only): text stream -> packed binary
+#                     (the stream library, stream/).
 #   replay-run        custom target: run igi_replay on IGI_REPLAY_PACK into
 #                     IGI_REPLAY_OUT (the target under qemu with -icount).
 #   test_insn_counter (cross build) Unity suite: the instruction counter
@@ -94,9 +95,8 @@ else()
   target_sources(igi_replay PRIVATE platform_host.c)
   set_target_properties(igi_replay PROPERTIES OUTPUT_NAME igi-replay)
 
-  add_executable(igi_stream_pack stream_pack.c)
-  target_include_directories(igi_stream_pack PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(igi_stream_pack PRIVATE igi_stream_reader_file igi_strict)
+  add_executable(igi_stream_pack igi_stream_pack.c)
+  target_link_libraries(igi_stream_pack PRIVATE igi_stream igi_strict)
   set_target_properties(igi_stream_pack PROPERTIES OUTPUT_NAME igi-stream-pack)
 
   separate_arguments(_extra UNIX_COMMAND "${IGI_REPLAY_ARGS}")

@@ -1,12 +1,12 @@
 /*
- * test_stream_reader.c -- the filter input stream reader (tests/common) on
+ * test_stream_reader.c -- the filter input stream reader (stream/) on
  * text held in memory: values come back bit-exact, every malformed record
  * and every order violation of docs/filter_inputs.md is an error naming its
  * line.
  */
 #include <string.h>
 
-#include "stream_reader.h"
+#include "igi_stream/reader.h"
 #include "unity.h"
 
 static stream_reader rd;
@@ -55,7 +55,7 @@ static void test_well_formed_stream_gives_every_record_with_exact_values(void)
     TEST_ASSERT_EQUAL_INT(STREAM_RECORD, stream_reader_next(&rd, &rec));
     TEST_ASSERT_EQUAL_INT(STREAM_REC_DESIGN, rec.kind);
     TEST_ASSERT_EQUAL_INT('C', rec.design);
-    TEST_ASSERT_EQUAL_INT(STREAM_LIN_BEST_ESTIMATE, rec.linearization);
+    TEST_ASSERT_EQUAL_INT(IGI_LIN_BEST_ESTIMATE, rec.linearization);
     TEST_ASSERT_EQUAL_INT(4, rec.line);
 
     TEST_ASSERT_EQUAL_INT(STREAM_RECORD, stream_reader_next(&rd, &rec));

@@ -1,12 +1,12 @@
 /*
- * stream_reader_file.c -- the file line source of the stream reader.  Kept
- * apart from stream_reader.c so that code reading a stream from memory (a
+ * reader_file.c -- the file line source of the stream reader.  Kept
+ * apart from reader.c so that code reading a stream from memory (a
  * bare-metal target without file I/O) does not pull in fopen.
  */
 #include <stdio.h>
 #include <string.h>
 
-#include "stream_reader.h"
+#include "igi_stream/reader.h"
 
 static int file_read_line(stream_reader *r, char out[STREAM_MAX_LINE + 2])
 {

@@ -8,7 +8,7 @@
  */
 #include <string.h>
 
-#include "stream_reader.h"
+#include "igi_stream/reader.h"
 #include "unity.h"
 
 static stream_reader rd;

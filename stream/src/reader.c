@@ -1,8 +1,9 @@
 /*
- * stream_reader.c -- reader of the filter input stream (docs/filter_inputs.md).
- * Host/test code: stdio and strtod allowed; always double.
+ * reader.c -- reader of the filter input stream (reader.h,
+ * docs/filter_inputs.md): the line parser, the memory source and the order
+ * rules.  Always double.
  */
-#include "stream_reader.h"
+#include "igi_stream/reader.h"
 
 #include <errno.h>
 #include <math.h>
@@ -147,11 +148,7 @@ int stream_parse_line(const char *line, stream_record *rec, char *msg, size_t ms
             set_msg(msg, msg_len, "bad design record", NULL);
             return -1;
         }
-        if (strcmp(tok[3], "legacy") == 0) {
-            rec->linearization = STREAM_LIN_LEGACY;
-        } else if (strcmp(tok[3], "best_estimate") == 0) {
-            rec->linearization = STREAM_LIN_BEST_ESTIMATE;
-        } else {
+        if (stream_linearization_parse(tok[3], &rec->linearization) != 0) {
             set_msg(msg, msg_len, "unknown linearization:", tok[3]);
             return -1;
         }

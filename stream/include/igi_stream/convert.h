@@ -1,0 +1,46 @@
+/*
+ * convert.h -- the one conversion between stream records (double) and the
+ * filter's API (igi/filter.h, igi_real): init -> igi_nav_state, ins ->
+ * igi_ins_sample, pr/prr -> the arguments of igi_filter_pseudorange /
+ * igi_filter_range_rate, and back for the writer.  Each value is converted
+ * by a plain cast, so a double build gets the stream's bits and a float
+ * build the nearest float; igi_real -> double is exact.
+ *
+ * No allocation and no I/O: the target replay links it.
+ */
+#ifndef IGI_STREAM_CONVERT_H
+#define IGI_STREAM_CONVERT_H
+
+#include "igi/filter.h"
+#include "igi_stream/record.h"
+
+/* The call arguments of one scalar GPS measurement (pr or prr record). */
+typedef struct stream_meas {
+    int is_prr;                    /* 0: pseudo-range (ft), 1: range rate (ft/s) */
+    int sat_id;
+    igi_real sat_ecef_ft[3];
+    igi_real sat_vel_ecef_fps[3];  /* prr only (pr: 0) */
+    igi_real z;                    /* measured minus computed */
+} stream_meas;
+
+/* init record -> *out.  STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_KIND (not init). */
+stream_status stream_record_to_nav_state(const stream_record *rec, igi_nav_state *out);
+
+/* ins record -> *out.  STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_KIND (not ins). */
+stream_status stream_record_to_ins_sample(const stream_record *rec, igi_ins_sample *out);
+
+/* pr or prr record -> *out.  STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_KIND
+ * (neither pr nor prr). */
+stream_status stream_record_to_meas(const stream_record *rec, stream_meas *out);
+
+/* igi_filter_pseudorange (pr) or igi_filter_range_rate (prr) of m on f;
+ * returns that call's status (IGI_ERR_NULL when m is NULL). */
+igi_status stream_meas_apply(igi_filter *f, const stream_meas *m, igi_meas_result *res);
+
+/* The reverse, for writers: an init record from *nav, an ins record from
+ * *s, a pr/prr record from *m at time t_s.  STREAM_OK, STREAM_ERR_NULL. */
+stream_status stream_record_from_nav_state(const igi_nav_state *nav, stream_record *out);
+stream_status stream_record_from_ins_sample(const igi_ins_sample *s, stream_record *out);
+stream_status stream_record_from_meas(igi_real t_s, const stream_meas *m, stream_record *out);
+
+#endif /* IGI_STREAM_CONVERT_H */

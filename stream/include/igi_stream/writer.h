@@ -1,0 +1,53 @@
+/*
+ * writer.h -- writer of the filter input stream (docs/filter_inputs.md):
+ * every number with %.17g, so that each double (and each float, widened
+ * exactly) survives the round trip through the reader bit for bit.
+ *
+ * stream_format_record formats into memory (no FILE); the stream_write_*
+ * functions write one line to a FILE.  The typed writers take the filter's
+ * API values (convert.h) and write what a producer fed, or would feed, to
+ * the filter.
+ */
+#ifndef IGI_STREAM_WRITER_H
+#define IGI_STREAM_WRITER_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "igi_stream/convert.h"
+#include "igi_stream/record.h"
+
+/* Longest formatted record, bytes with the newline (12 fields of at most 24
+ * characters and the keyword). */
+#define STREAM_LINE_BYTES 400
+
+/* Format rec as one line with its newline into buf (NUL-terminated); *len
+ * (when not NULL) gets the line's length.  rec->line is ignored.
+ * STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_KIND (an unknown kind, a design
+ * letter outside A..C or a linearization outside the enum), STREAM_ERR_SPACE
+ * (buf_len too small; buf holds "" then). */
+stream_status stream_format_record(const stream_record *rec, char *buf, size_t buf_len,
+                                   size_t *len);
+
+/* Write rec as one line.  The codes of stream_format_record, and
+ * STREAM_ERR_IO when fp refuses it. */
+stream_status stream_write_record(FILE *fp, const stream_record *rec);
+
+/* "# text\n" (text without a newline).  STREAM_OK, STREAM_ERR_NULL,
+ * STREAM_ERR_IO. */
+stream_status stream_write_comment(FILE *fp, const char *text);
+
+/* "stream 1".  STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_IO. */
+stream_status stream_write_version(FILE *fp);
+
+/* "design <design> linearization <word>".  The codes of stream_write_record. */
+stream_status stream_write_design(FILE *fp, char design, igi_linearization lin);
+
+/* init, ins, tu, pr/prr records from the filter's API values.  The codes of
+ * stream_write_record. */
+stream_status stream_write_init(FILE *fp, const igi_nav_state *nav0);
+stream_status stream_write_ins(FILE *fp, const igi_ins_sample *s);
+stream_status stream_write_tu(FILE *fp, igi_real t_s);
+stream_status stream_write_meas(FILE *fp, igi_real t_s, const stream_meas *m);
+
+#endif /* IGI_STREAM_WRITER_H */
