@@ -3,9 +3,13 @@
 # Added by firmware/target/CMakeLists.txt in the cross build and by
 # cmake/TargetReplay.cmake in host builds (once; see the guard below).
 #
-#   igi_replay        igi-replay[.elf]: replay_main.c + the platform layer
-#                     (platform_semihost.c + insn_counter.c on the target,
-#                     platform_host.c on the host), linked with the unchanged
+#   igi_replay        igi-replay[.elf]: replay_main.c (command line, setup,
+#                     record loop), rp_call.c / rp_cycle.c / rp_report.c (one
+#                     filter's calls, cycle records, summary; rp_design.h),
+#                     rp_out.c / rp_text.c (buffered files, text), the platform
+#                     layer (platform_semihost.c + insn_counter.c on the
+#                     target, platform_host.c on the host), linked with the
+#                     stream library (unpacking, conversion) and the unchanged
 #                     igi_firmware of this build's precision.
 #   igi_stream_pack   igi-stream-pack (host only): text stream -> packed binary
 #                     (the stream library, stream/).
@@ -32,9 +36,9 @@ set(IGI_REPLAY_OUT "${IGI_OUT_DIR}/target/${_igi_replay_tag}" CACHE PATH
     "Directory igi-replay writes out_<D>.bin (and counts on the target) into")
 set(IGI_REPLAY_ARGS "" CACHE STRING "Extra igi-replay arguments (e.g. --linearization legacy)")
 
-add_executable(igi_replay replay_main.c)
+add_executable(igi_replay replay_main.c rp_call.c rp_cycle.c rp_report.c rp_out.c rp_text.c)
 target_include_directories(igi_replay PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(igi_replay PRIVATE igi_firmware igi_strict)
+target_link_libraries(igi_replay PRIVATE igi_stream igi_firmware igi_strict)
 
 if(CMAKE_CROSSCOMPILING)
   if(IGI_FLOAT)

@@ -1,32 +1,11 @@
 /*
- * replay_format.h -- the binary files of the replay harness (host and target
+ * replay_format.h -- the output files of the replay harness (host and target
  * alike; both little-endian, IEEE-754).
  *
- * 1. Packed input stream (written by igi-stream-pack on the host from the
- *    text stream of docs/filter_inputs.md, read by igi-replay):
- *      header  RP_PACK_HEADER_BYTES:
- *        0  char[8]  "IGIRPK1\0"
- *        8  u32      RP_FORMAT_VERSION
- *       12  u32      RP_PACK_RECORD_BYTES
- *       16  f64      1.5 (byte order / format probe)
- *       24  u32      record count
- *       28  u8       design hint ('A', 'B', 'C' or 0)
- *       29  u8       linearization hint (1 legacy, 2 best_estimate, 0 none)
- *       30  u8[2]    zero
- *      records RP_PACK_RECORD_BYTES each:
- *        0  u32      kind (RP_REC_*)
- *        4  i32      sat_id (pr, prr; else 0)
- *        8  f64[12]  fields in the text record's order (unused: 0):
- *             init: t lat lon alt ve vn vu wander
- *             ins:  t dt lat lon alt ve vn vu dve dvn dvu wander
- *             tu:   t
- *             pr:   t sx sy sz z
- *             prr:  t sx sy sz svx svy svz z
- *    The decimal-to-binary conversion happens once, on the host, in the same
- *    reader the host tests use (tests/common/stream_reader), so the host and
- *    the target replays start from the very same bits.
+ * The input is the packed filter input stream of the stream library
+ * (igi_stream/pack.h), written by igi-stream-pack on the host.
  *
- * 2. Replay output, one file per design (out_<D>.bin):
+ * Replay output, one file per design (out_<D>.bin):
  *      header  RP_OUT_HEADER_BYTES:
  *        0  char[8]  "IGIRPO1\0"
  *        8  u32      RP_FORMAT_VERSION
@@ -64,19 +43,6 @@
 
 #define RP_FORMAT_VERSION 1u
 
-#define RP_PACK_MAGIC "IGIRPK1"
-#define RP_PACK_HEADER_BYTES 32u
-#define RP_PACK_FIELDS 12u
-#define RP_PACK_RECORD_BYTES (8u + 8u * RP_PACK_FIELDS)
-
-enum rp_rec_kind {
-    RP_REC_INIT = 1,
-    RP_REC_INS = 2,
-    RP_REC_TU = 3,
-    RP_REC_PR = 4,
-    RP_REC_PRR = 5
-};
-
 #define RP_OUT_MAGIC "IGIRPO1"
 #define RP_OUT_STATES 17u
 #define RP_NAME_BYTES 16u
@@ -95,6 +61,6 @@ enum rp_rec_kind {
 #define RP_V_MEAS (RP_V_NAV + 6u)
 
 /* Instruction counts (target only), counts_<D>.csv: text, one line per
- * cycle, see replay_main.c. */
+ * cycle, see rp_cycle.c (columns in replay_main.c). */
 
 #endif /* IGI_REPLAY_FORMAT_H */
