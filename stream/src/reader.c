@@ -103,13 +103,167 @@ static int parse_sat_id(const char *tok, int *id)
     return 0;
 }
 
+/* The record after the keyword: tok[0..nargs-1] are its fields.  Each
+ * returns 1, or -1 with a message. */
+typedef int (*parse_fn)(char *tok[], size_t nargs, stream_record *rec, char *msg,
+                        size_t msg_len);
+
+static int parse_version(char *tok[], size_t nargs, stream_record *rec, char *msg,
+                         size_t msg_len)
+{
+    if (nargs != 1 || strcmp(tok[0], "1") != 0) {
+        set_msg(msg, msg_len, "unsupported stream version (want 'stream 1')", NULL);
+        return -1;
+    }
+    rec->kind = STREAM_REC_VERSION;
+    rec->version = 1;
+    return 1;
+}
+
+static int parse_design(char *tok[], size_t nargs, stream_record *rec, char *msg,
+                        size_t msg_len)
+{
+    if (nargs != 3 || strlen(tok[0]) != 1 || tok[0][0] < 'A' || tok[0][0] > 'C' ||
+        strcmp(tok[1], "linearization") != 0) {
+        set_msg(msg, msg_len, "bad design record", NULL);
+        return -1;
+    }
+    if (stream_linearization_parse(tok[2], &rec->linearization) != 0) {
+        set_msg(msg, msg_len, "unknown linearization:", tok[2]);
+        return -1;
+    }
+    rec->kind = STREAM_REC_DESIGN;
+    rec->design = tok[0][0];
+    return 1;
+}
+
+static int parse_init(char *tok[], size_t nargs, stream_record *rec, char *msg,
+                      size_t msg_len)
+{
+    double v[N_INIT];
+    if (nargs != N_INIT) {
+        set_msg(msg, msg_len, "init needs 8 fields", NULL);
+        return -1;
+    }
+    if (parse_nums(tok, nargs, v, msg, msg_len) != 0) {
+        return -1;
+    }
+    rec->kind = STREAM_REC_INIT;
+    rec->t_s = v[0];
+    rec->lat_rad = v[1];
+    rec->lon_rad = v[2];
+    rec->alt_ft = v[3];
+    rec->v_enu_fps[0] = v[4];
+    rec->v_enu_fps[1] = v[5];
+    rec->v_enu_fps[2] = v[6];
+    rec->wander_rad = v[7];
+    return 1;
+}
+
+static int parse_ins(char *tok[], size_t nargs, stream_record *rec, char *msg,
+                     size_t msg_len)
+{
+    double v[N_INS];
+    if (nargs != N_INS) {
+        set_msg(msg, msg_len, "ins needs 12 fields", NULL);
+        return -1;
+    }
+    if (parse_nums(tok, nargs, v, msg, msg_len) != 0) {
+        return -1;
+    }
+    if (!(v[1] > 0.0)) {
+        set_msg(msg, msg_len, "ins dt_s must be > 0:", tok[1]);
+        return -1;
+    }
+    rec->kind = STREAM_REC_INS;
+    rec->t_s = v[0];
+    rec->dt_s = v[1];
+    rec->lat_rad = v[2];
+    rec->lon_rad = v[3];
+    rec->alt_ft = v[4];
+    rec->v_enu_fps[0] = v[5];
+    rec->v_enu_fps[1] = v[6];
+    rec->v_enu_fps[2] = v[7];
+    rec->dv_enu_fps[0] = v[8];
+    rec->dv_enu_fps[1] = v[9];
+    rec->dv_enu_fps[2] = v[10];
+    rec->wander_rad = v[11];
+    return 1;
+}
+
+static int parse_tu(char *tok[], size_t nargs, stream_record *rec, char *msg,
+                    size_t msg_len)
+{
+    double v[N_TU];
+    if (nargs != N_TU) {
+        set_msg(msg, msg_len, "tu needs 1 field", NULL);
+        return -1;
+    }
+    if (parse_nums(tok, nargs, v, msg, msg_len) != 0) {
+        return -1;
+    }
+    rec->kind = STREAM_REC_TU;
+    rec->t_s = v[0];
+    return 1;
+}
+
+static int parse_meas(int is_prr, char *tok[], size_t nargs, stream_record *rec, char *msg,
+                      size_t msg_len)
+{
+    double v[N_PRR];
+    size_t want = is_prr ? (size_t)N_PRR : (size_t)N_PR;
+    if (nargs != want) {
+        set_msg(msg, msg_len, is_prr ? "prr needs 9 fields" : "pr needs 6 fields", NULL);
+        return -1;
+    }
+    if (parse_sat_id(tok[1], &rec->sat_id) != 0) {
+        set_msg(msg, msg_len, "bad sat_id:", tok[1]);
+        return -1;
+    }
+    /* tok[1] (sat_id) is parsed as a number too, harmlessly. */
+    if (parse_nums(tok, nargs, v, msg, msg_len) != 0) {
+        return -1;
+    }
+    rec->kind = is_prr ? STREAM_REC_PRR : STREAM_REC_PR;
+    rec->t_s = v[0];
+    rec->sat_ecef_ft[0] = v[2];
+    rec->sat_ecef_ft[1] = v[3];
+    rec->sat_ecef_ft[2] = v[4];
+    if (is_prr) {
+        rec->sat_vel_ecef_fps[0] = v[5];
+        rec->sat_vel_ecef_fps[1] = v[6];
+        rec->sat_vel_ecef_fps[2] = v[7];
+        rec->z = v[8];
+    } else {
+        rec->z = v[5];
+    }
+    return 1;
+}
+
+static int parse_pr(char *tok[], size_t nargs, stream_record *rec, char *msg, size_t msg_len)
+{
+    return parse_meas(0, tok, nargs, rec, msg, msg_len);
+}
+
+static int parse_prr(char *tok[], size_t nargs, stream_record *rec, char *msg, size_t msg_len)
+{
+    return parse_meas(1, tok, nargs, rec, msg, msg_len);
+}
+
+static const struct {
+    const char *key;
+    parse_fn parse;
+} parsers[] = {
+    {"stream", parse_version}, {"design", parse_design}, {"init", parse_init},
+    {"ins", parse_ins},        {"tu", parse_tu},         {"pr", parse_pr},
+    {"prr", parse_prr},
+};
+
 int stream_parse_line(const char *line, stream_record *rec, char *msg, size_t msg_len)
 {
     char buf[STREAM_MAX_LINE + 1];
     char *tok[MAX_TOKENS];
-    double v[MAX_TOKENS];
-    size_t n, len, nargs;
-    const char *key;
+    size_t n, len, i;
 
     if (line == NULL || rec == NULL) {
         set_msg(msg, msg_len, "internal: NULL argument", NULL);
@@ -130,122 +284,12 @@ int stream_parse_line(const char *line, stream_record *rec, char *msg, size_t ms
         return -1;
     }
     memset(rec, 0, sizeof *rec);
-    key = tok[0];
-    nargs = n - 1;
-
-    if (strcmp(key, "stream") == 0) {
-        if (nargs != 1 || strcmp(tok[1], "1") != 0) {
-            set_msg(msg, msg_len, "unsupported stream version (want 'stream 1')", NULL);
-            return -1;
+    for (i = 0; i < sizeof parsers / sizeof parsers[0]; i++) {
+        if (strcmp(tok[0], parsers[i].key) == 0) {
+            return parsers[i].parse(&tok[1], n - 1, rec, msg, msg_len);
         }
-        rec->kind = STREAM_REC_VERSION;
-        rec->version = 1;
-        return 1;
     }
-    if (strcmp(key, "design") == 0) {
-        if (nargs != 3 || strlen(tok[1]) != 1 || tok[1][0] < 'A' || tok[1][0] > 'C' ||
-            strcmp(tok[2], "linearization") != 0) {
-            set_msg(msg, msg_len, "bad design record", NULL);
-            return -1;
-        }
-        if (stream_linearization_parse(tok[3], &rec->linearization) != 0) {
-            set_msg(msg, msg_len, "unknown linearization:", tok[3]);
-            return -1;
-        }
-        rec->kind = STREAM_REC_DESIGN;
-        rec->design = tok[1][0];
-        return 1;
-    }
-
-    if (strcmp(key, "init") == 0) {
-        if (nargs != N_INIT) {
-            set_msg(msg, msg_len, "init needs 8 fields", NULL);
-            return -1;
-        }
-        if (parse_nums(&tok[1], nargs, v, msg, msg_len) != 0) {
-            return -1;
-        }
-        rec->kind = STREAM_REC_INIT;
-        rec->t_s = v[0];
-        rec->lat_rad = v[1];
-        rec->lon_rad = v[2];
-        rec->alt_ft = v[3];
-        rec->v_enu_fps[0] = v[4];
-        rec->v_enu_fps[1] = v[5];
-        rec->v_enu_fps[2] = v[6];
-        rec->wander_rad = v[7];
-        return 1;
-    }
-    if (strcmp(key, "ins") == 0) {
-        if (nargs != N_INS) {
-            set_msg(msg, msg_len, "ins needs 12 fields", NULL);
-            return -1;
-        }
-        if (parse_nums(&tok[1], nargs, v, msg, msg_len) != 0) {
-            return -1;
-        }
-        if (!(v[1] > 0.0)) {
-            set_msg(msg, msg_len, "ins dt_s must be > 0:", tok[2]);
-            return -1;
-        }
-        rec->kind = STREAM_REC_INS;
-        rec->t_s = v[0];
-        rec->dt_s = v[1];
-        rec->lat_rad = v[2];
-        rec->lon_rad = v[3];
-        rec->alt_ft = v[4];
-        rec->v_enu_fps[0] = v[5];
-        rec->v_enu_fps[1] = v[6];
-        rec->v_enu_fps[2] = v[7];
-        rec->dv_enu_fps[0] = v[8];
-        rec->dv_enu_fps[1] = v[9];
-        rec->dv_enu_fps[2] = v[10];
-        rec->wander_rad = v[11];
-        return 1;
-    }
-    if (strcmp(key, "tu") == 0) {
-        if (nargs != N_TU) {
-            set_msg(msg, msg_len, "tu needs 1 field", NULL);
-            return -1;
-        }
-        if (parse_nums(&tok[1], nargs, v, msg, msg_len) != 0) {
-            return -1;
-        }
-        rec->kind = STREAM_REC_TU;
-        rec->t_s = v[0];
-        return 1;
-    }
-    if (strcmp(key, "pr") == 0 || strcmp(key, "prr") == 0) {
-        int is_prr = (key[2] == 'r');
-        size_t want = is_prr ? (size_t)N_PRR : (size_t)N_PR;
-        if (nargs != want) {
-            set_msg(msg, msg_len, is_prr ? "prr needs 9 fields" : "pr needs 6 fields", NULL);
-            return -1;
-        }
-        if (parse_sat_id(tok[2], &rec->sat_id) != 0) {
-            set_msg(msg, msg_len, "bad sat_id:", tok[2]);
-            return -1;
-        }
-        /* tok[2] (sat_id) is parsed as a number too, harmlessly. */
-        if (parse_nums(&tok[1], nargs, v, msg, msg_len) != 0) {
-            return -1;
-        }
-        rec->kind = is_prr ? STREAM_REC_PRR : STREAM_REC_PR;
-        rec->t_s = v[0];
-        rec->sat_ecef_ft[0] = v[2];
-        rec->sat_ecef_ft[1] = v[3];
-        rec->sat_ecef_ft[2] = v[4];
-        if (is_prr) {
-            rec->sat_vel_ecef_fps[0] = v[5];
-            rec->sat_vel_ecef_fps[1] = v[6];
-            rec->sat_vel_ecef_fps[2] = v[7];
-            rec->z = v[8];
-        } else {
-            rec->z = v[5];
-        }
-        return 1;
-    }
-    set_msg(msg, msg_len, "unknown record", key);
+    set_msg(msg, msg_len, "unknown record", tok[0]);
     return -1;
 }
 
@@ -289,6 +333,38 @@ static int mem_read_line(stream_reader *r, char out[STREAM_MAX_LINE + 2])
     }
     out[n] = '\0';
     return got;
+}
+
+/* The order rules of docs/filter_inputs.md for the next record rec:
+ * STREAM_RECORD, or STREAM_ERROR with r failed and its message set. */
+static int check_order(stream_reader *r, const stream_record *rec)
+{
+    char msg[STREAM_MSG_LEN - 72];
+    msg[0] = '\0';
+    if (!r->seen_version && rec->kind != STREAM_REC_VERSION) {
+        (void)snprintf(msg, sizeof msg, "the first record must be 'stream 1'");
+    } else if (r->seen_version && rec->kind == STREAM_REC_VERSION) {
+        (void)snprintf(msg, sizeof msg, "repeated stream record");
+    } else if (rec->kind == STREAM_REC_DESIGN && (r->seen_design || r->seen_init)) {
+        (void)snprintf(msg, sizeof msg, "design record repeated or after init");
+    } else if (rec->kind == STREAM_REC_INIT && r->seen_init) {
+        (void)snprintf(msg, sizeof msg, "repeated init record");
+    } else if (rec->kind >= STREAM_REC_INS && !r->seen_init) {
+        (void)snprintf(msg, sizeof msg, "record before init");
+    }
+    if (msg[0] != '\0') {
+        r->failed = 1;
+        (void)snprintf(r->msg, sizeof r->msg, "%s:%ld: %s", r->name, r->line, msg);
+        return STREAM_ERROR;
+    }
+    if (rec->kind == STREAM_REC_VERSION) {
+        r->seen_version = 1;
+    } else if (rec->kind == STREAM_REC_DESIGN) {
+        r->seen_design = 1;
+    } else if (rec->kind == STREAM_REC_INIT) {
+        r->seen_init = 1;
+    }
+    return STREAM_RECORD;
 }
 
 int stream_reader_next(stream_reader *r, stream_record *rec)
@@ -339,31 +415,7 @@ int stream_reader_next(stream_reader *r, stream_record *rec)
             return STREAM_ERROR;
         }
         rec->line = r->line;
-        /* Order rules of docs/filter_inputs.md. */
-        if (!r->seen_version && rec->kind != STREAM_REC_VERSION) {
-            (void)snprintf(msg, sizeof msg, "the first record must be 'stream 1'");
-        } else if (r->seen_version && rec->kind == STREAM_REC_VERSION) {
-            (void)snprintf(msg, sizeof msg, "repeated stream record");
-        } else if (rec->kind == STREAM_REC_DESIGN && (r->seen_design || r->seen_init)) {
-            (void)snprintf(msg, sizeof msg, "design record repeated or after init");
-        } else if (rec->kind == STREAM_REC_INIT && r->seen_init) {
-            (void)snprintf(msg, sizeof msg, "repeated init record");
-        } else if (rec->kind >= STREAM_REC_INS && !r->seen_init) {
-            (void)snprintf(msg, sizeof msg, "record before init");
-        }
-        if (msg[0] != '\0') {
-            r->failed = 1;
-            (void)snprintf(r->msg, sizeof r->msg, "%s:%ld: %s", r->name, r->line, msg);
-            return STREAM_ERROR;
-        }
-        if (rec->kind == STREAM_REC_VERSION) {
-            r->seen_version = 1;
-        } else if (rec->kind == STREAM_REC_DESIGN) {
-            r->seen_design = 1;
-        } else if (rec->kind == STREAM_REC_INIT) {
-            r->seen_init = 1;
-        }
-        return STREAM_RECORD;
+        return check_order(r, rec);
     }
 }
 
