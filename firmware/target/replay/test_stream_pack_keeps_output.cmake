@@ -1,0 +1,32 @@
+# igi-stream-pack on a malformed stream: exit non-zero, a message naming the
+# file and line, and the existing OUT.bin untouched (no partial pack).
+# cmake -DPACK=<igi-stream-pack> -DBAD=<malformed stream> -DGOOD=<stream> -DWORK=<dir> -P this
+cmake_minimum_required(VERSION 3.20)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(out "${WORK}/out.bin")
+file(WRITE "${out}" "previous contents\n")
+execute_process(COMMAND "${PACK}" "${BAD}" "${out}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "malformed stream accepted")
+endif()
+get_filename_component(bad_name "${BAD}" NAME)
+if(NOT err MATCHES "${bad_name}:3: not a finite number: 'x'")
+  message(FATAL_ERROR "message does not name the file and line: ${err}")
+endif()
+file(READ "${out}" kept)
+if(NOT kept STREQUAL "previous contents\n")
+  message(FATAL_ERROR "OUT.bin changed by a failed run: [${kept}]")
+endif()
+if(EXISTS "${out}.tmp")
+  message(FATAL_ERROR "temporary ${out}.tmp left behind")
+endif()
+# A good stream replaces it: header magic and a record count.
+execute_process(COMMAND "${PACK}" "${GOOD}" "${out}" RESULT_VARIABLE rc OUTPUT_VARIABLE msg)
+if(NOT rc EQUAL 0 OR NOT msg MATCHES ": 2297 records")
+  message(FATAL_ERROR "good stream not packed: ${rc} ${msg}")
+endif()
+file(READ "${out}" magic LIMIT 8 HEX)
+if(NOT magic STREQUAL "49474952504b3100")  # "IGIRPK1\0"
+  message(FATAL_ERROR "OUT.bin is not a pack: ${magic}")
+endif()
