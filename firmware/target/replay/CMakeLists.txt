@@ -3,11 +3,16 @@
 # Added by firmware/target/CMakeLists.txt in the cross build and by
 # cmake/TargetReplay.cmake in host builds (once; see the guard below).
 #
-#   igi_replay        igi-replay[.elf]: replay_main.c + the platform layer
-#                     (platform_semihost.c + insn_counter.c on the target,
-#                     platform_host.c on the host), linked with the unchanged
+#   igi_replay        igi-replay[.elf]: replay_main.c (command line, setup,
+#                     record loop), rp_call.c / rp_cycle.c / rp_report.c (one
+#                     filter's calls, cycle records, summary; rp_design.h),
+#                     rp_out.c / rp_text.c (buffered files, text), the platform
+#                     layer (platform_semihost.c + insn_counter.c on the
+#                     target, platform_host.c on the host), linked with the
+#                     stream library (unpacking, conversion) and the unchanged
 #                     igi_firmware of this build's precision.
-#   igi_stream_pack   igi-stream-pack (host only): text stream -> packed binary.
+#   igi_stream_pack   igi-stream-pack (host only): text stream -> packed binary
+#                     (the stream library, stream/).
 #   replay-run        custom target: run igi_replay on IGI_REPLAY_PACK into
 #                     IGI_REPLAY_OUT (the target under qemu with -icount).
 #   test_insn_counter (cross build) Unity suite: the instruction counter
@@ -31,9 +36,9 @@ set(IGI_REPLAY_OUT "${IGI_OUT_DIR}/target/${_igi_replay_tag}" CACHE PATH
     "Directory igi-replay writes out_<D>.bin (and counts on the target) into")
 set(IGI_REPLAY_ARGS "" CACHE STRING "Extra igi-replay arguments (e.g. --linearization legacy)")
 
-add_executable(igi_replay replay_main.c)
+add_executable(igi_replay replay_main.c rp_call.c rp_cycle.c rp_report.c rp_out.c rp_text.c)
 target_include_directories(igi_replay PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(igi_replay PRIVATE igi_firmware igi_strict)
+target_link_libraries(igi_replay PRIVATE igi_stream igi_firmware igi_strict)
 
 if(CMAKE_CROSSCOMPILING)
   if(IGI_FLOAT)
@@ -94,10 +99,20 @@ else()
   target_sources(igi_replay PRIVATE platform_host.c)
   set_target_properties(igi_replay PROPERTIES OUTPUT_NAME igi-replay)
 
-  add_executable(igi_stream_pack stream_pack.c)
-  target_include_directories(igi_stream_pack PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(igi_stream_pack PRIVATE igi_stream_reader_file igi_strict)
+  add_executable(igi_stream_pack igi_stream_pack.c)
+  target_link_libraries(igi_stream_pack PRIVATE igi_stream igi_strict)
   set_target_properties(igi_stream_pack PROPERTIES OUTPUT_NAME igi-stream-pack)
+  add_test(NAME stream_pack_keeps_output_on_bad_input
+    COMMAND ${CMAKE_COMMAND} -DPACK=$<TARGET_FILE:igi_stream_pack>
+            -DBAD=${PROJECT_SOURCE_DIR}/tests/stream/data/bad_field.txt
+            -DGOOD=${PROJECT_SOURCE_DIR}/tests/golden/filter_stream_synth.txt
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pack_work
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/test_stream_pack_keeps_output.cmake)
+  set(_labels host ${IGI_PRECISION} stream replay)
+  if(IGI_PRESET)
+    list(APPEND _labels ${IGI_PRESET})
+  endif()
+  set_tests_properties(stream_pack_keeps_output_on_bad_input PROPERTIES LABELS "${_labels}")
 
   separate_arguments(_extra UNIX_COMMAND "${IGI_REPLAY_ARGS}")
   add_custom_target(replay-run
