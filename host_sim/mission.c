@@ -51,8 +51,10 @@
 #define MIS_INF ((double)INFINITY)
 
 #define TIME_TOL_S 1.0e-6
-/* statistics, CSV (nav, run), truth, stream, summary */
-#define MIS_MAX_CONSUMERS 8
+/* igi-sim's own (statistics, nav and run CSV, truth, stream, summary), then
+ * the caller's */
+#define MIS_OWN_CONSUMERS 6
+#define MIS_MAX_CONSUMERS (MIS_OWN_CONSUMERS + MIS_MAX_EXTRA_CONSUMERS)
 
 typedef struct design_run {
     int on;
@@ -138,6 +140,8 @@ static void ins_nav(const sim_traj_sample *s, const double *x, double *lat, doub
 /* --------------------------------------------------------------------- */
 /* Consumers                                                              */
 
+/* The list holds igi-sim's own and at most MIS_MAX_EXTRA_CONSUMERS more
+ * (mission_run checks), so the bound is never reached. */
 static void add_consumer(mission *m, const mis_consumer *c)
 {
     if (m->c.n < MIS_MAX_CONSUMERS) {
@@ -145,10 +149,11 @@ static void add_consumer(mission *m, const mis_consumer *c)
     }
 }
 
-/* Statistics first: the summary reads them at its end. */
+/* Statistics first: the summary reads them at its end; the caller's last. */
 static void register_consumers(mission *m)
 {
     mis_consumer c;
+    size_t i;
     mis_stats_consumer(&m->c.stats, &m->win, &c);
     add_consumer(m, &c);
     if (m->files.nav_csv != NULL) {
@@ -170,6 +175,9 @@ static void register_consumers(mission *m)
     if (m->files.summary != NULL) {
         summary_json_consumer(&m->c.summary, m->files.summary, &m->c.stats, &c);
         add_consumer(m, &c);
+    }
+    for (i = 0; i < m->o->n_consumers; ++i) {
+        add_consumer(m, &m->o->consumers[i]);
     }
 }
 
@@ -950,6 +958,12 @@ int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *r
     if (sc == NULL || o == NULL) {
         (void)snprintf(err, errlen, "mission_run: NULL argument");
         return MIS_ERR_RUN;
+    }
+    if (o->n_consumers > MIS_MAX_EXTRA_CONSUMERS ||
+        (o->n_consumers > 0 && o->consumers == NULL)) {
+        (void)snprintf(err, errlen, "mission_run: %lu consumers given, at most %d (a list)",
+                       (unsigned long)o->n_consumers, MIS_MAX_EXTRA_CONSUMERS);
+        return MIS_ERR_USAGE;
     }
     m = calloc(1, sizeof *m);
     if (m == NULL) {

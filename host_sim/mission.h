@@ -9,7 +9,8 @@
  * e.g. fewer than four satellites visible at the start; message formatted
  * by scenario_format_error, exit status 2); MIS_ERR_RUN -2 (a module failed
  * during the run, or an output could not be written; exit status 1);
- * MIS_ERR_USAGE -3 (an output path is unusable, found before the run: two
+ * MIS_ERR_USAGE -3 (more than MIS_MAX_EXTRA_CONSUMERS consumers, or
+ * n_consumers > 0 with consumers NULL; an output path is unusable, found before the run: two
  * outputs name the same file, e.g. --dump-inputs DIR/summary.json with
  * --out DIR; an output is the scenario file; a directory, or a directory
  * that cannot be made or written; exit status 2).
@@ -19,6 +20,8 @@
  * filter design runs: checked on the whole trajectory before the run and on
  * the INS-indicated state as it is fed, reported "FILE:LINE: field
  * 'maneuvers[i]'" (the maneuver being flown) or 'trajectory.rate_hz'.
+ * A consumer's callback failing (MIS_ERR_RUN, its message in err) fails the
+ * run the same way.
  * On any error nothing is written under out_dir (nor to the dump files).
  */
 #ifndef IGI_SIM_MISSION_H
@@ -33,6 +36,12 @@
 #define MIS_ERR_SCENARIO (-1)
 #define MIS_ERR_RUN (-2)
 #define MIS_ERR_USAGE (-3)
+
+/* A consumer of the mission's records (mission_record.h). */
+struct mis_consumer;
+
+/* Consumers a caller may add to igi-sim's own (campaigns, analyses, tests). */
+#define MIS_MAX_EXTRA_CONSUMERS 8
 
 /* Designs a run may drive; MIS_DESIGN_NONE is the INS alone (always run). */
 enum mission_design { MIS_DESIGN_A = 0, MIS_DESIGN_B, MIS_DESIGN_C, MIS_N_DESIGNS };
@@ -49,6 +58,8 @@ typedef struct mission_opts {
     const char *dump_inputs_path;   /* NULL: no filter input stream */
     const char *dump_truth_path;    /* NULL: no 54-state history */
     int quiet;                      /* 0: progress on stderr */
+    const struct mis_consumer *consumers; /* more consumers, called after igi-sim's */
+    size_t n_consumers;             /* own (statistics, outputs); <= MIS_MAX_EXTRA_CONSUMERS */
 } mission_opts;
 
 /* Figures of one run (also written to summary.json), for the bench and
