@@ -33,6 +33,7 @@
 #include "csv_out.h"
 #include "igi/filter.h"
 #include "measurements.h"
+#include "mission_limits.h"
 #include "mission_record.h"
 #include "mission_stats.h"
 #include "output.h"
@@ -116,8 +117,17 @@ void mission_default_opts(mission_opts *o)
 }
 
 static int any_design(const mission *m);
-static int check_flight_in_filter_limits(mission *m, double max_dt_s);
-static int check_ins_in_filter_limits(mission *m, size_t k, double lat, double lon, double alt);
+
+/* The flight path as the range checks see it. */
+static mis_flight flight_of(const mission *m)
+{
+    mis_flight f;
+    f.sc = m->sc;
+    f.traj = m->traj;
+    f.traj_man = m->traj_man;
+    f.n_samples = m->n_samples;
+    return f;
+}
 
 static int fail_run(mission *m, const char *what, int code)
 {
@@ -322,9 +332,10 @@ static int filters_init(mission *m)
     /* The scenario's flight against the ranges the filters accept, before
      * any of them sees it (scenario errors, exit 2). */
     if (any_design(m)) {
-        rc = check_flight_in_filter_limits(m, max_dt_s);
+        mis_flight fl = flight_of(m);
+        rc = mis_check_flight(&fl, max_dt_s, m->err, m->errlen);
         if (rc == MIS_OK) {
-            rc = check_ins_in_filter_limits(m, 0, lat, lon, alt);
+            rc = mis_check_ins(&fl, 0, lat, lon, alt, m->err, m->errlen);
         }
         if (rc != MIS_OK) {
             return rc;
@@ -354,9 +365,12 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
     double lat, lon, alt, v[3], ca, sa, dv[3];
     int d, rc;
     ins_nav(s, x, &lat, &lon, &alt, v);
-    rc = check_ins_in_filter_limits(m, (size_t)(s - m->traj), lat, lon, alt);
-    if (rc != MIS_OK) {
-        return rc;
+    if (any_design(m)) {
+        mis_flight fl = flight_of(m);
+        rc = mis_check_ins(&fl, (size_t)(s - m->traj), lat, lon, alt, m->err, m->errlen);
+        if (rc != MIS_OK) {
+            return rc;
+        }
     }
     /* platform x-y-z -> E-N-U: fe = c fx - s fy, fn = s fx + c fy (alpha ccw) */
     ca = cos(s->wander_rad);
@@ -590,25 +604,6 @@ static int generate_trajectory(mission *m, size_t n_max)
     return MIS_OK;
 }
 
-/* Report "FILE:LINE: field 'maneuvers[i]': what" for the maneuver flown at
- * trajectory sample k (as trajectory.c words its own envelope errors). */
-static int maneuver_error(mission *m, size_t k, const char *what)
-{
-    const sim_scenario *sc = m->sc;
-    size_t man = m->traj_man[k];
-    char field[48], msg[400];
-    if (man < sc->n_maneuvers) {
-        (void)snprintf(field, sizeof field, "maneuvers[%lu]", (unsigned long)man);
-        (void)snprintf(msg, sizeof msg, "%s", what);
-        (void)scenario_format_error(sc, sc->maneuvers[man].line, field, msg, m->err, m->errlen);
-    } else {
-        (void)snprintf(msg, sizeof msg, "after the last maneuver: %s", what);
-        (void)scenario_format_error(sc, sc->line_maneuvers, "maneuvers", msg, m->err,
-                                    m->errlen);
-    }
-    return MIS_ERR_SCENARIO;
-}
-
 static int any_design(const mission *m)
 {
     int d;
@@ -618,92 +613,6 @@ static int any_design(const mission *m)
         }
     }
     return 0;
-}
-
-/* Is the navigation state (as the filter would receive it, in igi_real)
- * inside the ranges igi_filter accepts (igi/filter.h)?  On no, what says
- * which limit and how. */
-static int in_filter_limits(double t_s, const char *whose, double lat, double lon, double alt,
-                            double wander, char *what, size_t whatlen)
-{
-    double lat_r = (double)R(lat), lon_r = (double)R(lon), alt_r = (double)R(alt);
-    double wan_r = (double)R(wander);
-    if (fabs(lat_r) > (double)IGI_FILTER_MAX_ABS_LAT_RAD) {
-        (void)snprintf(what, whatlen,
-                       "the %s latitude reaches %.4f deg at t = %.1f s, beyond the navigation "
-                       "filter's limit of +-%.1f deg (IGI_FILTER_MAX_ABS_LAT_RAD, "
-                       "igi/filter.h): keep the flight further from the pole",
-                       whose, lat_r / SIM_DEG, t_s, (double)IGI_FILTER_MAX_ABS_LAT_RAD / SIM_DEG);
-        return 0;
-    }
-    if (fabs(lon_r) > (double)IGI_FILTER_MAX_ABS_ANGLE_RAD) {
-        (void)snprintf(what, whatlen,
-                       "the %s longitude reaches %.4f deg at t = %.1f s, beyond the navigation "
-                       "filter's limit of +-%.0f deg (IGI_FILTER_MAX_ABS_ANGLE_RAD, "
-                       "igi/filter.h): start at a longitude that keeps the flight inside it",
-                       whose, lon_r / SIM_DEG, t_s, (double)IGI_FILTER_MAX_ABS_ANGLE_RAD / SIM_DEG);
-        return 0;
-    }
-    if (fabs(wan_r) > (double)IGI_FILTER_MAX_ABS_ANGLE_RAD) {
-        (void)snprintf(what, whatlen,
-                       "the wander angle reaches %.4f deg at t = %.1f s, beyond the navigation "
-                       "filter's limit of +-%.0f deg (IGI_FILTER_MAX_ABS_ANGLE_RAD, "
-                       "igi/filter.h)",
-                       wan_r / SIM_DEG, t_s, (double)IGI_FILTER_MAX_ABS_ANGLE_RAD / SIM_DEG);
-        return 0;
-    }
-    if (alt_r < (double)IGI_FILTER_MIN_ALT_FT || alt_r > (double)IGI_FILTER_MAX_ALT_FT) {
-        (void)snprintf(what, whatlen,
-                       "the %s altitude reaches %.0f ft at t = %.1f s, outside the navigation "
-                       "filter's accepted [%.0f, %.0f] ft (IGI_FILTER_MIN_ALT_FT, "
-                       "IGI_FILTER_MAX_ALT_FT, igi/filter.h)",
-                       whose, alt_r, t_s, (double)IGI_FILTER_MIN_ALT_FT,
-                       (double)IGI_FILTER_MAX_ALT_FT);
-        return 0;
-    }
-    return 1;
-}
-
-/* Before the run: the whole true flight path and its step against the
- * ranges the filter designs accept, so that a scenario the filter would
- * refuse mid-run is reported as the scenario's fault, at its line.
- * max_dt_s: the designs' INS step limit (igi_filter_config.max_dt_s). */
-static int check_flight_in_filter_limits(mission *m, double max_dt_s)
-{
-    char what[400];
-    size_t k;
-    for (k = 0; k < m->n_samples; ++k) {
-        const sim_traj_sample *s = &m->traj[k];
-        if (k > 0 && (double)R(s->t_s - m->traj[k - 1].t_s) > max_dt_s) {
-            (void)snprintf(what, sizeof what,
-                           "a trajectory step of %g s is longer than the navigation filter's "
-                           "INS step limit of %g s (igi_filter_config.max_dt_s): rate_hz must "
-                           "be at least %g",
-                           s->t_s - m->traj[k - 1].t_s, max_dt_s, 1.0 / max_dt_s);
-            (void)scenario_format_error(m->sc, m->sc->line_rate_hz, "trajectory.rate_hz", what,
-                                        m->err, m->errlen);
-            return MIS_ERR_SCENARIO;
-        }
-        if (!in_filter_limits(s->t_s, "true", s->lat_rad, s->lon_rad, s->alt_ft, s->wander_rad,
-                              what, sizeof what)) {
-            return maneuver_error(m, k, what);
-        }
-    }
-    return MIS_OK;
-}
-
-/* While flying: the INS-indicated state (truth + INS errors) that is about
- * to be fed at sample k; the pre-run check saw only the truth. */
-static int check_ins_in_filter_limits(mission *m, size_t k, double lat, double lon, double alt)
-{
-    char what[400];
-    const sim_traj_sample *s = &m->traj[k];
-    if (!any_design(m) ||
-        in_filter_limits(s->t_s, "INS-indicated", lat, lon, alt, s->wander_rad, what,
-                         sizeof what)) {
-        return MIS_OK;
-    }
-    return maneuver_error(m, k, what);
 }
 
 /* The statistics windows of the report's mission: pre-jamming from 100 s
