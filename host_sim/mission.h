@@ -3,7 +3,8 @@
  * 54-state truth model; the INS-indicated navigation state (truth + INS
  * errors) and the GPS measurement differences feed zero or more filter
  * designs (A, B, C) on the same truth realization; the outputs of
- * docs/results.md are written all-or-nothing under the output directory.
+ * docs/results.md are written all-or-nothing under the output directory
+ * by the consumers of the run's records (mission_record.h).
  *
  * Return codes: MIS_OK 0; MIS_ERR_SCENARIO -1 (the scenario cannot be flown:
  * e.g. fewer than four satellites visible at the start; message formatted

@@ -87,14 +87,13 @@ static void jam_row(mis_design_stats *st, const igi_filter_estimate *e, size_t n
     st->end_jam_sigma_alt1 = (n > IGI_ST_ALT1) ? sig[IGI_ST_ALT1] : (double)NAN;
 }
 
-static void prejam_row(const mis_stats *ms, mis_design_stats *st, const sim_traj_sample *s,
-                       const double *err, const double *sig)
+static void prejam_row(mis_design_stats *st, const sim_traj_sample *s, const double *err,
+                       const double *sig)
 {
     double fe, fn, ee, en, t = s->t_s;
     mis_pos_ft_factors(s, &fe, &fn);
     ee = err[IGI_ST_DLON] * fe;
     en = err[IGI_ST_DLAT] * fn;
-    (void)ms;
     st->pre_n++;
     st->pre_sum_e += ee;
     st->pre_sum_e2 += ee * ee;
@@ -153,7 +152,7 @@ static void design_row(mis_stats *ms, int d, const mis_cycle_rec *r)
     }
     if (r->after && t + TIME_TOL_S >= ms->win.pre_jam_start_s &&
         (!has_jam(ms) || t < ms->j0 - TIME_TOL_S)) {
-        prejam_row(ms, st, r->s, err, sig);
+        prejam_row(st, r->s, err, sig);
     }
     if (d == MIS_DESIGN_A && r->after) {
         report_times_row(ms, st, t, dr);
