@@ -33,6 +33,7 @@
 #include "csv_out.h"
 #include "igi/filter.h"
 #include "measurements.h"
+#include "mission_designs.h"
 #include "mission_limits.h"
 #include "mission_record.h"
 #include "mission_stats.h"
@@ -47,23 +48,14 @@
 #define SEED_X0_XOR 0x6a09e667f3bcc908ULL   /* initial-value draws */
 #define SEED_MEAS_XOR 0xbb67ae8584caa73bULL /* measurement noise */
 
-/* NAN and INFINITY are float constants in C99 */
+/* NAN is a float constant in C99 */
 #define MIS_NAN ((double)NAN)
-#define MIS_INF ((double)INFINITY)
 
 #define TIME_TOL_S 1.0e-6
 /* igi-sim's own (statistics, nav and run CSV, truth, stream, summary), then
  * the caller's */
 #define MIS_OWN_CONSUMERS 6
 #define MIS_MAX_CONSUMERS (MIS_OWN_CONSUMERS + MIS_MAX_EXTRA_CONSUMERS)
-
-typedef struct design_run {
-    int on;
-    igi_filter f;
-    igi_filter_config cfg;
-    size_t n;                 /* filter states */
-    igi_filter_estimate est;
-} design_run;
 
 /* The files of one run, opened by open_outputs (NULL: not written). */
 typedef struct mission_files {
@@ -98,8 +90,7 @@ typedef struct mission {
     truth_model tm;
     double x0[TS_COUNT];
     igi_nav_state nav0;       /* INS-indicated state at t0 (the init record) */
-    design_run d[MIS_N_DESIGNS];
-    igi_filter_scratch scratch; /* shared by the designs: run one call at a time */
+    mis_designs ds;           /* the filter designs driven */
     int sat_ids[MIS_N_SATS];
     double gdop;              /* of sat_ids */
     out_set out;
@@ -201,8 +192,8 @@ static int emit_begin(mission *m)
     info->lin = m->lin;
     info->gate_sigma = m->gate_sigma;
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        info->design_on[d] = m->d[d].on;
-        info->n_states[d] = m->d[d].on ? m->d[d].n : 0;
+        info->design_on[d] = m->ds.d[d].on;
+        info->n_states[d] = m->ds.d[d].on ? m->ds.d[d].n : 0;
     }
     info->traj = m->traj;
     info->n_samples = m->n_samples;
@@ -295,42 +286,21 @@ static void fill_nav(igi_nav_state *nav, double t, double lat, double lon, doubl
     nav->wander_rad = R(wander);
 }
 
+/* Configure and start the designs at the INS-indicated state of t0, after
+ * the scenario's flight was checked against the ranges the filters accept
+ * (scenario errors, exit 2) before any of them sees it. */
 static int filters_init(mission *m)
 {
     const sim_traj_sample *s0 = &m->traj[0];
-    double lat, lon, alt, v[3];
-    igi_nav_state nav0;
-    int d;
-    igi_status st;
-    double max_dt_s = MIS_INF;
+    double lat, lon, alt, v[3], max_dt_s;
     int rc;
     ins_nav(s0, m->x0, &lat, &lon, &alt, v);
-    fill_nav(&nav0, s0->t_s, lat, lon, alt, v, s0->wander_rad);
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        design_run *r = &m->d[d];
-        if (!r->on) {
-            continue;
-        }
-        st = igi_filter_default_config(mis_design_id(d), &r->cfg);
-        if (st != IGI_OK) {
-            return fail_run(m, "igi_filter_default_config failed", (int)st);
-        }
-        r->cfg.linearization =
-            (m->lin == SIM_LIN_LEGACY) ? IGI_LIN_LEGACY : IGI_LIN_BEST_ESTIMATE;
-        r->cfg.k1_ps = R(m->sc->k1_ps);
-        r->cfg.k2_ps2 = R(m->sc->k2_ps2);
-        r->cfg.k3_ps3 = R(m->sc->k3_ps3);
-        r->cfg.sigma_pr_ft = R(m->sc->sigma_pr_ft);   /* R = the truth noise (Section 3.5) */
-        r->cfg.sigma_prr_fps = R(m->sc->sigma_prr_fps);
-        r->cfg.gate_sigma = R(m->gate_sigma);
-        st = igi_filter_design_states(mis_design_id(d), &r->n);
-        if (st != IGI_OK) {
-            return fail_run(m, "igi_filter_design_states failed", (int)st);
-        }
-        max_dt_s = fmin(max_dt_s, (double)r->cfg.max_dt_s);
+    fill_nav(&m->nav0, s0->t_s, lat, lon, alt, v, s0->wander_rad);
+    rc = mis_designs_configure(&m->ds, m->sc, m->lin, m->gate_sigma, &max_dt_s, m->err,
+                               m->errlen);
+    if (rc != MIS_OK) {
+        return rc;
     }
-    /* The scenario's flight against the ranges the filters accept, before
-     * any of them sees it (scenario errors, exit 2). */
     if (any_design(m)) {
         mis_flight fl = flight_of(m);
         rc = mis_check_flight(&fl, max_dt_s, m->err, m->errlen);
@@ -341,29 +311,15 @@ static int filters_init(mission *m)
             return rc;
         }
     }
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        design_run *r = &m->d[d];
-        if (!r->on) {
-            continue;
-        }
-        st = igi_filter_init(&r->f, &r->cfg, &nav0, &m->scratch);
-        if (st != IGI_OK) {
-            (void)snprintf(m->err, m->errlen, "filter %s: igi_filter_init: %s",
-                           mis_design_letter(d), igi_status_name(st));
-            return MIS_ERR_RUN;
-        }
-    }
-    m->nav0 = nav0;
-    return MIS_OK;
+    return mis_designs_start(&m->ds, &m->nav0, m->err, m->errlen);
 }
-
 
 /* Feed sample s (from prev) to every design; *in receives what was fed. */
 static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_sample *s,
                        const double *x, igi_ins_sample *in)
 {
     double lat, lon, alt, v[3], ca, sa, dv[3];
-    int d, rc;
+    int rc;
     ins_nav(s, x, &lat, &lon, &alt, v);
     if (any_design(m)) {
         mis_flight fl = flight_of(m);
@@ -390,82 +346,7 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
     in->dv_enu_fps[1] = R(dv[1]);
     in->dv_enu_fps[2] = R(dv[2]);
     in->wander_rad = R(s->wander_rad);
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        if (m->d[d].on) {
-            igi_status st = igi_filter_ins_sample(&m->d[d].f, in);
-            if (st != IGI_OK) {
-                (void)snprintf(m->err, m->errlen, "filter %s: igi_filter_ins_sample at t = %g s: %s",
-                               mis_design_letter(d), s->t_s, igi_status_name(st));
-                return MIS_ERR_RUN;
-            }
-        }
-    }
-    return MIS_OK;
-}
-
-/* Every design's estimate into its part of r (with the truth of its states). */
-static int refresh_estimates(mission *m, mis_cycle_rec *r)
-{
-    int d;
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        mis_design_rec *dr = &r->d[d];
-        dr->est = NULL;
-        if (m->d[d].on) {
-            igi_status st = igi_filter_get_estimate(&m->d[d].f, &m->d[d].est);
-            if (st != IGI_OK) {
-                return fail_run(m, "igi_filter_get_estimate failed", (int)st);
-            }
-            dr->est = &m->d[d].est;
-            dr->n = m->d[d].n;
-            mis_filter_truth(d, r->s, r->x, r->baro_ft, dr->tv, &dr->extra);
-        }
-    }
-    return MIS_OK;
-}
-
-static int time_updates(mission *m, const sim_traj_sample *s)
-{
-    int d;
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        if (m->d[d].on) {
-            igi_status st = igi_filter_time_update(&m->d[d].f);
-            if (st != IGI_OK) {
-                (void)snprintf(m->err, m->errlen, "filter %s: time update at t = %g s: %s",
-                               mis_design_letter(d), s->t_s, igi_status_name(st));
-                return MIS_ERR_RUN;
-            }
-        }
-    }
-    return MIS_OK;
-}
-
-/* One measurement to every design, in the filters' precision. */
-static int measurement_update(mission *m, const sim_traj_sample *s, const sim_meas *mz)
-{
-    igi_real pos[3], vel[3];
-    int a, d;
-    for (a = 0; a < 3; ++a) {
-        pos[a] = R(mz->sat_pos_ft[a]);
-        vel[a] = R(mz->sat_vel_fps[a]);
-    }
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        igi_meas_result res;
-        igi_status st;
-        if (!m->d[d].on) {
-            continue;
-        }
-        if (mz->type == MEAS_PR) {
-            st = igi_filter_pseudorange(&m->d[d].f, pos, R(mz->value), &res);
-        } else {
-            st = igi_filter_range_rate(&m->d[d].f, pos, vel, R(mz->value), &res);
-        }
-        if (st != IGI_OK) {
-            (void)snprintf(m->err, m->errlen, "filter %s: measurement update at t = %g s: %s",
-                           mis_design_letter(d), s->t_s, igi_status_name(st));
-            return MIS_ERR_RUN;
-        }
-    }
-    return MIS_OK;
+    return mis_designs_ins(&m->ds, in, s->t_s, m->err, m->errlen);
 }
 
 /* One filter cycle at s: time update, "before" record, measurements (none
@@ -482,7 +363,8 @@ static int filters_cycle(mission *m, const sim_traj_sample *s, const double *x, 
     r.baro_ft = truth_baro_error(&m->tm, s, NULL);
     r.jammed = jammed;
     r.gdop = m->gdop;
-    if ((rc = time_updates(m, s)) != MIS_OK || (rc = refresh_estimates(m, &r)) != MIS_OK ||
+    if ((rc = mis_designs_time_update(&m->ds, s->t_s, m->err, m->errlen)) != MIS_OK ||
+        (rc = mis_designs_estimates(&m->ds, &r, m->err, m->errlen)) != MIS_OK ||
         (rc = emit_cycle(m, &r)) != MIS_OK) {
         return rc;
     }
@@ -492,14 +374,16 @@ static int filters_cycle(mission *m, const sim_traj_sample *s, const double *x, 
         return fail_run(m, "meas_generate failed", rc);
     }
     for (j = 0; j < n_meas; ++j) {
-        if ((rc = measurement_update(m, s, &meas[j])) != MIS_OK) {
+        rc = mis_designs_measurement(&m->ds, &meas[j], s->t_s, m->err, m->errlen);
+        if (rc != MIS_OK) {
             return rc;
         }
     }
     r.after = 1;
     r.meas = meas;
     r.n_meas = n_meas;
-    if ((rc = refresh_estimates(m, &r)) != MIS_OK || (rc = emit_cycle(m, &r)) != MIS_OK) {
+    if ((rc = mis_designs_estimates(&m->ds, &r, m->err, m->errlen)) != MIS_OK ||
+        (rc = emit_cycle(m, &r)) != MIS_OK) {
         return rc;
     }
     m->n_cycles++;
@@ -606,13 +490,7 @@ static int generate_trajectory(mission *m, size_t n_max)
 
 static int any_design(const mission *m)
 {
-    int d;
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        if (m->d[d].on) {
-            return 1;
-        }
-    }
-    return 0;
+    return mis_designs_any(&m->ds);
 }
 
 /* The statistics windows of the report's mission: pre-jamming from 100 s
@@ -740,7 +618,7 @@ static int open_outputs(mission *m)
         }
         for (d = 0; d < MIS_N_DESIGNS; ++d) {
             char name[32];
-            if (!m->d[d].on) {
+            if (!m->ds.d[d].on) {
                 continue;
             }
             (void)snprintf(name, sizeof name, "run_%s.csv", mis_design_letter(d));
@@ -884,7 +762,7 @@ int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *r
     m->err = err;
     m->errlen = errlen;
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        m->d[d].on = o->run_design[d] != 0;
+        m->ds.d[d].on = o->run_design[d] != 0;
     }
     out_set_init(&m->out);
 

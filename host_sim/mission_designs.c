@@ -1,0 +1,164 @@
+/*
+ * mission_designs.c -- the filter designs of a mission (mission_designs.h).
+ */
+#include "mission_designs.h"
+
+#include <math.h>
+#include <stdio.h>
+
+static igi_real R(double v)
+{
+    return (igi_real)v;
+}
+
+static int fail_call(const char *what, int code, char *err, size_t errlen)
+{
+    (void)snprintf(err, errlen, "%s (code %d)", what, code);
+    return MIS_ERR_RUN;
+}
+
+/* "filter D: what at t = T s: status" */
+static int fail_at(int d, const char *what, double t_s, igi_status st, char *err,
+                   size_t errlen)
+{
+    (void)snprintf(err, errlen, "filter %s: %s at t = %g s: %s", mis_design_letter(d), what,
+                   t_s, igi_status_name(st));
+    return MIS_ERR_RUN;
+}
+
+int mis_designs_any(const mis_designs *ds)
+{
+    int d;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        if (ds->d[d].on) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, sim_linearization lin,
+                          double gate_sigma, double *max_dt_s, char *err, size_t errlen)
+{
+    int d;
+    igi_status st;
+    *max_dt_s = (double)INFINITY;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        mis_design_run *r = &ds->d[d];
+        if (!r->on) {
+            continue;
+        }
+        st = igi_filter_default_config(mis_design_id(d), &r->cfg);
+        if (st != IGI_OK) {
+            return fail_call("igi_filter_default_config failed", (int)st, err, errlen);
+        }
+        r->cfg.linearization = (lin == SIM_LIN_LEGACY) ? IGI_LIN_LEGACY : IGI_LIN_BEST_ESTIMATE;
+        r->cfg.k1_ps = R(sc->k1_ps);
+        r->cfg.k2_ps2 = R(sc->k2_ps2);
+        r->cfg.k3_ps3 = R(sc->k3_ps3);
+        r->cfg.sigma_pr_ft = R(sc->sigma_pr_ft);   /* R = the truth noise (Section 3.5) */
+        r->cfg.sigma_prr_fps = R(sc->sigma_prr_fps);
+        r->cfg.gate_sigma = R(gate_sigma);
+        st = igi_filter_design_states(mis_design_id(d), &r->n);
+        if (st != IGI_OK) {
+            return fail_call("igi_filter_design_states failed", (int)st, err, errlen);
+        }
+        *max_dt_s = fmin(*max_dt_s, (double)r->cfg.max_dt_s);
+    }
+    return MIS_OK;
+}
+
+int mis_designs_start(mis_designs *ds, const igi_nav_state *nav0, char *err, size_t errlen)
+{
+    int d;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        mis_design_run *r = &ds->d[d];
+        igi_status st;
+        if (!r->on) {
+            continue;
+        }
+        st = igi_filter_init(&r->f, &r->cfg, nav0, &ds->scratch);
+        if (st != IGI_OK) {
+            (void)snprintf(err, errlen, "filter %s: igi_filter_init: %s", mis_design_letter(d),
+                           igi_status_name(st));
+            return MIS_ERR_RUN;
+        }
+    }
+    return MIS_OK;
+}
+
+int mis_designs_ins(mis_designs *ds, const igi_ins_sample *in, double t_s, char *err,
+                    size_t errlen)
+{
+    int d;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        if (ds->d[d].on) {
+            igi_status st = igi_filter_ins_sample(&ds->d[d].f, in);
+            if (st != IGI_OK) {
+                return fail_at(d, "igi_filter_ins_sample", t_s, st, err, errlen);
+            }
+        }
+    }
+    return MIS_OK;
+}
+
+int mis_designs_time_update(mis_designs *ds, double t_s, char *err, size_t errlen)
+{
+    int d;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        if (ds->d[d].on) {
+            igi_status st = igi_filter_time_update(&ds->d[d].f);
+            if (st != IGI_OK) {
+                return fail_at(d, "time update", t_s, st, err, errlen);
+            }
+        }
+    }
+    return MIS_OK;
+}
+
+int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, char *err,
+                            size_t errlen)
+{
+    igi_real pos[3], vel[3];
+    int a, d;
+    for (a = 0; a < 3; ++a) {
+        pos[a] = R(mz->sat_pos_ft[a]);
+        vel[a] = R(mz->sat_vel_fps[a]);
+    }
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        igi_meas_result res;
+        igi_status st;
+        if (!ds->d[d].on) {
+            continue;
+        }
+        if (mz->type == MEAS_PR) {
+            st = igi_filter_pseudorange(&ds->d[d].f, pos, R(mz->value), &res);
+        } else {
+            st = igi_filter_range_rate(&ds->d[d].f, pos, vel, R(mz->value), &res);
+        }
+        if (st != IGI_OK) {
+            return fail_at(d, "measurement update", t_s, st, err, errlen);
+        }
+    }
+    return MIS_OK;
+}
+
+int mis_designs_estimates(mis_designs *ds, mis_cycle_rec *r, char *err, size_t errlen)
+{
+    int d;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        mis_design_rec *dr = &r->d[d];
+        mis_design_run *run = &ds->d[d];
+        dr->est = NULL;
+        if (run->on) {
+            igi_status st = igi_filter_get_estimate(&run->f, &run->est);
+            if (st != IGI_OK) {
+                return fail_call("igi_filter_get_estimate failed", (int)st, err, errlen);
+            }
+            dr->est = &run->est;
+            dr->n = run->n;
+            mis_filter_truth(d, r->s, r->x, r->baro_ft, dr->tv, &dr->extra);
+        }
+    }
+    return MIS_OK;
+}

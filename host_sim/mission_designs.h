@@ -1,0 +1,62 @@
+/*
+ * mission_designs.h -- the filter designs a mission drives (igi/filter.h):
+ * configured from the scenario, started at the INS-indicated state of t0,
+ * fed every INS sample, the 5-s time updates and every measurement, and
+ * read back as estimates into the cycle records.  All designs share one
+ * scratch area: they are run one call at a time.
+ *
+ * Every function returns MIS_OK or MIS_ERR_RUN with a one-line message
+ * naming the design, the call and (while flying) the time in err.
+ */
+#ifndef IGI_SIM_MISSION_DESIGNS_H
+#define IGI_SIM_MISSION_DESIGNS_H
+
+#include <stddef.h>
+
+#include "igi/filter.h"
+#include "measurements.h"
+#include "mission_record.h"
+#include "scenario.h"
+
+typedef struct mis_design_run {
+    int on;
+    igi_filter f;
+    igi_filter_config cfg;
+    size_t n;                 /* filter states */
+    igi_filter_estimate est;  /* the last one read */
+} mis_design_run;
+
+typedef struct mis_designs {
+    mis_design_run d[MIS_N_DESIGNS];
+    igi_filter_scratch scratch;
+} mis_designs;
+
+/* 1 when at least one design runs. */
+int mis_designs_any(const mis_designs *ds);
+
+/* Configure every design that is on: its default configuration, then the
+ * scenario's k1..k3 and sigma_pr, sigma_prr (R = the truth noise, Section
+ * 3.5), gate_sigma and lin.  *max_dt_s: the least INS step limit of them
+ * (infinite when none runs). */
+int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, sim_linearization lin,
+                          double gate_sigma, double *max_dt_s, char *err, size_t errlen);
+
+/* Initialize every design that is on at nav0. */
+int mis_designs_start(mis_designs *ds, const igi_nav_state *nav0, char *err, size_t errlen);
+
+/* One INS sample (at t_s, for messages) to every design. */
+int mis_designs_ins(mis_designs *ds, const igi_ins_sample *in, double t_s, char *err,
+                    size_t errlen);
+
+/* The time update of every design. */
+int mis_designs_time_update(mis_designs *ds, double t_s, char *err, size_t errlen);
+
+/* One measurement to every design, in the filters' precision. */
+int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, char *err,
+                            size_t errlen);
+
+/* Every design's estimate into its part of r, with the truth of its states
+ * (r->s, r->x, r->baro_ft set by the caller); est NULL for designs off. */
+int mis_designs_estimates(mis_designs *ds, mis_cycle_rec *r, char *err, size_t errlen);
+
+#endif /* IGI_SIM_MISSION_DESIGNS_H */
