@@ -592,64 +592,44 @@ static int make_parent(mission *m, const char *path)
     return out_set_mkdir(&m->out, dir);
 }
 
-/* Open every output in the set (output.c), before the run, so that a path
- * that cannot be used is refused with nothing written; the consumers write
- * the content. */
-static int open_outputs(mission *m)
+/* DIR/name into the set. */
+static int open_in_dir(mission *m, const char *dir, const char *name, FILE **fp)
 {
-    const mission_opts *o = m->o;
-    mission_files *f = &m->files;
     char path[OUT_PATH_MAX];
-    const char *opt = "--out";   /* the option whose output is being opened */
-    int d, rc = OUT_OK;
-    /* No output may be the scenario file (by device and inode: links too). */
-    if ((o->out_dir != NULL || o->dump_inputs_path != NULL || o->dump_truth_path != NULL) &&
-        (rc = out_set_add_input(&m->out, m->sc->path)) != OUT_OK) {
-        opt = "--scenario";
-        goto io_fail;
+    int rc = out_path_join(path, sizeof path, dir, name);
+    return rc != OUT_OK ? rc : out_set_open(&m->out, path, fp);
+}
+
+/* --out DIR: nav_none.csv, run_<D>.csv of each design, summary.json. */
+static int open_out_dir(mission *m, const char *dir)
+{
+    mission_files *f = &m->files;
+    int d, rc = out_set_mkdir(&m->out, dir);
+    if (rc == OUT_OK) {
+        rc = open_in_dir(m, dir, "nav_none.csv", &f->nav_csv);
     }
-    if (o->out_dir != NULL) {
-        if ((rc = out_set_mkdir(&m->out, o->out_dir)) != OUT_OK) {
-            goto io_fail;
-        }
-        if ((rc = out_path_join(path, sizeof path, o->out_dir, "nav_none.csv")) != OUT_OK ||
-            (rc = out_set_open(&m->out, path, &f->nav_csv)) != OUT_OK) {
-            goto io_fail;
-        }
-        for (d = 0; d < MIS_N_DESIGNS; ++d) {
-            char name[32];
-            if (!m->ds.d[d].on) {
-                continue;
-            }
+    for (d = 0; d < MIS_N_DESIGNS && rc == OUT_OK; ++d) {
+        char name[32];
+        if (m->ds.d[d].on) {
             (void)snprintf(name, sizeof name, "run_%s.csv", mis_design_letter(d));
-            if ((rc = out_path_join(path, sizeof path, o->out_dir, name)) != OUT_OK ||
-                (rc = out_set_open(&m->out, path, &f->run_csv[d])) != OUT_OK) {
-                goto io_fail;
-            }
-        }
-        /* summary.json is written last but opened now, so that an output path
-         * colliding with it is refused before the run. */
-        if ((rc = out_path_join(path, sizeof path, o->out_dir, "summary.json")) != OUT_OK ||
-            (rc = out_set_open(&m->out, path, &f->summary)) != OUT_OK) {
-            goto io_fail;
+            rc = open_in_dir(m, dir, name, &f->run_csv[d]);
         }
     }
-    if (o->dump_inputs_path != NULL) {
-        opt = "--dump-inputs";
-        if ((rc = make_parent(m, o->dump_inputs_path)) != OUT_OK ||
-            (rc = out_set_open(&m->out, o->dump_inputs_path, &f->inputs)) != OUT_OK) {
-            goto io_fail;
-        }
-    }
-    if (o->dump_truth_path != NULL) {
-        opt = "--dump-truth";
-        if ((rc = make_parent(m, o->dump_truth_path)) != OUT_OK ||
-            (rc = out_set_open(&m->out, o->dump_truth_path, &f->truth)) != OUT_OK) {
-            goto io_fail;
-        }
-    }
-    return MIS_OK;
-io_fail:
+    /* summary.json is written last but opened now, so that an output path
+     * colliding with it is refused before the run. */
+    return rc != OUT_OK ? rc : open_in_dir(m, dir, "summary.json", &f->summary);
+}
+
+/* A --dump-* file, its directory made if missing. */
+static int open_dump(mission *m, const char *path, FILE **fp)
+{
+    int rc = make_parent(m, path);
+    return rc != OUT_OK ? rc : out_set_open(&m->out, path, fp);
+}
+
+/* The message of output error rc met while opening opt's output. */
+static int outputs_error(mission *m, const char *opt, int rc)
+{
     if (rc != OUT_ERR_IO) {
         /* a path that cannot be an output (another output, an input, a
          * directory, not writable): the command line's fault */
@@ -659,6 +639,32 @@ io_fail:
     }
     (void)snprintf(m->err, m->errlen, "%s", m->out.msg[0] ? m->out.msg : "cannot open outputs");
     return MIS_ERR_RUN;
+}
+
+/* Open every output in the set (output.c), before the run, so that a path
+ * that cannot be used is refused with nothing written; the consumers write
+ * the content. */
+static int open_outputs(mission *m)
+{
+    const mission_opts *o = m->o;
+    int rc;
+    /* No output may be the scenario file (by device and inode: links too). */
+    if ((o->out_dir != NULL || o->dump_inputs_path != NULL || o->dump_truth_path != NULL) &&
+        (rc = out_set_add_input(&m->out, m->sc->path)) != OUT_OK) {
+        return outputs_error(m, "--scenario", rc);
+    }
+    if (o->out_dir != NULL && (rc = open_out_dir(m, o->out_dir)) != OUT_OK) {
+        return outputs_error(m, "--out", rc);
+    }
+    if (o->dump_inputs_path != NULL &&
+        (rc = open_dump(m, o->dump_inputs_path, &m->files.inputs)) != OUT_OK) {
+        return outputs_error(m, "--dump-inputs", rc);
+    }
+    if (o->dump_truth_path != NULL &&
+        (rc = open_dump(m, o->dump_truth_path, &m->files.truth)) != OUT_OK) {
+        return outputs_error(m, "--dump-truth", rc);
+    }
+    return MIS_OK;
 }
 
 /* --------------------------------------------------------------------- */
@@ -731,6 +737,36 @@ static int fly(mission *m)
     return MIS_OK;
 }
 
+/* Set up, open the outputs, fly, commit (or abort: nothing written). */
+static int run(mission *m)
+{
+    /* Everything that can reject the scenario happens before any output. */
+    int rc = setup(m);
+    if (rc == MIS_OK) {
+        rc = filters_init(m);
+    }
+    if (rc == MIS_OK) {
+        rc = open_outputs(m);
+    }
+    if (rc == MIS_OK) {
+        register_consumers(m);
+        rc = emit_begin(m);
+    }
+    if (rc == MIS_OK) {
+        rc = fly(m);
+    }
+    if (rc == MIS_OK) {
+        rc = emit_end(m);
+    }
+    if (rc != MIS_OK) {
+        out_set_abort(&m->out);
+    } else if (out_set_commit(&m->out) != OUT_OK) {
+        (void)snprintf(m->err, m->errlen, "%s", m->out.msg);
+        rc = MIS_ERR_RUN;
+    }
+    return rc;
+}
+
 int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *result,
                 char *err, size_t errlen)
 {
@@ -765,33 +801,7 @@ int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *r
         m->ds.d[d].on = o->run_design[d] != 0;
     }
     out_set_init(&m->out);
-
-    /* Everything that can reject the scenario happens before any output. */
-    rc = setup(m);
-    if (rc == MIS_OK) {
-        rc = filters_init(m);
-    }
-    if (rc == MIS_OK) {
-        rc = open_outputs(m);
-    }
-    if (rc == MIS_OK) {
-        register_consumers(m);
-        rc = emit_begin(m);
-    }
-    if (rc == MIS_OK) {
-        rc = fly(m);
-    }
-    if (rc == MIS_OK) {
-        rc = emit_end(m);
-    }
-    if (rc == MIS_OK) {
-        if (out_set_commit(&m->out) != OUT_OK) {
-            (void)snprintf(err, errlen, "%s", m->out.msg);
-            rc = MIS_ERR_RUN;
-        }
-    } else {
-        out_set_abort(&m->out);
-    }
+    rc = run(m);
     if (rc == MIS_OK && result != NULL) {
         mis_stats_result(&m->c.stats, &m->info, result);
     }
