@@ -8,7 +8,7 @@ if(IGI_SIM_SOURCES)
   pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
   add_library(igi_sim_core STATIC ${IGI_SIM_SOURCES})
   target_include_directories(igi_sim_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(igi_sim_core PRIVATE igi_strict PUBLIC igi_firmware PkgConfig::YAML m)
+  target_link_libraries(igi_sim_core PRIVATE igi_strict PUBLIC igi_firmware igi_stream PkgConfig::YAML m)
 endif()
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/main.c")

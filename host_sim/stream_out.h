@@ -2,8 +2,8 @@
  * stream_out.h -- the mission consumer that writes the filter input stream
  * (docs/filter_inputs.md): the header, the init record, then per sample the
  * "ins" record and per cycle "tu" and the "pr"/"prr" measurements, exactly
- * as fed to the filters (igi_real values, printed with %.17g).  All of the
- * stream's text is formatted here and nowhere else.
+ * as fed to the filters (igi_real values), through the stream library's
+ * writer, which alone formats the stream's text.
  */
 #ifndef IGI_SIM_STREAM_OUT_H
 #define IGI_SIM_STREAM_OUT_H

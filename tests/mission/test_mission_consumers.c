@@ -284,7 +284,7 @@ static void test_stream_consumer_writes_header_init_ins_tu_and_measurements(void
     cr.meas = meas;
     cr.n_meas = 2;
     TEST_ASSERT_EQUAL_INT(MIS_OK, c.cycle(c.ctx, &cr, err, sizeof err));
-    TEST_ASSERT_NULL(c.end);
+    TEST_ASSERT_TRUE(c.end == NULL); /* a function pointer: no cast to void * */
 
     rewind(fp);
     n = fread(text, 1, sizeof text - 1, fp);
