@@ -17,14 +17,15 @@ if(NOT CMAKE_CROSSCOMPILING)
 
   if(NOT IGI_FLOAT)
     igi_add_python_test(NAME filter_golden_regenerates MODULES numpy LABELS filter golden
-      COMMAND ${IGI_PYTHON} tools/reference/gen_filter_golden.py --check
+      ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/tools
+      COMMAND ${IGI_PYTHON} -m igi.reference.gen_filter_golden --check
               --igi-sim $<TARGET_FILE:igi-sim>)
     # The same regeneration with another CPU's libm, BLAS and SIMD choices
     # (IGI_OTHER_CPU_ENV, cmake/IgiTest.cmake; x86-64 hosts).
     if(IGI_OTHER_CPU_ENV)
       igi_add_python_test(NAME filter_golden_regen_other_cpu MODULES numpy LABELS filter golden
-        ENVIRONMENT ${IGI_OTHER_CPU_ENV}
-        COMMAND ${IGI_PYTHON} tools/reference/gen_filter_golden.py --check)
+        ENVIRONMENT ${IGI_OTHER_CPU_ENV} PYTHONPATH=${PROJECT_SOURCE_DIR}/tools
+        COMMAND ${IGI_PYTHON} -m igi.reference.gen_filter_golden --check)
     endif()
   endif()
 endif()

@@ -18,7 +18,8 @@ if(NOT CMAKE_CROSSCOMPILING)
   file(GLOB _scn_bad CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/*.yaml")
   list(SORT _scn_bad)
   igi_add_python_test(NAME scenario_python_matches_c MODULES yaml LABELS scenario TIMEOUT 120
-    COMMAND ${IGI_PYTHON} tools/scenario.py --compare-c $<TARGET_FILE:scenario_dump>
+    ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/tools
+    COMMAND ${IGI_PYTHON} -m igi.scenario --compare-c $<TARGET_FILE:scenario_dump>
             tools/scenarios/f4_mission.yaml tools/scenarios/f4_mission_random.yaml
             ${_scn_bad})
 endif()

@@ -9,15 +9,17 @@ endif()
 # for byte, and the same on any CPU: the *_other_cpu variant regenerates them
 # in IGI_OTHER_CPU_ENV (cmake/IgiTest.cmake).
 igi_add_python_test(NAME truth_golden_regen MODULES numpy TIMEOUT 300 LABELS golden
-  COMMAND ${IGI_PYTHON} tools/reference/gen_truth_golden.py --check)
+  ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/tools
+  COMMAND ${IGI_PYTHON} -m igi.reference.gen_truth_golden --check)
 if(NOT IGI_FLOAT AND IGI_OTHER_CPU_ENV)
   # (the Python side does not depend on the build's precision: once per double tree)
   igi_add_python_test(NAME truth_golden_regen_other_cpu MODULES numpy TIMEOUT 300
-    LABELS golden ENVIRONMENT ${IGI_OTHER_CPU_ENV}
-    COMMAND ${IGI_PYTHON} tools/reference/gen_truth_golden.py --check)
+    LABELS golden ENVIRONMENT ${IGI_OTHER_CPU_ENV} PYTHONPATH=${PROJECT_SOURCE_DIR}/tools
+    COMMAND ${IGI_PYTHON} -m igi.reference.gen_truth_golden --check)
 endif()
-# The machine-independent arithmetic of the references (tools/reference/detmath.py).
+# The machine-independent arithmetic of the references (tools/igi/reference/detmath.py).
 igi_add_python_test(NAME test_detmath MODULES numpy TIMEOUT 120
+  ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/tools
   COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_detmath.py)
 
 igi_add_unity_test(NAME test_truth_model SOURCES test_truth_model.c LIBS igi_sim_core)

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Checks of tools/reference/detmath.py, the machine-independent arithmetic of the
+"""Checks of tools/igi/reference/detmath.py, the machine-independent arithmetic of the
 references behind the golden files.
 
-    python3 tests/truth/test_detmath.py
+    PYTHONPATH=tools python3 tests/truth/test_detmath.py
 
 Every expected value is computed here independently, in decimal at 80 digits (or exactly
 in fractions), never with the C library or BLAS, so that the verdict is the same on any
@@ -16,9 +16,7 @@ from fractions import Fraction
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                "..", "..", "tools", "reference"))
-import detmath as dm  # noqa: E402
+from igi.reference import detmath as dm
 
 failures = []
 

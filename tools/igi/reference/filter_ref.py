@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Independent numpy reference of the igi navigation filter (AFAL-TR-77-208, Section III).
 
 Conventional covariance form, float64 throughout: P is a full matrix, the time update is
@@ -27,7 +26,7 @@ numpy's SIMD and the C library's sin and cos (detmath's are correctly rounded), 
 Python's x ** 2 (the C library's pow; detmath.sq).
 
 Run as a script to print a per-cycle summary of one design:
-    python3 tools/reference/filter_ref.py STREAM --design B --linearization legacy
+    PYTHONPATH=tools python3 -m igi.reference.filter_ref STREAM --design B --linearization legacy
 """
 
 import argparse
@@ -37,9 +36,9 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import detmath as dm  # noqa: E402
-from detmath import cos, dot, mm, mv, sin  # noqa: E402
+from igi.reference import detmath as dm
+from igi.reference.detmath import cos, dot, mm, mv, sin
+from igi.stream import DESIGNS, LINEARIZATIONS, parse_stream  # noqa: F401
 
 # ---------------------------------------------------------------------------------------
 # Constants (units: ft, s, rad).  One g throughout (helper brief): 32.174 ft/s^2.
@@ -66,8 +65,6 @@ EPO, EHSF = 15, 16          # design A: altimeter bias (ft), scale factor (-)
 EBH = 15                    # design B: random-walk bias (ft)
 ESEFF = 15                  # design C: random-walk effective scale factor (-)
 
-DESIGNS = ("A", "B", "C")
-LINEARIZATIONS = ("legacy", "best_estimate")
 
 STATE_NAMES = {
     "A": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
@@ -198,53 +195,6 @@ def enu_to_ecef_matrix(lat, lon):
     return np.array([[-so, -sl * co, cl * co],
                      [co, -sl * so, cl * so],
                      [0.0, cl, sl]])
-
-
-# ---------------------------------------------------------------------------------------
-# Stream parser (docs/filter_inputs.md).
-# ---------------------------------------------------------------------------------------
-_FIELDS = {"init": 8, "ins": 12, "tu": 1, "pr": 6, "prr": 9}
-
-
-def parse_stream(path):
-    """Read a filter input stream; return (hint, records).
-
-    hint: dict with optional 'design' and 'linearization'.
-    records: list of (keyword, tuple of floats); sat_id is kept as a float.
-    Raises ValueError naming the line on any malformed record.
-    """
-    hint = {}
-    records = []
-    seen_version = False
-    with open(path, "r", encoding="ascii") as fh:
-        for lineno, raw in enumerate(fh, 1):
-            line = raw.split("#", 1)[0].split()
-            if not line:
-                continue
-            key, args = line[0], line[1:]
-            where = "%s:%d" % (path, lineno)
-            if not seen_version:
-                if key != "stream" or args != ["1"]:
-                    raise ValueError("%s: expected 'stream 1' first" % where)
-                seen_version = True
-                continue
-            if key == "design":
-                if (len(args) != 3 or args[0] not in DESIGNS or args[1] != "linearization"
-                        or args[2] not in LINEARIZATIONS):
-                    raise ValueError("%s: bad design record" % where)
-                hint = {"design": args[0], "linearization": args[2]}
-                continue
-            if key not in _FIELDS:
-                raise ValueError("%s: unknown record '%s'" % (where, key))
-            if len(args) != _FIELDS[key]:
-                raise ValueError("%s: %s needs %d fields" % (where, key, _FIELDS[key]))
-            vals = tuple(float(a) for a in args)
-            if not all(math.isfinite(v) for v in vals):
-                raise ValueError("%s: non-finite field" % where)
-            records.append((key, vals))
-    if not seen_version:
-        raise ValueError("%s: empty stream" % path)
-    return hint, records
 
 
 # ---------------------------------------------------------------------------------------

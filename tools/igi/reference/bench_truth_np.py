@@ -1,7 +1,6 @@
-#!/usr/bin/env python3
 """bench_truth_np.py -- time per step of the truth propagation in numpy.
 
-    python3 tools/reference/bench_truth_np.py [--steps N] [--runs R]
+    PYTHONPATH=tools python3 -m igi.reference.bench_truth_np [--steps N] [--runs R]
 
 The same scheme as host_sim/truth_model.c (disc_error.scheme_step: exact
 source discretization with noise, RK4 on the navigation block), F built
@@ -16,9 +15,8 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import disc_error as de  # noqa: E402
-import truth_ref as tr  # noqa: E402
+from igi.reference import disc_error as de
+from igi.reference import truth_ref as tr
 
 
 def run(seg, p, src, rng):

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """How much the filter's per-step transition series departs from the matrix exponential.
 
 The firmware (docs/filter.md) and the reference accumulate Phi over a cycle as the product
@@ -10,7 +9,7 @@ stream twice, with that series and with expm(F dt) per step, and prints for each
   * the largest |x_series - x_expm| / sigma and |sigma_series - sigma_expm| / sigma of
     the filter over the run.
 
-    python3 tools/reference/phi_vs_expm.py [STREAM] [--cycles N]
+    PYTHONPATH=tools python3 -m igi.reference.phi_vs_expm [STREAM] [--cycles N]
 """
 import argparse
 import os
@@ -19,8 +18,7 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import filter_ref as fr  # noqa: E402
+from igi.reference import filter_ref as fr
 
 
 def run(recs, design, lin, order, cycles):
@@ -37,7 +35,7 @@ def run(recs, design, lin, order, cycles):
 def main(argv=None):
     ap = argparse.ArgumentParser(description="series transition against expm")
     ap.add_argument("stream", nargs="?",
-                    default=os.path.join(HERE, "..", "..", "tests", "golden",
+                    default=os.path.join(HERE, "..", "..", "..", "tests", "golden",
                                          "filter_stream_synth.txt"))
     ap.add_argument("--cycles", type=int, default=40)
     ap.add_argument("--linearization", default="legacy", choices=fr.LINEARIZATIONS)

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Golden vectors of the navigation filter from the numpy reference (filter_ref.py).
 
 Runs designs A, B, C with the legacy and best_estimate linearizations on two filter input
@@ -25,18 +24,18 @@ streams and writes, per design and linearization:
 Report units (rad, ft, ft/s, rad/s, ft/s^2, 1), numbers as %.17g.  `cycle` counts time
 updates from 1.  Cycles without measurements (jamming) have post = prior.
 
-    python3 tools/reference/gen_filter_golden.py            # write all golden files
-    python3 tools/reference/gen_filter_golden.py --check    # regenerate the synthetic
+    PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden            # write all golden files
+    PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden --check    # regenerate the synthetic
                       # stream and every golden file (the mission ones from the committed
                       # mission stream) in a temporary directory, compare bytes
-    python3 tools/reference/gen_filter_golden.py --stream DUMP   # import an igi-sim dump:
+    PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden --stream DUMP   # import an igi-sim dump:
                       # truncate it to t <= 690 s into tests/golden/filter_stream_mission.txt,
                       # then write all golden files
 The mission stream is regenerated with (host-double build):
 
     build/host-double/igi-sim --scenario tools/scenarios/f4_mission.yaml --design none \
         --quiet --out /tmp/igi_mission --dump-inputs /tmp/igi_mission/stream.txt
-    python3 tools/reference/gen_filter_golden.py --stream /tmp/igi_mission/stream.txt
+    PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden --stream /tmp/igi_mission/stream.txt
 
 (`--check --igi-sim build/host-double/igi-sim` also reruns that and compares the stream.)
 """
@@ -52,12 +51,11 @@ import tempfile
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import detmath as dm  # noqa: E402
-import filter_ref as fr  # noqa: E402
-import make_stream  # noqa: E402
+from igi.reference import detmath as dm
+from igi.reference import filter_ref as fr
+from igi.reference import make_stream
 
-REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
+REPO = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 STREAM_REL = "tests/golden/filter_stream_synth.txt"
 MISSION_REL = "tests/golden/filter_stream_mission.txt"
 OUT_REL = "tests/golden"
@@ -65,7 +63,7 @@ N_CYCLES = 40
 GRAD_CYCLES = (1, 2, 12, 22)      # first cycles, mid-turn, mid-descent
 MISSION_UNTIL_S = 690.0           # jamming starts at 685 s: one more cycle without GPS
 MISSION_SCENARIO = "tools/scenarios/f4_mission.yaml"
-REGEN = "python3 tools/reference/gen_filter_golden.py"
+REGEN = "PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden"
 MISSION_SIM_CMD = ("build/host-double/igi-sim --scenario %s --design none --quiet "
                    "--out /tmp/igi_mission --dump-inputs /tmp/igi_mission/stream.txt"
                    % MISSION_SCENARIO)
@@ -96,14 +94,14 @@ def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False
     n = fr.n_states(design)
     names = fr.STATE_NAMES[design]
     out = [
-        "# igi filter golden vectors: numpy reference (tools/reference/filter_ref.py),",
+        "# igi filter golden vectors: numpy reference (tools/igi/reference/filter_ref.py),",
         "# conventional covariance form (Joseph updates), float64.",
         "# regenerate: %s" % REGEN,
         "# stream: %s  design %s  linearization %s  first %d cycles%s" % (
             stream_label, design, lin, n_cycles,
             "  (states and sigmas only)" if states_only else ""),
         "# config: %s" % config_summary(cfg),
-        "# format: see the docstring of tools/reference/gen_filter_golden.py",
+        "# format: see the docstring of tools/igi/reference/gen_filter_golden.py",
         "golden 1 %s %s %d %d" % (design, lin, n, n_cycles),
         "states " + " ".join(names),
         "units " + " ".join(fr.STATE_UNITS[s] for s in names),
@@ -247,7 +245,7 @@ def check(n_cycles, igi_sim=None):
         if bad:
             for b in bad:
                 print("regenerated file differs from the committed one: %s" % b)
-            print("regenerate with: python3 tools/reference/make_stream.py --out %s && %s"
+            print("regenerate with: PYTHONPATH=tools python3 -m igi.reference.make_stream --out %s && %s"
                   % (STREAM_REL, REGEN))
             print("  (mission stream: %s)" % MISSION_REGEN)
             return 1

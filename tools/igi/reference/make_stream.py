@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Write a synthetic filter input stream (docs/filter_inputs.md) for tests.
 
 A stand-in for `igi-sim --dump-inputs` until that exists: a short, kinematically consistent
@@ -21,7 +20,7 @@ rounded sin/cos/tan/pow, numpy's legacy normal deviates from the frozen RandomSt
 stream with a correctly rounded log), so that the same command writes the same bytes on
 any machine.
 
-    python3 tools/reference/make_stream.py --out tests/golden/filter_stream_synth.txt
+    PYTHONPATH=tools python3 -m igi.reference.make_stream --out tests/golden/filter_stream_synth.txt
 """
 
 import argparse
@@ -32,10 +31,9 @@ import os
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import detmath as dm  # noqa: E402
-import filter_ref as fr  # noqa: E402
-from detmath import cos, sin, tan  # noqa: E402
+from igi.reference import detmath as dm
+from igi.reference import filter_ref as fr
+from igi.reference.detmath import cos, sin, tan
 
 MU_FT3S2 = 3.986004418e14 * dm.cube(fr.FT_PER_M)
 SIDEREAL_DAY_S = 86164.0905
@@ -339,7 +337,7 @@ def main(argv=None):
     truth_lines = []
     lines.append("# filter input stream (docs/filter_inputs.md), synthetic, written by")
     # The exact command that regenerates the committed file (run from the repository root).
-    lines.append("#   python3 tools/reference/make_stream.py --out %s --seed %d"
+    lines.append("#   PYTHONPATH=tools python3 -m igi.reference.make_stream --out %s --seed %d"
                  % (GOLDEN_REL, args.seed))
     lines.append("# flight: 42.5 N 23335 ft 819 ft/s east; 45-deg-bank turn to south 40-80 s;")
     lines.append("# 5-deg descent 90-150 s; jamming (no pr/prr) after %.0f s; INS 10 Hz."

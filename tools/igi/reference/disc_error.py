@@ -1,7 +1,6 @@
-#!/usr/bin/env python3
 """disc_error.py -- bound the discretization error of host_sim/truth_model.c.
 
-    python3 tools/reference/disc_error.py [--json FILE]
+    PYTHONPATH=tools python3 -m igi.reference.disc_error [--json FILE]
 
 The C model propagates one step per trajectory interval: the error sources
 by their exact scalar discretization (mid-step value = conditional mean given
@@ -32,8 +31,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import truth_ref as tr  # noqa: E402
+from igi.reference import truth_ref as tr
 
 NAV = tr.NAV
 SRC = [i for i in range(tr.N) if i not in NAV]

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """truth_ref.py -- independent numpy model of the 54-state truth error model
 of AFAL-TR-77-208 (Tables 2-1 to 2-5), for golden vectors and for bounding
 the discretization error of host_sim/truth_model.c.
@@ -20,7 +19,7 @@ A sample is a dict with keys t, lat, lon, alt, ve, vn, vu, speed, fe, fn,
 fu, wander (report units: ft, s, rad).
 
 Usage as a library (gen_truth_golden.py, disc_error.py); run directly
-    python3 tools/reference/truth_ref.py
+    PYTHONPATH=tools python3 -m igi.reference.truth_ref
 to print the Section 2.5 initial values and a self-check.
 """
 import math
@@ -29,9 +28,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import detmath as dm  # noqa: E402
-from detmath import cos, sin, tan  # noqa: E402
+from igi.reference import detmath as dm
+from igi.reference.detmath import cos, sin, tan
 
 # ---- constants (report units; same values as host_sim/sim_types.h) -------
 FT_PER_M = 1.0 / 0.3048

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """scenario.py -- read an igi scenario file (YAML) in Python, as host_sim/scenario.c does.
 
     import scenario

@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """gdop_ref.py -- numpy reference numbers for tests/constellation.
 
-    python3 tools/reference/gdop_ref.py            # the numbers the C test embeds
-    python3 tools/reference/gdop_ref.py --scan LAT_DEG LON_DEG ALT_FT T_END_S
+    PYTHONPATH=tools python3 -m igi.reference.gdop_ref            # the numbers the C test embeds
+    PYTHONPATH=tools python3 -m igi.reference.gdop_ref --scan LAT_DEG LON_DEG ALT_FT T_END_S
                                                    # epochs with good geometry
 
 An independent model of the report's constellation (Section 2.3; the
