@@ -25,6 +25,7 @@
 #include "mission.h"
 #include "output.h"
 #include "scenario.h"
+#include "scenario_json.h"
 
 #define EXIT_RUN_FAILED 1
 #define EXIT_USAGE 2
@@ -55,6 +56,9 @@ static const char usage_text[] =
     "                        (docs/filter_inputs.md)\n"
     "  --dump-truth FILE     write the 54-state truth history (one row per\n"
     "                        trajectory sample)\n"
+    "  --dump-scenario-json FILE  instead of flying: write what was read from\n"
+    "                        the scenario as JSON to FILE ('-': stdout) and\n"
+    "                        exit; only --scenario goes with it\n"
     "  --quiet               no progress messages on stderr\n"
     "  --help                this text\n"
     "\n"
@@ -170,11 +174,11 @@ static int recover(const char *path, int is_dir_path)
 /* The options with a value, in a table: each at most once (the later one
  * would silently win), the value as "--name VALUE" or "--name=VALUE". */
 enum { OPT_SCENARIO, OPT_OUT, OPT_DESIGN, OPT_SEED, OPT_LIN, OPT_GATE, OPT_INPUTS, OPT_TRUTH,
-       OPT_COUNT };
+       OPT_SCN_JSON, OPT_COUNT };
 
 static const char *const opt_name[OPT_COUNT] = {
     "--scenario", "--out", "--design", "--seed", "--linearization", "--gate", "--dump-inputs",
-    "--dump-truth"};
+    "--dump-truth", "--dump-scenario-json"};
 
 /* The option of argument a ("--name" or "--name=..."), or -1. */
 static int find_opt(const char *a, const char **joined)
@@ -237,7 +241,7 @@ static int read_args(int argc, char **argv, const char *val[OPT_COUNT], int *qui
 static int apply_args(const char *val[OPT_COUNT], mission_opts *o)
 {
     static const char *const needs_path[OPT_COUNT] = {"a FILE", "a DIR", NULL, NULL, NULL, NULL,
-                                                      "a FILE", "a FILE"};
+                                                      "a FILE", "a FILE", "a FILE"};
     const char *design = val[OPT_DESIGN] != NULL ? val[OPT_DESIGN] : "all";
     int k, rc;
     double g = 0.0;
@@ -303,6 +307,57 @@ static int apply_args(const char *val[OPT_COUNT], mission_opts *o)
     return 0;
 }
 
+/* --dump-scenario-json FILE|-: what scenario_load read, as JSON
+ * (scenario_json.h), instead of a flight; FILE is written all-or-nothing
+ * (output.h).  Exit status as for a flight. */
+static int dump_scenario_json(const char *val[OPT_COUNT], sim_scenario *sc)
+{
+    const char *path = val[OPT_SCN_JSON];
+    char err[1024];
+    out_set set;
+    FILE *fp = NULL;
+    int k, rc;
+    for (k = 0; k < OPT_COUNT; ++k) {
+        if (val[k] != NULL && k != OPT_SCENARIO && k != OPT_SCN_JSON) {
+            return usage_error("option %s does not go with --dump-scenario-json", opt_name[k]);
+        }
+    }
+    if (val[OPT_SCENARIO] == NULL || val[OPT_SCENARIO][0] == '\0') {
+        return usage_error("%s", "--scenario FILE is required");
+    }
+    if (path[0] == '\0') {
+        return usage_error("option %s needs a FILE or -", opt_name[OPT_SCN_JSON]);
+    }
+    if (strcmp(path, "-") != 0 &&
+        ((rc = check_file_arg(opt_name[OPT_SCN_JSON], path)) != 0 || (rc = recover(path, 0)) != 0)) {
+        return rc;
+    }
+    if (scenario_load(val[OPT_SCENARIO], sc, err, sizeof err) != SCN_OK) {
+        (void)fprintf(stderr, "igi-sim: %s\n", err);
+        return EXIT_USAGE;
+    }
+    if (strcmp(path, "-") == 0) {
+        rc = scenario_json_write(sc, stdout);
+        return (rc == SCN_OK && fflush(stdout) == 0) ? 0 : EXIT_RUN_FAILED;
+    }
+    out_set_init(&set);
+    if ((rc = out_set_add_input(&set, val[OPT_SCENARIO])) != OUT_OK ||
+        (rc = out_set_open(&set, path, &fp)) != OUT_OK) {
+        (void)fprintf(stderr, "igi-sim: %s: %s\n", opt_name[OPT_SCN_JSON],
+                      set.msg[0] != '\0' ? set.msg : "output path refused");
+        out_set_abort(&set);
+        return rc == OUT_ERR_IO ? EXIT_RUN_FAILED : EXIT_USAGE;
+    }
+    if (scenario_json_write(sc, fp) != SCN_OK) {
+        out_set_fail(&set, path);
+    }
+    if (out_set_commit(&set) != OUT_OK) {
+        (void)fprintf(stderr, "igi-sim: %s\n", set.msg);
+        return EXIT_RUN_FAILED;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     static sim_scenario sc; /* ~100 kB: not on the stack */
@@ -312,7 +367,13 @@ int main(int argc, char **argv)
     int rc;
 
     mission_default_opts(&o);
-    if ((rc = read_args(argc, argv, val, &o.quiet)) >= 0 || (rc = apply_args(val, &o)) != 0) {
+    if ((rc = read_args(argc, argv, val, &o.quiet)) >= 0) {
+        return rc;
+    }
+    if (val[OPT_SCN_JSON] != NULL) {
+        return dump_scenario_json(val, &sc);
+    }
+    if ((rc = apply_args(val, &o)) != 0) {
         return rc;
     }
     /* Before anything else: an earlier run's interrupted commit, its debris;

@@ -1074,6 +1074,16 @@ void json_number(json_writer *w, const char *key, double v)
     }
 }
 
+void json_number_exact(json_writer *w, const char *key, double v)
+{
+    member(w, key);
+    if (isfinite(v)) {
+        (void)fprintf(w->fp, "%.17g", v);
+    } else {
+        (void)fputs("null", w->fp);
+    }
+}
+
 void json_int(json_writer *w, const char *key, long v)
 {
     member(w, key);

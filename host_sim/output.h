@@ -222,6 +222,8 @@ void json_end_array(json_writer *w);
 /* Members (key non-NULL) or array elements (key NULL).  Numbers print with
  * %.10g; non-finite as null. */
 void json_number(json_writer *w, const char *key, double v);
+/* The same with %.17g: every double reads back exactly (scenario_json.c). */
+void json_number_exact(json_writer *w, const char *key, double v);
 void json_int(json_writer *w, const char *key, long v);
 void json_u64(json_writer *w, const char *key, unsigned long long v);
 void json_string(json_writer *w, const char *key, const char *v);

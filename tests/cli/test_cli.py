@@ -13,6 +13,7 @@ used.  Exit status 0 = pass; a failure prints what differed.
 import argparse
 import filecmp
 import json
+import math
 import os
 import re
 import shutil
@@ -23,7 +24,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 BASE = os.path.join(HERE, "data", "short_mission.yaml")
 
 OPTIONS = ["--scenario", "--out", "--design", "--seed", "--linearization", "--gate",
-           "--dump-inputs", "--dump-truth", "--quiet", "--help"]
+           "--dump-inputs", "--dump-truth", "--dump-scenario-json", "--quiet", "--help"]
+ROOT = os.path.dirname(os.path.dirname(HERE))
+SCENARIOS = os.path.join(ROOT, "tools", "scenarios")
 
 # The keys summary.json must have (issue 3, issue 4 "Mission run").
 NONE_KEYS = ["dh0_ft", "da0_fps2", "jam_peak_abs_dh_ft", "jam_peak_abs_dvz_fps"]
@@ -821,6 +824,130 @@ def case_option_value_starting_with_dashes(exe, work):
 SKIP = 77  # CTest SKIP_RETURN_CODE: a tool's dependency is missing
 
 
+def dump_json(exe, scenario, expect_rc=0):
+    """igi-sim --dump-scenario-json - on scenario: (the JSON parsed, the number literals
+    as printed)."""
+    p = run(exe, ["--scenario", scenario, "--dump-scenario-json", "-"], expect_rc=expect_rc)
+    literals = []
+
+    def keep(text):
+        literals.append(text)
+        return float(text)
+    return json.loads(p.stdout, parse_float=keep, parse_int=keep), literals
+
+
+DEG = math.pi / 180.0
+ARCSEC = DEG / 3600.0
+
+
+def close(got, want, rel=1e-15):
+    """Values converted from the file's units: one or two roundings apart at most."""
+    return got == want or abs(got - want) <= rel * abs(want)
+
+
+def case_scenario_json_values(exe, work):
+    """--dump-scenario-json writes what the reader read: the report's case and the
+    all-random scenario, spot-checked against their YAML (units converted; relative
+    1e-15, one rounding), every number printed with %.17g (reads back to the same double
+    and prints to the same text), every state's source present, and the file form
+    byte-identical to the stdout form."""
+    case = os.path.join(SCENARIOS, "f4_mission.yaml")
+    sc, lits = dump_json(exe, case)
+    st, tr, src = sc["start"], sc["trajectory"], sc["error_sources"]
+    check(close(st["lat_rad"], 42.5 * DEG), "start.lat_rad %r, the file says 42.5 deg"
+          % st["lat_rad"])
+    check(st["alt_ft"] == 23335 and st["speed_fps"] == 819 and st["gps_epoch_s"] == 14400,
+          "start %r, the file says 23335 ft, 819 ft/s, epoch 14400 s" % st)
+    check(sc["duration_s"] == 1500 and tr["rate_hz"] == 10, "duration_s / rate_hz")
+    check(close(tr["autopilot"]["roll_rate_max_rps"], 90 * DEG), "autopilot.roll_rate_max")
+    check(tr["maneuvers"][0]["type"] == "straight" and tr["maneuvers"][0]["until_t_s"] == 300
+          and tr["maneuvers"][0]["alt_ft"] is None, "maneuvers[0] %r" % tr["maneuvers"][0])
+    m1 = tr["maneuvers"][1]
+    check(m1["type"] == "figure_eight" and close(m1["bank_rad"], 73 * DEG)
+          and m1["alt_ft"] == 10000 and close(m1["max_fpa_rad"], 10 * DEG),
+          "maneuvers[1] %r" % m1)
+    check(list(src)[:3] == ["dlon", "dlat", "dh"] and len(src) == 54,
+          "error_sources: %d states, first %s" % (len(src), list(src)[:3]))
+    check(src["XAy"]["model"] == "constant" and close(src["XAy"]["x0"], -30 * ARCSEC),
+          "XAy %r, the file says constant, -30 arcsec" % src["XAy"])
+    check(src["ABz"]["model"] == "random_walk"
+          and close(src["ABz"]["x0"], 100 * 1e-6 * sc["constants"]["g_fps2"]),
+          "ABz %r, the file says 100 micro-g" % src["ABz"])
+    check(src["dh"]["x0_rule"] == "eq_2_17" and src["da_hat"]["x0_rule"] == "eq_2_18",
+          "x0 rules of dh, da_hat")
+    epo = src["e_po"]["table_t_s_value"]
+    check(epo[0] == [0, 500.0] and [685, 770.0] in epo and epo[-1][0] == 1500,
+          "e_po table %r ..." % epo[:2])
+    check(src["e_po"]["model"] == "markov_dist" and src["e_po"]["sigma"] == 500
+          and close(src["e_po"]["corr_dist_ft"], 250 * 6076.115), "e_po model %r" % src["e_po"])
+    gps = sc["gps"]
+    check(gps["sigma_pr_ft"] == 20 and gps["sigma_prr_fps"] == 0.45
+          and gps["constellation"]["planes"] == 3 and close(gps["elevation_mask_rad"], 5 * DEG),
+          "gps %r" % gps)
+    check(gps["jamming"] == [{"start_s": 685, "end_s": 1110, "line": 89}],
+          "jamming %r, the file says [685, 1110) at line 89" % gps["jamming"])
+    check(sc["baro_loop"] == {"k1_per_s": 3.0e-2, "k2_per_s2": 3.0e-4, "k3_per_s3": 1.0e-6},
+          "baro_loop %r" % sc["baro_loop"])
+    check(sc["filter"] == {"gate_enabled": 0, "gate_sigma": 5.0, "linearization": "legacy"},
+          "filter %r" % sc["filter"])
+    check(sc["seed"] == 1977, "seed %r" % sc["seed"])
+    # Eq. 2-17 with the file's values: e_po(0) + e_hsf h + c_sp v^2 (1303 ft, README)
+    x0 = sc["initial_state"]
+    check(x0 is not None and abs(x0["dh"] - 1303.0) < 0.5 and x0["e_po"] == 500.0,
+          "initial_state dh %r (1303 ft), e_po %r" % (x0 and x0["dh"], x0 and x0["e_po"]))
+    rnd, rlits = dump_json(exe, os.path.join(SCENARIOS, "f4_mission_random.yaml"))
+    check(rnd["error_sources"]["XAy"]["draw_x0"] == 1
+          and close(rnd["error_sources"]["XAy"]["sigma0"], 30 * ARCSEC)
+          and rnd["initial_state"] is None, "random XAy %r" % rnd["error_sources"]["XAy"])
+    for text in lits + rlits:
+        v = float(text)
+        check("%.17g" % v == text and float("%.17g" % v) == v,
+              "number %r is not printed with %%.17g" % text)
+    check(len(lits) > 300, "only %d numbers in the dump" % len(lits))
+    f = os.path.join(fresh(work, "json"), "scenario.json")
+    run(exe, ["--scenario", case, "--dump-scenario-json", f], expect_rc=0)
+    p = run(exe, ["--scenario", case, "--dump-scenario-json", "-"], expect_rc=0)
+    with open(f) as fh:
+        check(fh.read() == p.stdout, "the file differs from the stdout form")
+    check(no_leftovers(os.path.dirname(f)) == [], "temporaries left")
+
+
+def case_scenario_json_refuses(exe, work):
+    """A bad scenario gets, from --dump-scenario-json and from igi.scenario (Python), the
+    message and exit status 2 of a flight ("FILE:LINE: field ..."), and the JSON file
+    keeps its old bytes; options of a flight do not go with it (exit 2); a missing
+    directory for FILE is refused (exit 2), nothing created."""
+    d = fresh(work, "json")
+    path, line, field = make_variant(d, "non_numeric")
+    f = os.path.join(d, "scenario.json")
+    with open(f, "w") as fh:
+        fh.write("old\n")
+    fly = run(exe, ["--scenario", path, "--out", os.path.join(d, "out"), "--quiet"],
+              expect_rc=2)
+    dump = run(exe, ["--scenario", path, "--dump-scenario-json", f], expect_rc=2)
+    want = "%s:%d: field '%s'" % (path, line, field)
+    check(want in fly.stderr and dump.stderr == fly.stderr,
+          "messages differ or miss %r:\nflight: %s\ndump:   %s" % (want, fly.stderr, dump.stderr))
+    with open(f) as fh:
+        check(fh.read() == "old\n", "the JSON file was changed by a refused dump")
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "tools"))
+    py = subprocess.run([sys.executable, "-m", "igi.scenario", path, "--igi-sim", exe],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                        universal_newlines=True, env=env, timeout=120)
+    check(py.returncode == 1 and py.stdout.strip() == "ERROR " + fly.stderr.strip()[9:],
+          "igi.scenario: exit %d, %r; igi-sim: %r" % (py.returncode, py.stdout, fly.stderr))
+    for extra in (["--out", d], ["--seed", "1"], ["--design", "A"], ["--dump-inputs", f]):
+        p = run(exe, ["--scenario", BASE, "--dump-scenario-json", f] + extra, expect_rc=2)
+        check("does not go with --dump-scenario-json" in p.stderr, "%s: %s" % (extra, p.stderr))
+    p = run(exe, ["--dump-scenario-json", f], expect_rc=2)
+    check("--scenario FILE is required" in p.stderr, p.stderr)
+    gone = os.path.join(d, "no_such_dir", "s.json")
+    run(exe, ["--scenario", BASE, "--dump-scenario-json", gone], expect_rc=2)
+    check(not os.path.exists(os.path.dirname(gone)), "a directory was created")
+    with open(f) as fh:
+        check(fh.read() == "old\n", "the JSON file was changed by a refused command")
+
+
 def case_plots_and_report(exe, work):
     """tools/report.py prints the table, re-flies the other linearization and draws every
     figure of Sections II and IV (tools/plot_ins.py, tools/plot_filter.py)."""
@@ -851,6 +978,8 @@ def case_plots_and_report(exe, work):
 
 
 CASES = {
+    "scenario_json_values": case_scenario_json_values,
+    "scenario_json_refuses": case_scenario_json_refuses,
     "plots_and_report": case_plots_and_report,
     "designs_share_truth": case_designs_share_truth,
     "unknown_option": case_unknown_option,

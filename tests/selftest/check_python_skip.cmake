@@ -14,7 +14,7 @@ foreach(v SRC WORK PYTHON GENERATOR)
   endif()
 endforeach()
 set(EXPECTED truth_golden_regen test_detmath ud_golden_regen filter_golden_regenerates
-             bench_filter_smoke scenario_python_matches_c)
+             bench_filter_smoke)
 
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/hide")

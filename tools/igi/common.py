@@ -1,12 +1,10 @@
 """Helpers shared by the tools: the repository root, igi-sim's CSV and JSON outputs, and
-running igi-sim.  Standard library and numpy only."""
+running igi-sim.  Standard library only, but for read_csv (numpy)."""
 
 import csv
 import json
 import os
 import subprocess
-
-import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 """The repository root (tools/igi/common.py is three levels below it)."""
@@ -19,6 +17,8 @@ def load_json(path):
 
 def read_csv(path):
     """A CSV with '#' comment lines (igi-sim's, bench's) as a dict of numpy columns."""
+    import numpy as np  # here: the scenario reader and run_sim need only the standard library
+
     with open(path, newline="") as fh:
         rows = list(csv.reader(line for line in fh if not line.startswith("#")))
     header, data = rows[0], [r for r in rows[1:] if r]

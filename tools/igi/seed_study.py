@@ -202,7 +202,7 @@ def study(a):
             summ[lin] = run_sim(exe, a.report_scenario, d, extra)
             figs[lin] = report.case_figures(d, summ[lin])
             diags[lin] = report.diagnostics(d, summ[lin], inputs=inputs, truth=truth,
-                                            scenario_path=a.report_scenario)
+                                            scenario_path=a.report_scenario, igi_sim=exe)
             if inputs:
                 diags[lin]["prr_terms_check"] = report.prr_terms_check(
                     inputs, d, summ[lin]["mission"]["jam_start_s"])

@@ -4,7 +4,7 @@
 # (MODEL_NOTES 5.1); every other source is drawn from its model: random-process
 # noise from the seed, random constants at the Table 2-5 values with the signs
 # chosen below.  Format: docs/scenario.md.  Units are in the key names; the
-# parsers (host_sim/scenario.c, tools/scenario.py) convert to the report's units.
+# reader (host_sim/scenario.c) converts them to the report's units.
 # Every value the report does not give is marked "# choice: ...reason".
 
 name: F-4 tactical mission, report case (prescribed e_po)
@@ -185,7 +185,7 @@ error_sources:
   # choice: a shape-preserving cubic (PCHIP) through 500 ft at 0 s, 770 at 685 s, the
   # Table 4-1 values 785/914/1084/1067/989 at 700..1100 s, the 1150-ft peak at 950 s,
   # and a slow decay to 940 at 1300 and 920 at 1500 s; sampled here (linear between
-  # points stays within 2 ft of the curve).  Regenerate: python3 tools/scenario.py --epo-table
+  # points stays within 2 ft of the curve).  Regenerate: PYTHONPATH=tools python3 -m igi.scenario --epo-table
   e_po:   {model: markov_dist, sigma_ft: 500, corr_dist_nmi: 250, table_ft: [
             [0, 500.0], [50, 501.9], [100, 507.4], [150, 516.3], [200, 528.5], [250, 543.6],
             [300, 561.5], [350, 582.0], [400, 604.9], [450, 629.9], [500, 656.9], [550, 685.5],

@@ -517,7 +517,8 @@ def _nav_at(nav, times):
     return np.clip(idx, 0, len(nav["t_s"]) - 1)
 
 
-def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=None):
+def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=None,
+                igi_sim=None):
     """The figures behind docs/deviations.md, from one --design all run."""
     runs = runs if runs is not None else read_runs(out_dir)
     m = s.get("mission", {})
@@ -611,23 +612,25 @@ def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=No
     # Eq. 2-18 term by term (from the scenario's initial values)
     if scenario_path:
         try:
-            sc = scn.load(scenario_path)
+            sc = scn.load(scenario_path, igi_sim)  # igi-sim's reader (--dump-scenario-json)
             x0 = scn.initial_state(sc)
-            if not any(sc["sources"][n]["draw_x0"] for n in ("ABz", "ASFz", "dgz", "e_po")):
-                terms = {"ABz": x0["ABz"], "ASFz_g": x0["ASFz"] * scn.G_FPS2, "dgz": x0["dgz"],
-                         "2g_over_R_dh0": 2.0 * scn.G_FPS2 / scn.R_SPHERE_FT * x0["dh"]}
+            G_FPS2, R_SPHERE_FT = sc["constants"]["g_fps2"], sc["constants"]["r_sphere_ft"]
+            UG_FPS2 = sc["constants"]["ug_fps2"]
+            if not any(sc["error_sources"][n]["draw_x0"] for n in ("ABz", "ASFz", "dgz", "e_po")):
+                terms = {"ABz": x0["ABz"], "ASFz_g": x0["ASFz"] * G_FPS2, "dgz": x0["dgz"],
+                         "2g_over_R_dh0": 2.0 * G_FPS2 / R_SPHERE_FT * x0["dh"]}
                 tot = sum(terms.values())
                 gap = 1.38e-2 - tot
                 dg["eq_2_18"] = {
                     "terms_fps2": terms, "total_fps2": tot, "printed_fps2": 1.38e-2,
-                    "gap_fps2": gap, "gap_ug": gap / scn.UG_FPS2,
+                    "gap_fps2": gap, "gap_ug": gap / UG_FPS2,
                     # the single changes that would close the gap
-                    "dh0_needed_ft": x0["dh"] + gap / (2.0 * scn.G_FPS2 / scn.R_SPHERE_FT),
-                    "ASFz_needed_ppm": 1e6 * (x0["ASFz"] + gap / scn.G_FPS2),
-                    "ABz_needed_ug": (x0["ABz"] + gap) / scn.UG_FPS2,
-                    "dgz_needed_ug": (x0["dgz"] + gap) / scn.UG_FPS2,
-                    "total_with_g_32_2": (x0["ABz"] + x0["dgz"]) / scn.G_FPS2 * 32.2
-                    + x0["ASFz"] * 32.2 + 2.0 * 32.2 / scn.R_SPHERE_FT * x0["dh"],
+                    "dh0_needed_ft": x0["dh"] + gap / (2.0 * G_FPS2 / R_SPHERE_FT),
+                    "ASFz_needed_ppm": 1e6 * (x0["ASFz"] + gap / G_FPS2),
+                    "ABz_needed_ug": (x0["ABz"] + gap) / UG_FPS2,
+                    "dgz_needed_ug": (x0["dgz"] + gap) / UG_FPS2,
+                    "total_with_g_32_2": (x0["ABz"] + x0["dgz"]) / G_FPS2 * 32.2
+                    + x0["ASFz"] * 32.2 + 2.0 * 32.2 / R_SPHERE_FT * x0["dh"],
                 }
         except Exception as e:  # a diagnostic, never a failure
             dg["eq_2_18"] = {"error": str(e)}

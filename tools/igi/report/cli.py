@@ -82,8 +82,8 @@ def main(argv=None):
             return 1
         f_this, f_other = case_figures(a.out, s), case_figures(odir, other)
         scen = s.get("scenario_abs", s["scenario"])
-        d_this = diagnostics(a.out, s, scenario_path=scen)
-        d_other = diagnostics(odir, other, scenario_path=scen)
+        d_this = diagnostics(a.out, s, scenario_path=scen, igi_sim=exe)
+        d_other = diagnostics(odir, other, scenario_path=scen, igi_sim=exe)
         fl, fb = (f_this, f_other) if lin == "legacy" else (f_other, f_this)
         dl, db = (d_this, d_other) if lin == "legacy" else (d_other, d_this)
         cmd = "python3 tools/report.py " + " ".join(argv if argv is not None else sys.argv[1:])
