@@ -16,6 +16,7 @@
 #   make coverage        gcovr line + branch coverage of firmware/ (host-coverage)
 #   make setup           Python venv .venv from tools/requirements.txt (once)
 #   make run             the F-4 mission (igi-sim) and its report
+#   make lint            ruff on every Python file (rules: ruff.toml)
 #   make clean           remove the preset build trees and build/out
 #   make distclean       clean, and remove .venv
 
@@ -45,7 +46,7 @@ else
 TARGET_SKIP :=
 endif
 
-.PHONY: all build test target-test bench coverage setup run clean distclean
+.PHONY: all build test target-test bench coverage setup run lint clean distclean
 
 all: build
 
@@ -131,6 +132,9 @@ run: setup build
 	else \
 	  echo "igi: no mission runner exists yet (host_sim/main.c); nothing to run."; \
 	fi
+
+lint: setup
+	$(VENV)/bin/ruff check .
 
 clean:
 	rm -rf $(addprefix build/,$(ALL_PRESETS)) $(OUT)

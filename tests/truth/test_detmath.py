@@ -9,7 +9,6 @@ in fractions), never with the C library or BLAS, so that the verdict is the same
 machine.  Exit status 0 = pass; every failure is printed.
 """
 import math
-import os
 import sys
 from decimal import Decimal, localcontext
 from fractions import Fraction

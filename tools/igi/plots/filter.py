@@ -11,8 +11,9 @@ filter cycle, before and after the measurement update (the rows alternate, so th
 shows the update's jump), with the filter's +-1 sigma.  Where the report compares the
 designs (Figures 4-6, 4-7, 4-11 to 4-15) the three are drawn together, each with its own
 +-1 sigma (dashed); the y scale fits the curves after the first 30 s (the initial
-transient, 1 n.mi. of position error at the first cycle, is left off scale); elsewhere the design the report names (A for 4-1 to 4-5 and 4-8, B for
-4-9, C for 4-10 and 4-16), with the others faint for reference.  The report's figures are
+transient, 1 n.mi. of position error at the first cycle, is left off scale); elsewhere
+the design the report names (A for 4-1 to 4-5 and 4-8, B for 4-9, C for 4-10 and 4-16),
+with the others faint for reference.  The report's figures are
 missing from its text: these are drawn from its descriptions (Section IV), not traced.
 """
 
@@ -22,14 +23,14 @@ import json
 import os
 import sys
 
-import numpy as np
-
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from igi.common import read_csv  # noqa: E402
+
 # summary.json's jamming window and the PNG writer of Section II
 from igi.plots.ins import finish, jam_window  # noqa: E402
 

@@ -9,7 +9,6 @@ once per sample by truth_ref.build_F, on truth_ref.synthetic_segment at
 "ms_per_step <median over the runs>" for bench/sim/bench_sim.c.
 """
 import argparse
-import os
 import sys
 import time
 

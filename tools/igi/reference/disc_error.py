@@ -26,7 +26,6 @@ segment (3-g turn entered in 1.5 s, 5-g pull-up, push-over):
 import argparse
 import json
 import math
-import os
 import sys
 
 import numpy as np
@@ -95,7 +94,8 @@ def scheme_step(x, s0, s1, params, sources, w=None, F0=None, F1=None):
 
 
 def n_noise(sources):
-    return sum(1 for i in SRC if (sources[i]["model"] in ("rw", "dyn") and sources[i].get("q", 0) > 0)
+    return sum(1 for i in SRC
+               if (sources[i]["model"] in ("rw", "dyn") and sources[i].get("q", 0) > 0)
                or sources[i]["model"] in ("markov_t", "markov_d"))
 
 
@@ -174,7 +174,8 @@ def main():
     seg = tr.severe_segment(20.0, 10.0)
     ce, cs = covariance_error(seg, p, src)
     out["severe_cov_rel_20s"] = ce
-    print("severe covariance (20 s, 10 Hz, noise only): max relative diag error %.2e (%s)" % (ce, cs))
+    print("severe covariance (20 s, 10 Hz, noise only): max relative diag error %.2e (%s)"
+          % (ce, cs))
     se, ss, sa = sampling_effect(p, src)
     out["severe_sampling_10_vs_100hz"] = se
     print("severe trajectory sampled at 10 Hz vs 100 Hz: max scaled difference %.2e (%s, %.3g abs)"

@@ -31,7 +31,6 @@ Run as a script to print a per-cycle summary of one design:
 
 import argparse
 import math
-import os
 import sys
 
 import numpy as np
@@ -445,7 +444,7 @@ def ecef_difference(lat, lon, h, dlat, dlon, dh):
     s_i, s_b = sin(lat), sin(lat_b)
     w_i = math.sqrt(1.0 - WGS84_E2 * s_i * s_i)
     w_b = math.sqrt(1.0 - WGS84_E2 * s_b * s_b)
-    n_i, n_b = WGS84_A_FT / w_i, WGS84_A_FT / w_b
+    n_b = WGS84_A_FT / w_b
     # sin^2 a - sin^2 b = sin(a + b) sin(a - b); w_b - w_i = e2 (s_i^2 - s_b^2)/(w_i + w_b)
     dsin2 = sin(lat + lat_b) * sin(dlat)
     dn = WGS84_A_FT * (WGS84_E2 * dsin2 / (w_i + w_b)) / (w_i * w_b)       # n_i - n_b
@@ -458,8 +457,8 @@ def ecef_difference(lat, lon, h, dlat, dlon, dh):
     d_co = -2.0 * sin(0.5 * (lon + lon_b)) * sin(0.5 * dlon)
     d_so = 2.0 * cos(0.5 * (lon + lon_b)) * sin(0.5 * dlon)
     cl_i, cl_b = cos(lat), cos(lat_b)
-    co_i, co_b = cos(lon), cos(lon_b)
-    so_i, so_b = sin(lon), sin(lon_b)
+    co_i = cos(lon)
+    so_i = sin(lon)
     # x = A cosL cos(lon): A_i c_i - A_b c_b = dA c_i + A_b (c_i - c_b), c = cosL cos(lon)
     d_clco = d_cl * co_i + cl_b * d_co
     d_clso = d_cl * so_i + cl_b * d_so

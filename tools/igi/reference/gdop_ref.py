@@ -120,7 +120,8 @@ def main():
     print("known-geometry GDOP %.12f" % gdop(user, sats))
     for sid, tc in ((0, 0.0), (13, 1234.5), (23, 40000.0)):
         r, v = sat_ecef(sid, tc)
-        print("sat %d at %.1f s: r = %.6f %.6f %.6f  v = %.9f %.9f %.9f" % ((sid, tc) + tuple(r) + tuple(v)))
+        print("sat %d at %.1f s: r = %.6f %.6f %.6f  v = %.9f %.9f %.9f"
+              % ((sid, tc) + tuple(r) + tuple(v)))
     lat, lon, h = math.radians(42.5), math.radians(-100.0), 23335.0
     for tc in (0.0, 3600.0, 20000.0):
         vis, (g, combo) = best4(lat, lon, h, tc)

@@ -25,10 +25,10 @@ Report units (rad, ft, ft/s, rad/s, ft/s^2, 1), numbers as %.17g.  `cycle` count
 updates from 1.  Cycles without measurements (jamming) have post = prior.
 
     PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden            # write all golden files
-    PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden --check    # regenerate the synthetic
+    PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden --check  # regenerate the synthetic
                       # stream and every golden file (the mission ones from the committed
                       # mission stream) in a temporary directory, compare bytes
-    PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden --stream DUMP   # import an igi-sim dump:
+    PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden --stream DUMP  # an igi-sim dump:
                       # truncate it to t <= 690 s into tests/golden/filter_stream_mission.txt,
                       # then write all golden files
 The mission stream is regenerated with (host-double build):
@@ -50,10 +50,11 @@ import tempfile
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
 from igi.reference import detmath as dm
 from igi.reference import filter_ref as fr
 from igi.reference import make_stream
+
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 REPO = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 STREAM_REL = "tests/golden/filter_stream_synth.txt"
@@ -79,8 +80,8 @@ def golden_name(design, lin, mission=False):
 
 
 def config_summary(cfg):
-    keys = ("f_eval", "phi_order", "speed", "r_earth_ft", "legacy_radius", "legacy_r_ft", "legacy_r_plus_h",
-            "best_prediction", "prr_position_terms", "min_alt_c_ft", "gate")
+    keys = ("f_eval", "phi_order", "speed", "r_earth_ft", "legacy_radius", "legacy_r_ft",
+            "legacy_r_plus_h", "best_prediction", "prr_position_terms", "min_alt_c_ft", "gate")
     return " ".join("%s=%s" % (k, cfg[k]) for k in keys)
 
 
@@ -245,8 +246,8 @@ def check(n_cycles, igi_sim=None):
         if bad:
             for b in bad:
                 print("regenerated file differs from the committed one: %s" % b)
-            print("regenerate with: PYTHONPATH=tools python3 -m igi.reference.make_stream --out %s && %s"
-                  % (STREAM_REL, REGEN))
+            print("regenerate with: PYTHONPATH=tools python3 -m igi.reference.make_stream "
+                  "--out %s && %s" % (STREAM_REL, REGEN))
             print("  (mission stream: %s)" % MISSION_REGEN)
             return 1
         print("golden files regenerate byte for byte: %s%s and %d filter files"

@@ -27,7 +27,6 @@ import argparse
 import itertools
 import math
 import sys
-import os
 
 import numpy as np
 

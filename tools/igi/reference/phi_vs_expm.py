@@ -17,8 +17,9 @@ import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
 from igi.reference import filter_ref as fr
+
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def run(recs, design, lin, order, cycles):

@@ -23,8 +23,6 @@ Usage as a library (gen_truth_golden.py, disc_error.py); run directly
 to print the Section 2.5 initial values and a self-check.
 """
 import math
-import os
-import sys
 
 import numpy as np
 
@@ -155,7 +153,7 @@ def build_F(smp, params, sources):
     R, W, g = params["R"], params["omega"], params["g"]
     on = 1.0 if params["gains_on"] else 0.0
     k1, k2, k3 = on * params["k1"], on * params["k2"], on * params["k3"]
-    L, h, v = smp["lat"], smp["alt"], smp["speed"]
+    L, v = smp["lat"], smp["speed"]
     ve, vn, vz = smp["ve"], smp["vn"], smp["vu"]
     fe, fn, fz = smp["fe"], smp["fn"], smp["fu"]
     cosL, tanL = cos(L), tan(L)
@@ -411,7 +409,8 @@ def synthetic_segment(duration_s=60.0, rate_hz=10.0, lat0_deg=42.5, lon0_deg=-71
         dt = tf[k] - tf[k - 1]
         alt[k] = alt[k - 1] + 0.5 * dt * (vuf[k] + vuf[k - 1])
         lat[k] = lat[k - 1] + 0.5 * dt * (vnf[k] + vnf[k - 1]) / (R + alt[k - 1])
-        lon[k] = lon[k - 1] + 0.5 * dt * (vef[k] + vef[k - 1]) / ((R + alt[k - 1]) * cos(float(lat[k - 1])))
+        lon[k] = lon[k - 1] + (0.5 * dt * (vef[k] + vef[k - 1])
+                               / ((R + alt[k - 1]) * cos(float(lat[k - 1]))))
     out = []
     for k in range(n):
         j = k * fine
@@ -471,7 +470,8 @@ def severe_segment(duration_s=60.0, rate_hz=10.0, lat0_deg=42.5, h0_ft=15000.0,
     for k in range(1, len(tf)):
         alt[k] = alt[k - 1] + 0.5 * dtf * (vu[k] + vu[k - 1])
         lat[k] = lat[k - 1] + 0.5 * dtf * (vn[k] + vn[k - 1]) / (R + alt[k - 1])
-        lon[k] = lon[k - 1] + 0.5 * dtf * (ve[k] + ve[k - 1]) / ((R + alt[k - 1]) * math.cos(lat[k - 1]))
+        lon[k] = lon[k - 1] + (0.5 * dtf * (ve[k] + ve[k - 1])
+                               / ((R + alt[k - 1]) * math.cos(lat[k - 1])))
     out = []
     for k in range(n):
         j = k * fine

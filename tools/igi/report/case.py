@@ -558,7 +558,6 @@ def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=No
             sp, lag = nav["baro_sp_ft"][k], nav["baro_lag_ft"][k]
             hh, ehsf = r["alt_ft"], nav["e_hsf"][k]
             pts = {}
-            tj = r["t_s"][jam]
             ij = np.where(jam)[0]
             sel = {"peak": ij[np.argmax(np.abs(r["err_dh_ft"][jam]))],
                    "min": ij[np.argmin(r["err_dh_ft"][jam])],
@@ -654,7 +653,7 @@ def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=No
             # velocity error they deliver (ft/s), platform x ~ east, y ~ north (alpha ~ 0)
             jw = (tr["t_s"] >= j0) & (tr["t_s"] < j1)
             dt = float(np.median(np.diff(tr["t_s"])))
-            fe, fn, fu = nav["fe_fps2"], nav["fn_fps2"], nav["fu_fps2"]
+            fe, fn = nav["fe_fps2"], nav["fn_fps2"]
             terms = {"XAz_fy_east": tr["XAz"] * fn, "ASFx_fx_east": tr["ASFx"] * fe,
                      "minus_YAz_fx_north": -tr["YAz"] * fe, "ASFy_fy_north": tr["ASFy"] * fn}
             dg["jam_unmodeled_accel_dv_fps"] = {k: float(np.sum(v[jw]) * dt)

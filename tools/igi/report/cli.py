@@ -32,8 +32,17 @@ import sys
 
 from igi import seed_study
 from igi.common import ROOT, default_exe, load_json, read_csv, run_sim
-from igi.report.case import (FINDINGS, build_table, case_figures, case_fragment, diagnostics,
-                             findings, holds_word, print_table, write_table_files)
+from igi.report.case import (
+    FINDINGS,
+    build_table,
+    case_figures,
+    case_fragment,
+    diagnostics,
+    findings,
+    holds_word,
+    print_table,
+    write_table_files,
+)
 
 
 def main(argv=None):

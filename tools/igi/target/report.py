@@ -346,12 +346,13 @@ def stack_analysis(obj_dir, elf, objdump):
     indirect_od = {f: dis[f]["indirect"] for f in lib_funcs if f in dis and dis[f]["indirect"]}
     out = dict(ci_files=n_ci, dynamic_frames=dynamic, indirect_calls_ci=indirect_ci,
                indirect_branches_objdump=indirect_od, calls={})
-    for api in sorted(set(FLIGHT_API) | {f for f in frames if f.startswith(("igi_filter_", "igi_ud_"))
-                                          and ":" not in f} | {"igi_status_name"}):
+    lib_api = {f for f in frames if f.startswith(("igi_filter_", "igi_ud_")) and ":" not in f}
+    for api in sorted(set(FLIGHT_API) | lib_api | {"igi_status_name"}):
         if api not in frames:
             continue
         d1, p1, unk1, cyc1 = worst_depth(api, ci_frame, ci_callees)
-        d2, p2, unk2, cyc2 = worst_depth(api, od_frame, od_callees) if api in dis else (None, [], [], [])
+        d2, p2, unk2, cyc2 = (worst_depth(api, od_frame, od_callees) if api in dis
+                              else (None, [], [], []))
         out["calls"][api] = dict(
             static_bytes=d1, path=[p.split(":")[-1] for p in p1], unresolved=unk1,
             recursion=[" -> ".join(c) for c in cyc1 + cyc2],
@@ -385,7 +386,8 @@ def instruction_stats(counts_csv):
     per_step = [int(r["ins_insns"]) / int(r["n_ins"]) for r in rows if int(r["n_ins"])]
     tot = [a + b + c for a, b, c in zip(acc, tu, upd)]
     return dict(
-        cycles=len(rows), cycles_with_8_measurements=len(full), cycles_without_measurements=len(jam),
+        cycles=len(rows), cycles_with_8_measurements=len(full),
+        cycles_without_measurements=len(jam),
         ins_steps_per_cycle=med(n_ins),
         instructions_accumulation=med(acc), instructions_accumulation_max=mx(acc),
         instructions_per_ins_step=int(statistics.median(per_step)) if per_step else None,
@@ -577,14 +579,17 @@ def print_table(report):
             meas = r.get("stack_measured_bytes") or {}
             mvals = [int(str(v).rstrip("+")) for v in meas.values() if v not in (None, "")]
             diff = r.get("max_abs_diff_vs_host")
+            same = r.get("bit_identical")
             print(f"{d:15} {fmt(r.get('filter_struct_bytes'), 7)} {fmt(r.get('flash_bytes'), 7)} "
                   f"{fmt(r.get('ram_bytes'), 6)} {fmt(r.get('max_stack_bytes'), 6)} "
                   f"{fmt(max(mvals) if mvals else None, 6)} "
-                  f"{fmt(r.get('instructions_accumulation'), 10)} {fmt(r.get('instructions_time_update'), 8)} "
-                  f"{fmt(r.get('instructions_scalar_updates'), 8)} {fmt(r.get('instructions_tu_and_updates'), 8)} "
+                  f"{fmt(r.get('instructions_accumulation'), 10)} "
+                  f"{fmt(r.get('instructions_time_update'), 8)} "
+                  f"{fmt(r.get('instructions_scalar_updates'), 8)} "
+                  f"{fmt(r.get('instructions_tu_and_updates'), 8)} "
                   f"{fmt(r.get('instructions_per_cycle'), 10)} "
                   f"{('-' if diff is None else f'{diff:.3g}'):>9} "
-                  f"{('-' if r.get('bit_identical') is None else ('yes' if r['bit_identical'] else 'NO')):>6}")
+                  f"{('-' if same is None else ('yes' if same else 'NO')):>6}")
         st = rep.get("stack")
         if st:
             print("  worst-case stack per public call (static .su+.ci | objdump-only | measured):")
@@ -596,16 +601,18 @@ def print_table(report):
             for api, c in st["calls"].items():
                 print(f"    {api:28} {c['static_bytes']:6d} | {str(c['objdump_bytes']):>6} | "
                       f"{str(meas.get(api, '-')):>6}   via {' > '.join(c['path'][:6])}")
-            print(f"  recursion: {'none' if not any(c['recursion'] for c in st['calls'].values()) else 'FOUND'}; "
+            rec = any(c['recursion'] for c in st['calls'].values())
+            print(f"  recursion: {'FOUND' if rec else 'none'}; "
                   f"indirect calls: .ci {st['indirect_calls_ci'] or 'none'}, "
                   f"objdump {st['indirect_branches_objdump'] or 'none'}; "
                   f"dynamic frames: {st['dynamic_frames'] or 'none'}")
         a = next(iter(rep["designs"].values()), {})
         if a.get("method"):
             m = a["method"]
+            mean_err = m.get('validation_sum_abs_err', 0) / max(1, m.get('validation_regions', 1))
             print(f"  instruction counter: {m.get('validation_regions')} known-length regions, "
                   f"max |error| {m.get('validation_max_abs_err')} instr, mean "
-                  f"{m.get('validation_sum_abs_err', 0) / max(1, m.get('validation_regions', 1)):.2f}; "
+                  f"{mean_err:.2f}; "
                   f"FPU loop {m.get('validation_fp_diff')} vs {m.get('validation_fp_expected')}")
         if a.get("flash_detail"):
             f = a["flash_detail"]
@@ -648,7 +655,8 @@ def main():
     report["primary_preset"] = primary
     keys = ["filter_struct_bytes", "workspace_bytes", "flash_bytes", "ram_bytes", "max_stack_bytes",
             "max_stack_call", "instructions_per_cycle", "instructions_accumulation",
-            "instructions_time_update", "instructions_scalar_updates", "instructions_tu_and_updates",
+            "instructions_time_update", "instructions_scalar_updates",
+            "instructions_tu_and_updates",
             "ins_steps_per_cycle", "max_abs_diff_vs_host", "max_rel_diff_vs_host",
             "differing_values_vs_host", "values_compared", "bit_identical"]
     for d, r in report["presets"][primary]["designs"].items():
