@@ -17,7 +17,7 @@
  * one timed pass of the truth alone).
  * If the scenario cannot be loaded or flown, a synthetic straight-and-turns
  * path of the same length is used instead and the JSON says so.
- * The numpy reference (tools/reference/bench_truth_np.py: the same scheme,
+ * The numpy reference (tools/igi/reference/bench_truth_np.py: the same scheme,
  * noise included, measurements not) is run for its time per step; the
  * ratio is per step.  Keys carry the precision suffix of the build (the
  * simulator itself is always double).  Timings are reported, not judged.
@@ -176,8 +176,9 @@ static double numpy_ms_per_step(void)
     } else {
         py = "python3";
     }
-    (void)snprintf(cmd, sizeof cmd, "%s %s/tools/reference/bench_truth_np.py --steps 1500 --runs 3",
-                   py, IGI_SOURCE_DIR);
+    (void)snprintf(cmd, sizeof cmd,
+                   "PYTHONPATH=%s/tools %s -m igi.reference.bench_truth_np --steps 1500 --runs 3",
+                   IGI_SOURCE_DIR, py);
     pp = popen(cmd, "r");
     if (pp == NULL) {
         return -1.0;

@@ -2,7 +2,7 @@
  * test_stream_reader_file.c -- the stream reader's file source (host only):
  * a missing file is an error, and the committed synthetic stream
  * (tests/golden/filter_stream_synth.txt) reads to its end with the record
- * counts its generator wrote (tools/reference/make_stream.py: 200 s of 10-Hz
+ * counts its generator wrote (tools/igi/reference/make_stream.py: 200 s of 10-Hz
  * INS steps, 40 cycles of 5 s, measurements in the 32 cycles up to 160 s,
  * 4 satellites each).
  */

@@ -2,7 +2,7 @@
  * test_constellation.c -- the GPS constellation (host_sim/constellation.c):
  * orbit radius and period, ECEF velocity, visibility, GDOP and the best-4
  * selection.  Reference numbers come from an independent numpy model:
- *     python3 tools/reference/gdop_ref.py
+ *     PYTHONPATH=tools python3 -m igi.reference.gdop_ref
  * (its output is quoted next to each constant).
  */
 #include "unity.h"

@@ -2,9 +2,9 @@
  * test_filter_golden.c -- the firmware filter (U-D, Thornton/Bierman, scaled
  * states; firmware/include/igi/filter.h) replayed on two filter input
  * streams, against the independent numpy reference (conventional covariance
- * form, Joseph updates, float64; tools/reference/filter_ref.py) for designs
+ * form, Joseph updates, float64; tools/igi/reference/filter_ref.py) for designs
  * A, B, C and both measurement linearizations.  Golden files, written by
- * tools/reference/gen_filter_golden.py (format in its docstring):
+ * tools/igi/reference/gen_filter_golden.py (format in its docstring):
  *   tests/golden/filter_<D>_<lin>.txt from the synthetic stream
  *     tests/golden/filter_stream_synth.txt (40 cycles, full detail, below);
  *   tests/golden/filter_mission_<D>_<lin>.txt from the F-4 mission stream

@@ -1,6 +1,6 @@
 /*
  * test_ud_golden.c -- the U-D kernels against the numpy golden vectors
- * (tests/golden/ud_golden.[ch], tools/reference/gen_ud_golden.py): factor
+ * (tests/golden/ud_golden.[ch], tools/igi/reference/gen_ud_golden.py): factor
  * and rebuild, Thornton time update, Bierman measurement update, the
  * innovation and the variances, for n = 1..17 well-conditioned systems and
  * ill-conditioned ones (variances over 20 decades, very precise

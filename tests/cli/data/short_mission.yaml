@@ -126,7 +126,7 @@ error_sources:
   # choice: a shape-preserving cubic (PCHIP) through 500 ft at 0 s, 770 at 685 s, the
   # Table 4-1 values 785/914/1084/1067/989 at 700..1100 s, the 1150-ft peak at 950 s,
   # and a slow decay to 940 at 1300 and 920 at 1500 s; sampled here (linear between
-  # points stays within 2 ft of the curve).  Regenerate: python3 tools/scenario.py --epo-table
+  # points stays within 2 ft of the curve).  Regenerate: PYTHONPATH=tools python3 -m igi.scenario --epo-table
   e_po:   {model: markov_dist, x0_ft: 500, sigma_ft: 500, corr_dist_nmi: 250}
   # --- gravity deflections and anomaly (first-order Markov in distance, start at +1 sigma) ---
   dge:    {model: markov_dist, x0_ug: 26, sigma_ug: 26, corr_dist_nmi: 10}
