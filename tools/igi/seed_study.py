@@ -1,5 +1,5 @@
 """How often the report's findings hold: igi-sim over N seeds of the all-random scenario,
-both measurement linearizations, beside the report's case (issue 4, MODEL_NOTES 5.1).
+both measurement linearizations, beside the report's case (MODEL_NOTES 5.1).
 
     python3 tools/seed_study.py [--seeds N] [--out DIR] [--igi-sim EXE]
                                 [--scenario FILE] [--report-scenario FILE] [--first-seed K]

@@ -20,7 +20,7 @@ start:
 duration_s: 1500       # choice: "lead-out" to about 1500 s (MODEL_NOTES 2)
 
 trajectory:
-  rate_hz: 10          # issue 3: default 10 Hz
+  rate_hz: 10          # the default: 10 Hz
   # The point-mass autopilot that flies the maneuvers (docs/trajectory.md).  The report
   # gives none of these; all are choices, set to the parser's defaults.
   autopilot:

@@ -37,7 +37,7 @@ from igi.reference.detmath import cos, sin, tan
 MU_FT3S2 = 3.986004418e14 * dm.cube(fr.FT_PER_M)
 SIDEREAL_DAY_S = 86164.0905
 GOLDEN_REL = "tests/golden/filter_stream_synth.txt"   # the committed stream this script writes
-INS_DT = 0.1               # 10 Hz INS (issue 3 default)
+INS_DT = 0.1               # 10 Hz INS (igi-sim's default rate)
 SUB = 2                    # integration sub-steps per INS step (Simpson on the halves)
 CYCLE_S = 5.0
 DURATION_S = 200.0

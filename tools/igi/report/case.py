@@ -613,23 +613,23 @@ def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=No
         try:
             sc = scn.load(scenario_path, igi_sim)  # igi-sim's reader (--dump-scenario-json)
             x0 = scn.initial_state(sc)
-            G_FPS2, R_SPHERE_FT = sc["constants"]["g_fps2"], sc["constants"]["r_sphere_ft"]
-            UG_FPS2 = sc["constants"]["ug_fps2"]
+            g_fps2, r_sphere_ft = sc["constants"]["g_fps2"], sc["constants"]["r_sphere_ft"]
+            ug_fps2 = sc["constants"]["ug_fps2"]
             if not any(sc["error_sources"][n]["draw_x0"] for n in ("ABz", "ASFz", "dgz", "e_po")):
-                terms = {"ABz": x0["ABz"], "ASFz_g": x0["ASFz"] * G_FPS2, "dgz": x0["dgz"],
-                         "2g_over_R_dh0": 2.0 * G_FPS2 / R_SPHERE_FT * x0["dh"]}
+                terms = {"ABz": x0["ABz"], "ASFz_g": x0["ASFz"] * g_fps2, "dgz": x0["dgz"],
+                         "2g_over_R_dh0": 2.0 * g_fps2 / r_sphere_ft * x0["dh"]}
                 tot = sum(terms.values())
                 gap = 1.38e-2 - tot
                 dg["eq_2_18"] = {
                     "terms_fps2": terms, "total_fps2": tot, "printed_fps2": 1.38e-2,
-                    "gap_fps2": gap, "gap_ug": gap / UG_FPS2,
+                    "gap_fps2": gap, "gap_ug": gap / ug_fps2,
                     # the single changes that would close the gap
-                    "dh0_needed_ft": x0["dh"] + gap / (2.0 * G_FPS2 / R_SPHERE_FT),
-                    "ASFz_needed_ppm": 1e6 * (x0["ASFz"] + gap / G_FPS2),
-                    "ABz_needed_ug": (x0["ABz"] + gap) / UG_FPS2,
-                    "dgz_needed_ug": (x0["dgz"] + gap) / UG_FPS2,
-                    "total_with_g_32_2": (x0["ABz"] + x0["dgz"]) / G_FPS2 * 32.2
-                    + x0["ASFz"] * 32.2 + 2.0 * 32.2 / R_SPHERE_FT * x0["dh"],
+                    "dh0_needed_ft": x0["dh"] + gap / (2.0 * g_fps2 / r_sphere_ft),
+                    "ASFz_needed_ppm": 1e6 * (x0["ASFz"] + gap / g_fps2),
+                    "ABz_needed_ug": (x0["ABz"] + gap) / ug_fps2,
+                    "dgz_needed_ug": (x0["dgz"] + gap) / ug_fps2,
+                    "total_with_g_32_2": (x0["ABz"] + x0["dgz"]) / g_fps2 * 32.2
+                    + x0["ASFz"] * 32.2 + 2.0 * 32.2 / r_sphere_ft * x0["dh"],
                 }
         except Exception as e:  # a diagnostic, never a failure
             dg["eq_2_18"] = {"error": str(e)}

@@ -1,4 +1,4 @@
-"""Footprint, stack and instruction report of the firmware filter on the target (issue 5).
+"""Footprint, stack and instruction report of the firmware filter on the target.
 
 Builds and runs nothing.  Per arm preset it reads what the build and the
 target replay (`make target-run`) left behind:

@@ -1,4 +1,4 @@
-"""Compare the host replay with the target replay, value by value (issue 5).
+"""Compare the host replay with the target replay, value by value.
 
 Builds and runs nothing: it reads the out_<D>.bin files that igi-replay wrote
 on the host and under qemu (firmware/target/replay/replay_format.h) and
