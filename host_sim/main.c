@@ -338,7 +338,11 @@ static int dump_scenario_json(const char *val[OPT_COUNT], sim_scenario *sc)
     }
     if (strcmp(path, "-") == 0) {
         rc = scenario_json_write(sc, stdout);
-        return (rc == SCN_OK && fflush(stdout) == 0) ? 0 : EXIT_RUN_FAILED;
+        if (rc != SCN_OK || fflush(stdout) != 0) {
+            (void)fprintf(stderr, "igi-sim: %s: writing to stdout failed\n", opt_name[OPT_SCN_JSON]);
+            return EXIT_RUN_FAILED;
+        }
+        return 0;
     }
     out_set_init(&set);
     if ((rc = out_set_add_input(&set, val[OPT_SCENARIO])) != OUT_OK ||

@@ -57,3 +57,9 @@ set_tests_properties(test_cli_replay PROPERTIES FIXTURES_REQUIRED cli_replay)
 # outputs, directories of any depth.  Scratch files under the build tree.
 igi_add_unity_test(NAME test_output SOURCES test_output.c LIBS igi_sim_core LABELS cli
   COMPILE_DEFINITIONS OUTPUT_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/output_work")
+
+# The JSON form of a loaded scenario (host_sim/scenario_json.c): refused
+# arguments, a stream that cannot be written, the values in the text.
+igi_add_unity_test(NAME test_scenario_json SOURCES test_scenario_json.c LIBS igi_sim_core
+  LABELS cli scenario
+  COMPILE_DEFINITIONS SCENARIO_JSON_FILE="${PROJECT_SOURCE_DIR}/tools/scenarios/f4_mission.yaml")

@@ -916,7 +916,8 @@ def case_scenario_json_refuses(exe, work):
     """A bad scenario gets, from --dump-scenario-json and from igi.scenario (Python), the
     message and exit status 2 of a flight ("FILE:LINE: field ..."), and the JSON file
     keeps its old bytes; options of a flight do not go with it (exit 2); a missing
-    directory for FILE is refused (exit 2), nothing created."""
+    directory for FILE is refused (exit 2), nothing created; a stdout that cannot be
+    written is a failed run (exit 1, with a message)."""
     d = fresh(work, "json")
     path, line, field = make_variant(d, "non_numeric")
     f = os.path.join(d, "scenario.json")
@@ -946,6 +947,14 @@ def case_scenario_json_refuses(exe, work):
     check(not os.path.exists(os.path.dirname(gone)), "a directory was created")
     with open(f) as fh:
         check(fh.read() == "old\n", "the JSON file was changed by a refused command")
+    if os.path.exists("/dev/full"):
+        # stdout that cannot take the text: the run failed (exit 1), said so
+        with open("/dev/full", "w") as full:
+            p = subprocess.run([exe, "--scenario", BASE, "--dump-scenario-json", "-"],
+                               stdout=full, stderr=subprocess.PIPE,
+                               universal_newlines=True, timeout=120)
+        check(p.returncode == 1 and "igi-sim:" in p.stderr,
+              "stdout on /dev/full: exit %d, stderr %r" % (p.returncode, p.stderr))
 
 
 def case_plots_and_report(exe, work):
