@@ -22,7 +22,7 @@ if(IGI_PYTHON)
     scenario_path_too_long crash_at_every_commit_step stale_debris_removed output_is_an_input
     deep_new_out_directories command_line_as_strict_as_the_file
     unfinishable_journal_stops_the_run hostile_journal_refused locked_directory_refused
-    option_value_starting_with_dashes)
+    option_value_starting_with_dashes scenario_json_values scenario_json_refuses)
   foreach(_c IN LISTS _cli_cases)
     add_test(NAME cli_${_c}
       COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py
@@ -57,3 +57,9 @@ set_tests_properties(test_cli_replay PROPERTIES FIXTURES_REQUIRED cli_replay)
 # outputs, directories of any depth.  Scratch files under the build tree.
 igi_add_unity_test(NAME test_output SOURCES test_output.c LIBS igi_sim_core LABELS cli
   COMPILE_DEFINITIONS OUTPUT_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/output_work")
+
+# The JSON form of a loaded scenario (host_sim/scenario_json.c): refused
+# arguments, a stream that cannot be written, the values in the text.
+igi_add_unity_test(NAME test_scenario_json SOURCES test_scenario_json.c LIBS igi_sim_core
+  LABELS cli scenario
+  COMPILE_DEFINITIONS SCENARIO_JSON_FILE="${PROJECT_SOURCE_DIR}/tools/scenarios/f4_mission.yaml")

@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """gdop_ref.py -- numpy reference numbers for tests/constellation.
 
-    python3 tools/reference/gdop_ref.py            # the numbers the C test embeds
-    python3 tools/reference/gdop_ref.py --scan LAT_DEG LON_DEG ALT_FT T_END_S
+    PYTHONPATH=tools python3 -m igi.reference.gdop_ref            # the numbers the C test embeds
+    PYTHONPATH=tools python3 -m igi.reference.gdop_ref --scan LAT_DEG LON_DEG ALT_FT T_END_S
                                                    # epochs with good geometry
 
 An independent model of the report's constellation (Section 2.3; the
@@ -121,7 +120,8 @@ def main():
     print("known-geometry GDOP %.12f" % gdop(user, sats))
     for sid, tc in ((0, 0.0), (13, 1234.5), (23, 40000.0)):
         r, v = sat_ecef(sid, tc)
-        print("sat %d at %.1f s: r = %.6f %.6f %.6f  v = %.9f %.9f %.9f" % ((sid, tc) + tuple(r) + tuple(v)))
+        print("sat %d at %.1f s: r = %.6f %.6f %.6f  v = %.9f %.9f %.9f"
+              % ((sid, tc) + tuple(r) + tuple(v)))
     lat, lon, h = math.radians(42.5), math.radians(-100.0), 23335.0
     for tc in (0.0, 3600.0, 20000.0):
         vis, (g, combo) = best4(lat, lon, h, tc)

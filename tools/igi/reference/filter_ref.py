@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Independent numpy reference of the igi navigation filter (AFAL-TR-77-208, Section III).
 
 Conventional covariance form, float64 throughout: P is a full matrix, the time update is
@@ -27,19 +26,18 @@ numpy's SIMD and the C library's sin and cos (detmath's are correctly rounded), 
 Python's x ** 2 (the C library's pow; detmath.sq).
 
 Run as a script to print a per-cycle summary of one design:
-    python3 tools/reference/filter_ref.py STREAM --design B --linearization legacy
+    PYTHONPATH=tools python3 -m igi.reference.filter_ref STREAM --design B --linearization legacy
 """
 
 import argparse
 import math
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import detmath as dm  # noqa: E402
-from detmath import cos, dot, mm, mv, sin  # noqa: E402
+from igi.reference import detmath as dm
+from igi.reference.detmath import cos, dot, mm, mv, sin
+from igi.stream import DESIGNS, LINEARIZATIONS, parse_stream  # noqa: F401
 
 # ---------------------------------------------------------------------------------------
 # Constants (units: ft, s, rad).  One g throughout (helper brief): 32.174 ft/s^2.
@@ -66,8 +64,6 @@ EPO, EHSF = 15, 16          # design A: altimeter bias (ft), scale factor (-)
 EBH = 15                    # design B: random-walk bias (ft)
 ESEFF = 15                  # design C: random-walk effective scale factor (-)
 
-DESIGNS = ("A", "B", "C")
-LINEARIZATIONS = ("legacy", "best_estimate")
 
 STATE_NAMES = {
     "A": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
@@ -198,53 +194,6 @@ def enu_to_ecef_matrix(lat, lon):
     return np.array([[-so, -sl * co, cl * co],
                      [co, -sl * so, cl * so],
                      [0.0, cl, sl]])
-
-
-# ---------------------------------------------------------------------------------------
-# Stream parser (docs/filter_inputs.md).
-# ---------------------------------------------------------------------------------------
-_FIELDS = {"init": 8, "ins": 12, "tu": 1, "pr": 6, "prr": 9}
-
-
-def parse_stream(path):
-    """Read a filter input stream; return (hint, records).
-
-    hint: dict with optional 'design' and 'linearization'.
-    records: list of (keyword, tuple of floats); sat_id is kept as a float.
-    Raises ValueError naming the line on any malformed record.
-    """
-    hint = {}
-    records = []
-    seen_version = False
-    with open(path, "r", encoding="ascii") as fh:
-        for lineno, raw in enumerate(fh, 1):
-            line = raw.split("#", 1)[0].split()
-            if not line:
-                continue
-            key, args = line[0], line[1:]
-            where = "%s:%d" % (path, lineno)
-            if not seen_version:
-                if key != "stream" or args != ["1"]:
-                    raise ValueError("%s: expected 'stream 1' first" % where)
-                seen_version = True
-                continue
-            if key == "design":
-                if (len(args) != 3 or args[0] not in DESIGNS or args[1] != "linearization"
-                        or args[2] not in LINEARIZATIONS):
-                    raise ValueError("%s: bad design record" % where)
-                hint = {"design": args[0], "linearization": args[2]}
-                continue
-            if key not in _FIELDS:
-                raise ValueError("%s: unknown record '%s'" % (where, key))
-            if len(args) != _FIELDS[key]:
-                raise ValueError("%s: %s needs %d fields" % (where, key, _FIELDS[key]))
-            vals = tuple(float(a) for a in args)
-            if not all(math.isfinite(v) for v in vals):
-                raise ValueError("%s: non-finite field" % where)
-            records.append((key, vals))
-    if not seen_version:
-        raise ValueError("%s: empty stream" % path)
-    return hint, records
 
 
 # ---------------------------------------------------------------------------------------
@@ -495,7 +444,7 @@ def ecef_difference(lat, lon, h, dlat, dlon, dh):
     s_i, s_b = sin(lat), sin(lat_b)
     w_i = math.sqrt(1.0 - WGS84_E2 * s_i * s_i)
     w_b = math.sqrt(1.0 - WGS84_E2 * s_b * s_b)
-    n_i, n_b = WGS84_A_FT / w_i, WGS84_A_FT / w_b
+    n_b = WGS84_A_FT / w_b
     # sin^2 a - sin^2 b = sin(a + b) sin(a - b); w_b - w_i = e2 (s_i^2 - s_b^2)/(w_i + w_b)
     dsin2 = sin(lat + lat_b) * sin(dlat)
     dn = WGS84_A_FT * (WGS84_E2 * dsin2 / (w_i + w_b)) / (w_i * w_b)       # n_i - n_b
@@ -508,8 +457,8 @@ def ecef_difference(lat, lon, h, dlat, dlon, dh):
     d_co = -2.0 * sin(0.5 * (lon + lon_b)) * sin(0.5 * dlon)
     d_so = 2.0 * cos(0.5 * (lon + lon_b)) * sin(0.5 * dlon)
     cl_i, cl_b = cos(lat), cos(lat_b)
-    co_i, co_b = cos(lon), cos(lon_b)
-    so_i, so_b = sin(lon), sin(lon_b)
+    co_i = cos(lon)
+    so_i = sin(lon)
     # x = A cosL cos(lon): A_i c_i - A_b c_b = dA c_i + A_b (c_i - c_b), c = cosL cos(lon)
     d_clco = d_cl * co_i + cl_b * d_co
     d_clso = d_cl * so_i + cl_b * d_so

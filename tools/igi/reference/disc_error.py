@@ -1,7 +1,6 @@
-#!/usr/bin/env python3
 """disc_error.py -- bound the discretization error of host_sim/truth_model.c.
 
-    python3 tools/reference/disc_error.py [--json FILE]
+    PYTHONPATH=tools python3 -m igi.reference.disc_error [--json FILE]
 
 The C model propagates one step per trajectory interval: the error sources
 by their exact scalar discretization (mid-step value = conditional mean given
@@ -27,13 +26,11 @@ segment (3-g turn entered in 1.5 s, 5-g pull-up, push-over):
 import argparse
 import json
 import math
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import truth_ref as tr  # noqa: E402
+from igi.reference import truth_ref as tr
 
 NAV = tr.NAV
 SRC = [i for i in range(tr.N) if i not in NAV]
@@ -97,7 +94,8 @@ def scheme_step(x, s0, s1, params, sources, w=None, F0=None, F1=None):
 
 
 def n_noise(sources):
-    return sum(1 for i in SRC if (sources[i]["model"] in ("rw", "dyn") and sources[i].get("q", 0) > 0)
+    return sum(1 for i in SRC
+               if (sources[i]["model"] in ("rw", "dyn") and sources[i].get("q", 0) > 0)
                or sources[i]["model"] in ("markov_t", "markov_d"))
 
 
@@ -176,7 +174,8 @@ def main():
     seg = tr.severe_segment(20.0, 10.0)
     ce, cs = covariance_error(seg, p, src)
     out["severe_cov_rel_20s"] = ce
-    print("severe covariance (20 s, 10 Hz, noise only): max relative diag error %.2e (%s)" % (ce, cs))
+    print("severe covariance (20 s, 10 Hz, noise only): max relative diag error %.2e (%s)"
+          % (ce, cs))
     se, ss, sa = sampling_effect(p, src)
     out["severe_sampling_10_vs_100hz"] = se
     print("severe trajectory sampled at 10 Hz vs 100 Hz: max scaled difference %.2e (%s, %.3g abs)"
