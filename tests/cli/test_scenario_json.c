@@ -75,8 +75,8 @@ static void test_the_text_holds_the_loaded_values_with_17_digits(void)
     load_case();
     n = write_to_text();
     TEST_ASSERT_TRUE(n > 1000 && n < sizeof text - 1);
-    TEST_ASSERT_EQUAL_CHAR('{', text[0]);
-    TEST_ASSERT_EQUAL_CHAR('\n', text[n - 1]);
+    TEST_ASSERT_EQUAL_INT('{', text[0]);
+    TEST_ASSERT_EQUAL_INT('\n', text[n - 1]);
     (void)snprintf(want, sizeof want, "\"lat_rad\": %.17g,", sc.lat0_rad);
     TEST_ASSERT_NOT_NULL_MESSAGE(strstr(text, want), want);
     (void)snprintf(want, sizeof want, "\"XAy\": {");
