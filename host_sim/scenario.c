@@ -1467,7 +1467,7 @@ static int parse_table(pctx *p, yaml_node_t *n, const char *field, const unit_de
         TRY(convert(p, node_line(vn), f, v, u->scale, unit_name(u), STORED_UNITS[u->d],
                     &src->table_val[i]));
         if (i > 0) {
-            /* the interpolation (scenario_table_value) takes this step */
+            /* the interpolation (truth_table_value) takes this step */
             double step;
             TRY(derived(p, node_line(vn), f, src->table_val[i] - src->table_val[i - 1], 0, &step,
                         "the step %g - %g from the previous table value", src->table_val[i],
@@ -1954,39 +1954,6 @@ int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
 }
 
 /* ------------------------------------------------------------------------ */
-
-int scenario_table_value(const sim_source *src, double t_s, double *value)
-{
-    size_t lo, hi;
-    if (src == NULL || value == NULL || src->table_len == 0 || src->table_len > SIM_MAX_TABLE ||
-        !isfinite(t_s)) {
-        return SCN_ERR_ARG;
-    }
-    if (t_s <= src->table_t_s[0]) {
-        *value = src->table_val[0];
-        return SCN_OK;
-    }
-    if (t_s >= src->table_t_s[src->table_len - 1]) {
-        *value = src->table_val[src->table_len - 1];
-        return SCN_OK;
-    }
-    lo = 0;
-    hi = src->table_len - 1;
-    while (hi - lo > 1) { /* bisection: t[lo] <= t < t[hi] */
-        size_t mid = (lo + hi) / 2;
-        if (src->table_t_s[mid] <= t_s) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    {
-        double t0 = src->table_t_s[lo], t1 = src->table_t_s[hi];
-        double w = (t_s - t0) / (t1 - t0);
-        *value = src->table_val[lo] + w * (src->table_val[hi] - src->table_val[lo]);
-    }
-    return SCN_OK;
-}
 
 int scenario_initial_state(const sim_scenario *sc, const double *drawn, double x0[TS_COUNT])
 {

@@ -221,11 +221,6 @@ const char *scenario_state_name(int state);
  * NULL while a source needs it). */
 int scenario_initial_state(const sim_scenario *sc, const double *drawn, double x0[TS_COUNT]);
 
-/* Value of a prescribed realization at t_s: piecewise linear between the
- * table points, held constant outside them.  Returns SCN_OK, or
- * SCN_ERR_ARG (NULL, or a source without a table). */
-int scenario_table_value(const sim_source *src, double t_s, double *value);
-
 /* Format "FILE:LINE: field 'field': what" into err, for checks made after
  * loading (the driver's satellite visibility, the trajectory's goals).
  * Returns the number of characters written (as snprintf, truncated). */

@@ -21,6 +21,7 @@
 
 #include "scenario.h"
 #include "sim_types.h"
+#include "truth_model.h"
 
 #define DATA IGI_SOURCE_DIR "/tests/scenario/data/"
 #define MISSION IGI_SOURCE_DIR "/tools/scenarios/f4_mission.yaml"
@@ -651,20 +652,20 @@ static void test_report_scenario_prescribes_the_report_e_po_realization(void)
     TEST_ASSERT_EQUAL_INT(0, e->draw_x0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 500.0, e->x0);
     /* MODEL_NOTES 5.1: ~770 at 685 s, Table 4-1 at 700..1100 s (exact), peak ~1150 near 950 s */
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 685.0, &v));
+    v = truth_table_value(e, 685.0);
     TEST_ASSERT_DOUBLE_WITHIN(10.0, 770.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 700.0, &v));
+    v = truth_table_value(e, 700.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 785.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 800.0, &v));
+    v = truth_table_value(e, 800.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 914.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 900.0, &v));
+    v = truth_table_value(e, 900.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1084.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 1000.0, &v));
+    v = truth_table_value(e, 1000.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1067.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 1100.0, &v));
+    v = truth_table_value(e, 1100.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 989.0, v);
     for (t = 0.0; t <= 1500.0; t += 1.0) {
-        TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, t, &v));
+        v = truth_table_value(e, t);
         if (v > peak) {
             peak = v;
             t_peak = t;
@@ -673,7 +674,7 @@ static void test_report_scenario_prescribes_the_report_e_po_realization(void)
     TEST_ASSERT_DOUBLE_WITHIN(20.0, 1150.0, peak);
     TEST_ASSERT_DOUBLE_WITHIN(25.0, 950.0, t_peak);
     /* C worse than B needs e_po > e_hsf h at jamming onset (MODEL_NOTES 5.1): 770 > 0.03 * 19000 */
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 685.0, &v));
+    v = truth_table_value(e, 685.0);
     TEST_ASSERT_TRUE(v > 0.03 * 19000.0);
 }
 
@@ -768,10 +769,7 @@ static void test_random_scenario_is_the_same_mission_with_every_source_drawn(voi
 static void test_table_value_interpolates_linearly_and_holds_outside(void)
 {
     sim_source s;
-    double v = -1.0;
     memset(&s, 0, sizeof s);
-    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(&s, 1.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(0.0, -1.0, v);
     s.table_len = 3;
     s.table_t_s[0] = 0.0;
     s.table_val[0] = 10.0;
@@ -779,21 +777,12 @@ static void test_table_value_interpolates_linearly_and_holds_outside(void)
     s.table_val[1] = 30.0;
     s.table_t_s[2] = 20.0;
     s.table_val[2] = 0.0;
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 2.5, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 15.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 10.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 30.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 99.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, -5.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(0.0, 10.0, v);
-    v = 7.0;
-    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(&s, NAN, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(0.0, 7.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(NULL, 1.0, &v));
-    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(&s, 1.0, NULL));
+    /* the scenario's tables are read by the truth model's interpolation */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, truth_table_value(&s, 2.5));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, truth_table_value(&s, 15.0));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 30.0, truth_table_value(&s, 10.0));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, truth_table_value(&s, 99.0));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 10.0, truth_table_value(&s, -5.0));
 }
 
 static void test_format_error_words_late_checks_like_the_parser(void)
