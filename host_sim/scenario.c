@@ -13,6 +13,7 @@
 #include <yaml.h>
 
 #include "constellation.h"
+#include "truth_model.h"
 
 #include <errno.h>
 #include <float.h>
@@ -1748,6 +1749,27 @@ static int parse_source(pctx *p, yaml_node_t *node, int key_line, int st, double
     return SCN_OK;
 }
 
+/* The start Section 2.5 derives at: the scenario's, in level flight (the
+ * trajectory's first sample has v_z = 0). */
+static void scenario_start(const sim_scenario *sc, truth_start *st)
+{
+    st->lat_rad = sc->lat0_rad;
+    st->alt_ft = sc->alt0_ft;
+    st->speed_fps = sc->speed0_fps;
+    st->vz_fps = 0.0;
+}
+
+/* The equations the scenario's x0 rules ask for, as truth_section_2_5 bits. */
+static unsigned section_2_5_eqs(const sim_scenario *sc)
+{
+    unsigned eqs = 0u;
+    eqs |= sc->x0_rule[TS_DLAT] == SIM_X0_EQ_2_15 ? TRUTH_EQ_2_15 : 0u;
+    eqs |= sc->x0_rule[TS_DLON] == SIM_X0_EQ_2_16 ? TRUTH_EQ_2_16 : 0u;
+    eqs |= sc->x0_rule[TS_DH] == SIM_X0_EQ_2_17 ? TRUTH_EQ_2_17 : 0u;
+    eqs |= sc->x0_rule[TS_DAHAT] == SIM_X0_EQ_2_18 ? TRUTH_EQ_2_18 : 0u;
+    return eqs;
+}
+
 /* Largest magnitude the initial value of s can take: a drawn one
  * SIM_DRAW_Z_MAX sigma0, a given or prescribed one its value. */
 static double x0_bound(const sim_source *s)
@@ -1756,29 +1778,31 @@ static double x0_bound(const sim_source *s)
 }
 
 /* The Section 2.5 derivations scenario_initial_state() makes, at their
- * worst case (each term at its largest magnitude, summed), must stay finite:
- * refused at the line of the derived state's "x0: eq_2_1x".  Eq. 2-15 is a
- * negation and cannot overflow. */
+ * worst case (truth_section_2_5_bound: each term at its largest magnitude,
+ * summed), must stay finite: refused at the line of the derived state's
+ * "x0: eq_2_1x".  Eq. 2-15 is a negation and cannot overflow; the start is
+ * level (v_z = 0), so Eq. 2-17's tau_b v_z term adds nothing. */
 static int check_section_2_5(pctx *p, const sim_scenario *sc)
 {
-    const sim_source *s = sc->sources;
-    double b_dh = x0_bound(&s[TS_DH]), b;
+    double b[TS_COUNT], d;
+    truth_start st;
+    int i;
+    for (i = 0; i < (int)TS_COUNT; ++i) {
+        b[i] = x0_bound(&sc->sources[i]);
+    }
+    scenario_start(sc, &st);
+    (void)truth_section_2_5_bound(b, &st, SIM_G_FPS2, SIM_R_SPHERE_FT, section_2_5_eqs(sc));
     if (sc->x0_rule[TS_DLON] == SIM_X0_EQ_2_16) {
-        TRY(derived(p, p->x0_line[TS_DLON], "error_sources.dlon.x0",
-                    x0_bound(&s[TS_EPS_N]) / cos(sc->lat0_rad), 0, &b,
+        TRY(derived(p, p->x0_line[TS_DLON], "error_sources.dlon.x0", b[TS_DLON], 0, &d,
                     "the worst case of Eq. 2-16, eps_n / cos L,"));
     }
     if (sc->x0_rule[TS_DH] == SIM_X0_EQ_2_17) {
-        TRY(derived(p, p->x0_line[TS_DH], "error_sources.dh.x0",
-                    x0_bound(&s[TS_EPO]) + x0_bound(&s[TS_EHSF]) * fabs(sc->alt0_ft) +
-                        x0_bound(&s[TS_CSP]) * (sc->speed0_fps * sc->speed0_fps),
-                    0, &b_dh, "the worst case of Eq. 2-17, e_po + e_hsf h + c_sp v^2,"));
+        TRY(derived(p, p->x0_line[TS_DH], "error_sources.dh.x0", b[TS_DH], 0, &d,
+                    "the worst case of Eq. 2-17, e_po + e_hsf h + c_sp v^2,"));
     }
     if (sc->x0_rule[TS_DAHAT] == SIM_X0_EQ_2_18) {
-        TRY(derived(p, p->x0_line[TS_DAHAT], "error_sources.da_hat.x0",
-                    x0_bound(&s[TS_ABZ]) + x0_bound(&s[TS_ASFZ]) * SIM_G_FPS2 +
-                        x0_bound(&s[TS_DGZ]) + (2.0 * SIM_G_FPS2 / SIM_R_SPHERE_FT) * b_dh,
-                    0, &b, "the worst case of Eq. 2-18, ABz + ASFz g + dgz + (2g/R) dh,"));
+        TRY(derived(p, p->x0_line[TS_DAHAT], "error_sources.da_hat.x0", b[TS_DAHAT], 0, &d,
+                    "the worst case of Eq. 2-18, ABz + ASFz g + dgz + (2g/R) dh,"));
     }
     return SCN_OK;
 }
@@ -1958,7 +1982,6 @@ int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
 int scenario_initial_state(const sim_scenario *sc, const double *drawn, double x0[TS_COUNT])
 {
     int i;
-    double v2;
     if (sc == NULL || x0 == NULL) {
         return SCN_ERR_ARG;
     }
@@ -1977,21 +2000,11 @@ int scenario_initial_state(const sim_scenario *sc, const double *drawn, double x
             x0[i] = s->x0;
         }
     }
-    /* Section 2.5, in dependency order. */
-    if (sc->x0_rule[TS_DLAT] == SIM_X0_EQ_2_15) {
-        x0[TS_DLAT] = -x0[TS_EPS_E];                          /* Eq. 2-15 */
-    }
-    if (sc->x0_rule[TS_DLON] == SIM_X0_EQ_2_16) {
-        x0[TS_DLON] = x0[TS_EPS_N] / cos(sc->lat0_rad);       /* Eq. 2-16 */
-    }
-    v2 = sc->speed0_fps * sc->speed0_fps;
-    if (sc->x0_rule[TS_DH] == SIM_X0_EQ_2_17) {
-        /* Eq. 2-17 (+ the lag term of Eq. 2-6, zero in level flight: v_z(0) = 0) */
-        x0[TS_DH] = x0[TS_EPO] + x0[TS_EHSF] * sc->alt0_ft + x0[TS_CSP] * v2;
-    }
-    if (sc->x0_rule[TS_DAHAT] == SIM_X0_EQ_2_18) {
-        x0[TS_DAHAT] = x0[TS_ABZ] + x0[TS_ASFZ] * SIM_G_FPS2 + x0[TS_DGZ] +
-                       (2.0 * SIM_G_FPS2 / SIM_R_SPHERE_FT) * x0[TS_DH];   /* Eq. 2-18 */
+    /* Section 2.5, in dependency order (truth_model.c). */
+    {
+        truth_start st;
+        scenario_start(sc, &st);
+        (void)truth_section_2_5(x0, &st, SIM_G_FPS2, SIM_R_SPHERE_FT, section_2_5_eqs(sc));
     }
     return SCN_OK;
 }

@@ -592,6 +592,58 @@ static int init_args_valid(const sim_source src[TS_COUNT], const truth_params *p
     return 1;
 }
 
+/* Section 2.5.  Eq. 2-17 as dh(0) = dhb(0) (Eq. 2-6): the report derives it
+ * from "closed loop altitude error equal to the baro-altimeter error" at a
+ * level start, so the printed form is Eq. 2-6 at v_z = 0; keeping -tau_b v_z
+ * makes the premise hold for a start that is not level. */
+int truth_section_2_5(double x[TS_COUNT], const truth_start *s0, double g_fps2, double r_ft,
+                      unsigned eqs)
+{
+    if (x == NULL || s0 == NULL || (eqs & ~TRUTH_EQ_ALL) != 0u) {
+        return TRUTH_ERR_ARG;
+    }
+    if (eqs & TRUTH_EQ_2_15) {
+        x[TS_DLAT] = -x[TS_EPS_E];                                          /* Eq. 2-15 */
+    }
+    if (eqs & TRUTH_EQ_2_16) {
+        x[TS_DLON] = x[TS_EPS_N] / cos(s0->lat_rad);                        /* Eq. 2-16 */
+    }
+    if (eqs & TRUTH_EQ_2_17) {
+        x[TS_DH] = x[TS_EPO] + x[TS_EHSF] * s0->alt_ft +
+                   x[TS_CSP] * (s0->speed_fps * s0->speed_fps) -
+                   x[TS_TAUB] * s0->vz_fps;                                 /* Eq. 2-17 (2-6) */
+    }
+    if (eqs & TRUTH_EQ_2_18) {
+        x[TS_DAHAT] = x[TS_ABZ] + x[TS_ASFZ] * g_fps2 + x[TS_DGZ] +
+                      (2.0 * g_fps2 / r_ft) * x[TS_DH];                     /* Eq. 2-18 */
+    }
+    return TRUTH_OK;
+}
+
+/* The same sums with every term at its largest magnitude. */
+int truth_section_2_5_bound(double b[TS_COUNT], const truth_start *s0, double g_fps2,
+                            double r_ft, unsigned eqs)
+{
+    if (b == NULL || s0 == NULL || (eqs & ~TRUTH_EQ_ALL) != 0u) {
+        return TRUTH_ERR_ARG;
+    }
+    if (eqs & TRUTH_EQ_2_15) {
+        b[TS_DLAT] = b[TS_EPS_E];
+    }
+    if (eqs & TRUTH_EQ_2_16) {
+        b[TS_DLON] = b[TS_EPS_N] / fabs(cos(s0->lat_rad));
+    }
+    if (eqs & TRUTH_EQ_2_17) {
+        b[TS_DH] = b[TS_EPO] + b[TS_EHSF] * fabs(s0->alt_ft) +
+                   b[TS_CSP] * (s0->speed_fps * s0->speed_fps) + b[TS_TAUB] * fabs(s0->vz_fps);
+    }
+    if (eqs & TRUTH_EQ_2_18) {
+        b[TS_DAHAT] = b[TS_ABZ] + b[TS_ASFZ] * fabs(g_fps2) + b[TS_DGZ] +
+                      fabs(2.0 * g_fps2 / r_ft) * b[TS_DH];
+    }
+    return TRUTH_OK;
+}
+
 int truth_init(truth_model *tm, const sim_source src[TS_COUNT], const truth_params *p,
                const sim_traj_sample *s0, uint64_t seed)
 {
@@ -613,14 +665,12 @@ int truth_init(truth_model *tm, const sim_source src[TS_COUNT], const truth_para
         }
     }
     if (p->derive_nav_x0) {
-        /* Section 2.5 */
-        double dhb = x[TS_EPO] + s0->alt_ft * x[TS_EHSF] +
-                     x[TS_CSP] * s0->speed_fps * s0->speed_fps - x[TS_TAUB] * s0->v_enu_fps[2];
-        x[TS_DLAT] = -x[TS_EPS_E];                                  /* Eq. 2-15 */
-        x[TS_DLON] = x[TS_EPS_N] / cos(s0->lat_rad);                /* Eq. 2-16 */
-        x[TS_DH] = dhb;                                             /* Eq. 2-17 */
-        x[TS_DAHAT] = x[TS_ABZ] + x[TS_ASFZ] * p->g_fps2 + x[TS_DGZ] +
-                      2.0 * p->g_fps2 / p->r_ft * x[TS_DH];         /* Eq. 2-18 */
+        truth_start st;
+        st.lat_rad = s0->lat_rad;
+        st.alt_ft = s0->alt_ft;
+        st.speed_fps = s0->speed_fps;
+        st.vz_fps = s0->v_enu_fps[2];
+        (void)truth_section_2_5(x, &st, p->g_fps2, p->r_ft, TRUTH_EQ_ALL);
     }
     return init_common(tm, src, p, s0, &rng, x);
 }

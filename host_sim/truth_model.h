@@ -167,6 +167,40 @@ double truth_baro_error(const truth_model *tm, const sim_traj_sample *s,
 int truth_fill_F(const truth_params *p, const sim_source src[TS_COUNT],
                  const sim_traj_sample *s, double F[TS_COUNT * TS_COUNT]);
 
+/* The start condition of Section 2.5: latitude, altitude, speed and vertical
+ * speed of the first trajectory sample. */
+typedef struct truth_start {
+    double lat_rad;
+    double alt_ft;
+    double speed_fps;
+    double vz_fps;
+} truth_start;
+
+/* Which of Eqs. 2-15..2-18 truth_section_2_5() applies (bits, or-ed). */
+#define TRUTH_EQ_2_15 1u   /* dlat(0)   = -eps_e(0) */
+#define TRUTH_EQ_2_16 2u   /* dlon(0)   =  eps_n(0) / cos L */
+#define TRUTH_EQ_2_17 4u   /* dh(0)     =  dhb(0) = e_po + e_hsf h + c_sp v^2 - tau_b v_z */
+#define TRUTH_EQ_2_18 8u   /* da_hat(0) =  ABz + ASFz g + dgz + (2g/R) dh(0) */
+#define TRUTH_EQ_ALL 15u
+
+/* The one implementation of Section 2.5: overwrite the navigation states
+ * the bits of eqs name, in dependency order (2-15, 2-16, 2-17, then 2-18
+ * with the dh(0) in x), from the other states of x.  Eq. 2-17 is taken as
+ * dh(0) = dhb(0) of Eq. 2-6, the report's premise ("the closed loop altitude
+ * error is equal to the baro-altimeter error"): its -tau_b v_z term is 0 at
+ * the report's level start, where the printed Eq. 2-17 omits it.
+ * Returns TRUTH_OK or TRUTH_ERR_ARG (NULL x or s0, eqs outside TRUTH_EQ_ALL). */
+int truth_section_2_5(double x[TS_COUNT], const truth_start *s0, double g_fps2, double r_ft,
+                      unsigned eqs);
+
+/* The largest magnitude each state truth_section_2_5() derives can take when
+ * every other state is bounded by b[i] >= 0 (each term at its largest,
+ * summed): b[TS_DLON], b[TS_DH], b[TS_DAHAT] (and b[TS_DLAT] = b[TS_EPS_E])
+ * are overwritten as truth_section_2_5() would, Eq. 2-18 using b[TS_DH].
+ * Returns TRUTH_OK or TRUTH_ERR_ARG (as truth_section_2_5). */
+int truth_section_2_5_bound(double b[TS_COUNT], const truth_start *s0, double g_fps2,
+                            double r_ft, unsigned eqs);
+
 /* Value of source i at time t_s from its prescribed table (linear
  * interpolation, held constant outside the table).  table_len must be > 0. */
 double truth_table_value(const sim_source *src, double t_s);

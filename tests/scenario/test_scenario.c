@@ -720,6 +720,89 @@ static void test_initial_state_derives_from_drawn_values(void)
     CLOSE(-0.295 * SIM_DEG / 3600.0, x0[TS_DZF]);
 }
 
+/* The loader's initial state and the truth model's own derivation are one
+ * implementation of Section 2.5: at the scenario's start (level, v_z = 0)
+ * they give the same bits, over speeds where (c_sp v) v and c_sp (v v) round
+ * differently. */
+static void test_initial_state_is_the_truth_models_section_2_5(void)
+{
+    static truth_model tm;
+    static const double speeds_fps[] = {819.0, 422.0, 468.5, 556.0};
+    truth_params prm;
+    sim_traj_sample s0;
+    double x0[TS_COUNT];
+    size_t k;
+    int i;
+    load_ok(MISSION, &sc_a);
+    truth_default_params(&prm);
+    prm.derive_nav_x0 = 1;
+    for (k = 0; k < sizeof speeds_fps / sizeof speeds_fps[0]; ++k) {
+        sc_a.speed0_fps = speeds_fps[k];
+        TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_initial_state(&sc_a, NULL, x0));
+        memset(&s0, 0, sizeof s0);
+        s0.lat_rad = sc_a.lat0_rad;
+        s0.lon_rad = sc_a.lon0_rad;
+        s0.alt_ft = sc_a.alt0_ft;
+        s0.speed_fps = sc_a.speed0_fps;
+        s0.fsp_enu_fps2[2] = SIM_G_FPS2;
+        TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_init(&tm, sc_a.sources, &prm, &s0, 1U));
+        for (i = 0; i < (int)TS_COUNT; ++i) {
+            /* bit for bit (0 tolerance), every state */
+            TEST_ASSERT_EQUAL_MEMORY_MESSAGE(&x0[i], &truth_state(&tm)[i], sizeof(double),
+                                             scenario_state_name(i));
+        }
+    }
+}
+
+/* Eq. 2-17 is dh(0) = dhb(0) of Eq. 2-6: a climbing start adds -tau_b v_z. */
+static void test_section_2_5_keeps_the_lag_term_of_eq_2_6(void)
+{
+    double x[TS_COUNT], b[TS_COUNT];
+    truth_start st = {0.5, 20000.0, 800.0, 100.0};
+    int i;
+    for (i = 0; i < (int)TS_COUNT; ++i) {
+        x[i] = 0.0;
+        b[i] = 0.0;
+    }
+    x[TS_EPO] = 500.0;
+    x[TS_EHSF] = 0.03;
+    x[TS_CSP] = 1.5e-4;
+    x[TS_TAUB] = 0.25;
+    x[TS_EPS_E] = -3.0e-4;
+    x[TS_EPS_N] = 2.0e-4;
+    x[TS_ABZ] = 1.0e-3;
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_section_2_5(x, &st, 32.0, 2.0e7, TRUTH_EQ_ALL));
+    /* 500 + 600 + 96 - 25 = 1171 ft */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1171.0, x[TS_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 3.0e-4, x[TS_DLAT]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 2.0e-4 / cos(0.5), x[TS_DLON]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.0e-3 + 64.0 / 2.0e7 * 1171.0, x[TS_DAHAT]);
+    /* only the equations asked for */
+    x[TS_DH] = 7.0;
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_section_2_5(x, &st, 32.0, 2.0e7, TRUTH_EQ_2_18));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 7.0, x[TS_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.0e-3 + 64.0 / 2.0e7 * 7.0, x[TS_DAHAT]);
+    /* the worst case adds the magnitudes: 500 + 600 + 96 + 25 */
+    b[TS_EPO] = 500.0;
+    b[TS_EHSF] = 0.03;
+    b[TS_CSP] = 1.5e-4;
+    b[TS_TAUB] = 0.25;
+    b[TS_ABZ] = 1.0e-3;
+    st.vz_fps = -100.0;
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_section_2_5_bound(b, &st, 32.0, 2.0e7, TRUTH_EQ_ALL));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1221.0, b[TS_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.0e-3 + 64.0 / 2.0e7 * 1221.0, b[TS_DAHAT]);
+    /* bad arguments: refused, x untouched */
+    x[TS_DH] = 7.0;
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5(NULL, &st, 32.0, 2.0e7, 1u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5(x, NULL, 32.0, 2.0e7, 1u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5(x, &st, 32.0, 2.0e7, 16u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5_bound(NULL, &st, 32.0, 2.0e7, 1u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5_bound(b, NULL, 32.0, 2.0e7, 1u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5_bound(b, &st, 32.0, 2.0e7, 32u));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 7.0, x[TS_DH]);
+}
+
 static void test_random_scenario_is_the_same_mission_with_every_source_drawn(void)
 {
     int i;
@@ -1011,6 +1094,8 @@ int main(void)
     RUN_TEST(test_report_scenario_prescribes_the_report_e_po_realization);
     RUN_TEST(test_initial_state_follows_section_2_5);
     RUN_TEST(test_initial_state_derives_from_drawn_values);
+    RUN_TEST(test_initial_state_is_the_truth_models_section_2_5);
+    RUN_TEST(test_section_2_5_keeps_the_lag_term_of_eq_2_6);
     RUN_TEST(test_random_scenario_is_the_same_mission_with_every_source_drawn);
     RUN_TEST(test_table_value_interpolates_linearly_and_holds_outside);
     RUN_TEST(test_format_error_words_late_checks_like_the_parser);
