@@ -41,11 +41,11 @@ static int parse_start(pctx *p, yaml_node_t *root_map_node, sim_scenario *sc, co
     TRY(scn_get_num(p, &mv, "alt_ft", 1, &v, NULL));
     if (v < ALT_MIN_FT) {
         return scn_fail(p, scn_map_value_line(&mv, "alt_ft"), "start.alt_ft",
-                    "altitude %g ft is below -1000 ft", v);
+                        "altitude %g ft is below -1000 ft", v);
     }
     TRY(scn_get_range(p, &mv, "alt_ft", 1, ALT_MIN_FT, 0, ALT_MAX_FT, 0, &sc->alt0_ft, NULL));
     TRY(scn_get_range(p, &mv, "speed_fps", 1, SPEED_MIN_FPS, 0, SPEED_MAX_FPS, 0, &sc->speed0_fps,
-                  NULL));
+                      NULL));
     TRY(scn_get_range(p, &mv, "heading_deg", 1, 0.0, 0, 360.0, 1, &v, NULL));
     TRY(scn_convert_key(p, &mv, "heading_deg", v, SIM_DEG, "deg", "rad", &sc->heading0_rad));
     TRY(scn_get_num(p, &mv, "gps_epoch_s", 1, &sc->gps_epoch_s, NULL));
@@ -109,7 +109,7 @@ static int parse_trajectory(pctx *p, const mapview *top, sim_scenario *sc)
     TRY(scn_get_range(p, &ap, "roll_rate_max_deg_s", 0, 0.0, 1, 720.0, 0, &v, &have));
     if (have) {
         TRY(scn_convert_key(p, &ap, "roll_rate_max_deg_s", v, SIM_DEG, "deg/s", "rad/s",
-                        &a->roll_rate_max_rps));
+                            &a->roll_rate_max_rps));
     }
     TRY(scn_get_range(p, &ap, "load_tau_s", 0, 0.0, 1, 10.0, 0, &a->load_tau_s, NULL));
     TRY(scn_get_range(p, &ap, "g_onset_max_g_s", 0, 0.0, 1, 50.0, 0, &a->g_onset_max_gps, NULL));
@@ -126,12 +126,12 @@ static int parse_trajectory(pctx *p, const mapview *top, sim_scenario *sc)
     TRY(scn_get_range(p, &ap, "hold_bank_max_deg", 0, 0.0, 1, 90.0, 1, &v, &have));
     if (have) {
         TRY(scn_convert_key(p, &ap, "hold_bank_max_deg", v, SIM_DEG, "deg", "rad",
-                        &a->hold_bank_max_rad));
+                            &a->hold_bank_max_rad));
     }
     TRY(scn_get_range(p, &ap, "heading_tol_deg", 0, 0.0, 1, 45.0, 0, &v, &have));
     if (have) {
         TRY(scn_convert_key(p, &ap, "heading_tol_deg", v, SIM_DEG, "deg", "rad",
-                        &a->heading_tol_rad));
+                            &a->heading_tol_rad));
     }
     TRY(scn_get_range(p, &ap, "alt_tol_ft", 0, 0.0, 1, 10000.0, 0, &a->alt_tol_ft, NULL));
     TRY(scn_get_range(p, &ap, "speed_tol_fps", 0, 0.0, 1, 100.0, 0, &a->speed_tol_fps, NULL));
@@ -151,7 +151,8 @@ static int parse_jamming(pctx *p, const mapview *top, sim_scenario *sc)
         return SCN_OK;
     }
     if (n->type != YAML_SEQUENCE_NODE) {
-        return scn_fail(p, scn_node_line(n), "jamming", "expected a list of {start_s, end_s} windows");
+        return scn_fail(p, scn_node_line(n), "jamming",
+                        "expected a list of {start_s, end_s} windows");
     }
     for (it = n->data.sequence.items.start; it < n->data.sequence.items.top; ++it, ++i) {
         yaml_node_t *wn = yaml_document_get_node(p->doc, *it);
@@ -171,21 +172,21 @@ static int parse_jamming(pctx *p, const mapview *top, sim_scenario *sc)
             char f[FIELD_MAX];
             scn_join(f, sizeof f, field, "start_s");
             return scn_fail(p, scn_map_value_line(&mv, "start_s"), f,
-                        "window [%g, %g] s lies outside the mission [0, %g] s", w->start_s,
-                        w->end_s, sc->duration_s);
+                            "window [%g, %g] s lies outside the mission [0, %g] s", w->start_s,
+                            w->end_s, sc->duration_s);
         }
         if (w->end_s > sc->duration_s) {
             char f[FIELD_MAX];
             scn_join(f, sizeof f, field, "end_s");
             return scn_fail(p, scn_map_value_line(&mv, "end_s"), f,
-                        "window [%g, %g] s lies outside the mission [0, %g] s", w->start_s,
-                        w->end_s, sc->duration_s);
+                            "window [%g, %g] s lies outside the mission [0, %g] s", w->start_s,
+                            w->end_s, sc->duration_s);
         }
         if (!(w->end_s > w->start_s)) {
             char f[FIELD_MAX];
             scn_join(f, sizeof f, field, "end_s");
             return scn_fail(p, scn_map_value_line(&mv, "end_s"), f,
-                        "must be after start_s (got [%g, %g] s)", w->start_s, w->end_s);
+                            "must be after start_s (got [%g, %g] s)", w->start_s, w->end_s);
         }
     }
     sc->n_jam = i;
@@ -224,11 +225,12 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
     TRY(scn_get_range(p, &mv, "sigma_pr_ft", 1, 0.0, 1, HUGE_VAL, 0, &sc->sigma_pr_ft, NULL));
     TRY(scn_get_range(p, &mv, "sigma_prr_fps", 1, 0.0, 1, HUGE_VAL, 0, &sc->sigma_prr_fps, NULL));
     TRY(scn_get_range(p, &mv, "measurement_interval_s", 1, 0.0, 1, HUGE_VAL, 0,
-                  &sc->meas_interval_s, NULL));
+                      &sc->meas_interval_s, NULL));
     TRY(scn_get_range(p, &mv, "reselection_interval_s", 1, 0.0, 1, HUGE_VAL, 0,
-                  &sc->reselect_interval_s, NULL));
+                      &sc->reselect_interval_s, NULL));
     TRY(scn_get_range(p, &mv, "elevation_mask_deg", 1, 0.0, 0, 90.0, 1, &v, NULL));
-    TRY(scn_convert_key(p, &mv, "elevation_mask_deg", v, SIM_DEG, "deg", "rad", &sc->elev_mask_rad));
+    TRY(scn_convert_key(p, &mv, "elevation_mask_deg", v, SIM_DEG, "deg", "rad",
+                        &sc->elev_mask_rad));
     sc->line_elev_mask = scn_map_value_line(&mv, "elevation_mask_deg");
     TRY(scn_get_sub(p, &mv, "constellation", 1, &cn));
     sc->line_constellation = scn_node_line(cn);
@@ -239,17 +241,17 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
         /* host_sim/constellation.h builds exactly this shape; accepting
          * another number would fly a constellation the file does not describe */
         return scn_fail(p, scn_map_value_line(&cv, "planes"), "gps.constellation.planes",
-                    "the simulator's constellation has %d planes (host_sim/constellation.h), "
-                    "got %d",
-                    CONST_NPLANE, c->planes);
+                        "the simulator's constellation has %d planes (host_sim/constellation.h), "
+                        "got %d",
+                        CONST_NPLANE, c->planes);
     }
     TRY(scn_get_int(p, &cv, "sats_per_plane", 1, 1, 64, &c->sats_per_plane));
     if (c->sats_per_plane != CONST_PER_PLANE) {
         return scn_fail(p, scn_map_value_line(&cv, "sats_per_plane"),
-                    "gps.constellation.sats_per_plane",
-                    "the simulator's constellation has %d satellites per plane "
-                    "(host_sim/constellation.h), got %d",
-                    CONST_PER_PLANE, c->sats_per_plane);
+                        "gps.constellation.sats_per_plane",
+                        "the simulator's constellation has %d satellites per plane "
+                        "(host_sim/constellation.h), got %d",
+                        CONST_PER_PLANE, c->sats_per_plane);
     }
     TRY(scn_get_range(p, &cv, "inclination_deg", 1, 0.0, 0, 180.0, 0, &v, NULL));
     TRY(scn_convert_key(p, &cv, "inclination_deg", v, SIM_DEG, "deg", "rad", &c->inclination_rad));
@@ -262,14 +264,14 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
                                                   SIM_WGS84_A_FT / SIM_WGS84_GM_FT3S2);
         if (!(c->period_s > min_period_s)) {
             return scn_fail(p, scn_map_value_line(&cv, "period_s"), "gps.constellation.period_s",
-                        "an orbit of period %g s lies inside the earth (circular orbits need "
-                        "a period > %.0f s)",
-                        c->period_s, min_period_s);
+                            "an orbit of period %g s lies inside the earth (circular orbits need "
+                            "a period > %.0f s)",
+                            c->period_s, min_period_s);
         }
     }
     TRY(scn_get_num(p, &cv, "plane_spacing_deg", 1, &v, NULL));
     TRY(scn_convert_key(p, &cv, "plane_spacing_deg", v, SIM_DEG, "deg", "rad",
-                    &c->plane_spacing_rad));
+                        &c->plane_spacing_rad));
     TRY(scn_get_num(p, &cv, "phase_step_deg", 1, &v, NULL));
     TRY(scn_convert_key(p, &cv, "phase_step_deg", v, SIM_DEG, "deg", "rad", &c->phase_step_rad));
     TRY(scn_get_num(p, &cv, "raan0_deg", 1, &v, NULL));
@@ -304,11 +306,11 @@ static int parse_filter(pctx *p, const mapview *top, sim_scenario *sc)
         en = scn_map_find(&gv, "enabled");
         if (en == NULL) {
             return scn_fail(p, gv.line, "filter.innovation_gate.enabled",
-                        "required field missing");
+                            "required field missing");
         }
         TRY(scn_node_bool(p, en, "filter.innovation_gate.enabled", &sc->gate_enabled));
         TRY(scn_get_range(p, &gv, "sigma", sc->gate_enabled, 0.0, 1, HUGE_VAL, 0, &sc->gate_sigma,
-                      NULL));
+                          NULL));
     }
     l = scn_map_find(&mv, "linearization");
     if (l != NULL) {
@@ -359,11 +361,11 @@ static int parse_document(pctx *p, sim_scenario *sc)
     sc->line_duration = scn_map_value_line(&top, "duration_s");
     if (!(sc->duration_s > 0.0)) {
         return scn_fail(p, scn_map_value_line(&top, "duration_s"), "duration_s",
-                    "must be > 0 (got %g)", sc->duration_s);
+                        "must be > 0 (got %g)", sc->duration_s);
     }
     if (sc->duration_s > 86400.0) {
         return scn_fail(p, scn_map_value_line(&top, "duration_s"), "duration_s",
-                    "must be <= 86400 s (got %g)", sc->duration_s);
+                        "must be <= 86400 s (got %g)", sc->duration_s);
     }
     TRY(parse_trajectory(p, &top, sc));
     TRY(scn_parse_maneuvers(p, &top, sc));
@@ -451,7 +453,7 @@ int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
             yaml_node_t *r2 = yaml_document_get_root_node(&doc2);
             if (r2 != NULL) {
                 rc = scn_fail(&p, scn_node_line(r2), "(document)",
-                          "a second YAML document: one scenario per file");
+                              "a second YAML document: one scenario per file");
             }
             yaml_document_delete(&doc2);
         }

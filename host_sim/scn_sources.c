@@ -18,7 +18,7 @@ static int fail_unit(pctx *p, int key_line, const char *field, const state_meta 
     char units[MSG_MAX];
     scn_unit_list(sm->d, prefix, units, sizeof units);
     return scn_fail(p, key_line, field, "unknown key: %s is %s; use one of: %s", sm->name,
-                scn_dim_names[sm->d], units);
+                    scn_dim_names[sm->d], units);
 }
 
 /* A prefix_<unit> key that may be given once: its unit must fit, *have is set. */
@@ -61,7 +61,7 @@ static int parse_table(pctx *p, yaml_node_t *n, const char *field, const unit_de
             return scn_fail(p, scn_node_line(pn), f, "expected a pair [t_s, value]");
         }
         TRY(scn_node_number(p, yaml_document_get_node(p->doc, pn->data.sequence.items.start[0]), f,
-                        &t));
+                            &t));
         vn = yaml_document_get_node(p->doc, pn->data.sequence.items.start[1]);
         TRY(scn_node_number(p, vn, f, &v));
         if (i == 0 && t != 0.0) {
@@ -69,17 +69,18 @@ static int parse_table(pctx *p, yaml_node_t *n, const char *field, const unit_de
         }
         if (i > 0 && !(t > src->table_t_s[i - 1])) {
             return scn_fail(p, scn_node_line(pn), f, "times must increase (%g after %g)", t,
-                        src->table_t_s[i - 1]);
+                            src->table_t_s[i - 1]);
         }
         src->table_t_s[i] = t;
-        TRY(scn_convert(p, scn_node_line(vn), f, v, u->scale, scn_unit_name(u), scn_stored_units[u->d],
-                    &src->table_val[i]));
+        TRY(scn_convert(p, scn_node_line(vn), f, v, u->scale, scn_unit_name(u),
+                        scn_stored_units[u->d], &src->table_val[i]));
         if (i > 0) {
             /* the interpolation (truth_table_value) takes this step */
             double step;
-            TRY(scn_derived(p, scn_node_line(vn), f, src->table_val[i] - src->table_val[i - 1], 0, &step,
-                        "the step %g - %g from the previous table value", src->table_val[i],
-                        src->table_val[i - 1]));
+            TRY(scn_derived(p, scn_node_line(vn), f, src->table_val[i] - src->table_val[i - 1], 0,
+                            &step,
+                            "the step %g - %g from the previous table value", src->table_val[i],
+                            src->table_val[i - 1]));
         }
     }
     if (i == 0) {
@@ -87,8 +88,8 @@ static int parse_table(pctx *p, yaml_node_t *n, const char *field, const unit_de
     }
     if (src->table_t_s[i - 1] < duration_s) {
         return scn_fail(p, scn_node_line(n), field,
-                    "the table ends at %g s, before the end of the mission (%g s)",
-                    src->table_t_s[i - 1], duration_s);
+                        "the table ends at %g s, before the end of the mission (%g s)",
+                        src->table_t_s[i - 1], duration_s);
     }
     src->table_len = i;
     return SCN_OK;
@@ -538,15 +539,15 @@ static int check_section_2_5(pctx *p, const sim_scenario *sc)
     (void)truth_section_2_5_bound(b, &st, SIM_G_FPS2, SIM_R_SPHERE_FT, section_2_5_eqs(sc));
     if (sc->x0_rule[TS_DLON] == SIM_X0_EQ_2_16) {
         TRY(scn_derived(p, p->x0_line[TS_DLON], "error_sources.dlon.x0", b[TS_DLON], 0, &d,
-                    "the worst case of Eq. 2-16, eps_n / cos L,"));
+                        "the worst case of Eq. 2-16, eps_n / cos L,"));
     }
     if (sc->x0_rule[TS_DH] == SIM_X0_EQ_2_17) {
         TRY(scn_derived(p, p->x0_line[TS_DH], "error_sources.dh.x0", b[TS_DH], 0, &d,
-                    "the worst case of Eq. 2-17, e_po + e_hsf h + c_sp v^2,"));
+                        "the worst case of Eq. 2-17, e_po + e_hsf h + c_sp v^2,"));
     }
     if (sc->x0_rule[TS_DAHAT] == SIM_X0_EQ_2_18) {
         TRY(scn_derived(p, p->x0_line[TS_DAHAT], "error_sources.da_hat.x0", b[TS_DAHAT], 0, &d,
-                    "the worst case of Eq. 2-18, ABz + ASFz g + dgz + (2g/R) dh,"));
+                        "the worst case of Eq. 2-18, ABz + ASFz g + dgz + (2g/R) dh,"));
     }
     return SCN_OK;
 }
@@ -570,7 +571,7 @@ int scn_parse_sources(pctx *p, const mapview *top, sim_scenario *sc)
             char f[FIELD_MAX];
             scn_join(f, sizeof f, "error_sources", mv.key[i]);
             return scn_fail(p, mv.key_line[i], f,
-                        "unknown key (not a state of Table 2-1; names as in docs/scenario.md)");
+                            "unknown key (not a state of Table 2-1; names as in docs/scenario.md)");
         }
         sc->source_line[st] = scn_node_line(mv.val[i]);
         TRY(parse_source(p, mv.val[i], mv.key_line[i], st, sc->duration_s, &sc->sources[st],
@@ -581,8 +582,8 @@ int scn_parse_sources(pctx *p, const mapview *top, sim_scenario *sc)
             char f[FIELD_MAX];
             scn_join(f, sizeof f, "error_sources", scn_states[st].name);
             return scn_fail(p, scn_map_key_line(top, "error_sources"), f,
-                        "required field missing (all 54 states of "
-                                            "Table 2-1 are listed)");
+                            "required field missing (all 54 states of "
+                                                "Table 2-1 are listed)");
         }
     }
     return check_section_2_5(p, sc);

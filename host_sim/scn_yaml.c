@@ -131,7 +131,7 @@ int scn_map_open(pctx *p, yaml_node_t *node, const char *field,
         for (i = 0; i < mv->n; ++i) {
             if (strcmp(mv->key[i], ks) == 0) {
                 return scn_fail(p, scn_node_line(k), kf, "duplicate key (first given at line %d)",
-                            mv->key_line[i]);
+                                mv->key_line[i]);
             }
         }
         if (allowed != NULL) {
@@ -151,7 +151,7 @@ int scn_map_open(pctx *p, yaml_node_t *node, const char *field,
         }
         if (mv->n >= MAP_MAX_KEYS) {
             return scn_fail(p, scn_node_line(k), kf, "too many keys in one mapping (max %d)",
-                        MAP_MAX_KEYS);
+                            MAP_MAX_KEYS);
         }
         mv->key[mv->n] = ks;
         mv->val[mv->n] = v;
@@ -240,14 +240,14 @@ static int scalar_check(pctx *p, yaml_node_t *n, const char *field, const char *
 {
     if (n->type != YAML_SCALAR_NODE) {
         return scn_fail(p, scn_node_line(n), field, "expected %s, got a %s", kind,
-                    n->type == YAML_MAPPING_NODE ? "mapping" : "sequence");
+                        n->type == YAML_MAPPING_NODE ? "mapping" : "sequence");
     }
     if (scn_is_null_scalar(n)) {
         return scn_fail(p, scn_node_line(n), field, "no value given (expected %s)", kind);
     }
     if (n->data.scalar.style != YAML_PLAIN_SCALAR_STYLE) {
         return scn_fail(p, scn_node_line(n), field, "expected %s, got the quoted string '%s'", kind,
-                    scn_scalar_text(n));
+                        scn_scalar_text(n));
     }
     return SCN_OK;
 }
@@ -382,7 +382,7 @@ int scn_convert(pctx *p, int line, const char *field, double x, double scale,
                    const char *from, const char *to, double *out)
 {
     return scn_derived(p, line, field, x * scale, x != 0.0, out, "%g %s converted to %s", x, from,
-                   to);
+                       to);
 }
 
 /* The same for the number under key of mv (its value's line and field). */
@@ -405,10 +405,12 @@ int scn_node_uint64(pctx *p, yaml_node_t *n, const char *field, uint64_t *out)
     }
     s = scn_scalar_text(n);
     if (!is_integer_text(s)) {
-        return scn_fail(p, scn_node_line(n), field, "expected an integer, got '%s'", literal(s, shown));
+        return scn_fail(p, scn_node_line(n), field, "expected an integer, got '%s'",
+                        literal(s, shown));
     }
     if (*s == '-') {
-        return scn_fail(p, scn_node_line(n), field, "must not be negative (got %s)", literal(s, shown));
+        return scn_fail(p, scn_node_line(n), field, "must not be negative (got %s)",
+                        literal(s, shown));
     }
     if (*s == '+') {
         ++s;
@@ -417,7 +419,7 @@ int scn_node_uint64(pctx *p, yaml_node_t *n, const char *field, uint64_t *out)
         uint64_t d = (uint64_t)(*s - '0');
         if (v > (UINT64_MAX - d) / 10u) {
             return scn_fail(p, scn_node_line(n), field, "integer '%s' is out of range",
-                        literal(scn_scalar_text(n), shown));
+                            literal(scn_scalar_text(n), shown));
         }
         v = v * 10u + d;
     }
@@ -435,13 +437,13 @@ int scn_node_int(pctx *p, yaml_node_t *n, const char *field, int lo, int hi, int
     }
     if (!is_integer_text(scn_scalar_text(n))) {
         return scn_fail(p, scn_node_line(n), field, "expected an integer, got '%s'",
-                    literal(scn_scalar_text(n), shown));
+                        literal(scn_scalar_text(n), shown));
     }
     errno = 0;
     v = strtol(scn_scalar_text(n), NULL, 10);
     if (errno == ERANGE || v < (long)lo || v > (long)hi) {
-        return scn_fail(p, scn_node_line(n), field, "must be an integer in [%d, %d] (got %s)", lo, hi,
-                    literal(scn_scalar_text(n), shown));
+        return scn_fail(p, scn_node_line(n), field, "must be an integer in [%d, %d] (got %s)", lo,
+                        hi, literal(scn_scalar_text(n), shown));
     }
     *out = (int)v;
     return SCN_OK;
@@ -458,7 +460,8 @@ int scn_node_bool(pctx *p, yaml_node_t *n, const char *field, int *out)
     } else if (strcmp(scn_scalar_text(n), "false") == 0) {
         *out = 0;
     } else {
-        return scn_fail(p, scn_node_line(n), field, "expected true or false, got '%s'", scn_scalar_text(n));
+        return scn_fail(p, scn_node_line(n), field, "expected true or false, got '%s'",
+                        scn_scalar_text(n));
     }
     return SCN_OK;
 }
@@ -524,14 +527,14 @@ int scn_get_range(pctx *p, const mapview *mv, const char *key, int required, dou
     if ((lo_open ? !(v > lo) : !(v >= lo)) || (hi_open ? !(v < hi) : !(v <= hi))) {
         if (isinf(hi)) {
             return scn_fail(p, scn_map_value_line(mv, key), f, "must be %s %g (got %g)",
-                        lo_open ? ">" : ">=", lo, v);
+                            lo_open ? ">" : ">=", lo, v);
         }
         if (isinf(lo)) {
             return scn_fail(p, scn_map_value_line(mv, key), f, "must be %s %g (got %g)",
-                        hi_open ? "<" : "<=", hi, v);
+                            hi_open ? "<" : "<=", hi, v);
         }
         return scn_fail(p, scn_map_value_line(mv, key), f, "must be in %s%g, %g%s (got %g)",
-                    lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]", v);
+                        lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]", v);
     }
     *out = v;
     return SCN_OK;
