@@ -2,8 +2,8 @@
  * scenario.c -- the scenario file: YAML (libyaml document API) -> sim_scenario.
  *
  * The tree is walked in a fixed order of sections (start, duration_s,
- * trajectory, maneuvers, jamming, vertical_channel, gps, filter, random,
- * error_sources) and the first fault found is reported with the line of the
+ * trajectory, maneuvers, jamming, statistics, vertical_channel, gps, filter,
+ * random, error_sources) and the first fault found is reported with the line of the
  * offending node.  Everything is parsed into a heap copy and copied to the
  * caller's struct only when the whole file is good.  The schema, the YAML
  * access, the maneuvers and the error sources have their own files
@@ -193,6 +193,94 @@ static int parse_jamming(pctx *p, const mapview *top, sim_scenario *sc)
     return SCN_OK;
 }
 
+/* The report's statistics windows (MODEL_NOTES 5): pre-jamming statistics
+ * from 100 s, the altitude minimum after the figure eight (400 s), the
+ * e_po estimates of Table 4-1 at 700, 800, ..., 1100 s. */
+#define STATS_PRE_JAM_START_S 100.0
+#define STATS_ALT_MIN_AFTER_S 400.0
+#define STATS_N_TABLE_4_1 5
+#define STATS_TABLE_4_1_FIRST_S 700.0
+#define STATS_TABLE_4_1_STEP_S 100.0
+
+static void stats_defaults(sim_stats_windows *w)
+{
+    size_t k;
+    memset(w, 0, sizeof *w);
+    w->pre_jam_start_s = STATS_PRE_JAM_START_S;
+    w->alt_min_after_s = STATS_ALT_MIN_AFTER_S;
+    w->n_report_times = STATS_N_TABLE_4_1;
+    for (k = 0; k < STATS_N_TABLE_4_1; ++k) {
+        w->report_times_s[k] = STATS_TABLE_4_1_FIRST_S + STATS_TABLE_4_1_STEP_S * (double)k;
+    }
+}
+
+/* statistics.report_times_s: 1..SIM_MAX_REPORT_TIMES increasing times
+ * within the mission. */
+static int parse_report_times(pctx *p, const mapview *mv, sim_scenario *sc)
+{
+    static const char field[] = "statistics.report_times_s";
+    sim_stats_windows *w = &sc->stats;
+    yaml_node_t *n = scn_map_find(mv, "report_times_s");
+    yaml_node_item_t *it;
+    size_t i = 0;
+    if (n == NULL) {
+        return SCN_OK;
+    }
+    if (n->type != YAML_SEQUENCE_NODE) {
+        return scn_fail(p, scn_node_line(n), field, "expected a list of times in s");
+    }
+    for (it = n->data.sequence.items.start; it < n->data.sequence.items.top; ++it, ++i) {
+        yaml_node_t *tn = yaml_document_get_node(p->doc, *it);
+        char f[FIELD_MAX];
+        double t;
+        (void)snprintf(f, sizeof f, "%s[%lu]", field, (unsigned long)i);
+        if (i >= SIM_MAX_REPORT_TIMES) {
+            return scn_fail(p, scn_node_line(tn), field, "more than %d times",
+                            SIM_MAX_REPORT_TIMES);
+        }
+        TRY(scn_node_number(p, tn, f, &t));
+        if (t < 0.0 || t > sc->duration_s) {
+            return scn_fail(p, scn_node_line(tn), f,
+                            "time %g s lies outside the mission [0, %g] s", t, sc->duration_s);
+        }
+        if (i > 0 && !(t > w->report_times_s[i - 1])) {
+            return scn_fail(p, scn_node_line(tn), f, "times must increase (%g after %g)", t,
+                            w->report_times_s[i - 1]);
+        }
+        w->report_times_s[i] = t;
+    }
+    if (i == 0) {
+        return scn_fail(p, scn_node_line(n), field,
+                        "empty list (give at least one time, or leave the key out)");
+    }
+    w->n_report_times = i;
+    for (; i < SIM_MAX_REPORT_TIMES; ++i) {
+        w->report_times_s[i] = 0.0;   /* no trace of the defaults beyond the list */
+    }
+    return SCN_OK;
+}
+
+/* statistics: optional; each key absent keeps the report's value. */
+static int parse_statistics(pctx *p, const mapview *top, sim_scenario *sc)
+{
+    static const char *const keys[] = {"pre_jamming_start_s", "altitude_minimum_after_s",
+                                       "report_times_s", NULL};
+    sim_stats_windows *w = &sc->stats;
+    yaml_node_t *n;
+    mapview mv;
+    stats_defaults(w);
+    TRY(scn_get_sub(p, top, "statistics", 0, &n));
+    if (n == NULL || (n->type == YAML_SCALAR_NODE && scn_is_null_scalar(n))) {
+        return SCN_OK;
+    }
+    TRY(scn_map_open(p, n, "statistics", keys, &mv));
+    TRY(scn_get_range(p, &mv, "pre_jamming_start_s", 0, 0.0, 0, sc->duration_s, 0,
+                      &w->pre_jam_start_s, NULL));
+    TRY(scn_get_range(p, &mv, "altitude_minimum_after_s", 0, 0.0, 0, sc->duration_s, 0,
+                      &w->alt_min_after_s, NULL));
+    return parse_report_times(p, &mv, sc);
+}
+
 static int parse_vertical(pctx *p, const mapview *top, sim_scenario *sc)
 {
     static const char *const keys[] = {"k1_per_s", "k2_per_s2", "k3_per_s3", NULL};
@@ -340,8 +428,9 @@ static int parse_random(pctx *p, const mapview *top, sim_scenario *sc)
 static int parse_document(pctx *p, sim_scenario *sc)
 {
     static const char *const keys[] = {"name", "start", "duration_s", "trajectory",
-                                       "maneuvers", "jamming", "vertical_channel", "gps",
-                                       "filter", "random", "error_sources", NULL};
+                                       "maneuvers", "jamming", "statistics",
+                                       "vertical_channel", "gps", "filter", "random",
+                                       "error_sources", NULL};
     yaml_node_t *root = yaml_document_get_root_node(p->doc);
     yaml_node_t *nn;
     mapview top;
@@ -370,6 +459,7 @@ static int parse_document(pctx *p, sim_scenario *sc)
     TRY(parse_trajectory(p, &top, sc));
     TRY(scn_parse_maneuvers(p, &top, sc));
     TRY(parse_jamming(p, &top, sc));
+    TRY(parse_statistics(p, &top, sc));
     TRY(parse_vertical(p, &top, sc));
     TRY(parse_gps(p, &top, sc));
     TRY(parse_filter(p, &top, sc));

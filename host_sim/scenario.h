@@ -127,6 +127,16 @@ typedef struct sim_jam_window {
     int line;
 } sim_jam_window;
 
+/* Windows of the mission's statistics (section "statistics", optional;
+ * defaults are the report's: docs/scenario.md). */
+#define SIM_MAX_REPORT_TIMES 16
+typedef struct sim_stats_windows {
+    double pre_jam_start_s;      /* start of the pre-jamming statistics window */
+    double alt_min_after_s;      /* start of the "altitude minimum" search     */
+    size_t n_report_times;
+    double report_times_s[SIM_MAX_REPORT_TIMES]; /* Table 4-1 times, increasing */
+} sim_stats_windows;
+
 typedef enum sim_linearization {
     SIM_LIN_LEGACY = 0,         /* spherical-earth gradient about the INS position */
     SIM_LIN_BEST_ESTIMATE       /* about the filter's best estimate, ellipsoid radii */
@@ -174,6 +184,9 @@ typedef struct sim_scenario {
     sim_constellation_cfg constellation;
     size_t n_jam;
     sim_jam_window jam[SIM_MAX_JAM];
+
+    /* statistics windows (the report's when the section is absent) */
+    sim_stats_windows stats;
 
     /* filter options */
     int gate_enabled;

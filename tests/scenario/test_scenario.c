@@ -188,6 +188,121 @@ static void test_maneuver_altitude_below_minus_1000_ft_is_refused(void)
                  "below -1000 ft");
 }
 
+/* ---- statistics: windows of the mission's statistics -------------------- */
+
+static void load_ok(const char *path, sim_scenario *sc);
+
+/* The report's scenario with "statistics:" + body inserted before its
+ * jamming section; returns the line of "statistics:". */
+static int stats_variant(const char *name, const char *body, char *path, size_t pathlen)
+{
+    static char text[1024];
+    TEST_ASSERT_TRUE(snprintf(text, sizeof text, "statistics:%s\njamming:", body) <
+                     (int)sizeof text);
+    return write_variant(name, "jamming:", text, path, pathlen);
+}
+
+static void test_statistics_windows_default_to_the_reports(void)
+{
+    size_t k;
+    load_ok(MISSION, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 100.0, sc_a.stats.pre_jam_start_s);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 400.0, sc_a.stats.alt_min_after_s);
+    TEST_ASSERT_EQUAL_UINT(5u, (unsigned)sc_a.stats.n_report_times);
+    for (k = 0; k < 5u; ++k) {
+        /* Table 4-1: 700, 800, ..., 1100 s, exactly */
+        TEST_ASSERT_DOUBLE_WITHIN(0.0, 700.0 + 100.0 * (double)k, sc_a.stats.report_times_s[k]);
+    }
+}
+
+static void test_statistics_section_sets_the_windows(void)
+{
+    char path[600];
+    (void)stats_variant("stats_full.yaml",
+                        "\n  pre_jamming_start_s: 150\n  altitude_minimum_after_s: 450.5"
+                        "\n  report_times_s: [600, 750.25, 1500]",
+                        path, sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 150.0, sc_a.stats.pre_jam_start_s);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 450.5, sc_a.stats.alt_min_after_s);
+    TEST_ASSERT_EQUAL_UINT(3u, (unsigned)sc_a.stats.n_report_times);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 600.0, sc_a.stats.report_times_s[0]);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 750.25, sc_a.stats.report_times_s[1]);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 1500.0, sc_a.stats.report_times_s[2]);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, sc_a.stats.report_times_s[3]);
+    /* a key left out keeps the report's value; an empty section keeps all */
+    (void)stats_variant("stats_times_only.yaml", "\n  report_times_s: [100]", path,
+                        sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 100.0, sc_a.stats.pre_jam_start_s);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 400.0, sc_a.stats.alt_min_after_s);
+    TEST_ASSERT_EQUAL_UINT(1u, (unsigned)sc_a.stats.n_report_times);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, sc_a.stats.report_times_s[1]);
+    (void)stats_variant("stats_empty.yaml", "", path, sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_EQUAL_UINT(5u, (unsigned)sc_a.stats.n_report_times);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 1100.0, sc_a.stats.report_times_s[4]);
+    /* sixteen times are the limit */
+    (void)stats_variant("stats_16.yaml",
+                        "\n  report_times_s: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, "
+                        "15, 16]",
+                        path, sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_EQUAL_UINT(16u, (unsigned)sc_a.stats.n_report_times);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 16.0, sc_a.stats.report_times_s[15]);
+}
+
+static void test_statistics_section_errors_name_line_and_field(void)
+{
+    char path[600];
+    int l;
+    l = stats_variant("stats_not_map.yaml", " 5", path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "statistics", "expected a mapping");
+    l = stats_variant("stats_unknown.yaml", "\n  pre_jam_s: 100", path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jam_s",
+                    "unknown key (expected one of: pre_jamming_start_s, "
+                    "altitude_minimum_after_s, report_times_s)");
+    l = stats_variant("stats_pre_late.yaml", "\n  pre_jamming_start_s: 1600", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
+                    "must be in [0, 1500] (got 1600)");
+    l = stats_variant("stats_pre_text.yaml", "\n  pre_jamming_start_s: early", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
+                    "expected a number, got 'early'");
+    l = stats_variant("stats_alt_negative.yaml", "\n  altitude_minimum_after_s: -1", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.altitude_minimum_after_s",
+                    "must be in [0, 1500] (got -1)");
+    l = stats_variant("stats_times_scalar.yaml", "\n  report_times_s: 700", path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s",
+                    "expected a list of times in s");
+    l = stats_variant("stats_times_empty.yaml", "\n  report_times_s: []", path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s", "empty list");
+    l = stats_variant("stats_times_text.yaml", "\n  report_times_s: [700, late]", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s[1]",
+                    "expected a number, got 'late'");
+    l = stats_variant("stats_times_repeat.yaml", "\n  report_times_s:\n    - 700\n    - 700",
+                      path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 3, "statistics.report_times_s[1]",
+                    "times must increase (700 after 700)");
+    l = stats_variant("stats_times_late.yaml", "\n  report_times_s: [700, 1600]", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s[1]",
+                    "time 1600 s lies outside the mission [0, 1500] s");
+    l = stats_variant("stats_times_negative.yaml", "\n  report_times_s: [-5]", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s[0]",
+                    "time -5 s lies outside the mission [0, 1500] s");
+    l = stats_variant("stats_times_17.yaml",
+                      "\n  report_times_s: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, "
+                      "16, 17]",
+                      path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s",
+                    "more than 16 times");
+}
+
 static void test_jamming_window_outside_mission_is_refused(void)
 {
     expect_error("jam_outside.yaml", SCN_ERR_INVALID, 14, "jamming[0].end_s",
@@ -1061,6 +1176,9 @@ int main(void)
     RUN_TEST(test_start_altitude_below_minus_1000_ft_is_refused);
     RUN_TEST(test_maneuver_altitude_below_minus_1000_ft_is_refused);
     RUN_TEST(test_jamming_window_outside_mission_is_refused);
+    RUN_TEST(test_statistics_windows_default_to_the_reports);
+    RUN_TEST(test_statistics_section_sets_the_windows);
+    RUN_TEST(test_statistics_section_errors_name_line_and_field);
     RUN_TEST(test_yaml_syntax_error_is_refused_with_its_line);
     RUN_TEST(test_duplicate_key_is_refused);
     RUN_TEST(test_unit_not_fitting_the_state_is_refused);
