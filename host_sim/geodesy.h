@@ -1,6 +1,8 @@
 /*
  * geodesy.h -- WGS-84 ellipsoid helpers for the truth simulator (double).
- * Lengths in feet, angles in radians, geodetic latitude.
+ * Lengths in feet, angles in radians, geodetic latitude.  The host side's
+ * one implementation of radii, geodetic <-> ECEF and local axes: the
+ * simulator, bench/ and the tests use it (constants: sim_types.h).
  */
 #ifndef IGI_GEODESY_H
 #define IGI_GEODESY_H

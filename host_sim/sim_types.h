@@ -5,6 +5,10 @@
  * Units follow the report: feet, seconds, radians, ft/s, ft/s^2, unless a
  * name says otherwise.  The simulator always computes in double, whatever
  * igi_real is in the firmware it drives.
+ *
+ * The physical constants below are the host side's one copy (host_sim,
+ * bench and tests include them); the flight code keeps its own in
+ * firmware/include/igi/filter.h, which tests/geodesy checks equal.
  */
 #ifndef IGI_SIM_TYPES_H
 #define IGI_SIM_TYPES_H

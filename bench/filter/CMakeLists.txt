@@ -11,7 +11,8 @@
 # directory is added after tests/.
 add_library(igi_bench_filter_input STATIC filter_input.c)
 target_include_directories(igi_bench_filter_input PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(igi_bench_filter_input PRIVATE igi_strict
+# the synthetic mission's geodesy, constants and noise are the simulator's
+target_link_libraries(igi_bench_filter_input PRIVATE igi_strict igi_sim_core
   PUBLIC igi_firmware igi_stream_reader_file m)
 
 igi_add_bench(NAME bench_filter SOURCES bench_filter.c LIBS igi_bench_filter_input)

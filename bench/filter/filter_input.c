@@ -9,14 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "geodesy.h"
+#include "rng.h"
+#include "sim_types.h"
 #include "stream_reader.h"
-
-#define FI_PI      3.14159265358979323846
-#define FI_DEG     (FI_PI / 180.0)
-#define FI_A_FT    (6378137.0 / 0.3048)           /* WGS-84 semi-major axis */
-#define FI_F       (1.0 / 298.257223563)
-#define FI_E2      (FI_F * (2.0 - FI_F))
-#define FI_G_FPS2  32.174
 
 /* ---- growable arrays ------------------------------------------------------ */
 
@@ -213,32 +209,6 @@ int fi_load_stream(const char *path, fi_mission *m, char *msg, size_t msg_len)
 
 /* ---- synthetic mission ------------------------------------------------------- */
 
-static void radii(double lat, double *rm, double *rn)
-{
-    const double s = sin(lat);
-    const double w = sqrt(1.0 - FI_E2 * s * s);
-    *rn = FI_A_FT / w;
-    *rm = FI_A_FT * (1.0 - FI_E2) / (w * w * w);
-}
-
-static void ecef(double lat, double lon, double h, double r[3])
-{
-    double rm, rn;
-    radii(lat, &rm, &rn);
-    r[0] = (rn + h) * cos(lat) * cos(lon);
-    r[1] = (rn + h) * cos(lat) * sin(lon);
-    r[2] = (rn * (1.0 - FI_E2) + h) * sin(lat);
-}
-
-/* ENU velocity resolved in ECEF at (lat, lon). */
-static void enu_to_ecef(double lat, double lon, const double v[3], double out[3])
-{
-    const double sl = sin(lat), cl = cos(lat), so = sin(lon), co = cos(lon);
-    out[0] = -so * v[0] - sl * co * v[1] + cl * co * v[2];
-    out[1] = co * v[0] - sl * so * v[1] + cl * so * v[2];
-    out[2] = cl * v[1] + sl * v[2];
-}
-
 /* Range and range rate from (r, v) to the satellite (s, vs), all ECEF. */
 static void range_rate(const double s[3], const double vs[3], const double r[3],
                        const double v[3], double *rho, double *rho_dot)
@@ -257,22 +227,6 @@ static void range_rate(const double s[3], const double vs[3], const double r[3],
     *rho_dot = rr;
 }
 
-/* Deterministic N(0,1): sum of 12 uniforms of a 32-bit xorshift. */
-static double gauss(unsigned long *state)
-{
-    double sum = 0.0;
-    int k;
-    for (k = 0; k < 12; ++k) {
-        unsigned long x = *state;
-        x ^= (x << 13) & 0xFFFFFFFFul;
-        x ^= x >> 17;
-        x ^= (x << 5) & 0xFFFFFFFFul;
-        *state = x & 0xFFFFFFFFul;
-        sum += (double)*state / 4294967296.0;
-    }
-    return sum - 6.0;
-}
-
 /* The truth of the synthetic flight at time t. */
 typedef struct fi_truth {
     double lat, lon, h, v[3], psi;
@@ -282,7 +236,7 @@ typedef struct fi_truth {
 #define SYN_STEPS      50          /* per 5-s cycle */
 #define SYN_SATS       4
 #define SYN_SPEED_FPS  819.0
-#define SYN_BANK_RAD   (30.0 * FI_DEG)
+#define SYN_BANK_RAD   (30.0 * SIM_DEG)
 #define SYN_SAT_RANGE_FT 6.6e7     /* ~20,100 km */
 #define SYN_SAT_SPEED_FPS 1.0e4    /* ~3 km/s, ECEF */
 
@@ -296,12 +250,12 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
     const double dr0_enu[3] = { 800.0, -600.0, 150.0 };   /* ft   */
     const double dv_enu[3] = { 0.4, -0.3, 0.0 };          /* ft/s */
     const double dtu0_ft = 1200.0, dtru_fps = 3.0;
-    const double omega = FI_G_FPS2 * tan(SYN_BANK_RAD) / SYN_SPEED_FPS; /* heading rate */
+    const double omega = SIM_G_FPS2 * tan(SYN_BANK_RAD) / SYN_SPEED_FPS; /* heading rate */
     double s0[SYN_SATS][3], vs[SYN_SATS][3];
     double r0[3], e[3], n[3], u[3];
     fi_builder b;
     fi_truth tr;
-    unsigned long rng = 20240611ul;
+    sim_rng rng;
     double t = 0.0, wander = 0.05;
     size_t c, k, j;
 
@@ -315,16 +269,17 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
     if (n_cycles < 1u) {
         return -1;
     }
-    tr.lat = 42.5 * FI_DEG;
-    tr.lon = -71.0 * FI_DEG;
+    rng_seed(&rng, 20240611u);   /* measurement noise: the simulator's generator */
+    tr.lat = 42.5 * SIM_DEG;
+    tr.lon = -71.0 * SIM_DEG;
     tr.h = 23335.0;
-    tr.psi = 90.0 * FI_DEG;                    /* heading east */
+    tr.psi = 90.0 * SIM_DEG;                    /* heading east */
     tr.v[0] = SYN_SPEED_FPS * sin(tr.psi);
     tr.v[1] = SYN_SPEED_FPS * cos(tr.psi);
     tr.v[2] = 0.0;
 
     /* satellites at fixed az/el from the start, moving on straight lines */
-    ecef(tr.lat, tr.lon, tr.h, r0);
+    geo_to_ecef(tr.lat, tr.lon, tr.h, r0);
     {
         const double sl = sin(tr.lat), cl = cos(tr.lat), so = sin(tr.lon), co = cos(tr.lon);
         e[0] = -so; e[1] = co; e[2] = 0.0;
@@ -332,7 +287,7 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
         u[0] = cl * co; u[1] = cl * so; u[2] = sl;
     }
     for (j = 0u; j < SYN_SATS; ++j) {
-        const double az = sat_az[j] * FI_DEG, el = sat_el[j] * FI_DEG;
+        const double az = sat_az[j] * SIM_DEG, el = sat_el[j] * SIM_DEG;
         double rs = 0.0, dir[3], vn = 0.0;
         for (k = 0u; k < 3u; ++k) {
             const double los = cos(el) * sin(az) * e[k] + cos(el) * cos(az) * n[k]
@@ -346,7 +301,7 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
         dir[1] = s0[j][0];
         dir[2] = 0.0;
         {
-            const double a = (double)j * 40.0 * FI_DEG;
+            const double a = (double)j * 40.0 * SIM_DEG;
             double cr[3];
             cr[0] = (s0[j][1] * dir[2] - s0[j][2] * dir[1]) / rs;
             cr[1] = (s0[j][2] * dir[0] - s0[j][0] * dir[2]) / rs;
@@ -375,10 +330,10 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
                  * mid-point position), specific force = turn acceleration + g up */
                 const double psi1 = tr.psi + omega * SYN_STEP_S;
                 const double v1e = SYN_SPEED_FPS * sin(psi1), v1n = SYN_SPEED_FPS * cos(psi1);
-                radii(tr.lat, &rm, &rn);
+                geo_radii(tr.lat, &rm, &rn);
                 dl[0] = v1e - tr.v[0];
                 dl[1] = v1n - tr.v[1];
-                dl[2] = FI_G_FPS2 * SYN_STEP_S;
+                dl[2] = SIM_G_FPS2 * SYN_STEP_S;
                 tr.lat += 0.5 * (tr.v[1] + v1n) * SYN_STEP_S / (rm + tr.h);
                 tr.lon += 0.5 * (tr.v[0] + v1e) * SYN_STEP_S / ((rn + tr.h) * cos(tr.lat));
                 tr.v[0] = v1e;
@@ -389,7 +344,7 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
             } else {
                 dl[0] = dl[1] = dl[2] = 0.0;
             }
-            radii(tr.lat, &rm, &rn);
+            geo_radii(tr.lat, &rm, &rn);
             ins_lat = tr.lat + (dr0_enu[1] + dv_enu[1] * t) / (rm + tr.h);
             ins_lon = tr.lon + (dr0_enu[0] + dv_enu[0] * t) / ((rn + tr.h) * cos(tr.lat));
             ins_h = tr.h + dr0_enu[2] + dv_enu[2] * t;
@@ -427,10 +382,10 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
                     fi_free(m);
                     return -1;
                 }
-                ecef(tr.lat, tr.lon, tr.h, r_t);
-                ecef(ins_lat, ins_lon, ins_h, r_i);
-                enu_to_ecef(tr.lat, tr.lon, tr.v, v_t);
-                enu_to_ecef(ins_lat, ins_lon, ins_v, v_i);
+                geo_to_ecef(tr.lat, tr.lon, tr.h, r_t);
+                geo_to_ecef(ins_lat, ins_lon, ins_h, r_i);
+                geo_enu_to_ecef(tr.lat, tr.lon, tr.v, v_t);
+                geo_enu_to_ecef(ins_lat, ins_lon, ins_v, v_i);
                 for (j = 0u; j < SYN_SATS; ++j) {
                     double sp[3], rho_t, rd_t, rho_i, rd_i;
                     fi_meas z;
@@ -444,14 +399,14 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
                     to_real3(sp, z.sat_ecef_ft);
                     to_real3(vs[j], z.sat_vel_ecef_fps);
                     z.is_prr = 0;
-                    z.z = (igi_real)((rho_t + dtu0_ft + dtru_fps * t + 20.0 * gauss(&rng))
+                    z.z = (igi_real)((rho_t + dtu0_ft + dtru_fps * t + 20.0 * rng_gauss(&rng))
                                      - rho_i);
                     if (add_meas(&b, &z) != 0) {
                         fi_free(m);
                         return -1;
                     }
                     z.is_prr = 1;
-                    z.z = (igi_real)((rd_t + dtru_fps + 0.45 * gauss(&rng)) - rd_i);
+                    z.z = (igi_real)((rd_t + dtru_fps + 0.45 * rng_gauss(&rng)) - rd_i);
                     if (add_meas(&b, &z) != 0) {
                         fi_free(m);
                         return -1;

@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "geodesy.h"
+#include "igi/filter.h"
 #include "sim_types.h"
 
 #define E2 (SIM_WGS84_F * (2.0 - SIM_WGS84_F))
@@ -169,6 +170,18 @@ static void test_trig_variants_equal_the_angle_forms_bit_for_bit(void)
     }
 }
 
+/* The flight code keeps its own copy of the ellipsoid (firmware/ depends on
+ * nothing of the host's): it must be the host's, to the precision of igi_real. */
+static void test_firmware_ellipsoid_and_g_are_the_simulators(void)
+{
+    TEST_ASSERT_TRUE((igi_real)SIM_WGS84_A_FT == IGI_WGS84_A_FT);
+    TEST_ASSERT_TRUE((igi_real)SIM_WGS84_F == IGI_WGS84_F);
+    TEST_ASSERT_TRUE((igi_real)SIM_G_FPS2 == IGI_G_UNIT_FPS2);
+    /* and the host's constants are WGS-84's: a = 6378137 m, 1/f = 298.257223563 */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-6, 6378137.0, SIM_WGS84_A_FT * 0.3048);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 298.257223563, 1.0 / SIM_WGS84_F);
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -179,5 +192,6 @@ int main(void)
     RUN_TEST(test_small_moves_match_radii_and_enu_axes);
     RUN_TEST(test_normal_gravity_matches_wgs84_equator_pole_and_free_air);
     RUN_TEST(test_trig_variants_equal_the_angle_forms_bit_for_bit);
+    RUN_TEST(test_firmware_ellipsoid_and_g_are_the_simulators);
     return UNITY_END();
 }
