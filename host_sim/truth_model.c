@@ -737,65 +737,15 @@ static void nav_deriv(const double *coef, const double xn[NAV_N], const double u
  * registers without a remainder loop (the extra one is a source entry). */
 #define CM_N (TRUTH_NNZ_NN + TRUTH_NNZ_NN % 2)
 
-int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to)
+/* Markov sources over one step: exact first-order discretization, noise
+ * from w[*iw...], and the conditional mean at mid-step in xmid. */
+static void step_markov(const truth_model *tm, const sim_traj_sample *from,
+                        const sim_traj_sample *to, double dt, const double *w, int *iw,
+                        double xs_new[TS_COUNT], double xmid[TS_COUNT])
 {
-    double dt, cm[CM_N], *c0, *c1;
-    double u0[NAV_N], um[NAV_N], u1[NAV_N], xn[NAV_N];
-    double xs_new[TS_COUNT], xmid[TS_COUNT], ds[TS_COUNT], dmid[TS_COUNT];
-    double k1[NAV_N], k2[NAV_N], k3[NAV_N], k4[NAV_N], xt[NAV_N];
-    double w[TS_COUNT];             /* the step's N(0,1) draws */
+    const double *x = tm->x;
     double arg1, arg2, arg1_prev = 0.0, arg2_prev = 0.0, m1 = 0.0, m2 = 0.0;
-    int i, e, iw = 0, from_cached;
-    const double *x;
-
-    if (tm == NULL || from == NULL || to == NULL || !sample_finite(to)) {
-        return TRUTH_ERR_ARG;
-    }
-    from_cached = tm->cache_valid && memcmp(&tm->cache_sample, from, sizeof(*from)) == 0;
-    if (!from_cached && !sample_finite(from)) {
-        return TRUTH_ERR_ARG;
-    }
-    dt = to->t_s - from->t_s;
-    if (!(dt > 0.0) || fabs(from->t_s - tm->t_s) > 1.0e-9 * (1.0 + fabs(tm->t_s))) {
-        return TRUTH_ERR_TIME;
-    }
-    x = tm->x;
-
-    /* F coefficients at both ends (the start from the cache when it is the
-     * previous end sample); F is linear in time in between */
-    c0 = tm->coef[tm->cur];
-    c1 = tm->coef[1 - tm->cur];
-    if (!from_cached) {
-        coef_fill(&tm->p, from, c0);
-        source_forcing(c0, x, tm->ucache[tm->cur]);
-    }
-    memcpy(u0, tm->ucache[tm->cur], sizeof(u0));
-    coef_fill(&tm->p, to, c1);
-    for (e = 0; e < CM_N; ++e) {
-        cm[e] = 0.5 * (c0[e] + c1[e]);              /* navigation columns at mid-step */
-    }
-    rng_gauss_fill(&tm->rng, w, (size_t)tm->n_noise);
-
-    /* 1. error sources: exact scalar discretization with noise, and the
-     * value at mid-step that the navigation block's RK4 needs: the
-     * conditional mean given both ends (exact without noise).  xmid is
-     * read only for the moving sources (set below) and the clock's BU and
-     * TRU (which may not move). */
-    memcpy(xs_new, x, sizeof(xs_new));
-    xmid[TS_BU] = x[TS_BU];
-    xmid[TS_TRU] = x[TS_TRU];
-    for (e = 0; e < tm->n_tab; ++e) {
-        i = tm->tab_idx[e];
-        xmid[i] = table_lookup(&tm->src[i], from->t_s + 0.5 * dt, &tm->tab_lo[i]);
-        xs_new[i] = table_lookup(&tm->src[i], to->t_s, &tm->tab_lo[i]);
-    }
-    for (e = 0; e < tm->n_rw; ++e) {
-        i = tm->rw_idx[e];
-        if (tm->p.noise_on) {
-            xs_new[i] += sqrt(tm->src[i].q_density * dt) * w[iw++];
-        }
-        xmid[i] = 0.5 * (x[i] + xs_new[i]);             /* Brownian bridge mean */
-    }
+    int i, e;
     for (e = 0; e < tm->n_mk; ++e) {
         /* beta is linear in time over the step (speed linear): a1, a2 =
          * integral of beta over each half step; with m = expm1(-a):
@@ -824,7 +774,7 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
         var12 = -m12 * (2.0 + m12);
         xs_new[i] = (1.0 + m12) * x[i];
         if (tm->p.noise_on && s->sigma > 0.0) {
-            xs_new[i] += s->sigma * sqrt(var12) * w[iw++];
+            xs_new[i] += s->sigma * sqrt(var12) * w[(*iw)++];
         }
         if (var12 > 0.0) {
             xmid[i] = (phi1 * var2 * x[i] + phi2 * var1 * xs_new[i]) / var12;
@@ -832,6 +782,35 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
             xmid[i] = 0.5 * (x[i] + xs_new[i]);         /* beta = 0: constant */
         }
     }
+}
+
+/* 1. error sources: exact scalar discretization with noise, and the
+ * value at mid-step that the navigation block's RK4 needs: the
+ * conditional mean given both ends (exact without noise).  xmid is
+ * read only for the moving sources (set below) and the clock's BU and
+ * TRU (which may not move). */
+static void step_sources(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to,
+                         double dt, const double *w, double xs_new[TS_COUNT],
+                         double xmid[TS_COUNT])
+{
+    const double *x = tm->x;
+    int i, e, iw = 0;
+    memcpy(xs_new, x, sizeof(double) * TS_COUNT);
+    xmid[TS_BU] = x[TS_BU];
+    xmid[TS_TRU] = x[TS_TRU];
+    for (e = 0; e < tm->n_tab; ++e) {
+        i = tm->tab_idx[e];
+        xmid[i] = table_lookup(&tm->src[i], from->t_s + 0.5 * dt, &tm->tab_lo[i]);
+        xs_new[i] = table_lookup(&tm->src[i], to->t_s, &tm->tab_lo[i]);
+    }
+    for (e = 0; e < tm->n_rw; ++e) {
+        i = tm->rw_idx[e];
+        if (tm->p.noise_on) {
+            xs_new[i] += sqrt(tm->src[i].q_density * dt) * w[iw++];
+        }
+        xmid[i] = 0.5 * (x[i] + xs_new[i]);             /* Brownian bridge mean */
+    }
+    step_markov(tm, from, to, dt, w, &iw, xs_new, xmid);
     /* clock couplings (Table 2-2e): Simpson's rule, exact for the constant
      * aging (linear frequency bias) */
     if (tm->src[TS_BU].table_len == 0) {
@@ -843,11 +822,24 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
                                      xs_new[TS_BU] + xs_new[TS_TRU]);
     }
 
-    /* 2. navigation block: RK4 with F linear in time over the step.
-     * Forcing at mid-step, B_mid s_mid with B_mid = (B0 + B1)/2, from the
-     * ends: B_mid s_mid = (u0 + u1)/2 - (B1 - B0)(s1 - s0)/4
-     *                     + B_mid (s_mid - (s0 + s1)/2),
-     * where only the moving sources' columns contribute to the last two. */
+}
+
+/* 2. navigation block: RK4 with F linear in time over the step (c0, c1
+ * the ends, cm the mid-step; u0 the forcing at the start).
+ * Forcing at mid-step, B_mid s_mid with B_mid = (B0 + B1)/2, from the
+ * ends: B_mid s_mid = (u0 + u1)/2 - (B1 - B0)(s1 - s0)/4
+ *                     + B_mid (s_mid - (s0 + s1)/2),
+ * where only the moving sources' columns contribute to the last two.
+ * u1 receives the forcing at the end. */
+static void step_navigation(const truth_model *tm, const double *c0, const double *c1,
+                            const double *cm, const double u0[NAV_N], double dt,
+                            const double xmid[TS_COUNT], double xs_new[TS_COUNT],
+                            double u1[NAV_N])
+{
+    const double *x = tm->x;
+    double um[NAV_N], xn[NAV_N], ds[TS_COUNT], dmid[TS_COUNT];
+    double k1[NAV_N], k2[NAV_N], k3[NAV_N], k4[NAV_N], xt[NAV_N];
+    int i, e;
     source_forcing(c1, xs_new, u1);
     for (e = 0; e < NAV_N; ++e) {
         um[e] = 0.5 * (u0[e] + u1[e]);
@@ -878,6 +870,44 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
     for (e = 0; e < NAV_N; ++e) {
         xs_new[nav_idx[e]] = xn[e] + dt / 6.0 * (k1[e] + 2.0 * (k2[e] + k3[e]) + k4[e]);
     }
+}
+
+int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to)
+{
+    double dt, cm[CM_N], *c0, *c1;
+    double u0[NAV_N], u1[NAV_N];
+    double xs_new[TS_COUNT], xmid[TS_COUNT];
+    double w[TS_COUNT];             /* the step's N(0,1) draws */
+    int e, from_cached;
+
+    if (tm == NULL || from == NULL || to == NULL || !sample_finite(to)) {
+        return TRUTH_ERR_ARG;
+    }
+    from_cached = tm->cache_valid && memcmp(&tm->cache_sample, from, sizeof(*from)) == 0;
+    if (!from_cached && !sample_finite(from)) {
+        return TRUTH_ERR_ARG;
+    }
+    dt = to->t_s - from->t_s;
+    if (!(dt > 0.0) || fabs(from->t_s - tm->t_s) > 1.0e-9 * (1.0 + fabs(tm->t_s))) {
+        return TRUTH_ERR_TIME;
+    }
+    /* F coefficients at both ends (the start from the cache when it is the
+     * previous end sample); F is linear in time in between */
+    c0 = tm->coef[tm->cur];
+    c1 = tm->coef[1 - tm->cur];
+    if (!from_cached) {
+        coef_fill(&tm->p, from, c0);
+        source_forcing(c0, tm->x, tm->ucache[tm->cur]);
+    }
+    memcpy(u0, tm->ucache[tm->cur], sizeof(u0));
+    coef_fill(&tm->p, to, c1);
+    for (e = 0; e < CM_N; ++e) {
+        cm[e] = 0.5 * (c0[e] + c1[e]);              /* navigation columns at mid-step */
+    }
+    rng_gauss_fill(&tm->rng, w, (size_t)tm->n_noise);
+
+    step_sources(tm, from, to, dt, w, xs_new, xmid);
+    step_navigation(tm, c0, c1, cm, u0, dt, xmid, xs_new, u1);
 
     /* commit */
     memcpy(tm->x, xs_new, sizeof(xs_new));
