@@ -7,7 +7,7 @@
  * value computed from the file (conversions, densities, the worst case of the
  * Section 2.5 equations) is checked to stay within the normal double range.
  * The format is documented in docs/scenario.md; tools/scenario.py reads the
- * same file in Python with the same checks.
+ * same file in Python with the same checks (all sections but statistics).
  *
  * Errors are reported as "FILE:LINE: field 'a.b': what is wrong" and leave
  * the output struct untouched.  The check "an epoch with fewer than four
@@ -228,8 +228,8 @@ const char *scenario_state_name(int state);
  * to drawn[i] for sources with draw_x0 (the caller draws them, with its
  * seeded generator, as sigma0 * N(0,1)), to the first table value for
  * prescribed sources, to sources[i].x0 otherwise; then Eqs. 2-15 to 2-18
- * are applied where x0_rule says so (in that order, with g = SIM_G_FPS2,
- * R = SIM_R_SPHERE_FT, h and v of the start).  drawn may be NULL when no
+ * are applied where x0_rule says so (truth_section_2_5(): in that order,
+ * with g = SIM_G_FPS2, R = SIM_R_SPHERE_FT, h and v of the start, v_z = 0).  drawn may be NULL when no
  * source is drawn.  Returns SCN_OK or SCN_ERR_ARG (NULL sc/x0, or drawn
  * NULL while a source needs it). */
 int scenario_initial_state(const sim_scenario *sc, const double *drawn, double x0[TS_COUNT]);
