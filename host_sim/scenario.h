@@ -7,7 +7,7 @@
  * value computed from the file (conversions, densities, the worst case of the
  * Section 2.5 equations) is checked to stay within the normal double range.
  * The format is documented in docs/scenario.md; tools/scenario.py reads the
- * same file in Python with the same checks.
+ * same file in Python with the same checks (all sections but statistics).
  *
  * Errors are reported as "FILE:LINE: field 'a.b': what is wrong" and leave
  * the output struct untouched.  The check "an epoch with fewer than four
@@ -127,6 +127,16 @@ typedef struct sim_jam_window {
     int line;
 } sim_jam_window;
 
+/* Windows of the mission's statistics (section "statistics", optional;
+ * defaults are the report's: docs/scenario.md). */
+#define SIM_MAX_REPORT_TIMES 16
+typedef struct sim_stats_windows {
+    double pre_jam_start_s;      /* start of the pre-jamming statistics window */
+    double alt_min_after_s;      /* start of the "altitude minimum" search     */
+    size_t n_report_times;
+    double report_times_s[SIM_MAX_REPORT_TIMES]; /* Table 4-1 times, increasing */
+} sim_stats_windows;
+
 typedef enum sim_linearization {
     SIM_LIN_LEGACY = 0,         /* spherical-earth gradient about the INS position */
     SIM_LIN_BEST_ESTIMATE       /* about the filter's best estimate, ellipsoid radii */
@@ -183,6 +193,9 @@ typedef struct sim_scenario {
     size_t n_jam;
     sim_jam_window jam[SIM_MAX_JAM];
 
+    /* statistics windows (the report's when the section is absent) */
+    sim_stats_windows stats;
+
     /* filter options */
     int gate_enabled;
     double gate_sigma;          /* reject when |innovation| > gate_sigma * sqrt(variance) */
@@ -225,16 +238,11 @@ const char *scenario_state_name(int state);
  * to drawn[i] for sources with draw_x0 (the caller draws them, with its
  * seeded generator, as sigma0 * N(0,1)), to the first table value for
  * prescribed sources, to sources[i].x0 otherwise; then Eqs. 2-15 to 2-18
- * are applied where x0_rule says so (in that order, with g = SIM_G_FPS2,
- * R = SIM_R_SPHERE_FT, h and v of the start).  drawn may be NULL when no
+ * are applied where x0_rule says so (truth_section_2_5(): in that order,
+ * with g = SIM_G_FPS2, R = SIM_R_SPHERE_FT, h and v of the start, v_z = 0).  drawn may be NULL when no
  * source is drawn.  Returns SCN_OK or SCN_ERR_ARG (NULL sc/x0, or drawn
  * NULL while a source needs it). */
 int scenario_initial_state(const sim_scenario *sc, const double *drawn, double x0[TS_COUNT]);
-
-/* Value of a prescribed realization at t_s: piecewise linear between the
- * table points, held constant outside them.  Returns SCN_OK, or
- * SCN_ERR_ARG (NULL, or a source without a table). */
-int scenario_table_value(const sim_source *src, double t_s, double *value);
 
 /* Format "FILE:LINE: field 'field': what" into err, for checks made after
  * loading (the driver's satellite visibility, the trajectory's goals).

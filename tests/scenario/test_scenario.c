@@ -21,6 +21,7 @@
 
 #include "scenario.h"
 #include "sim_types.h"
+#include "truth_model.h"
 
 #define DATA IGI_SOURCE_DIR "/tests/scenario/data/"
 #define MISSION IGI_SOURCE_DIR "/tools/scenarios/f4_mission.yaml"
@@ -185,6 +186,121 @@ static void test_maneuver_altitude_below_minus_1000_ft_is_refused(void)
 {
     expect_error("altitude_low_maneuver.yaml", SCN_ERR_INVALID, 13, "maneuvers[1].altitude_ft",
                  "below -1000 ft");
+}
+
+/* ---- statistics: windows of the mission's statistics -------------------- */
+
+static void load_ok(const char *path, sim_scenario *sc);
+
+/* The report's scenario with "statistics:" + body inserted before its
+ * jamming section; returns the line of "statistics:". */
+static int stats_variant(const char *name, const char *body, char *path, size_t pathlen)
+{
+    static char text[1024];
+    TEST_ASSERT_TRUE(snprintf(text, sizeof text, "statistics:%s\njamming:", body) <
+                     (int)sizeof text);
+    return write_variant(name, "jamming:", text, path, pathlen);
+}
+
+static void test_statistics_windows_default_to_the_reports(void)
+{
+    size_t k;
+    load_ok(MISSION, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 100.0, sc_a.stats.pre_jam_start_s);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 400.0, sc_a.stats.alt_min_after_s);
+    TEST_ASSERT_EQUAL_UINT(5u, (unsigned)sc_a.stats.n_report_times);
+    for (k = 0; k < 5u; ++k) {
+        /* Table 4-1: 700, 800, ..., 1100 s, exactly */
+        TEST_ASSERT_DOUBLE_WITHIN(0.0, 700.0 + 100.0 * (double)k, sc_a.stats.report_times_s[k]);
+    }
+}
+
+static void test_statistics_section_sets_the_windows(void)
+{
+    char path[600];
+    (void)stats_variant("stats_full.yaml",
+                        "\n  pre_jamming_start_s: 150\n  altitude_minimum_after_s: 450.5"
+                        "\n  report_times_s: [600, 750.25, 1500]",
+                        path, sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 150.0, sc_a.stats.pre_jam_start_s);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 450.5, sc_a.stats.alt_min_after_s);
+    TEST_ASSERT_EQUAL_UINT(3u, (unsigned)sc_a.stats.n_report_times);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 600.0, sc_a.stats.report_times_s[0]);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 750.25, sc_a.stats.report_times_s[1]);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 1500.0, sc_a.stats.report_times_s[2]);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, sc_a.stats.report_times_s[3]);
+    /* a key left out keeps the report's value; an empty section keeps all */
+    (void)stats_variant("stats_times_only.yaml", "\n  report_times_s: [100]", path,
+                        sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 100.0, sc_a.stats.pre_jam_start_s);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 400.0, sc_a.stats.alt_min_after_s);
+    TEST_ASSERT_EQUAL_UINT(1u, (unsigned)sc_a.stats.n_report_times);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, sc_a.stats.report_times_s[1]);
+    (void)stats_variant("stats_empty.yaml", "", path, sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_EQUAL_UINT(5u, (unsigned)sc_a.stats.n_report_times);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 1100.0, sc_a.stats.report_times_s[4]);
+    /* sixteen times are the limit */
+    (void)stats_variant("stats_16.yaml",
+                        "\n  report_times_s: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, "
+                        "15, 16]",
+                        path, sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_EQUAL_UINT(16u, (unsigned)sc_a.stats.n_report_times);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 16.0, sc_a.stats.report_times_s[15]);
+}
+
+static void test_statistics_section_errors_name_line_and_field(void)
+{
+    char path[600];
+    int l;
+    l = stats_variant("stats_not_map.yaml", " 5", path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "statistics", "expected a mapping");
+    l = stats_variant("stats_unknown.yaml", "\n  pre_jam_s: 100", path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jam_s",
+                    "unknown key (expected one of: pre_jamming_start_s, "
+                    "altitude_minimum_after_s, report_times_s)");
+    l = stats_variant("stats_pre_late.yaml", "\n  pre_jamming_start_s: 1600", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
+                    "must be in [0, 1500] (got 1600)");
+    l = stats_variant("stats_pre_text.yaml", "\n  pre_jamming_start_s: early", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
+                    "expected a number, got 'early'");
+    l = stats_variant("stats_alt_negative.yaml", "\n  altitude_minimum_after_s: -1", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.altitude_minimum_after_s",
+                    "must be in [0, 1500] (got -1)");
+    l = stats_variant("stats_times_scalar.yaml", "\n  report_times_s: 700", path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s",
+                    "expected a list of times in s");
+    l = stats_variant("stats_times_empty.yaml", "\n  report_times_s: []", path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s", "empty list");
+    l = stats_variant("stats_times_text.yaml", "\n  report_times_s: [700, late]", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s[1]",
+                    "expected a number, got 'late'");
+    l = stats_variant("stats_times_repeat.yaml", "\n  report_times_s:\n    - 700\n    - 700",
+                      path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 3, "statistics.report_times_s[1]",
+                    "times must increase (700 after 700)");
+    l = stats_variant("stats_times_late.yaml", "\n  report_times_s: [700, 1600]", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s[1]",
+                    "time 1600 s lies outside the mission [0, 1500] s");
+    l = stats_variant("stats_times_negative.yaml", "\n  report_times_s: [-5]", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s[0]",
+                    "time -5 s lies outside the mission [0, 1500] s");
+    l = stats_variant("stats_times_17.yaml",
+                      "\n  report_times_s: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, "
+                      "16, 17]",
+                      path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.report_times_s",
+                    "more than 16 times");
 }
 
 static void test_jamming_window_outside_mission_is_refused(void)
@@ -651,20 +767,20 @@ static void test_report_scenario_prescribes_the_report_e_po_realization(void)
     TEST_ASSERT_EQUAL_INT(0, e->draw_x0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 500.0, e->x0);
     /* MODEL_NOTES 5.1: ~770 at 685 s, Table 4-1 at 700..1100 s (exact), peak ~1150 near 950 s */
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 685.0, &v));
+    v = truth_table_value(e, 685.0);
     TEST_ASSERT_DOUBLE_WITHIN(10.0, 770.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 700.0, &v));
+    v = truth_table_value(e, 700.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 785.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 800.0, &v));
+    v = truth_table_value(e, 800.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 914.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 900.0, &v));
+    v = truth_table_value(e, 900.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1084.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 1000.0, &v));
+    v = truth_table_value(e, 1000.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1067.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 1100.0, &v));
+    v = truth_table_value(e, 1100.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 989.0, v);
     for (t = 0.0; t <= 1500.0; t += 1.0) {
-        TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, t, &v));
+        v = truth_table_value(e, t);
         if (v > peak) {
             peak = v;
             t_peak = t;
@@ -673,7 +789,7 @@ static void test_report_scenario_prescribes_the_report_e_po_realization(void)
     TEST_ASSERT_DOUBLE_WITHIN(20.0, 1150.0, peak);
     TEST_ASSERT_DOUBLE_WITHIN(25.0, 950.0, t_peak);
     /* C worse than B needs e_po > e_hsf h at jamming onset (MODEL_NOTES 5.1): 770 > 0.03 * 19000 */
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(e, 685.0, &v));
+    v = truth_table_value(e, 685.0);
     TEST_ASSERT_TRUE(v > 0.03 * 19000.0);
 }
 
@@ -717,6 +833,89 @@ static void test_initial_state_derives_from_drawn_values(void)
                               x0[TS_DAHAT]);
     /* DZf and DZz are the report's pair even in the random scenario (not drawn) */
     CLOSE(-0.295 * SIM_DEG / 3600.0, x0[TS_DZF]);
+}
+
+/* The loader's initial state and the truth model's own derivation are one
+ * implementation of Section 2.5: at the scenario's start (level, v_z = 0)
+ * they give the same bits, over speeds where (c_sp v) v and c_sp (v v) round
+ * differently. */
+static void test_initial_state_is_the_truth_models_section_2_5(void)
+{
+    static truth_model tm;
+    static const double speeds_fps[] = {819.0, 422.0, 468.5, 556.0};
+    truth_params prm;
+    sim_traj_sample s0;
+    double x0[TS_COUNT];
+    size_t k;
+    int i;
+    load_ok(MISSION, &sc_a);
+    truth_default_params(&prm);
+    prm.derive_nav_x0 = 1;
+    for (k = 0; k < sizeof speeds_fps / sizeof speeds_fps[0]; ++k) {
+        sc_a.speed0_fps = speeds_fps[k];
+        TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_initial_state(&sc_a, NULL, x0));
+        memset(&s0, 0, sizeof s0);
+        s0.lat_rad = sc_a.lat0_rad;
+        s0.lon_rad = sc_a.lon0_rad;
+        s0.alt_ft = sc_a.alt0_ft;
+        s0.speed_fps = sc_a.speed0_fps;
+        s0.fsp_enu_fps2[2] = SIM_G_FPS2;
+        TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_init(&tm, sc_a.sources, &prm, &s0, 1U));
+        for (i = 0; i < (int)TS_COUNT; ++i) {
+            /* bit for bit (0 tolerance), every state */
+            TEST_ASSERT_EQUAL_MEMORY_MESSAGE(&x0[i], &truth_state(&tm)[i], sizeof(double),
+                                             scenario_state_name(i));
+        }
+    }
+}
+
+/* Eq. 2-17 is dh(0) = dhb(0) of Eq. 2-6: a climbing start adds -tau_b v_z. */
+static void test_section_2_5_keeps_the_lag_term_of_eq_2_6(void)
+{
+    double x[TS_COUNT], b[TS_COUNT];
+    truth_start st = {0.5, 20000.0, 800.0, 100.0};
+    int i;
+    for (i = 0; i < (int)TS_COUNT; ++i) {
+        x[i] = 0.0;
+        b[i] = 0.0;
+    }
+    x[TS_EPO] = 500.0;
+    x[TS_EHSF] = 0.03;
+    x[TS_CSP] = 1.5e-4;
+    x[TS_TAUB] = 0.25;
+    x[TS_EPS_E] = -3.0e-4;
+    x[TS_EPS_N] = 2.0e-4;
+    x[TS_ABZ] = 1.0e-3;
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_section_2_5(x, &st, 32.0, 2.0e7, TRUTH_EQ_ALL));
+    /* 500 + 600 + 96 - 25 = 1171 ft */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1171.0, x[TS_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 3.0e-4, x[TS_DLAT]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 2.0e-4 / cos(0.5), x[TS_DLON]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.0e-3 + 64.0 / 2.0e7 * 1171.0, x[TS_DAHAT]);
+    /* only the equations asked for */
+    x[TS_DH] = 7.0;
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_section_2_5(x, &st, 32.0, 2.0e7, TRUTH_EQ_2_18));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 7.0, x[TS_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.0e-3 + 64.0 / 2.0e7 * 7.0, x[TS_DAHAT]);
+    /* the worst case adds the magnitudes: 500 + 600 + 96 + 25 */
+    b[TS_EPO] = 500.0;
+    b[TS_EHSF] = 0.03;
+    b[TS_CSP] = 1.5e-4;
+    b[TS_TAUB] = 0.25;
+    b[TS_ABZ] = 1.0e-3;
+    st.vz_fps = -100.0;
+    TEST_ASSERT_EQUAL_INT(TRUTH_OK, truth_section_2_5_bound(b, &st, 32.0, 2.0e7, TRUTH_EQ_ALL));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-9, 1221.0, b[TS_DH]);
+    TEST_ASSERT_DOUBLE_WITHIN(1e-15, 1.0e-3 + 64.0 / 2.0e7 * 1221.0, b[TS_DAHAT]);
+    /* bad arguments: refused, x untouched */
+    x[TS_DH] = 7.0;
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5(NULL, &st, 32.0, 2.0e7, 1u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5(x, NULL, 32.0, 2.0e7, 1u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5(x, &st, 32.0, 2.0e7, 16u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5_bound(NULL, &st, 32.0, 2.0e7, 1u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5_bound(b, NULL, 32.0, 2.0e7, 1u));
+    TEST_ASSERT_EQUAL_INT(TRUTH_ERR_ARG, truth_section_2_5_bound(b, &st, 32.0, 2.0e7, 32u));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 7.0, x[TS_DH]);
 }
 
 static void test_random_scenario_is_the_same_mission_with_every_source_drawn(void)
@@ -768,10 +967,7 @@ static void test_random_scenario_is_the_same_mission_with_every_source_drawn(voi
 static void test_table_value_interpolates_linearly_and_holds_outside(void)
 {
     sim_source s;
-    double v = -1.0;
     memset(&s, 0, sizeof s);
-    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(&s, 1.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(0.0, -1.0, v);
     s.table_len = 3;
     s.table_t_s[0] = 0.0;
     s.table_val[0] = 10.0;
@@ -779,21 +975,12 @@ static void test_table_value_interpolates_linearly_and_holds_outside(void)
     s.table_val[1] = 30.0;
     s.table_t_s[2] = 20.0;
     s.table_val[2] = 0.0;
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 2.5, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 15.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 10.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 30.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, 99.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_OK, scenario_table_value(&s, -5.0, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(0.0, 10.0, v);
-    v = 7.0;
-    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(&s, NAN, &v));
-    TEST_ASSERT_DOUBLE_WITHIN(0.0, 7.0, v);
-    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(NULL, 1.0, &v));
-    TEST_ASSERT_EQUAL_INT(SCN_ERR_ARG, scenario_table_value(&s, 1.0, NULL));
+    /* the scenario's tables are read by the truth model's interpolation */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, truth_table_value(&s, 2.5));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 15.0, truth_table_value(&s, 15.0));
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12, 30.0, truth_table_value(&s, 10.0));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, truth_table_value(&s, 99.0));
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 10.0, truth_table_value(&s, -5.0));
 }
 
 static void test_format_error_words_late_checks_like_the_parser(void)
@@ -989,6 +1176,9 @@ int main(void)
     RUN_TEST(test_start_altitude_below_minus_1000_ft_is_refused);
     RUN_TEST(test_maneuver_altitude_below_minus_1000_ft_is_refused);
     RUN_TEST(test_jamming_window_outside_mission_is_refused);
+    RUN_TEST(test_statistics_windows_default_to_the_reports);
+    RUN_TEST(test_statistics_section_sets_the_windows);
+    RUN_TEST(test_statistics_section_errors_name_line_and_field);
     RUN_TEST(test_yaml_syntax_error_is_refused_with_its_line);
     RUN_TEST(test_duplicate_key_is_refused);
     RUN_TEST(test_unit_not_fitting_the_state_is_refused);
@@ -1022,6 +1212,8 @@ int main(void)
     RUN_TEST(test_report_scenario_prescribes_the_report_e_po_realization);
     RUN_TEST(test_initial_state_follows_section_2_5);
     RUN_TEST(test_initial_state_derives_from_drawn_values);
+    RUN_TEST(test_initial_state_is_the_truth_models_section_2_5);
+    RUN_TEST(test_section_2_5_keeps_the_lag_term_of_eq_2_6);
     RUN_TEST(test_random_scenario_is_the_same_mission_with_every_source_drawn);
     RUN_TEST(test_table_value_interpolates_linearly_and_holds_outside);
     RUN_TEST(test_format_error_words_late_checks_like_the_parser);
