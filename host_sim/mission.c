@@ -493,22 +493,6 @@ static int any_design(const mission *m)
     return mis_designs_any(&m->ds);
 }
 
-/* The statistics windows of the report's mission: pre-jamming from 100 s
- * (after the initial transient), the altitude minimum after the descent of
- * the figure eight (400 s, Section 2.4), Table 4-1 at 700, 800, ..., 1100 s.
- * Used while the scenario gives no windows of its own. */
-static void stats_defaults(sim_stats_windows *w)
-{
-    size_t k;
-    memset(w, 0, sizeof *w);
-    w->pre_jam_start_s = 100.0;
-    w->alt_min_after_s = 400.0;
-    w->n_report_times = 5;
-    for (k = 0; k < w->n_report_times; ++k) {
-        w->report_times_s[k] = 700.0 + 100.0 * (double)k;
-    }
-}
-
 static int setup(mission *m)
 {
     const sim_scenario *sc = m->sc;
@@ -520,10 +504,7 @@ static int setup(mission *m)
     m->lin = m->o->has_linearization ? m->o->linearization : sc->linearization;
     m->gate_sigma = m->o->has_gate ? m->o->gate_sigma
                                    : (sc->gate_enabled ? sc->gate_sigma : 0.0);
-    m->win = sc->stats;
-    if (m->win.n_report_times == 0 && m->win.pre_jam_start_s == 0.0) {
-        stats_defaults(&m->win);
-    }
+    m->win = sc->stats;   /* the report's windows unless the scenario sets them */
 
     /* The flight path (its errors are the scenario's: FILE:LINE messages). */
     n_max = traj_sample_count(sc);

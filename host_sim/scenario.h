@@ -153,14 +153,6 @@ typedef struct sim_constellation_cfg {
     double u0_rad;              /* argument of latitude of satellite 0 at time 0 */
 } sim_constellation_cfg;
 
-#define SIM_MAX_REPORT_TIMES 16
-typedef struct sim_stats_windows {
-    double pre_jam_start_s;      /* start of the pre-jamming statistics window */
-    double alt_min_after_s;      /* start of the "altitude minimum" search     */
-    size_t n_report_times;
-    double report_times_s[SIM_MAX_REPORT_TIMES]; /* Table 4-1 times, increasing */
-} sim_stats_windows;
-
 typedef struct sim_scenario {
     char path[SIM_PATH_MAX];    /* the file it came from (for messages) */
     char name[SIM_NAME_MAX];
@@ -207,8 +199,6 @@ typedef struct sim_scenario {
     int line_start, line_gps_epoch, line_constellation, line_elev_mask, line_maneuvers;
     int line_duration;          /* the duration_s value */
     int line_rate_hz;           /* trajectory.rate_hz value (line 1 when defaulted) */
-
-    sim_stats_windows stats;
 } sim_scenario;
 
 /* Parse and check the scenario file at path into *out.
