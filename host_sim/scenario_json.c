@@ -195,6 +195,20 @@ static void write_gps(json_writer *w, const sim_scenario *sc)
     json_end_object(w);
 }
 
+static void write_statistics(json_writer *w, const sim_stats_windows *st)
+{
+    size_t k;
+    json_begin_object(w, "statistics");
+    json_number_exact(w, "pre_jamming_start_s", st->pre_jam_start_s);
+    json_number_exact(w, "altitude_minimum_after_s", st->alt_min_after_s);
+    json_begin_array(w, "report_times_s");
+    for (k = 0; k < st->n_report_times && k < SIM_MAX_REPORT_TIMES; ++k) {
+        json_number_exact(w, NULL, st->report_times_s[k]);
+    }
+    json_end_array(w);
+    json_end_object(w);
+}
+
 static void write_filter(json_writer *w, const sim_scenario *sc)
 {
     json_begin_object(w, "baro_loop");
@@ -232,6 +246,7 @@ int scenario_json_write(const sim_scenario *sc, FILE *fp)
     write_trajectory(&w, sc);
     write_sources(&w, sc);
     write_gps(&w, sc);
+    write_statistics(&w, &sc->stats);
     write_filter(&w, sc);
     json_end_object(&w);
     (void)fputc('\n', fp);

@@ -86,6 +86,9 @@ static void test_the_text_holds_the_loaded_values_with_17_digits(void)
     TEST_ASSERT_NOT_NULL(strstr(text, "\"linearization\": \"legacy\""));
     TEST_ASSERT_NOT_NULL(strstr(text, "\"type\": \"figure_eight\""));
     TEST_ASSERT_NOT_NULL(strstr(text, "\"seed\": 1977"));
+    /* the statistics windows: the report's, as the file leaves them out */
+    TEST_ASSERT_NOT_NULL(strstr(text, "\"pre_jamming_start_s\": 100,"));
+    TEST_ASSERT_NOT_NULL(strstr(text, "\"report_times_s\": [\n      700,\n      800,"));
 }
 
 int main(void)
