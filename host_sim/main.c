@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "igi_stream/record.h"
 #include "mission.h"
 #include "output.h"
 #include "scenario.h"
@@ -279,11 +280,7 @@ static int apply_args(const char *val[OPT_COUNT], mission_opts *o)
         o->has_seed = 1;
     }
     if (val[OPT_LIN] != NULL) {
-        if (strcmp(val[OPT_LIN], "legacy") == 0) {
-            o->linearization = SIM_LIN_LEGACY;
-        } else if (strcmp(val[OPT_LIN], "best_estimate") == 0) {
-            o->linearization = SIM_LIN_BEST_ESTIMATE;
-        } else {
+        if (stream_linearization_parse(val[OPT_LIN], &o->linearization) != 0) {
             return usage_error("--linearization needs legacy|best_estimate, got '%s'",
                                val[OPT_LIN]);
         }

@@ -78,7 +78,7 @@ typedef struct mission {
     const sim_scenario *sc;
     const mission_opts *o;
     uint64_t seed;
-    sim_linearization lin;
+    igi_linearization lin;
     double gate_sigma;
     sim_stats_windows win;    /* statistics windows of the run */
     sim_traj_sample *traj;

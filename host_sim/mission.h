@@ -52,7 +52,7 @@ typedef struct mission_opts {
     int has_seed;                   /* 1: seed overrides the scenario's */
     uint64_t seed;
     int has_linearization;          /* 1: overrides the scenario's */
-    sim_linearization linearization;
+    igi_linearization linearization;
     int has_gate;                   /* 1: overrides the scenario's gate */
     double gate_sigma;              /* 0 = off */
     const char *out_dir;            /* NULL: compute only, write nothing (bench) */

@@ -37,7 +37,7 @@ int mis_designs_any(const mis_designs *ds)
     return 0;
 }
 
-int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, sim_linearization lin,
+int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, igi_linearization lin,
                           double gate_sigma, double *max_dt_s, char *err, size_t errlen)
 {
     int d;
@@ -52,7 +52,7 @@ int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, sim_lineariza
         if (st != IGI_OK) {
             return fail_call("igi_filter_default_config failed", (int)st, err, errlen);
         }
-        r->cfg.linearization = (lin == SIM_LIN_LEGACY) ? IGI_LIN_LEGACY : IGI_LIN_BEST_ESTIMATE;
+        r->cfg.linearization = lin;
         r->cfg.k1_ps = R(sc->k1_ps);
         r->cfg.k2_ps2 = R(sc->k2_ps2);
         r->cfg.k3_ps3 = R(sc->k3_ps3);

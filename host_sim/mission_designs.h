@@ -38,7 +38,7 @@ int mis_designs_any(const mis_designs *ds);
  * scenario's k1..k3 and sigma_pr, sigma_prr (R = the truth noise, Section
  * 3.5), gate_sigma and lin.  *max_dt_s: the least INS step limit of them
  * (infinite when none runs). */
-int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, sim_linearization lin,
+int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, igi_linearization lin,
                           double gate_sigma, double *max_dt_s, char *err, size_t errlen);
 
 /* Initialize every design that is on at nav0. */

@@ -37,7 +37,7 @@
 typedef struct mis_run_info {
     const sim_scenario *sc;
     uint64_t seed;
-    sim_linearization lin;
+    igi_linearization lin;
     double gate_sigma;
     int design_on[MIS_N_DESIGNS];
     size_t n_states[MIS_N_DESIGNS];      /* filter states of each design run */

@@ -12,6 +12,7 @@
 #include "scn_internal.h"
 
 #include "constellation.h"
+#include "igi_stream/record.h"
 
 #include <errno.h>
 #include <math.h>
@@ -373,13 +374,15 @@ static int parse_filter(pctx *p, const mapview *top, sim_scenario *sc)
 {
     static const char *const keys[] = {"innovation_gate", "linearization", NULL};
     static const char *const gkeys[] = {"enabled", "sigma", NULL};
-    static const char *const lin[] = {"legacy", "best_estimate"};
     yaml_node_t *n, *g, *l;
     mapview mv, gv;
+    /* the words are the stream library's (one table for every reader) */
+    const char *const lin[] = {stream_linearization_name(IGI_LIN_LEGACY),
+                               stream_linearization_name(IGI_LIN_BEST_ESTIMATE)};
     int w = 0;
     sc->gate_enabled = 0;
     sc->gate_sigma = 5.0;
-    sc->linearization = SIM_LIN_LEGACY;
+    sc->linearization = IGI_LIN_LEGACY;
     TRY(scn_get_sub(p, top, "filter", 0, &n));
     if (n == NULL) {
         return SCN_OK;
@@ -403,7 +406,7 @@ static int parse_filter(pctx *p, const mapview *top, sim_scenario *sc)
     l = scn_map_find(&mv, "linearization");
     if (l != NULL) {
         TRY(scn_node_word(p, l, "filter.linearization", lin, 2u, &w));
-        sc->linearization = (sim_linearization)w;
+        (void)stream_linearization_parse(lin[w], &sc->linearization);
     }
     return SCN_OK;
 }

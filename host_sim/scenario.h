@@ -24,6 +24,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "igi/filter.h"
 #include "sim_types.h"
 
 #define SIM_MAX_MANEUVERS 128
@@ -137,10 +138,6 @@ typedef struct sim_stats_windows {
     double report_times_s[SIM_MAX_REPORT_TIMES]; /* Table 4-1 times, increasing */
 } sim_stats_windows;
 
-typedef enum sim_linearization {
-    SIM_LIN_LEGACY = 0,         /* spherical-earth gradient about the INS position */
-    SIM_LIN_BEST_ESTIMATE       /* about the filter's best estimate, ellipsoid radii */
-} sim_linearization;
 
 /* GPS constellation (maps onto constellation_cfg of constellation.h). */
 typedef struct sim_constellation_cfg {
@@ -191,7 +188,7 @@ typedef struct sim_scenario {
     /* filter options */
     int gate_enabled;
     double gate_sigma;          /* reject when |innovation| > gate_sigma * sqrt(variance) */
-    sim_linearization linearization;
+    igi_linearization linearization; /* the firmware's enum (igi/filter.h) */
 
     uint64_t seed;
 

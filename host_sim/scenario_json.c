@@ -4,6 +4,7 @@
  */
 #include "scenario_json.h"
 
+#include "igi_stream/record.h"
 #include "output.h"
 #include "sim_types.h"
 
@@ -13,7 +14,6 @@ static const char *const kind_name[] = {"straight", "speed_change", "turn", "pul
 static const char *const model_name[] = {"constant", "random_walk", "markov_time",
                                          "markov_dist", "dynamic"};
 static const char *const rule_name[] = {"given", "eq_2_15", "eq_2_16", "eq_2_17", "eq_2_18"};
-static const char *const lin_name[] = {"legacy", "best_estimate"};
 
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -220,7 +220,7 @@ static void write_filter(json_writer *w, const sim_scenario *sc)
     json_int(w, "gate_enabled", sc->gate_enabled);
     json_number_exact(w, "gate_sigma", sc->gate_sigma);
     json_string(w, "linearization",
-                name_of(lin_name, N_OF(lin_name), (int)sc->linearization));
+                stream_linearization_name(sc->linearization));
     json_end_object(w);
     json_u64(w, "seed", (unsigned long long)sc->seed);
     /* The constants the initial-value rules use (scenario_initial_state). */

@@ -25,8 +25,7 @@ static int io_fail(stream_status st, char *err, size_t errlen)
 static int stream_begin(void *ctx, const mis_run_info *info, char *err, size_t errlen)
 {
     FILE *fp = ((stream_out *)ctx)->fp;
-    const igi_linearization lin =
-        (info->lin == SIM_LIN_LEGACY) ? IGI_LIN_LEGACY : IGI_LIN_BEST_ESTIMATE;
+    const igi_linearization lin = info->lin;
     char line[SIM_PATH_MAX + 128]; /* the path, seed and word */
     int n_on = 0, dd = 0, d;
     stream_status st;

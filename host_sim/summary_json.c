@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "igi_stream/record.h"
 #include "output.h"
 
 #define NAN_D ((double)NAN)
@@ -111,7 +112,7 @@ static void write_header(json_writer *w, const mis_run_info *info)
     json_string(w, "scenario_abs", realpath(sc->path, abs_path) != NULL ? abs_path : sc->path);
     json_string(w, "name", sc->name);
     json_u64(w, "seed", info->seed);
-    json_string(w, "linearization", info->lin == SIM_LIN_LEGACY ? "legacy" : "best_estimate");
+    json_string(w, "linearization", stream_linearization_name(info->lin));
     json_number(w, "gate_sigma", info->gate_sigma);
     json_begin_array(w, "designs");
     json_string(w, NULL, "none");

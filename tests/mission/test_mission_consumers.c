@@ -228,7 +228,7 @@ static void test_stream_consumer_writes_header_init_ins_tu_and_measurements(void
     memset(&info, 0, sizeof info);
     info.sc = &sc;
     info.seed = 7;
-    info.lin = SIM_LIN_LEGACY;
+    info.lin = IGI_LIN_LEGACY;
     info.design_on[MIS_DESIGN_B] = 1;
     memset(&nav0, 0, sizeof nav0);
     nav0.lat_rad = (igi_real)0.5;

@@ -676,7 +676,7 @@ static void test_report_scenario_has_the_report_start_and_mission(void)
     CLOSE(63.0 * SIM_DEG, sc_a.constellation.inclination_rad);
     /* the report had no innovation gate; legacy linearization */
     TEST_ASSERT_EQUAL_INT(0, sc_a.gate_enabled);
-    TEST_ASSERT_EQUAL_INT(SIM_LIN_LEGACY, (int)sc_a.linearization);
+    TEST_ASSERT_EQUAL_INT(IGI_LIN_LEGACY, (int)sc_a.linearization);
     TEST_ASSERT_TRUE(sc_a.n_maneuvers >= 10u);
     TEST_ASSERT_EQUAL_INT(MAN_STRAIGHT, (int)sc_a.maneuvers[0].kind);
     TEST_ASSERT_EQUAL_INT(MAN_FIGURE_EIGHT, (int)sc_a.maneuvers[1].kind);
@@ -1040,7 +1040,7 @@ static void test_full_file_reads_overrides_and_other_unit_spellings(void)
     TEST_ASSERT_DOUBLE_WITHIN(1e-12, 500.5, sc_a.jam[1].start_s);
     TEST_ASSERT_EQUAL_INT(1, sc_a.gate_enabled);
     TEST_ASSERT_DOUBLE_WITHIN(1e-12, 4.5, sc_a.gate_sigma);
-    TEST_ASSERT_EQUAL_INT(SIM_LIN_BEST_ESTIMATE, (int)sc_a.linearization);
+    TEST_ASSERT_EQUAL_INT(IGI_LIN_BEST_ESTIMATE, (int)sc_a.linearization);
     TEST_ASSERT_TRUE(sc_a.seed == UINT64_MAX);
     /* other unit spellings of the same quantities */
     CLOSE(0.1 * SIM_FT_PER_NMI, sc_a.sources[TS_TU].x0);
