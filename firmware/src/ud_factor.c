@@ -160,6 +160,16 @@ igi_status igi_ud_variances(size_t n, const igi_real *ud, igi_real *var)
             sum += uik * uik * ud[IGI_UD_IDX(k, k)];
         }
         if (!IGI_ISFINITE(sum)) {
+            /* U_ik^2 alone can overflow while P_ii is finite (huge U_ik,
+             * tiny D_k): again in igi_ud_to_cov's order (U_ik D_k) U_ik,
+             * so both agree; only here, results elsewhere unchanged. */
+            sum = ud[IGI_UD_IDX(i, i)];
+            for (k = i + 1U; k < n; ++k) {
+                const igi_real uik = ud[IGI_UD_IDX(i, k)];
+                sum += (uik * ud[IGI_UD_IDX(k, k)]) * uik;
+            }
+        }
+        if (!IGI_ISFINITE(sum)) {
             return IGI_ERR_NUMERIC;      /* as igi_ud_to_cov: P overflows */
         }
         stage[i] = sum;

@@ -274,6 +274,25 @@ static void test_variances_reports_overflow(void)
     EXPECT_ERR(IGI_ERR_NUMERIC, igi_ud_variances(N3, g_ud, g_out_var.v));
 }
 
+/* Reproducer: U_01 huge, D_1 tiny, P_00 = 1 + U_01^2 D_1 finite (10001),
+ * but U_01^2 alone overflows: igi_ud_variances returned IGI_ERR_NUMERIC
+ * while igi_ud_to_cov ((U D) U) gave P_00.  Both now agree bit for bit. */
+static void test_variances_finite_when_only_u_squared_overflows(void)
+{
+    igi_real ud[3], var[2], p[4];
+#if IGI_REAL_IS_FLOAT
+    ud[0] = IGI_R(1.0); ud[1] = IGI_R(1.0e20); ud[2] = IGI_R(1.0e-36);
+#else
+    ud[0] = IGI_R(1.0); ud[1] = IGI_R(1.0e155); ud[2] = IGI_R(1.0e-306);
+#endif
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_variances(2U, ud, var));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_ud_to_cov(2U, ud, p, 2U));
+    TEST_ASSERT_TRUE(var[0] == p[0]);
+    TEST_ASSERT_TRUE(var[1] == p[3]);
+    TEST_ASSERT_TRUE(IGI_FABS(var[0] - IGI_R(10001.0)) <= IGI_R(1.0e-3) * IGI_R(10001.0));
+    TEST_ASSERT_TRUE(var[1] == ud[2]);
+}
+
 /* ---- igi_ud_innovation -------------------------------------------------- */
 static void test_innovation_rejects_null_ud(void)
 { EXPECT_ERR(IGI_ERR_NULL, igi_ud_innovation(N3, NULL, g_h, g_r, &g_work, &g_out_s)); }
@@ -579,6 +598,7 @@ int main(void)
     RUN_TEST(test_variances_rejects_infinite_d);
     RUN_TEST(test_variances_rejects_zero_d);
     RUN_TEST(test_variances_reports_overflow);
+    RUN_TEST(test_variances_finite_when_only_u_squared_overflows);
     RUN_TEST(test_innovation_rejects_null_ud);
     RUN_TEST(test_innovation_rejects_null_h);
     RUN_TEST(test_innovation_rejects_null_work);
