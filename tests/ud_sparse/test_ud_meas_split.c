@@ -341,6 +341,23 @@ static void test_to_cov_scaled_reports_underflowing_diagonal(void)
     TEST_ASSERT_EQUAL_MEMORY(g_p_snap, g_p, sizeof g_p);
 }
 
+/* D_last = 1 over a scale of 2^-70 (float: 2^140 > FLT_MAX; double 2^-600:
+ * 2^1200): the variance in those units overflows although P is finite;
+ * IGI_ERR_NUMERIC, p untouched.  (The filter's scales are all >= 1, so
+ * there this branch cannot fire; the kernel takes any scale.) */
+static void test_to_cov_scaled_reports_overflowing_diagonal(void)
+{
+    fill_scale_and_p();
+#if IGI_REAL_IS_FLOAT
+    g_scale[NS - 1U] = IGI_R(1.0) / IGI_R(1180591620717411303424.0);   /* 2^-70 */
+#else
+    g_scale[NS - 1U] = IGI_R(1.0) / IGI_R(4.149515568880993e180);      /* 2^-600 */
+#endif
+    g_ud[IGI_UD_IDX(NS - 1U, NS - 1U)] = IGI_R(1.0);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_ud_to_cov_scaled(NS, g_ud, g_scale, g_p, NS));
+    TEST_ASSERT_EQUAL_MEMORY(g_p_snap, g_p, sizeof g_p);
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -384,5 +401,6 @@ int main(void)
     RUN_TEST(test_to_cov_scaled_equals_to_cov_over_scales);
     RUN_TEST(test_to_cov_scaled_rejects_null_scale);
     RUN_TEST(test_to_cov_scaled_reports_underflowing_diagonal);
+    RUN_TEST(test_to_cov_scaled_reports_overflowing_diagonal);
     return UNITY_END();
 }
