@@ -47,3 +47,16 @@ igi_status igi__filter_valid(const igi_filter *f)
     }
     return IGI_OK;
 }
+
+/* D_j >= IGI_REAL_MIN scale_j^2 for every j < f->n.  IGI_REAL_MIN is a
+ * power of 2 and every scale >= 1, so the product is exact, and as P_jj >=
+ * D_j the readouts' P_jj / scale_j^2 is then at least IGI_REAL_MIN. */
+int igi__variances_readable(const igi_filter *f, const igi_real *ud)
+{
+    size_t j;
+    int ok = 1;
+    for (j = 0u; j < f->n; ++j) {
+        ok &= (ud[IGI_UD_IDX(j, j)] >= IGI_REAL_MIN * (f->scale[j] * f->scale[j]));
+    }
+    return ok;
+}

@@ -119,8 +119,8 @@ static int fields_within_bounds(const igi_filter_config *c)
                   IGI_FILTER_MAX_EARTH_RADIUS_FT)
         && within(c->earth_rate_rps, z, IGI_FILTER_MAX_EARTH_RATE_RPS)
         && within(c->g_fps2, IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2)
-        && within(c->sigma_pr_ft, z, IGI_FILTER_MAX_SIGMA_PR_FT)
-        && within(c->sigma_prr_fps, z, IGI_FILTER_MAX_SIGMA_PRR_FPS)
+        && within(c->sigma_pr_ft, IGI_FILTER_MIN_SIGMA_PR_FT, IGI_FILTER_MAX_SIGMA_PR_FT)
+        && within(c->sigma_prr_fps, IGI_FILTER_MIN_SIGMA_PRR_FPS, IGI_FILTER_MAX_SIGMA_PRR_FPS)
         && within(c->sigma_max_rad, z, IGI_FILTER_MAX_SIGMA_MAX_RAD)
         && within(c->vel_floor_fps, z, IGI_FILTER_MAX_VEL_FLOOR_FPS)
         && within(c->vel_floor_period_s, IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
@@ -128,14 +128,14 @@ static int fields_within_bounds(const igi_filter_config *c)
         && within(c->sigma_asd_rps_per_fps2, z, IGI_FILTER_MAX_SIGMA_ASD)
         && within(c->n_abz_fps2sq_ps, z, IGI_FILTER_MAX_N_ABZ)
         && within(c->n_tu_ft2ps, z, IGI_FILTER_MAX_N_TU_FT2PS)
-        && within(c->sigma_tru_fps, z, IGI_FILTER_ENV_CLOCK_FPS)
+        && within(c->sigma_tru_fps, IGI_FILTER_MIN_SIGMA_TRU_FPS, IGI_FILTER_ENV_CLOCK_FPS)
         && within(c->beta_tru_ps, z, IGI_FILTER_MAX_BETA_PS)
         && within(c->n_gyro_r2ps3[0], z, IGI_FILTER_MAX_N_GYRO)
         && within(c->n_gyro_r2ps3[1], z, IGI_FILTER_MAX_N_GYRO)
         && within(c->n_gyro_r2ps3[2], z, IGI_FILTER_MAX_N_GYRO)
         && within(c->d_alt_ft, IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT)
-        && within(c->sigma_alt_ft, z, IGI_FILTER_ENV_ALT_FT)
-        && within(c->sigma_hsf, z, IGI_FILTER_ENV_HSF)
+        && within(c->sigma_alt_ft, IGI_FILTER_MIN_SIGMA_ALT_FT, IGI_FILTER_ENV_ALT_FT)
+        && within(c->sigma_hsf, IGI_FILTER_MIN_SIGMA_HSF, IGI_FILTER_ENV_HSF)
         && within(c->beta_hsf_ps, z, IGI_FILTER_MAX_BETA_PS)
         && within(c->min_alt_c_ft, IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT);
 }
@@ -150,11 +150,22 @@ static int rates_fit_step(const igi_filter_config *c)
     const igi_real one = IGI_R(1.0) + IGI_R(4.0) * IGI_REAL_EPS;
     const igi_real dt = c->max_dt_s;
     return c->k1_ps * dt <= one
-        && c->k2_ps2 * dt * dt <= one
+        && c->k2_ps2 * dt * dt <= IGI_FILTER_MAX_K2_DT2 * one
         && c->k3_ps3 * dt * dt * dt <= one
         && c->beta_tru_ps * dt <= one
         && c->beta_hsf_ps * dt <= one
         && IGI_FILTER_MAX_SPEED_FPS * dt <= one * c->d_alt_ft;
+}
+
+/* The baro-inertial vertical loop is stable (Eqs. 2-2, 2-3, 3-6): its
+ * characteristic polynomial s^3 + k1 s^2 + (k2 - F63) s + k3, F63 <= 2g/R
+ * (Table 2-3), passes Routh-Hurwitz with 2g/R: k1 > 0, k2 > 2g/R,
+ * k1 (k2 - 2g/R) > k3 (k3 >= 0 is checked with the signs).  The report's
+ * gains: 8.9e-6 > 1e-6. */
+static int vertical_loop_stable(const igi_filter_config *c)
+{
+    const igi_real a1 = c->k2_ps2 - IGI_R(2.0) * c->g_fps2 / c->earth_radius_ft;
+    return c->k1_ps > IGI_R(0.0) && a1 > IGI_R(0.0) && c->k1_ps * a1 > c->k3_ps3;
 }
 
 igi_status igi__check_config(const igi_filter_config *c, size_t *n_out)
@@ -212,7 +223,7 @@ igi_status igi__check_config(const igi_filter_config *c, size_t *n_out)
         || c->max_cycle_s > IGI_FILTER_MAX_CYCLE_CEIL_S) {
         return IGI_ERR_RANGE;
     }
-    if (!fields_within_bounds(c) || !rates_fit_step(c)) {
+    if (!fields_within_bounds(c) || !rates_fit_step(c) || !vertical_loop_stable(c)) {
         return IGI_ERR_RANGE;
     }
     /* the variances init and the measurement updates derive (D0, r), in
@@ -222,7 +233,7 @@ igi_status igi__check_config(const igi_filter_config *c, size_t *n_out)
     for (i = 0u; i < n; ++i) {
         const igi_real s_int = c->sigma0[i] * scale[i];
         if (!variance_usable(s_int * s_int) || !variance_usable(c->sigma0[i] * c->sigma0[i])
-            || s_int > env[i]) {
+            || s_int > env[i] || s_int < IGI_FILTER_MIN_SIGMA0_REL * env[i]) {
             return IGI_ERR_RANGE;
         }
     }

@@ -63,6 +63,10 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
     if (!igi__in_envelope(f, x_new)) {
         return IGI_ERR_ENVELOPE;
     }
+    /* a variance the readouts could no longer return (report units) */
+    if (!igi__variances_readable(f, f->scratch->u.ud.ud)) {
+        return IGI_ERR_NUMERIC;
+    }
     (void)igi_ud_meas_apply(f->n, f->ud, &f->scratch->u.ud);  /* cannot fail: n, pointers checked */
     for (i = 0u; i < f->n; ++i) {
         f->x[i] = x_new[i];

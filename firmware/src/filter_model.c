@@ -55,7 +55,7 @@ static igi_status model_alt_q(const igi_filter_config *cfg, const igi_cycle *c,
 
 /* State envelope of the common states, internal units (bound x scale). */
 static const igi_real common_env[IGI_FILTER_COMMON_STATES] = {
-    IGI_FILTER_ENV_POS_RAD * IGI_SCALE_POS_FT_PER_RAD,
+    IGI_FILTER_ENV_LON_RAD * IGI_SCALE_POS_FT_PER_RAD,
     IGI_FILTER_ENV_POS_RAD * IGI_SCALE_POS_FT_PER_RAD,
     IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE,
     IGI_FILTER_ENV_VEL_FPS * IGI_SCALE_ONE, IGI_FILTER_ENV_VEL_FPS * IGI_SCALE_ONE,

@@ -101,9 +101,11 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
     e.n_cycles = f->n_cycles;
     e.n_accepted = f->n_accepted;
     e.n_rejected = f->n_rejected;
-    /* Every output finite, every variance sigma^2 a normal number in the
-     * report's units (the state envelope makes this hold for any state the
-     * filter commits; a struct overwritten since is refused). */
+    /* Every output finite, every variance P_ii / scale_i^2 a normal number
+     * in the report's units: the test igi_filter_get_covariance makes
+     * (igi_ud_to_cov_scaled), so the two readouts agree.  The updates
+     * commit no state that fails it; a struct overwritten since is
+     * refused. */
     {
         igi_real bad = e.baro_error_ft - e.baro_error_ft;
         int ok = 1;
@@ -115,7 +117,8 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
         }
         for (i = 0u; i < f->n; ++i) {
             bad += e.x[i] - e.x[i];
-            ok &= (e.sigma[i] * e.sigma[i] >= IGI_REAL_MIN);
+            const igi_real v_rep = var[i] / (f->scale[i] * f->scale[i]);
+            ok &= (v_rep >= IGI_REAL_MIN && v_rep <= IGI_REAL_MAX);
         }
         if (!(bad == IGI_R(0.0)) || !ok) {
             return IGI_ERR_NUMERIC;

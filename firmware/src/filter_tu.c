@@ -67,11 +67,16 @@ igi_status igi_filter_time_update(igi_filter *f)
             ++p;
         }
     }
-    st = igi_ud_thornton_sel(n, f->ud, &f->phi[0][0], IGI_NS, p, sel, qsel,
-                             &f->scratch->u.ud);
+    st = igi_ud_thornton_sel_stage(n, f->ud, &f->phi[0][0], IGI_NS, p, sel, qsel,
+                                   &f->scratch->u.ud);
     if (st != IGI_OK) {
         return st;
     }
+    /* a variance the readouts could no longer return (report units) */
+    if (!igi__variances_readable(f, f->scratch->u.ud.ud)) {
+        return IGI_ERR_NUMERIC;
+    }
+    (void)igi_ud_copy(f->ud, f->scratch->u.ud.ud, IGI_UD_LEN(n));
     for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
         f->x[i] = (i < n) ? x_new[i] : IGI_R(0.0);
         f->q_last[i] = q_s[i];

@@ -173,6 +173,10 @@ igi_status igi__check_position(igi_real lat, igi_real lon, igi_real alt, igi_rea
                                const igi_real v_enu_fps[3]);
 /* filter_check.c: f was set up by init.  Returns IGI_OK; IGI_ERR_ORDER. */
 igi_status igi__filter_valid(const igi_filter *f);
+/* filter_check.c: 1 if every D element of the packed factors ud (f->n
+ * states, internal units) is at least IGI_REAL_MIN in the report's units,
+ * so that both readouts can return its variance; else 0. */
+int igi__variances_readable(const igi_filter *f, const igi_real *ud);
 
 /* filter_config.c: validates c, state count of its design in *n_out.
  * Returns IGI_OK; IGI_ERR_DESIGN; IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE;

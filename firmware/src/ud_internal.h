@@ -111,4 +111,16 @@ igi_status igi_ud_meas_apply(size_t n, igi_real *ud, const igi_ud_work *work);
 igi_status igi_ud_to_cov_scaled(size_t n, const igi_real *ud, const igi_real *scale,
                                 igi_real *p, size_t ld);
 
+/*
+ * igi_ud_thornton_sel_stage -- igi_ud_thornton_sel without its commit: the
+ * predicted factors are left in work->ud (packed, n) and ud is not
+ * written, so that the caller can check them first and then copy them in
+ * (igi_ud_copy; filter_tu.c).  Same arguments and codes as
+ * igi_ud_thornton_sel.
+ */
+igi_status igi_ud_thornton_sel_stage(size_t n, const igi_real *ud,
+                                     const igi_real *phi, size_t ld_phi,
+                                     size_t p, const size_t *sel, const igi_real *q,
+                                     igi_ud_work *work);
+
 #endif /* IGI_UD_INTERNAL_H */

@@ -405,10 +405,10 @@ igi_status igi_ud_thornton(size_t n, igi_real *ud,
     return igi_ud_copy(ud, work->ud, IGI_UD_LEN(n));
 }
 
-igi_status igi_ud_thornton_sel(size_t n, igi_real *ud,
-                               const igi_real *phi, size_t ld_phi,
-                               size_t p, const size_t *sel, const igi_real *q,
-                               igi_ud_work *work)
+igi_status igi_ud_thornton_sel_stage(size_t n, const igi_real *ud,
+                                     const igi_real *phi, size_t ld_phi,
+                                     size_t p, const size_t *sel, const igi_real *q,
+                                     igi_ud_work *work)
 {
     const size_t m = n + p;      /* columns of W */
     size_t i, k;
@@ -452,10 +452,18 @@ igi_status igi_ud_thornton_sel(size_t n, igi_real *ud,
     for (k = 0U; k < p; ++k) {
         work->w_top[n + k] = (unsigned char)(sel[k] + 1U);
     }
-    st = mwgs(n, m, work, work->ud);
+    /* As igi_ud_thornton: the staged factors are finite. */
+    return mwgs(n, m, work, work->ud);
+}
+
+igi_status igi_ud_thornton_sel(size_t n, igi_real *ud,
+                               const igi_real *phi, size_t ld_phi,
+                               size_t p, const size_t *sel, const igi_real *q,
+                               igi_ud_work *work)
+{
+    igi_status st = igi_ud_thornton_sel_stage(n, ud, phi, ld_phi, p, sel, q, work);
     if (st != IGI_OK) {
         return st;
     }
-    /* As igi_ud_thornton: the staged factors are finite. */
     return igi_ud_copy(ud, work->ud, IGI_UD_LEN(n));
 }

@@ -414,6 +414,13 @@ static void test_init_accepts_each_bound_and_refuses_beyond(void)
         { &c.g_fps2, IGI_FILTER_MIN_G_FPS2, DOWN(IGI_FILTER_MIN_G_FPS2) },
         { &c.sigma_pr_ft, IGI_FILTER_MAX_SIGMA_PR_FT, UP(IGI_FILTER_MAX_SIGMA_PR_FT) },
         { &c.sigma_prr_fps, IGI_FILTER_MAX_SIGMA_PRR_FPS, UP(IGI_FILTER_MAX_SIGMA_PRR_FPS) },
+        { &c.sigma_pr_ft, IGI_FILTER_MIN_SIGMA_PR_FT, DOWN(IGI_FILTER_MIN_SIGMA_PR_FT) },
+        { &c.sigma_prr_fps, IGI_FILTER_MIN_SIGMA_PRR_FPS, DOWN(IGI_FILTER_MIN_SIGMA_PRR_FPS) },
+        { &c.sigma_tru_fps, IGI_FILTER_MIN_SIGMA_TRU_FPS, DOWN(IGI_FILTER_MIN_SIGMA_TRU_FPS) },
+        { &c.sigma_alt_ft, IGI_FILTER_MIN_SIGMA_ALT_FT, DOWN(IGI_FILTER_MIN_SIGMA_ALT_FT) },
+        { &c.sigma_hsf, IGI_FILTER_MIN_SIGMA_HSF, DOWN(IGI_FILTER_MIN_SIGMA_HSF) },
+        { &c.sigma0[IGI_ST_A_EHSF], IGI_FILTER_MIN_SIGMA0_REL * IGI_FILTER_ENV_HSF,
+          DOWN(IGI_FILTER_MIN_SIGMA0_REL * IGI_FILTER_ENV_HSF) },
         { &c.sigma_max_rad, IGI_FILTER_MAX_SIGMA_MAX_RAD, UP(IGI_FILTER_MAX_SIGMA_MAX_RAD) },
         { &c.vel_floor_fps, IGI_FILTER_MAX_VEL_FLOOR_FPS, UP(IGI_FILTER_MAX_VEL_FLOOR_FPS) },
         { &c.vel_floor_period_s, IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S,
@@ -446,22 +453,25 @@ static void test_init_accepts_each_bound_and_refuses_beyond(void)
     };
     size_t i;
     c.max_dt_s = IGI_R(0.1);
+    /* gains with which k3 at its bound keeps the loop stable */
+    c.k1_ps = IGI_FILTER_MAX_K1_PS;
+    c.k2_ps2 = IGI_FILTER_MAX_K2_PS2;
     for (i = 0u; i < sizeof b / sizeof b[0]; ++i) {
         check_bound(&c, &b[i], "field bound");
     }
 }
 
-/* The rate rule: k1 max_dt_s <= 1, k2 max_dt_s^2 <= 1, k3 max_dt_s^3 <= 1,
+/* The rate rule: k1 max_dt_s <= 1, k2 max_dt_s^2 <= 0.1, k3 max_dt_s^3 <= 1,
  * beta max_dt_s <= 1, v_max max_dt_s <= d_alt.  With max_dt_s = 10 s the
- * baro loop's k1 may be 0.1 /s, not 0.3 (the absolute bound, which k3 at
- * 1e-3 reaches); each rate in turn (k3's step beyond is also its bound). */
+ * baro loop's k1 may be 0.1 /s, not 0.3, and k2 1e-3 /s^2; each rate in
+ * turn. */
 static void test_init_refuses_a_rate_too_fast_for_max_dt(void)
 {
     igi_filter_config c = cfg;
     c.max_dt_s = IGI_FILTER_MAX_DT_CEIL_S;
     c.k1_ps = IGI_R(0.1);
-    c.k2_ps2 = IGI_R(0.01);
-    c.k3_ps3 = IGI_R(1.0e-3);
+    c.k2_ps2 = IGI_R(1.0e-3);
+    c.k3_ps3 = IGI_R(9.0e-5);
     c.beta_tru_ps = IGI_R(0.1);
     c.beta_hsf_ps = IGI_R(0.1);
     c.d_alt_ft = IGI_FILTER_MAX_SPEED_FPS * IGI_FILTER_MAX_DT_CEIL_S;
@@ -469,10 +479,9 @@ static void test_init_refuses_a_rate_too_fast_for_max_dt(void)
     {
         const field_bound b[] = {
             { &c.k1_ps, IGI_R(0.1), IGI_R(0.11) },
-            { &c.k2_ps2, IGI_R(0.01), IGI_R(0.011) },
+            { &c.k2_ps2, IGI_R(1.0e-3), IGI_R(1.1e-3) },
             { &c.beta_tru_ps, IGI_R(0.1), IGI_R(0.11) },
             { &c.beta_hsf_ps, IGI_R(0.1), IGI_R(0.11) },
-            { &c.k3_ps3, IGI_R(1.0e-3), IGI_R(1.1e-3) },
             { &c.d_alt_ft, c.d_alt_ft, IGI_R(0.99) * c.d_alt_ft }
         };
         size_t i;
@@ -611,12 +620,24 @@ static void fly_corner(igi_filter_config *c, double dt_s, double phi_bound)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_time_update(&f));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
     assert_estimate_finite(&e);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
 }
 
-/* Every rate at what the 10-s step allows, the largest noises, R 10 %
- * short, g doubled; 60 steps of 10 s and, with max_dt 1 s and every rate
- * at its own bound, 600 steps of 1 s, designs A, B, C.  Phi stays below
- * 1e9 (measured 5.1e7, float and double), far from overflow in float. */
+/* k1 (k2 - 2g/R) just above k3: the least damped loop init accepts. */
+static igi_real k3_at_stability_edge(const igi_filter_config *c)
+{
+    return IGI_R(0.99) * c->k1_ps * (c->k2_ps2 - IGI_R(2.0) * c->g_fps2 / c->earth_radius_ft);
+}
+
+/* The worst corners init accepts, the largest noises, R 10 % short, g
+ * doubled, designs A, B, C, each over the longest cycle (600 s) and then
+ * both readouts: (1) 60 steps of 10 s, k1 0.1, k2 1e-3 (the rate rule's)
+ * and k3 at the loop's stability edge; (2) 300 steps of 2 s with k1 1e-4
+ * (almost no damping), k2 0.025 (omega dt 0.32) and k3 at the edge, the
+ * corner where the second-order step amplifies the loop most (a scan of
+ * dt, k1, k2, k3 over the box: 1.45x per cycle); (3) 600 steps of 1 s with
+ * k1, k2, k3 at their own bounds.  Phi stays below 1e9 (measured 1.2e6,
+ * double and float), far from overflow in float. */
 static void test_corner_configuration_keeps_phi_finite_over_the_longest_cycle(void)
 {
     static const igi_design designs[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
@@ -637,18 +658,214 @@ static void test_corner_configuration_keeps_phi_finite_over_the_longest_cycle(vo
         c.min_alt_c_ft = IGI_FILTER_MIN_MIN_ALT_C_FT;
         c.max_dt_s = IGI_FILTER_MAX_DT_CEIL_S;
         c.k1_ps = IGI_R(0.1);
-        c.k2_ps2 = IGI_R(0.01);
-        c.k3_ps3 = IGI_R(1.0e-3);
+        c.k2_ps2 = IGI_R(1.0e-3);
+        c.k3_ps3 = k3_at_stability_edge(&c);
         c.beta_tru_ps = IGI_R(0.1);
         c.beta_hsf_ps = IGI_R(0.1);
         c.d_alt_ft = IGI_FILTER_MAX_SPEED_FPS * IGI_FILTER_MAX_DT_CEIL_S;
         fly_corner(&c, 10.0, 1.0e9);
+        c.max_dt_s = IGI_R(2.0);
+        c.k1_ps = IGI_R(1.0e-4);
+        c.k2_ps2 = IGI_R(0.025);
+        c.k3_ps3 = k3_at_stability_edge(&c);
+        fly_corner(&c, 2.0, 1.0e9);
         c.max_dt_s = IGI_R(1.0);
         c.k1_ps = IGI_FILTER_MAX_K1_PS;
         c.k2_ps2 = IGI_FILTER_MAX_K2_PS2;
+        c.k3_ps3 = IGI_FILTER_MAX_K3_PS3;
         c.d_alt_ft = IGI_FILTER_MIN_D_ALT_FT;
         fly_corner(&c, 1.0, 1.0e9);
     }
+}
+
+/* reproducer (review 3): k1 = k2 = 0, k3 = 1e-3 /s^3 with 10-s steps and
+ * 600-s cycles (the corner the documentation named as the maximum): init
+ * accepted it, Phi reached 1.1e19 and the first float time update failed.
+ * An unstable vertical loop is now refused (Routh-Hurwitz), each
+ * condition on its own; the edge itself is refused, just inside accepted. */
+static void test_init_refuses_an_unstable_vertical_loop(void)
+{
+    igi_filter_config c = cfg;
+    const igi_real g2r = IGI_R(2.0) * cfg.g_fps2 / cfg.earth_radius_ft;
+    c.k1_ps = IGI_R(0.0);
+    c.k2_ps2 = IGI_R(0.0);
+    c.k3_ps3 = IGI_R(1.0e-3);
+    c.max_dt_s = IGI_R(10.0);
+    c.max_cycle_s = IGI_R(600.0);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    c = cfg;
+    c.k1_ps = IGI_R(0.0);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    c = cfg;
+    c.k2_ps2 = g2r;
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    c = cfg;
+    c.k3_ps3 = cfg.k1_ps * (cfg.k2_ps2 - g2r);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    assert_unchanged();
+    c.k3_ps3 = IGI_R(0.99) * cfg.k1_ps * (cfg.k2_ps2 - g2r);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &c, &nav, &ft_scratch));
+}
+
+/* reproducer (review 1): a Markov state that decays with no noise
+ * (sigma 0, beta > 0) or a sigma0 just above the smallest normal variance:
+ * init accepted them and after some cycles the readouts refused the
+ * variance (float: get_estimate IGI_ERR_NUMERIC at 395 s with sigma_hsf =
+ * 0, beta_hsf = 0.1).  Now refused by init. */
+static void test_init_refuses_configurations_whose_variance_decays_unreadable(void)
+{
+    igi_filter_config c = cfg;
+    c.sigma_hsf = IGI_R(0.0);
+    c.beta_hsf_ps = IGI_R(0.1);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    c = cfg;
+    c.sigma_tru_fps = IGI_R(0.0);
+    c.beta_tru_ps = IGI_R(0.1);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    c = cfg;
+    c.sigma_alt_ft = IGI_R(0.0);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    c = cfg;
+    c.sigma0[IGI_ST_A_EHSF] = IGI_R(2.0) * IGI_SQRT(IGI_REAL_MIN);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    assert_unchanged();
+}
+
+/* Fly ncyc 5-s cycles of 0.1-s steps, six pseudo-ranges and range rates
+ * per cycle (noise-free truth: z = h x_true), both readouts after each;
+ * every call IGI_OK. */
+static void fly_cycles(const igi_filter_config *c, int ncyc, double clk_fps)
+{
+    igi_nav_state n0 = nav;
+    static igi_filter_estimate e;
+    unsigned long g = 12345ul;
+    int cyc, k;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, c, &n0, &ft_scratch));
+    for (cyc = 0; cyc < ncyc; ++cyc) {
+        igi_ins_sample s;
+        for (k = 0; k < 50; ++k) {
+            ft_step_straight(&n0, 0.1, &s);
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_ins_sample(&f, &s));
+        }
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_time_update(&f));
+        for (k = 0; k < 6; ++k) {
+            igi_real sv[3] = { IGI_R(1000.0), IGI_R(-8000.0), IGI_R(9000.0) };
+            igi_real st[3], h[IGI_FILTER_MAX_STATES], zh = IGI_R(0.0);
+            igi_meas_result r;
+            double z;
+            ft_sat_at((double)n0.lat_rad, (double)n0.lon_rad, (double)n0.alt_ft,
+                      (double)(k * 60 + cyc) * FT_DEG, (double)(15 + k * 12) * FT_DEG, 7.0e7, st);
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, st, h, &zh));
+            z = ft_gauss(&g) * (double)c->sigma_pr_ft + (double)h[IGI_ST_TU] * clk_fps * (double)n0.t_s
+                + (double)h[IGI_ST_TRU] * clk_fps;
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, st, (igi_real)z, &r));
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, st, sv, h, &zh));
+            z = ft_gauss(&g) * (double)c->sigma_prr_fps + (double)h[IGI_ST_TRU] * clk_fps;
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(&f, st, sv, (igi_real)z, &r));
+        }
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
+    }
+}
+
+/* The former refusal driven by real calls: Markov sigmas at their floors
+ * with 10-s correlation times, 120 cycles (600 s, past the 395 s and 425 s
+ * where float's readouts and time update used to refuse): every call and
+ * readout IGI_OK. */
+static void test_markov_states_at_their_floors_stay_readable_in_flight(void)
+{
+    igi_filter_config c = cfg;
+    c.sigma_hsf = IGI_FILTER_MIN_SIGMA_HSF;
+    c.beta_hsf_ps = IGI_R(0.1);
+    c.sigma_tru_fps = IGI_FILTER_MIN_SIGMA_TRU_FPS;
+    c.beta_tru_ps = IGI_R(0.1);
+    fly_cycles(&c, 120, 0.0);
+}
+
+/* reproducer (review 1), driven by real calls: e_hsf decaying with no
+ * noise (sigma_hsf = 0, beta_hsf 0.1 /s, written into the struct after
+ * init as init now refuses it).  Float: the time update and measurements
+ * returned IGI_OK and then get_estimate IGI_ERR_NUMERIC at 395 s (double
+ * 3,500 s).  Now the update that would leave a variance the readouts
+ * cannot return is itself refused, IGI_ERR_NUMERIC, the filter unchanged;
+ * after every call that returned IGI_OK both readouts succeed. */
+static void test_update_that_would_make_a_variance_unreadable_is_refused(void)
+{
+    static igi_filter_estimate e;
+    unsigned long g = 12345ul;
+    igi_status st = IGI_OK;
+    int cyc, k;
+    f.cfg.sigma_hsf = IGI_R(0.0);
+    f.cfg.beta_hsf_ps = IGI_R(0.1);
+    for (cyc = 0; cyc < 1000 && st == IGI_OK; ++cyc) {
+        igi_ins_sample s;
+        for (k = 0; k < 50; ++k) {
+            ft_step_straight(&nav, 0.1, &s);
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_ins_sample(&f, &s));
+        }
+        memcpy(&snap, &f, sizeof f);
+        st = igi_filter_time_update(&f);
+        for (k = 0; k < 6 && st == IGI_OK; ++k) {
+            igi_real sv[3] = { IGI_R(1000.0), IGI_R(-8000.0), IGI_R(9000.0) };
+            igi_real sp[3], h[IGI_FILTER_MAX_STATES], zh = IGI_R(0.0);
+            igi_meas_result r;
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
+            ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft,
+                      (double)(k * 60 + cyc) * FT_DEG, (double)(15 + k * 12) * FT_DEG, 7.0e7, sp);
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sp, h, &zh));
+            memcpy(&snap, &f, sizeof f);
+            st = igi_filter_pseudorange(&f, sp, (igi_real)(ft_gauss(&g) * 20.0), &r);
+            if (st == IGI_OK) {
+                TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
+                TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, sp, sv, h, &zh));
+                memcpy(&snap, &f, sizeof f);
+                st = igi_filter_range_rate(&f, sp, sv, (igi_real)(ft_gauss(&g) * 0.45), &r);
+            }
+        }
+        if (st == IGI_OK) {
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
+        }
+    }
+    /* the decay does reach the floor, within 1000 cycles (5,000 s) */
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, st);
+    assert_unchanged();
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
+}
+
+/* reproducer (review 4): a free-running crystal of 1e-5 (9,836 ft/s) with
+ * sigma0 dtu 1e4 ft, dtru 1e6 ft/s... here 1e4 ft/s: the clock phase
+ * left its former 1e8-ft envelope after 10,170 s (tu IGI_ERR_ENVELOPE).
+ * 2,100 cycles (10,500 s) now fly through. */
+static void test_free_running_clock_stays_inside_the_envelope(void)
+{
+    igi_filter_config c = cfg;
+    c.sigma0[IGI_ST_TU] = IGI_R(1.0e4);
+    c.sigma0[IGI_ST_TRU] = IGI_R(1.0e4);
+    c.sigma_tru_fps = IGI_R(1.0e4);
+    fly_cycles(&c, 2100, 9836.0);
+    TEST_ASSERT_TRUE(f.x[IGI_ST_TU] > IGI_R(1.0e8));
+}
+
+/* reproducer (review 4): a 10-n.mi. east error (dlon 0.164 rad) at 89 deg
+ * latitude was outside the former 0.1-rad longitude envelope: the first
+ * pseudo-range and every later one refused.  Now accepted (design B). */
+static void test_longitude_error_near_the_pole_is_accepted(void)
+{
+    igi_filter_config c;
+    igi_real h[IGI_FILTER_MAX_STATES], zh = IGI_R(0.0);
+    igi_meas_result r;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_B, &c));
+    c.sigma0[IGI_ST_DLON] = IGI_R(0.099);
+    nav.lat_rad = IGI_R(89.0 * FT_DEG);
+    nav.v_enu_fps[0] = IGI_R(0.0);
+    nav.v_enu_fps[1] = IGI_R(0.0);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &c, &nav, &ft_scratch));
+    f.x[IGI_ST_DLON] = IGI_R(0.164) * f.scale[IGI_ST_DLON];
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, zh, &r));
+    TEST_ASSERT_EQUAL_INT(1, r.accepted);
 }
 
 int main(void)
@@ -674,5 +891,11 @@ int main(void)
     RUN_TEST(test_default_config_lies_well_inside_every_bound);
     RUN_TEST(test_ins_sample_reports_phi_overflow_and_changes_nothing);
     RUN_TEST(test_corner_configuration_keeps_phi_finite_over_the_longest_cycle);
+    RUN_TEST(test_init_refuses_an_unstable_vertical_loop);
+    RUN_TEST(test_init_refuses_configurations_whose_variance_decays_unreadable);
+    RUN_TEST(test_markov_states_at_their_floors_stay_readable_in_flight);
+    RUN_TEST(test_update_that_would_make_a_variance_unreadable_is_refused);
+    RUN_TEST(test_free_running_clock_stays_inside_the_envelope);
+    RUN_TEST(test_longitude_error_near_the_pole_is_accepted);
     return UNITY_END();
 }

@@ -133,9 +133,13 @@ enum igi_filter_state {
  * keep the best-estimate position inside the trig kernel's +-8 rad
  * (2 pi + 0.1), every corrected output and h.x finite, and every internal
  * state below 1e8, so Phi x and every later product is finite in float. */
-/* dlon, dlat: 0.1 rad = 344 n.mi., 17x an unaided INS's 20 n.mi. after
- * 10 h [choice]. */
+/* dlat: 0.1 rad = 344 n.mi., 17x an unaided INS's 20 n.mi. after 10 h
+ * [choice]. */
 #define IGI_FILTER_ENV_POS_RAD        IGI_R(0.1)
+/* dlon: 1.5 rad, so that the east distance dlon cos L may reach dlat's
+ * 0.1 rad of arc up to 86 deg latitude (45 n.mi. at the 89.5-deg limit);
+ * lon - dlon stays inside the trig kernel's +-8 rad (2 pi + 1.5). */
+#define IGI_FILTER_ENV_LON_RAD        IGI_R(1.5)
 /* dh, and the altimeter biases e_po (A), e_bh (B): 1e5 ft, a third of the
  * altitude range; baro-inertial errors are thousands of ft [choice]. */
 #define IGI_FILTER_ENV_ALT_FT         IGI_R(1.0e5)
@@ -145,8 +149,10 @@ enum igi_filter_state {
 /* eps_e, eps_n, eps_z: 0.1 rad; beyond it the small-angle error model
  * (Table 2-2) is off by more than 0.2 % (x^2/6). */
 #define IGI_FILTER_ENV_ATT_RAD        IGI_R(0.1)
-/* dtu: 1e8 ft = 0.1 s of clock offset; receivers steer within 1 ms. */
-#define IGI_FILTER_ENV_CLOCK_FT       IGI_R(1.0e8)
+/* dtu: 3.6e9 ft (3.7 s of clock offset): what the dtru bound below
+ * accumulates over a 10-h flight, so a free-running clock never leaves
+ * the envelope by its phase alone. */
+#define IGI_FILTER_ENV_CLOCK_FT       IGI_R(3.6e9)
 /* dtru: 1e5 ft/s, a fractional frequency error of 1e-4 (a cheap crystal
  * is 1e-5). */
 #define IGI_FILTER_ENV_CLOCK_FPS      IGI_R(1.0e5)
@@ -159,10 +165,10 @@ enum igi_filter_state {
 /* e_seff (C): 10; it also carries e_po / h (Eq. 3-18), large at low h. */
 #define IGI_FILTER_ENV_SEFF           IGI_R(10.0)
 /* Residual z - z_hat: about 3x the largest prediction a state inside the
- * envelope can make (pr: |dtu| + |dr| = 1.04e8 ft; prr: |dtru| + |dv| +
- * position terms = 1.2e5 ft/s).  Larger is no GPS measurement of this
+ * envelope can make (pr: |dtu| + |dr| = 3.64e9 ft; prr: |dtru| + |dv| +
+ * position terms = 1.3e5 ft/s).  Larger is no GPS measurement of this
  * state, whatever the gate. */
-#define IGI_FILTER_MAX_ABS_PR_RESID_FT   IGI_R(3.0e8)
+#define IGI_FILTER_MAX_ABS_PR_RESID_FT   IGI_R(1.1e10)
 #define IGI_FILTER_MAX_ABS_PRR_RESID_FPS IGI_R(3.0e5)
 
 /* ---- Configuration bounds (report units; docs/filter.md) ----------------
@@ -179,6 +185,12 @@ enum igi_filter_state {
 #define IGI_FILTER_MAX_K1_PS          IGI_R(0.3)
 #define IGI_FILTER_MAX_K2_PS2         IGI_R(0.03)
 #define IGI_FILTER_MAX_K3_PS3         IGI_R(1.0e-3)
+/* The rate rule's bound on k2 max_dt_s^2 (the others are 1): the loop's
+ * oscillation, omega <= sqrt(k2) when it is stable, then has omega dt <=
+ * 0.32, where the second-order step amplifies an undamped mode by at most
+ * (1 + (omega dt)^4 / 4)^(1/2) per step: 1.45x over 600 s at the worst
+ * accepted corner, against 1e5x with omega dt <= 1. */
+#define IGI_FILTER_MAX_K2_DT2         IGI_R(0.1)
 /* R: the earth's, within 10 % of WGS-84 a (the measurement geometry is
  * WGS-84 whatever R). */
 #define IGI_FILTER_MIN_EARTH_RADIUS_FT (IGI_R(0.9) * IGI_WGS84_A_FT)
@@ -189,9 +201,25 @@ enum igi_filter_state {
 #define IGI_FILTER_MIN_G_FPS2         IGI_R(16.087)
 #define IGI_FILTER_MAX_G_FPS2         IGI_R(64.348)
 /* Measurement noise: above these a pseudo-range / range rate measures
- * nothing (the report's 20 ft, 0.45 ft/s). */
+ * nothing (the report's 20 ft, 0.45 ft/s); below 1e-3 ft, 1e-4 ft/s no
+ * receiver measures (carrier phase is millimetres). */
+#define IGI_FILTER_MIN_SIGMA_PR_FT    IGI_R(1.0e-3)
 #define IGI_FILTER_MAX_SIGMA_PR_FT    IGI_R(1.0e5)
+#define IGI_FILTER_MIN_SIGMA_PRR_FPS  IGI_R(1.0e-4)
 #define IGI_FILTER_MAX_SIGMA_PRR_FPS  IGI_R(1.0e3)
+/* Steady-state sigmas of the Markov states (dtru, A's e_po and e_hsf)
+ * above 0: with beta > 0 and no noise their variance decays without limit
+ * and leaves the numbers the readouts can return.  Floors far below any
+ * device: dtru 1e-4 ft/s (fractional frequency 1e-13, a caesium
+ * standard), e_po 0.01 ft, e_hsf 1e-6 (1 ppm). */
+#define IGI_FILTER_MIN_SIGMA_TRU_FPS  IGI_R(1.0e-4)
+#define IGI_FILTER_MIN_SIGMA_ALT_FT   IGI_R(1.0e-2)
+#define IGI_FILTER_MIN_SIGMA_HSF      IGI_R(1.0e-6)
+/* Initial sigma: at least 1e-12 of its state's envelope (internal sigma
+ * >= 1e-6, variance >= 1e-12 internal and >= 1e-30 in report units, far
+ * above IGI_REAL_MIN in float): a smaller sigma0 is a state known exactly,
+ * better modelled by leaving it out. */
+#define IGI_FILTER_MIN_SIGMA0_REL     IGI_R(1.0e-12)
 /* CIRIS (Eqs. 3-1, 3-2): sigma_max up to the attitude envelope; velocity
  * floor up to 10 ft/s per period of 1 ms .. 1000 s; sigma_ASD up to
  * 1e-4 (rad/s)/(ft/s^2) = 660 deg/hr/g. */
