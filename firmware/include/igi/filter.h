@@ -131,8 +131,9 @@ enum igi_filter_state {
  * x = Phi x, would leave it is refused with IGI_ERR_ENVELOPE, nothing
  * changed.  The bounds are far beyond any flight the model describes and
  * keep the best-estimate position inside the trig kernel's +-8 rad
- * (2 pi + 0.1), every corrected output and h.x finite, and every internal
- * state below 1e8, so Phi x and every later product is finite in float. */
+ * (2 pi + 1.5), every corrected output and h.x finite, and every internal
+ * state below 3.6e9 (dtu; the others below 1e8), so Phi x and every later
+ * product is finite in float. */
 /* dlat: 0.1 rad = 344 n.mi., 17x an unaided INS's 20 n.mi. after 10 h
  * [choice]. */
 #define IGI_FILTER_ENV_POS_RAD        IGI_R(0.1)
@@ -174,12 +175,17 @@ enum igi_filter_state {
 /* ---- Configuration bounds (report units; docs/filter.md) ----------------
  * init refuses (IGI_ERR_RANGE) any field outside its bound.  Physically:
  * each range holds the report's value with a margin of 10 or more.
- * Numerically: with every field and input inside its bound, each rate of
- * F times max_dt_s is at most 1 (the step I + F dt + (F dt)^2/2 then does
- * not amplify a decaying mode), the growing modes of F are slower than
- * 0.06 /s (Phi over max_cycle_s below e^36), Q over max_cycle_s is at
- * most ~6e15 internal, and every product is finite in float.  The bounds
- * of sigma0, sigma_tru, sigma_alt, sigma_hsf are the envelope. */
+ * Numerically (docs/filter.md): the vertical loop is stable
+ * (Routh-Hurwitz, checked by init) and the rate rule holds (k1 dt, k3 dt^3,
+ * the betas' dt, v_max dt / d_alt <= 1, k2 dt^2 <= 0.1, dt = max_dt_s), so
+ * the step I + F dt + (F dt)^2/2 damps every real decaying mode and
+ * amplifies the loop's oscillation by at most 1.45x per 600 s; the other
+ * modes grow at most at sqrt(50 g / R) = 9.2e-3 /s.  Measured at the worst
+ * corners: max |Phi| 1.2e6 over 600 s; P = Phi P Phi^T + Q after one cycle
+ * then stays below n^2 |Phi|^2 max D ~ 5e33 < FLT_MAX with D inside the
+ * envelope squared; Q over max_cycle_s is at most ~6e15 internal.  The
+ * upper bounds of sigma0, sigma_tru, sigma_alt, sigma_hsf are the
+ * envelope; their lower bounds keep every variance readable. */
 /* Baro loop gains (Table 2-3, Eqs. 2-2, 2-3, 3-6): loop time constant
  * tau >= 10 s (the report's 100 s): k1 = 3/tau, k2 = 3/tau^2, k3 = 1/tau^3. */
 #define IGI_FILTER_MAX_K1_PS          IGI_R(0.3)
@@ -473,13 +479,17 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
  * the same time (it may be shared by filters run one call at a time).
  * Pre: cfg valid (finite; sigma0[0..n-1], R, g, sigma_pr, sigma_prr,
  * d_alt, max_dt, max_cycle, min_alt_c > 0; gains, noises, gate >= 0; every
- * field inside its "Configuration bounds" above); nav0 in range.
+ * field inside its "Configuration bounds" above; the vertical loop
+ * stable: k1 > 0, k2 > 2g/R, k1 (k2 - 2g/R) > k3); nav0 in range.
  * Returns IGI_OK; IGI_ERR_NULL (f, cfg, nav0 or scratch); IGI_ERR_DESIGN;
  * IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (a sigma, R, g, d_alt, max_dt,
  * max_cycle, min_alt_c <= 0); IGI_ERR_RANGE (negative gain/noise/gate,
  * unknown linearization or legacy_radius, prr_position_terms not 0/1, a
- * field outside its configuration bound, a rate of F times max_dt_s above
- * 1, a sigma0 above its state's envelope, an initial variance sigma0^2
+ * field outside its configuration bound (sigma_pr, sigma_prr, sigma_tru,
+ * sigma_alt, sigma_hsf below their floors included), an unstable
+ * vertical loop, a rate of F times max_dt_s above 1 or k2 max_dt_s^2
+ * above IGI_FILTER_MAX_K2_DT2, a sigma0 above its state's envelope or
+ * below IGI_FILTER_MIN_SIGMA0_REL of it, an initial variance sigma0^2
  * (report units) or (sigma0 scale)^2 (internal) or a measurement variance
  * sigma_pr^2, sigma_prr^2 that overflows or is below IGI_REAL_MIN, max_dt
  * above IGI_FILTER_MAX_DT_CEIL_S or max_cycle, max_cycle above
@@ -519,8 +529,9 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s);
  * configuration changed after init, or from the kernel: a non-finite
  * factor or Phi); IGI_ERR_ENVELOPE (x = Phi x not finite or outside the
  * state envelope: the filter has diverged); IGI_ERR_NOT_POSDEF,
- * IGI_ERR_NUMERIC (from the kernel: breakdown).  Nothing changed on any
- * error.
+ * IGI_ERR_NUMERIC (from the kernel: breakdown; or a predicted D element
+ * below IGI_REAL_MIN in report units, D_j < IGI_REAL_MIN scale_j^2, which
+ * the readouts could not return).  Nothing changed on any error.
  */
 igi_status igi_filter_time_update(igi_filter *f);
 
@@ -530,9 +541,10 @@ igi_status igi_filter_time_update(igi_filter *f);
  * for the satellite at sat_ecef_ft.  Gate first (igi_ud_innovation); a
  * rejection is IGI_OK with out->accepted = 0, counted, state and U-D
  * untouched.  Noise variance sigma_pr_ft^2.  Gate on or off, a residual
- * beyond IGI_FILTER_MAX_ABS_PR_RESID_FT, or an update that would take any
- * state outside the envelope, is refused (IGI_ERR_ENVELOPE, before the
- * gate: not counted).  IGI_ERR_ENVELOPE rather than IGI_ERR_RANGE: z may
+ * beyond IGI_FILTER_MAX_ABS_PR_RESID_FT (checked before the gate: not a
+ * rejection, not counted), or an update that would take any state outside
+ * the envelope (checked after the gate passed it), is refused
+ * (IGI_ERR_ENVELOPE, nothing changed).  IGI_ERR_ENVELOPE rather than IGI_ERR_RANGE: z may
  * be any finite number; what is out is its combination with the state,
  * and the caller may drop the measurement and fly on.
  * Pre: initialized; no INS step pending (call igi_filter_time_update first).
@@ -541,7 +553,9 @@ igi_status igi_filter_time_update(igi_filter *f);
  * (zero-length line of sight); IGI_ERR_RANGE (best-estimate position beyond
  * +-8 rad: a diverged estimate); IGI_ERR_ENVELOPE (residual or resulting
  * state outside the envelope); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (kernel
- * breakdown).  Nothing changed on any error (counters included).
+ * breakdown, or a new D element below IGI_REAL_MIN in report units, as
+ * igi_filter_time_update).  Nothing changed on any error (counters
+ * included).
  */
 igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
                                   igi_real z_ft, igi_meas_result *out);
@@ -587,8 +601,12 @@ igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_f
  * non-finite factor or a D element <= 0, which the filter's own updates
  * never leave); IGI_ERR_NUMERIC (from igi_ud_variances: a variance
  * overflows; or an output not finite -- x, corrected, baro_error_ft -- or
- * a sigma whose square in report units is below IGI_REAL_MIN; a state
- * inside the envelope never gives these).  est untouched on error.
+ * a variance P_ii / scale_i^2 in report units that is not a normal
+ * number, the test igi_filter_get_covariance makes).  After the filter's
+ * own updates the outputs are finite (the envelope) and no variance is
+ * below the floor (no update commits D_j < IGI_REAL_MIN scale_j^2, and
+ * P_ii >= D_j); what is left is a struct overwritten since, or a P grown
+ * beyond IGI_REAL_MAX.  est untouched on error.
  */
 igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est);
 
@@ -599,7 +617,8 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
  * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSDEF (a non-finite factor or a D
  * element <= 0); IGI_ERR_NUMERIC (an element of P overflows, or a
  * variance P_ii in report units is not a normal number: zero, subnormal
- * or above IGI_REAL_MAX).  p untouched on error.
+ * or above IGI_REAL_MAX; as for igi_filter_get_estimate, the floor never
+ * fires after the filter's own updates).  p untouched on error.
  */
 igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld);
 
