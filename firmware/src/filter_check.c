@@ -50,13 +50,16 @@ igi_status igi__filter_valid(const igi_filter *f)
 
 /* D_j >= IGI_REAL_MIN scale_j^2 for every j < f->n.  IGI_REAL_MIN is a
  * power of 2 and every scale >= 1, so the product is exact, and as P_jj >=
- * D_j the readouts' P_jj / scale_j^2 is then at least IGI_REAL_MIN. */
+ * D_j the readouts' P_jj / scale_j^2 is then at least IGI_REAL_MIN.  The
+ * diagonal of the packed factors is walked directly (IGI_UD_IDX(j + 1,
+ * j + 1) = IGI_UD_IDX(j, j) + j + 2). */
 int igi__variances_readable(const igi_filter *f, const igi_real *ud)
 {
-    size_t j;
+    size_t j, k = 0u;
     int ok = 1;
     for (j = 0u; j < f->n; ++j) {
-        ok &= (ud[IGI_UD_IDX(j, j)] >= IGI_REAL_MIN * (f->scale[j] * f->scale[j]));
+        ok &= (ud[k] >= IGI_REAL_MIN * (f->scale[j] * f->scale[j]));
+        k += j + 2u;
     }
     return ok;
 }

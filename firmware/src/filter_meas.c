@@ -18,8 +18,8 @@ static igi_status meas_ready(const igi_filter *f)
 }
 
 /* Envelope (residual), gate, then Bierman staged, the resulting state
- * checked against the envelope, and only then committed; out written only
- * on success.  |residual| <= max_resid keeps nu = residual / sqrt(s)
+ * checked against the envelope and the new variances against the readouts'
+ * floor, and only then committed; out written only on success.  |residual| <= max_resid keeps nu = residual / sqrt(s)
  * finite as well (s >= r >= IGI_REAL_MIN). */
 static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
                                igi_real z_hat, igi_real z, igi_real sigma_meas,

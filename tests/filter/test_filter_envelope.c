@@ -8,8 +8,12 @@
  *    IGI_ERR_ENVELOPE, the whole filter struct unchanged (counters too);
  *  - readouts refuse non-finite outputs and variances that are not normal
  *    numbers in the report's units (IGI_ERR_NUMERIC, outputs untouched);
- *  - init refuses each field beyond its bound, Phi's overflow is reported
- *    by ins_sample, and at the corners of the bounds Phi stays finite.
+ *  - init refuses each field beyond its bound and an unstable vertical
+ *    loop, Phi's overflow is reported by ins_sample, and at the worst
+ *    corners of the bounds Phi stays finite and both readouts succeed;
+ *  - an update that would leave a variance the readouts cannot return is
+ *    refused; clocks running free for hours and longitude errors near the
+ *    pole stay inside the envelope.
  * The minimized reproducers of the defects are marked "reproducer".
  */
 #include <string.h>
