@@ -539,6 +539,19 @@ static void test_default_config_lies_well_inside_every_bound(void)
         TEST_ASSERT_TRUE(IGI_R(10.0) * c.beta_hsf_ps <= IGI_FILTER_MAX_BETA_PS);
         TEST_ASSERT_TRUE(IGI_R(10.0) * IGI_FILTER_MIN_MIN_ALT_C_FT <= c.min_alt_c_ft
                          && IGI_R(10.0) * c.min_alt_c_ft <= IGI_FILTER_MAX_MIN_ALT_C_FT);
+        /* the floors: a factor 10 or more below the report's values */
+        TEST_ASSERT_TRUE(c.sigma_pr_ft >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA_PR_FT);
+        TEST_ASSERT_TRUE(c.sigma_prr_fps >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA_PRR_FPS);
+        TEST_ASSERT_TRUE(c.sigma_tru_fps >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA_TRU_FPS);
+        TEST_ASSERT_TRUE(c.sigma_alt_ft >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA_ALT_FT);
+        TEST_ASSERT_TRUE(c.sigma_hsf >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA_HSF);
+        for (i = 0u; i < n; ++i) {
+            TEST_ASSERT_TRUE(c.sigma0[i] * scale[i] >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA0_REL * env[i]);
+        }
+        /* the loop's stability margin: k1 (k2 - 2g/R) = 8.9 k3 */
+        TEST_ASSERT_TRUE(c.k1_ps * (c.k2_ps2 - IGI_R(2.0) * c.g_fps2 / c.earth_radius_ft)
+                         >= IGI_R(5.0) * c.k3_ps3);
+        TEST_ASSERT_TRUE(IGI_R(10.0) * c.k2_ps2 * c.max_dt_s * c.max_dt_s <= IGI_FILTER_MAX_K2_DT2);
         /* the rate rule at the ceiling step, not only at the default 1 s */
         c.max_dt_s = IGI_FILTER_MAX_DT_CEIL_S;
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &c, &nav, &ft_scratch));
