@@ -851,14 +851,14 @@ static void test_update_that_would_make_a_variance_unreadable_is_refused(void)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
 }
 
-/* reproducer (review 4): a free-running crystal of 1e-5 (9,836 ft/s) with
- * sigma0 dtu 1e4 ft, dtru 1e6 ft/s... here 1e4 ft/s: the clock phase
- * left its former 1e8-ft envelope after 10,170 s (tu IGI_ERR_ENVELOPE).
- * 2,100 cycles (10,500 s) now fly through. */
+/* reproducer (review 4): a free-running crystal of 1e-5 (9,836 ft/s),
+ * sigma0 dtu 1e6 ft, sigma0 dtru and sigma_tru 1e4 ft/s: the clock phase
+ * left its former 1e8-ft envelope after 10,170 s (tu IGI_ERR_ENVELOPE,
+ * float and double).  2,100 cycles (10,500 s) now fly through. */
 static void test_free_running_clock_stays_inside_the_envelope(void)
 {
     igi_filter_config c = cfg;
-    c.sigma0[IGI_ST_TU] = IGI_R(1.0e4);
+    c.sigma0[IGI_ST_TU] = IGI_R(1.0e6);
     c.sigma0[IGI_ST_TRU] = IGI_R(1.0e4);
     c.sigma_tru_fps = IGI_R(1.0e4);
     fly_cycles(&c, 2100, 9836.0);
