@@ -48,7 +48,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(host_sim)
 endif()
 add_subdirectory(tests)
-# Target replay harness (issue 5): host replay and the qemu replay ELFs.
+# Target replay harness: host replay and the qemu replay ELFs.
 include(TargetReplay)
 
 # Benchmarks (host only): every bench/*/ with a CMakeLists.txt.  After tests,

@@ -1,4 +1,4 @@
-# TargetReplay.cmake -- the target replay harness (issue 5) in every preset.
+# TargetReplay.cmake -- the target replay harness in every preset.
 #
 #   include(TargetReplay)      in the top-level CMakeLists.txt, after
 #                              add_subdirectory(firmware) (it needs the

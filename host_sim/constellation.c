@@ -21,7 +21,7 @@ void constellation_default_cfg(constellation_cfg *cfg)
     cfg->incl_rad = 63.0 * SIM_DEG;          /* Section 2.3 */
     cfg->raan0_rad = 0.0;
     cfg->u0_rad = 0.0;
-    cfg->plane_spacing_rad = 120.0 * SIM_DEG;   /* choice, MODEL_NOTES 3 */
+    cfg->plane_spacing_rad = 120.0 * SIM_DEG;   /* choice, docs/spec/gps.md section 2 */
     cfg->phase_step_rad = 15.0 * SIM_DEG;       /* Walker 24/3/1: 360 * F / T */
     cfg->mask_rad = 5.0 * SIM_DEG;              /* Section 2.3 */
 }

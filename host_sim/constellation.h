@@ -4,7 +4,7 @@
  * 24 satellites in circular orbits: 3 planes x 8 satellites 45 deg apart,
  * inclination 63 deg, 12-hour period (radius from GM and the period),
  * planes 120 deg apart in right ascension, Walker 24/3/1 phasing (plane j
- * is advanced 15 deg * j in argument of latitude) [MODEL_NOTES 3, choice].
+ * is advanced 15 deg * j in argument of latitude) [docs/spec/gps.md section 2, choice].
  * Satellite positions and velocities are given in ECEF (earth rotation at
  * SIM_OMEGA_E accounted for; the velocity is the ECEF-frame velocity).
  * Satellite selection: among satellites above the elevation mask, the four

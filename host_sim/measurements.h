@@ -1,6 +1,6 @@
 /*
  * measurements.h -- GPS pseudo-range and range-rate difference
- * measurements of the truth simulator (Section 2.3, MODEL_NOTES 3, 4).
+ * measurements of the truth simulator (Section 2.3, docs/spec/gps.md section 1, docs/spec/filters.md section 3).
  *
  * For each selected satellite, formed nonlinearly as measured minus
  * computed:
@@ -15,7 +15,7 @@
  * user -> satellite, dtu the clock phase (state 12, ft) and dbu + dtru the
  * clock frequency (states 13 + 52, ft/s).  To first order
  *   z_pr = u . dr + dtu + v,   z_rr = u . dv + dbu + dtru + v
- * with dr, dv = INS minus true (MODEL_NOTES 4); z_rr also carries the
+ * with dr, dv = INS minus true (docs/spec/filters.md section 3); z_rr also carries the
  * first-order line-of-sight term +((I - u u^T) dr / range) . (v_sat - v)
  * (the change of u from the true to the INS position), which the report's
  * filter model omits: about 1e-4 ft/s per ft of position error.  No Sagnac or light-time terms.

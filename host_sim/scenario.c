@@ -194,7 +194,7 @@ static int parse_jamming(pctx *p, const mapview *top, sim_scenario *sc)
     return SCN_OK;
 }
 
-/* The report's statistics windows (MODEL_NOTES 5): pre-jamming statistics
+/* The report's statistics windows (docs/spec/results.md section 1): pre-jamming statistics
  * from 100 s, the altitude minimum after the figure eight (400 s), the
  * e_po estimates of Table 4-1 at 700, 800, ..., 1100 s. */
 #define STATS_PRE_JAM_START_S 100.0

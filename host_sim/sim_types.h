@@ -17,7 +17,7 @@
 
 /* --- Physical constants ------------------------------------------------ */
 #define SIM_FT_PER_M        (1.0 / 0.3048)
-#define SIM_FT_PER_NMI      6076.115           /* MODEL_NOTES units */
+#define SIM_FT_PER_NMI      6076.115           /* docs/spec/README.md section 1 */
 #define SIM_G_FPS2          32.174             /* one g throughout (standard) */
 #define SIM_OMEGA_E         7.2921151467e-5    /* WGS-84 earth rate, rad/s */
 #define SIM_WGS84_A_FT      (6378137.0 * SIM_FT_PER_M)

@@ -1,7 +1,7 @@
 /*
  * truth_model.c -- 54-state truth error model (see truth_model.h and
  * docs/truth_model.md).  Table and equation numbers refer to
- * AFAL-TR-77-208; "MN" to ../shared/spec/MODEL_NOTES.md.
+ * AFAL-TR-77-208; docs/spec/truth_model.md says how igi reads them.
  */
 #include "truth_model.h"
 
@@ -52,7 +52,7 @@ static int sample_finite(const sim_traj_sample *s)
  * Table 2-3 notation. */
 
 /* The navigation-column entries of F (row, column, value), in the order
- * coef_fill stores them: Table 2-2a as MODEL_NOTES 1.1 reads it (row 1,
+ * coef_fill stores them: Table 2-2a as docs/spec/truth_model.md section 2 reads it (row 1,
  * column 2 is rho_z / cos L, the OCR's rho_e corrected), plus Table 2-2b's
  * -k1, -k2 (in the DVZ-DH entry with F63), -1 and +k3.  The value
  * expressions use coef_fill's locals (Table 2-3 notation). */
@@ -106,12 +106,12 @@ static int sample_finite(const sim_traj_sample *s)
  * coef_fill's locals: ca, sa = cos, sin of the wander angle; fx, fy, fz
  * and wx, wy the platform-axis specific force and rate.
  *  - baro loop: dhb = e_po + h e_hsf + c_sp v^2 - tau_b vz (Eq. 2-6) fed
- *    through +k1, +k2, -k3 (Eqs. 2-2..2-4, MN 1.2);
+ *    through +k1, +k2, -k3 (Eqs. 2-2..2-4, docs/spec/truth_model.md section 3);
  *  - vertical accelerometer and gravity anomaly (row 6, Eq. 2-5);
  *  - horizontal accelerometers, platform-axis errors (Eq. 2-5, Table
  *    2-2d) dfx = ABx + ASFx fx - XAy fz + XAz fy, dfy = ABy + ASFy fy +
  *    YAx fz - YAz fx, rotated: df_e = c dfx - s dfy, df_n = s dfx + c dfy;
- *  - level gyros (Table 2-2c, MN 1.3): dx = DXf + DXx fx + DXy fy + DXxy
+ *  - level gyros (Table 2-2c, docs/spec/truth_model.md section 4): dx = DXf + DXx fx + DXy fy + DXxy
  *    fx fy + GSFx wx + XGy Omega_z - XGz wy, dy = DYf + DYx fx + DYy fy +
  *    DYxy fx fy + GSFy wy - YGx Omega_z + YGz wx, rotated: eps_e' += c dx -
  *    s dy, eps_n' += s dx + c dy;
@@ -405,7 +405,7 @@ void truth_default_sources(sim_source src[TS_COUNT])
     src[TS_DVZ].x0 = 0.1;
     src[TS_EPS_E].x0 = -1.0 * SIM_ARCMIN;
     src[TS_EPS_N].x0 = 1.0 * SIM_ARCMIN;
-    src[TS_EPS_Z].x0 = 5.0e-4;                  /* choice, MN 1.6 */
+    src[TS_EPS_Z].x0 = 5.0e-4;                  /* choice, docs/spec/truth_model.md section 7 */
     /* Table 2-5, random walks */
     set_rw(&src[TS_DXF], 0.003 * dph, (0.003 * dph) * (0.003 * dph) * per_hr);
     set_rw(&src[TS_DYF], 0.003 * dph, (0.003 * dph) * (0.003 * dph) * per_hr);
@@ -443,9 +443,9 @@ void truth_default_sources(sim_source src[TS_COUNT])
     set_const(&src[TS_ASFX], 150.0e-6);
     set_const(&src[TS_ASFY], 150.0e-6);
     set_const(&src[TS_ASFZ], 150.0e-6);
-    set_const(&src[TS_XAY], -30.0 * SIM_ARCSEC);    /* MN 1.4, Eqs. 4-5, 4-6 */
+    set_const(&src[TS_XAY], -30.0 * SIM_ARCSEC);    /* docs/spec/truth_model.md section 5, Eqs. 4-5, 4-6 */
     set_const(&src[TS_XAZ], 180.0 * SIM_ARCSEC);    /* choice (Fig. 2-9 remark) */
-    set_const(&src[TS_YAX], 30.0 * SIM_ARCSEC);     /* MN 1.4 */
+    set_const(&src[TS_YAX], 30.0 * SIM_ARCSEC);     /* docs/spec/truth_model.md section 5 */
     set_const(&src[TS_YAZ], -180.0 * SIM_ARCSEC);   /* choice (Fig. 2-9 remark) */
     set_const(&src[TS_ZAX], 30.0 * SIM_ARCSEC);     /* choice */
     set_const(&src[TS_ZAY], -30.0 * SIM_ARCSEC);    /* choice */

@@ -4,7 +4,7 @@
  * true trajectory as a seeded sample path.
  *
  * Model (docs/truth_model.md has the full statement):
- *   x' = F(t) x + w, F from Tables 2-2a..e as MODEL_NOTES 1 reads them,
+ *   x' = F(t) x + w, F from Tables 2-2a..e as docs/spec/truth_model.md reads them,
  *   evaluated on each trajectory sample; the error sources' own dynamics
  *   (constant, random walk, Markov in time or distance) and noise come
  *   from their sim_source; the couplings from Table 2-2.
@@ -112,7 +112,7 @@ typedef struct truth_model {
 void truth_default_params(truth_params *p);
 
 /* Table 2-5 / Section 2.5 sources in the report's units, with the signs of
- * MODEL_NOTES (XAy = -30", YAx = +30") and these choices (documented in
+ * docs/spec/truth_model.md section 5 (XAy = -30", YAx = +30") and these choices (documented in
  * docs/truth_model.md): XAz = +180", YAz = -180" (Section 2.5's remark on
  * Figure 2-9 with eps_z(0) = +5e-4 rad), ZAx = +30", ZAy = -30",
  * gyro misalignments XGy +40", XGz -40", YGx -40", YGz +40", ZGx +40",

@@ -1,5 +1,5 @@
-# bench/filter -- the navigation filter's cost and dynamic range (issue 4,
-# "Performance" and the fixed-point dynamic-range report).  Host only.
+# bench/filter -- the navigation filter's cost and dynamic range (the
+# fixed-point dynamic-range report).  Host only.
 #   bench_filter   median time of one filter cycle (time update + 8 scalar
 #                  updates) for designs A, B, C, its flop count, and the
 #                  accumulation cost per 5 s; run by the `bench` target /

@@ -1,6 +1,6 @@
 /*
- * bench_filter.c -- cost of one complete filter cycle of designs A, B and C
- * (issue 4 "Performance"), in the build's precision (igi_real).
+ * bench_filter.c -- cost of one complete filter cycle of designs A, B and C,
+ * in the build's precision (igi_real).
  *
  *   bench_filter [--out] PATH.json [--stream FILE] [--cycles N]
  *                [--min-cycles N] [--linearization legacy|best_estimate]
@@ -75,7 +75,7 @@
 #define DEFAULT_SYN_CYCLES 40u
 #define DEFAULT_MIN_CYCLES 4000u
 #define MEAS_PER_CYCLE 8u
-#define GOAL_CYCLE_NS 3000.0      /* issue 4: <= 3 us per cycle, double, one core */
+#define GOAL_CYCLE_NS 3000.0      /* <= 3 us per cycle, double, one core */
 #define N_DESIGNS 3
 #define CLOCK_PAIRS 20001
 

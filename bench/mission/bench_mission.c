@@ -1,6 +1,6 @@
 /*
- * bench_mission.c -- wall time of the whole default mission (issue 4,
- * "Performance": truth + three filters), in the build's precision.
+ * bench_mission.c -- wall time of the whole default mission (truth + three
+ * filters), in the build's precision.
  *
  *   bench_filter_mission [--out] PATH [--runs N] [--scenario FILE]
  *

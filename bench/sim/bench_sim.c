@@ -1,6 +1,6 @@
 /*
  * bench_sim.c -- wall time of the truth simulator's inner work over the
- * whole default mission (issue 3, "Performance"):
+ * whole default mission:
  *
  *   bench_sim [--out] PATH [--runs N] [--scenario FILE] [--no-numpy]
  *

@@ -1,6 +1,6 @@
 /*
  * filter_model.c -- the 15 states common to the three designs: the
- * fundamental matrix F (Table 2-2a with the MODEL_NOTES 1.1 fix, Table 2-2b
+ * fundamental matrix F (Table 2-2a with the docs/spec/truth_model.md section 2 fix, Table 2-2b
  * with the design's altimeter states, the gyro-drift 3x3 of Table 2-2c, the
  * clock of Fig. 3-1, Eq. 3-6) and the CIRIS process noise (Eqs. 3-1, 3-2,
  * 3-3, 3-7, gyro random walks).  Both are produced directly in the internal
@@ -249,7 +249,7 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
     w_z = rho_z + om_z;
     kz = vz / r_earth_ft;
 
-    /* Table 2-2a, row 1 (col 2 is rho_z / cos L: MODEL_NOTES 1.1) */
+    /* Table 2-2a, row 1 (col 2 is rho_z / cos L: docs/spec/truth_model.md section 2) */
     put(f_s, scale, IGI_ST_DLON, IGI_ST_DLAT, rho_z / cl);
     put(f_s, scale, IGI_ST_DLON, IGI_ST_DH, -rho_n / (r_earth_ft * cl));
     put(f_s, scale, IGI_ST_DLON, IGI_ST_DVE, IGI_R(1.0) / (r_earth_ft * cl));

@@ -1,4 +1,4 @@
-# tests/cli -- the igi-sim command line (issue 3 "Bad input", issue 4 "Mission run").
+# tests/cli -- the igi-sim command line.
 # Host only: they run the igi-sim executable.  Each case of test_cli.py is one
 # CTest test (cli_<case>); the scenario is the 60-s tests/cli/data/short_mission.yaml.
 if(CMAKE_CROSSCOMPILING OR NOT TARGET igi-sim)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Command-line tests of igi-sim (issue 3 "Bad input", issue 4 "Mission run").
+"""Command-line tests of igi-sim.
 
 Each CTest test runs one case:
     test_cli.py --exe PATH/igi-sim --work DIR CASE
@@ -28,7 +28,7 @@ OPTIONS = ["--scenario", "--out", "--design", "--seed", "--linearization", "--ga
 ROOT = os.path.dirname(os.path.dirname(HERE))
 SCENARIOS = os.path.join(ROOT, "tools", "scenarios")
 
-# The keys summary.json must have (issue 3, issue 4 "Mission run").
+# The keys summary.json must have.
 NONE_KEYS = ["dh0_ft", "da0_fps2", "jam_peak_abs_dh_ft", "jam_peak_abs_dvz_fps"]
 DESIGN_KEYS = ["jam_peak_abs_dh_ft", "jam_min_dh_ft", "jam_max_dh_ft", "jam_peak_abs_dvz_fps",
                "prejam_rms_east_ft", "prejam_rms_north_ft", "prejam_mean_north_ft",
@@ -38,7 +38,7 @@ GROUPS = ["position", "velocity", "attitude", "clock", "altimeter"]
 HELD_KEY = {"A": None, "B": "held_e_bh_ft", "C": "held_e_seff"}
 
 # Malformed scenarios: (case, regex matching the ONE line to edit, replacement,
-# field the message must name).  issue 3 "Bad input" lists each kind.
+# field the message must name), one per kind of bad input.
 MALFORMED = {
     "unknown_key": (r"^duration_s: 60\b.*$", "duration_s: 60\ncolour: blue", "colour"),
     "missing_field": (r"^duration_s: 60\b.*$", "", "duration_s"),

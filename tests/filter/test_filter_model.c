@@ -1,7 +1,7 @@
 /*
  * test_filter_model.c -- the filter's F and Q against the report's
  * equations, computed independently here in double:
- *  - the 9x9 navigation block (Table 2-2a, MODEL_NOTES 1.1 fix) against a
+ *  - the 9x9 navigation block (Table 2-2a, docs/spec/truth_model.md section 2 fix) against a
  *    numerical Jacobian of the spherical-earth navigation equations
  *    (lon' = ve/(r cos L), L' = vn/r, h' = vz, v' = f - (2 Omega + rho) x v
  *    + g(h), eps' = -omega x eps + d omega) -- the table is not retyped;
@@ -213,7 +213,7 @@ static void test_f_table_2_2a_printed_entries_at_cruise(void)
     const double F43 = rho_z * rho_e + rho_n * kz;
 
     (void)firmware_f(IGI_DESIGN_B, L, 23335.0, v, fsp, 0.0, F);
-    /* MODEL_NOTES 1.1: row 1 col 2 is rho_z / cos L (the OCR's rho_e is wrong) */
+    /* docs/spec/truth_model.md section 2: row 1 col 2 is rho_z / cos L (the OCR's rho_e is wrong) */
     TEST_ASSERT_DOUBLE_WITHIN(rel * fabs(rho_z / cos(L)), rho_z / cos(L),
                               F[IGI_ST_DLON][IGI_ST_DLAT]);
     TEST_ASSERT_DOUBLE_WITHIN(rel * fabs(F42), F42, F[IGI_ST_DVE][IGI_ST_DLAT]);

@@ -720,7 +720,7 @@ static void test_report_scenario_converts_table_2_5_units(void)
     double dps_hr = SIM_DEG / 3600.0;                 /* 1 deg/hr in rad/s */
     double ug = 1.0e-6 * SIM_G_FPS2;                  /* 1 micro-g in ft/s^2 */
     load_ok(MISSION, &sc_a);
-    /* MODEL_NOTES 1.4: XAy = -30", YAx = +30" (fixed by Eqs. 4-5, 4-6) */
+    /* docs/spec/truth_model.md section 5: XAy = -30", YAx = +30" (fixed by Eqs. 4-5, 4-6) */
     CLOSE(-30.0 * SIM_DEG / 3600.0, sc_a.sources[TS_XAY].x0);
     CLOSE(30.0 * SIM_DEG / 3600.0, sc_a.sources[TS_YAX].x0);
     CLOSE(180.0 * SIM_DEG / 3600.0, fabs(sc_a.sources[TS_XAZ].x0));
@@ -766,7 +766,7 @@ static void test_report_scenario_prescribes_the_report_e_po_realization(void)
     TEST_ASSERT_TRUE(e->table_len > 10u && e->table_len <= SIM_MAX_TABLE);
     TEST_ASSERT_EQUAL_INT(0, e->draw_x0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, 500.0, e->x0);
-    /* MODEL_NOTES 5.1: ~770 at 685 s, Table 4-1 at 700..1100 s (exact), peak ~1150 near 950 s */
+    /* docs/spec/results.md section 2: ~770 at 685 s, Table 4-1 at 700..1100 s (exact), peak ~1150 near 950 s */
     v = truth_table_value(e, 685.0);
     TEST_ASSERT_DOUBLE_WITHIN(10.0, 770.0, v);
     v = truth_table_value(e, 700.0);
@@ -788,7 +788,7 @@ static void test_report_scenario_prescribes_the_report_e_po_realization(void)
     }
     TEST_ASSERT_DOUBLE_WITHIN(20.0, 1150.0, peak);
     TEST_ASSERT_DOUBLE_WITHIN(25.0, 950.0, t_peak);
-    /* C worse than B needs e_po > e_hsf h at jamming onset (MODEL_NOTES 5.1): 770 > 0.03 * 19000 */
+    /* C worse than B needs e_po > e_hsf h at jamming onset (docs/spec/results.md section 2): 770 > 0.03 * 19000 */
     v = truth_table_value(e, 685.0);
     TEST_ASSERT_TRUE(v > 0.03 * 19000.0);
 }
@@ -803,7 +803,7 @@ static void test_initial_state_follows_section_2_5(void)
     TEST_ASSERT_DOUBLE_WITHIN(1e-9, expected_dh, x0[TS_DH]);
     TEST_ASSERT_DOUBLE_WITHIN(0.01, 1303.35, x0[TS_DH]);
     /* Eq. 2-18 by hand: 285 ug + (2 g / R) 1303.35 ft = 1.3178e-2 ft/s^2
-     * (the report prints 1.38e-2; MODEL_NOTES 1.6) */
+     * (the report prints 1.38e-2; docs/spec/truth_model.md section 7) */
     TEST_ASSERT_DOUBLE_WITHIN(1e-6, 1.3178e-2, x0[TS_DAHAT]);
     /* Eqs. 2-15, 2-16: one n.mi. of position error */
     CLOSE(1.0 * SIM_DEG / 60.0, x0[TS_DLAT]);

@@ -1,5 +1,5 @@
 # tests/target_link -- the firmware library as LINKED: no allocation, no
-# stdio, no assert symbols (issue 5), checked on the objects with nm.
+# stdio, no assert symbols, checked on the objects with nm.
 #
 # Cross build: footprint ELFs (footprint_main.c) -- base (no library), A, B,
 # C (the flight calls of one design), all (every public function) -- are

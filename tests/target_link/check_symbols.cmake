@@ -1,5 +1,5 @@
 # check_symbols.cmake -- fail when linked objects contain allocation or stdio
-# symbols (issue 5: the firmware library, as linked for the target, pulls in
+# symbols (the firmware library, as linked for the target, pulls in
 # no malloc/free/calloc/realloc, no printf family, no puts, no fopen, no
 # stdio at all, and no assert machinery).
 #

@@ -4,7 +4,7 @@
  * acceleration minus gravity plus the frame terms, dv_plat is the integral of
  * the platform specific force, the wander angle and platform rate follow the
  * wander-azimuth mechanization), the maneuvers do what they say, and the
- * default F-4 mission hits the key points of Section 2.4 / MODEL_NOTES 2.
+ * default F-4 mission hits the key points of Section 2.4 / docs/spec/trajectory.md.
  */
 #include "unity.h"
 
@@ -551,7 +551,7 @@ static void test_zigzag_reverses_heading_about_its_base(void)
     TEST_ASSERT_DOUBLE_WITHIN(0.5 * SIM_DEG, 90.0 * SIM_DEG, samples[n_samples - 1].heading_rad);
 }
 
-/* ---- The default mission's key points (Section 2.4, MODEL_NOTES 2) ------ */
+/* ---- The default mission's key points (Section 2.4, docs/spec/trajectory.md) ------ */
 
 static double alt_at(double t_s)
 {
@@ -631,12 +631,12 @@ static void test_default_mission_hits_the_key_points(void)
 
     TEST_ASSERT_DOUBLE_WITHIN(0.01, 23335.0, alt_at(0.0));
     TEST_ASSERT_DOUBLE_WITHIN(1.0, 23335.0, alt_at(300.0));      /* level cruise */
-    /* Section 4.2: "The vehicle descends to 10,000 feet at 400 sec" (MODEL_NOTES 2
+    /* Section 4.2: "The vehicle descends to 10,000 feet at 400 sec" (docs/spec/trajectory.md section 1
      * [report]); a figure given to the thousand feet: +-500 ft, half its rounding step. */
     TEST_ASSERT_DOUBLE_WITHIN(500.0, 10000.0, alt_at(400.0));
-    /* MODEL_NOTES 2 [inferred]: altitude at 685 s 18,500 to 19,500 ft. */
+    /* docs/spec/trajectory.md section 2 [inferred]: altitude at 685 s 18,500 to 19,500 ft. */
     TEST_ASSERT_DOUBLE_WITHIN(500.0, 19000.0, alt_at(685.0));
-    /* Section V: the aircraft "dives 15,000 feet" (MODEL_NOTES 2 [report]), a figure
+    /* Section V: the aircraft "dives 15,000 feet" (docs/spec/trajectory.md section 1 [report]), a figure
      * given to the thousand feet: +-500 ft, half its rounding step (was +-1000, which
      * with the two checks around it could not fail on its own). */
     TEST_ASSERT_DOUBLE_WITHIN(500.0, 15000.0, alt_at(685.0) - bottom);
@@ -648,7 +648,7 @@ static void test_default_mission_hits_the_key_points(void)
     /* at 1110 s the aircraft is (within 50 ft) at the mission's highest altitude */
     TEST_ASSERT_DOUBLE_WITHIN(50.0, top, alt_at(1110.0));
     TEST_ASSERT_TRUE(top > 23335.0);
-    /* 70 deg in the zig-zags; the figure eight's ~72-73 deg (MODEL_NOTES 2) is the margin */
+    /* 70 deg in the zig-zags; the figure eight's ~72-73 deg (docs/spec/trajectory.md section 2) is the margin */
     TEST_ASSERT_TRUE(bank_max_zz <= 70.0 * SIM_DEG + 1e-9);
     TEST_ASSERT_TRUE(bank_max <= 75.0 * SIM_DEG);
     /* one 5-g pull-up, nothing else near it */

@@ -54,7 +54,7 @@ def initial_state(sc):
     return sc["initial_state"]
 
 
-# --- the report's e_po realization (MODEL_NOTES 5.1) ------------------------
+# --- the report's e_po realization (docs/spec/results.md section 2) ------------------------
 
 EPO_KNOTS = [(0, 500.0), (685, 770.0), (700, 785.0), (800, 914.0), (900, 1084.0),
              (950, 1150.0), (1000, 1067.0), (1100, 989.0), (1300, 940.0), (1500, 920.0)]

@@ -1,5 +1,5 @@
 """How often the report's findings hold: igi-sim over N seeds of the all-random scenario,
-both measurement linearizations, beside the report's case (MODEL_NOTES 5.1).
+both measurement linearizations, beside the report's case (docs/spec/results.md section 2).
 
     python3 tools/seed_study.py [--seeds N] [--out DIR] [--igi-sim EXE]
                                 [--scenario FILE] [--report-scenario FILE] [--first-seed K]
@@ -28,10 +28,10 @@ The findings and their numeric criteria are tools/report.py's FINDINGS / finding
       best_estimate at most a quarter of it (same seed);
   (d) peak |dh| in jamming A < B < C;  (e) peak |dvz| A < B < C;
   (f) C's peak |dvz| above the unaided INS's.
-MODEL_NOTES 5.1's predictor: "C worse than B exactly when e_po > e_hsf h at the onset of
-jamming", tested against the B-vs-C order of peak |dh| and of peak |dvz|; beside it the
-same with magnitudes and the static-pressure term, |e_po + c_sp v^2| > |e_hsf| h (the drawn
-e_po and e_hsf can be negative).
+The predictor of docs/spec/results.md section 2: "C worse than B exactly when e_po > e_hsf h
+at the onset of jamming", tested against the B-vs-C order of peak |dh| and of peak |dvz|;
+beside it the same with magnitudes and the static-pressure term,
+|e_po + c_sp v^2| > |e_hsf| h (the drawn e_po and e_hsf can be negative).
 Nothing is tuned: the report's numbers are only printed.
 """
 
@@ -303,7 +303,7 @@ def md_tables(res):
             label, mark(case["orders"]["legacy"][key]) if case else "-",
             mark(case["orders"]["best_estimate"][key]) if case else "-",
             res["counts"]["legacy"][key], n, res["counts"]["best_estimate"][key], n))
-    for p, txt in (("e_po_gt_e_hsf_h", "e_po > e_hsf h at 685 s (MODEL_NOTES 5.1)"),
+    for p, txt in (("e_po_gt_e_hsf_h", "e_po > e_hsf h at 685 s (docs/spec/results.md section 2)"),
                    ("abs_e_po_sp_gt_abs_e_hsf_h",
                     "\\|e_po + c_sp v^2\\| > \\|e_hsf\\| h at 685 s")):
         cp = mark(case["predictors"][p]) if case else "-"

@@ -1,7 +1,7 @@
 # f4_mission.yaml -- the report's case (AFAL-TR-77-208, Sections 2.1-2.5, Table 2-5).
 #
 # The altimeter bias e_po is prescribed along the report's realization
-# (MODEL_NOTES 5.1); every other source is drawn from its model: random-process
+# (docs/spec/results.md section 2); every other source is drawn from its model: random-process
 # noise from the seed, random constants at the Table 2-5 values with the signs
 # chosen below.  Format: docs/scenario.md.  Units are in the key names; the
 # reader (host_sim/scenario.c) converts them to the report's units.
@@ -10,14 +10,14 @@
 name: F-4 tactical mission, report case (prescribed e_po)
 
 start:
-  lat_deg: 42.5        # inferred (MODEL_NOTES 2): filter sigmas of dlon/dlat differ by 1/cos L
+  lat_deg: 42.5        # inferred (docs/spec/trajectory.md section 2): filter sigmas of dlon/dlat differ by 1/cos L
   lon_deg: -71.0       # choice: the report gives none; any longitude works (the epoch goes with it)
   alt_ft: 23335        # Section 2.5
   speed_fps: 819       # Section 2.5
   heading_deg: 90      # Section 2.4 (zig-zags "about an easterly heading"; cruise east)
   gps_epoch_s: 14400   # choice: constellation time at t = 0; scanned in 300-s steps over a day, this epoch keeps >= 9 satellites above the mask along the whole flight and the selected set's GDOP <= 2.6
 
-duration_s: 1500       # choice: "lead-out" to about 1500 s (MODEL_NOTES 2)
+duration_s: 1500       # choice: "lead-out" to about 1500 s (docs/spec/trajectory.md section 3)
 
 trajectory:
   rate_hz: 10          # the default: 10 Hz
@@ -43,12 +43,12 @@ trajectory:
     substeps: 10              # choice: RK4 steps per sample (0.01 s at 10 Hz)
 
 # Maneuvers (docs/trajectory.md).  Altitude and speed targets are sticky.
-# Times and geometry are choices shaped to Section 2.4 / MODEL_NOTES 2.
+# Times and geometry are choices shaped to Section 2.4 / docs/spec/trajectory.md.
 maneuvers:
   # 0-300 s: straight and level cruise, "the first 300 s before any turns"
   - {type: straight, until_t_s: 300}
   # 300-400 s: figure eight (right circle, then left) losing altitude to 10,000 ft.
-  # choice: bank 73 deg (3.4 g) so that two circles at 819 ft/s take ~100 s (MODEL_NOTES: ~72 deg);
+  # choice: bank 73 deg (3.4 g) so that two circles at 819 ft/s take ~100 s (docs/spec/trajectory.md section 2: ~72 deg);
   # choice: 10 deg descent limit so that 10,000 ft is reached near 400 s
   - {type: figure_eight, first: right, bank_deg: 73, altitude_ft: 10000, max_fpa_deg: 10}
   - {type: straight, until_t_s: 420}
@@ -57,7 +57,7 @@ maneuvers:
   - {type: zigzag, amplitude_deg: 30, swings: 4, bank_deg: 60, first: left}
   - {type: zigzag, amplitude_deg: 45, swings: 4, bank_deg: 70, first: right}
   - {type: straight, until_t_s: 575}
-  # "One pull-up has a load factor of 5 g": into the climb to ~19,000 ft (MODEL_NOTES 2)
+  # "One pull-up has a load factor of 5 g": into the climb to ~19,000 ft (docs/spec/trajectory.md section 2)
   - {type: pull, load_factor: 5, fpa_deg: 20}
   - {type: climb, fpa_deg: 20, altitude_ft: 19000}     # choice: 20 deg climb
   # Jamming starts at 685 s "just before the aircraft begins to descend towards a target"
@@ -104,8 +104,8 @@ gps:                   # Section 2.3
     sats_per_plane: 8
     inclination_deg: 63
     period_s: 43200          # "12-hour periods" (choice: exactly 12 h, not half a sidereal day)
-    plane_spacing_deg: 120   # choice: planes evenly spaced in right ascension (MODEL_NOTES 3)
-    phase_step_deg: 15       # choice: Walker 24/3/1 phasing (MODEL_NOTES 3)
+    plane_spacing_deg: 120   # choice: planes evenly spaced in right ascension (docs/spec/gps.md section 2)
+    phase_step_deg: 15       # choice: Walker 24/3/1 phasing (docs/spec/gps.md section 2)
     raan0_deg: 0             # choice: plane 0 at right ascension 0 at constellation time 0
     u0_deg: 0                # choice: satellite 0 at the ascending node at constellation time 0
 
@@ -159,7 +159,7 @@ error_sources:
   GSFz:   {model: constant, x0_ppm: 1000}
   # --- gyro input-axis misalignments, +-40 arc sec ---
   # choice: signs alternate within each gyro ("both positive and negative values have been
-  # used"); the convention is Table 2-2c's as printed (MODEL_NOTES 1.3)
+  # used"); the convention is Table 2-2c's as printed (docs/spec/truth_model.md section 4)
   XGy:    {model: constant, x0_arcsec: 40}
   XGz:    {model: constant, x0_arcsec: -40}
   YGx:    {model: constant, x0_arcsec: -40}
@@ -175,13 +175,13 @@ error_sources:
   ASFy:   {model: constant, x0_ppm: 150}
   ASFz:   {model: constant, x0_ppm: 150}
   # --- accelerometer input-axis misalignments (Eq. 2-5 signs, right-hand rule) ---
-  XAy:    {model: constant, x0_arcsec: -30}        # inferred: Eq. 4-6 with eps_n bias +46" (MODEL_NOTES 1.4)
+  XAy:    {model: constant, x0_arcsec: -30}        # inferred: Eq. 4-6 with eps_n bias +46" (docs/spec/truth_model.md section 5)
   XAz:    {model: constant, x0_arcsec: 180}        # choice: sign; with eps_z(0) > 0 the x accelerometer has the larger effective misalignment from east (Section 2.5)
-  YAx:    {model: constant, x0_arcsec: 30}         # inferred: Eq. 4-5 with eps_e bias -44" (MODEL_NOTES 1.4)
+  YAx:    {model: constant, x0_arcsec: 30}         # inferred: Eq. 4-5 with eps_e bias -44" (docs/spec/truth_model.md section 5)
   YAz:    {model: constant, x0_arcsec: -180}       # choice: sign, opposite to XAz
   ZAx:    {model: constant, x0_arcsec: 30}         # choice: sign
   ZAy:    {model: constant, x0_arcsec: -30}        # choice: sign, opposite to ZAx
-  # --- baro altimeter bias: the report's realization, prescribed (MODEL_NOTES 5.1) ---
+  # --- baro altimeter bias: the report's realization, prescribed (docs/spec/results.md section 2) ---
   # choice: a shape-preserving cubic (PCHIP) through 500 ft at 0 s, 770 at 685 s, the
   # Table 4-1 values 785/914/1084/1067/989 at 700..1100 s, the 1150-ft peak at 950 s,
   # and a slow decay to 940 at 1300 and 920 at 1500 s; sampled here (linear between

@@ -1,6 +1,6 @@
 # f4_mission_random.yaml -- the report's mission with every error source drawn.
 #
-# For statistics over seeds (MODEL_NOTES 5.1): the same mission, GPS and filter
+# For statistics over seeds (docs/spec/results.md section 2): the same mission, GPS and filter
 # options as f4_mission.yaml (a test checks that everything above error_sources
 # matches), but the initial value of every error source is drawn with the seed:
 # random constants and random-walk initial values from N(0, sigma0^2) with
@@ -12,14 +12,14 @@
 name: F-4 tactical mission, all sources drawn
 
 start:
-  lat_deg: 42.5        # inferred (MODEL_NOTES 2): filter sigmas of dlon/dlat differ by 1/cos L
+  lat_deg: 42.5        # inferred (docs/spec/trajectory.md section 2): filter sigmas of dlon/dlat differ by 1/cos L
   lon_deg: -71.0       # choice: the report gives none; any longitude works (the epoch goes with it)
   alt_ft: 23335        # Section 2.5
   speed_fps: 819       # Section 2.5
   heading_deg: 90      # Section 2.4 (zig-zags "about an easterly heading"; cruise east)
   gps_epoch_s: 14400   # choice: constellation time at t = 0; scanned in 300-s steps over a day, this epoch keeps >= 9 satellites above the mask along the whole flight and the selected set's GDOP <= 2.6
 
-duration_s: 1500       # choice: "lead-out" to about 1500 s (MODEL_NOTES 2)
+duration_s: 1500       # choice: "lead-out" to about 1500 s (docs/spec/trajectory.md section 3)
 
 trajectory:
   rate_hz: 10          # the default: 10 Hz
@@ -45,12 +45,12 @@ trajectory:
     substeps: 10              # choice: RK4 steps per sample (0.01 s at 10 Hz)
 
 # Maneuvers (docs/trajectory.md).  Altitude and speed targets are sticky.
-# Times and geometry are choices shaped to Section 2.4 / MODEL_NOTES 2.
+# Times and geometry are choices shaped to Section 2.4 / docs/spec/trajectory.md.
 maneuvers:
   # 0-300 s: straight and level cruise, "the first 300 s before any turns"
   - {type: straight, until_t_s: 300}
   # 300-400 s: figure eight (right circle, then left) losing altitude to 10,000 ft.
-  # choice: bank 73 deg (3.4 g) so that two circles at 819 ft/s take ~100 s (MODEL_NOTES: ~72 deg);
+  # choice: bank 73 deg (3.4 g) so that two circles at 819 ft/s take ~100 s (docs/spec/trajectory.md section 2: ~72 deg);
   # choice: 10 deg descent limit so that 10,000 ft is reached near 400 s
   - {type: figure_eight, first: right, bank_deg: 73, altitude_ft: 10000, max_fpa_deg: 10}
   - {type: straight, until_t_s: 420}
@@ -59,7 +59,7 @@ maneuvers:
   - {type: zigzag, amplitude_deg: 30, swings: 4, bank_deg: 60, first: left}
   - {type: zigzag, amplitude_deg: 45, swings: 4, bank_deg: 70, first: right}
   - {type: straight, until_t_s: 575}
-  # "One pull-up has a load factor of 5 g": into the climb to ~19,000 ft (MODEL_NOTES 2)
+  # "One pull-up has a load factor of 5 g": into the climb to ~19,000 ft (docs/spec/trajectory.md section 2)
   - {type: pull, load_factor: 5, fpa_deg: 20}
   - {type: climb, fpa_deg: 20, altitude_ft: 19000}     # choice: 20 deg climb
   # Jamming starts at 685 s "just before the aircraft begins to descend towards a target"
@@ -106,8 +106,8 @@ gps:                   # Section 2.3
     sats_per_plane: 8
     inclination_deg: 63
     period_s: 43200          # "12-hour periods" (choice: exactly 12 h, not half a sidereal day)
-    plane_spacing_deg: 120   # choice: planes evenly spaced in right ascension (MODEL_NOTES 3)
-    phase_step_deg: 15       # choice: Walker 24/3/1 phasing (MODEL_NOTES 3)
+    plane_spacing_deg: 120   # choice: planes evenly spaced in right ascension (docs/spec/gps.md section 2)
+    phase_step_deg: 15       # choice: Walker 24/3/1 phasing (docs/spec/gps.md section 2)
     raan0_deg: 0             # choice: plane 0 at right ascension 0 at constellation time 0
     u0_deg: 0                # choice: satellite 0 at the ascending node at constellation time 0
 
@@ -186,7 +186,7 @@ error_sources:
   YAz:    {model: constant, draw: true, sigma0_arcsec: 180}
   ZAx:    {model: constant, draw: true, sigma0_arcsec: 30}
   ZAy:    {model: constant, draw: true, sigma0_arcsec: 30}
-  # --- baro altimeter bias: drawn from its Markov model (MODEL_NOTES 5.1) ---
+  # --- baro altimeter bias: drawn from its Markov model (docs/spec/results.md section 2) ---
   e_po:   {model: markov_dist, draw: true, sigma_ft: 500, corr_dist_nmi: 250}
   # --- gravity deflections and anomaly ---
   dge:    {model: markov_dist, draw: true, sigma_ug: 26, corr_dist_nmi: 10}

@@ -450,7 +450,7 @@ typedef struct igi_filter {
 /*
  * igi_filter_default_config -- fill cfg for a design with the report's
  * values (Table 3-1, Section 3; docs/filter.md lists them).  Altimeter
- * initial sigmas [choice, MODEL_NOTES 4]: A 500 ft and 0.03; B
+ * initial sigmas [choice, docs/spec/filters.md section 1]: A 500 ft and 0.03; B
  * sqrt(500^2 + (0.03 h0)^2) ft; C sqrt(0.03^2 + (500/h0)^2), h0 =
  * IGI_FILTER_REF_ALT_FT.
  * Returns IGI_OK; IGI_ERR_NULL (cfg); IGI_ERR_DESIGN (unknown design, cfg
@@ -500,7 +500,7 @@ igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
 
 /*
  * igi_filter_ins_sample -- one INS step: build F (Table 2-2a with the
- * MODEL_NOTES fix, Table 2-2b with the design's altimeter states, gyro
+ * docs/spec/truth_model.md section 2 fix, Table 2-2b with the design's altimeter states, gyro
  * columns of Table 2-2c, clock of Fig. 3-1, Eq. 3-6) from the INS state at
  * the end of the step and the step's mean specific force dv/dt, and
  * accumulate Phi <- (I + F dt + (F dt)^2/2) Phi, the horizontal specific-force

@@ -1,4 +1,4 @@
-# firmware/target/replay -- the replay harness (issue 5).
+# firmware/target/replay -- the replay harness.
 #
 # Added by firmware/target/CMakeLists.txt in the cross build and by
 # cmake/TargetReplay.cmake in host builds (once; see the guard below).

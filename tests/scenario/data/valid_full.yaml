@@ -45,8 +45,8 @@ gps:                   # Section 2.3
     sats_per_plane: 8
     inclination_deg: 63
     period_s: 43200          # "12-hour periods" (choice: exactly 12 h, not half a sidereal day)
-    plane_spacing_deg: 120   # choice: planes evenly spaced in right ascension (MODEL_NOTES 3)
-    phase_step_deg: 15       # choice: Walker 24/3/1 phasing (MODEL_NOTES 3)
+    plane_spacing_deg: 120   # choice: planes evenly spaced in right ascension (docs/spec/gps.md section 2)
+    phase_step_deg: 15       # choice: Walker 24/3/1 phasing (docs/spec/gps.md section 2)
     raan0_deg: 0             # choice: plane 0 at right ascension 0 at constellation time 0
     u0_deg: 0                # choice: satellite 0 at the ascending node at constellation time 0
 
@@ -100,7 +100,7 @@ error_sources:
   GSFz:   {model: constant, x0_ppm: 1000}
   # --- gyro input-axis misalignments, +-40 arc sec ---
   # choice: signs alternate within each gyro ("both positive and negative values have been
-  # used"); the convention is Table 2-2c's as printed (MODEL_NOTES 1.3)
+  # used"); the convention is Table 2-2c's as printed (docs/spec/truth_model.md section 4)
   XGy:    {model: constant, x0_deg: 0.0111}
   XGz:    {model: constant, x0_arcsec: -40}
   YGx:    {model: constant, x0_arcsec: -40}
@@ -116,13 +116,13 @@ error_sources:
   ASFy:   {model: constant, x0_ppm: 150}
   ASFz:   {model: constant, x0_ppm: 150}
   # --- accelerometer input-axis misalignments (Eq. 2-5 signs, right-hand rule) ---
-  XAy:    {model: constant, x0_arcsec: -30}        # inferred: Eq. 4-6 with eps_n bias +46" (MODEL_NOTES 1.4)
+  XAy:    {model: constant, x0_arcsec: -30}        # inferred: Eq. 4-6 with eps_n bias +46" (docs/spec/truth_model.md section 5)
   XAz:    {model: constant, x0_arcsec: 180}        # choice: sign; with eps_z(0) > 0 the x accelerometer has the larger effective misalignment from east (Section 2.5)
-  YAx:    {model: constant, x0_arcsec: 30}         # inferred: Eq. 4-5 with eps_e bias -44" (MODEL_NOTES 1.4)
+  YAx:    {model: constant, x0_arcsec: 30}         # inferred: Eq. 4-5 with eps_e bias -44" (docs/spec/truth_model.md section 5)
   YAz:    {model: constant, x0_arcsec: -180}       # choice: sign, opposite to XAz
   ZAx:    {model: constant, x0_arcsec: 30}         # choice: sign
   ZAy:    {model: constant, x0_arcsec: -30}        # choice: sign, opposite to ZAx
-  # --- baro altimeter bias: the report's realization, prescribed (MODEL_NOTES 5.1) ---
+  # --- baro altimeter bias: the report's realization, prescribed (docs/spec/results.md section 2) ---
   # choice: a shape-preserving cubic (PCHIP) through 500 ft at 0 s, 770 at 685 s, the
   # Table 4-1 values 785/914/1084/1067/989 at 700..1100 s, the 1150-ft peak at 950 s,
   # and a slow decay to 940 at 1300 and 920 at 1500 s; sampled here (linear between

@@ -9,7 +9,8 @@ report's equations (not from the C code):
     A (e_po, e_hsf: Eqs. 3-8 to 3-13), B (e_bh: Eqs. 3-14 to 3-16) and
     C (e_seff: Eqs. 3-17 to 3-27);
   * the fundamental matrix F from the INS-indicated state: Table 2-2a (with the OCR fix
-    rho_z / cos L in row 1, column 2; MODEL_NOTES 1.1), the vertical channel of Table 2-2b
+    rho_z / cos L in row 1, column 2; docs/spec/truth_model.md section 2), the vertical
+    channel of Table 2-2b
     with each design's altimeter states, the gyro-drift 3x3 of Table 2-2c, the clock of
     Fig. 3-1 and the delta-a_z row of Eq. 3-6;
   * Phi over a filter cycle as the product of the per-INS-step transitions;
@@ -97,7 +98,8 @@ def default_config():
         "sigma0": [3.94e-4, 2.905e-4, 1500.0, 5.0, 5.0, 1.0,
                    2.91e-4, 2.91e-4, 5.0e-4, 1000.0, 10.0,
                    1.4554e-8, 1.4554e-8, 2.42e-8, 9.1793e-3],
-        # Altimeter initial sigmas [choice, MODEL_NOTES 4]: from the truth statistics.
+        # Altimeter initial sigmas [choice, docs/spec/filters.md section 1]: from the truth
+        # statistics.
         "sigma0_epo_ft": 500.0,
         "sigma0_ehsf": 0.03,
         "sigma0_ebh_ft": math.sqrt(dm.sq(500.0) + dm.sq(0.03 * h0_ft)),

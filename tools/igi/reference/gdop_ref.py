@@ -5,7 +5,7 @@
                                                    # epochs with good geometry
 
 An independent model of the report's constellation (Section 2.3; the
-phasing of MODEL_NOTES 3): 24 satellites, 3 planes x 8, 63 deg, circular
+phasing of docs/spec/gps.md section 2): 24 satellites, 3 planes x 8, 63 deg, circular
 orbits of 43200 s (radius from GM), planes 120 deg apart, Walker 24/3/1
 (plane j advanced 15 deg * j); ECEF = ECI rotated by the earth angle
 OMEGA_E * t (axes coincide at constellation time 0).  WGS-84 geodetic ->

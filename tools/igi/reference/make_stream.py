@@ -213,7 +213,7 @@ def best_four(t_gps, lat, lon, h):
 # Linear truth of the INS and clock errors.
 # ---------------------------------------------------------------------------------------
 def truth_initial():
-    """Initial truth errors (Section 2.5, MODEL_NOTES 1.6) in the design-A state order."""
+    """Initial truth errors (Section 2.5, docs/spec/truth_model.md section 7), design-A order."""
     x = np.zeros(17)
     eps_e, eps_n = -1.0 / 60.0 * fr.DEG, 1.0 / 60.0 * fr.DEG
     x[fr.DLAT] = -eps_e

@@ -2,7 +2,7 @@
 of AFAL-TR-77-208 (Tables 2-1 to 2-5), for golden vectors and for bounding
 the discretization error of host_sim/truth_model.c.
 
-Written from the report's tables and ../shared/spec/MODEL_NOTES.md section 1,
+Written from the report's tables and docs/spec/truth_model.md,
 not from the C code: F is assembled as a dense matrix from its physical
 pieces (Table 2-2a literally, the baro loop as a gradient of dhb, the gyro and
 accelerometer error vectors in platform axes rotated by the wander angle).
@@ -170,7 +170,7 @@ def build_F(smp, params, sources):
     F63 = 2 * g / R - (dm.sq(rho_n) + dm.sq(rho_e))
     F92 = w_n + rho_z * tanL
     # Table 2-2a, row by row, columns 1..9 (row 1 col 2: rho_z / cos L, the
-    # OCR's rho_e corrected, MODEL_NOTES 1.1)
+    # OCR's rho_e corrected, docs/spec/truth_model.md section 2)
     A9 = [
         [0, rho_z / cosL, -rho_n / (R * cosL), 1 / (R * cosL), 0, 0, 0, 0, 0],
         [0, 0, rho_e / R, 0, 1 / R, 0, 0, 0, 0],
@@ -196,7 +196,7 @@ def build_F(smp, params, sources):
     rot = np.array([[c, -s], [s, c]])     # platform (x, y) -> (E, N)
     fx, fy = dm.mv(rot.T.copy(), np.array([fe, fn]))
     wx, wy = dm.mv(rot.T.copy(), np.array([w_e, w_n]))
-    # gyro drift rates in platform axes (Table 2-2c, MODEL_NOTES 1.3)
+    # gyro drift rates in platform axes (Table 2-2c, docs/spec/truth_model.md section 4)
     Gp = np.zeros((3, N))
     for col, val in (("DXf", 1), ("DXx", fx), ("DXy", fy), ("DXxy", fx * fy),
                      ("GSFx", wx), ("XGy", Om_z), ("XGz", -wy)):

@@ -20,9 +20,10 @@ WGS84_E2 = WGS84_F * (2.0 - WGS84_F)
 G_FPS2 = 32.174
 ARCSEC = math.pi / 180.0 / 3600.0
 UG = 1.0e-6 * G_FPS2
-PREJAM_T0_S = 100.0       # MODEL_NOTES 5 / host_sim/mission.c: prejam rows 100 s .. jam start
+# docs/spec/results.md section 1; the scenario's statistics.pre_jamming_start_s default
+PREJAM_T0_S = 100.0       # prejam rows 100 s .. jam start
 
-# The report's numbers (MODEL_NOTES 5; Section IV and V of the report).
+# The report's numbers (docs/spec/results.md section 1; Section IV and V of the report).
 REPORT = {
     "jam_peak_abs_dh_ft": {"A": "~400", "B": "680", "C": "885", "none": "> 1000"},
     "jam_min_dh_ft": {"A": "", "B": "-340", "C": "-885", "none": ""},
@@ -261,7 +262,8 @@ def _at(r, t, after=1):
 
 
 def case_figures(out_dir, s, runs=None):
-    """Every MODEL_NOTES 5 figure of one --design all run (summary.json + run_*.csv)."""
+    """Every docs/spec/results.md section 1 figure of one --design all run (summary.json,
+    run_*.csv)."""
     runs = runs if runs is not None else read_runs(out_dir)
     m = s.get("mission", {})
     j0, j1 = m.get("jam_start_s"), m.get("jam_end_s")
@@ -591,7 +593,7 @@ def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=No
                     e["delta_sp_lag_ft"] = float(sp[i] + lag[i] - sp[i0] - lag[i0])
                 pts[name] = e
             dg["jam_%s" % d] = pts
-        # e_po and altitude at the onset (MODEL_NOTES 5.1)
+        # e_po and altitude at the onset (docs/spec/results.md section 2)
         k0 = _nav_at(nav, [j0])[0]
         dg["onset"] = {"e_po_ft": float(nav["baro_epo_ft"][k0]),
                        "e_hsf": float(nav["e_hsf"][k0]), "alt_ft": float(nav["alt_ft"][k0]),

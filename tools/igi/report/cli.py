@@ -1,5 +1,5 @@
-"""igi's mission figures beside the report's (AFAL-TR-77-208 Section IV, MODEL_NOTES 5), and
-the figures of Sections II and IV.
+"""igi's mission figures beside the report's (AFAL-TR-77-208 Section IV,
+docs/spec/results.md section 1), and the figures of Sections II and IV.
 
     python3 tools/report.py --out DIR [--igi-sim EXE] [--no-plots] [--no-compare-lin]
                             [--md-fragment FILE] [--random-seeds N] [--random-scenario FILE]
@@ -11,8 +11,9 @@ run` writes build/out).  report.py
   * runs the same scenario with the other measurement linearization into DIR/<lin>/ (needs
     igi-sim: --igi-sim, default build/host-double/igi-sim) so that the legacy north bias and
     its removal by best_estimate stand side by side (--no-compare-lin skips it);
-  * with --md-fragment FILE, writes the markdown table of every MODEL_NOTES 5 figure (igi
-    legacy and best_estimate beside the report) and the diagnostics behind docs/deviations.md
+  * with --md-fragment FILE, writes the markdown table of every docs/spec/results.md
+    section 1 figure (igi legacy and best_estimate beside the report) and the diagnostics
+    behind docs/deviations.md
     (satellite geometry, the legacy north-bias prediction, the decomposition of the
     altitude errors in jamming, the terms of Eq. 2-18); tools/seed_study.py writes the same
     fragment together with the seed study (the one command for docs/results.md);
@@ -53,7 +54,8 @@ def main(argv=None):
     ap.add_argument("--no-compare-lin", action="store_true",
                     help="do not run the other linearization")
     ap.add_argument("--md-fragment", metavar="FILE",
-                    help="write the markdown table of the MODEL_NOTES 5 figures and the "
+                    help="write the markdown table of the docs/spec/results.md section 1 "
+                         "figures and the "
                          "diagnostics (both linearizations; needs the other-linearization run)")
     ap.add_argument("--random-seeds", type=int, default=0)
     ap.add_argument("--random-scenario",
