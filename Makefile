@@ -125,13 +125,9 @@ $(VENV_STAMP): tools/requirements.txt
 	touch $@
 
 run: setup build
-	@if [ -f host_sim/main.c ]; then \
-	  mkdir -p $(OUT); \
-	  set -x; build/host-double/igi-sim --scenario tools/scenarios/f4_mission.yaml --design all --out $(OUT); \
-	  if [ -f tools/report.py ]; then $(VENV)/bin/python tools/report.py --out $(OUT); fi; \
-	else \
-	  echo "igi: no mission runner exists yet (host_sim/main.c); nothing to run."; \
-	fi
+	@mkdir -p $(OUT)
+	build/host-double/igi-sim --scenario tools/scenarios/f4_mission.yaml --design all --out $(OUT)
+	$(VENV)/bin/python tools/report.py --out $(OUT)
 
 lint: setup
 	$(VENV)/bin/ruff check .
