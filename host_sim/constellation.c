@@ -297,6 +297,27 @@ int constellation_gdop(const double user_ft[3], const double sat_ft[][3], int n,
     return gdop_finish(hth, gdop);
 }
 
+/* GDOP of the four satellites a, b, cc, d; kept in best/best_ids when lower */
+static void consider_quad(double h[][4], const int ok[], const int vis[],
+                          int a, int b, int cc, int d, double *best, int best_ids[4])
+{
+    double hth[4][4] = {{0.0}}, g;
+    if (!(ok[a] && ok[b] && ok[cc] && ok[d])) {
+        return;
+    }
+    hth_add(hth, h[a]);
+    hth_add(hth, h[b]);
+    hth_add(hth, h[cc]);
+    hth_add(hth, h[d]);
+    if (gdop_finish(hth, &g) == 0 && g < *best) {
+        *best = g;
+        best_ids[0] = vis[a];
+        best_ids[1] = vis[b];
+        best_ids[2] = vis[cc];
+        best_ids[3] = vis[d];
+    }
+}
+
 int constellation_select(const constellation *c, double t_s, double lat_rad,
                          double lon_rad, double h_ft, int ids_out[4], double *gdop)
 {
@@ -325,21 +346,8 @@ int constellation_select(const constellation *c, double t_s, double lat_rad,
         for (b = a + 1; b < n - 2; ++b) {
             for (cc = b + 1; cc < n - 1; ++cc) {
                 for (d = cc + 1; d < n; ++d) {
-                    double hth[4][4] = {{0.0}}, g;
-                    if (!(ok[a] && ok[b] && ok[cc] && ok[d])) {
-                        continue;
-                    }
-                    hth_add(hth, h[a]);
-                    hth_add(hth, h[b]);
-                    hth_add(hth, h[cc]);
-                    hth_add(hth, h[d]);
-                    if (gdop_finish(hth, &g) == 0 && g < best) {
-                        best = g;
-                        best_ids[0] = vis[a];
-                        best_ids[1] = vis[b];
-                        best_ids[2] = vis[cc];
-                        best_ids[3] = vis[d];
-                    }
+                    consider_quad(h, ok, vis, a, b, cc, d,
+                                  &best, best_ids);
                 }
             }
         }
