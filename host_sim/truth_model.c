@@ -303,9 +303,26 @@ double truth_table_value(const sim_source *src, double t_s)
     return table_lookup(src, t_s, &lo);
 }
 
-static int source_valid(const sim_source *s, int i)
+/* a table of source i (table_len > 0): error sources only, finite, times increasing */
+static int table_valid(const sim_source *s, int i)
 {
     size_t j;
+    if (is_nav_state(i) || s->table_len > SIM_MAX_TABLE) {
+        return 0;
+    }
+    for (j = 0; j < s->table_len; ++j) {
+        if (!finite_d(s->table_t_s[j]) || !finite_d(s->table_val[j])) {
+            return 0;
+        }
+        if (j > 0 && !(s->table_t_s[j] > s->table_t_s[j - 1])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static int source_valid(const sim_source *s, int i)
+{
     if (!finite_d(s->x0) || !finite_d(s->sigma) || !finite_d(s->beta_ps) ||
         !finite_d(s->corr_dist_ft) || !finite_d(s->q_density) || !finite_d(s->sigma0)) {
         return 0;
@@ -327,20 +344,7 @@ static int source_valid(const sim_source *s, int i)
     default:
         return 0;
     }
-    if (s->table_len > 0) {
-        if (is_nav_state(i) || s->table_len > SIM_MAX_TABLE) {
-            return 0;
-        }
-        for (j = 0; j < s->table_len; ++j) {
-            if (!finite_d(s->table_t_s[j]) || !finite_d(s->table_val[j])) {
-                return 0;
-            }
-            if (j > 0 && !(s->table_t_s[j] > s->table_t_s[j - 1])) {
-                return 0;
-            }
-        }
-    }
-    return 1;
+    return s->table_len == 0 || table_valid(s, i);
 }
 
 static int params_valid(const truth_params *p)
@@ -512,11 +516,59 @@ static int source_moves(const sim_source *s)
            ((s->model == SRC_RANDOM_WALK || s->model == SRC_DYNAMIC) && s->q_density > 0.0);
 }
 
+/* The sources that move on their own, by kind, for the step loop, and
+ * the number of N(0,1) draws a step takes (random walks, then Markov
+ * sources with sigma > 0). */
+static void classify_sources(truth_model *tm, const sim_source src[TS_COUNT],
+                             const truth_params *p)
+{
+    int i;
+    for (i = 0; i < TS_COUNT; ++i) {
+        const sim_source *s = &src[i];
+        if (is_nav_state(i)) {
+            continue;
+        }
+        if (s->table_len > 0) {
+            tm->tab_idx[tm->n_tab++] = (unsigned char)i;
+        } else if (s->model == SRC_MARKOV_TIME || s->model == SRC_MARKOV_DIST) {
+            tm->mk_idx[tm->n_mk++] = (unsigned char)i;
+            tm->n_noise += (p->noise_on && s->sigma > 0.0) ? 1 : 0;
+        } else if ((s->model == SRC_RANDOM_WALK || s->model == SRC_DYNAMIC) &&
+                   s->q_density > 0.0) {
+            tm->rw_idx[tm->n_rw++] = (unsigned char)i;
+            tm->n_noise += p->noise_on ? 1 : 0;
+        }
+    }
+}
+
+/* Entries of the source columns whose source moves within a step, and
+ * the distinct sources among them. */
+static void index_moving(truth_model *tm, const sim_source src[TS_COUNT])
+{
+    int i, e, used;
+    for (e = TRUTH_NNZ_NN; e < TRUTH_NNZ_NAV; ++e) {
+        if (source_moves(&src[pat_col[e]])) {
+            tm->mv_entry[tm->n_mv] = (unsigned char)e;
+            tm->mv_nrow[tm->n_mv] = (unsigned char)NV(pat_row[e]);
+            tm->n_mv++;
+        }
+    }
+    for (i = 0; i < TS_COUNT; ++i) {
+        used = 0;
+        for (e = 0; e < tm->n_mv; ++e) {
+            used |= pat_col[tm->mv_entry[e]] == i;
+        }
+        if (used) {
+            tm->mv_src[tm->n_mv_src++] = (unsigned char)i;
+        }
+    }
+}
+
 /* Shared tail of the two initializers: x holds x(t0), rng is seeded. */
 static int init_common(truth_model *tm, const sim_source src[TS_COUNT], const truth_params *p,
                        const sim_traj_sample *s0, const sim_rng *rng, const double x[TS_COUNT])
 {
-    int i, e, used;
+    int i;
     for (i = 0; i < TS_COUNT; ++i) {
         if (!finite_d(x[i])) {
             return TRUTH_ERR_ARG;
@@ -536,43 +588,8 @@ static int init_common(truth_model *tm, const sim_source src[TS_COUNT], const tr
     memcpy(tm->pat_row, pat_row, sizeof(pat_row));
     memcpy(tm->pat_col, pat_col, sizeof(pat_col));
     tm->n_nn = TRUTH_NNZ_NN;
-    /* the sources that move on their own, by kind, for the step loop, and
-     * the number of N(0,1) draws a step takes (random walks, then Markov
-     * sources with sigma > 0) */
-    for (i = 0; i < TS_COUNT; ++i) {
-        const sim_source *s = &src[i];
-        if (is_nav_state(i)) {
-            continue;
-        }
-        if (s->table_len > 0) {
-            tm->tab_idx[tm->n_tab++] = (unsigned char)i;
-        } else if (s->model == SRC_MARKOV_TIME || s->model == SRC_MARKOV_DIST) {
-            tm->mk_idx[tm->n_mk++] = (unsigned char)i;
-            tm->n_noise += (p->noise_on && s->sigma > 0.0) ? 1 : 0;
-        } else if ((s->model == SRC_RANDOM_WALK || s->model == SRC_DYNAMIC) &&
-                   s->q_density > 0.0) {
-            tm->rw_idx[tm->n_rw++] = (unsigned char)i;
-            tm->n_noise += p->noise_on ? 1 : 0;
-        }
-    }
-    /* entries of the source columns whose source moves within a step, and
-     * the distinct sources among them */
-    for (e = TRUTH_NNZ_NN; e < TRUTH_NNZ_NAV; ++e) {
-        if (source_moves(&src[pat_col[e]])) {
-            tm->mv_entry[tm->n_mv] = (unsigned char)e;
-            tm->mv_nrow[tm->n_mv] = (unsigned char)NV(pat_row[e]);
-            tm->n_mv++;
-        }
-    }
-    for (i = 0; i < TS_COUNT; ++i) {
-        used = 0;
-        for (e = 0; e < tm->n_mv; ++e) {
-            used |= pat_col[tm->mv_entry[e]] == i;
-        }
-        if (used) {
-            tm->mv_src[tm->n_mv_src++] = (unsigned char)i;
-        }
-    }
+    classify_sources(tm, src, p);
+    index_moving(tm, src);
     tm->cache_valid = 0;
     return TRUTH_OK;
 }
