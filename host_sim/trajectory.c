@@ -45,29 +45,15 @@ static double clampd(double x, double lo, double hi)
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
-/* Autopilot commands and the state derivative at y. */
-static void deriv(const traj_state *ts, const double y[TV_COUNT], double dy[TV_COUNT],
-                  traj_aux *aux)
+/* Autopilot: the roll, load-factor and acceleration rates into dy; returns
+ * dv/dt (the lagged acceleration). */
+static double autopilot_rates(const traj_state *ts, const double y[TV_COUNT], double g,
+                              double cg, double cphi, double sphi, double dy[TV_COUNT])
 {
     const sim_autopilot *ap = &ts->sc->autopilot;
-    double lat = y[TV_LAT], h = y[TV_H], v = y[TV_V], gam = y[TV_GAMMA];
-    double psi = y[TV_PSI], phi = y[TV_PHI], n = y[TV_N], alpha = y[TV_ALPHA];
-    double rm, rn, g, cg, sg, cp, sp, cphi, sphi, cl, sl, tl;
-    double phi_cmd, n_cmd, dv, dgam, dpsi, jmax, pmax;
-    double ve, vn, vu, ae, an, au, we, wn, wu, rho_e, rho_n, rho_z;
-    double ca, sa;
-
-    geo_radii(lat, &rm, &rn);
-    g = geo_gravity_fps2(lat, h);
-    cg = cos(gam);
-    sg = sin(gam);
-    cp = cos(psi);
-    sp = sin(psi);
-    cphi = cos(phi);
-    sphi = sin(phi);
-    cl = cos(lat);
-    sl = sin(lat);
-    tl = sl / cl;
+    double h = y[TV_H], v = y[TV_V], gam = y[TV_GAMMA];
+    double psi = y[TV_PSI], phi = y[TV_PHI], n = y[TV_N];
+    double phi_cmd, n_cmd, dv, jmax, pmax;
 
     /* Lateral: heading toward psi_ref within the bank limit; the gain puts the
      * linearized heading loop at critical damping with the roll lag. */
@@ -107,6 +93,33 @@ static void deriv(const traj_state *ts, const double y[TV_COUNT], double dy[TV_C
         dv = y[TV_ACC];
         dy[TV_ACC] = (a_cmd - dv) / ap->accel_tau_s;
     }
+    return dv;
+}
+
+/* Autopilot commands and the state derivative at y. */
+static void deriv(const traj_state *ts, const double y[TV_COUNT], double dy[TV_COUNT],
+                  traj_aux *aux)
+{
+    double lat = y[TV_LAT], h = y[TV_H], v = y[TV_V], gam = y[TV_GAMMA];
+    double psi = y[TV_PSI], phi = y[TV_PHI], n = y[TV_N], alpha = y[TV_ALPHA];
+    double rm, rn, g, cg, sg, cp, sp, cphi, sphi, cl, sl, tl;
+    double dv, dgam, dpsi;
+    double ve, vn, vu, ae, an, au, we, wn, wu, rho_e, rho_n, rho_z;
+    double ca, sa;
+
+    geo_radii(lat, &rm, &rn);
+    g = geo_gravity_fps2(lat, h);
+    cg = cos(gam);
+    sg = sin(gam);
+    cp = cos(psi);
+    sp = sin(psi);
+    cphi = cos(phi);
+    sphi = sin(phi);
+    cl = cos(lat);
+    sl = sin(lat);
+    tl = sl / cl;
+
+    dv = autopilot_rates(ts, y, g, cg, cphi, sphi, dy);
 
     /* Point-mass coordinated flight. */
     dgam = (g / v) * (n * cphi - cg);
@@ -429,10 +442,53 @@ size_t traj_sample_count(const sim_scenario *sc)
     return (size_t)n + 1u;
 }
 
+/* sample count and rate-duration product in range */
+static int rate_in_range(const sim_scenario *sc)
+{
+    return !(traj_sample_count(sc) == 0 || sc->duration_s * sc->traj_rate_hz > 1.0e8);
+}
+
+/* every autopilot constant in its range */
+static int autopilot_in_range(const sim_autopilot *ap)
+{
+    return !(ap->substeps < 1 || ap->substeps > 1000 || !(ap->roll_tau_s > 0.0) ||
+             !(ap->roll_rate_max_rps > 0.0) || !(ap->load_tau_s > 0.0) ||
+             !(ap->g_onset_max_gps > 0.0) || !(ap->fpa_tau_s > 0.0) ||
+             !(ap->speed_tau_s > 0.0) || !(ap->accel_tau_s > 0.0) ||
+             !(ap->accel_max_fps2 > 0.0) || !(ap->max_fpa_rad > 0.0) || !(ap->n_min < 1.0) ||
+             !(ap->n_max > 1.0) || !(ap->hold_bank_max_rad > 0.0) ||
+             !(ap->hold_bank_max_rad < 0.5 * SIM_PI) || !(ap->heading_tol_rad > 0.0) ||
+             !(ap->alt_tol_ft > 0.0) || !(ap->speed_tol_fps > 0.0) ||
+             !(ap->goal_timeout_s > 0.0));
+}
+
+/* start point, speed and heading, and the maneuver count in range */
+static int start_in_range(const sim_scenario *sc)
+{
+    return !(!(fabs(sc->lat0_rad) < 0.5 * SIM_PI) || !isfinite(sc->lon0_rad) ||
+             !(sc->alt0_ft >= ALT_FLOOR_FT) || !(sc->speed0_fps >= SPEED_FLOOR_FPS) ||
+             !isfinite(sc->heading0_rad) || sc->n_maneuvers > SIM_MAX_MANEUVERS);
+}
+
+/* every banked maneuver's bank in (0, 90) deg; the message names the first that is not */
+static int maneuvers_in_range(const sim_scenario *sc, char *err, size_t errlen)
+{
+    size_t i;
+    for (i = 0; i < sc->n_maneuvers; ++i) {
+        const sim_maneuver *m = &sc->maneuvers[i];
+        if ((m->kind == MAN_TURN || m->kind == MAN_ZIGZAG || m->kind == MAN_FIGURE_EIGHT) &&
+            !(m->bank_rad > 0.0 && m->bank_rad < 0.5 * SIM_PI)) {
+            (void)snprintf(err, errlen, "traj_init: maneuver %lu: bank out of (0, 90) deg",
+                           (unsigned long)i);
+            return 0;
+        }
+    }
+    return 1;
+}
+
 int traj_init(traj_state *ts, const sim_scenario *sc, char *err, size_t errlen)
 {
     const sim_autopilot *ap;
-    size_t i;
     if (ts == NULL || sc == NULL || err == NULL || errlen == 0) {
         if (err != NULL && errlen > 0) {
             (void)snprintf(err, errlen, "traj_init: NULL argument");
@@ -440,30 +496,13 @@ int traj_init(traj_state *ts, const sim_scenario *sc, char *err, size_t errlen)
         return TRAJ_ERR_ARG;
     }
     ap = &sc->autopilot;
-    if (traj_sample_count(sc) == 0 || sc->duration_s * sc->traj_rate_hz > 1.0e8 ||
-        ap->substeps < 1 || ap->substeps > 1000 || !(ap->roll_tau_s > 0.0) ||
-        !(ap->roll_rate_max_rps > 0.0) || !(ap->load_tau_s > 0.0) ||
-        !(ap->g_onset_max_gps > 0.0) || !(ap->fpa_tau_s > 0.0) || !(ap->speed_tau_s > 0.0) ||
-        !(ap->accel_tau_s > 0.0) ||
-        !(ap->accel_max_fps2 > 0.0) || !(ap->max_fpa_rad > 0.0) || !(ap->n_min < 1.0) ||
-        !(ap->n_max > 1.0) || !(ap->hold_bank_max_rad > 0.0) ||
-        !(ap->hold_bank_max_rad < 0.5 * SIM_PI) || !(ap->heading_tol_rad > 0.0) ||
-        !(ap->alt_tol_ft > 0.0) || !(ap->speed_tol_fps > 0.0) || !(ap->goal_timeout_s > 0.0) ||
-        !(fabs(sc->lat0_rad) < 0.5 * SIM_PI) || !isfinite(sc->lon0_rad) ||
-        !(sc->alt0_ft >= ALT_FLOOR_FT) || !(sc->speed0_fps >= SPEED_FLOOR_FPS) ||
-        !isfinite(sc->heading0_rad) || sc->n_maneuvers > SIM_MAX_MANEUVERS) {
+    if (!(rate_in_range(sc) && autopilot_in_range(ap) && start_in_range(sc))) {
         (void)snprintf(err, errlen, "traj_init: scenario out of range (rate, duration, "
                                     "autopilot or start)");
         return TRAJ_ERR_ARG;
     }
-    for (i = 0; i < sc->n_maneuvers; ++i) {
-        const sim_maneuver *m = &sc->maneuvers[i];
-        if ((m->kind == MAN_TURN || m->kind == MAN_ZIGZAG || m->kind == MAN_FIGURE_EIGHT) &&
-            !(m->bank_rad > 0.0 && m->bank_rad < 0.5 * SIM_PI)) {
-            (void)snprintf(err, errlen, "traj_init: maneuver %lu: bank out of (0, 90) deg",
-                           (unsigned long)i);
-            return TRAJ_ERR_ARG;
-        }
+    if (!maneuvers_in_range(sc, err, errlen)) {
+        return TRAJ_ERR_ARG;
     }
     memset(ts, 0, sizeof *ts);
     ts->sc = sc;
