@@ -394,6 +394,44 @@ static int finish_journal(int dfd, const char *dir, char *msg, size_t msglen)
     return OUT_OK;
 }
 
+/* Pass 0 of recover_locked on entry nm: note the journal; refuse a foreign
+ * journal name. */
+static int note_journal(const char *nm, const char *dir, int *journal_seen, char *msg,
+                        size_t msglen)
+{
+    char where[OUT_PATH_MAX + NAME_LEN_MAX + 2];
+    if (strcmp(nm, JOURNAL) == 0) {
+        *journal_seen = 1;
+    } else if (strncmp(nm, JOURNAL, strlen(JOURNAL)) == 0 && strcmp(nm, JOURNAL_TMP) != 0) {
+        put_msg(msg, msglen, "an unknown igi-sim commit journal (not recovered, "
+                             "nothing written; remove it by hand)",
+                shown(dir, nm, where, sizeof where), 0);
+        return OUT_ERR_IO;
+    }
+    return OUT_OK;
+}
+
+/* Pass 1 of recover_locked on entry nm: remove it when it is one of our own
+ * regular temporaries. */
+static int remove_debris(int dfd, const char *nm, const char *dir, int *removed, char *msg,
+                         size_t msglen)
+{
+    char where[OUT_PATH_MAX + NAME_LEN_MAX + 2];
+    struct stat st;
+    int rc = OUT_OK;
+    if ((is_tmp_name(nm) || strcmp(nm, JOURNAL_TMP) == 0) &&
+        fstatat(dfd, nm, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode) &&
+        st.st_uid == geteuid()) {
+        if (unlinkat(dfd, nm, 0) != 0 && errno != ENOENT) {
+            put_msg(msg, msglen, "cannot remove stale temporary",
+                    shown(dir, nm, where, sizeof where), errno);
+            rc = OUT_ERR_IO;
+        }
+        *removed = 1;
+    }
+    return rc;
+}
+
 /* Recover the locked directory dfd (shown as dir): finish its journal,
  * then remove igi-sim's own temporaries (files of this user named
  * ".<name>.igi-sim-tmp" or JOURNAL_TMP), which no live writer can hold
@@ -401,7 +439,6 @@ static int finish_journal(int dfd, const char *dir, char *msg, size_t msglen)
  * to guess at: refused. */
 static int recover_locked(int dfd, const char *dir, char *msg, size_t msglen)
 {
-    char where[OUT_PATH_MAX + NAME_LEN_MAX + 2];
     int pass, journal_seen = 0, removed = 0, rc = OUT_OK;
     /* pass 0: the journal (and foreign journal names); pass 1: debris */
     for (pass = 0; pass < 2 && rc == OUT_OK; ++pass) {
@@ -418,26 +455,10 @@ static int recover_locked(int dfd, const char *dir, char *msg, size_t msglen)
         }
         while (rc == OUT_OK && (e = readdir(d)) != NULL) {
             const char *nm = e->d_name;
-            struct stat st;
             if (pass == 0) {
-                if (strcmp(nm, JOURNAL) == 0) {
-                    journal_seen = 1;
-                } else if (strncmp(nm, JOURNAL, strlen(JOURNAL)) == 0 &&
-                           strcmp(nm, JOURNAL_TMP) != 0) {
-                    put_msg(msg, msglen, "an unknown igi-sim commit journal (not recovered, "
-                                         "nothing written; remove it by hand)",
-                            shown(dir, nm, where, sizeof where), 0);
-                    rc = OUT_ERR_IO;
-                }
-            } else if ((is_tmp_name(nm) || strcmp(nm, JOURNAL_TMP) == 0) &&
-                       fstatat(dfd, nm, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode) &&
-                       st.st_uid == geteuid()) {
-                if (unlinkat(dfd, nm, 0) != 0 && errno != ENOENT) {
-                    put_msg(msg, msglen, "cannot remove stale temporary",
-                            shown(dir, nm, where, sizeof where), errno);
-                    rc = OUT_ERR_IO;
-                }
-                removed = 1;
+                rc = note_journal(nm, dir, &journal_seen, msg, msglen);
+            } else {
+                rc = remove_debris(dfd, nm, dir, &removed, msg, msglen);
             }
         }
         (void)closedir(d);
@@ -564,33 +585,19 @@ static const char *find_input(const out_set *s, const out_file *f)
     return NULL;
 }
 
-int out_set_open(out_set *s, const char *final_path, FILE **fp)
+/* The temporary's name and path beside final_path (same directory, so that
+ * rename() is atomic) and f's directory slot (f->dir < 0 when it failed, with
+ * the code returned); *name_out is the file name. */
+static int prepare_paths(out_set *s, out_file *f, const char *final_path, const char **name_out)
 {
-    out_file *f;
-    const out_file *same;
-    const char *input, *slash, *name;
-    struct stat st;
+    const char *slash, *name;
     size_t dlen;
-    int k, fd, rc = OUT_OK;
-    if (s == NULL || final_path == NULL || fp == NULL || final_path[0] == '\0') {
-        return OUT_ERR_ARG;
-    }
-    if (s->n_files >= OUT_MAX_FILES) {
-        set_msg(s, "too many output files at", final_path, 0);
-        return OUT_ERR_ARG;
-    }
-    if (strlen(final_path) >= OUT_PATH_MAX) {
-        set_msg(s, "path too long", final_path, 0);
-        return OUT_ERR_ARG;
-    }
-    f = &s->files[s->n_files];
-    memset(f, 0, sizeof *f);
-    memcpy(f->final_path, final_path, strlen(final_path) + 1);
-    /* Temporary in the same directory, so that rename() is atomic. */
+    int k, rc = OUT_OK;
     slash = strrchr(final_path, '/');
     dlen = (slash != NULL) ? (size_t)(slash - final_path) + 1 : 0;
     f->base_off = dlen;
     name = final_path + dlen;
+    *name_out = name;
     if (name[0] == '\0') {
         set_msg(s, "not a file name (ends in '/')", final_path, 0);
         return OUT_ERR_PATH;
@@ -614,10 +621,17 @@ int out_set_open(out_set *s, const char *final_path, FILE **fp)
     /* "d/" names the directory d; "/x" the root */
     k = slash == final_path ? 1 : (int)(dlen > 0 ? dlen - 1 : 0);
     f->dir = dir_slot(s, final_path, (size_t)k, &rc);
-    if (f->dir < 0) {
-        return rc;
-    }
-    fd = s->dirs[f->dir].fd;
+    return rc;
+}
+
+/* What is at f's final name now: not a directory, not an input, not
+ * another output. */
+static int check_target(out_set *s, out_file *f, const char *final_path, const char *name,
+                        int fd)
+{
+    const out_file *same;
+    const char *input;
+    struct stat st;
     if (fstatat(fd, name, &st, 0) == 0) {
         if (S_ISDIR(st.st_mode)) {
             set_msg(s, "output is a directory:", final_path, 0);
@@ -653,6 +667,37 @@ int out_set_open(out_set *s, const char *final_path, FILE **fp)
                            final_path, same->final_path);
         }
         return OUT_ERR_DUP;
+    }
+    return OUT_OK;
+}
+
+int out_set_open(out_set *s, const char *final_path, FILE **fp)
+{
+    out_file *f;
+    const char *name;
+    int fd, rc;
+    if (s == NULL || final_path == NULL || fp == NULL || final_path[0] == '\0') {
+        return OUT_ERR_ARG;
+    }
+    if (s->n_files >= OUT_MAX_FILES) {
+        set_msg(s, "too many output files at", final_path, 0);
+        return OUT_ERR_ARG;
+    }
+    if (strlen(final_path) >= OUT_PATH_MAX) {
+        set_msg(s, "path too long", final_path, 0);
+        return OUT_ERR_ARG;
+    }
+    f = &s->files[s->n_files];
+    memset(f, 0, sizeof *f);
+    memcpy(f->final_path, final_path, strlen(final_path) + 1);
+    rc = prepare_paths(s, f, final_path, &name);
+    if (rc != OUT_OK || f->dir < 0) {
+        return rc;
+    }
+    fd = s->dirs[f->dir].fd;
+    rc = check_target(s, f, final_path, name, fd);
+    if (rc != OUT_OK) {
+        return rc;
     }
     /* Never an existing file: the recovery removed igi-sim's own. */
     fd = openat(fd, f->tmp_name, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
@@ -852,19 +897,13 @@ static int place_journal(out_set *s)
     return 0;
 }
 
-int out_set_commit(out_set *s)
+/* A directory that appeared at a final name would make its rename fail
+ * after the commit is decided: refuse now, while undecided. */
+static void refuse_dirs(out_set *s)
 {
-    size_t i, n_primary = 0;
+    size_t i;
     struct stat st;
-    char where[OUT_PATH_MAX + NAME_LEN_MAX + 2];
-    if (s == NULL) {
-        return OUT_ERR_ARG;
-    }
-    s->step = 0;
-    close_all(s, 1);
     for (i = 0; i < s->n_files && !s->failed; ++i) {
-        /* A directory that appeared at a final name would make its rename
-         * fail after the commit is decided: refuse now, while undecided. */
         const out_file *f = &s->files[i];
         if (fstatat(s->dirs[f->dir].fd, f->final_path + f->base_off, &st, 0) == 0 &&
             S_ISDIR(st.st_mode)) {
@@ -872,19 +911,12 @@ int out_set_commit(out_set *s)
             set_msg(s, "output is a directory:", f->final_path, 0);
         }
     }
-    if (!s->failed && sync_new_dirs(s) != 0) {
-        s->failed = 1;
-    }
-    for (i = 0; i < s->n_files; ++i) {
-        n_primary += (s->files[i].dir == 0);
-    }
-    if (s->failed || (n_primary > 0 && place_journal(s) != 0)) {
-        remove_temps(s, 0);
-        remove_dirs(s);
-        finished(s);
-        return OUT_ERR_IO;
-    }
-    /* Decided: the primary directory's temporaries to their final names. */
+}
+
+/* Decided: the primary directory's temporaries to their final names. */
+static int rename_primary(out_set *s)
+{
+    size_t i;
     for (i = 0; i < s->n_files; ++i) {
         out_file *f = &s->files[i];
         if (f->dir != 0) {
@@ -906,19 +938,13 @@ int out_set_commit(out_set *s)
         f->renamed = 1;
         step(s);
     }
-    if (n_primary > 0 && (sync_fd(s->dirs[0].fd) != 0 ||
-                          unlinkat(s->dirs[0].fd, JOURNAL, 0) != 0 ||
-                          sync_fd(s->dirs[0].fd) != 0)) {
-        set_msg(s, "cannot sync or remove the commit journal (the next igi-sim run finishes "
-                   "the commit)", shown(s->dirs[0].path, JOURNAL, where, sizeof where), errno);
-        remove_temps(s, 0);
-        finished(s);
-        return OUT_ERR_IO;
-    }
-    if (n_primary > 0) {
-        step(s);
-    }
-    /* Files in other directories: each replaced by one rename of its own. */
+    return OUT_OK;
+}
+
+/* Files in other directories: each replaced by one rename of its own. */
+static int rename_others(out_set *s)
+{
+    size_t i;
     for (i = 0; i < s->n_files; ++i) {
         out_file *f = &s->files[i];
         int dfd = s->dirs[f->dir].fd;
@@ -936,6 +962,49 @@ int out_set_commit(out_set *s)
         }
         f->renamed = 1;
         step(s);
+    }
+    return OUT_OK;
+}
+
+int out_set_commit(out_set *s)
+{
+    size_t i, n_primary = 0;
+    char where[OUT_PATH_MAX + NAME_LEN_MAX + 2];
+    if (s == NULL) {
+        return OUT_ERR_ARG;
+    }
+    s->step = 0;
+    close_all(s, 1);
+    refuse_dirs(s);
+    if (!s->failed && sync_new_dirs(s) != 0) {
+        s->failed = 1;
+    }
+    for (i = 0; i < s->n_files; ++i) {
+        n_primary += (s->files[i].dir == 0);
+    }
+    if (s->failed || (n_primary > 0 && place_journal(s) != 0)) {
+        remove_temps(s, 0);
+        remove_dirs(s);
+        finished(s);
+        return OUT_ERR_IO;
+    }
+    if (rename_primary(s) != OUT_OK) {
+        return OUT_ERR_IO;
+    }
+    if (n_primary > 0 && (sync_fd(s->dirs[0].fd) != 0 ||
+                          unlinkat(s->dirs[0].fd, JOURNAL, 0) != 0 ||
+                          sync_fd(s->dirs[0].fd) != 0)) {
+        set_msg(s, "cannot sync or remove the commit journal (the next igi-sim run finishes "
+                   "the commit)", shown(s->dirs[0].path, JOURNAL, where, sizeof where), errno);
+        remove_temps(s, 0);
+        finished(s);
+        return OUT_ERR_IO;
+    }
+    if (n_primary > 0) {
+        step(s);
+    }
+    if (rename_others(s) != OUT_OK) {
+        return OUT_ERR_IO;
     }
     finished(s);
     return OUT_OK;
