@@ -238,6 +238,24 @@ static int read_args(int argc, char **argv, const char *val[OPT_COUNT], int *qui
     return -1;
 }
 
+/* --design none|A|B|C|all into o->run_design.  0 or EXIT_USAGE. */
+static int apply_design(const char *design, mission_opts *o)
+{
+    if (strcmp(design, "all") == 0) {
+        o->run_design[MIS_DESIGN_A] = o->run_design[MIS_DESIGN_B] = 1;
+        o->run_design[MIS_DESIGN_C] = 1;
+    } else if (strcmp(design, "A") == 0) {
+        o->run_design[MIS_DESIGN_A] = 1;
+    } else if (strcmp(design, "B") == 0) {
+        o->run_design[MIS_DESIGN_B] = 1;
+    } else if (strcmp(design, "C") == 0) {
+        o->run_design[MIS_DESIGN_C] = 1;
+    } else if (strcmp(design, "none") != 0) {
+        return usage_error("--design needs none|A|B|C|all, got '%s'", design);
+    }
+    return 0;
+}
+
 /* Check the values and fill o (design flags, seed, ...).  0 or EXIT_USAGE. */
 static int apply_args(const char *val[OPT_COUNT], mission_opts *o)
 {
@@ -260,17 +278,9 @@ static int apply_args(const char *val[OPT_COUNT], mission_opts *o)
         return usage_error("%s", "--out DIR is required");
     }
     o->out_dir = val[OPT_OUT];
-    if (strcmp(design, "all") == 0) {
-        o->run_design[MIS_DESIGN_A] = o->run_design[MIS_DESIGN_B] = 1;
-        o->run_design[MIS_DESIGN_C] = 1;
-    } else if (strcmp(design, "A") == 0) {
-        o->run_design[MIS_DESIGN_A] = 1;
-    } else if (strcmp(design, "B") == 0) {
-        o->run_design[MIS_DESIGN_B] = 1;
-    } else if (strcmp(design, "C") == 0) {
-        o->run_design[MIS_DESIGN_C] = 1;
-    } else if (strcmp(design, "none") != 0) {
-        return usage_error("--design needs none|A|B|C|all, got '%s'", design);
+    rc = apply_design(design, o);
+    if (rc != 0) {
+        return rc;
     }
     if (val[OPT_SEED] != NULL) {
         if (parse_u64(val[OPT_SEED], &o->seed) != 0) {
