@@ -192,55 +192,54 @@ static double numpy_ms_per_step(void)
     return v;
 }
 
-int main(int argc, char **argv)
-{
-    static double x0[TS_COUNT], drawn[TS_COUNT], jam_s[SIM_MAX_JAM], jam_e[SIM_MAX_JAM];
-    const char *out_path = NULL;
-    const char *scenario = IGI_SOURCE_DIR "/tools/scenarios/f4_mission.yaml";
-    const char *traj_kind = "scenario";
-    sim_traj_sample *traj;
-    run_cfg c;
-    constellation_cfg cc;
-    char err[512];
-    int runs = DEFAULT_RUNS, use_numpy = 1, i;
-    size_t n = 0;
-    double all_med, all_min, all_cpu, tr_med, tr_min, tr_cpu, sim_s, np_ms = -1.0;
-    long nm = 0, nm0 = 0;
-    FILE *fp;
+/* the measured figures of one bench_sim invocation */
+typedef struct {
+    int runs;
+    const char *traj_kind;
+    size_t n;
+    double all_med, all_min, all_cpu, tr_med, tr_min, tr_cpu, sim_s, np_ms;
+    long nm;
+} sim_figures;
 
+/* --out PATH, --runs N, --scenario FILE, --no-numpy; 0, or 2 after the usage line */
+static int parse_args(int argc, char **argv, const char **out_path, int *runs,
+                      const char **scenario, int *use_numpy)
+{
+    int i;
     for (i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
-            out_path = argv[++i];
+            *out_path = argv[++i];
         } else if (strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
-            runs = atoi(argv[++i]);
+            *runs = atoi(argv[++i]);
         } else if (strcmp(argv[i], "--scenario") == 0 && i + 1 < argc) {
-            scenario = argv[++i];
+            *scenario = argv[++i];
         } else if (strcmp(argv[i], "--no-numpy") == 0) {
-            use_numpy = 0;
-        } else if (argv[i][0] != '-' && out_path == NULL) {
-            out_path = argv[i];
+            *use_numpy = 0;
+        } else if (argv[i][0] != '-' && *out_path == NULL) {
+            *out_path = argv[i];
         } else {
-            out_path = NULL;
+            *out_path = NULL;
             break;
         }
     }
-    if (out_path == NULL || runs < 1 || runs > MAX_RUNS) {
+    if (*out_path == NULL || *runs < 1 || *runs > MAX_RUNS) {
         (void)fprintf(stderr, "usage: bench_sim [--out] PATH [--runs N<=%d] [--scenario FILE] "
                               "[--no-numpy]\n", MAX_RUNS);
         return 2;
     }
-    memset(&c, 0, sizeof c);
-    truth_default_params(&c.p);
-    constellation_default_cfg(&cc);
-    meas_default_cfg(&c.mcfg);
-    c.meas_dt = 5.0;
-    c.resel_dt = 300.0;
-    traj = NULL;
+    return 0;
+}
+
+/* The scenario's trajectory (malloc'd, *n samples), or NULL: synthetic path. */
+static sim_traj_sample *scenario_traj(const char *scenario, size_t *n)
+{
+    sim_traj_sample *traj = NULL;
+    char err[512];
     if (scenario_load(scenario, &sc, err, sizeof err) == SCN_OK) {
         size_t cap = traj_sample_count(&sc);
         traj = (sim_traj_sample *)malloc(cap * sizeof *traj);
-        if (traj == NULL || traj_generate(&sc, traj, cap, &n, err, sizeof err) != TRAJ_OK ||
-            n < 2) {
+        if (traj == NULL || traj_generate(&sc, traj, cap, n, err, sizeof err) != TRAJ_OK ||
+            *n < 2) {
             (void)fprintf(stderr, "bench_sim: trajectory failed (%s): synthetic path\n", err);
             free(traj);
             traj = NULL;
@@ -248,123 +247,187 @@ int main(int argc, char **argv)
     } else {
         (void)fprintf(stderr, "bench_sim: %s: synthetic path\n", err);
     }
+    return traj;
+}
+
+/* Run and constellation configuration from the loaded scenario; 0 or 1. */
+static int config_from_scenario(run_cfg *c, constellation_cfg *cc, double x0[TS_COUNT],
+                                double jam_s[SIM_MAX_JAM], double jam_e[SIM_MAX_JAM])
+{
+    static double drawn[TS_COUNT];
+    sim_rng r0;
+    size_t j;
+    rng_seed(&r0, sc.seed);
+    for (j = 0; j < TS_COUNT; ++j) {
+        drawn[j] = sc.sources[j].draw_x0 ? sc.sources[j].sigma0 * rng_gauss(&r0) : 0.0;
+    }
+    if (scenario_initial_state(&sc, drawn, x0) != SCN_OK) {
+        return 1;
+    }
+    c->src = sc.sources;
+    c->p.k1_ps = sc.k1_ps;
+    c->p.k2_ps2 = sc.k2_ps2;
+    c->p.k3_ps3 = sc.k3_ps3;
+    c->p.derive_nav_x0 = 0;
+    cc->epoch_s = sc.gps_epoch_s;
+    cc->period_s = sc.constellation.period_s;
+    cc->incl_rad = sc.constellation.inclination_rad;
+    cc->plane_spacing_rad = sc.constellation.plane_spacing_rad;
+    cc->phase_step_rad = sc.constellation.phase_step_rad;
+    cc->raan0_rad = sc.constellation.raan0_rad;
+    cc->u0_rad = sc.constellation.u0_rad;
+    cc->mask_rad = sc.elev_mask_rad;
+    c->mcfg.sigma_pr_ft = sc.sigma_pr_ft;
+    c->mcfg.sigma_rr_fps = sc.sigma_prr_fps;
+    c->meas_dt = sc.meas_interval_s;
+    c->resel_dt = sc.reselect_interval_s;
+    for (j = 0; j < sc.n_jam; ++j) {
+        jam_s[j] = sc.jam[j].start_s;
+        jam_e[j] = sc.jam[j].end_s;
+    }
+    c->n_jam = sc.n_jam;
+    return 0;
+}
+
+/* The synthetic path (malloc'd, *n samples) and its configuration, or NULL. */
+static sim_traj_sample *config_synthetic(run_cfg *c, constellation_cfg *cc, double x0[TS_COUNT],
+                                         double jam_s[SIM_MAX_JAM], double jam_e[SIM_MAX_JAM],
+                                         size_t *n)
+{
+    static sim_source dsrc[TS_COUNT];
+    sim_traj_sample *traj;
+    *n = 15001;
+    traj = (sim_traj_sample *)malloc(*n * sizeof *traj);
+    if (traj == NULL) {
+        return NULL;
+    }
+    synthetic_path(traj, *n, 0.1);
+    truth_default_sources(dsrc);
+    c->src = dsrc;
+    if (truth_init(&tm, dsrc, &c->p, &traj[0], 1U) != TRUTH_OK) {
+        return NULL;
+    }
+    memcpy(x0, truth_state(&tm), sizeof(double) * TS_COUNT);
+    c->p.derive_nav_x0 = 0;
+    cc->epoch_s = 14400.0;
+    jam_s[0] = 685.0;
+    jam_e[0] = 1110.0;
+    c->n_jam = 1;
+    return traj;
+}
+
+static void print_figures(const sim_figures *f)
+{
+    (void)printf("bench_sim (%s build, %d runs, trajectory: %s, %zu samples, %.0f s)\n", PREC,
+                 f->runs, f->traj_kind, f->n, f->sim_s);
+    (void)printf("  %-40s %10s %10s %10s %14s\n", "", "median ms", "min ms", "cpu ms",
+                 "sim s / wall s");
+    (void)printf("  %-40s %10.3f %10.3f %10.3f %14.0f\n", "truth propagation (54 states, noise)",
+                 f->tr_med, f->tr_min, f->tr_cpu, f->sim_s / (f->tr_med * 1e-3));
+    (void)printf("  %-40s %10.3f %10.3f %10.3f %14.0f\n", "truth + selection + measurements",
+                 f->all_med, f->all_min, f->all_cpu, f->sim_s / (f->all_med * 1e-3));
+    (void)printf("  measurements generated: %ld; per step %.1f ns (truth)\n", f->nm,
+                 f->tr_med * 1e6 / (double)(f->n - 1));
+    if (f->np_ms > 0.0) {
+        (void)printf("  numpy reference (same scheme): %.4f ms/step -> %.0f ms per mission; "
+                     "C truth is %.0fx faster per step\n", f->np_ms, f->np_ms * (double)(f->n - 1),
+                     f->np_ms * (double)(f->n - 1) / f->tr_med);
+    } else {
+        (void)printf("  numpy reference: not run\n");
+    }
+}
+
+/* The figures as JSON to out_path; 0 or 1. */
+static int write_figures(const char *out_path, const sim_figures *f)
+{
+    FILE *fp = fopen(out_path, "w");
+    if (fp == NULL) {
+        (void)fprintf(stderr, "bench_sim: cannot write %s\n", out_path);
+        return 1;
+    }
+    (void)fprintf(fp, "{\n");
+    (void)fprintf(fp, "  \"sim_trajectory_%s\": \"%s\",\n", PREC, f->traj_kind);
+    (void)fprintf(fp, "  \"sim_runs_%s\": %d,\n", PREC, f->runs);
+    (void)fprintf(fp, "  \"sim_samples_%s\": %zu,\n", PREC, f->n);
+    (void)fprintf(fp, "  \"sim_mission_s_%s\": %.6g,\n", PREC, f->sim_s);
+    (void)fprintf(fp, "  \"sim_measurements_%s\": %ld,\n", PREC, f->nm);
+    (void)fprintf(fp, "  \"sim_truth_ms_%s\": %.6g,\n", PREC, f->tr_med);
+    (void)fprintf(fp, "  \"sim_truth_min_ms_%s\": %.6g,\n", PREC, f->tr_min);
+    (void)fprintf(fp, "  \"sim_truth_cpu_ms_%s\": %.6g,\n", PREC, f->tr_cpu);
+    (void)fprintf(fp, "  \"sim_truth_sim_s_per_wall_s_%s\": %.6g,\n", PREC,
+                  f->sim_s / (f->tr_med * 1e-3));
+    (void)fprintf(fp, "  \"sim_truth_meas_ms_%s\": %.6g,\n", PREC, f->all_med);
+    (void)fprintf(fp, "  \"sim_truth_meas_min_ms_%s\": %.6g,\n", PREC, f->all_min);
+    (void)fprintf(fp, "  \"sim_truth_meas_cpu_ms_%s\": %.6g,\n", PREC, f->all_cpu);
+    (void)fprintf(fp, "  \"sim_truth_meas_sim_s_per_wall_s_%s\": %.6g,\n", PREC,
+                  f->sim_s / (f->all_med * 1e-3));
+    (void)fprintf(fp, "  \"sim_numpy_ms_per_step_%s\": %.6g,\n", PREC, f->np_ms);
+    (void)fprintf(fp, "  \"sim_numpy_mission_ms_%s\": %.6g,\n", PREC,
+                  f->np_ms > 0.0 ? f->np_ms * (double)(f->n - 1) : -1.0);
+    (void)fprintf(fp, "  \"sim_speedup_truth_vs_numpy_%s\": %.6g\n", PREC,
+                  f->np_ms > 0.0 ? f->np_ms * (double)(f->n - 1) / f->tr_med : -1.0);
+    (void)fprintf(fp, "}\n");
+    return fclose(fp) == 0 ? 0 : 1;
+}
+
+int main(int argc, char **argv)
+{
+    static double x0[TS_COUNT], jam_s[SIM_MAX_JAM], jam_e[SIM_MAX_JAM];
+    const char *out_path = NULL;
+    const char *scenario = IGI_SOURCE_DIR "/tools/scenarios/f4_mission.yaml";
+    sim_traj_sample *traj;
+    sim_figures f;
+    run_cfg c;
+    constellation_cfg cc;
+    int use_numpy = 1, rc;
+    long nm0 = 0;
+
+    memset(&f, 0, sizeof f);
+    f.runs = DEFAULT_RUNS;
+    f.traj_kind = "scenario";
+    f.np_ms = -1.0;
+    rc = parse_args(argc, argv, &out_path, &f.runs, &scenario, &use_numpy);
+    if (rc != 0) {
+        return rc;
+    }
+    memset(&c, 0, sizeof c);
+    truth_default_params(&c.p);
+    constellation_default_cfg(&cc);
+    meas_default_cfg(&c.mcfg);
+    c.meas_dt = 5.0;
+    c.resel_dt = 300.0;
+    traj = scenario_traj(scenario, &f.n);
     if (traj != NULL) {
-        sim_rng r0;
-        size_t j;
-        rng_seed(&r0, sc.seed);
-        for (j = 0; j < TS_COUNT; ++j) {
-            drawn[j] = sc.sources[j].draw_x0 ? sc.sources[j].sigma0 * rng_gauss(&r0) : 0.0;
-        }
-        if (scenario_initial_state(&sc, drawn, x0) != SCN_OK) {
+        if (config_from_scenario(&c, &cc, x0, jam_s, jam_e) != 0) {
             return 1;
         }
-        c.src = sc.sources;
-        c.p.k1_ps = sc.k1_ps;
-        c.p.k2_ps2 = sc.k2_ps2;
-        c.p.k3_ps3 = sc.k3_ps3;
-        c.p.derive_nav_x0 = 0;
-        cc.epoch_s = sc.gps_epoch_s;
-        cc.period_s = sc.constellation.period_s;
-        cc.incl_rad = sc.constellation.inclination_rad;
-        cc.plane_spacing_rad = sc.constellation.plane_spacing_rad;
-        cc.phase_step_rad = sc.constellation.phase_step_rad;
-        cc.raan0_rad = sc.constellation.raan0_rad;
-        cc.u0_rad = sc.constellation.u0_rad;
-        cc.mask_rad = sc.elev_mask_rad;
-        c.mcfg.sigma_pr_ft = sc.sigma_pr_ft;
-        c.mcfg.sigma_rr_fps = sc.sigma_prr_fps;
-        c.meas_dt = sc.meas_interval_s;
-        c.resel_dt = sc.reselect_interval_s;
-        for (j = 0; j < sc.n_jam; ++j) {
-            jam_s[j] = sc.jam[j].start_s;
-            jam_e[j] = sc.jam[j].end_s;
-        }
-        c.n_jam = sc.n_jam;
     } else {
-        static sim_source dsrc[TS_COUNT];
-        traj_kind = "synthetic straight-and-turns (scenario unavailable)";
-        n = 15001;
-        traj = (sim_traj_sample *)malloc(n * sizeof *traj);
+        f.traj_kind = "synthetic straight-and-turns (scenario unavailable)";
+        traj = config_synthetic(&c, &cc, x0, jam_s, jam_e, &f.n);
         if (traj == NULL) {
             return 1;
         }
-        synthetic_path(traj, n, 0.1);
-        truth_default_sources(dsrc);
-        c.src = dsrc;
-        if (truth_init(&tm, dsrc, &c.p, &traj[0], 1U) != TRUTH_OK) {
-            return 1;
-        }
-        memcpy(x0, truth_state(&tm), sizeof x0);
-        c.p.derive_nav_x0 = 0;
-        cc.epoch_s = 14400.0;
-        jam_s[0] = 685.0;
-        jam_e[0] = 1110.0;
-        c.n_jam = 1;
     }
     c.traj = traj;
-    c.n = n;
+    c.n = f.n;
     c.x0 = x0;
     c.jam_s = jam_s;
     c.jam_e = jam_e;
     if (constellation_init(&c.cons, &cc) != 0) {
         return 1;
     }
-    (void)one_run(&c, 1, 1U, &sim_s);                /* warm-up */
-    if (time_it(&c, 0, runs, &tr_med, &tr_min, &tr_cpu, &nm0) != 0 ||
-        time_it(&c, 1, runs, &all_med, &all_min, &all_cpu, &nm) != 0) {
+    (void)one_run(&c, 1, 1U, &f.sim_s);                /* warm-up */
+    if (time_it(&c, 0, f.runs, &f.tr_med, &f.tr_min, &f.tr_cpu, &nm0) != 0 ||
+        time_it(&c, 1, f.runs, &f.all_med, &f.all_min, &f.all_cpu, &f.nm) != 0) {
         (void)fprintf(stderr, "bench_sim: a run failed\n");
         return 1;
     }
-    sim_s = traj[n - 1].t_s - traj[0].t_s;
+    f.sim_s = traj[f.n - 1].t_s - traj[0].t_s;
     if (use_numpy) {
-        np_ms = numpy_ms_per_step();
+        f.np_ms = numpy_ms_per_step();
     }
-
-    (void)printf("bench_sim (%s build, %d runs, trajectory: %s, %zu samples, %.0f s)\n", PREC,
-                 runs, traj_kind, n, sim_s);
-    (void)printf("  %-40s %10s %10s %10s %14s\n", "", "median ms", "min ms", "cpu ms",
-                 "sim s / wall s");
-    (void)printf("  %-40s %10.3f %10.3f %10.3f %14.0f\n", "truth propagation (54 states, noise)",
-                 tr_med, tr_min, tr_cpu, sim_s / (tr_med * 1e-3));
-    (void)printf("  %-40s %10.3f %10.3f %10.3f %14.0f\n", "truth + selection + measurements",
-                 all_med, all_min, all_cpu, sim_s / (all_med * 1e-3));
-    (void)printf("  measurements generated: %ld; per step %.1f ns (truth)\n", nm,
-                 tr_med * 1e6 / (double)(n - 1));
-    if (np_ms > 0.0) {
-        (void)printf("  numpy reference (same scheme): %.4f ms/step -> %.0f ms per mission; "
-                     "C truth is %.0fx faster per step\n", np_ms, np_ms * (double)(n - 1),
-                     np_ms * (double)(n - 1) / tr_med);
-    } else {
-        (void)printf("  numpy reference: not run\n");
-    }
-
-    fp = fopen(out_path, "w");
-    if (fp == NULL) {
-        (void)fprintf(stderr, "bench_sim: cannot write %s\n", out_path);
-        return 1;
-    }
-    (void)fprintf(fp, "{\n");
-    (void)fprintf(fp, "  \"sim_trajectory_%s\": \"%s\",\n", PREC, traj_kind);
-    (void)fprintf(fp, "  \"sim_runs_%s\": %d,\n", PREC, runs);
-    (void)fprintf(fp, "  \"sim_samples_%s\": %zu,\n", PREC, n);
-    (void)fprintf(fp, "  \"sim_mission_s_%s\": %.6g,\n", PREC, sim_s);
-    (void)fprintf(fp, "  \"sim_measurements_%s\": %ld,\n", PREC, nm);
-    (void)fprintf(fp, "  \"sim_truth_ms_%s\": %.6g,\n", PREC, tr_med);
-    (void)fprintf(fp, "  \"sim_truth_min_ms_%s\": %.6g,\n", PREC, tr_min);
-    (void)fprintf(fp, "  \"sim_truth_cpu_ms_%s\": %.6g,\n", PREC, tr_cpu);
-    (void)fprintf(fp, "  \"sim_truth_sim_s_per_wall_s_%s\": %.6g,\n", PREC,
-                  sim_s / (tr_med * 1e-3));
-    (void)fprintf(fp, "  \"sim_truth_meas_ms_%s\": %.6g,\n", PREC, all_med);
-    (void)fprintf(fp, "  \"sim_truth_meas_min_ms_%s\": %.6g,\n", PREC, all_min);
-    (void)fprintf(fp, "  \"sim_truth_meas_cpu_ms_%s\": %.6g,\n", PREC, all_cpu);
-    (void)fprintf(fp, "  \"sim_truth_meas_sim_s_per_wall_s_%s\": %.6g,\n", PREC,
-                  sim_s / (all_med * 1e-3));
-    (void)fprintf(fp, "  \"sim_numpy_ms_per_step_%s\": %.6g,\n", PREC, np_ms);
-    (void)fprintf(fp, "  \"sim_numpy_mission_ms_%s\": %.6g,\n", PREC,
-                  np_ms > 0.0 ? np_ms * (double)(n - 1) : -1.0);
-    (void)fprintf(fp, "  \"sim_speedup_truth_vs_numpy_%s\": %.6g\n", PREC,
-                  np_ms > 0.0 ? np_ms * (double)(n - 1) / tr_med : -1.0);
-    (void)fprintf(fp, "}\n");
+    print_figures(&f);
+    rc = write_figures(out_path, &f);
     free(traj);
-    return fclose(fp) == 0 ? 0 : 1;
+    return rc;
 }
