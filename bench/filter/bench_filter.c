@@ -139,6 +139,44 @@ static int fail(const char *what, size_t cyc, igi_status st)
     return -1;
 }
 
+/* The times of cycle c (0-based) into s: accumulation, whole cycle and time
+ * update, measurement and geometry (timed here) per measurement. */
+static int record_cycle(const fi_cycle *cy, const fi_meas *z, samples *s, double t0, double t1,
+                        double t2, double t3, size_t accepted, size_t c)
+{
+    size_t i;
+    if (s->n_accum < s->cap && cy->dt_s > 0.0 && cy->n_ins > 0u) {
+        s->accum5[s->n_accum] = (t1 - t0) * 5.0 / cy->dt_s;
+        s->ins[s->n_accum] = (t1 - t0) / (double)cy->n_ins;
+        s->n_accum++;
+    }
+    if (cy->n_meas == MEAS_PER_CYCLE && accepted == MEAS_PER_CYCLE
+        && s->n_cycle < s->cap) {
+        s->cycle[s->n_cycle] = t3 - t1;
+        s->tu[s->n_cycle] = t2 - t1;
+        s->n_cycle++;
+    }
+    if (cy->n_meas > 0u && s->n_meas < s->cap) {
+        igi_real h[IGI_FILTER_MAX_STATES], zh;
+        igi_status st_g = IGI_OK;
+        double g0, g1;
+        s->meas[s->n_meas] = (t3 - t2) / (double)cy->n_meas;
+        g0 = bench_now_ns();
+        for (i = 0u; i < cy->n_meas && st_g == IGI_OK; ++i) {
+            st_g = z[i].is_prr
+                ? igi_filter_predict_prr(&g_f, z[i].sat_ecef_ft, z[i].sat_vel_ecef_fps, h, &zh)
+                : igi_filter_predict_pr(&g_f, z[i].sat_ecef_ft, h, &zh);
+        }
+        g1 = bench_now_ns();
+        if (st_g != IGI_OK) {
+            return fail("igi_filter_predict_pr/prr", c + 1u, st_g);
+        }
+        s->geom[s->n_meas] = (g1 - g0) / (double)cy->n_meas;
+        s->n_meas++;
+    }
+    return 0;
+}
+
 /* One pass over the mission; records into s when s != NULL.  Counts the
  * noise inputs (q > 0) of the last time update into *p. */
 static int run_pass(const fi_mission *m, const igi_filter_config *cfg, samples *s, size_t *p)
@@ -157,6 +195,7 @@ static int run_pass(const fi_mission *m, const igi_filter_config *cfg, samples *
         igi_status st_ins = IGI_OK, st_meas = IGI_OK;
         size_t accepted = 0u;
         double t0, t1, t2, t3;
+        int rc;
 
         memset(&mr, 0, sizeof mr);
         t0 = bench_now_ns();
@@ -188,34 +227,9 @@ static int run_pass(const fi_mission *m, const igi_filter_config *cfg, samples *
         if (s == NULL) {
             continue;
         }
-        if (s->n_accum < s->cap && cy->dt_s > 0.0 && cy->n_ins > 0u) {
-            s->accum5[s->n_accum] = (t1 - t0) * 5.0 / cy->dt_s;
-            s->ins[s->n_accum] = (t1 - t0) / (double)cy->n_ins;
-            s->n_accum++;
-        }
-        if (cy->n_meas == MEAS_PER_CYCLE && accepted == MEAS_PER_CYCLE
-            && s->n_cycle < s->cap) {
-            s->cycle[s->n_cycle] = t3 - t1;
-            s->tu[s->n_cycle] = t2 - t1;
-            s->n_cycle++;
-        }
-        if (cy->n_meas > 0u && s->n_meas < s->cap) {
-            igi_real h[IGI_FILTER_MAX_STATES], zh;
-            igi_status st_g = IGI_OK;
-            double g0, g1;
-            s->meas[s->n_meas] = (t3 - t2) / (double)cy->n_meas;
-            g0 = bench_now_ns();
-            for (i = 0u; i < cy->n_meas && st_g == IGI_OK; ++i) {
-                st_g = z[i].is_prr
-                    ? igi_filter_predict_prr(&g_f, z[i].sat_ecef_ft, z[i].sat_vel_ecef_fps, h, &zh)
-                    : igi_filter_predict_pr(&g_f, z[i].sat_ecef_ft, h, &zh);
-            }
-            g1 = bench_now_ns();
-            if (st_g != IGI_OK) {
-                return fail("igi_filter_predict_pr/prr", c + 1u, st_g);
-            }
-            s->geom[s->n_meas] = (g1 - g0) / (double)cy->n_meas;
-            s->n_meas++;
+        rc = record_cycle(cy, z, s, t0, t1, t2, t3, accepted, c);
+        if (rc != 0) {
+            return rc;
         }
     }
     st = igi_filter_get_raw(&g_f, &raw);
@@ -367,6 +381,73 @@ static int parse_size(const char *s, size_t lo, size_t hi, size_t *out)
     return 0;
 }
 
+/* The command line into the caller's settings; 0, or 2 after the usage text. */
+static int parse_args(int argc, char **argv, const char **out, const char **stream,
+                      size_t *syn_cycles, size_t *min_cycles, igi_linearization *lin,
+                      int *lin_set)
+{
+    int i;
+    for (i = 1; i < argc; ++i) {
+        const int more = (i + 1 < argc);
+        if (strcmp(argv[i], "--out") == 0 && more) {
+            *out = argv[++i];
+        } else if (strcmp(argv[i], "--stream") == 0 && more) {
+            *stream = argv[++i];
+        } else if (strcmp(argv[i], "--cycles") == 0 && more) {
+            if (parse_size(argv[++i], 1u, 100000u, syn_cycles) != 0) {
+                usage();
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--min-cycles") == 0 && more) {
+            if (parse_size(argv[++i], 1u, 10000000u, min_cycles) != 0) {
+                usage();
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--linearization") == 0 && more) {
+            if (fi_parse_lin(argv[++i], lin) != 0) {
+                usage();
+                return 2;
+            }
+            *lin_set = 1;
+        } else if (argv[i][0] != '-' && *out == NULL) {
+            *out = argv[i];
+        } else {
+            usage();
+            return 2;
+        }
+    }
+    return 0;
+}
+
+/* The figures of the three designs, as a table on stdout. */
+static void print_table(const fi_mission *m, igi_linearization lin, double clk,
+                        const design_result r[N_DESIGNS])
+{
+    int i;
+    printf("igi bench_filter: %s, %s (%lu cycles), linearization %s; medians, ns; "
+           "clock pair %.0f ns (not subtracted)\n", PREC, m->source, (unsigned long)m->n_cyc,
+           fi_lin_name(lin), clk);
+    printf("  %-6s %3s %3s %8s %9s %8s %8s %8s %8s %7s %12s %8s\n", "design", "n", "p",
+           "flops", "cycle", "p90", "tu", "meas", "geom", "flop/ns", "accum/5s", "ins");
+    for (i = 0; i < N_DESIGNS; ++i) {
+        const design_result *x = &r[i];
+        const long fl = flops_tu((long)x->n, (long)x->p)
+                        + (long)MEAS_PER_CYCLE * flops_meas((long)x->n);
+        printf("  %-6c %3lu %3lu %8ld %9.0f %8.0f %8.0f %8.0f %8.0f %7.2f %12.0f %8.0f\n",
+               fi_design_letter(g_designs[i]), (unsigned long)x->n, (unsigned long)x->p, fl,
+               x->cycle_ns, x->cycle_p90_ns, x->tu_ns, x->meas_ns, x->geom_ns,
+               x->cycle_ns > 0.0 ? (double)fl / x->cycle_ns : 0.0, x->accum_ns_per_5s,
+               x->ins_ns);
+    }
+    printf("  cycle = time update + %u scalar updates (%lu cycles timed per design); goal "
+           "<= %.0f ns per cycle in double (reported, not judged)\n",
+           MEAS_PER_CYCLE, (unsigned long)r[0].cycles_timed, GOAL_CYCLE_NS);
+    if (r[0].cycles_timed == 0u) {
+        printf("  note: the mission has no cycle with %u measurements: cycle figures are 0\n",
+               MEAS_PER_CYCLE);
+    }
+}
+
 int main(int argc, char **argv)
 {
     const char *out = NULL, *stream = NULL;
@@ -379,36 +460,10 @@ int main(int argc, char **argv)
     double clk;
     int i, rc = 0;
 
-    for (i = 1; i < argc; ++i) {
-        const int more = (i + 1 < argc);
-        if (strcmp(argv[i], "--out") == 0 && more) {
-            out = argv[++i];
-        } else if (strcmp(argv[i], "--stream") == 0 && more) {
-            stream = argv[++i];
-        } else if (strcmp(argv[i], "--cycles") == 0 && more) {
-            if (parse_size(argv[++i], 1u, 100000u, &syn_cycles) != 0) {
-                usage();
-                return 2;
-            }
-        } else if (strcmp(argv[i], "--min-cycles") == 0 && more) {
-            if (parse_size(argv[++i], 1u, 10000000u, &min_cycles) != 0) {
-                usage();
-                return 2;
-            }
-        } else if (strcmp(argv[i], "--linearization") == 0 && more) {
-            if (fi_parse_lin(argv[++i], &lin) != 0) {
-                usage();
-                return 2;
-            }
-            lin_set = 1;
-        } else if (argv[i][0] != '-' && out == NULL) {
-            out = argv[i];
-        } else {
-            usage();
-            return 2;
-        }
+    rc = parse_args(argc, argv, &out, &stream, &syn_cycles, &min_cycles, &lin, &lin_set);
+    if (rc != 0) {
+        return rc;
     }
-
     if (stream != NULL) {
         if (fi_load_stream(stream, &m, msg, sizeof msg) != 0) {
             fprintf(stderr, "bench_filter: %s\n", msg);
@@ -431,28 +486,7 @@ int main(int argc, char **argv)
         return 1;
     }
 
-    printf("igi bench_filter: %s, %s (%lu cycles), linearization %s; medians, ns; "
-           "clock pair %.0f ns (not subtracted)\n", PREC, m.source, (unsigned long)m.n_cyc,
-           fi_lin_name(lin), clk);
-    printf("  %-6s %3s %3s %8s %9s %8s %8s %8s %8s %7s %12s %8s\n", "design", "n", "p",
-           "flops", "cycle", "p90", "tu", "meas", "geom", "flop/ns", "accum/5s", "ins");
-    for (i = 0; i < N_DESIGNS; ++i) {
-        const design_result *x = &r[i];
-        const long fl = flops_tu((long)x->n, (long)x->p)
-                        + (long)MEAS_PER_CYCLE * flops_meas((long)x->n);
-        printf("  %-6c %3lu %3lu %8ld %9.0f %8.0f %8.0f %8.0f %8.0f %7.2f %12.0f %8.0f\n",
-               fi_design_letter(g_designs[i]), (unsigned long)x->n, (unsigned long)x->p, fl,
-               x->cycle_ns, x->cycle_p90_ns, x->tu_ns, x->meas_ns, x->geom_ns,
-               x->cycle_ns > 0.0 ? (double)fl / x->cycle_ns : 0.0, x->accum_ns_per_5s,
-               x->ins_ns);
-    }
-    printf("  cycle = time update + %u scalar updates (%lu cycles timed per design); goal "
-           "<= %.0f ns per cycle in double (reported, not judged)\n",
-           MEAS_PER_CYCLE, (unsigned long)r[0].cycles_timed, GOAL_CYCLE_NS);
-    if (r[0].cycles_timed == 0u) {
-        printf("  note: the mission has no cycle with %u measurements: cycle figures are 0\n",
-               MEAS_PER_CYCLE);
-    }
+    print_table(&m, lin, clk, r);
     if (out != NULL) {
         if (write_json(out, &m, lin, clk, r) != 0) {
             rc = 1;
