@@ -80,10 +80,9 @@ static igi_real uniform(void)
     return (igi_real)((double)g_lcg / 1073741824.0 - 1.0);
 }
 
-/* P0 = B B^T / n + I, Phi = I + 0.1 dense, G dense, q > 0, h dense. */
-static void make_inputs(void)
+/* B, Phi = I + 0.1 dense, G dense, h dense, q > 0 (in the generator's order). */
+static void make_dense(igi_real b[IGI_MAX_STATES][IGI_MAX_STATES])
 {
-    igi_real b[IGI_MAX_STATES][IGI_MAX_STATES];
     size_t i, j, k;
     for (i = 0U; i < BN; ++i) {
         for (j = 0U; j < BN; ++j) {
@@ -98,8 +97,13 @@ static void make_inputs(void)
     for (k = 0U; k < IGI_MAX_NOISE; ++k) {
         g_q[k] = IGI_R(0.5) + IGI_R(0.25) * uniform();
     }
-    /* The filter's shape: state 0 feeds nothing, 9-10 a closed block, rows
-     * 11-13 identity, about half of the rest zero; states 3.. driven. */
+}
+
+/* The filter's shape: state 0 feeds nothing, 9-10 a closed block, rows
+ * 11-13 identity, about half of the rest zero; states 3.. driven. */
+static void make_nav_shape(void)
+{
+    size_t i, j, k;
     for (i = 0U; i < BN; ++i) {
         for (j = 0U; j < BN; ++j) {
             const int block = (i == 9U || i == 10U) != (j == 9U || j == 10U);
@@ -115,6 +119,12 @@ static void make_inputs(void)
     for (k = 0U; k < BP_NAV; ++k) {
         g_sel_nav[k] = k + 3U;
     }
+}
+
+/* P0 = B B^T / n + I */
+static void make_p0(igi_real b[IGI_MAX_STATES][IGI_MAX_STATES])
+{
+    size_t i, j, k;
     for (i = 0U; i < BN; ++i) {
         for (j = 0U; j < BN; ++j) {
             igi_real s = (i == j) ? IGI_R(1.0) : IGI_R(0.0);
@@ -124,6 +134,15 @@ static void make_inputs(void)
             g_p0[i][j] = s;
         }
     }
+}
+
+/* P0 = B B^T / n + I, Phi = I + 0.1 dense, G dense, q > 0, h dense. */
+static void make_inputs(void)
+{
+    igi_real b[IGI_MAX_STATES][IGI_MAX_STATES];
+    make_dense(b);
+    make_nav_shape();
+    make_p0(b);
 }
 
 /* ---- the timed operations (restore + call) -------------------------------- */
@@ -245,13 +264,56 @@ static void usage(void)
     fprintf(stderr, "usage: bench_ud [--out] PATH.json [--samples N]\n");
 }
 
+/* the medians of one bench_ud run, ns per call */
+typedef struct {
+    double bierman, th17, th6, ct17, ct6, kal, jos, nav_g, nav_sel, ib, split;
+} ud_times;
+
+/* The medians and flop counts as JSON to out; 0 or 1. */
+static int write_json(const char *out, const ud_times *t)
+{
+    FILE *f;
+    f = fopen(out, "w");
+    if (f == NULL) {
+        fprintf(stderr, "bench_ud: cannot write %s\n", out);
+        return 1;
+    }
+    fprintf(f, "{\n  \"n\": %u,\n  \"samples_%s\": %d,\n", BN, PREC, g_nsamples);
+    fprintf(f, "  \"bierman_ns_%s\": %.1f,\n", PREC, t->bierman);
+    fprintf(f, "  \"kalman_ns_%s\": %.1f,\n", PREC, t->kal);
+    fprintf(f, "  \"joseph_ns_%s\": %.1f,\n", PREC, t->jos);
+    fprintf(f, "  \"thornton_p17_ns_%s\": %.1f,\n", PREC, t->th17);
+    fprintf(f, "  \"conv_time_ns_%s\": %.1f,\n", PREC, t->ct17);
+    fprintf(f, "  \"thornton_p6_ns_%s\": %.1f,\n", PREC, t->th6);
+    fprintf(f, "  \"conv_time_p6_ns_%s\": %.1f,\n", PREC, t->ct6);
+    fprintf(f, "  \"thornton_nav_dense_g_ns_%s\": %.1f,\n", PREC, t->nav_g);
+    fprintf(f, "  \"thornton_nav_sel_ns_%s\": %.1f,\n", PREC, t->nav_sel);
+    fprintf(f, "  \"innovation_bierman_ns_%s\": %.1f,\n", PREC, t->ib);
+    fprintf(f, "  \"meas_prepare_commit_ns_%s\": %.1f,\n", PREC, t->split);
+    fprintf(f, "  \"ratio_bierman_kalman_%s\": %.3f,\n", PREC, t->bierman / t->kal);
+    fprintf(f, "  \"ratio_bierman_joseph_%s\": %.3f,\n", PREC, t->bierman / t->jos);
+    fprintf(f, "  \"ratio_thornton_conv_p17_%s\": %.3f,\n", PREC, t->th17 / t->ct17);
+    fprintf(f, "  \"ratio_thornton_conv_p6_%s\": %.3f,\n", PREC, t->th6 / t->ct6);
+    fprintf(f, "  \"flops_bierman\": %ld,\n  \"flops_kalman\": %ld,\n  \"flops_joseph\": %ld,\n",
+            flops_bierman(BN), flops_kalman(BN), flops_joseph(BN));
+    fprintf(f, "  \"flops_thornton_p17\": %ld,\n  \"flops_conv_time_p17\": %ld,\n",
+            flops_thornton(BN, BP_FULL), flops_conv_time(BN, BP_FULL));
+    fprintf(f, "  \"flops_thornton_p6\": %ld,\n  \"flops_conv_time_p6\": %ld\n}\n",
+            flops_thornton(BN, BP_SMALL), flops_conv_time(BN, BP_SMALL));
+    if (fclose(f) != 0) {
+        fprintf(stderr, "bench_ud: error writing %s\n", out);
+        return 1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     const char *out = NULL;
     double t_bierman, t_th17, t_th6, t_ct17, t_ct6, t_kal, t_jos;
     double t_nav_g, t_nav_sel, t_ib, t_split;
+    ud_times tm;
     int i;
-    FILE *f;
 
     for (i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
@@ -315,35 +377,18 @@ int main(int argc, char **argv)
     if (out == NULL) {
         return 0;
     }
-    f = fopen(out, "w");
-    if (f == NULL) {
-        fprintf(stderr, "bench_ud: cannot write %s\n", out);
-        return 1;
-    }
-    fprintf(f, "{\n  \"n\": %u,\n  \"samples_%s\": %d,\n", BN, PREC, g_nsamples);
-    fprintf(f, "  \"bierman_ns_%s\": %.1f,\n", PREC, t_bierman);
-    fprintf(f, "  \"kalman_ns_%s\": %.1f,\n", PREC, t_kal);
-    fprintf(f, "  \"joseph_ns_%s\": %.1f,\n", PREC, t_jos);
-    fprintf(f, "  \"thornton_p17_ns_%s\": %.1f,\n", PREC, t_th17);
-    fprintf(f, "  \"conv_time_ns_%s\": %.1f,\n", PREC, t_ct17);
-    fprintf(f, "  \"thornton_p6_ns_%s\": %.1f,\n", PREC, t_th6);
-    fprintf(f, "  \"conv_time_p6_ns_%s\": %.1f,\n", PREC, t_ct6);
-    fprintf(f, "  \"thornton_nav_dense_g_ns_%s\": %.1f,\n", PREC, t_nav_g);
-    fprintf(f, "  \"thornton_nav_sel_ns_%s\": %.1f,\n", PREC, t_nav_sel);
-    fprintf(f, "  \"innovation_bierman_ns_%s\": %.1f,\n", PREC, t_ib);
-    fprintf(f, "  \"meas_prepare_commit_ns_%s\": %.1f,\n", PREC, t_split);
-    fprintf(f, "  \"ratio_bierman_kalman_%s\": %.3f,\n", PREC, t_bierman / t_kal);
-    fprintf(f, "  \"ratio_bierman_joseph_%s\": %.3f,\n", PREC, t_bierman / t_jos);
-    fprintf(f, "  \"ratio_thornton_conv_p17_%s\": %.3f,\n", PREC, t_th17 / t_ct17);
-    fprintf(f, "  \"ratio_thornton_conv_p6_%s\": %.3f,\n", PREC, t_th6 / t_ct6);
-    fprintf(f, "  \"flops_bierman\": %ld,\n  \"flops_kalman\": %ld,\n  \"flops_joseph\": %ld,\n",
-            flops_bierman(BN), flops_kalman(BN), flops_joseph(BN));
-    fprintf(f, "  \"flops_thornton_p17\": %ld,\n  \"flops_conv_time_p17\": %ld,\n",
-            flops_thornton(BN, BP_FULL), flops_conv_time(BN, BP_FULL));
-    fprintf(f, "  \"flops_thornton_p6\": %ld,\n  \"flops_conv_time_p6\": %ld\n}\n",
-            flops_thornton(BN, BP_SMALL), flops_conv_time(BN, BP_SMALL));
-    if (fclose(f) != 0) {
-        fprintf(stderr, "bench_ud: error writing %s\n", out);
+    tm.bierman = t_bierman;
+    tm.th17 = t_th17;
+    tm.th6 = t_th6;
+    tm.ct17 = t_ct17;
+    tm.ct6 = t_ct6;
+    tm.kal = t_kal;
+    tm.jos = t_jos;
+    tm.nav_g = t_nav_g;
+    tm.nav_sel = t_nav_sel;
+    tm.ib = t_ib;
+    tm.split = t_split;
+    if (write_json(out, &tm) != 0) {
         return 1;
     }
     printf("  wrote %s\n", out);
