@@ -213,65 +213,121 @@ static void usage(void)
             "                [--gate SIGMA]\n");
 }
 
+/* --synthetic N: 1 to 100000 cycles; 0 or -1 */
+static int parse_syn(const char *arg, long *syn)
+{
+    char *end = NULL;
+    *syn = strtol(arg, &end, 10);
+    if (end == arg || *end != '\0' || *syn < 1 || *syn > 100000) {
+        return -1;
+    }
+    return 0;
+}
+
+/* --gate SIGMA: a number >= 0 into o; 0 or -1 */
+static int parse_gate(const char *arg, dump_opts *o)
+{
+    char *end = NULL;
+    double g = strtod(arg, &end);
+    if (end == arg || *end != '\0' || !(g >= 0.0)) {
+        return -1;
+    }
+    o->gate_sigma = (igi_real)g;
+    o->gate_set = 1;
+    return 0;
+}
+
+/* The command line into the caller's settings; 0, or 2 after the usage text.
+ * Complexity 21: one flat branch per option, clearer as one list. */
+static int parse_args(int argc, char **argv, const char **stream, const char **out,
+                      const char **design, long *syn, dump_opts *o)
+{
+    int i;
+    for (i = 1; i < argc; ++i) {
+        const int more = (i + 1 < argc);
+        if (strcmp(argv[i], "--stream") == 0 && more) {
+            *stream = argv[++i];
+        } else if (strcmp(argv[i], "--synthetic") == 0 && more) {
+            if (parse_syn(argv[++i], syn) != 0) {
+                usage();
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--out") == 0 && more) {
+            *out = argv[++i];
+        } else if (strcmp(argv[i], "--design") == 0 && more) {
+            *design = argv[++i];
+        } else if (strcmp(argv[i], "--linearization") == 0 && more) {
+            if (fi_parse_lin(argv[++i], &o->lin) != 0) {
+                usage();
+                return 2;
+            }
+            o->lin_set = 1;
+        } else if (strcmp(argv[i], "--gate") == 0 && more) {
+            if (parse_gate(argv[++i], o) != 0) {
+                usage();
+                return 2;
+            }
+        } else {
+            usage();
+            return 2;
+        }
+    }
+    if (*out == NULL || (*stream == NULL) == (*syn == 0)) {
+        usage();
+        return 2;
+    }
+    if (strcmp(*design, "all") != 0) {
+        igi_design d;
+        if (fi_parse_design(*design, &d) != 0) {
+            usage();
+            return 2;
+        }
+    }
+    return 0;
+}
+
+/* The raw dump of design (a letter or "all": one file per design beside out). */
+static int dump_designs(const fi_mission *m, const char *design, const dump_opts *o,
+                        const char *out)
+{
+    char path[1024];
+    int rc = 0;
+    if (strcmp(design, "all") == 0) {
+        static const igi_design all[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
+        int k;
+        for (k = 0; k < 3 && rc == 0; ++k) {
+            if (design_path(out, fi_design_letter(all[k]), path, sizeof path) != 0) {
+                fprintf(stderr, "dump_raw: output path too long\n");
+                rc = -1;
+            } else {
+                rc = dump_design(m, all[k], o, path);
+            }
+        }
+    } else {
+        igi_design d = IGI_DESIGN_A;
+        (void)fi_parse_design(design, &d);
+        rc = dump_design(m, d, o, out);
+    }
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     const char *stream = NULL, *out = NULL, *design = "all";
     long syn = 0;
     dump_opts o;
     fi_mission m;
-    char msg[320], path[1024];
-    int i, rc = 0;
+    char msg[320];
+    int rc;
 
     o.lin = IGI_LIN_BEST_ESTIMATE;
     o.lin_set = 0;
     o.gate_sigma = IGI_R(0.0);
     o.gate_set = 0;
-    for (i = 1; i < argc; ++i) {
-        const int more = (i + 1 < argc);
-        char *end = NULL;
-        if (strcmp(argv[i], "--stream") == 0 && more) {
-            stream = argv[++i];
-        } else if (strcmp(argv[i], "--synthetic") == 0 && more) {
-            syn = strtol(argv[++i], &end, 10);
-            if (end == argv[i] || *end != '\0' || syn < 1 || syn > 100000) {
-                usage();
-                return 2;
-            }
-        } else if (strcmp(argv[i], "--out") == 0 && more) {
-            out = argv[++i];
-        } else if (strcmp(argv[i], "--design") == 0 && more) {
-            design = argv[++i];
-        } else if (strcmp(argv[i], "--linearization") == 0 && more) {
-            if (fi_parse_lin(argv[++i], &o.lin) != 0) {
-                usage();
-                return 2;
-            }
-            o.lin_set = 1;
-        } else if (strcmp(argv[i], "--gate") == 0 && more) {
-            double g = strtod(argv[++i], &end);
-            if (end == argv[i] || *end != '\0' || !(g >= 0.0)) {
-                usage();
-                return 2;
-            }
-            o.gate_sigma = (igi_real)g;
-            o.gate_set = 1;
-        } else {
-            usage();
-            return 2;
-        }
+    rc = parse_args(argc, argv, &stream, &out, &design, &syn, &o);
+    if (rc != 0) {
+        return rc;
     }
-    if (out == NULL || (stream == NULL) == (syn == 0)) {
-        usage();
-        return 2;
-    }
-    if (strcmp(design, "all") != 0) {
-        igi_design d;
-        if (fi_parse_design(design, &d) != 0) {
-            usage();
-            return 2;
-        }
-    }
-
     if (stream != NULL) {
         if (fi_load_stream(stream, &m, msg, sizeof msg) != 0) {
             fprintf(stderr, "dump_raw: %s\n", msg);
@@ -285,22 +341,7 @@ int main(int argc, char **argv)
     if (!o.lin_set && m.have_hint) {
         o.lin = m.hint_lin;            /* the stream's hint, unless overridden */
     }
-    if (strcmp(design, "all") == 0) {
-        static const igi_design all[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
-        int k;
-        for (k = 0; k < 3 && rc == 0; ++k) {
-            if (design_path(out, fi_design_letter(all[k]), path, sizeof path) != 0) {
-                fprintf(stderr, "dump_raw: output path too long\n");
-                rc = -1;
-            } else {
-                rc = dump_design(&m, all[k], &o, path);
-            }
-        }
-    } else {
-        igi_design d = IGI_DESIGN_A;
-        (void)fi_parse_design(design, &d);
-        rc = dump_design(&m, d, &o, out);
-    }
+    rc = dump_designs(&m, design, &o, out);
     fi_free(&m);
     return rc == 0 ? 0 : 1;
 }
