@@ -223,48 +223,18 @@ typedef struct fi_truth {
 #define SYN_SAT_RANGE_FT 6.6e7     /* ~20,100 km */
 #define SYN_SAT_SPEED_FPS 1.0e4    /* ~3 km/s, ECEF */
 
-int fi_synthetic(fi_mission *m, size_t n_cycles)
+/* Satellites of the synthetic mission: at fixed az/el from the start point
+ * of tr, moving on straight lines; positions s0 at t = 0 and velocities vs. */
+static void syn_satellites(const fi_truth *tr, double s0[SYN_SATS][3], double vs[SYN_SATS][3])
 {
     /* satellites: azimuth (from north, cw) and elevation from the start [choice] */
     static const double sat_az[SYN_SATS] = { 30.0, 150.0, 250.0, 320.0 };
     static const double sat_el[SYN_SATS] = { 60.0, 35.0, 20.0, 45.0 };
-    static const int sat_id[SYN_SATS] = { 3, 11, 19, 27 };
-    /* INS errors, INS minus true [choice, magnitudes of Table 3-1's sigmas] */
-    const double dr0_enu[3] = { 800.0, -600.0, 150.0 };   /* ft   */
-    const double dv_enu[3] = { 0.4, -0.3, 0.0 };          /* ft/s */
-    const double dtu0_ft = 1200.0, dtru_fps = 3.0;
-    const double omega = SIM_G_FPS2 * tan(SYN_BANK_RAD) / SYN_SPEED_FPS; /* heading rate */
-    double s0[SYN_SATS][3], vs[SYN_SATS][3];
     double r0[3], e[3], n[3], u[3];
-    fi_builder b;
-    fi_truth tr;
-    sim_rng rng;
-    double t = 0.0, wander = 0.05;
-    size_t c, k, j;
-
-    memset(m, 0, sizeof *m);
-    memset(&b, 0, sizeof b);
-    b.m = m;
-    (void)snprintf(m->source, sizeof m->source, "synthetic");
-    (void)snprintf(m->note, sizeof m->note, "bench/filter synthetic mission: 30-deg-bank "
-                   "turn at 42.5 N, 23335 ft, 819 ft/s, 4 satellites, %lu cycles",
-                   (unsigned long)n_cycles);
-    if (n_cycles < 1u) {
-        return -1;
-    }
-    rng_seed(&rng, 20240611u);   /* measurement noise: the simulator's generator */
-    tr.lat = 42.5 * SIM_DEG;
-    tr.lon = -71.0 * SIM_DEG;
-    tr.h = 23335.0;
-    tr.psi = 90.0 * SIM_DEG;                    /* heading east */
-    tr.v[0] = SYN_SPEED_FPS * sin(tr.psi);
-    tr.v[1] = SYN_SPEED_FPS * cos(tr.psi);
-    tr.v[2] = 0.0;
-
-    /* satellites at fixed az/el from the start, moving on straight lines */
-    geo_to_ecef(tr.lat, tr.lon, tr.h, r0);
+    size_t k, j;
+    geo_to_ecef(tr->lat, tr->lon, tr->h, r0);
     {
-        const double sl = sin(tr.lat), cl = cos(tr.lat), so = sin(tr.lon), co = cos(tr.lon);
+        const double sl = sin(tr->lat), cl = cos(tr->lat), so = sin(tr->lon), co = cos(tr->lon);
         e[0] = -so; e[1] = co; e[2] = 0.0;
         n[0] = -sl * co; n[1] = -sl * so; n[2] = cl;
         u[0] = cl * co; u[1] = cl * so; u[2] = sl;
@@ -299,6 +269,107 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
             vs[j][k] = SYN_SAT_SPEED_FPS * dir[k] / vn;
         }
     }
+}
+
+/* One 0.1-s step of the coordinated turn (exact heading change, mid-point
+ * position) of tr at heading rate omega; velocity change into dl, the wander
+ * angle and the time advanced. */
+static void syn_turn_step(fi_truth *tr, double omega, double *wander, double *t, double dl[3])
+{
+    double rm, rn;
+    /* specific force = turn acceleration + g up */
+    const double psi1 = tr->psi + omega * SYN_STEP_S;
+    const double v1e = SYN_SPEED_FPS * sin(psi1), v1n = SYN_SPEED_FPS * cos(psi1);
+    geo_radii(tr->lat, &rm, &rn);
+    dl[0] = v1e - tr->v[0];
+    dl[1] = v1n - tr->v[1];
+    dl[2] = SIM_G_FPS2 * SYN_STEP_S;
+    tr->lat += 0.5 * (tr->v[1] + v1n) * SYN_STEP_S / (rm + tr->h);
+    tr->lon += 0.5 * (tr->v[0] + v1e) * SYN_STEP_S / ((rn + tr->h) * cos(tr->lat));
+    tr->v[0] = v1e;
+    tr->v[1] = v1n;
+    tr->psi = psi1;
+    *wander -= tr->v[0] * tan(tr->lat) / (rn + tr->h) * SYN_STEP_S;
+    *t += SYN_STEP_S;
+}
+
+/* End of a cycle at time t: tu, then pr/prr per satellite, from the truth tr
+ * and the INS-indicated position and velocity; 0 or -1. */
+static int syn_cycle_meas(fi_builder *b, const fi_truth *tr, double ins_lat, double ins_lon,
+                          double ins_h, const double ins_v[3], double s0[SYN_SATS][3],
+                          double vs[SYN_SATS][3], double t, sim_rng *rng)
+{
+    static const int sat_id[SYN_SATS] = { 3, 11, 19, 27 };
+    const double dtu0_ft = 1200.0, dtru_fps = 3.0;
+    size_t k, j;
+    double r_t[3], r_i[3], v_t[3], v_i[3];
+    if (add_tu(b, t) != 0) {
+        return -1;
+    }
+    geo_to_ecef(tr->lat, tr->lon, tr->h, r_t);
+    geo_to_ecef(ins_lat, ins_lon, ins_h, r_i);
+    geo_enu_to_ecef(tr->lat, tr->lon, tr->v, v_t);
+    geo_enu_to_ecef(ins_lat, ins_lon, ins_v, v_i);
+    for (j = 0u; j < SYN_SATS; ++j) {
+        double sp[3], rho_t, rd_t, rho_i, rd_i;
+        fi_meas z;
+        for (k = 0u; k < 3u; ++k) {
+            sp[k] = s0[j][k] + vs[j][k] * t;
+        }
+        range_rate(sp, vs[j], r_t, v_t, &rho_t, &rd_t);
+        range_rate(sp, vs[j], r_i, v_i, &rho_i, &rd_i);
+        memset(&z, 0, sizeof z);
+        z.sat_id = sat_id[j];
+        to_real3(sp, z.sat_ecef_ft);
+        to_real3(vs[j], z.sat_vel_ecef_fps);
+        z.is_prr = 0;
+        z.z = (igi_real)((rho_t + dtu0_ft + dtru_fps * t + 20.0 * rng_gauss(rng))
+                         - rho_i);
+        if (add_meas(b, &z) != 0) {
+            return -1;
+        }
+        z.is_prr = 1;
+        z.z = (igi_real)((rd_t + dtru_fps + 0.45 * rng_gauss(rng)) - rd_i);
+        if (add_meas(b, &z) != 0) {
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int fi_synthetic(fi_mission *m, size_t n_cycles)
+{
+    /* INS errors, INS minus true [choice, magnitudes of Table 3-1's sigmas] */
+    const double dr0_enu[3] = { 800.0, -600.0, 150.0 };   /* ft   */
+    const double dv_enu[3] = { 0.4, -0.3, 0.0 };          /* ft/s */
+    const double omega = SIM_G_FPS2 * tan(SYN_BANK_RAD) / SYN_SPEED_FPS; /* heading rate */
+    double s0[SYN_SATS][3], vs[SYN_SATS][3];
+    fi_builder b;
+    fi_truth tr;
+    sim_rng rng;
+    double t = 0.0, wander = 0.05;
+    size_t c, k;
+
+    memset(m, 0, sizeof *m);
+    memset(&b, 0, sizeof b);
+    b.m = m;
+    (void)snprintf(m->source, sizeof m->source, "synthetic");
+    (void)snprintf(m->note, sizeof m->note, "bench/filter synthetic mission: 30-deg-bank "
+                   "turn at 42.5 N, 23335 ft, 819 ft/s, 4 satellites, %lu cycles",
+                   (unsigned long)n_cycles);
+    if (n_cycles < 1u) {
+        return -1;
+    }
+    rng_seed(&rng, 20240611u);   /* measurement noise: the simulator's generator */
+    tr.lat = 42.5 * SIM_DEG;
+    tr.lon = -71.0 * SIM_DEG;
+    tr.h = 23335.0;
+    tr.psi = 90.0 * SIM_DEG;                    /* heading east */
+    tr.v[0] = SYN_SPEED_FPS * sin(tr.psi);
+    tr.v[1] = SYN_SPEED_FPS * cos(tr.psi);
+    tr.v[2] = 0.0;
+
+    syn_satellites(&tr, s0, vs);
 
     m->nav0.t_s = IGI_R(0.0);
     for (c = 0u; c <= n_cycles; ++c) {
@@ -309,21 +380,7 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
             double rm, rn, dl[3], ins_lat, ins_lon, ins_h, ins_v[3];
             igi_ins_sample s;
             if (c > 0u) {
-                /* one 0.1-s step of the coordinated turn (exact heading change,
-                 * mid-point position), specific force = turn acceleration + g up */
-                const double psi1 = tr.psi + omega * SYN_STEP_S;
-                const double v1e = SYN_SPEED_FPS * sin(psi1), v1n = SYN_SPEED_FPS * cos(psi1);
-                geo_radii(tr.lat, &rm, &rn);
-                dl[0] = v1e - tr.v[0];
-                dl[1] = v1n - tr.v[1];
-                dl[2] = SIM_G_FPS2 * SYN_STEP_S;
-                tr.lat += 0.5 * (tr.v[1] + v1n) * SYN_STEP_S / (rm + tr.h);
-                tr.lon += 0.5 * (tr.v[0] + v1e) * SYN_STEP_S / ((rn + tr.h) * cos(tr.lat));
-                tr.v[0] = v1e;
-                tr.v[1] = v1n;
-                tr.psi = psi1;
-                wander -= tr.v[0] * tan(tr.lat) / (rn + tr.h) * SYN_STEP_S;
-                t += SYN_STEP_S;
+                syn_turn_step(&tr, omega, &wander, &t, dl);
             } else {
                 dl[0] = dl[1] = dl[2] = 0.0;
             }
@@ -359,41 +416,10 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
                 return -1;
             }
             if (st + 1u == steps) {
-                /* end of the cycle: tu, then pr/prr per satellite */
-                double r_t[3], r_i[3], v_t[3], v_i[3];
-                if (add_tu(&b, t) != 0) {
+                if (syn_cycle_meas(&b, &tr, ins_lat, ins_lon, ins_h, ins_v,
+                                   s0, vs, t, &rng) != 0) {
                     fi_free(m);
                     return -1;
-                }
-                geo_to_ecef(tr.lat, tr.lon, tr.h, r_t);
-                geo_to_ecef(ins_lat, ins_lon, ins_h, r_i);
-                geo_enu_to_ecef(tr.lat, tr.lon, tr.v, v_t);
-                geo_enu_to_ecef(ins_lat, ins_lon, ins_v, v_i);
-                for (j = 0u; j < SYN_SATS; ++j) {
-                    double sp[3], rho_t, rd_t, rho_i, rd_i;
-                    fi_meas z;
-                    for (k = 0u; k < 3u; ++k) {
-                        sp[k] = s0[j][k] + vs[j][k] * t;
-                    }
-                    range_rate(sp, vs[j], r_t, v_t, &rho_t, &rd_t);
-                    range_rate(sp, vs[j], r_i, v_i, &rho_i, &rd_i);
-                    memset(&z, 0, sizeof z);
-                    z.sat_id = sat_id[j];
-                    to_real3(sp, z.sat_ecef_ft);
-                    to_real3(vs[j], z.sat_vel_ecef_fps);
-                    z.is_prr = 0;
-                    z.z = (igi_real)((rho_t + dtu0_ft + dtru_fps * t + 20.0 * rng_gauss(&rng))
-                                     - rho_i);
-                    if (add_meas(&b, &z) != 0) {
-                        fi_free(m);
-                        return -1;
-                    }
-                    z.is_prr = 1;
-                    z.z = (igi_real)((rd_t + dtru_fps + 0.45 * rng_gauss(&rng)) - rd_i);
-                    if (add_meas(&b, &z) != 0) {
-                        fi_free(m);
-                        return -1;
-                    }
                 }
             }
         }
