@@ -125,14 +125,14 @@ def make_variant(work, case):
     pattern, repl, field = MALFORMED[case]
     with open(BASE) as fh:
         lines = fh.read().split("\n")
-    hits = [i for i, l in enumerate(lines) if re.match(pattern, l)]
+    hits = [i for i, ln in enumerate(lines) if re.match(pattern, ln)]
     check(len(hits) == 1, "pattern %r matches %d lines of %s" % (pattern, len(hits), BASE))
     i = hits[0]
     new = lines[:i] + repl.split("\n") + lines[i + 1:]
     if repl == "":
         new = lines[:i] + lines[i + 1:]
     for pat in EXTRA_DELETIONS.get(case, []):
-        gone = [k for k, l in enumerate(new) if re.match(pat, l)]
+        gone = [k for k, ln in enumerate(new) if re.match(pat, ln)]
         check(len(gone) == 1 and gone[0] > i, "extra deletion %r: lines %s" % (pat, gone))
         del new[gone[0]]
     path = os.path.join(work, "bad_%s.yaml" % case)
@@ -146,10 +146,10 @@ def make_variant(work, case):
     if case == "missing_field":
         line = None
     if case == "epoch_few_satellites":
-        line = 1 + [k for k, l in enumerate(new) if l.startswith("  gps_epoch_s:")][0]
+        line = 1 + [k for k, ln in enumerate(new) if ln.startswith("  gps_epoch_s:")][0]
     if case == "flight_beyond_filter_longitude":
         # the maneuver being flown when the limit is crossed: the first one
-        line = 1 + [k for k, l in enumerate(new) if l.startswith("  - {type: straight")][0]
+        line = 1 + [k for k, ln in enumerate(new) if ln.startswith("  - {type: straight")][0]
     return path, line, field
 
 
@@ -245,7 +245,7 @@ def case_design_none(exe, work):
     # starts at +1 sigma = 500 ft in this file) = 1303.35 ft; tolerance 0.01 ft (printing).
     check(abs(s["none"]["dh0_ft"] - 1303.347194) < 0.01, "dh0_ft %r" % s["none"]["dh0_ft"])
     with open(os.path.join(out, "nav_none.csv")) as fh:
-        rows = [l for l in fh if not l.startswith("#")]
+        rows = [ln for ln in fh if not ln.startswith("#")]
     header = rows[0].strip().split(",")
     for col in ["t_s", "lat_deg", "lon_deg", "alt_ft", "dlon_ft", "dlat_ft", "dlon_rad",
                 "dlat_rad", "dh_ft", "dve_fps", "dvn_fps", "dvz_fps", "eps_e_arcsec",
@@ -280,11 +280,11 @@ def case_design_all(exe, work):
         if HELD_KEY[d]:
             check(isinstance(s[d][HELD_KEY[d]], float), "%s.%s missing" % (d, HELD_KEY[d]))
         with open(os.path.join(out, "run_%s.csv" % d)) as fh:
-            rows = [l for l in fh if not l.startswith("#")]
+            rows = [ln for ln in fh if not ln.startswith("#")]
         # 12 cycles (5, 10, ..., 60 s), each before and after the update.
         check(len(rows) == 1 + 24, "run_%s.csv has %d rows" % (d, len(rows) - 1))
     with open(dump) as fh:
-        recs = [l.split()[0] for l in fh if l.strip() and not l.startswith("#")]
+        recs = [ln.split()[0] for ln in fh if ln.strip() and not ln.startswith("#")]
     check(recs[0] == "stream" and recs[1] == "init", "stream starts %s" % recs[:2])
     check(recs.count("ins") == 600 and recs.count("tu") == 12,
           "stream has %d ins, %d tu" % (recs.count("ins"), recs.count("tu")))
@@ -292,7 +292,7 @@ def case_design_all(exe, work):
     check(recs.count("pr") == 40 and recs.count("prr") == 40,
           "stream has %d pr, %d prr" % (recs.count("pr"), recs.count("prr")))
     with open(truth) as fh:
-        rows = [l for l in fh if not l.startswith("#")]
+        rows = [ln for ln in fh if not ln.startswith("#")]
     check(len(rows[0].split(",")) == 55, "truth header has %d columns" % len(rows[0].split(",")))
     check(len(rows) == 602, "truth history has %d rows" % (len(rows) - 1))
 

@@ -263,9 +263,9 @@ def print_table(results, word_bits):
               "fraction bits; b = significant bits left to a value; "
               f"'I_D set' = I of D for t >= {res['settle_s']:g} s")
         w = (8, 9, 4, 9, 7, 9, 9, 4, 7, 6, 6, 9, 4)
-        print("  " + " ".join(h.rjust(x) for h, x in zip(STATE_HEAD, w)))
+        print("  " + " ".join(h.rjust(x) for h, x in zip(STATE_HEAD, w, strict=True)))
         for r in state_rows(res):
-            print("  " + " ".join(str(c).rjust(x) for c, x in zip(r, w)))
+            print("  " + " ".join(str(c).rjust(x) for c, x in zip(r, w, strict=True)))
         print("  U elements needing the most integer bits:")
         for h, e in top_u(res, 6):
             print(f"    {h:22s} max {e['max']:.3g}  I {e['int_bits']}  min {e['min_nonzero']:.3g}"

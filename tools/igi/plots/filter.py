@@ -27,12 +27,12 @@ import matplotlib
 import numpy as np
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from igi.common import read_csv  # noqa: E402
+from igi.common import read_csv
 
 # summary.json's jamming window and the PNG writer of Section II
-from igi.plots.ins import finish, jam_window  # noqa: E402
+from igi.plots.ins import finish, jam_window
 
 COLORS = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green"}
 

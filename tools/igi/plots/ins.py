@@ -29,9 +29,9 @@ import matplotlib
 import numpy as np
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from igi.common import read_csv  # noqa: E402
+from igi.common import read_csv
 
 
 def jam_window(out_dir):

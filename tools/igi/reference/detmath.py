@@ -150,7 +150,7 @@ def log(x):
         return float(Decimal(x).ln())
 
 
-def pow(x, y):  # noqa: A001 (the name of the function it replaces)
+def pow(x, y):  # the name of the math function it replaces (shadows the builtin)
     """x^y for x > 0, correctly rounded."""
     if not x > 0.0:
         raise ValueError("detmath.pow: base %r is not > 0" % (x,))
@@ -223,7 +223,7 @@ def inv(a):
         for i in range(n):
             if i != c and m[i][c] != 0.0:
                 f = m[i][c]
-                m[i] = [v - f * w for v, w in zip(m[i], m[c])]
+                m[i] = [v - f * w for v, w in zip(m[i], m[c], strict=True)]
     return np.array([row[n:] for row in m])
 
 

@@ -38,7 +38,7 @@ import numpy as np
 
 from igi.reference import detmath as dm
 from igi.reference.detmath import cos, dot, mm, mv, sin
-from igi.stream import DESIGNS, LINEARIZATIONS, parse_stream  # noqa: F401
+from igi.stream import DESIGNS, LINEARIZATIONS, parse_stream
 
 # ---------------------------------------------------------------------------------------
 # Constants (units: ft, s, rad).  One g throughout (helper brief): 32.174 ft/s^2.
@@ -551,7 +551,7 @@ class FilterRef:
         elif mode == "start":
             nav, alpha = self.nav, self.wander
         elif mode == "mid":
-            nav = tuple(0.5 * (a + b) for a, b in zip(self.nav, new_nav))
+            nav = tuple(0.5 * (a + b) for a, b in zip(self.nav, new_nav, strict=True))
             alpha = 0.5 * (self.wander + wander)
         else:
             raise ValueError("f_eval %r" % mode)

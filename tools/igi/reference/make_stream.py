@@ -60,7 +60,7 @@ def ramp(t, pts):
     """Piecewise-linear function through (t, value) points, constant outside."""
     if t <= pts[0][0]:
         return pts[0][1]
-    for (t0, v0), (t1, v1) in zip(pts, pts[1:]):
+    for (t0, v0), (t1, v1) in itertools.pairwise(pts):
         if t <= t1:
             return v0 + (v1 - v0) * (t - t0) / (t1 - t0)
     return pts[-1][1]
@@ -68,7 +68,7 @@ def ramp(t, pts):
 
 def dramp(t, pts):
     """Derivative of ramp (right-continuous)."""
-    for (t0, v0), (t1, v1) in zip(pts, pts[1:]):
+    for (t0, v0), (t1, v1) in itertools.pairwise(pts):
         if t0 <= t < t1:
             return (v1 - v0) / (t1 - t0)
     return 0.0
@@ -123,10 +123,11 @@ def rk4(t, y, dt):
     def f(tt, yy):
         return traj_rates(tt, yy)[0]
     k1 = f(t, y)
-    k2 = f(t + dt / 2, [a + dt / 2 * b for a, b in zip(y, k1)])
-    k3 = f(t + dt / 2, [a + dt / 2 * b for a, b in zip(y, k2)])
-    k4 = f(t + dt, [a + dt * b for a, b in zip(y, k3)])
-    return [a + dt / 6 * (b + 2 * c + 2 * d + e) for a, b, c, d, e in zip(y, k1, k2, k3, k4)]
+    k2 = f(t + dt / 2, [a + dt / 2 * b for a, b in zip(y, k1, strict=True)])
+    k3 = f(t + dt / 2, [a + dt / 2 * b for a, b in zip(y, k2, strict=True)])
+    k4 = f(t + dt, [a + dt * b for a, b in zip(y, k3, strict=True)])
+    return [a + dt / 6 * (b + 2 * c + 2 * d + e)
+            for a, b, c, d, e in zip(y, k1, k2, k3, k4, strict=True)]
 
 
 def true_trajectory():

@@ -48,7 +48,7 @@ def main(argv=None):
         phi_worst, x_worst, s_worst = (0.0, None), (0.0, None), (0.0, None)
         names = fr.STATE_NAMES[design]
         prev_sig = None
-        for (k, ph, xa, sa, pa), (_k, _ph, xb, sb, pb) in zip(a, b):
+        for (k, ph, xa, sa, pa), (_k, _ph, xb, sb, pb) in zip(a, b, strict=True):
             if ph == "prior" and prev_sig is not None:
                 scaled = np.abs(pa - pb) * prev_sig[None, :] / sb[:, None]
                 i, j = np.unravel_index(int(np.argmax(scaled)), scaled.shape)

@@ -474,7 +474,7 @@ def dops_from_inputs(path, t0, t1):
     if not out:
         return None
     mm = np.mean(np.array(out), axis=0)
-    return dict(zip(("edop", "ndop", "vdop", "tdop", "gdop"), (float(v) for v in mm)))
+    return dict(zip(("edop", "ndop", "vdop", "tdop", "gdop"), (float(v) for v in mm), strict=True))
 
 
 def prr_terms_check(inputs, out_dir, j0, design="A", linearization="legacy"):
@@ -490,7 +490,7 @@ def prr_terms_check(inputs, out_dir, j0, design="A", linearization="legacy"):
         cfg["prr_position_terms"] = terms
         rows = []
 
-        def cb(k, t, f, phase):
+        def cb(k, t, f, phase, rows=rows):
             if phase == "post" and PREJAM_T0_S <= t < j0:
                 s = f.sigmas()
                 rows.append((t, f.x[ref.DLON], f.x[ref.DLAT], s[ref.DLON], s[ref.DLAT]))
@@ -792,10 +792,10 @@ def print_table(table, title, fh=None):
     widths = [max(len(str(r[i])) for r in table + [["quantity", "A", "B", "C", "none",
                                                      "report"]]) for i in range(6)]
     head = ["quantity", "A", "B", "C", "none", "report"]
-    lines = [title, "  ".join(h.ljust(w) for h, w in zip(head, widths)),
+    lines = [title, "  ".join(h.ljust(w) for h, w in zip(head, widths, strict=True)),
              "  ".join("-" * w for w in widths)]
     for r in table:
-        lines.append("  ".join(str(c).ljust(w) for c, w in zip(r, widths)))
+        lines.append("  ".join(str(c).ljust(w) for c, w in zip(r, widths, strict=True)))
     text = "\n".join(lines)
     print(text)
     return text

@@ -66,22 +66,23 @@ def parse_map(path):
     with open(path) as f:
         lines = f.read().split("\n")
     try:
-        start = next(i for i, l in enumerate(lines) if l.startswith("Linker script and memory map"))
+        start = next(i for i, ln in enumerate(lines)
+                     if ln.startswith("Linker script and memory map"))
     except StopIteration:
-        raise ValueError(f"{path}: not a GNU ld map")
+        raise ValueError(f"{path}: not a GNU ld map") from None
     pending = None
-    for l in lines[start:]:
-        m = SEC_LINE_RE.match(l)
+    for ln in lines[start:]:
+        m = SEC_LINE_RE.match(ln)
         if m:
             out.append((m.group(1), int(m.group(3), 16), m.group(4).strip()))
             pending = None
             continue
-        m = SEC_RE.match(l)
+        m = SEC_RE.match(ln)
         if m:
             pending = m.group(1)
             continue
         if pending:
-            m = ADDR_LINE_RE.match(l)
+            m = ADDR_LINE_RE.match(ln)
             if m and not m.group(3).strip().startswith(("*", "0x")):
                 out.append((pending, int(m.group(2), 16), m.group(3).strip()))
             pending = None
@@ -117,9 +118,9 @@ class ArchiveSymbols:
         if archive not in self.cache:
             table = {}
             text = subprocess.run([self.nm, "-A", archive], capture_output=True, text=True).stdout
-            for l in text.split("\n"):
+            for ln in text.split("\n"):
                 # "archive:member:00000000 T sym" or "archive:member:         U sym"
-                parts = l.split()
+                parts = ln.split()
                 if len(parts) < 3 or ":" not in parts[0]:
                     continue
                 fields = parts[0].split(":")
@@ -195,9 +196,9 @@ def footprint(map_path, lib_archive_name, nm, syms):
 
 def size_berkeley(size_tool, path, total=False):
     args = [size_tool] + (["-t"] if total else []) + [path]
-    lines = [l.split() for l in run(args).strip().split("\n")[1:]]
+    lines = [ln.split() for ln in run(args).strip().split("\n")[1:]]
     if total:
-        lines = [l for l in lines if "(TOTALS)" in l]
+        lines = [ln for ln in lines if "(TOTALS)" in ln]
     t, d, b = (int(x) for x in lines[-1][:3])
     return dict(text=t, data=d, bss=b)
 
@@ -215,8 +216,8 @@ def parse_callgraph(obj_dir):
     ci_files = sorted(glob.glob(os.path.join(obj_dir, "**", "*.ci"), recursive=True))
     for ci in ci_files:
         with open(ci) as f:
-            for l in f:
-                m = CI_NODE_RE.search(l)
+            for ln in f:
+                m = CI_NODE_RE.search(ln)
                 if m:
                     title, label, rest = m.groups()
                     fm = re.search(r"\\n(\d+) bytes \(([^)]*)\)", label)
@@ -226,7 +227,7 @@ def parse_callgraph(obj_dir):
                     elif "ellipse" in rest:
                         externals.add(title)
                     continue
-                m = CI_EDGE_RE.search(l)
+                m = CI_EDGE_RE.search(ln)
                 if m:
                     edges.setdefault(m.group(1), []).append(m.group(2))
     return frames, quals, edges, externals, len(ci_files)
@@ -254,15 +255,15 @@ def parse_objdump(objdump, elf):
     text = run([objdump, "-d", "--no-show-raw-insn", elf])
     funcs = {}
     cur = None
-    for l in text.split("\n"):
-        m = OBJ_FUNC_RE.match(l)
+    for ln in text.split("\n"):
+        m = OBJ_FUNC_RE.match(ln)
         if m:
             cur = m.group(2)
             funcs[cur] = dict(frame=0, calls=set(), indirect=[])
             continue
         if cur is None:
             continue
-        m = OBJ_INSN_RE.match(l)
+        m = OBJ_INSN_RE.match(ln)
         if not m:
             continue
         op, args = m.group(2), (m.group(3) or "")
@@ -384,7 +385,7 @@ def instruction_stats(counts_csv):
             (prr if bits >> i & 1 else pr).append(int(r[f"m{i + 1}"]))
     n_ins = [int(r["n_ins"]) for r in full]
     per_step = [int(r["ins_insns"]) / int(r["n_ins"]) for r in rows if int(r["n_ins"])]
-    tot = [a + b + c for a, b, c in zip(acc, tu, upd)]
+    tot = [a + b + c for a, b, c in zip(acc, tu, upd, strict=True)]
     return dict(
         cycles=len(rows), cycles_with_8_measurements=len(full),
         cycles_without_measurements=len(jam),
@@ -394,8 +395,8 @@ def instruction_stats(counts_csv):
         instructions_time_update=med(tu), instructions_time_update_max=mx(tu),
         instructions_scalar_updates=med(upd), instructions_scalar_updates_max=mx(upd),
         instructions_pseudorange=med(pr), instructions_range_rate=med(prr),
-        instructions_tu_and_updates=med([a + b for a, b in zip(tu, upd)]),
-        instructions_tu_and_updates_max=mx([a + b for a, b in zip(tu, upd)]),
+        instructions_tu_and_updates=med([a + b for a, b in zip(tu, upd, strict=True)]),
+        instructions_tu_and_updates_max=mx([a + b for a, b in zip(tu, upd, strict=True)]),
         instructions_per_cycle=med(tot), instructions_per_cycle_max=mx(tot),
         instructions_time_update_jamming=med([int(r["tu_insns"]) for r in jam]),
         instructions_get_estimate=med([int(r["estimate_insns"]) for r in rows]))
@@ -404,9 +405,9 @@ def instruction_stats(counts_csv):
 def read_kv(path):
     out = {}
     with open(path) as f:
-        for l in f:
-            if "=" in l:
-                k, v = l.strip().split("=", 1)
+        for ln in f:
+            if "=" in ln:
+                k, v = ln.strip().split("=", 1)
                 out[k] = v
     return out
 
@@ -423,8 +424,8 @@ def qemu_profile(log_path, elf, nm, cycles):
     every translated block's instructions (in_asm) times its executions
     (exec; nochain makes every execution visible), attributed by address."""
     syms = []
-    for l in run([nm, "-n", "-S", elf]).split("\n"):
-        parts = l.split()
+    for ln in run([nm, "-n", "-S", elf]).split("\n"):
+        parts = ln.split()
         if len(parts) == 4 and parts[2] in "tTwW":
             syms.append((int(parts[0], 16), int(parts[1], 16), parts[3]))
     syms.sort()
@@ -441,16 +442,16 @@ def qemu_profile(log_path, elf, nm, cycles):
     pending = None
     counts = {}
     with open(log_path, errors="replace") as f:
-        for l in f:
-            if l.startswith("IN:"):
+        for ln in f:
+            if ln.startswith("IN:"):
                 pending = []
                 continue
             if pending is not None:
-                m = INSN_RE.match(l)
+                m = INSN_RE.match(ln)
                 if m:
                     pending.append(func_of(int(m.group(1), 16)))
                     continue
-            m = TRACE_RE.match(l)
+            m = TRACE_RE.match(ln)
             if m:
                 key = m.group(1)
                 if pending:

@@ -117,7 +117,7 @@ def stats(h, t, mask, names):
                max_rel_diff=float(np.nanmax(reld)) if reld.size else 0.0,
                max_ulp_diff=int(ulps.max()) if ulps.size else 0)
     if out["differing"]:
-        col_names = [n for n, m in zip(names, mask) if m]
+        col_names = [n for n, m in zip(names, mask, strict=True) if m]
         r, c = np.unravel_index(int(np.nanargmax(absd)), absd.shape)
         out["max_abs_at"] = dict(cycle=int(r + 1), value=col_names[c],
                                  host=float(hd[r, c]), target=float(td[r, c]))
