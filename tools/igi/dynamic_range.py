@@ -43,6 +43,8 @@ import sys
 
 import numpy as np
 
+from igi.stream import LINEARIZATIONS
+
 GROUPS = (("x", "state x"), ("d", "D"), ("u", "U (off-diagonal)"), ("q", "Q (diagonal)"))
 
 
@@ -427,7 +429,7 @@ def main(argv=None):
     ap.add_argument("csv", nargs="*", help="dump_raw CSV files (one per design)")
     ap.add_argument("--stream", help="filter input stream: run dump_raw on it first")
     ap.add_argument("--dump-raw", help="the dump_raw executable (with --stream)")
-    ap.add_argument("--linearization", choices=("legacy", "best_estimate"),
+    ap.add_argument("--linearization", choices=LINEARIZATIONS,
                     help="passed to dump_raw (with --stream; default: the filter's)")
     ap.add_argument("--json", default="build/out/dynamic_range.json")
     ap.add_argument("--md", default="docs/dynamic_range.md", help="'' to skip")

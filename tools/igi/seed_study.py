@@ -45,8 +45,8 @@ import sys
 
 from igi.common import ROOT, default_exe, load_json, run_sim
 from igi.report import case as report
+from igi.stream import LINEARIZATIONS as LINS
 
-LINS = ("legacy", "best_estimate")
 KEYS_DESIGN = ("jam_peak_abs_dh_ft", "jam_min_dh_ft", "jam_max_dh_ft", "jam_peak_abs_dvz_fps",
                "prejam_sigma_east_ft", "prejam_sigma_north_ft", "prejam_rms_east_ft",
                "prejam_rms_north_ft", "prejam_rms_dh_ft", "prejam_mean_north_ft",

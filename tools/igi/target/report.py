@@ -38,8 +38,9 @@ import statistics
 import subprocess
 import sys
 
+from igi.stream import LINEARIZATIONS
+
 DESIGNS = "ABC"
-LINEARIZATIONS = ("legacy", "best_estimate")
 FLIGHT_API = ["igi_filter_default_config", "igi_filter_init", "igi_filter_ins_sample",
               "igi_filter_time_update", "igi_filter_pseudorange", "igi_filter_range_rate",
               "igi_filter_get_estimate"]

@@ -29,6 +29,8 @@ import sys
 
 import numpy as np
 
+from igi.stream import LINEARIZATIONS
+
 MAGIC = b"IGIRPO1\0"
 STATES = 17
 NAME_BYTES = 16
@@ -38,7 +40,6 @@ N_REALS = 1 + 4 * STATES + 6 + 4 * MAX_MEAS
 NAV_NAMES = ["lat_rad", "lon_rad", "alt_ft", "ve_fps", "vn_fps", "vu_fps"]
 MEAS_NAMES = ["predicted", "residual", "innov_var", "norm_innov"]
 DESIGNS = {1: "A", 2: "B", 3: "C"}
-LINEARIZATIONS = ("legacy", "best_estimate")
 
 
 def read_out(path):
