@@ -478,7 +478,7 @@ def dops_from_inputs(path, t0, t1):
 
 
 def prr_terms_check(inputs, out_dir, j0, design="A", linearization="legacy"):
-    """The numpy reference (tools/reference/filter_ref.py) on the dumped input stream, with
+    """The numpy reference (tools/igi/reference/filter_ref.py) on the dumped input stream, with
     and without the range-rate position terms (the report's Eq. 3-29 has none): horizontal
     1-sigma and mean / rms errors, 100 s .. jam, against the truth of run_<design>.csv."""
     run = read_csv(os.path.join(out_dir, "run_%s.csv" % design))
