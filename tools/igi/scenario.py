@@ -11,6 +11,10 @@ Values are in the report's units, each key naming its unit (docs/scenario.md).
 
 Command line (PYTHONPATH=tools python3 -m igi.scenario):
     FILE... [--igi-sim EXE]   check files, print OK or igi-sim's error ("FILE:LINE: ...")
+                              with the reader's checks alone (scenario_load, as the dump
+                              runs it): the mission's own checks (satellites in view, the
+                              trajectory, the filter's limits) run only in a flight, so a
+                              file reported OK here can still be refused when flown
     --epo-table               print the prescribed e_po table of f4_mission.yaml
 """
 import argparse
