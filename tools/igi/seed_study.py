@@ -43,6 +43,7 @@ import statistics
 import subprocess
 import sys
 
+from igi import scenario as scn
 from igi.common import ROOT, default_exe, load_json, run_sim
 from igi.report import case as report
 from igi.stream import LINEARIZATIONS as LINS
@@ -94,10 +95,10 @@ def extra_orders(s):
             "A_dvz_below_ins": dv[0] < s["none"]["jam_peak_abs_dvz_fps"]}
 
 
-def one_seed(exe, scenario, out_dir, seed, lin, keep_csv):
+def one_seed(exe, scenario, sc, out_dir, seed, lin, keep_csv):
     d = os.path.join(out_dir, "seed_%d" % seed)
     s = run_sim(exe, scenario, d, ["--seed", str(seed), "--linearization", lin])
-    dg = report.diagnostics(d, s)
+    dg = report.diagnostics(d, s, sc)
     rec = {"seed": seed, "linearization": lin, "summary": compact(s),
            "onset": dg.get("onset"), "north_bias": dg.get("north_bias")}
     rec["predictors"] = predictors(dg["onset"])
@@ -118,6 +119,7 @@ def geometry_scan(exe, scenario, out_dir, epochs):
     with open(scenario) as fh:
         text = fh.read()
     rows = []
+    t_pre = report.stats_windows(scn.load(scenario, exe))[0]   # the same in every epoch file
     for ep in epochs:
         new, n = re.subn(r"(\n\s*gps_epoch_s:\s*)[0-9.eE+-]+", r"\g<1>%d" % ep, text, count=1)
         if n != 1:
@@ -136,7 +138,7 @@ def geometry_scan(exe, scenario, out_dir, epochs):
             continue
         s = load_json(os.path.join(od, "summary.json"))
         j0 = s["mission"]["jam_start_s"]
-        dop = report.dops_from_inputs(inp, report.PREJAM_T0_S, j0)
+        dop = report.dops_from_inputs(inp, t_pre, j0)
         os.remove(inp)
         for f in os.listdir(od):
             if f.endswith(".csv"):
@@ -190,6 +192,7 @@ def study(a):
     case = {}
     if not a.no_report_case:
         summ, figs, diags = {}, {}, {}
+        report_sc = scn.load(a.report_scenario, exe)   # its statistics windows, constants
         for lin in LINS:
             d = os.path.join(out, "report_case", lin)
             extra = ["--linearization", lin]
@@ -200,12 +203,12 @@ def study(a):
                 extra += ["--dump-inputs", inputs, "--dump-truth", truth]
             print("seed_study: report's case, %s" % lin, flush=True)
             summ[lin] = run_sim(exe, a.report_scenario, d, extra)
-            figs[lin] = report.case_figures(d, summ[lin])
-            diags[lin] = report.diagnostics(d, summ[lin], inputs=inputs, truth=truth,
-                                            scenario_path=a.report_scenario, igi_sim=exe)
+            figs[lin] = report.case_figures(d, summ[lin], report_sc)
+            diags[lin] = report.diagnostics(d, summ[lin], report_sc, inputs=inputs,
+                                            truth=truth)
             if inputs:
                 diags[lin]["prr_terms_check"] = report.prr_terms_check(
-                    inputs, d, summ[lin]["mission"]["jam_start_s"])
+                    inputs, d, summ[lin]["mission"]["jam_start_s"], report_sc)
             if truth and not a.keep_csv:
                 os.remove(truth)
         fnd = {lin: report.findings(summ[lin], summ["legacy"], summ["best_estimate"])
@@ -227,11 +230,12 @@ def study(a):
     # --- the seeds -------------------------------------------------------------------
     recs = {lin: [] for lin in LINS}
     sums = {lin: {} for lin in LINS}
+    random_sc = scn.load(a.scenario, exe)   # its statistics windows
     for lin in LINS:
         for k in result["seeds"]:
             print("seed_study: seed %d, %s" % (k, lin), flush=True)
-            rec, s = one_seed(exe, a.scenario, os.path.join(out, "seed_study", lin), k, lin,
-                              a.keep_csv)
+            rec, s = one_seed(exe, a.scenario, random_sc, os.path.join(out, "seed_study", lin),
+                              k, lin, a.keep_csv)
             recs[lin].append(rec)
             sums[lin][k] = s
     for lin in LINS:

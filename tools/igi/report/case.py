@@ -13,15 +13,16 @@ from igi import scenario as scn
 from igi.common import read_csv
 from igi.reference import filter_ref as ref
 
-# WGS-84 (host_sim/geodesy.c, firmware IGI_WGS84_*), feet
-WGS84_A_FT = 6378137.0 / 0.3048
+# WGS-84 as host_sim/sim_types.h writes it (SIM_WGS84_A_FT, the same double), feet.  The
+# scenario dump does not carry the ellipsoid (its constants are g, micro-g and the sphere
+# of Tables 2-2/2-3); g and micro-g are taken from the dump (scenario_constants).
+WGS84_A_FT = 6378137.0 * (1.0 / 0.3048)
 WGS84_F = 1.0 / 298.257223563
 WGS84_E2 = WGS84_F * (2.0 - WGS84_F)
-G_FPS2 = 32.174
 ARCSEC = math.pi / 180.0 / 3600.0
-UG = 1.0e-6 * G_FPS2
-# docs/spec/results.md section 1; the scenario's statistics.pre_jamming_start_s default
-PREJAM_T0_S = 100.0       # prejam rows 100 s .. jam start
+# The end of the early window, the report's "before 300 s" (Section 4.2): a figure of the
+# report's own, host_sim/mission_stats.c MIS_EARLY_END_S, not a scenario window.
+EARLY_END_S = 300.0
 
 # The report's numbers (docs/spec/results.md section 1; Section IV and V of the report).
 REPORT = {
@@ -88,6 +89,27 @@ def fmt(v, nd=None):
             return "%.4f" % v
         return "%.1f" % v
     return str(v)
+
+
+def scenario_constants(sc):
+    """(g, one micro-g) in ft/s^2 from an igi.scenario.load() dump: igi-sim's SIM_G_FPS2
+    and SIM_UG_FPS2, the values its flight used."""
+    c = sc["constants"]
+    return float(c["g_fps2"]), float(c["ug_fps2"])
+
+
+def stats_windows(sc):
+    """The statistics windows of an igi.scenario.load() dump (docs/scenario.md
+    `statistics`), as the mission takes them: (pre-jamming start s, altitude-minimum start s,
+    Table 4-1 times s).  summary.json does not say them."""
+    st = sc["statistics"]
+    return (float(st["pre_jamming_start_s"]), float(st["altitude_minimum_after_s"]),
+            [float(t) for t in st["report_times_s"]])
+
+
+def _s(t):
+    """A window time in a label: '100' for 100.0."""
+    return "%g" % t
 
 
 def read_runs(out_dir):
@@ -261,18 +283,20 @@ def _at(r, t, after=1):
     return int(k[0]) if len(k) else None
 
 
-def case_figures(out_dir, s, runs=None):
+def case_figures(out_dir, s, sc, runs=None):
     """Every docs/spec/results.md section 1 figure of one --design all run (summary.json,
-    run_*.csv)."""
+    run_*.csv) of the scenario sc (igi.scenario.load(), for its statistics windows)."""
     runs = runs if runs is not None else read_runs(out_dir)
     m = s.get("mission", {})
     j0, j1 = m.get("jam_start_s"), m.get("jam_end_s")
+    t_pre, _, report_times = stats_windows(sc)
     fig = {"linearization": s.get("linearization"), "seed": s.get("seed"),
-           "none": dict(s.get("none", {})), "mission": m}
+           "none": dict(s.get("none", {})), "mission": m,
+           "windows": {"pre_jamming_start_s": t_pre, "report_times_s": report_times}}
     for d, r in runs.items():
         f = dict(s.get(d, {}))
-        pre = _rows(r, PREJAM_T0_S, j0, after=1)
-        man = _rows(r, 300.0, j0, after=1)
+        pre = _rows(r, t_pre, j0, after=1)
+        man = _rows(r, EARLY_END_S, j0, after=1)
         jam = _rows(r, j0, j1, jam=True, j1=j1)
         f["peak_abs_dve_300_jam_fps"] = float(np.max(np.abs(r["err_dve_fps"][man])))
         f["peak_abs_dvn_300_jam_fps"] = float(np.max(np.abs(r["err_dvn_fps"][man])))
@@ -284,7 +308,7 @@ def case_figures(out_dir, s, runs=None):
         f["prejam_ratio_sigma_dh_horiz"] = float(
             np.mean(r["sig_dh_ft"][pre]) /
             np.mean(0.5 * (r["sig_dlon_ft"][pre] + r["sig_dlat_ft"][pre])))
-        i300 = _at(r, 300.0, after=1)
+        i300 = _at(r, EARLY_END_S, after=1)
         f["sigma_eps_e_300_arcsec"] = float(r["sig_eps_e_arcsec"][i300])
         f["max_sigma_eps_e_300_jam_arcsec"] = float(np.max(r["sig_eps_e_arcsec"][man]))
         f["gyro_sigma_end_over_start"] = {
@@ -299,7 +323,7 @@ def case_figures(out_dir, s, runs=None):
             f["jam_max_abs_err_e_hsf"] = float(np.max(np.abs(r["err_e_hsf_1"][jam])))
             f["jam_sigma_e_hsf_range"] = [float(np.min(r["sig_e_hsf_1"][jam])),
                                           float(np.max(r["sig_e_hsf_1"][jam]))]
-            lo = _rows(r, 300.0, j0, after=1)
+            lo = _rows(r, EARLY_END_S, j0, after=1)
             f["min_sigma_e_po_300_jam_ft"] = float(np.min(r["sig_e_po_ft"][lo]))
             f["held_err_e_po_ft"] = float(r["err_e_po_ft"][i0])
             f["jam_sigma_dh_at_peak_ft"] = float(
@@ -322,6 +346,8 @@ def _cell_range(f, d):
 def case_table_rows(fl, fb):
     """(quantity, design, report, igi legacy, igi best_estimate) for the report's case."""
     rows = []
+    win = fl["windows"]
+    pre = _s(win["pre_jamming_start_s"])        # the pre-jamming window: pre s .. jam
 
     def both(label, d, rep, fun):
         def one(f):
@@ -360,18 +386,18 @@ def case_table_rows(fl, fb):
     both("altimeter-bias 1-sigma, lowest 300 s .. jam (ft)", "A", "~200",
          lambda f: fmt(f["A"]["min_sigma_e_po_300_jam_ft"], 0))
     for d in "ABC":
-        both("east / north position 1-sigma, 100 s .. jam (ft)", d, "10-12",
+        both("east / north position 1-sigma, %s s .. jam (ft)" % pre, d, "10-12",
              lambda f, d=d: "%s / %s" % (fmt(f[d]["prejam_sigma_east_ft"], 1),
                                          fmt(f[d]["prejam_sigma_north_ft"], 1)))
     for d in "ABC":
-        both("north position error mean, 100 s .. jam (ft)", d,
+        both("north position error mean, %s s .. jam (ft)" % pre, d,
              "~20 legacy; ~0 best_estimate",
              lambda f, d=d: fmt(f[d]["prejam_mean_north_ft"], 1))
-    both("east position error mean, 100 s .. jam (ft)", "A", "(no east bias)",
+    both("east position error mean, %s s .. jam (ft)" % pre, "A", "(no east bias)",
          lambda f: fmt(f["A"]["prejam_mean_east_ft"], 1))
-    both("altitude / horizontal 1-sigma, 100 s .. jam", "A", "~2",
+    both("altitude / horizontal 1-sigma, %s s .. jam" % pre, "A", "~2",
          lambda f: fmt(f["A"]["prejam_ratio_sigma_dh_horiz"], 2))
-    both("east / north velocity error rms, 100-300 s (ft/s)", "A", "~0.2",
+    both("east / north velocity error rms, %s-300 s (ft/s)" % pre, "A", "~0.2",
          lambda f: "%s / %s" % (fmt(f["A"]["early_rms_dve_fps"], 3),
                                 fmt(f["A"]["early_rms_dvn_fps"], 3)))
     both("peak east / north velocity error, 300 s .. jam (ft/s)", "A", "east peaks > 1",
@@ -383,7 +409,7 @@ def case_table_rows(fl, fb):
     both("INS east velocity error swing in jamming (ft/s)", "INS", "> 2",
          lambda f: fmt(f["A"]["ins_jam_swing_dve_fps"], 2))
     for d in "ABC":
-        both("attitude error mean eps_e / eps_n, 100 s .. jam (arc sec)", d,
+        both("attitude error mean eps_e / eps_n, %s s .. jam (arc sec)" % pre, d,
              "-44 / +46 (Eqs. 4-5, 4-6)",
              lambda f, d=d: "%s / %s" % (fmt(f[d]["prejam_mean_err_eps_e_arcsec"], 1),
                                          fmt(f[d]["prejam_mean_err_eps_n_arcsec"], 1)))
@@ -394,13 +420,12 @@ def case_table_rows(fl, fb):
     both("gyro drift 1-sigma, end / start (x, y, z)", "A", "not reduced (~1)",
          lambda f: "%s, %s, %s" % tuple(fmt(f["A"]["gyro_sigma_end_over_start"][g], 3)
                                         for g in ("dxf", "dyf", "dzf")))
-    both("correlation of clock-phase and altitude errors, 100 s .. jam", "C",
+    both("correlation of clock-phase and altitude errors, %s s .. jam" % pre, "C",
          "mirrored (sign reversed)", lambda f: fmt(f["C"]["prejam_corr_dtu_dh"], 2))
     t41 = {t: (tr, e, er) for t, tr, e, er in REPORT_TABLE_4_1}
-    for t in (700, 800, 900, 1000, 1100):
-        tr, e, er = t41[t]
-        both("Table 4-1 at %d s: true e_po / estimate / error (ft)" % t, "A",
-             "%d / %d / %d" % (tr, e, er),
+    for t in (int(round(x)) for x in win["report_times_s"]):   # statistics.report_times_s
+        rep = "%d / %d / %d" % t41[t] if t in t41 else "- (no report row)"
+        both("Table 4-1 at %d s: true e_po / estimate / error (ft)" % t, "A", rep,
              lambda f, t=t: "%s / %s / %s" % tuple(
                  fmt(x[k], 0) for x in f["A"]["table_4_1"] if int(round(x["t_s"])) == t
                  for k in ("true_e_po_ft", "est_e_po_ft", "err_ft")))
@@ -477,10 +502,12 @@ def dops_from_inputs(path, t0, t1):
     return dict(zip(("edop", "ndop", "vdop", "tdop", "gdop"), (float(v) for v in mm), strict=True))
 
 
-def prr_terms_check(inputs, out_dir, j0, design="A", linearization="legacy"):
+def prr_terms_check(inputs, out_dir, j0, sc, design="A", linearization="legacy"):
     """The numpy reference (tools/igi/reference/filter_ref.py) on the dumped input stream, with
     and without the range-rate position terms (the report's Eq. 3-29 has none): horizontal
-    1-sigma and mean / rms errors, 100 s .. jam, against the truth of run_<design>.csv."""
+    1-sigma and mean / rms errors over sc's pre-jamming window (statistics), against the
+    truth of run_<design>.csv."""
+    t_pre = stats_windows(sc)[0]
     run = read_csv(os.path.join(out_dir, "run_%s.csv" % design))
     nav = read_csv(os.path.join(out_dir, "nav_none.csv"))
     _, recs = ref.parse_stream(inputs)
@@ -491,7 +518,7 @@ def prr_terms_check(inputs, out_dir, j0, design="A", linearization="legacy"):
         rows = []
 
         def cb(k, t, f, phase, rows=rows):
-            if phase == "post" and PREJAM_T0_S <= t < j0:
+            if phase == "post" and t_pre <= t < j0:
                 s = f.sigmas()
                 rows.append((t, f.x[ref.DLON], f.x[ref.DLAT], s[ref.DLON], s[ref.DLAT]))
         n_cyc = int(round(j0 / 5.0))
@@ -519,24 +546,25 @@ def _nav_at(nav, times):
     return np.clip(idx, 0, len(nav["t_s"]) - 1)
 
 
-def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=None,
-                igi_sim=None):
-    """The figures behind docs/deviations.md, from one --design all run."""
+def diagnostics(out_dir, s, sc, runs=None, inputs=None, truth=None):
+    """The figures behind docs/deviations.md, from one --design all run of the scenario sc
+    (igi.scenario.load(): its statistics windows, constants and initial values)."""
     runs = runs if runs is not None else read_runs(out_dir)
     m = s.get("mission", {})
     j0, j1 = m.get("jam_start_s"), m.get("jam_end_s")
+    t_pre = stats_windows(sc)[0]
     dg = {"linearization": s.get("linearization")}
     nav_path = os.path.join(out_dir, "nav_none.csv")
     nav = read_csv(nav_path) if os.path.exists(nav_path) else None
     if inputs and os.path.exists(inputs):
-        dg["dop_100_jam"] = dops_from_inputs(inputs, PREJAM_T0_S, j0)
+        dg["dop_100_jam"] = dops_from_inputs(inputs, t_pre, j0)
     dg["sat_sets"] = m.get("satellite_sets")
     # legacy north bias: a spherical gradient of radius R_N + h for latitude, where the
     # ellipsoid's is R_M + h: the filter settles at dL_est (R_N+h) = dL (R_M+h), so the
     # error (true - est) is dL_ft (1 - (R_M+h)/(R_N+h)).
     A = runs.get("A")
     if A is not None and nav is not None:
-        pre = _rows(A, PREJAM_T0_S, j0, after=1)
+        pre = _rows(A, t_pre, j0, after=1)
         k = _nav_at(nav, A["t_s"][pre])
         lat = np.radians(nav["lat_deg"][k])
         h = nav["alt_ft"][k]
@@ -605,41 +633,41 @@ def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=No
         dg["onset"]["jam_max_e_po_t_s"] = float(nav["t_s"][jm][kk])
         dg["onset"]["alt_at_e_po_max_ft"] = float(nav["alt_ft"][jm][kk])
     if A is not None:
+        # the report's decay is over its 700 .. 1100 s rows: only when the scenario's
+        # statistics.report_times_s hold both (summary.json's table_4_1 follows them)
         t41 = {int(round(e["t_s"])): e for e in s["A"].get("table_4_1", [])}
         if 700 in t41 and 1100 in t41:
             dg["A_e_po_estimate_decay_700_1100"] = float(t41[1100]["est_e_po_ft"] /
                                                          t41[700]["est_e_po_ft"])
             dg["report_e_po_estimate_decay_700_1100"] = 636.0 / 795.0
     # Eq. 2-18 term by term (from the scenario's initial values)
-    if scenario_path:
-        try:
-            sc = scn.load(scenario_path, igi_sim)  # igi-sim's reader (--dump-scenario-json)
-            x0 = scn.initial_state(sc)
-            g_fps2, r_sphere_ft = sc["constants"]["g_fps2"], sc["constants"]["r_sphere_ft"]
-            ug_fps2 = sc["constants"]["ug_fps2"]
-            if not any(sc["error_sources"][n]["draw_x0"] for n in ("ABz", "ASFz", "dgz", "e_po")):
-                terms = {"ABz": x0["ABz"], "ASFz_g": x0["ASFz"] * g_fps2, "dgz": x0["dgz"],
-                         "2g_over_R_dh0": 2.0 * g_fps2 / r_sphere_ft * x0["dh"]}
-                tot = sum(terms.values())
-                gap = 1.38e-2 - tot
-                dg["eq_2_18"] = {
-                    "terms_fps2": terms, "total_fps2": tot, "printed_fps2": 1.38e-2,
-                    "gap_fps2": gap, "gap_ug": gap / ug_fps2,
-                    # the single changes that would close the gap
-                    "dh0_needed_ft": x0["dh"] + gap / (2.0 * g_fps2 / r_sphere_ft),
-                    "ASFz_needed_ppm": 1e6 * (x0["ASFz"] + gap / g_fps2),
-                    "ABz_needed_ug": (x0["ABz"] + gap) / ug_fps2,
-                    "dgz_needed_ug": (x0["dgz"] + gap) / ug_fps2,
-                    "total_with_g_32_2": (x0["ABz"] + x0["dgz"]) / g_fps2 * 32.2
-                    + x0["ASFz"] * 32.2 + 2.0 * 32.2 / r_sphere_ft * x0["dh"],
-                }
-        except Exception as e:  # a diagnostic, never a failure
-            dg["eq_2_18"] = {"error": str(e)}
-    # Eqs. 4-5, 4-6 with the truth's error sources, mean over 100 s .. jam
+    try:
+        x0 = scn.initial_state(sc)
+        g_fps2, r_sphere_ft = sc["constants"]["g_fps2"], sc["constants"]["r_sphere_ft"]
+        ug_fps2 = sc["constants"]["ug_fps2"]
+        if not any(sc["error_sources"][n]["draw_x0"] for n in ("ABz", "ASFz", "dgz", "e_po")):
+            terms = {"ABz": x0["ABz"], "ASFz_g": x0["ASFz"] * g_fps2, "dgz": x0["dgz"],
+                     "2g_over_R_dh0": 2.0 * g_fps2 / r_sphere_ft * x0["dh"]}
+            tot = sum(terms.values())
+            gap = 1.38e-2 - tot
+            dg["eq_2_18"] = {
+                "terms_fps2": terms, "total_fps2": tot, "printed_fps2": 1.38e-2,
+                "gap_fps2": gap, "gap_ug": gap / ug_fps2,
+                # the single changes that would close the gap
+                "dh0_needed_ft": x0["dh"] + gap / (2.0 * g_fps2 / r_sphere_ft),
+                "ASFz_needed_ppm": 1e6 * (x0["ASFz"] + gap / g_fps2),
+                "ABz_needed_ug": (x0["ABz"] + gap) / ug_fps2,
+                "dgz_needed_ug": (x0["dgz"] + gap) / ug_fps2,
+                "total_with_g_32_2": (x0["ABz"] + x0["dgz"]) / g_fps2 * 32.2
+                + x0["ASFz"] * 32.2 + 2.0 * 32.2 / r_sphere_ft * x0["dh"],
+            }
+    except Exception as e:  # a diagnostic, never a failure
+        dg["eq_2_18"] = {"error": str(e)}
+    # Eqs. 4-5, 4-6 with the truth's error sources, mean over the pre-jamming window
     if truth and os.path.exists(truth):
         tr = read_csv(truth)
-        w = (tr["t_s"] >= PREJAM_T0_S) & (tr["t_s"] < j0)
-        g = G_FPS2
+        w = (tr["t_s"] >= t_pre) & (tr["t_s"] < j0)
+        g, ug = scenario_constants(sc)
         ee = (-tr["ABy"][w] / g - tr["YAx"][w] - tr["dgn"][w] / g) / ARCSEC
         en = (tr["ABx"][w] / g - tr["XAy"][w] + tr["dge"][w] / g) / ARCSEC
         ee0 = (-tr["ABy"][0] / g - tr["YAx"][0] - tr["dgn"][0] / g) / ARCSEC
@@ -647,8 +675,8 @@ def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=No
         dg["attitude_bias_pred"] = {
             "eps_e_t0_arcsec": float(ee0), "eps_n_t0_arcsec": float(en0),
             "eps_e_mean_arcsec": float(np.mean(ee)), "eps_n_mean_arcsec": float(np.mean(en)),
-            "dge_mean_ug": float(np.mean(tr["dge"][w]) / UG),
-            "dgn_mean_ug": float(np.mean(tr["dgn"][w]) / UG)}
+            "dge_mean_ug": float(np.mean(tr["dge"][w]) / ug),
+            "dgn_mean_ug": float(np.mean(tr["dgn"][w]) / ug)}
         if nav is not None and len(nav["t_s"]) == len(tr["t_s"]):
             # the maneuver-dependent accelerometer errors of Eq. 2-5 that no filter state
             # models (the CIRIS noise stands for them), integrated over the jamming window:
@@ -666,15 +694,17 @@ def diagnostics(out_dir, s, runs=None, inputs=None, truth=None, scenario_path=No
     return dg
 
 
-def diagnostics_md(dl, db=None):
-    """A markdown list of the diagnostics (legacy run dl, best_estimate run db)."""
+def diagnostics_md(dl, db=None, t_pre=100.0):
+    """A markdown list of the diagnostics (legacy run dl, best_estimate run db; t_pre the
+    start of the pre-jamming window they were taken over, statistics.pre_jamming_start_s)."""
     L = []
+    pre = _s(t_pre)
     dop = dl.get("dop_100_jam")
     if dop:
-        L.append("- Geometry of the selected sets, mean 100 s .. jam: EDOP %.2f, NDOP %.2f, "
+        L.append("- Geometry of the selected sets, mean %s s .. jam: EDOP %.2f, NDOP %.2f, "
                  "VDOP %.2f, TDOP %.2f, GDOP %.2f (one 4-satellite pseudo-range fix: "
                  "east %.1f ft, north %.1f ft 1-sigma at 20 ft)." % (
-                     dop["edop"], dop["ndop"], dop["vdop"], dop["tdop"], dop["gdop"],
+                     pre, dop["edop"], dop["ndop"], dop["vdop"], dop["tdop"], dop["gdop"],
                      20 * dop["edop"], 20 * dop["ndop"]))
     sets = dl.get("sat_sets") or []
     if sets:
@@ -685,9 +715,9 @@ def diagnostics_md(dl, db=None):
     if nb:
         nbb = (db or {}).get("north_bias", {})
         L.append("- Legacy north bias: (R_N+h)/(R_M+h) - 1 = %.3f %% along the path; mean "
-                 "INS north error %.0f ft (100 s .. jam); predicted bias %.1f ft; measured "
+                 "INS north error %.0f ft (%s s .. jam); predicted bias %.1f ft; measured "
                  "mean north error %.1f ft legacy, %s ft best_estimate (mean east %.1f / "
-                 "%s ft)." % (nb["radius_excess_pct"], nb["mean_ins_north_error_ft"],
+                 "%s ft)." % (nb["radius_excess_pct"], nb["mean_ins_north_error_ft"], pre,
                               nb["predicted_legacy_bias_ft"], nb["measured_mean_north_ft"],
                               fmt(nbb.get("measured_mean_north_ft"), 1),
                               nb["measured_mean_east_ft"],
@@ -744,17 +774,17 @@ def diagnostics_md(dl, db=None):
     ab = dl.get("attitude_bias_pred")
     if ab:
         L.append("- Eqs. 4-5, 4-6 with the truth's sources: at t = 0 eps_e %.1f, eps_n %.1f "
-                 "arc sec; averaged over 100 s .. jam %.1f, %.1f (mean dge %.1f ug, dgn %.1f "
+                 "arc sec; averaged over %s s .. jam %.1f, %.1f (mean dge %.1f ug, dgn %.1f "
                  "ug: the deflections are Markov in distance, 10 n.mi.)." % (
-                     ab["eps_e_t0_arcsec"], ab["eps_n_t0_arcsec"], ab["eps_e_mean_arcsec"],
+                     ab["eps_e_t0_arcsec"], ab["eps_n_t0_arcsec"], pre, ab["eps_e_mean_arcsec"],
                      ab["eps_n_mean_arcsec"], ab["dge_mean_ug"], ab["dgn_mean_ug"]))
     pc = dl.get("prr_terms_check")
     if pc:
         on, off = pc["terms_on"], pc["terms_off"]
-        L.append("- Range-rate position terms (numpy reference, design %s, %s, 100 s .. jam): "
+        L.append("- Range-rate position terms (numpy reference, design %s, %s, %s s .. jam): "
                  "with them 1-sigma E/N %.2f/%.2f ft, mean error E/N %.1f/%.1f ft, rms "
                  "%.1f/%.1f; without them (the report's Eq. 3-29) %.2f/%.2f, %.1f/%.1f, "
-                 "%.1f/%.1f." % (pc["design"], pc["linearization"], on["sigma_east_ft"],
+                 "%.1f/%.1f." % (pc["design"], pc["linearization"], pre, on["sigma_east_ft"],
                                  on["sigma_north_ft"], on["mean_east_ft"], on["mean_north_ft"],
                                  on["rms_east_ft"], on["rms_north_ft"], off["sigma_east_ft"],
                                  off["sigma_north_ft"], off["mean_east_ft"],
@@ -783,7 +813,7 @@ def case_fragment(fl, fb, dl, db, command):
         "### The report's case (`f4_mission.yaml`, seed %s, gate off)" % fl.get("seed"),
         case_table_md(fl, fb),
         "#### Diagnostics (docs/deviations.md)",
-        diagnostics_md(dl, db)]) + "\n"
+        diagnostics_md(dl, db, fl["windows"]["pre_jamming_start_s"])]) + "\n"
 
 
 # --------------------------------------------------------------------------------------

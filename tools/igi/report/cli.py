@@ -31,6 +31,7 @@ import os
 import subprocess
 import sys
 
+from igi import scenario as scn
 from igi import seed_study
 from igi.common import ROOT, default_exe, load_json, read_csv, run_sim
 from igi.report.case import (
@@ -91,10 +92,11 @@ def main(argv=None):
         if other is None:
             print("report: --md-fragment needs the %s run (igi-sim)" % olin)
             return 1
-        f_this, f_other = case_figures(a.out, s), case_figures(odir, other)
-        scen = s.get("scenario_abs", s["scenario"])
-        d_this = diagnostics(a.out, s, scenario_path=scen, igi_sim=exe)
-        d_other = diagnostics(odir, other, scenario_path=scen, igi_sim=exe)
+        # the scenario as igi-sim read it: its statistics windows (summary.json has none)
+        sc = scn.load(s.get("scenario_abs", s["scenario"]), exe)
+        f_this, f_other = case_figures(a.out, s, sc), case_figures(odir, other, sc)
+        d_this = diagnostics(a.out, s, sc)
+        d_other = diagnostics(odir, other, sc)
         fl, fb = (f_this, f_other) if lin == "legacy" else (f_other, f_this)
         dl, db = (d_this, d_other) if lin == "legacy" else (d_other, d_this)
         cmd = "python3 tools/report.py " + " ".join(argv if argv is not None else sys.argv[1:])
