@@ -22,7 +22,8 @@ if(IGI_PYTHON)
     scenario_path_too_long crash_at_every_commit_step stale_debris_removed output_is_an_input
     deep_new_out_directories command_line_as_strict_as_the_file
     unfinishable_journal_stops_the_run hostile_journal_refused locked_directory_refused
-    option_value_starting_with_dashes scenario_json_values scenario_json_refuses)
+    option_value_starting_with_dashes scenario_json_values scenario_json_refuses
+    report_follows_statistics_windows)
   foreach(_c IN LISTS _cli_cases)
     add_test(NAME cli_${_c}
       COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py

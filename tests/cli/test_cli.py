@@ -986,7 +986,47 @@ def case_plots_and_report(exe, work):
     check(other["linearization"] == "best_estimate", "the other linearization was not flown")
 
 
+def case_report_follows_statistics_windows(exe, work):
+    """tools/report.py --md-fragment takes the pre-jamming window and the Table 4-1 times
+    from the scenario's statistics section (as igi-sim read it), not the report's 100 s and
+    700..1100 s: its mean north error of design A over the window is summary.json's.  The
+    report's mission (f4_mission.yaml, about a second a run) with other windows: the 60-s
+    mission has no rows for the 300 s .. jam figures."""
+    try:
+        import numpy  # noqa: F401
+    except ImportError:
+        print("SKIP report_follows_statistics_windows: numpy not installed (make setup)")
+        sys.exit(SKIP)
+    with open(os.path.join(SCENARIOS, "f4_mission.yaml")) as fh:
+        text = fh.read()
+    scen = os.path.join(work, "windows.yaml")
+    with open(scen, "w") as fh:
+        fh.write(text + "\nstatistics:\n  pre_jamming_start_s: 150\n"
+                 "  report_times_s: [750, 900, 1050]\n")
+    out = fresh(work, "out")
+    run(exe, ["--scenario", scen, "--out", out, "--design", "all", "--quiet",
+              "--linearization", "legacy"], expect_rc=0)
+    frag = os.path.join(work, "fragment.md")
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "report.py"), "--out", out,
+                        "--igi-sim", exe, "--no-plots", "--md-fragment", frag],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, timeout=300)
+    check(p.returncode == 0, "report.py failed:\n%s\n%s" % (p.stdout, p.stderr))
+    with open(frag) as fh:
+        md = fh.read()
+    want = "%.1f" % load_summary(out)["A"]["prejam_mean_north_ft"]
+    m = re.search(r"measured mean north error (\S+) ft legacy", md)
+    check(m is not None and m.group(1) == want,
+          "mean north error over 150 s .. jam: fragment %s, summary.json %s"
+          % (m.group(1) if m else None, want))
+    for label in ("east / north position 1-sigma, 150 s .. jam (ft)",
+                  "Table 4-1 at 750 s", "Table 4-1 at 900 s", "Table 4-1 at 1050 s"):
+        check(label in md, "no %r in the fragment:\n%s" % (label, md))
+    check("Table 4-1 at 700 s" not in md, "a 700-s row for a [750, 900, 1050] scenario")
+
+
 CASES = {
+    "report_follows_statistics_windows": case_report_follows_statistics_windows,
     "scenario_json_values": case_scenario_json_values,
     "scenario_json_refuses": case_scenario_json_refuses,
     "plots_and_report": case_plots_and_report,
