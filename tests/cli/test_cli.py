@@ -1023,6 +1023,8 @@ def case_report_follows_statistics_windows(exe, work):
                   "Table 4-1 at 750 s", "Table 4-1 at 900 s", "Table 4-1 at 1050 s"):
         check(label in md, "no %r in the fragment:\n%s" % (label, md))
     check("Table 4-1 at 700 s" not in md, "a 700-s row for a [750, 900, 1050] scenario")
+    check("east position 1-sigma, 150 s..jam (ft)" in p.stdout
+          and "100 s..jam" not in p.stdout, "printed table's window:\n" + p.stdout)
 
 
 CASES = {

@@ -130,8 +130,19 @@ def report_value(key, d, lin):
     return r
 
 
-def build_table(s, other=None):
-    """Rows of (quantity, A, B, C, none, report)."""
+def _window_label(label, t_pre):
+    """A ROWS label with the pre-jamming window's start t_pre (s; None: not known, no igi-sim
+    to read the scenario with) in place of the default 100 s."""
+    if t_pre is None:
+        return label.replace("100 s..jam", "pre-jamming window").replace("100-300 s",
+                                                                        "pre-jamming..300 s")
+    return label.replace("100 s..jam", "%s s..jam" % _s(t_pre)).replace(
+        "100-300 s", "%s-300 s" % _s(t_pre))
+
+
+def build_table(s, other=None, t_pre=None):
+    """Rows of (quantity, A, B, C, none, report); t_pre the start of the pre-jamming window
+    (stats_windows() of the scenario; None when not known)."""
     lin = s.get("linearization", "?")
     designs = [d for d in "ABC" if d in s]
     table = []
@@ -144,11 +155,13 @@ def build_table(s, other=None):
                             for d in ["A", "B", "C", "none"] if report_value(key, d, lin))
         else:
             rep = report_value(key, "A", lin)
+        label = _window_label(label, t_pre)
         table.append([label + " [%s]" % lin if key == "prejam_mean_north_ft" else label,
                       *[fmt(vals.get(d)) for d in "ABC"], fmt(none), rep])
         if key == "prejam_mean_north_ft" and other is not None:
             olin = other.get("linearization", "?")
-            table.append(["north position error mean, 100 s..jam (ft) [%s]" % olin,
+            table.append([_window_label("north position error mean, 100 s..jam (ft)", t_pre)
+                          + " [%s]" % olin,
                           *[fmt(other.get(d, {}).get(key)) for d in "ABC"], "-",
                           report_value(key, "A", olin)])
     if "A" in s:

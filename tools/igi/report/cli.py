@@ -43,6 +43,7 @@ from igi.report.case import (
     findings,
     holds_word,
     print_table,
+    stats_windows,
     write_table_files,
 )
 
@@ -77,7 +78,9 @@ def main(argv=None):
             print("report: the %s run failed: %s" % (olin, e))
     title = "igi (%s, seed %s, %s) beside AFAL-TR-77-208" % (
         os.path.basename(s.get("scenario", "?")), s.get("seed"), s.get("linearization"))
-    table = build_table(s, other)
+    # the scenario as igi-sim read it: its statistics windows (summary.json has none)
+    sc = scn.load(s.get("scenario_abs", s["scenario"]), exe) if exe else None
+    table = build_table(s, other, stats_windows(sc)[0] if sc else None)
     print_table(table, title)
     fnd = findings(s, other if olin == "legacy" else None,
                    other if olin == "best_estimate" else None)
@@ -92,8 +95,6 @@ def main(argv=None):
         if other is None:
             print("report: --md-fragment needs the %s run (igi-sim)" % olin)
             return 1
-        # the scenario as igi-sim read it: its statistics windows (summary.json has none)
-        sc = scn.load(s.get("scenario_abs", s["scenario"]), exe)
         f_this, f_other = case_figures(a.out, s, sc), case_figures(odir, other, sc)
         d_this = diagnostics(a.out, s, sc)
         d_other = diagnostics(odir, other, sc)
