@@ -707,9 +707,9 @@ def diagnostics(out_dir, s, sc, runs=None, inputs=None, truth=None):
     return dg
 
 
-def diagnostics_md(dl, db=None, t_pre=100.0):
-    """A markdown list of the diagnostics (legacy run dl, best_estimate run db; t_pre the
-    start of the pre-jamming window they were taken over, statistics.pre_jamming_start_s)."""
+def diagnostics_md(dl, db, t_pre):
+    """A markdown list of the diagnostics (legacy run dl, best_estimate run db or None; t_pre
+    the start of the pre-jamming window they were taken over, statistics.pre_jamming_start_s)."""
     L = []
     pre = _s(t_pre)
     dop = dl.get("dop_100_jam")
