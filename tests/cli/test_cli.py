@@ -125,14 +125,14 @@ def make_variant(work, case):
     pattern, repl, field = MALFORMED[case]
     with open(BASE) as fh:
         lines = fh.read().split("\n")
-    hits = [i for i, l in enumerate(lines) if re.match(pattern, l)]
+    hits = [i for i, ln in enumerate(lines) if re.match(pattern, ln)]
     check(len(hits) == 1, "pattern %r matches %d lines of %s" % (pattern, len(hits), BASE))
     i = hits[0]
     new = lines[:i] + repl.split("\n") + lines[i + 1:]
     if repl == "":
         new = lines[:i] + lines[i + 1:]
     for pat in EXTRA_DELETIONS.get(case, []):
-        gone = [k for k, l in enumerate(new) if re.match(pat, l)]
+        gone = [k for k, ln in enumerate(new) if re.match(pat, ln)]
         check(len(gone) == 1 and gone[0] > i, "extra deletion %r: lines %s" % (pat, gone))
         del new[gone[0]]
     path = os.path.join(work, "bad_%s.yaml" % case)
@@ -146,10 +146,10 @@ def make_variant(work, case):
     if case == "missing_field":
         line = None
     if case == "epoch_few_satellites":
-        line = 1 + [k for k, l in enumerate(new) if l.startswith("  gps_epoch_s:")][0]
+        line = 1 + [k for k, ln in enumerate(new) if ln.startswith("  gps_epoch_s:")][0]
     if case == "flight_beyond_filter_longitude":
         # the maneuver being flown when the limit is crossed: the first one
-        line = 1 + [k for k, l in enumerate(new) if l.startswith("  - {type: straight")][0]
+        line = 1 + [k for k, ln in enumerate(new) if ln.startswith("  - {type: straight")][0]
     return path, line, field
 
 
@@ -245,7 +245,7 @@ def case_design_none(exe, work):
     # starts at +1 sigma = 500 ft in this file) = 1303.35 ft; tolerance 0.01 ft (printing).
     check(abs(s["none"]["dh0_ft"] - 1303.347194) < 0.01, "dh0_ft %r" % s["none"]["dh0_ft"])
     with open(os.path.join(out, "nav_none.csv")) as fh:
-        rows = [l for l in fh if not l.startswith("#")]
+        rows = [ln for ln in fh if not ln.startswith("#")]
     header = rows[0].strip().split(",")
     for col in ["t_s", "lat_deg", "lon_deg", "alt_ft", "dlon_ft", "dlat_ft", "dlon_rad",
                 "dlat_rad", "dh_ft", "dve_fps", "dvn_fps", "dvz_fps", "eps_e_arcsec",
@@ -280,11 +280,11 @@ def case_design_all(exe, work):
         if HELD_KEY[d]:
             check(isinstance(s[d][HELD_KEY[d]], float), "%s.%s missing" % (d, HELD_KEY[d]))
         with open(os.path.join(out, "run_%s.csv" % d)) as fh:
-            rows = [l for l in fh if not l.startswith("#")]
+            rows = [ln for ln in fh if not ln.startswith("#")]
         # 12 cycles (5, 10, ..., 60 s), each before and after the update.
         check(len(rows) == 1 + 24, "run_%s.csv has %d rows" % (d, len(rows) - 1))
     with open(dump) as fh:
-        recs = [l.split()[0] for l in fh if l.strip() and not l.startswith("#")]
+        recs = [ln.split()[0] for ln in fh if ln.strip() and not ln.startswith("#")]
     check(recs[0] == "stream" and recs[1] == "init", "stream starts %s" % recs[:2])
     check(recs.count("ins") == 600 and recs.count("tu") == 12,
           "stream has %d ins, %d tu" % (recs.count("ins"), recs.count("tu")))
@@ -292,7 +292,7 @@ def case_design_all(exe, work):
     check(recs.count("pr") == 40 and recs.count("prr") == 40,
           "stream has %d pr, %d prr" % (recs.count("pr"), recs.count("prr")))
     with open(truth) as fh:
-        rows = [l for l in fh if not l.startswith("#")]
+        rows = [ln for ln in fh if not ln.startswith("#")]
     check(len(rows[0].split(",")) == 55, "truth header has %d columns" % len(rows[0].split(",")))
     check(len(rows) == 602, "truth history has %d rows" % (len(rows) - 1))
 
@@ -986,7 +986,49 @@ def case_plots_and_report(exe, work):
     check(other["linearization"] == "best_estimate", "the other linearization was not flown")
 
 
+def case_report_follows_statistics_windows(exe, work):
+    """tools/report.py --md-fragment takes the pre-jamming window and the Table 4-1 times
+    from the scenario's statistics section (as igi-sim read it), not the report's 100 s and
+    700..1100 s: its mean north error of design A over the window is summary.json's.  The
+    report's mission (f4_mission.yaml, about a second a run) with other windows: the 60-s
+    mission has no rows for the 300 s .. jam figures."""
+    try:
+        import numpy  # noqa: F401
+    except ImportError:
+        print("SKIP report_follows_statistics_windows: numpy not installed (make setup)")
+        sys.exit(SKIP)
+    with open(os.path.join(SCENARIOS, "f4_mission.yaml")) as fh:
+        text = fh.read()
+    scen = os.path.join(work, "windows.yaml")
+    with open(scen, "w") as fh:
+        fh.write(text + "\nstatistics:\n  pre_jamming_start_s: 150\n"
+                 "  report_times_s: [750, 900, 1050]\n")
+    out = fresh(work, "out")
+    run(exe, ["--scenario", scen, "--out", out, "--design", "all", "--quiet",
+              "--linearization", "legacy"], expect_rc=0)
+    frag = os.path.join(work, "fragment.md")
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "report.py"), "--out", out,
+                        "--igi-sim", exe, "--no-plots", "--md-fragment", frag],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, timeout=300)
+    check(p.returncode == 0, "report.py failed:\n%s\n%s" % (p.stdout, p.stderr))
+    with open(frag) as fh:
+        md = fh.read()
+    want = "%.1f" % load_summary(out)["A"]["prejam_mean_north_ft"]
+    m = re.search(r"measured mean north error (\S+) ft legacy", md)
+    check(m is not None and m.group(1) == want,
+          "mean north error over 150 s .. jam: fragment %s, summary.json %s"
+          % (m.group(1) if m else None, want))
+    for label in ("east / north position 1-sigma, 150 s .. jam (ft)",
+                  "Table 4-1 at 750 s", "Table 4-1 at 900 s", "Table 4-1 at 1050 s"):
+        check(label in md, "no %r in the fragment:\n%s" % (label, md))
+    check("Table 4-1 at 700 s" not in md, "a 700-s row for a [750, 900, 1050] scenario")
+    check("east position 1-sigma, 150 s..jam (ft)" in p.stdout
+          and "100 s..jam" not in p.stdout, "printed table's window:\n" + p.stdout)
+
+
 CASES = {
+    "report_follows_statistics_windows": case_report_follows_statistics_windows,
     "scenario_json_values": case_scenario_json_values,
     "scenario_json_refuses": case_scenario_json_refuses,
     "plots_and_report": case_plots_and_report,

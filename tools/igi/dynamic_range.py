@@ -43,6 +43,8 @@ import sys
 
 import numpy as np
 
+from igi.stream import LINEARIZATIONS
+
 GROUPS = (("x", "state x"), ("d", "D"), ("u", "U (off-diagonal)"), ("q", "Q (diagonal)"))
 
 
@@ -263,9 +265,9 @@ def print_table(results, word_bits):
               "fraction bits; b = significant bits left to a value; "
               f"'I_D set' = I of D for t >= {res['settle_s']:g} s")
         w = (8, 9, 4, 9, 7, 9, 9, 4, 7, 6, 6, 9, 4)
-        print("  " + " ".join(h.rjust(x) for h, x in zip(STATE_HEAD, w)))
+        print("  " + " ".join(h.rjust(x) for h, x in zip(STATE_HEAD, w, strict=True)))
         for r in state_rows(res):
-            print("  " + " ".join(str(c).rjust(x) for c, x in zip(r, w)))
+            print("  " + " ".join(str(c).rjust(x) for c, x in zip(r, w, strict=True)))
         print("  U elements needing the most integer bits:")
         for h, e in top_u(res, 6):
             print(f"    {h:22s} max {e['max']:.3g}  I {e['int_bits']}  min {e['min_nonzero']:.3g}"
@@ -427,7 +429,7 @@ def main(argv=None):
     ap.add_argument("csv", nargs="*", help="dump_raw CSV files (one per design)")
     ap.add_argument("--stream", help="filter input stream: run dump_raw on it first")
     ap.add_argument("--dump-raw", help="the dump_raw executable (with --stream)")
-    ap.add_argument("--linearization", choices=("legacy", "best_estimate"),
+    ap.add_argument("--linearization", choices=LINEARIZATIONS,
                     help="passed to dump_raw (with --stream; default: the filter's)")
     ap.add_argument("--json", default="build/out/dynamic_range.json")
     ap.add_argument("--md", default="docs/dynamic_range.md", help="'' to skip")

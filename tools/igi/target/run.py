@@ -29,6 +29,8 @@ import sys
 
 import numpy as np
 
+from igi.stream import LINEARIZATIONS
+
 MAGIC = b"IGIRPO1\0"
 STATES = 17
 NAME_BYTES = 16
@@ -38,7 +40,6 @@ N_REALS = 1 + 4 * STATES + 6 + 4 * MAX_MEAS
 NAV_NAMES = ["lat_rad", "lon_rad", "alt_ft", "ve_fps", "vn_fps", "vu_fps"]
 MEAS_NAMES = ["predicted", "residual", "innov_var", "norm_innov"]
 DESIGNS = {1: "A", 2: "B", 3: "C"}
-LINEARIZATIONS = ("legacy", "best_estimate")
 
 
 def read_out(path):
@@ -117,7 +118,7 @@ def stats(h, t, mask, names):
                max_rel_diff=float(np.nanmax(reld)) if reld.size else 0.0,
                max_ulp_diff=int(ulps.max()) if ulps.size else 0)
     if out["differing"]:
-        col_names = [n for n, m in zip(names, mask) if m]
+        col_names = [n for n, m in zip(names, mask, strict=True) if m]
         r, c = np.unravel_index(int(np.nanargmax(absd)), absd.shape)
         out["max_abs_at"] = dict(cycle=int(r + 1), value=col_names[c],
                                  host=float(hd[r, c]), target=float(td[r, c]))
