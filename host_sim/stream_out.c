@@ -16,8 +16,14 @@ static igi_real R(double v)
 
 static int io_fail(stream_status st, char *err, size_t errlen)
 {
-    (void)snprintf(err, errlen, "filter input stream: %s",
-                   st == STREAM_ERR_IO ? "write failed" : "record refused by the writer");
+    const char *why = "record refused by the writer";
+    if (st == STREAM_ERR_IO) {
+        why = "write failed";
+    } else if (st == STREAM_ERR_VALUE) {
+        why = "a value no reader accepts (not finite or out of range, or a newline "
+              "in the header)";
+    }
+    (void)snprintf(err, errlen, "filter input stream: %s", why);
     return MIS_ERR_RUN;
 }
 

@@ -64,14 +64,17 @@ static size_t tokenize(char *s, char *tok[MAX_TOKENS])
     return n;
 }
 
-/* Parse a finite double occupying the whole token. */
+/* Parse a finite double occupying the whole token.  Underflow (ERANGE with
+ * a subnormal or zero result) is the correctly rounded value and is kept:
+ * the writer prints subnormals too; only overflow (HUGE_VAL) is refused. */
 static int parse_num(const char *tok, double *out)
 {
     char *end = NULL;
     double v;
     errno = 0;
     v = strtod(tok, &end);
-    if (end == tok || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+    if (end == tok || *end != '\0' || (errno == ERANGE && fabs(v) == HUGE_VAL) ||
+        !isfinite(v)) {
         return -1;
     }
     *out = v;
@@ -96,7 +99,7 @@ static int parse_sat_id(const char *tok, int *id)
     long v;
     errno = 0;
     v = strtol(tok, &end, 10);
-    if (end == tok || *end != '\0' || errno == ERANGE || v < 0 || v > 100000) {
+    if (end == tok || *end != '\0' || errno == ERANGE || v < 0 || v > STREAM_SAT_ID_MAX) {
         return -1;
     }
     *id = (int)v;

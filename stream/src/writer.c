@@ -3,6 +3,7 @@
  */
 #include "igi_stream/writer.h"
 
+#include <math.h>
 #include <string.h>
 
 #define G17 " %.17g"
@@ -18,6 +19,50 @@ static stream_status fitted(int w, char *buf, size_t buf_len, size_t *len)
         *len = (size_t)w;
     }
     return STREAM_OK;
+}
+
+static int finite_all(const double *v, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static int nav_readable(const stream_record *r)
+{
+    return isfinite(r->lat_rad) && isfinite(r->lon_rad) && isfinite(r->alt_ft) &&
+           finite_all(r->v_enu_fps, 3u) && isfinite(r->wander_rad);
+}
+
+static int pr_readable(const stream_record *r)
+{
+    return r->sat_id >= 0 && r->sat_id <= STREAM_SAT_ID_MAX && finite_all(r->sat_ecef_ft, 3u) &&
+           isfinite(r->z);
+}
+
+/* 1 when every field the kind (init..prr) writes is one the reader accepts. */
+static int values_readable(const stream_record *r)
+{
+    if (!isfinite(r->t_s)) {
+        return 0;
+    }
+    switch (r->kind) {
+    case STREAM_REC_INIT:
+        return nav_readable(r);
+    case STREAM_REC_INS:
+        return nav_readable(r) && isfinite(r->dt_s) && r->dt_s > 0.0 &&
+               finite_all(r->dv_enu_fps, 3u);
+    case STREAM_REC_PR:
+        return pr_readable(r);
+    case STREAM_REC_PRR:
+        return pr_readable(r) && finite_all(r->sat_vel_ecef_fps, 3u);
+    default:
+        return 1; /* tu: t_s alone */
+    }
 }
 
 static int format_nav(const stream_record *r, char *buf, size_t n)
@@ -54,6 +99,9 @@ stream_status stream_format_record(const stream_record *rec, char *buf, size_t b
         return STREAM_ERR_NULL;
     }
     buf[0] = '\0';
+    if (rec->kind >= STREAM_REC_INIT && rec->kind <= STREAM_REC_PRR && !values_readable(rec)) {
+        return STREAM_ERR_VALUE;
+    }
     switch (rec->kind) {
     case STREAM_REC_VERSION:
         w = snprintf(buf, buf_len, "stream %d\n", STREAM_FORMAT_VERSION);

@@ -293,6 +293,47 @@ static void test_stream_consumer_writes_header_init_ins_tu_and_measurements(void
     TEST_ASSERT_EQUAL_STRING(expect, text);
 }
 
+/* A diverged value would make a stream no reader reads: the consumer fails
+ * the run with a message instead. */
+static void test_stream_consumer_fails_on_a_value_no_reader_accepts(void)
+{
+    stream_out so;
+    mis_consumer c;
+    mis_run_info info;
+    mis_cycle_rec cr;
+    igi_nav_state nav0;
+    sim_traj_sample s;
+    sim_meas m;
+    FILE *fp = tmpfile();
+    TEST_ASSERT_NOT_NULL(fp);
+    memset(&sc, 0, sizeof sc);
+    (void)snprintf(sc.path, sizeof sc.path, "%s", "s.yaml");
+    memset(&info, 0, sizeof info);
+    info.sc = &sc;
+    info.lin = IGI_LIN_LEGACY;
+    memset(&nav0, 0, sizeof nav0);
+    info.nav0 = &nav0;
+    stream_out_consumer(&so, fp, &c);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(MIS_OK, c.begin(c.ctx, &info, err, sizeof err), err);
+    memset(&s, 0, sizeof s);
+    s.t_s = 0.5;
+    memset(&m, 0, sizeof m);
+    m.type = MEAS_PR;
+    m.sat_id = 9;
+    m.value = (double)NAN;
+    memset(&cr, 0, sizeof cr);
+    cr.s = &s;
+    cr.after = 1;
+    cr.meas = &m;
+    cr.n_meas = 1;
+    err[0] = '\0';
+    TEST_ASSERT_EQUAL_INT(MIS_ERR_RUN, c.cycle(c.ctx, &cr, err, sizeof err));
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "filter input stream: a value no reader accepts"),
+                                 err);
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "not finite"), err);
+    (void)fclose(fp);
+}
+
 /* ------------------------------------------------------------------ */
 /* Consumers added to mission_run                                      */
 
@@ -487,6 +528,7 @@ int main(void)
     RUN_TEST(test_prejam_and_jam_windows_follow_the_windows_and_the_jamming_interval);
     RUN_TEST(test_altitude_minimum_is_searched_from_the_window_start);
     RUN_TEST(test_stream_consumer_writes_header_init_ins_tu_and_measurements);
+    RUN_TEST(test_stream_consumer_fails_on_a_value_no_reader_accepts);
     RUN_TEST(test_added_consumer_sees_begin_every_sample_two_records_per_cycle_and_end);
     RUN_TEST(test_failing_consumer_fails_the_run_with_its_message_and_writes_nothing);
     RUN_TEST(test_too_many_or_missing_consumers_are_a_usage_error);

@@ -164,6 +164,24 @@ static void test_non_finite_field_is_an_error(void)
                              first_error("stream 1\ninit 0 0 1e999 0 0 0 0 0\n"));
 }
 
+/* Subnormals and underflow to zero are finite values the writer prints
+ * (and Python's float reads): kept, bit-exact; only overflow is refused. */
+static void test_subnormal_and_underflowing_fields_read_back_exactly(void)
+{
+    open_text("stream 1\ninit 0 1e-310 -4.9406564584124654e-324 1e-400 0 0 0 0\n");
+    TEST_ASSERT_EQUAL_INT_MESSAGE(STREAM_RECORD, stream_reader_next(&rd, &rec), rd.msg);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(STREAM_RECORD, stream_reader_next(&rd, &rec), rd.msg);
+    TEST_ASSERT_EQUAL_INT(STREAM_REC_INIT, rec.kind);
+    TEST_ASSERT_TRUE(rec.lat_rad == 1e-310);                  /* exact */
+    TEST_ASSERT_TRUE(rec.lon_rad == -4.9406564584124654e-324); /* the smallest subnormal */
+    TEST_ASSERT_TRUE(rec.lon_rad < 0.0);
+    TEST_ASSERT_TRUE(rec.alt_ft == 0.0);                       /* 1e-400 rounds to 0 */
+    TEST_ASSERT_EQUAL_INT(STREAM_END, stream_reader_next(&rd, &rec));
+    stream_reader_close(&rd);
+    TEST_ASSERT_EQUAL_STRING("mem:2: not a finite number: '-1e309'",
+                             first_error("stream 1\ninit 0 0 -1e309 0 0 0 0 0\n"));
+}
+
 static void test_non_positive_ins_step_is_an_error(void)
 {
     TEST_ASSERT_EQUAL_STRING("mem:3: ins dt_s must be > 0: '0'",
@@ -175,6 +193,12 @@ static void test_bad_sat_id_is_an_error(void)
 {
     TEST_ASSERT_EQUAL_STRING("mem:3: bad sat_id: '2.5'",
                              first_error("stream 1\ninit 0 0 0 0 0 0 0 0\npr 5 2.5 1 2 3 4\n"));
+    stream_reader_close(&rd);
+    TEST_ASSERT_EQUAL_STRING("mem:3: bad sat_id: '100001'",
+                             first_error("stream 1\ninit 0 0 0 0 0 0 0 0\npr 5 100001 1 2 3 4\n"));
+    stream_reader_close(&rd);
+    TEST_ASSERT_EQUAL_STRING("mem:3: bad sat_id: '-1'",
+                             first_error("stream 1\ninit 0 0 0 0 0 0 0 0\npr 5 -1 1 2 3 4\n"));
 }
 
 static void test_bad_design_record_is_an_error(void)
@@ -243,6 +267,7 @@ int main(void)
     RUN_TEST(test_extra_field_is_an_error);
     RUN_TEST(test_non_numeric_field_is_an_error);
     RUN_TEST(test_non_finite_field_is_an_error);
+    RUN_TEST(test_subnormal_and_underflowing_fields_read_back_exactly);
     RUN_TEST(test_non_positive_ins_step_is_an_error);
     RUN_TEST(test_bad_sat_id_is_an_error);
     RUN_TEST(test_bad_design_record_is_an_error);

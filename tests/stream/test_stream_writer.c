@@ -2,9 +2,10 @@
  * test_stream_writer.c -- the stream writer (igi_stream/writer.h): every
  * record the reader gives, formatted back, is the line it came from, byte
  * for byte, for the committed mission stream (written by igi-sim) and the
- * synthetic stream (written by tools/reference/make_stream.py); each kind's
- * line; each error path.
+ * synthetic stream (written by tools/igi/reference/make_stream.py); each kind's
+ * line; nothing the reader would refuse is written; each error path.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -229,6 +230,100 @@ static void test_writer_errors_are_reported(void)
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_meas(stdout, IGI_R(0.0), NULL));
 }
 
+/* Format r expecting STREAM_ERR_VALUE and an emptied buffer. */
+static void assert_value_refused(const stream_record *r)
+{
+    char line[STREAM_LINE_BYTES];
+    memset(line, 'x', sizeof line);
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_format_record(r, line, sizeof line, NULL));
+    TEST_ASSERT_EQUAL_STRING("", line);
+}
+
+/* Format r, read the line back with the reader: the same record. */
+static void assert_reads_back(const stream_record *r)
+{
+    char line[STREAM_LINE_BYTES], msg[128];
+    stream_record back;
+    msg[0] = '\0';
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_format_record(r, line, sizeof line, NULL));
+    TEST_ASSERT_EQUAL_INT_MESSAGE(1, stream_parse_line(line, &back, msg, sizeof msg), msg);
+    TEST_ASSERT_EQUAL_INT(r->kind, back.kind);
+    TEST_ASSERT_EQUAL_MEMORY(&r->t_s, &back.t_s, sizeof back.t_s);
+    TEST_ASSERT_EQUAL_INT(r->sat_id, back.sat_id);
+    TEST_ASSERT_EQUAL_MEMORY(r->sat_ecef_ft, back.sat_ecef_ft, sizeof back.sat_ecef_ft);
+    TEST_ASSERT_EQUAL_MEMORY(r->sat_vel_ecef_fps, back.sat_vel_ecef_fps,
+                             sizeof back.sat_vel_ecef_fps);
+    TEST_ASSERT_EQUAL_MEMORY(&r->z, &back.z, sizeof back.z);
+    TEST_ASSERT_EQUAL_MEMORY(&r->lat_rad, &back.lat_rad, sizeof back.lat_rad);
+    TEST_ASSERT_EQUAL_MEMORY(&r->dt_s, &back.dt_s, sizeof back.dt_s);
+}
+
+/* What the writer writes the reader reads: a value the reader would refuse
+ * (not finite, an ins step not > 0, a sat_id outside 0..100000) is refused
+ * here; a subnormal is written and reads back bit-exact. */
+static void test_values_the_reader_refuses_are_not_written(void)
+{
+    stream_record r;
+    memset(&r, 0, sizeof r);
+    r.kind = STREAM_REC_TU;
+    r.t_s = (double)NAN;
+    assert_value_refused(&r);
+    r.t_s = (double)INFINITY;
+    assert_value_refused(&r);
+    r.t_s = 1e-310;
+    assert_reads_back(&r);
+
+    memset(&r, 0, sizeof r);
+    r.kind = STREAM_REC_INIT;
+    r.wander_rad = (double)NAN;
+    assert_value_refused(&r);
+    r.wander_rad = 0.0;
+    r.v_enu_fps[2] = -(double)INFINITY;
+    assert_value_refused(&r);
+    r.v_enu_fps[2] = 0.0;
+    r.lat_rad = 4.9406564584124654e-324;
+    assert_reads_back(&r);
+
+    memset(&r, 0, sizeof r);
+    r.kind = STREAM_REC_INS;
+    r.dt_s = 0.0;
+    assert_value_refused(&r);
+    r.dt_s = -0.1;
+    assert_value_refused(&r);
+    r.dt_s = 0.1;
+    r.dv_enu_fps[1] = (double)NAN;
+    assert_value_refused(&r);
+    r.dv_enu_fps[1] = 0.0;
+    r.alt_ft = (double)INFINITY;
+    assert_value_refused(&r);
+    r.alt_ft = 0.0;
+    assert_reads_back(&r);
+
+    memset(&r, 0, sizeof r);
+    r.kind = STREAM_REC_PR;
+    r.sat_id = -1;
+    assert_value_refused(&r);
+    r.sat_id = 100001;
+    assert_value_refused(&r);
+    r.sat_id = 100000;
+    r.z = (double)NAN;
+    assert_value_refused(&r);
+    r.z = -2.5e-320;
+    assert_reads_back(&r);
+    r.sat_ecef_ft[2] = (double)INFINITY;
+    assert_value_refused(&r);
+
+    memset(&r, 0, sizeof r);
+    r.kind = STREAM_REC_PRR;
+    r.sat_id = 0;
+    r.sat_vel_ecef_fps[0] = (double)NAN;
+    assert_value_refused(&r);
+    r.sat_vel_ecef_fps[0] = 3.0;
+    assert_reads_back(&r);
+    r.sat_id = 100001;
+    assert_value_refused(&r);
+}
+
 static void test_a_full_file_is_an_io_error(void)
 {
     FILE *fp = fopen("/dev/full", "w");
@@ -249,6 +344,7 @@ int main(void)
     RUN_TEST(test_each_kind_formats_with_17_significant_digits);
     RUN_TEST(test_typed_writers_write_what_the_reader_reads_back);
     RUN_TEST(test_writer_errors_are_reported);
+    RUN_TEST(test_values_the_reader_refuses_are_not_written);
     RUN_TEST(test_a_full_file_is_an_io_error);
     return UNITY_END();
 }

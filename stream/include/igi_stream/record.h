@@ -15,6 +15,9 @@
 /* Format version written in the `stream` record. */
 #define STREAM_FORMAT_VERSION 1
 
+/* Largest sat_id of a pr/prr record (reader and writer agree on 0..this). */
+#define STREAM_SAT_ID_MAX 100000
+
 /* Status of the writer, packer and conversion functions. */
 typedef enum stream_status {
     STREAM_OK = 0,
@@ -22,7 +25,8 @@ typedef enum stream_status {
     STREAM_ERR_KIND = -2,   /* the record is not of a kind the call accepts */
     STREAM_ERR_SPACE = -3,  /* the output buffer is too small               */
     STREAM_ERR_IO = -4,     /* the FILE refused the bytes                   */
-    STREAM_ERR_FORMAT = -5  /* packed bytes that are not the pack format    */
+    STREAM_ERR_FORMAT = -5, /* packed bytes that are not the pack format    */
+    STREAM_ERR_VALUE = -6   /* a value the reader would refuse (writer)     */
 } stream_status;
 
 typedef enum stream_kind {

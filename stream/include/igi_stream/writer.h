@@ -22,10 +22,13 @@
 #define STREAM_LINE_BYTES 400
 
 /* Format rec as one line with its newline into buf (NUL-terminated); *len
- * (when not NULL) gets the line's length.  rec->line is ignored.
+ * (when not NULL) gets the line's length.  rec->line is ignored.  Only what
+ * the reader accepts is written, so a stream written is a stream readable.
  * STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_KIND (an unknown kind, a design
- * letter outside A..C or a linearization outside the enum), STREAM_ERR_SPACE
- * (buf_len too small; buf holds "" then). */
+ * letter outside A..C or a linearization outside the enum), STREAM_ERR_VALUE
+ * (a field of the kind not finite, an ins dt_s not > 0, a sat_id outside
+ * 0..STREAM_SAT_ID_MAX; buf holds "" then), STREAM_ERR_SPACE (buf_len too
+ * small; buf holds "" then). */
 stream_status stream_format_record(const stream_record *rec, char *buf, size_t buf_len,
                                    size_t *len);
 
