@@ -150,6 +150,9 @@ stream_status stream_write_comment(FILE *fp, const char *text)
     if (fp == NULL || text == NULL) {
         return STREAM_ERR_NULL;
     }
+    if (strchr(text, '\n') != NULL) {
+        return STREAM_ERR_VALUE; /* the rest would be read as a record */
+    }
     return fprintf(fp, "# %s\n", text) < 0 ? STREAM_ERR_IO : STREAM_OK;
 }
 

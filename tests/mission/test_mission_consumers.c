@@ -293,8 +293,8 @@ static void test_stream_consumer_writes_header_init_ins_tu_and_measurements(void
     TEST_ASSERT_EQUAL_STRING(expect, text);
 }
 
-/* A diverged value would make a stream no reader reads: the consumer fails
- * the run with a message instead. */
+/* A diverged value or a scenario path with a newline would make a stream
+ * no reader reads: the consumer fails the run with a message instead. */
 static void test_stream_consumer_fails_on_a_value_no_reader_accepts(void)
 {
     stream_out so;
@@ -307,13 +307,18 @@ static void test_stream_consumer_fails_on_a_value_no_reader_accepts(void)
     FILE *fp = tmpfile();
     TEST_ASSERT_NOT_NULL(fp);
     memset(&sc, 0, sizeof sc);
-    (void)snprintf(sc.path, sizeof sc.path, "%s", "s.yaml");
+    (void)snprintf(sc.path, sizeof sc.path, "%s", "a\nstream 1.yaml");
     memset(&info, 0, sizeof info);
     info.sc = &sc;
     info.lin = IGI_LIN_LEGACY;
     memset(&nav0, 0, sizeof nav0);
     info.nav0 = &nav0;
     stream_out_consumer(&so, fp, &c);
+    err[0] = '\0';
+    TEST_ASSERT_EQUAL_INT(MIS_ERR_RUN, c.begin(c.ctx, &info, err, sizeof err));
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "filter input stream: a value no reader accepts"),
+                                 err);
+    (void)snprintf(sc.path, sizeof sc.path, "%s", "s.yaml");
     TEST_ASSERT_EQUAL_INT_MESSAGE(MIS_OK, c.begin(c.ctx, &info, err, sizeof err), err);
     memset(&s, 0, sizeof s);
     s.t_s = 0.5;

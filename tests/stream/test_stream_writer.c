@@ -324,6 +324,20 @@ static void test_values_the_reader_refuses_are_not_written(void)
     assert_value_refused(&r);
 }
 
+/* A newline would end the comment and put the rest on a line of its own:
+ * refused, nothing written. */
+static void test_comment_with_a_newline_is_refused_and_writes_nothing(void)
+{
+    FILE *fp = tmpfile();
+    TEST_ASSERT_NOT_NULL(fp);
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_write_comment(fp, "path a\nstream 1"));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_write_comment(fp, "\n"));
+    TEST_ASSERT_EQUAL_INT(0, (int)ftell(fp));
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_comment(fp, "one line\t(tab kept)"));
+    TEST_ASSERT_EQUAL_INT(22, (int)ftell(fp));
+    (void)fclose(fp);
+}
+
 static void test_a_full_file_is_an_io_error(void)
 {
     FILE *fp = fopen("/dev/full", "w");
@@ -345,6 +359,7 @@ int main(void)
     RUN_TEST(test_typed_writers_write_what_the_reader_reads_back);
     RUN_TEST(test_writer_errors_are_reported);
     RUN_TEST(test_values_the_reader_refuses_are_not_written);
+    RUN_TEST(test_comment_with_a_newline_is_refused_and_writes_nothing);
     RUN_TEST(test_a_full_file_is_an_io_error);
     return UNITY_END();
 }

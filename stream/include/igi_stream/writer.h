@@ -36,8 +36,8 @@ stream_status stream_format_record(const stream_record *rec, char *buf, size_t b
  * STREAM_ERR_IO when fp refuses it. */
 stream_status stream_write_record(FILE *fp, const stream_record *rec);
 
-/* "# text\n" (text without a newline).  STREAM_OK, STREAM_ERR_NULL,
- * STREAM_ERR_IO. */
+/* "# text\n".  STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_VALUE (text holds a
+ * newline, which would end the comment; nothing written), STREAM_ERR_IO. */
 stream_status stream_write_comment(FILE *fp, const char *text);
 
 /* "stream 1".  STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_IO. */
