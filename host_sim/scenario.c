@@ -269,6 +269,7 @@ static int parse_statistics(pctx *p, const mapview *top, sim_scenario *sc)
     sim_stats_windows *w = &sc->stats;
     yaml_node_t *n;
     mapview mv;
+    int given = 0;
     stats_defaults(w);
     TRY(scn_get_sub(p, top, "statistics", 0, &n));
     if (n == NULL || (n->type == YAML_SCALAR_NODE && scn_is_null_scalar(n))) {
@@ -276,7 +277,15 @@ static int parse_statistics(pctx *p, const mapview *top, sim_scenario *sc)
     }
     TRY(scn_map_open(p, n, "statistics", keys, &mv));
     TRY(scn_get_range(p, &mv, "pre_jamming_start_s", 0, 0.0, 0, sc->duration_s, 0,
-                      &w->pre_jam_start_s, NULL));
+                      &w->pre_jam_start_s, &given));
+    if (given && sc->n_jam > 0 && w->pre_jam_start_s >= sc->jam[0].start_s) {
+        /* the window ends where the first jamming window starts (mission_stats.c) */
+        return scn_fail(p, scn_map_value_line(&mv, "pre_jamming_start_s"),
+                        "statistics.pre_jamming_start_s",
+                        "%g s is not before the first jamming start_s %g s (line %d): the "
+                        "pre-jamming window would be empty",
+                        w->pre_jam_start_s, sc->jam[0].start_s, sc->jam[0].line);
+    }
     TRY(scn_get_range(p, &mv, "altitude_minimum_after_s", 0, 0.0, 0, sc->duration_s, 0,
                       &w->alt_min_after_s, NULL));
     return parse_report_times(p, &mv, sc);

@@ -266,6 +266,20 @@ static void test_statistics_section_errors_name_line_and_field(void)
                       sizeof path);
     expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
                     "must be in [0, 1500] (got 1600)");
+    /* the report's jamming starts at 685 s (line 89 once the section is in) */
+    l = stats_variant("stats_pre_at_jam.yaml", "\n  pre_jamming_start_s: 685", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
+                    "685 s is not before the first jamming start_s 685 s (line 91): the "
+                    "pre-jamming window would be empty");
+    l = stats_variant("stats_pre_in_jam.yaml", "\n  pre_jamming_start_s: 900.5", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
+                    "900.5 s is not before the first jamming start_s 685 s");
+    (void)stats_variant("stats_pre_before_jam.yaml", "\n  pre_jamming_start_s: 684.5", path,
+                        sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 684.5, sc_a.stats.pre_jam_start_s);
     l = stats_variant("stats_pre_text.yaml", "\n  pre_jamming_start_s: early", path,
                       sizeof path);
     expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
