@@ -221,6 +221,14 @@ int scenario_parse_number(const char *text, double *value, char *why, size_t why
  * or NULL when state is out of range. */
 const char *scenario_state_name(int state);
 
+/* The file's words for the enums (docs/scenario.md), from the tables the
+ * reader parses them with: a maneuver type ("figure_eight"), an error
+ * source's model ("markov_time"), an initial-value rule ("given",
+ * "eq_2_15", ...).  NULL for a value outside the enum. */
+const char *scenario_maneuver_name(sim_maneuver_kind kind);
+const char *scenario_model_name(sim_source_model model);
+const char *scenario_x0_rule_name(sim_x0_rule rule);
+
 /* Initial values of the 54 states under the scenario's rules: x0[i] is set
  * to drawn[i] for sources with draw_x0 (the caller draws them, with its
  * seeded generator, as sigma0 * N(0,1)), to the first table value for

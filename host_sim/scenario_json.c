@@ -8,18 +8,14 @@
 #include "output.h"
 #include "sim_types.h"
 
-/* The file's spellings of the enums (docs/scenario.md). */
-static const char *const kind_name[] = {"straight", "speed_change", "turn", "pull",
-                                        "climb", "dive", "zigzag", "figure_eight"};
-static const char *const model_name[] = {"constant", "random_walk", "markov_time",
-                                         "markov_dist", "dynamic"};
-static const char *const rule_name[] = {"given", "eq_2_15", "eq_2_16", "eq_2_17", "eq_2_18"};
-
-#define N_OF(a) (sizeof(a) / sizeof((a)[0]))
-
-static const char *name_of(const char *const *names, size_t n, int v)
+/* An enum's word (scenario.h's tables); null for a value outside the enum. */
+static void enum_word(json_writer *w, const char *key, const char *word)
 {
-    return (v >= 0 && (size_t)v < n) ? names[v] : "unknown";
+    if (word != NULL) {
+        json_string(w, key, word);
+    } else {
+        json_null(w, key);
+    }
 }
 
 /* A value that the file may leave out: null when it did. */
@@ -74,7 +70,7 @@ static void write_autopilot(json_writer *w, const sim_autopilot *ap)
 static void write_maneuver(json_writer *w, const sim_maneuver *m)
 {
     json_begin_object(w, NULL);
-    json_string(w, "type", name_of(kind_name, N_OF(kind_name), (int)m->kind));
+    enum_word(w, "type", scenario_maneuver_name(m->kind));
     json_int(w, "line", m->line);
     json_number_exact(w, "duration_s", m->duration_s);
     json_number_exact(w, "until_t_s", m->until_t_s);
@@ -119,8 +115,8 @@ static void write_source(json_writer *w, const sim_scenario *sc, int k)
     size_t i;
     json_begin_object(w, scenario_state_name(k));
     json_int(w, "line", sc->source_line[k]);
-    json_string(w, "model", name_of(model_name, N_OF(model_name), (int)s->model));
-    json_string(w, "x0_rule", name_of(rule_name, N_OF(rule_name), (int)sc->x0_rule[k]));
+    enum_word(w, "model", scenario_model_name(s->model));
+    enum_word(w, "x0_rule", scenario_x0_rule_name(sc->x0_rule[k]));
     json_number_exact(w, "x0", s->x0);
     json_number_exact(w, "sigma", s->sigma);
     json_number_exact(w, "beta_per_s", s->beta_ps);

@@ -70,13 +70,15 @@ typedef struct unit_def {
 } unit_def;
 
 #define SCN_N_MODELS 5
+#define SCN_N_X0_RULES 5
 
 extern const state_meta scn_states[TS_COUNT];
 extern const unit_def scn_units[];
 extern const size_t scn_n_units;
 extern const char *const scn_dim_names[DIM_COUNT];
 extern const char *const scn_stored_units[DIM_COUNT];   /* the report's unit of each dim */
-extern const char *const scn_model_names[SCN_N_MODELS];
+extern const char *const scn_model_names[SCN_N_MODELS];       /* sim_source_model order */
+extern const char *const scn_x0_rule_names[SCN_N_X0_RULES];   /* sim_x0_rule order */
 
 /* The file's spelling of a unit, for messages. */
 const char *scn_unit_name(const unit_def *u);

@@ -270,6 +270,13 @@ static const struct man_type {
     {"zigzag", k_zig, man_zigzag},              {"figure_eight", k_fig8, man_figure_eight},
 };
 #define N_MAN_TYPES (sizeof MAN_TYPES / sizeof MAN_TYPES[0])
+/* one entry per sim_maneuver_kind (a negative size fails the build) */
+typedef char scn_man_types_cover_the_enum[N_MAN_TYPES == (size_t)MAN_FIGURE_EIGHT + 1u ? 1 : -1];
+
+const char *scenario_maneuver_name(sim_maneuver_kind kind)
+{
+    return ((int)kind >= 0 && (size_t)kind < N_MAN_TYPES) ? MAN_TYPES[kind].name : NULL;
+}
 
 static int parse_maneuver(pctx *p, yaml_node_t *node, size_t idx, sim_maneuver *m)
 {

@@ -104,6 +104,22 @@ const char *const scn_stored_units[DIM_COUNT] = {
 const char *const scn_model_names[SCN_N_MODELS] = {
     "constant", "random_walk", "markov_time", "markov_dist", "dynamic"
 };
+typedef char scn_models_cover_the_enum[SCN_N_MODELS == (int)SRC_DYNAMIC + 1 ? 1 : -1];
+
+const char *const scn_x0_rule_names[SCN_N_X0_RULES] = {
+    "given", "eq_2_15", "eq_2_16", "eq_2_17", "eq_2_18"
+};
+typedef char scn_x0_rules_cover_the_enum[SCN_N_X0_RULES == (int)SIM_X0_EQ_2_18 + 1 ? 1 : -1];
+
+const char *scenario_model_name(sim_source_model model)
+{
+    return ((int)model >= 0 && (int)model < SCN_N_MODELS) ? scn_model_names[model] : NULL;
+}
+
+const char *scenario_x0_rule_name(sim_x0_rule rule)
+{
+    return ((int)rule >= 0 && (int)rule < SCN_N_X0_RULES) ? scn_x0_rule_names[rule] : NULL;
+}
 
 const char *scenario_state_name(int state)
 {

@@ -143,7 +143,8 @@ static int key_draw(src_entry *e, const src_key *k)
 /* x0_<unit>: a number, or (plain x0) the state's equation of Section 2.5. */
 static int key_x0(src_entry *e, const src_key *k)
 {
-    static const char *const eqs[] = {"eq_2_15", "eq_2_16", "eq_2_17", "eq_2_18"};
+    /* the rules after SIM_X0_GIVEN are the file's words eq_2_15 .. eq_2_18 */
+    const char *const *eqs = &scn_x0_rule_names[SIM_X0_EQ_2_15];
     pctx *p = e->p;
     yaml_node_t *v = k->v;
     double x;
@@ -161,8 +162,8 @@ static int key_x0(src_entry *e, const src_key *k)
     p->x0_line[e->st] = e->line_x0;
     if (is_eq) {
         int q = 0;
-        TRY(scn_node_word(p, v, k->f, eqs, 4u, &q));
-        if ((sim_x0_rule)(q + 1) != e->sm->rule) {
+        TRY(scn_node_word(p, v, k->f, eqs, (size_t)(SCN_N_X0_RULES - SIM_X0_EQ_2_15), &q));
+        if ((sim_x0_rule)(q + SIM_X0_EQ_2_15) != e->sm->rule) {
             return scn_fail(p, scn_node_line(v), k->f, "%s does not apply to %s", eqs[q],
                             e->sm->name);
         }

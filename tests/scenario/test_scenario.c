@@ -729,6 +729,38 @@ static void test_report_scenario_lists_all_54_states_with_table_2_5_models(void)
     TEST_ASSERT_NULL(scenario_state_name((int)TS_COUNT));
 }
 
+/* The enums' words (scenario_json.c writes them) come from the tables the
+ * reader parses with: each value has its word, a value outside has none. */
+static void test_enum_words_are_the_files_words_and_none_outside_the_enum(void)
+{
+    static const char *const kinds[] = {"straight", "speed_change", "turn", "pull",
+                                        "climb", "dive", "zigzag", "figure_eight"};
+    static const char *const models[] = {"constant", "random_walk", "markov_time",
+                                         "markov_dist", "dynamic"};
+    static const char *const rules[] = {"given", "eq_2_15", "eq_2_16", "eq_2_17", "eq_2_18"};
+    int i;
+    for (i = 0; i < 8; ++i) {
+        TEST_ASSERT_EQUAL_STRING(kinds[i], scenario_maneuver_name((sim_maneuver_kind)i));
+    }
+    TEST_ASSERT_EQUAL_INT(7, (int)MAN_FIGURE_EIGHT);
+    TEST_ASSERT_NULL(scenario_maneuver_name((sim_maneuver_kind)8));
+    TEST_ASSERT_NULL(scenario_maneuver_name((sim_maneuver_kind)-1));
+    for (i = 0; i < 5; ++i) {
+        TEST_ASSERT_EQUAL_STRING(models[i], scenario_model_name((sim_source_model)i));
+        TEST_ASSERT_EQUAL_STRING(rules[i], scenario_x0_rule_name((sim_x0_rule)i));
+    }
+    TEST_ASSERT_EQUAL_STRING("markov_dist", scenario_model_name(SRC_MARKOV_DIST));
+    TEST_ASSERT_EQUAL_STRING("eq_2_17", scenario_x0_rule_name(SIM_X0_EQ_2_17));
+    TEST_ASSERT_NULL(scenario_model_name((sim_source_model)5));
+    TEST_ASSERT_NULL(scenario_model_name((sim_source_model)-1));
+    TEST_ASSERT_NULL(scenario_x0_rule_name((sim_x0_rule)5));
+    TEST_ASSERT_NULL(scenario_x0_rule_name((sim_x0_rule)-1));
+    /* the report's file: dh follows Eq. 2-17, the flight opens straight and level */
+    load_ok(MISSION, &sc_a);
+    TEST_ASSERT_EQUAL_STRING("eq_2_17", scenario_x0_rule_name(sc_a.x0_rule[TS_DH]));
+    TEST_ASSERT_EQUAL_STRING("straight", scenario_maneuver_name(sc_a.maneuvers[0].kind));
+}
+
 static void test_report_scenario_converts_table_2_5_units(void)
 {
     double dps_hr = SIM_DEG / 3600.0;                 /* 1 deg/hr in rad/s */
@@ -1222,6 +1254,7 @@ int main(void)
     RUN_TEST(test_report_scenario_with_an_overflowing_density_is_refused);
     RUN_TEST(test_report_scenario_has_the_report_start_and_mission);
     RUN_TEST(test_report_scenario_lists_all_54_states_with_table_2_5_models);
+    RUN_TEST(test_enum_words_are_the_files_words_and_none_outside_the_enum);
     RUN_TEST(test_report_scenario_converts_table_2_5_units);
     RUN_TEST(test_report_scenario_prescribes_the_report_e_po_realization);
     RUN_TEST(test_initial_state_follows_section_2_5);
