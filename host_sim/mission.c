@@ -182,6 +182,17 @@ static void register_consumers(mission *m)
     }
 }
 
+/* A consumer's failure fails the run as MIS_ERR_RUN whatever code it
+ * returned (mission.h), with a message when it left none. */
+static int consumer_failed(mission *m, const char *callback, int rc)
+{
+    if (m->err[0] == '\0') {
+        (void)snprintf(m->err, m->errlen, "a consumer's %s callback returned %d without a message",
+                       callback, rc);
+    }
+    return MIS_ERR_RUN;
+}
+
 static int emit_begin(mission *m)
 {
     size_t i;
@@ -208,7 +219,7 @@ static int emit_begin(mission *m)
     for (i = 0; i < m->c.n; ++i) {
         const mis_consumer *c = &m->c.list[i];
         if (c->begin != NULL && (rc = c->begin(c->ctx, info, m->err, m->errlen)) != MIS_OK) {
-            return rc;
+            return consumer_failed(m, "begin", rc);
         }
     }
     return MIS_OK;
@@ -232,7 +243,7 @@ static int emit_sample(mission *m, size_t k, const igi_ins_sample *ins, const do
     for (i = 0; i < m->c.n; ++i) {
         const mis_consumer *c = &m->c.list[i];
         if (c->sample != NULL && (rc = c->sample(c->ctx, &r, m->err, m->errlen)) != MIS_OK) {
-            return rc;
+            return consumer_failed(m, "sample", rc);
         }
     }
     return MIS_OK;
@@ -245,7 +256,7 @@ static int emit_cycle(mission *m, const mis_cycle_rec *r)
     for (i = 0; i < m->c.n; ++i) {
         const mis_consumer *c = &m->c.list[i];
         if (c->cycle != NULL && (rc = c->cycle(c->ctx, r, m->err, m->errlen)) != MIS_OK) {
-            return rc;
+            return consumer_failed(m, "cycle", rc);
         }
     }
     return MIS_OK;
@@ -259,7 +270,7 @@ static int emit_end(mission *m)
     for (i = 0; i < m->c.n; ++i) {
         const mis_consumer *c = &m->c.list[i];
         if (c->end != NULL && (rc = c->end(c->ctx, &m->info, m->err, m->errlen)) != MIS_OK) {
-            return rc;
+            return consumer_failed(m, "end", rc);
         }
     }
     return MIS_OK;

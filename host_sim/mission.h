@@ -21,8 +21,9 @@
  * filter design runs: checked on the whole trajectory before the run and on
  * the INS-indicated state as it is fed, reported "FILE:LINE: field
  * 'maneuvers[i]'" (the maneuver being flown) or 'trajectory.rate_hz'.
- * A consumer's callback failing (MIS_ERR_RUN, its message in err) fails the
- * run the same way.
+ * A consumer's callback failing (any code but MIS_OK, its message in err,
+ * or one naming the callback when it left none) fails the run with
+ * MIS_ERR_RUN.
  * On any error nothing is written under out_dir (nor to the dump files).
  */
 #ifndef IGI_SIM_MISSION_H

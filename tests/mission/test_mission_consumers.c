@@ -350,6 +350,7 @@ typedef struct order_check {
     int expect_after;           /* the next cycle record must be "after" */
     int out_of_order;
     int fail_at_sample;         /* > 0: fail at that sample */
+    int fail_code;              /* the code it fails with (0: MIS_ERR_RUN with a message) */
 } order_check;
 
 static int oc_begin(void *ctx, const mis_run_info *info, char *e, size_t elen)
@@ -372,6 +373,9 @@ static int oc_sample(void *ctx, const mis_sample_rec *r, char *e, size_t elen)
     oc->last_sample_t = r->s->t_s;
     oc->n_samples++;
     if (oc->fail_at_sample > 0 && (size_t)oc->fail_at_sample == r->k) {
+        if (oc->fail_code != 0) {
+            return oc->fail_code; /* no message */
+        }
         (void)snprintf(e, elen, "test consumer refuses sample %lu", (unsigned long)r->k);
         return MIS_ERR_RUN;
     }
@@ -474,6 +478,37 @@ static void test_failing_consumer_fails_the_run_with_its_message_and_writes_noth
     TEST_ASSERT_FALSE(dir_exists(dir));
 }
 
+/* Whatever code a consumer fails with (-1 is MIS_ERR_SCENARIO's value, -3
+ * MIS_ERR_USAGE's), the run fails with MIS_ERR_RUN (exit status 1), and a
+ * message says which callback failed when the consumer left none. */
+static void test_consumer_failing_with_any_code_is_a_run_error_with_a_message(void)
+{
+    static const int codes[] = {-1, -3, 7};
+    static const char *const msgs[] = {
+        "a consumer's sample callback returned -1 without a message",
+        "a consumer's sample callback returned -3 without a message",
+        "a consumer's sample callback returned 7 without a message"};
+    char dir[512];
+    order_check oc;
+    mis_consumer c;
+    mission_opts o;
+    size_t i;
+    for (i = 0; i < 3u; ++i) {
+        short_mission(&o);
+        order_consumer(&oc, &c);
+        oc.fail_at_sample = 50;
+        oc.fail_code = codes[i];
+        o.consumers = &c;
+        o.n_consumers = 1;
+        (void)snprintf(dir, sizeof dir, "%s/failing_code", MISSION_WORK_DIR);
+        o.out_dir = dir;
+        TEST_ASSERT_EQUAL_INT(MIS_ERR_RUN, mission_run(&sc, &o, NULL, err, sizeof err));
+        TEST_ASSERT_EQUAL_STRING(msgs[i], err);
+        TEST_ASSERT_EQUAL_INT(0, oc.n_end);
+        TEST_ASSERT_FALSE(dir_exists(dir));
+    }
+}
+
 static void test_too_many_or_missing_consumers_are_a_usage_error(void)
 {
     mis_consumer c[MIS_MAX_EXTRA_CONSUMERS + 1];
@@ -536,6 +571,7 @@ int main(void)
     RUN_TEST(test_stream_consumer_fails_on_a_value_no_reader_accepts);
     RUN_TEST(test_added_consumer_sees_begin_every_sample_two_records_per_cycle_and_end);
     RUN_TEST(test_failing_consumer_fails_the_run_with_its_message_and_writes_nothing);
+    RUN_TEST(test_consumer_failing_with_any_code_is_a_run_error_with_a_message);
     RUN_TEST(test_too_many_or_missing_consumers_are_a_usage_error);
     RUN_TEST(test_summary_table_4_1_lists_the_scenarios_report_times);
     return UNITY_END();
