@@ -51,7 +51,6 @@
 /* NAN is a float constant in C99 */
 #define MIS_NAN ((double)NAN)
 
-#define TIME_TOL_S 1.0e-6
 /* igi-sim's own (statistics, nav and run CSV, truth, stream, summary), then
  * the caller's */
 #define MIS_OWN_CONSUMERS 6
@@ -703,8 +702,8 @@ static int fly(mission *m)
             return rc;
         }
         jammed = meas_is_jammed(s->t_s, jam_s, jam_e, sc->n_jam);
-        cycle_due = s->t_s + TIME_TOL_S >= next_cycle_t;
-        if (cycle_due && s->t_s + TIME_TOL_S >= next_select_t) {
+        cycle_due = s->t_s + MIS_TIME_TOL_S >= next_cycle_t;
+        if (cycle_due && s->t_s + MIS_TIME_TOL_S >= next_select_t) {
             reselect = 1;
             rc = select_sats(m, s);
             if (rc != MIS_OK) {
@@ -720,7 +719,7 @@ static int fly(mission *m)
         if (rc != MIS_OK) {
             return rc;
         }
-        if (!m->o->quiet && s->t_s + TIME_TOL_S >= next_progress) {
+        if (!m->o->quiet && s->t_s + MIS_TIME_TOL_S >= next_progress) {
             (void)fprintf(stderr, "igi-sim: t = %6.0f s of %.0f s (%3.0f%%)\n", s->t_s, duration,
                           100.0 * s->t_s / duration);
             next_progress += 0.1 * duration;

@@ -29,6 +29,11 @@
 #include "sim_types.h"
 #include "truth_model.h"
 
+/* Tolerance of a sample time compared with a schedule or window time (the
+ * filter cycles, the reselections, the statistics' windows): the loop's and
+ * the consumers' one value. */
+#define MIS_TIME_TOL_S 1.0e-6
+
 /* Satellites in a selection: constellation_select picks the set of four
  * (its ids_out[4]), the fewest that fix position and clock. */
 #define MIS_N_SATS 4

@@ -7,7 +7,6 @@
 #include <math.h>
 #include <string.h>
 
-#define TIME_TOL_S 1.0e-6
 /* End of the "early" velocity window: the report's "velocity errors about
  * 0.2 ft/s before 300 s" (Section 4.2), a figure of the report's own
  * mission rather than a window of the scenario. */
@@ -31,14 +30,14 @@ static int has_jam(const mis_stats *st)
 /* Does a design row at t (after: after-update) belong to the jamming window? */
 static int in_jam(const mis_stats *st, double t, int after)
 {
-    if (!has_jam(st) || t + TIME_TOL_S < st->j0) {
+    if (!has_jam(st) || t + MIS_TIME_TOL_S < st->j0) {
         return 0;
     }
-    if (t < st->j1 - TIME_TOL_S) {
+    if (t < st->j1 - MIS_TIME_TOL_S) {
         return 1;
     }
     /* the cycle at j1: its before-update row still belongs to the outage */
-    return (t <= st->j1 + TIME_TOL_S) && !after;
+    return (t <= st->j1 + MIS_TIME_TOL_S) && !after;
 }
 
 static int state_group(size_t i)
@@ -105,7 +104,7 @@ static void prejam_row(mis_design_stats *st, const sim_traj_sample *s, const dou
     st->pre_sum_sig_h += sig[IGI_ST_DH];
     st->pre_sum_eps_e += err[IGI_ST_EPS_E] / SIM_ARCSEC;
     st->pre_sum_eps_n += err[IGI_ST_EPS_N] / SIM_ARCSEC;
-    if (t < MIS_EARLY_END_S - TIME_TOL_S) {
+    if (t < MIS_EARLY_END_S - MIS_TIME_TOL_S) {
         st->early_n++;
         st->early_sum_ve2 += sqr(err[IGI_ST_DVE]);
         st->early_sum_vn2 += sqr(err[IGI_ST_DVN]);
@@ -121,7 +120,7 @@ static void report_times_row(const mis_stats *ms, mis_design_stats *st, double t
         n = SIM_MAX_REPORT_TIMES;
     }
     for (k = 0; k < n; ++k) {
-        if (!st->t41_have[k] && t + TIME_TOL_S >= ms->win.report_times_s[k]) {
+        if (!st->t41_have[k] && t + MIS_TIME_TOL_S >= ms->win.report_times_s[k]) {
             st->t41_have[k] = 1;
             st->t41_true[k] = dr->tv[IGI_ST_A_EPO];
             st->t41_est[k] = (double)dr->est->x[IGI_ST_A_EPO];
@@ -150,8 +149,8 @@ static void design_row(mis_stats *ms, int d, const mis_cycle_rec *r)
     if (in_jam(ms, t, r->after)) {
         jam_row(st, e, dr->n, err, sig);
     }
-    if (r->after && t + TIME_TOL_S >= ms->win.pre_jam_start_s &&
-        (!has_jam(ms) || t < ms->j0 - TIME_TOL_S)) {
+    if (r->after && t + MIS_TIME_TOL_S >= ms->win.pre_jam_start_s &&
+        (!has_jam(ms) || t < ms->j0 - MIS_TIME_TOL_S)) {
         prejam_row(st, r->s, err, sig);
     }
     if (d == MIS_DESIGN_A && r->after) {
@@ -214,7 +213,7 @@ static int stats_sample(void *ctx, const mis_sample_rec *r, char *err, size_t er
         record_selection(ms, r);
     }
     mis_pos_ft_factors(s, &fe, &fn);
-    if (has_jam(ms) && t + TIME_TOL_S >= ms->j0 && t <= ms->j1 + TIME_TOL_S) {
+    if (has_jam(ms) && t + MIS_TIME_TOL_S >= ms->j0 && t <= ms->j1 + MIS_TIME_TOL_S) {
         none_jam_sample(ms, s, x);
     }
     ms->none_peak_abs_east = fmax(ms->none_peak_abs_east, fabs(x[TS_DLON] * fe));
@@ -222,7 +221,7 @@ static int stats_sample(void *ctx, const mis_sample_rec *r, char *err, size_t er
     ms->none_peak_abs_dve = fmax(ms->none_peak_abs_dve, fabs(x[TS_DVE]));
     ms->none_peak_abs_dvn = fmax(ms->none_peak_abs_dvn, fabs(x[TS_DVN]));
     ms->alt_max = fmax(ms->alt_max, s->alt_ft);
-    if (t >= ms->win.alt_min_after_s - TIME_TOL_S) {
+    if (t >= ms->win.alt_min_after_s - MIS_TIME_TOL_S) {
         ms->alt_min_after = fmin(ms->alt_min_after, s->alt_ft);
     }
     return MIS_OK;

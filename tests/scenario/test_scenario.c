@@ -764,7 +764,6 @@ static void test_enum_words_are_the_files_words_and_none_outside_the_enum(void)
 static void test_report_scenario_converts_table_2_5_units(void)
 {
     double dps_hr = SIM_DEG / 3600.0;                 /* 1 deg/hr in rad/s */
-    double ug = 1.0e-6 * SIM_G_FPS2;                  /* 1 micro-g in ft/s^2 */
     load_ok(MISSION, &sc_a);
     /* docs/spec/truth_model.md section 5: XAy = -30", YAx = +30" (fixed by Eqs. 4-5, 4-6) */
     CLOSE(-30.0 * SIM_DEG / 3600.0, sc_a.sources[TS_XAY].x0);
@@ -778,8 +777,8 @@ static void test_report_scenario_converts_table_2_5_units(void)
                               sc_a.sources[TS_DZF].x0 + sc_a.sources[TS_DZZ].x0 * SIM_G_FPS2);
     CLOSE(0.04 * dps_hr / (SIM_G_FPS2 * SIM_G_FPS2), sc_a.sources[TS_DXXY].x0);
     CLOSE(1000.0e-6, sc_a.sources[TS_GSFZ].x0);
-    CLOSE(50.0 * ug, sc_a.sources[TS_ABX].x0);
-    CLOSE(100.0 * ug, sc_a.sources[TS_ABZ].x0);
+    CLOSE(50.0 * SIM_UG_FPS2, sc_a.sources[TS_ABX].x0);
+    CLOSE(100.0 * SIM_UG_FPS2, sc_a.sources[TS_ABZ].x0);
     CLOSE(150.0e-6, sc_a.sources[TS_ASFZ].x0);
     CLOSE(0.03, sc_a.sources[TS_EHSF].x0);
     CLOSE(1.54e-4, sc_a.sources[TS_CSP].x0);
@@ -792,12 +791,12 @@ static void test_report_scenario_converts_table_2_5_units(void)
     CLOSE(pow(0.003 * dps_hr, 2.0) / 3600.0, sc_a.sources[TS_DXF].q_density);
     TEST_ASSERT_DOUBLE_WITHIN(0.002 * 2.42e-10, 2.42e-10, sqrt(sc_a.sources[TS_DXF].q_density));
     CLOSE(1.0, sc_a.sources[TS_TU].q_density);
-    CLOSE(pow(10.0 * ug, 2.0) / 3600.0, sc_a.sources[TS_ABZ].q_density);
+    CLOSE(pow(10.0 * SIM_UG_FPS2, 2.0) / 3600.0, sc_a.sources[TS_ABZ].q_density);
     /* Markov: e_po correlation 250 n.mi., N = 2 sigma^2 v/d -> q_density per unit speed */
     CLOSE(250.0 * SIM_FT_PER_NMI, sc_a.sources[TS_EPO].corr_dist_ft);
     CLOSE(500.0, sc_a.sources[TS_EPO].sigma);
     CLOSE(2.0 * 500.0 * 500.0 / (250.0 * SIM_FT_PER_NMI), sc_a.sources[TS_EPO].q_density);
-    CLOSE(26.0 * ug, sc_a.sources[TS_DGE].x0);
+    CLOSE(26.0 * SIM_UG_FPS2, sc_a.sources[TS_DGE].x0);
     CLOSE(10.0 * SIM_FT_PER_NMI, sc_a.sources[TS_DGE].corr_dist_ft);
     CLOSE(1.0 / 7200.0, sc_a.sources[TS_TRU].beta_ps);
     CLOSE(2.0 * 100.0 / 7200.0, sc_a.sources[TS_TRU].q_density);
