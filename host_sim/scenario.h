@@ -6,8 +6,9 @@
  * ppm, n.mi.) into the report's units (rad, rad/s, ft/s^2, ft, ...); every
  * value computed from the file (conversions, densities, the worst case of the
  * Section 2.5 equations) is checked to stay within the normal double range.
- * The format is documented in docs/scenario.md; tools/scenario.py reads the
- * same file in Python with the same checks (all sections but statistics).
+ * The format is documented in docs/scenario.md.  This is the one reader of
+ * the file: the Python tools take what it read as JSON (scenario_json.h,
+ * igi-sim --dump-scenario-json).
  *
  * Errors are reported as "FILE:LINE: field 'a.b': what is wrong" and leave
  * the output struct untouched.  The check "an epoch with fewer than four

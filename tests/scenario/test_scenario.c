@@ -3,10 +3,8 @@
  * with the report's values in the report's units; every kind of malformed
  * file is refused with "FILE:LINE: field 'x.y': ..." and leaves the output
  * struct untouched; the Section 2.5 derivations and the table interpolation.
- * Variants of the report's file with one line edited are written under
- * SCN_WORK_DIR (the build tree) for the checks tools/scenario.py does not
- * share yet (so they stay out of tests/scenario/data, which the Python twin
- * must refuse alike).
+ * Malformed files live in tests/scenario/data; variants of the report's file
+ * with one line edited are written under SCN_WORK_DIR (the build tree).
  */
 #define _POSIX_C_SOURCE 200809L
 

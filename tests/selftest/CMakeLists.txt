@@ -20,7 +20,7 @@ if(TARGET unity_selftest_fail)
   set_tests_properties(unity_selftest_driver PROPERTIES LABELS "${_labels}" TIMEOUT 300)
 endif()
 
-# The plain CMake flow with a Python lacking numpy/PyYAML: the tests that need
+# The plain CMake flow with a Python lacking numpy/matplotlib: the tests that need
 # them are reported Skipped with the reason (cmake/IgiTest.cmake,
 # igi_add_python_test), never failed (check_python_skip.cmake).
 if(NOT CMAKE_CROSSCOMPILING AND IGI_PYTHON)

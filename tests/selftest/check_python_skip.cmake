@@ -2,7 +2,7 @@
 # tools' modules reports those tests Skipped, with the reason, never Failed.
 #   cmake -DSRC=<repo root> -DWORK=<scratch dir> -DPYTHON=<a python 3>
 #         -DGENERATOR=<generator> -P check_python_skip.cmake
-# Makes a fake interpreter: PYTHON with numpy, yaml and matplotlib hidden
+# Makes a fake interpreter: PYTHON with numpy and matplotlib hidden
 # (packages of those names that raise ImportError, first on PYTHONPATH),
 # configures the project with -DIGI_PYTHON=<fake> in WORK, runs
 # `ctest -L pymodules` there (nothing is built: the tests skip before they
@@ -18,7 +18,7 @@ set(EXPECTED truth_golden_regen test_detmath ud_golden_regen filter_golden_regen
 
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/hide")
-foreach(m numpy yaml matplotlib)
+foreach(m numpy matplotlib)
   file(WRITE "${WORK}/hide/${m}/__init__.py"
        "raise ImportError('${m} hidden by tests/selftest/check_python_skip.cmake')\n")
 endforeach()
@@ -71,4 +71,4 @@ endif()
 if(errors)
   message(FATAL_ERROR "python tests without their modules:\n${errors}")
 endif()
-message(STATUS "python tests without numpy/yaml: ${n_skipped} of ${n_results} Skipped with the reason")
+message(STATUS "python tests without numpy/matplotlib: ${n_skipped} of ${n_results} Skipped with the reason")
