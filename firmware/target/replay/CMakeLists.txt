@@ -102,17 +102,7 @@ else()
   add_executable(igi_stream_pack igi_stream_pack.c)
   target_link_libraries(igi_stream_pack PRIVATE igi_stream igi_strict)
   set_target_properties(igi_stream_pack PROPERTIES OUTPUT_NAME igi-stream-pack)
-  add_test(NAME stream_pack_keeps_output_on_bad_input
-    COMMAND ${CMAKE_COMMAND} -DPACK=$<TARGET_FILE:igi_stream_pack>
-            -DBAD=${PROJECT_SOURCE_DIR}/tests/stream/data/bad_field.txt
-            -DGOOD=${PROJECT_SOURCE_DIR}/tests/golden/filter_stream_synth.txt
-            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pack_work
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/test_stream_pack_keeps_output.cmake)
-  set(_labels host ${IGI_PRECISION} stream replay)
-  if(IGI_PRESET)
-    list(APPEND _labels ${IGI_PRESET})
-  endif()
-  set_tests_properties(stream_pack_keeps_output_on_bad_input PROPERTIES LABELS "${_labels}")
+  # its test is in tests/stream/
 
   separate_arguments(_extra UNIX_COMMAND "${IGI_REPLAY_ARGS}")
   add_custom_target(replay-run
