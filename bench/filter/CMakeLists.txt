@@ -14,7 +14,7 @@ target_include_directories(igi_bench_filter_input PUBLIC "${CMAKE_CURRENT_SOURCE
 target_link_libraries(igi_bench_filter_input PRIVATE igi_strict igi_sim_core
   PUBLIC igi_firmware igi_stream m)
 
-igi_add_bench(NAME bench_filter SOURCES bench_filter.c LIBS igi_bench_filter_input)
+igi_add_bench(NAME bench_filter SOURCES bench_filter.c LIBS igi_bench_filter_input igi_sim_core)
 
 add_executable(dump_raw dump_raw.c)
-target_link_libraries(dump_raw PRIVATE igi_bench_filter_input igi_strict)
+target_link_libraries(dump_raw PRIVATE igi_bench_filter_input igi_sim_core igi_strict)

@@ -65,6 +65,8 @@
 #include "../bench_time.h"
 #include "filter_input.h"
 #include "igi/filter.h"
+#include "igi_stream/record.h"
+#include "mission_record.h"
 
 #if IGI_REAL_IS_FLOAT
 #define PREC "float"
@@ -76,10 +78,8 @@
 #define DEFAULT_MIN_CYCLES 4000u
 #define MEAS_PER_CYCLE 8u
 #define GOAL_CYCLE_NS 3000.0      /* <= 3 us per cycle, double, one core */
-#define N_DESIGNS 3
 #define CLOCK_PAIRS 20001
 
-static const igi_design g_designs[N_DESIGNS] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
 
 static igi_filter g_f;
 static igi_filter_scratch g_scratch;
@@ -304,7 +304,7 @@ static void json_str(FILE *f, const char *s)
 }
 
 static int write_json(const char *path, const fi_mission *m, igi_linearization lin,
-                      double clk, const design_result r[N_DESIGNS])
+                      double clk, const design_result r[MIS_N_DESIGNS])
 {
     FILE *f = fopen(path, "w");
     int i;
@@ -314,12 +314,12 @@ static int write_json(const char *path, const fi_mission *m, igi_linearization l
     }
     fprintf(f, "{\n  \"source_%s\": ", PREC);
     json_str(f, m->source);
-    fprintf(f, ",\n  \"linearization_%s\": \"%s\",\n", PREC, fi_lin_name(lin));
+    fprintf(f, ",\n  \"linearization_%s\": \"%s\",\n", PREC, stream_linearization_name(lin));
     fprintf(f, "  \"mission_cycles_%s\": %lu,\n", PREC, (unsigned long)m->n_cyc);
     fprintf(f, "  \"clock_overhead_ns_%s\": %.1f,\n", PREC, clk);
     fprintf(f, "  \"goal_cycle_ns\": %.0f,\n", GOAL_CYCLE_NS);
-    for (i = 0; i < N_DESIGNS; ++i) {
-        const char d = fi_design_letter(g_designs[i]);
+    for (i = 0; i < MIS_N_DESIGNS; ++i) {
+        const char d = mis_design_letter(i)[0];
         const design_result *x = &r[i];
         fprintf(f, "  \"cycle_ns_%c_%s\": %.1f,\n", d, PREC, x->cycle_ns);
         fprintf(f, "  \"cycle_p90_ns_%c_%s\": %.1f,\n", d, PREC, x->cycle_p90_ns);
@@ -340,7 +340,7 @@ static int write_json(const char *path, const fi_mission *m, igi_linearization l
                 flops_tu((long)x->n, (long)x->p), d, flops_meas((long)x->n));
         fprintf(f, "  \"flops_cycle_%c\": %ld%s\n", d,
                 flops_tu((long)x->n, (long)x->p) + (long)MEAS_PER_CYCLE * flops_meas((long)x->n),
-                (i + 1 < N_DESIGNS) ? "," : "");
+                (i + 1 < MIS_N_DESIGNS) ? "," : "");
     }
     fprintf(f, "}\n");
     if (fclose(f) != 0) {
@@ -373,7 +373,7 @@ int main(int argc, char **argv)
     size_t syn_cycles = DEFAULT_SYN_CYCLES, min_cycles = DEFAULT_MIN_CYCLES;
     igi_linearization lin = IGI_LIN_BEST_ESTIMATE;
     int lin_set = 0;
-    design_result r[N_DESIGNS];
+    design_result r[MIS_N_DESIGNS];
     fi_mission m;
     char msg[320];
     double clk;
@@ -396,7 +396,7 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else if (strcmp(argv[i], "--linearization") == 0 && more) {
-            if (fi_parse_lin(argv[++i], &lin) != 0) {
+            if (stream_linearization_parse(argv[++i], &lin) != 0) {
                 usage();
                 return 2;
             }
@@ -423,8 +423,8 @@ int main(int argc, char **argv)
         lin = m.hint_lin;              /* the stream's hint, unless overridden */
     }
     clk = clock_overhead_ns();
-    for (i = 0; i < N_DESIGNS && rc == 0; ++i) {
-        rc = bench_design(&m, g_designs[i], lin, min_cycles, &r[i]);
+    for (i = 0; i < MIS_N_DESIGNS && rc == 0; ++i) {
+        rc = bench_design(&m, mis_design_id(i), lin, min_cycles, &r[i]);
     }
     if (rc != 0) {
         fi_free(&m);
@@ -433,15 +433,15 @@ int main(int argc, char **argv)
 
     printf("igi bench_filter: %s, %s (%lu cycles), linearization %s; medians, ns; "
            "clock pair %.0f ns (not subtracted)\n", PREC, m.source, (unsigned long)m.n_cyc,
-           fi_lin_name(lin), clk);
+           stream_linearization_name(lin), clk);
     printf("  %-6s %3s %3s %8s %9s %8s %8s %8s %8s %7s %12s %8s\n", "design", "n", "p",
            "flops", "cycle", "p90", "tu", "meas", "geom", "flop/ns", "accum/5s", "ins");
-    for (i = 0; i < N_DESIGNS; ++i) {
+    for (i = 0; i < MIS_N_DESIGNS; ++i) {
         const design_result *x = &r[i];
         const long fl = flops_tu((long)x->n, (long)x->p)
                         + (long)MEAS_PER_CYCLE * flops_meas((long)x->n);
         printf("  %-6c %3lu %3lu %8ld %9.0f %8.0f %8.0f %8.0f %8.0f %7.2f %12.0f %8.0f\n",
-               fi_design_letter(g_designs[i]), (unsigned long)x->n, (unsigned long)x->p, fl,
+               mis_design_letter(i)[0], (unsigned long)x->n, (unsigned long)x->p, fl,
                x->cycle_ns, x->cycle_p90_ns, x->tu_ns, x->meas_ns, x->geom_ns,
                x->cycle_ns > 0.0 ? (double)fl / x->cycle_ns : 0.0, x->accum_ns_per_5s,
                x->ins_ns);

@@ -31,6 +31,8 @@
 
 #include "filter_input.h"
 #include "igi/filter.h"
+#include "igi_stream/record.h"
+#include "mission_record.h"
 
 #if IGI_REAL_IS_FLOAT
 #define PREC "float"
@@ -56,10 +58,11 @@ static int fail(const char *what, size_t cyc, igi_status st)
     return -1;
 }
 
-static void header(FILE *f, const fi_mission *m, igi_design d, const dump_opts *o,
+static void header(FILE *f, const fi_mission *m, int k, const dump_opts *o,
                    const igi_filter_config *cfg)
 {
     const char *nm[IGI_FILTER_MAX_STATES];
+    const igi_design d = mis_design_id(k);
     size_t n = 0u, i, j;
     (void)igi_filter_design_states(d, &n);
     for (i = 0u; i < n; ++i) {
@@ -68,7 +71,7 @@ static void header(FILE *f, const fi_mission *m, igi_design d, const dump_opts *
     fprintf(f, "# dump_raw (bench/filter): internal (scaled) state, U-D factors and Q of "
                "the igi filter\n");
     fprintf(f, "# design %c n %lu linearization %s gate_sigma %g precision %s\n",
-            fi_design_letter(d), (unsigned long)n, fi_lin_name(o->lin),
+            mis_design_letter(k)[0], (unsigned long)n, stream_linearization_name(o->lin),
             (double)cfg->gate_sigma, PREC);
     fprintf(f, "# source %s cycles %lu\n", m->source, (unsigned long)m->n_cyc);
     fprintf(f, "# note %s\n", m->note);
@@ -95,7 +98,7 @@ static void header(FILE *f, const fi_mission *m, igi_design d, const dump_opts *
     fprintf(f, "\n");
 }
 
-static int row(FILE *f, igi_design d, const char *phase, size_t cyc, size_t meas,
+static int row(FILE *f, char letter, const char *phase, size_t cyc, size_t meas,
                const fi_meas *z, double t_s)
 {
     size_t n, i, j;
@@ -104,7 +107,7 @@ static int row(FILE *f, igi_design d, const char *phase, size_t cyc, size_t meas
         return fail("igi_filter_get_raw", cyc, st);
     }
     n = g_raw.n_states;
-    fprintf(f, "%c,%s,%lu,", fi_design_letter(d), phase, (unsigned long)cyc);
+    fprintf(f, "%c,%s,%lu,", letter, phase, (unsigned long)cyc);
     if (z != NULL) {
         fprintf(f, "%lu,%s,%d,", (unsigned long)meas, z->is_prr ? "prr" : "pr", z->sat_id);
     } else {
@@ -129,8 +132,11 @@ static int row(FILE *f, igi_design d, const char *phase, size_t cyc, size_t meas
     return 0;
 }
 
-static int dump_design(const fi_mission *m, igi_design d, const dump_opts *o, const char *path)
+/* Design k (0, 1, 2: A, B, C, host_sim/mission_record.h) to path. */
+static int dump_design(const fi_mission *m, int k, const dump_opts *o, const char *path)
 {
+    const igi_design d = mis_design_id(k);
+    const char letter = mis_design_letter(k)[0];
     igi_filter_config cfg;
     size_t c, i;
     FILE *f;
@@ -157,8 +163,8 @@ static int dump_design(const fi_mission *m, igi_design d, const dump_opts *o, co
         fprintf(stderr, "dump_raw: cannot write %s\n", path);
         return -1;
     }
-    header(f, m, d, o, &cfg);
-    rc = row(f, d, "init", 0u, 0u, NULL, (double)m->nav0.t_s);
+    header(f, m, k, o, &cfg);
+    rc = row(f, letter, "init", 0u, 0u, NULL, (double)m->nav0.t_s);
     for (c = 0u; c < m->n_cyc && rc == 0; ++c) {
         const fi_cycle *cy = &m->cyc[c];
         for (i = 0u; i < cy->n_ins && rc == 0; ++i) {
@@ -170,14 +176,14 @@ static int dump_design(const fi_mission *m, igi_design d, const dump_opts *o, co
         if (rc == 0) {
             st = igi_filter_time_update(&g_f);
             rc = (st != IGI_OK) ? fail("igi_filter_time_update", c + 1u, st)
-                                : row(f, d, "tu", c + 1u, 0u, NULL, cy->t_s);
+                                : row(f, letter, "tu", c + 1u, 0u, NULL, cy->t_s);
         }
         for (i = 0u; i < cy->n_meas && rc == 0; ++i) {
             const fi_meas *z = &m->meas[cy->meas_first + i];
             igi_meas_result mr;
             st = stream_meas_apply(&g_f, z, &mr);
             rc = (st != IGI_OK) ? fail("igi_filter_pseudorange/range_rate", c + 1u, st)
-                                : row(f, d, "meas", c + 1u, i + 1u, z, cy->t_s);
+                                : row(f, letter, "meas", c + 1u, i + 1u, z, cy->t_s);
         }
     }
     if (fclose(f) != 0 && rc == 0) {
@@ -185,7 +191,7 @@ static int dump_design(const fi_mission *m, igi_design d, const dump_opts *o, co
         rc = -1;
     }
     if (rc == 0) {
-        printf("dump_raw: design %c, %lu cycles -> %s\n", fi_design_letter(d),
+        printf("dump_raw: design %c, %lu cycles -> %s\n", letter,
                (unsigned long)m->n_cyc, path);
     }
     return rc;
@@ -203,6 +209,18 @@ static int design_path(const char *out, char d, char *buf, size_t len)
         k = snprintf(buf, len, "%.*s_%c%s", (int)(dot - out), out, d, dot);
     }
     return (k < 0 || (size_t)k >= len) ? -1 : 0;
+}
+
+/* "A", "B", "C" -> 0, 1, 2 (host_sim/mission_record.h's letters); -1 otherwise. */
+static int design_index(const char *s)
+{
+    int k;
+    for (k = 0; k < MIS_N_DESIGNS; ++k) {
+        if (strcmp(s, mis_design_letter(k)) == 0) {
+            return k;
+        }
+    }
+    return -1;
 }
 
 static void usage(void)
@@ -242,7 +260,7 @@ int main(int argc, char **argv)
         } else if (strcmp(argv[i], "--design") == 0 && more) {
             design = argv[++i];
         } else if (strcmp(argv[i], "--linearization") == 0 && more) {
-            if (fi_parse_lin(argv[++i], &o.lin) != 0) {
+            if (stream_linearization_parse(argv[++i], &o.lin) != 0) {
                 usage();
                 return 2;
             }
@@ -264,12 +282,9 @@ int main(int argc, char **argv)
         usage();
         return 2;
     }
-    if (strcmp(design, "all") != 0) {
-        igi_design d;
-        if (fi_parse_design(design, &d) != 0) {
-            usage();
-            return 2;
-        }
+    if (strcmp(design, "all") != 0 && design_index(design) < 0) {
+        usage();
+        return 2;
     }
 
     if (stream != NULL) {
@@ -286,20 +301,17 @@ int main(int argc, char **argv)
         o.lin = m.hint_lin;            /* the stream's hint, unless overridden */
     }
     if (strcmp(design, "all") == 0) {
-        static const igi_design all[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
         int k;
-        for (k = 0; k < 3 && rc == 0; ++k) {
-            if (design_path(out, fi_design_letter(all[k]), path, sizeof path) != 0) {
+        for (k = 0; k < MIS_N_DESIGNS && rc == 0; ++k) {
+            if (design_path(out, mis_design_letter(k)[0], path, sizeof path) != 0) {
                 fprintf(stderr, "dump_raw: output path too long\n");
                 rc = -1;
             } else {
-                rc = dump_design(&m, all[k], &o, path);
+                rc = dump_design(&m, k, &o, path);
             }
         }
     } else {
-        igi_design d = IGI_DESIGN_A;
-        (void)fi_parse_design(design, &d);
-        rc = dump_design(&m, d, &o, out);
+        rc = dump_design(&m, design_index(design), &o, out);
     }
     fi_free(&m);
     return rc == 0 ? 0 : 1;

@@ -412,33 +412,3 @@ void fi_free(fi_mission *m)
     m->cyc = NULL;
     m->n_ins = m->n_meas = m->n_cyc = 0u;
 }
-
-int fi_parse_design(const char *s, igi_design *d)
-{
-    if (strcmp(s, "A") == 0) {
-        *d = IGI_DESIGN_A;
-    } else if (strcmp(s, "B") == 0) {
-        *d = IGI_DESIGN_B;
-    } else if (strcmp(s, "C") == 0) {
-        *d = IGI_DESIGN_C;
-    } else {
-        return -1;
-    }
-    return 0;
-}
-
-int fi_parse_lin(const char *s, igi_linearization *lin)
-{
-    return stream_linearization_parse(s, lin);
-}
-
-char fi_design_letter(igi_design d)
-{
-    return (d == IGI_DESIGN_A) ? 'A' : (d == IGI_DESIGN_B) ? 'B' : 'C';
-}
-
-const char *fi_lin_name(igi_linearization lin)
-{
-    const char *word = stream_linearization_name(lin);
-    return (word != NULL) ? word : "best_estimate";
-}

@@ -59,11 +59,5 @@ int fi_synthetic(fi_mission *m, size_t n_cycles);
 /* Release the arrays of m (safe on a zeroed or freed mission). */
 void fi_free(fi_mission *m);
 
-/* Parse "A", "B", "C" (design) or "legacy", "best_estimate" (the stream
- * library's table); 0 or -1. */
-int fi_parse_design(const char *s, igi_design *d);
-int fi_parse_lin(const char *s, igi_linearization *lin);
-char fi_design_letter(igi_design d);
-const char *fi_lin_name(igi_linearization lin);
 
 #endif /* IGI_BENCH_FILTER_INPUT_H */
