@@ -51,7 +51,6 @@
 /* NAN is a float constant in C99 */
 #define MIS_NAN ((double)NAN)
 
-#define TIME_TOL_S 1.0e-6
 /* igi-sim's own (statistics, nav and run CSV, truth, stream, summary), then
  * the caller's */
 #define MIS_OWN_CONSUMERS 6
@@ -182,6 +181,17 @@ static void register_consumers(mission *m)
     }
 }
 
+/* A consumer's failure fails the run as MIS_ERR_RUN whatever code it
+ * returned (mission.h), with a message when it left none. */
+static int consumer_failed(mission *m, const char *callback, int rc)
+{
+    if (m->err[0] == '\0') {
+        (void)snprintf(m->err, m->errlen, "a consumer's %s callback returned %d without a message",
+                       callback, rc);
+    }
+    return MIS_ERR_RUN;
+}
+
 static int emit_begin(mission *m)
 {
     size_t i;
@@ -208,7 +218,7 @@ static int emit_begin(mission *m)
     for (i = 0; i < m->c.n; ++i) {
         const mis_consumer *c = &m->c.list[i];
         if (c->begin != NULL && (rc = c->begin(c->ctx, info, m->err, m->errlen)) != MIS_OK) {
-            return rc;
+            return consumer_failed(m, "begin", rc);
         }
     }
     return MIS_OK;
@@ -232,7 +242,7 @@ static int emit_sample(mission *m, size_t k, const igi_ins_sample *ins, const do
     for (i = 0; i < m->c.n; ++i) {
         const mis_consumer *c = &m->c.list[i];
         if (c->sample != NULL && (rc = c->sample(c->ctx, &r, m->err, m->errlen)) != MIS_OK) {
-            return rc;
+            return consumer_failed(m, "sample", rc);
         }
     }
     return MIS_OK;
@@ -245,7 +255,7 @@ static int emit_cycle(mission *m, const mis_cycle_rec *r)
     for (i = 0; i < m->c.n; ++i) {
         const mis_consumer *c = &m->c.list[i];
         if (c->cycle != NULL && (rc = c->cycle(c->ctx, r, m->err, m->errlen)) != MIS_OK) {
-            return rc;
+            return consumer_failed(m, "cycle", rc);
         }
     }
     return MIS_OK;
@@ -259,7 +269,7 @@ static int emit_end(mission *m)
     for (i = 0; i < m->c.n; ++i) {
         const mis_consumer *c = &m->c.list[i];
         if (c->end != NULL && (rc = c->end(c->ctx, &m->info, m->err, m->errlen)) != MIS_OK) {
-            return rc;
+            return consumer_failed(m, "end", rc);
         }
     }
     return MIS_OK;
@@ -692,8 +702,8 @@ static int fly(mission *m)
             return rc;
         }
         jammed = meas_is_jammed(s->t_s, jam_s, jam_e, sc->n_jam);
-        cycle_due = s->t_s + TIME_TOL_S >= next_cycle_t;
-        if (cycle_due && s->t_s + TIME_TOL_S >= next_select_t) {
+        cycle_due = s->t_s + MIS_TIME_TOL_S >= next_cycle_t;
+        if (cycle_due && s->t_s + MIS_TIME_TOL_S >= next_select_t) {
             reselect = 1;
             rc = select_sats(m, s);
             if (rc != MIS_OK) {
@@ -709,7 +719,7 @@ static int fly(mission *m)
         if (rc != MIS_OK) {
             return rc;
         }
-        if (!m->o->quiet && s->t_s + TIME_TOL_S >= next_progress) {
+        if (!m->o->quiet && s->t_s + MIS_TIME_TOL_S >= next_progress) {
             (void)fprintf(stderr, "igi-sim: t = %6.0f s of %.0f s (%3.0f%%)\n", s->t_s, duration,
                           100.0 * s->t_s / duration);
             next_progress += 0.1 * duration;

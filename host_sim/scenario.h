@@ -6,8 +6,9 @@
  * ppm, n.mi.) into the report's units (rad, rad/s, ft/s^2, ft, ...); every
  * value computed from the file (conversions, densities, the worst case of the
  * Section 2.5 equations) is checked to stay within the normal double range.
- * The format is documented in docs/scenario.md; tools/scenario.py reads the
- * same file in Python with the same checks (all sections but statistics).
+ * The format is documented in docs/scenario.md.  This is the one reader of
+ * the file: the Python tools take what it read as JSON (scenario_json.h,
+ * igi-sim --dump-scenario-json).
  *
  * Errors are reported as "FILE:LINE: field 'a.b': what is wrong" and leave
  * the output struct untouched.  The check "an epoch with fewer than four
@@ -220,6 +221,14 @@ int scenario_parse_number(const char *text, double *value, char *why, size_t why
 /* Table 2-1 name of a state as the file spells it ("dlon", "XAy", "e_po"),
  * or NULL when state is out of range. */
 const char *scenario_state_name(int state);
+
+/* The file's words for the enums (docs/scenario.md), from the tables the
+ * reader parses them with: a maneuver type ("figure_eight"), an error
+ * source's model ("markov_time"), an initial-value rule ("given",
+ * "eq_2_15", ...).  NULL for a value outside the enum. */
+const char *scenario_maneuver_name(sim_maneuver_kind kind);
+const char *scenario_model_name(sim_source_model model);
+const char *scenario_x0_rule_name(sim_x0_rule rule);
 
 /* Initial values of the 54 states under the scenario's rules: x0[i] is set
  * to drawn[i] for sources with draw_x0 (the caller draws them, with its

@@ -293,6 +293,52 @@ static void test_stream_consumer_writes_header_init_ins_tu_and_measurements(void
     TEST_ASSERT_EQUAL_STRING(expect, text);
 }
 
+/* A diverged value or a scenario path with a newline would make a stream
+ * no reader reads: the consumer fails the run with a message instead. */
+static void test_stream_consumer_fails_on_a_value_no_reader_accepts(void)
+{
+    stream_out so;
+    mis_consumer c;
+    mis_run_info info;
+    mis_cycle_rec cr;
+    igi_nav_state nav0;
+    sim_traj_sample s;
+    sim_meas m;
+    FILE *fp = tmpfile();
+    TEST_ASSERT_NOT_NULL(fp);
+    memset(&sc, 0, sizeof sc);
+    (void)snprintf(sc.path, sizeof sc.path, "%s", "a\nstream 1.yaml");
+    memset(&info, 0, sizeof info);
+    info.sc = &sc;
+    info.lin = IGI_LIN_LEGACY;
+    memset(&nav0, 0, sizeof nav0);
+    info.nav0 = &nav0;
+    stream_out_consumer(&so, fp, &c);
+    err[0] = '\0';
+    TEST_ASSERT_EQUAL_INT(MIS_ERR_RUN, c.begin(c.ctx, &info, err, sizeof err));
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "filter input stream: a value no reader accepts"),
+                                 err);
+    (void)snprintf(sc.path, sizeof sc.path, "%s", "s.yaml");
+    TEST_ASSERT_EQUAL_INT_MESSAGE(MIS_OK, c.begin(c.ctx, &info, err, sizeof err), err);
+    memset(&s, 0, sizeof s);
+    s.t_s = 0.5;
+    memset(&m, 0, sizeof m);
+    m.type = MEAS_PR;
+    m.sat_id = 9;
+    m.value = (double)NAN;
+    memset(&cr, 0, sizeof cr);
+    cr.s = &s;
+    cr.after = 1;
+    cr.meas = &m;
+    cr.n_meas = 1;
+    err[0] = '\0';
+    TEST_ASSERT_EQUAL_INT(MIS_ERR_RUN, c.cycle(c.ctx, &cr, err, sizeof err));
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "filter input stream: a value no reader accepts"),
+                                 err);
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "not finite"), err);
+    (void)fclose(fp);
+}
+
 /* ------------------------------------------------------------------ */
 /* Consumers added to mission_run                                      */
 
@@ -304,6 +350,7 @@ typedef struct order_check {
     int expect_after;           /* the next cycle record must be "after" */
     int out_of_order;
     int fail_at_sample;         /* > 0: fail at that sample */
+    int fail_code;              /* the code it fails with (0: MIS_ERR_RUN with a message) */
 } order_check;
 
 static int oc_begin(void *ctx, const mis_run_info *info, char *e, size_t elen)
@@ -326,6 +373,9 @@ static int oc_sample(void *ctx, const mis_sample_rec *r, char *e, size_t elen)
     oc->last_sample_t = r->s->t_s;
     oc->n_samples++;
     if (oc->fail_at_sample > 0 && (size_t)oc->fail_at_sample == r->k) {
+        if (oc->fail_code != 0) {
+            return oc->fail_code; /* no message */
+        }
         (void)snprintf(e, elen, "test consumer refuses sample %lu", (unsigned long)r->k);
         return MIS_ERR_RUN;
     }
@@ -428,6 +478,37 @@ static void test_failing_consumer_fails_the_run_with_its_message_and_writes_noth
     TEST_ASSERT_FALSE(dir_exists(dir));
 }
 
+/* Whatever code a consumer fails with (-1 is MIS_ERR_SCENARIO's value, -3
+ * MIS_ERR_USAGE's), the run fails with MIS_ERR_RUN (exit status 1), and a
+ * message says which callback failed when the consumer left none. */
+static void test_consumer_failing_with_any_code_is_a_run_error_with_a_message(void)
+{
+    static const int codes[] = {-1, -3, 7};
+    static const char *const msgs[] = {
+        "a consumer's sample callback returned -1 without a message",
+        "a consumer's sample callback returned -3 without a message",
+        "a consumer's sample callback returned 7 without a message"};
+    char dir[512];
+    order_check oc;
+    mis_consumer c;
+    mission_opts o;
+    size_t i;
+    for (i = 0; i < 3u; ++i) {
+        short_mission(&o);
+        order_consumer(&oc, &c);
+        oc.fail_at_sample = 50;
+        oc.fail_code = codes[i];
+        o.consumers = &c;
+        o.n_consumers = 1;
+        (void)snprintf(dir, sizeof dir, "%s/failing_code", MISSION_WORK_DIR);
+        o.out_dir = dir;
+        TEST_ASSERT_EQUAL_INT(MIS_ERR_RUN, mission_run(&sc, &o, NULL, err, sizeof err));
+        TEST_ASSERT_EQUAL_STRING(msgs[i], err);
+        TEST_ASSERT_EQUAL_INT(0, oc.n_end);
+        TEST_ASSERT_FALSE(dir_exists(dir));
+    }
+}
+
 static void test_too_many_or_missing_consumers_are_a_usage_error(void)
 {
     mis_consumer c[MIS_MAX_EXTRA_CONSUMERS + 1];
@@ -487,8 +568,10 @@ int main(void)
     RUN_TEST(test_prejam_and_jam_windows_follow_the_windows_and_the_jamming_interval);
     RUN_TEST(test_altitude_minimum_is_searched_from_the_window_start);
     RUN_TEST(test_stream_consumer_writes_header_init_ins_tu_and_measurements);
+    RUN_TEST(test_stream_consumer_fails_on_a_value_no_reader_accepts);
     RUN_TEST(test_added_consumer_sees_begin_every_sample_two_records_per_cycle_and_end);
     RUN_TEST(test_failing_consumer_fails_the_run_with_its_message_and_writes_nothing);
+    RUN_TEST(test_consumer_failing_with_any_code_is_a_run_error_with_a_message);
     RUN_TEST(test_too_many_or_missing_consumers_are_a_usage_error);
     RUN_TEST(test_summary_table_4_1_lists_the_scenarios_report_times);
     return UNITY_END();

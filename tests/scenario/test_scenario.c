@@ -3,10 +3,8 @@
  * with the report's values in the report's units; every kind of malformed
  * file is refused with "FILE:LINE: field 'x.y': ..." and leaves the output
  * struct untouched; the Section 2.5 derivations and the table interpolation.
- * Variants of the report's file with one line edited are written under
- * SCN_WORK_DIR (the build tree) for the checks tools/scenario.py does not
- * share yet (so they stay out of tests/scenario/data, which the Python twin
- * must refuse alike).
+ * Malformed files live in tests/scenario/data; variants of the report's file
+ * with one line edited are written under SCN_WORK_DIR (the build tree).
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -266,6 +264,20 @@ static void test_statistics_section_errors_name_line_and_field(void)
                       sizeof path);
     expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
                     "must be in [0, 1500] (got 1600)");
+    /* the report's jamming starts at 685 s (line 89 once the section is in) */
+    l = stats_variant("stats_pre_at_jam.yaml", "\n  pre_jamming_start_s: 685", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
+                    "685 s is not before the first jamming start_s 685 s (line 91): the "
+                    "pre-jamming window would be empty");
+    l = stats_variant("stats_pre_in_jam.yaml", "\n  pre_jamming_start_s: 900.5", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
+                    "900.5 s is not before the first jamming start_s 685 s");
+    (void)stats_variant("stats_pre_before_jam.yaml", "\n  pre_jamming_start_s: 684.5", path,
+                        sizeof path);
+    load_ok(path, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 684.5, sc_a.stats.pre_jam_start_s);
     l = stats_variant("stats_pre_text.yaml", "\n  pre_jamming_start_s: early", path,
                       sizeof path);
     expect_error_at(path, SCN_ERR_INVALID, l + 1, "statistics.pre_jamming_start_s",
@@ -715,10 +727,41 @@ static void test_report_scenario_lists_all_54_states_with_table_2_5_models(void)
     TEST_ASSERT_NULL(scenario_state_name((int)TS_COUNT));
 }
 
+/* The enums' words (scenario_json.c writes them) come from the tables the
+ * reader parses with: each value has its word, a value outside has none. */
+static void test_enum_words_are_the_files_words_and_none_outside_the_enum(void)
+{
+    static const char *const kinds[] = {"straight", "speed_change", "turn", "pull",
+                                        "climb", "dive", "zigzag", "figure_eight"};
+    static const char *const models[] = {"constant", "random_walk", "markov_time",
+                                         "markov_dist", "dynamic"};
+    static const char *const rules[] = {"given", "eq_2_15", "eq_2_16", "eq_2_17", "eq_2_18"};
+    int i;
+    for (i = 0; i < 8; ++i) {
+        TEST_ASSERT_EQUAL_STRING(kinds[i], scenario_maneuver_name((sim_maneuver_kind)i));
+    }
+    TEST_ASSERT_EQUAL_INT(7, (int)MAN_FIGURE_EIGHT);
+    TEST_ASSERT_NULL(scenario_maneuver_name((sim_maneuver_kind)8));
+    TEST_ASSERT_NULL(scenario_maneuver_name((sim_maneuver_kind)-1));
+    for (i = 0; i < 5; ++i) {
+        TEST_ASSERT_EQUAL_STRING(models[i], scenario_model_name((sim_source_model)i));
+        TEST_ASSERT_EQUAL_STRING(rules[i], scenario_x0_rule_name((sim_x0_rule)i));
+    }
+    TEST_ASSERT_EQUAL_STRING("markov_dist", scenario_model_name(SRC_MARKOV_DIST));
+    TEST_ASSERT_EQUAL_STRING("eq_2_17", scenario_x0_rule_name(SIM_X0_EQ_2_17));
+    TEST_ASSERT_NULL(scenario_model_name((sim_source_model)5));
+    TEST_ASSERT_NULL(scenario_model_name((sim_source_model)-1));
+    TEST_ASSERT_NULL(scenario_x0_rule_name((sim_x0_rule)5));
+    TEST_ASSERT_NULL(scenario_x0_rule_name((sim_x0_rule)-1));
+    /* the report's file: dh follows Eq. 2-17, the flight opens straight and level */
+    load_ok(MISSION, &sc_a);
+    TEST_ASSERT_EQUAL_STRING("eq_2_17", scenario_x0_rule_name(sc_a.x0_rule[TS_DH]));
+    TEST_ASSERT_EQUAL_STRING("straight", scenario_maneuver_name(sc_a.maneuvers[0].kind));
+}
+
 static void test_report_scenario_converts_table_2_5_units(void)
 {
     double dps_hr = SIM_DEG / 3600.0;                 /* 1 deg/hr in rad/s */
-    double ug = 1.0e-6 * SIM_G_FPS2;                  /* 1 micro-g in ft/s^2 */
     load_ok(MISSION, &sc_a);
     /* docs/spec/truth_model.md section 5: XAy = -30", YAx = +30" (fixed by Eqs. 4-5, 4-6) */
     CLOSE(-30.0 * SIM_DEG / 3600.0, sc_a.sources[TS_XAY].x0);
@@ -732,8 +775,8 @@ static void test_report_scenario_converts_table_2_5_units(void)
                               sc_a.sources[TS_DZF].x0 + sc_a.sources[TS_DZZ].x0 * SIM_G_FPS2);
     CLOSE(0.04 * dps_hr / (SIM_G_FPS2 * SIM_G_FPS2), sc_a.sources[TS_DXXY].x0);
     CLOSE(1000.0e-6, sc_a.sources[TS_GSFZ].x0);
-    CLOSE(50.0 * ug, sc_a.sources[TS_ABX].x0);
-    CLOSE(100.0 * ug, sc_a.sources[TS_ABZ].x0);
+    CLOSE(50.0 * SIM_UG_FPS2, sc_a.sources[TS_ABX].x0);
+    CLOSE(100.0 * SIM_UG_FPS2, sc_a.sources[TS_ABZ].x0);
     CLOSE(150.0e-6, sc_a.sources[TS_ASFZ].x0);
     CLOSE(0.03, sc_a.sources[TS_EHSF].x0);
     CLOSE(1.54e-4, sc_a.sources[TS_CSP].x0);
@@ -746,12 +789,12 @@ static void test_report_scenario_converts_table_2_5_units(void)
     CLOSE(pow(0.003 * dps_hr, 2.0) / 3600.0, sc_a.sources[TS_DXF].q_density);
     TEST_ASSERT_DOUBLE_WITHIN(0.002 * 2.42e-10, 2.42e-10, sqrt(sc_a.sources[TS_DXF].q_density));
     CLOSE(1.0, sc_a.sources[TS_TU].q_density);
-    CLOSE(pow(10.0 * ug, 2.0) / 3600.0, sc_a.sources[TS_ABZ].q_density);
+    CLOSE(pow(10.0 * SIM_UG_FPS2, 2.0) / 3600.0, sc_a.sources[TS_ABZ].q_density);
     /* Markov: e_po correlation 250 n.mi., N = 2 sigma^2 v/d -> q_density per unit speed */
     CLOSE(250.0 * SIM_FT_PER_NMI, sc_a.sources[TS_EPO].corr_dist_ft);
     CLOSE(500.0, sc_a.sources[TS_EPO].sigma);
     CLOSE(2.0 * 500.0 * 500.0 / (250.0 * SIM_FT_PER_NMI), sc_a.sources[TS_EPO].q_density);
-    CLOSE(26.0 * ug, sc_a.sources[TS_DGE].x0);
+    CLOSE(26.0 * SIM_UG_FPS2, sc_a.sources[TS_DGE].x0);
     CLOSE(10.0 * SIM_FT_PER_NMI, sc_a.sources[TS_DGE].corr_dist_ft);
     CLOSE(1.0 / 7200.0, sc_a.sources[TS_TRU].beta_ps);
     CLOSE(2.0 * 100.0 / 7200.0, sc_a.sources[TS_TRU].q_density);
@@ -1208,6 +1251,7 @@ int main(void)
     RUN_TEST(test_report_scenario_with_an_overflowing_density_is_refused);
     RUN_TEST(test_report_scenario_has_the_report_start_and_mission);
     RUN_TEST(test_report_scenario_lists_all_54_states_with_table_2_5_models);
+    RUN_TEST(test_enum_words_are_the_files_words_and_none_outside_the_enum);
     RUN_TEST(test_report_scenario_converts_table_2_5_units);
     RUN_TEST(test_report_scenario_prescribes_the_report_e_po_realization);
     RUN_TEST(test_initial_state_follows_section_2_5);

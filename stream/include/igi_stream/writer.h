@@ -22,10 +22,13 @@
 #define STREAM_LINE_BYTES 400
 
 /* Format rec as one line with its newline into buf (NUL-terminated); *len
- * (when not NULL) gets the line's length.  rec->line is ignored.
+ * (when not NULL) gets the line's length.  rec->line is ignored.  Only what
+ * the reader accepts is written, so a stream written is a stream readable.
  * STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_KIND (an unknown kind, a design
- * letter outside A..C or a linearization outside the enum), STREAM_ERR_SPACE
- * (buf_len too small; buf holds "" then). */
+ * letter outside A..C or a linearization outside the enum), STREAM_ERR_VALUE
+ * (a field of the kind not finite, an ins dt_s not > 0, a sat_id outside
+ * 0..STREAM_SAT_ID_MAX; buf holds "" then), STREAM_ERR_SPACE (buf_len too
+ * small; buf holds "" then). */
 stream_status stream_format_record(const stream_record *rec, char *buf, size_t buf_len,
                                    size_t *len);
 
@@ -33,8 +36,8 @@ stream_status stream_format_record(const stream_record *rec, char *buf, size_t b
  * STREAM_ERR_IO when fp refuses it. */
 stream_status stream_write_record(FILE *fp, const stream_record *rec);
 
-/* "# text\n" (text without a newline).  STREAM_OK, STREAM_ERR_NULL,
- * STREAM_ERR_IO. */
+/* "# text\n".  STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_VALUE (text holds a
+ * newline, which would end the comment; nothing written), STREAM_ERR_IO. */
 stream_status stream_write_comment(FILE *fp, const char *text);
 
 /* "stream 1".  STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_IO. */
