@@ -3,7 +3,7 @@
 # convergence / rejection / readout, and every error path.  All run on the
 # host (double and float) and on the target.
 add_library(igi_filter_test_util STATIC filter_test_util.c)
-target_link_libraries(igi_filter_test_util PRIVATE igi_strict PUBLIC igi_firmware m)
+target_link_libraries(igi_filter_test_util PRIVATE igi_strict PUBLIC igi_firmware igi_unity m)
 target_include_directories(igi_filter_test_util PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 foreach(_t test_filter_model test_filter_meas test_filter_run test_filter_errors test_filter_envelope

@@ -1,6 +1,8 @@
 /* filter_test_util.c -- see filter_test_util.h */
 #include "filter_test_util.h"
 
+#include "unity.h"
+
 #include <math.h>
 
 igi_filter_scratch ft_scratch;
@@ -151,4 +153,36 @@ double ft_gauss(unsigned long *state)
         sum += (double)x / 4294967296.0;
     }
     return sum - 6.0;
+}
+
+void ft_fill_result(igi_meas_result *r)
+{
+    r->predicted = FT_SENT;
+    r->residual = FT_SENT;
+    r->innov_var = FT_SENT;
+    r->norm_innov = FT_SENT;
+    r->accepted = 77;
+}
+
+void ft_assert_result_untouched(const igi_meas_result *r)
+{
+    TEST_ASSERT_TRUE(r->predicted == FT_SENT && r->residual == FT_SENT
+                     && r->innov_var == FT_SENT && r->norm_innov == FT_SENT
+                     && r->accepted == 77);
+}
+
+void ft_fill_reals(igi_real *v, size_t n)
+{
+    size_t i;
+    for (i = 0u; i < n; ++i) {
+        v[i] = FT_SENT;
+    }
+}
+
+void ft_assert_reals_untouched(const igi_real *v, size_t n)
+{
+    size_t i;
+    for (i = 0u; i < n; ++i) {
+        TEST_ASSERT_TRUE(v[i] == FT_SENT);
+    }
 }

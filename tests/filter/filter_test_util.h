@@ -60,4 +60,12 @@ double ft_range_rate(const double s[3], const double vs[3], double lat, double l
 /* Deterministic N(0,1) samples (xorshift + sum of 12 uniforms). */
 double ft_gauss(unsigned long *state);
 
+/* "Untouched" checks of the error paths: outputs are pre-filled with a value
+ * no call writes, and must still hold it after a refused call. */
+#define FT_SENT IGI_R(-7.25e7)
+void ft_fill_result(igi_meas_result *r);
+void ft_assert_result_untouched(const igi_meas_result *r);
+void ft_fill_reals(igi_real *v, size_t n);
+void ft_assert_reals_untouched(const igi_real *v, size_t n);
+
 #endif

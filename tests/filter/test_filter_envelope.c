@@ -28,8 +28,6 @@ static igi_nav_state nav;
 static igi_filter_config cfg;
 static igi_real sat[3], satv[3];
 
-#define SENT IGI_R(-7.25e7)
-
 void setUp(void)
 {
     ft_nav_default(&nav);
@@ -48,21 +46,6 @@ void tearDown(void) {}
 static void assert_unchanged(void)
 {
     TEST_ASSERT_EQUAL_MEMORY(&snap, &f, sizeof f);
-}
-
-static void fill_result(igi_meas_result *r)
-{
-    r->predicted = SENT;
-    r->residual = SENT;
-    r->innov_var = SENT;
-    r->norm_innov = SENT;
-    r->accepted = 77;
-}
-
-static void assert_result_untouched(const igi_meas_result *r)
-{
-    TEST_ASSERT_TRUE(r->predicted == SENT && r->residual == SENT && r->innov_var == SENT
-                     && r->norm_innov == SENT && r->accepted == 77);
 }
 
 static int finite_all(const igi_real *v, size_t n)
@@ -119,11 +102,11 @@ static void assert_filter_flies_on(void)
 static void test_absurd_range_rate_is_refused_and_changes_nothing(void)
 {
     igi_meas_result r;
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, sat, satv, ABSURD_Z, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
                           igi_filter_range_rate(&f, sat, satv, -IGI_REAL_MAX, &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
     assert_filter_flies_on();
 }
@@ -133,11 +116,11 @@ static void test_absurd_range_rate_is_refused_and_changes_nothing(void)
 static void test_absurd_pseudorange_is_refused_and_changes_nothing(void)
 {
     igi_meas_result r;
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, -ABSURD_Z, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, IGI_REAL_MAX, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, -IGI_REAL_MAX, &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
     assert_filter_flies_on();
 }
@@ -150,10 +133,10 @@ static void test_absurd_measurement_with_gate_on_is_refused_not_counted(void)
     cfg.gate_sigma = IGI_R(3.0);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     memcpy(&snap, &f, sizeof f);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, sat, satv, ABSURD_Z, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, -ABSURD_Z, &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -162,7 +145,7 @@ static void test_residual_beyond_its_bound_is_refused(void)
 {
     igi_real h[IGI_FILTER_MAX_STATES], zh = IGI_R(0.0);
     igi_meas_result r;
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
                           igi_filter_pseudorange(&f, sat, zh + IGI_R(1.01) * IGI_FILTER_MAX_ABS_PR_RESID_FT,
@@ -172,7 +155,7 @@ static void test_residual_beyond_its_bound_is_refused(void)
                           igi_filter_range_rate(&f, sat, satv,
                                                 zh - IGI_R(1.01) * IGI_FILTER_MAX_ABS_PRR_RESID_FPS,
                                                 &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -183,9 +166,9 @@ static void test_update_leaving_the_envelope_is_refused(void)
 {
     static igi_filter_estimate e;
     igi_meas_result r;
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, IGI_R(1.0e6), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, IGI_R(1.0e4), &r));
     TEST_ASSERT_EQUAL_INT(1, r.accepted);
@@ -204,9 +187,9 @@ static void test_update_pushing_one_state_out_is_refused(void)
     f.x[IGI_ST_TU] = IGI_FILTER_ENV_CLOCK_FT - IGI_R(1.0e3);
     memcpy(&snap, &f, sizeof f);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, zh + IGI_R(1.0e5), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
     /* the other sign moves dtu inward: accepted */
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, zh - IGI_R(1.0e5), &r));
@@ -300,31 +283,15 @@ static void test_get_estimate_with_underflowing_variance_is_err_numeric(void)
 #define P_LEN (IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES)
 static igi_real p_out[P_LEN];
 
-static void fill_p(void)
-{
-    size_t i;
-    for (i = 0u; i < P_LEN; ++i) {
-        p_out[i] = SENT;
-    }
-}
-
-static void assert_p_untouched(void)
-{
-    size_t i;
-    for (i = 0u; i < P_LEN; ++i) {
-        TEST_ASSERT_TRUE(p_out[i] == SENT);
-    }
-}
-
 /* reproducer (item 5): get_covariance returned IGI_OK with a zero (float)
  * or subnormal variance. */
 static void test_get_covariance_with_underflowing_variance_is_err_numeric(void)
 {
     underflow_drift_variance();
-    fill_p();
+    ft_fill_reals(p_out, P_LEN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC,
                           igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
-    assert_p_untouched();
+    ft_assert_reals_untouched(p_out, P_LEN);
 }
 
 /* At init every variance of P is sigma0^2 in report units (relative

@@ -17,8 +17,6 @@ static igi_nav_state nav;
 static igi_filter_config cfg;
 static igi_real sat[3], satv[3];
 
-#define SENT IGI_R(-7.25e7)
-
 static igi_real nan_value(void)
 {
     volatile igi_real zero = IGI_R(0.0);
@@ -76,21 +74,6 @@ static void add_one_sample(void)
     good_sample(&s);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_ins_sample(&f, &s));
     memcpy(&snap, &f, sizeof f);
-}
-
-static void fill_result(igi_meas_result *r)
-{
-    r->predicted = SENT;
-    r->residual = SENT;
-    r->innov_var = SENT;
-    r->norm_innov = SENT;
-    r->accepted = 77;
-}
-
-static void assert_result_untouched(const igi_meas_result *r)
-{
-    TEST_ASSERT_TRUE(r->predicted == SENT && r->residual == SENT && r->innov_var == SENT
-                     && r->norm_innov == SENT && r->accepted == 77);
 }
 
 /* ---- configuration ---------------------------------------------------- */
@@ -512,11 +495,11 @@ static void test_entry_points_with_corrupted_state_count_are_err_order(void)
     static igi_filter_estimate e;
     static igi_filter_raw raw;
     static igi_real p[IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES];
-    igi_real h[IGI_FILTER_MAX_STATES], zh = SENT;
+    igi_real h[IGI_FILTER_MAX_STATES], zh = FT_SENT;
     good_sample(&s);
     f.n = IGI_FILTER_MAX_STATES + 1u;
     memcpy(&snap, &f, sizeof f);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_ins_sample(&f, &s));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_time_update(&f));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
@@ -526,8 +509,8 @@ static void test_entry_points_with_corrupted_state_count_are_err_order(void)
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_estimate(&f, &e));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_covariance(&f, p, IGI_FILTER_MAX_STATES));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_raw(&f, &raw));
-    TEST_ASSERT_TRUE(zh == SENT);
-    assert_result_untouched(&r);
+    TEST_ASSERT_TRUE(zh == FT_SENT);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -536,11 +519,11 @@ static void test_entry_points_with_corrupted_state_count_are_err_order(void)
 static void test_pseudorange_null_is_err_null(void)
 {
     igi_meas_result r;
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(NULL, sat, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(&f, NULL, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(&f, sat, IGI_R(1.0), NULL));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -549,18 +532,18 @@ static void test_pseudorange_before_init_is_err_order(void)
     static igi_filter z;
     igi_meas_result r;
     memset(&z, 0, sizeof z);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&z, sat, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
 }
 
 static void test_pseudorange_with_samples_pending_is_err_order(void)
 {
     igi_meas_result r;
     add_one_sample();
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -568,12 +551,12 @@ static void test_pseudorange_nonfinite_is_err_nonfinite(void)
 {
     igi_meas_result r;
     igi_real bad[3];
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, sat, nan_value(), &r));
     memcpy(bad, sat, sizeof bad);
     bad[1] = inf_value();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, bad, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -583,14 +566,14 @@ static void test_pseudorange_zero_line_of_sight_is_err_geometry(void)
     igi_meas_result r;
     igi_real here[3];
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft, 0.0, 0.0, 0.0, here);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, here, IGI_R(1.0), &r));
     assert_unchanged();
     cfg.linearization = IGI_LIN_LEGACY;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     memcpy(&snap, &f, sizeof f);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, here, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -599,9 +582,9 @@ static void test_pseudorange_kernel_failure_changes_nothing(void)
     igi_meas_result r;
     f.ud[IGI_UD_IDX(IGI_ST_TU, IGI_ST_TU)] = IGI_R(0.0);
     memcpy(&snap, &f, sizeof f);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_state_unchanged();
 }
 
@@ -611,10 +594,10 @@ static void test_pseudorange_diverged_best_position_is_err_range(void)
     igi_meas_result r;
     f.x[IGI_ST_DLAT] = IGI_R(2.0e8);       /* ft of arc: ~9.6 rad */
     memcpy(&snap, &f, sizeof f);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -626,21 +609,21 @@ static void test_measurement_with_nonfinite_state_is_err_nonfinite(void)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     f.x[IGI_ST_TU] = nan_value();
     memcpy(&snap, &f, sizeof f);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
 static void test_range_rate_null_is_err_null(void)
 {
     igi_meas_result r;
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(NULL, sat, satv, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, NULL, satv, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, sat, NULL, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), NULL));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -648,9 +631,9 @@ static void test_range_rate_with_samples_pending_is_err_order(void)
 {
     igi_meas_result r;
     add_one_sample();
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -658,12 +641,12 @@ static void test_range_rate_nonfinite_is_err_nonfinite(void)
 {
     igi_meas_result r;
     igi_real bad[3];
-    fill_result(&r);
+    ft_fill_result(&r);
     memcpy(bad, satv, sizeof bad);
     bad[0] = nan_value();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, sat, bad, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, sat, satv, inf_value(), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -672,9 +655,9 @@ static void test_range_rate_zero_line_of_sight_is_err_geometry(void)
     igi_meas_result r;
     igi_real here[3];
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft, 0.0, 0.0, 0.0, here);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_range_rate(&f, here, satv, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -685,9 +668,9 @@ static void test_pseudorange_innovation_overflow_is_err_numeric(void)
     igi_meas_result r;
     f.ud[IGI_UD_IDX(IGI_ST_DH, IGI_ST_TU)] = IGI_R(4.0) * IGI_SQRT(IGI_REAL_MAX);
     memcpy(&snap, &f, sizeof f);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -696,9 +679,9 @@ static void test_range_rate_innovation_overflow_is_err_numeric(void)
     igi_meas_result r;
     f.ud[IGI_UD_IDX(IGI_ST_DVZ, IGI_ST_TRU)] = IGI_R(4.0) * IGI_SQRT(IGI_REAL_MAX);
     memcpy(&snap, &f, sizeof f);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -707,9 +690,9 @@ static void test_range_rate_zero_d_is_err_not_posdef(void)
     igi_meas_result r;
     f.ud[IGI_UD_IDX(IGI_ST_TRU, IGI_ST_TRU)] = IGI_R(0.0);
     memcpy(&snap, &f, sizeof f);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -719,9 +702,9 @@ static void test_range_rate_before_init_is_err_order(void)
     igi_meas_result r;
     memset(&z, 0, sizeof z);
     memcpy(&z0, &z, sizeof z);
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&z, sat, satv, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     TEST_ASSERT_EQUAL_MEMORY(&z0, &z, sizeof z);
 }
 
@@ -731,9 +714,9 @@ static void test_range_rate_nonfinite_satellite_position_is_err_nonfinite(void)
     igi_real bad[3];
     memcpy(bad, sat, sizeof bad);
     bad[2] = nan_value();
-    fill_result(&r);
+    ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, bad, satv, IGI_R(1.0), &r));
-    assert_result_untouched(&r);
+    ft_assert_result_untouched(&r);
     assert_unchanged();
 }
 
@@ -746,16 +729,16 @@ static void fill_prediction(void)
 {
     size_t i;
     for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
-        h_sent[i] = SENT;
+        h_sent[i] = FT_SENT;
     }
     memcpy(h_out, h_sent, sizeof h_out);
-    zh_out = SENT;
+    zh_out = FT_SENT;
 }
 
 static void assert_prediction_untouched(void)
 {
     TEST_ASSERT_EQUAL_MEMORY(h_sent, h_out, sizeof h_out);
-    TEST_ASSERT_TRUE(zh_out == SENT);
+    TEST_ASSERT_TRUE(zh_out == FT_SENT);
 }
 
 static void test_predict_pr_null_is_err_null(void)
@@ -885,64 +868,48 @@ static void test_get_estimate_nonfinite_factor_is_err_nonfinite(void)
 #define P_LEN (IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES)
 static igi_real p_out[P_LEN];
 
-static void fill_p(void)
-{
-    size_t i;
-    for (i = 0u; i < P_LEN; ++i) {
-        p_out[i] = SENT;
-    }
-}
-
-static void assert_p_untouched(void)
-{
-    size_t i;
-    for (i = 0u; i < P_LEN; ++i) {
-        TEST_ASSERT_TRUE(p_out[i] == SENT);
-    }
-}
-
 static void test_get_covariance_null_is_err_null(void)
 {
-    fill_p();
+    ft_fill_reals(p_out, P_LEN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_covariance(NULL, p_out, IGI_FILTER_MAX_STATES));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_get_covariance(&f, NULL, IGI_FILTER_MAX_STATES));
-    assert_p_untouched();
+    ft_assert_reals_untouched(p_out, P_LEN);
 }
 
 static void test_get_covariance_before_init_is_err_order(void)
 {
     static igi_filter z;
     memset(&z, 0, sizeof z);
-    fill_p();
+    ft_fill_reals(p_out, P_LEN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_covariance(&z, p_out, IGI_FILTER_MAX_STATES));
-    assert_p_untouched();
+    ft_assert_reals_untouched(p_out, P_LEN);
 }
 
 /* Design A has 17 states: a leading dimension of 16 is too small. */
 static void test_get_covariance_short_leading_dimension_is_err_dimension(void)
 {
-    fill_p();
+    ft_fill_reals(p_out, P_LEN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_DIMENSION,
                           igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES - 1u));
-    assert_p_untouched();
+    ft_assert_reals_untouched(p_out, P_LEN);
 }
 
 static void test_get_covariance_nonpositive_d_is_err_not_posdef(void)
 {
     f.ud[IGI_UD_IDX(IGI_ST_TU, IGI_ST_TU)] = IGI_R(0.0);
-    fill_p();
+    ft_fill_reals(p_out, P_LEN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF,
                           igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
-    assert_p_untouched();
+    ft_assert_reals_untouched(p_out, P_LEN);
 }
 
 static void test_get_covariance_nonfinite_factor_is_err_nonfinite(void)
 {
     f.ud[IGI_UD_IDX(IGI_ST_DLAT, IGI_ST_DVN)] = inf_value();
-    fill_p();
+    ft_fill_reals(p_out, P_LEN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
                           igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
-    assert_p_untouched();
+    ft_assert_reals_untouched(p_out, P_LEN);
 }
 
 static igi_filter_raw raw_out, raw_sent;
