@@ -2,9 +2,12 @@
 # model (F, Q) against the report's equations, measurement linearization,
 # convergence / rejection / readout, and every error path.  All run on the
 # host (double and float) and on the target.
-add_library(igi_filter_test_util STATIC filter_test_util.c)
+# The WGS-84 geometry is host_sim's one geodesy module, compiled here for the
+# target too (it is plain C99 double arithmetic).
+add_library(igi_filter_test_util STATIC filter_test_util.c ${PROJECT_SOURCE_DIR}/host_sim/geodesy.c)
 target_link_libraries(igi_filter_test_util PRIVATE igi_strict PUBLIC igi_firmware igi_unity m)
-target_include_directories(igi_filter_test_util PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(igi_filter_test_util PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${PROJECT_SOURCE_DIR}/host_sim")
 
 foreach(_t test_filter_model test_filter_meas test_filter_run test_filter_errors test_filter_envelope
            test_nav_trig)

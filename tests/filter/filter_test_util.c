@@ -1,6 +1,7 @@
 /* filter_test_util.c -- see filter_test_util.h */
 #include "filter_test_util.h"
 
+#include "geodesy.h"
 #include "unity.h"
 
 #include <math.h>
@@ -70,31 +71,21 @@ igi_status ft_cycle_straight(igi_filter *f, igi_nav_state *nav, int n, double dt
 
 void ft_radii(double lat, double *rm, double *rn)
 {
-    double w = 1.0 - FT_E2 * sin(lat) * sin(lat);
-    *rn = FT_A_FT / sqrt(w);
-    *rm = FT_A_FT * (1.0 - FT_E2) / (w * sqrt(w));
+    geo_radii(lat, rm, rn);
 }
 
 void ft_ecef(double lat, double lon, double h, double r[3])
 {
-    double rm, rn;
-    ft_radii(lat, &rm, &rn);
-    r[0] = (rn + h) * cos(lat) * cos(lon);
-    r[1] = (rn + h) * cos(lat) * sin(lon);
-    r[2] = (rn * (1.0 - FT_E2) + h) * sin(lat);
+    geo_to_ecef(lat, lon, h, r);
 }
 
 void ft_enu_axes(double lat, double lon, double e[3], double n[3], double u[3])
 {
-    e[0] = -sin(lon);
-    e[1] = cos(lon);
-    e[2] = 0.0;
-    n[0] = -sin(lat) * cos(lon);
-    n[1] = -sin(lat) * sin(lon);
-    n[2] = cos(lat);
-    u[0] = cos(lat) * cos(lon);
-    u[1] = cos(lat) * sin(lon);
-    u[2] = sin(lat);
+    static const double ue[3] = {1.0, 0.0, 0.0}, un[3] = {0.0, 1.0, 0.0},
+                        uu[3] = {0.0, 0.0, 1.0};
+    geo_enu_to_ecef(lat, lon, ue, e);
+    geo_enu_to_ecef(lat, lon, un, n);
+    geo_enu_to_ecef(lat, lon, uu, u);
 }
 
 void ft_sat_at(double lat, double lon, double h, double az, double el,

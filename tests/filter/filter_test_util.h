@@ -1,23 +1,26 @@
 /*
  * filter_test_util.h -- helpers shared by the filter suites: a default
- * navigation state, filter set-up, straight-flight INS samples, and an
- * independent WGS-84 geometry in double (libm; test code, not firmware).
+ * navigation state, filter set-up, straight-flight INS samples, and the
+ * WGS-84 geometry in double of the host's one geodesy module
+ * (host_sim/geodesy.c, constants host_sim/sim_types.h), compiled here for
+ * the target too: independent of the firmware's own trig and radii.
  */
 #ifndef IGI_TEST_FILTER_UTIL_H
 #define IGI_TEST_FILTER_UTIL_H
 
 #include "igi/filter.h"
+#include "sim_types.h"
 
-#define FT_PI      3.14159265358979323846
-#define FT_DEG     (FT_PI / 180.0)
-#define FT_A_FT    (6378137.0 / 0.3048)
-#define FT_F       (1.0 / 298.257223563)
+#define FT_PI      SIM_PI
+#define FT_DEG     SIM_DEG
+#define FT_A_FT    SIM_WGS84_A_FT
+#define FT_F       SIM_WGS84_F
 #define FT_E2      (FT_F * (2.0 - FT_F))
-#define FT_G       32.174
-#define FT_OMEGA   7.2921151467e-5
+#define FT_G       SIM_G_FPS2
+#define FT_OMEGA   SIM_OMEGA_E
 #define FT_NMI     6076.115
-#define FT_DEG_HR  (FT_DEG / 3600.0)          /* 1 deg/hr in rad/s */
-#define FT_UG      (1.0e-6 * FT_G)            /* 1 micro-g in ft/s^2 */
+#define FT_DEG_HR  SIM_DEG_PER_HR             /* 1 deg/hr in rad/s */
+#define FT_UG      SIM_UG_FPS2                /* 1 micro-g in ft/s^2 */
 
 /* Tolerance factor: 1 in double, larger in float (relative rounding). */
 #if IGI_REAL_IS_FLOAT
