@@ -122,11 +122,7 @@ void nav_csv_consumer(nav_csv_out *w, FILE *fp, mis_consumer *c)
 {
     w->fp = fp;
     w->s0 = NULL;
-    c->ctx = w;
-    c->begin = nav_begin;
-    c->sample = nav_sample;
-    c->cycle = NULL;
-    c->end = NULL;
+    *c = (mis_consumer){.ctx = w, .begin = nav_begin, .sample = nav_sample};
 }
 
 /* --------------------------------------------------------------------- */
@@ -317,11 +313,7 @@ void run_csv_consumer(run_csv_out *w, FILE *const fp[MIS_N_DESIGNS], mis_consume
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         w->fp[d] = fp[d];
     }
-    c->ctx = w;
-    c->begin = run_begin;
-    c->sample = NULL;
-    c->cycle = run_cycle;
-    c->end = NULL;
+    *c = (mis_consumer){.ctx = w, .begin = run_begin, .cycle = run_cycle};
 }
 
 /* --------------------------------------------------------------------- */
@@ -362,9 +354,5 @@ static int truth_sample(void *ctx, const mis_sample_rec *r, char *err, size_t er
 void truth_csv_consumer(truth_csv_out *w, FILE *fp, mis_consumer *c)
 {
     w->fp = fp;
-    c->ctx = w;
-    c->begin = truth_begin;
-    c->sample = truth_sample;
-    c->cycle = NULL;
-    c->end = NULL;
+    *c = (mis_consumer){.ctx = w, .begin = truth_begin, .sample = truth_sample};
 }

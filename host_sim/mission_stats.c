@@ -244,11 +244,8 @@ void mis_stats_consumer(mis_stats *st, const sim_stats_windows *win, mis_consume
     st->j0 = st->j1 = (double)NAN;
     st->alt_min_after = (double)INFINITY;
     st->alt_at_j0 = st->alt_min_jam = st->alt_at_j1 = (double)NAN;
-    c->ctx = st;
-    c->begin = stats_begin;
-    c->sample = stats_sample;
-    c->cycle = stats_cycle;
-    c->end = NULL;
+    *c = (mis_consumer){.ctx = st, .begin = stats_begin,
+                        .sample = stats_sample, .cycle = stats_cycle};
 }
 
 void mis_stats_result(const mis_stats *st, const mis_run_info *info, mission_result *res)

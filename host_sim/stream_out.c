@@ -102,9 +102,6 @@ static int stream_cycle(void *ctx, const mis_cycle_rec *r, char *err, size_t err
 void stream_out_consumer(stream_out *s, FILE *fp, mis_consumer *c)
 {
     s->fp = fp;
-    c->ctx = s;
-    c->begin = stream_begin;
-    c->sample = stream_sample;
-    c->cycle = stream_cycle;
-    c->end = NULL;
+    *c = (mis_consumer){.ctx = s, .begin = stream_begin,
+                        .sample = stream_sample, .cycle = stream_cycle};
 }

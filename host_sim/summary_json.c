@@ -199,9 +199,5 @@ void summary_json_consumer(summary_json_out *w, FILE *fp, const mis_stats *stats
 {
     w->fp = fp;
     w->stats = stats;
-    c->ctx = w;
-    c->begin = NULL;
-    c->sample = NULL;
-    c->cycle = NULL;
-    c->end = summary_end;
+    *c = (mis_consumer){.ctx = w, .end = summary_end};
 }
