@@ -37,28 +37,18 @@ static void write_counts_line(rp_design *d)
     size_t i;
     rp_text[0] = '\0';
     rp_cat_u32(rp_text, sizeof rp_text, d->cycle_no);
-    rp_cat(rp_text, sizeof rp_text, ",");
-    rp_cat_u32(rp_text, sizeof rp_text, d->n_ins_cycle);
-    rp_cat(rp_text, sizeof rp_text, ",");
-    rp_cat_u32(rp_text, sizeof rp_text, d->ins_insns_sum);
-    rp_cat(rp_text, sizeof rp_text, ",");
-    rp_cat_u32(rp_text, sizeof rp_text, d->ins_insns_max);
-    rp_cat(rp_text, sizeof rp_text, ",");
-    rp_cat_u32(rp_text, sizeof rp_text, d->tu_insns);
-    rp_cat(rp_text, sizeof rp_text, ",");
-    rp_cat_u32(rp_text, sizeof rp_text, d->n_meas);
+    rp_cat_csv_u32(rp_text, sizeof rp_text, d->n_ins_cycle);
+    rp_cat_csv_u32(rp_text, sizeof rp_text, d->ins_insns_sum);
+    rp_cat_csv_u32(rp_text, sizeof rp_text, d->ins_insns_max);
+    rp_cat_csv_u32(rp_text, sizeof rp_text, d->tu_insns);
+    rp_cat_csv_u32(rp_text, sizeof rp_text, d->n_meas);
     for (i = 0u; i < RP_MAX_MEAS; i++) {
-        rp_cat(rp_text, sizeof rp_text, ",");
-        rp_cat_u32(rp_text, sizeof rp_text, d->meas_insns[i]);
+        rp_cat_csv_u32(rp_text, sizeof rp_text, d->meas_insns[i]);
     }
-    rp_cat(rp_text, sizeof rp_text, ",");
-    rp_cat_u32(rp_text, sizeof rp_text, d->prr_bits);
-    rp_cat(rp_text, sizeof rp_text, ",");
-    rp_cat_u32(rp_text, sizeof rp_text, d->est_insns);
-    rp_cat(rp_text, sizeof rp_text, ",");
-    rp_cat_i32(rp_text, sizeof rp_text, d->status_tu);
-    rp_cat(rp_text, sizeof rp_text, ",");
-    rp_cat_i32(rp_text, sizeof rp_text, d->status_other);
+    rp_cat_csv_u32(rp_text, sizeof rp_text, d->prr_bits);
+    rp_cat_csv_u32(rp_text, sizeof rp_text, d->est_insns);
+    rp_cat_csv_i32(rp_text, sizeof rp_text, d->status_tu);
+    rp_cat_csv_i32(rp_text, sizeof rp_text, d->status_other);
     rp_cat(rp_text, sizeof rp_text, "\n");
     rp_out_text(&d->counts, rp_text);
 }

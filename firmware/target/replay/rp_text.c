@@ -39,6 +39,18 @@ void rp_cat_i32(char *dst, size_t cap, int32_t v)
     }
 }
 
+void rp_cat_csv_u32(char *dst, size_t cap, uint32_t v)
+{
+    rp_cat(dst, cap, ",");
+    rp_cat_u32(dst, cap, v);
+}
+
+void rp_cat_csv_i32(char *dst, size_t cap, int32_t v)
+{
+    rp_cat(dst, cap, ",");
+    rp_cat_i32(dst, cap, v);
+}
+
 void rp_kv(char *dst, size_t cap, const char *key, uint32_t v)
 {
     rp_cat(dst, cap, key);

@@ -18,6 +18,9 @@ extern char rp_text[RP_TEXT_BYTES];
 void rp_cat(char *dst, size_t cap, const char *s);
 void rp_cat_u32(char *dst, size_t cap, uint32_t v);
 void rp_cat_i32(char *dst, size_t cap, int32_t v);
+/* Append ",v": the next field of a CSV line. */
+void rp_cat_csv_u32(char *dst, size_t cap, uint32_t v);
+void rp_cat_csv_i32(char *dst, size_t cap, int32_t v);
 /* Append "key=v\n". */
 void rp_kv(char *dst, size_t cap, const char *key, uint32_t v);
 
