@@ -16,6 +16,8 @@ const char *igi_status_name(igi_status s)
     case IGI_ERR_GEOMETRY:     return "IGI_ERR_GEOMETRY";
     case IGI_ERR_NUMERIC:      return "IGI_ERR_NUMERIC";
     case IGI_ERR_ENVELOPE:     return "IGI_ERR_ENVELOPE";
+    case IGI_ERR_ABI:          return "IGI_ERR_ABI";
+    case IGI_ERR_TIME:         return "IGI_ERR_TIME";
     }
     return "IGI_ERR_UNKNOWN";
 }

@@ -29,6 +29,8 @@ static void test_status_name_matches_each_code(void)
     TEST_ASSERT_EQUAL_STRING("IGI_ERR_GEOMETRY", igi_status_name(IGI_ERR_GEOMETRY));
     TEST_ASSERT_EQUAL_STRING("IGI_ERR_NUMERIC", igi_status_name(IGI_ERR_NUMERIC));
     TEST_ASSERT_EQUAL_STRING("IGI_ERR_ENVELOPE", igi_status_name(IGI_ERR_ENVELOPE));
+    TEST_ASSERT_EQUAL_STRING("IGI_ERR_ABI", igi_status_name(IGI_ERR_ABI));
+    TEST_ASSERT_EQUAL_STRING("IGI_ERR_TIME", igi_status_name(IGI_ERR_TIME));
 }
 
 static void test_status_codes_keep_their_values(void)
@@ -46,11 +48,13 @@ static void test_status_codes_keep_their_values(void)
     TEST_ASSERT_EQUAL_INT(-9, IGI_ERR_GEOMETRY);
     TEST_ASSERT_EQUAL_INT(-10, IGI_ERR_NUMERIC);
     TEST_ASSERT_EQUAL_INT(-11, IGI_ERR_ENVELOPE);
+    TEST_ASSERT_EQUAL_INT(-12, IGI_ERR_ABI);
+    TEST_ASSERT_EQUAL_INT(-13, IGI_ERR_TIME);
 }
 
 static void test_status_name_of_unknown_value_is_fallback(void)
 {
-    TEST_ASSERT_EQUAL_STRING("IGI_ERR_UNKNOWN", igi_status_name((igi_status)-12));
+    TEST_ASSERT_EQUAL_STRING("IGI_ERR_UNKNOWN", igi_status_name((igi_status)-14));
     TEST_ASSERT_EQUAL_STRING("IGI_ERR_UNKNOWN", igi_status_name((igi_status)1));
 }
 

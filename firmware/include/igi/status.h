@@ -24,7 +24,14 @@ typedef enum igi_status {
      * state it would produce lies outside the filter's documented state
      * envelope (igi/filter.h); the inputs may each be in range, the
      * combination with the filter's state is not */
-    IGI_ERR_ENVELOPE     = -11
+    IGI_ERR_ENVELOPE     = -11,
+    /* the caller was compiled against another configuration or version of
+     * the library (igi/version.h, IGI_ABI_SIGNATURE): the scalar type, the
+     * size maxima or the struct layouts differ, so no struct is touched */
+    IGI_ERR_ABI          = -12,
+    /* a time tag is not the filter's current time (a measurement not of
+     * this cycle), or a step length disagrees with its time tags */
+    IGI_ERR_TIME         = -13
 } igi_status;
 
 /*
