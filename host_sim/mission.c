@@ -32,6 +32,7 @@
 #include "constellation.h"
 #include "csv_out.h"
 #include "igi/filter.h"
+#include "igi_stream/convert.h"
 #include "measurements.h"
 #include "mission_designs.h"
 #include "mission_limits.h"
@@ -210,6 +211,7 @@ static int emit_begin(mission *m)
     info->n_cycles = 0;
     info->x0 = m->x0;
     info->nav0 = &m->nav0;
+    info->t0_s = m->traj[0].t_s;
     info->jam_start_s = info->jam_end_s = MIS_NAN;
     if (m->sc->n_jam > 0) {
         info->jam_start_s = m->sc->jam[0].start_s;
@@ -283,10 +285,14 @@ static igi_real R(double v)
     return (igi_real)v;
 }
 
-static void fill_nav(igi_nav_state *nav, double t, double lat, double lon, double alt,
-                     const double v[3], double wander)
+/* The stream's conversion (igi_stream/convert.h) gives the filters the
+ * same integer time tag the stream replay does.  Returns 0 when t has none. */
+static int fill_nav(igi_nav_state *nav, double t, double lat, double lon, double alt,
+                    const double v[3], double wander)
 {
-    nav->t_s = R(t);
+    if (stream_time_to_us(t, &nav->t_us) != STREAM_OK) {
+        return 0;
+    }
     nav->lat_rad = R(lat);
     nav->lon_rad = R(lon);
     nav->alt_ft = R(alt);
@@ -294,6 +300,7 @@ static void fill_nav(igi_nav_state *nav, double t, double lat, double lon, doubl
     nav->v_enu_fps[1] = R(v[1]);
     nav->v_enu_fps[2] = R(v[2]);
     nav->wander_rad = R(wander);
+    return 1;
 }
 
 /* Configure and start the designs at the INS-indicated state of t0, after
@@ -305,7 +312,9 @@ static int filters_init(mission *m)
     double lat, lon, alt, v[3], max_dt_s;
     int rc;
     ins_nav(s0, m->x0, &lat, &lon, &alt, v);
-    fill_nav(&m->nav0, s0->t_s, lat, lon, alt, v, s0->wander_rad);
+    if (!fill_nav(&m->nav0, s0->t_s, lat, lon, alt, v, s0->wander_rad)) {
+        return fail_run(m, "start time has no microsecond time tag", 0);
+    }
     rc = mis_designs_configure(&m->ds, m->sc, m->lin, m->gate_sigma, &max_dt_s, m->err,
                                m->errlen);
     if (rc != MIS_OK) {
@@ -344,7 +353,9 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
     dv[0] = ca * s->dv_plat_fps[0] - sa * s->dv_plat_fps[1];
     dv[1] = sa * s->dv_plat_fps[0] + ca * s->dv_plat_fps[1];
     dv[2] = s->dv_plat_fps[2];
-    in->t_s = R(s->t_s);
+    if (stream_time_to_us(s->t_s, &in->t_us) != STREAM_OK) {
+        return fail_run(m, "sample time has no microsecond time tag", (int)(s - m->traj));
+    }
     in->dt_s = R(s->t_s - prev->t_s);
     in->lat_rad = R(lat);
     in->lon_rad = R(lon);

@@ -3,7 +3,10 @@
  */
 #include "mission_designs.h"
 
+#include "igi_stream/convert.h"
+
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 
 static igi_real R(double v)
@@ -48,10 +51,11 @@ int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, igi_lineariza
         if (!r->on) {
             continue;
         }
-        st = igi_filter_default_config(mis_design_id(d), &r->cfg);
+        st = igi_filter_default_config(&r->cfg);
         if (st != IGI_OK) {
             return fail_call("igi_filter_default_config failed", (int)st, err, errlen);
         }
+        r->cfg.design = mis_design_id(d);
         r->cfg.linearization = lin;
         r->cfg.k1_ps = R(sc->k1_ps);
         r->cfg.k2_ps2 = R(sc->k2_ps2);
@@ -120,7 +124,11 @@ int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, cha
                             size_t errlen)
 {
     igi_real pos[3], vel[3];
+    int64_t t_us = 0;
     int a, d;
+    if (stream_time_to_us(t_s, &t_us) != STREAM_OK) {
+        return fail_call("measurement time has no microsecond time tag", 0, err, errlen);
+    }
     for (a = 0; a < 3; ++a) {
         pos[a] = R(mz->sat_pos_ft[a]);
         vel[a] = R(mz->sat_vel_fps[a]);
@@ -132,9 +140,9 @@ int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, cha
             continue;
         }
         if (mz->type == MEAS_PR) {
-            st = igi_filter_pseudorange(&ds->d[d].f, pos, R(mz->value), &res);
+            st = igi_filter_pseudorange(&ds->d[d].f, t_us, pos, R(mz->value), &res);
         } else {
-            st = igi_filter_range_rate(&ds->d[d].f, pos, vel, R(mz->value), &res);
+            st = igi_filter_range_rate(&ds->d[d].f, t_us, pos, vel, R(mz->value), &res);
         }
         if (st != IGI_OK) {
             return fail_at(d, "measurement update", t_s, st, err, errlen);

@@ -51,6 +51,7 @@ typedef struct mis_run_info {
     size_t n_cycles;                     /* 5-s filter cycles flown (end only) */
     const double *x0;                    /* truth at t0 [TS_COUNT] */
     const igi_nav_state *nav0;           /* INS-indicated state at t0 (init record) */
+    double t0_s;                         /* t0, the stream's seconds (nav0->t_us its tag) */
     double jam_start_s, jam_end_s;       /* the statistics' jamming window (NaN: none) */
 } mis_run_info;
 

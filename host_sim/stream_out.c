@@ -57,7 +57,7 @@ static int stream_begin(void *ctx, const mis_run_info *info, char *err, size_t e
         st = stream_write_design(fp, mis_design_letter(dd)[0], lin);
     }
     if (st == STREAM_OK) {
-        st = stream_write_init(fp, info->nav0);
+        st = stream_write_init(fp, info->t0_s, info->nav0);
     }
     return (st == STREAM_OK) ? MIS_OK : io_fail(st, err, errlen);
 }
@@ -68,7 +68,7 @@ static int stream_sample(void *ctx, const mis_sample_rec *r, char *err, size_t e
     if (r->ins == NULL) {
         return MIS_OK; /* the first sample: the init record */
     }
-    st = stream_write_ins(((stream_out *)ctx)->fp, r->ins);
+    st = stream_write_ins(((stream_out *)ctx)->fp, r->s->t_s, r->ins);
     return (st == STREAM_OK) ? MIS_OK : io_fail(st, err, errlen);
 }
 
@@ -81,20 +81,24 @@ static int stream_cycle(void *ctx, const mis_cycle_rec *r, char *err, size_t err
     size_t j;
     int a;
     if (!r->after) {
-        st = stream_write_tu(fp, R(r->s->t_s));
+        st = stream_write_tu(fp, r->s->t_s);
         return (st == STREAM_OK) ? MIS_OK : io_fail(st, err, errlen);
     }
     for (j = 0; j < r->n_meas && st == STREAM_OK; ++j) {
         const sim_meas *mz = &r->meas[j];
         stream_meas m;
         m.is_prr = (mz->type == MEAS_PR) ? 0 : 1;
+        st = stream_time_to_us(r->s->t_s, &m.t_us);
+        if (st != STREAM_OK) {
+            break;
+        }
         m.sat_id = mz->sat_id;
         for (a = 0; a < 3; ++a) {
             m.sat_ecef_ft[a] = R(mz->sat_pos_ft[a]);
             m.sat_vel_ecef_fps[a] = m.is_prr ? R(mz->sat_vel_fps[a]) : (igi_real)0;
         }
         m.z = R(mz->value);
-        st = stream_write_meas(fp, R(r->s->t_s), &m);
+        st = stream_write_meas(fp, r->s->t_s, &m);
     }
     return (st == STREAM_OK) ? MIS_OK : io_fail(st, err, errlen);
 }

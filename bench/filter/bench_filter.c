@@ -210,8 +210,8 @@ static int run_pass(const fi_mission *m, const igi_filter_config *cfg, samples *
         t2 = bench_now_ns();
         for (i = 0u; i < cy->n_meas && st_meas == IGI_OK; ++i) {
             st_meas = z[i].is_prr
-                ? igi_filter_range_rate(&g_f, z[i].sat_ecef_ft, z[i].sat_vel_ecef_fps, z[i].z, &mr)
-                : igi_filter_pseudorange(&g_f, z[i].sat_ecef_ft, z[i].z, &mr);
+                ? igi_filter_range_rate(&g_f, z[i].t_us, z[i].sat_ecef_ft, z[i].sat_vel_ecef_fps, z[i].z, &mr)
+                : igi_filter_pseudorange(&g_f, z[i].t_us, z[i].sat_ecef_ft, z[i].z, &mr);
             accepted += (size_t)(mr.accepted != 0);
         }
         t3 = bench_now_ns();
@@ -249,13 +249,14 @@ static int bench_design(const fi_mission *m, igi_design d, igi_linearization lin
     igi_filter_config cfg;
     samples s;
     size_t full = 0u, c, pass, passes;
-    igi_status st = igi_filter_default_config(d, &cfg);
+    igi_status st = igi_filter_default_config(&cfg);
     int rc = 0;
 
     memset(r, 0, sizeof *r);
     if (st != IGI_OK) {
         return fail("igi_filter_default_config", 0u, st);
     }
+    cfg.design = d;
     cfg.linearization = lin;
     (void)igi_filter_design_states(d, &r->n);
     for (c = 0u; c < m->n_cyc; ++c) {

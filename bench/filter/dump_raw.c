@@ -141,11 +141,12 @@ static int dump_design(const fi_mission *m, int k, const dump_opts *o, const cha
     size_t c, i;
     FILE *f;
     int rc = 0;
-    igi_status st = igi_filter_default_config(d, &cfg);
+    igi_status st = igi_filter_default_config(&cfg);
 
     if (st != IGI_OK) {
         return fail("igi_filter_default_config", 0u, st);
     }
+    cfg.design = d;
     cfg.linearization = o->lin;
     if (o->gate_set) {
         cfg.gate_sigma = o->gate_sigma;
@@ -164,7 +165,7 @@ static int dump_design(const fi_mission *m, int k, const dump_opts *o, const cha
         return -1;
     }
     header(f, m, k, o, &cfg);
-    rc = row(f, letter, "init", 0u, 0u, NULL, (double)m->nav0.t_s);
+    rc = row(f, letter, "init", 0u, 0u, NULL, (double)m->nav0.t_us * 1.0e-6);
     for (c = 0u; c < m->n_cyc && rc == 0; ++c) {
         const fi_cycle *cy = &m->cyc[c];
         for (i = 0u; i < cy->n_ins && rc == 0; ++i) {

@@ -320,6 +320,7 @@ static int syn_cycle_meas(fi_builder *b, const fi_truth *tr, double ins_lat, dou
         range_rate(sp, vs[j], r_i, v_i, &rho_i, &rd_i);
         memset(&z, 0, sizeof z);
         z.sat_id = sat_id[j];
+        z.t_us = (int64_t)(t * 1.0e6 + 0.5);   /* the step's tag (t >= 0) */
         to_real3(sp, z.sat_ecef_ft);
         to_real3(vs[j], z.sat_vel_ecef_fps);
         z.is_prr = 0;
@@ -371,7 +372,7 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
 
     syn_satellites(&tr, s0, vs);
 
-    m->nav0.t_s = IGI_R(0.0);
+    m->nav0.t_us = 0;
     for (c = 0u; c <= n_cycles; ++c) {
         /* the INS-indicated state at the start (c == 0) and after each step */
         size_t steps = (c == 0u) ? 1u : (size_t)SYN_STEPS;
@@ -401,7 +402,7 @@ int fi_synthetic(fi_mission *m, size_t n_cycles)
                 m->nav0.wander_rad = (igi_real)wander;
                 continue;
             }
-            s.t_s = (igi_real)t;
+            s.t_us = (int64_t)(t * 1.0e6 + 0.5);
             s.dt_s = (igi_real)SYN_STEP_S;
             s.lat_rad = (igi_real)ins_lat;
             s.lon_rad = (igi_real)ins_lon;

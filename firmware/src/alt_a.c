@@ -21,8 +21,8 @@ igi_status igi_alt_a_info(size_t *n_alt, igi_real scale[IGI_MAX_ALT_STATES],
 igi_status igi_alt_a_defaults(igi_filter_config *cfg)
 {
     /* Initial sigmas = the truth statistics the Markov models assume. */
-    cfg->sigma0[IGI_ST_A_EPO] = cfg->sigma_alt_ft;
-    cfg->sigma0[IGI_ST_A_EHSF] = cfg->sigma_hsf;
+    cfg->sigma0_epo_ft = cfg->sigma_alt_ft;
+    cfg->sigma0_ehsf = cfg->sigma_hsf;
     return IGI_OK;
 }
 

@@ -22,8 +22,7 @@ igi_status igi_alt_b_defaults(igi_filter_config *cfg)
 {
     /* [choice] sigma of e_po + e_hsf h0 with independent terms (docs/spec/filters.md section 1) */
     igi_real sf_ft = cfg->sigma_hsf * IGI_FILTER_REF_ALT_FT;
-    cfg->sigma0[IGI_ST_B_EBH] = IGI_SQRT(cfg->sigma_alt_ft * cfg->sigma_alt_ft
-                                         + sf_ft * sf_ft);
+    cfg->sigma0_ebh_ft = IGI_SQRT(cfg->sigma_alt_ft * cfg->sigma_alt_ft + sf_ft * sf_ft);
     return IGI_OK;
 }
 

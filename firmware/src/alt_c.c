@@ -25,7 +25,7 @@ igi_status igi_alt_c_defaults(igi_filter_config *cfg)
 {
     /* [choice] sigma of e_hsf + e_po / h0 (Eq. 3-18), independent terms */
     igi_real po = cfg->sigma_alt_ft / IGI_FILTER_REF_ALT_FT;
-    cfg->sigma0[IGI_ST_C_ESEFF] = IGI_SQRT(cfg->sigma_hsf * cfg->sigma_hsf + po * po);
+    cfg->sigma0_eseff = IGI_SQRT(cfg->sigma_hsf * cfg->sigma_hsf + po * po);
     return IGI_OK;
 }
 

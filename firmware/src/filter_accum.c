@@ -181,6 +181,26 @@ static igi_status phi_accumulate(igi_filter *f, igi_real dt,
     return IGI_OK;
 }
 
+/* The step's tag follows the filter's time, and its dt_s is the tags'
+ * difference within IGI_FILTER_DT_TOL_US plus the rounding of dt_s, of its
+ * product with 1e6 and of the difference in igi_real (2 eps).  The
+ * difference is taken in uint64 arithmetic: exact for any t_us > t_prev,
+ * even across the whole int64 range. */
+static igi_status step_time_check(const igi_filter *f, const igi_ins_sample *s)
+{
+    igi_real dt_us, tag_us;
+    if (!(s->t_us > f->nav.t_us)) {
+        return IGI_ERR_ORDER;
+    }
+    tag_us = (igi_real)((uint64_t)s->t_us - (uint64_t)f->nav.t_us);
+    dt_us = s->dt_s * IGI_R(1.0e6);
+    if (!(IGI_FABS(dt_us - tag_us)
+          <= IGI_FILTER_DT_TOL_US + IGI_R(2.0) * IGI_REAL_EPS * dt_us)) {
+        return IGI_ERR_TIME;
+    }
+    return IGI_OK;
+}
+
 igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
 {
     unsigned char f_lo[IGI_NS], f_hi[IGI_NS];
@@ -197,7 +217,7 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     }
     {
         const igi_real vals[] = {
-            s->t_s, s->dt_s, s->lat_rad, s->lon_rad, s->alt_ft,
+            s->dt_s, s->lat_rad, s->lon_rad, s->alt_ft,
             s->v_enu_fps[0], s->v_enu_fps[1], s->v_enu_fps[2],
             s->dv_enu_fps[0], s->dv_enu_fps[1], s->dv_enu_fps[2], s->wander_rad
         };
@@ -216,8 +236,9 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     if (st != IGI_OK) {
         return st;
     }
-    if (!(s->t_s > f->nav.t_s)) {
-        return IGI_ERR_ORDER;
+    st = step_time_check(f, s);
+    if (st != IGI_OK) {
+        return st;
     }
 
     dt = s->dt_s;
@@ -244,7 +265,7 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     f->cyc_dv_e_fps += s->dv_enu_fps[0];
     f->cyc_dv_n_fps += s->dv_enu_fps[1];
     f->n_pending += 1u;
-    f->nav.t_s = s->t_s;
+    f->nav.t_us = s->t_us;
     f->nav.lat_rad = s->lat_rad;
     f->nav.lon_rad = s->lon_rad;
     f->nav.alt_ft = s->alt_ft;

@@ -1,8 +1,11 @@
 /*
  * filter_config.c -- the filter's configuration: the report's defaults
  * (igi_filter_default_config, Table 3-1, Table 2-3, Sections 3.1-3.5) and
- * their validation (igi__check_config, called by init).
+ * their field-by-field validation (igi_filter_config_check, called by
+ * init).
  */
+#include <stddef.h>
+
 #include "igi_internal.h"
 
 #define DEG_PER_HR    IGI_R(4.8481368110953599e-6)    /* 1 deg/hr in rad/s */
@@ -13,40 +16,33 @@ static int design_known(igi_design d)
     return d == IGI_DESIGN_A || d == IGI_DESIGN_B || d == IGI_DESIGN_C;
 }
 
-igi_status igi_filter_default_config(igi_design design, igi_filter_config *cfg)
+igi_status igi_filter_default_config(igi_filter_config *cfg)
 {
     igi_filter_config c;
-    size_t i;
 
     if (cfg == NULL) {
         return IGI_ERR_NULL;
     }
-    if (!design_known(design)) {
-        return IGI_ERR_DESIGN;
-    }
-    c.design = design;
+    c.design = IGI_DESIGN_A;
     c.linearization = IGI_LIN_BEST_ESTIMATE;
     c.legacy_radius = IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H; /* Section 4.1 [inferred] */
     c.prr_position_terms = 1;
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
-        c.sigma0[i] = IGI_R(1.0);
-    }
     /* Table 3-1 */
-    c.sigma0[IGI_ST_DLON] = IGI_R(3.94e-4);     /* Table 3-1: 8000 ft of longitude   */
-    c.sigma0[IGI_ST_DLAT] = IGI_R(2.905e-4);    /* Table 3-1: 6076 ft of latitude    */
-    c.sigma0[IGI_ST_DH] = IGI_R(1500.0);        /* Table 3-1                         */
-    c.sigma0[IGI_ST_DVE] = IGI_R(5.0);          /* Table 3-1                         */
-    c.sigma0[IGI_ST_DVN] = IGI_R(5.0);          /* Table 3-1                         */
-    c.sigma0[IGI_ST_DVZ] = IGI_R(1.0);          /* Table 3-1                         */
-    c.sigma0[IGI_ST_EPS_E] = IGI_R(2.91e-4);    /* Table 3-1: 1 arc min              */
-    c.sigma0[IGI_ST_EPS_N] = IGI_R(2.91e-4);    /* Table 3-1: 1 arc min              */
-    c.sigma0[IGI_ST_EPS_Z] = IGI_R(5.0e-4);     /* Table 3-1                         */
-    c.sigma0[IGI_ST_TU] = IGI_R(1000.0);        /* Table 3-1                         */
-    c.sigma0[IGI_ST_TRU] = IGI_R(10.0);         /* Table 3-1, Eq. 3-3 steady state   */
-    c.sigma0[IGI_ST_DXF] = IGI_R(1.4554e-8);    /* Table 3-1: 0.003 deg/hr           */
-    c.sigma0[IGI_ST_DYF] = IGI_R(1.4554e-8);    /* Table 3-1: 0.003 deg/hr           */
-    c.sigma0[IGI_ST_DZF] = IGI_R(2.42e-8);      /* Table 3-1: 0.005 deg/hr           */
-    c.sigma0[IGI_ST_DAZ] = IGI_R(9.1793e-3);    /* Table 3-1: 285 ug                 */
+    c.sigma0_dlon_rad = IGI_R(3.94e-4);     /* Table 3-1: 8000 ft of longitude   */
+    c.sigma0_dlat_rad = IGI_R(2.905e-4);    /* Table 3-1: 6076 ft of latitude    */
+    c.sigma0_dh_ft = IGI_R(1500.0);        /* Table 3-1                         */
+    c.sigma0_dve_fps = IGI_R(5.0);          /* Table 3-1                         */
+    c.sigma0_dvn_fps = IGI_R(5.0);          /* Table 3-1                         */
+    c.sigma0_dvz_fps = IGI_R(1.0);          /* Table 3-1                         */
+    c.sigma0_eps_e_rad = IGI_R(2.91e-4);    /* Table 3-1: 1 arc min              */
+    c.sigma0_eps_n_rad = IGI_R(2.91e-4);    /* Table 3-1: 1 arc min              */
+    c.sigma0_eps_z_rad = IGI_R(5.0e-4);     /* Table 3-1                         */
+    c.sigma0_tu_ft = IGI_R(1000.0);        /* Table 3-1                         */
+    c.sigma0_tru_fps = IGI_R(10.0);         /* Table 3-1, Eq. 3-3 steady state   */
+    c.sigma0_dxf_rps = IGI_R(1.4554e-8);    /* Table 3-1: 0.003 deg/hr           */
+    c.sigma0_dyf_rps = IGI_R(1.4554e-8);    /* Table 3-1: 0.003 deg/hr           */
+    c.sigma0_dzf_rps = IGI_R(2.42e-8);      /* Table 3-1: 0.005 deg/hr           */
+    c.sigma0_daz_fps2 = IGI_R(9.1793e-3);    /* Table 3-1: 285 ug                 */
     /* Section 2.2, Table 2-3 */
     c.k1_ps = IGI_R(3.0e-2);                    /* Table 2-3, Eq. 2-2                */
     c.k2_ps2 = IGI_R(3.0e-4);                   /* Table 2-3, Eq. 2-3                */
@@ -82,15 +78,162 @@ igi_status igi_filter_default_config(igi_design design, igi_filter_config *cfg)
     c.max_dt_s = IGI_R(1.0);                    /* [choice]: the host's step is 0.1 s */
     c.max_cycle_s = IGI_R(60.0);                /* [choice]: the stream's cycle is 5 s */
 
-    switch (design) {
-    case IGI_DESIGN_A: (void)igi_alt_a_defaults(&c); break;
-    case IGI_DESIGN_B: (void)igi_alt_b_defaults(&c); break;
-    case IGI_DESIGN_C: (void)igi_alt_c_defaults(&c); break;
-    }
+    /* every design's altimeter sigmas, so that a later cfg.design = B or C
+     * finds its own */
+    (void)igi_alt_a_defaults(&c);
+    (void)igi_alt_b_defaults(&c);
+    (void)igi_alt_c_defaults(&c);
     *cfg = c;
     return IGI_OK;
 }
 
+
+
+/* ---- the checks --------------------------------------------------------- */
+
+#define IGI_CFG_POS    1u   /* must be > 0 (IGI_ERR_NOT_POSITIVE) */
+#define IGI_CFG_NONNEG 2u   /* must be >= 0 (IGI_ERR_RANGE)       */
+#define IGI_CFG_NOLO   0u   /* only the upper bound (gate_sigma: none at all) */
+
+/* One igi_real field and its bounds (igi/filter.h, "Configuration bounds"):
+ * lo <= v <= hi, reason text naming the bound.  has_hi 0: no upper bound. */
+typedef struct cfg_field {
+    const char *name;
+    size_t off;
+    unsigned char sign;
+    unsigned char has_hi;
+    igi_real lo, hi;
+    const char *why_lo, *why_hi;
+} cfg_field;
+
+#define CFG_OFF(m) offsetof(igi_filter_config, m)
+#define CFG_F(m, sign, lo, hi) \
+    { #m, CFG_OFF(m), (sign), 1u, (lo), (hi), "below " #lo, "above " #hi }
+#define CFG_F0(m, sign, hi) \
+    { #m, CFG_OFF(m), (sign), 1u, IGI_R(0.0), (hi), "negative", "above " #hi }
+
+/* In the order igi_filter_config_check reports them. */
+static const cfg_field cfg_fields[] = {
+    CFG_F0(k1_ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_K1_PS),
+    CFG_F0(k2_ps2, IGI_CFG_NONNEG, IGI_FILTER_MAX_K2_PS2),
+    CFG_F0(k3_ps3, IGI_CFG_NONNEG, IGI_FILTER_MAX_K3_PS3),
+    CFG_F(earth_radius_ft, IGI_CFG_POS, IGI_FILTER_MIN_EARTH_RADIUS_FT,
+          IGI_FILTER_MAX_EARTH_RADIUS_FT),
+    CFG_F0(earth_rate_rps, IGI_CFG_NONNEG, IGI_FILTER_MAX_EARTH_RATE_RPS),
+    CFG_F(g_fps2, IGI_CFG_POS, IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2),
+    CFG_F(sigma_pr_ft, IGI_CFG_POS, IGI_FILTER_MIN_SIGMA_PR_FT, IGI_FILTER_MAX_SIGMA_PR_FT),
+    CFG_F(sigma_prr_fps, IGI_CFG_POS, IGI_FILTER_MIN_SIGMA_PRR_FPS,
+          IGI_FILTER_MAX_SIGMA_PRR_FPS),
+    { "gate_sigma", CFG_OFF(gate_sigma), IGI_CFG_NONNEG, 0u, IGI_R(0.0), IGI_R(0.0),
+      "negative", "" },
+    CFG_F0(sigma_max_rad, IGI_CFG_NONNEG, IGI_FILTER_MAX_SIGMA_MAX_RAD),
+    CFG_F0(vel_floor_fps, IGI_CFG_NONNEG, IGI_FILTER_MAX_VEL_FLOOR_FPS),
+    CFG_F(vel_floor_period_s, IGI_CFG_POS, IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
+          IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S),
+    CFG_F0(sigma_asd_rps_per_fps2, IGI_CFG_NONNEG, IGI_FILTER_MAX_SIGMA_ASD),
+    CFG_F0(n_abz_fps2sq_ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_N_ABZ),
+    CFG_F0(n_tu_ft2ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_N_TU_FT2PS),
+    CFG_F(sigma_tru_fps, IGI_CFG_NONNEG, IGI_FILTER_MIN_SIGMA_TRU_FPS,
+          IGI_FILTER_ENV_CLOCK_FPS),
+    CFG_F0(beta_tru_ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_BETA_PS),
+    { "n_gyro_r2ps3[0]", CFG_OFF(n_gyro_r2ps3), IGI_CFG_NONNEG, 1u, IGI_R(0.0),
+      IGI_FILTER_MAX_N_GYRO, "negative", "above IGI_FILTER_MAX_N_GYRO" },
+    { "n_gyro_r2ps3[1]", CFG_OFF(n_gyro_r2ps3) + sizeof(igi_real), IGI_CFG_NONNEG, 1u,
+      IGI_R(0.0), IGI_FILTER_MAX_N_GYRO, "negative", "above IGI_FILTER_MAX_N_GYRO" },
+    { "n_gyro_r2ps3[2]", CFG_OFF(n_gyro_r2ps3) + 2u * sizeof(igi_real), IGI_CFG_NONNEG, 1u,
+      IGI_R(0.0), IGI_FILTER_MAX_N_GYRO, "negative", "above IGI_FILTER_MAX_N_GYRO" },
+    CFG_F(d_alt_ft, IGI_CFG_POS, IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT),
+    CFG_F(sigma_alt_ft, IGI_CFG_NONNEG, IGI_FILTER_MIN_SIGMA_ALT_FT, IGI_FILTER_ENV_ALT_FT),
+    CFG_F(sigma_hsf, IGI_CFG_NONNEG, IGI_FILTER_MIN_SIGMA_HSF, IGI_FILTER_ENV_HSF),
+    CFG_F0(beta_hsf_ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_BETA_PS),
+    CFG_F(min_alt_c_ft, IGI_CFG_POS, IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT),
+    /* the step and cycle ceilings are checked on their own (max_dt_s <= max_cycle_s) */
+    { "max_dt_s", CFG_OFF(max_dt_s), IGI_CFG_POS, 0u, IGI_R(0.0), IGI_R(0.0),
+      "not positive", "" },
+    { "max_cycle_s", CFG_OFF(max_cycle_s), IGI_CFG_POS, 0u, IGI_R(0.0), IGI_R(0.0),
+      "not positive", "" }
+};
+#define N_CFG_FIELDS (sizeof cfg_fields / sizeof cfg_fields[0])
+
+/* The initial sigmas: member, state index, designs it belongs to (bit d-1). */
+typedef struct cfg_sigma0 {
+    const char *name;
+    size_t off;
+    size_t state;
+    unsigned char designs;
+} cfg_sigma0;
+
+#define ALL_DESIGNS 7u
+#define CFG_S(m, st, d) { #m, CFG_OFF(m), (size_t)(st), (d) }
+static const cfg_sigma0 cfg_sigma0s[] = {
+    CFG_S(sigma0_dlon_rad, IGI_ST_DLON, ALL_DESIGNS),
+    CFG_S(sigma0_dlat_rad, IGI_ST_DLAT, ALL_DESIGNS),
+    CFG_S(sigma0_dh_ft, IGI_ST_DH, ALL_DESIGNS),
+    CFG_S(sigma0_dve_fps, IGI_ST_DVE, ALL_DESIGNS),
+    CFG_S(sigma0_dvn_fps, IGI_ST_DVN, ALL_DESIGNS),
+    CFG_S(sigma0_dvz_fps, IGI_ST_DVZ, ALL_DESIGNS),
+    CFG_S(sigma0_eps_e_rad, IGI_ST_EPS_E, ALL_DESIGNS),
+    CFG_S(sigma0_eps_n_rad, IGI_ST_EPS_N, ALL_DESIGNS),
+    CFG_S(sigma0_eps_z_rad, IGI_ST_EPS_Z, ALL_DESIGNS),
+    CFG_S(sigma0_tu_ft, IGI_ST_TU, ALL_DESIGNS),
+    CFG_S(sigma0_tru_fps, IGI_ST_TRU, ALL_DESIGNS),
+    CFG_S(sigma0_dxf_rps, IGI_ST_DXF, ALL_DESIGNS),
+    CFG_S(sigma0_dyf_rps, IGI_ST_DYF, ALL_DESIGNS),
+    CFG_S(sigma0_dzf_rps, IGI_ST_DZF, ALL_DESIGNS),
+    CFG_S(sigma0_daz_fps2, IGI_ST_DAZ, ALL_DESIGNS),
+    CFG_S(sigma0_epo_ft, IGI_ST_A_EPO, 1u),
+    CFG_S(sigma0_ehsf, IGI_ST_A_EHSF, 1u),
+    CFG_S(sigma0_ebh_ft, IGI_ST_B_EBH, 2u),
+    CFG_S(sigma0_eseff, IGI_ST_C_ESEFF, 4u)
+};
+#define N_CFG_SIGMA0 (sizeof cfg_sigma0s / sizeof cfg_sigma0s[0])
+
+static igi_real cfg_value(const igi_filter_config *c, size_t off)
+{
+    const igi_real *p = (const igi_real *)(const void *)((const unsigned char *)c + off);
+    return *p;
+}
+
+static int sigma0_of_design(const cfg_sigma0 *s, igi_design d)
+{
+    return (s->designs & (unsigned char)(1u << ((unsigned)d - 1u))) != 0u;
+}
+
+static igi_real not_a_number(void)
+{
+    volatile igi_real z = IGI_R(0.0);
+    return z / z;
+}
+
+/* Write the fault (if asked for) and return st. */
+static igi_status fail(igi_config_fault *fault, igi_status st, const char *field,
+                       const char *reason, igi_real value, igi_real limit)
+{
+    if (fault != NULL) {
+        fault->field = field;
+        fault->reason = reason;
+        fault->value = value;
+        fault->limit = limit;
+    }
+    return st;
+}
+
+igi_status igi__sigma0(const igi_filter_config *c, igi_real sigma0[IGI_FILTER_MAX_STATES])
+{
+    size_t k;
+    for (k = 0u; k < IGI_FILTER_MAX_STATES; ++k) {
+        sigma0[k] = IGI_R(0.0);
+    }
+    if (!design_known(c->design)) {
+        return IGI_ERR_DESIGN;
+    }
+    for (k = 0u; k < N_CFG_SIGMA0; ++k) {
+        if (sigma0_of_design(&cfg_sigma0s[k], c->design)) {
+            sigma0[cfg_sigma0s[k].state] = cfg_value(c, cfg_sigma0s[k].off);
+        }
+    }
+    return IGI_OK;
+}
 
 /* A variance the kernels will divide by or square: finite and at least the
  * smallest normal number (so 1/v and v*v neither overflow nor lose all
@@ -100,61 +243,131 @@ static int variance_usable(igi_real v)
     return IGI_ISFINITE(v) && v >= IGI_REAL_MIN;
 }
 
-/* lo <= v <= hi */
-static int within(igi_real v, igi_real lo, igi_real hi)
+/* Sign, then finiteness-independent passes over the table: phase 0 finite,
+ * 1 positive, 2 non-negative, 3 bounds. */
+static igi_status check_fields(const igi_filter_config *c, unsigned phase,
+                               igi_config_fault *fault)
 {
-    return v >= lo && v <= hi;
+    size_t k;
+    for (k = 0u; k < N_CFG_FIELDS; ++k) {
+        const cfg_field *d = &cfg_fields[k];
+        const igi_real v = cfg_value(c, d->off);
+        if (phase == 0u && !IGI_ISFINITE(v)) {
+            return fail(fault, IGI_ERR_NONFINITE, d->name, "not finite", v,
+                        not_a_number());
+        }
+        if (phase == 1u && d->sign == IGI_CFG_POS && !(v > IGI_R(0.0))) {
+            return fail(fault, IGI_ERR_NOT_POSITIVE, d->name, "not positive", v, IGI_R(0.0));
+        }
+        if (phase == 2u && d->sign == IGI_CFG_NONNEG && v < IGI_R(0.0)) {
+            return fail(fault, IGI_ERR_RANGE, d->name, "negative", v, IGI_R(0.0));
+        }
+        if (phase == 3u && d->has_hi != 0u) {
+            if (v < d->lo) {
+                return fail(fault, IGI_ERR_RANGE, d->name, d->why_lo, v, d->lo);
+            }
+            if (v > d->hi) {
+                return fail(fault, IGI_ERR_RANGE, d->name, d->why_hi, v, d->hi);
+            }
+        }
+    }
+    return IGI_OK;
 }
 
-/* Every field inside what the model can carry (igi/filter.h,
- * "Configuration bounds"; the sign checks come first).  One expression,
- * no table on the stack. */
-static int fields_within_bounds(const igi_filter_config *c)
+/* Phase 0 finite, 1 positive over the design's initial sigmas. */
+static igi_status check_sigma0_sign(const igi_filter_config *c, unsigned phase,
+                                    igi_config_fault *fault)
 {
-    const igi_real z = IGI_R(0.0);
-    return within(c->k1_ps, z, IGI_FILTER_MAX_K1_PS)
-        && within(c->k2_ps2, z, IGI_FILTER_MAX_K2_PS2)
-        && within(c->k3_ps3, z, IGI_FILTER_MAX_K3_PS3)
-        && within(c->earth_radius_ft, IGI_FILTER_MIN_EARTH_RADIUS_FT,
-                  IGI_FILTER_MAX_EARTH_RADIUS_FT)
-        && within(c->earth_rate_rps, z, IGI_FILTER_MAX_EARTH_RATE_RPS)
-        && within(c->g_fps2, IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2)
-        && within(c->sigma_pr_ft, IGI_FILTER_MIN_SIGMA_PR_FT, IGI_FILTER_MAX_SIGMA_PR_FT)
-        && within(c->sigma_prr_fps, IGI_FILTER_MIN_SIGMA_PRR_FPS, IGI_FILTER_MAX_SIGMA_PRR_FPS)
-        && within(c->sigma_max_rad, z, IGI_FILTER_MAX_SIGMA_MAX_RAD)
-        && within(c->vel_floor_fps, z, IGI_FILTER_MAX_VEL_FLOOR_FPS)
-        && within(c->vel_floor_period_s, IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
-                  IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S)
-        && within(c->sigma_asd_rps_per_fps2, z, IGI_FILTER_MAX_SIGMA_ASD)
-        && within(c->n_abz_fps2sq_ps, z, IGI_FILTER_MAX_N_ABZ)
-        && within(c->n_tu_ft2ps, z, IGI_FILTER_MAX_N_TU_FT2PS)
-        && within(c->sigma_tru_fps, IGI_FILTER_MIN_SIGMA_TRU_FPS, IGI_FILTER_ENV_CLOCK_FPS)
-        && within(c->beta_tru_ps, z, IGI_FILTER_MAX_BETA_PS)
-        && within(c->n_gyro_r2ps3[0], z, IGI_FILTER_MAX_N_GYRO)
-        && within(c->n_gyro_r2ps3[1], z, IGI_FILTER_MAX_N_GYRO)
-        && within(c->n_gyro_r2ps3[2], z, IGI_FILTER_MAX_N_GYRO)
-        && within(c->d_alt_ft, IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT)
-        && within(c->sigma_alt_ft, IGI_FILTER_MIN_SIGMA_ALT_FT, IGI_FILTER_ENV_ALT_FT)
-        && within(c->sigma_hsf, IGI_FILTER_MIN_SIGMA_HSF, IGI_FILTER_ENV_HSF)
-        && within(c->beta_hsf_ps, z, IGI_FILTER_MAX_BETA_PS)
-        && within(c->min_alt_c_ft, IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT);
+    size_t k;
+    for (k = 0u; k < N_CFG_SIGMA0; ++k) {
+        const cfg_sigma0 *d = &cfg_sigma0s[k];
+        const igi_real v = cfg_value(c, d->off);
+        if (!sigma0_of_design(d, c->design)) {
+            continue;
+        }
+        if (phase == 0u && !IGI_ISFINITE(v)) {
+            return fail(fault, IGI_ERR_NONFINITE, d->name, "not finite", v, not_a_number());
+        }
+        if (phase == 1u && !(v > IGI_R(0.0))) {
+            return fail(fault, IGI_ERR_NOT_POSITIVE, d->name, "not positive", v, IGI_R(0.0));
+        }
+    }
+    return IGI_OK;
+}
+
+/* The enumerations and the 0/1 flag. */
+static igi_status check_enums(const igi_filter_config *c, igi_config_fault *fault)
+{
+    const igi_real nan = not_a_number();
+    if (c->linearization != IGI_LIN_LEGACY && c->linearization != IGI_LIN_BEST_ESTIMATE) {
+        return fail(fault, IGI_ERR_RANGE, "linearization", "not an igi_linearization", nan, nan);
+    }
+    if (c->legacy_radius != IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H
+        && c->legacy_radius != IGI_LEGACY_R_FIXED) {
+        return fail(fault, IGI_ERR_RANGE, "legacy_radius", "not an igi_legacy_radius", nan, nan);
+    }
+    if (c->prr_position_terms != 0 && c->prr_position_terms != 1) {
+        return fail(fault, IGI_ERR_RANGE, "prr_position_terms", "not 0 or 1", nan, nan);
+    }
+    return IGI_OK;
+}
+
+/* The step and cycle ceilings (igi/filter.h): the cycle's first, then the
+ * step's, then the step within the cycle. */
+static igi_status check_step_cycle(const igi_filter_config *c, igi_config_fault *fault)
+{
+    if (c->max_cycle_s > IGI_FILTER_MAX_CYCLE_CEIL_S) {
+        return fail(fault, IGI_ERR_RANGE, "max_cycle_s", "above IGI_FILTER_MAX_CYCLE_CEIL_S",
+                    c->max_cycle_s, IGI_FILTER_MAX_CYCLE_CEIL_S);
+    }
+    if (c->max_dt_s > IGI_FILTER_MAX_DT_CEIL_S) {
+        return fail(fault, IGI_ERR_RANGE, "max_dt_s", "above IGI_FILTER_MAX_DT_CEIL_S",
+                    c->max_dt_s, IGI_FILTER_MAX_DT_CEIL_S);
+    }
+    if (c->max_dt_s > c->max_cycle_s) {
+        return fail(fault, IGI_ERR_RANGE, "max_dt_s", "above max_cycle_s", c->max_dt_s,
+                    c->max_cycle_s);
+    }
+    return IGI_OK;
 }
 
 /* Each rate of F times max_dt_s at most 1 (filter.h): the baro loop's
  * k1, sqrt(k2), cbrt(k3) (as k2 dt^2, k3 dt^3), the Markov rates and A's
- * v / d_alt at the largest speed. */
-static int rates_fit_step(const igi_filter_config *c)
+ * v / d_alt at the largest speed.  The rate is named: max_dt_s is the
+ * IMU's, the rate the designer's. */
+static igi_status check_rates(const igi_filter_config *c, igi_config_fault *fault)
 {
     /* 1 plus the rounding of up to three products (a rate set to exactly
      * 1 / max_dt_s in the type passes) */
     const igi_real one = IGI_R(1.0) + IGI_R(4.0) * IGI_REAL_EPS;
     const igi_real dt = c->max_dt_s;
-    return c->k1_ps * dt <= one
-        && c->k2_ps2 * dt * dt <= IGI_FILTER_MAX_K2_DT2 * one
-        && c->k3_ps3 * dt * dt * dt <= one
-        && c->beta_tru_ps * dt <= one
-        && c->beta_hsf_ps * dt <= one
-        && IGI_FILTER_MAX_SPEED_FPS * dt <= one * c->d_alt_ft;
+    if (!(c->k1_ps * dt <= one)) {
+        return fail(fault, IGI_ERR_RANGE, "k1_ps", "rate rule: k1_ps * max_dt_s above 1",
+                    c->k1_ps, one / dt);
+    }
+    if (!(c->k2_ps2 * dt * dt <= IGI_FILTER_MAX_K2_DT2 * one)) {
+        return fail(fault, IGI_ERR_RANGE, "k2_ps2",
+                    "rate rule: k2_ps2 * max_dt_s^2 above IGI_FILTER_MAX_K2_DT2", c->k2_ps2,
+                    IGI_FILTER_MAX_K2_DT2 * one / (dt * dt));
+    }
+    if (!(c->k3_ps3 * dt * dt * dt <= one)) {
+        return fail(fault, IGI_ERR_RANGE, "k3_ps3", "rate rule: k3_ps3 * max_dt_s^3 above 1",
+                    c->k3_ps3, one / (dt * dt * dt));
+    }
+    if (!(c->beta_tru_ps * dt <= one)) {
+        return fail(fault, IGI_ERR_RANGE, "beta_tru_ps",
+                    "rate rule: beta_tru_ps * max_dt_s above 1", c->beta_tru_ps, one / dt);
+    }
+    if (!(c->beta_hsf_ps * dt <= one)) {
+        return fail(fault, IGI_ERR_RANGE, "beta_hsf_ps",
+                    "rate rule: beta_hsf_ps * max_dt_s above 1", c->beta_hsf_ps, one / dt);
+    }
+    if (!(IGI_FILTER_MAX_SPEED_FPS * dt <= one * c->d_alt_ft)) {
+        return fail(fault, IGI_ERR_RANGE, "d_alt_ft",
+                    "rate rule: IGI_FILTER_MAX_SPEED_FPS * max_dt_s / d_alt_ft above 1",
+                    c->d_alt_ft, IGI_FILTER_MAX_SPEED_FPS * dt / one);
+    }
+    return IGI_OK;
 }
 
 /* The baro-inertial vertical loop is stable (Eqs. 2-2, 2-3, 3-6): its
@@ -162,85 +375,113 @@ static int rates_fit_step(const igi_filter_config *c)
  * (Table 2-3), passes Routh-Hurwitz with 2g/R: k1 > 0, k2 > 2g/R,
  * k1 (k2 - 2g/R) > k3 (k3 >= 0 is checked with the signs).  The report's
  * gains: 8.9e-6 > 1e-6. */
-static int vertical_loop_stable(const igi_filter_config *c)
+static igi_status check_loop(const igi_filter_config *c, igi_config_fault *fault)
 {
-    const igi_real a1 = c->k2_ps2 - IGI_R(2.0) * c->g_fps2 / c->earth_radius_ft;
-    return c->k1_ps > IGI_R(0.0) && a1 > IGI_R(0.0) && c->k1_ps * a1 > c->k3_ps3;
+    const igi_real g2r = IGI_R(2.0) * c->g_fps2 / c->earth_radius_ft;
+    const igi_real a1 = c->k2_ps2 - g2r;
+    if (!(c->k1_ps > IGI_R(0.0))) {
+        return fail(fault, IGI_ERR_RANGE, "k1_ps", "vertical loop unstable: k1_ps not > 0",
+                    c->k1_ps, IGI_R(0.0));
+    }
+    if (!(a1 > IGI_R(0.0))) {
+        return fail(fault, IGI_ERR_RANGE, "k2_ps2",
+                    "vertical loop unstable: k2_ps2 not > 2 g_fps2 / earth_radius_ft",
+                    c->k2_ps2, g2r);
+    }
+    if (!(c->k1_ps * a1 > c->k3_ps3)) {
+        return fail(fault, IGI_ERR_RANGE, "k3_ps3",
+                    "vertical loop unstable: k3_ps3 not < k1_ps (k2_ps2 - 2 g_fps2 / earth_radius_ft)",
+                    c->k3_ps3, c->k1_ps * a1);
+    }
+    return IGI_OK;
 }
 
-igi_status igi__check_config(const igi_filter_config *c, size_t *n_out)
+/* The variances init and the measurement updates derive (D0, r), in the
+ * internal units and in the report's (what get_covariance returns), and
+ * sigma0 inside the state envelope. */
+static igi_status check_variances(const igi_filter_config *c, igi_config_fault *fault)
 {
     igi_real scale[IGI_FILTER_MAX_STATES], env[IGI_FILTER_MAX_STATES];
-    size_t n = 0u, i;
-    igi_status st;
-    /* must be > 0 */
-    const igi_real pos[] = {
-        c->earth_radius_ft, c->g_fps2, c->sigma_pr_ft, c->sigma_prr_fps,
-        c->vel_floor_period_s, c->d_alt_ft, c->min_alt_c_ft, c->max_dt_s,
-        c->max_cycle_s
-    };
-    /* must be >= 0 */
-    const igi_real nonneg[] = {
-        c->k1_ps, c->k2_ps2, c->k3_ps3, c->earth_rate_rps, c->gate_sigma,
-        c->sigma_max_rad, c->vel_floor_fps, c->sigma_asd_rps_per_fps2,
-        c->n_abz_fps2sq_ps, c->n_tu_ft2ps, c->sigma_tru_fps, c->beta_tru_ps,
-        c->n_gyro_r2ps3[0], c->n_gyro_r2ps3[1], c->n_gyro_r2ps3[2],
-        c->sigma_alt_ft, c->sigma_hsf, c->beta_hsf_ps
-    };
-    const size_t n_pos = sizeof pos / sizeof pos[0];
-    const size_t n_nonneg = sizeof nonneg / sizeof nonneg[0];
-
-    st = igi_model_scales(c->design, &n, scale);
-    if (st != IGI_OK) {
-        return st;
-    }
-    if (!igi__all_finite(c->sigma0, n) || !igi__all_finite(pos, n_pos)
-        || !igi__all_finite(nonneg, n_nonneg)) {
-        return IGI_ERR_NONFINITE;
-    }
-    for (i = 0u; i < n; ++i) {
-        if (!(c->sigma0[i] > IGI_R(0.0))) {
-            return IGI_ERR_NOT_POSITIVE;
-        }
-    }
-    for (i = 0u; i < n_pos; ++i) {
-        if (!(pos[i] > IGI_R(0.0))) {
-            return IGI_ERR_NOT_POSITIVE;
-        }
-    }
-    for (i = 0u; i < n_nonneg; ++i) {
-        if (nonneg[i] < IGI_R(0.0)) {
-            return IGI_ERR_RANGE;
-        }
-    }
-    if ((c->linearization != IGI_LIN_LEGACY && c->linearization != IGI_LIN_BEST_ESTIMATE)
-        || (c->legacy_radius != IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H
-            && c->legacy_radius != IGI_LEGACY_R_FIXED)
-        || (c->prr_position_terms != 0 && c->prr_position_terms != 1)) {
-        return IGI_ERR_RANGE;
-    }
-    if (c->max_dt_s > IGI_FILTER_MAX_DT_CEIL_S || c->max_dt_s > c->max_cycle_s
-        || c->max_cycle_s > IGI_FILTER_MAX_CYCLE_CEIL_S) {
-        return IGI_ERR_RANGE;
-    }
-    if (!fields_within_bounds(c) || !rates_fit_step(c) || !vertical_loop_stable(c)) {
-        return IGI_ERR_RANGE;
-    }
-    /* the variances init and the measurement updates derive (D0, r), in
-     * the internal units and in the report's (what get_covariance returns),
-     * and sigma0 inside the state envelope */
+    size_t n = 0u, k;
+    (void)igi_model_scales(c->design, &n, scale);   /* design checked first */
     (void)igi_model_envelope(c->design, env);
-    for (i = 0u; i < n; ++i) {
-        const igi_real s_int = c->sigma0[i] * scale[i];
-        if (!variance_usable(s_int * s_int) || !variance_usable(c->sigma0[i] * c->sigma0[i])
-            || s_int > env[i] || s_int < IGI_FILTER_MIN_SIGMA0_REL * env[i]) {
-            return IGI_ERR_RANGE;
+    for (k = 0u; k < N_CFG_SIGMA0; ++k) {
+        const cfg_sigma0 *d = &cfg_sigma0s[k];
+        const size_t i = d->state;
+        const igi_real v = cfg_value(c, d->off);
+        const igi_real s_int = v * scale[i];
+        if (!sigma0_of_design(d, c->design)) {
+            continue;
+        }
+        if (s_int > env[i]) {
+            return fail(fault, IGI_ERR_RANGE, d->name, "above its state's envelope", v,
+                        env[i] / scale[i]);
+        }
+        if (s_int < IGI_FILTER_MIN_SIGMA0_REL * env[i]) {
+            return fail(fault, IGI_ERR_RANGE, d->name,
+                        "below IGI_FILTER_MIN_SIGMA0_REL of its state's envelope", v,
+                        IGI_FILTER_MIN_SIGMA0_REL * env[i] / scale[i]);
+        }
+        if (!variance_usable(s_int * s_int) || !variance_usable(v * v)) {
+            return fail(fault, IGI_ERR_RANGE, d->name,
+                        "variance overflows or is below IGI_REAL_MIN", v, not_a_number());
         }
     }
-    if (!variance_usable(c->sigma_pr_ft * c->sigma_pr_ft)
-        || !variance_usable(c->sigma_prr_fps * c->sigma_prr_fps)) {
-        return IGI_ERR_RANGE;
+    if (!variance_usable(c->sigma_pr_ft * c->sigma_pr_ft)) {
+        return fail(fault, IGI_ERR_RANGE, "sigma_pr_ft",
+                    "variance overflows or is below IGI_REAL_MIN", c->sigma_pr_ft,
+                    not_a_number());
     }
-    *n_out = n;
+    if (!variance_usable(c->sigma_prr_fps * c->sigma_prr_fps)) {
+        return fail(fault, IGI_ERR_RANGE, "sigma_prr_fps",
+                    "variance overflows or is below IGI_REAL_MIN", c->sigma_prr_fps,
+                    not_a_number());
+    }
     return IGI_OK;
+}
+
+igi_status igi_filter_config_check(const igi_filter_config *cfg, igi_config_fault *fault)
+{
+    const igi_real nan = not_a_number();
+    igi_status st;
+    unsigned phase;
+
+    if (cfg == NULL) {
+        return fail(fault, IGI_ERR_NULL, NULL, "cfg is NULL", nan, nan);
+    }
+    if (!design_known(cfg->design)) {
+        return fail(fault, IGI_ERR_DESIGN, "design", "not an igi_design", nan, nan);
+    }
+    for (phase = 0u; phase < 2u; ++phase) {
+        st = check_sigma0_sign(cfg, phase, fault);
+        if (st == IGI_OK) {
+            st = check_fields(cfg, phase, fault);
+        }
+        if (st != IGI_OK) {
+            return st;
+        }
+    }
+    st = check_fields(cfg, 2u, fault);
+    if (st == IGI_OK) {
+        st = check_enums(cfg, fault);
+    }
+    if (st == IGI_OK) {
+        st = check_step_cycle(cfg, fault);
+    }
+    if (st == IGI_OK) {
+        st = check_fields(cfg, 3u, fault);
+    }
+    if (st == IGI_OK) {
+        st = check_rates(cfg, fault);
+    }
+    if (st == IGI_OK) {
+        st = check_loop(cfg, fault);
+    }
+    if (st == IGI_OK) {
+        st = check_variances(cfg, fault);
+    }
+    if (st == IGI_OK) {
+        (void)fail(fault, IGI_OK, NULL, NULL, nan, nan);
+    }
+    return st;
 }

@@ -9,7 +9,7 @@
 static igi_status check_nav(const igi_nav_state *nav)
 {
     const igi_real v[] = {
-        nav->t_s, nav->lat_rad, nav->lon_rad, nav->alt_ft,
+        nav->lat_rad, nav->lon_rad, nav->alt_ft,
         nav->v_enu_fps[0], nav->v_enu_fps[1], nav->v_enu_fps[2], nav->wander_rad
     };
     if (!igi__all_finite(v, sizeof v / sizeof v[0])) {
@@ -22,13 +22,14 @@ static igi_status check_nav(const igi_nav_state *nav)
 igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
                            const igi_nav_state *nav0, igi_filter_scratch *scratch)
 {
-    size_t n = 0u, i;
+    igi_real sigma0[IGI_FILTER_MAX_STATES];
+    size_t n, i;
     igi_status st;
 
     if (f == NULL || cfg == NULL || nav0 == NULL || scratch == NULL) {
         return IGI_ERR_NULL;
     }
-    st = igi__check_config(cfg, &n);
+    st = igi_filter_config_check(cfg, NULL);
     if (st == IGI_OK) {
         st = check_nav(nav0);
     }
@@ -38,6 +39,8 @@ igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
     f->cfg = *cfg;
     f->scratch = scratch;
     (void)igi_model_scales(cfg->design, &f->n, f->scale);
+    (void)igi__sigma0(cfg, sigma0);
+    n = f->n;
     for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
         f->x[i] = IGI_R(0.0);
         f->q_last[i] = IGI_R(0.0);
@@ -46,7 +49,7 @@ igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
         f->ud[i] = IGI_R(0.0);
     }
     for (i = 0u; i < n; ++i) {
-        igi_real s = cfg->sigma0[i] * f->scale[i];
+        igi_real s = sigma0[i] * f->scale[i];
         f->ud[IGI_UD_IDX(i, i)] = s * s;   /* U = I, D = diag(sigma0^2) */
     }
     f->nav = *nav0;

@@ -17,6 +17,17 @@ static igi_status meas_ready(const igi_filter *f)
     return st;
 }
 
+igi_status igi__meas_time_check(const igi_filter *f, int64_t t_us)
+{
+    if (f->n_pending != 0u) {
+        return IGI_ERR_ORDER;
+    }
+    if (t_us != f->nav.t_us) {
+        return IGI_ERR_TIME;
+    }
+    return IGI_OK;
+}
+
 /* Envelope (residual), gate, then Bierman staged, the resulting state
  * checked against the envelope and the new variances against the readouts'
  * floor, and only then committed; out written only on success.  |residual| <= max_resid keeps nu = residual / sqrt(s)
@@ -80,7 +91,7 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
     return IGI_OK;
 }
 
-igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
+igi_status igi_filter_pseudorange(igi_filter *f, int64_t t_us, const igi_real sat_ecef_ft[3],
                                   igi_real z_ft, igi_meas_result *out)
 {
     igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
@@ -90,6 +101,9 @@ igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
         return IGI_ERR_NULL;
     }
     st = meas_ready(f);
+    if (st == IGI_OK) {
+        st = igi__meas_time_check(f, t_us);
+    }
     if (st != IGI_OK) {
         return st;
     }
@@ -104,9 +118,9 @@ igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
                         IGI_FILTER_MAX_ABS_PR_RESID_FT, out);
 }
 
-igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
-                                 const igi_real sat_vel_ecef_fps[3],
-                                 igi_real z_fps, igi_meas_result *out)
+igi_status igi_filter_range_rate(igi_filter *f, int64_t t_us, const igi_real sat_ecef_ft[3],
+                                 const igi_real sat_vel_ecef_fps[3], igi_real z_fps,
+                                 igi_meas_result *out)
 {
     igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
     igi_status st;
@@ -115,6 +129,9 @@ igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
         return IGI_ERR_NULL;
     }
     st = meas_ready(f);
+    if (st == IGI_OK) {
+        st = igi__meas_time_check(f, t_us);
+    }
     if (st != IGI_OK) {
         return st;
     }

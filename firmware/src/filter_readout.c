@@ -70,7 +70,7 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
     }
     e.design = f->cfg.design;
     e.n_states = f->n;
-    e.t_s = f->nav_x.t_s;
+    e.t_us = f->nav_x.t_us;
     for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
         e.x[i] = IGI_R(0.0);
         e.sigma[i] = IGI_R(0.0);

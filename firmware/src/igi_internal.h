@@ -178,10 +178,15 @@ igi_status igi__filter_valid(const igi_filter *f);
  * so that both readouts can return its variance; else 0. */
 int igi__variances_readable(const igi_filter *f, const igi_real *ud);
 
-/* filter_config.c: validates c, state count of its design in *n_out.
- * Returns IGI_OK; IGI_ERR_DESIGN; IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE;
- * IGI_ERR_RANGE. */
-igi_status igi__check_config(const igi_filter_config *c, size_t *n_out);
+/* filter_config.c: the initial sigmas of c's design by state index (0
+ * beyond the design).  Returns IGI_OK; IGI_ERR_DESIGN (sigma0 all 0). */
+igi_status igi__sigma0(const igi_filter_config *c, igi_real sigma0[IGI_FILTER_MAX_STATES]);
+
+/* filter_meas.c: a measurement's time tag may be used now: no INS step
+ * pending and t_us the filter's time (f->nav.t_us).  f must be valid
+ * (igi__filter_valid).  Returns IGI_OK; IGI_ERR_ORDER (a step pending);
+ * IGI_ERR_TIME (t_us not the filter's time). */
+igi_status igi__meas_time_check(const igi_filter *f, int64_t t_us);
 
 /* filter_accum.c: starts a new cycle (Phi = I, sums zero, h0 = INS alt). */
 void igi__cycle_reset(igi_filter *f);

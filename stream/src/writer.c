@@ -175,30 +175,30 @@ stream_status stream_write_design(FILE *fp, char design, igi_linearization lin)
     return stream_write_record(fp, &r);
 }
 
-stream_status stream_write_init(FILE *fp, const igi_nav_state *nav0)
+stream_status stream_write_init(FILE *fp, double t_s, const igi_nav_state *nav0)
 {
     stream_record r;
-    stream_status st = stream_record_from_nav_state(nav0, &r);
+    stream_status st = stream_record_from_nav_state(t_s, nav0, &r);
     return st != STREAM_OK ? st : stream_write_record(fp, &r);
 }
 
-stream_status stream_write_ins(FILE *fp, const igi_ins_sample *s)
+stream_status stream_write_ins(FILE *fp, double t_s, const igi_ins_sample *s)
 {
     stream_record r;
-    stream_status st = stream_record_from_ins_sample(s, &r);
+    stream_status st = stream_record_from_ins_sample(t_s, s, &r);
     return st != STREAM_OK ? st : stream_write_record(fp, &r);
 }
 
-stream_status stream_write_tu(FILE *fp, igi_real t_s)
+stream_status stream_write_tu(FILE *fp, double t_s)
 {
     stream_record r;
     memset(&r, 0, sizeof r);
     r.kind = STREAM_REC_TU;
-    r.t_s = (double)t_s;
+    r.t_s = t_s;
     return stream_write_record(fp, &r);
 }
 
-stream_status stream_write_meas(FILE *fp, igi_real t_s, const stream_meas *m)
+stream_status stream_write_meas(FILE *fp, double t_s, const stream_meas *m)
 {
     stream_record r;
     stream_status st = stream_record_from_meas(t_s, m, &r);

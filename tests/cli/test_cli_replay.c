@@ -121,7 +121,7 @@ static void compare_row(const csv_table *t, size_t row, const igi_filter *f, dou
     TEST_ASSERT_TRUE_MESSAGE(row < t->n_rows, "stream has more cycles than the csv");
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(f, &e));
     TEST_ASSERT_DOUBLE_WITHIN(1e-6, after, t->v[row][1]);
-    assert_close(t->v[row][0], (double)e.t_s, "t_s", t->v[row][0]);
+    assert_close(t->v[row][0], (double)e.t_us * 1.0e-6, "t_s", t->v[row][0]);
     for (k = 0; k < N_COMPARED; ++k) {
         assert_close(t->v[row][k + 2], (double)e.x[st[k]], compared[k], t->v[row][0]);
     }
@@ -144,7 +144,9 @@ static void replay(igi_design design, const char *csv_name, const char *alt_col)
     load_csv(path, alt_col, &t);
     TEST_ASSERT_EQUAL_INT(24, (int)t.n_rows); /* 12 cycles x (before, after) */
 
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(design, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+
+    cfg.design = design;
     cfg.linearization = IGI_LIN_BEST_ESTIMATE;
     cfg.gate_sigma = IGI_R(0.0);
     (void)snprintf(path, sizeof path, "%s/stream.txt", CLI_REPLAY_DIR);

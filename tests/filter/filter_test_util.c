@@ -8,9 +8,42 @@
 
 igi_filter_scratch ft_scratch;
 
+igi_real *ft_sigma0(const igi_filter_config *c, size_t idx)
+{
+    igi_filter_config *m = (igi_filter_config *)(void *)(size_t)c; /* tests only */
+    igi_real *common[IGI_FILTER_COMMON_STATES];
+    common[IGI_ST_DLON] = &m->sigma0_dlon_rad;
+    common[IGI_ST_DLAT] = &m->sigma0_dlat_rad;
+    common[IGI_ST_DH] = &m->sigma0_dh_ft;
+    common[IGI_ST_DVE] = &m->sigma0_dve_fps;
+    common[IGI_ST_DVN] = &m->sigma0_dvn_fps;
+    common[IGI_ST_DVZ] = &m->sigma0_dvz_fps;
+    common[IGI_ST_EPS_E] = &m->sigma0_eps_e_rad;
+    common[IGI_ST_EPS_N] = &m->sigma0_eps_n_rad;
+    common[IGI_ST_EPS_Z] = &m->sigma0_eps_z_rad;
+    common[IGI_ST_TU] = &m->sigma0_tu_ft;
+    common[IGI_ST_TRU] = &m->sigma0_tru_fps;
+    common[IGI_ST_DXF] = &m->sigma0_dxf_rps;
+    common[IGI_ST_DYF] = &m->sigma0_dyf_rps;
+    common[IGI_ST_DZF] = &m->sigma0_dzf_rps;
+    common[IGI_ST_DAZ] = &m->sigma0_daz_fps2;
+    if (idx < IGI_FILTER_COMMON_STATES) {
+        return common[idx];
+    }
+    if (c->design == IGI_DESIGN_A) {
+        return idx == IGI_ST_A_EPO ? &m->sigma0_epo_ft
+             : idx == IGI_ST_A_EHSF ? &m->sigma0_ehsf : NULL;
+    }
+    if (idx != IGI_ST_ALT0) {
+        return NULL;
+    }
+    return c->design == IGI_DESIGN_B ? &m->sigma0_ebh_ft
+         : c->design == IGI_DESIGN_C ? &m->sigma0_eseff : NULL;
+}
+
 void ft_nav_default(igi_nav_state *nav)
 {
-    nav->t_s = IGI_R(0.0);
+    nav->t_us = 0;
     nav->lat_rad = (igi_real)(42.5 * FT_DEG);
     nav->lon_rad = (igi_real)(-71.0 * FT_DEG);
     nav->alt_ft = IGI_R(23335.0);
@@ -24,10 +57,11 @@ igi_status ft_init(igi_filter *f, igi_design design, igi_linearization lin,
                    const igi_nav_state *nav)
 {
     igi_filter_config cfg;
-    igi_status st = igi_filter_default_config(design, &cfg);
+    igi_status st = igi_filter_default_config(&cfg);
     if (st != IGI_OK) {
         return st;
     }
+    cfg.design = design;
     cfg.linearization = lin;
     return igi_filter_init(f, &cfg, nav, &ft_scratch);
 }
@@ -36,11 +70,11 @@ void ft_step_straight(igi_nav_state *nav, double dt_s, igi_ins_sample *s)
 {
     double lat = (double)nav->lat_rad, h = (double)nav->alt_ft, rm, rn;
     ft_radii(lat, &rm, &rn);
-    nav->t_s = (igi_real)((double)nav->t_s + dt_s);
+    nav->t_us += (int64_t)floor(dt_s * 1.0e6 + 0.5);
     nav->lon_rad = (igi_real)((double)nav->lon_rad
                               + (double)nav->v_enu_fps[0] * dt_s / ((rn + h) * cos(lat)));
     nav->lat_rad = (igi_real)(lat + (double)nav->v_enu_fps[1] * dt_s / (rm + h));
-    s->t_s = nav->t_s;
+    s->t_us = nav->t_us;
     s->dt_s = (igi_real)dt_s;
     s->lat_rad = nav->lat_rad;
     s->lon_rad = nav->lon_rad;

@@ -65,6 +65,15 @@ double ft_gauss(unsigned long *state);
 
 /* "Untouched" checks of the error paths: outputs are pre-filled with a value
  * no call writes, and must still hold it after a refused call. */
+/* The named initial-sigma field of state idx of c's design (the
+ * igi_filter_config member sigma0_*), for tests that walk the states by
+ * index; NULL beyond the design.  FT_SIGMA0(c, i) is that field. */
+igi_real *ft_sigma0(const igi_filter_config *c, size_t idx);
+#define FT_SIGMA0(c, i) (*ft_sigma0((c), (size_t)(i)))
+
+/* The time tag a measurement on f must carry now: the filter's time. */
+#define FT_NOW(f) ((f)->nav.t_us)
+
 #define FT_SENT IGI_R(-7.25e7)
 void ft_fill_result(igi_meas_result *r);
 void ft_assert_result_untouched(const igi_meas_result *r);

@@ -31,7 +31,8 @@ static igi_real sat[3], satv[3];
 void setUp(void)
 {
     ft_nav_default(&nav);
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_A, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    cfg.design = IGI_DESIGN_A;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     /* elevation 70 deg: the pseudo-range mostly observes dh */
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft,
@@ -103,9 +104,9 @@ static void test_absurd_range_rate_is_refused_and_changes_nothing(void)
 {
     igi_meas_result r;
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, sat, satv, ABSURD_Z, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, ABSURD_Z, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
-                          igi_filter_range_rate(&f, sat, satv, -IGI_REAL_MAX, &r));
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, -IGI_REAL_MAX, &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
     assert_filter_flies_on();
@@ -117,9 +118,9 @@ static void test_absurd_pseudorange_is_refused_and_changes_nothing(void)
 {
     igi_meas_result r;
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, -ABSURD_Z, &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, IGI_REAL_MAX, &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, -IGI_REAL_MAX, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, -ABSURD_Z, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_REAL_MAX, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, -IGI_REAL_MAX, &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
     assert_filter_flies_on();
@@ -134,8 +135,8 @@ static void test_absurd_measurement_with_gate_on_is_refused_not_counted(void)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, sat, satv, ABSURD_Z, &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, -ABSURD_Z, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, ABSURD_Z, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, -ABSURD_Z, &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -148,11 +149,11 @@ static void test_residual_beyond_its_bound_is_refused(void)
     ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
-                          igi_filter_pseudorange(&f, sat, zh + IGI_R(1.01) * IGI_FILTER_MAX_ABS_PR_RESID_FT,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(1.01) * IGI_FILTER_MAX_ABS_PR_RESID_FT,
                                                  &r));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, sat, satv, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
-                          igi_filter_range_rate(&f, sat, satv,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv,
                                                 zh - IGI_R(1.01) * IGI_FILTER_MAX_ABS_PRR_RESID_FPS,
                                                 &r));
     ft_assert_result_untouched(&r);
@@ -167,10 +168,10 @@ static void test_update_leaving_the_envelope_is_refused(void)
     static igi_filter_estimate e;
     igi_meas_result r;
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, IGI_R(1.0e6), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0e6), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, IGI_R(1.0e4), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0e4), &r));
     TEST_ASSERT_EQUAL_INT(1, r.accepted);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
     TEST_ASSERT_TRUE(e.x[IGI_ST_DH] > IGI_R(2.0e3) && e.x[IGI_ST_DH] < IGI_R(4.0e3));
@@ -188,11 +189,11 @@ static void test_update_pushing_one_state_out_is_refused(void)
     memcpy(&snap, &f, sizeof f);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, sat, zh + IGI_R(1.0e5), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(1.0e5), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
     /* the other sign moves dtu inward: accepted */
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, zh - IGI_R(1.0e5), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh - IGI_R(1.0e5), &r));
     TEST_ASSERT_TRUE(f.x[IGI_ST_TU] < snap.x[IGI_ST_TU]);
 }
 
@@ -301,7 +302,7 @@ static void test_get_covariance_diagonal_is_sigma0_squared(void)
     size_t i;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
     for (i = 0u; i < f.n; ++i) {
-        const double v = (double)cfg.sigma0[i] * (double)cfg.sigma0[i];
+        const double v = (double)FT_SIGMA0(&cfg, i) * (double)FT_SIGMA0(&cfg, i);
         TEST_ASSERT_DOUBLE_WITHIN(4.0 * (double)IGI_REAL_EPS * v, v,
                                   (double)p_out[i * IGI_FILTER_MAX_STATES + i]);
     }
@@ -315,10 +316,10 @@ static void test_get_covariance_diagonal_is_sigma0_squared(void)
 static void test_init_refuses_sigma0_whose_report_variance_underflows(void)
 {
     igi_filter_config c = cfg;
-    c.sigma0[IGI_ST_DXF] = IGI_R(0.5) * IGI_SQRT(IGI_REAL_MIN);
+    FT_SIGMA0(&c, IGI_ST_DXF) = IGI_R(0.5) * IGI_SQRT(IGI_REAL_MIN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
 #if IGI_REAL_IS_FLOAT
-    c.sigma0[IGI_ST_DXF] = IGI_R(5.0e-24);
+    FT_SIGMA0(&c, IGI_ST_DXF) = IGI_R(5.0e-24);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
 #endif
     assert_unchanged();
@@ -340,7 +341,7 @@ static void test_init_refuses_the_configurations_that_got_stuck(void)
         case 4: c.beta_tru_ps = IGI_R(100.0); break;
         case 5: c.beta_hsf_ps = IGI_R(100.0); break;
         case 6: c.n_gyro_r2ps3[1] = IGI_R(1.0e10); break;
-        default: c.sigma0[IGI_ST_DH] = IGI_R(1.0e15); break;
+        default: FT_SIGMA0(&c, IGI_ST_DH) = IGI_R(1.0e15); break;
         }
         TEST_ASSERT_EQUAL_INT_MESSAGE(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch),
                                       "stuck configuration accepted");
@@ -390,7 +391,7 @@ static void test_init_accepts_each_bound_and_refuses_beyond(void)
         { &c.sigma_tru_fps, IGI_FILTER_MIN_SIGMA_TRU_FPS, DOWN(IGI_FILTER_MIN_SIGMA_TRU_FPS) },
         { &c.sigma_alt_ft, IGI_FILTER_MIN_SIGMA_ALT_FT, DOWN(IGI_FILTER_MIN_SIGMA_ALT_FT) },
         { &c.sigma_hsf, IGI_FILTER_MIN_SIGMA_HSF, DOWN(IGI_FILTER_MIN_SIGMA_HSF) },
-        { &c.sigma0[IGI_ST_A_EHSF], IGI_FILTER_MIN_SIGMA0_REL * IGI_FILTER_ENV_HSF,
+        { &FT_SIGMA0(&c, IGI_ST_A_EHSF), IGI_FILTER_MIN_SIGMA0_REL * IGI_FILTER_ENV_HSF,
           DOWN(IGI_FILTER_MIN_SIGMA0_REL * IGI_FILTER_ENV_HSF) },
         { &c.sigma_max_rad, IGI_FILTER_MAX_SIGMA_MAX_RAD, UP(IGI_FILTER_MAX_SIGMA_MAX_RAD) },
         { &c.vel_floor_fps, IGI_FILTER_MAX_VEL_FLOOR_FPS, UP(IGI_FILTER_MAX_VEL_FLOOR_FPS) },
@@ -413,14 +414,14 @@ static void test_init_accepts_each_bound_and_refuses_beyond(void)
         { &c.beta_hsf_ps, IGI_FILTER_MAX_BETA_PS, UP(IGI_FILTER_MAX_BETA_PS) },
         { &c.min_alt_c_ft, IGI_FILTER_MAX_MIN_ALT_C_FT, UP(IGI_FILTER_MAX_MIN_ALT_C_FT) },
         { &c.min_alt_c_ft, IGI_FILTER_MIN_MIN_ALT_C_FT, DOWN(IGI_FILTER_MIN_MIN_ALT_C_FT) },
-        { &c.sigma0[IGI_ST_DH], IGI_FILTER_ENV_ALT_FT, UP(IGI_FILTER_ENV_ALT_FT) },
-        { &c.sigma0[IGI_ST_DLAT], IGI_R(0.999) * IGI_FILTER_ENV_POS_RAD,
+        { &FT_SIGMA0(&c, IGI_ST_DH), IGI_FILTER_ENV_ALT_FT, UP(IGI_FILTER_ENV_ALT_FT) },
+        { &FT_SIGMA0(&c, IGI_ST_DLAT), IGI_R(0.999) * IGI_FILTER_ENV_POS_RAD,
           UP(IGI_FILTER_ENV_POS_RAD) },
-        { &c.sigma0[IGI_ST_EPS_Z], IGI_R(0.999) * IGI_FILTER_ENV_ATT_RAD,
+        { &FT_SIGMA0(&c, IGI_ST_EPS_Z), IGI_R(0.999) * IGI_FILTER_ENV_ATT_RAD,
           UP(IGI_FILTER_ENV_ATT_RAD) },
-        { &c.sigma0[IGI_ST_DZF], IGI_R(0.999) * IGI_FILTER_ENV_DRIFT_RPS,
+        { &FT_SIGMA0(&c, IGI_ST_DZF), IGI_R(0.999) * IGI_FILTER_ENV_DRIFT_RPS,
           UP(IGI_FILTER_ENV_DRIFT_RPS) },
-        { &c.sigma0[IGI_ST_A_EHSF], IGI_FILTER_ENV_HSF, UP(IGI_FILTER_ENV_HSF) }
+        { &FT_SIGMA0(&c, IGI_ST_A_EHSF), IGI_FILTER_ENV_HSF, UP(IGI_FILTER_ENV_HSF) }
     };
     size_t i;
     c.max_dt_s = IGI_R(0.1);
@@ -471,11 +472,12 @@ static void test_default_config_lies_well_inside_every_bound(void)
     igi_filter_config c;
     size_t d, i, n = 0u;
     for (d = 0u; d < 3u; ++d) {
-        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(designs[d], &c));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&c));
+        c.design = designs[d];
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_envelope(designs[d], env));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(designs[d], &n, scale));
         for (i = 0u; i < n; ++i) {
-            TEST_ASSERT_TRUE(IGI_R(10.0) * c.sigma0[i] * scale[i] <= env[i]);
+            TEST_ASSERT_TRUE(IGI_R(10.0) * FT_SIGMA0(&c, i) * scale[i] <= env[i]);
         }
         TEST_ASSERT_TRUE(IGI_R(10.0) * c.k1_ps <= IGI_FILTER_MAX_K1_PS);
         TEST_ASSERT_TRUE(IGI_R(10.0) * c.k2_ps2 <= IGI_FILTER_MAX_K2_PS2);
@@ -513,7 +515,7 @@ static void test_default_config_lies_well_inside_every_bound(void)
         TEST_ASSERT_TRUE(c.sigma_alt_ft >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA_ALT_FT);
         TEST_ASSERT_TRUE(c.sigma_hsf >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA_HSF);
         for (i = 0u; i < n; ++i) {
-            TEST_ASSERT_TRUE(c.sigma0[i] * scale[i] >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA0_REL * env[i]);
+            TEST_ASSERT_TRUE(FT_SIGMA0(&c, i) * scale[i] >= IGI_R(10.0) * IGI_FILTER_MIN_SIGMA0_REL * env[i]);
         }
         /* the loop's stability margin: k1 (k2 - 2g/R) = 8.9 k3 */
         TEST_ASSERT_TRUE(c.k1_ps * (c.k2_ps2 - IGI_R(2.0) * c.g_fps2 / c.earth_radius_ft)
@@ -585,7 +587,7 @@ static void fly_corner(igi_filter_config *c, double dt_s, double phi_bound)
     memset(&s, 0, sizeof s);
     for (k = 0; k < steps; ++k) {
         const igi_real sg = (k % 2 == 0) ? IGI_R(1.0) : IGI_R(-1.0);
-        s.t_s = (igi_real)((double)(k + 1) * dt_s);
+        s.t_us = n0.t_us + (int64_t)((double)(k + 1) * dt_s * 1.0e6 + 0.5);
         s.dt_s = (igi_real)dt_s;
         s.lat_rad = n0.lat_rad;
         s.lon_rad = n0.lon_rad;
@@ -628,7 +630,8 @@ static void test_corner_configuration_keeps_phi_finite_over_the_longest_cycle(vo
     igi_filter_config c;
     size_t d;
     for (d = 0u; d < 3u; ++d) {
-        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(designs[d], &c));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&c));
+        c.design = designs[d];
         c.earth_radius_ft = IGI_FILTER_MIN_EARTH_RADIUS_FT;
         c.earth_rate_rps = IGI_FILTER_MAX_EARTH_RATE_RPS;
         c.g_fps2 = IGI_FILTER_MAX_G_FPS2;
@@ -710,7 +713,7 @@ static void test_init_refuses_configurations_whose_variance_decays_unreadable(vo
     c.sigma_alt_ft = IGI_R(0.0);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
-    c.sigma0[IGI_ST_A_EHSF] = IGI_R(2.0) * IGI_SQRT(IGI_REAL_MIN);
+    FT_SIGMA0(&c, IGI_ST_A_EHSF) = IGI_R(2.0) * IGI_SQRT(IGI_REAL_MIN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     assert_unchanged();
 }
@@ -740,12 +743,12 @@ static void fly_cycles(const igi_filter_config *c, int ncyc, double clk_fps)
             ft_sat_at((double)n0.lat_rad, (double)n0.lon_rad, (double)n0.alt_ft,
                       (double)(k * 60 + cyc) * FT_DEG, (double)(15 + k * 12) * FT_DEG, 7.0e7, st);
             TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, st, h, &zh));
-            z = ft_gauss(&g) * (double)c->sigma_pr_ft + (double)h[IGI_ST_TU] * clk_fps * (double)n0.t_s
+            z = ft_gauss(&g) * (double)c->sigma_pr_ft + (double)h[IGI_ST_TU] * clk_fps * ((double)n0.t_us * 1.0e-6)
                 + (double)h[IGI_ST_TRU] * clk_fps;
-            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, st, (igi_real)z, &r));
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), st, (igi_real)z, &r));
             TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, st, sv, h, &zh));
             z = ft_gauss(&g) * (double)c->sigma_prr_fps + (double)h[IGI_ST_TRU] * clk_fps;
-            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(&f, st, sv, (igi_real)z, &r));
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(&f, FT_NOW(&f), st, sv, (igi_real)z, &r));
         }
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
@@ -799,12 +802,12 @@ static void test_update_that_would_make_a_variance_unreadable_is_refused(void)
                       (double)(k * 60 + cyc) * FT_DEG, (double)(15 + k * 12) * FT_DEG, 7.0e7, sp);
             TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sp, h, &zh));
             memcpy(&snap, &f, sizeof f);
-            st = igi_filter_pseudorange(&f, sp, (igi_real)(ft_gauss(&g) * 20.0), &r);
+            st = igi_filter_pseudorange(&f, FT_NOW(&f), sp, (igi_real)(ft_gauss(&g) * 20.0), &r);
             if (st == IGI_OK) {
                 TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
                 TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, sp, sv, h, &zh));
                 memcpy(&snap, &f, sizeof f);
-                st = igi_filter_range_rate(&f, sp, sv, (igi_real)(ft_gauss(&g) * 0.45), &r);
+                st = igi_filter_range_rate(&f, FT_NOW(&f), sp, sv, (igi_real)(ft_gauss(&g) * 0.45), &r);
             }
         }
         if (st == IGI_OK) {
@@ -825,8 +828,8 @@ static void test_update_that_would_make_a_variance_unreadable_is_refused(void)
 static void test_free_running_clock_stays_inside_the_envelope(void)
 {
     igi_filter_config c = cfg;
-    c.sigma0[IGI_ST_TU] = IGI_R(1.0e6);
-    c.sigma0[IGI_ST_TRU] = IGI_R(1.0e4);
+    FT_SIGMA0(&c, IGI_ST_TU) = IGI_R(1.0e6);
+    FT_SIGMA0(&c, IGI_ST_TRU) = IGI_R(1.0e4);
     c.sigma_tru_fps = IGI_R(1.0e4);
     fly_cycles(&c, 2100, 9836.0);
     TEST_ASSERT_TRUE(f.x[IGI_ST_TU] > IGI_R(1.0e8));
@@ -840,15 +843,16 @@ static void test_longitude_error_near_the_pole_is_accepted(void)
     igi_filter_config c;
     igi_real h[IGI_FILTER_MAX_STATES], zh = IGI_R(0.0);
     igi_meas_result r;
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_B, &c));
-    c.sigma0[IGI_ST_DLON] = IGI_R(0.099);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&c));
+    c.design = IGI_DESIGN_B;
+    FT_SIGMA0(&c, IGI_ST_DLON) = IGI_R(0.099);
     nav.lat_rad = IGI_R(89.0 * FT_DEG);
     nav.v_enu_fps[0] = IGI_R(0.0);
     nav.v_enu_fps[1] = IGI_R(0.0);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &c, &nav, &ft_scratch));
     f.x[IGI_ST_DLON] = IGI_R(0.164) * f.scale[IGI_ST_DLON];
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, zh, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh, &r));
     TEST_ASSERT_EQUAL_INT(1, r.accepted);
 }
 

@@ -32,7 +32,8 @@ static igi_real inf_value(void)
 void setUp(void)
 {
     ft_nav_default(&nav);
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_A, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    cfg.design = IGI_DESIGN_A;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft,
               0.5, 0.6, 7.0e7, sat);
@@ -80,15 +81,18 @@ static void add_one_sample(void)
 
 static void test_default_config_null_is_err_null(void)
 {
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_default_config(IGI_DESIGN_A, NULL));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_default_config(NULL));
 }
 
-static void test_default_config_unknown_design_is_err_design_cfg_unchanged(void)
+static void test_unknown_design_set_after_default_config_is_err_design(void)
 {
-    igi_filter_config c = cfg, c0 = cfg;
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_default_config((igi_design)0, &c));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_default_config((igi_design)4, &c));
-    TEST_ASSERT_EQUAL_MEMORY(&c0, &c, sizeof c);
+    igi_filter_config c = cfg;
+    igi_config_fault fl;
+    c.design = (igi_design)0;
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_config_check(&c, &fl));
+    TEST_ASSERT_EQUAL_STRING("design", fl.field);
+    c.design = (igi_design)4;
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_config_check(&c, NULL));
 }
 
 static void test_design_states_null_is_err_null(void)
@@ -147,7 +151,7 @@ static void test_init_unknown_design_is_err_design(void)
 static void test_init_nonfinite_config_is_err_nonfinite(void)
 {
     igi_filter_config c = cfg;
-    c.sigma0[IGI_ST_DVZ] = nan_value();
+    FT_SIGMA0(&c, IGI_ST_DVZ) = nan_value();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
     c.n_gyro_r2ps3[2] = inf_value();
@@ -160,9 +164,9 @@ static void test_init_nonfinite_config_is_err_nonfinite(void)
 
 static void test_init_nonpositive_sigma_is_err_not_positive(void)
 {
-    cfg.sigma0[IGI_ST_A_EHSF] = IGI_R(0.0);
+    FT_SIGMA0(&cfg, IGI_ST_A_EHSF) = IGI_R(0.0);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
-    cfg.sigma0[IGI_ST_A_EHSF] = IGI_R(-1.0);
+    FT_SIGMA0(&cfg, IGI_ST_A_EHSF) = IGI_R(-1.0);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSITIVE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     assert_unchanged();
 }
@@ -211,9 +215,6 @@ static void test_init_nonfinite_nav_is_err_nonfinite(void)
     igi_nav_state n2 = nav;
     n2.v_enu_fps[2] = nan_value();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &cfg, &n2, &ft_scratch));
-    n2 = nav;
-    n2.t_s = inf_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &cfg, &n2, &ft_scratch));
     assert_unchanged();
 }
 
@@ -234,7 +235,7 @@ static void test_init_nav_out_of_range_is_err_range(void)
 /* (sigma0 scale)^2 below the smallest normal: D0 would be denormal. */
 static void test_init_underflowing_initial_variance_is_err_range(void)
 {
-    cfg.sigma0[IGI_ST_DVZ] = IGI_R(0.5) * IGI_SQRT(IGI_REAL_MIN);   /* scale 1 */
+    FT_SIGMA0(&cfg, IGI_ST_DVZ) = IGI_R(0.5) * IGI_SQRT(IGI_REAL_MIN);   /* scale 1 */
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     assert_unchanged();
 }
@@ -242,7 +243,7 @@ static void test_init_underflowing_initial_variance_is_err_range(void)
 /* (sigma0 scale)^2 overflows: the position scale is 2.1e7 ft/rad. */
 static void test_init_overflowing_initial_variance_is_err_range(void)
 {
-    cfg.sigma0[IGI_ST_DLAT] = IGI_SQRT(IGI_REAL_MAX) / IGI_R(1.0e6);
+    FT_SIGMA0(&cfg, IGI_ST_DLAT) = IGI_SQRT(IGI_REAL_MAX) / IGI_R(1.0e6);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     assert_unchanged();
 }
@@ -314,8 +315,8 @@ static void test_ins_sample_before_init_is_err_order(void)
     TEST_ASSERT_EQUAL_MEMORY(&z0, &z, sizeof z);
 }
 
-/* Each of the 12 fields in turn NaN, then infinite. */
-#define N_SAMPLE_FIELDS 12
+/* Each of the 11 real fields in turn NaN, then infinite. */
+#define N_SAMPLE_FIELDS 11
 static void test_ins_sample_nonfinite_field_is_err_nonfinite(void)
 {
     igi_ins_sample s;
@@ -324,18 +325,17 @@ static void test_ins_sample_nonfinite_field_is_err_nonfinite(void)
     for (pass = 0; pass < 2; ++pass) {
         for (k = 0; k < N_SAMPLE_FIELDS; ++k) {
             good_sample(&s);
-            fields[0] = &s.t_s;
-            fields[1] = &s.dt_s;
-            fields[2] = &s.lat_rad;
-            fields[3] = &s.lon_rad;
-            fields[4] = &s.alt_ft;
-            fields[5] = &s.v_enu_fps[0];
-            fields[6] = &s.v_enu_fps[1];
-            fields[7] = &s.v_enu_fps[2];
-            fields[8] = &s.dv_enu_fps[0];
-            fields[9] = &s.dv_enu_fps[1];
-            fields[10] = &s.dv_enu_fps[2];
-            fields[11] = &s.wander_rad;
+            fields[0] = &s.dt_s;
+            fields[1] = &s.lat_rad;
+            fields[2] = &s.lon_rad;
+            fields[3] = &s.alt_ft;
+            fields[4] = &s.v_enu_fps[0];
+            fields[5] = &s.v_enu_fps[1];
+            fields[6] = &s.v_enu_fps[2];
+            fields[7] = &s.dv_enu_fps[0];
+            fields[8] = &s.dv_enu_fps[1];
+            fields[9] = &s.dv_enu_fps[2];
+            fields[10] = &s.wander_rad;
             *fields[k] = pass ? inf_value() : nan_value();
             TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_ins_sample(&f, &s));
         }
@@ -359,7 +359,7 @@ static void test_ins_sample_too_long_dt_is_err_range(void)
     igi_ins_sample s;
     good_sample(&s);
     s.dt_s = IGI_R(1.01);            /* max_dt_s = 1 s */
-    s.t_s = IGI_R(1.01);
+    s.t_us = nav.t_us + 1010000;
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_ins_sample(&f, &s));
     assert_unchanged();
 }
@@ -424,9 +424,9 @@ static void test_ins_sample_time_not_increasing_is_err_order(void)
 {
     igi_ins_sample s;
     good_sample(&s);
-    s.t_s = nav.t_s;             /* equal to the state's time */
+    s.t_us = nav.t_us;           /* equal to the state's time */
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_ins_sample(&f, &s));
-    s.t_s = nav.t_s - IGI_R(1.0);
+    s.t_us = nav.t_us - 1000000;
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_ins_sample(&f, &s));
     assert_unchanged();
 }
@@ -502,8 +502,8 @@ static void test_entry_points_with_corrupted_state_count_are_err_order(void)
     ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_ins_sample(&f, &s));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_time_update(&f));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_pr(&f, sat, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_prr(&f, sat, satv, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_estimate(&f, &e));
@@ -520,9 +520,9 @@ static void test_pseudorange_null_is_err_null(void)
 {
     igi_meas_result r;
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(NULL, sat, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(&f, NULL, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(&f, sat, IGI_R(1.0), NULL));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(NULL, 0, sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(&f, FT_NOW(&f), NULL, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), NULL));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -533,7 +533,7 @@ static void test_pseudorange_before_init_is_err_order(void)
     igi_meas_result r;
     memset(&z, 0, sizeof z);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&z, sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&z, FT_NOW(&z), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
 }
 
@@ -542,7 +542,7 @@ static void test_pseudorange_with_samples_pending_is_err_order(void)
     igi_meas_result r;
     add_one_sample();
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -552,10 +552,10 @@ static void test_pseudorange_nonfinite_is_err_nonfinite(void)
     igi_meas_result r;
     igi_real bad[3];
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, sat, nan_value(), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, nan_value(), &r));
     memcpy(bad, sat, sizeof bad);
     bad[1] = inf_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, bad, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, FT_NOW(&f), bad, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -567,12 +567,12 @@ static void test_pseudorange_zero_line_of_sight_is_err_geometry(void)
     igi_real here[3];
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft, 0.0, 0.0, 0.0, here);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, here, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, FT_NOW(&f), here, IGI_R(1.0), &r));
     assert_unchanged();
     cfg.linearization = IGI_LIN_LEGACY;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     memcpy(&snap, &f, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, here, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, FT_NOW(&f), here, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -583,7 +583,7 @@ static void test_pseudorange_kernel_failure_changes_nothing(void)
     f.ud[IGI_UD_IDX(IGI_ST_TU, IGI_ST_TU)] = IGI_R(0.0);
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_state_unchanged();
 }
@@ -595,8 +595,8 @@ static void test_pseudorange_diverged_best_position_is_err_range(void)
     f.x[IGI_ST_DLAT] = IGI_R(2.0e8);       /* ft of arc: ~9.6 rad */
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -610,7 +610,7 @@ static void test_measurement_with_nonfinite_state_is_err_nonfinite(void)
     f.x[IGI_ST_TU] = nan_value();
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -619,10 +619,10 @@ static void test_range_rate_null_is_err_null(void)
 {
     igi_meas_result r;
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(NULL, sat, satv, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, NULL, satv, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, sat, NULL, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), NULL));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(NULL, 0, sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, FT_NOW(&f), NULL, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, FT_NOW(&f), sat, NULL, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), NULL));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -632,7 +632,7 @@ static void test_range_rate_with_samples_pending_is_err_order(void)
     igi_meas_result r;
     add_one_sample();
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -644,8 +644,8 @@ static void test_range_rate_nonfinite_is_err_nonfinite(void)
     ft_fill_result(&r);
     memcpy(bad, satv, sizeof bad);
     bad[0] = nan_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, sat, bad, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, sat, satv, inf_value(), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, FT_NOW(&f), sat, bad, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, inf_value(), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -656,7 +656,7 @@ static void test_range_rate_zero_line_of_sight_is_err_geometry(void)
     igi_real here[3];
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft, 0.0, 0.0, 0.0, here);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_range_rate(&f, here, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_range_rate(&f, FT_NOW(&f), here, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -669,7 +669,7 @@ static void test_pseudorange_innovation_overflow_is_err_numeric(void)
     f.ud[IGI_UD_IDX(IGI_ST_DH, IGI_ST_TU)] = IGI_R(4.0) * IGI_SQRT(IGI_REAL_MAX);
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_pseudorange(&f, sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -680,7 +680,7 @@ static void test_range_rate_innovation_overflow_is_err_numeric(void)
     f.ud[IGI_UD_IDX(IGI_ST_DVZ, IGI_ST_TRU)] = IGI_R(4.0) * IGI_SQRT(IGI_REAL_MAX);
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -691,7 +691,7 @@ static void test_range_rate_zero_d_is_err_not_posdef(void)
     f.ud[IGI_UD_IDX(IGI_ST_TRU, IGI_ST_TRU)] = IGI_R(0.0);
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_range_rate(&f, sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -703,7 +703,7 @@ static void test_range_rate_before_init_is_err_order(void)
     memset(&z, 0, sizeof z);
     memcpy(&z0, &z, sizeof z);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&z, sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&z, FT_NOW(&z), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     TEST_ASSERT_EQUAL_MEMORY(&z0, &z, sizeof z);
 }
@@ -715,7 +715,7 @@ static void test_range_rate_nonfinite_satellite_position_is_err_nonfinite(void)
     memcpy(bad, sat, sizeof bad);
     bad[2] = nan_value();
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, bad, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, FT_NOW(&f), bad, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -937,7 +937,7 @@ int main(void)
 {
     UNITY_BEGIN();
     RUN_TEST(test_default_config_null_is_err_null);
-    RUN_TEST(test_default_config_unknown_design_is_err_design_cfg_unchanged);
+    RUN_TEST(test_unknown_design_set_after_default_config_is_err_design);
     RUN_TEST(test_design_states_null_is_err_null);
     RUN_TEST(test_design_states_unknown_design_is_err_design_n_unchanged);
     RUN_TEST(test_state_name_null_is_err_null);

@@ -94,7 +94,8 @@ static void sat_state(double az_deg, double el_deg, igi_real s[3], igi_real vs[3
 static igi_status init_legacy(igi_filter *flt, igi_design design, igi_legacy_radius mode)
 {
     igi_filter_config cfg;
-    igi_status st = igi_filter_default_config(design, &cfg);
+    igi_status st = igi_filter_default_config(&cfg);
+    cfg.design = design;
     if (st != IGI_OK) {
         return st;
     }
@@ -108,7 +109,8 @@ static igi_status init_legacy(igi_filter *flt, igi_design design, igi_legacy_rad
 static void test_default_legacy_radius_is_prime_vertical_plus_h(void)
 {
     igi_filter_config cfg;
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_B, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    cfg.design = IGI_DESIGN_B;
     TEST_ASSERT_EQUAL_INT(IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H, cfg.legacy_radius);
 }
 
@@ -214,8 +216,8 @@ static void test_corrupted_legacy_radius_is_range_error_and_changes_nothing(void
     set_big_estimate(&fl);
     memcpy(&before, &fl, sizeof fl);
     memset(&mr, 0x5a, sizeof mr);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_pseudorange(&fl, s, IGI_R(10.0), &mr));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_range_rate(&fl, s, vs, IGI_R(0.1), &mr));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_pseudorange(&fl, FT_NOW(&fl), s, IGI_R(10.0), &mr));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_range_rate(&fl, FT_NOW(&fl), s, vs, IGI_R(0.1), &mr));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_predict_pr(&fl, s, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_predict_prr(&fl, s, vs, h, &zh));
     TEST_ASSERT_EQUAL_MEMORY(&before, &fl, sizeof fl);
@@ -308,7 +310,9 @@ static void test_prr_position_terms_off_is_report_gradient(void)
     static igi_filter fon;
     size_t i;
 
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_A, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+
+    cfg.design = IGI_DESIGN_A;
     cfg.linearization = IGI_LIN_LEGACY;
     cfg.prr_position_terms = 0;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));

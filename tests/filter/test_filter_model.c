@@ -134,7 +134,8 @@ static size_t firmware_f(igi_design design, double lat, double alt,
     igi_real scale[IGI_FILTER_MAX_STATES], vr[3], fr[3];
     igi_filter_config cfg;
     size_t n = 0u, i, j;
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(design, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    cfg.design = design;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(design, &n, scale));
     for (i = 0u; i < 3u; ++i) {
         vr[i] = (igi_real)v[i];
@@ -271,7 +272,8 @@ static void firmware_q(igi_design design, const igi_cycle *c, double q[IGI_NS])
     igi_real scale[IGI_FILTER_MAX_STATES], qs[IGI_FILTER_MAX_STATES];
     igi_filter_config cfg;
     size_t n = 0u, i;
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(design, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    cfg.design = design;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(design, &n, scale));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, c, qs));
     for (i = 0u; i < IGI_NS; ++i) {
@@ -503,7 +505,7 @@ static void test_phi_accumulates_to_matrix_exponential(void)
     nav.alt_ft = IGI_R(20000.0);
     TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&f, IGI_DESIGN_A, IGI_LIN_LEGACY, &nav));
     for (k = 0; k < 50; ++k) {
-        s.t_s = (igi_real)(0.1 * (k + 1));
+        s.t_us = 100000 * (int64_t)(k + 1);
         s.dt_s = IGI_R(0.1);
         s.lat_rad = nav.lat_rad;
         s.lon_rad = nav.lon_rad;
@@ -556,10 +558,11 @@ static void test_scaled_initial_sigmas_lie_in_fixed_point_range(void)
     size_t n = 0u, i;
     int k;
     for (k = 0; k < 3; ++k) {
-        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(d[k], &cfg));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+        cfg.design = d[k];
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(d[k], &n, scale));
         for (i = 0u; i < n; ++i) {
-            double s = (double)cfg.sigma0[i] * (double)scale[i];
+            double s = (double)FT_SIGMA0(&cfg, i) * (double)scale[i];
             (void)snprintf(msg, sizeof msg, "design %d state %u: %g", k + 1, (unsigned)i, s);
             TEST_ASSERT_TRUE_MESSAGE(s >= 1.0e-2 && s <= 1.0e4, msg);
         }
@@ -583,7 +586,8 @@ static void test_f_written_only_inside_its_row_spans(void)
     const igi_real sent = IGI_R(12345.0);
     size_t n = 0u, d, i, j;
     for (d = 0u; d < 3u; ++d) {
-        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(designs[d], &cfg));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+        cfg.design = designs[d];
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(designs[d], &n, scale));
         for (i = 0u; i < IGI_NS; ++i) {
             for (j = 0u; j < IGI_NS; ++j) {

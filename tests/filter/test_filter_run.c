@@ -117,10 +117,10 @@ static void run_cycle(igi_filter *flt, truth *t, int weave, int cycle, int measu
         satellites(&nav, k, sat, vs);
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(flt, sat, h, &zh));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(
-            flt, sat, (igi_real)(dotr(h, t->x, t->n) + 20.0 * ft_gauss(rng)), &res));
+            flt, FT_NOW(flt), sat, (igi_real)(dotr(h, t->x, t->n) + 20.0 * ft_gauss(rng)), &res));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(flt, sat, vs, h, &zh));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(
-            flt, sat, vs, (igi_real)(dotr(h, t->x, t->n) + 0.45 * ft_gauss(rng)), &res));
+            flt, FT_NOW(flt), sat, vs, (igi_real)(dotr(h, t->x, t->n) + 0.45 * ft_gauss(rng)), &res));
     }
 }
 
@@ -129,7 +129,7 @@ static void truth_init(truth *t, const igi_filter *flt, unsigned long *rng)
     size_t i;
     t->n = flt->n;
     for (i = 0u; i < IGI_NS; ++i) {
-        t->x[i] = (i < t->n) ? (double)flt->cfg.sigma0[i] * ft_gauss(rng) : 0.0;
+        t->x[i] = (i < t->n) ? (double)FT_SIGMA0(&flt->cfg, i) * ft_gauss(rng) : 0.0;
     }
 }
 
@@ -200,7 +200,9 @@ static void test_gated_out_measurement_leaves_state_bit_identical(void)
     unsigned long rng = 99ul;
     int c;
 
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_B, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+
+    cfg.design = IGI_DESIGN_B;
     cfg.linearization = IGI_LIN_LEGACY;
     cfg.gate_sigma = IGI_R(5.0);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
@@ -213,7 +215,7 @@ static void test_gated_out_measurement_leaves_state_bit_identical(void)
     memcpy(x0, f.x, sizeof x0);
     memcpy(ud0, f.ud, sizeof ud0);
 
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, zh + IGI_R(2000.0), &res));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(2000.0), &res));
     TEST_ASSERT_EQUAL_INT(0, res.accepted);
     TEST_ASSERT_TRUE((double)res.norm_innov > 5.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-3, 2000.0, (double)res.residual);
@@ -224,14 +226,14 @@ static void test_gated_out_measurement_leaves_state_bit_identical(void)
 
     /* a range rate 100 sigma off is rejected as well */
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, sat, vs, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(&f, sat, vs, zh - IGI_R(45.0), &res));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(&f, FT_NOW(&f), sat, vs, zh - IGI_R(45.0), &res));
     TEST_ASSERT_EQUAL_INT(0, res.accepted);
     TEST_ASSERT_EQUAL_MEMORY(x0, f.x, sizeof x0);
     TEST_ASSERT_EQUAL_MEMORY(ud0, f.ud, sizeof ud0);
 
     /* 1 sigma off: accepted, state moves */
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, zh + IGI_R(20.0), &res));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(20.0), &res));
     TEST_ASSERT_EQUAL_INT(1, res.accepted);
     TEST_ASSERT_TRUE(memcmp(x0, f.x, sizeof x0) != 0);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &est));
@@ -247,7 +249,7 @@ static void test_gate_off_accepts_any_measurement_inside_the_envelope(void)
     igi_meas_result res;
     TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&f, IGI_DESIGN_A, IGI_LIN_LEGACY, &nav));
     satellites(&nav, 0, sat, vs);
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, sat, IGI_R(1.0e4), &res));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0e4), &res));
     TEST_ASSERT_EQUAL_INT(1, res.accepted);
     TEST_ASSERT_TRUE(IGI_FABS(res.norm_innov) > IGI_R(3.5));   /* 3.69: a 3-sigma gate would reject it */
 }
@@ -301,13 +303,15 @@ static void test_estimate_readout_round_trips_units(void)
     const size_t xi[5] = { IGI_ST_DLON, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVN, IGI_ST_DZF };
     size_t i;
 
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_C, &cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+
+    cfg.design = IGI_DESIGN_C;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &est));
     TEST_ASSERT_EQUAL_UINT(IGI_FILTER_COMMON_STATES + 1u, (unsigned)est.n_states); /* C: 16 */
     TEST_ASSERT_EQUAL_INT(IGI_DESIGN_C, est.design);
     for (i = 0u; i < est.n_states; ++i) {
-        TEST_ASSERT_DOUBLE_WITHIN(rel * (double)cfg.sigma0[i], (double)cfg.sigma0[i],
+        TEST_ASSERT_DOUBLE_WITHIN(rel * (double)FT_SIGMA0(&cfg, i), (double)FT_SIGMA0(&cfg, i),
                                   (double)est.sigma[i]);
         TEST_ASSERT_TRUE(est.x[i] == IGI_R(0.0));
     }
@@ -382,9 +386,8 @@ static void test_time_updates_without_measurements_grow_sigmas(void)
     TEST_ASSERT_TRUE(e1.sigma[IGI_ST_TU] > e0.sigma[IGI_ST_TU]);
     TEST_ASSERT_EQUAL_UINT(e0.n_accepted, e1.n_accepted);
     TEST_ASSERT_EQUAL_UINT(e0.n_cycles + 20u, e1.n_cycles);
-    /* the test's own time sums 0.1-s steps in igi_real: 2000 roundings of
-     * at most half an ulp of 200 s (7.6e-6 s in float) */
-    TEST_ASSERT_DOUBLE_WITHIN(IGI_REAL_IS_FLOAT ? 0.02 : 1e-9, 200.0, (double)e1.t_s);
+    /* integer microseconds: exact on every build */
+    TEST_ASSERT_TRUE(e1.t_us == 200000000);
 }
 
 /* The report's state counts (Sections 3.2-3.4), as literals on purpose. */

@@ -402,7 +402,9 @@ static void replay(igi_design design, igi_linearization lin, const char *stream_
     int cycle = 0, meas_idx = 0, res;
     igi_status st;
 
-    st = igi_filter_default_config(design, &cfg);
+    st = igi_filter_default_config(&cfg);
+
+    cfg.design = design;
     TEST_ASSERT_EQUAL_INT_MESSAGE(IGI_OK, st, "igi_filter_default_config");
     cfg.linearization = lin;
     cfg.gate_sigma = IGI_R(0.0);          /* the reference has no gate */

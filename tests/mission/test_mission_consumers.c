@@ -240,7 +240,7 @@ static void test_stream_consumer_writes_header_init_ins_tu_and_measurements(void
     nav0.wander_rad = (igi_real)0.125;
     info.nav0 = &nav0;
     memset(&in, 0, sizeof in);
-    in.t_s = (igi_real)0.5;
+    in.t_us = 500000;
     in.dt_s = (igi_real)0.5;
     in.lat_rad = (igi_real)0.5;
     in.lon_rad = (igi_real)-0.25;

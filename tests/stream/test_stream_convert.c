@@ -35,7 +35,7 @@ static void test_ins_record_becomes_the_ins_sample(void)
     }
     r.wander_rad = 0.05;
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_to_ins_sample(&r, &s));
-    ASSERT_CAST(r.t_s, s.t_s);
+    TEST_ASSERT_TRUE(s.t_us == (int64_t)(r.t_s * 1.0e6 + 0.5));
     ASSERT_CAST(r.dt_s, s.dt_s);
     ASSERT_CAST(r.lat_rad, s.lat_rad);
     ASSERT_CAST(r.lon_rad, s.lon_rad);
@@ -45,7 +45,7 @@ static void test_ins_record_becomes_the_ins_sample(void)
         ASSERT_CAST(r.v_enu_fps[k], s.v_enu_fps[k]);
         ASSERT_CAST(r.dv_enu_fps[k], s.dv_enu_fps[k]);
     }
-    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_from_ins_sample(&s, &back));
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_from_ins_sample(r.t_s, &s, &back));
     TEST_ASSERT_EQUAL_INT(STREAM_REC_INS, back.kind);
     TEST_ASSERT_TRUE((double)s.dv_enu_fps[2] == back.dv_enu_fps[2]);
     TEST_ASSERT_TRUE((double)s.lat_rad == back.lat_rad);
@@ -72,7 +72,7 @@ static void test_init_record_becomes_the_nav_state(void)
     ASSERT_CAST(r.v_enu_fps[1], n.v_enu_fps[1]);
     ASSERT_CAST(r.v_enu_fps[2], n.v_enu_fps[2]);
     ASSERT_CAST(r.wander_rad, n.wander_rad);
-    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_from_nav_state(&n, &back));
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_from_nav_state(r.t_s, &n, &back));
     TEST_ASSERT_EQUAL_INT(STREAM_REC_INIT, back.kind);
     TEST_ASSERT_TRUE((double)n.lon_rad == back.lon_rad);
 }
@@ -129,9 +129,9 @@ static void test_wrong_kind_and_null_are_refused(void)
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_to_nav_state(&r, NULL));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_to_meas(NULL, &m));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_to_meas(&r, NULL));
-    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_from_ins_sample(NULL, &r));
-    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_from_nav_state(&n, NULL));
-    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_from_meas(IGI_R(0.0), NULL, &r));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_from_ins_sample(0.0, NULL, &r));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_from_nav_state(0.0, &n, NULL));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_from_meas(0.0, NULL, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, stream_meas_apply(NULL, NULL, &res));
     memset(&m, 0, sizeof m);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, stream_meas_apply(NULL, &m, &res)); /* the filter's */

@@ -154,12 +154,13 @@ static void test_typed_writers_write_what_the_reader_reads_back(void)
     memset(&nav, 0, sizeof nav);
     memset(&s, 0, sizeof s);
     memset(&m, 0, sizeof m);
-    nav.t_s = IGI_R(0.0);
+    nav.t_us = 0;
     nav.lat_rad = IGI_R(0.7417649);
     nav.alt_ft = IGI_R(23335.0);
     nav.v_enu_fps[0] = IGI_R(819.0);
     nav.wander_rad = IGI_R(0.05);
-    s.t_s = IGI_R(0.1);
+    s.t_us = 100000;
+    m.t_us = 100000;
     s.dt_s = IGI_R(0.1);
     s.dv_enu_fps[2] = IGI_R(3.2174);
     m.is_prr = 1;
@@ -170,10 +171,10 @@ static void test_typed_writers_write_what_the_reader_reads_back(void)
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_comment(fp, "test stream"));
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_version(fp));
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_design(fp, 'A', IGI_LIN_LEGACY));
-    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_init(fp, &nav));
-    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_ins(fp, &s));
-    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_tu(fp, IGI_R(0.1)));
-    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_meas(fp, IGI_R(0.1), &m));
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_init(fp, 0.0, &nav));
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_ins(fp, 0.1, &s));
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_tu(fp, 0.1));
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_meas(fp, 0.1, &m));
     rewind(fp);
     n = fread(buf, 1u, sizeof buf - 1u, fp);
     buf[n] = '\0';
@@ -225,9 +226,9 @@ static void test_writer_errors_are_reported(void)
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_record(NULL, &r));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_comment(NULL, "x"));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_version(NULL));
-    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_init(stdout, NULL));
-    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_ins(stdout, NULL));
-    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_meas(stdout, IGI_R(0.0), NULL));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_init(stdout, 0.0, NULL));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_ins(stdout, 0.0, NULL));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_meas(stdout, 0.0, NULL));
 }
 
 /* Format r expecting STREAM_ERR_VALUE and an emptied buffer. */

@@ -36,6 +36,7 @@
 int main(void);
 
 static volatile igi_real in_real[8];
+static volatile int64_t in_time[2];
 static volatile int sink;
 
 #if FP_SET >= 1
@@ -63,7 +64,7 @@ int main(void)
     igi_real sat[3], vel[3];
     size_t i;
 
-    nav.t_s = in_real[0];
+    nav.t_us = in_time[0];
     nav.lat_rad = in_real[1];
     nav.lon_rad = in_real[2];
     nav.alt_ft = in_real[3];
@@ -75,19 +76,21 @@ int main(void)
         vel[i] = in_real[6];
     }
     nav.wander_rad = in_real[5];
-    s.t_s = in_real[1];
+    s.t_us = in_time[1];
     s.dt_s = in_real[2];
     s.lat_rad = in_real[3];
     s.lon_rad = in_real[4];
     s.alt_ft = in_real[5];
     s.wander_rad = in_real[6];
 
-    acc += (int)igi_filter_default_config((igi_design)FP_DESIGN, &cfg);
+    acc += (int)igi_filter_default_config(&cfg);
+    cfg.design = (igi_design)FP_DESIGN;
+    acc += (int)igi_filter_config_check(&cfg, NULL);
     acc += (int)igi_filter_init(&filter, &cfg, &nav, &scratch);
     acc += (int)igi_filter_ins_sample(&filter, &s);
     acc += (int)igi_filter_time_update(&filter);
-    acc += (int)igi_filter_pseudorange(&filter, sat, in_real[0], &res);
-    acc += (int)igi_filter_range_rate(&filter, sat, vel, in_real[1], &res);
+    acc += (int)igi_filter_pseudorange(&filter, s.t_us, sat, in_real[0], &res);
+    acc += (int)igi_filter_range_rate(&filter, s.t_us, sat, vel, in_real[1], &res);
     acc += (int)igi_filter_get_estimate(&filter, &est);
 #endif
 #if FP_SET >= 2

@@ -3,13 +3,18 @@
  * of AFAL-TR-77-208 Section III (designs A, B, C), in U-D factored form.
  *
  * Use (one 5-s filter cycle; the order the input stream gives):
- *   igi_filter_default_config(IGI_DESIGN_A, &cfg);   (override fields)
+ *   igi_filter_default_config(&cfg);  cfg.design = ...;  (override fields)
+ *   igi_filter_config_check(&cfg, &fault);        (optional: names a bad field)
  *   igi_filter_init(&f, &cfg, &nav0, &scratch);   (scratch: see below)
  *   loop:  igi_filter_ins_sample(&f, &s)   for each INS step (10 Hz on the host)
  *          igi_filter_time_update(&f)      once per cycle (Thornton, CIRIS Q)
- *          igi_filter_pseudorange(&f, ...) / igi_filter_range_rate(&f, ...)
- *                                          one scalar at a time (Bierman)
+ *          igi_filter_pseudorange(&f, t_us, ...) / igi_filter_range_rate(&f, t_us, ...)
+ *                                          one scalar at a time (Bierman),
+ *                                          tagged with the filter's time
  *          igi_filter_get_estimate(&f, &est)
+ *
+ * Time is integer microseconds (int64_t t_us) on every build, so the float
+ * build keeps exact time over any flight (int64 holds 292000 years).
  *
  * Conventions.  Every error state is INS-indicated minus true (Section 3.1):
  * the best estimate of a navigation quantity is the INS value minus the
@@ -124,6 +129,11 @@ enum igi_filter_state {
  * linearization assume a cycle of seconds, not hours [choice]. */
 #define IGI_FILTER_MAX_DT_CEIL_S     IGI_R(10.0)
 #define IGI_FILTER_MAX_CYCLE_CEIL_S  IGI_R(600.0)
+/* An INS step's dt_s may differ from the difference of its time tag and the
+ * previous one by this much plus the rounding of dt_s * 1e6 in igi_real
+ * (IGI_ERR_TIME beyond): 10 us is 1 % of a 1 kHz step, far below the one
+ * step a dropped or repeated sample makes [choice]. */
+#define IGI_FILTER_DT_TOL_US         IGI_R(10.0)
 
 /* ---- State envelope (report units; docs/filter.md) ---------------------
  * Every state the filter commits satisfies |x_i| <= its bound below; a
@@ -302,8 +312,27 @@ typedef struct igi_filter_config {
                                           position terms (line-of-sight and frame
                                           rotation); 0: the report's gradient,
                                           velocity and clock frequency only */
-    igi_real sigma0[IGI_FILTER_MAX_STATES]; /* initial 1-sigma by state index,
-                                          report units; entries >= n unused */
+    /* Initial 1-sigma of each state, report units (Table 3-1).  The
+     * altimeter fields of another design than cfg.design are ignored. */
+    igi_real sigma0_dlon_rad;          /* 3.94e-4 (8000 ft)                       */
+    igi_real sigma0_dlat_rad;          /* 2.905e-4 (6076 ft)                      */
+    igi_real sigma0_dh_ft;             /* 1500                                    */
+    igi_real sigma0_dve_fps;           /* 5                                       */
+    igi_real sigma0_dvn_fps;           /* 5                                       */
+    igi_real sigma0_dvz_fps;           /* 1                                       */
+    igi_real sigma0_eps_e_rad;         /* 2.91e-4 (1 arc min)                     */
+    igi_real sigma0_eps_n_rad;         /* 2.91e-4 (1 arc min)                     */
+    igi_real sigma0_eps_z_rad;         /* 5e-4                                    */
+    igi_real sigma0_tu_ft;             /* 1000                                    */
+    igi_real sigma0_tru_fps;           /* 10                                      */
+    igi_real sigma0_dxf_rps;           /* 1.4554e-8 (0.003 deg/hr)                */
+    igi_real sigma0_dyf_rps;           /* 1.4554e-8 (0.003 deg/hr)                */
+    igi_real sigma0_dzf_rps;           /* 2.42e-8 (0.005 deg/hr)                  */
+    igi_real sigma0_daz_fps2;          /* 9.1793e-3 (285 ug)                      */
+    igi_real sigma0_epo_ft;            /* design A: e_po, sigma_alt_ft (500)      */
+    igi_real sigma0_ehsf;              /* design A: e_hsf, sigma_hsf (0.03)       */
+    igi_real sigma0_ebh_ft;            /* design B: e_bh, sqrt(500^2 + (0.03 h0)^2) */
+    igi_real sigma0_eseff;             /* design C: e_seff, sqrt(0.03^2 + (500/h0)^2) */
 
     /* Vertical channel and earth (Tables 2-2, 2-3) */
     igi_real k1_ps;                    /* 3.0e-2 /s    */
@@ -354,7 +383,7 @@ typedef struct igi_filter_config {
 
 /* A navigation state (INS-indicated, or corrected). */
 typedef struct igi_nav_state {
-    igi_real t_s;
+    int64_t t_us;              /* time tag, microseconds (any epoch) */
     igi_real lat_rad;          /* geodetic latitude (WGS-84)       */
     igi_real lon_rad;          /* east longitude                   */
     igi_real alt_ft;
@@ -364,8 +393,10 @@ typedef struct igi_nav_state {
 
 /* One INS step: the `ins` record of the filter input stream. */
 typedef struct igi_ins_sample {
-    igi_real t_s;              /* time at the END of the step           */
-    igi_real dt_s;             /* step length, 0 < dt_s <= max_dt_s     */
+    int64_t t_us;              /* time tag at the END of the step, us   */
+    igi_real dt_s;             /* step length the IMU measured,
+                                  0 < dt_s <= max_dt_s, agreeing with the
+                                  tags' difference (IGI_FILTER_DT_TOL_US) */
     igi_real lat_rad, lon_rad, alt_ft;  /* INS-indicated, end of step   */
     igi_real v_enu_fps[3];              /* INS-indicated, end of step   */
     igi_real dv_enu_fps[3];    /* specific force integrated over the step, E-N-U */
@@ -385,7 +416,7 @@ typedef struct igi_meas_result {
 typedef struct igi_filter_estimate {
     igi_design design;
     size_t n_states;
-    igi_real t_s;                              /* time of the state           */
+    int64_t t_us;                              /* time of the state, us       */
     igi_real x[IGI_FILTER_MAX_STATES];         /* error estimates (INS - true) */
     igi_real sigma[IGI_FILTER_MAX_STATES];     /* 1-sigma, from U-D           */
     igi_nav_state ins;                         /* INS-indicated               */
@@ -435,7 +466,8 @@ typedef struct igi_filter {
     igi_real ud[IGI_UD_LEN(IGI_FILTER_MAX_STATES)];
     igi_real phi[IGI_FILTER_MAX_STATES][IGI_FILTER_MAX_STATES]; /* accumulated */
     igi_real q_last[IGI_FILTER_MAX_STATES];
-    igi_nav_state nav;                         /* latest INS-indicated state  */
+    igi_nav_state nav;                         /* latest INS-indicated state;
+                                                  nav.t_us is the filter's time */
     igi_nav_state nav_x;                       /* INS state at the time of x
                                                   (last time update or init) */
     igi_real cyc_dt_s;                         /* accumulated since last tu   */
@@ -448,15 +480,48 @@ typedef struct igi_filter {
 /* ---- Functions --------------------------------------------------------- */
 
 /*
- * igi_filter_default_config -- fill cfg for a design with the report's
- * values (Table 3-1, Section 3; docs/filter.md lists them).  Altimeter
- * initial sigmas [choice, docs/spec/filters.md section 1]: A 500 ft and 0.03; B
- * sqrt(500^2 + (0.03 h0)^2) ft; C sqrt(0.03^2 + (500/h0)^2), h0 =
- * IGI_FILTER_REF_ALT_FT.
- * Returns IGI_OK; IGI_ERR_NULL (cfg); IGI_ERR_DESIGN (unknown design, cfg
- * unchanged).
+ * igi_filter_default_config -- fill cfg with the report's values (Table
+ * 3-1, Section 3; docs/filter.md lists them), cfg->design = IGI_DESIGN_A.
+ * Every design's fields are filled, so setting cfg->design afterwards is
+ * all a change of design needs.  Altimeter initial sigmas [choice,
+ * docs/spec/filters.md section 1]: A 500 ft and 0.03; B sqrt(500^2 +
+ * (0.03 h0)^2) ft; C sqrt(0.03^2 + (500/h0)^2), h0 = IGI_FILTER_REF_ALT_FT.
+ * Returns IGI_OK; IGI_ERR_NULL (cfg).
  */
-igi_status igi_filter_default_config(igi_design design, igi_filter_config *cfg);
+igi_status igi_filter_default_config(igi_filter_config *cfg);
+
+/* Which field of a configuration igi_filter_config_check refused, and why. */
+typedef struct igi_config_fault {
+    const char *field;    /* the igi_filter_config member, e.g. "k2_ps2"
+                             ("n_gyro_r2ps3[1]" for an array element); NULL when OK */
+    const char *reason;   /* short static text, e.g. "above IGI_FILTER_MAX_K2_PS2";
+                             NULL when OK */
+    igi_real value;       /* the offending value (NaN when not an igi_real field) */
+    igi_real limit;       /* the bound it broke (NaN when none) */
+} igi_config_fault;
+
+/*
+ * igi_filter_config_check -- validate cfg field by field, as
+ * igi_filter_init does (init calls it): every field finite; sigma0_* of
+ * the design's states, R, g, sigma_pr, sigma_prr, vel_floor_period, d_alt,
+ * min_alt_c, max_dt, max_cycle > 0; gains, noises, gate >= 0; every field
+ * inside its "Configuration bounds" above; max_cycle_s <=
+ * IGI_FILTER_MAX_CYCLE_CEIL_S, max_dt_s <= IGI_FILTER_MAX_DT_CEIL_S and <=
+ * max_cycle_s; each sigma0 inside its state's envelope and at least
+ * IGI_FILTER_MIN_SIGMA0_REL of it, with sigma0^2 (report units), (sigma0
+ * scale)^2 (internal), sigma_pr^2, sigma_prr^2 finite and >= IGI_REAL_MIN.
+ * Combination rules name the field the caller most likely has to change
+ * and say the rule in reason: the vertical loop stable (k1_ps > 0; k2_ps2 >
+ * 2 g/R; k3_ps3 < k1 (k2 - 2 g/R)); the rate rule (k1_ps, k2_ps2, k3_ps3,
+ * beta_tru_ps, beta_hsf_ps against max_dt_s; d_alt_ft against
+ * IGI_FILTER_MAX_SPEED_FPS max_dt_s).  The first fault found is reported,
+ * in the order: design, non-finite, not positive, negative, enumerations,
+ * step/cycle ceilings, field bounds, rate rule, loop, sigma0, variances.
+ * fault may be NULL; when given it is always written (field NULL on OK).
+ * Returns IGI_OK; IGI_ERR_NULL (cfg); IGI_ERR_DESIGN; IGI_ERR_NONFINITE;
+ * IGI_ERR_NOT_POSITIVE; IGI_ERR_RANGE.
+ */
+igi_status igi_filter_config_check(const igi_filter_config *cfg, igi_config_fault *fault);
 
 /*
  * igi_filter_design_states -- number of states of a design (17, 16, 16).
@@ -477,23 +542,12 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
  * pointer scratch and uses it in every later call that needs working
  * storage: scratch must outlive f and must not be in use by another call at
  * the same time (it may be shared by filters run one call at a time).
- * Pre: cfg valid (finite; sigma0[0..n-1], R, g, sigma_pr, sigma_prr,
- * d_alt, max_dt, max_cycle, min_alt_c > 0; gains, noises, gate >= 0; every
- * field inside its "Configuration bounds" above; the vertical loop
- * stable: k1 > 0, k2 > 2g/R, k1 (k2 - 2g/R) > k3); nav0 in range.
- * Returns IGI_OK; IGI_ERR_NULL (f, cfg, nav0 or scratch); IGI_ERR_DESIGN;
- * IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (a sigma, R, g, d_alt, max_dt,
- * max_cycle, min_alt_c <= 0); IGI_ERR_RANGE (negative gain/noise/gate,
- * unknown linearization or legacy_radius, prr_position_terms not 0/1, a
- * field outside its configuration bound (sigma_pr, sigma_prr, sigma_tru,
- * sigma_alt, sigma_hsf below their floors included), an unstable
- * vertical loop, a rate of F times max_dt_s above 1 or k2 max_dt_s^2
- * above IGI_FILTER_MAX_K2_DT2, a sigma0 above its state's envelope or
- * below IGI_FILTER_MIN_SIGMA0_REL of it, an initial variance sigma0^2
- * (report units) or (sigma0 scale)^2 (internal) or a measurement variance
- * sigma_pr^2, sigma_prr^2 that overflows or is below IGI_REAL_MIN, max_dt
- * above IGI_FILTER_MAX_DT_CEIL_S or max_cycle, max_cycle above
- * IGI_FILTER_MAX_CYCLE_CEIL_S, nav0 out of range incl. velocity).
+ * nav0->t_us is the filter's time until the first INS step.
+ * Pre: igi_filter_config_check(cfg) is IGI_OK; nav0 in range.
+ * Returns IGI_OK; IGI_ERR_NULL (f, cfg, nav0 or scratch); IGI_ERR_DESIGN,
+ * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSITIVE, IGI_ERR_RANGE (cfg, as
+ * igi_filter_config_check reports); IGI_ERR_NONFINITE (nav0);
+ * IGI_ERR_RANGE (nav0 out of range incl. velocity).  f untouched on error.
  */
 igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
                            const igi_nav_state *nav0, igi_filter_scratch *scratch);
@@ -506,9 +560,12 @@ igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
  * accumulate Phi <- (I + F dt + (F dt)^2/2) Phi, the horizontal specific-force
  * increment, and the nav state.  The host feeds 10 Hz steps; any dt up to
  * cfg.max_dt_s is accepted.
- * Pre: initialized; s->t_s > time of the previous state.
- * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized, t_s not
- * increasing); IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (dt_s <= 0);
+ * Pre: initialized; s->t_us > the filter's time (the previous step's tag,
+ * or nav0's), and dt_s the tags' difference: |dt_s 1e6 - (t_us - t_prev)|
+ * <= IGI_FILTER_DT_TOL_US + the rounding of dt_s 1e6 in igi_real.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized, t_us not
+ * increasing); IGI_ERR_TIME (dt_s disagrees with the tags);
+ * IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (dt_s <= 0);
  * IGI_ERR_RANGE (dt_s > max_dt_s, the cycle would exceed max_cycle_s,
  * latitude, longitude, wander, altitude, a velocity component beyond
  * IGI_FILTER_MAX_ABS_VEL_FPS or a component of dv/dt beyond
@@ -547,8 +604,12 @@ igi_status igi_filter_time_update(igi_filter *f);
  * (IGI_ERR_ENVELOPE, nothing changed).  IGI_ERR_ENVELOPE rather than IGI_ERR_RANGE: z may
  * be any finite number; what is out is its combination with the state,
  * and the caller may drop the measurement and fly on.
+ * t_us is the measurement's time tag: it must be the filter's time (the
+ * tag of the last INS step, after its time update).
  * Pre: initialized; no INS step pending (call igi_filter_time_update first).
- * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER; IGI_ERR_NONFINITE (input, or
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized, or an INS
+ * step pending); IGI_ERR_TIME (t_us is not the filter's time);
+ * IGI_ERR_NONFINITE (input, or
  * a non-finite prediction from a diverged state); IGI_ERR_GEOMETRY
  * (zero-length line of sight); IGI_ERR_RANGE (best-estimate position beyond
  * +-8 rad: a diverged estimate); IGI_ERR_ENVELOPE (residual or resulting
@@ -557,7 +618,7 @@ igi_status igi_filter_time_update(igi_filter *f);
  * igi_filter_time_update).  Nothing changed on any error (counters
  * included).
  */
-igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
+igi_status igi_filter_pseudorange(igi_filter *f, int64_t t_us, const igi_real sat_ecef_ft[3],
                                   igi_real z_ft, igi_meas_result *out);
 
 /*
@@ -566,12 +627,12 @@ igi_status igi_filter_pseudorange(igi_filter *f, const igi_real sat_ecef_ft[3],
  * z ~ u.dv + dtru [+ position terms]) for the satellite at sat_ecef_ft moving
  * at sat_vel_ecef_fps (ECEF-frame velocity).  As igi_filter_pseudorange,
  * noise variance sigma_prr_fps^2, residual bound
- * IGI_FILTER_MAX_ABS_PRR_RESID_FPS.
+ * IGI_FILTER_MAX_ABS_PRR_RESID_FPS, the same time tag rule.
  * Returns as igi_filter_pseudorange.
  */
-igi_status igi_filter_range_rate(igi_filter *f, const igi_real sat_ecef_ft[3],
-                                 const igi_real sat_vel_ecef_fps[3],
-                                 igi_real z_fps, igi_meas_result *out);
+igi_status igi_filter_range_rate(igi_filter *f, int64_t t_us, const igi_real sat_ecef_ft[3],
+                                 const igi_real sat_vel_ecef_fps[3], igi_real z_fps,
+                                 igi_meas_result *out);
 
 /*
  * igi_filter_predict_pr / igi_filter_predict_prr -- the gradient h (report

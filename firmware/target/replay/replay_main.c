@@ -139,11 +139,12 @@ static int add_design(char letter, igi_linearization want, const char *out_dir,
     d->design = letter == 'A' ? IGI_DESIGN_A
               : letter == 'B' ? IGI_DESIGN_B
               : letter == 'C' ? IGI_DESIGN_C : (igi_design)0;
-    if (igi_filter_default_config(d->design, &d->cfg) != IGI_OK ||
+    if (igi_filter_default_config(&d->cfg) != IGI_OK ||
         igi_filter_design_states(d->design, &d->n) != IGI_OK) {
         usage();
         return 1;
     }
+    d->cfg.design = d->design;
     if (want != (igi_linearization)0) {
         d->cfg.linearization = want;
     }

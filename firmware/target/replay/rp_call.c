@@ -31,12 +31,12 @@ static igi_status th_tu(void *c)
 static igi_status th_pr(void *c)
 {
     const rp_call *k = (const rp_call *)c;
-    return igi_filter_pseudorange(k->f, k->sat, k->z, k->res);
+    return igi_filter_pseudorange(k->f, k->t_us, k->sat, k->z, k->res);
 }
 static igi_status th_prr(void *c)
 {
     const rp_call *k = (const rp_call *)c;
-    return igi_filter_range_rate(k->f, k->sat, k->sat_vel, k->z, k->res);
+    return igi_filter_range_rate(k->f, k->t_us, k->sat, k->sat_vel, k->z, k->res);
 }
 static igi_status th_est(void *c)
 {

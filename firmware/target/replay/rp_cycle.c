@@ -160,6 +160,7 @@ void rp_on_meas(rp_design *d, const stream_meas *m)
     memset(&res, 0, sizeof res);
     memset(&c, 0, sizeof c);
     c.f = &d->filter;
+    c.t_us = m->t_us;
     c.sat = m->sat_ecef_ft;
     c.sat_vel = m->sat_vel_ecef_fps;
     c.z = m->z;

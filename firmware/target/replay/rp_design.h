@@ -63,6 +63,7 @@ typedef struct rp_call {
     const igi_filter_config *cfg;
     const igi_nav_state *nav;
     const igi_ins_sample *ins;
+    int64_t t_us;                  /* measurement time tag */
     const igi_real *sat;
     const igi_real *sat_vel;
     igi_real z;

@@ -46,11 +46,13 @@ stream_status stream_write_version(FILE *fp);
 /* "design <design> linearization <word>".  The codes of stream_write_record. */
 stream_status stream_write_design(FILE *fp, char design, igi_linearization lin);
 
-/* init, ins, tu, pr/prr records from the filter's API values.  The codes of
- * stream_write_record. */
-stream_status stream_write_init(FILE *fp, const igi_nav_state *nav0);
-stream_status stream_write_ins(FILE *fp, const igi_ins_sample *s);
-stream_status stream_write_tu(FILE *fp, igi_real t_s);
-stream_status stream_write_meas(FILE *fp, igi_real t_s, const stream_meas *m);
+/* init, ins, tu, pr/prr records from the filter's API values at the
+ * stream time t_s (seconds; for init, ins and pr/prr it must convert to the
+ * value's t_us, convert.h).  The codes of stream_write_record, and those of
+ * stream_record_from_*. */
+stream_status stream_write_init(FILE *fp, double t_s, const igi_nav_state *nav0);
+stream_status stream_write_ins(FILE *fp, double t_s, const igi_ins_sample *s);
+stream_status stream_write_tu(FILE *fp, double t_s);
+stream_status stream_write_meas(FILE *fp, double t_s, const stream_meas *m);
 
 #endif /* IGI_STREAM_WRITER_H */
