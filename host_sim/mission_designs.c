@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <string.h>
 
 static igi_real R(double v)
 {
@@ -26,6 +27,43 @@ static int fail_at(int d, const char *what, double t_s, igi_status st, char *err
 {
     (void)snprintf(err, errlen, "filter %s: %s at t = %g s: %s", mis_design_letter(d), what,
                    t_s, igi_status_name(st));
+    return MIS_ERR_RUN;
+}
+
+/* The scenario key that set a filter configuration field. */
+typedef struct cfg_key {
+    const char *field;   /* igi_filter_config member */
+    const char *key;     /* scenario key */
+    int line;
+    double value;        /* as the scenario gave it */
+} cfg_key;
+
+/* igi_filter_config_check's fault worded at the scenario key that set the
+ * field: "FILE:LINE: KEY = VALUE: REASON (filter field FIELD)"; a field no
+ * scenario key sets (the filter's defaults) is named as the filter's. */
+static int config_error(const sim_scenario *sc, int d, igi_status st,
+                        const igi_config_fault *fl, char *err, size_t errlen)
+{
+    const cfg_key keys[] = {
+        {"k1_ps", "vertical_channel.k1_per_s", sc->line_k1, sc->k1_ps},
+        {"k2_ps2", "vertical_channel.k2_per_s2", sc->line_k2, sc->k2_ps2},
+        {"k3_ps3", "vertical_channel.k3_per_s3", sc->line_k3, sc->k3_ps3},
+        {"sigma_pr_ft", "gps.sigma_pr_ft", sc->line_sigma_pr, sc->sigma_pr_ft},
+        {"sigma_prr_fps", "gps.sigma_prr_fps", sc->line_sigma_prr, sc->sigma_prr_fps},
+    };
+    const char *field = fl->field != NULL ? fl->field : "?";
+    const char *reason = fl->reason != NULL ? fl->reason : igi_status_name(st);
+    size_t k;
+    for (k = 0; k < sizeof keys / sizeof keys[0]; ++k) {
+        if (strcmp(keys[k].field, field) == 0) {
+            (void)snprintf(err, errlen, "%s:%d: %s = %g: %s (filter field %s)", sc->path,
+                           keys[k].line, keys[k].key, keys[k].value, reason, field);
+            return MIS_ERR_SCENARIO;
+        }
+    }
+    (void)snprintf(err, errlen, "filter %s: configuration field %s = %g: %s (%s)",
+                   mis_design_letter(d), field, (double)fl->value, reason,
+                   igi_status_name(st));
     return MIS_ERR_RUN;
 }
 
@@ -63,6 +101,13 @@ int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, igi_lineariza
         r->cfg.sigma_pr_ft = R(sc->sigma_pr_ft);   /* R = the truth noise (Section 3.5) */
         r->cfg.sigma_prr_fps = R(sc->sigma_prr_fps);
         r->cfg.gate_sigma = R(gate_sigma);
+        {
+            igi_config_fault fl;
+            st = igi_filter_config_check(&r->cfg, &fl);
+            if (st != IGI_OK) {
+                return config_error(sc, d, st, &fl, err, errlen);
+            }
+        }
         st = igi_filter_design_states(mis_design_id(d), &r->n);
         if (st != IGI_OK) {
             return fail_call("igi_filter_design_states failed", (int)st, err, errlen);

@@ -37,7 +37,10 @@ int mis_designs_any(const mis_designs *ds);
 /* Configure every design that is on: its default configuration, then the
  * scenario's k1..k3 and sigma_pr, sigma_prr (R = the truth noise, Section
  * 3.5), gate_sigma and lin.  *max_dt_s: the least INS step limit of them
- * (infinite when none runs). */
+ * (infinite when none runs).  The configuration is checked by the filter's
+ * igi_filter_config_check: a field a scenario key set is reported at that
+ * key ("FILE:LINE: KEY = VALUE: REASON (filter field FIELD)",
+ * MIS_ERR_SCENARIO), any other as the filter's (MIS_ERR_RUN). */
 int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, igi_linearization lin,
                           double gate_sigma, double *max_dt_s, char *err, size_t errlen);
 

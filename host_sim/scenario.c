@@ -302,6 +302,9 @@ static int parse_vertical(pctx *p, const mapview *top, sim_scenario *sc)
     TRY(scn_get_range(p, &mv, "k1_per_s", 1, 0.0, 0, HUGE_VAL, 0, &sc->k1_ps, NULL));
     TRY(scn_get_range(p, &mv, "k2_per_s2", 1, 0.0, 0, HUGE_VAL, 0, &sc->k2_ps2, NULL));
     TRY(scn_get_range(p, &mv, "k3_per_s3", 1, 0.0, 0, HUGE_VAL, 0, &sc->k3_ps3, NULL));
+    sc->line_k1 = scn_map_key_line(&mv, "k1_per_s");
+    sc->line_k2 = scn_map_key_line(&mv, "k2_per_s2");
+    sc->line_k3 = scn_map_key_line(&mv, "k3_per_s3");
     return SCN_OK;
 }
 
@@ -322,6 +325,8 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
     mv.line = scn_map_key_line(top, "gps");
     TRY(scn_get_range(p, &mv, "sigma_pr_ft", 1, 0.0, 1, HUGE_VAL, 0, &sc->sigma_pr_ft, NULL));
     TRY(scn_get_range(p, &mv, "sigma_prr_fps", 1, 0.0, 1, HUGE_VAL, 0, &sc->sigma_prr_fps, NULL));
+    sc->line_sigma_pr = scn_map_key_line(&mv, "sigma_pr_ft");
+    sc->line_sigma_prr = scn_map_key_line(&mv, "sigma_prr_fps");
     TRY(scn_get_range(p, &mv, "measurement_interval_s", 1, 0.0, 1, HUGE_VAL, 0,
                       &sc->meas_interval_s, NULL));
     TRY(scn_get_range(p, &mv, "reselection_interval_s", 1, 0.0, 1, HUGE_VAL, 0,

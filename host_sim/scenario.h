@@ -197,6 +197,9 @@ typedef struct sim_scenario {
     int line_start, line_gps_epoch, line_constellation, line_elev_mask, line_maneuvers;
     int line_duration;          /* the duration_s value */
     int line_rate_hz;           /* trajectory.rate_hz value (line 1 when defaulted) */
+    /* keys that set filter configuration fields (igi-sim words the filter's
+     * igi_filter_config_check faults at them) */
+    int line_k1, line_k2, line_k3, line_sigma_pr, line_sigma_prr;
 } sim_scenario;
 
 /* Parse and check the scenario file at path into *out.
