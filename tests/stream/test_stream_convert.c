@@ -157,6 +157,76 @@ static void test_linearization_words_are_one_table(void)
     TEST_ASSERT_EQUAL_INT(IGI_LIN_BEST_ESTIMATE, lin);       /* untouched by failures */
 }
 
+/* Seconds to microseconds: the nearest integer (ties away from zero),
+ * exact where the double is; beyond 2^63 us, NaN or infinite refused. */
+static void test_time_converts_to_the_nearest_microsecond(void)
+{
+    int64_t t = 7;
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_time_to_us(0.30000000000000004, &t));
+    TEST_ASSERT_TRUE(t == 300000);
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_time_to_us(12345.6, &t));
+    TEST_ASSERT_TRUE(t == 12345600000);
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_time_to_us(-0.1, &t));
+    TEST_ASSERT_TRUE(t == -100000);
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_time_to_us(2.5e-6, &t));    /* a tie, up */
+    TEST_ASSERT_TRUE(t == 3);
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_time_to_us(-2.5e-6, &t));   /* a tie, down */
+    TEST_ASSERT_TRUE(t == -3);
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_time_to_us(2592000.001, &t)); /* 30 days + 1 ms */
+    TEST_ASSERT_TRUE(t == 2592000001000);
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_time_to_us(9.2e12, &t));    /* 2^53 us and more */
+    TEST_ASSERT_TRUE(t == (int64_t)9200000000000000000);
+}
+
+static void test_time_without_a_microsecond_tag_is_a_value_error(void)
+{
+    stream_record r;
+    igi_ins_sample s;
+    igi_nav_state n;
+    stream_meas m;
+    volatile double zero = 0.0;
+    int64_t t = 7;
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_time_to_us(zero / zero, &t));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_time_to_us(1.0 / zero, &t));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_time_to_us(9.3e12, &t)); /* > 2^63 us */
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_time_to_us(-9.3e12, &t));
+    TEST_ASSERT_TRUE(t == 7);
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_time_to_us(1.0, NULL));
+    memset(&r, 0, sizeof r);
+    r.t_s = 1.0e13;
+    r.dt_s = 0.1;
+    r.kind = STREAM_REC_INS;
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_record_to_ins_sample(&r, &s));
+    r.kind = STREAM_REC_INIT;
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_record_to_nav_state(&r, &n));
+    r.kind = STREAM_REC_PR;
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_record_to_meas(&r, &m));
+}
+
+/* The writers' time is the value's tag, or the record is not formed. */
+static void test_writer_time_not_the_tag_is_a_value_error(void)
+{
+    stream_record r;
+    igi_ins_sample s;
+    igi_nav_state n;
+    stream_meas m;
+    memset(&s, 0, sizeof s);
+    memset(&n, 0, sizeof n);
+    memset(&m, 0, sizeof m);
+    memset(&r, 0, sizeof r);
+    s.t_us = 100000;
+    s.dt_s = IGI_R(0.1);
+    n.t_us = 0;
+    m.t_us = 5000000;
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_record_from_ins_sample(0.100002, &s, &r));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_record_from_nav_state(1.0e-6, &n, &r));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_record_from_meas(5.1, &m, &r));
+    TEST_ASSERT_EQUAL_INT(0, (int)r.kind);   /* out untouched */
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_from_ins_sample(0.1000004, &s, &r));
+    TEST_ASSERT_TRUE(r.t_s == 0.1000004);    /* the writer's digits kept */
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_from_meas(5.0, &m, &r));
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -165,5 +235,8 @@ int main(void)
     RUN_TEST(test_measurement_records_become_the_call_arguments);
     RUN_TEST(test_wrong_kind_and_null_are_refused);
     RUN_TEST(test_linearization_words_are_one_table);
+    RUN_TEST(test_time_converts_to_the_nearest_microsecond);
+    RUN_TEST(test_time_without_a_microsecond_tag_is_a_value_error);
+    RUN_TEST(test_writer_time_not_the_tag_is_a_value_error);
     return UNITY_END();
 }
