@@ -93,10 +93,10 @@ igi_status igi_filter_default_config(igi_filter_config *cfg)
 
 #define IGI_CFG_POS    1u   /* must be > 0 (IGI_ERR_NOT_POSITIVE) */
 #define IGI_CFG_NONNEG 2u   /* must be >= 0 (IGI_ERR_RANGE)       */
-#define IGI_CFG_NOLO   0u   /* only the upper bound (gate_sigma: none at all) */
 
 /* One igi_real field and its bounds (igi/filter.h, "Configuration bounds"):
- * lo <= v <= hi, reason text naming the bound.  has_hi 0: no upper bound. */
+ * lo <= v <= hi, the reasons naming the bound; has_hi 0: no bound checked
+ * here (gate_sigma has none; max_dt_s, max_cycle_s: check_step_cycle). */
 typedef struct cfg_field {
     const char *name;
     size_t off;
@@ -243,8 +243,9 @@ static int variance_usable(igi_real v)
     return IGI_ISFINITE(v) && v >= IGI_REAL_MIN;
 }
 
-/* Sign, then finiteness-independent passes over the table: phase 0 finite,
- * 1 positive, 2 non-negative, 3 bounds. */
+/* One pass over the table per kind of check, so that every field's
+ * finiteness comes before any field's sign, and so on (init's order):
+ * phase 0 finite, 1 positive, 2 non-negative, 3 bounds. */
 static igi_status check_fields(const igi_filter_config *c, unsigned phase,
                                igi_config_fault *fault)
 {
