@@ -210,7 +210,8 @@ static int run_pass(const fi_mission *m, const igi_filter_config *cfg, samples *
         t2 = bench_now_ns();
         for (i = 0u; i < cy->n_meas && st_meas == IGI_OK; ++i) {
             st_meas = z[i].is_prr
-                ? igi_filter_range_rate(&g_f, z[i].t_us, z[i].sat_ecef_ft, z[i].sat_vel_ecef_fps, z[i].z, &mr)
+                ? igi_filter_range_rate(&g_f, z[i].t_us, z[i].sat_ecef_ft, z[i].sat_vel_ecef_fps,
+                                        z[i].z, &mr)
                 : igi_filter_pseudorange(&g_f, z[i].t_us, z[i].sat_ecef_ft, z[i].z, &mr);
             accepted += (size_t)(mr.accepted != 0);
         }

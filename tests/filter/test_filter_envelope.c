@@ -104,7 +104,8 @@ static void test_absurd_range_rate_is_refused_and_changes_nothing(void)
 {
     igi_meas_result r;
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, ABSURD_Z, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, ABSURD_Z, &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
                           igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, -IGI_REAL_MAX, &r));
     ft_assert_result_untouched(&r);
@@ -118,9 +119,12 @@ static void test_absurd_pseudorange_is_refused_and_changes_nothing(void)
 {
     igi_meas_result r;
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, -ABSURD_Z, &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_REAL_MAX, &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, -IGI_REAL_MAX, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, -ABSURD_Z, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_REAL_MAX, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, -IGI_REAL_MAX, &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
     assert_filter_flies_on();
@@ -135,8 +139,10 @@ static void test_absurd_measurement_with_gate_on_is_refused_not_counted(void)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, ABSURD_Z, &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, -ABSURD_Z, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, ABSURD_Z, &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, -ABSURD_Z, &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -149,7 +155,8 @@ static void test_residual_beyond_its_bound_is_refused(void)
     ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
-                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(1.01) * IGI_FILTER_MAX_ABS_PR_RESID_FT,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat,
+                                                 zh + IGI_R(1.01) * IGI_FILTER_MAX_ABS_PR_RESID_FT,
                                                  &r));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, sat, satv, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
@@ -168,7 +175,8 @@ static void test_update_leaving_the_envelope_is_refused(void)
     static igi_filter_estimate e;
     igi_meas_result r;
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0e6), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0e6), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0e4), &r));
@@ -189,11 +197,13 @@ static void test_update_pushing_one_state_out_is_refused(void)
     memcpy(&snap, &f, sizeof f);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(1.0e5), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ENVELOPE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(1.0e5), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
     /* the other sign moves dtu inward: accepted */
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh - IGI_R(1.0e5), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_OK,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh - IGI_R(1.0e5), &r));
     TEST_ASSERT_TRUE(f.x[IGI_ST_TU] < snap.x[IGI_ST_TU]);
 }
 
@@ -743,12 +753,15 @@ static void fly_cycles(const igi_filter_config *c, int ncyc, double clk_fps)
             ft_sat_at((double)n0.lat_rad, (double)n0.lon_rad, (double)n0.alt_ft,
                       (double)(k * 60 + cyc) * FT_DEG, (double)(15 + k * 12) * FT_DEG, 7.0e7, st);
             TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, st, h, &zh));
-            z = ft_gauss(&g) * (double)c->sigma_pr_ft + (double)h[IGI_ST_TU] * clk_fps * ((double)n0.t_us * 1.0e-6)
+            z = ft_gauss(&g) * (double)c->sigma_pr_ft
+                + (double)h[IGI_ST_TU] * clk_fps * ((double)n0.t_us * 1.0e-6)
                 + (double)h[IGI_ST_TRU] * clk_fps;
-            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), st, (igi_real)z, &r));
+            TEST_ASSERT_EQUAL_INT(IGI_OK,
+                                  igi_filter_pseudorange(&f, FT_NOW(&f), st, (igi_real)z, &r));
             TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, st, sv, h, &zh));
             z = ft_gauss(&g) * (double)c->sigma_prr_fps + (double)h[IGI_ST_TRU] * clk_fps;
-            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(&f, FT_NOW(&f), st, sv, (igi_real)z, &r));
+            TEST_ASSERT_EQUAL_INT(IGI_OK,
+                                  igi_filter_range_rate(&f, FT_NOW(&f), st, sv, (igi_real)z, &r));
         }
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
@@ -807,7 +820,8 @@ static void test_update_that_would_make_a_variance_unreadable_is_refused(void)
                 TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &e));
                 TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, sp, sv, h, &zh));
                 memcpy(&snap, &f, sizeof f);
-                st = igi_filter_range_rate(&f, FT_NOW(&f), sp, sv, (igi_real)(ft_gauss(&g) * 0.45), &r);
+                st = igi_filter_range_rate(&f, FT_NOW(&f), sp, sv,
+                                           (igi_real)(ft_gauss(&g) * 0.45), &r);
             }
         }
         if (st == IGI_OK) {

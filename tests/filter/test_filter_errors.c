@@ -502,8 +502,10 @@ static void test_entry_points_with_corrupted_state_count_are_err_order(void)
     ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_ins_sample(&f, &s));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_time_update(&f));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_pr(&f, sat, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_predict_prr(&f, sat, satv, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_get_estimate(&f, &e));
@@ -521,8 +523,10 @@ static void test_pseudorange_null_is_err_null(void)
     igi_meas_result r;
     ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(NULL, 0, sat, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(&f, FT_NOW(&f), NULL, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), NULL));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), NULL, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), NULL));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -533,7 +537,8 @@ static void test_pseudorange_before_init_is_err_order(void)
     igi_meas_result r;
     memset(&z, 0, sizeof z);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&z, FT_NOW(&z), sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER,
+                          igi_filter_pseudorange(&z, FT_NOW(&z), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
 }
 
@@ -542,7 +547,8 @@ static void test_pseudorange_with_samples_pending_is_err_order(void)
     igi_meas_result r;
     add_one_sample();
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -552,10 +558,12 @@ static void test_pseudorange_nonfinite_is_err_nonfinite(void)
     igi_meas_result r;
     igi_real bad[3];
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, nan_value(), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, nan_value(), &r));
     memcpy(bad, sat, sizeof bad);
     bad[1] = inf_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, FT_NOW(&f), bad, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), bad, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -567,12 +575,14 @@ static void test_pseudorange_zero_line_of_sight_is_err_geometry(void)
     igi_real here[3];
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft, 0.0, 0.0, 0.0, here);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, FT_NOW(&f), here, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), here, IGI_R(1.0), &r));
     assert_unchanged();
     cfg.linearization = IGI_LIN_LEGACY;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     memcpy(&snap, &f, sizeof f);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_pseudorange(&f, FT_NOW(&f), here, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), here, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -583,7 +593,8 @@ static void test_pseudorange_kernel_failure_changes_nothing(void)
     f.ud[IGI_UD_IDX(IGI_ST_TU, IGI_ST_TU)] = IGI_R(0.0);
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_state_unchanged();
 }
@@ -595,8 +606,10 @@ static void test_pseudorange_diverged_best_position_is_err_range(void)
     f.x[IGI_ST_DLAT] = IGI_R(2.0e8);       /* ft of arc: ~9.6 rad */
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -610,7 +623,8 @@ static void test_measurement_with_nonfinite_state_is_err_nonfinite(void)
     f.x[IGI_ST_TU] = nan_value();
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -620,9 +634,12 @@ static void test_range_rate_null_is_err_null(void)
     igi_meas_result r;
     ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(NULL, 0, sat, satv, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, FT_NOW(&f), NULL, satv, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, FT_NOW(&f), sat, NULL, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), NULL));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL,
+                          igi_filter_range_rate(&f, FT_NOW(&f), NULL, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, NULL, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), NULL));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -632,7 +649,8 @@ static void test_range_rate_with_samples_pending_is_err_order(void)
     igi_meas_result r;
     add_one_sample();
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -644,8 +662,10 @@ static void test_range_rate_nonfinite_is_err_nonfinite(void)
     ft_fill_result(&r);
     memcpy(bad, satv, sizeof bad);
     bad[0] = nan_value();
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, FT_NOW(&f), sat, bad, IGI_R(1.0), &r));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, inf_value(), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, bad, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, inf_value(), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -656,7 +676,8 @@ static void test_range_rate_zero_line_of_sight_is_err_geometry(void)
     igi_real here[3];
     ft_sat_at((double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft, 0.0, 0.0, 0.0, here);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY, igi_filter_range_rate(&f, FT_NOW(&f), here, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_GEOMETRY,
+                          igi_filter_range_rate(&f, FT_NOW(&f), here, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -669,7 +690,8 @@ static void test_pseudorange_innovation_overflow_is_err_numeric(void)
     f.ud[IGI_UD_IDX(IGI_ST_DH, IGI_ST_TU)] = IGI_R(4.0) * IGI_SQRT(IGI_REAL_MAX);
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -680,7 +702,8 @@ static void test_range_rate_innovation_overflow_is_err_numeric(void)
     f.ud[IGI_UD_IDX(IGI_ST_DVZ, IGI_ST_TRU)] = IGI_R(4.0) * IGI_SQRT(IGI_REAL_MAX);
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NUMERIC,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -691,7 +714,8 @@ static void test_range_rate_zero_d_is_err_not_posdef(void)
     f.ud[IGI_UD_IDX(IGI_ST_TRU, IGI_ST_TRU)] = IGI_R(0.0);
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF, igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NOT_POSDEF,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -703,7 +727,8 @@ static void test_range_rate_before_init_is_err_order(void)
     memset(&z, 0, sizeof z);
     memcpy(&z0, &z, sizeof z);
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER, igi_filter_range_rate(&z, FT_NOW(&z), sat, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ORDER,
+                          igi_filter_range_rate(&z, FT_NOW(&z), sat, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     TEST_ASSERT_EQUAL_MEMORY(&z0, &z, sizeof z);
 }
@@ -715,7 +740,8 @@ static void test_range_rate_nonfinite_satellite_position_is_err_nonfinite(void)
     memcpy(bad, sat, sizeof bad);
     bad[2] = nan_value();
     ft_fill_result(&r);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_range_rate(&f, FT_NOW(&f), bad, satv, IGI_R(1.0), &r));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
+                          igi_filter_range_rate(&f, FT_NOW(&f), bad, satv, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }

@@ -216,8 +216,10 @@ static void test_corrupted_legacy_radius_is_range_error_and_changes_nothing(void
     set_big_estimate(&fl);
     memcpy(&before, &fl, sizeof fl);
     memset(&mr, 0x5a, sizeof mr);
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_pseudorange(&fl, FT_NOW(&fl), s, IGI_R(10.0), &mr));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_range_rate(&fl, FT_NOW(&fl), s, vs, IGI_R(0.1), &mr));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE,
+                          igi_filter_pseudorange(&fl, FT_NOW(&fl), s, IGI_R(10.0), &mr));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE,
+                          igi_filter_range_rate(&fl, FT_NOW(&fl), s, vs, IGI_R(0.1), &mr));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_predict_pr(&fl, s, h, &zh));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_predict_prr(&fl, s, vs, h, &zh));
     TEST_ASSERT_EQUAL_MEMORY(&before, &fl, sizeof fl);

@@ -120,7 +120,8 @@ static void run_cycle(igi_filter *flt, truth *t, int weave, int cycle, int measu
             flt, FT_NOW(flt), sat, (igi_real)(dotr(h, t->x, t->n) + 20.0 * ft_gauss(rng)), &res));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(flt, sat, vs, h, &zh));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(
-            flt, FT_NOW(flt), sat, vs, (igi_real)(dotr(h, t->x, t->n) + 0.45 * ft_gauss(rng)), &res));
+            flt, FT_NOW(flt), sat, vs, (igi_real)(dotr(h, t->x, t->n) + 0.45 * ft_gauss(rng)),
+            &res));
     }
 }
 
@@ -215,7 +216,8 @@ static void test_gated_out_measurement_leaves_state_bit_identical(void)
     memcpy(x0, f.x, sizeof x0);
     memcpy(ud0, f.ud, sizeof ud0);
 
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(2000.0), &res));
+    TEST_ASSERT_EQUAL_INT(IGI_OK,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(2000.0), &res));
     TEST_ASSERT_EQUAL_INT(0, res.accepted);
     TEST_ASSERT_TRUE((double)res.norm_innov > 5.0);
     TEST_ASSERT_DOUBLE_WITHIN(1e-3, 2000.0, (double)res.residual);
@@ -226,14 +228,16 @@ static void test_gated_out_measurement_leaves_state_bit_identical(void)
 
     /* a range rate 100 sigma off is rejected as well */
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_prr(&f, sat, vs, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(&f, FT_NOW(&f), sat, vs, zh - IGI_R(45.0), &res));
+    TEST_ASSERT_EQUAL_INT(IGI_OK,
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, vs, zh - IGI_R(45.0), &res));
     TEST_ASSERT_EQUAL_INT(0, res.accepted);
     TEST_ASSERT_EQUAL_MEMORY(x0, f.x, sizeof x0);
     TEST_ASSERT_EQUAL_MEMORY(ud0, f.ud, sizeof ud0);
 
     /* 1 sigma off: accepted, state moves */
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_predict_pr(&f, sat, h, &zh));
-    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(20.0), &res));
+    TEST_ASSERT_EQUAL_INT(IGI_OK,
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, zh + IGI_R(20.0), &res));
     TEST_ASSERT_EQUAL_INT(1, res.accepted);
     TEST_ASSERT_TRUE(memcmp(x0, f.x, sizeof x0) != 0);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &est));
