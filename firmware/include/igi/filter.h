@@ -36,7 +36,7 @@
  * threads or interrupt levels need one scratch each (docs/filter.md).
  * On any error the filter (state, U-D factors, accumulators, counters) and
  * every output are left exactly as they were.  Recovery (docs/filter.md):
- * an input error is the input's, fly on; a measurement refused
+ * an input error is the input's (a time tag refused, IGI_ERR_TIME, too), fly on; a measurement refused
  * (IGI_ERR_ENVELOPE) is dropped, fly on; a time update refused
  * (IGI_ERR_ENVELOPE, IGI_ERR_NUMERIC) or an INS step whose Phi overflows
  * means the filter has diverged: re-initialize from the current INS state.  "Not initialized"
