@@ -1,7 +1,9 @@
 # igi -- integrated GPS / baro-altimeter / inertial navigation filter.
 # See README.md and docs/build.md.
 cmake_minimum_required(VERSION 3.20)
-project(igi VERSION 0.1 LANGUAGES C)
+# The version's one home is firmware/include/igi/version.h.
+include("${CMAKE_CURRENT_LIST_DIR}/firmware/cmake/IgiVersion.cmake")
+project(igi VERSION ${IGI_VERSION} LANGUAGES C)
 
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)

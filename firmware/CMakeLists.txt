@@ -1,14 +1,72 @@
-# firmware/ -- the navigation filter library (every src/*.c) and, in the
-# cross build, the bare-metal test runtime (target/).
+# firmware/ -- the navigation filter library igi_firmware (igi::firmware;
+# every src/*.c) and, in the repository's cross build, the bare-metal test
+# runtime (target/).
+#
+# A self-contained CMake project: the repository's top level adds it, an
+# integrator may add it with add_subdirectory(), or build it alone
+# (cmake -S firmware) and install it (cmake --install): the library, the
+# public headers, igiConfig.cmake + igiConfigVersion.cmake + the exported
+# target igi::firmware for find_package(igi CONFIG), and igi.pc for
+# pkg-config (docs/build.md, "Using the library").
+cmake_minimum_required(VERSION 3.20)
+include("${CMAKE_CURRENT_LIST_DIR}/cmake/IgiVersion.cmake")
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  project(igi VERSION ${IGI_VERSION} LANGUAGES C)
+  set(_igi_fw_top_level ON)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  endif()
+else()
+  set(_igi_fw_top_level OFF)
+endif()
+include("${CMAKE_CURRENT_LIST_DIR}/cmake/IgiStrictWarnings.cmake")
+include(GNUInstallDirs)
+
+# The build configuration; each one changes the structs' layout and so is a
+# PUBLIC usage requirement (it travels to every consumer of the target, and
+# igi_filter_init / igi_abi_check refuse a caller built otherwise).
+option(IGI_FLOAT "Single-precision igi_real (-DIGI_USE_FLOAT) for everything" OFF)
+set(IGI_MAX_STATES 17 CACHE STRING "Largest state dimension of the U-D kernels (17..64)")
+set(IGI_MAX_NOISE "" CACHE STRING "Largest number of process-noise inputs (1..64; empty: IGI_MAX_STATES)")
+option(IGI_INSTALL "Install rules for igi_firmware (headers, CMake package, igi.pc)"
+       ${_igi_fw_top_level})
+if(IGI_MAX_NOISE STREQUAL "")
+  set(_igi_max_noise "${IGI_MAX_STATES}")
+else()
+  set(_igi_max_noise "${IGI_MAX_NOISE}")
+endif()
+
 file(GLOB IGI_FIRMWARE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.c")
 add_library(igi_firmware STATIC ${IGI_FIRMWARE_SOURCES})
-target_include_directories(igi_firmware PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(igi_firmware PRIVATE igi_strict PUBLIC m)
-# The library never reads errno: without it sqrt compiles to the FPU
-# instruction on both host and target (same IEEE result) and newlib's errno
-# machinery (about 1 KiB of RAM on the M4F) is not linked.
-target_compile_options(igi_firmware PRIVATE -fno-math-errno)
+add_library(igi::firmware ALIAS igi_firmware)
+set_target_properties(igi_firmware PROPERTIES
+  EXPORT_NAME firmware
+  C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_features(igi_firmware PUBLIC c_std_99)
+target_include_directories(igi_firmware PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_compile_definitions(igi_firmware PUBLIC
+  $<$<BOOL:${IGI_FLOAT}>:IGI_USE_FLOAT>
+  IGI_MAX_STATES=${IGI_MAX_STATES}
+  IGI_MAX_NOISE=${_igi_max_noise})
+# Flags the results depend on, so they travel too: no fused multiply-add
+# contraction (host and target perform the same operations in the same
+# order: bit-identical results); and the library never reads errno, so sqrt
+# compiles to the FPU instruction on both host and target (same IEEE result)
+# and newlib's errno machinery (about 1 KiB of RAM on the M4F) is not linked.
+set(_igi_fp_flags -ffp-contract=off -fno-math-errno)
+target_compile_options(igi_firmware PUBLIC
+  "$<$<C_COMPILER_ID:GNU,Clang,AppleClang>:${_igi_fp_flags}>")
+target_compile_options(igi_firmware PRIVATE ${IGI_STRICT_C_WARNINGS})
+target_link_libraries(igi_firmware PUBLIC m)
 
-if(CMAKE_CROSSCOMPILING)
+if(IGI_INSTALL)
+  include("${CMAKE_CURRENT_LIST_DIR}/cmake/IgiInstall.cmake")
+endif()
+
+# The bare-metal test runtime belongs to the repository's test harness
+# (cmake/IgiTest.cmake), not to the library.
+if(CMAKE_CROSSCOMPILING AND COMMAND igi_add_target_executable)
   add_subdirectory(target)
 endif()

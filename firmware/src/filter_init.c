@@ -1,5 +1,6 @@
 /*
- * filter_init.c -- igi_filter_init: validates the configuration and the
+ * filter_init.c -- igi_filter_init (igi_filter_init_abi): checks the caller's
+ * build signature, validates the configuration and the
  * initial navigation state, then sets x = 0, U = I, D = diag(sigma0^2)
  * (Table 3-1) and starts the first cycle.
  */
@@ -19,12 +20,18 @@ static igi_status check_nav(const igi_nav_state *nav)
                                nav->v_enu_fps);
 }
 
-igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
-                           const igi_nav_state *nav0, igi_filter_scratch *scratch)
+igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
+                               const igi_nav_state *nav0, igi_filter_scratch *scratch,
+                               uint32_t abi_signature)
 {
     size_t n = 0u, i;
     igi_status st;
 
+    /* First: with another layout every pointer below is to storage of the
+     * wrong size, so nothing may be read or written through it. */
+    if (igi_abi_check(abi_signature) != IGI_OK) {
+        return IGI_ERR_ABI;
+    }
     if (f == NULL || cfg == NULL || nav0 == NULL || scratch == NULL) {
         return IGI_ERR_NULL;
     }

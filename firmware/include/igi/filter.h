@@ -46,6 +46,7 @@
 #include "igi/config.h"
 #include "igi/status.h"
 #include "igi/ud.h"
+#include "igi/version.h"
 
 /* ---- Designs, states --------------------------------------------------- */
 
@@ -481,7 +482,8 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
  * d_alt, max_dt, max_cycle, min_alt_c > 0; gains, noises, gate >= 0; every
  * field inside its "Configuration bounds" above; the vertical loop
  * stable: k1 > 0, k2 > 2g/R, k1 (k2 - 2g/R) > k3); nav0 in range.
- * Returns IGI_OK; IGI_ERR_NULL (f, cfg, nav0 or scratch); IGI_ERR_DESIGN;
+ * Returns IGI_OK; IGI_ERR_ABI (checked first, below); IGI_ERR_NULL (f, cfg,
+ * nav0 or scratch); IGI_ERR_DESIGN;
  * IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE (a sigma, R, g, d_alt, max_dt,
  * max_cycle, min_alt_c <= 0); IGI_ERR_RANGE (negative gain/noise/gate,
  * unknown linearization or legacy_radius, prr_position_terms not 0/1, a
@@ -495,8 +497,15 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
  * above IGI_FILTER_MAX_DT_CEIL_S or max_cycle, max_cycle above
  * IGI_FILTER_MAX_CYCLE_CEIL_S, nav0 out of range incl. velocity).
  */
-igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
-                           const igi_nav_state *nav0, igi_filter_scratch *scratch);
+igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
+                               const igi_nav_state *nav0, igi_filter_scratch *scratch,
+                               uint32_t abi_signature);
+/* igi_filter_init passes the caller's build signature (igi/version.h):
+ * igi_filter_init_abi checks it first and returns IGI_ERR_ABI, nothing
+ * written (f, scratch) or read (cfg, nav0), when the caller was compiled
+ * with another scalar type, IGI_MAX_STATES, IGI_MAX_NOISE or version. */
+#define igi_filter_init(f, cfg, nav0, scratch) \
+    igi_filter_init_abi((f), (cfg), (nav0), (scratch), IGI_ABI_SIGNATURE)
 
 /*
  * igi_filter_ins_sample -- one INS step: build F (Table 2-2a with the
