@@ -42,6 +42,7 @@ endif()
 # Relocatable: the prefix is found from the file's own place (${pcfiledir}),
 # so `cmake --install --prefix` anywhere gives a correct igi.pc.
 file(RELATIVE_PATH IGI_PC_PREFIX_REL "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+string(REGEX REPLACE "/$" "" IGI_PC_PREFIX_REL "${IGI_PC_PREFIX_REL}")
 configure_file("${CMAKE_CURRENT_LIST_DIR}/igi.pc.in" "${CMAKE_CURRENT_BINARY_DIR}/igi.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/igi.pc"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

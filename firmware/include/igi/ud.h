@@ -15,6 +15,13 @@
  * was (the workspace excepted: its content is scratch).  The arrays given to
  * one call must not overlap each other or the workspace, except where a
  * function says otherwise (ud updated in place is one array).
+ *
+ * Build signature: a program that uses these kernels without
+ * igi_filter_init (which checks it itself) calls
+ * igi_abi_check(IGI_ABI_SIGNATURE) (igi/version.h) once at start-up;
+ * IGI_ERR_ABI means it was compiled with another igi_real, IGI_MAX_STATES,
+ * IGI_MAX_NOISE or version than the library, and no kernel may be called
+ * (igi_ud_work and the packed arrays would have the wrong size).
  */
 #ifndef IGI_UD_H
 #define IGI_UD_H
