@@ -7,6 +7,7 @@
  * Exit status 0 when all holds.
  */
 #include <stdio.h>
+#include <string.h>
 
 #include "igi/filter.h"
 #include "igi/ud.h"
@@ -54,11 +55,21 @@ int main(void)
     igi_version_info v;
     size_t n = 0u;
 
+    memset(&v, 0, sizeof v);
+    v.string = "(unknown)";
     check(igi_version_get(&v) == IGI_OK, "igi_version_get");
     check(v.major == (uint32_t)IGI_VERSION_MAJOR && v.minor == (uint32_t)IGI_VERSION_MINOR
           && v.patch == (uint32_t)IGI_VERSION_PATCH, "library version = header version");
-    check(igi_abi_check(IGI_ABI_SIGNATURE) == IGI_OK,
-          "igi_abi_check: compiled like the library");
+    if (igi_abi_check(IGI_ABI_SIGNATURE) != IGI_OK) {
+        /* Built otherwise than the library: no other call is safe. */
+        (void)printf("igi consumer: FAILED: igi_abi_check: igi %s was built with igi_real "
+                     "%u bytes, IGI_MAX_STATES %u, IGI_MAX_NOISE %u; this program with "
+                     "%u, %u, %u\n", v.string, (unsigned)v.real_bytes,
+                     (unsigned)v.max_states, (unsigned)v.max_noise,
+                     (unsigned)sizeof(igi_real), (unsigned)IGI_MAX_STATES,
+                     (unsigned)IGI_MAX_NOISE);
+        return 1;
+    }
     check(sizeof(igi_real) == (size_t)IGI_CONSUMER_EXPECT_REAL_BYTES,
           "igi_real of the precision the build asked for");
     check(v.real_bytes == (uint32_t)sizeof(igi_real), "library's igi_real = the consumer's");
