@@ -51,6 +51,7 @@
 #include "igi/config.h"
 #include "igi/status.h"
 #include "igi/ud.h"
+#include "igi/version.h"
 
 /* ---- Designs, states --------------------------------------------------- */
 
@@ -544,13 +545,21 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
  * the same time (it may be shared by filters run one call at a time).
  * nav0->t_us is the filter's time until the first INS step.
  * Pre: igi_filter_config_check(cfg) is IGI_OK; nav0 in range.
- * Returns IGI_OK; IGI_ERR_NULL (f, cfg, nav0 or scratch); IGI_ERR_DESIGN,
+ * Returns IGI_OK; IGI_ERR_ABI (checked first, below); IGI_ERR_NULL (f, cfg,
+ * nav0 or scratch); IGI_ERR_DESIGN,
  * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSITIVE, IGI_ERR_RANGE (cfg, as
  * igi_filter_config_check reports); IGI_ERR_NONFINITE (nav0);
  * IGI_ERR_RANGE (nav0 out of range incl. velocity).  f untouched on error.
  */
-igi_status igi_filter_init(igi_filter *f, const igi_filter_config *cfg,
-                           const igi_nav_state *nav0, igi_filter_scratch *scratch);
+igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
+                               const igi_nav_state *nav0, igi_filter_scratch *scratch,
+                               uint32_t abi_signature);
+/* igi_filter_init passes the caller's build signature (igi/version.h):
+ * igi_filter_init_abi checks it first and returns IGI_ERR_ABI, nothing
+ * written (f, scratch) or read (cfg, nav0), when the caller was compiled
+ * with another scalar type, IGI_MAX_STATES, IGI_MAX_NOISE or version. */
+#define igi_filter_init(f, cfg, nav0, scratch) \
+    igi_filter_init_abi((f), (cfg), (nav0), (scratch), IGI_ABI_SIGNATURE)
 
 /*
  * igi_filter_ins_sample -- one INS step: build F (Table 2-2a with the
