@@ -62,7 +62,7 @@ typedef double igi_real;
 #endif
 
 /* Packed U-D storage: upper triangle, column by column, D on the diagonal. */
-#define IGI_UD_LEN(n) (((n) * ((n) + 1)) / 2)
+#define IGI_UD_LEN(n) (((n) * ((n) + 1U)) / 2U)
 #define IGI_UD_MAX_LEN IGI_UD_LEN(IGI_MAX_STATES)
 
 #endif /* IGI_CONFIG_H */

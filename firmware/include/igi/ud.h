@@ -23,7 +23,7 @@
 #include "igi/status.h"
 
 /* Index of element (i, j), i <= j, in packed storage. */
-#define IGI_UD_IDX(i, j) (((j) * ((j) + 1)) / 2 + (i))
+#define IGI_UD_IDX(i, j) ((((j) * ((j) + 1U)) / 2U) + (i))
 
 /* Caller-owned scratch for the kernels (no allocation inside).  Its content
  * on return is unspecified; one workspace may serve every call in turn but
