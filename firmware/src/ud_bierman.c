@@ -10,6 +10,7 @@
  * kept without any subtraction of variances.  The unscaled gain accumulates
  * alongside; the Kalman gain is that vector over the final alpha (= s).
  */
+#include <stdbool.h>
 #include <string.h>
 
 #include "ud_internal.h"
@@ -24,9 +25,9 @@ static igi_status ud_project(size_t n, const igi_real *ud, const igi_real *h,
 {
     igi_real s = r;
     size_t i, j;
-    for (j = 0U; j + 2U <= n; j += 2U) {
-        const igi_real *c0 = ud + IGI_UD_IDX(0U, j);        /* column j     */
-        const igi_real *c1 = ud + IGI_UD_IDX(0U, j + 1U);   /* column j + 1 */
+    for (j = 0U; (j + 2U) <= n; j += 2U) {
+        const igi_real *c0 = &ud[IGI_UD_IDX(0U, j)];        /* column j     */
+        const igi_real *c1 = &ud[IGI_UD_IDX(0U, j + 1U)];   /* column j + 1 */
         igi_real f0 = h[j], f1 = h[j + 1U];
         for (i = 0U; i < j; ++i) {
             f0 += c0[i] * h[i];
@@ -37,7 +38,7 @@ static igi_status ud_project(size_t n, const igi_real *ud, const igi_real *h,
         work->f[j + 1U] = f1;
     }
     if (j < n) {
-        const igi_real *c0 = ud + IGI_UD_IDX(0U, j);
+        const igi_real *c0 = &ud[IGI_UD_IDX(0U, j)];
         igi_real f0 = h[j];
         for (i = 0U; i < j; ++i) {
             f0 += c0[i] * h[i];
@@ -57,14 +58,14 @@ static igi_status ud_check_meas(size_t n, const igi_real *ud, const igi_real *h,
                                 igi_real r, const igi_ud_work *work)
 {
     igi_status st;
-    if (ud == NULL || h == NULL || work == NULL) {
+    if ((ud == NULL) || (h == NULL) || (work == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi_ud_check_dim(n);
     if (st != IGI_OK) {
         return st;
     }
-    if (igi_ud_check_finite_vec(h, n) != IGI_OK || !IGI_ISFINITE(r)) {
+    if ((igi_ud_check_finite_vec(h, n) != IGI_OK) || !IGI_ISFINITE(r)) {
         return IGI_ERR_NONFINITE;
     }
     if (!(r > IGI_R(0.0))) {
@@ -106,10 +107,10 @@ static igi_real bierman_column(size_t j, const igi_real *restrict ucol,
 {
     igi_real z0 = IGI_R(0.0), z1 = IGI_R(0.0);
     size_t i;
-    for (i = 0U; i + 2U <= j; i += 2U) {
+    for (i = 0U; (i + 2U) <= j; i += 2U) {
         const igi_real u0 = ucol[i], u1 = ucol[i + 1U];
-        const igi_real s0 = u0 + lambda * gain[i];
-        const igi_real s1 = u1 + lambda * gain[i + 1U];
+        const igi_real s0 = u0 + (lambda * gain[i]);
+        const igi_real s1 = u1 + (lambda * gain[i + 1U]);
         scol[i] = s0;
         scol[i + 1U] = s1;
         z0 += s0 - s0;
@@ -119,7 +120,7 @@ static igi_real bierman_column(size_t j, const igi_real *restrict ucol,
     }
     if (i < j) {
         const igi_real u0 = ucol[i];
-        const igi_real s0 = u0 + lambda * gain[i];
+        const igi_real s0 = u0 + (lambda * gain[i]);
         scol[i] = s0;
         z0 += s0 - s0;
         gain[i] += vj * u0;
@@ -149,10 +150,10 @@ static igi_status bierman_stage(size_t n, const igi_real *ud, igi_real residual,
         const igi_real fj = work->f[j];
         const igi_real vj = work->v[j];
         const igi_real beta = alpha;          /* alpha_{j-1} */
-        const igi_real *ucol = ud + IGI_UD_IDX(0U, j);   /* column j of U */
-        igi_real *scol = stage + IGI_UD_IDX(0U, j);
+        const igi_real *ucol = &ud[IGI_UD_IDX(0U, j)];   /* column j of U */
+        igi_real *scol = &stage[IGI_UD_IDX(0U, j)];
         igi_real dnew;
-        alpha = beta + fj * vj;               /* alpha_j */
+        alpha = beta + (fj * vj);               /* alpha_j */
         dnew = ucol[j] * (beta / alpha);
         /* Positive in exact arithmetic; only underflow can break it. */
         if (!(dnew >= IGI_REAL_MIN)) {
@@ -181,8 +182,8 @@ static igi_status bierman_stage(size_t n, const igi_real *ud, igi_real residual,
 /* Commit a staged update: the new factors into ud, the correction into dx. */
 static void bierman_commit(size_t n, igi_real *ud, const igi_ud_work *work, igi_real *dx)
 {
-    memcpy(ud, work->ud, IGI_UD_LEN(n) * sizeof work->ud[0]);
-    memcpy(dx, work->k, n * sizeof work->k[0]);
+    (void)memcpy(ud, work->ud, IGI_UD_LEN(n) * sizeof work->ud[0]);
+    (void)memcpy(dx, work->k, n * sizeof work->k[0]);
 }
 
 static igi_status bierman_core(size_t n, igi_real *ud, igi_real residual,
@@ -240,16 +241,16 @@ igi_status igi_ud_meas_prepare(size_t n, const igi_real *ud, const igi_real *h,
     igi_status st;
     igi_real s;
     size_t j;
-    int ok = 1;
+    bool ok = true;
 
-    if (ud == NULL || h == NULL || work == NULL || innov_var == NULL) {
+    if ((ud == NULL) || (h == NULL) || (work == NULL) || (innov_var == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi_ud_check_dim(n);
     if (st != IGI_OK) {
         return st;
     }
-    if (igi_ud_check_finite_vec(h, n) != IGI_OK || !IGI_ISFINITE(r)) {
+    if ((igi_ud_check_finite_vec(h, n) != IGI_OK) || !IGI_ISFINITE(r)) {
         return IGI_ERR_NONFINITE;
     }
     if (!(r > IGI_R(0.0))) {
@@ -260,7 +261,7 @@ igi_status igi_ud_meas_prepare(size_t n, const igi_real *ud, const igi_real *h,
      * before non-positive). */
     for (j = 0U; j < n; ++j) {
         const igi_real d = ud[IGI_UD_IDX(j, j)];
-        ok &= (d > IGI_R(0.0) && d <= IGI_REAL_MAX);
+        ok = ok && (d > IGI_R(0.0)) && (d <= IGI_REAL_MAX);
     }
     if (!ok) {
         for (j = 0U; j < n; ++j) {
@@ -282,7 +283,7 @@ igi_status igi_ud_meas_commit(size_t n, igi_real *ud, igi_real residual,
                               igi_real r, igi_ud_work *work, igi_real *dx)
 {
     igi_real s;
-    if (ud == NULL || work == NULL || dx == NULL) {
+    if ((ud == NULL) || (work == NULL) || (dx == NULL)) {
         return IGI_ERR_NULL;
     }
     if (igi_ud_check_dim(n) != IGI_OK) {
@@ -296,7 +297,7 @@ igi_status igi_ud_meas_stage(size_t n, const igi_real *ud, igi_real residual,
 {
     igi_real s;
     igi_status st;
-    if (ud == NULL || work == NULL || dx == NULL) {
+    if ((ud == NULL) || (work == NULL) || (dx == NULL)) {
         return IGI_ERR_NULL;
     }
     if (igi_ud_check_dim(n) != IGI_OK) {
@@ -311,12 +312,12 @@ igi_status igi_ud_meas_stage(size_t n, const igi_real *ud, igi_real residual,
 
 igi_status igi_ud_meas_apply(size_t n, igi_real *ud, const igi_ud_work *work)
 {
-    if (ud == NULL || work == NULL) {
+    if ((ud == NULL) || (work == NULL)) {
         return IGI_ERR_NULL;
     }
     if (igi_ud_check_dim(n) != IGI_OK) {
         return IGI_ERR_DIMENSION;
     }
-    memcpy(ud, work->ud, IGI_UD_LEN(n) * sizeof work->ud[0]);
+    (void)memcpy(ud, work->ud, IGI_UD_LEN(n) * sizeof work->ud[0]);
     return IGI_OK;
 }

@@ -3,7 +3,7 @@
 
 igi_status igi_ud_check_dim(size_t n)
 {
-    if (n == 0U || n > (size_t)IGI_MAX_STATES) {
+    if ((n == 0U) || (n > (size_t)IGI_MAX_STATES)) {
         return IGI_ERR_DIMENSION;
     }
     return IGI_OK;
@@ -25,7 +25,7 @@ igi_status igi_ud_check_finite_mat(const igi_real *a, size_t rows, size_t cols,
 {
     size_t i;
     for (i = 0U; i < rows; ++i) {
-        if (igi_ud_check_finite_vec(a + i * ld, cols) != IGI_OK) {
+        if (igi_ud_check_finite_vec(&a[i * ld], cols) != IGI_OK) {
             return IGI_ERR_NONFINITE;
         }
     }

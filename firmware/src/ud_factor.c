@@ -16,7 +16,7 @@ igi_status igi_ud_factor(size_t n, const igi_real *p, size_t ld, igi_real *ud)
     igi_status st;
     size_t i, j, k;
 
-    if (p == NULL || ud == NULL) {
+    if ((p == NULL) || (ud == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi_ud_check_dim(n);
@@ -29,19 +29,21 @@ igi_status igi_ud_factor(size_t n, const igi_real *p, size_t ld, igi_real *ud)
     /* Only the upper triangle is read; copy it into packed form. */
     for (j = 0U; j < n; ++j) {
         for (i = 0U; i <= j; ++i) {
-            const igi_real pij = p[i * ld + j];
+            const igi_real pij = p[(i * ld) + j];
             if (!IGI_ISFINITE(pij)) {
                 return IGI_ERR_NONFINITE;
             }
             stage[IGI_UD_IDX(i, j)] = pij;
         }
     }
-    for (j = n; j-- > 0U;) {
-        const igi_real pjj = p[j * ld + j];
+    j = n;
+    while (j > 0U) {
+        --j;
+        const igi_real pjj = p[(j * ld) + j];
         const igi_real dj = stage[IGI_UD_IDX(j, j)];
         /* Pivot: the variance of state j not explained by states > j.  At
          * or below one rounding unit of P_jj it is numerically zero. */
-        if (!(pjj > IGI_R(0.0)) || !(dj > IGI_UD_PIVOT_REL * pjj)) {
+        if (!(pjj > IGI_R(0.0)) || !(dj > (IGI_UD_PIVOT_REL * pjj))) {
             return IGI_ERR_NOT_POSDEF;
         }
         /* Column j of U, then remove its rank-one part from columns < j. */
@@ -74,7 +76,7 @@ static igi_status ud_to_cov_core(size_t n, const igi_real *ud, const igi_real *s
     igi_status st;
     size_t i, j, k;
 
-    if (ud == NULL || p == NULL) {
+    if ((ud == NULL) || (p == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi_ud_check_dim(n);
@@ -105,7 +107,7 @@ static igi_status ud_to_cov_core(size_t n, const igi_real *ud, const igi_real *s
             }
             if (scale != NULL) {
                 sum /= scale[i] * scale[j];
-                if (i == j && !(sum >= IGI_REAL_MIN && sum <= IGI_REAL_MAX)) {
+                if ((i == j) && !((sum >= IGI_REAL_MIN) && (sum <= IGI_REAL_MAX))) {
                     return IGI_ERR_NUMERIC;   /* under- or overflows in those units */
                 }
             }
@@ -114,8 +116,8 @@ static igi_status ud_to_cov_core(size_t n, const igi_real *ud, const igi_real *s
     }
     for (j = 0U; j < n; ++j) {
         for (i = 0U; i <= j; ++i) {
-            p[i * ld + j] = stage[IGI_UD_IDX(i, j)];
-            p[j * ld + i] = stage[IGI_UD_IDX(i, j)];
+            p[(i * ld) + j] = stage[IGI_UD_IDX(i, j)];
+            p[(j * ld) + i] = stage[IGI_UD_IDX(i, j)];
         }
     }
     return IGI_OK;
@@ -141,7 +143,7 @@ igi_status igi_ud_variances(size_t n, const igi_real *ud, igi_real *var)
     igi_status st;
     size_t i, k;
 
-    if (ud == NULL || var == NULL) {
+    if ((ud == NULL) || (var == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi_ud_check_dim(n);

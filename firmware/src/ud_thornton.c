@@ -31,7 +31,7 @@
 
 /* Column k of W (work->w holds W by columns, IGI_MAX_STATES apart). */
 #define W_LD ((size_t)IGI_MAX_STATES)
-#define W_COL(work, k) ((work)->w + (k) * W_LD)
+#define W_COL(work, k) (&(work)->w[(k) * W_LD])
 
 /* Per row of Phi the span [phi_lo, phi_hi) of its nonzero columns, into
  * work, and Phi's finiteness check: a zero is finite, every nonzero entry
@@ -41,7 +41,7 @@ static igi_status phi_pattern(size_t n, const igi_real *phi, size_t ld_phi,
 {
     size_t i, k;
     for (i = 0U; i < n; ++i) {
-        const igi_real *phi_i = phi + i * ld_phi;
+        const igi_real *phi_i = &phi[i * ld_phi];
         size_t lo = 0U, hi = 0U;
         for (k = 0U; k < n; ++k) {
             if (phi_i[k] != IGI_R(0.0)) {
@@ -67,14 +67,14 @@ static igi_status check_args(size_t n, const igi_real *ud, const igi_real *phi,
                              size_t ld_phi, size_t p, const igi_ud_work *work)
 {
     igi_status st;
-    if (ud == NULL || phi == NULL || work == NULL) {
+    if ((ud == NULL) || (phi == NULL) || (work == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi_ud_check_dim(n);
     if (st != IGI_OK) {
         return st;
     }
-    if (ld_phi < n || p > (size_t)IGI_MAX_NOISE) {
+    if ((ld_phi < n) || (p > (size_t)IGI_MAX_NOISE)) {
         return IGI_ERR_DIMENSION;
     }
     return IGI_OK;
@@ -85,7 +85,7 @@ static igi_status factors_and_q(size_t n, const igi_real *ud, size_t p,
 {
     igi_status st;
     size_t k;
-    if (p > 0U && igi_ud_check_finite_vec(q, p) != IGI_OK) {
+    if ((p > 0U) && (igi_ud_check_finite_vec(q, p) != IGI_OK)) {
         return IGI_ERR_NONFINITE;
     }
     st = igi_ud_check_factors(n, ud);
@@ -110,14 +110,14 @@ static void form_phi_u(size_t n, const igi_real *ud, const igi_real *phi,
 {
     size_t i, k, l;
     for (i = 0U; i < n; ++i) {
-        const igi_real *phi_i = phi + i * ld_phi;
+        const igi_real *phi_i = &phi[i * ld_phi];
         const size_t lo = work->phi_lo[i];
         const size_t hi = work->phi_hi[i];
-        for (k = 0U; k + 4U <= n; k += 4U) {
-            const igi_real *u0 = ud + IGI_UD_IDX(0U, k);   /* columns of U */
-            const igi_real *u1 = ud + IGI_UD_IDX(0U, k + 1U);
-            const igi_real *u2 = ud + IGI_UD_IDX(0U, k + 2U);
-            const igi_real *u3 = ud + IGI_UD_IDX(0U, k + 3U);
+        for (k = 0U; (k + 4U) <= n; k += 4U) {
+            const igi_real *u0 = &ud[IGI_UD_IDX(0U, k)];   /* columns of U */
+            const igi_real *u1 = &ud[IGI_UD_IDX(0U, k + 1U)];
+            const igi_real *u2 = &ud[IGI_UD_IDX(0U, k + 2U)];
+            const igi_real *u3 = &ud[IGI_UD_IDX(0U, k + 3U)];
             const size_t end = (k < hi) ? k : hi;
             igi_real s0 = phi_i[k], s1 = phi_i[k + 1U];
             igi_real s2 = phi_i[k + 2U], s3 = phi_i[k + 3U];
@@ -144,7 +144,7 @@ static void form_phi_u(size_t n, const igi_real *ud, const igi_real *phi,
             W_COL(work, k + 3U)[i] = s3;
         }
         for (; k < n; ++k) {
-            const igi_real *u_k = ud + IGI_UD_IDX(0U, k);  /* column k of U */
+            const igi_real *u_k = &ud[IGI_UD_IDX(0U, k)];  /* column k of U */
             const size_t end = (k < hi) ? k : hi;
             igi_real sum = phi_i[k];
             for (l = lo; l < end; ++l) {
@@ -174,7 +174,7 @@ static void dot4(const igi_real *c, const igi_real *v, size_t k0, size_t k1,
     igi_real s0 = s[0], s1 = s[1], s2 = s[2], s3 = s[3];
     size_t k;
     for (k = k0; k < k1; ++k) {
-        const igi_real *ck = c + k * W_LD;
+        const igi_real *ck = &c[k * W_LD];
         const igi_real vk = v[k];
         s0 += ck[0] * vk;
         s1 += ck[1] * vk;
@@ -196,7 +196,7 @@ static void sub4(igi_real *restrict c, const igi_real *restrict x,
     const igi_real u0 = u[0], u1 = u[1], u2 = u[2], u3 = u[3];
     size_t k;
     for (k = k0; k < k1; ++k) {
-        igi_real *ck = c + k * W_LD;
+        igi_real *ck = &c[k * W_LD];
         const igi_real xk = x[k * W_LD];
         ck[0] -= u0 * xk;
         ck[1] -= u1 * xk;
@@ -212,7 +212,7 @@ static void dot2(const igi_real *c, const igi_real *v, size_t k0, size_t k1,
     igi_real s0 = s[0], s1 = s[1];
     size_t k;
     for (k = k0; k < k1; ++k) {
-        const igi_real *ck = c + k * W_LD;
+        const igi_real *ck = &c[k * W_LD];
         const igi_real vk = v[k];
         s0 += ck[0] * vk;
         s1 += ck[1] * vk;
@@ -227,7 +227,7 @@ static void sub2(igi_real *restrict c, const igi_real *restrict x,
     const igi_real u0 = u[0], u1 = u[1];
     size_t k;
     for (k = k0; k < k1; ++k) {
-        igi_real *ck = c + k * W_LD;
+        igi_real *ck = &c[k * W_LD];
         const igi_real xk = x[k * W_LD];
         ck[0] -= u0 * xk;
         ck[1] -= u1 * xk;
@@ -235,8 +235,9 @@ static void sub2(igi_real *restrict c, const igi_real *restrict x,
 }
 
 static igi_real dot1(const igi_real *c, const igi_real *v, size_t k0, size_t k1,
-                     igi_real s)
+                     igi_real s0)
 {
+    igi_real s = s0;
     size_t k;
     for (k = k0; k < k1; ++k) {
         s += c[k * W_LD] * v[k];
@@ -260,7 +261,7 @@ static void w_tops(size_t n, size_t m, igi_ud_work *work)
     for (k = 0U; k < m; ++k) {
         const igi_real *wk = W_COL(work, k);
         top = n;
-        while (top > 0U && wk[top - 1U] == IGI_R(0.0)) {
+        while ((top > 0U) && (wk[top - 1U] == IGI_R(0.0))) {
             --top;
         }
         work->w_top[k] = (unsigned char)top;
@@ -271,7 +272,7 @@ static void w_tops(size_t n, size_t m, igi_ud_work *work)
 static size_t first_active(const igi_ud_work *work, size_t j, size_t k0, size_t k1)
 {
     size_t k = k0;
-    while (k < k1 && (size_t)work->w_top[k] <= j) {
+    while ((k < k1) && ((size_t)work->w_top[k] <= j)) {
         ++k;
     }
     return k;
@@ -296,10 +297,12 @@ static igi_status mwgs(size_t n, size_t m, igi_ud_work *work, igi_real *stage)
     igi_real *dwv = work->dwv;
     size_t i, j, k;
 
-    for (j = n; j-- > 0U;) {
+    j = n;
+    while (j > 0U) {
+        --j;
         const size_t a = first_active(work, j, 0U, n);
         const size_t g0 = first_active(work, j, n, m);
-        const igi_real *wj = work->w + j;         /* row j, stride W_LD */
+        const igi_real *wj = &work->w[j];         /* row j, stride W_LD */
         igi_real dj = IGI_R(0.0);
         for (k = a; k < n; ++k) {
             dwv[k] = work->dw[k] * wj[k * W_LD];
@@ -316,8 +319,8 @@ static igi_status mwgs(size_t n, size_t m, igi_ud_work *work, igi_real *stage)
             return IGI_ERR_NUMERIC;
         }
         stage[IGI_UD_IDX(j, j)] = dj;
-        for (i = 0U; i + 4U <= j; i += 4U) {
-            igi_real *c = work->w + i;            /* row i of W */
+        for (i = 0U; (i + 4U) <= j; i += 4U) {
+            igi_real *c = &work->w[i];            /* row i of W */
             igi_real u[4] = { IGI_R(0.0), IGI_R(0.0), IGI_R(0.0), IGI_R(0.0) };
             size_t r;
             dot4(c, dwv, a, n, u);
@@ -326,11 +329,11 @@ static igi_status mwgs(size_t n, size_t m, igi_ud_work *work, igi_real *stage)
                 u[r] = u[r] / dj;
                 stage[IGI_UD_IDX(i + r, j)] = u[r];
             }
-            sub4(c, work->w + j, u, a, n);
-            sub4(c, work->w + j, u, g0, m);
+            sub4(c, &work->w[j], u, a, n);
+            sub4(c, &work->w[j], u, g0, m);
         }
-        if (i + 2U <= j) {
-            igi_real *c = work->w + i;
+        if ((i + 2U) <= j) {
+            igi_real *c = &work->w[i];
             igi_real u[2] = { IGI_R(0.0), IGI_R(0.0) };
             dot2(c, dwv, a, n, u);
             dot2(c, dwv, g0, m, u);
@@ -338,16 +341,16 @@ static igi_status mwgs(size_t n, size_t m, igi_ud_work *work, igi_real *stage)
             u[1] = u[1] / dj;
             stage[IGI_UD_IDX(i, j)] = u[0];
             stage[IGI_UD_IDX(i + 1U, j)] = u[1];
-            sub2(c, work->w + j, u, a, n);
-            sub2(c, work->w + j, u, g0, m);
+            sub2(c, &work->w[j], u, a, n);
+            sub2(c, &work->w[j], u, g0, m);
             i += 2U;
         }
         if (i < j) {
-            igi_real *c = work->w + i;
+            igi_real *c = &work->w[i];
             const igi_real uij = dot1(c, dwv, g0, m, dot1(c, dwv, a, n, IGI_R(0.0))) / dj;
             stage[IGI_UD_IDX(i, j)] = uij;
-            sub1(c, work->w + j, uij, a, n);
-            sub1(c, work->w + j, uij, g0, m);
+            sub1(c, &work->w[j], uij, a, n);
+            sub1(c, &work->w[j], uij, g0, m);
         }
     }
     return IGI_OK;
@@ -362,21 +365,21 @@ igi_status igi_ud_thornton(size_t n, igi_real *ud,
     size_t i, k;
     igi_status st;
 
-    if (p > 0U && (g == NULL || q == NULL)) {
+    if ((p > 0U) && ((g == NULL) || (q == NULL))) {
         return IGI_ERR_NULL;
     }
     st = check_args(n, ud, phi, ld_phi, p, work);
     if (st != IGI_OK) {
         return st;
     }
-    if (p > 0U && ld_g < p) {
+    if ((p > 0U) && (ld_g < p)) {
         return IGI_ERR_DIMENSION;
     }
     st = phi_pattern(n, phi, ld_phi, work);
     if (st != IGI_OK) {
         return st;
     }
-    if (p > 0U && igi_ud_check_finite_mat(g, n, p, ld_g) != IGI_OK) {
+    if ((p > 0U) && (igi_ud_check_finite_mat(g, n, p, ld_g) != IGI_OK)) {
         return IGI_ERR_NONFINITE;
     }
     st = factors_and_q(n, ud, p, q);
@@ -391,7 +394,7 @@ igi_status igi_ud_thornton(size_t n, igi_real *ud,
         igi_real *wk = W_COL(work, n + k);
         work->dw[n + k] = qk;
         for (i = 0U; i < n; ++i) {
-            wk[i] = g[i * ld_g + k];
+            wk[i] = g[(i * ld_g) + k];
             work->sig[i] += qk * wk[i] * wk[i];
         }
     }
@@ -414,7 +417,7 @@ igi_status igi_ud_thornton_sel_stage(size_t n, const igi_real *ud,
     size_t i, k;
     igi_status st;
 
-    if (p > 0U && (sel == NULL || q == NULL)) {
+    if ((p > 0U) && ((sel == NULL) || (q == NULL))) {
         return IGI_ERR_NULL;
     }
     st = check_args(n, ud, phi, ld_phi, p, work);
@@ -422,7 +425,7 @@ igi_status igi_ud_thornton_sel_stage(size_t n, const igi_real *ud,
         return st;
     }
     for (k = 0U; k < p; ++k) {
-        if (sel[k] >= n || (k > 0U && sel[k] <= sel[k - 1U])) {
+        if ((sel[k] >= n) || ((k > 0U) && (sel[k] <= sel[k - 1U]))) {
             return IGI_ERR_RANGE;
         }
     }

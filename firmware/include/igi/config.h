@@ -63,6 +63,6 @@ typedef double igi_real;
 
 /* Packed U-D storage: upper triangle, column by column, D on the diagonal. */
 #define IGI_UD_LEN(n) (((n) * ((n) + 1U)) / 2U)
-#define IGI_UD_MAX_LEN IGI_UD_LEN(IGI_MAX_STATES)
+#define IGI_UD_MAX_LEN IGI_UD_LEN((size_t)IGI_MAX_STATES)
 
 #endif /* IGI_CONFIG_H */
