@@ -24,11 +24,13 @@ static igi_status ud_project(size_t n, const igi_real *ud, const igi_real *h,
                              igi_real r, igi_ud_work *work, igi_real *s_out)
 {
     igi_real s = r;
-    size_t i, j;
+    size_t i;
+    size_t j;
     for (j = 0U; (j + 2U) <= n; j += 2U) {
         const igi_real *c0 = &ud[IGI_UD_IDX(0U, j)];        /* column j     */
         const igi_real *c1 = &ud[IGI_UD_IDX(0U, j + 1U)];   /* column j + 1 */
-        igi_real f0 = h[j], f1 = h[j + 1U];
+        igi_real f0 = h[j];
+        igi_real f1 = h[j + 1U];
         for (i = 0U; i < j; ++i) {
             f0 += c0[i] * h[i];
             f1 += c1[i] * h[i];
@@ -105,10 +107,12 @@ static igi_real bierman_column(size_t j, const igi_real *restrict ucol,
                                igi_real *restrict scol, igi_real *restrict gain,
                                igi_real lambda, igi_real vj)
 {
-    igi_real z0 = IGI_R(0.0), z1 = IGI_R(0.0);
+    igi_real z0 = IGI_R(0.0);
+    igi_real z1 = IGI_R(0.0);
     size_t i;
     for (i = 0U; (i + 2U) <= j; i += 2U) {
-        const igi_real u0 = ucol[i], u1 = ucol[i + 1U];
+        const igi_real u0 = ucol[i];
+        const igi_real u1 = ucol[i + 1U];
         const igi_real s0 = u0 + (lambda * gain[i]);
         const igi_real s1 = u1 + (lambda * gain[i + 1U]);
         scol[i] = s0;
@@ -144,7 +148,8 @@ static igi_status bierman_stage(size_t n, const igi_real *ud, igi_real residual,
     igi_real alpha = r;
     igi_real scale;
     igi_real u_bad = IGI_R(0.0);          /* 0 while every new U is finite */
-    size_t i, j;
+    size_t i;
+    size_t j;
 
     for (j = 0U; j < n; ++j) {
         const igi_real fj = work->f[j];

@@ -14,7 +14,9 @@ igi_status igi_ud_factor(size_t n, const igi_real *p, size_t ld, igi_real *ud)
     /* Staged result: ud is written only once the whole factor succeeded. */
     igi_real stage[IGI_UD_MAX_LEN];
     igi_status st;
-    size_t i, j, k;
+    size_t i;
+    size_t j;
+    size_t k;
 
     if ((p == NULL) || (ud == NULL)) {
         return IGI_ERR_NULL;
@@ -74,7 +76,9 @@ static igi_status ud_to_cov_core(size_t n, const igi_real *ud, const igi_real *s
      * is known to be finite. */
     igi_real stage[IGI_UD_MAX_LEN];
     igi_status st;
-    size_t i, j, k;
+    size_t i;
+    size_t j;
+    size_t k;
 
     if ((ud == NULL) || (p == NULL)) {
         return IGI_ERR_NULL;
@@ -141,7 +145,8 @@ igi_status igi_ud_variances(size_t n, const igi_real *ud, igi_real *var)
 {
     igi_real stage[IGI_MAX_STATES];    /* var written only if all finite */
     igi_status st;
-    size_t i, k;
+    size_t i;
+    size_t k;
 
     if ((ud == NULL) || (var == NULL)) {
         return IGI_ERR_NULL;

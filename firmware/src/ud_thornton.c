@@ -39,10 +39,12 @@
 static igi_status phi_pattern(size_t n, const igi_real *phi, size_t ld_phi,
                               igi_ud_work *work)
 {
-    size_t i, k;
+    size_t i;
+    size_t k;
     for (i = 0U; i < n; ++i) {
         const igi_real *phi_i = &phi[i * ld_phi];
-        size_t lo = 0U, hi = 0U;
+        size_t lo = 0U;
+        size_t hi = 0U;
         for (k = 0U; k < n; ++k) {
             if (phi_i[k] != IGI_R(0.0)) {
                 if (!IGI_ISFINITE(phi_i[k])) {
@@ -108,7 +110,9 @@ static igi_status factors_and_q(size_t n, const igi_real *ud, size_t p,
 static void form_phi_u(size_t n, const igi_real *ud, const igi_real *phi,
                        size_t ld_phi, igi_ud_work *work)
 {
-    size_t i, k, l;
+    size_t i;
+    size_t k;
+    size_t l;
     for (i = 0U; i < n; ++i) {
         const igi_real *phi_i = &phi[i * ld_phi];
         const size_t lo = work->phi_lo[i];
@@ -119,8 +123,10 @@ static void form_phi_u(size_t n, const igi_real *ud, const igi_real *phi,
             const igi_real *u2 = &ud[IGI_UD_IDX(0U, k + 2U)];
             const igi_real *u3 = &ud[IGI_UD_IDX(0U, k + 3U)];
             const size_t end = (k < hi) ? k : hi;
-            igi_real s0 = phi_i[k], s1 = phi_i[k + 1U];
-            igi_real s2 = phi_i[k + 2U], s3 = phi_i[k + 3U];
+            igi_real s0 = phi_i[k];
+            igi_real s1 = phi_i[k + 1U];
+            igi_real s2 = phi_i[k + 2U];
+            igi_real s3 = phi_i[k + 3U];
             igi_real p;
             for (l = lo; l < end; ++l) {
                 p = phi_i[l];
@@ -171,7 +177,10 @@ static void form_phi_u(size_t n, const igi_real *ud, const igi_real *phi,
 static void dot4(const igi_real *c, const igi_real *v, size_t k0, size_t k1,
                  igi_real s[4])
 {
-    igi_real s0 = s[0], s1 = s[1], s2 = s[2], s3 = s[3];
+    igi_real s0 = s[0];
+    igi_real s1 = s[1];
+    igi_real s2 = s[2];
+    igi_real s3 = s[3];
     size_t k;
     for (k = k0; k < k1; ++k) {
         const igi_real *ck = &c[k * W_LD];
@@ -193,7 +202,10 @@ static void dot4(const igi_real *c, const igi_real *v, size_t k0, size_t k1,
 static void sub4(igi_real *restrict c, const igi_real *restrict x,
                  const igi_real u[4], size_t k0, size_t k1)
 {
-    const igi_real u0 = u[0], u1 = u[1], u2 = u[2], u3 = u[3];
+    const igi_real u0 = u[0];
+    const igi_real u1 = u[1];
+    const igi_real u2 = u[2];
+    const igi_real u3 = u[3];
     size_t k;
     for (k = k0; k < k1; ++k) {
         igi_real *ck = &c[k * W_LD];
@@ -209,7 +221,8 @@ static void sub4(igi_real *restrict c, const igi_real *restrict x,
 static void dot2(const igi_real *c, const igi_real *v, size_t k0, size_t k1,
                  igi_real s[2])
 {
-    igi_real s0 = s[0], s1 = s[1];
+    igi_real s0 = s[0];
+    igi_real s1 = s[1];
     size_t k;
     for (k = k0; k < k1; ++k) {
         const igi_real *ck = &c[k * W_LD];
@@ -224,7 +237,8 @@ static void dot2(const igi_real *c, const igi_real *v, size_t k0, size_t k1,
 static void sub2(igi_real *restrict c, const igi_real *restrict x,
                  const igi_real u[2], size_t k0, size_t k1)
 {
-    const igi_real u0 = u[0], u1 = u[1];
+    const igi_real u0 = u[0];
+    const igi_real u1 = u[1];
     size_t k;
     for (k = k0; k < k1; ++k) {
         igi_real *ck = &c[k * W_LD];
@@ -257,7 +271,8 @@ static void sub1(igi_real *restrict c, const igi_real *restrict x, igi_real u,
 /* w_top[k] for the m columns of W: 1 + the last row with a nonzero. */
 static void w_tops(size_t n, size_t m, igi_ud_work *work)
 {
-    size_t k, top;
+    size_t k;
+    size_t top;
     for (k = 0U; k < m; ++k) {
         const igi_real *wk = W_COL(work, k);
         top = n;
@@ -295,7 +310,9 @@ static size_t first_active(const igi_ud_work *work, size_t j, size_t k0, size_t 
 static igi_status mwgs(size_t n, size_t m, igi_ud_work *work, igi_real *stage)
 {
     igi_real *dwv = work->dwv;
-    size_t i, j, k;
+    size_t i;
+    size_t j;
+    size_t k;
 
     j = n;
     while (j > 0U) {
@@ -362,7 +379,8 @@ igi_status igi_ud_thornton(size_t n, igi_real *ud,
                            const igi_real *q, igi_ud_work *work)
 {
     const size_t m = n + p;      /* columns of W */
-    size_t i, k;
+    size_t i;
+    size_t k;
     igi_status st;
 
     if ((p > 0U) && ((g == NULL) || (q == NULL))) {
@@ -414,7 +432,8 @@ igi_status igi_ud_thornton_sel_stage(size_t n, const igi_real *ud,
                                      igi_ud_work *work)
 {
     const size_t m = n + p;      /* columns of W */
-    size_t i, k;
+    size_t i;
+    size_t k;
     igi_status st;
 
     if ((p > 0U) && ((sel == NULL) || (q == NULL))) {

@@ -62,7 +62,7 @@ typedef double igi_real;
 #endif
 
 /* Packed U-D storage: upper triangle, column by column, D on the diagonal. */
-#define IGI_UD_LEN(n) (((n) * ((n) + 1U)) / 2U)
-#define IGI_UD_MAX_LEN IGI_UD_LEN((size_t)IGI_MAX_STATES)
+#define IGI_UD_LEN(n) (((size_t)(n) * ((size_t)(n) + 1U)) / 2U)
+#define IGI_UD_MAX_LEN IGI_UD_LEN(IGI_MAX_STATES)
 
 #endif /* IGI_CONFIG_H */
