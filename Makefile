@@ -17,6 +17,8 @@
 #   make setup           Python venv .venv from tools/requirements.txt (once)
 #   make run             the F-4 mission (igi-sim) and its report
 #   make lint            ruff on every Python file (rules: ruff.toml)
+#   make misra           cppcheck's MISRA C:2012 addon on firmware/, both
+#                        precisions; fails on a finding not in docs/misra.md
 #   make clean           remove the preset build trees and build/out
 #   make distclean       clean, and remove .venv
 
@@ -46,7 +48,7 @@ else
 TARGET_SKIP :=
 endif
 
-.PHONY: all build test target-test bench coverage setup run lint clean distclean
+.PHONY: all build test target-test bench coverage setup run lint misra clean distclean
 
 all: build
 
@@ -131,6 +133,11 @@ run: setup build
 
 lint: setup
 	$(VENV)/bin/ruff check .
+
+# Standard library only (no venv needed); cppcheck runs its addon with python3.
+misra:
+	@command -v cppcheck >/dev/null || { echo "cppcheck not found (apt-get install cppcheck)"; exit 1; }
+	$(PYTHON) tools/misra/misra_check.py --jobs $(JOBS)
 
 clean:
 	rm -rf $(addprefix build/,$(ALL_PRESETS)) $(OUT)

@@ -253,8 +253,9 @@ def main(argv=None):
                      f" configurations {', '.join(c[0] for c in CONFIGS)}\n")
     n = report(findings, cls, notes, configs_of, sys.stdout)
     if n:
-        sys.stdout.write(f"misra: {n} finding(s) not in the record ({os.path.relpath(args.record, ROOT)})"
-                         f": fix them or record them\n")
+        rec_rel = os.path.relpath(args.record, ROOT)
+        sys.stdout.write(f"misra: {n} finding(s) not in the record ({rec_rel}):"
+                         " fix them or record them\n")
         return 1
     sys.stdout.write("misra: every finding is in the record\n")
     return 0
