@@ -78,9 +78,15 @@ class Record:
     opens: list = field(default_factory=list)
 
 
+def shown_path(path):
+    """path relative to the repository root when inside it, else as given."""
+    rel = os.path.relpath(os.path.abspath(path), ROOT)
+    return path if rel.startswith("..") else rel
+
+
 def parse_record(path):
     """The deviations and open findings of docs/misra.md (UsageError naming FILE:LINE)."""
-    rel = os.path.relpath(path, ROOT)
+    rel = shown_path(path)
     try:
         with open(path, encoding="utf-8") as fh:
             lines = fh.read().splitlines()
@@ -253,7 +259,7 @@ def main(argv=None):
                      f" configurations {', '.join(c[0] for c in CONFIGS)}\n")
     n = report(findings, cls, notes, configs_of, sys.stdout)
     if n:
-        rec_rel = os.path.relpath(args.record, ROOT)
+        rec_rel = shown_path(args.record)
         sys.stdout.write(f"misra: {n} finding(s) not in the record ({rec_rel}):"
                          " fix them or record them\n")
         return 1
