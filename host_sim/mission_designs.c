@@ -52,8 +52,15 @@ static int config_error(const sim_scenario *sc, int d, igi_status st,
         {"sigma_prr_fps", "gps.sigma_prr_fps", sc->line_sigma_prr, sc->sigma_prr_fps},
     };
     const char *field = fl->field != NULL ? fl->field : "?";
-    const char *reason = fl->reason != NULL ? fl->reason : igi_status_name(st);
+    const char *reason0 = fl->reason != NULL ? fl->reason : igi_status_name(st);
+    char reason[160];
     size_t k;
+    /* the filter's reasons are generic: the bound broken follows them */
+    if (isfinite((double)fl->limit)) {
+        (void)snprintf(reason, sizeof reason, "%s %g", reason0, (double)fl->limit);
+    } else {
+        (void)snprintf(reason, sizeof reason, "%s", reason0);
+    }
     for (k = 0; k < sizeof keys / sizeof keys[0]; ++k) {
         if (strcmp(keys[k].field, field) == 0) {
             (void)snprintf(err, errlen, "%s:%d: %s = %g: %s (filter field %s)", sc->path,

@@ -215,26 +215,14 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     if (st != IGI_OK) {
         return st;
     }
-    {
-        const igi_real vals[] = {
-            s->dt_s, s->lat_rad, s->lon_rad, s->alt_ft,
-            s->v_enu_fps[0], s->v_enu_fps[1], s->v_enu_fps[2],
-            s->dv_enu_fps[0], s->dv_enu_fps[1], s->dv_enu_fps[2], s->wander_rad
-        };
-        if (!igi__all_finite(vals, sizeof vals / sizeof vals[0])) {
-            return IGI_ERR_NONFINITE;
-        }
-    }
-    if (!(s->dt_s > IGI_R(0.0))) {
-        return IGI_ERR_NOT_POSITIVE;
-    }
-    if (s->dt_s > f->cfg.max_dt_s || f->cyc_dt_s + s->dt_s > f->cfg.max_cycle_s) {
-        return IGI_ERR_RANGE;
-    }
-    st = igi__check_position(s->lat_rad, s->lon_rad, s->alt_ft, s->wander_rad,
-                             s->v_enu_fps);
+    /* the checks that do not depend on the filter's state, then the cycle's
+     * length and the time tag */
+    st = igi_filter_ins_check(&f->cfg, s, NULL);
     if (st != IGI_OK) {
         return st;
+    }
+    if (f->cyc_dt_s + s->dt_s > f->cfg.max_cycle_s) {
+        return IGI_ERR_RANGE;
     }
     st = step_time_check(f, s);
     if (st != IGI_OK) {
@@ -244,10 +232,7 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     dt = s->dt_s;
     n = f->n;
     for (k = 0u; k < 3u; ++k) {
-        fsp[k] = s->dv_enu_fps[k] / dt;    /* mean specific force of the step */
-    }
-    if (!igi__all_finite(fsp, 3u) || !igi__within3(fsp, IGI_FILTER_MAX_ABS_FSP_FPS2)) {
-        return IGI_ERR_RANGE;
+        fsp[k] = s->dv_enu_fps[k] / dt;    /* mean specific force (checked) */
     }
     st = igi_model_build_f(&f->cfg, n, f->scale, s->lat_rad, s->alt_ft,
                            s->v_enu_fps, fsp, s->wander_rad,

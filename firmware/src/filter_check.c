@@ -1,7 +1,8 @@
 /*
  * filter_check.c -- input checks shared by the filter's entry points:
- * finiteness, the position/velocity range limits of igi/filter.h and the
- * "initialized" test.  Every entry point checks all of its inputs before it
+ * finiteness, the navigation inputs against the ranges of igi/filter.h
+ * (igi_filter_nav_check, igi_filter_ins_check, named field by field), the
+ * fault record and the "initialized" test.  Every entry point checks all of its inputs before it
  * writes anything; the U-D kernels stage their results, so a kernel failure
  * also leaves the filter as it was.
  */
@@ -18,23 +19,129 @@ int igi__all_finite(const igi_real *v, size_t n)
     return 1;
 }
 
-/* |v[k]| <= lim for k < 3 (v finite). */
-int igi__within3(const igi_real v[3], igi_real lim)
+igi_real igi__not_a_number(void)
 {
-    return IGI_FABS(v[0]) <= lim && IGI_FABS(v[1]) <= lim && IGI_FABS(v[2]) <= lim;
+    volatile igi_real z = IGI_R(0.0);
+    return z / z;
 }
 
-igi_status igi__check_position(igi_real lat, igi_real lon, igi_real alt, igi_real wander,
-                               const igi_real v_enu_fps[3])
+igi_status igi__fault(igi_config_fault *fault, igi_status st, const char *field,
+                      const char *reason, igi_real value, igi_real limit)
 {
-    if (IGI_FABS(lat) > IGI_FILTER_MAX_ABS_LAT_RAD
-        || IGI_FABS(lon) > IGI_FILTER_MAX_ABS_ANGLE_RAD
-        || IGI_FABS(wander) > IGI_FILTER_MAX_ABS_ANGLE_RAD
-        || alt < IGI_FILTER_MIN_ALT_FT || alt > IGI_FILTER_MAX_ALT_FT
-        || !igi__within3(v_enu_fps, IGI_FILTER_MAX_ABS_VEL_FPS)) {
-        return IGI_ERR_RANGE;
+    if (fault != NULL) {
+        fault->field = field;
+        fault->reason = reason;
+        fault->value = value;
+        fault->limit = limit;
     }
-    return IGI_OK;
+    return st;
+}
+
+/* The navigation fields in the order they are checked, with their bounds
+ * (igi/filter.h, "Ranges accepted for navigation inputs"); an INS sample
+ * adds dt_s and dv_enu_fps (NAV_N.. INS_N, finiteness only here). */
+#define NAV_N 7u
+#define INS_N 11u
+static const char *const nav_names[INS_N] = {
+    "lat_rad", "lon_rad", "alt_ft", "v_enu_fps[0]", "v_enu_fps[1]", "v_enu_fps[2]",
+    "wander_rad", "dt_s", "dv_enu_fps[0]", "dv_enu_fps[1]", "dv_enu_fps[2]"
+};
+static const igi_real nav_hi[NAV_N] = {
+    IGI_FILTER_MAX_ABS_LAT_RAD, IGI_FILTER_MAX_ABS_ANGLE_RAD, IGI_FILTER_MAX_ALT_FT,
+    IGI_FILTER_MAX_ABS_VEL_FPS, IGI_FILTER_MAX_ABS_VEL_FPS, IGI_FILTER_MAX_ABS_VEL_FPS,
+    IGI_FILTER_MAX_ABS_ANGLE_RAD
+};
+
+/* v[0..n) finite, then v[0..NAV_N) within their bounds (the altitude's lower
+ * bound IGI_FILTER_MIN_ALT_FT, the others symmetric). */
+static igi_status nav_fields(const igi_real *v, size_t n, igi_config_fault *fault)
+{
+    size_t k;
+    for (k = 0u; k < n; ++k) {
+        if (!IGI_ISFINITE(v[k])) {
+            return igi__fault(fault, IGI_ERR_NONFINITE, nav_names[k], IGI_WHY_NONFINITE, v[k],
+                              igi__not_a_number());
+        }
+    }
+    for (k = 0u; k < NAV_N; ++k) {
+        const igi_real lo = (k == 2u) ? IGI_FILTER_MIN_ALT_FT : -nav_hi[k];
+        if (v[k] < lo) {
+            return igi__fault(fault, IGI_ERR_RANGE, nav_names[k], IGI_WHY_BELOW, v[k], lo);
+        }
+        if (v[k] > nav_hi[k]) {
+            return igi__fault(fault, IGI_ERR_RANGE, nav_names[k], IGI_WHY_ABOVE, v[k],
+                              nav_hi[k]);
+        }
+    }
+    return igi__fault(fault, IGI_OK, NULL, NULL, igi__not_a_number(), igi__not_a_number());
+}
+
+igi_status igi_filter_nav_check(const igi_nav_state *nav, igi_config_fault *fault)
+{
+    igi_real v[NAV_N];
+    if (nav == NULL) {
+        return igi__fault(fault, IGI_ERR_NULL, NULL, IGI_WHY_NULL, igi__not_a_number(),
+                          igi__not_a_number());
+    }
+    v[0] = nav->lat_rad;
+    v[1] = nav->lon_rad;
+    v[2] = nav->alt_ft;
+    v[3] = nav->v_enu_fps[0];
+    v[4] = nav->v_enu_fps[1];
+    v[5] = nav->v_enu_fps[2];
+    v[6] = nav->wander_rad;
+    return nav_fields(v, NAV_N, fault);
+}
+
+igi_status igi_filter_ins_check(const igi_filter_config *cfg, const igi_ins_sample *s,
+                                igi_config_fault *fault)
+{
+    igi_real v[INS_N];
+    igi_status st;
+    size_t k;
+    if (cfg == NULL || s == NULL) {
+        return igi__fault(fault, IGI_ERR_NULL, NULL, IGI_WHY_NULL, igi__not_a_number(),
+                          igi__not_a_number());
+    }
+    v[0] = s->lat_rad;
+    v[1] = s->lon_rad;
+    v[2] = s->alt_ft;
+    v[3] = s->v_enu_fps[0];
+    v[4] = s->v_enu_fps[1];
+    v[5] = s->v_enu_fps[2];
+    v[6] = s->wander_rad;
+    v[7] = s->dt_s;
+    v[8] = s->dv_enu_fps[0];
+    v[9] = s->dv_enu_fps[1];
+    v[10] = s->dv_enu_fps[2];
+    /* finiteness of all, then the step (its length), then the state */
+    st = nav_fields(v, INS_N, NULL);
+    if (st == IGI_ERR_NONFINITE) {
+        return nav_fields(v, INS_N, fault);
+    }
+    if (!(s->dt_s > IGI_R(0.0))) {
+        return igi__fault(fault, IGI_ERR_NOT_POSITIVE, nav_names[7], IGI_WHY_NOTPOS, s->dt_s,
+                          IGI_R(0.0));
+    }
+    if (s->dt_s > cfg->max_dt_s) {
+        return igi__fault(fault, IGI_ERR_RANGE, nav_names[7], IGI_WHY_ABOVE, s->dt_s,
+                          cfg->max_dt_s);
+    }
+    st = nav_fields(v, NAV_N, fault);
+    if (st != IGI_OK) {
+        return st;
+    }
+    /* the step's mean specific force (dv finite, dt > 0: an overflow to
+     * inf is refused too) */
+    for (k = 0u; k < 3u; ++k) {
+        const igi_real fsp = s->dv_enu_fps[k] / s->dt_s;
+        if (!(IGI_FABS(fsp) <= IGI_FILTER_MAX_ABS_FSP_FPS2)) {
+            return igi__fault(fault, IGI_ERR_RANGE, nav_names[8u + k], IGI_WHY_FSP, fsp,
+                              (fsp < IGI_R(0.0)) ? -IGI_FILTER_MAX_ABS_FSP_FPS2
+                                                 : IGI_FILTER_MAX_ABS_FSP_FPS2);
+        }
+    }
+    return igi__fault(fault, IGI_OK, NULL, NULL, igi__not_a_number(), igi__not_a_number());
 }
 
 /* The filter was set up by init: magic, a state count the storage holds and

@@ -1,6 +1,6 @@
 /*
  * filter_config.c -- the filter's configuration: the report's defaults
- * (igi_filter_default_config, Table 3-1, Table 2-3, Sections 3.1-3.5) and
+ * (igi_filter_default_config_abi, Table 3-1, Table 2-3, Sections 3.1-3.5) and
  * their field-by-field validation (igi_filter_config_check, called by
  * init).
  */
@@ -16,10 +16,14 @@ static int design_known(igi_design d)
     return d == IGI_DESIGN_A || d == IGI_DESIGN_B || d == IGI_DESIGN_C;
 }
 
-igi_status igi_filter_default_config(igi_filter_config *cfg)
+igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_signature)
 {
     igi_filter_config c;
 
+    /* First: with another layout cfg is storage of another size. */
+    if (igi_abi_check(abi_signature) != IGI_OK) {
+        return IGI_ERR_ABI;
+    }
     if (cfg == NULL) {
         return IGI_ERR_NULL;
     }
@@ -93,98 +97,99 @@ igi_status igi_filter_default_config(igi_filter_config *cfg)
 
 #define IGI_CFG_POS    1u   /* must be > 0 (IGI_ERR_NOT_POSITIVE) */
 #define IGI_CFG_NONNEG 2u   /* must be >= 0 (IGI_ERR_RANGE)       */
+#define IGI_CFG_HAS_HI 4u   /* lo <= v <= hi checked here         */
 
 /* One igi_real field and its bounds (igi/filter.h, "Configuration bounds"):
- * lo <= v <= hi, the reasons naming the bound; has_hi 0: no bound checked
- * here (gate_sigma has none; max_dt_s, max_cycle_s: check_step_cycle). */
+ * lo <= v <= hi when kind has IGI_CFG_HAS_HI (gate_sigma has no upper
+ * bound; max_dt_s, max_cycle_s: check_step_cycle). */
 typedef struct cfg_field {
     const char *name;
-    size_t off;
-    unsigned char sign;
-    unsigned char has_hi;
-    igi_real lo, hi;
-    const char *why_lo, *why_hi;
+    igi_real lo;
+    igi_real hi;
+    uint16_t off;
+    uint8_t kind;
 } cfg_field;
 
-#define CFG_OFF(m) offsetof(igi_filter_config, m)
-#define CFG_F(m, sign, lo, hi) \
-    { #m, CFG_OFF(m), (sign), 1u, (lo), (hi), "below " #lo, "above " #hi }
-#define CFG_F0(m, sign, hi) \
-    { #m, CFG_OFF(m), (sign), 1u, IGI_R(0.0), (hi), "negative", "above " #hi }
+#define CFG_OFF(m) ((uint16_t)offsetof(igi_filter_config, m))
+#define CFG_POS_HI (IGI_CFG_POS | IGI_CFG_HAS_HI)
+#define CFG_NONNEG_HI (IGI_CFG_NONNEG | IGI_CFG_HAS_HI)
+#define R0 IGI_R(0.0)
 
 /* In the order igi_filter_config_check reports them. */
 static const cfg_field cfg_fields[] = {
-    CFG_F0(k1_ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_K1_PS),
-    CFG_F0(k2_ps2, IGI_CFG_NONNEG, IGI_FILTER_MAX_K2_PS2),
-    CFG_F0(k3_ps3, IGI_CFG_NONNEG, IGI_FILTER_MAX_K3_PS3),
-    CFG_F(earth_radius_ft, IGI_CFG_POS, IGI_FILTER_MIN_EARTH_RADIUS_FT,
-          IGI_FILTER_MAX_EARTH_RADIUS_FT),
-    CFG_F0(earth_rate_rps, IGI_CFG_NONNEG, IGI_FILTER_MAX_EARTH_RATE_RPS),
-    CFG_F(g_fps2, IGI_CFG_POS, IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2),
-    CFG_F(sigma_pr_ft, IGI_CFG_POS, IGI_FILTER_MIN_SIGMA_PR_FT, IGI_FILTER_MAX_SIGMA_PR_FT),
-    CFG_F(sigma_prr_fps, IGI_CFG_POS, IGI_FILTER_MIN_SIGMA_PRR_FPS,
-          IGI_FILTER_MAX_SIGMA_PRR_FPS),
-    { "gate_sigma", CFG_OFF(gate_sigma), IGI_CFG_NONNEG, 0u, IGI_R(0.0), IGI_R(0.0),
-      "negative", "" },
-    CFG_F0(sigma_max_rad, IGI_CFG_NONNEG, IGI_FILTER_MAX_SIGMA_MAX_RAD),
-    CFG_F0(vel_floor_fps, IGI_CFG_NONNEG, IGI_FILTER_MAX_VEL_FLOOR_FPS),
-    CFG_F(vel_floor_period_s, IGI_CFG_POS, IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
-          IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S),
-    CFG_F0(sigma_asd_rps_per_fps2, IGI_CFG_NONNEG, IGI_FILTER_MAX_SIGMA_ASD),
-    CFG_F0(n_abz_fps2sq_ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_N_ABZ),
-    CFG_F0(n_tu_ft2ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_N_TU_FT2PS),
-    CFG_F(sigma_tru_fps, IGI_CFG_NONNEG, IGI_FILTER_MIN_SIGMA_TRU_FPS,
-          IGI_FILTER_ENV_CLOCK_FPS),
-    CFG_F0(beta_tru_ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_BETA_PS),
-    { "n_gyro_r2ps3[0]", CFG_OFF(n_gyro_r2ps3), IGI_CFG_NONNEG, 1u, IGI_R(0.0),
-      IGI_FILTER_MAX_N_GYRO, "negative", "above IGI_FILTER_MAX_N_GYRO" },
-    { "n_gyro_r2ps3[1]", CFG_OFF(n_gyro_r2ps3) + sizeof(igi_real), IGI_CFG_NONNEG, 1u,
-      IGI_R(0.0), IGI_FILTER_MAX_N_GYRO, "negative", "above IGI_FILTER_MAX_N_GYRO" },
-    { "n_gyro_r2ps3[2]", CFG_OFF(n_gyro_r2ps3) + 2u * sizeof(igi_real), IGI_CFG_NONNEG, 1u,
-      IGI_R(0.0), IGI_FILTER_MAX_N_GYRO, "negative", "above IGI_FILTER_MAX_N_GYRO" },
-    CFG_F(d_alt_ft, IGI_CFG_POS, IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT),
-    CFG_F(sigma_alt_ft, IGI_CFG_NONNEG, IGI_FILTER_MIN_SIGMA_ALT_FT, IGI_FILTER_ENV_ALT_FT),
-    CFG_F(sigma_hsf, IGI_CFG_NONNEG, IGI_FILTER_MIN_SIGMA_HSF, IGI_FILTER_ENV_HSF),
-    CFG_F0(beta_hsf_ps, IGI_CFG_NONNEG, IGI_FILTER_MAX_BETA_PS),
-    CFG_F(min_alt_c_ft, IGI_CFG_POS, IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT),
+    {"k1_ps", R0, IGI_FILTER_MAX_K1_PS, CFG_OFF(k1_ps), CFG_NONNEG_HI},
+    {"k2_ps2", R0, IGI_FILTER_MAX_K2_PS2, CFG_OFF(k2_ps2), CFG_NONNEG_HI},
+    {"k3_ps3", R0, IGI_FILTER_MAX_K3_PS3, CFG_OFF(k3_ps3), CFG_NONNEG_HI},
+    {"earth_radius_ft", IGI_FILTER_MIN_EARTH_RADIUS_FT, IGI_FILTER_MAX_EARTH_RADIUS_FT,
+     CFG_OFF(earth_radius_ft), CFG_POS_HI},
+    {"earth_rate_rps", R0, IGI_FILTER_MAX_EARTH_RATE_RPS, CFG_OFF(earth_rate_rps),
+     CFG_NONNEG_HI},
+    {"g_fps2", IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2, CFG_OFF(g_fps2), CFG_POS_HI},
+    {"sigma_pr_ft", IGI_FILTER_MIN_SIGMA_PR_FT, IGI_FILTER_MAX_SIGMA_PR_FT,
+     CFG_OFF(sigma_pr_ft), CFG_POS_HI},
+    {"sigma_prr_fps", IGI_FILTER_MIN_SIGMA_PRR_FPS, IGI_FILTER_MAX_SIGMA_PRR_FPS,
+     CFG_OFF(sigma_prr_fps), CFG_POS_HI},
+    {"gate_sigma", R0, R0, CFG_OFF(gate_sigma), IGI_CFG_NONNEG},
+    {"sigma_max_rad", R0, IGI_FILTER_MAX_SIGMA_MAX_RAD, CFG_OFF(sigma_max_rad),
+     CFG_NONNEG_HI},
+    {"vel_floor_fps", R0, IGI_FILTER_MAX_VEL_FLOOR_FPS, CFG_OFF(vel_floor_fps),
+     CFG_NONNEG_HI},
+    {"vel_floor_period_s", IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
+     IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S, CFG_OFF(vel_floor_period_s), CFG_POS_HI},
+    {"sigma_asd_rps_per_fps2", R0, IGI_FILTER_MAX_SIGMA_ASD, CFG_OFF(sigma_asd_rps_per_fps2),
+     CFG_NONNEG_HI},
+    {"n_abz_fps2sq_ps", R0, IGI_FILTER_MAX_N_ABZ, CFG_OFF(n_abz_fps2sq_ps), CFG_NONNEG_HI},
+    {"n_tu_ft2ps", R0, IGI_FILTER_MAX_N_TU_FT2PS, CFG_OFF(n_tu_ft2ps), CFG_NONNEG_HI},
+    {"sigma_tru_fps", IGI_FILTER_MIN_SIGMA_TRU_FPS, IGI_FILTER_ENV_CLOCK_FPS,
+     CFG_OFF(sigma_tru_fps), CFG_NONNEG_HI},
+    {"beta_tru_ps", R0, IGI_FILTER_MAX_BETA_PS, CFG_OFF(beta_tru_ps), CFG_NONNEG_HI},
+    {"n_gyro_r2ps3[0]", R0, IGI_FILTER_MAX_N_GYRO, CFG_OFF(n_gyro_r2ps3[0]), CFG_NONNEG_HI},
+    {"n_gyro_r2ps3[1]", R0, IGI_FILTER_MAX_N_GYRO, CFG_OFF(n_gyro_r2ps3[1]), CFG_NONNEG_HI},
+    {"n_gyro_r2ps3[2]", R0, IGI_FILTER_MAX_N_GYRO, CFG_OFF(n_gyro_r2ps3[2]), CFG_NONNEG_HI},
+    {"d_alt_ft", IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT, CFG_OFF(d_alt_ft),
+     CFG_POS_HI},
+    {"sigma_alt_ft", IGI_FILTER_MIN_SIGMA_ALT_FT, IGI_FILTER_ENV_ALT_FT, CFG_OFF(sigma_alt_ft),
+     CFG_NONNEG_HI},
+    {"sigma_hsf", IGI_FILTER_MIN_SIGMA_HSF, IGI_FILTER_ENV_HSF, CFG_OFF(sigma_hsf),
+     CFG_NONNEG_HI},
+    {"beta_hsf_ps", R0, IGI_FILTER_MAX_BETA_PS, CFG_OFF(beta_hsf_ps), CFG_NONNEG_HI},
+    {"min_alt_c_ft", IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT,
+     CFG_OFF(min_alt_c_ft), CFG_POS_HI},
     /* the step and cycle ceilings are checked on their own (max_dt_s <= max_cycle_s) */
-    { "max_dt_s", CFG_OFF(max_dt_s), IGI_CFG_POS, 0u, IGI_R(0.0), IGI_R(0.0),
-      "not positive", "" },
-    { "max_cycle_s", CFG_OFF(max_cycle_s), IGI_CFG_POS, 0u, IGI_R(0.0), IGI_R(0.0),
-      "not positive", "" }
+    {"max_dt_s", R0, R0, CFG_OFF(max_dt_s), IGI_CFG_POS},
+    {"max_cycle_s", R0, R0, CFG_OFF(max_cycle_s), IGI_CFG_POS}
 };
 #define N_CFG_FIELDS (sizeof cfg_fields / sizeof cfg_fields[0])
 
 /* The initial sigmas: member, state index, designs it belongs to (bit d-1). */
 typedef struct cfg_sigma0 {
     const char *name;
-    size_t off;
-    size_t state;
-    unsigned char designs;
+    uint16_t off;
+    uint8_t state;
+    uint8_t designs;
 } cfg_sigma0;
 
 #define ALL_DESIGNS 7u
-#define CFG_S(m, st, d) { #m, CFG_OFF(m), (size_t)(st), (d) }
 static const cfg_sigma0 cfg_sigma0s[] = {
-    CFG_S(sigma0_dlon_rad, IGI_ST_DLON, ALL_DESIGNS),
-    CFG_S(sigma0_dlat_rad, IGI_ST_DLAT, ALL_DESIGNS),
-    CFG_S(sigma0_dh_ft, IGI_ST_DH, ALL_DESIGNS),
-    CFG_S(sigma0_dve_fps, IGI_ST_DVE, ALL_DESIGNS),
-    CFG_S(sigma0_dvn_fps, IGI_ST_DVN, ALL_DESIGNS),
-    CFG_S(sigma0_dvz_fps, IGI_ST_DVZ, ALL_DESIGNS),
-    CFG_S(sigma0_eps_e_rad, IGI_ST_EPS_E, ALL_DESIGNS),
-    CFG_S(sigma0_eps_n_rad, IGI_ST_EPS_N, ALL_DESIGNS),
-    CFG_S(sigma0_eps_z_rad, IGI_ST_EPS_Z, ALL_DESIGNS),
-    CFG_S(sigma0_tu_ft, IGI_ST_TU, ALL_DESIGNS),
-    CFG_S(sigma0_tru_fps, IGI_ST_TRU, ALL_DESIGNS),
-    CFG_S(sigma0_dxf_rps, IGI_ST_DXF, ALL_DESIGNS),
-    CFG_S(sigma0_dyf_rps, IGI_ST_DYF, ALL_DESIGNS),
-    CFG_S(sigma0_dzf_rps, IGI_ST_DZF, ALL_DESIGNS),
-    CFG_S(sigma0_daz_fps2, IGI_ST_DAZ, ALL_DESIGNS),
-    CFG_S(sigma0_epo_ft, IGI_ST_A_EPO, 1u),
-    CFG_S(sigma0_ehsf, IGI_ST_A_EHSF, 1u),
-    CFG_S(sigma0_ebh_ft, IGI_ST_B_EBH, 2u),
-    CFG_S(sigma0_eseff, IGI_ST_C_ESEFF, 4u)
+    {"sigma0_dlon_rad", CFG_OFF(sigma0_dlon_rad), (uint8_t)IGI_ST_DLON, ALL_DESIGNS},
+    {"sigma0_dlat_rad", CFG_OFF(sigma0_dlat_rad), (uint8_t)IGI_ST_DLAT, ALL_DESIGNS},
+    {"sigma0_dh_ft", CFG_OFF(sigma0_dh_ft), (uint8_t)IGI_ST_DH, ALL_DESIGNS},
+    {"sigma0_dve_fps", CFG_OFF(sigma0_dve_fps), (uint8_t)IGI_ST_DVE, ALL_DESIGNS},
+    {"sigma0_dvn_fps", CFG_OFF(sigma0_dvn_fps), (uint8_t)IGI_ST_DVN, ALL_DESIGNS},
+    {"sigma0_dvz_fps", CFG_OFF(sigma0_dvz_fps), (uint8_t)IGI_ST_DVZ, ALL_DESIGNS},
+    {"sigma0_eps_e_rad", CFG_OFF(sigma0_eps_e_rad), (uint8_t)IGI_ST_EPS_E, ALL_DESIGNS},
+    {"sigma0_eps_n_rad", CFG_OFF(sigma0_eps_n_rad), (uint8_t)IGI_ST_EPS_N, ALL_DESIGNS},
+    {"sigma0_eps_z_rad", CFG_OFF(sigma0_eps_z_rad), (uint8_t)IGI_ST_EPS_Z, ALL_DESIGNS},
+    {"sigma0_tu_ft", CFG_OFF(sigma0_tu_ft), (uint8_t)IGI_ST_TU, ALL_DESIGNS},
+    {"sigma0_tru_fps", CFG_OFF(sigma0_tru_fps), (uint8_t)IGI_ST_TRU, ALL_DESIGNS},
+    {"sigma0_dxf_rps", CFG_OFF(sigma0_dxf_rps), (uint8_t)IGI_ST_DXF, ALL_DESIGNS},
+    {"sigma0_dyf_rps", CFG_OFF(sigma0_dyf_rps), (uint8_t)IGI_ST_DYF, ALL_DESIGNS},
+    {"sigma0_dzf_rps", CFG_OFF(sigma0_dzf_rps), (uint8_t)IGI_ST_DZF, ALL_DESIGNS},
+    {"sigma0_daz_fps2", CFG_OFF(sigma0_daz_fps2), (uint8_t)IGI_ST_DAZ, ALL_DESIGNS},
+    {"sigma0_epo_ft", CFG_OFF(sigma0_epo_ft), (uint8_t)IGI_ST_A_EPO, 1u},
+    {"sigma0_ehsf", CFG_OFF(sigma0_ehsf), (uint8_t)IGI_ST_A_EHSF, 1u},
+    {"sigma0_ebh_ft", CFG_OFF(sigma0_ebh_ft), (uint8_t)IGI_ST_B_EBH, 2u},
+    {"sigma0_eseff", CFG_OFF(sigma0_eseff), (uint8_t)IGI_ST_C_ESEFF, 4u}
 };
 #define N_CFG_SIGMA0 (sizeof cfg_sigma0s / sizeof cfg_sigma0s[0])
 
@@ -197,25 +202,6 @@ static igi_real cfg_value(const igi_filter_config *c, size_t off)
 static int sigma0_of_design(const cfg_sigma0 *s, igi_design d)
 {
     return (s->designs & (unsigned char)(1u << ((unsigned)d - 1u))) != 0u;
-}
-
-static igi_real not_a_number(void)
-{
-    volatile igi_real z = IGI_R(0.0);
-    return z / z;
-}
-
-/* Write the fault (if asked for) and return st. */
-static igi_status fail(igi_config_fault *fault, igi_status st, const char *field,
-                       const char *reason, igi_real value, igi_real limit)
-{
-    if (fault != NULL) {
-        fault->field = field;
-        fault->reason = reason;
-        fault->value = value;
-        fault->limit = limit;
-    }
-    return st;
 }
 
 igi_status igi__sigma0(const igi_filter_config *c, igi_real sigma0[IGI_FILTER_MAX_STATES])
@@ -254,21 +240,20 @@ static igi_status check_fields(const igi_filter_config *c, unsigned phase,
         const cfg_field *d = &cfg_fields[k];
         const igi_real v = cfg_value(c, d->off);
         if (phase == 0u && !IGI_ISFINITE(v)) {
-            return fail(fault, IGI_ERR_NONFINITE, d->name, "not finite", v,
-                        not_a_number());
+            return igi__fault(fault, IGI_ERR_NONFINITE, d->name, IGI_WHY_NONFINITE, v, igi__not_a_number());
         }
-        if (phase == 1u && d->sign == IGI_CFG_POS && !(v > IGI_R(0.0))) {
-            return fail(fault, IGI_ERR_NOT_POSITIVE, d->name, "not positive", v, IGI_R(0.0));
+        if (phase == 1u && ((d->kind & IGI_CFG_POS) != 0u) && !(v > IGI_R(0.0))) {
+            return igi__fault(fault, IGI_ERR_NOT_POSITIVE, d->name, IGI_WHY_NOTPOS, v, IGI_R(0.0));
         }
-        if (phase == 2u && d->sign == IGI_CFG_NONNEG && v < IGI_R(0.0)) {
-            return fail(fault, IGI_ERR_RANGE, d->name, "negative", v, IGI_R(0.0));
+        if (phase == 2u && ((d->kind & IGI_CFG_NONNEG) != 0u) && (v < IGI_R(0.0))) {
+            return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_NEGATIVE, v, IGI_R(0.0));
         }
-        if (phase == 3u && d->has_hi != 0u) {
+        if (phase == 3u && ((d->kind & IGI_CFG_HAS_HI) != 0u)) {
             if (v < d->lo) {
-                return fail(fault, IGI_ERR_RANGE, d->name, d->why_lo, v, d->lo);
+                return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_BELOW, v, d->lo);
             }
             if (v > d->hi) {
-                return fail(fault, IGI_ERR_RANGE, d->name, d->why_hi, v, d->hi);
+                return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_ABOVE, v, d->hi);
             }
         }
     }
@@ -287,10 +272,10 @@ static igi_status check_sigma0_sign(const igi_filter_config *c, unsigned phase,
             continue;
         }
         if (phase == 0u && !IGI_ISFINITE(v)) {
-            return fail(fault, IGI_ERR_NONFINITE, d->name, "not finite", v, not_a_number());
+            return igi__fault(fault, IGI_ERR_NONFINITE, d->name, IGI_WHY_NONFINITE, v, igi__not_a_number());
         }
         if (phase == 1u && !(v > IGI_R(0.0))) {
-            return fail(fault, IGI_ERR_NOT_POSITIVE, d->name, "not positive", v, IGI_R(0.0));
+            return igi__fault(fault, IGI_ERR_NOT_POSITIVE, d->name, IGI_WHY_NOTPOS, v, IGI_R(0.0));
         }
     }
     return IGI_OK;
@@ -299,16 +284,16 @@ static igi_status check_sigma0_sign(const igi_filter_config *c, unsigned phase,
 /* The enumerations and the 0/1 flag. */
 static igi_status check_enums(const igi_filter_config *c, igi_config_fault *fault)
 {
-    const igi_real nan = not_a_number();
+    const igi_real nan = igi__not_a_number();
     if (c->linearization != IGI_LIN_LEGACY && c->linearization != IGI_LIN_BEST_ESTIMATE) {
-        return fail(fault, IGI_ERR_RANGE, "linearization", "not an igi_linearization", nan, nan);
+        return igi__fault(fault, IGI_ERR_RANGE, "linearization", IGI_WHY_ENUM, nan, nan);
     }
     if (c->legacy_radius != IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H
         && c->legacy_radius != IGI_LEGACY_R_FIXED) {
-        return fail(fault, IGI_ERR_RANGE, "legacy_radius", "not an igi_legacy_radius", nan, nan);
+        return igi__fault(fault, IGI_ERR_RANGE, "legacy_radius", IGI_WHY_ENUM, nan, nan);
     }
     if (c->prr_position_terms != 0 && c->prr_position_terms != 1) {
-        return fail(fault, IGI_ERR_RANGE, "prr_position_terms", "not 0 or 1", nan, nan);
+        return igi__fault(fault, IGI_ERR_RANGE, "prr_position_terms", IGI_WHY_ENUM, nan, nan);
     }
     return IGI_OK;
 }
@@ -318,15 +303,15 @@ static igi_status check_enums(const igi_filter_config *c, igi_config_fault *faul
 static igi_status check_step_cycle(const igi_filter_config *c, igi_config_fault *fault)
 {
     if (c->max_cycle_s > IGI_FILTER_MAX_CYCLE_CEIL_S) {
-        return fail(fault, IGI_ERR_RANGE, "max_cycle_s", "above IGI_FILTER_MAX_CYCLE_CEIL_S",
+        return igi__fault(fault, IGI_ERR_RANGE, "max_cycle_s", IGI_WHY_ABOVE,
                     c->max_cycle_s, IGI_FILTER_MAX_CYCLE_CEIL_S);
     }
     if (c->max_dt_s > IGI_FILTER_MAX_DT_CEIL_S) {
-        return fail(fault, IGI_ERR_RANGE, "max_dt_s", "above IGI_FILTER_MAX_DT_CEIL_S",
+        return igi__fault(fault, IGI_ERR_RANGE, "max_dt_s", IGI_WHY_ABOVE,
                     c->max_dt_s, IGI_FILTER_MAX_DT_CEIL_S);
     }
     if (c->max_dt_s > c->max_cycle_s) {
-        return fail(fault, IGI_ERR_RANGE, "max_dt_s", "above max_cycle_s", c->max_dt_s,
+        return igi__fault(fault, IGI_ERR_RANGE, "max_dt_s", IGI_WHY_ABOVE_CYCLE, c->max_dt_s,
                     c->max_cycle_s);
     }
     return IGI_OK;
@@ -343,30 +328,26 @@ static igi_status check_rates(const igi_filter_config *c, igi_config_fault *faul
     const igi_real one = IGI_R(1.0) + IGI_R(4.0) * IGI_REAL_EPS;
     const igi_real dt = c->max_dt_s;
     if (!(c->k1_ps * dt <= one)) {
-        return fail(fault, IGI_ERR_RANGE, "k1_ps", "rate rule: k1_ps * max_dt_s above 1",
+        return igi__fault(fault, IGI_ERR_RANGE, "k1_ps", IGI_WHY_RATE,
                     c->k1_ps, one / dt);
     }
     if (!(c->k2_ps2 * dt * dt <= IGI_FILTER_MAX_K2_DT2 * one)) {
-        return fail(fault, IGI_ERR_RANGE, "k2_ps2",
-                    "rate rule: k2_ps2 * max_dt_s^2 above IGI_FILTER_MAX_K2_DT2", c->k2_ps2,
+        return igi__fault(fault, IGI_ERR_RANGE, "k2_ps2", IGI_WHY_RATE, c->k2_ps2,
                     IGI_FILTER_MAX_K2_DT2 * one / (dt * dt));
     }
     if (!(c->k3_ps3 * dt * dt * dt <= one)) {
-        return fail(fault, IGI_ERR_RANGE, "k3_ps3", "rate rule: k3_ps3 * max_dt_s^3 above 1",
+        return igi__fault(fault, IGI_ERR_RANGE, "k3_ps3", IGI_WHY_RATE,
                     c->k3_ps3, one / (dt * dt * dt));
     }
     if (!(c->beta_tru_ps * dt <= one)) {
-        return fail(fault, IGI_ERR_RANGE, "beta_tru_ps",
-                    "rate rule: beta_tru_ps * max_dt_s above 1", c->beta_tru_ps, one / dt);
+        return igi__fault(fault, IGI_ERR_RANGE, "beta_tru_ps", IGI_WHY_RATE, c->beta_tru_ps, one / dt);
     }
     if (!(c->beta_hsf_ps * dt <= one)) {
-        return fail(fault, IGI_ERR_RANGE, "beta_hsf_ps",
-                    "rate rule: beta_hsf_ps * max_dt_s above 1", c->beta_hsf_ps, one / dt);
+        return igi__fault(fault, IGI_ERR_RANGE, "beta_hsf_ps", IGI_WHY_RATE, c->beta_hsf_ps, one / dt);
     }
     if (!(IGI_FILTER_MAX_SPEED_FPS * dt <= one * c->d_alt_ft)) {
-        return fail(fault, IGI_ERR_RANGE, "d_alt_ft",
-                    "rate rule: IGI_FILTER_MAX_SPEED_FPS * max_dt_s / d_alt_ft above 1",
-                    c->d_alt_ft, IGI_FILTER_MAX_SPEED_FPS * dt / one);
+        return igi__fault(fault, IGI_ERR_RANGE, "d_alt_ft", IGI_WHY_RATE, c->d_alt_ft,
+                    IGI_FILTER_MAX_SPEED_FPS * dt / one);
     }
     return IGI_OK;
 }
@@ -381,18 +362,13 @@ static igi_status check_loop(const igi_filter_config *c, igi_config_fault *fault
     const igi_real g2r = IGI_R(2.0) * c->g_fps2 / c->earth_radius_ft;
     const igi_real a1 = c->k2_ps2 - g2r;
     if (!(c->k1_ps > IGI_R(0.0))) {
-        return fail(fault, IGI_ERR_RANGE, "k1_ps", "vertical loop unstable: k1_ps not > 0",
-                    c->k1_ps, IGI_R(0.0));
+        return igi__fault(fault, IGI_ERR_RANGE, "k1_ps", IGI_WHY_LOOP, c->k1_ps, IGI_R(0.0));
     }
     if (!(a1 > IGI_R(0.0))) {
-        return fail(fault, IGI_ERR_RANGE, "k2_ps2",
-                    "vertical loop unstable: k2_ps2 not > 2 g_fps2 / earth_radius_ft",
-                    c->k2_ps2, g2r);
+        return igi__fault(fault, IGI_ERR_RANGE, "k2_ps2", IGI_WHY_LOOP, c->k2_ps2, g2r);
     }
     if (!(c->k1_ps * a1 > c->k3_ps3)) {
-        return fail(fault, IGI_ERR_RANGE, "k3_ps3",
-                    "vertical loop unstable: k3_ps3 not < k1_ps (k2_ps2 - 2 g_fps2 / earth_radius_ft)",
-                    c->k3_ps3, c->k1_ps * a1);
+        return igi__fault(fault, IGI_ERR_RANGE, "k3_ps3", IGI_WHY_LOOP, c->k3_ps3, c->k1_ps * a1);
     }
     return IGI_OK;
 }
@@ -415,43 +391,39 @@ static igi_status check_variances(const igi_filter_config *c, igi_config_fault *
             continue;
         }
         if (s_int > env[i]) {
-            return fail(fault, IGI_ERR_RANGE, d->name, "above its state's envelope", v,
+            return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_ENV_HI, v,
                         env[i] / scale[i]);
         }
         if (s_int < IGI_FILTER_MIN_SIGMA0_REL * env[i]) {
-            return fail(fault, IGI_ERR_RANGE, d->name,
-                        "below IGI_FILTER_MIN_SIGMA0_REL of its state's envelope", v,
+            return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_ENV_LO, v,
                         IGI_FILTER_MIN_SIGMA0_REL * env[i] / scale[i]);
         }
         if (!variance_usable(s_int * s_int) || !variance_usable(v * v)) {
-            return fail(fault, IGI_ERR_RANGE, d->name,
-                        "variance overflows or is below IGI_REAL_MIN", v, not_a_number());
+            return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_VARIANCE, v, igi__not_a_number());
         }
     }
     if (!variance_usable(c->sigma_pr_ft * c->sigma_pr_ft)) {
-        return fail(fault, IGI_ERR_RANGE, "sigma_pr_ft",
-                    "variance overflows or is below IGI_REAL_MIN", c->sigma_pr_ft,
-                    not_a_number());
+        return igi__fault(fault, IGI_ERR_RANGE, "sigma_pr_ft", IGI_WHY_VARIANCE, c->sigma_pr_ft,
+                    igi__not_a_number());
     }
     if (!variance_usable(c->sigma_prr_fps * c->sigma_prr_fps)) {
-        return fail(fault, IGI_ERR_RANGE, "sigma_prr_fps",
-                    "variance overflows or is below IGI_REAL_MIN", c->sigma_prr_fps,
-                    not_a_number());
+        return igi__fault(fault, IGI_ERR_RANGE, "sigma_prr_fps", IGI_WHY_VARIANCE, c->sigma_prr_fps,
+                    igi__not_a_number());
     }
     return IGI_OK;
 }
 
 igi_status igi_filter_config_check(const igi_filter_config *cfg, igi_config_fault *fault)
 {
-    const igi_real nan = not_a_number();
+    const igi_real nan = igi__not_a_number();
     igi_status st;
     unsigned phase;
 
     if (cfg == NULL) {
-        return fail(fault, IGI_ERR_NULL, NULL, "cfg is NULL", nan, nan);
+        return igi__fault(fault, IGI_ERR_NULL, NULL, IGI_WHY_NULL, nan, nan);
     }
     if (!design_known(cfg->design)) {
-        return fail(fault, IGI_ERR_DESIGN, "design", "not an igi_design", nan, nan);
+        return igi__fault(fault, IGI_ERR_DESIGN, "design", IGI_WHY_ENUM, nan, nan);
     }
     for (phase = 0u; phase < 2u; ++phase) {
         st = check_sigma0_sign(cfg, phase, fault);
@@ -482,7 +454,7 @@ igi_status igi_filter_config_check(const igi_filter_config *cfg, igi_config_faul
         st = check_variances(cfg, fault);
     }
     if (st == IGI_OK) {
-        (void)fail(fault, IGI_OK, NULL, NULL, nan, nan);
+        (void)igi__fault(fault, IGI_OK, NULL, NULL, nan, nan);
     }
     return st;
 }

@@ -7,19 +7,6 @@
 #include "igi_internal.h"
 #include "ud_internal.h"
 
-static igi_status check_nav(const igi_nav_state *nav)
-{
-    const igi_real v[] = {
-        nav->lat_rad, nav->lon_rad, nav->alt_ft,
-        nav->v_enu_fps[0], nav->v_enu_fps[1], nav->v_enu_fps[2], nav->wander_rad
-    };
-    if (!igi__all_finite(v, sizeof v / sizeof v[0])) {
-        return IGI_ERR_NONFINITE;
-    }
-    return igi__check_position(nav->lat_rad, nav->lon_rad, nav->alt_ft, nav->wander_rad,
-                               nav->v_enu_fps);
-}
-
 igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
                                const igi_nav_state *nav0, igi_filter_scratch *scratch,
                                uint32_t abi_signature)
@@ -38,7 +25,7 @@ igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
     }
     st = igi_filter_config_check(cfg, NULL);
     if (st == IGI_OK) {
-        st = check_nav(nav0);
+        st = igi_filter_nav_check(nav0, NULL);
     }
     if (st != IGI_OK) {
         return st;

@@ -165,12 +165,30 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
 
 /* filter_check.c: 1 if v[0..n) are all finite, else 0. */
 int igi__all_finite(const igi_real *v, size_t n);
-/* filter_check.c: 1 if |v[k]| <= lim for k < 3 (v finite), else 0. */
-int igi__within3(const igi_real v[3], igi_real lim);
-/* filter_check.c: position, wander and velocity within igi/filter.h's
- * limits (values finite).  Returns IGI_OK; IGI_ERR_RANGE. */
-igi_status igi__check_position(igi_real lat, igi_real lon, igi_real alt, igi_real wander,
-                               const igi_real v_enu_fps[3]);
+/* filter_check.c: write the fault (if asked for) and return st. */
+igi_status igi__fault(igi_config_fault *fault, igi_status st, const char *field,
+                      const char *reason, igi_real value, igi_real limit);
+/* filter_check.c: a quiet NaN (a fault's value or limit when there is none). */
+igi_real igi__not_a_number(void);
+
+/* The reasons igi_config_fault gives (igi_filter_config_check,
+ * igi_filter_nav_check, igi_filter_ins_check): a few generic texts, the
+ * bound in fault->limit, so that the tables hold no text but the field
+ * names (flash, docs/target.md).  Literals: the linker keeps one copy. */
+#define IGI_WHY_NULL       "NULL pointer"
+#define IGI_WHY_NONFINITE  "not finite"
+#define IGI_WHY_NOTPOS     "not positive"
+#define IGI_WHY_NEGATIVE   "negative"
+#define IGI_WHY_BELOW      "below its lower bound"
+#define IGI_WHY_ABOVE      "above its upper bound"
+#define IGI_WHY_ENUM       "not one of its type's values"
+#define IGI_WHY_RATE       "rate rule: too fast for max_dt_s"
+#define IGI_WHY_LOOP       "vertical loop unstable (Routh-Hurwitz)"
+#define IGI_WHY_ENV_HI     "above its state's envelope"
+#define IGI_WHY_ENV_LO     "below its state's envelope floor"
+#define IGI_WHY_VARIANCE   "variance not representable"
+#define IGI_WHY_ABOVE_CYCLE "above max_cycle_s"
+#define IGI_WHY_FSP        "dv/dt_s beyond IGI_FILTER_MAX_ABS_FSP_FPS2"
 /* filter_check.c: f was set up by init.  Returns IGI_OK; IGI_ERR_ORDER. */
 igi_status igi__filter_valid(const igi_filter *f);
 /* filter_check.c: 1 if every D element of the packed factors ud (f->n

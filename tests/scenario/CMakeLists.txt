@@ -40,7 +40,7 @@ if(NOT CMAKE_CROSSCOMPILING AND TARGET igi-sim)
   add_test(NAME scenario_cli_filter_k2_above_bound
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:igi-sim>
             -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/filter_k2_above_bound.yaml
-            "-DEXPECT=36: vertical_channel.k2_per_s2 = 0.05: above IGI_FILTER_MAX_K2_PS2 (filter field k2_ps2)"
+            "-DEXPECT=36: vertical_channel.k2_per_s2 = 0.05: above its upper bound 0.03 (filter field k2_ps2)"
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_filter_k2_above_bound
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_filter_config_error.cmake)
   set_tests_properties(scenario_cli_filter_k2_above_bound PROPERTIES LABELS "${_labels}" TIMEOUT 60)

@@ -487,15 +487,24 @@ typedef struct igi_filter {
  * all a change of design needs.  Altimeter initial sigmas [choice,
  * docs/spec/filters.md section 1]: A 500 ft and 0.03; B sqrt(500^2 +
  * (0.03 h0)^2) ft; C sqrt(0.03^2 + (500/h0)^2), h0 = IGI_FILTER_REF_ALT_FT.
- * Returns IGI_OK; IGI_ERR_NULL (cfg).
+ * Returns IGI_OK; IGI_ERR_ABI (checked first, as igi_filter_init_abi:
+ * nothing written); IGI_ERR_NULL (cfg).
  */
-igi_status igi_filter_default_config(igi_filter_config *cfg);
+igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_signature);
+/* igi_filter_default_config passes the caller's build signature
+ * (igi/version.h): cfg is caller-sized storage, written only when the
+ * caller's igi_filter_config is the library's. */
+#define igi_filter_default_config(cfg) \
+    igi_filter_default_config_abi((cfg), IGI_ABI_SIGNATURE)
 
-/* Which field of a configuration igi_filter_config_check refused, and why. */
+/* Which field of a configuration (igi_filter_config_check) or of a
+ * navigation input (igi_filter_nav_check, igi_filter_ins_check) was
+ * refused, and why. */
 typedef struct igi_config_fault {
     const char *field;    /* the igi_filter_config member, e.g. "k2_ps2"
                              ("n_gyro_r2ps3[1]" for an array element); NULL when OK */
-    const char *reason;   /* short static text, e.g. "above IGI_FILTER_MAX_K2_PS2";
+    const char *reason;   /* short static text, one of a few generic ones, e.g.
+                             "above its upper bound" (the bound in limit);
                              NULL when OK */
     igi_real value;       /* the offending value (NaN when not an igi_real field) */
     igi_real limit;       /* the bound it broke (NaN when none) */
@@ -524,6 +533,39 @@ typedef struct igi_config_fault {
  */
 igi_status igi_filter_config_check(const igi_filter_config *cfg, igi_config_fault *fault);
 
+/* ---- Navigation inputs, field by field --------------------------------- */
+
+/*
+ * igi_filter_nav_check -- the check igi_filter_init makes of nav0 (init
+ * calls it), naming the field: lat_rad, lon_rad, alt_ft, v_enu_fps[0..2],
+ * wander_rad finite, in that order, then inside "Ranges accepted for
+ * navigation inputs" above: |lat_rad| <= IGI_FILTER_MAX_ABS_LAT_RAD,
+ * |lon_rad|, |wander_rad| <= IGI_FILTER_MAX_ABS_ANGLE_RAD, IGI_FILTER_MIN_ALT_FT
+ * <= alt_ft <= IGI_FILTER_MAX_ALT_FT, each |v_enu_fps[k]| <=
+ * IGI_FILTER_MAX_ABS_VEL_FPS (limit: the bound broken, signed).  t_us is
+ * not looked at.  fault may be NULL; when given it is always written
+ * (field NULL on OK).
+ * Returns IGI_OK; IGI_ERR_NULL (nav); IGI_ERR_NONFINITE; IGI_ERR_RANGE.
+ */
+igi_status igi_filter_nav_check(const igi_nav_state *nav, igi_config_fault *fault);
+
+/*
+ * igi_filter_ins_check -- the checks igi_filter_ins_sample makes of s that
+ * do not depend on the filter's state (ins_sample calls it), naming the
+ * field: every igi_real member finite (fields as igi_filter_nav_check, then
+ * dt_s, dv_enu_fps[0..2]); dt_s > 0 and <= cfg->max_dt_s; the navigation
+ * fields as igi_filter_nav_check; each component of the mean specific
+ * force dv_enu_fps[k] / dt_s within IGI_FILTER_MAX_ABS_FSP_FPS2 (field
+ * dv_enu_fps[k], value the specific force in ft/s^2).  cfg is the one
+ * given to igi_filter_init (not checked here).  Left to ins_sample: the
+ * time tag and the cycle's length.  fault may be NULL; when given it is
+ * always written (field NULL on OK).
+ * Returns IGI_OK; IGI_ERR_NULL (cfg or s); IGI_ERR_NONFINITE;
+ * IGI_ERR_NOT_POSITIVE (dt_s <= 0); IGI_ERR_RANGE.
+ */
+igi_status igi_filter_ins_check(const igi_filter_config *cfg, const igi_ins_sample *s,
+                                igi_config_fault *fault);
+
 /*
  * igi_filter_design_states -- number of states of a design (17, 16, 16).
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DESIGN.
@@ -548,8 +590,8 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
  * Returns IGI_OK; IGI_ERR_ABI (checked first, below); IGI_ERR_NULL (f, cfg,
  * nav0 or scratch); IGI_ERR_DESIGN,
  * IGI_ERR_NONFINITE, IGI_ERR_NOT_POSITIVE, IGI_ERR_RANGE (cfg, as
- * igi_filter_config_check reports); IGI_ERR_NONFINITE (nav0);
- * IGI_ERR_RANGE (nav0 out of range incl. velocity).  f untouched on error.
+ * igi_filter_config_check reports); IGI_ERR_NONFINITE, IGI_ERR_RANGE (nav0,
+ * as igi_filter_nav_check reports).  f untouched on error.
  */
 igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
                                const igi_nav_state *nav0, igi_filter_scratch *scratch,
@@ -578,7 +620,8 @@ igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
  * IGI_ERR_RANGE (dt_s > max_dt_s, the cycle would exceed max_cycle_s,
  * latitude, longitude, wander, altitude, a velocity component beyond
  * IGI_FILTER_MAX_ABS_VEL_FPS or a component of dv/dt beyond
- * IGI_FILTER_MAX_ABS_FSP_FPS2); IGI_ERR_NUMERIC (an entry of the new Phi
+ * IGI_FILTER_MAX_ABS_FSP_FPS2: igi_filter_ins_check names which, checked
+ * before the cycle and the time tag); IGI_ERR_NUMERIC (an entry of the new Phi
  * not finite: the step is not taken, Phi as it was; with init's bounds
  * this does not happen, a struct overwritten since can).  Nothing changed
  * on any error.

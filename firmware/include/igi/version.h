@@ -14,8 +14,8 @@
  * igi_filter_init_abi, and a UD-kernel-only user calls
  * igi_abi_check(IGI_ABI_SIGNATURE) once at start-up.  The library compares
  * it with the signature of its own compilation: IGI_ERR_ABI on a mismatch.
- * igi_filter_default_config fills a struct of the caller's layout, so a
- * program that calls it before init checks igi_abi_check first too.
+ * igi_filter_default_config (a macro too) fills a struct of the caller's
+ * layout and passes it the same way to igi_filter_default_config_abi.
  *
  * The signature is FNV-1a over 32-bit words: each step h -> (h ^ v) * p is a
  * bijection of v for a given h and of h for a given v, so a change of any
