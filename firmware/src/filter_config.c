@@ -240,7 +240,8 @@ static igi_status check_fields(const igi_filter_config *c, unsigned phase,
         const cfg_field *d = &cfg_fields[k];
         const igi_real v = cfg_value(c, d->off);
         if (phase == 0u && !IGI_ISFINITE(v)) {
-            return igi__fault(fault, IGI_ERR_NONFINITE, d->name, IGI_WHY_NONFINITE, v, igi__not_a_number());
+            return igi__fault(fault, IGI_ERR_NONFINITE, d->name, IGI_WHY_NONFINITE, v,
+                              igi__not_a_number());
         }
         if (phase == 1u && ((d->kind & IGI_CFG_POS) != 0u) && !(v > IGI_R(0.0))) {
             return igi__fault(fault, IGI_ERR_NOT_POSITIVE, d->name, IGI_WHY_NOTPOS, v, IGI_R(0.0));
@@ -272,7 +273,8 @@ static igi_status check_sigma0_sign(const igi_filter_config *c, unsigned phase,
             continue;
         }
         if (phase == 0u && !IGI_ISFINITE(v)) {
-            return igi__fault(fault, IGI_ERR_NONFINITE, d->name, IGI_WHY_NONFINITE, v, igi__not_a_number());
+            return igi__fault(fault, IGI_ERR_NONFINITE, d->name, IGI_WHY_NONFINITE, v,
+                              igi__not_a_number());
         }
         if (phase == 1u && !(v > IGI_R(0.0))) {
             return igi__fault(fault, IGI_ERR_NOT_POSITIVE, d->name, IGI_WHY_NOTPOS, v, IGI_R(0.0));
@@ -340,10 +342,12 @@ static igi_status check_rates(const igi_filter_config *c, igi_config_fault *faul
                     c->k3_ps3, one / (dt * dt * dt));
     }
     if (!(c->beta_tru_ps * dt <= one)) {
-        return igi__fault(fault, IGI_ERR_RANGE, "beta_tru_ps", IGI_WHY_RATE, c->beta_tru_ps, one / dt);
+        return igi__fault(fault, IGI_ERR_RANGE, "beta_tru_ps", IGI_WHY_RATE, c->beta_tru_ps,
+                          one / dt);
     }
     if (!(c->beta_hsf_ps * dt <= one)) {
-        return igi__fault(fault, IGI_ERR_RANGE, "beta_hsf_ps", IGI_WHY_RATE, c->beta_hsf_ps, one / dt);
+        return igi__fault(fault, IGI_ERR_RANGE, "beta_hsf_ps", IGI_WHY_RATE, c->beta_hsf_ps,
+                          one / dt);
     }
     if (!(IGI_FILTER_MAX_SPEED_FPS * dt <= one * c->d_alt_ft)) {
         return igi__fault(fault, IGI_ERR_RANGE, "d_alt_ft", IGI_WHY_RATE, c->d_alt_ft,
@@ -399,7 +403,8 @@ static igi_status check_variances(const igi_filter_config *c, igi_config_fault *
                         IGI_FILTER_MIN_SIGMA0_REL * env[i] / scale[i]);
         }
         if (!variance_usable(s_int * s_int) || !variance_usable(v * v)) {
-            return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_VARIANCE, v, igi__not_a_number());
+            return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_VARIANCE, v,
+                              igi__not_a_number());
         }
     }
     if (!variance_usable(c->sigma_pr_ft * c->sigma_pr_ft)) {

@@ -125,6 +125,23 @@ static void test_init_with_wrong_signature_is_refused_first(void)
                                                            IGI_ABI_SIGNATURE ^ 1u));
 }
 
+/* default_config: its own signature fills cfg, another is refused first,
+ * cfg untouched. */
+static void test_default_config_checks_the_signature_first(void)
+{
+    igi_filter_config cfg, keep;
+    memset(&cfg, 0xa5, sizeof cfg);
+    keep = cfg;
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ABI,
+                          igi_filter_default_config_abi(&cfg, IGI_ABI_SIGNATURE ^ 1u));
+    TEST_ASSERT_EQUAL_MEMORY(&keep, &cfg, sizeof cfg);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ABI,
+                          igi_filter_default_config_abi(NULL, IGI_ABI_SIGNATURE ^ 1u));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_default_config(NULL));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_DESIGN_A, cfg.design);
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -135,5 +152,6 @@ int main(void)
     RUN_TEST(test_version_get_null_is_refused);
     RUN_TEST(test_init_with_matching_signature_checks_arguments);
     RUN_TEST(test_init_with_wrong_signature_is_refused_first);
+    RUN_TEST(test_default_config_checks_the_signature_first);
     return UNITY_END();
 }

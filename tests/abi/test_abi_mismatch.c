@@ -2,8 +2,8 @@
  * test_abi_mismatch.c -- a caller compiled with another configuration than
  * the library it links (tests/abi/CMakeLists.txt builds this file several
  * times, each with one of: the other precision, another IGI_MAX_STATES,
- * another IGI_MAX_NOISE) gets IGI_ERR_ABI from igi_filter_init and from
- * igi_abi_check, and nothing of its storage is written; no crash (the
+ * another IGI_MAX_NOISE) gets IGI_ERR_ABI from igi_filter_init,
+ * igi_filter_default_config and igi_abi_check, and nothing of its storage is written; no crash (the
  * host-asan preset runs it too).
  */
 #include <string.h>
@@ -73,6 +73,14 @@ static void test_mismatched_init_with_nulls_is_refused(void)
     TEST_ASSERT_EQUAL_INT(IGI_ERR_ABI, igi_filter_init(NULL, NULL, NULL, NULL));
 }
 
+/* default_config writes a caller-sized struct: refused, nothing written. */
+static void test_mismatched_default_config_is_refused_and_writes_nothing(void)
+{
+    fill_sentinel();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ABI, igi_filter_default_config(&g_cfg.c));
+    TEST_ASSERT_TRUE(all_sentinel(&g_cfg, sizeof g_cfg));
+}
+
 /* igi_version_get's layout is the same in every build: the caller can read
  * what the library is and see that it differs from itself. */
 static void test_version_get_says_how_the_library_differs(void)
@@ -94,6 +102,7 @@ int main(void)
     RUN_TEST(test_mismatched_caller_fails_abi_check);
     RUN_TEST(test_mismatched_init_is_refused_and_writes_nothing);
     RUN_TEST(test_mismatched_init_with_nulls_is_refused);
+    RUN_TEST(test_mismatched_default_config_is_refused_and_writes_nothing);
     RUN_TEST(test_version_get_says_how_the_library_differs);
     return UNITY_END();
 }
