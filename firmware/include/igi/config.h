@@ -39,6 +39,17 @@ typedef double igi_real;
 #define IGI_REAL_FMT   "%.17g"
 #endif
 
+/* igi_wide: double on every build, for the quantities whose magnitude needs
+ * more than float's 24 bits -- raw pseudo-ranges (~7e7 ft: a float ulp is
+ * 8 ft there) and ECEF positions (igi/gps.h, the raw measurement entries).
+ * Only those paths compute in it; the filter itself stays in igi_real. */
+typedef double igi_wide;
+#define IGI_WIDE_EPS   DBL_EPSILON
+#define IGI_WIDE_MIN   DBL_MIN
+#define IGI_W(x)       ((double)(x))    /* literal of the wide type */
+#define IGI_WSQRT(x)   sqrt(x)
+#define IGI_WFABS(x)   fabs(x)
+
 /* isfinite() is a C99 type-generic macro: no float/double variants needed. */
 #define IGI_ISFINITE(x) (isfinite(x))
 

@@ -629,4 +629,95 @@ igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld
  */
 igi_status igi_filter_get_raw(const igi_filter *f, igi_filter_raw *raw);
 
+/* ---- Raw measurements and closed-loop feedback (docs/feedback.md) ------- */
+
+/* WGS-84 in igi_wide (igi/gps.h): the values of IGI_WGS84_A_FT and
+ * IGI_WGS84_F above before their rounding to igi_real (a test holds the
+ * two equal after it). */
+#define IGI_WGS84_A_FT_WIDE   IGI_W(20925646.325459316)   /* 6378137 m / 0.3048 */
+#define IGI_WGS84_F_WIDE      IGI_W(3.3528106647474805e-3) /* 1/298.257223563 */
+
+/*
+ * igi_filter_pseudorange_raw -- process one raw pseudo-range pr_ft (range
+ * plus receiver clock offset, ft) for the satellite at sat_ecef_ft at time
+ * t_us.  z = pr_ft - igi_gps_predict_range(f's INS state) is formed in
+ * igi_wide (no cancellation of the two ~7e7-ft numbers in float), then
+ * processed as igi_filter_pseudorange (gate, envelope, update; out as
+ * there).  Nothing changed on any error.
+ * Pre: initialized; no INS step pending; t_us the filter's current time;
+ * |pr_ft| <= IGI_GPS_MAX_ABS_PR_FT, |sat| <= IGI_GPS_MAX_SAT_RADIUS_FT.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized, or an INS
+ * step pending); IGI_ERR_TIME (t_us not the filter's time);
+ * IGI_ERR_NONFINITE; IGI_ERR_RANGE (pr_ft or the satellite beyond its
+ * bound, or as igi_filter_pseudorange); IGI_ERR_GEOMETRY;
+ * IGI_ERR_ENVELOPE; IGI_ERR_NOT_POSDEF; IGI_ERR_NUMERIC (as
+ * igi_filter_pseudorange).
+ */
+igi_status igi_filter_pseudorange_raw(igi_filter *f, int64_t t_us,
+                                      const igi_wide sat_ecef_ft[3], igi_wide pr_ft,
+                                      igi_meas_result *out);
+
+/*
+ * igi_filter_range_rate_raw -- process one raw pseudo-range rate prr_fps
+ * (range rate plus clock frequency offset, ft/s) for the satellite at
+ * sat_ecef_ft moving at sat_vel_ecef_fps (ECEF frame) at time t_us:
+ * z = prr_fps - igi_gps_predict_range_rate(f's INS state) in igi_wide, then
+ * as igi_filter_range_rate.  Nothing changed on any error.
+ * Pre: as igi_filter_pseudorange_raw; |prr_fps| <= IGI_GPS_MAX_ABS_PRR_FPS,
+ * |sat_vel| <= IGI_GPS_MAX_SAT_SPEED_FPS.
+ * Returns as igi_filter_pseudorange_raw.
+ */
+igi_status igi_filter_range_rate_raw(igi_filter *f, int64_t t_us,
+                                     const igi_wide sat_ecef_ft[3],
+                                     const igi_wide sat_vel_ecef_fps[3], igi_wide prr_fps,
+                                     igi_meas_result *out);
+
+/* Feedback groups (igi_filter_feedback). */
+#define IGI_FB_POSITION  0x01u  /* lat, lon, alt */
+#define IGI_FB_VELOCITY  0x02u  /* v east, north, up */
+#define IGI_FB_ATTITUDE  0x04u  /* eps_e, eps_n, eps_z */
+#define IGI_FB_CLOCK     0x08u  /* dtu, dtru */
+#define IGI_FB_ALTIMETER 0x10u  /* the design's altimeter states */
+#define IGI_FB_ALL       0x1Fu
+
+/* The corrections handed out by igi_filter_feedback: the estimates
+ * (INS-indicated minus true, report units) of the groups fed back, 0 for
+ * the others.  The caller SUBTRACTS each from its own quantity. */
+typedef struct igi_feedback {
+    uint32_t groups;       /* the groups fed back (the call's argument)       */
+    igi_real dlat_rad;     /* POSITION: from the INS latitude                 */
+    igi_real dlon_rad;     /*           from the INS longitude                */
+    igi_real dalt_ft;      /*           from the INS altitude                 */
+    igi_real dve_fps;      /* VELOCITY: from the INS east velocity            */
+    igi_real dvn_fps;      /*           north                                 */
+    igi_real dvz_fps;      /*           up                                    */
+    igi_real eps_e_rad;    /* ATTITUDE: platform tilt about east, north, up:  */
+    igi_real eps_n_rad;    /*   rotate the INS attitude back by these small   */
+    igi_real eps_z_rad;    /*   angles (docs/feedback.md)                     */
+    igi_real dtu_ft;       /* CLOCK: from the receiver clock phase (ft)       */
+    igi_real dtru_fps;     /*        and frequency (ft/s)                     */
+    igi_real e_po_ft;      /* ALTIMETER, design A: baro bias                  */
+    igi_real e_hsf;        /*        A: baro scale factor (-)                 */
+    igi_real e_bh_ft;      /*        B: baro bias                             */
+    igi_real e_seff;       /*        C: effective scale factor (-)            */
+} igi_feedback;
+
+/*
+ * igi_filter_feedback -- closed-loop reset (docs/feedback.md): hand out in
+ * *fb the estimates of the chosen groups, zero those states of x, and move
+ * f's own INS state (the latest and the one at the time of x) by the same
+ * position and velocity correction, so that later predictions and F use
+ * the corrected INS.  The U-D factors are unchanged: shifting the INS and
+ * the estimate by the same deterministic amount leaves the estimation
+ * error, hence its covariance, as it was.  The gyro drifts and daz are not
+ * fed back [choice].  groups = 0 hands out zeros and changes nothing.
+ * Pre: initialized; no INS step pending (call after the cycle's
+ * measurements); groups within IGI_FB_ALL.
+ * Returns IGI_OK; IGI_ERR_NULL (f, fb); IGI_ERR_ORDER (not initialized, or
+ * an INS step pending); IGI_ERR_RANGE (a bit outside IGI_FB_ALL, or the
+ * corrected INS state outside the navigation input ranges).  Nothing
+ * changed on any error (fb included).
+ */
+igi_status igi_filter_feedback(igi_filter *f, uint32_t groups, igi_feedback *fb);
+
 #endif /* IGI_FILTER_H */
