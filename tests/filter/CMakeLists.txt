@@ -18,3 +18,9 @@ foreach(_t test_filter_model test_filter_meas test_filter_run test_filter_errors
     target_include_directories(${_t} PRIVATE "${PROJECT_SOURCE_DIR}/firmware/src")
   endif()
 endforeach()
+# the raw entries over the F-4 mission stream (host: file input)
+if(NOT CMAKE_CROSSCOMPILING)
+  target_compile_definitions(test_filter_raw PRIVATE
+    FT_MISSION_STREAM="${PROJECT_SOURCE_DIR}/tests/golden/filter_stream_mission.txt")
+  target_link_libraries(test_filter_raw PRIVATE igi_stream)
+endif()

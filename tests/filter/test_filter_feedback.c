@@ -77,7 +77,7 @@ static void check_group(uint32_t grp)
     size_t i;
     memcpy(&f, &snap, sizeof f);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_feedback(&f, grp, &fb));
-    TEST_ASSERT_EQUAL_UINT32(grp, fb.groups);
+    TEST_ASSERT_TRUE(grp == fb.groups);
     for (i = 0u; i < f.n; ++i) {
         if (in_group(grp, &f, i)) {
             TEST_ASSERT_TRUE(f.x[i] == IGI_R(0.0));
@@ -172,14 +172,14 @@ static void test_all_groups_keep_the_corrected_solution(void)
         int kept = (i >= IGI_ST_DXF && i <= IGI_ST_DAZ);
         TEST_ASSERT_TRUE(f.x[i] == (kept ? snap.x[i] : IGI_R(0.0)));
     }
-    TEST_ASSERT_DOUBLE_WITHIN(2.0 * IGI_REAL_EPS, (double)before.corrected.lat_rad,
+    TEST_ASSERT_DOUBLE_WITHIN(2.0 * (double)IGI_REAL_EPS, (double)before.corrected.lat_rad,
                               (double)after.corrected.lat_rad);
-    TEST_ASSERT_DOUBLE_WITHIN(4.0 * IGI_REAL_EPS, (double)before.corrected.lon_rad,
+    TEST_ASSERT_DOUBLE_WITHIN(4.0 * (double)IGI_REAL_EPS, (double)before.corrected.lon_rad,
                               (double)after.corrected.lon_rad);
-    TEST_ASSERT_DOUBLE_WITHIN(2.0 * IGI_REAL_EPS * 2.5e4, (double)before.corrected.alt_ft,
+    TEST_ASSERT_DOUBLE_WITHIN(2.0 * (double)IGI_REAL_EPS * 2.5e4, (double)before.corrected.alt_ft,
                               (double)after.corrected.alt_ft);
     for (i = 0u; i < 3u; ++i) {
-        TEST_ASSERT_DOUBLE_WITHIN(2.0 * IGI_REAL_EPS * 1024.0,
+        TEST_ASSERT_DOUBLE_WITHIN(2.0 * (double)IGI_REAL_EPS * 1024.0,
                                   (double)before.corrected.v_enu_fps[i],
                                   (double)after.corrected.v_enu_fps[i]);
     }
@@ -299,8 +299,8 @@ static void test_feedback_to_a_position_out_of_range_is_err_range(void)
 #define CL_STEPS 50
 #define CL_NSAT 4
 #if IGI_REAL_IS_FLOAT
-#define CL_TOL_POS_FT 6.0     /* the float INS's lat/lon quantum is ~1 ft */
-#define CL_TOL_VEL_FPS 2.0e-2
+#define CL_TOL_POS_FT 6.0     /* measured 1.84: the float INS lat/lon quantum is ~1 ft */
+#define CL_TOL_VEL_FPS 1.0e-2  /* measured 3.4e-3 */
 #else
 #define CL_TOL_POS_FT 5.0e-3   /* measured 1.3e-3: F at INS states D apart */
 #define CL_TOL_VEL_FPS 1.0e-4  /* measured 2.8e-5 */

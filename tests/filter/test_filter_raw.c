@@ -352,6 +352,115 @@ static void test_raw_residual_beyond_envelope_is_err_envelope(void)
     expect_prr(IGI_ERR_ENVELOPE, now_us(&f), sat, satv, 4.1e5);
 }
 
+#ifdef FT_MISSION_STREAM
+#include "igi_stream/reader.h"
+#include "igi_stream/convert.h"
+
+/* z = raw - prediction entirely in float, as a caller without igi_wide
+ * would: float ECEF (libm float trig) and float range. */
+static double naive_float_pr(const igi_nav_state *ins, const double s[3], double raw)
+{
+    float la = (float)ins->lat_rad, lo = (float)ins->lon_rad, h = (float)ins->alt_ft;
+    float e2 = (float)(FT_F * (2.0 - FT_F)), sl = sinf(la), cl = cosf(la);
+    float rn = (float)FT_A_FT / sqrtf(1.0f - e2 * sl * sl);
+    float r[3], d[3];
+    r[0] = (rn + h) * cl * cosf(lo);
+    r[1] = (rn + h) * cl * sinf(lo);
+    r[2] = (rn * (1.0f - e2) + h) * sl;
+    d[0] = (float)s[0] - r[0];
+    d[1] = (float)s[1] - r[1];
+    d[2] = (float)s[2] - r[2];
+    return (double)((float)raw - sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+}
+
+/*
+ * The F-4 mission filter input stream (0-690 s, 1088 measurements): the
+ * raw values the host measured, raw = rho(stream INS) + z (the host's
+ * formula, double), through the raw entries; z of the entry (residual +
+ * prediction) against the same formula in double (libm) from the same
+ * inputs (the filter's INS state, the satellite, raw).  Bounds: pr 0.1 ft
+ * (the contract), prr 2e-3 ft/s (the same fraction, 1/200, of sigma_prr
+ * 0.45 ft/s).  Printed as figures, not tested: the entry's z against the
+ * stream's z (in float it includes the rounding of the INS latitude and
+ * longitude to float, ~1 ft on the ground), and the naive float
+ * subtraction against the double formula.
+ */
+static void test_mission_raw_z_float_error_against_double(void)
+{
+    stream_reader rd;
+    stream_record rec, last_ins;
+    igi_filter_config cfg;
+    double max_pr = 0.0, max_prr = 0.0, max_pr_s = 0.0, max_prr_s = 0.0, max_naive = 0.0;
+    int n_pr = 0, n_prr = 0, rc;
+    char msg[240];
+
+    memset(&last_ins, 0, sizeof last_ins);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(IGI_DESIGN_A, &cfg));
+    TEST_ASSERT_EQUAL_INT_MESSAGE(0, stream_reader_open_file(&rd, FT_MISSION_STREAM), rd.msg);
+    while ((rc = stream_reader_next(&rd, &rec)) == STREAM_RECORD) {
+        if (rec.kind == STREAM_REC_INIT) {
+            igi_nav_state n0;
+            (void)stream_record_to_nav_state(&rec, &n0);
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &n0, &ft_scratch));
+            last_ins = rec;
+        } else if (rec.kind == STREAM_REC_INS) {
+            igi_ins_sample s;
+            (void)stream_record_to_ins_sample(&rec, &s);
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_ins_sample(&f, &s));
+            last_ins = rec;
+        } else if (rec.kind == STREAM_REC_TU) {
+            TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_time_update(&f));
+        } else if (rec.kind == STREAM_REC_PR || rec.kind == STREAM_REC_PRR) {
+            const igi_nav_state *ins = &f.nav_x;
+            igi_meas_result r;
+            double raw, zref, zent;
+            if (rec.kind == STREAM_REC_PR) {
+                raw = ft_range(rec.sat_ecef_ft, last_ins.lat_rad, last_ins.lon_rad,
+                               last_ins.alt_ft) + rec.z;
+                TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange_raw(
+                                          &f, now_us(&f), rec.sat_ecef_ft, raw, &r));
+                zref = raw - ft_range(rec.sat_ecef_ft, (double)ins->lat_rad,
+                                      (double)ins->lon_rad, (double)ins->alt_ft);
+                zent = (double)r.residual + (double)r.predicted;
+                max_pr = fmax(max_pr, fabs(zent - zref));
+                max_pr_s = fmax(max_pr_s, fabs(zent - rec.z));
+                max_naive = fmax(max_naive, fabs(naive_float_pr(ins, rec.sat_ecef_ft, raw) - zref));
+                ++n_pr;
+            } else {
+                double v[3];
+                size_t k;
+                for (k = 0u; k < 3u; ++k) {
+                    v[k] = (double)ins->v_enu_fps[k];
+                }
+                raw = ft_range_rate(rec.sat_ecef_ft, rec.sat_vel_ecef_fps, last_ins.lat_rad,
+                                    last_ins.lon_rad, last_ins.alt_ft, last_ins.v_enu_fps)
+                      + rec.z;
+                TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate_raw(
+                                          &f, now_us(&f), rec.sat_ecef_ft,
+                                          rec.sat_vel_ecef_fps, raw, &r));
+                zref = raw - ft_range_rate(rec.sat_ecef_ft, rec.sat_vel_ecef_fps,
+                                           (double)ins->lat_rad, (double)ins->lon_rad,
+                                           (double)ins->alt_ft, v);
+                zent = (double)r.residual + (double)r.predicted;
+                max_prr = fmax(max_prr, fabs(zent - zref));
+                max_prr_s = fmax(max_prr_s, fabs(zent - rec.z));
+                ++n_prr;
+            }
+        }
+    }
+    stream_reader_close(&rd);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(STREAM_END, rc, rd.msg);
+    (void)snprintf(msg, sizeof msg,
+                   "mission raw z (%d pr, %d prr): vs double formula %.3g ft, %.3g ft/s; "
+                   "vs stream z %.3g ft, %.3g ft/s; naive float pr %.3g ft",
+                   n_pr, n_prr, max_pr, max_prr, max_pr_s, max_prr_s, max_naive);
+    printf("%s\n", msg);
+    TEST_ASSERT_EQUAL_INT(544, n_pr);
+    TEST_ASSERT_TRUE_MESSAGE(max_pr <= 0.1, msg);
+    TEST_ASSERT_TRUE_MESSAGE(max_prr <= 2.0e-3, msg);
+}
+#endif
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -369,5 +478,8 @@ int main(void)
     RUN_TEST(test_raw_values_beyond_their_bounds_are_err_range);
     RUN_TEST(test_raw_satellite_at_the_user_is_err_geometry);
     RUN_TEST(test_raw_residual_beyond_envelope_is_err_envelope);
+#ifdef FT_MISSION_STREAM
+    RUN_TEST(test_mission_raw_z_float_error_against_double);
+#endif
     return UNITY_END();
 }
