@@ -99,20 +99,23 @@ igi_status igi_gps_ecef_from_geodetic(igi_real lat_rad, igi_real lon_rad, igi_re
 }
 
 /* b = s - r and |b|; IGI_ERR_GEOMETRY when |b| is below 64 rounding units
- * of |s| + |r| (the filter's zero-length test, gps_meas.c: b is rounding
- * noise with no direction). */
+ * of sqrt(2 (|s|^2 + |r|^2)) >= |s| + |r| (the filter's zero-length test,
+ * gps_meas.c, in squares: b is rounding noise with no direction; one
+ * square root, which costs in software double on the M4F). */
 static igi_status line_of_sight(const igi_wide s[3], const igi_wide r[3], igi_wide b[3],
                                 igi_wide *rho)
 {
-    igi_wide scale = IGI_WSQRT(wdot3(s, s)) + IGI_WSQRT(wdot3(r, r));
+    igi_wide lim = IGI_W(64.0) * IGI_WIDE_EPS, rho2;
     size_t k;
     for (k = 0u; k < 3u; ++k) {
         b[k] = s[k] - r[k];
     }
-    *rho = IGI_WSQRT(wdot3(b, b));
-    if (!(*rho > IGI_W(64.0) * IGI_WIDE_EPS * scale) || !(*rho > IGI_WIDE_MIN)) {
+    rho2 = wdot3(b, b);
+    if (!(rho2 > lim * lim * IGI_W(2.0) * (wdot3(s, s) + wdot3(r, r)))
+        || !(rho2 > IGI_WIDE_MIN)) {
         return IGI_ERR_GEOMETRY;
     }
+    *rho = IGI_WSQRT(rho2);
     return IGI_OK;
 }
 
@@ -166,11 +169,12 @@ igi_status igi_gps_predict_range_rate(const igi_nav_state *ins, const igi_wide s
     if (st != IGI_OK) {
         return st;
     }
-    /* u.(v_s - C v): C v = v_e e + v_n n + v_u u in ECEF */
+    /* u.(v_s - C v) = b.(v_s - C v) / |b|, C v = v_e e + v_n n + v_u u in
+     * ECEF (one division: software double on the M4F) */
     for (k = 0u; k < 3u; ++k) {
         igi_wide vu = (igi_wide)v[0] * e[k] + (igi_wide)v[1] * n[k] + (igi_wide)v[2] * u[k];
-        rate += (b[k] / rho) * (sat_vel_ecef_fps[k] - vu);
+        rate += b[k] * (sat_vel_ecef_fps[k] - vu);
     }
-    *rate_fps = rate;
+    *rate_fps = rate / rho;
     return IGI_OK;
 }

@@ -59,7 +59,7 @@ igi_status igi_gps_ecef_from_geodetic(igi_real lat_rad, igi_real lon_rad, igi_re
  * IGI_GPS_MAX_SAT_RADIUS_FT.
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_NONFINITE; IGI_ERR_RANGE;
  * IGI_ERR_GEOMETRY (the satellite at the user: the range is below 64
- * rounding units of |s| + |r|, no line of sight).
+ * rounding units of sqrt(2 (|s|^2 + |r|^2)), no line of sight).
  */
 igi_status igi_gps_predict_range(const igi_nav_state *ins, const igi_wide sat_ecef_ft[3],
                                  igi_wide *range_ft);
