@@ -55,7 +55,7 @@ static igi_real est(const igi_filter *flt, size_t i)
     return flt->x[i] / flt->scale[i];
 }
 
-/* The states of each group (-1 ends a list). */
+/* 1 if state i belongs to group grp (of flt's design). */
 static int in_group(uint32_t grp, const igi_filter *flt, size_t i)
 {
     switch (grp) {
