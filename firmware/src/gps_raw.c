@@ -9,6 +9,22 @@
 
 #define WGS84_E2_WIDE (IGI_WGS84_F_WIDE * (IGI_W(2.0) - IGI_WGS84_F_WIDE))
 
+#if IGI_REAL_IS_FLOAT
+/* sqrt in igi_wide without libm's double sqrt (a call on the M4F, whose
+ * wrapper sets errno and so links newlib's reentrancy data): the FPU's
+ * float sqrt as a 24-bit seed, then two Newton steps (24 -> 48 -> 96
+ * bits), within 1 ulp.  Pre: FLT_MIN <= x <= FLT_MAX (the callers' values:
+ * 1 - e^2 sin^2 L, and squared ranges between 1.6e-13 and 1.1e18 ft^2). */
+static igi_wide wsqrt(igi_wide x)
+{
+    igi_wide y = (igi_wide)sqrtf((float)x);
+    y = IGI_W(0.5) * (y + x / y);
+    return IGI_W(0.5) * (y + x / y);
+}
+#else
+#define wsqrt(x) sqrt(x)   /* igi_wide is igi_real: the FPU's, as IGI_SQRT */
+#endif
+
 static igi_wide wdot3(const igi_wide a[3], const igi_wide b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -61,7 +77,7 @@ static igi_status ecef_and_axes(igi_real lat_rad, igi_real lon_rad, igi_real alt
     if (st != IGI_OK) {
         return st;   /* not reached: the ranges above are inside the kernel's */
     }
-    rn = IGI_WGS84_A_FT_WIDE / IGI_WSQRT(IGI_W(1.0) - WGS84_E2_WIDE * sl * sl);
+    rn = IGI_WGS84_A_FT_WIDE / wsqrt(IGI_W(1.0) - WGS84_E2_WIDE * sl * sl);
     nh = rn + (igi_wide)alt_ft;
     r[0] = nh * cl * co;
     r[1] = nh * cl * so;
@@ -115,7 +131,7 @@ static igi_status line_of_sight(const igi_wide s[3], const igi_wide r[3], igi_wi
         || !(rho2 > IGI_WIDE_MIN)) {
         return IGI_ERR_GEOMETRY;
     }
-    *rho = IGI_WSQRT(rho2);
+    *rho = wsqrt(rho2);
     return IGI_OK;
 }
 

@@ -47,8 +47,10 @@ typedef double igi_wide;
 #define IGI_WIDE_EPS   DBL_EPSILON
 #define IGI_WIDE_MIN   DBL_MIN
 #define IGI_W(x)       ((double)(x))    /* literal of the wide type */
-#define IGI_WSQRT(x)   sqrt(x)
 #define IGI_WFABS(x)   fabs(x)
+/* No IGI_WSQRT: on a single-precision FPU libm's double sqrt is a call
+ * whose wrapper sets errno, which would link newlib's reentrancy data;
+ * gps_raw.c has its own. */
 
 /* isfinite() is a C99 type-generic macro: no float/double variants needed. */
 #define IGI_ISFINITE(x) (isfinite(x))
