@@ -48,6 +48,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(host_sim)
 endif()
 add_subdirectory(tests)
+add_subdirectory(examples)
 # Target replay harness: host replay and the qemu replay ELFs.
 include(TargetReplay)
 
