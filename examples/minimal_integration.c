@@ -8,15 +8,18 @@
  *   - truth: the flight path on the WGS-84 ellipsoid, a receiver clock
  *     (phase and frequency error) and a baro altimeter with a bias;
  *   - the INS: truth plus an error state integrated at 50 Hz, driven by a
- *     horizontal accelerometer bias and gyro drift through the same
- *     tilt, Schuler and earth-rate couplings as the filter's F (Table 2-2),
- *     vertical channel held on the altimeter (baro-damped);
+ *     horizontal accelerometer bias and gyro drift through the main
+ *     couplings of the filter's F (Table 2-2: tilt, Schuler, earth and
+ *     transport rate; the velocity Coriolis terms left out), vertical
+ *     channel held on the altimeter (baro-damped);
  *   - GPS: 24 satellites on circular 55-degree orbits; those above 10
  *     degrees give a raw pseudo-range and range rate each second, with
  *     white noise from a small integer generator (the same on every
  *     machine).
  * The filter (design A, defaults of Table 3-1) takes every INS step, a
- * time update each second, then that second's measurements.  The program
+ * time update each second, then that second's measurements (differences
+ * formed here, in double), open loop: the navigation solution is the
+ * filter's corrected state, INS minus estimate.  The program
  * prints the navigation errors every minute and at the end, and exits 1
  * if a final error exceeds its bound (EX_BOUND_* below), 2 if a filter call
  * fails.  Compiled with EX_AIDED=0 the GPS is never given to the filter:
