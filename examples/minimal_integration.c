@@ -10,8 +10,9 @@
  *   - the INS: truth plus an error state integrated at 50 Hz, driven by a
  *     horizontal accelerometer bias and gyro drift through the main
  *     couplings of the filter's F (Table 2-2: tilt, Schuler, earth and
- *     transport rate; the velocity Coriolis terms left out), vertical
- *     channel held on the altimeter (baro-damped);
+ *     transport rate; the velocity Coriolis terms left out), and a
+ *     vertical channel damped by the altimeter through the third-order
+ *     baro loop the filter assumes (Table 2-2b, Eqs. 2-2, 2-3, 3-6);
  *   - GPS: 24 satellites on circular 55-degree orbits; those above 10
  *     degrees give a raw pseudo-range and range rate each second, with
  *     white noise from a small integer generator (the same on every
@@ -53,6 +54,11 @@ int main(void);
 #define EX_WGS84_E2 6.69437999014e-3
 #define EX_EARTH_RATE_RPS 7.2921151467e-5
 #define EX_G_FPS2 32.174
+
+/* Baro loop gains (Table 2-3): the INS must use the filter's cfg values. */
+#define EX_K1_PS 3.0e-2
+#define EX_K2_PS2 3.0e-4
+#define EX_K3_PS3 1.0e-6
 
 #define EX_GPS_RADIUS_FT 87139107.6           /* 26,560 km */
 #define EX_GPS_PERIOD_S 43082.0               /* half a sidereal day */
@@ -220,6 +226,7 @@ static void ex_truth_step(ex_truth *w, double dt)
 typedef struct ex_ins {
     double dlat, dlon, dh_ft;
     double dv_fps[3];
+    double daz_fps2;            /* the baro loop's integrator (Eq. 3-6) */
     double eps_rad[3];
     double acc_bias_fps2[2];    /* horizontal accelerometer bias (E, N) */
     double drift_rps[3];        /* gyro drift (E, N, U) */
@@ -231,10 +238,13 @@ static void ex_ins_init(ex_ins *e, const ex_truth *w)
     ex_radii(w->lat, &rm, &rn);
     e->dlat = 2000.0 / (rm + w->h_ft);
     e->dlon = -3000.0 / ((rn + w->h_ft) * cos(w->lat));
-    e->dh_ft = w->baro_bias_ft;       /* the baro loop holds h on the altimeter */
+    /* The baro loop settled on the altimeter: dh on the baro error, no
+     * vertical velocity error, the integrator balancing the 2g/R term. */
+    e->dh_ft = w->baro_bias_ft;
     e->dv_fps[0] = 2.0;
     e->dv_fps[1] = -1.5;
     e->dv_fps[2] = 0.0;
+    e->daz_fps2 = 2.0 * EX_G_FPS2 / EX_WGS84_A_FT * e->dh_ft;
     e->eps_rad[0] = 30.0 * EX_ARCSEC;
     e->eps_rad[1] = -20.0 * EX_ARCSEC;
     e->eps_rad[2] = 100.0 * EX_ARCSEC;
@@ -245,15 +255,17 @@ static void ex_ins_init(ex_ins *e, const ex_truth *w)
     e->drift_rps[2] = 0.004 * EX_DEG_PER_HR;
 }
 
-/* One step of the error dynamics (the horizontal part of Table 2-2 with
- * specific force (0, 0, g)): tilt couples g into the velocity error, the
- * velocity error rotates the level frame (Schuler), earth rate and
- * transport rate couple the tilts. */
+/* One step of the error dynamics (Table 2-2 with specific force (0, 0, g)):
+ * tilt couples g into the velocity error, the velocity error rotates the
+ * level frame (Schuler), earth rate and transport rate couple the tilts;
+ * vertically the baro loop pulls dh to the altimeter's error. */
 static void ex_ins_error_step(ex_ins *e, const ex_truth *w, double dt)
 {
     double rm, rn;
     double r, tl, we, wn, wz;
     double dve, dvn, de, dn, dz;
+    double dhb = e->dh_ft - w->baro_bias_ft;   /* INS minus baro altitude */
+    double dh_rate, dvz_rate, daz_rate;
     ex_radii(w->lat, &rm, &rn);
     r = rn + w->h_ft;
     tl = tan(w->lat);
@@ -265,6 +277,9 @@ static void ex_ins_error_step(ex_ins *e, const ex_truth *w, double dt)
     de = -e->dv_fps[1] / r + wz * e->eps_rad[1] - wn * e->eps_rad[2] + e->drift_rps[0];
     dn = e->dv_fps[0] / r - wz * e->eps_rad[0] + we * e->eps_rad[2] + e->drift_rps[1];
     dz = e->dv_fps[0] * tl / r + wn * e->eps_rad[0] - we * e->eps_rad[1] + e->drift_rps[2];
+    dh_rate = e->dv_fps[2] - EX_K1_PS * dhb;
+    dvz_rate = 2.0 * EX_G_FPS2 / EX_WGS84_A_FT * e->dh_ft - EX_K2_PS2 * dhb - e->daz_fps2;
+    daz_rate = EX_K3_PS3 * dhb;
     e->dlat += e->dv_fps[1] / (rm + w->h_ft) * dt;
     e->dlon += e->dv_fps[0] / ((rn + w->h_ft) * cos(w->lat)) * dt;
     e->dv_fps[0] += dve * dt;
@@ -272,6 +287,9 @@ static void ex_ins_error_step(ex_ins *e, const ex_truth *w, double dt)
     e->eps_rad[0] += de * dt;
     e->eps_rad[1] += dn * dt;
     e->eps_rad[2] += dz * dt;
+    e->dh_ft += dh_rate * dt;
+    e->dv_fps[2] += dvz_rate * dt;
+    e->daz_fps2 += daz_rate * dt;
 }
 
 /* The INS output for the filter: what the navigation computer's INS task
