@@ -18,9 +18,11 @@
  *     white noise from a small integer generator (the same on every
  *     machine).
  * The filter (design A, defaults of Table 3-1) takes every INS step, a
- * time update each second, then that second's measurements (differences
- * formed here, in double), open loop: the navigation solution is the
- * filter's corrected state, INS minus estimate.  The program
+ * time update each second, then that second's raw measurements, and
+ * closed loop: after the measurements every estimate the filter hands out
+ * (igi_filter_feedback) is taken out of the INS, the receiver clock and
+ * the altimeter, so the INS errors stay at the size of the estimation
+ * error.  The program
  * prints the navigation errors every minute and at the end, and exits 1
  * if a final error exceeds its bound (EX_BOUND_* below), 2 if a filter call
  * fails.  Compiled with EX_AIDED=0 the GPS is never given to the filter:
@@ -34,6 +36,7 @@
 #include <stdio.h>
 
 #include "igi/filter.h"
+#include "igi/gps.h"
 #include "igi/status.h"
 
 int main(void);
@@ -47,6 +50,7 @@ int main(void);
 #define EX_UG (32.174e-6)                    /* ft/s^2 */
 
 #define EX_INS_HZ 50                         /* INS steps per second */
+#define EX_STEP_US (1000000 / EX_INS_HZ)     /* INS step, integer microseconds */
 #define EX_FLIGHT_S 600                      /* flight length */
 #define EX_PRINT_EVERY_S 60
 
@@ -186,6 +190,7 @@ static void ex_sat(int k, double t_s, double pos_ft[3], double vel_fps[3])
 /* ---- The aircraft: truth, clock, altimeter ----------------------------- */
 
 typedef struct ex_truth {
+    int64_t t_us;               /* the navigation computer's clock */
     double t_s;
     double lat, lon, h_ft;
     double v_enu_fps[3];
@@ -196,6 +201,7 @@ typedef struct ex_truth {
 static void ex_truth_init(ex_truth *w)
 {
     double spd = 800.0, hdg = 45.0 * EX_DEG;
+    w->t_us = 0;
     w->t_s = 0.0;
     w->lat = 42.5 * EX_DEG;
     w->lon = -71.0 * EX_DEG;
@@ -215,7 +221,8 @@ static void ex_truth_step(ex_truth *w, double dt)
     w->lat += w->v_enu_fps[1] / (rm + w->h_ft) * dt;
     w->lon += w->v_enu_fps[0] / ((rn + w->h_ft) * cos(w->lat)) * dt;
     w->clk_ft += w->clk_fps * dt;
-    w->t_s += dt;
+    w->t_us += EX_STEP_US;
+    w->t_s = (double)w->t_us * 1.0e-6;
 }
 
 /* ---- The INS: truth plus an integrated error state ---------------------- */
@@ -230,7 +237,13 @@ typedef struct ex_ins {
     double eps_rad[3];
     double acc_bias_fps2[2];    /* horizontal accelerometer bias (E, N) */
     double drift_rps[3];        /* gyro drift (E, N, U) */
+    double baro_corr_ft;        /* correction the INS applies to the altimeter */
 } ex_ins;
+
+/* The receiver's clock model: what it takes out of its raw measurements. */
+typedef struct ex_receiver {
+    double clk_corr_ft, clk_corr_fps;
+} ex_receiver;
 
 static void ex_ins_init(ex_ins *e, const ex_truth *w)
 {
@@ -253,6 +266,7 @@ static void ex_ins_init(ex_ins *e, const ex_truth *w)
     e->drift_rps[0] = 0.003 * EX_DEG_PER_HR;
     e->drift_rps[1] = -0.002 * EX_DEG_PER_HR;
     e->drift_rps[2] = 0.004 * EX_DEG_PER_HR;
+    e->baro_corr_ft = 0.0;
 }
 
 /* One step of the error dynamics (Table 2-2 with specific force (0, 0, g)):
@@ -264,7 +278,7 @@ static void ex_ins_error_step(ex_ins *e, const ex_truth *w, double dt)
     double rm, rn;
     double r, tl, we, wn, wz;
     double dve, dvn, de, dn, dz;
-    double dhb = e->dh_ft - w->baro_bias_ft;   /* INS minus baro altitude */
+    double dhb = e->dh_ft - (w->baro_bias_ft - e->baro_corr_ft); /* INS minus baro altitude */
     double dh_rate, dvz_rate, daz_rate;
     ex_radii(w->lat, &rm, &rn);
     r = rn + w->h_ft;
@@ -297,7 +311,7 @@ static void ex_ins_error_step(ex_ins *e, const ex_truth *w, double dt)
 static void ex_ins_sample(const ex_ins *e, const ex_truth *w, double dt, igi_ins_sample *s)
 {
     int i;
-    s->t_s = (igi_real)w->t_s;
+    s->t_us = w->t_us;
     s->dt_s = (igi_real)dt;
     s->lat_rad = (igi_real)(w->lat + e->dlat);
     s->lon_rad = (igi_real)(w->lon + e->dlon);
@@ -317,8 +331,8 @@ static void ex_ins_sample(const ex_ins *e, const ex_truth *w, double dt, igi_ins
 
 /* Raw pseudo-range and range rate of satellite k as the receiver measures
  * them; returns 0 when the satellite is below the mask. */
-static int ex_gps_raw(int k, const ex_truth *w, double sat_ft[3], double sat_fps[3],
-                      double *pr_ft, double *prr_fps)
+static int ex_gps_raw(int k, const ex_truth *w, const ex_receiver *rx, igi_wide sat_ft[3],
+                      igi_wide sat_fps[3], igi_wide *pr_ft, igi_wide *prr_fps)
 {
     double r[3], e[3], n[3], u[3], los[3], v[3], rho;
     int i;
@@ -336,32 +350,10 @@ static int ex_gps_raw(int k, const ex_truth *w, double sat_ft[3], double sat_fps
         v[i] = sat_fps[i]
                - (e[i] * w->v_enu_fps[0] + n[i] * w->v_enu_fps[1] + u[i] * w->v_enu_fps[2]);
     }
-    *pr_ft = rho + w->clk_ft + EX_SIGMA_PR_FT * ex_normal();
-    *prr_fps = ex_dot(los, v) / rho + w->clk_fps + EX_SIGMA_PRR_FPS * ex_normal();
+    *pr_ft = rho + (w->clk_ft - rx->clk_corr_ft) + EX_SIGMA_PR_FT * ex_normal();
+    *prr_fps = ex_dot(los, v) / rho + (w->clk_fps - rx->clk_corr_fps)
+               + EX_SIGMA_PRR_FPS * ex_normal();
     return 1;
-}
-
-/* Measured minus computed: the prediction from the INS-indicated position
- * and velocity (docs/filter.md, "Measurements"), in double -- in float
- * the difference of two 7e7-ft ranges would lose feet. */
-static void ex_gps_difference(const igi_nav_state *ins, const double sat_ft[3],
-                              const double sat_fps[3], double pr_ft, double prr_fps,
-                              double *z_pr_ft, double *z_prr_fps)
-{
-    double lat = (double)ins->lat_rad, lon = (double)ins->lon_rad;
-    double r[3], e[3], n[3], u[3], los[3], v[3], rho;
-    int i;
-    ex_ecef(lat, lon, (double)ins->alt_ft, r);
-    ex_enu_axes(lat, lon, e, n, u);
-    for (i = 0; i < 3; i++) {
-        los[i] = sat_ft[i] - r[i];
-        v[i] = sat_fps[i]
-               - (e[i] * (double)ins->v_enu_fps[0] + n[i] * (double)ins->v_enu_fps[1]
-                  + u[i] * (double)ins->v_enu_fps[2]);
-    }
-    rho = sqrt(ex_dot(los, los));
-    *z_pr_ft = pr_ft - rho;
-    *z_prr_fps = prr_fps - ex_dot(los, v) / rho;
 }
 
 /* ---- Filter calls ------------------------------------------------------ */
@@ -378,14 +370,22 @@ static int ex_fail(const char *call, igi_status st)
 static igi_status ex_filter_start(const ex_truth *w, const ex_ins *e)
 {
     igi_filter_config cfg;
+    igi_config_fault fault;
     igi_nav_state nav0;
     igi_ins_sample s;
-    igi_status st = igi_filter_default_config(IGI_DESIGN_A, &cfg);
+    igi_status st = igi_filter_default_config(&cfg);
     if (st != IGI_OK) {
         return st;
     }
+    cfg.design = IGI_DESIGN_A;   /* the one place the design is given */
+    st = igi_filter_config_check(&cfg, &fault);
+    if (st != IGI_OK) {
+        printf("minimal_integration: configuration: %s = %g: %s (limit %g)\n", fault.field,
+               (double)fault.value, fault.reason, (double)fault.limit);
+        return st;
+    }
     ex_ins_sample(e, w, 0.0, &s);
-    nav0.t_s = s.t_s;
+    nav0.t_us = s.t_us;
     nav0.lat_rad = s.lat_rad;
     nav0.lon_rad = s.lon_rad;
     nav0.alt_ft = s.alt_ft;
@@ -397,30 +397,21 @@ static igi_status ex_filter_start(const ex_truth *w, const ex_ins *e)
 }
 
 /* This second's measurements, at the time of the time update just done. */
-static igi_status ex_gps_update(const ex_truth *w, int *n_used)
+static igi_status ex_gps_update(const ex_truth *w, const ex_receiver *rx, int *n_used)
 {
-    igi_filter_estimate est;
     igi_meas_result res;
-    igi_real sat_r[3], vel_r[3];
-    double sat[3], vel[3], pr, prr, z_pr, z_prr;
-    int k, i;
-    igi_status st = igi_filter_get_estimate(&ex_filter, &est);
+    igi_wide sat[3], vel[3], pr, prr;
+    int k;
+    igi_status st;
     *n_used = 0;
-    if (st != IGI_OK) {
-        return st;
-    }
     for (k = 0; k < EX_N_SATS; k++) {
-        if (!ex_gps_raw(k, w, sat, vel, &pr, &prr)) {
+        if (!ex_gps_raw(k, w, rx, sat, vel, &pr, &prr)) {
             continue;
         }
-        ex_gps_difference(&est.ins, sat, vel, pr, prr, &z_pr, &z_prr);
-        for (i = 0; i < 3; i++) {
-            sat_r[i] = (igi_real)sat[i];
-            vel_r[i] = (igi_real)vel[i];
-        }
-        st = igi_filter_pseudorange(&ex_filter, sat_r, (igi_real)z_pr, &res);
+        /* Tagged with the time of the INS step just ended: the filter's. */
+        st = igi_filter_pseudorange_raw(&ex_filter, w->t_us, sat, pr, &res);
         if (st == IGI_OK) {
-            st = igi_filter_range_rate(&ex_filter, sat_r, vel_r, (igi_real)z_prr, &res);
+            st = igi_filter_range_rate_raw(&ex_filter, w->t_us, sat, vel, prr, &res);
         }
         if (st == IGI_ERR_ENVELOPE) {
             continue;   /* this measurement cannot be true of this state: drop it */
@@ -430,6 +421,30 @@ static igi_status ex_gps_update(const ex_truth *w, int *n_used)
         }
         (*n_used)++;
     }
+    return IGI_OK;
+}
+
+/* Closed loop: take the filter's estimates out of the INS, the receiver
+ * clock and the altimeter (docs/feedback.md); the filter has zeroed them. */
+static igi_status ex_feedback(ex_ins *e, ex_receiver *rx, const ex_truth *w)
+{
+    igi_feedback fb;
+    igi_status st = igi_filter_feedback(&ex_filter, IGI_FB_ALL, &fb);
+    if (st != IGI_OK) {
+        return st;
+    }
+    e->dlat -= (double)fb.dlat_rad;
+    e->dlon -= (double)fb.dlon_rad;
+    e->dh_ft -= (double)fb.dalt_ft;
+    e->dv_fps[0] -= (double)fb.dve_fps;
+    e->dv_fps[1] -= (double)fb.dvn_fps;
+    e->dv_fps[2] -= (double)fb.dvz_fps;
+    e->eps_rad[0] -= (double)fb.eps_e_rad;   /* small-angle rotation back */
+    e->eps_rad[1] -= (double)fb.eps_n_rad;
+    e->eps_rad[2] -= (double)fb.eps_z_rad;
+    rx->clk_corr_ft += (double)fb.dtu_ft;
+    rx->clk_corr_fps += (double)fb.dtru_fps;
+    e->baro_corr_ft += (double)fb.e_po_ft + (w->h_ft + e->dh_ft) * (double)fb.e_hsf;
     return IGI_OK;
 }
 
@@ -480,6 +495,7 @@ int main(void)
 {
     static ex_truth w;
     static ex_ins e;
+    static ex_receiver rx;
     igi_filter_estimate est;
     ex_errors err;
     igi_ins_sample s;
@@ -500,7 +516,7 @@ int main(void)
             /* INS task, 50 Hz: one step of the aircraft and of its INS. */
             ex_ins_error_step(&e, &w, dt);
             ex_truth_step(&w, dt);
-            w.t_s = (double)(sec - 1) + (double)(k + 1) * dt;   /* no drift in t */
+            rx.clk_corr_ft += rx.clk_corr_fps * dt;
             ex_ins_sample(&e, &w, dt, &s);
             st = igi_filter_ins_sample(&ex_filter, &s);
             if (st != IGI_OK) {
@@ -513,10 +529,14 @@ int main(void)
             return ex_fail("igi_filter_time_update", st);
         }
         if (EX_AIDED) {
-            st = ex_gps_update(&w, &n_sats);
+            st = ex_gps_update(&w, &rx, &n_sats);
         }
         if (st != IGI_OK) {
-            return ex_fail("igi_filter_pseudorange/range_rate", st);
+            return ex_fail("igi_filter_pseudorange_raw/range_rate_raw", st);
+        }
+        st = ex_feedback(&e, &rx, &w);
+        if (st != IGI_OK) {
+            return ex_fail("igi_filter_feedback", st);
         }
         st = igi_filter_get_estimate(&ex_filter, &est);
         if (st != IGI_OK) {
