@@ -52,9 +52,8 @@ static const igi_real nav_hi[NAV_N] = {
     IGI_FILTER_MAX_ABS_ANGLE_RAD
 };
 
-/* v[0..n) finite, then v[0..NAV_N) within their bounds (the altitude's lower
- * bound IGI_FILTER_MIN_ALT_FT, the others symmetric). */
-static igi_status nav_fields(const igi_real *v, size_t n, igi_config_fault *fault)
+/* v[0..n) finite. */
+static igi_status nav_finite(const igi_real *v, size_t n, igi_config_fault *fault)
 {
     size_t k;
     for (k = 0u; k < n; ++k) {
@@ -63,6 +62,14 @@ static igi_status nav_fields(const igi_real *v, size_t n, igi_config_fault *faul
                               igi__not_a_number());
         }
     }
+    return IGI_OK;
+}
+
+/* v[0..NAV_N) within their bounds (the altitude's lower bound
+ * IGI_FILTER_MIN_ALT_FT, the others symmetric). */
+static igi_status nav_ranges(const igi_real *v, igi_config_fault *fault)
+{
+    size_t k;
     for (k = 0u; k < NAV_N; ++k) {
         const igi_real lo = (k == 2u) ? IGI_FILTER_MIN_ALT_FT : -nav_hi[k];
         if (v[k] < lo) {
@@ -76,9 +83,30 @@ static igi_status nav_fields(const igi_real *v, size_t n, igi_config_fault *faul
     return igi__fault(fault, IGI_OK, NULL, NULL, igi__not_a_number(), igi__not_a_number());
 }
 
+/* |v[k]| <= lim for k < 3 (v finite). */
+int igi__within3(const igi_real v[3], igi_real lim)
+{
+    return IGI_FABS(v[0]) <= lim && IGI_FABS(v[1]) <= lim && IGI_FABS(v[2]) <= lim;
+}
+
+igi_status igi__check_position(igi_real lat, igi_real lon, igi_real alt, igi_real wander,
+                               const igi_real v_enu_fps[3])
+{
+    igi_real v[NAV_N];
+    v[0] = lat;
+    v[1] = lon;
+    v[2] = alt;
+    v[3] = v_enu_fps[0];
+    v[4] = v_enu_fps[1];
+    v[5] = v_enu_fps[2];
+    v[6] = wander;
+    return nav_ranges(v, NULL);
+}
+
 igi_status igi_filter_nav_check(const igi_nav_state *nav, igi_config_fault *fault)
 {
     igi_real v[NAV_N];
+    igi_status st;
     if (nav == NULL) {
         return igi__fault(fault, IGI_ERR_NULL, NULL, IGI_WHY_NULL, igi__not_a_number(),
                           igi__not_a_number());
@@ -90,7 +118,8 @@ igi_status igi_filter_nav_check(const igi_nav_state *nav, igi_config_fault *faul
     v[4] = nav->v_enu_fps[1];
     v[5] = nav->v_enu_fps[2];
     v[6] = nav->wander_rad;
-    return nav_fields(v, NAV_N, fault);
+    st = nav_finite(v, NAV_N, fault);
+    return (st != IGI_OK) ? st : nav_ranges(v, fault);
 }
 
 igi_status igi_filter_ins_check(const igi_filter_config *cfg, const igi_ins_sample *s,
@@ -115,9 +144,9 @@ igi_status igi_filter_ins_check(const igi_filter_config *cfg, const igi_ins_samp
     v[9] = s->dv_enu_fps[1];
     v[10] = s->dv_enu_fps[2];
     /* finiteness of all, then the step (its length), then the state */
-    st = nav_fields(v, INS_N, NULL);
-    if (st == IGI_ERR_NONFINITE) {
-        return nav_fields(v, INS_N, fault);
+    st = nav_finite(v, INS_N, fault);
+    if (st != IGI_OK) {
+        return st;
     }
     if (!(s->dt_s > IGI_R(0.0))) {
         return igi__fault(fault, IGI_ERR_NOT_POSITIVE, nav_names[7], IGI_WHY_NOTPOS, s->dt_s,
@@ -127,7 +156,7 @@ igi_status igi_filter_ins_check(const igi_filter_config *cfg, const igi_ins_samp
         return igi__fault(fault, IGI_ERR_RANGE, nav_names[7], IGI_WHY_ABOVE, s->dt_s,
                           cfg->max_dt_s);
     }
-    st = nav_fields(v, NAV_N, fault);
+    st = nav_ranges(v, fault);
     if (st != IGI_OK) {
         return st;
     }

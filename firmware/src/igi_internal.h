@@ -165,6 +165,13 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
 
 /* filter_check.c: 1 if v[0..n) are all finite, else 0. */
 int igi__all_finite(const igi_real *v, size_t n);
+/* filter_check.c: 1 if |v[k]| <= lim for k < 3 (v finite), else 0. */
+int igi__within3(const igi_real v[3], igi_real lim);
+/* filter_check.c: position, wander and velocity within igi/filter.h's
+ * limits (the ranges of igi_filter_nav_check; values finite).
+ * Returns IGI_OK; IGI_ERR_RANGE. */
+igi_status igi__check_position(igi_real lat, igi_real lon, igi_real alt, igi_real wander,
+                               const igi_real v_enu_fps[3]);
 /* filter_check.c: write the fault (if asked for) and return st. */
 igi_status igi__fault(igi_config_fault *fault, igi_status st, const char *field,
                       const char *reason, igi_real value, igi_real limit);

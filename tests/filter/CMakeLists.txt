@@ -11,7 +11,7 @@ target_include_directories(igi_filter_test_util PUBLIC "${CMAKE_CURRENT_SOURCE_D
 
 foreach(_t test_filter_model test_filter_meas test_filter_run test_filter_errors test_filter_envelope
            test_filter_config test_filter_time test_filter_nav_check
-           test_nav_trig)
+           test_nav_trig test_filter_raw test_filter_feedback)
   igi_add_unity_test(NAME ${_t} SOURCES ${_t}.c
     LIBS igi_filter_test_util igi_firmware m TARGET LABELS filter)
   if(TARGET ${_t})
@@ -19,3 +19,9 @@ foreach(_t test_filter_model test_filter_meas test_filter_run test_filter_errors
     target_include_directories(${_t} PRIVATE "${PROJECT_SOURCE_DIR}/firmware/src")
   endif()
 endforeach()
+# the raw entries over the F-4 mission stream (host: file input)
+if(NOT CMAKE_CROSSCOMPILING)
+  target_compile_definitions(test_filter_raw PRIVATE
+    FT_MISSION_STREAM="${PROJECT_SOURCE_DIR}/tests/golden/filter_stream_mission.txt")
+  target_link_libraries(test_filter_raw PRIVATE igi_stream)
+endif()

@@ -39,6 +39,19 @@ typedef double igi_real;
 #define IGI_REAL_FMT   "%.17g"
 #endif
 
+/* igi_wide: double on every build, for the quantities whose magnitude needs
+ * more than float's 24 bits -- raw pseudo-ranges (~7e7 ft: a float ulp is
+ * 8 ft there) and ECEF positions (igi/gps.h, the raw measurement entries).
+ * Only those paths compute in it; the filter itself stays in igi_real. */
+typedef double igi_wide;
+#define IGI_WIDE_EPS   DBL_EPSILON
+#define IGI_WIDE_MIN   DBL_MIN
+#define IGI_W(x)       ((double)(x))    /* literal of the wide type */
+#define IGI_WFABS(x)   fabs(x)
+/* No IGI_WSQRT: on a single-precision FPU libm's double sqrt is a call
+ * whose wrapper sets errno, which would link newlib's reentrancy data;
+ * gps_raw.c has its own. */
+
 /* isfinite() is a C99 type-generic macro: no float/double variants needed. */
 #define IGI_ISFINITE(x) (isfinite(x))
 
