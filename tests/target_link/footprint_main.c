@@ -8,7 +8,8 @@
  *   0  nothing (baseline: startup and semihosting exit only)
  *   1  the flight calls for design FP_DESIGN: default_config, init,
  *      ins_sample, time_update, pseudorange, range_rate, get_estimate
- *   2  every public function of igi/filter.h, igi/ud.h and igi/status.h
+ *   2  every public function of igi/filter.h, igi/gps.h, igi/ud.h and
+ *      igi/status.h
  * FP_BAD (negative control for the symbol check): also calls malloc and
  * printf.
  *
@@ -18,6 +19,7 @@
 #include <stddef.h>
 
 #include "igi/filter.h"
+#include "igi/gps.h"
 #include "igi/status.h"
 #include "igi/ud.h"
 
@@ -111,6 +113,23 @@ int main(void)
         acc += (int)igi_ud_bierman(n, ud, h, in_real[1], in_real[2], &work, vec, &sv, &ni);
         acc += (int)igi_ud_thornton(n, ud, cov, IGI_FILTER_MAX_STATES, n, cov,
                                     IGI_FILTER_MAX_STATES, vec, &work);
+        {
+            igi_wide w[3], wv[3], r = 0.0;
+            igi_feedback fb;
+            igi_config_fault fl;
+            for (i = 0; i < 3u; i++) {
+                w[i] = (igi_wide)in_real[7];
+                wv[i] = (igi_wide)in_real[6];
+            }
+            acc += (int)igi_filter_nav_check(&nav, &fl);
+            acc += (int)igi_filter_ins_check(&cfg, &s, &fl);
+            acc += (int)igi_gps_ecef_from_geodetic(nav.lat_rad, nav.lon_rad, nav.alt_ft, w);
+            acc += (int)igi_gps_predict_range(&nav, w, &r);
+            acc += (int)igi_gps_predict_range_rate(&nav, w, wv, &r);
+            acc += (int)igi_filter_pseudorange_raw(&filter, s.t_us, w, r, &res);
+            acc += (int)igi_filter_range_rate_raw(&filter, s.t_us, w, wv, r, &res);
+            acc += (int)igi_filter_feedback(&filter, IGI_FB_ALL, &fb);
+        }
         acc += (int)(name != NULL) + (int)igi_status_name((igi_status)acc)[0];
     }
 #endif

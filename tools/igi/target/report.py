@@ -41,8 +41,15 @@ import sys
 from igi.stream import LINEARIZATIONS
 
 DESIGNS = "ABC"
-FLIGHT_API = ["igi_filter_default_config", "igi_filter_init", "igi_filter_ins_sample",
-              "igi_filter_time_update", "igi_filter_pseudorange", "igi_filter_range_rate",
+# The calls a flight makes (igi_filter_init and igi_filter_default_config are
+# macros: their functions are the _abi ones), the checks of its inputs, the
+# raw measurement entries with their prediction helpers and the closed loop.
+FLIGHT_API = ["igi_filter_default_config_abi", "igi_filter_config_check",
+              "igi_filter_init_abi", "igi_filter_nav_check", "igi_filter_ins_check",
+              "igi_filter_ins_sample", "igi_filter_time_update", "igi_filter_pseudorange",
+              "igi_filter_range_rate", "igi_filter_pseudorange_raw",
+              "igi_filter_range_rate_raw", "igi_gps_ecef_from_geodetic",
+              "igi_gps_predict_range", "igi_gps_predict_range_rate", "igi_filter_feedback",
               "igi_filter_get_estimate"]
 MEASURED_API = ["igi_filter_init", "igi_filter_ins_sample", "igi_filter_time_update",
                 "igi_filter_pseudorange", "igi_filter_range_rate", "igi_filter_get_estimate"]
@@ -348,7 +355,8 @@ def stack_analysis(obj_dir, elf, objdump):
     indirect_od = {f: dis[f]["indirect"] for f in lib_funcs if f in dis and dis[f]["indirect"]}
     out = dict(ci_files=n_ci, dynamic_frames=dynamic, indirect_calls_ci=indirect_ci,
                indirect_branches_objdump=indirect_od, calls={})
-    lib_api = {f for f in frames if f.startswith(("igi_filter_", "igi_ud_")) and ":" not in f}
+    lib_api = {f for f in frames if f.startswith(("igi_filter_", "igi_ud_", "igi_gps_"))
+               and ":" not in f}
     for api in sorted(set(FLIGHT_API) | lib_api | {"igi_status_name"}):
         if api not in frames:
             continue
@@ -601,8 +609,9 @@ def print_table(report):
                     if v not in (None, ""):
                         meas[k] = max(meas.get(k, 0), int(str(v).rstrip("+")))
             for api, c in st["calls"].items():
+                m = meas.get(api.removesuffix("_abi"), "-")   # the replay names the macro
                 print(f"    {api:28} {c['static_bytes']:6d} | {str(c['objdump_bytes']):>6} | "
-                      f"{str(meas.get(api, '-')):>6}   via {' > '.join(c['path'][:6])}")
+                      f"{str(m):>6}   via {' > '.join(c['path'][:6])}")
             rec = any(c['recursion'] for c in st['calls'].values())
             print(f"  recursion: {'FOUND' if rec else 'none'}; "
                   f"indirect calls: .ci {st['indirect_calls_ci'] or 'none'}, "
