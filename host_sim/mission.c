@@ -324,7 +324,7 @@ static int filters_init(mission *m)
         mis_flight fl = flight_of(m);
         rc = mis_check_flight(&fl, max_dt_s, m->err, m->errlen);
         if (rc == MIS_OK) {
-            rc = mis_check_ins(&fl, 0, lat, lon, alt, m->err, m->errlen);
+            rc = mis_check_ins(&fl, 0, lat, lon, alt, v, m->err, m->errlen);
         }
         if (rc != MIS_OK) {
             return rc;
@@ -342,7 +342,8 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
     ins_nav(s, x, &lat, &lon, &alt, v);
     if (any_design(m)) {
         mis_flight fl = flight_of(m);
-        rc = mis_check_ins(&fl, (size_t)(s - m->traj), lat, lon, alt, m->err, m->errlen);
+        rc = mis_check_ins(&fl, (size_t)(s - m->traj), lat, lon, alt, v, m->err,
+                           m->errlen);
         if (rc != MIS_OK) {
             return rc;
         }

@@ -1,11 +1,13 @@
 /*
  * mission_limits.c -- the flight against the ranges the navigation filter
- * accepts (mission_limits.h).
+ * accepts (mission_limits.h), checked by the filter's own functions
+ * (igi_filter_nav_check, igi_filter_ins_check) on the values it would be fed.
  */
 #include "mission_limits.h"
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "igi/filter.h"
 
@@ -21,7 +23,7 @@ static int maneuver_error(const mis_flight *f, size_t k, const char *what, char 
 {
     const sim_scenario *sc = f->sc;
     size_t man = f->traj_man[k];
-    char field[48], msg[400];
+    char field[48], msg[480];
     if (man < sc->n_maneuvers) {
         (void)snprintf(field, sizeof field, "maneuvers[%lu]", (unsigned long)man);
         (void)snprintf(msg, sizeof msg, "%s", what);
@@ -34,82 +36,143 @@ static int maneuver_error(const mis_flight *f, size_t k, const char *what, char 
     return MIS_ERR_SCENARIO;
 }
 
-/* Is the navigation state (as the filter would receive it, in igi_real)
- * inside the ranges igi_filter accepts (igi/filter.h)?  On no, what says
- * which limit and how. */
-static int in_filter_limits(double t_s, const char *whose, double lat, double lon, double alt,
-                            double wander, char *what, size_t whatlen)
+/* The words and unit of a navigation input field of the filter. */
+typedef struct nav_word {
+    const char *field, *what, *unit;
+    double per_unit;    /* value / per_unit is in unit */
+} nav_word;
+
+static const nav_word nav_words[] = {
+    {"lat_rad", "latitude", "deg", SIM_DEG},
+    {"lon_rad", "longitude", "deg", SIM_DEG},
+    {"wander_rad", "wander angle", "deg", SIM_DEG},
+    {"alt_ft", "altitude", "ft", 1.0},
+    {"v_enu_fps[0]", "east velocity", "ft/s", 1.0},
+    {"v_enu_fps[1]", "north velocity", "ft/s", 1.0},
+    {"v_enu_fps[2]", "up velocity", "ft/s", 1.0},
+    {"dv_enu_fps[0]", "east specific force", "ft/s^2", 1.0},
+    {"dv_enu_fps[1]", "north specific force", "ft/s^2", 1.0},
+    {"dv_enu_fps[2]", "up specific force", "ft/s^2", 1.0},
+};
+
+/* The filter's fault fl on the whose (true / INS-indicated) input at t_s,
+ * worded: "the true east velocity reaches 10500.0 ft/s at t = 12.0 s: above
+ * its upper bound 10000.0 ft/s (navigation filter input v_enu_fps[0],
+ * igi_filter_ins_check)". */
+static void word_fault(const igi_config_fault *fl, const char *check, const char *whose,
+                       double t_s, char *what, size_t whatlen)
 {
-    double lat_r = (double)R(lat), lon_r = (double)R(lon), alt_r = (double)R(alt);
-    double wan_r = (double)R(wander);
-    if (fabs(lat_r) > (double)IGI_FILTER_MAX_ABS_LAT_RAD) {
-        (void)snprintf(what, whatlen,
-                       "the %s latitude reaches %.4f deg at t = %.1f s, beyond the navigation "
-                       "filter's limit of +-%.1f deg (IGI_FILTER_MAX_ABS_LAT_RAD, "
-                       "igi/filter.h): keep the flight further from the pole",
-                       whose, lat_r / SIM_DEG, t_s, (double)IGI_FILTER_MAX_ABS_LAT_RAD / SIM_DEG);
-        return 0;
+    const char *field = fl->field != NULL ? fl->field : "?";
+    const char *reason = fl->reason != NULL ? fl->reason : "refused";
+    size_t k;
+    for (k = 0; k < sizeof nav_words / sizeof nav_words[0]; ++k) {
+        const nav_word *w = &nav_words[k];
+        if (strcmp(w->field, field) == 0) {
+            (void)snprintf(what, whatlen,
+                           "the %s %s reaches %.4f %s at t = %.1f s: %s %.4f %s (navigation "
+                           "filter input %s, %s)",
+                           whose, w->what, (double)fl->value / w->per_unit, w->unit, t_s,
+                           reason, (double)fl->limit / w->per_unit, w->unit, field, check);
+            return;
+        }
     }
-    if (fabs(lon_r) > (double)IGI_FILTER_MAX_ABS_ANGLE_RAD) {
-        (void)snprintf(what, whatlen,
-                       "the %s longitude reaches %.4f deg at t = %.1f s, beyond the navigation "
-                       "filter's limit of +-%.0f deg (IGI_FILTER_MAX_ABS_ANGLE_RAD, "
-                       "igi/filter.h): start at a longitude that keeps the flight inside it",
-                       whose, lon_r / SIM_DEG, t_s, (double)IGI_FILTER_MAX_ABS_ANGLE_RAD / SIM_DEG);
-        return 0;
-    }
-    if (fabs(wan_r) > (double)IGI_FILTER_MAX_ABS_ANGLE_RAD) {
-        (void)snprintf(what, whatlen,
-                       "the wander angle reaches %.4f deg at t = %.1f s, beyond the navigation "
-                       "filter's limit of +-%.0f deg (IGI_FILTER_MAX_ABS_ANGLE_RAD, "
-                       "igi/filter.h)",
-                       wan_r / SIM_DEG, t_s, (double)IGI_FILTER_MAX_ABS_ANGLE_RAD / SIM_DEG);
-        return 0;
-    }
-    if (alt_r < (double)IGI_FILTER_MIN_ALT_FT || alt_r > (double)IGI_FILTER_MAX_ALT_FT) {
-        (void)snprintf(what, whatlen,
-                       "the %s altitude reaches %.0f ft at t = %.1f s, outside the navigation "
-                       "filter's accepted [%.0f, %.0f] ft (IGI_FILTER_MIN_ALT_FT, "
-                       "IGI_FILTER_MAX_ALT_FT, igi/filter.h)",
-                       whose, alt_r, t_s, (double)IGI_FILTER_MIN_ALT_FT,
-                       (double)IGI_FILTER_MAX_ALT_FT);
-        return 0;
-    }
-    return 1;
+    (void)snprintf(what, whatlen, "the %s %s = %g at t = %.1f s: %s (navigation filter, %s)",
+                   whose, field, (double)fl->value, t_s, reason, check);
+}
+
+/* What the filter is fed for the step to true sample k (k >= 1): its
+ * length and the velocity change as mission.c forms them, the true state. */
+static void true_step(const mis_flight *f, size_t k, igi_ins_sample *in)
+{
+    const sim_traj_sample *s = &f->traj[k];
+    const double ca = cos(s->wander_rad), sa = sin(s->wander_rad);
+    in->t_us = 0;
+    in->dt_s = R(s->t_s - f->traj[k - 1].t_s);
+    in->lat_rad = R(s->lat_rad);
+    in->lon_rad = R(s->lon_rad);
+    in->alt_ft = R(s->alt_ft);
+    in->v_enu_fps[0] = R(s->v_enu_fps[0]);
+    in->v_enu_fps[1] = R(s->v_enu_fps[1]);
+    in->v_enu_fps[2] = R(s->v_enu_fps[2]);
+    /* platform x-y-z -> E-N-U (alpha ccw), as mission.c */
+    in->dv_enu_fps[0] = R(ca * s->dv_plat_fps[0] - sa * s->dv_plat_fps[1]);
+    in->dv_enu_fps[1] = R(sa * s->dv_plat_fps[0] + ca * s->dv_plat_fps[1]);
+    in->dv_enu_fps[2] = R(s->dv_plat_fps[2]);
+    in->wander_rad = R(s->wander_rad);
+}
+
+static void nav_of(const sim_traj_sample *s, double lat, double lon, double alt,
+                   const double v[3], igi_nav_state *nav)
+{
+    nav->t_us = 0;
+    nav->lat_rad = R(lat);
+    nav->lon_rad = R(lon);
+    nav->alt_ft = R(alt);
+    nav->v_enu_fps[0] = R(v[0]);
+    nav->v_enu_fps[1] = R(v[1]);
+    nav->v_enu_fps[2] = R(v[2]);
+    nav->wander_rad = R(s->wander_rad);
 }
 
 int mis_check_flight(const mis_flight *f, double max_dt_s, char *err, size_t errlen)
 {
-    char what[400];
+    igi_filter_config cfg;
+    igi_config_fault fl;
+    char what[480];
     size_t k;
+    if (igi_filter_default_config(&cfg) != IGI_OK) {
+        (void)snprintf(err, errlen, "igi_filter_default_config failed");
+        return MIS_ERR_RUN;
+    }
+    cfg.max_dt_s = R(max_dt_s);
     for (k = 0; k < f->n_samples; ++k) {
         const sim_traj_sample *s = &f->traj[k];
-        if (k > 0 && (double)R(s->t_s - f->traj[k - 1].t_s) > max_dt_s) {
+        igi_status st;
+        if (k == 0) {
+            igi_nav_state nav;
+            nav_of(s, s->lat_rad, s->lon_rad, s->alt_ft, s->v_enu_fps, &nav);
+            st = igi_filter_nav_check(&nav, &fl);
+            if (st != IGI_OK) {
+                word_fault(&fl, "igi_filter_nav_check", "true", s->t_s, what, sizeof what);
+                return maneuver_error(f, k, what, err, errlen);
+            }
+            continue;
+        }
+        {
+            igi_ins_sample in;
+            true_step(f, k, &in);
+            st = igi_filter_ins_check(&cfg, &in, &fl);
+        }
+        if (st == IGI_OK) {
+            continue;
+        }
+        if (fl.field != NULL && strcmp(fl.field, "dt_s") == 0) {
             (void)snprintf(what, sizeof what,
                            "a trajectory step of %g s is longer than the navigation filter's "
-                           "INS step limit of %g s (igi_filter_config.max_dt_s): rate_hz must "
-                           "be at least %g",
+                           "INS step limit of %g s (igi_filter_config.max_dt_s; input dt_s, "
+                           "igi_filter_ins_check): rate_hz must be at least %g",
                            s->t_s - f->traj[k - 1].t_s, max_dt_s, 1.0 / max_dt_s);
             (void)scenario_format_error(f->sc, f->sc->line_rate_hz, "trajectory.rate_hz", what,
                                         err, errlen);
             return MIS_ERR_SCENARIO;
         }
-        if (!in_filter_limits(s->t_s, "true", s->lat_rad, s->lon_rad, s->alt_ft, s->wander_rad,
-                              what, sizeof what)) {
-            return maneuver_error(f, k, what, err, errlen);
-        }
+        word_fault(&fl, "igi_filter_ins_check", "true", s->t_s, what, sizeof what);
+        return maneuver_error(f, k, what, err, errlen);
     }
     return MIS_OK;
 }
 
 int mis_check_ins(const mis_flight *f, size_t k, double lat, double lon, double alt,
-                  char *err, size_t errlen)
+                  const double v[3], char *err, size_t errlen)
 {
-    char what[400];
+    igi_nav_state nav;
+    igi_config_fault fl;
+    char what[480];
     const sim_traj_sample *s = &f->traj[k];
-    if (in_filter_limits(s->t_s, "INS-indicated", lat, lon, alt, s->wander_rad, what,
-                         sizeof what)) {
+    nav_of(s, lat, lon, alt, v, &nav);
+    if (igi_filter_nav_check(&nav, &fl) == IGI_OK) {
         return MIS_OK;
     }
+    word_fault(&fl, "igi_filter_nav_check", "INS-indicated", s->t_s, what, sizeof what);
     return maneuver_error(f, k, what, err, errlen);
 }

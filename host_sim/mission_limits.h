@@ -1,7 +1,8 @@
 /*
  * mission_limits.h -- the flight against the ranges the navigation filter
- * accepts (IGI_FILTER_MAX_ABS_LAT_RAD, IGI_FILTER_MAX_ABS_ANGLE_RAD,
- * IGI_FILTER_MIN/MAX_ALT_FT, the INS step max_dt_s of igi/filter.h), so that
+ * accepts, checked by the filter's igi_filter_nav_check and
+ * igi_filter_ins_check (position, wander, each velocity component, the INS
+ * step against max_dt_s, each component of the step's specific force), so that
  * a scenario the filter would refuse mid-run is reported as the scenario's
  * fault, "FILE:LINE: field 'maneuvers[i]'" (the maneuver being flown) or
  * 'trajectory.rate_hz', before anything is written.
@@ -23,15 +24,18 @@ typedef struct mis_flight {
     size_t n_samples;
 } mis_flight;
 
-/* Before the run: every true sample, and every step against max_dt_s (the
- * designs' igi_filter_config.max_dt_s).  Returns MIS_OK or
+/* Before the run: every true sample as the filter would be fed it
+ * (igi_filter_ins_check with max_dt_s, the designs'
+ * igi_filter_config.max_dt_s; the first sample by igi_filter_nav_check).  Returns MIS_OK or
  * MIS_ERR_SCENARIO (message in err). */
 int mis_check_flight(const mis_flight *f, double max_dt_s, char *err, size_t errlen);
 
-/* While flying: the INS-indicated state (truth + INS errors) about to be fed
- * at sample k; the pre-run check saw only the truth.  Returns MIS_OK or
+/* While flying: the INS-indicated state (truth + INS errors: position,
+ * velocity v, east-north-up) about to be fed at sample k
+ * (igi_filter_nav_check); the pre-run check saw only the truth, and the
+ * step's length and specific force are the truth's.  Returns MIS_OK or
  * MIS_ERR_SCENARIO (message in err). */
 int mis_check_ins(const mis_flight *f, size_t k, double lat, double lon, double alt,
-                  char *err, size_t errlen);
+                  const double v[3], char *err, size_t errlen);
 
 #endif /* IGI_SIM_MISSION_LIMITS_H */

@@ -1,6 +1,7 @@
 # cli_filter_config_error.cmake -- igi-sim on a scenario whose value the
-# navigation filter refuses (igi_filter_config_check): exit 2, stderr
-# "igi-sim: FILE:LINE: KEY = VALUE: REASON (filter field FIELD)", the output
+# navigation filter refuses (igi_filter_config_check, or a flight refused by
+# igi_filter_nav_check / igi_filter_ins_check): exit 2, stderr exactly
+# "igi-sim: FILE:EXPECT" (e.g. "LINE: KEY = VALUE: REASON (filter field FIELD)"), the output
 # directory as it was (a previous run's summary.json untouched, nothing added).
 #   cmake -DEXE=igi-sim -DSCENARIO=file.yaml -DEXPECT="LINE: KEY = ...)" -DWORK=dir -P this
 foreach(_v EXE SCENARIO EXPECT WORK)

@@ -1,7 +1,9 @@
 /*
  * test_mission_checks.c -- the driver's scenario checks (host_sim/mission.c)
  * that need the flight path: a scenario the navigation filter would refuse
- * at run time (igi/filter.h ranges: |lat| <= 89.5 deg, INS step <= max_dt_s)
+ * at run time (igi/filter.h ranges: |lat| <= 89.5 deg, each velocity
+ * component, each component of the step's specific force, INS step <=
+ * max_dt_s; igi_filter_nav_check / igi_filter_ins_check)
  * is a scenario error "FILE:LINE: field '...'" (MIS_ERR_SCENARIO, exit 2)
  * found before the run; a mission shorter than one trajectory step names
  * duration_s at its own line; two outputs at one path are MIS_ERR_USAGE.
@@ -73,7 +75,9 @@ static void test_flight_past_the_filter_latitude_limit_is_a_scenario_error(void)
     opts.run_design[MIS_DESIGN_A] = 1;
     TEST_ASSERT_EQUAL_INT(MIS_ERR_SCENARIO, mission_run(&sc, &opts, NULL, err, sizeof err));
     expect_message(sc.maneuvers[0].line, "maneuvers[0]", "the true latitude reaches 89.5");
-    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "IGI_FILTER_MAX_ABS_LAT_RAD"), err);
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "above its upper bound 89.5000 deg"), err);
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "(navigation filter input lat_rad, "
+                                             "igi_filter_ins_check)"), err);
 }
 
 static void test_ins_indicated_start_past_the_latitude_limit_is_a_scenario_error(void)
@@ -97,6 +101,54 @@ static void test_trajectory_step_longer_than_the_filter_accepts_is_a_scenario_er
     opts.run_design[MIS_DESIGN_C] = 1;
     TEST_ASSERT_EQUAL_INT(MIS_ERR_SCENARIO, mission_run(&sc, &opts, NULL, err, sizeof err));
     expect_message(sc.line_rate_hz, "trajectory.rate_hz", "a trajectory step of 2 s");
+}
+
+/* The two ranges igi-sim's own copy of the filter's bounds lacked.  The
+ * scenario reader keeps a file's speeds <= 3000 ft/s and accelerations <=
+ * 200 ft/s^2, so these flights are set in memory (the igi-sim CLI test
+ * scenario_cli_filter_ins_velocity reaches the velocity bound through an
+ * INS error instead). */
+static void test_true_velocity_component_past_the_filter_bound_is_a_scenario_error(void)
+{
+    /* due east at 10500 ft/s: the east component is 500 ft/s past 10000 */
+    sc.heading0_rad = 90.0 * SIM_DEG;
+    sc.speed0_fps = 10500.0;
+    single_straight_leg(10.0);
+    opts.run_design[MIS_DESIGN_A] = 1;
+    TEST_ASSERT_EQUAL_INT(MIS_ERR_SCENARIO, mission_run(&sc, &opts, NULL, err, sizeof err));
+    expect_message(sc.maneuvers[0].line, "maneuvers[0]",
+                   "the true east velocity reaches 10500.0000 ft/s at t = 0.0 s: above its "
+                   "upper bound 10000.0000 ft/s (navigation filter input v_enu_fps[0], "
+                   "igi_filter_nav_check)");
+}
+
+static void test_true_specific_force_past_the_filter_bound_is_a_scenario_error(void)
+{
+    /* a speed change at up to 2000 ft/s^2 (62 g) due north, the autopilot's
+     * lags shortened: the north specific force passes 1608.7 ft/s^2 (50 g)
+     * within the first second of the maneuver */
+    sc.autopilot.speed_tau_s = 0.5;
+    sc.autopilot.accel_tau_s = 0.2;
+    sc.heading0_rad = 0.0;
+    sc.speed0_fps = 1000.0;
+    single_straight_leg(1.0);
+    sc.duration_s = 20.0;
+    sc.n_maneuvers = 2;
+    sc.maneuvers[1] = sc.maneuvers[0];
+    sc.maneuvers[1].kind = MAN_SPEED_CHANGE;
+    sc.maneuvers[1].speed_fps = 9000.0;
+    sc.maneuvers[1].has_speed = 1;
+    sc.maneuvers[1].accel_fps2 = 2000.0;
+    sc.maneuvers[1].has_accel = 1;
+    sc.maneuvers[1].until_t_s = 20.0;
+    sc.maneuvers[1].line = sc.maneuvers[0].line + 1;
+    opts.run_design[MIS_DESIGN_A] = 1;
+    TEST_ASSERT_EQUAL_INT(MIS_ERR_SCENARIO, mission_run(&sc, &opts, NULL, err, sizeof err));
+    expect_message(sc.maneuvers[1].line, "maneuvers[1]", "the true north specific force");
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "dv/dt_s beyond IGI_FILTER_MAX_ABS_FSP_FPS2 "
+                                             "1608.7000 ft/s^2"), err);
+    TEST_ASSERT_NOT_NULL_MESSAGE(strstr(err, "(navigation filter input dv_enu_fps[1], "
+                                             "igi_filter_ins_check)"), err);
 }
 
 static void test_same_flight_without_a_filter_is_not_checked_against_its_limits(void)
@@ -141,6 +193,8 @@ int main(void)
     RUN_TEST(test_flight_past_the_filter_latitude_limit_is_a_scenario_error);
     RUN_TEST(test_ins_indicated_start_past_the_latitude_limit_is_a_scenario_error);
     RUN_TEST(test_trajectory_step_longer_than_the_filter_accepts_is_a_scenario_error);
+    RUN_TEST(test_true_velocity_component_past_the_filter_bound_is_a_scenario_error);
+    RUN_TEST(test_true_specific_force_past_the_filter_bound_is_a_scenario_error);
     RUN_TEST(test_same_flight_without_a_filter_is_not_checked_against_its_limits);
     RUN_TEST(test_mission_shorter_than_one_step_names_duration_at_its_line);
     RUN_TEST(test_two_outputs_at_one_path_are_a_usage_error_writing_nothing);
