@@ -9,13 +9,14 @@
 
 static void phi_identity(igi_filter *f)
 {
-    size_t i, j;
-    for (i = 0u; i < IGI_NS; ++i) {
-        for (j = 0u; j < IGI_NS; ++j) {
+    size_t i;
+    size_t j;
+    for (i = 0u; i < (size_t)IGI_NS; ++i) {
+        for (j = 0u; j < (size_t)IGI_NS; ++j) {
             f->phi[i][j] = IGI_R(0.0);
         }
     }
-    for (i = 0u; i < IGI_NS; ++i) {
+    for (i = 0u; i < (size_t)IGI_NS; ++i) {
         f->phi[i][i] = IGI_R(1.0);
     }
 }
@@ -36,14 +37,16 @@ void igi__cycle_reset(igi_filter *f)
 void igi__row_span(size_t n, igi_real m[IGI_NS][IGI_NS],
                    unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
 {
-    size_t i, l, h;
+    size_t i;
+    size_t l;
+    size_t h;
     for (i = 0u; i < n; ++i) {
         l = 0u;
-        while (l < n && m[i][l] == IGI_R(0.0)) {
+        while ((l < n) && (m[i][l] == IGI_R(0.0))) {
             ++l;
         }
         h = n;
-        while (h > l && m[i][h - 1u] == IGI_R(0.0)) {
+        while ((h > l) && (m[i][h - 1u] == IGI_R(0.0))) {
             --h;
         }
         lo[i] = (unsigned char)((l < h) ? l : 0u);
@@ -56,7 +59,7 @@ static void axpy_span(igi_real *restrict s, const igi_real *restrict p, igi_real
                       size_t lo, size_t hi)
 {
     size_t j;
-    for (j = lo; j + 2u <= hi; j += 2u) {
+    for (j = lo; (j + 2u) <= hi; j += 2u) {
         s[j] += a * p[j];
         s[j + 1u] += a * p[j + 1u];
     }
@@ -72,9 +75,12 @@ static void axpy_span(igi_real *restrict s, const igi_real *restrict p, igi_real
  * instructions per element, cheaper than a test of each. */
 static int sum_finite(const igi_real *v, size_t len)
 {
-    igi_real s0 = IGI_R(0.0), s1 = IGI_R(0.0), s2 = IGI_R(0.0), s3 = IGI_R(0.0);
+    igi_real s0 = IGI_R(0.0);
+    igi_real s1 = IGI_R(0.0);
+    igi_real s2 = IGI_R(0.0);
+    igi_real s3 = IGI_R(0.0);
     size_t i;
-    for (i = 0u; i + 4u <= len; i += 4u) {
+    for (i = 0u; (i + 4u) <= len; i += 4u) {
         s0 += v[i];
         s1 += v[i + 1u];
         s2 += v[i + 2u];
@@ -109,11 +115,18 @@ static igi_status phi_accumulate(igi_filter *f, igi_real dt,
     igi_real (*const fd)[IGI_NS] = f->scratch->u.acc.f_dt;
     igi_real (*const a)[IGI_NS] = f->scratch->u.acc.a;
     igi_real (*const m)[IGI_NS] = f->scratch->u.acc.f_dt;  /* after A is formed */
-    unsigned char len[IGI_NS], col[IGI_NS][IGI_NS];  /* nonzeros of F dt    */
-    unsigned char a_lo[IGI_NS], a_hi[IGI_NS];        /* row spans of A      */
-    unsigned char lo[IGI_NS], hi[IGI_NS];            /* row spans of Phi    */
+    unsigned char len[IGI_NS];                       /* nonzeros of F dt    */
+    unsigned char col[IGI_NS][IGI_NS];
+    unsigned char a_lo[IGI_NS];                      /* row spans of A      */
+    unsigned char a_hi[IGI_NS];
+    unsigned char lo[IGI_NS];                        /* row spans of Phi    */
+    unsigned char hi[IGI_NS];
     const size_t n = f->n;
-    size_t i, j, k, s, t;
+    size_t i;
+    size_t j;
+    size_t k;
+    size_t s;
+    size_t t;
 
     for (i = 0u; i < n; ++i) {
         unsigned char c = 0u;
@@ -129,7 +142,8 @@ static igi_status phi_accumulate(igi_filter *f, igi_real dt,
     /* row i of A is zero outside the union of row i's span of F and the
      * spans of the rows k of F that F_ik couples in */
     for (i = 0u; i < n; ++i) {
-        unsigned char l = f_lo[i], h = f_hi[i];
+        unsigned char l = f_lo[i];
+        unsigned char h = f_hi[i];
         if (len[i] == 0u) {
             l = 0u;
             h = 0u;
@@ -165,7 +179,7 @@ static igi_status phi_accumulate(igi_filter *f, igi_real dt,
         }
     }
     igi__row_span(n, f->phi, lo, hi);
-    memcpy(m, f->phi, sizeof f->phi);                  /* Phi + A Phi          */
+    (void)memcpy(f->scratch->u.acc.f_dt, f->phi, sizeof f->phi);   /* Phi + A Phi */
     for (i = 0u; i < n; ++i) {
         for (k = a_lo[i]; k < a_hi[i]; ++k) {
             const igi_real aik = a[i][k];
@@ -174,10 +188,10 @@ static igi_status phi_accumulate(igi_filter *f, igi_real dt,
             }
         }
     }
-    if (!sum_finite(&m[0][0], (size_t)IGI_NS * IGI_NS)) {
+    if (!sum_finite(&m[0][0], (size_t)IGI_NS * (size_t)IGI_NS)) {
         return IGI_ERR_NUMERIC;
     }
-    memcpy(f->phi, m, sizeof f->phi);
+    (void)memcpy(f->phi, f->scratch->u.acc.f_dt, sizeof f->phi);
     return IGI_OK;
 }
 
@@ -188,14 +202,17 @@ static igi_status phi_accumulate(igi_filter *f, igi_real dt,
  * even across the whole int64 range. */
 static igi_status step_time_check(const igi_filter *f, const igi_ins_sample *s)
 {
-    igi_real dt_us, tag_us;
+    igi_real dt_us;
+    igi_real tag_us;
+    uint64_t diff_us;
     if (!(s->t_us > f->nav.t_us)) {
         return IGI_ERR_ORDER;
     }
-    tag_us = (igi_real)((uint64_t)s->t_us - (uint64_t)f->nav.t_us);
+    diff_us = (uint64_t)s->t_us - (uint64_t)f->nav.t_us;
+    tag_us = (igi_real)diff_us;
     dt_us = s->dt_s * IGI_R(1.0e6);
     if (!(IGI_FABS(dt_us - tag_us)
-          <= IGI_FILTER_DT_TOL_US + IGI_R(2.0) * IGI_REAL_EPS * dt_us)) {
+          <= (IGI_FILTER_DT_TOL_US + ((IGI_R(2.0) * IGI_REAL_EPS) * dt_us)))) {
         return IGI_ERR_TIME;
     }
     return IGI_OK;
@@ -203,12 +220,15 @@ static igi_status step_time_check(const igi_filter *f, const igi_ins_sample *s)
 
 igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
 {
-    unsigned char f_lo[IGI_NS], f_hi[IGI_NS];
-    igi_real fsp[3], dt;
-    size_t n, k;
+    unsigned char f_lo[IGI_NS];
+    unsigned char f_hi[IGI_NS];
+    igi_real fsp[3];
+    igi_real dt;
+    size_t n;
+    size_t k;
     igi_status st;
 
-    if (f == NULL || s == NULL) {
+    if ((f == NULL) || (s == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi__filter_valid(f);
@@ -221,7 +241,7 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     if (st != IGI_OK) {
         return st;
     }
-    if (f->cyc_dt_s + s->dt_s > f->cfg.max_cycle_s) {
+    if ((f->cyc_dt_s + s->dt_s) > f->cfg.max_cycle_s) {
         return IGI_ERR_RANGE;
     }
     st = step_time_check(f, s);

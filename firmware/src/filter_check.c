@@ -46,11 +46,6 @@ static const char *const nav_names[INS_N] = {
     "lat_rad", "lon_rad", "alt_ft", "v_enu_fps[0]", "v_enu_fps[1]", "v_enu_fps[2]",
     "wander_rad", "dt_s", "dv_enu_fps[0]", "dv_enu_fps[1]", "dv_enu_fps[2]"
 };
-static const igi_real nav_hi[NAV_N] = {
-    IGI_FILTER_MAX_ABS_LAT_RAD, IGI_FILTER_MAX_ABS_ANGLE_RAD, IGI_FILTER_MAX_ALT_FT,
-    IGI_FILTER_MAX_ABS_VEL_FPS, IGI_FILTER_MAX_ABS_VEL_FPS, IGI_FILTER_MAX_ABS_VEL_FPS,
-    IGI_FILTER_MAX_ABS_ANGLE_RAD
-};
 
 /* v[0..n) finite. */
 static igi_status nav_finite(const igi_real *v, size_t n, igi_config_fault *fault)
@@ -69,6 +64,11 @@ static igi_status nav_finite(const igi_real *v, size_t n, igi_config_fault *faul
  * IGI_FILTER_MIN_ALT_FT, the others symmetric). */
 static igi_status nav_ranges(const igi_real *v, igi_config_fault *fault)
 {
+    static const igi_real nav_hi[NAV_N] = {
+        IGI_FILTER_MAX_ABS_LAT_RAD, IGI_FILTER_MAX_ABS_ANGLE_RAD, IGI_FILTER_MAX_ALT_FT,
+        IGI_FILTER_MAX_ABS_VEL_FPS, IGI_FILTER_MAX_ABS_VEL_FPS, IGI_FILTER_MAX_ABS_VEL_FPS,
+        IGI_FILTER_MAX_ABS_ANGLE_RAD
+    };
     size_t k;
     for (k = 0u; k < NAV_N; ++k) {
         const igi_real lo = (k == 2u) ? IGI_FILTER_MIN_ALT_FT : -nav_hi[k];
@@ -86,7 +86,7 @@ static igi_status nav_ranges(const igi_real *v, igi_config_fault *fault)
 /* |v[k]| <= lim for k < 3 (v finite). */
 int igi__within3(const igi_real v[3], igi_real lim)
 {
-    return IGI_FABS(v[0]) <= lim && IGI_FABS(v[1]) <= lim && IGI_FABS(v[2]) <= lim;
+    return (IGI_FABS(v[0]) <= lim) && (IGI_FABS(v[1]) <= lim) && (IGI_FABS(v[2]) <= lim);
 }
 
 igi_status igi__check_position(igi_real lat, igi_real lon, igi_real alt, igi_real wander,
@@ -128,7 +128,7 @@ igi_status igi_filter_ins_check(const igi_filter_config *cfg, const igi_ins_samp
     igi_real v[INS_N];
     igi_status st;
     size_t k;
-    if (cfg == NULL || s == NULL) {
+    if ((cfg == NULL) || (s == NULL)) {
         return igi__fault(fault, IGI_ERR_NULL, NULL, IGI_WHY_NULL, igi__not_a_number(),
                           igi__not_a_number());
     }
@@ -177,8 +177,8 @@ igi_status igi_filter_ins_check(const igi_filter_config *cfg, const igi_ins_samp
  * a scratch pointer (else IGI_ERR_ORDER: never initialized, or overwritten). */
 igi_status igi__filter_valid(const igi_filter *f)
 {
-    if (f->magic != IGI_FILTER_MAGIC || f->n < IGI_FILTER_COMMON_STATES
-        || f->n > IGI_FILTER_MAX_STATES || f->scratch == NULL) {
+    if ((f->magic != IGI_FILTER_MAGIC) || (f->n < (size_t)IGI_FILTER_COMMON_STATES)
+        || (f->n > (size_t)IGI_FILTER_MAX_STATES) || (f->scratch == NULL)) {
         return IGI_ERR_ORDER;
     }
     return IGI_OK;
@@ -191,10 +191,13 @@ igi_status igi__filter_valid(const igi_filter *f)
  * j + 1) = IGI_UD_IDX(j, j) + j + 2). */
 int igi__variances_readable(const igi_filter *f, const igi_real *ud)
 {
-    size_t j, k = 0u;
+    size_t j;
+    size_t k = 0u;
     int ok = 1;
     for (j = 0u; j < f->n; ++j) {
-        ok &= (ud[k] >= IGI_REAL_MIN * (f->scale[j] * f->scale[j]));
+        if (!(ud[k] >= (IGI_REAL_MIN * (f->scale[j] * f->scale[j])))) {
+            ok = 0;
+        }
         k += j + 2u;
     }
     return ok;

@@ -13,7 +13,7 @@
 
 static int design_known(igi_design d)
 {
-    return d == IGI_DESIGN_A || d == IGI_DESIGN_B || d == IGI_DESIGN_C;
+    return (d == IGI_DESIGN_A) || (d == IGI_DESIGN_B) || (d == IGI_DESIGN_C);
 }
 
 igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_signature)
@@ -62,7 +62,8 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     c.sigma_max_rad = IGI_R(8.73e-4);           /* Eq. 3-1: sigma_max, 3 arc min     */
     c.vel_floor_fps = IGI_R(5.0e-5);            /* Eq. 3-1: second term              */
     c.vel_floor_period_s = IGI_R(0.2);          /* Eq. 3-1: ... per 0.2 s            */
-    c.sigma_asd_rps_per_fps2 = IGI_R(0.3) * DEG_PER_HR / IGI_G_UNIT_FPS2; /* Eq. 3-2: 0.3 deg/hr/g */
+    /* Eq. 3-2: 0.3 deg/hr/g */
+    c.sigma_asd_rps_per_fps2 = IGI_R(0.3) * DEG_PER_HR / IGI_G_UNIT_FPS2;
     c.n_abz_fps2sq_ps = (IGI_R(10.0e-6) * IGI_G_UNIT_FPS2) * (IGI_R(10.0e-6) * IGI_G_UNIT_FPS2)
                         / IGI_R(3600.0);        /* Eq. 3-7: (10 ug)^2/hr             */
     c.n_tu_ft2ps = IGI_R(1.0);                  /* Fig. 3-1: clock phase, 1 ft^2/s   */
@@ -115,51 +116,6 @@ typedef struct cfg_field {
 #define CFG_NONNEG_HI (IGI_CFG_NONNEG | IGI_CFG_HAS_HI)
 #define R0 IGI_R(0.0)
 
-/* In the order igi_filter_config_check reports them. */
-static const cfg_field cfg_fields[] = {
-    {"k1_ps", R0, IGI_FILTER_MAX_K1_PS, CFG_OFF(k1_ps), CFG_NONNEG_HI},
-    {"k2_ps2", R0, IGI_FILTER_MAX_K2_PS2, CFG_OFF(k2_ps2), CFG_NONNEG_HI},
-    {"k3_ps3", R0, IGI_FILTER_MAX_K3_PS3, CFG_OFF(k3_ps3), CFG_NONNEG_HI},
-    {"earth_radius_ft", IGI_FILTER_MIN_EARTH_RADIUS_FT, IGI_FILTER_MAX_EARTH_RADIUS_FT,
-     CFG_OFF(earth_radius_ft), CFG_POS_HI},
-    {"earth_rate_rps", R0, IGI_FILTER_MAX_EARTH_RATE_RPS, CFG_OFF(earth_rate_rps),
-     CFG_NONNEG_HI},
-    {"g_fps2", IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2, CFG_OFF(g_fps2), CFG_POS_HI},
-    {"sigma_pr_ft", IGI_FILTER_MIN_SIGMA_PR_FT, IGI_FILTER_MAX_SIGMA_PR_FT,
-     CFG_OFF(sigma_pr_ft), CFG_POS_HI},
-    {"sigma_prr_fps", IGI_FILTER_MIN_SIGMA_PRR_FPS, IGI_FILTER_MAX_SIGMA_PRR_FPS,
-     CFG_OFF(sigma_prr_fps), CFG_POS_HI},
-    {"gate_sigma", R0, R0, CFG_OFF(gate_sigma), IGI_CFG_NONNEG},
-    {"sigma_max_rad", R0, IGI_FILTER_MAX_SIGMA_MAX_RAD, CFG_OFF(sigma_max_rad),
-     CFG_NONNEG_HI},
-    {"vel_floor_fps", R0, IGI_FILTER_MAX_VEL_FLOOR_FPS, CFG_OFF(vel_floor_fps),
-     CFG_NONNEG_HI},
-    {"vel_floor_period_s", IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
-     IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S, CFG_OFF(vel_floor_period_s), CFG_POS_HI},
-    {"sigma_asd_rps_per_fps2", R0, IGI_FILTER_MAX_SIGMA_ASD, CFG_OFF(sigma_asd_rps_per_fps2),
-     CFG_NONNEG_HI},
-    {"n_abz_fps2sq_ps", R0, IGI_FILTER_MAX_N_ABZ, CFG_OFF(n_abz_fps2sq_ps), CFG_NONNEG_HI},
-    {"n_tu_ft2ps", R0, IGI_FILTER_MAX_N_TU_FT2PS, CFG_OFF(n_tu_ft2ps), CFG_NONNEG_HI},
-    {"sigma_tru_fps", IGI_FILTER_MIN_SIGMA_TRU_FPS, IGI_FILTER_ENV_CLOCK_FPS,
-     CFG_OFF(sigma_tru_fps), CFG_NONNEG_HI},
-    {"beta_tru_ps", R0, IGI_FILTER_MAX_BETA_PS, CFG_OFF(beta_tru_ps), CFG_NONNEG_HI},
-    {"n_gyro_r2ps3[0]", R0, IGI_FILTER_MAX_N_GYRO, CFG_OFF(n_gyro_r2ps3[0]), CFG_NONNEG_HI},
-    {"n_gyro_r2ps3[1]", R0, IGI_FILTER_MAX_N_GYRO, CFG_OFF(n_gyro_r2ps3[1]), CFG_NONNEG_HI},
-    {"n_gyro_r2ps3[2]", R0, IGI_FILTER_MAX_N_GYRO, CFG_OFF(n_gyro_r2ps3[2]), CFG_NONNEG_HI},
-    {"d_alt_ft", IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT, CFG_OFF(d_alt_ft),
-     CFG_POS_HI},
-    {"sigma_alt_ft", IGI_FILTER_MIN_SIGMA_ALT_FT, IGI_FILTER_ENV_ALT_FT, CFG_OFF(sigma_alt_ft),
-     CFG_NONNEG_HI},
-    {"sigma_hsf", IGI_FILTER_MIN_SIGMA_HSF, IGI_FILTER_ENV_HSF, CFG_OFF(sigma_hsf),
-     CFG_NONNEG_HI},
-    {"beta_hsf_ps", R0, IGI_FILTER_MAX_BETA_PS, CFG_OFF(beta_hsf_ps), CFG_NONNEG_HI},
-    {"min_alt_c_ft", IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT,
-     CFG_OFF(min_alt_c_ft), CFG_POS_HI},
-    /* the step and cycle ceilings are checked on their own (max_dt_s <= max_cycle_s) */
-    {"max_dt_s", R0, R0, CFG_OFF(max_dt_s), IGI_CFG_POS},
-    {"max_cycle_s", R0, R0, CFG_OFF(max_cycle_s), IGI_CFG_POS}
-};
-#define N_CFG_FIELDS (sizeof cfg_fields / sizeof cfg_fields[0])
 
 /* The initial sigmas: member, state index, designs it belongs to (bit d-1). */
 typedef struct cfg_sigma0 {
@@ -191,12 +147,20 @@ static const cfg_sigma0 cfg_sigma0s[] = {
     {"sigma0_ebh_ft", CFG_OFF(sigma0_ebh_ft), (uint8_t)IGI_ST_B_EBH, 2u},
     {"sigma0_eseff", CFG_OFF(sigma0_eseff), (uint8_t)IGI_ST_C_ESEFF, 4u}
 };
-#define N_CFG_SIGMA0 (sizeof cfg_sigma0s / sizeof cfg_sigma0s[0])
+#define N_CFG_SIGMA0 (sizeof(cfg_sigma0s) / sizeof(cfg_sigma0s[0]))
 
+/* The igi_real member at byte offset off, copied byte by byte (no cast
+ * between object pointer types, only to bytes). */
 static igi_real cfg_value(const igi_filter_config *c, size_t off)
 {
-    const igi_real *p = (const igi_real *)(const void *)((const unsigned char *)c + off);
-    return *p;
+    const unsigned char *src = (const unsigned char *)c;
+    igi_real v;
+    unsigned char *dst = (unsigned char *)&v;
+    size_t i;
+    for (i = 0u; i < sizeof(v); ++i) {
+        dst[i] = src[off + i];
+    }
+    return v;
 }
 
 static int sigma0_of_design(const cfg_sigma0 *s, igi_design d)
@@ -207,14 +171,14 @@ static int sigma0_of_design(const cfg_sigma0 *s, igi_design d)
 igi_status igi__sigma0(const igi_filter_config *c, igi_real sigma0[IGI_FILTER_MAX_STATES])
 {
     size_t k;
-    for (k = 0u; k < IGI_FILTER_MAX_STATES; ++k) {
+    for (k = 0u; k < (size_t)IGI_FILTER_MAX_STATES; ++k) {
         sigma0[k] = IGI_R(0.0);
     }
     if (!design_known(c->design)) {
         return IGI_ERR_DESIGN;
     }
     for (k = 0u; k < N_CFG_SIGMA0; ++k) {
-        if (sigma0_of_design(&cfg_sigma0s[k], c->design)) {
+        if (sigma0_of_design(&cfg_sigma0s[k], c->design) != 0) {
             sigma0[cfg_sigma0s[k].state] = cfg_value(c, cfg_sigma0s[k].off);
         }
     }
@@ -226,7 +190,7 @@ igi_status igi__sigma0(const igi_filter_config *c, igi_real sigma0[IGI_FILTER_MA
  * precision). */
 static int variance_usable(igi_real v)
 {
-    return IGI_ISFINITE(v) && v >= IGI_REAL_MIN;
+    return IGI_ISFINITE(v) && (v >= IGI_REAL_MIN);
 }
 
 /* One pass over the table per kind of check, so that every field's
@@ -235,21 +199,65 @@ static int variance_usable(igi_real v)
 static igi_status check_fields(const igi_filter_config *c, unsigned phase,
                                igi_config_fault *fault)
 {
+    /* In the order igi_filter_config_check reports them. */
+    static const cfg_field cfg_fields[] = {
+        {"k1_ps", R0, IGI_FILTER_MAX_K1_PS, CFG_OFF(k1_ps), CFG_NONNEG_HI},
+        {"k2_ps2", R0, IGI_FILTER_MAX_K2_PS2, CFG_OFF(k2_ps2), CFG_NONNEG_HI},
+        {"k3_ps3", R0, IGI_FILTER_MAX_K3_PS3, CFG_OFF(k3_ps3), CFG_NONNEG_HI},
+        {"earth_radius_ft", IGI_FILTER_MIN_EARTH_RADIUS_FT, IGI_FILTER_MAX_EARTH_RADIUS_FT,
+         CFG_OFF(earth_radius_ft), CFG_POS_HI},
+        {"earth_rate_rps", R0, IGI_FILTER_MAX_EARTH_RATE_RPS, CFG_OFF(earth_rate_rps),
+         CFG_NONNEG_HI},
+        {"g_fps2", IGI_FILTER_MIN_G_FPS2, IGI_FILTER_MAX_G_FPS2, CFG_OFF(g_fps2), CFG_POS_HI},
+        {"sigma_pr_ft", IGI_FILTER_MIN_SIGMA_PR_FT, IGI_FILTER_MAX_SIGMA_PR_FT,
+         CFG_OFF(sigma_pr_ft), CFG_POS_HI},
+        {"sigma_prr_fps", IGI_FILTER_MIN_SIGMA_PRR_FPS, IGI_FILTER_MAX_SIGMA_PRR_FPS,
+         CFG_OFF(sigma_prr_fps), CFG_POS_HI},
+        {"gate_sigma", R0, R0, CFG_OFF(gate_sigma), IGI_CFG_NONNEG},
+        {"sigma_max_rad", R0, IGI_FILTER_MAX_SIGMA_MAX_RAD, CFG_OFF(sigma_max_rad),
+         CFG_NONNEG_HI},
+        {"vel_floor_fps", R0, IGI_FILTER_MAX_VEL_FLOOR_FPS, CFG_OFF(vel_floor_fps),
+         CFG_NONNEG_HI},
+        {"vel_floor_period_s", IGI_FILTER_MIN_VEL_FLOOR_PERIOD_S,
+         IGI_FILTER_MAX_VEL_FLOOR_PERIOD_S, CFG_OFF(vel_floor_period_s), CFG_POS_HI},
+        {"sigma_asd_rps_per_fps2", R0, IGI_FILTER_MAX_SIGMA_ASD, CFG_OFF(sigma_asd_rps_per_fps2),
+         CFG_NONNEG_HI},
+        {"n_abz_fps2sq_ps", R0, IGI_FILTER_MAX_N_ABZ, CFG_OFF(n_abz_fps2sq_ps), CFG_NONNEG_HI},
+        {"n_tu_ft2ps", R0, IGI_FILTER_MAX_N_TU_FT2PS, CFG_OFF(n_tu_ft2ps), CFG_NONNEG_HI},
+        {"sigma_tru_fps", IGI_FILTER_MIN_SIGMA_TRU_FPS, IGI_FILTER_ENV_CLOCK_FPS,
+         CFG_OFF(sigma_tru_fps), CFG_NONNEG_HI},
+        {"beta_tru_ps", R0, IGI_FILTER_MAX_BETA_PS, CFG_OFF(beta_tru_ps), CFG_NONNEG_HI},
+        {"n_gyro_r2ps3[0]", R0, IGI_FILTER_MAX_N_GYRO, CFG_OFF(n_gyro_r2ps3[0]), CFG_NONNEG_HI},
+        {"n_gyro_r2ps3[1]", R0, IGI_FILTER_MAX_N_GYRO, CFG_OFF(n_gyro_r2ps3[1]), CFG_NONNEG_HI},
+        {"n_gyro_r2ps3[2]", R0, IGI_FILTER_MAX_N_GYRO, CFG_OFF(n_gyro_r2ps3[2]), CFG_NONNEG_HI},
+        {"d_alt_ft", IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT, CFG_OFF(d_alt_ft),
+         CFG_POS_HI},
+        {"sigma_alt_ft", IGI_FILTER_MIN_SIGMA_ALT_FT, IGI_FILTER_ENV_ALT_FT, CFG_OFF(sigma_alt_ft),
+         CFG_NONNEG_HI},
+        {"sigma_hsf", IGI_FILTER_MIN_SIGMA_HSF, IGI_FILTER_ENV_HSF, CFG_OFF(sigma_hsf),
+         CFG_NONNEG_HI},
+        {"beta_hsf_ps", R0, IGI_FILTER_MAX_BETA_PS, CFG_OFF(beta_hsf_ps), CFG_NONNEG_HI},
+        {"min_alt_c_ft", IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT,
+         CFG_OFF(min_alt_c_ft), CFG_POS_HI},
+        /* the step and cycle ceilings are checked on their own (max_dt_s <= max_cycle_s) */
+        {"max_dt_s", R0, R0, CFG_OFF(max_dt_s), IGI_CFG_POS},
+        {"max_cycle_s", R0, R0, CFG_OFF(max_cycle_s), IGI_CFG_POS}
+    };
     size_t k;
-    for (k = 0u; k < N_CFG_FIELDS; ++k) {
+    for (k = 0u; k < (sizeof(cfg_fields) / sizeof(cfg_fields[0])); ++k) {
         const cfg_field *d = &cfg_fields[k];
         const igi_real v = cfg_value(c, d->off);
-        if (phase == 0u && !IGI_ISFINITE(v)) {
+        if ((phase == 0u) && !IGI_ISFINITE(v)) {
             return igi__fault(fault, IGI_ERR_NONFINITE, d->name, IGI_WHY_NONFINITE, v,
                               igi__not_a_number());
         }
-        if (phase == 1u && ((d->kind & IGI_CFG_POS) != 0u) && !(v > IGI_R(0.0))) {
+        if ((phase == 1u) && ((d->kind & IGI_CFG_POS) != 0u) && !(v > IGI_R(0.0))) {
             return igi__fault(fault, IGI_ERR_NOT_POSITIVE, d->name, IGI_WHY_NOTPOS, v, IGI_R(0.0));
         }
-        if (phase == 2u && ((d->kind & IGI_CFG_NONNEG) != 0u) && (v < IGI_R(0.0))) {
+        if ((phase == 2u) && ((d->kind & IGI_CFG_NONNEG) != 0u) && (v < IGI_R(0.0))) {
             return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_NEGATIVE, v, IGI_R(0.0));
         }
-        if (phase == 3u && ((d->kind & IGI_CFG_HAS_HI) != 0u)) {
+        if ((phase == 3u) && ((d->kind & IGI_CFG_HAS_HI) != 0u)) {
             if (v < d->lo) {
                 return igi__fault(fault, IGI_ERR_RANGE, d->name, IGI_WHY_BELOW, v, d->lo);
             }
@@ -272,11 +280,11 @@ static igi_status check_sigma0_sign(const igi_filter_config *c, unsigned phase,
         if (!sigma0_of_design(d, c->design)) {
             continue;
         }
-        if (phase == 0u && !IGI_ISFINITE(v)) {
+        if ((phase == 0u) && !IGI_ISFINITE(v)) {
             return igi__fault(fault, IGI_ERR_NONFINITE, d->name, IGI_WHY_NONFINITE, v,
                               igi__not_a_number());
         }
-        if (phase == 1u && !(v > IGI_R(0.0))) {
+        if ((phase == 1u) && !(v > IGI_R(0.0))) {
             return igi__fault(fault, IGI_ERR_NOT_POSITIVE, d->name, IGI_WHY_NOTPOS, v, IGI_R(0.0));
         }
     }
@@ -287,14 +295,14 @@ static igi_status check_sigma0_sign(const igi_filter_config *c, unsigned phase,
 static igi_status check_enums(const igi_filter_config *c, igi_config_fault *fault)
 {
     const igi_real nan = igi__not_a_number();
-    if (c->linearization != IGI_LIN_LEGACY && c->linearization != IGI_LIN_BEST_ESTIMATE) {
+    if ((c->linearization != IGI_LIN_LEGACY) && (c->linearization != IGI_LIN_BEST_ESTIMATE)) {
         return igi__fault(fault, IGI_ERR_RANGE, "linearization", IGI_WHY_ENUM, nan, nan);
     }
-    if (c->legacy_radius != IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H
-        && c->legacy_radius != IGI_LEGACY_R_FIXED) {
+    if ((c->legacy_radius != IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H)
+        && (c->legacy_radius != IGI_LEGACY_R_FIXED)) {
         return igi__fault(fault, IGI_ERR_RANGE, "legacy_radius", IGI_WHY_ENUM, nan, nan);
     }
-    if (c->prr_position_terms != 0 && c->prr_position_terms != 1) {
+    if ((c->prr_position_terms != 0) && (c->prr_position_terms != 1)) {
         return igi__fault(fault, IGI_ERR_RANGE, "prr_position_terms", IGI_WHY_ENUM, nan, nan);
     }
     return IGI_OK;
@@ -329,27 +337,27 @@ static igi_status check_rates(const igi_filter_config *c, igi_config_fault *faul
      * 1 / max_dt_s in the type passes) */
     const igi_real one = IGI_R(1.0) + IGI_R(4.0) * IGI_REAL_EPS;
     const igi_real dt = c->max_dt_s;
-    if (!(c->k1_ps * dt <= one)) {
+    if (!((c->k1_ps * dt) <= one)) {
         return igi__fault(fault, IGI_ERR_RANGE, "k1_ps", IGI_WHY_RATE,
                     c->k1_ps, one / dt);
     }
-    if (!(c->k2_ps2 * dt * dt <= IGI_FILTER_MAX_K2_DT2 * one)) {
+    if (!(((c->k2_ps2 * dt) * dt) <= (IGI_FILTER_MAX_K2_DT2 * one))) {
         return igi__fault(fault, IGI_ERR_RANGE, "k2_ps2", IGI_WHY_RATE, c->k2_ps2,
                     IGI_FILTER_MAX_K2_DT2 * one / (dt * dt));
     }
-    if (!(c->k3_ps3 * dt * dt * dt <= one)) {
+    if (!((((c->k3_ps3 * dt) * dt) * dt) <= one)) {
         return igi__fault(fault, IGI_ERR_RANGE, "k3_ps3", IGI_WHY_RATE,
                     c->k3_ps3, one / (dt * dt * dt));
     }
-    if (!(c->beta_tru_ps * dt <= one)) {
+    if (!((c->beta_tru_ps * dt) <= one)) {
         return igi__fault(fault, IGI_ERR_RANGE, "beta_tru_ps", IGI_WHY_RATE, c->beta_tru_ps,
                           one / dt);
     }
-    if (!(c->beta_hsf_ps * dt <= one)) {
+    if (!((c->beta_hsf_ps * dt) <= one)) {
         return igi__fault(fault, IGI_ERR_RANGE, "beta_hsf_ps", IGI_WHY_RATE, c->beta_hsf_ps,
                           one / dt);
     }
-    if (!(IGI_FILTER_MAX_SPEED_FPS * dt <= one * c->d_alt_ft)) {
+    if (!((IGI_FILTER_MAX_SPEED_FPS * dt) <= (one * c->d_alt_ft))) {
         return igi__fault(fault, IGI_ERR_RANGE, "d_alt_ft", IGI_WHY_RATE, c->d_alt_ft,
                     IGI_FILTER_MAX_SPEED_FPS * dt / one);
     }
@@ -371,7 +379,7 @@ static igi_status check_loop(const igi_filter_config *c, igi_config_fault *fault
     if (!(a1 > IGI_R(0.0))) {
         return igi__fault(fault, IGI_ERR_RANGE, "k2_ps2", IGI_WHY_LOOP, c->k2_ps2, g2r);
     }
-    if (!(c->k1_ps * a1 > c->k3_ps3)) {
+    if (!((c->k1_ps * a1) > c->k3_ps3)) {
         return igi__fault(fault, IGI_ERR_RANGE, "k3_ps3", IGI_WHY_LOOP, c->k3_ps3, c->k1_ps * a1);
     }
     return IGI_OK;
@@ -382,8 +390,10 @@ static igi_status check_loop(const igi_filter_config *c, igi_config_fault *fault
  * sigma0 inside the state envelope. */
 static igi_status check_variances(const igi_filter_config *c, igi_config_fault *fault)
 {
-    igi_real scale[IGI_FILTER_MAX_STATES], env[IGI_FILTER_MAX_STATES];
-    size_t n = 0u, k;
+    igi_real scale[IGI_FILTER_MAX_STATES];
+    igi_real env[IGI_FILTER_MAX_STATES];
+    size_t n = 0u;
+    size_t k;
     (void)igi_model_scales(c->design, &n, scale);   /* design checked first */
     (void)igi_model_envelope(c->design, env);
     for (k = 0u; k < N_CFG_SIGMA0; ++k) {

@@ -12,7 +12,8 @@ igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
                                uint32_t abi_signature)
 {
     igi_real sigma0[IGI_FILTER_MAX_STATES];
-    size_t n, i;
+    size_t n;
+    size_t i;
     igi_status st;
 
     /* First: with another layout every pointer below is to storage of the
@@ -20,7 +21,7 @@ igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
     if (igi_abi_check(abi_signature) != IGI_OK) {
         return IGI_ERR_ABI;
     }
-    if (f == NULL || cfg == NULL || nav0 == NULL || scratch == NULL) {
+    if ((f == NULL) || (cfg == NULL) || (nav0 == NULL) || (scratch == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi_filter_config_check(cfg, NULL);
@@ -35,7 +36,7 @@ igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
     (void)igi_model_scales(cfg->design, &f->n, f->scale);
     (void)igi__sigma0(cfg, sigma0);
     n = f->n;
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+    for (i = 0u; i < (size_t)IGI_FILTER_MAX_STATES; ++i) {
         f->x[i] = IGI_R(0.0);
         f->q_last[i] = IGI_R(0.0);
     }
