@@ -50,15 +50,32 @@ target_compile_definitions(igi_firmware PUBLIC
   $<$<BOOL:${IGI_FLOAT}>:IGI_USE_FLOAT>
   IGI_MAX_STATES=${IGI_MAX_STATES}
   IGI_MAX_NOISE=${_igi_max_noise})
-# Flags the results depend on, so they travel too: no fused multiply-add
-# contraction (host and target perform the same operations in the same
-# order: bit-identical results); and the library never reads errno, so sqrt
-# compiles to the FPU instruction on both host and target (same IEEE result)
-# and newlib's errno machinery (about 1 KiB of RAM on the M4F) is not linked.
-set(_igi_fp_flags -ffp-contract=off -fno-math-errno)
-target_compile_options(igi_firmware PUBLIC
-  "$<$<C_COMPILER_ID:GNU,Clang,AppleClang>:${_igi_fp_flags}>")
-target_compile_options(igi_firmware PRIVATE ${IGI_STRICT_C_WARNINGS})
+# No fused multiply-add contraction: host and target perform the same
+# operations in the same order (bit-identical results), and a consumer that
+# repeats the library's arithmetic (a reference, a replay) needs the same, so
+# the flag travels (PUBLIC).  The library itself never reads errno: without it
+# sqrt compiles to the FPU instruction on host and target (same IEEE result)
+# and newlib's errno machinery (about 1 KiB of RAM on the M4F) is not linked;
+# that is the library's own business, so it stays PRIVATE and the
+# integrator's code keeps errno from libm.
+target_compile_options(igi_firmware
+  PUBLIC "$<$<C_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>"
+  PRIVATE "$<$<C_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno>")
+# The strict warning set is GCC's (and Clang's); as errors only in igi's own
+# builds (IGI_WERROR, default on when igi is the top-level project), so a
+# newer compiler's new warning cannot break an integrator's build.
+if(CMAKE_PROJECT_NAME STREQUAL "igi")
+  set(_igi_werror_default ON)
+else()
+  set(_igi_werror_default OFF)
+endif()
+option(IGI_WERROR "Warnings of the library's own sources are errors" ${_igi_werror_default})
+set(_igi_fw_warnings ${IGI_STRICT_C_WARNINGS})
+if(NOT IGI_WERROR)
+  list(REMOVE_ITEM _igi_fw_warnings -Werror)
+endif()
+target_compile_options(igi_firmware PRIVATE
+  "$<$<C_COMPILER_ID:GNU,Clang,AppleClang>:${_igi_fw_warnings}>")
 target_link_libraries(igi_firmware PUBLIC m)
 
 if(IGI_INSTALL)

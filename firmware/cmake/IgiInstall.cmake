@@ -37,7 +37,7 @@ if(IGI_FLOAT)
   set(IGI_PC_CFLAGS "-DIGI_USE_FLOAT ${IGI_PC_CFLAGS}")
 endif()
 if(CMAKE_C_COMPILER_ID MATCHES "^(GNU|Clang|AppleClang)$")
-  set(IGI_PC_CFLAGS "${IGI_PC_CFLAGS} -ffp-contract=off -fno-math-errno")
+  set(IGI_PC_CFLAGS "${IGI_PC_CFLAGS} -ffp-contract=off")
 endif()
 # Relocatable: the prefix is found from the file's own place (${pcfiledir}),
 # so `cmake --install --prefix` anywhere gives a correct igi.pc.

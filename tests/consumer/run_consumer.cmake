@@ -11,7 +11,7 @@
 # find_package(igi CONFIG) in PREFIX.  pkgconfig: compiles the same program
 # with the compiler and `pkg-config --cflags --libs igi` alone, and runs it.
 # Each build must have the flags the results depend on (-ffp-contract=off,
-# -fno-math-errno) and, for float, -DIGI_USE_FLOAT, all from the library.
+# and not -fno-math-errno) and, for float, -DIGI_USE_FLOAT, all from the library.
 cmake_minimum_required(VERSION 3.20)
 
 foreach(_v STEP SRC WORK GENERATOR)
@@ -45,7 +45,7 @@ endif()
 
 # The consumer's compile command must carry the library's usage requirements.
 function(check_flags text what)
-  set(_need -ffp-contract=off -fno-math-errno)
+  set(_need -ffp-contract=off)
   if(IGI_FLOAT)
     list(APPEND _need -DIGI_USE_FLOAT)
   endif()
@@ -55,6 +55,11 @@ function(check_flags text what)
       message(FATAL_ERROR "consumer ${STEP}: ${what} lacks ${_f}: ${text}")
     endif()
   endforeach()
+  # The library's own -fno-math-errno is PRIVATE: the consumer keeps errno.
+  string(FIND "${text}" "-fno-math-errno" _at)
+  if(NOT _at EQUAL -1)
+    message(FATAL_ERROR "consumer ${STEP}: ${what} got the library's private -fno-math-errno: ${text}")
+  endif()
 endfunction()
 
 function(check_compile_commands dir)

@@ -126,7 +126,11 @@ static void test_predictions_match_host_measurement_model(void)
         vref = ft_range_rate(s, satv, (double)nav.lat_rad, (double)nav.lon_rad,
                              (double)nav.alt_ft, v);
         TEST_ASSERT_DOUBLE_WITHIN(4.0 * DBL_EPSILON * rref, rref, rho);
-        TEST_ASSERT_DOUBLE_WITHIN(1.0e-9, vref, rate);
+        /* a dot product over terms of the satellite's speed: 64 ulp of it */
+        TEST_ASSERT_DOUBLE_WITHIN(64.0 * DBL_EPSILON * (sqrt(satv[0] * satv[0] + satv[1] * satv[1]
+                                                              + satv[2] * satv[2])
+                                                         + fabs(vref)),
+                                  vref, rate);
     }
 }
 
@@ -212,7 +216,9 @@ static void check_raw_equals_difference(int is_prr, double z_host)
                                                                 pred + z_host, &a));
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_range_rate(&g, now_us(&g), sr, svr,
                                                             (igi_real)z_host, &b));
-        tol = IGI_REAL_IS_FLOAT ? REAL_EPS_D * fabs(z_host) : 1.0e-9;
+        /* double: the rate's rounding, 64 ulp of the terms it sums */
+        tol = IGI_REAL_IS_FLOAT ? REAL_EPS_D * fabs(z_host)
+                                : 64.0 * DBL_EPSILON * (fabs(pred) + fabs(z_host));
     } else {
         pred = ft_range(sat, (double)nav.lat_rad, (double)nav.lon_rad, (double)nav.alt_ft);
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_pseudorange_raw(&f, now_us(&f), sat,
@@ -225,7 +231,7 @@ static void check_raw_equals_difference(int is_prr, double z_host)
     TEST_ASSERT_DOUBLE_WITHIN(tol, (double)b.residual, (double)a.residual);
     for (k = 0u; k < f.n; ++k) {
         /* dx = gain * residual: the residual's difference, scaled */
-        TEST_ASSERT_DOUBLE_WITHIN(1.0e-6 * fabs((double)g.x[k]) + 1e-30 + tol * 10.0,
+        TEST_ASSERT_DOUBLE_WITHIN(1.0e-6 * fabs((double)g.x[k]) + tol * 10.0,
                                   (double)g.x[k], (double)f.x[k]);
     }
     TEST_ASSERT_EQUAL_MEMORY(g.ud, f.ud, sizeof f.ud);   /* P does not depend on z */
