@@ -6,8 +6,11 @@
 # compiler command with `pkg-config --cflags --libs igi`.  Each builds with
 # this tree's compiler, flags and precision (a cross tree: its toolchain
 # file, the program linked with the target runtime and run under qemu) and
-# runs the program, which checks the version, the build signature and the
-# U-D kernels.  The install step is a CTest fixture of the two that need it.
+# runs the program, which checks the version, the build signature, the
+# U-D kernels and one second of flight through the filter API (default and
+# checked configuration, init, 100-Hz INS steps, time update, raw
+# pseudo-range and range rate, feedback, estimate).  The install step is a
+# CTest fixture of the two that need it.
 set(_c_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(_c_prefix "${_c_work}/install/prefix")
 set(_c_args -DSRC=${PROJECT_SOURCE_DIR} -DGENERATOR=${CMAKE_GENERATOR}
