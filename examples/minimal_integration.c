@@ -38,6 +38,7 @@
 #include "igi/filter.h"
 #include "igi/gps.h"
 #include "igi/status.h"
+#include "igi/version.h"
 
 int main(void);
 
@@ -373,7 +374,12 @@ static igi_status ex_filter_start(const ex_truth *w, const ex_ins *e)
     igi_config_fault fault;
     igi_nav_state nav0;
     igi_ins_sample s;
-    igi_status st = igi_filter_default_config(&cfg);
+    /* default_config fills a struct of this program's layout: the build
+     * signature first (igi/version.h); init checks it again. */
+    igi_status st = igi_abi_check(IGI_ABI_SIGNATURE);
+    if (st == IGI_OK) {
+        st = igi_filter_default_config(&cfg);
+    }
     if (st != IGI_OK) {
         return st;
     }
