@@ -66,6 +66,7 @@ static igi_filter sm_filter;
 static igi_filter_scratch sm_scratch;
 static igi_filter_estimate sm_est, sm_est2;
 
+/* |a - b| <= tol; tol 0 is an exact comparison. */
 static int near(double a, double b, double tol)
 {
     double d = a - b;
@@ -150,6 +151,8 @@ static void check_filter_smoke(void)
     nav0.wander_rad = s.wander_rad;
     check(igi_filter_init_abi(&sm_filter, &cfg, &nav0, &sm_scratch, IGI_ABI_SIGNATURE ^ 1u)
               == IGI_ERR_ABI, "igi_filter_init_abi: another signature is IGI_ERR_ABI");
+    check(igi_filter_get_estimate(&sm_filter, &sm_est) == IGI_ERR_ORDER,
+          "after the refused init the filter is still not initialized (IGI_ERR_ORDER)");
     if (igi_filter_init(&sm_filter, &cfg, &nav0, &sm_scratch) != IGI_OK) {
         check(0, "igi_filter_init");
         return;
@@ -235,18 +238,19 @@ static void check_filter_smoke(void)
     check(ok, "feedback hands out the estimates (4 eps relative)");
     ok = 1;
     for (i = 0u; i < (size_t)IGI_ST_DXF; ++i) {   /* position .. clock */
-        if (sm_est2.x[i] != IGI_R(0.0)) {
+        if (!near((double)sm_est2.x[i], 0.0, 0.0)) {
             ok = 0;
         }
     }
-    check(ok && sm_est2.x[IGI_ST_A_EPO] == IGI_R(0.0) && sm_est2.x[IGI_ST_A_EHSF] == IGI_R(0.0),
+    check(ok && near((double)sm_est2.x[IGI_ST_A_EPO], 0.0, 0.0)
+              && near((double)sm_est2.x[IGI_ST_A_EHSF], 0.0, 0.0),
           "feedback zeroes the fed-back states");
     check(near((double)sm_est2.ins.alt_ft, (double)sm_est.ins.alt_ft - (double)fb.dalt_ft,
                2.0 * (double)IGI_REAL_EPS * 25000.0),
           "feedback moves the filter's INS altitude by dalt_ft (2 eps of 25,000 ft)");
     ok = 1;
     for (i = 0u; i < sm_est.n_states; ++i) {
-        if (sm_est2.sigma[i] != sm_est.sigma[i]) {
+        if (!near((double)sm_est2.sigma[i], (double)sm_est.sigma[i], 0.0)) {
             ok = 0;
         }
     }
