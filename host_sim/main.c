@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "igi/filter.h"
 #include "igi_stream/record.h"
 #include "mission.h"
 #include "output.h"
@@ -53,6 +54,12 @@ static const char usage_text[] =
     "  --gate X              innovation gate in sigmas: a decimal number from\n"
     "                        FLT_MIN (1.18e-38) to FLT_MAX (3.40e38), or 0 / off\n"
     "                        to disable it (default: the file's)\n"
+    "  --feedback G          none | all | a comma list of position, velocity,\n"
+    "                        attitude, clock, altimeter: closed loop, each\n"
+    "                        design's estimate of those groups taken out of\n"
+    "                        its own INS, receiver clock and altimeter after\n"
+    "                        every cycle (docs/feedback.md; default none: the\n"
+    "                        report's open loop); not with --dump-inputs\n"
     "  --dump-inputs FILE    write the filter input stream as fed to the filters\n"
     "                        (docs/filter_inputs.md)\n"
     "  --dump-truth FILE     write the 54-state truth history (one row per\n"
@@ -175,11 +182,11 @@ static int recover(const char *path, int is_dir_path)
 /* The options with a value, in a table: each at most once (the later one
  * would silently win), the value as "--name VALUE" or "--name=VALUE". */
 enum { OPT_SCENARIO, OPT_OUT, OPT_DESIGN, OPT_SEED, OPT_LIN, OPT_GATE, OPT_INPUTS, OPT_TRUTH,
-       OPT_SCN_JSON, OPT_COUNT };
+       OPT_SCN_JSON, OPT_FEEDBACK, OPT_COUNT };
 
 static const char *const opt_name[OPT_COUNT] = {
     "--scenario", "--out", "--design", "--seed", "--linearization", "--gate", "--dump-inputs",
-    "--dump-truth", "--dump-scenario-json"};
+    "--dump-truth", "--dump-scenario-json", "--feedback"};
 
 /* The option of argument a ("--name" or "--name=..."), or -1. */
 static int find_opt(const char *a, const char **joined)
@@ -256,11 +263,47 @@ static int apply_design(const char *design, mission_opts *o)
     return 0;
 }
 
+/* --feedback none|all|GROUP[,GROUP...] into o->feedback_groups.  0 or
+ * EXIT_USAGE. */
+static int apply_feedback(const char *arg, mission_opts *o)
+{
+    static const char *const name[] = {"position", "velocity", "attitude", "clock",
+                                       "altimeter"};
+    static const uint32_t bit[] = {IGI_FB_POSITION, IGI_FB_VELOCITY, IGI_FB_ATTITUDE,
+                                   IGI_FB_CLOCK, IGI_FB_ALTIMETER};
+    const char *p = arg;
+    uint32_t groups = 0u;
+    if (strcmp(arg, "none") == 0 || strcmp(arg, "all") == 0) {
+        o->feedback_groups = arg[0] == 'a' ? IGI_FB_ALL : 0u;
+        return 0;
+    }
+    for (;;) {
+        size_t n = strcspn(p, ","), k, hit = sizeof name / sizeof name[0];
+        for (k = 0; k < sizeof name / sizeof name[0]; ++k) {
+            if (strlen(name[k]) == n && strncmp(p, name[k], n) == 0) {
+                hit = k;
+            }
+        }
+        if (hit == sizeof name / sizeof name[0] || (groups & bit[hit]) != 0u) {
+            return usage_error("--feedback needs none, all or a comma list of distinct "
+                               "position, velocity, attitude, clock, altimeter; got '%s'",
+                               arg);
+        }
+        groups |= bit[hit];
+        if (p[n] == '\0') {
+            break;
+        }
+        p += n + 1;
+    }
+    o->feedback_groups = groups;
+    return 0;
+}
+
 /* Check the values and fill o (design flags, seed, ...).  0 or EXIT_USAGE. */
 static int apply_args(const char *val[OPT_COUNT], mission_opts *o)
 {
     static const char *const needs_path[OPT_COUNT] = {"a FILE", "a DIR", NULL, NULL, NULL, NULL,
-                                                      "a FILE", "a FILE", "a FILE"};
+                                                      "a FILE", "a FILE", "a FILE", NULL};
     const char *design = val[OPT_DESIGN] != NULL ? val[OPT_DESIGN] : "all";
     int k, rc;
     double g = 0.0;
@@ -311,6 +354,13 @@ static int apply_args(const char *val[OPT_COUNT], mission_opts *o)
     }
     o->dump_inputs_path = val[OPT_INPUTS];
     o->dump_truth_path = val[OPT_TRUTH];
+    if (val[OPT_FEEDBACK] != NULL && (rc = apply_feedback(val[OPT_FEEDBACK], o)) != 0) {
+        return rc;
+    }
+    if (o->feedback_groups != 0u && o->dump_inputs_path != NULL) {
+        return usage_error("%s", "--dump-inputs does not go with --feedback (each closed-loop "
+                                 "design has its own filter inputs)");
+    }
     return 0;
 }
 

@@ -21,6 +21,10 @@
  * time update; a "before" record; unless jammed, 4 pseudo-range and 4
  * range-rate differences (measurements.c) processed one at a time; an
  * "after" record.
+ * Closed loop (feedback_groups != 0, mission_feedback.h): each design's INS,
+ * clock and altimeter errors are x - c_d; its measurements are formed from
+ * them with the open loop's noise draws, and igi_filter_feedback's
+ * corrections go into c_d before the "after" record.
  */
 #include "mission.h"
 
@@ -367,7 +371,10 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
     in->dv_enu_fps[1] = R(dv[1]);
     in->dv_enu_fps[2] = R(dv[2]);
     in->wander_rad = R(s->wander_rad);
-    return mis_designs_ins(&m->ds, in, s->t_s, m->err, m->errlen);
+    {
+        const double nav_d[6] = {lat, lon, alt, v[0], v[1], v[2]};
+        return mis_designs_ins(&m->ds, in, nav_d, s->t_s, m->err, m->errlen);
+    }
 }
 
 /* One filter cycle at s: time update, "before" record, measurements (none
@@ -375,6 +382,7 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
 static int filters_cycle(mission *m, const sim_traj_sample *s, const double *x, int jammed)
 {
     sim_meas meas[MEAS_PER_EPOCH];
+    sim_rng rng0;
     mis_cycle_rec r;
     size_t n_meas = 0, j;
     int rc;
@@ -389,12 +397,21 @@ static int filters_cycle(mission *m, const sim_traj_sample *s, const double *x, 
         (rc = emit_cycle(m, &r)) != MIS_OK) {
         return rc;
     }
+    rng0 = m->meas_rng;
     rc = meas_generate(&m->cons, &m->mcfg, s, x, m->sat_ids, MIS_N_SATS, jammed,
                        &m->meas_rng, meas, MEAS_PER_EPOCH, &n_meas);
     if (rc != MEAS_OK) {
         return fail_run(m, "meas_generate failed", rc);
     }
-    for (j = 0; j < n_meas; ++j) {
+    if (m->ds.fb_on) {
+        /* closed loop: each design's own measurements, then its feedback */
+        rc = mis_designs_closed_cycle(&m->ds, &m->cons, &m->mcfg, s, x, m->sat_ids, jammed,
+                                      &rng0, m->err, m->errlen);
+        if (rc != MIS_OK) {
+            return rc;
+        }
+    }
+    for (j = 0; j < n_meas && !m->ds.fb_on; ++j) {
         rc = mis_designs_measurement(&m->ds, &meas[j], s->t_s, m->err, m->errlen);
         if (rc != MIS_OK) {
             return rc;
@@ -708,6 +725,10 @@ static int fly(mission *m)
             return fail_run(m, "truth_step failed", rc);
         }
         x = truth_state(&m->tm);
+        rc = mis_designs_fb_step(&m->ds, &m->tm, prev, s, m->err, m->errlen);
+        if (rc != MIS_OK) {
+            return rc;
+        }
         rc = filters_ins(m, prev, s, x, &in);
         if (rc != MIS_OK) {
             return rc;
@@ -790,6 +811,15 @@ int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *r
                        (unsigned long)o->n_consumers, MIS_MAX_EXTRA_CONSUMERS);
         return MIS_ERR_USAGE;
     }
+    if ((o->feedback_groups & ~IGI_FB_ALL) != 0u ||
+        (o->feedback_groups != 0u && o->dump_inputs_path != NULL)) {
+        (void)snprintf(err, errlen, "%s",
+                       (o->feedback_groups & ~IGI_FB_ALL) != 0u
+                           ? "mission_run: feedback groups outside IGI_FB_ALL"
+                           : "--dump-inputs does not go with --feedback: each closed-loop "
+                             "design has its own filter inputs");
+        return MIS_ERR_USAGE;
+    }
     m = calloc(1, sizeof *m);
     if (m == NULL) {
         (void)snprintf(err, errlen, "out of memory");
@@ -802,6 +832,9 @@ int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *r
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         m->ds.d[d].on = o->run_design[d] != 0;
     }
+    m->ds.fb_on = o->feedback_groups != 0u;
+    m->ds.fb_groups = o->feedback_groups;
+    m->ds.fb_fault = o->feedback_fault;
     out_set_init(&m->out);
     rc = run(m);
     if (rc == MIS_OK && result != NULL) {

@@ -11,7 +11,9 @@
  * by scenario_format_error, exit status 2); MIS_ERR_RUN -2 (a module failed
  * during the run, or an output could not be written; exit status 1);
  * MIS_ERR_USAGE -3 (more than MIS_MAX_EXTRA_CONSUMERS consumers, or
- * n_consumers > 0 with consumers NULL; an output path is unusable, found before the run: two
+ * n_consumers > 0 with consumers NULL; feedback_groups outside IGI_FB_ALL,
+ * or with dump_inputs_path (each closed-loop design has its own inputs,
+ * the stream holds one set); an output path is unusable, found before the run: two
  * outputs name the same file, e.g. --dump-inputs DIR/summary.json with
  * --out DIR; an output is the scenario file; a directory, or a directory
  * that cannot be made or written; exit status 2).
@@ -60,6 +62,9 @@ typedef struct mission_opts {
     const char *dump_inputs_path;   /* NULL: no filter input stream */
     const char *dump_truth_path;    /* NULL: no 54-state history */
     int quiet;                      /* 0: progress on stderr */
+    uint32_t feedback_groups;       /* IGI_FB_* bits fed back after each cycle's
+                                       measurements (docs/feedback.md); 0: open loop */
+    int feedback_fault;             /* MIS_FB_FAULT_* (mission_feedback.h): tests only */
     const struct mis_consumer *consumers; /* more consumers, called after igi-sim's */
     size_t n_consumers;             /* own (statistics, outputs); <= MIS_MAX_EXTRA_CONSUMERS */
 } mission_opts;

@@ -136,17 +136,42 @@ int mis_designs_start(mis_designs *ds, const igi_nav_state *nav0, char *err, siz
     return MIS_OK;
 }
 
-int mis_designs_ins(mis_designs *ds, const igi_ins_sample *in, double t_s, char *err,
-                    size_t errlen)
+int mis_designs_ins(mis_designs *ds, const igi_ins_sample *in, const double nav_d[6],
+                    double t_s, char *err, size_t errlen)
 {
     int d;
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         if (ds->d[d].on) {
-            igi_status st = igi_filter_ins_sample(&ds->d[d].f, in);
+            igi_ins_sample own = *in;
+            igi_status st;
+            if (ds->fb_on) {
+                const double *c = ds->c[d];
+                own.lat_rad = R(nav_d[0] - c[TS_DLAT]);
+                own.lon_rad = R(nav_d[1] - c[TS_DLON]);
+                own.alt_ft = R(nav_d[2] - c[TS_DH]);
+                own.v_enu_fps[0] = R(nav_d[3] - c[TS_DVE]);
+                own.v_enu_fps[1] = R(nav_d[4] - c[TS_DVN]);
+                own.v_enu_fps[2] = R(nav_d[5] - c[TS_DVZ]);
+            }
+            st = igi_filter_ins_sample(&ds->d[d].f, &own);
             if (st != IGI_OK) {
                 return fail_at(d, "igi_filter_ins_sample", t_s, st, err, errlen);
             }
         }
+    }
+    return MIS_OK;
+}
+
+int mis_designs_fb_step(mis_designs *ds, const truth_model *tm, const sim_traj_sample *from,
+                        const sim_traj_sample *to, char *err, size_t errlen)
+{
+    int rc;
+    if (!ds->fb_on) {
+        return MIS_OK;
+    }
+    rc = mis_fb_propagate(&ds->prop, tm, from, to, ds->c, MIS_N_DESIGNS);
+    if (rc != TRUTH_OK) {
+        return fail_call("closed loop: truth_fill_F failed", rc, err, errlen);
     }
     return MIS_OK;
 }
@@ -165,33 +190,90 @@ int mis_designs_time_update(mis_designs *ds, double t_s, char *err, size_t errle
     return MIS_OK;
 }
 
-int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, char *err,
-                            size_t errlen)
+/* One measurement to design d, in the filter's precision. */
+static int design_measurement(mis_designs *ds, int d, const sim_meas *mz, int64_t t_us,
+                              double t_s, char *err, size_t errlen)
 {
     igi_real pos[3], vel[3];
-    int64_t t_us = 0;
-    int a, d;
-    if (stream_time_to_us(t_s, &t_us) != STREAM_OK) {
-        return fail_call("measurement time has no microsecond time tag", 0, err, errlen);
-    }
+    igi_meas_result res;
+    igi_status st;
+    int a;
     for (a = 0; a < 3; ++a) {
         pos[a] = R(mz->sat_pos_ft[a]);
         vel[a] = R(mz->sat_vel_fps[a]);
     }
+    if (mz->type == MEAS_PR) {
+        st = igi_filter_pseudorange(&ds->d[d].f, t_us, pos, R(mz->value), &res);
+    } else {
+        st = igi_filter_range_rate(&ds->d[d].f, t_us, pos, vel, R(mz->value), &res);
+    }
+    if (st != IGI_OK) {
+        return fail_at(d, "measurement update", t_s, st, err, errlen);
+    }
+    return MIS_OK;
+}
+
+int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, char *err,
+                            size_t errlen)
+{
+    int64_t t_us = 0;
+    int d, rc;
+    if (stream_time_to_us(t_s, &t_us) != STREAM_OK) {
+        return fail_call("measurement time has no microsecond time tag", 0, err, errlen);
+    }
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        igi_meas_result res;
+        if (ds->d[d].on && (rc = design_measurement(ds, d, mz, t_us, t_s, err, errlen)) != MIS_OK) {
+            return rc;
+        }
+    }
+    return MIS_OK;
+}
+
+/* x - c of design d: its INS, clock and altimeter errors. */
+static void design_errors(const mis_designs *ds, int d, const double *x, double xd[TS_COUNT])
+{
+    int i;
+    for (i = 0; i < TS_COUNT; ++i) {
+        xd[i] = x[i] - ds->c[d][i];
+    }
+}
+
+int mis_designs_closed_cycle(mis_designs *ds, const constellation *cons, const meas_cfg *mcfg,
+                             const sim_traj_sample *s, const double *x, const int ids[],
+                             int jammed, const sim_rng *rng0, char *err, size_t errlen)
+{
+    int64_t t_us = 0;
+    int d, rc;
+    if (stream_time_to_us(s->t_s, &t_us) != STREAM_OK) {
+        return fail_call("measurement time has no microsecond time tag", 0, err, errlen);
+    }
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        sim_meas meas[MEAS_PER_EPOCH];
+        double xd[TS_COUNT];
+        sim_rng rng = *rng0;   /* the open loop's noise, draw for draw */
+        size_t n = 0, j;
+        igi_feedback fb;
         igi_status st;
         if (!ds->d[d].on) {
             continue;
         }
-        if (mz->type == MEAS_PR) {
-            st = igi_filter_pseudorange(&ds->d[d].f, t_us, pos, R(mz->value), &res);
-        } else {
-            st = igi_filter_range_rate(&ds->d[d].f, t_us, pos, vel, R(mz->value), &res);
+        design_errors(ds, d, x, xd);
+        rc = meas_generate(cons, mcfg, s, xd, ids, MIS_N_SATS, jammed, &rng, meas,
+                           MEAS_PER_EPOCH, &n);
+        if (rc != MEAS_OK) {
+            return fail_call("meas_generate failed", rc, err, errlen);
         }
+        for (j = 0; j < n; ++j) {
+            rc = design_measurement(ds, d, &meas[j], t_us, s->t_s, err, errlen);
+            if (rc != MIS_OK) {
+                return rc;
+            }
+        }
+        st = igi_filter_feedback(&ds->d[d].f, ds->fb_groups, &fb);
         if (st != IGI_OK) {
-            return fail_at(d, "measurement update", t_s, st, err, errlen);
+            return fail_at(d, "igi_filter_feedback", s->t_s, st, err, errlen);
         }
+        mis_fb_add(ds->c[d], d, &fb, ds->fb_fault);
     }
     return MIS_OK;
 }
@@ -210,7 +292,16 @@ int mis_designs_estimates(mis_designs *ds, mis_cycle_rec *r, char *err, size_t e
             }
             dr->est = &run->est;
             dr->n = run->n;
-            mis_filter_truth(d, r->s, r->x, r->baro_ft, dr->tv, &dr->extra);
+            if (ds->fb_on) {
+                /* the design's own errors; its baro error less the corrections */
+                double xd[TS_COUNT];
+                const double *c = ds->c[d];
+                design_errors(ds, d, r->x, xd);
+                mis_filter_truth(d, r->s, xd, r->baro_ft - (c[TS_EPO] + r->s->alt_ft * c[TS_EHSF]),
+                                 dr->tv, &dr->extra);
+            } else {
+                mis_filter_truth(d, r->s, r->x, r->baro_ft, dr->tv, &dr->extra);
+            }
         }
     }
     return MIS_OK;

@@ -12,10 +12,14 @@
 #define IGI_SIM_MISSION_DESIGNS_H
 
 #include <stddef.h>
+#include <stdint.h>
 
+#include "constellation.h"
 #include "igi/filter.h"
 #include "measurements.h"
+#include "mission_feedback.h"
 #include "mission_record.h"
+#include "rng.h"
 #include "scenario.h"
 
 typedef struct mis_design_run {
@@ -29,6 +33,12 @@ typedef struct mis_design_run {
 typedef struct mis_designs {
     mis_design_run d[MIS_N_DESIGNS];
     igi_filter_scratch scratch;
+    /* closed loop (mission_feedback.h); fb_on = 0: the open loop, c unused */
+    int fb_on;
+    uint32_t fb_groups;                 /* igi_filter_feedback's groups */
+    int fb_fault;                       /* MIS_FB_FAULT_* (tests only) */
+    double c[MIS_N_DESIGNS][TS_COUNT];  /* each design's correction: its errors are x - c */
+    mis_fb_prop prop;
 } mis_designs;
 
 /* 1 when at least one design runs. */
@@ -47,9 +57,26 @@ int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, igi_lineariza
 /* Initialize every design that is on at nav0. */
 int mis_designs_start(mis_designs *ds, const igi_nav_state *nav0, char *err, size_t errlen);
 
-/* One INS sample (at t_s, for messages) to every design. */
-int mis_designs_ins(mis_designs *ds, const igi_ins_sample *in, double t_s, char *err,
-                    size_t errlen);
+/* One INS sample (at t_s, for messages) to every design.  In the closed
+ * loop each design gets its own INS: nav_d (the open-loop INS in double:
+ * lat, lon, alt, v east, north, up) minus its correction c; in->dv_enu_fps
+ * (the true specific force increment) and the wander angle are shared. */
+int mis_designs_ins(mis_designs *ds, const igi_ins_sample *in, const double nav_d[6],
+                    double t_s, char *err, size_t errlen);
+
+/* Closed loop: move every design's c from sample `from` to `to` with the
+ * truth model's F (mission_feedback.h); nothing when fb_on = 0. */
+int mis_designs_fb_step(mis_designs *ds, const truth_model *tm, const sim_traj_sample *from,
+                        const sim_traj_sample *to, char *err, size_t errlen);
+
+/* Closed loop, after the time update: each design's measurements formed
+ * from its own INS and receiver (truth x - c) by meas_generate, with the
+ * same noise for every design (each from a copy of rng0, the generator as
+ * it was before the cycle's open-loop measurements), processed; then
+ * igi_filter_feedback(fb_groups) and the corrections added to c. */
+int mis_designs_closed_cycle(mis_designs *ds, const constellation *cons, const meas_cfg *mcfg,
+                             const sim_traj_sample *s, const double *x, const int ids[],
+                             int jammed, const sim_rng *rng0, char *err, size_t errlen);
 
 /* The time update of every design. */
 int mis_designs_time_update(mis_designs *ds, double t_s, char *err, size_t errlen);
@@ -59,7 +86,9 @@ int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, cha
                             size_t errlen);
 
 /* Every design's estimate into its part of r, with the truth of its states
- * (r->s, r->x, r->baro_ft set by the caller); est NULL for designs off. */
+ * (r->s, r->x, r->baro_ft set by the caller; in the closed loop of x - c,
+ * the design's own INS, clock and altimeter errors); est NULL for designs
+ * off. */
 int mis_designs_estimates(mis_designs *ds, mis_cycle_rec *r, char *err, size_t errlen);
 
 #endif /* IGI_SIM_MISSION_DESIGNS_H */
