@@ -35,6 +35,8 @@ void mis_fb_add(double c[TS_COUNT], int d, const igi_feedback *fb, int fault)
         c[TS_EHSF] += s * (double)fb->e_hsf;
     } else if (d == MIS_DESIGN_B) {
         c[TS_EPO] += s * (double)fb->e_bh_ft;      /* Eq. 4-3: a bias of the baro altitude */
+    } else if (fault == MIS_FB_FAULT_SEFF_BIAS) {
+        c[TS_EPO] += s * (double)fb->e_seff;
     } else {
         c[TS_EHSF] += s * (double)fb->e_seff;      /* Eq. 4-4: a scale factor */
     }

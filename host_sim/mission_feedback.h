@@ -30,6 +30,7 @@
 #define MIS_FB_FAULT_NONE 0
 #define MIS_FB_FAULT_SIGN 1       /* the correction added to c with the wrong sign */
 #define MIS_FB_FAULT_SWAP_EPS 2   /* eps_e and eps_n exchanged in the mapping */
+#define MIS_FB_FAULT_SEFF_BIAS 3  /* C's e_seff taken as a bias (ft) into state 47 */
 
 /* Propagation scratch: F at the step's two samples. */
 typedef struct mis_fb_prop {
