@@ -144,7 +144,7 @@ static void max_diff(int d, double m[4])
 {
     size_t k;
     memset(m, 0, 4 * sizeof m[0]);
-    TEST_ASSERT_EQUAL_size_t(open_log.n, closed_log.n);
+    TEST_ASSERT_EQUAL_INT((int)open_log.n, (int)closed_log.n);
     for (k = 0; k < open_log.n; ++k) {
         const double *a = open_log.e[d][k], *b = closed_log.e[d][k];
         TEST_ASSERT_EQUAL_DOUBLE(open_log.t_s[k], closed_log.t_s[k]);
