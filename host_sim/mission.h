@@ -63,7 +63,8 @@ typedef struct mission_opts {
     const char *dump_truth_path;    /* NULL: no 54-state history */
     int quiet;                      /* 0: progress on stderr */
     uint32_t feedback_groups;       /* IGI_FB_* bits fed back after each cycle's
-                                       measurements (docs/feedback.md); 0: open loop */
+                                       measurements (docs/feedback.md); 0: open loop.
+                                       The cycle records' meas stay the open loop's. */
     int feedback_fault;             /* MIS_FB_FAULT_* (mission_feedback.h): tests only */
     const struct mis_consumer *consumers; /* more consumers, called after igi-sim's */
     size_t n_consumers;             /* own (statistics, outputs); <= MIS_MAX_EXTRA_CONSUMERS */
