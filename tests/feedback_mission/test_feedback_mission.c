@@ -11,17 +11,20 @@
  * altitude at the start), so each product of an error with the state's
  * relative displacement, |x| * |x| / R ~ 6,100^2 / 2.09e7 ft = 1.8 ft.
  * Tolerances (docs/feedback.md, "igi-sim"):
- *   horizontal position 9 ft (5 times that), horizontal velocity 0.05 ft/s
- *   (the same relative size, 1.8 ft over the Schuler rate, times the
- *   ~5 ft/s velocity error: 4e-4 ft/s x 100 margin, measured 0.018),
- *   over the whole mission, GPS jammed or not;
+ *   horizontal position 9 ft (5 times that 1.8 ft; measured 0.14 ft where
+ *   GPS is measured, up to 4.9 ft in the 425-s outage, where the
+ *   difference grows with the free propagation);
+ *   horizontal velocity 0.05 ft/s (expected |dv| |dr| / R = 5 ft/s * 3e-4
+ *   plus the Schuler rate 1.24e-3 /s times 1.8 ft: 4e-3 ft/s; measured up
+ *   to 0.018 ft/s in the outage), both over the whole mission;
  *   altitude 10 ft and vertical velocity 0.1 ft/s where GPS is measured
- *   (before the jamming, and from ten cycles after it: the vertical loop's
- *   1/k1 = 33 s).  Inside the outage the vertical channel is not compared:
+ *   (before the jamming, and from ten cycles after it: a few of the
+ *   vertical loop's 1/k1 = 33 s; measured up to 3.3 ft, 0.033 ft/s).
+ *   Inside the outage the vertical channel is not compared:
  *   the filter models e_po (A), e_seff (C) and dtru as Markov processes
  *   whose estimate decays, whereas a fed-back correction is a constant the
  *   caller holds, a first-order model difference of beta c T (measured up to
- *   209 ft in A's altitude after the 425-s outage).
+ *   209 ft in A's altitude at the end of the outage).
  * Negative controls: the attitude's east and north components exchanged in
  * the mapping break every design's tolerances; C's scale factor applied as
  * a bias breaks C's altitude only; the wrong sign doubles the INS error,
