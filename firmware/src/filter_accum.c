@@ -237,7 +237,7 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     }
     /* the checks that do not depend on the filter's state, then the cycle's
      * length and the time tag */
-    st = igi_filter_ins_check(&f->cfg, s, NULL);
+    st = igi__ins_check(&f->cfg, s, NULL);
     if (st != IGI_OK) {
         return st;
     }

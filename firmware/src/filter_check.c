@@ -21,8 +21,9 @@ int igi__all_finite(const igi_real *v, size_t n)
 
 igi_real igi__not_a_number(void)
 {
-    volatile igi_real z = IGI_R(0.0);
-    return z / z;
+    /* C99's quiet NaN constant: no arithmetic, so no FE_INVALID raised
+     * (a 0/0 would trap where the integrator enables that exception). */
+    return (igi_real)NAN;
 }
 
 igi_status igi__fault(igi_config_fault *fault, igi_status st, const char *field,
@@ -103,12 +104,31 @@ igi_status igi__check_position(igi_real lat, igi_real lon, igi_real alt, igi_rea
     return nav_ranges(v, NULL);
 }
 
-igi_status igi_filter_nav_check(const igi_nav_state *nav, igi_config_fault *fault)
+igi_status igi_filter_nav_check_abi(const igi_nav_state *nav, igi_config_fault *fault,
+                                    uint32_t abi_signature)
+{
+    /* First: with another layout nav and fault are storage of another size. */
+    if (igi_abi_check(abi_signature) != IGI_OK) {
+        return IGI_ERR_ABI;
+    }
+    return igi__nav_check(nav, fault);
+}
+
+igi_status igi_filter_ins_check_abi(const igi_filter_config *cfg, const igi_ins_sample *s,
+                                    igi_config_fault *fault, uint32_t abi_signature)
+{
+    if (igi_abi_check(abi_signature) != IGI_OK) {
+        return IGI_ERR_ABI;
+    }
+    return igi__ins_check(cfg, s, fault);
+}
+
+igi_status igi__nav_check(const igi_nav_state *nav, igi_config_fault *fault)
 {
     igi_real v[NAV_N];
     igi_status st;
     if (nav == NULL) {
-        return igi__fault(fault, IGI_ERR_NULL, NULL, IGI_WHY_NULL, igi__not_a_number(),
+        return igi__fault(fault, IGI_ERR_NULL, "nav", IGI_WHY_NULL, igi__not_a_number(),
                           igi__not_a_number());
     }
     v[0] = nav->lat_rad;
@@ -122,14 +142,14 @@ igi_status igi_filter_nav_check(const igi_nav_state *nav, igi_config_fault *faul
     return (st != IGI_OK) ? st : nav_ranges(v, fault);
 }
 
-igi_status igi_filter_ins_check(const igi_filter_config *cfg, const igi_ins_sample *s,
-                                igi_config_fault *fault)
+igi_status igi__ins_check(const igi_filter_config *cfg, const igi_ins_sample *s,
+                          igi_config_fault *fault)
 {
     igi_real v[INS_N];
     igi_status st;
     size_t k;
     if ((cfg == NULL) || (s == NULL)) {
-        return igi__fault(fault, IGI_ERR_NULL, NULL, IGI_WHY_NULL, igi__not_a_number(),
+        return igi__fault(fault, IGI_ERR_NULL, (cfg == NULL) ? "cfg" : "s", IGI_WHY_NULL, igi__not_a_number(),
                           igi__not_a_number());
     }
     v[0] = s->lat_rad;

@@ -428,14 +428,24 @@ static igi_status check_variances(const igi_filter_config *c, igi_config_fault *
     return IGI_OK;
 }
 
-igi_status igi_filter_config_check(const igi_filter_config *cfg, igi_config_fault *fault)
+igi_status igi_filter_config_check_abi(const igi_filter_config *cfg, igi_config_fault *fault,
+                                      uint32_t abi_signature)
+{
+    /* First: with another layout cfg and fault are storage of another size. */
+    if (igi_abi_check(abi_signature) != IGI_OK) {
+        return IGI_ERR_ABI;
+    }
+    return igi__config_check(cfg, fault);
+}
+
+igi_status igi__config_check(const igi_filter_config *cfg, igi_config_fault *fault)
 {
     const igi_real nan = igi__not_a_number();
     igi_status st;
     unsigned phase;
 
     if (cfg == NULL) {
-        return igi__fault(fault, IGI_ERR_NULL, NULL, IGI_WHY_NULL, nan, nan);
+        return igi__fault(fault, IGI_ERR_NULL, "cfg", IGI_WHY_NULL, nan, nan);
     }
     if (!design_known(cfg->design)) {
         return igi__fault(fault, IGI_ERR_DESIGN, "design", IGI_WHY_ENUM, nan, nan);

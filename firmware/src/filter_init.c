@@ -24,9 +24,9 @@ igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
     if ((f == NULL) || (cfg == NULL) || (nav0 == NULL) || (scratch == NULL)) {
         return IGI_ERR_NULL;
     }
-    st = igi_filter_config_check(cfg, NULL);
+    st = igi__config_check(cfg, NULL);
     if (st == IGI_OK) {
-        st = igi_filter_nav_check(nav0, NULL);
+        st = igi__nav_check(nav0, NULL);
     }
     if (st != IGI_OK) {
         return st;

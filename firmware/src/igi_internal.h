@@ -176,6 +176,13 @@ igi_status igi__check_position(igi_real lat, igi_real lon, igi_real alt, igi_rea
 igi_status igi__fault(igi_config_fault *fault, igi_status st, const char *field,
                       const char *reason, igi_real value, igi_real limit);
 /* filter_check.c: a quiet NaN (a fault's value or limit when there is none). */
+/* The three field-by-field checks without the signature test, for the
+ * library's own calls (igi/filter.h documents them). */
+igi_status igi__config_check(const igi_filter_config *cfg, igi_config_fault *fault);
+igi_status igi__nav_check(const igi_nav_state *nav, igi_config_fault *fault);
+igi_status igi__ins_check(const igi_filter_config *cfg, const igi_ins_sample *s,
+                          igi_config_fault *fault);
+
 igi_real igi__not_a_number(void);
 
 /* The reasons igi_config_fault gives (igi_filter_config_check,

@@ -31,6 +31,11 @@ static struct {
     unsigned char guard[GUARD_BYTES(igi_filter_config)];
 } g_cfg;
 static struct { igi_nav_state n; unsigned char guard[GUARD_BYTES(igi_nav_state)]; } g_nav;
+static struct { igi_ins_sample s; unsigned char guard[GUARD_BYTES(igi_ins_sample)]; } g_ins;
+static struct {
+    igi_config_fault fl;
+    unsigned char guard[GUARD_BYTES(igi_config_fault)];
+} g_fault;
 
 static int all_sentinel(const void *p, size_t len)
 {
@@ -50,6 +55,8 @@ static void fill_sentinel(void)
     memset(&g_scr, (int)SENTINEL, sizeof g_scr);
     memset(&g_cfg, (int)SENTINEL, sizeof g_cfg);
     memset(&g_nav, (int)SENTINEL, sizeof g_nav);
+    memset(&g_ins, (int)SENTINEL, sizeof g_ins);
+    memset(&g_fault, (int)SENTINEL, sizeof g_fault);
 }
 
 static void test_mismatched_caller_fails_abi_check(void)
@@ -81,6 +88,21 @@ static void test_mismatched_default_config_is_refused_and_writes_nothing(void)
     TEST_ASSERT_TRUE(all_sentinel(&g_cfg, sizeof g_cfg));
 }
 
+/* The field-by-field checks write a caller-sized fault: refused, nothing
+ * written or read. */
+static void test_mismatched_checks_are_refused_and_write_nothing(void)
+{
+    fill_sentinel();
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ABI, igi_filter_config_check(&g_cfg.c, &g_fault.fl));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ABI, igi_filter_nav_check(&g_nav.n, &g_fault.fl));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ABI, igi_filter_ins_check(&g_cfg.c, &g_ins.s, &g_fault.fl));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_ABI, igi_filter_config_check(NULL, NULL));
+    TEST_ASSERT_TRUE(all_sentinel(&g_fault, sizeof g_fault));
+    TEST_ASSERT_TRUE(all_sentinel(&g_cfg, sizeof g_cfg));
+    TEST_ASSERT_TRUE(all_sentinel(&g_nav, sizeof g_nav));
+    TEST_ASSERT_TRUE(all_sentinel(&g_ins, sizeof g_ins));
+}
+
 /* igi_version_get's layout is the same in every build: the caller can read
  * what the library is and see that it differs from itself. */
 static void test_version_get_says_how_the_library_differs(void)
@@ -103,6 +125,7 @@ int main(void)
     RUN_TEST(test_mismatched_init_is_refused_and_writes_nothing);
     RUN_TEST(test_mismatched_init_with_nulls_is_refused);
     RUN_TEST(test_mismatched_default_config_is_refused_and_writes_nothing);
+    RUN_TEST(test_mismatched_checks_are_refused_and_write_nothing);
     RUN_TEST(test_version_get_says_how_the_library_differs);
     return UNITY_END();
 }

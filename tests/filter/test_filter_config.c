@@ -5,6 +5,7 @@
  * the value and bound; the combination rules name the field to change; the
  * design is given once (the old sigma0[] trap).
  */
+#include <fenv.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -149,11 +150,29 @@ static void test_default_config_passes_the_check_with_design_a(void)
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_config_check(&cfg, &fl));
 }
 
+/* A valid configuration raises no floating-point exception: an integrator
+ * may trap FE_INVALID, and the check's "no value" NaN must not come from
+ * arithmetic (it was 0/0). */
+static void test_config_check_and_init_of_a_valid_config_raise_no_fe_invalid(void)
+{
+#if defined(FE_INVALID)
+    igi_config_fault fl;
+    igi_nav_state nav;
+    ft_nav_default(&nav);
+    TEST_ASSERT_EQUAL_INT(0, feclearexcept(FE_INVALID));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_config_check(&cfg, &fl));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
+    TEST_ASSERT_EQUAL_INT(0, fetestexcept(FE_INVALID));
+#else
+    TEST_IGNORE_MESSAGE("no FE_INVALID in this C library's <fenv.h>");
+#endif
+}
+
 static void test_config_check_null_is_err_null(void)
 {
     igi_config_fault fl;
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_config_check(NULL, &fl));
-    TEST_ASSERT_NULL(fl.field);
+    TEST_ASSERT_EQUAL_STRING("cfg", fl.field);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_config_check(NULL, NULL));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_default_config(NULL));
 }
@@ -373,5 +392,6 @@ int main(void)
     RUN_TEST(test_unstable_vertical_loop_names_the_gain);
     RUN_TEST(test_rate_rule_names_the_rate);
     RUN_TEST(test_step_longer_than_cycle_names_max_dt);
+    RUN_TEST(test_config_check_and_init_of_a_valid_config_raise_no_fe_invalid);
     return UNITY_END();
 }

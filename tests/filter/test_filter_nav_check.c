@@ -141,10 +141,12 @@ static void test_null_inputs_are_err_null(void)
 {
     igi_config_fault fl;
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_nav_check(NULL, &fl));
-    TEST_ASSERT_NULL(fl.field);
+    TEST_ASSERT_EQUAL_STRING("nav", fl.field);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_nav_check(NULL, NULL));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_ins_check(NULL, &s0, &fl));
+    TEST_ASSERT_EQUAL_STRING("cfg", fl.field);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_ins_check(&f.cfg, NULL, &fl));
+    TEST_ASSERT_EQUAL_STRING("s", fl.field);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, igi_filter_ins_check(&f.cfg, NULL, NULL));
 }
 

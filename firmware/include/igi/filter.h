@@ -531,11 +531,18 @@ typedef struct igi_config_fault {
  * IGI_FILTER_MAX_SPEED_FPS max_dt_s).  The first fault found is reported,
  * in the order: design, non-finite, not positive, negative, enumerations,
  * step/cycle ceilings, field bounds, rate rule, loop, sigma0, variances.
- * fault may be NULL; when given it is always written (field NULL on OK).
- * Returns IGI_OK; IGI_ERR_NULL (cfg); IGI_ERR_DESIGN; IGI_ERR_NONFINITE;
+ * fault may be NULL; when given it is always written (field NULL on OK,
+ * "cfg" when cfg is NULL), except on IGI_ERR_ABI.
+ * Returns IGI_OK; IGI_ERR_ABI (checked first: nothing read or written);
+ * IGI_ERR_NULL (cfg); IGI_ERR_DESIGN; IGI_ERR_NONFINITE;
  * IGI_ERR_NOT_POSITIVE; IGI_ERR_RANGE.
  */
-igi_status igi_filter_config_check(const igi_filter_config *cfg, igi_config_fault *fault);
+igi_status igi_filter_config_check_abi(const igi_filter_config *cfg, igi_config_fault *fault,
+                                      uint32_t abi_signature);
+/* The caller's build signature, as igi_filter_default_config: cfg and
+ * fault are caller-sized storage. */
+#define igi_filter_config_check(cfg, fault) \
+    igi_filter_config_check_abi((cfg), (fault), IGI_ABI_SIGNATURE)
 
 /* ---- Navigation inputs, field by field --------------------------------- */
 
@@ -548,10 +555,14 @@ igi_status igi_filter_config_check(const igi_filter_config *cfg, igi_config_faul
  * <= alt_ft <= IGI_FILTER_MAX_ALT_FT, each |v_enu_fps[k]| <=
  * IGI_FILTER_MAX_ABS_VEL_FPS (limit: the bound broken, signed).  t_us is
  * not looked at.  fault may be NULL; when given it is always written
- * (field NULL on OK).
- * Returns IGI_OK; IGI_ERR_NULL (nav); IGI_ERR_NONFINITE; IGI_ERR_RANGE.
+ * (field NULL on OK), except on IGI_ERR_ABI.
+ * Returns IGI_OK; IGI_ERR_ABI (checked first: nothing read or written);
+ * IGI_ERR_NULL (nav); IGI_ERR_NONFINITE; IGI_ERR_RANGE.
  */
-igi_status igi_filter_nav_check(const igi_nav_state *nav, igi_config_fault *fault);
+igi_status igi_filter_nav_check_abi(const igi_nav_state *nav, igi_config_fault *fault,
+                                    uint32_t abi_signature);
+#define igi_filter_nav_check(nav, fault) \
+    igi_filter_nav_check_abi((nav), (fault), IGI_ABI_SIGNATURE)
 
 /*
  * igi_filter_ins_check -- the checks igi_filter_ins_sample makes of s that
@@ -563,12 +574,15 @@ igi_status igi_filter_nav_check(const igi_nav_state *nav, igi_config_fault *faul
  * dv_enu_fps[k], value the specific force in ft/s^2).  cfg is the one
  * given to igi_filter_init (not checked here).  Left to ins_sample: the
  * time tag and the cycle's length.  fault may be NULL; when given it is
- * always written (field NULL on OK).
- * Returns IGI_OK; IGI_ERR_NULL (cfg or s); IGI_ERR_NONFINITE;
- * IGI_ERR_NOT_POSITIVE (dt_s <= 0); IGI_ERR_RANGE.
+ * always written (field NULL on OK), except on IGI_ERR_ABI.
+ * Returns IGI_OK; IGI_ERR_ABI (checked first: nothing read or written);
+ * IGI_ERR_NULL (cfg or s); IGI_ERR_NONFINITE; IGI_ERR_NOT_POSITIVE
+ * (dt_s <= 0); IGI_ERR_RANGE.
  */
-igi_status igi_filter_ins_check(const igi_filter_config *cfg, const igi_ins_sample *s,
-                                igi_config_fault *fault);
+igi_status igi_filter_ins_check_abi(const igi_filter_config *cfg, const igi_ins_sample *s,
+                                    igi_config_fault *fault, uint32_t abi_signature);
+#define igi_filter_ins_check(cfg, s, fault) \
+    igi_filter_ins_check_abi((cfg), (s), (fault), IGI_ABI_SIGNATURE)
 
 /*
  * igi_filter_design_states -- number of states of a design (17, 16, 16).

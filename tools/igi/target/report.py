@@ -44,8 +44,8 @@ DESIGNS = "ABC"
 # The calls a flight makes (igi_filter_init and igi_filter_default_config are
 # macros: their functions are the _abi ones), the checks of its inputs, the
 # raw measurement entries with their prediction helpers and the closed loop.
-FLIGHT_API = ["igi_filter_default_config_abi", "igi_filter_config_check",
-              "igi_filter_init_abi", "igi_filter_nav_check", "igi_filter_ins_check",
+FLIGHT_API = ["igi_filter_default_config_abi", "igi_filter_config_check_abi",
+              "igi_filter_init_abi", "igi_filter_nav_check_abi", "igi_filter_ins_check_abi",
               "igi_filter_ins_sample", "igi_filter_time_update", "igi_filter_pseudorange",
               "igi_filter_range_rate", "igi_filter_pseudorange_raw",
               "igi_filter_range_rate_raw", "igi_gps_ecef_from_geodetic",
