@@ -513,7 +513,7 @@ int main(void)
     ex_ins_init(&e, &w);
     st = ex_filter_start(&w, &e);
     if (st != IGI_OK) {
-        return ex_fail("igi_filter_init", st);
+        return ex_fail("filter start (igi_abi_check, default_config, config_check, init)", st);
     }
     printf("minimal_integration: design A, %d Hz INS, 1 Hz GPS, %d s, igi_real %s\n",
            EX_INS_HZ, EX_FLIGHT_S, IGI_REAL_IS_FLOAT ? "float" : "double");

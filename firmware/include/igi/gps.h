@@ -6,9 +6,12 @@
  * same conventions as the filter's difference measurements (docs/filter.md,
  * "Measurements"): rho = |s - r(INS)|, rhodot = u.(v_s - C v_enu) with u
  * the unit line of sight user -> satellite and C the local east-north-up
- * axes at the INS position; no earth rotation during the signal's flight
- * and no light time (the simulator's measurements have neither).  So
- * raw = prediction + difference to rounding, and igi_filter_pseudorange_raw
+ * axes at the INS position.  The functions model no earth rotation during
+ * the signal's flight and no light time: a receiver's raw data need them
+ * applied by the caller, who gives the satellite's position (and velocity)
+ * at transmission, expressed in the ECEF frame of the time of reception
+ * (docs/integration.md, "Measurements: raw or difference"); the simulator's measurements
+ * are already of that form.  So raw = prediction + difference to rounding, and igi_filter_pseudorange_raw
  * / igi_filter_range_rate_raw (igi/filter.h) form z = raw - prediction with
  * these functions.  Trig from IEEE +, -, *, / only (identical on host and
  * target); no allocation, no I/O.  Outputs untouched on any error.
