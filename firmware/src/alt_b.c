@@ -22,7 +22,7 @@ igi_status igi_alt_b_defaults(igi_filter_config *cfg)
 {
     /* [choice] sigma of e_po + e_hsf h0 with independent terms (docs/spec/filters.md section 1) */
     igi_real sf_ft = cfg->sigma_hsf * IGI_FILTER_REF_ALT_FT;
-    cfg->sigma0_ebh_ft = IGI_SQRT(cfg->sigma_alt_ft * cfg->sigma_alt_ft + sf_ft * sf_ft);
+    cfg->sigma0_ebh_ft = IGI_SQRT((cfg->sigma_alt_ft * cfg->sigma_alt_ft) + (sf_ft * sf_ft));
     return IGI_OK;
 }
 
@@ -43,10 +43,10 @@ igi_status igi_alt_b_terms(const igi_filter_config *cfg, igi_real alt_ft,
 igi_status igi_alt_b_q(const igi_filter_config *cfg, const igi_cycle *c,
                        igi_real q[IGI_MAX_ALT_STATES])
 {
-    q[IGI_ALT_IDX(IGI_ST_B_EBH)] = IGI_R(2.0) * (c->speed_fps / cfg->d_alt_ft) * cfg->sigma_alt_ft
-           * cfg->sigma_alt_ft * c->dt_s
-         + cfg->sigma_hsf * cfg->sigma_hsf * IGI_R(2.0) * IGI_FABS(c->alt_ft)
-           * IGI_FABS(c->dalt_ft);                                     /* Eq. 3-16 */
+    q[IGI_ALT_IDX(IGI_ST_B_EBH)] = (IGI_R(2.0) * (c->speed_fps / cfg->d_alt_ft) * cfg->sigma_alt_ft
+           * cfg->sigma_alt_ft * c->dt_s)
+         + (cfg->sigma_hsf * cfg->sigma_hsf * IGI_R(2.0) * IGI_FABS(c->alt_ft)
+           * IGI_FABS(c->dalt_ft));                                     /* Eq. 3-16 */
     q[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
     return IGI_OK;
 }

@@ -25,7 +25,7 @@ igi_status igi_alt_c_defaults(igi_filter_config *cfg)
 {
     /* [choice] sigma of e_hsf + e_po / h0 (Eq. 3-18), independent terms */
     igi_real po = cfg->sigma_alt_ft / IGI_FILTER_REF_ALT_FT;
-    cfg->sigma0_eseff = IGI_SQRT(cfg->sigma_hsf * cfg->sigma_hsf + po * po);
+    cfg->sigma0_eseff = IGI_SQRT((cfg->sigma_hsf * cfg->sigma_hsf) + (po * po));
     return IGI_OK;
 }
 
@@ -51,11 +51,11 @@ igi_status igi_alt_c_q(const igi_filter_config *cfg, const igi_cycle *c,
     if (h < cfg->min_alt_c_ft) {
         h = cfg->min_alt_c_ft;
     }
-    q[IGI_ALT_IDX(IGI_ST_C_ESEFF)] = IGI_R(2.0) * cfg->beta_hsf_ps * cfg->sigma_hsf * cfg->sigma_hsf
-           * c->dt_s                                              /* Eq. 3-22 */
-         + IGI_R(2.0) * (c->speed_fps / cfg->d_alt_ft) * s2 * c->dt_s
-           / (h * h)                                              /* Eq. 3-23 / h^2 */
-         + s2 * IGI_R(2.0) * IGI_FABS(c->dalt_ft) / (h * h * h);  /* Eq. 3-26 */
+    q[IGI_ALT_IDX(IGI_ST_C_ESEFF)] = (IGI_R(2.0) * cfg->beta_hsf_ps * cfg->sigma_hsf * cfg->sigma_hsf
+           * c->dt_s)                                             /* Eq. 3-22 */
+         + (IGI_R(2.0) * (c->speed_fps / cfg->d_alt_ft) * s2 * c->dt_s
+           / (h * h))                                             /* Eq. 3-23 / h^2 */
+         + ((s2 * IGI_R(2.0) * IGI_FABS(c->dalt_ft)) / (h * h * h)); /* Eq. 3-26 */
     q[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
     return IGI_OK;
 }

@@ -12,7 +12,7 @@
 /* Report-unit value of state i (0 beyond the design). */
 static igi_real est_of(const igi_filter *f, size_t i)
 {
-    return (i < f->n) ? f->x[i] / f->scale[i] : IGI_R(0.0);
+    return (i < f->n) ? (f->x[i] / f->scale[i]) : IGI_R(0.0);
 }
 
 /* The corrections of the chosen groups, and the states they zero (1 in
@@ -21,8 +21,8 @@ static void collect(const igi_filter *f, uint32_t groups, igi_feedback *fb,
                     unsigned char zero[IGI_FILTER_MAX_STATES])
 {
     size_t i;
-    memset(fb, 0, sizeof *fb);
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+    (void)memset(fb, 0, sizeof *fb);
+    for (i = 0u; i < IGI_N_MAX; ++i) {
         zero[i] = 0u;
     }
     fb->groups = groups;
@@ -30,24 +30,31 @@ static void collect(const igi_filter *f, uint32_t groups, igi_feedback *fb,
         fb->dlat_rad = est_of(f, IGI_ST_DLAT);
         fb->dlon_rad = est_of(f, IGI_ST_DLON);
         fb->dalt_ft = est_of(f, IGI_ST_DH);
-        zero[IGI_ST_DLAT] = zero[IGI_ST_DLON] = zero[IGI_ST_DH] = 1u;
+        zero[IGI_ST_DLAT] = 1u;
+        zero[IGI_ST_DLON] = 1u;
+        zero[IGI_ST_DH] = 1u;
     }
     if ((groups & IGI_FB_VELOCITY) != 0u) {
         fb->dve_fps = est_of(f, IGI_ST_DVE);
         fb->dvn_fps = est_of(f, IGI_ST_DVN);
         fb->dvz_fps = est_of(f, IGI_ST_DVZ);
-        zero[IGI_ST_DVE] = zero[IGI_ST_DVN] = zero[IGI_ST_DVZ] = 1u;
+        zero[IGI_ST_DVE] = 1u;
+        zero[IGI_ST_DVN] = 1u;
+        zero[IGI_ST_DVZ] = 1u;
     }
     if ((groups & IGI_FB_ATTITUDE) != 0u) {
         fb->eps_e_rad = est_of(f, IGI_ST_EPS_E);
         fb->eps_n_rad = est_of(f, IGI_ST_EPS_N);
         fb->eps_z_rad = est_of(f, IGI_ST_EPS_Z);
-        zero[IGI_ST_EPS_E] = zero[IGI_ST_EPS_N] = zero[IGI_ST_EPS_Z] = 1u;
+        zero[IGI_ST_EPS_E] = 1u;
+        zero[IGI_ST_EPS_N] = 1u;
+        zero[IGI_ST_EPS_Z] = 1u;
     }
     if ((groups & IGI_FB_CLOCK) != 0u) {
         fb->dtu_ft = est_of(f, IGI_ST_TU);
         fb->dtru_fps = est_of(f, IGI_ST_TRU);
-        zero[IGI_ST_TU] = zero[IGI_ST_TRU] = 1u;
+        zero[IGI_ST_TU] = 1u;
+        zero[IGI_ST_TRU] = 1u;
     }
     if ((groups & IGI_FB_ALTIMETER) != 0u) {
         if (f->cfg.design == IGI_DESIGN_A) {
@@ -79,19 +86,20 @@ static void corrected(const igi_nav_state *nav, const igi_feedback *fb, igi_nav_
 igi_status igi_filter_feedback(igi_filter *f, uint32_t groups, igi_feedback *fb)
 {
     igi_feedback c;
-    igi_nav_state nav, nav_x;
+    igi_nav_state nav;
+    igi_nav_state nav_x;
     unsigned char zero[IGI_FILTER_MAX_STATES];
     size_t i;
     igi_status st;
 
-    if (f == NULL || fb == NULL) {
+    if ((f == NULL) || (fb == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi__filter_valid(f);
-    if (st == IGI_OK && f->n_pending != 0u) {
+    if ((st == IGI_OK) && (f->n_pending != 0u)) {
         st = IGI_ERR_ORDER;   /* x belongs to the last time update, nav to later */
     }
-    if (st == IGI_OK && (groups & ~IGI_FB_ALL) != 0u) {
+    if ((st == IGI_OK) && ((groups & ~IGI_FB_ALL) != 0u)) {
         st = IGI_ERR_RANGE;
     }
     if (st != IGI_OK) {

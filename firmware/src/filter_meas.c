@@ -11,7 +11,7 @@
 static igi_status meas_ready(const igi_filter *f)
 {
     igi_status st = igi__filter_valid(f);
-    if (st == IGI_OK && f->n_pending != 0u) {
+    if ((st == IGI_OK) && (f->n_pending != 0u)) {
         st = IGI_ERR_ORDER;
     }
     return st;
@@ -38,7 +38,10 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
 {
     igi_real x_new[IGI_FILTER_MAX_STATES];
     const igi_real *dx = NULL;
-    igi_real r = sigma_meas * sigma_meas, s = IGI_R(0.0), nu, residual = z - z_hat;
+    igi_real r = sigma_meas * sigma_meas;
+    igi_real s = IGI_R(0.0);
+    igi_real nu;
+    igi_real residual = z - z_hat;
     size_t i;
     igi_status st;
 
@@ -94,10 +97,11 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
 igi_status igi_filter_pseudorange(igi_filter *f, int64_t t_us, const igi_real sat_ecef_ft[3],
                                   igi_real z_ft, igi_meas_result *out)
 {
-    igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
+    igi_real h_s[IGI_FILTER_MAX_STATES];
+    igi_real z_hat = IGI_R(0.0);
     igi_status st;
 
-    if (f == NULL || sat_ecef_ft == NULL || out == NULL) {
+    if ((f == NULL) || (sat_ecef_ft == NULL) || (out == NULL)) {
         return IGI_ERR_NULL;
     }
     st = meas_ready(f);
@@ -122,10 +126,11 @@ igi_status igi_filter_range_rate(igi_filter *f, int64_t t_us, const igi_real sat
                                  const igi_real sat_vel_ecef_fps[3], igi_real z_fps,
                                  igi_meas_result *out)
 {
-    igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
+    igi_real h_s[IGI_FILTER_MAX_STATES];
+    igi_real z_hat = IGI_R(0.0);
     igi_status st;
 
-    if (f == NULL || sat_ecef_ft == NULL || sat_vel_ecef_fps == NULL || out == NULL) {
+    if ((f == NULL) || (sat_ecef_ft == NULL) || (sat_vel_ecef_fps == NULL) || (out == NULL)) {
         return IGI_ERR_NULL;
     }
     st = meas_ready(f);
@@ -155,13 +160,13 @@ static igi_status predict_out(const igi_filter *f, const igi_real h_s[IGI_FILTER
 {
     igi_real h[IGI_FILTER_MAX_STATES];
     size_t i;
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
-        h[i] = (i < f->n) ? h_s[i] * f->scale[i] : IGI_R(0.0);
+    for (i = 0u; i < IGI_N_MAX; ++i) {
+        h[i] = (i < f->n) ? (h_s[i] * f->scale[i]) : IGI_R(0.0);
     }
     if (!igi__all_finite(h, IGI_FILTER_MAX_STATES) || !IGI_ISFINITE(z_hat)) {
         return IGI_ERR_NONFINITE;
     }
-    memcpy(h_report, h, sizeof h);
+    (void)memcpy(h_report, h, sizeof h);
     *z_hat_out = z_hat;
     return IGI_OK;
 }
@@ -170,10 +175,11 @@ igi_status igi_filter_predict_pr(const igi_filter *f, const igi_real sat_ecef_ft
                                  igi_real h_report[IGI_FILTER_MAX_STATES],
                                  igi_real *z_hat_ft)
 {
-    igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
+    igi_real h_s[IGI_FILTER_MAX_STATES];
+    igi_real z_hat = IGI_R(0.0);
     igi_status st;
 
-    if (f == NULL || sat_ecef_ft == NULL || h_report == NULL || z_hat_ft == NULL) {
+    if ((f == NULL) || (sat_ecef_ft == NULL) || (h_report == NULL) || (z_hat_ft == NULL)) {
         return IGI_ERR_NULL;
     }
     st = meas_ready(f);
@@ -195,11 +201,12 @@ igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_f
                                   igi_real h_report[IGI_FILTER_MAX_STATES],
                                   igi_real *z_hat_fps)
 {
-    igi_real h_s[IGI_FILTER_MAX_STATES], z_hat = IGI_R(0.0);
+    igi_real h_s[IGI_FILTER_MAX_STATES];
+    igi_real z_hat = IGI_R(0.0);
     igi_status st;
 
-    if (f == NULL || sat_ecef_ft == NULL || sat_vel_ecef_fps == NULL
-        || h_report == NULL || z_hat_fps == NULL) {
+    if ((f == NULL) || (sat_ecef_ft == NULL) || (sat_vel_ecef_fps == NULL)
+        || (h_report == NULL) || (z_hat_fps == NULL)) {
         return IGI_ERR_NULL;
     }
     st = meas_ready(f);

@@ -8,17 +8,6 @@
  */
 #include "igi_internal.h"
 
-static const igi_real common_scale[IGI_FILTER_COMMON_STATES] = {
-    IGI_SCALE_POS_FT_PER_RAD, IGI_SCALE_POS_FT_PER_RAD, IGI_SCALE_ONE,
-    IGI_SCALE_ONE, IGI_SCALE_ONE, IGI_SCALE_ONE,
-    IGI_SCALE_ATT_ARCSEC_PER_RAD, IGI_SCALE_ATT_ARCSEC_PER_RAD,
-    IGI_SCALE_ATT_ARCSEC_PER_RAD,
-    IGI_SCALE_ONE, IGI_SCALE_ONE,
-    IGI_SCALE_DRIFT_MDPH_PER_RPS, IGI_SCALE_DRIFT_MDPH_PER_RPS,
-    IGI_SCALE_DRIFT_MDPH_PER_RPS,
-    IGI_SCALE_ACC_UG_PER_FPS2
-};
-
 igi_status igi_model_alt_info(igi_design design, size_t *n_alt,
                               igi_real scale[IGI_MAX_ALT_STATES],
                               const char *name[IGI_MAX_ALT_STATES])
@@ -27,6 +16,7 @@ igi_status igi_model_alt_info(igi_design design, size_t *n_alt,
     case IGI_DESIGN_A: return igi_alt_a_info(n_alt, scale, name);
     case IGI_DESIGN_B: return igi_alt_b_info(n_alt, scale, name);
     case IGI_DESIGN_C: return igi_alt_c_info(n_alt, scale, name);
+    default: break;             /* not a design: below */
     }
     return IGI_ERR_DESIGN;
 }
@@ -38,6 +28,7 @@ igi_status igi_model_alt_terms(const igi_filter_config *cfg, igi_real alt_ft,
     case IGI_DESIGN_A: return igi_alt_a_terms(cfg, alt_ft, speed_fps, t);
     case IGI_DESIGN_B: return igi_alt_b_terms(cfg, alt_ft, speed_fps, t);
     case IGI_DESIGN_C: return igi_alt_c_terms(cfg, alt_ft, speed_fps, t);
+    default: break;
     }
     return IGI_ERR_DESIGN;
 }
@@ -49,6 +40,7 @@ static igi_status model_alt_q(const igi_filter_config *cfg, const igi_cycle *c,
     case IGI_DESIGN_A: return igi_alt_a_q(cfg, c, q);
     case IGI_DESIGN_B: return igi_alt_b_q(cfg, c, q);
     case IGI_DESIGN_C: return igi_alt_c_q(cfg, c, q);
+    default: break;
     }
     return IGI_ERR_DESIGN;
 }
@@ -86,6 +78,8 @@ static igi_status alt_envelope(igi_design design, igi_real env[IGI_MAX_ALT_STATE
         env[IGI_ALT_IDX(IGI_ST_C_ESEFF)] = IGI_FILTER_ENV_SEFF * IGI_SCALE_MILLI;
         env[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
         return IGI_OK;
+    default:
+        break;
     }
     return IGI_ERR_DESIGN;
 }
@@ -98,11 +92,11 @@ igi_status igi_model_envelope(igi_design design, igi_real env[IGI_FILTER_MAX_STA
     if (st != IGI_OK) {
         return st;
     }
-    for (i = 0u; i < IGI_FILTER_COMMON_STATES; ++i) {
+    for (i = 0u; i < IGI_N_COMMON; ++i) {
         env[i] = common_env[i];
     }
-    for (i = 0u; i < IGI_MAX_ALT_STATES; ++i) {
-        env[IGI_FILTER_COMMON_STATES + i] = alt[i];
+    for (i = 0u; i < IGI_N_ALT; ++i) {
+        env[IGI_N_COMMON + i] = alt[i];
     }
     return IGI_OK;
 }
@@ -111,39 +105,49 @@ int igi__in_envelope(const igi_filter *f, const igi_real x[IGI_FILTER_MAX_STATES
 {
     igi_real alt[IGI_MAX_ALT_STATES];
     size_t i;
-    int ok = 1;
+    uint32_t ok = 1u;
     if (alt_envelope(f->cfg.design, alt) != IGI_OK) {
         return 0;
     }
     /* !(|x| <= b) also catches NaN; one test per state, no early exit */
-    for (i = 0u; i < IGI_FILTER_COMMON_STATES; ++i) {
-        ok &= (IGI_FABS(x[i]) <= common_env[i]);
+    for (i = 0u; i < IGI_N_COMMON; ++i) {
+        ok &= (IGI_FABS(x[i]) <= common_env[i]) ? 1u : 0u;
     }
-    for (i = IGI_FILTER_COMMON_STATES; i < f->n; ++i) {
-        ok &= (IGI_FABS(x[i]) <= alt[i - IGI_FILTER_COMMON_STATES]);
+    for (i = IGI_N_COMMON; i < f->n; ++i) {
+        ok &= (IGI_FABS(x[i]) <= alt[i - IGI_N_COMMON]) ? 1u : 0u;
     }
-    return ok;
+    return (int)ok;
 }
 
 igi_status igi_model_scales(igi_design design, size_t *n,
                             igi_real scale[IGI_FILTER_MAX_STATES])
 {
+    static const igi_real common_scale[IGI_FILTER_COMMON_STATES] = {
+        IGI_SCALE_POS_FT_PER_RAD, IGI_SCALE_POS_FT_PER_RAD, IGI_SCALE_ONE,
+        IGI_SCALE_ONE, IGI_SCALE_ONE, IGI_SCALE_ONE,
+        IGI_SCALE_ATT_ARCSEC_PER_RAD, IGI_SCALE_ATT_ARCSEC_PER_RAD,
+        IGI_SCALE_ATT_ARCSEC_PER_RAD,
+        IGI_SCALE_ONE, IGI_SCALE_ONE,
+        IGI_SCALE_DRIFT_MDPH_PER_RPS, IGI_SCALE_DRIFT_MDPH_PER_RPS,
+        IGI_SCALE_DRIFT_MDPH_PER_RPS,
+        IGI_SCALE_ACC_UG_PER_FPS2
+    };
     igi_real alt_scale[IGI_MAX_ALT_STATES];
     const char *names[IGI_MAX_ALT_STATES];
-    size_t n_alt = 0u, i;
+    size_t n_alt = 0u;
+    size_t i;
     igi_status st = igi_model_alt_info(design, &n_alt, alt_scale, names);
 
     if (st != IGI_OK) {
         return st;
     }
-    for (i = 0u; i < IGI_FILTER_COMMON_STATES; ++i) {
+    for (i = 0u; i < IGI_N_COMMON; ++i) {
         scale[i] = common_scale[i];
     }
-    for (i = 0u; i < IGI_MAX_ALT_STATES; ++i) {
-        scale[IGI_FILTER_COMMON_STATES + i] =
-            (i < n_alt) ? alt_scale[i] : IGI_SCALE_ONE;
+    for (i = 0u; i < IGI_N_ALT; ++i) {
+        scale[IGI_N_COMMON + i] = (i < n_alt) ? alt_scale[i] : IGI_SCALE_ONE;
     }
-    *n = IGI_FILTER_COMMON_STATES + n_alt;
+    *n = IGI_N_COMMON + n_alt;
     return IGI_OK;
 }
 
@@ -154,34 +158,37 @@ igi_status igi_model_scales(igi_design design, size_t *n,
  * F has about 60 nonzeros of 289, and the scratch holding it is shared.
  */
 #define ALT_END ((unsigned char)IGI_NS)
-static const unsigned char f_span_lo[IGI_FILTER_COMMON_STATES] = {
-    IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DH,                 /* dlon, dlat, dh     */
-    IGI_ST_DLAT, IGI_ST_DLAT, IGI_ST_DLAT,             /* dve, dvn, dvz      */
-    IGI_ST_DH, IGI_ST_DLAT, IGI_ST_DLAT,               /* eps_e, eps_n, eps_z */
-    IGI_ST_TRU, IGI_ST_TRU,                            /* tu, tru            */
-    0u, 0u, 0u,                                        /* gyro drifts: zero rows */
-    IGI_ST_DH                                          /* daz                */
-};
-static const unsigned char f_span_hi[IGI_FILTER_COMMON_STATES] = {
-    IGI_ST_DVE + 1, IGI_ST_DVN + 1, ALT_END,
-    IGI_ST_EPS_Z + 1, IGI_ST_EPS_Z + 1, ALT_END,
-    IGI_ST_DYF + 1, IGI_ST_DYF + 1, IGI_ST_DZF + 1,
-    IGI_ST_TRU + 1, IGI_ST_TRU + 1,
-    0u, 0u, 0u,
-    ALT_END
-};
+#define COL_AFTER(state) ((unsigned char)((size_t)(state) + 1u))
 
-igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
+/* lo = hi = 0 for an always-zero row.
+ * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..17). */
+static igi_status model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
 {
+    static const unsigned char f_span_lo[IGI_FILTER_COMMON_STATES] = {
+        IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DH,                 /* dlon, dlat, dh     */
+        IGI_ST_DLAT, IGI_ST_DLAT, IGI_ST_DLAT,             /* dve, dvn, dvz      */
+        IGI_ST_DH, IGI_ST_DLAT, IGI_ST_DLAT,               /* eps_e, eps_n, eps_z */
+        IGI_ST_TRU, IGI_ST_TRU,                            /* tu, tru            */
+        0u, 0u, 0u,                                        /* gyro drifts: zero rows */
+        IGI_ST_DH                                          /* daz                */
+    };
+    static const unsigned char f_span_hi[IGI_FILTER_COMMON_STATES] = {
+        COL_AFTER(IGI_ST_DVE), COL_AFTER(IGI_ST_DVN), ALT_END,
+        COL_AFTER(IGI_ST_EPS_Z), COL_AFTER(IGI_ST_EPS_Z), ALT_END,
+        COL_AFTER(IGI_ST_DYF), COL_AFTER(IGI_ST_DYF), COL_AFTER(IGI_ST_DZF),
+        COL_AFTER(IGI_ST_TRU), COL_AFTER(IGI_ST_TRU),
+        0u, 0u, 0u,
+        ALT_END
+    };
     size_t i;
-    if (n < IGI_FILTER_COMMON_STATES || n > IGI_FILTER_MAX_STATES) {
+    if ((n < IGI_N_COMMON) || (n > IGI_N_MAX)) {
         return IGI_ERR_DIMENSION;
     }
-    for (i = 0u; i < IGI_FILTER_COMMON_STATES; ++i) {
+    for (i = 0u; i < IGI_N_COMMON; ++i) {
         lo[i] = f_span_lo[i];
         hi[i] = (f_span_hi[i] == ALT_END) ? (unsigned char)n : f_span_hi[i];
     }
-    for (i = IGI_FILTER_COMMON_STATES; i < n; ++i) {   /* altimeter: diagonal */
+    for (i = IGI_N_COMMON; i < n; ++i) {   /* altimeter: diagonal */
         lo[i] = (unsigned char)i;
         hi[i] = (unsigned char)(i + 1u);
     }
@@ -205,12 +212,31 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
                              unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
 {
     const igi_real r_earth_ft = cfg->earth_radius_ft;
-    const igi_real ve = v_enu_fps[0], vn = v_enu_fps[1], vz = v_enu_fps[2];
-    const igi_real fe = fsp_enu_fps2[0], fn = fsp_enu_fps2[1], fz = fsp_enu_fps2[2];
-    igi_real sl, cl, sa, ca, tl, cl2, speed;
-    igi_real rho_e, rho_n, rho_z, om_n, om_z, w_e, w_n, w_z, kz;
+    const igi_real ve = v_enu_fps[0];
+    const igi_real vn = v_enu_fps[1];
+    const igi_real vz = v_enu_fps[2];
+    const igi_real fe = fsp_enu_fps2[0];
+    const igi_real fn = fsp_enu_fps2[1];
+    const igi_real fz = fsp_enu_fps2[2];
+    igi_real sl;
+    igi_real cl;
+    igi_real sa;
+    igi_real ca;
+    igi_real tl;
+    igi_real cl2;
+    igi_real speed;
+    igi_real rho_e;
+    igi_real rho_n;
+    igi_real rho_z;
+    igi_real om_n;
+    igi_real om_z;
+    igi_real w_e;
+    igi_real w_n;
+    igi_real w_z;
+    igi_real kz;
     igi_alt_terms alt;
-    size_t i, j;
+    size_t i;
+    size_t j;
     igi_status st;
 
     st = igi_trig_sincos(lat_rad, &sl, &cl);
@@ -220,13 +246,13 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
     if (st != IGI_OK) {
         return st;
     }
-    speed = IGI_SQRT(ve * ve + vn * vn + vz * vz);
+    speed = IGI_SQRT((ve * ve) + (vn * vn) + (vz * vz));
     st = igi_model_alt_terms(cfg, alt_ft, speed, &alt);
     if (st != IGI_OK) {
         return st;
     }
 
-    st = igi_model_f_spans(n, lo, hi);
+    st = model_f_spans(n, lo, hi);
     if (st != IGI_OK) {
         return st;
     }
@@ -260,17 +286,17 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
     put(f_s, scale, IGI_ST_DH, IGI_ST_DVZ, IGI_R(1.0));
     /* row 4 */
     put(f_s, scale, IGI_ST_DVE, IGI_ST_DLAT,
-        IGI_R(2.0) * (om_n * vn + om_z * vz) + rho_n * vn / cl2);      /* F42 */
-    put(f_s, scale, IGI_ST_DVE, IGI_ST_DH, rho_z * rho_e + rho_n * kz); /* F43 */
-    put(f_s, scale, IGI_ST_DVE, IGI_ST_DVE, -rho_e * tl - kz);         /* F44 */
+        (IGI_R(2.0) * ((om_n * vn) + (om_z * vz))) + ((rho_n * vn) / cl2)); /* F42 */
+    put(f_s, scale, IGI_ST_DVE, IGI_ST_DH, (rho_z * rho_e) + (rho_n * kz)); /* F43 */
+    put(f_s, scale, IGI_ST_DVE, IGI_ST_DVE, (-rho_e * tl) - kz);       /* F44 */
     put(f_s, scale, IGI_ST_DVE, IGI_ST_DVN, w_z + om_z);
     put(f_s, scale, IGI_ST_DVE, IGI_ST_DVZ, -(w_n + om_n));
     put(f_s, scale, IGI_ST_DVE, IGI_ST_EPS_N, -fz);
     put(f_s, scale, IGI_ST_DVE, IGI_ST_EPS_Z, fn);
     /* row 5 */
     put(f_s, scale, IGI_ST_DVN, IGI_ST_DLAT,
-        -IGI_R(2.0) * om_n * ve - rho_n * ve / cl2);                   /* F52 */
-    put(f_s, scale, IGI_ST_DVN, IGI_ST_DH, rho_n * rho_z - rho_e * kz); /* F53 */
+        (-IGI_R(2.0) * om_n * ve) - ((rho_n * ve) / cl2));             /* F52 */
+    put(f_s, scale, IGI_ST_DVN, IGI_ST_DH, (rho_n * rho_z) - (rho_e * kz)); /* F53 */
     put(f_s, scale, IGI_ST_DVN, IGI_ST_DVE, -IGI_R(2.0) * w_z);
     put(f_s, scale, IGI_ST_DVN, IGI_ST_DVN, -kz);
     put(f_s, scale, IGI_ST_DVN, IGI_ST_DVZ, rho_e);
@@ -279,7 +305,8 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
     /* row 6 */
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_DLAT, -IGI_R(2.0) * om_z * ve);
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_DH,
-        IGI_R(2.0) * cfg->g_fps2 / r_earth_ft - (rho_n * rho_n + rho_e * rho_e)); /* F63 */
+        (IGI_R(2.0) * cfg->g_fps2 / r_earth_ft)
+        - ((rho_n * rho_n) + (rho_e * rho_e)));                      /* F63 */
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_DVE, IGI_R(2.0) * w_n);
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_DVN, -IGI_R(2.0) * rho_e);
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_EPS_E, -fn);
@@ -296,7 +323,7 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
     put(f_s, scale, IGI_ST_EPS_N, IGI_ST_EPS_E, -w_z);
     put(f_s, scale, IGI_ST_EPS_N, IGI_ST_EPS_Z, w_e);
     /* row 9 */
-    put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_DLAT, w_n + rho_z * tl);     /* F92 */
+    put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_DLAT, w_n + (rho_z * tl));   /* F92 */
     put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_DH, -rho_z / r_earth_ft);
     put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_DVE, tl / r_earth_ft);
     put(f_s, scale, IGI_ST_EPS_Z, IGI_ST_EPS_E, w_n);
@@ -319,7 +346,7 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
     put(f_s, scale, IGI_ST_DVZ, IGI_ST_DAZ, IGI_R(-1.0));
     put(f_s, scale, IGI_ST_DAZ, IGI_ST_DH, cfg->k3_ps3);              /* Eq. 3-6 */
     for (i = 0u; i < alt.n_alt; ++i) {
-        size_t k = IGI_FILTER_COMMON_STATES + i;
+        size_t k = IGI_N_COMMON + i;
         put(f_s, scale, IGI_ST_DH, k, cfg->k1_ps * alt.dhb[i]);
         put(f_s, scale, IGI_ST_DVZ, k, cfg->k2_ps2 * alt.dhb[i]);
         put(f_s, scale, IGI_ST_DAZ, k, -cfg->k3_ps3 * alt.dhb[i]);
@@ -334,20 +361,22 @@ igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
 {
     igi_real q[IGI_FILTER_MAX_STATES];
     igi_real alt_q[IGI_MAX_ALT_STATES];
-    igi_real man, q_vel, q_att;
+    igi_real man;
+    igi_real q_vel;
+    igi_real q_att;
     size_t i;
     igi_status st = model_alt_q(cfg, c, alt_q);
 
     if (st != IGI_OK) {
         return st;
     }
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+    for (i = 0u; i < IGI_N_MAX; ++i) {
         q[i] = IGI_R(0.0);
     }
     man = IGI_R(2.0) * c->speed_fps * c->dvh_fps;  /* 2 v |dv_h| */
-    q_vel = cfg->sigma_max_rad * cfg->sigma_max_rad * man
-          + cfg->vel_floor_fps * cfg->vel_floor_fps
-            * (c->dt_s / cfg->vel_floor_period_s);                     /* Eq. 3-1 */
+    q_vel = (cfg->sigma_max_rad * cfg->sigma_max_rad * man)
+          + (cfg->vel_floor_fps * cfg->vel_floor_fps
+             * (c->dt_s / cfg->vel_floor_period_s));                   /* Eq. 3-1 */
     q_att = cfg->sigma_asd_rps_per_fps2 * cfg->sigma_asd_rps_per_fps2 * man; /* Eq. 3-2 */
 
     /* positions: no process noise (Section 3.1) */
@@ -364,11 +393,11 @@ igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
     q[IGI_ST_DYF] = cfg->n_gyro_r2ps3[1] * c->dt_s;
     q[IGI_ST_DZF] = cfg->n_gyro_r2ps3[2] * c->dt_s;
     q[IGI_ST_DAZ] = cfg->n_abz_fps2sq_ps * c->dt_s;                    /* Eq. 3-7 */
-    for (i = IGI_FILTER_COMMON_STATES; i < n; ++i) {
-        q[i] = alt_q[i - IGI_FILTER_COMMON_STATES];
+    for (i = IGI_N_COMMON; i < n; ++i) {
+        q[i] = alt_q[i - IGI_N_COMMON];
     }
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
-        q_s[i] = (i < n) ? q[i] * scale[i] * scale[i] : IGI_R(0.0);
+    for (i = 0u; i < IGI_N_MAX; ++i) {
+        q_s[i] = (i < n) ? (q[i] * scale[i] * scale[i]) : IGI_R(0.0);
     }
     return IGI_OK;
 }

@@ -16,10 +16,10 @@ static igi_status raw_ready(const igi_filter *f, int64_t t_us, igi_wide raw, igi
     if (st == IGI_OK) {
         st = igi__meas_time_check(f, t_us);
     }
-    if (st == IGI_OK && !IGI_ISFINITE(raw)) {
+    if ((st == IGI_OK) && !IGI_ISFINITE(raw)) {
         st = IGI_ERR_NONFINITE;
     }
-    if (st == IGI_OK && !(IGI_WFABS(raw) <= max_abs)) {
+    if ((st == IGI_OK) && !(IGI_WFABS(raw) <= max_abs)) {
         st = IGI_ERR_RANGE;
     }
     return st;
@@ -38,9 +38,10 @@ igi_status igi_filter_pseudorange_raw(igi_filter *f, int64_t t_us,
 {
     igi_real sat[3];
     igi_wide rho = IGI_W(0.0);
+    igi_wide z_ft;
     igi_status st;
 
-    if (f == NULL || sat_ecef_ft == NULL || out == NULL) {
+    if ((f == NULL) || (sat_ecef_ft == NULL) || (out == NULL)) {
         return IGI_ERR_NULL;
     }
     st = raw_ready(f, t_us, pr_ft, IGI_GPS_MAX_ABS_PR_FT);
@@ -51,7 +52,8 @@ igi_status igi_filter_pseudorange_raw(igi_filter *f, int64_t t_us,
         return st;
     }
     sat_to_real(sat_ecef_ft, sat);
-    return igi_filter_pseudorange(f, t_us, sat, (igi_real)(pr_ft - rho), out);
+    z_ft = pr_ft - rho;
+    return igi_filter_pseudorange(f, t_us, sat, (igi_real)z_ft, out);
 }
 
 igi_status igi_filter_range_rate_raw(igi_filter *f, int64_t t_us,
@@ -59,11 +61,13 @@ igi_status igi_filter_range_rate_raw(igi_filter *f, int64_t t_us,
                                      const igi_wide sat_vel_ecef_fps[3], igi_wide prr_fps,
                                      igi_meas_result *out)
 {
-    igi_real sat[3], sat_vel[3];
+    igi_real sat[3];
+    igi_real sat_vel[3];
     igi_wide rate = IGI_W(0.0);
+    igi_wide z_fps;
     igi_status st;
 
-    if (f == NULL || sat_ecef_ft == NULL || sat_vel_ecef_fps == NULL || out == NULL) {
+    if ((f == NULL) || (sat_ecef_ft == NULL) || (sat_vel_ecef_fps == NULL) || (out == NULL)) {
         return IGI_ERR_NULL;
     }
     st = raw_ready(f, t_us, prr_fps, IGI_GPS_MAX_ABS_PRR_FPS);
@@ -75,5 +79,6 @@ igi_status igi_filter_range_rate_raw(igi_filter *f, int64_t t_us,
     }
     sat_to_real(sat_ecef_ft, sat);
     sat_to_real(sat_vel_ecef_fps, sat_vel);
-    return igi_filter_range_rate(f, t_us, sat, sat_vel, (igi_real)(prr_fps - rate), out);
+    z_fps = prr_fps - rate;
+    return igi_filter_range_rate(f, t_us, sat, sat_vel, (igi_real)z_fps, out);
 }

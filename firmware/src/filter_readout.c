@@ -6,11 +6,6 @@
 #include "igi_internal.h"
 #include "ud_internal.h"
 
-static const char *const common_names[IGI_FILTER_COMMON_STATES] = {
-    "dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
-    "dtu", "dtru", "dxf", "dyf", "dzf", "daz"
-};
-
 igi_status igi_filter_design_states(igi_design design, size_t *n_states)
 {
     igi_real scale[IGI_FILTER_MAX_STATES];
@@ -29,6 +24,10 @@ igi_status igi_filter_design_states(igi_design design, size_t *n_states)
 
 igi_status igi_filter_state_name(igi_design design, size_t idx, const char **name)
 {
+    static const char *const common_names[IGI_FILTER_COMMON_STATES] = {
+        "dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
+        "dtu", "dtru", "dxf", "dyf", "dzf", "daz"
+    };
     igi_real scale[IGI_MAX_ALT_STATES];
     const char *alt_names[IGI_MAX_ALT_STATES];
     size_t n_alt = 0u;
@@ -41,11 +40,10 @@ igi_status igi_filter_state_name(igi_design design, size_t idx, const char **nam
     if (st != IGI_OK) {
         return st;
     }
-    if (idx >= IGI_FILTER_COMMON_STATES + n_alt) {
+    if (idx >= (IGI_N_COMMON + n_alt)) {
         return IGI_ERR_RANGE;
     }
-    *name = (idx < IGI_FILTER_COMMON_STATES) ? common_names[idx]
-                                             : alt_names[idx - IGI_FILTER_COMMON_STATES];
+    *name = (idx < IGI_N_COMMON) ? common_names[idx] : alt_names[idx - IGI_N_COMMON];
     return IGI_OK;
 }
 igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est)
@@ -54,10 +52,11 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
     igi_real var[IGI_FILTER_MAX_STATES];
     igi_alt_terms alt;
     const igi_real *v;
-    size_t i, k;
+    size_t i;
+    size_t k;
     igi_status st;
 
-    if (f == NULL || est == NULL) {
+    if ((f == NULL) || (est == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi__filter_valid(f);
@@ -71,7 +70,7 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
     e.design = f->cfg.design;
     e.n_states = f->n;
     e.t_us = f->nav_x.t_us;
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+    for (i = 0u; i < IGI_N_MAX; ++i) {
         e.x[i] = IGI_R(0.0);
         e.sigma[i] = IGI_R(0.0);
     }
@@ -85,18 +84,18 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
     e.corrected.lon_rad = f->nav_x.lon_rad - e.x[IGI_ST_DLON];
     e.corrected.alt_ft = f->nav_x.alt_ft - e.x[IGI_ST_DH];
     for (k = 0u; k < 3u; ++k) {   /* IGI_ST_DVE + k: contiguous (igi_internal.h) */
-        e.corrected.v_enu_fps[k] = f->nav_x.v_enu_fps[k] - e.x[IGI_ST_DVE + k];
+        e.corrected.v_enu_fps[k] = f->nav_x.v_enu_fps[k] - e.x[(size_t)IGI_ST_DVE + k];
     }
     v = f->nav_x.v_enu_fps;
     /* cannot fail: the design was validated by init */
     st = igi_model_alt_terms(&f->cfg, f->nav_x.alt_ft,
-                             IGI_SQRT(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), &alt);
+                             IGI_SQRT((v[0] * v[0]) + (v[1] * v[1]) + (v[2] * v[2])), &alt);
     if (st != IGI_OK) {
         return IGI_ERR_ORDER;   /* unreachable unless the struct was overwritten */
     }
     e.baro_error_ft = IGI_R(0.0);
     for (k = 0u; k < alt.n_alt; ++k) {
-        e.baro_error_ft += alt.dhb[k] * e.x[IGI_FILTER_COMMON_STATES + k];
+        e.baro_error_ft += alt.dhb[k] * e.x[IGI_N_COMMON + k];
     }
     e.n_cycles = f->n_cycles;
     e.n_accepted = f->n_accepted;
@@ -108,7 +107,7 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
      * refused. */
     {
         igi_real bad = e.baro_error_ft - e.baro_error_ft;
-        int ok = 1;
+        uint32_t ok = 1u;
         bad += e.corrected.lat_rad - e.corrected.lat_rad;
         bad += e.corrected.lon_rad - e.corrected.lon_rad;
         bad += e.corrected.alt_ft - e.corrected.alt_ft;
@@ -118,9 +117,9 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
         for (i = 0u; i < f->n; ++i) {
             bad += e.x[i] - e.x[i];
             const igi_real v_rep = var[i] / (f->scale[i] * f->scale[i]);
-            ok &= (v_rep >= IGI_REAL_MIN && v_rep <= IGI_REAL_MAX);
+            ok &= ((v_rep >= IGI_REAL_MIN) && (v_rep <= IGI_REAL_MAX)) ? 1u : 0u;
         }
-        if (!(bad == IGI_R(0.0)) || !ok) {
+        if (!(bad == IGI_R(0.0)) || (ok == 0u)) {
             return IGI_ERR_NUMERIC;
         }
     }
@@ -132,7 +131,7 @@ igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld
 {
     igi_status st;
 
-    if (f == NULL || p == NULL) {
+    if ((f == NULL) || (p == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi__filter_valid(f);
@@ -151,7 +150,7 @@ igi_status igi_filter_get_raw(const igi_filter *f, igi_filter_raw *raw)
     size_t i;
     igi_status st;
 
-    if (f == NULL || raw == NULL) {
+    if ((f == NULL) || (raw == NULL)) {
         return IGI_ERR_NULL;
     }
     st = igi__filter_valid(f);
@@ -159,7 +158,7 @@ igi_status igi_filter_get_raw(const igi_filter *f, igi_filter_raw *raw)
         return st;
     }
     raw->n_states = f->n;
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+    for (i = 0u; i < IGI_N_MAX; ++i) {
         raw->scale[i] = f->scale[i];
         raw->x[i] = f->x[i];
         raw->q_last[i] = f->q_last[i];

@@ -8,13 +8,18 @@
 
 igi_status igi_filter_time_update(igi_filter *f)
 {
-    igi_real q_s[IGI_FILTER_MAX_STATES], qsel[IGI_FILTER_MAX_STATES];
+    igi_real q_s[IGI_FILTER_MAX_STATES];
+    igi_real qsel[IGI_FILTER_MAX_STATES];
     igi_real x_new[IGI_FILTER_MAX_STATES];
     size_t sel[IGI_FILTER_MAX_STATES];
-    unsigned char lo[IGI_NS], hi[IGI_NS];
+    unsigned char lo[IGI_NS];
+    unsigned char hi[IGI_NS];
     igi_cycle c;
     const igi_real *v;
-    size_t n, i, j, p;
+    size_t n;
+    size_t i;
+    size_t j;
+    size_t p;
     igi_status st;
 
     if (f == NULL) {
@@ -30,9 +35,9 @@ igi_status igi_filter_time_update(igi_filter *f)
     n = f->n;
     v = f->nav.v_enu_fps;
     c.dt_s = f->cyc_dt_s;
-    c.speed_fps = IGI_SQRT(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    c.dvh_fps = IGI_SQRT(f->cyc_dv_e_fps * f->cyc_dv_e_fps
-                         + f->cyc_dv_n_fps * f->cyc_dv_n_fps);
+    c.speed_fps = IGI_SQRT((v[0] * v[0]) + (v[1] * v[1]) + (v[2] * v[2]));
+    c.dvh_fps = IGI_SQRT((f->cyc_dv_e_fps * f->cyc_dv_e_fps)
+                         + (f->cyc_dv_n_fps * f->cyc_dv_n_fps));
     c.alt_ft = f->nav.alt_ft;
     c.dalt_ft = f->nav.alt_ft - f->cyc_h0_ft;
     st = igi_model_q(&f->cfg, n, f->scale, &c, q_s);
@@ -77,7 +82,7 @@ igi_status igi_filter_time_update(igi_filter *f)
         return IGI_ERR_NUMERIC;
     }
     (void)igi_ud_copy(f->ud, f->scratch->u.ud.ud, IGI_UD_LEN(n));
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+    for (i = 0u; i < IGI_N_MAX; ++i) {
         f->x[i] = (i < n) ? x_new[i] : IGI_R(0.0);
         f->q_last[i] = q_s[i];
     }

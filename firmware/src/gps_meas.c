@@ -21,19 +21,25 @@
 
 /* Geometry at one geodetic point. */
 typedef struct geo {
-    igi_real sl, cl;              /* sin, cos latitude            */
-    igi_real e[3], n[3], u[3];    /* east, north, up axes in ECEF */
-    igi_real rm_ft, rn_ft;        /* meridian, prime-vertical radii */
+    igi_real sl;                  /* sin latitude                 */
+    igi_real cl;                  /* cos latitude                 */
+    igi_real e[3];                /* east axis in ECEF            */
+    igi_real n[3];                /* north axis in ECEF           */
+    igi_real u[3];                /* up axis in ECEF              */
+    igi_real rm_ft;               /* meridian radius              */
+    igi_real rn_ft;               /* prime-vertical radius        */
 } geo;
 
 static igi_real dot3(const igi_real a[3], const igi_real b[3])
 {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    return (a[0] * b[0]) + (a[1] * b[1]) + (a[2] * b[2]);
 }
 
 static igi_status geo_at(igi_real lat_rad, igi_real lon_rad, geo *g)
 {
-    igi_real so, co, w;
+    igi_real so;
+    igi_real co;
+    igi_real w;
     igi_status st = igi_trig_sincos(lat_rad, &g->sl, &g->cl);
 
     if (st == IGI_OK) {
@@ -72,7 +78,7 @@ static void enu_to_ecef(const geo *g, const igi_real v[3], igi_real out[3])
 {
     size_t k;
     for (k = 0u; k < 3u; ++k) {
-        out[k] = v[0] * g->e[k] + v[1] * g->n[k] + v[2] * g->u[k];
+        out[k] = (v[0] * g->e[k]) + (v[1] * g->n[k]) + (v[2] * g->u[k]);
     }
 }
 
@@ -88,7 +94,7 @@ static void ecef_to_enu(const geo *g, const igi_real v[3], igi_real out[3])
  * computed from coordinates of that size, so a shorter vector is rounding
  * noise with no direction; 64 covers the few roundings in forming r
  * (geo_ecef) and s - r, with margin [choice]. */
-static int los_is_zero(igi_real len, const igi_real s[3], const igi_real r[3])
+static bool los_is_zero(igi_real len, const igi_real s[3], const igi_real r[3])
 {
     igi_real scale = IGI_SQRT(dot3(s, s)) + IGI_SQRT(dot3(r, r));
     return !(len > IGI_R(64.0) * IGI_REAL_EPS * scale) || !(len > IGI_REAL_MIN);
@@ -109,7 +115,9 @@ typedef struct lin_point {
     igi_real a[3];        /* s - r_best                                */
     igi_real rho_b_ft;       /* |a|                                       */
     igi_real drho_ft;        /* rho_best - rho_INS, without cancellation  */
-    igi_real dlon, dlat, dh; /* position estimate, rad, rad, ft       */
+    igi_real dlon;           /* position estimate, rad                */
+    igi_real dlat;           /* position estimate, rad                */
+    igi_real dh;             /* position estimate, ft                 */
 } lin_point;
 
 static igi_status lin_setup(const igi_filter *f, const igi_real s[3], lin_point *lp)
@@ -150,8 +158,18 @@ static igi_status lin_setup(const igi_filter *f, const igi_real s[3], lin_point 
         lp->jlat_ft = r_sph_ft;
         return IGI_OK;
     } else {
-        igi_real lat_b, lon_b, alt_b, lat_m, alt_m, jlon_m, jlat_m, sab;
-        igi_real jlon_i, jlat_i, jlon_b, jlat_b;
+        igi_real lat_b;
+        igi_real lon_b;
+        igi_real alt_b;
+        igi_real lat_m;
+        igi_real alt_m;
+        igi_real jlon_m;
+        igi_real jlat_m;
+        igi_real sab;
+        igi_real jlon_i;
+        igi_real jlat_i;
+        igi_real jlon_b;
+        igi_real jlat_b;
         igi_real apb[3];
 
         lp->dlon = f->x[IGI_ST_DLON] / f->scale[IGI_ST_DLON];
@@ -184,13 +202,13 @@ static igi_status lin_setup(const igi_filter *f, const igi_real s[3], lin_point 
         jlon_b = (lp->g.rn_ft + alt_b) * lp->g.cl;
         jlat_b = lp->g.rm_ft + alt_b;
         for (k = 0u; k < 3u; ++k) {
-            igi_real de = (jlon_i * lp->gi.e[k] + IGI_R(4.0) * jlon_m * lp->gm.e[k]
-                           + jlon_b * lp->g.e[k]) / IGI_R(6.0);
-            igi_real dn = (jlat_i * lp->gi.n[k] + IGI_R(4.0) * jlat_m * lp->gm.n[k]
-                           + jlat_b * lp->g.n[k]) / IGI_R(6.0);
+            igi_real de = ((jlon_i * lp->gi.e[k]) + (IGI_R(4.0) * jlon_m * lp->gm.e[k])
+                           + (jlon_b * lp->g.e[k])) / IGI_R(6.0);
+            igi_real dn = ((jlat_i * lp->gi.n[k]) + (IGI_R(4.0) * jlat_m * lp->gm.n[k])
+                           + (jlat_b * lp->g.n[k])) / IGI_R(6.0);
             igi_real du = (lp->gi.u[k] + IGI_R(4.0) * lp->gm.u[k] + lp->g.u[k])
                           / IGI_R(6.0);
-            lp->dr[k] = de * lp->dlon + dn * lp->dlat + du * lp->dh;
+            lp->dr[k] = (de * lp->dlon) + (dn * lp->dlat) + (du * lp->dh);
             lp->b[k] = s[k] - lp->r_i[k];
             lp->a[k] = lp->b[k] + lp->dr[k];   /* s - (r_INS - dr) */
             apb[k] = lp->a[k] + lp->b[k];
@@ -213,10 +231,14 @@ igi_status igi_meas_pr(const igi_filter *f, const igi_real sat_ecef_ft[3],
                        igi_real h_s[IGI_FILTER_MAX_STATES], igi_real *z_hat)
 {
     lin_point lp;
-    igi_real los[3], u_enu[3], h[IGI_FILTER_MAX_STATES], zh = IGI_R(0.0);
+    igi_real los[3];
+    igi_real u_enu[3];
+    igi_real h[IGI_FILTER_MAX_STATES];
+    igi_real zh = IGI_R(0.0);
     const igi_real *d;
     igi_real rho;
-    size_t i, k;
+    size_t i;
+    size_t k;
     igi_status st = lin_setup(f, sat_ecef_ft, &lp);
 
     if (st != IGI_OK) {
@@ -234,22 +256,22 @@ igi_status igi_meas_pr(const igi_filter *f, const igi_real sat_ecef_ft[3],
     }
     ecef_to_enu(&lp.g, los, u_enu);
 
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+    for (i = 0u; i < IGI_N_MAX; ++i) {
         h[i] = IGI_R(0.0);
     }
     h[IGI_ST_DLON] = u_enu[0] * lp.jlon_ft;   /* Eq. 3-28 */
     h[IGI_ST_DLAT] = u_enu[1] * lp.jlat_ft;
     h[IGI_ST_DH] = u_enu[2];
     h[IGI_ST_TU] = IGI_R(1.0);
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
-        h_s[i] = (i < f->n) ? h[i] / f->scale[i] : IGI_R(0.0);
+    for (i = 0u; i < IGI_N_MAX; ++i) {
+        h_s[i] = (i < f->n) ? (h[i] / f->scale[i]) : IGI_R(0.0);
     }
     if (f->cfg.linearization == IGI_LIN_LEGACY) {
         for (i = 0u; i < f->n; ++i) {
             zh += h_s[i] * f->x[i];          /* Eq. 4-1 */
         }
     } else {
-        zh = lp.drho_ft + f->x[IGI_ST_TU] / f->scale[IGI_ST_TU];
+        zh = lp.drho_ft + (f->x[IGI_ST_TU] / f->scale[IGI_ST_TU]);
     }
     *z_hat = zh;
     return IGI_OK;
@@ -266,16 +288,17 @@ static void prr_pos_terms(const lin_point *lp, const igi_real u[3],
                           const igi_real w[3], igi_real rho,
                           const igi_real v[3], igi_real h[IGI_FILTER_MAX_STATES])
 {
-    igi_real uw = dot3(u, w), wp[3];
+    igi_real uw = dot3(u, w);
+    igi_real wp[3];
     size_t k;
 
     for (k = 0u; k < 3u; ++k) {
-        wp[k] = (w[k] - uw * u[k]) / rho;
+        wp[k] = (w[k] - (uw * u[k])) / rho;
     }
-    h[IGI_ST_DLON] = wp[0] * lp->jlon_ft
-                   + u[0] * (lp->g.cl * v[2] - lp->g.sl * v[1])
-                   + u[1] * lp->g.sl * v[0] - u[2] * lp->g.cl * v[0];
-    h[IGI_ST_DLAT] = wp[1] * lp->jlat_ft + u[1] * v[2] - u[2] * v[1];
+    h[IGI_ST_DLON] = (wp[0] * lp->jlon_ft)
+                   + (u[0] * ((lp->g.cl * v[2]) - (lp->g.sl * v[1])))
+                   + (u[1] * lp->g.sl * v[0]) - (u[2] * lp->g.cl * v[0]);
+    h[IGI_ST_DLAT] = (wp[1] * lp->jlat_ft) + (u[1] * v[2]) - (u[2] * v[1]);
     h[IGI_ST_DH] = wp[2];
 }
 
@@ -284,14 +307,16 @@ static void prr_pos_terms(const lin_point *lp, const igi_real u[3],
 static void rot_at(const geo *g, igi_real dlat, igi_real dlon, const igi_real v[3],
                    igi_real w, igi_real rot[3])
 {
-    igi_real dth[3], r_enu[3], r[3];
+    igi_real dth[3];
+    igi_real r_enu[3];
+    igi_real r[3];
     size_t k;
     dth[0] = -dlat;
     dth[1] = g->cl * dlon;
     dth[2] = g->sl * dlon;
-    r_enu[0] = dth[1] * v[2] - dth[2] * v[1];
-    r_enu[1] = dth[2] * v[0] - dth[0] * v[2];
-    r_enu[2] = dth[0] * v[1] - dth[1] * v[0];
+    r_enu[0] = (dth[1] * v[2]) - (dth[2] * v[1]);
+    r_enu[1] = (dth[2] * v[0]) - (dth[0] * v[2]);
+    r_enu[2] = (dth[0] * v[1]) - (dth[1] * v[0]);
     enu_to_ecef(g, r_enu, r);
     for (k = 0u; k < 3u; ++k) {
         rot[k] += w * r[k];
@@ -303,10 +328,18 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
                         igi_real h_s[IGI_FILTER_MAX_STATES], igi_real *z_hat)
 {
     lin_point lp;
-    igi_real u_ecef[3], u_enu[3], v_enu[3], vu_ecef[3], w[3], w_enu[3];
-    igi_real h[IGI_FILTER_MAX_STATES], zh = IGI_R(0.0), rho;
+    igi_real u_ecef[3];
+    igi_real u_enu[3];
+    igi_real v_enu[3];
+    igi_real vu_ecef[3];
+    igi_real w[3];
+    igi_real w_enu[3];
+    igi_real h[IGI_FILTER_MAX_STATES];
+    igi_real zh = IGI_R(0.0);
+    igi_real rho;
     const igi_real *vi = f->nav_x.v_enu_fps;
-    size_t i, k;
+    size_t i;
+    size_t k;
     igi_status st = lin_setup(f, sat_ecef_ft, &lp);
 
     if (st != IGI_OK) {
@@ -322,7 +355,7 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
         rho = lp.rho_b_ft;
         for (k = 0u; k < 3u; ++k) {
             u_ecef[k] = lp.a[k] / rho;
-            v_enu[k] = vi[k] - f->x[IGI_ST_DVE + k] / f->scale[IGI_ST_DVE + k];
+            v_enu[k] = vi[k] - (f->x[(size_t)IGI_ST_DVE + k] / f->scale[(size_t)IGI_ST_DVE + k]);
         }
     }
     enu_to_ecef(&lp.g, v_enu, vu_ecef);
@@ -332,18 +365,18 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
     ecef_to_enu(&lp.g, u_ecef, u_enu);
     ecef_to_enu(&lp.g, w, w_enu);
 
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
+    for (i = 0u; i < IGI_N_MAX; ++i) {
         h[i] = IGI_R(0.0);
     }
-    if (f->cfg.prr_position_terms) {
+    if (f->cfg.prr_position_terms != 0) {
         prr_pos_terms(&lp, u_enu, w_enu, rho, v_enu, h);
     }
     h[IGI_ST_DVE] = u_enu[0];                 /* Eq. 3-29 */
     h[IGI_ST_DVN] = u_enu[1];
     h[IGI_ST_DVZ] = u_enu[2];
     h[IGI_ST_TRU] = IGI_R(1.0);
-    for (i = 0u; i < IGI_FILTER_MAX_STATES; ++i) {
-        h_s[i] = (i < f->n) ? h[i] / f->scale[i] : IGI_R(0.0);
+    for (i = 0u; i < IGI_N_MAX; ++i) {
+        h_s[i] = (i < f->n) ? (h[i] / f->scale[i]) : IGI_R(0.0);
     }
 
     if (f->cfg.linearization == IGI_LIN_LEGACY) {
@@ -354,10 +387,15 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
         /* rhodot_b - rhodot_i = (u_b - u_i).w_b + u_i.(w_b - w_i), with
          * u_b - u_i = dr/|a| - b (rho_b_ft - rho_i_ft)/(|a||b|) and
          * w_b - w_i = C_b dv + (C_i - C_b) v_i: no large differences. */
-        igi_real du[3], dw[3], dv_enu[3], dvb[3], rot[3] = { IGI_R(0.0), IGI_R(0.0), IGI_R(0.0) }, ui[3];
+        igi_real du[3];
+        igi_real dw[3];
+        igi_real dv_enu[3];
+        igi_real dvb[3];
+        igi_real rot[3] = { IGI_R(0.0), IGI_R(0.0), IGI_R(0.0) };
+        igi_real ui[3];
         igi_real ddrho_fps = IGI_R(0.0);
         for (k = 0u; k < 3u; ++k) {
-            dv_enu[k] = f->x[IGI_ST_DVE + k] / f->scale[IGI_ST_DVE + k];
+            dv_enu[k] = f->x[(size_t)IGI_ST_DVE + k] / f->scale[(size_t)IGI_ST_DVE + k];
         }
         enu_to_ecef(&lp.g, dv_enu, dvb);
         /* (C_i - C_b) v_i = integral of C (dtheta x v_i) along the path, by
@@ -370,12 +408,12 @@ igi_status igi_meas_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
         }
         for (k = 0u; k < 3u; ++k) {
             ui[k] = lp.b[k] / lp.rho_i_ft;
-            du[k] = lp.dr[k] / lp.rho_b_ft
-                  - lp.b[k] * (lp.drho_ft / (lp.rho_b_ft * lp.rho_i_ft));
+            du[k] = (lp.dr[k] / lp.rho_b_ft)
+                  - (lp.b[k] * (lp.drho_ft / (lp.rho_b_ft * lp.rho_i_ft)));
             dw[k] = dvb[k] + rot[k];
         }
         ddrho_fps = dot3(du, w) + dot3(ui, dw);
-        zh = ddrho_fps + f->x[IGI_ST_TRU] / f->scale[IGI_ST_TRU];
+        zh = ddrho_fps + (f->x[IGI_ST_TRU] / f->scale[IGI_ST_TRU]);
     }
     *z_hat = zh;
     return IGI_OK;

@@ -18,16 +18,20 @@
 static igi_wide wsqrt(igi_wide x)
 {
     igi_wide y = (igi_wide)sqrtf((float)x);
-    y = IGI_W(0.5) * (y + x / y);
-    return IGI_W(0.5) * (y + x / y);
+    y = IGI_W(0.5) * (y + (x / y));
+    return IGI_W(0.5) * (y + (x / y));
 }
 #else
-#define wsqrt(x) sqrt(x)   /* igi_wide is igi_real: the FPU's, as IGI_SQRT */
+/* igi_wide is igi_real: the FPU's, as IGI_SQRT */
+static igi_wide wsqrt(igi_wide x)
+{
+    return sqrt(x);
+}
 #endif
 
 static igi_wide wdot3(const igi_wide a[3], const igi_wide b[3])
 {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    return (a[0] * b[0]) + (a[1] * b[1]) + (a[2] * b[2]);
 }
 
 static int wide_finite3(const igi_wide v[3])
@@ -38,18 +42,18 @@ static int wide_finite3(const igi_wide v[3])
 igi_status igi__gps_check_sat(const igi_wide sat_ecef_ft[3], const igi_wide sat_vel_ecef_fps[3])
 {
     if (!wide_finite3(sat_ecef_ft)
-        || (sat_vel_ecef_fps != NULL && !wide_finite3(sat_vel_ecef_fps))) {
+        || ((sat_vel_ecef_fps != NULL) && !wide_finite3(sat_vel_ecef_fps))) {
         return IGI_ERR_NONFINITE;
     }
     /* squared: finite inputs, so the bound's comparison is the test (an
      * overflow to inf fails it) */
     if (!(wdot3(sat_ecef_ft, sat_ecef_ft)
-          <= IGI_GPS_MAX_SAT_RADIUS_FT * IGI_GPS_MAX_SAT_RADIUS_FT)) {
+          <= (IGI_GPS_MAX_SAT_RADIUS_FT * IGI_GPS_MAX_SAT_RADIUS_FT))) {
         return IGI_ERR_RANGE;
     }
-    if (sat_vel_ecef_fps != NULL
+    if ((sat_vel_ecef_fps != NULL)
         && !(wdot3(sat_vel_ecef_fps, sat_vel_ecef_fps)
-             <= IGI_GPS_MAX_SAT_SPEED_FPS * IGI_GPS_MAX_SAT_SPEED_FPS)) {
+             <= (IGI_GPS_MAX_SAT_SPEED_FPS * IGI_GPS_MAX_SAT_SPEED_FPS))) {
         return IGI_ERR_RANGE;
     }
     return IGI_OK;
@@ -59,15 +63,20 @@ igi_status igi__gps_check_sat(const igi_wide sat_ecef_ft[3], const igi_wide sat_
 static igi_status ecef_and_axes(igi_real lat_rad, igi_real lon_rad, igi_real alt_ft,
                                 igi_wide r[3], igi_wide e[3], igi_wide n[3], igi_wide u[3])
 {
-    igi_wide sl, cl, so, co, nh, rn;
+    igi_wide sl;
+    igi_wide cl;
+    igi_wide so;
+    igi_wide co;
+    igi_wide nh;
+    igi_wide rn;
     igi_status st;
 
     if (!IGI_ISFINITE(lat_rad) || !IGI_ISFINITE(lon_rad) || !IGI_ISFINITE(alt_ft)) {
         return IGI_ERR_NONFINITE;
     }
-    if (IGI_FABS(lat_rad) > IGI_FILTER_MAX_ABS_LAT_RAD
-        || IGI_FABS(lon_rad) > IGI_FILTER_MAX_ABS_ANGLE_RAD
-        || alt_ft < IGI_FILTER_MIN_ALT_FT || alt_ft > IGI_FILTER_MAX_ALT_FT) {
+    if ((IGI_FABS(lat_rad) > IGI_FILTER_MAX_ABS_LAT_RAD)
+        || (IGI_FABS(lon_rad) > IGI_FILTER_MAX_ABS_ANGLE_RAD)
+        || (alt_ft < IGI_FILTER_MIN_ALT_FT) || (alt_ft > IGI_FILTER_MAX_ALT_FT)) {
         return IGI_ERR_RANGE;
     }
     st = igi__trig_sincos_wide((igi_wide)lat_rad, &sl, &cl);
@@ -121,7 +130,8 @@ igi_status igi_gps_ecef_from_geodetic(igi_real lat_rad, igi_real lon_rad, igi_re
 static igi_status line_of_sight(const igi_wide s[3], const igi_wide r[3], igi_wide b[3],
                                 igi_wide *rho)
 {
-    igi_wide lim = IGI_W(64.0) * IGI_WIDE_EPS, rho2;
+    igi_wide lim = IGI_W(64.0) * IGI_WIDE_EPS;
+    igi_wide rho2;
     size_t k;
     for (k = 0u; k < 3u; ++k) {
         b[k] = s[k] - r[k];
@@ -138,10 +148,12 @@ static igi_status line_of_sight(const igi_wide s[3], const igi_wide r[3], igi_wi
 igi_status igi_gps_predict_range(const igi_nav_state *ins, const igi_wide sat_ecef_ft[3],
                                  igi_wide *range_ft)
 {
-    igi_wide r[3], b[3], rho = IGI_W(0.0);
+    igi_wide r[3];
+    igi_wide b[3];
+    igi_wide rho = IGI_W(0.0);
     igi_status st;
 
-    if (ins == NULL || sat_ecef_ft == NULL || range_ft == NULL) {
+    if ((ins == NULL) || (sat_ecef_ft == NULL) || (range_ft == NULL)) {
         return IGI_ERR_NULL;
     }
     st = ecef_and_axes(ins->lat_rad, ins->lon_rad, ins->alt_ft, r, NULL, NULL, NULL);
@@ -160,20 +172,26 @@ igi_status igi_gps_predict_range(const igi_nav_state *ins, const igi_wide sat_ec
 igi_status igi_gps_predict_range_rate(const igi_nav_state *ins, const igi_wide sat_ecef_ft[3],
                                       const igi_wide sat_vel_ecef_fps[3], igi_wide *rate_fps)
 {
-    igi_wide r[3], e[3], n[3], u[3], b[3], rho = IGI_W(0.0), rate = IGI_W(0.0);
+    igi_wide r[3];
+    igi_wide e[3];
+    igi_wide n[3];
+    igi_wide u[3];
+    igi_wide b[3];
+    igi_wide rho = IGI_W(0.0);
+    igi_wide rate = IGI_W(0.0);
     const igi_real *v;
     size_t k;
     igi_status st;
 
-    if (ins == NULL || sat_ecef_ft == NULL || sat_vel_ecef_fps == NULL || rate_fps == NULL) {
+    if ((ins == NULL) || (sat_ecef_ft == NULL) || (sat_vel_ecef_fps == NULL) || (rate_fps == NULL)) {
         return IGI_ERR_NULL;
     }
     v = ins->v_enu_fps;
     st = ecef_and_axes(ins->lat_rad, ins->lon_rad, ins->alt_ft, r, e, n, u);
-    if (st == IGI_OK && !igi__all_finite(v, 3u)) {
+    if ((st == IGI_OK) && !igi__all_finite(v, 3u)) {
         st = IGI_ERR_NONFINITE;
     }
-    if (st == IGI_OK && !igi__within3(v, IGI_FILTER_MAX_ABS_VEL_FPS)) {
+    if ((st == IGI_OK) && !igi__within3(v, IGI_FILTER_MAX_ABS_VEL_FPS)) {
         st = IGI_ERR_RANGE;
     }
     if (st == IGI_OK) {
@@ -188,7 +206,7 @@ igi_status igi_gps_predict_range_rate(const igi_nav_state *ins, const igi_wide s
     /* u.(v_s - C v) = b.(v_s - C v) / |b|, C v = v_e e + v_n n + v_u u in
      * ECEF (one division: software double on the M4F) */
     for (k = 0u; k < 3u; ++k) {
-        igi_wide vu = (igi_wide)v[0] * e[k] + (igi_wide)v[1] * n[k] + (igi_wide)v[2] * u[k];
+        igi_wide vu = ((igi_wide)v[0] * e[k]) + ((igi_wide)v[1] * n[k]) + ((igi_wide)v[2] * u[k]);
         rate += b[k] * (sat_vel_ecef_fps[k] - vu);
     }
     *rate_fps = rate / rho;

@@ -5,11 +5,18 @@
 #ifndef IGI_INTERNAL_H
 #define IGI_INTERNAL_H
 
+#include <stdbool.h>
+
 #include "igi/filter.h"
 
 #define IGI_FILTER_MAGIC 0x49474946u /* "IGIF" */
 #define IGI_NS IGI_FILTER_MAX_STATES  /* leading dimension of the matrices */
 #define IGI_MAX_ALT_STATES 2
+/* The state counts as size_t: index arithmetic and comparisons in one
+ * essential type (MISRA C:2012 Rule 10.4, docs/misra.md). */
+#define IGI_N_MAX ((size_t)IGI_FILTER_MAX_STATES)
+#define IGI_N_COMMON ((size_t)IGI_FILTER_COMMON_STATES)
+#define IGI_N_ALT ((size_t)IGI_MAX_ALT_STATES)
 
 /* Size relations the storage relies on. */
 #if IGI_FILTER_MAX_STATES > IGI_MAX_STATES
@@ -114,17 +121,10 @@ igi_status igi_model_scales(igi_design design, size_t *n,
                             igi_real scale[IGI_FILTER_MAX_STATES]);
 
 /*
- * igi_model_f_spans -- per row i < n of F, the columns [lo[i], hi[i]) that
- * can be nonzero (lo = hi = 0 for an always-zero row).
- * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..17).
- */
-igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS]);
-
-/*
  * igi_model_build_f -- F in internal units (S F S^-1) in f_s (leading
  * dimension IGI_NS), from the INS state (lat, alt, v_enu, wander) and the
  * mean specific force fsp_enu (ft/s^2) of the step.  Only row i's span
- * [lo[i], hi[i]) (igi_model_f_spans, returned in lo, hi) is written: every
+ * [lo[i], hi[i]) (returned in lo, hi) is written: every
  * other entry of F is zero and f_s there is left as it was (garbage in a
  * shared scratch).
  */

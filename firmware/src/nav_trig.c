@@ -42,29 +42,34 @@
 /* The kernel in type T (L: literal of T, FABS: |.| of T). */
 #define IGI_TRIG_SINCOS_BODY(T, L, FABS, x_rad, sin_x, cos_x)                          \
     {                                                                                  \
-        T t, kr, r, r2, sp, cp;                                                        \
+        T t;                                                                           \
+        T kr;                                                                          \
+        T r;                                                                           \
+        T r2;                                                                          \
+        T sp;                                                                          \
+        T cp;                                                                          \
         int k;                                                                         \
-        if ((sin_x) == NULL || (cos_x) == NULL) {                                      \
+        if (((sin_x) == NULL) || ((cos_x) == NULL)) {                                  \
             return IGI_ERR_NULL;                                                       \
         }                                                                              \
         if (!IGI_ISFINITE(x_rad)) {                                                    \
             return IGI_ERR_NONFINITE;                                                  \
         }                                                                              \
-        if (FABS(x_rad) > L(8.0)) { /* IGI_TRIG_MAX_ARG */                             \
+        if (FABS(x_rad) > (T)IGI_TRIG_MAX_ARG) {                                        \
             return IGI_ERR_RANGE;                                                      \
         }                                                                              \
         /* k = nearest integer to x / (pi/2); |k| <= 6 for |x| <= 8 */                 \
         t = (x_rad) * L(TWO_OVER_PI);                                                  \
         k = (t >= L(0.0)) ? (int)(t + L(0.5)) : -(int)(L(0.5) - t);                    \
         kr = (T)k;                                                                     \
-        r = ((x_rad) - kr * L(PIO2_HI)) - kr * L(PIO2_LO);                             \
+        r = ((x_rad) - (kr * L(PIO2_HI))) - (kr * L(PIO2_LO));                         \
         r2 = r * r;                                                                    \
-        sp = r + r * r2 * (-L(INV_F3) + r2 * (L(INV_F5) + r2 * (-L(INV_F7)             \
-             + r2 * (L(INV_F9) + r2 * (-L(INV_F11) + r2 * (L(INV_F13)                  \
-             + r2 * (-L(INV_F15) + r2 * L(INV_F17))))))));                             \
-        cp = L(1.0) + r2 * (-L(INV_F2) + r2 * (L(INV_F4) + r2 * (-L(INV_F6)            \
-             + r2 * (L(INV_F8) + r2 * (-L(INV_F10) + r2 * (L(INV_F12)                  \
-             + r2 * (-L(INV_F14) + r2 * L(INV_F16))))))));                             \
+        sp = r + (r * r2 * (-L(INV_F3) + (r2 * (L(INV_F5) + (r2 * (-L(INV_F7)          \
+             + (r2 * (L(INV_F9) + (r2 * (-L(INV_F11) + (r2 * (L(INV_F13)               \
+             + (r2 * (-L(INV_F15) + (r2 * L(INV_F17))))))))))))))));                   \
+        cp = L(1.0) + (r2 * (-L(INV_F2) + (r2 * (L(INV_F4) + (r2 * (-L(INV_F6)         \
+             + (r2 * (L(INV_F8) + (r2 * (-L(INV_F10) + (r2 * (L(INV_F12)               \
+             + (r2 * (-L(INV_F14) + (r2 * L(INV_F16))))))))))))))));                   \
         switch (((k % 4) + 4) % 4) {                                                   \
         case 0:  *(sin_x) = sp;  *(cos_x) = cp;  break;                                \
         case 1:  *(sin_x) = cp;  *(cos_x) = -sp; break;                                \

@@ -402,7 +402,9 @@ typedef struct igi_ins_sample {
     igi_real dt_s;             /* step length the IMU measured,
                                   0 < dt_s <= max_dt_s, agreeing with the
                                   tags' difference (IGI_FILTER_DT_TOL_US) */
-    igi_real lat_rad, lon_rad, alt_ft;  /* INS-indicated, end of step   */
+    igi_real lat_rad;                   /* INS-indicated, end of step   */
+    igi_real lon_rad;
+    igi_real alt_ft;
     igi_real v_enu_fps[3];              /* INS-indicated, end of step   */
     igi_real dv_enu_fps[3];    /* specific force integrated over the step, E-N-U */
     igi_real wander_rad;                /* end of step                  */
@@ -476,10 +478,13 @@ typedef struct igi_filter {
     igi_nav_state nav_x;                       /* INS state at the time of x
                                                   (last time update or init) */
     igi_real cyc_dt_s;                         /* accumulated since last tu   */
-    igi_real cyc_dv_e_fps, cyc_dv_n_fps;       /* integrated horizontal sp. force */
+    igi_real cyc_dv_e_fps;                     /* integrated horizontal sp. force */
+    igi_real cyc_dv_n_fps;
     igi_real cyc_h0_ft;                        /* INS altitude at cycle start */
     uint32_t n_pending;                        /* INS steps since last tu     */
-    uint32_t n_cycles, n_accepted, n_rejected;
+    uint32_t n_cycles;
+    uint32_t n_accepted;
+    uint32_t n_rejected;
 } igi_filter;
 
 /* ---- Functions --------------------------------------------------------- */
