@@ -160,9 +160,7 @@ igi_status igi_model_scales(igi_design design, size_t *n,
 #define ALT_END ((unsigned char)IGI_NS)
 #define COL_AFTER(state) ((unsigned char)((size_t)(state) + 1u))
 
-/* lo = hi = 0 for an always-zero row.
- * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..17). */
-static igi_status model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
+igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
 {
     static const unsigned char f_span_lo[IGI_FILTER_COMMON_STATES] = {
         IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DH,                 /* dlon, dlat, dh     */
@@ -252,7 +250,7 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
         return st;
     }
 
-    st = model_f_spans(n, lo, hi);
+    st = igi_model_f_spans(n, lo, hi);
     if (st != IGI_OK) {
         return st;
     }

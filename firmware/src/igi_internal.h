@@ -121,10 +121,19 @@ igi_status igi_model_scales(igi_design design, size_t *n,
                             igi_real scale[IGI_FILTER_MAX_STATES]);
 
 /*
+ * igi_model_f_spans -- per row i < n of F, the columns [lo[i], hi[i]) that
+ * can be nonzero (lo = hi = 0 for an always-zero row).  External although
+ * only filter_model.c calls it: out of line it costs fewer instructions per
+ * INS step on the M4F than inlined (docs/misra.md, Rule 8.7).
+ * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..17).
+ */
+igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS]);
+
+/*
  * igi_model_build_f -- F in internal units (S F S^-1) in f_s (leading
  * dimension IGI_NS), from the INS state (lat, alt, v_enu, wander) and the
  * mean specific force fsp_enu (ft/s^2) of the step.  Only row i's span
- * [lo[i], hi[i]) (returned in lo, hi) is written: every
+ * [lo[i], hi[i]) (igi_model_f_spans, returned in lo, hi) is written: every
  * other entry of F is zero and f_s there is left as it was (garbage in a
  * shared scratch).
  */
