@@ -5,11 +5,18 @@
 #ifndef IGI_INTERNAL_H
 #define IGI_INTERNAL_H
 
+#include <stdbool.h>
+
 #include "igi/filter.h"
 
 #define IGI_FILTER_MAGIC 0x49474946u /* "IGIF" */
 #define IGI_NS IGI_FILTER_MAX_STATES  /* leading dimension of the matrices */
 #define IGI_MAX_ALT_STATES 2
+/* The state counts as size_t: index arithmetic and comparisons in one
+ * essential type (MISRA C:2012 Rule 10.4, docs/misra.md). */
+#define IGI_N_MAX ((size_t)IGI_FILTER_MAX_STATES)
+#define IGI_N_COMMON ((size_t)IGI_FILTER_COMMON_STATES)
+#define IGI_N_ALT ((size_t)IGI_MAX_ALT_STATES)
 
 /* Size relations the storage relies on. */
 #if IGI_FILTER_MAX_STATES > IGI_MAX_STATES
@@ -115,7 +122,9 @@ igi_status igi_model_scales(igi_design design, size_t *n,
 
 /*
  * igi_model_f_spans -- per row i < n of F, the columns [lo[i], hi[i]) that
- * can be nonzero (lo = hi = 0 for an always-zero row).
+ * can be nonzero (lo = hi = 0 for an always-zero row).  External although
+ * only filter_model.c calls it: out of line it costs fewer instructions per
+ * INS step on the M4F than inlined (docs/misra.md, Rule 8.7).
  * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..17).
  */
 igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS]);
