@@ -91,8 +91,24 @@ int main(void)
     acc += (int)igi_filter_init(&filter, &cfg, &nav, &scratch);
     acc += (int)igi_filter_ins_sample(&filter, &s);
     acc += (int)igi_filter_time_update(&filter);
+#if defined(FP_RAW)
+    {
+        /* The raw entries instead of the difference ones (the integrator's
+         * choice with a receiver's raw data): their flash, software double
+         * included on the M4F. */
+        igi_wide wsat[3], wvel[3];
+        for (i = 0; i < 3u; i++) {
+            wsat[i] = (igi_wide)sat[i];
+            wvel[i] = (igi_wide)vel[i];
+        }
+        acc += (int)igi_filter_pseudorange_raw(&filter, s.t_us, wsat, (igi_wide)in_real[0], &res);
+        acc += (int)igi_filter_range_rate_raw(&filter, s.t_us, wsat, wvel, (igi_wide)in_real[1],
+                                              &res);
+    }
+#else
     acc += (int)igi_filter_pseudorange(&filter, s.t_us, sat, in_real[0], &res);
     acc += (int)igi_filter_range_rate(&filter, s.t_us, sat, vel, in_real[1], &res);
+#endif
     acc += (int)igi_filter_get_estimate(&filter, &est);
 #endif
 #if FP_SET >= 2
