@@ -531,7 +531,7 @@ def preset_report(name, build, replay_root, tools):
     syms = ArchiveSymbols(tools["nm"])
     rep["archive_size"] = size_berkeley(tools["size"], lib, total=True)
     fp = {}
-    for key in list(DESIGNS) + ["all"]:
+    for key in list(DESIGNS) + ["all", "raw"]:
         m = os.path.join(tl, f"footprint_{key}.elf.map")
         if os.path.exists(m):
             fp[key] = footprint(m, "libigi_firmware.a", tools["nm"], syms)
@@ -540,6 +540,8 @@ def preset_report(name, build, replay_root, tools):
     if os.path.exists(base):
         rep["baseline_elf_size"] = size_berkeley(tools["size"], base)
     rep["footprint_all_api"] = fp.get("all")
+    # design A's flight calls with the raw measurement entries
+    rep["footprint_raw_entries"] = fp.get("raw")
     elf_for_stack = os.path.join(tl, "footprint_all.elf")
     rep["stack"] = stack_analysis(obj_dir, elf_for_stack, tools["objdump"]) \
         if os.path.exists(elf_for_stack) else None
