@@ -345,11 +345,28 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
     int rc;
     ins_nav(s, x, &lat, &lon, &alt, v);
     if (any_design(m)) {
+        /* the INS each filter is fed: the free one, or in the closed loop
+         * each design's own, corrected one */
         mis_flight fl = flight_of(m);
-        rc = mis_check_ins(&fl, (size_t)(s - m->traj), lat, lon, alt, v, m->err,
-                           m->errlen);
-        if (rc != MIS_OK) {
-            return rc;
+        const size_t k = (size_t)(s - m->traj);
+        int d;
+        if (!m->ds.fb_on) {
+            rc = mis_check_ins(&fl, k, lat, lon, alt, v, m->err, m->errlen);
+            if (rc != MIS_OK) {
+                return rc;
+            }
+        }
+        for (d = 0; m->ds.fb_on && d < MIS_N_DESIGNS; ++d) {
+            const double *c = m->ds.c[d];
+            const double vd[3] = {v[0] - c[TS_DVE], v[1] - c[TS_DVN], v[2] - c[TS_DVZ]};
+            if (!m->ds.d[d].on) {
+                continue;
+            }
+            rc = mis_check_ins(&fl, k, lat - c[TS_DLAT], lon - c[TS_DLON], alt - c[TS_DH], vd,
+                               m->err, m->errlen);
+            if (rc != MIS_OK) {
+                return rc;
+            }
         }
     }
     /* platform x-y-z -> E-N-U: fe = c fx - s fy, fn = s fx + c fy (alpha ccw) */

@@ -55,9 +55,13 @@ static int config_error(const sim_scenario *sc, int d, igi_status st,
     const char *reason0 = fl->reason != NULL ? fl->reason : igi_status_name(st);
     char reason[160];
     size_t k;
-    /* the filter's reasons are generic: the bound broken follows them */
-    if (isfinite((double)fl->limit)) {
+    /* the filter's reasons are generic: a bound broken follows them
+     * ("above its upper bound 0.03"); any other limit is named as such */
+    if (isfinite((double)fl->limit) && (strstr(reason0, "bound") != NULL
+                                        || strstr(reason0, "envelope") != NULL)) {
         (void)snprintf(reason, sizeof reason, "%s %g", reason0, (double)fl->limit);
+    } else if (isfinite((double)fl->limit)) {
+        (void)snprintf(reason, sizeof reason, "%s (limit %g)", reason0, (double)fl->limit);
     } else {
         (void)snprintf(reason, sizeof reason, "%s", reason0);
     }

@@ -67,6 +67,11 @@ static void word_fault(const igi_config_fault *fl, const char *check, const char
     size_t k;
     for (k = 0; k < sizeof nav_words / sizeof nav_words[0]; ++k) {
         const nav_word *w = &nav_words[k];
+        if (strcmp(w->field, field) == 0 && !isfinite((double)fl->limit)) {
+            (void)snprintf(what, whatlen, "the %s %s at t = %.1f s is %s (navigation filter "
+                           "input %s, %s)", whose, w->what, t_s, reason, field, check);
+            return;
+        }
         if (strcmp(w->field, field) == 0) {
             (void)snprintf(what, whatlen,
                            "the %s %s reaches %.4f %s at t = %.1f s: %s %.4f %s (navigation "
@@ -146,7 +151,7 @@ int mis_check_flight(const mis_flight *f, double max_dt_s, char *err, size_t err
         if (st == IGI_OK) {
             continue;
         }
-        if (fl.field != NULL && strcmp(fl.field, "dt_s") == 0) {
+        if (st == IGI_ERR_RANGE && fl.field != NULL && strcmp(fl.field, "dt_s") == 0) {
             (void)snprintf(what, sizeof what,
                            "a trajectory step of %g s is longer than the navigation filter's "
                            "INS step limit of %g s (igi_filter_config.max_dt_s; input dt_s, "
