@@ -284,28 +284,6 @@ static int emit_end(mission *m)
 /* --------------------------------------------------------------------- */
 /* Filters                                                                */
 
-static igi_real R(double v)
-{
-    return (igi_real)v;
-}
-
-/* The stream's conversion (igi_stream/convert.h) gives the filters the
- * same integer time tag the stream replay does.  Returns 0 when t has none. */
-static int fill_nav(igi_nav_state *nav, double t, double lat, double lon, double alt,
-                    const double v[3], double wander)
-{
-    if (stream_time_to_us(t, &nav->t_us) != STREAM_OK) {
-        return 0;
-    }
-    nav->lat_rad = R(lat);
-    nav->lon_rad = R(lon);
-    nav->alt_ft = R(alt);
-    nav->v_enu_fps[0] = R(v[0]);
-    nav->v_enu_fps[1] = R(v[1]);
-    nav->v_enu_fps[2] = R(v[2]);
-    nav->wander_rad = R(wander);
-    return 1;
-}
 
 /* Configure and start the designs at the INS-indicated state of t0, after
  * the scenario's flight was checked against the ranges the filters accept
@@ -316,7 +294,11 @@ static int filters_init(mission *m)
     double lat, lon, alt, v[3], max_dt_s;
     int rc;
     ins_nav(s0, m->x0, &lat, &lon, &alt, v);
-    if (!fill_nav(&m->nav0, s0->t_s, lat, lon, alt, v, s0->wander_rad)) {
+    {
+        const double nav_d[6] = {lat, lon, alt, v[0], v[1], v[2]};
+        rc = mis_nav_state_of(s0->t_s, nav_d, s0->wander_rad, &m->nav0);
+    }
+    if (!rc) {
         return fail_run(m, "start time has no microsecond time tag", 0);
     }
     rc = mis_designs_configure(&m->ds, m->sc, m->lin, m->gate_sigma, &max_dt_s, m->err,
@@ -341,7 +323,7 @@ static int filters_init(mission *m)
 static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_sample *s,
                        const double *x, igi_ins_sample *in)
 {
-    double lat, lon, alt, v[3], ca, sa, dv[3];
+    double lat, lon, alt, v[3];
     int rc;
     ins_nav(s, x, &lat, &lon, &alt, v);
     if (any_design(m)) {
@@ -357,40 +339,23 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
             }
         }
         for (d = 0; m->ds.fb_on && d < MIS_N_DESIGNS; ++d) {
-            const double *c = m->ds.c[d];
-            const double vd[3] = {v[0] - c[TS_DVE], v[1] - c[TS_DVN], v[2] - c[TS_DVZ]};
+            const double nav_d[6] = {lat, lon, alt, v[0], v[1], v[2]};
+            double n[6];
             if (!m->ds.d[d].on) {
                 continue;
             }
-            rc = mis_check_ins(&fl, k, lat - c[TS_DLAT], lon - c[TS_DLON], alt - c[TS_DH], vd,
-                               m->err, m->errlen);
+            mis_designs_own_nav(&m->ds, d, nav_d, n);
+            rc = mis_check_ins(&fl, k, n[0], n[1], n[2], &n[3], m->err, m->errlen);
             if (rc != MIS_OK) {
                 return rc;
             }
         }
     }
-    /* platform x-y-z -> E-N-U: fe = c fx - s fy, fn = s fx + c fy (alpha ccw) */
-    ca = cos(s->wander_rad);
-    sa = sin(s->wander_rad);
-    dv[0] = ca * s->dv_plat_fps[0] - sa * s->dv_plat_fps[1];
-    dv[1] = sa * s->dv_plat_fps[0] + ca * s->dv_plat_fps[1];
-    dv[2] = s->dv_plat_fps[2];
-    if (stream_time_to_us(s->t_s, &in->t_us) != STREAM_OK) {
-        return fail_run(m, "sample time has no microsecond time tag", (int)(s - m->traj));
-    }
-    in->dt_s = R(s->t_s - prev->t_s);
-    in->lat_rad = R(lat);
-    in->lon_rad = R(lon);
-    in->alt_ft = R(alt);
-    in->v_enu_fps[0] = R(v[0]);
-    in->v_enu_fps[1] = R(v[1]);
-    in->v_enu_fps[2] = R(v[2]);
-    in->dv_enu_fps[0] = R(dv[0]);
-    in->dv_enu_fps[1] = R(dv[1]);
-    in->dv_enu_fps[2] = R(dv[2]);
-    in->wander_rad = R(s->wander_rad);
     {
         const double nav_d[6] = {lat, lon, alt, v[0], v[1], v[2]};
+        if (!mis_ins_sample_of(prev, s, nav_d, in)) {
+            return fail_run(m, "sample time has no microsecond time tag", (int)(s - m->traj));
+        }
         return mis_designs_ins(&m->ds, in, nav_d, s->t_s, m->err, m->errlen);
     }
 }

@@ -147,6 +147,15 @@ int mis_designs_start(mis_designs *ds, const igi_nav_state *nav0, char *err, siz
     return MIS_OK;
 }
 
+void mis_designs_own_nav(const mis_designs *ds, int d, const double nav_d[6], double own[6])
+{
+    static const int state[6] = {TS_DLAT, TS_DLON, TS_DH, TS_DVE, TS_DVN, TS_DVZ};
+    int k;
+    for (k = 0; k < 6; ++k) {
+        own[k] = ds->fb_on ? nav_d[k] - ds->c[d][state[k]] : nav_d[k];
+    }
+}
+
 int mis_designs_ins(mis_designs *ds, const igi_ins_sample *in, const double nav_d[6],
                     double t_s, char *err, size_t errlen)
 {
@@ -156,13 +165,14 @@ int mis_designs_ins(mis_designs *ds, const igi_ins_sample *in, const double nav_
             igi_ins_sample own = *in;
             igi_status st;
             if (ds->fb_on) {
-                const double *c = ds->c[d];
-                own.lat_rad = R(nav_d[0] - c[TS_DLAT]);
-                own.lon_rad = R(nav_d[1] - c[TS_DLON]);
-                own.alt_ft = R(nav_d[2] - c[TS_DH]);
-                own.v_enu_fps[0] = R(nav_d[3] - c[TS_DVE]);
-                own.v_enu_fps[1] = R(nav_d[4] - c[TS_DVN]);
-                own.v_enu_fps[2] = R(nav_d[5] - c[TS_DVZ]);
+                double n[6];
+                mis_designs_own_nav(ds, d, nav_d, n);
+                own.lat_rad = R(n[0]);
+                own.lon_rad = R(n[1]);
+                own.alt_ft = R(n[2]);
+                own.v_enu_fps[0] = R(n[3]);
+                own.v_enu_fps[1] = R(n[4]);
+                own.v_enu_fps[2] = R(n[5]);
             }
             st = igi_filter_ins_sample(&ds->d[d].f, &own);
             if (st != IGI_OK) {

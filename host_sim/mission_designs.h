@@ -64,6 +64,10 @@ int mis_designs_start(mis_designs *ds, const igi_nav_state *nav0, char *err, siz
 int mis_designs_ins(mis_designs *ds, const igi_ins_sample *in, const double nav_d[6],
                     double t_s, char *err, size_t errlen);
 
+/* Design d's own INS in the closed loop: nav_d (as for mis_designs_ins)
+ * minus its correction c (fb_on = 0: nav_d itself), into own. */
+void mis_designs_own_nav(const mis_designs *ds, int d, const double nav_d[6], double own[6]);
+
 /* Closed loop: move every design's c from sample `from` to `to` with the
  * truth model's F (mission_feedback.h); nothing when fb_on = 0. */
 int mis_designs_fb_step(mis_designs *ds, const truth_model *tm, const sim_traj_sample *from,

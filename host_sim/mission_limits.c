@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "igi/filter.h"
+#include "igi_stream/convert.h"
 
 static igi_real R(double v)
 {
@@ -85,38 +86,53 @@ static void word_fault(const igi_config_fault *fl, const char *check, const char
                    whose, field, (double)fl->value, t_s, reason, check);
 }
 
-/* What the filter is fed for the step to true sample k (k >= 1): its
- * length and the velocity change as mission.c forms them, the true state. */
-static void true_step(const mis_flight *f, size_t k, igi_ins_sample *in)
+int mis_nav_state_of(double t_s, const double nav_d[6], double wander_rad, igi_nav_state *nav)
 {
-    const sim_traj_sample *s = &f->traj[k];
+    const int tagged = stream_time_to_us(t_s, &nav->t_us) == STREAM_OK;
+    if (!tagged) {
+        nav->t_us = 0;
+    }
+    nav->lat_rad = R(nav_d[0]);
+    nav->lon_rad = R(nav_d[1]);
+    nav->alt_ft = R(nav_d[2]);
+    nav->v_enu_fps[0] = R(nav_d[3]);
+    nav->v_enu_fps[1] = R(nav_d[4]);
+    nav->v_enu_fps[2] = R(nav_d[5]);
+    nav->wander_rad = R(wander_rad);
+    return tagged;
+}
+
+int mis_ins_sample_of(const sim_traj_sample *prev, const sim_traj_sample *s,
+                      const double nav_d[6], igi_ins_sample *in)
+{
+    /* platform x-y-z -> E-N-U: fe = c fx - s fy, fn = s fx + c fy (alpha ccw) */
     const double ca = cos(s->wander_rad), sa = sin(s->wander_rad);
-    in->t_us = 0;
-    in->dt_s = R(s->t_s - f->traj[k - 1].t_s);
-    in->lat_rad = R(s->lat_rad);
-    in->lon_rad = R(s->lon_rad);
-    in->alt_ft = R(s->alt_ft);
-    in->v_enu_fps[0] = R(s->v_enu_fps[0]);
-    in->v_enu_fps[1] = R(s->v_enu_fps[1]);
-    in->v_enu_fps[2] = R(s->v_enu_fps[2]);
-    /* platform x-y-z -> E-N-U (alpha ccw), as mission.c */
+    igi_nav_state nav;
+    const int tagged = mis_nav_state_of(s->t_s, nav_d, s->wander_rad, &nav);
+    in->t_us = nav.t_us;
+    in->dt_s = R(s->t_s - prev->t_s);
+    in->lat_rad = nav.lat_rad;
+    in->lon_rad = nav.lon_rad;
+    in->alt_ft = nav.alt_ft;
+    in->v_enu_fps[0] = nav.v_enu_fps[0];
+    in->v_enu_fps[1] = nav.v_enu_fps[1];
+    in->v_enu_fps[2] = nav.v_enu_fps[2];
     in->dv_enu_fps[0] = R(ca * s->dv_plat_fps[0] - sa * s->dv_plat_fps[1]);
     in->dv_enu_fps[1] = R(sa * s->dv_plat_fps[0] + ca * s->dv_plat_fps[1]);
     in->dv_enu_fps[2] = R(s->dv_plat_fps[2]);
-    in->wander_rad = R(s->wander_rad);
+    in->wander_rad = nav.wander_rad;
+    return tagged;
 }
 
-static void nav_of(const sim_traj_sample *s, double lat, double lon, double alt,
-                   const double v[3], igi_nav_state *nav)
+/* The true state of sample s as nav_d. */
+static void true_nav(const sim_traj_sample *s, double nav_d[6])
 {
-    nav->t_us = 0;
-    nav->lat_rad = R(lat);
-    nav->lon_rad = R(lon);
-    nav->alt_ft = R(alt);
-    nav->v_enu_fps[0] = R(v[0]);
-    nav->v_enu_fps[1] = R(v[1]);
-    nav->v_enu_fps[2] = R(v[2]);
-    nav->wander_rad = R(s->wander_rad);
+    nav_d[0] = s->lat_rad;
+    nav_d[1] = s->lon_rad;
+    nav_d[2] = s->alt_ft;
+    nav_d[3] = s->v_enu_fps[0];
+    nav_d[4] = s->v_enu_fps[1];
+    nav_d[5] = s->v_enu_fps[2];
 }
 
 int mis_check_flight(const mis_flight *f, double max_dt_s, char *err, size_t errlen)
@@ -135,7 +151,9 @@ int mis_check_flight(const mis_flight *f, double max_dt_s, char *err, size_t err
         igi_status st;
         if (k == 0) {
             igi_nav_state nav;
-            nav_of(s, s->lat_rad, s->lon_rad, s->alt_ft, s->v_enu_fps, &nav);
+            double nd[6];
+            true_nav(s, nd);
+            (void)mis_nav_state_of(s->t_s, nd, s->wander_rad, &nav);
             st = igi_filter_nav_check(&nav, &fl);
             if (st != IGI_OK) {
                 word_fault(&fl, "igi_filter_nav_check", "true", s->t_s, what, sizeof what);
@@ -145,7 +163,9 @@ int mis_check_flight(const mis_flight *f, double max_dt_s, char *err, size_t err
         }
         {
             igi_ins_sample in;
-            true_step(f, k, &in);
+            double nd[6];
+            true_nav(s, nd);
+            (void)mis_ins_sample_of(&f->traj[k - 1], s, nd, &in);
             st = igi_filter_ins_check(&cfg, &in, &fl);
         }
         if (st == IGI_OK) {
@@ -174,7 +194,8 @@ int mis_check_ins(const mis_flight *f, size_t k, double lat, double lon, double 
     igi_config_fault fl;
     char what[480];
     const sim_traj_sample *s = &f->traj[k];
-    nav_of(s, lat, lon, alt, v, &nav);
+    const double nd[6] = {lat, lon, alt, v[0], v[1], v[2]};
+    (void)mis_nav_state_of(s->t_s, nd, s->wander_rad, &nav);
     if (igi_filter_nav_check(&nav, &fl) == IGI_OK) {
         return MIS_OK;
     }

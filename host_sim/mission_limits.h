@@ -38,4 +38,14 @@ int mis_check_flight(const mis_flight *f, double max_dt_s, char *err, size_t err
 int mis_check_ins(const mis_flight *f, size_t k, double lat, double lon, double alt,
                   const double v[3], char *err, size_t errlen);
 
+/* The filter inputs igi-sim forms, one definition for the run and its
+ * checks.  nav_d: lat, lon, alt, v east, north, up (double).  The time tag
+ * is the stream's conversion (igi_stream/convert.h), the one the replay
+ * uses; both return 0 when t has none (t_us then 0, the rest filled). */
+int mis_nav_state_of(double t_s, const double nav_d[6], double wander_rad, igi_nav_state *nav);
+/* The INS step to sample s from prev: length s - prev, the specific-force
+ * increment rotated from platform x-y-z to east-north-up, nav_d at s. */
+int mis_ins_sample_of(const sim_traj_sample *prev, const sim_traj_sample *s,
+                      const double nav_d[6], igi_ins_sample *in);
+
 #endif /* IGI_SIM_MISSION_LIMITS_H */

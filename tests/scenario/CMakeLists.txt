@@ -36,13 +36,13 @@ if(NOT CMAKE_CROSSCOMPILING AND TARGET igi-sim)
     set_tests_properties(scenario_cli_${_name} PROPERTIES LABELS "${_labels}" TIMEOUT 60)
   endforeach()
   # A scenario value the filter's igi_filter_config_check refuses, worded at
-  # its key (cli_filter_config_error.cmake).
+  # its key (cli_scenario_error.cmake).
   add_test(NAME scenario_cli_filter_k2_above_bound
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:igi-sim>
             -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/filter_k2_above_bound.yaml
             "-DEXPECT=36: vertical_channel.k2_per_s2 = 0.05: above its upper bound 0.03 (filter field k2_ps2)"
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_filter_k2_above_bound
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_filter_config_error.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_scenario_error.cmake)
   set_tests_properties(scenario_cli_filter_k2_above_bound PROPERTIES LABELS "${_labels}" TIMEOUT 60)
   # A flight the filter's igi_filter_nav_check refuses (an INS-indicated velocity
   # component past IGI_FILTER_MAX_ABS_VEL_FPS), worded at the maneuver in force
@@ -52,6 +52,6 @@ if(NOT CMAKE_CROSSCOMPILING AND TARGET igi-sim)
             -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/filter_ins_velocity.yaml
             "-DEXPECT=27: field 'maneuvers[0]': the INS-indicated east velocity reaches 10319.0000 ft/s at t = 0.0 s: above its upper bound 10000.0000 ft/s (navigation filter input v_enu_fps[0], igi_filter_nav_check)"
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_filter_ins_velocity
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_filter_config_error.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_scenario_error.cmake)
   set_tests_properties(scenario_cli_filter_ins_velocity PROPERTIES LABELS "${_labels}" TIMEOUT 60)
 endif()
