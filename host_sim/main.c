@@ -49,6 +49,11 @@ static const char usage_text[] =
     "                        truth realization\n"
     "  --seed N              random seed, a decimal unsigned 64-bit integer\n"
     "                        (overrides the file's)\n"
+    "  --set KEY=VALUE       override one scalar field of the scenario, as if\n"
+    "                        the file said so: KEY as docs/scenario.md spells\n"
+    "                        it (jamming[0].start_s, error_sources.e_po.sigma_ft),\n"
+    "                        VALUE a plain YAML scalar; repeatable (at most 64),\n"
+    "                        applied in order, the last wins for the same KEY\n"
     "  --linearization L     legacy | best_estimate: measurement linearization of\n"
     "                        the filters (default: the file's)\n"
     "  --gate X              innovation gate in sigmas: a decimal number from\n"
@@ -66,13 +71,13 @@ static const char usage_text[] =
     "                        trajectory sample)\n"
     "  --dump-scenario-json FILE  instead of flying: write what was read from\n"
     "                        the scenario as JSON to FILE ('-': stdout) and\n"
-    "                        exit; only --scenario goes with it\n"
+    "                        exit; only --scenario and --set go with it\n"
     "  --quiet               no progress messages on stderr\n"
     "  --help                this text\n"
     "\n"
     "outputs in DIR: nav_none.csv, run_<design>.csv, summary.json\n"
     "(columns and keys: docs/results.md).\n"
-    "each option at most once.\n"
+    "each option but --set at most once.\n"
     "exit status: 0 ok, 1 run failed, 2 usage or scenario error.\n";
 
 static void usage(FILE *fp)
@@ -202,9 +207,45 @@ static int find_opt(const char *a, const char **joined)
     return -1;
 }
 
-/* Read argv into val[] (NULL: not given) and *quiet.  Returns -1 to go on,
- * else the exit status (0 after --help). */
-static int read_args(int argc, char **argv, const char *val[OPT_COUNT], int *quiet)
+/* The scenario overrides (--set KEY=VALUE, repeatable), in order. */
+typedef struct cli_sets {
+    const char *set[SCN_MAX_SETS];
+    size_t n;
+} cli_sets;
+
+/* --set KEY=VALUE or --set=KEY=VALUE at argv[*i] (the value may be the next
+ * argument: *i then moves past it).  -1 to go on, else EXIT_USAGE. */
+static int read_set(int argc, char **argv, int *i, cli_sets *sets)
+{
+    const char *a = argv[*i];
+    const char *v = (a[5] == '=') ? a + 6 : NULL;
+    if (v == NULL) {
+        if (*i + 1 >= argc) {
+            return usage_error("%s", "option --set needs KEY=VALUE");
+        }
+        if (strncmp(argv[*i + 1], "--", 2) == 0) {
+            (void)fprintf(stderr, "igi-sim: option --set needs KEY=VALUE, and '%s' is an option "
+                                  "(a value starting with '--' is given as --set=VALUE)\n\n",
+                          argv[*i + 1]);
+            usage(stderr);
+            return EXIT_USAGE;
+        }
+        v = argv[++*i];
+    }
+    if (sets->n >= SCN_MAX_SETS) {
+        (void)fprintf(stderr, "igi-sim: option --set given more than %d times\n\n",
+                      SCN_MAX_SETS);
+        usage(stderr);
+        return EXIT_USAGE;
+    }
+    sets->set[sets->n++] = v;
+    return -1;
+}
+
+/* Read argv into val[] (NULL: not given), *sets and *quiet.  Returns -1 to
+ * go on, else the exit status (0 after --help). */
+static int read_args(int argc, char **argv, const char *val[OPT_COUNT], cli_sets *sets,
+                     int *quiet)
 {
     int i, seen[OPT_COUNT] = {0};
     for (i = 1; i < argc; ++i) {
@@ -219,6 +260,13 @@ static int read_args(int argc, char **argv, const char *val[OPT_COUNT], int *qui
                 return usage_error("option %s given twice", a);
             }
             *quiet = 1;
+            continue;
+        }
+        if (strncmp(a, "--set", 5) == 0 && (a[5] == '\0' || a[5] == '=')) {
+            int rc = read_set(argc, argv, &i, sets);
+            if (rc >= 0) {
+                return rc;
+            }
             continue;
         }
         k = find_opt(a, &v);
@@ -367,7 +415,8 @@ static int apply_args(const char *val[OPT_COUNT], mission_opts *o)
 /* --dump-scenario-json FILE|-: what scenario_load read, as JSON
  * (scenario_json.h), instead of a flight; FILE is written all-or-nothing
  * (output.h).  Exit status as for a flight. */
-static int dump_scenario_json(const char *val[OPT_COUNT], sim_scenario *sc)
+static int dump_scenario_json(const char *val[OPT_COUNT], const cli_sets *sets,
+                              sim_scenario *sc)
 {
     const char *path = val[OPT_SCN_JSON];
     char err[1024];
@@ -389,7 +438,8 @@ static int dump_scenario_json(const char *val[OPT_COUNT], sim_scenario *sc)
         ((rc = check_file_arg(opt_name[OPT_SCN_JSON], path)) != 0 || (rc = recover(path, 0)) != 0)) {
         return rc;
     }
-    if (scenario_load(val[OPT_SCENARIO], sc, err, sizeof err) != SCN_OK) {
+    if (scenario_load_with(val[OPT_SCENARIO], sets->set, sets->n, sc, err, sizeof err) !=
+        SCN_OK) {
         (void)fprintf(stderr, "igi-sim: %s\n", err);
         return EXIT_USAGE;
     }
@@ -422,17 +472,18 @@ static int dump_scenario_json(const char *val[OPT_COUNT], sim_scenario *sc)
 int main(int argc, char **argv)
 {
     static sim_scenario sc; /* ~100 kB: not on the stack */
+    static cli_sets sets;
     mission_opts o;
     const char *val[OPT_COUNT] = {NULL};
     char err[1024];
     int rc;
 
     mission_default_opts(&o);
-    if ((rc = read_args(argc, argv, val, &o.quiet)) >= 0) {
+    if ((rc = read_args(argc, argv, val, &sets, &o.quiet)) >= 0) {
         return rc;
     }
     if (val[OPT_SCN_JSON] != NULL) {
-        return dump_scenario_json(val, &sc);
+        return dump_scenario_json(val, &sets, &sc);
     }
     if ((rc = apply_args(val, &o)) != 0) {
         return rc;
@@ -444,7 +495,7 @@ int main(int argc, char **argv)
         (o.dump_truth_path != NULL && (rc = recover(o.dump_truth_path, 0)) != 0)) {
         return rc;
     }
-    rc = scenario_load(val[OPT_SCENARIO], &sc, err, sizeof err);
+    rc = scenario_load_with(val[OPT_SCENARIO], sets.set, sets.n, &sc, err, sizeof err);
     if (rc != SCN_OK) {
         (void)fprintf(stderr, "igi-sim: %s\n", err);
         return EXIT_USAGE; /* unreadable or malformed scenario: bad input */

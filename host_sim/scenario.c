@@ -487,10 +487,40 @@ static int parse_document(pctx *p, sim_scenario *sc)
 
 int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
 {
+    return scenario_load_with(path, NULL, 0, out, err, errlen);
+}
+
+/* The arguments of scenario_load_with but the file: SCN_OK or SCN_ERR_ARG. */
+static int check_args(const char *path, const char *const *sets, size_t n_sets,
+                      const sim_scenario *out, char *err, size_t errlen)
+{
+    size_t i;
+    if (path == NULL || out == NULL || (sets == NULL && n_sets > 0)) {
+        (void)snprintf(err, errlen, "scenario_load: NULL argument");
+        return SCN_ERR_ARG;
+    }
+    if (n_sets > SCN_MAX_SETS) {
+        (void)snprintf(err, errlen, "scenario_load: %lu overrides (--set), at most %d",
+                       (unsigned long)n_sets, SCN_MAX_SETS);
+        return SCN_ERR_ARG;
+    }
+    for (i = 0; i < n_sets; ++i) {
+        if (sets[i] == NULL) {
+            (void)snprintf(err, errlen, "scenario_load: override %lu is NULL", (unsigned long)i);
+            return SCN_ERR_ARG;
+        }
+    }
+    return SCN_OK;
+}
+
+int scenario_load_with(const char *path, const char *const *sets, size_t n_sets,
+                       sim_scenario *out, char *err, size_t errlen)
+{
     FILE *fp;
     yaml_parser_t parser;
     yaml_document_t doc;
     sim_scenario *tmp;
+    scn_set set_info[SCN_MAX_SETS];
     pctx p;
     int rc;
 
@@ -498,9 +528,9 @@ int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
         return SCN_ERR_ARG;
     }
     err[0] = '\0';
-    if (path == NULL || out == NULL) {
-        (void)snprintf(err, errlen, "scenario_load: NULL argument");
-        return SCN_ERR_ARG;
+    rc = check_args(path, sets, n_sets, out, err, errlen);
+    if (rc != SCN_OK) {
+        return rc;
     }
     if (strlen(path) >= SIM_PATH_MAX) {
         /* sc->path names the file in every later message and in the outputs:
@@ -509,6 +539,11 @@ int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
                        "scenario file path too long (%lu characters, at most %d): %s",
                        (unsigned long)strlen(path), SIM_PATH_MAX - 1, path);
         return SCN_ERR_ARG;
+    }
+    /* a malformed override is refused whatever the file */
+    rc = scn_sets_check(sets, n_sets, set_info, err, errlen);
+    if (rc != SCN_OK) {
+        return rc;
     }
     fp = fopen(path, "rb");
     if (fp == NULL) {
@@ -547,7 +582,12 @@ int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen)
     p.path = path;
     p.err = err;
     p.errlen = errlen;
-    rc = parse_document(&p, tmp);
+    p.sets = set_info;
+    p.n_sets = n_sets;
+    rc = scn_sets_apply(&doc, set_info, n_sets, err, errlen);
+    if (rc == SCN_OK) {
+        rc = parse_document(&p, tmp);
+    }
     if (rc == SCN_OK) {
         /* A second document in the stream is a mistake, not an extension. */
         yaml_document_t doc2;

@@ -207,8 +207,36 @@ typedef struct sim_scenario {
  * (NUL-terminated, truncated to errlen).
  * Returns SCN_OK, SCN_ERR_ARG (NULL path/out/err, errlen 0, or a path of
  * SIM_PATH_MAX characters or more: refused, not truncated), SCN_ERR_IO,
- * SCN_ERR_SYNTAX or SCN_ERR_INVALID. */
+ * SCN_ERR_SYNTAX or SCN_ERR_INVALID.  The same as
+ * scenario_load_with(path, NULL, 0, out, err, errlen). */
 int scenario_load(const char *path, sim_scenario *out, char *err, size_t errlen);
+
+/* Most overrides one load takes. */
+#define SCN_MAX_SETS 64
+
+/* scenario_load with overrides (igi-sim --set; docs/scenario.md,
+ * "Overrides").  Each sets[i] is "KEY=VALUE": KEY a dotted path of mapping
+ * keys with [i] (0-based) for list items, as docs/scenario.md spells the
+ * fields ("jamming[0].start_s", "error_sources.e_po.sigma_ft"); VALUE a
+ * plain YAML scalar that reads as itself (no quotes, comment, anchor, tag,
+ * line break; empty = YAML's null).  In order, each set replaces that
+ * scalar in the parsed file before the schema reads it, or adds the key
+ * (and any mapping missing on the way) when the file does not have it; the
+ * schema then checks it as if it were written there, and a fault it finds
+ * there is the schema's own "FILE:LINE: field ..." message at the line of
+ * the replaced node (an added key: of its mapping) ending in
+ * " (set by --set KEY=VALUE)".  A later set of the same KEY wins.
+ * A set that is malformed (no '=', an empty key or name, a character other
+ * than letters, digits, '_', '.', [i]; a bad index; VALUE not a plain
+ * scalar), or whose path does not resolve (through a scalar, a name on a
+ * list, an index on a mapping or out of range, a missing list) or ends at
+ * a mapping or list, is refused with "--set 'KEY=VALUE': why" and nothing
+ * is loaded; the form of every set is checked before the file is read.
+ * Returns as scenario_load; SCN_ERR_ARG also for sets NULL while n_sets >
+ * 0, a NULL sets[i] or n_sets > SCN_MAX_SETS; SCN_ERR_INVALID for a
+ * refused set; SCN_ERR_IO when libyaml runs out of memory. */
+int scenario_load_with(const char *path, const char *const *sets, size_t n_sets,
+                       sim_scenario *out, char *err, size_t errlen);
 
 /* The scenario file's number rule (docs/scenario.md), for other readers of
  * numbers (the command line): text must be decimal notation (no hex, inf,

@@ -6,6 +6,7 @@
  *   scn_yaml.c     typed access to the libyaml tree, messages "FILE:LINE: field"
  *   scn_maneuvers.c  the maneuver list
  *   scn_sources.c  the error sources and their initial values (Section 2.5)
+ *   scn_sets.c     the overrides ("KEY=VALUE", igi-sim --set) applied to the tree
  *   scenario.c     the other sections and loading
  *
  * Every scn_* function that can fail returns SCN_OK or SCN_ERR_INVALID
@@ -90,6 +91,20 @@ int scn_rw_key(const char *key, dim d, const unit_def **u, int *per_s);
 /* "prefix_unit, ..." of every unit of dimension d, truncated to n. */
 void scn_unit_list(dim d, const char *prefix, char *buf, size_t n);
 
+/* ---- overrides (scn_sets.c) -------------------------------------------- */
+
+/* Most names and indexes in one KEY ("a.b[0].c" has four). */
+#define SCN_SET_MAX_STEPS 16
+
+/* One "KEY=VALUE" override as the reader keeps it. */
+typedef struct scn_set {
+    const char *text;        /* "KEY=VALUE" as given (the caller's string) */
+    char key[FIELD_MAX];     /* KEY */
+    const char *value;       /* VALUE (inside text) */
+    int line;                /* line the set's node carries: the replaced node's, or
+                                that of the mapping the key was added to (0 until applied) */
+} scn_set;
+
 /* ---- parse context and YAML access (scn_yaml.c) ------------------------ */
 
 typedef struct pctx {
@@ -98,7 +113,24 @@ typedef struct pctx {
     char *err;
     size_t errlen;
     int x0_line[TS_COUNT];   /* line of each source's initial value (Section 2.5 checks) */
+    const scn_set *sets;     /* the overrides applied to doc (n_sets of them), for messages */
+    size_t n_sets;
 } pctx;
+
+/* Check the form of every set (KEY=VALUE, the key's names and indexes,
+ * VALUE a plain scalar) into out[0..n_sets-1], before the file is read.
+ * SCN_OK or SCN_ERR_INVALID ("--set 'KEY=VALUE': why" in err). */
+int scn_sets_check(const char *const *sets, size_t n_sets, scn_set *out, char *err,
+                   size_t errlen);
+/* Apply the checked sets to doc in order (each set's line is then known).
+ * SCN_OK, SCN_ERR_INVALID (a path that does not resolve, a non-scalar
+ * target: "--set 'KEY=VALUE': why") or SCN_ERR_IO (out of memory). */
+int scn_sets_apply(yaml_document_t *doc, scn_set *sets, size_t n_sets, char *err,
+                   size_t errlen);
+/* The set a message at line about field comes from, or NULL: the last set
+ * whose key is field, or, at the set's line, whose key lies on field's
+ * path or field on the key's. */
+const scn_set *scn_set_of(const pctx *p, int line, const char *field);
 
 typedef struct mapview {
     yaml_node_t *node;

@@ -34,11 +34,19 @@ int scenario_format_error(const sim_scenario *sc, int line, const char *field,
                     field != NULL ? field : "", what != NULL ? what : "");
 }
 
+/* The message; a fault at a node an override wrote ends in "(set by --set
+ * KEY=VALUE)" (scn_set_of). */
 static int failv(pctx *p, int line, const char *field, const char *fmt, va_list ap)
 {
     char msg[MSG_MAX];
+    const scn_set *s = scn_set_of(p, line, field);
     (void)vsnprintf(msg, sizeof msg, fmt, ap);
-    (void)snprintf(p->err, p->errlen, "%s:%d: field '%s': %s", p->path, line, field, msg);
+    if (s != NULL) {
+        (void)snprintf(p->err, p->errlen, "%s:%d: field '%s': %s (set by --set %s)", p->path,
+                       line, field, msg, s->text);
+    } else {
+        (void)snprintf(p->err, p->errlen, "%s:%d: field '%s': %s", p->path, line, field, msg);
+    }
     return SCN_ERR_INVALID;
 }
 
