@@ -112,6 +112,7 @@ int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, igi_lineariza
         r->cfg.sigma_pr_ft = R(sc->sigma_pr_ft);   /* R = the truth noise (Section 3.5) */
         r->cfg.sigma_prr_fps = R(sc->sigma_prr_fps);
         r->cfg.gate_sigma = R(gate_sigma);
+        r->cfg.alt_c_model = sc->alt_c_model;   /* filter.design_c.scale_factor; A, B ignore it */
         {
             igi_config_fault fl;
             st = igi_filter_config_check(&r->cfg, &fl);

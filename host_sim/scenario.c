@@ -384,9 +384,44 @@ static int parse_gps(pctx *p, const mapview *top, sim_scenario *sc)
     return SCN_OK;
 }
 
+/* The file's words for design C's e_seff model (igi_alt_c_model order,
+ * from IGI_ALT_C_RANDOM_WALK = 1). */
+static const char *const alt_c_model_words[] = {"random_walk", "random_constant"};
+
+/* filter.design_c: optional; scale_factor random_walk (the report's filter C,
+ * Eq. 3-19 with the noise of Eq. 3-27) or random_constant (Myers and Butler's
+ * design, Q = 0; Sections I, 3.4, V). */
+static int parse_design_c(pctx *p, const mapview *mv, sim_scenario *sc)
+{
+    static const char *const keys[] = {"scale_factor", NULL};
+    yaml_node_t *n, *s;
+    mapview cv;
+    int w = 0;
+    TRY(scn_get_sub(p, mv, "design_c", 0, &n));
+    if (n == NULL) {
+        return SCN_OK;
+    }
+    TRY(scn_map_open(p, n, "filter.design_c", keys, &cv));
+    cv.line = scn_map_key_line(mv, "design_c");
+    s = scn_map_find(&cv, "scale_factor");
+    if (s != NULL) {
+        TRY(scn_node_word(p, s, "filter.design_c.scale_factor", alt_c_model_words, 2u, &w));
+        sc->alt_c_model = (w == 0) ? IGI_ALT_C_RANDOM_WALK : IGI_ALT_C_RANDOM_CONSTANT;
+    }
+    return SCN_OK;
+}
+
+const char *scenario_alt_c_model_name(igi_alt_c_model model)
+{
+    if (model == IGI_ALT_C_RANDOM_WALK) {
+        return alt_c_model_words[0];
+    }
+    return model == IGI_ALT_C_RANDOM_CONSTANT ? alt_c_model_words[1] : NULL;
+}
+
 static int parse_filter(pctx *p, const mapview *top, sim_scenario *sc)
 {
-    static const char *const keys[] = {"innovation_gate", "linearization", NULL};
+    static const char *const keys[] = {"innovation_gate", "linearization", "design_c", NULL};
     static const char *const gkeys[] = {"enabled", "sigma", NULL};
     yaml_node_t *n, *g, *l;
     mapview mv, gv;
@@ -397,6 +432,7 @@ static int parse_filter(pctx *p, const mapview *top, sim_scenario *sc)
     sc->gate_enabled = 0;
     sc->gate_sigma = 5.0;
     sc->linearization = IGI_LIN_LEGACY;
+    sc->alt_c_model = IGI_ALT_C_RANDOM_WALK;
     TRY(scn_get_sub(p, top, "filter", 0, &n));
     if (n == NULL) {
         return SCN_OK;
@@ -422,7 +458,7 @@ static int parse_filter(pctx *p, const mapview *top, sim_scenario *sc)
         TRY(scn_node_word(p, l, "filter.linearization", lin, 2u, &w));
         (void)stream_linearization_parse(lin[w], &sc->linearization);
     }
-    return SCN_OK;
+    return parse_design_c(p, &mv, sc);
 }
 
 static int parse_random(pctx *p, const mapview *top, sim_scenario *sc)

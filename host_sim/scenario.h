@@ -190,6 +190,7 @@ typedef struct sim_scenario {
     int gate_enabled;
     double gate_sigma;          /* reject when |innovation| > gate_sigma * sqrt(variance) */
     igi_linearization linearization; /* the firmware's enum (igi/filter.h) */
+    igi_alt_c_model alt_c_model;     /* filter.design_c.scale_factor (igi/filter.h) */
 
     uint64_t seed;
 
@@ -260,6 +261,9 @@ const char *scenario_state_name(int state);
 const char *scenario_maneuver_name(sim_maneuver_kind kind);
 const char *scenario_model_name(sim_source_model model);
 const char *scenario_x0_rule_name(sim_x0_rule rule);
+/* filter.design_c.scale_factor's word for a model ("random_walk",
+ * "random_constant"), NULL outside the enum. */
+const char *scenario_alt_c_model_name(igi_alt_c_model model);
 
 /* Initial values of the 54 states under the scenario's rules: x0[i] is set
  * to drawn[i] for sources with draw_x0 (the caller draws them, with its

@@ -217,6 +217,7 @@ static void write_filter(json_writer *w, const sim_scenario *sc)
     json_number_exact(w, "gate_sigma", sc->gate_sigma);
     json_string(w, "linearization",
                 stream_linearization_name(sc->linearization));
+    enum_word(w, "design_c_scale_factor", scenario_alt_c_model_name(sc->alt_c_model));
     json_end_object(w);
     json_u64(w, "seed", (unsigned long long)sc->seed);
     /* The constants the initial-value rules use (scenario_initial_state). */

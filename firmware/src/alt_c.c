@@ -7,6 +7,8 @@
  *       + sigma_alt^2 2 |dh| / h^3                    per cycle    (Eq. 3-27)
  * with h replaced by max(|h|, min_alt_c_ft) in the 1/h terms [choice: the
  * equation is singular at h = 0].  Internal unit: milli-units.
+ * cfg.alt_c_model = IGI_ALT_C_RANDOM_CONSTANT: e_seff' = 0 and Q = 0, the
+ * random constant of Myers and Butler (Sections I, 3.4 and V).
  */
 #include "igi_internal.h"
 
@@ -48,6 +50,11 @@ igi_status igi_alt_c_q(const igi_filter_config *cfg, const igi_cycle *c,
     igi_real h = IGI_FABS(c->alt_ft);
     igi_real s2 = cfg->sigma_alt_ft * cfg->sigma_alt_ft;
 
+    q[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
+    if (cfg->alt_c_model == IGI_ALT_C_RANDOM_CONSTANT) {
+        q[IGI_ALT_IDX(IGI_ST_C_ESEFF)] = IGI_R(0.0);   /* no driving noise */
+        return IGI_OK;
+    }
     if (h < cfg->min_alt_c_ft) {
         h = cfg->min_alt_c_ft;
     }
@@ -56,6 +63,5 @@ igi_status igi_alt_c_q(const igi_filter_config *cfg, const igi_cycle *c,
          + (IGI_R(2.0) * (c->speed_fps / cfg->d_alt_ft) * s2 * c->dt_s
            / (h * h))                                             /* Eq. 3-23 / h^2 */
          + ((s2 * IGI_R(2.0) * IGI_FABS(c->dalt_ft)) / (h * h * h)); /* Eq. 3-26 */
-    q[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
     return IGI_OK;
 }

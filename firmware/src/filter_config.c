@@ -31,6 +31,7 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     c.linearization = IGI_LIN_BEST_ESTIMATE;
     c.legacy_radius = IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H; /* Section 4.1 [inferred] */
     c.prr_position_terms = 1;
+    c.alt_c_model = IGI_ALT_C_RANDOM_WALK;                /* Eq. 3-19, Section 3.4 */
     /* Table 3-1 */
     c.sigma0_dlon_rad = IGI_R(3.94e-4);     /* Table 3-1: 8000 ft of longitude   */
     c.sigma0_dlat_rad = IGI_R(2.905e-4);    /* Table 3-1: 6076 ft of latitude    */
@@ -304,6 +305,9 @@ static igi_status check_enums(const igi_filter_config *c, igi_config_fault *faul
     }
     if ((c->prr_position_terms != 0) && (c->prr_position_terms != 1)) {
         return igi__fault(fault, IGI_ERR_RANGE, "prr_position_terms", IGI_WHY_ENUM, nan, nan);
+    }
+    if ((c->alt_c_model != IGI_ALT_C_RANDOM_WALK) && (c->alt_c_model != IGI_ALT_C_RANDOM_CONSTANT)) {
+        return igi__fault(fault, IGI_ERR_RANGE, "alt_c_model", IGI_WHY_ENUM, nan, nan);
     }
     return IGI_OK;
 }

@@ -341,6 +341,31 @@ static void test_unknown_design_and_enumerations_are_named(void)
     cfg.prr_position_terms = 2;
     TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_config_check(&cfg, &fl));
     TEST_ASSERT_EQUAL_STRING("prr_position_terms", fl.field);
+    cfg.prr_position_terms = 0;
+    cfg.alt_c_model = (igi_alt_c_model)0;
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_config_check(&cfg, &fl));
+    TEST_ASSERT_EQUAL_STRING("alt_c_model", fl.field);
+    TEST_ASSERT_TRUE(isnan((double)fl.value));
+    cfg.alt_c_model = (igi_alt_c_model)3;
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_RANGE, igi_filter_config_check(&cfg, &fl));
+    TEST_ASSERT_EQUAL_STRING("alt_c_model", fl.field);
+}
+
+/* Both e_seff models are accepted, for every design (A and B ignore it). */
+static void test_alt_c_model_values_are_accepted(void)
+{
+    igi_config_fault fl;
+    int d;
+    TEST_ASSERT_EQUAL_INT(IGI_ALT_C_RANDOM_WALK, cfg.alt_c_model);
+    TEST_ASSERT_EQUAL_INT(1, (int)IGI_ALT_C_RANDOM_WALK);
+    TEST_ASSERT_EQUAL_INT(2, (int)IGI_ALT_C_RANDOM_CONSTANT);
+    for (d = (int)IGI_DESIGN_A; d <= (int)IGI_DESIGN_C; ++d) {
+        cfg.design = (igi_design)d;
+        cfg.alt_c_model = IGI_ALT_C_RANDOM_WALK;
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_config_check(&cfg, &fl));
+        cfg.alt_c_model = IGI_ALT_C_RANDOM_CONSTANT;
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_config_check(&cfg, &fl));
+    }
 }
 
 /* The vertical loop (Routh-Hurwitz with 2g/R = 3.08e-6 /s^2): each
@@ -389,6 +414,7 @@ int main(void)
     RUN_TEST(test_other_designs_sigmas_are_ignored);
     RUN_TEST(test_design_c_set_after_default_config_gets_the_eseff_sigma);
     RUN_TEST(test_unknown_design_and_enumerations_are_named);
+    RUN_TEST(test_alt_c_model_values_are_accepted);
     RUN_TEST(test_unstable_vertical_loop_names_the_gain);
     RUN_TEST(test_rate_rule_names_the_rate);
     RUN_TEST(test_step_longer_than_cycle_names_max_dt);

@@ -397,6 +397,57 @@ static void test_q_design_c_floors_altitude_at_min_alt(void)
     TEST_ASSERT_DOUBLE_WITHIN(rel * qsf, qsf, q[IGI_ST_C_ESEFF]);
 }
 
+/* The Myers-Butler variant (alt_c_model = IGI_ALT_C_RANDOM_CONSTANT): the
+ * same climb gives e_seff no driving noise at all, exactly 0, and leaves
+ * every other state's Q as the random walk's, bit for bit; the default is
+ * the random walk. */
+static void test_q_design_c_random_constant_is_exactly_zero(void)
+{
+    igi_real scale[IGI_FILTER_MAX_STATES], q_rw[IGI_FILTER_MAX_STATES];
+    igi_real q_rc[IGI_FILTER_MAX_STATES];
+    igi_filter_config cfg;
+    igi_cycle c;
+    size_t n = 0u, i;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    TEST_ASSERT_EQUAL_INT(IGI_ALT_C_RANDOM_WALK, cfg.alt_c_model);
+    cfg.design = IGI_DESIGN_C;
+    make_cycle(&c, 5.0, 700.0, 40.0, 12000.0, 800.0);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(IGI_DESIGN_C, &n, scale));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, &c, q_rw));
+    cfg.alt_c_model = IGI_ALT_C_RANDOM_CONSTANT;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, &c, q_rc));
+    TEST_ASSERT_TRUE(q_rw[IGI_ST_C_ESEFF] > IGI_R(0.0));
+    TEST_ASSERT_TRUE(q_rc[IGI_ST_C_ESEFF] == IGI_R(0.0));
+    for (i = 0u; i < n; ++i) {
+        if (i != (size_t)IGI_ST_C_ESEFF) {
+            TEST_ASSERT_EQUAL_MEMORY(&q_rw[i], &q_rc[i], sizeof q_rw[i]);
+        }
+    }
+}
+
+/* Through init and a time update: with the random constant the filter's
+ * last Q of e_seff is exactly 0 and its variance (the U-D diagonal: e_seff
+ * is the last state) is unchanged by a cycle of straight flight. */
+static void test_random_constant_e_seff_keeps_its_variance_over_a_cycle(void)
+{
+    static igi_filter f;
+    igi_filter_config cfg;
+    igi_nav_state nav;
+    igi_filter_raw before, after;
+    const size_t d = IGI_UD_IDX(IGI_ST_C_ESEFF, IGI_ST_C_ESEFF);
+    ft_nav_default(&nav);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    cfg.design = IGI_DESIGN_C;
+    cfg.alt_c_model = IGI_ALT_C_RANDOM_CONSTANT;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_raw(&f, &before));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, ft_cycle_straight(&f, &nav, 50, 0.1));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_raw(&f, &after));
+    TEST_ASSERT_TRUE(after.q_last[IGI_ST_C_ESEFF] == IGI_R(0.0));
+    TEST_ASSERT_TRUE(after.q_last[IGI_ST_DVN] > IGI_R(0.0));
+    TEST_ASSERT_EQUAL_MEMORY(&before.ud[d], &after.ud[d], sizeof before.ud[d]);
+}
+
 /* Through the API: |dv_h| is the magnitude of the SUMMED increments, v and h
  * are the end-of-cycle INS values, dh the altitude change of the cycle. */
 static void test_q_from_accumulated_samples_of_a_turn(void)
@@ -680,6 +731,8 @@ int main(void)
     RUN_TEST(test_q_design_b_eq_3_16_in_a_dive);
     RUN_TEST(test_q_design_c_eq_3_27_in_a_climb);
     RUN_TEST(test_q_design_c_floors_altitude_at_min_alt);
+    RUN_TEST(test_q_design_c_random_constant_is_exactly_zero);
+    RUN_TEST(test_random_constant_e_seff_keeps_its_variance_over_a_cycle);
     RUN_TEST(test_q_from_accumulated_samples_of_a_turn);
     RUN_TEST(test_phi_accumulates_to_matrix_exponential);
     RUN_TEST(test_scaled_initial_sigmas_lie_in_fixed_point_range);

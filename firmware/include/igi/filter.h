@@ -311,6 +311,20 @@ typedef enum igi_legacy_radius {
     IGI_LEGACY_R_FIXED = 2
 } igi_legacy_radius;
 
+/* Design C's model of its one altimeter state, the effective scale factor
+ * e_seff (Section 3.4; docs/filter.md). */
+typedef enum igi_alt_c_model {
+    /* The report's filter C: a random walk (Eq. 3-19) driven by the noise of
+     * Eq. 3-27, so that the gain on e_seff never goes to zero.  The default. */
+    IGI_ALT_C_RANDOM_WALK = 1,
+    /* The design of Myers and Butler the report discusses (Sections I, 3.4
+     * and V): the scale factor a random constant, e_seff' = 0 with no
+     * driving noise (Q = 0).  Its sigma collapses while GPS is received and
+     * the report expects the filter to diverge; for studies of that claim,
+     * not for flight. */
+    IGI_ALT_C_RANDOM_CONSTANT = 2
+} igi_alt_c_model;
+
 /*
  * Filter configuration, report units.  igi_filter_default_config() fills it
  * from Table 3-1 and Section 3; every field may be overridden before init.
@@ -326,6 +340,8 @@ typedef struct igi_filter_config {
                                           position terms (line-of-sight and frame
                                           rotation); 0: the report's gradient,
                                           velocity and clock frequency only */
+    igi_alt_c_model alt_c_model;       /* design C's e_seff model (default
+                                          IGI_ALT_C_RANDOM_WALK); ignored by A, B */
     /* Initial 1-sigma of each state, report units (Table 3-1).  The
      * altimeter fields of another design than cfg.design are ignored. */
     igi_real sigma0_dlon_rad;          /* 3.94e-4 (8000 ft)                       */
@@ -560,9 +576,12 @@ typedef struct igi_config_fault {
  * and say the rule in reason: the vertical loop stable (k1_ps > 0; k2_ps2 >
  * 2 g/R; k3_ps3 < k1 (k2 - 2 g/R)); the rate rule (k1_ps, k2_ps2, k3_ps3,
  * beta_tru_ps, beta_hsf_ps against max_dt_s; d_alt_ft against
- * IGI_FILTER_MAX_SPEED_FPS max_dt_s).  The first fault found is reported,
- * in the order: design, non-finite, not positive, negative, enumerations,
- * step/cycle ceilings, field bounds, rate rule, loop, sigma0, variances.
+ * IGI_FILTER_MAX_SPEED_FPS max_dt_s).  The enumerations (linearization,
+ * legacy_radius, prr_position_terms 0/1, alt_c_model) must hold one of
+ * their listed values (IGI_ERR_RANGE naming the field).  The first fault
+ * found is reported, in the order: design, non-finite, not positive,
+ * negative, enumerations, step/cycle ceilings, field bounds, rate rule,
+ * loop, sigma0, variances.
  * fault may be NULL; when given it is always written (field NULL on OK,
  * "cfg" when cfg is NULL), except on IGI_ERR_ABI.
  * Returns IGI_OK; IGI_ERR_ABI (checked first: nothing read or written);
