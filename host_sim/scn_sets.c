@@ -49,7 +49,7 @@ static int bad_char(char *err, size_t errlen, const char *set, const char *s)
 {
     char why[MSG_MAX];
     unsigned char c = (unsigned char)*s;
-    if (c > 32u && c < 127u) {
+    if (c >= 32u && c < 127u) {
         (void)snprintf(why, sizeof why, "character '%c' in the key (names are letters, "
                        "digits and '_', joined by '.', with [i] for list items)", (char)c);
     } else {

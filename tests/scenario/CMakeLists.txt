@@ -4,6 +4,11 @@ igi_add_unity_test(NAME test_scenario SOURCES test_scenario.c LIBS igi_sim_core
                    LABELS scenario
                    COMPILE_DEFINITIONS SCN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/variants")
 
+# scenario_load_with: the overrides (KEY=VALUE, igi-sim --set).
+igi_add_unity_test(NAME test_scenario_sets SOURCES test_scenario_sets.c LIBS igi_sim_core
+                   LABELS scenario
+                   COMPILE_DEFINITIONS SCN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/sets_work")
+
 # The driver's checks that need the flight path (host_sim/mission.c): flights the
 # navigation filter would refuse, a mission shorter than one step, duplicate outputs.
 igi_add_unity_test(NAME test_mission_checks SOURCES test_mission_checks.c LIBS igi_sim_core
