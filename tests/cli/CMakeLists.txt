@@ -23,7 +23,8 @@ if(IGI_PYTHON)
     deep_new_out_directories command_line_as_strict_as_the_file
     unfinishable_journal_stops_the_run hostile_journal_refused locked_directory_refused
     option_value_starting_with_dashes scenario_json_values scenario_json_refuses
-    report_follows_statistics_windows)
+    report_follows_statistics_windows set_flies_as_the_edited_file set_with_dump_scenario_json
+    set_order_rule set_errors set_myers_butler_variant)
   foreach(_c IN LISTS _cli_cases)
     add_test(NAME cli_${_c}
       COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py

@@ -23,7 +23,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 BASE = os.path.join(HERE, "data", "short_mission.yaml")
 
-OPTIONS = ["--scenario", "--out", "--design", "--seed", "--linearization", "--gate",
+OPTIONS = ["--scenario", "--out", "--design", "--seed", "--set", "--linearization", "--gate",
            "--dump-inputs", "--dump-truth", "--dump-scenario-json", "--quiet", "--help"]
 ROOT = os.path.dirname(os.path.dirname(HERE))
 SCENARIOS = os.path.join(ROOT, "tools", "scenarios")
@@ -888,7 +888,8 @@ def case_scenario_json_values(exe, work):
           "jamming %r, the file says [685, 1110) at line 89" % gps["jamming"])
     check(sc["baro_loop"] == {"k1_per_s": 3.0e-2, "k2_per_s2": 3.0e-4, "k3_per_s3": 1.0e-6},
           "baro_loop %r" % sc["baro_loop"])
-    check(sc["filter"] == {"gate_enabled": 0, "gate_sigma": 5.0, "linearization": "legacy"},
+    check(sc["filter"] == {"gate_enabled": 0, "gate_sigma": 5.0, "linearization": "legacy",
+                           "design_c_scale_factor": "random_walk"},
           "filter %r" % sc["filter"])
     check(sc["seed"] == 1977, "seed %r" % sc["seed"])
     # Eq. 2-17 with the file's values: e_po(0) + e_hsf h + c_sp v^2 (1303 ft, README)
@@ -955,6 +956,194 @@ def case_scenario_json_refuses(exe, work):
                                universal_newlines=True, timeout=120)
         check(p.returncode == 1 and "igi-sim:" in p.stderr,
               "stdout on /dev/full: exit %d, stderr %r" % (p.returncode, p.stderr))
+
+
+def edited_copy(work, name, edits):
+    """BASE with each (regex of ONE line, replacement line) applied, written to work/name."""
+    with open(BASE) as fh:
+        lines = fh.read().split("\n")
+    for pattern, repl in edits:
+        hits = [i for i, ln in enumerate(lines) if re.match(pattern, ln)]
+        check(len(hits) == 1, "pattern %r matches %d lines of %s" % (pattern, len(hits), BASE))
+        lines[hits[0]] = repl
+    path = os.path.join(work, name)
+    with open(path, "w") as fh:
+        fh.write("\n".join(lines))
+    return path
+
+
+def line_of(pattern):
+    """The 1-based line of BASE matching pattern (one)."""
+    with open(BASE) as fh:
+        hits = [i + 1 for i, ln in enumerate(fh.read().split("\n")) if re.match(pattern, ln)]
+    check(len(hits) == 1, "pattern %r matches %d lines" % (pattern, len(hits)))
+    return hits[0]
+
+
+def outputs_alike(a, b, what):
+    """Every output of two runs byte-identical, summary.json but for the scenario's path."""
+    names = sorted(os.listdir(a))
+    check(names == sorted(os.listdir(b)), "%s: outputs %s vs %s" % (what, names, os.listdir(b)))
+    for n in names:
+        if n == "summary.json":
+            sa, sb = load_summary(a), load_summary(b)
+            for s in (sa, sb):
+                del s["scenario"], s["scenario_abs"]
+            check(sa == sb, "%s: summary.json differs beyond the scenario path" % what)
+        else:
+            check(filecmp.cmp(os.path.join(a, n), os.path.join(b, n), shallow=False),
+                  "%s: %s differs" % (what, n))
+
+
+SETS = ["--set", "jamming[0].start_s=35", "--set=gps.sigma_pr_ft=25",
+        "--set", "error_sources.e_po.sigma_ft=300"]
+SET_EDITS = [(r"^  - \{start_s: 40, end_s: 50\}$", "  - {start_s: 35, end_s: 50}"),
+             (r"^  sigma_pr_ft: 20$", "  sigma_pr_ft: 25"),
+             (r"^  e_po: ", "  e_po:   {model: markov_dist, x0_ft: 500, sigma_ft: 300, "
+                            "corr_dist_nmi: 250}")]
+
+
+def case_set_flies_as_the_edited_file(exe, work):
+    """--set KEY=VALUE (both spellings, several) flies what the scenario file edited by
+    hand to those values flies: every output byte-identical (summary.json but for the
+    scenario's path), and not what the file alone flies."""
+    edited = edited_copy(work, "edited.yaml", SET_EDITS)
+    a, b, c = fresh(work, "set"), fresh(work, "edited"), fresh(work, "plain")
+    common = ["--design", "all", "--seed", "7", "--quiet"]
+    run(exe, ["--scenario", BASE, "--out", a] + SETS + common, expect_rc=0)
+    run(exe, ["--scenario", edited, "--out", b] + common, expect_rc=0)
+    run(exe, ["--scenario", BASE, "--out", c] + common, expect_rc=0)
+    outputs_alike(a, b, "--set against the edited file")
+    check(not filecmp.cmp(os.path.join(a, "run_A.csv"), os.path.join(c, "run_A.csv"),
+                          shallow=False), "the sets changed nothing")
+
+
+def case_set_with_dump_scenario_json(exe, work):
+    """--dump-scenario-json with --set shows the overridden values: the JSON of the edited
+    file but for its path; the Myers-Butler model word and the e_po recipe (draw: false
+    with x0_ft, keys the entry may lack) appear as set."""
+    edited = edited_copy(work, "edited.yaml", SET_EDITS)
+    p = run(exe, ["--scenario", BASE, "--dump-scenario-json", "-"] + SETS, expect_rc=0)
+    q = run(exe, ["--scenario", edited, "--dump-scenario-json", "-"], expect_rc=0)
+    js, je = json.loads(p.stdout), json.loads(q.stdout)
+    check(js["gps"]["jamming"][0]["start_s"] == 35 and js["gps"]["sigma_pr_ft"] == 25
+          and js["error_sources"]["e_po"]["sigma"] == 300, "values not overridden: %r"
+          % js["gps"])
+    js["path"] = je["path"]
+    check(js == je, "the dump with --set differs from the edited file's")
+    rnd = os.path.join(SCENARIOS, "f4_mission_random.yaml")
+    p = run(exe, ["--scenario", rnd, "--dump-scenario-json", "-",
+                  "--set", "filter.design_c.scale_factor=random_constant",
+                  "--set", "error_sources.e_po.draw=false",
+                  "--set", "error_sources.e_po.x0_ft=300"], expect_rc=0)
+    js = json.loads(p.stdout)
+    epo = js["error_sources"]["e_po"]
+    check(js["filter"]["design_c_scale_factor"] == "random_constant", "filter %r" % js["filter"])
+    check(epo["draw_x0"] == 0 and epo["x0"] == 300, "e_po %r" % epo)
+
+
+def case_set_order_rule(exe, work):
+    """Sets apply in order: the last of one KEY wins."""
+    def sigma(*vals):
+        args = ["--scenario", BASE, "--dump-scenario-json", "-"]
+        for v in vals:
+            args += ["--set", "gps.sigma_pr_ft=%s" % v]
+        return json.loads(run(exe, args, expect_rc=0).stdout)["gps"]["sigma_pr_ft"]
+    check(sigma(25, 30) == 30 and sigma(30, 25) == 25 and sigma(25) == 25,
+          "order rule: %r %r %r" % (sigma(25, 30), sigma(30, 25), sigma(25)))
+
+
+def case_set_errors(exe, work):
+    """Every refused --set is a usage error (exit 2) with its message, before anything is
+    flown or written: a malformed set or a path that does not resolve ("--set 'KEY=VALUE':
+    why"), a bad value (the schema's FILE:LINE message ending "(set by --set KEY=VALUE)"),
+    --set without a value or followed by an option, more than 64 sets; the same from
+    --dump-scenario-json."""
+    out = fresh(work, "out")
+    # an added key carries its mapping's line: a block mapping's is its first key's
+    sig_line = gps_line = line_of(r"^  sigma_pr_ft: 20$")
+    jam_line = line_of(r"^  - \{start_s: 40, end_s: 50\}$")
+    cases = [
+        ("gps.sigma_pr_ft", "--set 'gps.sigma_pr_ft': no '=' (expected KEY=VALUE)"),
+        ("=5", "--set '=5': empty key"),
+        ("gps..sigma_pr_ft=5", "--set 'gps..sigma_pr_ft=5': empty name in the key"),
+        ("gps.sigma-pr=5", "--set 'gps.sigma-pr=5': character '-' in the key (names are "
+                           "letters, digits and '_', joined by '.', with [i] for list items)"),
+        ("jamming[a].start_s=5", "--set 'jamming[a].start_s=5': bad index at '[a].start_s' "
+                                 "(expected [0], [1], ... up to [999999], after a name)"),
+        ("jamming[1].start_s=5", "--set 'jamming[1].start_s=5': 'jamming[1]': index out of "
+                                 "range ('jamming' has 1 item)"),
+        ("start.alt_ft.x=5", "--set 'start.alt_ft.x=5': 'start.alt_ft' is a scalar: no path "
+                             "leads through it"),
+        ("jamming.start_s=5", "--set 'jamming.start_s=5': 'jamming' is a list: give an index, "
+                              "e.g. 'jamming[0]'"),
+        ("gps[0]=5", "--set 'gps[0]=5': 'gps' is a mapping, not a list: no item [0]"),
+        ("gps=5", "--set 'gps=5': 'gps' is a mapping, not a scalar (set its fields one by one)"),
+        ("maneuvers=5", "--set 'maneuvers=5': 'maneuvers' is a list, not a scalar (set its "
+                        "fields one by one)"),
+        ("gps.x[0]=5", "--set 'gps.x[0]=5': 'gps.x' is not in the file (--set adds keys and "
+                       "mappings, not lists)"),
+        ("gps.sigma_pr_ft='5'", "--set 'gps.sigma_pr_ft='5'': VALUE is not a plain YAML "
+                                "scalar that reads as itself (no quotes, comments, anchors, "
+                                "tags, lists, mappings or line breaks)"),
+        ("gps.sigma_pr_ft=-5", "%s:%d: field 'gps.sigma_pr_ft': must be > 0 (got -5) (set by "
+                               "--set gps.sigma_pr_ft=-5)" % (BASE, sig_line)),
+        ("jamming[0].end_s=90", "%s:%d: field 'jamming[0].end_s': window [40, 90] s lies "
+                                "outside the mission [0, 60] s (set by --set "
+                                "jamming[0].end_s=90)" % (BASE, jam_line)),
+        ("gps.sigma=5", "%s:%d: field 'gps.sigma': unknown key (expected one of: sigma_pr_ft, "
+                        "sigma_prr_fps, measurement_interval_s, reselection_interval_s, "
+                        "elevation_mask_deg, constellation) (set by --set gps.sigma=5)"
+         % (BASE, gps_line)),
+        ("filter.design_c.scale_factor=walk", "field 'filter.design_c.scale_factor': 'walk' "
+                                               "is not one of: random_walk, random_constant "
+                                               "(set by --set filter.design_c.scale_factor="
+                                               "walk)"),
+    ]
+    for s, want in cases:
+        for mode in (["--out", out, "--quiet"], ["--dump-scenario-json", "-"]):
+            p = run(exe, ["--scenario", BASE, "--set", "random.seed=3", "--set", s] + mode,
+                    expect_rc=2)
+            check(p.stdout == "", "%s: stdout %r" % (s, p.stdout))
+            got = p.stderr.strip()
+            check(got.startswith("igi-sim: ") and got.endswith(want),
+                  "--set %s:\n got  %r\n want %r" % (s, got, want))
+    for extra, want in ((["--set"], "option --set needs KEY=VALUE"),
+                        (["--set", "--quiet"], "option --set needs KEY=VALUE, and '--quiet' "
+                                               "is an option"),
+                        (["--set", "a=1"] * 65, "option --set given more than 64 times")):
+        p = run(exe, ["--scenario", BASE, "--out", out] + extra, expect_rc=2)
+        check(want in p.stderr and "usage: igi-sim" in p.stderr, "%s: %s" % (extra[:2],
+                                                                            p.stderr))
+    check(snapshot(out) == {}, "files written to --out: %s" % list(snapshot(out)))
+
+
+def case_set_myers_butler_variant(exe, work):
+    """filter.design_c.scale_factor=random_constant changes design C alone: A and B fly
+    byte-identical outputs, C's e_seff sigma never grows (no driving noise: after the
+    first update it only shrinks), where the default random walk's does grow."""
+    a, b = fresh(work, "rw"), fresh(work, "rc")
+    common = ["--scenario", BASE, "--design", "all", "--quiet"]
+    run(exe, common + ["--out", a], expect_rc=0)
+    run(exe, common + ["--out", b, "--set", "filter.design_c.scale_factor=random_constant"],
+        expect_rc=0)
+    for n in ("nav_none.csv", "run_A.csv", "run_B.csv"):
+        check(filecmp.cmp(os.path.join(a, n), os.path.join(b, n), shallow=False),
+              "%s differs with design C's variant" % n)
+
+    def sigmas(d):
+        with open(os.path.join(d, "run_C.csv")) as fh:
+            rows = [ln for ln in fh if not ln.startswith("#")]
+        head = rows[0].strip().split(",")
+        k = head.index("sig_e_seff_1")
+        return [float(r.split(",")[k]) for r in rows[1:]]
+    rw, rc = sigmas(a), sigmas(b)
+    check(any(rw[k + 1] > rw[k] for k in range(1, len(rw) - 1)),
+          "the random walk's sigma never grows")
+    check(all(rc[k + 1] <= rc[k] for k in range(1, len(rc) - 1)),
+          "the random constant's sigma grows")
+    check(rc[-1] < rw[-1], "random constant sigma %g not below the random walk's %g"
+          % (rc[-1], rw[-1]))
 
 
 def case_plots_and_report(exe, work):
@@ -1054,6 +1243,11 @@ CASES = {
     "hostile_journal_refused": case_hostile_journal_refused,
     "locked_directory_refused": case_locked_directory_refused,
     "option_value_starting_with_dashes": case_option_value_starting_with_dashes,
+    "set_flies_as_the_edited_file": case_set_flies_as_the_edited_file,
+    "set_with_dump_scenario_json": case_set_with_dump_scenario_json,
+    "set_order_rule": case_set_order_rule,
+    "set_errors": case_set_errors,
+    "set_myers_butler_variant": case_set_myers_butler_variant,
 }
 for _c in MALFORMED:
     CASES["malformed_" + _c] = malformed_case(_c)
