@@ -85,10 +85,12 @@ typedef struct mission {
     igi_linearization lin;
     double gate_sigma;
     sim_stats_windows win;    /* statistics windows of the run */
-    sim_traj_sample *traj;
-    size_t *traj_man;         /* maneuver index in force at each sample's step */
+    mission_path own_path;    /* made here when the caller gave none */
+    const mission_path *path; /* the caller's or own_path */
+    const sim_traj_sample *traj;
+    const size_t *traj_man;   /* maneuver index in force at each sample's step */
     size_t n_samples;
-    constellation cons;
+    const constellation *cons;
     meas_cfg mcfg;
     sim_rng meas_rng;
     truth_model tm;
@@ -308,7 +310,16 @@ static int filters_init(mission *m)
     }
     if (any_design(m)) {
         mis_flight fl = flight_of(m);
-        rc = mis_check_flight(&fl, max_dt_s, m->err, m->errlen);
+        mission_path *p = m->o->path;
+        if (p != NULL && p->flight_checked && p->checked_max_dt_s == max_dt_s) {
+            rc = MIS_OK;   /* the same path passed the same check */
+        } else {
+            rc = mis_check_flight(&fl, max_dt_s, m->err, m->errlen);
+            if (rc == MIS_OK && p != NULL) {
+                p->flight_checked = 1;
+                p->checked_max_dt_s = max_dt_s;
+            }
+        }
         if (rc == MIS_OK) {
             rc = mis_check_ins(&fl, 0, lat, lon, alt, v, m->err, m->errlen);
         }
@@ -381,14 +392,14 @@ static int filters_cycle(mission *m, const sim_traj_sample *s, const double *x, 
         return rc;
     }
     rng0 = m->meas_rng;
-    rc = meas_generate(&m->cons, &m->mcfg, s, x, m->sat_ids, MIS_N_SATS, jammed,
+    rc = meas_generate(m->cons, &m->mcfg, s, x, m->sat_ids, MIS_N_SATS, jammed,
                        &m->meas_rng, meas, MEAS_PER_EPOCH, &n_meas);
     if (rc != MEAS_OK) {
         return fail_run(m, "meas_generate failed", rc);
     }
     if (m->ds.fb_on) {
         /* closed loop: each design's own measurements, then its feedback */
-        rc = mis_designs_closed_cycle(&m->ds, &m->cons, &m->mcfg, s, x, m->sat_ids, jammed,
+        rc = mis_designs_closed_cycle(&m->ds, m->cons, &m->mcfg, s, x, m->sat_ids, jammed,
                                       &rng0, m->err, m->errlen);
         if (rc != MIS_OK) {
             return rc;
@@ -419,10 +430,10 @@ static int select_sats(mission *m, const sim_traj_sample *s)
 {
     int ids[MIS_N_SATS], rc, vis[CONST_NSAT], nvis;
     char what[160];
-    rc = constellation_select(&m->cons, s->t_s, s->lat_rad, s->lon_rad, s->alt_ft, ids,
+    rc = constellation_select(m->cons, s->t_s, s->lat_rad, s->lon_rad, s->alt_ft, ids,
                               &m->gdop);
     if (rc == CONST_ERR_FEW) {
-        nvis = constellation_visible(&m->cons, s->t_s, s->lat_rad, s->lon_rad, s->alt_ft, vis);
+        nvis = constellation_visible(m->cons, s->t_s, s->lat_rad, s->lon_rad, s->alt_ft, vis);
         (void)snprintf(what, sizeof what,
                        "%d satellite(s) above the %g-deg elevation mask at mission t = %g s, "
                        "%d needed: choose another epoch (or a lower mask)",
@@ -471,62 +482,54 @@ static int setup_truth(mission *m)
     return MIS_OK;
 }
 
-/* Fly the whole trajectory into m->traj, recording for each sample the
+/* Fly the whole trajectory into p->traj, recording for each sample the
  * maneuver in force when its step began (for messages on later checks).
  * Same samples as traj_generate. */
-static int generate_trajectory(mission *m, size_t n_max)
+static int generate_trajectory(mission_path *p, size_t n_max, char *err, size_t errlen)
 {
     traj_state ts;
     size_t n = 0;
     int rc;
-    m->traj = malloc(n_max * sizeof *m->traj);
-    m->traj_man = malloc(n_max * sizeof *m->traj_man);
-    if (m->traj == NULL || m->traj_man == NULL) {
-        return fail_run(m, "out of memory for the trajectory", 0);
+    p->traj = malloc(n_max * sizeof *p->traj);
+    p->traj_man = malloc(n_max * sizeof *p->traj_man);
+    if (p->traj == NULL || p->traj_man == NULL) {
+        (void)snprintf(err, errlen, "out of memory for the trajectory (code 0)");
+        return MIS_ERR_RUN;
     }
-    rc = traj_init(&ts, m->sc, m->err, m->errlen);
+    rc = traj_init(&ts, p->sc, err, errlen);
     if (rc != TRAJ_OK) {
         return MIS_ERR_SCENARIO;
     }
     for (;;) {
         sim_traj_sample smp;
         size_t man = ts.man;
-        rc = traj_next(&ts, &smp, m->err, m->errlen);
+        rc = traj_next(&ts, &smp, err, errlen);
         if (rc != TRAJ_OK) {
             break;
         }
         if (n >= n_max) {
-            return fail_run(m, "trajectory: more samples than traj_sample_count", (int)n);
+            (void)snprintf(err, errlen, "trajectory: more samples than traj_sample_count "
+                           "(code %d)", (int)n);
+            return MIS_ERR_RUN;
         }
-        m->traj[n] = smp;
-        m->traj_man[n] = man;
+        p->traj[n] = smp;
+        p->traj_man[n] = man;
         ++n;
     }
     if (rc != TRAJ_END) {
         return MIS_ERR_SCENARIO;
     }
-    m->n_samples = n;
+    p->n_samples = n;
     return MIS_OK;
 }
 
-static int any_design(const mission *m)
+/* The flight path and the constellation of sc into p (p->sc set). */
+static int make_path(mission_path *p, char *err, size_t errlen)
 {
-    return mis_designs_any(&m->ds);
-}
-
-static int setup(mission *m)
-{
-    const sim_scenario *sc = m->sc;
+    const sim_scenario *sc = p->sc;
     constellation_cfg cc;
     size_t n_max;
     int rc;
-
-    m->seed = m->o->has_seed ? m->o->seed : sc->seed;
-    m->lin = m->o->has_linearization ? m->o->linearization : sc->linearization;
-    m->gate_sigma = m->o->has_gate ? m->o->gate_sigma
-                                   : (sc->gate_enabled ? sc->gate_sigma : 0.0);
-    m->win = sc->stats;   /* the report's windows unless the scenario sets them */
-
     /* The flight path (its errors are the scenario's: FILE:LINE messages). */
     n_max = traj_sample_count(sc);
     if (n_max < 2) {
@@ -535,11 +538,10 @@ static int setup(mission *m)
                        "the mission needs at least two trajectory samples: %g s is shorter "
                        "than one trajectory step (1 / trajectory.rate_hz = %g s)",
                        sc->duration_s, 1.0 / sc->traj_rate_hz);
-        (void)scenario_format_error(sc, sc->line_duration, "duration_s", what, m->err,
-                                    m->errlen);
+        (void)scenario_format_error(sc, sc->line_duration, "duration_s", what, err, errlen);
         return MIS_ERR_SCENARIO;
     }
-    rc = generate_trajectory(m, n_max);
+    rc = generate_trajectory(p, n_max, err, errlen);
     if (rc != MIS_OK) {
         return rc;
     }
@@ -554,12 +556,81 @@ static int setup(mission *m)
     cc.plane_spacing_rad = sc->constellation.plane_spacing_rad;
     cc.phase_step_rad = sc->constellation.phase_step_rad;
     cc.mask_rad = sc->elev_mask_rad;
-    rc = constellation_init(&m->cons, &cc);
+    rc = constellation_init(&p->cons, &cc);
     if (rc != 0) {
         /* scenario.c checks every gps.constellation field with its own line;
          * this is constellation_init refusing what passed those checks. */
-        return fail_run(m, "constellation_init refused the checked gps.constellation", rc);
+        (void)snprintf(err, errlen, "constellation_init refused the checked "
+                       "gps.constellation (code %d)", rc);
+        return MIS_ERR_RUN;
     }
+    return MIS_OK;
+}
+
+int mission_path_make(mission_path *p, const sim_scenario *sc, char *err, size_t errlen)
+{
+    static char dummy_err[8];
+    int rc;
+    if (err == NULL || errlen == 0) {
+        err = dummy_err;
+        errlen = sizeof dummy_err;
+    }
+    err[0] = '\0';
+    if (p == NULL || sc == NULL) {
+        (void)snprintf(err, errlen, "mission_path_make: NULL argument");
+        return MIS_ERR_RUN;
+    }
+    memset(p, 0, sizeof *p);
+    p->sc = sc;
+    rc = make_path(p, err, errlen);
+    if (rc != MIS_OK) {
+        mission_path_free(p);
+    }
+    return rc;
+}
+
+void mission_path_free(mission_path *p)
+{
+    if (p != NULL) {
+        free(p->traj);
+        free(p->traj_man);
+        p->traj = NULL;
+        p->traj_man = NULL;
+        p->n_samples = 0;
+    }
+}
+
+static int any_design(const mission *m)
+{
+    return mis_designs_any(&m->ds);
+}
+
+static int setup(mission *m)
+{
+    const sim_scenario *sc = m->sc;
+    int rc;
+
+    m->seed = m->o->has_seed ? m->o->seed : sc->seed;
+    m->lin = m->o->has_linearization ? m->o->linearization : sc->linearization;
+    m->gate_sigma = m->o->has_gate ? m->o->gate_sigma
+                                   : (sc->gate_enabled ? sc->gate_sigma : 0.0);
+    m->win = sc->stats;   /* the report's windows unless the scenario sets them */
+
+    /* The flight path and the constellation: the caller's, or made here. */
+    if (m->o->path != NULL) {
+        m->path = m->o->path;
+    } else {
+        m->own_path.sc = sc;
+        rc = make_path(&m->own_path, m->err, m->errlen);
+        if (rc != MIS_OK) {
+            return rc;
+        }
+        m->path = &m->own_path;
+    }
+    m->traj = m->path->traj;
+    m->traj_man = m->path->traj_man;
+    m->n_samples = m->path->n_samples;
+    m->cons = &m->path->cons;
     meas_default_cfg(&m->mcfg);
     m->mcfg.sigma_pr_ft = sc->sigma_pr_ft;
     m->mcfg.sigma_rr_fps = sc->sigma_prr_fps;
@@ -803,6 +874,10 @@ int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *r
                              "design has its own filter inputs");
         return MIS_ERR_USAGE;
     }
+    if (o->path != NULL && (o->path->sc != sc || o->path->traj == NULL)) {
+        (void)snprintf(err, errlen, "mission_run: the path was not made of this scenario");
+        return MIS_ERR_USAGE;
+    }
     m = calloc(1, sizeof *m);
     if (m == NULL) {
         (void)snprintf(err, errlen, "out of memory");
@@ -828,8 +903,7 @@ int mission_run(const sim_scenario *sc, const mission_opts *o, mission_result *r
                       m->n_cycles, o->out_dir ? ", outputs in " : "",
                       o->out_dir ? o->out_dir : "");
     }
-    free(m->traj);
-    free(m->traj_man);
+    mission_path_free(&m->own_path);
     free(m);
     return rc;
 }

@@ -11,7 +11,7 @@
  * by scenario_format_error, exit status 2); MIS_ERR_RUN -2 (a module failed
  * during the run, or an output could not be written; exit status 1);
  * MIS_ERR_USAGE -3 (more than MIS_MAX_EXTRA_CONSUMERS consumers, or
- * n_consumers > 0 with consumers NULL; feedback_groups outside IGI_FB_ALL,
+ * n_consumers > 0 with consumers NULL; a path made of another scenario; feedback_groups outside IGI_FB_ALL,
  * or with dump_inputs_path (each closed-loop design has its own inputs,
  * the stream holds one set); an output path is unusable, found before the run: two
  * outputs name the same file, e.g. --dump-inputs DIR/summary.json with
@@ -34,7 +34,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "constellation.h"
 #include "scenario.h"
+#include "sim_types.h"
 
 #define MIS_OK 0
 #define MIS_ERR_SCENARIO (-1)
@@ -46,6 +48,23 @@ struct mis_consumer;
 
 /* Consumers a caller may add to igi-sim's own (campaigns, analyses, tests). */
 #define MIS_MAX_EXTRA_CONSUMERS 8
+
+/* What a run needs of the scenario that does not depend on the seed: the
+ * flight path (every trajectory sample, and the maneuver in force at each
+ * sample's step, for messages), the GPS constellation, and whether the path
+ * passed the pre-run check against the filter's accepted ranges for a given
+ * INS step limit.  Made once by mission_path_make and given to many runs
+ * (mission_opts.path) that fly the same scenario with different seeds:
+ * their results are those of runs that make it themselves, bit for bit. */
+typedef struct mission_path {
+    const sim_scenario *sc;     /* the scenario it was made of */
+    sim_traj_sample *traj;
+    size_t *traj_man;
+    size_t n_samples;
+    constellation cons;
+    int flight_checked;         /* 1: mis_check_flight passed with checked_max_dt_s */
+    double checked_max_dt_s;
+} mission_path;
 
 /* Designs a run may drive; MIS_DESIGN_NONE is the INS alone (always run). */
 enum mission_design { MIS_DESIGN_A = 0, MIS_DESIGN_B, MIS_DESIGN_C, MIS_N_DESIGNS };
@@ -68,6 +87,9 @@ typedef struct mission_opts {
     int feedback_fault;             /* MIS_FB_FAULT_* (mission_feedback.h): tests only */
     const struct mis_consumer *consumers; /* more consumers, called after igi-sim's */
     size_t n_consumers;             /* own (statistics, outputs); <= MIS_MAX_EXTRA_CONSUMERS */
+    mission_path *path;             /* NULL: the run makes its own; else made by
+                                       mission_path_make of the run's scenario
+                                       (the run records its flight check in it) */
 } mission_opts;
 
 /* Figures of one run (also written to summary.json), for the bench and
@@ -82,6 +104,16 @@ typedef struct mission_result {
     size_t n_cycles;                         /* 5-s filter cycles flown */
     size_t n_samples;                        /* trajectory samples */
 } mission_result;
+
+/* Make p of sc (sc must outlive p): the trajectory and the constellation,
+ * with the errors a run would report for them (MIS_ERR_SCENARIO: the
+ * scenario's "FILE:LINE" message; MIS_ERR_RUN: out of memory, a module
+ * refusing).  On error p holds nothing to free.  Returns MIS_OK,
+ * MIS_ERR_SCENARIO or MIS_ERR_RUN. */
+int mission_path_make(mission_path *p, const sim_scenario *sc, char *err, size_t errlen);
+
+/* Release what mission_path_make allocated (p may be NULL). */
+void mission_path_free(mission_path *p);
 
 /* Options with every design off, nothing overridden, no outputs. */
 void mission_default_opts(mission_opts *o);
