@@ -203,6 +203,7 @@ int mis_designs_time_update(mis_designs *ds, double t_s, char *err, size_t errle
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         if (ds->d[d].on) {
             igi_status st = igi_filter_time_update(&ds->d[d].f);
+            ds->d[d].n_mres = 0;
             if (st != IGI_OK) {
                 return fail_at(d, "time update", t_s, st, err, errlen);
             }
@@ -230,6 +231,11 @@ static int design_measurement(mis_designs *ds, int d, const sim_meas *mz, int64_
     }
     if (st != IGI_OK) {
         return fail_at(d, "measurement update", t_s, st, err, errlen);
+    }
+    if (ds->d[d].n_mres < MEAS_PER_EPOCH) {   /* at most MEAS_PER_EPOCH a cycle */
+        mis_meas_res *q = &ds->d[d].mres[ds->d[d].n_mres++];
+        q->type = mz->type;
+        q->res = res;
     }
     return MIS_OK;
 }
@@ -313,6 +319,8 @@ int mis_designs_estimates(mis_designs *ds, mis_cycle_rec *r, char *err, size_t e
             }
             dr->est = &run->est;
             dr->n = run->n;
+            dr->mres = r->after ? run->mres : NULL;
+            dr->n_mres = r->after ? run->n_mres : 0;
             if (ds->fb_on) {
                 /* the design's own errors; its baro error less the corrections */
                 double xd[TS_COUNT];

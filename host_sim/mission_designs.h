@@ -28,6 +28,8 @@ typedef struct mis_design_run {
     igi_filter_config cfg;
     size_t n;                 /* filter states */
     igi_filter_estimate est;  /* the last one read */
+    mis_meas_res mres[MEAS_PER_EPOCH];  /* the measurements of this cycle */
+    size_t n_mres;            /* reset by the time update */
 } mis_design_run;
 
 typedef struct mis_designs {
@@ -82,10 +84,11 @@ int mis_designs_closed_cycle(mis_designs *ds, const constellation *cons, const m
                              const sim_traj_sample *s, const double *x, const int ids[],
                              int jammed, const sim_rng *rng0, char *err, size_t errlen);
 
-/* The time update of every design. */
+/* The time update of every design (its cycle's measurement list emptied). */
 int mis_designs_time_update(mis_designs *ds, double t_s, char *err, size_t errlen);
 
-/* One measurement to every design, in the filters' precision. */
+/* One measurement to every design, in the filters' precision; each
+ * design's outcome is kept for the cycle's after record (mis_design_rec.mres). */
 int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, char *err,
                             size_t errlen);
 

@@ -68,12 +68,22 @@ typedef struct mis_sample_rec {
     const int *sat_ids;                  /* [MIS_N_SATS] in use */
 } mis_sample_rec;
 
+/* One measurement as a design processed it (after records). */
+typedef struct mis_meas_res {
+    meas_type type;                      /* MEAS_PR or MEAS_RR */
+    igi_meas_result res;                 /* the filter's outcome (accepted, residual,
+                                            innov_var, ...) */
+} mis_meas_res;
+
 /* One design's part of a cycle record. */
 typedef struct mis_design_rec {
     const igi_filter_estimate *est;      /* NULL: design not run */
     size_t n;                            /* filter states */
     double tv[IGI_FILTER_MAX_STATES];    /* truth of each filter state (API units) */
     double extra;                        /* altimeter truth with every baro term (B, C) */
+    const mis_meas_res *mres;            /* after: the cycle's measurements as this
+                                            design processed them, in order */
+    size_t n_mres;                       /* 0 before, and when jammed */
 } mis_design_rec;
 
 /* One filter cycle, before (after = 0: time update done) or after (1) the
