@@ -1,7 +1,9 @@
-# host_sim/ -- the host truth simulator: igi_sim_core (every *.c but main.c,
-# always double for its own code) and the igi-sim executable (main.c).
+# host_sim/ -- the host truth simulator: igi_sim_core (every *.c but the two
+# mains, always double for its own code), the igi-sim executable (main.c) and
+# the campaign worker igi-campaign-block (campaign_main.c).
 file(GLOB IGI_SIM_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.c")
-list(REMOVE_ITEM IGI_SIM_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/main.c")
+list(REMOVE_ITEM IGI_SIM_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/main.c"
+     "${CMAKE_CURRENT_SOURCE_DIR}/campaign_main.c")
 
 if(IGI_SIM_SOURCES)
   find_package(PkgConfig REQUIRED)
@@ -21,4 +23,12 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/main.c")
   endif()
   # The mission runner lands at build/<preset>/igi-sim.
   set_target_properties(igi-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+endif()
+
+if(TARGET igi_sim_core AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/campaign_main.c")
+  add_executable(igi-campaign-block campaign_main.c)
+  target_link_libraries(igi-campaign-block PRIVATE igi_strict igi_sim_core)
+  # The campaign worker lands next to igi-sim: build/<preset>/igi-campaign-block.
+  set_target_properties(igi-campaign-block PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 endif()

@@ -312,12 +312,14 @@ int mis_designs_estimates(mis_designs *ds, mis_cycle_rec *r, char *err, size_t e
         mis_design_rec *dr = &r->d[d];
         mis_design_run *run = &ds->d[d];
         dr->est = NULL;
+        dr->filter = NULL;
         if (run->on) {
             igi_status st = igi_filter_get_estimate(&run->f, &run->est);
             if (st != IGI_OK) {
                 return fail_call("igi_filter_get_estimate failed", (int)st, err, errlen);
             }
             dr->est = &run->est;
+            dr->filter = &run->f;
             dr->n = run->n;
             dr->mres = r->after ? run->mres : NULL;
             dr->n_mres = r->after ? run->n_mres : 0;

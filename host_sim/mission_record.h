@@ -78,6 +78,8 @@ typedef struct mis_meas_res {
 /* One design's part of a cycle record. */
 typedef struct mis_design_rec {
     const igi_filter_estimate *est;      /* NULL: design not run */
+    const igi_filter *filter;            /* the design's filter, to read more of it
+                                            (igi_filter_get_covariance); not to change */
     size_t n;                            /* filter states */
     double tv[IGI_FILTER_MAX_STATES];    /* truth of each filter state (API units) */
     double extra;                        /* altimeter truth with every baro term (B, C) */

@@ -63,9 +63,11 @@ static int state_group(size_t i)
     return MIS_G_ALT;
 }
 
-static void jam_row(mis_design_stats *st, const igi_filter_estimate *e, size_t n,
-                    const double *err, const double *sig)
+static void jam_row(mis_design_stats *st, const mis_design_rec *dr, const double *err,
+                    const double *sig)
 {
+    const igi_filter_estimate *e = dr->est;
+    size_t n = dr->n;
     double dh = err[IGI_ST_DH], dvz = err[IGI_ST_DVZ];
     if (st->jam_n == 0) {
         st->jam_min_dh = st->jam_max_dh = dh;
@@ -84,6 +86,9 @@ static void jam_row(mis_design_stats *st, const igi_filter_estimate *e, size_t n
     }
     st->end_jam_sigma_alt0 = sig[IGI_ST_ALT0];
     st->end_jam_sigma_alt1 = (n > IGI_ST_ALT1) ? sig[IGI_ST_ALT1] : (double)NAN;
+    /* the held state: design A's scale factor, B's bias, C's scale factor */
+    st->end_jam_true_held = (e->design == IGI_DESIGN_A && n > IGI_ST_ALT1)
+                                ? dr->tv[IGI_ST_ALT1] : dr->tv[IGI_ST_ALT0];
 }
 
 static void prejam_row(mis_design_stats *st, const sim_traj_sample *s, const double *err,
@@ -147,7 +152,7 @@ static void design_row(mis_stats *ms, int d, const mis_cycle_rec *r)
     st->n_accepted = (long)e->n_accepted;
     st->n_rejected = (long)e->n_rejected;
     if (in_jam(ms, t, r->after)) {
-        jam_row(st, e, dr->n, err, sig);
+        jam_row(st, dr, err, sig);
     }
     if (r->after && t + MIS_TIME_TOL_S >= ms->win.pre_jam_start_s &&
         (!has_jam(ms) || t < ms->j0 - MIS_TIME_TOL_S)) {

@@ -30,6 +30,8 @@ typedef struct mis_design_stats {
     int have_held;
     double held_alt0, held_alt1, held_sigma_alt0_start;
     double end_jam_sigma_alt0, end_jam_sigma_alt1;
+    double end_jam_true_held;   /* truth of the held altimeter state (A e_hsf,
+                                   B e_bh, C e_seff) at the last jamming row */
     /* pre-jamming, after-update rows */
     size_t pre_n;
     double pre_sum_e, pre_sum_e2, pre_sum_n, pre_sum_n2, pre_sum_h2;

@@ -1,0 +1,63 @@
+/*
+ * campaign_block.h -- the block file of igi-campaign-block (format version
+ * 1, docs/campaign.md):
+ *     line 1 "IGICAMP 1\n";
+ *     line 2 one JSON object, the header, on one line, then "\n";
+ *     then the arrays, raw IEEE-754 binary64 little-endian, concatenated in
+ *     the header's "arrays" order, each row-major; an array's "offset" is
+ *     in bytes from the first byte after line 2.
+ * Header keys: format, version, software_version, precision, scenario,
+ * sets, linearization, designs, seed_first, seed_count, n_ok, runs (seed,
+ * status, error), n_cycles, windows (pre_jam_start_s, jam), states, groups,
+ * run_fields, arrays (name, shape, offset).  Strings are JSON-escaped;
+ * numbers that are not finite are written null.
+ *
+ * The arrays are written as the host's doubles: a big-endian host is
+ * refused at compile time where the compiler says its byte order, else at
+ * run time (camp_block_host_ok).
+ */
+#ifndef IGI_SIM_CAMPAIGN_BLOCK_H
+#define IGI_SIM_CAMPAIGN_BLOCK_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "campaign_stats.h"
+#include "scenario.h"
+
+#define CAMP_BLOCK_MAGIC "IGICAMP 1\n"
+#define CAMP_BLOCK_VERSION 1
+
+#define CAMP_ERR_IO (-12)     /* a write, flush, close or rename failed */
+#define CAMP_ERR_HOST (-13)   /* doubles are not little-endian IEEE-754 binary64 */
+
+/* What the header says besides the block's own sums. */
+typedef struct camp_block_meta {
+    const char *scenario;           /* the path as given */
+    const char *const *sets;        /* "KEY=VALUE" as given */
+    size_t n_sets;
+    igi_linearization lin;
+    uint64_t seed_first;
+    size_t seed_count;
+    double pre_jam_start_s;         /* windows.pre_jam_start_s (NaN: unknown) */
+    const sim_jam_window *jam;      /* the scenario's jamming windows */
+    size_t n_jam;
+} camp_block_meta;
+
+/* 1 when doubles are little-endian IEEE-754 binary64 (what the format
+ * stores), else 0. */
+int camp_block_host_ok(void);
+
+/* Write the block to fp.  Returns MIS_OK, CAMP_ERR_ARG (NULL, a run count
+ * that is not seed_count), CAMP_ERR_HOST or CAMP_ERR_IO (message in err). */
+int camp_block_write(FILE *fp, const camp_block *b, const camp_block_meta *meta, char *err,
+                     size_t errlen);
+
+/* Write the block to path: "-" is stdout (flushed); any other path is
+ * written to path.tmp, flushed and closed, then renamed to path (the
+ * temporary removed on failure).  Returns as camp_block_write. */
+int camp_block_write_path(const char *path, const camp_block *b, const camp_block_meta *meta,
+                          char *err, size_t errlen);
+
+#endif /* IGI_SIM_CAMPAIGN_BLOCK_H */
