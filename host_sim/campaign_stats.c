@@ -135,6 +135,12 @@ int camp_block_init(camp_block *b, const int design_on[MIS_N_DESIGNS], size_t k_
         return CAMP_ERR_NOMEM;
     }
     b->j0 = b->j1 = CAMP_NAN;
+    {
+        /* a consumer bound before its first run's begin has statistics to call */
+        sim_stats_windows none;
+        memset(&none, 0, sizeof none);
+        mis_stats_consumer(&b->stats, &none, &b->stats_c);
+    }
     return MIS_OK;
 }
 
