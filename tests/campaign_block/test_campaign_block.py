@@ -168,7 +168,7 @@ def _csv_rows(path):
     with open(path) as f:
         lines = [ln for ln in f.read().splitlines() if not ln.startswith("#")]
     cols = lines[0].split(",")
-    rows = [dict(zip(cols, map(float, ln.split(",")))) for ln in lines[1:]]
+    rows = [dict(zip(cols, map(float, ln.split(",")), strict=True)) for ln in lines[1:]]
     return [r for r in rows if r["after_update"] == 1.0]
 
 
@@ -178,6 +178,7 @@ def case_one_seed_block_matches_the_run_csv(exe, sim, work):
     p = run(exe, worker_args(out, seeds="9:1", extra=["--run-dir", rd]))
     check(p.returncode == 0, "exit %d: %s" % (p.returncode, p.stderr))
     h, arr = read_block(out)
+    compared = 0
     fe = arr["cycle_ft_per_rad_e"][1]
     fn = arr["cycle_ft_per_rad_n"][1]
     # the CSV's err is true - est (docs/results.md); the block's est - true
@@ -205,10 +206,13 @@ def case_one_seed_block_matches_the_run_csv(exe, sim, work):
                       "%s %s at %g s: block %r, csv %r" % (d, s, r["t_s"], e_ft,
                                                           r["err_" + col]))
                 check(close(sig_ft, r["sig_" + col], 1e-8), "%s sigma %s" % (d, s))
+                compared += 1
         # the unaided INS: the truth of dh in the CSV's ins_dh_ft column
         none = arr["none.sum_err"][1]
         for k, r in enumerate(rows):
             check(close(none[k * 6 + 2], r["ins_dh_ft"], 1e-8, 1e-9), "none dh")
+    # 12 cycles x the states in the CSV's units: A 10 (with e_po, e_hsf), B and C 9
+    check(compared == 12 * (10 + 9 + 9), "%d values compared" % compared)
 
 
 def _summary(path):
@@ -225,7 +229,7 @@ def case_run_figures_equal_igi_sim_summary(exe, sim, work):
         fields = h["run_fields"]
         rows = arr["runs"][1]
         for j, seed in enumerate((3, 4)):
-            row = dict(zip(fields, rows[j * len(fields):(j + 1) * len(fields)]))
+            row = dict(zip(fields, rows[j * len(fields):(j + 1) * len(fields)], strict=True))
             sdir = os.path.join(work, "sim_%s_%d" % (lin, seed))
             q = run(sim, ["--scenario", SHORT, "--seed", str(seed), "--linearization", lin,
                           "--design", "all", "--out", sdir, "--quiet"])
@@ -379,7 +383,7 @@ def case_sets_reach_the_runs(exe, sim, work):
                   "--quiet"])
     check(q.returncode == 0, "igi-sim --set: %s" % q.stderr)
     s = _summary(os.path.join(sdir, "summary.json"))
-    row = dict(zip(h["run_fields"], arr["runs"][1]))
+    row = dict(zip(h["run_fields"], arr["runs"][1], strict=True))
     check(close(row["A.prejam_rms_dh_ft"], s["A"]["prejam_rms_dh_ft"], REL_TOL_SUMMARY),
           "figures of the set run")
 
