@@ -12,11 +12,14 @@
  * repeated or missing option, a bad value) or a scenario (or set) that
  * cannot be read: message on stderr, nothing written.
  */
+#define _POSIX_C_SOURCE 200809L /* stat */
+
 #include <inttypes.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "campaign_block.h"
 #include "campaign_run.h"
@@ -141,7 +144,10 @@ static int read_args(int argc, char **argv, cli *c)
                 return usage_error("--set needs KEY=VALUE, got '%s'", v);
             }
             if (c->n_sets >= SCN_MAX_SETS) {
-                return usage_error("--set: at most %s sets", "64");
+                char what[64];
+                (void)snprintf(what, sizeof what, "--set: at most %d sets, got more at '%%s'",
+                               SCN_MAX_SETS);
+                return usage_error(what, v);
             }
             c->sets[c->n_sets++] = v;
         } else {
@@ -215,6 +221,14 @@ static int parse_designs(const char *s, int on[MIS_N_DESIGNS])
     }
 }
 
+/* 1 when paths a and b name the same existing file (links too). */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
+}
+
 /* Check c's values into cfg.  0 or EXIT_USAGE. */
 static int apply_args(const cli *c, camp_run_cfg *cfg)
 {
@@ -240,6 +254,9 @@ static int apply_args(const cli *c, camp_run_cfg *cfg)
         size_t n = strlen(out);
         if (out[n - 1] == '/') {
             return usage_error("--out '%s' ends in '/': a FILE (or -) is needed", out);
+        }
+        if (strcmp(out, "-") != 0 && same_file(out, c->val[OPT_SCENARIO])) {
+            return usage_error("--out '%s' is the scenario file", out);
         }
     }
     cfg->scenario_path = c->val[OPT_SCENARIO];

@@ -40,6 +40,7 @@
 static sim_scenario sc;
 static char err[1024];
 static camp_block b1, b2, b3, b123;
+static igi_filter unstarted;
 
 void setUp(void)
 {
@@ -484,6 +485,35 @@ static void test_refused_arguments(void)
     r.d[MIS_DESIGN_A].n = 17;
     TEST_ASSERT_EQUAL_INT(MIS_ERR_RUN, cons.cycle(cons.ctx, &r, err, sizeof err));
     TEST_ASSERT_EQUAL_STRING("filter A: cycle record without its filter at t = 5 s", err);
+    /* a filter that refuses its covariance (never initialized) */
+    memset(&unstarted, 0, sizeof unstarted);
+    r.d[MIS_DESIGN_A].filter = &unstarted;
+    TEST_ASSERT_EQUAL_INT(MIS_ERR_RUN, cons.cycle(cons.ctx, &r, err, sizeof err));
+    TEST_ASSERT_NOT_NULL(strstr(err, "filter A: igi_filter_get_covariance at t = 5 s: "));
+}
+
+static void test_run_of_other_designs_or_another_cycle_count_is_refused(void)
+{
+    const int a_only[MIS_N_DESIGNS] = {1, 0, 0};
+    mis_run_info info;
+    mis_consumer cons;
+    TEST_ASSERT_EQUAL_INT(MIS_OK, camp_block_init(&b1, a_only, 10, 3));
+    camp_block_consumer(&b1, &cons);
+    memset(&info, 0, sizeof info);
+    info.sc = &sc;
+    info.design_on[MIS_DESIGN_B] = 1;
+    TEST_ASSERT_EQUAL_INT(MIS_ERR_RUN, cons.begin(cons.ctx, &info, err, sizeof err));
+    TEST_ASSERT_EQUAL_STRING("campaign block: the run's designs are not the block's", err);
+    /* the first ok run sets K; a later one with another K is recorded failed */
+    b1.run_k = 3;
+    TEST_ASSERT_EQUAL_INT(MIS_OK, camp_block_end_run(&b1, 1, 1, NULL));
+    b1.run_k = 4;
+    TEST_ASSERT_EQUAL_INT(MIS_OK, camp_block_end_run(&b1, 2, 1, NULL));
+    EQ_SIZE(3, b1.k);
+    EQ_SIZE(1, b1.n_ok);
+    TEST_ASSERT_EQUAL_INT(0, b1.runs[1].ok);
+    TEST_ASSERT_EQUAL_STRING("the run flew 4 filter cycles, the block's first ok run 3",
+                             b1.runs[1].error);
 }
 
 int main(void)
@@ -499,5 +529,6 @@ int main(void)
     RUN_TEST(test_block_file_is_magic_header_line_and_the_arrays_that_follow);
     RUN_TEST(test_block_path_that_cannot_be_written_is_an_io_error_leaving_nothing);
     RUN_TEST(test_refused_arguments);
+    RUN_TEST(test_run_of_other_designs_or_another_cycle_count_is_refused);
     return UNITY_END();
 }

@@ -338,6 +338,15 @@ def case_usage_errors_exit_2_naming_the_option(exe, sim, work):
         p = run(exe, _base(out, {opt: None}))
         check(p.returncode == 2 and opt in p.stderr and "required" in p.stderr,
               "missing %s: exit %d (%s)" % (opt, p.returncode, p.stderr))
+    copy = os.path.join(work, "scenario.yaml")
+    shutil.copy(SHORT, copy)
+    p = run(exe, _base(copy, {"--scenario": copy}))
+    check(p.returncode == 2 and "is the scenario file" in p.stderr, "--out = scenario: %s"
+          % p.stderr)
+    with open(copy) as f, open(SHORT) as g:
+        check(f.read() == g.read(), "the scenario was overwritten")
+    p = run(exe, _base(out) + sum((["--set", "k%d=1" % i] for i in range(65)), []))
+    check(p.returncode == 2 and "at most 64 sets" in p.stderr, "65 sets: %s" % p.stderr)
     p = run(exe, ["--help"])
     check(p.returncode == 0 and b"--seeds FIRST:COUNT" in p.stdout, "--help")
     check(not os.path.exists(out), "a block was written")
