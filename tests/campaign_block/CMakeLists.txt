@@ -20,6 +20,7 @@ set(_cb_cases
   header_parses_and_arrays_are_consistent
   one_seed_block_matches_the_run_csv
   run_figures_equal_igi_sim_summary
+  design_subset_gives_the_same_values
   stdout_block_equals_file_block
   scenario_that_cannot_be_flown_gives_all_runs_failed
   usage_errors_exit_2_naming_the_option

@@ -252,6 +252,28 @@ def case_run_figures_equal_igi_sim_summary(exe, sim, work):
             check(20000 < row["onset.alt_ft"] < 30000, "onset altitude %r" % row["onset.alt_ft"])
 
 
+def case_design_subset_gives_the_same_values(exe, sim, work):
+    """A design's arrays and figures do not depend on the other designs run with it."""
+    full, sub = os.path.join(work, "abc.blk"), os.path.join(work, "ac.blk")
+    p = run(exe, worker_args(full, seeds="4:2"))
+    q = run(exe, worker_args(sub, seeds="4:2", designs="A,C"))
+    check(p.returncode == 0 and q.returncode == 0, "exit %d / %d" % (p.returncode, q.returncode))
+    hf, af = read_block(full)
+    hs, as_ = read_block(sub)
+    for name, (shape, vals) in as_.items():
+        if name != "runs":
+            check(af[name] == (shape, vals), "%s differs with B run alongside" % name)
+    for j in range(2):
+        full_row = dict(zip(hf["run_fields"], af["runs"][1][j * len(hf["run_fields"]):
+                                                           (j + 1) * len(hf["run_fields"])],
+                            strict=True))
+        sub_row = dict(zip(hs["run_fields"], as_["runs"][1][j * len(hs["run_fields"]):
+                                                            (j + 1) * len(hs["run_fields"])],
+                           strict=True))
+        for f, v in sub_row.items():
+            check(close(v, full_row[f], 0.0), "%s differs with B run alongside" % f)
+
+
 def case_stdout_block_equals_file_block(exe, sim, work):
     out = os.path.join(work, "b.blk")
     p = run(exe, worker_args(out, seeds="1:2", designs="B"))
