@@ -12,7 +12,10 @@
  *                    block's sums (no file written);
  *   own_path_ms      the same N missions by mission_run each making its own
  *                    path, with no consumer but igi-sim's statistics (what a
- *                    run cost before the path was reused, outputs aside).
+ *                    run cost before the path was reused, outputs aside);
+ *   none_ms          the N missions' truth and measurements alone (no
+ *                    design) on a path made once, and none_own_ms each
+ *                    making its own path.
  * Reported per mission (block_ms / N, own_path_ms / N) and as missions per
  * second on one core.  The default scenario is the all-random
  * tools/scenarios/f4_mission_random.yaml.  Timings are reported, never
@@ -88,7 +91,9 @@ static int time_block(size_t n, double *ms)
     return 0;
 }
 
-static int time_own_paths(size_t n, double *ms)
+/* n missions by mission_run: designs A, B, C (filters) or none, on path
+ * (NULL: each makes its own). */
+static int time_runs(size_t n, int filters, mission_path *path, double *ms)
 {
     mission_opts o;
     char err[512];
@@ -96,7 +101,9 @@ static int time_own_paths(size_t n, double *ms)
     double t0;
     mission_default_opts(&o);
     o.quiet = 1;
-    o.run_design[MIS_DESIGN_A] = o.run_design[MIS_DESIGN_B] = o.run_design[MIS_DESIGN_C] = 1;
+    o.path = path;
+    o.run_design[MIS_DESIGN_A] = o.run_design[MIS_DESIGN_B] = o.run_design[MIS_DESIGN_C] =
+        filters;
     o.has_linearization = 1;
     o.linearization = IGI_LIN_BEST_ESTIMATE;
     o.has_seed = 1;
@@ -117,7 +124,9 @@ int main(int argc, char **argv)
     const char *out_path = NULL;
     const char *scenario = IGI_SOURCE_DIR "/tools/scenarios/f4_mission_random.yaml";
     double t_path[MAX_REPS], t_block[MAX_REPS], t_own[MAX_REPS];
-    double path_ms, block_ms, own_ms;
+    double t_none[MAX_REPS], t_none_own[MAX_REPS];
+    double path_ms, block_ms, own_ms, none_ms, none_own_ms;
+    mission_path path;
     char err[512];
     int reps = 3, seeds = 20, i;
     FILE *fp;
@@ -148,15 +157,25 @@ int main(int argc, char **argv)
         (void)fprintf(stderr, "bench_campaign_block: %s\n", err);
         return 1;
     }
+    if (mission_path_make(&path, &sc, err, sizeof err) != MIS_OK) {
+        (void)fprintf(stderr, "bench_campaign_block: %s\n", err);
+        return 1;
+    }
     for (i = 0; i < reps; ++i) {
         if (time_path(&t_path[i]) != 0 || time_block((size_t)seeds, &t_block[i]) != 0 ||
-            time_own_paths((size_t)seeds, &t_own[i]) != 0) {
+            time_runs((size_t)seeds, 1, NULL, &t_own[i]) != 0 ||
+            time_runs((size_t)seeds, 0, &path, &t_none[i]) != 0 ||
+            time_runs((size_t)seeds, 0, NULL, &t_none_own[i]) != 0) {
+            mission_path_free(&path);
             return 1;
         }
     }
+    mission_path_free(&path);
     path_ms = bench_median(t_path, (size_t)reps);
     block_ms = bench_median(t_block, (size_t)reps);
     own_ms = bench_median(t_own, (size_t)reps);
+    none_ms = bench_median(t_none, (size_t)reps);
+    none_own_ms = bench_median(t_none_own, (size_t)reps);
 
     (void)printf("bench_campaign_block (%s, %d seeds x designs A, B, C, median of %d, %s)\n",
                  PREC, seeds, reps, scenario);
@@ -166,6 +185,10 @@ int main(int argc, char **argv)
                  1000.0 * seeds / block_ms);
     (void)printf("  %-44s %10.2f ms  (%.2f ms per mission)\n",
                  "missions each making its own path", own_ms, own_ms / seeds);
+    (void)printf("  %-44s %10.2f ms  (%.2f ms per mission)\n",
+                 "truth + measurements on the path", none_ms, none_ms / seeds);
+    (void)printf("  %-44s %10.2f ms  (%.2f ms per mission)\n",
+                 "truth + measurements, own paths", none_own_ms, none_own_ms / seeds);
 
     fp = fopen(out_path, "w");
     if (fp == NULL) {
@@ -180,7 +203,10 @@ int main(int argc, char **argv)
     (void)fprintf(fp, "  \"campaign_block_ms_per_mission_%s\": %.6g,\n", PREC, block_ms / seeds);
     (void)fprintf(fp, "  \"campaign_block_missions_per_s_per_core_%s\": %.6g,\n", PREC,
                   1000.0 * seeds / block_ms);
-    (void)fprintf(fp, "  \"campaign_own_path_ms_per_mission_%s\": %.6g\n", PREC, own_ms / seeds);
+    (void)fprintf(fp, "  \"campaign_own_path_ms_per_mission_%s\": %.6g,\n", PREC, own_ms / seeds);
+    (void)fprintf(fp, "  \"campaign_none_ms_per_mission_%s\": %.6g,\n", PREC, none_ms / seeds);
+    (void)fprintf(fp, "  \"campaign_none_own_path_ms_per_mission_%s\": %.6g\n", PREC,
+                  none_own_ms / seeds);
     (void)fprintf(fp, "}\n");
     if (fclose(fp) != 0) {
         return 1;

@@ -178,6 +178,15 @@ def case_one_seed_block_matches_the_run_csv(exe, sim, work):
     p = run(exe, worker_args(out, seeds="9:1", extra=["--run-dir", rd]))
     check(p.returncode == 0, "exit %d: %s" % (p.returncode, p.stderr))
     h, arr = read_block(out)
+    # the run is igi-sim's run of that seed: its outputs byte for byte
+    sdir = os.path.join(work, "sim")
+    q = run(sim, ["--scenario", SHORT, "--seed", "9", "--linearization", "best_estimate",
+                  "--design", "all", "--out", sdir, "--quiet"])
+    check(q.returncode == 0, "igi-sim: %s" % q.stderr)
+    for name in ("nav_none.csv", "run_A.csv", "run_B.csv", "run_C.csv"):
+        with open(os.path.join(sdir, name), "rb") as f, \
+                open(os.path.join(rd, "seed_9", name), "rb") as g:
+            check(f.read() == g.read(), "%s differs from igi-sim's" % name)
     compared = 0
     fe = arr["cycle_ft_per_rad_e"][1]
     fn = arr["cycle_ft_per_rad_n"][1]
