@@ -2,7 +2,8 @@
 # (host_sim/campaign_*.h): the block's sums against the runs' own values, blocks
 # adding up bit for bit, failed runs recorded, the block file; and, through the
 # executable, its command line and the per-run figures against igi-sim's
-# summary.json (test_campaign_block.py, one CTest test per case).
+# summary.json, and bench/campaign_block's figures on a tiny block (no timing
+# judged) (test_campaign_block.py, one CTest test per case).
 if(NOT TARGET igi_sim_core)
   return()
 endif()
@@ -26,12 +27,13 @@ set(_cb_cases
   usage_errors_exit_2_naming_the_option
   unreadable_scenario_exits_2_writing_nothing
   unwritable_output_exits_1_leaving_nothing
-  sets_reach_the_runs)
+  sets_reach_the_runs
+  bench_writes_its_figures)
 foreach(_c IN LISTS _cb_cases)
   add_test(NAME campaign_block_${_c}
     COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_block.py
             --exe $<TARGET_FILE:igi-campaign-block> --sim $<TARGET_FILE:igi-sim>
-            --work ${_cb_work} ${_c}
+            --work ${_cb_work} --bench $<TARGET_FILE:bench_campaign_block> ${_c}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set(_labels host ${IGI_PRECISION} campaign python)
   if(IGI_PRESET)

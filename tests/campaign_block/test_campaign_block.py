@@ -428,6 +428,28 @@ def case_sets_reach_the_runs(exe, sim, work):
           "figures of the set run")
 
 
+def case_bench_writes_its_figures(exe, sim, work, bench=None):
+    """bench_campaign_block end to end on the short mission: every figure, consistent."""
+    if bench is None:
+        raise Skip("no --bench given")
+    out = os.path.join(work, "bench.json")
+    p = run(bench, [out, "--seeds", "2", "--reps", "1", "--scenario", SHORT])
+    check(p.returncode == 0, "exit %d: %s" % (p.returncode, p.stderr))
+    with open(out) as f:
+        b = json.load(f)
+    prec = "float" if any(k.endswith("_float") for k in b) else "double"
+    keys = ["seeds", "reps", "path_ms", "ms", "ms_per_mission", "missions_per_s_per_core"]
+    for k in keys:
+        check("campaign_block_%s_%s" % (k, prec) in b, "key %s missing" % k)
+    for k in ("own_path_ms_per_mission", "none_ms_per_mission", "none_own_path_ms_per_mission"):
+        check(b["campaign_%s_%s" % (k, prec)] > 0, "%s not positive" % k)
+    g = {k: b["campaign_block_%s_%s" % (k, prec)] for k in keys}
+    check(g["seeds"] == 2 and g["reps"] == 1, "seeds / reps")
+    check(math.isclose(g["ms_per_mission"], g["ms"] / 2, rel_tol=1e-5), "ms per mission")
+    check(math.isclose(g["missions_per_s_per_core"], 2000.0 / g["ms"], rel_tol=1e-5),
+          "missions per second")
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 
@@ -437,6 +459,7 @@ def main():
     ap.add_argument("--exe", required=True)
     ap.add_argument("--sim", required=True)
     ap.add_argument("--work", required=True)
+    ap.add_argument("--bench", help="bench_campaign_block (case bench_writes_its_figures)")
     ap.add_argument("case", choices=sorted(CASES))
     a = ap.parse_args()
     work = os.path.join(a.work, a.case)
@@ -444,7 +467,10 @@ def main():
         shutil.rmtree(work)
     os.makedirs(work)
     try:
-        CASES[a.case](a.exe, a.sim, work)
+        if a.case == "bench_writes_its_figures":
+            CASES[a.case](a.exe, a.sim, work, bench=a.bench)
+        else:
+            CASES[a.case](a.exe, a.sim, work)
     except Skip as e:
         print("SKIP %s: %s" % (a.case, e))
         return 77
