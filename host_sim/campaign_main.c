@@ -146,7 +146,7 @@ static int read_args(int argc, char **argv, cli *c)
             if (c->n_sets >= SCN_MAX_SETS) {
                 char what[64];
                 (void)snprintf(what, sizeof what, "--set: at most %d sets, got more at '%%s'",
-                               SCN_MAX_SETS);
+                               (int)SCN_MAX_SETS);
                 return usage_error(what, v);
             }
             c->sets[c->n_sets++] = v;
