@@ -1,0 +1,201 @@
+"""The campaign block file (version 1): what one igi-campaign-block process writes.
+
+    line 1: "IGICAMP 1\\n"
+    line 2: the header, one JSON object on one line, then "\\n"
+    then the arrays: raw IEEE-754 binary64, little-endian, concatenated in the order of the
+    header's "arrays" list; each array's "offset" counts bytes from the first byte after
+    line 2; row-major.
+
+read_block checks everything the reduction relies on (magic, version, the header's keys and
+types, each array's name, shape and offset, the total size) and raises BlockError naming the
+file and what is wrong; write_block is the inverse (the tests' synthetic blocks, the fake
+worker).  The format is the campaign contract's; the C writer is host_sim/campaign_*.c.
+"""
+
+import json
+
+import numpy as np
+
+MAGIC = b"IGICAMP 1\n"
+FORMAT = "igi-campaign-block"
+VERSION = 1
+DESIGNS = ("A", "B", "C")
+N_GROUPS = 5
+GROUP_NAMES = ("position", "velocity", "attitude", "clock", "altimeter")
+N_NONE = 6
+NONE_STATES = ("dlon", "dlat", "dh", "dve", "dvn", "dvz")
+
+_HEADER_TYPES = {
+    "format": str, "version": int, "software_version": str, "precision": str,
+    "scenario": str, "sets": list, "linearization": str, "designs": list,
+    "seed_first": int, "seed_count": int, "n_ok": int, "runs": list, "n_cycles": int,
+    "windows": dict, "states": dict, "groups": dict, "run_fields": list, "arrays": list,
+}
+
+
+class BlockError(Exception):
+    """A block file that does not follow the format; the message names the file."""
+
+
+def expected_arrays(header):
+    """[(name, shape)] of every array a block with this header must hold, in a fixed order
+    (the order the writer uses; the reader accepts any order the header lists)."""
+    k = header["n_cycles"]
+    out = [("cycle_t_s", (k,)), ("cycle_jammed", (k,)), ("cycle_ft_per_rad_e", (k,)),
+           ("cycle_ft_per_rad_n", (k,))]
+    for d in header["designs"]:
+        n = len(header["states"][d])
+        for what in ("sum_err", "sum_err2", "sum_var", "sum_nees1"):
+            out.append(("%s.%s" % (d, what), (k, n)))
+        out.append(("%s.sum_nees_group" % d, (k, N_GROUPS)))
+        for what in ("sum_nis_pr", "n_pr", "sum_nis_prr", "n_prr"):
+            out.append(("%s.%s" % (d, what), (k,)))
+    out.append(("none.sum_err", (k, N_NONE)))
+    out.append(("none.sum_err2", (k, N_NONE)))
+    out.append(("runs", (header["seed_count"], len(header["run_fields"]))))
+    return out
+
+
+class Block:
+    """A block read from a file: .header (dict), .arrays (name -> float64 ndarray)."""
+
+    def __init__(self, header, arrays):
+        self.header = header
+        self.arrays = arrays
+
+    def __getitem__(self, name):
+        return self.arrays[name]
+
+
+def _fail(where, msg):
+    raise BlockError("%s: %s" % (where, msg))
+
+
+def _check_header(h, where):
+    for key, typ in _HEADER_TYPES.items():
+        if key not in h:
+            _fail(where, "header has no key '%s'" % key)
+        v = h[key]
+        if typ is int and (isinstance(v, bool) or not isinstance(v, int)):
+            _fail(where, "header key '%s' must be an integer, got %r" % (key, v))
+        if typ is not int and not isinstance(v, typ):
+            _fail(where, "header key '%s' must be a %s" % (key, typ.__name__))
+    if h["format"] != FORMAT:
+        _fail(where, "header format is %r, not %r" % (h["format"], FORMAT))
+    if h["version"] != VERSION:
+        _fail(where, "block version %r, this reader knows version %d" % (h["version"], VERSION))
+    if h["precision"] not in ("double", "float"):
+        _fail(where, "header precision %r is not double or float" % h["precision"])
+    d = h["designs"]
+    if not d or any(x not in DESIGNS for x in d) or list(d) != sorted(set(d)):
+        _fail(where, "header designs %r is not a non-empty subset of A,B,C in order" % (d,))
+    if h["seed_count"] < 1 or h["seed_first"] < 0:
+        _fail(where, "header seed_first %r / seed_count %r out of range"
+              % (h["seed_first"], h["seed_count"]))
+    if h["n_cycles"] < 0:
+        _fail(where, "header n_cycles %r is negative" % h["n_cycles"])
+    runs = h["runs"]
+    if len(runs) != h["seed_count"]:
+        _fail(where, "header has %d runs for seed_count %d" % (len(runs), h["seed_count"]))
+    n_ok = 0
+    for i, r in enumerate(runs):
+        if (not isinstance(r, dict) or r.get("seed") != h["seed_first"] + i
+                or r.get("status") not in ("ok", "failed")):
+            _fail(where, "header runs[%d] is not {seed: %d, status: ok|failed, error}"
+                  % (i, h["seed_first"] + i))
+        if r["status"] == "ok":
+            n_ok += 1
+        elif not isinstance(r.get("error"), str):
+            _fail(where, "header runs[%d] failed without an error message" % i)
+    if n_ok != h["n_ok"]:
+        _fail(where, "header n_ok %d but %d runs are ok" % (h["n_ok"], n_ok))
+    for x in d:
+        if not isinstance(h["states"].get(x), list) or not h["states"][x]:
+            _fail(where, "header states has no list for design %s" % x)
+    if not all(isinstance(f, str) for f in h["run_fields"]) or "seed" not in h["run_fields"]:
+        _fail(where, "header run_fields must be names and include 'seed'")
+    w = h["windows"]
+    if "pre_jam_start_s" not in w or not isinstance(w.get("jam"), list):
+        _fail(where, "header windows needs pre_jam_start_s and jam")
+    for j in w["jam"]:
+        if not (isinstance(j, list) and len(j) == 2):
+            _fail(where, "header windows.jam entries must be [start_s, end_s]")
+
+
+def parse_block(data, where="<block>"):
+    """A Block from the bytes of a block file; BlockError when they are not one."""
+    if not data.startswith(MAGIC):
+        _fail(where, "not a campaign block (first line is not 'IGICAMP 1')")
+    nl = data.find(b"\n", len(MAGIC))
+    if nl < 0:
+        _fail(where, "header line is not terminated")
+    try:
+        h = json.loads(data[len(MAGIC):nl].decode("utf-8"))
+    except (UnicodeDecodeError, ValueError) as e:
+        _fail(where, "header is not JSON: %s" % e)
+    if not isinstance(h, dict):
+        _fail(where, "header is not a JSON object")
+    _check_header(h, where)
+    body = memoryview(data)[nl + 1:]
+    listed = {}
+    pos = 0
+    for i, a in enumerate(h["arrays"]):
+        if (not isinstance(a, dict) or not isinstance(a.get("name"), str)
+                or not isinstance(a.get("shape"), list) or not isinstance(a.get("offset"), int)):
+            _fail(where, "header arrays[%d] is not {name, shape, offset}" % i)
+        if a["name"] in listed:
+            _fail(where, "array %s listed twice" % a["name"])
+        if a["offset"] != pos:
+            _fail(where, "array %s at offset %d, expected %d (arrays are concatenated)"
+                  % (a["name"], a["offset"], pos))
+        count = 1
+        for s in a["shape"]:
+            if isinstance(s, bool) or not isinstance(s, int) or s < 0:
+                _fail(where, "array %s has a bad shape %r" % (a["name"], a["shape"]))
+            count *= s
+        listed[a["name"]] = (tuple(a["shape"]), pos, count)
+        pos += 8 * count
+    if pos != len(body):
+        _fail(where, "arrays need %d bytes after the header, the file has %d"
+              % (pos, len(body)))
+    arrays = {}
+    for name, shape in expected_arrays(h):
+        if name not in listed:
+            _fail(where, "array %s is missing" % name)
+        got, off, count = listed[name]
+        if got != shape:
+            _fail(where, "array %s has shape %s, expected %s" % (name, list(got), list(shape)))
+        arrays[name] = np.frombuffer(body, dtype="<f8", count=count, offset=off).reshape(shape)
+    extra = sorted(set(listed) - set(arrays))
+    if extra:
+        _fail(where, "unknown arrays %s" % ", ".join(extra))
+    return Block(h, arrays)
+
+
+def read_block(path):
+    """The Block in the file path (BlockError, naming path, when it is not a valid one)."""
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except OSError as e:
+        raise BlockError("%s: cannot read: %s" % (path, e.strerror)) from e
+    return parse_block(data, path)
+
+
+def write_block(header, arrays):
+    """The bytes of a block file: header (without "arrays", which is filled in here in the
+    expected_arrays order) and arrays (name -> array of the expected shape)."""
+    h = dict(header)
+    layout = []
+    chunks = []
+    pos = 0
+    for name, shape in expected_arrays(h):
+        a = np.ascontiguousarray(np.asarray(arrays[name], dtype="<f8"))
+        if a.shape != shape:
+            raise ValueError("array %s has shape %s, expected %s" % (name, a.shape, shape))
+        layout.append({"name": name, "shape": list(shape), "offset": pos})
+        chunks.append(a.tobytes())
+        pos += a.nbytes
+    h["arrays"] = layout
+    head = json.dumps(h, separators=(",", ":"), allow_nan=False).encode("utf-8")
+    return MAGIC + head + b"\n" + b"".join(chunks)
