@@ -181,6 +181,25 @@ def validate(raw, base_dir, src):
     return definition, os.path.abspath(scen_path)
 
 
+def to_public(definition):
+    """The definition as campaign.json and stats.json show it: set and grid as mappings (as
+    in the campaign file) and "grid_keys", the grid's order (first key slowest)."""
+    out = dict(definition)
+    out["set"] = {k: v for k, v in definition["set"]}
+    out["grid"] = {k: list(v) for k, v in definition["grid"]}
+    out["grid_keys"] = [k for k, _ in definition["grid"]]
+    out["set_keys"] = [k for k, _ in definition["set"]]
+    return out
+
+
+def from_public(public):
+    """The canonical definition back from to_public's form."""
+    out = {k: v for k, v in public.items() if k not in ("grid_keys", "set_keys", "hash")}
+    out["set"] = [[k, public["set"][k]] for k in public["set_keys"]]
+    out["grid"] = [[k, list(public["grid"][k])] for k in public["grid_keys"]]
+    return out
+
+
 def load_yaml(path):
     """The raw mapping of a campaign YAML file (PyYAML safe_load)."""
     import yaml  # here: only a campaign file needs PyYAML

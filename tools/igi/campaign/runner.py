@@ -21,6 +21,7 @@ import datetime
 import json
 import os
 import subprocess
+import sys
 import time
 
 from . import definition as defn
@@ -124,7 +125,7 @@ def prepare(definition, scenario_path, out_dir, exe=None):
                                    "first: %s" % checked[0]["error"])
     os.makedirs(_blocks_dir(out_dir), exist_ok=True)
     camp = {"format": CAMPAIGN_FORMAT, "version": CAMPAIGN_VERSION,
-            "definition": definition, "definition_hash": h,
+            "definition": defn.to_public(definition), "definition_hash": h,
             "resolved": {"scenario_path": scenario_path,
                          "n_points": len(pts), "n_blocks": len(plan.blocks(definition, pts)),
                          "n_runs": plan.n_runs(definition)},
@@ -132,6 +133,10 @@ def prepare(definition, scenario_path, out_dir, exe=None):
             "status": "incomplete"}
     _write_json(cpath, camp)
     return camp
+
+
+def _definition_of(camp):
+    return defn.from_public(camp["definition"])
 
 
 def _refused(camp):
@@ -143,7 +148,7 @@ def block_state(camp, out_dir):
     """(specs, done, pending): every block of the plan; the names of the valid finished
     blocks; the specs still to fly (not refused, no valid .blk).  A .blk that is not the
     plan's block (torn, foreign) is removed so that it is flown again."""
-    definition = camp["definition"]
+    definition = _definition_of(camp)
     specs = plan.blocks(definition)
     refused = _refused(camp)
     bdir = _blocks_dir(out_dir)
@@ -165,7 +170,7 @@ def fly(camp, out_dir, specs_to_fly, workers=None, scheduler=None, exe=None, pro
     """Fly the given blocks into DIR/blocks; return (runs flown, runs failed)."""
     exe = os.path.abspath(exe or default_exe())
     _check_exe(exe)
-    definition = camp["definition"]
+    definition = _definition_of(camp)
     scen = camp["resolved"]["scenario_path"]
     bdir = _blocks_dir(out_dir)
     os.makedirs(bdir, exist_ok=True)
@@ -201,7 +206,7 @@ def fly(camp, out_dir, specs_to_fly, workers=None, scheduler=None, exe=None, pro
 def compute_stats(camp, out_dir):
     """The stats.json dict of a campaign whose blocks are all there (ReduceError /
     CampaignError otherwise), and the per-run status list."""
-    definition = camp["definition"]
+    definition = _definition_of(camp)
     designs = definition["designs"]
     bdir = _blocks_dir(out_dir)
     refused = _refused(camp)
@@ -266,7 +271,7 @@ def compute_stats(camp, out_dir):
         points_out.append(entry)
     out = {"format": stats.FORMAT, "version": stats.VERSION, "software_version": software,
            "precision": precision,
-           "definition": dict(definition, hash=camp["definition_hash"]),
+           "definition": dict(defn.to_public(definition), hash=camp["definition_hash"]),
            "t_s": None, "jammed": None, "windows": None, "points": points_out}
     if top_axis is not None:
         out.update(top_axis)
@@ -291,7 +296,7 @@ def write_report(out_dir, st):
     try:
         from . import report as rep
     except ImportError as e:
-        print("campaign: no report written (igi.campaign.report: %s)" % e)
+        print("campaign: no report written (igi.campaign.report: %s)" % e, file=sys.stderr)
         return False
     rep.write_outputs(out_dir, st)
     return True
@@ -331,7 +336,7 @@ def resume(out_dir, workers=None, scheduler=None, exe=None, progress=True, repor
     scen = camp["resolved"]["scenario_path"]
     if not os.path.isfile(scen):
         raise CampaignError("%s: the campaign's scenario file is gone" % scen)
-    if defn.definition_hash(camp["definition"], scen) != camp["definition_hash"]:
+    if defn.definition_hash(_definition_of(camp), scen) != camp["definition_hash"]:
         raise CampaignError("%s changed since the campaign was made (definition hash "
                             "differs); its blocks would not be one campaign" % scen)
     started, t0 = _now(), time.monotonic()
