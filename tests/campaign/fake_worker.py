@@ -10,9 +10,10 @@ same blocks whatever the block boundaries' timing.  Test hooks (environment):
     FAKE_CRASH_SEED_FIRST=26     the block starting at that seed exits 1 without a block
     FAKE_KILL_PARENT_SEED_FIRST=8  the block starting at that seed kills its parent
                                  (the orchestrator) with SIGKILL, then exits
-    FAKE_CALL_LOG=FILE           append "<seed_first> <linearization>" per block flown
-Called with --as-igi-sim first it is the fake igi-sim.  A set whose value is "unflyable" is refused by the scenario check (exit 2, message naming
-the key); every other value is accepted.
+    FAKE_CALL_LOG=FILE           append "<seed_first> <linearization> <sets>" per block
+Called with --as-igi-sim first it is the fake igi-sim: a set whose value is "unflyable"
+is refused by the scenario check (exit 2, message naming the key); every other value is
+accepted.
 """
 
 import hashlib
@@ -142,7 +143,7 @@ def main(argv):
     sets = opts["--set"]
     if os.environ.get("FAKE_CALL_LOG"):
         with open(os.environ["FAKE_CALL_LOG"], "a") as fh:
-            fh.write("%d %s\n" % (first, lin))
+            fh.write("%d %s %s\n" % (first, lin, " ".join(sets)))
     if str(first) == os.environ.get("FAKE_KILL_PARENT_SEED_FIRST"):
         os.kill(os.getppid(), signal.SIGKILL)
         return 1

@@ -1,0 +1,35 @@
+# tests/campaign -- the campaign orchestrator and statistics (tools/igi/campaign,
+# tools/campaign.py).  Host double preset only (the orchestration does not depend on the
+# filter's precision; the real worker's precision is in its blocks).  Each case of
+# test_campaign.py is one CTest test (campaign_<case>); the orchestration cases fly the
+# fake worker fake_worker.py, the real_* cases the igi-campaign-block target when it is
+# built (skipped otherwise).  Python modules: numpy and PyYAML for every case, scipy and
+# Dask distributed for the cases that compare with them.
+if(CMAKE_CROSSCOMPILING OR IGI_FLOAT OR NOT IGI_PRESET STREQUAL "host-double")
+  return()
+endif()
+
+set(_camp_work "${CMAKE_CURRENT_BINARY_DIR}/work")
+if(TARGET igi-campaign-block)
+  set(_camp_exe "$<TARGET_FILE:igi-campaign-block>")
+else()
+  set(_camp_exe "")
+endif()
+
+set(_camp_cases
+  aggregation_matches_numpy block_reader_refuses definition_errors_name_the_key
+  identical_stats_1_and_2_workers resume_after_kill_identical slurm_shares_then_reduce
+  failures_recorded_not_fatal real_small_campaign real_refused_point)
+foreach(_c IN LISTS _camp_cases)
+  igi_add_python_test(NAME campaign_${_c} MODULES numpy,yaml LABELS campaign TIMEOUT 600
+    COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
+            --exe=${_camp_exe} --work ${_camp_work} ${_c})
+endforeach()
+igi_add_python_test(NAME campaign_quantiles_match_scipy MODULES numpy,yaml,scipy
+  LABELS campaign
+  COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
+          --work ${_camp_work} quantiles_match_scipy)
+igi_add_python_test(NAME campaign_dask_local_cluster_identical
+  MODULES numpy,yaml,distributed LABELS campaign TIMEOUT 600
+  COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
+          --work ${_camp_work} dask_local_cluster_identical)
