@@ -10,6 +10,7 @@ same blocks whatever the block boundaries' timing.  Test hooks (environment):
     FAKE_CRASH_SEED_FIRST=26     the block starting at that seed exits 1 without a block
     FAKE_KILL_PARENT_SEED_FIRST=8  the block starting at that seed kills its parent
                                  (the orchestrator) with SIGKILL, then exits
+    FAKE_CYCLES=300              cycles per run (default 24)
     FAKE_CALL_LOG=FILE           append "<seed_first> <linearization> <sets>" per block
 Called with --as-igi-sim first it is the fake igi-sim: a set whose value is "unflyable"
 is refused by the scenario check (exit 2, message naming the key); every other value is
@@ -28,7 +29,7 @@ import numpy as np  # noqa: E402
 
 from igi.campaign import blockfile  # noqa: E402
 
-K = 24              # cycles (5 s apart)
+K = int(os.environ.get("FAKE_CYCLES", "24"))   # cycles (5 s apart)
 STATES = {"A": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z", "dtu",
                 "dtru", "dxf", "dyf", "dzf", "daz", "e_po", "e_hsf"]}
 STATES["B"] = STATES["A"][:15] + ["e_bh"]
@@ -43,7 +44,7 @@ for _d in "ABC":
         "prejam_rms_dh_ft", "prejam_mean_north_ft", "rejected")]
 RUN_FIELDS += ["none.jam_peak_abs_dh_ft", "none.jam_peak_abs_dvz_fps", "onset.alt_ft",
                "onset.e_po_ft", "onset.e_hsf"]
-JAM = (60.0, 90.0)
+JAM = (60.0, 90.0) if K < 200 else (685.0, 1110.0)
 
 
 def die(msg):

@@ -552,8 +552,13 @@ def case_dask_local_cluster_identical(exe, work):
         check(d == definition.from_public(
             runner.load_campaign(ref)["definition"]), "definitions differ")
         out = os.path.join(work, "dask")
-        runner.run_campaign(d, out, scheduler=cluster.scheduler_address, exe=fake,
-                            progress=False, scenario_path=scen, report=False)
+        # The campaign as its YAML file would spell it (run_campaign validates it).
+        raw = {"scenario": os.path.relpath(scen, ROOT), "designs": ["A", "B", "C"],
+               "linearizations": ["best_estimate", "legacy"],
+               "seeds": {"first": 1, "count": 30}, "block_size": 7,
+               "grid": {"error_sources.e_po.x0_ft": [100, 900]}}
+        runner.run_campaign(raw, out, scheduler=cluster.scheduler_address, exe=fake,
+                            progress=False, report=False, base_dir=ROOT)
     finally:
         cluster.close()
     check(read(os.path.join(ref, "stats.json")) == read(os.path.join(out, "stats.json")),

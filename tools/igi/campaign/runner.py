@@ -314,14 +314,19 @@ def _session(camp, out_dir, t0, started, flown, failed, workers, scheduler):
 
 
 def run_campaign(definition, out_dir, workers=None, scheduler=None, exe=None, progress=True,
-                 scenario_path=None, report=True):
+                 scenario_path=None, report=True, base_dir=None):
     """Run (or resume) a campaign into out_dir and return its stats (the stats.json dict).
 
-    definition: the canonical definition (definition.validate / from_sources); its scenario
-    path is resolved from scenario_path, else from the current directory.  workers: local
-    worker processes (default os.cpu_count()); scheduler: a Dask distributed scheduler
-    address instead; exe: igi-campaign-block (default build/host-double/)."""
-    scen = os.path.abspath(scenario_path or definition["scenario"])
+    definition: a campaign as the YAML file spells it (a dict; set and grid as mappings) or
+    the canonical form of definition.validate / from_sources.  Without scenario_path it is
+    validated here, its scenario path relative to base_dir (default: the current
+    directory); with scenario_path (from validate) it is taken as canonical.  workers:
+    local worker processes (default os.cpu_count()); scheduler: a Dask distributed
+    scheduler address instead; exe: igi-campaign-block (default build/host-double/)."""
+    if scenario_path is None:
+        definition, scenario_path = defn.validate(definition, base_dir or os.getcwd(),
+                                                  "definition")
+    scen = os.path.abspath(scenario_path)
     started, t0 = _now(), time.monotonic()
     camp = prepare(definition, scen, out_dir, exe)
     _, _, pending = block_state(camp, out_dir)
