@@ -657,11 +657,17 @@ def case_real_small_campaign(exe, work):
     pairs.append(("A.held_est", summ["A"]["held_e_hsf"]))
     pairs.append(("none.jam_peak_abs_dh_ft", summ["none"]["jam_peak_abs_dh_ft"]))
     pairs.append(("none.jam_peak_abs_dvz_fps", summ["none"]["jam_peak_abs_dvz_fps"]))
+    compared = 0
     for name, want in pairs:
-        got = row[fields.index(name)]
+        got = float(row[fields.index(name)])
+        if want is None:   # summary.json's null (e.g. an empty pre-jamming window)
+            check(math.isnan(got), "seed %d %s: block %r, summary.json null" % (seed, name, got))
+            continue
         # summary.json prints about 9 significant digits
-        check(want is not None and abs(got - want) <= 1e-8 * abs(want) + 1e-12,
+        check(abs(got - want) <= 1e-8 * abs(want) + 1e-12,
               "seed %d %s: block %r, summary.json %r" % (seed, name, got, want))
+        compared += 1
+    check(compared >= 20, "only %d figures compared" % compared)
 
 
 def case_real_refused_point(exe, work):

@@ -132,7 +132,6 @@ def main(argv=None):
         if a.command in ("run", "prepare"):
             d, scen = _definition(a)
             workers = _workers(a) if a.command == "run" else None
-            os.makedirs(a.out, exist_ok=True)
             if a.command == "prepare":
                 camp = runner.prepare(d, scen, a.out, a.exe)
                 print("campaign %s: %d blocks in %s (campaign.py worker %s --share I/N)"
