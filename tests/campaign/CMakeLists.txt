@@ -19,7 +19,8 @@ endif()
 set(_camp_cases
   aggregation_matches_numpy block_reader_refuses definition_errors_name_the_key
   identical_stats_1_and_2_workers resume_after_kill_identical slurm_shares_then_reduce
-  failures_recorded_not_fatal real_small_campaign real_refused_point)
+  failures_recorded_not_fatal real_small_campaign real_identical_1_and_2_workers
+  real_refused_point)
 foreach(_c IN LISTS _camp_cases)
   igi_add_python_test(NAME campaign_${_c} MODULES numpy,yaml LABELS campaign TIMEOUT 600
     COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py

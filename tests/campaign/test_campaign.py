@@ -614,15 +614,19 @@ def case_failures_recorded_not_fatal(exe, work):
 # ------------------------------------------------------------------ the real worker
 
 def case_real_small_campaign(exe, work):
-    """20 seeds of the 60-s mission, designs A, B, C, legacy, with the real worker: sane
-    statistics (n_runs 20, finite ANEES and bands), and the per-run figures of one seed
-    equal to igi-sim's summary.json for that seed."""
+    """20 seeds of the 60-s mission, designs A, B, C, legacy, with the real worker (and
+    --keep-runs): sane statistics (n_runs 20, finite ANEES and bands), every run's igi-sim
+    outputs kept, and the per-run figures of one seed equal to igi-sim's summary.json."""
     exe = real_exe(exe)
     sim = os.path.join(os.path.dirname(exe), "igi-sim")
     out = os.path.join(work, "real")
     campaign_cli(["run", "--scenario", SHORT, "--seeds", "1:20", "--block-size", "10",
                   "--designs", "A,B,C", "--linearizations", "legacy", "--out", out,
-                  "--exe", exe, "--workers", "2", "--no-progress"], expect=0)
+                  "--exe", exe, "--workers", "2", "--no-progress", "--keep-runs"], expect=0)
+    runs_dir = os.path.join(out, "runs", "p0_legacy")
+    kept = sorted(os.listdir(runs_dir))
+    check(kept == sorted("seed_%d" % k for k in range(1, 21)), "kept runs %s" % kept)
+    check(os.path.isfile(os.path.join(runs_dir, "seed_7", "summary.json")), "kept summary")
     st = json.loads(read(os.path.join(out, "stats.json")))
     lin = st["points"][0]["lin"]["legacy"]
     for dname in "ABC":
@@ -670,6 +674,20 @@ def case_real_small_campaign(exe, work):
     check(compared >= 20, "only %d figures compared" % compared)
 
 
+def case_real_identical_1_and_2_workers(exe, work):
+    """The real worker: 24 seeds of the 60-s mission in blocks of 5, both linearizations,
+    with 1 and with 2 worker processes: byte-identical stats.json."""
+    exe = real_exe(exe)
+    outs = []
+    for w in (1, 2):
+        out = os.path.join(work, "w%d" % w)
+        campaign_cli(["run", "--scenario", SHORT, "--seeds", "1:24", "--block-size", "5",
+                      "--out", out, "--exe", exe, "--workers", str(w), "--no-progress"],
+                     expect=0)
+        outs.append(read(os.path.join(out, "stats.json")))
+    check(outs[0] == outs[1], "stats.json differs between 1 and 2 workers")
+
+
 def case_real_refused_point(exe, work):
     """With the real worker and igi-sim: a grid point whose jamming window ends after the
     mission is refused by the scenario reader and recorded; the other point flies."""
@@ -701,6 +719,7 @@ CASES = {
     "dask_local_cluster_identical": case_dask_local_cluster_identical,
     "failures_recorded_not_fatal": case_failures_recorded_not_fatal,
     "real_small_campaign": case_real_small_campaign,
+    "real_identical_1_and_2_workers": case_real_identical_1_and_2_workers,
     "real_refused_point": case_real_refused_point,
 }
 
