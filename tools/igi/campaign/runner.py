@@ -176,7 +176,9 @@ def fly(camp, out_dir, specs_to_fly, workers=None, scheduler=None, exe=None, pro
     os.makedirs(bdir, exist_ok=True)
     total = plan.n_runs(definition)
     left = sum(s.seed_count for s in specs_to_fly)
-    bar = execute.Progress(total, done=total - left, enabled=progress)
+    refused = _refused(camp)
+    n_refused = sum(s.seed_count for s in plan.blocks(definition) if s.point in refused)
+    bar = execute.Progress(total, done=total - left, failed=n_refused, enabled=progress)
     jobs = []
     for spec in specs_to_fly:
         run_dir = None
