@@ -18,6 +18,7 @@ endif()
 
 set(_camp_cases
   aggregation_matches_numpy block_reader_refuses definition_errors_name_the_key
+  campaign_file_points_in_order
   identical_stats_1_and_2_workers resume_after_kill_identical slurm_shares_then_reduce
   failures_recorded_not_fatal real_small_campaign real_identical_1_and_2_workers
   real_refused_point)

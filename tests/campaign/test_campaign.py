@@ -445,6 +445,54 @@ def case_definition_errors_name_the_key(exe, work):
     check("campaign.json" in p.stderr, "reduce message %r" % p.stderr)
 
 
+def case_campaign_file_points_in_order(exe, work):
+    """A campaign file (scenario relative to the file, fixed set, a 2 x 3 grid): the points
+    are the grid's product with the first key slowest, each worker gets the fixed sets then
+    the point's, numbers as written; the definition in campaign.json and stats.json is the
+    file's, with the grid's order; flags override the file."""
+    fake = fake_bin(work)
+    sub = os.path.join(work, "defs")
+    os.makedirs(sub)
+    shutil.copy(SHORT, os.path.join(sub, "mission.yaml"))
+    path = os.path.join(sub, "camp.yaml")
+    with open(path, "w") as fh:
+        fh.write("name: order test\nscenario: mission.yaml\ndesigns: [C, A]\n"
+                 "linearizations: [best_estimate]\nseeds: {first: 5, count: 3}\n"
+                 "block_size: 2\nset: {gps.sigma_pr_ft: 25, filter.design_c.scale_factor: "
+                 "random_constant}\ngrid:\n  jamming[0].start_s: [35, 40]\n"
+                 "  error_sources.e_po.x0_ft: [1.5e+2, -300, 900]\n")
+    out = os.path.join(work, "camp")
+    log = os.path.join(work, "calls.txt")
+    campaign_cli(["run", path, "--out", out, "--exe", fake, "--workers", "1",
+                  "--no-progress"], env={"FAKE_CALL_LOG": log}, expect=0)
+    st = json.loads(read(os.path.join(out, "stats.json")))
+    grid = [(p["grid"]["jamming[0].start_s"], p["grid"]["error_sources.e_po.x0_ft"])
+            for p in st["points"]]
+    check(grid == [("35", "150.0"), ("35", "-300"), ("35", "900"), ("40", "150.0"),
+                   ("40", "-300"), ("40", "900")], "points %s" % grid)
+    dd = st["definition"]
+    check(dd["name"] == "order test" and dd["designs"] == ["A", "C"]
+          and dd["scenario"] == "mission.yaml"
+          and dd["grid_keys"] == ["jamming[0].start_s", "error_sources.e_po.x0_ft"]
+          and dd["set"] == {"gps.sigma_pr_ft": "25",
+                            "filter.design_c.scale_factor": "random_constant"},
+          "definition %s" % dd)
+    with open(log) as fh:
+        calls = fh.read().split("\n")[:-1]
+    check(len(calls) == 12 and calls[0] == (
+        "5 best_estimate gps.sigma_pr_ft=25 filter.design_c.scale_factor=random_constant "
+        "jamming[0].start_s=35 error_sources.e_po.x0_ft=150.0"), "calls %s" % calls[:2])
+    check(sorted(st["points"][0]["lin"]["best_estimate"]["designs"]) == ["A", "C"], "designs")
+    out2 = os.path.join(work, "camp2")
+    campaign_cli(["run", path, "--out", out2, "--exe", fake, "--seeds", "1:2",
+                  "--grid", "jamming[0].start_s=45", "--set", "gps.sigma_pr_ft=30",
+                  "--no-progress"], expect=0)
+    st = json.loads(read(os.path.join(out2, "stats.json")))
+    check(len(st["points"]) == 3 and st["points"][0]["sets"]["gps.sigma_pr_ft"] == "30"
+          and st["points"][0]["runs"]["requested"] == 2, "flags over the file: %s"
+          % [p["sets"] for p in st["points"]])
+
+
 def _run_fake(work, name, workers, extra=(), env=None):
     fake = fake_bin(work)
     out = os.path.join(work, name)
@@ -713,6 +761,7 @@ CASES = {
     "quantiles_match_scipy": case_quantiles_match_scipy,
     "block_reader_refuses": case_block_reader_refuses,
     "definition_errors_name_the_key": case_definition_errors_name_the_key,
+    "campaign_file_points_in_order": case_campaign_file_points_in_order,
     "identical_stats_1_and_2_workers": case_identical_stats_1_and_2_workers,
     "resume_after_kill_identical": case_resume_after_kill_identical,
     "slurm_shares_then_reduce": case_slurm_shares_then_reduce,
