@@ -538,12 +538,16 @@ def case_resume_after_kill_identical(exe, work):
     check(not os.path.exists(os.path.join(out, "stats.json")), "stats.json after the kill")
     first = os.stat(os.path.join(out, "blocks", "p0_legacy_s1.blk"))
     os.remove(log)
+    debris = os.path.join(out, "blocks", ".p0_legacy_s8.blk.tmp.99999")
+    with open(debris, "wb") as fh:   # what a kill while writing a block leaves
+        fh.write(b"IGICAMP 1\n{")
     campaign_cli(["resume", out, "--exe", fake, "--workers", "2", "--no-progress"],
                  env={"FAKE_CALL_LOG": log}, expect=0)
     with open(log) as fh:
         calls = sorted(fh.read().split("\n")[:-1])
     check(len(calls) == 19 and "1 legacy error_sources.e_po.x0_ft=100" not in calls,
           "resume flew %s" % calls)
+    check(not os.path.exists(debris), "resume left the torn temporary file")
     again = os.stat(os.path.join(out, "blocks", "p0_legacy_s1.blk"))
     check((first.st_ino, first.st_mtime_ns) == (again.st_ino, again.st_mtime_ns),
           "the finished block was rewritten")

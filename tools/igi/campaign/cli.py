@@ -105,8 +105,14 @@ def _workers(a):
 
 
 def _print_summary(st, out_dir):
-    """The short table on stdout: per point and linearization, the runs and the jamming
-    peaks' medians."""
+    """DIR/summary.md on stdout when the report wrote it; otherwise a short table: per
+    point and linearization, the runs and the jamming peaks' medians."""
+    md = os.path.join(out_dir, "summary.md")
+    if os.path.isfile(md):
+        with open(md, encoding="utf-8") as fh:
+            sys.stdout.write(fh.read())
+        print("stats: %s" % os.path.join(out_dir, "stats.json"))
+        return
     print("campaign %s: %s" % (st["definition"]["name"], out_dir))
     for pt in st["points"]:
         sets = ", ".join("%s=%s" % kv for kv in sorted(pt["grid"].items()))

@@ -144,6 +144,20 @@ def _refused(camp):
             for p in camp["points"] if p["check"] == "refused"}
 
 
+def remove_debris(out_dir):
+    """Remove the temporary files a killed orchestrator left in DIR/blocks (run and resume
+    only: a Slurm share never does, another share may be writing its own)."""
+    bdir = _blocks_dir(out_dir)
+    if not os.path.isdir(bdir):
+        return
+    for name in os.listdir(bdir):
+        if name.startswith(".") and ".tmp." in name:
+            try:
+                os.remove(os.path.join(bdir, name))
+            except OSError:
+                pass
+
+
 def block_state(camp, out_dir):
     """(specs, done, pending): every block of the plan; the names of the valid finished
     blocks; the specs still to fly (not refused, no valid .blk).  A .blk that is not the
@@ -331,6 +345,7 @@ def run_campaign(definition, out_dir, workers=None, scheduler=None, exe=None, pr
     scen = os.path.abspath(scenario_path)
     started, t0 = _now(), time.monotonic()
     camp = prepare(definition, scen, out_dir, exe)
+    remove_debris(out_dir)
     _, _, pending = block_state(camp, out_dir)
     flown, failed = fly(camp, out_dir, pending, workers, scheduler, exe, progress)
     _session(camp, out_dir, t0, started, flown, failed, workers, scheduler)
@@ -347,6 +362,7 @@ def resume(out_dir, workers=None, scheduler=None, exe=None, progress=True, repor
         raise CampaignError("%s changed since the campaign was made (definition hash "
                             "differs); its blocks would not be one campaign" % scen)
     started, t0 = _now(), time.monotonic()
+    remove_debris(out_dir)
     _, _, pending = block_state(camp, out_dir)   # includes the blocks that failed
     flown, failed = fly(camp, out_dir, pending, workers, scheduler, exe, progress)
     _session(camp, out_dir, t0, started, flown, failed, workers, scheduler)

@@ -20,8 +20,12 @@ issue's questions (k of n runs, Clopper-Pearson 95 % interval), the paired C-min
 differences of the jamming peaks (mean with its t interval, median), and the truth at the
 onset of jamming.
 
-Every quantile comes from dist.py.  dumps() writes the contract's text form: 9 significant
-digits, NaN and infinities as null, keys sorted, indent 1.
+A point's "lin" holds the linearizations with at least one ok run (a refused point's is
+empty); each point carries its own cycle axis ("t_s", "jammed", "windows": a grid may move
+the jamming window), and the top level repeats the first such point's.  Override values are
+the strings igi-sim's --set got.  Every quantile comes from dist.py.  dumps() writes the
+contract's text form: 9 significant digits, NaN and infinities as null, keys sorted,
+indent 1.
 """
 
 import math
