@@ -120,18 +120,28 @@ def accept(blocks_dir, spec, designs, rc, out, err):
 
 def run_local(jobs, workers, on_done):
     """Run jobs [(spec, argv)] with up to workers concurrent processes; on_done(spec, rc,
-    stdout, stderr) in this thread as each finishes."""
+    stdout, stderr) in this thread as each finishes.  At most 2 x workers blocks are in
+    flight or waiting to be written, so memory does not grow with the campaign."""
     workers = max(1, int(workers))
     if workers == 1:
         for spec, argv in jobs:
             rc, out, err = task.run_worker(argv)
             on_done(spec, rc, out, err)
         return
+    todo = list(jobs)
+    todo.reverse()
     with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
-        futs = {pool.submit(task.run_worker, argv): spec for spec, argv in jobs}
-        for f in concurrent.futures.as_completed(futs):
-            rc, out, err = f.result()
-            on_done(futs[f], rc, out, err)
+        running = {}
+        while todo or running:
+            while todo and len(running) < 2 * workers:
+                spec, argv = todo.pop()
+                running[pool.submit(task.run_worker, argv)] = spec
+            done, _ = concurrent.futures.wait(running,
+                                              return_when=concurrent.futures.FIRST_COMPLETED)
+            for f in done:
+                spec = running.pop(f)
+                rc, out, err = f.result()
+                on_done(spec, rc, out, err)
 
 
 def run_dask(jobs, address, scenario_path, on_done):
@@ -156,12 +166,14 @@ def run_dask(jobs, address, scenario_path, on_done):
                               key="igi-block-%s-%d" % (spec.name, time.time_ns()))
             futs[f] = spec
         for f in distributed.as_completed(list(futs)):
-            spec = futs[f]
+            spec = futs.pop(f)
             try:
                 rc, out, err = f.result()
             except Exception as e:  # a task that raised: the block failed
                 rc, out, err = 1, b"", "Dask task failed: %s: %s" % (type(e).__name__, e)
+            f.release()   # the cluster may forget the block's bytes now
             on_done(spec, rc, out, err)
+            del out
     finally:
         client.close()
 
