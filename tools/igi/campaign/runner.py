@@ -3,7 +3,8 @@ running and resuming its blocks, Slurm shares, the reduction and the report.
 
     DIR/campaign.json   the definition (as given, canonical) and what it resolved to, the
                         software version, the definition hash, the points' pre-check, the
-                        per-run status, the sessions' timing
+                        per-run status, the timing (each session of run / resume, and
+                        their total)
     DIR/blocks/*.blk    the finished blocks (plan.block_name); *.blk.failed for a block
                         whose worker process failed
     DIR/stats.json      the statistics (stats.py); the same bytes for any worker count,
@@ -326,6 +327,11 @@ def _session(camp, out_dir, t0, started, flown, failed, workers, scheduler):
                              "runs_per_s": round(flown / el, 3) if el > 0 else None,
                              "workers": None if scheduler else (workers or os.cpu_count()),
                              "scheduler": scheduler})
+    total_s = sum(x["elapsed_s"] for x in camp["sessions"])
+    total_runs = sum(x["runs_flown"] for x in camp["sessions"])
+    camp["timing"] = {"sessions": len(camp["sessions"]), "elapsed_s": round(total_s, 3),
+                      "runs_flown": total_runs,
+                      "runs_per_s": round(total_runs / total_s, 3) if total_s > 0 else None}
     _write_json(os.path.join(out_dir, "campaign.json"), camp)
 
 
