@@ -1,11 +1,11 @@
 # tests/campaign -- the campaign orchestrator and statistics (tools/igi/campaign,
-# tools/campaign.py).  Host double builds only, not the sanitizer and coverage presets (the
-# orchestration does not depend on the filter's precision or the build type; the worker's
-# own tests are tests/campaign_block).  Each case of
-# test_campaign.py is one CTest test (campaign_<case>); the orchestration cases fly the
-# fake worker fake_worker.py, the real_* cases the igi-campaign-block target when it is
-# built (skipped otherwise).  Python modules: numpy and PyYAML for every case, scipy and
-# Dask distributed for the cases that compare with them.
+# tools/campaign.py).  Host double builds only, not the sanitizer and coverage presets
+# (the orchestration does not depend on the filter's precision or the build type; the
+# worker's own tests are tests/campaign_block).  Each case of test_campaign.py is one CTest
+# test (campaign_<case>); the orchestration cases fly the fake worker fake_worker.py, the
+# real_* cases the igi-campaign-block target when it is built (skipped otherwise).  Python
+# modules: numpy and PyYAML for every case, scipy and Dask distributed for the cases that
+# compare with them.
 if(CMAKE_CROSSCOMPILING OR IGI_FLOAT OR IGI_PRESET MATCHES "asan|coverage")
   return()
 endif()
