@@ -302,8 +302,9 @@ def case_aggregation_matches_numpy(exe, work):
 
 
 def case_quantiles_match_scipy(exe, work):
-    """dist.py's chi-square, beta, t and normal quantiles against scipy.stats, 1e-10
-    relative (chi-square dof 0.5 .. 1e7; beta shapes 0.5 .. 5e4; t dof 1 .. 1e6)."""
+    """dist.py's chi-square, beta, t and normal quantiles, the ANEES bands and the
+    Clopper-Pearson intervals against scipy.stats, 1e-10 relative (chi-square dof
+    0.5 .. 1e7; beta shapes 0.5 .. 5e4; t dof 1 .. 1e6); bad arguments refused."""
     try:
         from scipy import stats as ss
     except ImportError as e:
@@ -331,6 +332,12 @@ def case_quantiles_match_scipy(exe, work):
     for p in (1e-12, 1e-5, 0.025, 0.3, 0.9, 0.975):
         a, b = dist.normal_ppf(p), ss.norm.ppf(p)
         check(abs(a - b) <= 1e-12 * abs(b), "normal_ppf(%g) = %r, scipy %r" % (p, a, b))
+    for n_runs, dim in ((1, 1), (20, 3), (20, 2), (500, 3), (1000, 1), (100000, 3)):
+        band = dist.chi2_band95(n_runs, dim)
+        want = [ss.chi2.ppf(0.025, n_runs * dim) / n_runs,
+                ss.chi2.ppf(0.975, n_runs * dim) / n_runs]
+        check(all(abs(a - b) <= 1e-10 * b for a, b in zip(band, want, strict=True)),
+              "chi2_band95(%d, %d) = %r, scipy %r" % (n_runs, dim, band, want))
     for k, n in ((0, 10), (10, 10), (3, 20), (500, 1000), (1, 100000)):
         lo, hi = dist.clopper_pearson(k, n)
         slo = 0.0 if k == 0 else ss.beta.ppf(0.025, k, n - k + 1)
