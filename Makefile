@@ -12,7 +12,14 @@
 #                        empty: the in-tree subset tests/unity); a change reconfigures
 #   make target-test     the target tests alone
 #   make bench           build and run every igi_add_bench benchmark (double
-#                        and float); JSON in build/out/
+#                        and float), then the campaign benchmark
+#                        (bench-campaign); JSON in build/out/
+#   make campaign        a Monte Carlo campaign: CAMPAIGN_SEEDS (200) seeds of
+#                        the all-random scenario, designs A, B, C, on
+#                        CAMPAIGN_WORKERS (all) cores -> build/out/campaign/;
+#                        prints the summary's main table (docs/campaign.md)
+#   make campaign-study  the campaigns of docs/campaigns.md (500 seeds, the
+#                        Section V sweep, Myers-Butler) and that page
 #   make coverage        gcovr line + branch coverage of firmware/ (host-coverage);
 #                        fails below COVERAGE_MIN_LINES / COVERAGE_MIN_BRANCHES (%)
 #   make setup           Python venv .venv from tools/requirements.txt (once)
@@ -57,7 +64,8 @@ else
 TARGET_SKIP :=
 endif
 
-.PHONY: all build test target-test bench coverage setup run lint misra analyze clean distclean
+.PHONY: all build test target-test bench bench-campaign coverage setup run lint misra analyze \
+        clean distclean campaign campaign-study
 
 all: build
 
@@ -117,6 +125,16 @@ bench: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
 	cmake --build build/host-double -j$(JOBS) --target bench
 	cmake --build build/host-float -j$(JOBS) --target bench
 	cmake -DOUT_DIR=$(CURDIR)/$(OUT) -P cmake/IgiBenchMerge.cmake
+	@$(MAKE) --no-print-directory bench-campaign
+
+# The campaign benchmark (tools/bench_campaign.py): BENCH_CAMPAIGN_MISSIONS missions x
+# A, B, C (legacy) through the orchestrator, median of 3, and the 1 -> 2 worker scaling
+# on 200 missions; build/out/bench_campaign.json.  The 60-s goal is reported, not judged.
+BENCH_CAMPAIGN_MISSIONS ?= 1000
+bench-campaign: setup build/host-double/CMakeCache.txt
+	cmake --build build/host-double -j$(JOBS) --target igi-campaign-block
+	$(VENV)/bin/python tools/bench_campaign.py --exe build/host-double/igi-campaign-block \
+	  --missions $(BENCH_CAMPAIGN_MISSIONS) --out $(OUT)/bench_campaign.json
 
 coverage: build-host-coverage
 	@command -v gcovr >/dev/null || { echo "gcovr not found (apt-get install gcovr)"; exit 1; }
@@ -232,3 +250,35 @@ results: setup
 	cmake --build build/host-double -j$(JOBS) --target igi-sim
 	$(VENV)/bin/python tools/seed_study.py --seeds 10 --out $(OUT) \
 	  --igi-sim build/host-double/igi-sim --paste docs/results.md
+
+# --- Monte Carlo campaigns (docs/campaign.md).  `make campaign`: CAMPAIGN_SEEDS seeds
+# of the all-random scenario, designs A, B, C, the scenario's linearization, on
+# CAMPAIGN_WORKERS local processes (empty: every core); resumes an interrupted run of
+# the same definition; prints the main table of build/out/campaign/summary.md.
+CAMPAIGN_SEEDS ?= 200
+CAMPAIGN_WORKERS ?=
+CAMPAIGN_SCENARIO ?= tools/scenarios/f4_mission_random.yaml
+CAMPAIGN_OUT := $(OUT)/campaign
+campaign: setup build/host-double/CMakeCache.txt
+	cmake --build build/host-double -j$(JOBS) --target igi-campaign-block igi-sim
+	@lin=$$(build/host-double/igi-sim --scenario $(CAMPAIGN_SCENARIO) --dump-scenario-json - \
+	  | $(VENV)/bin/python -c 'import json, sys; print(json.load(sys.stdin)["filter"]["linearization"])') \
+	  && set -x && $(VENV)/bin/python tools/campaign.py run --scenario $(CAMPAIGN_SCENARIO) \
+	  --designs A,B,C --linearizations $$lin --seeds 1:$(CAMPAIGN_SEEDS) --out $(CAMPAIGN_OUT) \
+	  --exe build/host-double/igi-campaign-block \
+	  $(if $(CAMPAIGN_WORKERS),--workers $(CAMPAIGN_WORKERS))
+	@$(VENV)/bin/python -c 'import sys; sys.path.insert(0, "tools"); \
+	  from igi.campaign.report import main_table; \
+	  sys.stdout.write(main_table(open("$(CAMPAIGN_OUT)/summary.md", encoding="utf-8").read()))'
+	@echo "summary: $(CAMPAIGN_OUT)/summary.md, figures: $(CAMPAIGN_OUT)/figures/"
+
+# The campaigns docs/campaigns.md reports (tools/campaign_study.py): >= 500 seeds of the
+# random scenario (A, B, C, both linearizations), the Section V sweep (jamming-onset
+# altitude x initial e_po, B and C), Myers-Butler (design C's two scale-factor models);
+# into build/out/campaigns/, then the page from their stats (and bench_campaign.json).
+campaign-study: setup build/host-double/CMakeCache.txt
+	cmake --build build/host-double -j$(JOBS) --target igi-campaign-block
+	$(VENV)/bin/python tools/campaign_study.py --out $(OUT)/campaigns \
+	  --exe build/host-double/igi-campaign-block \
+	  $(if $(CAMPAIGN_WORKERS),--workers $(CAMPAIGN_WORKERS)) \
+	  --bench $(OUT)/bench_campaign.json --fragment docs/campaigns.md
