@@ -922,16 +922,19 @@ def write_text_atomic(path, text):
     os.replace(tmp, path)
 
 
-def write_outputs(campaign_dir, stats):
+def write_outputs(campaign_dir, stats, *, draw=True):
     """Write DIR/summary.md and DIR/figures/*.png for the campaign's stats (the contract
-    of igi.campaign: never changes stats.json or the blocks).  The figures need matplotlib.
-    summary.md lists the figures that follow from the stats alone (figures.planned), so
-    that it stays a function of the stats; the histograms, drawn from the blocks' per-run
-    rows when the blocks are there, are named by pattern."""
+    of igi.campaign: never changes stats.json or the blocks).  The figures need matplotlib
+    (draw=False leaves them as they are, for a summary alone).  summary.md lists the
+    figures that follow from the stats alone (figures.planned), so that it stays a
+    function of the stats; the histograms, drawn from the blocks' per-run rows when the
+    blocks are there, are named by pattern.  summary.md is written to a temporary file
+    and renamed: a reader sees the old or the new one, never a part."""
     from igi.campaign import figures
 
     fig_dir = os.path.join(campaign_dir, "figures")
     os.makedirs(fig_dir, exist_ok=True)
-    figures.write_figures(campaign_dir, stats, fig_dir)
+    if draw:
+        figures.write_figures(campaign_dir, stats, fig_dir)
     write_text_atomic(os.path.join(campaign_dir, "summary.md"),
                       render_summary(stats, campaign_dir, figures.planned(stats)))
