@@ -168,13 +168,13 @@ def claim_answer(st, lin):
 def section_sweep(st):
     out = ["## 3. The Section V claim: jamming onset altitude and zero-setting error", ""]
     d = report.definition(st)
-    grid = d.get("grid") or {}
+    grid = {k: (d.get("grid") or {})[k] for k in report.grid_keys(st)}
     out += ["The report closes (Section V): had the period of jamming started at a higher "
             "altitude or had the zero-setting error been smaller, C's errors would have been "
             "smaller. Grid: %s; fixed: %s; designs %s, %s seeds per point." % (
                 "; ".join("`%s` in %s" % (k, ", ".join(str(v) for v in vs))
                           for k, vs in grid.items()),
-                ", ".join("`%s=%s`" % kv for kv in (d.get("set") or {}).items()) or "none",
+                ", ".join("`%s=%s`" % kv for kv in report.set_items(st)) or "none",
                 ", ".join(d.get("designs") or []), report.get(d, "seeds", "count")), ""]
     for lin in d.get("linearizations") or []:
         out += report.table(["point"] + ["`%s`" % k for k in grid]

@@ -11,7 +11,7 @@ endif()
 set(_cr_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(_cr_cases
   fmt_rules summary_sections consistency_numbers probability_numbers jamming_numbers
-  summary_deterministic figures_written block_reader grid_sweep grid_myers_butler
+  summary_deterministic summary_from_memory figures_written block_reader grid_sweep grid_myers_butler
   failed_points main_table fragment fragment_claim_refuted fragment_bad_options
   bench_args)
 foreach(_c IN LISTS _cr_cases)

@@ -183,7 +183,11 @@ def sweep():
                              designs=("B", "C"), cb_dh=cb, cb_dvz=cb / 100.0,
                              scale=cb / 300.0))
             i += 1
-    return stats(pts, definition(grid=keys, designs=("B", "C")))
+    defn = definition(grid=keys, designs=("B", "C"))
+    defn["grid_keys"] = list(keys)   # the order stats.json keeps (its mappings are sorted)
+    defn["set"] = {"error_sources.e_po.draw": "false"}
+    defn["set_keys"] = ["error_sources.e_po.draw"]
+    return stats(pts, defn)
 
 
 def myers_butler():

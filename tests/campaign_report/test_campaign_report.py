@@ -109,7 +109,7 @@ def case_summary_sections(work):
           "runs row")
     cmd = ("    python3 tools/campaign.py run --scenario tools/scenarios/f4_mission_random.yaml "
            "--designs A,B,C --linearizations legacy,best_estimate --seeds 1:40 "
-           "--set gps.sigma_pr_ft=20 --block-size 20 --out build/out/campaign")
+           "--set gps.sigma_pr_ft=20 --block-size 20 --out DIR")
     check(cmd in lines, "the command line:\n%s" % line_starting(text, "    python3"))
     check("Windows (s): before jamming [30, 145], in jamming [150, 220], after jamming "
           "[225, 300]" in lines, "windows line")
@@ -232,6 +232,29 @@ def case_summary_deterministic(work):
     check(not left, "temporary files left: %s" % left)
 
 
+def case_summary_from_memory(work):
+    """The orchestrator's in-memory stats (numpy arrays, full-precision floats, NaN) give
+    the summary of the stats.json it writes (9 significant digits, null): a value whose
+    3-digit rounding the 9-digit one changes (2.67500000004 -> 2.675 -> "2.67") included."""
+    import numpy as np
+
+    st = S.single()
+    g = st["points"][0]["lin"]["legacy"]["designs"]["A"]["groups"]["attitude"]
+    g["windows"]["jam"]["anees"] = 2.67500000004
+    g["anees"] = np.array(g["anees"], dtype=float)
+    g["anees"][3] = np.nan
+    st["t_s"] = np.array(st["t_s"])
+    mem = report.render_summary(st, "a", [])
+    file_form = json.loads(json.dumps(report.canonical(st), sort_keys=True, indent=1))
+    check(file_form["points"][0]["lin"]["legacy"]["designs"]["A"]["groups"]["attitude"][
+        "windows"]["jam"]["anees"] == 2.675, "the 9-digit form")
+    text = json.dumps(file_form)
+    check("NaN" not in text and "null" in text, "NaN written as null")
+    disk = report.render_summary(json.loads(text), "b", [])
+    check(mem == disk, "in-memory and stats.json summaries differ")
+    check("| 2.67 overconfident (3 % in band) |" in mem, "the rounded ANEES")
+
+
 def case_figures_written(work):
     """write_outputs draws every planned figure and, from the blocks, the histograms;
     summary.md lists the planned ones."""
@@ -302,8 +325,14 @@ def case_grid_sweep(work):
     lines = text.splitlines()
     check("## Sweep" in lines, "no sweep section")
     check(not any(ln.startswith("## Myers-Butler") for ln in lines), "Myers-Butler without key")
-    check("| 2 | 0 | 25000 | 40 | +180 [+130, +230] | +1.80 [+1.40, +2.20] | 605 | "
+    check("| point | `maneuvers[7].altitude_ft` | `error_sources.e_po.x0_ft` | runs ok |"
+          in text, "grid columns in the definition's order (grid_keys)")
+    check("| 2 | 25000 | 0 | 40 | +180 [+130, +230] | +1.80 [+1.40, +2.20] | 605 | "
           "0.525 [0.370, 0.680] | 0.875 [0.773, 0.977] |" in lines, "sweep row of point 2")
+    check(any(ln.startswith("    python3 tools/campaign.py run ") and
+              "--set error_sources.e_po.draw=false --grid 'maneuvers[7].altitude_ft=13000,25000' "
+              "--grid error_sources.e_po.x0_ft=0,500 " in ln for ln in lines),
+          "the command's grid in order")
     want = ("- legacy: as `maneuvers[7].altitude_ft` goes from 13000 to 25000, the mean C − B "
             "peak |δh| falls from 350 to 230 ft (mean over the other grid values); from the "
             "first to the last value it falls in 2 and rises in 0 of 2 rows of the other grid "
@@ -337,8 +366,8 @@ def case_grid_myers_butler(work):
           "sigma at the jamming start (cycle %d)" % S.JAM_START_CYCLE)
     check("| rms δh before jamming (ft) | 20.0 (1σ 18.0) | 75.0 (1σ 18.0) | 3.75× |" in lines,
           "pre-jamming rms altitude")
-    # dlat in feet: 1e-6 rad x (10 + k) over the cycles of [30, 145] s, times the constant
-    ks = [k for k, t in enumerate(S.T_S) if 30.0 <= t <= 145.0]
+    # dlat in feet: 1e-6 rad x (10 + k) over the cycles of [30, 145) s, times the constant
+    ks = [k for k, t in enumerate(S.T_S) if 30.0 <= t < 145.0]
     rms = math.sqrt(sum(((10.0 + k) * 1e-6 * 1.2 * report.FT_PER_RAD_N) ** 2 for k in ks)
                     / len(ks))
     row = line_starting(text, "| rms north position before jamming (ft) |")

@@ -382,7 +382,7 @@ def plot_sweep(stats, lin, path, written):
             m = np.full((len(v1), len(v2)), np.nan)
             lo, hi = m.copy(), m.copy()
             for p in points:
-                s = p.get("sets") or {}
+                s = report.point_sets(p)
                 a, b = report.label_value(s.get(keys[0])), report.label_value(s.get(keys[1]))
                 if a in lab1 and b in lab2:
                     i, j = lab1.index(a), lab2.index(b)
@@ -428,7 +428,7 @@ def plot_sweep(stats, lin, path, written):
             pts, ys, los, his = [], [], [], []
             for n, p in enumerate(points):
                 if len(keys) == 1:
-                    a = report.label_value((p.get("sets") or {}).get(keys[0]))
+                    a = report.label_value(report.point_sets(p).get(keys[0]))
                     if a not in labs:
                         continue
                     x = xs[labs.index(a)]

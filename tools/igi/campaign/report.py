@@ -157,6 +157,26 @@ def label_value(v):
 
 # ---------------------------------------------------------------- stats access
 
+def canonical(obj):
+    """The stats as stats.json holds them: numpy arrays and scalars as lists and numbers,
+    every float rounded to 9 significant digits ("%.9g") and non-finite ones as None,
+    mappings with sorted keys.  The orchestrator hands write_outputs its stats in memory;
+    reading them through this gives the same summary.md as reading stats.json back."""
+    if isinstance(obj, dict):
+        return {str(k): canonical(obj[k]) for k in sorted(obj, key=str)}
+    if isinstance(obj, (list, tuple)):
+        return [canonical(v) for v in obj]
+    if hasattr(obj, "tolist") and not isinstance(obj, (str, bytes)):
+        return canonical(obj.tolist())  # numpy array or scalar
+    if isinstance(obj, bool) or obj is None or isinstance(obj, str):
+        return obj
+    if isinstance(obj, int):
+        return obj
+    if isinstance(obj, float):
+        return float("%.9g" % obj) if math.isfinite(obj) else None
+    return obj
+
+
 def get(d, *path):
     """d[path[0]][path[1]]..., None where a level is missing or null."""
     for k in path:
@@ -190,28 +210,61 @@ def point_lins(stats, point):
 
 
 def grid_keys(stats):
-    return list((definition(stats).get("grid") or {}).keys())
+    """The grid's keys, first key slowest: the definition's "grid_keys" (stats.json sorts
+    the keys of every mapping), else the mapping's own order."""
+    d = definition(stats)
+    grid = d.get("grid") or {}
+    keys = [k for k in (d.get("grid_keys") or []) if k in grid]
+    return keys + [k for k in grid if k not in keys]
+
+
+def set_items(stats):
+    """The fixed overrides (KEY, VALUE) in the definition's order ("set_keys")."""
+    d = definition(stats)
+    sets = d.get("set") or {}
+    keys = [k for k in (d.get("set_keys") or []) if k in sets]
+    return [(k, sets[k]) for k in keys + [k for k in sets if k not in keys]]
+
+
+def point_sets(point):
+    """A point's grid values {KEY: VALUE}: "sets" in docs/campaign.md's schema ("grid" is
+    read as well, the same mapping under the name the orchestrator first gave it)."""
+    s = point.get("sets")
+    if s is None:
+        s = point.get("grid")
+    return s or {}
 
 
 def point_label(stats, point):
     """'KEY=V, KEY=V' of the point's grid values (all its sets when there is no grid)."""
-    sets = point.get("sets") or {}
+    sets = point_sets(point)
     keys = grid_keys(stats) or sorted(sets)
     parts = ["%s=%s" % (k, label_value(sets[k])) for k in keys if k in sets]
     return ", ".join(parts) if parts else "no overrides"
 
 
 def window_cycles(stats, window):
-    """Indices of the cycles of a window: t0 <= t <= t1 of stats["windows"], the jamming
-    window's cycles also flagged jammed and the others not (docs/campaign.md)."""
+    """Indices of the cycles of a window [t0, t1] of stats["windows"], as the statistics
+    take them (docs/campaign.md): before jamming t0 <= t < t1; in jamming the jammed cycles
+    with t0 <= t <= t1; after jamming the unjammed cycles with t0 < t <= t1."""
     w = get(stats, "windows", window)
     t = stats.get("t_s") or []
     jammed = stats.get("jammed") or [0] * len(t)
     if not w or len(w) != 2 or num(w[0]) is None or num(w[1]) is None:
         return []
-    want = 1 if window == "jam" else 0
-    return [k for k, tk in enumerate(t)
-            if w[0] <= tk <= w[1] and int(jammed[k] or 0) == want]
+    t0, t1 = num(w[0]), num(w[1])
+    out = []
+    for k, tk in enumerate(t):
+        j = bool(num(jammed[k]) or 0.0)
+        if window == "pre_jam":
+            ok = t0 <= tk < t1 and not j
+        elif window == "jam":
+            ok = t0 <= tk <= t1 and j
+        else:
+            ok = t0 < tk <= t1 and not j
+        if ok:
+            out.append(k)
+    return out
 
 
 def jam_start_cycle(stats):
@@ -268,7 +321,7 @@ def section_definition(stats, campaign_dir):
     req = sum(int(get(p, "runs", "requested") or 0) for p in points)
     ok = sum(int(get(p, "runs", "ok") or 0) for p in points)
     failed = sum(int(get(p, "runs", "failed") or 0) for p in points)
-    sets = d.get("set") or {}
+    sets = set_items(stats)
     grid = d.get("grid") or {}
     if first is not None and count is not None:
         seed_text = "%d .. %d (%d)" % (int(first), int(first) + int(count) - 1, int(count))
@@ -280,25 +333,26 @@ def section_definition(stats, campaign_dir):
         ("linearizations", ", ".join(d.get("linearizations") or [])),
         ("seeds", seed_text),
         ("runs per block", str(d.get("block_size", "—"))),
-        ("fixed overrides", ", ".join("`%s=%s`" % (k, label_value(sets[k])) for k in sets)
+        ("fixed overrides", ", ".join("`%s=%s`" % (k, label_value(v)) for k, v in sets)
          or "none"),
         ("grid", "; ".join("`%s`: %s" % (k, ", ".join(label_value(v) for v in grid[k]))
-                           for k in grid) + " (%d points)" % len(points) if grid else "none"),
+                           for k in grid_keys(stats)) + " (%d points)" % len(points)
+         if grid else "none"),
         ("software version", str(stats.get("software_version", "—"))),
         ("runs (all points, linearizations)", "%d requested, %d ok, %d failed"
          % (req, ok, failed)),
     ]
     out = ["## Definition", ""]
     out += table(["", ""], rows)
-    out += ["", "The same campaign from the command line (resume with "
-            "`python3 tools/campaign.py resume DIR`):", "", "    " + command_line(stats,
-                                                                               campaign_dir),
-            ""]
+    out += ["", "The same campaign from the command line, DIR being this directory (resume "
+            "with `python3 tools/campaign.py resume DIR`):", "",
+            "    " + command_line(stats, campaign_dir), ""]
     return out
 
 
-def command_line(stats, campaign_dir):
-    """The tools/campaign.py command equivalent to the definition."""
+def command_line(stats, campaign_dir=None):
+    """The tools/campaign.py command equivalent to the definition, the directory written
+    DIR: the summary depends on the stats alone, not on how the directory was named."""
     d = definition(stats)
     seeds = d.get("seeds") or {}
     args = ["python3", "tools/campaign.py", "run"]
@@ -310,16 +364,15 @@ def command_line(stats, campaign_dir):
         args += ["--linearizations", ",".join(d["linearizations"])]
     if seeds.get("first") is not None and seeds.get("count") is not None:
         args += ["--seeds", "%d:%d" % (int(seeds["first"]), int(seeds["count"]))]
-    for k, v in (d.get("set") or {}).items():
+    for k, v in set_items(stats):
         args += ["--set", "%s=%s" % (k, label_value(v))]
-    for k, vs in (d.get("grid") or {}).items():
-        args += ["--grid", "%s=%s" % (k, ",".join(label_value(v) for v in vs))]
+    for k in grid_keys(stats):
+        args += ["--grid", "%s=%s" % (k, ",".join(label_value(v) for v in d["grid"][k]))]
     if d.get("block_size") is not None:
         args += ["--block-size", str(d["block_size"])]
     if d.get("keep_runs"):
         args += ["--keep-runs"]
-    args += ["--out", os.path.normpath(campaign_dir) if campaign_dir else "DIR"]
-    return " ".join(shlex.quote(a) for a in args)
+    return " ".join(shlex.quote(a) for a in args) + " --out DIR"
 
 
 def verdict_cell(w, key="anees"):
@@ -573,7 +626,7 @@ def sweep_rows(stats, lin):
     keys = grid_keys(stats)
     rows = []
     for p in stats.get("points") or []:
-        sets = p.get("sets") or {}
+        sets = point_sets(p)
         pd = get(p, "lin", lin)
         row = [str(p.get("index"))] + [label_value(sets.get(k, "—")) for k in keys]
         row.append(str(get(p, "runs", "ok") or 0))
@@ -598,7 +651,7 @@ def trend(stats, lin, key, value_of):
     others = [k for k in keys if k != key]
     by_value, by_other, label = {}, {}, {}
     for p in stats.get("points") or []:
-        sets = p.get("sets") or {}
+        sets = point_sets(p)
         v = numeric(sets.get(key))
         y = value_of(get(p, "lin", lin))
         if v is None or y is None or y[0] is None:
@@ -698,7 +751,7 @@ def mb_pairs(stats):
     others = [k for k in grid_keys(stats) if k != MB_KEY]
     by = {}
     for p in stats.get("points") or []:
-        sets = p.get("sets") or {}
+        sets = point_sets(p)
         variant = str(sets.get(MB_KEY))
         o = tuple("%s=%s" % (k, label_value(sets.get(k))) for k in others)
         by.setdefault(o, {})[variant] = p
@@ -863,8 +916,9 @@ def section_figures(figure_names):
 # ---------------------------------------------------------------- the document
 
 def render_summary(stats, campaign_dir=None, figure_names=()):
-    """summary.md's text: a pure function of the stats, the directory name and the list of
-    figure names (itself a function of the stats, figures.planned)."""
+    """summary.md's text: a pure function of the stats and the list of figure names
+    (itself a function of the stats, figures.planned); campaign_dir is not written."""
+    stats = canonical(stats)
     d = definition(stats)
     name = d.get("name") or "campaign"
     out = ["# Monte Carlo campaign: %s" % name, "",
@@ -932,6 +986,7 @@ def write_outputs(campaign_dir, stats, *, draw=True):
     and renamed: a reader sees the old or the new one, never a part."""
     from igi.campaign import figures
 
+    stats = canonical(stats)
     fig_dir = os.path.join(campaign_dir, "figures")
     os.makedirs(fig_dir, exist_ok=True)
     if draw:
