@@ -11,13 +11,14 @@ Runs a campaign of --missions seeds (designs A, B, C, one linearization) through
 orchestrator (igi.campaign.runner.run_campaign, local process pool of --workers, default
 every core) --repeat times, each in a fresh Python process and a fresh directory, and
 reports the median wall time, missions per second and per second per core, and the peak
-resident memory of the orchestrator (getrusage RUSAGE_SELF) and of the largest worker
-(RUSAGE_CHILDREN: Linux keeps the largest of every descendant waited for).  Then the
+resident memory, at the end of the campaign, of the orchestrator (getrusage RUSAGE_SELF)
+and of the largest worker (RUSAGE_CHILDREN: Linux keeps the largest of every descendant
+waited for).  Then the
 scaling: --scaling-missions missions with 1 worker and with 2.  The wall time covers the
 campaign's runs and the statistics (stats.json), not the report (summary.md and figures),
-which is timed apart (report_s).  The issue's goal, 1000 missions x A, B, C in <= 60 s on
-the 2-core machine with <= 500 MB, is reported (goal_met), never asserted: timings are not
-tests (docs/build.md).
+which is timed apart, once, after the first run (report_s).  The issue's goal, 1000
+missions x A, B, C in <= 60 s on the 2-core machine with <= 500 MB, is reported
+(goal_met), never asserted: timings are not tests (docs/build.md).
 
 --dry-run prints the plan (the campaign definitions and the measurements) as JSON and
 exits without running anything.  Exit 0: the JSON was written (FILE.tmp, then renamed);
@@ -141,15 +142,17 @@ def one(spec_json):
     stats = runner.run_campaign(spec["definition"], spec["dir"], workers=spec["workers"],
                                 exe=spec["exe"], progress=False)
     wall = time.perf_counter() - t0
-    t1 = time.perf_counter()
-    real_write(spec["dir"], stats)
-    report_s = time.perf_counter() - t1
+    rss_self = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    rss_children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    report_s = None
+    if spec.get("report"):
+        t1 = time.perf_counter()
+        real_write(spec["dir"], stats)
+        report_s = time.perf_counter() - t1
     n_ok = sum(int(((p.get("runs") or {}).get("ok")) or 0) for p in stats.get("points", []))
     print(json.dumps({
-        "wall_s": wall, "report_s": report_s, "n_ok": n_ok,
-        "maxrss_self_kb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss,
-        "maxrss_children_kb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss,
-        "software_version": stats.get("software_version")}))
+        "wall_s": wall, "report_s": report_s, "n_ok": n_ok, "maxrss_self_kb": rss_self,
+        "maxrss_children_kb": rss_children, "software_version": stats.get("software_version")}))
     return 0
 
 
@@ -160,7 +163,7 @@ def measure(a, missions, workers, repeat, tag):
         d = os.path.join(a.work, "%s_w%d_r%d" % (tag, workers, r))
         shutil.rmtree(d, ignore_errors=True)
         spec = {"definition": definition(a, missions), "dir": d, "workers": workers,
-                "exe": os.path.abspath(a.exe)}
+                "exe": os.path.abspath(a.exe), "report": tag == "campaign" and r == 0}
         p = subprocess.run([sys.executable, os.path.abspath(__file__), "--one",
                             json.dumps(spec)], capture_output=True, text=True)
         if p.returncode != 0:
@@ -188,7 +191,7 @@ def summarize(a, main, scaling):
         "campaign_block_size": a.block_size, "campaign_wall_s": walls,
         "campaign_wall_median_s": med, "campaign_missions_per_s": a.missions / med,
         "campaign_missions_per_s_per_core": a.missions / med / a.workers,
-        "campaign_report_s": statistics.median(r["report_s"] for r in main),
+        "campaign_report_s": main[0]["report_s"],
         "campaign_peak_rss_orchestrator_mb": rss_self,
         "campaign_peak_rss_largest_worker_mb": rss_child,
         "campaign_goal": "%d missions x A, B, C in <= %g s, <= %g MB" % (GOAL_MISSIONS, GOAL_S,
