@@ -565,7 +565,10 @@ def section_point(stats, point, level):
     main += table(["group (dim)", "design", "linearization", "runs N", "95 % band",
                    "before jamming", "in jamming", "after jamming"],
                   consistency_rows(stats, point))
-    main += [""] + consistency_conclusions(stats, point) + [""]
+    main += ["", "(ANEES: the window's mean of the per-cycle average NEES of the group; a "
+             "consistent filter's is near the group's dimension, inside the band; above it "
+             "the filter is overconfident, its 1-sigma too small)", ""]
+    main += consistency_conclusions(stats, point) + [""]
     main += [h + " Probabilities over the runs (Clopper-Pearson 95 %)", ""]
     main += table(["event", "linearization", "P", "95 % CI", "runs k / n"],
                   probability_rows(stats, point))
