@@ -247,7 +247,7 @@ def plot_anees(stats, point, lin, path, written):
                 ax.axhline(band[1], color=COLORS[d], lw=0.6, ls=":")
         ax.set_yscale("log")
         ax.set_ylabel("ANEES %s" % g, fontsize=8)
-        ax.grid(True, lw=0.3, which="both")
+        ax.grid(True, lw=0.3)
         ax.legend(loc="upper right", fontsize=7, ncol=3)
     axs[0].set_title("Average NEES per state group, %s (dotted: 95 %% band for N runs)" % lin,
                      fontsize=9)
