@@ -104,7 +104,8 @@ def section_random(st):
     if not p or not p.get("lin"):
         return out + ["No successful run.", ""]
     d = report.definition(st)
-    out += ["%s seeds of `%s`, designs %s, linearizations %s; %s runs ok, %s failed. ANEES "
+    out += ["%s seeds of `%s`, designs %s, linearizations %s; %s runs ok, %s failed (seeds × "
+            "linearizations). ANEES "
             "of each state group (the mean over the window's cycles of the per-cycle average "
             "NEES), its two-sided 95 %% chi-square band for N runs, the verdict and the "
             "fraction of the window's cycles inside the band." % (

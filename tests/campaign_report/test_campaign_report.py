@@ -375,8 +375,8 @@ def case_grid_myers_butler(work):
           "north rms in feet: %r, expected %s" % (row, report.fmt(rms)))
     check("- its e_seff 1σ at the jamming start is smaller (5.00e-04 against 0.0100): yes"
           in lines, "count 1")
-    check("- its rms latitude, longitude and clock errors before jamming are larger (0 of 3): "
-          "no" in lines, "count 3")
+    check("- its rms latitude, longitude and clock errors before jamming are larger (0 of 3; "
+          "north 1.00×, east 1.00×, clock 1.00×): no" in lines, "count 3")
     check("- its altimeter state is overconfident before jamming (ANEES 37.5): yes" in lines,
           "count 4")
     check(sum(1 for ln in lines if "holds on 3 of these 4 counts" in ln) == 2,

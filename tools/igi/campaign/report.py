@@ -868,7 +868,10 @@ def mb_conclusions(fw, fc):
                    larger(fc["rms_dh"], fw["rms_dh"])))
     llc = [larger(fc["rms_" + s], fw["rms_" + s]) for s in ("dlat", "dlon", "dtu")]
     checks.append(("its rms latitude, longitude and clock errors before jamming are larger "
-                   "(%d of 3)" % sum(llc), all(llc)))
+                   "(%d of 3; north %s, east %s, clock %s)" % (
+                       sum(llc), ratio_text(fc["rms_dlat"], fw["rms_dlat"]),
+                       ratio_text(fc["rms_dlon"], fw["rms_dlon"]),
+                       ratio_text(fc["rms_dtu"], fw["rms_dtu"])), all(llc)))
     an = get(fc, "anees_altimeter", "verdict")
     checks.append(("its altimeter state is %s before jamming (ANEES %s)"
                    % (an or "—", fmt(get(fc, "anees_altimeter", "anees"))),
