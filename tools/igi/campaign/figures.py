@@ -394,10 +394,12 @@ def plot_sweep(stats, lin, path, written):
             for i in range(len(v1)):
                 for j in range(len(v2)):
                     if np.isfinite(m[i, j]):
+                        dark = abs(m[i, j]) > 0.6 * lim  # white text on the deep colours
                         ax.text(i, j, "%s\n[%s, %s]" % (report.fmt_signed(m[i, j]),
                                                         report.fmt_signed(lo[i, j]),
                                                         report.fmt_signed(hi[i, j])),
-                                ha="center", va="center", fontsize=7)
+                                ha="center", va="center", fontsize=7,
+                                color="white" if dark else "black")
             ax.set_xticks(range(len(v1)), lab1)
             ax.set_yticks(range(len(v2)), lab2)
             ax.set_xlabel(keys[0], fontsize=8)
