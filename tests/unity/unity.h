@@ -15,7 +15,7 @@
  *   Plain       TEST_ASSERT(c), TEST_ASSERT_TRUE(c), TEST_ASSERT_FALSE(c),
  *               TEST_ASSERT_NULL(p), TEST_ASSERT_NOT_NULL(p)
  *   Integers    TEST_ASSERT_EQUAL(e, a), TEST_ASSERT_EQUAL_INT(e, a),
- *               TEST_ASSERT_EQUAL_UINT(e, a)
+ *               TEST_ASSERT_EQUAL_UINT(e, a), TEST_ASSERT_EQUAL_UINT32(e, a)
  *   Strings     TEST_ASSERT_EQUAL_STRING(e, a)
  *   Memory      TEST_ASSERT_EQUAL_MEMORY(e, a, len)
  *   Float       TEST_ASSERT_FLOAT_WITHIN(delta, e, a), TEST_ASSERT_EQUAL_FLOAT(e, a),
@@ -66,6 +66,7 @@
 
 #include <setjmp.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #define UNITY_VERSION_IGI_SUBSET 1
 
@@ -186,6 +187,11 @@ void UnityAssertDoubleOrder(UNITY_DOUBLE threshold, UNITY_DOUBLE actual,
     UnityAssertEqualUint((UNITY_UINT)(expected), (UNITY_UINT)(actual), (message), UNITY_LINE_)
 #define TEST_ASSERT_EQUAL_UINT(expected, actual) \
     TEST_ASSERT_EQUAL_UINT_MESSAGE(expected, actual, NULL)
+/* Unity compares the 32-bit values; both are converted to uint32_t first. */
+#define TEST_ASSERT_EQUAL_UINT32_MESSAGE(expected, actual, message) \
+    TEST_ASSERT_EQUAL_UINT_MESSAGE((uint32_t)(expected), (uint32_t)(actual), message)
+#define TEST_ASSERT_EQUAL_UINT32(expected, actual) \
+    TEST_ASSERT_EQUAL_UINT32_MESSAGE(expected, actual, NULL)
 
 /* ---- Strings and memory ------------------------------------------------ */
 #define TEST_ASSERT_EQUAL_STRING_MESSAGE(expected, actual, message) \
