@@ -122,20 +122,28 @@ def _check_header(h, where):
             _fail(where, "header windows.jam entries must be [start_s, end_s]")
 
 
-def parse_block(data, where="<block>"):
-    """A Block from the bytes of a block file; BlockError when they are not one."""
-    if not data.startswith(MAGIC):
-        _fail(where, "not a campaign block (first line is not 'IGICAMP 1')")
-    nl = data.find(b"\n", len(MAGIC))
+def parse_container(data, where, magic, kind, check_header, expected):
+    """(header, {name: float64 ndarray}) from the bytes of a container file: the framing
+    every igi binary output shares (a magic line, one JSON header line, little-endian
+    binary64 arrays concatenated at the header's offsets).  magic: the first line's bytes;
+    kind: what the file should be, for the messages; check_header(h, where) raises
+    BlockError for a bad header; expected(h): [(name, shape)] of the arrays it must hold.
+    BlockError (naming where) when the bytes are not such a file."""
+    if not data.startswith(magic):
+        _fail(where, "not %s (first line is not '%s')"
+              % (kind, magic.decode("ascii").strip()))
+    nl = data.find(b"\n", len(magic))
     if nl < 0:
         _fail(where, "header line is not terminated")
     try:
-        h = json.loads(data[len(MAGIC):nl].decode("utf-8"))
+        h = json.loads(data[len(magic):nl].decode("utf-8"))
     except (UnicodeDecodeError, ValueError) as e:
         _fail(where, "header is not JSON: %s" % e)
     if not isinstance(h, dict):
         _fail(where, "header is not a JSON object")
-    _check_header(h, where)
+    check_header(h, where)
+    if not isinstance(h.get("arrays"), list):
+        _fail(where, "header has no list 'arrays'")
     body = memoryview(data)[nl + 1:]
     listed = {}
     pos = 0
@@ -159,7 +167,7 @@ def parse_block(data, where="<block>"):
         _fail(where, "arrays need %d bytes after the header, the file has %d"
               % (pos, len(body)))
     arrays = {}
-    for name, shape in expected_arrays(h):
+    for name, shape in expected(h):
         if name not in listed:
             _fail(where, "array %s is missing" % name)
         got, off, count = listed[name]
@@ -169,6 +177,13 @@ def parse_block(data, where="<block>"):
     extra = sorted(set(listed) - set(arrays))
     if extra:
         _fail(where, "unknown arrays %s" % ", ".join(extra))
+    return h, arrays
+
+
+def parse_block(data, where="<block>"):
+    """A Block from the bytes of a block file; BlockError when they are not one."""
+    h, arrays = parse_container(data, where, MAGIC, "a campaign block", _check_header,
+                                expected_arrays)
     return Block(h, arrays)
 
 
@@ -182,14 +197,15 @@ def read_block(path):
     return parse_block(data, path)
 
 
-def write_block(header, arrays):
-    """The bytes of a block file: header (without "arrays", which is filled in here in the
-    expected_arrays order) and arrays (name -> array of the expected shape)."""
+def write_container(magic, header, arrays, expected):
+    """The bytes of a container file (parse_container's inverse): header without "arrays",
+    which is filled in here in the order of expected(header) ([(name, shape)]), and arrays
+    (name -> array of that shape)."""
     h = dict(header)
     layout = []
     chunks = []
     pos = 0
-    for name, shape in expected_arrays(h):
+    for name, shape in expected(h):
         a = np.ascontiguousarray(np.asarray(arrays[name], dtype="<f8"))
         if a.shape != shape:
             raise ValueError("array %s has shape %s, expected %s" % (name, a.shape, shape))
@@ -198,4 +214,10 @@ def write_block(header, arrays):
         pos += a.nbytes
     h["arrays"] = layout
     head = json.dumps(h, separators=(",", ":"), allow_nan=False).encode("utf-8")
-    return MAGIC + head + b"\n" + b"".join(chunks)
+    return magic + head + b"\n" + b"".join(chunks)
+
+
+def write_block(header, arrays):
+    """The bytes of a block file: header (without "arrays", which is filled in here in the
+    expected_arrays order) and arrays (name -> array of the expected shape)."""
+    return write_container(MAGIC, header, arrays, expected_arrays)
