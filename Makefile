@@ -13,13 +13,19 @@
 #   make target-test     the target tests alone
 #   make bench           build and run every igi_add_bench benchmark (double
 #                        and float), then the campaign benchmark
-#                        (bench-campaign); JSON in build/out/
+#                        (bench-campaign) and the covariance-analysis benchmark
+#                        (bench-covariance); JSON in build/out/
 #   make campaign        a Monte Carlo campaign: CAMPAIGN_SEEDS (200) seeds of
 #                        the all-random scenario, designs A, B, C, on
 #                        CAMPAIGN_WORKERS (all) cores -> build/out/campaign/;
 #                        prints the summary's main table (docs/campaign.md)
 #   make campaign-study  the campaigns of docs/campaigns.md (500 seeds, the
 #                        Section V sweep, Myers-Butler) and that page
+#   make covariance      the covariance analysis and error budget of the
+#                        all-random scenario, A, B, C -> build/out/covariance/
+#                        (docs/covariance.md)
+#   make covariance-check  the analysis against a COVARIANCE_SEEDS (500) seed
+#                        campaign -> build/out/covariance-check/covariance.md
 #   make coverage        gcovr line + branch coverage of firmware/ (host-coverage);
 #                        fails below COVERAGE_MIN_LINES / COVERAGE_MIN_BRANCHES (%)
 #   make setup           Python venv .venv from tools/requirements.txt (once)
@@ -65,7 +71,7 @@ TARGET_SKIP :=
 endif
 
 .PHONY: all build test target-test bench bench-campaign coverage setup run lint misra analyze \
-        clean distclean campaign campaign-study
+        clean distclean campaign campaign-study covariance covariance-check bench-covariance
 
 all: build
 
@@ -126,6 +132,7 @@ bench: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
 	cmake --build build/host-float -j$(JOBS) --target bench
 	cmake -DOUT_DIR=$(CURDIR)/$(OUT) -P cmake/IgiBenchMerge.cmake
 	@$(MAKE) --no-print-directory bench-campaign
+	@$(MAKE) --no-print-directory bench-covariance
 
 # The campaign benchmark (tools/bench_campaign.py): BENCH_CAMPAIGN_MISSIONS missions x
 # A, B, C (legacy) through the orchestrator, median of 3, and the 1 -> 2 worker scaling
@@ -135,6 +142,14 @@ bench-campaign: setup build/host-double/CMakeCache.txt
 	cmake --build build/host-double -j$(JOBS) --target igi-campaign-block
 	$(VENV)/bin/python tools/bench_campaign.py --exe build/host-double/igi-campaign-block \
 	  --missions $(BENCH_CAMPAIGN_MISSIONS) --out $(OUT)/bench_campaign.json
+
+# The covariance benchmark (tools/bench_covariance.py): igi-covariance on the 1500-s
+# all-random mission, A, B, C, median of 3; build/out/bench_covariance.json.  The 30-s goal
+# is reported, not judged.
+bench-covariance: setup build/host-double/CMakeCache.txt
+	cmake --build build/host-double -j$(JOBS) --target igi-covariance
+	$(VENV)/bin/python tools/bench_covariance.py --exe build/host-double/igi-covariance \
+	  --out $(OUT)/bench_covariance.json
 
 coverage: build-host-coverage
 	@command -v gcovr >/dev/null || { echo "gcovr not found (apt-get install gcovr)"; exit 1; }
@@ -282,3 +297,33 @@ campaign-study: setup build/host-double/CMakeCache.txt
 	  --exe build/host-double/igi-campaign-block \
 	  $(if $(CAMPAIGN_WORKERS),--workers $(CAMPAIGN_WORKERS)) \
 	  --bench $(OUT)/bench_campaign.json --fragment docs/campaigns.md
+
+# --- Covariance analysis (docs/covariance.md).  `make covariance`: the error budget of
+# COVARIANCE_SCENARIO (the all-random scenario), A, B, C, its linearization ->
+# build/out/covariance/ (covariance.blk, budget.json, summary.md, figures/); prints the
+# summary's first design.  `make covariance-check`: the same against a COVARIANCE_SEEDS
+# campaign (build/out/covariance-check/campaign/, resumed when it is there) ->
+# build/out/covariance-check/covariance.md.
+COVARIANCE_SCENARIO ?= tools/scenarios/f4_mission_random.yaml
+COVARIANCE_SEEDS ?= 500
+COVARIANCE_OUT := $(OUT)/covariance
+COVARIANCE_LIN = $$(build/host-double/igi-sim --scenario $(COVARIANCE_SCENARIO) \
+  --dump-scenario-json - | $(VENV)/bin/python -c \
+  'import json, sys; print(json.load(sys.stdin)["filter"]["linearization"])')
+covariance: setup build/host-double/CMakeCache.txt
+	cmake --build build/host-double -j$(JOBS) --target igi-covariance igi-sim
+	@lin=$(COVARIANCE_LIN) && set -x && $(VENV)/bin/python tools/covariance.py run \
+	  --scenario $(COVARIANCE_SCENARIO) --designs A,B,C --linearization $$lin \
+	  --exe build/host-double/igi-covariance --out $(COVARIANCE_OUT)
+	@sed -n '/^## Design A/,/^## Design B/p' $(COVARIANCE_OUT)/summary.md | sed '$$d'
+	@echo "summary: $(COVARIANCE_OUT)/summary.md, budget: $(COVARIANCE_OUT)/budget.json, figures: $(COVARIANCE_OUT)/figures/"
+
+covariance-check: setup build/host-double/CMakeCache.txt
+	cmake --build build/host-double -j$(JOBS) --target igi-covariance igi-campaign-block igi-sim
+	@lin=$(COVARIANCE_LIN) && set -x && $(VENV)/bin/python tools/covariance.py check \
+	  --scenario $(COVARIANCE_SCENARIO) --designs A,B,C --linearization $$lin \
+	  --seeds 1:$(COVARIANCE_SEEDS) --exe build/host-double/igi-covariance \
+	  --campaign-exe build/host-double/igi-campaign-block \
+	  --campaign $(OUT)/covariance-check/campaign --out $(OUT)/covariance-check \
+	  $(if $(CAMPAIGN_WORKERS),--workers $(CAMPAIGN_WORKERS))
+	@echo "report: $(OUT)/covariance-check/covariance.md"
