@@ -322,14 +322,16 @@ def case_crosscheck_flags_differences(a, work):
 
 
 def case_cli_run_and_check_synthetic(a, work):
-    """tools/covariance.py run --cov FILE writes covariance.blk (the same bytes),
-    budget.json (= budget.dumps of the file), summary.md with the top-five table and the
-    figures; check --campaign DIR (a stats.json drawn from the file) writes covariance.md,
-    crosscheck.json and check_<D>.png; report DIR writes budget.json again, identical."""
+    """tools/covariance.py synthetic writes synthetic()'s bytes; run --cov FILE writes
+    covariance.blk (the same bytes), budget.json (= budget.dumps of the file), summary.md
+    with the top-five table, and the figures; check --campaign DIR (a stats.json drawn
+    from the file) writes covariance.md (with the chance count), crosscheck.json and
+    check_<D>.png; report DIR writes budget.json again, identical."""
     data, h, arr = syn_bytes()
     src = os.path.join(work, "in.blk")
-    with open(src, "wb") as fh:
-        fh.write(data)
+    cli(["synthetic", "--out", src], 0)
+    with open(src, "rb") as fh:
+        check(fh.read() == data, "covariance.py synthetic differs from synthetic()")
     out = os.path.join(work, "run")
     shutil.rmtree(out, ignore_errors=True)
     cli(["run", "--cov", src, "--out", out], 0)
@@ -356,6 +358,7 @@ def case_cli_run_and_check_synthetic(a, work):
         md = fh.read()
     check("# Cross-check with the Monte Carlo campaign" in md and "## Design C (N = 300)" in md,
           "covariance.md")
+    check("expected by chance at z = 3" in md, "covariance.md chance count")
     cj = json.load(open(os.path.join(chk, "crosscheck.json"), encoding="ascii"))
     check(cj["z"] == 3 and cj["designs"]["A"]["n_runs"] == 300, "crosscheck.json")
     check(os.path.isfile(os.path.join(chk, "figures", "check_B.png")), "check figure")
@@ -382,6 +385,8 @@ def case_cli_errors(a, work):
     check("--seeds" in p.stderr, p.stderr)
     p = cli(["check", "--cov", src, "--z", "0", "--out", out], 2)
     check("--z" in p.stderr, p.stderr)
+    p = cli(["synthetic", "--cycles", "0", "--out", os.path.join(work, "s.blk")], 2)
+    check("--cycles" in p.stderr, p.stderr)
     p = cli(["run", "--scenario", os.path.join(work, "none.yaml"), "--out", out], 2)
     check("--scenario" in p.stderr, p.stderr)
     p = cli(["run", "--exe", os.path.join(work, "no-igi-covariance"), "--out", out], 1)

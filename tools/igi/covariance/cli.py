@@ -6,6 +6,7 @@
     covariance.py check [the same options] [--seeds N | FIRST:COUNT] [--campaign DIR]
                       [--workers N] [--campaign-exe PATH] [--z Z] [--no-progress]
     covariance.py report DIR
+    covariance.py synthetic --out FILE [--cycles K]
 
 run: igi-covariance (build/host-double/) on the scenario -> DIR/covariance.blk, then
 DIR/budget.json, DIR/summary.md and DIR/figures/ (sandpile_<D>.png, rms_<D>.png).  --cov
@@ -15,6 +16,8 @@ linearization (tools/igi/campaign run_campaign into DIR/campaign, or the campaig
 --campaign DIR when its stats.json is there), and the comparison: DIR/crosscheck.json,
 DIR/covariance.md, DIR/figures/check_<D>.png.
 report: budget.json, summary.md and the figures again from DIR/covariance.blk.
+synthetic: a valid covariance file with known contents (synthetic.py), to try the tools
+without igi-covariance (run --cov FILE).
 
 Without --scenario the scenario is tools/scenarios/f4_mission_random.yaml (every error
 source drawn; the analysis treats each drawn value as a source); the linearization
@@ -239,6 +242,16 @@ def cmd_report(args):
     return 0
 
 
+def cmd_synthetic(args):
+    from . import synthetic
+
+    if args.cycles < 1:
+        raise UsageError("--cycles %d: must be positive" % args.cycles)
+    h, arrays = synthetic.synthetic(k=args.cycles)
+    write_atomic(args.out, covfile.write_cov(h, arrays))
+    return 0
+
+
 def parser():
     p = _Parser(prog="covariance.py", description=__doc__.split("\n")[0])
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
@@ -257,13 +270,17 @@ def parser():
     c.add_argument("--no-progress", action="store_true", help="no progress bar")
     rp = sub.add_parser("report", help="budget, tables and figures again from DIR")
     rp.add_argument("dir", help="a directory written by run or check")
+    sy = sub.add_parser("synthetic", help="a synthetic covariance file (known contents)")
+    sy.add_argument("--out", required=True, help="the file to write")
+    sy.add_argument("--cycles", type=int, default=60, help="cycles (default 60)")
     return p
 
 
 def main(argv=None):
     try:
         args = parser().parse_args(argv)
-        return {"run": cmd_run, "check": cmd_check, "report": cmd_report}[args.cmd](args)
+        return {"run": cmd_run, "check": cmd_check, "report": cmd_report,
+                "synthetic": cmd_synthetic}[args.cmd](args)
     except UsageError as e:
         print("covariance.py: %s" % e, file=sys.stderr)
         return 2

@@ -5,6 +5,8 @@ Every number comes from the budget (budget.analyze) or the cross-check (crossche
 the text is a function of them alone.
 """
 
+import math
+
 from .covfile import GROUP_NAMES
 
 WINDOWS = (("pre_jam", "before jamming"), ("jam", "in jamming"), ("post_jam", "after jamming"))
@@ -123,11 +125,21 @@ def check_md(budget, check):
                 out.append("| %s | %s | %s | %s | %s-%s | %s |" % (
                     g, wname, _g(e["predicted"]), _g(e["campaign"]), _g(e["band"][0]),
                     _g(e["band"][1]), "yes" if e["inside"] else "**no**"))
-        out += [""] + _state_lines(de["states"])
+        n_cmp = sum(e["n_cycles"] for e in de["states"].values())
+        n_out = sum(x["n_cycles"] for e in de["states"].values() for x in e["outside"])
+        out += ["", "%d of %d (cycle, state) comparisons outside the band; about %.1f "
+                "expected by chance at z = %g if the cycles were independent."
+                % (n_out, n_cmp, n_cmp * _two_sided(check["z"]), check["z"]), ""]
+        out += _state_lines(de["states"])
     if "none" in check:
         out += ["## Unaided INS (N = %d)" % check["none"]["n_runs"], ""]
         out += _state_lines(check["none"]["states"])
     return "\n".join(out).rstrip("\n") + "\n"
+
+
+def _two_sided(z):
+    """P(|N(0, 1)| > z)."""
+    return math.erfc(z / math.sqrt(2.0))
 
 
 def _state_lines(states):
