@@ -113,6 +113,7 @@ def plot_rms(budget, d, path, written):
             ri = np.asarray(ins[name]["rms"], dtype=float)
             ax.plot(t, ri, color=INS_COLOR, lw=1.0, label="unaided INS RMS")
             curves.append(ri)
+            ax.legend(fontsize=7)
         lim = settled_limits(curves, t)
         if lim:
             ax.set_ylim(*lim)
