@@ -4,10 +4,11 @@
 Each CTest test runs one case:
     test_covariance.py --cov-exe P --campaign-exe P --sim-exe P --work DIR CASE
 The synthetic cases use files from tools/igi/covariance/synthetic.py (known contributions,
-means and filter variances) and campaign statistics drawn from them; real_analysis_vs_campaign
-runs igi-covariance and a small campaign of the 60-s tests/cli/data/short_mission.yaml and
-is skipped (exit 77) when either executable has not been built; cruise_6h_loads needs
-igi-sim.  Exit status 0 = pass, 1 = a failure (printed), 77 = skipped.
+means and filter variances) and campaign statistics drawn from them;
+real_analysis_vs_campaign runs igi-covariance and a small campaign of the 60-s
+tests/covariance/data/short_random.yaml (every source drawn) and is skipped (exit 77) when
+either executable has not been built; cruise_6h_loads needs igi-sim.  Exit status 0 =
+pass, 1 = a failure (printed), 77 = skipped.
 """
 
 import argparse
@@ -28,7 +29,7 @@ import numpy as np  # noqa: E402
 from igi.campaign import stats as cstats  # noqa: E402
 from igi.covariance import budget, covfile, crosscheck, synthetic  # noqa: E402
 
-SHORT = os.path.join(ROOT, "tests", "cli", "data", "short_mission.yaml")
+SHORT_RANDOM = os.path.join(HERE, "data", "short_random.yaml")
 SCENARIOS = os.path.join(ROOT, "tools", "scenarios")
 COV_PY = os.path.join(ROOT, "tools", "covariance.py")
 SKIP = 77
@@ -411,7 +412,8 @@ def case_cruise_6h_loads(a, work):
     """tools/scenarios/cruise_6h.yaml loads (igi-sim --dump-scenario-json): six hours, two
     jamming windows inside the flight, one straight maneuver at the report's 23,335 ft and
     819 ft/s heading east, and the error sources, GPS (but the jamming), filter, vertical
-    channel and seed exactly those of f4_mission_random.yaml."""
+    channel and seed exactly those of f4_mission_random.yaml; the CI scenario
+    data/short_random.yaml loads, 60 s, with the same error sources."""
     if not a.sim_exe or not os.path.isfile(a.sim_exe):
         raise Skip("igi-sim is not built")
 
@@ -446,21 +448,26 @@ def case_cruise_6h_loads(a, work):
     check(len(man) == 1 and man[0]["type"] == "straight", "maneuvers %r" % man)
     for key in ("error_sources", "gps", "filter", "baro_loop", "seed"):
         check(c.get(key) == r.get(key), "%s differs from f4_mission_random.yaml" % key)
+    sr = strip(dump(SHORT_RANDOM))
+    check(sr["duration_s"] == 60, "short_random duration %r" % sr["duration_s"])
+    check(sr["error_sources"] == r["error_sources"],
+          "short_random.yaml's error sources differ from f4_mission_random.yaml's")
 
 
 def case_real_analysis_vs_campaign(a, work):
-    """igi-covariance on the 60-s short mission (A, B, C, legacy) through covariance.py
-    check against a 50-seed campaign: the file passes the reader and the sum check, and at
-    z = 3 (band r (1 +- 3 rho / sqrt(50)), at most +-30 %) at least 95 % of the (cycle,
-    state) comparisons of every design are inside the band and every group's NEES
-    before jamming is inside nu (1 +- 3 sqrt(2/50)).  Where it is not, the report lists it."""
+    """igi-covariance on the 60-s mission with every source drawn (data/short_random.yaml;
+    A, B, C, legacy) through covariance.py check against a 50-seed campaign: the file
+    passes the reader and the sum check, and at z = 3 (band r (1 +- 3 rho / sqrt(50)), at
+    most +-30 %) at least 95 % of the (cycle, state) comparisons of every design are
+    inside the band and every group's NEES before jamming is inside nu (1 +- 3 sqrt(2/50)).
+    Where it is not, covariance.md in the work directory lists it."""
     if not a.cov_exe or not os.path.isfile(a.cov_exe):
         raise Skip("igi-covariance is not built")
     if not a.campaign_exe or not os.path.isfile(a.campaign_exe):
         raise Skip("igi-campaign-block is not built")
     out = os.path.join(work, "real")
     shutil.rmtree(out, ignore_errors=True)
-    cli(["check", "--scenario", SHORT, "--designs", "A,B,C", "--linearization", "legacy",
+    cli(["check", "--scenario", SHORT_RANDOM, "--designs", "A,B,C", "--linearization", "legacy",
          "--seeds", "1:50", "--exe", a.cov_exe, "--campaign-exe", a.campaign_exe,
          "--workers", "2", "--no-progress", "--out", out], 0)
     cov = covfile.read_cov(os.path.join(out, "covariance.blk"))
