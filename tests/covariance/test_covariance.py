@@ -482,8 +482,9 @@ def case_real_analysis_vs_campaign(a, work):
               % (d, 100.0 * inside / tot, os.path.join(out, "covariance.md")))
         for g, ge in de["nees"].items():
             w = ge["windows"]["pre_jam"]
-            check(w is None or w["inside"], "%s %s NEES before jamming: predicted %s, "
-                  "campaign %s" % (d, g, w and w["predicted"], w and w["campaign"]))
+            check(w is not None, "%s %s: no NEES before jamming" % (d, g))
+            check(w["inside"], "%s %s NEES before jamming: predicted %s, "
+                  "campaign %s" % (d, g, w["predicted"], w["campaign"]))
 
 
 CASES = {

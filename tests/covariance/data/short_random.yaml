@@ -54,6 +54,9 @@ filter:
     sigma: 5.0         # choice: the gate (in innovation sigmas) when enabled
   linearization: legacy   # the report's spherical-earth gradient (Section 4.1)
 
+statistics:
+  pre_jamming_start_s: 10   # choice: the pre-jamming window is 10-40 s (the default, 100 s, is after this mission's jamming)
+
 random:
   seed: 1977           # choice: any seed; the same seed gives the same truth bit for bit
 
