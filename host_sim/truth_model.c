@@ -758,11 +758,11 @@ static void nav_deriv(const double *coef, const double xn[NAV_N], const double u
 
 /* Markov sources over one step: exact first-order discretization, noise
  * from w[*iw...], and the conditional mean at mid-step in xmid. */
-static void step_markov(const truth_model *tm, const sim_traj_sample *from,
-                        const sim_traj_sample *to, double dt, const double *w, int *iw,
-                        double xs_new[TS_COUNT], double xmid[TS_COUNT])
+static void step_markov(const truth_model *tm, const double x[TS_COUNT],
+                        const sim_traj_sample *from, const sim_traj_sample *to, double dt,
+                        const double *w, int *iw, double xs_new[TS_COUNT],
+                        double xmid[TS_COUNT])
 {
-    const double *x = tm->x;
     double arg1, arg2, arg1_prev = 0.0, arg2_prev = 0.0, m1 = 0.0, m2 = 0.0;
     int i, e;
     for (e = 0; e < tm->n_mk; ++e) {
@@ -807,20 +807,26 @@ static void step_markov(const truth_model *tm, const sim_traj_sample *from,
  * value at mid-step that the navigation block's RK4 needs: the
  * conditional mean given both ends (exact without noise).  xmid is
  * read only for the moving sources (set below) and the clock's BU and
- * TRU (which may not move). */
-static void step_sources(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to,
-                         double dt, const double *w, double xs_new[TS_COUNT],
-                         double xmid[TS_COUNT])
+ * TRU (which may not move).  x is the state at the start (the model's
+ * own, or a column of the linear form); tables 0 sets the prescribed
+ * sources to 0 instead of their table values (truth_step_linear). */
+static void step_sources(truth_model *tm, const double x[TS_COUNT], int tables,
+                         const sim_traj_sample *from, const sim_traj_sample *to, double dt,
+                         const double *w, double xs_new[TS_COUNT], double xmid[TS_COUNT])
 {
-    const double *x = tm->x;
     int i, e, iw = 0;
     memcpy(xs_new, x, sizeof(double) * TS_COUNT);
     xmid[TS_BU] = x[TS_BU];
     xmid[TS_TRU] = x[TS_TRU];
     for (e = 0; e < tm->n_tab; ++e) {
         i = tm->tab_idx[e];
-        xmid[i] = table_lookup(&tm->src[i], from->t_s + 0.5 * dt, &tm->tab_lo[i]);
-        xs_new[i] = table_lookup(&tm->src[i], to->t_s, &tm->tab_lo[i]);
+        if (tables) {
+            xmid[i] = table_lookup(&tm->src[i], from->t_s + 0.5 * dt, &tm->tab_lo[i]);
+            xs_new[i] = table_lookup(&tm->src[i], to->t_s, &tm->tab_lo[i]);
+        } else {
+            xmid[i] = 0.0;
+            xs_new[i] = 0.0;
+        }
     }
     for (e = 0; e < tm->n_rw; ++e) {
         i = tm->rw_idx[e];
@@ -829,7 +835,7 @@ static void step_sources(truth_model *tm, const sim_traj_sample *from, const sim
         }
         xmid[i] = 0.5 * (x[i] + xs_new[i]);             /* Brownian bridge mean */
     }
-    step_markov(tm, from, to, dt, w, &iw, xs_new, xmid);
+    step_markov(tm, x, from, to, dt, w, &iw, xs_new, xmid);
     /* clock couplings (Table 2-2e): Simpson's rule, exact for the constant
      * aging (linear frequency bias) */
     if (tm->src[TS_BU].table_len == 0) {
@@ -850,12 +856,11 @@ static void step_sources(truth_model *tm, const sim_traj_sample *from, const sim
  *                     + B_mid (s_mid - (s0 + s1)/2),
  * where only the moving sources' columns contribute to the last two.
  * u1 receives the forcing at the end. */
-static void step_navigation(const truth_model *tm, const double *c0, const double *c1,
-                            const double *cm, const double u0[NAV_N], double dt,
-                            const double xmid[TS_COUNT], double xs_new[TS_COUNT],
+static void step_navigation(const truth_model *tm, const double x[TS_COUNT], const double *c0,
+                            const double *c1, const double *cm, const double u0[NAV_N],
+                            double dt, const double xmid[TS_COUNT], double xs_new[TS_COUNT],
                             double u1[NAV_N])
 {
-    const double *x = tm->x;
     /* zeroed: cppcheck cannot see that only the moving sources' entries,
      * the ones set below, are read */
     double um[NAV_N], xn[NAV_N], ds[TS_COUNT] = {0.0}, dmid[TS_COUNT] = {0.0};
@@ -927,8 +932,8 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
     }
     rng_gauss_fill(&tm->rng, w, (size_t)tm->n_noise);
 
-    step_sources(tm, from, to, dt, w, xs_new, xmid);
-    step_navigation(tm, c0, c1, cm, u0, dt, xmid, xs_new, u1);
+    step_sources(tm, tm->x, 1, from, to, dt, w, xs_new, xmid);
+    step_navigation(tm, tm->x, c0, c1, cm, u0, dt, xmid, xs_new, u1);
 
     /* commit */
     memcpy(tm->x, xs_new, sizeof(xs_new));
@@ -937,5 +942,69 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
     memcpy(tm->ucache[1 - tm->cur], u1, sizeof(u1));
     tm->cur = 1 - tm->cur;
     tm->cache_valid = 1;
+    return TRUTH_OK;
+}
+
+/* The step as a linear map, by the step's own functions applied to one
+ * input at a time: the coefficients (both ends, mid-step) are evaluated
+ * once, then each column -- the tables alone (u), each state's unit
+ * vector with the tables at 0 (Phi), each draw's unit vector (Gamma) --
+ * goes through step_sources and step_navigation as truth_step's state
+ * does.  The step is linear in (x, w, table values), so
+ * Phi x + Gamma w + u is truth_step's result up to the rounding of the
+ * different order of the sums. */
+int truth_step_linear(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to,
+                      double *phi, double *gamma, size_t ld_gamma,
+                      double u[TS_COUNT])
+{
+    double dt, c0[TRUTH_NNZ_NAV], c1[TRUTH_NNZ_NAV], cm[CM_N];
+    double u0[NAV_N], u1[NAV_N];
+    double xin[TS_COUNT], xs_new[TS_COUNT], xmid[TS_COUNT];
+    double w[TS_COUNT];
+    int e, col, i, n_cols;
+
+    if (tm == NULL || from == NULL || to == NULL || phi == NULL || u == NULL ||
+        (tm->n_noise > 0 && (gamma == NULL || ld_gamma < (size_t)tm->n_noise)) ||
+        !sample_finite(from) || !sample_finite(to)) {
+        return TRUTH_ERR_ARG;
+    }
+    dt = to->t_s - from->t_s;
+    if (!(dt > 0.0)) {
+        return TRUTH_ERR_TIME;
+    }
+    coef_fill(&tm->p, from, c0);
+    coef_fill(&tm->p, to, c1);
+    for (e = 0; e < CM_N; ++e) {
+        cm[e] = 0.5 * (c0[e] + c1[e]);
+    }
+    memset(xin, 0, sizeof xin);
+    memset(w, 0, sizeof w);
+    n_cols = 1 + TS_COUNT + tm->n_noise;
+    for (col = 0; col < n_cols; ++col) {
+        /* col 0: u; 1..TS_COUNT: Phi's columns; then Gamma's */
+        const int js = col - 1, jw = col - 1 - TS_COUNT;
+        if (js >= 0 && js < TS_COUNT) {
+            xin[js] = 1.0;
+        } else if (jw >= 0) {
+            w[jw] = 1.0;
+        }
+        step_sources(tm, xin, col == 0, from, to, dt, w, xs_new, xmid);
+        source_forcing(c0, xin, u0);
+        step_navigation(tm, xin, c0, c1, cm, u0, dt, xmid, xs_new, u1);
+        for (i = 0; i < TS_COUNT; ++i) {
+            if (col == 0) {
+                u[i] = xs_new[i];
+            } else if (jw < 0) {
+                phi[i * TS_COUNT + js] = xs_new[i];
+            } else {
+                gamma[(size_t)i * ld_gamma + (size_t)jw] = xs_new[i];
+            }
+        }
+        if (js >= 0 && js < TS_COUNT) {
+            xin[js] = 0.0;
+        } else if (jw >= 0) {
+            w[jw] = 0.0;
+        }
+    }
     return TRUTH_OK;
 }

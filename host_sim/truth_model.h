@@ -152,6 +152,25 @@ int truth_init_state(truth_model *tm, const sim_source src[TS_COUNT], const trut
  * TRUTH_ERR_ARG (NULL, non-finite sample) or TRUTH_ERR_TIME. */
 int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to);
 
+/* The step from sample `from` to sample `to` (later) as the linear map
+ * truth_step applies (docs/truth_model.md, "Linear form for the covariance
+ * analysis"): x_to = Phi x_from + Gamma w + u, w the step's tm->n_noise
+ * N(0,1) draws in truth_step's order (random walks, then Markov sources,
+ * each in state order), u the prescribed (table) sources' contribution.
+ * phi (TS_COUNT x TS_COUNT) is row-major (phi[i * TS_COUNT + j] = dx_to_i / dx_from_j); gamma
+ * row-major with leading dimension ld_gamma >= tm->n_noise (columns
+ * 0..n_noise-1 written; may be NULL when n_noise is 0).  Computed by the
+ * step's own functions, one input column at a time; Phi x + Gamma w + u
+ * equals truth_step's result to rounding (1e-13 of each state's range).
+ * Reads the model's sources and parameters only: its state, time,
+ * generator and cache are not used or changed (only a table's lookup hint,
+ * which no value depends on).  Returns TRUTH_OK, TRUTH_ERR_ARG (NULL,
+ * ld_gamma too small, non-finite sample) or TRUTH_ERR_TIME (to not after
+ * from). */
+int truth_step_linear(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to,
+                      double *phi, double *gamma, size_t ld_gamma,
+                      double u[TS_COUNT]);
+
 /* The state vector (TS_COUNT values, enum sim_truth_state order) and time. */
 const double *truth_state(const truth_model *tm);
 double truth_time(const truth_model *tm);
