@@ -29,14 +29,13 @@ int ml_rows(const constellation *c, const sim_traj_sample *s, int sat_id,
     double sl, cl, so, co, ve, vn, vu;
     geo_trig t;
     int i;
-    if (c == NULL || s == NULL || h_pr == NULL || h_rr == NULL || sat_id < 0 ||
-        sat_id >= CONST_NSAT || !finite_d(s->t_s) || !finite_d(s->lat_rad) ||
+    if (s == NULL || h_pr == NULL || h_rr == NULL || !finite_d(s->lat_rad) ||
         !finite_d(s->lon_rad) || !finite_d(s->alt_ft) || !finite_d(s->v_enu_fps[0]) ||
         !finite_d(s->v_enu_fps[1]) || !finite_d(s->v_enu_fps[2])) {
         return ML_ERR_ARG;
     }
     if (constellation_sat_ecef(c, sat_id, s->t_s, ps, vs) != 0) {
-        return ML_ERR_ARG;
+        return ML_ERR_ARG;          /* c NULL, sat_id out of range, t_s not finite */
     }
     geo_trig_of(s->lat_rad, s->lon_rad, &t);
     geo_to_ecef_trig(&t, s->alt_ft, r);

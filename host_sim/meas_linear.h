@@ -18,7 +18,8 @@
  *    (mission_record.h), the truth of each filter state in its API units.
  *
  * Status codes: ML_OK 0; ML_ERR_ARG -1 (NULL, non-finite sample, satellite id
- * outside 0..CONST_NSAT-1, design outside A..C).
+ * outside 0..CONST_NSAT-1, design outside A..C, altitude 0 for the matrix:
+ * design C's e_seff divides by h).
  */
 #ifndef IGI_SIM_MEAS_LINEAR_H
 #define IGI_SIM_MEAS_LINEAR_H

@@ -4,8 +4,10 @@
 #include "truth_linear.h"
 
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
+
+/* a step's draws are at most one per source state */
+typedef char tl_noise_bound_check[(TL_MAX_NOISE >= TS_COUNT) ? 1 : -1];
 
 /* Navigation block: states 1-9 and 11 (truth_model.c's is_nav_state). */
 static int is_nav(int i)
@@ -31,44 +33,32 @@ static void run_params(const sim_scenario *sc, truth_params *p)
     p->derive_nav_x0 = 0;
 }
 
-/* m0 and M: x0 = S(b + v) under the scenario's rules is linear in the
- * values v of the drawn states (S: Eqs. 2-15..2-18 overwrite rows with
- * linear combinations of the others), so m0 = S(b) = scenario_initial_state
- * with every draw 0, and column j of M = S(sigma0 e_j), evaluated by
- * scenario_initial_state on a copy of the scenario with every state drawn
- * (so that it takes the whole vector from drawn[]).  Prescribed states take
- * their table value at t0, as truth_init_state sets them. */
-static int initial_decomposition(tl_ctx *c, char *err, size_t errlen)
+/* m0 and M: x0 under the scenario's rules (scenario_initial_state: the
+ * drawn values, then Eqs. 2-15..2-18, which overwrite rows with linear
+ * combinations of the others) is affine in the drawn values, so m0 is
+ * x0 with every draw 0 and column j of M is x0 with the j-th drawn state
+ * at its sigma0, less m0 (exact but in the rows the rules derive, where the
+ * difference rounds to 1e-16 of m0).  Prescribed states take their table
+ * value at t0, as truth_init_state sets them (their rows of M are 0). */
+static void initial_decomposition(tl_ctx *c)
 {
     const sim_scenario *sc = c->sc;
-    sim_scenario *all = malloc(sizeof *all);
-    double zero[TS_COUNT], v[TS_COUNT], col[TS_COUNT];
-    int i, j, rc;
-    if (all == NULL) {
-        return fail(err, errlen, TL_ERR_MEM, "out of memory");
-    }
-    memcpy(all, sc, sizeof *all);
-    for (i = 0; i < TS_COUNT; ++i) {
-        all->sources[i].draw_x0 = 1;
-        zero[i] = 0.0;
-    }
-    rc = scenario_initial_state(sc, zero, c->m0);
+    double v[TS_COUNT], col[TS_COUNT];
+    int i, j;
+    memset(v, 0, sizeof v);
+    (void)scenario_initial_state(sc, v, c->m0);   /* SCN_OK: sc and x0 non-NULL, drawn given */
     c->n_drawn = 0;
-    for (i = 0; i < TS_COUNT && rc == SCN_OK; ++i) {
+    for (i = 0; i < TS_COUNT; ++i) {
         if (!sc->sources[i].draw_x0) {
             continue;
         }
-        memcpy(v, zero, sizeof v);
         v[i] = sc->sources[i].sigma0;
-        rc = scenario_initial_state(all, v, col);
+        (void)scenario_initial_state(sc, v, col);
+        v[i] = 0.0;
         for (j = 0; j < TS_COUNT; ++j) {
-            c->M[j][c->n_drawn] = col[j];
+            c->M[j][c->n_drawn] = col[j] - c->m0[j];
         }
         c->drawn_state[c->n_drawn++] = i;
-    }
-    free(all);
-    if (rc != SCN_OK) {
-        return fail(err, errlen, TL_ERR_ARG, "scenario_initial_state failed");
     }
     for (i = 0; i < TS_COUNT; ++i) {
         if (sc->sources[i].table_len > 0) {
@@ -78,13 +68,12 @@ static int initial_decomposition(tl_ctx *c, char *err, size_t errlen)
             }
         }
     }
-    return TL_OK;
 }
 
 /* The source state of each draw of a step, in truth_step's order: the
  * random walks (the model's rw_idx), then the Markov sources with sigma > 0
  * (mk_idx); the dynamic rows. */
-static int step_structure(tl_ctx *c, char *err, size_t errlen)
+static void step_structure(tl_ctx *c)
 {
     const truth_model *tm = &c->tm;
     int e, n = 0, i;
@@ -96,17 +85,13 @@ static int step_structure(tl_ctx *c, char *err, size_t errlen)
             c->noise_state[n++] = tm->mk_idx[e];
         }
     }
-    if (n != tm->n_noise || n > TL_MAX_NOISE) {
-        return fail(err, errlen, TL_ERR_ARG, "draws of a step do not match the model");
-    }
-    c->n_noise = n;
+    c->n_noise = n;                 /* = tm->n_noise: the model counts them the same way */
     c->n_dyn = 0;
     for (i = 0; i < TS_COUNT; ++i) {
         if (is_nav(i) || ((i == TS_TU || i == TS_BU) && tm->src[i].table_len == 0)) {
             c->dyn_rows[c->n_dyn++] = i;
         }
     }
-    return TL_OK;
 }
 
 int tl_init(tl_ctx *c, const sim_scenario *sc, const sim_traj_sample *traj, size_t n_samples,
@@ -124,22 +109,15 @@ int tl_init(tl_ctx *c, const sim_scenario *sc, const sim_traj_sample *traj, size
     c->sc = sc;
     c->traj = traj;
     c->n_samples = n_samples;
-    rc = initial_decomposition(c, err, errlen);
-    if (rc != TL_OK) {
-        memset(c, 0, sizeof *c);
-        return rc;
-    }
+    initial_decomposition(c);
     run_params(sc, &p);
     rc = truth_init_state(&c->tm, sc->sources, &p, &traj[0], sc->seed, c->m0);
     if (rc != TRUTH_OK) {
         memset(c, 0, sizeof *c);
         return fail(err, errlen, TL_ERR_ARG, "truth_init_state refused the scenario");
     }
-    rc = step_structure(c, err, errlen);
-    if (rc != TL_OK) {
-        memset(c, 0, sizeof *c);
-    }
-    return rc;
+    step_structure(c);
+    return TL_OK;
 }
 
 int tl_step_at(tl_ctx *c, size_t k, tl_step *out)

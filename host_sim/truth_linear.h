@@ -27,10 +27,12 @@
  * walks, the Markov factor, 0 for a table), and its Gamma row is 0 but in the
  * column of its own draw (if any).
  *
- * Status codes: TL_OK 0; TL_ERR_ARG -1 (NULL argument, a scenario the truth
- * model refuses, fewer than two samples, more draws than TL_MAX_NOISE);
- * TL_ERR_RANGE -2 (k outside 0..n_samples-2, j outside 0..n_noise-1);
- * TL_ERR_MEM -3 (out of memory in tl_init).
+ * Status codes: TL_OK 0; TL_ERR_ARG -1 (NULL argument, fewer than two
+ * samples, a scenario or a sample the truth model refuses); TL_ERR_RANGE -2
+ * (k outside 0..n_samples-2, j outside 0..n_noise-1).
+ *
+ * tl_ctx is large (~90 kB, a truth_model and M): keep it static or on the
+ * heap.
  */
 #ifndef IGI_SIM_TRUTH_LINEAR_H
 #define IGI_SIM_TRUTH_LINEAR_H
@@ -44,10 +46,9 @@
 #define TL_OK 0
 #define TL_ERR_ARG (-1)
 #define TL_ERR_RANGE (-2)
-#define TL_ERR_MEM (-3)
 
-/* Most N(0,1) draws a step takes (truth_step takes one per random walk and
- * one per Markov source: at most TS_COUNT - 10 = 44). */
+/* Room for the N(0,1) draws of a step (truth_step takes one per random walk
+ * and one per Markov source: at most TS_COUNT - 10 = 44). */
 #define TL_MAX_NOISE 64
 
 /* One trajectory step k -> k+1. */
@@ -81,13 +82,15 @@ typedef struct tl_ctx {
  * trajectory, e.g. mission_path_make's): sources and loop gains as igi-sim
  * takes them from sc, m0 and M from scenario_initial_state.  sc and traj must
  * outlive c.  On error err holds a one-line message (errlen > 0) and c holds
- * nothing to free.  Returns TL_OK, TL_ERR_ARG or TL_ERR_MEM. */
+ * nothing to free.  Returns TL_OK or TL_ERR_ARG (NULL, n_samples < 2, the
+ * truth model refusing the scenario's sources or traj[0]). */
 int tl_init(tl_ctx *c, const sim_scenario *sc, const sim_traj_sample *traj, size_t n_samples,
             char *err, size_t errlen);
 
 /* Phi, Gamma, u of the step from traj[k] to traj[k+1] into *out.
- * Returns TL_OK, TL_ERR_ARG (NULL; a sample the truth model refuses) or
- * TL_ERR_RANGE (k + 1 >= n_samples). */
+ * Returns TL_OK, TL_ERR_ARG (NULL; a sample the truth model refuses: not
+ * finite, or traj[k+1] not later than traj[k]) or TL_ERR_RANGE
+ * (k + 1 >= n_samples). */
 int tl_step_at(tl_ctx *c, size_t k, tl_step *out);
 
 /* The initial state as x0 = m0 + M d: m0 (TS_COUNT), M (columns
