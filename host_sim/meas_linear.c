@@ -110,14 +110,13 @@ int ml_filter_truth_matrix(int d, const sim_traj_sample *s,
         !finite_d(s->alt_ft) || s->alt_ft == 0.0) {
         return ML_ERR_ARG;
     }
-    memset(x, 0, sizeof x);
     for (j = 0; j < TS_COUNT; ++j) {
+        memset(x, 0, sizeof x);
         x[j] = 1.0;
         mis_filter_truth(d, s, x, 0.0, tv, &extra);
         for (i = 0; i < IGI_FILTER_MAX_STATES; ++i) {
             T[i][j] = tv[i];
         }
-        x[j] = 0.0;
     }
     return ML_OK;
 }

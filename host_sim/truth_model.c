@@ -945,6 +945,19 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
     return TRUTH_OK;
 }
 
+/* One input column of the linear step: the state at the start xin, the
+ * draws w, the tables on or at 0 (step_sources), the result into xs_new. */
+static void linear_column(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to,
+                          double dt, const double *c0, const double *c1, const double *cm,
+                          const double xin[TS_COUNT], const double *w, int tables,
+                          double xs_new[TS_COUNT])
+{
+    double u0[NAV_N], u1[NAV_N], xmid[TS_COUNT];
+    step_sources(tm, xin, tables, from, to, dt, w, xs_new, xmid);
+    source_forcing(c0, xin, u0);
+    step_navigation(tm, xin, c0, c1, cm, u0, dt, xmid, xs_new, u1);
+}
+
 /* The step as a linear map, by the step's own functions applied to one
  * input at a time: the coefficients (both ends, mid-step) are evaluated
  * once, then each column -- the tables alone (u), each state's unit
@@ -954,14 +967,11 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
  * Phi x + Gamma w + u is truth_step's result up to the rounding of the
  * different order of the sums. */
 int truth_step_linear(truth_model *tm, const sim_traj_sample *from, const sim_traj_sample *to,
-                      double *phi, double *gamma, size_t ld_gamma,
-                      double u[TS_COUNT])
+                      double *phi, double *gamma, size_t ld_gamma, double u[TS_COUNT])
 {
     double dt, c0[TRUTH_NNZ_NAV], c1[TRUTH_NNZ_NAV], cm[CM_N];
-    double u0[NAV_N], u1[NAV_N];
-    double xin[TS_COUNT], xs_new[TS_COUNT], xmid[TS_COUNT];
-    double w[TS_COUNT];
-    int e, col, i, n_cols;
+    double xin[TS_COUNT] = {0.0}, w[TS_COUNT] = {0.0}, xs_new[TS_COUNT];
+    int e, i, j;
 
     if (tm == NULL || from == NULL || to == NULL || phi == NULL || u == NULL ||
         (tm->n_noise > 0 && (gamma == NULL || ld_gamma < (size_t)tm->n_noise)) ||
@@ -977,33 +987,24 @@ int truth_step_linear(truth_model *tm, const sim_traj_sample *from, const sim_tr
     for (e = 0; e < CM_N; ++e) {
         cm[e] = 0.5 * (c0[e] + c1[e]);
     }
-    memset(xin, 0, sizeof xin);
-    memset(w, 0, sizeof w);
-    n_cols = 1 + TS_COUNT + tm->n_noise;
-    for (col = 0; col < n_cols; ++col) {
-        /* col 0: u; 1..TS_COUNT: Phi's columns; then Gamma's */
-        const int js = col - 1, jw = col - 1 - TS_COUNT;
-        if (js >= 0 && js < TS_COUNT) {
-            xin[js] = 1.0;
-        } else if (jw >= 0) {
-            w[jw] = 1.0;
-        }
-        step_sources(tm, xin, col == 0, from, to, dt, w, xs_new, xmid);
-        source_forcing(c0, xin, u0);
-        step_navigation(tm, xin, c0, c1, cm, u0, dt, xmid, xs_new, u1);
+    /* u: the tables alone */
+    linear_column(tm, from, to, dt, c0, c1, cm, xin, w, 1, u);
+    /* Phi: each state's unit vector, tables at 0 */
+    for (j = 0; j < TS_COUNT; ++j) {
+        xin[j] = 1.0;
+        linear_column(tm, from, to, dt, c0, c1, cm, xin, w, 0, xs_new);
+        xin[j] = 0.0;
         for (i = 0; i < TS_COUNT; ++i) {
-            if (col == 0) {
-                u[i] = xs_new[i];
-            } else if (jw < 0) {
-                phi[i * TS_COUNT + js] = xs_new[i];
-            } else {
-                gamma[(size_t)i * ld_gamma + (size_t)jw] = xs_new[i];
-            }
+            phi[i * TS_COUNT + j] = xs_new[i];
         }
-        if (js >= 0 && js < TS_COUNT) {
-            xin[js] = 0.0;
-        } else if (jw >= 0) {
-            w[jw] = 0.0;
+    }
+    /* Gamma: each draw's unit vector */
+    for (j = 0; j < tm->n_noise; ++j) {
+        w[j] = 1.0;
+        linear_column(tm, from, to, dt, c0, c1, cm, xin, w, 0, xs_new);
+        w[j] = 0.0;
+        for (i = 0; i < TS_COUNT; ++i) {
+            gamma[(size_t)i * ld_gamma + (size_t)j] = xs_new[i];
         }
     }
     return TRUTH_OK;
