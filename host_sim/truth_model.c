@@ -1000,9 +1000,11 @@ int truth_step_linear(truth_model *tm, const sim_traj_sample *from, const sim_tr
     }
     /* Gamma: each draw's unit vector */
     for (j = 0; j < tm->n_noise; ++j) {
+        if (j > 0) {
+            w[j - 1] = 0.0;
+        }
         w[j] = 1.0;
         linear_column(tm, from, to, dt, c0, c1, cm, xin, w, 0, xs_new);
-        w[j] = 0.0;
         for (i = 0; i < TS_COUNT; ++i) {
             gamma[(size_t)i * ld_gamma + (size_t)j] = xs_new[i];
         }
