@@ -157,11 +157,13 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
  * analysis"): x_to = Phi x_from + Gamma w + u, w the step's tm->n_noise
  * N(0,1) draws in truth_step's order (random walks, then Markov sources,
  * each in state order), u the prescribed (table) sources' contribution.
- * phi (TS_COUNT x TS_COUNT) is row-major (phi[i * TS_COUNT + j] = dx_to_i / dx_from_j); gamma
- * row-major with leading dimension ld_gamma >= tm->n_noise (columns
+ * phi (TS_COUNT x TS_COUNT) is row-major (phi[i * TS_COUNT + j] =
+ * dx_to_i / dx_from_j); gamma (TS_COUNT rows) is row-major with leading
+ * dimension ld_gamma >= tm->n_noise (columns
  * 0..n_noise-1 written; may be NULL when n_noise is 0).  Computed by the
  * step's own functions, one input column at a time; Phi x + Gamma w + u
- * equals truth_step's result to rounding (1e-13 of each state's range).
+ * equals truth_step's result to rounding (measured: 1.7e-15 of the sum of
+ * the terms' magnitudes, docs/truth_model.md section 10).
  * Reads the model's sources and parameters only: its state, time,
  * generator and cache are not used or changed (only a table's lookup hint,
  * which no value depends on).  Returns TRUTH_OK, TRUTH_ERR_ARG (NULL,
