@@ -168,3 +168,90 @@ igi_status igi_filter_get_raw(const igi_filter *f, igi_filter_raw *raw)
     }
     return IGI_OK;
 }
+
+/* Phi(i, j) of the cycle's structured transition (igi_filter.phi_core,
+ * phi_diag, phi_tu_tru), internal units. */
+static igi_real phi_internal(const igi_filter *f, size_t i, size_t j)
+{
+    igi_real v = IGI_R(0.0);
+    if (i < IGI_PHI_ROW_DAZ) {
+        v = f->phi_core[i][j];
+    } else if (i == (size_t)IGI_ST_DAZ) {
+        v = f->phi_core[IGI_PHI_ROW_DAZ][j];
+    } else if (i == j) {
+        v = f->phi_diag[i];
+    } else if ((i == (size_t)IGI_ST_TU) && (j == (size_t)IGI_ST_TRU)) {
+        v = f->phi_tu_tru;
+    } else {
+        v = IGI_R(0.0);
+    }
+    return v;
+}
+
+igi_status igi_filter_get_transition(const igi_filter *f, igi_real *phi, size_t ld)
+{
+    igi_real bad = IGI_R(0.0);
+    size_t i;
+    size_t j;
+    igi_status st;
+
+    if ((f == NULL) || (phi == NULL)) {
+        return IGI_ERR_NULL;
+    }
+    st = igi__filter_valid(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    if (ld < f->n) {
+        return IGI_ERR_DIMENSION;
+    }
+    /* report units: x_report = x_internal / scale, so
+     * Phi_report(i, j) = Phi(i, j) scale_j / scale_i; every entry finite
+     * before phi is written */
+    for (i = 0u; i < f->n; ++i) {
+        for (j = 0u; j < f->n; ++j) {
+            const igi_real v = (phi_internal(f, i, j) * f->scale[j]) / f->scale[i];
+            bad += v - v;
+        }
+    }
+    if (!(bad == IGI_R(0.0))) {
+        return IGI_ERR_NUMERIC;
+    }
+    for (i = 0u; i < f->n; ++i) {
+        for (j = 0u; j < f->n; ++j) {
+            phi[(i * ld) + j] = (phi_internal(f, i, j) * f->scale[j]) / f->scale[i];
+        }
+    }
+    return IGI_OK;
+}
+
+igi_status igi_filter_get_process_noise(const igi_filter *f, igi_real q[IGI_FILTER_MAX_STATES])
+{
+    igi_real out[IGI_FILTER_MAX_STATES];
+    igi_real bad = IGI_R(0.0);
+    size_t i;
+    igi_status st;
+
+    if ((f == NULL) || (q == NULL)) {
+        return IGI_ERR_NULL;
+    }
+    st = igi__filter_valid(f);
+    if (st != IGI_OK) {
+        return st;
+    }
+    /* report units: Q_report(i) = Q(i) / scale_i^2; 0 past the design */
+    for (i = 0u; i < IGI_N_MAX; ++i) {
+        out[i] = IGI_R(0.0);
+    }
+    for (i = 0u; i < f->n; ++i) {
+        out[i] = (f->q_last[i] / f->scale[i]) / f->scale[i];
+        bad += out[i] - out[i];
+    }
+    if (!(bad == IGI_R(0.0))) {
+        return IGI_ERR_NUMERIC;
+    }
+    for (i = 0u; i < IGI_N_MAX; ++i) {
+        q[i] = out[i];
+    }
+    return IGI_OK;
+}

@@ -12,7 +12,7 @@ target_include_directories(igi_filter_test_util PUBLIC "${CMAKE_CURRENT_SOURCE_D
 
 foreach(_t test_filter_model test_filter_accum test_filter_meas test_filter_run test_filter_errors test_filter_envelope
            test_filter_config test_filter_time test_filter_nav_check
-           test_nav_trig test_filter_raw test_filter_feedback)
+           test_nav_trig test_filter_raw test_filter_feedback test_filter_transition)
   igi_add_unity_test(NAME ${_t} SOURCES ${_t}.c
     LIBS igi_filter_test_util igi_firmware m TARGET LABELS filter)
   if(TARGET ${_t})

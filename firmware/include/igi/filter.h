@@ -805,6 +805,31 @@ igi_status igi_filter_get_estimate(const igi_filter *f, igi_filter_estimate *est
 igi_status igi_filter_get_covariance(const igi_filter *f, igi_real *p, size_t ld);
 
 /*
+ * igi_filter_get_transition -- the transition matrix Phi accumulated since
+ * the last time update (or init), in report units: n x n, row-major,
+ * leading dimension ld >= n, Phi_report(i, j) = Phi(i, j) scale_j /
+ * scale_i.  It is the Phi the next igi_filter_time_update applies (x <- Phi
+ * x); read it before that call, since the time update resets it to the
+ * identity.  For covariance (sensitivity) analyses and tests.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized);
+ * IGI_ERR_DIMENSION (ld < n); IGI_ERR_NUMERIC (an entry in report units not
+ * finite: a struct overwritten since, the filter's own steps keep Phi
+ * finite).  phi untouched on error.
+ */
+igi_status igi_filter_get_transition(const igi_filter *f, igi_real *phi, size_t ld);
+
+/*
+ * igi_filter_get_process_noise -- the diagonal process noise Q of the last
+ * time update (the CIRIS Q of docs/filter.md, q_last of igi_filter_raw) in
+ * report units, Q_report(i) = Q(i) / scale_i^2; q[i] = 0 for i >= n and
+ * for every state before the first time update.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized);
+ * IGI_ERR_NUMERIC (an entry not finite: a struct overwritten since).
+ * q untouched on error.
+ */
+igi_status igi_filter_get_process_noise(const igi_filter *f, igi_real q[IGI_FILTER_MAX_STATES]);
+
+/*
  * igi_filter_get_raw -- copy the scaled state, U-D factors, scales and the
  * last cycle's Q (internal units).
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER.
