@@ -1,9 +1,10 @@
-# host_sim/ -- the host truth simulator: igi_sim_core (every *.c but the two
-# mains, always double for its own code), the igi-sim executable (main.c) and
-# the campaign worker igi-campaign-block (campaign_main.c).
+# host_sim/ -- the host truth simulator: igi_sim_core (every *.c but the three
+# mains, always double for its own code), the igi-sim executable (main.c),
+# the campaign worker igi-campaign-block (campaign_main.c) and the covariance
+# analysis igi-covariance (cov_main.c).
 file(GLOB IGI_SIM_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.c")
 list(REMOVE_ITEM IGI_SIM_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/main.c"
-     "${CMAKE_CURRENT_SOURCE_DIR}/campaign_main.c")
+     "${CMAKE_CURRENT_SOURCE_DIR}/campaign_main.c" "${CMAKE_CURRENT_SOURCE_DIR}/cov_main.c")
 
 if(IGI_SIM_SOURCES)
   find_package(PkgConfig REQUIRED)
@@ -30,5 +31,13 @@ if(TARGET igi_sim_core AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/campaign_main.c")
   target_link_libraries(igi-campaign-block PRIVATE igi_strict igi_sim_core)
   # The campaign worker lands next to igi-sim: build/<preset>/igi-campaign-block.
   set_target_properties(igi-campaign-block PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+endif()
+
+if(TARGET igi_sim_core AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cov_main.c")
+  add_executable(igi-covariance cov_main.c)
+  target_link_libraries(igi-covariance PRIVATE igi_strict igi_sim_core)
+  # The covariance analysis lands next to igi-sim: build/<preset>/igi-covariance.
+  set_target_properties(igi-covariance PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 endif()

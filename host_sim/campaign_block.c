@@ -73,6 +73,16 @@ static void json_num(FILE *fp, double v)
     }
 }
 
+void camp_block_json_str(FILE *fp, const char *s)
+{
+    json_str(fp, s);
+}
+
+void camp_block_json_num(FILE *fp, double v)
+{
+    json_num(fp, v);
+}
+
 /* One array of the block: its name, shape, first double in the buffer. */
 typedef struct arr_desc {
     char name[32];

@@ -49,6 +49,12 @@ typedef struct camp_block_meta {
  * stores), else 0. */
 int camp_block_host_ok(void);
 
+/* The header's JSON values, for other files of the same framing
+ * (igi-covariance): a string (quotes, backslash and control characters
+ * escaped; NULL as ""), a number (%.17g, null when not finite). */
+void camp_block_json_str(FILE *fp, const char *s);
+void camp_block_json_num(FILE *fp, double v);
+
 /* Write the block to fp.  Returns MIS_OK, CAMP_ERR_ARG (NULL, a run count
  * that is not seed_count), CAMP_ERR_HOST or CAMP_ERR_IO (message in err). */
 int camp_block_write(FILE *fp, const camp_block *b, const camp_block_meta *meta, char *err,
