@@ -1,14 +1,22 @@
 /*
  * cov_engine.c -- the covariance analysis core (cov_engine.h); the driver
  * that flies a scenario is cov_run.c.
+ *
+ * The core holds z = [x; y] with y = x_hat - T x, T the coordinate matrix
+ * (cov_core_set_T; 0 at the start, so y = x_hat), so that the estimation
+ * error e = y is propagated itself: its variance never comes out of the
+ * difference of the large variances of x_hat and T x.  In these
+ * coordinates (D = Phi - I):
+ *   truth step   x <- Phi x + Gamma xi + u,  y <- y - T (D x + Gamma xi + u)
+ *   time update  y <- Phi_f y + (Phi_f - I) T x
+ *   measurement  y <- y + K ((H_t - h T) x - h y + v)
+ *   new T'       y <- y + (T - T') x
  */
 #include "cov_engine.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-#define IDX(c, i, j) ((i) * (c)->nn + (j))
 
 static double *mat_of(const cov_core *c, size_t s)
 {
@@ -28,6 +36,9 @@ void cov_core_free(cov_core *c)
         free(c->csr_start);
         free(c->csr_col);
         free(c->csr_val);
+        free(c->t);
+        free(c->b);
+        free(c->q);
         memset(c, 0, sizeof *c);
     }
 }
@@ -39,8 +50,8 @@ int cov_core_init(cov_core *c, size_t nx, size_t nf, size_t n_col, size_t n_mat)
         return COV_ERR_ARG;
     }
     memset(c, 0, sizeof *c);
-    if (nx < 1 || nx > COV_MAX_NX || nf < 1 || nf > COV_MAX_NF || n_mat > 4096 ||
-        n_col > 4096) {
+    if (nx < 1 || nx > COV_MAX_NX || nf < 1 || nf > COV_MAX_NF || n_mat > COV_MAX_SOURCES ||
+        n_col > COV_MAX_SOURCES) {
         return COV_ERR_ARG;
     }
     c->nx = nx;
@@ -58,9 +69,13 @@ int cov_core_init(cov_core *c, size_t nx, size_t nf, size_t n_col, size_t n_mat)
     c->csr_start = calloc(nx + 1, sizeof(int));
     c->csr_col = calloc(nx * nx, sizeof(int));
     c->csr_val = calloc(nx * nx, sizeof(double));
+    c->t = calloc(nf * nx, sizeof(double));
+    c->b = calloc(nf * nx, sizeof(double));
+    c->q = calloc(nn * nf, sizeof(double));
     if (c->mean == NULL || c->col == NULL || c->cmat == NULL || c->active == NULL ||
         c->pf == NULL || c->w == NULL || c->rowbuf == NULL || c->csr_start == NULL ||
-        c->csr_col == NULL || c->csr_val == NULL) {
+        c->csr_col == NULL || c->csr_val == NULL || c->t == NULL || c->b == NULL ||
+        c->q == NULL) {
         cov_core_free(c);
         return COV_ERR_NOMEM;
     }
@@ -81,6 +96,7 @@ int cov_core_start(cov_core *c, const double *m0, const double *M, size_t ldm,
     memset(c->col, 0, (c->n_col > 0 ? c->n_col * c->nn : 1) * sizeof(double));
     memset(c->cmat, 0, (c->n_mat + 1) * c->nn * c->nn * sizeof(double));
     memset(c->active, 0, (c->n_mat + 1) * c->nx);
+    memset(c->t, 0, c->nf * c->nx * sizeof(double));
     tot = mat_of(c, c->n_mat);
     for (s = 0; s < c->n_col; ++s) {
         for (i = 0; i < c->nx; ++i) {
@@ -93,7 +109,7 @@ int cov_core_start(cov_core *c, const double *m0, const double *M, size_t ldm,
             for (s = 0; s < c->n_col; ++s) {
                 acc += M[i * ldm + s] * M[j * ldm + s];
             }
-            tot[IDX(c, i, j)] = acc;
+            tot[i * c->nn + j] = acc;
         }
         c->active[c->n_mat * c->nx + i] = 1;   /* the total: every row */
     }
@@ -101,15 +117,107 @@ int cov_core_start(cov_core *c, const double *m0, const double *M, size_t ldm,
     return COV_OK;
 }
 
-/* The step's Phi by rows (non-zero entries only). */
-static void build_csr(cov_core *c, const double *phi, size_t ldp)
+/* ---- y <- F y + E x (time update, change of T) -------------------------- */
+
+/* Apply y' = R z, R = [E, F] (nf x nn, in c->q's companion buffer rf), to
+ * the mean, the columns and every matrix. */
+static void y_map(cov_core *c, const double *rf)
 {
-    size_t i, j;
-    int n = 0;
-    for (i = 0; i < c->nx; ++i) {
-        c->csr_start[i] = n;
+    const size_t nx = c->nx, nf = c->nf, nn = c->nn;
+    double tmp[COV_MAX_NF];
+    size_t s, i, j, k;
+    for (s = 0; s <= c->n_col; ++s) {
+        double *v = s == 0 ? c->mean : c->col + (s - 1) * nn;
+        for (i = 0; i < nf; ++i) {
+            double acc = 0.0;
+            for (k = 0; k < nn; ++k) {
+                acc += rf[i * nn + k] * v[k];
+            }
+            tmp[i] = acc;
+        }
+        memcpy(v + nx, tmp, nf * sizeof(double));
+    }
+    for (s = 0; s <= c->n_mat; ++s) {
+        double *C = mat_of(c, s);
+        /* Q = C R^T (nn x nf); C[x, y] = Q[x]; C[y, y] = R Q */
+        for (i = 0; i < nn; ++i) {
+            const double *cr = C + i * nn;
+            for (j = 0; j < nf; ++j) {
+                const double *rr = rf + j * nn;
+                double acc = 0.0;
+                for (k = 0; k < nn; ++k) {
+                    acc += cr[k] * rr[k];
+                }
+                c->q[i * nf + j] = acc;
+            }
+        }
+        for (i = 0; i < nf; ++i) {
+            for (j = 0; j < nf; ++j) {
+                const double *rr = rf + i * nn;
+                double acc = 0.0;
+                for (k = 0; k < nn; ++k) {
+                    acc += rr[k] * c->q[k * nf + j];
+                }
+                tmp[j] = acc;
+            }
+            memcpy(C + (nx + i) * nn + nx, tmp, nf * sizeof(double));
+        }
+        for (i = 0; i < nx; ++i) {
+            for (j = 0; j < nf; ++j) {
+                C[i * nn + nx + j] = c->q[i * nf + j];
+                C[(nx + j) * nn + i] = c->q[i * nf + j];
+            }
+        }
+    }
+}
+
+int cov_core_set_T(cov_core *c, const double *T, size_t ldt)
+{
+    double *rf;
+    size_t i, j, nn;
+    int same = 1;
+    if (c == NULL || c->mean == NULL || T == NULL || ldt < c->nx) {
+        return COV_ERR_ARG;
+    }
+    nn = c->nn;
+    for (i = 0; i < c->nf && same; ++i) {
+        for (j = 0; j < c->nx && same; ++j) {
+            same = T[i * ldt + j] == c->t[i * c->nx + j];
+        }
+    }
+    if (same) {
+        return COV_OK;
+    }
+    rf = c->w;   /* [nf][nn] fits in [nx][nn] when nf <= nx, else below */
+    if (c->nf > c->nx) {
+        return COV_ERR_ARG;
+    }
+    memset(rf, 0, c->nf * nn * sizeof(double));
+    for (i = 0; i < c->nf; ++i) {
         for (j = 0; j < c->nx; ++j) {
-            const double v = phi[i * ldp + j];
+            rf[i * nn + j] = c->t[i * c->nx + j] - T[i * ldt + j];   /* T - T' */
+        }
+        rf[i * nn + c->nx + i] = 1.0;
+    }
+    y_map(c, rf);
+    for (i = 0; i < c->nf; ++i) {
+        memcpy(c->t + i * c->nx, T + i * ldt, c->nx * sizeof(double));
+    }
+    return COV_OK;
+}
+
+/* ---- The truth step ------------------------------------------------------ */
+
+/* The step's D = Phi - I by rows (non-zero entries only), and B = -T D. */
+static void build_step(cov_core *c, const double *phi, size_t ldp)
+{
+    const size_t nx = c->nx;
+    size_t i, j, m;
+    int n = 0, e;
+    for (i = 0; i < nx; ++i) {
+        c->csr_start[i] = n;
+        for (j = 0; j < nx; ++j) {
+            const double v = i == j ? phi[i * ldp + j] - 1.0 : phi[i * ldp + j];
             if (v != 0.0) {
                 c->csr_col[n] = (int)j;
                 c->csr_val[n] = v;
@@ -117,36 +225,61 @@ static void build_csr(cov_core *c, const double *phi, size_t ldp)
             }
         }
     }
-    c->csr_start[c->nx] = n;
+    c->csr_start[nx] = n;
+    memset(c->b, 0, c->nf * nx * sizeof(double));
+    for (i = 0; i < c->nf; ++i) {
+        for (m = 0; m < nx; ++m) {
+            const double tm = c->t[i * nx + m];
+            if (tm == 0.0) {
+                continue;
+            }
+            for (e = c->csr_start[m]; e < c->csr_start[m + 1]; ++e) {
+                c->b[i * nx + (size_t)c->csr_col[e]] -= tm * c->csr_val[e];
+            }
+        }
+    }
 }
 
-/* x part of a vector: v_x <- Phi v_x (+ u). */
+/* A vector: d = D v_x (+ u); v_x += d; v_y -= T d. */
 static void step_vector(cov_core *c, double *v, const double *u)
 {
-    double *y = c->rowbuf;
-    size_t i;
+    double *d = c->rowbuf;
+    size_t i, m;
     int e;
     for (i = 0; i < c->nx; ++i) {
         double acc = 0.0;
         for (e = c->csr_start[i]; e < c->csr_start[i + 1]; ++e) {
             acc += c->csr_val[e] * v[c->csr_col[e]];
         }
-        y[i] = u != NULL ? acc + u[i] : acc;
+        d[i] = u != NULL ? acc + u[i] : acc;
     }
-    memcpy(v, y, c->nx * sizeof(double));
+    for (i = 0; i < c->nf; ++i) {
+        double acc = 0.0;
+        for (m = 0; m < c->nx; ++m) {
+            const double tm = c->t[i * c->nx + m];
+            if (tm != 0.0) {
+                acc += tm * d[m];
+            }
+        }
+        v[c->nx + i] -= acc;
+    }
+    for (i = 0; i < c->nx; ++i) {
+        v[i] += d[i];
+    }
 }
 
 /* Matrix source s (s = n_mat: the total, fed by every noise column):
- * C <- A C A^T + sum g g^T, A = blockdiag(Phi, I), on its active rows. */
+ * C <- A C A^T + sum n n^T, A = [[Phi, 0], [B, I]], n = [g; -T g], on the
+ * truth rows the source has reached. */
 static void step_matrix(cov_core *c, size_t s, const double *gamma, size_t ldg, size_t n_noise,
                         const int *noise_mat)
 {
-    const size_t nx = c->nx, nn = c->nn;
+    const size_t nx = c->nx, nf = c->nf, nn = c->nn;
     unsigned char *act = c->active + s * nx;
     unsigned char act_new[COV_MAX_NX];
     size_t old_list[COV_MAX_NX], new_list[COV_MAX_NX], n_old = 0, n_new = 0;
     double *C = mat_of(c, s);
-    size_t i, j, a, b;
+    size_t i, j, a, b, l;
     int e;
     for (i = 0; i < nx; ++i) {
         act_new[i] = act[i];
@@ -154,7 +287,6 @@ static void step_matrix(cov_core *c, size_t s, const double *gamma, size_t ldg, 
             old_list[n_old++] = i;
         }
     }
-    /* rows reached through Phi, and by the noise */
     for (i = 0; i < nx; ++i) {
         for (e = c->csr_start[i]; e < c->csr_start[i + 1] && !act_new[i]; ++e) {
             act_new[i] = act[c->csr_col[e]];
@@ -169,15 +301,17 @@ static void step_matrix(cov_core *c, size_t s, const double *gamma, size_t ldg, 
         }
     }
     if (n_old > 0) {
-        /* W = Phi[new, old] C[old, :], on the old rows' columns and x_hat */
+        double bx[COV_MAX_NF][COV_MAX_NX];
+        /* 1. W = Phi[new, old] C[old, (old, y)] = C + D C on those */
         for (a = 0; a < n_new; ++a) {
             double *wr = c->w + a * nn;
+            const double *cr0 = C + new_list[a] * nn;
             i = new_list[a];
             for (b = 0; b < n_old; ++b) {
-                wr[old_list[b]] = 0.0;
+                wr[old_list[b]] = cr0[old_list[b]];
             }
             for (j = nx; j < nn; ++j) {
-                wr[j] = 0.0;
+                wr[j] = cr0[j];
             }
             for (e = c->csr_start[i]; e < c->csr_start[i + 1]; ++e) {
                 const size_t k = (size_t)c->csr_col[e];
@@ -194,42 +328,103 @@ static void step_matrix(cov_core *c, size_t s, const double *gamma, size_t ldg, 
                 }
             }
         }
-        /* C[new, new] = W[:, old] Phi[new, old]^T; C[new, f] = W[:, f] */
+        /* 2. C_yy += U + U^T + (B C_xx) B^T, U = B C_xy, from the old C */
+        for (l = 0; l < nf; ++l) {
+            const double *br = c->b + l * nx;
+            for (b = 0; b < n_old; ++b) {
+                double acc = 0.0;
+                for (a = 0; a < n_old; ++a) {
+                    const double bv = br[old_list[a]];
+                    if (bv != 0.0) {
+                        acc += bv * C[old_list[a] * nn + old_list[b]];
+                    }
+                }
+                bx[l][b] = acc;   /* (B C_xx)[l][old b] */
+            }
+        }
+        for (l = 0; l < nf; ++l) {
+            const double *br = c->b + l * nx;
+            for (j = 0; j < nf; ++j) {
+                const double *bj = c->b + j * nx;
+                double u_lj = 0.0, u_jl = 0.0, q = 0.0;
+                for (a = 0; a < n_old; ++a) {
+                    const size_t k = old_list[a];
+                    u_lj += br[k] * C[k * nn + nx + j];
+                    u_jl += bj[k] * C[k * nn + nx + l];
+                    q += bx[l][a] * bj[k];
+                }
+                c->q[l * nf + j] = u_lj + u_jl + q;
+            }
+        }
+        for (l = 0; l < nf; ++l) {
+            for (j = 0; j < nf; ++j) {
+                C[(nx + l) * nn + nx + j] += c->q[l * nf + j];
+            }
+        }
+        /* 3. C_xy = W_xy + W_xx B^T; 4. C_xx = W_xx Phi^T = W_xx + W_xx D^T */
         for (a = 0; a < n_new; ++a) {
             const double *wr = c->w + a * nn;
             double *cr = C + new_list[a] * nn;
+            for (l = 0; l < nf; ++l) {
+                const double *br = c->b + l * nx;
+                double acc = wr[nx + l];
+                for (b = 0; b < n_old; ++b) {
+                    acc += wr[old_list[b]] * br[old_list[b]];
+                }
+                c->rowbuf[l] = acc;
+            }
+            for (l = 0; l < nf; ++l) {
+                cr[nx + l] = c->rowbuf[l];
+                C[(nx + l) * nn + new_list[a]] = c->rowbuf[l];
+            }
             for (b = 0; b < n_new; ++b) {
                 const size_t i2 = new_list[b];
-                double acc = 0.0;
+                double acc = act[i2] ? wr[i2] : 0.0;
                 for (e = c->csr_start[i2]; e < c->csr_start[i2 + 1]; ++e) {
                     const size_t k = (size_t)c->csr_col[e];
                     if (act[k]) {
                         acc += wr[k] * c->csr_val[e];
                     }
                 }
-                c->rowbuf[b] = acc;
+                c->q[b] = acc;
             }
             for (b = 0; b < n_new; ++b) {
-                cr[new_list[b]] = c->rowbuf[b];
-            }
-            for (j = nx; j < nn; ++j) {
-                cr[j] = wr[j];
-                C[j * nn + new_list[a]] = wr[j];
+                cr[new_list[b]] = c->q[b];
             }
         }
     }
-    /* + sum g g^T over the source's noise columns */
+    /* + n n^T over the source's noise columns, n = [g; -T g] */
     for (j = 0; j < n_noise; ++j) {
+        double gy[COV_MAX_NF];
+        int any = 0;
         if (s != c->n_mat && (size_t)noise_mat[j] != s) {
             continue;
         }
+        for (l = 0; l < nf; ++l) {
+            double acc = 0.0;
+            for (a = 0; a < n_new; ++a) {
+                acc += c->t[l * nx + new_list[a]] * gamma[new_list[a] * ldg + j];
+            }
+            gy[l] = -acc;
+        }
         for (a = 0; a < n_new; ++a) {
             const double ga = gamma[new_list[a] * ldg + j];
+            double *cr = C + new_list[a] * nn;
             if (ga == 0.0) {
                 continue;
             }
+            any = 1;
             for (b = 0; b < n_new; ++b) {
-                C[new_list[a] * nn + new_list[b]] += ga * gamma[new_list[b] * ldg + j];
+                cr[new_list[b]] += ga * gamma[new_list[b] * ldg + j];
+            }
+            for (l = 0; l < nf; ++l) {
+                cr[nx + l] += ga * gy[l];
+                C[(nx + l) * nn + new_list[a]] += gy[l] * ga;
+            }
+        }
+        for (l = 0; l < nf && any; ++l) {
+            for (b = 0; b < nf; ++b) {
+                C[(nx + l) * nn + nx + b] += gy[l] * gy[b];
             }
         }
     }
@@ -249,7 +444,7 @@ int cov_core_truth_step(cov_core *c, const double *phi, size_t ldp, const double
             return COV_ERR_ARG;
         }
     }
-    build_csr(c, phi, ldp);
+    build_step(c, phi, ldp);
     step_vector(c, c->mean, u);
     for (s = 0; s < c->n_col; ++s) {
         step_vector(c, c->col + s * c->nn, NULL);
@@ -260,61 +455,35 @@ int cov_core_truth_step(cov_core *c, const double *phi, size_t ldp, const double
     return COV_OK;
 }
 
-/* v_f <- Phi_f v_f for a vector's filter part. */
-static void tu_vector(const cov_core *c, double *vf, const double *phi_f, size_t ldp,
-                      double *tmp)
-{
-    size_t i, j;
-    for (i = 0; i < c->nf; ++i) {
-        double acc = 0.0;
-        for (j = 0; j < c->nf; ++j) {
-            acc += phi_f[i * ldp + j] * vf[j];
-        }
-        tmp[i] = acc;
-    }
-    memcpy(vf, tmp, c->nf * sizeof(double));
-}
+/* ---- The filter's time update ------------------------------------------- */
 
 int cov_core_time_update(cov_core *c, const double *phi_f, size_t ldp, const double *q_f)
 {
     const size_t nx = c != NULL ? c->nx : 0, nf = c != NULL ? c->nf : 0;
     const size_t nn = nx + nf;
-    double tmp[COV_MAX_NF], pt[COV_MAX_NF * COV_MAX_NF];
-    size_t s, i, j, k;
-    if (c == NULL || c->mean == NULL || phi_f == NULL || ldp < nf || q_f == NULL) {
+    double pt[COV_MAX_NF * COV_MAX_NF];
+    double *rf;
+    size_t i, j, k;
+    if (c == NULL || c->mean == NULL || phi_f == NULL || ldp < nf || q_f == NULL ||
+        nf > nx) {
         return COV_ERR_ARG;
     }
-    tu_vector(c, c->mean + nx, phi_f, ldp, tmp);
-    for (s = 0; s < c->n_col; ++s) {
-        tu_vector(c, c->col + s * nn + nx, phi_f, ldp, tmp);
-    }
-    for (s = 0; s <= c->n_mat; ++s) {
-        double *C = mat_of(c, s);
-        /* C[:, f] <- C[:, f] Phi_f^T (every row), then C[f, :] <- Phi_f C[f, :] */
-        for (i = 0; i < nn; ++i) {
-            double *cr = C + i * nn + nx;
-            for (j = 0; j < nf; ++j) {
-                double acc = 0.0;
-                for (k = 0; k < nf; ++k) {
-                    acc += cr[k] * phi_f[j * ldp + k];
-                }
-                tmp[j] = acc;
+    /* R = [(Phi_f - I) T, Phi_f] */
+    rf = c->w;
+    for (i = 0; i < nf; ++i) {
+        for (j = 0; j < nx; ++j) {
+            double acc = 0.0;
+            for (k = 0; k < nf; ++k) {
+                const double fm = phi_f[i * ldp + k] - (i == k ? 1.0 : 0.0);
+                acc += fm * c->t[k * nx + j];
             }
-            memcpy(cr, tmp, nf * sizeof(double));
+            rf[i * nn + j] = acc;
         }
-        for (j = 0; j < nn; ++j) {
-            for (i = 0; i < nf; ++i) {
-                double acc = 0.0;
-                for (k = 0; k < nf; ++k) {
-                    acc += phi_f[i * ldp + k] * C[(nx + k) * nn + j];
-                }
-                tmp[i] = acc;
-            }
-            for (i = 0; i < nf; ++i) {
-                C[(nx + i) * nn + j] = tmp[i];
-            }
+        for (k = 0; k < nf; ++k) {
+            rf[i * nn + nx + k] = phi_f[i * ldp + k];
         }
     }
+    y_map(c, rf);
     /* the filter's own P_f <- Phi_f P_f Phi_f^T + Q_f */
     for (i = 0; i < nf; ++i) {
         for (j = 0; j < nf; ++j) {
@@ -337,15 +506,17 @@ int cov_core_time_update(cov_core *c, const double *phi_f, size_t ldp, const dou
     return COV_OK;
 }
 
-/* g . v for the measurement functional g = [h_t, -h] over the vector v. */
-static double functional(const cov_core *c, const double *h_t, const double *h, const double *v,
+/* ---- A measurement ------------------------------------------------------- */
+
+/* g . v, g = [gx, -h] over the vector v (stride between elements). */
+static double functional(const cov_core *c, const double *gx, const double *h, const double *v,
                          size_t stride)
 {
     double acc = 0.0;
     size_t j;
     for (j = 0; j < c->nx; ++j) {
-        if (h_t[j] != 0.0) {
-            acc += h_t[j] * v[j * stride];
+        if (gx[j] != 0.0) {
+            acc += gx[j] * v[j * stride];
         }
     }
     for (j = 0; j < c->nf; ++j) {
@@ -359,7 +530,7 @@ int cov_core_measure(cov_core *c, const double *h_t, const double *h, const doub
 {
     const size_t nx = c != NULL ? c->nx : 0, nf = c != NULL ? c->nf : 0;
     const size_t nn = nx + nf;
-    double kk[COV_MAX_NF], ph[COV_MAX_NF], pt[COV_MAX_NF * COV_MAX_NF];
+    double kk[COV_MAX_NF], ph[COV_MAX_NF], pt[COV_MAX_NF * COV_MAX_NF], gx[COV_MAX_NX];
     size_t s, i, j, l;
     if (c == NULL || c->mean == NULL || h_t == NULL || h == NULL || noise_mat < 0 ||
         (size_t)noise_mat >= c->n_mat || !(r_truth >= 0.0)) {
@@ -386,16 +557,18 @@ int cov_core_measure(cov_core *c, const double *h_t, const double *h, const doub
             kk[i] = ph[i] / sv;
         }
     }
-    /* vectors: v_f += K (g . v) */
-    {
-        const double w = functional(c, h_t, h, c->mean, 1);
+    /* the residual's x part in these coordinates: H_t - h T */
+    for (j = 0; j < nx; ++j) {
+        double acc = h_t[j];
         for (i = 0; i < nf; ++i) {
-            c->mean[nx + i] += kk[i] * w;
+            acc -= h[i] * c->t[i * nx + j];
         }
+        gx[j] = acc;
     }
-    for (s = 0; s < c->n_col; ++s) {
-        double *v = c->col + s * nn;
-        const double w = functional(c, h_t, h, v, 1);
+    /* vectors: v_y += K (g . v) */
+    for (s = 0; s <= c->n_col; ++s) {
+        double *v = s == 0 ? c->mean : c->col + (s - 1) * nn;
+        const double w = functional(c, gx, h, v, 1);
         for (i = 0; i < nf; ++i) {
             v[nx + i] += kk[i] * w;
         }
@@ -404,11 +577,11 @@ int cov_core_measure(cov_core *c, const double *h_t, const double *h, const doub
      * c = C g^T */
     for (s = 0; s <= c->n_mat; ++s) {
         double *C = mat_of(c, s);
-        double *cv = c->rowbuf, sg = 0.0;
+        double *cv = c->rowbuf, sg;
         for (i = 0; i < nn; ++i) {
-            cv[i] = functional(c, h_t, h, C + i, nn);   /* column i of C = row i (symmetric) */
+            cv[i] = functional(c, gx, h, C + i, nn);   /* column i = row i (symmetric) */
         }
-        sg = functional(c, h_t, h, cv, 1);
+        sg = functional(c, gx, h, cv, 1);
         if (s == (size_t)noise_mat || s == c->n_mat) {
             sg += r_truth;
         }
@@ -431,25 +604,25 @@ int cov_core_measure(cov_core *c, const double *h_t, const double *h, const doub
         }
     }
     /* the filter's own P_f, Joseph form with the gain used:
-     * (I - K h) P (I - K h)^T + K R K^T */
+     * A = (I - K h) P; A (I - K h)^T + K R K^T = A - (A h) K^T + K R K^T */
     for (i = 0; i < nf; ++i) {
         for (j = 0; j < nf; ++j) {
-            pt[i * nf + j] = c->pf[i * nf + j] - kk[i] * ph[j];   /* (I - K h) P */
+            pt[i * nf + j] = c->pf[i * nf + j] - kk[i] * ph[j];
         }
     }
     for (i = 0; i < nf; ++i) {
-        for (j = 0; j < nf; ++j) {
-            double acc = 0.0;
-            for (l = 0; l < nf; ++l) {
-                acc += pt[i * nf + l] * h[l];
-            }
-            /* ((I - K h) P)(I - K h)^T = A - (A h) K^T */
-            c->rowbuf[j] = pt[i * nf + j] - acc * kk[j] + kk[i] * r_filter * kk[j];
+        double ah = 0.0;
+        for (l = 0; l < nf; ++l) {
+            ah += pt[i * nf + l] * h[l];
         }
-        memcpy(c->pf + i * nf, c->rowbuf, nf * sizeof(double));
+        for (j = 0; j < nf; ++j) {
+            c->pf[i * nf + j] = pt[i * nf + j] - ah * kk[j] + kk[i] * r_filter * kk[j];
+        }
     }
     return COV_OK;
 }
+
+/* ---- Statistics ------------------------------------------------------- */
 
 /* Non-zero entries of row r of G. */
 static size_t row_nz(const double *G, size_t ldg, size_t r, size_t nn, size_t *idx, double *val)
@@ -481,8 +654,6 @@ static double quad(const double *C, size_t nn, const size_t *ia, const double *v
     }
     return acc;
 }
-
-#define COV_MAX_ROWS (COV_MAX_NF + COV_MAX_NX)
 
 int cov_core_stats(const cov_core *c, const double *G, size_t ldg, size_t m, double *mean,
                    double *var_src, double *var_tot, double *cov_tot)
@@ -538,4 +709,9 @@ int cov_core_stats(const cov_core *c, const double *G, size_t ldg, size_t m, dou
         }
     }
     return COV_OK;
+}
+
+const double *cov_core_filter_cov(const cov_core *c)
+{
+    return c != NULL ? c->pf : NULL;
 }

@@ -13,6 +13,10 @@
  *   measurement     x_hat <- x_hat + K (H_t x + v - h x_hat), v ~ N(0, r),
  *                   K given (the firmware's) or the core's own P_f h^T /
  *                   (h P_f h^T + R)
+ * The core holds the filter part as y = x_hat - T x, T the coordinate
+ * matrix the caller sets (cov_core_set_T; 0 at the start, so y = x_hat):
+ * with T the filter states' truth, y is the estimation error e itself,
+ * propagated without the cancellation of var(x_hat) - ... + var(T x).
  * Sources: rank-one "column" sources (an initial value: z_0 = m_0 + sum_j
  * v_j d_j, d_j ~ N(0, 1), each v_j propagated as a vector) and "matrix"
  * sources (a driving noise, a measurement noise: C_s propagated as a
@@ -53,6 +57,8 @@
 /* The largest dimensions the core takes. */
 #define COV_MAX_NX 64
 #define COV_MAX_NF 32
+#define COV_MAX_SOURCES 4096
+#define COV_MAX_ROWS (COV_MAX_NF + COV_MAX_NX)
 
 /* NEES groups of the filter states (as the campaign block's). */
 #define COV_N_GROUPS 5
@@ -72,6 +78,9 @@ typedef struct cov_core {
     int *csr_start;         /* the step's Phi by rows: [nx + 1] */
     int *csr_col;           /* [nx * nx] */
     double *csr_val;        /* [nx * nx] */
+    double *t;              /* [nf][nx]: the coordinate matrix T, y = x_hat - T x */
+    double *b;              /* scratch [nf][nx]: the step's -T (Phi - I) */
+    double *q;              /* scratch [nn][nf] */
 } cov_core;
 
 /* Allocate a core.  COV_OK, COV_ERR_ARG (nx 1..COV_MAX_NX, nf
@@ -85,6 +94,13 @@ void cov_core_free(cov_core *c);
 int cov_core_start(cov_core *c, const double *m0, const double *M, size_t ldm,
                    const double *pf0);
 
+/* Change the coordinates to T' [nf][ldt] (nf <= nx): y <- y + (T - T') x.
+ * COV_OK or COV_ERR_ARG. */
+int cov_core_set_T(cov_core *c, const double *T, size_t ldt);
+
+/* The core's own filter covariance P_f [nf][nf]. */
+const double *cov_core_filter_cov(const cov_core *c);
+
 /* The truth step: phi [nx][ldp], gamma [nx][ldg] with n_noise columns,
  * noise column j feeding matrix source noise_mat[j] (0 .. n_mat - 1),
  * u [nx].  COV_OK or COV_ERR_ARG. */
@@ -92,7 +108,7 @@ int cov_core_truth_step(cov_core *c, const double *phi, size_t ldp, const double
                         size_t ldg, size_t n_noise, const int *noise_mat, const double *u);
 
 /* The filter's time update: phi_f [nf][ldp], q_f [nf] (the filter's own
- * P_f only).  COV_OK or COV_ERR_ARG. */
+ * P_f only).  COV_OK or COV_ERR_ARG (also nf > nx). */
 int cov_core_time_update(cov_core *c, const double *phi_f, size_t ldp, const double *q_f);
 
 /* One scalar measurement: true z = h_t . x + v, v ~ N(0, r_truth) of
@@ -103,8 +119,8 @@ int cov_core_time_update(cov_core *c, const double *phi_f, size_t ldp, const dou
 int cov_core_measure(cov_core *c, const double *h_t, const double *h, const double *k,
                      double r_filter, double r_truth, int noise_mat);
 
-/* Statistics of y = G z for G [m][ldg] (m <= COV_MAX_NF + COV_MAX_NX rows, nn columns
- * used): mean [m], var_src [(n_col + n_mat)][m] (columns first, then the
+/* Statistics of G z, z = [x; y], for G [m][ldg] (m <= COV_MAX_ROWS rows,
+ * nn columns used): mean [m], var_src [(n_col + n_mat)][m] (columns first, then the
  * matrices; NULL: not computed), var_tot [m] from the total, cov_tot
  * [m][m] (NULL: not computed).  COV_OK or COV_ERR_ARG. */
 int cov_core_stats(const cov_core *c, const double *G, size_t ldg, size_t m, double *mean,

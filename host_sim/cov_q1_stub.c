@@ -196,12 +196,21 @@ int tl_step_at(tl_ctx *c, size_t k, tl_step *out)
     }
     memset(out->gamma, 0, sizeof out->gamma);
     for (i = 0; i < TS_COUNT; ++i) {
+        double big = 0.0;
         for (j = 0; j < c->n_noise; ++j) {
             double acc = 0.0;
             for (p = 0; p < c->n_noise; ++p) {
                 acc += y[p][i] * c->w_inv[p][j];
             }
-            out->gamma[i][j] = acc;   /* exact 0 where no draw reaches (y = 0) */
+            out->gamma[i][j] = acc;
+            big = fmax(big, fabs(acc));
+        }
+        /* the solve leaves rounding residue (1e-16 of the row's largest)
+         * where a draw does not reach: exact zeros there */
+        for (j = 0; j < c->n_noise; ++j) {
+            if (fabs(out->gamma[i][j]) <= 1e-11 * big) {
+                out->gamma[i][j] = 0.0;
+            }
         }
     }
     out->n_noise = c->n_noise;

@@ -391,11 +391,11 @@ static int setup(cov_ctx *x)
 }
 
 /* The error statistics of every design (and of the unaided INS) at the
- * cycle row k: after (1) or before (0) the measurements. */
-static int record(cov_ctx *x, const sim_traj_sample *s, size_t k, int after)
+ * cycle row k: after (1) or before (0) the measurements (the cores in the
+ * cycle's coordinates, cov_core_set_T). */
+static int record(cov_ctx *x, size_t k, int after)
 {
     static double G[NF_MAX * (NX + NF_MAX)];
-    static double T[IGI_FILTER_MAX_STATES][TS_COUNT];
     static double var_src[MAX_SOURCES * NF_MAX];
     double mean[NF_MAX], var_tot[NF_MAX], ce[NF_MAX * NF_MAX], P[NF_MAX * NF_MAX];
     cov_result *res = x->res;
@@ -405,20 +405,14 @@ static int record(cov_ctx *x, const sim_traj_sample *s, size_t k, int after)
         cov_design_out *o = &res->d[d];
         const size_t n = o->n, nn = NX + n;
         igi_real p[NF_MAX * NF_MAX];
-        size_t i, j, src;
+        size_t i, src;
         int g;
         igi_status st;
         if (!o->on) {
             continue;
         }
-        if (ml_filter_truth_matrix(d, s, T) != 0) {
-            return fail(x, "ml_filter_truth_matrix failed", d);
-        }
         memset(G, 0, sizeof G);
-        for (i = 0; i < n; ++i) {   /* e = x_hat - T x */
-            for (j = 0; j < NX; ++j) {
-                G[i * nn + j] = -T[i][j];
-            }
+        for (i = 0; i < n; ++i) {   /* e = y (the core's T is the cycle's) */
             G[i * nn + NX + i] = 1.0;
         }
         rc = cov_core_stats(&x->core[d], G, nn, n, mean, after ? var_src : NULL, var_tot, ce);
@@ -487,11 +481,26 @@ static int record(cov_ctx *x, const sim_traj_sample *s, size_t k, int after)
 }
 
 /* The time update of every design: Phi_f before it, Q_f after. */
-static int time_update(cov_ctx *x, double t_s)
+static int time_update(cov_ctx *x, const sim_traj_sample *s)
 {
     static igi_real phi[NF_MAX * NF_MAX];
+    static double T[IGI_FILTER_MAX_STATES][TS_COUNT];
+    static double phi_st[MIS_N_DESIGNS][NF_MAX * NF_MAX];
     double phid[NF_MAX * NF_MAX], qd[NF_MAX];
+    const double t_s = s->t_s;
     int d, rc;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        if (x->ds.d[d].on) {
+            /* the coordinates of this cycle: y = x_hat - T(s) x = e */
+            if (ml_filter_truth_matrix(d, s, T) != 0) {
+                return fail(x, "ml_filter_truth_matrix failed", d);
+            }
+            rc = cov_core_set_T(&x->core[d], &T[0][0], TS_COUNT);
+            if (rc != COV_OK) {
+                return fail(x, "cov_core_set_T failed", rc);
+            }
+        }
+    }
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         if (x->ds.d[d].on) {
             size_t i, n = x->ds.d[d].n;
@@ -502,9 +511,8 @@ static int time_update(cov_ctx *x, double t_s)
             for (i = 0; i < n * n; ++i) {
                 phid[i] = (double)phi[(i / n) * NF_MAX + i % n];
             }
-            /* the core's time update needs Q_f, known after the update:
-             * stage Phi_f in the core's scratch order, apply below */
-            memcpy(x->core[d].w, phid, n * n * sizeof(double));
+            /* the core's time update needs Q_f, known after the update */
+            memcpy(phi_st[d], phid, n * n * sizeof(double));
         }
     }
     rc = mis_designs_time_update(&x->ds, t_s, x->err, x->errlen);
@@ -522,8 +530,7 @@ static int time_update(cov_ctx *x, double t_s)
             for (i = 0; i < n; ++i) {
                 qd[i] = (double)q[i];
             }
-            memcpy(phid, x->core[d].w, n * n * sizeof(double));
-            rc = cov_core_time_update(&x->core[d], phid, n, qd);
+            rc = cov_core_time_update(&x->core[d], phi_st[d], n, qd);
             if (rc != COV_OK) {
                 return fail(x, "cov_core_time_update failed", rc);
             }
@@ -671,15 +678,15 @@ static int fly(cov_ctx *x)
             if (row >= x->res->k_max) {
                 return fail(x, "more cycles than rows", (int)row);
             }
-            rc = time_update(x, s->t_s);
+            rc = time_update(x, s);
             if (rc == MIS_OK) {
-                rc = record(x, s, row, 0);
+                rc = record(x, row, 0);
             }
             if (rc == MIS_OK && !jammed) {
                 rc = measurements(x, s);
             }
             if (rc == MIS_OK) {
-                rc = record(x, s, row, 1);
+                rc = record(x, row, 1);
             }
             if (rc != MIS_OK) {
                 return rc;
