@@ -715,3 +715,13 @@ const double *cov_core_filter_cov(const cov_core *c)
 {
     return c != NULL ? c->pf : NULL;
 }
+
+const double *cov_core_mean(const cov_core *c)
+{
+    return c != NULL ? c->mean : NULL;
+}
+
+const double *cov_core_column(const cov_core *c, size_t s)
+{
+    return (c != NULL && s < c->n_col) ? c->col + s * c->nn : NULL;
+}

@@ -98,8 +98,11 @@ int cov_core_start(cov_core *c, const double *m0, const double *M, size_t ldm,
  * COV_OK or COV_ERR_ARG. */
 int cov_core_set_T(cov_core *c, const double *T, size_t ldt);
 
-/* The core's own filter covariance P_f [nf][nf]. */
+/* The core's own filter covariance P_f [nf][nf]; the mean [nn]; column
+ * source s [nn] (NULL beyond n_col). */
 const double *cov_core_filter_cov(const cov_core *c);
+const double *cov_core_mean(const cov_core *c);
+const double *cov_core_column(const cov_core *c, size_t s);
 
 /* The truth step: phi [nx][ldp], gamma [nx][ldg] with n_noise columns,
  * noise column j feeding matrix source noise_mat[j] (0 .. n_mat - 1),
@@ -133,6 +136,10 @@ typedef struct cov_run_cfg {
     igi_linearization lin;
     int design_on[MIS_N_DESIGNS];
     int quiet;              /* 0: progress on stderr */
+    const double *draw;     /* NULL, or one value d_s per budget source: the
+                               realization x_0 = m_0 + sum d_s M_s (initial-value
+                               sources only; the others are read as 0) whose
+                               error cov_design_out.real_err reports */
 } cov_run_cfg;
 
 /* One design's rows: after the cycle's measurements, and before them
@@ -146,6 +153,8 @@ typedef struct cov_design_out {
     double *filter_var;       /* [K][n] the filter's own P_ii */
     double *nees_pred;        /* [K][COV_N_GROUPS] E[e_g^T P_g^-1 e_g], mean included */
     double *mean_err_before, *var_total_before, *filter_var_before, *nees_pred_before;
+    double *real_err;         /* [K][n] with cfg.draw: the error of that noise-free
+                                 realization (mean + sum d_s of the columns); else NULL */
 } cov_design_out;
 
 typedef struct cov_result {

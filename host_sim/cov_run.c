@@ -114,6 +114,7 @@ void cov_result_free(cov_result *res)
         free(o->var_total_before);
         free(o->filter_var_before);
         free(o->nees_pred_before);
+        free(o->real_err);
     }
     free(res->none_mean);
     free(res->none_var_src);
@@ -121,7 +122,7 @@ void cov_result_free(cov_result *res)
     memset(res, 0, sizeof *res);
 }
 
-static int alloc_result(cov_result *res, size_t k_max, size_t n_src)
+static int alloc_result(cov_result *res, size_t k_max, size_t n_src, int draw)
 {
     int d, ok;
     res->k_max = k_max;
@@ -152,6 +153,10 @@ static int alloc_result(cov_result *res, size_t k_max, size_t n_src)
         ok = o->mean_err && o->var_src && o->var_total && o->filter_var && o->nees_pred &&
              o->mean_err_before && o->var_total_before && o->filter_var_before &&
              o->nees_pred_before;
+        if (ok && draw) {
+            o->real_err = calloc(k_max * n, sizeof(double));
+            ok = o->real_err != NULL;
+        }
     }
     return ok ? COV_OK : COV_ERR_NOMEM;
 }
@@ -380,7 +385,7 @@ static int setup(cov_ctx *x)
         res->d[d].n = x->ds.d[d].on ? x->ds.d[d].n : 0;
     }
     k_max = (size_t)(x->path.traj[x->path.n_samples - 1].t_s / sc->meas_interval_s) + 2;
-    if (alloc_result(res, k_max, n_src) != COV_OK) {
+    if (alloc_result(res, k_max, n_src, x->cfg->draw != NULL) != COV_OK) {
         return fail(x, "out of memory", 0);
     }
     meas_default_cfg(&x->mcfg);
@@ -430,6 +435,20 @@ static int record(cov_ctx *x, size_t k, int after)
             (after ? o->mean_err : o->mean_err_before)[k * n + i] = mean[i];
             (after ? o->var_total : o->var_total_before)[k * n + i] = var_tot[i];
             (after ? o->filter_var : o->filter_var_before)[k * n + i] = P[i * n + i];
+        }
+        if (after && o->real_err != NULL) {
+            /* the realization's error: the mean plus d_s times each column */
+            for (i = 0; i < n; ++i) {
+                double acc = mean[i];
+                for (src = 0; src < S; ++src) {
+                    if (x->col_of_src[src] >= 0) {
+                        const double *v = cov_core_column(&x->core[d],
+                                                          (size_t)x->col_of_src[src]);
+                        acc += x->cfg->draw[src] * v[NX + i];
+                    }
+                }
+                o->real_err[k * n + i] = acc;
+            }
         }
         if (after) {
             /* var_src [K][S][n]: the core's order is columns then matrices */
