@@ -8,6 +8,7 @@
  * difference of the large variances of x_hat and T x.  In these
  * coordinates (D = Phi - I):
  *   truth step   x <- Phi x + Gamma xi + u,  y <- y - T (D x + Gamma xi + u)
+ *                (accumulated over a cycle, cov_acc, and applied at once)
  *   time update  y <- Phi_f y + (Phi_f - I) T x
  *   measurement  y <- y + K ((H_t - h T) x - h y + v)
  *   new T'       y <- y + (T - T') x
@@ -39,6 +40,7 @@ void cov_core_free(cov_core *c)
         free(c->t);
         free(c->b);
         free(c->q);
+        cov_acc_free(&c->own);
         memset(c, 0, sizeof *c);
     }
 }
@@ -75,7 +77,7 @@ int cov_core_init(cov_core *c, size_t nx, size_t nf, size_t n_col, size_t n_mat)
     if (c->mean == NULL || c->col == NULL || c->cmat == NULL || c->active == NULL ||
         c->pf == NULL || c->w == NULL || c->rowbuf == NULL || c->csr_start == NULL ||
         c->csr_col == NULL || c->csr_val == NULL || c->t == NULL || c->b == NULL ||
-        c->q == NULL) {
+        c->q == NULL || cov_acc_init(&c->own, nx, n_mat) != COV_OK) {
         cov_core_free(c);
         return COV_ERR_NOMEM;
     }
@@ -206,80 +208,79 @@ int cov_core_set_T(cov_core *c, const double *T, size_t ldt)
     return COV_OK;
 }
 
-/* ---- The truth step ------------------------------------------------------ */
+/* ---- The truth step: accumulated over a cycle, applied at its end ---------
+ * Between the filter's time updates x_hat holds and T is fixed, so the
+ * steps of a cycle compose: x_end = (I + Dc) x + uc + w, w ~ N(0, Qc_s)
+ * per source, Dc = Phi_c - I and uc accumulated step by step
+ * (Dc <- D + Dc + D Dc, uc <- uc + D uc + u, Qc <- Phi Qc Phi^T + g g^T, D
+ * = Phi - I: no cancellation of I against Phi), and y_end = y - T (Dc x +
+ * uc + w).  The accumulation is the truth's alone: one serves the cores of
+ * every design. */
 
-/* The step's D = Phi - I by rows (non-zero entries only), and B = -T D. */
-static void build_step(cov_core *c, const double *phi, size_t ldp)
+void cov_acc_free(cov_acc *a)
 {
-    const size_t nx = c->nx;
-    size_t i, j, m;
-    int n = 0, e;
-    for (i = 0; i < nx; ++i) {
-        c->csr_start[i] = n;
-        for (j = 0; j < nx; ++j) {
-            const double v = i == j ? phi[i * ldp + j] - 1.0 : phi[i * ldp + j];
-            if (v != 0.0) {
-                c->csr_col[n] = (int)j;
-                c->csr_val[n] = v;
-                ++n;
-            }
-        }
-    }
-    c->csr_start[nx] = n;
-    memset(c->b, 0, c->nf * nx * sizeof(double));
-    for (i = 0; i < c->nf; ++i) {
-        for (m = 0; m < nx; ++m) {
-            const double tm = c->t[i * nx + m];
-            if (tm == 0.0) {
-                continue;
-            }
-            for (e = c->csr_start[m]; e < c->csr_start[m + 1]; ++e) {
-                c->b[i * nx + (size_t)c->csr_col[e]] -= tm * c->csr_val[e];
-            }
-        }
+    if (a != NULL) {
+        free(a->dc);
+        free(a->uc);
+        free(a->qc);
+        free(a->qact);
+        free(a->tmp);
+        free(a->csr_start);
+        free(a->csr_col);
+        free(a->csr_val);
+        memset(a, 0, sizeof *a);
     }
 }
 
-/* A vector: d = D v_x (+ u); v_x += d; v_y -= T d. */
-static void step_vector(cov_core *c, double *v, const double *u)
+int cov_acc_init(cov_acc *a, size_t nx, size_t n_mat)
 {
-    double *d = c->rowbuf;
-    size_t i, m;
-    int e;
-    for (i = 0; i < c->nx; ++i) {
-        double acc = 0.0;
-        for (e = c->csr_start[i]; e < c->csr_start[i + 1]; ++e) {
-            acc += c->csr_val[e] * v[c->csr_col[e]];
-        }
-        d[i] = u != NULL ? acc + u[i] : acc;
+    if (a == NULL) {
+        return COV_ERR_ARG;
     }
-    for (i = 0; i < c->nf; ++i) {
-        double acc = 0.0;
-        for (m = 0; m < c->nx; ++m) {
-            const double tm = c->t[i * c->nx + m];
-            if (tm != 0.0) {
-                acc += tm * d[m];
-            }
-        }
-        v[c->nx + i] -= acc;
+    memset(a, 0, sizeof *a);
+    if (nx < 1 || nx > COV_MAX_NX || n_mat > COV_MAX_SOURCES) {
+        return COV_ERR_ARG;
     }
-    for (i = 0; i < c->nx; ++i) {
-        v[i] += d[i];
+    a->nx = nx;
+    a->n_mat = n_mat;
+    a->dc = calloc(nx * nx, sizeof(double));
+    a->uc = calloc(nx, sizeof(double));
+    a->qc = calloc((n_mat + 1) * nx * nx, sizeof(double));
+    a->qact = calloc((n_mat + 1) * nx, 1);
+    a->tmp = calloc(nx * nx, sizeof(double));
+    a->csr_start = calloc(nx + 1, sizeof(int));
+    a->csr_col = calloc(nx * nx, sizeof(int));
+    a->csr_val = calloc(nx * nx, sizeof(double));
+    if (a->dc == NULL || a->uc == NULL || a->qc == NULL || a->qact == NULL || a->tmp == NULL ||
+        a->csr_start == NULL || a->csr_col == NULL || a->csr_val == NULL) {
+        cov_acc_free(a);
+        return COV_ERR_NOMEM;
+    }
+    return COV_OK;
+}
+
+void cov_acc_reset(cov_acc *a)
+{
+    if (a != NULL && a->dc != NULL) {
+        memset(a->dc, 0, a->nx * a->nx * sizeof(double));
+        memset(a->uc, 0, a->nx * sizeof(double));
+        memset(a->qc, 0, (a->n_mat + 1) * a->nx * a->nx * sizeof(double));
+        memset(a->qact, 0, (a->n_mat + 1) * a->nx);
+        a->n_steps = 0;
     }
 }
 
-/* Matrix source s (s = n_mat: the total, fed by every noise column):
- * C <- A C A^T + sum n n^T, A = [[Phi, 0], [B, I]], n = [g; -T g], on the
- * truth rows the source has reached. */
-static void step_matrix(cov_core *c, size_t s, const double *gamma, size_t ldg, size_t n_noise,
-                        const int *noise_mat)
+/* Qc_s <- Phi Qc_s Phi^T + sum g g^T on its active rows (s = n_mat: the
+ * total, fed by every noise column). */
+static void acc_noise(cov_acc *a, size_t s, const double *gamma, size_t ldg, size_t n_noise,
+                      const int *noise_mat)
 {
-    const size_t nx = c->nx, nf = c->nf, nn = c->nn;
-    unsigned char *act = c->active + s * nx;
+    const size_t nx = a->nx;
+    unsigned char *act = a->qact + s * nx;
     unsigned char act_new[COV_MAX_NX];
     size_t old_list[COV_MAX_NX], new_list[COV_MAX_NX], n_old = 0, n_new = 0;
-    double *C = mat_of(c, s);
-    size_t i, j, a, b, l;
+    double *Q = a->qc + s * nx * nx, *W = a->tmp;
+    size_t i, j, p, q;
     int e;
     for (i = 0; i < nx; ++i) {
         act_new[i] = act[i];
@@ -288,11 +289,11 @@ static void step_matrix(cov_core *c, size_t s, const double *gamma, size_t ldg, 
         }
     }
     for (i = 0; i < nx; ++i) {
-        for (e = c->csr_start[i]; e < c->csr_start[i + 1] && !act_new[i]; ++e) {
-            act_new[i] = act[c->csr_col[e]];
+        for (e = a->csr_start[i]; e < a->csr_start[i + 1] && !act_new[i]; ++e) {
+            act_new[i] = act[a->csr_col[e]];
         }
         for (j = 0; j < n_noise && !act_new[i]; ++j) {
-            if ((s == c->n_mat || (size_t)noise_mat[j] == s) && gamma[i * ldg + j] != 0.0) {
+            if ((s == a->n_mat || (size_t)noise_mat[j] == s) && gamma[i * ldg + j] != 0.0) {
                 act_new[i] = 1;
             }
         }
@@ -301,158 +302,347 @@ static void step_matrix(cov_core *c, size_t s, const double *gamma, size_t ldg, 
         }
     }
     if (n_old > 0) {
-        double bx[COV_MAX_NF][COV_MAX_NX];
-        /* 1. W = Phi[new, old] C[old, (old, y)] = C + D C on those */
-        for (a = 0; a < n_new; ++a) {
-            double *wr = c->w + a * nn;
-            const double *cr0 = C + new_list[a] * nn;
-            i = new_list[a];
-            for (b = 0; b < n_old; ++b) {
-                wr[old_list[b]] = cr0[old_list[b]];
+        /* W = (I + D)[new, old] Q[old, old] */
+        for (p = 0; p < n_new; ++p) {
+            const size_t r = new_list[p];
+            double *wr = W + p * nx;
+            for (q = 0; q < n_old; ++q) {
+                wr[old_list[q]] = Q[r * nx + old_list[q]];
             }
-            for (j = nx; j < nn; ++j) {
-                wr[j] = cr0[j];
-            }
-            for (e = c->csr_start[i]; e < c->csr_start[i + 1]; ++e) {
-                const size_t k = (size_t)c->csr_col[e];
-                const double v = c->csr_val[e];
-                const double *cr = C + k * nn;
-                if (!act[k]) {
-                    continue;
-                }
-                for (b = 0; b < n_old; ++b) {
-                    wr[old_list[b]] += v * cr[old_list[b]];
-                }
-                for (j = nx; j < nn; ++j) {
-                    wr[j] += v * cr[j];
-                }
-            }
-        }
-        /* 2. C_yy += U + U^T + (B C_xx) B^T, U = B C_xy, from the old C */
-        for (l = 0; l < nf; ++l) {
-            const double *br = c->b + l * nx;
-            for (b = 0; b < n_old; ++b) {
-                double acc = 0.0;
-                for (a = 0; a < n_old; ++a) {
-                    const double bv = br[old_list[a]];
-                    if (bv != 0.0) {
-                        acc += bv * C[old_list[a] * nn + old_list[b]];
+            for (e = a->csr_start[r]; e < a->csr_start[r + 1]; ++e) {
+                const size_t k = (size_t)a->csr_col[e];
+                if (act[k]) {
+                    const double v = a->csr_val[e];
+                    for (q = 0; q < n_old; ++q) {
+                        wr[old_list[q]] += v * Q[k * nx + old_list[q]];
                     }
                 }
-                bx[l][b] = acc;   /* (B C_xx)[l][old b] */
             }
         }
-        for (l = 0; l < nf; ++l) {
-            const double *br = c->b + l * nx;
-            for (j = 0; j < nf; ++j) {
-                const double *bj = c->b + j * nx;
-                double u_lj = 0.0, u_jl = 0.0, q = 0.0;
-                for (a = 0; a < n_old; ++a) {
-                    const size_t k = old_list[a];
-                    u_lj += br[k] * C[k * nn + nx + j];
-                    u_jl += bj[k] * C[k * nn + nx + l];
-                    q += bx[l][a] * bj[k];
-                }
-                c->q[l * nf + j] = u_lj + u_jl + q;
-            }
-        }
-        for (l = 0; l < nf; ++l) {
-            for (j = 0; j < nf; ++j) {
-                C[(nx + l) * nn + nx + j] += c->q[l * nf + j];
-            }
-        }
-        /* 3. C_xy = W_xy + W_xx B^T; 4. C_xx = W_xx Phi^T = W_xx + W_xx D^T */
-        for (a = 0; a < n_new; ++a) {
-            const double *wr = c->w + a * nn;
-            double *cr = C + new_list[a] * nn;
-            for (l = 0; l < nf; ++l) {
-                const double *br = c->b + l * nx;
-                double acc = wr[nx + l];
-                for (b = 0; b < n_old; ++b) {
-                    acc += wr[old_list[b]] * br[old_list[b]];
-                }
-                c->rowbuf[l] = acc;
-            }
-            for (l = 0; l < nf; ++l) {
-                cr[nx + l] = c->rowbuf[l];
-                C[(nx + l) * nn + new_list[a]] = c->rowbuf[l];
-            }
-            for (b = 0; b < n_new; ++b) {
-                const size_t i2 = new_list[b];
-                double acc = act[i2] ? wr[i2] : 0.0;
-                for (e = c->csr_start[i2]; e < c->csr_start[i2 + 1]; ++e) {
-                    const size_t k = (size_t)c->csr_col[e];
+        /* Q[new, new] = W (I + D)[new, old]^T */
+        for (p = 0; p < n_new; ++p) {
+            const double *wr = W + p * nx;
+            double *qr = Q + new_list[p] * nx;
+            double row[COV_MAX_NX];
+            for (q = 0; q < n_new; ++q) {
+                const size_t r2 = new_list[q];
+                double acc = act[r2] ? wr[r2] : 0.0;
+                for (e = a->csr_start[r2]; e < a->csr_start[r2 + 1]; ++e) {
+                    const size_t k = (size_t)a->csr_col[e];
                     if (act[k]) {
-                        acc += wr[k] * c->csr_val[e];
+                        acc += wr[k] * a->csr_val[e];
                     }
                 }
-                c->q[b] = acc;
+                row[q] = acc;
             }
-            for (b = 0; b < n_new; ++b) {
-                cr[new_list[b]] = c->q[b];
+            for (q = 0; q < n_new; ++q) {
+                qr[new_list[q]] = row[q];
             }
         }
     }
-    /* + n n^T over the source's noise columns, n = [g; -T g] */
     for (j = 0; j < n_noise; ++j) {
-        double gy[COV_MAX_NF];
-        int any = 0;
-        if (s != c->n_mat && (size_t)noise_mat[j] != s) {
+        if (s != a->n_mat && (size_t)noise_mat[j] != s) {
             continue;
         }
-        for (l = 0; l < nf; ++l) {
-            double acc = 0.0;
-            for (a = 0; a < n_new; ++a) {
-                acc += c->t[l * nx + new_list[a]] * gamma[new_list[a] * ldg + j];
-            }
-            gy[l] = -acc;
-        }
-        for (a = 0; a < n_new; ++a) {
-            const double ga = gamma[new_list[a] * ldg + j];
-            double *cr = C + new_list[a] * nn;
-            if (ga == 0.0) {
-                continue;
-            }
-            any = 1;
-            for (b = 0; b < n_new; ++b) {
-                cr[new_list[b]] += ga * gamma[new_list[b] * ldg + j];
-            }
-            for (l = 0; l < nf; ++l) {
-                cr[nx + l] += ga * gy[l];
-                C[(nx + l) * nn + new_list[a]] += gy[l] * ga;
-            }
-        }
-        for (l = 0; l < nf && any; ++l) {
-            for (b = 0; b < nf; ++b) {
-                C[(nx + l) * nn + nx + b] += gy[l] * gy[b];
+        for (p = 0; p < n_new; ++p) {
+            const double gp = gamma[new_list[p] * ldg + j];
+            if (gp != 0.0) {
+                for (q = 0; q < n_new; ++q) {
+                    Q[new_list[p] * nx + new_list[q]] += gp * gamma[new_list[q] * ldg + j];
+                }
             }
         }
     }
     memcpy(act, act_new, nx);
 }
 
-int cov_core_truth_step(cov_core *c, const double *phi, size_t ldp, const double *gamma,
-                        size_t ldg, size_t n_noise, const int *noise_mat, const double *u)
+int cov_acc_step(cov_acc *a, const double *phi, size_t ldp, const double *gamma, size_t ldg,
+                 size_t n_noise, const int *noise_mat, const double *u)
 {
-    size_t s, j;
-    if (c == NULL || c->mean == NULL || phi == NULL || ldp < c->nx || u == NULL ||
+    size_t nx, i, j, s;
+    int n = 0, e;
+    if (a == NULL || a->dc == NULL || phi == NULL || u == NULL || ldp < a->nx ||
         (n_noise > 0 && (gamma == NULL || noise_mat == NULL || ldg < n_noise))) {
         return COV_ERR_ARG;
     }
     for (j = 0; j < n_noise; ++j) {
-        if (noise_mat[j] < 0 || (size_t)noise_mat[j] >= c->n_mat) {
+        if (noise_mat[j] < 0 || (size_t)noise_mat[j] >= a->n_mat) {
             return COV_ERR_ARG;
         }
     }
-    build_step(c, phi, ldp);
-    step_vector(c, c->mean, u);
+    nx = a->nx;
+    for (i = 0; i < nx; ++i) {   /* D = Phi - I by rows */
+        a->csr_start[i] = n;
+        for (j = 0; j < nx; ++j) {
+            const double v = i == j ? phi[i * ldp + j] - 1.0 : phi[i * ldp + j];
+            if (v != 0.0) {
+                a->csr_col[n] = (int)j;
+                a->csr_val[n] = v;
+                ++n;
+            }
+        }
+    }
+    a->csr_start[nx] = n;
+    /* Dc <- D + Dc + D Dc; uc <- uc + D uc + u */
+    for (i = 0; i < nx; ++i) {
+        double *tr = a->tmp + i * nx;
+        double du = u[i];
+        memcpy(tr, a->dc + i * nx, nx * sizeof(double));
+        for (e = a->csr_start[i]; e < a->csr_start[i + 1]; ++e) {
+            const size_t k = (size_t)a->csr_col[e];
+            const double v = a->csr_val[e];
+            const double *dk = a->dc + k * nx;
+            tr[k] += v;
+            for (j = 0; j < nx; ++j) {
+                tr[j] += v * dk[j];
+            }
+            du += v * a->uc[k];
+        }
+        a->rowbuf_u[i] = du;
+    }
+    memcpy(a->dc, a->tmp, nx * nx * sizeof(double));
+    for (i = 0; i < nx; ++i) {
+        a->uc[i] += a->rowbuf_u[i];
+    }
+    for (s = 0; s <= a->n_mat; ++s) {
+        acc_noise(a, s, gamma, ldg, n_noise, noise_mat);
+    }
+    a->n_steps++;
+    return COV_OK;
+}
+
+/* A vector: d = Dc v_x (+ uc); v_x += d; v_y -= T d. */
+static void apply_vector(cov_core *c, const cov_acc *a, double *v, int with_u)
+{
+    const size_t nx = c->nx;
+    double d[COV_MAX_NX];
+    size_t i, m;
+    for (i = 0; i < nx; ++i) {
+        const double *dr = a->dc + i * nx;
+        double acc = with_u ? a->uc[i] : 0.0;
+        for (m = 0; m < nx; ++m) {
+            acc += dr[m] * v[m];
+        }
+        d[i] = acc;
+    }
+    for (i = 0; i < c->nf; ++i) {
+        const double *tr = c->t + i * nx;
+        double acc = 0.0;
+        for (m = 0; m < nx; ++m) {
+            if (tr[m] != 0.0) {
+                acc += tr[m] * d[m];
+            }
+        }
+        v[nx + i] -= acc;
+    }
+    for (i = 0; i < nx; ++i) {
+        v[i] += d[i];
+    }
+}
+
+/* Matrix source s: C <- A C A^T + N Qc_s N^T, A = [[I + Dc, 0], [B, I]],
+ * B = -T Dc, N = [I; -T], on the truth rows the source has reached. */
+static void apply_matrix(cov_core *c, const cov_acc *a, size_t s)
+{
+    const size_t nx = c->nx, nf = c->nf, nn = c->nn;
+    unsigned char *act = c->active + s * nx;
+    const unsigned char *qact = a->qact + s * nx;
+    const double *Q = a->qc + s * nx * nx;
+    unsigned char act_new[COV_MAX_NX];
+    size_t old_list[COV_MAX_NX], new_list[COV_MAX_NX], n_old = 0, n_new = 0;
+    double *C = c->cmat + s * nn * nn;
+    size_t i, j, p, q, l;
+    for (i = 0; i < nx; ++i) {
+        if (act[i]) {
+            old_list[n_old++] = i;
+        }
+    }
+    for (i = 0; i < nx; ++i) {
+        int on = act[i] || qact[i];
+        for (p = 0; p < n_old && !on; ++p) {
+            on = a->dc[i * nx + old_list[p]] != 0.0;
+        }
+        act_new[i] = (unsigned char)on;
+        if (on) {
+            new_list[n_new++] = i;
+        }
+    }
+    if (n_old > 0) {
+        double *b = c->b;   /* B[:, old] = -T Dc[:, old], [nf][nx] */
+        /* 1. W = (I + Dc)[new, old] C[old, (old, y)] */
+        for (p = 0; p < n_new; ++p) {
+            double *wr = c->w + p * nn;
+            const size_t r = new_list[p];
+            const double *dr = a->dc + r * nx;
+            const double *cr0 = C + r * nn;
+            for (q = 0; q < n_old; ++q) {
+                wr[old_list[q]] = cr0[old_list[q]];
+            }
+            for (j = nx; j < nn; ++j) {
+                wr[j] = cr0[j];
+            }
+            for (l = 0; l < n_old; ++l) {
+                const size_t k = old_list[l];
+                const double v = dr[k];
+                const double *cr = C + k * nn;
+                if (v == 0.0) {
+                    continue;
+                }
+                for (q = 0; q < n_old; ++q) {
+                    wr[old_list[q]] += v * cr[old_list[q]];
+                }
+                for (j = nx; j < nn; ++j) {
+                    wr[j] += v * cr[j];
+                }
+            }
+        }
+        for (l = 0; l < nf; ++l) {
+            const double *tr = c->t + l * nx;
+            for (q = 0; q < n_old; ++q) {
+                double acc = 0.0;
+                for (i = 0; i < nx; ++i) {
+                    if (tr[i] != 0.0) {
+                        acc += tr[i] * a->dc[i * nx + old_list[q]];
+                    }
+                }
+                b[l * nx + old_list[q]] = -acc;
+            }
+        }
+        /* 2. C_yy += U + U^T + (B C_xx) B^T, U = B C_xy, from the old C */
+        {
+            double bx[COV_MAX_NF][COV_MAX_NX];
+            for (l = 0; l < nf; ++l) {
+                for (q = 0; q < n_old; ++q) {
+                    double acc = 0.0;
+                    for (p = 0; p < n_old; ++p) {
+                        acc += b[l * nx + old_list[p]] * C[old_list[p] * nn + old_list[q]];
+                    }
+                    bx[l][q] = acc;
+                }
+            }
+            for (l = 0; l < nf; ++l) {
+                for (j = 0; j < nf; ++j) {
+                    double u_lj = 0.0, u_jl = 0.0, bb = 0.0;
+                    for (p = 0; p < n_old; ++p) {
+                        const size_t k = old_list[p];
+                        u_lj += b[l * nx + k] * C[k * nn + nx + j];
+                        u_jl += b[j * nx + k] * C[k * nn + nx + l];
+                        bb += bx[l][p] * b[j * nx + k];
+                    }
+                    c->q[l * nf + j] = u_lj + u_jl + bb;
+                }
+            }
+            for (l = 0; l < nf; ++l) {
+                for (j = 0; j < nf; ++j) {
+                    C[(nx + l) * nn + nx + j] += c->q[l * nf + j];
+                }
+            }
+        }
+        /* 3. C_xy = W_xy + W_xx B^T; 4. C_xx = W_xx (I + Dc)^T */
+        for (p = 0; p < n_new; ++p) {
+            const double *wr = c->w + p * nn;
+            double *cr = C + new_list[p] * nn;
+            double row[COV_MAX_NX];
+            for (l = 0; l < nf; ++l) {
+                double acc = wr[nx + l];
+                for (q = 0; q < n_old; ++q) {
+                    acc += wr[old_list[q]] * b[l * nx + old_list[q]];
+                }
+                c->rowbuf[l] = acc;
+            }
+            for (l = 0; l < nf; ++l) {
+                cr[nx + l] = c->rowbuf[l];
+                C[(nx + l) * nn + new_list[p]] = c->rowbuf[l];
+            }
+            for (q = 0; q < n_new; ++q) {
+                const size_t r2 = new_list[q];
+                const double *d2 = a->dc + r2 * nx;
+                double acc = act[r2] ? wr[r2] : 0.0;
+                for (l = 0; l < n_old; ++l) {
+                    acc += wr[old_list[l]] * d2[old_list[l]];
+                }
+                row[q] = acc;
+            }
+            for (q = 0; q < n_new; ++q) {
+                cr[new_list[q]] = row[q];
+            }
+        }
+    }
+    /* 5. + N Qc N^T: C_xx += Qc, C_xy -= Qc T^T, C_yy += T Qc T^T */
+    {
+        size_t ql[COV_MAX_NX], nq = 0;
+        double qt[COV_MAX_NX][COV_MAX_NF];
+        for (i = 0; i < nx; ++i) {
+            if (qact[i]) {
+                ql[nq++] = i;
+            }
+        }
+        for (p = 0; p < nq; ++p) {
+            for (l = 0; l < nf; ++l) {
+                const double *tr = c->t + l * nx;
+                double acc = 0.0;
+                for (q = 0; q < nq; ++q) {
+                    acc += Q[ql[p] * nx + ql[q]] * tr[ql[q]];
+                }
+                qt[p][l] = acc;   /* (Qc T^T)[p][l] */
+            }
+        }
+        for (p = 0; p < nq; ++p) {
+            double *cr = C + ql[p] * nn;
+            for (q = 0; q < nq; ++q) {
+                cr[ql[q]] += Q[ql[p] * nx + ql[q]];
+            }
+            for (l = 0; l < nf; ++l) {
+                cr[nx + l] -= qt[p][l];
+                C[(nx + l) * nn + ql[p]] -= qt[p][l];
+            }
+        }
+        for (l = 0; l < nf && nq > 0; ++l) {
+            for (j = 0; j < nf; ++j) {
+                double acc = 0.0;
+                for (p = 0; p < nq; ++p) {
+                    acc += c->t[l * nx + ql[p]] * qt[p][j];
+                }
+                C[(nx + l) * nn + nx + j] += acc;
+            }
+        }
+    }
+    memcpy(act, act_new, nx);
+}
+
+int cov_core_apply(cov_core *c, const cov_acc *a)
+{
+    size_t s;
+    if (c == NULL || c->mean == NULL || a == NULL || a->dc == NULL || a->nx != c->nx ||
+        a->n_mat != c->n_mat) {
+        return COV_ERR_ARG;
+    }
+    if (a->n_steps == 0) {
+        return COV_OK;
+    }
+    apply_vector(c, a, c->mean, 1);
     for (s = 0; s < c->n_col; ++s) {
-        step_vector(c, c->col + s * c->nn, NULL);
+        apply_vector(c, a, c->col + s * c->nn, 0);
     }
     for (s = 0; s <= c->n_mat; ++s) {
-        step_matrix(c, s, gamma, ldg, n_noise, noise_mat);
+        apply_matrix(c, a, s);
     }
     return COV_OK;
+}
+
+int cov_core_truth_step(cov_core *c, const double *phi, size_t ldp, const double *gamma,
+                        size_t ldg, size_t n_noise, const int *noise_mat, const double *u)
+{
+    int rc;
+    if (c == NULL || c->mean == NULL) {
+        return COV_ERR_ARG;
+    }
+    rc = cov_acc_step(&c->own, phi, ldp, gamma, ldg, n_noise, noise_mat, u);
+    if (rc == COV_OK) {
+        rc = cov_core_apply(c, &c->own);
+    }
+    cov_acc_reset(&c->own);
+    return rc;
 }
 
 /* ---- The filter's time update ------------------------------------------- */

@@ -65,6 +65,22 @@
 /* The unaided INS's outputs: truth dlon, dlat, dh, dve, dvn, dvz. */
 #define COV_N_NONE 6
 
+/* The truth steps of one cycle, composed (design-independent): Dc = Phi_c
+ * - I, uc, and each matrix source's noise covariance Qc_s (the last the
+ * total) with its reached rows. */
+typedef struct cov_acc {
+    size_t nx, n_mat;
+    size_t n_steps;         /* steps accumulated since the reset */
+    double *dc;             /* [nx][nx] */
+    double *uc;             /* [nx] */
+    double *qc;             /* [n_mat + 1][nx][nx] */
+    unsigned char *qact;    /* [n_mat + 1][nx] */
+    double *tmp;            /* scratch [nx][nx] */
+    double rowbuf_u[COV_MAX_NX];
+    int *csr_start, *csr_col;   /* the step's Phi - I by rows */
+    double *csr_val;
+} cov_acc;
+
 typedef struct cov_core {
     size_t nx, nf, nn;      /* truth states, filter states, nn = nx + nf */
     size_t n_col, n_mat;    /* column (rank-one) and matrix sources */
@@ -81,6 +97,7 @@ typedef struct cov_core {
     double *t;              /* [nf][nx]: the coordinate matrix T, y = x_hat - T x */
     double *b;              /* scratch [nf][nx]: the step's -T (Phi - I) */
     double *q;              /* scratch [nn][nf] */
+    cov_acc own;            /* cov_core_truth_step's accumulation */
 } cov_core;
 
 /* Allocate a core.  COV_OK, COV_ERR_ARG (nx 1..COV_MAX_NX, nf
@@ -104,7 +121,21 @@ const double *cov_core_filter_cov(const cov_core *c);
 const double *cov_core_mean(const cov_core *c);
 const double *cov_core_column(const cov_core *c, size_t s);
 
-/* The truth step: phi [nx][ldp], gamma [nx][ldg] with n_noise columns,
+/* A cycle's accumulation: cov_acc_init (COV_OK, COV_ERR_ARG, COV_ERR_NOMEM),
+ * cov_acc_step (one truth step, arguments as cov_core_truth_step; COV_OK
+ * or COV_ERR_ARG), cov_core_apply (the accumulated steps to a core of the
+ * same nx and n_mat, before its next time update, measurement, change of T
+ * or statistics; COV_OK or COV_ERR_ARG), cov_acc_reset (for the next cycle,
+ * after every core took it), cov_acc_free.  One accumulation serves the
+ * cores of several designs. */
+int cov_acc_init(cov_acc *a, size_t nx, size_t n_mat);
+int cov_acc_step(cov_acc *a, const double *phi, size_t ldp, const double *gamma, size_t ldg,
+                 size_t n_noise, const int *noise_mat, const double *u);
+int cov_core_apply(cov_core *c, const cov_acc *a);
+void cov_acc_reset(cov_acc *a);
+void cov_acc_free(cov_acc *a);
+
+/* One truth step applied at once (an accumulation of one step): phi [nx][ldp], gamma [nx][ldg] with n_noise columns,
  * noise column j feeding matrix source noise_mat[j] (0 .. n_mat - 1),
  * u [nx].  COV_OK or COV_ERR_ARG. */
 int cov_core_truth_step(cov_core *c, const double *phi, size_t ldp, const double *gamma,

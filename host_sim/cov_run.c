@@ -171,6 +171,7 @@ typedef struct cov_ctx {
     tl_step step;
     mis_designs ds;
     cov_core core[MIS_N_DESIGNS];
+    cov_acc acc;                     /* the cycle's truth steps, for every core */
     int noise_mat[TL_MAX_NOISE];     /* matrix source of each noise column */
     int col_of_src[MAX_SOURCES];     /* column index, or -1 */
     int mat_of_src[MAX_SOURCES];     /* matrix index, or -1 */
@@ -259,6 +260,9 @@ static int start_cores(cov_ctx *x)
         for (i = 0; i < TS_COUNT; ++i) {
             Mb[i][x->col_of_src[s]] = M[i][j];
         }
+    }
+    if (cov_acc_init(&x->acc, NX, x->n_mat) != COV_OK) {
+        return fail(x, "out of memory", 0);
     }
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         const size_t n = x->res->d[d].n;
@@ -664,15 +668,10 @@ static int fly(cov_ctx *x)
         if (tl_step_at(x->tl, k - 1, &x->step) != 0) {
             return fail(x, "tl_step_at failed", (int)k);
         }
-        for (d = 0; d < MIS_N_DESIGNS; ++d) {
-            if (x->ds.d[d].on) {
-                rc = cov_core_truth_step(&x->core[d], &x->step.phi[0][0], TS_COUNT,
-                                         &x->step.gamma[0][0], TL_MAX_NOISE,
-                                         (size_t)x->step.n_noise, x->noise_mat, x->step.u);
-                if (rc != COV_OK) {
-                    return fail(x, "cov_core_truth_step failed", rc);
-                }
-            }
+        rc = cov_acc_step(&x->acc, &x->step.phi[0][0], TS_COUNT, &x->step.gamma[0][0],
+                          TL_MAX_NOISE, (size_t)x->step.n_noise, x->noise_mat, x->step.u);
+        if (rc != COV_OK) {
+            return fail(x, "cov_acc_step failed", rc);
         }
         true_nav(s, nav_d);
         if (!mis_ins_sample_of(prev, s, nav_d, &in)) {
@@ -697,6 +696,12 @@ static int fly(cov_ctx *x)
             if (row >= x->res->k_max) {
                 return fail(x, "more cycles than rows", (int)row);
             }
+            for (d = 0; d < MIS_N_DESIGNS; ++d) {   /* the cycle's truth steps */
+                if (x->ds.d[d].on && cov_core_apply(&x->core[d], &x->acc) != COV_OK) {
+                    return fail(x, "cov_core_apply failed", d);
+                }
+            }
+            cov_acc_reset(&x->acc);
             rc = time_update(x, s);
             if (rc == MIS_OK) {
                 rc = record(x, row, 0);
@@ -776,6 +781,7 @@ int cov_run(const cov_run_cfg *cfg, cov_result *res, char *err, size_t errlen)
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         cov_core_free(&x->core[d]);
     }
+    cov_acc_free(&x->acc);
     if (x->tl != NULL) {
         tl_free(x->tl);
         free(x->tl);

@@ -216,10 +216,9 @@ static void load(const char *const *sets, size_t n_sets)
 /* Every design, every state, every cycle: the sum of the contributions
  * equals the directly propagated total.  Tolerance 1e-10 relative: the two
  * differ by rounding only, amplified where the contributions cancel (the
- * measurement updates shrink the position variance 1e3-fold; the Schuler
- * loop's correlated terms in the unaided INS); measured 1.5e-11 (filters)
- * and 5.6e-12 (unaided INS) over these 300 s, 6e-11 at the end of the
- * 1500-s mission. */
+ * measurement updates shrink the position variance 1e3-fold); measured
+ * 8.8e-12 (filters) and 2.4e-13 (unaided INS) over these 300 s, 9.3e-12 at
+ * the end of the 1500-s mission. */
 static void test_mission_contributions_add_up_to_the_total(void)
 {
     static const char *const sets[] = {"duration_s=300", "jamming[0].start_s=150",
