@@ -126,7 +126,7 @@ int cov_core_start(cov_core *c, const double *m0, const double *M, size_t ldm,
 static void y_map(cov_core *c, const double *rf)
 {
     const size_t nx = c->nx, nf = c->nf, nn = c->nn;
-    double tmp[COV_MAX_NF];
+    double tmp[COV_MAX_NF] = {0.0};   /* zeroed: cppcheck cannot see nf <= COV_MAX_NF */
     size_t s, i, j, k;
     for (s = 0; s <= c->n_col; ++s) {
         double *v = s == 0 ? c->mean : c->col + (s - 1) * nn;
@@ -277,7 +277,7 @@ static void acc_noise(cov_acc *a, size_t s, const double *gamma, size_t ldg, siz
 {
     const size_t nx = a->nx;
     unsigned char *act = a->qact + s * nx;
-    unsigned char act_new[COV_MAX_NX];
+    unsigned char act_new[COV_MAX_NX] = {0};   /* zeroed: every row is set below */
     size_t old_list[COV_MAX_NX], new_list[COV_MAX_NX], n_old = 0, n_new = 0;
     double *Q = a->qc + s * nx * nx, *W = a->tmp;
     size_t i, j, p, q;
@@ -448,7 +448,7 @@ static void apply_matrix(cov_core *c, const cov_acc *a, size_t s)
     unsigned char *act = c->active + s * nx;
     const unsigned char *qact = a->qact + s * nx;
     const double *Q = a->qc + s * nx * nx;
-    unsigned char act_new[COV_MAX_NX];
+    unsigned char act_new[COV_MAX_NX] = {0};   /* zeroed: every row is set below */
     size_t old_list[COV_MAX_NX], new_list[COV_MAX_NX], n_old = 0, n_new = 0;
     double *C = c->cmat + s * nn * nn;
     size_t i, j, p, q, l;

@@ -286,11 +286,10 @@ int ml_filter_truth_matrix(int d, const sim_traj_sample *s,
     if (s == NULL || T == NULL || d < 0 || d >= MIS_N_DESIGNS) {
         return -1;
     }
-    memset(x, 0, sizeof x);
     for (j = 0; j < TS_COUNT; ++j) {
+        memset(x, 0, sizeof x);
         x[j] = 1.0;
         mis_filter_truth(d, s, x, 0.0, tv, &extra);
-        x[j] = 0.0;
         for (i = 0; i < IGI_FILTER_MAX_STATES; ++i) {
             T[i][j] = tv[i];
         }

@@ -107,6 +107,7 @@ static void test_toy_steady_state_matches_the_closed_form(void)
     TEST_ASSERT_DOUBLE_WITHIN(1e-9 * r.p_minus, (1.0 - r.k) * r.p_minus, cov_core_filter_cov(&c)[0]);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9 * r.var_e, r.var_e, var_tot);
     TEST_ASSERT_DOUBLE_WITHIN(1e-9 * fabs(r.mean_e), r.mean_e, mean);
+    TEST_ASSERT_TRUE(cov_core_mean(&c)[2] == mean);   /* y is e itself */
     /* the filter is suboptimal: its own 1-sigma is below the true error's */
     TEST_ASSERT_TRUE(cov_core_filter_cov(&c)[0] < var_tot);
     cov_core_free(&c);
