@@ -278,8 +278,9 @@ static void acc_noise(cov_acc *a, size_t s, const double *gamma, size_t ldg, siz
     const size_t nx = a->nx;
     unsigned char *act = a->qact + s * nx;
     unsigned char act_new[COV_MAX_NX] = {0};   /* zeroed: every row is set below */
-    size_t old_list[COV_MAX_NX], new_list[COV_MAX_NX], n_old = 0, n_new = 0;
+    size_t old_list[COV_MAX_NX] = {0}, new_list[COV_MAX_NX] = {0}, n_old = 0, n_new = 0;
     double *Q = a->qc + s * nx * nx, *W = a->tmp;
+    double row[COV_MAX_NX] = {0.0};   /* zeroed: as the lists */
     size_t i, j, p, q;
     int e;
     for (i = 0; i < nx; ++i) {
@@ -323,7 +324,6 @@ static void acc_noise(cov_acc *a, size_t s, const double *gamma, size_t ldg, siz
         for (p = 0; p < n_new; ++p) {
             const double *wr = W + p * nx;
             double *qr = Q + new_list[p] * nx;
-            double row[COV_MAX_NX];
             for (q = 0; q < n_new; ++q) {
                 const size_t r2 = new_list[q];
                 double acc = act[r2] ? wr[r2] : 0.0;
@@ -449,8 +449,9 @@ static void apply_matrix(cov_core *c, const cov_acc *a, size_t s)
     const unsigned char *qact = a->qact + s * nx;
     const double *Q = a->qc + s * nx * nx;
     unsigned char act_new[COV_MAX_NX] = {0};   /* zeroed: every row is set below */
-    size_t old_list[COV_MAX_NX], new_list[COV_MAX_NX], n_old = 0, n_new = 0;
+    size_t old_list[COV_MAX_NX] = {0}, new_list[COV_MAX_NX] = {0}, n_old = 0, n_new = 0;
     double *C = c->cmat + s * nn * nn;
+    double row[COV_MAX_NX] = {0.0};   /* zeroed: as the lists */
     size_t i, j, p, q, l;
     for (i = 0; i < nx; ++i) {
         if (act[i]) {
@@ -510,7 +511,8 @@ static void apply_matrix(cov_core *c, const cov_acc *a, size_t s)
         }
         /* 2. C_yy += U + U^T + (B C_xx) B^T, U = B C_xy, from the old C */
         {
-            double bx[COV_MAX_NF][COV_MAX_NX];
+            double bx[COV_MAX_NF][COV_MAX_NX] = {{0.0}};   /* zeroed: the analyzer
+                                                                cannot see q < n_old */
             for (l = 0; l < nf; ++l) {
                 for (q = 0; q < n_old; ++q) {
                     double acc = 0.0;
@@ -542,7 +544,6 @@ static void apply_matrix(cov_core *c, const cov_acc *a, size_t s)
         for (p = 0; p < n_new; ++p) {
             const double *wr = c->w + p * nn;
             double *cr = C + new_list[p] * nn;
-            double row[COV_MAX_NX];
             for (l = 0; l < nf; ++l) {
                 double acc = wr[nx + l];
                 for (q = 0; q < n_old; ++q) {
@@ -570,8 +571,8 @@ static void apply_matrix(cov_core *c, const cov_acc *a, size_t s)
     }
     /* 5. + N Qc N^T: C_xx += Qc, C_xy -= Qc T^T, C_yy += T Qc T^T */
     {
-        size_t ql[COV_MAX_NX], nq = 0;
-        double qt[COV_MAX_NX][COV_MAX_NF];
+        size_t ql[COV_MAX_NX] = {0}, nq = 0;   /* zeroed: as bx */
+        double qt[COV_MAX_NX][COV_MAX_NF] = {{0.0}};
         for (i = 0; i < nx; ++i) {
             if (qact[i]) {
                 ql[nq++] = i;
