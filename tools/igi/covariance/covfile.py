@@ -40,8 +40,8 @@ N_GROUPS = len(GROUP_NAMES)
 SOURCE_GROUPS = ("initial navigation", "gyro", "accelerometer", "gravity", "altimeter e_po",
                  "altimeter e_hsf", "altimeter c_sp", "altimeter tau_b", "clock",
                  "measurement noise")
-KINDS = {0: "initial", 1: "noise", 2: "meas", "initial": "initial", "noise": "noise",
-         "meas": "meas"}
+KINDS = {0: "initial", 1: "noise", 2: "measurement", "initial": "initial", "noise": "noise",
+         "measurement": "measurement"}
 # Contributions must add to the total within this relative tolerance (of the total, plus
 # an absolute floor relative to the largest total of the state): the engine adds the same
 # numbers, only the order of the additions differs.

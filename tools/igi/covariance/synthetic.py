@@ -36,8 +36,8 @@ SOURCES = [
     {"name": "c_sp", "group": "altimeter c_sp", "kind": "initial"},
     {"name": "tau_b", "group": "altimeter tau_b", "kind": "initial"},
     {"name": "tu", "group": "clock", "kind": "initial"},
-    {"name": "pr noise", "group": "measurement noise", "kind": "meas"},
-    {"name": "rr noise", "group": "measurement noise", "kind": "meas"},
+    {"name": "pr noise", "group": "measurement noise", "kind": "measurement"},
+    {"name": "rr noise", "group": "measurement noise", "kind": "measurement"},
 ]
 # Relative size of each source's contribution (the same for every state): the e_po
 # initial value is the largest, then the gyro, ... (the known answer of the table test).
