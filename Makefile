@@ -27,9 +27,10 @@
 #   make lint            ruff on every Python file (rules: ruff.toml)
 #   make misra           cppcheck's MISRA C:2012 addon on firmware/, both
 #                        precisions; fails on a finding not in docs/misra.md
-#   make analyze         static analysis: gcc -fanalyzer and cppcheck on the
-#                        firmware and the host code, both precisions; fails
-#                        on any finding (docs/build.md)
+#   make analyze         static analysis: gcc -fanalyzer, clang --analyze,
+#                        clang-tidy and cppcheck on the firmware and the host
+#                        code, both precisions; fails on any finding
+#                        (docs/verification.md)
 #   make clean           remove the preset build trees and build/out
 #   make distclean       clean, and remove .venv
 
@@ -172,10 +173,13 @@ misra:
 	@command -v cppcheck >/dev/null || { echo "cppcheck not found (apt-get install cppcheck)"; exit 1; }
 	$(PYTHON) tools/misra/misra_check.py --jobs $(JOBS)
 
-# gcc takes each file's command from the presets' compile databases, so both
-# are configured first (not built).  Standard library only, like misra.
+# gcc, clang and clang-tidy take each file's command from the presets' compile
+# databases, so both are configured first (not built).  Standard library only,
+# like misra.
 analyze: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
 	@command -v cppcheck >/dev/null || { echo "cppcheck not found (apt-get install cppcheck)"; exit 1; }
+	@command -v clang >/dev/null && command -v clang-tidy >/dev/null \
+	  || { echo "clang or clang-tidy not found (apt-get install clang clang-tidy)"; exit 1; }
 	$(PYTHON) tools/analyze/analyze.py --jobs $(JOBS)
 
 clean:

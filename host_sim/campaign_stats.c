@@ -239,8 +239,10 @@ static int design_cycle(camp_block *b, int d, const mis_cycle_rec *r, size_t c, 
     const mis_design_rec *dr = &r->d[d];
     const igi_filter_estimate *e = dr->est;
     igi_real pr[IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES];
-    double p[IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES];
-    double ev[IGI_FILTER_MAX_STATES];
+    /* zeroed here: the group blocks read below lie inside the n x n filled
+     * (n >= 16 for every design), visibly to the analyzers */
+    double p[IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES] = {0.0};
+    double ev[IGI_FILTER_MAX_STATES] = {0.0};
     const size_t n = dl->n;
     double *run = b->run;
     size_t i, j;

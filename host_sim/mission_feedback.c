@@ -49,8 +49,8 @@ static void fv(const mis_fb_prop *pr, double w, const double v[TS_COUNT],
     int r, j;
     memset(out, 0, sizeof(double) * TS_COUNT);
     for (r = 0; r < N_MOVING; ++r) {
-        const double *a = &pr->f0[moving_rows[r] * TS_COUNT];
-        const double *b = &pr->f1[moving_rows[r] * TS_COUNT];
+        const double *a = &pr->f0[(size_t)moving_rows[r] * TS_COUNT];
+        const double *b = &pr->f1[(size_t)moving_rows[r] * TS_COUNT];
         double sa = 0.0, sb = 0.0;
         for (j = 0; j < TS_COUNT; ++j) {
             sa += a[j] * v[j];

@@ -138,7 +138,9 @@ static void design_row(mis_stats *ms, int d, const mis_cycle_rec *r)
     const mis_design_rec *dr = &r->d[d];
     const igi_filter_estimate *e = dr->est;
     mis_design_stats *st = &ms->d[d];
-    double err[IGI_FILTER_MAX_STATES], sig[IGI_FILTER_MAX_STATES];
+    /* zeroed here: the rows below read fixed states, which the loop fills
+     * for every design (n >= 16), visibly to the analyzers */
+    double err[IGI_FILTER_MAX_STATES] = {0.0}, sig[IGI_FILTER_MAX_STATES] = {0.0};
     double t = r->s->t_s;
     size_t i;
     for (i = 0; i < dr->n; ++i) {

@@ -25,7 +25,7 @@
 #define JOURNAL_HEAD "igi-sim commit journal 2\n"
 #define TMP_TAG ".igi-sim-tmp"             /* ".<name>" TMP_TAG: the temporary of <name> */
 #define NAME_LEN_MAX 255                   /* a file name (NAME_MAX of Linux, ext4, ...) */
-#define JOURNAL_CAP (sizeof JOURNAL_HEAD + OUT_MAX_FILES * (NAME_LEN_MAX + 12) + 8)
+#define JOURNAL_CAP (sizeof JOURNAL_HEAD + (size_t)OUT_MAX_FILES * (NAME_LEN_MAX + 12) + 8)
 
 /* msg gets "what 'path'[: strerror(err)]" unless it holds an error already. */
 static void put_msg(char *msg, size_t len, const char *what, const char *path, int err)

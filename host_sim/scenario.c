@@ -589,13 +589,13 @@ int scenario_load_with(const char *path, const char *const *sets, size_t n_sets,
     }
     tmp = (sim_scenario *)calloc(1, sizeof *tmp);
     if (tmp == NULL) {
-        fclose(fp);
+        (void)fclose(fp);   /* read only: nothing to lose */
         (void)snprintf(err, errlen, "%s:0: field '(file)': out of memory", path);
         return SCN_ERR_IO;
     }
     if (!yaml_parser_initialize(&parser)) {
         free(tmp);
-        fclose(fp);
+        (void)fclose(fp);   /* read only: nothing to lose */
         (void)snprintf(err, errlen, "%s:0: field '(file)': cannot initialize libyaml", path);
         return SCN_ERR_IO;
     }
@@ -609,7 +609,7 @@ int scenario_load_with(const char *path, const char *const *sets, size_t n_sets,
         rc = SCN_ERR_SYNTAX;   /* an encoding error (reader) is a malformed file too */
         yaml_parser_delete(&parser);
         free(tmp);
-        fclose(fp);
+        (void)fclose(fp);   /* read only: nothing to lose */
         return rc;
     }
     memcpy(tmp->path, path, strlen(path) + 1);   /* fits: checked above */
@@ -643,7 +643,7 @@ int scenario_load_with(const char *path, const char *const *sets, size_t n_sets,
     }
     yaml_document_delete(&doc);
     yaml_parser_delete(&parser);
-    fclose(fp);
+    (void)fclose(fp);   /* read only: nothing to lose */
     if (rc == SCN_OK) {
         memcpy(out, tmp, sizeof *out);
     }

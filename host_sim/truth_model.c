@@ -192,6 +192,8 @@ static int sample_finite(const sim_traj_sample *s)
  * the entry counts the header promises (checked at compile time). */
 #define PAT_ROW(r, c, val) (unsigned char)(r),
 #define PAT_COL(r, c, val) (unsigned char)(c),
+/* a term of a sum, with its sign: in parentheses it would read as a call
+ * NOLINTNEXTLINE(bugprone-macro-parentheses) */
 #define PAT_ONE(r, c, val) +1
 static const unsigned char pat_row[] = {NN_LIST(PAT_ROW) SRC_LIST(PAT_ROW)};
 static const unsigned char pat_col[] = {NN_LIST(PAT_COL) SRC_LIST(PAT_COL)};
@@ -904,6 +906,9 @@ int truth_step(truth_model *tm, const sim_traj_sample *from, const sim_traj_samp
     if (tm == NULL || from == NULL || to == NULL || !sample_finite(to)) {
         return TRUTH_ERR_ARG;
     }
+    /* the cache holds a byte copy of the sample: byte equality is the test
+     * meant (a -0.0 or another NaN only misses the cache, never hits it)
+     * NOLINTNEXTLINE(bugprone-suspicious-memory-comparison,cert-exp42-c,cert-flp37-c) */
     from_cached = tm->cache_valid && memcmp(&tm->cache_sample, from, sizeof(*from)) == 0;
     if (!from_cached && !sample_finite(from)) {
         return TRUTH_ERR_ARG;

@@ -45,6 +45,7 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
                                igi_real max_resid, igi_meas_result *out)
 {
     igi_real x_new[IGI_FILTER_MAX_STATES];
+    const size_t n = f->n;   /* one read: both loops below visibly cover x_new[0..n) */
     const igi_real *dx = NULL;
     igi_real r = sigma_meas * sigma_meas;
     igi_real s = IGI_R(0.0);
@@ -83,7 +84,7 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
     if (st != IGI_OK) {
         return st;
     }
-    for (i = 0u; i < f->n; ++i) {
+    for (i = 0u; i < n; ++i) {
         x_new[i] = f->x[i] + dx[i];
     }
     if (!igi__in_envelope(f, x_new)) {
@@ -94,7 +95,7 @@ static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_
         return IGI_ERR_NUMERIC;
     }
     (void)igi_ud_meas_apply(f->n, f->ud, &f->scratch->u.ud);  /* cannot fail: n, pointers checked */
-    for (i = 0u; i < f->n; ++i) {
+    for (i = 0u; i < n; ++i) {
         f->x[i] = x_new[i];
     }
     f->n_accepted += 1u;

@@ -133,7 +133,7 @@ stream_status stream_pack_record(const stream_record *rec,
     put_u32(out, kind);
     put_u32(out + 4, (uint32_t)(is_meas ? rec->sat_id : 0));
     for (j = 0u; j < STREAM_PACK_FIELDS; j++) {
-        put_f64(out + 8u + 8u * j, f[j]);
+        put_f64(out + 8u + (size_t)8u * j, f[j]);
     }
     return STREAM_OK;
 }
@@ -185,7 +185,7 @@ stream_status stream_unpack_record(const unsigned char in[STREAM_PACK_RECORD_BYT
         return STREAM_ERR_FORMAT;
     }
     for (j = 0u; j < STREAM_PACK_FIELDS; j++) {
-        f[j] = get_f64(in + 8u + 8u * j);
+        f[j] = get_f64(in + 8u + (size_t)8u * j);
     }
     memset(rec, 0, sizeof *rec);
     record_of(kind, f, rec);

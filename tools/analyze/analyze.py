@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""Static analysis gate (`make analyze`): gcc -fanalyzer and cppcheck.
+"""Static analysis gate (`make analyze`): gcc -fanalyzer, clang, cppcheck.
 
 gcc: every C file of firmware/src, stream/src, firmware/target/replay and
 host_sim is compiled once per precision with the exact command of the build
 (the compile database of build/host-double and build/host-float) plus
--fanalyzer, its object to /dev/null.  cppcheck: the same directories, one run
+-fanalyzer, its object to /dev/null.  clang: the same files and commands
+with clang instead of gcc, once with --analyze (the core, unix, deadcode and
+security checkers) and once through clang-tidy with the checks of
+tools/analyze/clang-tidy.yaml.  cppcheck: the same directories, one run
 per precision, with --enable=warning,style,performance,portability and
 --inline-suppr; then unusedFunction, a whole-program check, over those
 directories together with their users (tests, examples, benchmarks), reported
@@ -13,7 +16,8 @@ for the analysed directories only.
 Prints the tool versions, the count of findings per tool and configuration,
 every finding, and exits 1 if there is any; 2 when a tool cannot be used.
 A false positive is restructured so the tool can see it, or suppressed at its
-line with the reason (docs/build.md).
+line with the reason (docs/verification.md); clang --analyze has no line
+suppression, so its false positives are restructured.
 """
 import argparse
 import concurrent.futures
@@ -48,6 +52,12 @@ SUPPRESS = ("variableScope",)
 USER_DIRS = ("tests", "examples", "bench")
 USER_SKIP = ("tests/unity/", "bench/legacy/")
 TEMPLATE = "{file}\t{line}\t{column}\t{severity}\t{id}\t{message}"
+CLANG_CHECKERS = "core,unix,deadcode,security"
+TIDY_CONFIG = "tools/analyze/clang-tidy.yaml"
+# gcc's analyzer pragmas name warning groups clang does not know.
+CLANG_EXTRA = ("-Wno-unknown-warning-option",)
+CLANG_DIAG = re.compile(r"^(?P<file>[^:\s][^:]*):(?P<line>\d+):(?P<col>\d+): "
+                        r"(?P<sev>warning|error): (?P<msg>.*) \[(?P<id>[^\]]+)\]$")
 GCC_DIAG = re.compile(r"^(?P<file>[^:\s][^:]*):(?P<line>\d+):(?P<col>\d+): warning: "
                       r"(?P<msg>.*) \[(?P<id>-Wanalyzer-[a-z0-9-]+)\]$")
 
@@ -65,8 +75,9 @@ def in_scope(path):
     return r.endswith(".c") and any(r.startswith(d + "/") for d in DIRS)
 
 
-def gcc_commands(build):
-    """(file, argv) of every analysed file in BUILD's compile database."""
+def compile_commands(build):
+    """(file, (directory, argv without -o and -Werror)) of every analysed file
+    in BUILD's compile database."""
     db = os.path.join(ROOT, build, "compile_commands.json")
     try:
         with open(db, encoding="utf-8") as fh:
@@ -90,9 +101,53 @@ def gcc_commands(build):
             if a == "-Werror":     # the analyzer's reports stay warnings, counted here
                 continue
             out.append(a)
-        seen[e["file"]] = (e["directory"], out + ["-fanalyzer", "-fdiagnostics-path-format=none",
-                                         "-fno-diagnostics-show-caret", "-o", os.devnull])
+        seen[e["file"]] = (e["directory"], out)
     return sorted(seen.items())
+
+
+def gcc_commands(build):
+    """(file, argv) of every analysed file: its build command plus -fanalyzer."""
+    return [(f, (cwd, argv + ["-fanalyzer", "-fdiagnostics-path-format=none",
+                              "-fno-diagnostics-show-caret", "-o", os.devnull]))
+            for f, (cwd, argv) in compile_commands(build)]
+
+
+def clang_commands(build, clang):
+    """(file, argv) of every analysed file: its build command with CLANG as
+    the compiler, plus --analyze with CLANG_CHECKERS."""
+    return [(f, (cwd, [clang] + argv[1:] + list(CLANG_EXTRA)
+                 + ["--analyze", "-Xclang", f"-analyzer-checker={CLANG_CHECKERS}",
+                    "-fno-caret-diagnostics", "-o", os.devnull]))
+            for f, (cwd, argv) in compile_commands(build)]
+
+
+def clang_findings(path, proc, tool):
+    """The findings in a clang or clang-tidy run's output; UsageError when the
+    tool failed without one."""
+    found = []
+    for text in (proc.stdout + proc.stderr).splitlines():
+        m = CLANG_DIAG.match(text)
+        if m:
+            found.append(f"{rel(m['file'])}:{m['line']}:{m['col']}: {m['id']}: {m['msg']}")
+    if proc.returncode != 0 and not found:
+        raise UsageError(f"{tool} failed on {rel(path)}:\n{(proc.stdout + proc.stderr)[-2000:]}")
+    return found
+
+
+def run_clang(item):
+    path, (cwd, argv) = item
+    proc = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, check=False)
+    return clang_findings(path, proc, "clang --analyze")
+
+
+def run_tidy(item):
+    """clang-tidy on one file with its own command (from BUILD's database)."""
+    path, (tidy, build) = item
+    config = os.path.join(ROOT, TIDY_CONFIG)
+    argv = [tidy, "-p", os.path.join(ROOT, build), f"--config-file={config}", "--quiet"]
+    argv += [f"--extra-arg={a}" for a in CLANG_EXTRA] + [path]
+    proc = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, check=False)
+    return clang_findings(path, proc, "clang-tidy")
 
 
 def run_gcc(item):
@@ -161,8 +216,9 @@ def run_cppcheck(cppcheck, name, defines, undefines, platform, sources, enable):
 
 
 def suppressions():
-    """(gcc pragmas, cppcheck comments) suppressing a finding in the analysed code."""
-    gcc = cpp = 0
+    """(gcc pragmas, cppcheck comments, NOLINT comments) suppressing a finding
+    in the analysed code."""
+    gcc = cpp = tidy = 0
     for d in DIRS:
         for n in sorted(os.listdir(os.path.join(ROOT, d))):
             if n.endswith((".c", ".h")):
@@ -170,7 +226,8 @@ def suppressions():
                     text = fh.read()
                 gcc += len(re.findall(r'#pragma GCC diagnostic ignored "-Wanalyzer-', text))
                 cpp += len(re.findall(r"cppcheck-suppress ", text))
-    return gcc, cpp
+                tidy += len(re.findall(r"NOLINT(?:NEXTLINE)?\(", text))
+    return gcc, cpp, tidy
 
 
 def version(argv):
@@ -179,22 +236,43 @@ def version(argv):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--gcc-only", action="store_true")
-    ap.add_argument("--cppcheck-only", action="store_true")
+    ap.add_argument("--only", choices=("gcc", "clang", "cppcheck"),
+                    help="run one tool (clang: --analyze and clang-tidy)")
+    ap.add_argument("--gcc-only", action="store_const", const="gcc", dest="only")
+    ap.add_argument("--cppcheck-only", action="store_const", const="cppcheck", dest="only")
     ap.add_argument("--cppcheck", default="cppcheck")
+    ap.add_argument("--clang", default="clang")
+    ap.add_argument("--clang-tidy", default="clang-tidy")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args(argv)
     results = []   # (tool, config, findings)
     try:
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-            if not args.cppcheck_only:
+            if args.only in (None, "gcc"):
                 gcc_ver = None
                 for name, build in PRESETS:
                     items = gcc_commands(build)
                     gcc_ver = gcc_ver or version([items[0][1][1][0], "--version"])
                     found = [f for r in pool.map(run_gcc, items) for f in r]
                     results.append((f"gcc -fanalyzer ({gcc_ver})", name, len(items), found))
-            if not args.gcc_only:
+            if args.only in (None, "clang"):
+                for tool in (args.clang, args.clang_tidy):
+                    if shutil.which(tool) is None:
+                        raise UsageError(f"{tool} not found (apt-get install clang clang-tidy)")
+                clang_ver = version([args.clang, "--version"])
+                tidy_ver = [t.strip() for t in subprocess.run(
+                    [args.clang_tidy, "--version"], capture_output=True, text=True,
+                    check=False).stdout.splitlines() if "version" in t][0]
+                for name, build in PRESETS:
+                    items = clang_commands(build, args.clang)
+                    found = [f for r in pool.map(run_clang, items) for f in r]
+                    results.append((f"clang --analyze -analyzer-checker={CLANG_CHECKERS}"
+                                    f" ({clang_ver})", name, len(items), found))
+                    items = [(f, (args.clang_tidy, build)) for f, _ in compile_commands(build)]
+                    found = [f for r in pool.map(run_tidy, items) for f in r]
+                    results.append((f"clang-tidy ({tidy_ver}, {TIDY_CONFIG})", name,
+                                    len(items), found))
+            if args.only in (None, "cppcheck"):
                 if shutil.which(args.cppcheck) is None:
                     raise UsageError(f"{args.cppcheck} not found (apt-get install cppcheck)")
                 ver = version([args.cppcheck, "--version"])
@@ -217,13 +295,13 @@ def main(argv=None):
         for f in sorted(set(found)):
             sys.stdout.write(f"  {f}\n")
         total += len(found)
-    gcc_n, cpp_n = suppressions()
+    gcc_n, cpp_n, tidy_n = suppressions()
     sys.stdout.write(f"analyze: suppressed at their lines, each with its reason: {gcc_n} gcc"
-                     f" analyzer region(s), {cpp_n} cppcheck finding(s); cppcheck checks off:"
-                     f" {', '.join(SUPPRESS)}\n")
+                     f" analyzer region(s), {cpp_n} cppcheck finding(s), {tidy_n} clang-tidy"
+                     f" finding(s); cppcheck checks off: {', '.join(SUPPRESS)}\n")
     if total:
         sys.stdout.write(f"analyze: {total} finding(s): fix them, or suppress each at its line"
-                         " with the reason (docs/build.md)\n")
+                         " with the reason (docs/verification.md)\n")
         return 1
     sys.stdout.write("analyze: no finding\n")
     return 0

@@ -30,7 +30,7 @@ static int pack_all(stream_reader *rd, FILE *out, stream_pack_header *h)
 
     memset(head, 0, sizeof head);
     if (fwrite(head, 1u, sizeof head, out) != sizeof head) { /* placeholder */
-        fprintf(stderr, "igi-stream-pack: write error\n");
+        (void)fprintf(stderr, "igi-stream-pack: write error\n");
         return 1;
     }
     while ((st = stream_reader_next(rd, &rec)) == STREAM_RECORD) {
@@ -43,13 +43,13 @@ static int pack_all(stream_reader *rd, FILE *out, stream_pack_header *h)
             continue;                      /* the version record */
         }
         if (fwrite(rb, 1u, sizeof rb, out) != sizeof rb) {
-            fprintf(stderr, "igi-stream-pack: write error\n");
+            (void)fprintf(stderr, "igi-stream-pack: write error\n");
             return 1;
         }
         h->n_records++;
     }
     if (st == STREAM_ERROR) {
-        fprintf(stderr, "igi-stream-pack: %s\n", rd->msg);
+        (void)fprintf(stderr, "igi-stream-pack: %s\n", rd->msg);
         return 1;
     }
     return 0;
@@ -63,7 +63,7 @@ static int write_pack(stream_reader *rd, const char *tmp, const char *out_path,
     FILE *out = fopen(tmp, "wb");
     int rc;
     if (out == NULL) {
-        fprintf(stderr, "igi-stream-pack: cannot write %s\n", out_path);
+        (void)fprintf(stderr, "igi-stream-pack: cannot write %s\n", out_path);
         return 1;
     }
     memset(h, 0, sizeof *h);
@@ -75,11 +75,11 @@ static int write_pack(stream_reader *rd, const char *tmp, const char *out_path,
     (void)stream_pack_header_write(h, head);
     if (fseek(out, 0L, SEEK_SET) != 0 || fwrite(head, 1u, sizeof head, out) != sizeof head) {
         (void)fclose(out);
-        fprintf(stderr, "igi-stream-pack: write error\n");
+        (void)fprintf(stderr, "igi-stream-pack: write error\n");
         return 1;
     }
     if (fclose(out) != 0) {
-        fprintf(stderr, "igi-stream-pack: write error\n");
+        (void)fprintf(stderr, "igi-stream-pack: write error\n");
         return 1;
     }
     return 0;
@@ -93,22 +93,22 @@ int main(int argc, char **argv)
     int rc, w;
 
     if (argc != 3) {
-        fprintf(stderr, "usage: igi-stream-pack IN.txt OUT.bin\n");
+        (void)fprintf(stderr, "usage: igi-stream-pack IN.txt OUT.bin\n");
         return 1;
     }
     w = snprintf(tmp, sizeof tmp, "%s.tmp", argv[2]);
     if (w < 0 || (size_t)w >= sizeof tmp) {
-        fprintf(stderr, "igi-stream-pack: output path too long\n");
+        (void)fprintf(stderr, "igi-stream-pack: output path too long\n");
         return 1;
     }
     if (stream_reader_open_file(&rd, argv[1]) != 0) {
-        fprintf(stderr, "igi-stream-pack: %s\n", rd.msg);
+        (void)fprintf(stderr, "igi-stream-pack: %s\n", rd.msg);
         return 1;
     }
     rc = write_pack(&rd, tmp, argv[2], &h);
     stream_reader_close(&rd);
     if (rc == 0 && rename(tmp, argv[2]) != 0) {
-        fprintf(stderr, "igi-stream-pack: cannot write %s\n", argv[2]);
+        (void)fprintf(stderr, "igi-stream-pack: cannot write %s\n", argv[2]);
         rc = 1;
     }
     if (rc != 0) {

@@ -24,8 +24,9 @@ const char *rp_platform_name(void)
 
 void rp_print(const char *s)
 {
-    fputs(s, stdout);
-    fflush(stdout);
+    /* the console: a failed write has no one to be reported to */
+    (void)fputs(s, stdout);
+    (void)fflush(stdout);
 }
 
 static int open_mode(const char *path, const char *mode)
