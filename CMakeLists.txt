@@ -51,6 +51,10 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 add_subdirectory(tests)
 add_subdirectory(examples)
+# The fuzz harnesses and their corpus replay (host only; docs/verification.md).
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(fuzz)
+endif()
 # Target replay harness: host replay and the qemu replay ELFs.
 include(TargetReplay)
 

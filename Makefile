@@ -31,6 +31,10 @@
 #                        clang-tidy and cppcheck on the firmware and the host
 #                        code, both precisions; fails on any finding
 #                        (docs/verification.md)
+#   make fuzz            build the libFuzzer harnesses (clang, ASan + UBSan;
+#                        build/fuzz-double, build/fuzz-float) and run each for
+#                        FUZZ_SECONDS (10) s from its seed corpus fuzz/corpus/;
+#                        fails on any finding (docs/verification.md)
 #   make clean           remove the preset build trees and build/out
 #   make distclean       clean, and remove .venv
 
@@ -65,7 +69,7 @@ else
 TARGET_SKIP :=
 endif
 
-.PHONY: all build test target-test bench bench-campaign coverage setup run lint misra analyze \
+.PHONY: all build test target-test bench bench-campaign coverage setup run lint misra analyze fuzz \
         clean distclean campaign campaign-study
 
 all: build
@@ -181,6 +185,39 @@ analyze: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
 	@command -v clang >/dev/null && command -v clang-tidy >/dev/null \
 	  || { echo "clang or clang-tidy not found (apt-get install clang clang-tidy)"; exit 1; }
 	$(PYTHON) tools/analyze/analyze.py --jobs $(JOBS)
+
+# --- Fuzzing (fuzz/, docs/verification.md).  Two clang trees of the whole
+# project, everything instrumented for libFuzzer with ASan and UBSan (a
+# sanitizer report stops the run); only the harnesses (target fuzz_all) are
+# built.  Each harness runs FUZZ_SECONDS from a working corpus in its tree,
+# seeded by fuzz/corpus/<harness>/; a finding is saved under build/out/fuzz/
+# and fails the target.  The filter API harness runs in both precisions, the
+# others (precision-independent code) in double.
+FUZZ_SECONDS ?= 10
+FUZZ_CC ?= clang
+FUZZ_RUNS ?= double:scenario double:scenario_set double:stream double:filter_api float:filter_api
+FUZZ_SAN := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+build/fuzz-%/CMakeCache.txt:
+	cmake -S . -B build/fuzz-$* -DCMAKE_C_COMPILER=$(FUZZ_CC) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DIGI_FUZZ=ON -DIGI_FLOAT=$(if $(filter float,$*),ON,OFF) -DUNITY_ROOT:PATH=$(UNITY_ROOT) \
+	  "-DCMAKE_C_FLAGS=$(FUZZ_SAN) -Wno-unknown-warning-option" \
+	  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+fuzz:
+	@command -v $(FUZZ_CC) >/dev/null || { echo "$(FUZZ_CC) not found (apt-get install clang libclang-rt-14-dev)"; exit 1; }
+	@set -e; for p in $(sort $(foreach r,$(FUZZ_RUNS),$(firstword $(subst :, ,$(r))))); do \
+	  $(MAKE) --no-print-directory build/fuzz-$$p/CMakeCache.txt; \
+	  cmake --build build/fuzz-$$p -j$(JOBS) --target fuzz_all; done
+	@mkdir -p $(OUT)/fuzz
+	@fail=0; for r in $(FUZZ_RUNS); do p=$${r%%:*}; h=$${r##*:}; \
+	  mkdir -p build/fuzz-$$p/corpus/$$h; log=$(OUT)/fuzz/$$p-$$h.log; \
+	  if build/fuzz-$$p/fuzz/fuzz_$$h build/fuzz-$$p/corpus/$$h fuzz/corpus/$$h \
+	       -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
+	       -artifact_prefix=$(OUT)/fuzz/$$p-$$h- > $$log 2>&1; then v=ok; else v=FINDING; fail=1; fi; \
+	  echo "fuzz $$p $$h: $$v, $$(sed -n 's/^stat::number_of_executed_units: *//p' $$log) executions" \
+	    "in $(FUZZ_SECONDS) s, corpus $$(ls build/fuzz-$$p/corpus/$$h | wc -l) new + $$(ls fuzz/corpus/$$h | wc -l) seeds," \
+	    "$$(grep -o 'cov: [0-9]*' $$log | tail -n1) (log $$log)"; \
+	  if [ $$v != ok ]; then grep -E 'ERROR|property broken|SUMMARY|artifact' $$log | head -n 8; fi; \
+	done; exit $$fail
 
 clean:
 	rm -rf $(addprefix build/,$(ALL_PRESETS)) $(OUT)
