@@ -188,8 +188,8 @@ analyze: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
 
 # --- Fuzzing (fuzz/, docs/verification.md).  Two clang trees of the whole
 # project, everything instrumented for libFuzzer with ASan and UBSan (a
-# sanitizer report stops the run); only the harnesses (target fuzz_all) are
-# built.  Each harness runs FUZZ_SECONDS from a working corpus in its tree,
+# sanitizer report stops the run); only the harnesses of FUZZ_RUNS are
+# built (all of them: target fuzz_all).  Each harness runs FUZZ_SECONDS from a working corpus in its tree,
 # seeded by fuzz/corpus/<harness>/; a finding is saved under build/out/fuzz/
 # and fails the target.  The filter API harness runs in both precisions, the
 # others (precision-independent code) in double.
@@ -206,7 +206,8 @@ fuzz:
 	@command -v $(FUZZ_CC) >/dev/null || { echo "$(FUZZ_CC) not found (apt-get install clang libclang-rt-14-dev)"; exit 1; }
 	@set -e; for p in $(sort $(foreach r,$(FUZZ_RUNS),$(firstword $(subst :, ,$(r))))); do \
 	  $(MAKE) --no-print-directory build/fuzz-$$p/CMakeCache.txt; \
-	  cmake --build build/fuzz-$$p -j$(JOBS) --target fuzz_all; done
+	  cmake --build build/fuzz-$$p -j$(JOBS) --target \
+	    $$(for r in $(FUZZ_RUNS); do [ "$${r%%:*}" = $$p ] && echo fuzz_$${r##*:}; done); done
 	@mkdir -p $(OUT)/fuzz
 	@fail=0; for r in $(FUZZ_RUNS); do p=$${r%%:*}; h=$${r##*:}; \
 	  mkdir -p build/fuzz-$$p/corpus/$$h; log=$(OUT)/fuzz/$$p-$$h.log; \
