@@ -29,6 +29,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
@@ -245,7 +246,9 @@ def main(argv=None):
     ap.add_argument("--clang-tidy", default="clang-tidy")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args(argv)
-    results = []   # (tool, config, findings)
+    results = []   # (tool, config, files, findings)
+    t0 = time.monotonic()
+    spent = {}   # tool -> wall seconds
     try:
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             if args.only in (None, "gcc"):
@@ -255,7 +258,9 @@ def main(argv=None):
                     gcc_ver = gcc_ver or version([items[0][1][1][0], "--version"])
                     found = [f for r in pool.map(run_gcc, items) for f in r]
                     results.append((f"gcc -fanalyzer ({gcc_ver})", name, len(items), found))
+                spent["gcc"] = time.monotonic() - t0
             if args.only in (None, "clang"):
+                t1 = time.monotonic()
                 for tool in (args.clang, args.clang_tidy):
                     if shutil.which(tool) is None:
                         raise UsageError(f"{tool} not found (apt-get install clang clang-tidy)")
@@ -272,7 +277,9 @@ def main(argv=None):
                     found = [f for r in pool.map(run_tidy, items) for f in r]
                     results.append((f"clang-tidy ({tidy_ver}, {TIDY_CONFIG})", name,
                                     len(items), found))
+                spent["clang"] = time.monotonic() - t1
             if args.only in (None, "cppcheck"):
+                t1 = time.monotonic()
                 if shutil.which(args.cppcheck) is None:
                     raise UsageError(f"{args.cppcheck} not found (apt-get install cppcheck)")
                 ver = version([args.cppcheck, "--version"])
@@ -286,10 +293,13 @@ def main(argv=None):
                          for c in CPPCHECK_CONFIGS]
                 for tool, name, n, fut in futs:
                     results.append((tool, name, n, fut.result()))
+                spent["cppcheck"] = time.monotonic() - t1
     except UsageError as exc:
         sys.stderr.write(f"analyze: {exc}\n")
         return 2
     total = 0
+    sys.stdout.write(f"analyze: {len(results)} runs in {time.monotonic() - t0:.0f} s ("
+                     + ", ".join(f"{k} {v:.0f} s" for k, v in spent.items()) + ")\n")
     for tool, name, n, found in results:
         sys.stdout.write(f"analyze: {tool}, {name}: {n} files, {len(found)} finding(s)\n")
         for f in sorted(set(found)):
