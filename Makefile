@@ -35,7 +35,7 @@
 #                        build/fuzz-double, build/fuzz-float) and run each for
 #                        FUZZ_SECONDS (10) s from its seed corpus fuzz/corpus/;
 #                        fails on any finding (docs/verification.md)
-#   make clean           remove the preset build trees and build/out
+#   make clean           remove the preset build trees (fuzz ones too) and build/out
 #   make distclean       clean, and remove .venv
 
 SHELL := /bin/bash
@@ -221,7 +221,7 @@ fuzz:
 	done; exit $$fail
 
 clean:
-	rm -rf $(addprefix build/,$(ALL_PRESETS)) $(OUT)
+	rm -rf $(addprefix build/,$(ALL_PRESETS)) build/fuzz-double build/fuzz-float $(OUT)
 
 distclean: clean
 	rm -rf $(VENV)
