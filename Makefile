@@ -188,8 +188,9 @@ analyze: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
 
 # --- Fuzzing (fuzz/, docs/verification.md).  Two clang trees of the whole
 # project, everything instrumented for libFuzzer with ASan and UBSan (a
-# sanitizer report stops the run); only the harnesses of FUZZ_RUNS are
-# built (all of them: target fuzz_all).  Each harness runs FUZZ_SECONDS from a working corpus in its tree,
+# sanitizer report stops the run), -O1 with line tables (stack traces) and
+# assertions on; only the harnesses of FUZZ_RUNS are built (all of them:
+# target fuzz_all).  Each harness runs FUZZ_SECONDS from a working corpus in its tree,
 # seeded by fuzz/corpus/<harness>/; a finding is saved under build/out/fuzz/
 # and fails the target.  The filter API harness runs in both precisions, the
 # others (precision-independent code) in double.
@@ -199,6 +200,7 @@ FUZZ_RUNS ?= double:scenario double:scenario_set double:stream double:filter_api
 FUZZ_SAN := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 build/fuzz-%/CMakeCache.txt:
 	cmake -S . -B build/fuzz-$* -DCMAKE_C_COMPILER=$(FUZZ_CC) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
 	  -DIGI_FUZZ=ON -DIGI_FLOAT=$(if $(filter float,$*),ON,OFF) -DUNITY_ROOT:PATH=$(UNITY_ROOT) \
 	  "-DCMAKE_C_FLAGS=$(FUZZ_SAN) -Wno-unknown-warning-option" \
 	  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
