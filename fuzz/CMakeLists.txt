@@ -56,7 +56,8 @@ foreach(_h IN LISTS _igi_fuzz_harnesses)
   add_test(NAME fuzz_corpus_${_name}
            COMMAND fuzz_replay_${_name} "${_igi_fuzz_corpus}/${_name}")
   set_tests_properties(fuzz_corpus_${_name} PROPERTIES LABELS "fuzz;host;${IGI_PRECISION}"
-                       TIMEOUT 300)
+                       TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "replay: [1-9][0-9]* input\\(s\\), every property held")
   if(IGI_FUZZ)
     add_executable(fuzz_${_name} ${_src})
     target_link_libraries(fuzz_${_name} PRIVATE igi_strict ${_lib} m)
@@ -68,3 +69,19 @@ foreach(_h IN LISTS _igi_fuzz_harnesses)
     add_dependencies(fuzz_all fuzz_${_name})
   endif()
 endforeach()
+
+# The replay's own error paths: a corpus that is not there, and an empty one,
+# fail (so that a moved corpus cannot pass unseen).
+if(TARGET fuzz_replay_stream)
+  add_test(NAME fuzz_replay_refuses_a_missing_corpus
+           COMMAND fuzz_replay_stream "${_igi_fuzz_corpus}/no-such-harness")
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/empty_corpus")
+  add_test(NAME fuzz_replay_refuses_an_empty_corpus
+           COMMAND fuzz_replay_stream "${CMAKE_CURRENT_BINARY_DIR}/empty_corpus")
+  set_tests_properties(fuzz_replay_refuses_a_missing_corpus PROPERTIES
+                       LABELS "fuzz;host;${IGI_PRECISION}"
+                       PASS_REGULAR_EXPRESSION "no-such-harness: no such file or directory")
+  set_tests_properties(fuzz_replay_refuses_an_empty_corpus PROPERTIES
+                       LABELS "fuzz;host;${IGI_PRECISION}"
+                       PASS_REGULAR_EXPRESSION "replay: no input replayed")
+endif()
