@@ -418,6 +418,24 @@ static void op_readout(input *in)
     FUZZ_CHECK(documented(st, DOC_COV), "get_covariance: a documented status");
     FUZZ_CHECK(st == IGI_OK || memcmp(p, p0, sizeof p) == 0, "get_covariance: p untouched");
     FUZZ_CHECK(st != IGI_OK || ld >= f.n, "get_covariance: ld >= n");
+    {
+        /* the readouts from two scratch areas of different garbage agree */
+        static igi_filter_estimate ea, eb;
+        igi_status sta, stb;
+        start_pair();
+        memset(&ea, 0x3C, sizeof ea);
+        memcpy(&eb, &ea, sizeof eb);
+        sta = igi_filter_get_estimate(&fa, &ea);
+        stb = igi_filter_get_estimate(&fb, &eb);
+        FUZZ_CHECK(sta == stb && memcmp(&ea, &eb, sizeof ea) == 0,
+                   "get_estimate does not depend on the scratch");
+        memset(p, 0x3C, sizeof p);
+        memcpy(p0, p, sizeof p);
+        sta = igi_filter_get_covariance(&fa, p, ld);
+        stb = igi_filter_get_covariance(&fb, p0, ld);
+        FUZZ_CHECK(sta == stb && memcmp(p, p0, sizeof p) == 0,
+                   "get_covariance does not depend on the scratch");
+    }
     memset(&raw, 0x3C, sizeof raw);
     memcpy(&raw0, &raw, sizeof raw);
     st = igi_filter_get_raw(&f, &raw);
