@@ -69,7 +69,7 @@ else
 TARGET_SKIP :=
 endif
 
-.PHONY: all build test target-test bench bench-campaign coverage setup run lint misra analyze fuzz \
+.PHONY: all build test target-test bench bench-campaign coverage setup run lint misra analyze \
         clean distclean campaign campaign-study
 
 all: build
@@ -197,6 +197,7 @@ analyze: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
 FUZZ_SECONDS ?= 10
 FUZZ_CC ?= clang
 FUZZ_RUNS ?= double:scenario double:scenario_set double:stream double:filter_api float:filter_api
+.PHONY: fuzz
 FUZZ_SAN := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 build/fuzz-%/CMakeCache.txt:
 	cmake -S . -B build/fuzz-$* -DCMAKE_C_COMPILER=$(FUZZ_CC) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
