@@ -33,10 +33,15 @@
 #   make lint            ruff on every Python file (rules: ruff.toml)
 #   make misra           cppcheck's MISRA C:2012 addon on firmware/, both
 #                        precisions; fails on a finding not in docs/misra.md
-#   make analyze         static analysis: gcc -fanalyzer and cppcheck on the
-#                        firmware and the host code, both precisions; fails
-#                        on any finding (docs/build.md)
-#   make clean           remove the preset build trees and build/out
+#   make analyze         static analysis: gcc -fanalyzer, clang --analyze,
+#                        clang-tidy and cppcheck on the firmware and the host
+#                        code, both precisions; fails on any finding
+#                        (docs/verification.md)
+#   make fuzz            build the libFuzzer harnesses (clang, ASan + UBSan;
+#                        build/fuzz-double, build/fuzz-float) and run each for
+#                        FUZZ_SECONDS (10) s from its seed corpus fuzz/corpus/;
+#                        fails on any finding (docs/verification.md)
+#   make clean           remove the preset build trees (fuzz ones too) and build/out
 #   make distclean       clean, and remove .venv
 
 SHELL := /bin/bash
@@ -187,14 +192,54 @@ misra:
 	@command -v cppcheck >/dev/null || { echo "cppcheck not found (apt-get install cppcheck)"; exit 1; }
 	$(PYTHON) tools/misra/misra_check.py --jobs $(JOBS)
 
-# gcc takes each file's command from the presets' compile databases, so both
-# are configured first (not built).  Standard library only, like misra.
+# gcc, clang and clang-tidy take each file's command from the presets' compile
+# databases, so both are configured first (not built).  Standard library only,
+# like misra.
 analyze: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
 	@command -v cppcheck >/dev/null || { echo "cppcheck not found (apt-get install cppcheck)"; exit 1; }
+	@command -v clang >/dev/null && command -v clang-tidy >/dev/null \
+	  || { echo "clang or clang-tidy not found (apt-get install clang clang-tidy)"; exit 1; }
 	$(PYTHON) tools/analyze/analyze.py --jobs $(JOBS)
 
+# --- Fuzzing (fuzz/, docs/verification.md).  Two clang trees of the whole
+# project, everything instrumented for libFuzzer with ASan and UBSan (a
+# sanitizer report stops the run), -O1 with line tables (stack traces) and
+# assertions on; only the harnesses of FUZZ_RUNS are built (all of them:
+# target fuzz_all).  Each harness runs FUZZ_SECONDS from a working corpus in its tree,
+# seeded by fuzz/corpus/<harness>/; a finding is saved under build/out/fuzz/
+# and fails the target.  The filter API harness runs in both precisions, the
+# others (precision-independent code) in double.
+FUZZ_SECONDS ?= 10
+FUZZ_CC ?= clang
+FUZZ_RUNS ?= double:scenario double:scenario_set double:stream double:filter_api float:filter_api
+.PHONY: fuzz
+FUZZ_SAN := -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+build/fuzz-%/CMakeCache.txt:
+	cmake -S . -B build/fuzz-$* -DCMAKE_C_COMPILER=$(FUZZ_CC) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
+	  -DIGI_FUZZ=ON -DIGI_FLOAT=$(if $(filter float,$*),ON,OFF) -DUNITY_ROOT:PATH=$(UNITY_ROOT) \
+	  "-DCMAKE_C_FLAGS=$(FUZZ_SAN) -Wno-unknown-warning-option" \
+	  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+fuzz:
+	@command -v $(FUZZ_CC) >/dev/null || { echo "$(FUZZ_CC) not found (apt-get install clang libclang-rt-14-dev)"; exit 1; }
+	@set -e; for p in $(sort $(foreach r,$(FUZZ_RUNS),$(firstword $(subst :, ,$(r))))); do \
+	  $(MAKE) --no-print-directory build/fuzz-$$p/CMakeCache.txt; \
+	  cmake --build build/fuzz-$$p -j$(JOBS) --target \
+	    $$(for r in $(FUZZ_RUNS); do [ "$${r%%:*}" = $$p ] && echo fuzz_$${r##*:}; done); done
+	@mkdir -p $(OUT)/fuzz
+	@fail=0; for r in $(FUZZ_RUNS); do p=$${r%%:*}; h=$${r##*:}; \
+	  mkdir -p build/fuzz-$$p/corpus/$$h; log=$(OUT)/fuzz/$$p-$$h.log; \
+	  if build/fuzz-$$p/fuzz/fuzz_$$h build/fuzz-$$p/corpus/$$h fuzz/corpus/$$h \
+	       -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
+	       -artifact_prefix=$(OUT)/fuzz/$$p-$$h- > $$log 2>&1; then v=ok; else v=FINDING; fail=1; fi; \
+	  echo "fuzz $$p $$h: $$v, $$(sed -n 's/^stat::number_of_executed_units: *//p' $$log) executions" \
+	    "in $(FUZZ_SECONDS) s, corpus $$(ls build/fuzz-$$p/corpus/$$h | wc -l) new + $$(ls fuzz/corpus/$$h | wc -l) seeds," \
+	    "$$(grep -o 'cov: [0-9]*' $$log | tail -n1) (log $$log)"; \
+	  if [ $$v != ok ]; then grep -E 'ERROR|property broken|SUMMARY|artifact' $$log | head -n 8; fi; \
+	done; exit $$fail
+
 clean:
-	rm -rf $(addprefix build/,$(ALL_PRESETS)) $(OUT)
+	rm -rf $(addprefix build/,$(ALL_PRESETS)) build/fuzz-double build/fuzz-float $(OUT)
 
 distclean: clean
 	rm -rf $(VENV)
