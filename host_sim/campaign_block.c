@@ -38,26 +38,69 @@ int camp_block_host_ok(void)
     return memcmp(bytes, le_one, sizeof le_one) == 0;
 }
 
-/* A JSON string: quotes, backslash and control characters escaped; other
- * bytes as they are (UTF-8 passes through). */
-static void json_str(FILE *fp, const char *s)
+/* The length of the valid UTF-8 sequence at p (1-4), or 0 when the bytes at
+ * p are not one (a stray continuation byte, an overlong form, a surrogate, a
+ * code point above U+10FFFF, or a sequence cut short, e.g. by snprintf). */
+static size_t utf8_len(const unsigned char *p)
+{
+    unsigned char c = p[0];
+    unsigned char lo = 0x80u, hi = 0xbfu;
+    size_t n, i;
+    if (c < 0x80u) {
+        return 1;
+    }
+    if (c >= 0xc2u && c <= 0xdfu) {
+        n = 2;
+    } else if (c >= 0xe0u && c <= 0xefu) {
+        n = 3;
+        lo = c == 0xe0u ? 0xa0u : 0x80u;   /* no overlong forms */
+        hi = c == 0xedu ? 0x9fu : 0xbfu;   /* no surrogates */
+    } else if (c >= 0xf0u && c <= 0xf4u) {
+        n = 4;
+        lo = c == 0xf0u ? 0x90u : 0x80u;
+        hi = c == 0xf4u ? 0x8fu : 0xbfu;   /* nothing above U+10FFFF */
+    } else {
+        return 0;
+    }
+    if (p[1] < lo || p[1] > hi) {
+        return 0;
+    }
+    for (i = 2; i < n; ++i) {
+        if (p[i] < 0x80u || p[i] > 0xbfu) {   /* also stops at the terminating NUL */
+            return 0;
+        }
+    }
+    return n;
+}
+
+void camp_json_str(FILE *fp, const char *s)
 {
     const unsigned char *p = (const unsigned char *)(s != NULL ? s : "");
     (void)fputc('"', fp);
-    for (; *p != '\0'; ++p) {
-        if (*p == '"' || *p == '\\') {
-            (void)fputc('\\', fp);
-            (void)fputc(*p, fp);
-        } else if (*p == '\n') {
-            (void)fputs("\\n", fp);
-        } else if (*p == '\t') {
-            (void)fputs("\\t", fp);
-        } else if (*p == '\r') {
-            (void)fputs("\\r", fp);
-        } else if (*p < 0x20u || *p == 0x7fu) {
-            (void)fprintf(fp, "\\u%04x", (unsigned)*p);
+    while (*p != '\0') {
+        size_t n = utf8_len(p);
+        if (n == 0) {
+            (void)fputs("\\ufffd", fp);   /* a byte that is not UTF-8 */
+            ++p;
+        } else if (n > 1u) {
+            (void)fwrite(p, 1, n, fp);
+            p += n;
         } else {
-            (void)fputc(*p, fp);
+            if (*p == '"' || *p == '\\') {
+                (void)fputc('\\', fp);
+                (void)fputc(*p, fp);
+            } else if (*p == '\n') {
+                (void)fputs("\\n", fp);
+            } else if (*p == '\t') {
+                (void)fputs("\\t", fp);
+            } else if (*p == '\r') {
+                (void)fputs("\\r", fp);
+            } else if (*p < 0x20u || *p == 0x7fu) {
+                (void)fprintf(fp, "\\u%04x", (unsigned)*p);
+            } else {
+                (void)fputc(*p, fp);
+            }
+            ++p;
         }
     }
     (void)fputc('"', fp);
@@ -151,7 +194,7 @@ static void write_states(FILE *fp, const camp_block *b)
                 name = "?";
             }
             (void)fputs(i > 0 ? "," : "", fp);
-            json_str(fp, name);
+            camp_json_str(fp, name);
         }
         (void)fputc(']', fp);
     }
@@ -181,17 +224,17 @@ static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m
         vi.string = "unknown";
     }
     (void)fputs("{\"format\":\"igi-campaign-block\",\"version\":1,\"software_version\":", fp);
-    json_str(fp, vi.string);
+    camp_json_str(fp, vi.string);
     (void)fprintf(fp, ",\"precision\":\"%s\",\"scenario\":", IGI_REAL_IS_FLOAT ? "float"
                                                                                : "double");
-    json_str(fp, m->scenario);
+    camp_json_str(fp, m->scenario);
     (void)fputs(",\"sets\":[", fp);
     for (i = 0; i < m->n_sets; ++i) {
         (void)fputs(i > 0 ? "," : "", fp);
-        json_str(fp, m->sets[i]);
+        camp_json_str(fp, m->sets[i]);
     }
     (void)fputs("],\"linearization\":", fp);
-    json_str(fp, lin != NULL ? lin : "?");
+    camp_json_str(fp, lin != NULL ? lin : "?");
     (void)fputs(",\"designs\":[", fp);
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         if (b->design_on[d]) {
@@ -208,7 +251,7 @@ static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m
         if (r->ok) {
             (void)fputs("null", fp);
         } else {
-            json_str(fp, r->error);
+            camp_json_str(fp, r->error);
         }
         (void)fputc('}', fp);
     }
@@ -227,12 +270,12 @@ static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m
     (void)fputs("\"run_fields\":[", fp);
     for (i = 0; i < b->n_fields; ++i) {
         (void)fputs(i ? "," : "", fp);
-        json_str(fp, b->field[i]);
+        camp_json_str(fp, b->field[i]);
     }
     (void)fputs("],\"arrays\":[", fp);
     for (i = 0; i < n_arr; ++i) {
         (void)fputs(i ? ",{\"name\":" : "{\"name\":", fp);
-        json_str(fp, a[i].name);
+        camp_json_str(fp, a[i].name);
         if (a[i].dims == 2) {
             (void)fprintf(fp, ",\"shape\":[%lu,%lu]", (unsigned long)a[i].shape[0],
                           (unsigned long)a[i].shape[1]);

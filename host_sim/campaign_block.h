@@ -9,7 +9,8 @@
  * Header keys: format, version, software_version, precision, scenario,
  * sets, linearization, designs, seed_first, seed_count, n_ok, runs (seed,
  * status, error), n_cycles, windows (pre_jam_start_s, jam), states, groups,
- * run_fields, arrays (name, shape, offset).  Strings are JSON-escaped;
+ * run_fields, arrays (name, shape, offset).  Strings are JSON-escaped
+ * (camp_json_str: the header is valid UTF-8 whatever bytes a message holds);
  * numbers that are not finite are written null.
  *
  * The arrays are written as the host's doubles: a big-endian host is
@@ -48,6 +49,13 @@ typedef struct camp_block_meta {
 /* 1 when doubles are little-endian IEEE-754 binary64 (what the format
  * stores), else 0. */
 int camp_block_host_ok(void);
+
+/* s (NULL: "") as a JSON string on fp: valid UTF-8 sequences as they are;
+ * '"' and '\\' escaped; \n, \t, \r and the other control characters (and
+ * DEL) as escapes; every byte that does not start a valid UTF-8 sequence
+ * (invalid, or cut short, e.g. a message truncated by snprintf inside a
+ * multibyte character) as \ufffd.  Write errors show in ferror(fp). */
+void camp_json_str(FILE *fp, const char *s);
 
 /* Write the block to fp.  Returns MIS_OK, CAMP_ERR_ARG (NULL, a run count
  * that is not seed_count), CAMP_ERR_HOST or CAMP_ERR_IO (message in err). */

@@ -7,8 +7,9 @@
  * cycles, jamming 40-50 s): a run on a path made once is the run that makes
  * its own, bit for bit; a 1-seed block's sums are that run's own values,
  * taken from the cycle records by a consumer of the test (err, err^2,
- * sigma^2 and err^2/sigma^2 exactly; the group NEES against an explicit
- * inverse of the block to 1e-9 relative; the NIS of the accepted
+ * sigma^2 and err^2/sigma^2 exactly; the NEES of every state group
+ * (position, velocity, attitude, clock, altimeter) of designs A, B and C
+ * against an explicit inverse of the block to 1e-9 relative; the NIS of the accepted
  * measurements exactly); a 3-seed block is the sum of the three 1-seed
  * blocks to the last bit; a run failing mid-flight is recorded with its
  * message and adds nothing; a scenario whose path cannot be made, or that
@@ -162,14 +163,14 @@ typedef struct own_sums {
     size_t k;
     double err[MAXK][IGI_FILTER_MAX_STATES], err2[MAXK][IGI_FILTER_MAX_STATES];
     double var[MAXK][IGI_FILTER_MAX_STATES], nees1[MAXK][IGI_FILTER_MAX_STATES];
-    double nees_pos[MAXK], nees_alt[MAXK];
+    double nees_grp[MIS_N_DESIGNS][MAXK][CAMP_N_GROUPS];   /* every design's groups */
     double nis_pr[MAXK], n_pr[MAXK], nis_prr[MAXK], n_prr[MAXK];
     double t[MAXK], none_dh[MAXK];
 } own_sums;
 
 static own_sums own;
 
-/* e^T P^-1 e of the 2x2 or 3x3 block at first, by the explicit inverse
+/* e^T P^-1 e of the 1x1, 2x2 or 3x3 block at first, by the explicit inverse
  * (adjugate over determinant). */
 static double explicit_nees(const igi_real *p, size_t ld, const double *e, size_t first,
                             size_t dim)
@@ -181,7 +182,9 @@ static double explicit_nees(const igi_real *p, size_t ld, const double *e, size_
             a[i][j] = (double)p[(first + i) * ld + first + j];
         }
     }
-    if (dim == 2) {
+    if (dim == 1) {
+        inv[0][0] = 1.0 / a[0][0];
+    } else if (dim == 2) {
         det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
         inv[0][0] = a[1][1] / det;
         inv[1][1] = a[0][0] / det;
@@ -209,13 +212,24 @@ static double explicit_nees(const igi_real *p, size_t ld, const double *e, size_
     return v;
 }
 
+/* The groups' first state and dimension (position, velocity, attitude,
+ * clock, altimeter: A e_po, e_hsf; B e_bh; C e_seff). */
+static void group_span(int d, size_t g, size_t *first, size_t *dim)
+{
+    static const size_t f[CAMP_N_GROUPS] = {0, 3, 6, 9, 15};
+    static const size_t n[CAMP_N_GROUPS] = {3, 3, 3, 2, 2};
+    *first = f[g];
+    *dim = (g == 4 && d != MIS_DESIGN_A) ? 1u : n[g];
+}
+
 static int own_cycle(void *ctx, const mis_cycle_rec *r, char *e, size_t elen)
 {
     own_sums *o = ctx;
     const mis_design_rec *dr = &r->d[MIS_DESIGN_A];
     igi_real p[IGI_FILTER_MAX_STATES * IGI_FILTER_MAX_STATES];
     double ev[IGI_FILTER_MAX_STATES];
-    size_t i, c = o->k;
+    size_t i, g, c = o->k;
+    int d;
     (void)e;
     (void)elen;
     if (!r->after || c >= MAXK) {
@@ -224,17 +238,25 @@ static int own_cycle(void *ctx, const mis_cycle_rec *r, char *e, size_t elen)
     for (i = 0; i < dr->n; ++i) {
         double x = (double)dr->est->x[i] - dr->tv[i];
         double s = (double)dr->est->sigma[i];
-        ev[i] = x;
         o->err[c][i] = x;
         o->err2[c][i] = x * x;
         o->var[c][i] = s * s;
         o->nees1[c][i] = x * x / (s * s);
     }
-    if (igi_filter_get_covariance(dr->filter, p, dr->n) != IGI_OK) {
-        return MIS_ERR_RUN;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        const mis_design_rec *q = &r->d[d];
+        for (i = 0; i < q->n; ++i) {
+            ev[i] = (double)q->est->x[i] - q->tv[i];
+        }
+        if (igi_filter_get_covariance(q->filter, p, q->n) != IGI_OK) {
+            return MIS_ERR_RUN;
+        }
+        for (g = 0; g < CAMP_N_GROUPS; ++g) {
+            size_t first, dim;
+            group_span(d, g, &first, &dim);
+            o->nees_grp[d][c][g] = explicit_nees(p, q->n, ev, first, dim);
+        }
     }
-    o->nees_pos[c] = explicit_nees(p, dr->n, ev, 0, 3);
-    o->nees_alt[c] = explicit_nees(p, dr->n, ev, 15, 2);
     for (i = 0; i < dr->n_mres; ++i) {
         const igi_meas_result *q = &dr->mres[i].res;
         double nis = (double)q->residual * (double)q->residual / (double)q->innov_var;
@@ -260,7 +282,8 @@ static void test_one_seed_block_sums_are_the_runs_own_values(void)
     const mis_consumer c = {.ctx = &own, .cycle = own_cycle};
     const camp_design_layout *dl;
     const double *s;
-    size_t k, i, n;
+    size_t k, i, n, g;
+    int d;
     memset(&own, 0, sizeof own);
     run_block(&b1, 3, 1, &c);
     EQ_SIZE(1, b1.n_ok);
@@ -285,10 +308,15 @@ static void test_one_seed_block_sums_are_the_runs_own_values(void)
             TEST_ASSERT_EQUAL_MEMORY(&own.nees1[k][i], &s[dl->nees1 + k * n + i],
                                      sizeof(double));
         }
-        TEST_ASSERT_DOUBLE_WITHIN(1e-9 * own.nees_pos[k], own.nees_pos[k],
-                                  s[dl->nees_group + k * CAMP_N_GROUPS + 0]);
-        TEST_ASSERT_DOUBLE_WITHIN(1e-9 * own.nees_alt[k], own.nees_alt[k],
-                                  s[dl->nees_group + k * CAMP_N_GROUPS + 4]);
+        for (d = 0; d < MIS_N_DESIGNS; ++d) {   /* every group of every design */
+            const camp_design_layout *gl = &b1.lay.d[d];
+            for (g = 0; g < CAMP_N_GROUPS; ++g) {
+                double want = own.nees_grp[d][k][g];
+                TEST_ASSERT_TRUE(want > 0.0);
+                TEST_ASSERT_DOUBLE_WITHIN(1e-9 * want, want,
+                                          s[gl->nees_group + k * CAMP_N_GROUPS + g]);
+            }
+        }
         TEST_ASSERT_EQUAL_DOUBLE(own.nis_pr[k], s[dl->nis_pr + k]);
         TEST_ASSERT_EQUAL_DOUBLE(own.n_pr[k], s[dl->n_pr + k]);
         TEST_ASSERT_EQUAL_DOUBLE(own.nis_prr[k], s[dl->nis_prr + k]);
@@ -429,6 +457,50 @@ static void test_block_file_is_magic_header_line_and_the_arrays_that_follow(void
     TEST_ASSERT_EQUAL_INT(0, remove(path));
 }
 
+/* The buffer size a message is cut to (a variable: the cut is the test). */
+static volatile size_t msg_cut = 7;
+
+/* camp_json_str's output for s, in out (NUL-terminated). */
+static void json_of(const char *s, char *out, size_t len)
+{
+    FILE *fp = tmpfile();
+    size_t n;
+    TEST_ASSERT_NOT_NULL(fp);
+    camp_json_str(fp, s);
+    TEST_ASSERT_EQUAL_INT(0, ferror(fp));
+    rewind(fp);
+    n = fread(out, 1, len - 1, fp);
+    out[n] = '\0';
+    TEST_ASSERT_EQUAL_INT(0, fclose(fp));
+}
+
+static void test_header_strings_are_valid_json_for_any_bytes(void)
+{
+    char msg[16], out[128];
+    /* a message cut by snprintf inside its second e-acute (0xc3 0xa9) */
+    (void)snprintf(msg, msg_cut, "ab %s", "\xc3\xa9\xc3\xa9\xc3\xa9");
+    EQ_SIZE(6, strlen(msg));
+    json_of(msg, out, sizeof out);
+    TEST_ASSERT_EQUAL_STRING("\"ab \xc3\xa9\\ufffd\"", out);
+    /* valid sequences of 2, 3 and 4 bytes pass through */
+    json_of("\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x9b\xa9", out, sizeof out);
+    TEST_ASSERT_EQUAL_STRING("\"\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x9b\xa9\"", out);
+    /* a three-byte sequence cut after two bytes, then ASCII */
+    json_of("x\xe2\x80y", out, sizeof out);
+    TEST_ASSERT_EQUAL_STRING("\"x\\ufffd\\ufffdy\"", out);
+    /* stray continuation, bytes never in UTF-8, overlong '/', a surrogate,
+     * above U+10FFFF: one \ufffd per byte */
+    json_of("\x80|\xfe\xff|\xc0\xaf|\xed\xa0\x80|\xf4\x90\x80\x80", out, sizeof out);
+    TEST_ASSERT_EQUAL_STRING("\"\\ufffd|\\ufffd\\ufffd|\\ufffd\\ufffd|\\ufffd\\ufffd\\ufffd|"
+                             "\\ufffd\\ufffd\\ufffd\\ufffd\"",
+                             out);
+    /* quotes, backslash and control characters escaped; NULL is "" */
+    json_of("q\"b\\n\n\t\r\x01\x1f\x7f", out, sizeof out);
+    TEST_ASSERT_EQUAL_STRING("\"q\\\"b\\\\n\\n\\t\\r\\u0001\\u001f\\u007f\"", out);
+    json_of(NULL, out, sizeof out);
+    TEST_ASSERT_EQUAL_STRING("\"\"", out);
+}
+
 static void test_block_path_that_cannot_be_written_is_an_io_error_leaving_nothing(void)
 {
     const char *path = CAMP_WORK_DIR "/no/such/dir/x.blk";
@@ -527,6 +599,7 @@ int main(void)
     RUN_TEST(test_run_failing_mid_flight_is_recorded_and_adds_nothing);
     RUN_TEST(test_scenario_that_cannot_be_flown_records_every_run_failed);
     RUN_TEST(test_block_file_is_magic_header_line_and_the_arrays_that_follow);
+    RUN_TEST(test_header_strings_are_valid_json_for_any_bytes);
     RUN_TEST(test_block_path_that_cannot_be_written_is_an_io_error_leaving_nothing);
     RUN_TEST(test_refused_arguments);
     RUN_TEST(test_run_of_other_designs_or_another_cycle_count_is_refused);
