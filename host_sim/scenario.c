@@ -620,7 +620,7 @@ int scenario_load_with(const char *path, const char *const *sets, size_t n_sets,
     p.errlen = errlen;
     p.sets = set_info;
     p.n_sets = n_sets;
-    rc = scn_sets_apply(&doc, set_info, n_sets, err, errlen);
+    rc = scn_sets_apply(&doc, path, set_info, n_sets, err, errlen);
     if (rc == SCN_OK) {
         rc = parse_document(&p, tmp);
     }

@@ -122,11 +122,12 @@ typedef struct pctx {
  * SCN_OK or SCN_ERR_INVALID ("--set 'KEY=VALUE': why" in err). */
 int scn_sets_check(const char *const *sets, size_t n_sets, scn_set *out, char *err,
                    size_t errlen);
-/* Apply the checked sets to doc in order (each set's line is then known).
- * SCN_OK, SCN_ERR_INVALID (a path that does not resolve, a non-scalar
- * target: "--set 'KEY=VALUE': why") or SCN_ERR_IO (out of memory). */
-int scn_sets_apply(yaml_document_t *doc, scn_set *sets, size_t n_sets, char *err,
-                   size_t errlen);
+/* Apply the checked sets to doc (read from path) in order (each set's line
+ * is then known).  SCN_OK, SCN_ERR_INVALID (a path that does not resolve, a
+ * non-scalar target, a path through a node that YAML aliases share:
+ * "--set 'KEY=VALUE': why") or SCN_ERR_IO (out of memory). */
+int scn_sets_apply(yaml_document_t *doc, const char *path, scn_set *sets, size_t n_sets,
+                   char *err, size_t errlen);
 /* The set a message at line about field comes from, or NULL: the last set
  * whose key is field, or, at the set's line, whose key lies on field's
  * path or field on the key's. */

@@ -13,6 +13,11 @@
  * the mapping they are added to, so that the schema's messages name that
  * line.  Nodes are always looked up by id: adding a node may move the
  * document's node array.
+ *
+ * libyaml gives an anchor and its aliases one node: a set through such a
+ * node would change every place that shares it, so a path that goes
+ * through or ends at a node referred to from more than one place is
+ * refused (the anchor's name is found by reading the file's events again).
  */
 #include "scn_internal.h"
 
@@ -270,12 +275,101 @@ static int out_of_memory(const scn_set *s, char *err, size_t errlen)
     return SCN_ERR_IO;
 }
 
+/* The number of places in doc (mapping keys and values, list items) that
+ * refer to node id; the root counts one more (the document holds it). */
+static size_t node_refs(const yaml_document_t *doc, int id)
+{
+    const yaml_node_t *n;
+    size_t refs = id == 1 ? 1u : 0u;
+    for (n = doc->nodes.start; n < doc->nodes.top; ++n) {
+        if (n->type == YAML_MAPPING_NODE) {
+            const yaml_node_pair_t *q;
+            for (q = n->data.mapping.pairs.start; q < n->data.mapping.pairs.top; ++q) {
+                refs += (size_t)(q->key == id) + (size_t)(q->value == id);
+            }
+        } else if (n->type == YAML_SEQUENCE_NODE) {
+            const yaml_node_item_t *it;
+            for (it = n->data.sequence.items.start; it < n->data.sequence.items.top; ++it) {
+                refs += (size_t)(*it == id);
+            }
+        }
+    }
+    return refs;
+}
+
+/* The anchor of the node that starts at mark in the file at path, read
+ * from its events, into buf ("" when it cannot be found). */
+static void anchor_name(const char *path, yaml_mark_t mark, char *buf, size_t len)
+{
+    FILE *fp;
+    yaml_parser_t parser;
+    yaml_event_t ev;
+    int done = 0;
+    buf[0] = '\0';
+    fp = path != NULL ? fopen(path, "rb") : NULL;
+    if (fp == NULL) {
+        return;
+    }
+    if (!yaml_parser_initialize(&parser)) {
+        (void)fclose(fp);
+        return;
+    }
+    yaml_parser_set_input_file(&parser, fp);
+    while (!done && yaml_parser_parse(&parser, &ev)) {   /* ends at the stream's end */
+        const yaml_char_t *a = NULL;
+        if (ev.type == YAML_SCALAR_EVENT) {
+            a = ev.data.scalar.anchor;
+        } else if (ev.type == YAML_SEQUENCE_START_EVENT) {
+            a = ev.data.sequence_start.anchor;
+        } else if (ev.type == YAML_MAPPING_START_EVENT) {
+            a = ev.data.mapping_start.anchor;
+        }
+        if (a != NULL && ev.start_mark.index == mark.index) {
+            (void)snprintf(buf, len, "%s", (const char *)a);
+            done = 1;
+        }
+        done = done || ev.type == YAML_STREAM_END_EVENT;
+        yaml_event_delete(&ev);
+    }
+    yaml_parser_delete(&parser);
+    (void)fclose(fp);
+}
+
+/* SCN_OK when node id is referred to from one place only, else the refusal
+ * of set s (SCN_ERR_INVALID). */
+static int not_shared(yaml_document_t *doc, const char *path, const scn_set *s, int id,
+                      char *err, size_t errlen)
+{
+    size_t refs = node_refs(doc, id);
+    char name[64], why[MSG_MAX];
+    if (refs <= 1u) {
+        return SCN_OK;
+    }
+    anchor_name(path, yaml_document_get_node(doc, id)->start_mark, name, sizeof name);
+    (void)snprintf(why, sizeof why, "'%s' goes through a YAML alias (anchor %s%s shared by %lu "
+                   "places); write the value out in the file",
+                   s->key, name[0] != '\0' ? "&" : "", name[0] != '\0' ? name : "(unnamed)",
+                   (unsigned long)refs);
+    return set_fail(err, errlen, s->text, why);
+}
+
+/* "'at'" for a path, "the document root" for the empty one (messages). */
+static const char *quoted(const char *at, char *buf, size_t len)
+{
+    if (at[0] == '\0') {
+        return "the document root";
+    }
+    (void)snprintf(buf, len, "'%s'", at);
+    return buf;
+}
+
 /* Apply one set: walk its steps from the root, then write the scalar. */
-static int apply_one(yaml_document_t *doc, scn_set *s, char *err, size_t errlen)
+static int apply_one(yaml_document_t *doc, const char *path, scn_set *s, char *err,
+                     size_t errlen)
 {
     set_step steps[SCN_SET_MAX_STEPS];
     size_t n = 0, i;
-    char at[FIELD_MAX], why[MSG_MAX];
+    char at[FIELD_MAX], q[FIELD_MAX + 2], why[MSG_MAX];
     int cur, parent = 0;
     long slot = -1;   /* where cur hangs: pair index in parent's mapping, or item index */
     yaml_node_t *cn;
@@ -284,12 +378,14 @@ static int apply_one(yaml_document_t *doc, scn_set *s, char *err, size_t errlen)
     if (cur == 0) {
         return set_fail(err, errlen, s->text, "the scenario file has no document");
     }
+    TRY(not_shared(doc, path, s, cur, err, errlen));
     for (i = 0; i < n; ++i) {
         const set_step *st = &steps[i];
         cn = yaml_document_get_node(doc, cur);
         path_text(steps, i, at, sizeof at);
         if (cn->type == YAML_SCALAR_NODE) {
-            (void)snprintf(why, sizeof why, "'%s' is a scalar: no path leads through it", at);
+            (void)snprintf(why, sizeof why, "%s is a scalar: no path leads through it",
+                           quoted(at, q, sizeof q));
             return set_fail(err, errlen, s->text, why);
         }
         if (st->is_index) {
@@ -309,9 +405,14 @@ static int apply_one(yaml_document_t *doc, scn_set *s, char *err, size_t errlen)
             parent = cur;
             slot = (long)st->index;
             cur = cn->data.sequence.items.start[st->index];
+            TRY(not_shared(doc, path, s, cur, err, errlen));
             continue;
         }
         if (cn->type != YAML_MAPPING_NODE) {
+            if (i == 0) {
+                return set_fail(err, errlen, s->text, "the document root is a list, not a "
+                                                      "mapping of fields");
+            }
             (void)snprintf(why, sizeof why, "'%s' is a list: give an index, e.g. '%s[0]'", at,
                            at);
             return set_fail(err, errlen, s->text, why);
@@ -342,6 +443,7 @@ static int apply_one(yaml_document_t *doc, scn_set *s, char *err, size_t errlen)
         }
         parent = cur;
         cur = yaml_document_get_node(doc, cur)->data.mapping.pairs.start[slot].value;
+        TRY(not_shared(doc, path, s, cur, err, errlen));
     }
     cn = yaml_document_get_node(doc, cur);
     if (cn->type != YAML_SCALAR_NODE) {
@@ -368,12 +470,12 @@ static int apply_one(yaml_document_t *doc, scn_set *s, char *err, size_t errlen)
     return SCN_OK;
 }
 
-int scn_sets_apply(yaml_document_t *doc, scn_set *sets, size_t n_sets, char *err,
-                   size_t errlen)
+int scn_sets_apply(yaml_document_t *doc, const char *path, scn_set *sets, size_t n_sets,
+                   char *err, size_t errlen)
 {
     size_t i;
     for (i = 0; i < n_sets; ++i) {
-        TRY(apply_one(doc, &sets[i], err, errlen));
+        TRY(apply_one(doc, path, &sets[i], err, errlen));
     }
     return SCN_OK;
 }

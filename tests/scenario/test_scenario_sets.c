@@ -5,8 +5,9 @@
  * entry, a key the file does not have, a mapping it does not have); later
  * sets of the same key win; every malformed set and every path that does not
  * resolve is refused with "--set 'KEY=VALUE': why" and the output untouched;
- * a schema fault at a set node carries " (set by --set KEY=VALUE)"; the
- * argument checks.  Edited copies of the default scenarios are written under
+ * a schema fault at a set node carries " (set by --set KEY=VALUE)"; a set
+ * through a node YAML aliases share is refused naming the anchor; a root
+ * that is not a mapping is named "the document root"; the argument checks.  Edited copies of the default scenarios are written under
  * SCN_WORK_DIR (the build tree).
  */
 #define _POSIX_C_SOURCE 200809L
@@ -437,6 +438,70 @@ static void test_bad_scale_factor_word_is_refused(void)
 
 /* ---- Arguments ------------------------------------------------------------- */
 
+/* One set on the file at path, expecting "--set 'SET': why". */
+static void expect_set_refused_in(const char *path, const char *set, const char *why)
+{
+    char want[700];
+    (void)snprintf(want, sizeof want, "--set '%s': %s", set, why);
+    expect_refused(path, &set, 1, SCN_ERR_INVALID, want);
+}
+
+/* libyaml gives an anchor and its aliases one node: a set through it would
+ * change every place that shares it, so it is refused. */
+static void test_set_through_a_yaml_alias_is_refused(void)
+{
+    const char *const other[] = {"gps.sigma_pr_ft=20"};
+    char path[600];
+    (void)write_edited(MISSION, "alias_map.yaml", "  - {start_s: 685",
+                       "  - &win {start_s: 685, end_s: 1110}\n  - *win", path, sizeof path);
+    expect_set_refused_in(path, "jamming[0].start_s=700",
+                          "'jamming[0].start_s' goes through a YAML alias (anchor &win shared "
+                          "by 2 places); write the value out in the file");
+    expect_set_refused_in(path, "jamming[1].end_s=1200",
+                          "'jamming[1].end_s' goes through a YAML alias (anchor &win shared by "
+                          "2 places); write the value out in the file");
+    /* adding a key to the shared mapping would add it to both */
+    expect_set_refused_in(path, "jamming[1].note=1",
+                          "'jamming[1].note' goes through a YAML alias (anchor &win shared by 2 "
+                          "places); write the value out in the file");
+    /* a set elsewhere in the same file is applied */
+    load_with_ok(path, other, 1, &sc_a);
+    TEST_ASSERT_EQUAL_DOUBLE(20.0, sc_a.sigma_pr_ft);
+    /* a shared scalar as the target, three places */
+    (void)write_edited(MISSION, "alias_scalar.yaml", "  - {start_s: 685",
+                       "  - {start_s: &t0 685, end_s: 1110}\n  - {start_s: 1200, end_s: *t0}\n"
+                       "  - {start_s: 1300, end_s: *t0}",
+                       path, sizeof path);
+    expect_set_refused_in(path, "jamming[2].end_s=1400",
+                          "'jamming[2].end_s' goes through a YAML alias (anchor &t0 shared by "
+                          "3 places); write the value out in the file");
+    expect_set_refused_in(path, "jamming[0].start_s=600",
+                          "'jamming[0].start_s' goes through a YAML alias (anchor &t0 shared "
+                          "by 3 places); write the value out in the file");
+}
+
+/* A file whose root is not a mapping: the message names the document root. */
+static void test_root_that_is_not_a_mapping_is_named(void)
+{
+    char path[600];
+    FILE *fp;
+    (void)mkdir(SCN_WORK_DIR, 0777);
+    TEST_ASSERT_TRUE(snprintf(path, sizeof path, "%s/root_scalar.yaml", SCN_WORK_DIR) <
+                     (int)sizeof path);
+    fp = fopen(path, "w");
+    TEST_ASSERT_NOT_NULL(fp);
+    (void)fputs("42\n", fp);
+    TEST_ASSERT_EQUAL_INT(0, fclose(fp));
+    expect_set_refused_in(path, "gps.sigma_pr_ft=20",
+                          "the document root is a scalar: no path leads through it");
+    fp = fopen(path, "w");
+    TEST_ASSERT_NOT_NULL(fp);
+    (void)fputs("- 1\n- 2\n", fp);
+    TEST_ASSERT_EQUAL_INT(0, fclose(fp));
+    expect_set_refused_in(path, "gps.sigma_pr_ft=20",
+                          "the document root is a list, not a mapping of fields");
+}
+
 static void test_argument_errors(void)
 {
     static const char *sets[SCN_MAX_SETS + 1];
@@ -489,6 +554,8 @@ int main(void)
     RUN_TEST(test_unknown_added_key_is_reported_at_its_mapping);
     RUN_TEST(test_fault_elsewhere_names_no_set);
     RUN_TEST(test_bad_scale_factor_word_is_refused);
+    RUN_TEST(test_set_through_a_yaml_alias_is_refused);
+    RUN_TEST(test_root_that_is_not_a_mapping_is_named);
     RUN_TEST(test_argument_errors);
     RUN_TEST(test_truncated_set_message_stays_terminated);
     return UNITY_END();
