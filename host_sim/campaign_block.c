@@ -38,6 +38,16 @@ int camp_block_host_ok(void)
     return memcmp(bytes, le_one, sizeof le_one) == 0;
 }
 
+void camp_block_build(const char **version, const char **precision)
+{
+    igi_version_info vi;
+    if (igi_version_get(&vi) != IGI_OK || vi.string == NULL) {
+        vi.string = "unknown";
+    }
+    *version = vi.string;
+    *precision = IGI_REAL_IS_FLOAT ? "float" : "double";
+}
+
 /* The length of the valid UTF-8 sequence at p (1-4), or 0 when the bytes at
  * p are not one (a stray continuation byte, an overlong form, a surrogate, a
  * code point above U+10FFFF, or a sequence cut short, e.g. by snprintf). */
@@ -216,17 +226,14 @@ static void write_states(FILE *fp, const camp_block *b)
 static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m,
                          const arr_desc *a, size_t n_arr)
 {
-    igi_version_info vi;
     const char *lin = stream_linearization_name(m->lin);
+    const char *version, *precision;
     size_t i, offset = 0;
     int d, first = 1;
-    if (igi_version_get(&vi) != IGI_OK || vi.string == NULL) {
-        vi.string = "unknown";
-    }
+    camp_block_build(&version, &precision);
     (void)fputs("{\"format\":\"igi-campaign-block\",\"version\":1,\"software_version\":", fp);
-    camp_json_str(fp, vi.string);
-    (void)fprintf(fp, ",\"precision\":\"%s\",\"scenario\":", IGI_REAL_IS_FLOAT ? "float"
-                                                                               : "double");
+    camp_json_str(fp, version);
+    (void)fprintf(fp, ",\"precision\":\"%s\",\"scenario\":", precision);
     camp_json_str(fp, m->scenario);
     (void)fputs(",\"sets\":[", fp);
     for (i = 0; i < m->n_sets; ++i) {

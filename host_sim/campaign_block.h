@@ -50,6 +50,11 @@ typedef struct camp_block_meta {
  * stores), else 0. */
 int camp_block_host_ok(void);
 
+/* The header's software_version (igi_version_get's string, "unknown" if
+ * it fails) and precision ("double" | "float", the filter's) of this build
+ * (static strings; also igi-campaign-block --version). */
+void camp_block_build(const char **version, const char **precision);
+
 /* s (NULL: "") as a JSON string on fp: valid UTF-8 sequences as they are;
  * '"' and '\\' escaped; \n, \t, \r and the other control characters (and
  * DEL) as escapes; every byte that does not start a valid UTF-8 sequence

@@ -52,6 +52,8 @@ static const char usage_text[] =
     "                        or - for stdout\n"
     "  --run-dir DIR         also igi-sim's outputs of each run in DIR/seed_<k>/\n"
     "  --quiet               no progress on stderr\n"
+    "  --version             print \"igi-campaign-block VERSION PRECISION\" (what the\n"
+    "                        block headers say: software_version, precision)\n"
     "  --help                this text\n"
     "each option at most once, but --set.\n"
     "exit status: 0 block written, 1 I/O error, 2 usage or scenario error.\n";
@@ -98,7 +100,7 @@ static int find_opt(const char *a, const char **joined)
 }
 
 /* Read argv into c.  Returns -1 to go on, else the exit status (0 after
- * --help). */
+ * --help or --version). */
 static int read_args(int argc, char **argv, cli *c)
 {
     int i, seen[OPT_COUNT] = {0};
@@ -107,6 +109,12 @@ static int read_args(int argc, char **argv, cli *c)
         int k;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
+            return 0;
+        }
+        if (strcmp(a, "--version") == 0) {
+            const char *version, *precision;
+            camp_block_build(&version, &precision);
+            (void)printf("igi-campaign-block %s %s\n", version, precision);
             return 0;
         }
         if (strcmp(a, "--quiet") == 0) {

@@ -120,6 +120,9 @@ def case_header_parses_and_arrays_are_consistent(exe, sim, work):
     h, arr = read_block(out)
     check(h["format"] == "igi-campaign-block" and h["version"] == 1, "format/version")
     check(h["precision"] in ("double", "float"), "precision %r" % h["precision"])
+    v = run(exe, ["--version"])
+    check(v.returncode == 0 and v.stdout.decode() == "igi-campaign-block %s %s\n"
+          % (h["software_version"], h["precision"]), "--version %r" % v.stdout)
     check(h["scenario"] == SHORT and h["sets"] == [], "scenario/sets as given")
     check(h["linearization"] == "best_estimate", "linearization")
     check(h["designs"] == ["A", "C"], "designs %r" % h["designs"])
