@@ -21,7 +21,8 @@ set(_camp_cases
   aggregation_matches_numpy block_reader_refuses definition_errors_name_the_key
   campaign_file_points_in_order
   identical_stats_1_and_2_workers resume_after_kill_identical slurm_shares_then_reduce
-  failures_recorded_not_fatal real_small_campaign real_identical_1_and_2_workers
+  failures_recorded_not_fatal keep_runs_with_scheduler_refused other_worker_build_refused
+  real_small_campaign real_identical_1_and_2_workers
   real_refused_point)
 foreach(_c IN LISTS _camp_cases)
   igi_add_python_test(NAME campaign_${_c} MODULES numpy,yaml LABELS campaign TIMEOUT 600
@@ -36,3 +37,7 @@ igi_add_python_test(NAME campaign_dask_local_cluster_identical
   MODULES numpy,yaml,distributed LABELS campaign TIMEOUT 600
   COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
           --work ${_camp_work} dask_local_cluster_identical)
+igi_add_python_test(NAME campaign_dask_failures_identical
+  MODULES numpy,yaml,distributed LABELS campaign TIMEOUT 600
+  COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
+          --work ${_camp_work} dask_failures_identical)

@@ -12,6 +12,10 @@ same blocks whatever the block boundaries' timing.  Test hooks (environment):
                                  (the orchestrator) with SIGKILL, then exits
     FAKE_CYCLES=300              cycles per run (default 24)
     FAKE_CALL_LOG=FILE           append "<seed_first> <linearization> <sets>" per block
+    FAKE_BUILD=fake-2.0          the software_version of --version and of the headers
+                                 (default fake-1.0; precision always double)
+Run errors name the scenario as the real worker's do ("FILE:LINE: ..."), and so does the
+crash message (FAKE_CRASH_SEED_FIRST).
 Called with --as-igi-sim first it is the fake igi-sim: a set whose value is "unflyable"
 is refused by the scenario check (exit 2, message naming the key); every other value is
 accepted.
@@ -45,6 +49,7 @@ for _d in "ABC":
 RUN_FIELDS += ["none.jam_peak_abs_dh_ft", "none.jam_peak_abs_dvz_fps", "onset.alt_ft",
                "onset.e_po_ft", "onset.e_hsf"]
 JAM = (60.0, 90.0) if K < 200 else (685.0, 1110.0)
+BUILD = os.environ.get("FAKE_BUILD", "fake-1.0")
 
 
 def die(msg):
@@ -116,6 +121,9 @@ def main_sim(argv):
 def main(argv):
     if argv and argv[0] == "--as-igi-sim":
         return main_sim(argv[1:])
+    if argv == ["--version"]:
+        sys.stdout.write("igi-campaign-block %s double\n" % BUILD)
+        return 0
     opts = {"--set": []}
     i = 0
     while i < len(argv):
@@ -149,7 +157,8 @@ def main(argv):
         os.kill(os.getppid(), signal.SIGKILL)
         return 1
     if str(first) == os.environ.get("FAKE_CRASH_SEED_FIRST"):
-        sys.stderr.write("igi-campaign-block: seed %d: out of memory (simulated)\n" % first)
+        sys.stderr.write("igi-campaign-block: %s: seed %d: out of memory (simulated)\n"
+                         % (opts["--scenario"], first))
         return 1
     fail = {int(x) for x in os.environ.get("FAKE_FAIL_SEEDS", "").split(",") if x}
     sums = {}
@@ -166,7 +175,8 @@ def main(argv):
     for seed in range(first, first + count):
         if seed in fail:
             runs.append({"seed": seed, "status": "failed",
-                         "error": "seed %d: the filter refused a measurement (simulated)" % seed})
+                         "error": "%s:3: seed %d: the filter refused a measurement "
+                                  "(simulated)" % (opts["--scenario"], seed)})
             rows.append([np.nan] * len(RUN_FIELDS))
             continue
         per, none, row = run_one(seed, lin, sets, designs)
@@ -191,7 +201,7 @@ def main(argv):
     sums["cycle_ft_per_rad_e"] = np.full(K, 1.5e7)
     sums["cycle_ft_per_rad_n"] = np.full(K, 2.09e7)
     sums["runs"] = np.array(rows, dtype=float).reshape(count, len(RUN_FIELDS))
-    header = {"format": "igi-campaign-block", "version": 1, "software_version": "fake-1.0",
+    header = {"format": "igi-campaign-block", "version": 1, "software_version": BUILD,
               "precision": "double", "scenario": opts["--scenario"], "sets": sets,
               "linearization": lin, "designs": designs, "seed_first": first,
               "seed_count": count, "n_ok": sum(1 for r in runs if r["status"] == "ok"),

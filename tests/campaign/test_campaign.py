@@ -627,6 +627,106 @@ def case_dask_local_cluster_identical(exe, work):
           "session %s" % sess)
 
 
+FAIL_ENV = {"FAKE_FAIL_SEEDS": "3,4", "FAKE_CRASH_SEED_FIRST": "11"}
+
+
+def _fail_args(out, fake):
+    return ["run", "--scenario", SHORT, "--seeds", "1:20", "--block-size", "5",
+            "--designs", "A,C", "--linearizations", "legacy",
+            "--grid", "jamming[0].start_s=30,unflyable", "--out", out, "--exe", fake,
+            "--no-progress"]
+
+
+def case_dask_failures_identical(exe, work):
+    """Runs that fail in flight (their messages name the scenario file), a worker that
+    crashes (its message too) and a refused grid point, on a Dask LocalCluster: the task's
+    temporary scenario path is put back, so stats.json is byte-identical to the local
+    pool's and campaign.json's per-run status (with the messages) is the same."""
+    try:
+        import distributed
+    except ImportError as e:
+        raise Skip("dask distributed not importable: %s" % e) from e
+    fake = fake_bin(work)
+    ref = os.path.join(work, "local")
+    campaign_cli(_fail_args(ref, fake) + ["--workers", "2"], env=FAIL_ENV, expect=0)
+    os.environ.update(FAIL_ENV)   # the cluster's processes (and their workers) inherit it
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                       dashboard_address=None, silence_logs=40)
+    try:
+        out = os.path.join(work, "dask")
+        campaign_cli(_fail_args(out, fake) + ["--scheduler", cluster.scheduler_address],
+                     expect=0)
+    finally:
+        cluster.close()
+        for k in FAIL_ENV:
+            del os.environ[k]
+    st = json.loads(read(os.path.join(out, "stats.json")))
+    check(st["points"][0]["errors"][0].startswith(SHORT + ":3: seed 3:"),
+          "Dask run errors %s" % st["points"][0]["errors"])
+    check(SHORT + ": seed 11: out of memory" in st["points"][0]["errors"][2],
+          "Dask crash message %s" % st["points"][0]["errors"])
+    check(read(os.path.join(ref, "stats.json")) == read(os.path.join(out, "stats.json")),
+          "stats.json on Dask differs from the local pool's")
+    runs_l = runner.load_campaign(ref)["runs"]
+    runs_d = runner.load_campaign(out)["runs"]
+    check(runs_l == runs_d and len(runs_d) == 40, "campaign.json runs differ")
+    hdr = blockfile.read_block(os.path.join(out, "blocks", "p0_legacy_s1.blk")).header
+    check(hdr["scenario"] == SHORT, "the Dask block's scenario %r" % hdr["scenario"])
+
+
+def case_keep_runs_with_scheduler_refused(exe, work):
+    """--keep-runs with --scheduler is refused before anything is made (exit 2): the
+    workers would write the runs' outputs to a path of the client."""
+    fake = fake_bin(work)
+    out = os.path.join(work, "kr")
+    p = campaign_cli(["run", "--scenario", SHORT, "--seeds", "1:4", "--keep-runs",
+                      "--scheduler", "tcp://127.0.0.1:9", "--out", out, "--exe", fake,
+                      "--no-progress"], expect=2)
+    check("keep_runs" in p.stderr and "--scheduler" in p.stderr, "message %r" % p.stderr)
+    check(not os.path.exists(out), "the campaign directory was made")
+
+
+def case_other_worker_build_refused(exe, work):
+    """campaign.json records the worker's build (software_version, precision) at prepare;
+    a resume or a share with another build is refused leaving the blocks alone, and a
+    block of another build in the directory is not one of the campaign's: it is flown
+    again."""
+    fake = fake_bin(work)
+    out = os.path.join(work, "build")
+    args = ["prepare", "--scenario", SHORT, "--seeds", "1:12", "--block-size", "6",
+            "--designs", "A,B,C", "--linearizations", "legacy", "--out", out, "--exe", fake]
+    campaign_cli(args, expect=0)
+    camp = runner.load_campaign(out)
+    check((camp["software_version"], camp["precision"]) == ("fake-1.0", "double"),
+          "campaign.json build %r %r" % (camp["software_version"], camp["precision"]))
+    campaign_cli(["worker", out, "--share", "0/2", "--exe", fake, "--no-progress"], expect=0)
+    blocks = sorted(os.listdir(os.path.join(out, "blocks")))
+    check(blocks == ["p0_legacy_s1.blk"], "blocks %s" % blocks)
+    before = read(os.path.join(out, "blocks", "p0_legacy_s1.blk"))
+    for cmd in (["resume", out], ["worker", out, "--share", "1/2"]):
+        p = campaign_cli(cmd + ["--exe", fake, "--no-progress"],
+                         env={"FAKE_BUILD": "fake-2.0"}, expect=1)
+        check("fake-2.0 double" in p.stderr and "fake-1.0 double" in p.stderr,
+              "%s message %r" % (cmd[0], p.stderr))
+    check(sorted(os.listdir(os.path.join(out, "blocks"))) == blocks and
+          read(os.path.join(out, "blocks", "p0_legacy_s1.blk")) == before,
+          "a refused build touched the blocks")
+    # a block of another build put in the directory is flown again
+    other = subprocess.run([fake, "--scenario", SHORT, "--linearization", "legacy",
+                            "--designs", "A,B,C", "--seeds", "7:6", "--out", "-"],
+                           stdout=subprocess.PIPE, env=dict(os.environ, FAKE_BUILD="fake-2.0"),
+                           check=True).stdout
+    with open(os.path.join(out, "blocks", "p0_legacy_s7.blk"), "wb") as fh:
+        fh.write(other)
+    log = os.path.join(work, "calls.txt")
+    campaign_cli(["resume", out, "--exe", fake, "--no-progress"], env={"FAKE_CALL_LOG": log},
+                 expect=0)
+    with open(log) as fh:
+        check(fh.read() == "7 legacy \n", "resume did not fly the foreign block again")
+    hdr = blockfile.read_block(os.path.join(out, "blocks", "p0_legacy_s7.blk")).header
+    check(hdr["software_version"] == "fake-1.0", "block s7 %r" % hdr["software_version"])
+
+
 def case_failures_recorded_not_fatal(exe, work):
     """A grid point the scenario reader refuses, runs that fail in flight and a worker
     process that crashes are recorded with their messages; the campaign completes, and a
@@ -641,7 +741,7 @@ def case_failures_recorded_not_fatal(exe, work):
     st = json.loads(read(os.path.join(out, "stats.json")))
     p0, p1 = st["points"]
     check(p0["runs"] == {"requested": 20, "ok": 13, "failed": 7}, "point 0 runs %s" % p0["runs"])
-    check(p0["errors"][0].startswith("seed 3: the filter refused") and
+    check(p0["errors"][0].startswith(SHORT + ":3: seed 3: the filter refused") and
           "out of memory" in p0["errors"][2], "point 0 errors %s" % p0["errors"])
     check(p1["runs"] == {"requested": 20, "ok": 0, "failed": 20} and p1["lin"] == {},
           "point 1 %s" % p1["runs"])
@@ -778,6 +878,9 @@ CASES = {
     "slurm_shares_then_reduce": case_slurm_shares_then_reduce,
     "dask_local_cluster_identical": case_dask_local_cluster_identical,
     "failures_recorded_not_fatal": case_failures_recorded_not_fatal,
+    "dask_failures_identical": case_dask_failures_identical,
+    "keep_runs_with_scheduler_refused": case_keep_runs_with_scheduler_refused,
+    "other_worker_build_refused": case_other_worker_build_refused,
     "real_small_campaign": case_real_small_campaign,
     "real_identical_1_and_2_workers": case_real_identical_1_and_2_workers,
     "real_refused_point": case_real_refused_point,

@@ -10,6 +10,8 @@ runs count as failed and the campaign goes on; a later resume tries it again.
 Locally, `workers` threads each wait on one worker process (the processes do the work);
 with a scheduler address the blocks are Dask tasks (task.run_worker, shipped by value, with
 the scenario file's text), run wherever the cluster puts them; the client writes the blocks.
+Either way at most 2 x workers blocks are in flight or waiting to be written, and a block
+of another worker build than the campaign's (software_version, precision) is refused.
 Completion order does not matter: the reduction reads the blocks in plan order.
 """
 
@@ -61,8 +63,14 @@ def write_atomic(path, data):
     _fsync_dir(d)
 
 
-def header_matches(h, spec, designs):
-    """Whether a block header is the plan's block spec (None) or what differs (text)."""
+def header_matches(h, spec, designs, build=None):
+    """Whether a block header is the plan's block spec (None) or what differs (text).
+
+    build: (software_version, precision) of the campaign's worker; a block of another
+    worker build does not belong to the campaign."""
+    if build is not None and (h["software_version"], h["precision"]) != tuple(build):
+        return ("worker build %s %s, expected %s %s"
+                % (h["software_version"], h["precision"], build[0], build[1]))
     if h["linearization"] != spec.linearization:
         return "linearization %s, expected %s" % (h["linearization"], spec.linearization)
     if h["seed_first"] != spec.seed_first or h["seed_count"] != spec.seed_count:
@@ -75,13 +83,14 @@ def header_matches(h, spec, designs):
     return None
 
 
-def valid_block(path, spec, designs):
-    """Whether path holds the finished block of spec (the resume check)."""
+def valid_block(path, spec, designs, build=None):
+    """Whether path holds the finished block of spec (of the worker build, when given):
+    the resume check."""
     try:
         blk = blockfile.read_block(path)
     except blockfile.BlockError:
         return False
-    return header_matches(blk.header, spec, designs) is None
+    return header_matches(blk.header, spec, designs, build) is None
 
 
 def failure_message(rc, stderr):
@@ -93,15 +102,17 @@ def failure_message(rc, stderr):
     return "igi-campaign-block exit %d: %s" % (rc, last)
 
 
-def accept(blocks_dir, spec, designs, rc, out, err):
-    """Write the result of one block's process; return (ok, n_failed_runs, message)."""
+def accept(blocks_dir, spec, designs, rc, out, err, build=None):
+    """Write the result of one block's process; return (ok, n_failed_runs, message).
+    A block of another worker build than build (software_version, precision) is refused
+    like a block of another spec."""
     final = os.path.join(blocks_dir, spec.name)
     failed = final + FAILED_SUFFIX
     msg = None
     if rc == 0:
         try:
             blk = blockfile.parse_block(out, spec.name)
-            why = header_matches(blk.header, spec, designs)
+            why = header_matches(blk.header, spec, designs, build)
             if why is None:
                 write_atomic(final, out)
                 if os.path.exists(failed):
@@ -147,7 +158,9 @@ def run_local(jobs, workers, on_done):
 def run_dask(jobs, address, scenario_path, on_done):
     """Run jobs [(spec, argv)] as tasks on the Dask distributed scheduler at address; each
     task carries the scenario file's text (the workers need not see this filesystem, only
-    the igi-campaign-block executable at argv[0])."""
+    the igi-campaign-block executable at argv[0], the same path on every worker).  As
+    locally, at most 2 x (the cluster's worker threads) blocks are in flight or waiting to
+    be written."""
     try:
         import cloudpickle
         import distributed
@@ -160,12 +173,22 @@ def run_dask(jobs, address, scenario_path, on_done):
     name = os.path.basename(scenario_path)
     client = distributed.Client(address, timeout="30s")
     try:
+        limit = 2 * max(1, sum(client.nthreads().values()))
+        todo = list(jobs)
+        todo.reverse()
         futs = {}
-        for spec, argv in jobs:
+        pending = distributed.as_completed()
+
+        def submit_next():
+            spec, argv = todo.pop()
             f = client.submit(task.run_worker, argv, 2, text, name, pure=False,
                               key="igi-block-%s-%d" % (spec.name, time.time_ns()))
             futs[f] = spec
-        for f in distributed.as_completed(list(futs)):
+            pending.add(f)
+
+        while todo and len(futs) < limit:
+            submit_next()
+        for f in pending:
             spec = futs.pop(f)
             try:
                 rc, out, err = f.result()
@@ -174,6 +197,8 @@ def run_dask(jobs, address, scenario_path, on_done):
             f.release()   # the cluster may forget the block's bytes now
             on_done(spec, rc, out, err)
             del out
+            while todo and len(futs) < limit:
+                submit_next()
     finally:
         client.close()
 

@@ -2,9 +2,10 @@
 running and resuming its blocks, Slurm shares, the reduction and the report.
 
     DIR/campaign.json   the definition (as given, canonical) and what it resolved to, the
-                        software version, the definition hash, the points' pre-check, the
-                        per-run status, the timing (each session of run / resume, and
-                        their total)
+                        worker build (software_version and precision, from the worker's
+                        --version when the directory is made), the definition hash, the
+                        points' pre-check, the per-run status, the timing (each session
+                        of run / resume, and their total)
     DIR/blocks/*.blk    the finished blocks (plan.block_name); *.blk.failed for a block
                         whose worker process failed
     DIR/stats.json      the statistics (stats.py); the same bytes for any worker count,
@@ -12,7 +13,9 @@ running and resuming its blocks, Slurm shares, the reduction and the report.
     DIR/summary.md, DIR/figures/   report.write_outputs (when the report module is there)
 
 A directory is resumed only by the campaign that made it (same definition hash: the
-canonical definition and the scenario file's bytes).  Before any block is dispatched every
+canonical definition and the scenario file's bytes) and flown only by a worker of the
+build that made it (same software_version and precision; a block of another build is
+not one of its blocks).  Before any block is dispatched every
 point is checked once with `igi-sim --dump-scenario-json - --set ...` (the igi-sim next to
 the worker): a point the scenario reader refuses is recorded with its message and its runs
 are failed without being flown.
@@ -57,6 +60,63 @@ def _check_exe(exe):
     if not (os.path.isfile(exe) and os.access(exe, os.X_OK)):
         raise defn.DefinitionError("--exe %s: no such executable (build it: cmake --build "
                                    "build/host-double --target %s)" % (exe, WORKER_NAME))
+
+
+def worker_build(exe):
+    """(software_version, precision) of the worker executable, from its --version line
+    "igi-campaign-block VERSION PRECISION" (CampaignError when it gives none)."""
+    try:
+        p = subprocess.run([exe, "--version"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           check=False, timeout=60)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        raise CampaignError("%s --version: cannot run it: %s" % (exe, e)) from e
+    words = p.stdout.decode("utf-8", "replace").split()
+    if p.returncode != 0 or len(words) != 3 or words[0] != WORKER_NAME:
+        raise CampaignError("%s --version: not an %s (exit %d, output %r)"
+                            % (exe, WORKER_NAME, p.returncode, p.stdout[:200]))
+    return words[1], words[2]
+
+
+def _build_of(camp):
+    """The campaign's worker build (software_version, precision), or None (a directory
+    made before campaign.json recorded it)."""
+    if camp.get("software_version") is None or camp.get("precision") is None:
+        return None
+    return camp["software_version"], camp["precision"]
+
+
+def check_build(camp, exe):
+    """Refuse a worker executable of another build than the campaign's (CampaignError):
+    its blocks would not be one campaign's.  A directory without a recorded build adopts
+    this executable's."""
+    build = worker_build(exe)
+    mine = _build_of(camp)
+    if mine is None:
+        camp["software_version"], camp["precision"] = build
+    elif build != mine:
+        raise CampaignError("%s is igi-campaign-block %s %s, but the campaign was made by %s "
+                            "%s: use that build (--exe) or another --out"
+                            % (exe, build[0], build[1], mine[0], mine[1]))
+    return build
+
+
+def check_scheduler(definition, scheduler):
+    """keep_runs needs the worker's --run-dir on the client's filesystem: refused with a
+    scheduler (DefinitionError)."""
+    if scheduler and definition.get("keep_runs"):
+        raise defn.DefinitionError("--scheduler: keep_runs (--keep-runs) is not possible on a "
+                                   "Dask cluster (the workers would write the runs' outputs "
+                                   "to a path of the client); run it locally, or without "
+                                   "keep_runs")
+
+
+def _ready(camp, exe, scheduler):
+    """The checks before a directory's blocks are looked at or flown: the executable, its
+    build against the campaign's, keep_runs against a scheduler."""
+    exe = os.path.abspath(exe or default_exe())
+    _check_exe(exe)
+    check_scheduler(_definition_of(camp), scheduler)
+    check_build(camp, exe)
 
 
 def precheck(exe, scenario_path, pts):
@@ -119,6 +179,7 @@ def prepare(definition, scenario_path, out_dir, exe=None):
         camp["resolved"]["scenario_path"] = scenario_path
         return camp
     _check_exe(exe)
+    build = worker_build(exe)
     pts = plan.points(definition)
     checked = precheck(exe, scenario_path, pts)
     if all(c["check"] == "refused" for c in checked):
@@ -130,7 +191,8 @@ def prepare(definition, scenario_path, out_dir, exe=None):
             "resolved": {"scenario_path": scenario_path,
                          "n_points": len(pts), "n_blocks": len(plan.blocks(definition, pts)),
                          "n_runs": plan.n_runs(definition)},
-            "software_version": None, "points": checked, "runs": [], "sessions": [],
+            "software_version": build[0], "precision": build[1],
+            "points": checked, "runs": [], "sessions": [],
             "status": "incomplete"}
     _write_json(cpath, camp)
     return camp
@@ -173,7 +235,7 @@ def block_state(camp, out_dir):
             continue
         path = os.path.join(bdir, spec.name)
         if os.path.exists(path):
-            if execute.valid_block(path, spec, definition["designs"]):
+            if execute.valid_block(path, spec, definition["designs"], _build_of(camp)):
                 done.add(spec.name)
                 continue
             os.remove(path)
@@ -186,6 +248,8 @@ def fly(camp, out_dir, specs_to_fly, workers=None, scheduler=None, exe=None, pro
     exe = os.path.abspath(exe or default_exe())
     _check_exe(exe)
     definition = _definition_of(camp)
+    check_scheduler(definition, scheduler)
+    build = check_build(camp, exe)
     scen = camp["resolved"]["scenario_path"]
     bdir = _blocks_dir(out_dir)
     os.makedirs(bdir, exist_ok=True)
@@ -206,7 +270,7 @@ def fly(camp, out_dir, specs_to_fly, workers=None, scheduler=None, exe=None, pro
     counts = {"flown": 0, "failed": 0}
 
     def on_done(spec, rc, out, err):
-        _, n_failed, _ = execute.accept(bdir, spec, definition["designs"], rc, out, err)
+        _, n_failed, _ = execute.accept(bdir, spec, definition["designs"], rc, out, err, build)
         counts["flown"] += spec.seed_count
         counts["failed"] += n_failed
         bar.update(spec.seed_count, n_failed)
@@ -300,7 +364,8 @@ def finish(camp, out_dir, report=True):
     st, runs_status = compute_stats(camp, out_dir)
     execute.write_atomic(os.path.join(out_dir, "stats.json"), stats.dumps(st).encode("ascii"))
     camp["runs"] = runs_status
-    camp["software_version"] = st["software_version"]
+    if _build_of(camp) is None:   # a directory made before campaign.json recorded it
+        camp["software_version"], camp["precision"] = st["software_version"], st["precision"]
     camp["status"] = "complete"
     _write_json(os.path.join(out_dir, "campaign.json"), camp)
     if report:
@@ -349,8 +414,10 @@ def run_campaign(definition, out_dir, workers=None, scheduler=None, exe=None, pr
         definition, scenario_path = defn.validate(definition, base_dir or os.getcwd(),
                                                   "definition")
     scen = os.path.abspath(scenario_path)
+    check_scheduler(definition, scheduler)
     started, t0 = _now(), time.monotonic()
     camp = prepare(definition, scen, out_dir, exe)
+    _ready(camp, exe, scheduler)
     remove_debris(out_dir)
     _, _, pending = block_state(camp, out_dir)
     flown, failed = fly(camp, out_dir, pending, workers, scheduler, exe, progress)
@@ -367,6 +434,7 @@ def resume(out_dir, workers=None, scheduler=None, exe=None, progress=True, repor
     if defn.definition_hash(_definition_of(camp), scen) != camp["definition_hash"]:
         raise CampaignError("%s changed since the campaign was made (definition hash "
                             "differs); its blocks would not be one campaign" % scen)
+    _ready(camp, exe, scheduler)
     started, t0 = _now(), time.monotonic()
     remove_debris(out_dir)
     _, _, pending = block_state(camp, out_dir)   # includes the blocks that failed
@@ -380,6 +448,7 @@ def worker_share(out_dir, share, n_shares, exe=None, progress=True):
     the plan belongs to share i mod n_shares), e.g. one task of a Slurm array job on a
     shared filesystem.  Returns (runs flown, runs failed)."""
     camp = load_campaign(out_dir)
+    _ready(camp, exe, None)
     _, _, pending = block_state(camp, out_dir)
     mine = [s for s in pending if s.index % n_shares == share]
     return fly(camp, out_dir, mine, workers=1, exe=exe, progress=progress)
