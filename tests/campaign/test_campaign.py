@@ -145,8 +145,9 @@ ROW_FIELDS = ["seed"] + ["%s.%s" % (d, f) for d in "ABC" for f in (
 def synthetic_block(spec, runs):
     t = np.arange(K_SYN) * 5.0
     jammed = ((t >= 80.0) & (t <= 110.0)).astype(float)
-    arrays = {"cycle_t_s": t, "cycle_jammed": jammed, "cycle_ft_per_rad_e": np.ones(K_SYN),
-              "cycle_ft_per_rad_n": np.ones(K_SYN)}
+    arrays = {"cycle_t_s": t, "cycle_jammed": jammed,
+              "cycle_ft_per_rad_e": 1.5e7 + 1000.0 * np.arange(K_SYN),
+              "cycle_ft_per_rad_n": 2.09e7 + 2000.0 * np.arange(K_SYN)}
     for d in "ABC":
         n = len(STATES[d])
         for x in ("sum_err", "sum_err2", "sum_var", "sum_nees1"):
@@ -218,6 +219,10 @@ def case_aggregation_matches_numpy(exe, work):
     rt = 1e-8   # stats.json holds 9 significant digits
     t = np.arange(K_SYN) * 5.0
     pre = (t >= 20.0) & (t < 80.0)
+    for where in (st, st["points"][0]):   # the true path's feet per radian, per cycle
+        close(where["ft_per_rad_e"], 1.5e7 + 1000.0 * np.arange(K_SYN), rt, "ft_per_rad_e")
+        close(where["ft_per_rad_n"], 2.09e7 + 2000.0 * np.arange(K_SYN), rt, "ft_per_rad_n")
+        check(where["jam_windows_s"] == [[80.0, 110.0]], "jam windows %r" % where["jam_windows_s"])
     for dname in "ABC":
         e = np.stack([runs[s][dname + ".err"] for s in ok])
         v = np.stack([runs[s][dname + ".var"] for s in ok])

@@ -23,8 +23,15 @@ K = 60
 T_S = [5.0 * (k + 1) for k in range(K)]
 JAM = (150.0, 225.0)
 JAMMED = [1 if JAM[0] <= t < JAM[1] else 0 for t in T_S]
-WINDOWS = {"pre_jam": [30.0, 145.0], "jam": [150.0, 220.0], "post_jam": [225.0, 300.0]}
+# as stats.window_masks reports them: [pre_jam_start_s, jamming start], the jamming
+# window as the scenario gives it, [its end, the last cycle]
+WINDOWS = {"pre_jam": [30.0, 150.0], "jam": [150.0, 225.0], "post_jam": [225.0, 300.0]}
 JAM_START_CYCLE = JAMMED.index(1) - 1          # k = 28 (t = 145 s)
+JAM_WINDOWS = [[150.0, 225.0]]
+# feet per radian of dlon / dlat on a (made-up) true path, varying by cycle so that a test
+# sees the per-cycle factor used, not a constant
+FT_PER_RAD_E = [1.5e7 + 1000.0 * k for k in range(K)]
+FT_PER_RAD_N = [2.09e7 + 2000.0 * k for k in range(K)]
 LINS = ("legacy", "best_estimate")
 
 # ANEES of each group in each window (design A, legacy); other designs and the other
@@ -143,11 +150,23 @@ def lin_stats(lin, designs=DESIGNS, scale=1.0, cb_dh=300.0, cb_dvz=2.6, **kw):
     return out
 
 
-def point(index, sets, ok=40, failed=0, errors=(), lins=LINS, **kw):
+def axis(jam=JAM):
+    """A point's own cycle axis, its jamming window jam = (start, end) s."""
+    jammed = [1 if jam[0] <= t < jam[1] else 0 for t in T_S]
+    return {"t_s": T_S, "jammed": jammed,
+            "windows": {"pre_jam": [30.0, jam[0]], "jam": [jam[0], jam[1]],
+                        "post_jam": [jam[1], T_S[-1]]},
+            "jam_windows_s": [[jam[0], jam[1]]], "ft_per_rad_e": FT_PER_RAD_E,
+            "ft_per_rad_n": FT_PER_RAD_N}
+
+
+def point(index, sets, ok=40, failed=0, errors=(), lins=LINS, jam=JAM, **kw):
     p = {"index": index, "sets": dict(sets),
          "runs": {"requested": ok + failed, "ok": ok, "failed": failed},
          "errors": list(errors)}
     p["lin"] = {lin: lin_stats(lin, **kw) for lin in lins} if ok else {}
+    if ok:
+        p.update(axis(jam))
     return p
 
 
@@ -161,7 +180,8 @@ def definition(grid=None, designs=("A", "B", "C"), lins=LINS, count=40, name="sy
 def stats(points, defn):
     return {"format": "igi-campaign-stats", "version": 1, "software_version": "0.3.0-test",
             "definition": defn, "t_s": T_S, "jammed": JAMMED, "windows": WINDOWS,
-            "points": points}
+            "jam_windows_s": JAM_WINDOWS, "ft_per_rad_e": FT_PER_RAD_E,
+            "ft_per_rad_n": FT_PER_RAD_N, "points": points}
 
 
 def single():

@@ -111,7 +111,7 @@ def case_summary_sections(work):
            "--designs A,B,C --linearizations legacy,best_estimate --seeds 1:40 "
            "--set gps.sigma_pr_ft=20 --block-size 20 --out DIR")
     check(cmd in lines, "the command line:\n%s" % line_starting(text, "    python3"))
-    check("Windows (s): before jamming [30, 145], in jamming [150, 220], after jamming "
+    check("Windows (s): before jamming [30, 150], in jamming [150, 225], after jamming "
           "[225, 300]" in lines, "windows line")
 
 
@@ -366,9 +366,10 @@ def case_grid_myers_butler(work):
           "sigma at the jamming start (cycle %d)" % S.JAM_START_CYCLE)
     check("| rms δh before jamming (ft) | 20.0 (1σ 18.0) | 75.0 (1σ 18.0) | 3.75× |" in lines,
           "pre-jamming rms altitude")
-    # dlat in feet: 1e-6 rad x (10 + k) over the cycles of [30, 145) s, times the constant
-    ks = [k for k, t in enumerate(S.T_S) if 30.0 <= t < 145.0]
-    rms = math.sqrt(sum(((10.0 + k) * 1e-6 * 1.2 * report.FT_PER_RAD_N) ** 2 for k in ks)
+    # dlat in feet: 1e-6 rad x (10 + k) over the cycles of [30, 150) s (the statistics'
+    # before-jamming rule), times the point's feet per radian at each cycle
+    ks = [k for k, t in enumerate(S.T_S) if 30.0 <= t < 150.0]
+    rms = math.sqrt(sum(((10.0 + k) * 1e-6 * 1.2 * S.FT_PER_RAD_N[k]) ** 2 for k in ks)
                     / len(ks))
     row = line_starting(text, "| rms north position before jamming (ft) |")
     check(row is not None and row.split("|")[2].strip().startswith(report.fmt(rms)),
@@ -382,6 +383,44 @@ def case_grid_myers_butler(work):
     check(sum(1 for ln in lines if "holds on 3 of these 4 counts" in ln) == 2,
           "the argument's count, per linearization")
     check("mb_legacy.png" in figures.planned(st), "Myers-Butler figure planned")
+
+
+def case_point_axes_and_window_rule(work):
+    """The report takes each point's own cycle axis (a grid may move the jamming window)
+    and the statistics' one window rule (stats.point_window_masks): the cycles of each
+    window, the jamming start cycle and the feet per radian are the point's, not point
+    0's."""
+    import numpy as np
+
+    from igi.campaign import stats as cstats
+
+    st = roundtrip(S.myers_butler())
+    moved = roundtrip(S.point(1, {"filter.design_c.scale_factor": "random_constant"},
+                              designs=("C",), seff_sigma=0.0005, jam=(100.0, 175.0)))
+    moved["ft_per_rad_n"] = [2.0 * f for f in moved["ft_per_rad_n"]]
+    t = np.array(S.T_S)
+    jam = np.array(moved["jammed"]) != 0
+    want = {"pre_jam": (t >= 30.0) & (t < 100.0), "jam": jam & (t >= 100.0) & (t <= 175.0),
+            "post_jam": ~jam & (t > 175.0)}
+    masks = cstats.window_masks(t, moved["jammed"], {"pre_jam_start_s": 30.0,
+                                                     "jam": [[100.0, 175.0]]})
+    for w, m in want.items():
+        got = report.window_cycles(moved, w)
+        check(got == [int(k) for k in np.nonzero(m)[0]] == list(np.nonzero(masks[w][0])[0]),
+              "%s cycles %s" % (w, got))
+    check(report.window_cycles(moved, "jam")[0] == 19 and
+          report.window_cycles(moved, "post_jam")[0] == 35, "window edges")
+    check(report.jam_start_cycle(moved) == 18, "jamming start cycle of the point")
+    f = report.mb_figures(st, moved, "legacy")
+    check(f["sigma_seff_jam"] == 0.0005, "sigma at the point's jamming start")
+    ks = [k for k, tk in enumerate(S.T_S) if 30.0 <= tk < 100.0]
+    rms = math.sqrt(sum(((10.0 + k) * 1e-6 * 1.2 * 2.0 * S.FT_PER_RAD_N[k]) ** 2 for k in ks)
+                    / len(ks))
+    check(abs(f["rms_dlat"] - rms) <= 1e-12 * rms, "north rms %r, expected %r"
+          % (f["rms_dlat"], rms))
+    # stats without the factors show no value in feet (no constant stands in)
+    del moved["ft_per_rad_n"]
+    check(report.mb_figures(st, moved, "legacy")["rms_dlat"] is None, "no factor, no feet")
 
 
 def case_failed_points(work):

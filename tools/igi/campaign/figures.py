@@ -27,10 +27,11 @@ designs A, B, C in the same colours as the report's Figures 4-x there):
 
 For a campaign of more than FIG_POINTS_MAX grid points the per-point figures are drawn for
 the first point only (prefixed p<i>_ when there are several points); the sweep figure
-covers them all.  Units: dlon, dlat in feet (feet per radian on the true path:
-stats["ft_per_rad_e"], ["ft_per_rad_n"] per cycle when the stats carry them, else the
-constants report.FT_PER_RAD_E / FT_PER_RAD_N at the mission's start point), attitude in arc
-seconds, gyro drifts in deg/hr, the vertical accelerometer bias in micro-g.
+covers them all.  Every curve is drawn on its own point's cycle axis (t_s, the jamming
+window).  Units: dlon, dlat in feet (the feet per radian of the point's true path at each
+cycle, its "ft_per_rad_e", "ft_per_rad_n"; stats without them draw no dlon, dlat curve),
+attitude in arc seconds, gyro drifts in deg/hr, the vertical accelerometer bias in
+micro-g.
 """
 
 import glob
@@ -145,18 +146,24 @@ def arr(x):
                      else (np.nan if r is None else r) for r in x], dtype=float)
 
 
-def factor(stats, how, k_count):
-    """The conversion factor per cycle ([K]) of a state's unit."""
+def factor(point, how, k_count):
+    """The conversion factor per cycle ([K]) of a state's unit; for dlon / dlat the point's
+    feet per radian of the true path (NaN when the stats do not carry them)."""
     if how == "e" or how == "n":
-        f = stats.get("ft_per_rad_" + how)
+        f = point.get("ft_per_rad_" + how)
         if f is not None and len(f) == k_count:
             return arr(f)
-        return np.full(k_count, report.FT_PER_RAD_E if how == "e" else report.FT_PER_RAD_N)
+        return np.full(k_count, np.nan)
     return np.full(k_count, float(how))
 
 
-def shade_jam(ax, stats):
-    w = report.get(stats, "windows", "jam")
+def axis_t(stats, point):
+    """The cycle times of a point (its own axis; the top level's for older stats)."""
+    return np.array(point.get("t_s") or stats.get("t_s") or [], dtype=float)
+
+
+def shade_jam(ax, point):
+    w = report.get(point, "windows", "jam")
     if w and report.num(w[0]) is not None and report.num(w[1]) is not None:
         ax.axvspan(w[0], w[1], color="0.9", zorder=0, label="GPS jamming")
 
@@ -185,14 +192,14 @@ def settled_limits(curves, t, settle_s=30.0):
 # ---------------------------------------------------------------- per-state figures
 
 def plot_state(stats, point, state, designs, path, written):
-    t = np.array(stats.get("t_s") or [], dtype=float)
+    t = axis_t(stats, point)
     lins = report.point_lins(stats, point)
     label, unit, how = STATE_UNITS.get(state, (state, "", 1.0))
-    f = factor(stats, how, len(t))
+    f = factor(point, how, len(t))
     fig, axs = plt.subplots(len(lins), 1, figsize=(8, 3.4 * len(lins)), sharex=True,
                             squeeze=False)
     for ax, lin in zip(axs[:, 0], lins, strict=True):
-        shade_jam(ax, stats)
+        shade_jam(ax, point)
         curves = []
         for d in designs:
             ds = report.get(point, "lin", lin, "designs", d)
@@ -230,11 +237,11 @@ def plot_state(stats, point, state, designs, path, written):
 
 
 def plot_anees(stats, point, lin, path, written):
-    t = np.array(stats.get("t_s") or [], dtype=float)
+    t = axis_t(stats, point)
     fig, axs = plt.subplots(len(report.GROUPS), 1, figsize=(8, 2.3 * len(report.GROUPS)),
                             sharex=True)
     for ax, g in zip(axs, report.GROUPS, strict=True):
-        shade_jam(ax, stats)
+        shade_jam(ax, point)
         for d in report.DESIGNS:
             grp = report.get(point, "lin", lin, "designs", d, "groups", g)
             a = arr(report.get(grp, "anees"))
@@ -256,10 +263,10 @@ def plot_anees(stats, point, lin, path, written):
 
 
 def plot_nis(stats, point, lin, path, written):
-    t = np.array(stats.get("t_s") or [], dtype=float)
+    t = axis_t(stats, point)
     fig, axs = plt.subplots(2, 1, figsize=(8, 5.0), sharex=True)
     for ax, m, lab in ((axs[0], "pr", "pseudo-range"), (axs[1], "prr", "range-rate")):
-        shade_jam(ax, stats)
+        shade_jam(ax, point)
         for d in report.DESIGNS:
             v = arr(report.get(point, "lin", lin, "designs", d, "nis", m, "per_cycle"))
             if v is None or len(v) != len(t):
@@ -457,17 +464,17 @@ def plot_myers_butler(stats, lin, path, written):
     if not pairs:
         return
     _, pw, pc = pairs[0]
-    t = np.array(stats.get("t_s") or [], dtype=float)
+    t = axis_t(stats, pw)
     panels = (("e_seff", "e_seff", True), ("dh", "altitude (ft)", False),
               ("dlat", "north position (ft)", False), ("dlon", "east position (ft)", False),
               ("dtu", "clock phase (ft)", False))
     fig, axs = plt.subplots(3, 2, figsize=(11, 9), sharex=True)
     for ax, (state, lab, logy) in zip(axs.flat, panels, strict=False):
-        shade_jam(ax, stats)
+        shade_jam(ax, pw)
         how = STATE_UNITS[state][2]
-        f = factor(stats, how, len(t))
         for p, name, c in ((pw, report.MB_WALK, "tab:green"),
                            (pc, report.MB_CONSTANT, "tab:red")):
+            f = factor(p, how, len(t))
             ds = report.get(p, "lin", lin, "designs", "C")
             i = report.state_index(ds or {}, state)
             if i is None:
@@ -484,7 +491,7 @@ def plot_myers_butler(stats, lin, path, written):
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=6)
     ax = axs.flat[5]
-    shade_jam(ax, stats)
+    shade_jam(ax, pw)
     for p, name, c in ((pw, report.MB_WALK, "tab:green"), (pc, report.MB_CONSTANT, "tab:red")):
         grp = report.get(p, "lin", lin, "designs", "C", "groups", "altimeter")
         a = arr(report.get(grp, "anees"))

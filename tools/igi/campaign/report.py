@@ -20,6 +20,8 @@ import math
 import os
 import shlex
 
+from . import stats as campaign_stats
+
 DESIGNS = ("A", "B", "C")
 GROUPS = ("position", "velocity", "attitude", "clock", "altimeter")
 WINDOWS = ("pre_jam", "jam", "post_jam")
@@ -61,18 +63,6 @@ PREJAM_FIGURES = (
 )
 ONSET_FIGURES = (("alt_ft", "altitude (ft)"), ("e_po_ft", "e_po (ft)"), ("e_hsf", "e_hsf"))
 DIST_COLS = ("n", "median", "p90", "p99", "mean", "min", "max")
-
-# WGS-84 radii of curvature at the F-4 mission's start (42.5 deg N, 23,335 ft;
-# tools/scenarios/f4_mission*.yaml): feet per radian of dlon (east) and dlat (north),
-# the fallback when the stats do not carry the true path's per-cycle factors
-# (stats["ft_per_rad_e"], stats["ft_per_rad_n"]).
-_A_FT = 6378137.0 / 0.3048
-_E2 = (1.0 / 298.257223563) * (2.0 - 1.0 / 298.257223563)
-_LAT0 = math.radians(42.5)
-_H0_FT = 23335.0
-_W = 1.0 - _E2 * math.sin(_LAT0) ** 2
-FT_PER_RAD_E = (_A_FT / math.sqrt(_W) + _H0_FT) * math.cos(_LAT0)
-FT_PER_RAD_N = _A_FT * (1.0 - _E2) / _W ** 1.5 + _H0_FT
 
 # Markers around the main results, which `make campaign` prints.
 MAIN_BEGIN = "<!-- igi-campaign-main: begin -->"
@@ -243,33 +233,20 @@ def point_label(stats, point):
     return ", ".join(parts) if parts else "no overrides"
 
 
-def window_cycles(stats, window):
-    """Indices of the cycles of a window [t0, t1] of stats["windows"], as the statistics
-    take them (docs/campaign.md): before jamming t0 <= t < t1; in jamming the jammed cycles
-    with t0 <= t <= t1; after jamming the unjammed cycles with t0 < t <= t1."""
-    w = get(stats, "windows", window)
-    t = stats.get("t_s") or []
-    jammed = stats.get("jammed") or [0] * len(t)
-    if not w or len(w) != 2 or num(w[0]) is None or num(w[1]) is None:
+def window_cycles(point, window):
+    """Indices of the cycles of a window ("pre_jam", "jam", "post_jam") of a stats.json
+    point, on its own cycle axis, by the rule the statistics use
+    (igi.campaign.stats.point_window_masks)."""
+    if not point.get("t_s"):
         return []
-    t0, t1 = num(w[0]), num(w[1])
-    out = []
-    for k, tk in enumerate(t):
-        j = bool(num(jammed[k]) or 0.0)
-        if window == "pre_jam":
-            ok = t0 <= tk < t1 and not j
-        elif window == "jam":
-            ok = t0 <= tk <= t1 and j
-        else:
-            ok = t0 < tk <= t1 and not j
-        if ok:
-            out.append(k)
-    return out
+    mask, _ = campaign_stats.point_window_masks(point)[window]
+    return [int(k) for k in mask.nonzero()[0]]
 
 
-def jam_start_cycle(stats):
-    """The last cycle before the first jammed one (the state jamming starts from), or None."""
-    jammed = stats.get("jammed") or []
+def jam_start_cycle(point):
+    """The last cycle before the point's first jammed one (the state jamming starts from),
+    or None."""
+    jammed = point.get("jammed") or []
     for k, j in enumerate(jammed):
         if j:
             return k - 1 if k > 0 else None
@@ -281,13 +258,11 @@ def state_index(design_stats, name):
     return states.index(name) if name in states else None
 
 
-def ft_per_rad(stats, axis, k):
-    """Feet per radian of dlon (axis "e") or dlat ("n") at cycle k: the stats' per-cycle
-    factor of the true path when present, else FT_PER_RAD_E / FT_PER_RAD_N."""
-    v = num(get(stats, "ft_per_rad_" + axis, k))
-    if v is not None:
-        return v
-    return FT_PER_RAD_E if axis == "e" else FT_PER_RAD_N
+def ft_per_rad(point, axis, k):
+    """Feet per radian of dlon (axis "e") or dlat ("n") at cycle k of a stats.json point:
+    its "ft_per_rad_e" / "ft_per_rad_n" (the true path's), None when the stats do not carry
+    them (then no value in feet is shown)."""
+    return num(get(point, "ft_per_rad_" + axis, k))
 
 
 def window_rms(design_stats, key, idx, cycles, scale=None):
@@ -296,8 +271,9 @@ def window_rms(design_stats, key, idx, cycles, scale=None):
     rows = get(design_stats, "per_cycle", key) or []
     vals = [num(get(rows, k, idx)) for k in cycles]
     if scale is not None:
-        vals = [None if v is None else v * scale(k) for v, k in zip(vals, cycles,
-                                                                    strict=True)]
+        factors = [scale(k) for k in cycles]
+        vals = [None if v is None or f is None else v * f
+                for v, f in zip(vals, factors, strict=True)]
     vals = [v for v in vals if v is not None]
     if not vals:
         return None
@@ -770,8 +746,8 @@ def mb_figures(stats, point, lin):
     c = get(point, "lin", lin, "designs", "C")
     if not c:
         return None
-    pre = window_cycles(stats, "pre_jam")
-    k0 = jam_start_cycle(stats)
+    pre = window_cycles(point, "pre_jam")
+    k0 = jam_start_cycle(point)
     i_seff = state_index(c, "e_seff")
     f = {"n": c.get("n_runs")}
     f["sigma_seff_jam"] = (num(get(c, "per_cycle", "rms_sigma", k0, i_seff))
@@ -785,7 +761,7 @@ def mb_figures(stats, point, lin):
             axis = "n" if st == "dlat" else "e"
 
             def scale(k, axis=axis):
-                return ft_per_rad(stats, axis, k)
+                return ft_per_rad(point, axis, k)
         f["rms_" + st] = window_rms(c, "rms_err", i, pre, scale) if i is not None else None
         f["sig_" + st] = window_rms(c, "rms_sigma", i, pre, scale) if i is not None else None
     for g in ("position", "clock", "altimeter"):
@@ -814,7 +790,9 @@ def section_myers_butler(stats):
             "random_constant gives e_seff no driving noise, as in the Myers and Butler design "
             "the report discusses (Section III). Figures of design C; the rms are ensemble "
             "rms over the before-jamming cycles (√ of the mean over those cycles of the "
-            "per-cycle mean square); dlat and dlon converted to feet on the true path." % MB_KEY,
+            "per-cycle mean square), each variant's on its own point's cycles; dlat and dlon "
+            "converted to feet at each cycle with the feet per radian of that point's true "
+            "path (stats.json ft_per_rad_n, ft_per_rad_e)." % MB_KEY,
             ""]
     pairs = mb_pairs(stats)
     if not pairs:

@@ -353,7 +353,8 @@ def compute_stats(camp, out_dir):
     out = {"format": stats.FORMAT, "version": stats.VERSION, "software_version": software,
            "precision": precision,
            "definition": dict(defn.to_public(definition), hash=camp["definition_hash"]),
-           "t_s": None, "jammed": None, "windows": None, "points": points_out}
+           "t_s": None, "jammed": None, "windows": None, "jam_windows_s": None,
+           "ft_per_rad_e": None, "ft_per_rad_n": None, "points": points_out}
     if top_axis is not None:
         out.update(top_axis)
     return out, runs_status

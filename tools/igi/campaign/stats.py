@@ -21,8 +21,10 @@ differences of the jamming peaks (mean with its t interval, median), and the tru
 onset of jamming.
 
 A point's "lin" holds the linearizations with at least one ok run (a refused point's is
-empty); each point carries its own cycle axis ("t_s", "jammed", "windows": a grid may move
-the jamming window), and the top level repeats the first such point's.  Override values are
+empty); each point carries its own cycle axis ("t_s", "jammed", "windows",
+"jam_windows_s", and the feet-per-radian factors "ft_per_rad_e", "ft_per_rad_n" of the
+true path: a grid may move the jamming window or the path), and the top level repeats the
+first such point's.  Override values are
 the strings igi-sim's --set got.  Every quantile comes from dist.py.  dumps() writes the
 contract's text form: 9 significant digits, NaN and infinities as null, keys sorted,
 indent 1.
@@ -109,6 +111,23 @@ def window_masks(t, jammed, windows):
     return {"pre_jam": ((t >= t0) & (t < s), [t0, s]),
             "jam": (jam & (t >= s) & (t <= e), [s, e]),
             "post_jam": ((~jam) & (t > e) & (t < nxt), [e, min(nxt, t_last)])}
+
+
+def point_window_masks(point):
+    """window_masks of a stats.json point (or of the stats' top level), from its own cycle
+    axis: "t_s", "jammed", windows.pre_jam[0] (pre_jam_start_s) and "jam_windows_s" (the
+    scenario's jamming windows; stats without it: windows.jam, the first one, alone).  The
+    one rule for which cycles make a window, for the statistics and for the report."""
+    t = point.get("t_s") or []
+    jammed = point.get("jammed") or [0.0] * len(t)
+    w = point.get("windows") or {}
+    pre = w.get("pre_jam") or [t[0] if t else 0.0]
+    jw = point.get("jam_windows_s")
+    if jw is None:
+        jw = [w["jam"]] if w.get("jam") else []
+    return window_masks(np.asarray(t, dtype=np.float64),
+                        np.asarray([0.0 if j is None else j for j in jammed], dtype=np.float64),
+                        {"pre_jam_start_s": pre[0], "jam": jw})
 
 
 def _verdict(x, band):
@@ -258,7 +277,9 @@ def _counts(statuses):
 
 def lin_stats(red, designs):
     """The stats.json entry of one (point, linearization) (red.n_ok > 0), and its cycle
-    axis {"t_s", "jammed", "windows"}."""
+    axis {"t_s", "jammed", "windows", "jam_windows_s", "ft_per_rad_e", "ft_per_rad_n"}
+    (the last two: feet per radian of dlon and dlat on the true path at each cycle, from
+    the blocks' cycle_ft_per_rad_e / _n)."""
     t = red.cycle["cycle_t_s"]
     masks = window_masks(t, red.cycle["cycle_jammed"], red.windows)
     n = red.n_ok
@@ -274,7 +295,10 @@ def lin_stats(red, designs):
                      for k in ("alt_ft", "e_po_ft", "e_hsf")}}
     out["probabilities"], out["paired"] = _probabilities(red, designs)
     axis = {"t_s": t, "jammed": red.cycle["cycle_jammed"],
-            "windows": {k: v[1] for k, v in masks.items()}}
+            "windows": {k: v[1] for k, v in masks.items()},
+            "jam_windows_s": [[float(a), float(b)] for a, b in red.windows["jam"]],
+            "ft_per_rad_e": red.cycle["cycle_ft_per_rad_e"],
+            "ft_per_rad_n": red.cycle["cycle_ft_per_rad_n"]}
     return out, axis
 
 
