@@ -416,6 +416,7 @@ def case_definition_errors_name_the_key(exe, work):
     cases = {
         "colour: blue\n": "key 'colour'",
         "seeds: {first: 1, count: 0}\n": "key 'seeds.count'",
+        "seeds: {first: 1, count: 1000001}\n": "must be in 1..1000000, got 1000001",
         "seeds: {first: -1, count: 3}\n": "key 'seeds.first'",
         "designs: [A, D]\n": "key 'designs'",
         "linearizations: [legacy, legacy]\n": "key 'linearizations'",

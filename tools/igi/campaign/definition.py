@@ -33,7 +33,10 @@ import re
 DESIGNS = ("A", "B", "C")
 LINEARIZATIONS = ("legacy", "best_estimate")
 MAX_SEED = 2 ** 53
-MAX_COUNT = 100000000
+# Seeds per point: the per-run status of campaign.json (~110 bytes a run), the blocks'
+# per-run rows (~400 bytes) and the orchestrator's memory at the reduction (~1.2 kB a
+# run) grow with the runs (docs/campaign.md, "Limits"); 10^6 keeps a point within ~1.2 GB.
+MAX_COUNT = 1000000
 MAX_BLOCK = 100000
 DEFAULT_BLOCK_SIZE = 25
 DEFAULT_SEEDS = {"first": 1, "count": 200}
