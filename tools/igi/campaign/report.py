@@ -543,7 +543,10 @@ def section_point(stats, point, level):
                   consistency_rows(stats, point))
     main += ["", "(ANEES: the window's mean of the per-cycle average NEES of the group; a "
              "consistent filter's is near the group's dimension, inside the band; above it "
-             "the filter is overconfident, its 1-sigma too small)", ""]
+             "the filter is overconfident, its 1-sigma too small. The verdict compares the "
+             "window's mean with the per-cycle band, which is lenient: a mean over many "
+             "cycles scatters less than one cycle. In band: the fraction of the window's "
+             "cycles inside the band, 95 % expected for a consistent filter)", ""]
     main += consistency_conclusions(stats, point) + [""]
     main += [h + " Probabilities over the runs (Clopper-Pearson 95 %)", ""]
     main += table(["event", "linearization", "P", "95 % CI", "runs k / n"],
@@ -556,7 +559,8 @@ def section_point(stats, point, level):
         out += table(["design", "linearization", "pr before jamming", "pr after jamming",
                       "prr before jamming", "prr after jamming"], nrows)
         out += ["", "(no measurement is processed in jamming; a consistent filter's mean "
-                "NIS per measurement is 1)", ""]
+                "NIS per measurement is 1; only accepted measurements count, so with the "
+                "innovation gate on the NIS is biased low)", ""]
     else:
         out += ["No NIS in the stats.", ""]
     for lin in point_lins(stats, point):
