@@ -12,7 +12,7 @@
 
 #define CAMP_NAN ((double)NAN)
 
-/* The filter states of each group (contract of the block format). */
+/* The filter states of each group (the block header's "groups", docs/campaign.md). */
 static const size_t group_first[CAMP_N_GROUPS] = {IGI_ST_DLON, IGI_ST_DVE, IGI_ST_EPS_E,
                                                   IGI_ST_TU, IGI_ST_ALT0};
 static const size_t group_dim[CAMP_N_GROUPS] = {3, 3, 3, 2, 0 /* per design */};

@@ -16,7 +16,7 @@ and of the largest worker (RUSAGE_CHILDREN: Linux keeps the largest of every des
 waited for).  Then the
 scaling: --scaling-missions missions with 1 worker and with 2.  The wall time covers the
 campaign's runs and the statistics (stats.json), not the report (summary.md and figures),
-which is timed apart, once, after the first run (report_s).  The issue's goal, 1000
+which is timed apart, once, after the first run (report_s).  The goal, 1000
 missions x A, B, C in <= 60 s on the 2-core machine with <= 500 MB, is reported
 (goal_met), never asserted: timings are not tests (docs/build.md).
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The campaigns the Monte Carlo issue reports, and docs/campaigns.md from their numbers.
+"""The campaigns docs/campaigns.md reports, and that page from their numbers.
 
     python3 tools/campaign_study.py [--out build/out/campaigns] [--exe PATH]
         [--workers N | --scheduler ADDRESS] [--only random,sweep,myers_butler]

@@ -9,7 +9,8 @@
 read_block checks everything the reduction relies on (magic, version, the header's keys and
 types, each array's name, shape and offset, the total size) and raises BlockError naming the
 file and what is wrong; write_block is the inverse (the tests' synthetic blocks, the fake
-worker).  The format is the campaign contract's; the C writer is host_sim/campaign_*.c.
+worker).  The format is the one docs/campaign.md and host_sim/campaign_block.h describe;
+the C writer is host_sim/campaign_block.c.
 """
 
 import json

@@ -11,7 +11,7 @@ comparisons, the verdicts, the trends); none is written by hand.  Neither stats.
 the blocks are ever changed.
 
 The statistics themselves (ensemble moments, ANEES and its chi-square band, NIS,
-Clopper-Pearson and paired-t intervals) are computed by igi.campaign (P3's reduce step);
+Clopper-Pearson and paired-t intervals) are computed by igi.campaign.stats (the reduction);
 this module only presents them.  Designs A, B, C are the report's vertical channels
 (AFAL-TR-77-208 Section III); "none" is the unaided baro-inertial INS (Section II).
 """
@@ -965,8 +965,8 @@ def write_text_atomic(path, text):
 
 
 def write_outputs(campaign_dir, stats, *, draw=True):
-    """Write DIR/summary.md and DIR/figures/*.png for the campaign's stats (the contract
-    of igi.campaign: never changes stats.json or the blocks).  The figures need matplotlib
+    """Write DIR/summary.md and DIR/figures/*.png for the campaign's stats (it never
+    changes stats.json or the blocks: they stay the campaign's record).  The figures need matplotlib
     (draw=False leaves them as they are, for a summary alone).  summary.md lists the
     figures that follow from the stats alone (figures.planned), so that it stays a
     function of the stats; the histograms, drawn from the blocks' per-run rows when the

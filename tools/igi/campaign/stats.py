@@ -16,9 +16,9 @@ Per point, linearization and design (N = the ok runs):
   "linear") of the per-run jamming and pre-jamming figures, the held altimeter state and its
   error;
 and per point and linearization: the unaided INS's per-cycle error, the probabilities of the
-issue's questions (k of n runs, Clopper-Pearson 95 % interval), the paired C-minus-B
-differences of the jamming peaks (mean with its t interval, median), and the truth at the
-onset of jamming.
+design comparison (A smallest, C above the INS or B: k of n runs, Clopper-Pearson 95 %
+interval), the paired C-minus-B differences of the jamming peaks (mean with its t interval,
+median), and the truth at the onset of jamming.
 
 A point's "lin" holds the linearizations with at least one ok run (a refused point's is
 empty); each point carries its own cycle axis ("t_s", "jammed", "windows",
@@ -26,8 +26,8 @@ empty); each point carries its own cycle axis ("t_s", "jammed", "windows",
 true path: a grid may move the jamming window or the path), and the top level repeats the
 first such point's.  Override values are
 the strings igi-sim's --set got.  Every quantile comes from dist.py.  dumps() writes the
-contract's text form: 9 significant digits, NaN and infinities as null, keys sorted,
-indent 1.
+text form docs/campaign.md gives: 9 significant digits, NaN and infinities as null, keys
+sorted, indent 1 (fixed, so that the same statistics are the same bytes).
 """
 
 import math
@@ -363,7 +363,7 @@ def _emit(obj, level, out):
 
 
 def dumps(stats):
-    """stats as the contract's JSON text (9 significant digits, null for NaN/inf, sorted
+    """stats as stats.json's JSON text (9 significant digits, null for NaN/inf, sorted
     keys, indent 1), ending in a newline."""
     out = []
     _emit(stats, 0, out)
