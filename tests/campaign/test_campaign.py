@@ -601,7 +601,8 @@ def case_slurm_shares_then_reduce(exe, work):
 
 def case_dask_local_cluster_identical(exe, work):
     """The campaign on a Dask LocalCluster (2 worker processes) through --scheduler: the
-    same stats.json bytes as the local process pool."""
+    same stats.json bytes as the local process pool, with at most 2 x 2 blocks in flight
+    at any time (20 blocks)."""
     try:
         import distributed
     except ImportError as e:
@@ -622,10 +623,32 @@ def case_dask_local_cluster_identical(exe, work):
                "linearizations": ["best_estimate", "legacy"],
                "seeds": {"first": 1, "count": 30}, "block_size": 7,
                "grid": {"error_sources.e_po.x0_ft": [100, 900]}}
-        runner.run_campaign(raw, out, scheduler=cluster.scheduler_address, exe=fake,
-                            progress=False, report=False, base_dir=ROOT)
+        # Count the blocks in flight (submitted, result not yet taken) at every submit.
+        counts = {"submitted": 0, "max_in_flight": 0}
+        released = set()   # keys (a future may be released more than once)
+        submit, release = distributed.Client.submit, distributed.Future.release
+
+        def counting_submit(self, *a, **kw):
+            counts["submitted"] += 1
+            counts["max_in_flight"] = max(counts["max_in_flight"],
+                                          counts["submitted"] - len(released))
+            return submit(self, *a, **kw)
+
+        def counting_release(self, *a, **kw):
+            released.add(self.key)
+            return release(self, *a, **kw)
+
+        distributed.Client.submit = counting_submit
+        distributed.Future.release = counting_release
+        try:
+            runner.run_campaign(raw, out, scheduler=cluster.scheduler_address, exe=fake,
+                                progress=False, report=False, base_dir=ROOT)
+        finally:
+            distributed.Client.submit, distributed.Future.release = submit, release
     finally:
         cluster.close()
+    check(counts["submitted"] == 20 and 1 <= counts["max_in_flight"] <= 4,
+          "Dask blocks in flight: %s (at most 2 x 2 worker threads)" % counts)
     check(read(os.path.join(ref, "stats.json")) == read(os.path.join(out, "stats.json")),
           "stats.json on Dask differs from the local pool's")
     sess = runner.load_campaign(out)["sessions"][-1]
