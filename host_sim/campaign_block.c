@@ -83,7 +83,7 @@ static size_t utf8_len(const unsigned char *p)
     return n;
 }
 
-void camp_json_str(FILE *fp, const char *s)
+void camp_block_json_str(FILE *fp, const char *s)
 {
     const unsigned char *p = (const unsigned char *)(s != NULL ? s : "");
     (void)fputc('"', fp);
@@ -124,6 +124,11 @@ static void json_num(FILE *fp, double v)
     } else {
         (void)fputs("null", fp);
     }
+}
+
+void camp_block_json_num(FILE *fp, double v)
+{
+    json_num(fp, v);
 }
 
 /* One array of the block: its name, shape, first double in the buffer. */
@@ -204,7 +209,7 @@ static void write_states(FILE *fp, const camp_block *b)
                 name = "?";
             }
             (void)fputs(i > 0 ? "," : "", fp);
-            camp_json_str(fp, name);
+            camp_block_json_str(fp, name);
         }
         (void)fputc(']', fp);
     }
@@ -232,16 +237,16 @@ static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m
     int d, first = 1;
     camp_block_build(&version, &precision);
     (void)fputs("{\"format\":\"igi-campaign-block\",\"version\":1,\"software_version\":", fp);
-    camp_json_str(fp, version);
+    camp_block_json_str(fp, version);
     (void)fprintf(fp, ",\"precision\":\"%s\",\"scenario\":", precision);
-    camp_json_str(fp, m->scenario);
+    camp_block_json_str(fp, m->scenario);
     (void)fputs(",\"sets\":[", fp);
     for (i = 0; i < m->n_sets; ++i) {
         (void)fputs(i > 0 ? "," : "", fp);
-        camp_json_str(fp, m->sets[i]);
+        camp_block_json_str(fp, m->sets[i]);
     }
     (void)fputs("],\"linearization\":", fp);
-    camp_json_str(fp, lin != NULL ? lin : "?");
+    camp_block_json_str(fp, lin != NULL ? lin : "?");
     (void)fputs(",\"designs\":[", fp);
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         if (b->design_on[d]) {
@@ -258,7 +263,7 @@ static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m
         if (r->ok) {
             (void)fputs("null", fp);
         } else {
-            camp_json_str(fp, r->error);
+            camp_block_json_str(fp, r->error);
         }
         (void)fputc('}', fp);
     }
@@ -277,12 +282,12 @@ static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m
     (void)fputs("\"run_fields\":[", fp);
     for (i = 0; i < b->n_fields; ++i) {
         (void)fputs(i ? "," : "", fp);
-        camp_json_str(fp, b->field[i]);
+        camp_block_json_str(fp, b->field[i]);
     }
     (void)fputs("],\"arrays\":[", fp);
     for (i = 0; i < n_arr; ++i) {
         (void)fputs(i ? ",{\"name\":" : "{\"name\":", fp);
-        camp_json_str(fp, a[i].name);
+        camp_block_json_str(fp, a[i].name);
         if (a[i].dims == 2) {
             (void)fprintf(fp, ",\"shape\":[%lu,%lu]", (unsigned long)a[i].shape[0],
                           (unsigned long)a[i].shape[1]);

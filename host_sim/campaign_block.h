@@ -10,7 +10,8 @@
  * sets, linearization, designs, seed_first, seed_count, n_ok, runs (seed,
  * status, error), n_cycles, windows (pre_jam_start_s, jam), states, groups,
  * run_fields, arrays (name, shape, offset).  Strings are JSON-escaped
- * (camp_json_str: the header is valid UTF-8 whatever bytes a message holds);
+ * (camp_block_json_str: the header is valid UTF-8 whatever bytes a
+ * message holds);
  * numbers that are not finite are written null.
  *
  * The arrays are written as the host's doubles: a big-endian host is
@@ -55,12 +56,15 @@ int camp_block_host_ok(void);
  * (static strings; also igi-campaign-block --version). */
 void camp_block_build(const char **version, const char **precision);
 
-/* s (NULL: "") as a JSON string on fp: valid UTF-8 sequences as they are;
- * '"' and '\\' escaped; \n, \t, \r and the other control characters (and
- * DEL) as escapes; every byte that does not start a valid UTF-8 sequence
- * (invalid, or cut short, e.g. a message truncated by snprintf inside a
- * multibyte character) as \ufffd.  Write errors show in ferror(fp). */
-void camp_json_str(FILE *fp, const char *s);
+/* The header's JSON values, also for other files of the same framing
+ * (igi-covariance).  A string: s (NULL: "") with valid UTF-8 sequences as
+ * they are; '"' and '\\' escaped; \n, \t, \r and the other control
+ * characters (and DEL) as escapes; every byte that does not start a valid
+ * UTF-8 sequence (invalid, or cut short, e.g. a message truncated by
+ * snprintf inside a multibyte character) as \ufffd.  A number: %.17g, null
+ * when not finite.  Write errors show in ferror(fp). */
+void camp_block_json_str(FILE *fp, const char *s);
+void camp_block_json_num(FILE *fp, double v);
 
 /* Write the block to fp.  Returns MIS_OK, CAMP_ERR_ARG (NULL, a run count
  * that is not seed_count), CAMP_ERR_HOST or CAMP_ERR_IO (message in err). */

@@ -460,13 +460,13 @@ static void test_block_file_is_magic_header_line_and_the_arrays_that_follow(void
 /* The buffer size a message is cut to (a variable: the cut is the test). */
 static volatile size_t msg_cut = 7;
 
-/* camp_json_str's output for s, in out (NUL-terminated). */
+/* camp_block_json_str's output for s, in out (NUL-terminated). */
 static void json_of(const char *s, char *out, size_t len)
 {
     FILE *fp = tmpfile();
     size_t n;
     TEST_ASSERT_NOT_NULL(fp);
-    camp_json_str(fp, s);
+    camp_block_json_str(fp, s);
     TEST_ASSERT_EQUAL_INT(0, ferror(fp));
     rewind(fp);
     n = fread(out, 1, len - 1, fp);
