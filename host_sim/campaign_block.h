@@ -9,7 +9,9 @@
  * Header keys: format, version, software_version, precision, scenario,
  * sets, linearization, designs, seed_first, seed_count, n_ok, runs (seed,
  * status, error), n_cycles, windows (pre_jam_start_s, jam), states, groups,
- * run_fields, arrays (name, shape, offset).  Strings are JSON-escaped;
+ * run_fields, arrays (name, shape, offset).  Strings are JSON-escaped
+ * (camp_block_json_str: the header is valid UTF-8 whatever bytes a
+ * message holds);
  * numbers that are not finite are written null.
  *
  * The arrays are written as the host's doubles: a big-endian host is
@@ -49,9 +51,18 @@ typedef struct camp_block_meta {
  * stores), else 0. */
 int camp_block_host_ok(void);
 
-/* The header's JSON values, for other files of the same framing
- * (igi-covariance): a string (quotes, backslash and control characters
- * escaped; NULL as ""), a number (%.17g, null when not finite). */
+/* The header's software_version (igi_version_get's string, "unknown" if
+ * it fails) and precision ("double" | "float", the filter's) of this build
+ * (static strings; also igi-campaign-block --version). */
+void camp_block_build(const char **version, const char **precision);
+
+/* The header's JSON values, also for other files of the same framing
+ * (igi-covariance).  A string: s (NULL: "") with valid UTF-8 sequences as
+ * they are; '"' and '\\' escaped; \n, \t, \r and the other control
+ * characters (and DEL) as escapes; every byte that does not start a valid
+ * UTF-8 sequence (invalid, or cut short, e.g. a message truncated by
+ * snprintf inside a multibyte character) as \ufffd.  A number: %.17g, null
+ * when not finite.  Write errors show in ferror(fp). */
 void camp_block_json_str(FILE *fp, const char *s);
 void camp_block_json_num(FILE *fp, double v);
 
