@@ -220,14 +220,24 @@ int cov_core_set_T(cov_core *c, const double *T, size_t ldt)
 void cov_acc_free(cov_acc *a)
 {
     if (a != NULL) {
+        /* each pointer cleared where it is freed, so a second call frees
+         * nothing (the analyzers do not follow the memset) */
         free(a->dc);
+        a->dc = NULL;
         free(a->uc);
+        a->uc = NULL;
         free(a->qc);
+        a->qc = NULL;
         free(a->qact);
+        a->qact = NULL;
         free(a->tmp);
+        a->tmp = NULL;
         free(a->csr_start);
+        a->csr_start = NULL;
         free(a->csr_col);
+        a->csr_col = NULL;
         free(a->csr_val);
+        a->csr_val = NULL;
         memset(a, 0, sizeof *a);
     }
 }

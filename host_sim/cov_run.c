@@ -406,7 +406,9 @@ static int record(cov_ctx *x, size_t k, int after)
 {
     static double G[NF_MAX * (NX + NF_MAX)];
     static double var_src[MAX_SOURCES * NF_MAX];
-    double mean[NF_MAX], var_tot[NF_MAX], ce[NF_MAX * NF_MAX], P[NF_MAX * NF_MAX];
+    /* zeroed here: the analyzers cannot see that the loops below fill n entries */
+    double mean[NF_MAX] = {0}, var_tot[NF_MAX] = {0}, ce[NF_MAX * NF_MAX] = {0};
+    double P[NF_MAX * NF_MAX] = {0};
     cov_result *res = x->res;
     const size_t S = res->n_src;
     int d, first = 1, rc;
