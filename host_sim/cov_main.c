@@ -25,7 +25,6 @@
 
 #include "campaign_block.h"
 #include "cov_engine.h"
-#include "igi/version.h"
 #include "igi_stream/record.h"
 #include "mission.h"
 #include "mission_record.h"
@@ -298,16 +297,15 @@ static void write_header(FILE *fp, const cov_result *r, const cli *c, const cov_
                          const arr_desc *a, size_t n_arr)
 {
     const sim_scenario *sc = cfg->sc;
-    igi_version_info vi;
+    const char *version, *precision;
     const char *lin = stream_linearization_name(cfg->lin);
     size_t i, offset = 0;
     int d, first = 1;
-    if (igi_version_get(&vi) != IGI_OK || vi.string == NULL) {
-        vi.string = "unknown";
-    }
+    /* the build's version and the filter's precision, as the campaign block says them */
+    camp_block_build(&version, &precision);
     (void)fputs("{\"format\":\"igi-covariance\",\"version\":1,\"software_version\":", fp);
-    camp_block_json_str(fp, vi.string);
-    (void)fputs(",\"precision\":\"double\",\"scenario\":", fp);
+    camp_block_json_str(fp, version);
+    (void)fprintf(fp, ",\"precision\":\"%s\",\"scenario\":", precision);
     camp_block_json_str(fp, c->val[OPT_SCENARIO]);
     (void)fputs(",\"sets\":[", fp);
     for (i = 0; i < c->n_sets; ++i) {
