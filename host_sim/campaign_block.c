@@ -192,18 +192,68 @@ static size_t arr_count(const arr_desc *a)
     return a->dims == 2 ? a->shape[0] * a->shape[1] : a->shape[0];
 }
 
-static void write_states(FILE *fp, const camp_block *b)
+void camp_block_json_head(FILE *fp, const char *format, const char *scenario,
+                          const char *const *sets, size_t n_sets, igi_linearization lin,
+                          const int design_on[MIS_N_DESIGNS])
+{
+    const char *lin_name = stream_linearization_name(lin);
+    const char *version, *precision;
+    size_t i;
+    int d, first = 1;
+    camp_block_build(&version, &precision);
+    (void)fputs("{\"format\":", fp);
+    camp_block_json_str(fp, format);
+    (void)fputs(",\"version\":1,\"software_version\":", fp);
+    camp_block_json_str(fp, version);
+    (void)fprintf(fp, ",\"precision\":\"%s\",\"scenario\":", precision);
+    camp_block_json_str(fp, scenario);
+    (void)fputs(",\"sets\":[", fp);
+    for (i = 0; i < n_sets; ++i) {
+        (void)fputs(i > 0 ? "," : "", fp);
+        camp_block_json_str(fp, sets[i]);
+    }
+    (void)fputs("],\"linearization\":", fp);
+    camp_block_json_str(fp, lin_name != NULL ? lin_name : "?");
+    (void)fputs(",\"designs\":[", fp);
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        if (design_on[d]) {
+            (void)fprintf(fp, "%s\"%s\"", first ? "" : ",", mis_design_letter(d));
+            first = 0;
+        }
+    }
+    (void)fputc(']', fp);
+}
+
+void camp_block_json_windows(FILE *fp, double pre_jam_start_s, const sim_jam_window *jam,
+                             size_t n_jam)
+{
+    size_t i;
+    (void)fputs("\"windows\":{\"pre_jam_start_s\":", fp);
+    camp_block_json_num(fp, pre_jam_start_s);
+    (void)fputs(",\"jam\":[", fp);
+    for (i = 0; i < n_jam; ++i) {
+        (void)fputs(i ? ",[" : "[", fp);
+        camp_block_json_num(fp, jam[i].start_s);
+        (void)fputc(',', fp);
+        camp_block_json_num(fp, jam[i].end_s);
+        (void)fputc(']', fp);
+    }
+    (void)fputs("]}", fp);
+}
+
+void camp_block_json_states(FILE *fp, const int design_on[MIS_N_DESIGNS],
+                            const size_t n_states[MIS_N_DESIGNS])
 {
     int d, first = 1;
     (void)fputs("\"states\":{", fp);
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         size_t i;
-        if (!b->design_on[d]) {
+        if (!design_on[d]) {
             continue;
         }
         (void)fprintf(fp, "%s\"%s\":[", first ? "" : ",", mis_design_letter(d));
         first = 0;
-        for (i = 0; i < b->lay.d[d].n; ++i) {
+        for (i = 0; i < n_states[d]; ++i) {
             const char *name = NULL;
             if (igi_filter_state_name(mis_design_id(d), i, &name) != IGI_OK) {
                 name = "?";
@@ -219,42 +269,24 @@ static void write_states(FILE *fp, const camp_block *b)
                 fp);
     first = 1;
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        if (b->design_on[d]) {
+        if (design_on[d]) {
             (void)fprintf(fp, "%s\"%s\":%s", first ? "" : ",", mis_design_letter(d),
                           d == MIS_DESIGN_A ? "[15,16]" : "[15]");
             first = 0;
         }
     }
-    (void)fputs("}},", fp);
+    (void)fputs("}}", fp);
 }
 
 static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m,
                          const arr_desc *a, size_t n_arr)
 {
-    const char *lin = stream_linearization_name(m->lin);
-    const char *version, *precision;
     size_t i, offset = 0;
-    int d, first = 1;
-    camp_block_build(&version, &precision);
-    (void)fputs("{\"format\":\"igi-campaign-block\",\"version\":1,\"software_version\":", fp);
-    camp_block_json_str(fp, version);
-    (void)fprintf(fp, ",\"precision\":\"%s\",\"scenario\":", precision);
-    camp_block_json_str(fp, m->scenario);
-    (void)fputs(",\"sets\":[", fp);
-    for (i = 0; i < m->n_sets; ++i) {
-        (void)fputs(i > 0 ? "," : "", fp);
-        camp_block_json_str(fp, m->sets[i]);
-    }
-    (void)fputs("],\"linearization\":", fp);
-    camp_block_json_str(fp, lin != NULL ? lin : "?");
-    (void)fputs(",\"designs\":[", fp);
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        if (b->design_on[d]) {
-            (void)fprintf(fp, "%s\"%s\"", first ? "" : ",", mis_design_letter(d));
-            first = 0;
-        }
-    }
-    (void)fprintf(fp, "],\"seed_first\":%" PRIu64 ",\"seed_count\":%lu,\"n_ok\":%lu,\"runs\":[",
+    size_t n_states[MIS_N_DESIGNS];
+    int d;
+    camp_block_json_head(fp, "igi-campaign-block", m->scenario, m->sets, m->n_sets, m->lin,
+                         b->design_on);
+    (void)fprintf(fp, ",\"seed_first\":%" PRIu64 ",\"seed_count\":%lu,\"n_ok\":%lu,\"runs\":[",
                   m->seed_first, (unsigned long)m->seed_count, (unsigned long)b->n_ok);
     for (i = 0; i < b->n_runs; ++i) {
         const camp_run_status *r = &b->runs[i];
@@ -267,18 +299,14 @@ static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m
         }
         (void)fputc('}', fp);
     }
-    (void)fprintf(fp, "],\"n_cycles\":%lu,\"windows\":{\"pre_jam_start_s\":", (unsigned long)b->k);
-    json_num(fp, m->pre_jam_start_s);
-    (void)fputs(",\"jam\":[", fp);
-    for (i = 0; i < m->n_jam; ++i) {
-        (void)fputs(i ? ",[" : "[", fp);
-        json_num(fp, m->jam[i].start_s);
-        (void)fputc(',', fp);
-        json_num(fp, m->jam[i].end_s);
-        (void)fputc(']', fp);
+    (void)fprintf(fp, "],\"n_cycles\":%lu,", (unsigned long)b->k);
+    camp_block_json_windows(fp, m->pre_jam_start_s, m->jam, m->n_jam);
+    (void)fputc(',', fp);
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        n_states[d] = b->lay.d[d].n;
     }
-    (void)fputs("]},", fp);
-    write_states(fp, b);
+    camp_block_json_states(fp, b->design_on, n_states);
+    (void)fputc(',', fp);
     (void)fputs("\"run_fields\":[", fp);
     for (i = 0; i < b->n_fields; ++i) {
         (void)fputs(i ? "," : "", fp);

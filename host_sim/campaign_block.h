@@ -66,6 +66,22 @@ void camp_block_build(const char **version, const char **precision);
 void camp_block_json_str(FILE *fp, const char *s);
 void camp_block_json_num(FILE *fp, double v);
 
+/* The parts of the header the campaign block and igi-covariance's file
+ * share (docs/campaign.md), each without a separating comma:
+ * camp_block_json_head opens the object with "format" (FORMAT), "version",
+ * "software_version", "precision" (camp_block_build), "scenario", "sets",
+ * "linearization" and "designs" (those with design_on[d]);
+ * camp_block_json_windows writes "windows" (pre_jam_start_s, the jamming
+ * windows); camp_block_json_states writes "states" (n_states[d] names of
+ * each design on) and "groups". */
+void camp_block_json_head(FILE *fp, const char *format, const char *scenario,
+                          const char *const *sets, size_t n_sets, igi_linearization lin,
+                          const int design_on[MIS_N_DESIGNS]);
+void camp_block_json_windows(FILE *fp, double pre_jam_start_s, const sim_jam_window *jam,
+                             size_t n_jam);
+void camp_block_json_states(FILE *fp, const int design_on[MIS_N_DESIGNS],
+                            const size_t n_states[MIS_N_DESIGNS]);
+
 /* Write the block to fp.  Returns MIS_OK, CAMP_ERR_ARG (NULL, a run count
  * that is not seed_count), CAMP_ERR_HOST or CAMP_ERR_IO (message in err). */
 int camp_block_write(FILE *fp, const camp_block *b, const camp_block_meta *meta, char *err,

@@ -12,17 +12,15 @@
  * repeated or missing option, a bad value) or a scenario (or set) that
  * cannot be read: message on stderr, nothing written.
  */
-#define _POSIX_C_SOURCE 200809L /* stat */
-
 #include <inttypes.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "campaign_block.h"
 #include "campaign_run.h"
+#include "cli_args.h"
 #include "igi_stream/record.h"
 #include "mission.h"
 #include "scenario.h"
@@ -63,105 +61,32 @@ static void usage(FILE *fp)
     (void)fputs(usage_text, fp);
 }
 
-static int usage_error(const char *fmt, const char *arg)
-{
-    (void)fputs("igi-campaign-block: ", stderr);
-    (void)fprintf(stderr, fmt, arg);
-    (void)fputs("\n\n", stderr);
-    usage(stderr);
-    return EXIT_USAGE;
-}
-
 enum { OPT_SCENARIO, OPT_SET, OPT_LIN, OPT_DESIGNS, OPT_SEEDS, OPT_OUT, OPT_RUN_DIR,
        OPT_COUNT };
 
 static const char *const opt_name[OPT_COUNT] = {"--scenario", "--set", "--linearization",
                                                 "--designs", "--seeds", "--out", "--run-dir"};
 
-typedef struct cli {
-    const char *val[OPT_COUNT];
-    const char *sets[SCN_MAX_SETS];
-    size_t n_sets;
-    int quiet;
-} cli;
-
-/* The option of argument a ("--name" or "--name=..."), or -1. */
-static int find_opt(const char *a, const char **joined)
+/* --version: what the block headers say (software_version, precision). */
+static int version_flag(const char *a)
 {
-    int k;
-    for (k = 0; k < OPT_COUNT; ++k) {
-        size_t n = strlen(opt_name[k]);
-        if (strncmp(a, opt_name[k], n) == 0 && (a[n] == '\0' || a[n] == '=')) {
-            *joined = (a[n] == '=') ? a + n + 1 : NULL;
-            return k;
-        }
+    const char *version, *precision;
+    if (strcmp(a, "--version") != 0) {
+        return -1;
     }
-    return -1;
+    camp_block_build(&version, &precision);
+    (void)printf("igi-campaign-block %s %s\n", version, precision);
+    return 0;
 }
 
-/* Read argv into c.  Returns -1 to go on, else the exit status (0 after
- * --help or --version). */
-static int read_args(int argc, char **argv, cli *c)
+/* The options fit cli_args (cli_args.h). */
+typedef char opt_count_fits[(OPT_COUNT <= CLI_MAX_OPTS) ? 1 : -1];
+
+static const cli_spec spec = {"igi-campaign-block", opt_name, OPT_COUNT, usage, version_flag};
+
+static int usage_error(const char *fmt, const char *arg)
 {
-    int i, seen[OPT_COUNT] = {0};
-    for (i = 1; i < argc; ++i) {
-        const char *a = argv[i], *v = NULL;
-        int k;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        }
-        if (strcmp(a, "--version") == 0) {
-            const char *version, *precision;
-            camp_block_build(&version, &precision);
-            (void)printf("igi-campaign-block %s %s\n", version, precision);
-            return 0;
-        }
-        if (strcmp(a, "--quiet") == 0) {
-            if (c->quiet) {
-                return usage_error("option %s given twice", a);
-            }
-            c->quiet = 1;
-            continue;
-        }
-        k = find_opt(a, &v);
-        if (k < 0) {
-            return usage_error("unknown option '%s'", a);
-        }
-        if (seen[k] && k != OPT_SET) {
-            return usage_error("option %s given twice", opt_name[k]);
-        }
-        seen[k] = 1;
-        if (v == NULL && i + 1 < argc && strncmp(argv[i + 1], "--", 2) == 0) {
-            (void)fprintf(stderr, "igi-campaign-block: option %s needs a value, and '%s' is an "
-                                  "option (a value starting with '--' is given as %s=VALUE)\n\n",
-                          opt_name[k], argv[i + 1], opt_name[k]);
-            usage(stderr);
-            return EXIT_USAGE;
-        }
-        if (v == NULL && i + 1 < argc) {
-            v = argv[++i];
-        }
-        if (v == NULL || v[0] == '\0') {
-            return usage_error("option %s needs a value", opt_name[k]);
-        }
-        if (k == OPT_SET) {
-            const char *eq = strchr(v, '=');
-            if (eq == NULL || eq == v) {
-                return usage_error("--set needs KEY=VALUE, got '%s'", v);
-            }
-            if (c->n_sets >= SCN_MAX_SETS) {
-                char what[64];
-                (void)snprintf(what, sizeof what, "--set: at most %d sets, got more at '%%s'",
-                               (int)SCN_MAX_SETS);
-                return usage_error(what, v);
-            }
-            c->sets[c->n_sets++] = v;
-        } else {
-            c->val[k] = v;
-        }
-    }
-    return -1;
+    return cli_usage_error(&spec, fmt, arg);
 }
 
 /* Decimal digits only, at most UINT64_MAX.  0 or -1. */
@@ -208,36 +133,8 @@ static int parse_seeds(const char *s, uint64_t *first, size_t *count)
     return 0;
 }
 
-/* --designs: A, B, C in that order, each at most once, comma separated. */
-static int parse_designs(const char *s, int on[MIS_N_DESIGNS])
-{
-    const char *p = s;
-    int last = -1;
-    for (;;) {
-        int d = (p[0] >= 'A' && p[0] <= 'C') ? p[0] - 'A' : -1;
-        if (d < 0 || d <= last || (p[1] != ',' && p[1] != '\0')) {
-            return usage_error("--designs needs A, B, C or a comma list of them in that order "
-                               "(A,B,C), got '%s'", s);
-        }
-        on[d] = 1;
-        last = d;
-        if (p[1] == '\0') {
-            return 0;
-        }
-        p += 2;
-    }
-}
-
-/* 1 when paths a and b name the same existing file (links too). */
-static int same_file(const char *a, const char *b)
-{
-    struct stat sa, sb;
-    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
-           sa.st_ino == sb.st_ino;
-}
-
 /* Check c's values into cfg.  0 or EXIT_USAGE. */
-static int apply_args(const cli *c, camp_run_cfg *cfg)
+static int apply_args(const cli_args *c, camp_run_cfg *cfg)
 {
     static const char *const required[] = {"--scenario FILE", NULL, "--linearization L",
                                            "--designs LIST", "--seeds FIRST:COUNT",
@@ -252,7 +149,7 @@ static int apply_args(const cli *c, camp_run_cfg *cfg)
         return usage_error("--linearization needs legacy|best_estimate, got '%s'",
                            c->val[OPT_LIN]);
     }
-    if ((rc = parse_designs(c->val[OPT_DESIGNS], cfg->design_on)) != 0 ||
+    if ((rc = cli_parse_designs(&spec, c->val[OPT_DESIGNS], cfg->design_on)) != 0 ||
         (rc = parse_seeds(c->val[OPT_SEEDS], &cfg->seed_first, &cfg->seed_count)) != 0) {
         return rc;
     }
@@ -262,7 +159,7 @@ static int apply_args(const cli *c, camp_run_cfg *cfg)
         if (out[n - 1] == '/') {
             return usage_error("--out '%s' ends in '/': a FILE (or -) is needed", out);
         }
-        if (strcmp(out, "-") != 0 && same_file(out, c->val[OPT_SCENARIO])) {
+        if (strcmp(out, "-") != 0 && cli_same_file(out, c->val[OPT_SCENARIO])) {
             return usage_error("--out '%s' is the scenario file", out);
         }
     }
@@ -277,7 +174,7 @@ static int apply_args(const cli *c, camp_run_cfg *cfg)
 int main(int argc, char **argv)
 {
     static sim_scenario sc; /* ~100 kB: not on the stack */
-    static cli c;
+    static cli_args c;
     static camp_block b;
     camp_run_cfg cfg;
     camp_block_meta meta;
@@ -285,7 +182,7 @@ int main(int argc, char **argv)
     int rc;
 
     memset(&cfg, 0, sizeof cfg);
-    if ((rc = read_args(argc, argv, &c)) >= 0 || (rc = apply_args(&c, &cfg)) != 0) {
+    if ((rc = cli_read_args(&spec, argc, argv, &c)) >= 0 || (rc = apply_args(&c, &cfg)) != 0) {
         return rc < 0 ? 0 : rc;
     }
     if (!camp_block_host_ok()) {

@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "campaign_block.h"
+#include "cli_args.h"
 #include "cov_engine.h"
 #include "igi_stream/record.h"
 #include "mission.h"
@@ -63,130 +64,23 @@ static void usage(FILE *fp)
     (void)fputs(usage_text, fp);
 }
 
-static int usage_error(const char *fmt, const char *arg)
-{
-    (void)fputs("igi-covariance: ", stderr);
-    (void)fprintf(stderr, fmt, arg);
-    (void)fputs("\n\n", stderr);
-    usage(stderr);
-    return EXIT_USAGE;
-}
-
 enum { OPT_SCENARIO, OPT_SET, OPT_LIN, OPT_DESIGNS, OPT_OUT, OPT_COUNT };
 
 static const char *const opt_name[OPT_COUNT] = {"--scenario", "--set", "--linearization",
                                                 "--designs", "--out"};
 
-typedef struct cli {
-    const char *val[OPT_COUNT];
-    const char *sets[SCN_MAX_SETS];
-    size_t n_sets;
-    int quiet;
-} cli;
+/* The options fit cli_args (cli_args.h). */
+typedef char opt_count_fits[(OPT_COUNT <= CLI_MAX_OPTS) ? 1 : -1];
 
-/* The option of argument a ("--name" or "--name=..."), or -1. */
-static int find_opt(const char *a, const char **joined)
-{
-    int k;
-    for (k = 0; k < OPT_COUNT; ++k) {
-        size_t n = strlen(opt_name[k]);
-        if (strncmp(a, opt_name[k], n) == 0 && (a[n] == '\0' || a[n] == '=')) {
-            *joined = (a[n] == '=') ? a + n + 1 : NULL;
-            return k;
-        }
-    }
-    return -1;
-}
+static const cli_spec spec = {"igi-covariance", opt_name, OPT_COUNT, usage, NULL};
 
-/* Read argv into c.  Returns -1 to go on, else the exit status (0 after
- * --help). */
-static int read_args(int argc, char **argv, cli *c)
+static int usage_error(const char *fmt, const char *arg)
 {
-    int i, seen[OPT_COUNT] = {0};
-    for (i = 1; i < argc; ++i) {
-        const char *a = argv[i], *v = NULL;
-        int k;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        }
-        if (strcmp(a, "--quiet") == 0) {
-            if (c->quiet) {
-                return usage_error("option %s given twice", a);
-            }
-            c->quiet = 1;
-            continue;
-        }
-        k = find_opt(a, &v);
-        if (k < 0) {
-            return usage_error("unknown option '%s'", a);
-        }
-        if (seen[k] && k != OPT_SET) {
-            return usage_error("option %s given twice", opt_name[k]);
-        }
-        seen[k] = 1;
-        if (v == NULL && i + 1 < argc && strncmp(argv[i + 1], "--", 2) == 0) {
-            (void)fprintf(stderr, "igi-covariance: option %s needs a value, and '%s' is an "
-                                  "option (a value starting with '--' is given as %s=VALUE)\n\n",
-                          opt_name[k], argv[i + 1], opt_name[k]);
-            usage(stderr);
-            return EXIT_USAGE;
-        }
-        if (v == NULL && i + 1 < argc) {
-            v = argv[++i];
-        }
-        if (v == NULL || v[0] == '\0') {
-            return usage_error("option %s needs a value", opt_name[k]);
-        }
-        if (k == OPT_SET) {
-            const char *eq = strchr(v, '=');
-            if (eq == NULL || eq == v) {
-                return usage_error("--set needs KEY=VALUE, got '%s'", v);
-            }
-            if (c->n_sets >= SCN_MAX_SETS) {
-                char what[64];
-                (void)snprintf(what, sizeof what, "--set: at most %d sets, got more at '%%s'",
-                               (int)SCN_MAX_SETS);
-                return usage_error(what, v);
-            }
-            c->sets[c->n_sets++] = v;
-        } else {
-            c->val[k] = v;
-        }
-    }
-    return -1;
-}
-
-/* --designs: A, B, C in that order, each at most once, comma separated. */
-static int parse_designs(const char *s, int on[MIS_N_DESIGNS])
-{
-    const char *p = s;
-    int last = -1;
-    for (;;) {
-        int d = (p[0] >= 'A' && p[0] <= 'C') ? p[0] - 'A' : -1;
-        if (d < 0 || d <= last || (p[1] != ',' && p[1] != '\0')) {
-            return usage_error("--designs needs A, B, C or a comma list of them in that order "
-                               "(A,B,C), got '%s'", s);
-        }
-        on[d] = 1;
-        last = d;
-        if (p[1] == '\0') {
-            return 0;
-        }
-        p += 2;
-    }
-}
-
-/* 1 when paths a and b name the same existing file (links too). */
-static int same_file(const char *a, const char *b)
-{
-    struct stat sa, sb;
-    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
-           sa.st_ino == sb.st_ino;
+    return cli_usage_error(&spec, fmt, arg);
 }
 
 /* Check c's values into cfg.  0 or EXIT_USAGE. */
-static int apply_args(const cli *c, cov_run_cfg *cfg)
+static int apply_args(const cli_args *c, cov_run_cfg *cfg)
 {
     static const char *const required[] = {"--scenario FILE", NULL, "--linearization L",
                                            "--designs LIST", "--out FILE|-"};
@@ -200,7 +94,7 @@ static int apply_args(const cli *c, cov_run_cfg *cfg)
         return usage_error("--linearization needs legacy|best_estimate, got '%s'",
                            c->val[OPT_LIN]);
     }
-    if ((rc = parse_designs(c->val[OPT_DESIGNS], cfg->design_on)) != 0) {
+    if ((rc = cli_parse_designs(&spec, c->val[OPT_DESIGNS], cfg->design_on)) != 0) {
         return rc;
     }
     {
@@ -213,7 +107,7 @@ static int apply_args(const cli *c, cov_run_cfg *cfg)
         if (strcmp(out, "-") != 0 && stat(out, &st) == 0 && S_ISDIR(st.st_mode)) {
             return usage_error("--out '%s' is a directory: a FILE (or -) is needed", out);
         }
-        if (strcmp(out, "-") != 0 && same_file(out, c->val[OPT_SCENARIO])) {
+        if (strcmp(out, "-") != 0 && cli_same_file(out, c->val[OPT_SCENARIO])) {
             return usage_error("--out '%s' is the scenario file", out);
         }
     }
@@ -293,74 +187,23 @@ static const char *kind_name(src_kind k)
     return k == SRC_K_INITIAL ? "initial" : (k == SRC_K_NOISE ? "noise" : "measurement");
 }
 
-static void write_header(FILE *fp, const cov_result *r, const cli *c, const cov_run_cfg *cfg,
+static void write_header(FILE *fp, const cov_result *r, const cli_args *c, const cov_run_cfg *cfg,
                          const arr_desc *a, size_t n_arr)
 {
     const sim_scenario *sc = cfg->sc;
-    const char *version, *precision;
-    const char *lin = stream_linearization_name(cfg->lin);
-    size_t i, offset = 0;
-    int d, first = 1;
-    /* the build's version and the filter's precision, as the campaign block says them */
-    camp_block_build(&version, &precision);
-    (void)fputs("{\"format\":\"igi-covariance\",\"version\":1,\"software_version\":", fp);
-    camp_block_json_str(fp, version);
-    (void)fprintf(fp, ",\"precision\":\"%s\",\"scenario\":", precision);
-    camp_block_json_str(fp, c->val[OPT_SCENARIO]);
-    (void)fputs(",\"sets\":[", fp);
-    for (i = 0; i < c->n_sets; ++i) {
-        (void)fputs(i > 0 ? "," : "", fp);
-        camp_block_json_str(fp, c->sets[i]);
-    }
-    (void)fputs("],\"linearization\":", fp);
-    camp_block_json_str(fp, lin != NULL ? lin : "?");
-    (void)fputs(",\"designs\":[", fp);
+    size_t i, offset = 0, n_states[MIS_N_DESIGNS];
+    int d, on[MIS_N_DESIGNS];
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        if (r->d[d].on) {
-            (void)fprintf(fp, "%s\"%s\"", first ? "" : ",", mis_design_letter(d));
-            first = 0;
-        }
+        on[d] = r->d[d].on;
+        n_states[d] = r->d[d].n;
     }
-    (void)fprintf(fp, "],\"n_cycles\":%lu,\"windows\":{\"pre_jam_start_s\":", (unsigned long)r->k);
-    camp_block_json_num(fp, sc->stats.pre_jam_start_s);
-    (void)fputs(",\"jam\":[", fp);
-    for (i = 0; i < sc->n_jam; ++i) {
-        (void)fputs(i ? ",[" : "[", fp);
-        camp_block_json_num(fp, sc->jam[i].start_s);
-        (void)fputc(',', fp);
-        camp_block_json_num(fp, sc->jam[i].end_s);
-        (void)fputc(']', fp);
-    }
-    (void)fputs("]},\"states\":{", fp);
-    first = 1;
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        if (!r->d[d].on) {
-            continue;
-        }
-        (void)fprintf(fp, "%s\"%s\":[", first ? "" : ",", mis_design_letter(d));
-        first = 0;
-        for (i = 0; i < r->d[d].n; ++i) {
-            const char *name = NULL;
-            if (igi_filter_state_name(mis_design_id(d), i, &name) != IGI_OK) {
-                name = "?";
-            }
-            (void)fputs(i > 0 ? "," : "", fp);
-            camp_block_json_str(fp, name);
-        }
-        (void)fputc(']', fp);
-    }
-    (void)fputs("},\"groups\":{\"position\":[0,1,2],\"velocity\":[3,4,5],\"attitude\":[6,7,8],"
-                "\"clock\":[9,10],\"altimeter\":{",
-                fp);
-    first = 1;
-    for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        if (r->d[d].on) {
-            (void)fprintf(fp, "%s\"%s\":%s", first ? "" : ",", mis_design_letter(d),
-                          d == MIS_DESIGN_A ? "[15,16]" : "[15]");
-            first = 0;
-        }
-    }
-    (void)fputs("}},\"none_states\":[\"dlon\",\"dlat\",\"dh\",\"dve\",\"dvn\",\"dvz\"],"
+    camp_block_json_head(fp, "igi-covariance", c->val[OPT_SCENARIO], c->sets, c->n_sets,
+                         cfg->lin, on);
+    (void)fprintf(fp, ",\"n_cycles\":%lu,", (unsigned long)r->k);
+    camp_block_json_windows(fp, sc->stats.pre_jam_start_s, sc->jam, sc->n_jam);
+    (void)fputc(',', fp);
+    camp_block_json_states(fp, on, n_states);
+    (void)fputs(",\"none_states\":[\"dlon\",\"dlat\",\"dh\",\"dve\",\"dvn\",\"dvz\"],"
                 "\"sources\":[", fp);
     for (i = 0; i < r->n_src; ++i) {
         (void)fputs(i ? ",{\"name\":" : "{\"name\":", fp);
@@ -389,7 +232,7 @@ static void write_header(FILE *fp, const cov_result *r, const cli *c, const cov_
 }
 
 /* Write the file to fp.  0 or -1 (a write failed). */
-static int write_cov(FILE *fp, const cov_result *r, const cli *c, const cov_run_cfg *cfg)
+static int write_cov(FILE *fp, const cov_result *r, const cli_args *c, const cov_run_cfg *cfg)
 {
     arr_desc a[MAX_ARRAYS];
     size_t n_arr = list_arrays(r, a), i;
@@ -406,7 +249,7 @@ static int write_cov(FILE *fp, const cov_result *r, const cli *c, const cov_run_
 
 /* "-": stdout; else FILE.tmp, renamed to FILE (removed on failure).
  * 0 or EXIT_RUN (message on stderr). */
-static int write_out(const char *path, const cov_result *r, const cli *c,
+static int write_out(const char *path, const cov_result *r, const cli_args *c,
                      const cov_run_cfg *cfg)
 {
     char *tmp;
@@ -454,7 +297,7 @@ static int write_out(const char *path, const cov_result *r, const cli *c,
 int main(int argc, char **argv)
 {
     static sim_scenario sc; /* ~100 kB: not on the stack */
-    static cli c;
+    static cli_args c;
     static cov_result res;
     cov_run_cfg cfg;
     char err[1024];
@@ -462,7 +305,7 @@ int main(int argc, char **argv)
     int rc;
 
     memset(&cfg, 0, sizeof cfg);
-    if ((rc = read_args(argc, argv, &c)) >= 0 || (rc = apply_args(&c, &cfg)) != 0) {
+    if ((rc = cli_read_args(&spec, argc, argv, &c)) >= 0 || (rc = apply_args(&c, &cfg)) != 0) {
         return rc < 0 ? 0 : rc;
     }
     if (!camp_block_host_ok()) {
