@@ -26,7 +26,13 @@ include(GNUInstallDirs)
 # PUBLIC usage requirement (it travels to every consumer of the target, and
 # igi_filter_init / igi_abi_check refuse a caller built otherwise).
 option(IGI_FLOAT "Single-precision igi_real (-DIGI_USE_FLOAT) for everything" OFF)
-set(IGI_MAX_STATES 17 CACHE STRING "Largest state dimension of the U-D kernels (17..64)")
+set(IGI_MAX_STATES 19 CACHE STRING "Largest state dimension of the U-D kernels (19..64)")
+# A cache made before design D (19 states) may hold 17: raise it (config.h
+# refuses fewer than 19).
+if(IGI_MAX_STATES LESS 19)
+  message(STATUS "igi: IGI_MAX_STATES ${IGI_MAX_STATES} raised to 19 (design D)")
+  set(IGI_MAX_STATES 19 CACHE STRING "Largest state dimension of the U-D kernels (19..64)" FORCE)
+endif()
 set(IGI_MAX_NOISE "" CACHE STRING "Largest number of process-noise inputs (1..64; empty: IGI_MAX_STATES)")
 option(IGI_INSTALL "Install rules for igi_firmware (headers, CMake package, igi.pc)"
        ${_igi_fw_top_level})

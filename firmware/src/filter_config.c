@@ -48,6 +48,9 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     c.sigma0_dyf_rps = IGI_R(1.4554e-8);    /* Table 3-1: 0.003 deg/hr           */
     c.sigma0_dzf_rps = IGI_R(2.42e-8);      /* Table 3-1: 0.005 deg/hr           */
     c.sigma0_daz_fps2 = IGI_R(9.1793e-3);    /* Table 3-1: 285 ug                 */
+    /* Design D's ab_x, ab_y: sqrt((50 ug)^2 + (30 arcsec g)^2) = 153.8 ug
+     * (Table 2-5: ABx, ABy; XAy, YAx) */
+    c.sigma0_abh_fps2 = IGI_R(4.948313868136577e-3);
     /* Section 2.2, Table 2-3 */
     c.k1_ps = IGI_R(3.0e-2);                    /* Table 2-3, Eq. 2-2                */
     c.k2_ps2 = IGI_R(3.0e-4);                   /* Table 2-3, Eq. 2-3                */
@@ -59,6 +62,7 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     c.sigma_pr_ft = IGI_R(20.0);                /* Section 3.5: pseudo-range noise   */
     c.sigma_prr_fps = IGI_R(0.45);              /* Section 3.5: range-rate noise     */
     c.gate_sigma = IGI_R(0.0);                  /* off: the report had no gate       */
+    c.sigma_baro_ft = IGI_R(10.0);              /* [choice]: baro reading white noise */
     /* Section 3.1 */
     c.sigma_max_rad = IGI_R(8.73e-4);           /* Eq. 3-1: sigma_max, 3 arc min     */
     c.vel_floor_fps = IGI_R(5.0e-5);            /* Eq. 3-1: second term              */
@@ -67,6 +71,7 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     c.sigma_asd_rps_per_fps2 = IGI_R(0.3) * DEG_PER_HR / IGI_G_UNIT_FPS2;
     c.n_abz_fps2sq_ps = (IGI_R(10.0e-6) * IGI_G_UNIT_FPS2) * (IGI_R(10.0e-6) * IGI_G_UNIT_FPS2)
                         / IGI_R(3600.0);        /* Eq. 3-7: (10 ug)^2/hr             */
+    c.tilt_q_floor_rad2ps = IGI_R(0.0);         /* off: the report's case unchanged  */
     c.n_tu_ft2ps = IGI_R(1.0);                  /* Fig. 3-1: clock phase, 1 ft^2/s   */
     c.sigma_tru_fps = IGI_R(10.0);              /* Eq. 3-3: clock frequency sigma    */
     c.beta_tru_ps = IGI_R(1.0) / IGI_R(7200.0); /* Eq. 3-3: 2-hr correlation time    */
@@ -81,6 +86,13 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     c.sigma_hsf = IGI_R(0.03);                  /* Eq. 3-13: e_hsf sigma             */
     c.beta_hsf_ps = IGI_R(1.0) / IGI_R(7200.0); /* Eq. 3-12: 2-hr correlation time   */
     c.min_alt_c_ft = IGI_R(1000.0);             /* Eq. 3-27 floor on |h| [choice]    */
+    /* Design D (Table 2-5; docs/filter.md) */
+    c.n_abh_fps2sq_ps = c.n_abz_fps2sq_ps;      /* ABx, ABy: (10 ug)^2/hr            */
+    c.sigma_mis_v_rad = IGI_R(1.4544410433286079e-4); /* XAy, YAx: 30 arcsec         */
+    /* XAz, YAz 180 arcsec; ASF 150 ppm: sqrt((8.7266e-4)^2 + (1.5e-4)^2) */
+    c.sigma_mis_h_rad = IGI_R(8.854623365602692e-4);
+    c.sigma_gz_fps2 = IGI_R(35.0e-6) * IGI_G_UNIT_FPS2; /* Table 2-5: 35 ug          */
+    c.d_gz_ft = IGI_R(60.0) * FT_PER_NMI;       /* Table 2-5: 60 n.mi.               */
     c.max_dt_s = IGI_R(1.0);                    /* [choice]: the host's step is 0.1 s */
     c.max_cycle_s = IGI_R(60.0);                /* [choice]: the stream's cycle is 5 s */
 

@@ -1,7 +1,8 @@
 /*
  * filter_meas.c -- scalar measurement processing: pseudo-range and
  * range-rate updates (innovation gate, then Bierman) and the predictions
- * igi_filter_predict_pr / _prr.  Gradients come from gps_meas.c.
+ * igi_filter_predict_pr / _prr.  Gradients come from gps_meas.c; the
+ * baro measurement (filter_baro.c) shares the update path.
  */
 #include <string.h>
 
@@ -12,7 +13,7 @@
 #define MEAS_W_H   IGI_MEAS_W_H     /* staging in the scratch: gps_internal.h */
 #define MEAS_W_GEO IGI_MEAS_W_GEO
 
-static igi_status meas_ready(const igi_filter *f)
+igi_status igi__meas_ready(const igi_filter *f)
 {
     igi_status st = igi__filter_valid(f);
     if ((st == IGI_OK) && (f->n_pending != 0u)) {
@@ -39,10 +40,10 @@ igi_status igi__meas_time_check(const igi_filter *f, int64_t t_us)
  * (igi_ud_meas_sweep) gives s for the gate and stages the update; its own
  * failure is reported only once the gate has passed the measurement, as
  * the two-step update did. */
-static igi_status meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
-                               const unsigned char *nz, size_t n_nz,
-                               igi_real z_hat, igi_real z, igi_real sigma_meas,
-                               igi_real max_resid, igi_meas_result *out)
+igi_status igi__meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
+                             const unsigned char *nz, size_t n_nz,
+                             igi_real z_hat, igi_real z, igi_real sigma_meas,
+                             igi_real max_resid, igi_meas_result *out)
 {
     igi_real x_new[IGI_FILTER_MAX_STATES];
     const size_t n = f->n;   /* one read: both loops below visibly cover x_new[0..n) */
@@ -125,7 +126,7 @@ igi_status igi_filter_pseudorange(igi_filter *f, int64_t t_us, const igi_real sa
     if ((f == NULL) || (sat_ecef_ft == NULL) || (out == NULL)) {
         return IGI_ERR_NULL;
     }
-    st = meas_ready(f);
+    st = igi__meas_ready(f);
     if (st == IGI_OK) {
         st = igi__meas_time_check(f, t_us);
     }
@@ -141,7 +142,7 @@ igi_status igi_filter_pseudorange(igi_filter *f, int64_t t_us, const igi_real sa
         st = igi__meas_pr_at(f, gc, sat_ecef_ft, h_s, &z_hat);
     }
     if (st == IGI_OK) {
-        st = meas_process(f, h_s, pr_nz, sizeof pr_nz, z_hat, z_ft, f->cfg.sigma_pr_ft,
+        st = igi__meas_process(f, h_s, pr_nz, sizeof pr_nz, z_hat, z_ft, f->cfg.sigma_pr_ft,
                           IGI_FILTER_MAX_ABS_PR_RESID_FT, out);
     }
     if ((st == IGI_OK) && (fresh != 0)) {
@@ -171,7 +172,7 @@ igi_status igi_filter_range_rate(igi_filter *f, int64_t t_us, const igi_real sat
     if ((f == NULL) || (sat_ecef_ft == NULL) || (sat_vel_ecef_fps == NULL) || (out == NULL)) {
         return IGI_ERR_NULL;
     }
-    st = meas_ready(f);
+    st = igi__meas_ready(f);
     if (st == IGI_OK) {
         st = igi__meas_time_check(f, t_us);
     }
@@ -188,7 +189,7 @@ igi_status igi_filter_range_rate(igi_filter *f, int64_t t_us, const igi_real sat
         st = igi__meas_prr_at(f, gc, sat_ecef_ft, sat_vel_ecef_fps, h_s, &z_hat);
     }
     if (st == IGI_OK) {
-        st = meas_process(f, h_s, prr_nz, sizeof prr_nz, z_hat, z_fps, f->cfg.sigma_prr_fps,
+        st = igi__meas_process(f, h_s, prr_nz, sizeof prr_nz, z_hat, z_fps, f->cfg.sigma_prr_fps,
                           IGI_FILTER_MAX_ABS_PRR_RESID_FPS, out);
     }
     if ((st == IGI_OK) && (fresh != 0)) {
@@ -199,9 +200,9 @@ igi_status igi_filter_range_rate(igi_filter *f, int64_t t_us, const igi_real sat
 
 /* h in report units and z_hat, written only if all are finite (a diverged
  * state can make them NaN): IGI_ERR_NONFINITE, outputs untouched. */
-static igi_status predict_out(const igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
-                              igi_real z_hat, igi_real h_report[IGI_FILTER_MAX_STATES],
-                              igi_real *z_hat_out)
+igi_status igi__predict_out(const igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
+                            igi_real z_hat, igi_real h_report[IGI_FILTER_MAX_STATES],
+                            igi_real *z_hat_out)
 {
     igi_real h[IGI_FILTER_MAX_STATES];
     size_t i;
@@ -230,7 +231,7 @@ igi_status igi_filter_predict_pr(const igi_filter *f, const igi_real sat_ecef_ft
     if ((f == NULL) || (sat_ecef_ft == NULL) || (h_report == NULL) || (z_hat_ft == NULL)) {
         return IGI_ERR_NULL;
     }
-    st = meas_ready(f);
+    st = igi__meas_ready(f);
     if (st != IGI_OK) {
         return st;
     }
@@ -246,7 +247,7 @@ igi_status igi_filter_predict_pr(const igi_filter *f, const igi_real sat_ecef_ft
     if (st != IGI_OK) {
         return st;
     }
-    return predict_out(f, h_s, z_hat, h_report, z_hat_ft);
+    return igi__predict_out(f, h_s, z_hat, h_report, z_hat_ft);
 }
 
 igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_ft[3],
@@ -265,7 +266,7 @@ igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_f
         || (h_report == NULL) || (z_hat_fps == NULL)) {
         return IGI_ERR_NULL;
     }
-    st = meas_ready(f);
+    st = igi__meas_ready(f);
     if (st != IGI_OK) {
         return st;
     }
@@ -280,5 +281,5 @@ igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_f
     if (st != IGI_OK) {
         return st;
     }
-    return predict_out(f, h_s, z_hat, h_report, z_hat_fps);
+    return igi__predict_out(f, h_s, z_hat, h_report, z_hat_fps);
 }

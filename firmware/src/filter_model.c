@@ -65,6 +65,10 @@ static const igi_real common_env[IGI_FILTER_COMMON_STATES] = {
 /* Envelope of a design's altimeter states, internal units (0 past n_alt). */
 static igi_status alt_envelope(igi_design design, igi_real env[IGI_MAX_ALT_STATES])
 {
+    size_t i;
+    for (i = 0u; i < IGI_N_ALT; ++i) {
+        env[i] = IGI_R(0.0);
+    }
     switch (design) {
     case IGI_DESIGN_A:
         env[IGI_ALT_IDX(IGI_ST_A_EPO)] = IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE;

@@ -11,7 +11,8 @@
 
 #define IGI_FILTER_MAGIC 0x49474946u /* "IGIF" */
 #define IGI_NS IGI_FILTER_MAX_STATES  /* leading dimension of the matrices */
-#define IGI_MAX_ALT_STATES 2
+/* The design block after the common states: A 2, B 1, C 1, D 4. */
+#define IGI_MAX_ALT_STATES 4
 /* The state counts as size_t: index arithmetic and comparisons in one
  * essential type (MISRA C:2012 Rule 10.4, docs/misra.md). */
 #define IGI_N_MAX ((size_t)IGI_FILTER_MAX_STATES)
@@ -243,6 +244,23 @@ igi_status igi__sigma0(const igi_filter_config *c, igi_real sigma0[IGI_FILTER_MA
  * (igi__filter_valid).  Returns IGI_OK; IGI_ERR_ORDER (a step pending);
  * IGI_ERR_TIME (t_us not the filter's time). */
 igi_status igi__meas_time_check(const igi_filter *f, int64_t t_us);
+/* filter_meas.c: f valid and no INS step pending.  Returns IGI_OK;
+ * IGI_ERR_NULL (f); IGI_ERR_ORDER. */
+igi_status igi__meas_ready(const igi_filter *f);
+/* filter_meas.c: one scalar measurement with gradient h_s (internal units,
+ * nonzero only at the listed nz[0..n_nz), strictly increasing, each < f->n)
+ * and prediction z_hat: residual bound max_resid, gate, Bierman, envelope,
+ * counters, out; nothing changed on error (igi_filter_pseudorange's
+ * statuses from IGI_ERR_NONFINITE on). */
+igi_status igi__meas_process(igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
+                             const unsigned char *nz, size_t n_nz,
+                             igi_real z_hat, igi_real z, igi_real sigma_meas,
+                             igi_real max_resid, igi_meas_result *out);
+/* filter_meas.c: h in report units (0 past f->n) and z_hat, written only
+ * when all are finite.  Returns IGI_OK; IGI_ERR_NONFINITE. */
+igi_status igi__predict_out(const igi_filter *f, const igi_real h_s[IGI_FILTER_MAX_STATES],
+                            igi_real z_hat, igi_real h_report[IGI_FILTER_MAX_STATES],
+                            igi_real *z_hat_out);
 
 /* Core row of Phi (igi_filter.phi_core) of IGI_ST_DAZ; core rows
  * 0 .. IGI_PHI_ROW_DAZ - 1 are the states of the same index. */

@@ -55,12 +55,12 @@ typedef double igi_wide;
 /* isfinite() is a C99 type-generic macro: no float/double variants needed. */
 #define IGI_ISFINITE(x) (isfinite(x))
 
-/* Largest state dimension the kernels accept (filter A has 17 states). */
+/* Largest state dimension the kernels accept (filter D has 19 states). */
 #ifndef IGI_MAX_STATES
-#define IGI_MAX_STATES 17
+#define IGI_MAX_STATES 19
 #endif
-#if IGI_MAX_STATES < 17
-#error "IGI_MAX_STATES must be at least 17 (filter design A)"
+#if IGI_MAX_STATES < 19
+#error "IGI_MAX_STATES must be at least 19 (filter design D)"
 #endif
 #if IGI_MAX_STATES > 64
 #error "IGI_MAX_STATES above 64 is outside the tested range"

@@ -1,6 +1,7 @@
 /*
  * igi/filter.h -- the integrated GPS / baro-inertial navigation Kalman filter
- * of AFAL-TR-77-208 Section III (designs A, B, C), in U-D factored form.
+ * of AFAL-TR-77-208 Section III (designs A, B, C), and igi's design D
+ * (docs/filter.md, docs/design_d.md), in U-D factored form.
  *
  * Use (one 5-s filter cycle; the order the input stream gives):
  *   igi_filter_default_config(&cfg);  cfg.design = ...;  (override fields)
@@ -9,6 +10,7 @@
  *   loop:  igi_filter_ins_sample(&f, &s)   for each INS step (10 Hz on the host)
  *          igi_filter_time_update(&f)      once per cycle (Thornton, CIRIS Q)
  *          igi_filter_pseudorange(&f, t_us, ...) / igi_filter_range_rate(&f, t_us, ...)
+ *          [igi_filter_baro_altitude(&f, t_us, ...)]
  *                                          one scalar at a time (Bierman),
  *                                          tagged with the filter's time
  *          igi_filter_get_estimate(&f, &est)
@@ -41,7 +43,7 @@
  * (IGI_ERR_ENVELOPE, IGI_ERR_NUMERIC) or an INS step whose Phi overflows
  * means the filter has diverged: re-initialize from the current INS state.  "Not initialized"
  * (IGI_ERR_ORDER) covers any struct init did not set up: wrong magic, a
- * state count outside 15..17, or no scratch.
+ * state count outside 15..19, or no scratch.
  */
 #ifndef IGI_FILTER_H
 #define IGI_FILTER_H
@@ -55,14 +57,18 @@
 
 /* ---- Designs, states --------------------------------------------------- */
 
-/* The three vertical-channel designs of Sections 3.2-3.4. */
+/* The three vertical-channel designs of Sections 3.2-3.4, and igi's D
+ * (not the report's; docs/design_d.md). */
 typedef enum igi_design {
     IGI_DESIGN_A = 1, /* 17 states: e_po and e_hsf, first-order Markov (Eqs. 3-8..3-13) */
     IGI_DESIGN_B = 2, /* 16 states: e_bh random walk (Eqs. 3-14..3-16)              */
-    IGI_DESIGN_C = 3  /* 16 states: e_seff random walk (Eqs. 3-17..3-27)            */
+    IGI_DESIGN_C = 3, /* 16 states: e_seff random walk (Eqs. 3-17..3-27)            */
+    IGI_DESIGN_D = 4  /* 19 states: A's e_po, e_hsf, and the horizontal accelerometer
+                         errors ab_x, ab_y (random walks; Eq. 2-5), with the baro
+                         measurement igi_filter_baro_altitude (docs/filter.md) */
 } igi_design;
 
-#define IGI_FILTER_MAX_STATES 17
+#define IGI_FILTER_MAX_STATES 19
 #define IGI_FILTER_COMMON_STATES 15
 /* Rows of the cycle's transition matrix kept in full (igi_filter.phi_core):
  * the states whose row of F couples other states, Table 2-2a rows 1-9
@@ -91,14 +97,22 @@ enum igi_filter_state {
     IGI_ST_DYF   = 12, /* y gyro drift              [rad/s]    */
     IGI_ST_DZF   = 13, /* z gyro drift              [rad/s]    */
     IGI_ST_DAZ   = 14, /* vertical accel. error variable delta a_z [ft/s^2] */
-    IGI_ST_ALT0  = 15, /* first altimeter state (per design, below)  */
-    IGI_ST_ALT1  = 16  /* second altimeter state (design A only)     */
+    IGI_ST_ALT0  = 15, /* first design state (per design, below)     */
+    IGI_ST_ALT1  = 16, /* second design state (designs A, D)         */
+    IGI_ST_ALT2  = 17, /* third design state (design D only)         */
+    IGI_ST_ALT3  = 18  /* fourth design state (design D only)        */
 };
-/* Altimeter states by design. */
+/* Design-specific states (the altimeter block; D's accelerometer states
+ * follow its altimeter states). */
 #define IGI_ST_A_EPO   IGI_ST_ALT0 /* A: altimeter bias e_po          [ft] */
 #define IGI_ST_A_EHSF  IGI_ST_ALT1 /* A: altimeter scale factor e_hsf [-]  */
 #define IGI_ST_B_EBH   IGI_ST_ALT0 /* B: altimeter bias e_bh          [ft] */
 #define IGI_ST_C_ESEFF IGI_ST_ALT0 /* C: effective scale factor e_seff [-] */
+#define IGI_ST_D_EPO   IGI_ST_ALT0 /* D: altimeter bias e_po, as A    [ft] */
+#define IGI_ST_D_EHSF  IGI_ST_ALT1 /* D: altimeter scale factor e_hsf, as A [-] */
+#define IGI_ST_D_ABX   IGI_ST_ALT2 /* D: horizontal accelerometer error along
+                                      platform x, "ab_x"      [ft/s^2] */
+#define IGI_ST_D_ABY   IGI_ST_ALT3 /* D: ... along platform y, "ab_y" [ft/s^2] */
 
 /* ---- Internal scaling (x_internal = IGI_SCALE_x * x_report) ------------ */
 /* WGS-84, once: in igi_wide for the raw measurements (igi/gps.h), and
@@ -111,7 +125,8 @@ enum igi_filter_state {
 #define IGI_SCALE_POS_FT_PER_RAD  IGI_WGS84_A_FT /* dlon, dlat: ft of equatorial arc */
 #define IGI_SCALE_ATT_ARCSEC_PER_RAD IGI_R(206264.80624709636)
 #define IGI_SCALE_DRIFT_MDPH_PER_RPS IGI_R(206264806.24709636) /* milli-deg/hr */
-#define IGI_SCALE_ACC_UG_PER_FPS2 IGI_R(31080.997078386274)    /* 1e6 / 32.174 */
+#define IGI_SCALE_ACC_UG_PER_FPS2 IGI_R(31080.997078386274)    /* 1e6 / 32.174; daz,
+                                                                  D's ab_x, ab_y */
 #define IGI_SCALE_MILLI       IGI_R(1000.0) /* e_hsf, e_seff in milli-units */
 #define IGI_SCALE_ONE         IGI_R(1.0)    /* ft, ft/s states */
 
@@ -183,7 +198,8 @@ enum igi_filter_state {
 #define IGI_FILTER_ENV_CLOCK_FPS      IGI_R(1.0e5)
 /* dxf, dyf, dzf: 1e-3 rad/s = 206 deg/hr, above any gyro's bias. */
 #define IGI_FILTER_ENV_DRIFT_RPS      IGI_R(1.0e-3)
-/* daz: 1 g; an accelerometer error of 1 g means no accelerometer. */
+/* daz, and D's ab_x, ab_y: 1 g; an accelerometer error of 1 g means no
+ * accelerometer. */
 #define IGI_FILTER_ENV_ACC_FPS2       IGI_G_UNIT_FPS2
 /* e_hsf (A): 1, a 100 % scale-factor error. */
 #define IGI_FILTER_ENV_HSF            IGI_R(1.0)
@@ -195,6 +211,11 @@ enum igi_filter_state {
  * state, whatever the gate. */
 #define IGI_FILTER_MAX_ABS_PR_RESID_FT   IGI_R(1.1e10)
 #define IGI_FILTER_MAX_ABS_PRR_RESID_FPS IGI_R(3.0e5)
+/* Baro residual z - z_hat (igi_filter_baro_altitude): about 3x the largest
+ * prediction dhb - dh a state inside the envelope can make: C's h e_seff
+ * 3e5 ft x 10 plus dh 1e5 ft = 3.1e6 ft (A, D: 1e5 + 3e5 x 1 + 1e5 ft).
+ * Larger is no altimeter reading of this state. */
+#define IGI_FILTER_MAX_ABS_BARO_RESID_FT IGI_R(1.0e7)
 
 /* ---- Configuration bounds (report units; docs/filter.md) ----------------
  * init refuses (IGI_ERR_RANGE) any field outside its bound.  Physically:
@@ -237,6 +258,11 @@ enum igi_filter_state {
 #define IGI_FILTER_MAX_SIGMA_PR_FT    IGI_R(1.0e5)
 #define IGI_FILTER_MIN_SIGMA_PRR_FPS  IGI_R(1.0e-4)
 #define IGI_FILTER_MAX_SIGMA_PRR_FPS  IGI_R(1.0e3)
+/* Baro altimeter reading noise (sigma_baro_ft, the default 10 ft): below
+ * 1e-3 ft no altimeter resolves; above 1e5 ft (the altitude envelope) it
+ * measures nothing [choice]. */
+#define IGI_FILTER_MIN_SIGMA_BARO_FT  IGI_R(1.0e-3)
+#define IGI_FILTER_MAX_SIGMA_BARO_FT  IGI_R(1.0e5)
 /* Steady-state sigmas of the Markov states (dtru, A's e_po and e_hsf)
  * above 0: with beta > 0 and no noise their variance decays without limit
  * and leaves the numbers the readouts can return.  Floors far below any
@@ -264,6 +290,27 @@ enum igi_filter_state {
 #define IGI_FILTER_MAX_N_ABZ          IGI_R(1.0e-3)
 #define IGI_FILTER_MAX_N_TU_FT2PS     IGI_R(1.0e6)
 #define IGI_FILTER_MAX_N_GYRO         IGI_R(1.0e-9)
+/* Tilt process-noise floor (tilt_q_floor_rad2ps, every design; default 0):
+ * at most 1e-5 rad^2/s, 6e-3 rad^2 over 600 s, below the attitude
+ * envelope squared (1e-2); the documented value is 4.65e-12. */
+#define IGI_FILTER_MAX_TILT_Q_FLOOR   IGI_R(1.0e-5)
+/* Design D.  n_abh (random walk of ab_x, ab_y) as N_ABz: at most 1e-3
+ * (ft/s^2)^2/s (Table 2-5's (10 ug)^2/hr is 2.9e-11). */
+#define IGI_FILTER_MAX_N_ABH          IGI_FILTER_MAX_N_ABZ
+/* sigma_mis_v, sigma_mis_h: misalignment / scale-factor sigmas up to
+ * 1e-2 rad (34 arc min, 11x Table 2-5's largest, XAz 180 arcsec): beyond
+ * it the error is a mounting error, not an instrument's; with the 50-g
+ * specific-force limit a cycle's ab Q stays below (1e-2 x 100 g)^2 =
+ * 1e3 (ft/s^2)^2, 1e12 internal, finite in float [choice]. */
+#define IGI_FILTER_MAX_SIGMA_MIS_RAD  IGI_R(1.0e-2)
+/* sigma_gz (vertical gravity disturbance, Table 2-5's 35 ug): at most
+ * 1e-2 g = 0.32174 ft/s^2 (285x); over 600 s at the fastest rate
+ * IGI_FILTER_MAX_SPEED_FPS / IGI_FILTER_MIN_D_ALT_FT its daz Q stays below
+ * 208 x 0.1 = 22 (ft/s^2)^2, under the 1-g envelope squared [choice]. */
+#define IGI_FILTER_MAX_SIGMA_GZ_FPS2  (IGI_R(1.0e-2) * IGI_G_UNIT_FPS2)
+/* d_gz (correlation distance of the gravity disturbance, Table 2-5's
+ * 60 n.mi.): the bounds of d_alt (IGI_FILTER_MIN_D_ALT_FT,
+ * IGI_FILTER_MAX_D_ALT_FT). */
 /* Correlation rates beta_tru, beta_hsf: correlation time >= 10 s (the
  * report's 2 hr). */
 #define IGI_FILTER_MAX_BETA_PS        IGI_R(0.1)
@@ -363,6 +410,10 @@ typedef struct igi_filter_config {
     igi_real sigma0_ehsf;              /* design A: e_hsf, sigma_hsf (0.03)       */
     igi_real sigma0_ebh_ft;            /* design B: e_bh, sqrt(500^2 + (0.03 h0)^2) */
     igi_real sigma0_eseff;             /* design C: e_seff, sqrt(0.03^2 + (500/h0)^2) */
+    /* Design D takes sigma0_epo_ft and sigma0_ehsf (as A) for its e_po, e_hsf. */
+    igi_real sigma0_abh_fps2;          /* design D: ab_x and ab_y each,
+                                          sqrt((50 ug)^2 + (30 arcsec g)^2) = 153.8 ug
+                                          = 4.948e-3 (Table 2-5: ABx, ABy; XAy, YAx) */
 
     /* Vertical channel and earth (Tables 2-2, 2-3) */
     igi_real k1_ps;                    /* 3.0e-2 /s    */
@@ -378,6 +429,9 @@ typedef struct igi_filter_config {
     igi_real sigma_prr_fps;            /* 0.45  */
     igi_real gate_sigma;               /* reject |residual|/sqrt(s) > gate; 0 = off
                                           (the report had no gate); default 0 */
+    igi_real sigma_baro_ft;            /* 10: white noise of the baro altimeter reading
+                                          (igi_filter_baro_altitude, every design)
+                                          [choice; the truth's default the same] */
 
     /* CIRIS process noise (Eqs. 3-1, 3-2, 3-7) */
     igi_real sigma_max_rad;            /* 8.73e-4 (Eq. 3-1)                       */
@@ -385,6 +439,11 @@ typedef struct igi_filter_config {
     igi_real vel_floor_period_s;       /* ... 0.2 s (Eq. 3-1, second term)        */
     igi_real sigma_asd_rps_per_fps2;   /* 0.3 deg/hr/g in (rad/s)/(ft/s^2) (Eq. 3-2) */
     igi_real n_abz_fps2sq_ps;          /* N_ABz (10 ug)^2/hr in (ft/s^2)^2/s (Eq. 3-7) */
+    igi_real tilt_q_floor_rad2ps;      /* every design: added to Q of eps_e, eps_n as
+                                          floor * dt; 0 = off (default: the report's
+                                          case unchanged).  For honest tilt sigmas:
+                                          (sigma_abh0 / g)^2 / T_s = 4.65e-12 rad^2/s,
+                                          T_s = 5063.7 s (docs/filter.md) */
 
     /* Clock (Fig. 3-1, Eq. 3-3) and gyro random walks (Section 3.1) */
     igi_real n_tu_ft2ps;               /* 1.0 ft^2/s                              */
@@ -400,6 +459,20 @@ typedef struct igi_filter_config {
     igi_real beta_hsf_ps;              /* 1/7200 /s                               */
     igi_real min_alt_c_ft;             /* design C: floor on |h| in the 1/h^2 and
                                           1/h^3 terms of Eq. 3-27 [choice] (1000 ft) */
+
+    /* Design D (docs/filter.md; ignored by A, B, C) */
+    igi_real n_abh_fps2sq_ps;          /* ab_x, ab_y random walk: (10 ug)^2/hr =
+                                          2.876e-11 (ft/s^2)^2/s (Table 2-5)       */
+    igi_real sigma_mis_v_rad;          /* 30 arcsec = 1.4544e-4: XAy, YAx (Table 2-5);
+                                          ab Q += (sigma_mis_v dfz)^2 per cycle    */
+    igi_real sigma_mis_h_rad;          /* sqrt(180 arcsec^2 + 150 ppm^2) = 8.8546e-4:
+                                          XAz, YAz; ASF (Table 2-5);
+                                          ab Q += (sigma_mis_h |dfh|)^2 per cycle  */
+    igi_real sigma_gz_fps2;            /* 35 ug = 1.1261e-3: vertical gravity
+                                          disturbance (Table 2-5); daz Q +=
+                                          2 (v / d_gz) sigma_gz^2 dt               */
+    igi_real d_gz_ft;                  /* 60 n.mi. = 364566.9 ft: its correlation
+                                          distance (Table 2-5)                     */
 
     igi_real max_dt_s;                 /* longest INS step accepted (1.0 s);
                                           0 < max_dt_s <= IGI_FILTER_MAX_DT_CEIL_S
@@ -454,7 +527,8 @@ typedef struct igi_filter_estimate {
     igi_nav_state ins;                         /* INS-indicated               */
     igi_nav_state corrected;                   /* INS minus estimate (position,
                                                   velocity; wander copied)    */
-    igi_real baro_error_ft;                    /* estimated delta h_b         */
+    igi_real baro_error_ft;                    /* estimated delta h_b (A, D: e_po +
+                                                  h e_hsf; B: e_bh; C: h e_seff) */
     uint32_t n_cycles;                         /* time updates done           */
     uint32_t n_accepted;                       /* measurements processed      */
     uint32_t n_rejected;                       /* measurements gated out      */
@@ -513,7 +587,12 @@ typedef struct igi_filter {
     igi_real cyc_dt_s;                         /* accumulated since last tu   */
     igi_real cyc_dv_e_fps;                     /* integrated horizontal sp. force */
     igi_real cyc_dv_n_fps;
+    igi_real cyc_dv_u_fps;                     /* integrated vertical sp. force */
     igi_real cyc_h0_ft;                        /* INS altitude at cycle start */
+    igi_real fcyc_prev_fps2[3];                /* previous cycle's mean specific
+                                                  force (sum dv / sum dt), E, N, U */
+    uint32_t fcyc_prev_ok;                     /* 1 once a cycle has ended since
+                                                  init (fcyc_prev_fps2 valid)  */
     uint32_t n_pending;                        /* INS steps since last tu     */
     uint32_t n_cycles;
     uint32_t n_accepted;
@@ -565,13 +644,17 @@ typedef struct igi_config_fault {
 /*
  * igi_filter_config_check -- validate cfg field by field, as
  * igi_filter_init does (init calls it): every field finite; sigma0_* of
- * the design's states, R, g, sigma_pr, sigma_prr, vel_floor_period, d_alt,
- * min_alt_c, max_dt, max_cycle > 0; gains, noises, gate >= 0; every field
+ * the design's states, R, g, sigma_pr, sigma_prr, sigma_baro,
+ * vel_floor_period, d_alt, d_gz, min_alt_c, max_dt, max_cycle > 0; gains,
+ * noises, the tilt floor, D's n_abh, sigma_mis_v, sigma_mis_h, sigma_gz,
+ * gate >= 0 (D's fields are checked whatever the design, as the altimeter
+ * fields are); every field
  * inside its "Configuration bounds" above; max_cycle_s <=
  * IGI_FILTER_MAX_CYCLE_CEIL_S, max_dt_s <= IGI_FILTER_MAX_DT_CEIL_S and <=
  * max_cycle_s; each sigma0 inside its state's envelope and at least
  * IGI_FILTER_MIN_SIGMA0_REL of it, with sigma0^2 (report units), (sigma0
- * scale)^2 (internal), sigma_pr^2, sigma_prr^2 finite and >= IGI_REAL_MIN.
+ * scale)^2 (internal), sigma_pr^2, sigma_prr^2, sigma_baro^2 finite and
+ * >= IGI_REAL_MIN.
  * Combination rules name the field the caller most likely has to change
  * and say the rule in reason: the vertical loop stable (k1_ps > 0; k2_ps2 >
  * 2 g/R; k3_ps3 < k1 (k2 - 2 g/R)); the rate rule (k1_ps, k2_ps2, k3_ps3,
@@ -636,14 +719,15 @@ igi_status igi_filter_ins_check_abi(const igi_filter_config *cfg, const igi_ins_
     igi_filter_ins_check_abi((cfg), (s), (fault), IGI_ABI_SIGNATURE)
 
 /*
- * igi_filter_design_states -- number of states of a design (17, 16, 16).
+ * igi_filter_design_states -- number of states of a design (A 17, B 16,
+ * C 16, D 19).
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DESIGN.
  */
 igi_status igi_filter_design_states(igi_design design, size_t *n_states);
 
 /*
  * igi_filter_state_name -- short name of state idx of a design ("dlon",
- * "e_po", ...), for logs and CSV headers.
+ * "e_po", ..., D's "ab_x", "ab_y"), for logs and CSV headers.
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DESIGN; IGI_ERR_RANGE (idx >= n).
  */
 igi_status igi_filter_state_name(igi_design design, size_t idx, const char **name);
@@ -756,6 +840,35 @@ igi_status igi_filter_range_rate(igi_filter *f, int64_t t_us, const igi_real sat
                                  igi_meas_result *out);
 
 /*
+ * igi_filter_baro_altitude -- process one baro-altitude difference z_ft:
+ * the baro altimeter's indicated altitude minus the INS-indicated altitude
+ * at the filter's time (the baro-inertial loop's difference, Eq. 2-6 with
+ * the loop of Eqs. 2-2..2-4), ft.  z = delta h_b - delta h + noise: the
+ * prediction is z_hat = dhb(x) - dh with the design's dhb (A, D: e_po +
+ * h e_hsf; B: e_bh; C: h e_seff with C's floor min_alt_c_ft on |h|; h the
+ * INS altitude at the time of x), i.e. the row h = [-1 at dh, the design's
+ * dhb coefficients], noise variance sigma_baro_ft^2.  Any design takes it
+ * (the host feeds it to D only).  Gate, envelope, counters (n_accepted,
+ * n_rejected, as the GPS measurements), time tag, order and every status
+ * exactly as igi_filter_pseudorange: gate first; a rejection is IGI_OK
+ * with out->accepted = 0, counted, state and U-D untouched; a residual
+ * beyond IGI_FILTER_MAX_ABS_BARO_RESID_FT (checked before the gate: not a
+ * rejection, not counted) or an update that would take any state outside
+ * the envelope is refused with IGI_ERR_ENVELOPE, nothing changed.
+ * Pre: initialized; no INS step pending; t_us the filter's time.
+ * Returns IGI_OK; IGI_ERR_NULL (f, out); IGI_ERR_ORDER (not initialized,
+ * or an INS step pending); IGI_ERR_TIME (t_us is not the filter's time);
+ * IGI_ERR_NONFINITE (z_ft, or a non-finite prediction from a diverged
+ * state); IGI_ERR_ENVELOPE (residual or resulting state outside the
+ * envelope); IGI_ERR_NOT_POSDEF, IGI_ERR_NUMERIC (kernel breakdown, or a
+ * new D element below IGI_REAL_MIN in report units, as
+ * igi_filter_time_update).  Nothing changed on any error (counters
+ * included).
+ */
+igi_status igi_filter_baro_altitude(igi_filter *f, int64_t t_us, igi_real z_ft,
+                                    igi_meas_result *out);
+
+/*
  * igi_filter_predict_pr / igi_filter_predict_prr -- the gradient h (report
  * units: z change per unit of each state, n entries, h_report[i] = 0 beyond
  * the design) and predicted measurement z_hat the next pseudo-range /
@@ -773,6 +886,18 @@ igi_status igi_filter_predict_prr(const igi_filter *f, const igi_real sat_ecef_f
                                   const igi_real sat_vel_ecef_fps[3],
                                   igi_real h_report[IGI_FILTER_MAX_STATES],
                                   igi_real *z_hat_fps);
+
+/*
+ * igi_filter_predict_baro -- the gradient h (report units, n entries, 0
+ * beyond the design) and prediction z_hat = dhb(x) - dh the next
+ * igi_filter_baro_altitude would use, without changing anything.
+ * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_ORDER (not initialized, or INS
+ * steps pending); IGI_ERR_NONFINITE (a non-finite h or z_hat from a
+ * diverged state: h_report and z_hat untouched).
+ */
+igi_status igi_filter_predict_baro(const igi_filter *f,
+                                   igi_real h_report[IGI_FILTER_MAX_STATES],
+                                   igi_real *z_hat_ft);
 
 /*
  * igi_filter_get_estimate -- error estimates, 1-sigma of every state (from
@@ -878,7 +1003,8 @@ igi_status igi_filter_range_rate_raw(igi_filter *f, int64_t t_us,
 #define IGI_FB_VELOCITY  0x02u  /* v east, north, up */
 #define IGI_FB_ATTITUDE  0x04u  /* eps_e, eps_n, eps_z */
 #define IGI_FB_CLOCK     0x08u  /* dtu, dtru */
-#define IGI_FB_ALTIMETER 0x10u  /* the design's altimeter states */
+#define IGI_FB_ALTIMETER 0x10u  /* the design's altimeter states (D: e_po, e_hsf;
+                                   D's ab_x, ab_y are never fed back) */
 #define IGI_FB_ALL       0x1Fu
 
 /* The corrections handed out by igi_filter_feedback: the estimates
@@ -897,8 +1023,8 @@ typedef struct igi_feedback {
     igi_real eps_z_rad;    /*   angles (docs/feedback.md)                     */
     igi_real dtu_ft;       /* CLOCK: from the receiver clock phase (ft)       */
     igi_real dtru_fps;     /*        and frequency (ft/s)                     */
-    igi_real e_po_ft;      /* ALTIMETER, design A: baro bias                  */
-    igi_real e_hsf;        /*        A: baro scale factor (-)                 */
+    igi_real e_po_ft;      /* ALTIMETER, designs A, D: baro bias              */
+    igi_real e_hsf;        /*        A, D: baro scale factor (-)              */
     igi_real e_bh_ft;      /*        B: baro bias                             */
     igi_real e_seff;       /*        C: effective scale factor (-)            */
 } igi_feedback;
@@ -911,7 +1037,8 @@ typedef struct igi_feedback {
  * the corrected INS.  The U-D factors are unchanged: shifting the INS and
  * the estimate by the same deterministic amount leaves the estimation
  * error, hence its covariance, as it was.  The gyro drifts and daz are not
- * fed back [choice].  groups = 0 hands out zeros and changes nothing.
+ * fed back [choice], nor D's ab_x, ab_y (the INS takes no accelerometer
+ * compensation).  groups = 0 hands out zeros and changes nothing.
  * Pre: initialized; no INS step pending (call after the cycle's
  * measurements); groups within IGI_FB_ALL.
  * Returns IGI_OK; IGI_ERR_NULL (f, fb); IGI_ERR_ORDER (not initialized, or
