@@ -1,7 +1,8 @@
 /*
  * filter_accum.c -- accumulation at the INS rate between time updates
  * (igi_filter_ins_sample): the transition matrix Phi, the cycle's dt and
- * velocity change, and the INS state at the end of the cycle.
+ * velocity change, and the INS state at the end of the cycle; the cycle's
+ * process-noise inputs from them (igi__cycle_inputs).
  */
 #include <string.h>
 
@@ -13,8 +14,34 @@ void igi__cycle_reset(igi_filter *f)
     f->cyc_dt_s = IGI_R(0.0);
     f->cyc_dv_e_fps = IGI_R(0.0);
     f->cyc_dv_n_fps = IGI_R(0.0);
+    f->cyc_dv_u_fps = IGI_R(0.0);
     f->cyc_h0_ft = f->nav.alt_ft;
     f->n_pending = 0u;
+}
+
+void igi__cycle_inputs(const igi_filter *f, igi_cycle *c, igi_real fcyc[3])
+{
+    const igi_real *const v = f->nav.v_enu_fps;
+    c->dt_s = f->cyc_dt_s;
+    c->speed_fps = IGI_SQRT((v[0] * v[0]) + (v[1] * v[1]) + (v[2] * v[2]));
+    c->dvh_fps = IGI_SQRT((f->cyc_dv_e_fps * f->cyc_dv_e_fps)
+                          + (f->cyc_dv_n_fps * f->cyc_dv_n_fps));
+    c->alt_ft = f->nav.alt_ft;
+    c->dalt_ft = f->nav.alt_ft - f->cyc_h0_ft;
+    /* the cycle's mean specific force and its change from the previous
+     * cycle's (design D's ab noise; 0 at the first cycle after init) */
+    fcyc[0] = f->cyc_dv_e_fps / f->cyc_dt_s;
+    fcyc[1] = f->cyc_dv_n_fps / f->cyc_dt_s;
+    fcyc[2] = f->cyc_dv_u_fps / f->cyc_dt_s;
+    if (f->fcyc_prev_ok != 0u) {
+        const igi_real de = fcyc[0] - f->fcyc_prev_fps2[0];
+        const igi_real dn = fcyc[1] - f->fcyc_prev_fps2[1];
+        c->dfz_fps2 = fcyc[2] - f->fcyc_prev_fps2[2];
+        c->dfh_fps2 = IGI_SQRT((de * de) + (dn * dn));
+    } else {
+        c->dfz_fps2 = IGI_R(0.0);
+        c->dfh_fps2 = IGI_R(0.0);
+    }
 }
 
 /*
@@ -59,6 +86,47 @@ static const unsigned char grp_k[N_GROUPS][9] = {
 };
 static const unsigned char grp_kn[N_GROUPS] = { 9u, 9u, 8u };
 
+/* Per core row r of F dt, the steps of its row of A: f_k the row of F dt
+ * whose pattern is added (the row's own first, then the columns k of
+ * F's row that have a row of F, increasing: the drifts' rows are zero),
+ * f_kc the column of the factor h = F dt_rk / 2 (column DLON, which F dt
+ * lacks, holds 2 for the row's own term: h = 1). */
+static const unsigned char f_k[IGI_FILTER_PHI_CORE_ROWS][10] = {
+    { IGI_ST_DLON, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, 0u, 0u, 0u, 0u, 0u, 0u },
+    { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVN, 0u, 0u, 0u, 0u, 0u, 0u, 0u },
+    { IGI_ST_DH, IGI_ST_DH, IGI_ST_DVZ, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u },
+    { IGI_ST_DVE, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_N,
+      IGI_ST_EPS_Z, 0u, 0u },
+    { IGI_ST_DVN, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_E,
+      IGI_ST_EPS_Z, 0u, 0u },
+    { IGI_ST_DVZ, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_EPS_E,
+      IGI_ST_EPS_N, IGI_ST_DAZ, IGI_ST_ALT0, IGI_ST_ALT1 },
+    { IGI_ST_EPS_E, IGI_ST_DH, IGI_ST_DVN, IGI_ST_EPS_N, IGI_ST_EPS_Z, 0u, 0u, 0u, 0u, 0u },
+    { IGI_ST_EPS_N, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_Z, 0u, 0u,
+      0u, 0u },
+    { IGI_ST_EPS_Z, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_N, 0u, 0u,
+      0u, 0u },
+    { IGI_ST_DAZ, IGI_ST_DH, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u, 0u }
+};
+static const unsigned char f_kc[IGI_FILTER_PHI_CORE_ROWS][10] = {
+    { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, 0u, 0u, 0u, 0u, 0u, 0u },
+    { 0u, IGI_ST_DH, IGI_ST_DVN, 0u, 0u, 0u, 0u, 0u, 0u, 0u },
+    { 0u, IGI_ST_DH, IGI_ST_DVZ, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u },
+    { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_N,
+      IGI_ST_EPS_Z, 0u, 0u },
+    { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_E,
+      IGI_ST_EPS_Z, 0u, 0u },
+    { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_EPS_E, IGI_ST_EPS_N,
+      IGI_ST_DAZ, IGI_ST_ALT0, IGI_ST_ALT1 },
+    { 0u, IGI_ST_DH, IGI_ST_DVN, IGI_ST_EPS_N, IGI_ST_EPS_Z, 0u, 0u, 0u, 0u, 0u },
+    { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_Z, 0u, 0u, 0u, 0u },
+    { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_N, 0u, 0u, 0u, 0u },
+    { 0u, IGI_ST_DH, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u, 0u }
+};
+static const unsigned char f_kn[IGI_FILTER_PHI_CORE_ROWS] = {
+    4u, 3u, 5u, 8u, 8u, 10u, 5u, 6u, 6u, 4u
+};
+
 /*
  * The core rows of A = F dt + (F dt)^2 / 2 into a[r][j] for the 14
  * columns j the product reads (1..8 and 11..16, zeros included), from F
@@ -72,46 +140,6 @@ static const unsigned char grp_kn[N_GROUPS] = { 9u, 9u, 8u };
 static void a_core(igi_real fd[IGI_FILTER_PHI_CORE_ROWS][IGI_NS], const igi_real fdiag[IGI_NS],
                    igi_real a[IGI_FILTER_PHI_CORE_ROWS][IGI_NS])
 {
-    /* Per core row r of F dt, the steps of its row of A: f_k the row of F dt
-     * whose pattern is added (the row's own first, then the columns k of
-     * F's row that have a row of F, increasing: the drifts' rows are zero),
-     * f_kc the column of the factor h = F dt_rk / 2 (column DLON, which F dt
-     * lacks, holds 2 for the row's own term: h = 1). */
-    static const unsigned char f_k[IGI_FILTER_PHI_CORE_ROWS][10] = {
-        { IGI_ST_DLON, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, 0u, 0u, 0u, 0u, 0u, 0u },
-        { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVN, 0u, 0u, 0u, 0u, 0u, 0u, 0u },
-        { IGI_ST_DH, IGI_ST_DH, IGI_ST_DVZ, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u },
-        { IGI_ST_DVE, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_N,
-          IGI_ST_EPS_Z, 0u, 0u },
-        { IGI_ST_DVN, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_E,
-          IGI_ST_EPS_Z, 0u, 0u },
-        { IGI_ST_DVZ, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_EPS_E,
-          IGI_ST_EPS_N, IGI_ST_DAZ, IGI_ST_ALT0, IGI_ST_ALT1 },
-        { IGI_ST_EPS_E, IGI_ST_DH, IGI_ST_DVN, IGI_ST_EPS_N, IGI_ST_EPS_Z, 0u, 0u, 0u, 0u, 0u },
-        { IGI_ST_EPS_N, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_Z, 0u, 0u,
-          0u, 0u },
-        { IGI_ST_EPS_Z, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_N, 0u, 0u,
-          0u, 0u },
-        { IGI_ST_DAZ, IGI_ST_DH, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u, 0u }
-    };
-    static const unsigned char f_kc[IGI_FILTER_PHI_CORE_ROWS][10] = {
-        { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, 0u, 0u, 0u, 0u, 0u, 0u },
-        { 0u, IGI_ST_DH, IGI_ST_DVN, 0u, 0u, 0u, 0u, 0u, 0u, 0u },
-        { 0u, IGI_ST_DH, IGI_ST_DVZ, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u },
-        { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_N,
-          IGI_ST_EPS_Z, 0u, 0u },
-        { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_E,
-          IGI_ST_EPS_Z, 0u, 0u },
-        { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_EPS_E, IGI_ST_EPS_N,
-          IGI_ST_DAZ, IGI_ST_ALT0, IGI_ST_ALT1 },
-        { 0u, IGI_ST_DH, IGI_ST_DVN, IGI_ST_EPS_N, IGI_ST_EPS_Z, 0u, 0u, 0u, 0u, 0u },
-        { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_Z, 0u, 0u, 0u, 0u },
-        { 0u, IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_N, 0u, 0u, 0u, 0u },
-        { 0u, IGI_ST_DH, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u, 0u }
-    };
-    static const unsigned char f_kn[IGI_FILTER_PHI_CORE_ROWS] = {
-        4u, 3u, 5u, 8u, 8u, 10u, 5u, 6u, 6u, 4u
-    };
     size_t r;
     size_t t;
     for (r = 0u; r < (size_t)IGI_FILTER_PHI_CORE_ROWS; ++r) {
@@ -461,7 +489,76 @@ static igi_real rows3_hi(const igi_filter *f, igi_real a[IGI_FILTER_PHI_CORE_ROW
 }
 
 /*
- * The daz row of Phi + A Phi into out (columns 1..16), from A's row ad:
+ * Design D: the columns ab_x, ab_y of A's core rows (a[r][IGI_ST_D_ABX],
+ * a[r][IGI_ST_D_ABY]), as a_core forms the others: the row's own F dt
+ * entry (fd[r][IGI_ST_DLON] holds 2 from a_core: h = 1), then (F dt_rk / 2)
+ * F dt_k,ab for the k of the row's steps that have ab columns in F (dve,
+ * dvn; ab's own rows of F are zero), k increasing.  fd's ab columns are
+ * read only in the rows dve and dvn, the only ones igi_model_build_fdt
+ * writes them in.
+ */
+static void a_ab(igi_real fd[IGI_FILTER_PHI_CORE_ROWS][IGI_NS],
+                 igi_real a[IGI_FILTER_PHI_CORE_ROWS][IGI_NS])
+{
+    size_t r;
+    size_t t;
+    for (r = 0u; r < (size_t)IGI_FILTER_PHI_CORE_ROWS; ++r) {
+        const igi_real *const fi = fd[r];
+        igi_real cx = IGI_R(0.0);
+        igi_real cy = IGI_R(0.0);
+        for (t = 0u; t < f_kn[r]; ++t) {
+            const size_t k = f_k[r][t];
+            if ((k == (size_t)IGI_ST_DVE) || (k == (size_t)IGI_ST_DVN)) {
+                const igi_real h = IGI_R(0.5) * fi[f_kc[r][t]];
+                cx += h * fd[k][IGI_ST_D_ABX];
+                cy += h * fd[k][IGI_ST_D_ABY];
+            }
+        }
+        a[r][IGI_ST_D_ABX] = cx;
+        a[r][IGI_ST_D_ABY] = cy;
+    }
+}
+
+/*
+ * Design D: the columns ab_x, ab_y of the nine navigation core rows of
+ * Phi + A Phi into m: Phi_rj + sum over the core k of the row's group
+ * (grp_k, increasing; daz last, after the drifts and before the design
+ * states, whose rows of Phi are diagonal: zero in these columns but k = j)
+ * of A_rk Phi_kj, then A_rj Phi_jj.  Returns the sum of the entries
+ * written (for the finiteness test).
+ */
+static igi_real rows_ab(const igi_filter *f, igi_real a[IGI_FILTER_PHI_CORE_ROWS][IGI_NS],
+                        igi_real m[IGI_FILTER_PHI_CORE_ROWS][IGI_NS])
+{
+    const igi_real px = f->phi_diag[IGI_ST_D_ABX];
+    const igi_real py = f->phi_diag[IGI_ST_D_ABY];
+    igi_real sum = IGI_R(0.0);
+    size_t g;
+    size_t i;
+    size_t t;
+    for (g = 0u; g < N_GROUPS; ++g) {
+        for (i = 0u; i < 3u; ++i) {
+            const size_t r = grp_rows[g][i];
+            const igi_real *const ar = a[r];
+            igi_real ux = f->phi_core[r][IGI_ST_D_ABX];
+            igi_real uy = f->phi_core[r][IGI_ST_D_ABY];
+            for (t = 0u; t < grp_kn[g]; ++t) {
+                const size_t c = grp_k[g][t];
+                ux += ar[c] * f->phi_core[c][IGI_ST_D_ABX];
+                uy += ar[c] * f->phi_core[c][IGI_ST_D_ABY];
+            }
+            ux += ar[IGI_ST_D_ABX] * px;
+            uy += ar[IGI_ST_D_ABY] * py;
+            m[r][IGI_ST_D_ABX] = ux;
+            m[r][IGI_ST_D_ABY] = uy;
+            sum += ux + uy;
+        }
+    }
+    return sum;
+}
+
+/*
+ * The daz row of Phi + A Phi into out (columns 1..n-1), from A's row ad:
  * k = DH, then DVZ (A's only navigation columns in this row; its drift
  * entries are zero), then the altimeter k = j.  Returns the sum of the
  * entries written (TU and TRU's are +0).
@@ -475,7 +572,7 @@ static igi_real daz_row(const igi_filter *f, const igi_real *ad, igi_real *out)
     const igi_real a5 = ad[IGI_ST_DVZ];
     igi_real sum = IGI_R(0.0);
     size_t j;
-    for (j = (size_t)IGI_ST_DLAT; j < IGI_N_MAX; ++j) {
+    for (j = (size_t)IGI_ST_DLAT; j < f->n; ++j) {
         igi_real v = x[j] + (a2 * p2[j]);
         v += a5 * p5[j];
         if (j >= IGI_N_COMMON) {
@@ -519,6 +616,9 @@ static igi_status phi_accumulate(igi_filter *f, const igi_real fdiag[IGI_NS],
     size_t i;
 
     a_core(fd, fdiag, a);
+    if (f->n > (size_t)IGI_ST_D_ABY) {
+        a_ab(fd, a);                    /* design D's accelerometer columns */
+    }
     /* the clock: A(tu, tru), A(tru, tru) */
     a_tu_tru = fd_tu_tru + ((IGI_R(0.5) * fd_tu_tru) * fdiag[IGI_ST_TRU]);
     a_tru = fdiag[IGI_ST_TRU] + ((IGI_R(0.5) * fdiag[IGI_ST_TRU]) * fdiag[IGI_ST_TRU]);
@@ -526,6 +626,9 @@ static igi_status phi_accumulate(igi_filter *f, const igi_real fdiag[IGI_NS],
     for (g = 0u; g < N_GROUPS; ++g) {
         sum += rows3_lo(f, a, m, g);
         sum += rows3_hi(f, a, m, g);
+    }
+    if (f->n > (size_t)IGI_ST_D_ABY) {
+        sum += rows_ab(f, a, m);
     }
     sum += daz_row(f, a[IGI_PHI_ROW_DAZ], m[IGI_PHI_ROW_DAZ]);
     tu_tru_new = f->phi_tu_tru + (a_tu_tru * p_tru);
@@ -541,12 +644,13 @@ static igi_status phi_accumulate(igi_filter *f, const igi_real fdiag[IGI_NS],
     if (!((sum - sum) == IGI_R(0.0))) {
         return IGI_ERR_NUMERIC;
     }
-    /* the changed columns only: DLON, TU and TRU stay as they are */
+    /* the changed columns only: DLON, TU and TRU stay as they are, and
+     * the columns past the design's states (zero since igi__phi_identity) */
     for (r = 0u; r < (size_t)IGI_FILTER_PHI_CORE_ROWS; ++r) {
         (void)memcpy(&f->phi_core[r][IGI_ST_DLAT], &m[r][IGI_ST_DLAT],
                      (size_t)IGI_ST_EPS_Z * sizeof(igi_real));
         (void)memcpy(&f->phi_core[r][IGI_ST_DXF], &m[r][IGI_ST_DXF],
-                     (IGI_N_MAX - (size_t)IGI_ST_DXF) * sizeof(igi_real));
+                     (f->n - (size_t)IGI_ST_DXF) * sizeof(igi_real));
     }
     f->phi_tu_tru = tu_tru_new;
     f->phi_diag[IGI_ST_TRU] = tru_new;
@@ -635,6 +739,7 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     f->cyc_dt_s += dt;
     f->cyc_dv_e_fps += s->dv_enu_fps[0];
     f->cyc_dv_n_fps += s->dv_enu_fps[1];
+    f->cyc_dv_u_fps += s->dv_enu_fps[2];
     f->n_pending += 1u;
     f->nav.t_us = s->t_us;
     f->nav.lat_rad = s->lat_rad;

@@ -13,7 +13,8 @@
 
 static int design_known(igi_design d)
 {
-    return (d == IGI_DESIGN_A) || (d == IGI_DESIGN_B) || (d == IGI_DESIGN_C);
+    return (d == IGI_DESIGN_A) || (d == IGI_DESIGN_B) || (d == IGI_DESIGN_C)
+           || (d == IGI_DESIGN_D);
 }
 
 igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_signature)
@@ -138,7 +139,8 @@ typedef struct cfg_sigma0 {
     uint8_t designs;
 } cfg_sigma0;
 
-#define ALL_DESIGNS 7u
+#define ALL_DESIGNS 15u
+#define DESIGNS_A_D 9u   /* A's altimeter states, which D has too */
 static const cfg_sigma0 cfg_sigma0s[] = {
     {"sigma0_dlon_rad", CFG_OFF(sigma0_dlon_rad), (uint8_t)IGI_ST_DLON, ALL_DESIGNS},
     {"sigma0_dlat_rad", CFG_OFF(sigma0_dlat_rad), (uint8_t)IGI_ST_DLAT, ALL_DESIGNS},
@@ -155,10 +157,13 @@ static const cfg_sigma0 cfg_sigma0s[] = {
     {"sigma0_dyf_rps", CFG_OFF(sigma0_dyf_rps), (uint8_t)IGI_ST_DYF, ALL_DESIGNS},
     {"sigma0_dzf_rps", CFG_OFF(sigma0_dzf_rps), (uint8_t)IGI_ST_DZF, ALL_DESIGNS},
     {"sigma0_daz_fps2", CFG_OFF(sigma0_daz_fps2), (uint8_t)IGI_ST_DAZ, ALL_DESIGNS},
-    {"sigma0_epo_ft", CFG_OFF(sigma0_epo_ft), (uint8_t)IGI_ST_A_EPO, 1u},
-    {"sigma0_ehsf", CFG_OFF(sigma0_ehsf), (uint8_t)IGI_ST_A_EHSF, 1u},
+    {"sigma0_epo_ft", CFG_OFF(sigma0_epo_ft), (uint8_t)IGI_ST_A_EPO, DESIGNS_A_D},
+    {"sigma0_ehsf", CFG_OFF(sigma0_ehsf), (uint8_t)IGI_ST_A_EHSF, DESIGNS_A_D},
     {"sigma0_ebh_ft", CFG_OFF(sigma0_ebh_ft), (uint8_t)IGI_ST_B_EBH, 2u},
-    {"sigma0_eseff", CFG_OFF(sigma0_eseff), (uint8_t)IGI_ST_C_ESEFF, 4u}
+    {"sigma0_eseff", CFG_OFF(sigma0_eseff), (uint8_t)IGI_ST_C_ESEFF, 4u},
+    /* D's two accelerometer states share one sigma0 */
+    {"sigma0_abh_fps2", CFG_OFF(sigma0_abh_fps2), (uint8_t)IGI_ST_D_ABX, 8u},
+    {"sigma0_abh_fps2", CFG_OFF(sigma0_abh_fps2), (uint8_t)IGI_ST_D_ABY, 8u}
 };
 #define N_CFG_SIGMA0 (sizeof(cfg_sigma0s) / sizeof(cfg_sigma0s[0]))
 
@@ -227,6 +232,8 @@ static igi_status check_fields(const igi_filter_config *c, unsigned phase,
         {"sigma_prr_fps", IGI_FILTER_MIN_SIGMA_PRR_FPS, IGI_FILTER_MAX_SIGMA_PRR_FPS,
          CFG_OFF(sigma_prr_fps), CFG_POS_HI},
         {"gate_sigma", R0, R0, CFG_OFF(gate_sigma), IGI_CFG_NONNEG},
+        {"sigma_baro_ft", IGI_FILTER_MIN_SIGMA_BARO_FT, IGI_FILTER_MAX_SIGMA_BARO_FT,
+         CFG_OFF(sigma_baro_ft), CFG_POS_HI},
         {"sigma_max_rad", R0, IGI_FILTER_MAX_SIGMA_MAX_RAD, CFG_OFF(sigma_max_rad),
          CFG_NONNEG_HI},
         {"vel_floor_fps", R0, IGI_FILTER_MAX_VEL_FLOOR_FPS, CFG_OFF(vel_floor_fps),
@@ -236,6 +243,8 @@ static igi_status check_fields(const igi_filter_config *c, unsigned phase,
         {"sigma_asd_rps_per_fps2", R0, IGI_FILTER_MAX_SIGMA_ASD, CFG_OFF(sigma_asd_rps_per_fps2),
          CFG_NONNEG_HI},
         {"n_abz_fps2sq_ps", R0, IGI_FILTER_MAX_N_ABZ, CFG_OFF(n_abz_fps2sq_ps), CFG_NONNEG_HI},
+        {"tilt_q_floor_rad2ps", R0, IGI_FILTER_MAX_TILT_Q_FLOOR, CFG_OFF(tilt_q_floor_rad2ps),
+         CFG_NONNEG_HI},
         {"n_tu_ft2ps", R0, IGI_FILTER_MAX_N_TU_FT2PS, CFG_OFF(n_tu_ft2ps), CFG_NONNEG_HI},
         {"sigma_tru_fps", IGI_FILTER_MIN_SIGMA_TRU_FPS, IGI_FILTER_ENV_CLOCK_FPS,
          CFG_OFF(sigma_tru_fps), CFG_NONNEG_HI},
@@ -252,6 +261,16 @@ static igi_status check_fields(const igi_filter_config *c, unsigned phase,
         {"beta_hsf_ps", R0, IGI_FILTER_MAX_BETA_PS, CFG_OFF(beta_hsf_ps), CFG_NONNEG_HI},
         {"min_alt_c_ft", IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT,
          CFG_OFF(min_alt_c_ft), CFG_POS_HI},
+        /* design D's (checked whatever the design, as the altimeter fields) */
+        {"n_abh_fps2sq_ps", R0, IGI_FILTER_MAX_N_ABH, CFG_OFF(n_abh_fps2sq_ps), CFG_NONNEG_HI},
+        {"sigma_mis_v_rad", R0, IGI_FILTER_MAX_SIGMA_MIS_RAD, CFG_OFF(sigma_mis_v_rad),
+         CFG_NONNEG_HI},
+        {"sigma_mis_h_rad", R0, IGI_FILTER_MAX_SIGMA_MIS_RAD, CFG_OFF(sigma_mis_h_rad),
+         CFG_NONNEG_HI},
+        {"sigma_gz_fps2", R0, IGI_FILTER_MAX_SIGMA_GZ_FPS2, CFG_OFF(sigma_gz_fps2),
+         CFG_NONNEG_HI},
+        {"d_gz_ft", IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT, CFG_OFF(d_gz_ft),
+         CFG_POS_HI},
         /* the step and cycle ceilings are checked on their own (max_dt_s <= max_cycle_s) */
         {"max_dt_s", R0, R0, CFG_OFF(max_dt_s), IGI_CFG_POS},
         {"max_cycle_s", R0, R0, CFG_OFF(max_cycle_s), IGI_CFG_POS}
@@ -439,6 +458,10 @@ static igi_status check_variances(const igi_filter_config *c, igi_config_fault *
     }
     if (!variance_usable(c->sigma_prr_fps * c->sigma_prr_fps)) {
         return igi__fault(fault, IGI_ERR_RANGE, "sigma_prr_fps", IGI_WHY_VARIANCE, c->sigma_prr_fps,
+                    igi__not_a_number());
+    }
+    if (!variance_usable(c->sigma_baro_ft * c->sigma_baro_ft)) {
+        return igi__fault(fault, IGI_ERR_RANGE, "sigma_baro_ft", IGI_WHY_VARIANCE, c->sigma_baro_ft,
                     igi__not_a_number());
     }
     return IGI_OK;

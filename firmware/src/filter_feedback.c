@@ -57,16 +57,18 @@ static void collect(const igi_filter *f, uint32_t groups, igi_feedback *fb,
         zero[IGI_ST_TRU] = 1u;
     }
     if ((groups & IGI_FB_ALTIMETER) != 0u) {
-        if (f->cfg.design == IGI_DESIGN_A) {
-            fb->e_po_ft = est_of(f, IGI_ST_A_EPO);
-            fb->e_hsf = est_of(f, IGI_ST_A_EHSF);
+        if ((f->cfg.design == IGI_DESIGN_A) || (f->cfg.design == IGI_DESIGN_D)) {
+            fb->e_po_ft = est_of(f, IGI_ST_A_EPO);   /* = IGI_ST_D_EPO */
+            fb->e_hsf = est_of(f, IGI_ST_A_EHSF);    /* = IGI_ST_D_EHSF */
         } else if (f->cfg.design == IGI_DESIGN_B) {
             fb->e_bh_ft = est_of(f, IGI_ST_B_EBH);
         } else {
             fb->e_seff = est_of(f, IGI_ST_C_ESEFF);
         }
+        /* the design's altimeter states; D's ab_x, ab_y are never fed
+         * back (the INS takes no accelerometer compensation) */
         for (i = IGI_FILTER_COMMON_STATES; i < f->n; ++i) {
-            zero[i] = 1u;
+            zero[i] = (i < (size_t)IGI_ST_D_ABX) ? 1u : 0u;
         }
     }
 }

@@ -1,9 +1,10 @@
 /*
- * filter_model.c -- the 15 states common to the three designs: the
+ * filter_model.c -- the 15 states common to the four designs: the
  * fundamental matrix F (Table 2-2a with the docs/spec/truth_model.md section 2 fix, Table 2-2b
  * with the design's altimeter states, the gyro-drift 3x3 of Table 2-2c, the
  * clock of Fig. 3-1, Eq. 3-6) and the CIRIS process noise (Eqs. 3-1, 3-2,
- * 3-3, 3-7, gyro random walks).  Both are produced directly in the internal
+ * 3-3, 3-7, gyro random walks; the tilt floor; design D's coupling of its
+ * accelerometer states and its Q, docs/filter.md).  Both are produced directly in the internal
  * (scaled) units: F_s = S F S^-1, Q_s = S Q S.
  */
 #include "igi_internal.h"
@@ -16,6 +17,7 @@ igi_status igi_model_alt_info(igi_design design, size_t *n_alt,
     case IGI_DESIGN_A: return igi_alt_a_info(n_alt, scale, name);
     case IGI_DESIGN_B: return igi_alt_b_info(n_alt, scale, name);
     case IGI_DESIGN_C: return igi_alt_c_info(n_alt, scale, name);
+    case IGI_DESIGN_D: return igi_alt_d_info(n_alt, scale, name);
     default: break;             /* not a design: below */
     }
     return IGI_ERR_DESIGN;
@@ -28,6 +30,7 @@ igi_status igi_model_alt_terms(const igi_filter_config *cfg, igi_real alt_ft,
     case IGI_DESIGN_A: return igi_alt_a_terms(cfg, alt_ft, speed_fps, t);
     case IGI_DESIGN_B: return igi_alt_b_terms(cfg, alt_ft, speed_fps, t);
     case IGI_DESIGN_C: return igi_alt_c_terms(cfg, alt_ft, speed_fps, t);
+    case IGI_DESIGN_D: return igi_alt_d_terms(cfg, alt_ft, speed_fps, t);
     default: break;
     }
     return IGI_ERR_DESIGN;
@@ -40,6 +43,7 @@ static igi_status model_alt_q(const igi_filter_config *cfg, const igi_cycle *c,
     case IGI_DESIGN_A: return igi_alt_a_q(cfg, c, q);
     case IGI_DESIGN_B: return igi_alt_b_q(cfg, c, q);
     case IGI_DESIGN_C: return igi_alt_c_q(cfg, c, q);
+    case IGI_DESIGN_D: return igi_alt_d_q(cfg, c, q);
     default: break;
     }
     return IGI_ERR_DESIGN;
@@ -81,6 +85,12 @@ static igi_status alt_envelope(igi_design design, igi_real env[IGI_MAX_ALT_STATE
     case IGI_DESIGN_C:
         env[IGI_ALT_IDX(IGI_ST_C_ESEFF)] = IGI_FILTER_ENV_SEFF * IGI_SCALE_MILLI;
         env[IGI_ALT_IDX(IGI_ST_ALT1)] = IGI_R(0.0);
+        return IGI_OK;
+    case IGI_DESIGN_D:
+        env[IGI_ALT_IDX(IGI_ST_D_EPO)] = IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE;
+        env[IGI_ALT_IDX(IGI_ST_D_EHSF)] = IGI_FILTER_ENV_HSF * IGI_SCALE_MILLI;
+        env[IGI_ALT_IDX(IGI_ST_D_ABX)] = IGI_FILTER_ENV_ACC_FPS2 * IGI_SCALE_ACC_UG_PER_FPS2;
+        env[IGI_ALT_IDX(IGI_ST_D_ABY)] = IGI_FILTER_ENV_ACC_FPS2 * IGI_SCALE_ACC_UG_PER_FPS2;
         return IGI_OK;
     default:
         break;
@@ -189,6 +199,10 @@ igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char h
     for (i = 0u; i < IGI_N_COMMON; ++i) {
         lo[i] = f_span_lo[i];
         hi[i] = (f_span_hi[i] == ALT_END) ? (unsigned char)n : f_span_hi[i];
+    }
+    if (n > (size_t)IGI_ST_D_ABY) {   /* design D: dve, dvn take ab_x, ab_y */
+        hi[IGI_ST_DVE] = (unsigned char)n;
+        hi[IGI_ST_DVN] = (unsigned char)n;
     }
     for (i = IGI_N_COMMON; i < n; ++i) {   /* altimeter: diagonal */
         lo[i] = (unsigned char)i;
@@ -358,8 +372,18 @@ igi_status igi_model_build_fdt(const igi_filter_config *cfg, size_t n,
     *tu_tru = dt_s;
     diag[IGI_ST_TRU] = -cfg->beta_tru_ps * dt_s;
 
+    /* Design D: the platform-frame accelerometer errors rotated to E, N
+     * (platform x at wander angle alpha from east, Eq. 2-5) */
+    if (cfg->design == IGI_DESIGN_D) {
+        r_dve[IGI_ST_D_ABX] = fdt(ca, RT_1_G, dt_s);
+        r_dve[IGI_ST_D_ABY] = fdt(-sa, RT_1_G, dt_s);
+        r_dvn[IGI_ST_D_ABX] = fdt(sa, RT_1_G, dt_s);
+        r_dvn[IGI_ST_D_ABY] = fdt(ca, RT_1_G, dt_s);
+    }
+
     /* Table 2-2b: the altimeter columns and rows; zero for a state the
-     * design lacks (n = 16: column and row IGI_ST_ALT1) */
+     * design lacks (n = 16: column and row IGI_ST_ALT1; D's ab_x, ab_y:
+     * zero delta h_b coefficients and self terms) */
     for (i = 0u; i < IGI_N_ALT; ++i) {
         const size_t k = IGI_N_COMMON + i;
         if (i < alt.n_alt) {
@@ -394,9 +418,9 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
         { IGI_ST_DH, IGI_ST_DVN, 0u, 0u, 0u, 0u, 0u, 0u, 0u },
         { IGI_ST_DH, IGI_ST_DVZ, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u },
         { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_N,
-          IGI_ST_EPS_Z, 0u, 0u },
+          IGI_ST_EPS_Z, IGI_ST_D_ABX, IGI_ST_D_ABY },
         { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_E,
-          IGI_ST_EPS_Z, 0u, 0u },
+          IGI_ST_EPS_Z, IGI_ST_D_ABX, IGI_ST_D_ABY },
         { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_EPS_E, IGI_ST_EPS_N,
           IGI_ST_DAZ, IGI_ST_ALT0, IGI_ST_ALT1 },
         { IGI_ST_DH, IGI_ST_DVN, IGI_ST_EPS_N, IGI_ST_EPS_Z, IGI_ST_DXF, IGI_ST_DYF, 0u, 0u, 0u },
@@ -406,7 +430,7 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
         { IGI_ST_DH, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u, 0u }
     };
     static const unsigned char f_core_len[IGI_FILTER_PHI_CORE_ROWS] = {
-        3u, 2u, 4u, 7u, 7u, 9u, 6u, 7u, 6u, 3u
+        3u, 2u, 4u, 9u, 9u, 9u, 6u, 7u, 6u, 3u
     };
     igi_real core[IGI_FILTER_PHI_CORE_ROWS][IGI_NS];
     igi_real diag[IGI_NS];
@@ -466,9 +490,16 @@ igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
         q[i] = IGI_R(0.0);
     }
     man = IGI_R(2.0) * c->speed_fps * c->dvh_fps;  /* 2 v |dv_h| */
-    q_vel = (cfg->sigma_max_rad * cfg->sigma_max_rad * man)
-          + (cfg->vel_floor_fps * cfg->vel_floor_fps
-             * (c->dt_s / cfg->vel_floor_period_s));                   /* Eq. 3-1 */
+    if (cfg->design == IGI_DESIGN_D) {
+        /* D: Eq. 3-1's velocity floor only; its sigma_max term (the
+         * accelerometer error proportional to the horizontal specific
+         * force) is D's ab states' noise (alt_d.c) */
+        q_vel = cfg->vel_floor_fps * cfg->vel_floor_fps * (c->dt_s / cfg->vel_floor_period_s);
+    } else {
+        q_vel = (cfg->sigma_max_rad * cfg->sigma_max_rad * man)
+              + (cfg->vel_floor_fps * cfg->vel_floor_fps
+                 * (c->dt_s / cfg->vel_floor_period_s));               /* Eq. 3-1 */
+    }
     q_att = cfg->sigma_asd_rps_per_fps2 * cfg->sigma_asd_rps_per_fps2 * man; /* Eq. 3-2 */
 
     /* positions: no process noise (Section 3.1) */
@@ -478,6 +509,13 @@ igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
     q[IGI_ST_EPS_E] = q_att;
     q[IGI_ST_EPS_N] = q_att;
     q[IGI_ST_EPS_Z] = q_att;
+    if (cfg->tilt_q_floor_rad2ps > IGI_R(0.0)) {
+        /* the tilt floor, level axes (every design; 0 = off leaves the
+         * report's Q as it was, bit for bit) */
+        const igi_real q_floor = cfg->tilt_q_floor_rad2ps * c->dt_s;
+        q[IGI_ST_EPS_E] += q_floor;
+        q[IGI_ST_EPS_N] += q_floor;
+    }
     q[IGI_ST_TU] = cfg->n_tu_ft2ps * c->dt_s;
     q[IGI_ST_TRU] = IGI_R(2.0) * cfg->beta_tru_ps * cfg->sigma_tru_fps
                     * cfg->sigma_tru_fps * c->dt_s;                    /* Eq. 3-3 */
@@ -485,6 +523,12 @@ igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
     q[IGI_ST_DYF] = cfg->n_gyro_r2ps3[1] * c->dt_s;
     q[IGI_ST_DZF] = cfg->n_gyro_r2ps3[2] * c->dt_s;
     q[IGI_ST_DAZ] = cfg->n_abz_fps2sq_ps * c->dt_s;                    /* Eq. 3-7 */
+    if (cfg->design == IGI_DESIGN_D) {
+        /* D: the vertical gravity disturbance (Table 2-5: sigma_gz over
+         * d_gz) as a random walk of the vertical acceleration error */
+        q[IGI_ST_DAZ] += IGI_R(2.0) * (c->speed_fps / cfg->d_gz_ft) * cfg->sigma_gz_fps2
+                         * cfg->sigma_gz_fps2 * c->dt_s;
+    }
     for (i = IGI_N_COMMON; i < n; ++i) {
         q[i] = alt_q[i - IGI_N_COMMON];
     }

@@ -15,7 +15,7 @@ igi_status igi_filter_time_update(igi_filter *f)
     igi_real x_new[IGI_FILTER_MAX_STATES];
     size_t sel[IGI_FILTER_MAX_STATES];
     igi_cycle c;
-    const igi_real *v;
+    igi_real fcyc[3];
     size_t n;
     size_t i;
     size_t j;
@@ -34,13 +34,7 @@ igi_status igi_filter_time_update(igi_filter *f)
         return IGI_ERR_ORDER;
     }
     n = f->n;
-    v = f->nav.v_enu_fps;
-    c.dt_s = f->cyc_dt_s;
-    c.speed_fps = IGI_SQRT((v[0] * v[0]) + (v[1] * v[1]) + (v[2] * v[2]));
-    c.dvh_fps = IGI_SQRT((f->cyc_dv_e_fps * f->cyc_dv_e_fps)
-                         + (f->cyc_dv_n_fps * f->cyc_dv_n_fps));
-    c.alt_ft = f->nav.alt_ft;
-    c.dalt_ft = f->nav.alt_ft - f->cyc_h0_ft;
+    igi__cycle_inputs(f, &c, fcyc);
     st = igi_model_q(&f->cfg, n, f->scale, &c, q_s);
     if (st != IGI_OK) {
         return st;
@@ -102,6 +96,10 @@ igi_status igi_filter_time_update(igi_filter *f)
         f->q_last[i] = q_s[i];
     }
     f->nav_x = f->nav;
+    for (i = 0u; i < 3u; ++i) {
+        f->fcyc_prev_fps2[i] = fcyc[i];
+    }
+    f->fcyc_prev_ok = 1u;
     igi__cycle_reset(f);
     f->n_cycles += 1u;
     return IGI_OK;

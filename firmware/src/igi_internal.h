@@ -40,6 +40,14 @@ IGI_STATIC_ASSERT(vel_states_contiguous,
                   IGI_ST_DVN == IGI_ST_DVE + 1 && IGI_ST_DVZ == IGI_ST_DVE + 2);
 IGI_STATIC_ASSERT(alt_states_follow_common,
                   IGI_ST_ALT0 == IGI_FILTER_COMMON_STATES && IGI_ST_ALT1 == IGI_ST_ALT0 + 1);
+IGI_STATIC_ASSERT(design_states_contiguous,
+                  IGI_ST_ALT2 == IGI_ST_ALT1 + 1 && IGI_ST_ALT3 == IGI_ST_ALT2 + 1
+                  && IGI_ST_ALT3 + 1 == IGI_FILTER_MAX_STATES);
+/* D's altimeter states are A's (the feedback and the readouts rely on it),
+ * its accelerometer states the last two (n > IGI_ST_D_ABY only for D). */
+IGI_STATIC_ASSERT(design_d_layout,
+                  IGI_ST_D_EPO == IGI_ST_A_EPO && IGI_ST_D_EHSF == IGI_ST_A_EHSF
+                  && IGI_ST_D_ABX == IGI_ST_ALT2 && IGI_ST_D_ABY == IGI_ST_ALT3);
 /* Position of an altimeter state within the igi_alt_* arrays. */
 #define IGI_ALT_IDX(state) ((size_t)(state) - (size_t)IGI_ST_ALT0)
 
@@ -55,7 +63,7 @@ IGI_STATIC_ASSERT(alt_states_follow_common,
  */
 igi_status igi_trig_sincos(igi_real x_rad, igi_real *sin_x, igi_real *cos_x);
 
-/* ---- altimeter designs (alt_a.c, alt_b.c, alt_c.c) --------------------- */
+/* ---- design-specific states (alt_a.c, alt_b.c, alt_c.c, alt_d.c) ------- */
 
 /* One filter cycle's CIRIS inputs (accumulated by filter_accum.c). */
 typedef struct igi_cycle {
@@ -64,11 +72,15 @@ typedef struct igi_cycle {
     igi_real dvh_fps;     /* |(sum dv_e, sum dv_n)| over the cycle          */
     igi_real alt_ft;      /* INS altitude at the end of the cycle           */
     igi_real dalt_ft;     /* INS altitude change over the cycle             */
+    igi_real dfz_fps2;    /* change of the cycle's mean specific force (up)
+                             from the previous cycle's; 0 at the first     */
+    igi_real dfh_fps2;    /* norm of that change's east, north part; 0 at
+                             the first                                      */
 } igi_cycle;
 
 /* The altimeter states' entries of F, at one nav state (report units). */
 typedef struct igi_alt_terms {
-    size_t n_alt;                       /* 2 (A) or 1 (B, C)                 */
+    size_t n_alt;                       /* 2 (A), 1 (B, C), 4 (D)            */
     igi_real dhb[IGI_MAX_ALT_STATES];   /* d(delta h_b)/d(state), ft per unit */
     igi_real self_ps[IGI_MAX_ALT_STATES]; /* d(state')/d(state), 1/s        */
 } igi_alt_terms;
@@ -100,6 +112,13 @@ igi_status igi_alt_c_terms(const igi_filter_config *cfg, igi_real alt_ft,
 igi_status igi_alt_c_q(const igi_filter_config *cfg, const igi_cycle *c,
                        igi_real q[IGI_MAX_ALT_STATES]);
 
+igi_status igi_alt_d_info(size_t *n_alt, igi_real scale[IGI_MAX_ALT_STATES],
+                          const char *name[IGI_MAX_ALT_STATES]);
+igi_status igi_alt_d_terms(const igi_filter_config *cfg, igi_real alt_ft,
+                           igi_real speed_fps, igi_alt_terms *t);
+igi_status igi_alt_d_q(const igi_filter_config *cfg, const igi_cycle *c,
+                       igi_real q[IGI_MAX_ALT_STATES]);
+
 /* ---- filter_model.c: common model, dispatch to the design -------------- */
 
 /* Altimeter info/terms/Q of cfg->design (IGI_ERR_DESIGN if unknown). */
@@ -126,7 +145,7 @@ igi_status igi_model_scales(igi_design design, size_t *n,
  * can be nonzero (lo = hi = 0 for an always-zero row).  External although
  * only filter_model.c calls it: out of line it costs fewer instructions per
  * INS step on the M4F than inlined (docs/misra.md, Rule 8.7).
- * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..17).
+ * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..19).
  */
 igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS]);
 
@@ -141,7 +160,7 @@ igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char h
  * design lacks it); the rest of core is left as it was (the scratch is
  * shared).  The common states' scales are igi_model_scales's (their
  * ratios are folded at compile time), scale[] gives the altimeter states'.
- * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..17); igi_trig_sincos's
+ * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..19); igi_trig_sincos's
  * codes (lat, wander); IGI_ERR_DESIGN.
  */
 igi_status igi_model_build_fdt(const igi_filter_config *cfg, size_t n,
@@ -283,6 +302,10 @@ void igi__phi_identity(igi_filter *f);
  * Phi (tests/filter/filter_test_util.h ft_phi_dense). */
 void igi__phi_expand(const igi_filter *f, igi_real phi[IGI_NS][IGI_NS]);
 
+/* filter_accum.c: the cycle's Q inputs (igi_cycle) from the accumulated
+ * sums and f's INS state; the mean specific force of the cycle into
+ * fcyc (sum dv / sum dt, E, N, U).  Pre: a step accumulated. */
+void igi__cycle_inputs(const igi_filter *f, igi_cycle *c, igi_real fcyc[3]);
 /* filter_accum.c: starts a new cycle (Phi = I, sums zero, h0 = INS alt). */
 void igi__cycle_reset(igi_filter *f);
 

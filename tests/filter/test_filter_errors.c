@@ -96,7 +96,7 @@ static void test_unknown_design_set_after_default_config_is_err_design(void)
     c.design = (igi_design)0;
     TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_config_check(&c, &fl));
     TEST_ASSERT_EQUAL_STRING("design", fl.field);
-    c.design = (igi_design)4;
+    c.design = (igi_design)5;
     TEST_ASSERT_EQUAL_INT(IGI_ERR_DESIGN, igi_filter_config_check(&c, NULL));
 }
 
@@ -921,7 +921,7 @@ static void test_get_covariance_short_leading_dimension_is_err_dimension(void)
 {
     ft_fill_reals(p_out, P_LEN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_DIMENSION,
-                          igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES - 1u));
+                          igi_filter_get_covariance(&f, p_out, 16u));
     ft_assert_reals_untouched(p_out, P_LEN);
 }
 

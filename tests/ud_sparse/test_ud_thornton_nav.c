@@ -183,7 +183,8 @@ void setUp(void)
 
 void tearDown(void) {}
 
-/* n = 17 (design A), 16 (B and C: one altimeter state), 15 (none). */
+/* n = 19 (design D), 17 (design A), 16 (B and C: one altimeter state),
+ * 15 (none). */
 static void check_random_cases(size_t n, unsigned long seed0)
 {
     unsigned long c;
@@ -194,6 +195,11 @@ static void check_random_cases(size_t n, unsigned long seed0)
         TEST_ASSERT_EQUAL_MEMORY(g_work_ref.ud, g_work.ud, IGI_UD_LEN(n) * sizeof(igi_real));
         TEST_ASSERT_EQUAL_MEMORY(g_ud_snap, g_ud, sizeof g_ud);
     }
+}
+
+static void test_design_d_structure_equals_generic_kernel_bit_for_bit(void)
+{
+    check_random_cases(19U, 2026UL);
 }
 
 static void test_design_a_structure_equals_generic_kernel_bit_for_bit(void)
@@ -269,7 +275,7 @@ static void test_state_count_outside_filter_range_is_err_dimension(void)
 {
     make_case(17U, 5UL);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_DIMENSION, run_nav(14U));
-    TEST_ASSERT_EQUAL_INT(IGI_ERR_DIMENSION, run_nav(18U));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_DIMENSION, run_nav((size_t)IGI_FILTER_MAX_STATES + 1U));
     g_p = 18U;
     TEST_ASSERT_EQUAL_INT(IGI_ERR_DIMENSION, run_nav(17U));
 }
@@ -442,6 +448,7 @@ static void test_filter_time_update_of_the_uncorrupted_step_is_ok(void)
 int main(void)
 {
     UNITY_BEGIN();
+    RUN_TEST(test_design_d_structure_equals_generic_kernel_bit_for_bit);
     RUN_TEST(test_design_a_structure_equals_generic_kernel_bit_for_bit);
     RUN_TEST(test_design_b_c_structure_equals_generic_kernel_bit_for_bit);
     RUN_TEST(test_fifteen_states_equal_generic_kernel_bit_for_bit);
