@@ -6,7 +6,7 @@
  * (F dt)^2 / 2 and Phi + A Phi by dense loops in k order that skip zero
  * factors.  Bit for bit (every entry of the dense Phi, zero signs
  * included), on random nav states and random Phi of the filter's
- * structure, for the three designs, in the build's precision, host and
+ * structure, for the four designs, in the build's precision, host and
  * target; the shared scratch holds NaN before each step (nothing stale in it
  * may be read).  Also: a step whose new Phi would not be finite is refused and
  * changes nothing.
@@ -183,6 +183,13 @@ static igi_status ref_build_f(const igi_filter_config *cfg, size_t n,
         ref_put(f_s, scale, IGI_ST_DAZ, k, -cfg->k3_ps3 * alt.dhb[i]);
         ref_put(f_s, scale, k, k, alt.self_ps[i]);
     }
+    /* design D: the platform accelerometer errors rotated to E, N */
+    if (cfg->design == IGI_DESIGN_D) {
+        ref_put(f_s, scale, IGI_ST_DVE, IGI_ST_D_ABX, ca);
+        ref_put(f_s, scale, IGI_ST_DVE, IGI_ST_D_ABY, -sa);
+        ref_put(f_s, scale, IGI_ST_DVN, IGI_ST_D_ABX, sa);
+        ref_put(f_s, scale, IGI_ST_DVN, IGI_ST_D_ABY, ca);
+    }
     return IGI_OK;
 }
 
@@ -340,20 +347,26 @@ static void test_phi_step_equals_dense_reference_bit_for_bit_design_c(void)
     check_design(IGI_DESIGN_C, IGI_LIN_LEGACY);
 }
 
+static void test_phi_step_equals_dense_reference_bit_for_bit_design_d(void)
+{
+    check_design(IGI_DESIGN_D, IGI_LIN_BEST_ESTIMATE);
+}
+
 /* A cycle of 50 steps from Phi = I, the steps of a straight flight:
  * the accumulated Phi equals the reference's, bit for bit, at every step
  * (zero entries of F and Phi at the start of the cycle). */
 static void test_cycle_from_identity_equals_dense_reference(void)
 {
-    const igi_design d[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
+    const igi_design d[4] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C, IGI_DESIGN_D };
     igi_nav_state nav;
     igi_ins_sample s;
     igi_real fsp[3];
     unsigned char lo[IGI_NS], hi[IGI_NS];
     size_t di, k;
     int it;
-    for (di = 0u; di < 3u; ++di) {
+    for (di = 0u; di < 4u; ++di) {
         ft_nav_default(&nav);
+        nav.wander_rad = IGI_R(0.4);   /* D's ab columns: both sin and cos */
         TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&f, d[di], IGI_LIN_LEGACY, &nav));
         ft_phi_dense(&f, ref_phi);
         for (it = 0; it < 50; ++it) {
@@ -411,6 +424,7 @@ int main(void)
     RUN_TEST(test_phi_step_equals_dense_reference_bit_for_bit_design_a);
     RUN_TEST(test_phi_step_equals_dense_reference_bit_for_bit_design_b);
     RUN_TEST(test_phi_step_equals_dense_reference_bit_for_bit_design_c);
+    RUN_TEST(test_phi_step_equals_dense_reference_bit_for_bit_design_d);
     RUN_TEST(test_cycle_from_identity_equals_dense_reference);
     RUN_TEST(test_nonfinite_new_phi_is_refused_and_changes_nothing);
     RUN_TEST(test_nonfinite_clock_entry_is_refused_and_changes_nothing);

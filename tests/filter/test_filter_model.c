@@ -109,7 +109,14 @@ static void expected_f(igi_design design, double E[IGI_NS][IGI_NS])
     E[IGI_ST_DVZ][IGI_ST_DH] += -3.0e-4;
     E[IGI_ST_DVZ][IGI_ST_DAZ] = -1.0;
     E[IGI_ST_DAZ][IGI_ST_DH] = 1.0e-6;
-    if (design == IGI_DESIGN_A) {
+    if (design == IGI_DESIGN_D) {
+        /* platform (x at alpha from east) to E, N: dv' += C ab */
+        E[IGI_ST_DVE][IGI_ST_D_ABX] = ca;
+        E[IGI_ST_DVE][IGI_ST_D_ABY] = -sa;
+        E[IGI_ST_DVN][IGI_ST_D_ABX] = sa;
+        E[IGI_ST_DVN][IGI_ST_D_ABY] = ca;
+    }
+    if ((design == IGI_DESIGN_A) || (design == IGI_DESIGN_D)) {
         double v = sqrt(T_VE * T_VE + T_VN * T_VN + T_VZ * T_VZ);
         E[IGI_ST_DH][IGI_ST_A_EPO] = 3.0e-2;
         E[IGI_ST_DVZ][IGI_ST_A_EPO] = 3.0e-4;
@@ -198,6 +205,30 @@ static void test_f_design_c_every_entry_matches_independent_model(void)
     check_design_f(IGI_DESIGN_C);
 }
 
+/* D: A's entries plus ab_x, ab_y in the dve, dvn rows at wander 0.3 rad
+ * (cos and sin both nonzero); the ab rows zero (random walks). */
+static void test_f_design_d_every_entry_matches_independent_model(void)
+{
+    static double F[IGI_NS][IGI_NS];
+    const double v[3] = { T_VE, T_VN, T_VZ }, fsp[3] = { T_FE, T_FN, T_FZ };
+    const double rel = IGI_REAL_IS_FLOAT ? 2.0e-7 : 1.0e-15;
+    size_t j;
+    check_design_f(IGI_DESIGN_D);
+    TEST_ASSERT_EQUAL_UINT(19u, firmware_f(IGI_DESIGN_D, T_LAT, 0.0, v, fsp, T_WANDER, F));
+    TEST_ASSERT_DOUBLE_WITHIN(rel, cos(0.3), F[IGI_ST_DVE][IGI_ST_D_ABX]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel, -sin(0.3), F[IGI_ST_DVE][IGI_ST_D_ABY]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel, sin(0.3), F[IGI_ST_DVN][IGI_ST_D_ABX]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel, cos(0.3), F[IGI_ST_DVN][IGI_ST_D_ABY]);
+    for (j = 0u; j < IGI_NS; ++j) {
+        TEST_ASSERT_TRUE(F[IGI_ST_D_ABX][j] == 0.0);
+        TEST_ASSERT_TRUE(F[IGI_ST_D_ABY][j] == 0.0);
+        if (j != IGI_ST_DVE && j != IGI_ST_DVN) {
+            TEST_ASSERT_TRUE(F[j][IGI_ST_D_ABX] == 0.0);
+            TEST_ASSERT_TRUE(F[j][IGI_ST_D_ABY] == 0.0);
+        }
+    }
+}
+
 /* Printed Table 2-3 formulas at cruise altitude (R constant, as printed). */
 static void test_f_table_2_2a_printed_entries_at_cruise(void)
 {
@@ -267,18 +298,25 @@ static void test_f_vertical_channel_altimeter_columns_per_design(void)
 
 /* ---- Q ------------------------------------------------------------------ */
 
-static void firmware_q(igi_design design, const igi_cycle *c, double q[IGI_NS])
+static void firmware_q_floor(igi_design design, double floor_rad2ps, const igi_cycle *c,
+                             double q[IGI_NS])
 {
     igi_real scale[IGI_FILTER_MAX_STATES], qs[IGI_FILTER_MAX_STATES];
     igi_filter_config cfg;
     size_t n = 0u, i;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
     cfg.design = design;
+    cfg.tilt_q_floor_rad2ps = (igi_real)floor_rad2ps;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(design, &n, scale));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, c, qs));
     for (i = 0u; i < IGI_NS; ++i) {
         q[i] = (i < n) ? (double)qs[i] / ((double)scale[i] * (double)scale[i]) : 0.0;
     }
+}
+
+static void firmware_q(igi_design design, const igi_cycle *c, double q[IGI_NS])
+{
+    firmware_q_floor(design, 0.0, c, q);
 }
 
 static void make_cycle(igi_cycle *c, double dt, double v, double dvh, double h, double dh)
@@ -288,6 +326,154 @@ static void make_cycle(igi_cycle *c, double dt, double v, double dvh, double h, 
     c->dvh_fps = (igi_real)dvh;
     c->alt_ft = (igi_real)h;
     c->dalt_ft = (igi_real)dh;
+    c->dfz_fps2 = IGI_R(0.0);
+    c->dfh_fps2 = IGI_R(0.0);
+}
+
+/* Design D's Q of a 5-s cycle of a 3-g turn whose mean specific force
+ * changed by dfz = 2 ft/s^2 (up) and |dfh| = 40 ft/s^2 from the previous
+ * cycle's: every term of the contract, with the numbers of Table 2-5 and
+ * Eq. 3-1 written here. */
+static void test_q_design_d_terms_in_a_turn_with_a_change_of_specific_force(void)
+{
+    igi_cycle c;
+    double q[IGI_NS];
+    const double dt = 5.0, v = 819.0, dvh = 3.0 * FT_G * 5.0, h = 23335.0;
+    const double arcsec = FT_PI / (180.0 * 3600.0);
+    const double sasd = 0.3 * FT_DEG_HR / FT_G;
+    const double q_vel = 5e-5 * 5e-5 * (dt / 0.2);          /* floor only */
+    const double q_att = sasd * sasd * 2.0 * v * dvh;        /* Eq. 3-2 */
+    const double sgz = 35.0 * FT_UG, dgz = 60.0 * FT_NMI;
+    const double q_daz = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt
+                         + 2.0 * (v / dgz) * sgz * sgz * dt;
+    const double mis_v = 30.0 * arcsec;
+    const double mis_h = sqrt(pow(180.0 * arcsec, 2.0) + pow(150.0e-6, 2.0));
+    const double q_ab = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt
+                        + pow(mis_v * 2.0, 2.0) + pow(mis_h * 40.0, 2.0);
+    const double qpo = 2.0 * (v / (250.0 * FT_NMI)) * 500.0 * 500.0 * dt;
+    const double qsf = 2.0 * (1.0 / 7200.0) * 0.03 * 0.03 * dt;
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    size_t i;
+
+    make_cycle(&c, dt, v, dvh, h, 0.0);
+    c.dfz_fps2 = IGI_R(2.0);
+    c.dfh_fps2 = IGI_R(40.0);
+    firmware_q(IGI_DESIGN_D, &c, q);
+    for (i = IGI_ST_DVE; i <= IGI_ST_DVZ; ++i) {
+        TEST_ASSERT_DOUBLE_WITHIN(rel * q_vel, q_vel, q[i]);
+    }
+    for (i = IGI_ST_EPS_E; i <= IGI_ST_EPS_Z; ++i) {
+        TEST_ASSERT_DOUBLE_WITHIN(rel * q_att, q_att, q[i]);
+    }
+    TEST_ASSERT_DOUBLE_WITHIN(rel * q_daz, q_daz, q[IGI_ST_DAZ]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qpo, qpo, q[IGI_ST_D_EPO]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * qsf, qsf, q[IGI_ST_D_EHSF]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * q_ab, q_ab, q[IGI_ST_D_ABX]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * q_ab, q_ab, q[IGI_ST_D_ABY]);
+    /* the change terms dominate the bias walk here (a check of the case) */
+    TEST_ASSERT_TRUE(q_ab > 100.0 * (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt);
+
+    /* no change of specific force: only the random walk of ABx, ABy */
+    c.dfz_fps2 = IGI_R(0.0);
+    c.dfh_fps2 = IGI_R(0.0);
+    firmware_q(IGI_DESIGN_D, &c, q);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * 2.876e-11 * dt, (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt,
+                              q[IGI_ST_D_ABX]);
+}
+
+/* A, B, C keep Eq. 3-1's sigma_max term and Eq. 3-7 alone on daz, whatever
+ * D's fields (the report's Q). */
+static void test_q_designs_a_b_c_ignore_design_d_terms(void)
+{
+    igi_cycle c;
+    double qa[IGI_NS], qd[IGI_NS];
+    make_cycle(&c, 5.0, 819.0, 3.0 * FT_G * 5.0, 23335.0, 0.0);
+    c.dfz_fps2 = IGI_R(2.0);
+    c.dfh_fps2 = IGI_R(40.0);
+    firmware_q(IGI_DESIGN_A, &c, qa);
+    firmware_q(IGI_DESIGN_D, &c, qd);
+    TEST_ASSERT_TRUE(qa[IGI_ST_DVE] > 1.0e3 * qd[IGI_ST_DVE]);
+    TEST_ASSERT_TRUE(qa[IGI_ST_DAZ] < qd[IGI_ST_DAZ]);
+    TEST_ASSERT_DOUBLE_WITHIN(1.0e-5 * qa[IGI_ST_DAZ],
+                              (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * 5.0, qa[IGI_ST_DAZ]);
+}
+
+/* The tilt floor: off by default (Q bit for bit as without it); set, it
+ * adds floor * dt to eps_e and eps_n only, in every design. */
+static void test_tilt_floor_adds_floor_times_dt_to_level_axes_in_every_design(void)
+{
+    const igi_design d[4] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C, IGI_DESIGN_D };
+    const double fl = 4.65e-12, dt = 5.0;
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    igi_cycle c;
+    igi_filter_config cfg;
+    double q0[IGI_NS], q1[IGI_NS];
+    size_t k, i;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    TEST_ASSERT_TRUE(cfg.tilt_q_floor_rad2ps == IGI_R(0.0));
+    for (k = 0u; k < 4u; ++k) {
+        /* straight flight: Eq. 3-2 gives 0, the floor is all there is */
+        make_cycle(&c, dt, 819.0, 0.0, 23335.0, 0.0);
+        firmware_q(d[k], &c, q0);
+        firmware_q_floor(d[k], fl, &c, q1);
+        TEST_ASSERT_TRUE(q0[IGI_ST_EPS_E] == 0.0);
+        TEST_ASSERT_DOUBLE_WITHIN(rel * fl * dt, fl * dt, q1[IGI_ST_EPS_E]);
+        TEST_ASSERT_DOUBLE_WITHIN(rel * fl * dt, fl * dt, q1[IGI_ST_EPS_N]);
+        TEST_ASSERT_TRUE(q1[IGI_ST_EPS_Z] == q0[IGI_ST_EPS_Z]);
+        for (i = 0u; i < IGI_NS; ++i) {
+            if (i != IGI_ST_EPS_E && i != IGI_ST_EPS_N) {
+                TEST_ASSERT_TRUE(q1[i] == q0[i]);
+            }
+        }
+        /* in a turn: the floor adds to Eq. 3-2's term */
+        make_cycle(&c, dt, 819.0, 3.0 * FT_G * 5.0, 23335.0, 0.0);
+        firmware_q(d[k], &c, q0);
+        firmware_q_floor(d[k], fl, &c, q1);
+        TEST_ASSERT_DOUBLE_WITHIN(rel * (q0[IGI_ST_EPS_N] + fl * dt),
+                                  q0[IGI_ST_EPS_N] + fl * dt, q1[IGI_ST_EPS_N]);
+    }
+}
+
+/* D's Q from the filter's own accumulation: the first cycle after init
+ * has no change of specific force (ab Q = n_abh dt); the second, whose
+ * mean specific force differs from the first's, adds the misalignment
+ * terms of the change of the cycle means (not of step-to-step noise: the
+ * steps of the second cycle alternate, their mean is what counts). */
+static void test_q_design_d_from_the_cycle_means_of_two_cycles(void)
+{
+    static igi_filter flt;
+    igi_nav_state nav;
+    igi_ins_sample s;
+    igi_real q[IGI_FILTER_MAX_STATES];
+    const double arcsec = FT_PI / (180.0 * 3600.0);
+    const double mis_v = 30.0 * arcsec;
+    const double mis_h = sqrt(pow(180.0 * arcsec, 2.0) + pow(150.0e-6, 2.0));
+    const double n_abh = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0;
+    const double rel = IGI_REAL_IS_FLOAT ? 2.0e-5 : 1.0e-9;
+    /* cycle 1: f = (0, 0, g); cycle 2: mean f = (3, -4, g + 1.5) */
+    const double f2[3] = { 3.0, -4.0, FT_G + 1.5 };
+    double expect;
+    int k;
+    ft_nav_default(&nav);
+    nav.wander_rad = IGI_R(0.2);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&flt, IGI_DESIGN_D, IGI_LIN_BEST_ESTIMATE, &nav));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, ft_cycle_straight(&flt, &nav, 50, 0.1));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_process_noise(&flt, q));
+    TEST_ASSERT_DOUBLE_WITHIN(rel * n_abh * 5.0, n_abh * 5.0, q[IGI_ST_D_ABX]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * n_abh * 5.0, n_abh * 5.0, q[IGI_ST_D_ABY]);
+    for (k = 0; k < 50; ++k) {
+        const double w = (k % 2 == 0) ? 1.5 : 0.5;   /* alternating, mean 1 */
+        ft_step_straight(&nav, 0.1, &s);
+        s.dv_enu_fps[0] = (igi_real)(f2[0] * w * 0.1);
+        s.dv_enu_fps[1] = (igi_real)(f2[1] * w * 0.1);
+        s.dv_enu_fps[2] = (igi_real)((FT_G + 1.5 * w) * 0.1);
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_ins_sample(&flt, &s));
+    }
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_time_update(&flt));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_process_noise(&flt, q));
+    expect = n_abh * 5.0 + pow(mis_v * 1.5, 2.0) + pow(mis_h * 5.0, 2.0);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * expect, expect, q[IGI_ST_D_ABX]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * expect, expect, q[IGI_ST_D_ABY]);
 }
 
 /* Common states: Eqs. 3-1, 3-2, 3-3, 3-7 and the gyro random walks, for a
@@ -723,6 +909,11 @@ int main(void)
     RUN_TEST(test_f_design_a_every_entry_matches_independent_model);
     RUN_TEST(test_f_design_b_every_entry_matches_independent_model);
     RUN_TEST(test_f_design_c_every_entry_matches_independent_model);
+    RUN_TEST(test_f_design_d_every_entry_matches_independent_model);
+    RUN_TEST(test_q_design_d_terms_in_a_turn_with_a_change_of_specific_force);
+    RUN_TEST(test_q_designs_a_b_c_ignore_design_d_terms);
+    RUN_TEST(test_tilt_floor_adds_floor_times_dt_to_level_axes_in_every_design);
+    RUN_TEST(test_q_design_d_from_the_cycle_means_of_two_cycles);
     RUN_TEST(test_f_table_2_2a_printed_entries_at_cruise);
     RUN_TEST(test_f_vertical_channel_altimeter_columns_per_design);
     RUN_TEST(test_q_common_states_follow_eqs_3_1_3_2_3_3_3_7);
