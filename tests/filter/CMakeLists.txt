@@ -10,7 +10,7 @@ target_include_directories(igi_filter_test_util PUBLIC "${CMAKE_CURRENT_SOURCE_D
   PRIVATE "${PROJECT_SOURCE_DIR}/firmware/src" PUBLIC
   "${PROJECT_SOURCE_DIR}/host_sim")
 
-foreach(_t test_filter_model test_filter_accum test_filter_meas test_filter_run test_filter_errors test_filter_envelope
+foreach(_t test_filter_model test_filter_accum test_filter_meas test_filter_baro test_filter_run test_filter_errors test_filter_envelope
            test_filter_config test_filter_time test_filter_nav_check
            test_nav_trig test_filter_raw test_filter_feedback test_filter_transition)
   igi_add_unity_test(NAME ${_t} SOURCES ${_t}.c

@@ -63,7 +63,9 @@ static int in_group(uint32_t grp, const igi_filter *flt, size_t i)
     case IGI_FB_VELOCITY:  return i == IGI_ST_DVE || i == IGI_ST_DVN || i == IGI_ST_DVZ;
     case IGI_FB_ATTITUDE:  return i == IGI_ST_EPS_E || i == IGI_ST_EPS_N || i == IGI_ST_EPS_Z;
     case IGI_FB_CLOCK:     return i == IGI_ST_TU || i == IGI_ST_TRU;
-    case IGI_FB_ALTIMETER: return i >= IGI_FILTER_COMMON_STATES && i < flt->n;
+    /* the altimeter states; never D's ab_x, ab_y */
+    case IGI_FB_ALTIMETER: return i >= IGI_FILTER_COMMON_STATES && i < flt->n
+                                  && i < IGI_ST_D_ABX;
     default:               return 0;
     }
 }
@@ -96,7 +98,8 @@ static void check_group(uint32_t grp)
     TEST_ASSERT_TRUE(fb.eps_z_rad == (grp == IGI_FB_ATTITUDE ? est(&snap, IGI_ST_EPS_Z) : 0));
     TEST_ASSERT_TRUE(fb.dtu_ft == (grp == IGI_FB_CLOCK ? est(&snap, IGI_ST_TU) : 0));
     TEST_ASSERT_TRUE(fb.dtru_fps == (grp == IGI_FB_CLOCK ? est(&snap, IGI_ST_TRU) : 0));
-    if (grp == IGI_FB_ALTIMETER && f.cfg.design == IGI_DESIGN_A) {
+    if (grp == IGI_FB_ALTIMETER
+        && (f.cfg.design == IGI_DESIGN_A || f.cfg.design == IGI_DESIGN_D)) {
         TEST_ASSERT_TRUE(fb.e_po_ft == est(&snap, IGI_ST_A_EPO) && fb.e_po_ft != 0);
         TEST_ASSERT_TRUE(fb.e_hsf == est(&snap, IGI_ST_A_EHSF) && fb.e_hsf != 0);
     } else {
@@ -155,6 +158,23 @@ static void test_each_group_hands_out_and_zeroes_only_its_states_design_c(void)
 {
     setup_design(IGI_DESIGN_C);
     check_all_groups_one_by_one();
+}
+
+/* D: the altimeter group hands out e_po and e_hsf (as A) and zeroes them;
+ * ab_x, ab_y are in no group (set nonzero here: kept by every group and
+ * by all at once). */
+static void test_each_group_hands_out_and_zeroes_only_its_states_design_d(void)
+{
+    igi_feedback fb;
+    setup_design(IGI_DESIGN_D);
+    snap.x[IGI_ST_D_ABX] = IGI_R(12.5);
+    snap.x[IGI_ST_D_ABY] = IGI_R(-7.0);
+    check_all_groups_one_by_one();
+    memcpy(&f, &snap, sizeof f);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_feedback(&f, IGI_FB_ALL, &fb));
+    TEST_ASSERT_TRUE(f.x[IGI_ST_D_ABX] == IGI_R(12.5));
+    TEST_ASSERT_TRUE(f.x[IGI_ST_D_ABY] == IGI_R(-7.0));
+    TEST_ASSERT_TRUE(f.x[IGI_ST_D_EPO] == IGI_R(0.0) && f.x[IGI_ST_D_EHSF] == IGI_R(0.0));
 }
 
 /* All groups at once: every fed-back state zero, gyro drifts and daz kept;
@@ -442,6 +462,7 @@ int main(void)
     RUN_TEST(test_each_group_hands_out_and_zeroes_only_its_states_design_a);
     RUN_TEST(test_each_group_hands_out_and_zeroes_only_its_states_design_b);
     RUN_TEST(test_each_group_hands_out_and_zeroes_only_its_states_design_c);
+    RUN_TEST(test_each_group_hands_out_and_zeroes_only_its_states_design_d);
     RUN_TEST(test_all_groups_keep_the_corrected_solution);
     RUN_TEST(test_no_group_changes_nothing);
     RUN_TEST(test_feedback_null_is_err_null);
