@@ -3,7 +3,10 @@
  * byte stream, in the precision of the build (igi_real double, or float
  * with IGI_USE_FLOAT).  Each operation byte picks a call -- init, a
  * configuration or input check, INS sample, time update, pseudo-range,
- * range rate, their raw forms, feedback, the readouts -- and the bytes
+ * range rate, their raw forms, the baro altitude, feedback, the readouts
+ * (the baro prediction among them) -- for any of the designs A..D, with
+ * any field of the configuration edited (D's and the tilt floor's
+ * included) -- and the bytes
  * after it its arguments: each value is either the nominal one the flight
  * would give (the filter's own INS state moved a little, a satellite about
  * 20 000 km away, a residual of a few feet), that value moved or scaled by
@@ -52,6 +55,8 @@
 #define DOC_MEAS (S_OK | S_NULL | S_ORDER | S_TIME | S_NONF | S_GEOM | S_RANGE | S_ENV | S_NPD | \
                   S_NUM)
 #define DOC_PREDICT (S_OK | S_NULL | S_ORDER | S_NONF | S_GEOM | S_RANGE)
+#define DOC_BARO (S_OK | S_NULL | S_ORDER | S_TIME | S_NONF | S_ENV | S_NPD | S_NUM)
+#define DOC_PREDICT_BARO (S_OK | S_NULL | S_ORDER | S_NONF)
 #define DOC_EST (S_OK | S_NULL | S_ORDER | S_NONF | S_NPD | S_NUM)
 #define DOC_COV (DOC_EST | S_DIM)
 #define DOC_RAW (S_OK | S_NULL | S_ORDER)
@@ -234,7 +239,7 @@ static void op_config(input *in)
     unsigned k, n_edits = get_u8(in) & 7u;
     if (get_u8(in) & 1u) {
         FUZZ_CHECK(igi_filter_default_config(&cfg) == IGI_OK, "default_config");
-        cfg.design = (igi_design)(1 + (int)(get_u8(in) % 3u));
+        cfg.design = (igi_design)(1 + (int)(get_u8(in) % 4u));   /* A..D */
         cfg.linearization = (get_u8(in) & 1u) ? IGI_LIN_LEGACY : IGI_LIN_BEST_ESTIMATE;
     }
     for (k = 0; k < n_edits; ++k) {
@@ -377,6 +382,29 @@ static void op_meas(input *in, unsigned kind)
     }
 }
 
+/* The baro-altitude difference, a few feet around 0, at the filter's time
+ * or moved (as op_meas). */
+static void op_baro(input *in)
+{
+    static igi_meas_result oa, ob, o0;
+    igi_status sta, stb;
+    unsigned tb = get_u8(in);
+    int64_t t_us = f.nav.t_us + ((tb & 0xF0u) == 0xF0u ? (int64_t)(tb & 0x0Fu) - 8 : 0);
+    igi_real z = get_real(in, 0.0, 5.0);
+    memset(&o0, 0x3C, sizeof o0);
+    memcpy(&oa, &o0, sizeof oa);
+    memcpy(&ob, &o0, sizeof ob);
+    start_pair();
+    sta = igi_filter_baro_altitude(&fa, t_us, z, &oa);
+    stb = igi_filter_baro_altitude(&fb, t_us, z, &ob);
+    end_pair(sta, stb, DOC_BARO, &oa, &ob, &o0, sizeof oa, "baro_altitude: a documented status");
+    if (sta == IGI_OK) {
+        FUZZ_CHECK(isfinite(oa.predicted) && isfinite(oa.residual) && oa.innov_var > 0 &&
+                   isfinite(oa.norm_innov) && (oa.accepted == 0 || oa.accepted == 1),
+                   "baro_altitude: a finite result");
+    }
+}
+
 static void op_feedback(input *in)
 {
     static igi_feedback oa, ob, o0;
@@ -456,6 +484,13 @@ static void op_readout(input *in)
                "predict_pr: outputs untouched on an error");
     st = igi_filter_predict_prr(&f, sat, vel, h, &zhat);
     FUZZ_CHECK(documented(st, DOC_PREDICT), "predict_prr: a documented status");
+    memset(h, 0x3C, sizeof h);
+    zhat = zhat0;
+    st = igi_filter_predict_baro(&f, h, &zhat);
+    FUZZ_CHECK(documented(st, DOC_PREDICT_BARO), "predict_baro: a documented status");
+    FUZZ_CHECK(st == IGI_OK ||
+               (memcmp(h, h0, sizeof h) == 0 && memcmp(&zhat, &zhat0, sizeof zhat) == 0),
+               "predict_baro: outputs untouched on an error");
     FUZZ_CHECK(memcmp(&f, &before, sizeof f) == 0, "a readout changes nothing");
 }
 
@@ -472,7 +507,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     while (in.i < in.n && steps < 4096u) {
         unsigned op = get_u8(&in);
         steps++;
-        switch (op % 10u) {
+        switch (op % 11u) {
         case 0u:
             op_init(&in);
             break;
@@ -489,13 +524,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         case 5u:
         case 6u:
         case 7u:
-            op_meas(&in, op % 10u - 4u);
+            op_meas(&in, op % 11u - 4u);
             break;
         case 8u:
             op_feedback(&in);
             break;
-        default:
+        case 9u:
             op_readout(&in);
+            break;
+        default:
+            op_baro(&in);
             break;
         }
         check_healthy();
