@@ -188,3 +188,43 @@ stream_status stream_record_from_meas(double t_s, const stream_meas *m, stream_r
     out->z = (double)m->z;
     return STREAM_OK;
 }
+
+stream_status stream_record_to_baro(const stream_record *rec, stream_baro *out)
+{
+    int64_t t_us = 0;
+    if (rec == NULL || out == NULL) {
+        return STREAM_ERR_NULL;
+    }
+    if (rec->kind != STREAM_REC_BARO) {
+        return STREAM_ERR_KIND;
+    }
+    if (stream_time_to_us(rec->t_s, &t_us) != STREAM_OK) {
+        return STREAM_ERR_VALUE;
+    }
+    out->t_us = t_us;
+    out->z_ft = (igi_real)rec->z;
+    return STREAM_OK;
+}
+
+igi_status stream_baro_apply(igi_filter *f, const stream_baro *b, igi_meas_result *res)
+{
+    if (b == NULL) {
+        return IGI_ERR_NULL;
+    }
+    return igi_filter_baro_altitude(f, b->t_us, b->z_ft, res);
+}
+
+stream_status stream_record_from_baro(double t_s, const stream_baro *b, stream_record *out)
+{
+    if (b == NULL || out == NULL) {
+        return STREAM_ERR_NULL;
+    }
+    if (!time_is(t_s, b->t_us)) {
+        return STREAM_ERR_VALUE;
+    }
+    memset(out, 0, sizeof *out);
+    out->kind = STREAM_REC_BARO;
+    out->t_s = t_s;
+    out->z = (double)b->z_ft;
+    return STREAM_OK;
+}

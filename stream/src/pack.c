@@ -108,6 +108,9 @@ static uint32_t fields_of(const stream_record *r, double f[STREAM_PACK_FIELDS])
         memcpy(&f[4], r->sat_vel_ecef_fps, sizeof r->sat_vel_ecef_fps);
         f[7] = r->z;
         return STREAM_PACK_PRR;
+    case STREAM_REC_BARO:
+        f[1] = r->z;
+        return STREAM_PACK_BARO;
     case STREAM_REC_VERSION:
     case STREAM_REC_DESIGN:
     default:
@@ -160,6 +163,9 @@ static void record_of(uint32_t kind, const double f[STREAM_PACK_FIELDS], stream_
         r->wander_rad = f[11];
     } else if (kind == STREAM_PACK_TU) {
         r->kind = STREAM_REC_TU;
+    } else if (kind == STREAM_PACK_BARO) {
+        r->kind = STREAM_REC_BARO;
+        r->z = f[1];
     } else if (kind == STREAM_PACK_PR) {
         r->kind = STREAM_REC_PR;
         memcpy(r->sat_ecef_ft, &f[1], sizeof r->sat_ecef_ft);
@@ -181,7 +187,7 @@ stream_status stream_unpack_record(const unsigned char in[STREAM_PACK_RECORD_BYT
         return STREAM_ERR_NULL;
     }
     kind = get_u32(in);
-    if (kind < STREAM_PACK_INIT || kind > STREAM_PACK_PRR) {
+    if (kind < STREAM_PACK_INIT || kind > STREAM_PACK_BARO) {
         return STREAM_ERR_FORMAT;
     }
     for (j = 0u; j < STREAM_PACK_FIELDS; j++) {

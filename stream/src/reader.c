@@ -18,6 +18,7 @@
 #define N_TU 1
 #define N_PR 6
 #define N_PRR 9
+#define N_BARO 2
 
 static void set_msg(char *msg, size_t msg_len, const char *text, const char *tok)
 {
@@ -126,7 +127,7 @@ static int parse_version(char *tok[], size_t nargs, stream_record *rec, char *ms
 static int parse_design(char *tok[], size_t nargs, stream_record *rec, char *msg,
                         size_t msg_len)
 {
-    if (nargs != 3 || strlen(tok[0]) != 1 || tok[0][0] < 'A' || tok[0][0] > 'C' ||
+    if (nargs != 3 || strlen(tok[0]) != 1 || tok[0][0] < 'A' || tok[0][0] > STREAM_DESIGN_LAST ||
         strcmp(tok[1], "linearization") != 0) {
         set_msg(msg, msg_len, "bad design record", NULL);
         return -1;
@@ -253,13 +254,31 @@ static int parse_prr(char *tok[], size_t nargs, stream_record *rec, char *msg, s
     return parse_meas(1, tok, nargs, rec, msg, msg_len);
 }
 
+/* baro <t_s> <z_ft> */
+static int parse_baro(char *tok[], size_t nargs, stream_record *rec, char *msg,
+                      size_t msg_len)
+{
+    double v[N_BARO];
+    if (nargs != N_BARO) {
+        set_msg(msg, msg_len, "baro needs 2 fields", NULL);
+        return -1;
+    }
+    if (parse_nums(tok, nargs, v, msg, msg_len) != 0) {
+        return -1;
+    }
+    rec->kind = STREAM_REC_BARO;
+    rec->t_s = v[0];
+    rec->z = v[1];
+    return 1;
+}
+
 static const struct {
     const char *key;
     parse_fn parse;
 } parsers[] = {
     {"stream", parse_version}, {"design", parse_design}, {"init", parse_init},
     {"ins", parse_ins},        {"tu", parse_tu},         {"pr", parse_pr},
-    {"prr", parse_prr},
+    {"prr", parse_prr},        {"baro", parse_baro},
 };
 
 int stream_parse_line(const char *line, stream_record *rec, char *msg, size_t msg_len)

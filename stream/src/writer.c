@@ -44,7 +44,7 @@ static int pr_readable(const stream_record *r)
            isfinite(r->z);
 }
 
-/* 1 when every field the kind (init..prr) writes is one the reader accepts. */
+/* 1 when every field the kind (init..baro) writes is one the reader accepts. */
 static int values_readable(const stream_record *r)
 {
     if (!isfinite(r->t_s)) {
@@ -60,6 +60,8 @@ static int values_readable(const stream_record *r)
         return pr_readable(r);
     case STREAM_REC_PRR:
         return pr_readable(r) && finite_all(r->sat_vel_ecef_fps, 3u);
+    case STREAM_REC_BARO:
+        return isfinite(r->z);
     default:
         return 1; /* tu: t_s alone */
     }
@@ -99,7 +101,7 @@ stream_status stream_format_record(const stream_record *rec, char *buf, size_t b
         return STREAM_ERR_NULL;
     }
     buf[0] = '\0';
-    if (rec->kind >= STREAM_REC_INIT && rec->kind <= STREAM_REC_PRR && !values_readable(rec)) {
+    if (rec->kind >= STREAM_REC_INIT && rec->kind <= STREAM_REC_BARO && !values_readable(rec)) {
         return STREAM_ERR_VALUE;
     }
     switch (rec->kind) {
@@ -108,7 +110,7 @@ stream_status stream_format_record(const stream_record *rec, char *buf, size_t b
         break;
     case STREAM_REC_DESIGN:
         word = stream_linearization_name(rec->linearization);
-        if (word == NULL || rec->design < 'A' || rec->design > 'C') {
+        if (word == NULL || rec->design < 'A' || rec->design > STREAM_DESIGN_LAST) {
             return STREAM_ERR_KIND;
         }
         w = snprintf(buf, buf_len, "design %c linearization %s\n", rec->design, word);
@@ -123,6 +125,9 @@ stream_status stream_format_record(const stream_record *rec, char *buf, size_t b
     case STREAM_REC_PR:
     case STREAM_REC_PRR:
         w = format_meas(rec, buf, buf_len);
+        break;
+    case STREAM_REC_BARO:
+        w = snprintf(buf, buf_len, "baro" G17 G17 "\n", rec->t_s, rec->z);
         break;
     default:
         return STREAM_ERR_KIND;
@@ -202,5 +207,12 @@ stream_status stream_write_meas(FILE *fp, double t_s, const stream_meas *m)
 {
     stream_record r;
     stream_status st = stream_record_from_meas(t_s, m, &r);
+    return st != STREAM_OK ? st : stream_write_record(fp, &r);
+}
+
+stream_status stream_write_baro(FILE *fp, double t_s, const stream_baro *b)
+{
+    stream_record r;
+    stream_status st = stream_record_from_baro(t_s, b, &r);
     return st != STREAM_OK ? st : stream_write_record(fp, &r);
 }

@@ -111,18 +111,48 @@ static void test_measurement_records_become_the_call_arguments(void)
     TEST_ASSERT_TRUE(back.sat_vel_ecef_fps[0] == 0.0);       /* a pr has no velocity */
 }
 
+static void test_baro_record_becomes_the_call_arguments(void)
+{
+    stream_record r, back;
+    stream_baro b;
+    memset(&r, 0, sizeof r);
+    r.kind = STREAM_REC_BARO;
+    r.t_s = 5.0000004;                       /* the nearest microsecond: 5000000 */
+    r.z = -123.45678901234567;
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_to_baro(&r, &b));
+    TEST_ASSERT_TRUE(b.t_us == 5000000);
+    ASSERT_CAST(r.z, b.z_ft);
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_from_baro(5.0, &b, &back));
+    TEST_ASSERT_EQUAL_INT(STREAM_REC_BARO, back.kind);
+    TEST_ASSERT_TRUE(back.t_s == 5.0);
+    TEST_ASSERT_TRUE((double)b.z_ft == back.z);   /* igi_real -> double: exact */
+    TEST_ASSERT_TRUE(back.sat_id == 0 && back.sat_ecef_ft[0] == 0.0);
+}
+
 static void test_wrong_kind_and_null_are_refused(void)
 {
     stream_record r;
     igi_ins_sample s;
     igi_nav_state n;
     stream_meas m;
+    stream_baro b;
     igi_meas_result res;
     memset(&r, 0, sizeof r);
     r.kind = STREAM_REC_TU;
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_KIND, stream_record_to_ins_sample(&r, &s));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_KIND, stream_record_to_nav_state(&r, &n));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_KIND, stream_record_to_meas(&r, &m));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_KIND, stream_record_to_baro(&r, &b));
+    r.kind = STREAM_REC_BARO;
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_KIND, stream_record_to_meas(&r, &m));
+    r.kind = STREAM_REC_TU;
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_to_baro(NULL, &b));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_to_baro(&r, NULL));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_from_baro(0.0, NULL, &r));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_from_baro(0.0, &b, NULL));
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, stream_baro_apply(NULL, NULL, &res));
+    memset(&b, 0, sizeof b);
+    TEST_ASSERT_EQUAL_INT(IGI_ERR_NULL, stream_baro_apply(NULL, &b, &res)); /* the filter's */
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_to_ins_sample(NULL, &s));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_to_ins_sample(&r, NULL));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_record_to_nav_state(NULL, &n));
@@ -201,6 +231,11 @@ static void test_time_without_a_microsecond_tag_is_a_value_error(void)
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_record_to_nav_state(&r, &n));
     r.kind = STREAM_REC_PR;
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_record_to_meas(&r, &m));
+    r.kind = STREAM_REC_BARO;
+    {
+        stream_baro b;
+        TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_record_to_baro(&r, &b));
+    }
 }
 
 /* The writers' time is the value's tag, or the record is not formed. */
@@ -233,6 +268,7 @@ int main(void)
     RUN_TEST(test_ins_record_becomes_the_ins_sample);
     RUN_TEST(test_init_record_becomes_the_nav_state);
     RUN_TEST(test_measurement_records_become_the_call_arguments);
+    RUN_TEST(test_baro_record_becomes_the_call_arguments);
     RUN_TEST(test_wrong_kind_and_null_are_refused);
     RUN_TEST(test_linearization_words_are_one_table);
     RUN_TEST(test_time_converts_to_the_nearest_microsecond);

@@ -43,6 +43,8 @@ static stream_record make(stream_kind kind)
             r.sat_vel_ecef_fps[2] = 3000.125;
         }
         r.z = -7.75;
+    } else if (kind == STREAM_REC_BARO) {
+        r.z = -123.45678901234567;
     }
     return r;
 }
@@ -72,11 +74,11 @@ static void assert_same_record(const stream_record *a, const stream_record *b)
 
 static void test_every_kind_unpacks_to_the_record_it_packed(void)
 {
-    static const stream_kind kinds[5] = {STREAM_REC_INIT, STREAM_REC_INS, STREAM_REC_TU,
-                                         STREAM_REC_PR, STREAM_REC_PRR};
+    static const stream_kind kinds[6] = {STREAM_REC_INIT, STREAM_REC_INS, STREAM_REC_TU,
+                                         STREAM_REC_PR, STREAM_REC_PRR, STREAM_REC_BARO};
     unsigned char b[STREAM_PACK_RECORD_BYTES];
     size_t i;
-    for (i = 0; i < 5u; i++) {
+    for (i = 0; i < 6u; i++) {
         stream_record in = make(kinds[i]), out;
         TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_pack_record(&in, b));
         TEST_ASSERT_EQUAL_INT((int)i + 1, (int)b[0]);     /* STREAM_PACK_INIT.. */
@@ -141,7 +143,7 @@ static void test_bytes_that_are_not_the_format_are_refused(void)
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_KIND, stream_pack_record(&rec, r));
     memset(r, 0, sizeof r);                       /* kind 0 */
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_FORMAT, stream_unpack_record(r, &rec));
-    r[0] = 6u;
+    r[0] = 7u;                                    /* past STREAM_PACK_BARO */
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_FORMAT, stream_unpack_record(r, &rec));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_unpack_record(NULL, &rec));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_unpack_record(r, NULL));

@@ -25,7 +25,8 @@ static const char good[] =
     "819.25 -0.125 0.0625 1e-3 -2.5e-4 3.2174 0.049999999999999996\n"
     "\ttu\t5\r\n"
     "pr 5 17 -45511234.125 12345678.5 70000000.25 1234.5625\n"
-    "prr 5 17 -45511234.125 12345678.5 70000000.25 1234.5 -8000.25 3000.125 -7.75\n";
+    "prr 5 17 -45511234.125 12345678.5 70000000.25 1234.5 -8000.25 3000.125 -7.75\n"
+    "baro 5 -123.45678901234567\n";
 
 static void open_text(const char *text)
 {
@@ -97,6 +98,12 @@ static void test_well_formed_stream_gives_every_record_with_exact_values(void)
     TEST_ASSERT_DOUBLE_WITHIN(0.0, -7.75, rec.z);
     TEST_ASSERT_EQUAL_INT(9, rec.line);
 
+    TEST_ASSERT_EQUAL_INT(STREAM_RECORD, stream_reader_next(&rd, &rec));
+    TEST_ASSERT_EQUAL_INT(STREAM_REC_BARO, rec.kind);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 5.0, rec.t_s);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, -123.45678901234567, rec.z);
+    TEST_ASSERT_EQUAL_INT(10, rec.line);
+
     TEST_ASSERT_EQUAL_INT(STREAM_END, stream_reader_next(&rd, &rec));
     TEST_ASSERT_EQUAL_INT(STREAM_END, stream_reader_next(&rd, &rec));
 }
@@ -130,14 +137,28 @@ static void test_empty_stream_is_an_error(void)
 
 static void test_unknown_keyword_is_an_error_naming_it(void)
 {
-    TEST_ASSERT_EQUAL_STRING("mem:3: unknown record 'baro'",
-                             first_error("stream 1\ninit 0 0 0 0 0 0 0 0\nbaro 5 100\n"));
+    TEST_ASSERT_EQUAL_STRING("mem:3: unknown record 'alt'",
+                             first_error("stream 1\ninit 0 0 0 0 0 0 0 0\nalt 5 100\n"));
 }
 
 static void test_missing_field_is_an_error(void)
 {
     TEST_ASSERT_EQUAL_STRING("mem:3: pr needs 6 fields",
                              first_error("stream 1\ninit 0 0 0 0 0 0 0 0\npr 5 3 1 2 3\n"));
+}
+
+static void test_malformed_baro_record_is_an_error(void)
+{
+    TEST_ASSERT_EQUAL_STRING("mem:3: baro needs 2 fields",
+                             first_error("stream 1\ninit 0 0 0 0 0 0 0 0\nbaro 5\n"));
+    stream_reader_close(&rd);
+    TEST_ASSERT_EQUAL_STRING("mem:3: baro needs 2 fields",
+                             first_error("stream 1\ninit 0 0 0 0 0 0 0 0\nbaro 5 1 2\n"));
+    stream_reader_close(&rd);
+    TEST_ASSERT_EQUAL_STRING("mem:3: not a finite number: 'inf'",
+                             first_error("stream 1\ninit 0 0 0 0 0 0 0 0\nbaro 5 inf\n"));
+    stream_reader_close(&rd);
+    TEST_ASSERT_EQUAL_STRING("mem:2: record before init", first_error("stream 1\nbaro 5 1\n"));
 }
 
 static void test_extra_field_is_an_error(void)
@@ -204,7 +225,7 @@ static void test_bad_sat_id_is_an_error(void)
 static void test_bad_design_record_is_an_error(void)
 {
     TEST_ASSERT_EQUAL_STRING("mem:2: bad design record",
-                             first_error("stream 1\ndesign D linearization legacy\n"));
+                             first_error("stream 1\ndesign E linearization legacy\n"));
     stream_reader_close(&rd);
     TEST_ASSERT_EQUAL_STRING("mem:2: unknown linearization: 'exact'",
                              first_error("stream 1\ndesign A linearization exact\n"));
@@ -264,6 +285,7 @@ int main(void)
     RUN_TEST(test_empty_stream_is_an_error);
     RUN_TEST(test_unknown_keyword_is_an_error_naming_it);
     RUN_TEST(test_missing_field_is_an_error);
+    RUN_TEST(test_malformed_baro_record_is_an_error);
     RUN_TEST(test_extra_field_is_an_error);
     RUN_TEST(test_non_numeric_field_is_an_error);
     RUN_TEST(test_non_finite_field_is_an_error);

@@ -138,6 +138,17 @@ static void test_each_kind_formats_with_17_significant_digits(void)
     r.sat_vel_ecef_fps[2] = 0.5;
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_format_record(&r, line, sizeof line, NULL));
     TEST_ASSERT_EQUAL_STRING("prr 5 17 -1.5 2 1e+20 3 -4 0.5 -0.25\n", line);
+    memset(&r, 0, sizeof r);
+    r.kind = STREAM_REC_BARO;
+    r.t_s = 5.0;
+    r.z = 0.1;
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_format_record(&r, line, sizeof line, NULL));
+    TEST_ASSERT_EQUAL_STRING("baro 5 0.10000000000000001\n", line);
+    r.kind = STREAM_REC_DESIGN;
+    r.design = 'D';
+    r.linearization = IGI_LIN_LEGACY;
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_format_record(&r, line, sizeof line, NULL));
+    TEST_ASSERT_EQUAL_STRING("design D linearization legacy\n", line);
 }
 
 static void test_typed_writers_write_what_the_reader_reads_back(void)
@@ -145,6 +156,7 @@ static void test_typed_writers_write_what_the_reader_reads_back(void)
     igi_nav_state nav;
     igi_ins_sample s;
     stream_meas m;
+    stream_baro b;
     stream_reader rd;
     stream_record rec;
     char buf[4096];
@@ -168,6 +180,8 @@ static void test_typed_writers_write_what_the_reader_reads_back(void)
     m.sat_ecef_ft[0] = IGI_R(6.6e7);
     m.sat_vel_ecef_fps[1] = IGI_R(-1.0e4);
     m.z = IGI_R(0.45);
+    b.t_us = 100000;
+    b.z_ft = IGI_R(-87.3);
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_comment(fp, "test stream"));
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_version(fp));
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_design(fp, 'A', IGI_LIN_LEGACY));
@@ -175,6 +189,8 @@ static void test_typed_writers_write_what_the_reader_reads_back(void)
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_ins(fp, 0.1, &s));
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_tu(fp, 0.1));
     TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_meas(fp, 0.1, &m));
+    TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_write_baro(fp, 0.1, &b));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_VALUE, stream_write_baro(fp, 0.2, &b));  /* not its tag */
     rewind(fp);
     n = fread(buf, 1u, sizeof buf - 1u, fp);
     buf[n] = '\0';
@@ -197,6 +213,10 @@ static void test_typed_writers_write_what_the_reader_reads_back(void)
     TEST_ASSERT_EQUAL_INT(3, rec.sat_id);
     TEST_ASSERT_TRUE((double)m.sat_vel_ecef_fps[1] == rec.sat_vel_ecef_fps[1]);
     TEST_ASSERT_TRUE((double)m.z == rec.z);
+    TEST_ASSERT_EQUAL_INT(STREAM_RECORD, stream_reader_next(&rd, &rec));
+    TEST_ASSERT_EQUAL_INT(STREAM_REC_BARO, rec.kind);
+    TEST_ASSERT_TRUE(0.1 == rec.t_s);
+    TEST_ASSERT_TRUE((double)b.z_ft == rec.z);              /* exact */
     TEST_ASSERT_EQUAL_INT(STREAM_END, stream_reader_next(&rd, &rec));
     stream_reader_close(&rd);
 }
@@ -217,7 +237,7 @@ static void test_writer_errors_are_reported(void)
     r.kind = (stream_kind)99;
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_KIND, stream_format_record(&r, line, sizeof line, NULL));
     r.kind = STREAM_REC_DESIGN;
-    r.design = 'D';
+    r.design = 'E';
     r.linearization = IGI_LIN_LEGACY;
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_KIND, stream_format_record(&r, line, sizeof line, NULL));
     r.design = 'A';
@@ -229,6 +249,7 @@ static void test_writer_errors_are_reported(void)
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_init(stdout, 0.0, NULL));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_ins(stdout, 0.0, NULL));
     TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_meas(stdout, 0.0, NULL));
+    TEST_ASSERT_EQUAL_INT(STREAM_ERR_NULL, stream_write_baro(stdout, 0.0, NULL));
 }
 
 /* Format r expecting STREAM_ERR_VALUE and an emptied buffer. */
@@ -283,6 +304,15 @@ static void test_values_the_reader_refuses_are_not_written(void)
     assert_value_refused(&r);
     r.v_enu_fps[2] = 0.0;
     r.lat_rad = 4.9406564584124654e-324;
+    assert_reads_back(&r);
+
+    memset(&r, 0, sizeof r);
+    r.kind = STREAM_REC_BARO;
+    r.z = (double)NAN;
+    assert_value_refused(&r);
+    r.z = -(double)INFINITY;
+    assert_value_refused(&r);
+    r.z = -4.9406564584124654e-324;
     assert_reads_back(&r);
 
     memset(&r, 0, sizeof r);

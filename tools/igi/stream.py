@@ -3,17 +3,18 @@
 
 import math
 
-DESIGNS = ("A", "B", "C")
+DESIGNS = ("A", "B", "C", "D")
 LINEARIZATIONS = ("legacy", "best_estimate")
 
-_FIELDS = {"init": 8, "ins": 12, "tu": 1, "pr": 6, "prr": 9}
+_FIELDS = {"init": 8, "ins": 12, "tu": 1, "pr": 6, "prr": 9, "baro": 2}
 
 
 def parse_stream(path):
     """Read a filter input stream; return (hint, records).
 
     hint: dict with optional 'design' and 'linearization'.
-    records: list of (keyword, tuple of floats); sat_id is kept as a float.
+    records: list of (keyword, tuple of floats); sat_id is kept as a float; a baro
+    record is (t_s, z_ft), the baro minus the INS altitude (design D's measurement).
     Raises ValueError naming the line on any malformed record.
     """
     hint = {}

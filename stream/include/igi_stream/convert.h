@@ -2,7 +2,8 @@
  * convert.h -- the one conversion between stream records (double) and the
  * filter's API (igi/filter.h, igi_real): init -> igi_nav_state, ins ->
  * igi_ins_sample, pr/prr -> the arguments of igi_filter_pseudorange /
- * igi_filter_range_rate, and back for the writer.  Each value is converted
+ * igi_filter_range_rate, baro -> those of igi_filter_baro_altitude, and
+ * back for the writer.  Each value is converted
  * by a plain cast, so a double build gets the stream's bits and a float
  * build the nearest float; igi_real -> double is exact.  Time is the one
  * exception: the stream's double seconds t_s become the API's integer
@@ -27,6 +28,13 @@ typedef struct stream_meas {
     igi_real z;                    /* measured minus computed */
 } stream_meas;
 
+/* The call arguments of one baro measurement (baro record):
+ * igi_filter_baro_altitude(f, t_us, z_ft, ...). */
+typedef struct stream_baro {
+    int64_t t_us;                  /* the record's time tag, us */
+    igi_real z_ft;                 /* baro-indicated minus INS-indicated altitude */
+} stream_baro;
+
 /* Largest |t_s| * 1e6 a time converts from: 2^63 (int64's range). */
 #define STREAM_MAX_ABS_TIME_US 9.2233720368547758e18
 
@@ -48,12 +56,20 @@ stream_status stream_record_to_ins_sample(const stream_record *rec, igi_ins_samp
  * (its time, as stream_time_to_us). */
 stream_status stream_record_to_meas(const stream_record *rec, stream_meas *out);
 
+/* baro record -> *out.  STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_KIND (not
+ * baro), STREAM_ERR_VALUE (its time, as stream_time_to_us). */
+stream_status stream_record_to_baro(const stream_record *rec, stream_baro *out);
+
+/* igi_filter_baro_altitude of b on f, tagged b->t_us; returns that call's
+ * status (IGI_ERR_NULL when b is NULL). */
+igi_status stream_baro_apply(igi_filter *f, const stream_baro *b, igi_meas_result *res);
+
 /* igi_filter_pseudorange (pr) or igi_filter_range_rate (prr) of m on f,
  * tagged m->t_us; returns that call's status (IGI_ERR_NULL when m is NULL). */
 igi_status stream_meas_apply(igi_filter *f, const stream_meas *m, igi_meas_result *res);
 
 /* The reverse, for writers: an init record from *nav, an ins record from
- * *s, a pr/prr record from *m, each at the stream time t_s (seconds, the
+ * *s, a pr/prr record from *m, a baro record from *b, each at the stream time t_s (seconds, the
  * writer's own clock, so that the text keeps its digits), which must be
  * the value's tag: stream_time_to_us(t_s) == its t_us.  STREAM_OK,
  * STREAM_ERR_NULL, STREAM_ERR_VALUE (t_s not convertible or not the tag;
@@ -63,5 +79,6 @@ stream_status stream_record_from_nav_state(double t_s, const igi_nav_state *nav,
 stream_status stream_record_from_ins_sample(double t_s, const igi_ins_sample *s,
                                             stream_record *out);
 stream_status stream_record_from_meas(double t_s, const stream_meas *m, stream_record *out);
+stream_status stream_record_from_baro(double t_s, const stream_baro *b, stream_record *out);
 
 #endif /* IGI_STREAM_CONVERT_H */

@@ -10,11 +10,11 @@
  *    12  u32      STREAM_PACK_RECORD_BYTES
  *    16  f64      1.5 (byte order / format probe)
  *    24  u32      record count
- *    28  u8       design hint ('A', 'B', 'C' or 0)
+ *    28  u8       design hint ('A', 'B', 'C', 'D' or 0)
  *    29  u8       linearization hint (igi_linearization: 1 legacy,
  *                 2 best_estimate; 0 none)
  *    30  u8[2]    zero
- *   records STREAM_PACK_RECORD_BYTES each (init, ins, tu, pr, prr; the
+ *   records STREAM_PACK_RECORD_BYTES each (init, ins, tu, pr, prr, baro; the
  *   version and design records go to the header):
  *     0  u32      kind (STREAM_PACK_*)
  *     4  i32      sat_id (pr, prr; else 0)
@@ -24,6 +24,7 @@
  *          tu:   t
  *          pr:   t sx sy sz z
  *          prr:  t sx sy sz svx svy svz z
+ *          baro: t z
  *
  * No allocation and no I/O: the target replay links it.
  */
@@ -46,13 +47,14 @@ enum stream_pack_kind {
     STREAM_PACK_INS = 2,
     STREAM_PACK_TU = 3,
     STREAM_PACK_PR = 4,
-    STREAM_PACK_PRR = 5
+    STREAM_PACK_PRR = 5,
+    STREAM_PACK_BARO = 6
 };
 
 /* What the header says. */
 typedef struct stream_pack_header {
     uint32_t n_records;
-    char design;                   /* 'A', 'B', 'C' or 0: no design record   */
+    char design;                   /* 'A'..'D' or 0: no design record        */
     igi_linearization linearization; /* with design; else 0                 */
 } stream_pack_header;
 
@@ -65,7 +67,7 @@ stream_status stream_pack_header_write(const stream_pack_header *h,
 stream_status stream_pack_header_read(const unsigned char in[STREAM_PACK_HEADER_BYTES],
                                       stream_pack_header *h);
 
-/* Record bytes for an init, ins, tu, pr or prr record.  STREAM_OK,
+/* Record bytes for an init, ins, tu, pr, prr or baro record.  STREAM_OK,
  * STREAM_ERR_NULL, STREAM_ERR_KIND (version, design or unknown). */
 stream_status stream_pack_record(const stream_record *rec,
                                  unsigned char out[STREAM_PACK_RECORD_BYTES]);

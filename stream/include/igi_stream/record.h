@@ -15,6 +15,9 @@
 /* Format version written in the `stream` record. */
 #define STREAM_FORMAT_VERSION 1
 
+/* Design letters of a design record: 'A' .. STREAM_DESIGN_LAST. */
+#define STREAM_DESIGN_LAST 'D'
+
 /* Largest sat_id of a pr/prr record (reader and writer agree on 0..this). */
 #define STREAM_SAT_ID_MAX 100000
 
@@ -31,12 +34,13 @@ typedef enum stream_status {
 
 typedef enum stream_kind {
     STREAM_REC_VERSION = 1, /* stream <version>                             */
-    STREAM_REC_DESIGN,      /* design <A|B|C> linearization <legacy|best_estimate> */
+    STREAM_REC_DESIGN,      /* design <A|B|C|D> linearization <legacy|best_estimate> */
     STREAM_REC_INIT,        /* INS-indicated state at the start             */
     STREAM_REC_INS,         /* one INS step                                 */
     STREAM_REC_TU,          /* time update                                  */
     STREAM_REC_PR,          /* pseudo-range difference                      */
-    STREAM_REC_PRR          /* pseudo-range-rate difference                 */
+    STREAM_REC_PRR,         /* pseudo-range-rate difference                 */
+    STREAM_REC_BARO         /* baro altitude difference (h_baro - h_INS)    */
 } stream_kind;
 
 /* One record.  Fields not used by a kind are zero. */
@@ -44,9 +48,9 @@ typedef struct stream_record {
     stream_kind kind;
     long line;                      /* 1-based line number in the source (0: not from text) */
     int version;                    /* VERSION                              */
-    char design;                    /* DESIGN: 'A', 'B' or 'C'              */
+    char design;                    /* DESIGN: 'A', 'B', 'C' or 'D'         */
     igi_linearization linearization; /* DESIGN                              */
-    double t_s;                     /* INIT, INS, TU, PR, PRR               */
+    double t_s;                     /* INIT, INS, TU, PR, PRR, BARO         */
     double dt_s;                    /* INS: step length, s                  */
     double lat_rad, lon_rad, alt_ft;/* INIT, INS: INS-indicated (end of step) */
     double v_enu_fps[3];            /* INIT, INS: east, north, up           */
@@ -55,7 +59,8 @@ typedef struct stream_record {
     int sat_id;                     /* PR, PRR                              */
     double sat_ecef_ft[3];          /* PR, PRR                              */
     double sat_vel_ecef_fps[3];     /* PRR                                  */
-    double z;                       /* PR: ft; PRR: ft/s (measured - computed) */
+    double z;                       /* PR: ft; PRR: ft/s (measured - computed);
+                                       BARO: ft (baro minus INS altitude)   */
 } stream_record;
 
 /*

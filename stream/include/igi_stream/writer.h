@@ -25,7 +25,7 @@
  * (when not NULL) gets the line's length.  rec->line is ignored.  Only what
  * the reader accepts is written, so a stream written is a stream readable.
  * STREAM_OK, STREAM_ERR_NULL, STREAM_ERR_KIND (an unknown kind, a design
- * letter outside A..C or a linearization outside the enum), STREAM_ERR_VALUE
+ * letter outside A..D or a linearization outside the enum), STREAM_ERR_VALUE
  * (a field of the kind not finite, an ins dt_s not > 0, a sat_id outside
  * 0..STREAM_SAT_ID_MAX; buf holds "" then), STREAM_ERR_SPACE (buf_len too
  * small; buf holds "" then). */
@@ -46,13 +46,14 @@ stream_status stream_write_version(FILE *fp);
 /* "design <design> linearization <word>".  The codes of stream_write_record. */
 stream_status stream_write_design(FILE *fp, char design, igi_linearization lin);
 
-/* init, ins, tu, pr/prr records from the filter's API values at the
+/* init, ins, tu, pr/prr, baro records from the filter's API values at the
  * stream time t_s (seconds; for init, ins and pr/prr it must convert to the
- * value's t_us, convert.h).  The codes of stream_write_record, and those of
+ * value's t_us, convert.h; baro: its time tag).  The codes of stream_write_record, and those of
  * stream_record_from_*. */
 stream_status stream_write_init(FILE *fp, double t_s, const igi_nav_state *nav0);
 stream_status stream_write_ins(FILE *fp, double t_s, const igi_ins_sample *s);
 stream_status stream_write_tu(FILE *fp, double t_s);
 stream_status stream_write_meas(FILE *fp, double t_s, const stream_meas *m);
+stream_status stream_write_baro(FILE *fp, double t_s, const stream_baro *b);
 
 #endif /* IGI_STREAM_WRITER_H */
