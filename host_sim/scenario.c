@@ -419,9 +419,70 @@ const char *scenario_alt_c_model_name(igi_alt_c_model model)
     return model == IGI_ALT_C_RANDOM_CONSTANT ? alt_c_model_words[1] : NULL;
 }
 
+/* The keys of enum sim_filter_key: the mapping they sit in, the key, and
+ * whether 0 is refused (a correlation distance divides). */
+static const struct {
+    const char *dotted;
+    const char *key;
+    int zero_refused;
+} filter_keys[SIM_N_FILTER_KEYS] = {
+    {"filter.sigma_baro_ft", "sigma_baro_ft", 0},
+    {"filter.tilt_q_floor_rad2ps", "tilt_q_floor_rad2ps", 0},
+    {"filter.design_d.sigma0_abh_fps2", "sigma0_abh_fps2", 0},
+    {"filter.design_d.n_abh_fps2sq_ps", "n_abh_fps2sq_ps", 0},
+    {"filter.design_d.sigma_mis_v_rad", "sigma_mis_v_rad", 0},
+    {"filter.design_d.sigma_mis_h_rad", "sigma_mis_h_rad", 0},
+    {"filter.design_d.sigma_gz_fps2", "sigma_gz_fps2", 0},
+    {"filter.design_d.d_gz_ft", "d_gz_ft", 1},
+};
+
+const char *scenario_filter_key_name(int k)
+{
+    return (k >= 0 && k < (int)SIM_N_FILTER_KEYS) ? filter_keys[k].dotted : NULL;
+}
+
+/* Filter key k of mapping mv when present: a number >= 0 (> 0 where 0 is
+ * refused); the filter's igi_filter_config_check applies its own bounds
+ * later, reported at this key (mission_designs.h). */
+static int get_filter_key(pctx *p, const mapview *mv, int k, sim_scenario *sc)
+{
+    sim_filter_value *fv = &sc->filter_values[k];
+    double v = 0.0;
+    int have = 0;
+    TRY(scn_get_range(p, mv, filter_keys[k].key, 0, 0.0, filter_keys[k].zero_refused, HUGE_VAL,
+                      0, &v, &have));
+    if (have) {
+        fv->set = 1;
+        fv->value = v;
+        fv->line = scn_map_key_line(mv, filter_keys[k].key);
+    }
+    return SCN_OK;
+}
+
+/* filter.design_d: optional; design D's model constants (igi/filter.h). */
+static int parse_design_d(pctx *p, const mapview *mv, sim_scenario *sc)
+{
+    static const char *const keys[] = {"sigma0_abh_fps2", "n_abh_fps2sq_ps", "sigma_mis_v_rad",
+                                       "sigma_mis_h_rad", "sigma_gz_fps2", "d_gz_ft", NULL};
+    yaml_node_t *n;
+    mapview dv;
+    int k;
+    TRY(scn_get_sub(p, mv, "design_d", 0, &n));
+    if (n == NULL) {
+        return SCN_OK;
+    }
+    TRY(scn_map_open(p, n, "filter.design_d", keys, &dv));
+    dv.line = scn_map_key_line(mv, "design_d");
+    for (k = (int)SIM_FK_D_SIGMA0_ABH; k < (int)SIM_N_FILTER_KEYS; ++k) {
+        TRY(get_filter_key(p, &dv, k, sc));
+    }
+    return SCN_OK;
+}
+
 static int parse_filter(pctx *p, const mapview *top, sim_scenario *sc)
 {
-    static const char *const keys[] = {"innovation_gate", "linearization", "design_c", NULL};
+    static const char *const keys[] = {"innovation_gate", "linearization", "design_c",
+                                       "sigma_baro_ft", "tilt_q_floor_rad2ps", "design_d", NULL};
     static const char *const gkeys[] = {"enabled", "sigma", NULL};
     yaml_node_t *n, *g, *l;
     mapview mv, gv;
@@ -458,7 +519,34 @@ static int parse_filter(pctx *p, const mapview *top, sim_scenario *sc)
         TRY(scn_node_word(p, l, "filter.linearization", lin, 2u, &w));
         (void)stream_linearization_parse(lin[w], &sc->linearization);
     }
-    return parse_design_c(p, &mv, sc);
+    TRY(get_filter_key(p, &mv, (int)SIM_FK_SIGMA_BARO, sc));
+    TRY(get_filter_key(p, &mv, (int)SIM_FK_TILT_Q_FLOOR, sc));
+    TRY(parse_design_c(p, &mv, sc));
+    return parse_design_d(p, &mv, sc);
+}
+
+/* measurements: optional; the baro altimeter reading's white noise
+ * (sigma_baro_ft, default 10 ft, >= 0; 0: a noiseless reading). */
+static int parse_measurements(pctx *p, const mapview *top, sim_scenario *sc)
+{
+    static const char *const keys[] = {"sigma_baro_ft", NULL};
+    yaml_node_t *n;
+    mapview mv;
+    int have = 0;
+    sc->sigma_baro_ft = SIM_DEFAULT_SIGMA_BARO_FT;
+    sc->line_sigma_baro = 1;
+    TRY(scn_get_sub(p, top, "measurements", 0, &n));
+    if (n == NULL) {
+        return SCN_OK;
+    }
+    TRY(scn_map_open(p, n, "measurements", keys, &mv));
+    mv.line = scn_map_key_line(top, "measurements");
+    TRY(scn_get_range(p, &mv, "sigma_baro_ft", 0, 0.0, 0, HUGE_VAL, 0, &sc->sigma_baro_ft,
+                      &have));
+    if (have) {
+        sc->line_sigma_baro = scn_map_value_line(&mv, "sigma_baro_ft");
+    }
+    return SCN_OK;
 }
 
 static int parse_random(pctx *p, const mapview *top, sim_scenario *sc)
@@ -482,8 +570,8 @@ static int parse_document(pctx *p, sim_scenario *sc)
 {
     static const char *const keys[] = {"name", "start", "duration_s", "trajectory",
                                        "maneuvers", "jamming", "statistics",
-                                       "vertical_channel", "gps", "filter", "random",
-                                       "error_sources", NULL};
+                                       "vertical_channel", "gps", "measurements", "filter",
+                                       "random", "error_sources", NULL};
     yaml_node_t *root = yaml_document_get_root_node(p->doc);
     yaml_node_t *nn;
     mapview top;
@@ -515,6 +603,7 @@ static int parse_document(pctx *p, sim_scenario *sc)
     TRY(parse_statistics(p, &top, sc));
     TRY(parse_vertical(p, &top, sc));
     TRY(parse_gps(p, &top, sc));
+    TRY(parse_measurements(p, &top, sc));
     TRY(parse_filter(p, &top, sc));
     TRY(parse_random(p, &top, sc));
     TRY(scn_parse_sources(p, &top, sc));

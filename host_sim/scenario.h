@@ -30,6 +30,10 @@
 
 #define SIM_MAX_MANEUVERS 128
 #define SIM_MAX_JAM 8
+/* measurements.sigma_baro_ft when absent, ft [choice: a baro altimeter
+ * reading's white noise of a few ft; the filters' default sigma_baro_ft
+ * is the same] */
+#define SIM_DEFAULT_SIGMA_BARO_FT 10.0
 #define SIM_PATH_MAX 512
 #define SIM_NAME_MAX 128
 
@@ -151,6 +155,28 @@ typedef struct sim_constellation_cfg {
     double u0_rad;              /* argument of latitude of satellite 0 at time 0 */
 } sim_constellation_cfg;
 
+/* Filter configuration fields a scenario may set (filter.sigma_baro_ft,
+ * filter.tilt_q_floor_rad2ps, filter.design_d.*; docs/scenario.md), in the
+ * order of scenario_filter_key_name. */
+enum sim_filter_key {
+    SIM_FK_SIGMA_BARO = 0,     /* filter.sigma_baro_ft               */
+    SIM_FK_TILT_Q_FLOOR,       /* filter.tilt_q_floor_rad2ps         */
+    SIM_FK_D_SIGMA0_ABH,       /* filter.design_d.sigma0_abh_fps2    */
+    SIM_FK_D_N_ABH,            /* filter.design_d.n_abh_fps2sq_ps    */
+    SIM_FK_D_SIGMA_MIS_V,      /* filter.design_d.sigma_mis_v_rad    */
+    SIM_FK_D_SIGMA_MIS_H,      /* filter.design_d.sigma_mis_h_rad    */
+    SIM_FK_D_SIGMA_GZ,         /* filter.design_d.sigma_gz_fps2      */
+    SIM_FK_D_D_GZ,             /* filter.design_d.d_gz_ft            */
+    SIM_N_FILTER_KEYS
+};
+
+/* One of them: the value the file gave and its line. */
+typedef struct sim_filter_value {
+    int set;                    /* 1: the file (or --set) gave it */
+    double value;               /* report units, as given */
+    int line;                   /* the key's line */
+} sim_filter_value;
+
 typedef struct sim_scenario {
     char path[SIM_PATH_MAX];    /* the file it came from (for messages) */
     char name[SIM_NAME_MAX];
@@ -191,6 +217,14 @@ typedef struct sim_scenario {
     double gate_sigma;          /* reject when |innovation| > gate_sigma * sqrt(variance) */
     igi_linearization linearization; /* the firmware's enum (igi/filter.h) */
     igi_alt_c_model alt_c_model;     /* filter.design_c.scale_factor (igi/filter.h) */
+    /* the filter configuration keys of enum sim_filter_key: set = 0 keeps
+     * the firmware's default (igi_filter_default_config) */
+    sim_filter_value filter_values[SIM_N_FILTER_KEYS];
+
+    /* the baro altimeter reading (measurements.sigma_baro_ft): its white
+     * noise, ft (h_baro = h_true + dhb_true + n, docs/scenario.md) */
+    double sigma_baro_ft;
+    int line_sigma_baro;        /* its value's line (1 when defaulted) */
 
     uint64_t seed;
 
@@ -264,6 +298,10 @@ const char *scenario_x0_rule_name(sim_x0_rule rule);
 /* filter.design_c.scale_factor's word for a model ("random_walk",
  * "random_constant"), NULL outside the enum. */
 const char *scenario_alt_c_model_name(igi_alt_c_model model);
+
+/* The dotted scenario key of a filter configuration field
+ * ("filter.design_d.d_gz_ft"), NULL for k outside enum sim_filter_key. */
+const char *scenario_filter_key_name(int k);
 
 /* Initial values of the 54 states under the scenario's rules: x0[i] is set
  * to drawn[i] for sources with draw_x0 (the caller draws them, with its

@@ -218,6 +218,19 @@ static void write_filter(json_writer *w, const sim_scenario *sc)
     json_string(w, "linearization",
                 stream_linearization_name(sc->linearization));
     enum_word(w, "design_c_scale_factor", scenario_alt_c_model_name(sc->alt_c_model));
+    {
+        /* the configuration keys the file set (null: the filter's default) */
+        int k;
+        json_begin_object(w, "config");
+        for (k = 0; k < (int)SIM_N_FILTER_KEYS; ++k) {
+            const sim_filter_value *fv = &sc->filter_values[k];
+            opt_number(w, scenario_filter_key_name(k) + 7, fv->set, fv->value);
+        }
+        json_end_object(w);
+    }
+    json_end_object(w);
+    json_begin_object(w, "measurements");
+    json_number_exact(w, "sigma_baro_ft", sc->sigma_baro_ft);
     json_end_object(w);
     json_u64(w, "seed", (unsigned long long)sc->seed);
     /* The constants the initial-value rules use (scenario_initial_state). */

@@ -250,6 +250,72 @@ static void test_statistics_section_sets_the_windows(void)
     TEST_ASSERT_DOUBLE_WITHIN(0.0, 16.0, sc_a.stats.report_times_s[15]);
 }
 
+/* ---- measurements and the filter keys of D and the tilt floor ---------- */
+
+static void test_baro_noise_and_filter_keys_default_to_the_firmwares(void)
+{
+    int k;
+    load_ok(MISSION, &sc_a);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 10.0, sc_a.sigma_baro_ft);    /* SIM_DEFAULT_SIGMA_BARO_FT */
+    for (k = 0; k < (int)SIM_N_FILTER_KEYS; ++k) {
+        TEST_ASSERT_EQUAL_INT_MESSAGE(0, sc_a.filter_values[k].set, scenario_filter_key_name(k));
+    }
+    TEST_ASSERT_EQUAL_STRING("filter.sigma_baro_ft", scenario_filter_key_name(SIM_FK_SIGMA_BARO));
+    TEST_ASSERT_EQUAL_STRING("filter.design_d.d_gz_ft", scenario_filter_key_name(SIM_FK_D_D_GZ));
+    TEST_ASSERT_NULL(scenario_filter_key_name(-1));
+    TEST_ASSERT_NULL(scenario_filter_key_name((int)SIM_N_FILTER_KEYS));
+}
+
+static void test_baro_noise_and_filter_keys_are_read_with_their_lines(void)
+{
+    static const char *const sets[] = {
+        "measurements.sigma_baro_ft=2.5", "filter.sigma_baro_ft=12",
+        "filter.tilt_q_floor_rad2ps=4.65e-12", "filter.design_d.sigma0_abh_fps2=4.948e-3",
+        "filter.design_d.n_abh_fps2sq_ps=2.876e-11", "filter.design_d.sigma_mis_v_rad=1.4544e-4",
+        "filter.design_d.sigma_mis_h_rad=8.855e-4", "filter.design_d.sigma_gz_fps2=1.1261e-3",
+        "filter.design_d.d_gz_ft=364560"};
+    static const double want[SIM_N_FILTER_KEYS] = {12.0, 4.65e-12, 4.948e-3, 2.876e-11,
+                                                   1.4544e-4, 8.855e-4, 1.1261e-3, 364560.0};
+    char msg[512];
+    int k, rc;
+    rc = scenario_load_with(MISSION, sets, sizeof sets / sizeof sets[0], &sc_a, msg, sizeof msg);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(SCN_OK, rc, msg);
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 2.5, sc_a.sigma_baro_ft);
+    for (k = 0; k < (int)SIM_N_FILTER_KEYS; ++k) {
+        TEST_ASSERT_EQUAL_INT_MESSAGE(1, sc_a.filter_values[k].set, scenario_filter_key_name(k));
+        TEST_ASSERT_DOUBLE_WITHIN(0.0, want[k], sc_a.filter_values[k].value);
+        TEST_ASSERT_TRUE(sc_a.filter_values[k].line > 1);   /* the filter mapping's */
+    }
+}
+
+static void test_baro_noise_and_filter_key_errors_name_line_and_field(void)
+{
+    char path[600];
+    int l;
+    l = write_variant("baro_neg.yaml", "jamming:", "measurements: {sigma_baro_ft: -1}\njamming:",
+                      path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "measurements.sigma_baro_ft", "must be >= 0");
+    l = write_variant("baro_unknown.yaml", "jamming:", "measurements: {sigma_pr_ft: 1}\njamming:",
+                      path, sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "measurements.sigma_pr_ft", "unknown key");
+    l = write_variant("baro_not_map.yaml", "jamming:", "measurements: 5\njamming:", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "measurements", "expected a mapping");
+    l = write_variant("tilt_neg.yaml", "  linearization:", "  tilt_q_floor_rad2ps: -1e-12", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "filter.tilt_q_floor_rad2ps", "must be >= 0");
+    l = write_variant("dgz_zero.yaml", "  linearization:", "  design_d: {d_gz_ft: 0}", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "filter.design_d.d_gz_ft", "must be > 0");
+    l = write_variant("d_text.yaml", "  linearization:", "  design_d: {sigma_gz_fps2: big}", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "filter.design_d.sigma_gz_fps2",
+                    "expected a number");
+    l = write_variant("d_unknown.yaml", "  linearization:", "  design_d: {sigma_gz: 1}", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "filter.design_d.sigma_gz", "unknown key");
+}
+
 static void test_statistics_section_errors_name_line_and_field(void)
 {
     char path[600];
@@ -1221,6 +1287,9 @@ int main(void)
     RUN_TEST(test_jamming_window_outside_mission_is_refused);
     RUN_TEST(test_statistics_windows_default_to_the_reports);
     RUN_TEST(test_statistics_section_sets_the_windows);
+    RUN_TEST(test_baro_noise_and_filter_keys_default_to_the_firmwares);
+    RUN_TEST(test_baro_noise_and_filter_keys_are_read_with_their_lines);
+    RUN_TEST(test_baro_noise_and_filter_key_errors_name_line_and_field);
     RUN_TEST(test_statistics_section_errors_name_line_and_field);
     RUN_TEST(test_yaml_syntax_error_is_refused_with_its_line);
     RUN_TEST(test_duplicate_key_is_refused);
