@@ -107,10 +107,10 @@ int cli_parse_designs(const cli_spec *s, const char *list, int on[MIS_N_DESIGNS]
     const char *p = list;
     int last = -1;
     for (;;) {
-        int d = (p[0] >= 'A' && p[0] <= 'C') ? p[0] - 'A' : -1;
+        int d = (p[0] >= 'A' && p[0] < 'A' + MIS_N_DESIGNS) ? p[0] - 'A' : -1;
         if (d < 0 || d <= last || (p[1] != ',' && p[1] != '\0')) {
-            return cli_usage_error(s, "--designs needs A, B, C or a comma list of them in that "
-                                      "order (A,B,C), got '%s'", list);
+            return cli_usage_error(s, "--designs needs A, B, C, D or a comma list of them in "
+                                      "that order (A,B,C,D), got '%s'", list);
         }
         on[d] = 1;
         last = d;

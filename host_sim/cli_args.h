@@ -49,7 +49,7 @@ int cli_usage_error(const cli_spec *s, const char *fmt, const char *arg);
  * after a refusal. */
 int cli_read_args(const cli_spec *s, int argc, char **argv, cli_args *c);
 
-/* --designs LIST: A, B, C in that order, each at most once, comma
+/* --designs LIST: A, B, C, D in that order, each at most once, comma
  * separated, into on[] (entries of the designs named set to 1).  0, or
  * CLI_EXIT_USAGE after the message. */
 int cli_parse_designs(const cli_spec *s, const char *list, int on[MIS_N_DESIGNS]);

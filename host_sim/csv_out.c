@@ -136,7 +136,8 @@ void nav_csv_consumer(nav_csv_out *w, FILE *fp, mis_consumer *c)
 #define RUN_NAME_LEN 48
 
 /* Factor from the API unit to the CSV unit of state i at s, and the unit
- * (NULL for the altimeter states: decided by the design, alt_unit). */
+ * (NULL for the altimeter states: decided by the design, alt_unit; D's
+ * accelerometer states in ug). */
 static double csv_factor(size_t i, const sim_traj_sample *s, const char **unit)
 {
     double fe, fn;
@@ -170,6 +171,8 @@ static double csv_factor(size_t i, const sim_traj_sample *s, const char **unit)
         *unit = "deg_hr";
         return 1.0 / SIM_DEG_PER_HR;
     case IGI_ST_DAZ:
+    case IGI_ST_D_ABX:   /* D's ab_x, ab_y (no other design has states 17, 18) */
+    case IGI_ST_D_ABY:
         *unit = "ug";
         return 1.0 / SIM_UG_FPS2;
     default:
@@ -180,7 +183,7 @@ static double csv_factor(size_t i, const sim_traj_sample *s, const char **unit)
 
 static const char *alt_unit(int d, size_t i)
 {
-    if (d == MIS_DESIGN_A) {
+    if (d == MIS_DESIGN_A || d == MIS_DESIGN_D) {
         return i == IGI_ST_A_EPO ? "ft" : "1";
     }
     return d == MIS_DESIGN_B ? "ft" : "1";

@@ -36,17 +36,21 @@ static const char usage_text[] =
     "usage: igi-sim --scenario FILE --out DIR [options]\n"
     "\n"
     "Fly the mission of a scenario file through the 54-state truth model of\n"
-    "AFAL-TR-77-208 and, optionally, the navigation filter designs A, B, C.\n"
+    "AFAL-TR-77-208 and, optionally, the navigation filter designs A, B, C\n"
+    "(the report's) and D (igi's, docs/design_d.md).\n"
     "\n"
     "required:\n"
     "  --scenario FILE       mission scenario (YAML, docs/scenario.md)\n"
     "  --out DIR             output directory (created if missing); files are\n"
     "                        written only when the whole run succeeds\n"
     "options:\n"
-    "  --design D            none | A | B | C | all (default all).  The INS\n"
-    "                        alone (nav_none.csv) is always written; A, B, C\n"
-    "                        add run_<D>.csv; all runs A, B and C on the same\n"
-    "                        truth realization\n"
+    "  --design D            none | A | B | C | D | report | all, or a comma\n"
+    "                        list of letters in order (A,D); default all.\n"
+    "                        report: the report's designs A, B, C; all: A, B,\n"
+    "                        C and igi's design D.  The INS alone\n"
+    "                        (nav_none.csv) is always written; each design\n"
+    "                        adds run_<D>.csv; all designs fly the same truth\n"
+    "                        realization\n"
     "  --seed N              random seed, a decimal unsigned 64-bit integer\n"
     "                        (overrides the file's)\n"
     "  --set KEY=VALUE       override one scalar field of the scenario, as if\n"
@@ -71,7 +75,8 @@ static const char usage_text[] =
     "                        trajectory sample)\n"
     "  --dump-scenario-json FILE  instead of flying: write what was read from\n"
     "                        the scenario as JSON to FILE ('-': stdout) and\n"
-    "                        exit; only --scenario and --set go with it\n"
+    "                        exit; only --scenario, --set and --design (checked,\n"
+    "                        not used) go with it\n"
     "  --quiet               no progress messages on stderr\n"
     "  --help                this text\n"
     "\n"
@@ -293,22 +298,40 @@ static int read_args(int argc, char **argv, const char *val[OPT_COUNT], cli_sets
     return -1;
 }
 
-/* --design none|A|B|C|all into o->run_design.  0 or EXIT_USAGE. */
+/* --design none | A | B | C | D | report (A, B, C) | all (A, B, C, D) | a
+ * comma list of letters, each at most once, in order (A,D) into
+ * o->run_design.  0 or EXIT_USAGE. */
 static int apply_design(const char *design, mission_opts *o)
 {
-    if (strcmp(design, "all") == 0) {
-        o->run_design[MIS_DESIGN_A] = o->run_design[MIS_DESIGN_B] = 1;
-        o->run_design[MIS_DESIGN_C] = 1;
-    } else if (strcmp(design, "A") == 0) {
-        o->run_design[MIS_DESIGN_A] = 1;
-    } else if (strcmp(design, "B") == 0) {
-        o->run_design[MIS_DESIGN_B] = 1;
-    } else if (strcmp(design, "C") == 0) {
-        o->run_design[MIS_DESIGN_C] = 1;
-    } else if (strcmp(design, "none") != 0) {
-        return usage_error("--design needs none|A|B|C|all, got '%s'", design);
+    static const char why[] = "--design needs none, A, B, C, D, report (A,B,C), all (A,B,C,D) "
+                              "or a comma list of letters in order (A,D), got '%s'";
+    const char *p = design;
+    int d, last = -1;
+    if (strcmp(design, "all") == 0 || strcmp(design, "report") == 0) {
+        const int n = strcmp(design, "all") == 0 ? MIS_N_DESIGNS : MIS_DESIGN_D;
+        for (d = 0; d < n; ++d) {
+            o->run_design[d] = 1;
+        }
+        return 0;
     }
-    return 0;
+    if (strcmp(design, "none") == 0) {
+        return 0;
+    }
+    for (;;) {
+        d = (p[0] >= 'A' && p[0] < 'A' + MIS_N_DESIGNS) ? p[0] - 'A' : -1;
+        if (d <= last || (p[1] != ',' && p[1] != '\0')) {
+            for (d = 0; d < MIS_N_DESIGNS; ++d) {
+                o->run_design[d] = 0;
+            }
+            return usage_error(why, design);
+        }
+        o->run_design[d] = 1;
+        last = d;
+        if (p[1] == '\0') {
+            return 0;
+        }
+        p += 2;
+    }
 }
 
 /* --feedback none|all|GROUP[,GROUP...] into o->feedback_groups.  0 or
@@ -424,8 +447,17 @@ static int dump_scenario_json(const char *val[OPT_COUNT], const cli_sets *sets,
     FILE *fp = NULL;
     int k, rc;
     for (k = 0; k < OPT_COUNT; ++k) {
-        if (val[k] != NULL && k != OPT_SCENARIO && k != OPT_SCN_JSON) {
+        if (val[k] != NULL && k != OPT_SCENARIO && k != OPT_SCN_JSON && k != OPT_DESIGN) {
             return usage_error("option %s does not go with --dump-scenario-json", opt_name[k]);
+        }
+    }
+    if (val[OPT_DESIGN] != NULL) {
+        /* checked, so that a caller can ask whether a design list is known;
+         * the scenario's JSON does not depend on it */
+        mission_opts o;
+        mission_default_opts(&o);
+        if ((rc = apply_design(val[OPT_DESIGN], &o)) != 0) {
+            return rc;
         }
     }
     if (val[OPT_SCENARIO] == NULL || val[OPT_SCENARIO][0] == '\0') {

@@ -52,6 +52,7 @@
 /* Independent generator streams derived from the one seed. */
 #define SEED_X0_XOR 0x6a09e667f3bcc908ULL   /* initial-value draws */
 #define SEED_MEAS_XOR 0xbb67ae8584caa73bULL /* measurement noise */
+#define SEED_BARO_XOR 0x3c6ef372fe94f82bULL /* the baro reading's noise */
 
 /* NAN is a float constant in C99 */
 #define MIS_NAN ((double)NAN)
@@ -93,6 +94,7 @@ typedef struct mission {
     const constellation *cons;
     meas_cfg mcfg;
     sim_rng meas_rng;
+    sim_rng baro_rng;         /* the baro reading's noise: one draw a cycle */
     truth_model tm;
     double x0[TS_COUNT];
     igi_nav_state nav0;       /* INS-indicated state at t0 (the init record) */
@@ -371,14 +373,28 @@ static int filters_ins(mission *m, const sim_traj_sample *prev, const sim_traj_s
     }
 }
 
+/* The baro altimeter's reading less the INS altitude at s: h_baro - h_INS,
+ * h_baro = h_true + dhb_true + n (Eq. 2-6, n white N(0, sigma_baro^2) from
+ * the run's own baro stream, drawn every cycle whatever the designs, so
+ * that no other draw of the run changes), h_INS = h_true + dh. */
+static double baro_z(mission *m, const sim_traj_sample *s, const double *x, double dhb_ft)
+{
+    const double n = m->sc->sigma_baro_ft * rng_gauss(&m->baro_rng);
+    const double h_baro = s->alt_ft + dhb_ft + n;
+    const double h_ins = s->alt_ft + x[TS_DH];
+    return h_baro - h_ins;
+}
+
 /* One filter cycle at s: time update, "before" record, measurements (none
- * when jammed), "after" record. */
+ * when jammed), the baro measurement (designs that take it, jammed or not),
+ * "after" record. */
 static int filters_cycle(mission *m, const sim_traj_sample *s, const double *x, int jammed)
 {
     sim_meas meas[MEAS_PER_EPOCH];
     sim_rng rng0;
     mis_cycle_rec r;
     size_t n_meas = 0, j;
+    double z_baro;
     int rc;
     memset(&r, 0, sizeof r);
     r.s = s;
@@ -391,6 +407,7 @@ static int filters_cycle(mission *m, const sim_traj_sample *s, const double *x, 
         (rc = emit_cycle(m, &r)) != MIS_OK) {
         return rc;
     }
+    z_baro = baro_z(m, s, x, r.baro_ft);
     rng0 = m->meas_rng;
     rc = meas_generate(m->cons, &m->mcfg, s, x, m->sat_ids, MIS_N_SATS, jammed,
                        &m->meas_rng, meas, MEAS_PER_EPOCH, &n_meas);
@@ -400,7 +417,7 @@ static int filters_cycle(mission *m, const sim_traj_sample *s, const double *x, 
     if (m->ds.fb_on) {
         /* closed loop: each design's own measurements, then its feedback */
         rc = mis_designs_closed_cycle(&m->ds, m->cons, &m->mcfg, s, x, m->sat_ids, jammed,
-                                      &rng0, m->err, m->errlen);
+                                      &rng0, z_baro, m->err, m->errlen);
         if (rc != MIS_OK) {
             return rc;
         }
@@ -411,9 +428,17 @@ static int filters_cycle(mission *m, const sim_traj_sample *s, const double *x, 
             return rc;
         }
     }
+    if (!m->ds.fb_on) {
+        rc = mis_designs_baro(&m->ds, z_baro, s->t_s, m->err, m->errlen);
+        if (rc != MIS_OK) {
+            return rc;
+        }
+    }
     r.after = 1;
     r.meas = meas;
     r.n_meas = n_meas;
+    r.has_baro = mis_designs_take_baro(m->info.design_on);
+    r.baro_z_ft = z_baro;
     if ((rc = mis_designs_estimates(&m->ds, &r, m->err, m->errlen)) != MIS_OK ||
         (rc = emit_cycle(m, &r)) != MIS_OK) {
         return rc;
@@ -635,6 +660,7 @@ static int setup(mission *m)
     m->mcfg.sigma_pr_ft = sc->sigma_pr_ft;
     m->mcfg.sigma_rr_fps = sc->sigma_prr_fps;
     rng_seed(&m->meas_rng, m->seed ^ SEED_MEAS_XOR);
+    rng_seed(&m->baro_rng, m->seed ^ SEED_BARO_XOR);
 
     rc = setup_truth(m);
     if (rc != MIS_OK) {

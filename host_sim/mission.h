@@ -67,7 +67,11 @@ typedef struct mission_path {
 } mission_path;
 
 /* Designs a run may drive; MIS_DESIGN_NONE is the INS alone (always run). */
-enum mission_design { MIS_DESIGN_A = 0, MIS_DESIGN_B, MIS_DESIGN_C, MIS_N_DESIGNS };
+enum mission_design {
+    MIS_DESIGN_A = 0, MIS_DESIGN_B, MIS_DESIGN_C,
+    MIS_DESIGN_D,     /* igi's design (docs/design_d.md), not the report's */
+    MIS_N_DESIGNS
+};
 
 typedef struct mission_opts {
     int run_design[MIS_N_DESIGNS];  /* 1: run this filter design */

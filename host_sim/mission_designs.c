@@ -38,6 +38,38 @@ typedef struct cfg_key {
     double value;        /* as the scenario gave it */
 } cfg_key;
 
+/* The igi_filter_config field a filter key sets: the key's last part
+ * ("filter.design_d.d_gz_ft" -> "d_gz_ft"). */
+static const char *filter_key_field(int k)
+{
+    const char *name = scenario_filter_key_name(k);
+    const char *dot = name != NULL ? strrchr(name, '.') : NULL;
+    return dot != NULL ? dot + 1 : "?";
+}
+
+/* The configuration member filter key k sets. */
+static igi_real *filter_key_member(igi_filter_config *c, int k)
+{
+    switch (k) {
+    case SIM_FK_SIGMA_BARO:
+        return &c->sigma_baro_ft;
+    case SIM_FK_TILT_Q_FLOOR:
+        return &c->tilt_q_floor_rad2ps;
+    case SIM_FK_D_SIGMA0_ABH:
+        return &c->sigma0_abh_fps2;
+    case SIM_FK_D_N_ABH:
+        return &c->n_abh_fps2sq_ps;
+    case SIM_FK_D_SIGMA_MIS_V:
+        return &c->sigma_mis_v_rad;
+    case SIM_FK_D_SIGMA_MIS_H:
+        return &c->sigma_mis_h_rad;
+    case SIM_FK_D_SIGMA_GZ:
+        return &c->sigma_gz_fps2;
+    default:
+        return &c->d_gz_ft;
+    }
+}
+
 /* igi_filter_config_check's fault worded at the scenario key that set the
  * field: "FILE:LINE: KEY = VALUE: REASON (filter field FIELD)"; a field no
  * scenario key sets (the filter's defaults) is named as the filter's. */
@@ -69,6 +101,15 @@ static int config_error(const sim_scenario *sc, int d, igi_status st,
         if (strcmp(keys[k].field, field) == 0) {
             (void)snprintf(err, errlen, "%s:%d: %s = %g: %s (filter field %s)", sc->path,
                            keys[k].line, keys[k].key, keys[k].value, reason, field);
+            return MIS_ERR_SCENARIO;
+        }
+    }
+    for (k = 0; k < (size_t)SIM_N_FILTER_KEYS; ++k) {
+        const sim_filter_value *fv = &sc->filter_values[k];
+        if (fv->set && strcmp(filter_key_field((int)k), field) == 0) {
+            (void)snprintf(err, errlen, "%s:%d: %s = %g: %s (filter field %s)", sc->path,
+                           fv->line, scenario_filter_key_name((int)k), fv->value, reason,
+                           field);
             return MIS_ERR_SCENARIO;
         }
     }
@@ -113,6 +154,14 @@ int mis_designs_configure(mis_designs *ds, const sim_scenario *sc, igi_lineariza
         r->cfg.sigma_prr_fps = R(sc->sigma_prr_fps);
         r->cfg.gate_sigma = R(gate_sigma);
         r->cfg.alt_c_model = sc->alt_c_model;   /* filter.design_c.scale_factor; A, B ignore it */
+        {
+            int k;
+            for (k = 0; k < (int)SIM_N_FILTER_KEYS; ++k) {
+                if (sc->filter_values[k].set) {   /* design_d.*: A, B, C ignore them */
+                    *filter_key_member(&r->cfg, k) = R(sc->filter_values[k].value);
+                }
+            }
+        }
         {
             igi_config_fault fl;
             st = igi_filter_config_check(&r->cfg, &fl);
@@ -205,6 +254,7 @@ int mis_designs_time_update(mis_designs *ds, double t_s, char *err, size_t errle
         if (ds->d[d].on) {
             igi_status st = igi_filter_time_update(&ds->d[d].f);
             ds->d[d].n_mres = 0;
+            ds->d[d].has_baro = 0;
             if (st != IGI_OK) {
                 return fail_at(d, "time update", t_s, st, err, errlen);
             }
@@ -257,6 +307,35 @@ int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, cha
     return MIS_OK;
 }
 
+/* The baro measurement z_ft to design d, in the filter's precision. */
+static int design_baro(mis_designs *ds, int d, double z_ft, int64_t t_us, double t_s,
+                       char *err, size_t errlen)
+{
+    mis_design_run *r = &ds->d[d];
+    igi_status st = igi_filter_baro_altitude(&r->f, t_us, R(z_ft), &r->baro_res);
+    if (st != IGI_OK) {
+        return fail_at(d, "baro measurement update", t_s, st, err, errlen);
+    }
+    r->has_baro = 1;
+    return MIS_OK;
+}
+
+int mis_designs_baro(mis_designs *ds, double z_ft, double t_s, char *err, size_t errlen)
+{
+    int64_t t_us = 0;
+    int d, rc;
+    if (stream_time_to_us(t_s, &t_us) != STREAM_OK) {
+        return fail_call("measurement time has no microsecond time tag", 0, err, errlen);
+    }
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        if (ds->d[d].on && mis_design_takes_baro(d) &&
+            (rc = design_baro(ds, d, z_ft, t_us, t_s, err, errlen)) != MIS_OK) {
+            return rc;
+        }
+    }
+    return MIS_OK;
+}
+
 /* x - c of design d: its INS, clock and altimeter errors. */
 static void design_errors(const mis_designs *ds, int d, const double *x, double xd[TS_COUNT])
 {
@@ -268,7 +347,8 @@ static void design_errors(const mis_designs *ds, int d, const double *x, double 
 
 int mis_designs_closed_cycle(mis_designs *ds, const constellation *cons, const meas_cfg *mcfg,
                              const sim_traj_sample *s, const double *x, const int ids[],
-                             int jammed, const sim_rng *rng0, char *err, size_t errlen)
+                             int jammed, const sim_rng *rng0, double baro_z_ft, char *err,
+                             size_t errlen)
 {
     int64_t t_us = 0;
     int d, rc;
@@ -297,6 +377,15 @@ int mis_designs_closed_cycle(mis_designs *ds, const constellation *cons, const m
                 return rc;
             }
         }
+        if (mis_design_takes_baro(d)) {
+            /* its corrected altimeter reading less its corrected INS altitude */
+            const double *c = ds->c[d];
+            double z = baro_z_ft - (c[TS_EPO] + s->alt_ft * c[TS_EHSF]) + c[TS_DH];
+            rc = design_baro(ds, d, z, t_us, s->t_s, err, errlen);
+            if (rc != MIS_OK) {
+                return rc;
+            }
+        }
         st = igi_filter_feedback(&ds->d[d].f, ds->fb_groups, &fb);
         if (st != IGI_OK) {
             return fail_at(d, "igi_filter_feedback", s->t_s, st, err, errlen);
@@ -314,6 +403,7 @@ int mis_designs_estimates(mis_designs *ds, mis_cycle_rec *r, char *err, size_t e
         mis_design_run *run = &ds->d[d];
         dr->est = NULL;
         dr->filter = NULL;
+        dr->baro = NULL;
         if (run->on) {
             igi_status st = igi_filter_get_estimate(&run->f, &run->est);
             if (st != IGI_OK) {
@@ -324,6 +414,7 @@ int mis_designs_estimates(mis_designs *ds, mis_cycle_rec *r, char *err, size_t e
             dr->n = run->n;
             dr->mres = r->after ? run->mres : NULL;
             dr->n_mres = r->after ? run->n_mres : 0;
+            dr->baro = (r->after && run->has_baro) ? &run->baro_res : NULL;
             if (ds->fb_on) {
                 /* the design's own errors; its baro error less the corrections */
                 double xd[TS_COUNT];

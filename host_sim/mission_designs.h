@@ -30,6 +30,8 @@ typedef struct mis_design_run {
     igi_filter_estimate est;  /* the last one read */
     mis_meas_res mres[MEAS_PER_EPOCH];  /* the measurements of this cycle */
     size_t n_mres;            /* reset by the time update */
+    igi_meas_result baro_res; /* the cycle's baro measurement (has_baro) */
+    int has_baro;             /* reset by the time update */
 } mis_design_run;
 
 typedef struct mis_designs {
@@ -48,7 +50,8 @@ int mis_designs_any(const mis_designs *ds);
 
 /* Configure every design that is on: its default configuration, then the
  * scenario's k1..k3 and sigma_pr, sigma_prr (R = the truth noise, Section
- * 3.5), gate_sigma and lin.  *max_dt_s: the least INS step limit of them
+ * 3.5), gate_sigma and lin, and the filter keys it sets (filter.sigma_baro_ft,
+ * filter.tilt_q_floor_rad2ps, filter.design_d.*: enum sim_filter_key).  *max_dt_s: the least INS step limit of them
  * (infinite when none runs).  The configuration is checked by the filter's
  * igi_filter_config_check: a field a scenario key set is reported at that
  * key ("FILE:LINE: KEY = VALUE: REASON (filter field FIELD)",
@@ -79,10 +82,15 @@ int mis_designs_fb_step(mis_designs *ds, const truth_model *tm, const sim_traj_s
  * from its own INS and receiver (truth x - c) by meas_generate, with the
  * same noise for every design (each from a copy of rng0, the generator as
  * it was before the cycle's open-loop measurements), processed; then
+ * then, for a design that takes it (mis_design_takes_baro), the baro
+ * measurement: baro_z_ft (the open loop's h_baro - h_INS) with the
+ * design's corrections applied to both (its altimeter reading less
+ * c_epo + h c_ehsf, its INS altitude less c_dh); then
  * igi_filter_feedback(fb_groups) and the corrections added to c. */
 int mis_designs_closed_cycle(mis_designs *ds, const constellation *cons, const meas_cfg *mcfg,
                              const sim_traj_sample *s, const double *x, const int ids[],
-                             int jammed, const sim_rng *rng0, char *err, size_t errlen);
+                             int jammed, const sim_rng *rng0, double baro_z_ft, char *err,
+                             size_t errlen);
 
 /* The time update of every design (its cycle's measurement list emptied). */
 int mis_designs_time_update(mis_designs *ds, double t_s, char *err, size_t errlen);
@@ -91,6 +99,12 @@ int mis_designs_time_update(mis_designs *ds, double t_s, char *err, size_t errle
  * design's outcome is kept for the cycle's after record (mis_design_rec.mres). */
 int mis_designs_measurement(mis_designs *ds, const sim_meas *mz, double t_s, char *err,
                             size_t errlen);
+
+/* The baro measurement z_ft (h_baro - h_INS, ft) to every design that
+ * takes it (mis_design_takes_baro), in the filters' precision, after the
+ * cycle's GPS measurements (in jamming too); each outcome is kept for the
+ * cycle's after record (mis_design_rec.baro). */
+int mis_designs_baro(mis_designs *ds, double z_ft, double t_s, char *err, size_t errlen);
 
 /* Every design's estimate into its part of r, with the truth of its states
  * (r->s, r->x, r->baro_ft set by the caller; in the closed loop of x - c,

@@ -16,8 +16,9 @@
  *   dlat, dlon, dh, dve, dvn, dvz, eps_e, eps_n, eps_z -> states 2, 1, 3..9
  *   (the same definitions: INS-indicated minus true, platform tilt E-N-U);
  *   dtu -> 12 (phase); dtru -> 13 (the frequency bias: constant, whereas
- *   state 52 is a Markov process); A e_po -> 47, A e_hsf -> 10;
- *   B e_bh (a bias) -> 47; C e_seff (a scale factor) -> 10.
+ *   state 52 is a Markov process); A, D e_po -> 47, A, D e_hsf -> 10;
+ *   B e_bh (a bias) -> 47; C e_seff (a scale factor) -> 10; D's ab_x, ab_y
+ *   are never fed back (the INS takes no accelerometer compensation).
  */
 #ifndef IGI_SIM_MISSION_FEEDBACK_H
 #define IGI_SIM_MISSION_FEEDBACK_H
@@ -39,7 +40,7 @@ typedef struct mis_fb_prop {
     int f0_valid;                 /* f0 is F at the last step's end sample */
 } mis_fb_prop;
 
-/* Add igi_filter_feedback's corrections fb of design d (MIS_DESIGN_A..C)
+/* Add igi_filter_feedback's corrections fb of design d (MIS_DESIGN_A..D)
  * to c (truth state order), with the mapping above. */
 void mis_fb_add(double c[TS_COUNT], int d, const igi_feedback *fb, int fault);
 

@@ -9,9 +9,9 @@
 
 #include "geodesy.h"
 
-static const char *const design_letter[MIS_N_DESIGNS] = {"A", "B", "C"};
+static const char *const design_letter[MIS_N_DESIGNS] = {"A", "B", "C", "D"};
 static const igi_design design_id[MIS_N_DESIGNS] = {IGI_DESIGN_A, IGI_DESIGN_B,
-                                                    IGI_DESIGN_C};
+                                                    IGI_DESIGN_C, IGI_DESIGN_D};
 
 const char *mis_design_letter(int d)
 {
@@ -21,6 +21,22 @@ const char *mis_design_letter(int d)
 igi_design mis_design_id(int d)
 {
     return (d >= 0 && d < MIS_N_DESIGNS) ? design_id[d] : IGI_DESIGN_A;
+}
+
+int mis_design_takes_baro(int d)
+{
+    return d == MIS_DESIGN_D;
+}
+
+int mis_designs_take_baro(const int on[MIS_N_DESIGNS])
+{
+    int d;
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        if (on[d] && mis_design_takes_baro(d)) {
+            return 1;
+        }
+    }
+    return 0;
 }
 
 void mis_pos_ft_factors(const sim_traj_sample *s, double *east_per_rad,
@@ -60,6 +76,16 @@ void mis_filter_truth(int d, const sim_traj_sample *s, const double *x, double b
     if (d == MIS_DESIGN_A) {
         tv[IGI_ST_A_EPO] = x[TS_EPO];
         tv[IGI_ST_A_EHSF] = x[TS_EHSF];
+    } else if (d == MIS_DESIGN_D) {
+        /* e_po, e_hsf as A; ab_x, ab_y: the platform x, y accelerometer
+         * errors of Eq. 2-5 (docs/truth_model.md) at the sample's
+         * platform-frame specific force */
+        const double fx = s->fsp_plat_fps2[0], fy = s->fsp_plat_fps2[1];
+        const double fz = s->fsp_plat_fps2[2];
+        tv[IGI_ST_D_EPO] = x[TS_EPO];
+        tv[IGI_ST_D_EHSF] = x[TS_EHSF];
+        tv[IGI_ST_D_ABX] = x[TS_ABX] + x[TS_ASFX] * fx - x[TS_XAY] * fz + x[TS_XAZ] * fy;
+        tv[IGI_ST_D_ABY] = x[TS_ABY] + x[TS_ASFY] * fy + x[TS_YAX] * fz - x[TS_YAZ] * fx;
     } else if (d == MIS_DESIGN_B) {
         tv[IGI_ST_B_EBH] = x[TS_EPO] + x[TS_EHSF] * h;   /* Eq. 4-3 */
         *extra = baro_ft;

@@ -86,6 +86,10 @@ typedef struct mis_design_rec {
     const mis_meas_res *mres;            /* after: the cycle's measurements as this
                                             design processed them, in order */
     size_t n_mres;                       /* 0 before, and when jammed */
+    const igi_meas_result *baro;         /* after: the cycle's baro measurement as this
+                                            design processed it (igi_filter_baro_altitude,
+                                            after the GPS ones, in jamming too); NULL
+                                            before, and for designs that take none */
 } mis_design_rec;
 
 /* One filter cycle, before (after = 0: time update done) or after (1) the
@@ -100,6 +104,9 @@ typedef struct mis_cycle_rec {
     mis_design_rec d[MIS_N_DESIGNS];
     const sim_meas *meas;                /* after: the measurements processed */
     size_t n_meas;                       /* 0 before, and when jammed */
+    int has_baro;                        /* after: 1 when a design took the baro
+                                            measurement baro_z_ft this cycle */
+    double baro_z_ft;                    /* h_baro - h_INS (open loop), ft */
 } mis_cycle_rec;
 
 typedef struct mis_consumer {
@@ -110,9 +117,16 @@ typedef struct mis_consumer {
     int (*end)(void *ctx, const mis_run_info *info, char *err, size_t errlen);
 } mis_consumer;
 
-/* "A", "B", "C"; the firmware's design id of d. */
+/* "A", "B", "C", "D"; the firmware's design id of d. */
 const char *mis_design_letter(int d);
 igi_design mis_design_id(int d);
+
+/* 1 when design d takes the baro measurement (igi_filter_baro_altitude):
+ * D only; A, B, C fly as the report's, on GPS alone. */
+int mis_design_takes_baro(int d);
+
+/* 1 when a design that is on (on[MIS_N_DESIGNS]) takes it. */
+int mis_designs_take_baro(const int on[MIS_N_DESIGNS]);
 
 /* East/north feet per radian of longitude/latitude error at sample s. */
 void mis_pos_ft_factors(const sim_traj_sample *s, double *east_per_rad,
@@ -121,7 +135,9 @@ void mis_pos_ft_factors(const sim_traj_sample *s, double *east_per_rad,
 /* Truth of every filter state of design d at sample s (docs/results.md),
  * in the filter's API units; *extra is the altimeter state's truth with the
  * remaining baro terms (B: + c_sp v^2 - tau_b vz, Eq. 4-3 "better
- * definition"; C: the total dhb / h), NaN for A. */
+ * definition"; C: the total dhb / h), NaN for A and D.  D's ab_x, ab_y:
+ * ABx + ASFx fx - XAy fz + XAz fy and ABy + ASFy fy + YAx fz - YAz fx
+ * (Eq. 2-5), f the sample's platform-frame specific force. */
 void mis_filter_truth(int d, const sim_traj_sample *s, const double *x, double baro_ft,
                       double tv[IGI_FILTER_MAX_STATES], double *extra);
 

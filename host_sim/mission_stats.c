@@ -60,7 +60,7 @@ static int state_group(size_t i)
     if (i == IGI_ST_DAZ) {
         return MIS_G_DAZ;
     }
-    return MIS_G_ALT;
+    return (i == IGI_ST_D_ABX || i == IGI_ST_D_ABY) ? MIS_G_ACC : MIS_G_ALT;
 }
 
 static void jam_row(mis_design_stats *st, const mis_design_rec *dr, const double *err,
@@ -87,7 +87,8 @@ static void jam_row(mis_design_stats *st, const mis_design_rec *dr, const double
     st->end_jam_sigma_alt0 = sig[IGI_ST_ALT0];
     st->end_jam_sigma_alt1 = (n > IGI_ST_ALT1) ? sig[IGI_ST_ALT1] : (double)NAN;
     /* the held state: design A's scale factor, B's bias, C's scale factor */
-    st->end_jam_true_held = (e->design == IGI_DESIGN_A && n > IGI_ST_ALT1)
+    st->end_jam_true_held = ((e->design == IGI_DESIGN_A || e->design == IGI_DESIGN_D) &&
+                             n > IGI_ST_ALT1)
                                 ? dr->tv[IGI_ST_ALT1] : dr->tv[IGI_ST_ALT0];
 }
 
@@ -153,6 +154,12 @@ static void design_row(mis_stats *ms, int d, const mis_cycle_rec *r)
     }
     st->n_accepted = (long)e->n_accepted;
     st->n_rejected = (long)e->n_rejected;
+    if (dr->baro != NULL && dr->baro->accepted) {
+        st->baro_accepted++;
+        st->baro_sum_nis += sqr((double)dr->baro->residual) / (double)dr->baro->innov_var;
+    } else if (dr->baro != NULL) {
+        st->baro_rejected++;
+    }
     if (in_jam(ms, t, r->after)) {
         jam_row(st, dr, err, sig);
     }

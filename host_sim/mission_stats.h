@@ -2,7 +2,7 @@
  * mission_stats.h -- the mission consumer that gathers the figures of
  * summary.json (docs/results.md): per design the jamming-window extremes,
  * the pre-jamming means and RMS, the consistency |error| <= sigma per state
- * group and (design A) Table 4-1; for the INS alone its extremes; the
+ * group and (design A) Table 4-1; the baro measurements (D); for the INS alone its extremes; the
  * trajectory's key altitudes and the satellite sets used.
  *
  * Windows: jamming from the scenario's first window (the before-update row
@@ -16,9 +16,9 @@
 
 #include "mission_record.h"
 
-/* State groups of frac_within_1sigma. */
+/* State groups of frac_within_1sigma (MIS_G_ACC: D's ab_x, ab_y). */
 enum { MIS_G_POS = 0, MIS_G_VEL, MIS_G_ATT, MIS_G_CLK, MIS_G_ALT, MIS_G_GYRO, MIS_G_DAZ,
-       MIS_N_GROUPS };
+       MIS_G_ACC, MIS_N_GROUPS };
 
 #define MIS_MAX_SELECTIONS 64
 
@@ -47,6 +47,10 @@ typedef struct mis_design_stats {
     double t41_true[SIM_MAX_REPORT_TIMES], t41_est[SIM_MAX_REPORT_TIMES];
     /* the last estimate's measurement counts */
     long n_accepted, n_rejected;
+    /* the baro measurements (designs that take them): accepted, refused by
+     * the gate, and the sum of the accepted ones' NIS (residual^2 / var) */
+    long baro_accepted, baro_rejected;
+    double baro_sum_nis;
 } mis_design_stats;
 
 typedef struct mis_sat_selection {

@@ -73,7 +73,8 @@ static int stream_sample(void *ctx, const mis_sample_rec *r, char *err, size_t e
 }
 
 /* Before the update: the time update; after: the measurements processed,
- * as the filters received them (igi_real). */
+ * as the filters received them (igi_real), then the baro measurement when a
+ * design of the run takes it (D). */
 static int stream_cycle(void *ctx, const mis_cycle_rec *r, char *err, size_t errlen)
 {
     FILE *fp = ((stream_out *)ctx)->fp;
@@ -99,6 +100,15 @@ static int stream_cycle(void *ctx, const mis_cycle_rec *r, char *err, size_t err
         }
         m.z = R(mz->value);
         st = stream_write_meas(fp, r->s->t_s, &m);
+    }
+    if (st == STREAM_OK && r->has_baro) {
+        /* after the GPS ones, jammed or not: only when a design takes it */
+        stream_baro b;
+        st = stream_time_to_us(r->s->t_s, &b.t_us);
+        if (st == STREAM_OK) {
+            b.z_ft = R(r->baro_z_ft);
+            st = stream_write_baro(fp, r->s->t_s, &b);
+        }
     }
     return (st == STREAM_OK) ? MIS_OK : io_fail(st, err, errlen);
 }

@@ -1,7 +1,8 @@
 /*
  * stream_out.h -- the mission consumer that writes the filter input stream
  * (docs/filter_inputs.md): the header, the init record, then per sample the
- * "ins" record and per cycle "tu" and the "pr"/"prr" measurements, exactly
+ * "ins" record and per cycle "tu", the "pr"/"prr" measurements and (when a
+ * design of the run takes it, D) the "baro" measurement, exactly
  * as fed to the filters (igi_real values), through the stream library's
  * writer, which alone formats the stream's text.
  */

@@ -64,8 +64,11 @@ static void write_prejam(json_writer *w, const mis_design_stats *st)
 static void write_design(json_writer *w, const mis_stats *ms, const mis_run_info *info, int d)
 {
     static const char *const group_name[MIS_N_GROUPS] = {
-        "position", "velocity", "attitude", "clock", "altimeter", "gyro", "vertical_accel"};
+        "position", "velocity", "attitude", "clock", "altimeter", "gyro", "vertical_accel",
+        "accelerometer"};
     const mis_design_stats *st = &ms->d[d];
+    /* the accelerometer group is D's alone: A, B, C's keys stay the report's */
+    const int n_groups = d == MIS_DESIGN_D ? MIS_N_GROUPS : MIS_G_ACC;
     int g;
     json_begin_object(w, mis_design_letter(d));
     json_int(w, "n_states", (long)info->n_states[d]);
@@ -75,7 +78,7 @@ static void write_design(json_writer *w, const mis_stats *ms, const mis_run_info
     json_number(w, "jam_peak_abs_dvz_fps", if_n(st->jam_n, st->jam_peak_abs_dvz));
     write_prejam(w, st);
     json_begin_object(w, "frac_within_1sigma");
-    for (g = 0; g < MIS_N_GROUPS; ++g) {
+    for (g = 0; g < n_groups; ++g) {
         json_number(w, group_name[g],
                     st->total[g] > 0 ? (double)st->within[g] / (double)st->total[g] : NAN_D);
     }
@@ -83,11 +86,19 @@ static void write_design(json_writer *w, const mis_stats *ms, const mis_run_info
     json_int(w, "rejected_measurements", st->n_rejected);
     json_int(w, "accepted_measurements", st->n_accepted);
     json_number(w, "jam_peak_abs_err_alt_state", if_n(st->jam_n, st->jam_peak_abs_alt_err));
-    if (d == MIS_DESIGN_A) {
+    if (mis_design_takes_baro(d)) {
+        json_int(w, "baro_accepted", st->baro_accepted);
+        json_int(w, "baro_rejected", st->baro_rejected);
+        json_number(w, "baro_mean_nis", mis_safe_div(st->baro_sum_nis,
+                                                     (size_t)st->baro_accepted));
+    }
+    if (d == MIS_DESIGN_A || d == MIS_DESIGN_D) {
         json_number(w, "held_e_po_ft", if_held(st, st->held_alt0));
         json_number(w, "held_e_hsf", if_held(st, st->held_alt1));
         json_number(w, "jam_end_sigma_e_hsf", if_held(st, st->end_jam_sigma_alt1));
-        write_table_4_1(w, ms, st);
+        if (d == MIS_DESIGN_A) {
+            write_table_4_1(w, ms, st);
+        }
     } else if (d == MIS_DESIGN_B) {
         json_number(w, "held_e_bh_ft", if_held(st, st->held_alt0));
         json_number(w, "jam_end_sigma_e_bh_ft", if_held(st, st->end_jam_sigma_alt0));

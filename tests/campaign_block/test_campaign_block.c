@@ -96,8 +96,10 @@ static void test_run_on_a_path_made_once_is_the_run_that_makes_its_own(void)
     mission_result r_own, r_path;
     mis_consumer c;
     int d;
-    TEST_ASSERT_EQUAL_INT(MIS_OK, camp_block_init(&b1, (const int[]){1, 1, 1}, 20, 1));
-    TEST_ASSERT_EQUAL_INT(MIS_OK, camp_block_init(&b2, (const int[]){1, 1, 1}, 20, 2));
+    TEST_ASSERT_EQUAL_INT(MIS_OK,
+                          camp_block_init(&b1, (const int[MIS_N_DESIGNS]){1, 1, 1}, 20, 1));
+    TEST_ASSERT_EQUAL_INT(MIS_OK,
+                          camp_block_init(&b2, (const int[MIS_N_DESIGNS]){1, 1, 1}, 20, 2));
     mission_default_opts(&o);
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         o.run_design[d] = 1;

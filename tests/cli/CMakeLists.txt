@@ -10,7 +10,7 @@ set(_cli_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 if(IGI_PYTHON)
   set(_cli_cases
     unknown_option bad_option_values help
-    design_none design_all designs_share_truth
+    design_none design_all design_lists designs_share_truth filter_keys_checked_by_the_filter
     same_seed_identical different_seeds_differ overwrites_on_success plots_and_report
     malformed_unknown_key malformed_missing_field malformed_non_numeric
     malformed_negative_duration malformed_bank_90_deg malformed_altitude_below_1000ft
@@ -18,6 +18,9 @@ if(IGI_PYTHON)
     malformed_constellation_planes malformed_constellation_sats_per_plane
     malformed_constellation_period malformed_duration_shorter_than_step
     malformed_rate_beyond_filter_step malformed_flight_beyond_filter_longitude
+    malformed_baro_noise_negative malformed_filter_sigma_baro_negative
+    malformed_filter_tilt_floor_negative malformed_design_d_zero_correlation
+    malformed_design_d_unknown_key
     seed_is_decimal_only output_in_the_way_refused_before_flying duplicate_output_paths
     scenario_path_too_long crash_at_every_commit_step stale_debris_removed output_is_an_input
     deep_new_out_directories command_line_as_strict_as_the_file

@@ -35,7 +35,7 @@ DESIGN_KEYS = ["jam_peak_abs_dh_ft", "jam_min_dh_ft", "jam_max_dh_ft", "jam_peak
                "prejam_sigma_east_ft", "prejam_sigma_north_ft", "frac_within_1sigma",
                "rejected_measurements"]
 GROUPS = ["position", "velocity", "attitude", "clock", "altimeter"]
-HELD_KEY = {"A": None, "B": "held_e_bh_ft", "C": "held_e_seff"}
+HELD_KEY = {"A": None, "B": "held_e_bh_ft", "C": "held_e_seff", "D": "held_e_po_ft"}
 
 # Malformed scenarios: (case, regex matching the ONE line to edit, replacement,
 # field the message must name), one per kind of bad input.
@@ -73,6 +73,20 @@ MALFORMED = {
     # (IGI_FILTER_MAX_ABS_ANGLE_RAD) ~16 s later, in the first maneuver (named at its line).
     "flight_beyond_filter_longitude": (r"^  lon_deg: -71.0\b.*$", "  lon_deg: 359.95",
                                        "maneuvers[0]"),
+    # The baro reading's noise and the filter keys of design D and the tilt floor, each
+    # refused at its own line (negative; a zero correlation distance; an unknown key).
+    "baro_noise_negative": (r"^duration_s: 60\b.*$",
+                            "measurements: {sigma_baro_ft: -1}\nduration_s: 60",
+                            "measurements.sigma_baro_ft"),
+    "filter_sigma_baro_negative": (r"^  linearization: legacy\b.*$", "  sigma_baro_ft: -2",
+                                   "filter.sigma_baro_ft"),
+    "filter_tilt_floor_negative": (r"^  linearization: legacy\b.*$",
+                                   "  tilt_q_floor_rad2ps: -1e-12",
+                                   "filter.tilt_q_floor_rad2ps"),
+    "design_d_zero_correlation": (r"^  linearization: legacy\b.*$", "  design_d: {d_gz_ft: 0}",
+                                  "filter.design_d.d_gz_ft"),
+    "design_d_unknown_key": (r"^  linearization: legacy\b.*$", "  design_d: {d_gz: 5}",
+                             "filter.design_d.d_gz"),
 }
 
 # Further edits of a variant (after the one whose line is checked, so that its line
@@ -166,7 +180,9 @@ def case_unknown_option(exe, work):
 
 def case_bad_option_values(exe, work):
     out = fresh(work, "out")
-    bad = [["--design", "D"], ["--seed", "abc"], ["--seed", "-3"], ["--linearization", "exact"],
+    bad = [["--design", "E"], ["--design", "D,A"], ["--design", "A,A"], ["--design", "A,"],
+           ["--design", "a"], ["--design", "ABC"], ["--seed", "abc"], ["--seed", "-3"],
+           ["--linearization", "exact"],
            ["--gate", "-1"], ["--gate", "nan"], ["--seed"]]
     for extra in bad:
         p = run(exe, ["--scenario", BASE, "--out", out] + extra, expect_rc=2)
@@ -267,11 +283,17 @@ def case_design_all(exe, work):
               "--linearization", "best_estimate", "--dump-inputs", dump, "--dump-truth", truth],
         expect_rc=0)
     files = sorted(os.listdir(out))
-    check(files == ["nav_none.csv", "run_A.csv", "run_B.csv", "run_C.csv", "sub",
+    check(files == ["nav_none.csv", "run_A.csv", "run_B.csv", "run_C.csv", "run_D.csv", "sub",
                     "summary.json", "truth.csv"], "files: %s" % files)
     s = load_summary(out)
     check(s["linearization"] == "best_estimate", "linearization %r" % s["linearization"])
-    for d in "ABC":
+    check(s["designs"] == ["none", "A", "B", "C", "D"], "designs %r" % s["designs"])
+    # D: 19 states, its accelerometer group, and one baro measurement a cycle (12)
+    check(s["D"]["n_states"] == 19 and "accelerometer" in s["D"]["frac_within_1sigma"]
+          and "accelerometer" not in s["A"]["frac_within_1sigma"], "D's states and groups")
+    check(s["D"]["baro_accepted"] + s["D"]["baro_rejected"] == 12
+          and "baro_accepted" not in s["A"], "D's baro counts %r" % s["D"])
+    for d in "ABCD":
         check(d in s, "summary.json lacks design %s" % d)
         for k in DESIGN_KEYS:
             check(k in s[d], "summary.json %s lacks %s" % (d, k))
@@ -291,10 +313,73 @@ def case_design_all(exe, work):
     # 12 cycles, 2 of them jammed (40, 45 s: window [40, 50)): 10 x 4 of each.
     check(recs.count("pr") == 40 and recs.count("prr") == 40,
           "stream has %d pr, %d prr" % (recs.count("pr"), recs.count("prr")))
+    # D takes the baro measurement: one a cycle, after the GPS ones, jammed or not
+    check(recs.count("baro") == 12, "stream has %d baro" % recs.count("baro"))
+    check(all(recs[i + 1] in ("ins", "tu") for i, r in enumerate(recs[:-1]) if r == "baro")
+          and recs[recs.index("baro") - 1] == "prr", "baro is not the cycle's last record")
     with open(truth) as fh:
         rows = [ln for ln in fh if not ln.startswith("#")]
     check(len(rows[0].split(",")) == 55, "truth header has %d columns" % len(rows[0].split(",")))
     check(len(rows) == 602, "truth history has %d rows" % (len(rows) - 1))
+
+
+def case_design_lists(exe, work):
+    """--design report flies A, B, C (no baro record, no run_D.csv); a comma list flies its
+    designs, each as it flies in --design all (same truth, same baro draws: run_D.csv of
+    A,D equals D's of all); D alone writes the design record D."""
+    outs = {}
+    for d in ["report", "A,D", "D", "all"]:
+        outs[d] = fresh(work, d.replace(",", "_"))
+        run(exe, ["--scenario", BASE, "--out", outs[d], "--design", d, "--quiet", "--seed", "3",
+                  "--dump-inputs", os.path.join(outs[d], "in.txt")], expect_rc=0)
+    want = {"report": ["run_A.csv", "run_B.csv", "run_C.csv"], "A,D": ["run_A.csv", "run_D.csv"],
+            "D": ["run_D.csv"]}
+    for d, runs in want.items():
+        files = sorted(f for f in os.listdir(outs[d]) if f.startswith("run_"))
+        check(files == runs, "--design %s wrote %s" % (d, files))
+        for f in runs:
+            check(filecmp.cmp(os.path.join(outs[d], f), os.path.join(outs["all"], f),
+                              shallow=False), "%s of --design %s differs from all's" % (f, d))
+    with open(os.path.join(outs["report"], "in.txt")) as fh:
+        text = fh.read()
+    check("\nbaro " not in text, "a report-only stream has baro records")
+    with open(os.path.join(outs["D"], "in.txt")) as fh:
+        text = fh.read()
+    check("\ndesign D linearization legacy\n" in text and text.count("\nbaro ") == 12,
+          "--design D stream: design record or baro records missing")
+    check(load_summary(outs["A,D"])["designs"] == ["none", "A", "D"], "A,D summary designs")
+
+
+def case_filter_keys_checked_by_the_filter(exe, work):
+    """A filter key the reader accepts (>= 0) but the filter's configuration check refuses
+    (beyond its bound) is reported at the key, FILE:LINE: KEY = VALUE: REASON (filter field
+    FIELD), exit 2, nothing written; the keys the filter takes fly (D's constants too)."""
+    out = fresh(work, "out")
+    for key, field in (("filter.sigma_baro_ft", "sigma_baro_ft"),
+                       ("filter.tilt_q_floor_rad2ps", "tilt_q_floor_rad2ps"),
+                       ("filter.design_d.sigma_gz_fps2", "sigma_gz_fps2"),
+                       ("filter.design_d.d_gz_ft", "d_gz_ft")):
+        p = run(exe, ["--scenario", BASE, "--out", out, "--design", "D", "--quiet",
+                      "--set", key + "=1e30"], expect_rc=2)
+        m = re.search(re.escape(BASE) + r":(\d+): " + re.escape(key) + r" = 1e\+30: .*"
+                      r"\(filter field " + field + r"\)", p.stderr)
+        check(m is not None, "%s=1e30: %s" % (key, p.stderr))
+        check(snapshot(out) == {}, "files written: %s" % list(snapshot(out)))
+    sets = ["filter.sigma_baro_ft=12", "filter.tilt_q_floor_rad2ps=4.65e-12",
+            "filter.design_d.sigma0_abh_fps2=5e-3", "filter.design_d.n_abh_fps2sq_ps=3e-11",
+            "filter.design_d.sigma_mis_v_rad=1.5e-4", "filter.design_d.sigma_mis_h_rad=9e-4",
+            "filter.design_d.sigma_gz_fps2=1.1e-3", "filter.design_d.d_gz_ft=364560",
+            "measurements.sigma_baro_ft=0"]
+    args = []
+    for s_ in sets:
+        args += ["--set", s_]
+    run(exe, ["--scenario", BASE, "--out", out, "--design", "all", "--quiet"] + args,
+        expect_rc=0)
+    p = run(exe, ["--scenario", BASE, "--dump-scenario-json", "-"] + args, expect_rc=0)
+    js = json.loads(p.stdout)
+    check(js["filter"]["config"]["design_d.d_gz_ft"] == 364560
+          and js["filter"]["config"]["tilt_q_floor_rad2ps"] == 4.65e-12
+          and js["measurements"]["sigma_baro_ft"] == 0, "config %r" % js["filter"]["config"])
 
 
 def run_to(exe, work, name, seed):
@@ -888,9 +973,14 @@ def case_scenario_json_values(exe, work):
           "jamming %r, the file says [685, 1110) at line 89" % gps["jamming"])
     check(sc["baro_loop"] == {"k1_per_s": 3.0e-2, "k2_per_s2": 3.0e-4, "k3_per_s3": 1.0e-6},
           "baro_loop %r" % sc["baro_loop"])
+    keys = ("sigma_baro_ft", "tilt_q_floor_rad2ps", "design_d.sigma0_abh_fps2",
+            "design_d.n_abh_fps2sq_ps", "design_d.sigma_mis_v_rad", "design_d.sigma_mis_h_rad",
+            "design_d.sigma_gz_fps2", "design_d.d_gz_ft")
     check(sc["filter"] == {"gate_enabled": 0, "gate_sigma": 5.0, "linearization": "legacy",
-                           "design_c_scale_factor": "random_walk"},
+                           "design_c_scale_factor": "random_walk",
+                           "config": {k: None for k in keys}},
           "filter %r" % sc["filter"])
+    check(sc["measurements"] == {"sigma_baro_ft": 10.0}, "measurements %r" % sc["measurements"])
     check(sc["seed"] == 1977, "seed %r" % sc["seed"])
     # Eq. 2-17 with the file's values: e_po(0) + e_hsf h + c_sp v^2 (1303 ft, README)
     x0 = sc["initial_state"]
@@ -938,9 +1028,16 @@ def case_scenario_json_refuses(exe, work):
                         universal_newlines=True, env=env, timeout=120)
     check(py.returncode == 1 and py.stdout.strip() == "ERROR " + fly.stderr.strip()[9:],
           "igi.scenario: exit %d, %r; igi-sim: %r" % (py.returncode, py.stdout, fly.stderr))
-    for extra in (["--out", d], ["--seed", "1"], ["--design", "A"], ["--dump-inputs", f]):
+    for extra in (["--out", d], ["--seed", "1"], ["--linearization", "legacy"],
+                  ["--dump-inputs", f]):
         p = run(exe, ["--scenario", BASE, "--dump-scenario-json", f] + extra, expect_rc=2)
         check("does not go with --dump-scenario-json" in p.stderr, "%s: %s" % (extra, p.stderr))
+    # --design is checked (a caller may ask whether a list is known), not used
+    p = run(exe, ["--scenario", BASE, "--dump-scenario-json", "-", "--design", "report"],
+            expect_rc=0)
+    check(json.loads(p.stdout)["path"] == BASE, "the JSON with --design report")
+    p = run(exe, ["--scenario", BASE, "--dump-scenario-json", f, "--design", "E"], expect_rc=2)
+    check("--design needs" in p.stderr, p.stderr)
     p = run(exe, ["--dump-scenario-json", f], expect_rc=2)
     check("--scenario FILE is required" in p.stderr, p.stderr)
     gone = os.path.join(d, "no_such_dir", "s.json")
@@ -1227,6 +1324,8 @@ CASES = {
     "help": case_help,
     "design_none": case_design_none,
     "design_all": case_design_all,
+    "design_lists": case_design_lists,
+    "filter_keys_checked_by_the_filter": case_filter_keys_checked_by_the_filter,
     "same_seed_identical": case_same_seed_identical,
     "different_seeds_differ": case_different_seeds_differ,
     "overwrites_on_success": case_overwrites_on_success,

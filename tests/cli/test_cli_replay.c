@@ -1,7 +1,10 @@
 /*
  * test_cli_replay.c -- `igi-sim --dump-inputs` writes the filter input stream
  * exactly as it fed the filters: replaying the dumped stream through a fresh
- * filter reproduces the estimates igi-sim wrote to run_<design>.csv.
+ * filter reproduces the estimates igi-sim wrote to run_<design>.csv.  The
+ * stream of --design all has a baro record every cycle (design D takes it):
+ * D's replay feeds it to igi_filter_baro_altitude, A, B and C skip it, as
+ * igi-sim did.
  *
  * The CTest fixture cli_replay_run (tests/cli/CMakeLists.txt) runs
  *   igi-sim --scenario tests/cli/data/short_mission.yaml --design all
@@ -14,7 +17,7 @@
  * 10 significant digits: |a - b| <= 1e-9 |a| + 1e-12 (the absolute part covers
  * values printed as exact zeros).  Anything the stream lost or reordered
  * (a measurement, an INS step, a rounding of %.17g) would show far above that
- * after 12 cycles of a 16-17 state filter.
+ * after 12 cycles of a 16-19 state filter.
  */
 #include <math.h>
 #include <stdio.h>
@@ -137,7 +140,7 @@ static void replay(igi_design design, const char *csv_name, const char *alt_col)
     stream_reader r;
     stream_record rec;
     char path[512];
-    size_t row = 0;
+    size_t row = 0, n_baro = 0;
     int rc, pending_after = 0;
 
     (void)snprintf(path, sizeof path, "%s/%s", CLI_REPLAY_DIR, csv_name);
@@ -156,7 +159,8 @@ static void replay(igi_design design, const char *csv_name, const char *alt_col)
         igi_ins_sample s;
         stream_meas zm;
         igi_meas_result res;
-        if (pending_after && rec.kind != STREAM_REC_PR && rec.kind != STREAM_REC_PRR) {
+        if (pending_after && rec.kind != STREAM_REC_PR && rec.kind != STREAM_REC_PRR &&
+            rec.kind != STREAM_REC_BARO) {
             compare_row(&t, row++, &f, 1.0); /* the cycle's measurements are done */
             pending_after = 0;
         }
@@ -179,6 +183,14 @@ static void replay(igi_design design, const char *csv_name, const char *alt_col)
             TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_to_meas(&rec, &zm));
             TEST_ASSERT_EQUAL_INT(IGI_OK, stream_meas_apply(&f, &zm, &res));
             break;
+        case STREAM_REC_BARO:
+            n_baro++;
+            if (design == IGI_DESIGN_D) {
+                stream_baro zb;
+                TEST_ASSERT_EQUAL_INT(STREAM_OK, stream_record_to_baro(&rec, &zb));
+                TEST_ASSERT_EQUAL_INT(IGI_OK, stream_baro_apply(&f, &zb, &res));
+            }
+            break;
         default:
             break;
         }
@@ -189,6 +201,7 @@ static void replay(igi_design design, const char *csv_name, const char *alt_col)
         compare_row(&t, row++, &f, 1.0);
     }
     TEST_ASSERT_EQUAL_INT((int)t.n_rows, (int)row);
+    TEST_ASSERT_EQUAL_INT(12, (int)n_baro); /* one a cycle, the 2 jammed ones too */
 }
 
 static void test_replay_of_dumped_stream_reproduces_design_A(void)
@@ -204,6 +217,11 @@ static void test_replay_of_dumped_stream_reproduces_design_B(void)
 static void test_replay_of_dumped_stream_reproduces_design_C(void)
 {
     replay(IGI_DESIGN_C, "run_C.csv", "est_e_seff_1");
+}
+
+static void test_replay_of_dumped_stream_reproduces_design_D(void)
+{
+    replay(IGI_DESIGN_D, "run_D.csv", "est_e_po_ft");
 }
 
 /* The stream library's writer formats every record of igi-sim's dump back
@@ -245,5 +263,6 @@ int main(void)
     RUN_TEST(test_replay_of_dumped_stream_reproduces_design_A);
     RUN_TEST(test_replay_of_dumped_stream_reproduces_design_B);
     RUN_TEST(test_replay_of_dumped_stream_reproduces_design_C);
+    RUN_TEST(test_replay_of_dumped_stream_reproduces_design_D);
     return UNITY_END();
 }

@@ -560,6 +560,117 @@ static void test_summary_table_4_1_lists_the_scenarios_report_times(void)
                              "exactly two report times");
 }
 
+/* ------------------------------------------------------------------ */
+/* Design D: the baro measurement and the truth of its states          */
+
+#define BARO_MAX_CYCLES 8
+
+typedef struct baro_check {
+    size_t n_after, n_jammed_after, n_baro;
+    int bad_presence;              /* a baro result where none belongs, or none where due */
+    int bad_states;                /* D not 19 states, or A not 17 */
+    double max_abs_z_err;          /* |z - (dhb - dh)| over the after records */
+    double max_abs_resid_err;      /* |residual - (z - predicted)| (the filter's z) */
+    double max_abs_ab_err;         /* |tv(ab_x, ab_y) - Eq. 2-5| */
+    double z[BARO_MAX_CYCLES];     /* the cycles' z, in order */
+} baro_check;
+
+static int bc_cycle(void *ctx, const mis_cycle_rec *r, char *e, size_t elen)
+{
+    baro_check *bc = ctx;
+    const mis_design_rec *a = &r->d[MIS_DESIGN_A], *d = &r->d[MIS_DESIGN_D];
+    const double *x = r->x, *f = r->s->fsp_plat_fps2;
+    double abx, aby;
+    (void)e;
+    (void)elen;
+    bc->bad_states |= (d->n != 19u || a->n != 17u);
+    abx = x[TS_ABX] + x[TS_ASFX] * f[0] - x[TS_XAY] * f[2] + x[TS_XAZ] * f[1];
+    aby = x[TS_ABY] + x[TS_ASFY] * f[1] + x[TS_YAX] * f[2] - x[TS_YAZ] * f[0];
+    bc->max_abs_ab_err = fmax(bc->max_abs_ab_err, fabs(d->tv[IGI_ST_D_ABX] - abx));
+    bc->max_abs_ab_err = fmax(bc->max_abs_ab_err, fabs(d->tv[IGI_ST_D_ABY] - aby));
+    if (!r->after) {
+        bc->bad_presence |= (d->baro != NULL || a->baro != NULL);
+        return MIS_OK;
+    }
+    bc->n_after++;
+    bc->n_jammed_after += r->jammed ? 1u : 0u;
+    bc->bad_presence |= (d->baro == NULL || a->baro != NULL || !r->has_baro);
+    if (d->baro != NULL) {
+        bc->n_baro++;
+        if (bc->n_after <= BARO_MAX_CYCLES) {
+            bc->z[bc->n_after - 1] = r->baro_z_ft;
+        }
+        bc->max_abs_z_err = fmax(bc->max_abs_z_err, fabs(r->baro_z_ft - (r->baro_ft - x[TS_DH])));
+        bc->max_abs_resid_err =
+            fmax(bc->max_abs_resid_err, fabs((double)d->baro->residual -
+                                             ((double)(igi_real)r->baro_z_ft -
+                                              (double)d->baro->predicted)));
+    }
+    return MIS_OK;
+}
+
+/* Fly 30 s of the report's case with A and D and a jamming window over 10..20 s,
+ * the baro reading's noise sigma_baro_ft; the checks of bc. */
+static void fly_baro(double sigma_baro_ft, baro_check *bc, mission_result *res)
+{
+    mis_consumer c;
+    mission_opts o;
+    short_mission(&o);
+    o.run_design[MIS_DESIGN_D] = 1;
+    sc.n_jam = 1;
+    sc.jam[0].start_s = 10.0;
+    sc.jam[0].end_s = 20.0;
+    sc.sigma_baro_ft = sigma_baro_ft;
+    memset(bc, 0, sizeof *bc);
+    memset(&c, 0, sizeof c);
+    c.ctx = bc;
+    c.cycle = bc_cycle;
+    o.consumers = &c;
+    o.n_consumers = 1;
+    TEST_ASSERT_EQUAL_INT_MESSAGE(MIS_OK, mission_run(&sc, &o, res, err, sizeof err), err);
+}
+
+static void test_design_d_takes_the_baro_measurement_every_cycle_jammed_too(void)
+{
+    static baro_check bc;
+    mission_result res;
+    fly_baro(0.0, &bc, &res);
+    TEST_ASSERT_EQUAL_INT(0, bc.bad_states);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(0, bc.bad_presence, "D alone, every after record");
+    TEST_ASSERT_EQUAL_UINT(6, bc.n_after);
+    TEST_ASSERT_EQUAL_UINT(2, bc.n_jammed_after);          /* 10 and 15 s */
+    TEST_ASSERT_EQUAL_UINT(6, bc.n_baro);
+    /* noiseless: z = (h + dhb) - (h + dh), the rounding of h ~ 2.3e4 ft only */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-8, 0.0, bc.max_abs_z_err);
+    /* the filter's residual is its z (igi_real) minus its prediction: in float a
+     * rounding of the residual (|z| ~ 1e3 ft: 1e-4 ft), exact in double */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-3, 0.0, bc.max_abs_resid_err);
+    /* D's ab truth is Eq. 2-5's platform x, y accelerometer errors */
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, bc.max_abs_ab_err);
+}
+
+static void test_baro_noise_is_its_own_stream_and_scales_with_its_sigma(void)
+{
+    static baro_check b0, b1, b10;
+    mission_result r0, r1, r10;
+    size_t k;
+    fly_baro(0.0, &b0, &r0);
+    fly_baro(1.0, &b1, &r1);
+    fly_baro(10.0, &b10, &r10);
+    /* A flies on GPS alone: its figures do not move with the baro noise */
+    TEST_ASSERT_TRUE(r0.jam_peak_abs_dh_ft[MIS_DESIGN_A] == r10.jam_peak_abs_dh_ft[MIS_DESIGN_A]);
+    TEST_ASSERT_TRUE(r0.jam_peak_abs_dvz_fps[MIS_DESIGN_A] ==
+                     r10.jam_peak_abs_dvz_fps[MIS_DESIGN_A]);
+    /* ... and D's do (its altimeter measurement changed) */
+    TEST_ASSERT_TRUE(r0.jam_peak_abs_dh_ft[MIS_DESIGN_D] != r10.jam_peak_abs_dh_ft[MIS_DESIGN_D]);
+    /* n = sigma N(0, 1), the same N(0, 1) draws: z(10) - z(0) = 10 (z(1) - z(0)) */
+    for (k = 0; k < 6u; ++k) {
+        double n1 = b1.z[k] - b0.z[k], n10 = b10.z[k] - b0.z[k];
+        TEST_ASSERT_TRUE_MESSAGE(fabs(n1) > 1e-3, "a noise draw of 0");
+        TEST_ASSERT_DOUBLE_WITHIN(1e-9 * (1.0 + fabs(b0.z[k])), 10.0 * n1, n10);
+    }
+}
+
 int main(void)
 {
     UNITY_BEGIN();
@@ -574,5 +685,7 @@ int main(void)
     RUN_TEST(test_consumer_failing_with_any_code_is_a_run_error_with_a_message);
     RUN_TEST(test_too_many_or_missing_consumers_are_a_usage_error);
     RUN_TEST(test_summary_table_4_1_lists_the_scenarios_report_times);
+    RUN_TEST(test_design_d_takes_the_baro_measurement_every_cycle_jammed_too);
+    RUN_TEST(test_baro_noise_is_its_own_stream_and_scales_with_its_sigma);
     return UNITY_END();
 }
