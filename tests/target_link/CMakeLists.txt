@@ -2,7 +2,7 @@
 # stdio, no assert symbols, checked on the objects with nm.
 #
 # Cross build: footprint ELFs (footprint_main.c) -- base (no library), A, B,
-# C (the flight calls of one design), raw (design A's with the raw
+# C, D (the flight calls of one design; D's with the baro measurement), raw (design A's with the raw
 # measurement entries), all (every public function) -- are
 # linked with --gc-sections like any target program; tools/target_report.py
 # measures the library's flash and RAM from their link maps.  Tests:
@@ -26,6 +26,8 @@ if(CMAKE_CROSSCOMPILING)
     target_compile_definitions(${name} PRIVATE FP_SET=${set} FP_DESIGN=${design})
     if(bad STREQUAL "RAW")
       target_compile_definitions(${name} PRIVATE FP_RAW=1)
+    elseif(bad STREQUAL "BARO")
+      target_compile_definitions(${name} PRIVATE FP_BARO=1)
     elseif(bad)
       target_compile_definitions(${name} PRIVATE FP_BAD=1)
     endif()
@@ -38,12 +40,14 @@ if(CMAKE_CROSSCOMPILING)
   _igi_footprint(footprint_A 1 IGI_DESIGN_A OFF)
   _igi_footprint(footprint_B 1 IGI_DESIGN_B OFF)
   _igi_footprint(footprint_C 1 IGI_DESIGN_C OFF)
+  _igi_footprint(footprint_D 1 IGI_DESIGN_D BARO)
   _igi_footprint(footprint_all 2 IGI_DESIGN_A OFF)
   _igi_footprint(footprint_raw 1 IGI_DESIGN_A RAW)
   _igi_footprint(footprint_bad 1 IGI_DESIGN_A ON)
 
   set(_files)
-  foreach(t footprint_base footprint_A footprint_B footprint_C footprint_all footprint_raw)
+  foreach(t footprint_base footprint_A footprint_B footprint_C footprint_D footprint_all
+          footprint_raw)
     list(APPEND _files "$<TARGET_FILE:${t}>")
   endforeach()
   list(JOIN _files "|" _files_arg)

@@ -7,7 +7,8 @@
  * FP_SET selects what is referenced:
  *   0  nothing (baseline: startup and semihosting exit only)
  *   1  the flight calls for design FP_DESIGN: default_config, init,
- *      ins_sample, time_update, pseudorange, range_rate, get_estimate
+ *      ins_sample, time_update, pseudorange, range_rate, get_estimate, and
+ *      with FP_BARO (design D) baro_altitude
  *   2  every public function of igi/filter.h, igi/gps.h, igi/ud.h and
  *      igi/status.h
  * FP_BAD (negative control for the symbol check): also calls malloc and
@@ -109,6 +110,9 @@ int main(void)
     acc += (int)igi_filter_pseudorange(&filter, s.t_us, sat, in_real[0], &res);
     acc += (int)igi_filter_range_rate(&filter, s.t_us, sat, vel, in_real[1], &res);
 #endif
+#if defined(FP_BARO) || FP_SET >= 2
+    acc += (int)igi_filter_baro_altitude(&filter, s.t_us, in_real[2], &res);
+#endif
     acc += (int)igi_filter_get_estimate(&filter, &est);
 #endif
 #if FP_SET >= 2
@@ -120,6 +124,7 @@ int main(void)
         acc += (int)igi_filter_state_name((igi_design)FP_DESIGN, 0, &name);
         acc += (int)igi_filter_predict_pr(&filter, sat, h, &z);
         acc += (int)igi_filter_predict_prr(&filter, sat, vel, h, &z);
+        acc += (int)igi_filter_predict_baro(&filter, h, &z);
         acc += (int)igi_filter_get_covariance(&filter, cov, IGI_FILTER_MAX_STATES);
         acc += (int)igi_filter_get_raw(&filter, &raw);
         acc += (int)igi_ud_factor(n, cov, IGI_FILTER_MAX_STATES, ud);

@@ -1,7 +1,7 @@
 /*
  * replay_main.c -- the replay harness: feeds a packed filter input stream
- * (replay_format.h) to the UNCHANGED firmware filter, for designs A, B and
- * C side by side, and writes every cycle's estimate and 1-sigmas.
+ * (replay_format.h) to the UNCHANGED firmware filter, for designs A, B, C
+ * and D side by side, and writes every cycle's estimate and 1-sigmas.
  *
  * The same files are compiled for the host (platform_host.c) and for the
  * bare-metal target (platform_semihost.c); only the platform layer differs.
@@ -10,12 +10,12 @@
  * per-filter work; the stream library (igi_stream/) unpacks the records and
  * converts them to the filter's API.
  *
- *   igi-replay --in PACK --out DIR [--designs ABC]
+ *   igi-replay --in PACK --out DIR [--designs ABCD]
  *              [--linearization both|legacy|best_estimate|hint] [--no-counts]
  *              [--cycles N]
  *
  * Every design of --designs runs with each linearization asked for (default
- * both: 6 filters side by side; hint: the stream's design record, else the
+ * both: 8 filters side by side; hint: the stream's design record, else the
  * filter's default).  For each, tagged <D>-<linearization> (e.g. A-legacy),
  * it writes DIR/out_<tag>.bin (replay_format.h) and DIR/target_<tag>.txt
  * (key=value: sizes; on the target also the counter's validation and the
@@ -23,7 +23,10 @@
  * (instructions of every call, per cycle).  --cycles N stops the replay
  * before the stream's (N+1)-th time update, so that the outputs hold the
  * first N cycles complete (the execution trace of the cycle estimate runs
- * the replay so, tools/igi/target/trace.py).
+ * the replay so, tools/igi/target/trace.py).  A baro record goes to design
+ * D's filters (igi_filter_baro_altitude); A, B and C ignore it, so that
+ * their replay of a stream with baro records equals that of the stream
+ * without.
  * Exit status 0, 1 on a usage or I/O error, 2 when a filter call returned
  * an error status (the outputs are complete nevertheless).
  */
@@ -38,7 +41,7 @@
 #include "rp_design.h"
 #include "rp_text.h"
 
-#define RP_MAX_DESIGNS 6 /* A, B, C x two linearizations */
+#define RP_MAX_DESIGNS 8 /* A, B, C, D x two linearizations */
 #define RP_IN_BATCH 64u
 
 typedef struct rp_args {
@@ -53,7 +56,7 @@ static unsigned char in_buf[RP_IN_BATCH * STREAM_PACK_RECORD_BYTES];
 
 static void usage(void)
 {
-    rp_print("usage: igi-replay --in PACK --out DIR [--designs ABC]\n"
+    rp_print("usage: igi-replay --in PACK --out DIR [--designs ABCD]\n"
              "       [--linearization both|legacy|best_estimate|hint] [--no-counts]\n"
              "       [--cycles N]\n");
 }
@@ -79,7 +82,7 @@ static int parse_args(int argc, char **argv, rp_args *a)
     int i;
     a->in_path = NULL;
     a->out_dir = NULL;
-    a->design_list = "ABC";
+    a->design_list = "ABCD";
     a->lin = "both";
     a->want_counts = 1;
     a->max_cycles = 0u;
@@ -102,7 +105,7 @@ static int parse_args(int argc, char **argv, rp_args *a)
             return 1;
         }
     }
-    if (a->in_path == NULL || a->out_dir == NULL || strlen(a->design_list) > 3u) {
+    if (a->in_path == NULL || a->out_dir == NULL || strlen(a->design_list) > 4u) {
         usage();
         return 1;
     }
@@ -163,7 +166,8 @@ static int add_design(char letter, igi_linearization want, const char *out_dir,
     d->letter = letter;
     d->design = letter == 'A' ? IGI_DESIGN_A
               : letter == 'B' ? IGI_DESIGN_B
-              : letter == 'C' ? IGI_DESIGN_C : (igi_design)0;
+              : letter == 'C' ? IGI_DESIGN_C
+              : letter == 'D' ? IGI_DESIGN_D : (igi_design)0;
     if (igi_filter_default_config(&d->cfg) != IGI_OK ||
         igi_filter_design_states(d->design, &d->n) != IGI_OK) {
         usage();
@@ -189,7 +193,7 @@ static int add_design(char letter, igi_linearization want, const char *out_dir,
         }
         rp_out_text(&d->counts, "cycle,n_ins,ins_insns,ins_insns_max,tu_insns,n_meas,"
                                 "m1,m2,m3,m4,m5,m6,m7,m8,prr_bits,estimate_insns,"
-                                "status_tu,status_other\n");
+                                "status_tu,status_other,baro_insns\n");
     }
     rp_write_out_header(d);
     n_designs++;
@@ -244,6 +248,7 @@ static void feed(const stream_record *rec)
     igi_nav_state nav0;
     igi_ins_sample s;
     stream_meas m;
+    stream_baro b;
     size_t di;
     if (rec->kind == STREAM_REC_INIT) {
         (void)stream_record_to_nav_state(rec, &nav0);
@@ -254,6 +259,10 @@ static void feed(const stream_record *rec)
     }
     if (rec->kind == STREAM_REC_INS) {
         (void)stream_record_to_ins_sample(rec, &s);
+    } else if (rec->kind == STREAM_REC_BARO) {
+        if (stream_record_to_baro(rec, &b) != STREAM_OK) {
+            memset(&b, 0, sizeof b);
+        }
     } else if (stream_record_to_meas(rec, &m) != STREAM_OK) {
         memset(&m, 0, sizeof m);
     }
@@ -265,6 +274,8 @@ static void feed(const stream_record *rec)
             rp_on_ins(d, &s);
         } else if (rec->kind == STREAM_REC_TU) {
             rp_on_tu(d, (igi_real)rec->t_s);
+        } else if (rec->kind == STREAM_REC_BARO) {
+            rp_on_baro(d, &b);
         } else {
             rp_on_meas(d, &m);
         }

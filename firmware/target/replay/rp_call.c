@@ -7,7 +7,8 @@
 
 const char *const rp_api_name[RP_API_COUNT] = {
     "igi_filter_init", "igi_filter_ins_sample", "igi_filter_time_update",
-    "igi_filter_pseudorange", "igi_filter_range_rate", "igi_filter_get_estimate"};
+    "igi_filter_pseudorange", "igi_filter_range_rate", "igi_filter_get_estimate",
+    "igi_filter_baro_altitude"};
 
 /* One working storage for every design's filter: the replay runs one
  * filter call at a time (igi_filter_init, filter.h). */
@@ -44,8 +45,14 @@ static igi_status th_est(void *c)
     return igi_filter_get_estimate(k->f, k->est);
 }
 
+static igi_status th_baro(void *c)
+{
+    const rp_call *k = (const rp_call *)c;
+    return igi_filter_baro_altitude(k->f, k->t_us, k->z, k->res);
+}
+
 static const rp_thunk rp_thunks[RP_API_COUNT] = {th_init, th_ins, th_tu,
-                                                 th_pr, th_prr, th_est};
+                                                 th_pr, th_prr, th_est, th_baro};
 
 int32_t rp_call_api(rp_design *d, enum rp_api api, rp_call *c, uint32_t *insns)
 {

@@ -49,6 +49,7 @@ static void write_counts_line(rp_design *d)
     rp_cat_csv_u32(rp_text, sizeof rp_text, d->est_insns);
     rp_cat_csv_i32(rp_text, sizeof rp_text, d->status_tu);
     rp_cat_csv_i32(rp_text, sizeof rp_text, d->status_other);
+    rp_cat_csv_u32(rp_text, sizeof rp_text, d->baro_insns);
     rp_cat(rp_text, sizeof rp_text, "\n");
     rp_out_text(&d->counts, rp_text);
 }
@@ -76,6 +77,7 @@ void rp_close_cycle(rp_design *d)
     rp_put_u32(head + 16, d->n_meas);
     rp_put_u32(head + 20, d->accepted_bits);
     rp_put_u32(head + 24, d->prr_bits);
+    rp_put_u32(head + 28, d->baro_bits);
     rp_out_put(&d->out, head, sizeof head);
     rp_out_put(&d->out, d->values, sizeof d->values);
 
@@ -139,6 +141,8 @@ void rp_on_tu(rp_design *d, igi_real t_s)
     d->n_meas = 0u;
     d->accepted_bits = 0u;
     d->prr_bits = 0u;
+    d->baro_bits = 0u;
+    d->baro_insns = 0u;
     d->status_tu = rp_call_api(d, RP_API_TU, &c, &insns);
     d->tu_insns = insns;
     d->values[RP_V_T] = t_s;
@@ -184,4 +188,43 @@ void rp_on_meas(rp_design *d, const stream_meas *m)
     d->values[RP_V_MEAS + 4u * i + 1u] = res.residual;
     d->values[RP_V_MEAS + 4u * i + 2u] = res.innov_var;
     d->values[RP_V_MEAS + 4u * i + 3u] = res.norm_innov;
+}
+
+void rp_on_baro(rp_design *d, const stream_baro *b)
+{
+    igi_meas_result res;
+    rp_call c;
+    uint32_t insns;
+    int32_t st;
+    if (d->design != IGI_DESIGN_D) {
+        return; /* A, B, C take no baro measurement */
+    }
+    if (!d->cycle_open || (d->baro_bits & RP_BARO_PROCESSED) != 0u) {
+        if (d->status_other == 0) {
+            d->status_other = (int32_t)IGI_ERR_ORDER; /* harness: stream shape */
+        }
+        return;
+    }
+    memset(&res, 0, sizeof res);
+    memset(&c, 0, sizeof c);
+    c.f = &d->filter;
+    c.t_us = b->t_us;
+    c.z = b->z_ft;
+    c.res = &res;
+    st = rp_call_api(d, RP_API_BARO, &c, &insns);
+    d->baro_insns = insns;
+    d->baro_bits |= RP_BARO_PROCESSED;
+    if (st != (int32_t)IGI_OK) {
+        if (d->status_other == 0) {
+            d->status_other = st;
+        }
+        return;
+    }
+    if (res.accepted) {
+        d->baro_bits |= RP_BARO_ACCEPTED;
+    }
+    d->values[RP_V_BARO + 0u] = res.predicted;
+    d->values[RP_V_BARO + 1u] = res.residual;
+    d->values[RP_V_BARO + 2u] = res.innov_var;
+    d->values[RP_V_BARO + 3u] = res.norm_innov;
 }

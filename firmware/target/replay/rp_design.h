@@ -26,6 +26,7 @@ enum rp_api {
     RP_API_PR,
     RP_API_PRR,
     RP_API_ESTIMATE,
+    RP_API_BARO,
     RP_API_COUNT
 };
 
@@ -45,11 +46,12 @@ typedef struct rp_design {
     uint32_t cycle_no;
     int32_t status_tu, status_other;
     uint32_t n_ins_cycle, n_meas;
-    uint32_t accepted_bits, prr_bits;
+    uint32_t accepted_bits, prr_bits, baro_bits;
     igi_real values[RP_OUT_REALS];
     /* instructions */
     uint32_t ins_insns_sum, ins_insns_max, tu_insns, est_insns;
     uint32_t meas_insns[RP_MAX_MEAS];
+    uint32_t baro_insns;          /* the cycle's baro measurement (0: none) */
     /* stack (max over the mission) and error counts */
     uint32_t stack_max[RP_API_COUNT];
     int stack_overflow[RP_API_COUNT];
@@ -83,6 +85,9 @@ void rp_on_init(rp_design *d, const igi_nav_state *nav0);
 void rp_on_ins(rp_design *d, const igi_ins_sample *s);
 void rp_on_tu(rp_design *d, igi_real t_s);
 void rp_on_meas(rp_design *d, const stream_meas *m);
+/* A baro record: igi_filter_baro_altitude for design D, ignored by the
+ * others (the report's designs fly on GPS alone, as in igi-sim). */
+void rp_on_baro(rp_design *d, const stream_baro *b);
 void rp_close_cycle(rp_design *d);
 
 /* rp_report.c */

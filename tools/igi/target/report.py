@@ -17,7 +17,8 @@ target replay (`make target-run`) left behind:
   instructions  counts_<D>.csv of the target replay (qemu -icount shift=0 and
                 the FPGA counter vernier, insn_counter.h), per 5-s cycle: the
                 accumulation between updates, the time update, the 8 scalar
-                updates; median over the cycles that have 8 measurements.
+                updates and (design D) the baro update; median over the cycles
+                that have 8 GPS measurements.
   host/target   compare_<preset>.json from tools/target_run.py.
   cycles        <preset>-trace/trace.json from tools/target_trace.py (the
                 executed-instruction trace of the first cycles of each filter
@@ -45,7 +46,7 @@ import sys
 
 from igi.stream import LINEARIZATIONS
 
-DESIGNS = "ABC"
+DESIGNS = "ABCD"
 # The calls a flight makes (igi_filter_init and igi_filter_default_config are
 # macros: their functions are the _abi ones), the checks of its inputs, the
 # raw measurement entries with their prediction helpers and the closed loop.
@@ -55,9 +56,10 @@ FLIGHT_API = ["igi_filter_default_config_abi", "igi_filter_config_check_abi",
               "igi_filter_range_rate", "igi_filter_pseudorange_raw",
               "igi_filter_range_rate_raw", "igi_gps_ecef_from_geodetic",
               "igi_gps_predict_range", "igi_gps_predict_range_rate", "igi_filter_feedback",
-              "igi_filter_get_estimate"]
+              "igi_filter_get_estimate", "igi_filter_baro_altitude"]
 MEASURED_API = ["igi_filter_init", "igi_filter_ins_sample", "igi_filter_time_update",
-                "igi_filter_pseudorange", "igi_filter_range_rate", "igi_filter_get_estimate"]
+                "igi_filter_pseudorange", "igi_filter_range_rate", "igi_filter_get_estimate",
+                "igi_filter_baro_altitude"]
 GOALS = dict(filter_struct_bytes=4096, flash_bytes=24 * 1024, stack_per_call_bytes=1024,
              tu_and_updates_instructions=60000)
 
@@ -397,6 +399,9 @@ def instruction_stats(counts_csv):
         bits = int(r["prr_bits"])
         for i in range(8):
             (prr if bits >> i & 1 else pr).append(int(r[f"m{i + 1}"]))
+    # the baro update (design D; 0 for the others and in older counts files)
+    baro = [int(r.get("baro_insns") or 0) for r in full]
+    upd = [u + b for u, b in zip(upd, baro, strict=True)]
     n_ins = [int(r["n_ins"]) for r in full]
     per_step = [int(r["ins_insns"]) / int(r["n_ins"]) for r in rows if int(r["n_ins"])]
     tot = [a + b + c for a, b, c in zip(acc, tu, upd, strict=True)]
@@ -409,6 +414,7 @@ def instruction_stats(counts_csv):
         instructions_time_update=med(tu), instructions_time_update_max=mx(tu),
         instructions_scalar_updates=med(upd), instructions_scalar_updates_max=mx(upd),
         instructions_pseudorange=med(pr), instructions_range_rate=med(prr),
+        instructions_baro=med([b for b in baro if b]) if any(baro) else None,
         instructions_tu_and_updates=med([a + b for a, b in zip(tu, upd, strict=True)]),
         instructions_tu_and_updates_max=mx([a + b for a, b in zip(tu, upd, strict=True)]),
         instructions_per_cycle=med(tot), instructions_per_cycle_max=mx(tot),
@@ -663,6 +669,22 @@ def print_cycle_table(rep):
           f"(counter resolution 4 per call): {'consistent' if ok else 'MISMATCH'}")
 
 
+def d_vs_a(designs):
+    """Design D's cost beside A's (the primary preset): instructions of a
+    cycle and of its parts, struct, stack, flash; {} without both."""
+    if "A" not in designs or "D" not in designs:
+        return {}
+    out = {}
+    for key in ("instructions_per_cycle", "instructions_time_update",
+                "instructions_scalar_updates", "instructions_accumulation", "instructions_baro",
+                "filter_struct_bytes", "max_stack_bytes", "flash_bytes"):
+        a, d = designs["A"].get(key), designs["D"].get(key)
+        ratio = d / a if isinstance(a, (int, float)) and isinstance(d, (int, float)) and a \
+            else None
+        out[key] = dict(A=a, D=d, ratio=ratio)
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--preset", action="append", required=True, metavar="NAME=BUILD_DIR")
@@ -688,7 +710,7 @@ def main():
     keys = ["filter_struct_bytes", "workspace_bytes", "flash_bytes", "ram_bytes", "max_stack_bytes",
             "max_stack_call", "instructions_per_cycle", "instructions_accumulation",
             "instructions_time_update", "instructions_scalar_updates",
-            "instructions_tu_and_updates",
+            "instructions_tu_and_updates", "instructions_baro",
             "ins_steps_per_cycle", "max_abs_diff_vs_host", "max_rel_diff_vs_host",
             "differing_values_vs_host", "values_compared", "bit_identical"]
     for d, r in report["presets"][primary]["designs"].items():
@@ -698,7 +720,13 @@ def main():
         report["designs"][d]["linearizations_compared"] = r.get("linearizations_replayed")
         # the estimated cycles of the design's first linearization (trace)
         report["designs"][d]["cycles_estimate"] = (r.get("trace") or {}).get("parts")
+    report["d_vs_a"] = d_vs_a(report["designs"])
     print_table(report)
+    if report["d_vs_a"]:
+        print("\ndesign D (igi's design, not the report's) beside A, " + primary + ":")
+        for k, v in report["d_vs_a"].items():
+            print(f"  {k:32} A {fmt(v['A'], 10)}  D {fmt(v['D'], 10)}  D/A "
+                  f"{'-' if v['ratio'] is None else format(v['ratio'], '.2f')}")
     os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
     with open(args.json, "w") as f:
         json.dump(report, f, indent=2, default=sorted)

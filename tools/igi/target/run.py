@@ -5,7 +5,8 @@ on the host and under qemu (firmware/target/replay/replay_format.h) and
 compares every state estimate and 1-sigma, before and after the update, at
 every cycle -- and every other value of the record (the corrected navigation
 solution, each measurement's prediction, residual, innovation variance and
-normalized innovation) plus every call's status.
+normalized innovation, and design D's baro measurement) plus every call's
+status.
 
     python3 tools/target_run.py --host build/out/target/host-float \\
         --target build/out/target/arm-m4f --json build/out/target/compare_arm-m4f.json
@@ -32,14 +33,15 @@ import numpy as np
 from igi.stream import LINEARIZATIONS
 
 MAGIC = b"IGIRPO1\0"
-STATES = 17
+FORMAT_VERSION = 2
+STATES = 19
 NAME_BYTES = 16
 HEADER_BYTES = 64 + STATES * NAME_BYTES
 MAX_MEAS = 8
-N_REALS = 1 + 4 * STATES + 6 + 4 * MAX_MEAS
+N_REALS = 1 + 4 * STATES + 6 + 4 * MAX_MEAS + 4
 NAV_NAMES = ["lat_rad", "lon_rad", "alt_ft", "ve_fps", "vn_fps", "vu_fps"]
 MEAS_NAMES = ["predicted", "residual", "innov_var", "norm_innov"]
-DESIGNS = {1: "A", 2: "B", 3: "C"}
+DESIGNS = {1: "A", 2: "B", 3: "C", 4: "D"}
 
 
 def read_out(path):
@@ -53,7 +55,8 @@ def read_out(path):
     platform = data[48:64].split(b"\0")[0].decode()
     names = [data[64 + NAME_BYTES * i:64 + NAME_BYTES * (i + 1)].split(b"\0")[0].decode()
              for i in range(STATES)]
-    if version != 1 or real_bytes not in (4, 8) or rec_bytes != 32 + real_bytes * N_REALS:
+    if (version != FORMAT_VERSION or real_bytes not in (4, 8)
+            or rec_bytes != 32 + real_bytes * N_REALS):
         raise ValueError(f"{path}: unsupported format (version {version}, real {real_bytes})")
     body = data[HEADER_BYTES:]
     if len(body) % rec_bytes:
@@ -79,6 +82,7 @@ def value_names(state_names):
     names += [f"corrected.{s}" for s in NAV_NAMES]
     for i in range(MAX_MEAS):
         names += [f"meas{i + 1}.{s}" for s in MEAS_NAMES]
+    names += [f"baro.{s}" for s in MEAS_NAMES]
     return names
 
 
@@ -170,7 +174,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--host", required=True, help="directory of the host replay's out_<D>.bin")
     ap.add_argument("--target", required=True, help="directory of the target replay's out_<D>.bin")
-    ap.add_argument("--designs", default="ABC")
+    ap.add_argument("--designs", default="ABCD")
     ap.add_argument("--json", help="write the comparison here")
     ap.add_argument("--label", default="", help="name of the comparison (e.g. arm-m4f)")
     ap.add_argument("--require-identical", action="store_true",
