@@ -246,6 +246,8 @@ distclean: clean
 
 # --- Flight target: replay the F-4 mission's filter input stream on
 # the emulated target and on the host, compare, and report the footprint.
+# The stream is that of --design all: design D takes its baro records, A, B
+# and C ignore them.
 TARGET_OUT := $(OUT)/target
 TARGET_SCENARIO ?= tools/scenarios/f4_mission.yaml
 TARGET_PAIRS ?= host-float:arm-m4f host-double:arm-m7
@@ -257,7 +259,7 @@ ifeq ($(TARGET_SKIP),)
 	@mkdir -p $(TARGET_OUT)
 	@$(MAKE) --no-print-directory build/host-double/CMakeCache.txt
 	cmake --build build/host-double -j$(JOBS) --target igi-sim igi_stream_pack
-	build/host-double/igi-sim --scenario $(TARGET_SCENARIO) --design none --quiet \
+	build/host-double/igi-sim --scenario $(TARGET_SCENARIO) --design all --quiet \
 	  --out $(TARGET_OUT)/sim --dump-inputs $(TARGET_OUT)/f4_stream.txt
 	build/host-double/firmware/target/replay/igi-stream-pack \
 	  $(TARGET_OUT)/f4_stream.txt $(TARGET_OUT)/f4_stream.bin
