@@ -614,7 +614,8 @@ def print_table(report):
 
 
 PARTS = [("ins_step", "INS step"), ("time_update", "TU"), ("pseudorange", "pr"),
-         ("range_rate", "prr"), ("tu_and_updates", "TU+8 upd"), ("whole_cycle", "cycle")]
+         ("range_rate", "prr"), ("baro", "baro"), ("tu_and_updates", "TU+8 upd"),
+         ("whole_cycle", "cycle")]
 
 
 def print_cycle_table(rep):

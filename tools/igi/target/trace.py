@@ -428,7 +428,7 @@ def _finish_call(api, counts, refills, adj):
 THUNKS = {"th_init": "igi_filter_init", "th_ins": "igi_filter_ins_sample",
           "th_tu": "igi_filter_time_update", "th_pr": "igi_filter_pseudorange",
           "th_prr": "igi_filter_range_rate", "th_est": "igi_filter_get_estimate",
-          "empty_thunk": "empty"}
+          "th_baro": "igi_filter_baro_altitude", "empty_thunk": "empty"}
 END_PROBE = "ic_end"
 MAP_ONE_RE = re.compile(r"^ (\.text[^\s]*)\s+0x([0-9a-f]+)\s+0x([0-9a-f]+)\s+(.+)$")
 MAP_NAME_RE = re.compile(r"^ (\.text[^\s]*)\s*$")
@@ -538,10 +538,12 @@ def group_cycles(calls):
         elif c.api == "igi_filter_time_update":
             if cur is not None:
                 cycles.append(cur)
-            cur = dict(ins=ins, tu=c, meas=[], est=[])
+            cur = dict(ins=ins, tu=c, meas=[], baro=[], est=[])
             ins = []
         elif c.api in ("igi_filter_pseudorange", "igi_filter_range_rate") and cur is not None:
             cur["meas"].append(c)
+        elif c.api == "igi_filter_baro_altitude" and cur is not None:
+            cur["baro"].append(c)     # design D's, after the GPS measurements
         elif c.api == "igi_filter_get_estimate" and cur is not None:
             cur["est"].append(c)
     if cur is not None:
@@ -565,6 +567,8 @@ def check_against_counts(cycles, empty, rows, tolerance):
             diffs.append(max(c.insns for c in cyc["ins"]) - e - int(row["ins_insns_max"]))
             sums.append((sum(c.insns - e for c in cyc["ins"]) - int(row["ins_insns"]),
                          tolerance * len(cyc["ins"])))
+        if cyc["baro"]:
+            diffs.append(cyc["baro"][-1].insns - e - int(row["baro_insns"]))
         if cyc["est"]:
             diffs.append(cyc["est"][-1].insns - e - int(row["estimate_insns"]))
     n = len(diffs)
@@ -598,7 +602,7 @@ def summarize(cycles, empty, refill, flop_floor=None):
 
     full = [c for c in cycles if len(c["meas"]) == 8]
     rows = {"ins_step": [], "time_update": [], "pseudorange": [], "range_rate": [],
-            "tu_and_updates": [], "whole_cycle": []}
+            "baro": [], "tu_and_updates": [], "whole_cycle": []}
     for c in full:
         if c["ins"]:      # per step: the cycle's INS steps over their number
             n = len(c["ins"])
@@ -607,8 +611,11 @@ def summarize(cycles, empty, refill, flop_floor=None):
         for m in c["meas"]:
             key = "pseudorange" if m.api == "igi_filter_pseudorange" else "range_rate"
             rows[key].append(part([m]))
-        rows["tu_and_updates"].append(part([c["tu"]] + c["meas"]))
-        rows["whole_cycle"].append(part(c["ins"] + [c["tu"]] + c["meas"]))
+        if c["baro"]:
+            rows["baro"].append(part(c["baro"]))
+        # D's baro update is one of the cycle's updates
+        rows["tu_and_updates"].append(part([c["tu"]] + c["meas"] + c["baro"]))
+        rows["whole_cycle"].append(part(c["ins"] + [c["tu"]] + c["meas"] + c["baro"]))
     out = dict(cycles_traced=len(cycles), cycles_with_8_measurements=len(full),
                refill_cycles=refill, parts={})
     for k, vals in rows.items():
@@ -731,7 +738,7 @@ def main(argv=None):
     ap.add_argument("--pack", default="build/out/target/f4_stream.bin")
     ap.add_argument("--out", default="build/out/target/arm-m4f-trace")
     ap.add_argument("--cycles", type=int, default=5, help="cycles traced per run")
-    ap.add_argument("--designs", default="ABC")
+    ap.add_argument("--designs", default="ABCD")
     ap.add_argument("--linearizations", default="legacy,best_estimate")
     ap.add_argument("--refill", type=int, default=2, help="pipeline refill P of a taken branch")
     ap.add_argument("--keep-log", action="store_true")
