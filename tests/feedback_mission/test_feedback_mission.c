@@ -1,7 +1,7 @@
 /*
  * test_feedback_mission.c -- the closed loop of igi-sim (mission_opts
  * feedback_groups, mission_feedback.h) on the report's F-4 mission, best
- * estimate linearization, designs A, B and C on one truth realization.
+ * estimate linearization, designs A, B, C and D on one truth realization.
  *
  * Open loop, the corrected navigation solution of a design is INS - xhat =
  * truth + x - xhat; closed loop it is truth + (x - c) - xhat'.  With a
@@ -25,6 +25,15 @@
  *   whose estimate decays, whereas a fed-back correction is a constant the
  *   caller holds, a first-order model difference of beta c T (measured up to
  *   209 ft in A's altitude at the end of the outage).
+ * Design D (its own tolerances, TOL_D_*): its baro measurement predicts
+ * e_po + h e_hsf - dh with h the INS altitude, which the closed loop moves
+ * by the fed-back c_dh (1,300 ft at the start): with D's e_hsf estimate of
+ * 0.03 the two loops' predictions differ by 0.03 x 1,300 = 39 ft, first
+ * order in the estimate and the correction, every cycle, jamming included.
+ * Tolerances about 2.5 times the measured differences (horizontal 81 ft,
+ * 0.49 ft/s, mostly in the outage; where measured altitude 6.6 ft, vertical
+ * 0.065 ft/s): 200 ft, 1.2 ft/s, 16 ft, 0.16 ft/s; the exchanged attitude
+ * axes (771 ft, 3.5 ft/s) still break them.
  * Negative controls: the attitude's east and north components exchanged in
  * the mapping break every design's tolerances; C's scale factor applied as
  * a bias breaks C's altitude only; the wrong sign doubles the INS error,
@@ -50,6 +59,10 @@
 #define TOL_VEL_H_FPS 0.05
 #define TOL_ALT_FT 10.0
 #define TOL_VZ_FPS 0.1
+#define TOL_D_POS_H_FT 200.0
+#define TOL_D_VEL_H_FPS 1.2
+#define TOL_D_ALT_FT 16.0
+#define TOL_D_VZ_FPS 0.16
 
 enum { E_LON, E_LAT, E_H, E_VE, E_VN, E_VZ, N_ERR };
 
@@ -162,27 +175,39 @@ static void max_diff(int d, double m[4])
     }
 }
 
-static int within(const double m[4])
+/* Design d's tolerances: A, B, C's, or D's (head comment). */
+static void tolerances(int d, double tol[4])
 {
-    return m[0] <= TOL_POS_H_FT && m[1] <= TOL_VEL_H_FPS && m[2] <= TOL_ALT_FT &&
-           m[3] <= TOL_VZ_FPS;
+    const int is_d = d == MIS_DESIGN_D;
+    tol[0] = is_d ? TOL_D_POS_H_FT : TOL_POS_H_FT;
+    tol[1] = is_d ? TOL_D_VEL_H_FPS : TOL_VEL_H_FPS;
+    tol[2] = is_d ? TOL_D_ALT_FT : TOL_ALT_FT;
+    tol[3] = is_d ? TOL_D_VZ_FPS : TOL_VZ_FPS;
 }
 
-static void test_closed_loop_navigation_equals_open_loop_for_designs_a_b_c(void)
+static int within(int d, const double m[4])
+{
+    double tol[4];
+    tolerances(d, tol);
+    return m[0] <= tol[0] && m[1] <= tol[1] && m[2] <= tol[2] && m[3] <= tol[3];
+}
+
+static void test_closed_loop_navigation_equals_open_loop_for_designs_a_b_c_d(void)
 {
     int d;
     fly(&open_log, 0u, MIS_FB_FAULT_NONE);
     fly(&closed_log, IGI_FB_ALL, MIS_FB_FAULT_NONE);
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        double m[4];
+        double m[4], tol[4];
         max_diff(d, m);
+        tolerances(d, tol);
         (void)printf("design %s: closed - open, max: horizontal %.3g ft, %.3g ft/s; "
                      "where measured: altitude %.3g ft, vertical %.3g ft/s\n",
                      mis_design_letter(d), m[0], m[1], m[2], m[3]);
-        TEST_ASSERT_DOUBLE_WITHIN(TOL_POS_H_FT, 0.0, m[0]);
-        TEST_ASSERT_DOUBLE_WITHIN(TOL_VEL_H_FPS, 0.0, m[1]);
-        TEST_ASSERT_DOUBLE_WITHIN(TOL_ALT_FT, 0.0, m[2]);
-        TEST_ASSERT_DOUBLE_WITHIN(TOL_VZ_FPS, 0.0, m[3]);
+        TEST_ASSERT_DOUBLE_WITHIN(tol[0], 0.0, m[0]);
+        TEST_ASSERT_DOUBLE_WITHIN(tol[1], 0.0, m[1]);
+        TEST_ASSERT_DOUBLE_WITHIN(tol[2], 0.0, m[2]);
+        TEST_ASSERT_DOUBLE_WITHIN(tol[3], 0.0, m[3]);
     }
 }
 
@@ -221,7 +246,7 @@ static void fly_faulty(int fault, const char *what, int caught[MIS_N_DESIGNS])
         (void)printf("%s, design %s: horizontal %.3g ft, %.3g ft/s; altitude %.3g ft, "
                      "vertical %.3g ft/s\n",
                      what, mis_design_letter(d), m[0], m[1], m[2], m[3]);
-        caught[d] = !within(m);
+        caught[d] = !within(d, m);
     }
 }
 
@@ -233,6 +258,7 @@ static void test_negative_control_attitude_axes_exchanged_is_detected_in_every_d
     TEST_ASSERT_EQUAL_INT(1, caught[MIS_DESIGN_A]);
     TEST_ASSERT_EQUAL_INT(1, caught[MIS_DESIGN_B]);
     TEST_ASSERT_EQUAL_INT(1, caught[MIS_DESIGN_C]);
+    TEST_ASSERT_EQUAL_INT(1, caught[MIS_DESIGN_D]);
 }
 
 /* C's scale factor applied as a bias: only C's altitude is wrong. */
@@ -244,6 +270,7 @@ static void test_negative_control_scale_factor_as_bias_is_detected_in_design_c_o
     TEST_ASSERT_EQUAL_INT(0, caught[MIS_DESIGN_A]);
     TEST_ASSERT_EQUAL_INT(0, caught[MIS_DESIGN_B]);
     TEST_ASSERT_EQUAL_INT(1, caught[MIS_DESIGN_C]);
+    TEST_ASSERT_EQUAL_INT(0, caught[MIS_DESIGN_D]);
 }
 
 /* The wrong sign doubles the INS error at every reset: the filter refuses
@@ -284,7 +311,7 @@ static void test_feedback_usage_errors(void)
 int main(void)
 {
     UNITY_BEGIN();
-    RUN_TEST(test_closed_loop_navigation_equals_open_loop_for_designs_a_b_c);
+    RUN_TEST(test_closed_loop_navigation_equals_open_loop_for_designs_a_b_c_d);
     RUN_TEST(test_closed_loop_ins_error_stays_at_the_estimation_error);
     RUN_TEST(test_negative_control_attitude_axes_exchanged_is_detected_in_every_design);
     RUN_TEST(test_negative_control_scale_factor_as_bias_is_detected_in_design_c_only);
