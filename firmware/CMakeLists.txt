@@ -34,6 +34,18 @@ if(IGI_MAX_STATES LESS 19)
   set(IGI_MAX_STATES 19 CACHE STRING "Largest state dimension of the U-D kernels (19..64)" FORCE)
 endif()
 set(IGI_MAX_NOISE "" CACHE STRING "Largest number of process-noise inputs (1..64; empty: IGI_MAX_STATES)")
+set(IGI_DESIGNS "ABCD" CACHE STRING "Designs compiled in (letters of A, B, C, D; igi/config.h)")
+if(NOT IGI_DESIGNS MATCHES "^[ABCD]+$")
+  message(FATAL_ERROR "IGI_DESIGNS: letters of A, B, C, D, not '${IGI_DESIGNS}'")
+endif()
+set(_igi_designs_mask 0)
+foreach(_l A B C D)
+  string(FIND "${IGI_DESIGNS}" "${_l}" _at)
+  if(NOT _at EQUAL -1)
+    string(FIND "ABCD" "${_l}" _bit)
+    math(EXPR _igi_designs_mask "${_igi_designs_mask} | (1 << ${_bit})")
+  endif()
+endforeach()
 option(IGI_INSTALL "Install rules for igi_firmware (headers, CMake package, igi.pc)"
        ${_igi_fw_top_level})
 if(IGI_MAX_NOISE STREQUAL "")
@@ -55,7 +67,8 @@ target_include_directories(igi_firmware PUBLIC
 target_compile_definitions(igi_firmware PUBLIC
   $<$<BOOL:${IGI_FLOAT}>:IGI_USE_FLOAT>
   IGI_MAX_STATES=${IGI_MAX_STATES}
-  IGI_MAX_NOISE=${_igi_max_noise})
+  IGI_MAX_NOISE=${_igi_max_noise}
+  $<$<NOT:$<EQUAL:${_igi_designs_mask},15>>:IGI_DESIGNS=${_igi_designs_mask}>)
 # No fused multiply-add contraction: host and target perform the same
 # operations in the same order (bit-identical results), and a consumer that
 # repeats the library's arithmetic (a reference, a replay) needs the same, so
@@ -91,6 +104,7 @@ target_link_libraries(igi_firmware PUBLIC m)
 set_source_files_properties(
   src/filter_config.c src/filter_init.c src/ud_factor.c src/status.c src/version.c
   src/filter_readout.c src/filter_feedback.c src/filter_check.c
+  src/alt_a.c src/alt_b.c src/alt_c.c src/alt_d.c src/filter_baro.c
   PROPERTIES COMPILE_OPTIONS
   "$<$<AND:$<C_COMPILER_ID:GNU,Clang,AppleClang>,$<NOT:$<CONFIG:Debug>>>:-Os>")
 

@@ -1,8 +1,8 @@
 /*
  * filter_accum.c -- accumulation at the INS rate between time updates
  * (igi_filter_ins_sample): the transition matrix Phi, the cycle's dt and
- * velocity change, and the INS state at the end of the cycle; the cycle's
- * process-noise inputs from them (igi__cycle_inputs).
+ * velocity change (horizontal and, for design D, vertical), and the INS
+ * state at the end of the cycle.
  */
 #include <string.h>
 
@@ -17,31 +17,6 @@ void igi__cycle_reset(igi_filter *f)
     f->cyc_dv_u_fps = IGI_R(0.0);
     f->cyc_h0_ft = f->nav.alt_ft;
     f->n_pending = 0u;
-}
-
-void igi__cycle_inputs(const igi_filter *f, igi_cycle *c, igi_real fcyc[3])
-{
-    const igi_real *const v = f->nav.v_enu_fps;
-    c->dt_s = f->cyc_dt_s;
-    c->speed_fps = IGI_SQRT((v[0] * v[0]) + (v[1] * v[1]) + (v[2] * v[2]));
-    c->dvh_fps = IGI_SQRT((f->cyc_dv_e_fps * f->cyc_dv_e_fps)
-                          + (f->cyc_dv_n_fps * f->cyc_dv_n_fps));
-    c->alt_ft = f->nav.alt_ft;
-    c->dalt_ft = f->nav.alt_ft - f->cyc_h0_ft;
-    /* the cycle's mean specific force and its change from the previous
-     * cycle's (design D's ab noise; 0 at the first cycle after init) */
-    fcyc[0] = f->cyc_dv_e_fps / f->cyc_dt_s;
-    fcyc[1] = f->cyc_dv_n_fps / f->cyc_dt_s;
-    fcyc[2] = f->cyc_dv_u_fps / f->cyc_dt_s;
-    if (f->fcyc_prev_ok != 0u) {
-        const igi_real de = fcyc[0] - f->fcyc_prev_fps2[0];
-        const igi_real dn = fcyc[1] - f->fcyc_prev_fps2[1];
-        c->dfz_fps2 = fcyc[2] - f->fcyc_prev_fps2[2];
-        c->dfh_fps2 = IGI_SQRT((de * de) + (dn * dn));
-    } else {
-        c->dfz_fps2 = IGI_R(0.0);
-        c->dfh_fps2 = IGI_R(0.0);
-    }
 }
 
 /*
@@ -488,6 +463,7 @@ static igi_real rows3_hi(const igi_filter *f, igi_real a[IGI_FILTER_PHI_CORE_ROW
     return sum;
 }
 
+#if IGI_HAS_DESIGN_D
 /*
  * Design D: the columns ab_x, ab_y of A's core rows (a[r][IGI_ST_D_ABX],
  * a[r][IGI_ST_D_ABY]), as a_core forms the others: the row's own F dt
@@ -556,6 +532,7 @@ static igi_real rows_ab(const igi_filter *f, igi_real a[IGI_FILTER_PHI_CORE_ROWS
     }
     return sum;
 }
+#endif /* IGI_HAS_DESIGN_D */
 
 /*
  * The daz row of Phi + A Phi into out (columns 1..n-1), from A's row ad:
@@ -616,9 +593,11 @@ static igi_status phi_accumulate(igi_filter *f, const igi_real fdiag[IGI_NS],
     size_t i;
 
     a_core(fd, fdiag, a);
+#if IGI_HAS_DESIGN_D
     if (f->n > (size_t)IGI_ST_D_ABY) {
         a_ab(fd, a);                    /* design D's accelerometer columns */
     }
+#endif
     /* the clock: A(tu, tru), A(tru, tru) */
     a_tu_tru = fd_tu_tru + ((IGI_R(0.5) * fd_tu_tru) * fdiag[IGI_ST_TRU]);
     a_tru = fdiag[IGI_ST_TRU] + ((IGI_R(0.5) * fdiag[IGI_ST_TRU]) * fdiag[IGI_ST_TRU]);
@@ -627,9 +606,11 @@ static igi_status phi_accumulate(igi_filter *f, const igi_real fdiag[IGI_NS],
         sum += rows3_lo(f, a, m, g);
         sum += rows3_hi(f, a, m, g);
     }
+#if IGI_HAS_DESIGN_D
     if (f->n > (size_t)IGI_ST_D_ABY) {
         sum += rows_ab(f, a, m);
     }
+#endif
     sum += daz_row(f, a[IGI_PHI_ROW_DAZ], m[IGI_PHI_ROW_DAZ]);
     tu_tru_new = f->phi_tu_tru + (a_tu_tru * p_tru);
     tru_new = p_tru + (a_tru * p_tru);
@@ -739,7 +720,9 @@ igi_status igi_filter_ins_sample(igi_filter *f, const igi_ins_sample *s)
     f->cyc_dt_s += dt;
     f->cyc_dv_e_fps += s->dv_enu_fps[0];
     f->cyc_dv_n_fps += s->dv_enu_fps[1];
-    f->cyc_dv_u_fps += s->dv_enu_fps[2];
+#if IGI_HAS_DESIGN_D
+    f->cyc_dv_u_fps += s->dv_enu_fps[2];   /* D's ab noise (filter_tu.c) */
+#endif
     f->n_pending += 1u;
     f->nav.t_us = s->t_us;
     f->nav.lat_rad = s->lat_rad;

@@ -13,8 +13,9 @@
 
 static int design_known(igi_design d)
 {
-    return (d == IGI_DESIGN_A) || (d == IGI_DESIGN_B) || (d == IGI_DESIGN_C)
-           || (d == IGI_DESIGN_D);
+    /* the designs compiled in (IGI_DESIGNS, igi/config.h) */
+    return (d >= IGI_DESIGN_A) && (d <= IGI_DESIGN_D)
+           && (((((unsigned)(IGI_DESIGNS)) >> ((unsigned)d - 1u)) & 1u) != 0u);
 }
 
 igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_signature)
@@ -28,7 +29,16 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     if (cfg == NULL) {
         return IGI_ERR_NULL;
     }
+    /* the report's design A; D when A is not compiled in, else the first */
+#if IGI_HAS_DESIGN_A
     c.design = IGI_DESIGN_A;
+#elif IGI_HAS_DESIGN_D
+    c.design = IGI_DESIGN_D;
+#elif IGI_HAS_DESIGN_B
+    c.design = IGI_DESIGN_B;
+#else
+    c.design = IGI_DESIGN_C;
+#endif
     c.linearization = IGI_LIN_BEST_ESTIMATE;
     c.legacy_radius = IGI_LEGACY_R_PRIME_VERTICAL_PLUS_H; /* Section 4.1 [inferred] */
     c.prr_position_terms = 1;
@@ -100,8 +110,16 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     /* every design's altimeter sigmas, so that a later cfg.design = B or C
      * finds its own */
     (void)igi_alt_a_defaults(&c);
+#if IGI_HAS_DESIGN_B
     (void)igi_alt_b_defaults(&c);
+#else
+    c.sigma0_ebh_ft = IGI_R(860.27);   /* B's, unused in this build */
+#endif
+#if IGI_HAS_DESIGN_C
     (void)igi_alt_c_defaults(&c);
+#else
+    c.sigma0_eseff = IGI_R(0.036866);  /* C's, unused in this build */
+#endif
     *cfg = c;
     return IGI_OK;
 }
@@ -160,10 +178,12 @@ static const cfg_sigma0 cfg_sigma0s[] = {
     {"sigma0_epo_ft", CFG_OFF(sigma0_epo_ft), (uint8_t)IGI_ST_A_EPO, DESIGNS_A_D},
     {"sigma0_ehsf", CFG_OFF(sigma0_ehsf), (uint8_t)IGI_ST_A_EHSF, DESIGNS_A_D},
     {"sigma0_ebh_ft", CFG_OFF(sigma0_ebh_ft), (uint8_t)IGI_ST_B_EBH, 2u},
-    {"sigma0_eseff", CFG_OFF(sigma0_eseff), (uint8_t)IGI_ST_C_ESEFF, 4u},
+    {"sigma0_eseff", CFG_OFF(sigma0_eseff), (uint8_t)IGI_ST_C_ESEFF, 4u}
+#if IGI_HAS_DESIGN_D
     /* D's two accelerometer states share one sigma0 */
-    {"sigma0_abh_fps2", CFG_OFF(sigma0_abh_fps2), (uint8_t)IGI_ST_D_ABX, 8u},
+    , {"sigma0_abh_fps2", CFG_OFF(sigma0_abh_fps2), (uint8_t)IGI_ST_D_ABX, 8u},
     {"sigma0_abh_fps2", CFG_OFF(sigma0_abh_fps2), (uint8_t)IGI_ST_D_ABY, 8u}
+#endif
 };
 #define N_CFG_SIGMA0 (sizeof(cfg_sigma0s) / sizeof(cfg_sigma0s[0]))
 
@@ -261,7 +281,9 @@ static igi_status check_fields(const igi_filter_config *c, unsigned phase,
         {"beta_hsf_ps", R0, IGI_FILTER_MAX_BETA_PS, CFG_OFF(beta_hsf_ps), CFG_NONNEG_HI},
         {"min_alt_c_ft", IGI_FILTER_MIN_MIN_ALT_C_FT, IGI_FILTER_MAX_MIN_ALT_C_FT,
          CFG_OFF(min_alt_c_ft), CFG_POS_HI},
-        /* design D's (checked whatever the design, as the altimeter fields) */
+#if IGI_HAS_DESIGN_D
+        /* design D's (checked whatever the design, as the altimeter
+         * fields; in a build without D, not at all: nothing reads them) */
         {"n_abh_fps2sq_ps", R0, IGI_FILTER_MAX_N_ABH, CFG_OFF(n_abh_fps2sq_ps), CFG_NONNEG_HI},
         {"sigma_mis_v_rad", R0, IGI_FILTER_MAX_SIGMA_MIS_RAD, CFG_OFF(sigma_mis_v_rad),
          CFG_NONNEG_HI},
@@ -271,6 +293,7 @@ static igi_status check_fields(const igi_filter_config *c, unsigned phase,
          CFG_NONNEG_HI},
         {"d_gz_ft", IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT, CFG_OFF(d_gz_ft),
          CFG_POS_HI},
+#endif
         /* the step and cycle ceilings are checked on their own (max_dt_s <= max_cycle_s) */
         {"max_dt_s", R0, R0, CFG_OFF(max_dt_s), IGI_CFG_POS},
         {"max_cycle_s", R0, R0, CFG_OFF(max_cycle_s), IGI_CFG_POS}

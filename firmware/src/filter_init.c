@@ -4,6 +4,8 @@
  * initial navigation state, then sets x = 0, U = I, D = diag(sigma0^2)
  * (Table 3-1) and starts the first cycle.
  */
+#include <string.h>
+
 #include "igi_internal.h"
 #include "ud_internal.h"
 
@@ -54,9 +56,7 @@ igi_status igi_filter_init_abi(igi_filter *f, const igi_filter_config *cfg,
     f->n_accepted = 0u;
     f->n_rejected = 0u;
     f->meas_geo_ok = 0u;   /* the measurements' geometry cache: empty */
-    for (i = 0u; i < 3u; ++i) {
-        f->fcyc_prev_fps2[i] = IGI_R(0.0);
-    }
+    (void)memset(f->fcyc_prev_fps2, 0, sizeof f->fcyc_prev_fps2);
     f->fcyc_prev_ok = 0u;  /* no cycle ended yet: D's ab Q has no change */
     f->magic = IGI_FILTER_MAGIC;
     return IGI_OK;

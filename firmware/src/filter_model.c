@@ -14,10 +14,18 @@ igi_status igi_model_alt_info(igi_design design, size_t *n_alt,
                               const char *name[IGI_MAX_ALT_STATES])
 {
     switch (design) {
+#if IGI_HAS_DESIGN_A
     case IGI_DESIGN_A: return igi_alt_a_info(n_alt, scale, name);
+#endif
+#if IGI_HAS_DESIGN_B
     case IGI_DESIGN_B: return igi_alt_b_info(n_alt, scale, name);
+#endif
+#if IGI_HAS_DESIGN_C
     case IGI_DESIGN_C: return igi_alt_c_info(n_alt, scale, name);
+#endif
+#if IGI_HAS_DESIGN_D
     case IGI_DESIGN_D: return igi_alt_d_info(n_alt, scale, name);
+#endif
     default: break;             /* not a design: below */
     }
     return IGI_ERR_DESIGN;
@@ -27,10 +35,18 @@ igi_status igi_model_alt_terms(const igi_filter_config *cfg, igi_real alt_ft,
                                igi_real speed_fps, igi_alt_terms *t)
 {
     switch (cfg->design) {
+#if IGI_HAS_DESIGN_A
     case IGI_DESIGN_A: return igi_alt_a_terms(cfg, alt_ft, speed_fps, t);
+#endif
+#if IGI_HAS_DESIGN_B
     case IGI_DESIGN_B: return igi_alt_b_terms(cfg, alt_ft, speed_fps, t);
+#endif
+#if IGI_HAS_DESIGN_C
     case IGI_DESIGN_C: return igi_alt_c_terms(cfg, alt_ft, speed_fps, t);
+#endif
+#if IGI_HAS_DESIGN_D
     case IGI_DESIGN_D: return igi_alt_d_terms(cfg, alt_ft, speed_fps, t);
+#endif
     default: break;
     }
     return IGI_ERR_DESIGN;
@@ -40,10 +56,18 @@ static igi_status model_alt_q(const igi_filter_config *cfg, const igi_cycle *c,
                               igi_real q[IGI_MAX_ALT_STATES])
 {
     switch (cfg->design) {
+#if IGI_HAS_DESIGN_A
     case IGI_DESIGN_A: return igi_alt_a_q(cfg, c, q);
+#endif
+#if IGI_HAS_DESIGN_B
     case IGI_DESIGN_B: return igi_alt_b_q(cfg, c, q);
+#endif
+#if IGI_HAS_DESIGN_C
     case IGI_DESIGN_C: return igi_alt_c_q(cfg, c, q);
+#endif
+#if IGI_HAS_DESIGN_D
     case IGI_DESIGN_D: return igi_alt_d_q(cfg, c, q);
+#endif
     default: break;
     }
     return IGI_ERR_DESIGN;
@@ -200,10 +224,12 @@ igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char h
         lo[i] = f_span_lo[i];
         hi[i] = (f_span_hi[i] == ALT_END) ? (unsigned char)n : f_span_hi[i];
     }
+#if IGI_HAS_DESIGN_D
     if (n > (size_t)IGI_ST_D_ABY) {   /* design D: dve, dvn take ab_x, ab_y */
         hi[IGI_ST_DVE] = (unsigned char)n;
         hi[IGI_ST_DVN] = (unsigned char)n;
     }
+#endif
     for (i = IGI_N_COMMON; i < n; ++i) {   /* altimeter: diagonal */
         lo[i] = (unsigned char)i;
         hi[i] = (unsigned char)(i + 1u);
@@ -374,12 +400,14 @@ igi_status igi_model_build_fdt(const igi_filter_config *cfg, size_t n,
 
     /* Design D: the platform-frame accelerometer errors rotated to E, N
      * (platform x at wander angle alpha from east, Eq. 2-5) */
+#if IGI_HAS_DESIGN_D
     if (cfg->design == IGI_DESIGN_D) {
         r_dve[IGI_ST_D_ABX] = fdt(ca, RT_1_G, dt_s);
         r_dve[IGI_ST_D_ABY] = fdt(-sa, RT_1_G, dt_s);
         r_dvn[IGI_ST_D_ABX] = fdt(sa, RT_1_G, dt_s);
         r_dvn[IGI_ST_D_ABY] = fdt(ca, RT_1_G, dt_s);
     }
+#endif
 
     /* Table 2-2b: the altimeter columns and rows; zero for a state the
      * design lacks (n = 16: column and row IGI_ST_ALT1; D's ab_x, ab_y:
@@ -490,16 +518,17 @@ igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
         q[i] = IGI_R(0.0);
     }
     man = IGI_R(2.0) * c->speed_fps * c->dvh_fps;  /* 2 v |dv_h| */
+    q_vel = (cfg->sigma_max_rad * cfg->sigma_max_rad * man)
+          + (cfg->vel_floor_fps * cfg->vel_floor_fps
+             * (c->dt_s / cfg->vel_floor_period_s));                   /* Eq. 3-1 */
+#if IGI_HAS_DESIGN_D
     if (cfg->design == IGI_DESIGN_D) {
         /* D: Eq. 3-1's velocity floor only; its sigma_max term (the
          * accelerometer error proportional to the horizontal specific
          * force) is D's ab states' noise (alt_d.c) */
         q_vel = cfg->vel_floor_fps * cfg->vel_floor_fps * (c->dt_s / cfg->vel_floor_period_s);
-    } else {
-        q_vel = (cfg->sigma_max_rad * cfg->sigma_max_rad * man)
-              + (cfg->vel_floor_fps * cfg->vel_floor_fps
-                 * (c->dt_s / cfg->vel_floor_period_s));               /* Eq. 3-1 */
     }
+#endif
     q_att = cfg->sigma_asd_rps_per_fps2 * cfg->sigma_asd_rps_per_fps2 * man; /* Eq. 3-2 */
 
     /* positions: no process noise (Section 3.1) */
@@ -509,9 +538,9 @@ igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
     q[IGI_ST_EPS_E] = q_att;
     q[IGI_ST_EPS_N] = q_att;
     q[IGI_ST_EPS_Z] = q_att;
-    if (cfg->tilt_q_floor_rad2ps > IGI_R(0.0)) {
-        /* the tilt floor, level axes (every design; 0 = off leaves the
-         * report's Q as it was, bit for bit) */
+    {
+        /* the tilt floor, level axes (every design).  Off (0) it adds +0
+         * to q_att >= +0: the report's Q as it was, bit for bit. */
         const igi_real q_floor = cfg->tilt_q_floor_rad2ps * c->dt_s;
         q[IGI_ST_EPS_E] += q_floor;
         q[IGI_ST_EPS_N] += q_floor;
@@ -523,12 +552,14 @@ igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
     q[IGI_ST_DYF] = cfg->n_gyro_r2ps3[1] * c->dt_s;
     q[IGI_ST_DZF] = cfg->n_gyro_r2ps3[2] * c->dt_s;
     q[IGI_ST_DAZ] = cfg->n_abz_fps2sq_ps * c->dt_s;                    /* Eq. 3-7 */
+#if IGI_HAS_DESIGN_D
     if (cfg->design == IGI_DESIGN_D) {
         /* D: the vertical gravity disturbance (Table 2-5: sigma_gz over
          * d_gz) as a random walk of the vertical acceleration error */
         q[IGI_ST_DAZ] += IGI_R(2.0) * (c->speed_fps / cfg->d_gz_ft) * cfg->sigma_gz_fps2
                          * cfg->sigma_gz_fps2 * c->dt_s;
     }
+#endif
     for (i = IGI_N_COMMON; i < n; ++i) {
         q[i] = alt_q[i - IGI_N_COMMON];
     }

@@ -8,6 +8,41 @@
 #include "igi_internal.h"
 #include "ud_internal.h"
 
+/* The cycle's Q inputs (igi_cycle) from the sums accumulated by
+ * igi_filter_ins_sample and f's INS state, and the cycle's mean specific
+ * force into fcyc (sum dv / sum dt, E, N, U; design D only, else not
+ * written). */
+static void cycle_inputs(const igi_filter *f, igi_cycle *c, igi_real fcyc[3])
+{
+    const igi_real *const v = f->nav.v_enu_fps;
+    c->dt_s = f->cyc_dt_s;
+    c->speed_fps = IGI_SQRT((v[0] * v[0]) + (v[1] * v[1]) + (v[2] * v[2]));
+    c->dvh_fps = IGI_SQRT((f->cyc_dv_e_fps * f->cyc_dv_e_fps)
+                          + (f->cyc_dv_n_fps * f->cyc_dv_n_fps));
+    c->alt_ft = f->nav.alt_ft;
+    c->dalt_ft = f->nav.alt_ft - f->cyc_h0_ft;
+#if IGI_HAS_DESIGN_D
+    /* the cycle's mean specific force and its change from the previous
+     * cycle's (design D's ab noise; 0 at the first cycle after init) */
+    fcyc[0] = f->cyc_dv_e_fps / f->cyc_dt_s;
+    fcyc[1] = f->cyc_dv_n_fps / f->cyc_dt_s;
+    fcyc[2] = f->cyc_dv_u_fps / f->cyc_dt_s;
+    if (f->fcyc_prev_ok != 0u) {
+        const igi_real de = fcyc[0] - f->fcyc_prev_fps2[0];
+        const igi_real dn = fcyc[1] - f->fcyc_prev_fps2[1];
+        c->dfz_fps2 = fcyc[2] - f->fcyc_prev_fps2[2];
+        c->dfh_fps2 = IGI_SQRT((de * de) + (dn * dn));
+    } else {
+        c->dfz_fps2 = IGI_R(0.0);
+        c->dfh_fps2 = IGI_R(0.0);
+    }
+#else
+    (void)fcyc;   /* design D only */
+    c->dfz_fps2 = IGI_R(0.0);
+    c->dfh_fps2 = IGI_R(0.0);
+#endif
+}
+
 igi_status igi_filter_time_update(igi_filter *f)
 {
     igi_real q_s[IGI_FILTER_MAX_STATES];
@@ -34,7 +69,7 @@ igi_status igi_filter_time_update(igi_filter *f)
         return IGI_ERR_ORDER;
     }
     n = f->n;
-    igi__cycle_inputs(f, &c, fcyc);
+    cycle_inputs(f, &c, fcyc);
     st = igi_model_q(&f->cfg, n, f->scale, &c, q_s);
     if (st != IGI_OK) {
         return st;
@@ -96,10 +131,12 @@ igi_status igi_filter_time_update(igi_filter *f)
         f->q_last[i] = q_s[i];
     }
     f->nav_x = f->nav;
+#if IGI_HAS_DESIGN_D
     for (i = 0u; i < 3u; ++i) {
         f->fcyc_prev_fps2[i] = fcyc[i];
     }
     f->fcyc_prev_ok = 1u;
+#endif
     igi__cycle_reset(f);
     f->n_cycles += 1u;
     return IGI_OK;

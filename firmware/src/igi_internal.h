@@ -302,10 +302,6 @@ void igi__phi_identity(igi_filter *f);
  * Phi (tests/filter/filter_test_util.h ft_phi_dense). */
 void igi__phi_expand(const igi_filter *f, igi_real phi[IGI_NS][IGI_NS]);
 
-/* filter_accum.c: the cycle's Q inputs (igi_cycle) from the accumulated
- * sums and f's INS state; the mean specific force of the cycle into
- * fcyc (sum dv / sum dt, E, N, U).  Pre: a step accumulated. */
-void igi__cycle_inputs(const igi_filter *f, igi_cycle *c, igi_real fcyc[3]);
 /* filter_accum.c: starts a new cycle (Phi = I, sums zero, h0 = INS alt). */
 void igi__cycle_reset(igi_filter *f);
 

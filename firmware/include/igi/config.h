@@ -55,6 +55,24 @@ typedef double igi_wide;
 /* isfinite() is a C99 type-generic macro: no float/double variants needed. */
 #define IGI_ISFINITE(x) (isfinite(x))
 
+/* The designs compiled in: bit d-1 of IGI_DESIGNS for design d (1 A,
+ * 2 B, 4 C, 8 D; igi/filter.h).  The default, 15, is every design; a
+ * flight build that flies one design may leave the others out for flash
+ * (docs/target.md: the M4F's 24 KiB).  init and igi_filter_config_check
+ * refuse a design left out with IGI_ERR_DESIGN, as an unknown one; the
+ * layout of the structs is the same whatever the selection.  The CMake
+ * cache variable IGI_DESIGNS (letters, e.g. "D" or "ABC") sets it. */
+#ifndef IGI_DESIGNS
+#define IGI_DESIGNS 15
+#endif
+#if (IGI_DESIGNS) < 1 || (IGI_DESIGNS) > 15
+#error "IGI_DESIGNS must select at least one of the designs A..D (bits 1, 2, 4, 8)"
+#endif
+#define IGI_HAS_DESIGN_A (((IGI_DESIGNS) & 1) != 0)
+#define IGI_HAS_DESIGN_B (((IGI_DESIGNS) & 2) != 0)
+#define IGI_HAS_DESIGN_C (((IGI_DESIGNS) & 4) != 0)
+#define IGI_HAS_DESIGN_D (((IGI_DESIGNS) & 8) != 0)
+
 /* Largest state dimension the kernels accept (filter D has 19 states). */
 #ifndef IGI_MAX_STATES
 #define IGI_MAX_STATES 19
