@@ -6,7 +6,7 @@ import math
 DESIGNS = ("A", "B", "C")
 LINEARIZATIONS = ("legacy", "best_estimate")
 
-_FIELDS = {"init": 8, "ins": 12, "tu": 1, "pr": 6, "prr": 9}
+_FIELDS = {"init": 8, "ins": 12, "tu": 1, "pr": 6, "prr": 9, "baro": 2}
 
 
 def parse_stream(path):

@@ -7,7 +7,8 @@ report's equations (not from the C code):
 
   * the 15 common states of Table 3-1 and the altimeter states of designs
     A (e_po, e_hsf: Eqs. 3-8 to 3-13), B (e_bh: Eqs. 3-14 to 3-16) and
-    C (e_seff: Eqs. 3-17 to 3-27);
+    C (e_seff: Eqs. 3-17 to 3-27), and igi's design D (not the report's): A's states plus
+    the horizontal accelerometer errors ab_x, ab_y along the platform axes;
   * the fundamental matrix F from the INS-indicated state: Table 2-2a (with the OCR fix
     rho_z / cos L in row 1, column 2; docs/spec/truth_model.md section 2), the vertical
     channel of Table 2-2b
@@ -18,7 +19,11 @@ report's equations (not from the C code):
     Section 3.1 and the altimeter Q of Eqs. 3-11, 3-13, 3-16 and 3-27;
   * pseudo-range and range-rate measurement gradients (Section 3.5) with the `legacy`
     (spherical earth about the INS-indicated position) and `best_estimate` (ellipsoid radii
-    about the filter's best estimate) linearizations.
+    about the filter's best estimate) linearizations;
+  * the baro measurement of every design: the baro-inertial loop's difference
+    z = h_baro - h_INS = dh_b - dh (Eq. 2-6 with the loop of Eqs. 2-2 to 2-4), predicted
+    from the design's modelled baro error;
+  * the optional tilt process-noise floor of every design (off by default).
 
 Determinism: golden files must regenerate byte for byte on any machine with the pinned
 numpy, so the code avoids everything whose last bits depend on the CPU (detmath.py): BLAS
@@ -38,7 +43,10 @@ import numpy as np
 
 from igi.reference import detmath as dm
 from igi.reference.detmath import cos, dot, mm, mv, sin
-from igi.stream import DESIGNS, LINEARIZATIONS, parse_stream
+from igi.stream import LINEARIZATIONS, parse_stream
+
+# The designs of the reference: the report's A, B, C and igi's D.
+DESIGNS = ("A", "B", "C", "D")
 
 # ---------------------------------------------------------------------------------------
 # Constants (units: ft, s, rad).  One g throughout (helper brief): 32.174 ft/s^2.
@@ -64,6 +72,7 @@ N_COMMON = 15
 EPO, EHSF = 15, 16          # design A: altimeter bias (ft), scale factor (-)
 EBH = 15                    # design B: random-walk bias (ft)
 ESEFF = 15                  # design C: random-walk effective scale factor (-)
+ABX, ABY = 17, 18           # design D (after A's e_po, e_hsf): platform x, y accel. errors
 
 
 STATE_NAMES = {
@@ -73,18 +82,21 @@ STATE_NAMES = {
           "dtu", "dtru", "dxf", "dyf", "dzf", "daz", "e_bh"],
     "C": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
           "dtu", "dtru", "dxf", "dyf", "dzf", "daz", "e_seff"],
+    "D": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
+          "dtu", "dtru", "dxf", "dyf", "dzf", "daz", "e_po", "e_hsf", "ab_x", "ab_y"],
 }
 STATE_UNITS = {
     "dlon": "rad", "dlat": "rad", "dh": "ft", "dve": "ft/s", "dvn": "ft/s", "dvz": "ft/s",
     "eps_e": "rad", "eps_n": "rad", "eps_z": "rad", "dtu": "ft", "dtru": "ft/s",
     "dxf": "rad/s", "dyf": "rad/s", "dzf": "rad/s", "daz": "ft/s^2",
     "e_po": "ft", "e_hsf": "1", "e_bh": "ft", "e_seff": "1",
+    "ab_x": "ft/s^2", "ab_y": "ft/s^2",
 }
 
 
 def n_states(design):
-    """Number of filter states of a design (A 17, B 16, C 16)."""
-    return {"A": 17, "B": 16, "C": 16}[design]
+    """Number of filter states of a design (A 17, B 16, C 16, D 19)."""
+    return {"A": 17, "B": 16, "C": 16, "D": 19}[design]
 
 
 # ---------------------------------------------------------------------------------------
@@ -164,6 +176,26 @@ def default_config():
         "prr_position_terms": 1,
         # Design C: floor on |h| in the 1/h terms of Eq. 3-27 [choice, docs/filter.md], ft.
         "min_alt_c_ft": 1000.0,
+        # ---- the baro measurement (every design) and the tilt floor (every design) ----
+        # White noise of the altimeter reading [choice: the truth's default], ft.
+        "sigma_baro_ft": 10.0,
+        # Added to q of eps_e and eps_n per second, rad^2/s; 0: the report's Q.  The value
+        # documented for users is (sigma0_abh / g)^2 / T_s, T_s the Schuler period.
+        "tilt_q_floor_rad2ps": 0.0,
+        # ---- design D (igi's) ----
+        # Initial sigma of ab_x, ab_y: Table 2-5's horizontal bias (50 micro-g) and the
+        # vertical misalignment XAy, YAx (30 arcsec) seen in level flight as 30 arcsec x g.
+        "sigma0_abh_fps2": math.sqrt(dm.sq(50.0 * UG_FPS2) + dm.sq(30.0 * ARCSEC * G_FPS2)),
+        # Random walk of ab_x, ab_y: (10 micro-g)^2/hr (Table 2-5), (ft/s^2)^2/s.
+        "n_abh_fps2sq_ps": dm.sq(10.0 * UG_FPS2) / 3600.0,
+        # Misalignments that turn a change of the vertical specific force into a
+        # horizontal accelerometer error (XAy, YAx, 30 arcsec) and a change of the
+        # horizontal one (XAz, YAz 180 arcsec with ASF 150 ppm), rad.
+        "sigma_mis_v_rad": 30.0 * ARCSEC,
+        "sigma_mis_h_rad": math.sqrt(dm.sq(180.0 * ARCSEC) + dm.sq(150.0e-6)),
+        # Vertical gravity disturbance (Table 2-5): 35 micro-g, correlated over 60 n.mi.
+        "sigma_gz_fps2": 35.0 * UG_FPS2,
+        "d_gz_ft": 60.0 * FT_PER_NMI,
     }
     return cfg
 
@@ -211,10 +243,11 @@ def vehicle_speed(ve, vn, vu, cfg):
 def alt_partials(design, h_ft):
     """Partial derivatives of the modelled baro error delta-h_b w.r.t. the altimeter states.
 
-    A: delta-h_b = e_po + e_hsf h (Eq. 3-8);  B: = e_bh (Eq. 3-14);  C: = h e_seff (Eq. 3-17).
+    A and D: delta-h_b = e_po + e_hsf h (Eq. 3-8);  B: = e_bh (Eq. 3-14);
+    C: = h e_seff (Eq. 3-17).
     Returns a list of (state index, d delta-h_b / d state).
     """
-    if design == "A":
+    if design in ("A", "D"):
         return [(EPO, 1.0), (EHSF, h_ft)]
     if design == "B":
         return [(EBH, 1.0)]
@@ -330,13 +363,21 @@ def f_matrix(design, nav, f_enu, wander, cfg):
     F[EPS_N, DXF] = s
     F[EPS_N, DYF] = c
     F[EPS_Z, DZF] = 1.0
+    if design == "D":
+        # Accelerometer errors along the platform axes into the level velocity errors:
+        # the platform-to-ENU rotation by the wander angle (Eq. 2-5), the same c, s as the
+        # gyro block above.  ab_x, ab_y themselves are random walks (zero rows).
+        F[DVE, ABX] = c
+        F[DVE, ABY] = -s
+        F[DVN, ABX] = s
+        F[DVN, ABY] = c
 
     # --- Fig. 3-1: clock phase driven by the Markov frequency error ---
     F[TU, TRU] = 1.0
     F[TRU, TRU] = -cfg["beta_tru"]
 
     # --- altimeter state dynamics ---
-    if design == "A":
+    if design in ("A", "D"):
         v = vehicle_speed(ve, vn, vz, cfg)
         F[EPO, EPO] = -v / cfg["d_alt_ft"]        # Eqs. 3-9, 3-10
         F[EHSF, EHSF] = -cfg["beta_hsf"]          # Eq. 3-12
@@ -389,7 +430,9 @@ def q_diagonal(design, cyc, cfg):
     """Diagonal Q for one cycle.
 
     cyc: dict with dt_s (cycle length), dv_e, dv_n (integrated specific force, ft/s),
-    v_fps (speed), h_ft (altitude) and dh_ft (altitude change over the cycle).
+    v_fps (speed), h_ft (altitude) and dh_ft (altitude change over the cycle); for design
+    D also dfz, dfh: the change of the cycle-mean specific force from the previous cycle's,
+    up component and norm of the (E, N) part (ft/s^2; 0 at the first cycle after init).
     """
     n = n_states(design)
     q = np.zeros(n)
@@ -400,12 +443,19 @@ def q_diagonal(design, cyc, cfg):
     maneuver = 2.0 * v * dvh
     # Eq. 3-1: velocity, equal east/north/up variances (the floor term is not scaled by
     # sigma_max^2: the text says (5e-5 ft/s)^2 were added each 0.2-s update).
-    q_vel = dm.sq(cfg["sigma_max"]) * maneuver + \
-        dm.sq(cfg["vel_floor_fps"]) * (dt / cfg["vel_floor_dt_s"])
+    q_floor = dm.sq(cfg["vel_floor_fps"]) * (dt / cfg["vel_floor_dt_s"])
+    if design == "D":
+        # D: the velocity floor only; the sigma_max term (accelerometer error proportional
+        # to the horizontal specific force) is carried by the ab states' noise below.
+        q_vel = q_floor
+    else:
+        q_vel = dm.sq(cfg["sigma_max"]) * maneuver + q_floor
     q[DVE] = q[DVN] = q[DVZ] = q_vel
-    # Eq. 3-2: attitude.
+    # Eq. 3-2: attitude; the optional tilt floor on the level axes (every design).
     q_att = dm.sq(cfg["sigma_asd"]) * maneuver
-    q[EPS_E] = q[EPS_N] = q[EPS_Z] = q_att
+    q_tilt = q_att + cfg["tilt_q_floor_rad2ps"] * dt
+    q[EPS_E] = q[EPS_N] = q_tilt
+    q[EPS_Z] = q_att
     # Clock: phase density 1 ft^2/s, frequency N = 2 beta sigma^2 (Eq. 3-3).
     q[TU] = cfg["n_tu"] * dt
     q[TRU] = 2.0 * cfg["beta_tru"] * dm.sq(cfg["sigma_tru_fps"]) * dt
@@ -415,11 +465,22 @@ def q_diagonal(design, cyc, cfg):
     q[DZF] = cfg["n_dzf"] * dt
     # Eq. 3-7.
     q[DAZ] = cfg["n_abz"] * dt
+    if design == "D":
+        # The vertical gravity disturbance (Table 2-5), a first-order Markov process over
+        # the distance d_gz, enters D as a random walk of the vertical acceleration error
+        # with the Markov process's driving density 2 (v / d_gz) sigma_gz^2.
+        q[DAZ] += 2.0 * (v / cfg["d_gz_ft"]) * dm.sq(cfg["sigma_gz_fps2"]) * dt
+        # ab_x, ab_y: their random walk, and the misalignment errors that a change of the
+        # specific force between cycles produces (vertical misalignment x vertical change,
+        # horizontal misalignment and scale factor x horizontal change).
+        q_ab = (cfg["n_abh_fps2sq_ps"] * dt + dm.sq(cfg["sigma_mis_v_rad"] * cyc["dfz"])
+                + dm.sq(cfg["sigma_mis_h_rad"] * cyc["dfh"]))
+        q[ABX] = q[ABY] = q_ab
     sig_alt2 = dm.sq(cfg["sigma_alt_ft"])
     sig_hsf2 = dm.sq(cfg["sigma_hsf"])
     q_epo = 2.0 * (v / cfg["d_alt_ft"]) * sig_alt2 * dt       # Eqs. 3-10, 3-11, 3-23
     q_ehsf = 2.0 * cfg["beta_hsf"] * sig_hsf2 * dt            # Eqs. 3-13, 3-22
-    if design == "A":
+    if design in ("A", "D"):
         q[EPO] = q_epo
         q[EHSF] = q_ehsf
     elif design == "B":
@@ -513,6 +574,7 @@ class FilterRef:
         self.wander = 0.0
         self.t_s = None
         self.stats = {"updates": 0, "rejected": 0}
+        self.f_prev = None
         self._reset_accumulators()
 
     # -- initialization ------------------------------------------------------------------
@@ -521,6 +583,9 @@ class FilterRef:
         s = list(c["sigma0"])
         if self.design == "A":
             s += [c["sigma0_epo_ft"], c["sigma0_ehsf"]]
+        elif self.design == "D":
+            s += [c["sigma0_epo_ft"], c["sigma0_ehsf"], c["sigma0_abh_fps2"],
+                  c["sigma0_abh_fps2"]]
         elif self.design == "B":
             s += [c["sigma0_ebh_ft"]]
         else:
@@ -535,6 +600,7 @@ class FilterRef:
         self.wander = wander
         self.t_s = t_s
         self.h_at_last_tu = h
+        self.f_prev = None       # previous cycle's mean specific force (E, N, U)
         self._reset_accumulators()
 
     def _reset_accumulators(self):
@@ -572,7 +638,17 @@ class FilterRef:
         lat, lon, h, ve, vn, vz = self.nav
         cyc = {"dt_s": self.dt_acc, "dv_e": self.dv_acc[0], "dv_n": self.dv_acc[1],
                "v_fps": vehicle_speed(ve, vn, vz, self.cfg), "h_ft": h,
-               "dh_ft": h - self.h_at_last_tu}
+               "dh_ft": h - self.h_at_last_tu, "dfz": 0.0, "dfh": 0.0}
+        # The cycle-mean specific force and its change from the previous cycle's (design
+        # D's Q): means over the cycle, so that IMU noise at any rate does not enter.  A
+        # cycle without INS steps [reference's choice] changes nothing and keeps f_prev.
+        if self.dt_acc > 0.0:
+            f_cyc = [a / self.dt_acc for a in self.dv_acc]
+            if self.f_prev is not None:
+                cyc["dfz"] = f_cyc[2] - self.f_prev[2]
+                cyc["dfh"] = math.sqrt(dm.sq(f_cyc[0] - self.f_prev[0])
+                                       + dm.sq(f_cyc[1] - self.f_prev[1]))
+            self.f_prev = f_cyc
         q = q_diagonal(self.design, cyc, self.cfg)
         self.x = mv(self.phi, self.x)
         P = mm(mm(self.phi, self.P), self.phi.T.copy()) + np.diag(q)
@@ -681,6 +757,29 @@ class FilterRef:
         rdot_b = dot(d_b, sat_vel - v_b) / math.sqrt(dot(d_b, d_b))
         return hv, rdot_b - rdot_i + x[TRU]
 
+    def baro_gradient(self):
+        """Gradient of the baro measurement z = h_baro - h_INS.
+
+        h_baro = h_true + dh_b and h_INS = h_true + dh (errors INS minus true), so
+        z = dh_b - dh: -1 at dh and the design's d dh_b / d state (alt_partials) at the
+        INS altitude.  The same for both linearizations: z is linear in the states.
+        Design C's coefficient h takes its floor on |h| (min_alt_c_ft, as its Q) with h's
+        sign [reference's reading of the contract].
+        """
+        h = self.nav[2]
+        if self.design == "C":
+            h = math.copysign(max(abs(h), self.cfg["min_alt_c_ft"]), h)
+        hv = np.zeros(self.n)
+        hv[DH] = -1.0
+        for idx, coef in alt_partials(self.design, h):
+            hv[idx] = coef
+        return hv
+
+    def predict_baro(self):
+        """(gradient, predicted z) of a baro measurement: z_hat = dh_b(x) - dh = h . x."""
+        hv = self.baro_gradient()
+        return hv, dot(hv, self.x)
+
     # -- scalar measurement update (Joseph form) -----------------------------------------
     def scalar_update(self, hv, residual, r_var):
         """Conventional Kalman update with one scalar; returns (innov var, normalized)."""
@@ -707,13 +806,21 @@ class FilterRef:
         hv, pred = self.predict_prr(sat, sat_vel)
         return self.scalar_update(hv, z_fps - pred, dm.sq(self.cfg["sigma_prr_fps"]))
 
+    def baro(self, z_ft):
+        hv, pred = self.predict_baro()
+        return self.scalar_update(hv, z_ft - pred, dm.sq(self.cfg["sigma_baro_ft"]))
+
     # -- outputs -------------------------------------------------------------------------
     def sigmas(self):
         return np.sqrt(np.diag(self.P))
 
 
-def run(records, design, linearization, cfg=None, max_cycles=None, on_cycle=None):
+def run(records, design, linearization, cfg=None, max_cycles=None, on_cycle=None,
+        use_baro=False):
     """Replay a parsed stream through FilterRef.
+
+    Baro records are processed by design D, and by A, B, C only with use_baro (the host
+    feeds them to D alone).
 
     on_cycle(k, t_s, filt, phase) is called after each time update (phase 'prior') and
     after the cycle's measurements (phase 'post').  Returns the filter.
@@ -750,6 +857,8 @@ def run(records, design, linearization, cfg=None, max_cycles=None, on_cycle=None
             filt.pr(np.array(v[2:5]), v[5])
         elif key == "prr":
             filt.prr(np.array(v[2:5]), np.array(v[5:8]), v[8])
+        elif key == "baro" and (use_baro or design == "D"):
+            filt.baro(v[1])
     if pending:
         close_cycle()
     return filt

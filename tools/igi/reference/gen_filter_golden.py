@@ -1,7 +1,8 @@
 """Golden vectors of the navigation filter from the numpy reference (filter_ref.py).
 
 Runs designs A, B, C with the legacy and best_estimate linearizations on two filter input
-streams and writes, per design and linearization:
+streams, and igi's design D (and design A with the tilt floor and the baro measurement) on a
+third, and writes, per design and linearization:
 
 * tests/golden/filter_<D>_<lin>.txt, from the synthetic stream
   tests/golden/filter_stream_synth.txt (make_stream.py), first 40 cycles, full detail:
@@ -14,6 +15,15 @@ streams and writes, per design and linearization:
     grad <cycle> <pr|prr> <sat_id> <h_0..h_n-1>             gradient (only some cycles)
     meas <cycle> <pr|prr> <sat_id> <z_hat> <residual> <innov_var>   one per scalar
     post <cycle> <t_s> <x> <sigma>                         after the cycle's measurements
+
+* tests/golden/filter_D_<lin>.txt and tests/golden/filter_A_floor_baro_<lin>.txt, from the
+  synthetic stream of design D, tests/golden/filter_stream_synth_d.txt (make_stream.py
+  --flight d: maneuvers in jamming too, wander angle 0.6 rad, a baro record every cycle),
+  first 40 cycles, full detail as above; the baro measurement's lines have the kind
+  `baro` and sat_id 0 (`grad <cycle> baro 0 <h>`, `meas <cycle> baro 0 ...`), gradients
+  also at a cycle in jamming.  filter_A_floor_baro: design A with the tilt floor
+  tilt_q_floor_rad2ps = 4.65e-12 (the documented value) and the baro measurements; the
+  files' `# options:` line names the settings that differ from the defaults.
 
 * tests/golden/filter_mission_<D>_<lin>.txt, from the F-4 mission stream
   tests/golden/filter_stream_mission.txt (`igi-sim --dump-inputs` on the default scenario,
@@ -58,10 +68,19 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 REPO = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 STREAM_REL = "tests/golden/filter_stream_synth.txt"
+STREAM_D_REL = "tests/golden/filter_stream_synth_d.txt"
 MISSION_REL = "tests/golden/filter_stream_mission.txt"
 OUT_REL = "tests/golden"
 N_CYCLES = 40
 GRAD_CYCLES = (1, 2, 12, 22)      # first cycles, mid-turn, mid-descent
+GRAD_CYCLES_D = (1, 2, 12, 22, 36)   # ... and one in jamming (baro only)
+TILT_FLOOR_DOC = 4.65e-12         # rad^2/s, the tilt floor documented for users
+# The golden files of the D stream: (file stem, design, config overrides, baro for A-C).
+D_STREAM_JOBS = (("D", "D", {}, False),
+                 ("A_floor_baro", "A", {"tilt_q_floor_rad2ps": TILT_FLOOR_DOC}, True))
+# Settings named in the `# options:` line of the D stream's files.
+D_OPTION_KEYS = ("sigma_baro_ft", "tilt_q_floor_rad2ps", "sigma0_abh_fps2", "n_abh_fps2sq_ps",
+                 "sigma_mis_v_rad", "sigma_mis_h_rad", "sigma_gz_fps2", "d_gz_ft")
 MISSION_UNTIL_S = 690.0           # jamming starts at 685 s: one more cycle without GPS
 MISSION_SCENARIO = "tools/scenarios/f4_mission.yaml"
 REGEN = "PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden"
@@ -76,6 +95,7 @@ def g17(v):
 
 
 def golden_name(design, lin, mission=False):
+    """File name of a golden file; design is a design letter or a file stem (A_floor_baro)."""
     return "filter_%s%s_%s.txt" % ("mission_" if mission else "", design, lin)
 
 
@@ -85,13 +105,18 @@ def config_summary(cfg):
     return " ".join("%s=%s" % (k, cfg[k]) for k in keys)
 
 
-def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False):
+def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False,
+             overrides=None, use_baro=False, grad_cycles=GRAD_CYCLES):
     """Return the text of one golden file (n_cycles None: every cycle of the stream;
-    states_only: prior/post lines only)."""
+    states_only: prior/post lines only; overrides: config entries that differ from the
+    defaults; use_baro: designs A, B, C process the baro records too, which D always
+    does)."""
     _hint, recs = fr.parse_stream(stream_path)
     if n_cycles is None:
         n_cycles = sum(1 for key, _v in recs if key == "tu")
     cfg = fr.default_config()
+    cfg.update(overrides or {})
+    baro = use_baro or design == "D"
     n = fr.n_states(design)
     names = fr.STATE_NAMES[design]
     out = [
@@ -102,6 +127,11 @@ def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False
             stream_label, design, lin, n_cycles,
             "  (states and sigmas only)" if states_only else ""),
         "# config: %s" % config_summary(cfg),
+    ]
+    if baro or overrides:
+        out.append("# options: baro=%d %s" % (int(baro), " ".join(
+            "%s=%s" % (k, g17(cfg[k])) for k in D_OPTION_KEYS)))
+    out += [
         "# format: see the docstring of tools/igi/reference/gen_filter_golden.py",
         "golden 1 %s %s %d %d" % (design, lin, n, n_cycles),
         "states " + " ".join(names),
@@ -138,17 +168,22 @@ def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False
             out.append(state_line("prior"))
             if not states_only:
                 out.append(" ".join(["q", str(cycle)] + [g17(q) for q in filt.last_q]))
-        elif key in ("pr", "prr"):
-            sat = np.array(v[2:5])
-            sid = str(int(v[1]))
-            if key == "pr":
-                hv, pred = filt.predict_pr(sat)
+        elif key in ("pr", "prr", "baro"):
+            if key == "baro":
+                if not baro:             # A, B, C ignore baro records unless told
+                    continue
+                sid = "0"
+                hv, pred = filt.predict_baro()
+                z, r_var = v[1], dm.sq(cfg["sigma_baro_ft"])
+            elif key == "pr":
+                sid = str(int(v[1]))
+                hv, pred = filt.predict_pr(np.array(v[2:5]))
                 z, r_var = v[5], dm.sq(cfg["sigma_pr_ft"])
             else:
-                sat_vel = np.array(v[5:8])
-                hv, pred = filt.predict_prr(sat, sat_vel)
+                sid = str(int(v[1]))
+                hv, pred = filt.predict_prr(np.array(v[2:5]), np.array(v[5:8]))
                 z, r_var = v[8], dm.sq(cfg["sigma_prr_fps"])
-            if cycle in GRAD_CYCLES and not states_only:
+            if cycle in grad_cycles and not states_only:
                 out.append(" ".join(["grad", str(cycle), key, sid] + [g17(a) for a in hv]))
             s_var, _nu = filt.scalar_update(hv, z - pred, r_var)
             if not states_only:
@@ -162,18 +197,30 @@ def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False
     return "\n".join(out) + "\n"
 
 
-def write_all(stream_path, out_dir, n_cycles, mission_stream_path=None):
-    """Write the synthetic golden files (from stream_path) and, when mission_stream_path
-    is given, the mission golden files (every cycle, states only).  Returns the paths."""
+def write_all(stream_path, out_dir, n_cycles, mission_stream_path=None, d_stream_path=None):
+    """Write the synthetic golden files of A, B, C (from stream_path), of the D stream
+    (d_stream_path: design D, and A with the tilt floor and baro) and, when
+    mission_stream_path is given, the mission golden files (every cycle, states only).
+    Returns the paths."""
     paths = []
     jobs = [(stream_path, STREAM_REL, n_cycles, False)]
     if mission_stream_path is not None:
         jobs.append((mission_stream_path, MISSION_REL, None, True))
     for path_in, label, cycles, mission in jobs:
-        for design in fr.DESIGNS:
+        for design in ("A", "B", "C"):
             for lin in fr.LINEARIZATIONS:
                 text = generate(path_in, label, design, lin, cycles, states_only=mission)
                 path = os.path.join(out_dir, golden_name(design, lin, mission))
+                with open(path, "w", encoding="ascii") as fh:
+                    fh.write(text)
+                paths.append(path)
+    if d_stream_path is not None:
+        for stem, design, overrides, use_baro in D_STREAM_JOBS:
+            for lin in fr.LINEARIZATIONS:
+                text = generate(d_stream_path, STREAM_D_REL, design, lin, n_cycles,
+                                overrides=overrides, use_baro=use_baro,
+                                grad_cycles=GRAD_CYCLES_D)
+                path = os.path.join(out_dir, golden_name(stem, lin))
                 with open(path, "w", encoding="ascii") as fh:
                     fh.write(text)
                 paths.append(path)
@@ -183,7 +230,7 @@ def write_all(stream_path, out_dir, n_cycles, mission_stream_path=None):
 def _record_time(line):
     """Time field of a stream record line (None for comments and header records)."""
     fields = line.split("#", 1)[0].split()
-    if not fields or fields[0] not in ("init", "ins", "tu", "pr", "prr"):
+    if not fields or fields[0] not in ("init", "ins", "tu", "pr", "prr", "baro"):
         return None
     return float(fields[1])
 
@@ -221,12 +268,14 @@ def check(n_cycles, igi_sim=None):
     tmp = tempfile.mkdtemp(prefix="igi_golden_")
     try:
         committed_stream = os.path.join(REPO, STREAM_REL)
+        committed_d = os.path.join(REPO, STREAM_D_REL)
         committed_mission = os.path.join(REPO, MISSION_REL)
-        new_stream = os.path.join(tmp, os.path.basename(STREAM_REL))
-        make_stream.main(["--out", new_stream])
         bad = []
-        if not filecmp.cmp(committed_stream, new_stream, shallow=False):
-            bad.append(STREAM_REL)
+        for rel, extra in ((STREAM_REL, []), (STREAM_D_REL, ["--flight", "d"])):
+            new_stream = os.path.join(tmp, os.path.basename(rel))
+            make_stream.main(extra + ["--out", new_stream])
+            if not filecmp.cmp(os.path.join(REPO, rel), new_stream, shallow=False):
+                bad.append(rel)
         if igi_sim is not None:
             dump = os.path.join(tmp, "mission_dump.txt")
             subprocess.run([os.path.abspath(igi_sim), "--scenario", MISSION_SCENARIO,
@@ -238,7 +287,7 @@ def check(n_cycles, igi_sim=None):
                     bad.append(MISSION_REL)
         # The golden files are regenerated from the committed streams, so that a stream
         # difference is reported once and not as six golden differences.
-        paths = write_all(committed_stream, tmp, n_cycles, committed_mission)
+        paths = write_all(committed_stream, tmp, n_cycles, committed_mission, committed_d)
         for path in paths:
             ref = os.path.join(REPO, OUT_REL, os.path.basename(path))
             if not os.path.exists(ref) or not filecmp.cmp(ref, path, shallow=False):
@@ -247,11 +296,13 @@ def check(n_cycles, igi_sim=None):
             for b in bad:
                 print("regenerated file differs from the committed one: %s" % b)
             print("regenerate with: PYTHONPATH=tools python3 -m igi.reference.make_stream "
-                  "--out %s && %s" % (STREAM_REL, REGEN))
+                  "--out %s && PYTHONPATH=tools python3 -m igi.reference.make_stream "
+                  "--flight d --out %s && %s" % (STREAM_REL, STREAM_D_REL, REGEN))
             print("  (mission stream: %s)" % MISSION_REGEN)
             return 1
-        print("golden files regenerate byte for byte: %s%s and %d filter files"
-              % (STREAM_REL, " and " + MISSION_REL if igi_sim else "", len(paths)))
+        print("golden files regenerate byte for byte: %s, %s%s and %d filter files"
+              % (STREAM_REL, STREAM_D_REL, " and " + MISSION_REL if igi_sim else "",
+                 len(paths)))
         return 0
     finally:
         shutil.rmtree(tmp)
@@ -283,7 +334,7 @@ def main(argv=None):
         mission = None
         print("no %s: mission golden files not written (use --stream)" % MISSION_REL)
     for p in write_all(os.path.join(REPO, STREAM_REL), os.path.join(REPO, OUT_REL),
-                       args.cycles, mission):
+                       args.cycles, mission, os.path.join(REPO, STREAM_D_REL)):
         print("wrote %s" % os.path.relpath(p, REPO))
     return 0
 

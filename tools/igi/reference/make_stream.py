@@ -8,6 +8,16 @@ circular 12-hour orbits at 63 degrees, of which the four of least GDOP above 5 d
 used; and measured-minus-computed pseudo-range and range-rate differences formed
 nonlinearly on the WGS-84 ellipsoid from the true and the INS-indicated states.
 
+With `--flight d` (the stream of design D's golden vectors, tests/golden/filter_stream_synth_d.txt)
+the flight goes on maneuvering in jamming -- a 30-degree-bank turn (165-190 s) with a pull-up
+into a 3-degree climb (170-175 s) and a push-over back to level (183-188 s), so that the
+vertical and the horizontal specific force change between cycles with and without GPS --
+the wander angle starts at 0.6 rad, and every cycle, jamming included, ends with a baro
+record: the altimeter's reading minus the INS altitude, z = dh_b - dh + noise, with the true
+baro error dh_b = e_po + e_hsf h + c_sp v^2 (Eq. 2-6 without the tau_b term, which the truth
+here does not have) and white noise of 10 ft from a random stream of its own, so that no other
+draw changes.
+
 The INS errors come from a *linear* truth: the 17-state error model of filter design A
 (filter_ref.f_matrix, evaluated along the true trajectory, a 4th-order series per 0.1-s
 step) driven by the Section III noise densities, plus unmodelled terms that a real INS has
@@ -21,6 +31,8 @@ stream with a correctly rounded log), so that the same command writes the same b
 any machine.
 
     PYTHONPATH=tools python3 -m igi.reference.make_stream --out tests/golden/filter_stream_synth.txt
+    PYTHONPATH=tools python3 -m igi.reference.make_stream --flight d \
+        --out tests/golden/filter_stream_synth_d.txt
 """
 
 import argparse
@@ -37,12 +49,15 @@ from igi.reference.detmath import cos, sin, tan
 MU_FT3S2 = 3.986004418e14 * dm.cube(fr.FT_PER_M)
 SIDEREAL_DAY_S = 86164.0905
 GOLDEN_REL = "tests/golden/filter_stream_synth.txt"   # the committed stream this script writes
+GOLDEN_D_REL = "tests/golden/filter_stream_synth_d.txt"  # ... with --flight d
 INS_DT = 0.1               # 10 Hz INS (igi-sim's default rate)
 SUB = 2                    # integration sub-steps per INS step (Simpson on the halves)
 CYCLE_S = 5.0
 DURATION_S = 200.0
 JAM_START_S = 160.0        # no measurements for t > JAM_START_S
 SEED = 20240611
+BARO_SEED_TAG = 0x6261726F  # "baro": the baro noise's own stream, seeded seed ^ tag
+SIGMA_BARO_FT = 10.0        # white noise of the altimeter reading (the filters' default)
 
 
 # ---------------------------------------------------------------------------------------
@@ -78,6 +93,27 @@ BANK = [(40.0, 0.0), (43.0, 45.0 * fr.DEG), (77.0, 45.0 * fr.DEG), (80.0, 0.0)]
 GAMMA = [(90.0, 0.0), (95.0, -5.0 * fr.DEG), (145.0, -5.0 * fr.DEG), (150.0, 0.0)]
 
 
+class Flight:
+    """A flight profile: bank and flight-path schedules, initial wander angle, and
+    whether the stream carries baro records."""
+
+    def __init__(self, bank, gamma, wander0, baro):
+        self.bank, self.gamma, self.wander0, self.baro = bank, gamma, wander0, baro
+
+
+FLIGHTS = {
+    # The stream of the A, B, C golden vectors (its bytes are fixed).
+    "base": Flight(BANK, GAMMA, WANDER0, False),
+    # Design D's: the base flight, then maneuvers in jamming, a larger wander angle and
+    # baro records every cycle.
+    "d": Flight(BANK + [(165.0, 0.0), (168.0, 30.0 * fr.DEG), (187.0, 30.0 * fr.DEG),
+                        (190.0, 0.0)],
+                GAMMA + [(170.0, 0.0), (175.0, 3.0 * fr.DEG), (183.0, 3.0 * fr.DEG),
+                         (188.0, 0.0)],
+                0.6, True),
+}
+
+
 def gravity(lat, h):
     """Normal gravity (Somigliana, WGS-84) with the free-air correction, ft/s^2."""
     s2 = dm.sq(sin(lat))
@@ -85,11 +121,11 @@ def gravity(lat, h):
     return g0 * fr.FT_PER_M * (1.0 - 2.0 * h / fr.WGS84_A_FT)
 
 
-def traj_rates(t, y):
+def traj_rates(t, y, fl):
     """y = [lat, lon, h, heading, wander]; returns dy/dt and the ENU velocity."""
     lat, _lon, h, psi, _alpha = y
-    gam = ramp(t, GAMMA)
-    phi = ramp(t, BANK)
+    gam = ramp(t, fl.gamma)
+    phi = ramp(t, fl.bank)
     v_enu = (V_FPS * cos(gam) * sin(psi), V_FPS * cos(gam) * cos(psi),
              V_FPS * sin(gam))
     m, n = fr.radii(lat)
@@ -99,12 +135,12 @@ def traj_rates(t, y):
             -rho_z], v_enu                                # wander azimuth: alpha' = -rho_z
 
 
-def specific_force(t, y):
+def specific_force(t, y, fl):
     """f = dv/dt + (2 Omega_ie + omega_en) x v - g, resolved in ENU (ft/s^2)."""
     lat, _lon, h, psi, _alpha = y
-    gam = ramp(t, GAMMA)
-    gdot = dramp(t, GAMMA)
-    psi_dot = fr.G_FPS2 * tan(ramp(t, BANK)) / V_FPS
+    gam = ramp(t, fl.gamma)
+    gdot = dramp(t, fl.gamma)
+    psi_dot = fr.G_FPS2 * tan(ramp(t, fl.bank)) / V_FPS
     ve = V_FPS * cos(gam) * sin(psi)
     vn = V_FPS * cos(gam) * cos(psi)
     vu = V_FPS * sin(gam)
@@ -119,9 +155,9 @@ def specific_force(t, y):
     return (vdot[0] + cross[0], vdot[1] + cross[1], vdot[2] + cross[2] + gravity(lat, h))
 
 
-def rk4(t, y, dt):
+def rk4(t, y, dt, fl):
     def f(tt, yy):
-        return traj_rates(tt, yy)[0]
+        return traj_rates(tt, yy, fl)[0]
     k1 = f(t, y)
     k2 = f(t + dt / 2, [a + dt / 2 * b for a, b in zip(y, k1, strict=True)])
     k3 = f(t + dt / 2, [a + dt / 2 * b for a, b in zip(y, k2, strict=True)])
@@ -130,27 +166,27 @@ def rk4(t, y, dt):
             for a, b, c, d, e in zip(y, k1, k2, k3, k4, strict=True)]
 
 
-def true_trajectory():
+def true_trajectory(fl):
     """List of INS-rate samples: (t, y, v_enu, dv_enu over the step ending at t)."""
-    y = [LAT0, LON0, H0_FT, HEADING0, WANDER0]
+    y = [LAT0, LON0, H0_FT, HEADING0, fl.wander0]
     t = 0.0
-    out = [(0.0, list(y), traj_rates(0.0, y)[1], (0.0, 0.0, 0.0))]
+    out = [(0.0, list(y), traj_rates(0.0, y, fl)[1], (0.0, 0.0, 0.0))]
     nsteps = int(round(DURATION_S / INS_DT))
     h = INS_DT / SUB
     for k in range(1, nsteps + 1):
         dv = [0.0, 0.0, 0.0]
         for _ in range(SUB // 2):
-            fa = specific_force(t, y)
-            ym = rk4(t, y, h)
-            fm = specific_force(t + h, ym)
-            yb = rk4(t + h, ym, h)
-            fb = specific_force(t + 2 * h, yb)
+            fa = specific_force(t, y, fl)
+            ym = rk4(t, y, h, fl)
+            fm = specific_force(t + h, ym, fl)
+            yb = rk4(t + h, ym, h, fl)
+            fb = specific_force(t + 2 * h, yb, fl)
             for i in range(3):                      # Simpson over the pair of sub-steps
                 dv[i] += (2 * h / 6.0) * (fa[i] + 4.0 * fm[i] + fb[i])
             y = yb
             t += 2 * h
         t = k * INS_DT
-        out.append((t, list(y), traj_rates(t, y)[1], tuple(dv)))
+        out.append((t, list(y), traj_rates(t, y, fl)[1], tuple(dv)))
     return out
 
 
@@ -307,6 +343,18 @@ def measurements(t_gps, ids, true_nav, ins_nav, x, rng, sig_pr, sig_prr):
     return out
 
 
+def baro_difference(x, y, v_enu, rng):
+    """The baro record's z: altimeter reading minus INS altitude, ft.
+
+    h_baro = h_true + dh_b + n with the true baro error dh_b = e_po + e_hsf h + c_sp v^2
+    (Eq. 2-6; this truth has no tau_b term) and h_INS = h_true + dh, so
+    z = dh_b - dh + n.
+    """
+    v2 = dm.sq(v_enu[0]) + dm.sq(v_enu[1]) + dm.sq(v_enu[2])
+    dhb = x[fr.EPO] + x[fr.EHSF] * y[2] + CSP * v2
+    return (dhb - x[fr.DH]) + SIGMA_BARO_FT * rng.normal()
+
+
 def g17(x):
     return "%.17g" % x
 
@@ -316,11 +364,16 @@ def main(argv=None):
     ap.add_argument("--out", required=True)
     ap.add_argument("--truth", help="also write the true INS errors per cycle")
     ap.add_argument("--seed", type=int, default=SEED)
+    ap.add_argument("--flight", choices=sorted(FLIGHTS), default="base",
+                    help="flight profile: base (the A, B, C stream) or d (design D's, "
+                         "with baro records)")
     args = ap.parse_args(argv)
 
+    fl = FLIGHTS[args.flight]
     cfg = truth_config()
     rng = dm.Normal(args.seed)
-    traj = true_trajectory()
+    rng_baro = dm.Normal(args.seed ^ BARO_SEED_TAG)
+    traj = true_trajectory(fl)
 
     # GPS epoch: the first of a fixed list of candidate start times with GDOP < 3.
     t_epoch = 0.0
@@ -337,11 +390,19 @@ def main(argv=None):
     truth_lines = []
     lines.append("# filter input stream (docs/filter_inputs.md), synthetic, written by")
     # The exact command that regenerates the committed file (run from the repository root).
-    lines.append("#   PYTHONPATH=tools python3 -m igi.reference.make_stream --out %s --seed %d"
-                 % (GOLDEN_REL, args.seed))
+    if args.flight == "base":
+        lines.append("#   PYTHONPATH=tools python3 -m igi.reference.make_stream --out %s --seed %d"
+                     % (GOLDEN_REL, args.seed))
+    else:
+        lines.append("#   PYTHONPATH=tools python3 -m igi.reference.make_stream --flight %s "
+                     "--out %s --seed %d" % (args.flight, GOLDEN_D_REL, args.seed))
     lines.append("# flight: 42.5 N 23335 ft 819 ft/s east; 45-deg-bank turn to south 40-80 s;")
     lines.append("# 5-deg descent 90-150 s; jamming (no pr/prr) after %.0f s; INS 10 Hz."
                  % JAM_START_S)
+    if args.flight == "d":
+        lines.append("# in jamming: 30-deg-bank turn 165-190 s, 3-deg climb 170-188 s;")
+        lines.append("# wander angle from %g rad; a baro record every cycle (sigma %g ft)."
+                     % (fl.wander0, SIGMA_BARO_FT))
     lines.append("# GPS epoch t_gps = t + %.1f s; satellites %s (GDOP %.2f)"
                  % (t_epoch, " ".join(str(i) for i in sel_ids), sel_gdop))
     lines.append("stream 1")
@@ -378,6 +439,9 @@ def main(argv=None):
                                           + [g17(z_pr)]))
                     lines.append(" ".join(["prr", g17(t), str(sid)] + [g17(a) for a in rs]
                                           + [g17(a) for a in vs] + [g17(z_prr)]))
+            if fl.baro:              # after the GPS measurements, in jamming too
+                lines.append("baro %s %s" % (g17(t), g17(baro_difference(x, y, v_enu,
+                                                                          rng_baro))))
     with open(args.out, "w", encoding="ascii") as fh:
         fh.write("\n".join(lines) + "\n")
     if args.truth:
