@@ -3,7 +3,7 @@
 
 import math
 
-DESIGNS = ("A", "B", "C")
+DESIGNS = ("A", "B", "C", "D")
 LINEARIZATIONS = ("legacy", "best_estimate")
 
 _FIELDS = {"init": 8, "ins": 12, "tu": 1, "pr": 6, "prr": 9, "baro": 2}

@@ -43,10 +43,7 @@ import numpy as np
 
 from igi.reference import detmath as dm
 from igi.reference.detmath import cos, dot, mm, mv, sin
-from igi.stream import LINEARIZATIONS, parse_stream
-
-# The designs of the reference: the report's A, B, C and igi's D.
-DESIGNS = ("A", "B", "C", "D")
+from igi.stream import DESIGNS, LINEARIZATIONS, parse_stream
 
 # ---------------------------------------------------------------------------------------
 # Constants (units: ft, s, rad).  One g throughout (helper brief): 32.174 ft/s^2.
