@@ -31,6 +31,13 @@ third, and writes, per design and linearization:
   cycle, states and sigmas only (the same header, then `prior` and `post` lines; no q,
   grad or meas lines), to keep the committed files small.
 
+* tests/golden/filter_mission_D_<lin>.txt: design D on the mission stream with the baro
+  records of tests/golden/filter_stream_mission_baro.txt merged in (each after the
+  measurements of the cycle whose time update has its time): the `baro` records of
+  `igi-sim --design D --dump-inputs` on the default scenario, whose other records are
+  those of the committed mission stream (checked when the file is written), kept apart so
+  that the 1.8-MB stream is not committed twice.  States only, as the other mission files.
+
 Report units (rad, ft, ft/s, rad/s, ft/s^2, 1), numbers as %.17g.  `cycle` counts time
 updates from 1.  Cycles without measurements (jamming) have post = prior.
 
@@ -47,7 +54,15 @@ The mission stream is regenerated with (host-double build):
         --quiet --out /tmp/igi_mission --dump-inputs /tmp/igi_mission/stream.txt
     PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden --stream /tmp/igi_mission/stream.txt
 
-(`--check --igi-sim build/host-double/igi-sim` also reruns that and compares the stream.)
+and its baro records with
+
+    build/host-double/igi-sim --scenario tools/scenarios/f4_mission.yaml --design D \
+        --quiet --out /tmp/igi_mission_d --dump-inputs /tmp/igi_mission_d/stream.txt
+    PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden \
+        --stream-d /tmp/igi_mission_d/stream.txt
+
+(`--check --igi-sim build/host-double/igi-sim` also reruns both and compares the mission
+stream and the baro file.)
 """
 
 import argparse
@@ -88,6 +103,14 @@ MISSION_SIM_CMD = ("build/host-double/igi-sim --scenario %s --design none --quie
                    "--out /tmp/igi_mission --dump-inputs /tmp/igi_mission/stream.txt"
                    % MISSION_SCENARIO)
 MISSION_REGEN = "%s && %s --stream /tmp/igi_mission/stream.txt" % (MISSION_SIM_CMD, REGEN)
+# Design D's mission golden: the committed mission stream with the baro records of a
+# `--design D` dump, kept apart (its other records equal the committed stream's).
+MISSION_BARO_REL = "tests/golden/filter_stream_mission_baro.txt"
+MISSION_D_SIM_CMD = ("build/host-double/igi-sim --scenario %s --design D --quiet "
+                     "--out /tmp/igi_mission_d --dump-inputs /tmp/igi_mission_d/stream.txt"
+                     % MISSION_SCENARIO)
+MISSION_D_REGEN = "%s && %s --stream-d /tmp/igi_mission_d/stream.txt" % (MISSION_D_SIM_CMD,
+                                                                        REGEN)
 
 
 def g17(v):
@@ -105,13 +128,37 @@ def config_summary(cfg):
     return " ".join("%s=%s" % (k, cfg[k]) for k in keys)
 
 
+def merge_baro(recs, baro_recs):
+    """recs with each baro record (t_s, z_ft) of baro_recs placed after the measurements
+    of the cycle whose time update is at t_s, the stream's order."""
+    pending = {v[0]: v for _key, v in baro_recs}
+    out = []
+    due = None
+    for key, v in recs:
+        if due is not None and key in ("ins", "tu"):
+            out.append(("baro", due))
+            due = None
+        out.append((key, v))
+        if key == "tu" and v[0] in pending:
+            due = pending.pop(v[0])
+    if due is not None:
+        out.append(("baro", due))
+    if pending:
+        raise SystemExit("baro records without a time update at their time: %s"
+                         % ", ".join(g17(t) for t in sorted(pending)))
+    return out
+
+
 def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False,
-             overrides=None, use_baro=False, grad_cycles=GRAD_CYCLES):
+             overrides=None, use_baro=False, grad_cycles=GRAD_CYCLES, baro_path=None):
     """Return the text of one golden file (n_cycles None: every cycle of the stream;
     states_only: prior/post lines only; overrides: config entries that differ from the
     defaults; use_baro: designs A, B, C process the baro records too, which D always
-    does)."""
+    does; baro_path: a file of baro records merged into the stream, merge_baro)."""
     _hint, recs = fr.parse_stream(stream_path)
+    if baro_path is not None:
+        recs = merge_baro(recs, fr.parse_stream(baro_path)[1])
+        stream_label += " + " + MISSION_BARO_REL
     if n_cycles is None:
         n_cycles = sum(1 for key, _v in recs if key == "tu")
     cfg = fr.default_config()
@@ -197,11 +244,12 @@ def generate(stream_path, stream_label, design, lin, n_cycles, states_only=False
     return "\n".join(out) + "\n"
 
 
-def write_all(stream_path, out_dir, n_cycles, mission_stream_path=None, d_stream_path=None):
+def write_all(stream_path, out_dir, n_cycles, mission_stream_path=None, d_stream_path=None,
+              mission_baro_path=None):
     """Write the synthetic golden files of A, B, C (from stream_path), of the D stream
     (d_stream_path: design D, and A with the tilt floor and baro) and, when
-    mission_stream_path is given, the mission golden files (every cycle, states only).
-    Returns the paths."""
+    mission_stream_path is given, the mission golden files (every cycle, states only),
+    D's too when mission_baro_path is given.  Returns the paths."""
     paths = []
     jobs = [(stream_path, STREAM_REL, n_cycles, False)]
     if mission_stream_path is not None:
@@ -224,6 +272,14 @@ def write_all(stream_path, out_dir, n_cycles, mission_stream_path=None, d_stream
                 with open(path, "w", encoding="ascii") as fh:
                     fh.write(text)
                 paths.append(path)
+    if mission_stream_path is not None and mission_baro_path is not None:
+        for lin in fr.LINEARIZATIONS:
+            text = generate(mission_stream_path, MISSION_REL, "D", lin, None,
+                            states_only=True, baro_path=mission_baro_path)
+            path = os.path.join(out_dir, golden_name("D", lin, True))
+            with open(path, "w", encoding="ascii") as fh:
+                fh.write(text)
+            paths.append(path)
     return paths
 
 
@@ -261,6 +317,45 @@ def truncate_stream(dump_path, until_s):
     return "\n".join(out) + "\n"
 
 
+def _record_lines(path, until_s, keep_baro):
+    """The record lines (comments and blank lines dropped) of a stream with t <= until_s,
+    with or without (keep_baro) its baro records."""
+    out = []
+    with open(path, "r", encoding="ascii") as fh:
+        for line in fh:
+            body = line.split("#", 1)[0].strip()
+            if not body:
+                continue
+            t = _record_time(body)
+            if t is not None and t > until_s:
+                break
+            if (body.split()[0] == "baro") == keep_baro:
+                out.append(body)
+    return out
+
+
+def split_baro(dump_path, mission_path, until_s):
+    """Text of the mission baro file from an igi-sim `--design D` dump: its baro records
+    with t <= until_s, after a check that its other records are those of the committed
+    mission stream (the designs do not change the flight)."""
+    if _record_lines(dump_path, until_s, False) != _record_lines(mission_path, until_s, False):
+        raise SystemExit("%s: records other than baro differ from %s" % (dump_path,
+                                                                          MISSION_REL))
+    out = [
+        "# Baro records of the F-4 mission stream for design D's mission golden files:",
+        "# the `baro` records with t <= %g s of `igi-sim --dump-inputs` on %s with" % (
+            until_s, MISSION_SCENARIO),
+        "# design D, whose other records are those of %s." % MISSION_REL,
+        "# Each follows the measurements of the cycle whose time update has its time.",
+        "# Regenerate:",
+        "#   %s" % MISSION_D_SIM_CMD,
+        "#   %s --stream-d /tmp/igi_mission_d/stream.txt" % REGEN,
+        "stream 1",
+    ]
+    out += _record_lines(dump_path, until_s, True)
+    return "\n".join(out) + "\n"
+
+
 def check(n_cycles, igi_sim=None):
     """Regenerate the synthetic stream and every golden file in a temporary directory and
     compare them byte for byte with the committed ones (with igi_sim, also rerun the
@@ -270,6 +365,9 @@ def check(n_cycles, igi_sim=None):
         committed_stream = os.path.join(REPO, STREAM_REL)
         committed_d = os.path.join(REPO, STREAM_D_REL)
         committed_mission = os.path.join(REPO, MISSION_REL)
+        committed_baro = os.path.join(REPO, MISSION_BARO_REL)
+        if not os.path.exists(committed_baro):
+            committed_baro = None
         bad = []
         for rel, extra in ((STREAM_REL, []), (STREAM_D_REL, ["--flight", "d"])):
             new_stream = os.path.join(tmp, os.path.basename(rel))
@@ -285,9 +383,19 @@ def check(n_cycles, igi_sim=None):
             with open(committed_mission, "r", encoding="ascii") as fh:
                 if fh.read() != truncate_stream(dump, MISSION_UNTIL_S):
                     bad.append(MISSION_REL)
+            if committed_baro is not None:
+                dump_d = os.path.join(tmp, "mission_dump_d.txt")
+                subprocess.run([os.path.abspath(igi_sim), "--scenario", MISSION_SCENARIO,
+                                "--design", "D", "--quiet", "--out",
+                                os.path.join(tmp, "sim_d"), "--dump-inputs", dump_d],
+                               check=True, cwd=REPO)
+                with open(committed_baro, "r", encoding="ascii") as fh:
+                    if fh.read() != split_baro(dump_d, committed_mission, MISSION_UNTIL_S):
+                        bad.append(MISSION_BARO_REL)
         # The golden files are regenerated from the committed streams, so that a stream
         # difference is reported once and not as six golden differences.
-        paths = write_all(committed_stream, tmp, n_cycles, committed_mission, committed_d)
+        paths = write_all(committed_stream, tmp, n_cycles, committed_mission, committed_d,
+                          committed_baro)
         for path in paths:
             ref = os.path.join(REPO, OUT_REL, os.path.basename(path))
             if not os.path.exists(ref) or not filecmp.cmp(ref, path, shallow=False):
@@ -299,6 +407,7 @@ def check(n_cycles, igi_sim=None):
                   "--out %s && PYTHONPATH=tools python3 -m igi.reference.make_stream "
                   "--flight d --out %s && %s" % (STREAM_REL, STREAM_D_REL, REGEN))
             print("  (mission stream: %s)" % MISSION_REGEN)
+            print("  (its baro records: %s)" % MISSION_D_REGEN)
             return 1
         print("golden files regenerate byte for byte: %s, %s%s and %d filter files"
               % (STREAM_REL, STREAM_D_REL, " and " + MISSION_REL if igi_sim else "",
@@ -317,6 +426,10 @@ def main(argv=None):
     ap.add_argument("--stream", metavar="DUMP",
                     help="an `igi-sim --dump-inputs` file of the default scenario: "
                          "truncate it into %s, then write the golden files" % MISSION_REL)
+    ap.add_argument("--stream-d", metavar="DUMP",
+                    help="an `igi-sim --dump-inputs` file of the default scenario with "
+                         "design D: its baro records into %s, then write the golden files"
+                    % MISSION_BARO_REL)
     ap.add_argument("--until", type=float, default=MISSION_UNTIL_S,
                     help="with --stream: last time kept, s (default %(default)g)")
     ap.add_argument("--igi-sim", metavar="EXE",
@@ -333,8 +446,18 @@ def main(argv=None):
     if not os.path.exists(mission):
         mission = None
         print("no %s: mission golden files not written (use --stream)" % MISSION_REL)
+    baro = os.path.join(REPO, MISSION_BARO_REL)
+    if args.stream_d is not None and mission is not None:
+        text = split_baro(args.stream_d, mission, args.until)
+        with open(baro, "w", encoding="ascii") as fh:
+            fh.write(text)
+        print("wrote %s" % MISSION_BARO_REL)
+    if not os.path.exists(baro):
+        baro = None
+        print("no %s: design D's mission golden files not written (use --stream-d)"
+              % MISSION_BARO_REL)
     for p in write_all(os.path.join(REPO, STREAM_REL), os.path.join(REPO, OUT_REL),
-                       args.cycles, mission, os.path.join(REPO, STREAM_D_REL)):
+                       args.cycles, mission, os.path.join(REPO, STREAM_D_REL), baro):
         print("wrote %s" % os.path.relpath(p, REPO))
     return 0
 
