@@ -2,10 +2,13 @@
 #   test_filter_golden          replays tests/golden/filter_stream_synth.txt and the
 #                               F-4 mission stream tests/golden/filter_stream_mission.txt
 #                               (0-690 s) through igi_filter (filter.h) for designs
-#                               A, B, C x legacy, best_estimate and compares with the
-#                               golden files (tolerances in the source, per precision)
+#                               A, B, C x legacy, best_estimate, and design D's stream
+#                               tests/golden/filter_stream_synth_d.txt (baro records)
+#                               for D and for A with the tilt floor and the baro
+#                               measurement, and compares with the golden files
+#                               (tolerances in the source, per precision)
 #   filter_golden_regenerates   the numpy generators reproduce the committed synthetic
-#                               stream and all golden files (synthetic and mission, the
+#                               streams and all golden files (synthetic and mission, the
 #                               latter from the committed mission stream) byte for byte,
 #                               and igi-sim still writes the committed mission stream
 #                               (host, double config)
