@@ -13,7 +13,8 @@ def parse_stream(path):
     """Read a filter input stream; return (hint, records).
 
     hint: dict with optional 'design' and 'linearization'.
-    records: list of (keyword, tuple of floats); sat_id is kept as a float.
+    records: list of (keyword, tuple of floats); sat_id is kept as a float; a baro
+    record is (t_s, z_ft), the baro minus the INS altitude (design D's measurement).
     Raises ValueError naming the line on any malformed record.
     """
     hint = {}
