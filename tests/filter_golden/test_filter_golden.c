@@ -18,7 +18,22 @@
  *     readable through the API and is checked through z_hat = h.x).  The
  *     baro records are taken out of the text here (load_stream_text) and
  *     applied after the cycle's GPS measurements, the stream's order.
- *     Tolerances TOL_D_* (below);
+ *     Tolerances TOL_D_*: as the A, B, C ones (measured: double |dx|/sigma
+ *     3.0e-12, |dsigma|/sigma 6.5e-13, Q 7.2e-16, z_hat 4.7e-12; float
+ *     1.2e-3, 1.7e-5, z_hat 3.1e-4, innovation variance 1.0e-6) except Q
+ *     in float: D's ab Q holds (sigma_mis_h |dfh|)^2 with dfh the difference
+ *     of two cycle-mean specific forces of ~g, which float forms with an
+ *     error df ~2e-5 ft/s^2 (50 summed steps); relative to the whole ab Q,
+ *     whose floor is n_abh dt = 1.4e-10, that is at most
+ *     sigma_mis_h df / sqrt(n_abh dt) ~ 1.5e-3 (measured 9.3e-5 at a cycle
+ *     whose |dfh| is 8e-3 ft/s^2): 2e-3.  (Double: the same bound with
+ *     df ~ 4e-15, 3e-13, under 1e-12.)  The file's "# options:" settings
+ *     must be the firmware's defaults to 4 eps;
+ *   tests/golden/filter_mission_D_<lin>.txt: D on the mission stream with
+ *     the baro records of tests/golden/filter_stream_mission_baro.txt (the
+ *     `--design D` dump's, placed after the measurements of the cycle of
+ *     their time: load_baro_file), every cycle's states and sigmas as the
+ *     other mission files, tolerances TOL_MISSION_*;
  *   tests/golden/filter_mission_<D>_<lin>.txt from the F-4 mission stream
  *     tests/golden/filter_stream_mission.txt (`igi-sim --dump-inputs`, the
  *     default scenario, 0-690 s: cruise, the figure eight and descent to
@@ -105,7 +120,7 @@
 #define TOL_MISSION_SIGMA_REL 2e-4    /* measured 4.6e-5 */
 #define TOL_D_STATE_SIGMA 5e-3
 #define TOL_D_SIGMA_REL 1e-4
-#define TOL_D_Q_REL 2e-4
+#define TOL_D_Q_REL 2e-3       /* measured 9.3e-5: the ab Q's cancellation, above */
 #define TOL_D_MEAS_SIGMA 2e-3
 #define TOL_D_S_REL 2e-5
 #define TOL_DEFAULT_REL 4.8e-7        /* 4 float eps */
@@ -929,6 +944,15 @@ static void test_design_c_best_estimate_matches_numpy_reference(void)
     check_design(IGI_DESIGN_C, 'C', IGI_LIN_BEST_ESTIMATE, "best_estimate");
 }
 
+static void test_mission_d_legacy_matches_numpy_reference(void)
+{
+    check_mission(IGI_DESIGN_D, 'D', IGI_LIN_LEGACY, "legacy");
+}
+static void test_mission_d_best_estimate_matches_numpy_reference(void)
+{
+    check_mission(IGI_DESIGN_D, 'D', IGI_LIN_BEST_ESTIMATE, "best_estimate");
+}
+
 static void test_design_d_legacy_matches_numpy_reference(void)
 {
     check_d_stream("D", IGI_DESIGN_D, 'D', IGI_LIN_LEGACY, "legacy");
@@ -965,5 +989,7 @@ int main(void)
     RUN_TEST(test_mission_b_best_estimate_matches_numpy_reference);
     RUN_TEST(test_mission_c_legacy_matches_numpy_reference);
     RUN_TEST(test_mission_c_best_estimate_matches_numpy_reference);
+    RUN_TEST(test_mission_d_legacy_matches_numpy_reference);
+    RUN_TEST(test_mission_d_best_estimate_matches_numpy_reference);
     return UNITY_END();
 }

@@ -318,13 +318,14 @@ def truncate_stream(dump_path, until_s):
 
 
 def _record_lines(path, until_s, keep_baro):
-    """The record lines (comments and blank lines dropped) of a stream with t <= until_s,
-    with or without (keep_baro) its baro records."""
+    """The record lines (comments, blank lines and the design record, a hint that names
+    the run's designs, dropped) of a stream with t <= until_s, with or without
+    (keep_baro) its baro records."""
     out = []
     with open(path, "r", encoding="ascii") as fh:
         for line in fh:
             body = line.split("#", 1)[0].strip()
-            if not body:
+            if not body or body.split()[0] == "design":
                 continue
             t = _record_time(body)
             if t is not None and t > until_s:
