@@ -759,13 +759,11 @@ class FilterRef:
 
         h_baro = h_true + dh_b and h_INS = h_true + dh (errors INS minus true), so
         z = dh_b - dh: -1 at dh and the design's d dh_b / d state (alt_partials) at the
-        INS altitude.  The same for both linearizations: z is linear in the states.
-        Design C's coefficient h takes its floor on |h| (min_alt_c_ft, as its Q) with h's
-        sign [reference's reading of the contract].
+        INS altitude, the dh_b that drives the loop in F.  The same for both
+        linearizations: z is linear in the states.  Design C's coefficient is h itself
+        (Eq. 3-17 is regular at h = 0; min_alt_c_ft floors only the 1/h terms of its Q).
         """
         h = self.nav[2]
-        if self.design == "C":
-            h = math.copysign(max(abs(h), self.cfg["min_alt_c_ft"]), h)
         hv = np.zeros(self.n)
         hv[DH] = -1.0
         for idx, coef in alt_partials(self.design, h):
