@@ -33,7 +33,8 @@
  *     the baro records of tests/golden/filter_stream_mission_baro.txt (the
  *     `--design D` dump's, placed after the measurements of the cycle of
  *     their time: load_baro_file), every cycle's states and sigmas as the
- *     other mission files, tolerances TOL_MISSION_*;
+ *     other mission files, tolerances TOL_MISSION_* (measured: double
+ *     |dx|/sigma 4.7e-12, |dsigma|/sigma 2.7e-12; float 1.9e-3, 2.7e-5);
  *   tests/golden/filter_mission_<D>_<lin>.txt from the F-4 mission stream
  *     tests/golden/filter_stream_mission.txt (`igi-sim --dump-inputs`, the
  *     default scenario, 0-690 s: cruise, the figure eight and descent to
