@@ -13,9 +13,9 @@
  *     0.6 rad, a baro record after every cycle's GPS measurements, jamming
  *     included): design D, and design A with the tilt floor 4.65e-12
  *     rad^2/s and the baro measurement (igi_filter_baro_altitude), 40
- *     cycles, full detail; the baro measurements' z_hat, residual and
- *     innovation variance compared as the GPS ones (their gradient is not
- *     readable through the API and is checked through z_hat = h.x).  The
+ *     cycles, full detail; the baro measurements' z_hat, residual,
+ *     innovation variance and gradient (igi_filter_predict_baro, at the
+ *     gradient cycles and one in jamming) compared as the GPS ones.  The
  *     baro records are taken out of the text here (load_stream_text) and
  *     applied after the cycle's GPS measurements, the stream's order.
  *     Tolerances TOL_D_*: as the A, B, C ones (measured: double |dx|/sigma
@@ -194,7 +194,7 @@ typedef struct agreement {
     int state_cycle, sigma_cycle;
     size_t state_idx, sigma_idx, q_idx;
     int q_cycle;
-    int cycles_compared, meas_compared, grads_compared;
+    int cycles_compared, meas_compared, grads_compared, grads_baro_compared;
     char where[256];           /* first hard failure (status or count), or "" */
 } agreement;
 
@@ -620,6 +620,21 @@ static void apply_baro(int cycle, int states_only, int *meas_idx)
             note_fail("baro measurement order against the golden file", cycle, -102);
             return;
         }
+        if (gm->has_grad) {
+            igi_real h[NMAX], z_hat;
+            size_t i;
+            st = igi_filter_predict_baro(&filt, h, &z_hat);
+            if (st != IGI_OK) {
+                note_fail("igi_filter_predict_baro", cycle, (int)st);
+                return;
+            }
+            for (i = 0; i < gf.n; i++) {
+                /* z change per 1-sigma state error, in innovation sigmas */
+                worst(&ag.grad, dabs((double)h[i] - gm->h[i]) * gf.cyc[cycle].prior_s[i] /
+                                    sqrt(gm->innov_var));
+            }
+            ag.grads_baro_compared++;
+        }
     }
     st = igi_filter_baro_altitude(&filt, t_us, (igi_real)baro_z_ft[cycle], &mr);
     if (st != IGI_OK || !mr.accepted) {
@@ -782,11 +797,12 @@ static void check_golden(const char *stem, igi_design design, char dch, igi_line
                          const char *lname, const char *stream_path, const tolerances *tol)
 {
     char msg[512];
-    int expect_meas = 0, expect_grads = 0, k;
+    int expect_meas = 0, expect_grads = 0, expect_grads_baro = 0, k;
     load_golden("", stem, dch, lname, GOLDEN_CYCLES);
     for (k = 1; k <= GOLDEN_CYCLES; k++) {
         expect_meas += gf.cyc[k].n_meas;
         expect_grads += gf.cyc[k].n_grad;
+        expect_grads_baro += gf.cyc[k].n_grad_baro;
         TEST_ASSERT_TRUE_MESSAGE(gf.cyc[k].have_prior && gf.cyc[k].have_post &&
                                  gf.cyc[k].have_q, "golden cycle incomplete");
     }
@@ -794,17 +810,18 @@ static void check_golden(const char *stem, igi_design design, char dch, igi_line
     (void)snprintf(msg, sizeof msg,
                    "%s %s %s: max |dx|/sigma %.3g (cycle %d %s), max |dsigma|/sigma %.3g "
                    "(cycle %d %s), Q rel %.3g (cycle %d %s), z_hat %.3g, residual %.3g, innov var rel "
-                   "%.3g, gradient %.3g [%d cycles, %d meas, %d gradients]",
+                   "%.3g, gradient %.3g [%d cycles, %d meas, %d + %d baro gradients]",
                    stem, lname, PRECISION, ag.state, ag.state_cycle, gf.names[ag.state_idx],
                    ag.sigma, ag.sigma_cycle, gf.names[ag.sigma_idx], ag.q, ag.q_cycle,
                    gf.names[ag.q_idx], ag.z_hat,
                    ag.residual, ag.innov_var, ag.grad, ag.cycles_compared,
-                   ag.meas_compared, ag.grads_compared);
+                   ag.meas_compared, ag.grads_compared, ag.grads_baro_compared);
     printf("%s\n", msg);
     TEST_ASSERT_EQUAL_STRING_MESSAGE("", ag.where, msg);
     TEST_ASSERT_EQUAL_INT_MESSAGE(GOLDEN_CYCLES, ag.cycles_compared, msg);
     TEST_ASSERT_EQUAL_INT_MESSAGE(expect_meas, ag.meas_compared, msg);
     TEST_ASSERT_EQUAL_INT_MESSAGE(expect_grads, ag.grads_compared, msg);
+    TEST_ASSERT_EQUAL_INT_MESSAGE(expect_grads_baro, ag.grads_baro_compared, msg);
     TEST_ASSERT_TRUE_MESSAGE(expect_meas > 0 && expect_grads > 0, "golden file has no measurements");
     TEST_ASSERT_TRUE_MESSAGE(ag.state <= tol->state, msg);
     TEST_ASSERT_TRUE_MESSAGE(ag.sigma <= tol->sigma, msg);
@@ -845,6 +862,7 @@ static void check_d_stream(const char *stem, igi_design design, char dch,
     size_t i;
     check_golden(stem, design, dch, lin, lname, STREAM_D_PATH, &tol);
     TEST_ASSERT_TRUE_MESSAGE(gf.have_options && gf.baro == 1, "D stream file: options, baro=1");
+    TEST_ASSERT_TRUE_MESSAGE(ag.grads_baro_compared > 0, "D stream file: no baro gradients");
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&def));
     want[0] = (double)def.sigma_baro_ft;
     want[1] = gf.options[1];
