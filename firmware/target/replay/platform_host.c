@@ -7,7 +7,7 @@
 
 #include <stdio.h>
 
-#define RP_MAX_FILES 8
+#define RP_MAX_FILES 20 /* the pack, and per filter (8) its out and counts files */
 
 static FILE *files[RP_MAX_FILES];
 
