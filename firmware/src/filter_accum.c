@@ -496,12 +496,13 @@ static void a_ab(igi_real fd[IGI_FILTER_PHI_CORE_ROWS][IGI_NS],
 }
 
 /*
- * Design D: the columns ab_x, ab_y of the nine navigation core rows of
- * Phi + A Phi into m: Phi_rj + sum over the core k of the row's group
- * (grp_k, increasing; daz last, after the drifts and before the design
- * states, whose rows of Phi are diagonal: zero in these columns but k = j)
- * of A_rk Phi_kj, then A_rj Phi_jj.  Returns the sum of the entries
- * written (for the finiteness test).
+ * Design D: the columns ab_x, ab_y of the core rows of Phi + A Phi into
+ * m: for the nine navigation rows Phi_rj + sum over the core k of the
+ * row's group (grp_k, increasing; daz last, after the drifts and before
+ * the design states, whose rows of Phi are diagonal: zero in these columns
+ * but k = j) of A_rk Phi_kj, then A_rj Phi_jj; for the daz row as daz_row
+ * (k = DH, DVZ, then j).  Returns the sum of the entries written (for the
+ * finiteness test).
  */
 static igi_real rows_ab(const igi_filter *f, igi_real a[IGI_FILTER_PHI_CORE_ROWS][IGI_NS],
                         igi_real m[IGI_FILTER_PHI_CORE_ROWS][IGI_NS])
@@ -530,16 +531,33 @@ static igi_real rows_ab(const igi_filter *f, igi_real a[IGI_FILTER_PHI_CORE_ROWS
             sum += ux + uy;
         }
     }
+    {
+        const igi_real *const x = f->phi_core[IGI_PHI_ROW_DAZ];
+        const igi_real *const p2 = f->phi_core[IGI_ST_DH];
+        const igi_real *const p5 = f->phi_core[IGI_ST_DVZ];
+        const igi_real *const ad = a[IGI_PHI_ROW_DAZ];
+        igi_real ux = x[IGI_ST_D_ABX] + (ad[IGI_ST_DH] * p2[IGI_ST_D_ABX]);
+        igi_real uy = x[IGI_ST_D_ABY] + (ad[IGI_ST_DH] * p2[IGI_ST_D_ABY]);
+        ux += ad[IGI_ST_DVZ] * p5[IGI_ST_D_ABX];
+        uy += ad[IGI_ST_DVZ] * p5[IGI_ST_D_ABY];
+        ux += ad[IGI_ST_D_ABX] * px;
+        uy += ad[IGI_ST_D_ABY] * py;
+        m[IGI_PHI_ROW_DAZ][IGI_ST_D_ABX] = ux;
+        m[IGI_PHI_ROW_DAZ][IGI_ST_D_ABY] = uy;
+        sum += ux + uy;
+    }
     return sum;
 }
 #endif /* IGI_HAS_DESIGN_D */
 
 /*
- * The daz row of Phi + A Phi into out (columns 1..n-1), from A's row ad:
+ * The daz row of Phi + A Phi into out (columns 1..16; D's ab columns:
+ * rows_ab), from A's row ad:
  * k = DH, then DVZ (A's only navigation columns in this row; its drift
  * entries are zero), then the altimeter k = j.  Returns the sum of the
  * entries written (TU and TRU's are +0).
  */
+#define DAZ_ROW_END ((size_t)IGI_ST_ALT1 + 1u)
 static igi_real daz_row(const igi_filter *f, const igi_real *ad, igi_real *out)
 {
     const igi_real *const x = f->phi_core[IGI_PHI_ROW_DAZ];
@@ -549,7 +567,7 @@ static igi_real daz_row(const igi_filter *f, const igi_real *ad, igi_real *out)
     const igi_real a5 = ad[IGI_ST_DVZ];
     igi_real sum = IGI_R(0.0);
     size_t j;
-    for (j = (size_t)IGI_ST_DLAT; j < f->n; ++j) {
+    for (j = (size_t)IGI_ST_DLAT; j < DAZ_ROW_END; ++j) {
         igi_real v = x[j] + (a2 * p2[j]);
         v += a5 * p5[j];
         if (j >= IGI_N_COMMON) {
@@ -626,12 +644,18 @@ static igi_status phi_accumulate(igi_filter *f, const igi_real fdiag[IGI_NS],
         return IGI_ERR_NUMERIC;
     }
     /* the changed columns only: DLON, TU and TRU stay as they are, and
-     * the columns past the design's states (zero since igi__phi_identity) */
+     * D's ab columns for D only (zero since igi__phi_identity otherwise) */
     for (r = 0u; r < (size_t)IGI_FILTER_PHI_CORE_ROWS; ++r) {
         (void)memcpy(&f->phi_core[r][IGI_ST_DLAT], &m[r][IGI_ST_DLAT],
                      (size_t)IGI_ST_EPS_Z * sizeof(igi_real));
         (void)memcpy(&f->phi_core[r][IGI_ST_DXF], &m[r][IGI_ST_DXF],
-                     (f->n - (size_t)IGI_ST_DXF) * sizeof(igi_real));
+                     (DAZ_ROW_END - (size_t)IGI_ST_DXF) * sizeof(igi_real));
+#if IGI_HAS_DESIGN_D
+        if (f->n > (size_t)IGI_ST_D_ABY) {
+            f->phi_core[r][IGI_ST_D_ABX] = m[r][IGI_ST_D_ABX];
+            f->phi_core[r][IGI_ST_D_ABY] = m[r][IGI_ST_D_ABY];
+        }
+#endif
     }
     f->phi_tu_tru = tu_tru_new;
     f->phi_diag[IGI_ST_TRU] = tru_new;
