@@ -33,6 +33,7 @@ Python's x ** 2 (the C library's pow; detmath.sq).
 
 Run as a script to print a per-cycle summary of one design:
     PYTHONPATH=tools python3 -m igi.reference.filter_ref STREAM --design B --linearization legacy
+(--baro: A, B, C take the stream's baro records too; --tilt-floor RAD2PS: the tilt floor.)
 """
 
 import argparse
@@ -865,6 +866,10 @@ def main(argv=None):
     ap.add_argument("--design", choices=DESIGNS)
     ap.add_argument("--linearization", choices=LINEARIZATIONS)
     ap.add_argument("--cycles", type=int, default=None)
+    ap.add_argument("--baro", action="store_true",
+                    help="designs A, B, C take the stream's baro records too (D always does)")
+    ap.add_argument("--tilt-floor", type=float, default=0.0, metavar="RAD2PS",
+                    help="tilt process-noise floor, rad^2/s (default 0: off)")
     args = ap.parse_args(argv)
     hint, recs = parse_stream(args.stream)
     design = args.design or hint.get("design", "B")
@@ -878,7 +883,9 @@ def main(argv=None):
         print("cycle %3d t %7.1f  dh %9.2f (%7.2f)  dvz %7.3f (%6.3f)  north_ft %9.2f (%7.2f)"
               % (k, t, f.x[DH], s[DH], f.x[DVZ], s[DVZ], f.x[DLAT] * WGS84_A_FT,
                  s[DLAT] * WGS84_A_FT))
-    f = run(recs, design, lin, max_cycles=args.cycles, on_cycle=show)
+    cfg = default_config()
+    cfg["tilt_q_floor_rad2ps"] = args.tilt_floor
+    f = run(recs, design, lin, cfg, max_cycles=args.cycles, on_cycle=show, use_baro=args.baro)
     print("design %s %s: %d updates, %d rejected; states %s"
           % (design, lin, f.stats["updates"], f.stats["rejected"], " ".join(names)))
     return 0
