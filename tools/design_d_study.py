@@ -227,9 +227,11 @@ def prejam_rms(point, ds):
     if not np.any(mask):
         return None, None
 
-    def col(name):
-        return np.asarray([np.nan if x is None else x for x in rms[states.index(name)]],
-                          dtype=np.float64)
+    i_of = {s: states.index(s) for s in need}
+
+    def col(name):  # per_cycle arrays are [cycle][state]
+        return np.asarray([np.nan if row is None or row[i_of[name]] is None
+                           else row[i_of[name]] for row in rms], dtype=np.float64)
 
     fe = np.asarray(point.get("ft_per_rad_e") or [], dtype=np.float64)
     fn = np.asarray(point.get("ft_per_rad_n") or [], dtype=np.float64)
