@@ -304,12 +304,26 @@ dynamic-range: setup
 # --- The comparison with the report (docs/results.md): the report's case with
 # both linearizations, a 10-seed study of the all-random scenario, and the
 # satellite-geometry scan; pastes the generated tables into docs/results.md.
+# Then design D's goals (tools/design_d_study.py, docs/design_d.md): DESIGN_D_SEEDS
+# seeds of the all-random scenario (A, B, C, D), DESIGN_D_CASE_SEEDS of the report's
+# case, DESIGN_D_CRUISE_SEEDS of the six-hour cruise (A, D), the tilt floor on the
+# report's designs, on DESIGN_D_WORKERS local processes (empty: every core) ->
+# build/out/design_d/; pastes the table into docs/design_d.md.  A quick run:
+#   make results DESIGN_D_SEEDS=20 DESIGN_D_CASE_SEEDS=5 DESIGN_D_CRUISE_SEEDS=4
+DESIGN_D_SEEDS ?= 500
+DESIGN_D_CASE_SEEDS ?= 100
+DESIGN_D_CRUISE_SEEDS ?= 100
+DESIGN_D_WORKERS ?=
 .PHONY: results
 results: setup
 	@$(MAKE) --no-print-directory build/host-double/CMakeCache.txt
-	cmake --build build/host-double -j$(JOBS) --target igi-sim
+	cmake --build build/host-double -j$(JOBS) --target igi-sim igi-campaign-block
 	$(VENV)/bin/python tools/seed_study.py --seeds 10 --out $(OUT) \
 	  --igi-sim build/host-double/igi-sim --paste docs/results.md
+	$(VENV)/bin/python tools/design_d_study.py --out $(OUT)/design_d \
+	  --exe build/host-double/igi-campaign-block --seeds $(DESIGN_D_SEEDS) \
+	  --case-seeds $(DESIGN_D_CASE_SEEDS) --cruise-seeds $(DESIGN_D_CRUISE_SEEDS) \
+	  $(if $(DESIGN_D_WORKERS),--workers $(DESIGN_D_WORKERS)) --paste docs/design_d.md
 
 # --- Monte Carlo campaigns (docs/campaign.md).  `make campaign`: CAMPAIGN_SEEDS seeds
 # of the all-random scenario, designs A, B, C, the scenario's linearization, on

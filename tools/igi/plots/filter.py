@@ -2,9 +2,14 @@
 
     python3 tools/plot_filter.py --out DIR [--fig-dir DIR]
 
-Reads DIR/run_A.csv, run_B.csv, run_C.csv (whichever exist; igi-sim --design all writes
-the three) and DIR/summary.json, and writes PNG files fig_4_NN_*.png plus
-table_4_1.png and table_4_1.csv.
+Reads DIR/run_A.csv, run_B.csv, run_C.csv, run_D.csv (whichever exist; igi-sim --design
+all writes the four) and DIR/summary.json, and writes PNG files fig_4_NN_*.png plus
+table_4_1.png and table_4_1.csv; with design D also fig_D_01_filter_D_states.png.
+
+Design D is igi's fourth vertical channel, not the report's (docs/design_d.md): where the
+report compares its designs D is drawn beside them in its own colour, labelled
+"D (igi's design, not the report's)"; the figures of one named design stay the report's,
+and D's own states (e_po, e_hsf, ab_x, ab_y) have a figure of their own.
 
 Each curve is the estimation error (true minus estimated, docs/results.md) at every 5-s
 filter cycle, before and after the measurement update (the rows alternate, so the curve
@@ -34,7 +39,13 @@ from igi.common import read_csv
 # summary.json's jamming window and the PNG writer of Section II
 from igi.plots.ins import finish, jam_window
 
-COLORS = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green"}
+COLORS = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green", "D": "tab:red"}
+D_LABEL = "D (igi's design, not the report's)"
+
+
+def name(d):
+    """A design's name in a legend: D marked as igi's, not the report's."""
+    return D_LABEL if d == "D" else d
 
 # Table 4-1 of the report: time, true e_po, filter A estimate, error (ft).
 REPORT_TABLE_4_1 = [(700, 785, 795, -10), (800, 914, 752, 162), (900, 1084, 711, 370),
@@ -82,11 +93,11 @@ def band(ax, run, stem, d, strong=True, label_prefix=""):
     err, sig = run["err_" + stem], run["sig_" + stem]
     c = COLORS[d]
     if strong:
-        ax.plot(t, err, color=c, lw=1.0, label="%s%s error" % (label_prefix, d))
+        ax.plot(t, err, color=c, lw=1.0, label="%s%s error" % (label_prefix, name(d)))
         ax.plot(t, sig, color=c, lw=0.7, ls="--", label="%s +-1 sigma" % d)
         ax.plot(t, -sig, color=c, lw=0.7, ls="--")
     else:
-        ax.plot(t, err, color=c, lw=0.5, alpha=0.45, label="%s error" % d)
+        ax.plot(t, err, color=c, lw=0.5, alpha=0.45, label="%s error" % name(d))
 
 
 def expanded_ylim(run, stem, jam):
@@ -150,7 +161,9 @@ def plot_state_figures(runs, fig_dir, jam, written):
         fig, ax = plt.subplots(figsize=(8, 4.2))
         shade(ax, jam)
         main = ds if ds in runs else present[0]
-        if mode == "all":
+        if mode == "all":               # the report's comparison, with igi's D beside it
+            if "D" in runs and ("err_" + col) in runs["D"]:
+                present = present + ["D"]
             for d in present:
                 band(ax, runs[d], col, d)
         else:
@@ -251,9 +264,42 @@ def write_table_4_1(out_dir, fig_dir, runs, written):
     finish(fig, os.path.join(fig_dir, "table_4_1.png"), written)
 
 
+def state_stem(run, state):
+    """The column stem of a filter state in a run CSV (err_<stem>, sig_<stem>): the state's
+    name and its unit suffix, found by the name; None when the run has no such column."""
+    for key in run:
+        if key.startswith("err_%s_" % state) and ("sig_" + key[4:]) in run:
+            return key[4:]
+    return None
+
+
+def plot_design_d(runs, fig_dir, jam, written):
+    """Design D's own states (igi's design, not the report's): the altimeter bias and scale
+    factor (as A's, Eqs. 3-8..3-13) and the horizontal accelerometer errors along the
+    platform axes, each error with its +-1 sigma."""
+    if "D" not in runs:
+        return
+    r = runs["D"]
+    panels = [(st, stem) for st, stem in ((st, state_stem(r, st)) for st in
+                                          ("e_po", "e_hsf", "ab_x", "ab_y")) if stem]
+    if not panels:
+        return
+    fig, axs = plt.subplots(len(panels), 1, figsize=(8, 2.4 * len(panels) + 0.8),
+                            sharex=True, squeeze=False)
+    for ax, (st, stem) in zip(axs[:, 0], panels, strict=True):
+        shade(ax, jam)
+        band(ax, r, stem, "D")
+        finish_axes(ax, settled_ylim(runs, [stem], ["D"]), "%s error (%s)" % (
+            st, stem[len(st) + 1:]), xlabel=False)
+    axs[-1, 0].set_xlabel("time (s)")
+    axs[0, 0].set_title("Design D (igi's design, not the report's): altimeter and "
+                        "accelerometer states")
+    finish(fig, os.path.join(fig_dir, "fig_D_01_filter_D_states.png"), written)
+
+
 def plot_all(out_dir, fig_dir):
     runs = {}
-    for d in "ABC":
+    for d in "ABCD":
         p = os.path.join(out_dir, "run_%s.csv" % d)
         if os.path.exists(p):
             runs[d] = read_csv(p)
@@ -264,6 +310,7 @@ def plot_all(out_dir, fig_dir):
     written = []
     plot_state_figures(runs, fig_dir, jam, written)
     plot_altimeter_figures(runs, fig_dir, jam, written)
+    plot_design_d(runs, fig_dir, jam, written)
     write_table_4_1(out_dir, fig_dir, runs, written)
     return written
 

@@ -50,6 +50,23 @@ REPORT = {
 REPORT_TABLE_4_1 = [(700, 785, 795, -10), (800, 914, 752, 162), (900, 1084, 711, 370),
                     (1000, 1067, 673, 393), (1100, 989, 636, 353)]
 
+# Design D is igi's fourth vertical channel, not one of the report's (docs/design_d.md):
+# wherever it stands beside A, B, C it is marked so, and the report has no number for it.
+D_LABEL = "D (igi's design, not the report's)"
+D_REPORT = "- (igi's design)"
+
+
+def table_designs(s):
+    """The designs of a table: the report's A, B, C, then D when the run flew it."""
+    return ["A", "B", "C"] + (["D"] if "D" in s else [])
+
+
+def table_header(designs):
+    """The header of build_table's rows for those designs."""
+    return (["quantity"] + [D_LABEL if d == "D" else d for d in designs]
+            + ["none", "report"])
+
+
 ROWS = [
     # (label, key, where: "design" per A/B/C(/none), "single" a design-independent figure)
     ("altitude error in jamming, peak |dh| (ft)", "jam_peak_abs_dh_ft", "design+none"),
@@ -114,7 +131,7 @@ def _s(t):
 
 def read_runs(out_dir):
     runs = {}
-    for d in "ABC":
+    for d in "ABCD":
         p = os.path.join(out_dir, "run_%s.csv" % d)
         if os.path.exists(p):
             runs[d] = read_csv(p)
@@ -141,10 +158,16 @@ def _window_label(label, t_pre):
 
 
 def build_table(s, other=None, t_pre=None):
-    """Rows of (quantity, A, B, C, none, report); t_pre the start of the pre-jamming window
-    (stats_windows() of the scenario; None when not known)."""
+    """Rows of (quantity, A, B, C[, D], none, report) (table_header(table_designs(s))); t_pre
+    the start of the pre-jamming window (stats_windows() of the scenario; None when not
+    known).  D, when the run flew it, has its own column and no report number."""
     lin = s.get("linearization", "?")
-    designs = [d for d in "ABC" if d in s]
+    cols = table_designs(s)
+    designs = [d for d in cols if d in s]
+
+    def row(label, per_design, none, rep):
+        return [label] + [per_design.get(d, "") for d in cols] + [none, rep]
+
     table = []
     for label, key, where in ROWS:
         vals = {d: s[d].get(key) for d in designs}
@@ -157,45 +180,47 @@ def build_table(s, other=None, t_pre=None):
             rep = report_value(key, "A", lin)
         label = _window_label(label, t_pre)
         table.append([label + " [%s]" % lin if key == "prejam_mean_north_ft" else label,
-                      *[fmt(vals.get(d)) for d in "ABC"], fmt(none), rep])
+                      *[fmt(vals.get(d)) for d in cols], fmt(none), rep])
         if key == "prejam_mean_north_ft" and other is not None:
             olin = other.get("linearization", "?")
             table.append([_window_label("north position error mean, 100 s..jam (ft)", t_pre)
                           + " [%s]" % olin,
-                          *[fmt(other.get(d, {}).get(key)) for d in "ABC"], "-",
+                          *[fmt(other.get(d, {}).get(key)) for d in cols], "-",
                           report_value(key, "A", olin)])
     if "A" in s:
         a = s["A"]
         err = a.get("held_e_hsf")
-        table.append(["A: scale factor held in jamming (true 0.03 - estimate)", fmt(
-            0.03 - err if isinstance(err, float) else None), "", "", "",
-            REPORT["held_e_hsf_err"]])
-        table.append(["A: scale factor 1-sigma at the end of jamming",
-                      fmt(a.get("jam_end_sigma_e_hsf")), "", "", "",
-                      REPORT["jam_end_sigma_e_hsf"]])
+        table.append(row("A: scale factor held in jamming (true 0.03 - estimate)", {"A": fmt(
+            0.03 - err if isinstance(err, float) else None)}, "", REPORT["held_e_hsf_err"]))
+        table.append(row("A: scale factor 1-sigma at the end of jamming",
+                         {"A": fmt(a.get("jam_end_sigma_e_hsf"))}, "",
+                         REPORT["jam_end_sigma_e_hsf"]))
         t41 = {int(round(e["t_s"])): e for e in a.get("table_4_1", [])}
         if 1000 in t41:
-            table.append(["A: Table 4-1 bias error at 1000 s (ft)", fmt(t41[1000]["err_ft"]),
-                          "", "", "", REPORT["table_4_1_err_1000_ft"]])
+            table.append(row("A: Table 4-1 bias error at 1000 s (ft)",
+                             {"A": fmt(t41[1000]["err_ft"])}, "",
+                             REPORT["table_4_1_err_1000_ft"]))
     if "B" in s:
-        table.append(["B: e_bh held in jamming (ft)", "", fmt(s["B"].get("held_e_bh_ft")), "",
-                      "", REPORT["held_e_bh_ft"]])
+        table.append(row("B: e_bh held in jamming (ft)", {"B": fmt(s["B"].get("held_e_bh_ft"))},
+                         "", REPORT["held_e_bh_ft"]))
     if "C" in s:
-        table.append(["C: e_seff held in jamming", "", "", fmt(s["C"].get("held_e_seff")), "",
-                      REPORT["held_e_seff"]])
-    table.append(["dh(0) (ft)", "", "", "", fmt(s["none"].get("dh0_ft")), REPORT["dh0_ft"]])
-    table.append(["delta a_hat(0) (ft/s^2)", "", "", "", fmt(s["none"].get("da0_fps2")),
-                  REPORT["da0_fps2"]])
+        table.append(row("C: e_seff held in jamming", {"C": fmt(s["C"].get("held_e_seff"))}, "",
+                         REPORT["held_e_seff"]))
+    table.append(row("dh(0) (ft)", {}, fmt(s["none"].get("dh0_ft")), REPORT["dh0_ft"]))
+    table.append(row("delta a_hat(0) (ft/s^2)", {}, fmt(s["none"].get("da0_fps2")),
+                     REPORT["da0_fps2"]))
     for d in designs:
         f = s[d].get("frac_within_1sigma", {})
-        table.append(["%s: fraction |error| <= 1 sigma (pos/vel/att/clk/alt)" % d] +
-                     ["/".join(fmt(f.get(g)) for g in ["position", "velocity", "attitude",
-                                                       "clock", "altimeter"])
-                      if x == d else "" for x in "ABC"] + ["", "~0.68 if consistent"])
+        groups = ["position", "velocity", "attitude", "clock", "altimeter"]
+        if d == "D" and "accelerometer" in f:
+            groups.append("accelerometer")
+        table.append(row("%s: fraction |error| <= 1 sigma (pos/vel/att/clk/alt%s)"
+                         % (d, "/acc" if len(groups) > 5 else ""),
+                         {d: "/".join(fmt(f.get(g)) for g in groups)}, "",
+                         "~0.68 if consistent"))
     for d in designs:
-        table.append(["%s: measurements rejected by the gate" % d] +
-                     [fmt(s[d].get("rejected_measurements")) if x == d else "" for x in "ABC"]
-                     + ["", "0 (no gate)"])
+        table.append(row("%s: measurements rejected by the gate" % d,
+                         {d: fmt(s[d].get("rejected_measurements"))}, "", "0 (no gate)"))
     return table
 
 
@@ -307,48 +332,60 @@ def case_figures(out_dir, s, sc, runs=None):
            "none": dict(s.get("none", {})), "mission": m,
            "windows": {"pre_jamming_start_s": t_pre, "report_times_s": report_times}}
     for d, r in runs.items():
-        f = dict(s.get(d, {}))
-        pre = _rows(r, t_pre, j0, after=1)
-        man = _rows(r, EARLY_END_S, j0, after=1)
-        jam = _rows(r, j0, j1, jam=True, j1=j1)
-        f["peak_abs_dve_300_jam_fps"] = float(np.max(np.abs(r["err_dve_fps"][man])))
-        f["peak_abs_dvn_300_jam_fps"] = float(np.max(np.abs(r["err_dvn_fps"][man])))
-        f["jam_peak_abs_dve_fps"] = float(np.max(np.abs(r["err_dve_fps"][jam])))
-        f["jam_peak_abs_dvn_fps"] = float(np.max(np.abs(r["err_dvn_fps"][jam])))
-        f["ins_jam_swing_dve_fps"] = float(np.ptp(r["ins_dve_fps"][jam]))
-        f["prejam_corr_dtu_dh"] = float(np.corrcoef(r["err_dtu_ft"][pre],
-                                                    r["err_dh_ft"][pre])[0, 1])
-        f["prejam_ratio_sigma_dh_horiz"] = float(
-            np.mean(r["sig_dh_ft"][pre]) /
-            np.mean(0.5 * (r["sig_dlon_ft"][pre] + r["sig_dlat_ft"][pre])))
-        i300 = _at(r, EARLY_END_S, after=1)
-        f["sigma_eps_e_300_arcsec"] = float(r["sig_eps_e_arcsec"][i300])
-        f["max_sigma_eps_e_300_jam_arcsec"] = float(np.max(r["sig_eps_e_arcsec"][man]))
-        f["gyro_sigma_end_over_start"] = {
-            g: float(r["sig_%s_deg_hr" % g][-1] / r["sig_%s_deg_hr" % g][0])
-            for g in ("dxf", "dyf", "dzf")}
-        f["jam_peak_abs_dh_t_s"] = float(r["t_s"][jam][np.argmax(np.abs(r["err_dh_ft"][jam]))])
-        f["jam_min_dh_t_s"] = float(r["t_s"][jam][np.argmin(r["err_dh_ft"][jam])])
-        f["jam_max_dh_t_s"] = float(r["t_s"][jam][np.argmax(r["err_dh_ft"][jam])])
-        i0 = _at(r, j0, after=0)
-        if d == "A":
-            f["held_err_e_hsf"] = float(r["err_e_hsf_1"][i0])
-            f["jam_max_abs_err_e_hsf"] = float(np.max(np.abs(r["err_e_hsf_1"][jam])))
-            f["jam_sigma_e_hsf_range"] = [float(np.min(r["sig_e_hsf_1"][jam])),
-                                          float(np.max(r["sig_e_hsf_1"][jam]))]
-            lo = _rows(r, EARLY_END_S, j0, after=1)
-            f["min_sigma_e_po_300_jam_ft"] = float(np.min(r["sig_e_po_ft"][lo]))
-            f["held_err_e_po_ft"] = float(r["err_e_po_ft"][i0])
-            f["jam_sigma_dh_at_peak_ft"] = float(
-                r["sig_dh_ft"][jam][np.argmax(np.abs(r["err_dh_ft"][jam]))])
-        if d == "B":
-            f["true_e_bh_at_onset_ft"] = float(r["true_e_bh_ft"][i0])
-            f["true_e_bh_full_at_onset_ft"] = float(r["true_e_bh_full_ft"][i0])
-        if d == "C":
-            f["true_e_seff_at_onset"] = float(r["true_e_seff_1"][i0])
-            f["true_e_seff_full_at_onset"] = float(r["true_e_seff_full_1"][i0])
-        fig[d] = f
+        try:
+            fig[d] = _run_figures(d, r, s, t_pre, j0, j1)
+        except (KeyError, ValueError, IndexError):
+            if d != "D":
+                raise
+            # igi's design D: its run lacks a column the report's figures read; its
+            # summary.json figures stand alone
+            fig[d] = dict(s.get(d, {}))
     return fig
+
+
+def _run_figures(d, r, s, t_pre, j0, j1):
+    """case_figures' figures of design d from its run CSV r and summary.json s."""
+    f = dict(s.get(d, {}))
+    pre = _rows(r, t_pre, j0, after=1)
+    man = _rows(r, EARLY_END_S, j0, after=1)
+    jam = _rows(r, j0, j1, jam=True, j1=j1)
+    f["peak_abs_dve_300_jam_fps"] = float(np.max(np.abs(r["err_dve_fps"][man])))
+    f["peak_abs_dvn_300_jam_fps"] = float(np.max(np.abs(r["err_dvn_fps"][man])))
+    f["jam_peak_abs_dve_fps"] = float(np.max(np.abs(r["err_dve_fps"][jam])))
+    f["jam_peak_abs_dvn_fps"] = float(np.max(np.abs(r["err_dvn_fps"][jam])))
+    f["ins_jam_swing_dve_fps"] = float(np.ptp(r["ins_dve_fps"][jam]))
+    f["prejam_corr_dtu_dh"] = float(np.corrcoef(r["err_dtu_ft"][pre],
+                                                r["err_dh_ft"][pre])[0, 1])
+    f["prejam_ratio_sigma_dh_horiz"] = float(
+        np.mean(r["sig_dh_ft"][pre]) /
+        np.mean(0.5 * (r["sig_dlon_ft"][pre] + r["sig_dlat_ft"][pre])))
+    i300 = _at(r, EARLY_END_S, after=1)
+    f["sigma_eps_e_300_arcsec"] = float(r["sig_eps_e_arcsec"][i300])
+    f["max_sigma_eps_e_300_jam_arcsec"] = float(np.max(r["sig_eps_e_arcsec"][man]))
+    f["gyro_sigma_end_over_start"] = {
+        g: float(r["sig_%s_deg_hr" % g][-1] / r["sig_%s_deg_hr" % g][0])
+        for g in ("dxf", "dyf", "dzf")}
+    f["jam_peak_abs_dh_t_s"] = float(r["t_s"][jam][np.argmax(np.abs(r["err_dh_ft"][jam]))])
+    f["jam_min_dh_t_s"] = float(r["t_s"][jam][np.argmin(r["err_dh_ft"][jam])])
+    f["jam_max_dh_t_s"] = float(r["t_s"][jam][np.argmax(r["err_dh_ft"][jam])])
+    i0 = _at(r, j0, after=0)
+    if d == "A":
+        f["held_err_e_hsf"] = float(r["err_e_hsf_1"][i0])
+        f["jam_max_abs_err_e_hsf"] = float(np.max(np.abs(r["err_e_hsf_1"][jam])))
+        f["jam_sigma_e_hsf_range"] = [float(np.min(r["sig_e_hsf_1"][jam])),
+                                      float(np.max(r["sig_e_hsf_1"][jam]))]
+        lo = _rows(r, EARLY_END_S, j0, after=1)
+        f["min_sigma_e_po_300_jam_ft"] = float(np.min(r["sig_e_po_ft"][lo]))
+        f["held_err_e_po_ft"] = float(r["err_e_po_ft"][i0])
+        f["jam_sigma_dh_at_peak_ft"] = float(
+            r["sig_dh_ft"][jam][np.argmax(np.abs(r["err_dh_ft"][jam]))])
+    if d == "B":
+        f["true_e_bh_at_onset_ft"] = float(r["true_e_bh_ft"][i0])
+        f["true_e_bh_full_at_onset_ft"] = float(r["true_e_bh_full_ft"][i0])
+    if d == "C":
+        f["true_e_seff_at_onset"] = float(r["true_e_seff_1"][i0])
+        f["true_e_seff_full_at_onset"] = float(r["true_e_seff_full_1"][i0])
+    return f
 
 
 def _cell_range(f, d):
@@ -360,6 +397,7 @@ def case_table_rows(fl, fb):
     """(quantity, design, report, igi legacy, igi best_estimate) for the report's case."""
     rows = []
     win = fl["windows"]
+    designs = table_designs(fl)       # A, B, C, and igi's D when the run flew it
     pre = _s(win["pre_jamming_start_s"])        # the pre-jamming window: pre s .. jam
 
     def both(label, d, rep, fun):
@@ -368,19 +406,21 @@ def case_table_rows(fl, fb):
                 return fun(f)
             except (KeyError, TypeError, IndexError):
                 return "-"
+        if d == "D":                  # igi's design: no report number
+            d, rep = D_LABEL, D_REPORT
         rows.append((label, d, rep, one(fl), one(fb) if fb else "-"))
 
     rep_dh = {"A": "peak ~400", "B": "-340 .. +680", "C": "+770 .. -885",
               "none": "follows the baro error (> 1000)"}
-    for d in "ABC":
-        both("altitude error in jamming, min .. max (ft)", d, rep_dh[d],
+    for d in designs:
+        both("altitude error in jamming, min .. max (ft)", d, rep_dh.get(d, D_REPORT),
              lambda f, d=d: _cell_range(f, d))
     both("altitude error in jamming, min .. max (ft)", "INS", rep_dh["none"],
          lambda f: "%s .. %s" % (fmt(f["none"]["jam_min_dh_ft"], 0),
                                  fmt(f["none"]["jam_max_dh_ft"], 0)))
     rep_dv = {"A": "<= ~2", "B": "~3", "C": "> 4", "none": "peaks 3 and 4"}
-    for d in "ABC":
-        both("peak vertical velocity error in jamming (ft/s)", d, rep_dv[d],
+    for d in designs:
+        both("peak vertical velocity error in jamming (ft/s)", d, rep_dv.get(d, D_REPORT),
              lambda f, d=d: fmt(f[d]["jam_peak_abs_dvz_fps"], 2))
     both("peak vertical velocity error in jamming (ft/s)", "INS", rep_dv["none"],
          lambda f: fmt(f["none"]["jam_peak_abs_dvz_fps"], 2))
@@ -398,11 +438,11 @@ def case_table_rows(fl, fb):
          lambda f: "%s .. %s" % tuple(fmt(v, 4) for v in f["A"]["jam_sigma_e_hsf_range"]))
     both("altimeter-bias 1-sigma, lowest 300 s .. jam (ft)", "A", "~200",
          lambda f: fmt(f["A"]["min_sigma_e_po_300_jam_ft"], 0))
-    for d in "ABC":
+    for d in designs:
         both("east / north position 1-sigma, %s s .. jam (ft)" % pre, d, "10-12",
              lambda f, d=d: "%s / %s" % (fmt(f[d]["prejam_sigma_east_ft"], 1),
                                          fmt(f[d]["prejam_sigma_north_ft"], 1)))
-    for d in "ABC":
+    for d in designs:
         both("north position error mean, %s s .. jam (ft)" % pre, d,
              "~20 legacy; ~0 best_estimate",
              lambda f, d=d: fmt(f[d]["prejam_mean_north_ft"], 1))
@@ -421,7 +461,7 @@ def case_table_rows(fl, fb):
                                 fmt(f["A"]["jam_peak_abs_dvn_fps"], 2)))
     both("INS east velocity error swing in jamming (ft/s)", "INS", "> 2",
          lambda f: fmt(f["A"]["ins_jam_swing_dve_fps"], 2))
-    for d in "ABC":
+    for d in designs:
         both("attitude error mean eps_e / eps_n, %s s .. jam (arc sec)" % pre, d,
              "-44 / +46 (Eqs. 4-5, 4-6)",
              lambda f, d=d: "%s / %s" % (fmt(f[d]["prejam_mean_err_eps_e_arcsec"], 1),
@@ -446,7 +486,7 @@ def case_table_rows(fl, fb):
          lambda f: fmt(f["none"]["dh0_ft"], 1))
     both("INS vertical-acceleration variable at t = 0, Eq. 2-18 (ft/s^2)", "INS",
          "1.38e-2 printed", lambda f: "%.4g" % f["none"]["da0_fps2"])
-    for d in "ABC":
+    for d in designs:
         both("fraction |error| <= 1-sigma: pos / vel / att / clock / alt", d,
              "~0.68 if consistent",
              lambda f, d=d: " / ".join(fmt(f[d]["frac_within_1sigma"][g], 2) for g in (
@@ -563,6 +603,8 @@ def diagnostics(out_dir, s, sc, runs=None, inputs=None, truth=None):
     """The figures behind docs/deviations.md, from one --design all run of the scenario sc
     (igi.scenario.load(): its statistics windows, constants and initial values)."""
     runs = runs if runs is not None else read_runs(out_dir)
+    # the diagnostics explain the report's designs: D (igi's) is not among them
+    runs = {d: r for d, r in runs.items() if d in "ABC"}
     m = s.get("mission", {})
     j0, j1 = m.get("jam_start_s"), m.get("jam_end_s")
     t_pre = stats_windows(sc)[0]
@@ -831,10 +873,14 @@ def case_fragment(fl, fb, dl, db, command):
 
 # --------------------------------------------------------------------------------------
 
+def _header_of(table):
+    """The header of build_table's rows, from their width (6: A, B, C; 7: and D)."""
+    return table_header(["A", "B", "C"] + (["D"] if table and len(table[0]) == 7 else []))
+
+
 def print_table(table, title, fh=None):
-    widths = [max(len(str(r[i])) for r in table + [["quantity", "A", "B", "C", "none",
-                                                     "report"]]) for i in range(6)]
-    head = ["quantity", "A", "B", "C", "none", "report"]
+    head = _header_of(table)
+    widths = [max(len(str(r[i])) for r in table + [head]) for i in range(len(head))]
     lines = [title, "  ".join(h.ljust(w) for h, w in zip(head, widths, strict=True)),
              "  ".join("-" * w for w in widths)]
     for r in table:
@@ -847,11 +893,12 @@ def print_table(table, title, fh=None):
 def write_table_files(out, table, fnd, title):
     with open(os.path.join(out, "report_table.csv"), "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["quantity", "A", "B", "C", "none", "report"])
+        head = _header_of(table)
+        w.writerow(head)
         w.writerows(table)
     with open(os.path.join(out, "report_table.md"), "w") as fh:
         fh.write("# %s\n\n" % title)
-        fh.write("| quantity | A | B | C | none | report |\n|---|---|---|---|---|---|\n")
+        fh.write("| %s |\n|%s|\n" % (" | ".join(head), "|".join("---" for _ in head)))
         for r in table:
             fh.write("| " + " | ".join(md_cell(c) for c in r) + " |\n")
         fh.write("\n## The report's findings on this run\n\n")

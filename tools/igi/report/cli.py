@@ -4,8 +4,10 @@ docs/spec/results.md section 1), and the figures of Sections II and IV.
     python3 tools/report.py --out DIR [--igi-sim EXE] [--no-plots] [--no-compare-lin]
                             [--md-fragment FILE] [--random-seeds N] [--random-scenario FILE]
 
-DIR holds an `igi-sim --design all` run (summary.json, nav_none.csv, run_A/B/C.csv; `make
-run` writes build/out).  report.py
+DIR holds an `igi-sim --design all` run (summary.json, nav_none.csv, run_A/B/C/D.csv; `make
+run` writes build/out).  Design D is igi's, not the report's (docs/design_d.md): it has its
+own column, marked so, and no report number; the report's findings and the diagnostics
+concern A, B, C alone.  report.py
   * prints the table of summary.json figures beside the report's numbers and writes it to
     DIR/report_table.md and DIR/report_table.csv, with the report's findings on this run;
   * runs the same scenario with the other measurement linearization into DIR/<lin>/ (needs
@@ -119,7 +121,7 @@ def main(argv=None):
         from igi.plots import ins as plot_ins
         n = len(plot_ins.plot_all(read_csv(os.path.join(a.out, "nav_none.csv")),
                                   a.out, plot_ins.jam_window(a.out)))
-        if any(os.path.exists(os.path.join(a.out, "run_%s.csv" % d)) for d in "ABC"):
+        if any(os.path.exists(os.path.join(a.out, "run_%s.csv" % d)) for d in "ABCD"):
             n += len(plot_filter.plot_all(a.out, a.out))
         print("wrote %d figure and table files into %s" % (n, a.out))
     return 0
