@@ -343,7 +343,51 @@ def case_bad_options(work):
     return 0
 
 
-CASES = {"window_rule": case_window_rule, "jam_goal": case_jam_goal,
+def summary(designs):
+    """A synthetic igi-sim summary.json: peak |dh| in jamming A 100, B 200, C 300, D 80 ft,
+    the INS 1000 ft; D's fraction within 1 sigma with its accelerometer group."""
+    peak = {"A": 100.0, "B": 200.0, "C": 300.0, "D": 80.0}
+    s = {"linearization": "legacy", "none": {"jam_peak_abs_dh_ft": 1000.0}}
+    for d in designs:
+        s[d] = {"jam_peak_abs_dh_ft": peak[d], "rejected_measurements": 0,
+                "frac_within_1sigma": {"position": 0.5, "velocity": 0.6, "attitude": 0.25,
+                                       "clock": 0.7, "altimeter": 0.8, "accelerometer": 0.9}}
+    return s
+
+
+def case_report_d_column(work):
+    """tools/report.py's table: D in a column of its own after C, headed as igi's design,
+    with no report number; without D the table is the report's six columns."""
+    from igi.report import case
+
+    t = case.build_table(summary("ABCD"))
+    head = case.table_header(case.table_designs(summary("ABCD")))
+    check(head == ["quantity", "A", "B", "C", S.D_LABEL, "none", "report"], "header %s" % head)
+    check(t[0][:6] == ["altitude error in jamming, peak |dh| (ft)", "100.0", "200.0", "300.0",
+                       "80.0", "1000.0"] and "D" not in t[0][6].split("; ")[0][:1],
+          "first row %s" % t[0])
+    check(all(len(r) == 7 for r in t), "every row has 7 cells")
+    frac = [r for r in t if r[0].startswith("D: fraction")]
+    check(len(frac) == 1 and frac[0][0].endswith("(pos/vel/att/clk/alt/acc)")
+          and frac[0][4] == "0.5000/0.6000/0.2500/0.7000/0.8000/0.9000" and frac[0][1] == "",
+          "D's fraction row %s" % frac)
+    t3 = case.build_table(summary("ABC"))
+    check(all(len(r) == 6 for r in t3) and t3[0][1:5] == ["100.0", "200.0", "300.0", "1000.0"],
+          "A, B, C alone: six columns %s" % t3[0])
+    d = os.path.join(work, "report_table")
+    os.makedirs(d, exist_ok=True)
+    for tab, want in ((t, "| quantity | A | B | C | %s | none | report |" % S.D_LABEL),
+                      (t3, "| quantity | A | B | C | none | report |")):
+        case.write_table_files(d, tab, {k: (True, "x") for k, _ in case.FINDINGS}, "title")
+        with open(os.path.join(d, "report_table.md"), encoding="utf-8") as fh:
+            lines = fh.read().splitlines()
+        check(lines[2] == want and lines[3] == "|" + "|".join(
+            "---" for _ in want.strip("| ").split(" | ")) + "|", "md header %s" % lines[2:4])
+    return 0
+
+
+CASES = {"report_d_column": case_report_d_column, "window_rule": case_window_rule,
+         "jam_goal": case_jam_goal,
          "case_goal": case_case_goal, "nees_goal": case_nees_goal,
          "prejam_goal": case_prejam_goal, "tilt_trade": case_tilt_trade,
          "fragment": case_fragment, "bad_options": case_bad_options}
