@@ -4,7 +4,8 @@
     python3 tools/design_d_study.py [--out build/out/design_d] [--exe PATH]
         [--workers N | --scheduler ADDRESS] [--only random,report_case,cruise,tilt,
         tilt_cruise] [--seeds 500] [--case-seeds 100] [--cruise-seeds 100]
-        [--designs A,B,C,D] [--cruise-designs A,D] [--tilt-floor 4.65e-12]
+        [--designs A,B,C,D] [--cruise-designs A,D] [--cruise-lins legacy,best_estimate]
+        [--tilt-floor 4.65e-12]
         [--no-run] [--fragment FILE] [--paste docs/design_d.md]
 
 Design D is igi's fourth vertical channel (not the report's): design A plus the
@@ -23,8 +24,9 @@ table whose every verdict is computed from the numbers:
                e_po prescribed, the seed drawing the measurement and process noise), A and
                D: D's peak |dh| and |dvz| in jamming no worse than A's (median and p90);
   cruise       --cruise-seeds seeds of tools/scenarios/cruise_6h.yaml (six hours, two
-               jamming windows), --cruise-designs (A, D), both linearizations: the ANEES of
-               every group before, in and after each jamming window;
+               jamming windows), --cruise-designs (A, D), --cruise-lins (both
+               linearizations): the ANEES of every group before, in and after each jamming
+               window;
   tilt         the tilt process-noise floor (filter.tilt_q_floor_rad2ps = --tilt-floor, the
                documented value) on A, B, C over the random campaign's seeds: attitude
                ANEES and the position / velocity RMS before jamming against the default
@@ -83,9 +85,9 @@ PASTE_END = "<!-- END design-d-study -->"
 
 def definitions(a):
     """The campaign definitions (docs/campaign.md format), by name."""
-    def camp(name, scenario, designs, seeds, set_=None):
+    def camp(name, scenario, designs, seeds, set_=None, lins=LINS):
         return {"name": name, "scenario": scenario, "designs": list(designs),
-                "linearizations": list(LINS), "seeds": {"first": 1, "count": seeds},
+                "linearizations": list(lins), "seeds": {"first": 1, "count": seeds},
                 "block_size": 25, "set": dict(set_ or {}), "grid": {}, "keep_runs": False}
 
     report_designs = [d for d in a.designs if d != "D"]
@@ -98,12 +100,12 @@ def definitions(a):
                             CASE, [d for d in ("A", "D") if d in a.designs] or ["A"],
                             a.case_seeds),
         "cruise": camp("design D goals: six-hour cruise, %d seeds" % a.cruise_seeds, CRUISE,
-                       a.cruise_designs, a.cruise_seeds),
+                       a.cruise_designs, a.cruise_seeds, lins=a.cruise_lins),
         "tilt": camp("tilt process-noise floor on the report's designs, all-random, %d seeds"
                      % a.seeds, RANDOM, report_designs or ["A"], a.seeds, floor),
         "tilt_cruise": camp("tilt process-noise floor on the report's designs, six-hour "
                             "cruise, %d seeds" % a.cruise_seeds, CRUISE, cruise_report or ["A"],
-                            a.cruise_seeds, floor),
+                            a.cruise_seeds, floor, lins=a.cruise_lins),
     }
 
 
@@ -614,6 +616,7 @@ def parse_args(argv):
     ap.add_argument("--cruise-seeds", type=int, default=100)
     ap.add_argument("--designs", default="A,B,C,D")
     ap.add_argument("--cruise-designs", default="A,D")
+    ap.add_argument("--cruise-lins", default=",".join(LINS))
     ap.add_argument("--tilt-floor", type=float, default=TILT_FLOOR)
     ap.add_argument("--no-run", action="store_true")
     ap.add_argument("--fragment", default=None)
@@ -631,6 +634,11 @@ def parse_args(argv):
             ap.error("--%s: '%s' is not a list of distinct designs of %s"
                      % (opt.replace("_", "-"), getattr(a, opt), ",".join(ALL_DESIGNS)))
         setattr(a, opt, [x for x in ALL_DESIGNS if x in v])
+    lins = [x for x in a.cruise_lins.split(",") if x]
+    if not lins or any(x not in LINS for x in lins) or len(set(lins)) != len(lins):
+        ap.error("--cruise-lins: '%s' is not a list of distinct linearizations of %s"
+                 % (a.cruise_lins, ",".join(LINS)))
+    a.cruise_lins = [x for x in LINS if x in lins]
     for opt, v in (("--seeds", a.seeds), ("--case-seeds", a.case_seeds),
                    ("--cruise-seeds", a.cruise_seeds)):
         if not 1 <= v <= 100000:

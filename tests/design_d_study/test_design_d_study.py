@@ -333,6 +333,7 @@ def case_bad_options(work):
     """Every bad option exits 2 and names the option."""
     for args, name in ((["--only", "random,bogus"], "--only"), (["--designs", "A,E"], "--designs"),
                        (["--cruise-designs", "A,A"], "--cruise-designs"),
+                       (["--cruise-lins", "legacy,exact"], "--cruise-lins"),
                        (["--seeds", "0"], "--seeds"), (["--cruise-seeds", "100001"],
                                                        "--cruise-seeds"),
                        (["--tilt-floor", "-1"], "--tilt-floor"),
