@@ -344,6 +344,29 @@ def nees_verdicts(judged, d="D"):
     return out
 
 
+NIS_KINDS = (("pr", "pseudo-range"), ("prr", "range-rate"), ("baro", "baro"))
+
+
+def nis_rows(st):
+    """Rows (linearization, design, measurement, one cell per stats.json window) of the NIS
+    of every measurement kind a design has (stats.json's windows and verdicts)."""
+    rows = []
+    for lin in lins_of(st):
+        for d in designs_of(st, lin):
+            nis = report.get(design_of(st, lin, d), "nis") or {}
+            for kind, lab in NIS_KINDS:
+                w = (nis.get(kind) or {}).get("windows")
+                if not w:
+                    continue
+                cells = []
+                for wn in report.WINDOWS:
+                    f = w.get(wn) or {}
+                    cells.append("—" if f.get("nis") is None else "%s %s %s" % (
+                        report.fmt(f["nis"]), report.fmt_ci(f.get("band95")), f.get("verdict")))
+                rows.append([lin, dlabel(d), lab] + cells)
+    return rows
+
+
 def prejam_goal_rows(st):
     """Rows (linearization, figure, D, A, D/A, verdict) of the no-loss-before-jamming goal."""
     rows, oks = [], []
@@ -453,6 +476,12 @@ def section_random(st):
             "(docs/campaign.md); the goal judges D before and in jamming:", ""]
     out += report.table(["linearization", "design", "group (dim)", "95 % band"]
                         + [window_title(w) for w in windows], nr) + [""]
+    nis = nis_rows(st)
+    if nis:
+        out += ["NIS of the accepted measurements per window (\"NIS [95 % band] verdict\", "
+                "stats.json's; D's baro measurement goes on in jamming):", ""]
+        out += report.table(["linearization", "design", "measurement"]
+                            + [report.WINDOW_TITLE[w] for w in report.WINDOWS], nis) + [""]
     return out
 
 

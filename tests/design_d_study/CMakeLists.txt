@@ -11,7 +11,8 @@ endif()
 
 set(_dd_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 foreach(_c IN ITEMS window_rule jam_goal case_goal nees_goal prejam_goal tilt_trade
-                    fragment bad_options report_d_column)
+                    fragment bad_options report_d_column
+                    nis_rows)
   igi_add_python_test(NAME design_d_study_${_c} MODULES numpy
     LABELS campaign
     COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_design_d_study.py

@@ -117,7 +117,18 @@ def design(d, anees_table, jam_table, scale=1.0):
         groups[g] = {"dim": dim, "band95": BAND[dim], "anees": per, "states": [],
                      "windows": {}}
     jt = jam_table.get(d, {"peak_abs_dh_ft": (700.0, 900.0), "peak_abs_dvz_fps": (4.0, 6.0)})
-    return {"states": states, "n_runs": 50, "groups": groups,
+    # NIS windows as stats.json has them: pseudo-range of every design, baro of D alone
+    # (no GPS in jamming: None there)
+    nis = {"pr": {"windows": {"pre_jam": {"nis": 1.01, "band95": [0.9, 1.1],
+                                          "verdict": "consistent"},
+                              "jam": {"nis": None, "band95": None, "verdict": None},
+                              "post_jam": {"nis": 1.3, "band95": [0.9, 1.1],
+                                           "verdict": "overconfident"}}}}
+    if d == "D":
+        nis["baro"] = {"windows": {w: {"nis": 0.95, "band95": [0.8, 1.2],
+                                       "verdict": "consistent"}
+                                   for w in ("pre_jam", "jam", "post_jam")}}
+    return {"states": states, "n_runs": 50, "groups": groups, "nis": nis,
             "per_cycle": {"rms_err": rms},
             "jam": {k: dist(*v) for k, v in jt.items()}}
 
@@ -240,6 +251,19 @@ def case_nees_goal(work):
           "D's verdicts %s" % v)
     ok = S.nees_verdicts(S.nees_rows(stats(["D"], anees_table={}))[1])
     check(ok == {"legacy": (True, []), "best_estimate": (True, [])}, "consistent D %s" % ok)
+    return 0
+
+
+def case_nis_rows(work):
+    """The NIS table: each design's measurement kinds per stats.json window, D's baro in
+    jamming too, a window without measurements a dash."""
+    rows = S.nis_rows(stats(["A", "D"]))
+    check(len(rows) == 2 * 3, "rows: 2 linearizations x (A pr, D pr, D baro), got %d"
+          % len(rows))
+    check(rows[0] == ["legacy", "A", "pseudo-range", "1.01 [0.900, 1.10] consistent", "—",
+                      "1.30 [0.900, 1.10] overconfident"], "A's row %s" % rows[0])
+    check(rows[2] == ["legacy", S.D_LABEL, "baro"] + ["0.950 [0.800, 1.20] consistent"] * 3,
+          "D's baro row %s" % rows[2])
     return 0
 
 
@@ -388,7 +412,7 @@ def case_report_d_column(work):
 
 
 CASES = {"report_d_column": case_report_d_column, "window_rule": case_window_rule,
-         "jam_goal": case_jam_goal,
+         "jam_goal": case_jam_goal, "nis_rows": case_nis_rows,
          "case_goal": case_case_goal, "nees_goal": case_nees_goal,
          "prejam_goal": case_prejam_goal, "tilt_trade": case_tilt_trade,
          "fragment": case_fragment, "bad_options": case_bad_options}
