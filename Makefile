@@ -308,7 +308,9 @@ dynamic-range: setup
 # seeds of the all-random scenario (A, B, C, D), DESIGN_D_CASE_SEEDS of the report's
 # case, DESIGN_D_CRUISE_SEEDS of the six-hour cruise (A, D), the tilt floor on the
 # report's designs, on DESIGN_D_WORKERS local processes (empty: every core) ->
-# build/out/design_d/; pastes the table into docs/design_d.md.  A quick run:
+# build/out/design_d/s<seeds>-<case seeds>-<cruise seeds>/ (a campaign directory holds
+# one campaign of one build: remove it to fly it again with another build);
+# pastes the table into docs/design_d.md.  A quick run:
 #   make results DESIGN_D_SEEDS=20 DESIGN_D_CASE_SEEDS=5 DESIGN_D_CRUISE_SEEDS=4
 DESIGN_D_SEEDS ?= 500
 DESIGN_D_CASE_SEEDS ?= 100
@@ -320,7 +322,8 @@ results: setup
 	cmake --build build/host-double -j$(JOBS) --target igi-sim igi-campaign-block
 	$(VENV)/bin/python tools/seed_study.py --seeds 10 --out $(OUT) \
 	  --igi-sim build/host-double/igi-sim --paste docs/results.md
-	$(VENV)/bin/python tools/design_d_study.py --out $(OUT)/design_d \
+	$(VENV)/bin/python tools/design_d_study.py \
+	  --out $(OUT)/design_d/s$(DESIGN_D_SEEDS)-$(DESIGN_D_CASE_SEEDS)-$(DESIGN_D_CRUISE_SEEDS) \
 	  --exe build/host-double/igi-campaign-block --seeds $(DESIGN_D_SEEDS) \
 	  --case-seeds $(DESIGN_D_CASE_SEEDS) --cruise-seeds $(DESIGN_D_CRUISE_SEEDS) \
 	  $(if $(DESIGN_D_WORKERS),--workers $(DESIGN_D_WORKERS)) --paste docs/design_d.md

@@ -129,9 +129,9 @@ def load_stats(out, name):
         with open(path, encoding="utf-8") as fh:
             return json.load(fh), None
     except OSError as e:
-        return None, "%s: %s" % (path, e.strerror)
+        return None, "%s: %s" % (shown_dir(path), e.strerror)
     except ValueError as e:
-        return None, "%s: not JSON (%s)" % (path, e)
+        return None, "%s: not JSON (%s)" % (shown_dir(path), e)
 
 
 # ---------------------------------------------------------------- the figures
@@ -594,8 +594,8 @@ def fragment(out, date, command, floor_value=TILT_FLOOR):
         versions.add(str(st.get("software_version")))
     body = ["Generated on %s by `%s` (tools/design_d_study.py; software version %s) from the "
             "campaigns' stats.json; do not edit by hand. Each campaign's full summary and "
-            "figures: `build/out/design_d/<name>/summary.md`." % (
-                date, command, ", ".join(sorted(versions)) or "—"), ""]
+            "figures: `%s/<name>/summary.md`." % (
+                date, command, ", ".join(sorted(versions)) or "—", shown_dir(out)), ""]
     if missing:
         body += ["Not run: %s." % "; ".join(missing), ""]
     body += goals_summary(stats)
@@ -613,6 +613,12 @@ def fragment(out, date, command, floor_value=TILT_FLOOR):
     while body and body[-1] == "":
         body.pop()
     return "\n".join(body) + "\n"
+
+
+def shown_dir(path):
+    """A directory as the page names it: relative to the repository when inside it."""
+    rel = os.path.relpath(os.path.abspath(path), ROOT)
+    return path if rel.startswith("..") else rel
 
 
 def paste(doc, text):
