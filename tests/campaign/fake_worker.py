@@ -38,10 +38,22 @@ STATES = {"A": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "ep
                 "dtru", "dxf", "dyf", "dzf", "daz", "e_po", "e_hsf"]}
 STATES["B"] = STATES["A"][:15] + ["e_bh"]
 STATES["C"] = STATES["A"][:15] + ["e_seff"]
-ALT = {"A": [15, 16], "B": [15], "C": [15]}
+STATES["D"] = STATES["A"] + ["ab_x", "ab_y"]
+ALT = {"A": [15, 16], "B": [15], "C": [15], "D": [15, 16]}
 GROUPS = [[0, 1, 2], [3, 4, 5], [6, 7, 8], [9, 10]]
+GROUP_NAMES = ("position", "velocity", "attitude", "clock", "altimeter", "accelerometer")
+
+
+def design_groups(d):
+    """Block version 2's groups of design d ({name: [indices]}, in the format's order)."""
+    g = dict(zip(GROUP_NAMES, GROUPS + [ALT[d]], strict=False))
+    if d == "D":
+        g["accelerometer"] = [17, 18]
+    return g
+
+
 RUN_FIELDS = ["seed"]
-for _d in "ABC":
+for _d in "ABCD":
     RUN_FIELDS += ["%s.%s" % (_d, f) for f in (
         "jam_peak_abs_dh_ft", "jam_min_dh_ft", "jam_max_dh_ft", "jam_peak_abs_dvz_fps",
         "held_est", "held_true", "prejam_rms_east_ft", "prejam_rms_north_ft",
@@ -68,20 +80,28 @@ def run_one(seed, lin, sets, designs):
     jam = (np.arange(K) * 5.0 >= JAM[0]) & (np.arange(K) * 5.0 <= JAM[1])
     out = {}
     row = {"seed": float(seed)}
-    for d in "ABC":
+    for d in "ABCD":
+        if d == "D" and d not in designs:
+            continue            # D's draws come after A, B, C's: theirs do not move
         n = len(STATES[d])
         sig = rng.uniform(0.5, 2.0, size=(K, n))
         err = rng.normal(0.1 * shift, 1.0, size=(K, n)) * sig * (1.3 if d == "C" else 1.0)
         if d not in designs:
             continue
-        groups = GROUPS + [ALT[d]]
+        groups = list(design_groups(d).values())
         ng = np.stack([np.sum((err[:, g] / sig[:, g]) ** 2, axis=1) for g in groups], axis=1)
         npr = rng.integers(4, 9, size=K).astype(float) * (~jam)
         nis = np.array([np.sum(rng.chisquare(1.0, size=int(m))) for m in npr])
         nprr = npr.copy()
         nis_rr = np.array([np.sum(rng.chisquare(1.0, size=int(m))) for m in nprr])
+        if d == "D":    # the baro measurement: one per cycle, in jamming too
+            n_baro = np.ones(K)
+            nis_baro = rng.chisquare(1.0, size=K)
+        else:
+            n_baro = nis_baro = np.zeros(K)
         out[d] = {"err": err, "var": sig ** 2, "nees1": (err / sig) ** 2, "ng": ng,
-                  "nis_pr": nis, "n_pr": npr, "nis_prr": nis_rr, "n_prr": nprr}
+                  "nis_pr": nis, "n_pr": npr, "nis_prr": nis_rr, "n_prr": nprr,
+                  "nis_baro": nis_baro, "n_baro": n_baro}
         dh = err[jam, 2] * 100.0
         row.update({d + ".jam_peak_abs_dh_ft": float(np.max(np.abs(dh))),
                     d + ".jam_min_dh_ft": float(np.min(dh)),
@@ -166,8 +186,8 @@ def main(argv):
         n = len(STATES[d])
         for s in ("sum_err", "sum_err2", "sum_var", "sum_nees1"):
             sums["%s.%s" % (d, s)] = np.zeros((K, n))
-        sums[d + ".sum_nees_group"] = np.zeros((K, 5))
-        for s in ("sum_nis_pr", "n_pr", "sum_nis_prr", "n_prr"):
+        sums[d + ".sum_nees_group"] = np.zeros((K, len(design_groups(d))))
+        for s in ("sum_nis_pr", "n_pr", "sum_nis_prr", "n_prr", "sum_nis_baro", "n_baro"):
             sums["%s.%s" % (d, s)] = np.zeros(K)
     sums["none.sum_err"] = np.zeros((K, 6))
     sums["none.sum_err2"] = np.zeros((K, 6))
@@ -191,6 +211,8 @@ def main(argv):
             sums[d + ".n_pr"] += p["n_pr"]
             sums[d + ".sum_nis_prr"] += p["nis_prr"]
             sums[d + ".n_prr"] += p["n_prr"]
+            sums[d + ".sum_nis_baro"] += p["nis_baro"]
+            sums[d + ".n_baro"] += p["n_baro"]
         sums["none.sum_err"] += none
         sums["none.sum_err2"] += none ** 2
         rows.append(row)
@@ -201,15 +223,14 @@ def main(argv):
     sums["cycle_ft_per_rad_e"] = np.full(K, 1.5e7)
     sums["cycle_ft_per_rad_n"] = np.full(K, 2.09e7)
     sums["runs"] = np.array(rows, dtype=float).reshape(count, len(RUN_FIELDS))
-    header = {"format": "igi-campaign-block", "version": 1, "software_version": BUILD,
+    header = {"format": "igi-campaign-block", "version": 2, "software_version": BUILD,
               "precision": "double", "scenario": opts["--scenario"], "sets": sets,
               "linearization": lin, "designs": designs, "seed_first": first,
               "seed_count": count, "n_ok": sum(1 for r in runs if r["status"] == "ok"),
               "runs": runs, "n_cycles": K,
               "windows": {"pre_jam_start_s": 20.0, "jam": [list(JAM)]},
               "states": {d: STATES[d] for d in designs},
-              "groups": {"position": [0, 1, 2], "velocity": [3, 4, 5], "attitude": [6, 7, 8],
-                         "clock": [9, 10], "altimeter": {d: ALT[d] for d in designs}},
+              "groups": {d: design_groups(d) for d in designs},
               "run_fields": RUN_FIELDS}
     data = blockfile.write_block(header, sums)
     if opts["--out"] == "-":

@@ -107,9 +107,17 @@ def real_exe(exe):
 
 K_SYN = 30
 STATES = {"A": ["s%d" % i for i in range(17)], "B": ["s%d" % i for i in range(16)],
-          "C": ["s%d" % i for i in range(16)]}
-ALT = {"A": [15, 16], "B": [15], "C": [15]}
+          "C": ["s%d" % i for i in range(16)], "D": ["s%d" % i for i in range(19)]}
+ALT = {"A": [15, 16], "B": [15], "C": [15], "D": [15, 16]}
 GROUPS = [[0, 1, 2], [3, 4, 5], [6, 7, 8], [9, 10]]
+GROUP_NAMES = ("position", "velocity", "attitude", "clock", "altimeter", "accelerometer")
+SYN_DESIGNS = "ABCD"
+
+
+def design_groups(d):
+    """[(name, [indices])] of design d in block version 2 (D alone has accelerometer)."""
+    out = list(zip(GROUP_NAMES, GROUPS + [ALT[d]], strict=False))
+    return out + ([("accelerometer", [17, 18])] if d == "D" else [])
 MU, SD = 0.5, 2.0          # the synthetic errors' known mean and standard deviation
 
 
@@ -120,12 +128,14 @@ def synthetic_runs(seeds, failed):
     runs = {}
     for s in seeds:
         r = {}
-        for d in "ABC":
+        for d in SYN_DESIGNS:
             n = len(STATES[d])
             r[d + ".err"] = rng.normal(MU, SD, size=(K_SYN, n))
             r[d + ".var"] = np.full((K_SYN, n), SD * SD) * rng.uniform(0.8, 1.2, size=(K_SYN, n))
             r[d + ".npr"] = rng.integers(3, 9, size=K_SYN).astype(float)
             r[d + ".nis"] = r[d + ".npr"] * rng.uniform(0.5, 1.5, size=K_SYN)
+            r[d + ".nbaro"] = np.ones(K_SYN) if d == "D" else np.zeros(K_SYN)
+            r[d + ".nisbaro"] = r[d + ".nbaro"] * rng.uniform(0.5, 1.5, size=K_SYN)
         r["none"] = rng.normal(0.0, 5.0, size=(K_SYN, 6))
         r["row"] = rng.normal(100.0, 30.0, size=len(ROW_FIELDS))
         r["row"][0] = s
@@ -134,7 +144,7 @@ def synthetic_runs(seeds, failed):
     return runs
 
 
-ROW_FIELDS = ["seed"] + ["%s.%s" % (d, f) for d in "ABC" for f in (
+ROW_FIELDS = ["seed"] + ["%s.%s" % (d, f) for d in SYN_DESIGNS for f in (
     "jam_peak_abs_dh_ft", "jam_min_dh_ft", "jam_max_dh_ft", "jam_peak_abs_dvz_fps",
     "held_est", "held_true", "prejam_rms_east_ft", "prejam_rms_north_ft", "prejam_rms_dh_ft",
     "prejam_mean_north_ft", "rejected")] + [
@@ -148,12 +158,12 @@ def synthetic_block(spec, runs):
     arrays = {"cycle_t_s": t, "cycle_jammed": jammed,
               "cycle_ft_per_rad_e": 1.5e7 + 1000.0 * np.arange(K_SYN),
               "cycle_ft_per_rad_n": 2.09e7 + 2000.0 * np.arange(K_SYN)}
-    for d in "ABC":
+    for d in SYN_DESIGNS:
         n = len(STATES[d])
         for x in ("sum_err", "sum_err2", "sum_var", "sum_nees1"):
             arrays["%s.%s" % (d, x)] = np.zeros((K_SYN, n))
-        arrays[d + ".sum_nees_group"] = np.zeros((K_SYN, 5))
-        for x in ("sum_nis_pr", "n_pr", "sum_nis_prr", "n_prr"):
+        arrays[d + ".sum_nees_group"] = np.zeros((K_SYN, len(design_groups(d))))
+        for x in ("sum_nis_pr", "n_pr", "sum_nis_prr", "n_prr", "sum_nis_baro", "n_baro"):
             arrays["%s.%s" % (d, x)] = np.zeros(K_SYN)
     arrays["none.sum_err"] = np.zeros((K_SYN, 6))
     arrays["none.sum_err2"] = np.zeros((K_SYN, 6))
@@ -166,14 +176,16 @@ def synthetic_block(spec, runs):
             continue
         hruns.append({"seed": s, "status": "ok", "error": None})
         rows.append(r["row"])
-        for d in "ABC":
+        for d in SYN_DESIGNS:
             e, v = r[d + ".err"], r[d + ".var"]
             arrays[d + ".sum_err"] += e
             arrays[d + ".sum_err2"] += e * e
             arrays[d + ".sum_var"] += v
             arrays[d + ".sum_nees1"] += e * e / v
-            for gi, g in enumerate(GROUPS + [ALT[d]]):
+            for gi, (_, g) in enumerate(design_groups(d)):
                 arrays[d + ".sum_nees_group"][:, gi] += np.sum(e[:, g] ** 2 / v[:, g], axis=1)
+            arrays[d + ".sum_nis_baro"] += r[d + ".nisbaro"]
+            arrays[d + ".n_baro"] += r[d + ".nbaro"]
             arrays[d + ".sum_nis_pr"] += r[d + ".nis"]
             arrays[d + ".n_pr"] += r[d + ".npr"]
             arrays[d + ".sum_nis_prr"] += 2.0 * r[d + ".nis"]
@@ -181,15 +193,13 @@ def synthetic_block(spec, runs):
         arrays["none.sum_err"] += r["none"]
         arrays["none.sum_err2"] += r["none"] ** 2
     arrays["runs"] = np.array(rows)
-    header = {"format": "igi-campaign-block", "version": 1, "software_version": "syn",
+    header = {"format": "igi-campaign-block", "version": 2, "software_version": "syn",
               "precision": "double", "scenario": SHORT, "sets": list(spec.sets),
-              "linearization": spec.linearization, "designs": ["A", "B", "C"],
+              "linearization": spec.linearization, "designs": list(SYN_DESIGNS),
               "seed_first": spec.seed_first, "seed_count": spec.seed_count,
               "n_ok": sum(1 for x in hruns if x["status"] == "ok"), "runs": hruns,
               "n_cycles": K_SYN, "windows": {"pre_jam_start_s": 20.0, "jam": [[80.0, 110.0]]},
-              "states": STATES, "groups": {"position": [0, 1, 2], "velocity": [3, 4, 5],
-                                           "attitude": [6, 7, 8], "clock": [9, 10],
-                                           "altimeter": ALT},
+              "states": STATES, "groups": {d: dict(design_groups(d)) for d in SYN_DESIGNS},
               "run_fields": ROW_FIELDS}
     return blockfile.write_block(header, arrays)
 
@@ -199,7 +209,7 @@ def case_aggregation_matches_numpy(exe, work):
     statistics of the 18 ok runs' arrays, and the ensemble mean lies within 4 standard
     errors of the known MU."""
     fake = fake_bin(work)
-    d, scen = make_definition()
+    d, scen = make_definition(designs=list(SYN_DESIGNS))
     out = os.path.join(work, "camp")
     camp = runner.prepare(d, scen, out, fake)
     failed = {5, 12}
@@ -223,7 +233,7 @@ def case_aggregation_matches_numpy(exe, work):
         close(where["ft_per_rad_e"], 1.5e7 + 1000.0 * np.arange(K_SYN), rt, "ft_per_rad_e")
         close(where["ft_per_rad_n"], 2.09e7 + 2000.0 * np.arange(K_SYN), rt, "ft_per_rad_n")
         check(where["jam_windows_s"] == [[80.0, 110.0]], "jam windows %r" % where["jam_windows_s"])
-    for dname in "ABC":
+    for dname in SYN_DESIGNS:
         e = np.stack([runs[s][dname + ".err"] for s in ok])
         v = np.stack([runs[s][dname + ".var"] for s in ok])
         de = lin["designs"][dname]
@@ -235,8 +245,9 @@ def case_aggregation_matches_numpy(exe, work):
         close(pc["nees"], (e * e / v).mean(axis=0), rt, dname + " nees")
         close(de["nees_band95_state"], [dist.chi2_ppf(0.025, n) / n, dist.chi2_ppf(0.975, n) / n],
               rt, "state band")
-        for gi, g in enumerate(GROUPS + [ALT[dname]]):
-            gname = ("position", "velocity", "attitude", "clock", "altimeter")[gi]
+        check(sorted(de["groups"]) == sorted(n for n, _ in design_groups(dname)),
+              "%s groups %s" % (dname, sorted(de["groups"])))
+        for gname, g in design_groups(dname):
             ge = de["groups"][gname]
             an = np.sum(e[:, :, g] ** 2 / v[:, :, g], axis=2).mean(axis=0)
             close(ge["anees"], an, rt, "%s %s anees" % (dname, gname))
@@ -255,6 +266,12 @@ def case_aggregation_matches_numpy(exe, work):
         cnt = np.sum([runs[s][dname + ".npr"] for s in ok], axis=0)
         close(de["nis"]["pr"]["per_cycle"], nis / cnt, rt, "nis pr")
         close(de["nis"]["prr"]["per_cycle"], 2.0 * nis / cnt, rt, "nis prr")
+        if dname == "D":    # the baro measurement's NIS: D's alone
+            nb = np.sum([runs[s]["D.nisbaro"] for s in ok], axis=0)
+            close(de["nis"]["baro"]["per_cycle"], nb / n, rt, "nis baro")
+            check(de["nis"]["baro"]["windows"]["jam"]["nis"] is not None, "baro NIS in jamming")
+        else:
+            check("baro" not in de["nis"], "%s has a baro NIS" % dname)
         # The known moments: the grand mean of 18 x 30 x n errors within 4 standard errors.
         m = float(np.mean(pc["mean_err"]))
         se = SD / math.sqrt(e.size)
@@ -288,6 +305,23 @@ def case_aggregation_matches_numpy(exe, work):
     pa = lin["paired"]["C_minus_B_peak_abs_dh_ft"]
     close([pa["mean"], pa["ci95"][0], pa["ci95"][1], pa["median"]],
           [diff.mean(), diff.mean() - half, diff.mean() + half, np.median(diff)], rt, "paired")
+    # D against A: the paired differences, the probabilities, the goal ratios
+    for what, field in (("dh_ft", "jam_peak_abs_dh_ft"), ("dvz_fps", "jam_peak_abs_dvz_fps")):
+        a, dd = col("A." + field), col("D." + field)
+        diff = dd - a
+        half = dist.t_ppf(0.975, n - 1) * np.std(diff, ddof=1) / math.sqrt(n)
+        pa = lin["paired"]["D_minus_A_peak_abs_" + what]
+        close([pa["mean"], pa["ci95"][0], pa["ci95"][1], pa["median"]],
+              [diff.mean(), diff.mean() - half, diff.mean() + half, np.median(diff)], rt,
+              "paired D - A " + what)
+        pr = lin["probabilities"]["D_%s_below_A" % what.split("_")[0]]
+        k = int(np.sum(dd < a))
+        check(pr["k"] == k and pr["n"] == n, "D below A %s: k %d n %d, expected %d %d"
+              % (what, pr["k"], pr["n"], k, n))
+        ratio = lin["paired"]["D_over_A_peak_abs_" + what]
+        close([ratio["median"], ratio["p90"]],
+              [np.median(dd) / np.median(a), np.percentile(dd, 90) / np.percentile(a, 90)],
+              rt, "D / A " + what)
     try:
         from scipy import stats as ss
     except ImportError:
@@ -390,7 +424,16 @@ def case_block_reader_refuses(exe, work):
     bad = {
         "magic": (b"IGICAMP 2\n" + good[len(blockfile.MAGIC):], "IGICAMP 1"),
         "json": (blockfile.MAGIC + b"{not json\n" + body, "not JSON"),
-        "version": (with_header(set_("version", 2)), "version"),
+        "version": (with_header(set_("version", 1)), "block version 1"),
+        "groups_old": (with_header(lambda h: h.__setitem__("groups", {
+            "position": [0, 1, 2], "velocity": [3, 4, 5], "attitude": [6, 7, 8],
+            "clock": [9, 10], "altimeter": {"A": [15, 16]}})), "groups"),
+        "groups_order": (with_header(lambda h: h["groups"].__setitem__("D", dict(
+            reversed(list(h["groups"]["D"].items()))))), "groups of design D"),
+        "groups_index": (with_header(lambda h: h["groups"]["B"].__setitem__(
+            "altimeter", [16])), "groups.B.altimeter"),
+        "groups_columns": (with_header(lambda h: h["groups"]["A"].__setitem__(
+            "accelerometer", [11, 12])), "A.sum_nees_group has shape"),
         "missing_key": (with_header(lambda h: h.pop("n_cycles")), "n_cycles"),
         "n_ok": (with_header(set_("n_ok", 2)), "n_ok"),
         "designs": (with_header(set_("designs", ["B", "A"])), "designs"),
@@ -418,7 +461,7 @@ def case_definition_errors_name_the_key(exe, work):
         "seeds: {first: 1, count: 0}\n": "key 'seeds.count'",
         "seeds: {first: 1, count: 1000001}\n": "must be in 1..1000000, got 1000001",
         "seeds: {first: -1, count: 3}\n": "key 'seeds.first'",
-        "designs: [A, D]\n": "key 'designs'",
+        "designs: [A, E]\n": "key 'designs'",
         "linearizations: [legacy, legacy]\n": "key 'linearizations'",
         "block_size: 0\n": "key 'block_size'",
         "grid: {'jamming[0].start_s': []}\n": "key 'grid.jamming[0].start_s'",

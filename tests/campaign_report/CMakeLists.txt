@@ -12,6 +12,7 @@ set(_cr_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(_cr_cases
   fmt_rules summary_sections consistency_numbers probability_numbers jamming_numbers
   summary_deterministic summary_from_memory figures_written block_reader grid_sweep grid_myers_butler
+  design_d_marked
   point_axes_and_window_rule failed_points main_table fragment fragment_claim_refuted fragment_bad_options
   bench_args)
 foreach(_c IN LISTS _cr_cases)

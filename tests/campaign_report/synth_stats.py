@@ -14,11 +14,14 @@ import os
 import struct
 
 DESIGNS = ("A", "B", "C")
+ALL_DESIGNS = ("A", "B", "C", "D")      # D: igi's design (single_d)
 COMMON = ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z", "dtu", "dtru",
           "dxf", "dyf", "dzf", "daz"]
-ALT = {"A": ["e_po", "e_hsf"], "B": ["e_bh"], "C": ["e_seff"]}
+ALT = {"A": ["e_po", "e_hsf"], "B": ["e_bh"], "C": ["e_seff"],
+       "D": ["e_po", "e_hsf", "ab_x", "ab_y"]}
 GROUPS = {"position": [0, 1, 2], "velocity": [3, 4, 5], "attitude": [6, 7, 8],
           "clock": [9, 10], "altimeter": None}
+D_ACCEL = [17, 18]
 K = 60
 T_S = [5.0 * (k + 1) for k in range(K)]
 JAM = (150.0, 225.0)
@@ -38,7 +41,7 @@ LINS = ("legacy", "best_estimate")
 # linearization add small offsets (anees()).
 ANEES = {"position": (1.004, 0.412, 1.12), "velocity": (0.81, 0.33, 0.95),
          "attitude": (4.6213, 2.43, 3.9), "clock": (0.98, 0.57, 1.01),
-         "altimeter": (1.21, 0.62, 1.05)}
+         "altimeter": (1.21, 0.62, 1.05), "accelerometer": (1.5, 1.1, 0.9)}
 BAND = {1: (0.62, 1.45), 2: (0.71, 1.32), 3: (0.76, 1.26)}    # per dim, N runs (made up)
 
 
@@ -48,7 +51,7 @@ def states(d):
 
 def anees(g, w, d, lin):
     base = ANEES[g][("pre_jam", "jam", "post_jam").index(w)]
-    return round(base + 0.01 * DESIGNS.index(d) + (0.2 if lin == "best_estimate" else 0.0), 6)
+    return round(base + 0.01 * ALL_DESIGNS.index(d) + (0.2 if lin == "best_estimate" else 0.0), 6)
 
 
 def verdict(a, band):
@@ -71,7 +74,7 @@ def prob(k, n):
 
 def design_stats(d, lin, scale=1.0, seff_sigma=0.01, dh_rms=20.0, alt_verdict_anees=None):
     n = len(states(d))
-    di = DESIGNS.index(d)
+    di = ALL_DESIGNS.index(d)
     li = LINS.index(lin)
     rms = [[(10.0 + k) * (1 + 0.1 * di) * (1e-6 if j < 2 else 1.0) for j in range(n)]
            for k in range(K)]
@@ -86,7 +89,10 @@ def design_stats(d, lin, scale=1.0, seff_sigma=0.01, dh_rms=20.0, alt_verdict_an
             sig[k][n - 1] = 0.05 if k == 0 else seff_sigma
             rms[k][n - 1] = 0.004
     groups = {}
-    for g, idx in GROUPS.items():
+    design_groups = dict(GROUPS)
+    if d == "D":
+        design_groups.update(altimeter=[15, 16], accelerometer=D_ACCEL)
+    for g, idx in design_groups.items():
         idx = idx if idx is not None else list(range(15, n))
         dim = len(idx)
         band = list(BAND[min(dim, 3)])
@@ -109,7 +115,12 @@ def design_stats(d, lin, scale=1.0, seff_sigma=0.01, dh_rms=20.0, alt_verdict_an
                 for w in ("pre_jam", "post_jam")}
         wins["jam"] = {"nis": None, "frac_cycles_in_band": None, "verdict": None}
         nis[m] = {"per_cycle": per, "n": cnt, "windows": wins}
-    held = {"A": 0.004, "B": 1400.0, "C": 0.069}[d]
+    if d == "D":      # the baro measurement: every cycle, in jamming too
+        nis["baro"] = {"per_cycle": [0.95] * K, "n": [40] * K,
+                       "windows": {w: {"nis": 0.95 + 0.01 * i, "frac_cycles_in_band": 0.9,
+                                       "verdict": "consistent", "band95": [0.9, 1.1]}
+                                   for i, w in enumerate(("pre_jam", "jam", "post_jam"))}}
+    held = {"A": 0.004, "B": 1400.0, "C": 0.069, "D": 0.003}[d]
     return {
         "states": states(d), "n_runs": 40,
         "per_cycle": {"mean_err": [[0.1 * v for v in r] for r in rms], "rms_err": rms,
@@ -145,6 +156,15 @@ def lin_stats(lin, designs=DESIGNS, scale=1.0, cb_dh=300.0, cb_dvz=2.6, **kw):
         "C_minus_B_peak_abs_dvz_fps": {"n": 40, "mean": cb_dvz, "ci95": [cb_dvz - 0.4,
                                                                          cb_dvz + 0.4],
                                        "median": cb_dvz - 0.1}}
+    if "D" in designs and "A" in designs:
+        out["probabilities"].update(D_dh_below_A=prob(36, 40), D_dvz_below_A=prob(38, 40))
+        out["paired"].update(
+            D_minus_A_peak_abs_dh_ft={"n": 40, "mean": -150.0, "ci95": [-180.0, -120.0],
+                                      "median": -140.0},
+            D_minus_A_peak_abs_dvz_fps={"n": 40, "mean": -1.2, "ci95": [-1.4, -1.0],
+                                        "median": -1.1},
+            D_over_A_peak_abs_dh_ft={"median": 0.62, "p90": 0.85},
+            D_over_A_peak_abs_dvz_fps={"median": 0.41, "p90": 0.8})
     out["onset"] = {"alt_ft": dist(19000.0, 10.0), "e_po_ft": dist(770.0, 300.0),
                     "e_hsf": dist(0.0, 0.03)}
     return out
@@ -187,6 +207,11 @@ def stats(points, defn):
 def single():
     """One point, A, B, C, both linearizations."""
     return stats([point(0, {})], definition())
+
+
+def single_d():
+    """One point, A, B, C and D (igi's design), both linearizations."""
+    return stats([point(0, {}, designs=ALL_DESIGNS)], definition(designs=ALL_DESIGNS))
 
 
 def sweep():

@@ -123,7 +123,9 @@ def case_consistency_numbers(work):
     for g in report.GROUPS:
         for lin in S.LINS:
             for d in S.DESIGNS:
-                grp = p["lin"][lin]["designs"][d]["groups"][g]
+                grp = p["lin"][lin]["designs"][d]["groups"].get(g)
+                if grp is None:
+                    continue        # accelerometer: D's alone
                 row = line_starting(text, "| %s (%d) | %s | %s | 40 |" % (g, grp["dim"], d, lin))
                 check(row is not None, "no consistency row for %s %s %s" % (g, d, lin))
                 if row is None:
@@ -156,7 +158,10 @@ def case_probability_numbers(work):
     st = roundtrip(S.single())
     text = report.render_summary(st, "d", [])
     lines = text.splitlines()
-    for key, label in report.PROBABILITIES:
+    check([k for k, _ in report.probabilities_of(st)] == [k for k, _ in report.PROBABILITIES
+                                                        if not k.startswith("D_")],
+          "a campaign without D lists D's probabilities")
+    for key, label in report.probabilities_of(st):
         for lin in S.LINS:
             pr = st["points"][0]["lin"][lin]["probabilities"][key]
             want = "| %s | %s | %s | %s | %d / %d |" % (esc(label), lin, report.fmt(pr["p"]),
@@ -174,6 +179,53 @@ def case_probability_numbers(work):
         s = report.probability_sentence(pr, "X")
         check((s is None) if tail is None else (s is not None and s.endswith(tail)),
               "probability sentence for %r: %r" % (pr, s))
+
+
+def case_design_d_marked(work):
+    """With D: every table and figure legend names it as igi's design, not the report's;
+    its accelerometer group, the baro NIS (in jamming too), the D - A paired rows, the
+    probabilities and the goal ratios (at most 0.8) are shown with the stats' numbers."""
+    st = roundtrip(S.single_d())
+    text = report.render_summary(st, "d", [])
+    lines = text.splitlines()
+    lab = esc(report.D_LABEL)
+    check(report.D_LABEL == "D (igi's design, not the report's)", "label")
+    grp = st["points"][0]["lin"]["legacy"]["designs"]["D"]["groups"]["accelerometer"]
+    check(grp["states"] == ["ab_x", "ab_y"] and grp["dim"] == 2, "D accelerometer group")
+    row = line_starting(text, "| accelerometer (2) | %s | legacy | 40 |" % lab)
+    check(row is not None and "1.53 overconfident (3 % in band)" in row,
+          "accelerometer row %r" % row)
+    check(line_starting(text, "| accelerometer (2) | A |") is None, "A has no accelerometer")
+    row = line_starting(text, "| %s | legacy |" % lab)
+    check(row is not None and row.rstrip().endswith(
+        "| 0.950 consistent (90 % in band) | 0.960 consistent (90 % in band) "
+        "| 0.970 consistent (90 % in band) |"), "baro NIS columns %r" % row)
+    check("| baro before jamming | baro in jamming | baro after jamming |" in text,
+          "baro NIS header")
+    for d in "ABC":
+        check(line_starting(text, "| %s | legacy |" % d).count("|") ==
+              line_starting(text, "| %s | legacy |" % lab).count("|"), "NIS columns of " + d)
+    check("| D − A peak \\|δh\\| (ft) | 40 | −150 | [−180, −120] | −140 |" in lines
+          or "| D − A peak \\|δh\\| (ft) | 40 | -150 | [-180, -120] | -140 |" in lines,
+          "paired D - A row")
+    check("| D's peak \\|δh\\| is below A's | legacy | 0.900 | [0.807, 0.993] | 36 / 40 |"
+          in lines, "probability D below A")
+    check("| peak \\|δh\\|, median | 0.620 | yes |" in lines
+          and "| peak \\|δh\\|, 90th percentile | 0.850 | no |" in lines
+          and "| peak \\|δvz\\|, 90th percentile | 0.800 | yes |" in lines, "goal rows")
+    row = line_starting(text, "| peak \\|δh\\| (ft) | %s |" % lab)
+    check(row is not None, "D jamming row")
+    from igi.campaign import figures
+
+    d = os.path.join(work, "design_d")
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+    report.write_outputs(d, st)
+    have = set(os.listdir(os.path.join(d, "figures")))
+    for f in ("alt_D_ab_x.png", "alt_D_ab_y.png", "alt_D_e_po.png", "anees_legacy.png",
+              "nis_legacy.png", "state_dh.png"):
+        check(f in have, "figure %s not written" % f)
+    check(figures.COLORS["D"] not in [figures.COLORS[x] for x in "ABC"], "D's colour")
 
 
 def case_jamming_numbers(work):

@@ -1,4 +1,4 @@
-"""The campaign block file (version 1): what one igi-campaign-block process writes.
+"""The campaign block file (version 2): what one igi-campaign-block process writes.
 
     line 1: "IGICAMP 1\\n"
     line 2: the header, one JSON object on one line, then "\\n"
@@ -11,6 +11,13 @@ types, each array's name, shape and offset, the total size) and raises BlockErro
 file and what is wrong; write_block is the inverse (the tests' synthetic blocks, the fake
 worker).  The format is the one docs/campaign.md and host_sim/campaign_block.h describe;
 the C writer is host_sim/campaign_block.c.
+
+Version 2 (design D): the header's "groups" is per design ({design: {group: [state
+indices]}}, the groups of GROUP_NAMES the design has, in that order: D alone has
+"accelerometer"), each design's sum_nees_group has one column per group of its own, and
+every design carries the baro measurement's NIS sums (sum_nis_baro, n_baro; zeros for a
+design the host feeds no baro).  A version-1 reader refuses a version-2 block by its
+version, and this reader a version-1 block.
 """
 
 import json
@@ -19,10 +26,10 @@ import numpy as np
 
 MAGIC = b"IGICAMP 1\n"
 FORMAT = "igi-campaign-block"
-VERSION = 1
-DESIGNS = ("A", "B", "C")
-N_GROUPS = 5
-GROUP_NAMES = ("position", "velocity", "attitude", "clock", "altimeter")
+VERSION = 2
+DESIGNS = ("A", "B", "C", "D")
+GROUP_NAMES = ("position", "velocity", "attitude", "clock", "altimeter", "accelerometer")
+MEASUREMENTS = ("pr", "prr", "baro")
 N_NONE = 6
 NONE_STATES = ("dlon", "dlat", "dh", "dve", "dvn", "dvz")
 
@@ -48,9 +55,10 @@ def expected_arrays(header):
         n = len(header["states"][d])
         for what in ("sum_err", "sum_err2", "sum_var", "sum_nees1"):
             out.append(("%s.%s" % (d, what), (k, n)))
-        out.append(("%s.sum_nees_group" % d, (k, N_GROUPS)))
-        for what in ("sum_nis_pr", "n_pr", "sum_nis_prr", "n_prr"):
-            out.append(("%s.%s" % (d, what), (k,)))
+        out.append(("%s.sum_nees_group" % d, (k, len(header["groups"][d]))))
+        for m in MEASUREMENTS:
+            out.append(("%s.sum_nis_%s" % (d, m), (k,)))
+            out.append(("%s.n_%s" % (d, m), (k,)))
     out.append(("none.sum_err", (k, N_NONE)))
     out.append(("none.sum_err2", (k, N_NONE)))
     out.append(("runs", (header["seed_count"], len(header["run_fields"]))))
@@ -72,6 +80,24 @@ def _fail(where, msg):
     raise BlockError("%s: %s" % (where, msg))
 
 
+def _check_groups(g, n_states, design, where):
+    """A design's groups: {name: [indices]} with names of GROUP_NAMES in that order, the
+    first five always there, indices distinct states of the design."""
+    if not isinstance(g, dict):
+        _fail(where, "header groups has no object for design %s" % design)
+    names = list(g)
+    if (names[:5] != list(GROUP_NAMES[:5]) or any(x not in GROUP_NAMES for x in names)
+            or names != [x for x in GROUP_NAMES if x in g]):
+        _fail(where, "header groups of design %s are %s, not the groups %s in order"
+              % (design, names, ", ".join(GROUP_NAMES)))
+    for name, idx in g.items():
+        if (not isinstance(idx, list) or not idx or len(idx) > 3
+                or any(isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < n_states
+                       for i in idx) or len(set(idx)) != len(idx)):
+            _fail(where, "header groups.%s.%s is not 1 to 3 distinct state indices of %d"
+                  % (design, name, n_states))
+
+
 def _check_header(h, where):
     for key, typ in _HEADER_TYPES.items():
         if key not in h:
@@ -89,7 +115,7 @@ def _check_header(h, where):
         _fail(where, "header precision %r is not double or float" % h["precision"])
     d = h["designs"]
     if not d or any(x not in DESIGNS for x in d) or list(d) != sorted(set(d)):
-        _fail(where, "header designs %r is not a non-empty subset of A,B,C in order" % (d,))
+        _fail(where, "header designs %r is not a non-empty subset of A,B,C,D in order" % (d,))
     if h["seed_count"] < 1 or h["seed_first"] < 0:
         _fail(where, "header seed_first %r / seed_count %r out of range"
               % (h["seed_first"], h["seed_count"]))
@@ -113,6 +139,7 @@ def _check_header(h, where):
     for x in d:
         if not isinstance(h["states"].get(x), list) or not h["states"][x]:
             _fail(where, "header states has no list for design %s" % x)
+        _check_groups(h["groups"].get(x), len(h["states"][x]), x, where)
     if not all(isinstance(f, str) for f in h["run_fields"]) or "seed" not in h["run_fields"]:
         _fail(where, "header run_fields must be names and include 'seed'")
     w = h["windows"]

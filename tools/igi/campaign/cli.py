@@ -1,6 +1,6 @@
 """The campaign command line (tools/campaign.py).
 
-    campaign.py run [CAMPAIGN.yaml] [--scenario F] [--designs A,B,C]
+    campaign.py run [CAMPAIGN.yaml] [--scenario F] [--designs A,B,C,D]
                     [--linearizations legacy,best_estimate] [--seeds FIRST:COUNT]
                     [--set K=V]... [--grid K=v1,v2]... [--block-size N] [--keep-runs]
                     --out DIR [--workers N | --scheduler ADDRESS] [--exe PATH] [--no-progress]
@@ -16,7 +16,7 @@ pre-check), for `worker` tasks on a cluster (a Slurm array job: task I of N runs
 `worker DIR --share I/N`, I = 0..N-1); reduce: stats.json once every block is there;
 report: summary.md and figures from stats.json.  Without a campaign file and without
 --scenario the scenario is tools/scenarios/f4_mission_random.yaml (every error source drawn
-with the seed); seeds default to 1:200, designs to A,B,C, linearizations to both.
+with the seed); seeds default to 1:200, designs to A,B,C,D, linearizations to both.
 
 Exit status: 0 done; 1 the campaign could not be completed (I/O, blocks missing at reduce,
 blocks that do not fit together); 2 a usage or definition error (the message names the
@@ -47,7 +47,7 @@ class _Parser(argparse.ArgumentParser):
 def _definition_args(p):
     p.add_argument("campaign", nargs="?", help="campaign file (YAML); flags override it")
     p.add_argument("--scenario", help="scenario file (default: f4_mission_random.yaml)")
-    p.add_argument("--designs", help="comma list of A,B,C")
+    p.add_argument("--designs", help="comma list of A,B,C,D (D: igi's design, not the report's)")
     p.add_argument("--linearizations", help="comma list of legacy,best_estimate")
     p.add_argument("--seeds", help="FIRST:COUNT")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",

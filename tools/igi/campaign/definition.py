@@ -6,7 +6,7 @@ grid of overrides whose cartesian product gives the campaign's points:
 
     name: text
     scenario: path                 # relative to the campaign file
-    designs: [A, B, C]
+    designs: [A, B, C, D]           # D: igi's design (docs/design_d.md), not the report's
     linearizations: [legacy, best_estimate]
     seeds: {first: 1, count: 200}
     block_size: 25
@@ -14,7 +14,7 @@ grid of overrides whose cartesian product gives the campaign's points:
     grid: {KEY: [v1, v2, ...], ...}
     keep_runs: false
 
-The validated definition is canonical: designs in A, B, C order, linearizations in the
+The validated definition is canonical: designs in A, B, C, D order, linearizations in the
 order legacy, best_estimate, every override value a string (the text igi-sim's --set gets),
 set and grid as lists of [KEY, VALUE] / [KEY, [VALUES]] pairs in the order given (the grid's
 order is the points' order: first key slowest).  Its hash (definition_hash) covers the
@@ -30,7 +30,7 @@ import json
 import os
 import re
 
-DESIGNS = ("A", "B", "C")
+DESIGNS = ("A", "B", "C", "D")
 LINEARIZATIONS = ("legacy", "best_estimate")
 MAX_SEED = 2 ** 53
 # Seeds per point: the per-run status of campaign.json (~110 bytes a run), the blocks'

@@ -4,7 +4,8 @@
     planned(stats) -> [file names that follow from the stats alone]
 
 Drawn with matplotlib (Agg) in the style of tools/igi/plots (the jamming window shaded,
-designs A, B, C in the same colours as the report's Figures 4-x there):
+designs A, B, C in the same colours as the report's Figures 4-x there; D, igi's own design,
+in purple and named "D (igi's design, not the report's)" in every legend):
 
     state_<s>.png          per filter state common to A, B, C: the ensemble rms of the
                            estimation error (solid) and the rms of the filter's 1-sigma
@@ -12,9 +13,11 @@ designs A, B, C in the same colours as the report's Figures 4-x there):
                            shaded band around each 1-sigma curve is where the rms error of
                            N runs lies for an honest filter (1-sigma x sqrt of the per-state
                            NEES band); the unaided INS (grey) on dh and dvz
-    alt_<D>_<s>.png        the same for each design's altimeter states
+    alt_<D>_<s>.png        the same for each design's own states (the altimeter states;
+                           D's ab_x, ab_y too)
     anees_<lin>.png        per state group: the ANEES of each design against its 95 % band
-    nis_<lin>.png          the mean NIS per measurement of pseudo-range and range-rate
+    nis_<lin>.png          the mean NIS per measurement of pseudo-range and range-rate (and
+                           of the baro measurement, a third panel, when D is flown)
     hist_<lin>.png         histograms of the per-run jamming figures per design (peak |dh|,
                            min and max dh, peak |dvz|; the INS's beside them), read from the
                            blocks' per-run rows (docs/campaign.md: block format); left out
@@ -47,7 +50,7 @@ import matplotlib.pyplot as plt
 
 from igi.campaign import report
 
-COLORS = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green"}
+COLORS = {"A": "tab:blue", "B": "tab:orange", "C": "tab:green", "D": "tab:purple"}
 INS_COLOR = "0.45"
 FIG_POINTS_MAX = 2
 
@@ -76,6 +79,8 @@ STATE_UNITS = {
     "e_hsf": ("altimeter scale factor e_hsf", "", 1.0),
     "e_bh": ("altimeter bias e_bh", "ft", 1.0),
     "e_seff": ("effective scale factor e_seff", "", 1.0),
+    "ab_x": ("platform-x horizontal accelerometer error ab_x", "micro-g", UG_PER_FPS2),
+    "ab_y": ("platform-y horizontal accelerometer error ab_y", "micro-g", UG_PER_FPS2),
 }
 # The unaided INS's columns of none.per_cycle (dlon, dlat, dh, dve, dvn, dvz).
 NONE_STATES = ("dlon", "dlat", "dh", "dve", "dvn", "dvz")
@@ -215,8 +220,9 @@ def plot_state(stats, point, state, designs, path, written):
             if report.num(band[0]) is not None and report.num(band[1]) is not None:
                 ax.fill_between(t, s * math.sqrt(band[0]), s * math.sqrt(band[1]),
                                 color=COLORS[d], alpha=0.15, lw=0)
-            ax.plot(t, e, color=COLORS[d], lw=1.0, label="%s rms error" % d)
-            ax.plot(t, s, color=COLORS[d], lw=0.8, ls="--", label="%s rms 1 sigma" % d)
+            name = report.design_label(d)
+            ax.plot(t, e, color=COLORS[d], lw=1.0, label="%s rms error" % name)
+            ax.plot(t, s, color=COLORS[d], lw=0.8, ls="--", label="%s rms 1 sigma" % name)
             curves += [e, s]
         if state in INS_DRAWN:
             none = arr(report.get(point, "lin", lin, "none", "per_cycle", "rms_err"))
@@ -238,16 +244,20 @@ def plot_state(stats, point, state, designs, path, written):
 
 def plot_anees(stats, point, lin, path, written):
     t = axis_t(stats, point)
-    fig, axs = plt.subplots(len(report.GROUPS), 1, figsize=(8, 2.3 * len(report.GROUPS)),
-                            sharex=True)
-    for ax, g in zip(axs, report.GROUPS, strict=True):
+    groups = [g for g in report.GROUPS
+              if any(report.get(point, "lin", lin, "designs", d, "groups", g)
+                     for d in report.DESIGNS)]
+    fig, axs = plt.subplots(len(groups), 1, figsize=(8, 2.3 * len(groups)), sharex=True,
+                            squeeze=False)
+    axs = axs[:, 0]
+    for ax, g in zip(axs, groups, strict=True):
         shade_jam(ax, point)
         for d in report.DESIGNS:
             grp = report.get(point, "lin", lin, "designs", d, "groups", g)
             a = arr(report.get(grp, "anees"))
             if a is None or len(a) != len(t):
                 continue
-            ax.plot(t, a, color=COLORS[d], lw=0.9, label=d)
+            ax.plot(t, a, color=COLORS[d], lw=0.9, label=report.design_label(d))
             band = grp.get("band95") or [None, None]
             if report.num(band[0]) is not None and report.num(band[1]) is not None:
                 ax.axhline(band[0], color=COLORS[d], lw=0.6, ls=":")
@@ -264,14 +274,17 @@ def plot_anees(stats, point, lin, path, written):
 
 def plot_nis(stats, point, lin, path, written):
     t = axis_t(stats, point)
-    fig, axs = plt.subplots(2, 1, figsize=(8, 5.0), sharex=True)
-    for ax, m, lab in ((axs[0], "pr", "pseudo-range"), (axs[1], "prr", "range-rate")):
+    panels = [("pr", "pseudo-range"), ("prr", "range-rate")]
+    if report.has_baro(stats, point):
+        panels.append(("baro", "baro"))
+    fig, axs = plt.subplots(len(panels), 1, figsize=(8, 2.5 * len(panels)), sharex=True)
+    for ax, (m, lab) in zip(axs, panels, strict=True):
         shade_jam(ax, point)
         for d in report.DESIGNS:
             v = arr(report.get(point, "lin", lin, "designs", d, "nis", m, "per_cycle"))
             if v is None or len(v) != len(t):
                 continue
-            ax.plot(t, v, color=COLORS[d], lw=0.9, label=d)
+            ax.plot(t, v, color=COLORS[d], lw=0.9, label=report.design_label(d))
         ax.axhline(1.0, color="k", lw=0.6, ls=":", label="1 (consistent)")
         ax.set_ylabel("mean NIS %s" % lab, fontsize=8)
         ax.grid(True, lw=0.3)
@@ -330,7 +343,7 @@ def plot_hist(runs, designs, lin, path, written):
         for d in designs:
             v = runs.get("%s.%s" % (d, field))
             if v is not None:
-                series.append((d, COLORS[d], v[np.isfinite(v)]))
+                series.append((report.design_label(d), COLORS[d], v[np.isfinite(v)]))
         ins = runs.get("none." + field)
         if ins is not None:
             series.append(("INS", INS_COLOR, ins[np.isfinite(ins)]))

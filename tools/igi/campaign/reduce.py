@@ -20,7 +20,7 @@ class ReduceError(Exception):
 
 
 SUM_SUFFIXES = ("sum_err", "sum_err2", "sum_var", "sum_nees1", "sum_nees_group",
-                "sum_nis_pr", "n_pr", "sum_nis_prr", "n_prr")
+                "sum_nis_pr", "n_pr", "sum_nis_prr", "n_prr", "sum_nis_baro", "n_baro")
 CYCLE_ARRAYS = ("cycle_t_s", "cycle_jammed", "cycle_ft_per_rad_e", "cycle_ft_per_rad_n")
 
 
@@ -97,6 +97,8 @@ class Reduced:
         else:
             if {d: list(h["states"][d]) for d in self.designs} != self.states:
                 raise ReduceError("%s: states differ from the other blocks'" % where)
+            if h["groups"] != self.groups:
+                raise ReduceError("%s: groups differ from the other blocks'" % where)
             for name in CYCLE_ARRAYS:
                 if not np.array_equal(blk[name], self.cycle[name]):
                     raise ReduceError("%s: %s differs from the other blocks' (the same point "

@@ -13,7 +13,9 @@ the blocks are ever changed.
 The statistics themselves (ensemble moments, ANEES and its chi-square band, NIS,
 Clopper-Pearson and paired-t intervals) are computed by igi.campaign.stats (the reduction);
 this module only presents them.  Designs A, B, C are the report's vertical channels
-(AFAL-TR-77-208 Section III); "none" is the unaided baro-inertial INS (Section II).
+(AFAL-TR-77-208 Section III); D is igi's own design (docs/design_d.md: A's altimeter states,
+the baro measurement, the horizontal accelerometer states), marked so wherever it is named
+(design_label); "none" is the unaided baro-inertial INS (Section II).
 """
 
 import math
@@ -22,14 +24,17 @@ import shlex
 
 from . import stats as campaign_stats
 
-DESIGNS = ("A", "B", "C")
-GROUPS = ("position", "velocity", "attitude", "clock", "altimeter")
+DESIGNS = ("A", "B", "C", "D")
+GROUPS = ("position", "velocity", "attitude", "clock", "altimeter", "accelerometer")
+NIS_KINDS = (("pr", "pr"), ("prr", "prr"), ("baro", "baro"))
+# How a design is named in the tables and figure legends: D is not the report's.
+D_LABEL = "D (igi's design, not the report's)"
 WINDOWS = ("pre_jam", "jam", "post_jam")
 WINDOW_TITLE = {"pre_jam": "before jamming", "jam": "in jamming", "post_jam": "after jamming"}
 LINS = ("legacy", "best_estimate")
 
 # The altimeter state each design holds through jamming (the run field "D.held_est").
-HELD_STATE = {"A": "e_hsf", "B": "e_bh (ft)", "C": "e_seff"}
+HELD_STATE = {"A": "e_hsf", "B": "e_bh (ft)", "C": "e_seff", "D": "e_hsf"}
 
 # The scenario key of the Myers-Butler variant of design C (docs/scenario.md).
 MB_KEY = "filter.design_c.scale_factor"
@@ -43,7 +48,16 @@ PROBABILITIES = (
     ("C_dvz_above_ins", "C's peak |δvz| is above the unaided INS's"),
     ("C_dh_above_B", "C's peak |δh| is above B's"),
     ("C_dvz_above_B", "C's peak |δvz| is above B's"),
+    ("D_dh_below_A", "D's peak |δh| is below A's"),
+    ("D_dvz_below_A", "D's peak |δvz| is below A's"),
 )
+# Probabilities that exist only when the campaign flies both designs they name.
+PROB_NEEDS = {"D_dh_below_A": ("A", "D"), "D_dvz_below_A": ("A", "D")}
+# The paired differences (same seed) of stats.json "paired", with their labels.
+PAIRED = (("C_minus_B_peak_abs_dh_ft", "C − B peak |δh| (ft)"),
+          ("C_minus_B_peak_abs_dvz_fps", "C − B peak |δvz| (ft/s)"),
+          ("D_minus_A_peak_abs_dh_ft", "D − A peak |δh| (ft)"),
+          ("D_minus_A_peak_abs_dvz_fps", "D − A peak |δvz| (ft/s)"))
 
 # The jamming figures (stats "jam" keys) with their labels; "none" has the first and fourth.
 JAM_FIGURES = (
@@ -186,8 +200,13 @@ def definition(stats):
 
 
 def def_designs(stats):
-    ds = definition(stats).get("designs") or list(DESIGNS)
+    ds = definition(stats).get("designs") or list(DESIGNS[:3])
     return [d for d in DESIGNS if d in ds]
+
+
+def design_label(d):
+    """A design's name in tables and legends: D is marked as igi's, not the report's."""
+    return D_LABEL if d == "D" else d
 
 
 def point_lins(stats, point):
@@ -372,7 +391,7 @@ def consistency_rows(stats, point):
                 grp = get(ds, "groups", g)
                 if not grp:
                     continue
-                rows.append([g + " (%s)" % grp.get("dim", "—"), d, lin,
+                rows.append([g + " (%s)" % grp.get("dim", "—"), design_label(d), lin,
                              str(ds.get("n_runs", "—")), fmt_ci(grp.get("band95"))]
                             + [verdict_cell(get(grp, "windows", w)) for w in WINDOWS])
     return rows
@@ -415,9 +434,15 @@ def prob_cell(pr):
             "%s / %s" % (pr.get("k", "—"), pr.get("n", "—"))]
 
 
+def probabilities_of(stats):
+    """PROBABILITIES without those whose designs the campaign does not fly."""
+    have = set(def_designs(stats))
+    return [(k, t) for k, t in PROBABILITIES if set(PROB_NEEDS.get(k, ())) <= have]
+
+
 def probability_rows(stats, point):
     rows = []
-    for key, text in PROBABILITIES:
+    for key, text in probabilities_of(stats):
         for lin in point_lins(stats, point):
             pr = get(point, "lin", lin, "probabilities", key)
             rows.append([text, lin] + prob_cell(pr))
@@ -444,7 +469,7 @@ def probability_sentence(pr, text):
 def probability_conclusions(stats, point):
     out = []
     for lin in point_lins(stats, point):
-        for key, text in PROBABILITIES:
+        for key, text in probabilities_of(stats):
             s = probability_sentence(get(point, "lin", lin, "probabilities", key), text)
             if s:
                 out.append("- %s: %s." % (lin, s))
@@ -458,12 +483,21 @@ def nis_rows(stats, point):
             nis = get(point, "lin", lin, "designs", d, "nis")
             if not nis:
                 continue
-            row = [d, lin]
+            row = [design_label(d), lin]
             for m in ("pr", "prr"):
                 for w in ("pre_jam", "post_jam"):
                     row.append(verdict_cell(get(nis, m, "windows", w), key="nis"))
+            if has_baro(stats, point):
+                for w in ("pre_jam", "jam", "post_jam"):
+                    row.append(verdict_cell(get(nis, "baro", "windows", w), key="nis"))
             rows.append(row)
     return rows
+
+
+def has_baro(stats, point):
+    """Whether a design of the point has the baro measurement's NIS (D's)."""
+    return any(get(point, "lin", lin, "designs", d, "nis", "baro")
+               for lin in point_lins(stats, point) for d in DESIGNS)
 
 
 def dist_cells(dist):
@@ -483,7 +517,7 @@ def jam_rows(stats, point, lin):
             lab = label
             if key in ("held_est", "held_err"):
                 lab = "%s: %s%s" % (label, HELD_STATE[d], "" if key == "held_est" else "")
-            rows.append([lab, d] + dist_cells(dist))
+            rows.append([lab, design_label(d)] + dist_cells(dist))
         if key in NONE_JAM:
             dist = get(point, "lin", lin, "none", "jam", key)
             if dist is not None:
@@ -519,7 +553,7 @@ def simple_dist_rows(stats, point, lin, sub, figures, designs=True):
             for d in DESIGNS:
                 dist = get(point, "lin", lin, "designs", d, sub, key)
                 if dist is not None:
-                    rows.append([label, d] + dist_cells(dist))
+                    rows.append([label, design_label(d)] + dist_cells(dist))
         else:
             dist = get(point, "lin", lin, sub, key)
             if dist is not None:
@@ -553,14 +587,20 @@ def section_point(stats, point, level):
                   probability_rows(stats, point))
     main += [""] + probability_conclusions(stats, point) + [""]
 
-    out += [h + " Innovations: NIS of pseudo-range and range-rate", ""]
+    baro = has_baro(stats, point)
+    out += [h + " Innovations: NIS of pseudo-range and range-rate%s"
+            % (" and baro" if baro else ""), ""]
     nrows = nis_rows(stats, point)
     if nrows:
         out += table(["design", "linearization", "pr before jamming", "pr after jamming",
-                      "prr before jamming", "prr after jamming"], nrows)
-        out += ["", "(no measurement is processed in jamming; a consistent filter's mean "
-                "NIS per measurement is 1; only accepted measurements count, so with the "
-                "innovation gate on the NIS is biased low)", ""]
+                      "prr before jamming", "prr after jamming"]
+                     + (["baro before jamming", "baro in jamming", "baro after jamming"]
+                        if baro else []), nrows)
+        out += ["", "(no GPS measurement is processed in jamming%s; a consistent filter's "
+                "mean NIS per measurement is 1; only accepted measurements count, so with "
+                "the innovation gate on the NIS is biased low)"
+                % ("; the baro measurement, D's, is: the altimeter is not jammed"
+                   if baro else ""), ""]
     else:
         out += ["No NIS in the stats.", ""]
     for lin in point_lins(stats, point):
@@ -578,8 +618,7 @@ def section_point(stats, point, level):
         paired = get(point, "lin", lin, "paired")
         if paired:
             prow = []
-            for key, lab in (("C_minus_B_peak_abs_dh_ft", "C − B peak |δh| (ft)"),
-                             ("C_minus_B_peak_abs_dvz_fps", "C − B peak |δvz| (ft/s)")):
+            for key, lab in PAIRED:
                 p = paired.get(key)
                 if p:
                     prow.append([lab, str(p.get("n", "—")), fmt_signed(p.get("mean")),
@@ -588,7 +627,28 @@ def section_point(stats, point, level):
             if prow:
                 out += [h + " Paired differences, %s (same seed, t interval)" % lin, ""]
                 out += table(["difference", "n", "mean", "95 % CI", "median"], prow) + [""]
+            out += d_goal_lines(paired)
     return out, main
+
+
+def d_goal_lines(paired):
+    """The design-D jamming goal (median and 90th percentile of the peaks at most 0.8 x
+    A's, docs/design_d.md): the ratios of stats.json paired.D_over_A_* and whether each
+    meets it; nothing when the campaign has no D and A."""
+    rows = []
+    for key, lab in (("D_over_A_peak_abs_dh_ft", "peak |δh|"),
+                     ("D_over_A_peak_abs_dvz_fps", "peak |δvz|")):
+        r = paired.get(key)
+        if not r:
+            continue
+        for q, qlab in (("median", "median"), ("p90", "90th percentile")):
+            v = num(r.get(q))
+            rows.append(["%s, %s" % (lab, qlab), fmt(v),
+                         "—" if v is None else ("yes" if v <= 0.8 else "no")])
+    if not rows:
+        return []
+    return (["D against A in jamming: ratio of D's figure to A's (goal: at most 0.8)", ""]
+            + table(["figure", "D / A", "at most 0.8"], rows) + [""])
 
 
 # ---------------------------------------------------------------- sweep

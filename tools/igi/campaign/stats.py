@@ -4,21 +4,24 @@ Per point, linearization and design (N = the ok runs):
 * per 5-s cycle and filter state: ensemble mean error sum_err / N, RMS error
   sqrt(sum_err2 / N), RMS 1-sigma sqrt(sum_var / N), and the normalized error squared
   sum_nees1 / N with its two-sided 95 % band chi2(N) / N;
-* per state group (position, velocity, attitude, clock, altimeter) the average NEES
+* per state group (position, velocity, attitude, clock, altimeter, and for D alone
+  accelerometer: ab_x, ab_y) the average NEES
   sum_nees_group / N (e_g^T P_gg^-1 e_g, chi-square with dim degrees of freedom for a
   consistent filter) with the band chi2(N dim) / N, and for each window (before, during,
   after jamming) the mean of the per-cycle ANEES, the fraction of cycles inside the band and
   the verdict (inside: consistent; above: overconfident, the filter's covariance is too
   small; below: underconfident);
-* the normalized innovation squared of the pseudo-ranges and range-rates per cycle (mean
-  over the cycle's accepted measurements of all runs) and per window;
+* the normalized innovation squared of the pseudo-ranges, range-rates and baro
+  measurements per cycle (mean over the cycle's accepted measurements of all runs; baro:
+  D's, None where the design takes none) and per window;
 * the distributions (n, mean, median, 90th and 99th percentile, min, max; numpy.percentile
   "linear") of the per-run jamming and pre-jamming figures, the held altimeter state and its
   error;
 and per point and linearization: the unaided INS's per-cycle error, the probabilities of the
 design comparison (A smallest, C above the INS or B: k of n runs, Clopper-Pearson 95 %
-interval), the paired C-minus-B differences of the jamming peaks (mean with its t interval,
-median), and the truth at the onset of jamming.
+interval; with D: D's peak below A's), the paired C-minus-B and D-minus-A differences of
+the jamming peaks (mean with its t interval, median), the ratios of D's median and 90th
+percentile peaks to A's (the design-D goals), and the truth at the onset of jamming.
 
 A point's "lin" holds the linearizations with at least one ok run (a refused point's is
 empty); each point carries its own cycle axis ("t_s", "jammed", "windows",
@@ -40,7 +43,8 @@ FORMAT = "igi-campaign-stats"
 VERSION = 1
 MAX_ERRORS = 5
 NONE_STATES = ("dlon", "dlat", "dh", "dve", "dvn", "dvz")
-GROUP_ORDER = ("position", "velocity", "attitude", "clock", "altimeter")
+GROUP_ORDER = ("position", "velocity", "attitude", "clock", "altimeter", "accelerometer")
+NIS_KINDS = ("pr", "prr", "baro")
 JAM_FIGURES = (("peak_abs_dh_ft", "jam_peak_abs_dh_ft"), ("min_dh_ft", "jam_min_dh_ft"),
                ("max_dh_ft", "jam_max_dh_ft"), ("peak_abs_dvz_fps", "jam_peak_abs_dvz_fps"),
                ("held_est", "held_est"))
@@ -171,12 +175,9 @@ def _col(red, name):
 
 
 def _groups_of(red, d):
-    g = red.groups
-    out = []
-    for name in GROUP_ORDER:
-        idx = g[name][d] if isinstance(g[name], dict) else g[name]
-        out.append((name, [int(i) for i in idx]))
-    return out
+    """[(group name, [state indices])] of design d, in the block's column order."""
+    g = red.groups[d]
+    return [(name, [int(i) for i in g[name]]) for name in GROUP_ORDER if name in g]
 
 
 def design_stats(red, d, masks):
@@ -198,8 +199,10 @@ def design_stats(red, d, masks):
             "windows": _window_figures(anees, masks, lambda m, b=band: b,
                                        lambda m, b=band: b, "anees")}
     nis = {}
-    for kind in ("pr", "prr"):
+    for kind in NIS_KINDS:
         cnt = s["%s.n_%s" % (d, kind)]
+        if kind == "baro" and not np.any(cnt > 0):
+            continue            # a design the host feeds no baro measurement
         tot = s["%s.sum_nis_%s" % (d, kind)]
         with np.errstate(invalid="ignore", divide="ignore"):
             per = np.where(cnt > 0, tot / np.where(cnt > 0, cnt, 1.0), np.nan)
@@ -261,13 +264,37 @@ def _probabilities(red, designs):
             bv, cvv = col("B.jam_peak_abs_dvz_fps"), col("C.jam_peak_abs_dvz_fps")
             out["C_dh_above_B"] = probability(fin(bh, chh), chh > bh)
             out["C_dvz_above_B"] = probability(fin(bv, cvv), cvv > bv)
+        if {"A", "D"} <= have:
+            for key, field in (("D_dh_below_A", "jam_peak_abs_dh_ft"),
+                               ("D_dvz_below_A", "jam_peak_abs_dvz_fps")):
+                a, dd = col("A." + field), col("D." + field)
+                out[key] = probability(fin(a, dd), dd < a)
     paired = {"C_minus_B_peak_abs_dh_ft": None, "C_minus_B_peak_abs_dvz_fps": None}
-    if {"B", "C"} <= have:
-        for key, field in (("C_minus_B_peak_abs_dh_ft", "jam_peak_abs_dh_ft"),
-                           ("C_minus_B_peak_abs_dvz_fps", "jam_peak_abs_dvz_fps")):
-            diff = col("C." + field) - col("B." + field)
-            paired[key] = paired_mean(np.where(ok, diff, np.nan))
+    for hi, lo in (("C", "B"), ("D", "A")):
+        if {hi, lo} <= have:
+            for what, field in (("peak_abs_dh_ft", "jam_peak_abs_dh_ft"),
+                                ("peak_abs_dvz_fps", "jam_peak_abs_dvz_fps")):
+                diff = col(hi + "." + field) - col(lo + "." + field)
+                paired["%s_minus_%s_%s" % (hi, lo, what)] = paired_mean(np.where(ok, diff,
+                                                                                 np.nan))
+    if {"A", "D"} <= have:
+        for what, field in (("peak_abs_dh_ft", "jam_peak_abs_dh_ft"),
+                            ("peak_abs_dvz_fps", "jam_peak_abs_dvz_fps")):
+            paired["D_over_A_" + what] = quantile_ratios(np.where(ok, col("D." + field), np.nan),
+                                                         np.where(ok, col("A." + field), np.nan))
     return out, paired
+
+
+def quantile_ratios(x, ref):
+    """{"median", "p90"}: the ratios of x's median and 90th percentile to ref's (finite
+    values of each; None where either has none or ref's is 0): the design-D goals (D's
+    peak |dh| and |dvz| in jamming at most 0.8 x A's) read them."""
+    out = {}
+    dx, dr = distribution(x), distribution(ref)
+    for q in ("median", "p90"):
+        a, b = dx[q], dr[q]
+        out[q] = a / b if a is not None and b is not None and b != 0.0 else None
+    return out
 
 
 def _counts(statuses):
