@@ -264,17 +264,21 @@ def verdict(ok, how):
 
 def jam_goal_rows(st, lins=None):
     """Rows (linearization, figure, statistic, D, A, D/A, verdict) of the jamming goal, and
-    the list of verdicts (True / False / None per row)."""
+    the list of verdicts (True / False / None per row).  D/A is stats.json's
+    paired.D_over_A_<figure> (the reduction's quantile ratios) where it has it."""
     rows, oks = [], []
     for lin in lins or lins_of(st):
         a, dd = design_of(st, lin, "A"), design_of(st, lin, "D")
         if a is None or dd is None:
             continue
+        _, e = lin_entry(st, lin)
         for key, lab in JAM_KEYS:
             for q in ("median", "p90"):
                 xa = report.get(a, "jam", key, q)
                 xd = report.get(dd, "jam", key, q)
-                r = ratio(xd, xa)
+                r = report.num(report.get(e, "paired", "D_over_A_" + key, q))
+                if r is None:
+                    r = ratio(xd, xa)
                 ok = None if r is None else r <= JAM_RATIO_MAX
                 oks.append(ok)
                 rows.append((lin, lab, q, report.fmt(xd), report.fmt(xa), report.fmt(r),
@@ -459,6 +463,27 @@ def section_random(st):
                              report.fmt(dist.get("max"))))
     out += report.table(["linearization", "design", "figure", "median", "p90", "mean", "max"],
                         rows) + [""]
+    pr_rows = []
+    for lin in lins_of(st):
+        _, e = lin_entry(st, lin)
+        for key, lab in JAM_KEYS:
+            name = "D_%s_below_A" % ("dh" if "dh" in key else "dvz")
+            pb = report.get(e, "probabilities", name)
+            pd = report.get(e, "paired", "D_minus_A_" + key)
+            if pb is None and pd is None:
+                continue
+            pr_rows.append((lin, lab, report.fmt_pct(report.get(pb, "p")),
+                            report.fmt_ci([100.0 * x for x in report.get(pb, "ci95") or []]
+                                          or None),
+                            "%s / %s" % (report.get(pb, "k"), report.get(pb, "n")),
+                            report.fmt_signed(report.get(pd, "mean")),
+                            report.fmt_ci(report.get(pd, "ci95"), signed=True)))
+    if pr_rows:
+        out += ["Same seed, D against A (stats.json's probabilities, Clopper-Pearson 95 % "
+                "interval in percent, and paired differences D − A with their t interval):",
+                ""]
+        out += report.table(["linearization", "figure", "P(D below A)", "95 % CI (%)",
+                             "runs k / n", "mean D − A", "95 % CI"], pr_rows) + [""]
     jr, _ = jam_goal_rows(st)
     if jr:
         out += ["Goal: D's median and 90th percentile at most %s × A's:" % JAM_RATIO_MAX, ""]

@@ -211,6 +211,12 @@ def case_jam_goal(work):
     check(rows[1][5] == "0.833" and rows[1][6] == "missed (D/A 0.833 > 0.8)",
           "dh p90 row %s" % (rows[1],))
     check(rows[3][5] == "0.667" and rows[3][6] == "met", "dvz p90 row %s" % (rows[3],))
+    st = stats(["A", "D"])
+    st["points"][0]["lin"]["legacy"]["paired"] = {
+        "D_over_A_peak_abs_dh_ft": {"median": 0.81, "p90": 0.79}}
+    rows, oks = S.jam_goal_rows(st, ["legacy"])
+    check(oks == [False, True, True, True] and rows[0][5] == "0.810",
+          "stats.json's ratios first: %s %s" % (oks, rows[0]))
     rows, oks = S.jam_goal_rows(stats(["A", "B"]))
     check(rows == [] and oks == [], "no D: no rows")
     check(S.all_met([True, None]) is True and S.all_met([None]) is None
