@@ -23,7 +23,7 @@ endforeach()
 set(_cov_cases
   reader_reads_synthetic reader_refuses_corrupt sum_check_fails_loudly
   top_contributors_known_answer band_formula budget_json_deterministic
-  crosscheck_flags_differences cli_run_and_check_synthetic cli_errors
+  crosscheck_flags_differences cli_run_and_check_synthetic cli_errors design_d_synthetic
   cruise_6h_loads real_analysis_vs_campaign)
 foreach(_c IN LISTS _cov_cases)
   igi_add_python_test(NAME covariance_${_c} MODULES numpy,matplotlib,yaml

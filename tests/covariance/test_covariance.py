@@ -27,7 +27,7 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 import numpy as np  # noqa: E402
 
 from igi.campaign import stats as cstats  # noqa: E402
-from igi.covariance import budget, covfile, crosscheck, synthetic  # noqa: E402
+from igi.covariance import budget, covfile, crosscheck, report, synthetic  # noqa: E402
 
 SHORT_RANDOM = os.path.join(HERE, "data", "short_random.yaml")
 SCENARIOS = os.path.join(ROOT, "tools", "scenarios")
@@ -125,7 +125,11 @@ def case_reader_refuses_corrupt(a, work):
         "magic": (b"IGICOV 2\n" + good[len(covfile.MAGIC):], "IGICOV 1"),
         "campaign magic": (b"IGICAMP 1\n" + good[len(covfile.MAGIC):], "IGICOV 1"),
         "json": (covfile.MAGIC + b"{nope\n" + body, "not JSON"),
-        "version": (with_header(lambda x: x.__setitem__("version", 2)), "version"),
+        "version": (with_header(lambda x: x.__setitem__("version", 1)), "file version 1"),
+        "groups v1": (with_header(lambda x: x.__setitem__("groups", {
+            "position": [0, 1, 2], "velocity": [3, 4, 5], "attitude": [6, 7, 8],
+            "clock": [9, 10], "altimeter": {"A": [15, 16], "B": [15], "C": [15]}})),
+            "groups"),
         "missing key": (with_header(lambda x: x.pop("sources")), "sources"),
         "designs": (with_header(lambda x: x.__setitem__("designs", ["C", "A"])), "designs"),
         "group": (with_header(lambda x: x["sources"][0].__setitem__("group", "gyros")),
@@ -180,12 +184,12 @@ def case_top_contributors_known_answer(a, work):
     """On the synthetic file (source shares AMP / sum(AMP) in every state; the variance
     ramps up through the jamming window [100, 200) s): the peak jamming |dh| is at 195 s with
     RMS sqrt(1.09 x 1600 x 9.55) ft, its top five are e_po (initial), e_po (noise), e_hsf, DXf,
-    tu with shares 8, 4, 3, 2, 1.5 / 21.5625; the groups' shares sum to 1; the pre-jamming
+    tu with shares 8, 4, 3, 2, 1.5 / 21.59375; the groups' shares sum to 1; the pre-jamming
     horizontal RMS is sqrt(1.09 x 50) ft; the predicted NEES 3 x 1.09 / 0.5 for position."""
     h, arr = synthetic.synthetic()
     b = budget.analyze(covfile.parse_cov(covfile.write_cov(h, arr), "syn.blk"))
     amp_sum = float(np.sum(synthetic.AMP))
-    near(amp_sum, 21.5625, 1e-15, "sum of AMP")
+    near(amp_sum, 21.59375, 1e-15, "sum of AMP")
     for d in ("A", "B", "C"):
         tab = b["designs"][d]["tables"]["jam"][0]["dh"]
         check(tab["t_s"] == 195.0, "%s peak dh at %r" % (d, tab["t_s"]))
@@ -322,6 +326,40 @@ def case_crosscheck_flags_differences(a, work):
         check("legacy" in str(e), "message %s" % e)
 
 
+def case_design_d_synthetic(a, work):
+    """A file with design D (19 states): its nees_pred has six group columns, the budget's
+    predicted NEES of D's accelerometer group (ab_x, ab_y) is 2 x 1.09 / 0.5, the baro noise
+    is a measurement-noise source, the tilt table is there, the summary and the cross-check
+    name D as igi's design, and a campaign drawn from the file agrees, accelerometer
+    group included."""
+    h, arr = synthetic.synthetic(designs=("A", "D"))
+    check(arr["D.nees_pred"].shape == (60, 6) and arr["A.nees_pred"].shape == (60, 5),
+          "nees_pred shapes")
+    cov = covfile.parse_cov(covfile.write_cov(h, arr), "syn_d.blk")
+    check([g for g, _ in cov.group_indices("D")] == list(covfile.GROUP_NAMES),
+          "D groups %s" % cov.group_indices("D"))
+    b = budget.analyze(cov)
+    acc = b["designs"]["D"]["nees_pred"]["accelerometer"]
+    check(acc["dim"] == 2 and acc["states"] == ["ab_x", "ab_y"], "accelerometer group")
+    near(acc["windows"]["pre_jam"], 2.0 * 1.09 / 0.5, 1e-12, "D accelerometer NEES")
+    check("accelerometer" not in b["designs"]["A"]["nees_pred"], "A has no accelerometer")
+    check(b["state_groups"]["D"][-1] == "accelerometer", "state_groups")
+    check([s["group"] for s in b["sources"] if s["name"] == "baro noise"]
+          == ["measurement noise"], "baro noise source")
+    tilt = b["designs"]["D"]["tables"]["pre_jam_tilt"]
+    near(tilt["rms"], math.sqrt(1.09 * 2.0 * (2e-5 * budget.ARCSEC_PER_RAD) ** 2), 1e-9,
+         "pre-jam tilt")
+    md = report.summary_md(b)
+    check("## Design D (igi's design, not the report's)" in md.splitlines(), "D heading")
+    check("Tilt (eps_e, eps_n root-sum-square)" in md, "tilt table")
+    chk = crosscheck.compare(cov, synthetic.sample_stats(h, arr, 400, seed=7), 3.0)
+    ge = chk["designs"]["D"]["nees"]["accelerometer"]
+    check(ge["dim"] == 2 and all(w["inside"] for w in ge["windows"].values()),
+          "D accelerometer cross-check %s" % ge)
+    check("## Design D (igi's design, not the report's) (N = 400)"
+          in report.check_md(b, chk).splitlines(), "cross-check heading")
+
+
 def case_cli_run_and_check_synthetic(a, work):
     """tools/covariance.py synthetic writes synthetic()'s bytes; run --cov FILE writes
     covariance.blk (the same bytes), budget.json (= budget.dumps of the file), summary.md
@@ -343,7 +381,7 @@ def case_cli_run_and_check_synthetic(a, work):
     check(bj == budget.dumps(budget.analyze(covfile.parse_cov(data, "x"))), "budget.json")
     with open(os.path.join(out, "summary.md"), encoding="utf-8") as fh:
         md = fh.read()
-    check("| 1 | e_po (initial) | altimeter e_po | 37.1 % |" in md, "summary top table")
+    check("| 1 | e_po (initial) | altimeter e_po | 37.0 % |" in md, "summary top table")
     figs = sorted(os.listdir(os.path.join(out, "figures")))
     check(figs == sorted("%s_%s.png" % (k, d) for k in ("rms", "sandpile") for d in "ABC"),
           "figures %s" % figs)
@@ -378,7 +416,7 @@ def case_cli_errors(a, work):
         fh.write(data)
     out = os.path.join(work, "err")
     shutil.rmtree(out, ignore_errors=True)
-    p = cli(["run", "--cov", src, "--designs", "A,D", "--out", out], 2)
+    p = cli(["run", "--cov", src, "--designs", "A,E", "--out", out], 2)
     check("--designs" in p.stderr, p.stderr)
     p = cli(["run", "--cov", src, "--set", "novalue", "--out", out], 2)
     check("--set" in p.stderr, p.stderr)
@@ -497,6 +535,7 @@ CASES = {
     "crosscheck_flags_differences": case_crosscheck_flags_differences,
     "cli_run_and_check_synthetic": case_cli_run_and_check_synthetic,
     "cli_errors": case_cli_errors,
+    "design_d_synthetic": case_design_d_synthetic,
     "cruise_6h_loads": case_cruise_6h_loads,
     "real_analysis_vs_campaign": case_real_analysis_vs_campaign,
 }

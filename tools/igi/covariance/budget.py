@@ -8,8 +8,8 @@ three attitude errors in arc seconds) and every filter state:
 * the variance split by source (var_src) and by group (the sum over the group's sources);
 * the top contributors (share of the variance, and the contribution's RMS in the output's
   units) to the peak jamming |dh| and |dvz| (at the cycle of peak true RMS inside each
-  jamming window) and to the pre-jamming horizontal error (mean square over the
-  pre-jamming window);
+  jamming window) and to the pre-jamming horizontal error and tilt (the level attitude
+  errors eps_e, eps_n root-sum-squared; mean square over the pre-jamming window);
 * the predicted NEES per state group, per cycle and per window.
 
 analyze(cov) returns all of it as plain Python (lists, floats); dumps() writes it as
@@ -22,10 +22,10 @@ import numpy as np
 
 from igi.campaign.stats import window_masks
 
-from .covfile import GROUP_NAMES, KINDS, NONE_STATES, SOURCE_GROUPS
+from .covfile import KINDS, NONE_STATES, SOURCE_GROUPS
 
 BUDGET_FORMAT = "igi-covariance-budget"
-BUDGET_VERSION = 1
+BUDGET_VERSION = 2
 TOP_N = 5
 ARCSEC_PER_RAD = 180.0 / math.pi * 3600.0
 DEG_HR_PER_RAD_S = ARCSEC_PER_RAD
@@ -44,6 +44,8 @@ OUTPUTS = (
     ("eps_e", "east attitude", "arc sec", (("eps_e", ARCSEC_PER_RAD),)),
     ("eps_n", "north attitude", "arc sec", (("eps_n", ARCSEC_PER_RAD),)),
     ("eps_z", "azimuth", "arc sec", (("eps_z", ARCSEC_PER_RAD),)),
+    ("tilt", "tilt (level attitude)", "arc sec", (("eps_e", ARCSEC_PER_RAD),
+                                                  ("eps_n", ARCSEC_PER_RAD))),
 )
 OUTPUT_NAMES = tuple(o[0] for o in OUTPUTS)
 # Report units of the filter states (the outputs' for the navigation states).
@@ -54,7 +56,8 @@ STATE_UNITS = {"dlon": ("ft", "e"), "dlat": ("ft", "n"), "dh": ("ft", 1.0),
                "dtru": ("ft/s", 1.0), "dxf": ("deg/hr", DEG_HR_PER_RAD_S),
                "dyf": ("deg/hr", DEG_HR_PER_RAD_S), "dzf": ("deg/hr", DEG_HR_PER_RAD_S),
                "daz": ("micro-g", UG_PER_FPS2), "e_po": ("ft", 1.0), "e_hsf": ("-", 1.0),
-               "e_bh": ("ft", 1.0), "e_seff": ("-", 1.0)}
+               "e_bh": ("ft", 1.0), "e_seff": ("-", 1.0), "ab_x": ("micro-g", UG_PER_FPS2),
+               "ab_y": ("micro-g", UG_PER_FPS2)}
 
 
 def _factor(cov, f):
@@ -190,16 +193,17 @@ def design_budget(cov, d):
         st[s] = {"unit": unit, "mean": m, "rms": np.sqrt(m * m + np.sum(v, axis=1)),
                  "filter_sigma": np.sqrt(cov[d + ".filter_var"][:, i]) * c,
                  "var_group": group_split(cov, v)}
-    tables = {"jam": [], "pre_jam_horizontal": None}
+    tables = {"jam": [], "pre_jam_horizontal": None, "pre_jam_tilt": None}
     for j, span, mask in jam_windows(cov):
         entry = {"window": j, "window_s": span}
         for name in ("dh", "dvz"):
             entry[name] = peak_table(cov, outputs[name]["_series"], mask)
         tables["jam"].append(entry)
-    if "horizontal" in outputs:
-        mask, span = wins["pre_jam"]
-        tables["pre_jam_horizontal"] = window_table(cov, outputs["horizontal"]["_series"],
-                                                    mask, span)
+    for name in ("horizontal", "tilt"):
+        if name in outputs:
+            mask, span = wins["pre_jam"]
+            tables["pre_jam_" + name] = window_table(cov, outputs[name]["_series"], mask,
+                                                     span)
     nees = {}
     for gi, (g, idx) in enumerate(cov.group_indices(d)):
         per = np.asarray(cov[d + ".nees_pred"][:, gi], dtype=float)
@@ -239,7 +243,7 @@ def analyze(cov):
             "sources": [{"name": s["name"], "group": s["group"], "kind": KINDS[s["kind"]]}
                         for s in cov.sources],
             "source_groups": [g for g, _ in source_groups(cov)],
-            "state_groups": list(GROUP_NAMES),
+            "state_groups": {d: [g for g, _ in cov.group_indices(d)] for d in h["designs"]},
             "designs": {d: design_budget(cov, d) for d in h["designs"]},
             "none": none_budget(cov)}
 

@@ -1,6 +1,6 @@
 """The covariance-analysis command line (tools/covariance.py).
 
-    covariance.py run [--scenario F] [--set K=V]... [--designs A,B,C]
+    covariance.py run [--scenario F] [--set K=V]... [--designs A,B,C,D]
                       [--linearization legacy|best_estimate] --out DIR
                       [--exe PATH] [--cov FILE]
     covariance.py check [the same options] [--seeds N | FIRST:COUNT] [--campaign DIR]
@@ -40,7 +40,7 @@ from . import covfile, crosscheck, report
 
 DEFAULT_SCENARIO = os.path.join(ROOT, "tools", "scenarios", "f4_mission_random.yaml")
 EXE_NAME = "igi-covariance"
-DESIGNS = ("A", "B", "C")
+DESIGNS = ("A", "B", "C", "D")
 LINEARIZATIONS = ("legacy", "best_estimate")
 
 
@@ -75,7 +75,7 @@ def write_atomic(path, data):
 def _designs(text):
     names = [x.strip() for x in text.split(",") if x.strip()]
     if not names or any(x not in DESIGNS for x in names) or len(set(names)) != len(names):
-        raise UsageError("--designs '%s': needs a comma list of A, B, C" % text)
+        raise UsageError("--designs '%s': needs a comma list of A, B, C, D" % text)
     return [d for d in DESIGNS if d in names]
 
 
@@ -133,7 +133,9 @@ def _common(p):
                    help="scenario file (default: tools/scenarios/f4_mission_random.yaml)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="a scenario override, as igi-sim --set (repeatable)")
-    p.add_argument("--designs", default="A,B,C", help="comma list of A,B,C (default all)")
+    p.add_argument("--designs", default="A,B,C,D",
+                   help="comma list of A,B,C,D (default all; D: igi's design, not the "
+                        "report's)")
     p.add_argument("--linearization", default="legacy", choices=LINEARIZATIONS,
                    help="the filter's linearization (default legacy)")
     p.add_argument("--out", required=True, help="output directory")

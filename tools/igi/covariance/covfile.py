@@ -1,12 +1,14 @@
-"""The covariance-analysis file (version 1): what igi-covariance writes.
+"""The covariance-analysis file (version 2): what igi-covariance writes.
 
 The framing is the campaign block's (igi.campaign.blockfile.parse_container): line 1
 "IGICOV 1\\n", line 2 one JSON header object, then little-endian binary64 arrays
 concatenated at the header's offsets, row-major.  Header keys: format "igi-covariance",
-version 1, software_version, scenario, sets, linearization, designs (a subset of A, B, C in
-order), n_cycles K, windows {pre_jam_start_s, jam: [[start_s, end_s], ...]}, states
-{D: [names]}, groups (position, velocity, attitude, clock, altimeter -> state indices, the
-altimeter's per design), sources [{name, group, kind}] (S of them), arrays.
+version 2, software_version, scenario, sets, linearization, designs (a subset of A, B, C, D
+in order; D is igi's design, not the report's), n_cycles K, windows {pre_jam_start_s, jam:
+[[start_s, end_s], ...]}, states {D: [names]}, groups {D: {group: [state indices]}} (the
+campaign block's, version 2: position, velocity, attitude, clock, altimeter, and for D
+accelerometer), sources [{name, group, kind}] (S of them; the measurement noises "pr
+noise", "rr noise", "baro noise", the last D's alone), arrays.
 
 Arrays (K the after-update rows of the 5-s cycles; n a design's states):
     cycle_t_s, cycle_jammed, cycle_ft_per_rad_e, cycle_ft_per_rad_n      [K]
@@ -14,7 +16,8 @@ Arrays (K the after-update rows of the 5-s cycles; n a design's states):
     D.var_src [K][S][n]    each source's contribution to each state's error variance
     D.var_total [K][n]     their sum, as the engine added it
     D.filter_var [K][n]    the filter's own P_ii
-    D.nees_pred [K][5]     E[e_g^T P_g^-1 e_g] per group, mean included
+    D.nees_pred [K][G]     E[e_g^T P_g^-1 e_g] per group of the design (G of them, in
+                           the header's order), mean included
     none.mean_err [K][6], none.var_src [K][S][6]   the unaided INS (dlon .. dvz)
 and optionally the before-update rows of any per-cycle array as <name>_before and
 none.var_total [K][6].
@@ -31,11 +34,10 @@ from igi.campaign import blockfile
 
 MAGIC = b"IGICOV 1\n"
 FORMAT = "igi-covariance"
-VERSION = 1
+VERSION = 2
 DESIGNS = blockfile.DESIGNS
 GROUP_NAMES = blockfile.GROUP_NAMES
 NONE_STATES = blockfile.NONE_STATES
-N_GROUPS = len(GROUP_NAMES)
 # The budget's source groups (Table 2-5's grouping), in the order the tables list them.
 SOURCE_GROUPS = ("initial navigation", "gyro", "accelerometer", "gravity", "altimeter e_po",
                  "altimeter e_hsf", "altimeter c_sp", "altimeter tau_b", "clock",
@@ -79,23 +81,15 @@ def _check_header(h, where):
         _fail(where, "file version %r, this reader knows version %d" % (h["version"], VERSION))
     d = h["designs"]
     if not d or any(x not in DESIGNS for x in d) or list(d) != sorted(set(d)):
-        _fail(where, "header designs %r is not a non-empty subset of A,B,C in order" % (d,))
+        _fail(where, "header designs %r is not a non-empty subset of A,B,C,D in order" % (d,))
     if h["n_cycles"] < 1:
         _fail(where, "header n_cycles %r is not positive" % h["n_cycles"])
     for x in d:
         st = h["states"].get(x)
         if not isinstance(st, list) or not st or not all(isinstance(s, str) for s in st):
             _fail(where, "header states has no list of names for design %s" % x)
-    for g in GROUP_NAMES:
-        if g not in h["groups"]:
-            _fail(where, "header groups has no group '%s'" % g)
-        for x in d:
-            idx = h["groups"][g][x] if isinstance(h["groups"][g], dict) else h["groups"][g]
-            n = len(h["states"][x])
-            if (not isinstance(idx, list) or not idx
-                    or not all(isinstance(i, int) and 0 <= i < n for i in idx)):
-                _fail(where, "header groups.%s is not a list of state indices of design %s"
-                      % (g, x))
+    for x in d:
+        blockfile.check_groups(h["groups"].get(x), len(h["states"][x]), x, where, CovError)
     if not h["sources"]:
         _fail(where, "header sources is empty")
     names = set()
@@ -127,7 +121,7 @@ def required_arrays(h):
         n = len(h["states"][d])
         out += [(d + ".mean_err", (k, n)), (d + ".var_src", (k, s, n)),
                 (d + ".var_total", (k, n)), (d + ".filter_var", (k, n)),
-                (d + ".nees_pred", (k, N_GROUPS))]
+                (d + ".nees_pred", (k, len(h["groups"][d])))]
     out += [("none.mean_err", (k, len(NONE_STATES))),
             ("none.var_src", (k, s, len(NONE_STATES)))]
     return out
@@ -171,10 +165,9 @@ class CovFile:
         return list(self.header["states"][d])
 
     def group_indices(self, d):
-        """[(group name, [state indices])] of design d in GROUP_NAMES order."""
-        g = self.header["groups"]
-        return [(name, list(g[name][d] if isinstance(g[name], dict) else g[name]))
-                for name in GROUP_NAMES]
+        """[(group name, [state indices])] of design d in the header's (GROUP_NAMES) order:
+        the columns of D.nees_pred."""
+        return [(name, list(idx)) for name, idx in self.header["groups"][d].items()]
 
 
 def check_sums(header, arrays, where):

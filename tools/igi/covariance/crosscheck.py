@@ -26,7 +26,7 @@ import numpy as np
 
 from igi.campaign.stats import window_masks
 
-from .covfile import GROUP_NAMES, NONE_STATES
+from .covfile import NONE_STATES
 
 DEFAULT_Z = 3.0
 
@@ -149,7 +149,7 @@ def compare(cov, stats, z=DEFAULT_Z):
         rms_mc = np.array(de["per_cycle"]["rms_err"], dtype=float)[ib]
         states = _states_check(t, mean, var, rms_mc, n_runs, z, names)
         groups = {}
-        for gi, g in enumerate(GROUP_NAMES):
+        for gi, (g, _) in enumerate(cov.group_indices(d)):
             nu = np.asarray(cov[d + ".nees_pred"][:, gi], dtype=float)[ia]
             mc = np.array([np.nan if x is None else x
                            for x in de["groups"][g]["anees"]], dtype=float)[ib]

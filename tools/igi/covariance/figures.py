@@ -29,6 +29,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from igi.campaign.figures import INS_COLOR, settled_limits
+from igi.campaign.report import design_label
 
 from .budget import ARCSEC_PER_RAD
 from .crosscheck import rms_band
@@ -88,7 +89,7 @@ def plot_sandpile(budget, d, path, written):
     axs[0].legend(loc="upper left", fontsize=7, ncol=2)
     axs[0].set_title("Design %s: error budget of altitude and vertical velocity\n"
                      "variance stacked by source group; top edge = mean square error"
-                     % d, fontsize=10)
+                     % design_label(d), fontsize=10)
     axs[-1].set_xlabel("time (s)")
     _finish(fig, path, written)
 
@@ -125,7 +126,7 @@ def plot_rms(budget, d, path, written):
     for ax in axs[-1]:
         ax.set_xlabel("time (s)")
     fig.suptitle("Design %s: true RMS estimation error (covariance analysis) and the "
-                 "filter's 1-sigma" % d, fontsize=10)
+                 "filter's 1-sigma" % design_label(d), fontsize=10)
     _finish(fig, path, written)
 
 
@@ -165,8 +166,8 @@ def plot_check(cov, stats_entry, check, d, path, written):
     axs[0, 0].legend(fontsize=7)
     for ax in axs[-1]:
         ax.set_xlabel("time (s)")
-    fig.suptitle("Design %s: campaign ensemble RMS against the covariance analysis" % d,
-                 fontsize=10)
+    fig.suptitle("Design %s: campaign ensemble RMS against the covariance analysis"
+                 % design_label(d), fontsize=10)
     _finish(fig, path, written)
 
 

@@ -7,7 +7,7 @@ the text is a function of them alone.
 
 import math
 
-from .covfile import GROUP_NAMES
+from igi.campaign.report import design_label
 
 WINDOWS = (("pre_jam", "before jamming"), ("jam", "in jamming"), ("post_jam", "after jamming"))
 
@@ -54,7 +54,7 @@ def _top_lines(tab, unit, what):
 def design_section(budget, d):
     """The budget tables of design d."""
     de = budget["designs"][d]
-    out = ["## Design %s" % d, ""]
+    out = ["## Design %s" % design_label(d), ""]
     for j in de["tables"]["jam"]:
         a, b = j["window_s"]
         out += ["### Jamming window %d (%g-%g s)" % (j["window"] + 1, a, b), ""]
@@ -62,11 +62,13 @@ def design_section(budget, d):
         out += _top_lines(j["dvz"], "ft/s", "Peak |dvz|")
     out += ["### Before jamming", ""]
     out += _top_lines(de["tables"]["pre_jam_horizontal"], "ft", "Horizontal position error")
+    if de["tables"].get("pre_jam_tilt") is not None:
+        out += _top_lines(de["tables"]["pre_jam_tilt"], "arc sec",
+                          "Tilt (eps_e, eps_n root-sum-square)")
     out += ["### Predicted NEES (e_g^T P_g^-1 e_g, mean included; consistent = dim)", "",
             "| group | dim | %s |" % " | ".join(w for _, w in WINDOWS),
             "|---|---|%s" % ("---|" * len(WINDOWS))]
-    for g in GROUP_NAMES:
-        e = de["nees_pred"][g]
+    for g, e in de["nees_pred"].items():
         out.append("| %s | %d | %s |" % (g, e["dim"], " | ".join(_g(e["windows"][w])
                                                                for w, _ in WINDOWS)))
     return out + [""]
@@ -114,10 +116,10 @@ def check_md(budget, check):
            "(docs/covariance.md).  %d cycles compared." % (check["z"],
                                                            check["n_cycles_compared"]), ""]
     for d, de in check["designs"].items():
-        out += ["## Design %s (N = %d)" % (d, de["n_runs"]), "",
+        out += ["## Design %s (N = %d)" % (design_label(d), de["n_runs"]), "",
                 "| group | window | predicted NEES | campaign ANEES | band | inside |",
                 "|---|---|---|---|---|---|"]
-        for g in GROUP_NAMES:
+        for g in de["nees"]:
             for w, wname in WINDOWS:
                 e = de["nees"][g]["windows"].get(w)
                 if e is None:

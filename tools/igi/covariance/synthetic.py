@@ -13,7 +13,7 @@ and returns the part of a stats.json the cross-check reads.
 
 import numpy as np
 
-from .covfile import FORMAT, GROUP_NAMES, NONE_STATES, VERSION
+from .covfile import FORMAT, NONE_STATES, VERSION
 
 STATES = {
     "A": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z", "dtu",
@@ -22,9 +22,15 @@ STATES = {
           "dtru", "dxf", "dyf", "dzf", "daz", "e_bh"],
     "C": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z", "dtu",
           "dtru", "dxf", "dyf", "dzf", "daz", "e_seff"],
+    "D": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z", "dtu",
+          "dtru", "dxf", "dyf", "dzf", "daz", "e_po", "e_hsf", "ab_x", "ab_y"],
 }
-GROUPS = {"position": [0, 1, 2], "velocity": [3, 4, 5], "attitude": [6, 7, 8],
-          "clock": [9, 10], "altimeter": {"A": [15, 16], "B": [15], "C": [15]}}
+_COMMON_GROUPS = {"position": [0, 1, 2], "velocity": [3, 4, 5], "attitude": [6, 7, 8],
+                  "clock": [9, 10]}
+# The header's groups (version 2: per design, in GROUP_NAMES order; D's accelerometer).
+GROUPS = {"A": dict(_COMMON_GROUPS, altimeter=[15, 16]),
+          "B": dict(_COMMON_GROUPS, altimeter=[15]), "C": dict(_COMMON_GROUPS, altimeter=[15]),
+          "D": dict(_COMMON_GROUPS, altimeter=[15, 16], accelerometer=[17, 18])}
 SOURCES = [
     {"name": "dve (initial)", "group": "initial navigation", "kind": "initial"},
     {"name": "DXf", "group": "gyro", "kind": "initial"},
@@ -38,10 +44,12 @@ SOURCES = [
     {"name": "tu", "group": "clock", "kind": "initial"},
     {"name": "pr noise", "group": "measurement noise", "kind": "measurement"},
     {"name": "rr noise", "group": "measurement noise", "kind": "measurement"},
+    {"name": "baro noise", "group": "measurement noise", "kind": "measurement"},
 ]
 # Relative size of each source's contribution (the same for every state): the e_po
 # initial value is the largest, then the gyro, ... (the known answer of the table test).
-AMP = np.array([0.5, 2.0, 1.0, 0.25, 8.0, 4.0, 3.0, 0.125, 0.0625, 1.5, 0.75, 0.375])
+AMP = np.array([0.5, 2.0, 1.0, 0.25, 8.0, 4.0, 3.0, 0.125, 0.0625, 1.5, 0.75, 0.375,
+                0.03125])
 FT_PER_RAD_E = 1.5486e7
 FT_PER_RAD_N = 2.0907e7
 FILTER_FRACTION = 0.5   # filter variance / true variance: NEES = (mean^2 + var) / (var / 2)
@@ -53,7 +61,8 @@ def _scale(name):
     return {"dlon": 5.0 / FT_PER_RAD_E, "dlat": 5.0 / FT_PER_RAD_N, "dh": 40.0,
             "dve": 0.1, "dvn": 0.1, "dvz": 0.5, "eps_e": 2e-5, "eps_n": 2e-5,
             "eps_z": 1e-4, "dtu": 10.0, "dtru": 0.1, "e_po": 100.0, "e_hsf": 0.01,
-            "e_bh": 300.0, "e_seff": 0.02, "dh_ins": 300.0}.get(name, 1e-6)
+            "e_bh": 300.0, "e_seff": 0.02, "dh_ins": 300.0, "ab_x": 5e-3,
+            "ab_y": 5e-3}.get(name, 1e-6)
 
 
 def synthetic(k=60, designs=("A", "B", "C"), jam=(100.0, 200.0), amp=None):
@@ -87,10 +96,7 @@ def synthetic(k=60, designs=("A", "B", "C"), jam=(100.0, 200.0), amp=None):
         arrays[d + ".mean_err"] = mean
         arrays[d + ".filter_var"] = FILTER_FRACTION * var
         nees = (mean ** 2 + var) / (FILTER_FRACTION * var)
-        groups = []
-        for g in GROUP_NAMES:
-            idx = GROUPS[g][d] if isinstance(GROUPS[g], dict) else GROUPS[g]
-            groups.append(np.sum(nees[:, idx], axis=1))
+        groups = [np.sum(nees[:, idx], axis=1) for idx in GROUPS[d].values()]
         arrays[d + ".nees_pred"] = np.stack(groups, axis=1)
     vi = np.stack([_scale(s) ** 2 * (4.0 if s in ("dh", "dvz") else 1.0) * np.ones(k)
                    for s in NONE_STATES], axis=1) * ramp[:, None]
@@ -100,7 +106,8 @@ def synthetic(k=60, designs=("A", "B", "C"), jam=(100.0, 200.0), amp=None):
               "scenario": "synthetic", "sets": [], "linearization": "legacy",
               "designs": list(designs), "n_cycles": k,
               "windows": {"pre_jam_start_s": 20.0, "jam": [[float(jam[0]), float(jam[1])]]},
-              "states": {d: STATES[d] for d in designs}, "groups": GROUPS,
+              "states": {d: STATES[d] for d in designs},
+              "groups": {d: GROUPS[d] for d in designs},
               "sources": [dict(s) for s in SOURCES]}
     return header, arrays
 
@@ -119,8 +126,7 @@ def sample_stats(header, arrays, n_runs, seed=1):
         e = m[None] + np.sqrt(v)[None] * rng.standard_normal((n_runs,) + m.shape)
         nees1 = e ** 2 / arrays[d + ".filter_var"][None]
         groups = {}
-        for g in GROUP_NAMES:
-            idx = GROUPS[g][d] if isinstance(GROUPS[g], dict) else GROUPS[g]
+        for g, idx in GROUPS[d].items():
             groups[g] = {"anees": np.mean(np.sum(nees1[:, :, idx], axis=2), axis=0),
                          "dim": len(idx)}
         out["designs"][d] = {"states": header["states"][d], "n_runs": n_runs,
