@@ -16,13 +16,13 @@
 #                        (bench-campaign) and the covariance-analysis benchmark
 #                        (bench-covariance); JSON in build/out/
 #   make campaign        a Monte Carlo campaign: CAMPAIGN_SEEDS (200) seeds of
-#                        the all-random scenario, designs A, B, C, on
+#                        the all-random scenario, designs A, B, C, D, on
 #                        CAMPAIGN_WORKERS (all) cores -> build/out/campaign/;
 #                        prints the summary's main table (docs/campaign.md)
 #   make campaign-study  the campaigns of docs/campaigns.md (500 seeds, the
 #                        Section V sweep, Myers-Butler) and that page
 #   make covariance      the covariance analysis and error budget of the
-#                        all-random scenario, A, B, C -> build/out/covariance/
+#                        all-random scenario, A, B, C, D -> build/out/covariance/
 #                        (docs/covariance.md)
 #   make covariance-check  the analysis against a COVARIANCE_SEEDS (500) seed
 #                        campaign -> build/out/covariance-check/covariance.md
@@ -314,7 +314,7 @@ results: setup
 	  --igi-sim build/host-double/igi-sim --paste docs/results.md
 
 # --- Monte Carlo campaigns (docs/campaign.md).  `make campaign`: CAMPAIGN_SEEDS seeds
-# of the all-random scenario, designs A, B, C, the scenario's linearization, on
+# of the all-random scenario, designs A, B, C, D, the scenario's linearization, on
 # CAMPAIGN_WORKERS local processes (empty: every core); resumes an interrupted run of
 # the same definition; prints the main table of build/out/campaign/summary.md.
 CAMPAIGN_SEEDS ?= 200
@@ -326,7 +326,7 @@ campaign: setup build/host-double/CMakeCache.txt
 	@lin=$$(build/host-double/igi-sim --scenario $(CAMPAIGN_SCENARIO) --dump-scenario-json - \
 	  | $(VENV)/bin/python -c 'import json, sys; print(json.load(sys.stdin)["filter"]["linearization"])') \
 	  && set -x && $(VENV)/bin/python tools/campaign.py run --scenario $(CAMPAIGN_SCENARIO) \
-	  --designs A,B,C --linearizations $$lin --seeds 1:$(CAMPAIGN_SEEDS) --out $(CAMPAIGN_OUT) \
+	  --designs A,B,C,D --linearizations $$lin --seeds 1:$(CAMPAIGN_SEEDS) --out $(CAMPAIGN_OUT) \
 	  --exe build/host-double/igi-campaign-block \
 	  $(if $(CAMPAIGN_WORKERS),--workers $(CAMPAIGN_WORKERS))
 	@$(VENV)/bin/python -c 'import sys; sys.path.insert(0, "tools"); \
@@ -346,7 +346,7 @@ campaign-study: setup build/host-double/CMakeCache.txt
 	  --bench $(OUT)/bench_campaign.json --fragment docs/campaigns.md
 
 # --- Covariance analysis (docs/covariance.md).  `make covariance`: the error budget of
-# COVARIANCE_SCENARIO (the all-random scenario), A, B, C, its linearization ->
+# COVARIANCE_SCENARIO (the all-random scenario), A, B, C, D, its linearization ->
 # build/out/covariance/ (covariance.blk, budget.json, summary.md, figures/); prints the
 # summary's first design.  `make covariance-check`: the same against a COVARIANCE_SEEDS
 # campaign (build/out/covariance-check/campaign/, resumed when it is there) ->
@@ -360,7 +360,7 @@ COVARIANCE_LIN = $$(build/host-double/igi-sim --scenario $(COVARIANCE_SCENARIO) 
 covariance: setup build/host-double/CMakeCache.txt
 	cmake --build build/host-double -j$(JOBS) --target igi-covariance igi-sim
 	@lin=$(COVARIANCE_LIN) && set -x && $(VENV)/bin/python tools/covariance.py run \
-	  --scenario $(COVARIANCE_SCENARIO) --designs A,B,C --linearization $$lin \
+	  --scenario $(COVARIANCE_SCENARIO) --designs A,B,C,D --linearization $$lin \
 	  --exe build/host-double/igi-covariance --out $(COVARIANCE_OUT)
 	@sed -n '/^## Design A/,/^## Design B/p' $(COVARIANCE_OUT)/summary.md | sed '$$d'
 	@echo "summary: $(COVARIANCE_OUT)/summary.md, budget: $(COVARIANCE_OUT)/budget.json, figures: $(COVARIANCE_OUT)/figures/"
@@ -368,7 +368,7 @@ covariance: setup build/host-double/CMakeCache.txt
 covariance-check: setup build/host-double/CMakeCache.txt
 	cmake --build build/host-double -j$(JOBS) --target igi-covariance igi-campaign-block igi-sim
 	@lin=$(COVARIANCE_LIN) && set -x && $(VENV)/bin/python tools/covariance.py check \
-	  --scenario $(COVARIANCE_SCENARIO) --designs A,B,C --linearization $$lin \
+	  --scenario $(COVARIANCE_SCENARIO) --designs A,B,C,D --linearization $$lin \
 	  --seeds 1:$(COVARIANCE_SEEDS) --exe build/host-double/igi-covariance \
 	  --campaign-exe build/host-double/igi-campaign-block \
 	  --campaign $(OUT)/covariance-check/campaign --out $(OUT)/covariance-check \

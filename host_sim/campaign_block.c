@@ -139,7 +139,7 @@ typedef struct arr_desc {
     const double *data;
 } arr_desc;
 
-#define MAX_ARRAYS (4 + 9 * MIS_N_DESIGNS + 2 + 1)
+#define MAX_ARRAYS (4 + 11 * MIS_N_DESIGNS + 2 + 1)
 
 static void add_arr(arr_desc *a, size_t *n, const char *prefix, const char *name,
                     const double *data, size_t rows, size_t cols)
@@ -175,11 +175,13 @@ static size_t list_arrays(const camp_block *b, arr_desc *a)
         add_arr(a, &n, pre, "sum_err2", s + dl->err2, k, dl->n);
         add_arr(a, &n, pre, "sum_var", s + dl->var, k, dl->n);
         add_arr(a, &n, pre, "sum_nees1", s + dl->nees1, k, dl->n);
-        add_arr(a, &n, pre, "sum_nees_group", s + dl->nees_group, k, CAMP_N_GROUPS);
+        add_arr(a, &n, pre, "sum_nees_group", s + dl->nees_group, k, dl->n_groups);
         add_arr(a, &n, pre, "sum_nis_pr", s + dl->nis_pr, k, 0);
         add_arr(a, &n, pre, "n_pr", s + dl->n_pr, k, 0);
         add_arr(a, &n, pre, "sum_nis_prr", s + dl->nis_prr, k, 0);
         add_arr(a, &n, pre, "n_prr", s + dl->n_prr, k, 0);
+        add_arr(a, &n, pre, "sum_nis_baro", s + dl->nis_baro, k, 0);
+        add_arr(a, &n, pre, "n_baro", s + dl->n_baro, k, 0);
     }
     add_arr(a, &n, "", "none.sum_err", s + l->none_err, k, CAMP_N_NONE);
     add_arr(a, &n, "", "none.sum_err2", s + l->none_err2, k, CAMP_N_NONE);
@@ -203,7 +205,7 @@ void camp_block_json_head(FILE *fp, const char *format, const char *scenario,
     camp_block_build(&version, &precision);
     (void)fputs("{\"format\":", fp);
     camp_block_json_str(fp, format);
-    (void)fputs(",\"version\":1,\"software_version\":", fp);
+    (void)fprintf(fp, ",\"version\":%d,\"software_version\":", CAMP_BLOCK_VERSION);
     camp_block_json_str(fp, version);
     (void)fprintf(fp, ",\"precision\":\"%s\",\"scenario\":", precision);
     camp_block_json_str(fp, scenario);
@@ -263,19 +265,27 @@ void camp_block_json_states(FILE *fp, const int design_on[MIS_N_DESIGNS],
         }
         (void)fputc(']', fp);
     }
-    (void)fputs("},", fp);
-    (void)fputs("\"groups\":{\"position\":[0,1,2],\"velocity\":[3,4,5],\"attitude\":[6,7,8],"
-                "\"clock\":[9,10],\"altimeter\":{",
-                fp);
+    (void)fputs("},\"groups\":{", fp);
     first = 1;
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
-        if (design_on[d]) {
-            (void)fprintf(fp, "%s\"%s\":%s", first ? "" : ",", mis_design_letter(d),
-                          d == MIS_DESIGN_A ? "[15,16]" : "[15]");
-            first = 0;
+        const char *name[CAMP_MAX_GROUPS];
+        size_t gfirst[CAMP_MAX_GROUPS], dim[CAMP_MAX_GROUPS], ng, g, i;
+        if (!design_on[d]) {
+            continue;
         }
+        ng = camp_groups(mis_design_id(d), name, gfirst, dim);
+        (void)fprintf(fp, "%s\"%s\":{", first ? "" : ",", mis_design_letter(d));
+        first = 0;
+        for (g = 0; g < ng; ++g) {
+            (void)fprintf(fp, "%s\"%s\":[", g ? "," : "", name[g]);
+            for (i = 0; i < dim[g]; ++i) {
+                (void)fprintf(fp, "%s%lu", i ? "," : "", (unsigned long)(gfirst[g] + i));
+            }
+            (void)fputc(']', fp);
+        }
+        (void)fputc('}', fp);
     }
-    (void)fputs("}}", fp);
+    (void)fputs("}", fp);
 }
 
 static void write_header(FILE *fp, const camp_block *b, const camp_block_meta *m,

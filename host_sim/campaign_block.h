@@ -1,6 +1,6 @@
 /*
  * campaign_block.h -- the block file of igi-campaign-block (format version
- * 1, docs/campaign.md):
+ * 2, docs/campaign.md):
  *     line 1 "IGICAMP 1\n";
  *     line 2 one JSON object, the header, on one line, then "\n";
  *     then the arrays, raw IEEE-754 binary64 little-endian, concatenated in
@@ -29,7 +29,9 @@
 #include "scenario.h"
 
 #define CAMP_BLOCK_MAGIC "IGICAMP 1\n"
-#define CAMP_BLOCK_VERSION 1
+/* 2: the groups per design (design D's accelerometer group) and the baro
+ * NIS; a version-1 reader refuses it by the header's version. */
+#define CAMP_BLOCK_VERSION 2
 
 #define CAMP_ERR_IO (-12)     /* a write, flush, close or rename failed */
 #define CAMP_ERR_HOST (-13)   /* doubles are not little-endian IEEE-754 binary64 */
@@ -73,7 +75,8 @@ void camp_block_json_num(FILE *fp, double v);
  * "linearization" and "designs" (those with design_on[d]);
  * camp_block_json_windows writes "windows" (pre_jam_start_s, the jamming
  * windows); camp_block_json_states writes "states" (n_states[d] names of
- * each design on) and "groups". */
+ * each design on) and "groups" ({design: {group: [state indices]}}, the
+ * design's camp_groups in order). */
 void camp_block_json_head(FILE *fp, const char *format, const char *scenario,
                           const char *const *sets, size_t n_sets, igi_linearization lin,
                           const int design_on[MIS_N_DESIGNS]);

@@ -12,36 +12,60 @@
 
 #define CAMP_NAN ((double)NAN)
 
-/* The filter states of each group (the block header's "groups", docs/campaign.md). */
-static const size_t group_first[CAMP_N_GROUPS] = {IGI_ST_DLON, IGI_ST_DVE, IGI_ST_EPS_E,
-                                                  IGI_ST_TU, IGI_ST_ALT0};
-static const size_t group_dim[CAMP_N_GROUPS] = {3, 3, 3, 2, 0 /* per design */};
+/* The groups every design has (the block header's "groups", docs/campaign.md),
+ * then the altimeter (per design) and D's accelerometer group. */
+static const char *const group_name[CAMP_MAX_GROUPS] = {"position", "velocity", "attitude",
+                                                        "clock", "altimeter",
+                                                        "accelerometer"};
+static const size_t group_first[CAMP_MAX_GROUPS] = {IGI_ST_DLON, IGI_ST_DVE, IGI_ST_EPS_E,
+                                                    IGI_ST_TU, IGI_ST_ALT0, IGI_ST_D_ABX};
 
 /* Truth states of the unaided INS's columns. */
 static const int none_state[CAMP_N_NONE] = {TS_DLON, TS_DLAT, TS_DH, TS_DVE, TS_DVN, TS_DVZ};
 
-#define DESIGN_FIELDS(L)                                                                     \
-    {L ".jam_peak_abs_dh_ft", L ".jam_min_dh_ft", L ".jam_max_dh_ft",                        \
-     L ".jam_peak_abs_dvz_fps", L ".held_est", L ".held_true", L ".prejam_rms_east_ft",      \
-     L ".prejam_rms_north_ft", L ".prejam_rms_dh_ft", L ".prejam_mean_north_ft",             \
-     L ".rejected"}
-
-static const char *const design_field[MIS_N_DESIGNS][CAMP_N_DESIGN_FIELDS] = {
-    DESIGN_FIELDS("A"), DESIGN_FIELDS("B"), DESIGN_FIELDS("C")};
+/* Each design's run figures, after its letter and a dot. */
+static const char *const design_field[CAMP_N_DESIGN_FIELDS] = {
+    "jam_peak_abs_dh_ft",  "jam_min_dh_ft",      "jam_max_dh_ft",       "jam_peak_abs_dvz_fps",
+    "held_est",            "held_true",          "prejam_rms_east_ft",  "prejam_rms_north_ft",
+    "prejam_rms_dh_ft",    "prejam_mean_north_ft", "rejected"};
 
 static const char *const tail_field[CAMP_N_TAIL_FIELDS] = {
     "none.jam_peak_abs_dh_ft", "none.jam_peak_abs_dvz_fps", "onset.alt_ft", "onset.e_po_ft",
     "onset.e_hsf"};
 
-/* Altimeter group size of design d (A: e_po, e_hsf; B, C: one state). */
-static size_t alt_dim(int d)
+size_t camp_groups(igi_design id, const char *name[CAMP_MAX_GROUPS],
+                   size_t first[CAMP_MAX_GROUPS], size_t dim[CAMP_MAX_GROUPS])
 {
-    return d == MIS_DESIGN_A ? 2u : 1u;
-}
-
-static size_t group_size(int d, int g)
-{
-    return g == CAMP_N_GROUPS - 1 ? alt_dim(d) : group_dim[g];
+    /* position, velocity, attitude, clock; the altimeter (A, D: e_po, e_hsf;
+     * B, C: one state); D's ab_x, ab_y */
+    size_t d[CAMP_MAX_GROUPS] = {3, 3, 3, 2, 1, 2};
+    size_t n = CAMP_MAX_GROUPS - 1, g;
+    switch (id) {
+    case IGI_DESIGN_A:
+        d[4] = 2;
+        break;
+    case IGI_DESIGN_B:
+    case IGI_DESIGN_C:
+        break;
+    case IGI_DESIGN_D:
+        d[4] = 2;
+        n = CAMP_MAX_GROUPS;
+        break;
+    default:
+        return 0;
+    }
+    for (g = 0; g < n; ++g) {
+        if (name != NULL) {
+            name[g] = group_name[g];
+        }
+        if (first != NULL) {
+            first[g] = group_first[g];
+        }
+        if (dim != NULL) {
+            dim[g] = d[g];
+        }
+    }
+    return n;
 }
 
 static void make_layout(camp_layout *l, const int design_on[MIS_N_DESIGNS], size_t k_max)
@@ -66,6 +90,7 @@ static void make_layout(camp_layout *l, const int design_on[MIS_N_DESIGNS], size
             continue;
         }
         dl->n = n;
+        dl->n_groups = camp_groups(mis_design_id(d), NULL, NULL, NULL);
         dl->err = at;
         at += k_max * n;
         dl->err2 = at;
@@ -75,7 +100,7 @@ static void make_layout(camp_layout *l, const int design_on[MIS_N_DESIGNS], size
         dl->nees1 = at;
         at += k_max * n;
         dl->nees_group = at;
-        at += k_max * CAMP_N_GROUPS;
+        at += k_max * dl->n_groups;
         dl->nis_pr = at;
         at += k_max;
         dl->n_pr = at;
@@ -83,6 +108,10 @@ static void make_layout(camp_layout *l, const int design_on[MIS_N_DESIGNS], size
         dl->nis_prr = at;
         at += k_max;
         dl->n_prr = at;
+        at += k_max;
+        dl->nis_baro = at;
+        at += k_max;
+        dl->n_baro = at;
         at += k_max;
     }
     l->none_err = at;
@@ -99,7 +128,9 @@ static void make_fields(camp_block *b)
     b->field[f++] = "seed";
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         for (j = 0; b->design_on[d] && j < CAMP_N_DESIGN_FIELDS; ++j) {
-            b->field[f++] = design_field[d][j];
+            (void)snprintf(b->field_buf[d][j], sizeof b->field_buf[d][j], "%s.%s",
+                           mis_design_letter(d), design_field[j]);
+            b->field[f++] = b->field_buf[d][j];
         }
     }
     for (j = 0; j < CAMP_N_TAIL_FIELDS; ++j) {
@@ -192,7 +223,8 @@ const char *camp_block_field_name(const camp_block *b, size_t f)
 static int block_nees(const double *p, size_t ld, const double *e, size_t first, size_t dim,
                       double *nees)
 {
-    double l[3][3], z[3], s[3];
+    double l[CAMP_MAX_GROUP_DIM][CAMP_MAX_GROUP_DIM];
+    double z[CAMP_MAX_GROUP_DIM], s[CAMP_MAX_GROUP_DIM];
     size_t i, j, k;
     for (i = 0; i < dim; ++i) {
         double pii = p[(first + i) * ld + first + i];
@@ -233,8 +265,8 @@ static int block_nees(const double *p, size_t ld, const double *e, size_t first,
 static int design_cycle(camp_block *b, int d, const mis_cycle_rec *r, size_t c, char *err,
                         size_t errlen)
 {
-    static const char *const gname[CAMP_N_GROUPS] = {"position", "velocity", "attitude",
-                                                     "clock", "altimeter"};
+    const char *gname[CAMP_MAX_GROUPS];
+    size_t gfirst[CAMP_MAX_GROUPS], gdim[CAMP_MAX_GROUPS], ng;
     const camp_design_layout *dl = &b->lay.d[d];
     const mis_design_rec *dr = &r->d[d];
     const igi_filter_estimate *e = dr->est;
@@ -245,10 +277,10 @@ static int design_cycle(camp_block *b, int d, const mis_cycle_rec *r, size_t c, 
     double ev[IGI_FILTER_MAX_STATES] = {0.0};
     const size_t n = dl->n;
     double *run = b->run;
-    size_t i, j;
-    int g;
+    size_t i, j, g;
     igi_status st;
-    if (dr->n != n || dr->filter == NULL) {
+    ng = camp_groups(mis_design_id(d), gname, gfirst, gdim);
+    if (dr->n != n || dr->filter == NULL || ng != dl->n_groups) {
         (void)snprintf(err, errlen, "filter %s: cycle record without its filter at t = %g s",
                        mis_design_letter(d), r->s->t_s);
         return MIS_ERR_RUN;
@@ -271,15 +303,15 @@ static int design_cycle(camp_block *b, int d, const mis_cycle_rec *r, size_t c, 
         run[dl->var + c * n + i] = var;
         run[dl->nees1 + c * n + i] = x * x / var;
     }
-    for (g = 0; g < CAMP_N_GROUPS; ++g) {
+    for (g = 0; g < ng; ++g) {
         double v = 0.0;
-        if (block_nees(p, n, ev, group_first[g], group_size(d, g), &v) != 0) {
+        if (block_nees(p, n, ev, gfirst[g], gdim[g], &v) != 0) {
             (void)snprintf(err, errlen, "filter %s: the %s block of the covariance is not "
                            "positive definite at t = %g s", mis_design_letter(d), gname[g],
                            r->s->t_s);
             return MIS_ERR_RUN;
         }
-        run[dl->nees_group + c * CAMP_N_GROUPS + (size_t)g] = v;
+        run[dl->nees_group + c * ng + g] = v;
     }
     for (j = 0; j < dr->n_mres; ++j) {
         const mis_meas_res *q = &dr->mres[j];
@@ -295,6 +327,11 @@ static int design_cycle(camp_block *b, int d, const mis_cycle_rec *r, size_t c, 
             run[dl->nis_prr + c] += nis;
             run[dl->n_prr + c] += 1.0;
         }
+    }
+    if (dr->baro != NULL && dr->baro->accepted) {
+        const igi_meas_result *q = dr->baro;
+        run[dl->nis_baro + c] += (double)q->residual * (double)q->residual / (double)q->innov_var;
+        run[dl->n_baro + c] += 1.0;
     }
     return MIS_OK;
 }
@@ -404,8 +441,14 @@ static void fill_row(const camp_block *b, uint64_t seed, double *row)
         row[f++] = if_n(st->jam_n, st->jam_min_dh);
         row[f++] = if_n(st->jam_n, st->jam_max_dh);
         row[f++] = if_n(st->jam_n, st->jam_peak_abs_dvz);
-        row[f++] = st->have_held ? (d == MIS_DESIGN_A ? st->held_alt1 : st->held_alt0)
-                                 : CAMP_NAN;
+        /* the held altimeter state: A's and D's e_hsf, B's e_bh, C's e_seff */
+        if (!st->have_held) {
+            row[f++] = CAMP_NAN;
+        } else if (mis_design_id(d) == IGI_DESIGN_A || mis_design_id(d) == IGI_DESIGN_D) {
+            row[f++] = st->held_alt1;
+        } else {
+            row[f++] = st->held_alt0;
+        }
         row[f++] = st->have_held ? st->end_jam_true_held : CAMP_NAN;
         row[f++] = sqrt(mis_safe_div(st->pre_sum_e2, n));
         row[f++] = sqrt(mis_safe_div(st->pre_sum_n2, n));

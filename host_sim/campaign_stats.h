@@ -10,14 +10,16 @@
  * and design D (n_D filter states; err = estimate - truth in the filter's
  * API units, mis_design_rec.tv; var = sigma^2 of the estimate):
  *   D.sum_err, D.sum_err2, D.sum_var, D.sum_nees1 = err^2 / var  [K][n_D];
- *   D.sum_nees_group [K][CAMP_N_GROUPS]: e_g^T P_gg^-1 e_g of each state
- *     group g (position, velocity, attitude, clock, altimeter) from the
+ *   D.sum_nees_group [K][n_groups(D)]: e_g^T P_gg^-1 e_g of each state
+ *     group g of the design (camp_groups: position, velocity, attitude,
+ *     clock, altimeter, and for design D accelerometer) from the
  *     covariance block of igi_filter_get_covariance (Cholesky of the block
  *     scaled to unit diagonal; a block that is not positive definite fails
  *     the run);
- *   D.sum_nis_pr, D.n_pr, D.sum_nis_prr, D.n_prr [K]: residual^2 /
- *     innov_var of every accepted pseudo-range / range-rate of the cycle,
- *     and their count;
+ *   D.sum_nis_pr, D.n_pr, D.sum_nis_prr, D.n_prr, D.sum_nis_baro, D.n_baro
+ *     [K]: residual^2 / innov_var of every accepted pseudo-range /
+ *     range-rate / baro altitude of the cycle, and their count (baro: 0
+ *     for a design the host feeds none);
  *   none.sum_err, none.sum_err2 [K][CAMP_N_NONE]: the unaided INS's dlon,
  *     dlat, dh, dve, dvn, dvz (truth states 1-6).
  * Not summed, from the first ok run (they do not depend on the seed):
@@ -43,7 +45,10 @@
 #define CAMP_ERR_ARG (-10)    /* a bad configuration (NULL, no design, count 0) */
 #define CAMP_ERR_NOMEM (-11)  /* out of memory */
 
-#define CAMP_N_GROUPS 5       /* position, velocity, attitude, clock, altimeter */
+/* NEES groups: position, velocity, attitude, clock, altimeter; design D
+ * also accelerometer (ab_x, ab_y). */
+#define CAMP_MAX_GROUPS 6
+#define CAMP_MAX_GROUP_DIM 3
 #define CAMP_N_NONE 6         /* dlon, dlat, dh, dve, dvn, dvz */
 
 /* Per-design figures of a run's row, in this order after "seed". */
@@ -57,8 +62,10 @@
 typedef struct camp_design_layout {
     size_t n;                             /* filter states */
     size_t err, err2, var, nees1;         /* [K_max][n] */
-    size_t nees_group;                    /* [K_max][CAMP_N_GROUPS] */
+    size_t n_groups;                      /* camp_groups of the design */
+    size_t nees_group;                    /* [K_max][n_groups] */
     size_t nis_pr, n_pr, nis_prr, n_prr;  /* [K_max] */
+    size_t nis_baro, n_baro;              /* [K_max] */
 } camp_design_layout;
 
 /* The layout of a buffer: the cycle arrays, then the sums. */
@@ -93,11 +100,20 @@ typedef struct camp_block {
     double onset[3];                      /* alt_ft, e_po_ft, e_hsf */
     double j0, j1;                        /* jamming window (NaN: none) */
     size_t n_fields;
-    const char *field[CAMP_MAX_FIELDS];   /* static names */
+    const char *field[CAMP_MAX_FIELDS];   /* names (static, or in field_buf) */
+    char field_buf[MIS_N_DESIGNS][CAMP_N_DESIGN_FIELDS][32];
     size_t n_runs_max, n_runs, n_ok;
     camp_run_status *runs;                /* [n_runs_max] */
     double *rows;                         /* [n_runs_max][n_fields] */
 } camp_block;
+
+/* The NEES groups of design id (the block header's "groups"; also the
+ * covariance analysis's): their number (0 for an unknown design), and for
+ * each group g below it its name, first filter state and dimension (the
+ * states first .. first + dim - 1; every dim <= CAMP_MAX_GROUP_DIM).
+ * Any of name, first, dim may be NULL. */
+size_t camp_groups(igi_design id, const char *name[CAMP_MAX_GROUPS],
+                   size_t first[CAMP_MAX_GROUPS], size_t dim[CAMP_MAX_GROUPS]);
 
 /* Set b up for up to n_runs runs of the designs on (at least one), with
  * k_max cycle rows at most (camp_cycles_max).  Returns MIS_OK,

@@ -31,8 +31,11 @@
  * firmware filter of each design on the noise-free nominal (INS = the true
  * path, every measurement equal to its prediction, so the estimate stays
  * 0) for Phi_f, Q_f, h, P^- and K, the truth's linear steps, H_t and T
- * (truth_linear.h, meas_linear.h, sources.h), the jamming windows; per
- * 5-s cycle it reads the statistics of e = x_hat - T x.
+ * (truth_linear.h, meas_linear.h, sources.h), the jamming windows, and for
+ * design D the baro altitude measurement of every cycle (in jamming too:
+ * the altimeter is not jammed) after the GPS ones, its truth row
+ * ml_baro_row, its noise the budget's "baro noise"; per 5-s cycle it
+ * reads the statistics of e = x_hat - T x.
  *
  * Return codes: COV_OK 0; COV_ERR_ARG -1 (NULL, a dimension 0 or too
  * large, an index out of range); COV_ERR_NOMEM -2; COV_ERR_NUMERIC -3 (the
@@ -62,8 +65,9 @@
 #define COV_MAX_SOURCES 4096
 #define COV_MAX_ROWS (COV_MAX_NF + COV_MAX_NX)
 
-/* NEES groups of the filter states (as the campaign block's). */
-#define COV_N_GROUPS 5
+/* NEES groups of the filter states (as the campaign block's, camp_groups:
+ * five for A, B, C, six for D). */
+#define COV_MAX_GROUPS 6
 /* The unaided INS's outputs: truth dlon, dlat, dh, dve, dvn, dvz. */
 #define COV_N_NONE 6
 
@@ -180,11 +184,12 @@ typedef struct cov_run_cfg {
 typedef struct cov_design_out {
     int on;
     size_t n;                 /* filter states */
+    size_t n_groups;          /* NEES groups (camp_groups) */
     double *mean_err;         /* [K][n] mean of e = x_hat - T x */
     double *var_src;          /* [K][S][n] each source's share of var e_i */
     double *var_total;        /* [K][n] from the total covariance */
     double *filter_var;       /* [K][n] the filter's own P_ii */
-    double *nees_pred;        /* [K][COV_N_GROUPS] E[e_g^T P_g^-1 e_g], mean included */
+    double *nees_pred;        /* [K][n_groups] E[e_g^T P_g^-1 e_g], mean included */
     double *mean_err_before, *var_total_before, *filter_var_before, *nees_pred_before;
     double *real_err;         /* [K][n] with cfg.draw: the error of that noise-free
                                  realization (mean + sum d_s of the columns); else NULL */

@@ -1,10 +1,11 @@
 /*
  * cov_main.c -- igi-covariance, the covariance analysis and error budget
- * of a scenario (docs/covariance.md): designs A, B, C of one scenario (with
+ * of a scenario (docs/covariance.md): designs A, B, C, D of one scenario (with
  * its --set overrides) and one linearization, flown once by the engine
  * (cov_engine.h), into one file of the campaign block's framing:
  *     line 1 "IGICOV 1\n";
- *     line 2 one JSON object, the header, on one line, then "\n";
+ *     line 2 one JSON object, the header (version 2: the groups per design,
+ *     as the campaign block's), on one line, then "\n";
  *     then the arrays, little-endian IEEE-754 binary64, concatenated in the
  *     header's "arrays" order, each row-major; an array's "offset" is in
  *     bytes from the first byte after line 2.
@@ -51,7 +52,8 @@ static const char usage_text[] =
     "  --scenario FILE       mission scenario (YAML, docs/scenario.md)\n"
     "  --set KEY=VALUE       scenario override (repeatable, in order; docs/scenario.md)\n"
     "  --linearization L     legacy | best_estimate\n"
-    "  --designs LIST        A, B, C or a comma list of them in that order (A,B,C)\n"
+    "  --designs LIST        A, B, C, D or a comma list of them in that order\n"
+    "                        (A,B,C,D; D is igi's design, not the report's)\n"
     "  --out FILE|-          the output file (written to FILE.tmp, then renamed),\n"
     "                        or - for stdout\n"
     "  --quiet               no progress on stderr\n"
@@ -170,11 +172,11 @@ static size_t list_arrays(const cov_result *r, arr_desc *a)
         add_arr(a, &n, pre, "var_src", o->var_src, k, S, o->n);
         add_arr(a, &n, pre, "var_total", o->var_total, k, o->n, 0);
         add_arr(a, &n, pre, "filter_var", o->filter_var, k, o->n, 0);
-        add_arr(a, &n, pre, "nees_pred", o->nees_pred, k, COV_N_GROUPS, 0);
+        add_arr(a, &n, pre, "nees_pred", o->nees_pred, k, o->n_groups, 0);
         add_arr(a, &n, pre, "mean_err_before", o->mean_err_before, k, o->n, 0);
         add_arr(a, &n, pre, "var_total_before", o->var_total_before, k, o->n, 0);
         add_arr(a, &n, pre, "filter_var_before", o->filter_var_before, k, o->n, 0);
-        add_arr(a, &n, pre, "nees_pred_before", o->nees_pred_before, k, COV_N_GROUPS, 0);
+        add_arr(a, &n, pre, "nees_pred_before", o->nees_pred_before, k, o->n_groups, 0);
     }
     add_arr(a, &n, "", "none.mean_err", r->none_mean, k, COV_N_NONE, 0);
     add_arr(a, &n, "", "none.var_src", r->none_var_src, k, S, COV_N_NONE);

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "campaign_stats.h"
 #include "measurements.h"
 #include "mission_designs.h"
 #include "mission_limits.h"
@@ -17,31 +18,31 @@
 
 #define NX TS_COUNT
 #define NF_MAX IGI_FILTER_MAX_STATES
-#define MAX_SOURCES (2 * TS_COUNT + 2)
+#define MAX_SOURCES (2 * TS_COUNT + 3)
 
-/* The state groups of the NEES (as the campaign block's "groups"). */
-static size_t group_states(int d, int g, size_t idx[3])
+/* The states of NEES group g of design d (as the campaign block's "groups",
+ * camp_groups); 0 past the design's groups. */
+static size_t group_states(int d, size_t g, size_t idx[CAMP_MAX_GROUP_DIM])
 {
-    static const size_t start[4] = {0, 3, 6, 9};
-    static const size_t len[4] = {3, 3, 3, 2};
-    size_t i;
-    if (g < 4) {
-        for (i = 0; i < len[g]; ++i) {
-            idx[i] = start[g] + i;
-        }
-        return len[g];
+    size_t first[CAMP_MAX_GROUPS], dim[CAMP_MAX_GROUPS], i;
+    const size_t ng = camp_groups(mis_design_id(d), NULL, first, dim);
+    if (g >= ng) {
+        return 0;
     }
-    idx[0] = IGI_ST_ALT0;
-    idx[1] = IGI_ST_ALT1;
-    return d == MIS_DESIGN_A ? 2 : 1;
+    for (i = 0; i < dim[g]; ++i) {
+        idx[i] = first[g] + i;
+    }
+    return dim[g];
 }
+
 
 /* E[e_g^T P_g^-1 e_g] = tr(P_g^-1 (C_g + m_g m_g^T)), P_g scaled to unit
  * diagonal and Cholesky-factored.  COV_OK or COV_ERR_NUMERIC. */
 static int nees_group(const double *P, size_t ldp, const double *ce, size_t n, const double *m,
                       const size_t *idx, size_t ng, double *out)
 {
-    double L[3][3], S[3][3], sc[3], tr = 0.0;
+    double L[CAMP_MAX_GROUP_DIM][CAMP_MAX_GROUP_DIM], S[CAMP_MAX_GROUP_DIM][CAMP_MAX_GROUP_DIM];
+    double sc[CAMP_MAX_GROUP_DIM], tr = 0.0;
     size_t i, j, k;
     for (i = 0; i < ng; ++i) {
         const double v = P[idx[i] * ldp + idx[i]];
@@ -71,7 +72,7 @@ static int nees_group(const double *P, size_t ldp, const double *ce, size_t n, c
     }
     /* tr(P^-1 S) = sum_j (P^-1 s_j)_j */
     for (j = 0; j < ng; ++j) {
-        double y[3];
+        double y[CAMP_MAX_GROUP_DIM];
         for (i = 0; i < ng; ++i) {   /* L y = s_j */
             double acc = S[i][j];
             for (k = 0; k < i; ++k) {
@@ -145,11 +146,11 @@ static int alloc_result(cov_result *res, size_t k_max, size_t n_src, int draw)
         o->var_src = calloc(k_max * n_src * n, sizeof(double));
         o->var_total = calloc(k_max * n, sizeof(double));
         o->filter_var = calloc(k_max * n, sizeof(double));
-        o->nees_pred = calloc(k_max * COV_N_GROUPS, sizeof(double));
+        o->nees_pred = calloc(k_max * o->n_groups, sizeof(double));
         o->mean_err_before = calloc(k_max * n, sizeof(double));
         o->var_total_before = calloc(k_max * n, sizeof(double));
         o->filter_var_before = calloc(k_max * n, sizeof(double));
-        o->nees_pred_before = calloc(k_max * COV_N_GROUPS, sizeof(double));
+        o->nees_pred_before = calloc(k_max * o->n_groups, sizeof(double));
         ok = o->mean_err && o->var_src && o->var_total && o->filter_var && o->nees_pred &&
              o->mean_err_before && o->var_total_before && o->filter_var_before &&
              o->nees_pred_before;
@@ -175,7 +176,7 @@ typedef struct cov_ctx {
     int noise_mat[TL_MAX_NOISE];     /* matrix source of each noise column */
     int col_of_src[MAX_SOURCES];     /* column index, or -1 */
     int mat_of_src[MAX_SOURCES];     /* matrix index, or -1 */
-    int mat_pr, mat_rr;              /* the measurement noises' matrices */
+    int mat_pr, mat_rr, mat_baro;    /* the measurement noises' matrices */
     size_t n_col, n_mat;
     meas_cfg mcfg;
     int sat_ids[MIS_N_SATS];
@@ -195,7 +196,7 @@ static int map_sources(cov_ctx *x, const int drawn_state[TS_COUNT], int n_drawn)
     cov_result *res = x->res;
     size_t s;
     int j;
-    x->mat_pr = x->mat_rr = -1;
+    x->mat_pr = x->mat_rr = x->mat_baro = -1;
     for (s = 0; s < res->n_src; ++s) {
         const budget_source *b = &res->src[s];
         x->col_of_src[s] = x->mat_of_src[s] = -1;
@@ -211,14 +212,16 @@ static int map_sources(cov_ctx *x, const int drawn_state[TS_COUNT], int n_drawn)
             if (b->kind == SRC_K_MEAS) {
                 if (strcmp(b->name, "pr noise") == 0) {
                     x->mat_pr = x->mat_of_src[s];
+                } else if (strcmp(b->name, "baro noise") == 0) {
+                    x->mat_baro = x->mat_of_src[s];
                 } else {
                     x->mat_rr = x->mat_of_src[s];
                 }
             }
         }
     }
-    if (x->mat_pr < 0 || x->mat_rr < 0) {
-        return fail(x, "the budget has no pr or rr noise source", 0);
+    if (x->mat_pr < 0 || x->mat_rr < 0 || x->mat_baro < 0) {
+        return fail(x, "the budget has no pr, rr or baro noise source", 0);
     }
     for (j = 0; j < x->tl->n_noise; ++j) {
         const int st = tl_noise_state(x->tl, j);
@@ -387,6 +390,7 @@ static int setup(cov_ctx *x)
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         res->d[d].on = x->ds.d[d].on;
         res->d[d].n = x->ds.d[d].on ? x->ds.d[d].n : 0;
+        res->d[d].n_groups = x->ds.d[d].on ? camp_groups(mis_design_id(d), NULL, NULL, NULL) : 0;
     }
     k_max = (size_t)(x->path.traj[x->path.n_samples - 1].t_s / sc->meas_interval_s) + 2;
     if (alloc_result(res, k_max, n_src, x->cfg->draw != NULL) != COV_OK) {
@@ -416,8 +420,7 @@ static int record(cov_ctx *x, size_t k, int after)
         cov_design_out *o = &res->d[d];
         const size_t n = o->n, nn = NX + n;
         igi_real p[NF_MAX * NF_MAX];
-        size_t i, src;
-        int g;
+        size_t i, src, g;
         igi_status st;
         if (!o->on) {
             continue;
@@ -467,14 +470,14 @@ static int record(cov_ctx *x, size_t k, int after)
                 }
             }
         }
-        for (g = 0; g < COV_N_GROUPS; ++g) {
-            size_t idx[3], ng = group_states(d, g, idx);
+        for (g = 0; g < o->n_groups; ++g) {
+            size_t idx[CAMP_MAX_GROUP_DIM], ng = group_states(d, g, idx);
             double v = 0.0;
             rc = nees_group(P, n, ce, n, mean, idx, ng, &v);
             if (rc != COV_OK) {
-                return fail(x, "a filter group's covariance is not positive definite", g);
+                return fail(x, "a filter group's covariance is not positive definite", (int)g);
             }
-            (after ? o->nees_pred : o->nees_pred_before)[k * COV_N_GROUPS + (size_t)g] = v;
+            (after ? o->nees_pred : o->nees_pred_before)[k * o->n_groups + g] = v;
         }
         if (after && first) {
             /* the unaided INS: truth dlon, dlat, dh, dve, dvn, dvz */
@@ -643,6 +646,66 @@ static int measurements(cov_ctx *x, const sim_traj_sample *s)
     return MIS_OK;
 }
 
+/* The cycle's baro altitude measurement (after the GPS ones, in jamming
+ * too) of every design that takes it: the truth row of z = dhb_true - dh +
+ * n (ml_baro_row), the filter's gradient (igi_filter_predict_baro: the row
+ * h = [-1 at dh, the design's dhb coefficients]), P^- and the gain into the
+ * core, then the nominal filter's update with z its prediction (0). */
+static int baro_measurement(cov_ctx *x, const sim_traj_sample *s)
+{
+    const double sb = x->cfg->sc->sigma_baro_ft;
+    double ht[TS_COUNT];
+    int d, rc;
+    if (ml_baro_row(s, ht) != ML_OK) {
+        return fail(x, "ml_baro_row failed", 0);
+    }
+    for (d = 0; d < MIS_N_DESIGNS; ++d) {
+        mis_design_run *r = &x->ds.d[d];
+        igi_real h[NF_MAX], zhat, p[NF_MAX * NF_MAX];
+        double hd[NF_MAX], kd[NF_MAX], sv, rf;
+        igi_meas_result out;
+        size_t i, l, n = r->n;
+        igi_status st;
+        if (!r->on || !mis_design_takes_baro(d)) {
+            continue;
+        }
+        st = igi_filter_predict_baro(&r->f, h, &zhat);
+        if (st == IGI_OK) {
+            st = igi_filter_get_covariance(&r->f, p, NF_MAX);
+        }
+        if (st != IGI_OK) {
+            return fail(x, "the nominal filter's baro prediction or covariance failed", (int)st);
+        }
+        x->res->max_abs_estimate = fmax(x->res->max_abs_estimate, fabs((double)zhat));
+        rf = (double)r->cfg.sigma_baro_ft * (double)r->cfg.sigma_baro_ft;
+        sv = rf;
+        for (i = 0; i < n; ++i) {
+            double acc = 0.0;
+            hd[i] = (double)h[i];
+            for (l = 0; l < n; ++l) {
+                acc += (double)p[i * NF_MAX + l] * (double)h[l];
+            }
+            kd[i] = acc;   /* P h */
+        }
+        for (i = 0; i < n; ++i) {
+            sv += hd[i] * kd[i];
+        }
+        for (i = 0; i < n; ++i) {
+            kd[i] /= sv;   /* K = P^- h^T / (h P^- h^T + R) */
+        }
+        rc = cov_core_measure(&x->core[d], ht, hd, kd, rf, sb * sb, x->mat_baro);
+        if (rc != COV_OK) {
+            return fail(x, "cov_core_measure failed", rc);
+        }
+        /* the nominal: z equal to the prediction (0) at the filter's time */
+        st = igi_filter_baro_altitude(&r->f, r->f.nav.t_us, zhat, &out);
+        if (st != IGI_OK) {
+            return fail(x, "the nominal filter refused the baro measurement", (int)st);
+        }
+    }
+    return MIS_OK;
+}
+
 static int fly(cov_ctx *x)
 {
     const sim_scenario *sc = x->cfg->sc;
@@ -710,6 +773,9 @@ static int fly(cov_ctx *x)
             }
             if (rc == MIS_OK && !jammed) {
                 rc = measurements(x, s);
+            }
+            if (rc == MIS_OK) {
+                rc = baro_measurement(x, s);
             }
             if (rc == MIS_OK) {
                 rc = record(x, row, 1);

@@ -101,12 +101,31 @@ int ml_rows(const constellation *c, const sim_traj_sample *s, int sat_id,
     return ML_OK;
 }
 
+int ml_baro_row(const sim_traj_sample *s, double h_t[TS_COUNT])
+{
+    int i;
+    if (s == NULL || h_t == NULL || !finite_d(s->alt_ft) || !finite_d(s->speed_fps) ||
+        !finite_d(s->v_enu_fps[2])) {
+        return ML_ERR_ARG;
+    }
+    for (i = 0; i < TS_COUNT; ++i) {
+        h_t[i] = 0.0;
+    }
+    /* z = delta h_b - dh, delta h_b of Eq. 2-6 as truth_baro_error forms it */
+    h_t[TS_EPO] = 1.0;
+    h_t[TS_EHSF] = s->alt_ft;
+    h_t[TS_CSP] = s->speed_fps * s->speed_fps;
+    h_t[TS_TAUB] = -s->v_enu_fps[2];
+    h_t[TS_DH] = -1.0;
+    return ML_OK;
+}
+
 int ml_filter_truth_matrix(int d, const sim_traj_sample *s,
                            double T[IGI_FILTER_MAX_STATES][TS_COUNT])
 {
     double x[TS_COUNT], tv[IGI_FILTER_MAX_STATES], extra;
     int i, j;
-    if (s == NULL || T == NULL || d < MIS_DESIGN_A || d > MIS_DESIGN_C ||
+    if (s == NULL || T == NULL || d < MIS_DESIGN_A || d >= MIS_N_DESIGNS ||
         !finite_d(s->alt_ft) || s->alt_ft == 0.0) {
         return ML_ERR_ARG;
     }

@@ -14,11 +14,16 @@
  *    the second term of z_rr the change of the line of sight (measurements.h),
  *    the third the rotation of the indicated velocity at the indicated
  *    position.  Satellite position and velocity from constellation_sat_ecef.
+ *  - ml_baro_row: the row of the baro altitude measurement z = h_baro -
+ *    h_INS = delta h_b - dh (+ noise), delta h_b the altimeter error of
+ *    Eq. 2-6 (truth_baro_error: e_po + h e_hsf + c_sp v^2 - tau_b vz):
+ *    TS_EPO 1, TS_EHSF h, TS_CSP v^2, TS_TAUB -vz, TS_DH -1, h, v (the
+ *    speed) and vz of the true sample.
  *  - ml_filter_truth_matrix: the matrix T with tv = T x of mis_filter_truth
  *    (mission_record.h), the truth of each filter state in its API units.
  *
  * Status codes: ML_OK 0; ML_ERR_ARG -1 (NULL, non-finite sample, satellite id
- * outside 0..CONST_NSAT-1, design outside A..C, altitude 0 for the matrix:
+ * outside 0..CONST_NSAT-1, design outside A..D, altitude 0 for the matrix:
  * design C's e_seff divides by h).
  */
 #ifndef IGI_SIM_MEAS_LINEAR_H
@@ -37,8 +42,13 @@
 int ml_rows(const constellation *c, const sim_traj_sample *s, int sat_id,
             double h_pr[TS_COUNT], double h_rr[TS_COUNT]);
 
+/* The row h_t (TS_COUNT, ft per state unit) of the baro altitude
+ * measurement at the true sample s (above).  Returns ML_OK or ML_ERR_ARG
+ * (NULL, a non-finite altitude, speed or vertical velocity). */
+int ml_baro_row(const sim_traj_sample *s, double h_t[TS_COUNT]);
+
 /* T (rows 0..IGI_FILTER_MAX_STATES-1; rows of states design d does not have
- * are 0) with tv = T x for design d (MIS_DESIGN_A..C) at sample s, tv as
+ * are 0) with tv = T x for design d (MIS_DESIGN_A..D) at sample s, tv as
  * mis_filter_truth gives it.  mis_filter_truth is linear in x, so T is found
  * exactly by applying it to each unit vector.  Returns ML_OK or ML_ERR_ARG. */
 int ml_filter_truth_matrix(int d, const sim_traj_sample *s,

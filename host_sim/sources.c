@@ -98,5 +98,6 @@ size_t budget_sources(const tl_ctx *c, budget_source out[], size_t cap)
     }
     put(out, cap, n++, "pr noise", group_names[9], SRC_K_MEAS, -1);
     put(out, cap, n++, "rr noise", group_names[9], SRC_K_MEAS, -1);
+    put(out, cap, n++, "baro noise", group_names[9], SRC_K_MEAS, -1);
     return n;
 }

@@ -6,10 +6,12 @@
  *      columns of tl_initial's M (state order);
  *   2. each driving noise of a step (SRC_K_NOISE), in the order of the
  *      columns of tl_step's gamma (truth_step's draws);
- *   3. the pseudo-range noise and the range-rate noise (SRC_K_MEAS).
+ *   3. the pseudo-range noise, the range-rate noise and the baro altitude
+ *      measurement's noise (SRC_K_MEAS; the last reaches design D alone, the
+ *      only design the host feeds the baro measurement).
  * Names: the scenario's state names (docs/scenario.md), with " (initial)" or
  * " (noise)" appended when the state has both a drawn initial value and a
- * driving noise; "pr noise", "rr noise".
+ * driving noise; "pr noise", "rr noise", "baro noise".
  * Groups: "initial navigation" (dlon .. eps_z, da_hat), "gyro" (DXf .. ZGy),
  * "accelerometer" (ABx .. ZAy), "gravity" (dge, dgn, dgz),
  * "altimeter e_po", "altimeter e_hsf", "altimeter c_sp", "altimeter tau_b",
@@ -35,7 +37,7 @@ typedef struct budget_source {
 } budget_source;
 
 /* The budget's sources of c into out[0 .. min(n, cap) - 1], n the number
- * returned (n_drawn + n_noise + 2); out may be NULL when cap is 0 (to ask
+ * returned (n_drawn + n_noise + 3); out may be NULL when cap is 0 (to ask
  * for n).  Returns 0 when c is NULL. */
 size_t budget_sources(const tl_ctx *c, budget_source out[], size_t cap);
 

@@ -64,6 +64,7 @@ static camp_run_cfg cfg_of(uint64_t first, size_t count)
     c.scenario_path = SHORT;
     c.sc = &sc;
     c.design_on[MIS_DESIGN_A] = c.design_on[MIS_DESIGN_B] = c.design_on[MIS_DESIGN_C] = 1;
+    c.design_on[MIS_DESIGN_D] = 1;
     c.lin = IGI_LIN_BEST_ESTIMATE;
     c.seed_first = first;
     c.seed_count = count;
@@ -97,9 +98,9 @@ static void test_run_on_a_path_made_once_is_the_run_that_makes_its_own(void)
     mis_consumer c;
     int d;
     TEST_ASSERT_EQUAL_INT(MIS_OK,
-                          camp_block_init(&b1, (const int[MIS_N_DESIGNS]){1, 1, 1}, 20, 1));
+                          camp_block_init(&b1, (const int[MIS_N_DESIGNS]){1, 1, 1, 1}, 20, 1));
     TEST_ASSERT_EQUAL_INT(MIS_OK,
-                          camp_block_init(&b2, (const int[MIS_N_DESIGNS]){1, 1, 1}, 20, 2));
+                          camp_block_init(&b2, (const int[MIS_N_DESIGNS]){1, 1, 1, 1}, 20, 2));
     mission_default_opts(&o);
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         o.run_design[d] = 1;
@@ -165,8 +166,9 @@ typedef struct own_sums {
     size_t k;
     double err[MAXK][IGI_FILTER_MAX_STATES], err2[MAXK][IGI_FILTER_MAX_STATES];
     double var[MAXK][IGI_FILTER_MAX_STATES], nees1[MAXK][IGI_FILTER_MAX_STATES];
-    double nees_grp[MIS_N_DESIGNS][MAXK][CAMP_N_GROUPS];   /* every design's groups */
+    double nees_grp[MIS_N_DESIGNS][MAXK][CAMP_MAX_GROUPS];   /* every design's groups */
     double nis_pr[MAXK], n_pr[MAXK], nis_prr[MAXK], n_prr[MAXK];
+    double nis_baro[MAXK], n_baro[MAXK];                      /* design D's */
     double t[MAXK], none_dh[MAXK];
 } own_sums;
 
@@ -215,13 +217,16 @@ static double explicit_nees(const igi_real *p, size_t ld, const double *e, size_
 }
 
 /* The groups' first state and dimension (position, velocity, attitude,
- * clock, altimeter: A e_po, e_hsf; B e_bh; C e_seff). */
-static void group_span(int d, size_t g, size_t *first, size_t *dim)
+ * clock, altimeter: A, D e_po, e_hsf; B e_bh; C e_seff; D's accelerometer
+ * ab_x, ab_y); their number. */
+static size_t group_span(int d, size_t g, size_t *first, size_t *dim)
 {
-    static const size_t f[CAMP_N_GROUPS] = {0, 3, 6, 9, 15};
-    static const size_t n[CAMP_N_GROUPS] = {3, 3, 3, 2, 2};
+    static const size_t f[CAMP_MAX_GROUPS] = {0, 3, 6, 9, 15, 17};
+    static const size_t n[CAMP_MAX_GROUPS] = {3, 3, 3, 2, 2, 2};
+    const int two_alt = d == MIS_DESIGN_A || d == MIS_DESIGN_D;
     *first = f[g];
-    *dim = (g == 4 && d != MIS_DESIGN_A) ? 1u : n[g];
+    *dim = (g == 4 && !two_alt) ? 1u : n[g];
+    return d == MIS_DESIGN_D ? 6u : 5u;
 }
 
 static int own_cycle(void *ctx, const mis_cycle_rec *r, char *e, size_t elen)
@@ -253,10 +258,11 @@ static int own_cycle(void *ctx, const mis_cycle_rec *r, char *e, size_t elen)
         if (igi_filter_get_covariance(q->filter, p, q->n) != IGI_OK) {
             return MIS_ERR_RUN;
         }
-        for (g = 0; g < CAMP_N_GROUPS; ++g) {
+        for (g = 0; g < CAMP_MAX_GROUPS; ++g) {
             size_t first, dim;
-            group_span(d, g, &first, &dim);
-            o->nees_grp[d][c][g] = explicit_nees(p, q->n, ev, first, dim);
+            if (g < group_span(d, g, &first, &dim)) {
+                o->nees_grp[d][c][g] = explicit_nees(p, q->n, ev, first, dim);
+            }
         }
     }
     for (i = 0; i < dr->n_mres; ++i) {
@@ -271,6 +277,13 @@ static int own_cycle(void *ctx, const mis_cycle_rec *r, char *e, size_t elen)
         } else {
             o->nis_prr[c] += nis;
             o->n_prr[c] += 1.0;
+        }
+    }
+    {
+        const igi_meas_result *q = r->d[MIS_DESIGN_D].baro;
+        if (q != NULL && q->accepted) {
+            o->nis_baro[c] += (double)q->residual * (double)q->residual / (double)q->innov_var;
+            o->n_baro[c] += 1.0;
         }
     }
     o->t[c] = r->s->t_s;
@@ -312,13 +325,19 @@ static void test_one_seed_block_sums_are_the_runs_own_values(void)
         }
         for (d = 0; d < MIS_N_DESIGNS; ++d) {   /* every group of every design */
             const camp_design_layout *gl = &b1.lay.d[d];
-            for (g = 0; g < CAMP_N_GROUPS; ++g) {
+            size_t first, dim, ng = group_span(d, 0, &first, &dim);
+            EQ_SIZE(ng, gl->n_groups);
+            for (g = 0; g < ng; ++g) {
                 double want = own.nees_grp[d][k][g];
                 TEST_ASSERT_TRUE(want > 0.0);
-                TEST_ASSERT_DOUBLE_WITHIN(1e-9 * want, want,
-                                          s[gl->nees_group + k * CAMP_N_GROUPS + g]);
+                TEST_ASSERT_DOUBLE_WITHIN(1e-9 * want, want, s[gl->nees_group + k * ng + g]);
             }
+            /* the baro NIS: D's, every cycle (jamming too); none for A, B, C */
+            TEST_ASSERT_EQUAL_DOUBLE(d == MIS_DESIGN_D ? own.nis_baro[k] : 0.0,
+                                     s[gl->nis_baro + k]);
+            TEST_ASSERT_EQUAL_DOUBLE(d == MIS_DESIGN_D ? 1.0 : 0.0, s[gl->n_baro + k]);
         }
+        TEST_ASSERT_TRUE(own.nis_baro[k] > 0.0);
         TEST_ASSERT_EQUAL_DOUBLE(own.nis_pr[k], s[dl->nis_pr + k]);
         TEST_ASSERT_EQUAL_DOUBLE(own.n_pr[k], s[dl->n_pr + k]);
         TEST_ASSERT_EQUAL_DOUBLE(own.nis_prr[k], s[dl->nis_prr + k]);
@@ -432,7 +451,7 @@ static void test_block_file_is_magic_header_line_and_the_arrays_that_follow(void
     FILE *fp;
     char line[64];
     long header_end, size;
-    size_t total = 0, d_states = 17 + 16 + 16;
+    size_t total = 0, d_states = 17 + 16 + 16 + 19;
     int ch;
     run_block(&b1, 1, 2, NULL);
     camp_run_meta(&c, &meta);
@@ -453,8 +472,9 @@ static void test_block_file_is_magic_header_line_and_the_arrays_that_follow(void
     TEST_ASSERT_EQUAL_INT(0, fseek(fp, 0, SEEK_END));
     size = ftell(fp);
     TEST_ASSERT_EQUAL_INT(0, fclose(fp));
-    /* 4 cycle arrays, per design 4 [K][n] + [K][5] + 4 [K], none 2 [K][6], runs */
-    total = b1.k * (4 + 4 * d_states + 3 * (5 + 4) + 2 * 6) + 2 * b1.n_fields;
+    /* 4 cycle arrays, per design 4 [K][n] + [K][groups: 5, D 6] + 6 [K], none
+     * 2 [K][6], runs */
+    total = b1.k * (4 + 4 * d_states + 3 * (5 + 6) + (6 + 6) + 2 * 6) + 2 * b1.n_fields;
     EQ_SIZE(total * sizeof(double), size - header_end);
     TEST_ASSERT_EQUAL_INT(0, remove(path));
 }

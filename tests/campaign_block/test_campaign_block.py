@@ -23,7 +23,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 SHORT = os.path.join(ROOT, "tests", "cli", "data", "short_mission.yaml")
 MAGIC = b"IGICAMP 1\n"
 DESIGNS = ["A", "B", "C"]
-N_STATES = {"A": 17, "B": 16, "C": 16}
+N_STATES = {"A": 17, "B": 16, "C": 16, "D": 19}
 # The block's per-run figures and the summary.json key (per design) they are.
 DESIGN_FIGURES = {
     "jam_peak_abs_dh_ft": "jam_peak_abs_dh_ft",
@@ -114,43 +114,52 @@ def close(a, b, rel, abs_tol=0.0):
 
 def case_header_parses_and_arrays_are_consistent(exe, sim, work):
     out = os.path.join(work, "b.blk")
-    p = run(exe, worker_args(out, seeds="5:3", designs="A,C"))
+    p = run(exe, worker_args(out, seeds="5:3", designs="A,C,D"))
     check(p.returncode == 0, "exit %d: %s" % (p.returncode, p.stderr))
     check(not os.path.exists(out + ".tmp"), "the temporary is left behind")
     h, arr = read_block(out)
-    check(h["format"] == "igi-campaign-block" and h["version"] == 1, "format/version")
+    check(h["format"] == "igi-campaign-block" and h["version"] == 2, "format/version")
     check(h["precision"] in ("double", "float"), "precision %r" % h["precision"])
     v = run(exe, ["--version"])
     check(v.returncode == 0 and v.stdout.decode() == "igi-campaign-block %s %s\n"
           % (h["software_version"], h["precision"]), "--version %r" % v.stdout)
     check(h["scenario"] == SHORT and h["sets"] == [], "scenario/sets as given")
     check(h["linearization"] == "best_estimate", "linearization")
-    check(h["designs"] == ["A", "C"], "designs %r" % h["designs"])
+    check(h["designs"] == ["A", "C", "D"], "designs %r" % h["designs"])
     check((h["seed_first"], h["seed_count"], h["n_ok"]) == (5, 3, 3), "seeds / n_ok")
     check([r["seed"] for r in h["runs"]] == [5, 6, 7], "runs in seed order")
     check(all(r["status"] == "ok" and r["error"] is None for r in h["runs"]), "runs ok")
     check(h["n_cycles"] == 12, "n_cycles %r" % h["n_cycles"])
     check(h["windows"] == {"pre_jam_start_s": 100, "jam": [[40, 50]]} or
           h["windows"]["jam"] == [[40, 50]], "windows %r" % h["windows"])
-    check(sorted(h["states"]) == ["A", "C"], "states of the designs run")
+    check(sorted(h["states"]) == ["A", "C", "D"], "states of the designs run")
     check(len(h["states"]["A"]) == 17 and h["states"]["A"][0] == "dlon" and
-          h["states"]["A"][16] == "e_hsf" and h["states"]["C"][15] == "e_seff", "state names")
-    check(h["groups"]["altimeter"] == {"A": [15, 16], "C": [15]}, "altimeter groups")
-    check(h["groups"]["clock"] == [9, 10], "clock group")
+          h["states"]["A"][16] == "e_hsf" and h["states"]["C"][15] == "e_seff" and
+          h["states"]["D"][15:] == ["e_po", "e_hsf", "ab_x", "ab_y"], "state names")
+    common = [("position", [0, 1, 2]), ("velocity", [3, 4, 5]), ("attitude", [6, 7, 8]),
+              ("clock", [9, 10])]
+    check(list(h["groups"]["A"].items()) == common + [("altimeter", [15, 16])] and
+          list(h["groups"]["C"].items()) == common + [("altimeter", [15])] and
+          list(h["groups"]["D"].items()) == common + [("altimeter", [15, 16]),
+                                                      ("accelerometer", [17, 18])],
+          "groups per design %r" % h["groups"])
     names = [a["name"] for a in h["arrays"]]
     per = ["sum_err", "sum_err2", "sum_var", "sum_nees1", "sum_nees_group", "sum_nis_pr",
-           "n_pr", "sum_nis_prr", "n_prr"]
+           "n_pr", "sum_nis_prr", "n_prr", "sum_nis_baro", "n_baro"]
     want = (["cycle_t_s", "cycle_jammed", "cycle_ft_per_rad_e", "cycle_ft_per_rad_n"] +
-            ["A." + x for x in per] + ["C." + x for x in per] +
+            ["A." + x for x in per] + ["C." + x for x in per] + ["D." + x for x in per] +
             ["none.sum_err", "none.sum_err2", "runs"])
     check(names == want, "array order %r" % names)
     k = 12
-    for d in ("A", "C"):
+    for d in ("A", "C", "D"):
         n = N_STATES[d]
         for x in ("sum_err", "sum_err2", "sum_var", "sum_nees1"):
             check(arr[d + "." + x][0] == [k, n], "%s.%s shape" % (d, x))
-        check(arr[d + ".sum_nees_group"][0] == [k, 5], "nees_group shape")
+        check(arr[d + ".sum_nees_group"][0] == [k, 6 if d == "D" else 5], "nees_group shape")
         check(arr[d + ".n_pr"][0] == [k], "n_pr shape")
+        # the baro measurement: D's alone, every cycle of the three runs (jamming too)
+        check(arr[d + ".n_baro"][1] == [3.0 if d == "D" else 0.0] * k,
+              "%s baro counts %r" % (d, arr[d + ".n_baro"][1]))
     check(arr["none.sum_err"][0] == [k, 6], "none shape")
     fields = h["run_fields"]
     check(arr["runs"][0] == [3, len(fields)], "runs shape")
@@ -328,7 +337,7 @@ USAGE = [
     ({}, ["--quiet", "--quiet"], "--quiet"),                # given twice
     ({"--designs": "B,A"}, [], "--designs"),
     ({"--designs": None}, ["--designs=A,A"], "--designs"),
-    ({"--designs": "D"}, [], "--designs"),
+    ({"--designs": "E"}, [], "--designs"),
     ({"--designs": "A,"}, [], "--designs"),
     ({"--designs": "AB"}, [], "--designs"),
     ({"--linearization": "exact"}, [], "--linearization"),

@@ -495,7 +495,7 @@ static void test_filter_truth_matrix_reproduces_mis_filter_truth(void)
     for (i = 0; i < TS_COUNT; ++i) {
         x[i] = state_scale(i) * rng_gauss(&r);
     }
-    for (d = MIS_DESIGN_A; d <= MIS_DESIGN_C; ++d) {
+    for (d = MIS_DESIGN_A; d < MIS_N_DESIGNS; ++d) {
         TEST_ASSERT_EQUAL_INT(ML_OK, ml_filter_truth_matrix(d, smp, T));
         mis_filter_truth(d, smp, x, 0.0, tv, &extra);
         for (i = 0; i < IGI_FILTER_MAX_STATES; ++i) {
@@ -519,18 +519,73 @@ static void test_filter_truth_matrix_reproduces_mis_filter_truth(void)
     TEST_ASSERT_EQUAL_DOUBLE(0.0, T[IGI_ST_ALT1][TS_EHSF]);
     TEST_ASSERT_EQUAL_INT(ML_OK, ml_filter_truth_matrix(MIS_DESIGN_C, smp, T));
     TEST_ASSERT_EQUAL_DOUBLE(1.0 / h, T[IGI_ST_C_ESEFF][TS_EPO]);    /* Eq. 4-4 */
+    /* D: A's altimeter states; ab_x = ABx + ASFx fx - XAy fz + XAz fy, ab_y = ABy +
+     * ASFy fy + YAx fz - YAz fx (Eq. 2-5), f the sample's platform specific force */
+    TEST_ASSERT_EQUAL_INT(ML_OK, ml_filter_truth_matrix(MIS_DESIGN_D, smp, T));
+    TEST_ASSERT_EQUAL_DOUBLE(1.0, T[IGI_ST_D_EPO][TS_EPO]);
+    TEST_ASSERT_EQUAL_DOUBLE(1.0, T[IGI_ST_D_EHSF][TS_EHSF]);
+    TEST_ASSERT_EQUAL_DOUBLE(1.0, T[IGI_ST_D_ABX][TS_ABX]);
+    TEST_ASSERT_EQUAL_DOUBLE(smp->fsp_plat_fps2[0], T[IGI_ST_D_ABX][TS_ASFX]);
+    TEST_ASSERT_EQUAL_DOUBLE(-smp->fsp_plat_fps2[2], T[IGI_ST_D_ABX][TS_XAY]);
+    TEST_ASSERT_EQUAL_DOUBLE(smp->fsp_plat_fps2[1], T[IGI_ST_D_ABX][TS_XAZ]);
+    TEST_ASSERT_EQUAL_DOUBLE(1.0, T[IGI_ST_D_ABY][TS_ABY]);
+    TEST_ASSERT_EQUAL_DOUBLE(smp->fsp_plat_fps2[1], T[IGI_ST_D_ABY][TS_ASFY]);
+    TEST_ASSERT_EQUAL_DOUBLE(smp->fsp_plat_fps2[2], T[IGI_ST_D_ABY][TS_YAX]);
+    TEST_ASSERT_EQUAL_DOUBLE(-smp->fsp_plat_fps2[0], T[IGI_ST_D_ABY][TS_YAZ]);
+    TEST_ASSERT_EQUAL_DOUBLE(0.0, T[IGI_ST_D_ABX][TS_ABY]);
+    TEST_ASSERT_EQUAL_DOUBLE(0.0, T[IGI_ST_D_ABY][TS_ABZ]);
+}
+
+static void test_baro_row_is_the_truths_altimeter_error_minus_dh(void)
+{
+    static truth_model bm;
+    double h_t[TS_COUNT], z = 0.0;
+    const sim_traj_sample *smp;
+    sim_traj_sample s;
+    sim_rng r;
+    int i;
+    load(RANDOM_SCN, SEGMENT_S);
+    smp = &path.traj[2500];
+    rng_seed(&r, 11u);
+    memset(&bm, 0, sizeof bm);
+    for (i = 0; i < TS_COUNT; ++i) {
+        bm.x[i] = state_scale(i) * rng_gauss(&r);
+    }
+    TEST_ASSERT_EQUAL_INT(ML_OK, ml_baro_row(smp, h_t));
+    for (i = 0; i < TS_COUNT; ++i) {
+        z += h_t[i] * bm.x[i];
+    }
+    /* z = h_baro - h_INS without noise: Eq. 2-6's delta h_b minus dh */
+    TEST_ASSERT_DOUBLE_WITHIN(1e-12 * (fabs(z) + 1.0), truth_baro_error(&bm, smp, NULL) -
+                                                           bm.x[TS_DH], z);
+    TEST_ASSERT_EQUAL_DOUBLE(-1.0, h_t[TS_DH]);
+    TEST_ASSERT_EQUAL_DOUBLE(smp->alt_ft, h_t[TS_EHSF]);
+    TEST_ASSERT_EQUAL_DOUBLE(smp->speed_fps * smp->speed_fps, h_t[TS_CSP]);
+    TEST_ASSERT_EQUAL_DOUBLE(-smp->v_enu_fps[2], h_t[TS_TAUB]);
+    TEST_ASSERT_EQUAL_DOUBLE(0.0, h_t[TS_DVZ]);
+    TEST_ASSERT_EQUAL_INT(ML_ERR_ARG, ml_baro_row(NULL, h_t));
+    TEST_ASSERT_EQUAL_INT(ML_ERR_ARG, ml_baro_row(smp, NULL));
+    s = *smp;
+    s.alt_ft = (double)NAN;
+    TEST_ASSERT_EQUAL_INT(ML_ERR_ARG, ml_baro_row(&s, h_t));
+    s = *smp;
+    s.speed_fps = (double)INFINITY;
+    TEST_ASSERT_EQUAL_INT(ML_ERR_ARG, ml_baro_row(&s, h_t));
+    s = *smp;
+    s.v_enu_fps[2] = (double)NAN;
+    TEST_ASSERT_EQUAL_INT(ML_ERR_ARG, ml_baro_row(&s, h_t));
 }
 
 /* ---- the budget's sources ------------------------------------------------ */
 
 static void test_budget_sources_name_and_group_every_column(void)
 {
-    static budget_source b[TS_COUNT + TL_MAX_NOISE + 2];
+    static budget_source b[TS_COUNT + TL_MAX_NOISE + 3];
     size_t n, i;
     int g, known;
     load(RANDOM_SCN, SEGMENT_S);
     n = budget_sources(&ctx, NULL, 0);
-    TEST_ASSERT_EQUAL_UINT((size_t)(ctx.n_drawn + ctx.n_noise + 2), n);
+    TEST_ASSERT_EQUAL_UINT((size_t)(ctx.n_drawn + ctx.n_noise + 3), n);
     TEST_ASSERT_EQUAL_UINT(n, budget_sources(&ctx, b, sizeof b / sizeof b[0]));
     TEST_ASSERT_EQUAL_STRING("dve", b[0].name);
     TEST_ASSERT_EQUAL_STRING("initial navigation", b[0].group);
@@ -556,9 +611,11 @@ static void test_budget_sources_name_and_group_every_column(void)
     TEST_ASSERT_EQUAL_INT(SRC_K_NOISE, b[ctx.n_drawn].kind);
     TEST_ASSERT_EQUAL_STRING("DZf", b[ctx.n_drawn + 3].name);   /* not drawn: noise only */
     TEST_ASSERT_EQUAL_STRING("gyro", b[ctx.n_drawn + 3].group);
-    TEST_ASSERT_EQUAL_STRING("pr noise", b[n - 2].name);
-    TEST_ASSERT_EQUAL_STRING("rr noise", b[n - 1].name);
+    TEST_ASSERT_EQUAL_STRING("pr noise", b[n - 3].name);
+    TEST_ASSERT_EQUAL_STRING("rr noise", b[n - 2].name);
+    TEST_ASSERT_EQUAL_STRING("baro noise", b[n - 1].name);
     TEST_ASSERT_EQUAL_STRING("measurement noise", b[n - 1].group);
+    TEST_ASSERT_EQUAL_STRING("measurement noise", b[n - 2].group);
     TEST_ASSERT_EQUAL_INT(SRC_K_MEAS, b[n - 1].kind);
     TEST_ASSERT_EQUAL_INT(-1, b[n - 1].state);
     /* a short buffer: only cap written */
@@ -697,6 +754,7 @@ int main(void)
     RUN_TEST(test_measurement_rows_match_central_differences_of_meas_generate);
     RUN_TEST(test_filter_truth_matrix_reproduces_mis_filter_truth);
     RUN_TEST(test_budget_sources_name_and_group_every_column);
+    RUN_TEST(test_baro_row_is_the_truths_altimeter_error_minus_dh);
     RUN_TEST(test_tl_refuses_bad_arguments_samples_and_indices);
     RUN_TEST(test_truth_step_linear_refuses_bad_arguments);
     RUN_TEST(test_ml_refuses_bad_arguments);

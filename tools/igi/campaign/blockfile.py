@@ -80,9 +80,13 @@ def _fail(where, msg):
     raise BlockError("%s: %s" % (where, msg))
 
 
-def _check_groups(g, n_states, design, where):
+def check_groups(g, n_states, design, where, error=None):
     """A design's groups: {name: [indices]} with names of GROUP_NAMES in that order, the
-    first five always there, indices distinct states of the design."""
+    first five always there, indices distinct states of the design; error (BlockError by
+    default; the covariance file's reader passes its own) naming where, otherwise."""
+    def _fail(where, msg):
+        raise (error or BlockError)("%s: %s" % (where, msg))
+
     if not isinstance(g, dict):
         _fail(where, "header groups has no object for design %s" % design)
     names = list(g)
@@ -139,7 +143,7 @@ def _check_header(h, where):
     for x in d:
         if not isinstance(h["states"].get(x), list) or not h["states"][x]:
             _fail(where, "header states has no list for design %s" % x)
-        _check_groups(h["groups"].get(x), len(h["states"][x]), x, where)
+        check_groups(h["groups"].get(x), len(h["states"][x]), x, where)
     if not all(isinstance(f, str) for f in h["run_fields"]) or "seed" not in h["run_fields"]:
         _fail(where, "header run_fields must be names and include 'seed'")
     w = h["windows"]
