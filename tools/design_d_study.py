@@ -5,7 +5,7 @@
         [--workers N | --scheduler ADDRESS] [--only random,report_case,cruise,tilt,
         tilt_cruise] [--seeds 500] [--case-seeds 100] [--cruise-seeds 100]
         [--designs A,B,C,D] [--cruise-designs A,D] [--cruise-lins legacy,best_estimate]
-        [--tilt-floor 4.65e-12]
+        [--tilt-floor 4.65e-12] [--no-figures]
         [--no-run] [--fragment FILE] [--paste docs/design_d.md]
 
 Design D is igi's fourth vertical channel (not the report's): design A plus the
@@ -35,7 +35,8 @@ table whose every verdict is computed from the numbers:
                against the cruise campaign.
 
 Each campaign goes to its own directory under --out (campaign.json, stats.json, summary.md,
-figures/; an interrupted study resumes where it stopped).  A campaign that cannot run (a
+figures/, which --no-figures leaves undrawn; an interrupted study resumes where it
+stopped).  A campaign that cannot run (a
 design or a key this build does not know) is reported as not run, with the reason; the
 others go on.  --fragment FILE writes the Markdown of the results alone; --paste DOC
 replaces the text between the markers PASTE_BEGIN and PASTE_END of DOC with it.  --no-run
@@ -116,9 +117,9 @@ def run(a, name, defn):
     d = os.path.join(a.out, name)
     print("design_d_study: %s -> %s" % (defn["name"], d), flush=True)
     stats = runner.run_campaign(defn, d, workers=a.workers, scheduler=a.scheduler,
-                                exe=a.exe, progress=True)
-    if not os.path.exists(os.path.join(d, "summary.md")):
-        report.write_outputs(d, stats)
+                                exe=a.exe, progress=True, report=not a.no_figures)
+    if a.no_figures or not os.path.exists(os.path.join(d, "summary.md")):
+        report.write_outputs(d, stats, draw=not a.no_figures)
     return stats
 
 
@@ -679,6 +680,8 @@ def parse_args(argv):
     ap.add_argument("--cruise-lins", default=",".join(LINS))
     ap.add_argument("--tilt-floor", type=float, default=TILT_FLOOR)
     ap.add_argument("--no-run", action="store_true")
+    ap.add_argument("--no-figures", action="store_true",
+                    help="write each campaign's summary.md without its figures")
     ap.add_argument("--fragment", default=None)
     ap.add_argument("--paste", default=None, metavar="DOC")
     ap.add_argument("--date", default=None, help=argparse.SUPPRESS)
