@@ -30,9 +30,10 @@ table whose every verdict is computed from the numbers:
   tilt         the tilt process-noise floor (filter.tilt_q_floor_rad2ps = --tilt-floor, the
                documented value) on A, B, C over the random campaign's seeds: attitude
                ANEES and the position / velocity RMS before jamming against the default
-               (floor 0: the random campaign's A, B, C, same seeds);
+               (floor 0: the random campaign's A, B, C, the same seeds unless --tilt-seeds
+               says otherwise);
   tilt_cruise  the same floor on the cruise's report designs (--cruise-designs without D),
-               against the cruise campaign.
+               against the cruise campaign (--tilt-cruise-seeds, default --cruise-seeds).
 
 Each campaign goes to its own directory under --out (campaign.json, stats.json, summary.md,
 figures/, which --no-figures leaves undrawn; an interrupted study resumes where it
@@ -103,10 +104,11 @@ def definitions(a):
         "cruise": camp("design D goals: six-hour cruise, %d seeds" % a.cruise_seeds, CRUISE,
                        a.cruise_designs, a.cruise_seeds, lins=a.cruise_lins),
         "tilt": camp("tilt process-noise floor on the report's designs, all-random, %d seeds"
-                     % a.seeds, RANDOM, report_designs or ["A"], a.seeds, floor),
+                     % a.tilt_seeds, RANDOM, report_designs or ["A"], a.tilt_seeds, floor),
         "tilt_cruise": camp("tilt process-noise floor on the report's designs, six-hour "
-                            "cruise, %d seeds" % a.cruise_seeds, CRUISE, cruise_report or ["A"],
-                            a.cruise_seeds, floor, lins=a.cruise_lins),
+                            "cruise, %d seeds" % a.tilt_cruise_seeds, CRUISE,
+                            cruise_report or ["A"], a.tilt_cruise_seeds, floor,
+                            lins=a.cruise_lins),
     }
 
 
@@ -558,10 +560,14 @@ def section_tilt(base, floor, title, floor_value):
         return out + ["No design of the report in both campaigns.", ""]
     p = (floor.get("points") or [None])[0]
     windows = list(window_masks(p))
-    out += ["`%s=%s` against the default 0 (same seeds): attitude ANEES per window "
+    nb = report.get(report.definition(base), "seeds", "count")
+    nf = report.get(report.definition(floor), "seeds", "count")
+    seeds = ("the same %s seeds" % nf if nb == nf else
+             "%s seeds with the floor, %s without" % (nf, nb))
+    out += ["`%s=%s` against the default 0 (%s): attitude ANEES per window "
             "(default → floor), the horizontal RMS before jamming (default → floor, ratio), "
             "and whether the attitude is inside its band before and in jamming with the "
-            "floor:" % (TILT_KEY, floor_value), ""]
+            "floor:" % (TILT_KEY, floor_value, seeds), ""]
     out += report.table(["linearization", "design", "attitude 95 % band"]
                         + ["attitude %s" % window_title(w) for w in windows]
                         + ["position RMS (ft)", "velocity RMS (ft/s)", "attitude in band"],
@@ -676,6 +682,10 @@ def parse_args(argv):
     ap.add_argument("--case-seeds", type=int, default=100)
     ap.add_argument("--cruise-seeds", type=int, default=100)
     ap.add_argument("--designs", default="A,B,C,D")
+    ap.add_argument("--tilt-seeds", type=int, default=None,
+                    help="seeds of the tilt campaign (default --seeds: paired with random)")
+    ap.add_argument("--tilt-cruise-seeds", type=int, default=None,
+                    help="seeds of the tilt_cruise campaign (default --cruise-seeds)")
     ap.add_argument("--cruise-designs", default="A,D")
     ap.add_argument("--cruise-lins", default=",".join(LINS))
     ap.add_argument("--tilt-floor", type=float, default=TILT_FLOOR)
@@ -702,7 +712,10 @@ def parse_args(argv):
         ap.error("--cruise-lins: '%s' is not a list of distinct linearizations of %s"
                  % (a.cruise_lins, ",".join(LINS)))
     a.cruise_lins = [x for x in LINS if x in lins]
+    a.tilt_seeds = a.seeds if a.tilt_seeds is None else a.tilt_seeds
+    a.tilt_cruise_seeds = a.cruise_seeds if a.tilt_cruise_seeds is None else a.tilt_cruise_seeds
     for opt, v in (("--seeds", a.seeds), ("--case-seeds", a.case_seeds),
+                   ("--tilt-seeds", a.tilt_seeds), ("--tilt-cruise-seeds", a.tilt_cruise_seeds),
                    ("--cruise-seeds", a.cruise_seeds)):
         if not 1 <= v <= 100000:
             ap.error("%s: %d is outside 1..100000" % (opt, v))

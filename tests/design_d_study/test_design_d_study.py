@@ -344,6 +344,7 @@ def case_fragment(work):
     check(any(ln.startswith("- jamming, the report's case (D no worse than A): **missed**")
               for ln in text.splitlines()), "report's case line")
     check("| legacy | A | [2.60, 3.40] | 13.0 → 3.00 |" in text, "tilt row")
+    check("against the default 0 (the same 50 seeds)" in text, "tilt seeds named")
     check(S.D_LABEL in text, "D marked as igi's")
     with open(doc, "w", encoding="utf-8") as fh:
         fh.write("no markers\n")
@@ -364,8 +365,8 @@ def case_bad_options(work):
     for args, name in ((["--only", "random,bogus"], "--only"), (["--designs", "A,E"], "--designs"),
                        (["--cruise-designs", "A,A"], "--cruise-designs"),
                        (["--cruise-lins", "legacy,exact"], "--cruise-lins"),
-                       (["--seeds", "0"], "--seeds"), (["--cruise-seeds", "100001"],
-                                                       "--cruise-seeds"),
+                       (["--seeds", "0"], "--seeds"), (["--tilt-seeds", "0"], "--tilt-seeds"),
+                       (["--cruise-seeds", "100001"], "--cruise-seeds"),
                        (["--tilt-floor", "-1"], "--tilt-floor"),
                        (["--tilt-floor", "nan"], "--tilt-floor"),
                        (["--workers", "0"], "--workers")):
