@@ -494,7 +494,7 @@ def case_cruise_6h_loads(a, work):
 
 def case_real_analysis_vs_campaign(a, work):
     """igi-covariance on the 60-s mission with every source drawn (data/short_random.yaml;
-    A, B, C, legacy) through covariance.py check against a 50-seed campaign: the file
+    A, B, C, D, legacy) through covariance.py check against a 50-seed campaign: the file
     passes the reader and the sum check, and at z = 3 (band r (1 +- 3 rho / sqrt(50)), at
     most +-30 %) at least 95 % of the (cycle, state) comparisons of every design are
     inside the band and every group's NEES before jamming is inside nu (1 +- 3 sqrt(2/50)).
@@ -505,11 +505,12 @@ def case_real_analysis_vs_campaign(a, work):
         raise Skip("igi-campaign-block is not built")
     out = os.path.join(work, "real")
     shutil.rmtree(out, ignore_errors=True)
-    cli(["check", "--scenario", SHORT_RANDOM, "--designs", "A,B,C", "--linearization", "legacy",
+    cli(["check", "--scenario", SHORT_RANDOM, "--designs", "A,B,C,D", "--linearization", "legacy",
          "--seeds", "1:50", "--exe", a.cov_exe, "--campaign-exe", a.campaign_exe,
          "--workers", "2", "--no-progress", "--out", out], 0)
     cov = covfile.read_cov(os.path.join(out, "covariance.blk"))
-    check(cov.designs == ["A", "B", "C"], "designs")
+    check(cov.designs == ["A", "B", "C", "D"], "designs")
+    check(len(cov.group_indices("D")) == 6, "D's groups")
     cj = json.load(open(os.path.join(out, "crosscheck.json"), encoding="ascii"))
     for d, de in cj["designs"].items():
         check(de["n_runs"] == 50, "%s runs %d" % (d, de["n_runs"]))
