@@ -21,7 +21,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 SHORT = os.path.join(ROOT, "tests", "cli", "data", "short_mission.yaml")
 MAGIC = b"IGICOV 1\n"
-N_STATES = {"A": 17, "B": 16, "C": 16}
+N_STATES = {"A": 17, "B": 16, "C": 16, "D": 19}
 PER_DESIGN = ["mean_err", "var_src", "var_total", "filter_var", "nees_pred",
               "mean_err_before", "var_total_before", "filter_var_before", "nees_pred_before"]
 # the contributions and the total differ by rounding (test_cov_engine.c)
@@ -84,20 +84,24 @@ def read(path):
 
 def case_header_and_arrays_are_consistent(exe, work):
     out = os.path.join(work, "c.bin")
-    p = run(exe, cov_args(out))
+    p = run(exe, cov_args(out, designs="A,B,C,D"))
     check(p.returncode == 0, "exit %d: %s" % (p.returncode, p.stderr))
     check(not os.path.exists(out + ".tmp"), "the temporary is left behind")
     h, a = read(out)
-    check(h["format"] == "igi-covariance" and h["version"] == 1, "format/version %r %r"
+    check(h["format"] == "igi-covariance" and h["version"] == 2, "format/version %r %r"
           % (h["format"], h["version"]))
-    check(h["designs"] == ["A", "B", "C"] and h["linearization"] == "legacy", "designs/lin")
+    check(h["designs"] == ["A", "B", "C", "D"] and h["linearization"] == "legacy",
+          "designs/lin")
+    check(list(h["groups"]["D"]) == ["position", "velocity", "attitude", "clock", "altimeter",
+                                     "accelerometer"] and h["groups"]["D"]["accelerometer"]
+          == [17, 18] and "accelerometer" not in h["groups"]["A"], "groups %r" % h["groups"])
     k, s = h["n_cycles"], len(h["sources"])
     check(k == 12, "n_cycles %d, expected 12 (60 s / 5 s)" % k)
     check(h["windows"]["jam"] == [[40, 50]], "jam windows %r" % h["windows"]["jam"])
     for src in h["sources"]:
         check(set(src) == {"name", "group", "kind"}, "source keys %r" % sorted(src))
         check(src["kind"] in ("initial", "noise", "measurement"), "kind %r" % src["kind"])
-    check([x["name"] for x in h["sources"]][-2:] == ["pr noise", "rr noise"],
+    check([x["name"] for x in h["sources"]][-3:] == ["pr noise", "rr noise", "baro noise"],
           "the measurement noises come last")
     check(a["cycle_t_s"][1][:3] == [5.0, 10.0, 15.0], "cycle times %r" % a["cycle_t_s"][1][:3])
     jam = a["cycle_jammed"][1]
@@ -108,7 +112,7 @@ def case_header_and_arrays_are_consistent(exe, work):
         for name in PER_DESIGN:
             shape = a[d + "." + name][0]
             want = ([k, s, n] if name == "var_src" else
-                    [k, 5] if name.startswith("nees") else [k, n])
+                    [k, len(h["groups"][d])] if name.startswith("nees") else [k, n])
             check(shape == want, "%s.%s shape %r, expected %r" % (d, name, shape, want))
         src, tot = a[d + ".var_src"][1], a[d + ".var_total"][1]
         for c in range(k):
@@ -117,11 +121,22 @@ def case_header_and_arrays_are_consistent(exe, work):
                 check(abs(total - tot[c * n + i]) <= REL_TOL_SUM * tot[c * n + i],
                       "%s cycle %d state %d: sum %r, total %r" % (d, c, i, total,
                                                                   tot[c * n + i]))
-        # jamming: no update, the error variance grows from the before row
+        # jamming: no GPS update, the error variance grows from the before row; D's baro
+        # measurement (every cycle, jamming too) changes it
         vb, va = a[d + ".var_total_before"][1], a[d + ".var_total"][1]
         c = 8   # t = 45 s, jammed
-        check(vb[c * n + 2] == va[c * n + 2], "%s: jammed cycle changed dh" % d)
+        if d == "D":
+            check(va[c * n + 2] != vb[c * n + 2], "D: the baro update left dh as it was")
+        else:
+            check(vb[c * n + 2] == va[c * n + 2], "%s: jammed cycle changed dh" % d)
         check(va[(c - 1) * n + 2] < vb[c * n + 2], "%s: dh variance did not grow" % d)
+    # the baro noise reaches D alone
+    ib = len(h["sources"]) - 1
+    for d, n in N_STATES.items():
+        src = a[d + ".var_src"][1]
+        v = [src[(c * s + ib) * n + 2] for c in range(k)]
+        check(all(x > 0.0 for x in v) if d == "D" else all(x == 0.0 for x in v),
+              "%s: baro noise share of dh %r" % (d, v[:3]))
     check(a["none.var_src"][0] == [k, s, 6], "none.var_src shape")
 
 
