@@ -220,7 +220,9 @@ def case_design_d_marked(work):
     d = os.path.join(work, "design_d")
     shutil.rmtree(d, ignore_errors=True)
     os.makedirs(d)
-    report.write_outputs(d, st)
+    one = ("legacy",)     # the figures of one linearization: enough, and quicker
+    report.write_outputs(d, roundtrip(S.stats([S.point(0, {}, designs=S.ALL_DESIGNS, lins=one)],
+                                              S.definition(designs=S.ALL_DESIGNS, lins=one))))
     have = set(os.listdir(os.path.join(d, "figures")))
     for f in ("alt_D_ab_x.png", "alt_D_ab_y.png", "alt_D_e_po.png", "anees_legacy.png",
               "nis_legacy.png", "state_dh.png"):
