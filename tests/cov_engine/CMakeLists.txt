@@ -7,8 +7,10 @@ if(NOT TARGET igi_sim_core)
   return()
 endif()
 
+# Flies every design through the engine and the firmware: about 1 min in
+# host-double, several under the sanitizers on a shared 2-core machine.
 igi_add_unity_test(NAME test_cov_engine SOURCES test_cov_engine.c
-                   LIBS igi_sim_core LABELS covariance)
+                   LIBS igi_sim_core LABELS covariance TIMEOUT 1200)
 
 if(CMAKE_CROSSCOMPILING OR NOT TARGET igi-covariance OR NOT IGI_PYTHON)
   return()

@@ -442,7 +442,8 @@ typedef struct igi_filter_config {
     igi_real tilt_q_floor_rad2ps;      /* every design: added to Q of eps_e, eps_n as
                                           floor * dt; 0 = off (default: the report's
                                           case unchanged).  For honest tilt sigmas:
-                                          (sigma_abh0 / g)^2 / T_s = 4.65e-12 rad^2/s,
+                                          (sigma_abh0 / g)^2 / T_s = 4.67e-12 rad^2/s,
+                                          documented (rounded) as 4.65e-12,
                                           T_s = 5063.7 s (docs/filter.md) */
 
     /* Clock (Fig. 3-1, Eq. 3-3) and gyro random walks (Section 3.1) */
@@ -845,7 +846,8 @@ igi_status igi_filter_range_rate(igi_filter *f, int64_t t_us, const igi_real sat
  * at the filter's time (the baro-inertial loop's difference, Eq. 2-6 with
  * the loop of Eqs. 2-2..2-4), ft.  z = delta h_b - delta h + noise: the
  * prediction is z_hat = dhb(x) - dh with the design's dhb (A, D: e_po +
- * h e_hsf; B: e_bh; C: h e_seff with C's floor min_alt_c_ft on |h|; h the
+ * h e_hsf; B: e_bh; C: h e_seff (no floor: the floor
+ * min_alt_c_ft guards only the 1/h terms of C's Q); h the
  * INS altitude at the time of x), i.e. the row h = [-1 at dh, the design's
  * dhb coefficients], noise variance sigma_baro_ft^2.  Any design takes it
  * (the host feeds it to D only).  Gate, envelope, counters (n_accepted,
