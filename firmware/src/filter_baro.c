@@ -35,8 +35,13 @@ static igi_status baro_gradient(const igi_filter *f, igi_real h_s[IGI_FILTER_MAX
     }
     /* A, D: e_po, e_hsf; B, C: their one state (the filter's n says which,
      * as igi_model_scales set it: 17 or 19, 16) */
-    n_dhb = (f->n > (size_t)IGI_ST_ALT1) ? BARO_MAX_DHB
-          : ((f->n > (size_t)IGI_ST_ALT0) ? 1u : 0u);
+    if (f->n > (size_t)IGI_ST_ALT1) {
+        n_dhb = (size_t)BARO_MAX_DHB;
+    } else if (f->n > (size_t)IGI_ST_ALT0) {
+        n_dhb = (size_t)1u;
+    } else {
+        n_dhb = (size_t)0u;
+    }
     for (i = 0u; i < IGI_N_MAX; ++i) {
         h_s[i] = IGI_R(0.0);
     }
