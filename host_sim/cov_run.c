@@ -567,6 +567,30 @@ static int time_update(cov_ctx *x, const sim_traj_sample *s)
     return MIS_OK;
 }
 
+/* A scalar measurement's row and gain in double from the filter's h and
+ * P^- (n states, P^- with leading dimension NF_MAX) and its variance rf:
+ * hd = h, kd = K = P^- h^T / (h P^- h^T + R). */
+static void scalar_gain(const igi_real *h, const igi_real *p, size_t n, double rf,
+                        double hd[NF_MAX], double kd[NF_MAX])
+{
+    double sv = rf;
+    size_t i, l;
+    for (i = 0; i < n; ++i) {
+        double acc = 0.0;
+        hd[i] = (double)h[i];
+        for (l = 0; l < n; ++l) {
+            acc += (double)p[i * NF_MAX + l] * (double)h[l];
+        }
+        kd[i] = acc;   /* P h */
+    }
+    for (i = 0; i < n; ++i) {
+        sv += hd[i] * kd[i];
+    }
+    for (i = 0; i < n; ++i) {
+        kd[i] /= sv;   /* K = P^- h^T / (h P^- h^T + R) */
+    }
+}
+
 /* The cycle's measurements: for each, every design's h, P^- and gain into
  * its core, then the nominal filters' update (z = their prediction, 0). */
 static int measurements(cov_ctx *x, const sim_traj_sample *s)
@@ -595,8 +619,8 @@ static int measurements(cov_ctx *x, const sim_traj_sample *s)
         for (d = 0; d < MIS_N_DESIGNS; ++d) {
             const mis_design_run *r = &x->ds.d[d];
             igi_real sat[3], satv[3], h[NF_MAX], zhat, p[NF_MAX * NF_MAX];
-            double hd[NF_MAX], kd[NF_MAX], sv, rf;
-            size_t i, l, n = r->n;
+            double hd[NF_MAX], kd[NF_MAX], rf;
+            size_t i, n = r->n;
             igi_status st;
             if (!r->on) {
                 continue;
@@ -616,21 +640,7 @@ static int measurements(cov_ctx *x, const sim_traj_sample *s)
             x->res->max_abs_estimate = fmax(x->res->max_abs_estimate, fabs((double)zhat));
             rf = is_pr ? (double)r->cfg.sigma_pr_ft * (double)r->cfg.sigma_pr_ft
                        : (double)r->cfg.sigma_prr_fps * (double)r->cfg.sigma_prr_fps;
-            sv = rf;
-            for (i = 0; i < n; ++i) {
-                double acc = 0.0;
-                hd[i] = (double)h[i];
-                for (l = 0; l < n; ++l) {
-                    acc += (double)p[i * NF_MAX + l] * (double)h[l];
-                }
-                kd[i] = acc;   /* P h */
-            }
-            for (i = 0; i < n; ++i) {
-                sv += hd[i] * kd[i];
-            }
-            for (i = 0; i < n; ++i) {
-                kd[i] /= sv;   /* K = P^- h^T / (h P^- h^T + R) */
-            }
+            scalar_gain(h, p, n, rf, hd, kd);
             rc = cov_core_measure(&x->core[d], is_pr ? hpr : hrr, hd, kd, rf, r_truth,
                                   is_pr ? x->mat_pr : x->mat_rr);
             if (rc != COV_OK) {
@@ -662,9 +672,9 @@ static int baro_measurement(cov_ctx *x, const sim_traj_sample *s)
     for (d = 0; d < MIS_N_DESIGNS; ++d) {
         mis_design_run *r = &x->ds.d[d];
         igi_real h[NF_MAX], zhat, p[NF_MAX * NF_MAX];
-        double hd[NF_MAX], kd[NF_MAX], sv, rf;
+        double hd[NF_MAX], kd[NF_MAX], rf;
         igi_meas_result out;
-        size_t i, l, n = r->n;
+        size_t n = r->n;
         igi_status st;
         if (!r->on || !mis_design_takes_baro(d)) {
             continue;
@@ -678,21 +688,7 @@ static int baro_measurement(cov_ctx *x, const sim_traj_sample *s)
         }
         x->res->max_abs_estimate = fmax(x->res->max_abs_estimate, fabs((double)zhat));
         rf = (double)r->cfg.sigma_baro_ft * (double)r->cfg.sigma_baro_ft;
-        sv = rf;
-        for (i = 0; i < n; ++i) {
-            double acc = 0.0;
-            hd[i] = (double)h[i];
-            for (l = 0; l < n; ++l) {
-                acc += (double)p[i * NF_MAX + l] * (double)h[l];
-            }
-            kd[i] = acc;   /* P h */
-        }
-        for (i = 0; i < n; ++i) {
-            sv += hd[i] * kd[i];
-        }
-        for (i = 0; i < n; ++i) {
-            kd[i] /= sv;   /* K = P^- h^T / (h P^- h^T + R) */
-        }
+        scalar_gain(h, p, n, rf, hd, kd);
         rc = cov_core_measure(&x->core[d], ht, hd, kd, rf, sb * sb, x->mat_baro);
         if (rc != COV_OK) {
             return fail(x, "cov_core_measure failed", rc);
