@@ -222,3 +222,15 @@ void ft_phi_dense(const igi_filter *f, igi_real phi[IGI_FILTER_MAX_STATES][IGI_F
 {
     igi__phi_expand(f, phi);
 }
+
+igi_real ft_nan(void)
+{
+    volatile igi_real zero = IGI_R(0.0);
+    return zero / zero;
+}
+
+igi_real ft_inf(void)
+{
+    volatile igi_real zero = IGI_R(0.0);
+    return IGI_R(1.0) / zero;
+}

@@ -84,6 +84,10 @@ void ft_phi_dense(const igi_filter *f, igi_real phi[IGI_FILTER_MAX_STATES][IGI_F
         TEST_ASSERT_EQUAL_MEMORY(&(a).phi_tu_tru, &(b).phi_tu_tru, sizeof (a).phi_tu_tru); \
     } while (0)
 
+/* A NaN and an infinity in the build's precision, made at run time. */
+igi_real ft_nan(void);
+igi_real ft_inf(void);
+
 #define FT_SENT IGI_R(-7.25e7)
 void ft_fill_result(igi_meas_result *r);
 void ft_assert_result_untouched(const igi_meas_result *r);

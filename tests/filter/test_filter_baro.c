@@ -18,18 +18,6 @@ static igi_filter snap;
 static igi_nav_state nav;
 static igi_filter_config cfg;
 
-static igi_real nan_value(void)
-{
-    volatile igi_real zero = IGI_R(0.0);
-    return zero / zero;
-}
-
-static igi_real inf_value(void)
-{
-    volatile igi_real zero = IGI_R(0.0);
-    return IGI_R(1.0) / zero;
-}
-
 static void init_design(igi_design d)
 {
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
@@ -257,10 +245,10 @@ static void test_time_tag_not_the_filters_is_err_time(void)
 static void test_nonfinite_reading_or_prediction_is_err_nonfinite(void)
 {
     igi_real h[IGI_FILTER_MAX_STATES], zh = IGI_R(7.0);
-    expect_error(IGI_ERR_NONFINITE, FT_NOW(&f), nan_value());
-    expect_error(IGI_ERR_NONFINITE, FT_NOW(&f), inf_value());
-    expect_error(IGI_ERR_NONFINITE, FT_NOW(&f), -inf_value());
-    f.x[IGI_ST_D_EPO] = nan_value();          /* a diverged state */
+    expect_error(IGI_ERR_NONFINITE, FT_NOW(&f), ft_nan());
+    expect_error(IGI_ERR_NONFINITE, FT_NOW(&f), ft_inf());
+    expect_error(IGI_ERR_NONFINITE, FT_NOW(&f), -ft_inf());
+    f.x[IGI_ST_D_EPO] = ft_nan();          /* a diverged state */
     expect_error(IGI_ERR_NONFINITE, FT_NOW(&f), IGI_R(1.0));
     ft_fill_reals(h, IGI_FILTER_MAX_STATES);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_baro(&f, h, &zh));

@@ -17,18 +17,6 @@ static igi_nav_state nav;
 static igi_filter_config cfg;
 static igi_real sat[3], satv[3];
 
-static igi_real nan_value(void)
-{
-    volatile igi_real zero = IGI_R(0.0);
-    return zero / zero;
-}
-
-static igi_real inf_value(void)
-{
-    volatile igi_real zero = IGI_R(0.0);
-    return IGI_R(1.0) / zero;
-}
-
 void setUp(void)
 {
     ft_nav_default(&nav);
@@ -156,13 +144,13 @@ static void test_init_unknown_design_is_err_design(void)
 static void test_init_nonfinite_config_is_err_nonfinite(void)
 {
     igi_filter_config c = cfg;
-    FT_SIGMA0(&c, IGI_ST_DVZ) = nan_value();
+    FT_SIGMA0(&c, IGI_ST_DVZ) = ft_nan();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
-    c.n_gyro_r2ps3[2] = inf_value();
+    c.n_gyro_r2ps3[2] = ft_inf();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     c = cfg;
-    c.earth_radius_ft = nan_value();
+    c.earth_radius_ft = ft_nan();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &c, &nav, &ft_scratch));
     assert_unchanged();
 }
@@ -218,7 +206,7 @@ static void test_init_unknown_linearization_or_flag_is_err_range(void)
 static void test_init_nonfinite_nav_is_err_nonfinite(void)
 {
     igi_nav_state n2 = nav;
-    n2.v_enu_fps[2] = nan_value();
+    n2.v_enu_fps[2] = ft_nan();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_init(&f, &cfg, &n2, &ft_scratch));
     assert_unchanged();
 }
@@ -341,7 +329,7 @@ static void test_ins_sample_nonfinite_field_is_err_nonfinite(void)
             fields[8] = &s.dv_enu_fps[1];
             fields[9] = &s.dv_enu_fps[2];
             fields[10] = &s.wander_rad;
-            *fields[k] = pass ? inf_value() : nan_value();
+            *fields[k] = pass ? ft_inf() : ft_nan();
             TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_ins_sample(&f, &s));
         }
     }
@@ -474,7 +462,7 @@ static void test_time_update_kernel_failure_changes_nothing(void)
 static void test_time_update_nonfinite_process_noise_is_err_nonfinite(void)
 {
     add_one_sample();
-    f.cfg.n_tu_ft2ps = nan_value();
+    f.cfg.n_tu_ft2ps = ft_nan();
     memcpy(&snap, &f, sizeof f);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_time_update(&f));
     assert_unchanged();
@@ -564,9 +552,9 @@ static void test_pseudorange_nonfinite_is_err_nonfinite(void)
     igi_real bad[3];
     ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
-                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, nan_value(), &r));
+                          igi_filter_pseudorange(&f, FT_NOW(&f), sat, ft_nan(), &r));
     memcpy(bad, sat, sizeof bad);
-    bad[1] = inf_value();
+    bad[1] = ft_inf();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
                           igi_filter_pseudorange(&f, FT_NOW(&f), bad, IGI_R(1.0), &r));
     ft_assert_result_untouched(&r);
@@ -625,7 +613,7 @@ static void test_measurement_with_nonfinite_state_is_err_nonfinite(void)
     igi_meas_result r;
     cfg.linearization = IGI_LIN_LEGACY;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
-    f.x[IGI_ST_TU] = nan_value();
+    f.x[IGI_ST_TU] = ft_nan();
     memcpy(&snap, &f, sizeof f);
     ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
@@ -666,11 +654,11 @@ static void test_range_rate_nonfinite_is_err_nonfinite(void)
     igi_real bad[3];
     ft_fill_result(&r);
     memcpy(bad, satv, sizeof bad);
-    bad[0] = nan_value();
+    bad[0] = ft_nan();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
                           igi_filter_range_rate(&f, FT_NOW(&f), sat, bad, IGI_R(1.0), &r));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
-                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, inf_value(), &r));
+                          igi_filter_range_rate(&f, FT_NOW(&f), sat, satv, ft_inf(), &r));
     ft_assert_result_untouched(&r);
     assert_unchanged();
 }
@@ -743,7 +731,7 @@ static void test_range_rate_nonfinite_satellite_position_is_err_nonfinite(void)
     igi_meas_result r;
     igi_real bad[3];
     memcpy(bad, sat, sizeof bad);
-    bad[2] = nan_value();
+    bad[2] = ft_nan();
     ft_fill_result(&r);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
                           igi_filter_range_rate(&f, FT_NOW(&f), bad, satv, IGI_R(1.0), &r));
@@ -819,7 +807,7 @@ static void test_predict_nonfinite_input_is_err_nonfinite(void)
 {
     igi_real bad[3];
     memcpy(bad, sat, sizeof bad);
-    bad[2] = nan_value();
+    bad[2] = ft_nan();
     fill_prediction();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_pr(&f, bad, h_out, &zh_out));
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_prr(&f, sat, bad, h_out, &zh_out));
@@ -842,8 +830,8 @@ static void test_predict_zero_line_of_sight_is_err_geometry(void)
  * (formerly IGI_OK with a NaN prediction). */
 static void test_predict_nonfinite_prediction_is_err_nonfinite(void)
 {
-    f.x[IGI_ST_TU] = nan_value();
-    f.x[IGI_ST_TRU] = nan_value();
+    f.x[IGI_ST_TU] = ft_nan();
+    f.x[IGI_ST_TRU] = ft_nan();
     memcpy(&snap, &f, sizeof f);
     fill_prediction();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_predict_pr(&f, sat, h_out, &zh_out));
@@ -890,7 +878,7 @@ static void test_get_estimate_nonpositive_d_is_err_not_posdef(void)
 
 static void test_get_estimate_nonfinite_factor_is_err_nonfinite(void)
 {
-    f.ud[IGI_UD_IDX(IGI_ST_DLON, IGI_ST_DH)] = nan_value();
+    f.ud[IGI_UD_IDX(IGI_ST_DLON, IGI_ST_DH)] = ft_nan();
     fill_estimate();
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE, igi_filter_get_estimate(&f, &est_out));
     TEST_ASSERT_EQUAL_MEMORY(&est_sent, &est_out, sizeof est_out);
@@ -936,7 +924,7 @@ static void test_get_covariance_nonpositive_d_is_err_not_posdef(void)
 
 static void test_get_covariance_nonfinite_factor_is_err_nonfinite(void)
 {
-    f.ud[IGI_UD_IDX(IGI_ST_DLAT, IGI_ST_DVN)] = inf_value();
+    f.ud[IGI_UD_IDX(IGI_ST_DLAT, IGI_ST_DVN)] = ft_inf();
     ft_fill_reals(p_out, P_LEN);
     TEST_ASSERT_EQUAL_INT(IGI_ERR_NONFINITE,
                           igi_filter_get_covariance(&f, p_out, IGI_FILTER_MAX_STATES));
