@@ -24,8 +24,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(ROOT, "tests"))
 
 import synth_stats as S  # noqa: E402
+from pycheck import case_status  # noqa: E402
 
 from igi.campaign import report  # noqa: E402
 
@@ -715,13 +717,7 @@ def main():
         rc = CASES[a.case](a.work, a.campaign_exe)
     else:
         rc = CASES[a.case](a.work)
-    if rc == SKIP:
-        return SKIP
-    if failures:
-        print("%d check(s) failed" % len(failures))
-        return 1
-    print("ok")
-    return 0
+    return case_status(rc, failures)
 
 
 if __name__ == "__main__":

@@ -20,6 +20,9 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+
+from pycheck import case_status  # noqa: E402
 
 SKIP = 77
 STUDY = os.path.join(ROOT, "tools", "design_d_study.py")
@@ -432,13 +435,7 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     rc = CASES[a.case](a.work)
-    if rc == SKIP:
-        return SKIP
-    if failures:
-        print("%d check(s) failed" % len(failures))
-        return 1
-    print("ok")
-    return 0
+    return case_status(rc, failures)
 
 
 if __name__ == "__main__":
