@@ -32,16 +32,14 @@ Exit 0 on success, 2 on a bad option, 1 when a campaign or the page fails.
 """
 
 import argparse
-import datetime
 import json
 import os
-import shlex
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 
-from igi.campaign import report  # noqa: E402  (after the path)
+from igi.campaign import report, study  # noqa: E402  (after the path)
 
 SCENARIO = "tools/scenarios/f4_mission_random.yaml"
 ALT_KEY = "maneuvers[7].altitude_ft"
@@ -72,30 +70,6 @@ def definitions(a):
                                                              report.MB_CONSTANT]},
                          "keep_runs": False},
     }
-
-
-def run(a, name, defn):
-    """Run (or resume) one campaign; its stats."""
-    from igi.campaign import runner
-
-    d = os.path.join(a.out, name)
-    print("campaign_study: %s -> %s" % (defn["name"], d), flush=True)
-    stats = runner.run_campaign(defn, d, workers=a.workers, scheduler=a.scheduler,
-                                exe=a.exe, progress=True)
-    if not os.path.exists(os.path.join(d, "summary.md")):
-        report.write_outputs(d, stats)
-    return stats
-
-
-def load_stats(out, name):
-    path = os.path.join(out, name, "stats.json")
-    try:
-        with open(path, encoding="utf-8") as fh:
-            return json.load(fh), None
-    except OSError as e:
-        return None, "%s: %s" % (path, e.strerror)
-    except ValueError as e:
-        return None, "%s: not JSON (%s)" % (path, e)
 
 
 def section_random(st):
@@ -233,7 +207,7 @@ def fragment(out, bench, date, command):
     body = []
     for name, fn in (("random", section_random), ("sweep", section_sweep),
                      ("myers_butler", section_mb)):
-        st, err = load_stats(out, name)
+        st, err = study.load_stats(out, name)
         if st is None:
             title = {"random": "## 1. Consistency over the all-random scenario",
                      "sweep": "## 3. The Section V claim",
@@ -257,46 +231,31 @@ def fragment(out, bench, date, command):
 
 def parse_args(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--out", default=os.path.join("build", "out", "campaigns"))
-    ap.add_argument("--exe", default=None, help="igi-campaign-block (default: the runner's)")
-    g = ap.add_mutually_exclusive_group()
-    g.add_argument("--workers", type=int, default=None)
-    g.add_argument("--scheduler", default=None, help="Dask scheduler ADDRESS")
-    ap.add_argument("--only", default=",".join(CAMPAIGNS))
-    ap.add_argument("--seeds", type=int, default=500)
+    study.add_run_options(ap, os.path.join("build", "out", "campaigns"), CAMPAIGNS)
     ap.add_argument("--sweep-seeds", type=int, default=100)
     ap.add_argument("--mb-seeds", type=int, default=200)
-    ap.add_argument("--no-run", action="store_true")
+    study.add_no_run_option(ap)
     ap.add_argument("--bench", default=None)
-    ap.add_argument("--fragment", default=None)
-    ap.add_argument("--date", default=None, help=argparse.SUPPRESS)
+    study.add_fragment_option(ap)
+    study.add_date_option(ap)
     a = ap.parse_args(argv)
-    only = [x for x in a.only.split(",") if x]
-    bad = [x for x in only if x not in CAMPAIGNS]
-    if bad or not only:
-        ap.error("--only: '%s' is not a list of %s" % (a.only, ",".join(CAMPAIGNS)))
-    a.only = only
-    for opt, v in (("--seeds", a.seeds), ("--sweep-seeds", a.sweep_seeds),
-                   ("--mb-seeds", a.mb_seeds)):
-        if not 1 <= v <= 100000:
-            ap.error("%s: %d is outside 1..100000" % (opt, v))
-    if a.workers is not None and a.workers < 1:
-        ap.error("--workers: %d is not a positive count" % a.workers)
+    study.check_only(ap, a, CAMPAIGNS)
+    study.check_seeds(ap, (("--seeds", a.seeds), ("--sweep-seeds", a.sweep_seeds),
+                           ("--mb-seeds", a.mb_seeds)))
+    study.check_workers(ap, a)
     return a
 
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     a = parse_args(argv)
-    for attr in ("out", "exe", "bench", "fragment"):
-        if getattr(a, attr):
-            setattr(a, attr, os.path.abspath(getattr(a, attr)))
+    study.absolute_paths(a, ("out", "exe", "bench", "fragment"))
     os.chdir(ROOT)  # the definitions name the scenario from the repository root
     if not a.no_run:
         defs = definitions(a)
         try:
             for name in a.only:
-                run(a, name, defs[name])
+                study.run(a, name, defs[name], "campaign_study")
         except Exception as e:  # the runner's own failure: say it, keep what is finished
             print("campaign_study.py: campaign failed: %s" % e, file=sys.stderr)
             return 1
@@ -309,23 +268,11 @@ def main(argv=None):
             except (OSError, ValueError) as e:
                 print("campaign_study.py: --bench %s: %s" % (a.bench, e), file=sys.stderr)
                 return 1
-        date = a.date or datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
-        shown, skip = [], False
-        for x in argv:  # the command as given, without the hidden --date
-            if skip or x.startswith("--date="):
-                skip = False
-                continue
-            if x == "--date":
-                skip = True
-                continue
-            shown.append(shlex.quote(x))
-        command = " ".join(["python3", "tools/campaign_study.py"] + shown)
+        date = study.page_date(a.date)
+        command = study.shown_command(argv, "tools/campaign_study.py")
         text = fragment(a.out, bench, date, command)
-        tmp = a.fragment + ".tmp"
         try:
-            with open(tmp, "w", encoding="utf-8") as fh:
-                fh.write(text)
-            os.replace(tmp, a.fragment)
+            study.write_atomic(a.fragment, text)
         except OSError as e:
             print("campaign_study.py: --fragment %s: %s" % (a.fragment, e.strerror),
                   file=sys.stderr)

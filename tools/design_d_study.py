@@ -46,11 +46,8 @@ when a campaign fails or a file cannot be written.
 """
 
 import argparse
-import datetime
-import json
 import math
 import os
-import shlex
 import sys
 
 import numpy as np
@@ -58,7 +55,7 @@ import numpy as np
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 
-from igi.campaign import report  # noqa: E402  (after the path)
+from igi.campaign import report, study  # noqa: E402  (after the path)
 from igi.campaign import stats as cstats  # noqa: E402
 
 RANDOM = "tools/scenarios/f4_mission_random.yaml"
@@ -110,31 +107,6 @@ def definitions(a):
                             cruise_report or ["A"], a.tilt_cruise_seeds, floor,
                             lins=a.cruise_lins),
     }
-
-
-def run(a, name, defn):
-    """Run (or resume) one campaign into --out/name; its stats."""
-    from igi.campaign import runner
-
-    d = os.path.join(a.out, name)
-    print("design_d_study: %s -> %s" % (defn["name"], d), flush=True)
-    stats = runner.run_campaign(defn, d, workers=a.workers, scheduler=a.scheduler,
-                                exe=a.exe, progress=True, report=not a.no_figures)
-    if a.no_figures or not os.path.exists(os.path.join(d, "summary.md")):
-        report.write_outputs(d, stats, draw=not a.no_figures)
-    return stats
-
-
-def load_stats(out, name):
-    """(stats, None) of --out/name/stats.json, or (None, why not)."""
-    path = os.path.join(out, name, "stats.json")
-    try:
-        with open(path, encoding="utf-8") as fh:
-            return json.load(fh), None
-    except OSError as e:
-        return None, "%s: %s" % (shown_dir(path), e.strerror)
-    except ValueError as e:
-        return None, "%s: not JSON (%s)" % (shown_dir(path), e)
 
 
 # ---------------------------------------------------------------- the figures
@@ -618,7 +590,7 @@ def fragment(out, date, command, floor_value=TILT_FLOOR):
     """The Markdown of the study's results from its directories."""
     stats, missing, versions = {}, [], set()
     for name in CAMPAIGNS:
-        st, err = load_stats(out, name)
+        st, err = study.load_stats(out, name, study.shown_dir)
         if st is None:
             missing.append("%s (%s)" % (name, err))
             continue
@@ -627,7 +599,7 @@ def fragment(out, date, command, floor_value=TILT_FLOOR):
     body = ["Generated on %s by `%s` (tools/design_d_study.py; software version %s) from the "
             "campaigns' stats.json; do not edit by hand. Each campaign's full summary and "
             "figures: `%s/<name>/summary.md`." % (
-                date, command, ", ".join(sorted(versions)) or "—", shown_dir(out)), ""]
+                date, command, ", ".join(sorted(versions)) or "—", study.shown_dir(out)), ""]
     if missing:
         body += ["Not run: %s." % "; ".join(missing), ""]
     body += goals_summary(stats)
@@ -647,38 +619,11 @@ def fragment(out, date, command, floor_value=TILT_FLOOR):
     return "\n".join(body) + "\n"
 
 
-def shown_dir(path):
-    """A directory as the page names it: relative to the repository when inside it."""
-    rel = os.path.relpath(os.path.abspath(path), ROOT)
-    return path if rel.startswith("..") else rel
-
-
-def paste(doc, text):
-    """doc's text with the part between PASTE_BEGIN and PASTE_END replaced by text."""
-    b, e = doc.find(PASTE_BEGIN), doc.find(PASTE_END)
-    if b < 0 or e < b:
-        raise ValueError("no %s ... %s markers" % (PASTE_BEGIN, PASTE_END))
-    return doc[:b + len(PASTE_BEGIN)] + "\n" + text + doc[e:]
-
-
-def write_atomic(path, text):
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as fh:
-        fh.write(text)
-    os.replace(tmp, path)
-
-
 # ---------------------------------------------------------------- command line
 
 def parse_args(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--out", default=os.path.join("build", "out", "design_d"))
-    ap.add_argument("--exe", default=None, help="igi-campaign-block (default: the runner's)")
-    g = ap.add_mutually_exclusive_group()
-    g.add_argument("--workers", type=int, default=None)
-    g.add_argument("--scheduler", default=None, help="Dask scheduler ADDRESS")
-    ap.add_argument("--only", default=",".join(CAMPAIGNS))
-    ap.add_argument("--seeds", type=int, default=500)
+    study.add_run_options(ap, os.path.join("build", "out", "design_d"), CAMPAIGNS)
     ap.add_argument("--case-seeds", type=int, default=100)
     ap.add_argument("--cruise-seeds", type=int, default=100)
     ap.add_argument("--designs", default="A,B,C,D")
@@ -689,18 +634,14 @@ def parse_args(argv):
     ap.add_argument("--cruise-designs", default="A,D")
     ap.add_argument("--cruise-lins", default=",".join(LINS))
     ap.add_argument("--tilt-floor", type=float, default=TILT_FLOOR)
-    ap.add_argument("--no-run", action="store_true")
+    study.add_no_run_option(ap)
     ap.add_argument("--no-figures", action="store_true",
                     help="write each campaign's summary.md without its figures")
-    ap.add_argument("--fragment", default=None)
+    study.add_fragment_option(ap)
     ap.add_argument("--paste", default=None, metavar="DOC")
-    ap.add_argument("--date", default=None, help=argparse.SUPPRESS)
+    study.add_date_option(ap)
     a = ap.parse_args(argv)
-    only = [x for x in a.only.split(",") if x]
-    bad = [x for x in only if x not in CAMPAIGNS]
-    if bad or not only:
-        ap.error("--only: '%s' is not a list of %s" % (a.only, ",".join(CAMPAIGNS)))
-    a.only = only
+    study.check_only(ap, a, CAMPAIGNS)
     for opt in ("designs", "cruise_designs"):
         v = [x for x in getattr(a, opt).split(",") if x]
         if not v or any(x not in ALL_DESIGNS for x in v) or len(set(v)) != len(v):
@@ -714,59 +655,42 @@ def parse_args(argv):
     a.cruise_lins = [x for x in LINS if x in lins]
     a.tilt_seeds = a.seeds if a.tilt_seeds is None else a.tilt_seeds
     a.tilt_cruise_seeds = a.cruise_seeds if a.tilt_cruise_seeds is None else a.tilt_cruise_seeds
-    for opt, v in (("--seeds", a.seeds), ("--case-seeds", a.case_seeds),
-                   ("--tilt-seeds", a.tilt_seeds), ("--tilt-cruise-seeds", a.tilt_cruise_seeds),
-                   ("--cruise-seeds", a.cruise_seeds)):
-        if not 1 <= v <= 100000:
-            ap.error("%s: %d is outside 1..100000" % (opt, v))
+    study.check_seeds(ap, (("--seeds", a.seeds), ("--case-seeds", a.case_seeds),
+                           ("--tilt-seeds", a.tilt_seeds),
+                           ("--tilt-cruise-seeds", a.tilt_cruise_seeds),
+                           ("--cruise-seeds", a.cruise_seeds)))
     if not (math.isfinite(a.tilt_floor) and a.tilt_floor > 0.0):
         ap.error("--tilt-floor: %r is not a positive finite rad^2/s" % a.tilt_floor)
-    if a.workers is not None and a.workers < 1:
-        ap.error("--workers: %d is not a positive count" % a.workers)
+    study.check_workers(ap, a)
     return a
-
-
-def shown_command(argv):
-    """The command as given, without the hidden --date."""
-    shown, skip = [], False
-    for x in argv:
-        if skip or x.startswith("--date="):
-            skip = False
-            continue
-        if x == "--date":
-            skip = True
-            continue
-        shown.append(shlex.quote(x))
-    return " ".join(["python3", "tools/design_d_study.py"] + shown)
 
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     a = parse_args(argv)
-    for attr in ("out", "exe", "fragment", "paste"):
-        if getattr(a, attr):
-            setattr(a, attr, os.path.abspath(getattr(a, attr)))
+    study.absolute_paths(a, ("out", "exe", "fragment", "paste"))
     os.chdir(ROOT)  # the definitions name the scenarios from the repository root
     rc = 0
     if not a.no_run:
         defs = definitions(a)
         for name in a.only:
             try:
-                run(a, name, defs[name])
+                study.run(a, name, defs[name], "design_d_study", draw=not a.no_figures)
             except Exception as e:  # one campaign's failure: say it, go on with the others
                 print("design_d_study.py: campaign %s failed: %s" % (name, e), file=sys.stderr)
                 rc = 1
     if a.fragment or a.paste:
-        date = a.date or datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
-        text = fragment(a.out, date, shown_command(argv), a.tilt_floor)
+        date = study.page_date(a.date)
+        text = fragment(a.out, date, study.shown_command(argv, "tools/design_d_study.py"),
+                        a.tilt_floor)
         try:
             if a.fragment:
-                write_atomic(a.fragment, text)
+                study.write_atomic(a.fragment, text)
                 print("wrote", a.fragment)
             if a.paste:
                 with open(a.paste, encoding="utf-8") as fh:
                     doc = fh.read()
-                write_atomic(a.paste, paste(doc, text))
+                study.write_atomic(a.paste, study.paste(doc, text, PASTE_BEGIN, PASTE_END))
                 print("pasted the results into", a.paste)
         except OSError as e:
             print("design_d_study.py: %s: %s" % (e.filename, e.strerror), file=sys.stderr)
