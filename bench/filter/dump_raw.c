@@ -4,11 +4,11 @@
  * dynamic-range report (tools/dynamic_range.py).  Host tool.
  *
  *   dump_raw (--stream FILE | --synthetic N) --out OUT.csv
- *            [--design A|B|C|all] [--linearization legacy|best_estimate]
+ *            [--design A|B|C|D|all] [--linearization legacy|best_estimate]
  *            [--gate SIGMA]
  *
  * One CSV per design (with --design all, the default, OUT.csv becomes
- * OUT_A.csv, OUT_B.csv, OUT_C.csv).  A row after init, after each time
+ * OUT_A.csv .. OUT_D.csv).  A row after init, after each time
  * update, and after each scalar measurement update, from igi_filter_get_raw:
  *   design,phase,cycle,meas,kind,sat,t_s       phase init|tu|meas; meas is
  *                                              1..8 within the cycle, kind
@@ -212,7 +212,7 @@ static int design_path(const char *out, char d, char *buf, size_t len)
     return (k < 0 || (size_t)k >= len) ? -1 : 0;
 }
 
-/* "A", "B", "C" -> 0, 1, 2 (host_sim/mission_record.h's letters); -1 otherwise. */
+/* "A" .. "D" -> 0 .. 3 (host_sim/mission_record.h's letters); -1 otherwise. */
 static int design_index(const char *s)
 {
     int k;
@@ -228,7 +228,7 @@ static void usage(void)
 {
     fprintf(stderr,
             "usage: dump_raw (--stream FILE | --synthetic N) --out OUT.csv\n"
-            "                [--design A|B|C|all] [--linearization legacy|best_estimate]\n"
+            "                [--design A|B|C|D|all] [--linearization legacy|best_estimate]\n"
             "                [--gate SIGMA]\n");
 }
 

@@ -137,7 +137,7 @@ def main():
     out = os.path.join(a.work, "raw.csv")
     run([a.dump_raw, "--synthetic", "3", "--out", out])
     run([a.dump_raw, "--out", out], expect_rc=2)
-    run([a.dump_raw, "--synthetic", "3", "--out", out, "--design", "D"], expect_rc=2)
+    run([a.dump_raw, "--synthetic", "3", "--out", out, "--design", "E"], expect_rc=2)
     files = []
     for d in "ABC":
         path = os.path.join(a.work, f"raw_{d}.csv")
