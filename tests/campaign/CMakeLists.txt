@@ -5,7 +5,8 @@
 # test (campaign_<case>); the orchestration cases fly the fake worker fake_worker.py, the
 # real_* cases the igi-campaign-block target when it is built (skipped otherwise).  Python
 # modules: numpy and PyYAML for every case, scipy and Dask distributed for the cases that
-# compare with them.
+# compare with them.  The timeouts guard against a hang, not the speed: a busy 2-core
+# machine has run an orchestration case for more than 600 s.
 if(CMAKE_CROSSCOMPILING OR IGI_FLOAT OR IGI_PRESET MATCHES "asan|coverage")
   return()
 endif()
@@ -25,7 +26,7 @@ set(_camp_cases
   real_small_campaign real_identical_1_and_2_workers
   real_refused_point)
 foreach(_c IN LISTS _camp_cases)
-  igi_add_python_test(NAME campaign_${_c} MODULES numpy,yaml LABELS campaign TIMEOUT 600
+  igi_add_python_test(NAME campaign_${_c} MODULES numpy,yaml LABELS campaign TIMEOUT 1800
     COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
             --exe=${_camp_exe} --work ${_camp_work} ${_c})
 endforeach()
@@ -34,10 +35,10 @@ igi_add_python_test(NAME campaign_quantiles_match_scipy MODULES numpy,yaml,scipy
   COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
           --work ${_camp_work} quantiles_match_scipy)
 igi_add_python_test(NAME campaign_dask_local_cluster_identical
-  MODULES numpy,yaml,distributed LABELS campaign TIMEOUT 600
+  MODULES numpy,yaml,distributed LABELS campaign TIMEOUT 1800
   COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
           --work ${_camp_work} dask_local_cluster_identical)
 igi_add_python_test(NAME campaign_dask_failures_identical
-  MODULES numpy,yaml,distributed LABELS campaign TIMEOUT 600
+  MODULES numpy,yaml,distributed LABELS campaign TIMEOUT 1800
   COMMAND ${IGI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.py
           --work ${_camp_work} dask_failures_identical)
