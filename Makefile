@@ -41,6 +41,12 @@
 #                        build/fuzz-double, build/fuzz-float) and run each for
 #                        FUZZ_SECONDS (10) s from its seed corpus fuzz/corpus/;
 #                        fails on any finding (docs/verification.md)
+#   make eva             Frama-C Eva over the firmware (verification/eva/driver.c
+#                        over the documented input envelope), double and float,
+#                        designs A..D, EVA_JOBS (2) runs at a time; alarms per
+#                        kind and precision -> build/out/eva/report.md; fails
+#                        above verification/eva/baseline.txt (docs/verification.md);
+#                        needs frama-c (apt-get install frama-c-base)
 #   make clean           remove the preset build trees (fuzz ones too) and build/out
 #   make distclean       clean, and remove .venv
 
@@ -75,7 +81,7 @@ else
 TARGET_SKIP :=
 endif
 
-.PHONY: all build test target-test bench bench-campaign coverage setup run lint misra analyze \
+.PHONY: all build test target-test bench bench-campaign coverage setup run lint misra analyze eva \
         clean distclean campaign campaign-study covariance covariance-check bench-covariance
 
 all: build
@@ -200,6 +206,19 @@ analyze: build/host-double/CMakeCache.txt build/host-float/CMakeCache.txt
 	@command -v clang >/dev/null && command -v clang-tidy >/dev/null \
 	  || { echo "clang or clang-tidy not found (apt-get install clang clang-tidy)"; exit 1; }
 	$(PYTHON) tools/analyze/analyze.py --jobs $(JOBS)
+
+# --- Frama-C Eva (docs/verification.md, "Proof of absence of run-time errors").
+# tools/eva/eva.py: one Eva run per precision and design of the driver
+# verification/eva/driver.c with every firmware source, at the -eva-precision
+# of the baseline (EVA_PRECISION overrides it, and then the gate says the
+# baseline is for another precision); fails when a precision has more alarms of
+# a kind than verification/eva/baseline.txt allows (a ratchet: only down).
+# Standard library only, like misra.
+EVA_JOBS ?= $(JOBS)
+EVA_PRECISION ?=
+eva:
+	@command -v frama-c >/dev/null || { echo "eva: frama-c not found (Debian 12: apt-get install frama-c-base)"; exit 1; }
+	$(PYTHON) tools/eva/eva.py --jobs $(EVA_JOBS) $(if $(EVA_PRECISION),--precision $(EVA_PRECISION))
 
 # --- Fuzzing (fuzz/, docs/verification.md).  Two clang trees of the whole
 # project, everything instrumented for libFuzzer with ASan and UBSan (a
