@@ -9,8 +9,8 @@
  * of igi/filter.h and igi/gps.h:
  *
  *   - configuration: igi_filter_default_config, then design (one flight per
- *     design A, B, C, D, each with both linearizations), the gate on
- *     (0 .. 10 sigma), and igi_filter_config_check;
+ *     design A, B, C, D), the linearization (either: EVA_LIN below), the
+ *     gate off or on (0 .. 10 sigma), and igi_filter_config_check;
  *   - the initial navigation state: latitude within IGI_FILTER_MAX_ABS_LAT_RAD,
  *     longitude and wander within IGI_FILTER_MAX_ABS_ANGLE_RAD, altitude
  *     IGI_FILTER_MIN_ALT_FT .. IGI_FILTER_MAX_ALT_FT, each velocity

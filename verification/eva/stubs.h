@@ -11,11 +11,12 @@
  * - igi__not_a_number (filter_check.c): the library's one deliberate NaN,
  *   the "no value" of a fault record (igi_config_fault.value, .limit).
  *   Eva runs with every non-finite float an alarm, so the analysis is told
- *   (-eva-use-spec) that it returns some float and touches nothing: the
- *   value is only ever passed to igi__fault and stored in the caller's
- *   fault record, never computed with (grep igi__not_a_number in
- *   firmware/src), so whatever it is cannot cause a run-time error in the
- *   library.
+ *   (-eva-use-spec) that it returns some finite float, a stand-in, and
+ *   touches nothing: the value is only ever passed to igi__fault and
+ *   stored in the caller's fault record, never computed with (grep
+ *   igi__not_a_number in firmware/src), so whatever it is cannot cause a
+ *   run-time error in the library; a NaN stand-in would only make an alarm
+ *   of each copy of it.
  */
 #ifndef IGI_EVA_STUBS_H
 #define IGI_EVA_STUBS_H
@@ -32,7 +33,9 @@ int igi_eva_signbit(double x);
 #undef signbit
 #define signbit(x) igi_eva_signbit((double)(x))
 
-/*@ assigns \result \from \nothing; */
+/*@ assigns \result \from \nothing;
+    ensures stand_in: \is_finite(\result);
+*/
 igi_real igi__not_a_number(void);
 
 #endif /* IGI_EVA_STUBS_H */
