@@ -105,8 +105,9 @@ def is_alarm(row):
     return status.startswith("Unknown") or status.startswith("Invalid")
 
 
-def frama_c_command(precision, design_no, eva_precision, csv_path):
+def frama_c_command(precision, design_no, eva_precision, csv_path, defines=()):
     defs, machdep = PRECISIONS[precision]
+    defs = [*defs, *("-D" + d for d in defines)]
     cpp = " ".join(["-I" + os.path.join(ROOT, "firmware/include"),
                     "-I" + os.path.join(ROOT, "firmware/src"),
                     "-DEVA_DESIGN=%d" % design_no, *defs,
@@ -120,13 +121,13 @@ def frama_c_command(precision, design_no, eva_precision, csv_path):
              "-then", "-report-csv", csv_path, "-report-no-proven"])
 
 
-def run_one(precision, design, design_no, eva_precision, out_dir, timeout_s):
+def run_one(precision, design, design_no, eva_precision, out_dir, timeout_s, defines=()):
     name = "%s-%s" % (precision, design)
     log_path = os.path.join(out_dir, name + ".log")
     csv_path = os.path.join(out_dir, name + ".csv")
     if os.path.exists(csv_path):
         os.remove(csv_path)
-    cmd = frama_c_command(precision, design_no, eva_precision, csv_path)
+    cmd = frama_c_command(precision, design_no, eva_precision, csv_path, defines)
     t0 = time.monotonic()
     with open(log_path, "w", encoding="utf-8") as log:
         log.write("# " + " ".join(cmd) + "\n")
@@ -257,6 +258,8 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "build/out/eva"))
     ap.add_argument("--baseline", default=os.path.join(ROOT, BASELINE))
     ap.add_argument("--timeout", type=int, default=900, help="seconds per run")
+    ap.add_argument("-D", dest="defines", action="append", default=[],
+                    help="a definition for the driver, e.g. -D EVA_LIN=0 (not gated)")
     ap.add_argument("--write-baseline", action="store_true",
                     help="write the counts of this run as the baseline")
     args = ap.parse_args()
@@ -281,7 +284,8 @@ def main():
     jobs = [(p, d, n) for p in precisions for d, n in designs]
     results = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        futs = [pool.submit(run_one, p, d, n, eva_precision, args.out, args.timeout)
+        futs = [pool.submit(run_one, p, d, n, eva_precision, args.out, args.timeout,
+                            args.defines)
                 for p, d, n in jobs]
         for fut in concurrent.futures.as_completed(futs):
             r = fut.result()
@@ -301,6 +305,9 @@ def main():
 
     verdicts = []
     if args.write_baseline:
+        if args.defines:
+            print("eva: the baseline is of the driver as committed, without -D", file=sys.stderr)
+            return 2
         if failed:
             print("eva: not writing a baseline from failed runs", file=sys.stderr)
             return 2
@@ -308,7 +315,10 @@ def main():
         print("eva: baseline written to %s" % os.path.relpath(args.baseline, ROOT))
         base = read_baseline(args.baseline)
     gated = base.get(("eva-precision", ""), eva_precision) == eva_precision
-    if not gated:
+    if args.defines and not args.write_baseline:
+        print("eva: driver definitions %s: counts reported, not gated" % " ".join(args.defines))
+        gated, base = False, {}
+    elif not gated:
         print("eva: the baseline is for -eva-precision %d: counts at %d reported, not gated" % (
             base[("eva-precision", "")], eva_precision))
         base = {}
@@ -323,7 +333,8 @@ def main():
         if (prec, "reached") in base and t["reached"] < base[(prec, "reached")]:
             verdicts.append("%s: %d statements reached < baseline %d" % (
                 prec, t["reached"], base[(prec, "reached")]))
-    gate_note = "" if gated else "not gated (the baseline is for another -eva-precision)"
+    gate_note = "" if gated else ("not gated (another -eva-precision or driver definitions "
+                                  "than the baseline's)")
     report(results, totals, eva_precision, version, wall_s, verdicts, gate_note, args.out)
 
     print("eva: alarms per precision and kind (each location once):")
