@@ -36,8 +36,8 @@ static const char *const tail_field[CAMP_N_TAIL_FIELDS] = {
 size_t camp_groups(igi_design id, const char *name[CAMP_MAX_GROUPS],
                    size_t first[CAMP_MAX_GROUPS], size_t dim[CAMP_MAX_GROUPS])
 {
-    /* position, velocity, attitude, clock; the altimeter (A, D: e_po, e_hsf;
-     * B, C: one state); D's ab_x, ab_y */
+    /* position, velocity, attitude, clock; the altimeter (A: e_po, e_hsf;
+     * B, C: one state; D: e_po, e_hsf, c_sp); D's ab_x, ab_y */
     size_t d[CAMP_MAX_GROUPS] = {3, 3, 3, 2, 1, 2};
     size_t n = CAMP_MAX_GROUPS - 1, g;
     switch (id) {
@@ -48,7 +48,7 @@ size_t camp_groups(igi_design id, const char *name[CAMP_MAX_GROUPS],
     case IGI_DESIGN_C:
         break;
     case IGI_DESIGN_D:
-        d[4] = 2;
+        d[4] = 3;
         n = CAMP_MAX_GROUPS;
         break;
     default:

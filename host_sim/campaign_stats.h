@@ -45,8 +45,8 @@
 #define CAMP_ERR_ARG (-10)    /* a bad configuration (NULL, no design, count 0) */
 #define CAMP_ERR_NOMEM (-11)  /* out of memory */
 
-/* NEES groups: position, velocity, attitude, clock, altimeter; design D
- * also accelerometer (ab_x, ab_y). */
+/* NEES groups: position, velocity, attitude, clock, altimeter (D's: e_po,
+ * e_hsf, c_sp); design D also accelerometer (ab_x, ab_y). */
 #define CAMP_MAX_GROUPS 6
 #define CAMP_MAX_GROUP_DIM 3
 #define CAMP_N_NONE 6         /* dlon, dlat, dh, dve, dvn, dvz */

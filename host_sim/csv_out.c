@@ -136,8 +136,8 @@ void nav_csv_consumer(nav_csv_out *w, FILE *fp, mis_consumer *c)
 #define RUN_NAME_LEN 48
 
 /* Factor from the API unit to the CSV unit of state i at s, and the unit
- * (NULL for the altimeter states: decided by the design, alt_unit; D's
- * accelerometer states in ug). */
+ * (NULL for the altimeter states, D's c_sp too: decided by the design,
+ * alt_unit; D's accelerometer states in ug). */
 static double csv_factor(size_t i, const sim_traj_sample *s, const char **unit)
 {
     double fe, fn;
@@ -171,7 +171,7 @@ static double csv_factor(size_t i, const sim_traj_sample *s, const char **unit)
         *unit = "deg_hr";
         return 1.0 / SIM_DEG_PER_HR;
     case IGI_ST_DAZ:
-    case IGI_ST_D_ABX:   /* D's ab_x, ab_y (no other design has states 17, 18) */
+    case IGI_ST_D_ABX:   /* D's ab_x, ab_y (no other design has states 18, 19) */
     case IGI_ST_D_ABY:
         *unit = "ug";
         return 1.0 / SIM_UG_FPS2;
@@ -183,6 +183,9 @@ static double csv_factor(size_t i, const sim_traj_sample *s, const char **unit)
 
 static const char *alt_unit(int d, size_t i)
 {
+    if (d == MIS_DESIGN_D && i == IGI_ST_D_CSP) {
+        return "s2_ft";   /* c_sp in the report's ft/(ft/s)^2 (Eq. 2-6) = s^2/ft */
+    }
     if (d == MIS_DESIGN_A || d == MIS_DESIGN_D) {
         return i == IGI_ST_A_EPO ? "ft" : "1";
     }

@@ -65,6 +65,14 @@ static igi_real *filter_key_member(igi_filter_config *c, int k)
         return &c->sigma_mis_h_rad;
     case SIM_FK_D_SIGMA_GZ:
         return &c->sigma_gz_fps2;
+    case SIM_FK_D_SIGMA0_CSP:
+        return &c->sigma0_csp;
+    case SIM_FK_D_SIGMA_GE:
+        return &c->sigma_ge_fps2;
+    case SIM_FK_D_SIGMA_GN:
+        return &c->sigma_gn_fps2;
+    case SIM_FK_D_D_GH:
+        return &c->d_gh_ft;
     default:
         return &c->d_gz_ft;
     }

@@ -31,8 +31,8 @@ void mis_fb_add(double c[TS_COUNT], int d, const igi_feedback *fb, int fault)
     c[TS_TU] += s * (double)fb->dtu_ft;
     c[TS_BU] += s * (double)fb->dtru_fps;
     if (d == MIS_DESIGN_A || d == MIS_DESIGN_D) {
-        /* D's ab_x, ab_y are never fed back (the INS takes no accelerometer
-         * compensation) */
+        /* D's c_sp, ab_x, ab_y are never fed back (the INS takes no airspeed
+         * correction of its altimeter and no accelerometer compensation) */
         c[TS_EPO] += s * (double)fb->e_po_ft;
         c[TS_EHSF] += s * (double)fb->e_hsf;
     } else if (d == MIS_DESIGN_B) {

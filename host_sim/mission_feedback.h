@@ -17,8 +17,9 @@
  *   (the same definitions: INS-indicated minus true, platform tilt E-N-U);
  *   dtu -> 12 (phase); dtru -> 13 (the frequency bias: constant, whereas
  *   state 52 is a Markov process); A, D e_po -> 47, A, D e_hsf -> 10;
- *   B e_bh (a bias) -> 47; C e_seff (a scale factor) -> 10; D's ab_x, ab_y
- *   are never fed back (the INS takes no accelerometer compensation).
+ *   B e_bh (a bias) -> 47; C e_seff (a scale factor) -> 10; D's c_sp, ab_x,
+ *   ab_y are never fed back (the INS takes no airspeed correction of its
+ *   altimeter and no accelerometer compensation).
  */
 #ifndef IGI_SIM_MISSION_FEEDBACK_H
 #define IGI_SIM_MISSION_FEEDBACK_H

@@ -77,13 +77,15 @@ void mis_filter_truth(int d, const sim_traj_sample *s, const double *x, double b
         tv[IGI_ST_A_EPO] = x[TS_EPO];
         tv[IGI_ST_A_EHSF] = x[TS_EHSF];
     } else if (d == MIS_DESIGN_D) {
-        /* e_po, e_hsf as A; ab_x, ab_y: the platform x, y accelerometer
-         * errors of Eq. 2-5 (docs/truth_model.md) at the sample's
-         * platform-frame specific force */
+        /* e_po, e_hsf as A; c_sp: the truth's static-pressure coefficient
+         * of Eq. 2-6 (a constant the INS never corrects); ab_x, ab_y: the
+         * platform x, y accelerometer errors of Eq. 2-5 (docs/truth_model.md)
+         * at the sample's platform-frame specific force */
         const double fx = s->fsp_plat_fps2[0], fy = s->fsp_plat_fps2[1];
         const double fz = s->fsp_plat_fps2[2];
         tv[IGI_ST_D_EPO] = x[TS_EPO];
         tv[IGI_ST_D_EHSF] = x[TS_EHSF];
+        tv[IGI_ST_D_CSP] = x[TS_CSP];
         tv[IGI_ST_D_ABX] = x[TS_ABX] + x[TS_ASFX] * fx - x[TS_XAY] * fz + x[TS_XAZ] * fy;
         tv[IGI_ST_D_ABY] = x[TS_ABY] + x[TS_ASFY] * fy + x[TS_YAX] * fz - x[TS_YAZ] * fx;
     } else if (d == MIS_DESIGN_B) {

@@ -135,7 +135,8 @@ void mis_pos_ft_factors(const sim_traj_sample *s, double *east_per_rad,
 /* Truth of every filter state of design d at sample s (docs/results.md),
  * in the filter's API units; *extra is the altimeter state's truth with the
  * remaining baro terms (B: + c_sp v^2 - tau_b vz, Eq. 4-3 "better
- * definition"; C: the total dhb / h), NaN for A and D.  D's ab_x, ab_y:
+ * definition"; C: the total dhb / h), NaN for A and D.  D's c_sp: the
+ * truth's c_sp (Eq. 2-6, state TS_CSP); its ab_x, ab_y:
  * ABx + ASFx fx - XAy fz + XAz fy and ABy + ASFy fy + YAx fz - YAz fx
  * (Eq. 2-5), f the sample's platform-frame specific force. */
 void mis_filter_truth(int d, const sim_traj_sample *s, const double *x, double baro_ft,

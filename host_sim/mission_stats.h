@@ -16,7 +16,8 @@
 
 #include "mission_record.h"
 
-/* State groups of frac_within_1sigma (MIS_G_ACC: D's ab_x, ab_y). */
+/* State groups of frac_within_1sigma (MIS_G_ALT: the altimeter states, D's
+ * c_sp too; MIS_G_ACC: D's ab_x, ab_y). */
 enum { MIS_G_POS = 0, MIS_G_VEL, MIS_G_ATT, MIS_G_CLK, MIS_G_ALT, MIS_G_GYRO, MIS_G_DAZ,
        MIS_G_ACC, MIS_N_GROUPS };
 

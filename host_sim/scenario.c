@@ -434,6 +434,10 @@ static const struct {
     {"filter.design_d.sigma_mis_h_rad", "sigma_mis_h_rad", 0},
     {"filter.design_d.sigma_gz_fps2", "sigma_gz_fps2", 0},
     {"filter.design_d.d_gz_ft", "d_gz_ft", 1},
+    {"filter.design_d.sigma0_csp", "sigma0_csp", 0},
+    {"filter.design_d.sigma_ge_fps2", "sigma_ge_fps2", 0},
+    {"filter.design_d.sigma_gn_fps2", "sigma_gn_fps2", 0},
+    {"filter.design_d.d_gh_ft", "d_gh_ft", 1},
 };
 
 const char *scenario_filter_key_name(int k)
@@ -463,7 +467,9 @@ static int get_filter_key(pctx *p, const mapview *mv, int k, sim_scenario *sc)
 static int parse_design_d(pctx *p, const mapview *mv, sim_scenario *sc)
 {
     static const char *const keys[] = {"sigma0_abh_fps2", "n_abh_fps2sq_ps", "sigma_mis_v_rad",
-                                       "sigma_mis_h_rad", "sigma_gz_fps2", "d_gz_ft", NULL};
+                                       "sigma_mis_h_rad", "sigma_gz_fps2", "d_gz_ft",
+                                       "sigma0_csp", "sigma_ge_fps2", "sigma_gn_fps2",
+                                       "d_gh_ft", NULL};
     yaml_node_t *n;
     mapview dv;
     int k;

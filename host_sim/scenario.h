@@ -167,6 +167,10 @@ enum sim_filter_key {
     SIM_FK_D_SIGMA_MIS_H,      /* filter.design_d.sigma_mis_h_rad    */
     SIM_FK_D_SIGMA_GZ,         /* filter.design_d.sigma_gz_fps2      */
     SIM_FK_D_D_GZ,             /* filter.design_d.d_gz_ft            */
+    SIM_FK_D_SIGMA0_CSP,       /* filter.design_d.sigma0_csp         */
+    SIM_FK_D_SIGMA_GE,         /* filter.design_d.sigma_ge_fps2      */
+    SIM_FK_D_SIGMA_GN,         /* filter.design_d.sigma_gn_fps2      */
+    SIM_FK_D_D_GH,             /* filter.design_d.d_gh_ft            */
     SIM_N_FILTER_KEYS
 };
 

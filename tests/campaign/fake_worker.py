@@ -38,8 +38,8 @@ STATES = {"A": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "ep
                 "dtru", "dxf", "dyf", "dzf", "daz", "e_po", "e_hsf"]}
 STATES["B"] = STATES["A"][:15] + ["e_bh"]
 STATES["C"] = STATES["A"][:15] + ["e_seff"]
-STATES["D"] = STATES["A"] + ["ab_x", "ab_y"]
-ALT = {"A": [15, 16], "B": [15], "C": [15], "D": [15, 16]}
+STATES["D"] = STATES["A"] + ["c_sp", "ab_x", "ab_y"]
+ALT = {"A": [15, 16], "B": [15], "C": [15], "D": [15, 16, 17]}
 GROUPS = [[0, 1, 2], [3, 4, 5], [6, 7, 8], [9, 10]]
 GROUP_NAMES = ("position", "velocity", "attitude", "clock", "altimeter", "accelerometer")
 
@@ -48,7 +48,7 @@ def design_groups(d):
     """Block version 2's groups of design d ({name: [indices]}, in the format's order)."""
     g = dict(zip(GROUP_NAMES, GROUPS + [ALT[d]], strict=False))
     if d == "D":
-        g["accelerometer"] = [17, 18]
+        g["accelerometer"] = [18, 19]
     return g
 
 

@@ -107,8 +107,8 @@ def real_exe(exe):
 
 K_SYN = 30
 STATES = {"A": ["s%d" % i for i in range(17)], "B": ["s%d" % i for i in range(16)],
-          "C": ["s%d" % i for i in range(16)], "D": ["s%d" % i for i in range(19)]}
-ALT = {"A": [15, 16], "B": [15], "C": [15], "D": [15, 16]}
+          "C": ["s%d" % i for i in range(16)], "D": ["s%d" % i for i in range(20)]}
+ALT = {"A": [15, 16], "B": [15], "C": [15], "D": [15, 16, 17]}
 GROUPS = [[0, 1, 2], [3, 4, 5], [6, 7, 8], [9, 10]]
 GROUP_NAMES = ("position", "velocity", "attitude", "clock", "altimeter", "accelerometer")
 SYN_DESIGNS = "ABCD"
@@ -117,7 +117,7 @@ SYN_DESIGNS = "ABCD"
 def design_groups(d):
     """[(name, [indices])] of design d in block version 2 (D alone has accelerometer)."""
     out = list(zip(GROUP_NAMES, GROUPS + [ALT[d]], strict=False))
-    return out + ([("accelerometer", [17, 18])] if d == "D" else [])
+    return out + ([("accelerometer", [18, 19])] if d == "D" else [])
 MU, SD = 0.5, 2.0          # the synthetic errors' known mean and standard deviation
 
 

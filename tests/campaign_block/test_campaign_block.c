@@ -217,15 +217,15 @@ static double explicit_nees(const igi_real *p, size_t ld, const double *e, size_
 }
 
 /* The groups' first state and dimension (position, velocity, attitude,
- * clock, altimeter: A, D e_po, e_hsf; B e_bh; C e_seff; D's accelerometer
- * ab_x, ab_y); their number. */
+ * clock, altimeter: A e_po, e_hsf; B e_bh; C e_seff; D e_po, e_hsf, c_sp;
+ * D's accelerometer ab_x, ab_y); their number. */
 static size_t group_span(int d, size_t g, size_t *first, size_t *dim)
 {
-    static const size_t f[CAMP_MAX_GROUPS] = {0, 3, 6, 9, 15, 17};
+    static const size_t f[CAMP_MAX_GROUPS] = {0, 3, 6, 9, 15, 18};
     static const size_t n[CAMP_MAX_GROUPS] = {3, 3, 3, 2, 2, 2};
-    const int two_alt = d == MIS_DESIGN_A || d == MIS_DESIGN_D;
+    const size_t n_alt = d == MIS_DESIGN_D ? 3u : (d == MIS_DESIGN_A ? 2u : 1u);
     *first = f[g];
-    *dim = (g == 4 && !two_alt) ? 1u : n[g];
+    *dim = (g == 4) ? n_alt : n[g];
     return d == MIS_DESIGN_D ? 6u : 5u;
 }
 
@@ -451,7 +451,7 @@ static void test_block_file_is_magic_header_line_and_the_arrays_that_follow(void
     FILE *fp;
     char line[64];
     long header_end, size;
-    size_t total = 0, d_states = 17 + 16 + 16 + 19;
+    size_t total = 0, d_states = 17 + 16 + 16 + 20;
     int ch;
     run_block(&b1, 1, 2, NULL);
     camp_run_meta(&c, &meta);

@@ -23,7 +23,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 SHORT = os.path.join(ROOT, "tests", "cli", "data", "short_mission.yaml")
 MAGIC = b"IGICAMP 1\n"
 DESIGNS = ["A", "B", "C"]
-N_STATES = {"A": 17, "B": 16, "C": 16, "D": 19}
+N_STATES = {"A": 17, "B": 16, "C": 16, "D": 20}
 # The block's per-run figures and the summary.json key (per design) they are.
 DESIGN_FIGURES = {
     "jam_peak_abs_dh_ft": "jam_peak_abs_dh_ft",
@@ -135,13 +135,13 @@ def case_header_parses_and_arrays_are_consistent(exe, sim, work):
     check(sorted(h["states"]) == ["A", "C", "D"], "states of the designs run")
     check(len(h["states"]["A"]) == 17 and h["states"]["A"][0] == "dlon" and
           h["states"]["A"][16] == "e_hsf" and h["states"]["C"][15] == "e_seff" and
-          h["states"]["D"][15:] == ["e_po", "e_hsf", "ab_x", "ab_y"], "state names")
+          h["states"]["D"][15:] == ["e_po", "e_hsf", "c_sp", "ab_x", "ab_y"], "state names")
     common = [("position", [0, 1, 2]), ("velocity", [3, 4, 5]), ("attitude", [6, 7, 8]),
               ("clock", [9, 10])]
     check(list(h["groups"]["A"].items()) == common + [("altimeter", [15, 16])] and
           list(h["groups"]["C"].items()) == common + [("altimeter", [15])] and
-          list(h["groups"]["D"].items()) == common + [("altimeter", [15, 16]),
-                                                      ("accelerometer", [17, 18])],
+          list(h["groups"]["D"].items()) == common + [("altimeter", [15, 16, 17]),
+                                                      ("accelerometer", [18, 19])],
           "groups per design %r" % h["groups"])
     names = [a["name"] for a in h["arrays"]]
     per = ["sum_err", "sum_err2", "sum_var", "sum_nees1", "sum_nees_group", "sum_nis_pr",

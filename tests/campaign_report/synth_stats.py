@@ -18,10 +18,10 @@ ALL_DESIGNS = ("A", "B", "C", "D")      # D: igi's design (single_d)
 COMMON = ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z", "dtu", "dtru",
           "dxf", "dyf", "dzf", "daz"]
 ALT = {"A": ["e_po", "e_hsf"], "B": ["e_bh"], "C": ["e_seff"],
-       "D": ["e_po", "e_hsf", "ab_x", "ab_y"]}
+       "D": ["e_po", "e_hsf", "c_sp", "ab_x", "ab_y"]}
 GROUPS = {"position": [0, 1, 2], "velocity": [3, 4, 5], "attitude": [6, 7, 8],
           "clock": [9, 10], "altimeter": None}
-D_ACCEL = [17, 18]
+D_ACCEL = [18, 19]
 K = 60
 T_S = [5.0 * (k + 1) for k in range(K)]
 JAM = (150.0, 225.0)
@@ -91,7 +91,7 @@ def design_stats(d, lin, scale=1.0, seff_sigma=0.01, dh_rms=20.0, alt_verdict_an
     groups = {}
     design_groups = dict(GROUPS)
     if d == "D":
-        design_groups.update(altimeter=[15, 16], accelerometer=D_ACCEL)
+        design_groups.update(altimeter=[15, 16, 17], accelerometer=D_ACCEL)
     for g, idx in design_groups.items():
         idx = idx if idx is not None else list(range(15, n))
         dim = len(idx)

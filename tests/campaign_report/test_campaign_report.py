@@ -194,6 +194,9 @@ def case_design_d_marked(work):
     check(report.D_LABEL == "D (igi's design, not the report's)", "label")
     grp = st["points"][0]["lin"]["legacy"]["designs"]["D"]["groups"]["accelerometer"]
     check(grp["states"] == ["ab_x", "ab_y"] and grp["dim"] == 2, "D accelerometer group")
+    alt = st["points"][0]["lin"]["legacy"]["designs"]["D"]["groups"]["altimeter"]
+    check(alt["states"] == ["e_po", "e_hsf", "c_sp"] and alt["dim"] == 3,
+          "D altimeter group %r" % alt["states"])
     row = line_starting(text, "| accelerometer (2) | %s | legacy | 40 |" % lab)
     check(row is not None and "1.53 overconfident (3 % in band)" in row,
           "accelerometer row %r" % row)
@@ -226,7 +229,8 @@ def case_design_d_marked(work):
     report.write_outputs(d, roundtrip(S.stats([S.point(0, {}, designs=S.ALL_DESIGNS, lins=one)],
                                               S.definition(designs=S.ALL_DESIGNS, lins=one))))
     have = set(os.listdir(os.path.join(d, "figures")))
-    for f in ("alt_D_ab_x.png", "alt_D_ab_y.png", "alt_D_e_po.png", "anees_legacy.png",
+    for f in ("alt_D_ab_x.png", "alt_D_ab_y.png", "alt_D_e_po.png", "alt_D_c_sp.png",
+              "anees_legacy.png",
               "nis_legacy.png", "state_dh.png"):
         check(f in have, "figure %s not written" % f)
     check(figures.COLORS["D"] not in [figures.COLORS[x] for x in "ABC"], "D's colour")

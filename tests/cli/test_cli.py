@@ -288,8 +288,8 @@ def case_design_all(exe, work):
     s = load_summary(out)
     check(s["linearization"] == "best_estimate", "linearization %r" % s["linearization"])
     check(s["designs"] == ["none", "A", "B", "C", "D"], "designs %r" % s["designs"])
-    # D: 19 states, its accelerometer group, and one baro measurement a cycle (12)
-    check(s["D"]["n_states"] == 19 and "accelerometer" in s["D"]["frac_within_1sigma"]
+    # D: 20 states, its accelerometer group, and one baro measurement a cycle (12)
+    check(s["D"]["n_states"] == 20 and "accelerometer" in s["D"]["frac_within_1sigma"]
           and "accelerometer" not in s["A"]["frac_within_1sigma"], "D's states and groups")
     check(s["D"]["baro_accepted"] + s["D"]["baro_rejected"] == 12
           and "baro_accepted" not in s["A"], "D's baro counts %r" % s["D"])
@@ -321,6 +321,22 @@ def case_design_all(exe, work):
         rows = [ln for ln in fh if not ln.startswith("#")]
     check(len(rows[0].split(",")) == 55, "truth header has %d columns" % len(rows[0].split(",")))
     check(len(rows) == 602, "truth history has %d rows" % (len(rows) - 1))
+    # D's c_sp (ft/(ft/s)^2 = s^2/ft): its truth is the truth's c_sp (a constant), its
+    # sigma starts at sigma0_csp (1.54e-4, Table 2-5) and only the measurements shrink it
+    hdr = rows[0].strip().split(",")
+    csp_true = float(rows[1].split(",")[hdr.index("c_sp")])
+    with open(os.path.join(out, "run_D.csv")) as fh:
+        dr = [ln.strip().split(",") for ln in fh if not ln.startswith("#")]
+    cols = {c: i for i, c in enumerate(dr[0])}
+    for k in ("true", "est", "err", "sig"):
+        check("%s_c_sp_s2_ft" % k in cols, "run_D.csv lacks %s_c_sp_s2_ft" % k)
+    check(cols["true_c_sp_s2_ft"] < cols["true_ab_x_ug"], "c_sp before ab_x")
+    tv = [float(r[cols["true_c_sp_s2_ft"]]) for r in dr[1:]]
+    sg = [float(r[cols["sig_c_sp_s2_ft"]]) for r in dr[1:]]
+    check(all(v == csp_true for v in tv), "D's true c_sp %r, the truth's %r" % (tv[:2], csp_true))
+    check(0.0 < min(sg) and max(sg) <= 1.54e-4 * (1.0 + 1e-6)
+          and all(q <= p * (1.0 + 1e-6) for p, q in zip(sg, sg[1:], strict=False)),
+          "D's c_sp sigma %r" % sg[:3])
 
 
 def case_design_lists(exe, work):
@@ -358,7 +374,9 @@ def case_filter_keys_checked_by_the_filter(exe, work):
     for key, field in (("filter.sigma_baro_ft", "sigma_baro_ft"),
                        ("filter.tilt_q_floor_rad2ps", "tilt_q_floor_rad2ps"),
                        ("filter.design_d.sigma_gz_fps2", "sigma_gz_fps2"),
-                       ("filter.design_d.d_gz_ft", "d_gz_ft")):
+                       ("filter.design_d.d_gz_ft", "d_gz_ft"),
+                       ("filter.design_d.sigma0_csp", "sigma0_csp"),
+                       ("filter.design_d.d_gh_ft", "d_gh_ft")):
         p = run(exe, ["--scenario", BASE, "--out", out, "--design", "D", "--quiet",
                       "--set", key + "=1e30"], expect_rc=2)
         m = re.search(re.escape(BASE) + r":(\d+): " + re.escape(key) + r" = 1e\+30: .*"
@@ -369,6 +387,8 @@ def case_filter_keys_checked_by_the_filter(exe, work):
             "filter.design_d.sigma0_abh_fps2=5e-3", "filter.design_d.n_abh_fps2sq_ps=3e-11",
             "filter.design_d.sigma_mis_v_rad=1.5e-4", "filter.design_d.sigma_mis_h_rad=9e-4",
             "filter.design_d.sigma_gz_fps2=1.1e-3", "filter.design_d.d_gz_ft=364560",
+            "filter.design_d.sigma0_csp=2e-4", "filter.design_d.sigma_ge_fps2=8.4e-4",
+            "filter.design_d.sigma_gn_fps2=5.5e-4", "filter.design_d.d_gh_ft=60761",
             "measurements.sigma_baro_ft=0"]
     args = []
     for s_ in sets:
@@ -378,6 +398,8 @@ def case_filter_keys_checked_by_the_filter(exe, work):
     p = run(exe, ["--scenario", BASE, "--dump-scenario-json", "-"] + args, expect_rc=0)
     js = json.loads(p.stdout)
     check(js["filter"]["config"]["design_d.d_gz_ft"] == 364560
+          and js["filter"]["config"]["design_d.d_gh_ft"] == 60761
+          and js["filter"]["config"]["design_d.sigma0_csp"] == 2e-4
           and js["filter"]["config"]["tilt_q_floor_rad2ps"] == 4.65e-12
           and js["measurements"]["sigma_baro_ft"] == 0, "config %r" % js["filter"]["config"])
 
@@ -975,7 +997,8 @@ def case_scenario_json_values(exe, work):
           "baro_loop %r" % sc["baro_loop"])
     keys = ("sigma_baro_ft", "tilt_q_floor_rad2ps", "design_d.sigma0_abh_fps2",
             "design_d.n_abh_fps2sq_ps", "design_d.sigma_mis_v_rad", "design_d.sigma_mis_h_rad",
-            "design_d.sigma_gz_fps2", "design_d.d_gz_ft")
+            "design_d.sigma_gz_fps2", "design_d.d_gz_ft", "design_d.sigma0_csp",
+            "design_d.sigma_ge_fps2", "design_d.sigma_gn_fps2", "design_d.d_gh_ft")
     check(sc["filter"] == {"gate_enabled": 0, "gate_sigma": 5.0, "linearization": "legacy",
                            "design_c_scale_factor": "random_walk",
                            "config": {k: None for k in keys}},

@@ -21,7 +21,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 SHORT = os.path.join(ROOT, "tests", "cli", "data", "short_mission.yaml")
 MAGIC = b"IGICOV 1\n"
-N_STATES = {"A": 17, "B": 16, "C": 16, "D": 19}
+N_STATES = {"A": 17, "B": 16, "C": 16, "D": 20}
 PER_DESIGN = ["mean_err", "var_src", "var_total", "filter_var", "nees_pred",
               "mean_err_before", "var_total_before", "filter_var_before", "nees_pred_before"]
 # the contributions and the total differ by rounding (test_cov_engine.c)
@@ -94,7 +94,9 @@ def case_header_and_arrays_are_consistent(exe, work):
           "designs/lin")
     check(list(h["groups"]["D"]) == ["position", "velocity", "attitude", "clock", "altimeter",
                                      "accelerometer"] and h["groups"]["D"]["accelerometer"]
-          == [17, 18] and "accelerometer" not in h["groups"]["A"], "groups %r" % h["groups"])
+          == [18, 19] and h["groups"]["D"]["altimeter"] == [15, 16, 17]
+          and h["states"]["D"][17] == "c_sp"
+          and "accelerometer" not in h["groups"]["A"], "groups %r" % h["groups"])
     k, s = h["n_cycles"], len(h["sources"])
     check(k == 12, "n_cycles %d, expected 12 (60 s / 5 s)" % k)
     check(h["windows"]["jam"] == [[40, 50]], "jam windows %r" % h["windows"]["jam"])

@@ -327,8 +327,9 @@ def case_crosscheck_flags_differences(a, work):
 
 
 def case_design_d_synthetic(a, work):
-    """A file with design D (19 states): its nees_pred has six group columns, the budget's
-    predicted NEES of D's accelerometer group (ab_x, ab_y) is 2 x 1.09 / 0.5, the baro noise
+    """A file with design D (20 states): its nees_pred has six group columns, the budget's
+    predicted NEES of D's altimeter group (e_po, e_hsf, c_sp) is 3 x 1.09 / 0.5 and of its
+    accelerometer group (ab_x, ab_y) 2 x 1.09 / 0.5, the baro noise
     is a measurement-noise source, the tilt table is there, the summary and the cross-check
     name D as igi's design, and a campaign drawn from the file agrees, accelerometer
     group included."""
@@ -341,6 +342,9 @@ def case_design_d_synthetic(a, work):
     b = budget.analyze(cov)
     acc = b["designs"]["D"]["nees_pred"]["accelerometer"]
     check(acc["dim"] == 2 and acc["states"] == ["ab_x", "ab_y"], "accelerometer group")
+    alt = b["designs"]["D"]["nees_pred"]["altimeter"]
+    check(alt["dim"] == 3 and alt["states"] == ["e_po", "e_hsf", "c_sp"], "altimeter group")
+    near(alt["windows"]["pre_jam"], 3.0 * 1.09 / 0.5, 1e-12, "D altimeter NEES")
     near(acc["windows"]["pre_jam"], 2.0 * 1.09 / 0.5, 1e-12, "D accelerometer NEES")
     check("accelerometer" not in b["designs"]["A"]["nees_pred"], "A has no accelerometer")
     check(b["state_groups"]["D"][-1] == "accelerometer", "state_groups")

@@ -47,7 +47,7 @@ FT_E, FT_N = 2.0e7, 3.0e7                               # ft per rad of dlon, dl
 COMMON = ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z", "dtu", "dtru",
           "dxf", "dyf", "dzf", "daz"]
 STATES = {"A": COMMON + ["e_po", "e_hsf"], "B": COMMON + ["e_bh"], "C": COMMON + ["e_seff"],
-          "D": COMMON + ["e_po", "e_hsf", "ab_x", "ab_y"]}
+          "D": COMMON + ["e_po", "e_hsf", "c_sp", "ab_x", "ab_y"]}
 GROUPS = {"position": 3, "velocity": 3, "attitude": 3, "clock": 2, "altimeter": 2,
           "accelerometer": 2}
 BAND = {1: [0.8, 1.2], 2: [1.7, 2.3], 3: [2.6, 3.4]}
@@ -112,6 +112,8 @@ def design(d, anees_table, jam_table, scale=1.0):
             continue
         if g == "altimeter" and d in ("B", "C"):
             dim = 1
+        if g == "altimeter" and d == "D":
+            dim = 3           # e_po, e_hsf, c_sp
         per = []
         for k, t in enumerate(T_S):
             w = window_of(t, JAMMED[k])

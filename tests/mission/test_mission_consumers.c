@@ -568,10 +568,11 @@ static void test_summary_table_4_1_lists_the_scenarios_report_times(void)
 typedef struct baro_check {
     size_t n_after, n_jammed_after, n_baro;
     int bad_presence;              /* a baro result where none belongs, or none where due */
-    int bad_states;                /* D not 19 states, or A not 17 */
+    int bad_states;                /* D not 20 states, or A not 17 */
     double max_abs_z_err;          /* |z - (dhb - dh)| over the after records */
     double max_abs_resid_err;      /* |residual - (z - predicted)| (the filter's z) */
     double max_abs_ab_err;         /* |tv(ab_x, ab_y) - Eq. 2-5| */
+    double max_abs_csp_err;        /* |tv(c_sp) - the truth's c_sp (Eq. 2-6)| */
     double z[BARO_MAX_CYCLES];     /* the cycles' z, in order */
 } baro_check;
 
@@ -583,11 +584,12 @@ static int bc_cycle(void *ctx, const mis_cycle_rec *r, char *e, size_t elen)
     double abx, aby;
     (void)e;
     (void)elen;
-    bc->bad_states |= (d->n != 19u || a->n != 17u);
+    bc->bad_states |= (d->n != 20u || a->n != 17u);
     abx = x[TS_ABX] + x[TS_ASFX] * f[0] - x[TS_XAY] * f[2] + x[TS_XAZ] * f[1];
     aby = x[TS_ABY] + x[TS_ASFY] * f[1] + x[TS_YAX] * f[2] - x[TS_YAZ] * f[0];
     bc->max_abs_ab_err = fmax(bc->max_abs_ab_err, fabs(d->tv[IGI_ST_D_ABX] - abx));
     bc->max_abs_ab_err = fmax(bc->max_abs_ab_err, fabs(d->tv[IGI_ST_D_ABY] - aby));
+    bc->max_abs_csp_err = fmax(bc->max_abs_csp_err, fabs(d->tv[IGI_ST_D_CSP] - x[TS_CSP]));
     if (!r->after) {
         bc->bad_presence |= (d->baro != NULL || a->baro != NULL);
         return MIS_OK;
@@ -647,6 +649,8 @@ static void test_design_d_takes_the_baro_measurement_every_cycle_jammed_too(void
     TEST_ASSERT_DOUBLE_WITHIN(1e-3, 0.0, bc.max_abs_resid_err);
     /* D's ab truth is Eq. 2-5's platform x, y accelerometer errors */
     TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, bc.max_abs_ab_err);
+    /* ... and its c_sp's the truth's static-pressure coefficient */
+    TEST_ASSERT_DOUBLE_WITHIN(0.0, 0.0, bc.max_abs_csp_err);
 }
 
 static void test_baro_noise_is_its_own_stream_and_scales_with_its_sigma(void)

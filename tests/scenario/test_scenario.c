@@ -262,6 +262,9 @@ static void test_baro_noise_and_filter_keys_default_to_the_firmwares(void)
     }
     TEST_ASSERT_EQUAL_STRING("filter.sigma_baro_ft", scenario_filter_key_name(SIM_FK_SIGMA_BARO));
     TEST_ASSERT_EQUAL_STRING("filter.design_d.d_gz_ft", scenario_filter_key_name(SIM_FK_D_D_GZ));
+    TEST_ASSERT_EQUAL_STRING("filter.design_d.sigma0_csp",
+                             scenario_filter_key_name(SIM_FK_D_SIGMA0_CSP));
+    TEST_ASSERT_EQUAL_STRING("filter.design_d.d_gh_ft", scenario_filter_key_name(SIM_FK_D_D_GH));
     TEST_ASSERT_NULL(scenario_filter_key_name(-1));
     TEST_ASSERT_NULL(scenario_filter_key_name((int)SIM_N_FILTER_KEYS));
 }
@@ -273,9 +276,12 @@ static void test_baro_noise_and_filter_keys_are_read_with_their_lines(void)
         "filter.tilt_q_floor_rad2ps=4.65e-12", "filter.design_d.sigma0_abh_fps2=4.948e-3",
         "filter.design_d.n_abh_fps2sq_ps=2.876e-11", "filter.design_d.sigma_mis_v_rad=1.4544e-4",
         "filter.design_d.sigma_mis_h_rad=8.855e-4", "filter.design_d.sigma_gz_fps2=1.1261e-3",
-        "filter.design_d.d_gz_ft=364560"};
-    static const double want[SIM_N_FILTER_KEYS] = {12.0, 4.65e-12, 4.948e-3, 2.876e-11,
-                                                   1.4544e-4, 8.855e-4, 1.1261e-3, 364560.0};
+        "filter.design_d.d_gz_ft=364560", "filter.design_d.sigma0_csp=2e-4",
+        "filter.design_d.sigma_ge_fps2=8.4e-4", "filter.design_d.sigma_gn_fps2=5.5e-4",
+        "filter.design_d.d_gh_ft=60761"};
+    static const double want[SIM_N_FILTER_KEYS] = {12.0,      4.65e-12, 4.948e-3, 2.876e-11,
+                                                   1.4544e-4, 8.855e-4, 1.1261e-3, 364560.0,
+                                                   2e-4,      8.4e-4,   5.5e-4,   60761.0};
     char msg[512];
     int k, rc;
     rc = scenario_load_with(MISSION, sets, sizeof sets / sizeof sets[0], &sc_a, msg, sizeof msg);
@@ -307,6 +313,12 @@ static void test_baro_noise_and_filter_key_errors_name_line_and_field(void)
     l = write_variant("dgz_zero.yaml", "  linearization:", "  design_d: {d_gz_ft: 0}", path,
                       sizeof path);
     expect_error_at(path, SCN_ERR_INVALID, l, "filter.design_d.d_gz_ft", "must be > 0");
+    l = write_variant("dgh_zero.yaml", "  linearization:", "  design_d: {d_gh_ft: 0}", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "filter.design_d.d_gh_ft", "must be > 0");
+    l = write_variant("csp_neg.yaml", "  linearization:", "  design_d: {sigma0_csp: -1e-4}", path,
+                      sizeof path);
+    expect_error_at(path, SCN_ERR_INVALID, l, "filter.design_d.sigma0_csp", "must be >= 0");
     l = write_variant("d_text.yaml", "  linearization:", "  design_d: {sigma_gz_fps2: big}", path,
                       sizeof path);
     expect_error_at(path, SCN_ERR_INVALID, l, "filter.design_d.sigma_gz_fps2",

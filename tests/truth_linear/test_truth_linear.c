@@ -519,11 +519,18 @@ static void test_filter_truth_matrix_reproduces_mis_filter_truth(void)
     TEST_ASSERT_EQUAL_DOUBLE(0.0, T[IGI_ST_ALT1][TS_EHSF]);
     TEST_ASSERT_EQUAL_INT(ML_OK, ml_filter_truth_matrix(MIS_DESIGN_C, smp, T));
     TEST_ASSERT_EQUAL_DOUBLE(1.0 / h, T[IGI_ST_C_ESEFF][TS_EPO]);    /* Eq. 4-4 */
-    /* D: A's altimeter states; ab_x = ABx + ASFx fx - XAy fz + XAz fy, ab_y = ABy +
-     * ASFy fy + YAx fz - YAz fx (Eq. 2-5), f the sample's platform specific force */
+    /* D: A's altimeter states; c_sp the truth's c_sp (Eq. 2-6) alone; ab_x = ABx +
+     * ASFx fx - XAy fz + XAz fy, ab_y = ABy + ASFy fy + YAx fz - YAz fx (Eq. 2-5), f
+     * the sample's platform specific force */
     TEST_ASSERT_EQUAL_INT(ML_OK, ml_filter_truth_matrix(MIS_DESIGN_D, smp, T));
     TEST_ASSERT_EQUAL_DOUBLE(1.0, T[IGI_ST_D_EPO][TS_EPO]);
     TEST_ASSERT_EQUAL_DOUBLE(1.0, T[IGI_ST_D_EHSF][TS_EHSF]);
+    for (j = 0; j < TS_COUNT; ++j) {
+        TEST_ASSERT_EQUAL_DOUBLE(j == TS_CSP ? 1.0 : 0.0, T[IGI_ST_D_CSP][j]);
+    }
+    for (i = 0; i < IGI_FILTER_MAX_STATES; ++i) {   /* no other state of D holds c_sp */
+        TEST_ASSERT_EQUAL_DOUBLE(i == IGI_ST_D_CSP ? 1.0 : 0.0, T[i][TS_CSP]);
+    }
     TEST_ASSERT_EQUAL_DOUBLE(1.0, T[IGI_ST_D_ABX][TS_ABX]);
     TEST_ASSERT_EQUAL_DOUBLE(smp->fsp_plat_fps2[0], T[IGI_ST_D_ABX][TS_ASFX]);
     TEST_ASSERT_EQUAL_DOUBLE(-smp->fsp_plat_fps2[2], T[IGI_ST_D_ABX][TS_XAY]);

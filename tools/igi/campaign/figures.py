@@ -13,7 +13,8 @@ in purple and named "D (igi's design, not the report's)" in every legend):
                            shaded band around each 1-sigma curve is where the rms error of
                            N runs lies for an honest filter (1-sigma x sqrt of the per-state
                            NEES band); the unaided INS (grey) on dh and dvz
-    alt_<D>_<s>.png        the same for each design's own states (the altimeter states;
+    alt_<D>_<s>.png        the same for each design's own states (the altimeter states,
+                           D's c_sp among them;
                            D's ab_x, ab_y too)
     anees_<lin>.png        per state group: the ANEES of each design against its 95 % band
     nis_<lin>.png          the mean NIS per measurement of pseudo-range and range-rate (and
@@ -79,6 +80,7 @@ STATE_UNITS = {
     "e_hsf": ("altimeter scale factor e_hsf", "", 1.0),
     "e_bh": ("altimeter bias e_bh", "ft", 1.0),
     "e_seff": ("effective scale factor e_seff", "", 1.0),
+    "c_sp": ("static-pressure coefficient c_sp", "ft/(ft/s)^2", 1.0),
     "ab_x": ("platform-x horizontal accelerometer error ab_x", "micro-g", UG_PER_FPS2),
     "ab_y": ("platform-y horizontal accelerometer error ab_y", "micro-g", UG_PER_FPS2),
 }

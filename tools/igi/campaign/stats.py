@@ -4,8 +4,8 @@ Per point, linearization and design (N = the ok runs):
 * per 5-s cycle and filter state: ensemble mean error sum_err / N, RMS error
   sqrt(sum_err2 / N), RMS 1-sigma sqrt(sum_var / N), and the normalized error squared
   sum_nees1 / N with its two-sided 95 % band chi2(N) / N;
-* per state group (position, velocity, attitude, clock, altimeter, and for D alone
-  accelerometer: ab_x, ab_y) the average NEES
+* per state group (position, velocity, attitude, clock, altimeter (D's: e_po, e_hsf,
+  c_sp), and for D alone accelerometer: ab_x, ab_y) the average NEES
   sum_nees_group / N (e_g^T P_gg^-1 e_g, chi-square with dim degrees of freedom for a
   consistent filter) with the band chi2(N dim) / N, and for each window (before, during,
   after jamming) the mean of the per-cycle ANEES, the fraction of cycles inside the band and

@@ -56,8 +56,8 @@ STATE_UNITS = {"dlon": ("ft", "e"), "dlat": ("ft", "n"), "dh": ("ft", 1.0),
                "dtru": ("ft/s", 1.0), "dxf": ("deg/hr", DEG_HR_PER_RAD_S),
                "dyf": ("deg/hr", DEG_HR_PER_RAD_S), "dzf": ("deg/hr", DEG_HR_PER_RAD_S),
                "daz": ("micro-g", UG_PER_FPS2), "e_po": ("ft", 1.0), "e_hsf": ("-", 1.0),
-               "e_bh": ("ft", 1.0), "e_seff": ("-", 1.0), "ab_x": ("micro-g", UG_PER_FPS2),
-               "ab_y": ("micro-g", UG_PER_FPS2)}
+               "e_bh": ("ft", 1.0), "e_seff": ("-", 1.0), "c_sp": ("ft/(ft/s)^2", 1.0),
+               "ab_x": ("micro-g", UG_PER_FPS2), "ab_y": ("micro-g", UG_PER_FPS2)}
 
 
 def _factor(cov, f):

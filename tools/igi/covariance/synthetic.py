@@ -23,14 +23,14 @@ STATES = {
     "C": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z", "dtu",
           "dtru", "dxf", "dyf", "dzf", "daz", "e_seff"],
     "D": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z", "dtu",
-          "dtru", "dxf", "dyf", "dzf", "daz", "e_po", "e_hsf", "ab_x", "ab_y"],
+          "dtru", "dxf", "dyf", "dzf", "daz", "e_po", "e_hsf", "c_sp", "ab_x", "ab_y"],
 }
 _COMMON_GROUPS = {"position": [0, 1, 2], "velocity": [3, 4, 5], "attitude": [6, 7, 8],
                   "clock": [9, 10]}
 # The header's groups (version 2: per design, in GROUP_NAMES order; D's accelerometer).
 GROUPS = {"A": dict(_COMMON_GROUPS, altimeter=[15, 16]),
           "B": dict(_COMMON_GROUPS, altimeter=[15]), "C": dict(_COMMON_GROUPS, altimeter=[15]),
-          "D": dict(_COMMON_GROUPS, altimeter=[15, 16], accelerometer=[17, 18])}
+          "D": dict(_COMMON_GROUPS, altimeter=[15, 16, 17], accelerometer=[18, 19])}
 SOURCES = [
     {"name": "dve (initial)", "group": "initial navigation", "kind": "initial"},
     {"name": "DXf", "group": "gyro", "kind": "initial"},
@@ -61,8 +61,8 @@ def _scale(name):
     return {"dlon": 5.0 / FT_PER_RAD_E, "dlat": 5.0 / FT_PER_RAD_N, "dh": 40.0,
             "dve": 0.1, "dvn": 0.1, "dvz": 0.5, "eps_e": 2e-5, "eps_n": 2e-5,
             "eps_z": 1e-4, "dtu": 10.0, "dtru": 0.1, "e_po": 100.0, "e_hsf": 0.01,
-            "e_bh": 300.0, "e_seff": 0.02, "dh_ins": 300.0, "ab_x": 5e-3,
-            "ab_y": 5e-3}.get(name, 1e-6)
+            "e_bh": 300.0, "e_seff": 0.02, "dh_ins": 300.0, "c_sp": 1e-4,
+            "ab_x": 5e-3, "ab_y": 5e-3}.get(name, 1e-6)
 
 
 def synthetic(k=60, designs=("A", "B", "C"), jam=(100.0, 200.0), amp=None):

@@ -9,7 +9,7 @@ table_4_1.png and table_4_1.csv; with design D also fig_D_01_filter_D_states.png
 Design D is igi's fourth vertical channel, not the report's (docs/design_d.md): where the
 report compares its designs D is drawn beside them in its own colour, labelled
 "D (igi's design, not the report's)"; the figures of one named design stay the report's,
-and D's own states (e_po, e_hsf, ab_x, ab_y) have a figure of their own.
+and D's own states (e_po, e_hsf, c_sp, ab_x, ab_y) have a figure of their own.
 
 Each curve is the estimation error (true minus estimated, docs/results.md) at every 5-s
 filter cycle, before and after the measurement update (the rows alternate, so the curve
@@ -275,13 +275,14 @@ def state_stem(run, state):
 
 def plot_design_d(runs, fig_dir, jam, written):
     """Design D's own states (igi's design, not the report's): the altimeter bias and scale
-    factor (as A's, Eqs. 3-8..3-13) and the horizontal accelerometer errors along the
-    platform axes, each error with its +-1 sigma."""
+    factor (as A's, Eqs. 3-8..3-13), the static-pressure coefficient c_sp (Eq. 2-6) and the
+    horizontal accelerometer errors along the platform axes, each error with its +-1
+    sigma."""
     if "D" not in runs:
         return
     r = runs["D"]
     panels = [(st, stem) for st, stem in ((st, state_stem(r, st)) for st in
-                                          ("e_po", "e_hsf", "ab_x", "ab_y")) if stem]
+                                          ("e_po", "e_hsf", "c_sp", "ab_x", "ab_y")) if stem]
     if not panels:
         return
     fig, axs = plt.subplots(len(panels), 1, figsize=(8, 2.4 * len(panels) + 0.8),
