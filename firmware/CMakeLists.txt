@@ -26,12 +26,12 @@ include(GNUInstallDirs)
 # PUBLIC usage requirement (it travels to every consumer of the target, and
 # igi_filter_init / igi_abi_check refuse a caller built otherwise).
 option(IGI_FLOAT "Single-precision igi_real (-DIGI_USE_FLOAT) for everything" OFF)
-set(IGI_MAX_STATES 19 CACHE STRING "Largest state dimension of the U-D kernels (19..64)")
-# A cache made before design D (19 states) may hold 17: raise it (config.h
-# refuses fewer than 19).
-if(IGI_MAX_STATES LESS 19)
-  message(STATUS "igi: IGI_MAX_STATES ${IGI_MAX_STATES} raised to 19 (design D)")
-  set(IGI_MAX_STATES 19 CACHE STRING "Largest state dimension of the U-D kernels (19..64)" FORCE)
+set(IGI_MAX_STATES 20 CACHE STRING "Largest state dimension of the U-D kernels (20..64)")
+# A cache made before design D's 20 states may hold 17 or 19: raise it (config.h
+# refuses fewer than 20).
+if(IGI_MAX_STATES LESS 20)
+  message(STATUS "igi: IGI_MAX_STATES ${IGI_MAX_STATES} raised to 20 (design D)")
+  set(IGI_MAX_STATES 20 CACHE STRING "Largest state dimension of the U-D kernels (20..64)" FORCE)
 endif()
 set(IGI_MAX_NOISE "" CACHE STRING "Largest number of process-noise inputs (1..64; empty: IGI_MAX_STATES)")
 set(IGI_DESIGNS "ABCD" CACHE STRING "Designs compiled in (letters of A, B, C, D; igi/config.h)")

@@ -11,11 +11,12 @@
 #include "gps_internal.h"
 
 /* The states the gradient can have nonzero: dh and the design's delta h_b
- * states (A, D: e_po, e_hsf; B, C: the first only). */
-static const unsigned char baro_nz[3] = {
-    (unsigned char)IGI_ST_DH, (unsigned char)IGI_ST_ALT0, (unsigned char)IGI_ST_ALT1
+ * states (D: e_po, e_hsf, c_sp; A: the first two; B, C: the first only). */
+static const unsigned char baro_nz[4] = {
+    (unsigned char)IGI_ST_DH, (unsigned char)IGI_ST_ALT0, (unsigned char)IGI_ST_ALT1,
+    (unsigned char)IGI_ST_ALT2
 };
-#define BARO_MAX_DHB 2u   /* delta h_b states at most (IGI_ST_ALT0, IGI_ST_ALT1) */
+#define BARO_MAX_DHB 3u   /* delta h_b states at most (IGI_ST_ALT0 .. IGI_ST_ALT2) */
 
 /* h_s (internal units, +0 off baro_nz), z_hat and the count of listed
  * nonzeros for f's design at the time of x (h = nav_x's altitude).
@@ -24,19 +25,25 @@ static const unsigned char baro_nz[3] = {
 static igi_status baro_gradient(const igi_filter *f, igi_real h_s[IGI_FILTER_MAX_STATES],
                                 igi_real *z_hat, size_t *n_nz)
 {
+    const igi_real *const v = f->nav_x.v_enu_fps;
     igi_alt_terms alt;
     size_t n_dhb;
     size_t i;
     igi_real zh;
-    /* delta h_b does not depend on the speed (only the self terms do) */
-    igi_status st = igi_model_alt_terms(&f->cfg, f->nav_x.alt_ft, IGI_R(0.0), &alt);
+    /* at the INS altitude and 3-D speed of x (D's c_sp v^2, Eq. 2-6; the
+     * speed changes only self terms for A, B, C) */
+    igi_status st = igi_model_alt_terms(&f->cfg, f->nav_x.alt_ft,
+                                        IGI_SQRT((v[0] * v[0]) + (v[1] * v[1]) + (v[2] * v[2])),
+                                        &alt);
     if (st != IGI_OK) {
         return IGI_ERR_ORDER;
     }
-    /* A, D: e_po, e_hsf; B, C: their one state (the filter's n says which,
-     * as igi_model_scales set it: 17 or 19, 16) */
-    if (f->n > (size_t)IGI_ST_ALT1) {
+    /* D: e_po, e_hsf, c_sp; A: e_po, e_hsf; B, C: their one state (the
+     * filter's n says which, as igi_model_scales set it: 20, 17, 16) */
+    if (f->n > (size_t)IGI_ST_D_ABY) {
         n_dhb = (size_t)BARO_MAX_DHB;
+    } else if (f->n > (size_t)IGI_ST_ALT1) {
+        n_dhb = (size_t)2u;
     } else if (f->n > (size_t)IGI_ST_ALT0) {
         n_dhb = (size_t)1u;
     } else {

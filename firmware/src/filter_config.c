@@ -62,6 +62,8 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     /* Design D's ab_x, ab_y: sqrt((50 ug)^2 + (30 arcsec g)^2) = 153.8 ug
      * (Table 2-5: ABx, ABy; XAy, YAx) */
     c.sigma0_abh_fps2 = IGI_R(4.948313868136577e-3);
+    /* Design D's c_sp: Table 2-5's sigma, ft/(ft/s)^2 */
+    c.sigma0_csp = IGI_R(1.54e-4);
     /* Section 2.2, Table 2-3 */
     c.k1_ps = IGI_R(3.0e-2);                    /* Table 2-3, Eq. 2-2                */
     c.k2_ps2 = IGI_R(3.0e-4);                   /* Table 2-3, Eq. 2-3                */
@@ -100,10 +102,14 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     /* Design D (Table 2-5; docs/filter.md) */
     c.n_abh_fps2sq_ps = c.n_abz_fps2sq_ps;      /* ABx, ABy: (10 ug)^2/hr            */
     c.sigma_mis_v_rad = IGI_R(1.4544410433286079e-4); /* XAy, YAx: 30 arcsec         */
-    /* XAz, YAz 180 arcsec; ASF 150 ppm: sqrt((8.7266e-4)^2 + (1.5e-4)^2) */
-    c.sigma_mis_h_rad = IGI_R(8.854623365602692e-4);
+    /* XAz, YAz; ASF: off, Eq. 3-1's sigma_max term (D's velocity Q) stands
+     * for the error proportional to the horizontal specific force */
+    c.sigma_mis_h_rad = IGI_R(0.0);
     c.sigma_gz_fps2 = IGI_R(35.0e-6) * IGI_G_UNIT_FPS2; /* Table 2-5: 35 ug          */
     c.d_gz_ft = IGI_R(60.0) * FT_PER_NMI;       /* Table 2-5: 60 n.mi.               */
+    c.sigma_ge_fps2 = IGI_R(26.0e-6) * IGI_G_UNIT_FPS2; /* Table 2-5: 26 ug          */
+    c.sigma_gn_fps2 = IGI_R(17.0e-6) * IGI_G_UNIT_FPS2; /* Table 2-5: 17 ug          */
+    c.d_gh_ft = IGI_R(10.0) * FT_PER_NMI;       /* Table 2-5: 10 n.mi.               */
     c.max_dt_s = IGI_R(1.0);                    /* [choice]: the host's step is 0.1 s */
     c.max_cycle_s = IGI_R(60.0);                /* [choice]: the stream's cycle is 5 s */
 
@@ -180,8 +186,9 @@ static const cfg_sigma0 cfg_sigma0s[] = {
     {"sigma0_ebh_ft", CFG_OFF(sigma0_ebh_ft), (uint8_t)IGI_ST_B_EBH, 2u},
     {"sigma0_eseff", CFG_OFF(sigma0_eseff), (uint8_t)IGI_ST_C_ESEFF, 4u}
 #if IGI_HAS_DESIGN_D
-    /* D's two accelerometer states share one sigma0 */
-    , {"sigma0_abh_fps2", CFG_OFF(sigma0_abh_fps2), (uint8_t)IGI_ST_D_ABX, 8u},
+    /* D's c_sp; its two accelerometer states share one sigma0 */
+    , {"sigma0_csp", CFG_OFF(sigma0_csp), (uint8_t)IGI_ST_D_CSP, 8u},
+    {"sigma0_abh_fps2", CFG_OFF(sigma0_abh_fps2), (uint8_t)IGI_ST_D_ABX, 8u},
     {"sigma0_abh_fps2", CFG_OFF(sigma0_abh_fps2), (uint8_t)IGI_ST_D_ABY, 8u}
 #endif
 };
@@ -292,6 +299,12 @@ static igi_status check_fields(const igi_filter_config *c, unsigned phase,
         {"sigma_gz_fps2", R0, IGI_FILTER_MAX_SIGMA_GZ_FPS2, CFG_OFF(sigma_gz_fps2),
          CFG_NONNEG_HI},
         {"d_gz_ft", IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT, CFG_OFF(d_gz_ft),
+         CFG_POS_HI},
+        {"sigma_ge_fps2", R0, IGI_FILTER_MAX_SIGMA_GZ_FPS2, CFG_OFF(sigma_ge_fps2),
+         CFG_NONNEG_HI},
+        {"sigma_gn_fps2", R0, IGI_FILTER_MAX_SIGMA_GZ_FPS2, CFG_OFF(sigma_gn_fps2),
+         CFG_NONNEG_HI},
+        {"d_gh_ft", IGI_FILTER_MIN_D_GH_FT, IGI_FILTER_MAX_D_ALT_FT, CFG_OFF(d_gh_ft),
          CFG_POS_HI},
 #endif
         /* the step and cycle ceilings are checked on their own (max_dt_s <= max_cycle_s) */

@@ -65,10 +65,11 @@ static void collect(const igi_filter *f, uint32_t groups, igi_feedback *fb,
         } else {
             fb->e_seff = est_of(f, IGI_ST_C_ESEFF);
         }
-        /* the design's altimeter states; D's ab_x, ab_y are never fed
-         * back (the INS takes no accelerometer compensation) */
+        /* the design's altimeter states; D's c_sp (the host applies no
+         * airspeed correction) and ab_x, ab_y (the INS takes no
+         * accelerometer compensation) are never fed back */
         for (i = IGI_FILTER_COMMON_STATES; i < f->n; ++i) {
-            zero[i] = (i < (size_t)IGI_ST_D_ABX) ? 1u : 0u;
+            zero[i] = (i < (size_t)IGI_ST_D_CSP) ? 1u : 0u;
         }
     }
 }

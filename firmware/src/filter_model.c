@@ -113,6 +113,7 @@ static igi_status alt_envelope(igi_design design, igi_real env[IGI_MAX_ALT_STATE
     case IGI_DESIGN_D:
         env[IGI_ALT_IDX(IGI_ST_D_EPO)] = IGI_FILTER_ENV_ALT_FT * IGI_SCALE_ONE;
         env[IGI_ALT_IDX(IGI_ST_D_EHSF)] = IGI_FILTER_ENV_HSF * IGI_SCALE_MILLI;
+        env[IGI_ALT_IDX(IGI_ST_D_CSP)] = IGI_FILTER_ENV_CSP * IGI_SCALE_MICRO;
         env[IGI_ALT_IDX(IGI_ST_D_ABX)] = IGI_FILTER_ENV_ACC_FPS2 * IGI_SCALE_ACC_UG_PER_FPS2;
         env[IGI_ALT_IDX(IGI_ST_D_ABY)] = IGI_FILTER_ENV_ACC_FPS2 * IGI_SCALE_ACC_UG_PER_FPS2;
         return IGI_OK;
@@ -410,8 +411,9 @@ igi_status igi_model_build_fdt(const igi_filter_config *cfg, size_t n,
 #endif
 
     /* Table 2-2b: the altimeter columns and rows; zero for a state the
-     * design lacks (n = 16: column and row IGI_ST_ALT1; D's ab_x, ab_y:
-     * zero delta h_b coefficients and self terms) */
+     * design lacks (n = 16: column and row IGI_ST_ALT1; D's c_sp: its
+     * delta h_b coefficient v^2, no self term; D's ab_x, ab_y: zero
+     * delta h_b coefficients and self terms) */
     for (i = 0u; i < IGI_N_ALT; ++i) {
         const size_t k = IGI_N_COMMON + i;
         if (i < alt.n_alt) {
@@ -441,24 +443,27 @@ igi_status igi_model_build_f(const igi_filter_config *cfg, size_t n,
                              unsigned char lo[IGI_NS], unsigned char hi[IGI_NS])
 {
     /* Columns of F (the pattern of igi_model_build_fdt) per core row of Phi. */
-    static const unsigned char f_core_cols[IGI_FILTER_PHI_CORE_ROWS][9] = {
-        { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, 0u, 0u, 0u, 0u, 0u, 0u },
-        { IGI_ST_DH, IGI_ST_DVN, 0u, 0u, 0u, 0u, 0u, 0u, 0u },
-        { IGI_ST_DH, IGI_ST_DVZ, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u },
+    static const unsigned char f_core_cols[IGI_FILTER_PHI_CORE_ROWS][10] = {
+        { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, 0u, 0u, 0u, 0u, 0u, 0u, 0u },
+        { IGI_ST_DH, IGI_ST_DVN, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u },
+        { IGI_ST_DH, IGI_ST_DVZ, IGI_ST_ALT0, IGI_ST_ALT1, IGI_ST_ALT2, 0u, 0u, 0u, 0u, 0u },
         { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_N,
-          IGI_ST_EPS_Z, IGI_ST_D_ABX, IGI_ST_D_ABY },
+          IGI_ST_EPS_Z, IGI_ST_D_ABX, IGI_ST_D_ABY, 0u },
         { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_DVZ, IGI_ST_EPS_E,
-          IGI_ST_EPS_Z, IGI_ST_D_ABX, IGI_ST_D_ABY },
+          IGI_ST_EPS_Z, IGI_ST_D_ABX, IGI_ST_D_ABY, 0u },
         { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_DVN, IGI_ST_EPS_E, IGI_ST_EPS_N,
-          IGI_ST_DAZ, IGI_ST_ALT0, IGI_ST_ALT1 },
-        { IGI_ST_DH, IGI_ST_DVN, IGI_ST_EPS_N, IGI_ST_EPS_Z, IGI_ST_DXF, IGI_ST_DYF, 0u, 0u, 0u },
+          IGI_ST_DAZ, IGI_ST_ALT0, IGI_ST_ALT1, IGI_ST_ALT2 },
+        { IGI_ST_DH, IGI_ST_DVN, IGI_ST_EPS_N, IGI_ST_EPS_Z, IGI_ST_DXF, IGI_ST_DYF, 0u, 0u, 0u,
+          0u },
         { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_Z, IGI_ST_DXF,
-          IGI_ST_DYF, 0u, 0u },
-        { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_N, IGI_ST_DZF, 0u, 0u, 0u },
-        { IGI_ST_DH, IGI_ST_ALT0, IGI_ST_ALT1, 0u, 0u, 0u, 0u, 0u, 0u }
+          IGI_ST_DYF, 0u, 0u, 0u },
+        { IGI_ST_DLAT, IGI_ST_DH, IGI_ST_DVE, IGI_ST_EPS_E, IGI_ST_EPS_N, IGI_ST_DZF, 0u, 0u, 0u,
+          0u },
+        { IGI_ST_DH, IGI_ST_ALT0, IGI_ST_ALT1, IGI_ST_ALT2, 0u, 0u, 0u, 0u, 0u, 0u }
     };
+    /* the third altimeter column (D's c_sp) is past n for A, B, C */
     static const unsigned char f_core_len[IGI_FILTER_PHI_CORE_ROWS] = {
-        3u, 2u, 4u, 9u, 9u, 9u, 6u, 7u, 6u, 3u
+        3u, 2u, 5u, 9u, 9u, 10u, 6u, 7u, 6u, 4u
     };
     igi_real core[IGI_FILTER_PHI_CORE_ROWS][IGI_NS];
     igi_real diag[IGI_NS];
@@ -521,20 +526,27 @@ igi_status igi_model_q(const igi_filter_config *cfg, size_t n,
     q_vel = (cfg->sigma_max_rad * cfg->sigma_max_rad * man)
           + (cfg->vel_floor_fps * cfg->vel_floor_fps
              * (c->dt_s / cfg->vel_floor_period_s));                   /* Eq. 3-1 */
-#if IGI_HAS_DESIGN_D
-    if (cfg->design == IGI_DESIGN_D) {
-        /* D: Eq. 3-1's velocity floor only; its sigma_max term (the
-         * accelerometer error proportional to the horizontal specific
-         * force) is D's ab states' noise (alt_d.c) */
-        q_vel = cfg->vel_floor_fps * cfg->vel_floor_fps * (c->dt_s / cfg->vel_floor_period_s);
-    }
-#endif
     q_att = cfg->sigma_asd_rps_per_fps2 * cfg->sigma_asd_rps_per_fps2 * man; /* Eq. 3-2 */
 
     /* positions: no process noise (Section 3.1) */
     q[IGI_ST_DVE] = q_vel;
     q[IGI_ST_DVN] = q_vel;
     q[IGI_ST_DVZ] = q_vel;
+#if IGI_HAS_DESIGN_D
+    if (cfg->design == IGI_DESIGN_D) {
+        /* D: the horizontal gravity deflections (Table 2-5: sigma_ge,
+         * sigma_gn, first-order Markov over d_gh) as the white noise of a
+         * Markov process of correlation time tau_h = d_gh / v, capped by
+         * the Schuler time 1/omega_s = sqrt(R / g) (the INS's response to a
+         * constant deflection is bounded by the Schuler loop): the cap
+         * unless v t_s > d_gh, so no division by v = 0 */
+        const igi_real t_s = IGI_SQRT(cfg->earth_radius_ft / cfg->g_fps2);
+        const igi_real tau_h = ((c->speed_fps * t_s) > cfg->d_gh_ft)
+                               ? (cfg->d_gh_ft / c->speed_fps) : t_s;
+        q[IGI_ST_DVE] += IGI_R(2.0) * cfg->sigma_ge_fps2 * cfg->sigma_ge_fps2 * tau_h * c->dt_s;
+        q[IGI_ST_DVN] += IGI_R(2.0) * cfg->sigma_gn_fps2 * cfg->sigma_gn_fps2 * tau_h * c->dt_s;
+    }
+#endif
     q[IGI_ST_EPS_E] = q_att;
     q[IGI_ST_EPS_N] = q_att;
     q[IGI_ST_EPS_Z] = q_att;

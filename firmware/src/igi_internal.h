@@ -11,8 +11,8 @@
 
 #define IGI_FILTER_MAGIC 0x49474946u /* "IGIF" */
 #define IGI_NS IGI_FILTER_MAX_STATES  /* leading dimension of the matrices */
-/* The design block after the common states: A 2, B 1, C 1, D 4. */
-#define IGI_MAX_ALT_STATES 4
+/* The design block after the common states: A 2, B 1, C 1, D 5. */
+#define IGI_MAX_ALT_STATES 5
 /* The state counts as size_t: index arithmetic and comparisons in one
  * essential type (MISRA C:2012 Rule 10.4, docs/misra.md). */
 #define IGI_N_MAX ((size_t)IGI_FILTER_MAX_STATES)
@@ -42,12 +42,16 @@ IGI_STATIC_ASSERT(alt_states_follow_common,
                   IGI_ST_ALT0 == IGI_FILTER_COMMON_STATES && IGI_ST_ALT1 == IGI_ST_ALT0 + 1);
 IGI_STATIC_ASSERT(design_states_contiguous,
                   IGI_ST_ALT2 == IGI_ST_ALT1 + 1 && IGI_ST_ALT3 == IGI_ST_ALT2 + 1
-                  && IGI_ST_ALT3 + 1 == IGI_FILTER_MAX_STATES);
-/* D's altimeter states are A's (the feedback and the readouts rely on it),
- * its accelerometer states the last two (n > IGI_ST_D_ABY only for D). */
+                  && IGI_ST_ALT4 == IGI_ST_ALT3 + 1
+                  && IGI_ST_ALT4 + 1 == IGI_FILTER_MAX_STATES);
+/* D's altimeter block is A's two states then c_sp (e_po, e_hsf, c_sp: the
+ * feedback, the baro gradient and the readouts rely on it), its
+ * accelerometer states the last two (n > IGI_ST_D_ABY only for D). */
 IGI_STATIC_ASSERT(design_d_layout,
                   IGI_ST_D_EPO == IGI_ST_A_EPO && IGI_ST_D_EHSF == IGI_ST_A_EHSF
-                  && IGI_ST_D_ABX == IGI_ST_ALT2 && IGI_ST_D_ABY == IGI_ST_ALT3);
+                  && IGI_ST_D_CSP == IGI_ST_ALT2
+                  && IGI_ST_D_ABX == IGI_ST_ALT3 && IGI_ST_D_ABY == IGI_ST_ALT4
+                  && IGI_ST_D_ABY + 1 == IGI_FILTER_MAX_STATES);
 /* Position of an altimeter state within the igi_alt_* arrays. */
 #define IGI_ALT_IDX(state) ((size_t)(state) - (size_t)IGI_ST_ALT0)
 
@@ -80,7 +84,7 @@ typedef struct igi_cycle {
 
 /* The altimeter states' entries of F, at one nav state (report units). */
 typedef struct igi_alt_terms {
-    size_t n_alt;                       /* 2 (A), 1 (B, C), 4 (D)            */
+    size_t n_alt;                       /* 2 (A), 1 (B, C), 5 (D)            */
     igi_real dhb[IGI_MAX_ALT_STATES];   /* d(delta h_b)/d(state), ft per unit */
     igi_real self_ps[IGI_MAX_ALT_STATES]; /* d(state')/d(state), 1/s        */
 } igi_alt_terms;
@@ -145,7 +149,7 @@ igi_status igi_model_scales(igi_design design, size_t *n,
  * can be nonzero (lo = hi = 0 for an always-zero row).  External although
  * only filter_model.c calls it: out of line it costs fewer instructions per
  * INS step on the M4F than inlined (docs/misra.md, Rule 8.7).
- * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..19).
+ * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..20).
  */
 igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char hi[IGI_NS]);
 
@@ -160,7 +164,7 @@ igi_status igi_model_f_spans(size_t n, unsigned char lo[IGI_NS], unsigned char h
  * design lacks it); the rest of core is left as it was (the scratch is
  * shared).  The common states' scales are igi_model_scales's (their
  * ratios are folded at compile time), scale[] gives the altimeter states'.
- * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..19); igi_trig_sincos's
+ * Returns IGI_OK; IGI_ERR_DIMENSION (n not 15..20); igi_trig_sincos's
  * codes (lat, wander); IGI_ERR_DESIGN.
  */
 igi_status igi_model_build_fdt(const igi_filter_config *cfg, size_t n,

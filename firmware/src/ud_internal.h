@@ -167,7 +167,7 @@ igi_status igi_ud_thornton_sel_stage(size_t n, const igi_real *ud,
  * indices < n) and q (p values > 0, finite) as igi_ud_thornton_sel.  The
  * predicted factors are left in work->ud, equal bit for bit to what
  * igi_ud_thornton_sel_stage computes from the dense Phi; ud is not
- * written.  Returns IGI_OK; IGI_ERR_DIMENSION (n outside 15..19, p > n);
+ * written.  Returns IGI_OK; IGI_ERR_DIMENSION (n outside 15..20, p > n);
  * IGI_ERR_NONFINITE (an entry of Phi or of ud); IGI_ERR_NOT_POSDEF (a D
  * element <= 0); IGI_ERR_NUMERIC (as igi_ud_thornton: overflow, underflow
  * or a numerically singular predicted P).  The first three are found in

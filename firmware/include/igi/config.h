@@ -73,12 +73,12 @@ typedef double igi_wide;
 #define IGI_HAS_DESIGN_C (((IGI_DESIGNS) & 4) != 0)
 #define IGI_HAS_DESIGN_D (((IGI_DESIGNS) & 8) != 0)
 
-/* Largest state dimension the kernels accept (filter D has 19 states). */
+/* Largest state dimension the kernels accept (filter D has 20 states). */
 #ifndef IGI_MAX_STATES
-#define IGI_MAX_STATES 19
+#define IGI_MAX_STATES 20
 #endif
-#if IGI_MAX_STATES < 19
-#error "IGI_MAX_STATES must be at least 19 (filter design D)"
+#if IGI_MAX_STATES < 20
+#error "IGI_MAX_STATES must be at least 20 (filter design D)"
 #endif
 #if IGI_MAX_STATES > 64
 #error "IGI_MAX_STATES above 64 is outside the tested range"

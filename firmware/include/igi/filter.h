@@ -43,7 +43,7 @@
  * (IGI_ERR_ENVELOPE, IGI_ERR_NUMERIC) or an INS step whose Phi overflows
  * means the filter has diverged: re-initialize from the current INS state.  "Not initialized"
  * (IGI_ERR_ORDER) covers any struct init did not set up: wrong magic, a
- * state count outside 15..19, or no scratch.
+ * state count outside 15..20, or no scratch.
  */
 #ifndef IGI_FILTER_H
 #define IGI_FILTER_H
@@ -63,12 +63,14 @@ typedef enum igi_design {
     IGI_DESIGN_A = 1, /* 17 states: e_po and e_hsf, first-order Markov (Eqs. 3-8..3-13) */
     IGI_DESIGN_B = 2, /* 16 states: e_bh random walk (Eqs. 3-14..3-16)              */
     IGI_DESIGN_C = 3, /* 16 states: e_seff random walk (Eqs. 3-17..3-27)            */
-    IGI_DESIGN_D = 4  /* 19 states: A's e_po, e_hsf, and the horizontal accelerometer
-                         errors ab_x, ab_y (random walks; Eq. 2-5), with the baro
-                         measurement igi_filter_baro_altitude (docs/filter.md) */
+    IGI_DESIGN_D = 4  /* 20 states: A's e_po, e_hsf, the static-pressure coefficient
+                         c_sp (random constant; Eq. 2-6), and the horizontal
+                         accelerometer errors ab_x, ab_y (random walks; Eq. 2-5),
+                         with the baro measurement igi_filter_baro_altitude
+                         (docs/filter.md) */
 } igi_design;
 
-#define IGI_FILTER_MAX_STATES 19
+#define IGI_FILTER_MAX_STATES 20
 #define IGI_FILTER_COMMON_STATES 15
 /* Rows of the cycle's transition matrix kept in full (igi_filter.phi_core):
  * the states whose row of F couples other states, Table 2-2a rows 1-9
@@ -100,19 +102,22 @@ enum igi_filter_state {
     IGI_ST_ALT0  = 15, /* first design state (per design, below)     */
     IGI_ST_ALT1  = 16, /* second design state (designs A, D)         */
     IGI_ST_ALT2  = 17, /* third design state (design D only)         */
-    IGI_ST_ALT3  = 18  /* fourth design state (design D only)        */
+    IGI_ST_ALT3  = 18, /* fourth design state (design D only)        */
+    IGI_ST_ALT4  = 19  /* fifth design state (design D only)         */
 };
 /* Design-specific states (the altimeter block; D's accelerometer states
- * follow its altimeter states). */
+ * follow its altimeter states e_po, e_hsf, c_sp). */
 #define IGI_ST_A_EPO   IGI_ST_ALT0 /* A: altimeter bias e_po          [ft] */
 #define IGI_ST_A_EHSF  IGI_ST_ALT1 /* A: altimeter scale factor e_hsf [-]  */
 #define IGI_ST_B_EBH   IGI_ST_ALT0 /* B: altimeter bias e_bh          [ft] */
 #define IGI_ST_C_ESEFF IGI_ST_ALT0 /* C: effective scale factor e_seff [-] */
 #define IGI_ST_D_EPO   IGI_ST_ALT0 /* D: altimeter bias e_po, as A    [ft] */
 #define IGI_ST_D_EHSF  IGI_ST_ALT1 /* D: altimeter scale factor e_hsf, as A [-] */
-#define IGI_ST_D_ABX   IGI_ST_ALT2 /* D: horizontal accelerometer error along
+#define IGI_ST_D_CSP   IGI_ST_ALT2 /* D: static-pressure coefficient of Eq. 2-6,
+                                      "c_sp"            [ft/(ft/s)^2] */
+#define IGI_ST_D_ABX   IGI_ST_ALT3 /* D: horizontal accelerometer error along
                                       platform x, "ab_x"      [ft/s^2] */
-#define IGI_ST_D_ABY   IGI_ST_ALT3 /* D: ... along platform y, "ab_y" [ft/s^2] */
+#define IGI_ST_D_ABY   IGI_ST_ALT4 /* D: ... along platform y, "ab_y" [ft/s^2] */
 
 /* ---- Internal scaling (x_internal = IGI_SCALE_x * x_report) ------------ */
 /* WGS-84, once: in igi_wide for the raw measurements (igi/gps.h), and
@@ -128,6 +133,7 @@ enum igi_filter_state {
 #define IGI_SCALE_ACC_UG_PER_FPS2 IGI_R(31080.997078386274)    /* 1e6 / 32.174; daz,
                                                                   D's ab_x, ab_y */
 #define IGI_SCALE_MILLI       IGI_R(1000.0) /* e_hsf, e_seff in milli-units */
+#define IGI_SCALE_MICRO       IGI_R(1.0e6)  /* D's c_sp in micro-units      */
 #define IGI_SCALE_ONE         IGI_R(1.0)    /* ft, ft/s states */
 
 /* The report's initial altitude (Section 2.5); used only to derive the
@@ -203,6 +209,12 @@ enum igi_filter_state {
 #define IGI_FILTER_ENV_ACC_FPS2       IGI_G_UNIT_FPS2
 /* e_hsf (A): 1, a 100 % scale-factor error. */
 #define IGI_FILTER_ENV_HSF            IGI_R(1.0)
+/* c_sp (D): 1e-2 ft/(ft/s)^2, 65x the report's sigma 1.54e-4 (Table 2-5),
+ * as the other envelopes far beyond any airframe; at the 17320-ft/s speed
+ * limit c_sp v^2 is then 3e6 ft, so the baro residual bound below still
+ * holds about 3x D's largest prediction and the internal state (micro-
+ * units) stays at 1e4 [choice]. */
+#define IGI_FILTER_ENV_CSP            IGI_R(1.0e-2)
 /* e_seff (C): 10; it also carries e_po / h (Eq. 3-18), large at low h. */
 #define IGI_FILTER_ENV_SEFF           IGI_R(10.0)
 /* Residual z - z_hat: about 3x the largest prediction a state inside the
@@ -213,8 +225,9 @@ enum igi_filter_state {
 #define IGI_FILTER_MAX_ABS_PRR_RESID_FPS IGI_R(3.0e5)
 /* Baro residual z - z_hat (igi_filter_baro_altitude): about 3x the largest
  * prediction dhb - dh a state inside the envelope can make: C's h e_seff
- * 3e5 ft x 10 plus dh 1e5 ft = 3.1e6 ft (A, D: 1e5 + 3e5 x 1 + 1e5 ft).
- * Larger is no altimeter reading of this state. */
+ * 3e5 ft x 10 plus dh 1e5 ft = 3.1e6 ft (A: 1e5 + 3e5 x 1 + 1e5 ft; D adds
+ * c_sp v^2, 1e-2 x 3e8 = 3e6 ft: 3.5e6 ft).  Larger is no altimeter reading
+ * of this state. */
 #define IGI_FILTER_MAX_ABS_BARO_RESID_FT IGI_R(1.0e7)
 
 /* ---- Configuration bounds (report units; docs/filter.md) ----------------
@@ -311,6 +324,16 @@ enum igi_filter_state {
 /* d_gz (correlation distance of the gravity disturbance, Table 2-5's
  * 60 n.mi.): the bounds of d_alt (IGI_FILTER_MIN_D_ALT_FT,
  * IGI_FILTER_MAX_D_ALT_FT). */
+/* sigma_ge, sigma_gn (horizontal gravity deflections, Table 2-5's 26 ug,
+ * 17 ug): sigma_gz's bound, 1e-2 g; d_gh (their correlation distance,
+ * Table 2-5's 10 n.mi. = 60761 ft): d_gz's upper bound, and a lower one of
+ * 1e4 ft (1.6 n.mi., 6x below the report's; d_gz's 1e5 ft would refuse
+ * the report's value; a shorter d_gh only shortens tau_h).  Their velocity
+ * Q per cycle, 2 sigma^2
+ * tau_h dt with tau_h <= 1/omega_s (806 s by default, 1196 s at the
+ * largest R and smallest g), stays below 2 x 0.1035 x 1196 x 600 = 1.5e5
+ * (ft/s)^2 over 600 s, under the velocity envelope squared [choice]. */
+#define IGI_FILTER_MIN_D_GH_FT        IGI_R(1.0e4)
 /* Correlation rates beta_tru, beta_hsf: correlation time >= 10 s (the
  * report's 2 hr). */
 #define IGI_FILTER_MAX_BETA_PS        IGI_R(0.1)
@@ -411,6 +434,9 @@ typedef struct igi_filter_config {
     igi_real sigma0_ebh_ft;            /* design B: e_bh, sqrt(500^2 + (0.03 h0)^2) */
     igi_real sigma0_eseff;             /* design C: e_seff, sqrt(0.03^2 + (500/h0)^2) */
     /* Design D takes sigma0_epo_ft and sigma0_ehsf (as A) for its e_po, e_hsf. */
+    igi_real sigma0_csp;               /* design D: c_sp, in ft/(ft/s)^2: 1.54e-4
+                                          (Table 2-5, the static-pressure coefficient
+                                          of Eq. 2-6)                              */
     igi_real sigma0_abh_fps2;          /* design D: ab_x and ab_y each,
                                           sqrt((50 ug)^2 + (30 arcsec g)^2) = 153.8 ug
                                           = 4.948e-3 (Table 2-5: ABx, ABy; XAy, YAx) */
@@ -466,13 +492,24 @@ typedef struct igi_filter_config {
                                           2.876e-11 (ft/s^2)^2/s (Table 2-5)       */
     igi_real sigma_mis_v_rad;          /* 30 arcsec = 1.4544e-4: XAy, YAx (Table 2-5);
                                           ab Q += (sigma_mis_v dfz)^2 per cycle    */
-    igi_real sigma_mis_h_rad;          /* sqrt(180 arcsec^2 + 150 ppm^2) = 8.8546e-4:
-                                          XAz, YAz; ASF (Table 2-5);
-                                          ab Q += (sigma_mis_h |dfh|)^2 per cycle  */
+    igi_real sigma_mis_h_rad;          /* 0 (default): XAz, YAz; ASF (Table 2-5),
+                                          sqrt(180 arcsec^2 + 150 ppm^2) = 8.8546e-4
+                                          for studies; ab Q += (sigma_mis_h |dfh|)^2
+                                          per cycle.  D's velocity Q has Eq. 3-1's
+                                          sigma_max term, which stands for the same
+                                          error: nonzero counts it twice          */
     igi_real sigma_gz_fps2;            /* 35 ug = 1.1261e-3: vertical gravity
                                           disturbance (Table 2-5); daz Q +=
                                           2 (v / d_gz) sigma_gz^2 dt               */
     igi_real d_gz_ft;                  /* 60 n.mi. = 364566.9 ft: its correlation
+                                          distance (Table 2-5)                     */
+    igi_real sigma_ge_fps2;            /* 26 ug = 8.3652e-4: east gravity deflection
+                                          (Table 2-5); dve Q += 2 sigma_ge^2 tau_h dt,
+                                          tau_h = min(d_gh / v, 1 / omega_s),
+                                          omega_s = sqrt(g / R)                    */
+    igi_real sigma_gn_fps2;            /* 17 ug = 5.4696e-4: north (Table 2-5); dvn
+                                          Q += 2 sigma_gn^2 tau_h dt               */
+    igi_real d_gh_ft;                  /* 10 n.mi. = 60761.15 ft: their correlation
                                           distance (Table 2-5)                     */
 
     igi_real max_dt_s;                 /* longest INS step accepted (1.0 s);
@@ -528,8 +565,9 @@ typedef struct igi_filter_estimate {
     igi_nav_state ins;                         /* INS-indicated               */
     igi_nav_state corrected;                   /* INS minus estimate (position,
                                                   velocity; wander copied)    */
-    igi_real baro_error_ft;                    /* estimated delta h_b (A, D: e_po +
-                                                  h e_hsf; B: e_bh; C: h e_seff) */
+    igi_real baro_error_ft;                    /* estimated delta h_b (A: e_po +
+                                                  h e_hsf; D: e_po + h e_hsf +
+                                                  c_sp v^2; B: e_bh; C: h e_seff) */
     uint32_t n_cycles;                         /* time updates done           */
     uint32_t n_accepted;                       /* measurements processed      */
     uint32_t n_rejected;                       /* measurements gated out      */
@@ -646,9 +684,9 @@ typedef struct igi_config_fault {
  * igi_filter_config_check -- validate cfg field by field, as
  * igi_filter_init does (init calls it): every field finite; sigma0_* of
  * the design's states, R, g, sigma_pr, sigma_prr, sigma_baro,
- * vel_floor_period, d_alt, d_gz, min_alt_c, max_dt, max_cycle > 0; gains,
- * noises, the tilt floor, D's n_abh, sigma_mis_v, sigma_mis_h, sigma_gz,
- * gate >= 0 (D's fields are checked whatever the design, as the altimeter
+ * vel_floor_period, d_alt, d_gz, d_gh, min_alt_c, max_dt, max_cycle > 0;
+ * gains, noises, the tilt floor, D's n_abh, sigma_mis_v, sigma_mis_h,
+ * sigma_gz, sigma_ge, sigma_gn, gate >= 0 (D's fields are checked whatever the design, as the altimeter
  * fields are); every field
  * inside its "Configuration bounds" above; max_cycle_s <=
  * IGI_FILTER_MAX_CYCLE_CEIL_S, max_dt_s <= IGI_FILTER_MAX_DT_CEIL_S and <=
@@ -721,14 +759,14 @@ igi_status igi_filter_ins_check_abi(const igi_filter_config *cfg, const igi_ins_
 
 /*
  * igi_filter_design_states -- number of states of a design (A 17, B 16,
- * C 16, D 19).
+ * C 16, D 20).
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DESIGN.
  */
 igi_status igi_filter_design_states(igi_design design, size_t *n_states);
 
 /*
  * igi_filter_state_name -- short name of state idx of a design ("dlon",
- * "e_po", ..., D's "ab_x", "ab_y"), for logs and CSV headers.
+ * "e_po", ..., D's "c_sp", "ab_x", "ab_y"), for logs and CSV headers.
  * Returns IGI_OK; IGI_ERR_NULL; IGI_ERR_DESIGN; IGI_ERR_RANGE (idx >= n).
  */
 igi_status igi_filter_state_name(igi_design design, size_t idx, const char **name);
@@ -845,10 +883,10 @@ igi_status igi_filter_range_rate(igi_filter *f, int64_t t_us, const igi_real sat
  * the baro altimeter's indicated altitude minus the INS-indicated altitude
  * at the filter's time (the baro-inertial loop's difference, Eq. 2-6 with
  * the loop of Eqs. 2-2..2-4), ft.  z = delta h_b - delta h + noise: the
- * prediction is z_hat = dhb(x) - dh with the design's dhb (A, D: e_po +
- * h e_hsf; B: e_bh; C: h e_seff (no floor: the floor
- * min_alt_c_ft guards only the 1/h terms of C's Q); h the
- * INS altitude at the time of x), i.e. the row h = [-1 at dh, the design's
+ * prediction is z_hat = dhb(x) - dh with the design's dhb (A: e_po +
+ * h e_hsf; D: e_po + h e_hsf + c_sp v^2, Eq. 2-6; B: e_bh; C: h e_seff (no
+ * floor: the floor min_alt_c_ft guards only the 1/h terms of C's Q); h, v
+ * the INS altitude and 3-D speed at the time of x), i.e. the row h = [-1 at dh, the design's
  * dhb coefficients], noise variance sigma_baro_ft^2.  Any design takes it
  * (the host feeds it to D only).  Gate, envelope, counters (n_accepted,
  * n_rejected, as the GPS measurements), time tag, order and every status
@@ -1006,7 +1044,7 @@ igi_status igi_filter_range_rate_raw(igi_filter *f, int64_t t_us,
 #define IGI_FB_ATTITUDE  0x04u  /* eps_e, eps_n, eps_z */
 #define IGI_FB_CLOCK     0x08u  /* dtu, dtru */
 #define IGI_FB_ALTIMETER 0x10u  /* the design's altimeter states (D: e_po, e_hsf;
-                                   D's ab_x, ab_y are never fed back) */
+                                   D's c_sp, ab_x, ab_y are never fed back) */
 #define IGI_FB_ALL       0x1Fu
 
 /* The corrections handed out by igi_filter_feedback: the estimates
@@ -1040,7 +1078,8 @@ typedef struct igi_feedback {
  * the estimate by the same deterministic amount leaves the estimation
  * error, hence its covariance, as it was.  The gyro drifts and daz are not
  * fed back [choice], nor D's ab_x, ab_y (the INS takes no accelerometer
- * compensation).  groups = 0 hands out zeros and changes nothing.
+ * compensation) nor its c_sp (the host applies no airspeed correction to
+ * the altimeter).  groups = 0 hands out zeros and changes nothing.
  * Pre: initialized; no INS step pending (call after the cycle's
  * measurements); groups within IGI_FB_ALL.
  * Returns IGI_OK; IGI_ERR_NULL (f, fb); IGI_ERR_ORDER (not initialized, or

@@ -33,9 +33,9 @@
 #include "igi/ud.h"
 
 #define IGI_VERSION_MAJOR 0
-#define IGI_VERSION_MINOR 5
+#define IGI_VERSION_MINOR 6
 #define IGI_VERSION_PATCH 0
-#define IGI_VERSION_STRING "0.5.0"
+#define IGI_VERSION_STRING "0.6.0"
 
 /* One FNV-1a step on a 32-bit word (offset basis 2166136261, prime 16777619). */
 #define IGI_ABI_FNV_BASIS UINT32_C(2166136261)

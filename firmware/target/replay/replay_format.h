@@ -19,7 +19,7 @@
  *       40  u32      sizeof(igi_filter_config)
  *       44  u32      sizeof(igi_filter_estimate)
  *       48  char[16] platform ("x86_64", "cortex-m4f", ...)
- *       64  char[19][16] state names (igi_filter_state_name), NUL padded
+ *       64  char[20][16] state names (igi_filter_state_name), NUL padded
  *      records, one per filter cycle (a `tu` and the measurements after it),
  *      RP_OUT_RECORD_BYTES(sizeof(igi_real)):
  *        0  u32      cycle number (1 = first tu)
@@ -34,8 +34,8 @@
  *                    bit 1 set: it was accepted
  *       32  igi_real[RP_OUT_REALS] values, in this order:
  *             t_s,
- *             x_pre[19], sigma_pre[19]     (after the time update),
- *             x_post[19], sigma_post[19]   (after the cycle's measurements),
+ *             x_pre[20], sigma_pre[20]     (after the time update),
+ *             x_post[20], sigma_post[20]   (after the cycle's measurements),
  *             corrected lat lon alt ve vn vu (after the measurements),
  *             per GPS measurement i < 8: predicted, residual, innov_var,
  *             norm_innov,
@@ -46,11 +46,12 @@
 #ifndef IGI_REPLAY_FORMAT_H
 #define IGI_REPLAY_FORMAT_H
 
-/* 2: 19 states (design D) and the baro measurement's block */
-#define RP_FORMAT_VERSION 2u
+/* 2: 19 states (design D) and the baro measurement's block; 3: 20 states
+ * (design D's c_sp) */
+#define RP_FORMAT_VERSION 3u
 
 #define RP_OUT_MAGIC "IGIRPO1"
-#define RP_OUT_STATES 19u
+#define RP_OUT_STATES 20u
 #define RP_NAME_BYTES 16u
 #define RP_OUT_HEADER_BYTES (64u + RP_OUT_STATES * RP_NAME_BYTES)
 #define RP_MAX_MEAS 8u
