@@ -34,6 +34,7 @@ igi_real *ft_sigma0(const igi_filter_config *c, size_t idx)
     if (c->design == IGI_DESIGN_D) {
         return idx == IGI_ST_D_EPO ? &m->sigma0_epo_ft
              : idx == IGI_ST_D_EHSF ? &m->sigma0_ehsf
+             : idx == IGI_ST_D_CSP ? &m->sigma0_csp
              : (idx == IGI_ST_D_ABX || idx == IGI_ST_D_ABY) ? &m->sigma0_abh_fps2 : NULL;
     }
     if (c->design == IGI_DESIGN_A) {

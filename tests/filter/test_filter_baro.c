@@ -64,7 +64,9 @@ static void test_prediction_and_gradient_of_each_design(void)
     const double h = 23335.0;
     double he[IGI_FILTER_MAX_STATES];
 
-    /* A and D: dhb = e_po + h e_hsf (Eq. 3-8); D's ab_x, ab_y not in it */
+    /* A: dhb = e_po + h e_hsf (Eq. 3-8); D: + c_sp v^2 (Eq. 2-6, v the 3-D
+     * INS speed, 819 ft/s); D's ab_x, ab_y not in it */
+    const double v2 = 819.0 * 819.0;
     const igi_design ad[2] = { IGI_DESIGN_A, IGI_DESIGN_D };
     size_t k;
     for (k = 0u; k < 2u; ++k) {
@@ -73,15 +75,19 @@ static void test_prediction_and_gradient_of_each_design(void)
         set_x(IGI_ST_A_EPO, 40.0);
         set_x(IGI_ST_A_EHSF, 0.002);
         set_x(IGI_ST_DVZ, 3.0);          /* not in the row */
-        if (ad[k] == IGI_DESIGN_D) {
-            set_x(IGI_ST_D_ABX, 1.0e-3);
-            set_x(IGI_ST_D_ABY, -2.0e-3);
-        }
         memset(he, 0, sizeof he);
         he[IGI_ST_DH] = -1.0;
         he[IGI_ST_A_EPO] = 1.0;
         he[IGI_ST_A_EHSF] = h;
-        check_prediction(ad[k], he, 40.0 + h * 0.002 - 120.0);
+        if (ad[k] == IGI_DESIGN_D) {
+            set_x(IGI_ST_D_CSP, 1.0e-4);
+            set_x(IGI_ST_D_ABX, 1.0e-3);
+            set_x(IGI_ST_D_ABY, -2.0e-3);
+            he[IGI_ST_D_CSP] = v2;
+            check_prediction(ad[k], he, 40.0 + h * 0.002 + 1.0e-4 * v2 - 120.0);
+        } else {
+            check_prediction(ad[k], he, 40.0 + h * 0.002 - 120.0);
+        }
     }
     /* B: dhb = e_bh (Eq. 3-14) */
     init_design(IGI_DESIGN_B);
@@ -167,7 +173,7 @@ static void test_gate_rejects_counts_and_changes_only_the_counter(void)
 {
     igi_meas_result r;
     const double s = 1500.0 * 1500.0 + 500.0 * 500.0 + 0.03 * 0.03 * 23335.0 * 23335.0
-                     + 100.0;
+                     + (1.54e-4 * 819.0 * 819.0) * (1.54e-4 * 819.0 * 819.0) + 100.0;
     cfg.gate_sigma = IGI_R(3.0);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_init(&f, &cfg, &nav, &ft_scratch));
     memcpy(&snap, &f, sizeof f);

@@ -140,6 +140,12 @@ static size_t bound_cases(bound_case *c)
          "negative", "above its upper bound"},
         {"d_gz_ft", &cfg.d_gz_ft, IGI_FILTER_MIN_D_ALT_FT, IGI_FILTER_MAX_D_ALT_FT, 0,
          "below its lower bound", "above its upper bound"},
+        {"sigma_ge_fps2", &cfg.sigma_ge_fps2, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_GZ_FPS2, 0,
+         "negative", "above its upper bound"},
+        {"sigma_gn_fps2", &cfg.sigma_gn_fps2, IGI_R(0.0), IGI_FILTER_MAX_SIGMA_GZ_FPS2, 0,
+         "negative", "above its upper bound"},
+        {"d_gh_ft", &cfg.d_gh_ft, IGI_FILTER_MIN_D_GH_FT, IGI_FILTER_MAX_D_ALT_FT, 0,
+         "below its lower bound", "above its upper bound"},
         {"max_dt_s", &cfg.max_dt_s, IGI_R(0.0), IGI_FILTER_MAX_DT_CEIL_S, 1, "not positive",
          "above its upper bound"},
         {"max_cycle_s", &cfg.max_cycle_s, IGI_R(0.0), IGI_FILTER_MAX_CYCLE_CEIL_S, 1,
@@ -198,7 +204,7 @@ static void test_every_field_past_each_bound_is_named(void)
     bound_case c[40];
     const size_t n = bound_cases(c);
     size_t k;
-    TEST_ASSERT_EQUAL_UINT(34u, n);
+    TEST_ASSERT_EQUAL_UINT(37u, n);
     for (k = 0u; k < n; ++k) {
         const igi_real lo = c[k].lo, hi = c[k].hi;
         if (c[k].positive) {
@@ -241,17 +247,21 @@ static void test_positive_fields_at_zero_are_not_positive(void)
                  "not positive", IGI_R(0.0));
     expect_fault(&cfg.d_gz_ft, IGI_R(-1.0), IGI_ERR_NOT_POSITIVE, "d_gz_ft", "not positive",
                  IGI_R(0.0));
+    expect_fault(&cfg.d_gh_ft, IGI_R(0.0), IGI_ERR_NOT_POSITIVE, "d_gh_ft", "not positive",
+                 IGI_R(0.0));
+    expect_fault(&cfg.d_gh_ft, IGI_R(-1.0), IGI_ERR_NOT_POSITIVE, "d_gh_ft", "not positive",
+                 IGI_R(0.0));
 }
 
 /* The new fields' defaults (igi/filter.h), each from its source: 10 ft;
- * the floor off; Table 2-5's ABx/ABy, XAy/YAx, XAz/YAz with ASF, gravity
- * disturbance 35 ug over 60 n.mi. */
+ * the floor off; Table 2-5's ABx/ABy, XAy/YAx, gravity disturbance 35 ug
+ * over 60 n.mi., deflections 26 ug and 17 ug over 10 n.mi., c_sp 1.54e-4;
+ * XAz/YAz with ASF off (sigma_mis_h 0: Eq. 3-1's sigma_max term). */
 static void test_design_d_and_floor_defaults_are_the_documented_values(void)
 {
     const double rel = IGI_REAL_IS_FLOAT ? 1.0e-6 : 1.0e-12;
     const double arcsec = FT_PI / (180.0 * 3600.0);
     const double abh = sqrt(pow(50.0 * FT_UG, 2.0) + pow(30.0 * arcsec * FT_G, 2.0));
-    const double mis_h = sqrt(pow(180.0 * arcsec, 2.0) + pow(150.0e-6, 2.0));
     const double n_abh = pow(10.0 * FT_UG, 2.0) / 3600.0;
     TEST_ASSERT_DOUBLE_WITHIN(10.0 * rel, 10.0, cfg.sigma_baro_ft);
     TEST_ASSERT_TRUE(cfg.tilt_q_floor_rad2ps == IGI_R(0.0));
@@ -259,9 +269,13 @@ static void test_design_d_and_floor_defaults_are_the_documented_values(void)
     TEST_ASSERT_DOUBLE_WITHIN(4.9483e-3 * 1e-4, 4.9483e-3, cfg.sigma0_abh_fps2);
     TEST_ASSERT_DOUBLE_WITHIN(n_abh * rel, n_abh, cfg.n_abh_fps2sq_ps);
     TEST_ASSERT_DOUBLE_WITHIN(30.0 * arcsec * rel, 30.0 * arcsec, cfg.sigma_mis_v_rad);
-    TEST_ASSERT_DOUBLE_WITHIN(mis_h * rel, mis_h, cfg.sigma_mis_h_rad);
+    TEST_ASSERT_TRUE(cfg.sigma_mis_h_rad == IGI_R(0.0));
     TEST_ASSERT_DOUBLE_WITHIN(35.0 * FT_UG * rel, 35.0 * FT_UG, cfg.sigma_gz_fps2);
     TEST_ASSERT_DOUBLE_WITHIN(60.0 * FT_NMI * rel, 60.0 * FT_NMI, cfg.d_gz_ft);
+    TEST_ASSERT_DOUBLE_WITHIN(26.0 * FT_UG * rel, 26.0 * FT_UG, cfg.sigma_ge_fps2);
+    TEST_ASSERT_DOUBLE_WITHIN(17.0 * FT_UG * rel, 17.0 * FT_UG, cfg.sigma_gn_fps2);
+    TEST_ASSERT_DOUBLE_WITHIN(60761.15 * rel, 60761.15, cfg.d_gh_ft);
+    TEST_ASSERT_DOUBLE_WITHIN(1.54e-4 * rel, 1.54e-4, cfg.sigma0_csp);
     cfg.design = IGI_DESIGN_D;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_config_check(&cfg, NULL));
 }
@@ -287,14 +301,14 @@ static void test_every_initial_sigma_past_each_bound_is_named(void)
         "sigma0_dlon_rad", "sigma0_dlat_rad", "sigma0_dh_ft", "sigma0_dve_fps",
         "sigma0_dvn_fps", "sigma0_dvz_fps", "sigma0_eps_e_rad", "sigma0_eps_n_rad",
         "sigma0_eps_z_rad", "sigma0_tu_ft", "sigma0_tru_fps", "sigma0_dxf_rps",
-        "sigma0_dyf_rps", "sigma0_dzf_rps", "sigma0_daz_fps2", NULL, NULL, NULL, NULL
+        "sigma0_dyf_rps", "sigma0_dzf_rps", "sigma0_daz_fps2", NULL, NULL, NULL, NULL, NULL
     };
     const igi_design designs[4] = {IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C, IGI_DESIGN_D};
-    const char *const alt[4][4] = {{"sigma0_epo_ft", "sigma0_ehsf", NULL, NULL},
-                                   {"sigma0_ebh_ft", NULL, NULL, NULL},
-                                   {"sigma0_eseff", NULL, NULL, NULL},
-                                   {"sigma0_epo_ft", "sigma0_ehsf", "sigma0_abh_fps2",
-                                    "sigma0_abh_fps2"}};
+    const char *const alt[4][5] = {{"sigma0_epo_ft", "sigma0_ehsf", NULL, NULL, NULL},
+                                   {"sigma0_ebh_ft", NULL, NULL, NULL, NULL},
+                                   {"sigma0_eseff", NULL, NULL, NULL, NULL},
+                                   {"sigma0_epo_ft", "sigma0_ehsf", "sigma0_csp",
+                                    "sigma0_abh_fps2", "sigma0_abh_fps2"}};
     /* report-unit envelope of each state (igi/filter.h) */
     const igi_real env[IGI_FILTER_COMMON_STATES] = {
         IGI_FILTER_ENV_LON_RAD, IGI_FILTER_ENV_POS_RAD, IGI_FILTER_ENV_ALT_FT,
@@ -303,11 +317,12 @@ static void test_every_initial_sigma_past_each_bound_is_named(void)
         IGI_FILTER_ENV_CLOCK_FT, IGI_FILTER_ENV_CLOCK_FPS, IGI_FILTER_ENV_DRIFT_RPS,
         IGI_FILTER_ENV_DRIFT_RPS, IGI_FILTER_ENV_DRIFT_RPS, IGI_FILTER_ENV_ACC_FPS2
     };
-    const igi_real env_alt[4][4] = {{IGI_FILTER_ENV_ALT_FT, IGI_FILTER_ENV_HSF, 0, 0},
-                                    {IGI_FILTER_ENV_ALT_FT, IGI_R(0.0), 0, 0},
-                                    {IGI_FILTER_ENV_SEFF, IGI_R(0.0), 0, 0},
+    const igi_real env_alt[4][5] = {{IGI_FILTER_ENV_ALT_FT, IGI_FILTER_ENV_HSF, 0, 0, 0},
+                                    {IGI_FILTER_ENV_ALT_FT, IGI_R(0.0), 0, 0, 0},
+                                    {IGI_FILTER_ENV_SEFF, IGI_R(0.0), 0, 0, 0},
                                     {IGI_FILTER_ENV_ALT_FT, IGI_FILTER_ENV_HSF,
-                                     IGI_FILTER_ENV_ACC_FPS2, IGI_FILTER_ENV_ACC_FPS2}};
+                                     IGI_FILTER_ENV_CSP, IGI_FILTER_ENV_ACC_FPS2,
+                                     IGI_FILTER_ENV_ACC_FPS2}};
     size_t d, i, n;
     for (d = 0u; d < 4u; ++d) {
         TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
@@ -323,6 +338,7 @@ static void test_every_initial_sigma_past_each_bound_is_named(void)
             expect_fault(p, nan_value(), IGI_ERR_NONFINITE, name, "not finite", nan_value());
             expect_fault(p, IGI_R(0.0), IGI_ERR_NOT_POSITIVE, name, "not positive",
                          IGI_R(0.0));
+            expect_fault(p, -e, IGI_ERR_NOT_POSITIVE, name, "not positive", IGI_R(0.0));
             expect_fault(p, IGI_R(1.5) * e, IGI_ERR_RANGE, name, "above its state's envelope",
                          nan_value());
             expect_fault(p, IGI_R(0.5e-12) * e, IGI_ERR_RANGE, name,

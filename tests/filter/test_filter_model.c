@@ -123,6 +123,12 @@ static void expected_f(igi_design design, double E[IGI_NS][IGI_NS])
         E[IGI_ST_DAZ][IGI_ST_A_EPO] = -1.0e-6;
         E[IGI_ST_A_EPO][IGI_ST_A_EPO] = -v / (250.0 * FT_NMI);
         E[IGI_ST_A_EHSF][IGI_ST_A_EHSF] = -1.0 / 7200.0;
+        if (design == IGI_DESIGN_D) {
+            /* Eq. 2-6: delta h_b's c_sp v^2, v the 3-D speed; c_sp constant */
+            E[IGI_ST_DH][IGI_ST_D_CSP] = 3.0e-2 * v * v;
+            E[IGI_ST_DVZ][IGI_ST_D_CSP] = 3.0e-4 * v * v;
+            E[IGI_ST_DAZ][IGI_ST_D_CSP] = -1.0e-6 * v * v;
+        }
     } else if (design == IGI_DESIGN_B) {
         E[IGI_ST_DH][IGI_ST_B_EBH] = 3.0e-2;
         E[IGI_ST_DVZ][IGI_ST_B_EBH] = 3.0e-4;
@@ -214,7 +220,7 @@ static void test_f_design_d_every_entry_matches_independent_model(void)
     const double rel = IGI_REAL_IS_FLOAT ? 2.0e-7 : 1.0e-15;
     size_t j;
     check_design_f(IGI_DESIGN_D);
-    TEST_ASSERT_EQUAL_UINT(19u, firmware_f(IGI_DESIGN_D, T_LAT, 0.0, v, fsp, T_WANDER, F));
+    TEST_ASSERT_EQUAL_UINT(20u, firmware_f(IGI_DESIGN_D, T_LAT, 0.0, v, fsp, T_WANDER, F));
     TEST_ASSERT_DOUBLE_WITHIN(rel, cos(0.3), F[IGI_ST_DVE][IGI_ST_D_ABX]);
     TEST_ASSERT_DOUBLE_WITHIN(rel, -sin(0.3), F[IGI_ST_DVE][IGI_ST_D_ABY]);
     TEST_ASSERT_DOUBLE_WITHIN(rel, sin(0.3), F[IGI_ST_DVN][IGI_ST_D_ABX]);
@@ -225,6 +231,11 @@ static void test_f_design_d_every_entry_matches_independent_model(void)
         if (j != IGI_ST_DVE && j != IGI_ST_DVN) {
             TEST_ASSERT_TRUE(F[j][IGI_ST_D_ABX] == 0.0);
             TEST_ASSERT_TRUE(F[j][IGI_ST_D_ABY] == 0.0);
+        }
+        /* c_sp: a random constant (zero row), in delta h_b only (dh, dvz, daz) */
+        TEST_ASSERT_TRUE(F[IGI_ST_D_CSP][j] == 0.0);
+        if (j != IGI_ST_DH && j != IGI_ST_DVZ && j != IGI_ST_DAZ) {
+            TEST_ASSERT_TRUE(F[j][IGI_ST_D_CSP] == 0.0);
         }
     }
 }
@@ -333,23 +344,26 @@ static void make_cycle(igi_cycle *c, double dt, double v, double dvh, double h, 
 /* Design D's Q of a 5-s cycle of a 3-g turn whose mean specific force
  * changed by dfz = 2 ft/s^2 (up) and |dfh| = 40 ft/s^2 from the previous
  * cycle's: every term of the contract, with the numbers of Table 2-5 and
- * Eq. 3-1 written here. */
+ * Eq. 3-1 written here.  At 819 ft/s d_gh / v = 74 s is below the
+ * Schuler time sqrt(R / g) = 806 s. */
 static void test_q_design_d_terms_in_a_turn_with_a_change_of_specific_force(void)
 {
     igi_cycle c;
     double q[IGI_NS];
     const double dt = 5.0, v = 819.0, dvh = 3.0 * FT_G * 5.0, h = 23335.0;
     const double arcsec = FT_PI / (180.0 * 3600.0);
-    const double sasd = 0.3 * FT_DEG_HR / FT_G;
-    const double q_vel = 5e-5 * 5e-5 * (dt / 0.2);          /* floor only */
+    const double smax = 8.73e-4, sasd = 0.3 * FT_DEG_HR / FT_G;
+    const double q_vel = smax * smax * 2.0 * v * dvh + 5e-5 * 5e-5 * (dt / 0.2); /* Eq. 3-1 */
+    const double tau_h = 10.0 * FT_NMI / v;
+    const double q_ge = 2.0 * (26.0 * FT_UG) * (26.0 * FT_UG) * tau_h * dt;
+    const double q_gn = 2.0 * (17.0 * FT_UG) * (17.0 * FT_UG) * tau_h * dt;
     const double q_att = sasd * sasd * 2.0 * v * dvh;        /* Eq. 3-2 */
     const double sgz = 35.0 * FT_UG, dgz = 60.0 * FT_NMI;
     const double q_daz = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt
                          + 2.0 * (v / dgz) * sgz * sgz * dt;
     const double mis_v = 30.0 * arcsec;
-    const double mis_h = sqrt(pow(180.0 * arcsec, 2.0) + pow(150.0e-6, 2.0));
-    const double q_ab = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt
-                        + pow(mis_v * 2.0, 2.0) + pow(mis_h * 40.0, 2.0);
+    /* sigma_mis_h 0 by default: Eq. 3-1's sigma_max term has that error */
+    const double q_ab = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt + pow(mis_v * 2.0, 2.0);
     const double qpo = 2.0 * (v / (250.0 * FT_NMI)) * 500.0 * 500.0 * dt;
     const double qsf = 2.0 * (1.0 / 7200.0) * 0.03 * 0.03 * dt;
     const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
@@ -359,9 +373,10 @@ static void test_q_design_d_terms_in_a_turn_with_a_change_of_specific_force(void
     c.dfz_fps2 = IGI_R(2.0);
     c.dfh_fps2 = IGI_R(40.0);
     firmware_q(IGI_DESIGN_D, &c, q);
-    for (i = IGI_ST_DVE; i <= IGI_ST_DVZ; ++i) {
-        TEST_ASSERT_DOUBLE_WITHIN(rel * q_vel, q_vel, q[i]);
-    }
+    TEST_ASSERT_DOUBLE_WITHIN(rel * (q_vel + q_ge), q_vel + q_ge, q[IGI_ST_DVE]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * (q_vel + q_gn), q_vel + q_gn, q[IGI_ST_DVN]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * q_vel, q_vel, q[IGI_ST_DVZ]);
+    TEST_ASSERT_TRUE(q[IGI_ST_D_CSP] == 0.0);                 /* c_sp: a constant */
     for (i = IGI_ST_EPS_E; i <= IGI_ST_EPS_Z; ++i) {
         TEST_ASSERT_DOUBLE_WITHIN(rel * q_att, q_att, q[i]);
     }
@@ -381,21 +396,111 @@ static void test_q_design_d_terms_in_a_turn_with_a_change_of_specific_force(void
                               q[IGI_ST_D_ABX]);
 }
 
-/* A, B, C keep Eq. 3-1's sigma_max term and Eq. 3-7 alone on daz, whatever
- * D's fields (the report's Q). */
+/* A, B, C keep Eq. 3-1 and Eq. 3-7 alone on daz, bit for bit whatever D's
+ * fields (the report's Q); D's vertical velocity Q is A's, its level ones
+ * A's plus the gravity deflections. */
 static void test_q_designs_a_b_c_ignore_design_d_terms(void)
 {
+    const igi_design d[3] = { IGI_DESIGN_A, IGI_DESIGN_B, IGI_DESIGN_C };
+    igi_real scale[IGI_FILTER_MAX_STATES], q0[IGI_FILTER_MAX_STATES];
+    igi_real q1[IGI_FILTER_MAX_STATES];
+    igi_filter_config cfg;
     igi_cycle c;
     double qa[IGI_NS], qd[IGI_NS];
+    size_t n = 0u, k, i;
     make_cycle(&c, 5.0, 819.0, 3.0 * FT_G * 5.0, 23335.0, 0.0);
     c.dfz_fps2 = IGI_R(2.0);
     c.dfh_fps2 = IGI_R(40.0);
     firmware_q(IGI_DESIGN_A, &c, qa);
     firmware_q(IGI_DESIGN_D, &c, qd);
-    TEST_ASSERT_TRUE(qa[IGI_ST_DVE] > 1.0e3 * qd[IGI_ST_DVE]);
+    TEST_ASSERT_TRUE(qa[IGI_ST_DVZ] == qd[IGI_ST_DVZ]);
+    TEST_ASSERT_TRUE(qa[IGI_ST_DVE] < qd[IGI_ST_DVE]);
+    TEST_ASSERT_TRUE(qa[IGI_ST_DVN] < qd[IGI_ST_DVN]);
     TEST_ASSERT_TRUE(qa[IGI_ST_DAZ] < qd[IGI_ST_DAZ]);
     TEST_ASSERT_DOUBLE_WITHIN(1.0e-5 * qa[IGI_ST_DAZ],
                               (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * 5.0, qa[IGI_ST_DAZ]);
+    for (k = 0u; k < 3u; ++k) {
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+        cfg.design = d[k];
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(d[k], &n, scale));
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, &c, q0));
+        cfg.sigma_ge_fps2 = IGI_FILTER_MAX_SIGMA_GZ_FPS2;
+        cfg.sigma_gn_fps2 = IGI_FILTER_MAX_SIGMA_GZ_FPS2;
+        cfg.d_gh_ft = IGI_FILTER_MIN_D_GH_FT;
+        cfg.sigma_mis_h_rad = IGI_FILTER_MAX_SIGMA_MIS_RAD;
+        cfg.sigma_gz_fps2 = IGI_FILTER_MAX_SIGMA_GZ_FPS2;
+        cfg.sigma0_csp = IGI_R(1.0e-3);
+        TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, &c, q1));
+        for (i = 0u; i < IGI_N_MAX; ++i) {
+            TEST_ASSERT_TRUE(memcmp(&q0[i], &q1[i], sizeof q0[i]) == 0);
+        }
+    }
+}
+
+/* D's gravity-deflection Q: tau_h = min(d_gh / v, sqrt(R / g)); at v = 0
+ * and below d_gh sqrt(g / R) the Schuler cap (no division by zero), above
+ * it d_gh / v, and at the speed limit finite and small (no overflow). */
+static void test_q_design_d_gravity_deflection_tau_capped_by_schuler_time(void)
+{
+    const double t_s = sqrt(FT_A_FT / FT_G), dgh = 10.0 * FT_NMI, dt = 5.0;
+    const double v[4] = { 0.0, 50.0, 1000.0, 17320.508 };
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    igi_real scale[IGI_FILTER_MAX_STATES], qs[IGI_FILTER_MAX_STATES];
+    igi_filter_config cfg;
+    igi_cycle c;
+    double qa[IGI_NS], qd[IGI_NS];
+    size_t k, n = 0u;
+    for (k = 0u; k < 4u; ++k) {
+        const double tau = (v[k] * t_s > dgh) ? dgh / v[k] : t_s;
+        const double ge = 2.0 * (26.0 * FT_UG) * (26.0 * FT_UG) * tau * dt;
+        const double gn = 2.0 * (17.0 * FT_UG) * (17.0 * FT_UG) * tau * dt;
+        make_cycle(&c, dt, v[k], 0.0, 23335.0, 0.0);
+        firmware_q(IGI_DESIGN_A, &c, qa);
+        firmware_q(IGI_DESIGN_D, &c, qd);
+        TEST_ASSERT_TRUE(isfinite(qd[IGI_ST_DVE]) && isfinite(qd[IGI_ST_DVN]));
+        TEST_ASSERT_DOUBLE_WITHIN(rel * ge, ge, qd[IGI_ST_DVE] - qa[IGI_ST_DVE]);
+        TEST_ASSERT_DOUBLE_WITHIN(rel * gn, gn, qd[IGI_ST_DVN] - qa[IGI_ST_DVN]);
+    }
+    /* the largest accepted inputs: finite in either precision */
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    cfg.design = IGI_DESIGN_D;
+    cfg.sigma_ge_fps2 = IGI_FILTER_MAX_SIGMA_GZ_FPS2;
+    cfg.sigma_gn_fps2 = IGI_FILTER_MAX_SIGMA_GZ_FPS2;
+    cfg.d_gh_ft = IGI_FILTER_MAX_D_ALT_FT;
+    cfg.earth_radius_ft = IGI_FILTER_MAX_EARTH_RADIUS_FT;
+    cfg.g_fps2 = IGI_FILTER_MIN_G_FPS2;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(IGI_DESIGN_D, &n, scale));
+    make_cycle(&c, 600.0, 17320.508, 0.0, 23335.0, 0.0);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, &c, qs));
+    TEST_ASSERT_TRUE(isfinite(qs[IGI_ST_DVE]) && qs[IGI_ST_DVE] < IGI_R(2.0e5));
+    make_cycle(&c, 600.0, 0.0, 0.0, 23335.0, 0.0);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, &c, qs));
+    TEST_ASSERT_TRUE(isfinite(qs[IGI_ST_DVN]) && qs[IGI_ST_DVN] < IGI_R(2.0e5));
+}
+
+/* sigma_mis_h, off by default, adds (sigma_mis_h |dfh|)^2 to ab when set. */
+static void test_q_design_d_mis_h_adds_when_set(void)
+{
+    igi_real scale[IGI_FILTER_MAX_STATES], q0[IGI_FILTER_MAX_STATES];
+    igi_real q1[IGI_FILTER_MAX_STATES];
+    igi_filter_config cfg;
+    igi_cycle c;
+    size_t n = 0u;
+    const double mh = 8.854623365602692e-4, add = pow(mh * 40.0, 2.0);
+    const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
+    double d;
+    make_cycle(&c, 5.0, 819.0, 0.0, 23335.0, 0.0);
+    c.dfh_fps2 = IGI_R(40.0);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
+    TEST_ASSERT_TRUE(cfg.sigma_mis_h_rad == IGI_R(0.0));
+    cfg.design = IGI_DESIGN_D;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(IGI_DESIGN_D, &n, scale));
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, &c, q0));
+    cfg.sigma_mis_h_rad = (igi_real)mh;
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, &c, q1));
+    d = ((double)q1[IGI_ST_D_ABX] - (double)q0[IGI_ST_D_ABX])
+        / ((double)scale[IGI_ST_D_ABX] * (double)scale[IGI_ST_D_ABX]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel * add + (IGI_REAL_IS_FLOAT ? 1.0e-12 : 0.0), add, d);
 }
 
 /* The tilt floor: off by default (Q bit for bit as without it); set, it
@@ -447,7 +552,6 @@ static void test_q_design_d_from_the_cycle_means_of_two_cycles(void)
     igi_real q[IGI_FILTER_MAX_STATES];
     const double arcsec = FT_PI / (180.0 * 3600.0);
     const double mis_v = 30.0 * arcsec;
-    const double mis_h = sqrt(pow(180.0 * arcsec, 2.0) + pow(150.0e-6, 2.0));
     const double n_abh = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0;
     const double rel = IGI_REAL_IS_FLOAT ? 2.0e-5 : 1.0e-9;
     /* cycle 1: f = (0, 0, g); cycle 2: mean f = (3, -4, g + 1.5) */
@@ -471,7 +575,7 @@ static void test_q_design_d_from_the_cycle_means_of_two_cycles(void)
     }
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_time_update(&flt));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_process_noise(&flt, q));
-    expect = n_abh * 5.0 + pow(mis_v * 1.5, 2.0) + pow(mis_h * 5.0, 2.0);
+    expect = n_abh * 5.0 + pow(mis_v * 1.5, 2.0);   /* sigma_mis_h 0 by default */
     TEST_ASSERT_DOUBLE_WITHIN(rel * expect, expect, q[IGI_ST_D_ABX]);
     TEST_ASSERT_DOUBLE_WITHIN(rel * expect, expect, q[IGI_ST_D_ABY]);
 }
@@ -912,6 +1016,8 @@ int main(void)
     RUN_TEST(test_f_design_d_every_entry_matches_independent_model);
     RUN_TEST(test_q_design_d_terms_in_a_turn_with_a_change_of_specific_force);
     RUN_TEST(test_q_designs_a_b_c_ignore_design_d_terms);
+    RUN_TEST(test_q_design_d_gravity_deflection_tau_capped_by_schuler_time);
+    RUN_TEST(test_q_design_d_mis_h_adds_when_set);
     RUN_TEST(test_tilt_floor_adds_floor_times_dt_to_level_axes_in_every_design);
     RUN_TEST(test_q_design_d_from_the_cycle_means_of_two_cycles);
     RUN_TEST(test_f_table_2_2a_printed_entries_at_cruise);

@@ -398,7 +398,7 @@ static void test_time_updates_without_measurements_grow_sigmas(void)
 #define STATES_A 17u
 #define STATES_B 16u
 #define STATES_C 16u
-#define STATES_D 19u   /* igi's design D: A's 17 and ab_x, ab_y */
+#define STATES_D 20u   /* igi's design D: A's 17, c_sp, ab_x, ab_y */
 
 static void test_design_state_counts_and_names(void)
 {
@@ -424,6 +424,8 @@ static void test_design_state_counts_and_names(void)
     TEST_ASSERT_EQUAL_STRING("e_po", name);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_state_name(IGI_DESIGN_D, IGI_ST_D_EHSF, &name));
     TEST_ASSERT_EQUAL_STRING("e_hsf", name);
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_state_name(IGI_DESIGN_D, IGI_ST_D_CSP, &name));
+    TEST_ASSERT_EQUAL_STRING("c_sp", name);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_state_name(IGI_DESIGN_D, IGI_ST_D_ABX, &name));
     TEST_ASSERT_EQUAL_STRING("ab_x", name);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_state_name(IGI_DESIGN_D, IGI_ST_D_ABY, &name));

@@ -106,7 +106,7 @@
 #define NMAX IGI_FILTER_MAX_STATES
 #define LINE_LEN 4096
 #define STREAM_TEXT_MAX (1L << 21) /* the synthetic streams are 0.5 MB, the mission 1.8 MB */
-#define N_OPTIONS 8
+#define N_OPTIONS 12
 
 #if IGI_REAL_IS_FLOAT
 #define TOL_STATE_SIGMA 5e-3   /* |dx|/sigma */
@@ -186,7 +186,8 @@ typedef struct golden_file {
 /* The settings of the "# options:" line, in the generator's order. */
 static const char *const OPTION_NAMES[N_OPTIONS] = {
     "sigma_baro_ft",   "tilt_q_floor_rad2ps", "sigma0_abh_fps2", "n_abh_fps2sq_ps",
-    "sigma_mis_v_rad", "sigma_mis_h_rad",     "sigma_gz_fps2",   "d_gz_ft"};
+    "sigma_mis_v_rad", "sigma_mis_h_rad",     "sigma_gz_fps2",   "d_gz_ft",
+    "sigma0_csp",      "sigma_ge_fps2",       "sigma_gn_fps2",   "d_gh_ft"};
 
 /* The worst agreement seen in one replay. */
 typedef struct agreement {
@@ -872,6 +873,10 @@ static void check_d_stream(const char *stem, igi_design design, char dch,
     want[5] = (double)def.sigma_mis_h_rad;
     want[6] = (double)def.sigma_gz_fps2;
     want[7] = (double)def.d_gz_ft;
+    want[8] = (double)def.sigma0_csp;
+    want[9] = (double)def.sigma_ge_fps2;
+    want[10] = (double)def.sigma_gn_fps2;
+    want[11] = (double)def.d_gh_ft;
     for (i = 0; i < N_OPTIONS; i++) {
         /* the reference's value in the precision of the build: relative 4 eps */
         double d = dabs(want[i] - gf.options[i]) / dabs(gf.options[i] != 0.0 ? gf.options[i] : 1.0);

@@ -568,7 +568,7 @@ static void test_summary_table_4_1_lists_the_scenarios_report_times(void)
 typedef struct baro_check {
     size_t n_after, n_jammed_after, n_baro;
     int bad_presence;              /* a baro result where none belongs, or none where due */
-    int bad_states;                /* D not 19 states, or A not 17 */
+    int bad_states;                /* D not 20 states, or A not 17 */
     double max_abs_z_err;          /* |z - (dhb - dh)| over the after records */
     double max_abs_resid_err;      /* |residual - (z - predicted)| (the filter's z) */
     double max_abs_ab_err;         /* |tv(ab_x, ab_y) - Eq. 2-5| */
@@ -583,7 +583,7 @@ static int bc_cycle(void *ctx, const mis_cycle_rec *r, char *e, size_t elen)
     double abx, aby;
     (void)e;
     (void)elen;
-    bc->bad_states |= (d->n != 19u || a->n != 17u);
+    bc->bad_states |= (d->n != 20u || a->n != 17u);
     abx = x[TS_ABX] + x[TS_ASFX] * f[0] - x[TS_XAY] * f[2] + x[TS_XAZ] * f[1];
     aby = x[TS_ABY] + x[TS_ASFY] * f[1] + x[TS_YAX] * f[2] - x[TS_YAZ] * f[0];
     bc->max_abs_ab_err = fmax(bc->max_abs_ab_err, fabs(d->tv[IGI_ST_D_ABX] - abx));

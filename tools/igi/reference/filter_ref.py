@@ -70,7 +70,8 @@ N_COMMON = 15
 EPO, EHSF = 15, 16          # design A: altimeter bias (ft), scale factor (-)
 EBH = 15                    # design B: random-walk bias (ft)
 ESEFF = 15                  # design C: random-walk effective scale factor (-)
-ABX, ABY = 17, 18           # design D (after A's e_po, e_hsf): platform x, y accel. errors
+CSP = 17                    # design D (after A's e_po, e_hsf): static-pressure coeff. c_sp
+ABX, ABY = 18, 19           # design D (after its altimeter block): platform x, y accel. errors
 
 
 STATE_NAMES = {
@@ -81,20 +82,21 @@ STATE_NAMES = {
     "C": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
           "dtu", "dtru", "dxf", "dyf", "dzf", "daz", "e_seff"],
     "D": ["dlon", "dlat", "dh", "dve", "dvn", "dvz", "eps_e", "eps_n", "eps_z",
-          "dtu", "dtru", "dxf", "dyf", "dzf", "daz", "e_po", "e_hsf", "ab_x", "ab_y"],
+          "dtu", "dtru", "dxf", "dyf", "dzf", "daz", "e_po", "e_hsf", "c_sp", "ab_x",
+          "ab_y"],
 }
 STATE_UNITS = {
     "dlon": "rad", "dlat": "rad", "dh": "ft", "dve": "ft/s", "dvn": "ft/s", "dvz": "ft/s",
     "eps_e": "rad", "eps_n": "rad", "eps_z": "rad", "dtu": "ft", "dtru": "ft/s",
     "dxf": "rad/s", "dyf": "rad/s", "dzf": "rad/s", "daz": "ft/s^2",
     "e_po": "ft", "e_hsf": "1", "e_bh": "ft", "e_seff": "1",
-    "ab_x": "ft/s^2", "ab_y": "ft/s^2",
+    "c_sp": "ft/(ft/s)^2", "ab_x": "ft/s^2", "ab_y": "ft/s^2",
 }
 
 
 def n_states(design):
-    """Number of filter states of a design (A 17, B 16, C 16, D 19)."""
-    return {"A": 17, "B": 16, "C": 16, "D": 19}[design]
+    """Number of filter states of a design (A 17, B 16, C 16, D 20)."""
+    return {"A": 17, "B": 16, "C": 16, "D": 20}[design]
 
 
 # ---------------------------------------------------------------------------------------
@@ -189,11 +191,22 @@ def default_config():
         # Misalignments that turn a change of the vertical specific force into a
         # horizontal accelerometer error (XAy, YAx, 30 arcsec) and a change of the
         # horizontal one (XAz, YAz 180 arcsec with ASF 150 ppm), rad.
+        # The horizontal one defaults to 0: Eq. 3-1's sigma_max term, which D's velocity
+        # Q has, stands for the same error (Table 2-5's value is
+        # sqrt((180 arcsec)^2 + (150 ppm)^2), for studies).
         "sigma_mis_v_rad": 30.0 * ARCSEC,
-        "sigma_mis_h_rad": math.sqrt(dm.sq(180.0 * ARCSEC) + dm.sq(150.0e-6)),
+        "sigma_mis_h_rad": 0.0,
         # Vertical gravity disturbance (Table 2-5): 35 micro-g, correlated over 60 n.mi.
         "sigma_gz_fps2": 35.0 * UG_FPS2,
         "d_gz_ft": 60.0 * FT_PER_NMI,
+        # Horizontal gravity deflections (Table 2-5): east 26, north 17 micro-g, correlated
+        # over 10 n.mi.
+        "sigma_ge_fps2": 26.0 * UG_FPS2,
+        "sigma_gn_fps2": 17.0 * UG_FPS2,
+        "d_gh_ft": 10.0 * FT_PER_NMI,
+        # Initial sigma of c_sp, the static-pressure coefficient of Eq. 2-6 (Table 2-5),
+        # ft/(ft/s)^2.
+        "sigma0_csp": 1.54e-4,
     }
     return cfg
 
@@ -238,15 +251,18 @@ def vehicle_speed(ve, vn, vu, cfg):
     return math.sqrt(ve * ve + vn * vn)
 
 
-def alt_partials(design, h_ft):
+def alt_partials(design, h_ft, v3_fps=0.0):
     """Partial derivatives of the modelled baro error delta-h_b w.r.t. the altimeter states.
 
-    A and D: delta-h_b = e_po + e_hsf h (Eq. 3-8);  B: = e_bh (Eq. 3-14);
+    A: delta-h_b = e_po + e_hsf h (Eq. 3-8);  D: = e_po + e_hsf h + c_sp v^2 (Eq. 2-6 without
+    its tau_b v_z term; v3_fps the INS's 3-D speed |v|);  B: = e_bh (Eq. 3-14);
     C: = h e_seff (Eq. 3-17).
     Returns a list of (state index, d delta-h_b / d state).
     """
-    if design in ("A", "D"):
+    if design == "A":
         return [(EPO, 1.0), (EHSF, h_ft)]
+    if design == "D":
+        return [(EPO, 1.0), (EHSF, h_ft), (CSP, v3_fps * v3_fps)]
     if design == "B":
         return [(EBH, 1.0)]
     if design == "C":
@@ -348,7 +364,8 @@ def f_matrix(design, nav, f_enu, wander, cfg):
     F[DVZ, DH] += -k2
     F[DVZ, DAZ] = -1.0
     F[DAZ, DH] = k3
-    for idx, dhb in alt_partials(design, h):     # h: the INS altitude of the step
+    # h, |v|: the INS altitude and 3-D speed of the step
+    for idx, dhb in alt_partials(design, h, math.sqrt(ve * ve + vn * vn + vz * vz)):
 
         F[DH, idx] = k1 * dhb
         F[DVZ, idx] = k2 * dhb
@@ -364,7 +381,8 @@ def f_matrix(design, nav, f_enu, wander, cfg):
     if design == "D":
         # Accelerometer errors along the platform axes into the level velocity errors:
         # the platform-to-ENU rotation by the wander angle (Eq. 2-5), the same c, s as the
-        # gyro block above.  ab_x, ab_y themselves are random walks (zero rows).
+        # gyro block above.  ab_x, ab_y themselves are random walks, c_sp a random
+        # constant (zero rows).
         F[DVE, ABX] = c
         F[DVE, ABY] = -s
         F[DVN, ABX] = s
@@ -442,13 +460,17 @@ def q_diagonal(design, cyc, cfg):
     # Eq. 3-1: velocity, equal east/north/up variances (the floor term is not scaled by
     # sigma_max^2: the text says (5e-5 ft/s)^2 were added each 0.2-s update).
     q_floor = dm.sq(cfg["vel_floor_fps"]) * (dt / cfg["vel_floor_dt_s"])
-    if design == "D":
-        # D: the velocity floor only; the sigma_max term (accelerometer error proportional
-        # to the horizontal specific force) is carried by the ab states' noise below.
-        q_vel = q_floor
-    else:
-        q_vel = dm.sq(cfg["sigma_max"]) * maneuver + q_floor
+    q_vel = dm.sq(cfg["sigma_max"]) * maneuver + q_floor
     q[DVE] = q[DVN] = q[DVZ] = q_vel
+    if design == "D":
+        # The horizontal gravity deflections (Table 2-5), first-order Markov over d_gh: the
+        # driving density 2 sigma^2 tau of a Markov process of correlation time
+        # tau = d_gh / v, capped at the Schuler time 1/omega_s = sqrt(R / g), which bounds
+        # the INS's response to a constant deflection (and tau at v = 0).
+        t_schuler = math.sqrt(cfg["r_earth_ft"] / G_FPS2)
+        tau_h = t_schuler if v * t_schuler <= cfg["d_gh_ft"] else cfg["d_gh_ft"] / v
+        q[DVE] += 2.0 * dm.sq(cfg["sigma_ge_fps2"]) * tau_h * dt
+        q[DVN] += 2.0 * dm.sq(cfg["sigma_gn_fps2"]) * tau_h * dt
     # Eq. 3-2: attitude; the optional tilt floor on the level axes (every design).
     q_att = dm.sq(cfg["sigma_asd"]) * maneuver
     q_tilt = q_att + cfg["tilt_q_floor_rad2ps"] * dt
@@ -474,6 +496,7 @@ def q_diagonal(design, cyc, cfg):
         q_ab = (cfg["n_abh_fps2sq_ps"] * dt + dm.sq(cfg["sigma_mis_v_rad"] * cyc["dfz"])
                 + dm.sq(cfg["sigma_mis_h_rad"] * cyc["dfh"]))
         q[ABX] = q[ABY] = q_ab
+        q[CSP] = 0.0                                   # c_sp: a random constant
     sig_alt2 = dm.sq(cfg["sigma_alt_ft"])
     sig_hsf2 = dm.sq(cfg["sigma_hsf"])
     q_epo = 2.0 * (v / cfg["d_alt_ft"]) * sig_alt2 * dt       # Eqs. 3-10, 3-11, 3-23
@@ -582,8 +605,8 @@ class FilterRef:
         if self.design == "A":
             s += [c["sigma0_epo_ft"], c["sigma0_ehsf"]]
         elif self.design == "D":
-            s += [c["sigma0_epo_ft"], c["sigma0_ehsf"], c["sigma0_abh_fps2"],
-                  c["sigma0_abh_fps2"]]
+            s += [c["sigma0_epo_ft"], c["sigma0_ehsf"], c["sigma0_csp"],
+                  c["sigma0_abh_fps2"], c["sigma0_abh_fps2"]]
         elif self.design == "B":
             s += [c["sigma0_ebh_ft"]]
         else:
@@ -765,9 +788,10 @@ class FilterRef:
         (Eq. 3-17 is regular at h = 0; min_alt_c_ft floors only the 1/h terms of its Q).
         """
         h = self.nav[2]
+        ve, vn, vz = self.nav[3], self.nav[4], self.nav[5]
         hv = np.zeros(self.n)
         hv[DH] = -1.0
-        for idx, coef in alt_partials(self.design, h):
+        for idx, coef in alt_partials(self.design, h, math.sqrt(ve * ve + vn * vn + vz * vz)):
             hv[idx] = coef
         return hv
 

@@ -95,7 +95,8 @@ D_STREAM_JOBS = (("D", "D", {}, False),
                  ("A_floor_baro", "A", {"tilt_q_floor_rad2ps": TILT_FLOOR_DOC}, True))
 # Settings named in the `# options:` line of the D stream's files.
 D_OPTION_KEYS = ("sigma_baro_ft", "tilt_q_floor_rad2ps", "sigma0_abh_fps2", "n_abh_fps2sq_ps",
-                 "sigma_mis_v_rad", "sigma_mis_h_rad", "sigma_gz_fps2", "d_gz_ft")
+                 "sigma_mis_v_rad", "sigma_mis_h_rad", "sigma_gz_fps2", "d_gz_ft",
+                 "sigma0_csp", "sigma_ge_fps2", "sigma_gn_fps2", "d_gh_ft")
 MISSION_UNTIL_S = 690.0           # jamming starts at 685 s: one more cycle without GPS
 MISSION_SCENARIO = "tools/scenarios/f4_mission.yaml"
 REGEN = "PYTHONPATH=tools python3 -m igi.reference.gen_filter_golden"
