@@ -63,9 +63,9 @@ static int in_group(uint32_t grp, const igi_filter *flt, size_t i)
     case IGI_FB_VELOCITY:  return i == IGI_ST_DVE || i == IGI_ST_DVN || i == IGI_ST_DVZ;
     case IGI_FB_ATTITUDE:  return i == IGI_ST_EPS_E || i == IGI_ST_EPS_N || i == IGI_ST_EPS_Z;
     case IGI_FB_CLOCK:     return i == IGI_ST_TU || i == IGI_ST_TRU;
-    /* the altimeter states; never D's ab_x, ab_y */
+    /* the altimeter states; never D's c_sp, ab_x, ab_y */
     case IGI_FB_ALTIMETER: return i >= IGI_FILTER_COMMON_STATES && i < flt->n
-                                  && i < IGI_ST_D_ABX;
+                                  && i < IGI_ST_D_CSP;
     default:               return 0;
     }
 }
@@ -161,17 +161,19 @@ static void test_each_group_hands_out_and_zeroes_only_its_states_design_c(void)
 }
 
 /* D: the altimeter group hands out e_po and e_hsf (as A) and zeroes them;
- * ab_x, ab_y are in no group (set nonzero here: kept by every group and
- * by all at once). */
+ * c_sp, ab_x, ab_y are in no group (set nonzero here: kept by every group
+ * and by all at once). */
 static void test_each_group_hands_out_and_zeroes_only_its_states_design_d(void)
 {
     igi_feedback fb;
     setup_design(IGI_DESIGN_D);
+    snap.x[IGI_ST_D_CSP] = IGI_R(42.0);          /* micro-units: 4.2e-5 */
     snap.x[IGI_ST_D_ABX] = IGI_R(12.5);
     snap.x[IGI_ST_D_ABY] = IGI_R(-7.0);
     check_all_groups_one_by_one();
     memcpy(&f, &snap, sizeof f);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_feedback(&f, IGI_FB_ALL, &fb));
+    TEST_ASSERT_TRUE(f.x[IGI_ST_D_CSP] == IGI_R(42.0));
     TEST_ASSERT_TRUE(f.x[IGI_ST_D_ABX] == IGI_R(12.5));
     TEST_ASSERT_TRUE(f.x[IGI_ST_D_ABY] == IGI_R(-7.0));
     TEST_ASSERT_TRUE(f.x[IGI_ST_D_EPO] == IGI_R(0.0) && f.x[IGI_ST_D_EHSF] == IGI_R(0.0));

@@ -554,6 +554,7 @@ static void test_q_design_d_from_the_cycle_means_of_two_cycles(void)
     const double mis_v = 30.0 * arcsec;
     const double n_abh = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0;
     const double rel = IGI_REAL_IS_FLOAT ? 2.0e-5 : 1.0e-9;
+    const double rel_dfz = IGI_REAL_IS_FLOAT ? 2.0e-4 : 1.0e-9;
     /* cycle 1: f = (0, 0, g); cycle 2: mean f = (3, -4, g + 1.5) */
     const double f2[3] = { 3.0, -4.0, FT_G + 1.5 };
     double expect;
@@ -575,9 +576,12 @@ static void test_q_design_d_from_the_cycle_means_of_two_cycles(void)
     }
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_time_update(&flt));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_process_noise(&flt, q));
-    expect = n_abh * 5.0 + pow(mis_v * 1.5, 2.0);   /* sigma_mis_h 0 by default */
-    TEST_ASSERT_DOUBLE_WITHIN(rel * expect, expect, q[IGI_ST_D_ABX]);
-    TEST_ASSERT_DOUBLE_WITHIN(rel * expect, expect, q[IGI_ST_D_ABY]);
+    /* sigma_mis_h 0 by default: the vertical change alone, dfz = 1.5 the
+     * difference of two cycle means near g, each a float sum of 50 steps
+     * (relative ~5e-5 in float, squared here) */
+    expect = n_abh * 5.0 + pow(mis_v * 1.5, 2.0);
+    TEST_ASSERT_DOUBLE_WITHIN(rel_dfz * expect, expect, q[IGI_ST_D_ABX]);
+    TEST_ASSERT_DOUBLE_WITHIN(rel_dfz * expect, expect, q[IGI_ST_D_ABY]);
 }
 
 /* Common states: Eqs. 3-1, 3-2, 3-3, 3-7 and the gyro random walks, for a

@@ -365,6 +365,20 @@ static void test_baro_error_follows_design_expression(void)
     f.x[IGI_ST_C_ESEFF] = IGI_R(79.0);         /* 0.079 */
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &est));
     TEST_ASSERT_DOUBLE_WITHIN(1e-2, 0.079 * h, (double)est.baro_error_ft);
+    /* D: e_po + h e_hsf + c_sp v^2 (Eq. 2-6), v the 3-D speed of x */
+    TEST_ASSERT_EQUAL_INT(IGI_OK, ft_init(&f, IGI_DESIGN_D, IGI_LIN_LEGACY, &nav));
+    f.x[IGI_ST_D_EPO] = IGI_R(700.0);
+    f.x[IGI_ST_D_EHSF] = IGI_R(25.0);          /* 0.025 */
+    f.x[IGI_ST_D_CSP] = IGI_R(120.0);          /* micro-units: 1.2e-4 */
+    TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_estimate(&f, &est));
+    {
+        const double v2 = (double)nav.v_enu_fps[0] * (double)nav.v_enu_fps[0]
+                          + (double)nav.v_enu_fps[1] * (double)nav.v_enu_fps[1]
+                          + (double)nav.v_enu_fps[2] * (double)nav.v_enu_fps[2];
+        TEST_ASSERT_TRUE(v2 > 1.0e4);
+        TEST_ASSERT_DOUBLE_WITHIN(1e-2, 700.0 + 0.025 * h + 1.2e-4 * v2,
+                                  (double)est.baro_error_ft);
+    }
 }
 
 /* Jamming: time updates only.  The position sigmas grow (velocity error
