@@ -474,14 +474,21 @@ static const unsigned char dcol[N_DCOLS] = { IGI_ST_D_CSP, IGI_ST_D_ABX, IGI_ST_
  * D's column c (c_sp: dh, dvz, daz; ab: dve, dvn), its row of fd in *row. */
 static int dcol_row(size_t c, size_t k, size_t *row)
 {
-    int has;
+    int has = 0;
     if (c == (size_t)IGI_ST_D_CSP) {
-        has = ((k == (size_t)IGI_ST_DH) || (k == (size_t)IGI_ST_DVZ)
-               || (k == (size_t)IGI_ST_DAZ)) ? 1 : 0;
+        if ((k == (size_t)IGI_ST_DH) || (k == (size_t)IGI_ST_DVZ) || (k == (size_t)IGI_ST_DAZ)) {
+            has = 1;
+        }
+    } else if ((k == (size_t)IGI_ST_DVE) || (k == (size_t)IGI_ST_DVN)) {
+        has = 1;
     } else {
-        has = ((k == (size_t)IGI_ST_DVE) || (k == (size_t)IGI_ST_DVN)) ? 1 : 0;
+        has = 0;
     }
-    *row = (k == (size_t)IGI_ST_DAZ) ? IGI_PHI_ROW_DAZ : k;
+    if (k == (size_t)IGI_ST_DAZ) {
+        *row = IGI_PHI_ROW_DAZ;
+    } else {
+        *row = k;
+    }
     return has;
 }
 
