@@ -464,64 +464,44 @@ static igi_real rows3_hi(const igi_filter *f, igi_real a[IGI_FILTER_PHI_CORE_ROW
 }
 
 #if IGI_HAS_DESIGN_D
-/* Design D's columns of Phi outside the common layout: c_sp (F's rows dh,
- * dvz, daz take it, Table 2-2b with delta h_b's c_sp v^2), ab_x, ab_y
- * (rows dve, dvn, Eq. 2-5). */
-#define N_DCOLS 3u
-static const unsigned char dcol[N_DCOLS] = { IGI_ST_D_CSP, IGI_ST_D_ABX, IGI_ST_D_ABY };
-
-/* 1 if the state k of a step of f_k has a row of F dt with an entry in
- * D's column c (c_sp: dh, dvz, daz; ab: dve, dvn), its row of fd in *row. */
-static int dcol_row(size_t c, size_t k, size_t *row)
-{
-    int has = 0;
-    if (c == (size_t)IGI_ST_D_CSP) {
-        if ((k == (size_t)IGI_ST_DH) || (k == (size_t)IGI_ST_DVZ) || (k == (size_t)IGI_ST_DAZ)) {
-            has = 1;
-        }
-    } else if ((k == (size_t)IGI_ST_DVE) || (k == (size_t)IGI_ST_DVN)) {
-        has = 1;
-    } else {
-        has = 0;
-    }
-    if (k == (size_t)IGI_ST_DAZ) {
-        *row = IGI_PHI_ROW_DAZ;
-    } else {
-        *row = k;
-    }
-    return has;
-}
-
 /*
  * Design D: its columns c_sp, ab_x, ab_y of A's core rows (a[r][c]), as
  * a_core forms the others: the row's own F dt entry (fd[r][IGI_ST_DLON]
  * holds 2 from a_core: h = 1), then (F dt_rk / 2) F dt_kc for the k of
- * the row's steps whose row of F has the column (dcol_row), k increasing.
- * The k = c term is left out: the three are random constants or walks,
- * F dt_cc = 0, and an exact zero added to a sum that is nonzero or +0
- * changes nothing.  fd's D columns are read only in the rows
- * igi_model_build_fdt writes them in.
+ * the row's steps whose row of F has the column, k increasing: c_sp's
+ * (delta h_b's c_sp v^2, Table 2-2b) are dh, dvz and daz, ab's (Eq. 2-5)
+ * dve and dvn.  The k = c term is left out: the three are a random
+ * constant and random walks, F dt_cc = 0, and an exact zero added to a sum
+ * that is nonzero or +0 changes nothing.  fd's D columns are read only in
+ * the rows igi_model_build_fdt writes them in.
  */
 static void a_dcols(igi_real fd[IGI_FILTER_PHI_CORE_ROWS][IGI_NS],
                     igi_real a[IGI_FILTER_PHI_CORE_ROWS][IGI_NS])
 {
     size_t r;
     size_t t;
-    size_t d;
     for (r = 0u; r < (size_t)IGI_FILTER_PHI_CORE_ROWS; ++r) {
         const igi_real *const fi = fd[r];
-        for (d = 0u; d < N_DCOLS; ++d) {
-            const size_t c = dcol[d];
-            igi_real v = IGI_R(0.0);
-            for (t = 0u; t < f_kn[r]; ++t) {
-                size_t row = 0u;
-                if (dcol_row(c, f_k[r][t], &row) != 0) {
-                    const igi_real h = IGI_R(0.5) * fi[f_kc[r][t]];
-                    v += h * fd[row][c];
-                }
+        igi_real cc = IGI_R(0.0);
+        igi_real cx = IGI_R(0.0);
+        igi_real cy = IGI_R(0.0);
+        for (t = 0u; t < f_kn[r]; ++t) {
+            const size_t k = f_k[r][t];
+            if ((k == (size_t)IGI_ST_DVE) || (k == (size_t)IGI_ST_DVN)) {
+                const igi_real h = IGI_R(0.5) * fi[f_kc[r][t]];
+                cx += h * fd[k][IGI_ST_D_ABX];
+                cy += h * fd[k][IGI_ST_D_ABY];
+            } else if ((k == (size_t)IGI_ST_DH) || (k == (size_t)IGI_ST_DVZ)) {
+                cc += (IGI_R(0.5) * fi[f_kc[r][t]]) * fd[k][IGI_ST_D_CSP];
+            } else if (k == (size_t)IGI_ST_DAZ) {
+                cc += (IGI_R(0.5) * fi[f_kc[r][t]]) * fd[IGI_PHI_ROW_DAZ][IGI_ST_D_CSP];
+            } else {
+                /* no D column in this row of F */
             }
-            a[r][c] = v;
         }
+        a[r][IGI_ST_D_CSP] = cc;
+        a[r][IGI_ST_D_ABX] = cx;
+        a[r][IGI_ST_D_ABY] = cy;
     }
 }
 
@@ -531,43 +511,61 @@ static void a_dcols(igi_real fd[IGI_FILTER_PHI_CORE_ROWS][IGI_NS],
  * the row's group (grp_k, increasing; daz last, after the drifts and
  * before the design states, whose rows of Phi are diagonal: zero in these
  * columns but k = j) of A_rk Phi_kj, then A_rj Phi_jj; for the daz row as
- * daz_row (k = DH, DVZ, then j).  Returns the sum of the entries written
- * (for the finiteness test).
+ * daz_row (k = DH, DVZ, then j).  The three columns share each entry of A
+ * read.  Returns the sum of the entries written (for the finiteness test).
  */
 static igi_real rows_dcols(const igi_filter *f, igi_real a[IGI_FILTER_PHI_CORE_ROWS][IGI_NS],
                            igi_real m[IGI_FILTER_PHI_CORE_ROWS][IGI_NS])
 {
+    const igi_real pc = f->phi_diag[IGI_ST_D_CSP];
+    const igi_real px = f->phi_diag[IGI_ST_D_ABX];
+    const igi_real py = f->phi_diag[IGI_ST_D_ABY];
     igi_real sum = IGI_R(0.0);
     size_t g;
     size_t i;
     size_t t;
-    size_t d;
-    for (d = 0u; d < N_DCOLS; ++d) {
-        const size_t j = dcol[d];
-        const igi_real pj = f->phi_diag[j];
-        for (g = 0u; g < N_GROUPS; ++g) {
-            for (i = 0u; i < 3u; ++i) {
-                const size_t r = grp_rows[g][i];
-                const igi_real *const ar = a[r];
-                igi_real u = f->phi_core[r][j];
-                for (t = 0u; t < grp_kn[g]; ++t) {
-                    const size_t c = grp_k[g][t];
-                    u += ar[c] * f->phi_core[c][j];
-                }
-                u += ar[j] * pj;
-                m[r][j] = u;
-                sum += u;
+    for (g = 0u; g < N_GROUPS; ++g) {
+        for (i = 0u; i < 3u; ++i) {
+            const size_t r = grp_rows[g][i];
+            const igi_real *const ar = a[r];
+            igi_real uc = f->phi_core[r][IGI_ST_D_CSP];
+            igi_real ux = f->phi_core[r][IGI_ST_D_ABX];
+            igi_real uy = f->phi_core[r][IGI_ST_D_ABY];
+            for (t = 0u; t < grp_kn[g]; ++t) {
+                const size_t c = grp_k[g][t];
+                const igi_real *const pk = f->phi_core[c];
+                const igi_real b = ar[c];
+                uc += b * pk[IGI_ST_D_CSP];
+                ux += b * pk[IGI_ST_D_ABX];
+                uy += b * pk[IGI_ST_D_ABY];
             }
+            uc += ar[IGI_ST_D_CSP] * pc;
+            ux += ar[IGI_ST_D_ABX] * px;
+            uy += ar[IGI_ST_D_ABY] * py;
+            m[r][IGI_ST_D_CSP] = uc;
+            m[r][IGI_ST_D_ABX] = ux;
+            m[r][IGI_ST_D_ABY] = uy;
+            sum += (uc + ux) + uy;
         }
-        {
-            const igi_real *const ad = a[IGI_PHI_ROW_DAZ];
-            igi_real u = f->phi_core[IGI_PHI_ROW_DAZ][j]
-                         + (ad[IGI_ST_DH] * f->phi_core[IGI_ST_DH][j]);
-            u += ad[IGI_ST_DVZ] * f->phi_core[IGI_ST_DVZ][j];
-            u += ad[j] * pj;
-            m[IGI_PHI_ROW_DAZ][j] = u;
-            sum += u;
-        }
+    }
+    {
+        const igi_real *const x = f->phi_core[IGI_PHI_ROW_DAZ];
+        const igi_real *const p2 = f->phi_core[IGI_ST_DH];
+        const igi_real *const p5 = f->phi_core[IGI_ST_DVZ];
+        const igi_real *const ad = a[IGI_PHI_ROW_DAZ];
+        igi_real uc = x[IGI_ST_D_CSP] + (ad[IGI_ST_DH] * p2[IGI_ST_D_CSP]);
+        igi_real ux = x[IGI_ST_D_ABX] + (ad[IGI_ST_DH] * p2[IGI_ST_D_ABX]);
+        igi_real uy = x[IGI_ST_D_ABY] + (ad[IGI_ST_DH] * p2[IGI_ST_D_ABY]);
+        uc += ad[IGI_ST_DVZ] * p5[IGI_ST_D_CSP];
+        ux += ad[IGI_ST_DVZ] * p5[IGI_ST_D_ABX];
+        uy += ad[IGI_ST_DVZ] * p5[IGI_ST_D_ABY];
+        uc += ad[IGI_ST_D_CSP] * pc;
+        ux += ad[IGI_ST_D_ABX] * px;
+        uy += ad[IGI_ST_D_ABY] * py;
+        m[IGI_PHI_ROW_DAZ][IGI_ST_D_CSP] = uc;
+        m[IGI_PHI_ROW_DAZ][IGI_ST_D_ABX] = ux;
+        m[IGI_PHI_ROW_DAZ][IGI_ST_D_ABY] = uy;
+        sum += (uc + ux) + uy;
     }
     return sum;
 }
