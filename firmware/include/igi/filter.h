@@ -240,7 +240,7 @@ enum igi_filter_state {
  * amplifies the loop's oscillation by at most 1.45x per 600 s; the other
  * modes grow at most at sqrt(50 g / R) = 9.2e-3 /s.  Measured at the worst
  * corners: max |Phi| 1.2e6 over 600 s; P = Phi P Phi^T + Q after one cycle
- * then stays below n^2 |Phi|^2 max D ~ 5e33 < FLT_MAX with D inside the
+ * then stays below n^2 |Phi|^2 max D ~ 7e33 < FLT_MAX with D inside the
  * envelope squared; Q over max_cycle_s is at most ~6e15 internal.  The
  * upper bounds of sigma0, sigma_tru, sigma_alt, sigma_hsf are the
  * envelope; their lower bounds keep every variance readable. */
