@@ -26,7 +26,8 @@
 #                        (docs/covariance.md)
 #   make covariance-check  the analysis against a COVARIANCE_SEEDS (500) seed
 #                        campaign -> build/out/covariance-check/covariance.md
-#   make coverage        gcovr line + branch coverage of firmware/ (host-coverage);
+#   make coverage        gcovr line + branch coverage of the flight library
+#                        (firmware/src, firmware/include; host-coverage);
 #                        fails below COVERAGE_MIN_LINES / COVERAGE_MIN_BRANCHES (%)
 #   make setup           Python venv .venv from tools/requirements.txt (once)
 #   make run             the F-4 mission (igi-sim) and its report
@@ -62,8 +63,8 @@ VENV_STAMP := $(VENV)/.igi-setup-stamp
 
 # The coverage gate (make coverage): the firmware figures reached, rounded
 # down to 0.1 %; they only ratchet up (docs/build.md; goal 100 % / 98 %).
-COVERAGE_MIN_LINES ?= 84.8
-COVERAGE_MIN_BRANCHES ?= 82.8
+COVERAGE_MIN_LINES ?= 99.3
+COVERAGE_MIN_BRANCHES ?= 96.8
 
 ALL_PRESETS := host-double host-float host-asan host-coverage arm-m4f arm-m7
 
@@ -167,7 +168,7 @@ coverage: build-host-coverage
 	find build/host-coverage -name '*.gcda' -delete
 	ctest --preset host-coverage $(CTEST_ARGS)
 	@mkdir -p $(OUT)/coverage
-	gcovr --root . --filter 'firmware/' \
+	gcovr --root . --filter 'firmware/src/' --filter 'firmware/include/' \
 	  --branches --print-summary \
 	  --txt $(OUT)/coverage/coverage.txt \
 	  --html-details $(OUT)/coverage/index.html \
