@@ -102,10 +102,9 @@ igi_status igi_filter_default_config_abi(igi_filter_config *cfg, uint32_t abi_si
     /* Design D (Table 2-5; docs/filter.md) */
     c.n_abh_fps2sq_ps = c.n_abz_fps2sq_ps;      /* ABx, ABy: (10 ug)^2/hr            */
     c.sigma_mis_v_rad = IGI_R(1.4544410433286079e-4); /* XAy, YAx: 30 arcsec         */
-    /* XAz, YAz; ASF: sqrt((180 arcsec)^2 + (150 ppm)^2), the platform-fixed
-     * error a turn leaves in ab (Eq. 3-1's sigma_max term is its impulse
-     * in the velocity; docs/design_d.md measures both kept) */
-    c.sigma_mis_h_rad = IGI_R(8.854623365602692e-4);
+    /* XAz, YAz; ASF: off, Eq. 3-1's sigma_max term (D's velocity Q) stands
+     * for the error proportional to the horizontal specific force */
+    c.sigma_mis_h_rad = IGI_R(0.0);
     c.sigma_gz_fps2 = IGI_R(35.0e-6) * IGI_G_UNIT_FPS2; /* Table 2-5: 35 ug          */
     c.d_gz_ft = IGI_R(60.0) * FT_PER_NMI;       /* Table 2-5: 60 n.mi.               */
     c.sigma_ge_fps2 = IGI_R(26.0e-6) * IGI_G_UNIT_FPS2; /* Table 2-5: 26 ug          */

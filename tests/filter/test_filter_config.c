@@ -256,7 +256,7 @@ static void test_positive_fields_at_zero_are_not_positive(void)
 /* The new fields' defaults (igi/filter.h), each from its source: 10 ft;
  * the floor off; Table 2-5's ABx/ABy, XAy/YAx, gravity disturbance 35 ug
  * over 60 n.mi., deflections 26 ug and 17 ug over 10 n.mi., c_sp 1.54e-4;
- * XAz/YAz with ASF, sqrt((180 arcsec)^2 + (150 ppm)^2). */
+ * XAz/YAz with ASF off (sigma_mis_h 0: Eq. 3-1's sigma_max term). */
 static void test_design_d_and_floor_defaults_are_the_documented_values(void)
 {
     const double rel = IGI_REAL_IS_FLOAT ? 1.0e-6 : 1.0e-12;
@@ -269,11 +269,7 @@ static void test_design_d_and_floor_defaults_are_the_documented_values(void)
     TEST_ASSERT_DOUBLE_WITHIN(4.9483e-3 * 1e-4, 4.9483e-3, cfg.sigma0_abh_fps2);
     TEST_ASSERT_DOUBLE_WITHIN(n_abh * rel, n_abh, cfg.n_abh_fps2sq_ps);
     TEST_ASSERT_DOUBLE_WITHIN(30.0 * arcsec * rel, 30.0 * arcsec, cfg.sigma_mis_v_rad);
-    TEST_ASSERT_DOUBLE_WITHIN(8.854623365602692e-4 * rel, 8.854623365602692e-4,
-                              cfg.sigma_mis_h_rad);
-    TEST_ASSERT_DOUBLE_WITHIN(8.8546e-4 * 1e-4,
-                              sqrt(pow(180.0 * arcsec, 2.0) + pow(150.0e-6, 2.0)),
-                              cfg.sigma_mis_h_rad);
+    TEST_ASSERT_TRUE(cfg.sigma_mis_h_rad == IGI_R(0.0));
     TEST_ASSERT_DOUBLE_WITHIN(35.0 * FT_UG * rel, 35.0 * FT_UG, cfg.sigma_gz_fps2);
     TEST_ASSERT_DOUBLE_WITHIN(60.0 * FT_NMI * rel, 60.0 * FT_NMI, cfg.d_gz_ft);
     TEST_ASSERT_DOUBLE_WITHIN(26.0 * FT_UG * rel, 26.0 * FT_UG, cfg.sigma_ge_fps2);

@@ -362,9 +362,8 @@ static void test_q_design_d_terms_in_a_turn_with_a_change_of_specific_force(void
     const double q_daz = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt
                          + 2.0 * (v / dgz) * sgz * sgz * dt;
     const double mis_v = 30.0 * arcsec;
-    const double mis_h = sqrt(pow(180.0 * arcsec, 2.0) + pow(150.0e-6, 2.0));
-    const double q_ab = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt
-                        + pow(mis_v * 2.0, 2.0) + pow(mis_h * 40.0, 2.0);
+    /* sigma_mis_h 0 by default: Eq. 3-1's sigma_max term has that error */
+    const double q_ab = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0 * dt + pow(mis_v * 2.0, 2.0);
     const double qpo = 2.0 * (v / (250.0 * FT_NMI)) * 500.0 * 500.0 * dt;
     const double qsf = 2.0 * (1.0 / 7200.0) * 0.03 * 0.03 * dt;
     const double rel = IGI_REAL_IS_FLOAT ? 1.0e-5 : 1.0e-12;
@@ -479,7 +478,7 @@ static void test_q_design_d_gravity_deflection_tau_capped_by_schuler_time(void)
     TEST_ASSERT_TRUE(isfinite(qs[IGI_ST_DVN]) && qs[IGI_ST_DVN] < IGI_R(2.0e5));
 }
 
-/* sigma_mis_h adds (sigma_mis_h |dfh|)^2 to ab; 0 takes it out. */
+/* sigma_mis_h, off by default, adds (sigma_mis_h |dfh|)^2 to ab when set. */
 static void test_q_design_d_mis_h_adds_when_set(void)
 {
     igi_real scale[IGI_FILTER_MAX_STATES], q0[IGI_FILTER_MAX_STATES];
@@ -493,7 +492,7 @@ static void test_q_design_d_mis_h_adds_when_set(void)
     make_cycle(&c, 5.0, 819.0, 0.0, 23335.0, 0.0);
     c.dfh_fps2 = IGI_R(40.0);
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_default_config(&cfg));
-    cfg.sigma_mis_h_rad = IGI_R(0.0);
+    TEST_ASSERT_TRUE(cfg.sigma_mis_h_rad == IGI_R(0.0));
     cfg.design = IGI_DESIGN_D;
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_scales(IGI_DESIGN_D, &n, scale));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_model_q(&cfg, n, scale, &c, q0));
@@ -553,7 +552,6 @@ static void test_q_design_d_from_the_cycle_means_of_two_cycles(void)
     igi_real q[IGI_FILTER_MAX_STATES];
     const double arcsec = FT_PI / (180.0 * 3600.0);
     const double mis_v = 30.0 * arcsec;
-    const double mis_h = sqrt(pow(180.0 * arcsec, 2.0) + pow(150.0e-6, 2.0));
     const double n_abh = (10.0 * FT_UG) * (10.0 * FT_UG) / 3600.0;
     const double rel = IGI_REAL_IS_FLOAT ? 2.0e-5 : 1.0e-9;
     const double rel_dfz = IGI_REAL_IS_FLOAT ? 2.0e-4 : 1.0e-9;
@@ -578,9 +576,10 @@ static void test_q_design_d_from_the_cycle_means_of_two_cycles(void)
     }
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_time_update(&flt));
     TEST_ASSERT_EQUAL_INT(IGI_OK, igi_filter_get_process_noise(&flt, q));
-    /* dfz = 1.5 the difference of two cycle means near g, each a float sum
-     * of 50 steps (relative ~5e-5 in float, squared here); |dfh| = 5 */
-    expect = n_abh * 5.0 + pow(mis_v * 1.5, 2.0) + pow(mis_h * 5.0, 2.0);
+    /* sigma_mis_h 0 by default: the vertical change alone, dfz = 1.5 the
+     * difference of two cycle means near g, each a float sum of 50 steps
+     * (relative ~5e-5 in float, squared here) */
+    expect = n_abh * 5.0 + pow(mis_v * 1.5, 2.0);
     TEST_ASSERT_DOUBLE_WITHIN(rel_dfz * expect, expect, q[IGI_ST_D_ABX]);
     TEST_ASSERT_DOUBLE_WITHIN(rel_dfz * expect, expect, q[IGI_ST_D_ABY]);
 }

@@ -191,11 +191,11 @@ def default_config():
         # Misalignments that turn a change of the vertical specific force into a
         # horizontal accelerometer error (XAy, YAx, 30 arcsec) and a change of the
         # horizontal one (XAz, YAz 180 arcsec with ASF 150 ppm), rad.
-        # The horizontal one is Table 2-5's sqrt((180 arcsec)^2 + (150 ppm)^2): the
-        # platform-fixed error a turn leaves in ab (Eq. 3-1's sigma_max term, also in
-        # D's velocity Q, is its impulse in the velocity).
+        # The horizontal one defaults to 0: Eq. 3-1's sigma_max term, which D's velocity
+        # Q has, stands for the same error (Table 2-5's value is
+        # sqrt((180 arcsec)^2 + (150 ppm)^2), for studies).
         "sigma_mis_v_rad": 30.0 * ARCSEC,
-        "sigma_mis_h_rad": 8.854623365602692e-4,   # the firmware's literal of it
+        "sigma_mis_h_rad": 0.0,
         # Vertical gravity disturbance (Table 2-5): 35 micro-g, correlated over 60 n.mi.
         "sigma_gz_fps2": 35.0 * UG_FPS2,
         "d_gz_ft": 60.0 * FT_PER_NMI,
